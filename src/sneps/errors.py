@@ -1,0 +1,63 @@
+"""The one exception root of the engine, and its kinds.
+
+Every error the user can cause carries a location (file, line, column) where one is known,
+and formats itself as ``FILE:LINE:COL: error: MESSAGE`` followed by the offending line and
+a caret, as compilers do.
+"""
+
+from __future__ import annotations
+
+
+class SnepsError(Exception):
+    """The root of every error raised by :mod:`sneps`."""
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+        source_line: str | None = None,
+    ) -> None:
+        super().__init__(message)
+        self.message = message
+        self.file = file
+        self.line = line
+        self.column = column
+        self.source_line = source_line
+
+    def located(self, file: str) -> SnepsError:
+        """Set the file name (when the parser did not know it) and return ``self``."""
+        if self.file is None:
+            self.file = file
+        return self
+
+    def format(self) -> str:
+        """``FILE:LINE:COL: error: MESSAGE``, then the line and a caret under the column."""
+        where = self.file or "<input>"
+        if self.line is not None:
+            where += f":{self.line}"
+            if self.column is not None:
+                where += f":{self.column}"
+        text = f"{where}: error: {self.message}"
+        if self.source_line is not None:
+            text += "\n    " + self.source_line.rstrip("\n")
+            if self.column is not None:
+                text += "\n    " + " " * max(self.column - 1, 0) + "^"
+        return text
+
+    def __str__(self) -> str:
+        return self.format()
+
+
+class SnepslogSyntaxError(SnepsError):
+    """A SNePSLOG text that does not parse, or that uses a construct wrongly."""
+
+
+class InferenceError(SnepsError):
+    """A problem met while reasoning (never raised for a contradiction, which is a warning)."""
+
+
+class ActingError(SnepsError):
+    """A problem met while acting: an act with no plan, a primitive act with no body."""

@@ -1,0 +1,599 @@
+"""Interned SNePS terms.
+
+Every term is built through the constructors of this module, which keep one object per
+distinct term (SNePS's *Uniqueness Principle*): building ``App("P", (a,))`` twice gives the
+same object, so terms are compared and hashed by identity, which makes the indexes of the
+knowledge base cheap.
+
+Kinds of term:
+
+- :class:`Constant`: an identifier, a number or a string.
+- :class:`Variable`: a variable bound by ``all`` or ``nexists``, or a query variable ``?x``.
+- :class:`App`: a functional term or atomic proposition ``f(a, b)``; a zero-argument
+  application is never built (``f`` alone is a :class:`Constant`).
+- :class:`TermSet`: an unordered, duplicate-free set ``{a, b}``; a set of one member is that
+  member, so ``{a}`` and ``a`` are the same term.
+- :class:`Not`: classical negation ``~P``.
+- :class:`AndOr` and :class:`Thresh`: SNePS's ``andor(i, j){...}`` and ``thresh(i, j){...}``;
+  ``and``, ``or``, ``nand``, ``nor``, ``xor`` and ``iff`` are defined by them.
+- :class:`Entail`: or-entailment (``=>``, ``v=>``), and-entailment (``&=>``) and numerical
+  entailment (``i=>``).
+- :class:`All` and :class:`NExists`: the quantifiers.
+
+``str(term)`` is the canonical SNePSLOG form; it parses back to the same term.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Iterator
+from typing import Any, ClassVar
+
+__all__ = [
+    "Term",
+    "Constant",
+    "Variable",
+    "App",
+    "TermSet",
+    "Not",
+    "AndOr",
+    "Thresh",
+    "Entail",
+    "All",
+    "NExists",
+    "sym",
+    "num",
+    "string",
+    "var",
+    "app",
+    "tset",
+    "neg",
+    "complement",
+    "andor",
+    "thresh",
+    "conj",
+    "disj",
+    "entail",
+    "forall",
+    "nexists",
+    "is_literal",
+    "is_rule",
+    "variables",
+    "substitute",
+    "members",
+    "atom_of",
+]
+
+_IDENT = re.compile(r"[A-Za-z_*][A-Za-z0-9_\-*]*\Z")
+_RESERVED = frozenset(
+    {
+        "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",
+        "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs",
+        "set-mode-1", "set-mode-2", "set-mode-3",
+    }
+)
+
+
+class Term:
+    """The root of all terms. Terms are immutable and interned: compare them with ``is``
+    or ``==`` (which is identity) and use them as dictionary keys."""
+
+    __slots__ = ("_text", "__weakref__")
+    _table: ClassVar[dict[tuple[Any, ...], Term]] = {}
+
+    def __init__(self) -> None:  # pragma: no cover - never called directly
+        raise TypeError("build terms with the constructor functions of sneps.terms")
+
+    @classmethod
+    def _intern(cls, key: tuple[Any, ...], **fields: Any) -> Any:
+        found = Term._table.get(key)
+        if found is not None:
+            return found
+        obj = object.__new__(cls)
+        for name, value in fields.items():
+            object.__setattr__(obj, name, value)
+        object.__setattr__(obj, "_text", None)
+        Term._table[key] = obj
+        return obj
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("terms are immutable")
+
+    def __copy__(self) -> Term:
+        return self
+
+    def __deepcopy__(self, memo: object) -> Term:
+        return self
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        raise TypeError("terms are interned; rebuild them from their text")
+
+    def __str__(self) -> str:
+        text = self._text
+        if text is None:
+            text = self._render()
+            object.__setattr__(self, "_text", text)
+        return text
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} {self}>"
+
+    def __lt__(self, other: Term) -> bool:
+        return str(self) < str(other)
+
+    def _render(self) -> str:  # pragma: no cover - overridden
+        raise NotImplementedError
+
+    @property
+    def is_ground(self) -> bool:
+        """True when no variable occurs in the term."""
+        return not any(True for _ in variables(self))
+
+
+class Constant(Term):
+    """An identifier, a number or a string. ``kind`` is ``"symbol"``, ``"number"`` or
+    ``"string"``."""
+
+    __slots__ = ("name", "kind")
+    name: str
+    kind: str
+
+    def _render(self) -> str:
+        if self.kind == "string":
+            escaped = self.name.replace("\\", "\\\\").replace('"', '\\"')
+            return f'"{escaped}"'
+        return self.name
+
+
+class Variable(Term):
+    """A variable: ``x`` bound by a quantifier, or a query variable ``?x`` (its name keeps
+    the question mark). Names starting with ``#`` are the engine's own and cannot be
+    written in SNePSLOG."""
+
+    __slots__ = ("name",)
+    name: str
+
+    def _render(self) -> str:
+        return self.name
+
+
+class App(Term):
+    """A functional term ``functor(arg, ...)``: an atomic proposition or an individual."""
+
+    __slots__ = ("functor", "args")
+    functor: str
+    args: tuple[Term, ...]
+
+    def _render(self) -> str:
+        return f"{_name(self.functor)}({', '.join(_arg(a) for a in self.args)})"
+
+
+class TermSet(Term):
+    """A set of two or more terms (or the empty set), printed sorted."""
+
+    __slots__ = ("items",)
+    items: frozenset[Term]
+
+    def __iter__(self) -> Iterator[Term]:
+        return iter(sorted(self.items, key=str))
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def _render(self) -> str:
+        return "{" + ", ".join(_arg(a) for a in self) + "}"
+
+
+class Not(Term):
+    """Classical negation ``~P``."""
+
+    __slots__ = ("arg",)
+    arg: Term
+
+    def _render(self) -> str:
+        return "~" + _tight(self.arg)
+
+
+class AndOr(Term):
+    """``andor(lo, hi){P1, ..., Pn}``: at least ``lo`` and at most ``hi`` of the Pi are true."""
+
+    __slots__ = ("lo", "hi", "args")
+    lo: int
+    hi: int
+    args: frozenset[Term]
+
+    def _render(self) -> str:
+        n = len(self.args)
+        body = _braces(self.args)
+        if self.lo == n and self.hi == n:
+            return "and" + body
+        if self.lo == 1 and self.hi == n:
+            return "or" + body
+        if self.lo == 0 and self.hi == 0:
+            return "nor" + body
+        if self.lo == 1 and self.hi == 1:
+            return "xor" + body
+        if self.lo == 0 and self.hi == n - 1:
+            return "nand" + body
+        return f"andor({self.lo}, {self.hi}){body}"
+
+
+class Thresh(Term):
+    """``thresh(lo, hi){P1, ..., Pn}``: fewer than ``lo`` or more than ``hi`` of the Pi are
+    true (the negation of ``andor(lo, hi)``). ``iff{...}`` is ``thresh(1, n-1)``."""
+
+    __slots__ = ("lo", "hi", "args")
+    lo: int
+    hi: int
+    args: frozenset[Term]
+
+    def _render(self) -> str:
+        n = len(self.args)
+        body = _braces(self.args)
+        if self.lo == 1 and self.hi == n - 1:
+            return "iff" + body
+        return f"thresh({self.lo}, {self.hi}){body}"
+
+
+class Entail(Term):
+    """An entailment ``ants => cqs``. ``threshold`` is how many antecedents must be true:
+    1 for or-entailment (``=>``, ``v=>``), ``len(ants)`` for and-entailment (``&=>``), any
+    ``i`` for numerical entailment (``i=>``). ``kind`` is ``"or"``, ``"and"`` or ``"num"``."""
+
+    __slots__ = ("kind", "threshold", "ants", "cqs")
+    kind: str
+    threshold: int
+    ants: frozenset[Term]
+    cqs: frozenset[Term]
+
+    def _render(self) -> str:
+        if self.kind == "or" and len(self.ants) == 1:
+            left = _side(self.ants)
+            op = "=>"
+        else:
+            left = _braces(self.ants)
+            op = {"or": "v=>", "and": "&=>"}.get(self.kind, f"{self.threshold}=>")
+        return f"{left} {op} {_side(self.cqs)}"
+
+
+class All(Term):
+    """``all(x, ...)(body)``: the body holds for every binding of the variables."""
+
+    __slots__ = ("vars", "body")
+    vars: tuple[Variable, ...]
+    body: Term
+
+    def _render(self) -> str:
+        return f"all({', '.join(v.name for v in self.vars)})({self.body})"
+
+
+class NExists(Term):
+    """``nexists(lo, hi, total)(x, ...)({A...}: {C...})``: of the ``total`` individuals that
+    satisfy every A, at least ``lo`` and at most ``hi`` also satisfy every C. An
+    unspecified number (``_``) is ``None``."""
+
+    __slots__ = ("lo", "hi", "total", "vars", "ants", "cqs")
+    lo: int | None
+    hi: int | None
+    total: int | None
+    vars: tuple[Variable, ...]
+    ants: frozenset[Term]
+    cqs: frozenset[Term]
+
+    def _render(self) -> str:
+        nums = ", ".join("_" if n is None else str(n) for n in (self.lo, self.hi, self.total))
+        vs = ", ".join(v.name for v in self.vars)
+        return f"nexists({nums})({vs})({_braces(self.ants)}: {_braces(self.cqs)})"
+
+
+# --------------------------------------------------------------------------- printing
+
+
+def _name(functor: str) -> str:
+    if _IDENT.match(functor) and functor not in _RESERVED:
+        return functor
+    escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
+    return f"|{escaped}|"
+
+
+def _is_infix(t: Term) -> bool:
+    return isinstance(t, Entail)
+
+
+def _arg(t: Term) -> str:
+    return f"({t})" if _is_infix(t) else str(t)
+
+
+def _tight(t: Term) -> str:
+    return f"({t})" if _is_infix(t) else str(t)
+
+
+def _side(items: frozenset[Term]) -> str:
+    if len(items) == 1:
+        (only,) = items
+        return _tight(only)
+    return _braces(items)
+
+
+def _braces(items: Iterable[Term]) -> str:
+    return "{" + ", ".join(_arg(a) for a in sorted(items, key=str)) + "}"
+
+
+# --------------------------------------------------------------------------- constructors
+
+
+def sym(name: str) -> Constant:
+    """The constant named by an identifier."""
+    result: Constant = Constant._intern(("c", name, "symbol"), name=name, kind="symbol")
+    return result
+
+
+def num(value: int | float | str) -> Constant:
+    """A number; ``num(2)``, ``num("2")`` and ``num(2.0)`` are all the term ``2``."""
+    if isinstance(value, str):
+        value = float(value) if any(c in value for c in ".eE") else int(value)
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    text = repr(value)
+    result: Constant = Constant._intern(("c", text, "number"), name=text, kind="number")
+    return result
+
+
+def string(text: str) -> Constant:
+    """A string constant (printed with its quotes)."""
+    result: Constant = Constant._intern(("c", text, "string"), name=text, kind="string")
+    return result
+
+
+def var(name: str) -> Variable:
+    """A variable; ``var("?x")`` is a query variable."""
+    result: Variable = Variable._intern(("v", name), name=name)
+    return result
+
+
+def app(functor: str, *args: Term) -> Term:
+    """The functional term ``functor(args...)``; with no arguments, the constant ``functor``."""
+    if not args:
+        return sym(functor)
+    result: App = App._intern(("a", functor, args), functor=functor, args=args)
+    return result
+
+
+def tset(items: Iterable[Term]) -> Term:
+    """The set of ``items``; a set of one member is that member."""
+    frozen = frozenset(items)
+    if len(frozen) == 1:
+        (only,) = frozen
+        return only
+    result: TermSet = TermSet._intern(("s", frozen), items=frozen)
+    return result
+
+
+def members(t: Term) -> frozenset[Term]:
+    """The members of a set, or ``{t}`` for any other term."""
+    return t.items if isinstance(t, TermSet) else frozenset((t,))
+
+
+def neg(p: Term) -> Term:
+    """``~p``. The negation of a connective is the dual connective (``~andor(i, j)`` is
+    ``thresh(i, j)`` and back), as in SNePS."""
+    if isinstance(p, AndOr) and not (p.lo == 0 and p.hi == 0 and len(p.args) == 1):
+        return thresh(p.lo, p.hi, p.args)
+    if isinstance(p, Thresh):
+        return andor(p.lo, p.hi, p.args)
+    result: Not = Not._intern(("n", p), arg=p)
+    return result
+
+
+def complement(p: Term) -> Term:
+    """The complementary literal: ``P`` for ``~P`` and ``~P`` for ``P``."""
+    if isinstance(p, Not):
+        return p.arg
+    return neg(p)
+
+
+def _flat(args: Iterable[Term]) -> frozenset[Term]:
+    out: set[Term] = set()
+    for a in args:
+        out.update(members(a))
+    return frozenset(out)
+
+
+def andor(lo: int, hi: int, args: Iterable[Term]) -> Term:
+    """``andor(lo, hi){args}``. ``andor(0, 0){P}`` is ``~P`` and ``andor(1, 1){P}`` is ``P``."""
+    frozen = _flat(args)
+    n = len(frozen)
+    if not 0 <= lo <= hi <= n:
+        raise ValueError(f"andor({lo}, {hi}) needs 0 <= {lo} <= {hi} <= {n} arguments")
+    if n == 1:
+        (only,) = frozen
+        if lo == 0 and hi == 0:
+            result_not: Not = Not._intern(("n", only), arg=only)
+            return result_not
+        if lo == 1:
+            return only
+    result: AndOr = AndOr._intern(("ao", lo, hi, frozen), lo=lo, hi=hi, args=frozen)
+    return result
+
+
+def thresh(lo: int, hi: int, args: Iterable[Term]) -> Term:
+    """``thresh(lo, hi){args}``; ``hi`` defaults (by the parser) to ``n - 1``."""
+    frozen = _flat(args)
+    n = len(frozen)
+    if not 0 <= lo <= hi <= n:
+        raise ValueError(f"thresh({lo}, {hi}) needs 0 <= {lo} <= {hi} <= {n} arguments")
+    if n == 1 and lo == 0 and hi == 0:
+        (only,) = frozen
+        return only
+    if n == 1 and lo == 1 and hi == 1:
+        (only,) = frozen
+        return neg(only)
+    result: Thresh = Thresh._intern(("th", lo, hi, frozen), lo=lo, hi=hi, args=frozen)
+    return result
+
+
+def conj(args: Iterable[Term]) -> Term:
+    """``and{args}``."""
+    frozen = _flat(args)
+    return andor(len(frozen), len(frozen), frozen)
+
+
+def disj(args: Iterable[Term]) -> Term:
+    """``or{args}``."""
+    frozen = _flat(args)
+    return andor(1, len(frozen), frozen)
+
+
+def entail(ants: Iterable[Term], cqs: Iterable[Term], kind: str = "or", threshold: int | None = None) -> Term:
+    """An entailment. ``kind`` is ``"or"``, ``"and"`` or ``"num"`` (with ``threshold``)."""
+    a = _flat(ants)
+    c = _flat(cqs)
+    if not a or not c:
+        raise ValueError("an entailment needs antecedents and consequents")
+    if kind == "or":
+        threshold = 1
+    elif kind == "and":
+        threshold = len(a)
+    elif kind == "num":
+        if threshold is None or not 0 < threshold <= len(a):
+            raise ValueError(f"{threshold}=> needs between 1 and {len(a)} antecedents")
+        if threshold == 1:
+            kind = "or"
+        elif threshold == len(a):
+            kind = "and"
+    else:
+        raise ValueError(f"unknown entailment {kind!r}")
+    if kind == "and" and len(a) == 1:
+        kind = "or"
+    assert threshold is not None
+    result: Entail = Entail._intern(
+        ("e", kind, threshold, a, c), kind=kind, threshold=threshold, ants=a, cqs=c
+    )
+    return result
+
+
+def forall(vs: Iterable[Variable], body: Term) -> Term:
+    """``all(vs)(body)``; with no variables, the body itself."""
+    vt = tuple(vs)
+    if not vt:
+        return body
+    result: All = All._intern(("all", vt, body), vars=vt, body=body)
+    return result
+
+
+def nexists(
+    lo: int | None, hi: int | None, total: int | None, vs: Iterable[Variable],
+    ants: Iterable[Term], cqs: Iterable[Term],
+) -> Term:
+    """``nexists(lo, hi, total)(vs)({ants}: {cqs})``."""
+    vt = tuple(vs)
+    a = _flat(ants)
+    c = _flat(cqs)
+    if not vt:
+        raise ValueError("nexists needs at least one variable")
+    if not a or not c:
+        raise ValueError("nexists needs restrictions and a consequent")
+    for n in (lo, hi, total):
+        if n is not None and n < 0:
+            raise ValueError("nexists numbers must not be negative")
+    if lo is not None and hi is not None and lo > hi:
+        raise ValueError(f"nexists({lo}, {hi}, ...) needs {lo} <= {hi}")
+    result: NExists = NExists._intern(
+        ("nx", lo, hi, total, vt, a, c), lo=lo, hi=hi, total=total, vars=vt, ants=a, cqs=c
+    )
+    return result
+
+
+# --------------------------------------------------------------------------- queries
+
+
+def is_literal(t: Term) -> bool:
+    """An atomic proposition or the negation of one (what the belief indexes hold)."""
+    if isinstance(t, Not):
+        t = t.arg
+    return isinstance(t, (App, Constant))
+
+
+def is_rule(t: Term) -> bool:
+    """A connective or quantified proposition, which inference uses as a rule."""
+    return isinstance(t, (AndOr, Thresh, Entail, All, NExists)) or (
+        isinstance(t, Not) and not is_literal(t)
+    )
+
+
+def atom_of(t: Term) -> Term:
+    """The atom of a literal: ``P`` for both ``P`` and ``~P``."""
+    return t.arg if isinstance(t, Not) else t
+
+
+def variables(t: Term) -> Iterator[Variable]:
+    """The free variables of ``t``, each once, in order of first occurrence."""
+    seen: set[Term] = set()
+
+    def walk(u: Term, bound: frozenset[Term]) -> Iterator[Variable]:
+        if isinstance(u, Variable):
+            if u not in bound and u not in seen:
+                seen.add(u)
+                yield u
+        elif isinstance(u, App):
+            for a in u.args:
+                yield from walk(a, bound)
+        elif isinstance(u, TermSet):
+            for a in u:
+                yield from walk(a, bound)
+        elif isinstance(u, Not):
+            yield from walk(u.arg, bound)
+        elif isinstance(u, (AndOr, Thresh)):
+            for a in sorted(u.args, key=str):
+                yield from walk(a, bound)
+        elif isinstance(u, Entail):
+            for a in sorted(u.ants, key=str):
+                yield from walk(a, bound)
+            for a in sorted(u.cqs, key=str):
+                yield from walk(a, bound)
+        elif isinstance(u, All):
+            yield from walk(u.body, bound | frozenset(u.vars))
+        elif isinstance(u, NExists):
+            inner = bound | frozenset(u.vars)
+            for a in sorted(u.ants, key=str):
+                yield from walk(a, inner)
+            for a in sorted(u.cqs, key=str):
+                yield from walk(a, inner)
+
+    return walk(t, frozenset())
+
+
+def substitute(t: Term, s: dict[Variable, Term]) -> Term:
+    """``t`` with each free variable in ``s`` replaced by its value."""
+    if not s:
+        return t
+    if isinstance(t, Variable):
+        return s.get(t, t)
+    if isinstance(t, Constant):
+        return t
+    if isinstance(t, App):
+        new = tuple(substitute(a, s) for a in t.args)
+        return t if all(x is y for x, y in zip(new, t.args, strict=True)) else app(t.functor, *new)
+    if isinstance(t, TermSet):
+        return tset(substitute(a, s) for a in t.items)
+    if isinstance(t, Not):
+        return neg(substitute(t.arg, s))
+    if isinstance(t, AndOr):
+        return andor(t.lo, t.hi, [substitute(a, s) for a in t.args])
+    if isinstance(t, Thresh):
+        return thresh(t.lo, t.hi, [substitute(a, s) for a in t.args])
+    if isinstance(t, Entail):
+        return entail(
+            [substitute(a, s) for a in t.ants], [substitute(a, s) for a in t.cqs],
+            t.kind, t.threshold,
+        )
+    if isinstance(t, All):
+        inner = {k: v for k, v in s.items() if k not in t.vars}
+        return forall(t.vars, substitute(t.body, inner))
+    if isinstance(t, NExists):
+        inner = {k: v for k, v in s.items() if k not in t.vars}
+        return nexists(
+            t.lo, t.hi, t.total, t.vars,
+            [substitute(a, inner) for a in t.ants], [substitute(a, inner) for a in t.cqs],
+        )
+    raise TypeError(f"not a term: {t!r}")  # pragma: no cover
