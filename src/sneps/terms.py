@@ -567,13 +567,18 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
     """``t`` with each free variable in ``s`` replaced by its value."""
     if not s:
         return t
-    if isinstance(t, Variable):
-        return s.get(t, t)
-    if isinstance(t, Constant):
+    cls = type(t)
+    if cls is Variable:
+        return s.get(t, t)  # type: ignore[arg-type]
+    if cls is Constant:
         return t
-    if isinstance(t, App):
-        new = tuple(substitute(a, s) for a in t.args)
-        return t if all(x is y for x, y in zip(new, t.args, strict=True)) else app(t.functor, *new)
+    if cls is App:
+        args = t.args  # type: ignore[attr-defined]
+        new = [a if type(a) is Constant else substitute(a, s) for a in args]
+        for x, y in zip(new, args, strict=True):
+            if x is not y:
+                return app(t.functor, *new)  # type: ignore[attr-defined]
+        return t
     if isinstance(t, TermSet):
         return tset(substitute(a, s) for a in t.items)
     if isinstance(t, Not):

@@ -1,0 +1,5 @@
+"""``python -m sneps``: the same as the ``sneps`` command."""
+
+from sneps.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,143 @@
+"""The ``sneps`` command: run SNePSLOG scripts, or talk to the engine at the ``: `` prompt."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from typing import TextIO
+
+from .errors import SnepsError
+from .session import Record, Session
+
+__all__ = ["main", "printer", "repl"]
+
+USAGE = """\
+sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace]   run SNePSLOG scripts
+sneps                                                  interactive prompt ": "
+"""
+
+
+def printer(
+    jsonl: bool, with_file: bool = False, out: TextIO | None = None, err: TextIO | None = None
+) -> Callable[[Record], None]:
+    """A record sink printing as CONTRACT section 2 says: plain text, or JSON Lines."""
+
+    def emit(r: Record) -> None:
+        o = out if out is not None else sys.stdout
+        e = err if err is not None else sys.stderr
+        if jsonl:
+            o.write(json.dumps(r.to_json(with_file), ensure_ascii=False) + "\n")
+        elif r.type == "answer":
+            for a in r.answers or ():
+                o.write(a + "\n")
+        elif r.type == "say":
+            o.write((r.text or "") + "\n")
+        elif r.type == "listing":
+            for w in r.wffs or ():
+                o.write(w + "\n")
+        elif r.type == "trace":
+            o.write(f"; {r.text}\n")
+        elif r.type == "warning":
+            where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
+            e.write(f"{where}warning: {r.message}\n")
+        o.flush()
+
+    return emit
+
+
+def run_files(paths: Sequence[str], jsonl: bool, trace: bool) -> int:
+    """``sneps run``: parse every file first (all or nothing), then run them in order."""
+    session = Session(printer(jsonl, with_file=len(paths) > 1), trace=trace)
+    parsed = []
+    for path in paths:
+        try:
+            with open(path, encoding="utf-8") as f:
+                text = f.read()
+        except OSError as exc:
+            sys.stderr.write(f"{path}: error: cannot read: {exc.strerror or exc}\n")
+            return 2
+        except UnicodeDecodeError as exc:
+            sys.stderr.write(f"{path}: error: not UTF-8 text ({exc.reason})\n")
+            return 2
+        try:
+            parsed.append((path, session.parse(text, path)))
+        except SnepsError as exc:
+            sys.stderr.write(exc.located(path).format() + "\n")
+            return 2
+    for path, commands in parsed:
+        session.run(commands, path)
+    return 0
+
+
+def repl(session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None) -> int:
+    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave."""
+    inp = stdin if stdin is not None else sys.stdin
+    o = out if out is not None else sys.stdout
+    if session is None:
+        session = Session(printer(False, out=o))
+    interactive = inp.isatty()
+    if interactive:
+        try:
+            import readline  # noqa: F401  (line editing and history at the prompt)
+        except ImportError:  # pragma: no cover
+            pass
+    buffer = ""
+    lineno = 0
+    while True:
+        o.write(": " if not buffer else "  ")
+        o.flush()
+        try:
+            line = inp.readline()
+        except KeyboardInterrupt:
+            o.write("\n")
+            buffer = ""
+            continue
+        if not line:
+            o.write("\n")
+            return 0
+        lineno += 1
+        if not interactive:
+            o.write(line if line.endswith("\n") else line + "\n")
+        if not buffer and line.strip() in ("exit", "quit", "lisp", "exit.", "quit."):
+            return 0
+        buffer += line
+        if not buffer.strip():
+            buffer = ""
+            continue
+        try:
+            commands = session.parse(buffer, "<stdin>")
+        except SnepsError as exc:
+            if "end of input" in exc.message:
+                continue
+            sys.stderr.write(exc.format() + "\n")
+            buffer = ""
+            continue
+        buffer = ""
+        try:
+            session.run(commands, None)
+        except KeyboardInterrupt:
+            o.write("interrupted\n")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``sneps`` console script."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args:
+        return repl()
+    parser = argparse.ArgumentParser(prog="sneps", usage=USAGE, description="SNePS in Python.")
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run SNePSLOG scripts")
+    run.add_argument("files", nargs="+", metavar="FILE")
+    run.add_argument("--jsonl", action="store_true", help="one JSON object a line")
+    run.add_argument("--trace", action="store_true", help="show what is told and derived")
+    sub.add_parser("repl", help="the interactive prompt")
+    ns = parser.parse_args(args)
+    if ns.command == "repl":
+        return repl()
+    return run_files(ns.files, ns.jsonl, ns.trace)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

@@ -1,0 +1,706 @@
+"""Inference: rules, connectives and quantifiers; forward and backward chaining.
+
+Every believed connective or quantified proposition is compiled into a :class:`Rule`. A rule
+has *arguments* (the propositions whose truth it reads) and *conclusions* (what it can
+derive); its variables are those of the enclosing ``all``. What a rule concludes from the
+truth values of its arguments is SNePS's:
+
+- ``{A...} i=> {C...}`` (``=>`` and ``v=>`` are ``1=>``, ``&=>`` is ``n=>``): when ``i``
+  antecedents are believed, every consequent is. There is no contraposition, as in SNePS.
+- ``andor(i, j){P...}``: when ``j`` arguments are believed true the others are false; when
+  ``n - i`` are believed false the others are true.
+- ``thresh(i, j){P...}``: when ``i`` are true and ``n - j - 1`` false, the others are true;
+  when ``i - 1`` are true and ``n - j`` false, the others are false.
+- ``nexists(i, j, k)(x)({A...}: {C...})``: counting the individuals that satisfy every A:
+  when ``j`` of them satisfy C, the others do not; when ``k - i`` do not, the others do.
+
+Variables follow SNePS's Unique Variable Binding Rule: within one rule, distinct variables
+are bound to distinct terms.
+
+**Forward inference** (``P!``): each newly believed proposition is matched against the
+rules that have an argument like it (an index on predicates), the rest of the rule's
+variables are bound by joining with believed literals (indexes on arguments), and each
+instance whose arguments are now decided is concluded. Conclusions are believed with their
+justification and propagate in turn, until nothing new follows.
+
+**Backward inference** (``P?``) is goal-directed in two phases. Activation: from the goal,
+find the rules that can conclude it (an index on conclusions), bind what the goal binds,
+and activate the rules' arguments as subgoals, each goal pattern once (so cycles among
+rules terminate). Evaluation: forward inference restricted to the activated rules, each
+firing only for bindings that extend one of its activations, seeded with what is already
+believed. The answers are the believed instances of the goal or of its negation. The cost
+is linear in the number of activated rules and derived beliefs; a ground question whose
+answer is already believed is a single look-up.
+"""
+
+from __future__ import annotations
+
+import gc
+import itertools
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
+
+from .kb import Justification, Key, KnowledgeBase, literal_key
+from .terms import (
+    All,
+    AndOr,
+    App,
+    Constant,
+    Entail,
+    NExists,
+    Not,
+    Term,
+    TermSet,
+    Thresh,
+    Variable,
+    complement,
+    conj,
+    is_literal,
+    is_rule,
+    neg,
+    substitute,
+    var,
+    variables,
+)
+
+__all__ = ["Reasoner", "Rule", "match", "unify"]
+
+Subst = dict[Variable, Term]
+MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
+
+
+# --------------------------------------------------------------------------- matching
+
+
+def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
+    """Extend ``s`` so that ``pattern`` instantiated by it is ``t`` (one-way matching; ``t``
+    has no variables of the pattern). Returns None when impossible."""
+    if pattern is t:
+        return s
+    if isinstance(pattern, Variable):
+        bound = s.get(pattern)
+        if bound is None:
+            s = dict(s)
+            s[pattern] = t
+            return s
+        return s if bound is t else None
+    if isinstance(pattern, App):
+        if not isinstance(t, App) or t.functor != pattern.functor or len(t.args) != len(pattern.args):
+            return None
+        for p, a in zip(pattern.args, t.args, strict=True):
+            out = match(p, a, s)
+            if out is None:
+                return None
+            s = out
+        return s
+    if isinstance(pattern, Not):
+        return match(pattern.arg, t.arg, s) if isinstance(t, Not) else None
+    if isinstance(pattern, TermSet):
+        if not isinstance(t, TermSet) or len(t) != len(pattern) or len(t) > 6:
+            return None
+        pats = list(pattern)
+        for perm in itertools.permutations(list(t)):
+            out2: Subst | None = s
+            for p, a in zip(pats, perm, strict=True):
+                out2 = match(p, a, out2) if out2 is not None else None
+            if out2 is not None:
+                return out2
+        return None
+    return None
+
+
+def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
+    """:func:`match` for a believed literal: a variable standing for a whole argument does
+    not match a set there (the set's members are believed one by one instead)."""
+    atom = t.arg if isinstance(t, Not) else t
+    patom = pattern.arg if isinstance(pattern, Not) else pattern
+    if isinstance(atom, App) and isinstance(patom, App):
+        for p, a in zip(patom.args, atom.args, strict=False):
+            if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
+                return None
+    return match(pattern, t, s)
+
+
+def _walk(t: Term, s: Subst) -> Term:
+    while isinstance(t, Variable) and t in s:
+        t = s[t]
+    return t
+
+
+def unify(a: Term, b: Term, s: Subst) -> Subst | None:
+    """Two-way unification (no occurs check). Sets and connectives unify when they are
+    identical or still have variables (an over-approximation, used only to find which
+    rules are relevant to a goal)."""
+    a = _walk(a, s)
+    b = _walk(b, s)
+    if a is b:
+        return s
+    if isinstance(a, Variable):
+        s = dict(s)
+        s[a] = b
+        return s
+    if isinstance(b, Variable):
+        s = dict(s)
+        s[b] = a
+        return s
+    if isinstance(a, App) and isinstance(b, App):
+        if a.functor != b.functor or len(a.args) != len(b.args):
+            return None
+        for x, y in zip(a.args, b.args, strict=True):
+            out = unify(x, y, s)
+            if out is None:
+                return None
+            s = out
+        return s
+    if isinstance(a, Not) and isinstance(b, Not):
+        return unify(a.arg, b.arg, s)
+    if type(a) is type(b) and not isinstance(a, (Constant, App, Not)):
+        return s if not (a.is_ground and b.is_ground) else None
+    return None
+
+
+def _resolve(t: Term, s: Subst) -> Term:
+    t = _walk(t, s)
+    if isinstance(t, App):
+        return substitute(t, {v: _resolve(v, s) for v in variables(t) if v in s})
+    return t
+
+
+def canonical(pattern: Term) -> Term:
+    """The pattern with its variables renamed ``#0``, ``#1``, ... in order: one goal per
+    pattern up to renaming."""
+    vs = list(variables(pattern))
+    if not vs:
+        return pattern
+    return substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
+
+
+# --------------------------------------------------------------------------- rules
+
+
+@dataclass(eq=False)
+class Rule:
+    """A believed connective or quantified proposition, compiled for inference."""
+
+    term: Term
+    kind: str  # "entail" | "andor" | "thresh" | "nexists" | "generic"
+    vars: tuple[Variable, ...]
+    args: tuple[Term, ...]  # entail: antecedents; andor/thresh: arguments; nexists: restrictions
+    cqs: tuple[Term, ...]  # entail, nexists: consequents; generic: the body
+    lo: int | None = 0
+    hi: int | None = 0
+    total: int | None = None
+    inner: tuple[Variable, ...] = ()  # nexists: its own variables
+    triggers: list[Term] = field(default_factory=list)
+    conclusions: list[Term] = field(default_factory=list)
+    subgoals: list[Term] = field(default_factory=list)
+    groups: list[tuple[Term, ...]] = field(default_factory=list)  # join alternatives per argument
+    skips: int = 0  # how many groups a binding may leave unmatched
+
+    def __repr__(self) -> str:
+        return f"<Rule {self.term}>"
+
+
+def _deep_literals(t: Term) -> Iterator[Term]:
+    """The literal patterns a rule term could eventually conclude (for rules concluding rules)."""
+    if is_literal(t):
+        yield t
+        yield complement(t)
+    elif isinstance(t, All):
+        yield from _deep_literals(t.body)
+    elif isinstance(t, Entail):
+        for c in t.cqs:
+            yield from _deep_literals(c)
+    elif isinstance(t, (AndOr, Thresh)):
+        for c in t.args:
+            yield from _deep_literals(c)
+    elif isinstance(t, NExists):
+        for c in t.cqs:
+            yield from _deep_literals(c)
+
+
+def compile_rule(term: Term) -> Rule | None:
+    """Compile a believed proposition into a rule, or None when it is not one."""
+    vs: list[Variable] = []
+    body = term
+    while isinstance(body, All):
+        vs.extend(body.vars)
+        body = body.body
+    vt = tuple(vs)
+    if isinstance(body, Entail):
+        ants = tuple(sorted(body.ants, key=str))
+        cqs = tuple(sorted(body.cqs, key=str))
+        r = Rule(term, "entail", vt, ants, cqs, lo=body.threshold)
+        r.triggers = list(ants)
+        r.groups = [(a,) for a in ants]
+        r.skips = len(ants) - body.threshold
+        r.subgoals = list(ants)
+        for c in cqs:
+            r.conclusions.extend(_deep_literals(c) if is_rule(c) else (c,))
+        return r
+    if isinstance(body, (AndOr, Thresh)):
+        args = tuple(sorted(body.args, key=str))
+        kind = "andor" if isinstance(body, AndOr) else "thresh"
+        r = Rule(term, kind, vt, args, (), lo=body.lo, hi=body.hi)
+        for a in args:
+            r.triggers.extend((a, complement(a)))
+            r.conclusions.extend((a, complement(a)))
+            r.groups.append((a, complement(a)))
+        r.skips = len(args)
+        r.subgoals = list(args)
+        return r
+    if isinstance(body, NExists):
+        ants = tuple(sorted(body.ants, key=str))
+        cqs = tuple(sorted(body.cqs, key=str))
+        r = Rule(term, "nexists", vt, ants, cqs, lo=body.lo, hi=body.hi, total=body.total, inner=body.vars)
+        r.triggers = list(ants)
+        for c in cqs:
+            r.triggers.extend((c, complement(c)))
+            r.conclusions.extend((c, complement(c)))
+        r.groups = [(a,) for a in ants] + [(c, complement(c)) for c in cqs]
+        r.skips = len(r.groups)
+        r.subgoals = list(ants) + list(cqs)
+        return r
+    if vt and (is_literal(body) or isinstance(body, TermSet)):
+        r = Rule(term, "generic", vt, (), (body,))
+        r.conclusions = [body]
+        return r
+    return None
+
+
+def _distinct(s: Subst, vs: Iterable[Variable]) -> bool:
+    values = [s[v] for v in vs if v in s]
+    return len(values) == len(set(values))
+
+
+# --------------------------------------------------------------------------- queries
+
+
+class _Query:
+    """The activation state of one backward inference."""
+
+    def __init__(self, reasoner: Reasoner) -> None:
+        self.reasoner = reasoner
+        self.goals: set[Term] = set()
+        self.goals_by_key: dict[Key, list[Term]] = {}
+        self.activations: dict[Rule, set[frozenset[tuple[Variable, Term]]]] = {}
+        self.pending: deque[tuple[Rule, Subst]] = deque()
+
+    def activate_goal(self, pattern: Term) -> None:
+        stack = [pattern]
+        r = self.reasoner
+        while stack:
+            goal = canonical(stack.pop())
+            if isinstance(goal, Not):
+                goal = goal.arg
+            if goal in self.goals:
+                continue
+            self.goals.add(goal)
+            key = literal_key(goal)
+            if key is None:
+                continue
+            self.goals_by_key.setdefault(key, []).append(goal)
+            for k in (key, (True, key[1], key[2])):
+                for rule, concl in r._by_conclusion.get(k, ()):
+                    stack.extend(self._activate(rule, concl, goal))
+
+    def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
+        s = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
+        if s is None and isinstance(concl, Not):
+            s = unify(concl.arg, goal, {})
+        if s is None:
+            return []
+        binding: Subst = {}
+        for v in rule.vars:
+            value = _resolve(v, s)
+            if value is not v and value.is_ground:
+                binding[v] = value
+        if not _distinct(binding, rule.vars):
+            return []
+        frozen = frozenset(binding.items())
+        acts = self.activations.setdefault(rule, set())
+        if frozen in acts or frozenset() in acts:
+            return []
+        acts.add(frozen)
+        self.pending.append((rule, binding))
+        return [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
+
+    def allowed(self, rule: Rule, s: Subst) -> bool:
+        acts = self.activations.get(rule)
+        if not acts:
+            return False
+        if frozenset() in acts:
+            return True
+        items = {(v, s[v]) for v in rule.vars if v in s}
+        return any(a <= items for a in acts)
+
+    def on_new_rule(self, rule: Rule) -> None:
+        more: list[Term] = []
+        for concl in rule.conclusions:
+            key = literal_key(concl)
+            if key is None:
+                continue
+            for goal in self.goals_by_key.get((False, key[1], key[2]), ()):
+                more.extend(self._activate(rule, concl, goal))
+        for g in more:
+            self.activate_goal(g)
+
+
+# --------------------------------------------------------------------------- the reasoner
+
+
+Warn = Callable[[str], None]
+
+
+class Reasoner:
+    """Inference over a :class:`~sneps.kb.KnowledgeBase`.
+
+    ``tell`` asserts (and with ``forward=True`` forward-chains), ``ask`` answers by
+    backward inference, ``untell`` withdraws. Contradictions are reported through
+    ``on_warning`` and never raised."""
+
+    def __init__(self, kb: KnowledgeBase | None = None, on_warning: Warn | None = None) -> None:
+        self.kb = kb if kb is not None else KnowledgeBase()
+        self.on_warning: Warn = on_warning if on_warning is not None else (lambda m: None)
+        self.rules: dict[Term, Rule] = {}
+        self._by_trigger: dict[Key, list[tuple[Rule, Term]]] = {}
+        self._by_conclusion: dict[Key, list[tuple[Rule, Term]]] = {}
+        self._generic: list[Rule] = []
+        self._agenda: deque[Term | Rule] | None = None
+        self._query: _Query | None = None
+        self._forward = False
+        self._warned: set[frozenset[Term]] = set()
+        self._depths: dict[Term, int] = {}
+        self.kb.on_believe(self._believed)
+        self.kb.on_disbelieve(self._disbelieved)
+        for p in list(self.kb.beliefs()):
+            self._believed(p)
+
+    # ------------------------------------------------------------------ public
+
+    def tell(self, p: Term, forward: bool = False) -> None:
+        """Assert ``p`` as a hypothesis; with ``forward``, derive what follows from it."""
+        if not forward:
+            self.kb.assert_hypothesis(p)
+            return
+        self._run_forward(lambda: self.kb.assert_hypothesis(p), [p])
+
+    def forward(self, ps: Iterable[Term]) -> None:
+        """Forward-chain from beliefs already held (e.g. percepts just asserted)."""
+        ps = list(ps)
+        self._run_forward(lambda: None, ps)
+
+    def untell(self, p: Term) -> list[Term]:
+        """Withdraw the hypothesis ``p`` and whatever rested on it; returns what was withdrawn."""
+        return self.kb.unassert(p)
+
+    def ask(self, p: Term, infer: bool = True) -> list[Term]:
+        """Every believed instance of ``p`` (or of its negation) after backward inference,
+        sorted and each once. With ``infer=False`` nothing is derived."""
+        if is_literal(p):
+            if not infer:
+                return self._instances(p)
+            if p.is_ground:
+                found = [q for q in (p, complement(p)) if self.kb.believes(q)]
+                if found:
+                    return sorted(found, key=str)
+            self._backward(p)
+            return self._instances(p)
+        if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
+            if self.kb.believes(p):
+                return [p]
+            if infer and all(self.ask(a) == [a] for a in sorted(p.args, key=str)):
+                return [p]
+            return []
+        return [p] if self.kb.believes(p) else []
+
+    def holds(self, p: Term) -> bool:
+        """Is the ground proposition ``p`` believed or derivable?"""
+        return p in self.ask(p)
+
+    def clear_infer(self) -> None:
+        """Forget every derived belief; hypotheses stay."""
+        self.kb.clear_inferences()
+        self._warned.clear()
+
+    def clearkb(self) -> None:
+        """Forget everything."""
+        self.kb.clear()
+        self._warned.clear()
+
+    # ------------------------------------------------------------------ belief events
+
+    def _believed(self, p: Term) -> None:
+        comp = complement(p)
+        if self.kb.believes(comp):
+            pair = frozenset((p, comp))
+            if pair not in self._warned:
+                self._warned.add(pair)
+                a, b = sorted((p, comp), key=str)
+                self.on_warning(f"contradiction: both {a} and {b} are believed")
+        if is_rule(p):
+            rule = compile_rule(p)
+            if rule is not None:
+                self._register(rule)
+        if self._agenda is not None:
+            self._agenda.append(p)
+
+    def _disbelieved(self, p: Term) -> None:
+        rule = self.rules.pop(p, None)
+        if rule is None:
+            return
+        for index, pats in ((self._by_trigger, rule.triggers), (self._by_conclusion, rule.conclusions)):
+            for pat in pats:
+                key = literal_key(pat)
+                if key is not None and key in index:
+                    index[key] = [(r, q) for r, q in index[key] if r is not rule]
+        if rule in self._generic:
+            self._generic.remove(rule)
+
+    def _register(self, rule: Rule) -> None:
+        if rule.term in self.rules:
+            return
+        self.rules[rule.term] = rule
+        for pat in rule.triggers:
+            key = literal_key(pat)
+            if key is not None:
+                self._by_trigger.setdefault(key, []).append((rule, pat))
+        for pat in rule.conclusions:
+            key = literal_key(pat)
+            if key is not None:
+                self._by_conclusion.setdefault(key, []).append((rule, pat))
+        if self._query is not None:
+            self._query.on_new_rule(rule)
+        elif self._forward and self._agenda is not None:
+            self._agenda.append(rule)
+
+    # ------------------------------------------------------------------ driving
+
+    def _run_forward(self, start: Callable[[], object], seeds: list[Term]) -> None:
+        outer = (self._agenda, self._forward, self._query)
+        self._agenda = deque()
+        self._forward = True
+        self._query = None
+        try:
+            start()
+            for s in seeds:
+                if self.kb.believes(s) and s not in self._agenda:
+                    self._agenda.append(s)
+            self._drain(None)
+        finally:
+            self._agenda, self._forward, self._query = outer
+
+    def _backward(self, goal: Term) -> None:
+        outer = (self._agenda, self._forward, self._query)
+        q = _Query(self)
+        self._agenda = deque()
+        self._forward = False
+        self._query = q
+        try:
+            q.activate_goal(goal)
+            self._drain(q)
+        finally:
+            self._agenda, self._forward, self._query = outer
+
+    def _drain(self, q: _Query | None) -> None:
+        # Inference makes many small, acyclic objects: the cyclic garbage collector only
+        # costs time here, so it waits until the agenda is empty.
+        was_enabled = gc.isenabled()
+        gc.disable()
+        try:
+            self._drain_agenda(q)
+        finally:
+            if was_enabled:
+                gc.enable()
+
+    def _drain_agenda(self, q: _Query | None) -> None:
+        agenda = self._agenda
+        assert agenda is not None
+        while True:
+            if q is not None and q.pending:
+                rule, binding = q.pending.popleft()
+                self._fire(rule, binding, q)
+                continue
+            if not agenda:
+                break
+            item = agenda.popleft()
+            if isinstance(item, Rule):
+                self._fire(item, {}, None)
+            else:
+                self._triggered(item, q)
+
+    def _triggered(self, p: Term, q: _Query | None) -> None:
+        key = literal_key(p)
+        if key is None:
+            return
+        for rule, pat in self._by_trigger.get(key, ()):
+            if q is not None and rule not in q.activations:
+                continue
+            s = match_literal(pat, p, {})
+            if s is None or not _distinct(s, rule.vars + rule.inner):
+                continue
+            if rule.kind == "nexists":
+                s = {v: t for v, t in s.items() if v not in rule.inner}
+            self._fire(rule, s, q)
+
+    def _fire(self, rule: Rule, s0: Subst, q: _Query | None) -> None:
+        if rule.term not in self.rules:
+            return
+        if rule.kind == "generic":
+            if all(v in s0 for v in rule.vars):
+                self._conclude(substitute(rule.cqs[0], s0), rule, ())
+            return
+        for s in self._bindings(rule, s0):
+            if q is not None and not q.allowed(rule, s):
+                continue
+            self._evaluate(rule, s)
+
+    def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
+        """Complete ``s0`` to bindings of all the rule's variables by joining its argument
+        patterns with believed literals."""
+        if all(v in s0 for v in rule.vars):
+            yield s0
+            return
+        seen: set[frozenset[tuple[Variable, Term]]] = set()
+        groups = sorted(
+            rule.groups, key=lambda g: sum(1 for v in variables(g[0]) if v not in s0 and v in rule.vars)
+        )
+        want = rule.vars
+        kb = self.kb
+
+        def rec(i: int, s: Subst, skips: int) -> Iterator[Subst]:
+            if all(v in s for v in want):
+                frozen = frozenset((v, s[v]) for v in want)
+                if frozen not in seen:
+                    seen.add(frozen)
+                    yield {v: s[v] for v in want}
+                return
+            if i == len(groups):
+                return
+            group = groups[i]
+            if all(v in s for v in variables(group[0]) if v in want):
+                yield from rec(i + 1, s, skips)
+                return
+            for alt in group:
+                pat = substitute(alt, s)
+                for cand in list(kb.candidates(pat)):
+                    s2 = match_literal(pat, cand, s)
+                    if s2 is not None and _distinct(s2, want):
+                        yield from rec(i + 1, {v: t for v, t in s2.items() if v in want or v in s}, skips)
+            if skips < rule.skips:
+                yield from rec(i + 1, s, skips + 1)
+
+        yield from rec(0, dict(s0), 0)
+
+    # ------------------------------------------------------------------ evaluation
+
+    def _evaluate(self, rule: Rule, s: Subst) -> None:
+        kb = self.kb
+        if rule.kind == "entail":
+            ants = [substitute(a, s) for a in rule.args]
+            true = [a for a in ants if kb.believes(a)]
+            assert rule.lo is not None
+            if len(true) >= rule.lo:
+                for c in rule.cqs:
+                    self._conclude(substitute(c, s), rule, tuple(true[: rule.lo]))
+            return
+        if rule.kind in ("andor", "thresh"):
+            args = [substitute(a, s) for a in rule.args]
+            t = [a for a in args if kb.believes(a)]
+            f = [a for a in args if kb.believes(complement(a))]
+            u = [a for a in args if a not in t and a not in f]
+            if not u:
+                return
+            n = len(args)
+            lo, hi = rule.lo, rule.hi
+            assert lo is not None and hi is not None
+            fneg = [complement(a) for a in f]
+            if rule.kind == "andor":
+                if hi < n and len(t) >= hi:
+                    for a in u:
+                        self._conclude(complement(a), rule, tuple(t[:hi]))
+                if len(f) >= n - lo:
+                    for a in u:
+                        self._conclude(a, rule, tuple(fneg[: n - lo]))
+            else:
+                if len(t) >= lo and len(f) >= n - hi - 1:
+                    for a in u:
+                        self._conclude(a, rule, tuple(t[:lo]) + tuple(fneg[: n - hi - 1]))
+                if lo >= 1 and len(t) >= lo - 1 and len(f) >= n - hi:
+                    for a in u:
+                        self._conclude(complement(a), rule, tuple(t[: lo - 1]) + tuple(fneg[: n - hi]))
+            return
+        if rule.kind == "nexists":
+            self._evaluate_nexists(rule, s)
+
+    def _evaluate_nexists(self, rule: Rule, s: Subst) -> None:
+        kb = self.kb
+        inner = rule.inner
+        outer_values = set(s.values())
+        rows: list[tuple[list[Term], list[Term]]] = []  # (restrictions, consequents) per individual
+        seen: set[tuple[Term, ...]] = set()
+
+        def rec(i: int, b: Subst) -> None:
+            if i == len(rule.args):
+                if not all(v in b for v in inner):
+                    return
+                values = tuple(b[v] for v in inner)
+                if values in seen or outer_values & set(values) or len(set(values)) != len(values):
+                    return
+                seen.add(values)
+                rows.append(([substitute(a, b) for a in rule.args], [substitute(c, b) for c in rule.cqs]))
+                return
+            pat = substitute(rule.args[i], b)
+            for cand in list(kb.candidates(pat)):
+                b2 = match_literal(pat, cand, b)
+                if b2 is not None:
+                    rec(i + 1, b2)
+
+        rec(0, dict(s))
+        t, f, u = [], [], []
+        for ants, cqs in rows:
+            if all(kb.believes(c) for c in cqs):
+                t.append(ants + cqs)
+            elif any(kb.believes(complement(c)) for c in cqs):
+                f.append(ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))])
+            else:
+                u.append((ants, cqs))
+        if not u:
+            return
+        if rule.hi is not None and len(t) >= rule.hi:
+            premises = tuple(p for row in t[: rule.hi] for p in row)
+            for ants, cqs in u:
+                concl = complement(cqs[0]) if len(cqs) == 1 else neg(conj(cqs))
+                self._conclude(concl, rule, premises + tuple(ants))
+        if rule.lo is not None and rule.total is not None and len(f) >= rule.total - rule.lo:
+            premises = tuple(p for row in f[: rule.total - rule.lo] for p in row)
+            for ants, cqs in u:
+                for c in cqs:
+                    self._conclude(c, rule, premises + tuple(ants))
+
+    def _conclude(self, p: Term, rule: Rule, premises: tuple[Term, ...]) -> None:
+        if self._depth(p) > MAX_DEPTH:
+            key = frozenset((rule.term,))
+            if key not in self._warned:
+                self._warned.add(key)
+                self.on_warning(f"inference stopped building ever deeper terms with {rule.term}")
+            return
+        self.kb.add_derived(p, Justification(rule.term, premises))
+
+    def _depth(self, t: Term) -> int:
+        if not isinstance(t, App):
+            return 0 if not isinstance(t, Not) else self._depth(t.arg)
+        d = self._depths.get(t)
+        if d is None:
+            d = 1 + max(self._depth(a) for a in t.args)
+            self._depths[t] = d
+        return d
+
+    def _instances(self, p: Term) -> list[Term]:
+        out: set[Term] = set()
+        for pat in (p, complement(p)):
+            for cand in self.kb.candidates(pat):
+                if match_literal(pat, cand, {}) is not None:
+                    out.add(cand)
+        return sorted(out, key=str)

@@ -1,0 +1,306 @@
+"""The knowledge base: what the agent believes, why, and indexes to find it fast.
+
+Beliefs are of two sorts, kept apart as SNePS keeps them:
+
+- *hypotheses*: propositions the agent was told (``WFF.`` or ``believe``);
+- *derived* beliefs: conclusions of inference, each with one or more
+  :class:`Justification` (the rule and the beliefs it used).
+
+A proposition is believed when it is a hypothesis or has a justification whose premises are
+all believed. Withdrawing a hypothesis (:meth:`KnowledgeBase.unassert`) withdraws every belief
+that has no other well-founded support, and nothing else: the knowledge base keeps, for each
+belief, the derived beliefs whose justifications use it, and re-examines only those
+(a justification-based truth maintenance system).
+
+Literals (atoms and negated atoms) are indexed by predicate and by each ground argument, so
+a ground question is one dictionary look-up and a pattern with a constant in it looks only at
+the propositions with that constant in that place.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+
+from .terms import App, Constant, Not, Term, TermSet, Variable, app
+
+__all__ = ["Justification", "KnowledgeBase", "literal_key", "Key"]
+
+Key = tuple[bool, str, int]
+
+
+def literal_key(t: Term) -> Key | None:
+    """``(negated, functor, arity)`` of a literal, or None for anything else."""
+    negated = False
+    if isinstance(t, Not):
+        negated = True
+        t = t.arg
+    if isinstance(t, App):
+        return (negated, t.functor, len(t.args))
+    if isinstance(t, Constant):
+        return (negated, t.name, 0)
+    return None
+
+
+@dataclass(frozen=True)
+class Justification:
+    """Why a derived belief is believed: ``rule`` (the rule's proposition, or None for the
+    distribution of a set argument) applied to ``premises``."""
+
+    rule: Term | None
+    premises: tuple[Term, ...]
+
+    def terms(self) -> tuple[Term, ...]:
+        """Every belief this justification rests on, the rule included."""
+        return self.premises if self.rule is None else (self.rule, *self.premises)
+
+
+Listener = Callable[[Term], None]
+
+
+class KnowledgeBase:
+    """Asserted propositions, with their support and indexes.
+
+    Listeners registered with :meth:`on_believe` and :meth:`on_disbelieve` hear of every
+    proposition that becomes believed or stops being believed (the inference engine keeps
+    its rules up to date that way; the acting executive hears of percepts)."""
+
+    def __init__(self) -> None:
+        self.hypotheses: dict[Term, None] = {}  # ordered set: the order they were told
+        self.derived: dict[Term, list[Justification]] = {}
+        self._dependents: dict[Term, set[Term]] = {}
+        self._by_key: dict[Key, set[Term]] = {}
+        self._by_arg: dict[tuple[Key, int, Term], set[Term]] = {}
+        self._believe_listeners: list[Listener] = []
+        self._disbelieve_listeners: list[Listener] = []
+
+    # ------------------------------------------------------------------ listeners
+
+    def on_believe(self, listener: Listener) -> None:
+        """Call ``listener(p)`` whenever ``p`` becomes believed."""
+        self._believe_listeners.append(listener)
+
+    def on_disbelieve(self, listener: Listener) -> None:
+        """Call ``listener(p)`` whenever ``p`` stops being believed."""
+        self._disbelieve_listeners.append(listener)
+
+    # ------------------------------------------------------------------ questions
+
+    def believes(self, p: Term) -> bool:
+        """Is ``p`` believed (told, or derived)?"""
+        return p in self.hypotheses or p in self.derived
+
+    __contains__ = believes
+
+    def is_hypothesis(self, p: Term) -> bool:
+        """Was ``p`` told (rather than only derived)?"""
+        return p in self.hypotheses
+
+    def beliefs(self) -> Iterator[Term]:
+        """Every believed proposition: the hypotheses in the order told, then derived ones."""
+        yield from self.hypotheses
+        for p in self.derived:
+            if p not in self.hypotheses:
+                yield p
+
+    def __len__(self) -> int:
+        return len(self.hypotheses) + sum(1 for p in self.derived if p not in self.hypotheses)
+
+    def justifications(self, p: Term) -> list[Justification]:
+        """The recorded justifications of a derived belief (empty for a pure hypothesis)."""
+        return list(self.derived.get(p, ()))
+
+    def support(self, p: Term) -> frozenset[Term]:
+        """The hypotheses ``p`` rests on, through its first well-founded justification chain
+        (``{p}`` for a hypothesis): its origin set, in SNePS's terms."""
+        out: set[Term] = set()
+        seen: set[Term] = set()
+        stack = [p]
+        while stack:
+            q = stack.pop()
+            if q in seen:
+                continue
+            seen.add(q)
+            if q in self.hypotheses:
+                out.add(q)
+                continue
+            for j in self.derived.get(q, ()):
+                if all(self.believes(t) for t in j.terms()):
+                    stack.extend(j.terms())
+                    break
+        return frozenset(out)
+
+    def candidates(self, pattern: Term) -> Iterable[Term]:
+        """The believed literals that might match ``pattern`` (a literal, possibly with
+        variables): those sharing its predicate and, where the pattern has ground
+        arguments, the smallest set of those with the same argument in that place."""
+        key = literal_key(pattern)
+        if key is None:
+            return (pattern,) if self.believes(pattern) else ()
+        atom = pattern.arg if isinstance(pattern, Not) else pattern
+        if isinstance(atom, Constant):
+            return self._by_key.get(key, ())
+        assert isinstance(atom, App)
+        best: set[Term] | None = self._by_key.get(key)
+        if not best:
+            return ()
+        for i, a in enumerate(atom.args):
+            if isinstance(a, Variable) or not a.is_ground:
+                continue
+            found = self._by_arg.get((key, i, a))
+            if not found:
+                return ()
+            if len(found) < len(best):
+                best = found
+                if len(best) == 1:
+                    break
+        return best
+
+    # ------------------------------------------------------------------ changes
+
+    def assert_hypothesis(self, p: Term) -> bool:
+        """Tell the knowledge base ``p``. Returns True when ``p`` was not believed before."""
+        if p in self.hypotheses:
+            return False
+        was = self.believes(p)
+        self.hypotheses[p] = None
+        if not was:
+            self._became_believed(p)
+        return not was
+
+    def add_derived(self, p: Term, why: Justification) -> bool:
+        """Record that ``p`` follows by ``why``. Returns True when ``p`` is newly believed."""
+        was = self.believes(p)
+        js = self.derived.get(p)
+        if js is None:
+            self.derived[p] = [why]
+        elif why in js:
+            return False
+        else:
+            js.append(why)
+        for t in why.terms():
+            self._dependents.setdefault(t, set()).add(p)
+        if not was:
+            self._became_believed(p)
+        return not was
+
+    def unassert(self, p: Term) -> list[Term]:
+        """Withdraw the hypothesis ``p``. Returns every proposition that stopped being
+        believed because of it (``p`` first), in the order they were withdrawn."""
+        if p not in self.hypotheses:
+            return []
+        del self.hypotheses[p]
+        if self._well_founded({p}, p):
+            return []
+        return self._withdraw({p})
+
+    def clear_inferences(self) -> list[Term]:
+        """Forget every derived belief (hypotheses stay); returns the forgotten ones. The
+        distribution of told set arguments (``P({a, b})`` gives ``P(a)``) is kept."""
+        gone = [p for p in self.derived if p not in self.hypotheses]
+        self.derived.clear()
+        self._dependents.clear()
+        for p in gone:
+            self._unindex(p)
+        for p in gone:
+            for listener in self._disbelieve_listeners:
+                listener(p)
+        for h in list(self.hypotheses):
+            self._distribute_sets(h)
+        return gone
+
+    def clear(self) -> None:
+        """Forget everything (``clearkb``)."""
+        everything = list(self.beliefs())
+        self.hypotheses.clear()
+        self.derived.clear()
+        self._dependents.clear()
+        self._by_key.clear()
+        self._by_arg.clear()
+        for p in everything:
+            for listener in self._disbelieve_listeners:
+                listener(p)
+
+    # ------------------------------------------------------------------ internals
+
+    def _became_believed(self, p: Term) -> None:
+        self._index(p)
+        for listener in self._believe_listeners:
+            listener(p)
+        self._distribute_sets(p)
+
+    def _distribute_sets(self, p: Term) -> None:
+        """``P({a, b}, c)`` holds of each member: believe ``P(a, c)`` and ``P(b, c)``."""
+        if not isinstance(p, App) or not any(isinstance(a, TermSet) for a in p.args):
+            return
+        choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
+        for combo in itertools.product(*choices):
+            self.add_derived(app(p.functor, *combo), Justification(None, (p,)))
+
+    def _index(self, p: Term) -> None:
+        key = literal_key(p)
+        if key is None:
+            return
+        self._by_key.setdefault(key, set()).add(p)
+        atom = p.arg if isinstance(p, Not) else p
+        if isinstance(atom, App):
+            for i, a in enumerate(atom.args):
+                self._by_arg.setdefault((key, i, a), set()).add(p)
+
+    def _unindex(self, p: Term) -> None:
+        key = literal_key(p)
+        if key is None:
+            return
+        bucket = self._by_key.get(key)
+        if bucket is not None:
+            bucket.discard(p)
+        atom = p.arg if isinstance(p, Not) else p
+        if isinstance(atom, App):
+            for i, a in enumerate(atom.args):
+                b = self._by_arg.get((key, i, a))
+                if b is not None:
+                    b.discard(p)
+                    if not b:
+                        del self._by_arg[(key, i, a)]
+
+    def _well_founded(self, out: set[Term], p: Term) -> bool:
+        """Is ``p`` still believed once the beliefs in ``out`` are withdrawn?"""
+        if p in self.hypotheses:
+            return True
+        return any(
+            all(t not in out and self.believes(t) for t in j.terms())
+            for j in self.derived.get(p, ())
+        )
+
+    def _withdraw(self, seeds: set[Term]) -> list[Term]:
+        # Everything downstream of the seeds is suspect; then re-admit, until nothing
+        # changes, the suspects that keep a justification resting only on beliefs that are
+        # not suspect (well-founded support).
+        order: list[Term] = list(seeds)
+        suspect: set[Term] = set(seeds)
+        stack = list(seeds)
+        while stack:
+            q = stack.pop()
+            for d in self._dependents.get(q, ()):
+                if d not in suspect and d in self.derived and d not in self.hypotheses:
+                    suspect.add(d)
+                    order.append(d)
+                    stack.append(d)
+        changed = True
+        while changed:
+            changed = False
+            for d in order:
+                if d in suspect and d not in seeds and self._well_founded(suspect, d):
+                    suspect.discard(d)
+                    changed = True
+        gone = [d for d in order if d in suspect]
+        for d in gone:
+            self.derived.pop(d, None)
+            self._unindex(d)
+            self._dependents.pop(d, None)
+        for d in gone:
+            for listener in self._disbelieve_listeners:
+                listener(d)
+        return gone
+

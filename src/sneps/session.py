@@ -1,0 +1,162 @@
+"""Running SNePSLOG commands: the engine behind ``sneps run`` and the ``: `` prompt.
+
+A :class:`Session` owns a knowledge base and its reasoner and carries out parsed
+:class:`~sneps.snepslog.Command` objects one by one. Everything it has to say (answers,
+what ``say`` prints, warnings, listings, trace lines) goes out as :class:`Record` objects
+through one callback, so that the command line can print them as text or as JSON Lines and
+tests can collect them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+from .errors import ActingError, SnepsError
+from .inference import Reasoner
+from .kb import KnowledgeBase
+from .snepslog import Command, parse
+from .terms import App, Constant, Term, TermSet
+
+__all__ = ["Record", "Session", "say_text"]
+
+
+@dataclass
+class Record:
+    """One thing the session reports. ``type`` is ``answer``, ``say``, ``warning``,
+    ``listing`` or ``trace``; the other fields are filled as the type needs."""
+
+    type: str
+    line: int | None = None
+    file: str | None = None
+    query: str | None = None
+    answers: list[str] | None = None
+    text: str | None = None
+    message: str | None = None
+    wffs: list[str] | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self, with_file: bool) -> dict[str, Any]:
+        """The JSON object of CONTRACT section 2 (``file`` only when asked for)."""
+        out: dict[str, Any] = {"type": self.type}
+        if self.line is not None:
+            out["line"] = self.line
+        if with_file and self.file is not None:
+            out["file"] = self.file
+        for key in ("query", "answers", "text", "message", "wffs"):
+            value = getattr(self, key)
+            if value is not None:
+                out[key] = value
+        out.update(self.extra)
+        return out
+
+
+def say_text(args: Iterable[Term]) -> str:
+    """What ``say(x, ...)`` prints: its arguments joined by single spaces, strings without
+    their quotes."""
+    words = []
+    for a in args:
+        if isinstance(a, Constant) and a.kind == "string":
+            words.append(a.name)
+        else:
+            words.append(str(a))
+    return " ".join(words)
+
+
+Emit = Callable[[Record], None]
+
+
+class Session:
+    """A knowledge base, its reasoner, and the SNePSLOG commands run against them."""
+
+    def __init__(self, emit: Emit, trace: bool = False) -> None:
+        self.emit = emit
+        self.trace = trace
+        self.kb = KnowledgeBase()
+        self.reasoner = Reasoner(self.kb, on_warning=self._warn)
+        self.arities: dict[str, int] = {}
+        self.file: str | None = None
+        self.line: int | None = None
+        self.performer: Callable[[Term, Session], None] | None = None
+        if trace:
+            self.kb.on_believe(self._trace_belief)
+
+    # ------------------------------------------------------------------ running
+
+    def parse(self, text: str, file: str | None = None) -> list[Command]:
+        """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
+        return parse(text, file=file, arities=self.arities)
+
+    def run_text(self, text: str, file: str | None = None) -> None:
+        """Parse then run a whole text; nothing runs if it does not parse."""
+        self.run(self.parse(text, file), file)
+
+    def run(self, commands: Iterable[Command], file: str | None = None) -> None:
+        """Carry out parsed commands in order."""
+        for command in commands:
+            self.file, self.line = file, command.line
+            try:
+                self.execute(command)
+            except SnepsError as err:
+                self._warn(err.message)
+
+    def execute(self, c: Command) -> None:
+        """Carry out one command."""
+        r = self.reasoner
+        kind = c.kind
+        if kind == "assert":
+            assert c.term is not None
+            r.tell(c.term)
+        elif kind == "assert-forward":
+            assert c.term is not None
+            r.tell(c.term, forward=True)
+        elif kind in ("ask", "ask-noinfer"):
+            assert c.term is not None
+            answers = r.ask(c.term, infer=(kind == "ask"))
+            self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers]))
+        elif kind == "perform":
+            assert c.term is not None
+            self.perform(c.term)
+        elif kind == "clearkb":
+            r.clearkb()
+        elif kind == "clear-infer":
+            r.clear_infer()
+        elif kind in ("list-asserted-wffs", "list-wffs"):
+            wffs = [str(p) for p in self.kb.beliefs()]
+            self.emit(Record("listing", c.line, self.file, query=c.text, wffs=wffs))
+        elif kind in ("set-mode", "define-frame"):
+            pass  # accepted; the parser has recorded a frame's arity
+        else:  # pragma: no cover - the parser makes no other kind
+            raise SnepsError(f"unknown command {kind}")
+
+    def perform(self, act: Term) -> None:
+        """Perform an act: through the acting executive when one is attached, else only the
+        built-in ``say``."""
+        if self.performer is not None:
+            self.performer(act, self)
+            return
+        if isinstance(act, App) and act.functor == "say":
+            self.say(say_text(_flatten(act.args)))
+            return
+        raise ActingError(f"cannot perform {act}: no acting executive is attached")
+
+    def say(self, text: str) -> None:
+        """Report what ``say`` prints."""
+        self.emit(Record("say", self.line, self.file, text=text))
+
+    # ------------------------------------------------------------------ reports
+
+    def _warn(self, message: str) -> None:
+        self.emit(Record("warning", self.line, self.file, message=message))
+
+    def _trace_belief(self, p: Term) -> None:
+        how = "told" if self.kb.is_hypothesis(p) else "derived"
+        self.emit(Record("trace", self.line, self.file, text=f"{how}: {p}"))
+
+
+def _flatten(args: Iterable[Term]) -> list[Term]:
+    out: list[Term] = []
+    for a in args:
+        out.extend(a) if isinstance(a, TermSet) else out.append(a)
+    return out
