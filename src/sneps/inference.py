@@ -41,7 +41,7 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 
-from .kb import Justification, Key, KnowledgeBase, literal_key
+from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
 from .terms import (
     All,
     AndOr,
@@ -401,10 +401,10 @@ class Reasoner:
         if is_literal(p):
             if not infer:
                 return self._instances(p)
-            if p.is_ground:
-                found = [q for q in (p, complement(p)) if self.kb.believes(q)]
-                if found:
-                    return sorted(found, key=str)
+            if p.is_ground and self.kb.believes(p):
+                # A believed answer is given at once (one index look-up), without looking
+                # for a contradiction; otherwise both p and ~p are looked for.
+                return sorted((q for q in (p, complement(p)) if self.kb.believes(q)), key=str)
             self._backward(p)
             return self._instances(p)
         if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
@@ -484,9 +484,12 @@ class Reasoner:
         self._query = None
         try:
             start()
-            for s in seeds:
-                if self.kb.believes(s) and s not in self._agenda:
-                    self._agenda.append(s)
+            queued = set(self._agenda)
+            for seed in seeds:
+                for s in (seed, *distribution(seed)):
+                    if self.kb.believes(s) and s not in queued:
+                        queued.add(s)
+                        self._agenda.append(s)
             self._drain(None)
         finally:
             self._agenda, self._forward, self._query = outer

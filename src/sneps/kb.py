@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 from .terms import App, Constant, Not, Term, TermSet, Variable, app
 
-__all__ = ["Justification", "KnowledgeBase", "literal_key", "Key"]
+__all__ = ["Justification", "KnowledgeBase", "distribution", "literal_key", "Key"]
 
 Key = tuple[bool, str, int]
 
@@ -232,11 +232,9 @@ class KnowledgeBase:
 
     def _distribute_sets(self, p: Term) -> None:
         """``P({a, b}, c)`` holds of each member: believe ``P(a, c)`` and ``P(b, c)``."""
-        if not isinstance(p, App) or not any(isinstance(a, TermSet) for a in p.args):
-            return
-        choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
-        for combo in itertools.product(*choices):
-            self.add_derived(app(p.functor, *combo), Justification(None, (p,)))
+        for member in distribution(p):
+            self.add_derived(member, Justification(None, (p,)))
+
 
     def _index(self, p: Term) -> None:
         key = literal_key(p)
@@ -304,3 +302,11 @@ class KnowledgeBase:
                 listener(d)
         return gone
 
+
+def distribution(p: Term) -> list[Term]:
+    """The atoms a set argument distributes to: ``P({a, b}, c)`` gives ``P(a, c)`` and
+    ``P(b, c)``; an atom with no set argument gives nothing."""
+    if not isinstance(p, App) or not any(isinstance(a, TermSet) for a in p.args):
+        return []
+    choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
+    return [app(p.functor, *combo) for combo in itertools.product(*choices)]

@@ -80,6 +80,7 @@ class Term:
 
     __slots__ = ("_text", "__weakref__")
     _table: ClassVar[dict[tuple[Any, ...], Term]] = {}
+    _text: str | None
 
     def __init__(self) -> None:  # pragma: no cover - never called directly
         raise TypeError("build terms with the constructor functions of sneps.terms")
@@ -569,7 +570,8 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
         return t
     cls = type(t)
     if cls is Variable:
-        return s.get(t, t)  # type: ignore[arg-type]
+        assert isinstance(t, Variable)
+        return s.get(t, t)
     if cls is Constant:
         return t
     if cls is App:

@@ -1,0 +1,131 @@
+"""The sneps command: run scripts, print answers, refuse malformed files, the prompt."""
+
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from sneps.cli import main, repl
+
+EXAMPLES = Path(__file__).parent.parent / "examples"
+
+
+def run(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sneps", *args], capture_output=True, text=True, input=stdin, timeout=60
+    )
+
+
+def write(tmp_path: Path, name: str, text: str) -> str:
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path) -> None:
+    f = write(tmp_path, "a.snepslog", 'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\nperform say("done", 3)\n')
+    out = run("run", f)
+    assert out.returncode == 0
+    assert out.stdout == "Mortal(Plato)\nMortal(Socrates)\ndone 3\n"
+    assert out.stderr == ""
+
+
+def test_jsonl_gives_one_record_a_line_with_the_line_and_query_as_written(tmp_path: Path) -> None:
+    f = write(tmp_path, "a.snepslog", "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\nMortal(Socrates)?\nGod(Socrates)?\n")
+    out = run("run", "--jsonl", f)
+    records = [json.loads(line) for line in out.stdout.splitlines()]
+    assert records == [
+        {"type": "answer", "line": 5, "query": "Mortal(Socrates)?", "answers": ["Mortal(Socrates)"]},
+        {"type": "answer", "line": 6, "query": "God(Socrates)?", "answers": []},
+    ]
+
+
+def test_records_name_their_file_when_several_files_run(tmp_path: Path) -> None:
+    a = write(tmp_path, "a.snepslog", "all(x)(Man(x) => Mortal(x)).\n")
+    b = write(tmp_path, "b.snepslog", "Man(Plato).\nMortal(Plato)?\n")
+    out = run("run", "--jsonl", a, b)
+    (record,) = [json.loads(line) for line in out.stdout.splitlines()]
+    assert record["file"] == b and record["line"] == 2 and record["answers"] == ["Mortal(Plato)"]
+
+
+def test_a_malformed_file_is_refused_whole_with_its_location_and_exit_2(tmp_path: Path) -> None:
+    f = write(tmp_path, "bad.snepslog", 'perform say("should not run")\nMan(Socrates).\nMortal(Socrates?\n')
+    out = run("run", f)
+    assert out.returncode == 2
+    assert out.stdout == ""
+    first = out.stderr.splitlines()[0]
+    assert first.startswith(f"{f}:3:")
+    assert ": error: " in first
+    assert "Traceback" not in out.stderr
+    assert "^" in out.stderr
+
+
+def test_a_malformed_second_file_stops_the_first_from_running(tmp_path: Path) -> None:
+    a = write(tmp_path, "a.snepslog", 'perform say("first")\n')
+    b = write(tmp_path, "b.snepslog", "P(\n")
+    out = run("run", a, b)
+    assert out.returncode == 2 and out.stdout == "" and out.stderr.startswith(f"{b}:")
+
+
+def test_a_lisp_escape_is_refused_with_a_clear_message(tmp_path: Path) -> None:
+    f = write(tmp_path, "lisp.snepslog", "^^(defun f () 1)\n")
+    out = run("run", f)
+    assert out.returncode == 2
+    assert "primitive acts are attached from Python" in out.stderr
+
+
+def test_a_missing_file_is_an_error_with_exit_2(tmp_path: Path) -> None:
+    out = run("run", str(tmp_path / "nope.snepslog"))
+    assert out.returncode == 2 and "cannot read" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_a_contradiction_is_a_warning_on_stderr_and_the_run_goes_on(tmp_path: Path) -> None:
+    f = write(tmp_path, "c.snepslog", "P.\n~P.\nQ.\nQ?\n")
+    out = run("run", f)
+    assert out.returncode == 0
+    assert out.stdout == "Q\n"
+    assert out.stderr == f"{f}:2: warning: contradiction: both P and ~P are believed\n"
+
+
+def test_trace_shows_what_is_told_and_derived(tmp_path: Path) -> None:
+    f = write(tmp_path, "t.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\n")
+    out = run("run", "--trace", f)
+    assert "; derived: Mortal(Plato)" in out.stdout.splitlines()
+
+
+def test_list_asserted_wffs_lists_told_then_derived_beliefs(tmp_path: Path) -> None:
+    f = write(tmp_path, "l.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\nlist-asserted-wffs\n")
+    out = run("run", f)
+    assert out.stdout.splitlines() == ["all(x)(Man(x) => Mortal(x))", "Man(Plato)", "Mortal(Plato)"]
+
+
+def test_the_jobs_puzzle_example_runs_from_the_command_line() -> None:
+    out = run("run", str(EXAMPLES / "jobs-puzzle.snepslog"))
+    assert out.returncode == 0
+    assert "Has-job(Thelma, chef)" in out.stdout.splitlines()
+
+
+def test_the_prompt_reads_commands_that_span_lines_and_reports_errors() -> None:
+    stdin = io.StringIO("all(x)(Man(x)\n  => Mortal(x)).\nMan(Plato).\nMortal(Plato)?\nP(\n)).\nquit\n")
+    out = io.StringIO()
+    assert repl(stdin=stdin, out=out) == 0
+    text = out.getvalue()
+    assert "Mortal(Plato)\n" in text
+    assert text.startswith(": all(x)(Man(x)\n")
+
+
+def test_sneps_with_no_arguments_opens_the_prompt() -> None:
+    out = run(stdin="P.\nP?\n")
+    assert out.returncode == 0
+    assert "\nP\n" in out.stdout
+
+
+def test_an_unknown_subcommand_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main(["frobnicate"])
+    assert exc.value.code == 2
