@@ -13,13 +13,14 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-from .errors import ActingError, SnepsError
+from .acting.executive import Executive
+from .errors import SnepsError
 from .inference import Reasoner
 from .kb import KnowledgeBase
 from .snepslog import Command, parse
-from .terms import App, Constant, Term, TermSet
+from .terms import Term
 
-__all__ = ["Record", "Session", "say_text"]
+__all__ = ["Record", "Session"]
 
 
 @dataclass
@@ -52,18 +53,6 @@ class Record:
         return out
 
 
-def say_text(args: Iterable[Term]) -> str:
-    """What ``say(x, ...)`` prints: its arguments joined by single spaces, strings without
-    their quotes."""
-    words = []
-    for a in args:
-        if isinstance(a, Constant) and a.kind == "string":
-            words.append(a.name)
-        else:
-            words.append(str(a))
-    return " ".join(words)
-
-
 Emit = Callable[[Record], None]
 
 
@@ -78,7 +67,7 @@ class Session:
         self.arities: dict[str, int] = {}
         self.file: str | None = None
         self.line: int | None = None
-        self.performer: Callable[[Term, Session], None] | None = None
+        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace)
         if trace:
             self.kb.on_believe(self._trace_belief)
 
@@ -131,19 +120,23 @@ class Session:
             raise SnepsError(f"unknown command {kind}")
 
     def perform(self, act: Term) -> None:
-        """Perform an act: through the acting executive when one is attached, else only the
-        built-in ``say``."""
-        if self.performer is not None:
-            self.performer(act, self)
-            return
-        if isinstance(act, App) and act.functor == "say":
-            self.say(say_text(_flatten(act.args)))
-            return
-        raise ActingError(f"cannot perform {act}: no acting executive is attached")
+        """Perform an act with the acting executive, until nothing more is to be done
+        (without a body, every primitive act is instantaneous)."""
+        self.executive.perform(act)
 
-    def say(self, text: str) -> None:
-        """Report what ``say`` prints."""
-        self.emit(Record("say", self.line, self.file, text=text))
+    def _acting_record(self, r: dict[str, Any]) -> None:
+        kind = r["type"]
+        if kind == "say":
+            self.emit(Record("say", self.line, self.file, text=r["text"]))
+        elif kind == "warning":
+            self._warn(r["message"])
+        elif self.trace:
+            if kind == "trace":
+                self.emit(Record("trace", self.line, self.file, text=r["text"]))
+            else:
+                fields = {k: v for k, v in r.items() if k != "type"}
+                text = kind + ": " + ", ".join(f"{k}={v}" for k, v in fields.items())
+                self.emit(Record("trace", self.line, self.file, text=text, extra={"record": r}))
 
     # ------------------------------------------------------------------ reports
 
@@ -154,9 +147,3 @@ class Session:
         how = "told" if self.kb.is_hypothesis(p) else "derived"
         self.emit(Record("trace", self.line, self.file, text=f"{how}: {p}"))
 
-
-def _flatten(args: Iterable[Term]) -> list[Term]:
-    out: list[Term] = []
-    for a in args:
-        out.extend(a) if isinstance(a, TermSet) else out.append(a)
-    return out

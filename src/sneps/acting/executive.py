@@ -1,0 +1,926 @@
+"""The acting executive: SNeRE, with the paper's prioritized acting and interrupts.
+
+The executive holds, as in Sections 3 to 5 of the paper:
+
+- ``Σ`` (:attr:`Executive.stack`): the acts scheduled to be performed;
+- ``Q`` (:attr:`Executive.queue`): the mental acts (``believe``, ``disbelieve``, ``adopt``,
+  ``unadopt``), always emptied before anything on Σ is touched, and never prioritized;
+- ``Π`` (:attr:`Executive.registers`): the on-going primitive acts, one in each modality
+  register of the body.
+
+It never blocks and never owns the clock. It reacts to events (an act performed from
+outside, a percept, an act of the body ended, failed or was stopped) and answers with
+requests to the body (start this act, stop that one). After every event it *settles*:
+it performs the mental acts of Q, then, while Σ is not empty, replaces Σ by
+``p-do-all(Σ ∪ Π)`` (prioritized forward inference, PFI) and carries that out:
+
+1. expand the set (Definition 4.4) and deduce the priorities holding at ``NOW`` with one
+   query, ``Holds(p-higher(?a, ?b), NOW)``;
+2. split it into the top acts and the rest (Definitions 4.1 to 4.3);
+3. stop the on-going acts that fell in the rest, start the top acts that are not already
+   on-going, and when every top act (those left running included) is over, schedule the
+   rest on Σ again: so a stopped act is performed again later (it *resumes*).
+
+There is no ``interrupt`` act: interrupts are this decision, made whenever something new
+is scheduled while something else is going on.
+
+**Completion.** Each act is performed with a continuation that is called once with
+whether the act succeeded. An act whose goal is known (``Goal(a, p)`` is believed or
+derivable) succeeds when ``p`` is believed when it ends, and is skipped in a cascade when
+``p`` already holds; an act with no known goal succeeds when it ends. ``cascade(a1, ...)``
+schedules its tail on Σ only once it believes ``a1`` succeeded; at its end the mental act
+``believe(complete(c))`` goes to Q. A failed primitive act makes ``Failed(a)`` believed
+(with forward inference, so policies and priorities can react to it) and fails the acts
+that contain it.
+"""
+
+from __future__ import annotations
+
+import random
+from collections import deque
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from ..errors import ActingError
+from ..inference import Reasoner, match
+from ..kb import literal_key as _key
+from ..terms import (
+    All,
+    App,
+    Constant,
+    Not,
+    Term,
+    TermSet,
+    Variable,
+    app,
+    complement,
+    members,
+    neg,
+    substitute,
+    sym,
+    tset,
+    var,
+)
+from .priority import Decision, decide, expand, first, is_cascade, tail
+
+__all__ = ["Body", "Executive", "MENTAL", "CONTROL", "K"]
+
+K = Callable[[bool], None]
+Emit = Callable[[dict[str, Any]], None]
+
+MENTAL = frozenset({"believe", "disbelieve", "adopt", "unadopt"})
+CONTROL = frozenset(
+    {
+        "cascade", "snsequence", "do-all", "do-one", "p-do-all", "snif", "sniterate",
+        "withall", "withsome", "achieve", "say",
+    }
+)
+POLICIES = frozenset({"whendo", "wheneverdo", "ifdo"})
+NOW = sym("NOW")
+STAR_NOW = sym("*NOW")
+MAX_PRECONDITION_TRIES = 3
+
+
+class Body(Protocol):
+    """The perceptuo-motor level, as the executive sees it.
+
+    ``modality_of`` says whether an act is one of the body's primitive acts, and on which
+    modality it runs (None: not the body's). ``start`` begins it; ``stop`` asks for it to be
+    stopped. The body later calls :meth:`Executive.ended` exactly once for each start, with
+    ``"end"``, ``"fail"`` or ``"stop"``, after asserting what it perceived meanwhile."""
+
+    def modality_of(self, act: Term) -> str | None: ...
+
+    def start(self, act: Term) -> None: ...
+
+    def stop(self, act: Term) -> None: ...
+
+
+@dataclass(eq=False)
+class _Item:
+    """An act scheduled on Σ with the continuations waiting for it."""
+
+    act: Term
+    ks: list[K]
+
+    def done(self, ok: bool) -> None:
+        for k in self.ks:
+            k(ok)
+
+
+@dataclass(eq=False)
+class _Running:
+    """An on-going primitive act in a modality register."""
+
+    act: Term
+    modality: str
+    ks: list[K]
+    stopping: bool = False
+
+    def done(self, ok: bool) -> None:
+        for k in self.ks:
+            k(ok)
+
+
+@dataclass(eq=False)
+class _Join:
+    """Calls ``then`` once ``expected`` acts have arrived (successfully or not)."""
+
+    expected: int
+    then: Callable[[list[bool]], None]
+    results: list[bool] = field(default_factory=list)
+
+    def arrive(self, ok: bool) -> None:
+        self.results.append(ok)
+        if len(self.results) == self.expected:
+            self.then(self.results)
+
+
+@dataclass(eq=False)
+class _Policy:
+    term: Term
+    kind: str  # whendo | wheneverdo | ifdo
+    condition: Term
+    act: Term
+    vars: tuple[Variable, ...] = ()
+
+
+def _join_all(n: int, k: K) -> _Join:
+    return _Join(n, lambda results: k(all(results)))
+
+
+class Executive:
+    """SNeRE's acting executive over a reasoner and (optionally) a body.
+
+    ``emit`` receives the executive's records (dicts with ``type`` ``act``, ``decision``,
+    ``say``, ``warning``, ``trace``); ``clock`` gives the simulated time for them;
+    ``seed`` fixes every nondeterministic choice."""
+
+    def __init__(
+        self,
+        reasoner: Reasoner,
+        body: Body | None = None,
+        *,
+        emit: Emit | None = None,
+        seed: int = 0,
+        trace: bool = False,
+    ) -> None:
+        self.reasoner = reasoner
+        self.kb = reasoner.kb
+        self.body = body
+        self.emit: Emit = emit if emit is not None else (lambda r: None)
+        self.trace = trace
+        self.rng = random.Random(seed)
+        self.stack: list[_Item] = []
+        self.queue: deque[tuple[Term, K | None]] = deque()
+        self.registers: dict[str, _Running] = {}
+        self.waiting: dict[str, deque[_Item]] = {}
+        self.attached: dict[str, Callable[[Term, Executive], None]] = {}
+        self.decisions = 0
+        self.now = 0  # how many times *NOW has moved
+        self._policies: dict[Term, _Policy] = {}
+        self._by_condition: dict[tuple[bool, str, int], list[_Policy]] = {}
+        self._deferred: deque[Callable[[], None]] = deque()
+        self._settling = False
+        self._pre_tries: dict[Term, int] = {}
+        self._ifdo_tried: set[Term] = set()
+        self._tails: set[Term] = set()  # cascade tails created as continuations
+        self.kb.on_believe(self._believed)
+        self.kb.on_disbelieve(self._disbelieved)
+        for p in list(self.kb.beliefs()):
+            self._believed(p)
+
+    # ------------------------------------------------------------------ the outside
+
+    def perform(self, act: Term, k: K | None = None, settle: bool = True) -> None:
+        """Schedule ``act`` (as ``perform`` does) and, unless told not to, settle."""
+        self._schedule(act, k if k is not None else (lambda ok: None))
+        if settle:
+            self.settle()
+
+    def attach(self, name: str, fn: Callable[[Term, Executive], None]) -> None:
+        """Attach an instantaneous primitive act implemented in Python (no body needed)."""
+        self.attached[name] = fn
+
+    def ended(self, act: Term, phase: str, reason: str | None = None) -> None:
+        """The body reports that an act it started ended (``end``), failed (``fail``) or
+        was stopped (``stop``). Percepts should have been asserted before."""
+        running = None
+        for r in self.registers.values():
+            if r.act is act:
+                running = r
+                break
+        if running is None:
+            self._warn(f"the body reported {phase} of {act}, which is not on-going")
+            return
+        del self.registers[running.modality]
+        self._move_now()
+        if phase == "stop":
+            self._log_act(act, "stop", running.modality)
+        elif phase == "fail":
+            self._log_act(act, "fail", running.modality, reason)
+            self.reasoner.tell(app("Failed", act), forward=True)
+            running.done(False)
+        else:
+            self._log_act(act, "end", running.modality)
+            running.done(self._finished(act))
+        self._free(running.modality)
+        self.settle()
+
+    def perceive(
+        self, beliefs: Iterable[Term] = (), retractions: Iterable[Term] = (), settle: bool = True
+    ) -> None:
+        """Percepts: withdraw what no longer holds, assert what now holds with forward
+        inference (so the policies they trigger schedule acts), then settle (PFI)."""
+        changed = False
+        for p in retractions:
+            if self.kb.is_hypothesis(p):
+                self.reasoner.untell(p)
+                changed = True
+        for p in beliefs:
+            if not self.kb.believes(p):
+                changed = True
+            self._believe(p)
+        if changed:
+            self._move_now()
+        if settle:
+            self.settle()
+
+    def idle(self) -> bool:
+        """Nothing scheduled, queued or on-going."""
+        return not self.stack and not self.queue and not self.registers and not any(self.waiting.values())
+
+    def ongoing(self) -> list[Term]:
+        """Π: the acts in the modality registers."""
+        return [r.act for r in self.registers.values()]
+
+    # ------------------------------------------------------------------ settling
+
+    def settle(self) -> None:
+        """Perform what Q holds, then decide and start what Σ holds, until both are empty."""
+        if self._settling:
+            return
+        self._settling = True
+        try:
+            while True:
+                if self._deferred:
+                    self._deferred.popleft()()
+                    continue
+                if self.queue:
+                    act, k = self.queue.popleft()
+                    self._mental(act)
+                    if k is not None:
+                        k(True)
+                    continue
+                if self.stack:
+                    self._decide()
+                    continue
+                break
+        finally:
+            self._settling = False
+
+    def _schedule(self, act: Term, k: K) -> None:
+        if self._is_mental(act):
+            self.queue.append((act, k))
+        else:
+            self.stack.append(_Item(act, [k]))
+
+    def _decide(self) -> None:
+        items = self.stack
+        self.stack = []
+        merged: dict[Term, _Item] = {}
+        for it in items:
+            if it.act in merged:
+                merged[it.act].ks.extend(it.ks)
+            else:
+                merged[it.act] = it
+        ongoing = [r for r in self.registers.values() if not r.stopping]
+        if not ongoing and len(merged) == 1:
+            (only,) = merged.values()
+            if not (isinstance(only.act, App) and only.act.functor == "p-do-all"):
+                self._perform(only.act, only.done)
+                return
+        self._p_do_all(list(merged.values()), ongoing)
+
+    def _p_do_all(self, items: list[_Item], ongoing: list[_Running]) -> None:
+        """The revised p-do-all of Section 4.2 over ``items ∪ Π``."""
+        pool: dict[Term, _Item] = {}
+
+        def add(act: Term, k: K | None) -> None:
+            it = pool.get(act)
+            if it is None:
+                it = pool[act] = _Item(act, [])
+            if k is not None:
+                it.ks.append(k)
+
+        for it in items:
+            acts = expand([it.act])
+            if len(acts) == 1 and acts[0] is it.act:
+                add(it.act, it.done)
+                continue
+            join = _join_all(len(acts), it.done)
+            for a in acts:
+                add(a, join.arrive)
+        pool = self._achieving_preconditions(pool)
+        running_by_act = {r.act: r for r in ongoing}
+        for r in ongoing:
+            add(r.act, None)
+        higher = self._priorities()
+        d = decide(list(pool), higher)
+        self.decisions += 1
+        if d.cycles:
+            for group in d.cycles:
+                names = ", ".join(str(a) for a in group)
+                self._warn(f"priority cycle among {names}: treated as equal for this decision")
+        stopped = [a for a in d.rest if a in running_by_act]
+        self.emit(
+            {
+                "type": "decision",
+                "acts": [str(a) for a in d.acts],
+                "top": [str(a) for a in d.top],
+                "stopped": [str(a) for a in stopped],
+                **({"priorities": sorted(f"{a} > {b}" for a, b in higher)} if self.trace else {}),
+            }
+        )
+        self._carry_out(d, pool, running_by_act)
+
+    def _achieving_preconditions(self, pool: dict[Term, _Item]) -> dict[Term, _Item]:
+        """Each act (or first act of a cascade) whose preconditions do not hold is compared
+        as what it will do first: ``cascade(plan for each precondition..., act)`` (the
+        paper's c2 of Section 5). One query finds every precondition of this decision."""
+        pre: dict[Term, list[Term]] = {}
+        for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
+            if isinstance(answer, App):
+                pre.setdefault(answer.args[0], []).extend(members(answer.args[1]))
+        if not pre:
+            return pool
+        out: dict[Term, _Item] = {}
+        for act, item in pool.items():
+            new = self._expand_preconditions(act, pre)
+            if new is not act:
+                self._trace(f"preconditions of {act} first: {new}")
+                item = _Item(new, item.ks)
+            if new in out:
+                out[new].ks.extend(item.ks)
+            else:
+                out[new] = item
+        return out
+
+    def _expand_preconditions(self, act: Term, pre: dict[Term, list[Term]]) -> Term:
+        if is_cascade(act):
+            assert isinstance(act, App)
+            head = self._expand_preconditions(act.args[0], pre)
+            if head is act.args[0]:
+                return act
+            self._tails.discard(act)
+            return app("cascade", head, *act.args[1:])
+        conditions = pre.get(act)
+        if not conditions:
+            return act
+        steps = self._precondition_steps(act, conditions)
+        return act if not steps else app("cascade", *steps, act)
+
+    def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
+        steps = []
+        for c in sorted(set(conditions), key=str):
+            if self._holds(c):
+                continue
+            plans = self._answers(app("GoalPlan", c, var("?p")), 1)
+            steps.append(self._choose(plans) if plans else app("achieve", c))
+        return steps
+
+    def _carry_out(self, d: Decision, pool: dict[Term, _Item], running_by_act: dict[Term, _Running]) -> None:
+        rest: list[_Item] = []
+        cancelled: set[int] = set()
+        tails: dict[Term, _Item] = {}
+        for cascade, t in d.promoted.items():
+            owner = pool[cascade]
+            if cascade in self._tails:
+                self._tails.discard(cascade)
+            else:
+                self._untell(app("complete", cascade))
+                owner.ks = [self._completing(cascade, owner.done)]
+            if t is not None:
+                self._tails.add(t)
+                tails[cascade] = _Item(t, owner.ks)
+        for a in d.rest:
+            promoted_from = next((c for c, t in d.promoted.items() if t is a and c in tails), None)
+            if promoted_from is not None:
+                rest.append(tails[promoted_from])
+            elif a in running_by_act:
+                r = running_by_act[a]
+                r.stopping = True
+                rest.append(_Item(a, r.ks))
+                if self.body is not None:
+                    self.body.stop(a)
+            else:
+                rest.append(pool[a])
+
+        def then(results: list[bool]) -> None:
+            for it in rest:
+                if id(it) not in cancelled:
+                    self.stack.append(it)
+
+        join = _Join(len(d.top), then) if d.top else None
+        heads: dict[Term, list[Term]] = {}
+        for c in d.promoted:
+            heads.setdefault(first(c), []).append(c)
+
+        def head_k(owner: _Item, tail_item: _Item | None) -> K:
+            # The first act of a promoted cascade: on failure the cascade fails and its
+            # tail is dropped from the rest; a cascade with no tail is done with its head.
+            def done(ok: bool) -> None:
+                if not ok:
+                    if tail_item is not None:
+                        cancelled.add(id(tail_item))
+                    owner.done(False)
+                elif tail_item is None:
+                    owner.done(True)
+
+            return done
+
+        for a in d.top:
+            ks: list[K] = list(pool[a].ks) if a in pool else []
+            for c in heads.get(a, ()):
+                ks.append(head_k(pool[c], tails.get(c)))
+            if join is not None:
+                ks.append(join.arrive)
+            if a in running_by_act:
+                running_by_act[a].ks.extend(ks)
+            else:
+                self._perform(a, _Item(a, ks).done)
+        if join is None:
+            then([])
+
+    # ------------------------------------------------------------------ performing
+
+    def _perform(self, act: Term, k: K) -> None:
+        """Perform one act now (it has been chosen)."""
+        if self._is_mental(act):
+            self.queue.append((act, k))
+            return
+        if isinstance(act, TermSet):
+            self._perform(app("do-all", act), k)
+            return
+        f = act.functor if isinstance(act, App) else (act.name if isinstance(act, Constant) else None)
+        if f is None:
+            self._warn(f"cannot perform {act}: not an act")
+            k(False)
+            return
+        args = act.args if isinstance(act, App) else ()
+        if f in CONTROL and not self._primitive_modality(act):
+            getattr(self, "_act_" + f.replace("-", "_"))(act, args, k)
+            return
+        if not self._preconditions_met(act, k):
+            return
+        modality = self._primitive_modality(act)
+        if modality is not None:
+            self._start(act, modality, k)
+            return
+        if f in self.attached:
+            self._move_now()
+            self._log_act(act, "start", None)
+            try:
+                self.attached[f](act, self)
+            except ActingError as err:
+                self._warn(err.message)
+                self._log_act(act, "fail", None, err.message)
+                k(False)
+                return
+            self._log_act(act, "end", None)
+            k(self._finished(act))
+            return
+        plans = self._answers(app("ActPlan", act, var("?p")), 1)
+        if not plans:
+            self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan")
+            k(False)
+            return
+        plan = self._choose(plans)
+        self._trace(f"plan for {act}: {plan}")
+
+        def planned(ok: bool) -> None:
+            if ok:
+                ok = self._finished(act)
+            k(ok)
+
+        self._schedule(plan, planned)
+
+    def _completing(self, cascade: Term, k: K) -> K:
+        """``k``, after the mental act ``believe(complete(cascade))`` when it succeeded."""
+
+        def done(ok: bool) -> None:
+            if ok:
+                self.queue.append((app("believe", app("complete", cascade)), k))
+            else:
+                k(False)
+
+        return done
+
+    def _act_cascade(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        if act in self._tails:
+            self._tails.discard(act)  # the rest of a cascade already under way
+        else:
+            self._untell(app("complete", act))
+            k = self._completing(act, k)
+        if not args:
+            k(True)
+            return
+        a1 = args[0]
+        goal = self.goal_of(a1)
+        rest = tail(act)
+
+        def go_on(ok: bool) -> None:
+            if not ok:
+                k(False)
+            elif rest is not None:
+                self._tails.add(rest)
+                self.stack.append(_Item(rest, [k]))
+            else:
+                k(True)
+
+        if goal is not None and self._holds(goal):
+            self._trace(f"skipping {a1}: its goal {goal} holds")
+            go_on(True)
+            return
+        self._perform(a1, go_on)
+
+    def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        if not args:
+            k(True)
+            return
+        rest = app("snsequence", *args[1:]) if len(args) > 1 else None
+
+        def go_on(ok: bool) -> None:
+            if not ok or rest is None:
+                k(ok)
+            else:
+                self.stack.append(_Item(rest, [k]))
+
+        self._perform(args[0], go_on)
+
+    def _act_do_all(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        acts = sorted({m for a in args for m in members(a)}, key=str)
+        if not acts:
+            k(True)
+            return
+        self.rng.shuffle(acts)
+        join = _join_all(len(acts), k)
+        for a in acts:
+            self._perform(a, join.arrive)
+
+    def _act_do_one(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        acts = sorted({m for a in args for m in members(a)}, key=str)
+        if not acts:
+            k(True)
+            return
+        self._perform(self._choose(acts), k)
+
+    def _act_p_do_all(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        self.stack.append(_Item(act, [k]))
+
+    def _act_say(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        words = []
+        for a in args:
+            for m in (sorted(a.items, key=str) if isinstance(a, TermSet) else [a]):
+                words.append(m.name if isinstance(m, Constant) and m.kind == "string" else str(m))
+        self._move_now()
+        self._log_act(act, "start", None)
+        self.emit({"type": "say", "text": " ".join(words)})
+        self._log_act(act, "end", None)
+        k(True)
+
+    def _clauses(self, args: tuple[Term, ...]) -> tuple[list[tuple[Term, Term]], Term | None]:
+        ifs: list[tuple[Term, Term]] = []
+        default: Term | None = None
+        for a in args:
+            for m in members(a):
+                if isinstance(m, App) and m.functor == "if" and len(m.args) == 2:
+                    ifs.append((m.args[0], m.args[1]))
+                elif isinstance(m, App) and m.functor == "else" and len(m.args) == 1:
+                    default = m.args[0]
+                else:
+                    raise ActingError(f"{m} is neither if(condition, act) nor else(act)")
+        return ifs, default
+
+    def _choose_clause(self, act: Term, ifs: list[tuple[Term, Term]], k: K) -> Term | None | bool:
+        """The act of a clause whose condition holds (seeded choice), None when none
+        does, or False when an ``ifdo`` act has been scheduled to find out first."""
+        true = [a for c, a in ifs if self._holds(c)]
+        if true:
+            self._ifdo_tried.discard(act)
+            return self._choose(sorted(set(true), key=str))
+        if act not in self._ifdo_tried:
+            finders = [
+                p.act for c, _ in ifs for p in self._policies.values()
+                if p.kind == "ifdo" and p.condition is c and not self._known(c)
+            ]
+            if finders:
+                self._ifdo_tried.add(act)
+                self.stack.append(_Item(app("snsequence", *sorted(set(finders), key=str), act), [k]))
+                return False
+        self._ifdo_tried.discard(act)
+        return None
+
+    def _act_snif(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        ifs, default = self._clauses(args)
+        chosen = self._choose_clause(act, ifs, k)
+        if chosen is False:
+            return
+        if isinstance(chosen, Term):
+            self._perform(chosen, k)
+        elif default is not None:
+            self._perform(default, k)
+        else:
+            k(True)
+
+    def _act_sniterate(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        ifs, default = self._clauses(args)
+        chosen = self._choose_clause(act, ifs, k)
+        if chosen is False:
+            return
+        if isinstance(chosen, Term):
+            self._perform(chosen, lambda ok: self.stack.append(_Item(act, [k])) if ok else k(False))
+        elif default is not None:
+            self._perform(default, k)
+        else:
+            k(True)
+
+    def _bindings(self, args: tuple[Term, ...], name: str) -> tuple[list[Term], Term | None]:
+        if len(args) not in (3, 4):
+            raise ActingError(f"{name} needs (variable, condition, act) and an optional default act")
+        v, cond, body = args[0], args[1], args[2]
+        default = args[3] if len(args) == 4 else None
+        qv = v if isinstance(v, Variable) else var("?" + str(v).lstrip("?"))
+        cond_q = _replace(cond, v, qv)
+        body_q = _replace(body, v, qv)
+        acts: list[Term] = []
+        for answer in self.reasoner.ask(cond_q):
+            if isinstance(answer, Not):
+                continue
+            s = _match_var(cond_q, answer, qv)
+            if s is not None:
+                acts.append(_replace(body_q, qv, s))
+        return sorted(set(acts), key=str), default
+
+    def _act_withall(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        acts, default = self._bindings(args, "withall")
+        if acts:
+            self._perform(app("do-all", tset(acts)) if len(acts) > 1 else acts[0], k)
+        elif default is not None:
+            self._perform(default, k)
+        else:
+            k(True)
+
+    def _act_withsome(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        acts, default = self._bindings(args, "withsome")
+        if acts:
+            self._perform(self._choose(acts), k)
+        elif default is not None:
+            self._perform(default, k)
+        else:
+            k(True)
+
+    def _act_achieve(self, act: Term, args: tuple[Term, ...], k: K) -> None:
+        if len(args) != 1:
+            raise ActingError("achieve takes one proposition")
+        goal = args[0]
+        if self._holds(goal):
+            k(True)
+            return
+        plans = self._answers(app("GoalPlan", goal, var("?p")), 1)
+        if not plans:
+            self._warn(f"cannot achieve {goal}: no GoalPlan for it")
+            k(False)
+            return
+        self._schedule(self._choose(plans), lambda ok: k(self._holds(goal)))
+
+    def _preconditions_met(self, act: Term, k: K) -> bool:
+        conditions = [m for c in self._answers(app("Precondition", act, var("?c")), 1) for m in members(c)]
+        unmet = [c for c in sorted(set(conditions), key=str) if not self._holds(c)]
+        if not unmet:
+            self._pre_tries.pop(act, None)
+            return True
+        tries = self._pre_tries.get(act, 0)
+        if tries >= MAX_PRECONDITION_TRIES:
+            self._pre_tries.pop(act, None)
+            self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved")
+            k(False)
+            return False
+        self._pre_tries[act] = tries + 1
+        steps = self._precondition_steps(act, unmet)
+        self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
+        self.stack.append(_Item(app("cascade", *steps, act), [k]))
+        return False
+
+    def _start(self, act: Term, modality: str, k: K) -> None:
+        busy = self.registers.get(modality)
+        if busy is not None:
+            if busy.act is act and not busy.stopping:
+                busy.ks.append(k)
+            else:
+                self.waiting.setdefault(modality, deque()).append(_Item(act, [k]))
+            return
+        assert self.body is not None
+        self._untell(app("Failed", act))
+        self._untell(app("complete", act))
+        self.registers[modality] = _Running(act, modality, [k])
+        self._move_now()
+        self._log_act(act, "start", modality)
+        self.body.start(act)
+
+    def _free(self, modality: str) -> None:
+        queue = self.waiting.get(modality)
+        while queue and modality not in self.registers:
+            item = queue.popleft()
+            self._start(item.act, modality, item.done)
+
+    def _finished(self, act: Term) -> bool:
+        """The act has ended: believe its effects, then say whether its goal holds."""
+        for e in self._answers(app("Effect", act, var("?e")), 1):
+            for m in members(e):
+                self._believe(m)
+        goal = self.goal_of(act)
+        if goal is None:
+            self.queue.append((app("believe", app("complete", act)), None))
+            return True
+        ok = self._holds(goal)
+        if not ok:
+            self._trace(f"{act} ended without its goal {goal}")
+        return ok
+
+    # ------------------------------------------------------------------ mental acts
+
+    def _is_mental(self, act: Term) -> bool:
+        return isinstance(act, App) and act.functor in MENTAL
+
+    def _mental(self, act: Term) -> None:
+        assert isinstance(act, App)
+        self._trace(f"mental act {act}")
+        for p in (m for a in act.args for m in members(a)):
+            if act.functor in ("believe", "adopt"):
+                self._believe(p)
+            else:
+                self.reasoner.untell(p)
+
+    def _untell(self, p: Term) -> None:
+        if self.kb.is_hypothesis(p):
+            self.reasoner.untell(p)
+
+    def _believe(self, p: Term) -> None:
+        """``believe``: the negation, if told, is withdrawn first (as in SNePS 2.8)."""
+        comp = complement(p)
+        if self.kb.is_hypothesis(comp):
+            self.reasoner.untell(comp)
+        self.reasoner.tell(p, forward=True)
+
+    # ------------------------------------------------------------------ policies
+
+    def _believed(self, p: Term) -> None:
+        policy = _policy(p)
+        if policy is not None:
+            self._policies[p] = policy
+            key = _key(policy.condition)
+            if key is not None:
+                self._by_condition.setdefault(key, []).append(policy)
+            if policy.kind != "ifdo" and not policy.vars and self.kb.believes(policy.condition):
+                self._deferred.append(_Firing(self, policy, policy.condition, {}))
+            return
+        key = _key(p)
+        if key is None:
+            return
+        for pol in list(self._by_condition.get(key, ())):
+            if pol.kind == "ifdo":
+                continue
+            s = _match(pol.condition, p, pol.vars)
+            if s is not None:
+                self._deferred.append(_Firing(self, pol, p, s))
+
+    def _disbelieved(self, p: Term) -> None:
+        policy = self._policies.pop(p, None)
+        if policy is not None:
+            key = _key(policy.condition)
+            if key is not None and key in self._by_condition:
+                self._by_condition[key] = [q for q in self._by_condition[key] if q is not policy]
+
+    def _fire(self, policy: _Policy, p: Term, s: dict[Variable, Term]) -> None:
+        if policy.term not in self._policies or not self.kb.believes(p):
+            return
+        act = substitute(policy.act, s)
+        self._trace(f"{policy.kind} fires on {p}: {act}")
+        if policy.kind == "whendo":
+            self.reasoner.untell(policy.term)
+        self._schedule(act, lambda ok: None)
+
+    # ------------------------------------------------------------------ knowledge
+
+    def goal_of(self, act: Term) -> Term | None:
+        """The goal of an act: ``p`` where ``Goal(act, p)`` is believed or derivable;
+        ``complete(c)`` for a cascade ``c``; None when no goal is known."""
+        if is_cascade(act):
+            return app("complete", act)
+        goals = self._answers(app("Goal", act, var("?g")), 1)
+        return goals[0] if goals else None
+
+    def _priorities(self) -> list[tuple[Term, Term]]:
+        pairs: list[tuple[Term, Term]] = []
+        for now in (NOW, STAR_NOW):
+            query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
+            for answer in self.reasoner.ask(query):
+                if isinstance(answer, App):
+                    ph = answer.args[0]
+                    if isinstance(ph, App) and len(ph.args) == 2:
+                        pairs.append((ph.args[0], ph.args[1]))
+        return pairs
+
+    def _answers(self, query: Term, position: int) -> list[Term]:
+        out = []
+        for answer in self.reasoner.ask(query):
+            if isinstance(answer, App):
+                out.append(answer.args[position])
+        return sorted(set(out), key=str)
+
+    def _holds(self, p: Term) -> bool:
+        return p in self.reasoner.ask(p)
+
+    def _known(self, p: Term) -> bool:
+        return bool(self.reasoner.ask(p))
+
+    def _choose(self, options: list[Term]) -> Term:
+        return options[0] if len(options) == 1 else self.rng.choice(options)
+
+    def _primitive_modality(self, act: Term) -> str | None:
+        if self.body is None:
+            return None
+        return self.body.modality_of(act)
+
+    # ------------------------------------------------------------------ records
+
+    def _move_now(self) -> None:
+        self.now += 1
+
+    def _log_act(self, act: Term, phase: str, modality: str | None, reason: str | None = None) -> None:
+        record: dict[str, Any] = {"type": "act", "act": str(act), "phase": phase}
+        if modality is not None:
+            record["modality"] = modality
+        if reason:
+            record["reason"] = reason
+        self.emit(record)
+
+    def _warn(self, message: str) -> None:
+        self.emit({"type": "warning", "message": message})
+
+    def _trace(self, text: str) -> None:
+        if self.trace:
+            self.emit({"type": "trace", "text": text})
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+@dataclass
+class _Firing:
+    """A policy to fire once the inference that triggered it is over."""
+
+    executive: Executive
+    policy: _Policy
+    prop: Term
+    binding: dict[Variable, Term]
+
+    def __call__(self) -> None:
+        self.executive._fire(self.policy, self.prop, self.binding)
+
+
+def _policy(p: Term) -> _Policy | None:
+    vs: tuple[Variable, ...] = ()
+    body = p
+    while isinstance(body, All):
+        vs += body.vars
+        body = body.body
+    if isinstance(body, App) and body.functor in POLICIES and len(body.args) == 2:
+        return _Policy(p, body.functor, body.args[0], body.args[1], vs)
+    return None
+
+
+def _match(pattern: Term, t: Term, vs: tuple[Variable, ...]) -> dict[Variable, Term] | None:
+    if not vs:
+        return {} if pattern is t else None
+    return match(pattern, t, {})
+
+
+def _replace(t: Term, old: Term, new: Term) -> Term:
+    """``t`` with every occurrence of the term ``old`` replaced by ``new``."""
+    if t is old:
+        return new
+    if isinstance(t, App):
+        return app(t.functor, *(_replace(a, old, new) for a in t.args))
+    if isinstance(t, TermSet):
+        return tset(_replace(a, old, new) for a in t.items)
+    if isinstance(t, Not):
+        return neg(_replace(t.arg, old, new))
+    return t
+
+
+def _match_var(pattern: Term, t: Term, v: Variable) -> Term | None:
+    s = match(pattern, t, {})
+    return None if s is None else s.get(v)

@@ -1,0 +1,193 @@
+"""Prioritized acting: the paper's Definitions 4.1 to 4.4, as pure functions on act terms.
+
+``higher`` is the set of pairs ``(a1, a2)`` for which ``Holds(p-higher(a1, a2), *NOW)`` was
+deduced at this decision (found by one query, not one per pair). From it:
+
+- Definition 4.1: ``a1 >p a2`` iff some act on the chain of first elements of ``a1``
+  (``a1``, its first element if it is a cascade, that one's first element, ...) is
+  p-higher than some act on the chain of ``a2``.
+- Definition 4.2: the top acts ``A_T``: a cascade p-higher (directly) than every other act
+  of A is top as a whole; any other act that nothing in A is ``>p`` is top, and for a
+  cascade that means its first element is.
+- Definition 4.3: the rest ``A_⊥``: what is not top, where a cascade whose first element was
+  promoted is replaced by its tail (and an empty tail vanishes), so no act runs twice.
+- Definition 4.4: ``p-do-all`` members nested in the set are spliced in (recursively); a
+  ``do-all`` or ``p-do-all`` of one act is that act.
+
+Each of these is linear in the number of acts plus the number of priority pairs: ``>p`` is
+never computed for all pairs. A cycle among the priorities of the acts (``a >p b >p a``) is
+resolved by ignoring the priorities among the acts of the cycle for this decision (they are
+treated as equal) and is reported by naming the acts; the result is deterministic.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from ..terms import App, Term, TermSet, app, members
+
+__all__ = ["Decision", "decide", "expand", "first", "is_cascade", "tail"]
+
+
+def is_cascade(a: Term) -> bool:
+    """Is ``a`` a ``cascade(...)`` of one or more acts?"""
+    return isinstance(a, App) and a.functor == "cascade"
+
+
+def first(a: Term) -> Term:
+    """The first act of a cascade."""
+    assert isinstance(a, App)
+    return a.args[0]
+
+
+def tail(a: Term) -> Term | None:
+    """The cascade of all but the first act, or None when nothing is left."""
+    assert isinstance(a, App)
+    rest = a.args[1:]
+    return app("cascade", *rest) if rest else None
+
+
+def _heads(a: Term) -> list[Term]:
+    chain = [a]
+    while is_cascade(chain[-1]):
+        chain.append(first(chain[-1]))
+    return chain
+
+
+def expand(acts: Iterable[Term]) -> list[Term]:
+    """Definition 4.4: the acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or
+    ``p-do-all`` of a single act replaced by the act. Order is kept, duplicates dropped."""
+    out: dict[Term, None] = {}
+    stack = list(acts)[::-1]
+    while stack:
+        a = stack.pop()
+        if isinstance(a, App) and a.functor in ("p-do-all", "do-all") and len(a.args) == 1:
+            inner = members(a.args[0])
+            if a.functor == "p-do-all" or len(inner) == 1:
+                stack.extend(sorted(inner, key=str, reverse=True))
+                continue
+        if isinstance(a, TermSet):
+            stack.extend(sorted(a.items, key=str, reverse=True))
+            continue
+        out.setdefault(a, None)
+    return list(out)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The outcome of prioritizing a set of acts.
+
+    ``top`` are the acts to perform now (first elements of promoted cascades included);
+    ``rest`` what to ``p-do-all`` once they are complete; ``promoted`` maps each cascade
+    whose first element is in ``top`` to its tail (None when it has no tail);
+    ``cycles`` lists the groups of acts whose priorities formed a cycle."""
+
+    acts: tuple[Term, ...]
+    top: tuple[Term, ...]
+    rest: tuple[Term, ...]
+    promoted: dict[Term, Term | None]
+    cycles: tuple[tuple[Term, ...], ...]
+
+
+def decide(acts: Iterable[Term], higher: Iterable[tuple[Term, Term]]) -> Decision:
+    """Definitions 4.1 to 4.3 on the expanded set ``acts`` (already through :func:`expand`)."""
+    acts_t = tuple(dict.fromkeys(acts))
+    owners: dict[Term, list[int]] = {}
+    for i, a in enumerate(acts_t):
+        for h in _heads(a):
+            owners.setdefault(h, []).append(i)
+    pairs = set(higher)
+    # Domination edges between acts of A (Definition 4.1), from the priority pairs only.
+    edges: dict[int, set[int]] = {}
+    for x, y in pairs:
+        ox = owners.get(x)
+        oy = owners.get(y)
+        if not ox or not oy:
+            continue
+        for i in ox:
+            for j in oy:
+                if i != j:
+                    edges.setdefault(i, set()).add(j)
+    cycles = _cycles(len(acts_t), edges)
+    if cycles:
+        members_of = {i: k for k, group in enumerate(cycles) for i in group}
+        for i in list(edges):
+            if i in members_of:
+                edges[i] = {j for j in edges[i] if members_of.get(j) != members_of[i]}
+    dominated = {j for js in edges.values() for j in js}
+    top: list[Term] = []
+    rest: list[Term] = []
+    promoted: dict[Term, Term | None] = {}
+    n = len(acts_t)
+    for i, a in enumerate(acts_t):
+        if is_cascade(a):
+            direct = sum(1 for d in acts_t if d is not a and (a, d) in pairs)
+            if n > 1 and direct == n - 1:  # clause 1: the whole cascade is top
+                top.append(a)
+            elif i not in dominated:  # clause 3: its first element is top
+                head = first(a)
+                top.append(head)
+                promoted[a] = tail(a)
+                t = promoted[a]
+                if t is not None:
+                    rest.append(t)
+            else:
+                rest.append(a)
+        elif i not in dominated:  # clause 2
+            top.append(a)
+        else:
+            rest.append(a)
+    top_u = tuple(dict.fromkeys(top))
+    rest_u = tuple(dict.fromkeys(rest))
+    groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
+    return Decision(acts_t, top_u, rest_u, promoted, groups)
+
+
+def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
+    """Strongly connected components of more than one act (Tarjan, iterative)."""
+    index_of: dict[int, int] = {}
+    low: dict[int, int] = {}
+    on_stack: set[int] = set()
+    stack: list[int] = []
+    out: list[list[int]] = []
+    counter = 0
+    for root in range(n):
+        if root in index_of or root not in edges:
+            continue
+        work = [(root, iter(sorted(edges.get(root, ()))))]
+        index_of[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            v, it = work[-1]
+            advanced = False
+            for w in it:
+                if w not in index_of:
+                    index_of[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    on_stack.add(w)
+                    work.append((w, iter(sorted(edges.get(w, ())))))
+                    advanced = True
+                    break
+                if w in on_stack:
+                    low[v] = min(low[v], index_of[w])
+            if advanced:
+                continue
+            work.pop()
+            if work:
+                parent = work[-1][0]
+                low[parent] = min(low[parent], low[v])
+            if low[v] == index_of[v]:
+                group = []
+                while True:
+                    w = stack.pop()
+                    on_stack.discard(w)
+                    group.append(w)
+                    if w == v:
+                        break
+                if len(group) > 1:
+                    out.append(sorted(group))
+    return out
