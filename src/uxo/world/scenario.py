@@ -1,0 +1,659 @@
+"""Scenario files (TOML) for the ASCII world, loaded into frozen dataclasses.
+
+A scenario says where the zones are, what lies in the field, what the robot is like and
+which faults to inject. Only ``[robot] start`` and at least one ``[[zones]]`` are required;
+every other key has the default written below. Unknown keys are refused (with a "did you
+mean" when one is close), so a misspelt key never silently falls back to its default.
+
+Top level
+    ``name`` (string, default: the file's stem), ``seed`` (integer, default 0),
+    ``commands`` (array of English strings, default empty: each is given to the agent when
+    the previous task ends).
+
+``[robot]``
+    ===================  =========  =============================================================
+    key                  default    meaning
+    ===================  =========  =============================================================
+    ``start``            required   ``[x, y]`` in metres
+    ``heading``          90.0       degrees counter-clockwise from east (90 = north)
+    ``speed``            1.0        metres per second of simulated time
+    ``turn_rate``        90.0       degrees per second
+    ``battery``          100.0      capacity; the robot starts full unless ``battery_start``
+    ``battery_start``    capacity   the level at the start
+    ``battery_low``      25.0       at or under this the robot senses "battery low"
+    ``drain_per_metre``  0.05       battery used per metre driven
+    ``drain_per_second`` 0.01       battery used per second of work in place (turning,
+                                    examining, picking up, dropping, placing, talking;
+                                    not waiting, not recharging)
+    ``recharge_rate``    1.0        battery gained per second at a recharging station
+    ``charges``          3          explosive charges carried
+    ``near``             5.0        metres: searching stops this far short of an object, and an
+                                    object this close is "near" (can be picked up or charged)
+    ``examine_time``     2.0        seconds to examine an object
+    ``pick_time``        3.0        seconds to pick an object up
+    ``drop_time``        2.0        seconds to drop it
+    ``place_time``       5.0        seconds to place a charge
+    ``talk_time``        5.0        seconds one ``Talk-to`` lasts
+    ``blast_radius``     100.0      metres: a charge destroys every UXO on the ground this close,
+                                    and damages the robot's motor if it is this close
+    ``charge_delay``     60.0       seconds from placing a charge to its explosion ("!!BANG!!")
+    ``bang_count``       7          "BANG!" lines after the "!!BANG!!" ...
+    ``bang_interval``    2.0        ... one every this many seconds; the explosion is sensed
+                                    (percept ``explosion``) after the last one
+    ``search_order``     "nearest"  ``"nearest"``: search goes to the nearest unexamined object;
+                                    ``"sweep"``: to the one with the smallest ``y`` (then ``x``),
+                                    sweeping the field from its south edge as in Appendix A
+    ===================  =========  =============================================================
+
+``[[zones]]``
+    ``name`` (an identifier such as ``Z1``: the agent says "Goto(Z1)"), ``role`` (one of
+    ``field``, ``parking``, ``recharge``, ``drop-off``, ``safe``: the agent reasons with roles,
+    never with names) and ``area = [x0, y0, x1, y1]`` with ``x0 < x1`` and ``y0 < y1``.
+
+``[[objects]]``
+    ``kind`` (``uxo`` or ``clutter``) and ``at = [x, y]``, which must lie in some zone.
+
+``[[faults]]``
+    ``kind`` (below), and either ``at`` (a simulated time, seconds) or ``on`` (``"start:TEXT"``
+    or ``"end:TEXT"``: the fault happens at the ``nth`` (default 1) start, or end, of an act
+    whose term contains TEXT, case-insensitively; every start or end counts, restarts included;
+    TEXT must be part of an act term such as ``Goto(Z4)``, ``Drop`` or ``Talk-to(you)``), and,
+    with ``on`` only, ``after`` (seconds, default 0: how long after that start or end).
+
+    Fault kinds:
+
+    ``battery-low``
+        the battery is drained to the ``battery_low`` mark (really: it is not only a percept),
+        and the robot senses "battery low"; nothing happens if it is already at or under it.
+    ``false-battery-low``
+        a sensor glitch: the robot senses "battery low" but the battery is untouched.
+    ``motor-fault``
+        the motors need service: an on-going locomotion act (``Goto``, ``Turn-to``, ``Search``,
+        ``Hide``) fails at once, where the robot got to, and every later one fails, until a
+        ``motor-repair``.
+    ``motor-repair``
+        the motors are serviced: locomotion works again.
+    ``obstacle``
+        something blocks the way: the on-going locomotion act fails where the robot got to;
+        if none is going on, the next one to start fails at once. Only that one.
+    ``dud-charge``
+        the next charge to explode (the earliest armed one, or else the next placed) does not
+        go off: no BANG, its UXO stays on the ground and is unexamined again.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+import tomllib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+from uxo.world.errors import ScenarioError
+from uxo.world.geometry import Point, Rect
+
+ROLES = ("field", "parking", "recharge", "drop-off", "safe")
+KINDS = ("uxo", "clutter")
+FAULT_KINDS = (
+    "battery-low",
+    "false-battery-low",
+    "motor-fault",
+    "motor-repair",
+    "obstacle",
+    "dud-charge",
+)
+ACT_NAMES = (
+    "Goto",
+    "Turn-to",
+    "Search",
+    "Pick-up",
+    "Drop",
+    "Place-charge",
+    "Hide",
+    "Recharge-battery",
+    "Talk-to",
+    "Wait",
+)
+SEARCH_ORDERS = ("nearest", "sweep")
+_ZONE_ACTS = ("Goto", "Turn-to", "Search")
+_FREE_ARG_ACTS = ("Talk-to", "Wait")
+_NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_-]*\Z")
+
+
+@dataclass(frozen=True, slots=True)
+class RobotSpec:
+    """The robot of a scenario; see the module's table for each field's meaning."""
+
+    start: Point
+    heading: float = 90.0
+    speed: float = 1.0
+    turn_rate: float = 90.0
+    battery: float = 100.0
+    battery_start: float | None = None
+    battery_low: float = 25.0
+    drain_per_metre: float = 0.05
+    drain_per_second: float = 0.01
+    recharge_rate: float = 1.0
+    charges: int = 3
+    near: float = 5.0
+    examine_time: float = 2.0
+    pick_time: float = 3.0
+    drop_time: float = 2.0
+    place_time: float = 5.0
+    talk_time: float = 5.0
+    blast_radius: float = 100.0
+    charge_delay: float = 60.0
+    bang_count: int = 7
+    bang_interval: float = 2.0
+    search_order: str = "nearest"
+
+    @property
+    def initial_battery(self) -> float:
+        """``battery_start`` when given, else the capacity."""
+        return self.battery if self.battery_start is None else self.battery_start
+
+
+@dataclass(frozen=True, slots=True)
+class Zone:
+    """A named rectangular area with a role (``field``, ``parking``, ``recharge``...)."""
+
+    name: str
+    role: str
+    area: Rect
+
+    def contains(self, p: Point) -> bool:
+        """Whether ``p`` lies in the zone (its border included)."""
+        return self.area.contains(p)
+
+    def nearest(self, p: Point) -> Point:
+        """The zone's point nearest to ``p``: where going to the zone from ``p`` ends."""
+        return self.area.nearest(p)
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectSpec:
+    """An object lying in the world at the start: a UXO or a piece of clutter."""
+
+    kind: str
+    at: Point
+
+
+@dataclass(frozen=True, slots=True)
+class Fault:
+    """An injected event: at a simulated time (``at``) or at an act's nth start or end (``on``)."""
+
+    kind: str
+    at: float | None = None
+    on: str | None = None
+    nth: int = 1
+    after: float = 0.0
+    line: int | None = None
+
+    @property
+    def phase(self) -> str | None:
+        """``"start"`` or ``"end"`` for an ``on`` fault, else ``None``."""
+        return None if self.on is None else self.on.split(":", 1)[0].strip().lower()
+
+    @property
+    def text(self) -> str | None:
+        """The lower-cased TEXT an act term must contain, for an ``on`` fault."""
+        return None if self.on is None else self.on.split(":", 1)[1].strip().lower()
+
+
+@dataclass(frozen=True, slots=True)
+class Scenario:
+    """A whole scenario: the robot, the zones, the objects, the faults and what to say."""
+
+    name: str
+    robot: RobotSpec
+    zones: tuple[Zone, ...]
+    objects: tuple[ObjectSpec, ...] = ()
+    faults: tuple[Fault, ...] = ()
+    seed: int = 0
+    commands: tuple[str, ...] = ()
+    file: str | None = field(default=None, compare=False)
+
+    def zone(self, name: str) -> Zone:
+        """The zone called ``name``; ``KeyError`` if there is none."""
+        for z in self.zones:
+            if z.name == name:
+                return z
+        raise KeyError(name)
+
+    def zones_with_role(self, role: str) -> tuple[Zone, ...]:
+        """Every zone with this role, in file order."""
+        return tuple(z for z in self.zones if z.role == role)
+
+    @property
+    def bounds(self) -> Rect:
+        """The world: the smallest rectangle holding every zone, object and the start."""
+        r = Rect.around([self.robot.start, *(o.at for o in self.objects)])
+        for z in self.zones:
+            r = r.union(z.area)
+        return r
+
+
+# --------------------------------------------------------------------------------------
+# Loading
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file; raise :class:`ScenarioError` if it is malformed."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ScenarioError(f"cannot read the scenario: {e.strerror or e}", file=str(p)) from e
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"the scenario is not UTF-8 text: {e.reason}", file=str(p)) from e
+    return parse_scenario(text, file=str(p), default_name=p.stem)
+
+
+def builtin_scenario_path(name: str) -> Path:
+    """The path of a scenario shipped in :mod:`uxo.scenarios` (``"appendix-a-gather"``...)."""
+    return Path(__file__).resolve().parent.parent / "scenarios" / f"{name}.toml"
+
+
+def builtin_scenario(name: str) -> Scenario:
+    """Load a shipped scenario by name, e.g. ``builtin_scenario("appendix-a-blowup")``."""
+    return load_scenario(builtin_scenario_path(name))
+
+
+_TOML_WHERE = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
+
+
+def parse_scenario(text: str, file: str = "<scenario>", default_name: str = "scenario") -> Scenario:
+    """Validate TOML text as a scenario; raise :class:`ScenarioError` with file and line."""
+    lines = text.splitlines()
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        message = str(e)
+        m = _TOML_WHERE.search(message)
+        line = col = None
+        if m:
+            line, col = int(m.group(1)), int(m.group(2))
+            message = message[: m.start()]
+        message = re.sub(r"\s*\(at end of document\)\s*$", "", message)
+        if line is None:
+            line = max(len(lines), 1)
+        src = lines[line - 1] if 0 < line <= len(lines) else None
+        raise ScenarioError(
+            f"not valid TOML: {message}", file=file, line=line, column=col, source_line=src
+        ) from None
+    return _Validator(data, _Locator(text), file, default_name).scenario()
+
+
+# --------------------------------------------------------------------------------------
+# Finding the line of a key: tomllib gives positions only for syntax errors.
+
+KeyPath = tuple[str | int, ...]
+
+
+class _Locator:
+    """Maps key paths such as ``("zones", 2, "area")`` to the (line, column) where they are.
+
+    A small scanner of the TOML text: it follows table headers (counting ``[[array]]``
+    tables), strings (multi-line ones too) and brackets, and records each ``key =`` that
+    starts a line. Keys inside inline tables fall back to the line of the enclosing key.
+    """
+
+    def __init__(self, text: str) -> None:
+        self.lines = text.splitlines()
+        self.where: dict[KeyPath, tuple[int, int]] = {}
+        counts: dict[tuple[str, ...], int] = {}
+        table: KeyPath = ()
+        depth = 0
+        in_ml: str | None = None
+        for lineno, raw in enumerate(self.lines, start=1):
+            if in_ml is None and depth == 0:
+                stripped = raw.lstrip()
+                col = len(raw) - len(stripped) + 1
+                if stripped.startswith("[["):
+                    names = _split_key(stripped[2:].split("]]", 1)[0])
+                    key = tuple(names)
+                    counts[key] = counts.get(key, -1) + 1
+                    table = (*key, counts[key])
+                    self.where.setdefault(table, (lineno, col))
+                    continue
+                if stripped.startswith("["):
+                    names = _split_key(stripped[1:].split("]", 1)[0])
+                    table = tuple(names)
+                    self.where.setdefault(table, (lineno, col))
+                    continue
+                m = re.match(r"((?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*')(?:\s*\.\s*(?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*'))*)\s*=", stripped)
+                if m:
+                    path = (*table, *_split_key(m.group(1)))
+                    self.where.setdefault(path, (lineno, col))
+                    rest = stripped[m.end():]
+                    depth, in_ml = _scan(rest, depth, in_ml)
+                    continue
+            depth, in_ml = _scan(raw, depth, in_ml)
+
+    def find(self, path: KeyPath) -> tuple[int | None, int | None, str | None]:
+        """The line, column and text of ``path``, or of its nearest enclosing key or table."""
+        for k in range(len(path), 0, -1):
+            hit = self.where.get(path[:k])
+            if hit is not None:
+                line, col = hit
+                return line, col, self.lines[line - 1]
+        return None, None, None
+
+
+def _split_key(text: str) -> list[str]:
+    parts = []
+    for m in re.finditer(r"\"([^\"]*)\"|'([^']*)'|([^.\s\"']+)", text):
+        parts.append(next(g for g in m.groups() if g is not None))
+    return parts
+
+
+def _scan(text: str, depth: int, in_ml: str | None) -> tuple[int, str | None]:
+    """Follow brackets and multi-line strings through ``text``; comments end the line."""
+    i, n = 0, len(text)
+    while i < n:
+        if in_ml is not None:
+            j = text.find(in_ml, i)
+            if j < 0:
+                return depth, in_ml
+            i, in_ml = j + 3, None
+            continue
+        c = text[i]
+        if c == "#":
+            break
+        if text.startswith('"""', i) or text.startswith("'''", i):
+            in_ml = text[i : i + 3]
+            i += 3
+            continue
+        if c == '"':
+            i += 1
+            while i < n and text[i] != '"':
+                i += 2 if text[i] == "\\" else 1
+            i += 1
+            continue
+        if c == "'":
+            j = text.find("'", i + 1)
+            i = n if j < 0 else j + 1
+            continue
+        if c in "[{":
+            depth += 1
+        elif c in "]}":
+            depth = max(depth - 1, 0)
+        i += 1
+    return depth, in_ml
+
+
+# --------------------------------------------------------------------------------------
+# Validation
+
+
+def _type_name(v: object) -> str:
+    if isinstance(v, bool):
+        return "a boolean"
+    if isinstance(v, int):
+        return "an integer"
+    if isinstance(v, float):
+        return "a float"
+    if isinstance(v, str):
+        return "a string"
+    if isinstance(v, list):
+        return "an array"
+    if isinstance(v, dict):
+        return "a table"
+    return "a date or time"
+
+
+def _is_number(v: object) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+_ROBOT_FIELDS = {f.name: f for f in fields(RobotSpec)}
+_ROBOT_INTS = {"charges", "bang_count"}
+# key -> (lowest allowed, whether the lowest itself is allowed)
+_ROBOT_MIN: dict[str, tuple[float, bool]] = {
+    "speed": (0.0, False),
+    "turn_rate": (0.0, False),
+    "battery": (0.0, False),
+    "battery_start": (0.0, True),
+    "battery_low": (0.0, True),
+    "drain_per_metre": (0.0, True),
+    "drain_per_second": (0.0, True),
+    "recharge_rate": (0.0, False),
+    "charges": (0.0, True),
+    "near": (0.0, False),
+    "examine_time": (0.0, True),
+    "pick_time": (0.0, True),
+    "drop_time": (0.0, True),
+    "place_time": (0.0, True),
+    "talk_time": (0.0, True),
+    "blast_radius": (0.0, False),
+    "charge_delay": (0.0, True),
+    "bang_count": (0.0, True),
+    "bang_interval": (0.0, True),
+}
+
+
+class _Validator:
+    def __init__(self, data: dict[str, Any], loc: _Locator, file: str, default_name: str):
+        self.data = data
+        self.loc = loc
+        self.file = file
+        self.default_name = default_name
+
+    # -- errors ---------------------------------------------------------------------
+    def fail(self, message: str, path: KeyPath) -> ScenarioError:
+        line, col, src = self.loc.find(path)
+        return ScenarioError(message, file=self.file, line=line, column=col, source_line=src)
+
+    def check_keys(self, table: Mapping[str, Any], known: Sequence[str], what: str,
+                   path: KeyPath, required: Sequence[str] = ()) -> None:
+        for key in table:
+            if key not in known:
+                close = difflib.get_close_matches(key, known, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else f" (known keys: {', '.join(known)})"
+                raise self.fail(f"unknown key {key!r} in {what}{hint}", (*path, key))
+        for key in required:
+            if key not in table:
+                raise self.fail(f"{what} is missing the key {key!r}", path)
+
+    # -- values ---------------------------------------------------------------------
+    def number(self, v: object, what: str, path: KeyPath) -> float:
+        if not _is_number(v):
+            raise self.fail(f"{what} must be a number, not {_type_name(v)}", path)
+        f = float(v)  # type: ignore[arg-type]
+        if not math.isfinite(f):
+            raise self.fail(f"{what} must be a finite number, not {v!r}", path)
+        return f
+
+    def integer(self, v: object, what: str, path: KeyPath) -> int:
+        if not isinstance(v, int) or isinstance(v, bool):
+            raise self.fail(f"{what} must be an integer, not {_type_name(v)}", path)
+        return v
+
+    def string(self, v: object, what: str, path: KeyPath) -> str:
+        if not isinstance(v, str):
+            raise self.fail(f"{what} must be a string, not {_type_name(v)}", path)
+        return v
+
+    def table(self, v: object, what: str, path: KeyPath) -> dict[str, Any]:
+        if not isinstance(v, dict):
+            raise self.fail(f"{what} must be a table, not {_type_name(v)}", path)
+        return v
+
+    def array_of_tables(self, key: str) -> list[dict[str, Any]]:
+        v = self.data.get(key, [])
+        if not isinstance(v, list) or not all(isinstance(t, dict) for t in v):
+            raise self.fail(f"{key!r} must be an array of tables ([[{key}]])", (key,))
+        return v
+
+    def point(self, v: object, what: str, path: KeyPath) -> Point:
+        if not isinstance(v, list) or len(v) != 2:
+            raise self.fail(f"{what} must be a point [x, y], not {_type_name(v)} {v!r}", path)
+        return (self.number(v[0], what, path), self.number(v[1], what, path))
+
+    # -- the whole ------------------------------------------------------------------
+    def scenario(self) -> Scenario:
+        d = self.data
+        self.check_keys(d, ("name", "seed", "commands", "robot", "zones", "objects", "faults"),
+                        "the scenario", (), required=("robot", "zones"))
+        name = self.string(d.get("name", self.default_name), "name", ("name",))
+        seed = self.integer(d.get("seed", 0), "seed", ("seed",))
+        commands_v = d.get("commands", [])
+        if not isinstance(commands_v, list):
+            raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
+                            ("commands",))
+        commands = tuple(self.string(c, "each of commands", ("commands",)) for c in commands_v)
+        robot = self.robot(self.table(d["robot"], "robot", ("robot",)))
+        zones = self.zones()
+        objects = self.objects(zones)
+        faults = self.faults(zones)
+        return Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
+                        seed=seed, commands=commands, file=self.file)
+
+    def robot(self, t: dict[str, Any]) -> RobotSpec:
+        self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))
+        values: dict[str, Any] = {}
+        for key, v in t.items():
+            path = ("robot", key)
+            what = f"robot.{key}"
+            if key == "start":
+                values[key] = self.point(v, what, path)
+            elif key == "search_order":
+                s = self.string(v, what, path)
+                if s not in SEARCH_ORDERS:
+                    raise self.fail(f"{what} must be one of {', '.join(SEARCH_ORDERS)}, not {s!r}",
+                                    path)
+                values[key] = s
+            elif key in _ROBOT_INTS:
+                values[key] = self.integer(v, what, path)
+            else:
+                values[key] = self.number(v, what, path)
+            lo = _ROBOT_MIN.get(key)
+            if lo is not None:
+                low, inclusive = lo
+                x = values[key]
+                if x < low or (x == low and not inclusive):
+                    cmp = "at least" if inclusive else "more than"
+                    raise self.fail(f"{what} must be {cmp} {low:g}, not {x!r}", path)
+        spec = RobotSpec(**values)
+        if spec.battery_low >= spec.battery:
+            raise self.fail(f"robot.battery_low ({spec.battery_low:g}) must be under the battery's "
+                            f"capacity ({spec.battery:g})", ("robot", "battery_low"))
+        if spec.battery_start is not None and spec.battery_start > spec.battery:
+            raise self.fail(f"robot.battery_start ({spec.battery_start:g}) is more than the "
+                            f"battery's capacity ({spec.battery:g})", ("robot", "battery_start"))
+        return spec
+
+    def zones(self) -> tuple[Zone, ...]:
+        tables = self.array_of_tables("zones")
+        if not tables:
+            raise self.fail("the scenario has no [[zones]]", ("zones",))
+        out: list[Zone] = []
+        seen: set[str] = set()
+        for i, t in enumerate(tables):
+            path: KeyPath = ("zones", i)
+            self.check_keys(t, ("name", "role", "area"), f"zone #{i + 1}", path,
+                            required=("name", "role", "area"))
+            name = self.string(t["name"], f"zone #{i + 1}'s name", (*path, "name"))
+            if not _NAME_RE.match(name):
+                raise self.fail(f"zone name {name!r} must be an identifier (a letter, then "
+                                "letters, digits, '-' or '_')", (*path, "name"))
+            if name in seen:
+                raise self.fail(f"two zones are named {name!r}", (*path, "name"))
+            seen.add(name)
+            role = self.string(t["role"], f"zone {name}'s role", (*path, "role"))
+            if role not in ROLES:
+                close = difflib.get_close_matches(role, ROLES, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise self.fail(f"zone {name} has the unknown role {role!r} (roles: "
+                                f"{', '.join(ROLES)}){hint}", (*path, "role"))
+            a = t["area"]
+            what = f"zone {name}'s area"
+            if not isinstance(a, list) or len(a) != 4:
+                raise self.fail(f"{what} must be [x0, y0, x1, y1], not {_type_name(a)} {a!r}",
+                                (*path, "area"))
+            x0, y0, x1, y1 = (self.number(v, what, (*path, "area")) for v in a)
+            if x1 <= x0 or y1 <= y0:
+                raise self.fail(f"zone {name} has zero or negative size: {what} [x0, y0, x1, y1] "
+                                f"needs x0 < x1 and y0 < y1, got {a!r}", (*path, "area"))
+            out.append(Zone(name, role, Rect(x0, y0, x1, y1)))
+        return tuple(out)
+
+    def objects(self, zones: Sequence[Zone]) -> tuple[ObjectSpec, ...]:
+        out: list[ObjectSpec] = []
+        for i, t in enumerate(self.array_of_tables("objects")):
+            path: KeyPath = ("objects", i)
+            what = f"object #{i + 1}"
+            self.check_keys(t, ("kind", "at"), what, path, required=("kind", "at"))
+            kind = self.string(t["kind"], f"{what}'s kind", (*path, "kind"))
+            if kind not in KINDS:
+                raise self.fail(f"{what} has the unknown kind {kind!r} (kinds: uxo, clutter)",
+                                (*path, "kind"))
+            at = self.point(t["at"], f"{what}'s position", (*path, "at"))
+            if not any(z.contains(at) for z in zones):
+                raise self.fail(f"{what} at ({at[0]:g}, {at[1]:g}) lies outside every zone",
+                                (*path, "at"))
+            out.append(ObjectSpec(kind, at))
+        return tuple(out)
+
+    def faults(self, zones: Sequence[Zone]) -> tuple[Fault, ...]:
+        out: list[Fault] = []
+        for i, t in enumerate(self.array_of_tables("faults")):
+            path: KeyPath = ("faults", i)
+            what = f"fault #{i + 1}"
+            self.check_keys(t, ("kind", "at", "on", "nth", "after"), what, path,
+                            required=("kind",))
+            kind = self.string(t["kind"], f"{what}'s kind", (*path, "kind"))
+            if kind not in FAULT_KINDS:
+                close = difflib.get_close_matches(kind, FAULT_KINDS, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise self.fail(f"{what} has the unknown kind {kind!r} (kinds: "
+                                f"{', '.join(FAULT_KINDS)}){hint}", (*path, "kind"))
+            has_at, has_on = "at" in t, "on" in t
+            if has_at == has_on:
+                raise self.fail(f"{what} ({kind}) needs exactly one of 'at' (a time) and 'on' "
+                                f"(an act's start or end), not {'both' if has_at else 'neither'}",
+                                path)
+            line = self.loc.find(path)[0]
+            if has_at:
+                for extra in ("nth", "after"):
+                    if extra in t:
+                        raise self.fail(f"{what}: {extra!r} goes with 'on', not with 'at'",
+                                        (*path, extra))
+                at = self.number(t["at"], f"{what}'s time", (*path, "at"))
+                if at < 0:
+                    raise self.fail(f"{what}'s time must not be negative, got {at:g}",
+                                    (*path, "at"))
+                out.append(Fault(kind, at=at, line=line))
+                continue
+            on = self.string(t["on"], f"{what}'s 'on'", (*path, "on"))
+            self.check_on(on, what, zones, (*path, "on"))
+            nth = self.integer(t.get("nth", 1), f"{what}'s nth", (*path, "nth"))
+            if nth < 1:
+                raise self.fail(f"{what}'s nth must be 1 or more, got {nth}", (*path, "nth"))
+            after = self.number(t.get("after", 0.0), f"{what}'s after", (*path, "after"))
+            if after < 0:
+                raise self.fail(f"{what}'s after must not be negative, got {after:g}",
+                                (*path, "after"))
+            out.append(Fault(kind, on=on, nth=nth, after=after, line=line))
+        return tuple(out)
+
+    def check_on(self, on: str, what: str, zones: Sequence[Zone], path: KeyPath) -> None:
+        phase, sep, text = on.partition(":")
+        if not sep or phase.strip().lower() not in ("start", "end") or not text.strip():
+            raise self.fail(f"{what}'s 'on' must be \"start:ACT\" or \"end:ACT\", not {on!r}", path)
+        t = text.strip().lower()
+        terms = [a.lower() for a in ACT_NAMES]
+        terms += [f"{a}({z.name})".lower() for a in _ZONE_ACTS for z in zones]
+        if any(t in term for term in terms):
+            return
+        if any(t.startswith(f"{a.lower()}(") for a in _FREE_ARG_ACTS):
+            return
+        zone_hint = ""
+        m = re.match(r"([a-z-]+)\(", t)
+        if m and m.group(1) in (a.lower() for a in _ZONE_ACTS):
+            zone_hint = f"; no zone is named that (zones: {', '.join(z.name for z in zones)})"
+        raise self.fail(f"{what}'s 'on' names no act: {text.strip()!r} is part of no act term "
+                        f"(acts: {', '.join(ACT_NAMES)}){zone_hint}", path)
