@@ -262,8 +262,9 @@ def compile_rule(term: Term) -> Rule | None:
         r.skips = len(r.groups)
         r.subgoals = list(ants) + list(cqs)
         return r
-    if vt and (is_literal(body) or isinstance(body, TermSet)):
-        r = Rule(term, "generic", vt, (), (body,))
+    if isinstance(term, All) and (is_literal(body) or isinstance(body, TermSet)):
+        used = set(variables(body))
+        r = Rule(term, "generic", tuple(v for v in vt if v in used), (), (body,))
         r.conclusions = [body]
         return r
     return None

@@ -400,7 +400,8 @@ class Executive:
                 self._tails.discard(cascade)
             else:
                 self._untell(app("complete", cascade))
-                owner.ks = [self._completing(cascade, owner.done)]
+                before = _Item(cascade, owner.ks)
+                owner.ks = [self._completing(cascade, before.done)]
             if t is not None:
                 self._tails.add(t)
                 tails[cascade] = _Item(t, owner.ks)
