@@ -285,6 +285,8 @@ class World:
         self.battery_min = self._level
         self.battery_dead = self._level <= 0
         self._rates: dict[int, float] = {}
+        self._ends: dict[int, float] = {}
+        self._flat_handled = False
         self._rate = 0.0
         self._ctxs: dict[int, _Ctx] = {}
         self._gen = 0
@@ -748,9 +750,9 @@ class World:
             return
         yield from self._rotate(ctx, heading_to(r.at, target))
         speed = self.spec.speed
-        self._set_rate(ctx, self.spec.drain_per_metre * speed)
         now = self.now
         duration = d / speed
+        self._set_rate(ctx, self.spec.drain_per_metre * speed, now + duration)
         self._motion = _Motion(now, r.at, target, now + duration)
         yield from self._wait(ctx, self.env.timeout(duration))
         self._settle()
@@ -763,9 +765,9 @@ class World:
         dh = turn_between(r.heading, heading)
         if abs(dh) < 1e-9:
             return
-        self._set_rate(ctx, self.spec.drain_per_second)
         now = self.now
         duration = abs(dh) / self.spec.turn_rate
+        self._set_rate(ctx, self.spec.drain_per_second, now + duration)
         self._turn = _Turn(now, r.heading, dh, now + duration)
         yield from self._wait(ctx, self.env.timeout(duration))
         self._settle()
@@ -775,7 +777,7 @@ class World:
 
     def _work(self, ctx: _Ctx, seconds: float) -> ActProcess:
         if seconds > 0:
-            self._set_rate(ctx, self.spec.drain_per_second)
+            self._set_rate(ctx, self.spec.drain_per_second, self.now + seconds)
             yield from self._wait(ctx, self.env.timeout(seconds))
             self._set_rate(ctx, 0.0)
         return Outcome.DONE
@@ -842,9 +844,7 @@ class World:
     def _end(self, ctx: _Ctx, stopped: bool) -> None:
         self._settle()
         if ctx.id in self._rates:
-            del self._rates[ctx.id]
-            self._rate = sum(self._rates.values())
-            self._reschedule()
+            self._set_rate(ctx, 0.0)
         self._ctxs.pop(ctx.id, None)
         if not ctx.locomotion:
             return
@@ -889,23 +889,31 @@ class World:
                     self.battery_min = self._level
                 if self._level > self.spec.battery_low:
                     self._low_sensed = False
+                if self._level > 0:
+                    self._flat_handled = False
             self._t_level = now
         if self._motion is not None:
             self._robot.at = self._motion.at(now)
         if self._turn is not None:
             self._robot.heading = self._turn.at(now)
 
-    def _set_rate(self, ctx: _Ctx, rate: float) -> None:
+    def _set_rate(self, ctx: _Ctx, rate: float, until: float = math.inf) -> None:
+        """Set what ``ctx`` draws from the battery (per second; negative when charging) for a
+        segment of activity ending at ``until``."""
         self._settle()
+        self._check_battery()
         if rate:
             self._rates[ctx.id] = rate
+            self._ends[ctx.id] = until
         else:
             self._rates.pop(ctx.id, None)
+            self._ends.pop(ctx.id, None)
         self._rate = sum(self._rates.values())
         self._reschedule()
 
     def _reschedule(self) -> None:
-        """Set the next battery milestone: the low mark, empty, or full."""
+        """Set the next battery milestone (the low mark, empty, or full) if it comes before
+        the current segments of activity end; at their end, :meth:`_set_rate` checks."""
         self._gen += 1
         r = self._rate
         lvl = self._level
@@ -919,28 +927,34 @@ class World:
         elif r < 0 and lvl < self.spec.battery - _TOL:
             dt = (self.spec.battery - lvl) / -r
         if dt is not None:
-            self._later(dt, self._milestone, self._gen)
+            end = min(self._ends.values(), default=math.inf)
+            if self.env.now + dt < end - 1e-9:
+                self._later(dt, self._milestone, self._gen)
 
     def _milestone(self, gen: int) -> None:
         if gen != self._gen:
             return
         self._settle()
+        self._check_battery()
+        self._reschedule()
+
+    def _check_battery(self) -> None:
+        """Handle the low mark, empty and full if the (settled) level has reached them."""
         r = self._rate
         spec = self.spec
         if r > 0:
             if not self._low_sensed and self._level <= spec.battery_low + _TOL:
                 self._level = min(self._level, spec.battery_low)
                 self._sense_low()
-            if self._level <= _TOL:
+            if self._level <= _TOL and not self._flat_handled:
                 self._level = 0.0
                 self.battery_min = 0.0
                 self._flat()
-        elif r < 0 and self._level >= spec.battery - _TOL:
+        elif r < 0 and self._level >= spec.battery - _TOL and self._full_waiters:
             self._level = spec.battery
             waiters, self._full_waiters = self._full_waiters, []
             for ev in waiters:
                 ev.succeed()
-        self._reschedule()
 
     def _sense_low(self) -> None:
         self._low_sensed = True
@@ -953,6 +967,7 @@ class World:
             self._percept("battery-low", {"level": self._level})
 
     def _flat(self) -> None:
+        self._flat_handled = True
         first = not self.battery_dead
         self.battery_dead = True
         if first:
