@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from acting_helpers import Agent
-
 from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
 from sneps.terms import Term
+
+from acting_helpers import Agent
 
 
 def uxo_acts() -> dict[str, ActScript]:

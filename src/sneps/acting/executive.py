@@ -731,10 +731,11 @@ class Executive:
         self.body.start(act)
 
     def _free(self, modality: str) -> None:
-        queue = self.waiting.get(modality)
-        while queue and modality not in self.registers:
-            item = queue.popleft()
-            self._start(item.act, modality, item.done)
+        """A modality is free again: what waited for it is scheduled on Σ, so that it is
+        prioritized against what is going on now before it starts."""
+        queue = self.waiting.pop(modality, None)
+        while queue:
+            self.stack.append(queue.popleft())
 
     def _finished(self, act: Term) -> bool:
         """The act has ended: believe its effects, then say whether its goal holds."""
