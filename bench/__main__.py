@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import sys
 
-from bench import inference
+from bench import acting, inference
 
-BENCHES = {"inference": inference.main}
+BENCHES = {"inference": inference.main, "acting": acting.main}
 
 
 def main(argv: list[str]) -> int:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Callable, Sequence
 from typing import TextIO
@@ -37,7 +38,7 @@ def printer(
         elif r.type == "listing":
             for w in r.wffs or ():
                 o.write(w + "\n")
-        elif r.type == "trace":
+        elif r.type in ("trace", "decision"):
             o.write(f"; {r.text}\n")
         elif r.type == "warning":
             where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
@@ -123,6 +124,20 @@ def repl(session: Session | None = None, stdin: TextIO | None = None, out: TextI
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``sneps`` console script."""
+    try:
+        return _main(argv)
+    except BrokenPipeError:  # the reader went away (``sneps run f | head``)
+        try:
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - silence the final flush
+        except OSError:  # pragma: no cover
+            pass
+        return 0
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        return 130
+
+
+def _main(argv: Sequence[str] | None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args:
         return repl()

@@ -352,6 +352,8 @@ class _Query:
 
 
 Warn = Callable[[str], None]
+# answers, the predicates they depend on, the knowledge base's version, the rules' version
+_Cached = tuple[tuple[Term, ...], frozenset[tuple[str, int]], int, int]
 
 
 class Reasoner:
@@ -373,6 +375,8 @@ class Reasoner:
         self._forward = False
         self._warned: set[frozenset[Term]] = set()
         self._depths: dict[Term, int] = {}
+        self._answers: dict[Term, _Cached] = {}
+        self._rules_version = 0
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -406,8 +410,14 @@ class Reasoner:
                 # A believed answer is given at once (one index look-up), without looking
                 # for a contradiction; otherwise both p and ~p are looked for.
                 return sorted((q for q in (p, complement(p)) if self.kb.believes(q)), key=str)
-            self._backward(p)
-            return self._instances(p)
+            key = canonical(p)
+            cached = self._answers.get(key)
+            if cached is not None and self._still_valid(cached):
+                return list(cached[0])
+            relevant = self._backward(p)
+            answers = self._instances(p)
+            self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
+            return answers
         if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
             if self.kb.believes(p):
                 return [p]
@@ -424,11 +434,13 @@ class Reasoner:
         """Forget every derived belief; hypotheses stay."""
         self.kb.clear_inferences()
         self._warned.clear()
+        self._answers.clear()
 
     def clearkb(self) -> None:
         """Forget everything."""
         self.kb.clear()
         self._warned.clear()
+        self._answers.clear()
 
     # ------------------------------------------------------------------ belief events
 
@@ -451,6 +463,7 @@ class Reasoner:
         rule = self.rules.pop(p, None)
         if rule is None:
             return
+        self._rules_version += 1
         for index, pats in ((self._by_trigger, rule.triggers), (self._by_conclusion, rule.conclusions)):
             for pat in pats:
                 key = literal_key(pat)
@@ -463,6 +476,7 @@ class Reasoner:
         if rule.term in self.rules:
             return
         self.rules[rule.term] = rule
+        self._rules_version += 1
         for pat in rule.triggers:
             key = literal_key(pat)
             if key is not None:
@@ -495,7 +509,8 @@ class Reasoner:
         finally:
             self._agenda, self._forward, self._query = outer
 
-    def _backward(self, goal: Term) -> None:
+    def _backward(self, goal: Term) -> frozenset[tuple[str, int]]:
+        """Backward inference for ``goal``; returns the predicates it depended on."""
         outer = (self._agenda, self._forward, self._query)
         q = _Query(self)
         self._agenda = deque()
@@ -506,6 +521,16 @@ class Reasoner:
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
+        return frozenset((k[1], k[2]) for k in q.goals_by_key)
+
+    def _still_valid(self, cached: _Cached) -> bool:
+        """A cached answer stands while no rule came or went and no belief with a predicate
+        the question depended on changed since it was computed."""
+        _, relevant, version, rules_version = cached
+        if rules_version != self._rules_version:
+            return False
+        changed = self.kb.changed
+        return all(changed.get(k, 0) <= version for k in relevant)
 
     def _drain(self, q: _Query | None) -> None:
         # Inference makes many small, acyclic objects: the cyclic garbage collector only

@@ -71,6 +71,11 @@ class KnowledgeBase:
         self.derived: dict[Term, list[Justification]] = {}
         self._dependents: dict[Term, set[Term]] = {}
         self._by_key: dict[Key, set[Term]] = {}
+        # Change counters, so that answers can be cached: ``version`` counts every change;
+        # ``changed[(functor, arity)]`` is the version at which a literal with that
+        # predicate (either sign) was last believed or withdrawn.
+        self.version = 0
+        self.changed: dict[tuple[str, int], int] = {}
         self._by_arg: dict[tuple[Key, int, Term], set[Term]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
@@ -218,6 +223,8 @@ class KnowledgeBase:
         self._dependents.clear()
         self._by_key.clear()
         self._by_arg.clear()
+        self.version += 1
+        self.changed.clear()
         for p in everything:
             for listener in self._disbelieve_listeners:
                 listener(p)
@@ -236,8 +243,14 @@ class KnowledgeBase:
             self.add_derived(member, Justification(None, (p,)))
 
 
+    def _touch(self, key: Key | None) -> None:
+        self.version += 1
+        if key is not None:
+            self.changed[(key[1], key[2])] = self.version
+
     def _index(self, p: Term) -> None:
         key = literal_key(p)
+        self._touch(key)
         if key is None:
             return
         self._by_key.setdefault(key, set()).add(p)
@@ -248,6 +261,7 @@ class KnowledgeBase:
 
     def _unindex(self, p: Term) -> None:
         key = literal_key(p)
+        self._touch(key)
         if key is None:
             return
         bucket = self._by_key.get(key)

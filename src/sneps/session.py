@@ -45,7 +45,8 @@ class Record:
             out["line"] = self.line
         if with_file and self.file is not None:
             out["file"] = self.file
-        for key in ("query", "answers", "text", "message", "wffs"):
+        keys: tuple[str, ...] = () if self.type == "decision" else ("query", "answers", "text", "message", "wffs")
+        for key in keys:
             value = getattr(self, key)
             if value is not None:
                 out[key] = value
@@ -133,10 +134,16 @@ class Session:
         elif self.trace:
             if kind == "trace":
                 self.emit(Record("trace", self.line, self.file, text=r["text"]))
-            else:
-                fields = {k: v for k, v in r.items() if k != "type"}
-                text = kind + ": " + ", ".join(f"{k}={v}" for k, v in fields.items())
-                self.emit(Record("trace", self.line, self.file, text=text, extra={"record": r}))
+            elif kind == "decision":
+                fields = {k: r.get(k, []) for k in ("acts", "priorities", "top", "stopped")}
+                text = "decision: " + "; ".join(
+                    f"{k} {{{', '.join(v)}}}" if k != "priorities" else f"{k} {', '.join(v) or '(none)'}"
+                    for k, v in fields.items()
+                )
+                self.emit(Record("decision", self.line, self.file, text=text, extra=fields))
+            elif kind == "act":
+                text = f"act {r['phase']}: {r['act']}"
+                self.emit(Record("trace", self.line, self.file, text=text))
 
     # ------------------------------------------------------------------ reports
 

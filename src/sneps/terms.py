@@ -68,7 +68,7 @@ _IDENT = re.compile(r"[A-Za-z_*][A-Za-z0-9_\-*]*\Z")
 _RESERVED = frozenset(
     {
         "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",
-        "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs",
+        "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs", "list-wffs",
         "set-mode-1", "set-mode-2", "set-mode-3",
     }
 )
@@ -143,6 +143,8 @@ class Constant(Term):
         if self.kind == "string":
             escaped = self.name.replace("\\", "\\\\").replace('"', '\\"')
             return f'"{escaped}"'
+        if self.kind == "symbol":
+            return _name(self.name)
         return self.name
 
 
@@ -378,10 +380,10 @@ def members(t: Term) -> frozenset[Term]:
 def neg(p: Term) -> Term:
     """``~p``. The negation of a connective is the dual connective (``~andor(i, j)`` is
     ``thresh(i, j)`` and back), as in SNePS."""
-    if isinstance(p, AndOr) and not (p.lo == 0 and p.hi == 0 and len(p.args) == 1):
-        return thresh(p.lo, p.hi, p.args)
+    if isinstance(p, AndOr):
+        return _thresh(p.lo, p.hi, p.args)
     if isinstance(p, Thresh):
-        return andor(p.lo, p.hi, p.args)
+        return _andor(p.lo, p.hi, p.args)
     result: Not = Not._intern(("n", p), arg=p)
     return result
 
@@ -401,16 +403,19 @@ def _flat(args: Iterable[Term]) -> frozenset[Term]:
 
 
 def andor(lo: int, hi: int, args: Iterable[Term]) -> Term:
-    """``andor(lo, hi){args}``. ``andor(0, 0){P}`` is ``~P`` and ``andor(1, 1){P}`` is ``P``."""
-    frozen = _flat(args)
+    """``andor(lo, hi){args}``. ``andor(0, 0){P}`` is ``~P`` and ``andor(1, 1){P}`` is ``P``.
+    Sets among ``args`` are spliced in (once)."""
+    return _andor(lo, hi, _flat(args))
+
+
+def _andor(lo: int, hi: int, frozen: frozenset[Term]) -> Term:
     n = len(frozen)
     if not 0 <= lo <= hi <= n:
         raise ValueError(f"andor({lo}, {hi}) needs 0 <= {lo} <= {hi} <= {n} arguments")
     if n == 1:
         (only,) = frozen
         if lo == 0 and hi == 0:
-            result_not: Not = Not._intern(("n", only), arg=only)
-            return result_not
+            return neg(only)
         if lo == 1:
             return only
     result: AndOr = AndOr._intern(("ao", lo, hi, frozen), lo=lo, hi=hi, args=frozen)
@@ -418,8 +423,12 @@ def andor(lo: int, hi: int, args: Iterable[Term]) -> Term:
 
 
 def thresh(lo: int, hi: int, args: Iterable[Term]) -> Term:
-    """``thresh(lo, hi){args}``; ``hi`` defaults (by the parser) to ``n - 1``."""
-    frozen = _flat(args)
+    """``thresh(lo, hi){args}``; ``hi`` defaults (by the parser) to ``n - 1``. Sets among
+    ``args`` are spliced in (once)."""
+    return _thresh(lo, hi, _flat(args))
+
+
+def _thresh(lo: int, hi: int, frozen: frozenset[Term]) -> Term:
     n = len(frozen)
     if not 0 <= lo <= hi <= n:
         raise ValueError(f"thresh({lo}, {hi}) needs 0 <= {lo} <= {hi} <= {n} arguments")
@@ -436,13 +445,13 @@ def thresh(lo: int, hi: int, args: Iterable[Term]) -> Term:
 def conj(args: Iterable[Term]) -> Term:
     """``and{args}``."""
     frozen = _flat(args)
-    return andor(len(frozen), len(frozen), frozen)
+    return _andor(len(frozen), len(frozen), frozen)
 
 
 def disj(args: Iterable[Term]) -> Term:
     """``or{args}``."""
     frozen = _flat(args)
-    return andor(1, len(frozen), frozen)
+    return _andor(1, len(frozen), frozen)
 
 
 def entail(ants: Iterable[Term], cqs: Iterable[Term], kind: str = "or", threshold: int | None = None) -> Term:
@@ -586,9 +595,9 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
     if isinstance(t, Not):
         return neg(substitute(t.arg, s))
     if isinstance(t, AndOr):
-        return andor(t.lo, t.hi, [substitute(a, s) for a in t.args])
+        return _andor(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
     if isinstance(t, Thresh):
-        return thresh(t.lo, t.hi, [substitute(a, s) for a in t.args])
+        return _thresh(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
     if isinstance(t, Entail):
         return entail(
             [substitute(a, s) for a in t.ants], [substitute(a, s) for a in t.cqs],

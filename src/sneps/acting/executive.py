@@ -327,7 +327,7 @@ class Executive:
         for r in ongoing:
             add(r.act, None)
         higher = self._priorities()
-        d = decide(list(pool), higher)
+        d = decide(expand(pool), higher)
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -815,6 +815,11 @@ class Executive:
         self._schedule(act, lambda ok: None)
 
     # ------------------------------------------------------------------ knowledge
+
+    def prioritize(self, acts: Iterable[Term]) -> Decision:
+        """The decision ``p-do-all(acts)`` would make now (Definitions 4.1 to 4.4, with the
+        priorities deduced at NOW by one query); nothing is performed."""
+        return decide(expand(acts), self._priorities())
 
     def goal_of(self, act: Term) -> Term | None:
         """The goal of an act: ``p`` where ``Goal(act, p)`` is believed or derivable;
