@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -44,6 +45,7 @@ def test_the_scripted_controller_clears_a_big_field_recharging_on_the_way() -> N
 
 def test_a_search_stopped_because_the_battery_went_low_is_resumed_after_recharging() -> None:
     scenario = generate_field(60, seed=3, uxo_fraction=0.0)  # clutter only: one long search
+    scenario = replace(scenario, robot=replace(scenario.robot, drain_per_metre=0.04))
     env = simpy.Environment()
     percepts: list[str] = []
     w = World(scenario, env, on_percept=lambda t, k, d: percepts.append(k))
@@ -57,8 +59,6 @@ def test_a_search_stopped_because_the_battery_went_low_is_resumed_after_rechargi
 
 def test_the_scripted_controller_needs_a_drop_off_zone() -> None:
     sc = generate_field(3)
-    from dataclasses import replace
-
     sc = replace(sc, zones=tuple(z for z in sc.zones if z.role != "drop-off"))
     env = simpy.Environment()
     proc = env.process(clear_field(World(sc, env)))
