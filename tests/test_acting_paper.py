@@ -177,3 +177,53 @@ def test_priorities_are_deduced_from_the_situation_at_each_decision() -> None:
 
 def agent_term(text: str) -> Term:
     return parse_term(text)
+
+
+def test_a_failed_act_becomes_a_belief_that_a_policy_reacts_to() -> None:
+    acts = uxo_acts()
+    acts["Goto"] = ActScript("locomotion", 8, fails_on={1})
+    agent = Agent(
+        """
+        all(z)(wheneverdo(Failed(Goto(z)), Call-for-help)).
+        """,
+        {**acts, "Call-for-help": ActScript("speech", 1)},
+    )
+    agent.perform("cascade(Goto(Z4), Drop)")
+    agent.run()
+    assert agent.acts("start", "end", "fail") == [
+        ("start", "Goto(Z4)"), ("fail", "Goto(Z4)"), ("start", "Call-for-help"), ("end", "Call-for-help"),
+    ]
+    assert agent.reasoner.kb.believes(parse_term("Failed(Goto(Z4))"))
+    # The cascade did not go on to Drop: its first act did not succeed.
+    assert ("start", "Drop") not in agent.acts()
+
+
+def test_a_stopped_act_can_be_performed_again_and_then_succeeds() -> None:
+    agent = Agent(
+        """
+        wheneverdo(Battery-low, Recharge-battery).
+        Holds(p-higher(Recharge-battery, Goto(Z1)), NOW).
+        """,
+        uxo_acts(),
+    )
+    agent.perform("cascade(Goto(Z1), Talk-to(Bill))")
+    agent.body.at(3, ["Battery-low"])
+    agent.run()
+    assert agent.acts() == [
+        ("start", "Goto(Z1)"), ("percept", "Battery-low"), ("stop", "Goto(Z1)"),
+        ("start", "Recharge-battery"), ("end", "Recharge-battery"),
+        ("start", "Goto(Z1)"), ("end", "Goto(Z1)"),
+        ("start", "Talk-to(Bill)"), ("end", "Talk-to(Bill)"),
+    ]
+
+
+def test_nondeterministic_choices_follow_the_seed() -> None:
+    def choices(seed: int) -> list[str]:
+        agent = Agent("", {f"A{i}": ActScript("speech", 1) for i in range(6)}, seed=seed)
+        agent.perform("do-one({A0, A1, A2, A3, A4, A5})")
+        agent.perform("do-one({A0, A1, A2, A3, A4, A5})")
+        agent.run()
+        return [a for p, a in agent.acts("start")]
+
+    assert choices(7) == choices(7)
+    assert len({tuple(choices(s)) for s in range(8)}) > 1
