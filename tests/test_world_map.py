@@ -57,3 +57,17 @@ def test_the_battery_bar_follows_the_level() -> None:
     w.inject("battery-low")
     status = render_text(w, width=100).splitlines()[-2]
     assert "battery [##--------] 25/100" in status  # rounded to the bar's ten cells
+
+
+def test_drawing_only_reads_the_world() -> None:
+    env = simpy.Environment()
+    w = World(builtin_scenario("appendix-a-gather"), env)
+    proc = env.process(w.goto("Z1"))
+    env.run(until=10.0)
+    before = (w._level, w._t_level, w._robot.at)
+    view = w.peek()
+    assert view.at == (150.0, -10.0) and view.battery == 100.0 - 10 * 0.04
+    render_text(w)
+    assert (w._level, w._t_level, w._robot.at) == before
+    env.run(until=proc)
+    assert w.robot.at == (150.0, 5.0)

@@ -31,6 +31,7 @@ from uxo.world.world import (
     Charge,
     Outcome,
     Robot,
+    RobotView,
     World,
     WorldObject,
 )
@@ -51,6 +52,7 @@ __all__ = [
     "Outcome",
     "Robot",
     "RobotSpec",
+    "RobotView",
     "Scenario",
     "ScenarioError",
     "World",

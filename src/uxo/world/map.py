@@ -10,7 +10,8 @@ width it is given (the terminal's, in a ``rich.live.Live``):
 - the robot ``@``;
 - under the grid, a battery bar and the robot's state, and a legend.
 
-North is up. A cell is twice as tall as it is wide, as terminal characters are.
+North is up. A cell is twice as tall as it is wide, as terminal characters are. Drawing
+only reads the world (:meth:`World.peek`), so a ``Live`` may refresh it from its own thread.
 """
 
 from __future__ import annotations
@@ -95,10 +96,9 @@ class WorldMap:
                 put(*o.at, "u", "bold magenta")
             elif o.where == DESTROYED:
                 put(*o.at, "*", "red")
-        for charge in w.armed:
+        for charge in list(w.armed):
             put(*charge.at, "!", "bold red reverse")
-        robot = w.robot
-        put(*robot.at, "@", "bold cyan")
+        put(*w.peek().at, "@", "bold cyan")
 
         out: list[Text] = []
         for r in range(rows):
@@ -120,16 +120,17 @@ class WorldMap:
         """``battery [######----] 58/100  charges 3  holding UXO  motors ok  t 412 s``."""
         w = self.world
         spec = w.spec
-        level = w.battery
+        robot = w.peek()
+        level = robot.battery
         full = round(self.bar_width * level / spec.battery)
         style = "red" if level <= spec.battery_low else "green"
-        robot = w.robot
         t = Text("battery [")
         t.append("#" * full, style=style)
         t.append("-" * (self.bar_width - full), style="dim")
         t.append(f"] {level:.0f}/{spec.battery:g}")
         t.append(f"  charges {robot.charges}")
-        t.append(f"  holding {robot.holding.noun if robot.holding else 'nothing'}")
+        held = {"uxo": "UXO", "clutter": "object", None: "nothing"}[robot.holding]
+        t.append(f"  holding {held}")
         t.append("  motors ok" if robot.motor_ok else "  MOTORS NEED SERVICE",
                  style=None if robot.motor_ok else "bold red")
         t.append(f"  t {w.now:.0f} s")

@@ -193,6 +193,18 @@ class Robot:
     motor_ok: bool = True
 
 
+@dataclass(frozen=True, slots=True)
+class RobotView:
+    """A read-only picture of the robot at one moment (see :meth:`World.peek`)."""
+
+    at: Point
+    heading: float
+    battery: float
+    charges: int
+    holding: str | None
+    motor_ok: bool
+
+
 @dataclass(slots=True, eq=False)
 class Charge:
     """An armed charge: placed on a UXO at ``at``, exploding at ``explodes``."""
@@ -326,6 +338,18 @@ class World:
         """The battery's level now."""
         self._settle()
         return self._level
+
+    def peek(self) -> RobotView:
+        """The robot and its battery now, worked out without changing anything: safe to call
+        from another thread (a live map's refresh)."""
+        now = self.env.now
+        r = self._robot
+        motion, turn = self._motion, self._turn
+        at = motion.at(now) if motion is not None else r.at
+        heading = turn.at(now) if turn is not None else r.heading
+        level = self._level - self._rate * max(now - self._t_level, 0.0)
+        return RobotView(at, heading, min(max(level, 0.0), self.spec.battery), r.charges,
+                         None if r.holding is None else r.holding.kind, r.motor_ok)
 
     @property
     def is_battery_low(self) -> bool:
@@ -1100,6 +1124,7 @@ __all__ = [
     "Charge",
     "Outcome",
     "Robot",
+    "RobotView",
     "World",
     "WorldObject",
 ]
