@@ -687,3 +687,27 @@ def test_the_world_holds_no_global_state_between_runs() -> None:
     a.act(a.world.search("F"))
     b = Run(small(UXO_AT_50_50))
     assert not b.world.objects[0].examined
+
+
+def test_a_battery_that_runs_flat_just_as_the_robot_arrives_lets_it_arrive() -> None:
+    run = Run(small(battery_start=2.0, drain_per_metre=0.1))
+    assert run.act(run.world.goto("F")) is Outcome.DONE  # 20 m: exactly the charge left
+    w = run.world
+    assert w.robot.at == (50.0, 0.0) and w.battery == 0.0 and w.battery_dead
+    assert "battery-flat" in run.kinds()
+    run.env.run()  # the world's own notice to the act, now over, is dropped
+    r = run.act(w.turn_to("R"))
+    assert isinstance(r, ActFailed) and r.reason == "the battery is flat"
+
+
+def test_a_stopped_hide_stays_where_it_got_to() -> None:
+    run = Run(small(UXO_AT_50_50, blast_radius=40.0, charge_delay=1000.0))
+    w = run.world
+    run.act(w.search("F"))
+    run.act(w.place_charge())
+    start = w.robot.at
+    assert run.act(w.hide(), stop_after=10.0) is Outcome.STOPPED
+    assert 0.0 < distance(start, w.robot.at) <= 10.0
+    assert "The robot is at a safe place." not in run.text()
+    assert run.act(w.hide()) is Outcome.DONE
+    assert distance(w.robot.at, (50.0, 50.0)) > 40.0

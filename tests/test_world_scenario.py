@@ -94,7 +94,8 @@ def test_a_scenario_error_is_a_sneps_error_that_formats_file_line_and_column() -
     err = refuse(BASE.replace("speed = 2.0", 'speed = "fast"'))
     assert isinstance(err, SnepsError)
     assert err.format().splitlines()[0] == (
-        f"bad.toml:{err.line}:1: error: robot.speed must be a number, not a string")
+        f"bad.toml:{err.line}:9: error: robot.speed must be a number, not a string")
+    assert err.format().splitlines()[2] == "    " + " " * 8 + "^"  # under the value
     assert 'speed = "fast"' in err.format()
 
 
@@ -206,7 +207,7 @@ def test_a_fault_on_naming_no_act_is_refused() -> None:
 
 def test_a_fault_on_a_goto_to_no_zone_is_refused() -> None:
     err = refuse(BASE + '\n[[faults]]\nkind = "battery-low"\non = "end:Goto(Z9)"\n')
-    assert "no zone is named that" in err.message
+    assert "'on' names no act: no zone is named 'Z9' (zones: F, D)" in err.message
 
 
 def test_a_fault_on_without_a_phase_is_refused() -> None:

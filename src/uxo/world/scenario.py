@@ -304,6 +304,7 @@ class _Locator:
     def __init__(self, text: str) -> None:
         self.lines = text.splitlines()
         self.where: dict[KeyPath, tuple[int, int]] = {}
+        self.value_col: dict[KeyPath, int] = {}
         counts: dict[tuple[str, ...], int] = {}
         table: KeyPath = ()
         depth = 0
@@ -329,16 +330,21 @@ class _Locator:
                     path = (*table, *_split_key(m.group(1)))
                     self.where.setdefault(path, (lineno, col))
                     rest = stripped[m.end():]
+                    self.value_col.setdefault(path, col + m.end() + len(rest) - len(rest.lstrip()))
                     depth, in_ml = _scan(rest, depth, in_ml)
                     continue
             depth, in_ml = _scan(raw, depth, in_ml)
 
-    def find(self, path: KeyPath) -> tuple[int | None, int | None, str | None]:
-        """The line, column and text of ``path``, or of its nearest enclosing key or table."""
+    def find(self, path: KeyPath, value: bool = False
+             ) -> tuple[int | None, int | None, str | None]:
+        """The line, column and text of ``path`` (the column of its value if ``value``), or of
+        its nearest enclosing key or table."""
         for k in range(len(path), 0, -1):
             hit = self.where.get(path[:k])
             if hit is not None:
                 line, col = hit
+                if value and k == len(path):
+                    col = self.value_col.get(path, col)
                 return line, col, self.lines[line - 1]
         return None, None, None
 
@@ -443,8 +449,9 @@ class _Validator:
         self.default_name = default_name
 
     # -- errors ---------------------------------------------------------------------
-    def fail(self, message: str, path: KeyPath) -> ScenarioError:
-        line, col, src = self.loc.find(path)
+    def fail(self, message: str, path: KeyPath, key: bool = False) -> ScenarioError:
+        """An error located at ``path``'s value (at the key itself if ``key``)."""
+        line, col, src = self.loc.find(path, value=not key)
         return ScenarioError(message, file=self.file, line=line, column=col, source_line=src)
 
     def check_keys(self, table: Mapping[str, Any], known: Sequence[str], what: str,
@@ -453,7 +460,7 @@ class _Validator:
             if key not in known:
                 close = difflib.get_close_matches(key, known, n=1)
                 hint = f"; did you mean {close[0]!r}?" if close else f" (known keys: {', '.join(known)})"
-                raise self.fail(f"unknown key {key!r} in {what}{hint}", (*path, key))
+                raise self.fail(f"unknown key {key!r} in {what}{hint}", (*path, key), key=True)
         for key in required:
             if key not in table:
                 raise self.fail(f"{what} is missing the key {key!r}", path)
@@ -651,9 +658,10 @@ class _Validator:
             return
         if any(t.startswith(f"{a.lower()}(") for a in _FREE_ARG_ACTS):
             return
-        zone_hint = ""
-        m = re.match(r"([a-z-]+)\(", t)
+        m = re.match(r"([a-z-]+)\(([^)]*)\)?", t)
         if m and m.group(1) in (a.lower() for a in _ZONE_ACTS):
-            zone_hint = f"; no zone is named that (zones: {', '.join(z.name for z in zones)})"
+            raise self.fail(f"{what}'s 'on' names no act: no zone is named "
+                            f"{text.strip()[m.start(2):m.end(2)]!r} "
+                            f"(zones: {', '.join(z.name for z in zones)})", path)
         raise self.fail(f"{what}'s 'on' names no act: {text.strip()!r} is part of no act term "
-                        f"(acts: {', '.join(ACT_NAMES)}){zone_hint}", path)
+                        f"(acts: {', '.join(ACT_NAMES)})", path)
