@@ -322,12 +322,12 @@ class Executive:
             join = _join_all(len(acts), it.done)
             for a in acts:
                 add(a, join.arrive)
-        pool = self._achieving_preconditions(pool)
+        pool, aliases = self._achieving_preconditions(pool)
         running_by_act = {r.act: r for r in ongoing}
         for r in ongoing:
             add(r.act, None)
         higher = self._priorities()
-        d = decide(expand(pool), higher)
+        d = decide(expand(pool), higher, aliases)
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -345,27 +345,32 @@ class Executive:
         )
         self._carry_out(d, pool, running_by_act)
 
-    def _achieving_preconditions(self, pool: dict[Term, _Item]) -> dict[Term, _Item]:
-        """Each act (or first act of a cascade) whose preconditions do not hold is compared
-        as what it will do first: ``cascade(plan for each precondition..., act)`` (the
-        paper's c2 of Section 5). One query finds every precondition of this decision."""
+    def _achieving_preconditions(
+        self, pool: dict[Term, _Item]
+    ) -> tuple[dict[Term, _Item], dict[Term, Term]]:
+        """Each act (or first act of a cascade) whose preconditions do not hold is replaced
+        by what it will do: ``cascade(plan for each precondition..., act)`` (the paper's c2
+        of Section 5), and compared both as that and as the act it stands for (returned as
+        aliases). One query finds every precondition of this decision."""
         pre: dict[Term, list[Term]] = {}
         for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
             if isinstance(answer, App):
                 pre.setdefault(answer.args[0], []).extend(members(answer.args[1]))
         if not pre:
-            return pool
+            return pool, {}
         out: dict[Term, _Item] = {}
+        aliases: dict[Term, Term] = {}
         for act, item in pool.items():
             new = self._expand_preconditions(act, pre)
             if new is not act:
                 self._trace(f"preconditions of {act} first: {new}")
                 item = _Item(new, item.ks)
+                aliases[new] = act
             if new in out:
                 out[new].ks.extend(item.ks)
             else:
                 out[new] = item
-        return out
+        return out, aliases
 
     def _expand_preconditions(self, act: Term, pre: dict[Term, list[Term]]) -> Term:
         if is_cascade(act):

@@ -90,12 +90,25 @@ class Decision:
     cycles: tuple[tuple[Term, ...], ...]
 
 
-def decide(acts: Iterable[Term], higher: Iterable[tuple[Term, Term]]) -> Decision:
-    """Definitions 4.1 to 4.3 on the expanded set ``acts`` (already through :func:`expand`)."""
+def decide(
+    acts: Iterable[Term],
+    higher: Iterable[tuple[Term, Term]],
+    aliases: dict[Term, Term] | None = None,
+) -> Decision:
+    """Definitions 4.1 to 4.3 on the expanded set ``acts`` (already through :func:`expand`).
+
+    ``aliases`` maps an act to the act it stands for: an act expanded to achieve its
+    preconditions first (``cascade(Goto(Z3), Recharge-battery)`` for ``Recharge-battery``)
+    is compared both as what it does first and as the act it stands for."""
     acts_t = tuple(dict.fromkeys(acts))
+    aliases = aliases or {}
     owners: dict[Term, list[int]] = {}
     for i, a in enumerate(acts_t):
-        for h in _heads(a):
+        chain = _heads(a)
+        original = aliases.get(a)
+        if original is not None:
+            chain += _heads(original)
+        for h in dict.fromkeys(chain):
             owners.setdefault(h, []).append(i)
     pairs = set(higher)
     # Domination edges between acts of A (Definition 4.1), from the priority pairs only.
