@@ -227,3 +227,21 @@ def test_nondeterministic_choices_follow_the_seed() -> None:
 
     assert choices(7) == choices(7)
     assert len({tuple(choices(s)) for s in range(8)}) > 1
+
+
+def test_an_act_of_the_rest_waits_only_for_the_top_acts_above_it_not_for_unrelated_ones() -> None:
+    acts = {**uxo_acts(), "Talk-to": ActScript("speech", 60)}
+    agent = Agent(
+        """
+        wheneverdo(Battery-low, p-do-all({Recharge-battery, Talk-to(you)})).
+        Holds(p-higher(Drop, Recharge-battery), NOW).
+        """,
+        acts,
+    )
+    agent.perform("Drop")
+    agent.body.at(1, ["Battery-low"])
+    agent.run()
+    # Talking (unrelated to dropping) starts at once and goes on; recharging waits for the
+    # drop only, not for the talk.
+    assert (1, "start", "Talk-to(you)") in agent.body.log
+    assert (3, "end", "Drop") in agent.body.log and (3, "start", "Recharge-battery") in agent.body.log

@@ -423,12 +423,19 @@ class Executive:
             else:
                 rest.append(pool[a])
 
-        def then(results: list[bool]) -> None:
-            for it in rest:
+        # Each act of the rest waits for the top acts that have priority over it (and the
+        # tail of a promoted cascade for its first act); then it goes back on Σ.
+        waiters: dict[Term, list[K]] = {}
+        for it in rest:
+            tops = d.blockers.get(it.act) or d.top
+
+            def release(results: list[bool], it: _Item = it) -> None:
                 if id(it) not in cancelled:
                     self.stack.append(it)
 
-        join = _Join(len(d.top), then) if d.top else None
+            join = _Join(len(tops), release)
+            for t in tops:
+                waiters.setdefault(t, []).append(join.arrive)
         heads: dict[Term, list[Term]] = {}
         for c in d.promoted:
             heads.setdefault(first(c), []).append(c)
@@ -449,15 +456,12 @@ class Executive:
         for a in d.top:
             ks: list[K] = list(pool[a].ks) if a in pool else []
             for c in heads.get(a, ()):
-                ks.append(head_k(pool[c], tails.get(c)))
-            if join is not None:
-                ks.append(join.arrive)
+                ks.insert(0, head_k(pool[c], tails.get(c)))
+            ks.extend(waiters.get(a, ()))
             if a in running_by_act:
                 running_by_act[a].ks.extend(ks)
             else:
                 self._perform(a, _Item(a, ks).done)
-        if join is None:
-            then([])
 
     # ------------------------------------------------------------------ performing
 

@@ -11,6 +11,9 @@ deduced at this decision (found by one query, not one per pair). From it:
   cascade that means its first element is.
 - Definition 4.3: the rest ``A_⊥``: what is not top, where a cascade whose first element was
   promoted is replaced by its tail (and an empty tail vanishes), so no act runs twice.
+  Going beyond the paper (Section 6, point 3): each act of the rest waits only for the top
+  acts that have priority over it (directly or through other acts of the set), not for
+  unrelated top acts that run beside them.
 - Definition 4.4: ``p-do-all`` members nested in the set are spliced in (recursively); a
   ``do-all`` or ``p-do-all`` of one act is that act.
 
@@ -23,7 +26,7 @@ treated as equal) and is reported by naming the acts; the result is deterministi
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ..terms import App, Term, TermSet, app, members
 
@@ -81,13 +84,16 @@ class Decision:
     ``top`` are the acts to perform now (first elements of promoted cascades included);
     ``rest`` what to ``p-do-all`` once they are complete; ``promoted`` maps each cascade
     whose first element is in ``top`` to its tail (None when it has no tail);
-    ``cycles`` lists the groups of acts whose priorities formed a cycle."""
+    ``cycles`` lists the groups of acts whose priorities formed a cycle; ``blockers`` maps
+    each act of the rest to the top acts it waits for: those with priority over it, directly
+    or through other acts of the set (for the tail of a promoted cascade, its first act)."""
 
     acts: tuple[Term, ...]
     top: tuple[Term, ...]
     rest: tuple[Term, ...]
     promoted: dict[Term, Term | None]
     cycles: tuple[tuple[Term, ...], ...]
+    blockers: dict[Term, tuple[Term, ...]] = field(default_factory=dict)
 
 
 def decide(
@@ -132,29 +138,48 @@ def decide(
     top: list[Term] = []
     rest: list[Term] = []
     promoted: dict[Term, Term | None] = {}
+    performs: dict[int, Term] = {}  # index of a top act of A -> the act performed for it
+    blockers: dict[Term, list[Term]] = {}
     n = len(acts_t)
     for i, a in enumerate(acts_t):
         if is_cascade(a):
             direct = sum(1 for d in acts_t if d is not a and (a, d) in pairs)
             if n > 1 and direct == n - 1:  # clause 1: the whole cascade is top
                 top.append(a)
+                performs[i] = a
             elif i not in dominated:  # clause 3: its first element is top
                 head = first(a)
                 top.append(head)
+                performs[i] = head
                 promoted[a] = tail(a)
                 t = promoted[a]
                 if t is not None:
                     rest.append(t)
+                    blockers.setdefault(t, []).append(head)
             else:
                 rest.append(a)
         elif i not in dominated:  # clause 2
             top.append(a)
+            performs[i] = a
         else:
             rest.append(a)
+    # Each dominated act waits for the top acts it is reachable from (the domination graph
+    # is acyclic once cycles are set aside, so every dominated act has at least one).
+    for i, head in performs.items():
+        seen = {i}
+        stack = [i]
+        while stack:
+            v = stack.pop()
+            for w in edges.get(v, ()):
+                if w not in seen:
+                    seen.add(w)
+                    stack.append(w)
+                    blockers.setdefault(acts_t[w], []).append(head)
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
-    return Decision(acts_t, top_u, rest_u, promoted, groups)
+    waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
+    return Decision(acts_t, top_u, rest_u, promoted, groups, waits)
 
 
 def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
