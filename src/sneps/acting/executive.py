@@ -55,6 +55,7 @@ from ..terms import (
     Variable,
     app,
     complement,
+    is_rule,
     members,
     neg,
     substitute,
@@ -62,9 +63,9 @@ from ..terms import (
     tset,
     var,
 )
-from .priority import Decision, decide, expand, first, is_cascade, tail
+from .priority import Decision, decide, expand, first, heads_of, is_cascade, tail
 
-__all__ = ["Body", "Executive", "MENTAL", "CONTROL", "K"]
+__all__ = ["Body", "Executive", "MENTAL", "CONTROL", "K", "Why"]
 
 K = Callable[[bool], None]
 Emit = Callable[[dict[str, Any]], None]
@@ -146,6 +147,18 @@ class _Policy:
     vars: tuple[Variable, ...] = ()
 
 
+@dataclass(frozen=True)
+class Why:
+    """Why an act is done (see :meth:`Executive.why`)."""
+
+    act: Term
+    purpose: Term | None
+    how: str  # command | policy | plan | precondition
+    trigger: Term | None
+    priorities: tuple[Term, ...]
+    situation: tuple[Term, ...]
+
+
 def _join_all(n: int, k: K) -> _Join:
     return _Join(n, lambda results: k(all(results)))
 
@@ -186,6 +199,12 @@ class Executive:
         self._pre_tries: dict[Term, int] = {}
         self._ifdo_tried: set[Term] = set()
         self._tails: set[Term] = set()  # cascade tails created as continuations
+        # For why(): what each act is for (how, the act it serves, the belief that triggered
+        # it), and the priorities that put it on top of its last decision.
+        self._purpose: dict[Term, tuple[str, Term | None, Term | None]] = {}
+        self._won: dict[Term, list[Term]] = {}
+        self._aborting: set[Term] = set()
+        self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -195,6 +214,7 @@ class Executive:
 
     def perform(self, act: Term, k: K | None = None, settle: bool = True) -> None:
         """Schedule ``act`` (as ``perform`` does) and, unless told not to, settle."""
+        self._purpose[act] = ("command", None, None)
         self._schedule(act, k if k is not None else (lambda ok: None))
         if settle:
             self.settle()
@@ -217,7 +237,9 @@ class Executive:
         del self.registers[running.modality]
         self._move_now()
         if phase == "stop":
-            self._log_act(act, "stop", running.modality)
+            aborted = act in self._aborting
+            self._aborting.discard(act)
+            self._log_act(act, "abort" if aborted else "stop", running.modality)
         elif phase == "fail":
             self._log_act(act, "fail", running.modality, reason)
             self.reasoner.tell(app("Failed", act), forward=True)
@@ -343,6 +365,7 @@ class Executive:
                 **({"priorities": sorted(f"{a} > {b}" for a, b in higher)} if self.trace else {}),
             }
         )
+        self._note_priorities(d, higher, aliases)
         self._carry_out(d, pool, running_by_act)
 
     def _achieving_preconditions(
@@ -356,21 +379,96 @@ class Executive:
         for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
             if isinstance(answer, App):
                 pre.setdefault(answer.args[0], []).extend(members(answer.args[1]))
+        # An act expanded in an earlier decision (and put back in the rest) keeps standing
+        # for the act it was expanded from.
+        aliases: dict[Term, Term] = {a: self._aliases[a] for a in pool if a in self._aliases}
         if not pre:
-            return pool, {}
+            return pool, aliases
         out: dict[Term, _Item] = {}
-        aliases: dict[Term, Term] = {}
         for act, item in pool.items():
             new = self._expand_preconditions(act, pre)
             if new is not act:
                 self._trace(f"preconditions of {act} first: {new}")
                 item = _Item(new, item.ks)
-                aliases[new] = act
+                aliases[new] = self._aliases.get(act, act)
+                self._aliases[new] = aliases[new]
             if new in out:
                 out[new].ks.extend(item.ks)
             else:
                 out[new] = item
         return out, aliases
+
+    def _note_priorities(
+        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, Term]
+    ) -> None:
+        """Remember, for each act that came out on top, the priorities that put it above
+        the others of the decision (for :meth:`why`)."""
+        chains: dict[Term, list[Term]] = {}
+        for a in d.acts:
+            chain = heads_of(a)
+            if a in aliases:
+                chain += heads_of(aliases[a])
+            chains[a] = chain
+        beaten: dict[Term, set[Term]] = {}
+        for x, y in higher:
+            for a, chain in chains.items():
+                if x in chain:
+                    for b, other in chains.items():
+                        if b is not a and y in other:
+                            beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
+        for a, props in beaten.items():
+            keys = [a] + ([first(a)] if is_cascade(a) else []) + ([aliases[a]] if a in aliases else [])
+            for key in keys:
+                self._won[key] = sorted(props, key=str)
+
+    def why(self, act: Term) -> Why | None:
+        """Why ``act`` is being done: what it is for (the act whose plan or precondition it
+        serves, or the policy and belief that scheduled it, or a command), the priorities
+        that put it first, and the beliefs those priorities rest on. None when the act is
+        not known to the executive."""
+        if act not in self._purpose and act not in self._won:
+            return None
+        how, purpose, trigger = "command", None, None
+        priorities: list[Term] = list(self._won.get(act, ()))
+        seen: set[Term] = set()
+        cur: Term | None = act
+        while cur is not None and cur not in seen:
+            seen.add(cur)
+            reason = self._purpose.get(cur)
+            priorities.extend(p for p in self._won.get(cur, ()) if p not in priorities)
+            if reason is None:
+                break
+            kind, parent, trig = reason
+            if kind in ("command", "policy"):
+                how, trigger = kind, trig
+                break
+            if kind in ("precondition", "plan") and purpose is None:
+                how, purpose = kind, parent
+            cur = parent
+        if purpose is not None:
+            priorities.extend(p for p in self._won.get(purpose, ()) if p not in priorities)
+        situation: list[Term] = []
+        for p in priorities:
+            for h in sorted(self.kb.support(p), key=str):
+                if h is not p and not is_rule(h) and h not in situation:
+                    situation.append(h)
+        if trigger is not None and trigger not in situation:
+            situation.insert(0, trigger)
+        return Why(act, purpose, how, trigger, tuple(priorities), tuple(situation))
+
+    def stop_everything(self) -> None:
+        """The user said "Stop.": every on-going act is stopped and abandoned (phase
+        ``abort``: it will not resume), and nothing scheduled is left to do."""
+        self.stack.clear()
+        self.waiting.clear()
+        for r in list(self.registers.values()):
+            r.ks = []
+            if not r.stopping:
+                r.stopping = True
+                self._aborting.add(r.act)
+                if self.body is not None:
+                    self.body.stop(r.act)
+        self.settle()
 
     def _expand_preconditions(self, act: Term, pre: dict[Term, list[Term]]) -> Term:
         if is_cascade(act):
@@ -384,7 +482,13 @@ class Executive:
         if not conditions:
             return act
         steps = self._precondition_steps(act, conditions)
-        return act if not steps else app("cascade", *steps, act)
+        if not steps:
+            return act
+        tries = self._pre_tries.get(act, 0)
+        if tries >= MAX_PRECONDITION_TRIES:
+            return act  # performing it will report that its preconditions were not achieved
+        self._pre_tries[act] = tries + 1
+        return app("cascade", *steps, act)
 
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
         steps = []
@@ -514,6 +618,7 @@ class Executive:
                 ok = self._finished(act)
             k(ok)
 
+        self._purpose.setdefault(plan, ("plan", act, None))
         self._schedule(plan, planned)
 
     def _completing(self, cascade: Term, k: K) -> K:
@@ -537,7 +642,9 @@ class Executive:
             k(True)
             return
         a1 = args[0]
-        goal = self.goal_of(a1)
+        # A cascade's own goal, complete(c), may be left over from an earlier performance:
+        # only an act's known goal (a state) lets the act be skipped.
+        goal = None if is_cascade(a1) else self.goal_of(a1)
         rest = tail(act)
 
         def go_on(ok: bool) -> None:
@@ -545,6 +652,7 @@ class Executive:
                 k(False)
             elif rest is not None:
                 self._tails.add(rest)
+                self._purpose.setdefault(rest, self._purpose.get(act, ("cascade", act, None)))
                 self.stack.append(_Item(rest, [k]))
             else:
                 k(True)
@@ -553,6 +661,7 @@ class Executive:
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
+        self._purpose.setdefault(a1, ("cascade", act, None))
         self._perform(a1, go_on)
 
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
@@ -720,6 +829,8 @@ class Executive:
         self._pre_tries[act] = tries + 1
         steps = self._precondition_steps(act, unmet)
         self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
+        for step in steps:
+            self._purpose[step] = ("precondition", act, None)
         self.stack.append(_Item(app("cascade", *steps, act), [k]))
         return False
 
@@ -820,7 +931,9 @@ class Executive:
         act = substitute(policy.act, s)
         self._trace(f"{policy.kind} fires on {p}: {act}")
         if policy.kind == "whendo":
+            self._disbelieved(policy.term)
             self.reasoner.untell(policy.term)
+        self._purpose[act] = ("policy", None, p)
         self._schedule(act, lambda ok: None)
 
     # ------------------------------------------------------------------ knowledge
@@ -876,7 +989,7 @@ class Executive:
         self.now += 1
 
     def _log_act(self, act: Term, phase: str, modality: str | None, reason: str | None = None) -> None:
-        record: dict[str, Any] = {"type": "act", "act": str(act), "phase": phase}
+        record: dict[str, Any] = {"type": "act", "act": str(act), "phase": phase, "_term": act}
         if modality is not None:
             record["modality"] = modality
         if reason:

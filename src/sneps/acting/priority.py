@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 from ..terms import App, Term, TermSet, app, members
 
-__all__ = ["Decision", "decide", "expand", "first", "is_cascade", "tail"]
+__all__ = ["Decision", "decide", "expand", "first", "heads_of", "is_cascade", "tail"]
 
 
 def is_cascade(a: Term) -> bool:
@@ -49,6 +49,11 @@ def tail(a: Term) -> Term | None:
     assert isinstance(a, App)
     rest = a.args[1:]
     return app("cascade", *rest) if rest else None
+
+
+def heads_of(a: Term) -> list[Term]:
+    """``a``, then its first element if it is a cascade, that one's first element, ..."""
+    return _heads(a)
 
 
 def _heads(a: Term) -> list[Term]:

@@ -1,0 +1,298 @@
+"""The robot's body: the perceptuo-motor level (PML) between the executive and the world.
+
+Downwards, a primitive act of the knowledge level (``Goto(Z4)``, ``Pick-up``...) becomes a
+process of the world on one of the body's modalities; stopping the act interrupts the
+process, which leaves the world consistent. Upwards, what the world lets the robot sense
+becomes beliefs, asserted with forward inference so that the policies they trigger reach the
+executive (prioritized forward inference). The body asserts what it perceived during an act
+before it reports the act's end, and lets everything that happened in one instant of
+simulated time settle together, so that "I am in Z4 and the battery is low" is one situation.
+
+The table :data:`PERCEPTS` says which belief each percept of the world becomes (and which
+beliefs it ends). It is the body's sensing, not the agent's knowledge: what the agent does
+about a percept is in its knowledge base.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import simpy
+
+from sneps.acting.executive import Executive
+from sneps.snepslog import parse_term
+from sneps.terms import App, Constant, Term, app, sym
+from uxo.world import ActFailed, Outcome, World
+from uxo.world.geometry import distance, heading_to
+
+__all__ = ["Body", "MODALITIES", "PERCEPTS", "Percept"]
+
+MODALITIES: dict[str, str] = {
+    "Goto": "locomotion",
+    "Turn-to": "locomotion",
+    "Search": "locomotion",
+    "Hide": "locomotion",
+    "Recharge-battery": "locomotion",  # docked: the robot cannot drive while charging
+    "Wait": "locomotion",
+    "Pick-up": "manipulation",
+    "Drop": "manipulation",
+    "Place-charge": "manipulation",
+    "Talk-to": "speech",
+}
+"""The body's primitive acts, by functor, and the modality each runs on."""
+
+
+@dataclass(frozen=True)
+class Percept:
+    """What a percept of the world becomes: ``believe`` (SNePSLOG, ``{zone}`` and the other
+    keys of the percept's data filled in), ``retract`` (beliefs it ends; ``*`` matches any
+    argument), and whether it is an ``event`` (believed for the instant it happens only)."""
+
+    believe: tuple[str, ...] = ()
+    retract: tuple[str, ...] = ()
+    event: bool = False
+
+
+PERCEPTS: dict[str, Percept] = {
+    "in-zone": Percept(("In({zone})",)),
+    "left-zone": Percept((), ("In({zone})",)),
+    "facing": Percept(("Facing({zone})",)),
+    "near-object:uxo": Percept(("Near(UXO)",)),
+    "zone-clear": Percept(("Cleared({zone})",)),
+    "holding:uxo": Percept(("Holding(UXO)",), ("Empty-handed", "Near(UXO)")),
+    "holding:clutter": Percept(("Holding(object)",), ("Empty-handed",)),
+    "empty-handed": Percept(("Empty-handed",), ("Holding(UXO)", "Holding(object)")),
+    "charge-placed": Percept(("Charge-placed", "Armed"), ("Near(UXO)",)),
+    "explosion": Percept(("Explosion",), ("Charge-placed", "Armed"), event=True),
+    "dud-charge": Percept(("Dud-charge",), (), event=True),
+    "caught-in-blast": Percept(("Caught-in-blast",), (), event=True),
+    "safe": Percept(("Safe",)),
+    "battery-low": Percept(("Battery-low",), ("Battery-full",)),
+    "battery-flat": Percept(("Battery-flat",)),
+    "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat")),
+    "motor-fault": Percept(("Motor-fault",)),
+    "motor-ok": Percept((), ("Motor-fault",)),
+    "obstacle": Percept(("Blocked",), (), event=True),
+}
+"""Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
+
+# Beliefs an act ends when it starts (the robot moves away, turns away...).
+ENDED_BY_START: dict[str, tuple[str, ...]] = {
+    "Goto": ("Near(UXO)", "Safe"),
+    "Search": ("Near(UXO)", "Safe"),
+    "Hide": ("Safe",),
+    "Turn-to": ("Facing(*)",),
+}
+
+Log = Callable[[dict[str, Any]], None]
+
+
+class Body:
+    """The robot's body in a :class:`~uxo.world.World`, for an :class:`Executive`.
+
+    ``log`` receives ``percept`` and ``world``-independent records of the body (the event
+    log's ``percept`` records)."""
+
+    def __init__(self, world: World, env: simpy.Environment, log: Log | None = None) -> None:
+        self.world = world
+        self.env = env
+        self.executive: Executive | None = None
+        self.log: Log = log if log is not None else (lambda r: None)
+        self._procs: dict[Term, Any] = {}
+        self._started_at: dict[Term, float] = {}
+        self._settle_pending = False
+        self._events: list[Term] = []
+        self._pending: tuple[list[Term], list[Term]] = ([], [])
+
+    # ------------------------------------------------------------------ the start
+
+    def initial_beliefs(self) -> list[Term]:
+        """What the robot knows of its map and senses of itself at the start: each zone and
+        its role, the zones it is in and faces, its gripper and battery."""
+        w = self.world
+        out: list[Term] = []
+        for z in w.zones:
+            out.append(app("Zone", sym(z.name)))
+            out.append(app("Role", sym(z.name), sym(z.role)))
+        here = w.robot.at
+        for z in w.zones_at():
+            out.append(app("In", sym(z.name)))
+        heading = w.robot.heading
+        for z in w.zones:
+            target = z.nearest(here)
+            if distance(here, target) > 1e-6 and abs(_angle(heading_to(here, target) - heading)) < 1.0:
+                out.append(app("Facing", sym(z.name)))
+        out.append(sym("Empty-handed"))
+        out.append(sym("Battery-low" if w.is_battery_low else "Battery-full"))
+        return out
+
+    # ------------------------------------------------------------------ the Body protocol
+
+    def modality_of(self, act: Term) -> str | None:
+        """The modality of one of the body's primitive acts, or None."""
+        return MODALITIES.get(_functor(act))
+
+    def start(self, act: Term) -> None:
+        """Start the world process of ``act``."""
+        f = _functor(act)
+        args = [_name(a) for a in act.args] if isinstance(act, App) else []
+        self._retract_patterns(ENDED_BY_START.get(f, ()))
+        self.world.notify_act("start", str(act))
+        try:
+            gen = self.world.act(f, *args)
+        except (ValueError, TypeError, KeyError) as err:
+            self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
+            return
+        proc = self.env.process(gen)
+        self._procs[act] = proc
+        self._started_at[act] = self.env.now
+        proc.callbacks.append(lambda event, act=act: self._finished(act, event))
+
+    def stop(self, act: Term) -> None:
+        """Stop ``act``: interrupt its process (at once, or in the next instant when it was
+        started in this very instant)."""
+        proc = self._procs.get(act)
+        if proc is None or not proc.is_alive:
+            return
+        if self._started_at.get(act) == self.env.now:
+            self.env.process(self._interrupt_soon(proc))
+        else:
+            proc.interrupt("stop")
+
+    # ------------------------------------------------------------------ percepts
+
+    def percept(self, t: float, kind: str, data: dict[str, Any]) -> None:
+        """A percept of the world: it becomes beliefs (see :data:`PERCEPTS`)."""
+        key = kind
+        if kind in ("near-object", "holding"):
+            key = f"{kind}:{data.get('kind', 'uxo')}"
+        spec = PERCEPTS.get(key)
+        if spec is None:
+            return
+        fill = {k: str(v) for k, v in data.items() if isinstance(v, (str, int, float))}
+        beliefs = [_term(b, fill) for b in spec.believe]
+        retractions = [r for pat in spec.retract for r in self._matching(_fill(pat, fill))]
+        for b in beliefs:
+            self.log({"type": "percept", "percept": kind, "prop": str(b)})
+        if not beliefs:
+            self.log({"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in retractions)})
+        self._pending[0].extend(beliefs)
+        self._pending[1].extend(retractions)
+        if spec.event:
+            self._events.extend(beliefs)
+        self._schedule_settle()
+
+    def _deliver(self, settle: bool) -> None:
+        beliefs, retractions = self._pending
+        self._pending = ([], [])
+        assert self.executive is not None
+        if beliefs or retractions:
+            self.executive.perceive(beliefs, retractions, settle=settle)
+
+    def _schedule_settle(self) -> None:
+        if self._settle_pending:
+            return
+        self._settle_pending = True
+        ev = self.env.timeout(0)
+        ev.callbacks.append(lambda _: self._settle())
+
+    def _settle(self) -> None:
+        # An act whose process has just finished reports its end (with these percepts)
+        # later in this same instant: let it, so that the situation settles as one.
+        if any(not proc.is_alive for proc in self._procs.values()):
+            ev = self.env.timeout(0)
+            ev.callbacks.append(lambda _: self._settle())
+            return
+        self._settle_pending = False
+        self._deliver(settle=True)
+        self._end_events()
+
+    def _end_events(self) -> None:
+        if not self._events:
+            return
+        events, self._events = self._events, []
+        assert self.executive is not None
+        self.executive.perceive((), events, settle=False)
+
+    # ------------------------------------------------------------------ act ends
+
+    def _finished(self, act: Term, event: Any) -> None:
+        self._procs.pop(act, None)
+        self._started_at.pop(act, None)
+        ex = self.executive
+        assert ex is not None
+        if not event.ok:
+            event.defused = True
+            err = event.value
+            reason = err.reason if isinstance(err, ActFailed) else str(err)
+            self.world.notify_act("end", str(act))
+            self._deliver(settle=False)
+            ex.ended(act, "fail", reason)
+        elif event.value is Outcome.STOPPED:
+            self._deliver(settle=False)
+            ex.ended(act, "stop")
+        else:
+            self.world.notify_act("end", str(act))
+            self._deliver(settle=False)
+            ex.ended(act, "end")
+        self._end_events()
+
+    def _fail_soon(self, act: Term, reason: str) -> Any:
+        yield self.env.timeout(0)
+        assert self.executive is not None
+        self.executive.ended(act, "fail", reason)
+
+    def _interrupt_soon(self, proc: Any) -> Any:
+        yield self.env.timeout(0)
+        if proc.is_alive:
+            proc.interrupt("stop")
+
+    # ------------------------------------------------------------------ helpers
+
+    def _matching(self, pattern: str) -> list[Term]:
+        """The believed hypotheses a retraction pattern names (``*`` for any argument)."""
+        assert self.executive is not None
+        kb = self.executive.kb
+        if "*" not in pattern:
+            t = parse_term(pattern)
+            return [t] if kb.is_hypothesis(t) else []
+        functor = pattern.split("(", 1)[0]
+        return [
+            p for p in kb.hypotheses
+            if isinstance(p, App) and p.functor == functor and len(p.args) == pattern.count(",") + 1
+        ]
+
+    def _retract_patterns(self, patterns: tuple[str, ...]) -> None:
+        gone = [t for pat in patterns for t in self._matching(pat)]
+        if gone:
+            assert self.executive is not None
+            self.executive.perceive((), gone, settle=False)
+
+
+def _functor(act: Term) -> str:
+    if isinstance(act, App):
+        return act.functor
+    if isinstance(act, Constant):
+        return act.name
+    return str(act)
+
+
+def _name(t: Term) -> str:
+    return t.name if isinstance(t, Constant) else str(t)
+
+
+def _fill(pattern: str, fill: dict[str, str]) -> str:
+    out = pattern
+    for k, v in fill.items():
+        out = out.replace("{" + k + "}", v)
+    return out
+
+
+def _term(pattern: str, fill: dict[str, str]) -> Term:
+    return parse_term(_fill(pattern, fill))
+
+
+def _angle(d: float) -> float:
+    return (d + 180.0) % 360.0 - 180.0

@@ -1,0 +1,212 @@
+"""A mission: the agent, its body and its world, run from English commands.
+
+:class:`Mission` puts the layers together: the agent's knowledge (``agent.snepslog`` and any
+``--kb`` files) in a reasoner, the acting executive, the body, the ASCII world of a scenario,
+and the language layer (English commands in, reports out). It writes the transcript (the
+agent's reports, the world's lines, the user's input) through one callback and, when asked,
+the event log of CONTRACT section 3 (JSON Lines).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Iterable
+from dataclasses import replace
+from importlib import resources
+from pathlib import Path
+from typing import IO, Any
+
+import simpy
+import simpy.rt
+
+from sneps.acting.executive import Executive
+from sneps.english import Ask, Lexicon, NotUnderstood, Perform, Reporter, StopCommand, Tell, answer, understand
+from sneps.inference import Reasoner
+from sneps.snepslog import parse
+from sneps.terms import Term, is_rule
+from uxo.body import Body
+from uxo.world import Scenario, World
+
+__all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon"]
+
+Line = Callable[[str, str], None]
+"""Receives ``(kind, text)``: kind is ``input``, ``agent``, ``world`` or ``warning``."""
+
+MAX_TIME = 500_000.0  # simulated seconds after which a run is cut short ("incomplete")
+
+
+def agent_knowledge() -> str:
+    """The text of the shipped ``agent.snepslog``."""
+    return resources.files("uxo").joinpath("agent.snepslog").read_text(encoding="utf-8")
+
+
+def load_lexicon() -> Lexicon:
+    """The shipped lexicon of the domain (``lexicon.toml``)."""
+    path = resources.files("uxo").joinpath("lexicon.toml")
+    with resources.as_file(path) as p:
+        return Lexicon.load(p)
+
+
+class Mission:
+    """One run of the agent in the world of ``scenario``."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        *,
+        line: Line | None = None,
+        events: IO[str] | None = None,
+        kb_files: Iterable[Path] = (),
+        speed: float | None = None,
+        seed: int | None = None,
+        trace: bool = False,
+    ) -> None:
+        if seed is not None:
+            scenario = replace(scenario, seed=seed)
+        self.scenario = scenario
+        self.line: Line = line if line is not None else (lambda kind, text: None)
+        self.events = events
+        self.env: simpy.Environment = (
+            simpy.Environment() if speed is None else simpy.rt.RealtimeEnvironment(factor=1.0 / speed, strict=False)
+        )
+        self.world = World(scenario, self.env, on_line=self._world_line, on_percept=self._percept)
+        self.reasoner = Reasoner(on_warning=self._warning)
+        texts = [("agent.snepslog", agent_knowledge())]
+        for path in kb_files:
+            texts.append((str(path), Path(path).read_text(encoding="utf-8")))
+        commands = []
+        for name, text in texts:  # parse everything first: a bad file is refused whole
+            commands.append(parse(text, file=name))
+        for batch in commands:
+            for c in batch:
+                if c.term is not None and c.kind in ("assert", "assert-forward"):
+                    self.reasoner.tell(c.term, forward=c.kind == "assert-forward")
+        self.body = Body(self.world, self.env, log=self._record)
+        self.executive = Executive(self.reasoner, self.body, emit=self._executive_record, seed=scenario.seed, trace=trace)
+        self.body.executive = self.executive
+        roles = {z.role: z.name for z in reversed(scenario.zones)}
+        self.lexicon = load_lexicon().with_names(roles, names=[z.name for z in scenario.zones])
+        for p in self.body.initial_beliefs():
+            self.reasoner.tell(p, forward=True)
+        self.executive.settle()
+        self.reporter = Reporter(self.lexicon, self._say)
+        self.reasoner.kb.on_believe(self._believed)
+        self.reasoner.kb.on_disbelieve(self._disbelieved)
+        self.status = "done"
+        self._logged: set[Term] = set()
+
+    # ------------------------------------------------------------------ driving
+
+    def tell(self, text: str) -> str | None:
+        """Give the agent one English sentence; returns its reply, if any (answers,
+        acknowledgements, what it did not understand)."""
+        self._record({"type": "input", "text": text})
+        self.line("input", text)
+        u = understand(text, self.lexicon)
+        reply: str | None = None
+        if isinstance(u, Perform):
+            self.executive.perform(u.act)
+        elif isinstance(u, StopCommand):
+            self.executive.stop_everything()
+            reply = "I stopped."
+        elif isinstance(u, Tell):
+            for t in u.terms:
+                self.reasoner.tell(t, forward=True)
+            self.executive.settle()
+            reply = "I understand."
+        elif isinstance(u, Ask):
+            reply = answer(
+                u, reasoner=self.reasoner, ongoing=self.executive.ongoing(),
+                explain=self.executive.why, lexicon=self.lexicon,
+            )
+        elif isinstance(u, NotUnderstood):
+            reply = u.message
+        if reply:
+            self._say(reply)
+        return reply
+
+    def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
+        """Run the world until the agent has nothing left to do and no charge is armed.
+        Returns False when the time limit came first."""
+        env = self.env
+        while True:
+            if self.executive.idle() and not self.world.armed:
+                self.reporter.flush()
+                return True
+            if env.peek() == float("inf"):
+                self.reporter.flush()
+                return self.executive.idle()
+            if env.peek() > limit:
+                self.reporter.flush()
+                return False
+            env.step()
+
+    def run(self, commands: Iterable[str] | None = None) -> str:
+        """Give each command when the previous task has ended; returns the status
+        (``done`` or ``incomplete``) and writes the ``end`` record."""
+        for text in self.scenario.commands if commands is None else commands:
+            self.tell(text)
+            if not self.run_until_quiet():
+                self.status = "incomplete"
+                break
+        self.finish()
+        return self.status
+
+    def finish(self) -> None:
+        """Write the ``end`` record."""
+        snap = self.world.snapshot()
+        self._record(
+            {
+                "type": "end",
+                "status": self.status,
+                "uxo": snap["uxo"],
+                "battery_min": snap["battery_min"],
+                "battery_dead": snap["battery_dead"],
+            }
+        )
+
+    # ------------------------------------------------------------------ records
+
+    def _record(self, r: dict[str, Any]) -> None:
+        if self.events is not None:
+            fields = {k: v for k, v in r.items() if not k.startswith("_")}
+            self.events.write(json.dumps({"t": round(float(self.env.now), 6), **fields}) + "\n")
+
+    def _world_line(self, t: float, text: str) -> None:
+        self.reporter.flush() if hasattr(self, "reporter") else None
+        self._record({"type": "world", "text": text})
+        self.line("world", text)
+
+    def _percept(self, t: float, kind: str, data: dict[str, Any]) -> None:
+        self.body.percept(t, kind, data)
+
+    def _say(self, text: str) -> None:
+        self._record({"type": "say", "text": text})
+        self.line("agent", text)
+
+    def _warning(self, message: str) -> None:
+        self._record({"type": "warning", "message": message})
+        self.line("warning", message)
+
+    def _executive_record(self, r: dict[str, Any]) -> None:
+        kind = r["type"]
+        if kind == "act":
+            self._record(r)
+            self.reporter.act(r["phase"], r["_term"])
+        elif kind == "warning":
+            self._warning(r["message"])
+        elif kind == "say":
+            self._say(r["text"])
+        else:
+            self._record(r)
+
+    def _believed(self, p: Term) -> None:
+        if self.reasoner.kb.is_hypothesis(p) and not is_rule(p):
+            self._logged.add(p)
+            self._record({"type": "belief", "op": "assert", "prop": str(p)})
+        self.reporter.believed(p)
+
+    def _disbelieved(self, p: Term) -> None:
+        if p in self._logged:
+            self._logged.discard(p)
+            self._record({"type": "belief", "op": "retract", "prop": str(p)})
