@@ -1,0 +1,94 @@
+"""English out: the agent's reports of its acts and of the states it comes to believe.
+
+The runner feeds a :class:`Reporter` as things happen:
+
+- ``act(phase, act)``: ``"start"`` -> "I am going to Z1.", ``"end"`` -> "I went to Z1.",
+  ``"fail"`` -> "I could not go to Z1.", ``"abort"`` -> "I gave up going to Z1.",
+  ``"stop"`` (stopped by a higher priority, to be resumed) -> nothing, as in the paper's
+  transcripts (a lexicon's ``[reports] stop = "I stopped {gerund}"`` makes it speak). Acts
+  the lexicon does not know, or marks ``report = false``, are not reported.
+- ``believed(p)``: a state newly believed; it is kept until ``flush()``, which says every
+  kept state in one sentence: "I am in Z4 and the battery is low.". A start report flushes
+  first (what was believed before the act started is said before it).
+
+A failure said by ``act("fail", a)`` is not said again when the belief ``Failed(a)`` (or
+whatever state the lexicon says with the same words) arrives, and the other way round.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from sneps.english.lexicon import Lexicon, join_and, sentence
+from sneps.terms import Term
+
+__all__ = ["Reporter"]
+
+
+class Reporter:
+    """Says the agent's reports through ``say`` (one call per sentence)."""
+
+    def __init__(self, lexicon: Lexicon, say: Callable[[str], None]) -> None:
+        self.lexicon = lexicon
+        self.say = say
+        self._pending: list[tuple[Term, str]] = []
+        self._failed_by_act: set[str] = set()     # failure clauses said by act("fail")
+        self._failed_by_belief: set[str] = set()  # clauses of the last flush
+
+    @property
+    def pending(self) -> tuple[Term, ...]:
+        """The states believed and not yet said."""
+        return tuple(p for p, _ in self._pending)
+
+    def act(self, phase: str, act: Term) -> None:
+        """Report ``act`` entering ``phase``: start, end, stop, fail or abort."""
+        clause = self.lexicon.report(phase, act)
+        if phase == "start":
+            self.flush()
+            fail = self.lexicon.report("fail", act)
+            if fail is not None:  # a new attempt: its failure may be said again
+                self._failed_by_act.discard(fail)
+                self._failed_by_belief.discard(fail)
+        if clause is None:
+            return
+        if phase == "fail":
+            if clause in self._failed_by_belief:
+                self._failed_by_belief.discard(clause)
+                return
+            before = len(self._pending)
+            self._pending = [(p, c) for p, c in self._pending if c != clause]
+            if len(self._pending) == before:
+                self._failed_by_act.add(clause)
+        self.say(sentence(clause))
+
+    def believed(self, p: Term) -> None:
+        """Keep the newly believed state ``p`` to be said at the next :meth:`flush`.
+        Propositions the lexicon cannot say are ignored."""
+        clause = self.lexicon.describe_state(p)
+        if clause is None or any(q is p for q, _ in self._pending):
+            return
+        if clause in self._failed_by_act:
+            self._failed_by_act.discard(clause)
+            return
+        self._pending.append((p, clause))
+
+    def disbelieved(self, p: Term) -> None:
+        """``p`` is no longer believed: if it was not said yet, it will not be."""
+        self._pending = [(q, c) for q, c in self._pending if q is not p]
+
+    def flush(self) -> None:
+        """Say the kept states in one sentence (nothing when there are none)."""
+        if not self._pending:
+            return
+        clauses = list(dict.fromkeys(c for _, c in self._pending))
+        self._pending = []
+        self._failed_by_belief = set(clauses)  # what a "fail" report right after would repeat
+        self.say(sentence(join_and(clauses)))
+
+    def describe_act(self, act: Term, form: str = "progressive") -> str | None:
+        """See :meth:`Lexicon.describe_act`."""
+        return self.lexicon.describe_act(act, form)
+
+    def describe_state(self, p: Term) -> str | None:
+        """See :meth:`Lexicon.describe_state`."""
+        return self.lexicon.describe_state(p)
