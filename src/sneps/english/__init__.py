@@ -10,7 +10,7 @@ The layer knows no domain: a :class:`Lexicon` (TOML data) gives the words of one
   the executive's :class:`Explanation` of an act.
 """
 
-from sneps.english.answers import Explanation, answer
+from sneps.english.answers import HOWS, Explanation, Reasons, answer
 from sneps.english.grammar import (
     Ask,
     NotUnderstood,
@@ -26,12 +26,14 @@ from sneps.english.reporter import Reporter
 
 __all__ = [
     "ACT_FORMS",
+    "HOWS",
     "Ask",
     "Explanation",
     "Lexicon",
     "LexiconError",
     "NotUnderstood",
     "Perform",
+    "Reasons",
     "Reporter",
     "StopCommand",
     "Tell",

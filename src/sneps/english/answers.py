@@ -9,13 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 from sneps.english.grammar import Ask
 from sneps.english.lexicon import Lexicon, join_and, sentence
 from sneps.inference import Reasoner
 from sneps.terms import Not, Term, neg
 
-__all__ = ["HOWS", "Explanation", "answer"]
+__all__ = ["HOWS", "Explanation", "Reasons", "answer"]
 
 #: How an act came to be done (:attr:`Explanation.how`).
 HOWS = ("precondition", "plan", "policy", "command", "priority")
@@ -43,12 +44,30 @@ class Explanation:
     situation: tuple[Term, ...] = ()
 
 
+class Reasons(Protocol):
+    """What :func:`answer` reads of an explanation: an :class:`Explanation`, or any object
+    with the same attributes (the executive's own record of why it does an act)."""
+
+    @property
+    def act(self) -> Term: ...
+    @property
+    def purpose(self) -> Term | None: ...
+    @property
+    def how(self) -> str: ...
+    @property
+    def trigger(self) -> Term | None: ...
+    @property
+    def priorities(self) -> tuple[Term, ...]: ...
+    @property
+    def situation(self) -> tuple[Term, ...]: ...
+
+
 def answer(
     q: Ask,
     *,
     reasoner: Reasoner,
     ongoing: Sequence[Term],
-    explain: Callable[[Term], Explanation | None],
+    explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
 ) -> str:
     """The agent's answer to ``q``, one or two sentences of English."""
@@ -113,7 +132,7 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
 def _why(
     act: Term,
     ongoing: Sequence[Term],
-    explain: Callable[[Term], Explanation | None],
+    explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
 ) -> str:
     doing = lexicon.describe_act(act, "progressive") or f"doing {act}"

@@ -54,6 +54,9 @@ ACT_FORMS = ("progressive", "gerund", "past", "base")
 ACT_KIND = "act"
 """The kind of an argument that is itself an act (``Failed(Goto(Z3))``)."""
 
+ROLE_KIND = "role"
+"""The kind of the roles of ``[roles]`` as arguments (``At(drop-off)``)."""
+
 
 class LexiconError(SnepsError):
     """A lexicon that cannot be read or that uses its format wrongly."""
@@ -331,6 +334,7 @@ class StateEntry(_Entry):
     negative: Template | None = None
     unique: bool = False
     excludes: tuple[str, ...] = ()
+    report: bool = True
 
     def statements(self) -> list[Template]:
         """What the user says for the state: the person-shifted ``say`` and ``hear``."""
@@ -514,6 +518,7 @@ class Lexicon:
                            "reports", "questions", "lexicon"), source)
         names_kind = _get(_table(data, "names", ""), "kind", str, "names", "name")
         roles: dict[str, tuple[str, tuple[tuple[str, ...], ...]]] = {}
+        role_individuals: list[Individual] = []
         for role, table in _table(data, "roles", "").items():
             where = f"roles.{role}"
             if not isinstance(table, dict):
@@ -521,7 +526,12 @@ class Lexicon:
             _check_keys(table, ("hear", "kind"), where)
             hear = tuple(tuple(w.lower() for w in words_of(h)) for h in _get(table, "hear", list, where, []))
             roles[role] = (_get(table, "kind", str, where, names_kind), tuple(h for h in hear if h))
-        individuals: list[Individual] = []
+            # The role itself (At(drop-off)) is an individual of kind "role", said as its
+            # first phrase: "the drop-off zone".
+            first = _get(table, "hear", list, where, [])
+            role_hear = roles[role][1]
+            role_individuals.append(Individual(sym(role), ROLE_KIND, first[0] if first else role, role_hear))
+        individuals: list[Individual] = list(role_individuals)
         for label, table in _table(data, "individuals", "").items():
             where = f"individuals.{label}"
             if not isinstance(table, dict):
@@ -563,7 +573,7 @@ class Lexicon:
             if not isinstance(table, dict):
                 raise LexiconError(f"{where}: expected a table")
             _check_keys(table, ("args", "term", "say", "hear", "question", "negative", "unique",
-                                "excludes"), where)
+                                "excludes", "report"), where)
             pattern, slots, kinds = _pattern(label, table, where)
             n = len(slots)
             say_text = _get(table, "say", str, where, None)
@@ -579,6 +589,7 @@ class Lexicon:
                 negative=None if neg_text is None else _template(neg_text, f"{where}.negative", n),
                 unique=_get(table, "unique", bool, where, False),
                 excludes=tuple(_get(table, "excludes", list, where, [])),
+                report=_get(table, "report", bool, where, True),
             ))
         logic = {k: str(v) for k, v in _table(data, "logic", "").items()}
         _check_keys(logic, _DEFAULT_LOGIC, "logic")
@@ -633,6 +644,11 @@ class Lexicon:
     def is_reported(self, act: Term) -> bool:
         """Is the act in the lexicon and reported as it runs?"""
         found = self.act_entry(act)
+        return found is not None and found[0].report
+
+    def is_reported_state(self, p: Term) -> bool:
+        """Is the state in the lexicon and reported when it comes to be believed?"""
+        found = self.state_entry(p)
         return found is not None and found[0].report
 
     def phrases(self) -> Iterator[Phrase]:

@@ -63,7 +63,9 @@ class Reporter:
 
     def believed(self, p: Term) -> None:
         """Keep the newly believed state ``p`` to be said at the next :meth:`flush`.
-        Propositions the lexicon cannot say are ignored."""
+        Propositions the lexicon cannot say, or marks ``report = false``, are ignored."""
+        if not self.lexicon.is_reported_state(p):
+            return
         clause = self.lexicon.describe_state(p)
         if clause is None or any(q is p for q, _ in self._pending):
             return
