@@ -214,6 +214,10 @@ def test_the_appendix_a_blowup_hides_and_the_bangs_interleave_with_going() -> No
     assert text[going + 1: arrived] == ["!!BANG!!"] + ["BANG!"] * 7
     assert w.snapshot()["uxo"]["destroyed"] == 1
     assert w.robot.motor_ok
+    # As in the paper, the explosion is sensed only after the robot is in Z3 (the blowup's
+    # explosion_sense_delay), during the recharging that follows.
+    assert [d for _, k, d in run.percepts if k == "explosion"] == []
+    w.env.run(until=w.env.now + w.spec.explosion_sense_delay)
     explosion = [d for _, k, d in run.percepts if k == "explosion"]
     assert explosion == [{"at": [36.72171, 347.08948], "destroyed": 1}]
 

@@ -196,7 +196,7 @@ class Executive:
         self._by_condition: dict[tuple[bool, str, int], list[_Policy]] = {}
         self._deferred: deque[Callable[[], None]] = deque()
         self._settling = False
-        self._pre_tries: dict[Term, int] = {}
+        self._pre_tries: dict[Term, tuple[int, int]] = {}  # act -> (NOW, attempts then)
         self._ifdo_tried: set[Term] = set()
         self._tails: set[Term] = set()  # cascade tails created as continuations
         # For why(): what each act is for (how, the act it serves, the belief that triggered
@@ -344,10 +344,12 @@ class Executive:
             join = _join_all(len(acts), it.done)
             for a in acts:
                 add(a, join.arrive)
-        pool, aliases = self._achieving_preconditions(pool)
+        pool = self._achieving_preconditions(pool)
         running_by_act = {r.act: r for r in ongoing}
         for r in ongoing:
             add(r.act, None)
+        aliases = {a: self._stands_for(a) for a in pool}
+        aliases = {a: chain for a, chain in aliases.items() if chain}
         higher = self._priorities()
         d = decide(expand(pool), higher, aliases)
         self.decisions += 1
@@ -368,9 +370,28 @@ class Executive:
         self._note_priorities(d, higher, aliases)
         self._carry_out(d, pool, running_by_act)
 
-    def _achieving_preconditions(
-        self, pool: dict[Term, _Item]
-    ) -> tuple[dict[Term, _Item], dict[Term, Term]]:
+    def _stands_for(self, act: Term) -> tuple[Term, ...]:
+        """The acts ``act`` is done for, which it is compared as too: the act it was
+        expanded from to achieve its preconditions, and, up through the cascades it is in,
+        the acts whose preconditions or plans it serves."""
+        out: list[Term] = []
+        seen: set[Term] = set()
+        cur: Term | None = act
+        while cur is not None and cur not in seen:
+            seen.add(cur)
+            original = self._aliases.get(cur)
+            if original is not None and original not in out:
+                out.append(original)
+            reason = self._purpose.get(cur)
+            if reason is None or reason[0] in ("command", "policy"):
+                break
+            kind, parent, _ = reason
+            if kind in ("precondition", "plan") and parent is not None and parent not in out:
+                out.append(parent)
+            cur = parent
+        return tuple(out)
+
+    def _achieving_preconditions(self, pool: dict[Term, _Item]) -> dict[Term, _Item]:
         """Each act (or first act of a cascade) whose preconditions do not hold is replaced
         by what it will do: ``cascade(plan for each precondition..., act)`` (the paper's c2
         of Section 5), and compared both as that and as the act it stands for (returned as
@@ -379,35 +400,34 @@ class Executive:
         for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
             if isinstance(answer, App):
                 pre.setdefault(answer.args[0], []).extend(members(answer.args[1]))
-        # An act expanded in an earlier decision (and put back in the rest) keeps standing
-        # for the act it was expanded from.
-        aliases: dict[Term, Term] = {a: self._aliases[a] for a in pool if a in self._aliases}
         if not pre:
-            return pool, aliases
+            return pool
         out: dict[Term, _Item] = {}
         for act, item in pool.items():
             new = self._expand_preconditions(act, pre)
             if new is not act:
                 self._trace(f"preconditions of {act} first: {new}")
                 item = _Item(new, item.ks)
-                aliases[new] = self._aliases.get(act, act)
-                self._aliases[new] = aliases[new]
+                # It keeps standing for what it was expanded from (also in later decisions).
+                self._aliases[new] = self._aliases.get(act, act)
+                if act in self._purpose:
+                    self._purpose[new] = self._purpose[act]
             if new in out:
                 out[new].ks.extend(item.ks)
             else:
                 out[new] = item
-        return out, aliases
+        return out
 
     def _note_priorities(
-        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, Term]
+        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
     ) -> None:
         """Remember, for each act that came out on top, the priorities that put it above
         the others of the decision (for :meth:`why`)."""
         chains: dict[Term, list[Term]] = {}
         for a in d.acts:
             chain = heads_of(a)
-            if a in aliases:
-                chain += heads_of(aliases[a])
+            for original in aliases.get(a, ()):
+                chain += heads_of(original)
             chains[a] = chain
         beaten: dict[Term, set[Term]] = {}
         for x, y in higher:
@@ -417,7 +437,7 @@ class Executive:
                         if b is not a and y in other:
                             beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
         for a, props in beaten.items():
-            keys = [a] + ([first(a)] if is_cascade(a) else []) + ([aliases[a]] if a in aliases else [])
+            keys = [a] + ([first(a)] if is_cascade(a) else []) + list(aliases.get(a, ()))
             for key in keys:
                 self._won[key] = sorted(props, key=str)
 
@@ -484,11 +504,22 @@ class Executive:
         steps = self._precondition_steps(act, conditions)
         if not steps:
             return act
-        tries = self._pre_tries.get(act, 0)
-        if tries >= MAX_PRECONDITION_TRIES:
+        if not self._try_preconditions(act):
             return act  # performing it will report that its preconditions were not achieved
-        self._pre_tries[act] = tries + 1
+        for step in steps:
+            self._purpose[step] = ("precondition", act, None)
         return app("cascade", *steps, act)
+
+    def _try_preconditions(self, act: Term) -> bool:
+        """One more attempt at achieving the preconditions of ``act``: refused after a few
+        attempts in the same instant (an achieving plan that does not achieve them)."""
+        when, tries = self._pre_tries.get(act, (-1, 0))
+        if when != self.now:
+            tries = 0
+        if tries >= MAX_PRECONDITION_TRIES:
+            return False
+        self._pre_tries[act] = (self.now, tries + 1)
+        return True
 
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
         steps = []
@@ -505,6 +536,9 @@ class Executive:
         tails: dict[Term, _Item] = {}
         for cascade, t in d.promoted.items():
             owner = pool[cascade]
+            self._purpose[first(cascade)] = ("cascade", cascade, None)
+            if t is not None:
+                self._purpose[t] = self._purpose.get(cascade, ("cascade", cascade, None))
             if cascade in self._tails:
                 self._tails.discard(cascade)
             else:
@@ -618,7 +652,7 @@ class Executive:
                 ok = self._finished(act)
             k(ok)
 
-        self._purpose.setdefault(plan, ("plan", act, None))
+        self._purpose[plan] = ("plan", act, None)
         self._schedule(plan, planned)
 
     def _completing(self, cascade: Term, k: K) -> K:
@@ -652,7 +686,7 @@ class Executive:
                 k(False)
             elif rest is not None:
                 self._tails.add(rest)
-                self._purpose.setdefault(rest, self._purpose.get(act, ("cascade", act, None)))
+                self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
                 self.stack.append(_Item(rest, [k]))
             else:
                 k(True)
@@ -661,7 +695,7 @@ class Executive:
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
-        self._purpose.setdefault(a1, ("cascade", act, None))
+        self._purpose[a1] = ("cascade", act, None)
         self._perform(a1, go_on)
 
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
@@ -820,13 +854,11 @@ class Executive:
         if not unmet:
             self._pre_tries.pop(act, None)
             return True
-        tries = self._pre_tries.get(act, 0)
-        if tries >= MAX_PRECONDITION_TRIES:
+        if not self._try_preconditions(act):
             self._pre_tries.pop(act, None)
             self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved")
             k(False)
             return False
-        self._pre_tries[act] = tries + 1
         steps = self._precondition_steps(act, unmet)
         self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:

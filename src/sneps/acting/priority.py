@@ -104,20 +104,20 @@ class Decision:
 def decide(
     acts: Iterable[Term],
     higher: Iterable[tuple[Term, Term]],
-    aliases: dict[Term, Term] | None = None,
+    aliases: dict[Term, tuple[Term, ...]] | None = None,
 ) -> Decision:
     """Definitions 4.1 to 4.3 on the expanded set ``acts`` (already through :func:`expand`).
 
-    ``aliases`` maps an act to the act it stands for: an act expanded to achieve its
-    preconditions first (``cascade(Goto(Z3), Recharge-battery)`` for ``Recharge-battery``)
-    is compared both as what it does first and as the act it stands for."""
+    ``aliases`` maps an act to the acts it stands for: an act expanded to achieve its
+    preconditions first (``cascade(Goto(Z3), Recharge-battery)`` for ``Recharge-battery``),
+    or done to achieve a precondition of another act (``Goto(Z3)`` for ``Recharge-battery``),
+    is compared both as what it does first and as the acts it stands for."""
     acts_t = tuple(dict.fromkeys(acts))
     aliases = aliases or {}
     owners: dict[Term, list[int]] = {}
     for i, a in enumerate(acts_t):
         chain = _heads(a)
-        original = aliases.get(a)
-        if original is not None:
+        for original in aliases.get(a, ()):
             chain += _heads(original)
         for h in dict.fromkeys(chain):
             owners.setdefault(h, []).append(i)

@@ -39,7 +39,9 @@ Top level
     ``charge_delay``     60.0       seconds from placing a charge to its explosion ("!!BANG!!")
     ``bang_count``       7          "BANG!" lines after the "!!BANG!!" ...
     ``bang_interval``    2.0        ... one every this many seconds; the explosion is sensed
-                                    (percept ``explosion``) after the last one
+                                    (percept ``explosion``) after the last one ...
+    ``explosion_sense_delay`` 0.0   ... and this many seconds later (the robot's recognising
+                                    what it heard)
     ``search_order``     "nearest"  ``"nearest"``: search goes to the nearest unexamined object;
                                     ``"sweep"``: to the one with the smallest ``y`` (then ``x``),
                                     sweeping the field from its south edge as in Appendix A
@@ -148,6 +150,7 @@ class RobotSpec:
     charge_delay: float = 60.0
     bang_count: int = 7
     bang_interval: float = 2.0
+    explosion_sense_delay: float = 0.0
     search_order: str = "nearest"
 
     @property
@@ -438,6 +441,7 @@ _ROBOT_MIN: dict[str, tuple[float, bool]] = {
     "charge_delay": (0.0, True),
     "bang_count": (0.0, True),
     "bang_interval": (0.0, True),
+    "explosion_sense_delay": (0.0, True),
 }
 
 

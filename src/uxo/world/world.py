@@ -763,6 +763,8 @@ class World:
         for _ in range(self.spec.bang_count):
             yield self.env.timeout(self.spec.bang_interval)
             self._line("BANG!")
+        if self.spec.explosion_sense_delay > 0:
+            yield self.env.timeout(self.spec.explosion_sense_delay)
         self._percept("explosion", {"at": list(c.at), "destroyed": destroyed})
 
     # -- moving, turning, working ---------------------------------------------------
