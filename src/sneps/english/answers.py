@@ -119,9 +119,8 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
         if entry.unique and entry.slots:  # in one zone at a time: "No, I am in Z3."
             others = [a for a in _positive(reasoner.ask(entry.pattern))
                       if a is not p and entry.match(a) is not None]
-        for label in entry.excludes:  # "No, the battery is full."
-            other = lexicon.state_named(label)
-            if other is not None and not other.slots and reasoner.holds(other.pattern):
+        for other in lexicon.excluded_by(entry.label):  # "No, the battery is full."
+            if not other.slots and reasoner.holds(other.pattern):
                 others.append(other.pattern)
         clauses = [c for a in others if (c := lexicon.describe_state(a)) is not None]
         if clauses:

@@ -483,12 +483,16 @@ class Lexicon:
         self._says: dict[Term, str] = {i.term: i.say for i in self.individuals}
         self._state_labels: dict[str, StateEntry] = {s.label: s for s in self.states}
         self.parser_cache: Any = None  # the English parser of this lexicon, built on first use
-        for label in self._state_labels.values():
-            for other in label.excludes:
+        self._excluded: dict[str, list[str]] = {}
+        for entry in self.states:  # exclusion is symmetric
+            for other in entry.excludes:
                 if other not in self._state_labels:
-                    raise LexiconError(f"{source}: states.{label.label}.excludes: no state {other!r}")
+                    raise LexiconError(f"states.{entry.label}.excludes: no state {other!r}", file=source)
+                for a, b in ((entry.label, other), (other, entry.label)):
+                    if b not in self._excluded.setdefault(a, []):
+                        self._excluded[a].append(b)
         if where is not None and where not in self._state_labels:
-            raise LexiconError(f"{source}: questions.where: no state {where!r}")
+            raise LexiconError(f"questions.where: no state {where!r}", file=source)
 
     # ------------------------------------------------------------------ building
 
@@ -514,6 +518,13 @@ class Lexicon:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], source: str = "<lexicon>") -> Lexicon:
         """Build a lexicon from the tables of a TOML document."""
+        try:
+            return cls._from_dict(data, source)
+        except LexiconError as exc:
+            raise exc.located(source) from None
+
+    @classmethod
+    def _from_dict(cls, data: Mapping[str, Any], source: str) -> Lexicon:
         _check_keys(data, ("names", "roles", "individuals", "acts", "states", "logic",
                            "reports", "questions", "lexicon"), source)
         names_kind = _get(_table(data, "names", ""), "kind", str, "names", "name")
@@ -598,12 +609,9 @@ class Lexicon:
         questions = _table(data, "questions", "")
         _check_keys(questions, ("where",), "questions")
         where_q = _get(questions, "where", str, "questions", None)
-        try:
-            return cls(acts=acts, states=states, individuals=individuals, roles=roles,
-                       names_kind=names_kind, logic=logic, reports=reports, where=where_q,
-                       source=source)
-        except LexiconError as exc:
-            raise LexiconError(exc.message, file=source) from None
+        return cls(acts=acts, states=states, individuals=individuals, roles=roles,
+                   names_kind=names_kind, logic=logic, reports=reports, where=where_q,
+                   source=source)
 
     def with_names(self, roles: Mapping[str, str], names: Iterable[str] | None = None) -> Lexicon:
         """This lexicon with the run's names: ``roles`` maps a role of ``[roles]`` to the name
@@ -640,6 +648,10 @@ class Lexicon:
     def state_named(self, label: str) -> StateEntry | None:
         """The state entry with this label (``"In"``)."""
         return self._state_labels.get(label)
+
+    def excluded_by(self, label: str) -> list[StateEntry]:
+        """The states that rule out the state ``label`` (``excludes``, both ways)."""
+        return [self._state_labels[o] for o in self._excluded.get(label, [])]
 
     def is_reported(self, act: Term) -> bool:
         """Is the act in the lexicon and reported as it runs?"""
