@@ -1,26 +1,194 @@
-"""The ``uxo`` command (the disposal agent and its world are still to come)."""
+"""The ``uxo`` command: the disposal agent in its world (CONTRACT section 3).
+
+::
+
+    uxo demo gather [--events FILE] [--fast]     Appendix A, "Clear the field."
+    uxo demo blowup [--events FILE] [--fast]     Appendix A, "Blow up the UXOs."
+    uxo run SCENARIO.toml [--say "TEXT"]... [--events FILE] [--kb FILE] [--fast] [--seed N]
+    uxo repl [SCENARIO.toml]                     type English at the ": " prompt
+
+The transcript reads like Appendix A: the user's input after ``: ``, the agent's reports,
+and the world's lines between asterisks (coloured on a terminal). Exit status 0 when the
+run finished, whatever the mission's outcome; 2 for bad input (``FILE:LINE: error: ...``).
+"""
 
 from __future__ import annotations
 
+import argparse
 import sys
+import time
 from collections.abc import Sequence
+from pathlib import Path
+from typing import IO, Any
 
-USAGE = """\
-usage:
-  uxo demo gather [--events FILE] [--fast]     Appendix A, "Clear the field."
-  uxo demo blowup [--events FILE] [--fast]     Appendix A, "Blow up the UXOs."
-  uxo run SCENARIO.toml [--say "TEXT"]... [--events FILE] [--kb FILE] [--fast] [--seed N]
-  uxo repl [SCENARIO.toml]                     type English at the ": " prompt
+from rich.console import Console
+from rich.markup import escape
 
-The agent and its world are not built yet (issues 4 and 5); only this usage is.
-"""
+from sneps.errors import SnepsError
+from uxo.mission import Mission
+from uxo.world import Scenario, builtin_scenario, load_scenario
+
+__all__ = ["main"]
+
+DEMOS = {"gather": "appendix-a-gather", "blowup": "appendix-a-blowup"}
+DEFAULT_SPEED = 25.0
+
+STYLES = {"world": "cyan", "input": "bold", "warning": "yellow", "agent": ""}
+
+
+class Transcript:
+    """Prints the transcript: plain text, with colours on a terminal."""
+
+    def __init__(self, out: IO[str] | None = None) -> None:
+        stream = out if out is not None else sys.stdout
+        self.console = Console(file=stream, highlight=False, soft_wrap=True)
+        self.color = self.console.is_terminal
+
+    def __call__(self, kind: str, text: str) -> None:
+        if kind == "world":
+            text = f"**{text}**"
+        elif kind == "input":
+            text = f": {text}"
+        elif kind == "warning":
+            text = f"warning: {text}"
+        if self.color and STYLES.get(kind):
+            self.console.print(f"[{STYLES[kind]}]{escape(text)}[/]")
+        else:
+            self.console.print(escape(text))
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="uxo", description="The UXO disposal agent in its ASCII world.")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def pacing(q: argparse.ArgumentParser) -> None:
+        q.add_argument("--events", metavar="FILE", help="write the event log (JSON Lines) here")
+        q.add_argument("--fast", action="store_true", help="no pacing: run as fast as possible")
+        q.add_argument("--speed", type=float, default=DEFAULT_SPEED,
+                       help=f"simulated seconds per real second (default {DEFAULT_SPEED:g})")
+        q.add_argument("--map", action="store_true", help="draw the world live in the terminal")
+        q.add_argument("--trace", action="store_true", help="also log the executive's reasoning")
+        q.add_argument("--kb", metavar="FILE", action="append", default=[],
+                       help="more SNePSLOG knowledge for the agent (repeatable)")
+        q.add_argument("--seed", type=int, help="override the scenario's seed")
+
+    demo = sub.add_parser("demo", help="the demonstrations of Appendix A")
+    demo.add_argument("which", choices=sorted(DEMOS))
+    pacing(demo)
+    run = sub.add_parser("run", help="run a scenario")
+    run.add_argument("scenario", metavar="SCENARIO.toml")
+    run.add_argument("--say", metavar="TEXT", action="append",
+                     help="an English command (repeatable; replaces the scenario's commands)")
+    pacing(run)
+    repl = sub.add_parser("repl", help='type English at the ": " prompt')
+    repl.add_argument("scenario", metavar="SCENARIO.toml", nargs="?")
+    pacing(repl)
+    return p
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``uxo`` console script: prints its usage for now."""
-    args = list(sys.argv[1:] if argv is None else argv)
-    if args and args[0] in ("-h", "--help", "help"):
-        sys.stdout.write(USAGE)
+    """Entry point of the ``uxo`` console script."""
+    try:
+        return _main(list(sys.argv[1:] if argv is None else argv))
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        return 130
+    except BrokenPipeError:
         return 0
-    sys.stderr.write(USAGE)
-    return 2
+
+
+def _main(argv: list[str]) -> int:
+    ns = _parser().parse_args(argv)
+    try:
+        if ns.command == "demo":
+            scenario = builtin_scenario(DEMOS[ns.which])
+        elif ns.scenario is not None:
+            scenario = load_scenario(Path(ns.scenario))
+        else:
+            scenario = builtin_scenario(DEMOS["gather"])
+    except SnepsError as err:
+        sys.stderr.write(err.format() + "\n")
+        return 2
+    except OSError as err:
+        sys.stderr.write(f"{ns.scenario}: error: cannot read: {err.strerror or err}\n")
+        return 2
+    for kb in ns.kb:
+        if not Path(kb).is_file():
+            sys.stderr.write(f"{kb}: error: cannot read: no such file\n")
+            return 2
+    events: IO[str] | None = None
+    if ns.events:
+        try:
+            events = open(ns.events, "w", encoding="utf-8")  # noqa: SIM115 - closed below
+        except OSError as err:
+            sys.stderr.write(f"{ns.events}: error: cannot write: {err.strerror or err}\n")
+            return 2
+    try:
+        return _run(ns, scenario, events)
+    finally:
+        if events is not None:
+            events.close()
+
+
+def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> int:
+    transcript = Transcript()
+    speed = None if ns.fast else ns.speed
+    try:
+        mission = Mission(
+            scenario, line=transcript, events=events, kb_files=[Path(k) for k in ns.kb],
+            speed=speed, seed=ns.seed, trace=ns.trace,
+        )
+    except SnepsError as err:
+        sys.stderr.write(err.format() + "\n")
+        return 2
+    if ns.command == "repl":
+        return _repl(mission, transcript)
+    commands = ns.say if getattr(ns, "say", None) else None
+    if ns.map:
+        _run_with_map(mission, commands)
+    else:
+        mission.run(commands)
+    return 0
+
+
+def _run_with_map(mission: Mission, commands: list[str] | None) -> None:
+    from rich.live import Live
+
+    from uxo.world.map import render
+
+    last = [0.0]
+
+    def refresh(live: Any) -> None:
+        now = time.monotonic()
+        if now - last[0] > 0.1:
+            last[0] = now
+            live.update(render(mission.world))
+
+    with Live(render(mission.world), console=Console(stderr=True), refresh_per_second=10) as live:
+        mission.on_step = lambda: refresh(live)
+        mission.run(commands)
+        live.update(render(mission.world))
+
+
+def _repl(mission: Mission, transcript: Transcript) -> int:
+    interactive = sys.stdin.isatty()
+    if interactive:
+        try:
+            import readline  # noqa: F401  (line editing at the prompt)
+        except ImportError:  # pragma: no cover
+            pass
+        transcript.console.print('Type English ("Clear the field.", "Where are you?"); "quit" to leave.')
+    while True:
+        try:
+            text = input(": " if interactive else "")
+        except EOFError:
+            break
+        text = text.strip()
+        if not text:
+            continue
+        if text.lower().rstrip(".") in ("quit", "exit", "bye"):
+            break
+        mission.tell(text, echo=not interactive)
+        mission.run_until_quiet()
+    mission.finish()
+    return 0

@@ -20,7 +20,17 @@ import simpy
 import simpy.rt
 
 from sneps.acting.executive import Executive
-from sneps.english import Ask, Lexicon, NotUnderstood, Perform, Reporter, StopCommand, Tell, answer, understand
+from sneps.english import (
+    Ask,
+    Lexicon,
+    NotUnderstood,
+    Perform,
+    Reporter,
+    StopCommand,
+    Tell,
+    answer,
+    understand,
+)
 from sneps.inference import Reasoner
 from sneps.snepslog import parse
 from sneps.terms import Term, is_rule
@@ -94,14 +104,17 @@ class Mission:
         self.reasoner.kb.on_disbelieve(self._disbelieved)
         self.status = "done"
         self._logged: set[Term] = set()
+        self.on_step: Callable[[], None] | None = None  # called after each simulation step
 
     # ------------------------------------------------------------------ driving
 
-    def tell(self, text: str) -> str | None:
+    def tell(self, text: str, echo: bool = True) -> str | None:
         """Give the agent one English sentence; returns its reply, if any (answers,
-        acknowledgements, what it did not understand)."""
+        acknowledgements, what it did not understand). ``echo`` puts the sentence in the
+        transcript (not needed when the user has just typed it)."""
         self._record({"type": "input", "text": text})
-        self.line("input", text)
+        if echo:
+            self.line("input", text)
         u = understand(text, self.lexicon)
         reply: str | None = None
         if isinstance(u, Perform):
@@ -139,7 +152,11 @@ class Mission:
             if env.peek() > limit:
                 self.reporter.flush()
                 return False
+            if env.peek() > env.now:
+                self.reporter.flush()  # what became believed in the instant just over
             env.step()
+            if self.on_step is not None:
+                self.on_step()
 
     def run(self, commands: Iterable[str] | None = None) -> str:
         """Give each command when the previous task has ended; returns the status
@@ -192,7 +209,8 @@ class Mission:
         kind = r["type"]
         if kind == "act":
             self._record(r)
-            self.reporter.act(r["phase"], r["_term"])
+            if "goal" not in r:  # an act that ended without its goal is not reported done
+                self.reporter.act(r["phase"], r["_term"])
         elif kind == "warning":
             self._warning(r["message"])
         elif kind == "say":

@@ -245,8 +245,9 @@ class Executive:
             self.reasoner.tell(app("Failed", act), forward=True)
             running.done(False)
         else:
-            self._log_act(act, "end", running.modality)
-            running.done(self._finished(act))
+            ok = self._finished(act)
+            self._log_act(act, "end", running.modality, achieved=ok)
+            running.done(ok)
         self._free(running.modality)
         self.settle()
 
@@ -1020,10 +1021,15 @@ class Executive:
     def _move_now(self) -> None:
         self.now += 1
 
-    def _log_act(self, act: Term, phase: str, modality: str | None, reason: str | None = None) -> None:
+    def _log_act(
+        self, act: Term, phase: str, modality: str | None, reason: str | None = None,
+        achieved: bool = True,
+    ) -> None:
         record: dict[str, Any] = {"type": "act", "act": str(act), "phase": phase, "_term": act}
         if modality is not None:
             record["modality"] = modality
+        if not achieved:
+            record["goal"] = "not achieved"
         if reason:
             record["reason"] = reason
         self.emit(record)
