@@ -15,6 +15,7 @@ about a percept is in its knowledge base.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -148,7 +149,7 @@ class Body:
         proc = self.env.process(gen)
         self._procs[act] = proc
         self._started_at[act] = self.env.now
-        proc.callbacks.append(lambda event, act=act: self._finished(act, event))
+        proc.callbacks.append(functools.partial(self._finished, act))
 
     def stop(self, act: Term) -> None:
         """Stop ``act``: interrupt its process (at once, or in the next instant when it was
