@@ -191,3 +191,17 @@ def test_parts_of_an_explanation_the_lexicon_cannot_say_are_left_out(lex: Lexico
     assert reply("Why are you hiding?", lex, ongoing=["Hide"], why={"Hide": why}) == (
         "I am hiding, because the charge is armed."
     )
+
+
+def test_priorities_of_one_act_over_several_are_said_in_one_clause(lex: Lexicon) -> None:
+    why = Explanation(
+        act=t("Recharge-battery"), how="policy", trigger=t("Battery-low"),
+        priorities=(t("Holds(p-higher(Recharge-battery, Search), NOW)"),
+                    t("Holds(p-higher(Recharge-battery, Talk-to(you)), NOW)")),
+        situation=(t("Battery-low"), t("In(Z3)")),
+    )
+    assert reply("Why are you recharging the battery?", lex, ongoing=["Recharge-battery"],
+                 why={"Recharge-battery": why}) == (
+        "I am recharging the battery, because the battery is low and I am in Z3, and recharging "
+        "the battery has higher priority than searching and talking to you."
+    )

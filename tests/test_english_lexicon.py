@@ -6,6 +6,8 @@ import tomllib
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sneps.english import (
     Ask,
@@ -19,7 +21,7 @@ from sneps.english import (
     understand,
 )
 from sneps.snepslog import parse_term
-from sneps.terms import Term
+from sneps.terms import Term, app, sym
 
 KITCHEN = """
 [names]
@@ -178,3 +180,26 @@ def test_an_empty_lexicon_understands_stop_and_nothing_of_a_domain() -> None:
     assert type(understand("Stop.", lex)).__name__ == "StopCommand"
     assert understand("Where are you?", lex) == Ask("where")
     assert isinstance(understand("Go to Z1.", lex), NotUnderstood)
+
+
+_UXO = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
+_UXO_LEXICON: list[Lexicon] = []
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True), min_size=1, max_size=4, unique_by=str.lower))
+def test_any_zone_names_of_a_scenario_are_heard_as_themselves(names: list[str]) -> None:
+    if not _UXO_LEXICON:
+        _UXO_LEXICON.append(Lexicon.load(_UXO))
+    lex = _UXO_LEXICON[0].with_names({}, names=names)
+    for n in names:
+        assert understand(f"Go to {n}.", lex) == Perform(app("Goto", sym(n)))
+        assert understand(f"Are you in {n.upper()}?", lex) == Ask("yes-no", app("In", sym(n)))
+
+
+def test_odd_names_do_not_break_the_grammar() -> None:
+    names = ['a\\b', 'Z"1', "zone one", "now", "the", "*", "", "x{0}", "%ignore", "->", "|a|"]
+    lex = Lexicon.load(_UXO).with_names({"field": "a\\b"}, names=names)
+    assert understand("Go to zone one.", lex) == Perform(app("Goto", sym("zone one")))
+    assert understand("Go to %ignore.", lex) == Perform(app("Goto", sym("%ignore")))
+    assert understand("Clear the field.", lex) == Perform(sym("Clear-field"))

@@ -149,12 +149,12 @@ def _why(
     for p in (why.trigger, *why.situation):
         if p is not None and (c := lexicon.describe_state(p)) is not None and c not in states:
             states.append(c)
-    priorities = [s for p in why.priorities if (s := lexicon.describe_priority(p)) is not None]
+    priorities = lexicon.describe_priorities(why.priorities)
     reasons: list[str] = []
     if states:
         reasons.append(join_and(states))
     if priorities:
-        reasons.append(join_and(list(dict.fromkeys(priorities))))
+        reasons.append(join_and(priorities))
     if not reasons and why.how == "command":
         reasons.append("you told me to")
     if reasons:

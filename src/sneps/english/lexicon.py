@@ -769,20 +769,38 @@ class Lexicon:
         lg = self.logic
         return app(lg["holds"], sym(lg["abort"]), sym(lg["now"]))
 
-    def describe_priority(self, p: Term) -> str | None:
-        """"recharging the battery has higher priority than searching" for
-        ``Holds(p-higher(Recharge-battery, Search), NOW)``; None for anything else."""
+    def priority_pair(self, p: Term) -> tuple[Term, Term] | None:
+        """``(a, b)`` for ``Holds(p-higher(a, b), NOW)``; None for anything else."""
         lg = self.logic
         if not (isinstance(p, App) and p.functor == lg["holds"] and len(p.args) == 2):
             return None
         inner = p.args[0]
         if not (isinstance(inner, App) and inner.functor == lg["higher"] and len(inner.args) == 2):
             return None
-        a = self.describe_act(inner.args[0], "gerund")
-        b = self.describe_act(inner.args[1], "gerund")
-        if a is None or b is None:
-            return None
-        return f"{a} has higher priority than {b}"
+        return inner.args[0], inner.args[1]
+
+    def describe_priorities(self, ps: Iterable[Term]) -> list[str]:
+        """The priorities said as sentences, those of one act over several others in one:
+        "recharging the battery has higher priority than searching and talking to you".
+        What cannot be said is left out."""
+        lower: dict[str, list[str]] = {}
+        for p in ps:
+            pair = self.priority_pair(p)
+            if pair is None:
+                continue
+            a = self.describe_act(pair[0], "gerund")
+            b = self.describe_act(pair[1], "gerund")
+            if a is None or b is None:
+                continue
+            if b not in lower.setdefault(a, []):
+                lower[a].append(b)
+        return [f"{a} has higher priority than {join_and(bs)}" for a, bs in lower.items()]
+
+    def describe_priority(self, p: Term) -> str | None:
+        """"recharging the battery has higher priority than searching" for
+        ``Holds(p-higher(Recharge-battery, Search), NOW)``; None for anything else."""
+        said = self.describe_priorities([p])
+        return said[0] if said else None
 
 
 def _head(t: Term) -> str:
@@ -791,4 +809,3 @@ def _head(t: Term) -> str:
     if isinstance(t, Constant):
         return t.name
     return ""
-
