@@ -1,6 +1,7 @@
 """English for a SNePS agent: commands, knowledge and questions in; reports and answers out.
 
-The layer knows no domain: a :class:`Lexicon` (TOML data) gives the words of one.
+The layer knows no domain: a :class:`Lexicon` (TOML data, e.g. ``uxo/lexicon.toml``) gives
+the words of one.
 
 - :func:`understand` turns a sentence into a :class:`Perform`, :class:`StopCommand`,
   :class:`Tell`, :class:`Ask` or :class:`NotUnderstood`;
@@ -8,6 +9,69 @@ The layer knows no domain: a :class:`Lexicon` (TOML data) gives the words of one
   "I am in Z4 and the battery is low.");
 - :func:`answer` answers an :class:`Ask` from the knowledge base, the on-going acts and
   the executive's :class:`Explanation` of an act.
+
+The lexicon format
+------------------
+
+::
+
+    [names]            kind = "zone"      the kind of the run's names (Lexicon.with_names)
+    [roles.R]          hear = ["the field"]   phrases for the name that plays role R; the
+                                          role itself (At(R)) is said as the first phrase
+    [individuals.X]    kind, say ("you"), hear (["me"]); term (default: X)
+    [acts.F]           verb (a lemma: "go"), rest ("to {0}"), past_rest ("the charge"),
+                       args (kinds of F's arguments) or term (a SNePSLOG pattern whose
+                       ?variables are the arguments), report (default true), commands
+    [states.F]         say ("I am in {0}", first person, what the agent says), hear,
+                       question, negative, args/term, unique, excludes, report
+    [questions]        where = "In"     the state that answers "Where are you?"
+    [reports]          start/end/stop/fail/abort templates: "I am {progressive}",
+                       "I {past}", "" (stop: silent), "I could not {base}", "I gave up {gerund}"
+    [logic]            holds/higher/now/abort/policy: "Holds", "p-higher", "NOW",
+                       "abort-on", "wheneverdo"
+
+``{0}`` is the first argument (in the order its variable first occurs in the pattern); an
+argument of kind ``act`` takes a form: ``{0:progressive}``, ``{0:past}``, ``{0:base}``.
+Argument kinds are the names' kind, the individuals' kinds, ``role`` and ``act``. Verb
+forms are never stored: lemminflect gives them (``going``/``went``, ``hiding``/``hid``).
+
+What is derived from the lexicon
+--------------------------------
+
+- commands: verb + rest (and past_rest), plus ``commands``; -ing phrases (priorities, why
+  questions): the -ing form of the verb + rest;
+- what the user says for a state: ``say`` and ``hear`` with the person shift (I am -> you
+  are, my -> your, I was -> you were); subjectless "if in Z4" for "you are ..." states;
+- yes-no questions: subject-auxiliary inversion ("is the battery low"), or do-support for a
+  verb in the third person or past ("does a motor need service"), else ``question``;
+- negations for "No, ..." answers the same way ("the battery is not low", "a motor does
+  not need service"), else ``negative``.
+
+Decisions
+---------
+
+- Sentences are single; case, punctuation, extra spaces and "please" do not matter; "now",
+  "immediately", "right away", "at once" make a command urgent.
+- A phrase without arguments beats a templated one: "Go to the parking zone." is ``Park``.
+- The first entry to claim a phrase keeps it (later duplicates are dropped).
+- Not understood: a word outside the vocabulary is named (``I do not know the word
+  "purple".``); else the first word the grammar did not expect, with what came before
+  (``I do not understand "battery" after "Clear the".``); a first word that cannot start a
+  sentence names the sentence; a sentence that stops short is said to be unfinished.
+- A plain statement ("The battery is low.") is not taken as knowledge: the agent's states
+  come from perception. Told knowledge is priorities (``Holds(p-higher(a, b), NOW)``),
+  conditional priorities (``S => ...``; "and" gives ``&=>``, "or" gives ``v=>``), "abort"
+  under a condition (``S => Holds(abort-on, NOW)``), and policies "When S, <command>."
+  (``wheneverdo(S, act)``).
+- Reports: a stopped act is silent (as in Appendix A); a start report first flushes the
+  states believed before it; a failure reported both by the act and by a ``Failed(a)``
+  belief is said once; states marked ``report = false`` (``At``, ``Armed``) are said only
+  in answers.
+- Answers: yes when the state is derived, no when its negation is, or when another
+  instance of a ``unique`` state, or a state that ``excludes`` it (both ways), is derived
+  ("No, I am in Z3.", "No, the battery is full."); otherwise "I do not know whether ...".
+  "Why" cites the purpose, then the trigger and situation, then the priorities, leaving out
+  what the lexicon cannot say; "because you told me to" for a command with nothing else.
 """
 
 from sneps.english.answers import HOWS, Explanation, Reasons, answer

@@ -1,8 +1,7 @@
 """Answers to questions, from the knowledge base, the on-going acts and the executive's
-explanations.
-
->>> # answer(Ask("where"), reasoner=r, ongoing=[], explain=lambda a: None, lexicon=lex)
->>> # 'I am in Z1.'
+explanations: "I am in Z1.", "I am going to Z3 and talking to you.", "No, the battery is
+full.", "I am going to Z3 to recharge the battery, because the battery is low, and recharging
+the battery has higher priority than searching."
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ Earley (the lexicon's phrases overlap freely) over whole words, and is built onc
 lexicon, on first use.
 
 >>> from sneps.english import Lexicon, understand
->>> lex = Lexicon.loads('[acts.Goto]\\nargs = ["zone"]\\nverb = "go"\\nrest = "to {0}"')
+>>> lex = Lexicon.loads('[acts.Goto]\\nargs = ["name"]\\nverb = "go"\\nrest = "to {0}"')
 >>> understand("Go to Z3 now.", lex.with_names({}, names=["Z3"]))
 Perform(act=<App Goto(Z3)>, urgent=True)
 """
