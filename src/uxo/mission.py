@@ -10,7 +10,7 @@ the event log of CONTRACT section 3 (JSON Lines).
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Generator, Iterable
 from dataclasses import replace
 from importlib import resources
 from pathlib import Path
@@ -37,12 +37,25 @@ from sneps.terms import Term, is_rule
 from uxo.body import Body
 from uxo.world import Scenario, World
 
-__all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon"]
+__all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon", "timed"]
 
 Line = Callable[[str, str], None]
 """Receives ``(kind, text)``: kind is ``input``, ``agent``, ``world`` or ``warning``."""
 
 MAX_TIME = 500_000.0  # simulated seconds after which a run is cut short ("incomplete")
+
+
+def timed(command: str) -> tuple[float | None, str]:
+    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``; a
+    command with no ``@T`` prefix is ``(None, command)``."""
+    text = command.strip()
+    if text.startswith("@"):
+        head, _, rest = text[1:].partition(" ")
+        try:
+            return float(head), rest.strip()
+        except ValueError:
+            pass
+    return None, text
 
 
 def agent_knowledge() -> str:
@@ -160,14 +173,34 @@ class Mission:
 
     def run(self, commands: Iterable[str] | None = None) -> str:
         """Give each command when the previous task has ended; returns the status
-        (``done`` or ``incomplete``) and writes the ``end`` record."""
+        (``done`` or ``incomplete``) and writes the ``end`` record. A command written
+        ``@T text`` is given instead at simulated time T, whatever the agent is doing then
+        (a question, or an order, in the middle of a task)."""
+        sequential: list[str] = []
+        self._timed_left = 0
         for text in self.scenario.commands if commands is None else commands:
+            when, said = timed(text)
+            if when is None:
+                sequential.append(said)
+            else:
+                self._timed_left += 1
+                self.env.process(self._say_at(when, said))
+        for text in sequential:
             self.tell(text)
             if not self.run_until_quiet():
                 self.status = "incomplete"
                 break
+        while self.status == "done" and self._timed_left and self.env.peek() < float("inf"):
+            self.env.step()
+            if not self.run_until_quiet():
+                self.status = "incomplete"
         self.finish()
         return self.status
+
+    def _say_at(self, when: float, text: str) -> Generator[Any, Any, None]:
+        yield self.env.timeout(max(when - self.env.now, 0.0))
+        self._timed_left -= 1
+        self.tell(text)
 
     def finish(self) -> None:
         """Write the ``end`` record."""

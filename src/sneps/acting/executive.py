@@ -205,6 +205,7 @@ class Executive:
         self._won: dict[Term, list[Term]] = {}
         self._aborting: set[Term] = set()
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
+        self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -460,9 +461,15 @@ class Executive:
             if reason is None:
                 break
             kind, parent, trig = reason
-            if kind in ("command", "policy"):
-                how, trigger = kind, trig
+            if kind == "command":
                 break
+            if kind == "policy":
+                if trigger is None:
+                    trigger = trig
+                    if purpose is None:
+                        how = "policy"
+                cur = parent  # the act that adopted the policy, if any
+                continue
             if kind in ("precondition", "plan") and purpose is None:
                 how, purpose = kind, parent
             cur = parent
@@ -473,6 +480,8 @@ class Executive:
             for h in sorted(self.kb.support(p), key=str):
                 if h is not p and not is_rule(h) and h not in situation:
                     situation.append(h)
+        if trigger is not None and not self.kb.believes(trigger):
+            trigger = None  # what started it no longer holds: no reason now
         if trigger is not None and trigger not in situation:
             situation.insert(0, trigger)
         return Why(act, purpose, how, trigger, tuple(priorities), tuple(situation))
@@ -537,7 +546,7 @@ class Executive:
         tails: dict[Term, _Item] = {}
         for cascade, t in d.promoted.items():
             owner = pool[cascade]
-            self._purpose[first(cascade)] = ("cascade", cascade, None)
+            self._part_of(first(cascade), cascade)
             if t is not None:
                 self._purpose[t] = self._purpose.get(cascade, ("cascade", cascade, None))
             if cascade in self._tails:
@@ -696,14 +705,23 @@ class Executive:
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
-        self._purpose[a1] = ("cascade", act, None)
+        self._part_of(a1, act)
         self._perform(a1, go_on)
+
+    def _part_of(self, part: Term, whole: Term) -> None:
+        """Record that ``part`` is done as a step of ``whole`` (for :meth:`why`), unless it
+        was scheduled to achieve a precondition or as a plan, which says more."""
+        if self._purpose.get(part, ("",))[0] not in ("precondition", "plan"):
+            self._purpose[part] = ("cascade", whole, None)
 
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         if not args:
             k(True)
             return
         rest = app("snsequence", *args[1:]) if len(args) > 1 else None
+        self._part_of(args[0], act)
+        if rest is not None:
+            self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
 
         def go_on(ok: bool) -> None:
             if not ok or rest is None:
@@ -864,7 +882,9 @@ class Executive:
         self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:
             self._purpose[step] = ("precondition", act, None)
-        self.stack.append(_Item(app("cascade", *steps, act), [k]))
+        whole = app("cascade", *steps, act)
+        self._purpose[whole] = self._purpose.get(act, ("cascade", act, None))
+        self.stack.append(_Item(whole, [k]))
         return False
 
     def _start(self, act: Term, modality: str, k: K) -> None:
@@ -913,6 +933,8 @@ class Executive:
         assert isinstance(act, App)
         self._trace(f"mental act {act}")
         for p in (m for a in act.args for m in members(a)):
+            if act.functor == "adopt":
+                self._adopter[p] = act  # the policy's acts are done for what adopted it
             if act.functor in ("believe", "adopt"):
                 self._believe(p)
             else:
@@ -966,7 +988,7 @@ class Executive:
         if policy.kind == "whendo":
             self._disbelieved(policy.term)
             self.reasoner.untell(policy.term)
-        self._purpose[act] = ("policy", None, p)
+        self._purpose[act] = ("policy", self._adopter.get(policy.term), p)
         self._schedule(act, lambda ok: None)
 
     # ------------------------------------------------------------------ knowledge
