@@ -146,7 +146,7 @@ def test_when_the_battery_is_low_gives_a_rule_from_battery_low(lex: Lexicon) -> 
 
 def test_if_a_motor_needs_service_abort_is_a_rule_for_abort_on(lex: Lexicon) -> None:
     assert told("If a motor needs service, abort what you are doing.", lex) == (
-        t("Motor-fault => Holds(abort-on, NOW)"),
+        t("Motor-fault => Holds(abandon(everything), NOW)"),
     )
 
 

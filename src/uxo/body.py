@@ -40,6 +40,7 @@ MODALITIES: dict[str, str] = {
     "Pick-up": "manipulation",
     "Drop": "manipulation",
     "Place-charge": "manipulation",
+    "Put-down": "manipulation",
     "Talk-to": "speech",
 }
 """The body's primitive acts, by functor, and the modality each runs on."""
@@ -67,17 +68,26 @@ PERCEPTS: dict[str, Percept] = {
     "empty-handed": Percept(("Empty-handed",), ("Holding(UXO)", "Holding(object)")),
     "charge-placed": Percept(("Charge-placed", "Armed"), ("Near(UXO)",)),
     "explosion": Percept(("Explosion",), ("Charge-placed", "Armed"), event=True),
-    "dud-charge": Percept(("Dud-charge",), (), event=True),
+    "dud-charge": Percept(("Dud-charge",), ("Charge-placed", "Armed"), event=True),
     "caught-in-blast": Percept(("Caught-in-blast",), (), event=True),
     "safe": Percept(("Safe",)),
-    "battery-low": Percept(("Battery-low",), ("Battery-full",)),
+    "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok")),
     "battery-flat": Percept(("Battery-flat",)),
-    "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat")),
+    "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat", "Battery-ok")),
+    "battery-ok": Percept(("Battery-ok",), ("Battery-low",)),
     "motor-fault": Percept(("Motor-fault",)),
     "motor-ok": Percept((), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
 }
 """Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
+
+# Acts of the body that are another act of the world: putting a UXO down where the robot
+# is (as a disabled robot does) is the world's drop outside a drop-off zone.
+WORLD_ACT = {"Put-down": "Drop"}
+
+# How long after sensing "battery low" the body reads the battery again; a reading that the
+# battery is in fact above its low mark corrects the first one (a false battery-low).
+RECHECK_AFTER = 10.0
 
 # Beliefs an act ends when it starts (the robot moves away, turns away...).
 ENDED_BY_START: dict[str, tuple[str, ...]] = {
@@ -142,7 +152,7 @@ class Body:
         self._retract_patterns(ENDED_BY_START.get(f, ()))
         self.world.notify_act("start", str(act))
         try:
-            gen = self.world.act(f, *args)
+            gen = self.world.act(WORLD_ACT.get(f, f), *args)
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
@@ -161,6 +171,10 @@ class Body:
             self.env.process(self._interrupt_soon(proc))
         else:
             proc.interrupt("stop")
+
+    def busy(self) -> bool:
+        """Are percepts of this instant still to be delivered?"""
+        return self._settle_pending
 
     # ------------------------------------------------------------------ percepts
 
@@ -183,7 +197,16 @@ class Body:
         self._pending[1].extend(retractions)
         if spec.event:
             self._events.extend(beliefs)
+        if kind == "battery-low":
+            self.env.process(self._read_battery_again())
         self._schedule_settle()
+
+    def _read_battery_again(self) -> Any:
+        """A second reading of the battery: if it is above the low mark after all, the
+        first reading was false and the body says so (percept ``battery-ok``)."""
+        yield self.env.timeout(RECHECK_AFTER)
+        if self.world.battery > self.world.spec.battery_low:
+            self.percept(self.env.now, "battery-ok", {"level": round(self.world.battery, 2)})
 
     def _deliver(self, settle: bool) -> None:
         beliefs, retractions = self._pending

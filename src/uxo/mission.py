@@ -33,7 +33,7 @@ from sneps.english import (
 )
 from sneps.inference import Reasoner
 from sneps.snepslog import parse
-from sneps.terms import Term, is_rule
+from sneps.terms import Term, app, is_rule
 from uxo.body import Body
 from uxo.world import Scenario, World
 
@@ -95,6 +95,8 @@ class Mission:
         self.world = World(scenario, self.env, on_line=self._world_line, on_percept=self._percept)
         self.reasoner = Reasoner(on_warning=self._warning)
         texts = [("agent.snepslog", agent_knowledge())]
+        if scenario.knowledge:
+            texts.append((f"{scenario.file or scenario.name} (knowledge)", scenario.knowledge))
         for path in kb_files:
             texts.append((str(path), Path(path).read_text(encoding="utf-8")))
         commands = []
@@ -131,7 +133,14 @@ class Mission:
         u = understand(text, self.lexicon)
         reply: str | None = None
         if isinstance(u, Perform):
-            self.executive.perform(u.act)
+            if u.urgent:
+                # "... now": the command is urgent; how urgent against what is going on is
+                # for the knowledge to say (Urgent(a) => priorities).
+                urgent = app("Urgent", u.act)
+                self.reasoner.tell(urgent, forward=True)
+                self.executive.perform(u.act, lambda ok: self._untell(urgent))
+            else:
+                self.executive.perform(u.act)
         elif isinstance(u, StopCommand):
             self.executive.stop_everything()
             reply = "I stopped."
@@ -151,12 +160,15 @@ class Mission:
             self._say(reply)
         return reply
 
+    def _untell(self, p: Term) -> None:
+        self.reasoner.untell(p)
+
     def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
         """Run the world until the agent has nothing left to do and no charge is armed.
         Returns False when the time limit came first."""
         env = self.env
         while True:
-            if self.executive.idle() and not self.world.armed:
+            if self.executive.idle() and not self.world.armed and not self.body.busy():
                 self.reporter.flush()
                 return True
             if env.peek() == float("inf"):
@@ -204,6 +216,8 @@ class Mission:
 
     def finish(self) -> None:
         """Write the ``end`` record."""
+        if self.status == "done" and self.executive.aborted_task:
+            self.status = "aborted"
         snap = self.world.snapshot()
         self._record(
             {

@@ -81,6 +81,8 @@ POLICIES = frozenset({"whendo", "wheneverdo", "ifdo"})
 NOW = sym("NOW")
 STAR_NOW = sym("*NOW")
 MAX_PRECONDITION_TRIES = 3
+MAX_RETRIES = 3
+EVERYTHING = sym("everything")
 
 
 class Body(Protocol):
@@ -206,6 +208,11 @@ class Executive:
         self._aborting: set[Term] = set()
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
+        self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
+        self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
+        self._retries: dict[Term, int] = {}
+        self._abandon_checked = -1
+        self.aborted_task = False  # the agent has given up everything it was told to do
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -238,14 +245,37 @@ class Executive:
         del self.registers[running.modality]
         self._move_now()
         if phase == "stop":
-            aborted = act in self._aborting
-            self._aborting.discard(act)
-            self._log_act(act, "abort" if aborted else "stop", running.modality)
+            if act in self._aborting:
+                self._aborting.discard(act)
+                self._log_act(act, "abort", running.modality)
+                self._believe(app("Aborted", act))
+                running.done(False)
+            else:
+                self._log_act(act, "stop", running.modality)
         elif phase == "fail":
-            self._log_act(act, "fail", running.modality, reason)
             self.reasoner.tell(app("Failed", act), forward=True)
-            running.done(False)
+            if self._doomed(act):
+                # It failed as the agent gives it up (a motor that needs service): that is
+                # the end of it, not a failure to react to.
+                self._log_act(act, "abort", running.modality, reason)
+                self._believe(app("Aborted", act))
+                running.done(False)
+                self._free(running.modality)
+                self.settle()
+                return
+            self._log_act(act, "fail", running.modality, reason)
+            tries = self._retries.get(act, 0)
+            if tries < MAX_RETRIES and self._holds(app("Holds", app("retry", act), NOW)):
+                # The knowledge says this failure is worth another try: the act is
+                # performed again, after whatever its failure triggered (it is in Σ).
+                self._retries[act] = tries + 1
+                self._trace(f"{act} failed; trying it again ({tries + 1})")
+                self.stack.append(_Item(act, running.ks))
+            else:
+                self._retries.pop(act, None)
+                running.done(False)
         else:
+            self._retries.pop(act, None)
             ok = self._finished(act)
             self._log_act(act, "end", running.modality, achieved=ok)
             running.done(ok)
@@ -296,6 +326,10 @@ class Executive:
                     self._mental(act)
                     if k is not None:
                         k(True)
+                    continue
+                if self.kb.version != self._abandon_checked:
+                    self._abandon_checked = self.kb.version
+                    self._abandon()
                     continue
                 if self.stack:
                     self._decide()
@@ -406,6 +440,10 @@ class Executive:
             return pool
         out: dict[Term, _Item] = {}
         for act, item in pool.items():
+            restart = self._resume_level(act, pre)
+            if restart is not act:
+                item = _Item(restart, item.ks)
+                act = restart
             new = self._expand_preconditions(act, pre)
             if new is not act:
                 self._trace(f"preconditions of {act} first: {new}")
@@ -487,18 +525,91 @@ class Executive:
         return Why(act, purpose, how, trigger, tuple(priorities), tuple(situation))
 
     def stop_everything(self) -> None:
-        """The user said "Stop.": every on-going act is stopped and abandoned (phase
-        ``abort``: it will not resume), and nothing scheduled is left to do."""
-        self.stack.clear()
-        self.waiting.clear()
+        """The user said "Stop.": every act under way or waiting is abandoned (phase
+        ``abort``: it will not resume; ``Aborted(a)`` is believed), and nothing is left to do
+        but what new percepts bring."""
+        self.aborted_task = True
+        self._abort_where(lambda act: True)
+        self.settle()
+
+    def _abort_where(self, doomed: Callable[[Term], bool]) -> None:
+        """Abandon every act (on-going, scheduled, waiting for its turn or its modality) for
+        which ``doomed`` holds: on-going ones are stopped, the others dropped; the acts that
+        contain them fail, and what waited for them goes on."""
+        items: list[_Item] = []
+        keep: list[_Item] = []
+        for it in self.stack:
+            (items if doomed(it.act) else keep).append(it)
+        self.stack = keep
+        for key, it in list(self._pending.items()):
+            if doomed(it.act):
+                del self._pending[key]
+                items.append(it)
+        for modality, queue in list(self.waiting.items()):
+            remaining = deque(it for it in queue if not doomed(it.act))
+            items.extend(it for it in queue if doomed(it.act))
+            self.waiting[modality] = remaining
         for r in list(self.registers.values()):
-            r.ks = []
-            if not r.stopping:
+            # (An act already being stopped by a decision is in a rest, dropped above.)
+            if doomed(r.act) and not r.stopping and r.act not in self._aborting:
                 r.stopping = True
                 self._aborting.add(r.act)
                 if self.body is not None:
                     self.body.stop(r.act)
-        self.settle()
+        for it in items:
+            self._log_act(it.act, "abort", self._primitive_modality(it.act))
+            self._believe(app("Aborted", it.act))
+            it.done(False)
+
+    def _abandon(self) -> None:
+        """Abort instead of resume, by reasoning: the acts ``a`` for which
+        ``Holds(abandon(a), NOW)`` is deduced are abandoned, with every act done for them;
+        ``abandon(everything)`` abandons every act done for a command of the user (but not
+        the agent's own reactions to what it senses). One query a change of beliefs."""
+        if self._abandoned():
+            self._abort_where(self._doomed)
+
+    def _abandoned(self) -> set[Term]:
+        """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
+        targets: set[Term] = set()
+        for answer in self.reasoner.ask(app("Holds", app("abandon", var("?a")), NOW)):
+            if isinstance(answer, App) and isinstance(answer.args[0], App):
+                targets.add(answer.args[0].args[0])
+        if EVERYTHING in targets:
+            self.aborted_task = True
+        return targets
+
+    def _doomed(self, act: Term) -> bool:
+        """Is ``act`` to be given up now (it, or an act it is done for, is abandoned)?"""
+        targets = self._abandoned()
+        if not targets:
+            return False
+        if any(a in targets for a in self._chain(act)):
+            return True
+        return EVERYTHING in targets and self._commanded(act)
+
+    def _chain(self, act: Term) -> list[Term]:
+        """``act`` and every act it is done for, up to the command or policy it came from."""
+        out: list[Term] = []
+        cur: Term | None = act
+        while cur is not None and cur not in out:
+            out.append(cur)
+            original = self._aliases.get(cur)
+            if original is not None and original not in out:
+                out.append(original)
+            root = self._root.get(cur)
+            if root is not None and root not in out:
+                out.append(root)
+            reason = self._purpose.get(cur)
+            cur = None if reason is None else reason[1]
+        return out
+
+    def _commanded(self, act: Term) -> bool:
+        for a in self._chain(act):
+            reason = self._purpose.get(a)
+            if reason is not None and reason[0] == "command":
+                return True
+        return False
 
     def _expand_preconditions(self, act: Term, pre: dict[Term, list[Term]]) -> Term:
         if is_cascade(act):
@@ -531,6 +642,45 @@ class Executive:
         self._pre_tries[act] = (self.now, tries + 1)
         return True
 
+    def _impossible(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> list[Term]:
+        """The preconditions of ``act`` (of its first act, for a cascade) that do not hold
+        and that no ``GoalPlan`` can achieve."""
+        while is_cascade(act):
+            act = first(act)
+        if pre is None:
+            conditions = [m for c in self._answers(app("Precondition", act, var("?c")), 1) for m in members(c)]
+        else:
+            conditions = pre.get(act, [])
+        return [
+            c for c in sorted(set(conditions), key=str)
+            if not self._holds(c) and not self._answers(app("GoalPlan", c, var("?p")), 1)
+        ]
+
+    def _resume_level(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> Term:
+        """Section 6, point 2: an act whose situation no longer holds (a precondition that
+        cannot be achieved again, such as being near *that* UXO) is resumed at the nearest
+        enclosing act whose preconditions can be achieved: the cascade it is the rest of, or
+        the act whose plan or precondition it serves. The act itself when it can go on."""
+        impossible = self._impossible(act, pre)
+        if not impossible:
+            return act
+        for candidate in self._chain(act)[1:]:
+            if candidate is act or self._impossible(candidate, pre):
+                continue
+            if not (is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1)):
+                continue
+            head = act
+            while is_cascade(head):
+                head = first(head)
+            self._trace(
+                f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
+                f"resuming {candidate} instead"
+            )
+            self._log_act(head, "abort", self._primitive_modality(head), "resumed at " + str(candidate))
+            self._tails.discard(candidate)
+            return candidate
+        return act
+
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
         steps = []
         for c in sorted(set(conditions), key=str):
@@ -549,6 +699,7 @@ class Executive:
             self._part_of(first(cascade), cascade)
             if t is not None:
                 self._purpose[t] = self._purpose.get(cascade, ("cascade", cascade, None))
+                self._root[t] = self._root.get(cascade, cascade)
             if cascade in self._tails:
                 self._tails.discard(cascade)
             else:
@@ -578,9 +729,10 @@ class Executive:
             tops = d.blockers.get(it.act) or d.top
 
             def release(results: list[bool], it: _Item = it) -> None:
-                if id(it) not in cancelled:
+                if self._pending.pop(id(it), None) is not None and id(it) not in cancelled:
                     self.stack.append(it)
 
+            self._pending[id(it)] = it
             join = _Join(len(tops), release)
             for t in tops:
                 waiters.setdefault(t, []).append(join.arrive)
@@ -595,6 +747,7 @@ class Executive:
                 if not ok:
                     if tail_item is not None:
                         cancelled.add(id(tail_item))
+                        self._pending.pop(id(tail_item), None)
                     owner.done(False)
                 elif tail_item is None:
                     owner.done(True)
@@ -697,6 +850,7 @@ class Executive:
             elif rest is not None:
                 self._tails.add(rest)
                 self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
+                self._root[rest] = self._root.get(act, act)
                 self.stack.append(_Item(rest, [k]))
             else:
                 k(True)
@@ -704,6 +858,10 @@ class Executive:
         if goal is not None and self._holds(goal):
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
+            return
+        restart = self._resume_level(act)
+        if restart is not act:
+            self.stack.append(_Item(restart, [k]))
             return
         self._part_of(a1, act)
         self._perform(a1, go_on)

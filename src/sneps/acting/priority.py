@@ -28,9 +28,13 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from ..terms import App, Term, TermSet, app, members
+from ..terms import App, Term, TermSet, app, members, sym
 
-__all__ = ["Decision", "decide", "expand", "first", "heads_of", "is_cascade", "tail"]
+__all__ = ["ANYTHING", "Decision", "decide", "expand", "first", "heads_of", "is_cascade", "tail"]
+
+ANYTHING = sym("anything")
+"""``Holds(p-higher(a, anything), NOW)``: ``a`` has priority over every other act of a
+decision, but those explicitly said to have priority over it."""
 
 
 def is_cascade(a: Term) -> bool:
@@ -124,15 +128,28 @@ def decide(
     pairs = set(higher)
     # Domination edges between acts of A (Definition 4.1), from the priority pairs only.
     edges: dict[int, set[int]] = {}
+    wild: list[int] = []
     for x, y in pairs:
         ox = owners.get(x)
+        if not ox:
+            continue
+        if y is ANYTHING:
+            wild.extend(ox)
+            continue
         oy = owners.get(y)
-        if not ox or not oy:
+        if not oy:
             continue
         for i in ox:
             for j in oy:
                 if i != j:
                     edges.setdefault(i, set()).add(j)
+    # ``p-higher(a, anything)``: a is above every other act, except those said explicitly
+    # to be above it.
+    for i in dict.fromkeys(wild):
+        above = {j for j, js in edges.items() if i in js}
+        for j in range(len(acts_t)):
+            if j != i and j not in above:
+                edges.setdefault(i, set()).add(j)
     cycles = _cycles(len(acts_t), edges)
     if cycles:
         members_of = {i: k for k, group in enumerate(cycles) for i in group}

@@ -28,7 +28,7 @@ The lexicon format
     [reports]          start/end/stop/fail/abort templates: "I am {progressive}",
                        "I {past}", "" (stop: silent), "I could not {base}", "I gave up {gerund}"
     [logic]            holds/higher/now/abort/policy: "Holds", "p-higher", "NOW",
-                       "abort-on", "wheneverdo"
+                       "abandon", "wheneverdo"
 
 ``{0}`` is the first argument (in the order its variable first occurs in the pattern); an
 argument of kind ``act`` takes a form: ``{0:progressive}``, ``{0:past}``, ``{0:base}``.
@@ -61,7 +61,7 @@ Decisions
 - A plain statement ("The battery is low.") is not taken as knowledge: the agent's states
   come from perception. Told knowledge is priorities (``Holds(p-higher(a, b), NOW)``),
   conditional priorities (``S => ...``; "and" gives ``&=>``, "or" gives ``v=>``), "abort"
-  under a condition (``S => Holds(abort-on, NOW)``), and policies "When S, <command>."
+  under a condition (``S => Holds(abandon(everything), NOW)``), and policies "When S, <command>."
   (``wheneverdo(S, act)``).
 - Reports: a stopped act is silent (as in Appendix A); a start report first flushes the
   states believed before it; a failure reported both by the act and by a ``Failed(a)``

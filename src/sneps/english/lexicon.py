@@ -391,7 +391,8 @@ _DEFAULT_LOGIC = {
     "holds": "Holds",
     "higher": "p-higher",
     "now": "NOW",
-    "abort": "abort-on",
+    "abort": "abandon",
+    "everything": "everything",
     "policy": "wheneverdo",
 }
 _REPORT_SLOT = re.compile(r"\{(progressive|gerund|past|base)\}")
@@ -765,9 +766,10 @@ class Lexicon:
         return app(lg["holds"], app(lg["higher"], higher, lower), sym(lg["now"]))
 
     def abort_term(self) -> Term:
-        """``Holds(abort-on, NOW)``."""
+        """``Holds(abandon(everything), NOW)``: give up every act done for a command
+        (the executive's reasoned abort)."""
         lg = self.logic
-        return app(lg["holds"], sym(lg["abort"]), sym(lg["now"]))
+        return app(lg["holds"], app(lg["abort"], sym(lg.get("everything", "everything"))), sym(lg["now"]))
 
     def priority_pair(self, p: Term) -> tuple[Term, Term] | None:
         """``(a, b)`` for ``Holds(p-higher(a, b), NOW)``; None for anything else."""

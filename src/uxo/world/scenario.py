@@ -7,6 +7,8 @@ mean" when one is close), so a misspelt key never silently falls back to its def
 
 Top level
     ``name`` (string, default: the file's stem), ``seed`` (integer, default 0),
+    ``knowledge`` (a string of SNePSLOG, default empty: more knowledge for the agent, told
+    after its own ``agent.snepslog``; errors in it are reported at their line in it),
     ``commands`` (array of English strings, default empty: each is given to the agent when
     the previous task ends).
 
@@ -217,6 +219,7 @@ class Scenario:
     faults: tuple[Fault, ...] = ()
     seed: int = 0
     commands: tuple[str, ...] = ()
+    knowledge: str = ""
     file: str | None = field(default=None, compare=False)
 
     def zone(self, name: str) -> Zone:
@@ -507,8 +510,8 @@ class _Validator:
     # -- the whole ------------------------------------------------------------------
     def scenario(self) -> Scenario:
         d = self.data
-        self.check_keys(d, ("name", "seed", "commands", "robot", "zones", "objects", "faults"),
-                        "the scenario", (), required=("robot", "zones"))
+        self.check_keys(d, ("name", "seed", "commands", "knowledge", "robot", "zones", "objects",
+                            "faults"), "the scenario", (), required=("robot", "zones"))
         name = self.string(d.get("name", self.default_name), "name", ("name",))
         seed = self.integer(d.get("seed", 0), "seed", ("seed",))
         commands_v = d.get("commands", [])
@@ -516,12 +519,13 @@ class _Validator:
             raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
                             ("commands",))
         commands = tuple(self.string(c, "each of commands", ("commands",)) for c in commands_v)
+        knowledge = self.string(d.get("knowledge", ""), "knowledge", ("knowledge",))
         robot = self.robot(self.table(d["robot"], "robot", ("robot",)))
         zones = self.zones()
         objects = self.objects(zones)
         faults = self.faults(zones)
         return Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
-                        seed=seed, commands=commands, file=self.file)
+                        seed=seed, commands=commands, knowledge=knowledge, file=self.file)
 
     def robot(self, t: dict[str, Any]) -> RobotSpec:
         self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))

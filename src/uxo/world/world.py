@@ -601,6 +601,13 @@ class World:
     def _search(self, ctx: _Ctx, name: str | None) -> ActProcess:
         z = self._search_zone(ctx, name)
         near = self.spec.near
+        # A UXO found earlier but left where it lies (the robot was called away before it
+        # could take it) is to be found again: the robot does not remember where it was.
+        t = self._target
+        if (t is not None and t.kind == "uxo" and t.where == FIELD and t.examined
+                and not any(c.uxo is t for c in self.armed)):
+            t.examined = False
+            self._pending[t.id] = t
         while True:
             self._line("The robot is searching for a UXO . . .")
             obj = self._next_candidate(z)
