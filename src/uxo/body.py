@@ -92,7 +92,7 @@ RECHECK_AFTER = 10.0
 # Beliefs an act ends when it starts (the robot moves away, turns away...).
 ENDED_BY_START: dict[str, tuple[str, ...]] = {
     "Goto": ("Near(UXO)", "Safe"),
-    "Search": ("Near(UXO)", "Safe"),
+    "Search": ("Near(UXO)", "Safe", "Charge-placed"),
     "Hide": ("Safe",),
     "Turn-to": ("Facing(*)",),
 }
@@ -144,6 +144,11 @@ class Body:
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
         return MODALITIES.get(_functor(act))
+
+    def also_uses(self, act: Term) -> tuple[str, ...]:
+        """The arm works only while the robot stands still: manipulation needs locomotion
+        to be free as well."""
+        return ("locomotion",) if MODALITIES.get(_functor(act)) == "manipulation" else ()
 
     def start(self, act: Term) -> None:
         """Start the world process of ``act``."""

@@ -164,11 +164,13 @@ class Mission:
         self.reasoner.untell(p)
 
     def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
-        """Run the world until the agent has nothing left to do and no charge is armed.
+        """Run the world until the agent has nothing left to do and no charge is armed or
+        going off.
         Returns False when the time limit came first."""
         env = self.env
         while True:
-            if self.executive.idle() and not self.world.armed and not self.body.busy():
+            if (self.executive.idle() and not self.world.armed and not self.world.exploding
+                    and not self.body.busy()):
                 self.reporter.flush()
                 return True
             if env.peek() == float("inf"):

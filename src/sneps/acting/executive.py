@@ -100,6 +100,13 @@ class Body(Protocol):
     def stop(self, act: Term) -> None: ...
 
 
+class MultiModalBody(Body, Protocol):
+    """A body some of whose acts need other modalities too (``also_uses``): an arm that
+    works only while the base stands still. The executive looks for the method."""
+
+    def also_uses(self, act: Term) -> tuple[str, ...]: ...
+
+
 @dataclass(eq=False)
 class _Item:
     """An act scheduled on Σ with the continuations waiting for it."""
@@ -211,6 +218,7 @@ class Executive:
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
         self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
         self._retries: dict[Term, int] = {}
+        self._gone: set[Term] = set()  # acts given up because their situation is gone
         self._abandon_checked = -1
         self.aborted_task = False  # the agent has given up everything it was told to do
         self.kb.on_believe(self._believed)
@@ -235,14 +243,17 @@ class Executive:
         """The body reports that an act it started ended (``end``), failed (``fail``) or
         was stopped (``stop``). Percepts should have been asserted before."""
         running = None
-        for r in self.registers.values():
+        for r in self._runnings():
             if r.act is act:
                 running = r
                 break
         if running is None:
             self._warn(f"the body reported {phase} of {act}, which is not on-going")
             return
-        del self.registers[running.modality]
+        for m in [m for m, r in self.registers.items() if r is running]:
+            del self.registers[m]
+            if m != running.modality:
+                self._free(m)
         self._move_now()
         if phase == "stop":
             if act in self._aborting:
@@ -307,7 +318,11 @@ class Executive:
 
     def ongoing(self) -> list[Term]:
         """Π: the acts in the modality registers."""
-        return [r.act for r in self.registers.values()]
+        return [r.act for r in self._runnings()]
+
+    def _runnings(self) -> list[_Running]:
+        """The on-going acts, each once (an act may hold several modalities)."""
+        return list({id(r): r for r in self.registers.values()}.values())
 
     # ------------------------------------------------------------------ settling
 
@@ -353,7 +368,7 @@ class Executive:
                 merged[it.act].ks.extend(it.ks)
             else:
                 merged[it.act] = it
-        ongoing = [r for r in self.registers.values() if not r.stopping]
+        ongoing = [r for r in self._runnings() if not r.stopping]
         if not ongoing and len(merged) == 1:
             (only,) = merged.values()
             if not (isinstance(only.act, App) and only.act.functor == "p-do-all"):
@@ -549,7 +564,7 @@ class Executive:
             remaining = deque(it for it in queue if not doomed(it.act))
             items.extend(it for it in queue if doomed(it.act))
             self.waiting[modality] = remaining
-        for r in list(self.registers.values()):
+        for r in self._runnings():
             # (An act already being stopped by a decision is in a rest, dropped above.)
             if doomed(r.act) and not r.stopping and r.act not in self._aborting:
                 r.stopping = True
@@ -681,6 +696,22 @@ class Executive:
             return candidate
         return act
 
+    def _resume_higher(self, head: Term, cascade: Term, k: K) -> bool:
+        """``head`` was given up because its situation is gone: schedule, with the
+        continuation ``k`` of ``cascade``, the nearest enclosing act that can be resumed."""
+        if head not in self._gone:
+            return False
+        self._gone.discard(head)
+        for candidate in self._chain(cascade):
+            if candidate is head or self._impossible(candidate):
+                continue
+            if not (is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1)):
+                continue
+            self._tails.discard(candidate)
+            self.stack.append(_Item(candidate, [k]))
+            return True
+        return False
+
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
         steps = []
         for c in sorted(set(conditions), key=str):
@@ -740,15 +771,17 @@ class Executive:
         for c in d.promoted:
             heads.setdefault(first(c), []).append(c)
 
-        def head_k(owner: _Item, tail_item: _Item | None) -> K:
+        def head_k(owner: _Item, tail_item: _Item | None, head: Term) -> K:
             # The first act of a promoted cascade: on failure the cascade fails and its
-            # tail is dropped from the rest; a cascade with no tail is done with its head.
+            # tail is dropped from the rest (or, when the head's situation is gone, the
+            # cascade resumes at a higher level); a cascade with no tail is done with it.
             def done(ok: bool) -> None:
                 if not ok:
                     if tail_item is not None:
                         cancelled.add(id(tail_item))
                         self._pending.pop(id(tail_item), None)
-                    owner.done(False)
+                    if not self._resume_higher(head, owner.act, owner.done):
+                        owner.done(False)
                 elif tail_item is None:
                     owner.done(True)
 
@@ -757,7 +790,7 @@ class Executive:
         for a in d.top:
             ks: list[K] = list(pool[a].ks) if a in pool else []
             for c in heads.get(a, ()):
-                ks.insert(0, head_k(pool[c], tails.get(c)))
+                ks.insert(0, head_k(pool[c], tails.get(c), a))
             ks.extend(waiters.get(a, ()))
             if a in running_by_act:
                 running_by_act[a].ks.extend(ks)
@@ -846,7 +879,8 @@ class Executive:
 
         def go_on(ok: bool) -> None:
             if not ok:
-                k(False)
+                if not self._resume_higher(a1, act, k):
+                    k(False)
             elif rest is not None:
                 self._tails.add(rest)
                 self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
@@ -1031,6 +1065,11 @@ class Executive:
         if not unmet:
             self._pre_tries.pop(act, None)
             return True
+        if self._impossible(act) and self._resume_level(act) is not act:
+            # Its situation is gone: the cascade it is in resumes at a higher level.
+            self._gone.add(act)
+            k(False)
+            return False
         if not self._try_preconditions(act):
             self._pre_tries.pop(act, None)
             self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved")
@@ -1047,16 +1086,23 @@ class Executive:
 
     def _start(self, act: Term, modality: str, k: K) -> None:
         busy = self.registers.get(modality)
-        if busy is not None:
-            if busy.act is act and not busy.stopping:
-                busy.ks.append(k)
-            else:
-                self.waiting.setdefault(modality, deque()).append(_Item(act, [k]))
+        if busy is not None and busy.act is act and not busy.stopping:
+            busy.ks.append(k)
             return
         assert self.body is not None
+        # An act may also need other modalities to be still (an arm works only while the
+        # base does not move): it waits for the first one that is busy.
+        also = getattr(self.body, "also_uses", None)
+        needed = [modality, *(also(act) if also is not None else ())]
+        taken = next((m for m in needed if m in self.registers), None)
+        if taken is not None:
+            self.waiting.setdefault(taken, deque()).append(_Item(act, [k]))
+            return
         self._untell(app("Failed", act))
         self._untell(app("complete", act))
-        self.registers[modality] = _Running(act, modality, [k])
+        running = _Running(act, modality, [k])
+        for m in needed:
+            self.registers[m] = running
         self._move_now()
         self._log_act(act, "start", modality)
         self.body.start(act)

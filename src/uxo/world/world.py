@@ -289,6 +289,7 @@ class World:
                             scenario.robot.charges)
         self._target: WorldObject | None = None
         self.armed: list[Charge] = []
+        self.exploding = 0  # explosions going off (BANG!s) and not yet sensed
         self._duds_owed = 0
         self._obstacle_owed = False
         # battery: a piecewise linear function of time, settled lazily
@@ -666,7 +667,8 @@ class World:
         if r.holding is not obj:
             raise ActFailed("the gripper holds nothing", ctx.name)
         r.holding = None
-        obj.at = (round(r.at[0], 4), round(r.at[1], 4))
+        # Where the robot is, unrounded: a robot on a zone's edge drops inside it.
+        obj.at = r.at
         dropoff = next((z for z in self.zones if z.role == "drop-off" and z.contains(obj.at)),
                        None)
         if dropoff is not None:
@@ -749,6 +751,7 @@ class World:
                 self._pending[c.uxo.id] = c.uxo
             self._percept("dud-charge", {"at": list(c.at)})
             return
+        self.exploding += 1
         self._line("!!BANG!!")
         radius = self.spec.blast_radius
         destroyed = 0
@@ -772,6 +775,7 @@ class World:
             self._line("BANG!")
         if self.spec.explosion_sense_delay > 0:
             yield self.env.timeout(self.spec.explosion_sense_delay)
+        self.exploding -= 1
         self._percept("explosion", {"at": list(c.at), "destroyed": destroyed})
 
     # -- moving, turning, working ---------------------------------------------------
