@@ -89,6 +89,10 @@ WORLD_ACT = {"Put-down": "Drop"}
 # battery is in fact above its low mark corrects the first one (a false battery-low).
 RECHECK_AFTER = 10.0
 
+# How long an event percept (an explosion, an obstacle) stays believed: the instant it
+# happens, and not one moment more.
+EVENT_LASTS = 1e-6
+
 # Beliefs an act ends when it starts (the robot moves away, turns away...).
 ENDED_BY_START: dict[str, tuple[str, ...]] = {
     "Goto": ("Near(UXO)", "Safe"),
@@ -115,6 +119,7 @@ class Body:
         self._started_at: dict[Term, float] = {}
         self._settle_pending = False
         self._events: list[Term] = []
+        self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
 
     # ------------------------------------------------------------------ the start
@@ -178,8 +183,8 @@ class Body:
             proc.interrupt("stop")
 
     def busy(self) -> bool:
-        """Are percepts of this instant still to be delivered?"""
-        return self._settle_pending
+        """Are percepts of this instant still to be delivered (or events withdrawn)?"""
+        return self._settle_pending or self._events_ending
 
     # ------------------------------------------------------------------ percepts
 
@@ -239,11 +244,19 @@ class Body:
         self._end_events()
 
     def _end_events(self) -> None:
-        if not self._events:
+        """An event (an explosion, an obstacle) is believed for the instant it happens:
+        it is withdrawn just after, when everything of that instant has been dealt with."""
+        if not self._events or self._events_ending:
             return
+        self._events_ending = True
+        ev = self.env.timeout(EVENT_LASTS)
+        ev.callbacks.append(lambda _: self._withdraw_events())
+
+    def _withdraw_events(self) -> None:
+        self._events_ending = False
         events, self._events = self._events, []
         assert self.executive is not None
-        self.executive.perceive((), events, settle=False)
+        self.executive.perceive((), events, settle=True)
 
     # ------------------------------------------------------------------ act ends
 
