@@ -62,6 +62,7 @@ __all__ = [
     "substitute",
     "members",
     "atom_of",
+    "act_name",
 ]
 
 _IDENT = re.compile(r"[A-Za-z_*][A-Za-z0-9_\-*]*\Z")
@@ -529,6 +530,15 @@ def is_rule(t: Term) -> bool:
     return isinstance(t, (AndOr, Thresh, Entail, All, NExists)) or (
         isinstance(t, Not) and not is_literal(t)
     )
+
+
+def act_name(t: Term) -> str:
+    """The name of an act or predicate: ``Goto`` for ``Goto(Z4)``, ``Search`` for ``Search``."""
+    if isinstance(t, App):
+        return t.functor
+    if isinstance(t, Constant):
+        return t.name
+    return str(t)
 
 
 def atom_of(t: Term) -> Term:

@@ -24,7 +24,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, app, sym
+from sneps.terms import App, Constant, Term, act_name, app, sym
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.geometry import distance, heading_to
 
@@ -148,16 +148,16 @@ class Body:
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
-        return MODALITIES.get(_functor(act))
+        return MODALITIES.get(act_name(act))
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
         """The arm works only while the robot stands still: manipulation needs locomotion
         to be free as well."""
-        return ("locomotion",) if MODALITIES.get(_functor(act)) == "manipulation" else ()
+        return ("locomotion",) if MODALITIES.get(act_name(act)) == "manipulation" else ()
 
     def start(self, act: Term) -> None:
         """Start the world process of ``act``."""
-        f = _functor(act)
+        f = act_name(act)
         args = [_name(a) for a in act.args] if isinstance(act, App) else []
         self._retract_patterns(ENDED_BY_START.get(f, ()))
         self.world.notify_act("start", str(act))
@@ -312,13 +312,6 @@ class Body:
             assert self.executive is not None
             self.executive.perceive((), gone, settle=False)
 
-
-def _functor(act: Term) -> str:
-    if isinstance(act, App):
-        return act.functor
-    if isinstance(act, Constant):
-        return act.name
-    return str(act)
 
 
 def _name(t: Term) -> str:

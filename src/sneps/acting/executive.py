@@ -120,17 +120,12 @@ class _Item:
 
 
 @dataclass(eq=False)
-class _Running:
-    """An on-going primitive act in a modality register."""
+class _Running(_Item):
+    """An on-going primitive act in a modality register (with the continuations waiting for
+    it, as an :class:`_Item`)."""
 
-    act: Term
-    modality: str
-    ks: list[K]
+    modality: str = ""
     stopping: bool = False
-
-    def done(self, ok: bool) -> None:
-        for k in self.ks:
-            k(ok)
 
 
 @dataclass(eq=False)
@@ -1100,7 +1095,7 @@ class Executive:
             return
         self._untell(app("Failed", act))
         self._untell(app("complete", act))
-        running = _Running(act, modality, [k])
+        running = _Running(act, [k], modality)
         for m in needed:
             self.registers[m] = running
         self._move_now()

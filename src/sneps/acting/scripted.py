@@ -16,7 +16,7 @@ from typing import Any
 import simpy
 
 from ..snepslog import parse_term
-from ..terms import App, Constant, Term
+from ..terms import Term, act_name
 from .executive import Executive
 
 __all__ = ["ActScript", "ScriptedBody"]
@@ -49,11 +49,11 @@ class ScriptedBody:
     # the Body protocol -------------------------------------------------------
 
     def modality_of(self, act: Term) -> str | None:
-        script = self.acts.get(_functor(act))
+        script = self.acts.get(act_name(act))
         return script.modality if script is not None else None
 
     def start(self, act: Term) -> None:
-        f = _functor(act)
+        f = act_name(act)
         self.starts[f] = self.starts.get(f, 0) + 1
         self.log.append((self.env.now, "start", str(act)))
         self._procs[act] = self.env.process(self._run(act, self.acts[f], self.starts[f]))
@@ -101,10 +101,3 @@ class ScriptedBody:
         ex.perceive([parse_term(x) for x in script.then], [parse_term(x) for x in script.unless], settle=False)
         ex.ended(act, "end")
 
-
-def _functor(act: Term) -> str:
-    if isinstance(act, App):
-        return act.functor
-    if isinstance(act, Constant):
-        return act.name
-    return str(act)
