@@ -1,12 +1,23 @@
-"""``python -m bench [NAME ...]``: run the benchmarks (all of them by default)."""
+"""``python -m bench [NAME ...]``: run the benchmarks (all of them by default).
+
+``compare`` (last) measures us side by side with py-trees, python-agentspeak, pyDatalog and
+the scripted controller, prints the table of ratios and writes ``bench/out/benchmarks.png``;
+``python -m bench.report --help`` for its options.
+"""
 
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 
-from bench import acting, inference
+from bench import acting, inference, report, world
 
-BENCHES = {"inference": inference.main, "acting": acting.main}
+BENCHES: dict[str, Callable[[], object]] = {
+    "inference": inference.main,
+    "acting": acting.main,
+    "world": lambda: world.main([]),
+    "compare": lambda: report.main([]),
+}
 
 
 def main(argv: list[str]) -> int:
