@@ -244,3 +244,16 @@ def test_an_unseen_scenario_with_random_faults_still_ends_with_every_uxo_dispose
     assert not end["battery_dead"]
     assert end["battery_min"] > 0
     no_act_twice_at_once(events)
+
+
+def test_an_interruption_told_in_english_to_mean_abort_makes_the_agent_give_up() -> None:
+    from dataclasses import replace
+
+    sc = replace(builtin_scenario("appendix-a-gather"),
+                 commands=("If the battery is low, abort what you are doing.", "Clear the field."))
+    text, events = run(sc)
+    assert text[1] == "I understand."
+    low = text.index("I am in Z4 and the battery is low.")
+    assert "I dropped the UXO." not in text[low:]  # the drop, part of the task, is given up
+    assert [a for _, a, _ in acts(events, "abort")]
+    assert events[-1]["status"] == "aborted"

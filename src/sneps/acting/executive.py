@@ -225,7 +225,7 @@ class Executive:
 
     def perform(self, act: Term, k: K | None = None, settle: bool = True) -> None:
         """Schedule ``act`` (as ``perform`` does) and, unless told not to, settle."""
-        self._purpose[act] = ("command", None, None)
+        self._set_purpose(act, ("command", None, None))
         self._schedule(act, k if k is not None else (lambda ok: None))
         if settle:
             self.settle()
@@ -461,7 +461,7 @@ class Executive:
                 # It keeps standing for what it was expanded from (also in later decisions).
                 self._aliases[new] = self._aliases.get(act, act)
                 if act in self._purpose:
-                    self._purpose[new] = self._purpose[act]
+                    self._set_purpose(new, self._purpose[act])
             if new in out:
                 out[new].ks.extend(item.ks)
             else:
@@ -638,7 +638,7 @@ class Executive:
         if not self._try_preconditions(act):
             return act  # performing it will report that its preconditions were not achieved
         for step in steps:
-            self._purpose[step] = ("precondition", act, None)
+            self._set_purpose(step, ("precondition", act, None))
         return app("cascade", *steps, act)
 
     def _try_preconditions(self, act: Term) -> bool:
@@ -724,7 +724,7 @@ class Executive:
             owner = pool[cascade]
             self._part_of(first(cascade), cascade)
             if t is not None:
-                self._purpose[t] = self._purpose.get(cascade, ("cascade", cascade, None))
+                self._set_purpose(t, self._purpose.get(cascade, ("cascade", cascade, None)))
                 self._root[t] = self._root.get(cascade, cascade)
             if cascade in self._tails:
                 self._tails.discard(cascade)
@@ -843,7 +843,7 @@ class Executive:
                 ok = self._finished(act)
             k(ok)
 
-        self._purpose[plan] = ("plan", act, None)
+        self._set_purpose(plan, ("plan", act, None))
         self._schedule(plan, planned)
 
     def _completing(self, cascade: Term, k: K) -> K:
@@ -878,7 +878,7 @@ class Executive:
                     k(False)
             elif rest is not None:
                 self._tails.add(rest)
-                self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
+                self._set_purpose(rest, self._purpose.get(act, ("cascade", act, None)))
                 self._root[rest] = self._root.get(act, act)
                 self.stack.append(_Item(rest, [k]))
             else:
@@ -895,11 +895,17 @@ class Executive:
         self._part_of(a1, act)
         self._perform(a1, go_on)
 
+    def _set_purpose(self, act: Term, reason: tuple[str, Term | None, Term | None]) -> None:
+        """Record what ``act`` is done for. Terms are shared (the rest of two cascades can be
+        the same term): a reason that would make an act done for itself is not recorded."""
+        if reason[1] is not act:
+            self._purpose[act] = reason
+
     def _part_of(self, part: Term, whole: Term) -> None:
         """Record that ``part`` is done as a step of ``whole`` (for :meth:`why`), unless it
         was scheduled to achieve a precondition or as a plan, which says more."""
         if self._purpose.get(part, ("",))[0] not in ("precondition", "plan"):
-            self._purpose[part] = ("cascade", whole, None)
+            self._set_purpose(part, ("cascade", whole, None))
 
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         if not args:
@@ -908,7 +914,7 @@ class Executive:
         rest = app("snsequence", *args[1:]) if len(args) > 1 else None
         self._part_of(args[0], act)
         if rest is not None:
-            self._purpose[rest] = self._purpose.get(act, ("cascade", act, None))
+            self._set_purpose(rest, self._purpose.get(act, ("cascade", act, None)))
 
         def go_on(ok: bool) -> None:
             if not ok or rest is None:
@@ -1073,9 +1079,9 @@ class Executive:
         steps = self._precondition_steps(act, unmet)
         self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:
-            self._purpose[step] = ("precondition", act, None)
+            self._set_purpose(step, ("precondition", act, None))
         whole = app("cascade", *steps, act)
-        self._purpose[whole] = self._purpose.get(act, ("cascade", act, None))
+        self._set_purpose(whole, self._purpose.get(act, ("cascade", act, None)))
         self.stack.append(_Item(whole, [k]))
         return False
 
@@ -1187,7 +1193,7 @@ class Executive:
         if policy.kind == "whendo":
             self._disbelieved(policy.term)
             self.reasoner.untell(policy.term)
-        self._purpose[act] = ("policy", self._adopter.get(policy.term), p)
+        self._set_purpose(act, ("policy", self._adopter.get(policy.term), p))
         self._schedule(act, lambda ok: None)
 
     # ------------------------------------------------------------------ knowledge
