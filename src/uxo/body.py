@@ -298,7 +298,7 @@ class Body:
         assert self.executive is not None
         kb = self.executive.kb
         if "*" not in pattern:
-            t = parse_term(pattern)
+            t = _parsed(pattern)
             return [t] if kb.is_hypothesis(t) else []
         functor = pattern.split("(", 1)[0]
         return [
@@ -325,8 +325,14 @@ def _fill(pattern: str, fill: dict[str, str]) -> str:
     return out
 
 
+@functools.lru_cache(maxsize=4096)
+def _parsed(text: str) -> Term:
+    """A percept's proposition from its SNePSLOG text (the same few texts again and again)."""
+    return parse_term(text)
+
+
 def _term(pattern: str, fill: dict[str, str]) -> Term:
-    return parse_term(_fill(pattern, fill))
+    return _parsed(_fill(pattern, fill))
 
 
 def _angle(d: float) -> float:

@@ -9,6 +9,7 @@ the event log of CONTRACT section 3 (JSON Lines).
 
 from __future__ import annotations
 
+import functools
 import json
 from collections.abc import Callable, Generator, Iterable
 from dataclasses import replace
@@ -32,7 +33,7 @@ from sneps.english import (
     understand,
 )
 from sneps.inference import Reasoner
-from sneps.snepslog import parse
+from sneps.snepslog import Command, parse
 from sneps.terms import Term, app, is_rule
 from uxo.body import Body
 from uxo.world import Scenario, World
@@ -63,11 +64,25 @@ def agent_knowledge() -> str:
     return resources.files("uxo").joinpath("agent.snepslog").read_text(encoding="utf-8")
 
 
+@functools.lru_cache(maxsize=1)
 def load_lexicon() -> Lexicon:
-    """The shipped lexicon of the domain (``lexicon.toml``)."""
+    """The shipped lexicon of the domain (``lexicon.toml``), read once."""
     path = resources.files("uxo").joinpath("lexicon.toml")
     with resources.as_file(path) as p:
         return Lexicon.load(p)
+
+
+@functools.lru_cache(maxsize=16)
+def _parsed_knowledge(text: str, name: str) -> tuple[Command, ...]:
+    """The commands of a knowledge file (parsed once per text: terms are interned)."""
+    return tuple(parse(text, file=name))
+
+
+@functools.lru_cache(maxsize=32)
+def _lexicon_for(roles: tuple[tuple[str, str], ...], names: tuple[str, ...]) -> Lexicon:
+    """The lexicon with a map's zone names and roles (its English parser is built once per
+    map, not once per mission)."""
+    return load_lexicon().with_names(dict(roles), names=list(names))
 
 
 class Mission:
@@ -101,7 +116,7 @@ class Mission:
             texts.append((str(path), Path(path).read_text(encoding="utf-8")))
         commands = []
         for name, text in texts:  # parse everything first: a bad file is refused whole
-            commands.append(parse(text, file=name))
+            commands.append(_parsed_knowledge(text, name))
         for batch in commands:
             for c in batch:
                 if c.term is not None and c.kind in ("assert", "assert-forward"):
@@ -110,7 +125,7 @@ class Mission:
         self.executive = Executive(self.reasoner, self.body, emit=self._executive_record, seed=scenario.seed, trace=trace)
         self.body.executive = self.executive
         roles = {z.role: z.name for z in reversed(scenario.zones)}
-        self.lexicon = load_lexicon().with_names(roles, names=[z.name for z in scenario.zones])
+        self.lexicon = _lexicon_for(tuple(sorted(roles.items())), tuple(z.name for z in scenario.zones))
         for p in self.body.initial_beliefs():
             self.reasoner.tell(p, forward=True)
         self.executive.settle()

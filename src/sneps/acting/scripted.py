@@ -9,6 +9,7 @@ as ``(time, phase, act)``.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
@@ -20,6 +21,11 @@ from ..terms import Term, act_name
 from .executive import Executive
 
 __all__ = ["ActScript", "ScriptedBody"]
+
+
+@functools.lru_cache(maxsize=1024)
+def _parsed(text: str) -> Term:
+    return parse_term(text)
 
 
 @dataclass
@@ -98,6 +104,6 @@ class ScriptedBody:
             ex.ended(act, "fail", "scripted failure")
             return
         self.log.append((self.env.now, "end", str(act)))
-        ex.perceive([parse_term(x) for x in script.then], [parse_term(x) for x in script.unless], settle=False)
+        ex.perceive([_parsed(x) for x in script.then], [_parsed(x) for x in script.unless], settle=False)
         ex.ended(act, "end")
 
