@@ -150,3 +150,19 @@ def test_a_priority_cycle_is_a_warning_naming_the_acts_and_does_not_hang(kb: Run
 def test_p_do_all_performs_by_priority(kb: Runner) -> None:
     kb('Holds(p-higher(say("first"), say("second")), NOW). Holds(p-higher(say("second"), say("third")), NOW).')
     assert says(kb, 'perform p-do-all({say("third"), say("first"), say("second")})') == ["first", "second", "third"]
+
+
+def test_a_deeply_recursive_plan_does_not_overflow_the_stack(kb: Runner) -> None:
+    plans = [f"ActPlan(count(c{i}), count(c{i + 1}))." for i in range(3000)]
+    kb("\n".join(plans) + '\nActPlan(count(c3000), say("counted")).')
+    assert says(kb, "perform count(c0)") == ["counted"]
+
+
+def test_sniterate_runs_for_thousands_of_rounds(kb: Runner) -> None:
+    steps = [f"ActPlan(step(c{i}), snsequence(disbelieve(At(c{i})), believe(At(c{i + 1}))))." for i in range(2000)]
+    last = "ActPlan(step(c2000), snsequence(disbelieve(At(c2000)), disbelieve(Counting)))."
+    kb("Counting. At(c0).\n" + "\n".join(steps) + "\n" + last)
+    out = says(kb, 'perform sniterate({if(Counting, withsome(?y, At(?y), step(?y)))}, else(say("done")))')
+    assert out == ["done"]
+    assert kb.ask("At(?x)?") == []
+    assert kb.warnings() == []

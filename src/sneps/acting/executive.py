@@ -37,6 +37,7 @@ that contain it.
 from __future__ import annotations
 
 import random
+import threading
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -107,6 +108,30 @@ class MultiModalBody(Body, Protocol):
     def also_uses(self, act: Term) -> tuple[str, ...]: ...
 
 
+class _Trampoline(threading.local):
+    queue: deque[tuple[K, bool]] | None = None
+
+
+_TRAMPOLINE = _Trampoline()
+
+
+def _call(k: K, ok: bool) -> None:
+    """Call a continuation. Continuations call continuations (an act done is its plan done,
+    which is its caller's step done...): they are run one after the other from a queue, so
+    that a deep recursion of plans never overflows Python's stack."""
+    queue = _TRAMPOLINE.queue
+    if queue is not None:
+        queue.append((k, ok))
+        return
+    queue = _TRAMPOLINE.queue = deque([(k, ok)])
+    try:
+        while queue:
+            f, value = queue.popleft()
+            f(value)
+    finally:
+        _TRAMPOLINE.queue = None
+
+
 @dataclass(eq=False)
 class _Item:
     """An act scheduled on Σ with the continuations waiting for it."""
@@ -116,7 +141,7 @@ class _Item:
 
     def done(self, ok: bool) -> None:
         for k in self.ks:
-            k(ok)
+            _call(k, ok)
 
 
 @dataclass(eq=False)
