@@ -369,7 +369,6 @@ class Reasoner:
         self.rules: dict[Term, Rule] = {}
         self._by_trigger: dict[Key, list[tuple[Rule, Term]]] = {}
         self._by_conclusion: dict[Key, list[tuple[Rule, Term]]] = {}
-        self._generic: list[Rule] = []
         self._agenda: deque[Term | Rule] | None = None
         self._query: _Query | None = None
         self._forward = False
@@ -410,6 +409,12 @@ class Reasoner:
                 # A believed answer is given at once (one index look-up), without looking
                 # for a contradiction; otherwise both p and ~p are looked for.
                 return sorted((q for q in (p, complement(p)) if self.kb.believes(q)), key=str)
+            lkey = literal_key(p)
+            if lkey is not None and not (
+                self._by_conclusion.get((False, lkey[1], lkey[2]))
+                or self._by_conclusion.get((True, lkey[1], lkey[2]))
+            ):
+                return self._instances(p)  # no rule concludes it: the index is the answer
             key = canonical(p)
             cached = self._answers.get(key)
             if cached is not None and self._still_valid(cached):
@@ -469,8 +474,6 @@ class Reasoner:
                 key = literal_key(pat)
                 if key is not None and key in index:
                     index[key] = [(r, q) for r, q in index[key] if r is not rule]
-        if rule in self._generic:
-            self._generic.remove(rule)
 
     def _register(self, rule: Rule) -> None:
         if rule.term in self.rules:

@@ -79,9 +79,10 @@ class Term:
     """The root of all terms. Terms are immutable and interned: compare them with ``is``
     or ``==`` (which is identity) and use them as dictionary keys."""
 
-    __slots__ = ("_text", "__weakref__")
+    __slots__ = ("_text", "_ground", "__weakref__")
     _table: ClassVar[dict[tuple[Any, ...], Term]] = {}
     _text: str | None
+    _ground: bool | None
 
     def __init__(self) -> None:  # pragma: no cover - never called directly
         raise TypeError("build terms with the constructor functions of sneps.terms")
@@ -95,6 +96,7 @@ class Term:
         for name, value in fields.items():
             object.__setattr__(obj, name, value)
         object.__setattr__(obj, "_text", None)
+        object.__setattr__(obj, "_ground", None)
         Term._table[key] = obj
         return obj
 
@@ -128,8 +130,12 @@ class Term:
 
     @property
     def is_ground(self) -> bool:
-        """True when no variable occurs in the term."""
-        return not any(True for _ in variables(self))
+        """True when no variable occurs in the term (computed once: terms are immutable)."""
+        ground = self._ground
+        if ground is None:
+            ground = not any(True for _ in variables(self))
+            object.__setattr__(self, "_ground", ground)
+        return ground
 
 
 class Constant(Term):
