@@ -167,13 +167,20 @@ def _resolve(t: Term, s: Subst) -> Term:
     return t
 
 
+_CANONICAL: dict[Term, Term] = {}
+
+
 def canonical(pattern: Term) -> Term:
     """The pattern with its variables renamed ``#0``, ``#1``, ... in order: one goal per
-    pattern up to renaming."""
+    pattern up to renaming (memoized: terms are interned and immutable)."""
+    found = _CANONICAL.get(pattern)
+    if found is not None:
+        return found
     vs = list(variables(pattern))
-    if not vs:
-        return pattern
-    return substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
+    result = pattern if not vs else substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
+    if len(_CANONICAL) < 1_000_000:
+        _CANONICAL[pattern] = result
+    return result
 
 
 # --------------------------------------------------------------------------- rules
