@@ -145,13 +145,15 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> 
         return _repl(mission, transcript)
     commands = ns.say if getattr(ns, "say", None) else None
     if ns.map:
-        _run_with_map(mission, commands)
+        _run_with_map(mission, commands, transcript.console)
     else:
         mission.run(commands)
     return 0
 
 
-def _run_with_map(mission: Mission, commands: list[str] | None) -> None:
+def _run_with_map(mission: Mission, commands: list[str] | None, console: Console) -> None:
+    """Run with the world drawn live at the bottom of the terminal; the transcript scrolls
+    above it (both go through the one console, so they do not garble each other)."""
     from rich.live import Live
 
     from uxo.world.map import render
@@ -164,7 +166,7 @@ def _run_with_map(mission: Mission, commands: list[str] | None) -> None:
             last[0] = now
             live.update(render(mission.world))
 
-    with Live(render(mission.world), console=Console(stderr=True), refresh_per_second=10) as live:
+    with Live(render(mission.world), console=console, refresh_per_second=10) as live:
         mission.on_step = lambda: refresh(live)
         mission.run(commands)
         live.update(render(mission.world))
