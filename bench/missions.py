@@ -7,7 +7,7 @@ plain SimPy process on the same :class:`~uxo.world.World`:
 
 - gathering (``Clear the field.``): :func:`uxo.world.scripted.clear_field`, then going to
   the parking zone (the agent parks at the end too);
-- blowing up (``Blow up the UXOs.``): :func:`blow_up` below: search, place a charge, hide,
+- blowing up (``Blow up the UXOs.``): :func:`uxo.world.scripted.blow_up`: search, place a charge, hide,
   recharge when low, wait for the explosion, again until the field is clear; then park.
 
 Both are timed in CPU seconds. The agent's figure is split into ``setup`` (building the
@@ -25,8 +25,8 @@ from typing import Any
 
 import simpy
 
-from uxo.world import Outcome, Scenario, World
-from uxo.world.scripted import clear_field
+from uxo.world import Scenario, World
+from uxo.world.scripted import blow_up, clear_field
 
 __all__ = ["APPENDIX_A", "agent_mission", "blow_up", "field", "scripted_mission"]
 
@@ -41,54 +41,6 @@ def field(n: int, seed: int = 1) -> Scenario:
     from uxo.world.generate import generate_field
 
     return generate_field(n, seed=seed)
-
-
-def blow_up(world: World, explosions: list[simpy.Event]) -> Generator[Any, Any, int]:
-    """A process generator: the blow-up mission with no reasoning. ``explosions`` is where
-    the controller leaves an event for the next ``explosion`` percept (the caller's
-    ``on_percept`` succeeds them). Returns the number of charges placed."""
-    env = world.env
-    fields = [z for z in world.zones if z.role == "field"]
-    station = next((z for z in world.zones if z.role == "recharge"), None)
-    parking = next((z for z in world.zones if z.role == "parking"), None)
-    placed = 0
-
-    def recharge_if_low() -> Generator[Any, Any, None]:
-        if station is not None and world.is_battery_low:
-            yield from world.goto(station.name)
-            yield from world.recharge()
-
-    low = world.when_battery_low()
-    for zone in fields:
-        yield from recharge_if_low()
-        yield from world.goto(zone.name)
-        while True:
-            yield from recharge_if_low()
-            search = env.process(world.search(zone.name))
-            if station is not None and not world.is_battery_low:
-                yield search | low
-                if low.triggered:
-                    low = world.when_battery_low()
-                    if search.is_alive:
-                        search.interrupt("battery low")
-            outcome = yield search
-            if outcome is Outcome.STOPPED:
-                continue
-            if outcome is Outcome.ZONE_CLEAR:
-                break
-            boom = env.event()
-            explosions.append(boom)
-            yield from world.place_charge()
-            placed += 1
-            yield from world.hide()
-            yield from recharge_if_low()
-            if not boom.triggered:
-                yield boom
-            if world.spec.charges and placed >= world.spec.charges:
-                break
-    if parking is not None:
-        yield from world.goto(parking.name)
-    return placed
 
 
 def _gather(world: World) -> Generator[Any, Any, int]:
