@@ -15,7 +15,9 @@ run finished, whatever the mission's outcome; 2 for bad input (``FILE:LINE: erro
 from __future__ import annotations
 
 import argparse
+import queue
 import sys
+import threading
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -142,7 +144,7 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> 
         sys.stderr.write(err.format() + "\n")
         return 2
     if ns.command == "repl":
-        return _repl(mission, transcript)
+        return _repl(mission, transcript, speed)
     commands = ns.say if getattr(ns, "say", None) else None
     if ns.map:
         _run_with_map(mission, commands, transcript.console)
@@ -172,7 +174,13 @@ def _run_with_map(mission: Mission, commands: list[str] | None, console: Console
         live.update(render(mission.world))
 
 
-def _repl(mission: Mission, transcript: Transcript) -> int:
+QUIT = ("quit", "exit", "bye")
+
+
+def _repl(mission: Mission, transcript: Transcript, speed: float | None) -> int:
+    """The ``: `` prompt. With pacing on a terminal, the world goes on while you type: a
+    sentence is taken in the middle of a task ("Stop.", "Why are you going to Z3?"). Read
+    from a pipe, or with ``--fast``, each sentence is given once the previous task is over."""
     interactive = sys.stdin.isatty()
     if interactive:
         try:
@@ -180,17 +188,42 @@ def _repl(mission: Mission, transcript: Transcript) -> int:
         except ImportError:  # pragma: no cover
             pass
         transcript.console.print('Type English ("Clear the field.", "Where are you?"); "quit" to leave.')
-    while True:
-        try:
-            text = input(": " if interactive else "")
-        except EOFError:
-            break
-        text = text.strip()
-        if not text:
-            continue
-        if text.lower().rstrip(".") in ("quit", "exit", "bye"):
-            break
-        mission.tell(text, echo=not interactive)
-        mission.run_until_quiet()
+    if interactive and speed is not None:
+        _repl_live(mission, speed)
+    else:
+        while True:
+            try:
+                text = input(": " if interactive else "").strip()
+            except EOFError:
+                break
+            if text.lower().rstrip(".") in QUIT:
+                break
+            if text:
+                mission.tell(text, echo=not interactive)
+                mission.run_until_quiet()
     mission.finish()
     return 0
+
+
+def _repl_live(mission: Mission, speed: float) -> None:
+    lines: queue.Queue[str | None] = queue.Queue()
+
+    def read() -> None:
+        while True:
+            try:
+                lines.put(input(": "))
+            except (EOFError, OSError):
+                lines.put(None)
+                return
+
+    threading.Thread(target=read, daemon=True).start()
+    while True:
+        try:
+            text = lines.get(timeout=0.1) if not mission.quiet() else lines.get()
+        except queue.Empty:
+            mission.advance(mission.env.now + 0.1 * speed)
+            continue
+        if text is None or text.strip().lower().rstrip(".") in QUIT:
+            return
+        if text.strip():
+            mission.tell(text.strip(), echo=False)

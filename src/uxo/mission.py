@@ -178,27 +178,38 @@ class Mission:
     def _untell(self, p: Term) -> None:
         self.reasoner.untell(p)
 
+    def quiet(self) -> bool:
+        """The agent has nothing left to do, and no charge is armed or going off."""
+        return (self.executive.idle() and not self.world.armed and not self.world.exploding
+                and not self.body.busy())
+
     def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
-        """Run the world until the agent has nothing left to do and no charge is armed or
-        going off.
-        Returns False when the time limit came first."""
-        env = self.env
-        while True:
-            if (self.executive.idle() and not self.world.armed and not self.world.exploding
-                    and not self.body.busy()):
-                self.reporter.flush()
-                return True
-            if env.peek() == float("inf"):
+        """Run the world until :meth:`quiet`. Returns False when the time limit came first."""
+        while not self.quiet():
+            if self.env.peek() == float("inf"):
                 self.reporter.flush()
                 return self.executive.idle()
-            if env.peek() > limit:
+            if self.env.peek() > limit:
                 self.reporter.flush()
                 return False
-            if env.peek() > env.now:
-                self.reporter.flush()  # what became believed in the instant just over
-            env.step()
-            if self.on_step is not None:
-                self.on_step()
+            self.step()
+        self.reporter.flush()
+        return True
+
+    def advance(self, until: float) -> None:
+        """Run the world up to simulated time ``until`` (or until it is quiet), so that the
+        prompt can take the user's next sentence in the middle of a task."""
+        while not self.quiet() and self.env.peek() <= until:
+            self.step()
+        self.reporter.flush()
+
+    def step(self) -> None:
+        """One event of the simulation."""
+        if self.env.peek() > self.env.now:
+            self.reporter.flush()  # what became believed in the instant just over
+        self.env.step()
+        if self.on_step is not None:
+            self.on_step()
 
     def run(self, commands: Iterable[str] | None = None) -> str:
         """Give each command when the previous task has ended; returns the status
