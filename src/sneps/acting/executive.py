@@ -913,10 +913,6 @@ class Executive:
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
-        restart = self._resume_level(act)
-        if restart is not act:
-            self.stack.append(_Item(restart, [k]))
-            return
         self._part_of(a1, act)
         self._perform(a1, go_on)
 
