@@ -32,6 +32,7 @@ from sneps.english import (
     answer,
     understand,
 )
+from sneps.errors import SnepsError
 from sneps.inference import Reasoner
 from sneps.snepslog import Command, parse
 from sneps.terms import Term, app, is_rule
@@ -113,14 +114,20 @@ class Mission:
         if scenario.knowledge:
             texts.append((f"{scenario.file or scenario.name} (knowledge)", scenario.knowledge))
         for path in kb_files:
-            texts.append((str(path), Path(path).read_text(encoding="utf-8")))
+            try:
+                texts.append((str(path), Path(path).read_text(encoding="utf-8")))
+            except (OSError, UnicodeDecodeError) as err:
+                reason = err.reason if isinstance(err, UnicodeDecodeError) else (err.strerror or str(err))
+                raise SnepsError(f"cannot read: {reason}", file=str(path)) from None
         commands = []
         for name, text in texts:  # parse everything first: a bad file is refused whole
             commands.append(_parsed_knowledge(text, name))
-        for batch in commands:
+        for (name, _), batch in zip(texts, commands, strict=True):
             for c in batch:
                 if c.term is not None and c.kind in ("assert", "assert-forward"):
                     self.reasoner.tell(c.term, forward=c.kind == "assert-forward")
+                elif c.kind not in ("define-frame", "set-mode"):
+                    self._warning(f"{name}:{c.line}: only knowledge is taken from it; ignored: {c.text}")
         self.body = Body(self.world, self.env, log=self._record)
         self.executive = Executive(self.reasoner, self.body, emit=self._executive_record, seed=scenario.seed, trace=trace)
         self.body.executive = self.executive
@@ -265,7 +272,9 @@ class Mission:
             self.events.write(json.dumps({"t": round(float(self.env.now), 6), **fields}) + "\n")
 
     def _world_line(self, t: float, text: str) -> None:
-        self.reporter.flush() if hasattr(self, "reporter") else None
+        reporter = getattr(self, "reporter", None)  # the world may speak while we set up
+        if reporter is not None:
+            reporter.flush()
         self._record({"type": "world", "text": text})
         self.line("world", text)
 
