@@ -92,20 +92,16 @@ class Body(Protocol):
     ``modality_of`` says whether an act is one of the body's primitive acts, and on which
     modality it runs (None: not the body's). ``start`` begins it; ``stop`` asks for it to be
     stopped. The body later calls :meth:`Executive.ended` exactly once for each start, with
-    ``"end"``, ``"fail"`` or ``"stop"``, after asserting what it perceived meanwhile."""
+    ``"end"``, ``"fail"`` or ``"stop"``, after asserting what it perceived meanwhile.
+
+    A body may also have ``also_uses(act) -> tuple[str, ...]``: the other modalities an act
+    needs to be free (an arm that works only while the base stands still)."""
 
     def modality_of(self, act: Term) -> str | None: ...
 
     def start(self, act: Term) -> None: ...
 
     def stop(self, act: Term) -> None: ...
-
-
-class MultiModalBody(Body, Protocol):
-    """A body some of whose acts need other modalities too (``also_uses``): an arm that
-    works only while the base stands still. The executive looks for the method."""
-
-    def also_uses(self, act: Term) -> tuple[str, ...]: ...
 
 
 class _Trampoline(threading.local):
@@ -285,7 +281,7 @@ class Executive:
                 self._log_act(act, "stop", running.modality)
         elif phase == "fail":
             self.reasoner.tell(app("Failed", act), forward=True)
-            if self._doomed(act):
+            if self._doomed(act, self._abandoned()):
                 # It failed as the agent gives it up (a motor that needs service): that is
                 # the end of it, not a failure to react to.
                 self._log_act(act, "abort", running.modality, reason)
@@ -601,8 +597,9 @@ class Executive:
         ``Holds(abandon(a), NOW)`` is deduced are abandoned, with every act done for them;
         ``abandon(everything)`` abandons every act done for a command of the user (but not
         the agent's own reactions to what it senses). One query a change of beliefs."""
-        if self._abandoned():
-            self._abort_where(self._doomed)
+        targets = self._abandoned()
+        if targets:
+            self._abort_where(lambda act: self._doomed(act, targets))
 
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
@@ -614,9 +611,9 @@ class Executive:
             self.aborted_task = True
         return targets
 
-    def _doomed(self, act: Term) -> bool:
-        """Is ``act`` to be given up now (it, or an act it is done for, is abandoned)?"""
-        targets = self._abandoned()
+    def _doomed(self, act: Term, targets: set[Term]) -> bool:
+        """Is ``act`` to be given up (it, or an act it is done for, is among the abandoned
+        ``targets``)?"""
         if not targets:
             return False
         if any(a in targets for a in self._chain(act)):
@@ -699,22 +696,32 @@ class Executive:
         impossible = self._impossible(act, pre)
         if not impossible:
             return act
-        for candidate in self._chain(act)[1:]:
-            if candidate is act or self._impossible(candidate, pre):
+        candidate = self._resumable(act, act, pre)
+        if candidate is None:
+            return act
+        head = act
+        while is_cascade(head):
+            head = first(head)
+        self._trace(
+            f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
+            f"resuming {candidate} instead"
+        )
+        self._log_act(head, "abort", self._primitive_modality(head), "resumed at " + str(candidate))
+        return candidate
+
+    def _resumable(
+        self, given_up: Term, start: Term, pre: dict[Term, list[Term]] | None = None
+    ) -> Term | None:
+        """The nearest act enclosing ``start`` (``start`` itself excluded when it is
+        ``given_up``) that can be resumed: a cascade or an act with a plan, whose
+        preconditions can be achieved."""
+        for candidate in self._chain(start):
+            if candidate is given_up or self._impossible(candidate, pre):
                 continue
-            if not (is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1)):
-                continue
-            head = act
-            while is_cascade(head):
-                head = first(head)
-            self._trace(
-                f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
-                f"resuming {candidate} instead"
-            )
-            self._log_act(head, "abort", self._primitive_modality(head), "resumed at " + str(candidate))
-            self._tails.discard(candidate)
-            return candidate
-        return act
+            if is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1):
+                self._tails.discard(candidate)
+                return candidate
+        return None
 
     def _resume_higher(self, head: Term, cascade: Term, k: K) -> bool:
         """``head`` was given up because its situation is gone: schedule, with the
@@ -722,15 +729,11 @@ class Executive:
         if head not in self._gone:
             return False
         self._gone.discard(head)
-        for candidate in self._chain(cascade):
-            if candidate is head or self._impossible(candidate):
-                continue
-            if not (is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1)):
-                continue
-            self._tails.discard(candidate)
-            self.stack.append(_Item(candidate, [k]))
-            return True
-        return False
+        candidate = self._resumable(head, cascade)
+        if candidate is None:
+            return False
+        self.stack.append(_Item(candidate, [k]))
+        return True
 
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
         steps = []
