@@ -494,19 +494,18 @@ class Executive:
     ) -> None:
         """Remember, for each act that came out on top, the priorities that put it above
         the others of the decision (for :meth:`why`)."""
-        chains: dict[Term, list[Term]] = {}
+        owners: dict[Term, list[Term]] = {}  # an act of a chain -> the acts it heads
         for a in d.acts:
             chain = heads_of(a)
             for original in aliases.get(a, ()):
                 chain += heads_of(original)
-            chains[a] = chain
+            for h in dict.fromkeys(chain):
+                owners.setdefault(h, []).append(a)
         beaten: dict[Term, set[Term]] = {}
         for x, y in higher:
-            for a, chain in chains.items():
-                if x in chain:
-                    for b, other in chains.items():
-                        if b is not a and y in other:
-                            beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
+            for a in owners.get(x, ()):
+                if any(b is not a for b in owners.get(y, ())):
+                    beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
         for a, props in beaten.items():
             keys = [a] + ([first(a)] if is_cascade(a) else []) + list(aliases.get(a, ()))
             for key in keys:
