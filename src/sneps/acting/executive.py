@@ -762,10 +762,10 @@ class Executive:
             if t is not None:
                 self._tails.add(t)
                 tails[cascade] = _Item(t, owner.ks)
+        tail_of = {item.act: item for item in tails.values()}
         for a in d.rest:
-            promoted_from = next((c for c, t in d.promoted.items() if t is a and c in tails), None)
-            if promoted_from is not None:
-                rest.append(tails[promoted_from])
+            if a in tail_of:
+                rest.append(tail_of[a])
             elif a in running_by_act:
                 r = running_by_act[a]
                 r.stopping = True
