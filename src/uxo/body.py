@@ -24,7 +24,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, act_name, app, sym
+from sneps.terms import App, Constant, Term, act_name, app, sym, var
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.geometry import distance, heading_to
 
@@ -301,10 +301,9 @@ class Body:
             t = _parsed(pattern)
             return [t] if kb.is_hypothesis(t) else []
         functor = pattern.split("(", 1)[0]
-        return [
-            p for p in kb.hypotheses
-            if isinstance(p, App) and p.functor == functor and len(p.args) == pattern.count(",") + 1
-        ]
+        found = [p for p in kb.candidates(_any_pattern(functor, pattern.count(",") + 1))
+                 if kb.is_hypothesis(p)]
+        return sorted(found, key=str) if len(found) > 1 else found
 
     def _retract_patterns(self, patterns: tuple[str, ...]) -> None:
         gone = [t for pat in patterns for t in self._matching(pat)]
@@ -312,6 +311,12 @@ class Body:
             assert self.executive is not None
             self.executive.perceive((), gone, settle=False)
 
+
+
+@functools.lru_cache(maxsize=256)
+def _any_pattern(functor: str, arity: int) -> Term:
+    """``functor(?x1, ..., ?xn)``: any believed literal of that predicate."""
+    return app(functor, *(var(f"x{i}") for i in range(arity)))
 
 
 def _name(t: Term) -> str:

@@ -484,6 +484,12 @@ class Lexicon:
         self._says: dict[Term, str] = {i.term: i.say for i in self.individuals}
         self._state_labels: dict[str, StateEntry] = {s.label: s for s in self.states}
         self.parser_cache: Any = None  # the English parser of this lexicon, built on first use
+        # A lexicon does not change once built and terms are interned: what was found for a
+        # term, and the report of an act in a phase, are remembered (the reporter asks for
+        # the same few acts and states thousands of times in a long mission).
+        self._found: dict[tuple[Term, type[_Entry]], tuple[Any, tuple[Term, ...]] | None] = {}
+        self._reported: dict[tuple[str, Term], str | None] = {}
+        self._described: dict[tuple[Term, str], str | None] = {}
         self._excluded: dict[str, list[str]] = {}
         for entry in self.states:  # exclusion is symmetric
             for other in entry.excludes:
@@ -631,12 +637,20 @@ class Lexicon:
     # ------------------------------------------------------------------ looking up
 
     def _find(self, t: Term, kind: type[_Entry]) -> tuple[Any, tuple[Term, ...]] | None:
+        key = (t, kind)
+        try:
+            return self._found[key]
+        except KeyError:
+            pass
+        found: tuple[Any, tuple[Term, ...]] | None = None
         for entry in self._index.get(_head(t), ()):
             if isinstance(entry, kind):
                 args = entry.match(t)
                 if args is not None:
-                    return entry, args
-        return None
+                    found = entry, args
+                    break
+        self._found[key] = found
+        return found
 
     def act_entry(self, act: Term) -> tuple[ActEntry, tuple[Term, ...]] | None:
         """The entry describing ``act`` and its arguments, if any."""
@@ -708,22 +722,30 @@ class Lexicon:
     def describe_act(self, act: Term, form: str = "progressive") -> str | None:
         """The act's phrase: "going to Z3" (progressive, gerund), "went to Z3" (past), "go to
         Z3" (base). None for an act the lexicon does not know."""
+        key = (act, form)
+        try:
+            return self._described[key]
+        except KeyError:
+            pass
         if form not in ACT_FORMS:
             raise ValueError(f"unknown form {form!r}; use one of {', '.join(ACT_FORMS)}")
         found = self.act_entry(act)
-        if found is None:
-            return None
-        entry, args = found
-        return self.render(entry.phrase(form), args, entry.kinds)
+        said = None if found is None else self.render(found[0].phrase(form), found[1], found[0].kinds)
+        self._described[key] = said
+        return said
 
     def describe_state(self, p: Term) -> str | None:
         """The agent's clause for a believed state ("I am in Z1", "the battery is low"),
         uncapitalised and without a period; None for a proposition it does not know."""
+        key = (p, "")
+        try:
+            return self._described[key]
+        except KeyError:
+            pass
         found = self.state_entry(p)
-        if found is None:
-            return None
-        entry, args = found
-        return self.render(entry.say, args, entry.kinds)
+        said = None if found is None else self.render(found[0].say, found[1], found[0].kinds)
+        self._described[key] = said
+        return said
 
     def describe_negated_state(self, p: Term) -> str | None:
         """The clause for the state not holding ("the battery is not low")."""
@@ -740,11 +762,19 @@ class Lexicon:
     def report(self, phase: str, act: Term) -> str | None:
         """The clause reporting ``act`` in ``phase`` (``start``, ``end``, ``stop``, ``fail``,
         ``abort``), from the ``[reports]`` templates; None when nothing is said."""
+        key = (phase, act)
+        try:
+            return self._reported[key]
+        except KeyError:
+            pass
         template = self.reports.get(phase)
         if template is None:
             raise ValueError(f"unknown phase {phase!r}; use one of {', '.join(_DEFAULT_REPORTS)}")
-        if not template or not self.is_reported(act):
-            return None
+        clause = self._report(template, act) if template and self.is_reported(act) else None
+        self._reported[key] = clause
+        return clause
+
+    def _report(self, template: str, act: Term) -> str | None:
         failed = False
 
         def fill(m: re.Match[str]) -> str:
