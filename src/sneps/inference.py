@@ -41,7 +41,15 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 
-from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
+from .kb import (
+    ChangeKey,
+    Justification,
+    Key,
+    KnowledgeBase,
+    dependency_key,
+    distribution,
+    literal_key,
+)
 from .terms import (
     All,
     AndOr,
@@ -360,7 +368,8 @@ class _Query:
 
 Warn = Callable[[str], None]
 # answers, the predicates they depend on, the knowledge base's version, the rules' version
-_Cached = tuple[tuple[Term, ...], frozenset[tuple[str, int]], int, int]
+_MAX_CACHED = 100_000  # answers kept at most; beyond, the cache starts again
+_Cached = tuple[tuple[Term, ...], frozenset[ChangeKey], int, int]
 
 
 class Reasoner:
@@ -416,18 +425,24 @@ class Reasoner:
                 # A believed answer is given at once (one index look-up), without looking
                 # for a contradiction; otherwise both p and ~p are looked for.
                 return sorted((q for q in (p, complement(p)) if self.kb.believes(q)), key=str)
+            key = canonical(p)
+            cached = self._answers.get(key)
+            if cached is not None and self._still_valid(cached):
+                return list(cached[0])
             lkey = literal_key(p)
             if lkey is not None and not (
                 self._by_conclusion.get((False, lkey[1], lkey[2]))
                 or self._by_conclusion.get((True, lkey[1], lkey[2]))
             ):
-                return self._instances(p)  # no rule concludes it: the index is the answer
-            key = canonical(p)
-            cached = self._answers.get(key)
-            if cached is not None and self._still_valid(cached):
-                return list(cached[0])
-            relevant = self._backward(p)
+                # No rule concludes it: the index is the answer, which stands while no
+                # literal it could match changes (and no rule comes).
+                dep = dependency_key(p)
+                relevant = frozenset(() if dep is None else (dep,))
+            else:
+                relevant = self._backward(p)
             answers = self._instances(p)
+            if len(self._answers) >= _MAX_CACHED:
+                self._answers.clear()
             self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
             return answers
         if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
@@ -519,7 +534,7 @@ class Reasoner:
         finally:
             self._agenda, self._forward, self._query = outer
 
-    def _backward(self, goal: Term) -> frozenset[tuple[str, int]]:
+    def _backward(self, goal: Term) -> frozenset[ChangeKey]:
         """Backward inference for ``goal``; returns the predicates it depended on."""
         outer = (self._agenda, self._forward, self._query)
         q = _Query(self)
@@ -531,7 +546,10 @@ class Reasoner:
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
-        return frozenset((k[1], k[2]) for k in q.goals_by_key)
+        return frozenset(
+            k for goals in q.goals_by_key.values() for g in goals
+            if (k := dependency_key(g)) is not None
+        )
 
     def _still_valid(self, cached: _Cached) -> bool:
         """A cached answer stands while no rule came or went and no belief with a predicate

@@ -25,7 +25,10 @@ from dataclasses import dataclass
 
 from .terms import App, Constant, Not, Term, TermSet, Variable, app
 
-__all__ = ["Justification", "KnowledgeBase", "distribution", "literal_key", "Key"]
+__all__ = [
+    "ChangeKey", "Justification", "KnowledgeBase", "Key", "change_keys", "dependency_key",
+    "distribution", "literal_key",
+]
 
 Key = tuple[bool, str, int]
 
@@ -41,6 +44,51 @@ def literal_key(t: Term) -> Key | None:
     if isinstance(t, Constant):
         return (negated, t.name, 0)
     return None
+
+
+ChangeKey = tuple[str, ...]
+
+
+def _head(t: Term) -> str | None:
+    if isinstance(t, App):
+        return t.functor
+    if isinstance(t, Constant):
+        return t.name
+    return None
+
+
+def change_keys(t: Term) -> tuple[ChangeKey, ...]:
+    """The keys under which a change of the literal ``t`` is counted: its predicate
+    ``(functor, arity)`` and, when it has arguments, the predicate with the head of its first
+    argument (``("Holds", "2", "abandon")`` for ``Holds(abandon(a), NOW)``), so that a cached
+    answer about ``Holds(abandon(?x), NOW)`` outlives a change of ``Holds(p-higher(a, b), NOW)``.
+    A set in first place counts under each of its members' heads. Nothing for a non-literal."""
+    if isinstance(t, Not):
+        t = t.arg
+    if isinstance(t, Constant):
+        return ((t.name, "0"),)
+    if not isinstance(t, App):
+        return ()
+    pred = (t.functor, str(len(t.args)))
+    first = t.args[0] if t.args else None
+    if isinstance(first, TermSet):
+        heads = {h for m in first.items if (h := _head(m)) is not None}
+        return (pred, *((*pred, h) for h in sorted(heads)))
+    h = None if first is None else _head(first)
+    return (pred,) if h is None else (pred, (*pred, h))
+
+
+def dependency_key(pattern: Term) -> ChangeKey | None:
+    """The change key an answer about the literal ``pattern`` depends on: the predicate with
+    the head of its first argument when that is known (a constant, or a function term even
+    with variables inside), else the predicate alone. None for a non-literal."""
+    atom = pattern.arg if isinstance(pattern, Not) else pattern
+    keys = change_keys(atom)
+    if not keys:
+        return None
+    if isinstance(atom, App) and atom.args and isinstance(atom.args[0], TermSet):
+        return keys[0]
+    return keys[-1]
 
 
 @dataclass(frozen=True)
@@ -72,10 +120,11 @@ class KnowledgeBase:
         self._dependents: dict[Term, set[Term]] = {}
         self._by_key: dict[Key, set[Term]] = {}
         # Change counters, so that answers can be cached: ``version`` counts every change;
-        # ``changed[(functor, arity)]`` is the version at which a literal with that
-        # predicate (either sign) was last believed or withdrawn.
+        # ``changed[k]``, for each of the keys :func:`change_keys` gives a literal, is the
+        # version at which a literal with that key (either sign) was last believed or
+        # withdrawn.
         self.version = 0
-        self.changed: dict[tuple[str, int], int] = {}
+        self.changed: dict[ChangeKey, int] = {}
         self._by_arg: dict[tuple[Key, int, Term], set[Term]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
@@ -243,14 +292,14 @@ class KnowledgeBase:
             self.add_derived(member, Justification(None, (p,)))
 
 
-    def _touch(self, key: Key | None) -> None:
+    def _touch(self, p: Term) -> None:
         self.version += 1
-        if key is not None:
-            self.changed[(key[1], key[2])] = self.version
+        for k in change_keys(p):
+            self.changed[k] = self.version
 
     def _index(self, p: Term) -> None:
         key = literal_key(p)
-        self._touch(key)
+        self._touch(p)
         if key is None:
             return
         self._by_key.setdefault(key, set()).add(p)
@@ -261,7 +310,7 @@ class KnowledgeBase:
 
     def _unindex(self, p: Term) -> None:
         key = literal_key(p)
-        self._touch(key)
+        self._touch(p)
         if key is None:
             return
         bucket = self._by_key.get(key)

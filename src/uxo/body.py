@@ -233,13 +233,12 @@ class Body:
         ev.callbacks.append(lambda _: self._settle())
 
     def _settle(self) -> None:
-        # An act whose process has just finished reports its end (with these percepts)
-        # later in this same instant: let it, so that the situation settles as one.
-        if any(not proc.is_alive for proc in self._procs.values()):
-            ev = self.env.timeout(0)
-            ev.callbacks.append(lambda _: self._settle())
-            return
         self._settle_pending = False
+        # An act whose process has just finished reports its end later in this same
+        # instant (its end event is already scheduled): it delivers these percepts with the
+        # end and settles then, so that the situation settles as one.
+        if any(not proc.is_alive for proc in self._procs.values()):
+            return
         self._deliver(settle=True)
         self._end_events()
 
