@@ -216,6 +216,15 @@ class Rule:
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
 
+    @property
+    def group_vars(self) -> tuple[tuple[Variable, ...], ...]:
+        """For each group, the rule's variables in its first pattern (computed once)."""
+        found: tuple[tuple[Variable, ...], ...] | None = self.__dict__.get("_group_vars")
+        if found is None or len(found) != len(self.groups):
+            found = tuple(tuple(v for v in variables(g[0]) if v in self.vars) for g in self.groups)
+            self.__dict__["_group_vars"] = found
+        return found
+
 
 def _deep_literals(t: Term) -> Iterator[Term]:
     """The literal patterns a rule term could eventually conclude (for rules concluding rules)."""
@@ -620,9 +629,12 @@ class Reasoner:
             yield s0
             return
         seen: set[frozenset[tuple[Variable, Term]]] = set()
-        groups = sorted(
-            rule.groups, key=lambda g: sum(1 for v in variables(g[0]) if v not in s0 and v in rule.vars)
+        group_vars = rule.group_vars
+        order = sorted(
+            range(len(rule.groups)), key=lambda i: sum(1 for v in group_vars[i] if v not in s0)
         )
+        groups = [rule.groups[i] for i in order]
+        needs = [group_vars[i] for i in order]
         want = rule.vars
         kb = self.kb
 
@@ -636,7 +648,7 @@ class Reasoner:
             if i == len(groups):
                 return
             group = groups[i]
-            if all(v in s for v in variables(group[0]) if v in want):
+            if all(v in s for v in needs[i]):
                 yield from rec(i + 1, s, skips)
                 return
             for alt in group:
