@@ -377,7 +377,27 @@ class _Query:
 
 Warn = Callable[[str], None]
 # answers, the predicates they depend on, the knowledge base's version, the rules' version
-_MAX_CACHED = 100_000  # answers kept at most; beyond, the cache starts again
+_MAX_CACHED = 100_000  # answers (and activations) kept at most; beyond, the cache starts again
+
+
+@dataclass(frozen=True)
+class _Activation:
+    """What activating a goal did (the rules and bindings to fire, the subgoals), at a
+    version of the rules."""
+
+    rules_version: int
+    goals: frozenset[Term]
+    goals_by_key: dict[Key, tuple[Term, ...]]
+    activations: dict[Rule, frozenset[frozenset[tuple[Variable, Term]]]]
+    pending: tuple[tuple[Rule, Subst], ...]
+    relevant: frozenset[ChangeKey]
+
+
+def _relevant(q: _Query) -> frozenset[ChangeKey]:
+    """The change keys of every goal of ``q``: what its answers depend on."""
+    return frozenset(
+        k for goals in q.goals_by_key.values() for g in goals if (k := dependency_key(g)) is not None
+    )
 _Cached = tuple[tuple[Term, ...], frozenset[ChangeKey], int, int]
 
 
@@ -400,6 +420,7 @@ class Reasoner:
         self._warned: set[frozenset[Term]] = set()
         self._depths: dict[Term, int] = {}
         self._answers: dict[Term, _Cached] = {}
+        self._activations: dict[Term, _Activation] = {}
         self._rules_version = 0
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
@@ -544,21 +565,43 @@ class Reasoner:
             self._agenda, self._forward, self._query = outer
 
     def _backward(self, goal: Term) -> frozenset[ChangeKey]:
-        """Backward inference for ``goal``; returns the predicates it depended on."""
+        """Backward inference for ``goal``; returns the change keys it depended on."""
         outer = (self._agenda, self._forward, self._query)
         q = _Query(self)
         self._agenda = deque()
         self._forward = False
         self._query = q
         try:
-            q.activate_goal(goal)
+            relevant = self._activate(q, goal)
+            rules_version = self._rules_version
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
-        return frozenset(
-            k for goals in q.goals_by_key.values() for g in goals
-            if (k := dependency_key(g)) is not None
+        if self._rules_version != rules_version:  # rules came during the inference
+            relevant = _relevant(q)
+        return relevant
+
+    def _activate(self, q: _Query, goal: Term) -> frozenset[ChangeKey]:
+        """Activate the rules relevant to ``goal`` in ``q``. Which rules, with which
+        bindings, depends only on the rules: it is remembered per goal until they change."""
+        key = canonical(goal)
+        found = self._activations.get(key)
+        if found is not None and found.rules_version == self._rules_version:
+            q.goals = set(found.goals)
+            q.goals_by_key = {k: list(v) for k, v in found.goals_by_key.items()}
+            q.activations = {r: set(a) for r, a in found.activations.items()}
+            q.pending = deque(found.pending)
+            return found.relevant
+        q.activate_goal(goal)
+        relevant = _relevant(q)
+        if len(self._activations) >= _MAX_CACHED:
+            self._activations.clear()
+        self._activations[key] = _Activation(
+            self._rules_version, frozenset(q.goals),
+            {k: tuple(v) for k, v in q.goals_by_key.items()},
+            {r: frozenset(a) for r, a in q.activations.items()}, tuple(q.pending), relevant,
         )
+        return relevant
 
     def _still_valid(self, cached: _Cached) -> bool:
         """A cached answer stands while no rule came or went and no belief with a predicate

@@ -31,10 +31,27 @@ __all__ = [
 ]
 
 Key = tuple[bool, str, int]
+ChangeKey = tuple[str, ...]
+
+
+_MEMO_LIMIT = 1_000_000  # terms whose keys are remembered (terms are interned and immutable)
+_LITERAL_KEYS: dict[Term, Key | None] = {}
+_CHANGE_KEYS: dict[Term, tuple[ChangeKey, ...]] = {}
 
 
 def literal_key(t: Term) -> Key | None:
     """``(negated, functor, arity)`` of a literal, or None for anything else."""
+    try:
+        return _LITERAL_KEYS[t]
+    except KeyError:
+        pass
+    key = _literal_key(t)
+    if len(_LITERAL_KEYS) < _MEMO_LIMIT:
+        _LITERAL_KEYS[t] = key
+    return key
+
+
+def _literal_key(t: Term) -> Key | None:
     negated = False
     if isinstance(t, Not):
         negated = True
@@ -44,9 +61,6 @@ def literal_key(t: Term) -> Key | None:
     if isinstance(t, Constant):
         return (negated, t.name, 0)
     return None
-
-
-ChangeKey = tuple[str, ...]
 
 
 def _head(t: Term) -> str | None:
@@ -63,6 +77,17 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
     argument (``("Holds", "2", "abandon")`` for ``Holds(abandon(a), NOW)``), so that a cached
     answer about ``Holds(abandon(?x), NOW)`` outlives a change of ``Holds(p-higher(a, b), NOW)``.
     A set in first place counts under each of its members' heads. Nothing for a non-literal."""
+    try:
+        return _CHANGE_KEYS[t]
+    except KeyError:
+        pass
+    keys = _change_keys(t)
+    if len(_CHANGE_KEYS) < _MEMO_LIMIT:
+        _CHANGE_KEYS[t] = keys
+    return keys
+
+
+def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
     if isinstance(t, Not):
         t = t.arg
     if isinstance(t, Constant):
@@ -369,7 +394,7 @@ class KnowledgeBase:
 def distribution(p: Term) -> list[Term]:
     """The atoms a set argument distributes to: ``P({a, b}, c)`` gives ``P(a, c)`` and
     ``P(b, c)``; an atom with no set argument gives nothing."""
-    if not isinstance(p, App) or not any(isinstance(a, TermSet) for a in p.args):
+    if type(p) is not App or not any(type(a) is TermSet for a in p.args):
         return []
     choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
     return [app(p.functor, *combo) for combo in itertools.product(*choices)]

@@ -597,7 +597,7 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
     if cls is Variable:
         assert isinstance(t, Variable)
         return s.get(t, t)
-    if cls is Constant:
+    if cls is Constant or t._ground or (t._ground is None and t.is_ground):
         return t
     if cls is App:
         args = t.args  # type: ignore[attr-defined]

@@ -303,12 +303,12 @@ class Mission:
             self._record(r)
 
     def _believed(self, p: Term) -> None:
-        if self.reasoner.kb.is_hypothesis(p) and not is_rule(p):
+        if self.events is not None and self.reasoner.kb.is_hypothesis(p) and not is_rule(p):
             self._logged.add(p)
             self._record({"type": "belief", "op": "assert", "prop": str(p)})
         self.reporter.believed(p)
 
     def _disbelieved(self, p: Term) -> None:
-        if p in self._logged:
+        if self._logged and p in self._logged:
             self._logged.discard(p)
             self._record({"type": "belief", "op": "retract", "prop": str(p)})
