@@ -192,11 +192,13 @@ class Mission:
 
     def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
         """Run the world until :meth:`quiet`. Returns False when the time limit came first."""
+        env = self.env
         while not self.quiet():
-            if self.env.peek() == float("inf"):
+            when = env.peek()
+            if when == float("inf"):
                 self.reporter.flush()
                 return self.executive.idle()
-            if self.env.peek() > limit:
+            if when > limit:
                 self.reporter.flush()
                 return False
             self.step()
