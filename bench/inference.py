@@ -17,6 +17,7 @@ import time
 from collections.abc import Callable
 
 from sneps.inference import Reasoner
+from sneps.snepslog import parse
 from sneps.terms import Term, app, entail, forall, sym, var
 
 SNEPS28 = {"forward": 2.2, "backward": 0.17}  # seconds for the 100-rule chain
@@ -96,6 +97,11 @@ def main() -> None:
         vs_f = f"{SNEPS28['forward'] / f:8.0f}x" if n == 100 else ""
         vs_b = f"{SNEPS28['backward'] / b:8.0f}x" if n == 100 else ""
         print(f"{n:>7} {f:>10.4f} {f / base['f']:>8.1f} {vs_f:>9} {b:>10.4f} {b / base['b']:>8.1f} {vs_b:>9}")
+    text = "\n".join(f"P{i}(a{i})." for i in range(10_000))
+    parse("warm(up).")
+    t0 = time.process_time()
+    assert len(parse(text)) == 10_000
+    print(f"parsing 10,000 facts of SNePSLOG: {time.process_time() - t0:.3f} s (goal: well under 2 s)")
     hit, miss = ground()
     print(f"ground question among 100,000 facts: {hit:.2f} us believed, {miss:.2f} us not believed")
     print("(goals: 1,000 rules forward < 0.2 s, backward < 0.05 s, linear growth; ground in microseconds)")

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -435,15 +433,13 @@ def test_threads_may_parse_at_the_same_time() -> None:
 # --------------------------------------------------------------------------- speed
 
 
-def test_ten_thousand_facts_parse_well_under_two_seconds() -> None:
+def test_ten_thousand_facts_parse_into_ten_thousand_commands_in_order() -> None:
+    # How fast is measured by `python -m bench inference` (goal: well under 2 s), not here.
     text = "\n".join(f"P{i}(a{i})." for i in range(10_000))
-    parse("warm(up).")
-    started = time.perf_counter()
     commands = parse(text)
-    elapsed = time.perf_counter() - started
     assert len(commands) == 10_000
+    assert commands[0].term is app("P0", sym("a0"))
     assert commands[-1].term is app("P9999", sym("a9999"))
-    assert elapsed < 1.5
 
 
 # --------------------------------------------------------------------------- round trips

@@ -454,7 +454,8 @@ class Reasoner:
             if p.is_ground and self.kb.believes(p):
                 # A believed answer is given at once (one index look-up), without looking
                 # for a contradiction; otherwise both p and ~p are looked for.
-                return sorted((q for q in (p, complement(p)) if self.kb.believes(q)), key=str)
+                comp = complement(p)
+                return sorted((p, comp), key=str) if self.kb.believes(comp) else [p]
             key = canonical(p)
             cached = self._answers.get(key)
             if cached is not None and self._still_valid(cached):
@@ -610,7 +611,10 @@ class Reasoner:
         if rules_version != self._rules_version:
             return False
         changed = self.kb.changed
-        return all(changed.get(k, 0) <= version for k in relevant)
+        for k in relevant:
+            if changed.get(k, 0) > version:
+                return False
+        return True
 
     def _drain(self, q: _Query | None) -> None:
         # Inference makes many small, acyclic objects: the cyclic garbage collector only
