@@ -12,7 +12,9 @@ plain SimPy process on the same :class:`~uxo.world.World`:
 
 Both are timed in CPU seconds. The agent's figure is split into ``setup`` (building the
 mission: loading ``agent.snepslog``, the body, the lexicon), ``english`` (building the
-mission's English parser, which the lexicon then keeps, and understanding the command) and
+mission's English parser, which the lexicon then keeps, and understanding the command: the
+parser remembers what it understood, and the benchmark makes each mission parse its command
+once) and
 ``run`` (from the command to the end: reasoning, acting, the world, the English reports);
 ``whole`` is all three, and is what "missions per second" counts.
 """
@@ -85,6 +87,9 @@ def agent_mission(scenario: Scenario, mission: str = "gather") -> dict[str, Any]
     commands = list(scenario.commands) or [COMMANDS[mission]]
     t0 = time.process_time()
     m = Mission(scenario)
+    parser = m.lexicon.parser_cache
+    if parser is not None:
+        parser.understood.clear()  # each mission pays for understanding its command once
     t1 = time.process_time()
     understand(commands[0], m.lexicon)  # builds the mission's English parser (kept by its lexicon)
     t2 = time.process_time()

@@ -311,6 +311,12 @@ class _Parser:
             str(t.pattern.value) for t in self.lark.terminals if t.pattern.type == "str"
         )
         self.build = _Build(self.grammar)
+        # What each text was understood as: an Earley parse with this grammar takes some
+        # milliseconds, and users say the same few sentences again and again.
+        self.understood: dict[str, Understood] = {}
+
+
+_UNDERSTOOD_LIMIT = 10_000  # texts remembered per lexicon
 
 
 def _parser(lexicon: Lexicon) -> _Parser:
@@ -331,7 +337,13 @@ def understand(text: str, lexicon: Lexicon) -> Understood:
     :class:`Ask` or :class:`NotUnderstood`. Case, punctuation and spacing do not matter.
     Never raises on any text."""
     try:
-        return _understand(text, lexicon)
+        remembered = _parser(lexicon).understood
+        found = remembered.get(text)
+        if found is None:
+            found = _understand(text, lexicon)
+            if len(remembered) < _UNDERSTOOD_LIMIT:
+                remembered[text] = found
+        return found
     except Exception:  # a bug must not reach the user: say so plainly
         return NotUnderstood("I do not understand that.")
 
