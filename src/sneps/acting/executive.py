@@ -84,6 +84,8 @@ STAR_NOW = sym("*NOW")
 MAX_PRECONDITION_TRIES = 3
 MAX_RETRIES = 3
 EVERYTHING = sym("everything")
+_X = var("?x")
+_ABANDONED = app("Holds", app("abandon", var("?a")), NOW)  # the question of abandonment
 
 
 class Body(Protocol):
@@ -232,6 +234,7 @@ class Executive:
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
+        self._questions: dict[tuple[str, Term], Term] = {}  # see _about
         self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
         self._retries: dict[Term, int] = {}
         self._gone: set[Term] = set()  # acts given up because their situation is gone
@@ -603,7 +606,7 @@ class Executive:
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
         targets: set[Term] = set()
-        for answer in self.reasoner.ask(app("Holds", app("abandon", var("?a")), NOW)):
+        for answer in self.reasoner.ask(_ABANDONED):
             if isinstance(answer, App) and isinstance(answer.args[0], App):
                 targets.add(answer.args[0].args[0])
         if EVERYTHING in targets:
@@ -679,12 +682,12 @@ class Executive:
         while is_cascade(act):
             act = first(act)
         if pre is None:
-            conditions = [m for c in self._answers(app("Precondition", act, var("?c")), 1) for m in members(c)]
+            conditions = [m for c in self._about("Precondition", act) for m in members(c)]
         else:
             conditions = pre.get(act, [])
         return [
             c for c in sorted(set(conditions), key=str)
-            if not self._holds(c) and not self._answers(app("GoalPlan", c, var("?p")), 1)
+            if not self._holds(c) and not self._about("GoalPlan", c)
         ]
 
     def _resume_level(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> Term:
@@ -717,7 +720,7 @@ class Executive:
         for candidate in self._chain(start):
             if candidate is given_up or self._impossible(candidate, pre):
                 continue
-            if is_cascade(candidate) or self._answers(app("ActPlan", candidate, var("?p")), 1):
+            if is_cascade(candidate) or self._about("ActPlan", candidate):
                 self._tails.discard(candidate)
                 return candidate
         return None
@@ -739,7 +742,7 @@ class Executive:
         for c in sorted(set(conditions), key=str):
             if self._holds(c):
                 continue
-            plans = self._answers(app("GoalPlan", c, var("?p")), 1)
+            plans = self._about("GoalPlan", c)
             steps.append(self._choose(plans) if plans else app("achieve", c))
         return steps
 
@@ -857,7 +860,7 @@ class Executive:
             self._log_act(act, "end", None)
             k(self._finished(act))
             return
-        plans = self._answers(app("ActPlan", act, var("?p")), 1)
+        plans = self._about("ActPlan", act)
         if not plans:
             self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan")
             k(False)
@@ -1076,7 +1079,7 @@ class Executive:
         if self._holds(goal):
             k(True)
             return
-        plans = self._answers(app("GoalPlan", goal, var("?p")), 1)
+        plans = self._about("GoalPlan", goal)
         if not plans:
             self._warn(f"cannot achieve {goal}: no GoalPlan for it")
             k(False)
@@ -1084,7 +1087,7 @@ class Executive:
         self._schedule(self._choose(plans), lambda ok: k(self._holds(goal)))
 
     def _preconditions_met(self, act: Term, k: K) -> bool:
-        conditions = [m for c in self._answers(app("Precondition", act, var("?c")), 1) for m in members(c)]
+        conditions = [m for c in self._about("Precondition", act) for m in members(c)]
         unmet = [c for c in sorted(set(conditions), key=str) if not self._holds(c)]
         if not unmet:
             self._pre_tries.pop(act, None)
@@ -1140,7 +1143,7 @@ class Executive:
 
     def _finished(self, act: Term) -> bool:
         """The act has ended: believe its effects, then say whether its goal holds."""
-        for e in self._answers(app("Effect", act, var("?e")), 1):
+        for e in self._about("Effect", act):
             for m in members(e):
                 self._believe(m)
         goal = self.goal_of(act)
@@ -1231,7 +1234,7 @@ class Executive:
         ``complete(c)`` for a cascade ``c``; None when no goal is known."""
         if is_cascade(act):
             return app("complete", act)
-        goals = self._answers(app("Goal", act, var("?g")), 1)
+        goals = self._about("Goal", act)
         return goals[0] if goals else None
 
     def _priorities(self) -> list[tuple[Term, Term]]:
@@ -1244,6 +1247,16 @@ class Executive:
                     if isinstance(ph, App) and len(ph.args) == 2:
                         pairs.append((ph.args[0], ph.args[1]))
         return pairs
+
+    def _about(self, frame: str, act: Term) -> list[Term]:
+        """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
+        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. The question's
+        term is built once per act."""
+        key = (frame, act)
+        query = self._questions.get(key)
+        if query is None:
+            query = self._questions[key] = app(frame, act, _X)
+        return self._answers(query, 1)
 
     def _answers(self, query: Term, position: int) -> list[Term]:
         out = []
