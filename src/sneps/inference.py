@@ -448,6 +448,10 @@ class Reasoner:
     def ask(self, p: Term, infer: bool = True) -> list[Term]:
         """Every believed instance of ``p`` (or of its negation) after backward inference,
         sorted and each once. With ``infer=False`` nothing is derived."""
+        if infer:
+            cached = self._answers.get(p)
+            if cached is not None and self._still_valid(cached):
+                return list(cached[0])
         if is_literal(p):
             if not infer:
                 return self._instances(p)
@@ -456,10 +460,7 @@ class Reasoner:
                 # for a contradiction; otherwise both p and ~p are looked for.
                 comp = complement(p)
                 return sorted((p, comp), key=str) if self.kb.believes(comp) else [p]
-            key = canonical(p)
-            cached = self._answers.get(key)
-            if cached is not None and self._still_valid(cached):
-                return list(cached[0])
+            key = p  # the answers are remembered for the question as asked
             lkey = literal_key(p)
             if lkey is not None and not (
                 self._by_conclusion.get((False, lkey[1], lkey[2]))
