@@ -270,6 +270,8 @@ def compile_rule(term: Term) -> Rule | None:
         for a in args:
             r.triggers.extend((a, complement(a)))
             r.conclusions.extend((a, complement(a)))
+            if is_rule(a):  # a rule among the arguments: what it concludes is looked for too
+                r.conclusions.extend(_deep_literals(a))
             r.groups.append((a, complement(a)))
         r.skips = len(args)
         r.subgoals = list(args)

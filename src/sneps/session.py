@@ -98,13 +98,16 @@ class Session:
         if kind == "assert":
             assert c.term is not None
             r.tell(c.term)
+            self.executive.settle()  # a policy whose condition now holds acts at once
         elif kind == "assert-forward":
             assert c.term is not None
             r.tell(c.term, forward=True)
+            self.executive.settle()
         elif kind in ("ask", "ask-noinfer"):
             assert c.term is not None
             answers = r.ask(c.term, infer=(kind == "ask"))
             self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers]))
+            self.executive.settle()  # what the question derived may trigger a policy
         elif kind == "perform":
             assert c.term is not None
             self.perform(c.term)

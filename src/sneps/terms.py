@@ -386,7 +386,9 @@ def members(t: Term) -> frozenset[Term]:
 
 def neg(p: Term) -> Term:
     """``~p``. The negation of a connective is the dual connective (``~andor(i, j)`` is
-    ``thresh(i, j)`` and back), as in SNePS."""
+    ``thresh(i, j)`` and back), as in SNePS; ``~~p`` is ``p``."""
+    if isinstance(p, Not):
+        return p.arg  # ~~p is p, as ~andor(0, 0){p} is thresh(0, 0){p}
     if isinstance(p, AndOr):
         return _thresh(p.lo, p.hi, p.args)
     if isinstance(p, Thresh):

@@ -223,7 +223,8 @@ class Executive:
         self._by_condition: dict[tuple[bool, str, int], list[_Policy]] = {}
         self._deferred: deque[Callable[[], None]] = deque()
         self._settling = False
-        self._pre_tries: dict[Term, tuple[int, int]] = {}  # act -> (NOW, attempts then)
+        self._pre_tries: dict[Term, tuple[int, int]] = {}  # act -> (preemptions, attempts then)
+        self._preemptions = 0  # acts stopped by a higher priority so far
         self._ifdo_tried: set[Term] = set()
         self._tails: set[Term] = set()  # cascade tails created as continuations
         # For why(): what each act is for (how, the act it serves, the belief that triggered
@@ -428,6 +429,8 @@ class Executive:
                 names = ", ".join(str(a) for a in group)
                 self._warn(f"priority cycle among {names}: treated as equal for this decision")
         stopped = [a for a in d.rest if a in running_by_act]
+        if d.rest:
+            self._preemptions += 1  # acts stopped or put off: their tries start again
         self.emit(
             {
                 "type": "decision",
@@ -668,12 +671,16 @@ class Executive:
     def _try_preconditions(self, act: Term) -> bool:
         """One more attempt at achieving the preconditions of ``act``: refused after a few
         attempts in the same instant (an achieving plan that does not achieve them)."""
+        # A try is over when its achieving plan ran and the act came back with its
+        # preconditions still unmet. Tries are counted until they are met (whatever time
+        # the plans took), except that a preemption in between starts the count again:
+        # a plan stopped by a higher priority was not a plan that did not achieve them.
         when, tries = self._pre_tries.get(act, (-1, 0))
-        if when != self.now:
+        if when != self._preemptions:
             tries = 0
         if tries >= MAX_PRECONDITION_TRIES:
             return False
-        self._pre_tries[act] = (self.now, tries + 1)
+        self._pre_tries[act] = (self._preemptions, tries + 1)
         return True
 
     def _impossible(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> list[Term]:
