@@ -107,8 +107,10 @@ def repl(session: Session | None = None, stdin: TextIO | None = None, out: TextI
         if not buffer.strip():
             buffer = ""
             continue
+        first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
         try:
-            commands = session.parse(buffer, "<stdin>")
+            # Parsed at its own lines of the input, so that errors and records say where.
+            commands = session.parse("\n" * (first - 1) + buffer, "<stdin>")
         except SnepsError as exc:
             if "end of input" in exc.message:
                 continue
@@ -135,6 +137,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("interrupted\n")
         return 130
+    except RecursionError:
+        sys.stderr.write("error: a term, rule or plan is nested too deeply to be carried out\n")
+        return 2
 
 
 def _main(argv: Sequence[str] | None) -> int:

@@ -115,8 +115,20 @@ class Term:
     def __str__(self) -> str:
         text = self._text
         if text is None:
-            text = self._render()
-            object.__setattr__(self, "_text", text)
+            # The subterms are rendered first, innermost first, with a stack of our own:
+            # a term nested thousands deep prints without exhausting Python's.
+            stack: list[tuple[Term, bool]] = [(self, False)]
+            while stack:
+                t, ready = stack.pop()
+                if t._text is not None:
+                    continue
+                if ready:
+                    object.__setattr__(t, "_text", t._render())
+                    continue
+                stack.append((t, True))
+                stack.extend((c, False) for c in _subterms(t) if c._text is None)
+            text = self._text
+            assert text is not None
         return text
 
     def __repr__(self) -> str:
@@ -297,6 +309,23 @@ class NExists(Term):
 
 
 # --------------------------------------------------------------------------- printing
+
+
+def _subterms(t: Term) -> tuple[Term, ...]:
+    """The terms ``t`` is made of (what its text is made of)."""
+    if isinstance(t, (App, AndOr, Thresh)):
+        return tuple(t.args)
+    if isinstance(t, Not):
+        return (t.arg,)
+    if isinstance(t, TermSet):
+        return tuple(t.items)
+    if isinstance(t, Entail):
+        return (*t.ants, *t.cqs)
+    if isinstance(t, All):
+        return (*t.vars, t.body)
+    if isinstance(t, NExists):
+        return (*t.vars, *t.ants, *t.cqs)
+    return ()
 
 
 def _name(functor: str) -> str:

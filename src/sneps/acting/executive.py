@@ -846,6 +846,12 @@ class Executive:
             return
         args = act.args if isinstance(act, App) else ()
         if f in CONTROL and not self._primitive_modality(act):
+            # A control act (say included) has preconditions and effects like any act.
+            if not self._preconditions_met(act, k):
+                return
+            effects = self._about("Effect", act)
+            if effects:
+                k = self._believing(effects, k)
             getattr(self, "_act_" + f.replace("-", "_"))(act, args, k)
             return
         if not self._preconditions_met(act, k):
@@ -882,6 +888,18 @@ class Executive:
 
         self._set_purpose(plan, ("plan", act, None))
         self._schedule(plan, planned)
+
+    def _believing(self, effects: list[Term], k: K) -> K:
+        """``k``, once the ``effects`` are believed when the act succeeded."""
+
+        def done(ok: bool) -> None:
+            if ok:
+                for e in effects:
+                    for m in members(e):
+                        self._believe(m)
+            k(ok)
+
+        return done
 
     def _completing(self, cascade: Term, k: K) -> K:
         """``k``, after the mental act ``believe(complete(cascade))`` when it succeeded."""
@@ -1047,18 +1065,21 @@ class Executive:
     def _bindings(self, args: tuple[Term, ...], name: str) -> tuple[list[Term], Term | None]:
         if len(args) not in (3, 4):
             raise ActingError(f"{name} needs (variable, condition, act) and an optional default act")
-        v, cond, body = args[0], args[1], args[2]
         default = args[3] if len(args) == 4 else None
-        qv = v if isinstance(v, Variable) else var("?" + str(v).lstrip("?"))
-        cond_q = _replace(cond, v, qv)
-        body_q = _replace(body, v, qv)
+        # The variables: one, or a set of them ({?x, ?y}); a bare name x stands for ?x.
+        cond, body = args[1], args[2]
+        qvs: list[Variable] = []
+        for v in sorted(members(args[0]), key=str):
+            qv = v if isinstance(v, Variable) else var("?" + str(v).lstrip("?"))
+            cond, body = _replace(cond, v, qv), _replace(body, v, qv)
+            qvs.append(qv)
         acts: list[Term] = []
-        for answer in self.reasoner.ask(cond_q):
-            if isinstance(answer, Not):
-                continue
-            s = _match_var(cond_q, answer, qv)
-            if s is not None:
-                acts.append(_replace(body_q, qv, s))
+        for answer in self.reasoner.ask(cond):
+            # Every instance of the condition as written (a negated condition is matched by
+            # negated answers); the other variables of the condition are bound too.
+            s = match(cond, answer, {})
+            if s is not None and all(qv in s for qv in qvs):
+                acts.append(substitute(body, s))
         return sorted(set(acts), key=str), default
 
     def _act_withall(self, act: Term, args: tuple[Term, ...], k: K) -> None:
@@ -1356,8 +1377,3 @@ def _replace(t: Term, old: Term, new: Term) -> Term:
     if isinstance(t, Not):
         return neg(_replace(t.arg, old, new))
     return t
-
-
-def _match_var(pattern: Term, t: Term, v: Variable) -> Term | None:
-    s = match(pattern, t, {})
-    return None if s is None else s.get(v)
