@@ -236,6 +236,7 @@ class Executive:
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
         self._questions: dict[tuple[str, Term], Term] = {}  # see _about
+        self._fired: set[tuple[Term, frozenset[tuple[Variable, Term]]]] = set()  # whendo instances
         self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
         self._retries: dict[Term, int] = {}
         self._gone: set[Term] = set()  # acts given up because their situation is gone
@@ -1242,9 +1243,15 @@ class Executive:
     def _fire(self, policy: _Policy, p: Term, s: dict[Variable, Term]) -> None:
         if policy.term not in self._policies or not self.kb.believes(p):
             return
+        if policy.kind == "whendo" and policy.vars:
+            # all(x)(whendo(P(x), a(x))): each instance fires once; the rule stays.
+            instance = (policy.term, frozenset(s.items()))
+            if instance in self._fired:
+                return
+            self._fired.add(instance)
         act = substitute(policy.act, s)
         self._trace(f"{policy.kind} fires on {p}: {act}")
-        if policy.kind == "whendo":
+        if policy.kind == "whendo" and not policy.vars:
             self._disbelieved(policy.term)
             self.reasoner.untell(policy.term)
         self._set_purpose(act, ("policy", self._adopter.get(policy.term), p))
