@@ -75,8 +75,8 @@ PERCEPTS: dict[str, Percept] = {
     "battery-flat": Percept(("Battery-flat",)),
     "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat", "Battery-ok")),
     "battery-ok": Percept(("Battery-ok",), ("Battery-low",)),
-    "motor-fault": Percept(("Motor-fault",)),
-    "motor-ok": Percept((), ("Motor-fault",)),
+    "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
+    "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
 }
 """Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
@@ -86,8 +86,10 @@ PERCEPTS: dict[str, Percept] = {
 WORLD_ACT = {"Put-down": "Drop"}
 
 # How long after sensing "battery low" the body reads the battery again; a reading that the
-# battery is in fact above its low mark corrects the first one (a false battery-low).
+# battery is in fact above its low mark corrects the first one (a false battery-low), unless
+# the robot has been recharging in between (one of the CHARGING acts has started).
 RECHECK_AFTER = 10.0
+CHARGING = frozenset({"Recharge-battery"})
 
 # How long an event percept (an explosion, an obstacle) stays believed: the instant it
 # happens, and not one moment more.
@@ -121,6 +123,7 @@ class Body:
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
+        self._charged_since_low = False  # a recharge started since the last battery-low
 
     # ------------------------------------------------------------------ the start
 
@@ -160,6 +163,8 @@ class Body:
         f = act_name(act)
         args = [_name(a) for a in act.args] if isinstance(act, App) else []
         self._retract_patterns(ENDED_BY_START.get(f, ()))
+        if f in CHARGING:
+            self._charged_since_low = True
         self.world.notify_act("start", str(act))
         try:
             gen = self.world.act(WORLD_ACT.get(f, f), *args)
@@ -208,6 +213,7 @@ class Body:
         if spec.event:
             self._events.extend(beliefs)
         if kind == "battery-low":
+            self._charged_since_low = False
             self.env.process(self._read_battery_again())
         self._schedule_settle()
 
@@ -215,7 +221,8 @@ class Body:
         """A second reading of the battery: if it is above the low mark after all, the
         first reading was false and the body says so (percept ``battery-ok``)."""
         yield self.env.timeout(RECHECK_AFTER)
-        if self.world.battery > self.world.spec.battery_low:
+        # Above the mark because the robot has been recharging since is no false reading.
+        if not self._charged_since_low and self.world.battery > self.world.spec.battery_low:
             self.percept(self.env.now, "battery-ok", {"level": round(self.world.battery, 2)})
 
     def _deliver(self, settle: bool) -> None:

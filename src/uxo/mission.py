@@ -133,15 +133,17 @@ class Mission:
         self.body.executive = self.executive
         roles = {z.role: z.name for z in reversed(scenario.zones)}
         self.lexicon = _lexicon_for(tuple(sorted(roles.items())), tuple(z.name for z in scenario.zones))
-        for p in self.body.initial_beliefs():
-            self.reasoner.tell(p, forward=True)
-        self.executive.settle()
         self.reporter = Reporter(self.lexicon, self._say)
-        self.reasoner.kb.on_believe(self._believed)
-        self.reasoner.kb.on_disbelieve(self._disbelieved)
         self.status = "done"
         self._logged: set[Term] = set()
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
+        for p in self.body.initial_beliefs():
+            self.reasoner.tell(p, forward=True)
+        self.reasoner.kb.on_believe(self._believed)
+        self.reasoner.kb.on_disbelieve(self._disbelieved)
+        # What the knowledge does at once with the initial beliefs (a robot that starts with
+        # a low battery goes to recharge) is reported like everything after.
+        self.executive.settle()
 
     # ------------------------------------------------------------------ driving
 
