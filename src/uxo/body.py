@@ -16,6 +16,7 @@ about a percept is in its knowledge base.
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -24,7 +25,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, act_name, app, sym, var
+from sneps.terms import App, Constant, Term, act_name, app, num, substitute, sym, var
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.geometry import distance, heading_to
 
@@ -201,9 +202,9 @@ class Body:
         spec = PERCEPTS.get(key)
         if spec is None:
             return
-        fill = {k: str(v) for k, v in data.items() if isinstance(v, (str, int, float))}
+        fill = {k: v for k, v in data.items() if isinstance(v, (str, int, float))}
         beliefs = [_term(b, fill) for b in spec.believe]
-        retractions = [r for pat in spec.retract for r in self._matching(_fill(pat, fill))]
+        retractions = [r for pat in spec.retract for r in self._matching(pat, fill)]
         for b in beliefs:
             self.log({"type": "percept", "percept": kind, "prop": str(b)})
         if not beliefs:
@@ -299,12 +300,12 @@ class Body:
 
     # ------------------------------------------------------------------ helpers
 
-    def _matching(self, pattern: str) -> list[Term]:
+    def _matching(self, pattern: str, fill: dict[str, str | int | float] | None = None) -> list[Term]:
         """The believed hypotheses a retraction pattern names (``*`` for any argument)."""
         assert self.executive is not None
         kb = self.executive.kb
         if "*" not in pattern:
-            t = _parsed(pattern)
+            t = _term(pattern, fill or {})
             return [t] if kb.is_hypothesis(t) else []
         functor = pattern.split("(", 1)[0]
         found = [p for p in kb.candidates(_any_pattern(functor, pattern.count(",") + 1))
@@ -329,21 +330,22 @@ def _name(t: Term) -> str:
     return t.name if isinstance(t, Constant) else str(t)
 
 
-def _fill(pattern: str, fill: dict[str, str]) -> str:
-    out = pattern
-    for k, v in fill.items():
-        out = out.replace("{" + k + "}", v)
-    return out
+_SLOT = re.compile(r"\{(\w+)\}")
 
 
-@functools.lru_cache(maxsize=4096)
-def _parsed(text: str) -> Term:
-    """A percept's proposition from its SNePSLOG text (the same few texts again and again)."""
-    return parse_term(text)
+@functools.lru_cache(maxsize=256)
+def _template(pattern: str) -> Term:
+    """A percept's proposition with its slots (``{zone}``) as the variables ``?zone``."""
+    return parse_term(_SLOT.sub(r"?\1", pattern))
 
 
-def _term(pattern: str, fill: dict[str, str]) -> Term:
-    return _parsed(_fill(pattern, fill))
+def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
+    """The proposition of ``pattern`` with its slots filled by the percept's data. The
+    values become constants as they are: a zone may be named ``and`` or ``field``."""
+    t = _template(pattern)
+    if t.is_ground:
+        return t
+    return substitute(t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in fill.items()})
 
 
 def _angle(d: float) -> float:
