@@ -255,5 +255,10 @@ def test_an_interruption_told_in_english_to_mean_abort_makes_the_agent_give_up()
     assert text[1] == "I understand."
     low = text.index("I am in Z4 and the battery is low.")
     assert "I dropped the UXO." not in text[low:]  # the drop, part of the task, is given up
-    assert [a for _, a, _ in acts(events, "abort")]
+    aborted = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "abort"]
+    assert any("Drop" in a for a in aborted), aborted
+    # The recharge is the agent's own reaction, not part of the task: it is not given up
+    # (the low battery is real, so its second reading does not say otherwise).
+    assert not any("Recharge" in a for a in aborted), aborted
+    assert "I recharged the battery." in text[low:]
     assert events[-1]["status"] == "aborted"

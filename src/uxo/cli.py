@@ -15,13 +15,14 @@ run finished, whatever the mission's outcome; 2 for bad input (``FILE:LINE: erro
 from __future__ import annotations
 
 import argparse
+import math
 import queue
 import sys
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, cast
 
 from rich.console import Console
 from rich.markup import escape
@@ -29,6 +30,7 @@ from rich.markup import escape
 from sneps.errors import SnepsError
 from uxo.mission import Mission
 from uxo.world import Scenario, builtin_scenario, load_scenario
+from uxo.world.scenario import timed_command_error
 
 __all__ = ["main"]
 
@@ -59,6 +61,63 @@ class Transcript:
             self.console.print(escape(text))
 
 
+def _speed(text: str) -> float:
+    """An ``argparse`` type: a finite number of simulated seconds per real second, above 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a positive number (simulated seconds per real "
+                                         f"second), not {text!r}") from None
+    if not math.isfinite(value) or value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a finite positive number (simulated seconds per "
+                                         f"real second), not {text!r}; use --fast for no pacing")
+    return value
+
+
+def _sentence(text: str) -> str:
+    """An ``argparse`` type: an English sentence, or ``"@T sentence"`` with a well-formed T."""
+    problem = timed_command_error(text)
+    if problem is not None:
+        raise argparse.ArgumentTypeError(problem)
+    return text
+
+
+class _EventLog:
+    """The event log file. A failed write (the disk is full...) must not disturb the run (an
+    exception raised in the world's processes would be taken for an act's failure): it is
+    remembered in ``error``, later records are dropped, and the command reports it at the end."""
+
+    def __init__(self, name: str, stream: IO[str]) -> None:
+        self.name = name
+        self.stream = stream
+        self.error: str | None = None
+
+    def _failed(self, err: OSError) -> None:
+        if self.error is None:
+            self.error = f"{self.name}: error: cannot write: {err.strerror or err}"
+
+    def write(self, text: str) -> int:
+        if self.error is None:
+            try:
+                self.stream.write(text)
+            except OSError as err:
+                self._failed(err)
+        return len(text)
+
+    def flush(self) -> None:
+        if self.error is None:
+            try:
+                self.stream.flush()
+            except OSError as err:
+                self._failed(err)
+
+    def close(self) -> None:
+        try:
+            self.stream.close()
+        except OSError as err:
+            self._failed(err)
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="uxo", description="The UXO disposal agent in its ASCII world.")
     sub = p.add_subparsers(dest="command", required=True)
@@ -66,7 +125,7 @@ def _parser() -> argparse.ArgumentParser:
     def pacing(q: argparse.ArgumentParser) -> None:
         q.add_argument("--events", metavar="FILE", help="write the event log (JSON Lines) here")
         q.add_argument("--fast", action="store_true", help="no pacing: run as fast as possible")
-        q.add_argument("--speed", type=float, default=DEFAULT_SPEED,
+        q.add_argument("--speed", type=_speed, default=DEFAULT_SPEED,
                        help=f"simulated seconds per real second (default {DEFAULT_SPEED:g})")
         q.add_argument("--map", action="store_true", help="draw the world live in the terminal")
         q.add_argument("--trace", action="store_true", help="also log the executive's reasoning")
@@ -79,7 +138,7 @@ def _parser() -> argparse.ArgumentParser:
     pacing(demo)
     run = sub.add_parser("run", help="run a scenario")
     run.add_argument("scenario", metavar="SCENARIO.toml")
-    run.add_argument("--say", metavar="TEXT", action="append",
+    run.add_argument("--say", metavar="TEXT", action="append", type=_sentence,
                      help="an English command (repeatable; replaces the scenario's commands)")
     pacing(run)
     repl = sub.add_parser("repl", help='type English at the ": " prompt')
@@ -118,18 +177,26 @@ def _main(argv: list[str]) -> int:
         if not Path(kb).is_file():
             sys.stderr.write(f"{kb}: error: cannot read: no such file\n")
             return 2
-    events: IO[str] | None = None
+    commands = ns.say if getattr(ns, "say", None) else None
+    for warning in scenario.warnings(commands):
+        sys.stderr.write(warning + "\n")
+    events: _EventLog | None = None
     if ns.events:
         try:
-            events = open(ns.events, "w", encoding="utf-8")  # noqa: SIM115 - closed below
+            events = _EventLog(ns.events, open(ns.events, "w", encoding="utf-8"))  # noqa: SIM115
         except OSError as err:
             sys.stderr.write(f"{ns.events}: error: cannot write: {err.strerror or err}\n")
             return 2
     try:
-        return _run(ns, scenario, events)
+        status = _run(ns, scenario, cast("IO[str] | None", events))
     finally:
         if events is not None:
             events.close()
+    if events is not None and events.error is not None:
+        sys.stdout.flush()
+        sys.stderr.write(events.error + "\n")
+        return 2
+    return status
 
 
 def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> int:
@@ -205,8 +272,41 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None) -> int:
     return 0
 
 
+TICK = 0.1  # real seconds between two advances of the live world
+
+
+class LiveClock:
+    """The simulated time the live world should have reached: it grows with wall-clock time,
+    ``speed`` simulated seconds a real second, from ``start``. (Advancing by a tick from
+    ``env.now`` instead never reaches an event further than a tick away: ``env.now`` only
+    moves when an event is processed.)"""
+
+    def __init__(self, start: float, speed: float,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.speed = speed
+        self.clock = clock
+        self.restart(start)
+
+    def restart(self, now: float) -> None:
+        """Count from simulated time ``now``, as of this moment (after the world waited for
+        the user, it does not race to catch up on the time it waited)."""
+        self.sim0 = now
+        self.wall0 = self.clock()
+
+    def target(self) -> float:
+        """The simulated time the world should be at now."""
+        return self.sim0 + (self.clock() - self.wall0) * self.speed
+
+
 def _repl_live(mission: Mission, speed: float) -> None:
     lines: queue.Queue[str | None] = queue.Queue()
+    live = LiveClock(mission.env.now, speed)
+
+    def restart() -> None:
+        live.restart(mission.env.now)
+        sync = getattr(mission.env, "sync", None)  # the real-time environment's own clock
+        if sync is not None:
+            sync()
 
     def read() -> None:
         while True:
@@ -217,13 +317,19 @@ def _repl_live(mission: Mission, speed: float) -> None:
                 return
 
     threading.Thread(target=read, daemon=True).start()
+    restart()
     while True:
-        try:
-            text = lines.get(timeout=0.1) if not mission.quiet() else lines.get()
-        except queue.Empty:
-            mission.advance(mission.env.now + 0.1 * speed)
-            continue
+        if mission.quiet():
+            text = lines.get()
+            restart()
+        else:
+            try:
+                text = lines.get(timeout=TICK)
+            except queue.Empty:
+                mission.advance(live.target())
+                continue
         if text is None or text.strip().lower().rstrip(".") in QUIT:
             return
         if text.strip():
             mission.tell(text.strip(), echo=False)
+            mission.advance(live.target())

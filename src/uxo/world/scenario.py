@@ -8,9 +8,11 @@ mean" when one is close), so a misspelt key never silently falls back to its def
 Top level
     ``name`` (string, default: the file's stem), ``seed`` (integer, default 0),
     ``knowledge`` (a string of SNePSLOG, default empty: more knowledge for the agent, told
-    after its own ``agent.snepslog``; errors in it are reported at their line in it),
+    after its own ``agent.snepslog``; it is parsed when the scenario is loaded, and an error
+    in it is reported at its line in the file),
     ``commands`` (array of English strings, default empty: each is given to the agent when
-    the previous task ends).
+    the previous task ends; one written ``"@T text"`` is given at simulated time T instead,
+    and T must be a finite number of seconds, not negative).
 
 ``[robot]``
     ===================  =========  =============================================================
@@ -49,10 +51,18 @@ Top level
                                     sweeping the field from its south edge as in Appendix A
     ===================  =========  =============================================================
 
+    A robot that cannot get ``blast_radius`` away from a charge in ``charge_delay`` seconds
+    (the defaults: 100 m in 60 s at 1 m/s) is caught in its own blast whenever it blows a UXO
+    up; the scenario is loaded all the same, and :meth:`Scenario.warnings` says so when its
+    commands (or ``--say``) ask for a blow-up.
+
 ``[[zones]]``
     ``name`` (an identifier such as ``Z1``: the agent says "Goto(Z1)"), ``role`` (one of
     ``field``, ``parking``, ``recharge``, ``drop-off``, ``safe``: the agent reasons with roles,
     never with names) and ``area = [x0, y0, x1, y1]`` with ``x0 < x1`` and ``y0 < y1``.
+    A zone may not be named exactly like a role (``field``, ``drop-off``...): the agent
+    believes ``Role(Z, role)`` of each zone, and SNePS never binds two variables of one rule
+    (``Role(z, r)``) to the same term, so it could not reason about such a zone.
 
 ``[[objects]]``
     ``kind`` (``uxo`` or ``clutter``) and ``at = [x, y]``, which must lie in some zone.
@@ -96,6 +106,7 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+from sneps.errors import SnepsError
 from uxo.world.errors import ScenarioError
 from uxo.world.geometry import Point, Rect
 
@@ -120,11 +131,40 @@ ACT_NAMES = (
     "Recharge-battery",
     "Talk-to",
     "Wait",
+    "Put-down",
 )
 SEARCH_ORDERS = ("nearest", "sweep")
 _ZONE_ACTS = ("Goto", "Turn-to", "Search")
 _FREE_ARG_ACTS = ("Talk-to", "Wait")
 _NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_-]*\Z")
+
+# Metres beyond the blast radius where hiding ends (``uxo.world.world.SAFE_MARGIN``), and
+# the longest turn (degrees) before the robot drives away from its charge.
+_HIDE_MARGIN = 0.5
+_HIDE_TURN = 180.0
+# English commands and knowledge that mean blowing something up.
+_BLOWUP_RE = re.compile(r"\bblow\b|\b(?:place|set)\s+a\s+charge\b", re.IGNORECASE)
+_BLOWUP_ACTS = ("blow-up", "place-charge", "hide")
+
+
+def timed_command_error(command: str) -> str | None:
+    """Why ``command`` is not a well-formed English command: one starting with ``@`` must be
+    ``"@T text"`` with T a finite number of simulated seconds, not negative, and some text.
+    ``None`` when it is well formed (or not timed at all)."""
+    text = command.strip()
+    if not text.startswith("@"):
+        return None
+    head, _, rest = text[1:].partition(" ")
+    try:
+        when = float(head)
+    except ValueError:
+        return (f"{command!r}: after '@' comes the time to say it, in simulated seconds "
+                f"(\"@530 Why are you going to Z3?\"), not {head!r}")
+    if not math.isfinite(when) or when < 0:
+        return f"{command!r}: the time after '@' must be a finite number of seconds, not negative, not {head!r}"
+    if not rest.strip():
+        return f"{command!r}: there is nothing to say after the time"
+    return None
 
 
 @dataclass(frozen=True, slots=True)
@@ -221,6 +261,8 @@ class Scenario:
     commands: tuple[str, ...] = ()
     knowledge: str = ""
     file: str | None = field(default=None, compare=False)
+    hide_warning: str | None = field(default=None, compare=False)
+    """``FILE:LINE: warning: ...`` when the robot cannot hide from its own blast in time."""
 
     def zone(self, name: str) -> Zone:
         """The zone called ``name``; ``KeyError`` if there is none."""
@@ -232,6 +274,24 @@ class Scenario:
     def zones_with_role(self, role: str) -> tuple[Zone, ...]:
         """Every zone with this role, in file order."""
         return tuple(z for z in self.zones if z.role == role)
+
+    def involves_blowing_up(self, commands: Sequence[str] | None = None) -> bool:
+        """Whether ``commands`` (default: the scenario's own), the scenario's knowledge or its
+        faults speak of blowing UXOs up (placing charges)."""
+        said = self.commands if commands is None else commands
+        if any(_BLOWUP_RE.search(c) for c in said):
+            return True
+        if any(f.kind == "dud-charge" or (f.text and any(a in f.text for a in _BLOWUP_ACTS))
+               for f in self.faults):
+            return True
+        return any(a in self.knowledge.lower() for a in _BLOWUP_ACTS[:2])
+
+    def warnings(self, commands: Sequence[str] | None = None) -> list[str]:
+        """What is wrong with the scenario without making it unloadable, for ``commands``
+        (default: the scenario's own): ``FILE:LINE: warning: MESSAGE`` lines."""
+        if self.hide_warning and self.robot.charges > 0 and self.involves_blowing_up(commands):
+            return [self.hide_warning]
+        return []
 
     @property
     def bounds(self) -> Rect:
@@ -325,6 +385,7 @@ class _Locator:
                     counts[key] = counts.get(key, -1) + 1
                     table = (*key, counts[key])
                     self.where.setdefault(table, (lineno, col))
+                    self.where.setdefault(key, (lineno, col))
                     continue
                 if stripped.startswith("["):
                     names = _split_key(stripped[1:].split("]", 1)[0])
@@ -352,6 +413,11 @@ class _Locator:
                 if value and k == len(path):
                     col = self.value_col.get(path, col)
                 return line, col, self.lines[line - 1]
+        # ``robot.start = ...`` at the top level: the first key under ``path``
+        under = [hit for p, hit in self.where.items() if len(p) > len(path) and p[: len(path)] == path]
+        if path and under:
+            line, col = min(under)
+            return line, col, self.lines[line - 1]
         return None, None, None
 
 
@@ -519,13 +585,68 @@ class _Validator:
             raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
                             ("commands",))
         commands = tuple(self.string(c, "each of commands", ("commands",)) for c in commands_v)
+        for c in commands:
+            problem = timed_command_error(c)
+            if problem is not None:
+                raise self.fail(f"commands: {problem}", ("commands",))
         knowledge = self.string(d.get("knowledge", ""), "knowledge", ("knowledge",))
+        if knowledge:
+            self.check_knowledge(knowledge)
         robot = self.robot(self.table(d["robot"], "robot", ("robot",)))
         zones = self.zones()
         objects = self.objects(zones)
         faults = self.faults(zones)
         return Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
-                        seed=seed, commands=commands, knowledge=knowledge, file=self.file)
+                        seed=seed, commands=commands, knowledge=knowledge, file=self.file,
+                        hide_warning=self.hide_warning(robot))
+
+    def check_knowledge(self, knowledge: str) -> None:
+        """Parse the SNePSLOG of ``knowledge``; an error is reported at its line in the file."""
+        from sneps.snepslog import parse
+
+        try:
+            parse(knowledge, file=f"{self.file} (knowledge)")
+        except SnepsError as err:
+            raise self.knowledge_error(err, knowledge) from None
+
+    def knowledge_error(self, err: SnepsError, knowledge: str) -> SnepsError:
+        """``err``, at a line of the knowledge string, moved to its line in the file, when the
+        file's text there is the string's text (no escapes or line continuations in between)."""
+        start = self.loc.where.get(("knowledge",))
+        vcol = self.loc.value_col.get(("knowledge",))
+        if start is None or vcol is None or err.line is None:
+            return err
+        first = self.loc.lines[start[0] - 1]
+        value = first[vcol - 1 :]
+        quote = 3 if value.startswith(('"""', "'''")) else 1
+        if quote == 3 and not value[3:]:
+            line0, col0 = start[0] + 1, 1  # the newline right after """ is not in the string
+        else:
+            line0, col0 = start[0], vcol + quote
+        line = line0 + err.line - 1
+        col_shift = col0 - 1 if err.line == 1 else 0
+        inner = knowledge.splitlines()
+        if not (0 < err.line <= len(inner) and 0 < line <= len(self.loc.lines)):
+            return err
+        src = self.loc.lines[line - 1]
+        if src[col_shift : col_shift + len(inner[err.line - 1])] != inner[err.line - 1]:
+            return err
+        column = None if err.column is None else err.column + col_shift
+        return ScenarioError(err.message, file=self.file, line=line, column=column, source_line=src)
+
+    def hide_warning(self, robot: RobotSpec) -> str | None:
+        """The warning that the robot cannot get out of its own blast before the bang."""
+        need = (robot.blast_radius + _HIDE_MARGIN) / robot.speed + _HIDE_TURN / robot.turn_rate
+        if robot.charge_delay >= need:
+            return None
+        given = [k for k in ("charge_delay", "blast_radius", "speed") if k in self.data.get("robot", {})]
+        line = self.loc.find(("robot", given[0]) if given else ("robot",))[0]
+        where = self.file if line is None else f"{self.file}:{line}"
+        return (f"{where}: warning: robot.charge_delay ({robot.charge_delay:g} s) is too short for "
+                f"the robot to hide: at robot.speed {robot.speed:g} m/s it needs some {need:.0f} s "
+                f"to get robot.blast_radius ({robot.blast_radius:g} m) away from a charge it has "
+                f"placed, so every blow-up catches it in its own blast (make charge_delay longer, "
+                f"speed higher or blast_radius smaller)")
 
     def robot(self, t: dict[str, Any]) -> RobotSpec:
         self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))
@@ -575,6 +696,12 @@ class _Validator:
             if not _NAME_RE.match(name):
                 raise self.fail(f"zone name {name!r} must be an identifier (a letter, then "
                                 "letters, digits, '-' or '_')", (*path, "name"))
+            if name in ROLES:
+                raise self.fail(f"zone name {name!r} is a role name: the agent would believe "
+                                f"Role({name}, {t.get('role', name)}), and SNePS never binds two "
+                                "variables of one rule (Role(z, r)) to the same term, so it could "
+                                f"not reason about this zone; rename it (e.g. {name.capitalize()!r} "
+                                "or 'Z1')", (*path, "name"))
             if name in seen:
                 raise self.fail(f"two zones are named {name!r}", (*path, "name"))
             seen.add(name)
