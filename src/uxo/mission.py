@@ -135,6 +135,7 @@ class Mission:
         self.lexicon = _lexicon_for(tuple(sorted(roles.items())), tuple(z.name for z in scenario.zones))
         self.reporter = Reporter(self.lexicon, self._say)
         self.status = "done"
+        self._failed_task = False
         self._logged: set[Term] = set()
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         for p in self.body.initial_beliefs():
@@ -157,14 +158,20 @@ class Mission:
         u = understand(text, self.lexicon)
         reply: str | None = None
         if isinstance(u, Perform):
+            act = u.act
             if u.urgent:
                 # "... now": the command is urgent; how urgent against what is going on is
                 # for the knowledge to say (Urgent(a) => priorities).
-                urgent = app("Urgent", u.act)
+                urgent = app("Urgent", act)
                 self.reasoner.tell(urgent, forward=True)
-                self.executive.perform(u.act, lambda ok: self._untell(urgent))
+
+                def done(ok: bool) -> None:
+                    self._untell(urgent)
+                    self._task_ended(act, ok)
+
+                self.executive.perform(act, done)
             else:
-                self.executive.perform(u.act)
+                self.executive.perform(act, lambda ok: self._task_ended(act, ok))
         elif isinstance(u, StopCommand):
             self.executive.stop_everything()
             reply = "I stopped."
@@ -248,6 +255,12 @@ class Mission:
         self.finish()
         return self.status
 
+    def _task_ended(self, act: Term, ok: bool) -> None:
+        """A command's act is over: one that failed (and was not given up on purpose)
+        leaves the run ``incomplete``."""
+        if not ok and not self.executive.aborted_task:
+            self._failed_task = True
+
     def _say_at(self, when: float, text: str) -> Generator[Any, Any, None]:
         yield self.env.timeout(max(when - self.env.now, 0.0))
         self._timed_left -= 1
@@ -257,6 +270,10 @@ class Mission:
         """Write the ``end`` record."""
         if self.status == "done" and self.executive.aborted_task:
             self.status = "aborted"
+        elif self.status == "done" and (self._failed_task or self.executive.standing_policies()):
+            # A command's task failed, or its policies are still waiting for what would end
+            # it (the field was never cleared): it did not finish.
+            self.status = "incomplete"
         snap = self.world.snapshot()
         self._record(
             {

@@ -237,6 +237,8 @@ class Executive:
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
         self._questions: dict[tuple[str, Term], Term] = {}  # see _about
         self._fired: set[tuple[Term, frozenset[tuple[Variable, Term]]]] = set()  # whendo instances
+        self._resumes: dict[Term, tuple[int, int]] = {}  # act -> (starts, rounds then)
+        self.starts = 0  # primitive acts started so far
         self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
         self._retries: dict[Term, int] = {}
         self._gone: set[Term] = set()  # acts given up because their situation is gone
@@ -567,7 +569,21 @@ class Executive:
         but what new percepts bring."""
         self.aborted_task = True
         self._abort_where(lambda act: True)
+        self._drop_standing_policies()
         self.settle()
+
+    def standing_policies(self) -> list[Term]:
+        """The policies adopted for a command of the user that are still in force (a task
+        such as "Clear the field." goes on through them until it unadopts them)."""
+        return [p for p, a in self._adopter.items() if p in self._policies and self._commanded(a)]
+
+    def _drop_standing_policies(self) -> None:
+        """Giving up a command's task gives up its policies too: they would start it again."""
+        for p in self.standing_policies():
+            self._trace(f"unadopting {p}: its task is given up")
+            self._adopter.pop(p, None)
+            if self.kb.is_hypothesis(p):
+                self.reasoner.untell(p)
 
     def _abort_where(self, doomed: Callable[[Term], bool]) -> None:
         """Abandon every act (on-going, scheduled, waiting for its turn or its modality) for
@@ -606,6 +622,8 @@ class Executive:
         targets = self._abandoned()
         if targets:
             self._abort_where(lambda act: self._doomed(act, targets))
+            if EVERYTHING in targets:
+                self._drop_standing_policies()
 
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
@@ -741,6 +759,14 @@ class Executive:
         self._gone.discard(head)
         candidate = self._resumable(head, cascade)
         if candidate is None:
+            return False
+        # Resuming comes back to the same act when nothing was done in between (the acts
+        # before it are skipped, their goals holding): after a few rounds it is given up.
+        starts, rounds = self._resumes.get(candidate, (-1, 0))
+        rounds = rounds + 1 if starts == self.starts else 1
+        self._resumes[candidate] = (self.starts, rounds)
+        if rounds > MAX_RETRIES:
+            self._warn(f"cannot go on with {candidate}: {head} cannot be performed")
             return False
         self.stack.append(_Item(candidate, [k]))
         return True
@@ -1157,6 +1183,7 @@ class Executive:
         self._untell(app("Failed", act))
         self._untell(app("complete", act))
         running = _Running(act, [k], modality)
+        self.starts += 1
         for m in needed:
             self.registers[m] = running
         self._move_now()

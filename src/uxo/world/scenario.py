@@ -276,13 +276,12 @@ class Scenario:
         return tuple(z for z in self.zones if z.role == role)
 
     def involves_blowing_up(self, commands: Sequence[str] | None = None) -> bool:
-        """Whether ``commands`` (default: the scenario's own), the scenario's knowledge or its
-        faults speak of blowing UXOs up (placing charges)."""
+        """Whether ``commands`` (default: the scenario's own), the scenario's knowledge or the
+        acts its faults are tied to speak of blowing UXOs up (placing charges, hiding)."""
         said = self.commands if commands is None else commands
         if any(_BLOWUP_RE.search(c) for c in said):
             return True
-        if any(f.kind == "dud-charge" or (f.text and any(a in f.text for a in _BLOWUP_ACTS))
-               for f in self.faults):
+        if any(f.text and any(a in f.text for a in _BLOWUP_ACTS) for f in self.faults):
             return True
         return any(a in self.knowledge.lower() for a in _BLOWUP_ACTS[:2])
 
@@ -609,13 +608,22 @@ class _Validator:
         except SnepsError as err:
             raise self.knowledge_error(err, knowledge) from None
 
-    def knowledge_error(self, err: SnepsError, knowledge: str) -> SnepsError:
+    def knowledge_error(self, err: SnepsError, knowledge: str) -> ScenarioError:
         """``err``, at a line of the knowledge string, moved to its line in the file, when the
-        file's text there is the string's text (no escapes or line continuations in between)."""
+        file's text there is the string's text (no escapes or line continuations in between);
+        else left at its line in the string (``FILE (knowledge):LINE``)."""
+        moved = self.knowledge_error_in_file(err, knowledge)
+        if moved is not None:
+            return moved
+        return ScenarioError(err.message, file=err.file, line=err.line, column=err.column,
+                             source_line=err.source_line)
+
+    def knowledge_error_in_file(self, err: SnepsError, knowledge: str) -> ScenarioError | None:
+        """``err`` at its line (and column) in the file, or ``None`` if that cannot be told."""
         start = self.loc.where.get(("knowledge",))
         vcol = self.loc.value_col.get(("knowledge",))
         if start is None or vcol is None or err.line is None:
-            return err
+            return None
         first = self.loc.lines[start[0] - 1]
         value = first[vcol - 1 :]
         quote = 3 if value.startswith(('"""', "'''")) else 1
@@ -627,10 +635,10 @@ class _Validator:
         col_shift = col0 - 1 if err.line == 1 else 0
         inner = knowledge.splitlines()
         if not (0 < err.line <= len(inner) and 0 < line <= len(self.loc.lines)):
-            return err
+            return None
         src = self.loc.lines[line - 1]
         if src[col_shift : col_shift + len(inner[err.line - 1])] != inner[err.line - 1]:
-            return err
+            return None
         column = None if err.column is None else err.column + col_shift
         return ScenarioError(err.message, file=self.file, line=line, column=column, source_line=src)
 
@@ -697,11 +705,15 @@ class _Validator:
                 raise self.fail(f"zone name {name!r} must be an identifier (a letter, then "
                                 "letters, digits, '-' or '_')", (*path, "name"))
             if name in ROLES:
-                raise self.fail(f"zone name {name!r} is a role name: the agent would believe "
-                                f"Role({name}, {t.get('role', name)}), and SNePS never binds two "
-                                "variables of one rule (Role(z, r)) to the same term, so it could "
-                                f"not reason about this zone; rename it (e.g. {name.capitalize()!r} "
-                                "or 'Z1')", (*path, "name"))
+                if t.get("role") == name:
+                    why = (f"the agent would believe Role({name}, {name}), and SNePS never binds "
+                           "two variables of one rule (Role(z, r)) to the same term, so it could "
+                           "not reason about this zone")
+                else:
+                    why = (f"the agent's knowledge uses {name!r} as the term for that role "
+                           f"(At({name})), so this zone would be taken for it")
+                raise self.fail(f"zone name {name!r} is a role name: {why}; rename it (e.g. "
+                                f"{name.capitalize()!r} or 'Z1')", (*path, "name"))
             if name in seen:
                 raise self.fail(f"two zones are named {name!r}", (*path, "name"))
             seen.add(name)
