@@ -527,6 +527,8 @@ class Executive:
         not known to the executive."""
         if act not in self._purpose and act not in self._won:
             return None
+        if not self._underway(act):
+            return None  # over, or not begun: it is not being done
         how, purpose, trigger = "command", None, None
         priorities: list[Term] = list(self._won.get(act, ()))
         seen: set[Term] = set()
@@ -584,6 +586,14 @@ class Executive:
             self._adopter.pop(p, None)
             if self.kb.is_hypothesis(p):
                 self.reasoner.untell(p)
+
+    def _underway(self, act: Term) -> bool:
+        """Is ``act`` being done: on-going, scheduled, or an act one of those is done for?"""
+        acts = [r.act for r in self._runnings()]
+        acts.extend(it.act for it in self.stack)
+        acts.extend(it.act for it in self._pending.values())
+        acts.extend(it.act for queue in self.waiting.values() for it in queue)
+        return any(act in self._chain(a) for a in acts)
 
     def _abort_where(self, doomed: Callable[[Term], bool]) -> None:
         """Abandon every act (on-going, scheduled, waiting for its turn or its modality) for
