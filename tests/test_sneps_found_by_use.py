@@ -1,0 +1,99 @@
+"""What a demanding user of SNePS 2.8 found wrong, and is right now: each test is a script
+that went wrong (a hang, a wrong answer, a traceback) before its fix."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from conftest import Runner
+
+
+def says(kb: Runner, text: str) -> list[str]:
+    return [r.text or "" for r in kb(text) if r.type == "say"]
+
+
+def test_a_goalplan_that_does_not_achieve_a_precondition_is_tried_three_times_then_warned(kb: Runner) -> None:
+    # The achieving plan says something, which moves NOW: it used to be tried for ever.
+    kb('Precondition(fly, HasWings). GoalPlan(HasWings, say("trying to grow wings")).'
+       ' ActPlan(fly, say("flying")).')
+    assert says(kb, "perform fly") == ["trying to grow wings"] * 3
+    assert any("preconditions HasWings were not achieved" in w for w in kb.warnings())
+    assert says(kb, 'perform say("next")') == ["next"]
+
+
+def test_a_policy_acts_as_soon_as_a_forward_assertion_makes_its_condition_true(kb: Runner) -> None:
+    kb('all(x)(wheneverdo(Arrived(x), say("welcome", x))).')
+    assert says(kb, "Arrived(cy)!") == ["welcome cy"]
+    kb("Sunny.")
+    assert says(kb, 'whendo(Sunny, say("sunny already")).') == ["sunny already"]
+
+
+def test_a_rule_inside_a_conjunction_is_used_by_backward_inference(kb: Runner) -> None:
+    kb("{m, n} <=> {o, s}. m. n.")
+    assert kb.ask("o?") == ["o"]
+    kb("all(x)(Man(x) => and{Mortal(x), all(y)(Child(y, x) => Mortal(y))}). Man(s). Child(c, s).")
+    assert kb.ask("Mortal(c)?") == ["Mortal(c)"]
+    kb("and{a => b, c}. a.")
+    assert kb.ask("b?") == ["b"]
+
+
+def test_a_double_negation_is_the_proposition_itself(kb: Runner) -> None:
+    kb("~~a.")
+    assert kb.ask("a?") == ["a"]
+    assert kb.ask("~~a?") == ["a"]
+
+
+def test_effects_and_preconditions_apply_to_say_and_to_control_acts(kb: Runner) -> None:
+    kb('Effect(say("x"), Said).')
+    assert says(kb, 'perform say("x")') == ["x"]
+    assert kb.ask("Said?") == ["Said"]
+    kb('Precondition(say("secret"), Allowed).'
+       ' GoalPlan(Allowed, snsequence(say("getting permission"), believe(Allowed))).')
+    assert says(kb, 'perform say("secret")') == ["getting permission", "secret"]
+    kb('Effect(snsequence(say("a"), say("b")), DidAB).')
+    assert says(kb, 'perform snsequence(say("a"), say("b"))') == ["a", "b"]
+    assert kb.ask("DidAB?") == ["DidAB"]
+
+
+def test_withsome_matches_a_negated_condition(kb: Runner) -> None:
+    kb("all(x)(Stone(x) => ~Alive(x)). Stone(r).")
+    assert says(kb, 'perform withsome(?x, ~Alive(?x), say("dead:", ?x), say("none"))') == ["dead: r"]
+    assert says(kb, 'perform withall(?x, Alive(?x), say("alive:", ?x), say("none"))') == ["none"]
+
+
+def test_withall_takes_a_set_of_variables_and_binds_every_variable_of_its_condition(kb: Runner) -> None:
+    kb("Pair(a, b). Pair(c, d).")
+    assert says(kb, 'perform withall({?x, ?y}, Pair(?x, ?y), say(?x, "-", ?y), say("none"))') == ["a - b", "c - d"]
+    assert says(kb, 'perform withall(?x, Pair(?x, ?y), say(?x, ?y))') == ["a b", "c d"]
+
+
+def test_a_quantified_whendo_fires_once_for_each_instance_and_stays(kb: Runner) -> None:
+    kb('all(x)(whendo(P(x), say("once for", x))).')
+    assert says(kb, "perform believe(P(a))") == ["once for a"]
+    assert says(kb, "perform believe(P(b))") == ["once for b"]
+    assert says(kb, "perform disbelieve(P(a)) perform believe(P(a))") == []
+    assert kb.ask('all(x)(whendo(P(x), say("once for", x)))?') != []
+
+
+def _sneps(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "sneps", *args], input=stdin,
+                          capture_output=True, text=True, timeout=120, check=False)
+
+
+def test_a_term_nested_thousands_deep_is_printed_without_a_traceback(tmp_path: Path) -> None:
+    n = 3000
+    f = tmp_path / "deep.snepslog"
+    f.write_text("P(" + "f(" * n + "a" + ")" * n + ").\nP(?x)?\n", encoding="utf-8")
+    done = _sneps("run", str(f))
+    assert done.returncode == 0, done.stderr
+    assert "Traceback" not in done.stderr
+    assert done.stdout.strip() == "P(" + "f(" * n + "a" + ")" * n + ")"
+
+
+def test_the_prompt_reports_an_error_at_the_line_it_is_on() -> None:
+    done = _sneps(stdin="a.\nb.\nc.\nfoo(.\nd?\n")
+    assert "<stdin>:4:5: error:" in done.stderr
+    done = _sneps(stdin="a.\nfoo(a,\n b.\n")
+    assert "<stdin>:3:3: error:" in done.stderr
