@@ -1,0 +1,131 @@
+"""What a demanding user of the disposal agent found wrong, and is right now: each test is a
+mission that went wrong (a crash, a run that never ended, a wrong report) before its fix."""
+
+from __future__ import annotations
+
+import io
+import json
+from dataclasses import replace
+from typing import Any
+
+from uxo.cli import Transcript
+from uxo.mission import Mission
+from uxo.world import parse_scenario
+
+BASE = """
+name = "base"
+seed = 1
+commands = ["Clear the field."]
+
+[robot]
+start = [150.0, -20.0]
+{robot}
+
+[[zones]]
+name = "{field}"
+role = "field"
+area = [0.0, 5.0, 220.0, 400.0]
+
+[[zones]]
+name = "Z2"
+role = "parking"
+area = [38.0, -30.0, 220.0, -5.0]
+
+[[zones]]
+name = "Z3"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
+{dropoff}
+[[objects]]
+kind = "uxo"
+at = [204.0638, 22.035358]
+
+[[objects]]
+kind = "clutter"
+at = [49.881214, 109.07636]
+
+[[objects]]
+kind = "uxo"
+at = [84.7668, 125.843216]
+{faults}
+"""
+
+DROPOFF = """
+[[zones]]
+name = "Z4"
+role = "drop-off"
+area = [0.0, -4.0, 35.81, 3.69]
+"""
+
+
+def scenario(robot: str = "", field: str = "Z1", dropoff: str = DROPOFF, faults: str = "",
+             commands: tuple[str, ...] | None = None) -> Any:
+    sc = parse_scenario(BASE.format(robot=robot, field=field, dropoff=dropoff, faults=faults))
+    return sc if commands is None else replace(sc, commands=commands)
+
+
+def run(sc: Any) -> tuple[list[str], list[dict[str, Any]]]:
+    out, events = io.StringIO(), io.StringIO()
+    Mission(sc, line=Transcript(out), events=events).run()
+    return out.getvalue().splitlines(), [json.loads(x) for x in events.getvalue().splitlines()]
+
+
+def test_a_robot_that_starts_with_a_low_battery_recharges_first_and_then_clears_the_field() -> None:
+    text, events = run(scenario(robot="battery_start = 10.0"))
+    assert "I recharged the battery." in text
+    end = events[-1]
+    assert end["type"] == "end" and end["status"] == "done"
+    assert end["uxo"]["in_dropoff"] == 2
+
+
+def test_a_real_low_battery_next_to_the_station_is_recharged_not_taken_for_a_false_reading() -> None:
+    sc = scenario(faults='[[faults]]\nkind = "battery-low"\nat = 0.0\n')
+    sc = replace(sc, robot=replace(sc.robot, start=(20.0, -20.0)))
+    text, events = run(sc)
+    assert "I recharged the battery." in text
+    assert "The battery is not low after all." not in text
+    assert not [e for e in events if e["type"] == "act" and e["phase"] == "abort"]
+
+
+def test_the_agent_says_its_motors_are_serviced_when_they_are() -> None:
+    faults = '[[faults]]\nkind = "motor-fault"\nat = 100.0\n\n[[faults]]\nkind = "motor-repair"\nat = 300.0\n'
+    text, _ = run(scenario(faults=faults, commands=("Clear the field.", "@400 Clear the field.")))
+    assert "My motors are serviced. I am ready for a new task." in text
+
+
+def test_a_zone_may_be_named_like_a_snepslog_connective() -> None:
+    text, events = run(scenario(field="and"))
+    assert "I am going to and." in text
+    assert events[-1]["status"] == "done" and events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_a_map_without_a_drop_off_zone_ends_the_run_with_the_task_incomplete() -> None:
+    text, events = run(scenario(dropoff=""))
+    end = events[-1]
+    assert end["type"] == "end" and end["status"] == "incomplete"
+    assert end["uxo"]["in_dropoff"] == 0
+    assert text.count("I gave up dropping the UXO.") < 10
+
+
+def test_after_stop_the_task_does_not_restart_by_itself_and_can_be_given_again() -> None:
+    sc = scenario(commands=("Clear the field.", "@40 Stop.", "@300 Drop the UXO."))
+    text, events = run(sc)
+    after = text[text.index(": Stop."):]
+    assert "I am searching." not in after
+    sc = scenario(commands=("Clear the field.", "@40 Stop.", "@200 Clear the field."))
+    text, events = run(sc)
+    assert events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_a_task_that_cannot_be_carried_out_does_not_end_the_run_as_done() -> None:
+    obstacles = "".join(f'[[faults]]\nkind = "obstacle"\nat = {t}.0\n\n' for t in (10, 12, 14, 16))
+    _, events = run(scenario(faults=obstacles))
+    assert events[-1]["status"] == "incomplete"
+
+
+def test_why_of_an_act_that_is_over_says_it_is_not_being_done() -> None:
+    text, _ = run(scenario(commands=("Clear the field.", "@2000 Why are you going to Z3?",
+                                     "@2000 Why are you searching?")))
+    i = text.index(": Why are you going to Z3?")
+    assert text[i + 1] == "I am not going to Z3."
+    assert text[i + 3] == "I am not searching."
