@@ -129,3 +129,14 @@ def test_why_of_an_act_that_is_over_says_it_is_not_being_done() -> None:
     i = text.index(": Why are you going to Z3?")
     assert text[i + 1] == "I am not going to Z3."
     assert text[i + 3] == "I am not searching."
+
+
+def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttle_for_ever() -> None:
+    # Dropping (ready in the drop-off zone) and going back to search (for the new command)
+    # are not ranked: the act that can be done here goes first, instead of each undoing
+    # the precondition of the other.
+    sc = scenario(robot="drain_per_metre = 0.0\ndrain_per_second = 0.0",
+                  commands=("Clear the field.", "@100 Search."))
+    text, events = run(sc)
+    assert text.count("I went to Z4.") < 10
+    assert events[-1]["uxo"]["in_dropoff"] == 2

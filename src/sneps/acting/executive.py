@@ -64,7 +64,7 @@ from ..terms import (
     tset,
     var,
 )
-from .priority import Decision, decide, expand, first, heads_of, is_cascade, tail
+from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade, tail
 
 __all__ = ["Body", "Executive", "MENTAL", "CONTROL", "K", "Why"]
 
@@ -425,6 +425,7 @@ class Executive:
         aliases = {a: self._stands_for(a) for a in pool}
         aliases = {a: chain for a, chain in aliases.items() if chain}
         higher = self._priorities()
+        higher = higher + self._ready_first(list(pool), aliases, higher)
         d = decide(expand(pool), higher, aliases)
         self.decisions += 1
         if d.cycles:
@@ -445,6 +446,61 @@ class Executive:
         )
         self._note_priorities(d, higher, aliases)
         self._carry_out(d, pool, running_by_act)
+
+    def _ready_first(
+        self, acts: list[Term], aliases: dict[Term, tuple[Term, ...]], higher: list[tuple[Term, Term]]
+    ) -> list[tuple[Term, Term]]:
+        """Among acts that no priority ranks, one that can be done here and now goes before
+        one that must first go and achieve a precondition of another act with a modality
+        the first one needs: otherwise each undoes what the other needs (the robot drives
+        off to search before it drops the UXO it brought, then back to drop, and so on).
+        Priorities of this decision only, beyond the paper."""
+        if self.body is None:
+            return []
+        also = getattr(self.body, "also_uses", None)
+        ready: list[tuple[Term, set[str]]] = []
+        achieving: list[tuple[Term, str]] = []
+        for a in acts:
+            head = a
+            while is_cascade(head):
+                head = first(head)
+            m = self._primitive_modality(head)
+            if m is None:
+                continue
+            if self._serves_precondition(head):
+                achieving.append((a, m))
+            elif all(self._holds(c) for p in self._about("Precondition", head) for c in members(p)):
+                ready.append((a, {m, *(also(head) if also is not None else ())}))
+        if not ready or not achieving:
+            return []
+        out: list[tuple[Term, Term]] = []
+        for r, needs in ready:
+            for y, m in achieving:
+                if r is y or m not in needs:
+                    continue
+                mine = {*heads_of(r), *(h for a in aliases.get(r, ()) for h in heads_of(a))}
+                theirs = {*heads_of(y), *(h for a in aliases.get(y, ()) for h in heads_of(a))}
+                if any((a in mine and (b in theirs or b is ANYTHING))
+                       or (a in theirs and (b in mine or b is ANYTHING)) for a, b in higher):
+                    continue  # the knowledge ranks them: it decides
+                out.append((r, y))
+        if out:
+            self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
+        return out
+
+    def _serves_precondition(self, act: Term) -> bool:
+        """Is ``act`` done to achieve a precondition of another act (up its cascades)?"""
+        seen: set[Term] = set()
+        cur: Term | None = act
+        while cur is not None and cur not in seen:
+            seen.add(cur)
+            reason = self._purpose.get(cur)
+            if reason is None or reason[0] in ("command", "policy", "plan"):
+                return False
+            if reason[0] == "precondition":
+                return True
+            cur = reason[1]
+        return False
 
     def _stands_for(self, act: Term) -> tuple[Term, ...]:
         """The acts ``act`` is done for, which it is compared as too: the act it was
