@@ -97,3 +97,11 @@ def test_the_prompt_reports_an_error_at_the_line_it_is_on() -> None:
     assert "<stdin>:4:5: error:" in done.stderr
     done = _sneps(stdin="a.\nfoo(a,\n b.\n")
     assert "<stdin>:3:3: error:" in done.stderr
+
+
+def test_nexists_with_more_than_its_total_is_refused_where_it_is_written(tmp_path: Path) -> None:
+    f = tmp_path / "bad.snepslog"
+    f.write_text("a.\nnexists(1, 2, 1)(x)({P(x)}: {Q(x)}).\n", encoding="utf-8")
+    done = _sneps("run", str(f))
+    assert done.returncode == 2
+    assert f"{f}:2:" in done.stderr and "j <= k" in done.stderr

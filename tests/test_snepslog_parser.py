@@ -530,7 +530,7 @@ def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -
             return forall([var(n) for n in names], draw(inner))
         least = draw(st.none() | st.integers(0, 3))
         most = draw(st.none() | st.integers(least or 0, 4))
-        total = draw(st.none() | st.integers(0, 5))
+        total = draw(st.none() | st.integers(max(least or 0, most or 0), 5))  # i <= j <= k
         ants = draw(st.lists(inner, min_size=1, max_size=2))
         cqs = draw(st.lists(inner, min_size=1, max_size=2))
         return nexists(least, most, total, [var(n) for n in names], ants, cqs)

@@ -40,6 +40,7 @@ import itertools
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
+from typing import Any
 
 from .kb import (
     ChangeKey,
@@ -423,6 +424,7 @@ class Reasoner:
         self._depths: dict[Term, int] = {}
         self._answers: dict[Term, _Cached] = {}
         self._activations: dict[Term, _Activation] = {}
+        self._asked: set[Term] = set()  # questions and goals met once (see _again)
         self._rules_version = 0
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
@@ -475,9 +477,8 @@ class Reasoner:
             else:
                 relevant = self._backward(p)
             answers = self._instances(p)
-            if len(self._answers) >= _MAX_CACHED:
-                self._answers.clear()
-            self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
+            if self._again(key, self._answers):
+                self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
             return answers
         if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
             if self.kb.believes(p):
@@ -598,14 +599,29 @@ class Reasoner:
             return found.relevant
         q.activate_goal(goal)
         relevant = _relevant(q)
-        if len(self._activations) >= _MAX_CACHED:
-            self._activations.clear()
+        if not self._again(key, self._activations):
+            return relevant
         self._activations[key] = _Activation(
             self._rules_version, frozenset(q.goals),
             {k: tuple(v) for k, v in q.goals_by_key.items()},
             {r: frozenset(a) for r, a in q.activations.items()}, tuple(q.pending), relevant,
         )
         return relevant
+
+    def _again(self, key: Term, cache: dict[Term, Any]) -> bool:
+        """Is it worth remembering something about ``key`` in ``cache``: was it asked
+        before? What is asked once only (each goal of a long recursion) is not kept: the
+        cyclic garbage collector would only scan it, again and again."""
+        if key in cache:
+            return True
+        if key not in self._asked:
+            if len(self._asked) >= _MAX_CACHED:
+                self._asked.clear()
+            self._asked.add(key)
+            return False
+        if len(cache) >= _MAX_CACHED:
+            cache.clear()
+        return True
 
     def _still_valid(self, cached: _Cached) -> bool:
         """A cached answer stands while no rule came or went and no belief with a predicate

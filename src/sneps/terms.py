@@ -546,6 +546,9 @@ def nexists(
             raise ValueError("nexists numbers must not be negative")
     if lo is not None and hi is not None and lo > hi:
         raise ValueError(f"nexists({lo}, {hi}, ...) needs {lo} <= {hi}")
+    for name, n in (("i", lo), ("j", hi)):
+        if n is not None and total is not None and n > total:
+            raise ValueError(f"nexists(i, j, k) needs {name} <= k: {n} > {total}")
     result: NExists = NExists._intern(
         ("nx", lo, hi, total, vt, a, c), lo=lo, hi=hi, total=total, vars=vt, ants=a, cqs=c
     )

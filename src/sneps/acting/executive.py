@@ -235,7 +235,6 @@ class Executive:
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
-        self._questions: dict[tuple[str, Term], Term] = {}  # see _about
         self._fired: set[tuple[Term, frozenset[tuple[Variable, Term]]]] = set()  # whendo instances
         self._resumes: dict[Term, tuple[int, int]] = {}  # act -> (starts, rounds then)
         self.starts = 0  # primitive acts started so far
@@ -306,6 +305,8 @@ class Executive:
                 self._trace(f"{act} failed; trying it again ({tries + 1})")
                 self.stack.append(_Item(act, running.ks))
             else:
+                if tries >= MAX_RETRIES and self._holds(app("Holds", app("retry", act), NOW)):
+                    self._warn(f"{act} failed {tries + 1} times: giving it up")
                 self._retries.pop(act, None)
                 running.done(False)
         else:
@@ -1378,13 +1379,9 @@ class Executive:
 
     def _about(self, frame: str, act: Term) -> list[Term]:
         """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
-        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. The question's
-        term is built once per act."""
-        key = (frame, act)
-        query = self._questions.get(key)
-        if query is None:
-            query = self._questions[key] = app(frame, act, _X)
-        return self._answers(query, 1)
+        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. (Remembering the
+        question's term per act would cost more: the garbage collector scans every entry.)"""
+        return self._answers(app(frame, act, _X), 1)
 
     def _answers(self, query: Term, position: int) -> list[Term]:
         out = []
