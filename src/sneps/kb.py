@@ -22,6 +22,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from typing import TypeVar
 
 from .terms import App, Constant, Not, Term, TermSet, Variable, app
 
@@ -34,9 +35,18 @@ Key = tuple[bool, str, int]
 ChangeKey = tuple[str, ...]
 
 
+V = TypeVar("V")
 _MEMO_LIMIT = 1_000_000  # terms whose keys are remembered (terms are interned and immutable)
 _LITERAL_KEYS: dict[Term, Key | None] = {}
 _CHANGE_KEYS: dict[Term, tuple[ChangeKey, ...]] = {}
+
+
+def _remember(table: dict[Term, V], compute: Callable[[Term], V], t: Term) -> V:
+    """``compute(t)``, kept in ``table`` (while it is not too big)."""
+    value = compute(t)
+    if len(table) < _MEMO_LIMIT:
+        table[t] = value
+    return value
 
 
 def literal_key(t: Term) -> Key | None:
@@ -44,11 +54,7 @@ def literal_key(t: Term) -> Key | None:
     try:
         return _LITERAL_KEYS[t]
     except KeyError:
-        pass
-    key = _literal_key(t)
-    if len(_LITERAL_KEYS) < _MEMO_LIMIT:
-        _LITERAL_KEYS[t] = key
-    return key
+        return _remember(_LITERAL_KEYS, _literal_key, t)
 
 
 def _literal_key(t: Term) -> Key | None:
@@ -80,11 +86,7 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
     try:
         return _CHANGE_KEYS[t]
     except KeyError:
-        pass
-    keys = _change_keys(t)
-    if len(_CHANGE_KEYS) < _MEMO_LIMIT:
-        _CHANGE_KEYS[t] = keys
-    return keys
+        return _remember(_CHANGE_KEYS, _change_keys, t)
 
 
 def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
