@@ -288,9 +288,16 @@ class Scenario:
     def warnings(self, commands: Sequence[str] | None = None) -> list[str]:
         """What is wrong with the scenario without making it unloadable, for ``commands``
         (default: the scenario's own): ``FILE:LINE: warning: MESSAGE`` lines."""
+        out: list[str] = []
         if self.hide_warning and self.robot.charges > 0 and self.involves_blowing_up(commands):
-            return [self.hide_warning]
-        return []
+            out.append(self.hide_warning)
+        fields = self.zones_with_role("field")
+        if len(fields) > 1:
+            names = ", ".join(z.name for z in fields)
+            out.append(f"{self.file or self.name}: warning: {len(fields)} zones have the role field "
+                       f"({names}): the agent's knowledge clears one field a command (whichever its "
+                       f"plan picks) and ends the task when that one is clear")
+        return out
 
     @property
     def bounds(self) -> Rect:
