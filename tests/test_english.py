@@ -110,6 +110,12 @@ def test_stop_and_stop_what_you_are_doing_are_the_stop_command(text: str, lex: L
     assert heard(text, lex) == StopCommand()
 
 
+@pytest.mark.parametrize("text", ["Abort.", "Abort what you are doing.", "Give up.", "Please abort everything."])
+def test_abort_and_give_up_said_on_their_own_are_the_stop_command(text: str, lex: Lexicon) -> None:
+    # (They were "not finished": only "If ..., abort what you are doing." was understood.)
+    assert heard(text, lex) == StopCommand()
+
+
 # --------------------------------------------------------------------------- knowledge told
 
 
