@@ -105,3 +105,11 @@ def test_nexists_with_more_than_its_total_is_refused_where_it_is_written(tmp_pat
     done = _sneps("run", str(f))
     assert done.returncode == 2
     assert f"{f}:2:" in done.stderr and "j <= k" in done.stderr
+
+
+def test_a_quantified_whendo_adopted_again_fires_again_for_each_instance(kb: Runner) -> None:
+    kb('P(a).')
+    policy = 'all(x)(whendo(P(x), say("for", x)))'
+    assert says(kb, f"perform adopt({policy})") == ["for a"]
+    assert says(kb, f"perform unadopt({policy})") == []
+    assert says(kb, f"perform adopt({policy})") == ["for a"]

@@ -235,7 +235,8 @@ class Executive:
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
-        self._fired: set[tuple[Term, frozenset[tuple[Variable, Term]]]] = set()  # whendo instances
+        # The instances of each quantified whendo that have fired (while it is adopted).
+        self._fired: dict[Term, set[frozenset[tuple[Variable, Term]]]] = {}
         self._resumes: dict[Term, tuple[int, int]] = {}  # act -> (starts, rounds then)
         self.starts = 0  # primitive acts started so far
         self._pending: dict[int, _Item] = {}  # acts of a rest, waiting for their blockers
@@ -756,7 +757,7 @@ class Executive:
 
     def _try_preconditions(self, act: Term) -> bool:
         """One more attempt at achieving the preconditions of ``act``: refused after a few
-        attempts in the same instant (an achieving plan that does not achieve them)."""
+        attempts (an achieving plan that does not achieve them)."""
         # A try is over when its achieving plan ran and the act came back with its
         # preconditions still unmet. Tries are counted until they are met (whatever time
         # the plans took), except that a preemption in between starts the count again:
@@ -1316,6 +1317,12 @@ class Executive:
                 self._by_condition.setdefault(key, []).append(policy)
             if policy.kind != "ifdo" and not policy.vars and self.kb.believes(policy.condition):
                 self._deferred.append(_Firing(self, policy, policy.condition, {}))
+            elif policy.kind != "ifdo" and policy.vars:
+                # A quantified policy acts at once for each instance already believed.
+                for q in self.reasoner.ask(policy.condition, infer=False):
+                    s = _match(policy.condition, q, policy.vars)
+                    if s is not None:
+                        self._deferred.append(_Firing(self, policy, q, s))
             return
         key = _key(p)
         if key is None:
@@ -1329,6 +1336,7 @@ class Executive:
 
     def _disbelieved(self, p: Term) -> None:
         policy = self._policies.pop(p, None)
+        self._fired.pop(p, None)  # adopted again, its instances fire again
         if policy is not None:
             key = _key(policy.condition)
             if key is not None and key in self._by_condition:
@@ -1339,10 +1347,11 @@ class Executive:
             return
         if policy.kind == "whendo" and policy.vars:
             # all(x)(whendo(P(x), a(x))): each instance fires once; the rule stays.
-            instance = (policy.term, frozenset(s.items()))
-            if instance in self._fired:
+            instance = frozenset(s.items())
+            fired = self._fired.setdefault(policy.term, set())
+            if instance in fired:
                 return
-            self._fired.add(instance)
+            fired.add(instance)
         act = substitute(policy.act, s)
         self._trace(f"{policy.kind} fires on {p}: {act}")
         if policy.kind == "whendo" and not policy.vars:
