@@ -140,3 +140,13 @@ def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttl
     text, events = run(sc)
     assert text.count("I went to Z4.") < 10
     assert events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_of_two_recharging_stations_the_robot_goes_to_the_nearest_whatever_the_seed() -> None:
+    far = '\n[[zones]]\nname = "Z5"\nrole = "recharge"\narea = [200.0, 410.0, 220.0, 420.0]\n'
+    low = '[[faults]]\nkind = "battery-low"\nat = 100.0\n'
+    for seed in range(1, 7):
+        sc = replace(scenario(dropoff=DROPOFF + far, faults=low), seed=seed)
+        text, events = run(sc)
+        assert "I am going to Z3." in text and "I am going to Z5." not in text, seed
+        assert not events[-1]["battery_dead"], seed

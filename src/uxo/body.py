@@ -125,6 +125,9 @@ class Body:
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
         self._charged_since_low = False  # a recharge started since the last battery-low
+        roles = [z.role for z in world.zones]
+        self._multi_roles = sorted({r for r in roles if roles.count(r) > 1})
+        self._nearest: dict[str, str] = {}
 
     # ------------------------------------------------------------------ the start
 
@@ -146,7 +149,35 @@ class Body:
                 out.append(app("Facing", sym(z.name)))
         out.append(sym("Empty-handed"))
         out.append(sym("Battery-low" if w.is_battery_low else "Battery-full"))
+        self._nearest = self._nearest_zones()
+        out.extend(app("Nearest", sym(role), sym(z)) for role, z in sorted(self._nearest.items()))
         return out
+
+    def _nearest_zones(self) -> dict[str, str]:
+        """For each role, the zone with that role nearest to the robot (the first in the
+        map's order at equal distance)."""
+        w = self.world
+        here = w.robot.at
+        best: dict[str, tuple[float, str]] = {}
+        for z in w.zones:
+            d = distance(here, z.nearest(here))
+            if z.role not in best or d < best[z.role][0] - 1e-9:
+                best[z.role] = (d, z.name)
+        return {role: name for role, (_, name) in best.items()}
+
+    def _sense_nearest(self) -> None:
+        """Where the robot has moved, which zone of a role with several is nearest now:
+        ``Nearest(role, z)`` (so the knowledge goes to the nearest recharging station)."""
+        if not self._multi_roles:
+            return
+        now = self._nearest_zones()
+        for role in self._multi_roles:
+            old, new = self._nearest.get(role), now.get(role)
+            if old != new and new is not None:
+                if old is not None:
+                    self._pending[1].append(app("Nearest", sym(role), sym(old)))
+                self._pending[0].append(app("Nearest", sym(role), sym(new)))
+        self._nearest = now
 
     # ------------------------------------------------------------------ the Body protocol
 
@@ -270,6 +301,7 @@ class Body:
     def _finished(self, act: Term, event: Any) -> None:
         self._procs.pop(act, None)
         self._started_at.pop(act, None)
+        self._sense_nearest()
         ex = self.executive
         assert ex is not None
         if not event.ok:
