@@ -379,7 +379,6 @@ class _Query:
 
 
 Warn = Callable[[str], None]
-# answers, the predicates they depend on, the knowledge base's version, the rules' version
 _MAX_CACHED = 100_000  # answers (and activations) kept at most; beyond, the cache starts again
 
 
@@ -401,6 +400,9 @@ def _relevant(q: _Query) -> frozenset[ChangeKey]:
     return frozenset(
         k for goals in q.goals_by_key.values() for g in goals if (k := dependency_key(g)) is not None
     )
+
+
+# answers, the change keys they depend on, the knowledge base's version, the rules' version
 _Cached = tuple[tuple[Term, ...], frozenset[ChangeKey], int, int]
 
 
