@@ -81,7 +81,12 @@ def test_after_recharging_it_searches_again_instead_of_picking_up_that_uxo() -> 
     text, events = run("resume-pick-up")
     aborted = [e for e in events if e["type"] == "act" and e["phase"] == "abort"]
     assert [e["act"] for e in aborted] == ["Pick-up"]
-    assert aborted[0]["reason"] == "resumed at cascade(Search, Pick-up, Drop)"
+    # Resumed at the whole cycle: as written, or with Search's precondition steps expanded
+    # into it (when the cycle was started by a decision rather than performed at once).
+    assert aborted[0]["reason"] in (
+        "resumed at cascade(Search, Pick-up, Drop)",
+        "resumed at cascade(cascade(cascade(Turn-to(Z1), Goto(Z1)), Search), Pick-up, Drop)",
+    )
     starts = [a for _, a, _ in acts(events, "start")]
     recharge = starts.index("Recharge-battery")
     assert starts[recharge + 1: recharge + 4] == ["Turn-to(Z1)", "Goto(Z1)", "Search"]

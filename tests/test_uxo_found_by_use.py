@@ -150,3 +150,19 @@ def test_of_two_recharging_stations_the_robot_goes_to_the_nearest_whatever_the_s
         text, events = run(sc)
         assert "I am going to Z3." in text and "I am going to Z5." not in text, seed
         assert not events[-1]["battery_dead"], seed
+
+
+def test_the_task_given_again_while_holding_a_uxo_drops_it_and_goes_on() -> None:
+    text, events = run(scenario(commands=("Clear the field.", "@100 Stop.", "@200 Clear the field.")))
+    assert events[-1]["uxo"]["in_dropoff"] == 2 and events[-1]["uxo"]["held"] == 0
+
+
+def test_after_a_false_battery_reading_the_user_can_still_have_the_battery_recharged() -> None:
+    from uxo.world.scenario import builtin_scenario
+
+    sc = replace(builtin_scenario("false-battery-low"),
+                 commands=("Clear the field.", "@300 Recharge the battery now."))
+    text, events = run(sc)
+    after = text[text.index(": Recharge the battery now."):]
+    assert "I recharged the battery." in after
+    assert "I gave up recharging the battery." not in after

@@ -75,7 +75,9 @@ PERCEPTS: dict[str, Percept] = {
     "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok")),
     "battery-flat": Percept(("Battery-flat",)),
     "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat", "Battery-ok")),
-    "battery-ok": Percept(("Battery-ok",), ("Battery-low",)),
+    # The correction of a false reading holds for the instant it is made: it gives up the
+    # recharge that reading started, not every recharge after.
+    "battery-ok": Percept(("Battery-ok",), ("Battery-low",), event=True),
     "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
     "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
