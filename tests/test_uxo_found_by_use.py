@@ -166,3 +166,12 @@ def test_after_a_false_battery_reading_the_user_can_still_have_the_battery_recha
     after = text[text.index(": Recharge the battery now."):]
     assert "I recharged the battery." in after
     assert "I gave up recharging the battery." not in after
+
+
+def test_an_act_whose_preconditions_are_being_achieved_is_not_being_done_yet() -> None:
+    text, _ = run(scenario(commands=("Clear the field.", "@10 Why are you searching?",
+                                     "@10 Why are you clearing the field?", "@10 Why are you going to Z1?")))
+    i = text.index(": Why are you searching?")
+    assert text[i + 1] == "I am not searching."
+    assert text[i + 3] == "I am clearing the field, because you told me to."
+    assert text[i + 5] == "I am going to Z1 to search."

@@ -646,9 +646,13 @@ class Executive:
                 self.reasoner.untell(p)
 
     def _underway(self, act: Term) -> bool:
-        """Is ``act`` being done: on-going, scheduled, or an act one of those is done for?"""
-        acts = [r.act for r in self._runnings()]
-        acts.extend(it.act for it in self.stack)
+        """Is ``act`` being done? A primitive act of the body when it is on-going (going to
+        the field to search is not searching yet); any other act when an act on-going or
+        scheduled is done for it (clearing the field, while going to the field)."""
+        running = [r.act for r in self._runnings()]
+        if self._primitive_modality(act) is not None:
+            return act in running
+        acts = running + [it.act for it in self.stack]
         acts.extend(it.act for it in self._pending.values())
         acts.extend(it.act for queue in self.waiting.values() for it in queue)
         return any(act in self._chain(a) for a in acts)
