@@ -175,3 +175,9 @@ def test_an_act_whose_preconditions_are_being_achieved_is_not_being_done_yet() -
     assert text[i + 1] == "I am not searching."
     assert text[i + 3] == "I am clearing the field, because you told me to."
     assert text[i + 5] == "I am going to Z1 to search."
+
+
+def test_an_act_given_up_before_it_began_is_not_reported_as_given_up() -> None:
+    text, events = run(scenario(dropoff=""))
+    assert [e for e in events if e["type"] == "act" and e["phase"] == "abort" and e["act"] == "Drop"]
+    assert "I gave up dropping the UXO." not in text  # it never began dropping

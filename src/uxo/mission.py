@@ -136,6 +136,7 @@ class Mission:
         self.reporter = Reporter(self.lexicon, self._say)
         self.status = "done"
         self._failed_task = False
+        self._begun: set[Term] = set()  # acts started and not over (for the reports)
         self._logged: set[Term] = set()
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         for p in self.body.initial_beliefs():
@@ -314,8 +315,16 @@ class Mission:
         kind = r["type"]
         if kind == "act":
             self._record(r)
+            term, phase = r["_term"], r["phase"]
+            if phase == "start":
+                self._begun.add(term)
+            elif phase in ("end", "fail", "abort"):
+                begun = term in self._begun
+                self._begun.discard(term)
+                if phase == "abort" and not begun:
+                    return  # "I gave up picking up the UXO." only of an act it had begun
             if "goal" not in r:  # an act that ended without its goal is not reported done
-                self.reporter.act(r["phase"], r["_term"])
+                self.reporter.act(phase, term)
         elif kind == "warning":
             self._warning(r["message"])
         elif kind == "say":
