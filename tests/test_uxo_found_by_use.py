@@ -181,3 +181,13 @@ def test_an_act_given_up_before_it_began_is_not_reported_as_given_up() -> None:
     text, events = run(scenario(dropoff=""))
     assert [e for e in events if e["type"] == "act" and e["phase"] == "abort" and e["act"] == "Drop"]
     assert "I gave up dropping the UXO." not in text  # it never began dropping
+
+
+def test_a_precondition_that_another_act_achieved_needs_no_plan_of_its_own() -> None:
+    from uxo.world.scenario import builtin_scenario
+
+    sc = replace(builtin_scenario("appendix-a-blowup"), commands=("Blow up the UXOs.", "@700 Go to Z3 now."))
+    text, _ = run(sc)
+    i = text.index("I went to Z3.")
+    assert text[i + 1] == "I am in Z3."
+    assert text[i + 2] != "I am turning to Z3."  # it is there already: it recharges

@@ -1042,6 +1042,18 @@ class Executive:
             self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
+        for step in (act, a1):
+            reason = self._purpose.get(step)
+            if reason is not None and reason[0] == "precondition" and reason[1] is not None \
+                    and self._preconditions_hold(reason[1]):
+                # Steps to achieve a precondition that holds by now (another act brought
+                # the robot there): nothing to achieve.
+                self._trace(f"skipping {a1}: the preconditions of {reason[1]} hold")
+                if step is act:
+                    k(True)
+                else:
+                    go_on(True)
+                return
         self._part_of(a1, act)
         self._perform(a1, go_on)
 
@@ -1212,6 +1224,9 @@ class Executive:
             k(False)
             return
         self._schedule(self._choose(plans), lambda ok: k(self._holds(goal)))
+
+    def _preconditions_hold(self, act: Term) -> bool:
+        return all(self._holds(c) for p in self._about("Precondition", act) for c in members(p))
 
     def _preconditions_met(self, act: Term, k: K) -> bool:
         conditions = [m for c in self._about("Precondition", act) for m in members(c)]
