@@ -459,7 +459,6 @@ class Executive:
         Priorities of this decision only, beyond the paper."""
         if self.body is None:
             return []
-        also = getattr(self.body, "also_uses", None)
         ready: list[tuple[Term, set[str]]] = []
         achieving: list[tuple[Term, str]] = []
         for a in acts:
@@ -471,8 +470,8 @@ class Executive:
                 continue
             if self._serves_precondition(head):
                 achieving.append((a, m))
-            elif all(self._holds(c) for p in self._about("Precondition", head) for c in members(p)):
-                ready.append((a, {m, *(also(head) if also is not None else ())}))
+            elif self._preconditions_hold(head):
+                ready.append((a, set(self._modalities_needed(head, m))))
         if not ready or not achieving:
             return []
         out: list[tuple[Term, Term]] = []
@@ -1225,6 +1224,12 @@ class Executive:
             return
         self._schedule(self._choose(plans), lambda ok: k(self._holds(goal)))
 
+    def _modalities_needed(self, act: Term, modality: str) -> list[str]:
+        """``modality`` and the other modalities the body says the act needs to be still
+        (``also_uses``: the arm works only while the base does not move)."""
+        also = getattr(self.body, "also_uses", None)
+        return [modality, *(also(act) if also is not None else ())]
+
     def _preconditions_hold(self, act: Term) -> bool:
         return all(self._holds(c) for p in self._about("Precondition", act) for c in members(p))
 
@@ -1261,8 +1266,7 @@ class Executive:
         assert self.body is not None
         # An act may also need other modalities to be still (an arm works only while the
         # base does not move): it waits for the first one that is busy.
-        also = getattr(self.body, "also_uses", None)
-        needed = [modality, *(also(act) if also is not None else ())]
+        needed = self._modalities_needed(act, modality)
         taken = next((m for m in needed if m in self.registers), None)
         if taken is not None:
             self.waiting.setdefault(taken, deque()).append(_Item(act, [k]))
