@@ -437,7 +437,12 @@ class Reasoner:
 
     def tell(self, p: Term, forward: bool = False) -> None:
         """Assert ``p`` as a hypothesis; with ``forward``, derive what follows from it."""
-        if not forward:
+        if not forward or (
+            self._agenda is None and is_literal(p) and not self._by_trigger.get(literal_key(p))
+            and not distribution(p)
+        ):
+            # Nothing could follow from it forward: no rule is triggered by such a literal
+            # (and it distributes to no other literal), so it is simply asserted.
             self.kb.assert_hypothesis(p)
             return
         self._run_forward(lambda: self.kb.assert_hypothesis(p), [p])
@@ -489,6 +494,16 @@ class Reasoner:
                 return [p]
             return []
         return [p] if self.kb.believes(p) else []
+
+    def never_about(self, functor: str, arity: int, head: str) -> bool:
+        """Is a question ``functor(h..., ...)`` with an argument of head ``h`` in first place
+        sure to have no answer, because no such literal was ever believed (either sign) and
+        no rule concludes ``functor``? Two index look-ups, no term built: the executive asks
+        it before the questions about an act's preconditions, effects and plans."""
+        by = self._by_conclusion
+        if by.get((False, functor, arity)) or by.get((True, functor, arity)):
+            return False
+        return (functor, str(arity), head) not in self.kb.changed
 
     def holds(self, p: Term) -> bool:
         """Is the ground proposition ``p`` believed or derivable?"""

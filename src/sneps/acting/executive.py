@@ -1412,14 +1412,19 @@ class Executive:
     def _about(self, frame: str, act: Term) -> list[Term]:
         """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
         ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. (Remembering the
-        question's term per act would cost more: the garbage collector scans every entry.)"""
+        question's term per act would cost more: the garbage collector scans every entry.)
+        A question nothing could answer (no such belief was ever held, no rule concludes
+        one: the preconditions of a cascade, usually) is not asked."""
+        head = act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
+        if head is not None and self.reasoner.never_about(frame, 2, head):
+            return []
         return self._answers(app(frame, act, _X), 1)
 
     def _answers(self, query: Term, position: int) -> list[Term]:
-        out = []
-        for answer in self.reasoner.ask(query):
-            if isinstance(answer, App):
-                out.append(answer.args[position])
+        found = self.reasoner.ask(query)
+        if len(found) <= 1:
+            return [a.args[position] for a in found if isinstance(a, App)]
+        out = [a.args[position] for a in found if isinstance(a, App)]
         return sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
