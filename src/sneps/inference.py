@@ -438,8 +438,8 @@ class Reasoner:
     def tell(self, p: Term, forward: bool = False) -> None:
         """Assert ``p`` as a hypothesis; with ``forward``, derive what follows from it."""
         if not forward or (
-            self._agenda is None and is_literal(p) and not self._by_trigger.get(literal_key(p))
-            and not distribution(p)
+            self._agenda is None and (lkey := literal_key(p)) is not None
+            and not self._by_trigger.get(lkey) and not distribution(p)
         ):
             # Nothing could follow from it forward: no rule is triggered by such a literal
             # (and it distributes to no other literal), so it is simply asserted.
