@@ -507,6 +507,9 @@ class Reasoner:
 
     def holds(self, p: Term) -> bool:
         """Is the ground proposition ``p`` believed or derivable?"""
+        kb = self.kb
+        if p in kb.hypotheses or p in kb.derived:
+            return True  # (what ask would say, without looking for a contradiction)
         return p in self.ask(p)
 
     def clear_infer(self) -> None:

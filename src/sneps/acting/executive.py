@@ -1428,7 +1428,7 @@ class Executive:
         return sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
-        return p in self.reasoner.ask(p)
+        return self.reasoner.holds(p)
 
     def _known(self, p: Term) -> bool:
         return bool(self.reasoner.ask(p))
