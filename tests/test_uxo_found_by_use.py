@@ -191,3 +191,14 @@ def test_a_precondition_that_another_act_achieved_needs_no_plan_of_its_own() -> 
     i = text.index("I went to Z3.")
     assert text[i + 1] == "I am in Z3."
     assert text[i + 2] != "I am turning to Z3."  # it is there already: it recharges
+
+
+def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_that_needs_it() -> None:
+    # "Blow up the UXOs." while going to the field for "Clear the field.": the new search
+    # needs the same trip. Its precondition cascade, not yet begun, was taken for an act
+    # ready here, and put before the trip: Goto(Z1) was stopped and started again at once.
+    sc = scenario(commands=("Clear the field.", "@10 Blow up the UXOs."))
+    text, events = run(sc)
+    at_10 = [(e["act"], e["phase"]) for e in events if e["type"] == "act" and e["t"] == 10.0]
+    assert ("Goto(Z1)", "stop") not in at_10
+    assert text.count("I am going to Z1.") == 1

@@ -462,13 +462,18 @@ class Executive:
         ready: list[tuple[Term, set[str]]] = []
         achieving: list[tuple[Term, str]] = []
         for a in acts:
+            # The act it starts with, and whether that is done to achieve a precondition:
+            # the head itself, or any cascade it is the first act of (a cascade just made
+            # to achieve a precondition has not been begun: its steps know nothing yet).
             head = a
+            serves = self._serves_precondition(head)
             while is_cascade(head):
                 head = first(head)
+                serves = serves or self._serves_precondition(head)
             m = self._primitive_modality(head)
             if m is None:
                 continue
-            if self._serves_precondition(head):
+            if serves:
                 achieving.append((a, m))
             elif self._preconditions_hold(head):
                 ready.append((a, set(self._modalities_needed(head, m))))
