@@ -124,6 +124,7 @@ from uxo.world.geometry import (
     turn_between,
 )
 from uxo.world.scenario import Fault, Scenario, Zone
+from uxo.world.spatial import PointIndex
 
 FIELD = "field"
 GRIPPER = "gripper"
@@ -284,7 +285,11 @@ class World:
         self.objects: list[WorldObject] = [
             WorldObject(i, o.kind, o.at) for i, o in enumerate(scenario.objects)
         ]
-        self._pending: dict[int, WorldObject] = {o.id: o for o in self.objects}
+        # The objects on the ground not yet examined (what a search looks for), and all the
+        # objects on the ground (what is near the robot, what a blast destroys), by id and
+        # by where they lie: a search, a pick-up or a blast looks only at the cells around.
+        self._pending: PointIndex[WorldObject] = PointIndex.over(self.bounds, self.objects)
+        self._on_ground: PointIndex[WorldObject] = PointIndex.over(self.bounds, self.objects)
         self._robot = Robot(scenario.robot.start, scenario.robot.heading % 360.0,
                             scenario.robot.charges)
         self._target: WorldObject | None = None
@@ -431,6 +436,10 @@ class World:
             pending = o.where == FIELD and not o.examined
             if pending != (o.id in self._pending):
                 problems.append(f"object {o.id}'s search state is inconsistent")
+            if (o.where == FIELD) != (o.id in self._on_ground):
+                problems.append(f"object {o.id}'s place on the ground is inconsistent")
+        for oid in self._pending.misplaced() + self._on_ground.misplaced():
+            problems.append(f"object {oid} moved but the index has it where it was")
         if not (-_TOL <= self._level <= self.spec.battery + _TOL):
             problems.append(f"battery level {self._level} out of [0, {self.spec.battery}]")
         if not self.bounds.contains(r.at, 1e-6):
@@ -654,6 +663,7 @@ class World:
         obj.where = GRIPPER
         r.holding = obj
         self._pending.pop(obj.id, None)
+        self._on_ground.pop(obj.id, None)
         self._percept("holding", {"kind": obj.kind, "id": obj.id})
         return Outcome.DONE
 
@@ -677,6 +687,7 @@ class World:
             obj.where = FIELD
             obj.examined = False
             self._pending[obj.id] = obj
+            self._on_ground[obj.id] = obj
         self._percept("empty-handed", {
             "where": "drop-off" if dropoff else "ground",
             "zone": None if dropoff is None else dropoff.name,
@@ -755,10 +766,13 @@ class World:
         self._line("!!BANG!!")
         radius = self.spec.blast_radius
         destroyed = 0
-        for o in self.objects:
+        # by increasing id, as the scan of self.objects did (though no line or percept
+        # comes out of this loop: its order is not seen)
+        for o in self._on_ground.around(c.at, radius):
             if o.kind == "uxo" and o.where == FIELD and distance(o.at, c.at) <= radius:
                 o.where = DESTROYED
                 self._pending.pop(o.id, None)
+                self._on_ground.pop(o.id, None)
                 destroyed += 1
         r = self._robot
         if distance(r.at, c.at) <= radius:
@@ -1049,25 +1063,12 @@ class World:
         raise ActFailed("there is no field to search", ctx.name)
 
     def _next_candidate(self, z: Zone) -> WorldObject | None:
-        area = z.area
-        best: WorldObject | None = None
+        """The unexamined object in the zone to search next: by ``search_order``, the one
+        nearest the robot (the least id among equals) or the southernmost (then westernmost,
+        then least id); ``None`` when there is none."""
         if self.spec.search_order == "sweep":
-            bkey = (math.inf, math.inf, 0)
-            for o in self._pending.values():
-                if area.contains(o.at):
-                    key = (o.at[1], o.at[0], o.id)
-                    if key < bkey:
-                        best, bkey = o, key
-            return best
-        x, y = self._robot.at
-        bd = math.inf
-        bid = 0
-        for o in self._pending.values():
-            ox, oy = o.at
-            d = (ox - x) * (ox - x) + (oy - y) * (oy - y)
-            if (d < bd or (d == bd and o.id < bid)) and area.contains(o.at):
-                best, bd, bid = o, d, o.id
-        return best
+            return self._pending.first_swept(z.area)
+        return self._pending.nearest(self._robot.at, z.area)
 
     def _near(self, kind: str | None) -> WorldObject | None:
         at = self._robot.at
@@ -1078,7 +1079,7 @@ class World:
             return t
         best: WorldObject | None = None
         bd = math.inf
-        for o in self.objects:
+        for o in self._on_ground.around(at, reach):  # by increasing id, as self.objects
             if o.where == FIELD and (kind is None or o.kind == kind):
                 d = distance(at, o.at)
                 if d <= reach and d < bd:
