@@ -144,15 +144,18 @@ class KnowledgeBase:
     def __init__(self) -> None:
         self.hypotheses: dict[Term, None] = {}  # ordered set: the order they were told
         self.derived: dict[Term, list[Justification]] = {}
-        self._dependents: dict[Term, set[Term]] = {}
-        self._by_key: dict[Key, set[Term]] = {}
+        # The indexes are ordered sets (dicts with None values): iterating them goes in the
+        # order beliefs came, not in the order of the terms' hashes (their addresses), so that
+        # inference, and the policies it fires, take the same course in every process.
+        self._dependents: dict[Term, dict[Term, None]] = {}
+        self._by_key: dict[Key, dict[Term, None]] = {}
         # Change counters, so that answers can be cached: ``version`` counts every change;
         # ``changed[k]``, for each of the keys :func:`change_keys` gives a literal, is the
         # version at which a literal with that key (either sign) was last believed or
         # withdrawn.
         self.version = 0
         self.changed: dict[ChangeKey, int] = {}
-        self._by_arg: dict[tuple[Key, int, Term], set[Term]] = {}
+        self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
 
@@ -223,7 +226,7 @@ class KnowledgeBase:
         if isinstance(atom, Constant):
             return self._by_key.get(key, ())
         assert isinstance(atom, App)
-        best: set[Term] | None = self._by_key.get(key)
+        best: dict[Term, None] | None = self._by_key.get(key)
         if not best:
             return ()
         for i, a in enumerate(atom.args):
@@ -261,7 +264,7 @@ class KnowledgeBase:
         else:
             js.append(why)
         for t in why.terms():
-            self._dependents.setdefault(t, set()).add(p)
+            self._dependents.setdefault(t, {})[p] = None
         if not was:
             self._became_believed(p)
         return not was
@@ -329,11 +332,11 @@ class KnowledgeBase:
         self._touch(p)
         if key is None:
             return
-        self._by_key.setdefault(key, set()).add(p)
+        self._by_key.setdefault(key, {})[p] = None
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
             for i, a in enumerate(atom.args):
-                self._by_arg.setdefault((key, i, a), set()).add(p)
+                self._by_arg.setdefault((key, i, a), {})[p] = None
 
     def _unindex(self, p: Term) -> None:
         key = literal_key(p)
@@ -342,13 +345,13 @@ class KnowledgeBase:
             return
         bucket = self._by_key.get(key)
         if bucket is not None:
-            bucket.discard(p)
+            bucket.pop(p, None)
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
             for i, a in enumerate(atom.args):
                 b = self._by_arg.get((key, i, a))
                 if b is not None:
-                    b.discard(p)
+                    b.pop(p, None)
                     if not b:
                         del self._by_arg[(key, i, a)]
 

@@ -408,9 +408,13 @@ def tset(items: Iterable[Term]) -> Term:
     return result
 
 
-def members(t: Term) -> frozenset[Term]:
-    """The members of a set, or ``{t}`` for any other term."""
-    return t.items if isinstance(t, TermSet) else frozenset((t,))
+def members(t: Term) -> tuple[Term, ...]:
+    """The members of a set, in their printed order, or ``(t,)`` for any other term. (The
+    order is the text's, not the hashes': acts and beliefs taken from a set follow it in every
+    process.)"""
+    if isinstance(t, TermSet):
+        return tuple(sorted(t.items, key=str))
+    return (t,)
 
 
 def neg(p: Term) -> Term:
