@@ -113,3 +113,35 @@ def test_a_quantified_whendo_adopted_again_fires_again_for_each_instance(kb: Run
     assert says(kb, f"perform adopt({policy})") == ["for a"]
     assert says(kb, f"perform unadopt({policy})") == []
     assert says(kb, f"perform adopt({policy})") == ["for a"]
+
+
+def test_an_andor_whose_arguments_are_all_believed_still_concludes_and_reports_the_broken_constraint(kb: Runner) -> None:
+    kb("xor{Alive(cat), Dead(cat)}. Alive(cat). Dead(cat).")
+    assert kb.ask("~Dead(cat)?") == ["Dead(cat)", "~Dead(cat)"]
+    assert any("contradiction" in w and "Dead(cat)" in w for w in kb.warnings())
+    kb("iff{Hot(s), Dry(s)}. Hot(s). ~Dry(s).")
+    assert kb.ask("Dry(s)?") == ["Dry(s)", "~Dry(s)"]
+
+
+def test_an_andor_with_a_consistent_knowledge_base_concludes_nothing_new_about_what_is_believed(kb: Runner) -> None:
+    kb("xor{Alive(cat), Dead(cat)}. Alive(cat). ~Dead(cat). andor(1, 2){p, q, r}. p. q.")
+    assert kb.ask("Dead(cat)?") == ["~Dead(cat)"]
+    assert kb.ask("r?") == ["~r"]
+    assert not [w for w in kb.warnings() if "contradiction" in w]
+
+
+def test_an_nexists_whose_rows_are_all_believed_reports_the_broken_constraint(kb: Runner) -> None:
+    kb("Runner({ann, bob, cal}). nexists(1, 1, 3)(x)({Runner(x)}: {Winner(x)}). Winner(ann). Winner(bob).")
+    assert kb.ask("~Winner(bob)?") == ["Winner(bob)", "~Winner(bob)"]
+    assert any("contradiction" in w and "Winner(bob)" in w for w in kb.warnings())
+
+
+def test_an_nexists_with_one_row_believed_true_makes_the_others_false_without_contradiction(kb: Runner) -> None:
+    kb("Runner({ann, bob, cal}). nexists(1, 1, 3)(x)({Runner(x)}: {Winner(x)}). Winner(ann).")
+    assert kb.ask("Winner(cal)?") == ["~Winner(cal)"]
+    assert not [w for w in kb.warnings() if "contradiction" in w]
+
+
+def test_a_believed_ground_question_also_finds_its_derivable_negation_the_first_time(kb: Runner) -> None:
+    kb("Mortal(zeus). all(x)(God(x) => ~Mortal(x)). God(zeus).")
+    assert kb.ask("Mortal(zeus)?") == ["Mortal(zeus)", "~Mortal(zeus)"]

@@ -466,13 +466,16 @@ class Reasoner:
         if is_literal(p):
             if not infer:
                 return self._instances(p)
-            if p.is_ground and self.kb.believes(p):
-                # A believed answer is given at once (one index look-up), without looking
-                # for a contradiction; otherwise both p and ~p are looked for.
+            lkey = literal_key(p)
+            if p.is_ground and self.kb.believes(p) and (
+                lkey is None or not self._by_conclusion.get((not lkey[0], lkey[1], lkey[2]))
+            ):
+                # A believed answer is given at once (one index look-up) when no rule could
+                # conclude its negation; otherwise both p and ~p are looked for, so that
+                # the answer does not depend on what an earlier question derived.
                 comp = complement(p)
                 return sorted((p, comp), key=str) if self.kb.believes(comp) else [p]
             key = p  # the answers are remembered for the question as asked
-            lkey = literal_key(p)
             if lkey is not None and not (
                 self._by_conclusion.get((False, lkey[1], lkey[2]))
                 or self._by_conclusion.get((True, lkey[1], lkey[2]))
@@ -764,27 +767,27 @@ class Reasoner:
             args = [substitute(a, s) for a in rule.args]
             t = [a for a in args if kb.believes(a)]
             f = [a for a in args if kb.believes(complement(a))]
-            u = [a for a in args if a not in t and a not in f]
-            if not u:
-                return
             n = len(args)
             lo, hi = rule.lo, rule.hi
             assert lo is not None and hi is not None
-            fneg = [complement(a) for a in f]
-            if rule.kind == "andor":
-                if hi < n and len(t) >= hi:
-                    for a in u:
-                        self._conclude(complement(a), rule, tuple(t[:hi]))
-                if len(f) >= n - lo:
-                    for a in u:
-                        self._conclude(a, rule, tuple(fneg[: n - lo]))
-            else:
-                if len(t) >= lo and len(f) >= n - hi - 1:
-                    for a in u:
-                        self._conclude(a, rule, tuple(t[:lo]) + tuple(fneg[: n - hi - 1]))
-                if lo >= 1 and len(t) >= lo - 1 and len(f) >= n - hi:
-                    for a in u:
-                        self._conclude(complement(a), rule, tuple(t[: lo - 1]) + tuple(fneg[: n - hi]))
+            # What each argument must be, from what the *other* arguments are: an argument
+            # already believed is concluded about too, so that a knowledge base that breaks
+            # the constraint is seen to (xor{A, D}, A and D: ~D follows from A, and the
+            # contradiction is reported). Only what is not believed yet is concluded.
+            for a in args:
+                ta = [x for x in t if x is not a]
+                fa = [complement(x) for x in f if x is not a]
+                yes, no = a, complement(a)
+                if rule.kind == "andor":
+                    if hi < n and len(ta) >= hi and not kb.believes(no):
+                        self._conclude(no, rule, tuple(ta[:hi]))
+                    if len(fa) >= n - lo and not kb.believes(yes):
+                        self._conclude(yes, rule, tuple(fa[: n - lo]))
+                else:
+                    if len(ta) >= lo and len(fa) >= n - hi - 1 and not kb.believes(yes):
+                        self._conclude(yes, rule, tuple(ta[:lo]) + tuple(fa[: n - hi - 1]))
+                    if lo >= 1 and len(ta) >= lo - 1 and len(fa) >= n - hi and not kb.believes(no):
+                        self._conclude(no, rule, tuple(ta[: lo - 1]) + tuple(fa[: n - hi]))
             return
         if rule.kind == "nexists":
             self._evaluate_nexists(rule, s)
@@ -813,26 +816,31 @@ class Reasoner:
                     rec(i + 1, b2)
 
         rec(0, dict(s))
-        t, f, u = [], [], []
+        # Each individual's row: true (every consequent believed), false (one's complement
+        # believed) or unknown; what a row must be follows from the *other* rows, so that a
+        # row already believed is concluded about too (the constraint broken is reported as
+        # a contradiction). Only what is not believed yet is concluded.
+        status: list[tuple[str, list[Term]]] = []
         for ants, cqs in rows:
             if all(kb.believes(c) for c in cqs):
-                t.append(ants + cqs)
+                status.append(("t", ants + cqs))
             elif any(kb.believes(complement(c)) for c in cqs):
-                f.append(ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))])
+                status.append(("f", ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))]))
             else:
-                u.append((ants, cqs))
-        if not u:
-            return
-        if rule.hi is not None and len(t) >= rule.hi:
-            premises = tuple(p for row in t[: rule.hi] for p in row)
-            for ants, cqs in u:
+                status.append(("u", []))
+        for i, (ants, cqs) in enumerate(rows):
+            t = [row for j, (kind, row) in enumerate(status) if kind == "t" and j != i]
+            f = [row for j, (kind, row) in enumerate(status) if kind == "f" and j != i]
+            if rule.hi is not None and len(t) >= rule.hi:
                 concl = complement(cqs[0]) if len(cqs) == 1 else neg(conj(cqs))
-                self._conclude(concl, rule, premises + tuple(ants))
-        if rule.lo is not None and rule.total is not None and len(f) >= rule.total - rule.lo:
-            premises = tuple(p for row in f[: rule.total - rule.lo] for p in row)
-            for ants, cqs in u:
+                if not kb.believes(concl):
+                    premises = tuple(p for row in t[: rule.hi] for p in row)
+                    self._conclude(concl, rule, premises + tuple(ants))
+            if rule.lo is not None and rule.total is not None and len(f) >= rule.total - rule.lo:
+                premises = tuple(p for row in f[: rule.total - rule.lo] for p in row)
                 for c in cqs:
-                    self._conclude(c, rule, premises + tuple(ants))
+                    if not kb.believes(c):
+                        self._conclude(c, rule, premises + tuple(ants))
 
     def _conclude(self, p: Term, rule: Rule, premises: tuple[Term, ...]) -> None:
         if self._depth(p) > MAX_DEPTH:
