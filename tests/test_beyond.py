@@ -186,7 +186,9 @@ def test_recharging_the_battery_on_command_is_prioritized_by_what_the_agent_know
 def test_a_dud_charge_is_waited_for_then_approached_again() -> None:
     text, events = run("dud-charge")
     assert "**The charge did not go off.**" in text
-    assert "The charge did not go off: I am waiting before I go back to it." in text
+    i = text.index("The charge did not go off.")  # the agent's report of what it sensed
+    assert text[i + 1] == "I am waiting before I go back to the UXO."  # and not said twice
+    assert text.count("The charge did not go off.") == 1
     assert [a for _, a, _ in acts(events, "end")].count("Place-charge") == 2
     assert events[-1]["uxo"]["destroyed"] == 1
 

@@ -202,3 +202,33 @@ def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_th
     at_10 = [(e["act"], e["phase"]) for e in events if e["type"] == "act" and e["t"] == 10.0]
     assert ("Goto(Z1)", "stop") not in at_10
     assert text.count("I am going to Z1.") == 1
+
+
+def test_why_does_not_give_a_priority_that_put_the_act_first_once_and_no_longer_holds() -> None:
+    # Dropping came before recharging at the drop-off zone, the first time; on the second
+    # trip there, with a full battery and far from the zone, that is no reason.
+    faults = ('[[faults]]\nkind = "battery-low"\non = "start:Drop"\n\n'
+              '[[faults]]\nkind = "battery-low"\non = "start:Drop"\nnth = 2\nafter = 1.0\n')
+    text, _ = run(scenario(faults=faults, commands=("Clear the field.", "@550 Why are you going to Z4?")))
+    i = text.index(": Why are you going to Z4?")
+    assert text[i + 1] == "I am going to Z4 to drop the UXO."
+
+
+def test_a_robot_whose_battery_goes_flat_says_so_asks_for_help_and_starts_nothing_more() -> None:
+    # The station is too far for what is left in the battery when it goes low.
+    text, events = run(scenario(robot="battery = 10.0\nbattery_low = 5.0\ndrain_per_metre = 0.2"))
+    i = text.index("**<<<THE BATTERY IS FLAT>>>.**")
+    after = text[i:]
+    assert "The battery is flat." in after
+    assert "I cannot move any more: please come and recharge me." in after
+    flat_at = next(e["t"] for e in events if e["type"] == "percept" and e["percept"] == "battery-flat")
+    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["t"] > flat_at
+                and not e["act"].startswith("say(")]
+    assert events[-1]["status"] == "aborted"
+
+
+def test_a_command_given_while_a_motor_needs_service_is_answered_not_dropped_in_silence() -> None:
+    faults = '[[faults]]\nkind = "motor-fault"\nat = 100.0\n'
+    text, _ = run(scenario(faults=faults, commands=("Clear the field.", "@200 Clear the field.")))
+    i = text.index(": Clear the field.", 1)
+    assert text[i + 1] == "I gave up clearing the field."

@@ -30,6 +30,7 @@ from sneps.english import (
     StopCommand,
     Tell,
     answer,
+    sentence,
     understand,
 )
 from sneps.errors import SnepsError
@@ -160,6 +161,7 @@ class Mission:
         reply: str | None = None
         if isinstance(u, Perform):
             act = u.act
+            starts = self.executive.starts
             if u.urgent:
                 # "... now": the command is urgent; how urgent against what is going on is
                 # for the knowledge to say (Urgent(a) => priorities).
@@ -168,11 +170,11 @@ class Mission:
 
                 def done(ok: bool) -> None:
                     self._untell(urgent)
-                    self._task_ended(act, ok)
+                    self._task_ended(act, ok, starts)
 
                 self.executive.perform(act, done)
             else:
-                self.executive.perform(act, lambda ok: self._task_ended(act, ok))
+                self.executive.perform(act, lambda ok: self._task_ended(act, ok, starts))
         elif isinstance(u, StopCommand):
             self.executive.stop_everything()
             reply = "I stopped."
@@ -256,11 +258,17 @@ class Mission:
         self.finish()
         return self.status
 
-    def _task_ended(self, act: Term, ok: bool) -> None:
+    def _task_ended(self, act: Term, ok: bool, starts: int) -> None:
         """A command's act is over: one that failed (and was not given up on purpose)
-        leaves the run ``incomplete``."""
+        leaves the run ``incomplete``. One given up before the body began anything for it
+        (a motor needs service) would pass without a word: the agent says it gave it up."""
         if not ok and not self.executive.aborted_task:
             self._failed_task = True
+        if not ok and self.executive.aborted_task and self.executive.starts == starts:
+            doing = self.lexicon.describe_act(act, "gerund")  # said even of a command the
+            if doing is not None:  # reports leave out ("I am clearing the field" is not said)
+                self.reporter.flush()
+                self._say(sentence(f"I gave up {doing}"))
 
     def _say_at(self, when: float, text: str) -> Generator[Any, Any, None]:
         yield self.env.timeout(max(when - self.env.now, 0.0))

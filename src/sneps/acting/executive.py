@@ -616,6 +616,9 @@ class Executive:
             cur = parent
         if purpose is not None:
             priorities.extend(p for p in self._won.get(purpose, ()) if p not in priorities)
+        # A priority that put the act first once, and no longer holds (dropping comes before
+        # recharging only at the drop-off zone), is no reason now.
+        priorities = [p for p in priorities if self._holds(p)]
         situation: list[Term] = []
         for p in priorities:
             for h in sorted(self.kb.support(p), key=str):
