@@ -90,7 +90,8 @@ WORLD_ACT = {"Put-down": "Drop"}
 
 # How long after sensing "battery low" the body reads the battery again; a reading that the
 # battery is in fact above its low mark corrects the first one (a false battery-low), unless
-# the robot has been recharging in between (one of the CHARGING acts has started).
+# the robot has been recharging in between (one of the CHARGING acts has started, or was
+# on-going when the low reading came).
 RECHECK_AFTER = 10.0
 CHARGING = frozenset({"Recharge-battery"})
 
@@ -126,7 +127,7 @@ class Body:
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
-        self._charged_since_low = False  # a recharge started since the last battery-low
+        self._charged_since_low = False  # recharging since the last battery-low
         roles = [z.role for z in world.zones]
         self._multi_roles = sorted({r for r in roles if roles.count(r) > 1})
         self._nearest: dict[str, str] = {}
@@ -247,9 +248,15 @@ class Body:
         if spec.event:
             self._events.extend(beliefs)
         if kind == "battery-low":
-            self._charged_since_low = False
+            # A low reading while a recharge is on-going is no false reading when the
+            # battery is above the mark at the re-read: the recharge has raised it since.
+            self._charged_since_low = self._charging()
             self.env.process(self._read_battery_again())
         self._schedule_settle()
+
+    def _charging(self) -> bool:
+        """Is one of the CHARGING acts on-going?"""
+        return any(act_name(act) in CHARGING and proc.is_alive for act, proc in self._procs.items())
 
     def _read_battery_again(self) -> Any:
         """A second reading of the battery: if it is above the low mark after all, the

@@ -1,0 +1,85 @@
+"""What an exploratory tester found wrong in the robot's body, its world and its scenario
+loader, and is right now: each test is a mission or a scenario that went wrong before its
+fix (a percept misread, a stale belief, a wrong count, a missing warning or location)."""
+
+from __future__ import annotations
+
+import io
+import json
+from dataclasses import replace
+from typing import Any
+
+from uxo.cli import Transcript
+from uxo.mission import Mission
+from uxo.world import parse_scenario
+
+# The tester's map: a field, a drop-off zone west of it, a recharging station north of
+# that, a parking zone south of the field.
+BASE = """
+name = "base"
+seed = 1
+commands = ["Clear the field."]
+
+[robot]
+start = [10.0, -10.0]
+{robot}
+
+[[zones]]
+name = "Fld"
+role = "field"
+area = [0.0, 0.0, 100.0, 100.0]
+
+[[zones]]
+name = "Dz"
+role = "drop-off"
+area = [-30.0, 0.0, -10.0, 20.0]
+
+[[zones]]
+name = "Chg"
+role = "recharge"
+area = [-30.0, 30.0, -10.0, 50.0]
+
+[[zones]]
+name = "Park"
+role = "parking"
+area = [0.0, -30.0, 20.0, -5.0]
+
+[[objects]]
+kind = "uxo"
+at = [50.0, 50.0]
+
+[[objects]]
+kind = "clutter"
+at = [20.0, 20.0]
+
+[[objects]]
+kind = "uxo"
+at = [80.0, 10.0]
+{more}
+"""
+
+
+def scenario(more: str = "", robot: str = "", commands: tuple[str, ...] | None = None) -> Any:
+    sc = parse_scenario(BASE.format(robot=robot, more=more))
+    return sc if commands is None else replace(sc, commands=commands)
+
+
+def run(sc: Any) -> tuple[list[str], list[dict[str, Any]]]:
+    out, events = io.StringIO(), io.StringIO()
+    Mission(sc, line=Transcript(out), events=events).run()
+    return out.getvalue().splitlines(), [json.loads(x) for x in events.getvalue().splitlines()]
+
+
+def fault(kind: str, on: str, after: float = 0.0, nth: int = 1) -> str:
+    return f'\n[[faults]]\nkind = "{kind}"\non = "{on}"\nnth = {nth}\nafter = {after}\n'
+
+
+def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_reading() -> None:
+    more = fault("battery-low", "start:Search") + fault("battery-low", "start:Recharge-battery", 5.0)
+    text, events = run(scenario(more))
+    assert "The battery is not low after all." not in text
+    assert not [e for e in events if e["type"] == "percept" and e["percept"] == "battery-ok"]
+    assert not [e for e in events if e["type"] == "act" and e["act"] == "Recharge-battery"
+                and e["phase"] in ("abort", "stop")]
+    assert "I recharged the battery." in text
+    assert events[-1]["status"] == "done"
