@@ -145,3 +145,47 @@ def test_an_nexists_with_one_row_believed_true_makes_the_others_false_without_co
 def test_a_believed_ground_question_also_finds_its_derivable_negation_the_first_time(kb: Runner) -> None:
     kb("Mortal(zeus). all(x)(God(x) => ~Mortal(x)). God(zeus).")
     assert kb.ask("Mortal(zeus)?") == ["Mortal(zeus)", "~Mortal(zeus)"]
+
+
+def test_each_top_level_perform_gets_its_own_three_tries_at_its_preconditions(kb: Runner) -> None:
+    kb('ActPlan(fly, say("flying")). Precondition(fly, HasWings(me)).')
+    kb("perform fly")  # no GoalPlan yet: one try, and a warning
+    kb('GoalPlan(HasWings(me), say("flapping arms")).')
+    assert says(kb, "perform fly") == ["flapping arms"] * 3
+
+
+def test_mental_acts_on_what_is_not_a_proposition_or_not_a_policy_are_refused_with_a_warning(kb: Runner) -> None:
+    kb("Man(socrates). all(x)(Man(x) => Mortal(x)).")
+    kb("Mortal(socrates)?")
+    kb("perform disbelieve(Mortal(socrates))")
+    assert any("derived, not told" in w for w in kb.warnings())
+    kb("perform believe(?z)")
+    kb('perform adopt(say("x"))')
+    listed = [w for r in kb("list-asserted-wffs") for w in (r.wffs or ())]
+    assert "?z" not in listed and 'say("x")' not in listed
+    assert any("unbound variable" in w for w in kb.warnings())
+    assert any("not a policy" in w for w in kb.warnings())
+
+
+def test_a_command_too_deeply_nested_is_given_up_on_its_line_and_the_script_goes_on(tmp_path: Path) -> None:
+    plan = 'say("x")'
+    for i in range(1000):
+        plan = f'snsequence({plan}, say("{i}"))'
+    script = tmp_path / "deep.snepslog"
+    script.write_text(f'perform say("before")\nperform {plan}\nperform say("after")\n')
+    done = _sneps("run", str(script))
+    assert done.returncode == 0
+    assert done.stdout.splitlines() == ["before", "after"]
+    assert f"{script}:2: warning:" in done.stderr and "nested too deeply" in done.stderr
+
+
+def test_the_prompt_reports_a_command_left_unfinished_at_the_end_of_its_input() -> None:
+    done = _sneps(stdin="P(a).\nR(a\n")
+    assert "<stdin>:2:4: error: unexpected end of input" in done.stderr
+
+
+def test_the_prompt_takes_the_trace_and_jsonl_options_of_run() -> None:
+    done = _sneps("--trace", stdin="P(a)!\n")
+    assert done.returncode == 0 and "; told: P(a)" in done.stdout
+    done = _sneps("repl", "--jsonl", stdin="P(a). P(a)?\n")
+    assert '{"type": "answer", "line": 1, "query": "P(a)?", "answers": ["P(a)"]}' in done.stdout

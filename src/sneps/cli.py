@@ -16,7 +16,7 @@ __all__ = ["main", "printer", "repl"]
 
 USAGE = """\
 sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace]   run SNePSLOG scripts
-sneps                                                  interactive prompt ": "
+sneps [--jsonl] [--trace]                              interactive prompt ": "
 """
 
 
@@ -72,12 +72,15 @@ def run_files(paths: Sequence[str], jsonl: bool, trace: bool) -> int:
     return 0
 
 
-def repl(session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None) -> int:
+def repl(
+    session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
+    jsonl: bool = False, trace: bool = False,
+) -> int:
     """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave."""
     inp = stdin if stdin is not None else sys.stdin
     o = out if out is not None else sys.stdout
     if session is None:
-        session = Session(printer(False, out=o))
+        session = Session(printer(jsonl, out=o), trace=trace)
     interactive = inp.isatty()
     if interactive:
         try:
@@ -97,6 +100,13 @@ def repl(session: Session | None = None, stdin: TextIO | None = None, out: TextI
             continue
         if not line:
             o.write("\n")
+            if buffer.strip():
+                # The input ended in the middle of a command: say so, as for a file.
+                first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
+                try:
+                    session.parse("\n" * (first - 1) + buffer, "<stdin>")
+                except SnepsError as exc:
+                    sys.stderr.write(exc.format() + "\n")
             return 0
         lineno += 1
         if not interactive:
@@ -146,16 +156,20 @@ def _main(argv: Sequence[str] | None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args:
         return repl()
+    if all(a in ("--jsonl", "--trace") for a in args):  # the prompt, with run's options
+        return repl(jsonl="--jsonl" in args, trace="--trace" in args)
     parser = argparse.ArgumentParser(prog="sneps", usage=USAGE, description="SNePS in Python.")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run SNePSLOG scripts")
     run.add_argument("files", nargs="+", metavar="FILE")
     run.add_argument("--jsonl", action="store_true", help="one JSON object a line")
     run.add_argument("--trace", action="store_true", help="show what is told and derived")
-    sub.add_parser("repl", help="the interactive prompt")
+    prompt = sub.add_parser("repl", help="the interactive prompt")
+    prompt.add_argument("--jsonl", action="store_true", help="one JSON object a line")
+    prompt.add_argument("--trace", action="store_true", help="show what is told and derived")
     ns = parser.parse_args(args)
     if ns.command == "repl":
-        return repl()
+        return repl(jsonl=ns.jsonl, trace=ns.trace)
     return run_files(ns.files, ns.jsonl, ns.trace)
 
 

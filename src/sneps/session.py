@@ -90,6 +90,10 @@ class Session:
                 self.execute(command)
             except SnepsError as err:
                 self._warn(err.message)
+            except RecursionError:
+                # One command too deep for Python's stack is given up on its own line; the
+                # script (or the prompt) goes on with the next.
+                self._warn("this command's term, rule or plan is nested too deeply to be carried out")
 
     def execute(self, c: Command) -> None:
         """Carry out one command."""

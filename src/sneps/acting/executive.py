@@ -253,6 +253,8 @@ class Executive:
 
     def perform(self, act: Term, k: K | None = None, settle: bool = True) -> None:
         """Schedule ``act`` (as ``perform`` does) and, unless told not to, settle."""
+        if self.idle():
+            self._pre_tries.clear()  # a new performance: its precondition tries start afresh
         self._set_purpose(act, ("command", None, None))
         self._schedule(act, k if k is not None else (lambda ok: None))
         if settle:
@@ -1319,12 +1321,21 @@ class Executive:
         assert isinstance(act, App)
         self._trace(f"mental act {act}")
         for p in (m for a in act.args for m in members(a)):
+            if isinstance(p, Variable):
+                self._warn(f"cannot {act.functor} {p}: it is an unbound variable, not a proposition")
+                continue
+            if act.functor in ("adopt", "unadopt") and _policy(p) is None:
+                self._warn(f"cannot {act.functor} {p}: it is not a policy (whendo, wheneverdo or ifdo)")
+                continue
             if act.functor == "adopt":
                 self._adopter[p] = act  # the policy's acts are done for what adopted it
             if act.functor in ("believe", "adopt"):
                 self._believe(p)
-            else:
+            elif self.kb.is_hypothesis(p):
                 self.reasoner.untell(p)
+            elif self.kb.believes(p):
+                self._warn(f"{act.functor} {p}: it was derived, not told, and is still derivable;"
+                           " only what was told can be withdrawn")
 
     def _untell(self, p: Term) -> None:
         if self.kb.is_hypothesis(p):
