@@ -83,3 +83,28 @@ def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_rea
                 and e["phase"] in ("abort", "stop")]
     assert "I recharged the battery." in text
     assert events[-1]["status"] == "done"
+
+
+def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
+    """Replay the belief records of the battery: are Battery-full and Battery-low ever
+    believed together?"""
+    held: set[str] = set()
+    for e in events:
+        if e["type"] == "belief" and e["prop"] in ("Battery-full", "Battery-low"):
+            (held.add if e["op"] == "assert" else held.discard)(e["prop"])
+            if len(held) == 2:
+                return False
+    return True
+
+
+def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> None:
+    for second in ("false-battery-low", "battery-low"):
+        more = fault("battery-low", "start:Search") + fault(second, "end:Recharge-battery")
+        text, events = run(scenario(more))
+        assert not [s for s in text if "full" in s and "low" in s], second
+        assert battery_beliefs_never_clash(events), second
+        # The later reading wins, and is acted on: the robot recharges again.
+        i = text.index("**<<<THE BATTERY IS LOW>>>.**", text.index("I am recharging the battery."))
+        assert text[i + 1: i + 3] == ["The battery is low.", "I am recharging the battery."], second
+        assert "The battery is full." in text[i:], second
+        assert events[-1]["status"] == "done" and events[-1]["battery_min"] > 20.0, second

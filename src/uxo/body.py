@@ -239,12 +239,23 @@ class Body:
         fill = {k: v for k, v in data.items() if isinstance(v, (str, int, float))}
         beliefs = [_term(b, fill) for b in spec.believe]
         retractions = [r for pat in spec.retract for r in self._matching(pat, fill)]
+        # The percepts of one instant are delivered together, as if one after the other: a
+        # later percept's retraction cancels a belief an earlier one left pending (the
+        # battery full, then low: it is low, not both). A later belief wins over a pending
+        # retraction as it is: the executive withdraws before it asserts, so the belief is
+        # asserted again, and what it triggers is triggered again (a new low reading is
+        # acted on even when the battery was low before it was full).
+        pending, unpending = self._pending
+        cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)]
+        if cancelled:
+            pending[:] = [b for b in pending if b not in cancelled]
         for b in beliefs:
             self.log({"type": "percept", "percept": kind, "prop": str(b)})
         if not beliefs:
-            self.log({"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in retractions)})
-        self._pending[0].extend(beliefs)
-        self._pending[1].extend(retractions)
+            ended = retractions + [b for b in cancelled if b not in retractions]
+            self.log({"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in ended)})
+        pending.extend(beliefs)
+        unpending.extend(retractions)
         if spec.event:
             self._events.extend(beliefs)
         if kind == "battery-low":
@@ -365,6 +376,14 @@ class Body:
 def _any_pattern(functor: str, arity: int) -> Term:
     """``functor(?x1, ..., ?xn)``: any believed literal of that predicate."""
     return app(functor, *(var(f"x{i}") for i in range(arity)))
+
+
+def _fits(t: Term, pattern: str, fill: dict[str, str | int | float]) -> bool:
+    """Does ``t`` fit a retraction pattern (``*`` for any argument)?"""
+    if "*" not in pattern:
+        return t == _term(pattern, fill)
+    functor = pattern.split("(", 1)[0]
+    return isinstance(t, App) and t.functor == functor and len(t.args) == pattern.count(",") + 1
 
 
 def _name(t: Term) -> str:
