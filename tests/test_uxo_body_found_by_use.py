@@ -9,9 +9,11 @@ import json
 from dataclasses import replace
 from typing import Any
 
+from sneps.terms import act_name, app, sym
 from uxo.cli import Transcript
 from uxo.mission import Mission
 from uxo.world import parse_scenario
+from uxo.world.geometry import heading_to
 
 # The tester's map: a field, a drop-off zone west of it, a recharging station north of
 # that, a parking zone south of the field.
@@ -108,3 +110,78 @@ def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_
         assert text[i + 1: i + 3] == ["The battery is low.", "I am recharging the battery."], second
         assert "The battery is full." in text[i:], second
         assert events[-1]["status"] == "done" and events[-1]["battery_min"] > 20.0, second
+
+
+# The tester's map with the drop-off zone and the parking zone inside the field: after the
+# first trip to the drop-off zone the robot searches, turning away from it, and went back
+# to it believing it still faced it (no Turn-to(Hole)).
+OVERLAP = """
+commands = ["Clear the field."]
+seed = 3
+[robot]
+start = [50.0, 50.0]
+battery_start = 26.0
+[[zones]]
+name = "Big"
+role = "field"
+area = [0.0, 0.0, 100.0, 100.0]
+[[zones]]
+name = "Hole"
+role = "drop-off"
+area = [40.0, 40.0, 60.0, 60.0]
+[[zones]]
+name = "Plug"
+role = "recharge"
+area = [90.0, 90.0, 110.0, 110.0]
+[[zones]]
+name = "Home"
+role = "parking"
+area = [45.0, 45.0, 55.0, 55.0]
+[[objects]]
+kind = "uxo"
+at = [10.0, 10.0]
+[[objects]]
+kind = "uxo"
+at = [95.0, 95.0]
+[[objects]]
+kind = "uxo"
+at = [50.0, 50.0]
+[[objects]]
+kind = "clutter"
+at = [52.0, 52.0]
+"""
+
+
+def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
+    """Run ``sc``, and at every start of an act check each believed ``Facing(z)`` against
+    the robot's heading: the (time, act, zone) where the robot did not face z."""
+
+    out = io.StringIO()
+    mission = Mission(sc, line=Transcript(out), events=io.StringIO())
+    world, kb, body = mission.world, mission.executive.kb, mission.body
+    start = body.start
+    wrong: list[tuple[float, str, str]] = []
+
+    def checked(act: Any) -> None:
+        r = world.robot
+        for z in world.zones:
+            if z.contains(r.at) or not kb.believes(app("Facing", sym(z.name))):
+                continue
+            off = (heading_to(r.at, z.nearest(r.at)) - r.heading + 180.0) % 360.0 - 180.0
+            if abs(off) > 1.0:
+                wrong.append((world.now, act_name(act), z.name))
+        start(act)
+
+    body.start = checked  # type: ignore[method-assign]
+    mission.run()
+    return out.getvalue().splitlines(), wrong
+
+
+def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> None:
+    text, wrong = wrongly_faced(parse_scenario(OVERLAP))
+    assert wrong == []
+    trips = [i for i, s in enumerate(text) if s == "I am going to Hole."]
+    assert len(trips) == 2
+    assert all(text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips)
+    more = fault("battery-low", "start:Search") + fault("battery-low", "start:Drop", nth=2)
+    assert wrongly_faced(scenario(more))[1] == []

@@ -99,12 +99,20 @@ CHARGING = frozenset({"Recharge-battery"})
 # happens, and not one moment more.
 EVENT_LASTS = 1e-6
 
-# Beliefs an act ends when it starts (the robot moves away, turns away...).
+# Beliefs an act ends when it starts (the robot moves away, turns away...). Every act
+# that turns the robot ends what it faced: a search turns towards each object it goes to,
+# a hide towards its safe place, a goto towards its zone ...
 ENDED_BY_START: dict[str, tuple[str, ...]] = {
-    "Goto": ("Near(UXO)", "Safe"),
-    "Search": ("Near(UXO)", "Safe", "Charge-placed"),
-    "Hide": ("Safe",),
+    "Goto": ("Near(UXO)", "Safe", "Facing(*)"),
+    "Search": ("Near(UXO)", "Safe", "Charge-placed", "Facing(*)"),
+    "Hide": ("Safe", "Facing(*)"),
     "Turn-to": ("Facing(*)",),
+}
+# ... except what stays true through the act, ``{zone}`` being the act's zone: a goto turns
+# towards the zone's nearest point and drives straight to it, so a robot facing that zone
+# when it sets off faces it all the way.
+KEPT_BY_START: dict[str, tuple[str, ...]] = {
+    "Goto": ("Facing({zone})",),
 }
 
 Log = Callable[[dict[str, Any]], None]
@@ -197,7 +205,8 @@ class Body:
         """Start the world process of ``act``."""
         f = act_name(act)
         args = [_name(a) for a in act.args] if isinstance(act, App) else []
-        self._retract_patterns(ENDED_BY_START.get(f, ()))
+        kept = [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
+        self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
         if f in CHARGING:
             self._charged_since_low = True
         self.world.notify_act("start", str(act))
@@ -364,8 +373,8 @@ class Body:
                  if kb.is_hypothesis(p)]
         return sorted(found, key=str) if len(found) > 1 else found
 
-    def _retract_patterns(self, patterns: tuple[str, ...]) -> None:
-        gone = [t for pat in patterns for t in self._matching(pat)]
+    def _retract_patterns(self, patterns: tuple[str, ...], kept: list[Term] | None = None) -> None:
+        gone = [t for pat in patterns for t in self._matching(pat) if not kept or t not in kept]
         if gone:
             assert self.executive is not None
             self.executive.perceive((), gone, settle=False)
