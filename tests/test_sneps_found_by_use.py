@@ -189,3 +189,27 @@ def test_the_prompt_takes_the_trace_and_jsonl_options_of_run() -> None:
     assert done.returncode == 0 and "; told: P(a)" in done.stdout
     done = _sneps("repl", "--jsonl", stdin="P(a). P(a)?\n")
     assert '{"type": "answer", "line": 1, "query": "P(a)?", "answers": ["P(a)"]}' in done.stdout
+
+
+def test_identifiers_may_have_letters_of_any_alphabet(kb: Runner) -> None:
+    kb("Stadt(München). Stadt(Zürich). Café(Zoë_2).")
+    assert kb.ask("Stadt(?straße)?") == ["Stadt(München)", "Stadt(Zürich)"]
+    assert kb.ask("Café(?x)?") == ["Café(Zoë_2)"]
+
+
+def test_a_conjunction_with_variables_is_answered_by_joining_its_conjuncts(kb: Runner) -> None:
+    kb("Parent(homer, bart). Parent(homer, lisa). Parent(homer, maggie). Female(lisa). Female(maggie).")
+    assert kb.ask("and{Parent(homer, ?k), Female(?k)}?") == [
+        "and{Female(lisa), Parent(homer, lisa)}", "and{Female(maggie), Parent(homer, maggie)}"]
+    assert says(kb, 'perform withall(?k, and{Parent(homer, ?k), Female(?k)}, say("daughter", ?k),'
+                    ' say("no daughters"))') in (["daughter lisa", "daughter maggie"],
+                                                 ["daughter maggie", "daughter lisa"])
+
+
+def test_a_withsome_work_list_loop_takes_every_item_once(kb: Runner) -> None:
+    kb(" ".join(f"Todo(t{i})." for i in range(50)) + " Busy(me).")
+    said = says(kb, 'perform sniterate({if(Busy(me), withsome(?w, Todo(?w), snsequence(say("doing", ?w),'
+                    ' disbelieve(Todo(?w))), snsequence(say("no more"), disbelieve(Busy(me)))))},'
+                    ' else(say("all done")))')
+    assert sorted(said[:-2]) == sorted(f"doing t{i}" for i in range(50))
+    assert said[-2:] == ["no more", "all done"]

@@ -105,6 +105,18 @@ def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
         return s
     if isinstance(pattern, Not):
         return match(pattern.arg, t.arg, s) if isinstance(t, Not) else None
+    if isinstance(pattern, AndOr):  # a conjunction with variables (a withall's condition)
+        if (not isinstance(t, AndOr) or (t.lo, t.hi) != (pattern.lo, pattern.hi)
+                or len(t.args) != len(pattern.args) or len(t.args) > 6):
+            return None
+        pats = sorted(pattern.args, key=str)
+        for perm in itertools.permutations(sorted(t.args, key=str)):
+            out1: Subst | None = s
+            for p, a in zip(pats, perm, strict=True):
+                out1 = match(p, a, out1) if out1 is not None else None
+            if out1 is not None:
+                return out1
+        return None
     if isinstance(pattern, TermSet):
         if not isinstance(t, TermSet) or len(t) != len(pattern) or len(t) > 6:
             return None
@@ -496,7 +508,28 @@ class Reasoner:
             if infer and all(self.ask(a) == [a] for a in sorted(p.args, key=str)):
                 return [p]
             return []
+        if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and infer:
+            return self._conjunction(p)
         return [p] if self.kb.believes(p) else []
+
+    def _conjunction(self, p: AndOr) -> list[Term]:
+        """The instances of a conjunction with variables (``and{Parent(homer, ?k),
+        Female(?k)}``): its conjuncts' answers joined, the conjunct with the fewest unbound
+        variables first."""
+        bindings: list[Subst] = [{}]
+        todo = sorted(p.args, key=str)
+        while todo and bindings:
+            unbound = [sum(1 for v in variables(c) if v not in bindings[0]) for c in todo]
+            c = todo.pop(unbound.index(min(unbound)))
+            step: list[Subst] = []
+            for s in bindings:
+                q = substitute(c, s)
+                for answer in self.ask(q):
+                    s2 = match(q, answer, dict(s))
+                    if s2 is not None:
+                        step.append(s2)
+            bindings = step
+        return sorted({substitute(p, s) for s in bindings}, key=str)
 
     def never_about(self, functor: str, arity: int, head: str) -> bool:
         """Is a question ``functor(h..., ...)`` with an argument of head ``h`` in first place
@@ -863,6 +896,16 @@ class Reasoner:
     def _instances(self, p: Term) -> list[Term]:
         out: set[Term] = set()
         for pat in (p, complement(p)):
+            atom = pat.arg if isinstance(pat, Not) else pat
+            if (isinstance(atom, App) and all(type(a) is Variable for a in atom.args)
+                    and len(set(atom.args)) == len(atom.args)):
+                # P(?x, ?y): every believed literal of the predicate is an instance, but for
+                # a set in an argument place (its members are the instances).
+                for cand in self.kb.candidates(pat):
+                    c = cand.arg if isinstance(cand, Not) else cand
+                    if isinstance(c, App) and not any(type(a) is TermSet for a in c.args):
+                        out.add(cand)
+                continue
             for cand in self.kb.candidates(pat):
                 if match_literal(pat, cand, {}) is not None:
                     out.add(cand)

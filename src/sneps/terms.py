@@ -65,7 +65,7 @@ __all__ = [
     "act_name",
 ]
 
-_IDENT = re.compile(r"[A-Za-z_*][A-Za-z0-9_\-*]*\Z")
+_IDENT = re.compile(r"(?:[^\W\d]|\*)[\w\-*]*\Z")
 _RESERVED = frozenset(
     {
         "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",

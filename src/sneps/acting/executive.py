@@ -1182,7 +1182,11 @@ class Executive:
         else:
             k(True)
 
-    def _bindings(self, args: tuple[Term, ...], name: str) -> tuple[list[Term], Term | None]:
+    def _condition(
+        self, args: tuple[Term, ...], name: str
+    ) -> tuple[Term, Term, list[Variable], Term | None]:
+        """A withall's or withsome's condition and act, with their variables as query
+        variables, and its default act."""
         if len(args) not in (3, 4):
             raise ActingError(f"{name} needs (variable, condition, act) and an optional default act")
         default = args[3] if len(args) == 4 else None
@@ -1193,17 +1197,19 @@ class Executive:
             qv = v if isinstance(v, Variable) else var("?" + str(v).lstrip("?"))
             cond, body = _replace(cond, v, qv), _replace(body, v, qv)
             qvs.append(qv)
-        acts: list[Term] = []
-        for answer in self.reasoner.ask(cond):
-            # Every instance of the condition as written (a negated condition is matched by
-            # negated answers); the other variables of the condition are bound too.
-            s = match(cond, answer, {})
-            if s is not None and all(qv in s for qv in qvs):
-                acts.append(substitute(body, s))
-        return sorted(set(acts), key=str), default
+        return cond, body, qvs, default
+
+    def _binding(self, cond: Term, answer: Term, qvs: list[Variable]) -> dict[Variable, Term] | None:
+        # Every instance of the condition as written (a negated condition is matched by
+        # negated answers); the other variables of the condition are bound too.
+        s = match(cond, answer, {})
+        return s if s is not None and all(qv in s for qv in qvs) else None
 
     def _act_withall(self, act: Term, args: tuple[Term, ...], k: K) -> None:
-        acts, default = self._bindings(args, "withall")
+        cond, body, qvs, default = self._condition(args, "withall")
+        found = {substitute(body, s) for answer in self.reasoner.ask(cond)
+                 if (s := self._binding(cond, answer, qvs)) is not None}
+        acts = sorted(found, key=str)
         if acts:
             self._perform(app("do-all", tset(acts)) if len(acts) > 1 else acts[0], k)
         elif default is not None:
@@ -1212,10 +1218,18 @@ class Executive:
             k(True)
 
     def _act_withsome(self, act: Term, args: tuple[Term, ...], k: K) -> None:
-        acts, default = self._bindings(args, "withsome")
-        if acts:
-            self._perform(self._choose(acts), k)
-        elif default is not None:
+        # One instance is chosen (seeded) among the answers before anything is built from
+        # it: a work-list loop taking one item at a time stays linear in the items.
+        cond, body, qvs, default = self._condition(args, "withsome")
+        answers = list(self.reasoner.ask(cond))
+        while answers:
+            i = 0 if len(answers) == 1 else self.rng.randrange(len(answers))
+            s = self._binding(cond, answers[i], qvs)
+            if s is not None:
+                self._perform(substitute(body, s), k)
+                return
+            answers.pop(i)
+        if default is not None:
             self._perform(default, k)
         else:
             k(True)

@@ -494,7 +494,7 @@ _TERMINATORS = frozenset({"DOT", "BANG", "QMARK", "QQ"})
 _CLOSERS = ("COMMA", "RPAR", "RBRACE", "COLON")
 _IGNORED = frozenset({"WS", "COMMENT"})
 _EMPTY = re.compile(
-    r"(?:(?<![A-Za-z0-9_*-])(?:(and|or|nand|nor|xor|iff)|(andor|thresh)\s*\([^()]*\))\s*)?"
+    r"(?:(?<![\w*-])(?:(and|or|nand|nor|xor|iff)|(andor|thresh)\s*\([^()]*\))\s*)?"
     r"\{\s*\Z"
 )
 
