@@ -185,3 +185,31 @@ def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_befor
     assert all(text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips)
     more = fault("battery-low", "start:Search") + fault("battery-low", "start:Drop", nth=2)
     assert wrongly_faced(scenario(more))[1] == []
+
+
+def uxo_at(x: float, y: float) -> str:
+    return f'\n[[objects]]\nkind = "uxo"\nat = [{x}, {y}]\n'
+
+
+def test_a_uxo_lying_in_the_drop_off_zone_from_the_start_is_counted_in_the_drop_off_zone() -> None:
+    _, events = run(scenario(uxo_at(-20.0, 10.0)))
+    end = events[-1]
+    assert end["status"] == "done"
+    assert end["uxo"] == {"total": 3, "in_dropoff": 3, "destroyed": 0, "in_field": 0, "held": 0}
+
+
+def test_a_uxo_lying_in_a_drop_off_zone_inside_the_field_is_still_searched_for() -> None:
+    import simpy
+
+    from uxo.world import FIELD, World
+
+    world = World(parse_scenario(OVERLAP), simpy.Environment())
+    assert [o.where for o in world.objects] == [FIELD] * 4
+    assert world.snapshot()["uxo"]["in_field"] == 3
+
+
+def test_a_uxo_lying_in_the_parking_zone_is_still_on_the_ground_and_counted_in_field() -> None:
+    # Not disposed of, and no search of the field finds it: the counts still add up.
+    _, events = run(scenario(uxo_at(10.0, -20.0)))
+    end = events[-1]
+    assert end["uxo"] == {"total": 3, "in_dropoff": 2, "destroyed": 0, "in_field": 1, "held": 0}

@@ -131,8 +131,10 @@ GRIPPER = "gripper"
 DROP_OFF = "drop-off"
 DESTROYED = "destroyed"
 PLACES = (FIELD, GRIPPER, DROP_OFF, DESTROYED)
-"""Where an object can be: on the ground (``field``, whatever zone it lies in), in the
-gripper, disposed of in a drop-off zone, or destroyed by a charge."""
+"""Where an object can be: on the ground and not disposed of (``field``, whatever zone it
+lies in: a UXO left in the parking zone is still to be dealt with), in the gripper, disposed
+of in a drop-off zone (dropped there, or lying there from the start outside every field),
+or destroyed by a charge."""
 
 SAFE_MARGIN = 0.5
 """Metres beyond the blast radius where hiding ends."""
@@ -282,14 +284,19 @@ class World:
         self.zones: tuple[Zone, ...] = scenario.zones
         self._on_line = on_line or (lambda t, s: None)
         self._on_percept = on_percept or (lambda t, k, d: None)
+        # An object lying in a drop-off zone, and in no field, is where a drop there would
+        # have put it: disposed of from the start (no search finds it, no blast destroys it,
+        # and the end record counts a UXO there as in_dropoff, not in_field).
         self.objects: list[WorldObject] = [
-            WorldObject(i, o.kind, o.at) for i, o in enumerate(scenario.objects)
+            WorldObject(i, o.kind, o.at, DROP_OFF if self._disposed_at(o.at) else FIELD)
+            for i, o in enumerate(scenario.objects)
         ]
         # The objects on the ground not yet examined (what a search looks for), and all the
         # objects on the ground (what is near the robot, what a blast destroys), by id and
         # by where they lie: a search, a pick-up or a blast looks only at the cells around.
-        self._pending: PointIndex[WorldObject] = PointIndex.over(self.bounds, self.objects)
-        self._on_ground: PointIndex[WorldObject] = PointIndex.over(self.bounds, self.objects)
+        ground = [o for o in self.objects if o.where == FIELD]
+        self._pending: PointIndex[WorldObject] = PointIndex.over(self.bounds, ground)
+        self._on_ground: PointIndex[WorldObject] = PointIndex.over(self.bounds, ground)
         self._robot = Robot(scenario.robot.start, scenario.robot.heading % 360.0,
                             scenario.robot.charges)
         self._target: WorldObject | None = None
@@ -1044,6 +1051,12 @@ class World:
             waiters, self._low_waiters = self._low_waiters, []
             for ev in waiters:
                 ev.succeed(data)
+
+    def _disposed_at(self, p: Point) -> bool:
+        """Whether an object lying at ``p`` at the start is disposed of already: in a
+        drop-off zone, and in no field zone (a field's objects are to be searched for)."""
+        return (any(z.role == "drop-off" and z.contains(p) for z in self.zones)
+                and not any(z.role == "field" and z.contains(p) for z in self.zones))
 
     def _zone(self, name: str, ctx: _Ctx) -> Zone:
         for z in self.zones:
