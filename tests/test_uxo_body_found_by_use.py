@@ -213,3 +213,45 @@ def test_a_uxo_lying_in_the_parking_zone_is_still_on_the_ground_and_counted_in_f
     _, events = run(scenario(uxo_at(10.0, -20.0)))
     end = events[-1]
     assert end["uxo"] == {"total": 3, "in_dropoff": 2, "destroyed": 0, "in_field": 1, "held": 0}
+
+
+NO_ROOM = """commands = ["Blow up the UXOs."]
+[robot]
+start = [0.0, -10.0]
+speed = 3.0
+[[zones]]
+name = "Fld"
+role = "field"
+area = [0.0, 0.0, 100.0, 100.0]
+[[zones]]
+name = "Chg"
+role = "recharge"
+area = [-30.0, 30.0, -10.0, 50.0]
+[[zones]]
+name = "Park"
+role = "parking"
+area = [0.0, {south}, 20.0, -5.0]
+[[objects]]
+kind = "uxo"
+at = [40.0, 40.0]
+"""
+
+
+def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_at_that_uxo() -> None:
+    sc = parse_scenario(NO_ROOM.format(south=-30.0), file="x.toml")
+    w = sc.warnings()
+    assert len(w) == 1
+    assert w[0].startswith("x.toml:19: warning: no point of the world is more than "
+                           "robot.blast_radius (100 m) from the UXO at (40, 40)")
+    assert "hide" in w[0]
+    assert sc.warnings(["Clear the field."]) == []  # nothing to hide from
+    text, _ = run(sc)
+    assert "I could not hide." in text  # what the warning foretells
+
+
+def test_no_warning_of_no_room_to_hide_when_some_point_of_the_world_is_out_of_the_blast() -> None:
+    # The far corner of the parking zone is 100.5 m from the UXO: the robot hides there.
+    sc = parse_scenario(NO_ROOM.format(south=-200.0), file="x.toml")
+    assert sc.warnings() == []
+    text, _ = run(sc)
+    assert "I hid." in text

@@ -54,7 +54,9 @@ Top level
     A robot that cannot get ``blast_radius`` away from a charge in ``charge_delay`` seconds
     (the defaults: 100 m in 60 s at 1 m/s) is caught in its own blast whenever it blows a UXO
     up; the scenario is loaded all the same, and :meth:`Scenario.warnings` says so when its
-    commands (or ``--say``) ask for a blow-up.
+    commands (or ``--say``) ask for a blow-up. It says so too when a UXO of a field lies where
+    no point of the world (the smallest rectangle holding every zone, object and the start)
+    is more than ``blast_radius`` from it: the robot has nowhere to hide from that charge.
 
 ``[[zones]]``
     ``name`` (an identifier such as ``Z1``: the agent says "Goto(Z1)"), ``role`` (one of
@@ -102,7 +104,7 @@ import math
 import re
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -263,6 +265,9 @@ class Scenario:
     file: str | None = field(default=None, compare=False)
     hide_warning: str | None = field(default=None, compare=False)
     """``FILE:LINE: warning: ...`` when the robot cannot hide from its own blast in time."""
+    room_warning: str | None = field(default=None, compare=False)
+    """``FILE:LINE: warning: ...`` when the world has no point out of the blast of a charge
+    placed on some UXO of a field, so that the robot has nowhere to hide from it."""
 
     def zone(self, name: str) -> Zone:
         """The zone called ``name``; ``KeyError`` if there is none."""
@@ -289,8 +294,8 @@ class Scenario:
         """What is wrong with the scenario without making it unloadable, for ``commands``
         (default: the scenario's own): ``FILE:LINE: warning: MESSAGE`` lines."""
         out: list[str] = []
-        if self.hide_warning and self.robot.charges > 0 and self.involves_blowing_up(commands):
-            out.append(self.hide_warning)
+        if self.robot.charges > 0 and self.involves_blowing_up(commands):
+            out.extend(w for w in (self.room_warning, self.hide_warning) if w)
         fields = self.zones_with_role("field")
         if len(fields) > 1:
             names = ", ".join(z.name for z in fields)
@@ -602,9 +607,10 @@ class _Validator:
         zones = self.zones()
         objects = self.objects(zones)
         faults = self.faults(zones)
-        return Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
-                        seed=seed, commands=commands, knowledge=knowledge, file=self.file,
-                        hide_warning=self.hide_warning(robot))
+        sc = Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
+                      seed=seed, commands=commands, knowledge=knowledge, file=self.file,
+                      hide_warning=self.hide_warning(robot))
+        return replace(sc, room_warning=self.room_warning(sc))
 
     def check_knowledge(self, knowledge: str) -> None:
         """Parse the SNePSLOG of ``knowledge``; an error is reported at its line in the file."""
@@ -662,6 +668,30 @@ class _Validator:
                 f"to get robot.blast_radius ({robot.blast_radius:g} m) away from a charge it has "
                 f"placed, so every blow-up catches it in its own blast (make charge_delay longer, "
                 f"speed higher or blast_radius smaller)")
+
+    def room_warning(self, sc: Scenario) -> str | None:
+        """The warning that a UXO of a field lies where the world (the smallest rectangle
+        holding every zone, object and the start) has no point farther than the blast radius
+        from it: the robot cannot hide from a charge placed on it (the farthest point of the
+        world from the UXO is one of the world's corners)."""
+        b, radius = sc.bounds, sc.robot.blast_radius
+        corners = ((b.x0, b.y0), (b.x0, b.y1), (b.x1, b.y0), (b.x1, b.y1))
+        fields = sc.zones_with_role("field")
+        trapped = [i for i, o in enumerate(sc.objects)
+                   if o.kind == "uxo" and any(z.contains(o.at) for z in fields)
+                   and max(math.dist(o.at, c) for c in corners) <= radius]
+        if not trapped:
+            return None
+        first = trapped[0]
+        at = sc.objects[first].at
+        line = self.loc.find(("objects", first, "at"))[0] or 1
+        others = f" (and {len(trapped) - 1} more UXOs)" if len(trapped) > 1 else ""
+        return (f"{self.file}:{line}: warning: no point of the world is more than "
+                f"robot.blast_radius ({radius:g} m) from the UXO at ({at[0]:g}, {at[1]:g}) "
+                f"(object #{first + 1}){others}: the world spans only [{b.x0:g}, {b.y0:g}, "
+                f"{b.x1:g}, {b.y1:g}], so the robot has nowhere to hide from a charge it "
+                f"places on it and is caught in its own blast (make a zone reach farther, or "
+                f"blast_radius smaller)")
 
     def robot(self, t: dict[str, Any]) -> RobotSpec:
         self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))
