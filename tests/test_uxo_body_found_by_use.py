@@ -255,3 +255,35 @@ def test_no_warning_of_no_room_to_hide_when_some_point_of_the_world_is_out_of_th
     assert sc.warnings() == []
     text, _ = run(sc)
     assert "I hid." in text
+
+
+def test_a_scenario_missing_its_zones_is_refused_at_a_line_of_the_file() -> None:
+    import pytest
+
+    from uxo.world import ScenarioError
+
+    with pytest.raises(ScenarioError) as info:
+        parse_scenario('commands = ["Clear the field."]\n[robot]\nstart = [0.0, 0.0]\n', file="z.toml")
+    assert info.value.line == 1
+    assert info.value.format().startswith("z.toml:1: error: the scenario is missing the key 'zones'")
+
+
+def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_first_bad_byte(
+        tmp_path: Any) -> None:
+    import pytest
+
+    from uxo.world import ScenarioError, load_scenario
+
+    # Far into the file.
+    text = BASE.format(robot="", more="").encode() + b"\n# " + b"x" * 10000 + b"\n" * 300
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(text + b'name = "caf\xe9"\n')
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    err = info.value
+    assert (err.line, err.column) == (text.count(b"\n") + 1, len('name = "caf') + 1)
+    assert err.format().startswith(f"{path}:{err.line}:{err.column}: error: the scenario is not UTF-8 text")
+    path.write_bytes(b"\xff\xfe garbage\n")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    assert (info.value.line, info.value.column) == (1, 1)

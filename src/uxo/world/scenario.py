@@ -325,8 +325,31 @@ def load_scenario(path: str | Path) -> Scenario:
     except OSError as e:
         raise ScenarioError(f"cannot read the scenario: {e.strerror or e}", file=str(p)) from e
     except UnicodeDecodeError as e:
-        raise ScenarioError(f"the scenario is not UTF-8 text: {e.reason}", file=str(p)) from e
+        raise _not_utf8(p, e) from e
     return parse_scenario(text, file=str(p), default_name=p.stem)
+
+
+def _not_utf8(p: Path, err: UnicodeDecodeError) -> ScenarioError:
+    """The error for a file that is not UTF-8, at the line and column of its first bad byte
+    (the file is read again as bytes, to count the lines before it)."""
+    try:
+        data = p.read_bytes()
+        data.decode("utf-8")
+    except OSError:
+        return ScenarioError(f"the scenario is not UTF-8 text: {err.reason}", file=str(p))
+    except UnicodeDecodeError as e:
+        err = e
+    else:  # pragma: no cover - it decoded the first time: only a changed file gets here
+        return ScenarioError(f"the scenario is not UTF-8 text: {err.reason}", file=str(p), line=1)
+    start = err.start
+    bol = data.rfind(b"\n", 0, start) + 1
+    eol = data.find(b"\n", start)
+    source = data[bol : len(data) if eol < 0 else eol].decode("utf-8", errors="replace")
+    return ScenarioError(
+        f"the scenario is not UTF-8 text: {err.reason} (byte 0x{data[start]:02x})", file=str(p),
+        line=data.count(b"\n", 0, start) + 1, column=len(data[bol:start].decode("utf-8")) + 1,
+        source_line=source.rstrip("\r"),
+    )
 
 
 def builtin_scenario_path(name: str) -> Path:
@@ -536,6 +559,8 @@ class _Validator:
     def fail(self, message: str, path: KeyPath, key: bool = False) -> ScenarioError:
         """An error located at ``path``'s value (at the key itself if ``key``)."""
         line, col, src = self.loc.find(path, value=not key)
+        if line is None:  # a key missing from the top level (or from an empty file)
+            line = 1
         return ScenarioError(message, file=self.file, line=line, column=col, source_line=src)
 
     def check_keys(self, table: Mapping[str, Any], known: Sequence[str], what: str,
