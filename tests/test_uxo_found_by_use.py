@@ -232,3 +232,10 @@ def test_a_command_given_while_a_motor_needs_service_is_answered_not_dropped_in_
     text, _ = run(scenario(faults=faults, commands=("Clear the field.", "@200 Clear the field.")))
     i = text.index(": Clear the field.", 1)
     assert text[i + 1] == "I gave up clearing the field."
+
+
+def test_a_robot_that_starts_with_a_flat_battery_says_so_and_gives_up_the_task() -> None:
+    text, events = run(scenario(robot="battery_start = 0.0"))
+    assert "I cannot move any more: please come and recharge me." in text
+    assert "I gave up clearing the field." in text
+    assert events[-1]["status"] == "aborted"

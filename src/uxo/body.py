@@ -160,6 +160,8 @@ class Body:
                 out.append(app("Facing", sym(z.name)))
         out.append(sym("Empty-handed"))
         out.append(sym("Battery-low" if w.is_battery_low else "Battery-full"))
+        if w.battery <= 0:
+            out.append(sym("Battery-flat"))  # it can do nothing that needs power
         self._nearest = self._nearest_zones()
         out.extend(app("Nearest", sym(role), sym(z)) for role, z in sorted(self._nearest.items()))
         return out
