@@ -244,7 +244,7 @@ def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_
     assert w[0].startswith("x.toml:19: warning: no point of the world is more than "
                            "robot.blast_radius (100 m) from the UXO at (40, 40)")
     assert "hide" in w[0]
-    assert sc.warnings(["Clear the field."]) == []  # nothing to hide from
+    assert not [x for x in sc.warnings(["Clear the field."]) if "blast" in x]  # nothing to hide from
     text, _ = run(sc)
     assert "I could not hide." in text  # what the warning foretells
 

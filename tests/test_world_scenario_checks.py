@@ -14,7 +14,7 @@ ROBOT = """
 start = [150.0, -20.0]
 """
 
-ZONES = """
+MINIMAL_ZONES = """
 [[zones]]
 name = "Z1"
 role = "field"
@@ -24,6 +24,18 @@ area = [0.0, 5.0, 220.0, 400.0]
 name = "Z4"
 role = "drop-off"
 area = [0.0, -4.0, 35.81, 3.69]
+"""
+
+ZONES = MINIMAL_ZONES + """
+[[zones]]
+name = "Z2"
+role = "parking"
+area = [38.0, -30.0, 220.0, -5.0]
+
+[[zones]]
+name = "Z3"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
 """
 
 
@@ -162,3 +174,25 @@ def test_a_map_with_several_field_zones_is_loaded_with_a_warning_that_one_is_cle
     w = parse_scenario('name = "f"\n' + ROBOT + ZONES + second, file="f.toml").warnings()
     assert len(w) == 1 and w[0].startswith("f.toml: warning: 2 zones have the role field (Z1, South)")
     assert parse_scenario('name = "f"\n' + ROBOT + ZONES, file="f.toml").warnings() == []
+
+
+def test_a_map_without_a_parking_or_recharging_zone_is_loaded_with_a_warning_for_each() -> None:
+    text = 'name = "m"\ncommands = ["Clear the field."]\n' + ROBOT + MINIMAL_ZONES
+    warnings = parse_scenario(text, file="m.toml").warnings()
+    assert any(w.startswith("m.toml: warning: no zone has the role parking") for w in warnings)
+    assert any("no zone has the role recharge" in w for w in warnings)
+    assert not any("no zone has the role drop-off" in w for w in warnings)
+
+
+def test_a_blow_up_mission_needs_no_drop_off_zone_and_no_warning_says_it_does() -> None:
+    zones = ZONES.replace('name = "Z4"\nrole = "drop-off"', 'name = "Z4"\nrole = "parking"')
+    text = 'name = "b"\ncommands = ["Blow up the UXOs."]\n' + ROBOT + zones
+    warnings = parse_scenario(text, file="b.toml").warnings()
+    assert not any("drop-off" in w for w in warnings)
+    text = 'name = "g"\ncommands = ["Clear the field."]\n' + ROBOT + zones
+    assert any("no zone has the role drop-off" in w for w in parse_scenario(text, file="g.toml").warnings())
+
+
+def test_the_builtin_scenarios_lack_no_zone_their_missions_need() -> None:
+    for name in ("appendix-a-gather", "appendix-a-blowup"):
+        assert not [w for w in builtin_scenario(name).warnings() if "no zone has the role" in w]

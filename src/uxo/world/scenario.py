@@ -296,6 +296,16 @@ class Scenario:
         out: list[str] = []
         if self.robot.charges > 0 and self.involves_blowing_up(commands):
             out.extend(w for w in (self.room_warning, self.hide_warning) if w)
+        missing = {
+            "drop-off": "a UXO picked up cannot be dropped, so clearing the field cannot finish",
+            "recharge": "the robot cannot recharge when its battery goes low",
+            "parking": "the robot cannot park when its task is done: it stays where it is",
+        }
+        for role, consequence in missing.items():
+            if role == "drop-off" and self.involves_blowing_up(commands):
+                continue  # blowing UXOs up drops nothing
+            if not self.zones_with_role(role):
+                out.append(f"{self.file or self.name}: warning: no zone has the role {role}: {consequence}")
         fields = self.zones_with_role("field")
         if len(fields) > 1:
             names = ", ".join(z.name for z in fields)
