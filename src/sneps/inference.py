@@ -106,28 +106,27 @@ def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
     if isinstance(pattern, Not):
         return match(pattern.arg, t.arg, s) if isinstance(t, Not) else None
     if isinstance(pattern, AndOr):  # a conjunction with variables (a withall's condition)
-        if (not isinstance(t, AndOr) or (t.lo, t.hi) != (pattern.lo, pattern.hi)
-                or len(t.args) != len(pattern.args) or len(t.args) > 6):
+        if not isinstance(t, AndOr) or (t.lo, t.hi) != (pattern.lo, pattern.hi):
             return None
-        pats = sorted(pattern.args, key=str)
-        for perm in itertools.permutations(sorted(t.args, key=str)):
-            out1: Subst | None = s
-            for p, a in zip(pats, perm, strict=True):
-                out1 = match(p, a, out1) if out1 is not None else None
-            if out1 is not None:
-                return out1
-        return None
+        return _match_unordered(sorted(pattern.args, key=str), sorted(t.args, key=str), s)
     if isinstance(pattern, TermSet):
-        if not isinstance(t, TermSet) or len(t) != len(pattern) or len(t) > 6:
+        if not isinstance(t, TermSet):
             return None
-        pats = list(pattern)
-        for perm in itertools.permutations(list(t)):
-            out2: Subst | None = s
-            for p, a in zip(pats, perm, strict=True):
-                out2 = match(p, a, out2) if out2 is not None else None
-            if out2 is not None:
-                return out2
+        return _match_unordered(list(pattern), list(t), s)
+    return None
+
+
+def _match_unordered(pats: list[Term], items: list[Term], s: Subst) -> Subst | None:
+    """Match the members of a set (or a connective's arguments) in some order: the first
+    permutation of ``items`` that ``pats`` match (sets of up to 6 members)."""
+    if len(items) != len(pats) or len(items) > 6:
         return None
+    for perm in itertools.permutations(items):
+        out: Subst | None = s
+        for p, a in zip(pats, perm, strict=True):
+            out = match(p, a, out) if out is not None else None
+        if out is not None:
+            return out
     return None
 
 
