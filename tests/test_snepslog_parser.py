@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from sneps.errors import SnepsError, SnepslogSyntaxError
@@ -548,6 +548,8 @@ def test_every_printed_term_parses_back_to_itself(t: Term) -> None:
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(wffs(depth=2), min_size=1, max_size=4))
 def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:
+    # (a bare variable asked about is a command; asserted, it is an error: see below)
+    assume(not any(isinstance(t, Variable) and i % 4 < 2 for i, t in enumerate(ts)))
     enders = [".", "!", "?", "??"]
     text = "\n".join(f"{t}{enders[i % 4]}" for i, t in enumerate(ts))
     commands = parse(text)
@@ -571,3 +573,7 @@ def test_the_kinds_of_term_all_round_trip() -> None:
     for t, k in zip(samples, kinds, strict=True):
         assert isinstance(t, k)
         assert parse_term(str(t)) is t
+
+
+def test_a_bare_variable_cannot_be_asserted() -> None:
+    assert first_line("P(a).\n?x.") == "t.snepslog:2:1: error: ?x is a variable, not a proposition: it cannot be asserted"
