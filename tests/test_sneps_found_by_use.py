@@ -213,3 +213,31 @@ def test_a_withsome_work_list_loop_takes_every_item_once(kb: Runner) -> None:
                     ' else(say("all done")))')
     assert sorted(said[:-2]) == sorted(f"doing t{i}" for i in range(50))
     assert said[-2:] == ["no more", "all done"]
+
+
+def test_a_conjunction_whose_parts_could_become_one_term_binds_distinct_variables_to_distinct_terms(kb: Runner) -> None:
+    kb("P(a, b). P(c, b). P(d, e).")
+    assert kb.ask("and{P(?x, b), P(?y, b)}?") == ["and{P(a, b), P(c, b)}"]
+    assert kb.ask("and{P(?x, e), P(?y, e)}?") == []  # one P: no two distinct ?x and ?y
+    assert says(kb, 'perform withall(?x, and{P(?x, e), P(?y, e)}, say("pair"), say("none"))') == ["none"]
+
+
+def test_mental_acts_refuse_numbers_strings_and_terms_with_unbound_variables(kb: Runner) -> None:
+    for act in ("believe(~?z)", "believe(P(?z))", "believe(3)", 'believe("str")',
+                'adopt(wheneverdo(Q(?x), say("ready", ?x)))'):
+        kb(f"perform {act}")
+    listed = [w for r in kb("list-asserted-wffs") for w in (r.wffs or ())]
+    assert listed == []
+    assert len(kb.warnings()) == 5
+    kb('perform adopt(all(x)(wheneverdo(R(x), say("r", x))))')
+    assert says(kb, "R(b)!") == ["r b"]  # a quantified policy is no open term
+
+
+def test_a_question_too_deeply_nested_still_gets_its_empty_answer_record(tmp_path: Path) -> None:
+    deep = "P(" + "f(" * 3000 + "a" + ")" * 3000 + ")"
+    script = tmp_path / "deepq.snepslog"
+    script.write_text(f"{deep}?\nQ(b).\nQ(?x)?\n")
+    done = _sneps("run", "--jsonl", str(script))
+    assert done.returncode == 0, done.stderr
+    answers = [line for line in done.stdout.splitlines() if '"type": "answer"' in line]
+    assert len(answers) == 2 and '"line": 1' in answers[0] and '"answers": ["Q(b)"]' in answers[1]

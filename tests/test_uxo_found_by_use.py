@@ -239,3 +239,30 @@ def test_a_robot_that_starts_with_a_flat_battery_says_so_and_gives_up_the_task()
     assert "I cannot move any more: please come and recharge me." in text
     assert "I gave up clearing the field." in text
     assert events[-1]["status"] == "aborted"
+
+
+def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_act() -> None:
+    sc = scenario(robot="battery_start = 0.0", commands=("Clear the field.", "Go to Z2.", "Park."))
+    text, events = run(sc)
+    for said, answer in ((": Go to Z2.", "I gave up going to Z2."), (": Park.", "I gave up parking.")):
+        i = text.index(said)
+        assert text[i + 1] == answer
+    assert "I am going to Z2." not in text and "I could not go to Z2." not in text
+    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["act"] == "Goto(Z2)"]
+
+
+def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> None:
+    text, events = run(scenario(robot="battery_start = 0.5"))
+    assert "I gave up clearing the field." in text
+    assert "I cannot move any more: please come and recharge me." in text
+    assert events[-1]["status"] == "aborted"
+
+
+def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_its_only_uxo() -> None:
+    sc = parse_scenario(BASE.format(robot="", field="Z1", dropoff="", faults="")
+                        .replace('at = [84.7668, 125.843216]', 'at = [204.0638, 22.035358]'))
+    sc = replace(sc, objects=sc.objects[:1])
+    text, events = run(sc)
+    assert events[-1]["uxo"]["held"] == 1
+    assert events[-1]["status"] == "incomplete"
+    assert not any("ActPlan" in line for line in text)

@@ -196,3 +196,9 @@ def test_a_blow_up_mission_needs_no_drop_off_zone_and_no_warning_says_it_does() 
 def test_the_builtin_scenarios_lack_no_zone_their_missions_need() -> None:
     for name in ("appendix-a-gather", "appendix-a-blowup"):
         assert not [w for w in builtin_scenario(name).warnings() if "no zone has the role" in w]
+
+
+def test_a_blow_up_followed_by_a_clearing_command_warns_of_a_missing_drop_off_zone() -> None:
+    zones = ZONES.replace('name = "Z4"\nrole = "drop-off"', 'name = "Z4"\nrole = "safe"')
+    text = 'name = "w"\ncommands = ["Blow up the UXOs.", "Clear the field."]\n' + ROBOT + zones
+    assert any("no zone has the role drop-off" in w for w in parse_scenario(text, file="w.toml").warnings())

@@ -525,7 +525,9 @@ class Reasoner:
                 q = substitute(c, s)
                 for answer in self.ask(q):
                     s2 = match(q, answer, dict(s))
-                    if s2 is not None:
+                    # Distinct variables stand for distinct terms (the unique variable
+                    # binding rule, as in rules): and{P(?x, b), P(?y, b)} needs two Ps.
+                    if s2 is not None and _distinct(s2, s2):
                         step.append(s2)
             bindings = step
         return sorted({substitute(p, s) for s in bindings}, key=str)

@@ -92,8 +92,11 @@ class Session:
                 self._warn(err.message)
             except RecursionError:
                 # One command too deep for Python's stack is given up on its own line; the
-                # script (or the prompt) goes on with the next.
+                # script (or the prompt) goes on with the next. A question still gets its
+                # answer record (with nothing in it).
                 self._warn("this command's term, rule or plan is nested too deeply to be carried out")
+                if command.kind in ("ask", "ask-noinfer"):
+                    self.emit(Record("answer", command.line, self.file, query=command.text, answers=[]))
 
     def execute(self, c: Command) -> None:
         """Carry out one command."""

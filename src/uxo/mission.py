@@ -138,6 +138,7 @@ class Mission:
         self.status = "done"
         self._failed_task = False
         self._begun: set[Term] = set()  # acts started and not over (for the reports)
+        self._unbegun: set[Term] = set()  # commands given for which no act has started yet
         self._logged: set[Term] = set()
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         for p in self.body.initial_beliefs():
@@ -161,7 +162,7 @@ class Mission:
         reply: str | None = None
         if isinstance(u, Perform):
             act = u.act
-            starts = self.executive.starts
+            self._unbegun.add(act)
             if u.urgent:
                 # "... now": the command is urgent; how urgent against what is going on is
                 # for the knowledge to say (Urgent(a) => priorities).
@@ -170,11 +171,11 @@ class Mission:
 
                 def done(ok: bool) -> None:
                     self._untell(urgent)
-                    self._task_ended(act, ok, starts)
+                    self._task_ended(act, ok)
 
                 self.executive.perform(act, done)
             else:
-                self.executive.perform(act, lambda ok: self._task_ended(act, ok, starts))
+                self.executive.perform(act, lambda ok: self._task_ended(act, ok))
         elif isinstance(u, StopCommand):
             self.executive.stop_everything()
             reply = "I stopped."
@@ -258,15 +259,22 @@ class Mission:
         self.finish()
         return self.status
 
-    def _task_ended(self, act: Term, ok: bool, starts: int) -> None:
+    def _task_ended(self, act: Term, ok: bool) -> None:
         """A command's act is over: one that failed (and was not given up on purpose)
-        leaves the run ``incomplete``. One given up before the body began anything for it
-        (a motor needs service) would pass without a word: the agent says it gave it up."""
+        leaves the run ``incomplete``."""
         if not ok and not self.executive.aborted_task:
             self._failed_task = True
-        if not ok and self.executive.aborted_task and self.executive.starts == starts:
-            doing = self.lexicon.describe_act(act, "gerund")  # said even of a command the
-            if doing is not None:  # reports leave out ("I am clearing the field" is not said)
+
+    def _given_up(self, act: Term) -> None:
+        """``act`` was given up with the task (a motor needs service, the battery is flat,
+        "Stop."): a command it was done for, for which nothing had begun, would pass without
+        a word; the agent says it gave it up ("I gave up clearing the field.")."""
+        for command in self.executive.done_for(act):
+            if command not in self._unbegun:
+                continue
+            self._unbegun.discard(command)
+            doing = self.lexicon.describe_act(command, "gerund")  # said even of a command
+            if doing is not None:  # the reports leave out ("I am clearing the field")
                 self.reporter.flush()
                 self._say(sentence(f"I gave up {doing}"))
 
@@ -326,9 +334,13 @@ class Mission:
             term, phase = r["_term"], r["phase"]
             if phase == "start":
                 self._begun.add(term)
+                if self._unbegun:  # commands for which nothing was begun yet
+                    self._unbegun.difference_update(self.executive.done_for(term))
             elif phase in ("end", "fail", "abort"):
                 begun = term in self._begun
                 self._begun.discard(term)
+                if phase == "abort" and self._unbegun and self.executive.aborted_task:
+                    self._given_up(term)
                 if phase == "abort" and not begun:
                     return  # "I gave up picking up the UXO." only of an act it had begun
             if "goal" not in r:  # an act that ended without its goal is not reported done

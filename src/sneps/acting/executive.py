@@ -63,6 +63,7 @@ from ..terms import (
     sym,
     tset,
     var,
+    variables,
 )
 from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade, tail
 
@@ -255,6 +256,7 @@ class Executive:
         """Schedule ``act`` (as ``perform`` does) and, unless told not to, settle."""
         if self.idle():
             self._pre_tries.clear()  # a new performance: its precondition tries start afresh
+        self._abandon_checked = -1  # is it given up at once (a motor needs service)?
         self._set_purpose(act, ("command", None, None))
         self._schedule(act, k if k is not None else (lambda ok: None))
         if settle:
@@ -724,6 +726,11 @@ class Executive:
         if any(a in targets for a in self._chain(act)):
             return True
         return EVERYTHING in targets and self._commanded(act)
+
+    def done_for(self, act: Term) -> list[Term]:
+        """``act`` and every act it is done for (the cascade, the plan, the policy's adopter,
+        up to the command it serves)."""
+        return self._chain(act)
 
     def _chain(self, act: Term) -> list[Term]:
         """``act`` and every act it is done for, up to the command or policy it came from."""
@@ -1337,6 +1344,13 @@ class Executive:
         for p in (m for a in act.args for m in members(a)):
             if isinstance(p, Variable):
                 self._warn(f"cannot {act.functor} {p}: it is an unbound variable, not a proposition")
+                continue
+            if isinstance(p, Constant) and p.kind != "symbol":
+                self._warn(f"cannot {act.functor} {p}: a {p.kind} is not a proposition")
+                continue
+            if not p.is_ground:
+                free = ", ".join(sorted(str(v) for v in variables(p)))
+                self._warn(f"cannot {act.functor} {p}: its variable {free} is bound to nothing")
                 continue
             if act.functor in ("adopt", "unadopt") and _policy(p) is None:
                 self._warn(f"cannot {act.functor} {p}: it is not a policy (whendo, wheneverdo or ifdo)")

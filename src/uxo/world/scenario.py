@@ -147,6 +147,7 @@ _HIDE_TURN = 180.0
 # English commands and knowledge that mean blowing something up.
 _BLOWUP_RE = re.compile(r"\bblow\b|\b(?:place|set)\s+a\s+charge\b", re.IGNORECASE)
 _BLOWUP_ACTS = ("blow-up", "place-charge", "hide")
+_GATHER_RE = re.compile(r"\b(?:clear|gather|collect|pick|drop)\b", re.IGNORECASE)
 
 
 def timed_command_error(command: str) -> str | None:
@@ -302,7 +303,8 @@ class Scenario:
             "parking": "the robot cannot park when its task is done: it stays where it is",
         }
         for role, consequence in missing.items():
-            if role == "drop-off" and self.involves_blowing_up(commands):
+            if role == "drop-off" and self.involves_blowing_up(commands) and not any(
+                    _GATHER_RE.search(c) for c in (self.commands if commands is None else commands)):
                 continue  # blowing UXOs up drops nothing
             if not self.zones_with_role(role):
                 out.append(f"{self.file or self.name}: warning: no zone has the role {role}: {consequence}")
