@@ -266,3 +266,12 @@ def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_i
     assert events[-1]["uxo"]["held"] == 1
     assert events[-1]["status"] == "incomplete"
     assert not any("ActPlan" in line for line in text)
+
+
+def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_call_for_help() -> None:
+    sc = scenario(robot="battery_start = 0.0")
+    sc = replace(sc, robot=replace(sc.robot, start=(10.0, -20.0)))  # in Z3, the station
+    text, _ = run(sc)
+    assert "I gave up my task, and I am recharging the battery here." in text
+    assert "I cannot move any more: please come and recharge me." not in text
+    assert "I recharged the battery." in text
