@@ -114,3 +114,13 @@ def test_the_live_clock_grows_with_wall_clock_time_and_restarts_after_a_wait() -
     clock.restart(20.0)  # the world waited for the user: no catching up on the time waited
     wall[0] = 12.2
     assert clock.target() == pytest.approx(30.0)
+
+
+@pytest.mark.parametrize("argv", [["run", GATHER, "--fast", "--say", ""], ["run", GATHER, "--fast", "--say", "  "],
+                                  ["demo", "gather", "--fast", "--events", ""]])
+def test_an_empty_sentence_or_event_log_name_is_refused_with_exit_2(
+    argv: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert exit_status(argv) == 2
+    err = capsys.readouterr().err
+    assert "is empty" in err and "Traceback" not in err

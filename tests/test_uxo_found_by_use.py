@@ -275,3 +275,29 @@ def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_c
     assert "I gave up my task, and I am recharging the battery here." in text
     assert "I cannot move any more: please come and recharge me." not in text
     assert "I recharged the battery." in text
+
+
+def test_a_priority_told_in_english_against_what_the_agent_knows_is_refused_not_taken() -> None:
+    sc = scenario(commands=("Clear the field.", "@50 Searching has higher priority than recharging the battery.",
+                            "@60 Going to Z3 has higher priority than going to Z3."))
+    text, events = run(sc)
+    i = text.index(": Searching has higher priority than recharging the battery.")
+    assert text[i + 1] == ("I cannot take that: I know that recharging the battery has higher priority"
+                           " than searching.")
+    i = text.index(": Going to Z3 has higher priority than going to Z3.")
+    assert text[i + 1] == "I cannot take that: going to Z3 cannot have priority over itself."
+    assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
+    assert events[-1]["status"] == "done"
+
+
+def test_a_command_that_cannot_even_begin_is_answered_that_it_could_not() -> None:
+    text, events = run(scenario(commands=("Pick up the UXO.", "Clear the field.")))
+    i = text.index(": Pick up the UXO.")
+    assert "I could not pick up the UXO." in text[i + 1:i + 3]
+    assert events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_stop_when_nothing_is_going_on_says_so_and_gives_nothing_up() -> None:
+    text, events = run(scenario(commands=("Stop.", "Clear the field.")))
+    assert text[text.index(": Stop.") + 1] == "I am not doing anything."
+    assert events[-1]["status"] == "done"

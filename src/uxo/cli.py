@@ -76,9 +76,18 @@ def _speed(text: str) -> float:
 
 def _sentence(text: str) -> str:
     """An ``argparse`` type: an English sentence, or ``"@T sentence"`` with a well-formed T."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("is empty: give an English sentence")
     problem = timed_command_error(text)
     if problem is not None:
         raise argparse.ArgumentTypeError(problem)
+    return text
+
+
+def _file_name(text: str) -> str:
+    """An ``argparse`` type: a file name, not empty."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("is empty: give the name of the file to write")
     return text
 
 
@@ -123,7 +132,8 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
 
     def pacing(q: argparse.ArgumentParser) -> None:
-        q.add_argument("--events", metavar="FILE", help="write the event log (JSON Lines) here")
+        q.add_argument("--events", metavar="FILE", type=_file_name,
+                       help="write the event log (JSON Lines) here")
         q.add_argument("--fast", action="store_true", help="no pacing: run as fast as possible")
         q.add_argument("--speed", type=_speed, default=DEFAULT_SPEED,
                        help=f"simulated seconds per real second (default {DEFAULT_SPEED:g})")

@@ -36,7 +36,7 @@ from sneps.english import (
 from sneps.errors import SnepsError
 from sneps.inference import Reasoner
 from sneps.snepslog import Command, parse
-from sneps.terms import Term, app, is_rule
+from sneps.terms import App, Term, app, is_rule
 from uxo.body import Body
 from uxo.world import Scenario, World
 
@@ -177,13 +177,20 @@ class Mission:
             else:
                 self.executive.perform(act, lambda ok: self._task_ended(act, ok))
         elif isinstance(u, StopCommand):
-            self.executive.stop_everything()
-            reply = "I stopped."
+            if self.executive.idle() and not self.executive.standing_policies():
+                reply = "I am not doing anything."  # nothing to stop, nothing given up
+            else:
+                self.executive.stop_everything()
+                reply = "I stopped."
         elif isinstance(u, Tell):
-            for t in u.terms:
-                self.reasoner.tell(t, forward=True)
-            self.executive.settle()
-            reply = "I understand."
+            refusal = self._contradicted_priority(u.terms)
+            if refusal is not None:
+                reply = refusal
+            else:
+                for t in u.terms:
+                    self.reasoner.tell(t, forward=True)
+                self.executive.settle()
+                reply = "I understand."
         elif isinstance(u, Ask):
             reply = answer(
                 u, reasoner=self.reasoner, ongoing=self.executive.ongoing(),
@@ -194,6 +201,25 @@ class Mission:
         if reply:
             self._say(reply)
         return reply
+
+    def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
+        """The reply refusing a priority told in English that the agent's knowledge
+        contradicts now (the other way round holds), or of an act over itself; None when
+        every priority told can be taken. (Priorities told both ways only make the agent go
+        back and forth until its battery is flat.)"""
+        for t in terms:
+            pair = self.lexicon.priority_pair(t)
+            if pair is None or not isinstance(t, App) or not isinstance(t.args[0], App):
+                continue
+            a, b = pair
+            if a is b:
+                doing = self.lexicon.describe_act(a, "gerund") or str(a)
+                return sentence(f"I cannot take that: {doing} cannot have priority over itself")
+            reverse = app(t.functor, app(t.args[0].functor, b, a), *t.args[1:])
+            if self.reasoner.holds(reverse):
+                said = self.lexicon.describe_priority(reverse) or str(reverse)
+                return sentence(f"I cannot take that: I know that {said}")
+        return None
 
     def _untell(self, p: Term) -> None:
         self.reasoner.untell(p)
@@ -264,6 +290,15 @@ class Mission:
         leaves the run ``incomplete``."""
         if not ok and not self.executive.aborted_task:
             self._failed_task = True
+            if act in self._unbegun:
+                # Nothing was begun for it (picking up a UXO the robot is not near, parking
+                # with no parking zone): the engine's warning says why; the agent says that
+                # it could not.
+                self._unbegun.discard(act)
+                doing = self.lexicon.describe_act(act, "base")
+                if doing is not None:
+                    self.reporter.flush()
+                    self._say(sentence(f"I could not {doing}"))
 
     def _given_up(self, act: Term) -> None:
         """``act`` was given up with the task (a motor needs service, the battery is flat,
