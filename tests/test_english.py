@@ -105,7 +105,8 @@ def test_zone_names_are_those_of_the_run(lex: Lexicon) -> None:
     assert isinstance(heard("Go to Z3.", other), NotUnderstood)
 
 
-@pytest.mark.parametrize("text", ["Stop.", "Stop what you are doing.", "stop", "Stop everything!"])
+@pytest.mark.parametrize("text", ["Stop.", "Stop what you are doing.", "stop", "Stop everything!", "Stop now.",
+                                  "Please stop immediately.", "Stop what you are doing right now."])
 def test_stop_and_stop_what_you_are_doing_are_the_stop_command(text: str, lex: Lexicon) -> None:
     assert heard(text, lex) == StopCommand()
 
