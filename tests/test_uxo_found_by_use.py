@@ -301,3 +301,8 @@ def test_stop_when_nothing_is_going_on_says_so_and_gives_nothing_up() -> None:
     text, events = run(scenario(commands=("Stop.", "Clear the field.")))
     assert text[text.index(": Stop.") + 1] == "I am not doing anything."
     assert events[-1]["status"] == "done"
+
+
+def test_are_you_at_a_role_is_answered_with_where_the_robot_is_at() -> None:
+    text, _ = run(scenario(commands=("Clear the field.", "@30 Are you at the recharging station?")))
+    assert text[text.index(": Are you at the recharging station?") + 1] == "No, I am at the field."
