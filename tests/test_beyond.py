@@ -60,7 +60,9 @@ def test_a_motor_fault_makes_the_agent_abandon_its_task_and_put_the_uxo_down_saf
     later = [a for t, a, p in acts(events, "start") if t >= t_abort]
     assert later == ["Put-down"]
     assert "I gave up going to Z4." in text
-    assert "A motor needs service: I am giving up what I was doing." in text
+    i = text.index("A motor needs service.")  # what it sensed, said once
+    assert text[i + 1] == "I am giving up what I was doing."
+    assert not [line for line in text if "could not go to Z4" in line]  # it gave that up
     assert "I put the UXO down where I am; it is safe there." in text
     beliefs = {e["prop"] for e in events if e["type"] == "belief" and e["op"] == "assert"}
     assert "Aborted(Goto(Z4))" in beliefs

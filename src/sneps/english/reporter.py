@@ -49,6 +49,14 @@ class Reporter:
             if fail is not None:  # a new attempt: its failure may be said again
                 self._failed_by_act.discard(fail)
                 self._failed_by_belief.discard(fail)
+        if phase == "abort":
+            # Given up as it failed (a motor that needs service): "I gave up going to Z4." says
+            # it; the belief Failed(Goto(Z4)) is not said again as "I could not go to Z4."
+            fail = self.lexicon.report("fail", act)
+            if fail is not None:
+                self._pending = [(p, c) for p, c in self._pending if c != fail]
+                if clause is not None:
+                    self._failed_by_act.add(fail)
         if clause is None:
             return
         if phase == "fail":
