@@ -2,30 +2,21 @@
 
 from __future__ import annotations
 
-import io
-import json
 import random
 from typing import Any
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from mission_helpers import run
 from sneps.english import Tell, understand
 from sneps.snepslog import parse_term
-from uxo.cli import Transcript
-from uxo.mission import Mission, load_lexicon
+from uxo.mission import load_lexicon
 from uxo.world import builtin_scenario
 from uxo.world.geometry import Rect
 from uxo.world.scenario import Fault, ObjectSpec, RobotSpec, Scenario, Zone
 
 Events = list[dict[str, Any]]
-
-
-def run(scenario: Scenario | str) -> tuple[list[str], Events]:
-    sc = builtin_scenario(scenario) if isinstance(scenario, str) else scenario
-    out, events = io.StringIO(), io.StringIO()
-    Mission(sc, line=Transcript(out), events=events).run()
-    return out.getvalue().splitlines(), [json.loads(x) for x in events.getvalue().splitlines()]
 
 
 def acts(events: Events, phase: str | None = None) -> list[tuple[float, str, str]]:

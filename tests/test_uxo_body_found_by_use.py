@@ -5,10 +5,10 @@ fix (a percept misread, a stale belief, a wrong count, a missing warning or loca
 from __future__ import annotations
 
 import io
-import json
 from dataclasses import replace
 from typing import Any
 
+from mission_helpers import run
 from sneps.terms import act_name, app, sym
 from uxo.cli import Transcript
 from uxo.mission import Mission
@@ -64,12 +64,6 @@ at = [80.0, 10.0]
 def scenario(more: str = "", robot: str = "", commands: tuple[str, ...] | None = None) -> Any:
     sc = parse_scenario(BASE.format(robot=robot, more=more))
     return sc if commands is None else replace(sc, commands=commands)
-
-
-def run(sc: Any) -> tuple[list[str], list[dict[str, Any]]]:
-    out, events = io.StringIO(), io.StringIO()
-    Mission(sc, line=Transcript(out), events=events).run()
-    return out.getvalue().splitlines(), [json.loads(x) for x in events.getvalue().splitlines()]
 
 
 def fault(kind: str, on: str, after: float = 0.0, nth: int = 1) -> str:

@@ -3,13 +3,10 @@ mission that went wrong (a crash, a run that never ended, a wrong report) before
 
 from __future__ import annotations
 
-import io
-import json
 from dataclasses import replace
 from typing import Any
 
-from uxo.cli import Transcript
-from uxo.mission import Mission
+from mission_helpers import run
 from uxo.world import parse_scenario
 
 BASE = """
@@ -62,12 +59,6 @@ def scenario(robot: str = "", field: str = "Z1", dropoff: str = DROPOFF, faults:
              commands: tuple[str, ...] | None = None) -> Any:
     sc = parse_scenario(BASE.format(robot=robot, field=field, dropoff=dropoff, faults=faults))
     return sc if commands is None else replace(sc, commands=commands)
-
-
-def run(sc: Any) -> tuple[list[str], list[dict[str, Any]]]:
-    out, events = io.StringIO(), io.StringIO()
-    Mission(sc, line=Transcript(out), events=events).run()
-    return out.getvalue().splitlines(), [json.loads(x) for x in events.getvalue().splitlines()]
 
 
 def test_a_robot_that_starts_with_a_low_battery_recharges_first_and_then_clears_the_field() -> None:
