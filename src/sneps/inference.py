@@ -862,16 +862,25 @@ class Reasoner:
                 status.append(("f", ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))]))
             else:
                 status.append(("u", []))
+        of_kind = {k: [j for j, (kind, _) in enumerate(status) if kind == k] for k in ("t", "f")}
+
+        def others(kind: str, i: int, n: int) -> list[list[Term]] | None:
+            """The premises of the first ``n`` rows of ``kind`` other than row ``i`` (a
+            look at ``n + 1`` rows, not at all of them); None when there are fewer."""
+            rows_of = of_kind[kind]
+            if len(rows_of) - (status[i][0] == kind) < n:
+                return None
+            return [status[j][1] for j in rows_of[: n + 1] if j != i][:n]
+
         for i, (ants, cqs) in enumerate(rows):
-            t = [row for j, (kind, row) in enumerate(status) if kind == "t" and j != i]
-            f = [row for j, (kind, row) in enumerate(status) if kind == "f" and j != i]
-            if rule.hi is not None and len(t) >= rule.hi:
+            if rule.hi is not None and (t := others("t", i, rule.hi)) is not None:
                 concl = complement(cqs[0]) if len(cqs) == 1 else neg(conj(cqs))
                 if not kb.believes(concl):
-                    premises = tuple(p for row in t[: rule.hi] for p in row)
+                    premises = tuple(p for row in t for p in row)
                     self._conclude(concl, rule, premises + tuple(ants))
-            if rule.lo is not None and rule.total is not None and len(f) >= rule.total - rule.lo:
-                premises = tuple(p for row in f[: rule.total - rule.lo] for p in row)
+            if rule.lo is not None and rule.total is not None and (
+                    f := others("f", i, rule.total - rule.lo)) is not None:
+                premises = tuple(p for row in f for p in row)
                 for c in cqs:
                     if not kb.believes(c):
                         self._conclude(c, rule, premises + tuple(ants))

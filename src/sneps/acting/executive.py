@@ -1468,11 +1468,8 @@ class Executive:
         return self._answers(app(frame, act, _X), 1)
 
     def _answers(self, query: Term, position: int) -> list[Term]:
-        found = self.reasoner.ask(query)
-        if len(found) <= 1:
-            return [a.args[position] for a in found if isinstance(a, App)]
-        out = [a.args[position] for a in found if isinstance(a, App)]
-        return sorted(set(out), key=str)
+        out = [a.args[position] for a in self.reasoner.ask(query) if isinstance(a, App)]
+        return out if len(out) <= 1 else sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
         return self.reasoner.holds(p)
