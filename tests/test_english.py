@@ -322,7 +322,9 @@ def test_every_act_said_in_the_base_form_is_understood_as_a_command(lex: Lexicon
 def test_an_unknown_word_is_named(lex: Lexicon) -> None:
     assert heard("Frobnicate the field.", lex) == NotUnderstood('I do not know the word "Frobnicate".')
     assert heard("Go to the purple zone.", lex) == NotUnderstood('I do not know the word "purple".')
-    assert heard("Go to Z9.", lex) == NotUnderstood('I do not know the word "Z9".')
+    # After "to", "in", "at" or "from", an unknown word is most likely a place: the zones are said.
+    assert heard("Go to Z9.", lex) == NotUnderstood(
+        'I do not know the word "Z9": the zones I know are Z1, Z2, Z3, Z4 and Z5.')
 
 
 def test_known_words_in_the_wrong_place_name_the_first_word_not_understood(lex: Lexicon) -> None:

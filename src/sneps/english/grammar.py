@@ -30,6 +30,7 @@ from sneps.english.lexicon import (
     Slot,
     Template,
     _Entry,
+    join_and,
     words_of,
 )
 from sneps.terms import Term, app, entail
@@ -354,8 +355,13 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
         return NotUnderstood("I did not hear anything.")
     words = [w.lower() for w in original]
     p = _parser(lexicon)
-    for w, o in zip(words, original, strict=True):
+    for i, (w, o) in enumerate(zip(words, original, strict=True)):
         if w not in p.vocabulary:
+            if lexicon.names and i > 0 and words[i - 1] in ("to", "in", "at", "from") and len(lexicon.names) <= 12:
+                # Most likely a place the map does not have: say which there are.
+                known = join_and(list(lexicon.names))
+                return NotUnderstood(f"I do not know the word {_quote([o])}: the {lexicon.names_kind}s "
+                                     f"I know are {known}.")
             return NotUnderstood(f"I do not know the word {_quote([o])}.")
     starts: dict[int, int] = {}
     pos = 0
