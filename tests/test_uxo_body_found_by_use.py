@@ -281,3 +281,61 @@ def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_fi
     with pytest.raises(ScenarioError) as info:
         load_scenario(path)
     assert (info.value.line, info.value.column) == (1, 1)
+
+
+BACK_INTO_BLAST = """commands = ["Blow up the UXOs."]
+[robot]
+start = [0.0, -10.0]
+speed = 3.0
+[[zones]]
+name = "Fld"
+role = "field"
+area = [0.0, 0.0, 100.0, 100.0]
+[[zones]]
+name = "Chg"
+role = "recharge"
+area = [-30.0, 30.0, -10.0, 50.0]
+[[zones]]
+name = "Park"
+role = "parking"
+area = [0.0, -200.0, 20.0, -5.0]
+[[objects]]
+kind = "uxo"
+at = [40.0, 40.0]
+[[faults]]
+kind = "battery-low"
+on = "end:Hide"
+"""
+
+
+def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> None:
+    # The station is 71 m from the charge (blast radius 100 m): the robot, safe where it hid,
+    # used to drive there with the charge armed and be caught ("A motor needs service").
+    text, events = run(parse_scenario(BACK_INTO_BLAST, file="b.toml"))
+    i = text.index("I am keeping clear of the charge.")
+    assert text.index("**!!BANG!!**") > i
+    assert text.index("I am going to Chg.") > text.index("**!!BANG!!**")
+    assert not [e for e in events if e["type"] == "percept" and e["percept"] == "caught-in-blast"]
+    end = events[-1]
+    assert end["status"] == "done" and end["uxo"]["destroyed"] == 1
+
+
+def test_a_trip_that_is_away_from_the_blast_when_the_charge_goes_off_does_not_wait() -> None:
+    import simpy
+
+    from uxo.world import World
+
+    sc = parse_scenario(BACK_INTO_BLAST, file="b.toml")
+    world = World(sc, simpy.Environment())
+    from uxo.world.world import Charge, WorldObject
+
+    uxo = WorldObject(0, "uxo", (40.0, 40.0))
+    world.armed.append(Charge((40.0, 40.0), uxo, 0.0, 30.0))
+    world._robot.at = (-40.0, -60.0)  # safe, 128 m from the charge
+    assert world.endangered((-30.0, 30.0))  # at the station (71 m away) when it goes off
+    world.armed[0] = Charge((40.0, 40.0), uxo, 0.0, 1.0)
+    assert not world.endangered((-30.0, 30.0))  # it goes off while the robot is still far
+    world.armed[0] = Charge((40.0, 40.0), uxo, 0.0, 30.0)
+    assert not world.endangered((-40.0, -200.0))  # away from it
+    world._robot.at = (40.0, 10.0)  # within the radius already: moving is no worse
+    assert not world.endangered((-30.0, 30.0))

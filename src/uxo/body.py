@@ -38,6 +38,7 @@ MODALITIES: dict[str, str] = {
     "Hide": "locomotion",
     "Recharge-battery": "locomotion",  # docked: the robot cannot drive while charging
     "Wait": "locomotion",
+    "Stay-clear": "locomotion",  # keeps the robot where it is until the blast
     "Pick-up": "manipulation",
     "Drop": "manipulation",
     "Place-charge": "manipulation",
@@ -139,6 +140,7 @@ class Body:
         roles = [z.role for z in world.zones]
         self._multi_roles = sorted({r for r in roles if roles.count(r) > 1})
         self._nearest: dict[str, str] = {}
+        self._endangered: set[str] = set()  # the zones Endangered(z) is believed of
 
     # ------------------------------------------------------------------ the start
 
@@ -177,6 +179,19 @@ class Body:
             if z.role not in best or d < best[z.role][0] - 1e-9:
                 best[z.role] = (d, z.name)
         return {role: name for role, (_, name) in best.items()}
+
+    def _sense_danger(self) -> None:
+        """While a charge is armed, the zones a trip to would take the robot within its blast
+        radius, out of which the robot is now: ``Endangered(z)`` (the knowledge makes such a
+        trip wait for the blast). Withdrawn once no charge is armed."""
+        w = self.world
+        here = w.robot.at
+        now = {z.name for z in w.zones if w.endangered(z.nearest(here))} if w.armed else set()
+        for name in sorted(self._endangered - now):
+            self._pending[1].append(app("Endangered", sym(name)))
+        for name in sorted(now - self._endangered):
+            self._pending[0].append(app("Endangered", sym(name)))
+        self._endangered = now
 
     def _sense_nearest(self) -> None:
         """Where the robot has moved, which zone of a role with several is nearest now:
@@ -333,6 +348,7 @@ class Body:
         self._procs.pop(act, None)
         self._started_at.pop(act, None)
         self._sense_nearest()
+        self._sense_danger()
         ex = self.executive
         assert ex is not None
         if not event.ok:

@@ -19,6 +19,16 @@ def distance(p: Point, q: Point) -> float:
     return math.hypot(q[0] - p[0], q[1] - p[1])
 
 
+def segment_distance(c: Point, p: Point, q: Point) -> float:
+    """The distance from ``c`` to the nearest point of the segment from ``p`` to ``q``."""
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    length2 = dx * dx + dy * dy
+    if length2 == 0.0:
+        return distance(c, p)
+    t = max(0.0, min(1.0, ((c[0] - p[0]) * dx + (c[1] - p[1]) * dy) / length2))
+    return distance(c, (p[0] + t * dx, p[1] + t * dy))
+
+
 def heading_to(p: Point, q: Point) -> float:
     """The heading (degrees in ``[0, 360)``) from ``p`` towards ``q``; 0 if they coincide."""
     if p == q:

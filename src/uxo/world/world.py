@@ -120,6 +120,7 @@ from uxo.world.geometry import (
     distance,
     fmt_point,
     heading_to,
+    segment_distance,
     short_of,
     turn_between,
 )
@@ -301,6 +302,7 @@ class World:
                             scenario.robot.charges)
         self._target: WorldObject | None = None
         self.armed: list[Charge] = []
+        self._clear_waiters: list[simpy.Event] = []  # Stay-clear acts waiting for the blast
         self.exploding = 0  # explosions going off (BANG!s) and not yet sensed
         self._duds_owed = 0
         self._obstacle_owed = False
@@ -549,6 +551,8 @@ class World:
             return self.talk(args[0] if args else "you")
         if key == "wait":
             return self.wait(float(args[0]) if args else 0.0)
+        if key == "stay-clear":
+            return self.stay_clear()
         raise ValueError(f"the world has no act named {name!r}")
 
     def goto(self, zone: str) -> ActProcess:
@@ -594,6 +598,38 @@ class World:
     def wait(self, seconds: float) -> ActProcess:
         """``Wait``: let ``seconds`` of simulated time pass."""
         return self._run(f"Wait({seconds:g})", lambda ctx: self._idle(ctx, seconds), power=False)
+
+    def stay_clear(self) -> ActProcess:
+        """``Stay-clear``: keep still until no charge is armed any more (the last has gone
+        off, or turned out a dud); at once when none is."""
+        return self._run("Stay-clear", self._stay_clear, power=False)
+
+    def endangered(self, target: Point) -> bool:
+        """Would setting off now, straight from where the robot is to ``target``, put it
+        within the blast radius of an armed charge when that charge goes off? The robot
+        knows when its charges go off (not whether one is a dud); where it will be then lies
+        between where it would be with a half turn first and with none. False when it is
+        within a blast radius already: moving cannot make that worse."""
+        here = self._robot.at
+        radius = self.spec.blast_radius
+        if any(distance(here, c.at) <= radius for c in self.armed):
+            return False
+        length = distance(here, target)
+        speed = self.spec.speed
+        lag = 180.0 / self.spec.turn_rate if self.spec.turn_rate > 0 else 0.0
+        now = self.env.now
+        for c in self.armed:
+            left = c.explodes - now
+            if left < 0:
+                continue
+            if length <= EPS:
+                near = far = here
+            else:
+                far = along(here, target, min(1.0, speed * left / length))
+                near = along(here, target, min(1.0, max(0.0, speed * (left - lag)) / length))
+            if segment_distance(c.at, near, far) <= radius:
+                return True
+        return False
 
     # -- the act bodies -------------------------------------------------------------
 
@@ -768,6 +804,7 @@ class World:
                 c.uxo.examined = False
                 self._pending[c.uxo.id] = c.uxo
             self._percept("dud-charge", {"at": list(c.at)})
+            self._blast_over()
             return
         self.exploding += 1
         self._line("!!BANG!!")
@@ -791,6 +828,7 @@ class World:
                 self._percept("empty-handed", {"where": "destroyed", "zone": None})
             self._percept("caught-in-blast", {"at": list(r.at)})
             self._motor_fault("the robot was caught in the blast")
+        self._blast_over()
         for _ in range(self.spec.bang_count):
             yield self.env.timeout(self.spec.bang_interval)
             self._line("BANG!")
@@ -839,6 +877,22 @@ class World:
             yield from self._wait(ctx, self.env.timeout(seconds))
             self._set_rate(ctx, 0.0)
         return Outcome.DONE
+
+    def _stay_clear(self, ctx: _Ctx) -> ActProcess:
+        self._line("The robot is keeping clear of the armed charge.")
+        while self.armed:
+            ev = self.env.event()
+            self._clear_waiters.append(ev)
+            yield from self._wait(ctx, ev)
+        return Outcome.DONE
+
+    def _blast_over(self) -> None:
+        """No charge is armed any more: what stayed clear of the blast may go on."""
+        if not self.armed:
+            waiters, self._clear_waiters = self._clear_waiters, []
+            for ev in waiters:
+                if not ev.triggered:
+                    ev.succeed()
 
     def _idle(self, ctx: _Ctx, seconds: float) -> ActProcess:
         if seconds > 0:
