@@ -283,35 +283,12 @@ def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_fi
     assert (info.value.line, info.value.column) == (1, 1)
 
 
-BACK_INTO_BLAST = """commands = ["Blow up the UXOs."]
-[robot]
-start = [0.0, -10.0]
-speed = 3.0
-[[zones]]
-name = "Fld"
-role = "field"
-area = [0.0, 0.0, 100.0, 100.0]
-[[zones]]
-name = "Chg"
-role = "recharge"
-area = [-30.0, 30.0, -10.0, 50.0]
-[[zones]]
-name = "Park"
-role = "parking"
-area = [0.0, -200.0, 20.0, -5.0]
-[[objects]]
-kind = "uxo"
-at = [40.0, 40.0]
-[[faults]]
-kind = "battery-low"
-on = "end:Hide"
-"""
 
 
 def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> None:
     # The station is 71 m from the charge (blast radius 100 m): the robot, safe where it hid,
     # used to drive there with the charge armed and be caught ("A motor needs service").
-    text, events = run(parse_scenario(BACK_INTO_BLAST, file="b.toml"))
+    text, events = run("stay-clear")
     i = text.index("I am keeping clear of the charge.")
     assert text.index("**!!BANG!!**") > i
     assert text.index("I am going to Chg.") > text.index("**!!BANG!!**")
@@ -323,10 +300,9 @@ def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_fo
 def test_a_trip_that_is_away_from_the_blast_when_the_charge_goes_off_does_not_wait() -> None:
     import simpy
 
-    from uxo.world import World
+    from uxo.world import World, builtin_scenario
 
-    sc = parse_scenario(BACK_INTO_BLAST, file="b.toml")
-    world = World(sc, simpy.Environment())
+    world = World(builtin_scenario("stay-clear"), simpy.Environment())
     from uxo.world.world import Charge, WorldObject
 
     uxo = WorldObject(0, "uxo", (40.0, 40.0))
