@@ -12,7 +12,7 @@ from mission_helpers import run
 from sneps.terms import act_name, app, sym
 from uxo.cli import Transcript
 from uxo.mission import Mission
-from uxo.world import parse_scenario
+from uxo.world import builtin_scenario, parse_scenario
 from uxo.world.geometry import heading_to
 
 # The tester's map: a field, a drop-off zone west of it, a recharging station north of
@@ -315,3 +315,13 @@ def test_a_trip_that_is_away_from_the_blast_when_the_charge_goes_off_does_not_wa
     assert not world.endangered((-40.0, -200.0))  # away from it
     world._robot.at = (40.0, 10.0)  # within the radius already: moving is no worse
     assert not world.endangered((-30.0, 30.0))
+
+
+def test_stop_while_hiding_from_an_armed_charge_stops_the_task_but_not_the_hiding() -> None:
+    sc = replace(builtin_scenario("stay-clear"), commands=("Blow up the UXOs.", "@30 Stop.", "@31 What are you doing?"))
+    text, events = run(sc)
+    assert text[text.index(": What are you doing?") + 1] == "I am hiding."
+    assert "I hid." in text
+    assert not [e for e in events if e["type"] == "act" and e["act"] == "Hide" and e["phase"] == "abort"]
+    assert not [e for e in events if e["type"] == "percept" and e["percept"] == "caught-in-blast"]
+    assert events[-1]["status"] == "aborted"  # the task was given up

@@ -87,6 +87,7 @@ MAX_RETRIES = 3
 EVERYTHING = sym("everything")
 _X = var("?x")
 _ABANDONED = app("Holds", app("abandon", var("?a")), NOW)  # the question of abandonment
+_KEPT = app("Holds", app("keep", var("?a")), NOW)  # acts no giving up may take
 
 
 class Body(Protocol):
@@ -639,7 +640,8 @@ class Executive:
         ``abort``: it will not resume; ``Aborted(a)`` is believed), and nothing is left to do
         but what new percepts bring."""
         self.aborted_task = True
-        self._abort_where(lambda act: True)
+        kept = self._kept()
+        self._abort_where(lambda act: not self._spared(act, kept))
         self._drop_standing_policies()
         self.settle()
 
@@ -704,7 +706,8 @@ class Executive:
         the agent's own reactions to what it senses). One query a change of beliefs."""
         targets = self._abandoned()
         if targets:
-            self._abort_where(lambda act: self._doomed(act, targets))
+            kept = self._kept()
+            self._abort_where(lambda act: self._doomed(act, targets) and not self._spared(act, kept))
             if EVERYTHING in targets:
                 self._drop_standing_policies()
 
@@ -717,6 +720,17 @@ class Executive:
         if EVERYTHING in targets:
             self.aborted_task = True
         return targets
+
+    def _kept(self) -> set[Term]:
+        """The acts ``a`` for which ``Holds(keep(a), NOW)`` is deduced now: giving up
+        everything, by reasoning or by "Stop.", does not give them up (hiding from an armed
+        charge). Beyond the paper."""
+        return {answer.args[0].args[0] for answer in self.reasoner.ask(_KEPT)
+                if isinstance(answer, App) and isinstance(answer.args[0], App)}
+
+    def _spared(self, act: Term, kept: set[Term]) -> bool:
+        """Is ``act`` one of the ``kept`` acts, or done for one?"""
+        return bool(kept) and any(a in kept for a in self._chain(act))
 
     def _doomed(self, act: Term, targets: set[Term]) -> bool:
         """Is ``act`` to be given up (it, or an act it is done for, is among the abandoned
