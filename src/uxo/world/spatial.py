@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Iterator, ValuesView
+from collections.abc import Callable, Iterator, ValuesView
 from typing import Generic, Protocol, TypeVar
 
 from uxo.world.geometry import EPS, Point, Rect
@@ -189,60 +189,23 @@ class PointIndex(Generic[T]):
             if (d < bd or (d == bd and o.id < bid)) and area.contains(o.at):
                 best, bd, bid = o, d, o.id
         fz = self._fuzz(x, y)
-        ax0, ay0 = area.x0 - EPS - fz, area.y0 - EPS - fz
-        ax1, ay1 = area.x1 + EPS + fz, area.y1 + EPS + fz
-        ox0, oy0 = self._ox, self._oy
-        sizes = self._sizes
-        leaves = self._leaves
-        counts = self._counts
-        heap: list[tuple[float, int, int, int]] = []
-        push = heapq.heappush
-        top = self._levels
-        for i, j in counts[top - 1] if top else leaves:
-            s = sizes[top]
-            cx0 = ox0 + i * s
-            cy0 = oy0 + j * s
-            cx1 = cx0 + s
-            cy1 = cy0 + s
-            if cx1 < ax0 or cx0 > ax1 or cy1 < ay0 or cy0 > ay1:
-                continue
+
+        def lower(cx0: float, cy0: float, s: float) -> float:  # no point of the cell is nearer
+            cx1, cy1 = cx0 + s, cy0 + s
             dx = (cx0 - x if x < cx0 else x - cx1 if x > cx1 else 0.0) - fz
             dy = (cy0 - y if y < cy0 else y - cy1 if y > cy1 else 0.0) - fz
             dx = dx if dx > 0.0 else 0.0
             dy = dy if dy > 0.0 else 0.0
-            push(heap, (dx * dx + dy * dy, top, i, j))
-        pop = heapq.heappop
-        while heap:
-            lb, k, i, j = pop(heap)
+            return dx * dx + dy * dy
+
+        for lb, leaf in self._best_first(area, fz, lower):
             if lb * (1.0 - 1e-12) > bd:
                 break
-            if k == 0:
-                for o in leaves[(i, j)].values():
-                    ox, oy = o.at
-                    d = (ox - x) * (ox - x) + (oy - y) * (oy - y)
-                    if (d < bd or (d == bd and o.id < bid)) and area.contains(o.at):
-                        best, bd, bid = o, d, o.id
-                continue
-            k -= 1
-            below = counts[k - 1] if k else leaves
-            s = sizes[k]
-            for ci in (2 * i, 2 * i + 1):
-                cx0 = ox0 + ci * s
-                cx1 = cx0 + s
-                if cx1 < ax0 or cx0 > ax1:
-                    continue
-                dx = (cx0 - x if x < cx0 else x - cx1 if x > cx1 else 0.0) - fz
-                dx = dx if dx > 0.0 else 0.0
-                for cj in (2 * j, 2 * j + 1):
-                    if (ci, cj) not in below:
-                        continue
-                    cy0 = oy0 + cj * s
-                    cy1 = cy0 + s
-                    if cy1 < ay0 or cy0 > ay1:
-                        continue
-                    dy = (cy0 - y if y < cy0 else y - cy1 if y > cy1 else 0.0) - fz
-                    dy = dy if dy > 0.0 else 0.0
-                    push(heap, (dx * dx + dy * dy, k, ci, cj))
+            for o in leaf:
+                ox, oy = o.at
+                d = (ox - x) * (ox - x) + (oy - y) * (oy - y)
+                if (d < bd or (d == bd and o.id < bid)) and area.contains(o.at):
+                    best, bd, bid = o, d, o.id
         return best
 
     def first_swept(self, area: Rect) -> T | None:
@@ -256,6 +219,23 @@ class PointIndex(Generic[T]):
                 if key < bkey:
                     best, bkey = o, key
         fz = self._fuzz(0.0, 0.0)
+        for low, leaf in self._best_first(area, fz, lambda cx0, cy0, s: cy0 - fz):
+            if low > bkey[0]:
+                break
+            for o in leaf:
+                if area.contains(o.at):
+                    key = (o.at[1], o.at[0], o.id)
+                    if key < bkey:
+                        best, bkey = o, key
+        return best
+
+    def _best_first(
+        self, area: Rect, fz: float, lower: Callable[[float, float, float], float]
+    ) -> Iterator[tuple[float, ValuesView[T]]]:
+        """The cells that may hold an object ``area.contains`` (widened by ``fz``), in
+        increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold
+        (a cell's is never below its parent's): the leaves, with their objects. The caller
+        stops when the bound passes the best it has found."""
         ax0, ay0 = area.x0 - EPS - fz, area.y0 - EPS - fz
         ax1, ay1 = area.x1 + EPS + fz, area.y1 + EPS + fz
         ox0, oy0 = self._ox, self._oy
@@ -271,18 +251,12 @@ class PointIndex(Generic[T]):
             cy0 = oy0 + j * s
             if cx0 + s < ax0 or cx0 > ax1 or cy0 + s < ay0 or cy0 > ay1:
                 continue
-            push(heap, (cy0 - fz, top, i, j))
+            push(heap, (lower(cx0, cy0, s), top, i, j))
         pop = heapq.heappop
         while heap:
             low, k, i, j = pop(heap)
-            if low > bkey[0]:
-                break
             if k == 0:
-                for o in leaves[(i, j)].values():
-                    if area.contains(o.at):
-                        key = (o.at[1], o.at[0], o.id)
-                        if key < bkey:
-                            best, bkey = o, key
+                yield low, leaves[(i, j)].values()
                 continue
             k -= 1
             below = counts[k - 1] if k else leaves
@@ -297,8 +271,7 @@ class PointIndex(Generic[T]):
                     cy0 = oy0 + cj * s
                     if cy0 + s < ay0 or cy0 > ay1:
                         continue
-                    push(heap, (cy0 - fz, k, ci, cj))
-        return best
+                    push(heap, (lower(cx0, cy0, s), k, ci, cj))
 
     def around(self, p: Point, r: float) -> list[T]:
         """The objects that may lie within ``r`` of ``p`` (every one that does, and some
