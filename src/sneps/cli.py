@@ -11,6 +11,7 @@ from typing import TextIO
 
 from .errors import SnepsError
 from .session import Record, Session
+from .snepslog import Command
 
 __all__ = ["main", "printer", "repl"]
 
@@ -89,6 +90,12 @@ def repl(
             pass
     buffer = ""
     lineno = 0
+
+    def parse_buffer() -> list[Command]:
+        # Parsed at its own lines of the input, so that errors and records say where.
+        first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
+        return session.parse("\n" * (first - 1) + buffer, "<stdin>")
+
     while True:
         o.write(": " if not buffer else "  ")
         o.flush()
@@ -102,9 +109,8 @@ def repl(
             o.write("\n")
             if buffer.strip():
                 # The input ended in the middle of a command: say so, as for a file.
-                first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
                 try:
-                    session.parse("\n" * (first - 1) + buffer, "<stdin>")
+                    parse_buffer()
                 except SnepsError as exc:
                     sys.stderr.write(exc.format() + "\n")
             return 0
@@ -117,10 +123,8 @@ def repl(
         if not buffer.strip():
             buffer = ""
             continue
-        first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
         try:
-            # Parsed at its own lines of the input, so that errors and records say where.
-            commands = session.parse("\n" * (first - 1) + buffer, "<stdin>")
+            commands = parse_buffer()
         except SnepsError as exc:
             if "end of input" in exc.message:
                 continue
@@ -162,11 +166,10 @@ def _main(argv: Sequence[str] | None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run SNePSLOG scripts")
     run.add_argument("files", nargs="+", metavar="FILE")
-    run.add_argument("--jsonl", action="store_true", help="one JSON object a line")
-    run.add_argument("--trace", action="store_true", help="show what is told and derived")
     prompt = sub.add_parser("repl", help="the interactive prompt")
-    prompt.add_argument("--jsonl", action="store_true", help="one JSON object a line")
-    prompt.add_argument("--trace", action="store_true", help="show what is told and derived")
+    for q in (run, prompt):
+        q.add_argument("--jsonl", action="store_true", help="one JSON object a line")
+        q.add_argument("--trace", action="store_true", help="show what is told and derived")
     ns = parser.parse_args(args)
     if ns.command == "repl":
         return repl(jsonl=ns.jsonl, trace=ns.trace)
