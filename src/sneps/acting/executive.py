@@ -713,10 +713,7 @@ class Executive:
 
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
-        targets: set[Term] = set()
-        for answer in self.reasoner.ask(_ABANDONED):
-            if isinstance(answer, App) and isinstance(answer.args[0], App):
-                targets.add(answer.args[0].args[0])
+        targets = self._acts_held(_ABANDONED)
         if EVERYTHING in targets:
             self.aborted_task = True
         return targets
@@ -725,7 +722,11 @@ class Executive:
         """The acts ``a`` for which ``Holds(keep(a), NOW)`` is deduced now: giving up
         everything, by reasoning or by "Stop.", does not give them up (hiding from an armed
         charge). Beyond the paper."""
-        return {answer.args[0].args[0] for answer in self.reasoner.ask(_KEPT)
+        return self._acts_held(_KEPT)
+
+    def _acts_held(self, query: Term) -> set[Term]:
+        """The acts ``a`` of the answers to ``Holds(f(?a), NOW)``."""
+        return {answer.args[0].args[0] for answer in self.reasoner.ask(query)
                 if isinstance(answer, App) and isinstance(answer.args[0], App)}
 
     def _spared(self, act: Term, kept: set[Term]) -> bool:
