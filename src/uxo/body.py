@@ -140,7 +140,7 @@ class Body:
         roles = [z.role for z in world.zones]
         self._multi_roles = sorted({r for r in roles if roles.count(r) > 1})
         self._nearest: dict[str, str] = {}
-        self._endangered: set[str] = set()  # the zones Endangered(z) is believed of
+        self._endangered: list[Term] = []  # the Endangered(z) believed
 
     # ------------------------------------------------------------------ the start
 
@@ -186,11 +186,9 @@ class Body:
         trip wait for the blast). Withdrawn once no charge is armed."""
         w = self.world
         here = w.robot.at
-        now = {z.name for z in w.zones if w.endangered(z.nearest(here))} if w.armed else set()
-        for name in sorted(self._endangered - now):
-            self._pending[1].append(app("Endangered", sym(name)))
-        for name in sorted(now - self._endangered):
-            self._pending[0].append(app("Endangered", sym(name)))
+        now = [app("Endangered", sym(name)) for name in sorted(
+            z.name for z in w.zones if w.endangered(z.nearest(here)))] if w.armed else []
+        self._sensed(self._endangered, now)
         self._endangered = now
 
     def _sense_nearest(self) -> None:
@@ -199,13 +197,16 @@ class Body:
         if not self._multi_roles:
             return
         now = self._nearest_zones()
-        for role in self._multi_roles:
-            old, new = self._nearest.get(role), now.get(role)
-            if old != new and new is not None:
-                if old is not None:
-                    self._pending[1].append(app("Nearest", sym(role), sym(old)))
-                self._pending[0].append(app("Nearest", sym(role), sym(new)))
+        roles = [r for r in self._multi_roles if now.get(r) is not None]
+        self._sensed([app("Nearest", sym(r), sym(old)) for r in roles if (old := self._nearest.get(r))],
+                     [app("Nearest", sym(r), sym(now[r])) for r in roles])
         self._nearest = now
+
+    def _sensed(self, before: list[Term], now: list[Term]) -> None:
+        """What the body keeps track of went from ``before`` to ``now``: what no longer holds
+        is withdrawn and what now holds believed, with the percepts of the instant."""
+        self._pending[1].extend(t for t in before if t not in now)
+        self._pending[0].extend(t for t in now if t not in before)
 
     # ------------------------------------------------------------------ the Body protocol
 
