@@ -233,13 +233,14 @@ def test_a_robot_that_starts_with_a_flat_battery_says_so_and_gives_up_the_task()
 
 
 def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_act() -> None:
-    sc = scenario(robot="battery_start = 0.0", commands=("Clear the field.", "Go to Z2.", "Park."))
+    # (The robot starts in Z2: it would need not go there. Z4 it must drive to.)
+    sc = scenario(robot="battery_start = 0.0", commands=("Clear the field.", "Go to Z4.", "Park."))
     text, events = run(sc)
-    for said, answer in ((": Go to Z2.", "I gave up going to Z2."), (": Park.", "I gave up parking.")):
+    for said, answer in ((": Go to Z4.", "I gave up going to Z4."), (": Park.", "I gave up parking.")):
         i = text.index(said)
         assert text[i + 1] == answer
-    assert "I am going to Z2." not in text and "I could not go to Z2." not in text
-    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["act"] == "Goto(Z2)"]
+    assert "I am going to Z4." not in text and "I could not go to Z4." not in text
+    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["act"] == "Goto(Z4)"]
 
 
 def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> None:
@@ -297,3 +298,55 @@ def test_stop_when_nothing_is_going_on_says_so_and_gives_nothing_up() -> None:
 def test_are_you_at_a_role_is_answered_with_where_the_robot_is_at() -> None:
     text, _ = run(scenario(commands=("Clear the field.", "@30 Are you at the recharging station?")))
     assert text[text.index(": Are you at the recharging station?") + 1] == "No, I am at the field."
+
+
+# ------------------------------------------------------------------ found by users (2)
+
+
+def started(events: list[dict[str, Any]]) -> list[str]:
+    return [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"]
+
+
+def test_a_commanded_recharge_of_a_half_charged_battery_goes_to_the_station_and_recharges() -> None:
+    text, events = run(scenario(robot="battery_start = 50.0", commands=("Recharge the battery.",)))
+    assert started(events) == ["Turn-to(Z3)", "Goto(Z3)", "Recharge-battery"]
+    assert "I recharged the battery." in text and text[-1] == "The battery is full."
+    assert events[-1]["status"] == "done"
+
+
+def test_the_battery_is_full_only_until_it_is_used() -> None:
+    text, _ = run(scenario(robot="battery_start = 50.0", commands=("Is the battery full?", "Is the battery low?")))
+    assert text[1::2] == ["No, the battery is not full.", "No, the battery is not low."]
+    text, _ = run(scenario(commands=("Is the battery full?", "Go to Z3.", "Is the battery full?",
+                                     "Recharge the battery.", "Is the battery full?")))
+    answers = [text[i + 1] for i, s in enumerate(text) if s == ": Is the battery full?"]
+    assert answers == ["Yes, the battery is full.", "No, the battery is not full.", "Yes, the battery is full."]
+
+
+def test_dropping_with_empty_hands_goes_nowhere_and_says_there_is_nothing_to_drop() -> None:
+    text, events = run(scenario(commands=("Drop the UXO.",)))
+    assert text[1:] == ["I need not drop the UXO: I am empty handed."]
+    assert started(events) == [] and events[-1]["status"] == "done"
+
+
+def test_a_command_whose_goal_holds_is_not_done_not_even_its_preconditions() -> None:
+    text, events = run(scenario(commands=("Recharge the battery.", "Go to Z2.")))
+    assert "I need not recharge the battery: the battery is full." in text
+    assert "I need not go to Z2: I am in Z2." in text
+    assert started(events) == []
+
+
+MOTOR = '[[faults]]\nkind = "motor-fault"\non = "start:Goto(Z4)"\nafter = 60.0\n' \
+        '[[faults]]\nkind = "motor-repair"\nat = 500.0\n'
+
+
+def test_a_task_given_up_is_behind_the_agent_once_a_later_command_completes() -> None:
+    text, events = run(scenario(faults=MOTOR, commands=("Clear the field.", "@600 Go to Z3.")))
+    assert "Please send someone to service my motors." in text and "I went to Z3." in text
+    assert events[-1]["status"] == "done"
+    # Told before the motors are serviced, the command is given up too: the run is aborted.
+    text, events = run(scenario(faults=MOTOR, commands=("Clear the field.", "@300 Go to Z3.")))
+    assert "I gave up going to Z3." in text and events[-1]["status"] == "aborted"
+    # And a task given up by "Stop." is behind the agent once the task given again is done.
+    _, events = run(scenario(commands=("Clear the field.", "@100 Stop.", "@200 Clear the field.")))
+    assert events[-1]["status"] == "done" and events[-1]["uxo"]["in_dropoff"] == 2

@@ -267,8 +267,8 @@ def test_a_stopped_goto_leaves_the_robot_where_it_got_to() -> None:
 def test_a_stopped_goto_reports_leaving_and_entering_zones() -> None:
     run = Run(small())
     run.act(run.world.goto("F"), stop_after=15.0)  # from P (y -20) to y -5: out of P
-    assert [k for k in run.kinds()] == ["left-zone"]
-    assert run.percepts[0][2]["zone"] == "P"
+    assert [k for k in run.kinds()] == ["battery-used", "left-zone"]
+    assert run.percepts[1][2]["zone"] == "P"
 
 
 def test_going_turns_first_at_the_turn_rate() -> None:
@@ -533,6 +533,31 @@ def test_recharging_fills_the_battery_over_time() -> None:
     assert "The robot is recharging the battery." in run.text()
 
 
+def test_a_full_battery_is_sensed_full_no_more_at_its_first_draw_and_full_again_only_at_the_capacity() -> None:
+    run = Run(small(recharge_rate=2.0))
+    w = run.world
+    assert w.is_battery_full
+    run.act(w.goto("R"))
+    assert not w.is_battery_full and run.kinds().count("battery-used") == 1
+    assert run.percepts[0][1:] == ("battery-used", {"level": 100.0})  # at the first draw
+    run.act(w.goto("F"))
+    assert run.kinds().count("battery-used") == 1  # once, not at every draw
+    run.act(w.goto("R"))
+    assert run.act(w.recharge(), stop_after=1.0) is Outcome.STOPPED
+    assert not w.is_battery_full and "battery-full" not in run.kinds()  # charged, not full
+    assert run.act(w.recharge()) is Outcome.DONE
+    assert w.is_battery_full and run.kinds()[-1] == "battery-full"
+    run.act(w.goto("F"))
+    assert run.kinds().count("battery-used") == 2  # full again, then drawn on again
+
+
+def test_a_battery_that_starts_part_charged_is_not_full() -> None:
+    run = Run(small(battery_start=50.0))
+    assert not run.world.is_battery_full
+    run.act(run.world.goto("F"))
+    assert "battery-used" not in run.kinds()
+
+
 def test_a_stopped_recharge_keeps_the_charge_reached() -> None:
     run = Run(small(battery_start=40.0, recharge_rate=2.0))
     w = run.world
@@ -566,7 +591,7 @@ def test_a_motor_fault_at_a_time_stops_the_going_where_it_got_to() -> None:
     assert isinstance(r, ActFailed) and r.reason == "the motors need service"
     assert w.robot.at == pytest.approx((50.0, -15.0))
     assert "<<<A MOTOR NEEDS SERVICE>>>." in run.text()
-    assert run.kinds()[0] == "motor-fault"
+    assert run.kinds()[:2] == ["battery-used", "motor-fault"]
     r = run.act(w.turn_to("R"))
     assert isinstance(r, ActFailed)
     r = run.act(w.pick_up())  # the gripper is not a motor: it fails for its own reason
@@ -638,13 +663,13 @@ def test_a_battery_low_fault_while_going_is_real_and_the_going_goes_on() -> None
     run = Run(small(faults=(Fault("battery-low", at=10.0),)))
     assert run.act(run.world.goto("F")) is Outcome.DONE
     assert run.world.battery == pytest.approx(25.0 - 10 * 0.1)
-    assert run.percepts[0] == (10.0, "battery-low", {"level": 25.0})
+    assert run.percepts[:2] == [(0.0, "battery-used", {"level": 100.0}), (10.0, "battery-low", {"level": 25.0})]
 
 
 def test_inject_makes_a_fault_happen_now() -> None:
     run = Run(small())
     run.world.inject("battery-low")
-    assert run.world.battery == 25.0 and run.kinds() == ["battery-low"]
+    assert run.world.battery == 25.0 and run.kinds() == ["battery-used", "battery-low"]
 
 
 # ---------------------------------------------------------------------------------------

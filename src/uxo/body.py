@@ -25,7 +25,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, act_name, app, num, substitute, sym, var
+from sneps.terms import App, Constant, Term, act_name, app, neg, num, substitute, sym, var
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.geometry import distance, heading_to
 
@@ -73,9 +73,14 @@ PERCEPTS: dict[str, Percept] = {
     "dud-charge": Percept(("Dud-charge",), ("Charge-placed", "Armed"), event=True),
     "caught-in-blast": Percept(("Caught-in-blast",), (), event=True),
     "safe": Percept(("Safe",)),
-    "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok")),
+    # Full means full: the first draw on a full battery ends it, and only a recharge to the
+    # capacity brings it back; in between the battery is neither full nor low ("Is the
+    # battery full?" "No, the battery is not full."), until it is sensed low.
+    "battery-used": Percept(("~Battery-full", "~Battery-low"), ("Battery-full",)),
+    "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok", "~Battery-low")),
     "battery-flat": Percept(("Battery-flat",)),
-    "battery-full": Percept(("Battery-full",), ("Battery-low", "Battery-flat", "Battery-ok")),
+    "battery-full": Percept(("Battery-full",),
+                            ("~Battery-full", "~Battery-low", "Battery-low", "Battery-flat", "Battery-ok")),
     # The correction of a false reading holds for the instant it is made: it gives up the
     # recharge that reading started, not every recharge after.
     "battery-ok": Percept(("Battery-ok",), ("Battery-low",), event=True),
@@ -146,7 +151,7 @@ class Body:
 
     def initial_beliefs(self) -> list[Term]:
         """What the robot knows of its map and senses of itself at the start: each zone and
-        its role, the zones it is in and faces, its gripper and battery."""
+        its role, the zones it is in and faces, its gripper and battery (full only at its capacity)."""
         w = self.world
         out: list[Term] = []
         for z in w.zones:
@@ -161,7 +166,11 @@ class Body:
             if distance(here, target) > 1e-6 and abs(_angle(heading_to(here, target) - heading)) < 1.0:
                 out.append(app("Facing", sym(z.name)))
         out.append(sym("Empty-handed"))
-        out.append(sym("Battery-low" if w.is_battery_low else "Battery-full"))
+        if w.is_battery_full:
+            out.append(sym("Battery-full"))
+        else:
+            out.append(neg(sym("Battery-full")))
+            out.append(sym("Battery-low") if w.is_battery_low else neg(sym("Battery-low")))
         if w.battery <= 0:
             out.append(sym("Battery-flat"))  # it can do nothing that needs power
         self._nearest = self._nearest_zones()

@@ -139,6 +139,9 @@ class Mission:
         self._failed_task = False
         self._begun: set[Term] = set()  # acts started and not over (for the reports)
         self._unbegun: set[Term] = set()  # commands given for which no act has started yet
+        self._given = 0  # commands given so far (each performance is numbered)
+        self._open: set[int] = set()  # the commands given whose task has not ended yet
+        self._gave_up: set[int] = set()  # those whose task was given up before a new command
         self._logged: set[Term] = set()
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         for p in self.body.initial_beliefs():
@@ -160,9 +163,15 @@ class Mission:
             self.line("input", text)
         u = understand(text, self.lexicon)
         reply: str | None = None
-        if isinstance(u, Perform):
+        if isinstance(u, Perform) and (needless := self._needless(u.act)) is not None:
+            reply = needless
+        elif isinstance(u, Perform):
             act = u.act
+            self._new_task()
             self._unbegun.add(act)
+            self._given += 1
+            n = self._given
+            self._open.add(n)
             if u.urgent:
                 # "... now": the command is urgent; how urgent against what is going on is
                 # for the knowledge to say (Urgent(a) => priorities).
@@ -171,11 +180,11 @@ class Mission:
 
                 def done(ok: bool) -> None:
                     self._untell(urgent)
-                    self._task_ended(act, ok)
+                    self._task_ended(act, ok, n)
 
                 self.executive.perform(act, done)
             else:
-                self.executive.perform(act, lambda ok: self._task_ended(act, ok))
+                self.executive.perform(act, lambda ok: self._task_ended(act, ok, n))
         elif isinstance(u, StopCommand):
             if self.executive.idle() and not self.executive.standing_policies():
                 reply = "I am not doing anything."  # nothing to stop, nothing given up
@@ -201,6 +210,27 @@ class Mission:
         if reply:
             self._say(reply)
         return reply
+
+    def _needless(self, act: Term) -> str | None:
+        """The reply to a command whose act's goal already holds, or None. Such an act is not
+        performed, as a cascade skips an act whose goal holds, and not even its
+        preconditions are achieved: "Drop the UXO." with empty hands does not drive to the
+        drop-off zone first, "Recharge the battery." with a full one not to the station."""
+        goal = self.executive.goal_of(act)
+        if goal is None or not self.reasoner.holds(goal):
+            return None
+        doing = self.lexicon.describe_act(act, "base") or str(act)
+        state = self.lexicon.describe_state(goal) or f"{goal} holds"
+        return sentence(f"I need not {doing}: {state}")
+
+    def _new_task(self) -> None:
+        """A command is given: a task given up before it is behind the agent (the end record
+        says ``aborted`` only when the task given up is the last word). The commands still
+        open when it was given up are remembered as given up: their ends, which may come
+        later (an act being stopped), are no failures."""
+        if self.executive.aborted_task:
+            self._gave_up.update(self._open)
+            self.executive.aborted_task = False
 
     def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
         """The reply refusing a priority told in English that the agent's knowledge
@@ -261,7 +291,7 @@ class Mission:
 
     def run(self, commands: Iterable[str] | None = None) -> str:
         """Give each command when the previous task has ended; returns the status
-        (``done`` or ``incomplete``) and writes the ``end`` record. A command written
+        (``done``, ``aborted`` or ``incomplete``) and writes the ``end`` record. A command written
         ``@T text`` is given instead at simulated time T, whatever the agent is doing then
         (a question, or an order, in the middle of a task)."""
         sequential: list[str] = []
@@ -285,10 +315,11 @@ class Mission:
         self.finish()
         return self.status
 
-    def _task_ended(self, act: Term, ok: bool) -> None:
-        """A command's act is over: one that failed (and was not given up on purpose)
-        leaves the run ``incomplete``."""
-        if not ok and not self.executive.aborted_task:
+    def _task_ended(self, act: Term, ok: bool, n: int) -> None:
+        """The act of the ``n``-th command is over: one that failed (and was not given up on
+        purpose) leaves the run ``incomplete``."""
+        self._open.discard(n)
+        if not ok and not self.executive.aborted_task and n not in self._gave_up:
             self._failed_task = True
             if act in self._unbegun:
                 # Nothing was begun for it (picking up a UXO the robot is not near, parking

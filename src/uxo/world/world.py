@@ -83,6 +83,7 @@ kind               when, and its data
                    fault said so: level (and sensor_glitch for a false-battery-low)
 ``battery-flat``   the level reached 0: every act using power fails
 ``battery-full``   a recharge reached the capacity: level
+``battery-used``   the first draw on a full battery (it is full no more): level
 ``motor-fault``    the motors need service: reason
 ``motor-ok``       the motors were serviced
 ``obstacle``       an obstacle stopped (or refused) a locomotion act: at
@@ -318,6 +319,9 @@ class World:
         self._ctxs: dict[int, _Ctx] = {}
         self._gen = 0
         self._low_sensed = self._level <= self.spec.battery_low
+        # Full: at the capacity and sensed so, not drawn on (the first draw is sensed) nor
+        # read low since.
+        self._full = self._level >= self.spec.battery - _TOL
         self._full_waiters: list[Any] = []
         self._low_waiters: list[Any] = []
         # motion
@@ -365,6 +369,13 @@ class World:
         level = self._level - self._rate * max(now - self._t_level, 0.0)
         return RobotView(at, heading, min(max(level, 0.0), self.spec.battery), r.charges,
                          None if r.holding is None else r.holding.kind, r.motor_ok)
+
+    @property
+    def is_battery_full(self) -> bool:
+        """Whether the battery is at its capacity, sensed so and not drawn on (nor read low)
+        since."""
+        self._settle()
+        return self._full
 
     @property
     def is_battery_low(self) -> bool:
@@ -487,11 +498,13 @@ class World:
         kind = f.kind
         if kind == "battery-low":
             if self._level > self.spec.battery_low:
+                self._sense_used()
                 self._level = self.spec.battery_low
                 self.battery_min = min(self.battery_min, self._level)
                 self._sense_low()
                 self._reschedule()
         elif kind == "false-battery-low":
+            self._full = False  # read low: full no more, until a recharge senses it full
             self._line("<<<THE BATTERY IS LOW>>>.")
             self._percept("battery-low", {"level": self.spec.battery_low, "sensor_glitch": True})
         elif kind == "motor-fault":
@@ -791,6 +804,7 @@ class World:
                 if ev in self._full_waiters:
                     self._full_waiters.remove(ev)
             self._set_rate(ctx, 0.0)
+        self._full = True
         self._percept("battery-full", {"level": self._level})
         return Outcome.DONE
 
@@ -1021,6 +1035,8 @@ class World:
             self._rates.pop(ctx.id, None)
             self._ends.pop(ctx.id, None)
         self._rate = sum(self._rates.values())
+        if self._rate > 0:
+            self._sense_used()
         self._reschedule()
 
     def _reschedule(self) -> None:
@@ -1067,6 +1083,12 @@ class World:
             waiters, self._full_waiters = self._full_waiters, []
             for ev in waiters:
                 ev.succeed()
+
+    def _sense_used(self) -> None:
+        """The first draw on a full battery: it is full no more."""
+        if self._full:
+            self._full = False
+            self._percept("battery-used", {"level": self._level})
 
     def _sense_low(self) -> None:
         self._low_sensed = True
