@@ -319,23 +319,39 @@ def test_every_act_said_in_the_base_form_is_understood_as_a_command(lex: Lexicon
 # --------------------------------------------------------------------------- not understood
 
 
-def test_an_unknown_word_is_named(lex: Lexicon) -> None:
-    assert heard("Frobnicate the field.", lex) == NotUnderstood('I do not know the word "Frobnicate".')
-    assert heard("Go to the purple zone.", lex) == NotUnderstood('I do not know the word "purple".')
+HINT = 'Say "help" to hear what I can do.'
+
+
+def test_an_unknown_word_is_named_with_a_pointer_to_help(lex: Lexicon) -> None:
+    assert heard("Frobnicate the field.", lex) == NotUnderstood(f'I do not know the word "Frobnicate". {HINT}')
     # After "to", "in", "at" or "from", an unknown word is most likely a place: the zones are said.
     assert heard("Go to Z9.", lex) == NotUnderstood(
         'I do not know the word "Z9": the zones I know are Z1, Z2, Z3, Z4 and Z5.')
 
 
+def test_an_unknown_word_in_a_command_is_named_with_what_its_verb_can_do(lex: Lexicon) -> None:
+    assert heard("Go to the purple zone.", lex) == NotUnderstood(
+        'I do not know the word "purple". I can go to Z1, Z2, Z3, Z4 or Z5 and go to the parking zone.')
+
+
 def test_known_words_in_the_wrong_place_name_the_first_word_not_understood(lex: Lexicon) -> None:
-    assert heard("Clear the battery.", lex) == NotUnderstood(
-        'I do not understand "battery" after "Clear the".'
-    )
-    assert heard("Battery low.", lex) == NotUnderstood('I do not understand "Battery low".')
+    assert heard("Where is the UXO?", lex) == NotUnderstood(f'I do not understand "UXO" after "Where is the". {HINT}')
+    assert heard("Battery low.", lex) == NotUnderstood(f'I do not understand "Battery low". {HINT}')
+
+
+def test_a_command_with_a_known_verb_not_understood_says_what_the_verb_can_do(lex: Lexicon) -> None:
+    assert heard("Clear Z1.", lex) == NotUnderstood("I do not know how to clear Z1. I can clear the field.")
+    assert heard("Please clear the battery now.", lex) == NotUnderstood(
+        "I do not know how to clear the battery. I can clear the field.")
+    assert heard("Could you talk to the field?", lex) == NotUnderstood(
+        "I do not know how to talk to the field. I can talk to you or Bill.")
 
 
 def test_an_unfinished_sentence_is_said_to_be_unfinished(lex: Lexicon) -> None:
-    assert heard("Go to", lex) == NotUnderstood('I do not understand "Go to": it is not finished.')
+    assert heard("Go to", lex) == NotUnderstood(
+        'I do not understand "Go to": it is not finished. I can go to Z1, Z2, Z3, Z4 or Z5 and go to the '
+        'parking zone.')
+    assert heard("Is the battery", lex) == NotUnderstood(f'I do not understand "Is the battery": it is not finished. {HINT}')
 
 
 def test_an_empty_sentence_is_not_understood(lex: Lexicon) -> None:
@@ -362,7 +378,8 @@ def test_random_sentences_of_known_words_never_raise(data: st.DataObject) -> Non
     u = understand(" ".join(words), _shared())
     assert isinstance(u, (Perform, StopCommand, Tell, Ask, NotUnderstood))
     if isinstance(u, NotUnderstood):
-        assert u.message.startswith(("I do not understand", "I did not hear", "I do not know"))
+        assert u.message.startswith(("I do not understand", "I did not hear", "I do not know", "I cannot"))
+        assert u.message.endswith(".")
 
 
 _CACHE: list[Lexicon] = []

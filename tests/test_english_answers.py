@@ -124,7 +124,8 @@ def test_why_cites_the_purpose_the_situation_and_the_priority(lex: Lexicon) -> N
         priorities=(t("Holds(p-higher(Recharge-battery, Search), NOW)"),),
         situation=(t("Battery-low"),),
     )
-    assert reply("Why are you going to Z3?", lex, ongoing=["Goto(Z3)"], why={"Goto(Z3)": why}) == (
+    now = ["Battery-low", "Holds(p-higher(Recharge-battery, Search), NOW)"]
+    assert reply("Why are you going to Z3?", lex, now, ongoing=["Goto(Z3)"], why={"Goto(Z3)": why}) == (
         "I am going to Z3 to recharge the battery, because the battery is low, "
         "and recharging the battery has higher priority than searching."
     )
@@ -136,7 +137,8 @@ def test_why_dropping_first_cites_being_in_z4(lex: Lexicon) -> None:
         priorities=(t("Holds(p-higher(Drop, Recharge-battery), NOW)"),),
         situation=(t("Role(Z4, drop-off)"), t("In(Z4)")),
     )
-    assert reply("Why are you dropping the UXO?", lex, ongoing=["Drop"], why={"Drop": why}) == (
+    now = ["In(Z4)", "Holds(p-higher(Drop, Recharge-battery), NOW)"]
+    assert reply("Why are you dropping the UXO?", lex, now, ongoing=["Drop"], why={"Drop": why}) == (
         "I am dropping the UXO, because I am in Z4, "
         "and dropping the UXO has higher priority than recharging the battery."
     )
@@ -178,7 +180,7 @@ class OtherWhy:
 
 def test_any_explanation_with_the_same_attributes_is_accepted(lex: Lexicon) -> None:
     why = OtherWhy(t("Recharge-battery"), None, "policy", t("Battery-low"), (), (t("Battery-low"),))
-    assert reply("Why are you recharging the battery?", lex, ongoing=["Recharge-battery"],
+    assert reply("Why are you recharging the battery?", lex, ["Battery-low"], ongoing=["Recharge-battery"],
                  why={"Recharge-battery": why}) == "I am recharging the battery, because the battery is low."
 
 
@@ -188,7 +190,7 @@ def test_parts_of_an_explanation_the_lexicon_cannot_say_are_left_out(lex: Lexico
         priorities=(t("Holds(p-higher(Hide, Finish-clearing), NOW)"),),
         situation=(t("Zone(Z1)"), t("Armed")),
     )
-    assert reply("Why are you hiding?", lex, ongoing=["Hide"], why={"Hide": why}) == (
+    assert reply("Why are you hiding?", lex, ["Armed"], ongoing=["Hide"], why={"Hide": why}) == (
         "I am hiding, because the charge is armed."
     )
 
@@ -200,7 +202,9 @@ def test_priorities_of_one_act_over_several_are_said_in_one_clause(lex: Lexicon)
                     t("Holds(p-higher(Recharge-battery, Talk-to(you)), NOW)")),
         situation=(t("Battery-low"), t("In(Z3)")),
     )
-    assert reply("Why are you recharging the battery?", lex, ongoing=["Recharge-battery"],
+    now = ["Battery-low", "In(Z3)", "Holds(p-higher(Recharge-battery, Search), NOW)",
+           "Holds(p-higher(Recharge-battery, Talk-to(you)), NOW)"]
+    assert reply("Why are you recharging the battery?", lex, now, ongoing=["Recharge-battery"],
                  why={"Recharge-battery": why}) == (
         "I am recharging the battery, because the battery is low and I am in Z3, and recharging "
         "the battery has higher priority than searching and talking to you."

@@ -88,14 +88,15 @@ def test_another_domain_is_understood_from_its_own_lexicon(kitchen: Lexicon) -> 
     assert understand("Sweep your floor.", kitchen) == Perform(t("Sweep"))
     assert understand("Is the oven hot?", kitchen) == Ask("yes-no", t("Hot"))
     assert understand("Are you in the hall?", kitchen) == NotUnderstood(
-        'I do not understand "hall" after "Are you in the".'
+        'I do not understand "hall" after "Are you in the". Say "help" to hear what I can do.'
     )
     assert understand("Are you in Hall?", kitchen) == Ask("yes-no", t("Location(robot, Hall)"))
     assert understand("Why are you serving the soup to Ann?", kitchen) == Ask("why", t("Serve(soup, Ann)"))
     u = understand("When the oven is hot, cooking soup has higher priority than sweeping your floor.", kitchen)
     assert isinstance(u, Tell)
     assert u.terms == (t("Hot => Holds(p-higher(Cook(soup), Sweep), NOW)"),)
-    assert understand("Launch the missiles.", kitchen) == NotUnderstood('I do not know the word "Launch".')
+    assert understand("Launch the missiles.", kitchen) == NotUnderstood(
+        'I do not know the word "Launch". Say "help" to hear what I can do.')
 
 
 def test_another_domain_is_reported_from_its_own_lexicon(kitchen: Lexicon) -> None:

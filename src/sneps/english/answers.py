@@ -11,11 +11,11 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from sneps.english.grammar import Ask
-from sneps.english.lexicon import Lexicon, join_and, sentence
+from sneps.english.lexicon import ACT_KIND, Lexicon, join_and, sentence
 from sneps.inference import Reasoner
-from sneps.terms import Not, Term, neg
+from sneps.terms import App, Not, Term, app, neg, sym, var
 
-__all__ = ["HOWS", "Explanation", "Reasons", "answer"]
+__all__ = ["HOWS", "Explanation", "Reasons", "answer", "help_text"]
 
 #: How an act came to be done (:attr:`Explanation.how`).
 HOWS = ("precondition", "plan", "policy", "command", "priority")
@@ -69,16 +69,56 @@ def answer(
     explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
 ) -> str:
-    """The agent's answer to ``q``, one or two sentences of English."""
+    """The agent's answer to ``q``, one or a few sentences of English."""
     if q.kind == "where":
         return _where(reasoner, lexicon)
+    if q.kind == "going":
+        return _going(ongoing, explain, lexicon)
     if q.kind == "doing":
         return _doing(ongoing, lexicon)
+    if q.kind == "doing-act" and q.term is not None:
+        return _doing_act(q.term, ongoing, explain, lexicon)
     if q.kind == "yes-no" and q.term is not None:
         return _yes_no(q.term, reasoner, lexicon)
-    if q.kind == "why" and q.term is not None:
-        return _why(q.term, ongoing, explain, lexicon)
+    if q.kind == "why":
+        if q.term is None:
+            return _why_now(ongoing, explain, reasoner, lexicon)
+        return _why(q.term, ongoing, explain, reasoner, lexicon)
+    if q.kind == "why-did" and q.term is not None:
+        return _why_did(q.term, ongoing, explain, reasoner, lexicon)
+    if q.kind == "how":
+        return _how(q, reasoner, lexicon)
+    if q.kind == "goal":
+        return _goal(ongoing, explain, lexicon)
+    if q.kind == "done":
+        doing = _doing_phrases(ongoing, lexicon)
+        return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
+    if q.kind == "where-is" and q.term is not None:
+        return _where_is(q.term, lexicon)
+    if q.kind == "names":
+        return _names(lexicon)
+    if q.kind == "status":
+        return _status(ongoing, reasoner, lexicon)
+    if q.kind == "help":
+        return help_text(lexicon)
+    if q.kind == "hello":
+        return "Hello. " + help_text(lexicon, short=True)
+    if q.kind == "thanks":
+        return "You are welcome."
     return "I do not know how to answer that."
+
+
+def help_text(lexicon: Lexicon, short: bool = False) -> str:
+    """What the agent can be told and asked, from its lexicon: "I can clear the field, ...".
+    ``short``: the tasks only (the acts not reported as they run, which are the complex
+    ones), and a pointer to "help"."""
+    tasks = [a for a in lexicon.acts if not a.report]
+    acts = tasks if short and tasks else [*tasks, *(a for a in lexicon.acts if a.report)]
+    can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
+    if short:
+        return f"I can {join_and(can)}; say \"help\" to hear more."
+    return (f"I can {join_and(can)}. Ask me where I am, what I am doing and why, or whether "
+            f"something holds; tell me what has priority over what; or say \"Stop.\".")
 
 
 def _positive(answers: Sequence[Term]) -> list[Term]:
@@ -96,12 +136,92 @@ def _where(reasoner: Reasoner, lexicon: Lexicon) -> str:
     return sentence(join_and(list(dict.fromkeys(clauses))))
 
 
+def _doing_phrases(ongoing: Sequence[Term], lexicon: Lexicon) -> list[str]:
+    return list(dict.fromkeys(d for a in ongoing if lexicon.is_reported(a)
+                              and (d := lexicon.describe_act(a, "progressive")) is not None))
+
+
 def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
-    phrases = [d for a in ongoing if lexicon.is_reported(a)
-               and (d := lexicon.describe_act(a, "progressive")) is not None]
+    phrases = _doing_phrases(ongoing, lexicon)
     if not phrases:
         return "I am not doing anything."
-    return sentence("I am " + join_and(list(dict.fromkeys(phrases))))
+    return sentence("I am " + join_and(phrases))
+
+
+def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+    """"Where are you going?": the trips under way, with what each is for."""
+    trips: list[str] = []
+    for a in ongoing:
+        found = lexicon.act_entry(a)
+        if found is None or found[0].label != lexicon.going:
+            continue
+        said = lexicon.describe_act(a, "progressive")
+        if said is None:
+            continue
+        why = explain(a)
+        purpose = None if why is None or why.purpose is None else lexicon.describe_act(why.purpose, "base")
+        trips.append(said + (f" to {purpose}" if purpose else ""))
+    if trips:
+        return sentence("I am " + join_and(list(dict.fromkeys(trips))))
+    doing = _doing_phrases(ongoing, lexicon)
+    if doing:
+        return sentence("I am not going anywhere: I am " + join_and(doing))
+    return "I am not going anywhere."
+
+
+def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+    """"What are you trying to do?": what the on-going acts are done for, at the top."""
+    tops: list[str] = []
+    for a in ongoing:
+        cur, seen = a, {a}
+        why = explain(a)
+        while why is not None and why.purpose is not None and why.purpose not in seen:
+            cur = why.purpose
+            seen.add(cur)
+            why = explain(cur)
+        said = lexicon.describe_act(cur, "base")
+        if said is not None and said not in tops:
+            tops.append(said)
+    if not tops:
+        return "I am not doing anything."
+    return sentence("I am trying to " + join_and(tops))
+
+
+def _role_phrase(name: Term, lexicon: Lexicon) -> str | None:
+    for role, n in lexicon.role_names.items():
+        if n == str(name):
+            hears = lexicon.roles[role][1]
+            return " ".join(hears[0]) if hears else role
+    return None
+
+
+def _where_is(name: Term, lexicon: Lexicon) -> str:
+    """"Where is the recharging station?": the name that plays the role, and its role."""
+    role = _role_phrase(name, lexicon)
+    if role is None:
+        return f"{name} is a {lexicon.names_kind}; I know nothing more of it."
+    return f"{name} is {role}."
+
+
+def _names(lexicon: Lexicon) -> str:
+    """"What zones do you know?": each name, with the role it plays."""
+    if not lexicon.names:
+        return f"I know no {lexicon.names_kind}s."
+    said = [n + (f" ({r})" if (r := _role_phrase(sym(n), lexicon)) else "") for n in lexicon.names]
+    return f"I know {join_and(said)}."
+
+
+def _doing_act(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+               lexicon: Lexicon) -> str:
+    """"Are you searching?": yes when the act is under way (an act of the body on-going, or
+    an act done for, like clearing the field); no, with what is being done, otherwise."""
+    said = lexicon.describe_act(act, "progressive") or f"doing {act}"
+    if act in ongoing or explain(act) is not None:
+        return f"Yes, I am {said}."
+    doing = _doing_phrases(ongoing, lexicon)
+    if doing:
+        return "No, I am " + join_and(doing) + "."
+    return "No, I am not doing anything."
 
 
 def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
@@ -127,10 +247,105 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
     return f"I do not know whether {said}."
 
 
+def _held(states: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> list[str]:
+    """The clauses of those of ``states`` (ground) that hold now, each once; when none
+    does, of those whose negation holds ("the battery is not full")."""
+    held: list[str] = []
+    negated: list[str] = []
+    for p in states:
+        answers = reasoner.ask(p)
+        if p in answers:
+            c = lexicon.describe_state(p)
+            if c is not None and c not in held:
+                held.append(c)
+        elif neg(p) in answers:
+            c = lexicon.describe_negated_state(p)
+            if c is not None and c not in negated:
+                negated.append(c)
+    return held or negated
+
+
+def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
+    """"How is the battery?": what holds of the battery ("The battery is full.")."""
+    clauses = _held(q.terms, reasoner, lexicon)
+    if clauses:
+        return sentence(join_and(clauses))
+    subject = " ".join("my" if w == "your" else w for w in q.subject.split())
+    return f"I do not know how {subject} is."
+
+
+def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
+    """"How are you?": the states it can say that hold now (its acts' failures aside), and
+    what it is doing."""
+    clauses: list[str] = []
+    for entry in lexicon.states:
+        if not entry.report or any(k == ACT_KIND for k in entry.kinds):
+            continue
+        if entry.slots:
+            found = [a for a in _positive(reasoner.ask(entry.pattern)) if entry.match(a) is not None]
+            said = [c for a in found if (c := lexicon.describe_state(a)) is not None]
+        else:
+            said = _held([entry.pattern], reasoner, lexicon)
+        clauses.extend(c for c in said if c not in clauses)
+    states = sentence(join_and(clauses)) if clauses else ""
+    return (states + " " + _doing(ongoing, lexicon)).strip()
+
+
+# --------------------------------------------------------------------------- why
+
+
+def _why_now(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+             reasoner: Reasoner, lexicon: Lexicon) -> str:
+    """"Why?": why it does each reported act on-going."""
+    acts = [a for a in dict.fromkeys(ongoing) if lexicon.is_reported(a)]
+    if not acts:
+        return "I am not doing anything."
+    return " ".join(_why(a, ongoing, explain, reasoner, lexicon) for a in acts)
+
+
+def _why_did(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+             reasoner: Reasoner, lexicon: Lexicon) -> str:
+    """"Why did you go to Z3?": the reasons of an act under way; of an act over, the
+    executive keeps none."""
+    if act in ongoing or explain(act) is not None:
+        return _why(act, ongoing, explain, reasoner, lexicon)
+    done = lexicon.describe_act(act, "past") or f"did {act}"
+    return f"I do not remember why I {done}: I can say why I do what I am doing now."
+
+
+def _policy_conditions(act: Term, reasoner: Reasoner, lexicon: Lexicon) -> list[Term]:
+    """The conditions of the policies believed that do ``act`` when they come to hold
+    (``wheneverdo(Battery-low, Talk-to(you))``: ``Battery-low``)."""
+    pattern = app(lexicon.logic["policy"], var("?_condition"), act)
+    out: list[Term] = []
+    for p in reasoner.ask(pattern, infer=False):
+        if isinstance(p, App) and len(p.args) == 2 and p.args[1] is act and p.args[0] not in out:
+            out.append(p.args[0])
+    return out
+
+
+def _started_by(act: Term, why: Reasons, explain: Callable[[Term], Reasons | None]) -> Term | None:
+    """The act that a policy started, for ``act`` (itself, or the act whose plan or
+    precondition it serves, and so on up); None when no policy started it."""
+    cur: Term | None = act
+    reasons: Reasons | None = why
+    seen: set[Term] = set()
+    while cur is not None and reasons is not None and cur not in seen and len(seen) < 16:
+        seen.add(cur)
+        if reasons.how == "policy":
+            return cur
+        if reasons.how not in ("plan", "precondition") or reasons.purpose is None:
+            return None
+        cur = reasons.purpose
+        reasons = explain(cur)
+    return None
+
+
 def _why(
     act: Term,
     ongoing: Sequence[Term],
     explain: Callable[[Term], Reasons | None],
+    reasoner: Reasoner,
     lexicon: Lexicon,
 ) -> str:
     doing = lexicon.describe_act(act, "progressive") or f"doing {act}"
@@ -144,11 +359,28 @@ def _why(
         purpose = lexicon.describe_act(why.purpose, "base")
         if purpose is not None:
             text += f" to {purpose}"
+    # Each reason as it is now: said in the present when it still holds, in the past when
+    # it held when the act was begun and holds no more ("because the battery was low").
     states: list[str] = []
-    for p in (why.trigger, *why.situation):
-        if p is not None and (c := lexicon.describe_state(p)) is not None and c not in states:
+    causes: list[Term | None] = [why.trigger, *why.situation]
+    if why.trigger is None:
+        # The belief that set a policy off is not given once it no longer holds: the
+        # policies that start the act say what it was (a policy fires when its condition
+        # comes to hold).
+        started = _started_by(act, why, explain)
+        if started is not None:
+            gone = [c for c in _policy_conditions(started, reasoner, lexicon) if not reasoner.holds(c)]
+            if len(gone) == 1:  # the one policy that could have started it
+                causes.insert(0, gone[0])
+    for p in causes:
+        if p is None:
+            continue
+        c = lexicon.describe_state(p) if reasoner.holds(p) else lexicon.describe_past_state(p)
+        if c is not None and c not in states:
             states.append(c)
-    priorities = lexicon.describe_priorities(why.priorities)
+    now = [p for p in why.priorities if reasoner.holds(p)]
+    then = [p for p in why.priorities if p not in now]
+    priorities = lexicon.describe_priorities(now) + lexicon.describe_priorities(then, past=True)
     reasons: list[str] = []
     if states:
         reasons.append(join_and(states))

@@ -218,14 +218,31 @@ def _has_not(t: Template) -> bool:
                (isinstance(p, str) and p.lower().endswith("n't")) for p in t)
 
 
+_PRONOUNS = frozenset({"i", "you", "we", "they"})
+
+
+def _plain_verb_after_pronoun(t: Template) -> bool:
+    """"you have a UXO", "I carry it": a pronoun subject and a verb in its plain form,
+    which take do-support ("do you have a UXO", "I do not have a UXO")."""
+    if len(t) < 2 or not all(isinstance(p, str) for p in t[:2]):
+        return False
+    subject, verb = str(t[0]).lower(), str(t[1]).lower()
+    if subject not in _PRONOUNS or verb in _AUX:
+        return False
+    return verb in (getLemma(verb, upos="VERB") or ()) and bool(getInflection(verb, tag="VBZ"))
+
+
 def question_of(t: Template) -> Template | None:
     """The yes-no question of a statement: "you are in {0}" -> "are you in {0}", "a motor
-    needs service" -> "does a motor need service". None when it cannot be derived."""
+    needs service" -> "does a motor need service", "you have a UXO" -> "do you have a
+    UXO". None when it cannot be derived."""
     if not t or _has_not(t):
         return None
     i = _aux_index(t)
     if i is not None and i > 0:
         return (t[i],) + t[:i] + t[i + 1:]
+    if _plain_verb_after_pronoun(t):
+        return ("do",) + t
     found = _verb_index(t)
     if found is None:
         return None
@@ -241,11 +258,56 @@ def negative_of(t: Template) -> Template | None:
     i = _aux_index(t)
     if i is not None and i > 0:
         return t[:i + 1] + ("not",) + t[i + 1:]
+    if _plain_verb_after_pronoun(t):
+        return t[:1] + ("do", "not") + t[1:]
     found = _verb_index(t)
     if found is None:
         return None
     j, lemma, tense = found
     return t[:j] + ("does" if tense == "third" else "did", "not", lemma) + t[j + 1:]
+
+
+_PAST_AUX = {"am": "was", "is": "was", "are": "were", "can": "could", "will": "would",
+             "shall": "should", "may": "might"}
+
+
+def past_of(t: Template) -> Template | None:
+    """The statement in the past: "the battery is low" -> "the battery was low", "a motor
+    needs service" -> "a motor needed service", "I have a UXO" -> "I had a UXO"; a
+    statement already in the past is itself. None when it cannot be derived."""
+    if not t:
+        return None
+    i = _aux_index(t)
+    if i is not None and i > 0:
+        word = str(t[i])
+        past = _PAST_AUX.get(word.lower())
+        if past is None:  # was, were, could, would, ... : already in the past
+            return t
+        return t[:i] + (past,) + t[i + 1:]
+    if _plain_verb_after_pronoun(t):
+        return t[:1] + (inflect(str(t[1]).lower(), "past"),) + t[2:]
+    found = _verb_index(t)
+    if found is None:
+        return None
+    j, lemma, tense = found
+    if tense == "past":
+        return t
+    return t[:j] + (inflect(lemma, "past"),) + t[j + 1:]
+
+
+def subject_of(t: Template) -> tuple[str, ...] | None:
+    """The words of a statement's subject, before its auxiliary or verb ("the battery" of
+    "the battery is low"); None when the subject holds a slot or cannot be found."""
+    i = _aux_index(t)
+    if i is None or i == 0:
+        found = _verb_index(t)
+        if found is None:
+            return None
+        i = found[0]
+    head = t[:i]
+    if not head or not all(isinstance(p, str) for p in head):
+        return None
+    return tuple(str(p).lower() for p in head)
 
 
 # --------------------------------------------------------------------------- entries
@@ -323,6 +385,18 @@ class ActEntry(_Entry):
         return out
 
 
+    def commands_in(self, form: str) -> list[Template]:
+        """The commands in another form, by their first word (a verb): "moving to {0}"
+        for "move to {0}", "taking cover" for "take cover"."""
+        out: list[Template] = []
+        for c in self.commands:
+            if c and isinstance(c[0], str):
+                t = (inflect(c[0].lower(), form),) + c[1:]
+                if t not in out:
+                    out.append(t)
+        return out
+
+
 @dataclass(frozen=True)
 class StateEntry(_Entry):
     """How a state is said (``say``, the agent's words), other ways to hear it, and its
@@ -332,6 +406,7 @@ class StateEntry(_Entry):
     hear: tuple[Template, ...] = ()
     questions: tuple[Template, ...] = ()
     negative: Template | None = None
+    past: Template | None = None
     unique: bool = False
     excludes: tuple[str, ...] = ()
     report: bool = True
@@ -357,6 +432,19 @@ class StateEntry(_Entry):
     def negated(self) -> Template | None:
         """The agent's words for the state not holding."""
         return self.negative if self.negative is not None else negative_of(self.say)
+
+    def in_past(self) -> Template | None:
+        """The agent's words for the state having held ("the battery was low")."""
+        return self.past if self.past is not None else past_of(self.say)
+
+    def subjects(self) -> list[tuple[str, ...]]:
+        """The subjects the user names the state by ("the battery", "your battery")."""
+        out: list[tuple[str, ...]] = []
+        for s in self.statements():
+            subject = subject_of(s)
+            if subject is not None and subject not in out:
+                out.append(subject)
+        return out
 
 
 @dataclass(frozen=True)
@@ -394,6 +482,7 @@ _DEFAULT_LOGIC = {
     "abort": "abandon",
     "everything": "everything",
     "policy": "wheneverdo",
+    "sequence": "snsequence",
 }
 _REPORT_SLOT = re.compile(r"\{(progressive|gerund|past|base)\}")
 
@@ -463,6 +552,7 @@ class Lexicon:
         logic: Mapping[str, str] | None = None,
         reports: Mapping[str, str] | None = None,
         where: str | None = None,
+        going: str | None = None,
         names: Sequence[str] = (),
         role_names: Mapping[str, str] | None = None,
         source: str = "<lexicon>",
@@ -475,6 +565,7 @@ class Lexicon:
         self.logic: dict[str, str] = {**_DEFAULT_LOGIC, **(logic or {})}
         self.reports: dict[str, str] = {**_DEFAULT_REPORTS, **(reports or {})}
         self.where = where
+        self.going = going
         self.names: tuple[str, ...] = tuple(names)
         self.role_names: dict[str, str] = dict(role_names or {})
         self.source = source
@@ -500,6 +591,8 @@ class Lexicon:
                         self._excluded[a].append(b)
         if where is not None and where not in self._state_labels:
             raise LexiconError(f"questions.where: no state {where!r}", file=source)
+        if going is not None and not any(a.label == going for a in self.acts):
+            raise LexiconError(f"questions.going: no act {going!r}", file=source)
 
     # ------------------------------------------------------------------ building
 
@@ -590,14 +683,15 @@ class Lexicon:
             where = f"states.{label}"
             if not isinstance(table, dict):
                 raise LexiconError(f"{where}: expected a table")
-            _check_keys(table, ("args", "term", "say", "hear", "question", "negative", "unique",
-                                "excludes", "report"), where)
+            _check_keys(table, ("args", "term", "say", "hear", "question", "negative", "past",
+                                "unique", "excludes", "report"), where)
             pattern, slots, kinds = _pattern(label, table, where)
             n = len(slots)
             say_text = _get(table, "say", str, where, None)
             if say_text is None:
                 raise LexiconError(f"{where}.say: the sentence the agent says is needed")
             neg_text = _get(table, "negative", str, where, None)
+            past_text = _get(table, "past", str, where, None)
             states.append(StateEntry(
                 label, pattern, slots, kinds,
                 say=_template(say_text, f"{where}.say", n),
@@ -605,6 +699,7 @@ class Lexicon:
                 questions=tuple(_template(q, f"{where}.question", n)
                                 for q in _get(table, "question", list, where, [])),
                 negative=None if neg_text is None else _template(neg_text, f"{where}.negative", n),
+                past=None if past_text is None else _template(past_text, f"{where}.past", n),
                 unique=_get(table, "unique", bool, where, False),
                 excludes=tuple(_get(table, "excludes", list, where, [])),
                 report=_get(table, "report", bool, where, True),
@@ -614,11 +709,12 @@ class Lexicon:
         reports = {k: str(v) for k, v in _table(data, "reports", "").items()}
         _check_keys(reports, _DEFAULT_REPORTS, "reports")
         questions = _table(data, "questions", "")
-        _check_keys(questions, ("where",), "questions")
+        _check_keys(questions, ("where", "going"), "questions")
         where_q = _get(questions, "where", str, "questions", None)
+        going_q = _get(questions, "going", str, "questions", None)
         return cls(acts=acts, states=states, individuals=individuals, roles=roles,
                    names_kind=names_kind, logic=logic, reports=reports, where=where_q,
-                   source=source)
+                   going=going_q, source=source)
 
     def with_names(self, roles: Mapping[str, str], names: Iterable[str] | None = None) -> Lexicon:
         """This lexicon with the run's names: ``roles`` maps a role of ``[roles]`` to the name
@@ -630,7 +726,7 @@ class Lexicon:
                 given.append(n)
         return Lexicon(acts=self.acts, states=self.states, individuals=self.individuals,
                        roles=self.roles, names_kind=self.names_kind, logic=self.logic,
-                       reports=self.reports, where=self.where, names=given,
+                       reports=self.reports, where=self.where, going=self.going, names=given,
                        role_names={r: n for r, n in roles.items() if r in self.roles},
                        source=self.source)
 
@@ -694,6 +790,32 @@ class Lexicon:
 
     # ------------------------------------------------------------------ saying
 
+    def options(self, kind: str) -> list[str]:
+        """How the agent names each argument of ``kind`` it knows (the zones, "you" and
+        "Bill")."""
+        out: list[str] = []
+        if kind == self.names_kind:
+            out.extend(self.names)
+        out.extend(i.say for i in self.individuals if i.kind == kind)
+        return list(dict.fromkeys(out))
+
+    def command_phrase(self, act: ActEntry, t: Template | None = None) -> str:
+        """A way to command ``act`` (``t``, default its verb and rest) with its slots said as
+        what may fill them: "go to Z1, Z2 or Z3", "talk to you or Bill", "go to a zone"."""
+        out: list[str] = []
+        for piece in t if t is not None else (act.verb,) + act.rest:
+            if isinstance(piece, str):
+                out.append(piece)
+                continue
+            kind = act.kinds[piece.index]
+            choices = self.options(kind)
+            if 0 < len(choices) <= 6:
+                out.append(choices[0] if len(choices) == 1 else
+                           ", ".join(choices[:-1]) + " or " + choices[-1])
+            else:
+                out.append(("an " if kind[:1] in "aeiou" else "a ") + kind)
+        return " ".join(out)
+
     def render(self, t: Template, args: Sequence[Term], kinds: Sequence[str]) -> str | None:
         """The words of a template with its slots filled; None when an argument cannot be said."""
         out: list[str] = []
@@ -746,6 +868,16 @@ class Lexicon:
         said = None if found is None else self.render(found[0].say, found[1], found[0].kinds)
         self._described[key] = said
         return said
+
+    def describe_past_state(self, p: Term) -> str | None:
+        """The clause for the state having held ("the battery was low"); the present clause
+        when no past can be derived."""
+        found = self.state_entry(p)
+        if found is None:
+            return None
+        entry, args = found
+        t = entry.in_past()
+        return self.render(t if t is not None else entry.say, args, entry.kinds)
 
     def describe_negated_state(self, p: Term) -> str | None:
         """The clause for the state not holding ("the battery is not low")."""
@@ -811,10 +943,10 @@ class Lexicon:
             return None
         return inner.args[0], inner.args[1]
 
-    def describe_priorities(self, ps: Iterable[Term]) -> list[str]:
+    def describe_priorities(self, ps: Iterable[Term], past: bool = False) -> list[str]:
         """The priorities said as sentences, those of one act over several others in one:
-        "recharging the battery has higher priority than searching and talking to you".
-        What cannot be said is left out."""
+        "recharging the battery has higher priority than searching and talking to you"
+        (``past``: "had higher priority"). What cannot be said is left out."""
         lower: dict[str, list[str]] = {}
         for p in ps:
             pair = self.priority_pair(p)
@@ -826,7 +958,8 @@ class Lexicon:
                 continue
             if b not in lower.setdefault(a, []):
                 lower[a].append(b)
-        return [f"{a} has higher priority than {join_and(bs)}" for a, bs in lower.items()]
+        has = "had" if past else "has"
+        return [f"{a} {has} higher priority than {join_and(bs)}" for a, bs in lower.items()]
 
     def describe_priority(self, p: Term) -> str | None:
         """"recharging the battery has higher priority than searching" for
