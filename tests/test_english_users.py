@@ -235,6 +235,9 @@ def test_how_is_the_battery_says_what_holds_of_the_battery(lex: Lexicon) -> None
 def test_how_are_you_says_the_states_that_hold_and_what_it_is_doing(lex: Lexicon) -> None:
     assert reply("How are you?", lex, ["In(Z1)", "Empty-handed", "~Battery-full"], ongoing=["Search"]) == (
         "I am in Z1, I am empty handed and the battery is not full. I am searching.")
+    # what holds of the battery says enough: not also what does not
+    assert reply("How are you?", lex, ["Battery-low", "~Battery-full"]) == (
+        "The battery is low. I am not doing anything.")
 
 
 def test_help_says_what_the_agent_can_do_from_its_lexicon(lex: Lexicon) -> None:

@@ -277,16 +277,24 @@ def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
 def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
     """"How are you?": the states it can say that hold now (its acts' failures aside), and
     what it is doing."""
-    clauses: list[str] = []
+    said: list[tuple[tuple[str, ...] | None, str, bool]] = []  # (subject, clause, holds)
     for entry in lexicon.states:
         if not entry.report or any(k == ACT_KIND for k in entry.kinds):
             continue
+        subjects = entry.subjects()
+        subject = subjects[0] if subjects else None
         if entry.slots:
             found = [a for a in _positive(reasoner.ask(entry.pattern)) if entry.match(a) is not None]
-            said = [c for a in found if (c := lexicon.describe_state(a)) is not None]
-        else:
-            said = _held([entry.pattern], reasoner, lexicon)
-        clauses.extend(c for c in said if c not in clauses)
+            said.extend((subject, c, True) for a in found if (c := lexicon.describe_state(a)) is not None)
+            continue
+        answers = reasoner.ask(entry.pattern)
+        if entry.pattern in answers and (c := lexicon.describe_state(entry.pattern)) is not None:
+            said.append((subject, c, True))
+        elif neg(entry.pattern) in answers and (c := lexicon.describe_negated_state(entry.pattern)):
+            said.append((subject, c, False))
+    # "the battery is low" says enough: not also "the battery is not full"
+    known = {subject for subject, _, holds in said if holds and subject is not None}
+    clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))
     states = sentence(join_and(clauses)) if clauses else ""
     return (states + " " + _doing(ongoing, lexicon)).strip()
 
