@@ -2,6 +2,12 @@
 
 from __future__ import annotations
 
+import pytest
+
+from sneps.acting.scripted import ActScript
+from sneps.snepslog import parse_term
+
+from acting_helpers import Agent
 from conftest import Runner
 
 
@@ -166,3 +172,44 @@ def test_sniterate_runs_for_thousands_of_rounds(kb: Runner) -> None:
     assert out == ["done"]
     assert kb.ask("At(?x)?") == []
     assert kb.warnings() == []
+
+
+@pytest.mark.parametrize(
+    "plan",
+    [
+        "snif({if(Ready, Work(a))})",
+        "withsome(x, Item(?x), Work(x))",
+        "withall(x, Item(?x), Work(x))",
+        "do-one({Work(a)})",
+        "sniterate({if(Ready, Work(a))})",
+    ],
+)
+def test_an_act_chosen_by_a_control_act_of_a_commanded_plan_is_given_up_with_everything(plan: str) -> None:
+    # The act a snif, withsome, withall, do-one or sniterate chooses is done for that
+    # control act, and so for the command: giving up everything gives it up too.
+    agent = Agent(
+        f"ActPlan(Task, {plan}). Ready. Item(a). Alarm => Holds(abandon(everything), NOW).",
+        {"Work": ActScript("locomotion", 10)},
+    )
+    agent.perform("Task")
+    agent.run(until=5)
+    agent.ex.perceive([parse_term("Alarm")])
+    agent.run()
+    phases = [r["phase"] for r in agent.records if r["type"] == "act" and r["act"] == "Work(a)"]
+    assert phases == ["start", "abort"]
+
+
+def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go_on_is_given_up() -> None:
+    # Step's precondition P cannot be achieved, so the cascade resumes at Task, whose plan
+    # adopts the policy again, which performs the cascade again ... in the same instant.
+    agent = Agent(
+        "ActPlan(Task, snsequence(unadopt(wheneverdo(E, cascade(Step, Other))),"
+        " adopt(wheneverdo(E, cascade(Step, Other))))). Precondition(Step, P). E.",
+        {"Step": ActScript("locomotion", 1), "Other": ActScript("locomotion", 1),
+         "Talk": ActScript("speech", 10)},
+    )
+    agent.perform("Talk")  # on-going: the cascade is decided among acts (p-do-all)
+    agent.perform("Task")
+    agent.run()
+    assert agent.warnings() == ["cannot go on with Task: cascade(Step, Other) cannot be performed"]
+    assert ("end", "Talk") in agent.acts()

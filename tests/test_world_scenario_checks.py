@@ -169,11 +169,9 @@ def test_no_builtin_scenario_gets_a_blast_warning() -> None:
         assert builtin_scenario(path.stem).warnings() == [], path.name
 
 
-def test_a_map_with_several_field_zones_is_loaded_with_a_warning_that_one_is_cleared_a_command() -> None:
+def test_a_map_with_several_field_zones_is_loaded_without_a_warning_as_each_is_cleared() -> None:
     second = '\n[[zones]]\nname = "South"\nrole = "field"\narea = [100.0, -100.0, 200.0, -60.0]\n'
-    w = parse_scenario('name = "f"\n' + ROBOT + ZONES + second, file="f.toml").warnings()
-    assert len(w) == 1 and w[0].startswith("f.toml: warning: 2 zones have the role field (Z1, South)")
-    assert parse_scenario('name = "f"\n' + ROBOT + ZONES, file="f.toml").warnings() == []
+    assert parse_scenario('name = "f"\n' + ROBOT + ZONES + second, file="f.toml").warnings() == []
 
 
 def test_a_map_without_a_parking_or_recharging_zone_is_loaded_with_a_warning_for_each() -> None:

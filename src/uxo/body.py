@@ -140,6 +140,8 @@ class Body:
         roles = [z.role for z in world.zones]
         self._multi_roles = sorted({r for r in roles if roles.count(r) > 1})
         self._nearest: dict[str, str] = {}
+        self._cleared: set[str] = set()  # the zones sensed cleared (no longer nearest)
+        self._cleared_seen = 0  # how many of them Nearest(role, z) takes into account
         self._endangered: list[Term] = []  # the Endangered(z) believed
 
     # ------------------------------------------------------------------ the start
@@ -170,11 +172,14 @@ class Body:
 
     def _nearest_zones(self) -> dict[str, str]:
         """For each role, the zone with that role nearest to the robot (the first in the
-        map's order at equal distance)."""
+        map's order at equal distance), among those not sensed cleared: of several fields,
+        the nearest still to search. A role all of whose zones are cleared has none."""
         w = self.world
         here = w.robot.at
         best: dict[str, tuple[float, str]] = {}
         for z in w.zones:
+            if z.name in self._cleared:
+                continue
             d = distance(here, z.nearest(here))
             if z.role not in best or d < best[z.role][0] - 1e-9:
                 best[z.role] = (d, z.name)
@@ -194,12 +199,12 @@ class Body:
     def _sense_nearest(self) -> None:
         """Where the robot has moved, which zone of a role with several is nearest now:
         ``Nearest(role, z)`` (so the knowledge goes to the nearest recharging station)."""
-        if not self._multi_roles:
-            return
+        if not self._multi_roles and len(self._cleared) == self._cleared_seen:
+            return  # one zone a role, and none newly cleared: nothing nearer
+        self._cleared_seen = len(self._cleared)
         now = self._nearest_zones()
-        roles = [r for r in self._multi_roles if now.get(r) is not None]
-        self._sensed([app("Nearest", sym(r), sym(old)) for r in roles if (old := self._nearest.get(r))],
-                     [app("Nearest", sym(r), sym(now[r])) for r in roles])
+        self._sensed([app("Nearest", sym(r), sym(z)) for r, z in sorted(self._nearest.items())],
+                     [app("Nearest", sym(r), sym(z)) for r, z in sorted(now.items())])
         self._nearest = now
 
     def _sensed(self, before: list[Term], now: list[Term]) -> None:
@@ -285,6 +290,8 @@ class Body:
         unpending.extend(retractions)
         if spec.event:
             self._events.extend(beliefs)
+        if kind == "zone-clear" and isinstance(data.get("zone"), str):
+            self._cleared.add(data["zone"])
         if kind == "battery-low":
             # A low reading while a recharge is on-going is no false reading when the
             # battery is above the mark at the re-read: the recharge has raised it since.

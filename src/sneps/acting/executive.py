@@ -36,6 +36,7 @@ that contain it.
 
 from __future__ import annotations
 
+import functools
 import random
 import threading
 from collections import deque
@@ -549,6 +550,9 @@ class Executive:
         for act, item in pool.items():
             restart = self._resume_level(act, pre)
             if restart is not act:
+                if not self._may_resume(restart, act):
+                    self._deferred.append(functools.partial(item.done, False))
+                    continue
                 item = _Item(restart, item.ks)
                 act = restart
             new = self._expand_preconditions(act, pre)
@@ -863,15 +867,22 @@ class Executive:
         candidate = self._resumable(head, cascade)
         if candidate is None:
             return False
-        # Resuming comes back to the same act when nothing was done in between (the acts
-        # before it are skipped, their goals holding): after a few rounds it is given up.
+        if not self._may_resume(candidate, head):
+            return False
+        self.stack.append(_Item(candidate, [k]))
+        return True
+
+    def _may_resume(self, candidate: Term, head: Term) -> bool:
+        """May ``candidate`` be resumed as ``head`` cannot go on? Resuming comes back to the
+        same act when nothing was done in between (the acts before it are skipped, their
+        goals holding, or the same act cannot go on again): after a few rounds without a
+        primitive act started, it is given up."""
         starts, rounds = self._resumes.get(candidate, (-1, 0))
         rounds = rounds + 1 if starts == self.starts else 1
         self._resumes[candidate] = (self.starts, rounds)
         if rounds > MAX_RETRIES:
             self._warn(f"cannot go on with {candidate}: {head} cannot be performed")
             return False
-        self.stack.append(_Item(candidate, [k]))
         return True
 
     def _precondition_steps(self, act: Term, conditions: list[Term]) -> list[Term]:
@@ -880,7 +891,9 @@ class Executive:
             if self._holds(c):
                 continue
             plans = self._about("GoalPlan", c)
-            steps.append(self._choose(plans) if plans else app("achieve", c))
+            step = self._choose(plans) if plans else app("achieve", c)
+            if step not in steps:  # two preconditions that one plan achieves need it once
+                steps.append(step)
         return steps
 
     def _carry_out(self, d: Decision, pool: dict[Term, _Item], running_by_act: dict[Term, _Running]) -> None:
@@ -1100,6 +1113,13 @@ class Executive:
         if self._purpose.get(part, ("",))[0] not in ("precondition", "plan"):
             self._set_purpose(part, ("cascade", whole, None))
 
+    def _perform_part(self, part: Term, whole: Term, k: K) -> None:
+        """Perform ``part`` as the act that the control act ``whole`` does now (an act of
+        a do-all, the chosen act of a snif, a withsome's instance...): it is done for
+        ``whole``, and so for what ``whole`` is done for (a "Stop." gives it up too)."""
+        self._part_of(part, whole)
+        self._perform(part, k)
+
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         if not args:
             k(True)
@@ -1125,14 +1145,14 @@ class Executive:
         self.rng.shuffle(acts)
         join = _join_all(len(acts), k)
         for a in acts:
-            self._perform(a, join.arrive)
+            self._perform_part(a, act, join.arrive)
 
     def _act_do_one(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         acts = sorted({m for a in args for m in members(a)}, key=str)
         if not acts:
             k(True)
             return
-        self._perform(self._choose(acts), k)
+        self._perform_part(self._choose(acts), act, k)
 
     def _act_p_do_all(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         self.stack.append(_Item(act, [k]))
@@ -1186,9 +1206,9 @@ class Executive:
         if chosen is False:
             return
         if isinstance(chosen, Term):
-            self._perform(chosen, k)
+            self._perform_part(chosen, act, k)
         elif default is not None:
-            self._perform(default, k)
+            self._perform_part(default, act, k)
         else:
             k(True)
 
@@ -1198,9 +1218,9 @@ class Executive:
         if chosen is False:
             return
         if isinstance(chosen, Term):
-            self._perform(chosen, lambda ok: self.stack.append(_Item(act, [k])) if ok else k(False))
+            self._perform_part(chosen, act, lambda ok: self.stack.append(_Item(act, [k])) if ok else k(False))
         elif default is not None:
-            self._perform(default, k)
+            self._perform_part(default, act, k)
         else:
             k(True)
 
@@ -1233,9 +1253,9 @@ class Executive:
                  if (s := self._binding(cond, answer, qvs)) is not None}
         acts = sorted(found, key=str)
         if acts:
-            self._perform(app("do-all", tset(acts)) if len(acts) > 1 else acts[0], k)
+            self._perform_part(app("do-all", tset(acts)) if len(acts) > 1 else acts[0], act, k)
         elif default is not None:
-            self._perform(default, k)
+            self._perform_part(default, act, k)
         else:
             k(True)
 
@@ -1248,11 +1268,11 @@ class Executive:
             i = 0 if len(answers) == 1 else self.rng.randrange(len(answers))
             s = self._binding(cond, answers[i], qvs)
             if s is not None:
-                self._perform(substitute(body, s), k)
+                self._perform_part(substitute(body, s), act, k)
                 return
             answers.pop(i)
         if default is not None:
-            self._perform(default, k)
+            self._perform_part(default, act, k)
         else:
             k(True)
 

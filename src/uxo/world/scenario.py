@@ -308,12 +308,6 @@ class Scenario:
                 continue  # blowing UXOs up drops nothing
             if not self.zones_with_role(role):
                 out.append(f"{self.file or self.name}: warning: no zone has the role {role}: {consequence}")
-        fields = self.zones_with_role("field")
-        if len(fields) > 1:
-            names = ", ".join(z.name for z in fields)
-            out.append(f"{self.file or self.name}: warning: {len(fields)} zones have the role field "
-                       f"({names}): the agent's knowledge clears one field a command (whichever its "
-                       f"plan picks) and ends the task when that one is clear")
         return out
 
     @property
