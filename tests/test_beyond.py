@@ -9,6 +9,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from mission_helpers import run
+from sneps.acting.executive import MAX_RETRIES
 from sneps.english import Tell, understand
 from sneps.snepslog import parse_term
 from uxo.mission import load_lexicon
@@ -218,7 +219,11 @@ def scenarios(draw: Any) -> Scenario:
                    (round(rng.uniform(2.0, w - 2.0), 3), round(rng.uniform(7.0, 3.0 + h), 3)))
         for i in range(12)
     ]
-    kinds = draw(st.lists(st.sampled_from(["battery-low", "obstacle", "false-battery-low"]), max_size=4))
+    # At most three obstacles: a trip blocked four times running is given up (MAX_RETRIES),
+    # and the field is then not cleared, rightly (four obstacles can all fall on one trip,
+    # its retries being starts of Goto too).
+    kinds = draw(st.lists(st.sampled_from(["battery-low", "obstacle", "false-battery-low"]), max_size=4)
+                 .filter(lambda ks: ks.count("obstacle") <= MAX_RETRIES))
     acts_ = ["Goto", "Search", "Pick-up", "Drop", "Turn-to"]
     faults = []
     for kind in kinds:
