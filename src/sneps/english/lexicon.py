@@ -28,7 +28,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from lemminflect import getInflection, getLemma
+from lemminflect import getAllInflections, getInflection, getLemma
 
 from sneps.errors import SnepsError, SnepslogSyntaxError
 from sneps.snepslog import parse_term
@@ -229,7 +229,9 @@ def _plain_verb_after_pronoun(t: Template) -> bool:
     subject, verb = str(t[0]).lower(), str(t[1]).lower()
     if subject not in _PRONOUNS or verb in _AUX:
         return False
-    return verb in (getLemma(verb, upos="VERB") or ()) and bool(getInflection(verb, tag="VBZ"))
+    # A verb lemminflect knows in that form (its table of inflections, already loaded for
+    # the acts' forms: its table of lemmas takes a tenth of a second more to load).
+    return bool(getAllInflections(verb, upos="VERB"))
 
 
 def question_of(t: Template) -> Template | None:
