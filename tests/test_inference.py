@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from conftest import Runner
 
 
@@ -182,3 +184,18 @@ def test_clearkb_forgets_everything(kb: Runner) -> None:
 def test_a_runaway_function_term_is_stopped_with_a_warning(kb: Runner) -> None:
     kb("all(x)(Nat(x) => Nat(s(x))). Nat(zero)!")
     assert any("deeper" in w for w in kb.warnings())
+
+
+@pytest.mark.parametrize("recursion", ["{Parent(x, y), Ancestor(y, z)}", "{Ancestor(x, y), Parent(y, z)}"])
+def test_an_ancestor_rule_asked_about_one_person_derives_only_that_persons_ancestry(recursion: str) -> None:
+    # Right-recursive, the rule's Ancestor(y, z) is asked only for the y that Parent(a, y)
+    # gives (sideways information passing), not for everyone: not the whole closure.
+    run = Runner()
+    n = 200
+    run("\n".join(f"Parent(p{i}, p{i + 1})." for i in range(n)))
+    run(f"all(x, y)(Parent(x, y) => Ancestor(x, y)). all(x, y, z)({recursion} &=> Ancestor(x, z)).")
+    assert run.ask(f"Ancestor(p{n - 5}, ?w)?") == sorted(f"Ancestor(p{n - 5}, p{j})" for j in range(n - 4, n + 1))
+    derived = [p for p in run.session.kb.derived if str(p).startswith("Ancestor")]
+    assert len(derived) <= 15  # 5 answers (and the 10 of the people after p195, at most)
+    assert len(run.ask("Ancestor(?x, ?y)?")) == n * (n + 1) // 2
+    assert run.ask("Ancestor(p3, p1)?") == []

@@ -316,6 +316,22 @@ def _distinct(s: Subst, vs: Iterable[Variable]) -> bool:
 # --------------------------------------------------------------------------- queries
 
 
+def _first_ground(p: Term) -> Term | None:
+    """The first argument of a literal's atom when it is ground (an index key), else None."""
+    atom = p.arg if isinstance(p, Not) else p
+    if isinstance(atom, App) and atom.args and atom.args[0].is_ground:
+        return atom.args[0]
+    return None
+
+
+@dataclass(frozen=True, eq=False)
+class _Sideways:
+    """Subgoals of an activated rule put off until a belief matching ``seed`` binds them."""
+
+    seed: Term
+    later: tuple[Term, ...]
+
+
 class _Query:
     """The activation state of one backward inference."""
 
@@ -324,7 +340,15 @@ class _Query:
         self.goals: set[Term] = set()
         self.goals_by_key: dict[Key, list[Term]] = {}
         self.activations: dict[Rule, set[frozenset[tuple[Variable, Term]]]] = {}
+        # the same, by the variables an activation binds (what ``allowed`` looks up)
+        self.shapes: dict[Rule, dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]]] = {}
         self.pending: deque[tuple[Rule, Subst]] = deque()
+        # Sideways: subgoals put off until a belief binds them (see ``_split``), by the key
+        # of the antecedent pattern whose beliefs do; ``fresh`` are yet to be matched
+        # against what is already believed.
+        self.sideways: dict[tuple[Key, Term | None], list[_Sideways]] = {}
+        self.fresh: list[_Sideways] = []
+        self.grew = False  # goals were activated sideways, during evaluation
 
     def activate_goal(self, pattern: Term) -> None:
         stack = [pattern]
@@ -362,17 +386,76 @@ class _Query:
         if frozen in acts or frozenset() in acts:
             return []
         acts.add(frozen)
+        self.shapes.setdefault(rule, {}).setdefault(frozenset(binding), set()).add(frozen)
         self.pending.append((rule, binding))
-        return [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
+        subgoals = [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
+        if rule.kind == "entail" and rule.lo == len(rule.args) and len(subgoals) > 1:
+            return self._split(subgoals)
+        return subgoals
+
+    def _split(self, subgoals: list[Term]) -> list[Term]:
+        """Sideways information passing for a rule that needs all its antecedents: the
+        antecedent with the fewest variables left (``Parent(a, ?y)`` in
+        ``{Parent(x, y), Ancestor(y, z)} &=> Ancestor(x, z)`` asked ``Ancestor(a, ?w)``) is
+        the seed, activated now; an antecedent that shares a variable with it, that some
+        rule concludes and that is not a goal already (``Ancestor(?y, ?z)``) is activated
+        only with the bindings the seed's beliefs give (``Ancestor(b, ?z)`` once
+        ``Parent(a, b)`` is believed). Without it, a right-recursive rule asked about one
+        individual derives the whole closure (quadratic in a chain)."""
+        by = self.reasoner._by_conclusion
+        seed = min(subgoals, key=lambda g: len(set(variables(g))))
+        seed_vars = set(variables(seed))
+        now: list[Term] = []
+        later: list[Term] = []
+        for g in subgoals:
+            key = literal_key(g)
+            if (g is not seed and key is not None and seed_vars.intersection(variables(g))
+                    and canonical(g.arg if isinstance(g, Not) else g) not in self.goals
+                    and (by.get((False, key[1], key[2])) or by.get((True, key[1], key[2])))):
+                later.append(g)
+            else:
+                now.append(g)
+        if later:
+            sw = _Sideways(seed, tuple(later))
+            self.add_sideways(sw)
+            self.fresh.append(sw)
+        return now
+
+    def add_sideways(self, sw: _Sideways) -> None:
+        key = literal_key(sw.seed)
+        assert key is not None
+        self.sideways.setdefault((key, _first_ground(sw.seed)), []).append(sw)
+
+    def sideways_from(self, p: Term, only: _Sideways | None = None) -> None:
+        """Activate the subgoals put off until a belief like ``p`` bound them (those of
+        ``only``, or of every seed that ``p`` could match)."""
+        if only is not None:
+            found: Iterable[_Sideways] = (only,)
+        else:
+            key = literal_key(p)
+            if key is None:
+                return
+            head = _first_ground(p)
+            found = [*self.sideways.get((key, None), ()), *(self.sideways.get((key, head), ()) if head is not None else ())]
+        for sw in found:
+            s = match_literal(sw.seed, p, {})
+            if s is not None:
+                for g in sw.later:
+                    goal = substitute(g, s)
+                    if canonical(goal.arg if isinstance(goal, Not) else goal) not in self.goals:
+                        self.grew = True
+                        self.activate_goal(goal)
 
     def allowed(self, rule: Rule, s: Subst) -> bool:
-        acts = self.activations.get(rule)
-        if not acts:
+        shapes = self.shapes.get(rule)
+        if not shapes:
             return False
-        if frozenset() in acts:
-            return True
-        items = {(v, s[v]) for v in rule.vars if v in s}
-        return any(a <= items for a in acts)
+        for vs, acts in shapes.items():
+            if not vs:
+                return True
+            if all(v in s for v in vs) and frozenset((v, s[v]) for v in vs) in acts:
+                return True
+        return False
 
     def on_new_rule(self, rule: Rule) -> None:
         more: list[Term] = []
@@ -404,6 +487,7 @@ class _Activation:
     activations: dict[Rule, frozenset[frozenset[tuple[Variable, Term]]]]
     pending: tuple[tuple[Rule, Subst], ...]
     relevant: frozenset[ChangeKey]
+    sideways: tuple[_Sideways, ...] = ()
 
 
 def _relevant(q: _Query) -> frozenset[ChangeKey]:
@@ -542,6 +626,24 @@ class Reasoner:
             return False
         return (functor, str(arity), head) not in self.kb.changed
 
+    def open_conclusions(self, pattern: Term) -> bool:
+        """Could a rule conclude an instance of the literal ``pattern`` with a variable that
+        nothing it reads binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``,
+        ``all(a)(Holds(p-higher(first, a), NOW))``)? Such an instance holds of whatever the
+        variable is, so an open question (``Holds(p-higher(?a, ?b), NOW)``) cannot list it:
+        the asker must name what it wants to know about."""
+        key = literal_key(pattern)
+        if key is None:
+            return False
+        for k in ((False, key[1], key[2]), (True, key[1], key[2])):
+            for rule, concl in self._by_conclusion.get(k, ()):
+                if unify(concl, pattern if not isinstance(concl, Not) else neg(pattern), {}) is None:
+                    continue
+                read = {v for a in rule.args for v in variables(a)}
+                if any(v in rule.vars and v not in read for v in variables(concl)):
+                    return True
+        return False
+
     def holds(self, p: Term) -> bool:
         """Is the ground proposition ``p`` believed or derivable?"""
         kb = self.kb
@@ -639,7 +741,7 @@ class Reasoner:
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
-        if self._rules_version != rules_version:  # rules came during the inference
+        if self._rules_version != rules_version or q.grew:  # rules or goals came during it
             relevant = _relevant(q)
         return relevant
 
@@ -652,7 +754,14 @@ class Reasoner:
             q.goals = set(found.goals)
             q.goals_by_key = {k: list(v) for k, v in found.goals_by_key.items()}
             q.activations = {r: set(a) for r, a in found.activations.items()}
+            for rule, acts in q.activations.items():
+                shapes = q.shapes[rule] = {}
+                for frozen in acts:
+                    shapes.setdefault(frozenset(v for v, _ in frozen), set()).add(frozen)
             q.pending = deque(found.pending)
+            for sw in found.sideways:
+                q.add_sideways(sw)
+            q.fresh = list(found.sideways)
             return found.relevant
         q.activate_goal(goal)
         relevant = _relevant(q)
@@ -662,6 +771,7 @@ class Reasoner:
             self._rules_version, frozenset(q.goals),
             {k: tuple(v) for k, v in q.goals_by_key.items()},
             {r: frozenset(a) for r, a in q.activations.items()}, tuple(q.pending), relevant,
+            tuple(q.fresh),
         )
         return relevant
 
@@ -707,6 +817,12 @@ class Reasoner:
         agenda = self._agenda
         assert agenda is not None
         while True:
+            if q is not None and q.fresh:
+                # subgoals put off for the seed's beliefs: those already believed bind them
+                sw = q.fresh.pop()
+                for cand in list(self.kb.candidates(sw.seed)):
+                    q.sideways_from(cand, sw)
+                continue
             if q is not None and q.pending:
                 rule, binding = q.pending.popleft()
                 self._fire(rule, binding, q)
@@ -723,6 +839,8 @@ class Reasoner:
         key = literal_key(p)
         if key is None:
             return
+        if q is not None and q.sideways:
+            q.sideways_from(p)
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
                 continue

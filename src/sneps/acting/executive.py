@@ -432,7 +432,7 @@ class Executive:
             add(r.act, None)
         aliases = {a: self._stands_for(a) for a in pool}
         aliases = {a: chain for a, chain in aliases.items() if chain}
-        higher = self._priorities()
+        higher = self._priorities([*pool, *(o for chain in aliases.values() for o in chain)])
         higher = higher + self._ready_first(list(pool), aliases, higher)
         d = decide(expand(pool), higher, aliases)
         self.decisions += 1
@@ -1470,7 +1470,8 @@ class Executive:
     def prioritize(self, acts: Iterable[Term]) -> Decision:
         """The decision ``p-do-all(acts)`` would make now (Definitions 4.1 to 4.4, with the
         priorities deduced at NOW by one query); nothing is performed."""
-        return decide(expand(acts), self._priorities())
+        acts = expand(acts)
+        return decide(acts, self._priorities(acts))
 
     def goal_of(self, act: Term) -> Term | None:
         """The goal of an act: ``p`` where ``Goal(act, p)`` is believed or derivable;
@@ -1480,16 +1481,30 @@ class Executive:
         goals = self._about("Goal", act)
         return goals[0] if goals else None
 
-    def _priorities(self) -> list[tuple[Term, Term]]:
-        pairs: list[tuple[Term, Term]] = []
+    def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
+        """The pairs ``(a, b)`` for which ``Holds(p-higher(a, b), NOW)`` is deduced, by one
+        query. A rule that ranks an act over (or under) *every* act, with a variable nothing
+        binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``), cannot answer an
+        open question: then the question is also asked about each act of the decision
+        (``acts`` and the acts on their chains), on either side."""
+        pairs: dict[tuple[Term, Term], None] = {}
+        chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
         for now in (NOW, STAR_NOW):
             query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
-            for answer in self.reasoner.ask(query):
-                if isinstance(answer, App):
-                    ph = answer.args[0]
-                    if isinstance(ph, App) and len(ph.args) == 2:
-                        pairs.append((ph.args[0], ph.args[1]))
-        return pairs
+            questions = [query]
+            if chains and self.reasoner.open_conclusions(query):
+                for h in chains:
+                    questions.append(app("Holds", app("p-higher", h, var("?b")), now))
+                    questions.append(app("Holds", app("p-higher", var("?a"), h), now))
+            for q in questions:
+                for answer in self.reasoner.ask(q):
+                    if isinstance(answer, App):
+                        ph = answer.args[0]
+                        # (an act over every act is not over itself)
+                        if isinstance(ph, App) and len(ph.args) == 2 and (
+                                q is query or ph.args[0] is not ph.args[1]):
+                            pairs[(ph.args[0], ph.args[1])] = None
+        return list(pairs)
 
     def _about(self, frame: str, act: Term) -> list[Term]:
         """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
