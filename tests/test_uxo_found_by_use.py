@@ -233,10 +233,12 @@ def test_a_robot_that_starts_with_a_flat_battery_says_so_and_gives_up_the_task()
 
 
 def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_act() -> None:
-    # (The robot starts in Z2: it would need not go there. Z4 it must drive to.)
-    sc = scenario(robot="battery_start = 0.0", commands=("Clear the field.", "Go to Z4.", "Park."))
+    # (The robot starts in Z2, parked: it would need not go there, nor park. Z4 and Z3 it
+    # must drive to.)
+    sc = scenario(robot="battery_start = 0.0", commands=("Clear the field.", "Go to Z4.", "Recharge the battery."))
     text, events = run(sc)
-    for said, answer in ((": Go to Z4.", "I gave up going to Z4."), (": Park.", "I gave up parking.")):
+    for said, answer in ((": Go to Z4.", "I gave up going to Z4."),
+                         (": Recharge the battery.", "I gave up recharging the battery.")):
         i = text.index(said)
         assert text[i + 1] == answer
     assert "I am going to Z4." not in text and "I could not go to Z4." not in text

@@ -131,3 +131,82 @@ def test_clearing_again_a_map_whose_fields_are_all_cleared_parks_and_ends() -> N
     inputs = [i for i, e in enumerate(events) if e["type"] == "input"]
     after = [e for e in events[inputs[1]:] if e["type"] == "act" and e["phase"] == "start"]
     assert [e["act"] for e in after] == []  # already parked: nothing to do
+
+
+FIELDS_SHARING_GROUND = """
+name = "{name}"
+seed = 3
+commands = ["{command}"]
+
+[robot]
+start = [150.0, -20.0]
+blast_radius = 30.0
+charge_delay = 80.0
+
+[[zones]]
+name = "A"
+role = "field"
+area = {a}
+
+[[zones]]
+name = "B"
+role = "field"
+area = {b}
+
+[[zones]]
+name = "P"
+role = "parking"
+area = [38.0, -30.0, 220.0, -5.0]
+
+[[zones]]
+name = "R"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
+
+[[zones]]
+name = "D"
+role = "drop-off"
+area = [0.0, -4.0, 35.81, 3.69]
+
+[[objects]]
+kind = "uxo"
+at = [{x}, 100.0]
+[[objects]]
+kind = "uxo"
+at = [50.0, 50.0]
+[[objects]]
+kind = "uxo"
+at = [200.0, 190.0]
+"""
+
+
+def _sharing(name: str, a: str, b: str, command: str = "Clear the field.", x: float = 120.0) -> dict[str, object]:
+    text = FIELDS_SHARING_GROUND.format(name=name, a=a, b=b, command=command, x=x)
+    return _end(run(parse_scenario(text, file=f"{name}.toml"))[1])
+
+
+def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> None:
+    # The robot reaches B at (100, 5), on the border it shares with A, which is cleared:
+    # the search is in B, the field the agent went to, not again in A.
+    end = _sharing("touching", "[0.0, 5.0, 100.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]", x=100.0)
+    assert end["status"] == "done"
+    assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
+
+
+def test_two_overlapping_fields_are_both_cleared() -> None:
+    end = _sharing("overlap", "[0.0, 5.0, 150.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]")
+    assert end["status"] == "done"
+    assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
+
+
+def test_a_field_inside_another_is_searched_too_and_the_task_ends() -> None:
+    end = _sharing("nested", "[0.0, 5.0, 220.0, 400.0]", "[40.0, 40.0, 60.0, 60.0]")
+    assert end["status"] == "done"
+    assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
+
+
+def test_blowing_up_the_uxos_of_two_touching_fields_destroys_all_of_them() -> None:
+    end = _sharing("touching-blowup", "[0.0, 5.0, 100.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]",
+                   command="Blow up the UXOs.", x=100.0)
+    assert end["status"] == "done"
+    assert end["uxo"]["destroyed"] == 3 and end["uxo"]["in_field"] == 0

@@ -200,3 +200,13 @@ def test_a_blow_up_followed_by_a_clearing_command_warns_of_a_missing_drop_off_zo
     zones = ZONES.replace('name = "Z4"\nrole = "drop-off"', 'name = "Z4"\nrole = "safe"')
     text = 'name = "w"\ncommands = ["Blow up the UXOs.", "Clear the field."]\n' + ROBOT + zones
     assert any("no zone has the role drop-off" in w for w in parse_scenario(text, file="w.toml").warnings())
+
+
+def test_a_clearing_or_blow_up_command_on_a_map_without_a_field_is_warned_of() -> None:
+    zones = ZONES.replace('role = "field"', 'role = "safe"')
+    for command in ("Clear the field.", "Blow up the UXOs."):
+        text = f'name = "n"\ncommands = ["{command}"]\n' + ROBOT + zones
+        warnings = parse_scenario(text, file="n.toml").warnings()
+        assert any(w.startswith("n.toml: warning: no zone has the role field") for w in warnings), command
+    text = 'name = "n"\ncommands = ["Go to Z3."]\n' + ROBOT + zones
+    assert not any("role field" in w for w in parse_scenario(text, file="n.toml").warnings())

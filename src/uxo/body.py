@@ -194,6 +194,10 @@ class Body:
                 best[z.role] = (d, z.name)
         return {role: name for role, (_, name) in best.items()}
 
+    def nearest_zones(self) -> dict[str, str]:
+        """For each role, the zone of it the robot senses nearest (``Nearest(role, z)``)."""
+        return dict(self._nearest)
+
     def _sense_danger(self) -> None:
         """While a charge is armed, the zones a trip to would take the robot within its blast
         radius, out of which the robot is now: ``Endangered(z)`` (the knowledge makes such a
@@ -237,6 +241,8 @@ class Body:
         """Start the world process of ``act``."""
         f = act_name(act)
         args = [_name(a) for a in act.args] if isinstance(act, App) else []
+        if f == "Search" and not args:
+            args = self._search_field()
         kept = [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
         self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
         if f in CHARGING:
@@ -251,6 +257,17 @@ class Body:
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act))
+
+    def _search_field(self) -> list[str]:
+        """Where a ``Search`` searches: of the fields the robot is in, the one the agent came
+        to search, the nearest not sensed cleared (``Nearest(field, z)``, whose ``In(z)`` is
+        the search's precondition). Fields may touch, overlap or lie one inside another: the
+        robot on their common ground searches that one, not again one it has cleared. With
+        none of them (no field, or the robot in none), the world's own choice."""
+        target = self._nearest.get("field")
+        if target is not None and any(z.name == target for z in self.world.zones_at()):
+            return [target]
+        return []
 
     def stop(self, act: Term) -> None:
         """Stop ``act``: interrupt its process (at once, or in the next instant when it was

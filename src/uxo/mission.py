@@ -132,8 +132,9 @@ class Mission:
         self.body = Body(self.world, self.env, log=self._record)
         self.executive = Executive(self.reasoner, self.body, emit=self._executive_record, seed=scenario.seed, trace=trace)
         self.body.executive = self.executive
-        roles = {z.role: z.name for z in reversed(scenario.zones)}
-        self.lexicon = _lexicon_for(tuple(sorted(roles.items())), tuple(z.name for z in scenario.zones))
+        self._roles = {z.role: z.name for z in reversed(scenario.zones)}
+        self._names = tuple(z.name for z in scenario.zones)
+        self.lexicon = _lexicon_for(tuple(sorted(self._roles.items())), self._names)
         self.reporter = Reporter(self.lexicon, self._say)
         self.status = "done"
         self._failed_task = False
@@ -161,7 +162,7 @@ class Mission:
         self._record({"type": "input", "text": text})
         if echo:
             self.line("input", text)
-        u = understand(text, self.lexicon)
+        u = understand(text, self._lexicon_now())
         reply: str | None = None
         if isinstance(u, Perform) and (needless := self._needless(u.act)) is not None:
             reply = needless
@@ -203,13 +204,23 @@ class Mission:
         elif isinstance(u, Ask):
             reply = answer(
                 u, reasoner=self.reasoner, ongoing=self.executive.ongoing(),
-                explain=self.executive.why, lexicon=self.lexicon,
+                explain=self.executive.why, lexicon=self._lexicon_now(),
             )
         elif isinstance(u, NotUnderstood):
             reply = u.message
         if reply:
             self._say(reply)
         return reply
+
+    def _lexicon_now(self) -> Lexicon:
+        """The words as the user means them now: a role's phrase ("the recharging station")
+        names the zone of that role the body senses nearest (``Nearest(role, z)``), the one
+        the knowledge's plans to be at that role go to; a role with no zone nearest (its
+        fields all cleared) names the first of the map."""
+        roles = {**self._roles, **self.body.nearest_zones()}
+        if roles == self._roles:
+            return self.lexicon
+        return _lexicon_for(tuple(sorted(roles.items())), self._names)
 
     def _needless(self, act: Term) -> str | None:
         """The reply to a command whose act's goal already holds, or None. Such an act is not

@@ -297,6 +297,11 @@ class Scenario:
         out: list[str] = []
         if self.robot.charges > 0 and self.involves_blowing_up(commands):
             out.extend(w for w in (self.room_warning, self.hide_warning) if w)
+        said = self.commands if commands is None else commands
+        if not self.zones_with_role("field") and (
+                self.involves_blowing_up(commands) or any(_GATHER_RE.search(c) for c in said)):
+            out.append(f"{self.file or self.name}: warning: no zone has the role field: there is "
+                       f"nothing to clear or blow up, so the robot only parks")
         missing = {
             "drop-off": "a UXO picked up cannot be dropped, so clearing the field cannot finish",
             "recharge": "the robot cannot recharge when its battery goes low",

@@ -1,0 +1,82 @@
+"""Found by running the agent on maps, faults and commands unlike the shipped scenarios:
+each test is a mission that went wrong before its fix."""
+
+from __future__ import annotations
+
+from mission_helpers import Events, run
+from uxo.world import parse_scenario
+
+TWO_OF_EACH = """
+name = "two-of-each"
+seed = 1
+commands = {commands}
+
+[robot]
+start = [150.0, -20.0]
+
+[[zones]]
+name = "Field"
+role = "field"
+area = [0.0, 5.0, 220.0, 400.0]
+
+[[zones]]
+name = "Park"
+role = "parking"
+area = [38.0, -30.0, 200.0, -5.0]
+
+[[zones]]
+name = "RA"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
+
+[[zones]]
+name = "RB"
+role = "recharge"
+area = [200.0, -30.0, 240.0, -5.0]
+
+[[zones]]
+name = "DA"
+role = "drop-off"
+area = [0.0, -4.0, 35.81, 3.69]
+
+[[zones]]
+name = "DB"
+role = "drop-off"
+area = [200.0, -4.0, 240.0, 3.69]
+
+[[objects]]
+kind = "uxo"
+at = [204.0, 22.0]
+"""
+
+
+def _two_of_each(*commands: str) -> tuple[list[str], Events]:
+    quoted = "[" + ", ".join(f'"{c}"' for c in commands) + "]"
+    return run(parse_scenario(TWO_OF_EACH.format(commands=quoted), file="two-of-each.toml"))
+
+
+def _goto_starts(events: Events) -> list[str]:
+    return [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"
+            and e["act"].startswith("Goto(")]
+
+
+def test_going_to_the_recharging_station_of_a_map_with_two_goes_to_the_nearest() -> None:
+    # RB is 50 m from the robot, RA 118 m: "the recharging station" is the one the agent
+    # would go to recharge, the nearest.
+    _, events = _two_of_each("Go to the recharging station.")
+    assert _goto_starts(events) == ["Goto(RB)"]
+
+
+def test_the_drop_off_zone_named_by_its_role_is_the_nearest_one_from_where_the_robot_is_now() -> None:
+    _, events = _two_of_each("Go to RA.", "Go to the drop-off zone.")
+    assert _goto_starts(events) == ["Goto(RA)", "Goto(DA)"]
+    _, events = _two_of_each("Go to RB.", "Go to the drop-off zone.")
+    assert _goto_starts(events) == ["Goto(RB)", "Goto(DB)"]
+
+
+def test_parking_a_robot_that_is_parked_already_does_not_turn_it_to_its_own_zone() -> None:
+    # The robot starts in Park: "Park." has nothing to do, as "Go to Park." has not.
+    text, events = _two_of_each("Park.")
+    assert "I need not park: I am at the parking zone." in text
+    assert [e for e in events if e["type"] == "act" and e["phase"] == "start"] == []
+    assert events[-1]["status"] == "done"
