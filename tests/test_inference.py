@@ -199,3 +199,23 @@ def test_an_ancestor_rule_asked_about_one_person_derives_only_that_persons_ances
     assert len(derived) <= 15  # 5 answers (and the 10 of the people after p195, at most)
     assert len(run.ask("Ancestor(?x, ?y)?")) == n * (n + 1) // 2
     assert run.ask("Ancestor(p3, p1)?") == []
+
+
+def test_a_negated_conjunction_with_variables_is_answered_by_the_instances_a_part_of_which_is_false(kb: Runner) -> None:
+    kb("P(a). Q(a). P(b). ~Q(b). P(c). ~(T(c) and U(c)).")
+    both = ["and{P(a), Q(a)}", "nand{P(b), Q(b)}"]  # as for a literal: the question and its negation
+    assert kb.ask("~and{P(?x), Q(?x)}?") == both
+    assert kb.ask("and{P(?x), Q(?x)}?") == both
+    assert kb.ask("~and{P(a), Q(a)}?") == ["and{P(a), Q(a)}"]
+    assert kb.ask("~and{T(?x), U(?x)}?") == ["nand{T(c), U(c)}"]  # told as such
+
+
+def test_nand_and_a_negated_and_are_one_proposition(kb: Runner) -> None:
+    kb("nand{P(a), Q(a)}. ~or{R(b), S(b)}.")
+    assert kb.ask("~and{P(a), Q(a)}?") == ["nand{P(a), Q(a)}"]
+    assert kb.ask("nor{R(b), S(b)}?") == ["nor{R(b), S(b)}"]
+
+
+def test_a_disjunction_is_answered_when_one_of_its_parts_follows(kb: Runner) -> None:
+    kb("A(d). ~A(e). ~B(e). all(x)(C(x) => B(x)). C(f).")
+    assert kb.ask("or{A(?x), B(?x)}?") == ["nor{A(e), B(e)}", "or{A(d), B(d)}", "or{A(f), B(f)}"]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from sneps.inference import Reasoner
 from sneps.kb import KnowledgeBase
-from sneps.terms import app, conj, entail, forall, neg, num, string, sym, tset, var
+from sneps.terms import andor, app, conj, entail, forall, neg, num, string, sym, thresh, tset, var
 
 x = var("x")
 
@@ -29,8 +29,17 @@ def test_sets_are_unordered_and_duplicate_free() -> None:
 def test_connectives_print_in_their_canonical_snepslog_form() -> None:
     p, q = app("P", sym("a")), app("Q", sym("b"))
     assert str(conj([q, p])) == "and{P(a), Q(b)}"
-    assert str(neg(conj([p, q]))) == "thresh(2, 2){P(a), Q(b)}"
+    assert str(neg(conj([p, q]))) == "nand{P(a), Q(b)}"  # the thresh that is an andor is it
     assert str(mortal_rule()) == "all(x)(Man(x) => Mortal(x))"
+
+
+def test_a_negated_connective_that_is_an_andor_is_the_same_term_as_that_andor() -> None:
+    p, q, r = app("P", sym("a")), app("Q", sym("b")), app("R", sym("c"))
+    assert neg(conj([p, q])) is andor(0, 1, [p, q])  # ~and is nand
+    assert neg(andor(1, 2, [p, q])) is andor(0, 0, [p, q])  # ~or is nor
+    assert neg(neg(conj([p, q]))) is conj([p, q])
+    assert thresh(0, 1, [p, q, r]) is andor(2, 3, [p, q, r])  # more than one is true
+    assert str(neg(andor(1, 1, [p, q]))) == "iff{P(a), Q(b)}"  # ~xor: a thresh proper
 
 
 def test_told_and_derived_beliefs_are_kept_apart() -> None:

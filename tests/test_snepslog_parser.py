@@ -559,14 +559,14 @@ def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:
 
 def test_nor_of_one_connective_is_its_dual() -> None:
     assert parse_term("nor{and{P, Q}}") is neg(conj([P, Q]))
-    assert isinstance(parse_term("nor{and{P, Q}}"), Thresh)
+    assert parse_term("nor{and{P, Q}}") is parse_term("nand{P, Q}")  # a thresh that is an andor is it
 
 
 def test_the_kinds_of_term_all_round_trip() -> None:
     x = var("x")
     samples: list[Term] = [
         sym("a"), num(-2.5), string('q"\\'), var("?q"), app("f", tset([]), tset([P, Q])),
-        neg(P), conj([P, Q]), thresh(0, 1, [P, Q]), entail([P, Q], [R], "num", 1),
+        neg(P), conj([P, Q]), thresh(1, 1, [P, Q, R]), entail([P, Q], [R], "num", 1),
         forall([x], app("P", x)), nexists(None, None, None, [x], [app("A", x)], [app("C", x)]),
     ]
     kinds = (Constant, Constant, Constant, Variable, type(samples[4]), Not, AndOr, Thresh, Entail, All, NExists)

@@ -308,6 +308,19 @@ def compile_rule(term: Term) -> Rule | None:
     return None
 
 
+def _conjunction_of(p: Term) -> tuple[AndOr, list[Term]] | None:
+    """When ``p`` is a conjunction or the negation of one, the conjunction and its parts:
+    ``and{A, B}`` and ``nand{A, B}`` give ``and{A, B}`` and ``[A, B]``; ``nor{A, B}`` and
+    ``or{A, B}`` give ``nor{A, B}`` and ``[~A, ~B]``. None otherwise."""
+    for c in (p, neg(p)) if isinstance(p, AndOr) else ():
+        if isinstance(c, AndOr) and len(c.args) > 1:
+            if c.lo == c.hi == len(c.args):
+                return c, sorted(c.args, key=str)
+            if c.lo == c.hi == 0:
+                return c, sorted((complement(a) for a in c.args), key=str)
+    return None
+
+
 def _distinct(s: Subst, vs: Iterable[Variable]) -> bool:
     values = [s[v] for v in vs if v in s]
     return len(values) == len(set(values))
@@ -585,22 +598,41 @@ class Reasoner:
             if self._again(key, self._answers):
                 self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
             return answers
-        if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and p.is_ground:
-            if self.kb.believes(p):
-                return [p]
-            if infer and all(self.ask(a) == [a] for a in sorted(p.args, key=str)):
-                return [p]
-            return []
-        if isinstance(p, AndOr) and p.lo == p.hi == len(p.args) and infer:
-            return self._conjunction(p)
+        found = _conjunction_of(p) if infer else None
+        if found is not None:
+            return self._conjunction(*found)
         return [p] if self.kb.believes(p) else []
 
-    def _conjunction(self, p: AndOr) -> list[Term]:
-        """The instances of a conjunction with variables (``and{Parent(homer, ?k),
-        Female(?k)}``): its conjuncts' answers joined, the conjunct with the fewest unbound
-        variables first."""
+    def _conjunction(self, c: AndOr, parts: list[Term]) -> list[Term]:
+        """The answers to a conjunction ``c`` (``and{...}``, or ``nor{...}``: the conjunction
+        of the complements) or to its negation: the instances of ``c`` that hold (its
+        parts' answers joined: ``and{Parent(homer, ?k), Female(?k)}``), and the instances of
+        its negation (``nand{...}``, ``or{...}``) that hold because one part's complement
+        does, or because they are believed as such. Each once, sorted, as for a literal."""
+        kb = self.kb
+        out: set[Term] = set()
+        for inst in (c, neg(c)):
+            if inst.is_ground:
+                if kb.believes(inst):
+                    out.add(inst)
+            else:  # a told connective of this form (every told connective is a rule)
+                for t in self.rules:
+                    if isinstance(t, AndOr) and match(inst, t, {}) is not None:
+                        out.add(t)
+        out.update(substitute(c, s) for s in self._join(parts))
+        for part in parts:
+            against = complement(part)
+            for answer in self.ask(part):
+                s = match(against, answer, {})
+                if s is not None and _distinct(s, s) and (inst := substitute(c, s)).is_ground:
+                    out.add(neg(inst))
+        return sorted(out, key=str)
+
+    def _join(self, parts: list[Term]) -> list[Subst]:
+        """The bindings under which every part follows: the parts' answers joined, the part
+        with the fewest unbound variables first."""
         bindings: list[Subst] = [{}]
-        todo = sorted(p.args, key=str)
+        todo = list(parts)
         while todo and bindings:
             unbound = [sum(1 for v in variables(c) if v not in bindings[0]) for c in todo]
             c = todo.pop(unbound.index(min(unbound)))
@@ -614,7 +646,7 @@ class Reasoner:
                     if s2 is not None and _distinct(s2, s2):
                         step.append(s2)
             bindings = step
-        return sorted({substitute(p, s) for s in bindings}, key=str)
+        return bindings
 
     def never_about(self, functor: str, arity: int, head: str) -> bool:
         """Is a question ``functor(h..., ...)`` with an argument of head ``h`` in first place

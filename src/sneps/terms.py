@@ -480,6 +480,13 @@ def _thresh(lo: int, hi: int, frozen: frozenset[Term]) -> Term:
     if n == 1 and lo == 1 and hi == 1:
         (only,) = frozen
         return neg(only)
+    # Where it is an andor, it is that andor (one term for one proposition, so that
+    # ``~and{P, Q}`` is ``nand{P, Q}`` and ``~or{P, Q}`` is ``nor{P, Q}``): "fewer than lo true"
+    # is andor(0, lo - 1), "more than hi true" is andor(hi + 1, n).
+    if hi == n and lo >= 1:
+        return _andor(0, lo - 1, frozen)
+    if lo == 0 and hi < n:
+        return _andor(hi + 1, n, frozen)
     result: Thresh = Thresh._intern(("th", lo, hi, frozen), lo=lo, hi=hi, args=frozen)
     return result
 
