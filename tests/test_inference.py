@@ -219,3 +219,14 @@ def test_nand_and_a_negated_and_are_one_proposition(kb: Runner) -> None:
 def test_a_disjunction_is_answered_when_one_of_its_parts_follows(kb: Runner) -> None:
     kb("A(d). ~A(e). ~B(e). all(x)(C(x) => B(x)). C(f).")
     assert kb.ask("or{A(?x), B(?x)}?") == ["nor{A(e), B(e)}", "or{A(d), B(d)}", "or{A(f), B(f)}"]
+
+
+def test_an_open_question_lists_a_told_sets_members_not_the_set_as_sets_come_and_go(kb: Runner) -> None:
+    kb("P(a).")
+    assert kb.ask("P(?x)?") == ["P(a)"]
+    kb("perform believe(P({b, c}))")
+    assert kb.ask("P(?x)?") == ["P(a)", "P(b)", "P(c)"]
+    kb("perform disbelieve(P({b, c}))")
+    assert kb.ask("P(?x)?") == ["P(a)"]
+    kb("perform believe(P({c, d}))")
+    assert kb.ask("P(?x)?") == ["P(a)", "P(c)", "P(d)"]

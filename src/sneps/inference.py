@@ -1061,6 +1061,9 @@ class Reasoner:
                     and len(set(atom.args)) == len(atom.args)):
                 # P(?x, ?y): every believed literal of the predicate is an instance, but for
                 # a set in an argument place (its members are the instances).
+                if (pkey := literal_key(pat)) is not None and not self.kb.with_sets.get(pkey):
+                    out.update(self.kb.candidates(pat))
+                    continue
                 for cand in self.kb.candidates(pat):
                     c = cand.arg if isinstance(cand, Not) else cand
                     if isinstance(c, App) and not any(type(a) is TermSet for a in c.args):

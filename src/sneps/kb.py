@@ -149,6 +149,8 @@ class KnowledgeBase:
         # inference, and the policies it fires, take the same course in every process.
         self._dependents: dict[Term, dict[Term, None]] = {}
         self._by_key: dict[Key, dict[Term, None]] = {}
+        # how many believed literals of each key have a set argument (most keys: none)
+        self.with_sets: dict[Key, int] = {}
         # Change counters, so that answers can be cached: ``version`` counts every change;
         # ``changed[k]``, for each of the keys :func:`change_keys` gives a literal, is the
         # version at which a literal with that key (either sign) was last believed or
@@ -301,6 +303,7 @@ class KnowledgeBase:
         self.derived.clear()
         self._dependents.clear()
         self._by_key.clear()
+        self.with_sets.clear()
         self._by_arg.clear()
         self.version += 1
         self.changed.clear()
@@ -332,11 +335,16 @@ class KnowledgeBase:
         self._touch(p)
         if key is None:
             return
-        self._by_key.setdefault(key, {})[p] = None
+        bucket = self._by_key.setdefault(key, {})
+        if p in bucket:
+            return
+        bucket[p] = None
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
             for i, a in enumerate(atom.args):
                 self._by_arg.setdefault((key, i, a), {})[p] = None
+            if any(type(a) is TermSet for a in atom.args):
+                self.with_sets[key] = self.with_sets.get(key, 0) + 1
 
     def _unindex(self, p: Term) -> None:
         key = literal_key(p)
@@ -344,10 +352,13 @@ class KnowledgeBase:
         if key is None:
             return
         bucket = self._by_key.get(key)
-        if bucket is not None:
-            bucket.pop(p, None)
+        if bucket is None or p not in bucket:
+            return
+        bucket.pop(p)
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
+            if any(type(a) is TermSet for a in atom.args):
+                self.with_sets[key] -= 1
             for i, a in enumerate(atom.args):
                 b = self._by_arg.get((key, i, a))
                 if b is not None:
