@@ -129,3 +129,24 @@ def test_an_unknown_subcommand_is_a_usage_error(capsys: pytest.CaptureFixture[st
     with pytest.raises(SystemExit) as exc:
         main(["frobnicate"])
     assert exc.value.code == 2
+
+
+def test_a_bug_of_the_engine_is_said_in_one_line_with_exit_1_and_no_traceback(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from sneps.inference import Reasoner
+
+    def broken(self: Reasoner, *args: object, **kwargs: object) -> list[object]:
+        raise ValueError("something inside went wrong")
+
+    monkeypatch.setattr(Reasoner, "ask", broken)
+    monkeypatch.delenv("SNEPS_DEBUG", raising=False)
+    f = tmp_path / "q.snepslog"
+    f.write_text("Man(Socrates).\nMan(?x)?\n")
+    assert main(["run", str(f)]) == 1
+    err = capsys.readouterr().err
+    assert err == ("sneps: internal error: ValueError: something inside went wrong "
+                   "(a bug in sneps; SNEPS_DEBUG=1 shows where)\n")
+    monkeypatch.setenv("SNEPS_DEBUG", "1")
+    with pytest.raises(ValueError):
+        main(["run", str(f)])
