@@ -213,3 +213,19 @@ def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go
     agent.run()
     assert agent.warnings() == ["cannot go on with Task: cascade(Step, Other) cannot be performed"]
     assert ("end", "Talk") in agent.acts()
+
+
+def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once_it_no_longer_holds() -> None:
+    agent = Agent(
+        "wheneverdo(Alarm, Ring).",
+        {"Ring": ActScript("speech", 10)},
+    )
+    agent.ex.perceive([parse_term("Alarm")])
+    agent.run(until=2)
+    ring = parse_term("Ring")
+    why = agent.ex.why(ring)
+    assert why is not None and why.how == "policy" and why.trigger == parse_term("Alarm")
+    agent.ex.perceive(retractions=[parse_term("Alarm")])
+    agent.run(until=4)
+    why = agent.ex.why(ring)
+    assert why is not None and why.trigger == parse_term("Alarm")  # said in the past

@@ -594,8 +594,10 @@ class Executive:
     def why(self, act: Term) -> Why | None:
         """Why ``act`` is being done: what it is for (the act whose plan or precondition it
         serves, or the policy and belief that scheduled it, or a command), the priorities
-        that put it first, and the beliefs those priorities rest on. None when the act is
-        not known to the executive."""
+        that put it first and still hold, and the beliefs those priorities rest on. The
+        belief that set off the policy performing it is given even when it no longer holds,
+        unless the act is done for another. None when the act is not known to the
+        executive."""
         if act not in self._purpose and act not in self._won:
             return None
         if not self._underway(act):
@@ -633,8 +635,12 @@ class Executive:
             for h in sorted(self.kb.support(p), key=str):
                 if h is not p and not is_rule(h) and h not in situation:
                     situation.append(h)
-        if trigger is not None and not self.kb.believes(trigger):
-            trigger = None  # what started it no longer holds: no reason now
+        # What set off the policy that performs it is given even when it no longer holds
+        # (the battery was low: said in the past), unless the act is a step done for
+        # another (its purpose says why; that the cycle began empty-handed is no reason to
+        # go to the drop-off zone).
+        if trigger is not None and purpose is not None and not self.kb.believes(trigger):
+            trigger = None
         if trigger is not None and trigger not in situation:
             situation.insert(0, trigger)
         return Why(act, purpose, how, trigger, tuple(priorities), tuple(situation))
