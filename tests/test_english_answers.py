@@ -2,48 +2,18 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import pytest
 
-from sneps.english import Ask, Explanation, Lexicon, answer, understand
-from sneps.inference import Reasoner
-from sneps.snepslog import parse_term
+from english_helpers import LEXICON_PATH, ROLES, reply, t
+from sneps.english import Explanation, Lexicon
 from sneps.terms import Term
-
-LEXICON_PATH = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
-ROLES = {"field": "Z1", "parking": "Z2", "recharge": "Z3", "drop-off": "Z4"}
 
 
 @pytest.fixture(scope="module")
 def lex() -> Lexicon:
     return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=["Z1", "Z2", "Z3", "Z4"])
-
-
-def t(text: str) -> Term:
-    return parse_term(text)
-
-
-def reply(
-    question: str,
-    lex: Lexicon,
-    beliefs: Sequence[str] = (),
-    ongoing: Sequence[str] = (),
-    why: dict[str, object] | None = None,
-) -> str:
-    reasoner = Reasoner()
-    for b in beliefs:
-        reasoner.tell(t(b))
-    q = understand(question, lex)
-    assert isinstance(q, Ask), q
-    table = {t(k): v for k, v in (why or {}).items()}
-    return answer(
-        q, reasoner=reasoner, ongoing=[t(a) for a in ongoing],
-        explain=lambda act: table.get(act),  # type: ignore[return-value, arg-type]
-        lexicon=lex,
-    )
 
 
 # --------------------------------------------------------------------------- where, doing

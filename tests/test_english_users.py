@@ -4,11 +4,10 @@ agent did not understand, and the reasons of an act whose cause is gone."""
 from __future__ import annotations
 
 import io
-from collections.abc import Sequence
-from pathlib import Path
 
 import pytest
 
+from english_helpers import LEXICON_PATH, NAMES, ROLES, reply, t
 from sneps.english import (
     Ask,
     Explanation,
@@ -17,46 +16,17 @@ from sneps.english import (
     Perform,
     StopCommand,
     Tell,
-    answer,
     understand,
 )
 from sneps.english.lexicon import past_of, words_of
-from sneps.inference import Reasoner
-from sneps.snepslog import parse_term
-from sneps.terms import Term
 from uxo.cli import Transcript
 from uxo.mission import Mission
 from uxo.world import builtin_scenario
-
-LEXICON_PATH = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
-ROLES = {"field": "Z1", "parking": "Z2", "recharge": "Z3", "drop-off": "Z4"}
-NAMES = ["Z1", "Z2", "Z3", "Z4"]
 
 
 @pytest.fixture(scope="module")
 def lex() -> Lexicon:
     return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=NAMES)
-
-
-def t(text: str) -> Term:
-    return parse_term(text)
-
-
-def reply(
-    question: str,
-    lex: Lexicon,
-    beliefs: Sequence[str] = (),
-    ongoing: Sequence[str] = (),
-    why: dict[str, Explanation] | None = None,
-) -> str:
-    reasoner = Reasoner()
-    for b in beliefs:
-        reasoner.tell(t(b))
-    q = understand(question, lex)
-    assert isinstance(q, Ask), q
-    table = {t(k): v for k, v in (why or {}).items()}
-    return answer(q, reasoner=reasoner, ongoing=[t(a) for a in ongoing],
-                  explain=lambda act: table.get(act), lexicon=lex)
 
 
 # --------------------------------------------------------------------------- commands

@@ -1,0 +1,40 @@
+"""Asking the English layer a question in a test: a lexicon, beliefs, acts under way and
+explanations, and the answer it gives."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from sneps.english import Ask, Lexicon, answer, understand
+from sneps.inference import Reasoner
+from sneps.snepslog import parse_term
+from sneps.terms import Term
+
+LEXICON_PATH = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
+ROLES = {"field": "Z1", "parking": "Z2", "recharge": "Z3", "drop-off": "Z4"}
+NAMES = ["Z1", "Z2", "Z3", "Z4"]
+
+
+def t(text: str) -> Term:
+    return parse_term(text)
+
+
+def reply(
+    question: str,
+    lex: Lexicon,
+    beliefs: Sequence[str] = (),
+    ongoing: Sequence[str] = (),
+    why: Mapping[str, Any] | None = None,
+) -> str:
+    """The answer to ``question`` with these beliefs told, these acts under way and these
+    explanations (act -> what ``Executive.why`` would say) of them."""
+    reasoner = Reasoner()
+    for b in beliefs:
+        reasoner.tell(t(b))
+    q = understand(question, lex)
+    assert isinstance(q, Ask), q
+    table = {t(k): v for k, v in (why or {}).items()}
+    return answer(q, reasoner=reasoner, ongoing=[t(a) for a in ongoing],
+                  explain=lambda act: table.get(act), lexicon=lex)
