@@ -80,3 +80,71 @@ def test_parking_a_robot_that_is_parked_already_does_not_turn_it_to_its_own_zone
     assert "I need not park: I am at the parking zone." in text
     assert [e for e in events if e["type"] == "act" and e["phase"] == "start"] == []
     assert events[-1]["status"] == "done"
+
+
+GATHER = """
+name = "gather"
+seed = 1
+commands = {commands}
+
+[robot]
+start = [150.0, -20.0]
+
+[[zones]]
+name = "Z1"
+role = "field"
+area = [0.0, 5.0, 220.0, 400.0]
+
+[[zones]]
+name = "Z2"
+role = "parking"
+area = [38.0, -30.0, 220.0, -5.0]
+
+[[zones]]
+name = "Z3"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
+
+[[zones]]
+name = "Z4"
+role = "drop-off"
+area = [0.0, -4.0, 35.81, 3.69]
+
+[[objects]]
+kind = "uxo"
+at = [204.0638, 22.035358]
+
+[[objects]]
+kind = "uxo"
+at = [84.7668, 125.843216]
+{faults}
+"""
+
+
+def _gather(*commands: str, faults: str = "") -> tuple[list[str], Events]:
+    quoted = "[" + ", ".join(f'"{c}"' for c in commands) + "]"
+    return run(parse_scenario(GATHER.format(commands=quoted, faults=faults), file="gather.toml"))
+
+
+def test_a_motor_repair_due_after_the_task_was_given_up_still_happens_before_the_run_ends() -> None:
+    faults = ('[[faults]]\nkind = "motor-fault"\non = "end:Pick-up"\n'
+              '[[faults]]\nkind = "motor-repair"\non = "end:Pick-up"\nafter = 50.0\n')
+    text, events = _gather("Clear the field.", faults=faults)
+    assert "My motors are serviced. I am ready for a new task." in text
+    end = events[-1]
+    assert end["status"] == "aborted"  # the task given up is still the last word
+    assert end["t"] >= 50.0
+
+
+def test_a_fault_due_after_the_task_is_done_happens_and_the_agent_deals_with_it() -> None:
+    text, events = _gather("Clear the field.", faults='[[faults]]\nkind = "battery-low"\nat = 3000.0\n')
+    end = events[-1]
+    assert end["t"] > 3000.0 and end["status"] == "done"
+    assert text[-1] == "The battery is full."
+
+
+def test_a_motor_fault_due_after_every_task_is_done_gives_up_nothing_and_the_run_is_done() -> None:
+    text, events = _gather("Clear the field.", faults='[[faults]]\nkind = "motor-fault"\nat = 3000.0\n')
+    assert "Please send someone to service my motors." in text
+    end = events[-1]
+    assert end["status"] == "done" and end["uxo"]["in_dropoff"] == 2

@@ -323,6 +323,18 @@ class Mission:
             self.env.step()
             if not self.run_until_quiet():
                 self.status = "incomplete"
+        # The run ends when nothing more is to happen: the faults of the scenario due later
+        # happen too (a motor repaired after the task was given up, a battery low after it
+        # was done), as the user wrote them. Every command is over by then: a motor fault
+        # gives up none of them.
+        if self.world.faults_due:
+            over = not self.executive.aborted_task and not self.executive.standing_policies()
+            while self.status == "done" and self.world.faults_due and self.env.peek() < float("inf"):
+                self.env.step()
+                if not self.run_until_quiet():
+                    self.status = "incomplete"
+            if over:
+                self.executive.aborted_task = False
         self.finish()
         return self.status
 

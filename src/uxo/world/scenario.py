@@ -75,6 +75,8 @@ Top level
     whose term contains TEXT, case-insensitively; every start or end counts, restarts included;
     TEXT must be part of an act term such as ``Goto(Z4)``, ``Drop`` or ``Talk-to(you)``), and,
     with ``on`` only, ``after`` (seconds, default 0: how long after that start or end).
+    A run does not end while a fault is due: one set for a time after the last task ended
+    still happens (a motor repaired after the task was given up).
 
     Fault kinds:
 

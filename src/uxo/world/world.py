@@ -332,9 +332,10 @@ class World:
         # faults
         self._on_faults: list[Fault] = [f for f in scenario.faults if f.on is not None]
         self._counts = [0] * len(self._on_faults)
+        self.faults_due = 0  # faults of the scenario set to fire at a later time
         for f in scenario.faults:
             if f.at is not None:
-                self._later(f.at - env.now, self._fire, f)
+                self._fire_later(f.at - env.now, f)
         if self._low_sensed:
             self._later(0.0, self._start_low)
 
@@ -481,7 +482,7 @@ class World:
                 self._counts[i] += 1
                 if self._counts[i] == f.nth:
                     if f.after > 0:
-                        self._later(f.after, self._fire, f)
+                        self._fire_later(f.after, f)
                     else:
                         self._fire(f)
 
@@ -492,6 +493,16 @@ class World:
     def service_motor(self) -> None:
         """The motors are serviced: locomotion works again (the ``motor-repair`` fault)."""
         self._fire(Fault("motor-repair", at=self.now))
+
+    def _fire_later(self, delay: float, f: Fault) -> None:
+        """Make the fault ``f`` happen ``delay`` seconds from now; till then it is due."""
+        self.faults_due += 1
+
+        def fire(fault: Fault) -> None:
+            self.faults_due -= 1
+            self._fire(fault)
+
+        self._later(delay, fire, f)
 
     def _fire(self, f: Fault) -> None:
         self._settle()
