@@ -10,12 +10,15 @@ from hypothesis import strategies as st
 
 from mission_helpers import run
 from sneps.acting.executive import MAX_RETRIES
+from sneps.acting.scripted import ActScript
 from sneps.english import Tell, understand
 from sneps.snepslog import parse_term
 from uxo.mission import load_lexicon
 from uxo.world import builtin_scenario
 from uxo.world.geometry import Rect
 from uxo.world.scenario import Fault, ObjectSpec, RobotSpec, Scenario, Zone
+
+from acting_helpers import Agent
 
 Events = list[dict[str, Any]]
 
@@ -267,3 +270,17 @@ def test_an_interruption_told_in_english_to_mean_abort_makes_the_agent_give_up()
     assert not any("Recharge" in a for a in aborted), aborted
     assert "I recharged the battery." in text[low:]
     assert events[-1]["status"] == "aborted"
+
+
+def test_an_act_that_comes_up_while_its_abandon_holds_is_given_up_not_performed() -> None:
+    agent = Agent(
+        "Low => Holds(abandon(Search), NOW).",
+        {"Drop": ActScript("manipulation", 3), "Search": ActScript("locomotion", 10)},
+    )
+    agent.perform("cascade(Drop, Search)")
+    agent.body.at(1, ["Low"])  # while dropping: nothing to give up yet
+    agent.run()
+    assert agent.acts("start", "end") == [("start", "Drop"), ("end", "Drop")]
+    phases = [(r["phase"], r["act"]) for r in agent.records if r["type"] == "act"]
+    assert ("abort", "Search") in phases
+    assert agent.reasoner.holds(parse_term("Aborted(Search)"))

@@ -246,6 +246,7 @@ class Executive:
         self._retries: dict[Term, int] = {}
         self._gone: set[Term] = set()  # acts given up because their situation is gone
         self._abandon_checked = -1
+        self._abandon_now: tuple[int, set[Term]] = (-1, set())  # kb version -> abandoned acts
         self.aborted_task = False  # the agent has given up everything it was told to do
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
@@ -427,6 +428,7 @@ class Executive:
             for a in acts:
                 add(a, join.arrive)
         pool = self._achieving_preconditions(pool)
+        self._give_up_first_acts(pool)
         running_by_act = {r.act: r for r in ongoing}
         for r in ongoing:
             add(r.act, None)
@@ -717,9 +719,62 @@ class Executive:
         targets = self._abandoned()
         if targets:
             kept = self._kept()
-            self._abort_where(lambda act: self._doomed(act, targets) and not self._spared(act, kept))
+
+            def doomed(act: Term) -> bool:
+                if self._doomed(act, targets) and not self._spared(act, kept):
+                    self._gave_up_commanded(act, targets)
+                    return True
+                return False
+
+            self._abort_where(doomed)
             if EVERYTHING in targets:
                 self._drop_standing_policies()
+
+    def _given_up_now(self, act: Term, k: K) -> bool:
+        """An act about to be performed while ``Holds(abandon(a), NOW)`` holds of it (or of
+        an act it is done for) is given up instead (phase ``abort``, ``Aborted(act)``), like
+        one under way when the abandon came to hold: a search scheduled after the battery
+        went low is not begun when the battery being low means giving up searching."""
+        targets = self._abandoned_now()
+        if not self._doomed(act, targets) or self._spared(act, self._kept()):
+            return False
+        self._gave_up_commanded(act, targets)
+        self._log_act(act, "abort", self._primitive_modality(act))
+        self._believe(app("Aborted", act))
+        k(False)
+        return True
+
+    def _abandoned_now(self) -> set[Term]:
+        """The acts ``a`` with ``Holds(abandon(a), NOW)``, asked again only when a belief
+        has changed since."""
+        version = self.kb.version
+        if self._abandon_now[0] != version:
+            self._abandon_now = (version, self._acts_held(_ABANDONED))
+        return self._abandon_now[1]
+
+    def _give_up_first_acts(self, pool: dict[Term, _Item]) -> None:
+        """Σ's acts whose first act (down their cascades, or the act it is done for) is to be
+        given up now are given up, not put off: a search cycle scheduled while searching is
+        to be given up does not wait in the rest of a decision, to resume later."""
+        targets = self._abandoned_now()
+        if not targets:
+            return
+        kept = self._kept()
+        for a in list(pool):
+            heads = heads_of(a)
+            if not any(self._doomed(h, targets) for h in heads) or any(self._spared(h, kept) for h in heads):
+                continue
+            it = pool.pop(a)
+            self._gave_up_commanded(a, targets)
+            self._log_act(a, "abort", self._primitive_modality(a))
+            self._believe(app("Aborted", a))
+            it.done(False)
+
+    def _gave_up_commanded(self, act: Term, targets: set[Term]) -> None:
+        """Giving up by reasoning an act done for a command of the user gives up the task:
+        the run is ``aborted``, not left ``incomplete``."""
+        if EVERYTHING in targets or self._commanded(act):
+            self.aborted_task = True
 
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
@@ -987,6 +1042,8 @@ class Executive:
             return
         if isinstance(act, TermSet):
             self._perform(app("do-all", act), k)
+            return
+        if self._given_up_now(act, k):
             return
         f = act.functor if isinstance(act, App) else (act.name if isinstance(act, Constant) else None)
         if f is None:

@@ -1,0 +1,71 @@
+"""Knowledge added to the agent's own with ``uxo run --kb``, as a user writes it: new
+priorities, policies, aborts and mistakes, on the shipped scenarios."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
+
+Events = list[dict[str, Any]]
+
+
+def uxo_run(tmp_path: Path, scenario: str | Path, kb: str) -> tuple[subprocess.CompletedProcess[str], Events]:
+    """``uxo run SCENARIO --kb FILE --fast --events FILE`` with ``kb`` as the file."""
+    kb_file = tmp_path / "extra.snepslog"
+    kb_file.write_text(kb, encoding="utf-8")
+    events = tmp_path / "events.jsonl"
+    path = scenario if isinstance(scenario, Path) else SCENARIOS / f"{scenario}.toml"
+    out = subprocess.run(
+        [sys.executable, "-m", "uxo", "run", str(path), "--kb", str(kb_file), "--fast",
+         "--events", str(events)],
+        capture_output=True, text=True, timeout=120,
+    )
+    records = [json.loads(x) for x in events.read_text().splitlines()] if events.exists() else []
+    return out, records
+
+
+def body_acts(events: Events) -> list[tuple[str, str]]:
+    """(phase, act) of every act record, in order."""
+    return [(e["phase"], e["act"]) for e in events if e["type"] == "act"]
+
+
+def battery_low_in_the_first_search(tmp_path: Path) -> Path:
+    """Appendix A's map, with the battery going low 50 s in, while the robot searches."""
+    text = (SCENARIOS / "appendix-a-gather.toml").read_text(encoding="utf-8")
+    text = text.replace('on = "end:Goto(Z4)"\nnth = 2', "at = 50.0")
+    path = tmp_path / "low-in-search.toml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_aborted(tmp_path: Path) -> None:
+    out, events = uxo_run(tmp_path, battery_low_in_the_first_search(tmp_path),
+                          "Battery-low => Holds(abandon(Search), NOW).\n")
+    assert out.returncode == 0, out.stderr
+    acts = body_acts(events)
+    assert ("abort", "Search") in acts
+    after = acts[acts.index(("abort", "Search")):]
+    assert ("start", "Search") not in after  # not resumed once the battery is full again
+    assert ("end", "Recharge-battery") in after
+    assert events[-1]["type"] == "end" and events[-1]["status"] == "aborted"
+
+
+def test_a_search_cycle_scheduled_while_searching_is_to_be_given_up_is_given_up_not_resumed(tmp_path: Path) -> None:
+    # Appendix A: the battery goes low in the drop-off zone; dropping comes first, and the
+    # cycle that starts again once the robot is empty-handed would search: it is given up,
+    # not put off until after the recharge.
+    out, events = uxo_run(tmp_path, "appendix-a-gather", "Battery-low => Holds(abandon(Search), NOW).\n")
+    assert out.returncode == 0, out.stderr
+    acts = body_acts(events)
+    low = next(i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low")
+    later = [(e["phase"], e["act"]) for e in events[low:] if e["type"] == "act"]
+    assert ("end", "Drop") in later and ("end", "Recharge-battery") in later
+    assert not any(a == "Search" for p, a in later if p == "start")
+    assert any(p == "abort" and "Search" in a for p, a in later)
+    assert acts.count(("start", "Search")) == 2  # the two searches before the battery went low
+    assert events[-1]["status"] == "aborted"
