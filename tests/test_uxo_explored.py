@@ -148,3 +148,38 @@ def test_a_motor_fault_due_after_every_task_is_done_gives_up_nothing_and_the_run
     assert "Please send someone to service my motors." in text
     end = events[-1]
     assert end["status"] == "done" and end["uxo"]["in_dropoff"] == 2
+
+
+FAR_UXO = """
+[[objects]]
+kind = "uxo"
+at = [20.0, 50.0]
+
+[[objects]]
+kind = "uxo"
+at = [200.0, 390.0]
+"""
+
+
+def _out_of_reach(command: str) -> tuple[list[str], Events]:
+    # 200 m of driving from full to the low mark; the second UXO is some 430 m from the
+    # station: it cannot be reached on one charge above the mark.
+    text = GATHER.format(commands=f'["{command}"]', faults="").replace(
+        "[robot]\n", "[robot]\nbattery = 100.0\nbattery_low = 80.0\ndrain_per_metre = 0.1\n"
+        "blast_radius = 40.0\ncharge_delay = 90.0\n")
+    text = text.split("[[objects]]")[0] + FAR_UXO
+    return run(parse_scenario(text, file="far.toml"))
+
+
+def test_a_task_out_of_reach_of_one_charge_is_given_up_not_recharged_for_ever() -> None:
+    for command in ("Clear the field.", "Blow up the UXOs."):
+        text, events = _out_of_reach(command)
+        end = events[-1]
+        assert end["status"] == "aborted", command
+        assert end["t"] < 20_000, command
+        recharges = [e for e in events if e["type"] == "act" and e["phase"] == "end"
+                     and e["act"] == "Recharge-battery"]
+        assert 2 <= len(recharges) <= 4, command
+        assert any("out of reach of one charge" in line for line in text), command
+        assert not end["battery_dead"]
+        assert end["uxo"]["in_field"] == 1  # the near UXO is disposed of, the far one is not

@@ -87,6 +87,8 @@ PERCEPTS: dict[str, Percept] = {
     "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
     "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
+    # The body's own reading of its battery against its task (see Body._battery_read_low).
+    "battery-short": Percept(("Battery-short",), (), event=True),
 }
 """Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
 
@@ -100,6 +102,15 @@ WORLD_ACT = {"Put-down": "Drop"}
 # on-going when the low reading came).
 RECHECK_AFTER = 10.0
 CHARGING = frozenset({"Recharge-battery"})
+
+# What the robot senses of its task getting on: an object found and examined, a UXO taken
+# or dropped, a zone found clear, a charge placed or going off (or not). A battery that goes
+# from full to low SHORT_AFTER times in a row with none of these in between cannot take the
+# robot to its task and back: going on would only be going back and forth for ever between
+# the station and the place the battery goes low (the world is the same each time).
+PROGRESS = frozenset({"near-object", "holding", "empty-handed", "zone-clear", "charge-placed",
+                      "explosion", "dud-charge"})
+SHORT_AFTER = 2
 
 # How long an event percept (an explosion, an obstacle) stays believed: the instant it
 # happens, and not one moment more.
@@ -148,6 +159,11 @@ class Body:
         self._cleared: set[str] = set()  # the zones sensed cleared (no longer nearest)
         self._cleared_seen = 0  # how many of them Nearest(role, z) takes into account
         self._endangered: list[Term] = []  # the Endangered(z) believed
+        # Since a recharge last made the battery full: "out" once the robot has left where it
+        # was, "on" once the task has got on (None: no recharge since the last low reading).
+        # And how many runs out from a recharge to a low reading in a row it did not get on.
+        self._since_full: str | None = None
+        self._short_runs = 0
 
     # ------------------------------------------------------------------ the start
 
@@ -303,6 +319,7 @@ class Body:
         # retraction as it is: the executive withdraws before it asserts, so the belief is
         # asserted again, and what it triggers is triggered again (a new low reading is
         # acted on even when the battery was low before it was full).
+        self._battery_reading(kind)
         pending, unpending = self._pending
         cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)]
         if cancelled:
@@ -324,6 +341,30 @@ class Body:
             self._charged_since_low = self._charging()
             self.env.process(self._read_battery_again())
         self._schedule_settle()
+
+    def _battery_reading(self, kind: str) -> None:
+        """Keep count of the runs out from a recharge to the next low reading in which the
+        task did not get on (:data:`PROGRESS`); the SHORT_AFTER-th in a row is sensed as
+        ``battery-short``. A low reading before the robot has left the station (a battery
+        that failed there) is no such run, nor one found false after all."""
+        if kind in PROGRESS:
+            self._since_full = "on" if self._since_full is not None else None
+            self._short_runs = 0
+        elif kind == "battery-full":
+            self._since_full = "full"
+        elif kind == "left-zone" and self._since_full == "full":
+            self._since_full = "out"
+        elif kind == "battery-ok" and self._short_runs:
+            self._short_runs -= 1
+        elif kind == "battery-low" and self._since_full is not None:
+            if self._since_full == "out":
+                self._short_runs += 1
+            elif self._since_full == "on":
+                self._short_runs = 0
+            self._since_full = None
+            if self._short_runs >= SHORT_AFTER:
+                self._short_runs = 0
+                self.percept(self.env.now, "battery-short", {"runs": SHORT_AFTER})
 
     def _charging(self) -> bool:
         """Is one of the CHARGING acts on-going?"""
