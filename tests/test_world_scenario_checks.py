@@ -210,3 +210,14 @@ def test_a_clearing_or_blow_up_command_on_a_map_without_a_field_is_warned_of() -
         assert any(w.startswith("n.toml: warning: no zone has the role field") for w in warnings), command
     text = 'name = "n"\ncommands = ["Go to Z3."]\n' + ROBOT + zones
     assert not any("role field" in w for w in parse_scenario(text, file="n.toml").warnings())
+
+
+def test_an_object_of_the_field_out_of_reach_of_the_battery_from_every_station_is_warned_of() -> None:
+    head = 'name = "r"\ncommands = ["Clear the field."]\n'
+    uxo = '\n[[objects]]\nkind = "uxo"\nat = [204.0, 22.0]\n'  # 174 m from Z3
+    small = ROBOT.replace("[robot]\n", "[robot]\nbattery = 10.0\nbattery_low = 2.5\n")
+    warnings = parse_scenario(head + small + ZONES + uxo, file="r.toml").warnings()
+    assert any(w.startswith("r.toml:") and "174 m from the nearest recharging station" in w
+               and "low mark" in w for w in warnings), warnings
+    assert not [w for w in parse_scenario(head + ROBOT + ZONES + uxo, file="r.toml").warnings()
+                if "recharging station" in w]

@@ -272,6 +272,10 @@ class Scenario:
     """``FILE:LINE: warning: ...`` when the world has no point out of the blast of a charge
     placed on some UXO of a field, so that the robot has nowhere to hide from it."""
 
+    reach_warning: str | None = field(default=None, compare=False)
+    """``FILE:LINE: warning: ...`` when an object of a field is too far from every
+    recharging station for the battery: from full to the low mark, or from the mark to flat."""
+
     def zone(self, name: str) -> Zone:
         """The zone called ``name``; ``KeyError`` if there is none."""
         for z in self.zones:
@@ -297,9 +301,12 @@ class Scenario:
         """What is wrong with the scenario without making it unloadable, for ``commands``
         (default: the scenario's own): ``FILE:LINE: warning: MESSAGE`` lines."""
         out: list[str] = []
+        said = self.commands if commands is None else commands
         if self.robot.charges > 0 and self.involves_blowing_up(commands):
             out.extend(w for w in (self.room_warning, self.hide_warning) if w)
-        said = self.commands if commands is None else commands
+        if self.reach_warning and (self.involves_blowing_up(commands)
+                                   or any(_GATHER_RE.search(c) for c in said)):
+            out.append(self.reach_warning)
         if not self.zones_with_role("field") and (
                 self.involves_blowing_up(commands) or any(_GATHER_RE.search(c) for c in said)):
             out.append(f"{self.file or self.name}: warning: no zone has the role field: there is "
@@ -648,7 +655,7 @@ class _Validator:
         sc = Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
                       seed=seed, commands=commands, knowledge=knowledge, file=self.file,
                       hide_warning=self.hide_warning(robot))
-        return replace(sc, room_warning=self.room_warning(sc))
+        return replace(sc, room_warning=self.room_warning(sc), reach_warning=self.reach_warning(sc))
 
     def check_knowledge(self, knowledge: str) -> None:
         """Parse the SNePSLOG of ``knowledge``; an error is reported at its line in the file."""
@@ -730,6 +737,40 @@ class _Validator:
                 f"{b.x1:g}, {b.y1:g}], so the robot has nowhere to hide from a charge it "
                 f"places on it and is caught in its own blast (make a zone reach farther, or "
                 f"blast_radius smaller)")
+
+    def reach_warning(self, sc: Scenario) -> str | None:
+        """The warning that an object of a field lies farther from every recharging station
+        than the battery takes the robot: from full to the low mark (it goes low on every
+        run out before it gets there, and gives its task up), or from the mark to flat (a
+        low reading there leaves too little to get back)."""
+        r = sc.robot
+        stations = sc.zones_with_role("recharge")
+        fields = sc.zones_with_role("field")
+        if not stations or r.drain_per_metre <= 0:
+            return None
+        out_range = (r.battery - r.battery_low) / r.drain_per_metre
+        back_range = r.battery_low / r.drain_per_metre
+        far: list[tuple[int, float]] = []
+        for i, o in enumerate(sc.objects):
+            if any(z.contains(o.at) for z in fields):
+                d = min(math.dist(o.at, z.nearest(o.at)) for z in stations)
+                if d > min(out_range, back_range):
+                    far.append((i, d))
+        if not far:
+            return None
+        first, d = far[0]
+        at = sc.objects[first].at
+        line = self.loc.find(("objects", first, "at"))[0] or 1
+        others = f" (and {len(far) - 1} more objects)" if len(far) > 1 else ""
+        if d > out_range:
+            why = (f"the battery takes the robot only {out_range:.0f} m from full to its low mark, "
+                   f"so it goes low on the way there each time and gives its task up")
+        else:
+            why = (f"at the low mark the battery has only {back_range:.0f} m of driving left, so "
+                   f"a low reading near it leaves too little to get back, and the battery goes flat")
+        return (f"{self.file}:{line}: warning: the object at ({at[0]:g}, {at[1]:g}) (object "
+                f"#{first + 1}){others} is {d:.0f} m from the nearest recharging station: {why} "
+                f"(make robot.battery larger, battery_low or drain_per_metre smaller)")
 
     def robot(self, t: dict[str, Any]) -> RobotSpec:
         self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))
