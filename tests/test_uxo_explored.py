@@ -183,3 +183,14 @@ def test_a_task_out_of_reach_of_one_charge_is_given_up_not_recharged_for_ever() 
         assert any("out of reach of one charge" in line for line in text), command
         assert not end["battery_dead"]
         assert end["uxo"]["in_field"] == 1  # the near UXO is disposed of, the far one is not
+
+
+def test_a_robot_out_of_charges_marks_the_uxo_and_parks_instead_of_staying_by_it() -> None:
+    text = GATHER.format(commands='["Blow up the UXOs."]', faults="").replace(
+        "[robot]\n", "[robot]\ncharges = 1\nblast_radius = 40.0\ncharge_delay = 90.0\n")
+    lines, events = run(parse_scenario(text, file="one-charge.toml"))
+    assert "I have no charge left: I am marking the UXO for the team." in lines
+    assert lines[-1] == "I am in Z2."
+    end = events[-1]
+    assert end["status"] == "incomplete"  # a UXO is left for the team
+    assert end["uxo"]["destroyed"] == 1 and end["uxo"]["in_field"] == 1
