@@ -69,3 +69,26 @@ def test_a_search_cycle_scheduled_while_searching_is_to_be_given_up_is_given_up_
     assert any(p == "abort" and "Search" in a for p, a in later)
     assert acts.count(("start", "Search")) == 2  # the two searches before the battery went low
     assert events[-1]["status"] == "aborted"
+
+
+def test_added_knowledge_naming_an_act_nothing_can_perform_is_refused_with_its_line_and_exit_2(
+    tmp_path: Path,
+) -> None:
+    out, events = uxo_run(tmp_path, "appendix-a-gather", "; mine\nwheneverdo(Near(UXO), Dance).\n")
+    assert out.returncode == 2 and events == []
+    assert out.stderr.startswith(f"{tmp_path / 'extra.snepslog'}:2:1: error: Dance cannot be performed")
+    assert "Traceback" not in out.stderr
+
+
+def test_added_knowledge_telling_a_priority_against_the_agents_own_is_refused_as_a_cycle(tmp_path: Path) -> None:
+    out, _ = uxo_run(tmp_path, "appendix-a-gather", "Holds(p-higher(Search, Recharge-battery), NOW).\n")
+    assert out.returncode == 2
+    assert "error: a priority cycle: Search is higher than Recharge-battery" in out.stderr
+
+
+def test_added_knowledge_that_plans_a_new_act_it_names_runs(tmp_path: Path) -> None:
+    kb = 'wheneverdo(Near(UXO), Dance).\nActPlan(Dance, say("I am dancing.")).\n'
+    out, events = uxo_run(tmp_path, "appendix-a-gather", kb)
+    assert out.returncode == 0, out.stderr
+    said = [e["text"] for e in events if e["type"] == "say"]
+    assert said.count("I am dancing.") == 2  # once for each of the two UXOs found

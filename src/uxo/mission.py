@@ -20,6 +20,7 @@ from typing import IO, Any
 import simpy
 import simpy.rt
 
+from sneps.acting.checks import check_knowledge
 from sneps.acting.executive import Executive
 from sneps.english import (
     Ask,
@@ -37,7 +38,7 @@ from sneps.errors import SnepsError
 from sneps.inference import Reasoner
 from sneps.snepslog import Command, parse
 from sneps.terms import App, Term, app, is_rule
-from uxo.body import Body
+from uxo.body import MODALITIES, Body
 from uxo.world import Scenario, World
 
 __all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon", "timed"]
@@ -123,6 +124,11 @@ class Mission:
         commands = []
         for name, text in texts:  # parse everything first: a bad file is refused whole
             commands.append(_parsed_knowledge(text, name))
+        # Knowledge added to the agent's is refused for mistakes seen before anything runs:
+        # an act nothing can perform, priorities told in a cycle, a told contradiction.
+        check_knowledge(list(zip([n for n, _ in texts], commands, strict=True)),
+                        primitive=lambda name: name in MODALITIES,
+                        checked=lambda name: name != "agent.snepslog")
         for (name, _), batch in zip(texts, commands, strict=True):
             for c in batch:
                 if c.term is not None and c.kind in ("assert", "assert-forward"):
