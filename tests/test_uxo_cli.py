@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 
 
@@ -103,3 +105,20 @@ def test_more_knowledge_from_a_kb_file_changes_the_behaviour(tmp_path: Path) -> 
     lines = out.stdout.splitlines()
     low = lines.index("I am in Z4 and the battery is low.")
     assert lines.index("I am turning to Z3.", low) < lines.index("I am dropping the UXO.", low)
+
+
+def test_a_bug_inside_the_agent_is_said_in_one_line_with_exit_1_and_no_traceback(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from uxo.cli import main
+    from uxo.mission import Mission
+
+    def broken(self: Mission, *args: object, **kwargs: object) -> str:
+        raise KeyError("nowhere")
+
+    monkeypatch.setattr(Mission, "run", broken)
+    monkeypatch.delenv("UXO_DEBUG", raising=False)
+    assert main(["demo", "gather", "--fast"]) == 1
+    err = capsys.readouterr().err
+    assert err.endswith("uxo: internal error: KeyError: 'nowhere' (a bug in uxo; UXO_DEBUG=1 shows where)\n")
+    assert "Traceback" not in err

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import queue
 import sys
 import threading
@@ -166,6 +167,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except RecursionError:
+        sys.stderr.write("uxo: error: a term, rule or plan is nested too deeply to be carried out\n")
+        return 2
+    except Exception as exc:  # noqa: BLE001 - a bug of ours: said in one line, no traceback
+        if os.environ.get("UXO_DEBUG"):
+            raise
+        sys.stderr.write(f"uxo: internal error: {type(exc).__name__}: {exc} "
+                         "(a bug in uxo; UXO_DEBUG=1 shows where)\n")
+        return 1
 
 
 def _main(argv: list[str]) -> int:
