@@ -535,6 +535,7 @@ class Reasoner:
         self._answers: dict[Term, _Cached] = {}
         self._activations: dict[Term, _Activation] = {}
         self._asked: set[Term] = set()  # questions and goals met once (see _again)
+        self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
         self._rules_version = 0
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
@@ -663,18 +664,24 @@ class Reasoner:
         nothing it reads binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``,
         ``all(a)(Holds(p-higher(first, a), NOW))``)? Such an instance holds of whatever the
         variable is, so an open question (``Holds(p-higher(?a, ?b), NOW)``) cannot list it:
-        the asker must name what it wants to know about."""
+        the asker must name what it wants to know about. (It depends on the rules only: it
+        is remembered until they change.)"""
+        known = self._open.get(pattern)
+        if known is not None and known[0] == self._rules_version:
+            return known[1]
+        found = False
         key = literal_key(pattern)
-        if key is None:
-            return False
-        for k in ((False, key[1], key[2]), (True, key[1], key[2])):
+        for k in (() if key is None else ((False, key[1], key[2]), (True, key[1], key[2]))):
             for rule, concl in self._by_conclusion.get(k, ()):
                 if unify(concl, pattern if not isinstance(concl, Not) else neg(pattern), {}) is None:
                     continue
                 read = {v for a in rule.args for v in variables(a)}
                 if any(v in rule.vars and v not in read for v in variables(concl)):
-                    return True
-        return False
+                    found = True
+        if len(self._open) >= _MAX_CACHED:
+            self._open.clear()
+        self._open[pattern] = (self._rules_version, found)
+        return found
 
     def holds(self, p: Term) -> bool:
         """Is the ground proposition ``p`` believed or derivable?"""

@@ -778,7 +778,7 @@ class Executive:
 
     def _abandoned(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
-        targets = self._acts_held(_ABANDONED)
+        targets = self._abandoned_now()
         if EVERYTHING in targets:
             self.aborted_task = True
         return targets
