@@ -194,3 +194,50 @@ def test_a_robot_out_of_charges_marks_the_uxo_and_parks_instead_of_staying_by_it
     end = events[-1]
     assert end["status"] == "incomplete"  # a UXO is left for the team
     assert end["uxo"]["destroyed"] == 1 and end["uxo"]["in_field"] == 1
+
+
+BLOWUP = """
+name = "blowup"
+seed = 1
+commands = {commands}
+
+[robot]
+start = [150.0, -20.0]
+blast_radius = 104.5
+charge_delay = 150.0
+search_order = "sweep"
+
+[[zones]]
+name = "Z1"
+role = "field"
+area = [0.0, 5.0, 220.0, 400.0]
+
+[[zones]]
+name = "Z2"
+role = "parking"
+area = [38.0, -30.0, 220.0, -5.0]
+
+[[zones]]
+name = "Z3"
+role = "recharge"
+area = [0.0, -30.0, 32.0, -5.0]
+
+[[objects]]
+kind = "uxo"
+at = [36.7, 347.1]
+
+[[objects]]
+kind = "uxo"
+at = [172.3, 368.5]
+"""
+
+
+def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_before_searching() -> None:
+    # "Stop." while the robot hides (the hiding goes on), then "Blow up the UXOs." again: the
+    # new round's search is not to take the robot back into its own charge's blast.
+    commands = '["Blow up the UXOs.", "@420 Stop.", "@430 Blow up the UXOs."]'
+    text, events = run(parse_scenario(BLOWUP.format(commands=commands), file="blowup.toml"))
+    assert "A motor needs service." not in text
+    end = events[-1]
+    assert end["status"] == "done"
+    assert end["uxo"]["destroyed"] == 2

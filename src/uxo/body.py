@@ -158,7 +158,7 @@ class Body:
         self._nearest: dict[str, str] = {}
         self._cleared: set[str] = set()  # the zones sensed cleared (no longer nearest)
         self._cleared_seen = 0  # how many of them Nearest(role, z) takes into account
-        self._endangered: list[Term] = []  # the Endangered(z) believed
+        self._endangered: list[Term] = []  # the Endangered(z) (and Search-endangered) believed
         # Since a recharge last made the battery full: "out" once the robot has left where it
         # was, "on" once the task has got on (None: no recharge since the last low reading).
         # And how many runs out from a recharge to a low reading in a row it did not get on.
@@ -222,6 +222,12 @@ class Body:
         here = w.robot.at
         now = [app("Endangered", sym(name)) for name in sorted(
             z.name for z in w.zones if w.endangered(z.nearest(here)))] if w.armed else []
+        # A search goes to the next object it finds (it finds it before it moves): it is
+        # endangered when a trip there would be.
+        if w.armed:
+            target = w.search_target(self._search_field()[0] if self._search_field() else None)
+            if target is not None and w.endangered(target):
+                now.append(sym("Search-endangered"))
         self._sensed(self._endangered, now)
         self._endangered = now
 

@@ -655,6 +655,15 @@ class World:
                 return True
         return False
 
+    def search_target(self, zone: str | None = None) -> Point | None:
+        """Where a ``Search`` (of ``zone``, by default the field the robot is in) would go
+        now: the object it would find first, or None when it would find none."""
+        for z in self.zones:
+            if z.name == zone or (zone is None and z.role == "field" and z.contains(self._robot.at)):
+                obj = self._next_candidate(z)
+                return None if obj is None else obj.at
+        return None
+
     # -- the act bodies -------------------------------------------------------------
 
     def _goto(self, ctx: _Ctx, name: str) -> ActProcess:
