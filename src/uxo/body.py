@@ -225,7 +225,7 @@ class Body:
         # A search goes to the next object it finds (it finds it before it moves): it is
         # endangered when a trip there would be.
         if w.armed:
-            target = w.search_target(self._search_field()[0] if self._search_field() else None)
+            target = w.search_target(next(iter(self._search_field()), None))
             if target is not None and w.endangered(target):
                 now.append(sym("Search-endangered"))
         self._sensed(self._endangered, now)
