@@ -241,3 +241,12 @@ def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_
     end = events[-1]
     assert end["status"] == "done"
     assert end["uxo"]["destroyed"] == 2
+
+
+def test_blowing_up_the_uxos_of_a_field_with_none_clears_it_parks_and_is_done() -> None:
+    text = GATHER.format(commands='["Blow up the UXOs."]', faults="").split("[[objects]]")[0]
+    text += '[[objects]]\nkind = "clutter"\nat = [84.7668, 125.843216]\n'
+    lines, events = run(parse_scenario(text, file="nothing-to-blow-up.toml"))
+    assert "Z1 is cleared." in lines
+    assert lines[-1] == "I am in Z2."
+    assert events[-1]["status"] == "done"
