@@ -55,12 +55,12 @@ def test_go_and_before_a_command_is_the_command(lex: Lexicon, text: str) -> None
     assert understand(text, lex) == Perform(t("Recharge-battery"))
 
 
-def test_commands_joined_by_and_or_then_are_done_one_after_the_other(lex: Lexicon) -> None:
-    assert understand("Go to Z4 and drop the UXO.", lex) == Perform(t("snsequence(Goto(Z4), Drop)"))
+def test_commands_joined_by_and_or_then_are_one_cascade_as_the_lexicon_says(lex: Lexicon) -> None:
+    assert understand("Go to Z4 and drop the UXO.", lex) == Perform(t("cascade(Goto(Z4), Drop)"))
     assert understand("Go to Z3, then recharge the battery and then talk to me.", lex) == Perform(
-        t("snsequence(Goto(Z3), Recharge-battery, Talk-to(you))"))
+        t("cascade(Goto(Z3), Recharge-battery, Talk-to(you))"))
     assert understand("Go to Z4 and drop the UXO now.", lex) == Perform(
-        t("snsequence(Goto(Z4), Drop)"), urgent=True)
+        t("cascade(Goto(Z4), Drop)"), urgent=True)
 
 
 def test_starting_or_keeping_on_an_act_in_its_ing_form_is_the_command(lex: Lexicon) -> None:

@@ -352,3 +352,13 @@ def test_a_task_given_up_is_behind_the_agent_once_a_later_command_completes() ->
     # And a task given up by "Stop." is behind the agent once the task given again is done.
     _, events = run(scenario(commands=("Clear the field.", "@100 Stop.", "@200 Clear the field.")))
     assert events[-1]["status"] == "done" and events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_there_already() -> None:
+    from uxo.world import builtin_scenario
+
+    sc = builtin_scenario("appendix-a-blowup")  # the robot starts in Z2
+    text, events = run(replace(sc, commands=("Go to Z2 and then go to Z3.",)))
+    starts = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"]
+    assert "Goto(Z2)" not in starts and "Goto(Z3)" in starts
+    assert events[-1]["status"] == "done"

@@ -60,7 +60,8 @@ Decisions
   matter, nor do politeness and ways of asking before a command ("please", "could you",
   "I want you to", "go and", "start ...ing") or after it ("please", "for me", "thanks",
   "again"); "now", "immediately", "right away", "at once" make a command urgent. Commands
-  joined by "and", "then", "and then" are one ``snsequence``.
+  joined by "and", "then", "and then" are one act of the lexicon's ``[logic] sequence``
+  (``snsequence`` unless it says otherwise; the agent's says ``cascade``).
 - Questions may be embedded: "Tell me where you are.", "Do you know whether the battery is
   low?". "Help."/"What can you do?" lists the acts of the lexicon (the complex ones, those
   not reported, first); "Hello." and "Thanks." get a civil reply.
