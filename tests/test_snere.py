@@ -229,3 +229,20 @@ def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once
     agent.run(until=4)
     why = agent.ex.why(ring)
     assert why is not None and why.trigger == parse_term("Alarm")  # said in the past
+
+
+def test_giving_up_everything_when_nothing_is_under_way_gives_nothing_up() -> None:
+    agent = Agent(
+        "Alarm => Holds(abandon(everything), NOW).",
+        {"Work": ActScript("locomotion", 10)},
+    )
+    agent.ex.perceive([parse_term("Alarm")])
+    agent.run()
+    assert not agent.ex.aborted_task  # nothing was given up
+    agent.ex.perceive(retractions=[parse_term("Alarm")])
+    agent.perform("Work")
+    agent.run(until=2)
+    agent.ex.perceive([parse_term("Alarm")])
+    agent.run()
+    assert agent.ex.aborted_task
+    assert [r["phase"] for r in agent.records if r["type"] == "act" and r["act"] == "Work"] == ["start", "abort"]

@@ -295,7 +295,9 @@ class Executive:
                 self._log_act(act, "stop", running.modality)
         elif phase == "fail":
             self.reasoner.tell(app("Failed", act), forward=True)
-            if self._doomed(act, self._abandoned()):
+            targets = self._abandoned_now()
+            if self._doomed(act, targets):
+                self._gave_up_commanded(act, targets)
                 # It failed as the agent gives it up (a motor that needs service): that is
                 # the end of it, not a failure to react to.
                 self._log_act(act, "abort", running.modality, reason)
@@ -716,7 +718,7 @@ class Executive:
         ``Holds(abandon(a), NOW)`` is deduced are abandoned, with every act done for them;
         ``abandon(everything)`` abandons every act done for a command of the user (but not
         the agent's own reactions to what it senses). One query a change of beliefs."""
-        targets = self._abandoned()
+        targets = self._abandoned_now()
         if targets:
             kept = self._kept()
 
@@ -727,7 +729,8 @@ class Executive:
                 return False
 
             self._abort_where(doomed)
-            if EVERYTHING in targets:
+            if EVERYTHING in targets and self.standing_policies():
+                self.aborted_task = True  # the policies that carry a command's task on
                 self._drop_standing_policies()
 
     def _given_up_now(self, act: Term, k: K) -> bool:
@@ -775,13 +778,6 @@ class Executive:
         the run is ``aborted``, not left ``incomplete``."""
         if EVERYTHING in targets or self._commanded(act):
             self.aborted_task = True
-
-    def _abandoned(self) -> set[Term]:
-        """The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced now."""
-        targets = self._abandoned_now()
-        if EVERYTHING in targets:
-            self.aborted_task = True
-        return targets
 
     def _kept(self) -> set[Term]:
         """The acts ``a`` for which ``Holds(keep(a), NOW)`` is deduced now: giving up
