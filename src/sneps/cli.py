@@ -9,7 +9,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import TextIO
 
-from .errors import SnepsError
+from .errors import SnepsError, internal_error
 from .session import Record, Session
 from .snepslog import Command
 
@@ -155,11 +155,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stderr.write("error: a term, rule or plan is nested too deeply to be carried out\n")
         return 2
     except Exception as exc:  # noqa: BLE001 - a bug of ours: said in one line, no traceback
-        if os.environ.get("SNEPS_DEBUG"):
-            raise
-        sys.stderr.write(f"sneps: internal error: {type(exc).__name__}: {exc} "
-                         "(a bug in sneps; SNEPS_DEBUG=1 shows where)\n")
-        return 1
+        return internal_error("sneps", exc)
 
 
 def _main(argv: Sequence[str] | None) -> int:

@@ -61,3 +61,17 @@ class InferenceError(SnepsError):
 
 class ActingError(SnepsError):
     """A problem met while acting: an act with no plan, a primitive act with no body."""
+
+
+def internal_error(program: str, exc: Exception) -> int:
+    """A bug of ``program`` itself (not the user's input): said on stderr in one line, with
+    exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment
+    raises it again, for the traceback."""
+    import os
+    import sys
+
+    if os.environ.get(f"{program.upper()}_DEBUG"):
+        raise exc
+    sys.stderr.write(f"{program}: internal error: {type(exc).__name__}: {exc} "
+                     f"(a bug in {program}; {program.upper()}_DEBUG=1 shows where)\n")
+    return 1

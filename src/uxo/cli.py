@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import queue
 import sys
 import threading
@@ -28,7 +27,7 @@ from typing import IO, Any, cast
 from rich.console import Console
 from rich.markup import escape
 
-from sneps.errors import SnepsError
+from sneps.errors import SnepsError, internal_error
 from uxo.mission import Mission
 from uxo.world import Scenario, builtin_scenario, load_scenario
 from uxo.world.scenario import timed_command_error
@@ -171,11 +170,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stderr.write("uxo: error: a term, rule or plan is nested too deeply to be carried out\n")
         return 2
     except Exception as exc:  # noqa: BLE001 - a bug of ours: said in one line, no traceback
-        if os.environ.get("UXO_DEBUG"):
-            raise
-        sys.stderr.write(f"uxo: internal error: {type(exc).__name__}: {exc} "
-                         "(a bug in uxo; UXO_DEBUG=1 shows where)\n")
-        return 1
+        return internal_error("uxo", exc)
 
 
 def _main(argv: list[str]) -> int:
