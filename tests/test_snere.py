@@ -246,3 +246,21 @@ def test_giving_up_everything_when_nothing_is_under_way_gives_nothing_up() -> No
     agent.run()
     assert agent.ex.aborted_task
     assert [r["phase"] for r in agent.records if r["type"] == "act" and r["act"] == "Work"] == ["start", "abort"]
+
+
+def test_a_precondition_step_begun_for_a_plan_that_no_longer_holds_is_planned_again_when_its_turn_comes() -> None:
+    # Charge needs the robot at a station; the plan goes to the nearest one (S1 when it is
+    # chosen). Its first step waits for Work to free the wheels; meanwhile S2 becomes the
+    # nearest: the step for S1 is passed over and the plan for S2 is taken.
+    agent = Agent(
+        "Precondition(Charge, At-station). Nearest(S1)."
+        " all(z)(Nearest(z) => GoalPlan(At-station, Go(z))).",
+        {"Work": ActScript("locomotion", 10), "Go": ActScript("locomotion", 5, then=["At-station"]),
+         "Charge": ActScript("manipulation", 1)},
+    )
+    agent.perform("Work", settle=False)
+    agent.perform("Charge")
+    agent.run(until=4)
+    agent.ex.perceive([parse_term("Nearest(S2)")], [parse_term("Nearest(S1)")])
+    agent.run()
+    assert [a for p, a in agent.acts("start")] == ["Work", "Go(S2)", "Charge"]

@@ -236,6 +236,7 @@ class Executive:
         self._won: dict[Term, list[Term]] = {}
         self._aborting: set[Term] = set()
         self._aliases: dict[Term, Term] = {}  # act expanded for its preconditions -> the act
+        self._chosen_steps: dict[Term, None] = {}  # plans chosen to achieve a precondition
         self._adopter: dict[Term, Term] = {}  # policy -> the adopt act that adopted it
         self._root: dict[Term, Term] = {}  # a cascade's tail -> the cascade it is the rest of
         # The instances of each quantified whendo that have fired (while it is adopted).
@@ -849,7 +850,36 @@ class Executive:
             return act  # performing it will report that its preconditions were not achieved
         for step in steps:
             self._set_purpose(step, ("precondition", act, None))
+            self._chosen_steps[step] = None
         return app("cascade", *steps, act)
+
+    def _stale_step(self, act: Term) -> bool:
+        """Is ``act`` one of the steps chosen to achieve the unmet preconditions of an act (the
+        steps themselves, their first act, or their rest), when those steps are no GoalPlan
+        of any of its unmet preconditions now?"""
+        cur = act
+        for _ in range(3):
+            reason = self._purpose.get(cur)
+            if reason is None:
+                return False
+            kind, parent, _ = reason
+            if parent is None:
+                return False
+            if kind == "precondition":
+                root = self._root.get(cur, cur)  # a rest of the steps stands for them
+                steps = self._aliases.get(root, root)
+                if steps not in self._chosen_steps:
+                    return False  # (a rest of an snsequence of steps, say: not the steps)
+                conditions = [m for c in self._about("Precondition", parent) for m in members(c)]
+                unmet = [c for c in conditions if not self._holds(c)]
+                if not unmet:
+                    return False  # achieved by now: the cascade skips what is left itself
+                fit = {p for c in unmet for p in self._about("GoalPlan", c)}
+                return steps not in fit and all(steps != app("achieve", c) for c in unmet)
+            if kind != "cascade":
+                return False
+            cur = parent
+        return False
 
     def _try_preconditions(self, act: Term) -> bool:
         """One more attempt at achieving the preconditions of ``act``: refused after a few
@@ -1035,6 +1065,13 @@ class Executive:
         """Perform one act now (it has been chosen)."""
         if self._is_mental(act):
             self.queue.append((act, k))
+            return
+        if self._stale_step(act):
+            # A step planned to achieve a precondition by a plan that no longer achieves it
+            # (it rested on a belief since withdrawn: the station that was nearest then):
+            # it is passed over, and the act it served plans its preconditions again.
+            self._trace(f"skipping {act}: it no longer achieves the preconditions it was for")
+            k(True)
             return
         if isinstance(act, TermSet):
             self._perform(app("do-all", act), k)
@@ -1378,6 +1415,7 @@ class Executive:
         self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:
             self._set_purpose(step, ("precondition", act, None))
+            self._chosen_steps[step] = None
         whole = app("cascade", *steps, act)
         self._set_purpose(whole, self._purpose.get(act, ("cascade", act, None)))
         self.stack.append(_Item(whole, [k]))
