@@ -61,6 +61,7 @@ __all__ = [
     "variables",
     "substitute",
     "members",
+    "parts",
     "atom_of",
     "act_name",
 ]
@@ -126,7 +127,7 @@ class Term:
                     object.__setattr__(t, "_text", t._render())
                     continue
                 stack.append((t, True))
-                stack.extend((c, False) for c in _subterms(t) if c._text is None)
+                stack.extend((c, False) for c in parts(t) if c._text is None)
             text = self._text
             assert text is not None
         return text
@@ -311,8 +312,8 @@ class NExists(Term):
 # --------------------------------------------------------------------------- printing
 
 
-def _subterms(t: Term) -> tuple[Term, ...]:
-    """The terms ``t`` is made of (what its text is made of)."""
+def parts(t: Term) -> tuple[Term, ...]:
+    """The terms ``t`` is made of, one level down (what its text is made of)."""
     if isinstance(t, (App, AndOr, Thresh)):
         return tuple(t.args)
     if isinstance(t, Not):

@@ -17,26 +17,11 @@ Nothing read is evaluated; the check only looks at the terms.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 from ..errors import SnepsError
 from ..snepslog import Command
-from ..terms import (
-    All,
-    AndOr,
-    App,
-    Constant,
-    Entail,
-    NExists,
-    Not,
-    Term,
-    TermSet,
-    Thresh,
-    Variable,
-    act_name,
-    complement,
-    is_literal,
-)
+from ..terms import App, Constant, Term, TermSet, Variable, act_name, complement, is_literal, parts
 from .executive import CONTROL, MENTAL, POLICIES
 
 __all__ = ["check_knowledge"]
@@ -130,30 +115,13 @@ def _reaches(edges: dict[Term, list[Term]], start: Term, goal: Term) -> bool:
     return False
 
 
-def _children(t: Term) -> Iterable[Term]:
-    if isinstance(t, App):
-        return t.args
-    if isinstance(t, TermSet):
-        return t.items
-    if isinstance(t, Not):
-        return (t.arg,)
-    if isinstance(t, AndOr | Thresh):
-        return t.args
-    if isinstance(t, Entail):
-        return (*t.ants, *t.cqs)
-    if isinstance(t, All):
-        return (t.body,)
-    if isinstance(t, NExists):
-        return (*t.ants, *t.cqs)
-    return ()
-
-
 def _subterms(t: Term) -> Iterator[Term]:
+    """``t`` and every term inside it, at any depth."""
     todo = [t]
     while todo:
         cur = todo.pop()
         yield cur
-        todo.extend(_children(cur))
+        todo.extend(parts(cur))
 
 
 def _acts_in(t: Term, top: bool = False) -> Iterator[Term]:
