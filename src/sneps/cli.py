@@ -9,7 +9,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import TextIO
 
-from .errors import SnepsError, internal_error
+from .errors import SnepsError, internal_error, read_source
 from .session import Record, Session
 from .snepslog import Command
 
@@ -55,15 +55,7 @@ def run_files(paths: Sequence[str], jsonl: bool, trace: bool) -> int:
     parsed = []
     for path in paths:
         try:
-            with open(path, encoding="utf-8") as f:
-                text = f.read()
-        except OSError as exc:
-            sys.stderr.write(f"{path}: error: cannot read: {exc.strerror or exc}\n")
-            return 2
-        except UnicodeDecodeError as exc:
-            sys.stderr.write(f"{path}: error: not UTF-8 text ({exc.reason})\n")
-            return 2
-        try:
+            text = read_source(path)
             parsed.append((path, session.parse(text, path)))
         except SnepsError as exc:
             sys.stderr.write(exc.located(path).format() + "\n")

@@ -7,6 +7,8 @@ a caret, as compilers do.
 
 from __future__ import annotations
 
+import os
+
 
 class SnepsError(Exception):
     """The root of every error raised by :mod:`sneps`."""
@@ -63,11 +65,40 @@ class ActingError(SnepsError):
     """A problem met while acting: an act with no plan, a primitive act with no body."""
 
 
+def read_source(path: str | os.PathLike[str]) -> str:
+    """The text of a file of knowledge (UTF-8), or a located error saying why it cannot be.
+
+    A directory, a missing or unreadable file and bytes that are not UTF-8 are each said
+    as ``FILE: error: ...`` (with ``LINE:COL`` of the first bad byte); a device such as
+    ``/dev/null`` is read like any file.
+    """
+    name = os.fspath(path)
+    if os.path.isdir(name):
+        raise SnepsError("cannot read: is a directory", file=name)
+    try:
+        with open(name, "rb") as f:
+            data = f.read()
+    except OSError as exc:
+        raise SnepsError(f"cannot read: {(exc.strerror or str(exc)).lower()}", file=name) from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[: exc.start]
+        line = before.count(b"\n") + 1
+        start = before.rfind(b"\n") + 1
+        column = len(data[start : exc.start].decode("utf-8", errors="replace")) + 1
+        end = data.find(b"\n", exc.start)
+        shown = data[start : end if end >= 0 else len(data)].decode("utf-8", errors="replace")
+        raise SnepsError(
+            f"not UTF-8 text (byte 0x{data[exc.start]:02x})", file=name, line=line,
+            column=column, source_line=shown[:200],
+        ) from None
+
+
 def internal_error(program: str, exc: Exception) -> int:
     """A bug of ``program`` itself (not the user's input): said on stderr in one line, with
     exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment
     raises it again, for the traceback."""
-    import os
     import sys
 
     if os.environ.get(f"{program.upper()}_DEBUG"):

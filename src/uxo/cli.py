@@ -27,7 +27,7 @@ from typing import IO, Any, cast
 from rich.console import Console
 from rich.markup import escape
 
-from sneps.errors import SnepsError, internal_error
+from sneps.errors import SnepsError, internal_error, read_source
 from uxo.mission import Mission
 from uxo.world import Scenario, builtin_scenario, load_scenario
 from uxo.world.scenario import timed_command_error
@@ -189,8 +189,10 @@ def _main(argv: list[str]) -> int:
         sys.stderr.write(f"{ns.scenario}: error: cannot read: {err.strerror or err}\n")
         return 2
     for kb in ns.kb:
-        if not Path(kb).is_file():
-            sys.stderr.write(f"{kb}: error: cannot read: no such file\n")
+        try:
+            read_source(kb)
+        except SnepsError as err:
+            sys.stderr.write(err.format() + "\n")
             return 2
     commands = ns.say if getattr(ns, "say", None) else None
     for warning in scenario.warnings(commands):

@@ -34,7 +34,7 @@ from sneps.english import (
     sentence,
     understand,
 )
-from sneps.errors import SnepsError
+from sneps.errors import read_source
 from sneps.inference import Reasoner
 from sneps.snepslog import Command, parse
 from sneps.terms import App, Term, app, is_rule
@@ -116,11 +116,7 @@ class Mission:
         if scenario.knowledge:
             texts.append((f"{scenario.file or scenario.name} (knowledge)", scenario.knowledge))
         for path in kb_files:
-            try:
-                texts.append((str(path), Path(path).read_text(encoding="utf-8")))
-            except (OSError, UnicodeDecodeError) as err:
-                reason = err.reason if isinstance(err, UnicodeDecodeError) else (err.strerror or str(err))
-                raise SnepsError(f"cannot read: {reason}", file=str(path)) from None
+            texts.append((str(path), read_source(path)))
         commands = []
         for name, text in texts:  # parse everything first: a bad file is refused whole
             commands.append(_parsed_knowledge(text, name))
