@@ -104,6 +104,7 @@ from __future__ import annotations
 import difflib
 import math
 import re
+import sys
 import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, fields, replace
@@ -111,6 +112,8 @@ from pathlib import Path
 from typing import Any
 
 from sneps.errors import SnepsError
+from sneps.terms import App
+from uxo.world.act_match import pattern_key, read_term, sub_terms
 from uxo.world.errors import ScenarioError
 from uxo.world.geometry import Point, Rect
 
@@ -167,8 +170,28 @@ def timed_command_error(command: str) -> str | None:
                 f"(\"@530 Why are you going to Z3?\"), not {head!r}")
     if not math.isfinite(when) or when < 0:
         return f"{command!r}: the time after '@' must be a finite number of seconds, not negative, not {head!r}"
+    if when > TIME_LIMIT:
+        return f"{command!r}: the time after '@' must be at most {TIME_LIMIT:g} seconds, not {head!r}"
     if not rest.strip():
         return f"{command!r}: there is nothing to say after the time"
+    return None
+
+
+def _unreadable_name(name: str) -> str | None:
+    """Why the zone name ``name`` cannot be a plain SNePSLOG identifier in the agent's acts
+    (``Goto(NAME)``), or ``None``. The test is SNePSLOG's own: the act printed must be
+    ``Goto(NAME)`` (a reserved word such as ``and`` prints as ``|and|``) and read back as the
+    same term (``all`` or ``perform`` would be read as the start of a rule or a command)."""
+    from sneps.terms import app, sym
+
+    act = app("Goto", sym(name))
+    printed = str(act)
+    if printed != f"Goto({name})":
+        return (f"is a word SNePSLOG reserves: the agent's acts on the zone would print as "
+                f"{printed}, which no fault's 'on' or knowledge names as written")
+    if read_term(printed) is not act:
+        return (f"cannot be read back by SNePSLOG as a plain name: {printed} does not read as "
+                f"the act of going to a zone named {name!r}")
     return None
 
 
@@ -249,8 +272,14 @@ class Fault:
 
     @property
     def text(self) -> str | None:
-        """The lower-cased TEXT an act term must contain, for an ``on`` fault."""
+        """The lower-cased TEXT of an ``on`` fault (the pattern, lower-cased)."""
         return None if self.on is None else self.on.split(":", 1)[1].strip().lower()
+
+    @property
+    def pattern(self) -> str | None:
+        """The TEXT of an ``on`` fault as written: a SNePSLOG term or a bare name, matched
+        against the term of each act and its sub-terms (:mod:`uxo.world.act_match`)."""
+        return None if self.on is None else self.on.split(":", 1)[1].strip()
 
 
 @dataclass(frozen=True, slots=True)
@@ -275,6 +304,12 @@ class Scenario:
     reach_warning: str | None = field(default=None, compare=False)
     """``FILE:LINE: warning: ...`` when an object of a field is too far from every
     recharging station for the battery: from full to the low mark, or from the mark to flat."""
+    carry_warning: str | None = field(default=None, compare=False)
+    """``FILE:LINE: warning: ...`` when, clearing a field, the trip from a UXO by way of the
+    drop-off zone (where it is carried first) to a recharging station is longer than the
+    battery takes the robot from its low mark, though the station itself is near enough."""
+    fault_warnings: tuple[str, ...] = field(default=(), compare=False)
+    """``FILE:LINE: warning: ...`` for each fault whose ``on`` no act of the robot can match."""
 
     def zone(self, name: str) -> Zone:
         """The zone called ``name``; ``KeyError`` if there is none."""
@@ -307,6 +342,19 @@ class Scenario:
         if self.reach_warning and (self.involves_blowing_up(commands)
                                    or any(_GATHER_RE.search(c) for c in said)):
             out.append(self.reach_warning)
+        if self.carry_warning and any(_GATHER_RE.search(c) for c in said):
+            out.append(self.carry_warning)
+        out.extend(self.fault_warnings)
+        for c in said:
+            head = c.strip()[1:].partition(" ")[0] if c.strip().startswith("@") else ""
+            try:
+                when = float(head) if head else None
+            except ValueError:
+                when = None
+            if when is not None and when > RUN_TIME_LIMIT:
+                out.append(f"{self.file or self.name}: warning: the command {c!r} is "
+                           f"timed after the run's limit of {RUN_TIME_LIMIT:g} s of simulated "
+                           f"time: the run is cut short before it is given")
         if not self.zones_with_role("field") and (
                 self.involves_blowing_up(commands) or any(_GATHER_RE.search(c) for c in said)):
             out.append(f"{self.file or self.name}: warning: no zone has the role field: there is "
@@ -347,6 +395,47 @@ def load_scenario(path: str | Path) -> Scenario:
     except UnicodeDecodeError as e:
         raise _not_utf8(p, e) from e
     return parse_scenario(text, file=str(p), default_name=p.stem)
+
+
+def _possible_sub_terms(sc: Scenario) -> frozenset[str]:
+    """The sub-terms (canonical, lower-cased) of every act the robot of ``sc`` may do: each
+    primitive act, on each zone for those that take one, ``Talk-to(you)``, and the primitive
+    acts the scenario's knowledge names (its ``Talk-to(Bill)``...)."""
+    acts = [*ACT_NAMES, "Talk-to(you)"]
+    acts += [f"{a}({z.name})" for a in _ZONE_ACTS for z in sc.zones]
+    if sc.knowledge:
+        acts += _named_acts(sc.knowledge)
+    out: set[str] = set()
+    for a in acts:
+        out |= sub_terms(a)
+    return frozenset(out)
+
+
+def _named_acts(knowledge: str) -> list[str]:
+    """Every ground primitive act term (``Talk-to(Bill)``, ``Wait(5)``) in the knowledge."""
+    from sneps.snepslog import parse
+    from sneps.terms import App, Constant, parts
+
+    names = {a.lower() for a in ACT_NAMES}
+    try:
+        commands = parse(knowledge, file="<knowledge>")
+    except (SnepsError, RecursionError, ValueError):
+        return []
+    found: list[str] = []
+    todo = [c.term for c in commands if c.term is not None]
+    while todo:
+        t = todo.pop()
+        if isinstance(t, App | Constant) and str(t).split("(", 1)[0].lower() in names:
+            found.append(str(t))
+        todo.extend(parts(t))
+    return found
+
+
+def _free_arg_act(key: str) -> bool:
+    """Whether the pattern ``key`` is ``Talk-to(X)`` or ``Wait(X)``: acts on anything said."""
+    term = read_term(key)
+    return (isinstance(term, App) and term.functor.lower() in (a.lower() for a in _FREE_ARG_ACTS)
+            and len(term.args) == 1)
 
 
 def _not_utf8(p: Path, err: UnicodeDecodeError) -> ScenarioError:
@@ -404,7 +493,71 @@ def parse_scenario(text: str, file: str = "<scenario>", default_name: str = "sce
         raise ScenarioError(
             f"not valid TOML: {message}", file=file, line=line, column=col, source_line=src
         ) from None
+    except RecursionError:
+        line, col = _deepest(text)
+        raise ScenarioError(
+            "an array or inline table is nested too deeply for the TOML reader (this is where "
+            "it is deepest)", file=file, line=line, column=col,
+            source_line=lines[line - 1] if 0 < line <= len(lines) else None,
+        ) from None
+    except ValueError:  # Python's limit on the digits of an integer (4300)
+        line, col = _long_integer(text)
+        raise ScenarioError(
+            f"an integer of more than {_int_digits()} digits: no number of a scenario needs so "
+            f"many", file=file, line=line, column=col,
+            source_line=lines[line - 1] if 0 < line <= len(lines) else None,
+        ) from None
     return _Validator(data, _Locator(text), file, default_name).scenario()
+
+
+def _position(text: str, index: int) -> tuple[int, int]:
+    """The line and column (from 1) of ``text[index]``."""
+    bol = text.rfind("\n", 0, index) + 1
+    return text.count("\n", 0, index) + 1, index - bol + 1
+
+
+def _int_digits() -> int:
+    """Python's limit on the digits of an integer read from text (4300 by default)."""
+    return sys.get_int_max_str_digits() or 4300
+
+
+def _long_integer(text: str) -> tuple[int, int]:
+    """Where the first run of more digits than Python reads as an integer is (strings and
+    comments are not told apart: such a run is rare anywhere): line 1, column 1 if none."""
+    m = re.search(rf"(?<![\w.])[+-]?\d(?:_?\d){{{_int_digits()},}}", text)
+    return _position(text, m.start()) if m else (1, 1)
+
+
+def _deepest(text: str) -> tuple[int, int]:
+    """Where brackets (``[`` and ``{``, outside strings and comments) are nested deepest."""
+    depth = best = 0
+    where = 0
+    i, n = 0, len(text)
+    while i < n:
+        c = text[i]
+        if c == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+        elif text.startswith(('"""', "'''"), i):
+            j = text.find(text[i : i + 3], i + 3)
+            i = n if j < 0 else j + 3
+        elif c == '"':
+            i += 1
+            while i < n and text[i] not in '"\n':
+                i += 2 if text[i] == "\\" else 1
+            i += 1
+        elif c == "'":
+            j = text.find("'", i + 1)
+            i = n if j < 0 else j + 1
+        else:
+            if c in "[{":
+                depth += 1
+                if depth > best:
+                    best, where = depth, i
+            elif c in "]}":
+                depth = max(depth - 1, 0)
+            i += 1
+    return _position(text, where)
 
 
 # --------------------------------------------------------------------------------------
@@ -541,6 +694,13 @@ def _is_number(v: object) -> bool:
     return isinstance(v, int | float) and not isinstance(v, bool)
 
 
+def _short(x: float) -> str:
+    """A number as a message shows it: ``1e+308``, ``10000000``; never thousands of digits."""
+    if isinstance(x, int) and abs(x) >= 10**15:
+        return f"an integer of {len(str(abs(x)))} digits"
+    return f"{x:g}" if isinstance(x, float) else str(x)
+
+
 _ROBOT_FIELDS = {f.name: f for f in fields(RobotSpec)}
 _ROBOT_INTS = {"charges", "bang_count"}
 # key -> (lowest allowed, whether the lowest itself is allowed)
@@ -565,6 +725,45 @@ _ROBOT_MIN: dict[str, tuple[float, bool]] = {
     "bang_count": (0.0, True),
     "bang_interval": (0.0, True),
     "explosion_sense_delay": (0.0, True),
+}
+
+# The bounds of what a scenario may ask (documented in the module's docstring): past them a
+# value is absurd (a world whose size overflows, hours of BANG lines) and refused at its line.
+COORD_LIMIT = 1_000_000.0  # metres: every coordinate lies in [-COORD_LIMIT, COORD_LIMIT]
+TIME_LIMIT = 10_000_000.0  # seconds: the longest duration, fault time or command time
+RUN_TIME_LIMIT = 500_000.0  # simulated seconds after which a run is cut short ("incomplete")
+MAX_ZONES = 1_000
+MAX_OBJECTS = 100_000
+MAX_FAULTS = 1_000
+MAX_COMMANDS = 1_000
+MAX_COMMAND_LENGTH = 10_000  # characters of one English command
+MAX_NAME_LENGTH = 100  # characters of a zone's name
+MAX_NTH = 1_000_000
+SEED_LIMIT = 2**63  # a seed lies in [-SEED_LIMIT, SEED_LIMIT)
+_RATE = 1_000_000_000.0
+# key -> (least, most) beyond the lowest above (``_ROBOT_MIN``)
+_ROBOT_RANGE: dict[str, tuple[float, float]] = {
+    "heading": (-3600.0, 3600.0),
+    "speed": (1e-6, 1_000.0),
+    "turn_rate": (1e-6, 1_000_000.0),
+    "battery": (1e-6, _RATE),
+    "battery_start": (0.0, _RATE),
+    "battery_low": (0.0, _RATE),
+    "drain_per_metre": (0.0, _RATE),
+    "drain_per_second": (0.0, _RATE),
+    "recharge_rate": (1e-6, _RATE),
+    "charges": (0, 1_000),
+    "near": (1e-6, COORD_LIMIT),
+    "examine_time": (0.0, TIME_LIMIT),
+    "pick_time": (0.0, TIME_LIMIT),
+    "drop_time": (0.0, TIME_LIMIT),
+    "place_time": (0.0, TIME_LIMIT),
+    "talk_time": (0.0, TIME_LIMIT),
+    "blast_radius": (1e-6, 4 * COORD_LIMIT),
+    "charge_delay": (0.0, TIME_LIMIT),
+    "bang_count": (0, 1_000),
+    "bang_interval": (0.0, TIME_LIMIT),
+    "explosion_sense_delay": (0.0, TIME_LIMIT),
 }
 
 
@@ -598,7 +797,10 @@ class _Validator:
     def number(self, v: object, what: str, path: KeyPath) -> float:
         if not _is_number(v):
             raise self.fail(f"{what} must be a number, not {_type_name(v)}", path)
-        f = float(v)  # type: ignore[arg-type]
+        try:
+            f = float(v)  # type: ignore[arg-type]
+        except OverflowError:
+            raise self.fail(f"{what} is too large: {_short(v)}", path) from None  # type: ignore[arg-type]
         if not math.isfinite(f):
             raise self.fail(f"{what} must be a finite number, not {v!r}", path)
         return f
@@ -607,6 +809,28 @@ class _Validator:
         if not isinstance(v, int) or isinstance(v, bool):
             raise self.fail(f"{what} must be an integer, not {_type_name(v)}", path)
         return v
+
+    def check_range(self, x: float, least: float, most: float, what: str, path: KeyPath) -> None:
+        """Refuse ``x`` outside ``[least, most]``, the documented bounds of ``what``."""
+        if x < least:
+            raise self.fail(f"{what} must be at least {least:g}, not {_short(x)}", path)
+        if x > most:
+            raise self.fail(f"{what} must be at most {most:g}, not {_short(x)} (the bound of what "
+                            f"a scenario may ask)", path)
+
+    def coordinate(self, v: object, what: str, path: KeyPath) -> float:
+        """A number of metres within ``COORD_LIMIT`` of the origin."""
+        x = self.number(v, what, path)
+        if abs(x) > COORD_LIMIT:
+            raise self.fail(f"{what}: the coordinate {_short(x)} is out of the world's range: "
+                            f"coordinates lie between {-COORD_LIMIT:,.0f} and {COORD_LIMIT:,.0f} "
+                            f"metres", path)
+        return x
+
+    def count(self, n: int, most: int, what: str, path: KeyPath) -> None:
+        """Refuse more than ``most`` of ``what``."""
+        if n > most:
+            raise self.fail(f"the scenario has {n} {what}: at most {most:,} are allowed", path)
 
     def string(self, v: object, what: str, path: KeyPath) -> str:
         if not isinstance(v, str):
@@ -627,7 +851,7 @@ class _Validator:
     def point(self, v: object, what: str, path: KeyPath) -> Point:
         if not isinstance(v, list) or len(v) != 2:
             raise self.fail(f"{what} must be a point [x, y], not {_type_name(v)} {v!r}", path)
-        return (self.number(v[0], what, path), self.number(v[1], what, path))
+        return (self.coordinate(v[0], what, path), self.coordinate(v[1], what, path))
 
     # -- the whole ------------------------------------------------------------------
     def scenario(self) -> Scenario:
@@ -636,12 +860,19 @@ class _Validator:
                             "faults"), "the scenario", (), required=("robot", "zones"))
         name = self.string(d.get("name", self.default_name), "name", ("name",))
         seed = self.integer(d.get("seed", 0), "seed", ("seed",))
+        if not -SEED_LIMIT <= seed < SEED_LIMIT:
+            raise self.fail(f"seed must lie between -2**63 and 2**63 - 1, not {_short(seed)}",
+                            ("seed",))
         commands_v = d.get("commands", [])
         if not isinstance(commands_v, list):
             raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
                             ("commands",))
+        self.count(len(commands_v), MAX_COMMANDS, "commands", ("commands",))
         commands = tuple(self.string(c, "each of commands", ("commands",)) for c in commands_v)
         for c in commands:
+            if len(c) > MAX_COMMAND_LENGTH:
+                raise self.fail(f"commands: a command of {len(c):,} characters: at most "
+                                f"{MAX_COMMAND_LENGTH:,} are allowed", ("commands",))
             problem = timed_command_error(c)
             if problem is not None:
                 raise self.fail(f"commands: {problem}", ("commands",))
@@ -655,7 +886,31 @@ class _Validator:
         sc = Scenario(name=name, robot=robot, zones=zones, objects=objects, faults=faults,
                       seed=seed, commands=commands, knowledge=knowledge, file=self.file,
                       hide_warning=self.hide_warning(robot))
-        return replace(sc, room_warning=self.room_warning(sc), reach_warning=self.reach_warning(sc))
+        return replace(sc, room_warning=self.room_warning(sc), reach_warning=self.reach_warning(sc),
+                       carry_warning=self.carry_warning(sc),
+                       fault_warnings=self.fault_warnings(sc))
+
+    def fault_warnings(self, sc: Scenario) -> tuple[str, ...]:
+        """A warning for each fault whose ``on`` can match no act the robot may do: the
+        primitive acts, on each zone for those that take one (``Goto(Z1)``), on anything for
+        ``Talk-to`` and ``Wait``, and every primitive act the scenario's knowledge names."""
+        possible = _possible_sub_terms(sc)
+        out: list[str] = []
+        for i, f in enumerate(sc.faults):
+            if f.pattern is None:
+                continue
+            key = pattern_key(f.pattern)
+            if key is not None and (key in possible or _free_arg_act(key)):
+                continue
+            line = self.loc.find(("faults", i, "on"))[0] or f.line or 1
+            why = ("it is not a SNePSLOG term" if key is None
+                   else "it is neither the term of an act the robot can do nor a part of one")
+            out.append(f"{self.file}:{line}: warning: fault #{i + 1} ({f.kind}) can never happen: "
+                       f"its 'on' {f.on!r} matches no act: {why} (an act matches when its whole "
+                       f"term, or a sub-term or function name of it, is the text after the "
+                       f"phase, such as Goto(Z1), Goto, Drop or Talk-to(you); not a piece of "
+                       f"the term's text)")
+        return tuple(out)
 
     def check_knowledge(self, knowledge: str) -> None:
         """Parse the SNePSLOG of ``knowledge``; an error is reported at its line in the file."""
@@ -772,6 +1027,45 @@ class _Validator:
                 f"#{first + 1}){others} is {d:.0f} m from the nearest recharging station: {why} "
                 f"(make robot.battery larger, battery_low or drain_per_metre smaller)")
 
+    def carry_warning(self, sc: Scenario) -> str | None:
+        """The warning that a UXO of a field, carried to the nearest drop-off zone when the
+        field is cleared, leaves the robot farther from every recharging station than the
+        battery takes it from its low mark: a low reading at the UXO (or on the way to the
+        drop-off) leaves too little to get back, and the battery goes flat. Only UXOs the
+        plain reach warning (:meth:`reach_warning`) says nothing of are counted."""
+        r = sc.robot
+        stations = sc.zones_with_role("recharge")
+        drop_offs = sc.zones_with_role("drop-off")
+        fields = sc.zones_with_role("field")
+        if not stations or not drop_offs or r.drain_per_metre <= 0:
+            return None
+        out_range = (r.battery - r.battery_low) / r.drain_per_metre
+        back_range = r.battery_low / r.drain_per_metre
+        far: list[tuple[int, float, Zone]] = []
+        for i, o in enumerate(sc.objects):
+            if o.kind != "uxo" or not any(z.contains(o.at) for z in fields):
+                continue
+            direct = min(math.dist(o.at, z.nearest(o.at)) for z in stations)
+            if direct > min(out_range, back_range):
+                continue  # the reach warning speaks of it
+            drop = min(drop_offs, key=lambda z: math.dist(o.at, z.nearest(o.at)))
+            there = drop.nearest(o.at)
+            trip = math.dist(o.at, there) + min(math.dist(there, z.nearest(there)) for z in stations)
+            if trip > back_range:
+                far.append((i, trip, drop))
+        if not far:
+            return None
+        first, trip, drop = far[0]
+        at = sc.objects[first].at
+        line = self.loc.find(("objects", first, "at"))[0] or 1
+        others = f" (and {len(far) - 1} more UXOs)" if len(far) > 1 else ""
+        return (f"{self.file}:{line}: warning: the UXO at ({at[0]:g}, {at[1]:g}) (object "
+                f"#{first + 1}){others} is {trip:.0f} m from the nearest recharging station by "
+                f"way of the drop-off zone {drop.name}, where the robot carries it first: at the "
+                f"low mark the battery has only {back_range:.0f} m of driving left, so a low "
+                f"reading on that trip leaves too little to get back, and the battery goes flat "
+                f"(make robot.battery_low larger, or drain_per_metre smaller)")
+
     def robot(self, t: dict[str, Any]) -> RobotSpec:
         self.check_keys(t, list(_ROBOT_FIELDS), "[robot]", ("robot",), required=("start",))
         values: dict[str, Any] = {}
@@ -797,6 +1091,9 @@ class _Validator:
                 if x < low or (x == low and not inclusive):
                     cmp = "at least" if inclusive else "more than"
                     raise self.fail(f"{what} must be {cmp} {low:g}, not {x!r}", path)
+            bounds = _ROBOT_RANGE.get(key)
+            if bounds is not None:
+                self.check_range(values[key], bounds[0], bounds[1], what, path)
         spec = RobotSpec(**values)
         if spec.battery_low >= spec.battery:
             raise self.fail(f"robot.battery_low ({spec.battery_low:g}) must be under the battery's "
@@ -810,6 +1107,7 @@ class _Validator:
         tables = self.array_of_tables("zones")
         if not tables:
             raise self.fail("the scenario has no [[zones]]", ("zones",))
+        self.count(len(tables), MAX_ZONES, "zones", ("zones",))
         out: list[Zone] = []
         seen: set[str] = set()
         for i, t in enumerate(tables):
@@ -820,6 +1118,13 @@ class _Validator:
             if not _NAME_RE.match(name):
                 raise self.fail(f"zone name {name!r} must be an identifier (a letter, then "
                                 "letters, digits, '-' or '_')", (*path, "name"))
+            if len(name) > MAX_NAME_LENGTH:
+                raise self.fail(f"zone name {name[:20]!r}... is {len(name)} characters long: at "
+                                f"most {MAX_NAME_LENGTH} are allowed", (*path, "name"))
+            unreadable = _unreadable_name(name)
+            if unreadable is not None:
+                raise self.fail(f"zone name {name!r} {unreadable}; rename it (e.g. "
+                                f"{name.capitalize()!r} or 'Z1')", (*path, "name"))
             if name in ROLES:
                 if t.get("role") == name:
                     why = (f"the agent would believe Role({name}, {name}), and SNePS never binds "
@@ -844,7 +1149,7 @@ class _Validator:
             if not isinstance(a, list) or len(a) != 4:
                 raise self.fail(f"{what} must be [x0, y0, x1, y1], not {_type_name(a)} {a!r}",
                                 (*path, "area"))
-            x0, y0, x1, y1 = (self.number(v, what, (*path, "area")) for v in a)
+            x0, y0, x1, y1 = (self.coordinate(v, what, (*path, "area")) for v in a)
             if x1 <= x0 or y1 <= y0:
                 raise self.fail(f"zone {name} has zero or negative size: {what} [x0, y0, x1, y1] "
                                 f"needs x0 < x1 and y0 < y1, got {a!r}", (*path, "area"))
@@ -853,7 +1158,9 @@ class _Validator:
 
     def objects(self, zones: Sequence[Zone]) -> tuple[ObjectSpec, ...]:
         out: list[ObjectSpec] = []
-        for i, t in enumerate(self.array_of_tables("objects")):
+        tables = self.array_of_tables("objects")
+        self.count(len(tables), MAX_OBJECTS, "objects", ("objects",))
+        for i, t in enumerate(tables):
             path: KeyPath = ("objects", i)
             what = f"object #{i + 1}"
             self.check_keys(t, ("kind", "at"), what, path, required=("kind", "at"))
@@ -870,7 +1177,9 @@ class _Validator:
 
     def faults(self, zones: Sequence[Zone]) -> tuple[Fault, ...]:
         out: list[Fault] = []
-        for i, t in enumerate(self.array_of_tables("faults")):
+        tables = self.array_of_tables("faults")
+        self.count(len(tables), MAX_FAULTS, "faults", ("faults",))
+        for i, t in enumerate(tables):
             path: KeyPath = ("faults", i)
             what = f"fault #{i + 1}"
             self.check_keys(t, ("kind", "at", "on", "nth", "after"), what, path,
@@ -896,17 +1205,20 @@ class _Validator:
                 if at < 0:
                     raise self.fail(f"{what}'s time must not be negative, got {at:g}",
                                     (*path, "at"))
+                self.check_range(at, 0.0, TIME_LIMIT, f"{what}'s time", (*path, "at"))
                 out.append(Fault(kind, at=at, line=line))
                 continue
             on = self.string(t["on"], f"{what}'s 'on'", (*path, "on"))
             self.check_on(on, what, zones, (*path, "on"))
             nth = self.integer(t.get("nth", 1), f"{what}'s nth", (*path, "nth"))
             if nth < 1:
-                raise self.fail(f"{what}'s nth must be 1 or more, got {nth}", (*path, "nth"))
+                raise self.fail(f"{what}'s nth must be 1 or more, got {_short(nth)}", (*path, "nth"))
+            self.check_range(nth, 1, MAX_NTH, f"{what}'s nth", (*path, "nth"))
             after = self.number(t.get("after", 0.0), f"{what}'s after", (*path, "after"))
             if after < 0:
                 raise self.fail(f"{what}'s after must not be negative, got {after:g}",
                                 (*path, "after"))
+            self.check_range(after, 0.0, TIME_LIMIT, f"{what}'s after", (*path, "after"))
             out.append(Fault(kind, on=on, nth=nth, after=after, line=line))
         return tuple(out)
 

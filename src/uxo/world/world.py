@@ -112,6 +112,7 @@ from typing import Any
 import simpy
 from simpy import Interrupt
 
+from uxo.world.act_match import act_matches
 from uxo.world.errors import ActFailed
 from uxo.world.geometry import (
     EPS,
@@ -476,9 +477,8 @@ class World:
         """The body tells the world an act started or ended (``phase`` "start" or "end"; other
         phases are ignored); faults ``on`` the nth such start or end fire now (or ``after``)."""
         p = phase.strip().lower()
-        term = act_term.lower()
         for i, f in enumerate(self._on_faults):
-            if f.phase == p and f.text is not None and f.text in term:
+            if f.phase == p and f.pattern is not None and act_matches(f.pattern, act_term):
                 self._counts[i] += 1
                 if self._counts[i] == f.nth:
                     if f.after > 0:
