@@ -10,12 +10,23 @@
 The transcript reads like Appendix A: the user's input after ``: ``, the agent's reports,
 and the world's lines between asterisks (coloured on a terminal). Exit status 0 when the
 run finished, whatever the mission's outcome; 2 for bad input (``FILE:LINE: error: ...``).
+
+The event log (``--events FILE``) is written to a temporary file beside FILE and renamed
+into place when the run ends, so FILE is replaced only by a whole log: a run cut short (an
+internal error, Ctrl-C) leaves FILE as it was and keeps its log so far as ``FILE.partial``.
+A FILE that is an input of the same run (the scenario, a ``--kb`` file; hard links and
+symbolic links included) is refused before anything is written. ``--events -`` writes the
+log to standard output, and the transcript then goes to standard error. Control characters
+in text echoed to the terminal (commands, reports, warnings, errors) are shown escaped
+(``\x1b``).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
+import os
 import queue
 import sys
 import threading
@@ -29,7 +40,8 @@ from rich.markup import escape
 
 from sneps.errors import SnepsError, internal_error, read_source
 from uxo.mission import Mission
-from uxo.world import Scenario, builtin_scenario, load_scenario
+from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
+from uxo.world.errors import printable
 from uxo.world.scenario import timed_command_error
 
 __all__ = ["main"]
@@ -55,6 +67,7 @@ class Transcript:
             text = f": {text}"
         elif kind == "warning":
             text = f"warning: {text}"
+        text = printable(text)
         if self.color and STYLES.get(kind):
             self.console.print(f"[{STYLES[kind]}]{escape(text)}[/]")
         else:
@@ -84,6 +97,11 @@ def _sentence(text: str) -> str:
     return text
 
 
+def _stderr(text: str) -> None:
+    """Write a line (or lines) to standard error, control characters escaped."""
+    sys.stderr.write(printable(text, keep="\n\t") + "\n")
+
+
 def _file_name(text: str) -> str:
     """An ``argparse`` type: a file name, not empty."""
     if not text.strip():
@@ -96,9 +114,10 @@ class _EventLog:
     exception raised in the world's processes would be taken for an act's failure): it is
     remembered in ``error``, later records are dropped, and the command reports it at the end."""
 
-    def __init__(self, name: str, stream: IO[str]) -> None:
+    def __init__(self, name: str, stream: IO[str], temp: str | None = None) -> None:
         self.name = name
         self.stream = stream
+        self.temp = temp  # the file written, renamed to ``name`` at the end (None: ``name``)
         self.error: str | None = None
 
     def _failed(self, err: OSError) -> None:
@@ -122,9 +141,87 @@ class _EventLog:
 
     def close(self) -> None:
         try:
-            self.stream.close()
+            if self.stream is sys.stdout:
+                self.stream.flush()
+            else:
+                self.stream.close()
         except OSError as err:
             self._failed(err)
+
+    def commit(self) -> None:
+        """The run is over: the whole log takes the place of the target."""
+        self.close()
+        if self.temp is not None and self.error is None:
+            try:
+                os.replace(self.temp, self.name)
+            except OSError as err:
+                self._failed(err)
+            else:
+                self.temp = None
+        if self.error is not None:
+            self.keep_partial("the log could not be written whole")
+
+    def discard(self) -> None:
+        """Nothing was run (the knowledge was refused): the target is left as it was."""
+        self.close()
+        if self.temp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(self.temp)
+            self.temp = None
+
+    def keep_partial(self, why: str) -> None:
+        """The run was cut short: the log so far is kept as ``NAME.partial`` beside the
+        target, which is left as it was; said on standard error."""
+        self.close()
+        if self.temp is None:
+            return
+        partial = f"{self.name}.partial"
+        try:
+            os.replace(self.temp, partial)
+        except OSError:
+            partial = self.temp
+        self.temp = None
+        _stderr(f"uxo: {why}: the event log so far is kept in {partial}; {self.name} is left as "
+                f"it was")
+
+
+def _same_file(a: str, b: str) -> bool:
+    """Whether the paths ``a`` and ``b`` name the same file: the same resolved path, or the
+    same file through a hard or symbolic link."""
+    try:
+        if os.path.samefile(a, b):
+            return True
+    except OSError:
+        pass
+    return os.path.realpath(a) == os.path.realpath(b)
+
+
+def _open_log(name: str) -> _EventLog:
+    """The event log of ``--events NAME``: standard output for ``-``; a file that is not a
+    regular one (``/dev/null``, a pipe) written in place; else a temporary file beside NAME,
+    renamed to NAME when the run ends (:meth:`_EventLog.commit`)."""
+    if name == "-":
+        return _EventLog("<stdout>", sys.stdout)
+    if os.path.isdir(name):
+        raise OSError(21, "is a directory")
+    if os.path.exists(name) and not os.path.isfile(name):
+        return _EventLog(name, open(name, "w", encoding="utf-8"))  # noqa: SIM115
+    folder = os.path.dirname(name) or "."
+    base = os.path.basename(name)
+    try:
+        mode = os.stat(name).st_mode & 0o777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        mode = 0o666 & ~umask
+    for n in range(1000):
+        temp = os.path.join(folder, f".{base}.{os.getpid()}.{n}.tmp")
+        try:
+            fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, mode)
+        except FileExistsError:
+            continue
+        return _EventLog(name, os.fdopen(fd, "w", encoding="utf-8"), temp=temp)
+    raise OSError(17, "cannot make a temporary file beside it")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -133,7 +230,10 @@ def _parser() -> argparse.ArgumentParser:
 
     def pacing(q: argparse.ArgumentParser) -> None:
         q.add_argument("--events", metavar="FILE", type=_file_name,
-                       help="write the event log (JSON Lines) here")
+                       help="write the event log (JSON Lines) here; '-': to standard output, "
+                            "the transcript then going to standard error. FILE is replaced only "
+                            "when the run ends (a run cut short keeps FILE.partial); an input "
+                            "of the run is refused")
         q.add_argument("--fast", action="store_true", help="no pacing: run as fast as possible")
         q.add_argument("--speed", type=_speed, default=DEFAULT_SPEED,
                        help=f"simulated seconds per real second (default {DEFAULT_SPEED:g})")
@@ -149,7 +249,9 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run a scenario")
     run.add_argument("scenario", metavar="SCENARIO.toml")
     run.add_argument("--say", metavar="TEXT", action="append", type=_sentence,
-                     help="an English command (repeatable; replaces the scenario's commands)")
+                     help="an English command (repeatable; replaces the scenario's commands); "
+                          "\"@T TEXT\" is said at simulated time T; a TEXT that begins with "
+                          "'-' is written --say=-TEXT")
     pacing(run)
     repl = sub.add_parser("repl", help='type English at the ": " prompt')
     repl.add_argument("scenario", metavar="SCENARIO.toml", nargs="?")
@@ -173,8 +275,27 @@ def main(argv: Sequence[str] | None = None) -> int:
         return internal_error("uxo", exc)
 
 
+def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
+    """The files this run reads: ``(path, what)``."""
+    out: list[tuple[str, str]] = []
+    if ns.command == "demo":
+        out.append((str(builtin_scenario_path(DEMOS[ns.which])), "the scenario"))
+    elif ns.scenario is not None:
+        out.append((ns.scenario, "the scenario"))
+    else:
+        out.append((str(builtin_scenario_path(DEMOS["gather"])), "the scenario"))
+    out += [(kb, "a --kb file") for kb in ns.kb]
+    return out
+
+
 def _main(argv: list[str]) -> int:
     ns = _parser().parse_args(argv)
+    if ns.events and ns.events != "-":
+        for path, what in _inputs(ns):
+            if _same_file(ns.events, path):
+                _stderr(f"{ns.events}: error: the event log would overwrite {what} of this run "
+                        f"({path}): give --events another file")
+                return 2
     try:
         if ns.command == "demo":
             scenario = builtin_scenario(DEMOS[ns.which])
@@ -183,41 +304,52 @@ def _main(argv: list[str]) -> int:
         else:
             scenario = builtin_scenario(DEMOS["gather"])
     except SnepsError as err:
-        sys.stderr.write(err.format() + "\n")
+        _stderr(err.format())
         return 2
     except OSError as err:
-        sys.stderr.write(f"{ns.scenario}: error: cannot read: {err.strerror or err}\n")
+        _stderr(f"{ns.scenario}: error: cannot read: {err.strerror or err}")
         return 2
     for kb in ns.kb:
         try:
             read_source(kb)
         except SnepsError as err:
-            sys.stderr.write(err.format() + "\n")
+            _stderr(err.format())
             return 2
     commands = ns.say if getattr(ns, "say", None) else None
     for warning in scenario.warnings(commands):
-        sys.stderr.write(warning + "\n")
+        _stderr(warning)
     events: _EventLog | None = None
     if ns.events:
         try:
-            events = _EventLog(ns.events, open(ns.events, "w", encoding="utf-8"))  # noqa: SIM115
+            events = _open_log(ns.events)
         except OSError as err:
-            sys.stderr.write(f"{ns.events}: error: cannot write: {err.strerror or err}\n")
+            _stderr(f"{ns.events}: error: cannot write: {err.strerror or err}")
             return 2
+    out = sys.stderr if events is not None and events.stream is sys.stdout else None
     try:
-        status = _run(ns, scenario, cast("IO[str] | None", events))
-    finally:
+        status = _run(ns, scenario, cast("IO[str] | None", events), out)
+    except BaseException as exc:
         if events is not None:
-            events.close()
-    if events is not None and events.error is not None:
+            sys.stdout.flush()
+            why = "interrupted" if isinstance(exc, KeyboardInterrupt) else "the run was cut short"
+            events.keep_partial(why)
+        raise
+    if events is None:
+        return status
+    if status == 2:  # refused before it ran: the target is left as it was
+        events.discard()
+        return status
+    events.commit()
+    if events.error is not None:
         sys.stdout.flush()
-        sys.stderr.write(events.error + "\n")
+        _stderr(events.error)
         return 2
     return status
 
 
-def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> int:
-    transcript = Transcript()
+def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
+         out: IO[str] | None = None) -> int:
+    transcript = Transcript(out)
     speed = None if ns.fast else ns.speed
     try:
         mission = Mission(
@@ -225,10 +357,10 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None) -> 
             speed=speed, seed=ns.seed, trace=ns.trace,
         )
     except SnepsError as err:
-        sys.stderr.write(err.format() + "\n")
+        _stderr(err.format())
         return 2
     if ns.command == "repl":
-        return _repl(mission, transcript, speed)
+        return _repl(mission, transcript, speed, prompt_to=out)
     commands = ns.say if getattr(ns, "say", None) else None
     if ns.map:
         _run_with_map(mission, commands, transcript.console)
@@ -261,7 +393,8 @@ def _run_with_map(mission: Mission, commands: list[str] | None, console: Console
 QUIT = ("quit", "exit", "bye")
 
 
-def _repl(mission: Mission, transcript: Transcript, speed: float | None) -> int:
+def _repl(mission: Mission, transcript: Transcript, speed: float | None,
+          prompt_to: IO[str] | None = None) -> int:
     """The ``: `` prompt. With pacing on a terminal, the world goes on while you type: a
     sentence is taken in the middle of a task ("Stop.", "Why are you going to Z3?"). Read
     from a pipe, or with ``--fast``, each sentence is given once the previous task is over."""
@@ -273,11 +406,11 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None) -> int:
             pass
         transcript.console.print('Type English ("Clear the field.", "Where are you?"); "quit" to leave.')
     if interactive and speed is not None:
-        _repl_live(mission, speed)
+        _repl_live(mission, speed, prompt_to)
     else:
         while True:
             try:
-                text = input(": " if interactive else "").strip()
+                text = _input(": " if interactive else "", prompt_to).strip()
             except EOFError:
                 break
             if text.lower().rstrip(".") in QUIT:
@@ -287,6 +420,16 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None) -> int:
                 mission.run_until_quiet()
     mission.finish()
     return 0
+
+
+def _input(prompt: str, prompt_to: IO[str] | None) -> str:
+    """A line typed by the user, after ``prompt`` (written to ``prompt_to`` when the event
+    log, not the transcript, is on standard output)."""
+    if prompt_to is None or not prompt:
+        return input(prompt)
+    prompt_to.write(prompt)
+    prompt_to.flush()
+    return input()
 
 
 TICK = 0.1  # real seconds between two advances of the live world
@@ -315,7 +458,7 @@ class LiveClock:
         return self.sim0 + (self.clock() - self.wall0) * self.speed
 
 
-def _repl_live(mission: Mission, speed: float) -> None:
+def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None) -> None:
     lines: queue.Queue[str | None] = queue.Queue()
     live = LiveClock(mission.env.now, speed)
 
@@ -328,7 +471,7 @@ def _repl_live(mission: Mission, speed: float) -> None:
     def read() -> None:
         while True:
             try:
-                lines.put(input(": "))
+                lines.put(_input(": ", prompt_to))
             except (EOFError, OSError):
                 lines.put(None)
                 return

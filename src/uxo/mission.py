@@ -40,13 +40,14 @@ from sneps.snepslog import Command, parse
 from sneps.terms import App, Term, app, is_rule
 from uxo.body import MODALITIES, Body
 from uxo.world import Scenario, World
+from uxo.world.scenario import RUN_TIME_LIMIT
 
 __all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon", "timed"]
 
 Line = Callable[[str, str], None]
 """Receives ``(kind, text)``: kind is ``input``, ``agent``, ``world`` or ``warning``."""
 
-MAX_TIME = 500_000.0  # simulated seconds after which a run is cut short ("incomplete")
+MAX_TIME = RUN_TIME_LIMIT  # simulated seconds after which a run is cut short ("incomplete")
 
 
 def timed(command: str) -> tuple[float | None, str]:
@@ -146,6 +147,7 @@ class Mission:
         self._open: set[int] = set()  # the commands given whose task has not ended yet
         self._gave_up: set[int] = set()  # those whose task was given up before a new command
         self._logged: set[Term] = set()
+        self._cut_at: float | None = None  # when the next event was, if the time limit cut the run
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         for p in self.body.initial_beliefs():
             self.reasoner.tell(p, forward=True)
@@ -282,6 +284,7 @@ class Mission:
                 return self.executive.idle()
             if when > limit:
                 self.reporter.flush()
+                self._cut_at = when
                 return False
             self.step()
         self.reporter.flush()
@@ -322,6 +325,8 @@ class Mission:
                 self.status = "incomplete"
                 break
         while self.status == "done" and self._timed_left and self.env.peek() < float("inf"):
+            if self._past_limit():
+                break
             self.env.step()
             if not self.run_until_quiet():
                 self.status = "incomplete"
@@ -332,6 +337,8 @@ class Mission:
         if self.world.faults_due:
             over = not self.executive.aborted_task and not self.executive.standing_policies()
             while self.status == "done" and self.world.faults_due and self.env.peek() < float("inf"):
+                if self._past_limit():
+                    break
                 self.env.step()
                 if not self.run_until_quiet():
                     self.status = "incomplete"
@@ -339,6 +346,16 @@ class Mission:
                 self.executive.aborted_task = False
         self.finish()
         return self.status
+
+    def _past_limit(self, limit: float = MAX_TIME) -> bool:
+        """Whether the next event comes after the time limit: the run is then cut short
+        (``incomplete``, and the end record says why)."""
+        when = self.env.peek()
+        if when <= limit:
+            return False
+        self._cut_at = when
+        self.status = "incomplete"
+        return True
 
     def _task_ended(self, act: Term, ok: bool, n: int) -> None:
         """The act of the ``n``-th command is over: one that failed (and was not given up on
@@ -382,6 +399,12 @@ class Mission:
             # A command's task failed, or its policies are still waiting for what would end
             # it (the field was never cleared): it did not finish.
             self.status = "incomplete"
+        end: dict[str, Any] = {}
+        if self._cut_at is not None and self.status != "done":
+            self.reporter.flush()
+            self._warning(f"the run was cut short at the time limit of {MAX_TIME:g} s of simulated "
+                          f"time: what was still to happen (next at {self._cut_at:.0f} s) did not")
+            end["reason"] = "time limit"
         snap = self.world.snapshot()
         self._record(
             {
@@ -390,6 +413,7 @@ class Mission:
                 "uxo": snap["uxo"],
                 "battery_min": snap["battery_min"],
                 "battery_dead": snap["battery_dead"],
+                **end,
             }
         )
 

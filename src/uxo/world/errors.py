@@ -11,6 +11,8 @@
 
 from __future__ import annotations
 
+import unicodedata
+
 from sneps.errors import SnepsError
 
 
@@ -28,3 +30,28 @@ class ActFailed(Exception):
         super().__init__(reason if act is None else f"{act}: {reason}")
         self.reason = reason
         self.act = act
+
+
+# The invisible characters that reorder the text after them on a terminal.
+_BIDI = frozenset("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+
+
+def printable(text: str, keep: str = "") -> str:
+    """``text`` with its control characters written as escapes (``\\x1b``, ``\\x07``,
+    ``\\u202e``...), so that text from a user or a scenario echoed to a terminal (the
+    transcript, warnings, errors) cannot clear the screen, set the title or reorder what
+    follows; characters in ``keep`` (say ``"\\n\\t"``) are left as they are. Normal text is
+    returned unchanged."""
+    if text.isprintable() and not keep:
+        return text
+    out: list[str] = []
+    for c in text:
+        if c in keep or c.isprintable() or c == " ":
+            out.append(c)
+        elif unicodedata.category(c) in ("Cc", "Zl", "Zp") or c in _BIDI:
+            code = ord(c)
+            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000
+                       else f"\\U{code:08x}")
+        else:
+            out.append(c)
+    return "".join(out)
