@@ -151,3 +151,12 @@ def test_a_zone_named_as_a_reserved_word_of_snepslog_is_refused_with_its_line(na
 def test_a_zone_name_of_a_thousand_characters_is_refused() -> None:
     err = refused(scenario().replace('name = "Z1"', f'name = "Z{"x" * 1000}"'))
     assert "at most 100 are allowed" in err.message
+
+
+def test_a_generated_field_keeps_within_the_bounds_of_a_scenario() -> None:
+    from uxo.world.generate import generate_field
+
+    with pytest.raises(ValueError, match="size must be from 100 to"):
+        generate_field(3, size=1e308)
+    with pytest.raises(ValueError, match="n_objects must be from 0 to 100000"):
+        generate_field(100_001)

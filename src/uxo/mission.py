@@ -400,7 +400,8 @@ class Mission:
             # it (the field was never cleared): it did not finish.
             self.status = "incomplete"
         end: dict[str, Any] = {}
-        if self._cut_at is not None and self.status != "done":
+        if self._cut_at is not None and self.status != "aborted":
+            self.status = "incomplete"  # the time limit came first (at the prompt too)
             self.reporter.flush()
             self._warning(f"the run was cut short at the time limit of {MAX_TIME:g} s of simulated "
                           f"time: what was still to happen (next at {self._cut_at:.0f} s) did not")

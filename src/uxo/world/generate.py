@@ -11,7 +11,7 @@ from __future__ import annotations
 import random
 
 from uxo.world.geometry import Rect
-from uxo.world.scenario import ObjectSpec, RobotSpec, Scenario, Zone
+from uxo.world.scenario import COORD_LIMIT, MAX_OBJECTS, ObjectSpec, RobotSpec, Scenario, Zone
 
 
 def generate_field(
@@ -21,7 +21,12 @@ def generate_field(
     size: float = 500.0,
     robot: RobotSpec | None = None,
 ) -> Scenario:
-    """A scenario with ``n_objects`` objects (about ``uxo_fraction`` of them UXOs)."""
+    """A scenario with ``n_objects`` objects (about ``uxo_fraction`` of them UXOs), within
+    the bounds a scenario file may ask (``ValueError`` past them)."""
+    if not 0 <= n_objects <= MAX_OBJECTS:
+        raise ValueError(f"n_objects must be from 0 to {MAX_OBJECTS}, not {n_objects}")
+    if not 100.0 <= size <= COORD_LIMIT - 5.0:
+        raise ValueError(f"size must be from 100 to {COORD_LIMIT - 5.0:g} metres, not {size!r}")
     rng = random.Random(seed)
     field = Rect(0.0, 5.0, size, size + 5.0)
     zones = (

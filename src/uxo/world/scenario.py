@@ -12,7 +12,8 @@ Top level
     in it is reported at its line in the file),
     ``commands`` (array of English strings, default empty: each is given to the agent when
     the previous task ends; one written ``"@T text"`` is given at simulated time T instead,
-    and T must be a finite number of seconds, not negative).
+    and T must be a finite number of seconds, not negative, at most 10,000,000; one timed
+    after the run's limit of 500,000 s is warned of, since the run is cut short before it).
 
 ``[robot]``
     ===================  =========  =============================================================
@@ -58,13 +59,38 @@ Top level
     no point of the world (the smallest rectangle holding every zone, object and the start)
     is more than ``blast_radius`` from it: the robot has nowhere to hide from that charge.
 
+Bounds
+    What a scenario may ask is bounded; a value past its bound is refused at its line (an
+    integer of more digits than Python reads, 4300, or an array nested too deeply for the
+    TOML reader, too):
+
+    - every coordinate (``start``, ``area``, ``at``): between -1,000,000 and 1,000,000 metres;
+    - ``heading``: between -3600 and 3600 degrees; ``speed``: from 1e-6 to 1000 m/s;
+      ``turn_rate``: from 1e-6 to 1e6 degrees/s; ``near``: from 1e-6 to 1e6 m;
+      ``blast_radius``: from 1e-6 to 4e6 m;
+    - ``battery``, ``recharge_rate``: from 1e-6 to 1e9; ``battery_start``, ``battery_low``,
+      ``drain_per_metre``, ``drain_per_second``: from 0 to 1e9;
+    - every duration (``examine_time``, ``pick_time``, ``drop_time``, ``place_time``,
+      ``talk_time``, ``charge_delay``, ``bang_interval``, ``explosion_sense_delay``), a
+      fault's ``at`` and ``after``, a command's ``@T``: from 0 to 10,000,000 seconds;
+    - ``charges`` and ``bang_count``: at most 1000; a fault's ``nth``: at most 1,000,000;
+    - ``seed``: a 64-bit integer, from -2**63 to 2**63 - 1;
+    - at most 1,000 zones, 100,000 objects, 1,000 faults, 1,000 commands of at most 10,000
+      characters each; a zone name of at most 100 characters.
+
+    A run itself is cut short at 500,000 s of simulated time (``RUN_TIME_LIMIT``): it ends
+    ``incomplete``, and its ``end`` record says ``"reason": "time limit"``.
+
 ``[[zones]]``
     ``name`` (an identifier such as ``Z1``: the agent says "Goto(Z1)"), ``role`` (one of
     ``field``, ``parking``, ``recharge``, ``drop-off``, ``safe``: the agent reasons with roles,
     never with names) and ``area = [x0, y0, x1, y1]`` with ``x0 < x1`` and ``y0 < y1``.
     A zone may not be named exactly like a role (``field``, ``drop-off``...): the agent
     believes ``Role(Z, role)`` of each zone, and SNePS never binds two variables of one rule
-    (``Role(z, r)``) to the same term, so it could not reason about such a zone.
+    (``Role(z, r)``) to the same term, so it could not reason about such a zone. Nor may it
+    be named by a word SNePSLOG reserves (``and``, ``or``, ``all``, ``perform``,
+    ``nexists``...), or by anything SNePSLOG does not read back as a plain name: its acts
+    would print as ``Goto(|and|)``. (``And`` is a plain name: reserved words are lower case.)
 
 ``[[objects]]``
     ``kind`` (``uxo`` or ``clutter``) and ``at = [x, y]``, which must lie in some zone.
@@ -72,9 +98,14 @@ Top level
 ``[[faults]]``
     ``kind`` (below), and either ``at`` (a simulated time, seconds) or ``on`` (``"start:TEXT"``
     or ``"end:TEXT"``: the fault happens at the ``nth`` (default 1) start, or end, of an act
-    whose term contains TEXT, case-insensitively; every start or end counts, restarts included;
-    TEXT must be part of an act term such as ``Goto(Z4)``, ``Drop`` or ``Talk-to(you)``), and,
-    with ``on`` only, ``after`` (seconds, default 0: how long after that start or end).
+    that TEXT names; every start or end counts, restarts included), and, with ``on`` only,
+    ``after`` (seconds, default 0: how long after that start or end). TEXT, read as a
+    SNePSLOG term or a bare name, names an act when it is the act's term or a sub-term of it
+    (the name of a function counts), case-insensitively (:mod:`uxo.world.act_match`):
+    ``Goto`` names ``Goto(Z4)``, and so do ``Goto(Z4)`` and ``Z4``; ``Hide`` names ``Hide``,
+    not ``Goto(Hide-out)``; ``to(Z4)``, a piece of the text only, names nothing. TEXT must
+    be part of an act term such as ``Goto(Z4)``, ``Drop`` or ``Talk-to(you)``, and a fault
+    whose TEXT can name no act of the scenario is warned of (:meth:`Scenario.warnings`).
     A run does not end while a fault is due: one set for a time after the last task ended
     still happens (a motor repaired after the task was given up).
 
