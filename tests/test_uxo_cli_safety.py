@@ -88,6 +88,11 @@ def test_an_event_log_is_written_whole_and_leaves_no_temporary_file(
     records = [json.loads(x) for x in log.read_text().splitlines()]
     assert records[-1]["type"] == "end"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["g.toml", "log.jsonl"]
+    link = tmp_path / "link.jsonl"  # a log named through a link: the link stays one
+    link.symlink_to(log)
+    log.write_text("old\n")
+    assert uxo("run", str(scenario), "--fast", "--events", str(link)).returncode == 0
+    assert link.is_symlink() and log.read_text().endswith('"battery_dead": false}\n')
 
 
 def cut_short(monkeypatch: pytest.MonkeyPatch, exc: BaseException) -> None:

@@ -114,10 +114,12 @@ class _EventLog:
     exception raised in the world's processes would be taken for an act's failure): it is
     remembered in ``error``, later records are dropped, and the command reports it at the end."""
 
-    def __init__(self, name: str, stream: IO[str], temp: str | None = None) -> None:
+    def __init__(self, name: str, stream: IO[str], temp: str | None = None,
+                 target: str | None = None) -> None:
         self.name = name
         self.stream = stream
-        self.temp = temp  # the file written, renamed to ``name`` at the end (None: ``name``)
+        self.temp = temp  # the file written, renamed to ``target`` at the end (None: ``name``)
+        self.target = name if target is None else target  # ``name``, its links followed
         self.error: str | None = None
 
     def _failed(self, err: OSError) -> None:
@@ -153,7 +155,7 @@ class _EventLog:
         self.close()
         if self.temp is not None and self.error is None:
             try:
-                os.replace(self.temp, self.name)
+                os.replace(self.temp, self.target)
             except OSError as err:
                 self._failed(err)
             else:
@@ -206,8 +208,9 @@ def _open_log(name: str) -> _EventLog:
         raise OSError(21, "is a directory")
     if os.path.exists(name) and not os.path.isfile(name):
         return _EventLog(name, open(name, "w", encoding="utf-8"))  # noqa: SIM115
-    folder = os.path.dirname(name) or "."
-    base = os.path.basename(name)
+    target = os.path.realpath(name)  # a symbolic link stays one: the file it names is replaced
+    folder = os.path.dirname(target) or "."
+    base = os.path.basename(target)
     try:
         mode = os.stat(name).st_mode & 0o777
     except OSError:
@@ -220,7 +223,7 @@ def _open_log(name: str) -> _EventLog:
             fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, mode)
         except FileExistsError:
             continue
-        return _EventLog(name, os.fdopen(fd, "w", encoding="utf-8"), temp=temp)
+        return _EventLog(name, os.fdopen(fd, "w", encoding="utf-8"), temp=temp, target=target)
     raise OSError(17, "cannot make a temporary file beside it")
 
 
