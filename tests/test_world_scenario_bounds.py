@@ -109,12 +109,6 @@ def test_too_many_commands_are_refused() -> None:
     assert err.line == 1 and "at most 1,000" in err.message
 
 
-def test_a_seed_past_64_bits_is_refused_at_its_line() -> None:
-    text = scenario(top="seed = " + "9" * 30)
-    err = refused(text)
-    assert err.line == 1 and "seed must lie between" in err.message
-
-
 def test_an_integer_of_five_thousand_digits_is_refused_at_its_line_and_column() -> None:
     text = scenario(robot="charges = " + "7" * 5000)
     err = refused(text)

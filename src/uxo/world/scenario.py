@@ -74,7 +74,7 @@ Bounds
       ``talk_time``, ``charge_delay``, ``bang_interval``, ``explosion_sense_delay``), a
       fault's ``at`` and ``after``, a command's ``@T``: from 0 to 10,000,000 seconds;
     - ``charges`` and ``bang_count``: at most 1000; a fault's ``nth``: at most 1,000,000;
-    - ``seed``: a 64-bit integer, from -2**63 to 2**63 - 1;
+    - ``seed``: any integer (of at most 4300 digits: it only seeds the random numbers);
     - at most 1,000 zones, 100,000 objects, 1,000 faults, 1,000 commands of at most 10,000
       characters each; a zone name of at most 100 characters.
 
@@ -770,7 +770,6 @@ MAX_COMMANDS = 1_000
 MAX_COMMAND_LENGTH = 10_000  # characters of one English command
 MAX_NAME_LENGTH = 100  # characters of a zone's name
 MAX_NTH = 1_000_000
-SEED_LIMIT = 2**63  # a seed lies in [-SEED_LIMIT, SEED_LIMIT)
 _RATE = 1_000_000_000.0
 # key -> (least, most) beyond the lowest above (``_ROBOT_MIN``)
 _ROBOT_RANGE: dict[str, tuple[float, float]] = {
@@ -891,9 +890,6 @@ class _Validator:
                             "faults"), "the scenario", (), required=("robot", "zones"))
         name = self.string(d.get("name", self.default_name), "name", ("name",))
         seed = self.integer(d.get("seed", 0), "seed", ("seed",))
-        if not -SEED_LIMIT <= seed < SEED_LIMIT:
-            raise self.fail(f"seed must lie between -2**63 and 2**63 - 1, not {_short(seed)}",
-                            ("seed",))
         commands_v = d.get("commands", [])
         if not isinstance(commands_v, list):
             raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
