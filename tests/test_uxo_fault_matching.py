@@ -92,3 +92,14 @@ def test_a_pattern_that_is_no_snepslog_term_is_warned_of_as_such() -> None:
     sc = parse_scenario(BASE + '\n[[faults]]\nkind = "battery-low"\non = "end:Goto(Z1"\n')
     (warning,) = [w for w in sc.warnings() if "can never happen" in w]
     assert "it is not a SNePSLOG term" in warning
+
+
+def test_a_fault_on_going_to_a_zone_named_and_written_plainly_fires_and_is_not_warned_of() -> None:
+    base = BASE.replace('name = "Z1"', 'name = "and"')
+    text = base + '\n[[faults]]\nkind = "false-battery-low"\non = "end:Goto(and)"\n'
+    assert not [w for w in parse_scenario(text).warnings() if "on" in w and "match" in w]
+    seen: list[str] = []
+    world = World(parse_scenario(text), simpy.Environment(),
+                  on_percept=lambda t, kind, data: seen.append(kind))
+    world.notify_act("end", "Goto(|and|)")
+    assert seen == ["battery-low"]

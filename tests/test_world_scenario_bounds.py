@@ -132,14 +132,17 @@ def test_an_array_nested_thousands_deep_is_refused_as_nested_too_deeply_at_its_l
 
 @pytest.mark.parametrize("name", ["and", "or", "all", "perform", "nexists", "thresh", "andor",
                                   "clear-infer", "set-mode-1"])
-def test_a_zone_named_as_a_reserved_word_of_snepslog_is_refused_with_its_line(name: str) -> None:
+def test_a_zone_named_as_a_reserved_word_of_snepslog_is_accepted_and_its_faults_fire(
+    name: str,
+) -> None:
+    from uxo.world.act_match import act_matches
+
     text = scenario().replace('name = "Z1"', f'name = "{name}"')
-    err = refused(text)
-    assert err.line == line_of(text, f'name = "{name}"')
-    assert f"zone name {name!r} is a word SNePSLOG reserves" in err.message
-    assert f"Goto(|{name}|)" in err.message
-    like = name.capitalize()  # "And" only looks like a reserved word: SNePSLOG reads it back
-    assert parse_scenario(text.replace(f'"{name}"', f'"{like}"')).zones[0].name == like
+    assert parse_scenario(text).zones[0].name == name
+    act = f"Goto(|{name}|)"
+    assert act_matches(f"Goto({name})", act) and act_matches(name, act)
+    assert act_matches(f"goto({name.upper()})", act)
+    assert not act_matches("Goto(Z1)", act)
 
 
 def test_a_zone_name_of_a_thousand_characters_is_refused() -> None:

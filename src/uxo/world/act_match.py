@@ -39,19 +39,43 @@ def read_term(text: str) -> Term | None:
     return commands[0].term
 
 
+# A name inside a pattern, for quoting the ones SNePSLOG reserves (``and`` -> ``|and|``).
+_NAME = re.compile(r"\|[^|]*\||(?:[^\W\d]|\*)[\w\-*]*")
+
+
+def _quoted(text: str) -> str:
+    """``text`` with every name that SNePSLOG prints quoted written quoted: ``Goto(and)``
+    is ``Goto(|and|)``, the way an act on a zone named ``and`` prints."""
+    from sneps.terms import sym
+
+    return _NAME.sub(lambda m: m[0] if m[0].startswith("|") else str(sym(m[0])), text)
+
+
 @functools.lru_cache(maxsize=1024)
 def pattern_key(pattern: str) -> str | None:
     """The pattern's canonical, lower-cased form (what sub-terms are compared with), or
-    ``None`` when it is neither a SNePSLOG term nor a bare name (it can match no act)."""
+    ``None`` when it is neither a SNePSLOG term nor a bare name (it can match no act).
+
+    Names are taken as written, reserved words too: ``Goto(and)`` and ``and`` name the act
+    ``Goto(|and|)`` on a zone named ``and``.
+    """
     text = pattern.strip()
     if not text:
         return None
     term = read_term(text)
+    if term is None:
+        term = read_term(_quoted(text))
     if term is not None:
-        return str(term).lower()
+        return _key(term)
     if _BARE.match(text):
         return text.lower()
     return None
+
+
+def _key(t: Term) -> str:
+    """``t`` printed, lower-cased, with SNePSLOG's quotes of reserved words left out (so
+    ``GOTO(AND)`` compares equal to ``Goto(|and|)``)."""
+    return str(t).lower().replace("|", "")
 
 
 @functools.lru_cache(maxsize=1024)
@@ -60,12 +84,12 @@ def sub_terms(act: str) -> frozenset[str]:
     functions), canonical and lower-cased; just ``act`` lower-cased when it does not parse."""
     term = read_term(act)
     if term is None:
-        return frozenset({act.strip().lower()})
+        return frozenset({act.strip().lower().replace("|", "")})
     out: set[str] = set()
     todo = [term]
     while todo:
         t = todo.pop()
-        out.add(str(t).lower())
+        out.add(_key(t))
         if isinstance(t, App):
             out.add(t.functor.lower())
         todo.extend(parts(t))

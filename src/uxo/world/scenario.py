@@ -88,9 +88,9 @@ Bounds
     A zone may not be named exactly like a role (``field``, ``drop-off``...): the agent
     believes ``Role(Z, role)`` of each zone, and SNePS never binds two variables of one rule
     (``Role(z, r)``) to the same term, so it could not reason about such a zone. Nor may it
-    be named by a word SNePSLOG reserves (``and``, ``or``, ``all``, ``perform``,
-    ``nexists``...), or by anything SNePSLOG does not read back as a plain name: its acts
-    would print as ``Goto(|and|)``. (``And`` is a plain name: reserved words are lower case.)
+    be named by anything SNePSLOG does not read back as the same name. A word SNePSLOG
+    reserves (``and``, ``all``, ``perform``...) may name a zone: its acts print quoted
+    (``Goto(|and|)``), and a fault's ``on`` may name them plainly (``"end:Goto(and)"``).
 
 ``[[objects]]``
     ``kind`` (``uxo`` or ``clutter``) and ``at = [x, y]``, which must lie in some zone.
@@ -210,16 +210,13 @@ def timed_command_error(command: str) -> str | None:
 
 def _unreadable_name(name: str) -> str | None:
     """Why the zone name ``name`` cannot be a plain SNePSLOG identifier in the agent's acts
-    (``Goto(NAME)``), or ``None``. The test is SNePSLOG's own: the act printed must be
-    ``Goto(NAME)`` (a reserved word such as ``and`` prints as ``|and|``) and read back as the
-    same term (``all`` or ``perform`` would be read as the start of a rule or a command)."""
+    (``Goto(NAME)``), or ``None``. The test is SNePSLOG's own: the act printed must read
+    back as the same term. A reserved word such as ``and`` prints quoted (``Goto(|and|)``)
+    and reads back, so it may name a zone; a fault's ``on`` may write it plainly."""
     from sneps.terms import app, sym
 
     act = app("Goto", sym(name))
     printed = str(act)
-    if printed != f"Goto({name})":
-        return (f"is a word SNePSLOG reserves: the agent's acts on the zone would print as "
-                f"{printed}, which no fault's 'on' or knowledge names as written")
     if read_term(printed) is not act:
         return (f"cannot be read back by SNePSLOG as a plain name: {printed} does not read as "
                 f"the act of going to a zone named {name!r}")
