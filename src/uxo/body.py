@@ -27,9 +27,10 @@ from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
 from sneps.terms import App, Constant, Term, act_name, app, neg, num, substitute, sym, var
 from uxo.world import ActFailed, Outcome, World
+from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
 
-__all__ = ["Body", "MODALITIES", "PERCEPTS", "Percept"]
+__all__ = ["MODALITIES", "PERCEPTS", "Body", "Percept", "RobotBody"]
 
 MODALITIES: dict[str, str] = {
     "Goto": "locomotion",
@@ -87,7 +88,7 @@ PERCEPTS: dict[str, Percept] = {
     "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
     "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
-    # The body's own reading of its battery against its task (see Body._battery_read_low).
+    # The body's own reading of its battery against its task (see RobotBody._battery_reading).
     "battery-short": Percept(("Battery-short",), (), event=True),
 }
 """Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
@@ -135,7 +136,7 @@ KEPT_BY_START: dict[str, tuple[str, ...]] = {
 Log = Callable[[dict[str, Any]], None]
 
 
-class Body:
+class RobotBody:
     """The robot's body in a :class:`~uxo.world.World`, for an :class:`Executive`.
 
     ``log`` receives ``percept`` and ``world``-independent records of the body (the event
@@ -148,7 +149,7 @@ class Body:
         self.log: Log = log if log is not None else (lambda r: None)
         self._procs: dict[Term, Any] = {}
         self._started_at: dict[Term, float] = {}
-        self._settle_pending = False
+        self._delivery_pending = False
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -248,7 +249,7 @@ class Body:
         self._pending[1].extend(t for t in before if t not in now)
         self._pending[0].extend(t for t in now if t not in before)
 
-    # ------------------------------------------------------------------ the Body protocol
+    # ------------------------------------------------------------------ sneps.acting's Body protocol
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
@@ -269,7 +270,7 @@ class Body:
         self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
         if f in CHARGING:
             self._charged_since_low = True
-        self.world.notify_act("start", str(act))
+        self.world.notify_act(ActPhase.START, str(act))
         try:
             gen = self.world.act(WORLD_ACT.get(f, f), *args)
         except (ValueError, TypeError, KeyError) as err:
@@ -304,7 +305,7 @@ class Body:
 
     def busy(self) -> bool:
         """Are percepts of this instant still to be delivered (or events withdrawn)?"""
-        return self._settle_pending or self._events_ending
+        return self._delivery_pending or self._events_ending
 
     # ------------------------------------------------------------------ percepts
 
@@ -346,7 +347,7 @@ class Body:
             # battery is above the mark at the re-read: the recharge has raised it since.
             self._charged_since_low = self._charging()
             self.env.process(self._read_battery_again())
-        self._schedule_settle()
+        self._schedule_delivery()
 
     def _battery_reading(self, kind: str) -> None:
         """Keep count of the runs out from a recharge to the next low reading in which the
@@ -391,15 +392,16 @@ class Body:
         if beliefs or retractions:
             self.executive.perceive(beliefs, retractions, settle=settle)
 
-    def _schedule_settle(self) -> None:
-        if self._settle_pending:
+    def _schedule_delivery(self) -> None:
+        if self._delivery_pending:
             return
-        self._settle_pending = True
+        self._delivery_pending = True
         ev = self.env.timeout(0)
-        ev.callbacks.append(lambda _: self._settle())
+        ev.callbacks.append(lambda _: self._deliver_instant())
 
-    def _settle(self) -> None:
-        self._settle_pending = False
+    def _deliver_instant(self) -> None:
+        """Deliver the percepts of this instant, together, and let the executive decide."""
+        self._delivery_pending = False
         # An act whose process has just finished reports its end later in this same
         # instant (its end event is already scheduled): it delivers these percepts with the
         # end and settles then, so that the situation settles as one.
@@ -436,14 +438,14 @@ class Body:
             event.defused = True
             err = event.value
             reason = err.reason if isinstance(err, ActFailed) else str(err)
-            self.world.notify_act("end", str(act))
+            self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "fail", reason)
         elif event.value is Outcome.STOPPED:
             self._deliver(settle=False)
             ex.ended(act, "stop")
         else:
-            self.world.notify_act("end", str(act))
+            self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "end")
         self._end_events()
@@ -478,6 +480,9 @@ class Body:
             assert self.executive is not None
             self.executive.perceive((), gone, settle=False)
 
+
+Body = RobotBody
+"""The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
 
 
 @functools.lru_cache(maxsize=256)
