@@ -5,9 +5,9 @@ The same scenario is run twice in simulated time (no pacing): by the agent
 English reports) and by a controller with no reasoning that does the same mission as a
 plain SimPy process on the same :class:`~uxo.world.World`:
 
-- gathering (``Clear the field.``): :func:`uxo.world.scripted.clear_field`, then going to
+- gathering (``Clear the field.``): :func:`uxo.world.controller.clear_field`, then going to
   the parking zone (the agent parks at the end too);
-- blowing up (``Blow up the UXOs.``): :func:`uxo.world.scripted.blow_up`: search, place a charge, hide,
+- blowing up (``Blow up the UXOs.``): :func:`uxo.world.controller.blow_up`: search, place a charge, hide,
   recharge when low, wait for the explosion, again until the field is clear; then park.
 
 Both are timed in CPU seconds. The agent's figure is split into ``setup`` (building the
@@ -28,7 +28,7 @@ from typing import Any
 import simpy
 
 from uxo.world import Scenario, World
-from uxo.world.scripted import blow_up, clear_field
+from uxo.world.controller import blow_up, clear_field
 
 __all__ = ["APPENDIX_A", "agent_mission", "blow_up", "field", "scripted_mission"]
 

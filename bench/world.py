@@ -18,8 +18,8 @@ def run_once(n: int, seed: int = 1) -> dict[str, Any]:
     """Clear a generated field of ``n`` objects; the figures of that one run."""
     import simpy
 
+    from uxo.world.controller import clear_field
     from uxo.world.generate import generate_field
-    from uxo.world.scripted import clear_field
     from uxo.world.world import World
 
     scenario = generate_field(n, seed=seed)

@@ -20,6 +20,8 @@ from typing import Any
 from uxo.world.scenario import Zone
 from uxo.world.world import Outcome, World
 
+__all__ = ["ClearReport", "blow_up", "clear_field"]
+
 
 @dataclass
 class ClearReport:
