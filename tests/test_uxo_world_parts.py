@@ -1,0 +1,125 @@
+"""The world's parts stand on their own: records, the battery, faults, charges, names."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import simpy
+
+from uxo.world.battery import Battery
+from uxo.world.charges import Charge, endangered, safe_point
+from uxo.world.faults import ActPhase, FaultSchedule
+from uxo.world.geometry import Rect, distance
+from uxo.world.records import (
+    ChargePlaced,
+    EmptyHanded,
+    Level,
+    MisreadLevel,
+    Nothing,
+    PerceptKind,
+    ZoneAt,
+    percept_data,
+)
+from uxo.world.scenario import Fault, RobotSpec
+from uxo.world.things import WorldObject
+
+
+def test_a_percept_record_is_serialised_as_its_fields_in_order_with_points_as_lists() -> None:
+    assert percept_data(ZoneAt("Z1", "field", (150.0, 5.0))) == {
+        "zone": "Z1", "role": "field", "at": [150.0, 5.0]}
+    assert list(percept_data(ChargePlaced((1.0, 2.0), 2, 30.0))) == ["at", "charges", "explodes"]
+    assert percept_data(EmptyHanded("charge", None)) == {"where": "charge", "zone": None}
+    assert percept_data(MisreadLevel(25.0)) == {"level": 25.0, "sensor_glitch": True}
+    assert percept_data(Nothing()) == {}
+    assert json.dumps(percept_data(Level(3.5))) == '{"level": 3.5}'
+
+
+def test_percept_kinds_are_the_strings_the_body_reads() -> None:
+    assert PerceptKind.BATTERY_LOW == "battery-low"
+    assert f"{PerceptKind.NEAR_OBJECT}:uxo" == "near-object:uxo"
+    assert {k.value for k in PerceptKind} >= {"in-zone", "caught-in-blast", "battery-used"}
+
+
+def _battery(spec: RobotSpec, env: simpy.Environment) -> tuple[Battery, list[tuple[float, str]]]:
+    said: list[tuple[float, str]] = []
+    flat: list[int] = []
+    b: Battery
+
+    def catch_up() -> None:
+        b.catch_up()
+
+    b = Battery(spec, env, lambda s: said.append((env.now, s)),
+                lambda k, p: said.append((env.now, str(k))), catch_up, flat.extend)
+    return b, said
+
+
+def test_the_battery_alone_senses_its_low_mark_once_on_the_way_to_flat() -> None:
+    env = simpy.Environment()
+    b, said = _battery(RobotSpec(start=(0.0, 0.0), battery=100.0, battery_low=25.0), env)
+    b.catch_up()
+    b.set_rate(1, 1.0)  # a unit a second, for ever
+    env.run(until=200)
+    b.catch_up()
+    assert b.level == 0.0 and b.dead and b.minimum == 0.0
+    assert said == [(0, "battery-used"), (75, "<<<THE BATTERY IS LOW>>>."), (75, "battery-low"),
+                    (100, "<<<THE BATTERY IS FLAT>>>."), (100, "battery-flat")]
+
+
+def test_the_battery_alone_wakes_a_recharge_at_full() -> None:
+    env = simpy.Environment()
+    spec = RobotSpec(start=(0.0, 0.0), battery=100.0, battery_low=25.0, battery_start=40.0)
+    b, _ = _battery(spec, env)
+    full = b.when_full()
+    b.set_rate(1, -2.0)
+    env.run(until=full)
+    assert env.now == 30 and b.level == 100.0
+    assert b.level_at(env.now + 5) == 100.0  # peeking never overfills
+
+
+def test_a_fault_on_an_act_fires_at_its_nth_phase_given_as_an_act_phase() -> None:
+    env = simpy.Environment()
+    fired: list[tuple[float, str]] = []
+    sched = FaultSchedule([Fault("obstacle", on="end:Goto(Z4)", nth=2)], env,
+                          lambda f: fired.append((env.now, f.kind)))
+    sched.notify(ActPhase.END, "Goto(Z4)")
+    sched.notify(ActPhase.START, "Goto(Z4)")
+    sched.notify("abort", "Goto(Z4)")  # other phases are ignored
+    assert fired == []
+    sched.notify(ActPhase.END, "goto(z4)")
+    assert fired == [(0, "obstacle")]
+
+
+def test_a_timed_fault_is_due_until_it_fires() -> None:
+    env = simpy.Environment()
+    fired: list[float] = []
+    sched = FaultSchedule([Fault("motor-fault", at=10.0)], env, lambda f: fired.append(env.now))
+    assert sched.due == 1
+    env.run()
+    assert fired == [10] and sched.due == 0
+
+
+def test_a_safe_point_is_just_beyond_the_blast_radius_inside_the_world() -> None:
+    world = Rect(0.0, 0.0, 100.0, 100.0)
+    p = safe_point((50.0, 50.0), [(50.0, 50.0)], 20.0, world)
+    assert p is not None and 20.0 < distance(p, (50.0, 50.0)) <= 20.5 + 1e-9
+    assert safe_point((0.0, 0.0), [(50.0, 50.0)], 20.0, world) == (0.0, 0.0)
+    assert safe_point((5.0, 5.0), [(5.0, 5.0)], 500.0, world) is None
+
+
+def test_a_trip_is_endangered_only_if_it_is_near_the_charge_when_it_goes_off() -> None:
+    uxo = WorldObject(0, "uxo", (40.0, 40.0))
+    armed = [Charge((40.0, 40.0), uxo, 0.0, 30.0)]
+    kw: dict[str, Any] = {"radius": 100.0, "speed": 3.0, "turn_rate": 90.0}
+    assert endangered((-40.0, -60.0), (-30.0, 30.0), armed, 0.0, **kw)
+    assert not endangered((-40.0, -60.0), (-40.0, -200.0), armed, 0.0, **kw)
+    assert not endangered((40.0, 10.0), (-30.0, 30.0), armed, 0.0, **kw)  # within already
+
+
+def test_the_uxo_body_is_a_robot_body_and_the_controller_has_its_own_name() -> None:
+    from uxo import body
+    from uxo.world import controller, scripted
+
+    assert body.Body is body.RobotBody
+    assert scripted.clear_field is controller.clear_field
+    assert scripted.blow_up is controller.blow_up
