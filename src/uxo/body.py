@@ -51,9 +51,12 @@ MODALITIES: dict[str, str] = {
 
 @dataclass(frozen=True)
 class Percept:
-    """What a percept of the world becomes: ``believe`` (SNePSLOG, ``{zone}`` and the other
-    keys of the percept's data filled in), ``retract`` (beliefs it ends; ``*`` matches any
-    argument), and whether it is an ``event`` (believed for the instant it happens only)."""
+    """What a percept of the world becomes.
+
+    ``believe``: SNePSLOG, with ``{zone}`` and the other keys of the percept's data filled
+    in; ``retract``: the beliefs it ends (``*`` matches any argument); ``event``: whether it
+    is believed for the instant it happens only.
+    """
 
     believe: tuple[str, ...] = ()
     retract: tuple[str, ...] = ()
@@ -169,8 +172,11 @@ class RobotBody:
     # ------------------------------------------------------------------ the start
 
     def initial_beliefs(self) -> list[Term]:
-        """What the robot knows of its map and senses of itself at the start: each zone and
-        its role, the zones it is in and faces, its gripper and battery (full only at its capacity)."""
+        """What the robot knows of its map and senses of itself at the start.
+
+        Each zone and its role, the zones it is in and faces, its gripper and battery (full
+        only at its capacity).
+        """
         w = self.world
         out: list[Term] = []
         for z in w.zones:
@@ -197,9 +203,11 @@ class RobotBody:
         return out
 
     def _nearest_zones(self) -> dict[str, str]:
-        """For each role, the zone with that role nearest to the robot (the first in the
-        map's order at equal distance), among those not sensed cleared: of several fields,
-        the nearest still to search. A role all of whose zones are cleared has none."""
+        """For each role, the zone with that role nearest to the robot, not sensed cleared.
+
+        The first in the map's order at equal distance; of several fields, the nearest still
+        to search. A role all of whose zones are cleared has none.
+        """
         w = self.world
         here = w.robot.at
         best: dict[str, tuple[float, str]] = {}
@@ -216,9 +224,12 @@ class RobotBody:
         return dict(self._nearest)
 
     def _sense_danger(self) -> None:
-        """While a charge is armed, the zones a trip to would take the robot within its blast
-        radius, out of which the robot is now: ``Endangered(z)`` (the knowledge makes such a
-        trip wait for the blast). Withdrawn once no charge is armed."""
+        """Sense ``Endangered(z)``: the zones a trip to would take within an armed charge's blast.
+
+        Only zones out of whose blast radius the robot is now (the knowledge makes such a
+        trip wait for the blast), and ``Search-endangered`` for the object a search would go
+        to. Withdrawn once no charge is armed.
+        """
         w = self.world
         here = w.robot.at
         now = [app("Endangered", sym(name)) for name in sorted(
@@ -233,8 +244,11 @@ class RobotBody:
         self._endangered = now
 
     def _sense_nearest(self) -> None:
-        """Where the robot has moved, which zone of a role with several is nearest now:
-        ``Nearest(role, z)`` (so the knowledge goes to the nearest recharging station)."""
+        """Sense ``Nearest(role, z)`` again where the robot has moved.
+
+        Which zone of a role with several is nearest now, so that the knowledge goes to the
+        nearest recharging station.
+        """
         if not self._multi_roles and len(self._cleared) == self._cleared_seen:
             return  # one zone a role, and none newly cleared: nothing nearer
         self._cleared_seen = len(self._cleared)
@@ -244,8 +258,11 @@ class RobotBody:
         self._nearest = now
 
     def _sensed(self, before: list[Term], now: list[Term]) -> None:
-        """What the body keeps track of went from ``before`` to ``now``: what no longer holds
-        is withdrawn and what now holds believed, with the percepts of the instant."""
+        """What the body keeps track of went from ``before`` to ``now``.
+
+        What no longer holds is withdrawn and what now holds believed, with the percepts of
+        the instant.
+        """
         self._pending[1].extend(t for t in before if t not in now)
         self._pending[0].extend(t for t in now if t not in before)
 
@@ -256,8 +273,10 @@ class RobotBody:
         return MODALITIES.get(act_name(act))
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
-        """The arm works only while the robot stands still: manipulation needs locomotion
-        to be free as well."""
+        """The arm works only while the robot stands still.
+
+        Manipulation needs locomotion to be free as well.
+        """
         return ("locomotion",) if MODALITIES.get(act_name(act)) == "manipulation" else ()
 
     def start(self, act: Term) -> None:
@@ -282,19 +301,24 @@ class RobotBody:
         proc.callbacks.append(functools.partial(self._finished, act))
 
     def _search_field(self) -> list[str]:
-        """Where a ``Search`` searches: of the fields the robot is in, the one the agent came
-        to search, the nearest not sensed cleared (``Nearest(field, z)``, whose ``In(z)`` is
-        the search's precondition). Fields may touch, overlap or lie one inside another: the
-        robot on their common ground searches that one, not again one it has cleared. With
-        none of them (no field, or the robot in none), the world's own choice."""
+        """Where a ``Search`` searches: the field the agent came to search, if the robot is in it.
+
+        Of the fields the robot is in, the nearest not sensed cleared (``Nearest(field,
+        z)``, whose ``In(z)`` is the search's precondition). Fields may touch, overlap or
+        lie one inside another: the robot on their common ground searches that one, not
+        again one it has cleared. With none of them (no field, or the robot in none), the
+        world's own choice.
+        """
         target = self._nearest.get("field")
         if target is not None and any(z.name == target for z in self.world.zones_at()):
             return [target]
         return []
 
     def stop(self, act: Term) -> None:
-        """Stop ``act``: interrupt its process (at once, or in the next instant when it was
-        started in this very instant)."""
+        """Stop ``act``: interrupt its process.
+
+        At once, or in the next instant when it was started in this very instant.
+        """
         proc = self._procs.get(act)
         if proc is None or not proc.is_alive:
             return
@@ -350,10 +374,12 @@ class RobotBody:
         self._schedule_delivery()
 
     def _battery_reading(self, kind: str) -> None:
-        """Keep count of the runs out from a recharge to the next low reading in which the
-        task did not get on (:data:`PROGRESS`); the SHORT_AFTER-th in a row is sensed as
-        ``battery-short``. A low reading before the robot has left the station (a battery
-        that failed there) is no such run, nor one found false after all."""
+        """Count the runs out from a recharge to a low reading that did not get the task on.
+
+        Getting on is a :data:`PROGRESS` percept; the SHORT_AFTER-th such run in a row is
+        sensed as ``battery-short``. A low reading before the robot has left the station (a
+        battery that failed there) is no such run, nor one found false after all.
+        """
         if kind in PROGRESS:
             self._since_full = "on" if self._since_full is not None else None
             self._short_runs = 0
@@ -378,8 +404,11 @@ class RobotBody:
         return any(act_name(act) in CHARGING and proc.is_alive for act, proc in self._procs.items())
 
     def _read_battery_again(self) -> Any:
-        """A second reading of the battery: if it is above the low mark after all, the
-        first reading was false and the body says so (percept ``battery-ok``)."""
+        """A second reading of the battery, to find a false low reading.
+
+        If the level is above the low mark after all, the first reading was false and the
+        body says so (percept ``battery-ok``).
+        """
         yield self.env.timeout(RECHECK_AFTER)
         # Above the mark because the robot has been recharging since is no false reading.
         if not self._charged_since_low and self.world.battery > self.world.spec.battery_low:
@@ -411,8 +440,10 @@ class RobotBody:
         self._end_events()
 
     def _end_events(self) -> None:
-        """An event (an explosion, an obstacle) is believed for the instant it happens:
-        it is withdrawn just after, when everything of that instant has been dealt with."""
+        """An event (an explosion, an obstacle) is believed for the instant it happens.
+
+        It is withdrawn just after, when everything of that instant has been dealt with.
+        """
         if not self._events or self._events_ending:
             return
         self._events_ending = True
@@ -513,8 +544,10 @@ def _template(pattern: str) -> Term:
 
 
 def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
-    """The proposition of ``pattern`` with its slots filled by the percept's data. The
-    values become constants as they are: a zone may be named ``and`` or ``field``."""
+    """The proposition of ``pattern`` with its slots filled by the percept's data.
+
+    The values become constants as they are: a zone may be named ``and`` or ``field``.
+    """
     t = _template(pattern)
     if t.is_ground:
         return t

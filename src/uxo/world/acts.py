@@ -177,8 +177,10 @@ def _end(w: World, ctx: Ctx, stopped: bool) -> None:
 
 
 def interrupt(w: World, ctx: Ctx, reason: str) -> None:
-    """Make the running act ``ctx`` fail for ``reason`` (in the next instant when it is the
-    process running now)."""
+    """Make the running act ``ctx`` fail for ``reason``.
+
+    In the next instant when it is the process running now.
+    """
     proc: Any = ctx.proc
     if proc is None or not proc.is_alive:
         return
@@ -285,8 +287,11 @@ def turn_to(w: World, ctx: Ctx, name: str) -> ActProcess:
 
 
 def search(w: World, ctx: Ctx, name: str | None) -> ActProcess:
-    """``Search``: go near the next unexamined object of the zone and examine it, till a
-    UXO is found (the robot near it) or none is left."""
+    """``Search``: examine the zone's next unexamined objects till a UXO is found.
+
+    The robot goes near each and examines it; it stops near the first UXO (``FOUND_UXO``),
+    or when none is left (``ZONE_CLEAR``).
+    """
     z = w._search_zone(ctx, name)
     near = w.spec.near
     # A UXO found earlier but left where it lies (the robot was called away before it
@@ -349,8 +354,10 @@ def pick_up(w: World, ctx: Ctx) -> ActProcess:
 
 
 def drop(w: World, ctx: Ctx) -> ActProcess:
-    """``Drop``: in a drop-off zone the object is disposed of there; elsewhere it lies on the
-    ground, in the field, unexamined again."""
+    """``Drop``: let go of the object held, disposing of it in a drop-off zone.
+
+    Elsewhere it lies on the ground, in the field, unexamined again.
+    """
     r = w._robot
     obj = r.holding
     if obj is None:

@@ -80,8 +80,11 @@ class Battery:
         return min(max(level, 0.0), self.spec.battery)
 
     def set_rate(self, act_id: int, rate: float, until: float = math.inf) -> None:
-        """Set what act ``act_id`` draws (per second; negative when charging) for a segment of
-        activity ending at ``until``; the level must be caught up."""
+        """Set what act ``act_id`` draws, per second, till ``until``.
+
+        Negative when charging; the segment of activity ends at ``until``. The level must be
+        caught up.
+        """
         self._check()
         if rate:
             self.rates[act_id] = rate
@@ -95,8 +98,11 @@ class Battery:
         self.reschedule()
 
     def reschedule(self) -> None:
-        """Set the next milestone (the low mark, empty, or full) if it comes before the
-        current segments of activity end; at their end, :meth:`set_rate` checks."""
+        """Schedule the next milestone (the low mark, empty, or full).
+
+        Only if it comes before the current segments of activity end; at their end,
+        :meth:`set_rate` checks.
+        """
         self._gen += 1
         r = self.rate
         lvl = self.level

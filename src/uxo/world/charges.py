@@ -115,8 +115,11 @@ def safe_point(here: Point, charges: Sequence[Point], radius: float, bounds: Rec
 
 
 def _candidates(here: Point, charges: Sequence[Point], ring: float, b: Rect) -> list[Point]:
-    """Where a safe point may be: on each charge's ring (towards ``here``, every 5 degrees,
-    where it meets the world's edges), and the world's corners."""
+    """Where a safe point may be.
+
+    On each charge's ring: towards ``here``, every 5 degrees, and where it meets the world's
+    edges; and the world's corners.
+    """
     candidates: list[Point] = []
     for c in charges:
         d = distance(here, c)
@@ -143,11 +146,12 @@ def endangered(
     here: Point, target: Point, armed: Sequence[Charge], now: float, *,
     radius: float, speed: float, turn_rate: float,
 ) -> bool:
-    """Would setting off now, straight from ``here`` to ``target``, put the robot within the
-    blast radius of an armed charge when that charge goes off? The robot knows when its
-    charges go off (not whether one is a dud); where it will be then lies between where it
-    would be with a half turn first and with none. False when it is within a blast radius
-    already: moving cannot make that worse."""
+    """Would a trip from ``here`` to ``target`` be within a blast radius when a charge goes off?
+
+    The robot knows when its charges go off (not whether one is a dud); where it will be
+    then lies between where it would be with a half turn first and with none. False when it
+    is within a blast radius already: moving cannot make that worse.
+    """
     if any(distance(here, c.at) <= radius for c in armed):
         return False
     length = distance(here, target)

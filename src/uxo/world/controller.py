@@ -45,8 +45,11 @@ def _recharge_if_low(world: World, station: Zone | None) -> Generator[Any, Any, 
 def _search(
     world: World, zone: Zone, station: Zone | None, low: Any
 ) -> Generator[Any, Any, tuple[Outcome, Any]]:
-    """One search of ``zone``, stopped (``process.interrupt()``) when the battery goes low
-    meanwhile. Returns its outcome and the event waiting for the next low battery."""
+    """One search of ``zone``, stopped when the battery goes low meanwhile.
+
+    It is stopped with ``process.interrupt()``. Returns its outcome and the event waiting
+    for the next low battery.
+    """
     search = world.env.process(world.search(zone.name))
     if station is not None and not world.is_battery_low:
         yield search | low
@@ -94,10 +97,13 @@ def clear_field(
 
 
 def blow_up(world: World, explosions: list[Any]) -> Generator[Any, Any, int]:
-    """The blow-up mission with no reasoning: search, place a charge, hide, recharge when
-    low, wait for the explosion, again until the field is clear; then park. ``explosions``
-    is where it leaves an event for the next ``explosion`` percept (the caller's
-    ``on_percept`` succeeds them). Returns the number of charges placed."""
+    """The blow-up mission with no reasoning.
+
+    Search, place a charge, hide, recharge when low, wait for the explosion, again until the
+    field is clear; then park. ``explosions`` is where it leaves an event for the next
+    ``explosion`` percept (the caller's ``on_percept`` succeeds them). Returns the number of
+    charges placed.
+    """
     env = world.env
     fields = [z for z in world.zones if z.role == "field"]
     station = next((z for z in world.zones if z.role == "recharge"), None)

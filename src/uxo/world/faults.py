@@ -50,8 +50,10 @@ class FaultSchedule:
                 self.fire_later(f.at - env.now, f)
 
     def notify(self, phase: str, act_term: str) -> None:
-        """An act started or ended (other phases are ignored): the faults ``on`` its nth such
-        phase fire now (or ``after``)."""
+        """An act started or ended: the faults ``on`` its nth such phase fire.
+
+        Now, or ``after`` seconds; other phases are ignored.
+        """
         try:
             p = ActPhase(phase.strip().lower())
         except ValueError:

@@ -166,8 +166,10 @@ class World:
         return self._battery.t_level
 
     def peek(self) -> RobotView:
-        """The robot and its battery now, worked out without changing anything: safe to call
-        from another thread (a live map's refresh)."""
+        """The robot and its battery now, worked out without changing anything.
+
+        Safe to call from another thread (a live map's refresh).
+        """
         now = self.env.now
         r = self._robot
         motion, turn = self._motion, self._turn
@@ -178,8 +180,10 @@ class World:
 
     @property
     def is_battery_full(self) -> bool:
-        """Whether the battery is at its capacity, sensed so and not drawn on (nor read low)
-        since."""
+        """Whether the battery is full: at its capacity and sensed so.
+
+        Not drawn on, nor read low, since.
+        """
         self._catch_up()
         return self._battery.full
 
@@ -209,15 +213,19 @@ class World:
         return ev
 
     def endangered(self, target: Point) -> bool:
-        """Would setting off now, straight to ``target``, put the robot within the blast
-        radius of an armed charge when it goes off (:func:`uxo.world.charges.endangered`)?"""
+        """Would a trip straight to ``target`` be within a blast radius when a charge goes off?
+
+        See :func:`uxo.world.charges.endangered`.
+        """
         s = self.spec
         return charges.endangered(self._robot.at, target, self.armed, self.env.now,
                                   radius=s.blast_radius, speed=s.speed, turn_rate=s.turn_rate)
 
     def search_target(self, zone: str | None = None) -> Point | None:
-        """Where a ``Search`` (of ``zone``, by default the field the robot is in) would go
-        now: the object it would find first, or None when it would find none."""
+        """Where a ``Search`` would go now: the object it would find first.
+
+        Of ``zone``, by default the field the robot is in; None when it would find none.
+        """
         for z in self.zones:
             if z.name == zone or (zone is None and z.role == "field" and z.contains(self._robot.at)):
                 obj = self._next_candidate(z)
@@ -301,8 +309,11 @@ class World:
     # Faults and the body's notices
 
     def notify_act(self, phase: str, act_term: str) -> None:
-        """The body tells the world an act started or ended (``phase`` "start" or "end"; other
-        phases are ignored); faults ``on`` the nth such start or end fire now (or ``after``)."""
+        """The body tells the world an act started or ended.
+
+        ``phase`` is "start" or "end" (other phases are ignored); faults ``on`` the nth such
+        start or end fire now (or ``after``).
+        """
         self._faults.notify(phase, act_term)
 
     def inject(self, kind: str) -> None:
@@ -366,8 +377,10 @@ class World:
                         locomotion=True)
 
     def search(self, zone: str | None = None) -> ActProcess:
-        """``Search``: find the next UXO in the zone (by default the field the robot is in,
-        or else the first field)."""
+        """``Search``: find the next UXO in the zone.
+
+        By default the field the robot is in, or else the first field.
+        """
         name = "Search" if zone is None else f"Search({zone})"
         return acts.run(self, name, lambda ctx: acts.search(self, ctx, zone), locomotion=True)
 
@@ -403,8 +416,10 @@ class World:
                         power=False)
 
     def stay_clear(self) -> ActProcess:
-        """``Stay-clear``: keep still until no charge is armed any more (the last has gone
-        off, or turned out a dud); at once when none is."""
+        """``Stay-clear``: keep still until no charge is armed any more.
+
+        The last has gone off, or turned out a dud; at once when none is.
+        """
         return acts.run(self, "Stay-clear", lambda ctx: acts.stay_clear(self, ctx), power=False)
 
     # ----------------------------------------------------------------------------------
@@ -450,8 +465,11 @@ class World:
                 ev.succeed(data)
 
     def _disposed_at(self, p: Point) -> bool:
-        """Whether an object lying at ``p`` at the start is disposed of already: in a
-        drop-off zone, and in no field zone (a field's objects are to be searched for)."""
+        """Whether an object lying at ``p`` at the start is disposed of already.
+
+        It is in a drop-off zone, and in no field zone (a field's objects are to be searched
+        for).
+        """
         return (any(z.role == "drop-off" and z.contains(p) for z in self.zones)
                 and not any(z.role == "field" and z.contains(p) for z in self.zones))
 
@@ -473,9 +491,11 @@ class World:
         raise ActFailed("there is no field to search", ctx.name)
 
     def _next_candidate(self, z: Zone) -> WorldObject | None:
-        """The unexamined object in the zone to search next: by ``search_order``, the one
-        nearest the robot (the least id among equals) or the southernmost (then westernmost,
-        then least id); ``None`` when there is none."""
+        """The unexamined object in the zone to search next, ``None`` when there is none.
+
+        By ``search_order``: the one nearest the robot (the least id among equals), or the
+        southernmost (then westernmost, then least id).
+        """
         if self.spec.search_order == "sweep":
             return self._pending.first_swept(z.area)
         return self._pending.nearest(self._robot.at, z.area)
