@@ -7,32 +7,27 @@ from typing import Any
 
 import simpy
 
+from uxo.world import records as rec
 from uxo.world.battery import Battery
 from uxo.world.charges import Charge, endangered, safe_point
 from uxo.world.faults import ActPhase, FaultSchedule
 from uxo.world.geometry import Rect, distance
-from uxo.world.records import (
-    ChargePlaced,
-    EmptyHanded,
-    Level,
-    MisreadLevel,
-    Nothing,
-    PerceptKind,
-    ZoneAt,
-    percept_data,
-)
+from uxo.world.records import PerceptKind
 from uxo.world.scenario import Fault, RobotSpec
 from uxo.world.things import WorldObject
 
 
-def test_a_percept_record_is_serialised_as_its_fields_in_order_with_points_as_lists() -> None:
-    assert percept_data(ZoneAt("Z1", "field", (150.0, 5.0))) == {
-        "zone": "Z1", "role": "field", "at": [150.0, 5.0]}
-    assert list(percept_data(ChargePlaced((1.0, 2.0), 2, 30.0))) == ["at", "charges", "explodes"]
-    assert percept_data(EmptyHanded("charge", None)) == {"where": "charge", "zone": None}
-    assert percept_data(MisreadLevel(25.0)) == {"level": 25.0, "sensor_glitch": True}
-    assert percept_data(Nothing()) == {}
-    assert json.dumps(percept_data(Level(3.5))) == '{"level": 3.5}'
+def test_a_percept_record_is_made_with_its_fields_in_order_and_points_as_lists() -> None:
+    at = (150.0, 5.0)
+    data = rec.zone_at("Z1", "field", at)
+    assert data == {"zone": "Z1", "role": "field", "at": [150.0, 5.0]}
+    data["at"][0] = 0.0
+    assert at == (150.0, 5.0)  # the point is copied: a sink may keep or change its data
+    assert list(rec.charge_placed((1.0, 2.0), 2, 30.0)) == ["at", "charges", "explodes"]
+    assert rec.empty_handed("charge", None) == {"where": "charge", "zone": None}
+    assert rec.misread_level(25.0) == {"level": 25.0, "sensor_glitch": True}
+    assert rec.nothing() == {}
+    assert json.dumps(rec.level(3.5)) == '{"level": 3.5}'
 
 
 def test_percept_kinds_are_the_strings_the_body_reads() -> None:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from simpy import Interrupt
 
+from uxo.world import records as rec
 from uxo.world.charges import Charge, explode, safe_point
 from uxo.world.errors import ActFailed
 from uxo.world.geometry import (
@@ -28,17 +29,7 @@ from uxo.world.geometry import (
     short_of,
     turn_between,
 )
-from uxo.world.records import (
-    At,
-    ChargePlaced,
-    EmptyHanded,
-    Held,
-    Level,
-    ObjectSeen,
-    PerceptKind,
-    ZoneAt,
-    ZoneRole,
-)
+from uxo.world.records import PerceptKind
 from uxo.world.scenario import Zone
 from uxo.world.things import DROP_OFF, FIELD, GRIPPER, TOL, Outcome
 
@@ -149,7 +140,7 @@ def _check_can_move(w: World, name: str) -> None:
     if w._obstacle_owed:
         w._obstacle_owed = False
         w._line(f"The robot is blocked by an obstacle at: {fmt_point(r.at)}.")
-        w._percept(PerceptKind.OBSTACLE, At(r.at))
+        w._percept(PerceptKind.OBSTACLE, rec.at(r.at))
         raise ActFailed("an obstacle blocks the way", name)
 
 
@@ -170,10 +161,10 @@ def _end(w: World, ctx: Ctx, stopped: bool) -> None:
     names = {z.name for z in now_in}
     for z in w.zones:
         if z.name in ctx.zones_before and z.name not in names:
-            w._percept(PerceptKind.LEFT_ZONE, ZoneAt(z.name, z.role, at))
+            w._percept(PerceptKind.LEFT_ZONE, rec.zone_at(z.name, z.role, at))
     for z in now_in:
         if z is ctx.arrival or z.name not in ctx.zones_before:
-            w._percept(PerceptKind.IN_ZONE, ZoneAt(z.name, z.role, at))
+            w._percept(PerceptKind.IN_ZONE, rec.zone_at(z.name, z.role, at))
 
 
 def interrupt(w: World, ctx: Ctx, reason: str) -> None:
@@ -282,7 +273,7 @@ def turn_to(w: World, ctx: Ctx, name: str) -> ActProcess:
     if distance(here, target) > EPS:
         yield from rotate(w, ctx, heading_to(here, target))
     w._line(f"The robot is looking towards WORLD:{z.name}.")
-    w._percept(PerceptKind.FACING, ZoneRole(z.name, z.role))
+    w._percept(PerceptKind.FACING, rec.zone_role(z.name, z.role))
     return Outcome.DONE
 
 
@@ -305,7 +296,7 @@ def search(w: World, ctx: Ctx, name: str | None) -> ActProcess:
         w._line("The robot is searching for a UXO . . .")
         obj = w._next_candidate(z)
         if obj is None:
-            w._percept(PerceptKind.ZONE_CLEAR, ZoneRole(z.name, z.role))
+            w._percept(PerceptKind.ZONE_CLEAR, rec.zone_role(z.name, z.role))
             return Outcome.ZONE_CLEAR
         term = obj.term
         w._line(f"Object found at: {fmt_point(obj.at)}.")
@@ -326,7 +317,7 @@ def search(w: World, ctx: Ctx, name: str | None) -> ActProcess:
             w._line("OBJECT FOUND IS A UXO.")
         else:
             w._line("OBJECT FOUND IS NOT A UXO.")
-        w._percept(PerceptKind.NEAR_OBJECT, ObjectSeen(obj.kind, obj.id, obj.at))
+        w._percept(PerceptKind.NEAR_OBJECT, rec.object_seen(obj.kind, obj.id, obj.at))
         if obj.kind == "uxo":
             return Outcome.FOUND_UXO
 
@@ -349,7 +340,7 @@ def pick_up(w: World, ctx: Ctx) -> ActProcess:
     r.holding = obj
     w._pending.pop(obj.id, None)
     w._on_ground.pop(obj.id, None)
-    w._percept(PerceptKind.HOLDING, Held(obj.kind, obj.id))
+    w._percept(PerceptKind.HOLDING, rec.held(obj.kind, obj.id))
     return Outcome.DONE
 
 
@@ -377,7 +368,7 @@ def drop(w: World, ctx: Ctx) -> ActProcess:
         obj.examined = False
         w._pending[obj.id] = obj
         w._on_ground[obj.id] = obj
-    w._percept(PerceptKind.EMPTY_HANDED, EmptyHanded(
+    w._percept(PerceptKind.EMPTY_HANDED, rec.empty_handed(
         "drop-off" if dropoff else "ground", None if dropoff is None else dropoff.name))
     return Outcome.DONE
 
@@ -405,9 +396,9 @@ def place_charge(w: World, ctx: Ctx) -> ActProcess:
         charge.dud = True
     w.armed.append(charge)
     w.env.process(explode(w, charge))
-    w._percept(PerceptKind.CHARGE_PLACED, ChargePlaced(charge.at, r.charges, charge.explodes))
+    w._percept(PerceptKind.CHARGE_PLACED, rec.charge_placed(charge.at, r.charges, charge.explodes))
     if r.holding is None:
-        w._percept(PerceptKind.EMPTY_HANDED, EmptyHanded("charge", None))
+        w._percept(PerceptKind.EMPTY_HANDED, rec.empty_handed("charge", None))
     return Outcome.DONE
 
 
@@ -421,7 +412,7 @@ def hide(w: World, ctx: Ctx) -> ActProcess:
         w._line(f"The robot is going to the point: {fmt_point(target)}. . .")
         yield from travel(w, ctx, target)
     w._line("The robot is at a safe place.")
-    w._percept(PerceptKind.SAFE, At(w._robot.at))
+    w._percept(PerceptKind.SAFE, rec.at(w._robot.at))
     return Outcome.DONE
 
 
@@ -440,7 +431,7 @@ def recharge(w: World, ctx: Ctx) -> ActProcess:
             battery.forget_waiter(ev)
         w._set_rate(ctx, 0.0)
     battery.full = True
-    w._percept(PerceptKind.BATTERY_FULL, Level(battery.level))
+    w._percept(PerceptKind.BATTERY_FULL, rec.level(battery.level))
     return Outcome.DONE
 
 

@@ -17,7 +17,8 @@ from typing import Any
 
 import simpy
 
-from uxo.world.records import Level, Percept, PerceptKind
+from uxo.world import records as rec
+from uxo.world.records import Percept, PerceptKind
 from uxo.world.scenario import RobotSpec
 from uxo.world.things import TOL
 
@@ -151,19 +152,19 @@ class Battery:
         """The first draw on a full battery: it is full no more."""
         if self.full:
             self.full = False
-            self._percept(PerceptKind.BATTERY_USED, Level(self.level))
+            self._percept(PerceptKind.BATTERY_USED, rec.level(self.level))
 
     def sense_low(self) -> None:
         """The level has come down to the low mark: say so."""
         self.low_sensed = True
         self._line("<<<THE BATTERY IS LOW>>>.")
-        self._percept(PerceptKind.BATTERY_LOW, Level(self.level))
+        self._percept(PerceptKind.BATTERY_LOW, rec.level(self.level))
 
     def sense_low_at_start(self) -> None:
         """A battery low from the start is sensed so (in the first instant)."""
         if self.low_sensed and self.level <= self.spec.battery_low:
             self._line("<<<THE BATTERY IS LOW>>>.")
-            self._percept(PerceptKind.BATTERY_LOW, Level(self.level))
+            self._percept(PerceptKind.BATTERY_LOW, rec.level(self.level))
 
     def drain_to_low(self) -> None:
         """The ``battery-low`` fault: a level above the low mark drops to it (caught up)."""
@@ -191,5 +192,5 @@ class Battery:
         self.dead = True
         if first:
             self._line("<<<THE BATTERY IS FLAT>>>.")
-            self._percept(PerceptKind.BATTERY_FLAT, Level(0.0))
+            self._percept(PerceptKind.BATTERY_FLAT, rec.level(0.0))
         self._on_flat([aid for aid, rate in list(self.rates.items()) if rate > 0])

@@ -14,8 +14,9 @@ from collections.abc import Generator, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from uxo.world import records as rec
 from uxo.world.geometry import EPS, Point, Rect, along, distance, segment_distance
-from uxo.world.records import At, EmptyHanded, Explosion, PerceptKind
+from uxo.world.records import PerceptKind
 from uxo.world.things import DESTROYED, FIELD, WorldObject
 
 if TYPE_CHECKING:
@@ -47,7 +48,7 @@ def explode(w: World, c: Charge) -> Generator[Any, Any, None]:
         if c.uxo.where == FIELD and c.uxo.examined:
             c.uxo.examined = False
             w._pending[c.uxo.id] = c.uxo
-        w._percept(PerceptKind.DUD_CHARGE, At(c.at))
+        w._percept(PerceptKind.DUD_CHARGE, rec.at(c.at))
         blast_over(w)
         return
     w.exploding += 1
@@ -60,7 +61,7 @@ def explode(w: World, c: Charge) -> Generator[Any, Any, None]:
     if spec.explosion_sense_delay > 0:
         yield w.env.timeout(spec.explosion_sense_delay)
     w.exploding -= 1
-    w._percept(PerceptKind.EXPLOSION, Explosion(c.at, destroyed))
+    w._percept(PerceptKind.EXPLOSION, rec.explosion(c.at, destroyed))
 
 
 def _blast(w: World, c: Charge) -> int:
@@ -82,8 +83,8 @@ def _blast(w: World, c: Charge) -> int:
             held.where = DESTROYED
             r.holding = None
             destroyed += 1
-            w._percept(PerceptKind.EMPTY_HANDED, EmptyHanded("destroyed", None))
-        w._percept(PerceptKind.CAUGHT_IN_BLAST, At(r.at))
+            w._percept(PerceptKind.EMPTY_HANDED, rec.empty_handed("destroyed", None))
+        w._percept(PerceptKind.CAUGHT_IN_BLAST, rec.at(r.at))
         w._motor_fault("the robot was caught in the blast")
     return destroyed
 

@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING
 
 import simpy
 
+from uxo.world import records as rec
 from uxo.world.geometry import fmt_point
-from uxo.world.records import At, MisreadLevel, Nothing, PerceptKind
+from uxo.world.records import PerceptKind
 from uxo.world.scenario import Fault
 
 if TYPE_CHECKING:
@@ -88,18 +89,18 @@ def fire(w: World, f: Fault) -> None:
     elif kind == "false-battery-low":
         w._battery.full = False  # read low: full no more, until a recharge senses it full
         w._line("<<<THE BATTERY IS LOW>>>.")
-        w._percept(PerceptKind.BATTERY_LOW, MisreadLevel(w.spec.battery_low))
+        w._percept(PerceptKind.BATTERY_LOW, rec.misread_level(w.spec.battery_low))
     elif kind == "motor-fault":
         w._motor_fault("a motor needs service")
     elif kind == "motor-repair":
         if not w._robot.motor_ok:
             w._robot.motor_ok = True
             w._line("<<<THE MOTORS ARE SERVICED>>>.")
-            w._percept(PerceptKind.MOTOR_OK, Nothing())
+            w._percept(PerceptKind.MOTOR_OK, rec.nothing())
     elif kind == "obstacle":
         if w._loco is not None:
             w._line(f"The robot is blocked by an obstacle at: {fmt_point(w._robot.at)}.")
-            w._percept(PerceptKind.OBSTACLE, At(w._robot.at))
+            w._percept(PerceptKind.OBSTACLE, rec.at(w._robot.at))
             w._interrupt(w._loco, "an obstacle blocks the way")
         else:
             w._obstacle_owed = True

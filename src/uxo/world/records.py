@@ -1,16 +1,16 @@
-"""The records the world hands out: its percepts and its snapshot, typed, serialised here.
+"""The records the world hands out: its percepts and its snapshot, typed, made here.
 
-A percept is a :class:`PerceptKind` and one of the frozen records below; the sink of the
-world's percepts receives ``(t, kind, data)`` with ``data`` the record as a plain JSON-able
-dict (:func:`percept_data`: the record's fields in their order, points as lists). The
-snapshot (:meth:`uxo.world.World.snapshot`) is a :class:`Snapshot`.
+A percept is a :class:`PerceptKind` and its data, a :class:`typing.TypedDict` made by one
+of the functions below (the one place where the data's layout is decided: the fields in
+their order, points as lists), so the sink of the world's percepts receives
+``(t, kind, data)`` with ``data`` a plain JSON-able dict. The snapshot
+(:meth:`uxo.world.World.snapshot`) is a :class:`Snapshot`.
 """
 
 from __future__ import annotations
 
 import enum
 from collections.abc import Callable
-from dataclasses import dataclass, fields
 from typing import Any, TypedDict
 
 from uxo.world.geometry import Point
@@ -40,119 +40,156 @@ class PerceptKind(enum.StrEnum):
     OBSTACLE = "obstacle"
 
 
-@dataclass(frozen=True, slots=True)
-class ZoneAt:
+class ZoneAt(TypedDict):
     """``in-zone``, ``left-zone``: the zone, its role, and where the robot is."""
 
     zone: str
     role: str
-    at: Point
+    at: list[float]
 
 
-@dataclass(frozen=True, slots=True)
-class ZoneRole:
+class ZoneRole(TypedDict):
     """``facing``, ``zone-clear``: the zone and its role."""
 
     zone: str
     role: str
 
 
-@dataclass(frozen=True, slots=True)
-class ObjectSeen:
+class ObjectSeen(TypedDict):
     """``near-object``: an object examined, its kind (uxo|clutter), id and place."""
 
     kind: str
     id: int
-    at: Point
+    at: list[float]
 
 
-@dataclass(frozen=True, slots=True)
-class Held:
+class Held(TypedDict):
     """``holding``: the object now in the gripper."""
 
     kind: str
     id: int
 
 
-@dataclass(frozen=True, slots=True)
-class EmptyHanded:
+class EmptyHanded(TypedDict):
     """``empty-handed``: where the object went (drop-off|ground|charge|destroyed), the zone."""
 
     where: str
     zone: str | None
 
 
-@dataclass(frozen=True, slots=True)
-class ChargePlaced:
+class ChargePlaced(TypedDict):
     """``charge-placed``: where, the charges left, and when it explodes."""
 
-    at: Point
+    at: list[float]
     charges: int
     explodes: float
 
 
-@dataclass(frozen=True, slots=True)
-class Explosion:
+class Explosion(TypedDict):
     """``explosion``: where, and how many UXOs it destroyed."""
 
-    at: Point
+    at: list[float]
     destroyed: int
 
 
-@dataclass(frozen=True, slots=True)
-class At:
+class At(TypedDict):
     """``dud-charge``, ``caught-in-blast``, ``safe``, ``obstacle``: where it happened."""
 
-    at: Point
+    at: list[float]
 
 
-@dataclass(frozen=True, slots=True)
-class Level:
+class Level(TypedDict):
     """``battery-low``, ``battery-flat``, ``battery-full``, ``battery-used``: the level."""
 
     level: float
 
 
-@dataclass(frozen=True, slots=True)
-class MisreadLevel:
+class MisreadLevel(TypedDict):
     """``battery-low`` from a faulty sensor: the level it reads, and that it is a glitch."""
 
     level: float
-    sensor_glitch: bool = True
+    sensor_glitch: bool
 
 
-@dataclass(frozen=True, slots=True)
-class MotorFault:
+class MotorFault(TypedDict):
     """``motor-fault``: why the motors need service."""
 
     reason: str
 
 
-@dataclass(frozen=True, slots=True)
-class Nothing:
+class Nothing(TypedDict):
     """``motor-ok``: no data."""
 
 
 Percept = (ZoneAt | ZoneRole | ObjectSeen | Held | EmptyHanded | ChargePlaced | Explosion
            | At | Level | MisreadLevel | MotorFault | Nothing)
-"""The data of a percept, before it is serialised."""
+"""The data of a percept."""
 
 LineSink = Callable[[float, str], None]
 PerceptSink = Callable[[float, str, dict[str, Any]], None]
 
-_FIELDS: dict[type, tuple[str, ...]] = {}
+
+# -- the percepts' data, made here only: points become lists (JSON-able, and copies) --
 
 
-def percept_data(p: Percept) -> dict[str, Any]:
-    """The percept's data as the sink receives it: a plain dict, points as lists."""
-    names = _FIELDS.get(type(p))
-    if names is None:
-        names = _FIELDS[type(p)] = tuple(f.name for f in fields(p))
-    out: dict[str, Any] = {}
-    for name in names:
-        v = getattr(p, name)
-        out[name] = list(v) if isinstance(v, (tuple, list)) else v
-    return out
+def zone_at(zone: str, role: str, at: Point) -> ZoneAt:
+    """The data of ``in-zone`` and ``left-zone``."""
+    return {"zone": zone, "role": role, "at": list(at)}
+
+
+def zone_role(zone: str, role: str) -> ZoneRole:
+    """The data of ``facing`` and ``zone-clear``."""
+    return {"zone": zone, "role": role}
+
+
+def object_seen(kind: str, oid: int, at: Point) -> ObjectSeen:
+    """The data of ``near-object``."""
+    return {"kind": kind, "id": oid, "at": list(at)}
+
+
+def held(kind: str, oid: int) -> Held:
+    """The data of ``holding``."""
+    return {"kind": kind, "id": oid}
+
+
+def empty_handed(where: str, zone: str | None) -> EmptyHanded:
+    """The data of ``empty-handed``."""
+    return {"where": where, "zone": zone}
+
+
+def charge_placed(at: Point, charges: int, explodes: float) -> ChargePlaced:
+    """The data of ``charge-placed``."""
+    return {"at": list(at), "charges": charges, "explodes": explodes}
+
+
+def explosion(at: Point, destroyed: int) -> Explosion:
+    """The data of ``explosion``."""
+    return {"at": list(at), "destroyed": destroyed}
+
+
+def at(p: Point) -> At:
+    """The data of ``dud-charge``, ``caught-in-blast``, ``safe`` and ``obstacle``."""
+    return {"at": list(p)}
+
+
+def level(value: float) -> Level:
+    """The data of ``battery-low``, ``battery-flat``, ``battery-full`` and ``battery-used``."""
+    return {"level": value}
+
+
+def misread_level(value: float) -> MisreadLevel:
+    """The data of a ``battery-low`` read by a faulty sensor."""
+    return {"level": value, "sensor_glitch": True}
+
+
+def motor_fault(reason: str) -> MotorFault:
+    """The data of ``motor-fault``."""
+    return {"reason": reason}
+
+
+def nothing() -> Nothing:
+    """The data of ``motor-ok``."""
+    return {}
 
 
 class UxoCount(TypedDict):

@@ -29,11 +29,12 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import Any, cast
 
 import simpy
 
 from uxo.world import acts, charges, faults
+from uxo.world import records as rec
 from uxo.world.acts import ActProcess, Ctx, Motion, Turn
 from uxo.world.battery import Battery
 from uxo.world.charges import SAFE_MARGIN, Charge
@@ -42,12 +43,10 @@ from uxo.world.faults import ActPhase, FaultSchedule
 from uxo.world.geometry import Point, Rect, distance
 from uxo.world.records import (
     LineSink,
-    MotorFault,
     Percept,
     PerceptKind,
     PerceptSink,
     Snapshot,
-    percept_data,
 )
 from uxo.world.scenario import Fault, Scenario, Zone
 from uxo.world.spatial import PointIndex
@@ -332,7 +331,7 @@ class World:
         if self._robot.motor_ok:
             self._robot.motor_ok = False
             self._line("<<<A MOTOR NEEDS SERVICE>>>.")
-            self._percept(PerceptKind.MOTOR_FAULT, MotorFault(reason))
+            self._percept(PerceptKind.MOTOR_FAULT, rec.motor_fault(reason))
         if self._loco is not None:
             self._interrupt(self._loco, "the motors need service")
 
@@ -427,8 +426,9 @@ class World:
 
     def _catch_up(self) -> None:
         """Bring the battery, the position and the heading up to the present."""
-        self._battery.catch_up()
         now = self.env.now
+        if now > self._battery.t_level:  # (the test saves a call: this is called often)
+            self._battery.catch_up()
         if self._motion is not None:
             self._robot.at = self._motion.at(now)
         if self._turn is not None:
@@ -456,13 +456,13 @@ class World:
     def _line(self, text: str) -> None:
         self._on_line(self.now, text)
 
-    def _percept(self, kind: PerceptKind, p: Percept) -> None:
-        data = percept_data(p)
-        self._on_percept(self.now, kind.value, data)
+    def _percept(self, kind: PerceptKind, data: Percept) -> None:
+        plain = cast("dict[str, Any]", data)  # a TypedDict is a plain dict: no copy
+        self._on_percept(self.now, kind.value, plain)
         if kind is PerceptKind.BATTERY_LOW and self._low_waiters:
             waiters, self._low_waiters = self._low_waiters, []
             for ev in waiters:
-                ev.succeed(data)
+                ev.succeed(plain)
 
     def _disposed_at(self, p: Point) -> bool:
         """Whether an object lying at ``p`` at the start is disposed of already.
