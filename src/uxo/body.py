@@ -27,9 +27,10 @@ from sneps.acting.executive import Executive
 from sneps.snepslog import parse_term
 from sneps.terms import App, Constant, Term, act_name, app, neg, num, substitute, sym, var
 from uxo.world import ActFailed, Outcome, World
+from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
 
-__all__ = ["Body", "MODALITIES", "PERCEPTS", "Percept"]
+__all__ = ["MODALITIES", "PERCEPTS", "Body", "Percept", "RobotBody"]
 
 MODALITIES: dict[str, str] = {
     "Goto": "locomotion",
@@ -50,9 +51,12 @@ MODALITIES: dict[str, str] = {
 
 @dataclass(frozen=True)
 class Percept:
-    """What a percept of the world becomes: ``believe`` (SNePSLOG, ``{zone}`` and the other
-    keys of the percept's data filled in), ``retract`` (beliefs it ends; ``*`` matches any
-    argument), and whether it is an ``event`` (believed for the instant it happens only)."""
+    """What a percept of the world becomes.
+
+    ``believe``: SNePSLOG, with ``{zone}`` and the other keys of the percept's data filled
+    in; ``retract``: the beliefs it ends (``*`` matches any argument); ``event``: whether it
+    is believed for the instant it happens only.
+    """
 
     believe: tuple[str, ...] = ()
     retract: tuple[str, ...] = ()
@@ -87,7 +91,7 @@ PERCEPTS: dict[str, Percept] = {
     "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
     "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
     "obstacle": Percept(("Blocked",), (), event=True),
-    # The body's own reading of its battery against its task (see Body._battery_read_low).
+    # The body's own reading of its battery against its task (see RobotBody._battery_reading).
     "battery-short": Percept(("Battery-short",), (), event=True),
 }
 """Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
@@ -135,7 +139,7 @@ KEPT_BY_START: dict[str, tuple[str, ...]] = {
 Log = Callable[[dict[str, Any]], None]
 
 
-class Body:
+class RobotBody:
     """The robot's body in a :class:`~uxo.world.World`, for an :class:`Executive`.
 
     ``log`` receives ``percept`` and ``world``-independent records of the body (the event
@@ -148,7 +152,7 @@ class Body:
         self.log: Log = log if log is not None else (lambda r: None)
         self._procs: dict[Term, Any] = {}
         self._started_at: dict[Term, float] = {}
-        self._settle_pending = False
+        self._delivery_pending = False
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -168,8 +172,11 @@ class Body:
     # ------------------------------------------------------------------ the start
 
     def initial_beliefs(self) -> list[Term]:
-        """What the robot knows of its map and senses of itself at the start: each zone and
-        its role, the zones it is in and faces, its gripper and battery (full only at its capacity)."""
+        """What the robot knows of its map and senses of itself at the start.
+
+        Each zone and its role, the zones it is in and faces, its gripper and battery (full
+        only at its capacity).
+        """
         w = self.world
         out: list[Term] = []
         for z in w.zones:
@@ -196,9 +203,11 @@ class Body:
         return out
 
     def _nearest_zones(self) -> dict[str, str]:
-        """For each role, the zone with that role nearest to the robot (the first in the
-        map's order at equal distance), among those not sensed cleared: of several fields,
-        the nearest still to search. A role all of whose zones are cleared has none."""
+        """For each role, the zone with that role nearest to the robot, not sensed cleared.
+
+        The first in the map's order at equal distance; of several fields, the nearest still
+        to search. A role all of whose zones are cleared has none.
+        """
         w = self.world
         here = w.robot.at
         best: dict[str, tuple[float, str]] = {}
@@ -215,9 +224,12 @@ class Body:
         return dict(self._nearest)
 
     def _sense_danger(self) -> None:
-        """While a charge is armed, the zones a trip to would take the robot within its blast
-        radius, out of which the robot is now: ``Endangered(z)`` (the knowledge makes such a
-        trip wait for the blast). Withdrawn once no charge is armed."""
+        """Sense ``Endangered(z)``: the zones a trip to would take within an armed charge's blast.
+
+        Only zones out of whose blast radius the robot is now (the knowledge makes such a
+        trip wait for the blast), and ``Search-endangered`` for the object a search would go
+        to. Withdrawn once no charge is armed.
+        """
         w = self.world
         here = w.robot.at
         now = [app("Endangered", sym(name)) for name in sorted(
@@ -232,8 +244,11 @@ class Body:
         self._endangered = now
 
     def _sense_nearest(self) -> None:
-        """Where the robot has moved, which zone of a role with several is nearest now:
-        ``Nearest(role, z)`` (so the knowledge goes to the nearest recharging station)."""
+        """Sense ``Nearest(role, z)`` again where the robot has moved.
+
+        Which zone of a role with several is nearest now, so that the knowledge goes to the
+        nearest recharging station.
+        """
         if not self._multi_roles and len(self._cleared) == self._cleared_seen:
             return  # one zone a role, and none newly cleared: nothing nearer
         self._cleared_seen = len(self._cleared)
@@ -243,20 +258,25 @@ class Body:
         self._nearest = now
 
     def _sensed(self, before: list[Term], now: list[Term]) -> None:
-        """What the body keeps track of went from ``before`` to ``now``: what no longer holds
-        is withdrawn and what now holds believed, with the percepts of the instant."""
+        """What the body keeps track of went from ``before`` to ``now``.
+
+        What no longer holds is withdrawn and what now holds believed, with the percepts of
+        the instant.
+        """
         self._pending[1].extend(t for t in before if t not in now)
         self._pending[0].extend(t for t in now if t not in before)
 
-    # ------------------------------------------------------------------ the Body protocol
+    # ------------------------------------------------------------------ sneps.acting's Body protocol
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
         return MODALITIES.get(act_name(act))
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
-        """The arm works only while the robot stands still: manipulation needs locomotion
-        to be free as well."""
+        """The arm works only while the robot stands still.
+
+        Manipulation needs locomotion to be free as well.
+        """
         return ("locomotion",) if MODALITIES.get(act_name(act)) == "manipulation" else ()
 
     def start(self, act: Term) -> None:
@@ -269,7 +289,7 @@ class Body:
         self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
         if f in CHARGING:
             self._charged_since_low = True
-        self.world.notify_act("start", str(act))
+        self.world.notify_act(ActPhase.START, str(act))
         try:
             gen = self.world.act(WORLD_ACT.get(f, f), *args)
         except (ValueError, TypeError, KeyError) as err:
@@ -281,19 +301,24 @@ class Body:
         proc.callbacks.append(functools.partial(self._finished, act))
 
     def _search_field(self) -> list[str]:
-        """Where a ``Search`` searches: of the fields the robot is in, the one the agent came
-        to search, the nearest not sensed cleared (``Nearest(field, z)``, whose ``In(z)`` is
-        the search's precondition). Fields may touch, overlap or lie one inside another: the
-        robot on their common ground searches that one, not again one it has cleared. With
-        none of them (no field, or the robot in none), the world's own choice."""
+        """Where a ``Search`` searches: the field the agent came to search, if the robot is in it.
+
+        Of the fields the robot is in, the nearest not sensed cleared (``Nearest(field,
+        z)``, whose ``In(z)`` is the search's precondition). Fields may touch, overlap or
+        lie one inside another: the robot on their common ground searches that one, not
+        again one it has cleared. With none of them (no field, or the robot in none), the
+        world's own choice.
+        """
         target = self._nearest.get("field")
         if target is not None and any(z.name == target for z in self.world.zones_at()):
             return [target]
         return []
 
     def stop(self, act: Term) -> None:
-        """Stop ``act``: interrupt its process (at once, or in the next instant when it was
-        started in this very instant)."""
+        """Stop ``act``: interrupt its process.
+
+        At once, or in the next instant when it was started in this very instant.
+        """
         proc = self._procs.get(act)
         if proc is None or not proc.is_alive:
             return
@@ -304,7 +329,7 @@ class Body:
 
     def busy(self) -> bool:
         """Are percepts of this instant still to be delivered (or events withdrawn)?"""
-        return self._settle_pending or self._events_ending
+        return self._delivery_pending or self._events_ending
 
     # ------------------------------------------------------------------ percepts
 
@@ -346,13 +371,15 @@ class Body:
             # battery is above the mark at the re-read: the recharge has raised it since.
             self._charged_since_low = self._charging()
             self.env.process(self._read_battery_again())
-        self._schedule_settle()
+        self._schedule_delivery()
 
     def _battery_reading(self, kind: str) -> None:
-        """Keep count of the runs out from a recharge to the next low reading in which the
-        task did not get on (:data:`PROGRESS`); the SHORT_AFTER-th in a row is sensed as
-        ``battery-short``. A low reading before the robot has left the station (a battery
-        that failed there) is no such run, nor one found false after all."""
+        """Count the runs out from a recharge to a low reading that did not get the task on.
+
+        Getting on is a :data:`PROGRESS` percept; the SHORT_AFTER-th such run in a row is
+        sensed as ``battery-short``. A low reading before the robot has left the station (a
+        battery that failed there) is no such run, nor one found false after all.
+        """
         if kind in PROGRESS:
             self._since_full = "on" if self._since_full is not None else None
             self._short_runs = 0
@@ -377,8 +404,11 @@ class Body:
         return any(act_name(act) in CHARGING and proc.is_alive for act, proc in self._procs.items())
 
     def _read_battery_again(self) -> Any:
-        """A second reading of the battery: if it is above the low mark after all, the
-        first reading was false and the body says so (percept ``battery-ok``)."""
+        """A second reading of the battery, to find a false low reading.
+
+        If the level is above the low mark after all, the first reading was false and the
+        body says so (percept ``battery-ok``).
+        """
         yield self.env.timeout(RECHECK_AFTER)
         # Above the mark because the robot has been recharging since is no false reading.
         if not self._charged_since_low and self.world.battery > self.world.spec.battery_low:
@@ -391,15 +421,16 @@ class Body:
         if beliefs or retractions:
             self.executive.perceive(beliefs, retractions, settle=settle)
 
-    def _schedule_settle(self) -> None:
-        if self._settle_pending:
+    def _schedule_delivery(self) -> None:
+        if self._delivery_pending:
             return
-        self._settle_pending = True
+        self._delivery_pending = True
         ev = self.env.timeout(0)
-        ev.callbacks.append(lambda _: self._settle())
+        ev.callbacks.append(lambda _: self._deliver_instant())
 
-    def _settle(self) -> None:
-        self._settle_pending = False
+    def _deliver_instant(self) -> None:
+        """Deliver the percepts of this instant, together, and let the executive decide."""
+        self._delivery_pending = False
         # An act whose process has just finished reports its end later in this same
         # instant (its end event is already scheduled): it delivers these percepts with the
         # end and settles then, so that the situation settles as one.
@@ -409,8 +440,10 @@ class Body:
         self._end_events()
 
     def _end_events(self) -> None:
-        """An event (an explosion, an obstacle) is believed for the instant it happens:
-        it is withdrawn just after, when everything of that instant has been dealt with."""
+        """An event (an explosion, an obstacle) is believed for the instant it happens.
+
+        It is withdrawn just after, when everything of that instant has been dealt with.
+        """
         if not self._events or self._events_ending:
             return
         self._events_ending = True
@@ -436,14 +469,14 @@ class Body:
             event.defused = True
             err = event.value
             reason = err.reason if isinstance(err, ActFailed) else str(err)
-            self.world.notify_act("end", str(act))
+            self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "fail", reason)
         elif event.value is Outcome.STOPPED:
             self._deliver(settle=False)
             ex.ended(act, "stop")
         else:
-            self.world.notify_act("end", str(act))
+            self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "end")
         self._end_events()
@@ -479,6 +512,9 @@ class Body:
             self.executive.perceive((), gone, settle=False)
 
 
+Body = RobotBody
+"""The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
+
 
 @functools.lru_cache(maxsize=256)
 def _any_pattern(functor: str, arity: int) -> Term:
@@ -508,8 +544,10 @@ def _template(pattern: str) -> Term:
 
 
 def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
-    """The proposition of ``pattern`` with its slots filled by the percept's data. The
-    values become constants as they are: a zone may be named ``and`` or ``field``."""
+    """The proposition of ``pattern`` with its slots filled by the percept's data.
+
+    The values become constants as they are: a zone may be named ``and`` or ``field``.
+    """
     t = _template(pattern)
     if t.is_ground:
         return t
