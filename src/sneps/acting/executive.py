@@ -85,6 +85,8 @@ NOW = sym("NOW")
 STAR_NOW = sym("*NOW")
 MAX_PRECONDITION_TRIES = 3
 MAX_RETRIES = 3
+MAX_STEPS = 100_000
+"""The default bound on the acts performed in one instant (see :class:`Executive`)."""
 EVERYTHING = sym("everything")
 _X = var("?x")
 _ABANDONED = app("Holds", app("abandon", var("?a")), NOW)  # the question of abandonment
@@ -189,6 +191,32 @@ class Why:
     situation: tuple[Term, ...]
 
 
+@dataclass(eq=False)
+class _Planned:
+    """The continuation of an act performed by its plan: once the plan is done, the act is
+    finished (its effects believed, its goal checked) and ``k`` is told."""
+
+    executive: Executive
+    act: Term
+    k: K
+
+    def __call__(self, ok: bool) -> None:
+        if ok:
+            ok = self.executive._finished(self.act)
+        self.k(ok)
+
+
+def _through(k: K) -> K:
+    """``k`` seen through the continuations that only pass their result on (an act of Σ
+    with one continuation waiting for it)."""
+    while getattr(k, "__func__", None) is _Item.done:
+        item = k.__self__  # type: ignore[attr-defined]
+        if len(item.ks) != 1:
+            break
+        k = item.ks[0]
+    return k
+
+
 def _join_all(n: int, k: K) -> _Join:
     return _Join(n, lambda results: k(all(results)))
 
@@ -208,6 +236,7 @@ class Executive:
         emit: Emit | None = None,
         seed: int = 0,
         trace: bool = False,
+        max_steps: int = MAX_STEPS,
     ) -> None:
         self.reasoner = reasoner
         self.kb = reasoner.kb
@@ -249,6 +278,9 @@ class Executive:
         self._abandon_checked = -1
         self._abandon_now: tuple[int, set[Term]] = (-1, set())  # kb version -> abandoned acts
         self.aborted_task = False  # the agent has given up everything it was told to do
+        self.max_steps = max_steps
+        self._steps = 0  # acts performed since the executive began reacting to an event
+        self._open: dict[Term, int] = {}  # acts under way with a continuation to come
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -366,6 +398,7 @@ class Executive:
         if self._settling:
             return
         self._settling = True
+        self._steps = 0
         try:
             while True:
                 if self._deferred:
@@ -385,8 +418,48 @@ class Executive:
                     self._decide()
                     continue
                 break
+            self._prune()
         finally:
             self._settling = False
+
+    def _prune(self) -> None:
+        """Forget what is recorded about acts that are over: the records of the acts under
+        way (on-going, waiting for their turn or their modality), of the adopters of the
+        policies in force, and of every act these are done for, are kept."""
+        live: set[Term] = set()
+        roots = [r.act for r in self._runnings()]
+        roots.extend(it.act for it in self.stack)
+        roots.extend(act for act, _ in self.queue)
+        roots.extend(it.act for it in self._pending.values())
+        roots.extend(it.act for queue in self.waiting.values() for it in queue)
+        roots.extend(a for p, a in self._adopter.items() if p in self._policies)
+        roots.extend(self._open)
+        todo = list(roots)
+        while todo:  # the acts done for them, and the acts they are made of
+            act = todo.pop()
+            if act in live:
+                continue
+            live.add(act)
+            todo.extend(self._chain(act))
+            if isinstance(act, App):
+                todo.extend(act.args)
+            elif isinstance(act, TermSet):
+                todo.extend(act.items)
+        for a in list(self._purpose):
+            if a not in live:
+                del self._purpose[a]
+        self._won = {a: v for a, v in self._won.items() if a in live}
+        self._aliases = {a: v for a, v in self._aliases.items() if a in live}
+        self._root = {a: v for a, v in self._root.items() if a in live}
+        self._chosen_steps = {a: v for a, v in self._chosen_steps.items() if a in live}
+        self._adopter = {p: a for p, a in self._adopter.items() if p in self._policies}
+        self._retries = {a: v for a, v in self._retries.items() if a in live}
+        self._tails &= live
+        self._gone &= live
+        self._ifdo_tried &= live
+        # Counts that a later round would start afresh anyway are dropped.
+        self._resumes = {a: v for a, v in self._resumes.items() if v[0] == self.starts}
+        self._pre_tries = {a: v for a, v in self._pre_tries.items() if v[0] == self._preemptions}
 
     def _schedule(self, act: Term, k: K) -> None:
         if self._is_mental(act):
@@ -649,6 +722,13 @@ class Executive:
         if trigger is not None and trigger not in situation:
             situation.insert(0, trigger)
         return Why(act, purpose, how, trigger, tuple(priorities), tuple(situation))
+
+    def remembered(self) -> set[Term]:
+        """The acts the executive keeps records of (what each is done for, the priorities
+        that put it first...): those under way and what they are done for; the records of
+        an act are forgotten once it is over."""
+        return {*self._purpose, *self._won, *self._aliases, *self._root, *self._chosen_steps,
+                *self._retries, *self._tails, *self._gone, *self._ifdo_tried, *self._open}
 
     def stop_everything(self) -> None:
         """The user said "Stop.": every act under way or waiting is abandoned (phase
@@ -1037,7 +1117,10 @@ class Executive:
             # The first act of a promoted cascade: on failure the cascade fails and its
             # tail is dropped from the rest (or, when the head's situation is gone, the
             # cascade resumes at a higher level); a cascade with no tail is done with it.
+            self._hold(owner.act)
+
             def done(ok: bool) -> None:
+                self._release(owner.act)
                 if not ok:
                     if tail_item is not None:
                         cancelled.add(id(tail_item))
@@ -1063,6 +1146,15 @@ class Executive:
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (it has been chosen)."""
+        self._steps += 1
+        if self._steps > self.max_steps:
+            self._steps = 0
+            self._warn(
+                f"gave up {act}: {self.max_steps} acts were performed in one instant, with no "
+                "time passing (a plan that performs itself without end?)"
+            )
+            k(False)
+            return
         if self._is_mental(act):
             self.queue.append((act, k))
             return
@@ -1119,12 +1211,11 @@ class Executive:
             return
         plan = self._choose(plans)
         self._trace(f"plan for {act}: {plan}")
-
-        def planned(ok: bool) -> None:
-            if ok:
-                ok = self._finished(act)
-            k(ok)
-
+        outer = _through(k)
+        # An act performed as the last act of its own plan (a loop: ActPlan(A,
+        # snsequence(say(x), A))) is finished when its plan is: the one continuation serves
+        # every round, so the loop runs in constant memory.
+        planned = outer if isinstance(outer, _Planned) and outer.act is act else _Planned(self, act, k)
         self._set_purpose(plan, ("plan", act, None))
         self._schedule(plan, planned)
 
@@ -1166,7 +1257,10 @@ class Executive:
         goal = None if is_cascade(a1) else self.goal_of(a1)
         rest = tail(act)
 
+        self._hold(act)
+
         def go_on(ok: bool) -> None:
+            self._release(act)
             if not ok:
                 if not self._resume_higher(a1, act, k):
                     k(False)
@@ -1190,6 +1284,7 @@ class Executive:
                 # the robot there): nothing to achieve.
                 self._trace(f"skipping {a1}: the preconditions of {reason[1]} hold")
                 if step is act:
+                    self._release(act)
                     k(True)
                 else:
                     go_on(True)
@@ -1222,16 +1317,20 @@ class Executive:
             return
         rest = app("snsequence", *args[1:]) if len(args) > 1 else None
         self._part_of(args[0], act)
+        reason = self._purpose.get(act, ("cascade", act, None))
         if rest is not None:
-            self._set_purpose(rest, self._purpose.get(act, ("cascade", act, None)))
+            self._set_purpose(rest, reason)
 
         def go_on(ok: bool) -> None:
             if not ok or rest is None:
                 k(ok)
             else:
+                if rest not in self._purpose:  # forgotten while the first act went on
+                    self._set_purpose(rest, reason)
                 self.stack.append(_Item(rest, [k]))
 
-        self._perform(args[0], go_on)
+        # The last act is done with the sequence's own continuation (nothing is left to do).
+        self._perform(args[0], k if rest is None else go_on)
 
     def _act_do_all(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         acts = sorted({m for a in args for m in members(a)}, key=str)
@@ -1314,7 +1413,16 @@ class Executive:
         if chosen is False:
             return
         if isinstance(chosen, Term):
-            self._perform_part(chosen, act, lambda ok: self.stack.append(_Item(act, [k])) if ok else k(False))
+            self._hold(act)
+
+            def again(ok: bool) -> None:
+                self._release(act)
+                if ok:
+                    self.stack.append(_Item(act, [k]))
+                else:
+                    k(False)
+
+            self._perform_part(chosen, act, again)
         elif default is not None:
             self._perform_part(default, act, k)
         else:
@@ -1443,6 +1551,17 @@ class Executive:
         self._move_now()
         self._log_act(act, "start", modality)
         self.body.start(act)
+
+    def _hold(self, act: Term) -> None:
+        """``act`` is under way until :meth:`_release`: what is recorded of it is kept."""
+        self._open[act] = self._open.get(act, 0) + 1
+
+    def _release(self, act: Term) -> None:
+        n = self._open.get(act, 0) - 1
+        if n > 0:
+            self._open[act] = n
+        else:
+            self._open.pop(act, None)
 
     def _free(self, modality: str) -> None:
         """A modality is free again: what waited for it is scheduled on Σ, so that it is

@@ -1,0 +1,54 @@
+"""What the executive records of each act (for why and for giving up) is forgotten when the act is over."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from sneps.acting.scripted import ActScript
+from sneps.snepslog import parse_term
+
+sys.path.insert(0, str(Path(__file__).parent))
+from acting_helpers import Agent  # noqa: E402
+
+KB = """
+all(x)(wheneverdo(Tick(x), cascade(Go(x), Handle(x)))).
+all(x)(Precondition(Handle(x), Ready)).
+GoalPlan(Ready, Prepare).
+all(x)(Tick(x) => Holds(p-higher(Go(x), Talk), NOW)).
+"""
+ACTS = {
+    "Go": ActScript("locomotion", 2),
+    "Prepare": ActScript("locomotion", 1, then=["Ready"]),
+    "Handle": ActScript("manipulation", 1, unless=["Ready"]),
+    "Talk": ActScript("speech", 1000),
+}
+
+
+def _ticks(n: int) -> tuple[Agent, list[int]]:
+    agent = Agent(KB, ACTS)
+    agent.perform("Talk")
+    sizes = []
+    for i in range(n):
+        agent.ex.perceive([parse_term(f"Tick(T{i})")])
+        agent.run(until=agent.env.now + 10)
+        sizes.append(len(agent.ex.remembered()))
+    return agent, sizes
+
+
+def test_the_records_of_acts_that_are_over_are_forgotten() -> None:
+    agent, sizes = _ticks(60)
+    handled = [a for p, a in agent.acts("end") if a.startswith("Handle")]
+    assert len(handled) == 60  # every round was done
+    assert max(sizes[10:]) == max(sizes[:10])  # what is kept does not grow with the rounds
+    kept = {str(a) for a in agent.ex.remembered()}
+    assert not any("T1)" in a for a in kept), kept  # nothing of a round long over
+
+
+def test_why_still_answers_for_an_act_under_way_after_earlier_rounds_are_forgotten() -> None:
+    agent, _ = _ticks(5)
+    agent.ex.perceive([parse_term("Tick(T9)")])
+    agent.run(until=agent.env.now + 1)  # going, for the policy's cascade
+    why = agent.ex.why(parse_term("Go(T9)"))
+    assert why is not None and why.trigger == parse_term("Tick(T9)")
+    assert parse_term("Holds(p-higher(Go(T9), Talk), NOW)") in why.priorities
