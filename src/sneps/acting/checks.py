@@ -22,7 +22,8 @@ from collections.abc import Callable, Iterator, Sequence
 from ..errors import SnepsError
 from ..snepslog import Command
 from ..terms import App, Constant, Term, TermSet, Variable, act_name, complement, is_literal, parts
-from .executive import CONTROL, MENTAL, POLICIES
+from .base import CONTROL, MENTAL
+from .policies import POLICIES
 
 __all__ = ["check_knowledge"]
 

@@ -1,0 +1,234 @@
+"""The executive's shared state: Σ, Q, Π, its records, and what it asks the knowledge base.
+
+The executive is built in layers, one concern to a module, each a class over this one
+(:mod:`.policies`, :mod:`.abandon`, :mod:`.preconditions`, :mod:`.decision`,
+:mod:`.performing`, :mod:`.control`, then :class:`~sneps.acting.executive.Executive`).
+They share the state declared here; a layer calls the layers below it, and the few acts
+of a higher layer it needs are declared here.
+"""
+
+from __future__ import annotations
+
+import random
+from collections import deque
+from collections.abc import Callable
+from enum import StrEnum
+from typing import Any, Protocol
+
+from ..inference import Reasoner
+from ..kb import KnowledgeBase
+from ..terms import App, Constant, Term, app, complement, sym, var
+from .continuations import Item, K, Running
+from .priority import is_cascade
+from .provenance import Provenance
+
+__all__ = ["CONTROL", "MENTAL", "Body", "Emit", "Phase"]
+
+Emit = Callable[[dict[str, Any]], None]
+
+MENTAL = frozenset({"believe", "disbelieve", "adopt", "unadopt"})
+CONTROL = frozenset(
+    {
+        "cascade", "snsequence", "do-all", "do-one", "p-do-all", "snif", "sniterate",
+        "withall", "withsome", "achieve", "say",
+    }
+)
+NOW = sym("NOW")
+STAR_NOW = sym("*NOW")
+MAX_PRECONDITION_TRIES = 3
+MAX_RETRIES = 3
+MAX_STEPS = 100_000
+"""The default bound on the acts performed in one instant (see :class:`Executive`)."""
+EVERYTHING = sym("everything")
+_X = var("?x")
+
+
+class Phase(StrEnum):
+    """The phases of an act in the ``act`` records (their values go into the event log)."""
+
+    START = "start"
+    END = "end"
+    FAIL = "fail"
+    STOP = "stop"
+    """Stopped by a decision: it will be performed again."""
+    ABORT = "abort"
+    """Given up: it will not resume."""
+
+
+class Body(Protocol):
+    """The perceptuo-motor level, as the executive sees it.
+
+    ``modality_of`` says whether an act is one of the body's primitive acts, and on which
+    modality it runs (None: not the body's). ``start`` begins it; ``stop`` asks for it to be
+    stopped. The body later calls :meth:`Executive.ended` exactly once for each start, with
+    ``"end"``, ``"fail"`` or ``"stop"``, after asserting what it perceived meanwhile.
+
+    A body may also have ``also_uses(act) -> tuple[str, ...]``: the other modalities an act
+    needs to be free (an arm that works only while the base stands still)."""
+
+    def modality_of(self, act: Term) -> str | None: ...
+
+    def start(self, act: Term) -> None: ...
+
+    def stop(self, act: Term) -> None: ...
+
+
+class Base:
+    """The state every layer of the executive shares, and the questions they ask."""
+
+    reasoner: Reasoner
+    kb: KnowledgeBase
+    body: Body | None
+    emit: Emit
+    trace: bool
+    rng: random.Random
+    stack: list[Item]
+    queue: deque[tuple[Term, K | None]]
+    registers: dict[str, Running]
+    waiting: dict[str, deque[Item]]
+    attached: dict[str, Callable[[Term, Any], None]]
+    decisions: int
+    now: int
+    starts: int
+    aborted_task: bool
+    max_steps: int
+    prov: Provenance
+    _deferred: deque[Callable[[], None]]
+    _pre_tries: dict[Term, tuple[int, int]]
+    _preemptions: int
+    _ifdo_tried: set[Term]
+    _tails: set[Term]
+    _aborting: set[Term]
+    _adopter: dict[Term, Term]
+    _resumes: dict[Term, tuple[int, int]]
+    _pending: dict[int, Item]
+    _retries: dict[Term, int]
+    _gone: set[Term]
+    _abandon_checked: int
+    _abandon_now: tuple[int, set[Term]]
+    _steps: int
+    _open: dict[Term, int]
+
+    def _perform(self, act: Term, k: K) -> None:
+        """Perform one act now (defined by :mod:`.performing`)."""
+        raise NotImplementedError
+
+    def _drain(self) -> None:
+        """Drain Q and Σ (defined by :class:`~sneps.acting.executive.Executive`)."""
+        raise NotImplementedError
+
+    def _perform_control(self, f: str, act: Term, args: tuple[Term, ...], k: K) -> None:
+        """Perform a control act (defined by :mod:`.control`)."""
+        raise NotImplementedError
+
+    def _runnings(self) -> list[Running]:
+        """The on-going acts, each once (an act may hold several modalities)."""
+        return list({id(r): r for r in self.registers.values()}.values())
+
+    def _schedule(self, act: Term, k: K) -> None:
+        if self._is_mental(act):
+            self.queue.append((act, k))
+        else:
+            self.stack.append(Item(act, [k]))
+
+    def _modalities_needed(self, act: Term, modality: str) -> list[str]:
+        """``modality`` and the other modalities the body says the act needs to be still
+        (``also_uses``: the arm works only while the base does not move)."""
+        also = getattr(self.body, "also_uses", None)
+        return [modality, *(also(act) if also is not None else ())]
+
+    def _completing(self, cascade: Term, k: K) -> K:
+        """``k``, after the mental act ``believe(complete(cascade))`` when it succeeded."""
+
+        def done(ok: bool) -> None:
+            if ok:
+                self.queue.append((app("believe", app("complete", cascade)), k))
+            else:
+                k(False)
+
+        return done
+
+    def _hold(self, act: Term) -> None:
+        """``act`` is under way until :meth:`_release`: what is recorded of it is kept."""
+        self._open[act] = self._open.get(act, 0) + 1
+
+    def _release(self, act: Term) -> None:
+        n = self._open.get(act, 0) - 1
+        if n > 0:
+            self._open[act] = n
+        else:
+            self._open.pop(act, None)
+
+    def goal_of(self, act: Term) -> Term | None:
+        """The goal of an act: ``p`` where ``Goal(act, p)`` is believed or derivable;
+        ``complete(c)`` for a cascade ``c``; None when no goal is known."""
+        if is_cascade(act):
+            return app("complete", act)
+        goals = self._about("Goal", act)
+        return goals[0] if goals else None
+
+    def _about(self, frame: str, act: Term) -> list[Term]:
+        """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
+        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. (Remembering the
+        question's term per act would cost more: the garbage collector scans every entry.)
+        A question nothing could answer (no such belief was ever held, no rule concludes
+        one: the preconditions of a cascade, usually) is not asked."""
+        head = act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
+        if head is not None and self.reasoner.never_about(frame, 2, head):
+            return []
+        return self._answers(app(frame, act, _X), 1)
+
+    def _answers(self, query: Term, position: int) -> list[Term]:
+        out = [a.args[position] for a in self.reasoner.ask(query) if isinstance(a, App)]
+        return out if len(out) <= 1 else sorted(set(out), key=str)
+
+    def _holds(self, p: Term) -> bool:
+        return self.reasoner.holds(p)
+
+    def _known(self, p: Term) -> bool:
+        return bool(self.reasoner.ask(p))
+
+    def _choose(self, options: list[Term]) -> Term:
+        return options[0] if len(options) == 1 else self.rng.choice(options)
+
+    def _primitive_modality(self, act: Term) -> str | None:
+        if self.body is None:
+            return None
+        return self.body.modality_of(act)
+
+    def _is_mental(self, act: Term) -> bool:
+        return isinstance(act, App) and act.functor in MENTAL
+
+    def _untell(self, p: Term) -> None:
+        if self.kb.is_hypothesis(p):
+            self.reasoner.untell(p)
+
+    def _believe(self, p: Term) -> None:
+        """``believe``: the negation, if told, is withdrawn first (as in SNePS 2.8)."""
+        comp = complement(p)
+        if self.kb.is_hypothesis(comp):
+            self.reasoner.untell(comp)
+        self.reasoner.tell(p, forward=True)
+
+    def _move_now(self) -> None:
+        self.now += 1
+
+    def _log_act(
+        self, act: Term, phase: str, modality: str | None, reason: str | None = None,
+        achieved: bool = True,
+    ) -> None:
+        record: dict[str, Any] = {"type": "act", "act": str(act), "phase": phase, "_term": act}
+        if modality is not None:
+            record["modality"] = modality
+        if not achieved:
+            record["goal"] = "not achieved"
+        if reason:
+            record["reason"] = reason
+        self.emit(record)
+
+    def _warn(self, message: str) -> None:
+        self.emit({"type": "warning", "message": message})
+
+    def _trace(self, text: str) -> None:
+        if self.trace:
+            self.emit({"type": "trace", "text": text})

@@ -1,0 +1,113 @@
+"""Continuations: what waits for an act to be over, and the trampoline that calls them.
+
+Each act is performed with a continuation ``k`` called once with whether the act
+succeeded. Continuations call continuations (an act done is its plan done, which is its
+caller's step done...): :func:`call` runs them one after the other from a queue, so that
+a deep recursion of plans never overflows Python's stack.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from ..terms import Term
+
+__all__ = ["K", "Item", "Join", "Planned", "Running", "call", "join_all", "through"]
+
+K = Callable[[bool], None]
+"""A continuation: told once whether the act succeeded."""
+
+
+class _Trampoline(threading.local):
+    queue: deque[tuple[K, bool]] | None = None
+
+
+_TRAMPOLINE = _Trampoline()
+
+
+def call(k: K, ok: bool) -> None:
+    """Call a continuation, after the ones already being called (see the module)."""
+    queue = _TRAMPOLINE.queue
+    if queue is not None:
+        queue.append((k, ok))
+        return
+    queue = _TRAMPOLINE.queue = deque([(k, ok)])
+    try:
+        while queue:
+            f, value = queue.popleft()
+            f(value)
+    finally:
+        _TRAMPOLINE.queue = None
+
+
+@dataclass(eq=False)
+class Item:
+    """An act scheduled on Σ with the continuations waiting for it."""
+
+    act: Term
+    ks: list[K]
+
+    def done(self, ok: bool) -> None:
+        """Tell every waiting continuation."""
+        for k in self.ks:
+            call(k, ok)
+
+
+@dataclass(eq=False)
+class Running(Item):
+    """An on-going primitive act in a modality register, with its continuations."""
+
+    modality: str = ""
+    stopping: bool = False
+
+
+@dataclass(eq=False)
+class Join:
+    """Calls ``then`` once ``expected`` acts have arrived (successfully or not)."""
+
+    expected: int
+    then: Callable[[list[bool]], None]
+    results: list[bool] = field(default_factory=list)
+
+    def arrive(self, ok: bool) -> None:
+        """One more act is over."""
+        self.results.append(ok)
+        if len(self.results) == self.expected:
+            self.then(self.results)
+
+
+def join_all(n: int, k: K) -> Join:
+    """A join telling ``k`` whether all ``n`` acts succeeded."""
+    return Join(n, lambda results: k(all(results)))
+
+
+@dataclass(eq=False)
+class Planned:
+    """The continuation of an act performed by its plan.
+
+    Once the plan is done, the act is finished (``finish``: its effects believed, its goal
+    checked) and ``k`` is told."""
+
+    finish: Callable[[Term], bool]
+    act: Term
+    k: K
+
+    def __call__(self, ok: bool) -> None:
+        if ok:
+            ok = self.finish(self.act)
+        self.k(ok)
+
+
+def through(k: K) -> K:
+    """``k`` seen through the continuations that only pass their result on.
+
+    Those are the acts of Σ with one continuation waiting for them."""
+    while getattr(k, "__func__", None) is Item.done:
+        item = k.__self__  # type: ignore[attr-defined]
+        if len(item.ks) != 1:
+            break
+        k = item.ks[0]
+    return k

@@ -1,0 +1,267 @@
+"""The decision: PFI's p-do-all over Σ ∪ Π, and carrying it out.
+
+The acts are expanded (Definition 4.4), compared as what they will do first and as what
+they stand for, ranked with the priorities deduced at ``NOW`` by one query, split into the
+top acts and the rest (:mod:`.priority`, Definitions 4.1 to 4.3); the on-going acts of the
+rest are stopped, the top acts started, and each act of the rest goes back on Σ when the top
+acts above it are over.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from ..terms import App, Term, app, var
+from .base import NOW, STAR_NOW
+from .continuations import Item, Join, K, Running, join_all
+from .preconditions import Preconditions
+from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade
+
+__all__ = ["Deciding"]
+
+
+class Deciding(Preconditions):
+    """Deciding what Σ ∪ Π does now, and doing it."""
+
+    def prioritize(self, acts: Iterable[Term]) -> Decision:
+        """The decision ``p-do-all(acts)`` would make now (Definitions 4.1 to 4.4, with the
+        priorities deduced at NOW by one query); nothing is performed."""
+        acts = expand(acts)
+        return decide(acts, self._priorities(acts))
+
+    def _decide(self) -> None:
+        items = self.stack
+        self.stack = []
+        merged: dict[Term, Item] = {}
+        for it in items:
+            if it.act in merged:
+                merged[it.act].ks.extend(it.ks)
+            else:
+                merged[it.act] = it
+        ongoing = [r for r in self._runnings() if not r.stopping]
+        if not ongoing and len(merged) == 1:
+            (only,) = merged.values()
+            if not (isinstance(only.act, App) and only.act.functor == "p-do-all"):
+                self._perform(only.act, only.done)
+                return
+        self._p_do_all(list(merged.values()), ongoing)
+
+    def _p_do_all(self, items: list[Item], ongoing: list[Running]) -> None:
+        """The revised p-do-all of Section 4.2 over ``items ∪ Π``."""
+        pool: dict[Term, Item] = {}
+
+        def add(act: Term, k: K | None) -> None:
+            it = pool.get(act)
+            if it is None:
+                it = pool[act] = Item(act, [])
+            if k is not None:
+                it.ks.append(k)
+
+        for it in items:
+            acts = expand([it.act])
+            if len(acts) == 1 and acts[0] is it.act:
+                add(it.act, it.done)
+                continue
+            join = join_all(len(acts), it.done)
+            for a in acts:
+                add(a, join.arrive)
+        pool = self._achieving_preconditions(pool)
+        self._give_up_first_acts(pool)
+        running_by_act = {r.act: r for r in ongoing}
+        for r in ongoing:
+            add(r.act, None)
+        aliases = {a: self.prov.stands_for(a) for a in pool}
+        aliases = {a: chain for a, chain in aliases.items() if chain}
+        higher = self._priorities([*pool, *(o for chain in aliases.values() for o in chain)])
+        higher = higher + self._ready_first(list(pool), aliases, higher)
+        d = decide(expand(pool), higher, aliases)
+        self.decisions += 1
+        if d.cycles:
+            for group in d.cycles:
+                names = ", ".join(str(a) for a in group)
+                self._warn(f"priority cycle among {names}: treated as equal for this decision")
+        stopped = [a for a in d.rest if a in running_by_act]
+        if d.rest:
+            self._preemptions += 1  # acts stopped or put off: their tries start again
+        self.emit(
+            {
+                "type": "decision",
+                "acts": [str(a) for a in d.acts],
+                "top": [str(a) for a in d.top],
+                "stopped": [str(a) for a in stopped],
+                **({"priorities": sorted(f"{a} > {b}" for a, b in higher)} if self.trace else {}),
+            }
+        )
+        self.prov.note_priorities(d, higher, aliases, NOW)
+        self._carry_out(d, pool, running_by_act)
+
+    def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
+        """The pairs ``(a, b)`` for which ``Holds(p-higher(a, b), NOW)`` is deduced, by one
+        query. A rule that ranks an act over (or under) *every* act, with a variable nothing
+        binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``), cannot answer an
+        open question: then the question is also asked about each act of the decision
+        (``acts`` and the acts on their chains), on either side."""
+        pairs: dict[tuple[Term, Term], None] = {}
+        chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
+        for now in (NOW, STAR_NOW):
+            query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
+            questions = [query]
+            if chains and self.reasoner.open_conclusions(query):
+                for h in chains:
+                    questions.append(app("Holds", app("p-higher", h, var("?b")), now))
+                    questions.append(app("Holds", app("p-higher", var("?a"), h), now))
+            for q in questions:
+                for answer in self.reasoner.ask(q):
+                    if isinstance(answer, App):
+                        ph = answer.args[0]
+                        # (an act over every act is not over itself)
+                        if isinstance(ph, App) and len(ph.args) == 2 and (
+                                q is query or ph.args[0] is not ph.args[1]):
+                            pairs[(ph.args[0], ph.args[1])] = None
+        return list(pairs)
+
+    def _ready_first(
+        self, acts: list[Term], aliases: dict[Term, tuple[Term, ...]], higher: list[tuple[Term, Term]]
+    ) -> list[tuple[Term, Term]]:
+        """Among acts that no priority ranks, one that can be done here and now goes before
+        one that must first go and achieve a precondition of another act with a modality
+        the first one needs: otherwise each undoes what the other needs (the robot drives
+        off to search before it drops the UXO it brought, then back to drop, and so on).
+        Priorities of this decision only, beyond the paper."""
+        if self.body is None:
+            return []
+        ready: list[tuple[Term, set[str]]] = []
+        achieving: list[tuple[Term, str]] = []
+        for a in acts:
+            # The act it starts with, and whether that is done to achieve a precondition:
+            # the head itself, or any cascade it is the first act of (a cascade just made
+            # to achieve a precondition has not been begun: its steps know nothing yet).
+            head = a
+            serves = self.prov.serves_precondition(head)
+            while is_cascade(head):
+                head = first(head)
+                serves = serves or self.prov.serves_precondition(head)
+            m = self._primitive_modality(head)
+            if m is None:
+                continue
+            if serves:
+                achieving.append((a, m))
+            elif self._preconditions_hold(head):
+                ready.append((a, set(self._modalities_needed(head, m))))
+        if not ready or not achieving:
+            return []
+        out: list[tuple[Term, Term]] = []
+        for r, needs in ready:
+            for y, m in achieving:
+                if r is y or m not in needs:
+                    continue
+                mine = {*heads_of(r), *(h for a in aliases.get(r, ()) for h in heads_of(a))}
+                theirs = {*heads_of(y), *(h for a in aliases.get(y, ()) for h in heads_of(a))}
+                if any((a in mine and (b in theirs or b is ANYTHING))
+                       or (a in theirs and (b in mine or b is ANYTHING)) for a, b in higher):
+                    continue  # the knowledge ranks them: it decides
+                out.append((r, y))
+        if out:
+            self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
+        return out
+
+    def _note_priorities(
+        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
+    ) -> None:
+        """Remember, for each act that came out on top, the priorities that put it above
+        the others of the decision (for :meth:`why`)."""
+        owners: dict[Term, list[Term]] = {}  # an act of a chain -> the acts it heads
+        for a in d.acts:
+            chain = heads_of(a)
+            for original in aliases.get(a, ()):
+                chain += heads_of(original)
+            for h in dict.fromkeys(chain):
+                owners.setdefault(h, []).append(a)
+        beaten: dict[Term, set[Term]] = {}
+        for x, y in higher:
+            for a in owners.get(x, ()):
+                if any(b is not a for b in owners.get(y, ())):
+                    beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
+        for a, props in beaten.items():
+            keys = [a] + ([first(a)] if is_cascade(a) else []) + list(aliases.get(a, ()))
+            for key in keys:
+                self.prov.won[key] = sorted(props, key=str)
+
+    def _carry_out(self, d: Decision, pool: dict[Term, Item], running_by_act: dict[Term, Running]) -> None:
+        rest: list[Item] = []
+        cancelled: set[int] = set()
+        tails: dict[Term, Item] = {}
+        for cascade, t in d.promoted.items():
+            owner = pool[cascade]
+            self.prov.part_of(first(cascade), cascade)
+            if t is not None:
+                self.prov.set_purpose(t, self.prov.reason_or_step(cascade))
+                self.prov.root[t] = self.prov.root.get(cascade, cascade)
+            if cascade in self._tails:
+                self._tails.discard(cascade)
+            else:
+                self._untell(app("complete", cascade))
+                before = Item(cascade, owner.ks)
+                owner.ks = [self._completing(cascade, before.done)]
+            if t is not None:
+                self._tails.add(t)
+                tails[cascade] = Item(t, owner.ks)
+        tail_of = {item.act: item for item in tails.values()}
+        for a in d.rest:
+            if a in tail_of:
+                rest.append(tail_of[a])
+            elif a in running_by_act:
+                r = running_by_act[a]
+                r.stopping = True
+                rest.append(Item(a, r.ks))
+                if self.body is not None:
+                    self.body.stop(a)
+            else:
+                rest.append(pool[a])
+
+        # Each act of the rest waits for the top acts that have priority over it (and the
+        # tail of a promoted cascade for its first act); then it goes back on Σ.
+        waiters: dict[Term, list[K]] = {}
+        for it in rest:
+            tops = d.blockers.get(it.act) or d.top
+
+            def release(results: list[bool], it: Item = it) -> None:
+                if self._pending.pop(id(it), None) is not None and id(it) not in cancelled:
+                    self.stack.append(it)
+
+            self._pending[id(it)] = it
+            join = Join(len(tops), release)
+            for t in tops:
+                waiters.setdefault(t, []).append(join.arrive)
+        heads: dict[Term, list[Term]] = {}
+        for c in d.promoted:
+            heads.setdefault(first(c), []).append(c)
+
+        def head_k(owner: Item, tail_item: Item | None, head: Term) -> K:
+            # The first act of a promoted cascade: on failure the cascade fails and its
+            # tail is dropped from the rest (or, when the head's situation is gone, the
+            # cascade resumes at a higher level); a cascade with no tail is done with it.
+            self._hold(owner.act)
+
+            def done(ok: bool) -> None:
+                self._release(owner.act)
+                if not ok:
+                    if tail_item is not None:
+                        cancelled.add(id(tail_item))
+                        self._pending.pop(id(tail_item), None)
+                    if not self._resume_higher(head, owner.act, owner.done):
+                        owner.done(False)
+                elif tail_item is None:
+                    owner.done(True)
+
+            return done
+
+        for a in d.top:
+            ks: list[K] = list(pool[a].ks) if a in pool else []
+            for c in heads.get(a, ()):
+                ks.insert(0, head_k(pool[c], tails.get(c), a))
+            ks.extend(waiters.get(a, ()))
+            if a in running_by_act:
+                running_by_act[a].ks.extend(ks)
+            else:
+                self._perform(a, Item(a, ks).done)

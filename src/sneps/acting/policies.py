@@ -1,0 +1,149 @@
+"""Policies: whendo, wheneverdo and ifdo, and the mental acts that adopt and believe.
+
+A policy is adopted when believed; its condition coming to be believed (with forward
+inference) fires it once the inference is over, and its act is scheduled on Σ. Mental acts
+(``believe``, ``disbelieve``, ``adopt``, ``unadopt``) are performed from Q.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..inference import match
+from ..kb import literal_key as _key
+from ..terms import All, App, Constant, Term, Variable, members, substitute, variables
+from .base import Base
+from .provenance import How, Reason
+
+__all__ = ["POLICIES", "Policy"]
+
+POLICIES = frozenset({"whendo", "wheneverdo", "ifdo"})
+
+
+@dataclass(eq=False)
+class Policy:
+    """An adopted policy: its kind, condition, act and the variables they share."""
+
+    term: Term
+    kind: str  # whendo | wheneverdo | ifdo
+    condition: Term
+    act: Term
+    vars: tuple[Variable, ...] = ()
+
+
+def policy_of(p: Term) -> Policy | None:
+    """The policy ``p`` is (under its quantifiers), or None."""
+    vs: tuple[Variable, ...] = ()
+    body = p
+    while isinstance(body, All):
+        vs += body.vars
+        body = body.body
+    if isinstance(body, App) and body.functor in POLICIES and len(body.args) == 2:
+        return Policy(p, body.functor, body.args[0], body.args[1], vs)
+    return None
+
+
+def _match(pattern: Term, t: Term, vs: tuple[Variable, ...]) -> dict[Variable, Term] | None:
+    if not vs:
+        return {} if pattern is t else None
+    return match(pattern, t, {})
+
+
+@dataclass
+class _Firing:
+    """A policy to fire once the inference that triggered it is over."""
+
+    executive: Policies
+    policy: Policy
+    prop: Term
+    binding: dict[Variable, Term]
+
+    def __call__(self) -> None:
+        self.executive._fire(self.policy, self.prop, self.binding)
+
+
+class Policies(Base):
+    """The policies in force, how they fire, and the mental acts."""
+
+    _policies: dict[Term, Policy]
+    _by_condition: dict[tuple[bool, str, int], list[Policy]]
+    _fired: dict[Term, set[frozenset[tuple[Variable, Term]]]]
+
+    def _believed(self, p: Term) -> None:
+        policy = policy_of(p)
+        if policy is not None:
+            self._policies[p] = policy
+            key = _key(policy.condition)
+            if key is not None:
+                self._by_condition.setdefault(key, []).append(policy)
+            if policy.kind != "ifdo" and not policy.vars and self.kb.believes(policy.condition):
+                self._deferred.append(_Firing(self, policy, policy.condition, {}))
+            elif policy.kind != "ifdo" and policy.vars:
+                # A quantified policy acts at once for each instance already believed.
+                for q in self.reasoner.ask(policy.condition, infer=False):
+                    s = _match(policy.condition, q, policy.vars)
+                    if s is not None:
+                        self._deferred.append(_Firing(self, policy, q, s))
+            return
+        key = _key(p)
+        if key is None:
+            return
+        for pol in list(self._by_condition.get(key, ())):
+            if pol.kind == "ifdo":
+                continue
+            s = _match(pol.condition, p, pol.vars)
+            if s is not None:
+                self._deferred.append(_Firing(self, pol, p, s))
+
+    def _disbelieved(self, p: Term) -> None:
+        policy = self._policies.pop(p, None)
+        self._fired.pop(p, None)  # adopted again, its instances fire again
+        if policy is not None:
+            key = _key(policy.condition)
+            if key is not None and key in self._by_condition:
+                self._by_condition[key] = [q for q in self._by_condition[key] if q is not policy]
+
+    def _fire(self, policy: Policy, p: Term, s: dict[Variable, Term]) -> None:
+        if policy.term not in self._policies or not self.kb.believes(p):
+            return
+        if policy.kind == "whendo" and policy.vars:
+            # all(x)(whendo(P(x), a(x))): each instance fires once; the rule stays.
+            instance = frozenset(s.items())
+            fired = self._fired.setdefault(policy.term, set())
+            if instance in fired:
+                return
+            fired.add(instance)
+        act = substitute(policy.act, s)
+        self._trace(f"{policy.kind} fires on {p}: {act}")
+        if policy.kind == "whendo" and not policy.vars:
+            self._disbelieved(policy.term)
+            self.reasoner.untell(policy.term)
+        self.prov.set_purpose(act, Reason(How.POLICY, self._adopter.get(policy.term), p))
+        self._schedule(act, lambda ok: None)
+
+    def _mental(self, act: Term) -> None:
+        assert isinstance(act, App)
+        self._trace(f"mental act {act}")
+        for p in (m for a in act.args for m in members(a)):
+            if isinstance(p, Variable):
+                self._warn(f"cannot {act.functor} {p}: it is an unbound variable, not a proposition")
+                continue
+            if isinstance(p, Constant) and p.kind != "symbol":
+                self._warn(f"cannot {act.functor} {p}: a {p.kind} is not a proposition")
+                continue
+            if not p.is_ground:
+                free = ", ".join(sorted(str(v) for v in variables(p)))
+                self._warn(f"cannot {act.functor} {p}: its variable {free} is bound to nothing")
+                continue
+            if act.functor in ("adopt", "unadopt") and policy_of(p) is None:
+                self._warn(f"cannot {act.functor} {p}: it is not a policy (whendo, wheneverdo or ifdo)")
+                continue
+            if act.functor == "adopt":
+                self._adopter[p] = act  # the policy's acts are done for what adopted it
+            if act.functor in ("believe", "adopt"):
+                self._believe(p)
+            elif self.kb.is_hypothesis(p):
+                self.reasoner.untell(p)
+            elif self.kb.believes(p):
+                self._warn(f"{act.functor} {p}: it was derived, not told, and is still derivable;"
+                           " only what was told can be withdrawn")
