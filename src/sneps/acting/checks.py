@@ -35,11 +35,12 @@ def check_knowledge(
     primitive: Callable[[str], bool],
     checked: Callable[[str], bool] = lambda name: True,
 ) -> None:
-    """Raise a located :class:`SnepsError` for the first mistake (see the module's text) in
-    the commands of ``files`` (``(file name, commands)``, in the order they are told).
-    ``primitive(name)`` says whether the body has a primitive act of that name; only the
-    files for which ``checked(name)`` holds are blamed (the agent's own knowledge is taken
-    as it is, but a file added to it may close a cycle with it)."""
+    """Raise a located :class:`SnepsError` for the first mistake in the commands of ``files``.
+
+    ``files`` are ``(file name, commands)``, in the order they are told (the mistakes are
+    in the module's text). ``primitive(name)`` says whether the body has a primitive act of
+    that name; only the files for which ``checked(name)`` holds are blamed (the agent's own
+    knowledge is taken as it is, but a file added to it may close a cycle with it)."""
     planned: set[str] = set()
     for _, commands in files:
         for c in commands:
@@ -63,23 +64,30 @@ def check_knowledge(
                     if not performable(act_name(act)):
                         raise _error(f"{act} cannot be performed: it is not a primitive act and "
                                      "no ActPlan is known for it", file, c)
-            if c.kind == "perform":
-                continue
-            if is_literal(c.term):
-                other = complement(c.term)
-                if other in told and blamed:
-                    where, earlier = told[other]
-                    raise _error(f"{c.term} contradicts {earlier.text} ({where}:{earlier.line})", file, c)
-                told.setdefault(c.term, (file, c))
-            pair = _priority(c.term)
-            if pair is not None:
-                a, b = pair
-                if a == b and blamed:
-                    raise _error(f"{a} cannot have priority over itself", file, c)
-                edges.setdefault(a, []).append(b)
-                if blamed and _reaches(edges, b, a):
-                    raise _error(f"a priority cycle: {a} is higher than {b}, which is told to be "
-                                 f"higher than {a} (directly or through other acts)", file, c)
+            if c.kind != "perform":
+                _check_told(c.term, file, c, blamed, told, edges)
+
+
+def _check_told(
+    term: Term, file: str, c: Command, blamed: bool,
+    told: dict[Term, tuple[str, Command]], edges: dict[Term, list[Term]],
+) -> None:
+    """Check one belief told against those told before: a contradiction, a priority cycle."""
+    if is_literal(term):
+        other = complement(term)
+        if other in told and blamed:
+            where, earlier = told[other]
+            raise _error(f"{term} contradicts {earlier.text} ({where}:{earlier.line})", file, c)
+        told.setdefault(term, (file, c))
+    pair = _priority(term)
+    if pair is not None:
+        a, b = pair
+        if a == b and blamed:
+            raise _error(f"{a} cannot have priority over itself", file, c)
+        edges.setdefault(a, []).append(b)
+        if blamed and _reaches(edges, b, a):
+            raise _error(f"a priority cycle: {a} is higher than {b}, which is told to be "
+                         f"higher than {a} (directly or through other acts)", file, c)
 
 
 def _error(message: str, file: str, c: Command) -> SnepsError:

@@ -188,8 +188,26 @@ class Deciding(Preconditions):
                 self.prov.won[key] = sorted(props, key=str)
 
     def _carry_out(self, d: Decision, pool: dict[Term, Item], running_by_act: dict[Term, Running]) -> None:
-        rest: list[Item] = []
+        """Stop the on-going acts of the rest, start the top acts, and put the rest off."""
         cancelled: set[int] = set()
+        tails = self._promote(d, pool)
+        rest = self._rest_items(d, pool, tails, running_by_act)
+        waiters = self._wait_for_tops(d, rest, cancelled)
+        heads: dict[Term, list[Term]] = {}
+        for c in d.promoted:
+            heads.setdefault(first(c), []).append(c)
+        for a in d.top:
+            ks: list[K] = list(pool[a].ks) if a in pool else []
+            for c in heads.get(a, ()):
+                ks.insert(0, self._head_k(pool[c], tails.get(c), a, cancelled))
+            ks.extend(waiters.get(a, ()))
+            if a in running_by_act:
+                running_by_act[a].ks.extend(ks)
+            else:
+                self._perform(a, Item(a, ks).done)
+
+    def _promote(self, d: Decision, pool: dict[Term, Item]) -> dict[Term, Item]:
+        """The cascades whose first act is on top: each is begun, and its tail made."""
         tails: dict[Term, Item] = {}
         for cascade, t in d.promoted.items():
             owner = pool[cascade]
@@ -206,6 +224,13 @@ class Deciding(Preconditions):
             if t is not None:
                 self._tails.add(t)
                 tails[cascade] = Item(t, owner.ks)
+        return tails
+
+    def _rest_items(
+        self, d: Decision, pool: dict[Term, Item], tails: dict[Term, Item], running_by_act: dict[Term, Running]
+    ) -> list[Item]:
+        """The acts of the rest, the on-going ones among them asked to stop."""
+        rest: list[Item] = []
         tail_of = {item.act: item for item in tails.values()}
         for a in d.rest:
             if a in tail_of:
@@ -218,9 +243,13 @@ class Deciding(Preconditions):
                     self.body.stop(a)
             else:
                 rest.append(pool[a])
+        return rest
 
-        # Each act of the rest waits for the top acts that have priority over it (and the
-        # tail of a promoted cascade for its first act); then it goes back on Σ.
+    def _wait_for_tops(self, d: Decision, rest: list[Item], cancelled: set[int]) -> dict[Term, list[K]]:
+        """Each act of the rest waits for the top acts above it, then goes back on Σ.
+
+        (The tail of a promoted cascade waits for its first act.) Returns what each top act
+        is to tell when it is over."""
         waiters: dict[Term, list[K]] = {}
         for it in rest:
             tops = d.blockers.get(it.act) or d.top
@@ -233,35 +262,25 @@ class Deciding(Preconditions):
             join = Join(len(tops), release)
             for t in tops:
                 waiters.setdefault(t, []).append(join.arrive)
-        heads: dict[Term, list[Term]] = {}
-        for c in d.promoted:
-            heads.setdefault(first(c), []).append(c)
+        return waiters
 
-        def head_k(owner: Item, tail_item: Item | None, head: Term) -> K:
-            # The first act of a promoted cascade: on failure the cascade fails and its
-            # tail is dropped from the rest (or, when the head's situation is gone, the
-            # cascade resumes at a higher level); a cascade with no tail is done with it.
-            self._hold(owner.act)
+    def _head_k(self, owner: Item, tail_item: Item | None, head: Term, cancelled: set[int]) -> K:
+        """The continuation of the first act of a promoted cascade.
 
-            def done(ok: bool) -> None:
-                self._release(owner.act)
-                if not ok:
-                    if tail_item is not None:
-                        cancelled.add(id(tail_item))
-                        self._pending.pop(id(tail_item), None)
-                    if not self._resume_higher(head, owner.act, owner.done):
-                        owner.done(False)
-                elif tail_item is None:
-                    owner.done(True)
+        On failure the cascade fails and its tail is dropped from the rest (or, when the
+        head's situation is gone, the cascade resumes at a higher level); a cascade with no
+        tail is done with it."""
+        self._hold(owner.act)
 
-            return done
+        def done(ok: bool) -> None:
+            self._release(owner.act)
+            if not ok:
+                if tail_item is not None:
+                    cancelled.add(id(tail_item))
+                    self._pending.pop(id(tail_item), None)
+                if not self._resume_higher(head, owner.act, owner.done):
+                    owner.done(False)
+            elif tail_item is None:
+                owner.done(True)
 
-        for a in d.top:
-            ks: list[K] = list(pool[a].ks) if a in pool else []
-            for c in heads.get(a, ()):
-                ks.insert(0, head_k(pool[c], tails.get(c), a))
-            ks.extend(waiters.get(a, ()))
-            if a in running_by_act:
-                running_by_act[a].ks.extend(ks)
-            else:
-                self._perform(a, Item(a, ks).done)
+        return done

@@ -117,7 +117,27 @@ def decide(
     or done to achieve a precondition of another act (``Goto(Z3)`` for ``Recharge-battery``),
     is compared both as what it does first and as the acts it stands for."""
     acts_t = tuple(dict.fromkeys(acts))
-    aliases = aliases or {}
+    pairs = set(higher)
+    edges = _domination(acts_t, pairs, aliases or {})
+    cycles = _cycles(len(acts_t), edges)
+    if cycles:
+        members_of = {i: k for k, group in enumerate(cycles) for i in group}
+        for i in list(edges):
+            if i in members_of:
+                edges[i] = {j for j in edges[i] if members_of.get(j) != members_of[i]}
+    top, rest, promoted, performs, blockers = _split(acts_t, pairs, edges)
+    _block(acts_t, edges, performs, blockers)
+    top_u = tuple(dict.fromkeys(top))
+    rest_u = tuple(dict.fromkeys(rest))
+    groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
+    waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
+    return Decision(acts_t, top_u, rest_u, promoted, groups, waits)
+
+
+def _domination(
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
+) -> dict[int, set[int]]:
+    """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
     owners: dict[Term, list[int]] = {}
     for i, a in enumerate(acts_t):
         chain = _heads(a)
@@ -125,8 +145,6 @@ def decide(
             chain += _heads(original)
         for h in dict.fromkeys(chain):
             owners.setdefault(h, []).append(i)
-    pairs = set(higher)
-    # Domination edges between acts of A (Definition 4.1), from the priority pairs only.
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
     for x, y in pairs:
@@ -136,11 +154,8 @@ def decide(
         if y is ANYTHING:
             wild.extend(ox)
             continue
-        oy = owners.get(y)
-        if not oy:
-            continue
         for i in ox:
-            for j in oy:
+            for j in owners.get(y, ()):
                 if i != j:
                     edges.setdefault(i, set()).add(j)
     # ``p-higher(a, anything)``: a is above every other act, except those said explicitly
@@ -150,12 +165,16 @@ def decide(
         for j in range(len(acts_t)):
             if j != i and j not in above:
                 edges.setdefault(i, set()).add(j)
-    cycles = _cycles(len(acts_t), edges)
-    if cycles:
-        members_of = {i: k for k, group in enumerate(cycles) for i in group}
-        for i in list(edges):
-            if i in members_of:
-                edges[i] = {j for j in edges[i] if members_of.get(j) != members_of[i]}
+    return edges
+
+
+def _split(
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], edges: dict[int, set[int]]
+) -> tuple[list[Term], list[Term], dict[Term, Term | None], dict[int, Term], dict[Term, list[Term]]]:
+    """The top acts and the rest (Definitions 4.2 and 4.3).
+
+    Also the promoted cascades and their tails, the act performed for each top act of A,
+    and the first act each tail waits for."""
     dominated = {j for js in edges.values() for j in js}
     top: list[Term] = []
     rest: list[Term] = []
@@ -164,29 +183,35 @@ def decide(
     blockers: dict[Term, list[Term]] = {}
     n = len(acts_t)
     for i, a in enumerate(acts_t):
-        if is_cascade(a):
-            direct = sum(1 for d in acts_t if d is not a and (a, d) in pairs)
-            if n > 1 and direct == n - 1:  # clause 1: the whole cascade is top
-                top.append(a)
-                performs[i] = a
-            elif i not in dominated:  # clause 3: its first element is top
-                head = first(a)
-                top.append(head)
-                performs[i] = head
-                promoted[a] = tail(a)
-                t = promoted[a]
-                if t is not None:
-                    rest.append(t)
-                    blockers.setdefault(t, []).append(head)
-            else:
-                rest.append(a)
-        elif i not in dominated:  # clause 2
+        if i in dominated and not is_cascade(a):
+            rest.append(a)
+        elif not is_cascade(a):  # clause 2
             top.append(a)
             performs[i] = a
+        elif n > 1 and sum(1 for d in acts_t if d is not a and (a, d) in pairs) == n - 1:
+            top.append(a)  # clause 1: the whole cascade is top
+            performs[i] = a
+        elif i not in dominated:  # clause 3: its first element is top
+            head = first(a)
+            top.append(head)
+            performs[i] = head
+            t = promoted[a] = tail(a)
+            if t is not None:
+                rest.append(t)
+                blockers.setdefault(t, []).append(head)
         else:
             rest.append(a)
-    # Each dominated act waits for the top acts it is reachable from (the domination graph
-    # is acyclic once cycles are set aside, so every dominated act has at least one).
+    return top, rest, promoted, performs, blockers
+
+
+def _block(
+    acts_t: tuple[Term, ...], edges: dict[int, set[int]], performs: dict[int, Term],
+    blockers: dict[Term, list[Term]],
+) -> None:
+    """Each dominated act waits for the top acts it is reachable from.
+
+    The domination graph is acyclic once cycles are set aside, so every dominated act has
+    at least one."""
     for i, head in performs.items():
         seen = {i}
         stack = [i]
@@ -197,11 +222,6 @@ def decide(
                     seen.add(w)
                     stack.append(w)
                     blockers.setdefault(acts_t[w], []).append(head)
-    top_u = tuple(dict.fromkeys(top))
-    rest_u = tuple(dict.fromkeys(rest))
-    groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
-    waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
-    return Decision(acts_t, top_u, rest_u, promoted, groups, waits)
 
 
 def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
