@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from sneps.acting.executive import PRUNE_SLACK
 from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
 
@@ -37,10 +38,13 @@ def _ticks(n: int) -> tuple[Agent, list[int]]:
 
 
 def test_the_records_of_acts_that_are_over_are_forgotten() -> None:
-    agent, sizes = _ticks(60)
+    agent, sizes = _ticks(200)
     handled = [a for p, a in agent.acts("end") if a.startswith("Handle")]
-    assert len(handled) == 60  # every round was done
-    assert max(sizes[10:]) == max(sizes[:10])  # what is kept does not grow with the rounds
+    assert len(handled) == 200  # every round was done
+    # What is kept does not grow with the rounds (about 5 records a round, kept until
+    # they are twice those under way plus PRUNE_SLACK, then pruned).
+    assert max(sizes) <= 2 * min(sizes) + PRUNE_SLACK + 10, sizes
+    assert max(sizes[100:]) <= max(sizes[:100])
     kept = {str(a) for a in agent.ex.remembered()}
     assert not any("T1)" in a for a in kept), kept  # nothing of a round long over
 

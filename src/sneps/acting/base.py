@@ -108,6 +108,7 @@ class Base:
     _abandon_now: tuple[int, set[Term]]
     _steps: int
     _open: dict[Term, int]
+    _prune_at: int
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""

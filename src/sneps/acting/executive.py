@@ -38,6 +38,9 @@ from .control import Control
 from .policies import Policy
 from .provenance import COMMAND, Provenance, Why
 
+PRUNE_SLACK = 64
+"""Records of acts kept beyond twice those under way before they are pruned."""
+
 __all__ = ["CONTROL", "K", "MAX_STEPS", "MENTAL", "Body", "Executive", "Phase", "Why"]
 
 
@@ -95,6 +98,7 @@ class Executive(Control):
         self._abandon_now = (-1, set())  # kb version -> abandoned acts
         self._steps = 0  # acts performed since the executive began reacting to an event
         self._open = {}  # acts under way with a continuation to come
+        self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -267,7 +271,13 @@ class Executive(Control):
         return live
 
     def _prune(self) -> None:
-        """Forget what is recorded of the acts that are over (all but :meth:`_live`)."""
+        """Forget what is recorded of the acts that are over (all but :meth:`_live`).
+
+        Done once the records have doubled since they were last pruned: memory stays
+        within a constant factor of what the acts under way need, and the work of pruning
+        within a constant factor of the work of recording."""
+        if len(self.prov.purpose) + len(self._retries) <= self._prune_at:
+            return
         live = self._live()
         self.prov.prune(live)
         self._adopter = {p: a for p, a in self._adopter.items() if p in self._policies}
@@ -278,6 +288,7 @@ class Executive(Control):
         # Counts that a later round would start afresh anyway are dropped.
         self._resumes = {a: v for a, v in self._resumes.items() if v[0] == self.starts}
         self._pre_tries = {a: v for a, v in self._pre_tries.items() if v[0] == self._preemptions}
+        self._prune_at = 2 * (len(self.prov.purpose) + len(self._retries)) + PRUNE_SLACK
 
     # ------------------------------------------------------------------ why
 
