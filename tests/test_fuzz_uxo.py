@@ -1,0 +1,29 @@
+"""Fuzzing ``uxo run`` (the ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` for
+the long one): generated scenarios run and keep the event log's invariants (JSON Lines, one
+``end`` record and it is last, time never goes back, every UXO accounted for, the same log
+on a replay); mutated scenarios, English and knowledge exit 0 or 2 with a located message,
+never an internal error or a traceback, in bounded time and memory."""
+
+from __future__ import annotations
+
+from fuzz.suite import PROPERTIES
+
+
+def test_uxo_run_of_a_scenario_the_schema_allows_runs_and_keeps_its_event_log() -> None:
+    PROPERTIES["uxo-scenarios"].test()()
+
+
+def test_uxo_run_of_a_mutated_scenario_exits_0_or_2_with_a_located_message() -> None:
+    PROPERTIES["uxo-mutated"].test()()
+
+
+def test_uxo_run_of_english_and_odd_text_keeps_its_log_and_prints_no_raw_control_character() -> None:
+    PROPERTIES["uxo-english"].test()()
+
+
+def test_uxo_run_with_generated_knowledge_exits_0_or_2_with_a_located_message() -> None:
+    PROPERTIES["uxo-kb"].test()()
+
+
+def test_uxo_run_stays_within_its_time_and_memory_in_a_child_process() -> None:
+    PROPERTIES["uxo-bounded"].test()()
