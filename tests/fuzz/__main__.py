@@ -106,6 +106,34 @@ def _case_of(prop: suite.Property, value: Any) -> Case:
     return uxo_case(value[0])
 
 
+def replay(out: Path, seconds: float) -> int:
+    """Run each saved reproducer's command again (in a copy of its directory) and say how it
+    ends now: for checking what a fix changed."""
+    import shlex
+    import shutil
+    import subprocess
+    import tempfile
+
+    bad = 0
+    for d in sorted(p for p in out.iterdir() if (p / "command").is_file()):
+        with tempfile.TemporaryDirectory(prefix="fuzz-replay-") as tmp:
+            work = Path(tmp) / d.name
+            shutil.copytree(d, work)
+            argv = shlex.split((d / "command").read_text(encoding="utf-8"))
+            argv = [sys.executable, "-m", argv[0], *argv[1:]]
+            try:
+                r = subprocess.run(argv, cwd=work, capture_output=True, text=True,
+                                   timeout=seconds, errors="replace")
+                code, err = str(r.returncode), r.stderr
+            except subprocess.TimeoutExpired:
+                code, err = "timeout", ""
+        first = next((ln for ln in err.splitlines() if "error" in ln), "")[:150]
+        ok = code in ("0", "2") and "internal error" not in err and "Traceback" not in err
+        bad += not ok
+        print(f"{'ok ' if ok else 'BAD'} exit {code:>7}  {d.name}  {first}")
+    return 1 if bad else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m tests.fuzz", description=__doc__.split("\n")[0])
     p.add_argument("--minutes", type=float, default=30.0, help="how long to run (default 30)")
@@ -119,7 +147,12 @@ def main(argv: list[str] | None = None) -> int:
                    help="how long to shrink a failure (default 60)")
     p.add_argument("--memory-mib", type=int, default=3072,
                    help="this process's address-space limit, MiB (default 3072)")
+    p.add_argument("--replay", action="store_true",
+                   help="run the reproducers saved in --out again and say how each ends now "
+                        "(exit and message only; the property's other checks are in failure.txt)")
     ns = p.parse_args(argv)
+    if ns.replay:
+        return replay(ns.out, 60.0)
     warnings.simplefilter("ignore")
     limit = ns.memory_mib << 20
     resource.setrlimit(resource.RLIMIT_AS, (limit, limit))

@@ -8,6 +8,7 @@ politely, one after the other, timed ``@T``), and :func:`odd_text` is anything e
 
 from __future__ import annotations
 
+import functools
 import re
 import tomllib
 from pathlib import Path
@@ -35,6 +36,7 @@ def _lexicon() -> dict[str, object]:
         return tomllib.load(f)
 
 
+@functools.lru_cache(maxsize=64)
 def phrases(zones: tuple[str, ...] = ("Z1", "Z2", "Z3", "Z4")) -> tuple[list[str], list[str]]:
     """The command phrases (``"go to Z3"``) and the state sentences (``"the battery is
     low"``) of the lexicon, with ``{0}`` filled by zones, role phrases and people."""

@@ -234,9 +234,24 @@ def _show(o: Outcome) -> str:
     return f"exit {o.code} after {o.seconds:.1f} s; stderr:\n{err}"
 
 
-def check_exit(o: Outcome, limit: float) -> None:
-    """Exit 0, or 2 with a located message; never 1, an internal error or a traceback; and
-    within the wall-clock limit."""
+def located(case: Case, err: str) -> bool:
+    """Whether ``err`` says where the problem is: a line ``FILE[:LINE[:COL]]: error: ...``
+    naming a file of the case's command line, or a usage error of the command line itself
+    (argparse's ``usage: ...`` then ``PROG: error: ...``)."""
+    if err.startswith("usage: ") and LOCATED.search(err):
+        return True
+    names = [a for a in case.args if not a.startswith("-")] + list(case.files)
+    names += [a.split("=", 1)[1] for a in case.args if a.startswith("--") and "=" in a]
+    for m in LOCATED.finditer(err):
+        where = err[m.start():err.index(": error:", m.start())]
+        if re.sub(r"(?::\d+){1,2}\Z", "", where) in names:
+            return True
+    return False
+
+
+def check_exit(o: Outcome, limit: float, case: Case | None = None) -> None:
+    """Exit 0, or 2 with a located message (naming a file of ``case``); never 1, an
+    internal error or a traceback; and within the wall-clock limit."""
     if o.timed_out:
         raise TooSlow(f"still running after {limit:g} s (wall clock)")
     if o.escaped is not None:
@@ -246,7 +261,7 @@ def check_exit(o: Outcome, limit: float) -> None:
     if "internal error" in o.err or o.code == 1:
         raise InternalError(_show(o))
     if o.code == 2:
-        if not LOCATED.search(o.err):
+        if not (LOCATED.search(o.err) if case is None else located(case, o.err)):
             raise UnlocatedError(f"exit 2 without FILE[:LINE[:COL]]: error: {_show(o)}")
         return
     if o.code != 0:
@@ -366,7 +381,7 @@ def uxo_case(scenario: bytes | str, say: Sequence[str] = (), kb: bytes | None = 
 def exits_cleanly(case: Case, limits: Limits) -> Outcome:
     """The run exits 0, or 2 with a located message, in time."""
     o = run_in_process(case, limits.seconds, "events.jsonl" if "--events" in case.args else None)
-    check_exit(o, limits.seconds)
+    check_exit(o, limits.seconds, case)
     return o
 
 
@@ -376,7 +391,7 @@ def stays_bounded(case: Case, limits: Limits) -> Outcome:
     if o.timed_out:
         raise TooSlow(f"killed after {limits.subprocess_seconds:g} s (wall clock)")
     check_memory(o, limits.memory_mib)
-    check_exit(o, limits.subprocess_seconds)
+    check_exit(o, limits.subprocess_seconds, case)
     return o
 
 
@@ -388,7 +403,7 @@ def keeps_its_log(case: Case, uxos: int, limits: Limits, replay: bool = True) ->
         check_events(o.events, uxos)
         if replay:
             again = run_in_process(case, limits.seconds, "events.jsonl")
-            check_exit(again, limits.seconds)
+            check_exit(again, limits.seconds, case)
             check_replay(o.events, again.events)
     return o
 

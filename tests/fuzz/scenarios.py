@@ -197,7 +197,9 @@ def scenarios(draw: st.DrawFn) -> dict[str, Any]:
         doc["name"] = draw(st.sampled_from(["fuzz", "a b", "é"]))
     if draw(st.booleans()):
         doc["seed"] = draw(st.integers(0, 2**31))
-    doc["commands"] = draw(st.lists(english.sentences(tuple(names)), max_size=2))
+    main = draw(st.sampled_from(["Clear the field.", "Blow up the UXOs.", None]))
+    said = draw(st.lists(english.sentences(tuple(names)), max_size=2))
+    doc["commands"] = ([main] if main else []) + said
     knowledge = draw(st.sampled_from(KNOWLEDGE))
     if knowledge:
         doc["knowledge"] = knowledge

@@ -119,7 +119,7 @@ def wffs(draw: st.DrawFn, depth: int = 3, bound: tuple[str, ...] = (), query: bo
         return f"({left} {op} {draw(sub)})"
     if kind == 4:
         ante = draw(st.lists(sub, min_size=1, max_size=4))
-        n = draw(st.integers(1, len(ante)) | st.integers(0, 5))  # mostly in range
+        n = draw(st.integers(1, len(ante)) if draw(st.integers(0, 4)) else st.integers(0, 5))
         return f"({{{', '.join(ante)}}} {n}=> {draw(sub)})"
     if kind == 5:
         conn = draw(st.sampled_from(["and", "or", "nand", "nor", "xor", "iff"]))
@@ -137,7 +137,9 @@ def wffs(draw: st.DrawFn, depth: int = 3, bound: tuple[str, ...] = (), query: bo
         vs = draw(st.lists(st.sampled_from(VARIABLES), min_size=1, max_size=2, unique=True))
         inner = wffs(depth - 1, bound + tuple(vs), query)
         if kind == 10:
-            nums = [draw(st.sampled_from(["_", "0", "1", "2", "5"])) for _ in range(3)]
+            i, j = _bounds(draw, 2)
+            k = j + draw(st.integers(0, 2))
+            nums = [draw(st.sampled_from([str(n), str(n), "_"])) for n in (i, j, k)]
             return (f"nexists({', '.join(nums)})({', '.join(vs)})"
                     f"({draw(_members(inner, 1, 2))}: {draw(_members(inner, 1, 2))})")
         return f"all({', '.join(vs)})({draw(inner)})"

@@ -165,7 +165,7 @@ PROPERTIES: dict[str, Property] = {p.name: p for p in (
              _sneps, 60, "sneps run of a well-formed script (every construct) exits cleanly"),
     Property("sneps-grammar",
              lambda huge: st.tuples(snepslog.grammar_scripts(), st.booleans(), st.just(False)),
-             _sneps, 40, "sneps run of a script drawn from snepslog.lark exits cleanly"),
+             _sneps, 30, "sneps run of a script drawn from snepslog.lark exits cleanly"),
     Property("sneps-mutated",
              lambda huge: st.tuples(snepslog.mutated_scripts(huge), st.booleans(), st.just(False)),
              _sneps, 60, "sneps run of a mutated script exits cleanly"),
