@@ -55,6 +55,11 @@ def _save(out: Path, n: int, prop: str, case: Case, exc: BaseException) -> Path:
     return d
 
 
+class _ShrunkEnough(BaseException):
+    """Raised once a failure has been shrunk for long enough: a BaseException, which
+    hypothesis does not take for a failure of the test, so the round ends at once."""
+
+
 def _round(prop: suite.Property, seed: int, examples: int, shrink_seconds: float,
            limits: suite.Limits) -> dict[str, tuple[Case, BaseException]]:
     """One hypothesis run of ``prop``: the failures found, the most shrunk case of each kind."""
@@ -65,45 +70,25 @@ def _round(prop: suite.Property, seed: int, examples: int, shrink_seconds: float
     @given(prop.strategy(True))
     def run(value: Any) -> None:
         if first_failure and time.monotonic() - first_failure[0] > shrink_seconds:
-            return  # shrunk long enough: keep the smallest failure so far
+            raise _ShrunkEnough
         try:
             prop.check(value, limits)
         except PropertyFailed as exc:
             if not first_failure:
                 first_failure.append(time.monotonic())
-            case = _case_of(prop, value)
-            found[type(exc).__name__] = (case, exc)
+            if exc.case is not None:
+                found[type(exc).__name__] = (exc.case, exc)
             raise
 
     try:
         hseed(seed)(run)()
-    except PropertyFailed:
+    except (PropertyFailed, _ShrunkEnough):
         pass
     except HypothesisException:  # flaky (a timeout that did not repeat), or shrinking cut short
         pass
     except Exception as exc:  # noqa: BLE001 - a bug of the fuzzer itself: say it, go on
         print(f"  the fuzzer failed: {type(exc).__name__}: {exc}", flush=True)
     return found
-
-
-def _case_of(prop: suite.Property, value: Any) -> Case:
-    """The case a property runs for ``value`` (rebuilt: the check raised before returning it)."""
-    from . import scenarios
-    from .properties import sneps_case, uxo_case
-
-    if prop.name.startswith("sneps"):
-        return sneps_case(*value)
-    if prop.name == "uxo-scenarios":
-        return uxo_case(scenarios.to_toml(value))
-    if prop.name == "uxo-mutated":
-        (data, _), s = value
-        return uxo_case(data, seed=s)
-    if prop.name == "uxo-english":
-        return uxo_case(suite.GATHER, say=value)
-    if prop.name == "uxo-kb":
-        data = value.encode("utf-8") if isinstance(value, str) else value
-        return uxo_case(suite.GATHER, kb=data, say=["Clear the field."])
-    return uxo_case(value[0])
 
 
 def replay(out: Path, seconds: float) -> int:

@@ -35,7 +35,19 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 class PropertyFailed(AssertionError):
-    """A run broke one of the contract's promises."""
+    """A run broke one of the contract's promises; ``case`` is the run."""
+
+    case: Case | None = None
+
+
+@contextlib.contextmanager
+def about(case: Case) -> Iterator[None]:
+    """A ``PropertyFailed`` raised inside is marked as a failure of ``case``."""
+    try:
+        yield
+    except PropertyFailed as exc:
+        exc.case = case
+        raise
 
 
 class InternalError(PropertyFailed):
@@ -277,7 +289,7 @@ def check_memory(o: Outcome, memory_mib: int) -> None:
 def check_events(log: bytes | None, uxos: int) -> list[dict[str, object]]:
     """The event log's invariants: JSON Lines, every record with ``t`` and ``type``; ``t``
     never goes back; exactly one ``end`` record, the last; its UXO counts add up to the
-    total, which is the scenario's number of UXOs."""
+    total, which is the scenario's number of UXOs (``uxos``, when known: not negative)."""
     if log is None:
         raise EventLogBroken("the run exited 0 but wrote no event log")
     try:
@@ -311,7 +323,7 @@ def check_events(log: bytes | None, uxos: int) -> list[dict[str, object]]:
     if not isinstance(u, dict):
         raise EventLogBroken(f"the end record has no uxo counts: {end}")
     parts = sum(int(u.get(k, 0)) for k in ("in_dropoff", "destroyed", "in_field", "held"))
-    if u.get("total") != uxos or parts != uxos:
+    if parts != u.get("total") or (uxos >= 0 and u.get("total") != uxos):
         raise EventLogBroken(f"UXOs not conserved: the scenario has {uxos}, the end record "
                              f"says {u}")
     if end.get("status") not in ("done", "aborted", "incomplete"):
@@ -380,37 +392,42 @@ def uxo_case(scenario: bytes | str, say: Sequence[str] = (), kb: bytes | None = 
 
 def exits_cleanly(case: Case, limits: Limits) -> Outcome:
     """The run exits 0, or 2 with a located message, in time."""
-    o = run_in_process(case, limits.seconds, "events.jsonl" if "--events" in case.args else None)
-    check_exit(o, limits.seconds, case)
-    return o
+    with about(case):
+        o = run_in_process(case, limits.seconds, "events.jsonl" if "--events" in case.args else None)
+        check_exit(o, limits.seconds, case)
+        return o
 
 
 def stays_bounded(case: Case, limits: Limits) -> Outcome:
     """In a child process: in time, within memory, and exit 0 or a located 2."""
-    o = run_in_subprocess(case, limits.subprocess_seconds, limits.memory_mib)
-    if o.timed_out:
-        raise TooSlow(f"killed after {limits.subprocess_seconds:g} s (wall clock)")
-    check_memory(o, limits.memory_mib)
-    check_exit(o, limits.subprocess_seconds, case)
-    return o
+    with about(case):
+        o = run_in_subprocess(case, limits.subprocess_seconds, limits.memory_mib)
+        if o.timed_out:
+            raise TooSlow(f"killed after {limits.subprocess_seconds:g} s (wall clock)")
+        check_memory(o, limits.memory_mib)
+        check_exit(o, limits.subprocess_seconds, case)
+        return o
 
 
 def keeps_its_log(case: Case, uxos: int, limits: Limits, replay: bool = True) -> Outcome:
     """The run exits cleanly; when it ran (exit 0) its event log keeps its invariants, and
     the same run again gives the same log byte for byte."""
-    o = exits_cleanly(case, limits)
-    if o.code == 0:
-        check_events(o.events, uxos)
-        if replay:
-            again = run_in_process(case, limits.seconds, "events.jsonl")
-            check_exit(again, limits.seconds, case)
-            check_replay(o.events, again.events)
-    return o
+    with about(case):
+        o = exits_cleanly(case, limits)
+        if o.code == 0:
+            check_events(o.events, uxos)
+            if replay:
+                again = run_in_process(case, limits.seconds, "events.jsonl")
+                check_exit(again, limits.seconds, case)
+                check_replay(o.events, again.events)
+        return o
 
 
 def runs(case: Case, uxos: int, limits: Limits) -> Outcome:
     """A scenario the schema allows is run (exit 0), and keeps its log."""
-    o = keeps_its_log(case, uxos, limits)
-    if o.code != 0:
-        raise Refused(f"a scenario the schema allows was refused: {_show(o)}")
-    return o
+    with about(case):
+        o = keeps_its_log(case, uxos, limits)
+        if o.code != 0:
+            raise Refused(f"a scenario the schema allows was refused: {_show(o)}")
+        return o
+

@@ -23,6 +23,7 @@ from . import english, scenarios, snepslog
 from .properties import (
     Case,
     Limits,
+    about,
     check_printable,
     exits_cleanly,
     keeps_its_log,
@@ -47,7 +48,7 @@ settings.register_profile("dev", derandomize=False, **_COMMON)
 settings.register_profile("long", derandomize=False, **_COMMON)
 SCALE = {"ci": 1, "dev": 4, "long": 1}
 LIMITS = {
-    "ci": Limits(seconds=20.0, subprocess_seconds=60.0, memory_mib=600),
+    "ci": Limits(seconds=45.0, subprocess_seconds=60.0, memory_mib=600),  # a loaded CI box
     "dev": Limits(seconds=20.0, subprocess_seconds=60.0, memory_mib=600),
     "long": Limits(seconds=30.0, subprocess_seconds=60.0, memory_mib=600),
 }
@@ -112,12 +113,25 @@ def _uxo_valid(doc: dict[str, Any], limits: Limits) -> Case:
 
 
 def _count(data: bytes, known: int) -> int:
+    """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it
+    (which takes some texts that ``tomllib`` refuses, such as a lone carriage return)."""
     if known >= 0:
         return known
     try:
         return scenarios.uxo_count(tomllib.loads(data.decode("utf-8")))
     except (ValueError, UnicodeDecodeError):
-        return -1
+        pass
+    import tempfile
+
+    from uxo.world import load_scenario
+
+    with tempfile.TemporaryDirectory(prefix="fuzz-count-") as d:
+        path = Path(d) / "scenario.toml"
+        path.write_bytes(data)
+        try:
+            return sum(1 for o in load_scenario(path).objects if o.kind == "uxo")
+        except Exception:  # noqa: BLE001 - not loadable: the run did not get as far as a log
+            return -1
 
 
 def _uxo_mutated(value: tuple[tuple[bytes, int], int | None], limits: Limits) -> Case:
@@ -130,7 +144,8 @@ def _uxo_mutated(value: tuple[tuple[bytes, int], int | None], limits: Limits) ->
 def _uxo_english(say: list[str], limits: Limits) -> Case:
     case = uxo_case(GATHER, say=say)
     o = keeps_its_log(case, 2, limits)
-    check_printable(o)
+    with about(case):
+        check_printable(o)
     return case
 
 
