@@ -125,19 +125,25 @@ class _Timeout(BaseException):
 
 @contextlib.contextmanager
 def _alarm(seconds: float) -> Iterator[list[bool]]:
+    """Stop the run after ``seconds`` of this process's CPU time (a runaway computes; a
+    loaded machine does not make a slow run of it), or four times as long by the wall clock
+    (a run that waits forever)."""
     fired = [False]
 
     def ring(signum: int, frame: FrameType | None) -> None:
         fired[0] = True
         raise _Timeout
 
-    old = signal.signal(signal.SIGALRM, ring)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    old = {sig: signal.signal(sig, ring) for sig in (signal.SIGALRM, signal.SIGPROF)}
+    signal.setitimer(signal.ITIMER_PROF, seconds)
+    signal.setitimer(signal.ITIMER_REAL, 4 * seconds)
     try:
         yield fired
     finally:
+        signal.setitimer(signal.ITIMER_PROF, 0)
         signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
 
 
 @contextlib.contextmanager
@@ -163,8 +169,9 @@ def _main(program: str):  # type: ignore[no-untyped-def]
 
 
 def run_in_process(case: Case, limit: float, events: str | None = None) -> Outcome:
-    """Run ``case`` by calling the command's ``main`` here, within ``limit`` seconds of wall
-    clock; ``events`` names the event-log file of the case, read back into the outcome."""
+    """Run ``case`` by calling the command's ``main`` here, within ``limit`` seconds of CPU
+    time (and four times that of wall clock); ``events`` names the event-log file of the
+    case, read back into the outcome."""
     main = _main(case.program)
     out, err = io.StringIO(), io.StringIO()
     escaped = None
@@ -265,7 +272,8 @@ def check_exit(o: Outcome, limit: float, case: Case | None = None) -> None:
     """Exit 0, or 2 with a located message (naming a file of ``case``); never 1, an
     internal error or a traceback; and within the wall-clock limit."""
     if o.timed_out:
-        raise TooSlow(f"still running after {limit:g} s (wall clock)")
+        raise TooSlow(f"still running after {limit:g} s of CPU time (or {4 * limit:g} s of "
+                      "wall clock)")
     if o.escaped is not None:
         raise TracebackShown(f"an exception escaped main():\n{o.escaped[-2000:]}")
     if TRACEBACK in o.err:
@@ -359,7 +367,8 @@ def check_printable(o: Outcome) -> None:
 
 @dataclass(frozen=True)
 class Limits:
-    """Wall-clock seconds per in-process run, per subprocess run, and MiB per subprocess."""
+    """Seconds per in-process run (CPU time; four times that of wall clock), wall-clock
+    seconds per subprocess run, and MiB per subprocess."""
 
     seconds: float = 20.0
     subprocess_seconds: float = 60.0

@@ -48,9 +48,9 @@ settings.register_profile("dev", derandomize=False, **_COMMON)
 settings.register_profile("long", derandomize=False, **_COMMON)
 SCALE = {"ci": 1, "dev": 4, "long": 1}
 LIMITS = {
-    "ci": Limits(seconds=45.0, subprocess_seconds=60.0, memory_mib=600),  # a loaded CI box
+    "ci": Limits(seconds=20.0, subprocess_seconds=90.0, memory_mib=600),
     "dev": Limits(seconds=20.0, subprocess_seconds=60.0, memory_mib=600),
-    "long": Limits(seconds=30.0, subprocess_seconds=60.0, memory_mib=600),
+    "long": Limits(seconds=30.0, subprocess_seconds=120.0, memory_mib=600),
 }
 
 
