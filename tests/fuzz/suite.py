@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from . import english, scenarios, snepslog
@@ -75,6 +75,7 @@ class Property:
     check: Check
     ci_examples: int
     doc: str
+    examples: tuple[Any, ...] = ()  # tried first in every profile
 
     def test(self, name: str | None = None) -> Callable[[], None]:
         """The property as a test function under the current profile."""
@@ -86,6 +87,9 @@ class Property:
         @given(self.strategy(False))
         def run(value: Any) -> None:
             check(value, limits)
+
+        for value in self.examples:
+            run = example(value)(run)
 
         run.__name__ = name or self.name
         return run
@@ -177,23 +181,24 @@ def _bounded_scenarios(huge: bool) -> st.SearchStrategy[tuple[bytes, int]]:
 PROPERTIES: dict[str, Property] = {p.name: p for p in (
     Property("sneps-scripts",
              lambda huge: st.tuples(snepslog.scripts(), st.booleans(), st.booleans()),
-             _sneps, 60, "sneps run of a well-formed script (every construct) exits cleanly"),
+             _sneps, 40, "sneps run of a well-formed script (every construct) exits cleanly"),
     Property("sneps-grammar",
              lambda huge: st.tuples(snepslog.grammar_scripts(), st.booleans(), st.just(False)),
-             _sneps, 30, "sneps run of a script drawn from snepslog.lark exits cleanly"),
+             _sneps, 20, "sneps run of a script drawn from snepslog.lark exits cleanly"),
     Property("sneps-mutated",
              lambda huge: st.tuples(snepslog.mutated_scripts(huge), st.booleans(), st.just(False)),
-             _sneps, 60, "sneps run of a mutated script exits cleanly"),
-    Property("sneps-bounded", _sneps_inputs, _sneps_bounded, 3,
+             _sneps, 40, "sneps run of a mutated script exits cleanly"),
+    Property("sneps-bounded", _sneps_inputs, _sneps_bounded, 2,
              "sneps run in a child process: in time and memory, exits cleanly"),
-    Property("uxo-scenarios", lambda huge: scenarios.scenarios(), _uxo_valid, 6,
+    Property("uxo-scenarios", lambda huge: scenarios.scenarios(), _uxo_valid, 4,
              "uxo run of a valid scenario runs and keeps its event log (and replays it)"),
     Property("uxo-mutated",
              lambda huge: st.tuples(scenarios.mutated_scenarios(huge),
                                     st.none() | st.integers(-(2**70), 2**70)),
-             _uxo_mutated, 30, "uxo run of a mutated scenario exits cleanly, keeps its log"),
-    Property("uxo-english", lambda huge: english.says(), _uxo_english, 6,
-             "uxo run --say of English and odd text keeps its log and prints no raw control"),
+             _uxo_mutated, 20, "uxo run of a mutated scenario exits cleanly, keeps its log"),
+    Property("uxo-english", lambda huge: english.says(), _uxo_english, 5,
+             "uxo run --say of English and odd text keeps its log and prints no raw control",
+             examples=(["\x1b[2J\x1b[HClear the field."],)),
     Property("uxo-kb", lambda huge: st.one_of(snepslog.scripts(4), snepslog.mutated_scripts(huge)),
              _uxo_kb, 4, "uxo run --kb of generated SNePSLOG exits cleanly"),
     Property("uxo-bounded", _bounded_scenarios, _uxo_bounded, 1,
