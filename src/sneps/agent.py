@@ -1,0 +1,624 @@
+"""The agent runner: knowledge, a lexicon and a body make an agent you talk to.
+
+:class:`Agent` puts the layers of a SNePS agent together, so that an agent is its data
+(SNePSLOG knowledge, a lexicon) and its body:
+
+- a :class:`~sneps.inference.Reasoner` loaded with the knowledge (:func:`load_knowledge`;
+  every file is parsed, and checked with :func:`~sneps.acting.checks.check_knowledge`,
+  before any of it is told: a bad file is refused whole, with ``FILE:LINE:COL: error:``);
+- the acting :class:`~sneps.acting.executive.Executive` over the body;
+- the language layer: English in (:meth:`Agent.tell`: commands, knowledge, questions,
+  "Stop."), reports out through a :class:`~sneps.english.Reporter`;
+- SNePSLOG in too (:meth:`Agent.tell_snepslog`, :meth:`Agent.perform`, :meth:`Agent.ask`);
+- the status of each command's task (:class:`Task`) and of the run (``done``,
+  ``aborted``, ``incomplete``);
+- the transcript, through one callback ``line(kind, text)`` (kind ``input``, ``agent``,
+  ``world``, ``warning``), and the event log: every record of ``docs/records.md``
+  (``input``, ``say``, ``world``, ``act``, ``percept``, ``belief``, ``decision``,
+  ``warning``, ``end``) goes to one sink, with its time ``t``; :class:`JsonLines` writes
+  them one JSON object a line.
+
+What is the domain's is given as hooks: what else keeps the world from being quiet (a
+charge still armed), what is still due in it (a fault scheduled later), the keys of the
+``end`` record (UXO counts, the battery's lowest level), and the lexicon as the user means
+it now (a role's phrase naming the zone nearest now).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+from collections.abc import Callable, Generator, Iterable, Mapping
+from dataclasses import dataclass
+from typing import IO, Any
+
+import simpy
+
+from .acting.checks import check_knowledge
+from .acting.executive import Body, Executive
+from .english import (
+    Ask,
+    Lexicon,
+    NotUnderstood,
+    Perform,
+    Reporter,
+    StopCommand,
+    Tell,
+    answer,
+    sentence,
+    understand,
+)
+from .errors import read_source
+from .inference import Reasoner
+from .snepslog import Command, parse, parse_term
+from .terms import App, Term, app, is_rule, sym
+
+__all__ = [
+    "Agent",
+    "JsonLines",
+    "Line",
+    "Sink",
+    "Source",
+    "Task",
+    "knowledge_source",
+    "load_knowledge",
+    "timed",
+    "transcript",
+]
+
+Line = Callable[[str, str], None]
+"""Receives ``(kind, text)`` of the transcript: kind ``input``, ``agent``, ``world`` or
+``warning``."""
+
+Sink = Callable[[dict[str, Any]], None]
+"""Receives each record of the event log (a dict with ``t`` and ``type`` first)."""
+
+Source = str | os.PathLike[str] | tuple[str, str]
+"""Knowledge: a path, SNePSLOG text, or ``(name, text)``."""
+
+MAX_TIME = 500_000.0
+"""Simulated seconds after which a run is cut short (``incomplete``)."""
+
+KNOWLEDGE_KINDS = frozenset({"assert", "assert-forward"})
+ACCEPTED_KINDS = frozenset({"define-frame", "set-mode"})
+
+
+# ---------------------------------------------------------------------- loading knowledge
+
+
+def knowledge_source(source: Source) -> tuple[str, str]:
+    """``(name, text)`` of a knowledge source. A path object is read; a string is a path
+    when it is one line ending in ``.snepslog`` (or naming an existing file), and SNePSLOG
+    text otherwise (named ``<text>``); a pair is taken as it is. A file that cannot be read
+    is a located :class:`~sneps.errors.SnepsError`."""
+    if isinstance(source, tuple):
+        return source
+    if isinstance(source, os.PathLike):
+        return os.fspath(source), read_source(source)
+    if "\n" not in source and (source.strip().endswith(".snepslog") or os.path.isfile(source)):
+        return source, read_source(source)
+    return "<text>", source
+
+
+@functools.lru_cache(maxsize=32)
+def _parsed(text: str, name: str) -> tuple[Command, ...]:
+    """The commands of a knowledge text, parsed once per text (terms are interned)."""
+    return tuple(parse(text, file=name))
+
+
+def load_knowledge(
+    reasoner: Reasoner,
+    source: Source,
+    *,
+    on_warning: Callable[[str], None] | None = None,
+) -> list[Command]:
+    """Tell ``reasoner`` the knowledge of ``source`` (see :func:`knowledge_source`):
+    ``WFF.`` is told, ``WFF!`` told with forward inference; ``define-frame`` and
+    ``set-mode`` are accepted; any other command (a question, ``perform``) is not knowledge
+    and is passed over with a warning naming its line (``on_warning``, default the
+    reasoner's). The whole text is parsed first: a text with a syntax error tells nothing
+    and raises :class:`~sneps.errors.SnepslogSyntaxError` (``FILE:LINE:COL: error:``).
+    Returns the commands parsed."""
+    name, text = knowledge_source(source)
+    commands = list(_parsed(text, name))
+    _tell_commands(reasoner, name, commands, on_warning or reasoner.on_warning)
+    return commands
+
+
+def _tell_commands(reasoner: Reasoner, name: str, commands: Iterable[Command],
+                   warn: Callable[[str], None]) -> None:
+    for c in commands:
+        if c.term is not None and c.kind in KNOWLEDGE_KINDS:
+            reasoner.tell(c.term, forward=c.kind == "assert-forward")
+        elif c.kind not in ACCEPTED_KINDS:
+            warn(f"{name}:{c.line}: only knowledge is taken from it; ignored: {c.text}")
+
+
+# ---------------------------------------------------------------------- records, transcript
+
+
+class JsonLines:
+    """A :data:`Sink` writing each record as one line of JSON to ``stream``."""
+
+    def __init__(self, stream: IO[str]) -> None:
+        self.stream = stream
+
+    def __call__(self, record: dict[str, Any]) -> None:
+        self.stream.write(json.dumps(record) + "\n")
+
+
+def transcript(out: IO[str]) -> Line:
+    """A :data:`Line` printing the transcript in the paper's two voices: the agent's
+    reports plain, the world's lines between asterisks (``**...**``), the user's input
+    after the prompt (``: ...``), warnings as ``warning: ...``."""
+
+    def line(kind: str, text: str) -> None:
+        if kind == "world":
+            text = f"**{text}**"
+        elif kind == "input":
+            text = f": {text}"
+        elif kind == "warning":
+            text = f"warning: {text}"
+        out.write(text + "\n")
+
+    return line
+
+
+def timed(command: str) -> tuple[float | None, str]:
+    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``; a
+    command with no ``@T`` prefix is ``(None, command)``."""
+    text = command.strip()
+    if text.startswith("@"):
+        head, _, rest = text[1:].partition(" ")
+        try:
+            return float(head), rest.strip()
+        except ValueError:
+            pass
+    return None, text
+
+
+@dataclass
+class Task:
+    """A command given to the agent, and how its task went.
+
+    ``status``: ``open`` (under way), ``done`` (its act succeeded), ``failed`` (its act
+    failed: the run is ``incomplete``), ``aborted`` (given up: by "Stop.", or by reasoning,
+    ``Holds(abandon(...), NOW)``)."""
+
+    number: int
+    act: Term
+    text: str
+    status: str = "open"
+
+
+# ---------------------------------------------------------------------- the agent
+
+
+class Agent:
+    """An agent: knowledge in a reasoner, an executive over ``body``, English in and out.
+
+    ``knowledge`` are :data:`Source` s (told in order; only those for which ``checked(name)``
+    holds are blamed by the checks: an agent's own knowledge may be taken as it is, files
+    added to it are checked). ``primitive(name)`` says whether the body can do an act of
+    that name (default: the body's ``has_act``, or its ``modality_of``). ``env`` is the
+    SimPy environment that runs the world (default: the body's ``env``); its ``now`` is the
+    records' time.
+
+    Hooks of the domain: ``quiet()`` (nothing under way in the world beside the agent's
+    acts), ``due()`` (something is still to happen in the world, which a run waits for),
+    ``end_fields()`` (the domain's keys of the ``end`` record), ``lexicon_now(lexicon)``
+    (the words as the user means them now). ``attach`` maps names of instantaneous
+    primitive acts done in Python to their functions (``Executive.attach``)."""
+
+    def __init__(
+        self,
+        knowledge: Iterable[Source],
+        lexicon: Lexicon | str | os.PathLike[str],
+        body: Body | None = None,
+        *,
+        env: simpy.Environment | None = None,
+        line: Line | None = None,
+        events: Sink | IO[str] | None = None,
+        seed: int = 0,
+        trace: bool = False,
+        checked: Callable[[str], bool] = lambda name: True,
+        primitive: Callable[[str], bool] | None = None,
+        quiet: Callable[[], bool] | None = None,
+        due: Callable[[], bool] | None = None,
+        end_fields: Callable[[], dict[str, Any]] | None = None,
+        lexicon_now: Callable[[Lexicon], Lexicon] | None = None,
+        attach: Mapping[str, Callable[[Term, Executive], None]] | None = None,
+    ) -> None:
+        self.line: Line = line if line is not None else (lambda kind, text: None)
+        if events is None:
+            self.sink: Sink | None = None
+        elif callable(events):
+            self.sink = events
+        else:
+            self.sink = JsonLines(events)
+        self.body = body
+        found = env if env is not None else getattr(body, "env", None)
+        self.env: simpy.Environment = found if found is not None else simpy.Environment()
+        self._quiet_hook = quiet
+        self._due_hook = due
+        self._end_fields = end_fields
+        self._lexicon_now = lexicon_now
+        self._attach = dict(attach or {})
+        self.reasoner = Reasoner(on_warning=self._warning)
+        texts = [knowledge_source(s) for s in knowledge]
+        batches = [_parsed(text, name) for name, text in texts]  # a bad file is refused whole
+        if primitive is None:
+            primitive = self._body_can
+        check_knowledge(list(zip([n for n, _ in texts], batches, strict=True)),
+                        primitive=primitive, checked=checked)
+        for (name, _), batch in zip(texts, batches, strict=True):
+            _tell_commands(self.reasoner, name, batch, self._warning)
+        self.executive = Executive(self.reasoner, body, emit=self._executive_record, seed=seed,
+                                   trace=trace)
+        for name, fn in self._attach.items():
+            self.executive.attach(name, fn)
+        bind = getattr(body, "bind", None)
+        if callable(bind):
+            bind(self.executive, self.record)
+        elif body is not None and hasattr(body, "executive"):
+            body.executive = self.executive  # e.g. sneps.acting.scripted.ScriptedBody
+        self.lexicon = lexicon if isinstance(lexicon, Lexicon) else Lexicon.load(os.fspath(lexicon))
+        self.reporter = Reporter(self.lexicon, self._say)
+        self.tasks: list[Task] = []
+        self.status = "done"
+        self._failed_task = False
+        self._begun: set[Term] = set()  # acts started and not over (for the reports)
+        self._unbegun: set[Term] = set()  # commands given for which no act has started yet
+        self._open: dict[int, Task] = {}  # the tasks not ended yet
+        self._gave_up: set[int] = set()  # those open when a task was given up
+        self._logged: set[Term] = set()
+        self._timed_left = 0
+        self.on_step: Callable[[], None] | None = None  # called after each simulation step
+        initial = getattr(body, "initial_beliefs", None)
+        if callable(initial):
+            for p in initial():
+                self.reasoner.tell(parse_term(p) if isinstance(p, str) else p, forward=True)
+        self.reasoner.kb.on_believe(self._believed)
+        self.reasoner.kb.on_disbelieve(self._disbelieved)
+        # What the knowledge does at once with the initial beliefs is reported like the rest.
+        self.executive.settle()
+
+    def _body_can(self, name: str) -> bool:
+        if name in self._attach:
+            return True
+        has = getattr(self.body, "has_act", None)
+        if callable(has):
+            return bool(has(name))
+        return self.body is not None and self.body.modality_of(sym(name)) is not None
+
+    @property
+    def now(self) -> float:
+        """The simulated time."""
+        return float(self.env.now)
+
+    def words(self) -> Lexicon:
+        """The lexicon as the user means it now (see ``lexicon_now``)."""
+        return self._lexicon_now(self.lexicon) if self._lexicon_now is not None else self.lexicon
+
+    # ------------------------------------------------------------------ telling
+
+    def tell(self, text: str, echo: bool = True) -> str | None:
+        """Give the agent one English sentence; returns its reply, if any (an answer, "I
+        understand.", what it did not understand). A command becomes a :class:`Task`.
+        ``echo`` puts the sentence in the transcript."""
+        self.record({"type": "input", "text": text})
+        if echo:
+            self.line("input", text)
+        words = self.words()
+        u = understand(text, words)
+        reply: str | None = None
+        if isinstance(u, Perform) and (needless := self._needless(u.act)) is not None:
+            reply = needless
+        elif isinstance(u, Perform):
+            self._command(u.act, text, urgent=u.urgent)
+        elif isinstance(u, StopCommand):
+            reply = self.stop()
+        elif isinstance(u, Tell):
+            refusal = self._contradicted_priority(u.terms)
+            if refusal is not None:
+                reply = refusal
+            else:
+                for t in u.terms:
+                    self.reasoner.tell(t, forward=True)
+                self.executive.settle()
+                reply = "I understand."
+        elif isinstance(u, Ask):
+            reply = answer(u, reasoner=self.reasoner, ongoing=self.executive.ongoing(),
+                           explain=self.executive.why, lexicon=words)
+        elif isinstance(u, NotUnderstood):
+            reply = u.message
+        if reply:
+            self._say(reply)
+        return reply
+
+    def perform(self, act: Term | str, text: str | None = None) -> Task:
+        """Give the agent a command as a SNePSLOG act (``"Deliver(parcel)"``): a
+        :class:`Task`, as an English command is."""
+        term = parse_term(act) if isinstance(act, str) else act
+        return self._command(term, text if text is not None else str(term))
+
+    def ask(self, query: Term | str) -> list[Term]:
+        """The answers to a SNePSLOG question (backward inference): ``ask("In(?r)")``."""
+        return self.reasoner.ask(parse_term(query) if isinstance(query, str) else query)
+
+    def tell_snepslog(self, text: str, name: str = "<told>") -> list[str]:
+        """Run SNePSLOG commands: ``WFF.`` and ``WFF!`` are told (then the agent settles:
+        policies may fire), ``WFF?`` is answered (its answers are returned, each as a
+        SNePSLOG term), ``perform ACT`` gives a command (a :class:`Task`). The text is
+        parsed whole first (a syntax error raises, and nothing runs)."""
+        commands = parse(text, file=name)
+        self.record({"type": "input", "text": text})
+        out: list[str] = []
+        for c in commands:
+            if c.term is not None and c.kind in KNOWLEDGE_KINDS:
+                self.reasoner.tell(c.term, forward=c.kind == "assert-forward")
+                self.executive.settle()
+            elif c.term is not None and c.kind in ("ask", "ask-noinfer"):
+                out.extend(str(a) for a in self.reasoner.ask(c.term, infer=c.kind == "ask"))
+            elif c.term is not None and c.kind == "perform":
+                self._command(c.term, c.text)
+            elif c.kind not in ACCEPTED_KINDS:
+                self._warning(f"{name}:{c.line}: not taken by an agent; ignored: {c.text}")
+        return out
+
+    def stop(self) -> str:
+        """"Stop.": give up every task under way. Returns the reply."""
+        if self.executive.idle() and not self.executive.standing_policies():
+            return "I am not doing anything."  # nothing to stop, nothing given up
+        self.executive.stop_everything()
+        return "I stopped."
+
+    def _command(self, act: Term, text: str, urgent: bool = False) -> Task:
+        self._new_task()
+        self._unbegun.add(act)
+        task = Task(len(self.tasks) + 1, act, text)
+        self.tasks.append(task)
+        self._open[task.number] = task
+        if urgent:
+            # "... now": how urgent against what is going on is for the knowledge to say
+            # (Urgent(a) => priorities).
+            flag = app("Urgent", act)
+            self.reasoner.tell(flag, forward=True)
+
+            def done(ok: bool) -> None:
+                self.reasoner.untell(flag)
+                self._task_ended(task, ok)
+
+            self.executive.perform(act, done)
+        else:
+            self.executive.perform(act, lambda ok: self._task_ended(task, ok))
+        return task
+
+    def _needless(self, act: Term) -> str | None:
+        """The reply to a command whose act's goal already holds (it is not performed, as a
+        cascade skips such an act, and none of its preconditions is achieved), or None."""
+        goal = self.executive.goal_of(act)
+        if goal is None or not self.reasoner.holds(goal):
+            return None
+        doing = self.lexicon.describe_act(act, "base") or str(act)
+        state = self.lexicon.describe_state(goal) or f"{goal} holds"
+        return sentence(f"I need not {doing}: {state}")
+
+    def _new_task(self) -> None:
+        """A command is given: a task given up before it is behind the agent (the run is
+        ``aborted`` only when the giving up is the last word). The tasks still open then
+        are given up: their ends, which may come later, are no failures."""
+        if self.executive.aborted_task:
+            self._gave_up.update(self._open)
+            self.executive.aborted_task = False
+
+    def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
+        """The refusal of a priority told in English that the knowledge contradicts now
+        (the other way round holds), or of an act over itself; None when all can be taken."""
+        for t in terms:
+            pair = self.lexicon.priority_pair(t)
+            if pair is None or not isinstance(t, App) or not isinstance(t.args[0], App):
+                continue
+            a, b = pair
+            if a is b:
+                doing = self.lexicon.describe_act(a, "gerund") or str(a)
+                return sentence(f"I cannot take that: {doing} cannot have priority over itself")
+            reverse = app(t.functor, app(t.args[0].functor, b, a), *t.args[1:])
+            if self.reasoner.holds(reverse):
+                said = self.lexicon.describe_priority(reverse) or str(reverse)
+                return sentence(f"I cannot take that: I know that {said}")
+        return None
+
+    def _task_ended(self, task: Task, ok: bool) -> None:
+        """The act of a command is over: one that failed, and was not given up on purpose,
+        leaves the run ``incomplete`` (and the agent says it could not, when nothing was
+        begun for it)."""
+        self._open.pop(task.number, None)
+        if ok:
+            task.status = "done"
+            return
+        if self.executive.aborted_task or task.number in self._gave_up:
+            task.status = "aborted"
+            return
+        task.status = "failed"
+        self._failed_task = True
+        if task.act in self._unbegun:
+            self._unbegun.discard(task.act)
+            doing = self.lexicon.describe_act(task.act, "base")
+            if doing is not None:
+                self.reporter.flush()
+                self._say(sentence(f"I could not {doing}"))
+
+    def _given_up(self, act: Term) -> None:
+        """``act`` was given up with the task: a command it was done for, for which nothing
+        had begun, would pass without a word; the agent says it gave it up."""
+        for command in self.executive.done_for(act):
+            if command not in self._unbegun:
+                continue
+            self._unbegun.discard(command)
+            doing = self.lexicon.describe_act(command, "gerund")
+            if doing is not None:
+                self.reporter.flush()
+                self._say(sentence(f"I gave up {doing}"))
+
+    # ------------------------------------------------------------------ running
+
+    def quiet(self) -> bool:
+        """Nothing is left to do: the executive is idle, the body has no percept of this
+        instant left to deliver, and the world's ``quiet`` hook agrees."""
+        busy = getattr(self.body, "busy", None)
+        return (self.executive.idle() and not (callable(busy) and busy())
+                and (self._quiet_hook is None or self._quiet_hook()))
+
+    def step(self) -> None:
+        """One event of the simulation (the reports of an instant are said once it is over)."""
+        if self.env.peek() > self.env.now:
+            self.reporter.flush()
+        self.env.step()
+        if self.on_step is not None:
+            self.on_step()
+
+    def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
+        """Run the world until :meth:`quiet`; False when the time limit came first, or the
+        world ran out of events with the agent not idle."""
+        while not self.quiet():
+            when = self.env.peek()
+            if when == float("inf"):
+                self.reporter.flush()
+                return self.executive.idle()
+            if when > limit:
+                self.reporter.flush()
+                return False
+            self.step()
+        self.reporter.flush()
+        return True
+
+    def advance(self, until: float) -> None:
+        """Run the world up to simulated time ``until`` (or until it is quiet)."""
+        while not self.quiet() and self.env.peek() <= until:
+            self.step()
+        self.reporter.flush()
+
+    def run(self, commands: Iterable[str] = (), limit: float = MAX_TIME) -> str:
+        """Give each English command when the previous task has ended (one written
+        ``@T text`` at simulated time T instead, whatever the agent is doing then), run
+        until nothing more is to happen (the ``due`` hook), and :meth:`finish`. Returns the
+        run's status."""
+        sequential: list[str] = []
+        for text in commands:
+            when, said = timed(text)
+            if when is None:
+                sequential.append(said)
+            else:
+                self._timed_left += 1
+                self.env.process(self._say_at(when, said))
+        for text in sequential:
+            self.tell(text)
+            if not self.run_until_quiet(limit):
+                self.status = "incomplete"
+                break
+        while self.status == "done" and self._timed_left and self.env.peek() < float("inf"):
+            self.env.step()
+            if not self.run_until_quiet(limit):
+                self.status = "incomplete"
+        if self._due_hook is not None and self._due_hook():
+            # What the world still has due happens too; every command is over by then, so
+            # what it gives up is no task of the user's.
+            over = not self.executive.aborted_task and not self.executive.standing_policies()
+            while self.status == "done" and self._due_hook() and self.env.peek() < float("inf"):
+                self.env.step()
+                if not self.run_until_quiet(limit):
+                    self.status = "incomplete"
+            if over:
+                self.executive.aborted_task = False
+        self.finish()
+        return self.status
+
+    def _say_at(self, when: float, text: str) -> Generator[simpy.Event, Any, None]:
+        yield self.env.timeout(max(when - self.env.now, 0.0))
+        self._timed_left -= 1
+        self.tell(text)
+
+    def outcome(self) -> str:
+        """The run's status as it stands: ``aborted`` (a task was given up, and nothing told
+        since), ``incomplete`` (a task failed, or its policies still wait for what would end
+        it), else what :attr:`status` says (``done``, or ``incomplete`` when cut short)."""
+        if self.status == "done" and self.executive.aborted_task:
+            return "aborted"
+        if self.status == "done" and (self._failed_task or self.executive.standing_policies()):
+            return "incomplete"
+        return self.status
+
+    def finish(self) -> dict[str, Any]:
+        """Settle the status and write the ``end`` record (with the ``end_fields`` hook's
+        keys); returns the record."""
+        self.status = self.outcome()
+        record: dict[str, Any] = {"type": "end", "status": self.status}
+        if self._end_fields is not None:
+            record.update(self._end_fields())
+        self.record(record)
+        return record
+
+    # ------------------------------------------------------------------ records
+
+    def record(self, r: dict[str, Any]) -> None:
+        """Send a record to the event log, with the time (keys beginning with ``_``, the
+        executive's terms, are left out)."""
+        if self.sink is not None:
+            fields = {k: v for k, v in r.items() if not k.startswith("_")}
+            self.sink({"t": round(float(self.env.now), 6), **fields})
+
+    def world_line(self, text: str) -> None:
+        """A line of the world's own voice (``**The robot is ...**``): in the transcript,
+        after what the agent had yet to say, and in the log (``world``)."""
+        reporter = getattr(self, "reporter", None)  # the world may speak while we set up
+        if reporter is not None:
+            reporter.flush()
+        self.record({"type": "world", "text": text})
+        self.line("world", text)
+
+    def _say(self, text: str) -> None:
+        self.record({"type": "say", "text": text})
+        self.line("agent", text)
+
+    def _warning(self, message: str) -> None:
+        self.record({"type": "warning", "message": message})
+        self.line("warning", message)
+
+    def _executive_record(self, r: dict[str, Any]) -> None:
+        kind = r["type"]
+        if kind == "act":
+            self.record(r)
+            term, phase = r["_term"], r["phase"]
+            if phase == "start":
+                self._begun.add(term)
+                if self._unbegun:
+                    self._unbegun.difference_update(self.executive.done_for(term))
+            elif phase in ("end", "fail", "abort"):
+                begun = term in self._begun
+                self._begun.discard(term)
+                if phase == "abort" and self._unbegun and self.executive.aborted_task:
+                    self._given_up(term)
+                if phase == "abort" and not begun:
+                    return  # "I gave up ..." only of an act it had begun
+            if "goal" not in r:  # an act that ended without its goal is not reported done
+                self.reporter.act(phase, term)
+        elif kind == "warning":
+            self._warning(r["message"])
+        elif kind == "say":
+            self._say(r["text"])
+        else:
+            self.record(r)
+
+    def _believed(self, p: Term) -> None:
+        if self.sink is not None and self.reasoner.kb.is_hypothesis(p) and not is_rule(p):
+            self._logged.add(p)
+            self.record({"type": "belief", "op": "assert", "prop": str(p)})
+        self.reporter.believed(p)
+
+    def _disbelieved(self, p: Term) -> None:
+        if self._logged and p in self._logged:
+            self._logged.discard(p)
+            self.record({"type": "belief", "op": "retract", "prop": str(p)})
+
