@@ -310,3 +310,24 @@ def test_a_percept_from_inside_the_process_that_sensed_it_stops_that_act_and_it_
     assert acts == [(0.0, "Walk", "start"), (3.0, "Walk", "stop"), (3.0, "Flee", "start"),
                     (5.0, "Flee", "end"), (5.0, "Walk", "start"), (8.0, "Walk", "end")]
     assert [t.status for t in agent.tasks] == ["done"]
+
+
+class Bell(SimBody):
+    acts = {"Listen": Act("ears")}
+
+    def do_listen(self, act: Term) -> ActProcess:
+        yield self.env.timeout(1.0)
+        self.sense("ring", believe=["Ring"], event=True)
+        yield self.env.timeout(1.0)
+
+
+def test_an_event_percept_is_believed_for_its_instant_and_withdrawn_just_after() -> None:
+    env = simpy.Environment()
+    body, ex = Bell(env), FakeExecutive()
+    ex.env = env
+    body.bind(ex)  # type: ignore[arg-type]
+    body.start(parse_term("Listen"))
+    env.run()
+    (t1, believed, _), (t2, _, withdrawn) = ex.percepts
+    assert (t1, believed) == (1.0, ["Ring"])
+    assert withdrawn == ["Ring"] and 1.0 < t2 < 1.001

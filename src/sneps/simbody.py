@@ -76,7 +76,8 @@ An act's generator is the method named by its :class:`Act` (``do_`` and the act'
 lower case with ``-`` as ``_`` by default: ``Switch-on`` is ``do_switch_on``); it is called
 with the act term and the names of its arguments. It returns to end the act, raises
 :class:`ActFailed` to fail it, and lets ``simpy.Interrupt`` through when stopped (use
-``try``/``finally`` to leave the world consistent; :meth:`work` keeps the progress).
+``try``/``finally`` to leave the world consistent; :meth:`work` keeps the progress). A
+generator that catches the interrupt and returns has ended its act: that is an ``end``.
 """
 
 from __future__ import annotations
@@ -306,8 +307,8 @@ class SimBody:
             return ("stop", None)
         except ActFailed as err:
             return ("fail", err.reason)
-        if act in self._stopping:
-            return ("stop", None)  # the generator swallowed its interrupt: still a stop
+        # Returned: the act is done, even when a stop was asked in this instant (the
+        # deferred interrupt finds the process over and does nothing).
         return ("end", None)
 
     def _finished(self, act: Term, modality: str, event: simpy.Event) -> None:
