@@ -1,12 +1,32 @@
-"""Shared helpers: run SNePSLOG text in a fresh session and collect what it reports."""
+"""Shared fixtures: a SNePSLOG session, the test helpers, and the hypothesis profiles.
+
+Hypothesis has two profiles: ``dev`` (the default: random examples, as many as each test
+asks for) and ``ci`` (the same examples on every run, no deadline), chosen by ``CI=true``
+in the environment or by ``pytest --hypothesis-profile ci``.
+"""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 
 import pytest
+from hypothesis import HealthCheck, settings
 
 from sneps.session import Record, Session
+
+settings.register_profile("dev", deadline=None)
+settings.register_profile(
+    "ci", deadline=None, derandomize=True, print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Load the profile ``CI`` asks for, unless ``--hypothesis-profile`` names one."""
+    if not config.getoption("--hypothesis-profile", None):
+        ci = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
+        settings.load_profile("ci" if ci else "dev")
 
 
 class Runner:

@@ -8,71 +8,17 @@ import io
 from dataclasses import replace
 from typing import Any
 
-from mission_helpers import run
+from mission_helpers import overlap_map, run, tester_map, uxo
 from sneps.terms import act_name, app, sym
 from uxo.cli import Transcript
 from uxo.mission import Mission
-from uxo.world import builtin_scenario, parse_scenario
+from uxo.world import Fault, builtin_scenario, parse_scenario
 from uxo.world.geometry import heading_to
-
-# The tester's map: a field, a drop-off zone west of it, a recharging station north of
-# that, a parking zone south of the field.
-BASE = """
-name = "base"
-seed = 1
-commands = ["Clear the field."]
-
-[robot]
-start = [10.0, -10.0]
-{robot}
-
-[[zones]]
-name = "Fld"
-role = "field"
-area = [0.0, 0.0, 100.0, 100.0]
-
-[[zones]]
-name = "Dz"
-role = "drop-off"
-area = [-30.0, 0.0, -10.0, 20.0]
-
-[[zones]]
-name = "Chg"
-role = "recharge"
-area = [-30.0, 30.0, -10.0, 50.0]
-
-[[zones]]
-name = "Park"
-role = "parking"
-area = [0.0, -30.0, 20.0, -5.0]
-
-[[objects]]
-kind = "uxo"
-at = [50.0, 50.0]
-
-[[objects]]
-kind = "clutter"
-at = [20.0, 20.0]
-
-[[objects]]
-kind = "uxo"
-at = [80.0, 10.0]
-{more}
-"""
-
-
-def scenario(more: str = "", robot: str = "", commands: tuple[str, ...] | None = None) -> Any:
-    sc = parse_scenario(BASE.format(robot=robot, more=more))
-    return sc if commands is None else replace(sc, commands=commands)
-
-
-def fault(kind: str, on: str, after: float = 0.0, nth: int = 1) -> str:
-    return f'\n[[faults]]\nkind = "{kind}"\non = "{on}"\nnth = {nth}\nafter = {after}\n'
 
 
 def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_reading() -> None:
-    more = fault("battery-low", "start:Search") + fault("battery-low", "start:Recharge-battery", 5.0)
-    text, events = run(scenario(more))
+    faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Recharge-battery", after=5.0)]
+    text, events = run(tester_map(faults=faults))
     assert "The battery is not low after all." not in text
     assert not [e for e in events if e["type"] == "percept" and e["percept"] == "battery-ok"]
     assert not [e for e in events if e["type"] == "act" and e["act"] == "Recharge-battery"
@@ -95,8 +41,8 @@ def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
 
 def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> None:
     for second in ("false-battery-low", "battery-low"):
-        more = fault("battery-low", "start:Search") + fault(second, "end:Recharge-battery")
-        text, events = run(scenario(more))
+        faults = [Fault("battery-low", on="start:Search"), Fault(second, on="end:Recharge-battery")]
+        text, events = run(tester_map(faults=faults))
         assert not [s for s in text if "full" in s and "low" in s], second
         assert battery_beliefs_never_clash(events), second
         # The later reading wins, and is acted on: the robot recharges again.
@@ -106,44 +52,9 @@ def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_
         assert events[-1]["status"] == "done" and events[-1]["battery_min"] > 20.0, second
 
 
-# The tester's map with the drop-off zone and the parking zone inside the field: after the
-# first trip to the drop-off zone the robot searches, turning away from it, and went back
+# The map with the drop-off zone and the parking zone inside the field (overlap_map): after
+# the first trip to the drop-off zone the robot searches, turning away from it, and went back
 # to it believing it still faced it (no Turn-to(Hole)).
-OVERLAP = """
-commands = ["Clear the field."]
-seed = 3
-[robot]
-start = [50.0, 50.0]
-battery_start = 26.0
-[[zones]]
-name = "Big"
-role = "field"
-area = [0.0, 0.0, 100.0, 100.0]
-[[zones]]
-name = "Hole"
-role = "drop-off"
-area = [40.0, 40.0, 60.0, 60.0]
-[[zones]]
-name = "Plug"
-role = "recharge"
-area = [90.0, 90.0, 110.0, 110.0]
-[[zones]]
-name = "Home"
-role = "parking"
-area = [45.0, 45.0, 55.0, 55.0]
-[[objects]]
-kind = "uxo"
-at = [10.0, 10.0]
-[[objects]]
-kind = "uxo"
-at = [95.0, 95.0]
-[[objects]]
-kind = "uxo"
-at = [50.0, 50.0]
-[[objects]]
-kind = "clutter"
-at = [52.0, 52.0]
-"""
 
 
 def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
@@ -172,21 +83,17 @@ def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
 
 
 def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> None:
-    text, wrong = wrongly_faced(parse_scenario(OVERLAP))
+    text, wrong = wrongly_faced(overlap_map())
     assert wrong == []
     trips = [i for i, s in enumerate(text) if s == "I am going to Hole."]
     assert len(trips) == 2
     assert all(text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips)
-    more = fault("battery-low", "start:Search") + fault("battery-low", "start:Drop", nth=2)
-    assert wrongly_faced(scenario(more))[1] == []
-
-
-def uxo_at(x: float, y: float) -> str:
-    return f'\n[[objects]]\nkind = "uxo"\nat = [{x}, {y}]\n'
+    faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Drop", nth=2)]
+    assert wrongly_faced(tester_map(faults=faults))[1] == []
 
 
 def test_a_uxo_lying_in_the_drop_off_zone_from_the_start_is_counted_in_the_drop_off_zone() -> None:
-    _, events = run(scenario(uxo_at(-20.0, 10.0)))
+    _, events = run(tester_map(uxo(-20.0, 10.0)))
     end = events[-1]
     assert end["status"] == "done"
     assert end["uxo"] == {"total": 3, "in_dropoff": 3, "destroyed": 0, "in_field": 0, "held": 0}
@@ -197,14 +104,14 @@ def test_a_uxo_lying_in_a_drop_off_zone_inside_the_field_is_still_searched_for()
 
     from uxo.world import FIELD, World
 
-    world = World(parse_scenario(OVERLAP), simpy.Environment())
+    world = World(overlap_map(), simpy.Environment())
     assert [o.where for o in world.objects] == [FIELD] * 4
     assert world.snapshot()["uxo"]["in_field"] == 3
 
 
 def test_a_uxo_lying_in_the_parking_zone_is_still_on_the_ground_and_counted_in_field() -> None:
     # Not disposed of, and no search of the field finds it: the counts still add up.
-    _, events = run(scenario(uxo_at(10.0, -20.0)))
+    _, events = run(tester_map(uxo(10.0, -20.0)))
     end = events[-1]
     assert end["uxo"] == {"total": 3, "in_dropoff": 2, "destroyed": 0, "in_field": 1, "held": 0}
 
@@ -266,10 +173,10 @@ def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_fi
         tmp_path: Any) -> None:
     import pytest
 
-    from uxo.world import ScenarioError, load_scenario
+    from uxo.world import ScenarioError, builtin_scenario_path, load_scenario
 
     # Far into the file.
-    text = BASE.format(robot="", more="").encode() + b"\n# " + b"x" * 10000 + b"\n" * 300
+    text = builtin_scenario_path("stay-clear").read_bytes() + b"\n# " + b"x" * 10000 + b"\n" * 300
     path = tmp_path / "latin1.toml"
     path.write_bytes(text + b'name = "caf\xe9"\n')
     with pytest.raises(ScenarioError) as info:

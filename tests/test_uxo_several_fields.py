@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
-from mission_helpers import run
+from mission_helpers import appendix_a, appendix_a_zones, run, uxo, zone
 from uxo.world import parse_scenario
 
 MAP = """
@@ -133,80 +134,41 @@ def test_clearing_again_a_map_whose_fields_are_all_cleared_parks_and_ends() -> N
     assert [e["act"] for e in after] == []  # already parked: nothing to do
 
 
-FIELDS_SHARING_GROUND = """
-name = "{name}"
-seed = 3
-commands = ["{command}"]
-
-[robot]
-start = [150.0, -20.0]
-blast_radius = 30.0
-charge_delay = 80.0
-
-[[zones]]
-name = "A"
-role = "field"
-area = {a}
-
-[[zones]]
-name = "B"
-role = "field"
-area = {b}
-
-[[zones]]
-name = "P"
-role = "parking"
-area = [38.0, -30.0, 220.0, -5.0]
-
-[[zones]]
-name = "R"
-role = "recharge"
-area = [0.0, -30.0, 32.0, -5.0]
-
-[[zones]]
-name = "D"
-role = "drop-off"
-area = [0.0, -4.0, 35.81, 3.69]
-
-[[objects]]
-kind = "uxo"
-at = [{x}, 100.0]
-[[objects]]
-kind = "uxo"
-at = [50.0, 50.0]
-[[objects]]
-kind = "uxo"
-at = [200.0, 190.0]
-"""
+Area = tuple[float, float, float, float]
 
 
-def _sharing(name: str, a: str, b: str, command: str = "Clear the field.", x: float = 120.0) -> dict[str, object]:
-    text = FIELDS_SHARING_GROUND.format(name=name, a=a, b=b, command=command, x=x)
-    return _end(run(parse_scenario(text, file=f"{name}.toml"))[1])
+def _sharing(name: str, a: Area, b: Area, command: str = "Clear the field.", x: float = 120.0) -> dict[str, object]:
+    # Appendix A's map with its parking zone, station and drop-off zone (called P, R and D)
+    # and two fields, A and B, in place of Z1.
+    p, r, d = (replace(z, name=n) for z, n in zip(appendix_a_zones(dropoff=True)[1:], "PRD", strict=True))
+    sc = appendix_a(command, name=name, seed=3, zones=[zone("A", "field", *a), zone("B", "field", *b), p, r, d],
+                    objects=[uxo(x, 100.0), uxo(50.0, 50.0), uxo(200.0, 190.0)],
+                    blast_radius=30.0, charge_delay=80.0)
+    return _end(run(sc)[1])
 
 
 def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> None:
     # The robot reaches B at (100, 5), on the border it shares with A, which is cleared:
     # the search is in B, the field the agent went to, not again in A.
-    end = _sharing("touching", "[0.0, 5.0, 100.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]", x=100.0)
+    end = _sharing("touching", (0.0, 5.0, 100.0, 200.0), (100.0, 5.0, 220.0, 200.0), x=100.0)
     assert end["status"] == "done"
     assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
 
 
 def test_two_overlapping_fields_are_both_cleared() -> None:
-    end = _sharing("overlap", "[0.0, 5.0, 150.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]")
+    end = _sharing("overlap", (0.0, 5.0, 150.0, 200.0), (100.0, 5.0, 220.0, 200.0))
     assert end["status"] == "done"
     assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
 
 
 def test_a_field_inside_another_is_searched_too_and_the_task_ends() -> None:
-    end = _sharing("nested", "[0.0, 5.0, 220.0, 400.0]", "[40.0, 40.0, 60.0, 60.0]")
+    end = _sharing("nested", (0.0, 5.0, 220.0, 400.0), (40.0, 40.0, 60.0, 60.0))
     assert end["status"] == "done"
     assert end["uxo"]["in_dropoff"] == 3 and end["uxo"]["in_field"] == 0
 
 
 def test_blowing_up_the_uxos_of_two_touching_fields_destroys_all_of_them() -> None:
-    end = _sharing("touching-blowup", "[0.0, 5.0, 100.0, 200.0]", "[100.0, 5.0, 220.0, 200.0]",
+    end = _sharing("touching-blowup", (0.0, 5.0, 100.0, 200.0), (100.0, 5.0, 220.0, 200.0),
                    command="Blow up the UXOs.", x=100.0)
     assert end["status"] == "done"
     assert end["uxo"]["destroyed"] == 3 and end["uxo"]["in_field"] == 0
