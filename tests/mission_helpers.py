@@ -94,7 +94,7 @@ def with_robot(sc: Scenario, **robot: Any) -> Scenario:
     return replace(sc, robot=replace(sc.robot, **robot))
 
 
-def tester_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Iterable[str] | None = None,
+def explorers_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Iterable[str] | None = None,
                **robot: Any) -> Scenario:
     """An exploratory tester's map: a field Fld, a drop-off zone Dz west of it, a recharging
     station Chg north of that, a parking zone Park south of the field; two UXOs and a piece

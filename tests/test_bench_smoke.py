@@ -88,6 +88,8 @@ def test_pydatalog_runs_the_chain_and_the_facts() -> None:
     assert peers.datalog_facts(200, queries=10)["answers"] == peers.grandparents(200)
 
 
+# Slow: runs every benchmark of the quick report.
+@pytest.mark.slow
 def test_the_report_prints_the_ratios_and_writes_its_figures(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -103,6 +105,8 @@ def test_the_report_prints_the_ratios_and_writes_its_figures(
         assert (dist in res.missing) == (not peers.available(module))
 
 
+# Slow: runs every benchmark of the quick report.
+@pytest.mark.slow
 def test_the_report_skips_the_peers_that_are_not_installed(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import random
 from typing import Any
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -241,6 +242,8 @@ def scenarios(draw: Any) -> Scenario:
                     seed=draw(st.integers(0, 1000)), commands=("Clear the field.",))
 
 
+# Slow: 12 whole missions on random maps with random faults.
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenarios())
 def test_an_unseen_scenario_with_random_faults_still_ends_with_every_uxo_disposed_of(sc: Scenario) -> None:

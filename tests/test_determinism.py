@@ -36,6 +36,8 @@ def _run(args: list[str], seed: int, cwd: Path) -> str:
     return done.stdout
 
 
+# Slow: five sneps processes for each flag.
+@pytest.mark.slow
 @pytest.mark.parametrize("flags", [[], ["--trace"]])
 def test_a_script_whose_policies_fire_on_many_derived_beliefs_prints_the_same_in_every_process(
     tmp_path: Path, flags: list[str]
@@ -47,6 +49,8 @@ def test_a_script_whose_policies_fire_on_many_derived_beliefs_prints_the_same_in
     assert "grandparent abe bart" in outputs.pop()
 
 
+# Slow: three uxo processes, each a whole Appendix A mission.
+@pytest.mark.slow
 def test_a_mission_with_extra_policies_gives_a_byte_identical_event_log_in_every_process(tmp_path: Path) -> None:
     kb = tmp_path / "extra.snepslog"
     kb.write_text(KB)

@@ -363,6 +363,8 @@ def test_a_statement_of_a_state_is_not_taken_as_knowledge(lex: Lexicon) -> None:
     assert isinstance(heard("The battery is low.", lex), NotUnderstood)
 
 
+# Slow: 300 random texts, each parsed or refused by the Earley parser.
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(st.text())
 def test_random_garbage_never_raises(text: str) -> None:
@@ -371,6 +373,8 @@ def test_random_garbage_never_raises(text: str) -> None:
     assert isinstance(u, (Perform, StopCommand, Tell, Ask, NotUnderstood))
 
 
+# Slow: 300 Earley parses of up to 12 words of the grammar.
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None)
 @given(st.data())
 def test_random_sentences_of_known_words_never_raise(data: st.DataObject) -> None:

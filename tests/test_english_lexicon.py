@@ -6,7 +6,7 @@ import tomllib
 from pathlib import Path
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sneps.english import (
@@ -187,8 +187,15 @@ _UXO = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
 _UXO_LEXICON: list[Lexicon] = []
 
 
-@settings(max_examples=40, deadline=None)
-@given(st.lists(st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True), min_size=1, max_size=4, unique_by=str.lower))
+# Slow: each example builds a grammar (about 0.5 s, whatever the number of names) and parses
+# two sentences a name (about 0.05 s each). What is checked is of each name, so 12 lists of 4
+# to 16 names (9 a list on average, and a lone name) hear as many names as 40 lists of 1 to 4
+# did (2.5 a list: some 100 names), among more neighbours, with 13 grammars instead of 40.
+@pytest.mark.slow
+@settings(max_examples=12, deadline=None)
+@example(["A"])
+@given(st.lists(st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True), min_size=4, max_size=16,
+                unique_by=str.lower))
 def test_any_zone_names_of_a_scenario_are_heard_as_themselves(names: list[str]) -> None:
     if not _UXO_LEXICON:
         _UXO_LEXICON.append(Lexicon.load(_UXO))

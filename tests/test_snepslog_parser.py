@@ -539,12 +539,16 @@ def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -
     return app(draw(functors), draw(sub))
 
 
+# Slow: 400 random terms, each printed and parsed back.
+@pytest.mark.slow
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(wffs())
 def test_every_printed_term_parses_back_to_itself(t: Term) -> None:
     assert parse_term(str(t)) is t
 
 
+# Slow: 200 random scripts of up to 4 terms, printed and parsed back.
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(wffs(depth=2), min_size=1, max_size=4))
 def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:

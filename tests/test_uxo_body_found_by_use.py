@@ -8,7 +8,7 @@ import io
 from dataclasses import replace
 from typing import Any
 
-from mission_helpers import overlap_map, run, tester_map, uxo
+from mission_helpers import explorers_map, overlap_map, run, uxo
 from sneps.terms import act_name, app, sym
 from uxo.cli import Transcript
 from uxo.mission import Mission
@@ -18,7 +18,7 @@ from uxo.world.geometry import heading_to
 
 def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_reading() -> None:
     faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Recharge-battery", after=5.0)]
-    text, events = run(tester_map(faults=faults))
+    text, events = run(explorers_map(faults=faults))
     assert "The battery is not low after all." not in text
     assert not [e for e in events if e["type"] == "percept" and e["percept"] == "battery-ok"]
     assert not [e for e in events if e["type"] == "act" and e["act"] == "Recharge-battery"
@@ -42,7 +42,7 @@ def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
 def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> None:
     for second in ("false-battery-low", "battery-low"):
         faults = [Fault("battery-low", on="start:Search"), Fault(second, on="end:Recharge-battery")]
-        text, events = run(tester_map(faults=faults))
+        text, events = run(explorers_map(faults=faults))
         assert not [s for s in text if "full" in s and "low" in s], second
         assert battery_beliefs_never_clash(events), second
         # The later reading wins, and is acted on: the robot recharges again.
@@ -89,11 +89,11 @@ def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_befor
     assert len(trips) == 2
     assert all(text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips)
     faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Drop", nth=2)]
-    assert wrongly_faced(tester_map(faults=faults))[1] == []
+    assert wrongly_faced(explorers_map(faults=faults))[1] == []
 
 
 def test_a_uxo_lying_in_the_drop_off_zone_from_the_start_is_counted_in_the_drop_off_zone() -> None:
-    _, events = run(tester_map(uxo(-20.0, 10.0)))
+    _, events = run(explorers_map(uxo(-20.0, 10.0)))
     end = events[-1]
     assert end["status"] == "done"
     assert end["uxo"] == {"total": 3, "in_dropoff": 3, "destroyed": 0, "in_field": 0, "held": 0}
@@ -111,7 +111,7 @@ def test_a_uxo_lying_in_a_drop_off_zone_inside_the_field_is_still_searched_for()
 
 def test_a_uxo_lying_in_the_parking_zone_is_still_on_the_ground_and_counted_in_field() -> None:
     # Not disposed of, and no search of the field finds it: the counts still add up.
-    _, events = run(tester_map(uxo(10.0, -20.0)))
+    _, events = run(explorers_map(uxo(10.0, -20.0)))
     end = events[-1]
     assert end["uxo"] == {"total": 3, "in_dropoff": 2, "destroyed": 0, "in_field": 1, "held": 0}
 

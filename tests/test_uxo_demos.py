@@ -34,6 +34,8 @@ def test_the_demo_transcript_matches_the_golden_file(which: str) -> None:
     assert text == (GOLDEN / f"appendix-a-{which}.txt").read_text()
 
 
+# Slow: a uxo process running a whole demonstration.
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["gather", "blowup"])
 def test_the_demo_command_prints_the_golden_transcript(which: str) -> None:
     out = subprocess.run(

@@ -9,6 +9,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 
 Events = list[dict[str, Any]]
@@ -43,6 +45,8 @@ def battery_low_in_the_first_search(tmp_path: Path) -> Path:
     return path
 
 
+# Slow: a uxo process running a whole mission.
+@pytest.mark.slow
 def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_aborted(tmp_path: Path) -> None:
     out, events = uxo_run(tmp_path, battery_low_in_the_first_search(tmp_path),
                           "Battery-low => Holds(abandon(Search), NOW).\n")
@@ -55,6 +59,8 @@ def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_abort
     assert events[-1]["type"] == "end" and events[-1]["status"] == "aborted"
 
 
+# Slow: a uxo process running a whole Appendix A mission.
+@pytest.mark.slow
 def test_a_search_cycle_scheduled_while_searching_is_to_be_given_up_is_given_up_not_resumed(tmp_path: Path) -> None:
     # Appendix A: the battery goes low in the drop-off zone; dropping comes first, and the
     # cycle that starts again once the robot is empty-handed would search: it is given up,
@@ -86,6 +92,8 @@ def test_added_knowledge_telling_a_priority_against_the_agents_own_is_refused_as
     assert "error: a priority cycle: Search is higher than Recharge-battery" in out.stderr
 
 
+# Slow: a uxo process running a whole Appendix A mission.
+@pytest.mark.slow
 def test_added_knowledge_that_plans_a_new_act_it_names_runs(tmp_path: Path) -> None:
     kb = 'wheneverdo(Near(UXO), Dance).\nActPlan(Dance, say("I am dancing.")).\n'
     out, events = uxo_run(tmp_path, "appendix-a-gather", kb)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Generator
 from typing import Any
 
+import pytest
 import simpy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -198,6 +199,8 @@ def drive(scenario: Scenario, plan: Plan,
     return world, record
 
 
+# Slow: 150 random worlds, each driven through a random plan of acts.
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenarios(), acts)
 def test_every_uxo_is_always_in_one_place_the_battery_never_below_zero_the_robot_inside(

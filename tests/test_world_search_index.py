@@ -129,6 +129,8 @@ def check_queries(index: PointIndex[WorldObject], model: dict[int, WorldObject],
             assert scan_blast(found, at, r) == scan_blast(objects, at, r)
 
 
+# Slow: 300 random fields, each index checked against a full scan.
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     index=indexes(),
