@@ -13,6 +13,8 @@ from collections.abc import Callable
 import pytest
 from hypothesis import HealthCheck, settings
 
+from english_helpers import uxo_lexicon
+from sneps.english import Lexicon
 from sneps.session import Record, Session
 
 settings.register_profile("dev", deadline=None)
@@ -50,6 +52,11 @@ class Runner:
         return [r.message or "" for r in self.records if r.type == "warning"]
 
 
+def says(kb: Runner, text: str) -> list[str]:
+    """What ``text`` makes the agent say (its ``say`` records)."""
+    return [r.text or "" for r in kb(text) if r.type == "say"]
+
+
 @pytest.fixture
 def sneps() -> Callable[[], Runner]:
     return Runner
@@ -58,3 +65,9 @@ def sneps() -> Callable[[], Runner]:
 @pytest.fixture
 def kb() -> Runner:
     return Runner()
+
+
+@pytest.fixture(scope="session")
+def lex() -> Lexicon:
+    """The agent's lexicon with the zones of Appendix A (one grammar for the whole run)."""
+    return uxo_lexicon()

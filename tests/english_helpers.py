@@ -4,6 +4,7 @@ explanations, and the answer it gives."""
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,13 @@ from sneps.terms import Term
 LEXICON_PATH = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
 ROLES = {"field": "Z1", "parking": "Z2", "recharge": "Z3", "drop-off": "Z4"}
 NAMES = ["Z1", "Z2", "Z3", "Z4"]
+
+
+@cache
+def uxo_lexicon() -> Lexicon:
+    """The agent's lexicon with the zones of Appendix A, built once (a grammar takes 0.5 s);
+    the ``lex`` fixture of ``conftest``."""
+    return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=NAMES)
 
 
 def t(text: str) -> Term:

@@ -50,6 +50,11 @@ def shipped(name: str) -> Scenario:
     return builtin_scenario(name)
 
 
+def started(events: Events) -> list[str]:
+    """The acts started, in the order of the event log."""
+    return [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"]
+
+
 def appendix_a_zones(field: str = "Z1", *, dropoff: bool = True) -> tuple[Zone, ...]:
     """The zones of Appendix A's map, the field called ``field``, without Z4 if not ``dropoff``."""
     zones = shipped("appendix-a-gather").zones
@@ -77,6 +82,10 @@ def appendix_a(
         zones=base.zones if zones is None else tuple(zones),
         objects=tuple(objects), faults=tuple(faults), file=None,
     )
+
+
+#: The two UXOs of Appendix A's gathering demonstration, without its clutter.
+TWO_UXOS = (uxo(204.0638, 22.035358), uxo(84.7668, 125.843216))
 
 
 def three_objects(*commands: str, faults: Iterable[Fault] = (), zones: Iterable[Zone] | None = None,

@@ -150,3 +150,67 @@ def test_a_bug_of_the_engine_is_said_in_one_line_with_exit_1_and_no_traceback(
     monkeypatch.setenv("SNEPS_DEBUG", "1")
     with pytest.raises(ValueError):
         main(["run", str(f)])
+
+
+def _sneps(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "sneps", *args], input=stdin,
+                          capture_output=True, text=True, timeout=120, check=False)
+
+
+def test_a_term_nested_thousands_deep_is_printed_without_a_traceback(tmp_path: Path) -> None:
+    n = 3000
+    f = tmp_path / "deep.snepslog"
+    f.write_text("P(" + "f(" * n + "a" + ")" * n + ").\nP(?x)?\n", encoding="utf-8")
+    done = _sneps("run", str(f))
+    assert done.returncode == 0, done.stderr
+    assert "Traceback" not in done.stderr
+    assert done.stdout.strip() == "P(" + "f(" * n + "a" + ")" * n + ")"
+
+
+def test_the_prompt_reports_an_error_at_the_line_it_is_on() -> None:
+    done = _sneps(stdin="a.\nb.\nc.\nfoo(.\nd?\n")
+    assert "<stdin>:4:5: error:" in done.stderr
+    done = _sneps(stdin="a.\nfoo(a,\n b.\n")
+    assert "<stdin>:3:3: error:" in done.stderr
+
+
+def test_nexists_with_more_than_its_total_is_refused_where_it_is_written(tmp_path: Path) -> None:
+    f = tmp_path / "bad.snepslog"
+    f.write_text("a.\nnexists(1, 2, 1)(x)({P(x)}: {Q(x)}).\n", encoding="utf-8")
+    done = _sneps("run", str(f))
+    assert done.returncode == 2
+    assert f"{f}:2:" in done.stderr and "j <= k" in done.stderr
+
+
+def test_a_command_too_deeply_nested_is_given_up_on_its_line_and_the_script_goes_on(tmp_path: Path) -> None:
+    plan = 'say("x")'
+    for i in range(1000):
+        plan = f'snsequence({plan}, say("{i}"))'
+    script = tmp_path / "deep.snepslog"
+    script.write_text(f'perform say("before")\nperform {plan}\nperform say("after")\n')
+    done = _sneps("run", str(script))
+    assert done.returncode == 0
+    assert done.stdout.splitlines() == ["before", "after"]
+    assert f"{script}:2: warning:" in done.stderr and "nested too deeply" in done.stderr
+
+
+def test_the_prompt_reports_a_command_left_unfinished_at_the_end_of_its_input() -> None:
+    done = _sneps(stdin="P(a).\nR(a\n")
+    assert "<stdin>:2:4: error: unexpected end of input" in done.stderr
+
+
+def test_the_prompt_takes_the_trace_and_jsonl_options_of_run() -> None:
+    done = _sneps("--trace", stdin="P(a)!\n")
+    assert done.returncode == 0 and "; told: P(a)" in done.stdout
+    done = _sneps("repl", "--jsonl", stdin="P(a). P(a)?\n")
+    assert '{"type": "answer", "line": 1, "query": "P(a)?", "answers": ["P(a)"]}' in done.stdout
+
+
+def test_a_question_too_deeply_nested_still_gets_its_empty_answer_record(tmp_path: Path) -> None:
+    deep = "P(" + "f(" * 3000 + "a" + ")" * 3000 + ")"
+    script = tmp_path / "deepq.snepslog"
+    script.write_text(f"{deep}?\nQ(b).\nQ(?x)?\n")
+    done = _sneps("run", "--jsonl", str(script))
+    assert done.returncode == 0, done.stderr
+    answers = [line for line in done.stdout.splitlines() if '"type": "answer"' in line]
+    assert len(answers) == 2 and '"line": 1' in answers[0] and '"answers": ["Q(b)"]' in answers[1]

@@ -4,17 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import pytest
-
-from english_helpers import LEXICON_PATH, ROLES, reply, t
+from english_helpers import reply, t
 from sneps.english import Explanation, Lexicon
 from sneps.terms import Term
-
-
-@pytest.fixture(scope="module")
-def lex() -> Lexicon:
-    return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=["Z1", "Z2", "Z3", "Z4"])
-
 
 # --------------------------------------------------------------------------- where, doing
 
@@ -179,3 +171,61 @@ def test_priorities_of_one_act_over_several_are_said_in_one_clause(lex: Lexicon)
         "I am recharging the battery, because the battery is low and I am in Z3, and recharging "
         "the battery has higher priority than searching and talking to you."
     )
+
+
+def test_where_are_you_going_names_the_trip_and_what_it_is_for(lex: Lexicon) -> None:
+    why = Explanation(act=t("Goto(Z3)"), purpose=t("Recharge-battery"), how="precondition")
+    assert reply("Where are you going?", lex, ongoing=["Goto(Z3)", "Talk-to(you)"],
+                 why={"Goto(Z3)": why}) == "I am going to Z3 to recharge the battery."
+    assert reply("Where are you going?", lex, ongoing=["Search"]) == "I am not going anywhere: I am searching."
+    assert reply("Where are you going?", lex) == "I am not going anywhere."
+
+
+def test_are_you_doing_an_act_is_answered_yes_or_no_with_what_is_done(lex: Lexicon) -> None:
+    assert reply("Are you searching?", lex, ongoing=["Search"]) == "Yes, I am searching."
+    assert reply("Are you going to Z3?", lex, ongoing=["Search"]) == "No, I am searching."
+    assert reply("Are you searching?", lex) == "No, I am not doing anything."
+    # a complex act is being done when the executive explains it
+    why = Explanation(act=t("Clear-field"), how="command")
+    assert reply("Are you clearing the field?", lex, ongoing=["Search"], why={"Clear-field": why}) == (
+        "Yes, I am clearing the field.")
+
+
+def test_how_is_the_battery_says_what_holds_of_the_battery(lex: Lexicon) -> None:
+    assert reply("How is the battery?", lex, ["Battery-low"]) == "The battery is low."
+    assert reply("What's your battery level?", lex, ["~Battery-full"]) == "The battery is not full."
+    assert reply("How is your battery?", lex) == "I do not know how my battery is."
+
+
+def test_how_are_you_says_the_states_that_hold_and_what_it_is_doing(lex: Lexicon) -> None:
+    assert reply("How are you?", lex, ["In(Z1)", "Empty-handed", "~Battery-full"], ongoing=["Search"]) == (
+        "I am in Z1, I am empty handed and the battery is not full. I am searching.")
+    # what holds of the battery says enough: not also what does not
+    assert reply("How are you?", lex, ["Battery-low", "~Battery-full"]) == (
+        "The battery is low. I am not doing anything.")
+
+
+def test_help_says_what_the_agent_can_do_from_its_lexicon(lex: Lexicon) -> None:
+    said = reply("What can you do?", lex)
+    assert said.startswith("I can clear the field, blow up the UXOs, park, wait, go to Z1, Z2, Z3 or Z4,")
+    assert "talk to you or Bill" in said and 'say "Stop."' in said
+    assert reply("Hi!", lex).startswith("Hello. I can clear the field, blow up the UXOs, park and wait")
+    assert reply("Thanks.", lex) == "You are welcome."
+
+
+def test_where_is_a_zone_says_its_role(lex: Lexicon) -> None:
+    assert reply("Where is the recharging station?", lex) == "Z3 is the recharging station."
+    assert reply("What zones do you know?", lex) == (
+        "I know Z1 (the field), Z2 (the parking zone), Z3 (the recharging station) and Z4 (the drop-off zone).")
+
+
+def test_what_are_you_trying_to_do_follows_the_purposes_to_the_top(lex: Lexicon) -> None:
+    why = {"Goto(Z1)": Explanation(act=t("Goto(Z1)"), purpose=t("Search"), how="precondition"),
+           "Search": Explanation(act=t("Search"), purpose=t("Clear-field"), how="plan"),
+           "Clear-field": Explanation(act=t("Clear-field"), how="command")}
+    assert reply("What are you trying to do?", lex, ongoing=["Goto(Z1)"], why=why) == "I am trying to clear the field."
+
+
+def test_why_did_you_about_an_act_over_says_the_reasons_are_not_kept(lex: Lexicon) -> None:
+    assert reply("Why did you go to Z3?", lex) == (
+        "I do not remember why I went to Z3: I can say why I do what I am doing now.")

@@ -36,6 +36,8 @@ from sneps.terms import (
     var,
 )
 
+from conftest import Runner
+
 P, Q, R, S = sym("P"), sym("Q"), sym("R"), sym("S")
 
 
@@ -581,3 +583,9 @@ def test_the_kinds_of_term_all_round_trip() -> None:
 
 def test_a_bare_variable_cannot_be_asserted() -> None:
     assert first_line("P(a).\n?x.") == "t.snepslog:2:1: error: ?x is a variable, not a proposition: it cannot be asserted"
+
+
+def test_identifiers_may_have_letters_of_any_alphabet(kb: Runner) -> None:
+    kb("Stadt(München). Stadt(Zürich). Café(Zoë_2).")
+    assert kb.ask("Stadt(?straße)?") == ["Stadt(München)", "Stadt(Zürich)"]
+    assert kb.ask("Café(?x)?") == ["Café(Zoë_2)"]

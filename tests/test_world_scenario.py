@@ -266,3 +266,35 @@ def test_multi_line_arrays_and_strings_do_not_confuse_the_locator() -> None:
     err = refuse(text)
     assert err.line == [i for i, line in enumerate(text.splitlines(), 1)
                         if line.startswith("sped")][-1]  # not the one inside the string
+
+
+def test_a_scenario_missing_its_zones_is_refused_at_a_line_of_the_file() -> None:
+    import pytest
+
+    from uxo.world import ScenarioError
+
+    with pytest.raises(ScenarioError) as info:
+        parse_scenario('commands = ["Clear the field."]\n[robot]\nstart = [0.0, 0.0]\n', file="z.toml")
+    assert info.value.line == 1
+    assert info.value.format().startswith("z.toml:1: error: the scenario is missing the key 'zones'")
+
+
+def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_first_bad_byte(
+        tmp_path: Path) -> None:
+    import pytest
+
+    from uxo.world import ScenarioError, builtin_scenario_path, load_scenario
+
+    # Far into the file.
+    text = builtin_scenario_path("stay-clear").read_bytes() + b"\n# " + b"x" * 10000 + b"\n" * 300
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(text + b'name = "caf\xe9"\n')
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    err = info.value
+    assert (err.line, err.column) == (text.count(b"\n") + 1, len('name = "caf') + 1)
+    assert err.format().startswith(f"{path}:{err.line}:{err.column}: error: the scenario is not UTF-8 text")
+    path.write_bytes(b"\xff\xfe garbage\n")
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    assert (info.value.line, info.value.column) == (1, 1)

@@ -1,0 +1,71 @@
+"""Commands told to the agent: what it need not do, cannot begin or is told in a cascade,
+and priorities told in English."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from mission_helpers import (
+    run,
+    started,
+    three_objects,
+)
+from uxo.world import builtin_scenario
+
+
+def test_a_command_that_cannot_even_begin_is_answered_that_it_could_not() -> None:
+    text, events = run(three_objects("Pick up the UXO.", "Clear the field."))
+    i = text.index(": Pick up the UXO.")
+    assert "I could not pick up the UXO." in text[i + 1:i + 3]
+    assert events[-1]["uxo"]["in_dropoff"] == 2
+
+
+def test_stop_when_nothing_is_going_on_says_so_and_gives_nothing_up() -> None:
+    text, events = run(three_objects("Stop.", "Clear the field."))
+    assert text[text.index(": Stop.") + 1] == "I am not doing anything."
+    assert events[-1]["status"] == "done"
+
+
+def test_dropping_with_empty_hands_goes_nowhere_and_says_there_is_nothing_to_drop() -> None:
+    text, events = run(three_objects("Drop the UXO."))
+    assert text[1:] == ["I need not drop the UXO: I am empty handed."]
+    assert started(events) == [] and events[-1]["status"] == "done"
+
+
+def test_a_command_whose_goal_holds_is_not_done_not_even_its_preconditions() -> None:
+    text, events = run(three_objects("Recharge the battery.", "Go to Z2."))
+    assert "I need not recharge the battery: the battery is full." in text
+    assert "I need not go to Z2: I am in Z2." in text
+    assert started(events) == []
+
+
+def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_there_already() -> None:
+
+    sc = builtin_scenario("appendix-a-blowup")  # the robot starts in Z2
+    text, events = run(replace(sc, commands=("Go to Z2 and then go to Z3.",)))
+    starts = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"]
+    assert "Goto(Z2)" not in starts and "Goto(Z3)" in starts
+    assert events[-1]["status"] == "done"
+
+
+def test_a_precondition_that_another_act_achieved_needs_no_plan_of_its_own() -> None:
+    from uxo.world.scenario import builtin_scenario
+
+    sc = replace(builtin_scenario("appendix-a-blowup"), commands=("Blow up the UXOs.", "@700 Go to Z3 now."))
+    text, _ = run(sc)
+    i = text.index("I went to Z3.")
+    assert text[i + 1] == "I am in Z3."
+    assert text[i + 2] != "I am turning to Z3."  # it is there already: it recharges
+
+
+def test_a_priority_told_in_english_against_what_the_agent_knows_is_refused_not_taken() -> None:
+    sc = three_objects("Clear the field.", "@50 Searching has higher priority than recharging the battery.",
+                            "@60 Going to Z3 has higher priority than going to Z3.")
+    text, events = run(sc)
+    i = text.index(": Searching has higher priority than recharging the battery.")
+    assert text[i + 1] == ("I cannot take that: I know that recharging the battery has higher priority"
+                           " than searching.")
+    i = text.index(": Going to Z3 has higher priority than going to Z3.")
+    assert text[i + 1] == "I cannot take that: going to Z3 cannot have priority over itself."
+    assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
+    assert events[-1]["status"] == "done"
