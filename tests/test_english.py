@@ -29,7 +29,7 @@ NAMES = ["Z1", "Z2", "Z3", "Z4", "Z5"]
 
 @pytest.fixture(scope="module")
 def lex() -> Lexicon:
-    return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=NAMES)
+    return _shared()
 
 
 def t(text: str) -> Term:
