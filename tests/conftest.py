@@ -17,9 +17,12 @@ from english_helpers import uxo_lexicon
 from sneps.english import Lexicon
 from sneps.session import Record, Session
 
-settings.register_profile("dev", deadline=None)
+# Both from hypothesis's plain default, not from whatever profile it chose at import (it
+# loads its own ci profile when it sees a CI variable).
+_PLAIN = settings.get_profile("default")
+settings.register_profile("dev", parent=_PLAIN, deadline=None, derandomize=False)
 settings.register_profile(
-    "ci", deadline=None, derandomize=True, print_blob=True,
+    "ci", parent=_PLAIN, deadline=None, derandomize=True, database=None, print_blob=True,
     suppress_health_check=[HealthCheck.too_slow],
 )
 
