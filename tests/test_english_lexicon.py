@@ -191,7 +191,11 @@ _UXO_LEXICON: list[Lexicon] = []
 # two sentences a name (about 0.05 s each). What is checked is of each name, so 12 lists of 4
 # to 16 names (9 a list on average, and a lone name) hear as many names as 40 lists of 1 to 4
 # did (2.5 a list: some 100 names), among more neighbours, with 13 grammars instead of 40.
+# The parses are most of its time now: with the machine's two cores shared by a dozen
+# processes it took 151 s (the 40 grammars, 217 s), so it may take longer than the 120 s
+# the other tests are given.
 @pytest.mark.slow
+@pytest.mark.timeout(600)
 @settings(max_examples=12, deadline=None)
 @example(["A"])
 @given(st.lists(st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True), min_size=4, max_size=16,
