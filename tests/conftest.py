@@ -1,12 +1,37 @@
-"""Shared helpers: run SNePSLOG text in a fresh session and collect what it reports."""
+"""Shared fixtures: a SNePSLOG session, the test helpers, and the hypothesis profiles.
+
+Hypothesis has two profiles: ``dev`` (the default: random examples, as many as each test
+asks for) and ``ci`` (the same examples on every run, no deadline), chosen by ``CI=true``
+in the environment or by ``pytest --hypothesis-profile ci``.
+"""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 
 import pytest
+from hypothesis import HealthCheck, settings
 
+from english_helpers import uxo_lexicon
+from sneps.english import Lexicon
 from sneps.session import Record, Session
+
+# Both from hypothesis's plain default, not from whatever profile it chose at import (it
+# loads its own ci profile when it sees a CI variable).
+_PLAIN = settings.get_profile("default")
+settings.register_profile("dev", parent=_PLAIN, deadline=None, derandomize=False)
+settings.register_profile(
+    "ci", parent=_PLAIN, deadline=None, derandomize=True, database=None, print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Load the profile ``CI`` asks for, unless ``--hypothesis-profile`` names one."""
+    if not config.getoption("--hypothesis-profile", None):
+        ci = os.environ.get("CI", "").strip().lower() in ("1", "true", "yes")
+        settings.load_profile("ci" if ci else "dev")
 
 
 class Runner:
@@ -30,6 +55,11 @@ class Runner:
         return [r.message or "" for r in self.records if r.type == "warning"]
 
 
+def says(kb: Runner, text: str) -> list[str]:
+    """What ``text`` makes the agent say (its ``say`` records)."""
+    return [r.text or "" for r in kb(text) if r.type == "say"]
+
+
 @pytest.fixture
 def sneps() -> Callable[[], Runner]:
     return Runner
@@ -38,3 +68,9 @@ def sneps() -> Callable[[], Runner]:
 @pytest.fixture
 def kb() -> Runner:
     return Runner()
+
+
+@pytest.fixture(scope="session")
+def lex() -> Lexicon:
+    """The agent's lexicon with the zones of Appendix A (one grammar for the whole run)."""
+    return uxo_lexicon()

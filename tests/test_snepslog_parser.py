@@ -36,6 +36,8 @@ from sneps.terms import (
     var,
 )
 
+from conftest import Runner
+
 P, Q, R, S = sym("P"), sym("Q"), sym("R"), sym("S")
 
 
@@ -539,12 +541,16 @@ def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -
     return app(draw(functors), draw(sub))
 
 
+# Slow: 400 random terms, each printed and parsed back.
+@pytest.mark.slow
 @settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(wffs())
 def test_every_printed_term_parses_back_to_itself(t: Term) -> None:
     assert parse_term(str(t)) is t
 
 
+# Slow: 200 random scripts of up to 4 terms, printed and parsed back.
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(wffs(depth=2), min_size=1, max_size=4))
 def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:
@@ -577,3 +583,9 @@ def test_the_kinds_of_term_all_round_trip() -> None:
 
 def test_a_bare_variable_cannot_be_asserted() -> None:
     assert first_line("P(a).\n?x.") == "t.snepslog:2:1: error: ?x is a variable, not a proposition: it cannot be asserted"
+
+
+def test_identifiers_may_have_letters_of_any_alphabet(kb: Runner) -> None:
+    kb("Stadt(München). Stadt(Zürich). Café(Zoë_2).")
+    assert kb.ask("Stadt(?straße)?") == ["Stadt(München)", "Stadt(Zürich)"]
+    assert kb.ask("Café(?x)?") == ["Café(Zoë_2)"]
