@@ -1,0 +1,238 @@
+"""The grammar built from a lexicon: its rules, and the tables their names index.
+
+The grammar is the sentence skeleton ``english.lark`` (package data) followed by rules
+built from the lexicon: one rule for every way of saying an act, a state or an argument.
+Each built rule's name indexes a table (which entry, which slots in which order), so a
+parse tree is turned into terms by table look-up; nothing is evaluated.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from enum import StrEnum
+from functools import cache
+from importlib.resources import files
+
+from sneps.english.entries import ActEntry, Entry, StateEntry
+from sneps.english.lexicon import Lexicon
+from sneps.english.templates import ACT_KIND, Slot, Template
+from sneps.english.words import words_of
+from sneps.terms import Term
+
+__all__ = ["BuiltGrammar", "Group", "Rule", "Subject", "static_grammar"]
+
+
+class Group(StrEnum):
+    """The groups of built rules the skeleton refers to."""
+
+    ACT_CMD = "act_cmd"        #: an act as commanded: "go to {0}"
+    ACT_ING = "act_ing"        #: an act in its -ing form: "going to {0}"
+    STATE_STMT = "state_stmt"  #: a state as the user states it: "you are in {0}"
+    STATE_Q = "state_q"        #: a state asked about: "are you in {0}"
+
+
+_NOTHING = '"{nothing}"'  # a literal no input word can be (the splitter drops braces)
+
+
+def _lit(word: str) -> str:
+    """The lark literal of ``word``, lowercase."""
+    return '"' + word.lower().replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A built rule: the term it makes from its children (slot values in text order)."""
+
+    entry: Entry | None       # None for an argument phrase
+    order: tuple[int, ...]     # the slot index of each child
+    term: Term | None = None   # an argument phrase's term
+
+
+@dataclass(frozen=True)
+class Subject:
+    """What "How is the battery?" asks about: the subject's words and the states said of it."""
+
+    words: tuple[str, ...]
+    states: tuple[StateEntry, ...]
+
+
+# Subjects that name nothing to ask about ("there is an explosion", "you are in Z4": the
+# agent itself is asked about by "How are you?").
+_NO_SUBJECT = frozenset({"there", "it", "you", "i", "something", "we", "they", "this", "that"})
+
+
+class BuiltGrammar:
+    """The grammar of one lexicon: its text and the tables its rules index."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lexicon = lexicon
+        self.rules: dict[str, Rule] = {}
+        self.subjects: dict[str, Subject] = {}
+        # The first word of each way to command an act ("clear" -> Clear-field), for the
+        # reply to a command that is not understood ("Clear Z1.").
+        self.verbs: dict[str, list[ActEntry]] = {}
+        self.lines: list[str] = []
+        self._kinds: dict[str, str] = {}
+        self._seen: set[tuple[str, tuple[str, ...]]] = set()
+        self._build()
+
+    def _nonterminal(self, kind: str, form: str | None) -> str:
+        if kind == ACT_KIND:
+            return Group.ACT_ING if form in ("progressive", "gerund") else Group.ACT_CMD
+        name = self._kinds.get(kind)
+        if name is None:
+            name = f"arg_{len(self._kinds)}"
+            self._kinds[kind] = name
+        return name
+
+    def _alternative(self, group: str, prefix: str, entry: Entry | None, t: Template,
+                     term: Term | None = None, derived: bool = False) -> str | None:
+        parts: list[str] = []
+        order: list[int] = []
+        key: list[str] = []
+        for piece in t:
+            if isinstance(piece, Slot):
+                assert entry is not None
+                nt = self._nonterminal(entry.kinds[piece.index], piece.form)
+                parts.append(nt)
+                order.append(piece.index)
+                key.append("<" + nt + ">")
+            else:
+                for w in words_of(piece):
+                    parts.append(_lit(w))
+                    key.append(w.lower())
+        if not parts:
+            return None
+        seen = (group, tuple(key))
+        if seen in self._seen:  # the first entry to claim a phrase keeps it
+            return None
+        self._seen.add(seen)
+        name = f"{prefix}_{len(self.rules)}"
+        self.rules[name] = Rule(entry, tuple(order), term)
+        # A phrase without slots beats one with slots ("go to the parking zone" is Park,
+        # not Goto(the parking zone)); a state asked about beats an act ("Are you looking at
+        # Z3?" asks whether the robot faces Z3, not whether it is turning).
+        priority = ".2" if not order and entry is not None else ""
+        if group == Group.STATE_Q:
+            priority = ".3" if not order else ".1"
+        if derived:  # a form made from a command yields to every phrase said as written
+            priority = ".-1"
+        self.lines.append(f"{name}{priority}: {' '.join(parts)}")
+        return name
+
+    def _group(self, group: str, names: Sequence[str | None]) -> None:
+        alts = [n for n in names if n is not None]
+        self.lines.append(f"{group}: " + (" | ".join(alts) if alts else _NOTHING))
+
+    def _build(self) -> None:
+        cmds, ings = self._acts()
+        stmts, questions = self._states()
+        self._group(Group.ACT_CMD, cmds)
+        self._group(Group.ACT_ING, ings)
+        self._group(Group.STATE_STMT, stmts)
+        self._group(Group.STATE_Q, questions)
+        self._verbs_asked()
+        self._subjects()
+        self._places()
+        self._arguments()
+
+    def _acts(self) -> tuple[list[str | None], list[str | None]]:
+        """The rules of each act as commanded and in its -ing form."""
+        cmds: list[str | None] = []
+        ings: list[str | None] = []
+        for act in self.lexicon.acts:
+            for t in act.heard_phrases("base"):
+                cmds.append(self._alternative(Group.ACT_CMD, "ac", act, t))
+                if t and isinstance(t[0], str):
+                    entries = self.verbs.setdefault(t[0].lower(), [])
+                    if act not in entries:
+                        entries.append(act)
+            for t in act.heard_phrases("progressive"):
+                ings.append(self._alternative(Group.ACT_ING, "ag", act, t))
+        for act in self.lexicon.acts:  # after every act's own phrases: "moving to z3", "recharging"
+            for t in act.commands_in("progressive"):
+                ings.append(self._alternative(Group.ACT_ING, "ag", act, t, derived=True))
+        return cmds, ings
+
+    def _states(self) -> tuple[list[str | None], list[str | None]]:
+        """The rules of each state as stated ("you are in {0}", "in {0}") and asked."""
+        stmts: list[str | None] = []
+        questions: list[str | None] = []
+        for state in self.lexicon.states:
+            for t in state.statements():
+                stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t))
+                low = [p.lower() if isinstance(p, str) else p for p in t[:2]]
+                if low == ["you", "are"] and len(t) > 2:  # "if in z4"
+                    stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t[2:]))
+            for t in state.question_forms():
+                questions.append(self._alternative(Group.STATE_Q, "sq", state, t))
+        return stmts, questions
+
+    def _arguments(self) -> None:
+        """The rules of the phrases for each kind of argument the acts and states take."""
+        by_kind: dict[str, list[str | None]] = {k: [] for k in self._kinds}
+        for phrase in self.lexicon.phrases():
+            if phrase.kind in self._kinds:
+                by_kind[phrase.kind].append(
+                    self._alternative(self._kinds[phrase.kind], "an", None, phrase.words, phrase.term)
+                )
+        for kind, nt in list(self._kinds.items()):
+            self._group(nt, by_kind.get(kind, []))
+
+    def _verbs_asked(self) -> None:
+        """The -ing verbs of "Where are you going?" (the act that answers it) and of all acts."""
+        lex = self.lexicon
+        going: list[str] = []
+        for act in lex.acts:
+            if act.label == lex.going:
+                for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive")):
+                    if t and isinstance(t[0], str) and _lit(t[0]) not in going:
+                        going.append(_lit(t[0]))
+        self.lines.append("_going_verb: " + (" | ".join(going) if going else _NOTHING))
+        ing = {_lit(str(t[0])) for act in lex.acts
+               for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive"))
+               if t and isinstance(t[0], str)}
+        self.lines.append("_ing_verb: " + (" | ".join(sorted(ing)) if ing else _NOTHING))
+
+    def _subjects(self) -> None:
+        """"How is the battery?": the subjects of the states, each with the states said of it."""
+        by_subject: dict[tuple[str, ...], list[StateEntry]] = {}
+        for state in self.lexicon.states:
+            if state.slots:
+                continue
+            for subject in state.subjects():
+                if subject[-1] in _NO_SUBJECT or subject[0] in _NO_SUBJECT:
+                    continue
+                entries = by_subject.setdefault(subject, [])
+                if state not in entries:
+                    entries.append(state)
+        alts: list[str] = []
+        for subject, entries in by_subject.items():
+            name = f"sj_{len(self.subjects)}"
+            self.subjects[name] = Subject(subject, tuple(entries))
+            self.lines.append(f"{name}: {' '.join(_lit(w) for w in subject)}")
+            alts.append(name)
+        self._group("subject", alts)
+
+    def _places(self) -> None:
+        """"Where is the recharging station?", "What zones do you know?"."""
+        lex = self.lexicon
+        place = self._kinds.get(lex.names_kind)
+        self.lines.append("place: " + (place if place is not None and lex.names else _NOTHING))
+        plural = [w.lower() for w in words_of(lex.names_kind)]
+        if plural:
+            plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh")) else "s")
+        self.lines.append("_names: " + (" ".join(_lit(w) for w in plural) if plural else _NOTHING))
+
+    def text(self) -> str:
+        """Return the whole grammar: the skeleton and the built rules."""
+        return static_grammar() + "\n// ---- built from the lexicon\n" + "\n".join(self.lines) + "\n"
+
+
+@cache
+def static_grammar() -> str:
+    """Return the sentence skeleton, ``english.lark``."""
+    return files("sneps.english").joinpath("english.lark").read_text(encoding="utf-8")
+
+
