@@ -1,24 +1,43 @@
-"""Answers to questions, from the knowledge base, the on-going acts and the executive's
-explanations: "I am in Z1.", "I am going to Z3 and talking to you.", "No, the battery is
-full.", "I am going to Z3 to recharge the battery, because the battery is low, and recharging
-the battery has higher priority than searching."
+"""Answers to questions, from the beliefs, the acts on-going and why they are done.
+
+"I am in Z1.", "I am going to Z3 and talking to you.", "No, the battery is full.", "I am
+going to Z3 to recharge the battery, because the battery is low, and recharging the
+battery has higher priority than searching."
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Protocol
 
-from sneps.english.grammar import Ask
-from sneps.english.lexicon import ACT_KIND, Lexicon, join_and, sentence
+from sneps.english.lexicon import Lexicon
+from sneps.english.templates import ACT_KIND
+from sneps.english.understood import Ask, AskKind
+from sneps.english.words import join_and, sentence
 from sneps.inference import Reasoner
 from sneps.terms import App, Not, Term, app, neg, sym, var
 
-__all__ = ["HOWS", "Explanation", "Reasons", "answer", "help_text"]
+__all__ = ["HOWS", "Explanation", "ReasonKind", "Reasons", "answer", "help_text"]
 
-#: How an act came to be done (:attr:`Explanation.how`).
-HOWS = ("precondition", "plan", "policy", "command", "priority")
+
+class ReasonKind(StrEnum):
+    """How an act came to be done (:attr:`Explanation.how`)."""
+
+    PRECONDITION = "precondition"  #: to achieve the precondition of its purpose
+    PLAN = "plan"                  #: a step of its purpose's plan
+    POLICY = "policy"              #: a policy triggered by a belief
+    COMMAND = "command"            #: the user asked for it
+    PRIORITY = "priority"          #: it went first because of priorities
+
+    def __repr__(self) -> str:
+        """Return the repr of the string, as ``Explanation`` showed before kinds were an enum."""
+        return repr(self.value)
+
+
+#: How an act came to be done (:attr:`Explanation.how`), as strings.
+HOWS: tuple[str, ...] = tuple(k.value for k in ReasonKind)
 
 
 @dataclass(frozen=True)
@@ -37,15 +56,18 @@ class Explanation:
 
     act: Term
     purpose: Term | None = None
-    how: str = "command"
+    how: str = ReasonKind.COMMAND
     trigger: Term | None = None
     priorities: tuple[Term, ...] = ()
     situation: tuple[Term, ...] = ()
 
 
 class Reasons(Protocol):
-    """What :func:`answer` reads of an explanation: an :class:`Explanation`, or any object
-    with the same attributes (the executive's own record of why it does an act)."""
+    """What :func:`answer` reads of an explanation of why an act is done.
+
+    An :class:`Explanation`, or any object with the same attributes (the executive's own
+    record of why it does an act).
+    """
 
     @property
     def act(self) -> Term: ...
@@ -61,6 +83,52 @@ class Reasons(Protocol):
     def situation(self) -> tuple[Term, ...]: ...
 
 
+_Answerer = Callable[[Ask, "_Context"], str | None]
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What an answer is made from: the beliefs, the acts on-going, their reasons, the words."""
+
+    reasoner: Reasoner
+    ongoing: Sequence[Term]
+    explain: Callable[[Term], Reasons | None]
+    lexicon: Lexicon
+
+
+def _answer_why(q: Ask, c: _Context) -> str:
+    if q.term is None:
+        return _why_now(c.ongoing, c.explain, c.reasoner, c.lexicon)
+    return _why(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)
+
+
+def _answer_done(q: Ask, c: _Context) -> str:
+    doing = _doing_phrases(c.ongoing, c.lexicon)
+    return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
+
+
+# The answer to each kind of question; those that need a term give None without one.
+_ANSWERS: dict[str, _Answerer] = {
+    AskKind.WHERE: lambda q, c: _where(c.reasoner, c.lexicon),
+    AskKind.GOING: lambda q, c: _going(c.ongoing, c.explain, c.lexicon),
+    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
+    AskKind.DOING_ACT: lambda q, c: None if q.term is None else _doing_act(q.term, c.ongoing, c.explain, c.lexicon),
+    AskKind.YES_NO: lambda q, c: None if q.term is None else _yes_no(q.term, c.reasoner, c.lexicon),
+    AskKind.WHY: _answer_why,
+    AskKind.WHY_DID: lambda q, c: (None if q.term is None
+                                   else _why_did(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)),
+    AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
+    AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
+    AskKind.DONE: _answer_done,
+    AskKind.WHERE_IS: lambda q, c: None if q.term is None else _where_is(q.term, c.lexicon),
+    AskKind.NAMES: lambda q, c: _names(c.lexicon),
+    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon),
+    AskKind.HELP: lambda q, c: help_text(c.lexicon),
+    AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
+    AskKind.THANKS: lambda q, c: "You are welcome.",
+}
+
+
 def answer(
     q: Ask,
     *,
@@ -69,49 +137,18 @@ def answer(
     explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
 ) -> str:
-    """The agent's answer to ``q``, one or a few sentences of English."""
-    if q.kind == "where":
-        return _where(reasoner, lexicon)
-    if q.kind == "going":
-        return _going(ongoing, explain, lexicon)
-    if q.kind == "doing":
-        return _doing(ongoing, lexicon)
-    if q.kind == "doing-act" and q.term is not None:
-        return _doing_act(q.term, ongoing, explain, lexicon)
-    if q.kind == "yes-no" and q.term is not None:
-        return _yes_no(q.term, reasoner, lexicon)
-    if q.kind == "why":
-        if q.term is None:
-            return _why_now(ongoing, explain, reasoner, lexicon)
-        return _why(q.term, ongoing, explain, reasoner, lexicon)
-    if q.kind == "why-did" and q.term is not None:
-        return _why_did(q.term, ongoing, explain, reasoner, lexicon)
-    if q.kind == "how":
-        return _how(q, reasoner, lexicon)
-    if q.kind == "goal":
-        return _goal(ongoing, explain, lexicon)
-    if q.kind == "done":
-        doing = _doing_phrases(ongoing, lexicon)
-        return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
-    if q.kind == "where-is" and q.term is not None:
-        return _where_is(q.term, lexicon)
-    if q.kind == "names":
-        return _names(lexicon)
-    if q.kind == "status":
-        return _status(ongoing, reasoner, lexicon)
-    if q.kind == "help":
-        return help_text(lexicon)
-    if q.kind == "hello":
-        return "Hello. " + help_text(lexicon, short=True)
-    if q.kind == "thanks":
-        return "You are welcome."
-    return "I do not know how to answer that."
+    """Return the agent's answer to ``q``, one or a few sentences of English."""
+    found = _ANSWERS.get(q.kind)
+    said = None if found is None else found(q, _Context(reasoner, ongoing, explain, lexicon))
+    return "I do not know how to answer that." if said is None else said
 
 
 def help_text(lexicon: Lexicon, short: bool = False) -> str:
-    """What the agent can be told and asked, from its lexicon: "I can clear the field, ...".
+    """Say what the agent can be told and asked, from its lexicon: "I can clear the field, ...".
+
     ``short``: the tasks only (the acts not reported as they run, which are the complex
-    ones), and a pointer to "help"."""
+    ones), and a pointer to "help".
+    """
     tasks = [a for a in lexicon.acts if not a.report]
     acts = tasks if short and tasks else [*tasks, *(a for a in lexicon.acts if a.report)]
     can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
@@ -213,8 +250,10 @@ def _names(lexicon: Lexicon) -> str:
 
 def _doing_act(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
                lexicon: Lexicon) -> str:
-    """"Are you searching?": yes when the act is under way (an act of the body on-going, or
-    an act done for, like clearing the field); no, with what is being done, otherwise."""
+    """Answer "Are you searching?": yes when the act is under way, else what is being done.
+
+    Under way: an act of the body on-going, or an act done for, like clearing the field.
+    """
     said = lexicon.describe_act(act, "progressive") or f"doing {act}"
     if act in ongoing or explain(act) is not None:
         return f"Yes, I am {said}."
@@ -248,8 +287,10 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
 
 
 def _held(states: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> list[str]:
-    """The clauses of those of ``states`` (ground) that hold now, each once; when none
-    does, of those whose negation holds ("the battery is not full")."""
+    """Return the clauses of those of ``states`` (ground) that hold now, each once.
+
+    When none does, those of the states whose negation holds ("the battery is not full").
+    """
     held: list[str] = []
     negated: list[str] = []
     for p in states:
@@ -275,8 +316,10 @@ def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
 
 
 def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
-    """"How are you?": the states it can say that hold now (its acts' failures aside), and
-    what it is doing."""
+    """Answer "How are you?": the states that hold now, and what it is doing.
+
+    The states are those the lexicon can say, its acts' failures aside.
+    """
     said: list[tuple[tuple[str, ...] | None, str, bool]] = []  # (subject, clause, holds)
     for entry in lexicon.states:
         if not entry.report or any(k == ACT_KIND for k in entry.kinds):
@@ -313,8 +356,10 @@ def _why_now(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
 
 def _why_did(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
              reasoner: Reasoner, lexicon: Lexicon) -> str:
-    """"Why did you go to Z3?": the reasons of an act under way; of an act over, the
-    executive keeps none."""
+    """Answer "Why did you go to Z3?": the reasons of an act under way.
+
+    Of an act over, the executive keeps none.
+    """
     if act in ongoing or explain(act) is not None:
         return _why(act, ongoing, explain, reasoner, lexicon)
     done = lexicon.describe_act(act, "past") or f"did {act}"
@@ -322,8 +367,10 @@ def _why_did(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reaso
 
 
 def _policy_conditions(act: Term, reasoner: Reasoner, lexicon: Lexicon) -> list[Term]:
-    """The conditions of the policies believed that do ``act`` when they come to hold
-    (``wheneverdo(Battery-low, Talk-to(you))``: ``Battery-low``)."""
+    """Return the conditions of the policies believed that do ``act`` when they come to hold.
+
+    ``Battery-low`` for ``wheneverdo(Battery-low, Talk-to(you))``.
+    """
     pattern = app(lexicon.logic["policy"], var("?_condition"), act)
     out: list[Term] = []
     for p in reasoner.ask(pattern, infer=False):
@@ -333,16 +380,19 @@ def _policy_conditions(act: Term, reasoner: Reasoner, lexicon: Lexicon) -> list[
 
 
 def _started_by(act: Term, why: Reasons, explain: Callable[[Term], Reasons | None]) -> Term | None:
-    """The act that a policy started, for ``act`` (itself, or the act whose plan or
-    precondition it serves, and so on up); None when no policy started it."""
+    """Return the act that a policy started, for ``act``; None when no policy started it.
+
+    That act is ``act`` itself, or the act whose plan or precondition it serves, and so on
+    up.
+    """
     cur: Term | None = act
     reasons: Reasons | None = why
     seen: set[Term] = set()
     while cur is not None and reasons is not None and cur not in seen and len(seen) < 16:
         seen.add(cur)
-        if reasons.how == "policy":
+        if reasons.how == ReasonKind.POLICY:
             return cur
-        if reasons.how not in ("plan", "precondition") or reasons.purpose is None:
+        if reasons.how not in (ReasonKind.PLAN, ReasonKind.PRECONDITION) or reasons.purpose is None:
             return None
         cur = reasons.purpose
         reasons = explain(cur)
@@ -394,7 +444,7 @@ def _why(
         reasons.append(join_and(states))
     if priorities:
         reasons.append(join_and(priorities))
-    if not reasons and why.how == "command":
+    if not reasons and why.how == ReasonKind.COMMAND:
         reasons.append("you told me to")
     if reasons:
         text += ", because " + ", and ".join(reasons)

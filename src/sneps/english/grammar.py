@@ -1,11 +1,11 @@
-"""English in: understand a sentence, or say why it was not understood.
+r"""English in: understand a sentence, or say why it was not understood.
 
 The parser is Earley (the lexicon's phrases overlap freely) over whole words, over the
 grammar built from the lexicon (:mod:`sneps.english.rules`), and is built once per
 lexicon, on first use; its trees become results in :mod:`sneps.english.tree`.
 
 >>> from sneps.english import Lexicon, understand
->>> lex = Lexicon.loads('[acts.Goto]\\nargs = ["name"]\\nverb = "go"\\nrest = "to {0}"')
+>>> lex = Lexicon.loads('[acts.Goto]\nargs = ["name"]\nverb = "go"\nrest = "to {0}"')
 >>> understand("Go to Z3 now.", lex.with_names({}, names=["Z3"]))
 Perform(act=<App Goto(Z3)>, urgent=True)
 """
@@ -83,9 +83,12 @@ def _quote(words: Sequence[str]) -> str:
 
 
 def understand(text: str, lexicon: Lexicon) -> Understood:
-    """What ``text`` says, as a :class:`Perform`, :class:`StopCommand`, :class:`Tell`,
-    :class:`Ask` or :class:`NotUnderstood`. Case, punctuation and spacing do not matter.
-    Never raises on any text."""
+    """Return what ``text`` says, as a command, knowledge, a question or a refusal.
+
+    The result is a :class:`Perform`, :class:`StopCommand`, :class:`Tell`, :class:`Ask` or
+    :class:`NotUnderstood`. Case, punctuation and spacing do not matter. Never raises on
+    any text.
+    """
     try:
         remembered = _parser(lexicon).understood
         found = remembered.get(text)
@@ -133,8 +136,10 @@ def _expanded(original: Sequence[str], vocabulary: frozenset[str]) -> list[str]:
 
 
 def _verb_at(words: Sequence[str], verbs: Mapping[str, list[ActEntry]]) -> int | None:
-    """Where the verb of a command is: the first word that is a command's verb, after the
-    words of politeness (a polite word that is also a verb, "go", if nothing follows)."""
+    """Return where the verb of a command is: the first command's verb after politeness.
+
+    A polite word that is also a verb ("go") is the verb if nothing follows it.
+    """
     fallback: int | None = None
     for i, w in enumerate(words):
         if w in _BEFORE_VERB:

@@ -65,9 +65,12 @@ _REPORT_SLOT = re.compile(r"\{(progressive|gerund|past|base)\}")
 
 
 class Lexicon:
-    """A domain's words. Build one with :meth:`load` (a TOML file), :meth:`loads` or
-    :meth:`from_dict`; add the names of a run with :meth:`with_names`, which returns a new
-    lexicon (each lexicon builds its parser once, on first use)."""
+    """A domain's words, looked up by term.
+
+    Build one with :meth:`load` (a TOML file), :meth:`loads` or :meth:`from_dict`; add the
+    names of a run with :meth:`with_names`, which returns a new lexicon (each lexicon
+    builds its parser once, on first use).
+    """
 
     def __init__(
         self,
@@ -152,9 +155,12 @@ class Lexicon:
             raise exc.located(source) from None
 
     def with_names(self, roles: Mapping[str, str], names: Iterable[str] | None = None) -> Lexicon:
-        """This lexicon with the run's names: ``roles`` maps a role of ``[roles]`` to the name
-        that plays it (``{"field": "Z1"}``); ``names`` are every name (default: the role
-        names). Roles the lexicon does not know are ignored."""
+        """Return a copy of the lexicon with the run's names.
+
+        ``roles`` maps a role of ``[roles]`` to the name that plays it (``{"field": "Z1"}``);
+        ``names`` are every name (default: the role names). Roles the lexicon does not know
+        are ignored.
+        """
         given = list(names) if names is not None else []
         for n in roles.values():
             if n not in given:
@@ -200,12 +206,12 @@ class Lexicon:
         return [self._state_labels[o] for o in self._excluded.get(label, [])]
 
     def is_reported(self, act: Term) -> bool:
-        """Is the act in the lexicon and reported as it runs?"""
+        """Tell whether the act is in the lexicon and reported as it runs."""
         found = self.act_entry(act)
         return found is not None and found[0].report
 
     def is_reported_state(self, p: Term) -> bool:
-        """Is the state in the lexicon and reported when it comes to be believed?"""
+        """Tell whether the state is in the lexicon and reported when it comes to be believed."""
         found = self.state_entry(p)
         return found is not None and found[0].report
 
@@ -226,8 +232,7 @@ class Lexicon:
     # ------------------------------------------------------------------ saying
 
     def options(self, kind: str) -> list[str]:
-        """How the agent names each argument of ``kind`` it knows (the zones, "you" and
-        "Bill")."""
+        """Return how the agent names each argument of ``kind`` it knows (the zones, "you", "Bill")."""
         out: list[str] = []
         if kind == self.names_kind:
             out.extend(self.names)
@@ -235,8 +240,11 @@ class Lexicon:
         return list(dict.fromkeys(out))
 
     def command_phrase(self, act: ActEntry, t: Template | None = None) -> str:
-        """A way to command ``act`` (``t``, default its verb and rest) with its slots said as
-        what may fill them: "go to Z1, Z2 or Z3", "talk to you or Bill", "go to a zone"."""
+        """Return a way to command ``act`` with its slots said as what may fill them.
+
+        ``t`` is the command (default: the verb and rest): "go to Z1, Z2 or Z3", "talk to
+        you or Bill", "go to a zone".
+        """
         out: list[str] = []
         for piece in t if t is not None else (act.verb,) + act.rest:
             if isinstance(piece, str):
@@ -277,8 +285,10 @@ class Lexicon:
         return self.describe_act(t, form or "base") or self.describe_state(t)
 
     def describe_act(self, act: Term, form: str = "progressive") -> str | None:
-        """The act's phrase: "going to Z3" (progressive, gerund), "went to Z3" (past), "go to
-        Z3" (base). None for an act the lexicon does not know."""
+        """Return the act's phrase in ``form``; None for an act the lexicon does not know.
+
+        "going to Z3" (progressive, gerund), "went to Z3" (past), "go to Z3" (base).
+        """
         key = (act, form)
         try:
             return self._described[key]
@@ -292,8 +302,10 @@ class Lexicon:
         return said
 
     def describe_state(self, p: Term) -> str | None:
-        """The agent's clause for a believed state ("I am in Z1", "the battery is low"),
-        uncapitalised and without a period; None for a proposition it does not know."""
+        """Return the agent's clause for a believed state; None for one it does not know.
+
+        "I am in Z1", "the battery is low": uncapitalised and without a period.
+        """
         key = (p, "")
         try:
             return self._described[key]
@@ -305,8 +317,10 @@ class Lexicon:
         return said
 
     def describe_past_state(self, p: Term) -> str | None:
-        """The clause for the state having held ("the battery was low"); the present clause
-        when no past can be derived."""
+        """Return the clause for the state having held ("the battery was low").
+
+        The present clause when no past can be derived.
+        """
         found = self.state_entry(p)
         if found is None:
             return None
@@ -327,8 +341,11 @@ class Lexicon:
         return None if said is None else f"it is not the case that {said}"
 
     def report(self, phase: str, act: Term) -> str | None:
-        """The clause reporting ``act`` in ``phase`` (``start``, ``end``, ``stop``, ``fail``,
-        ``abort``), from the ``[reports]`` templates; None when nothing is said."""
+        """Return the clause reporting ``act`` in ``phase``; None when nothing is said.
+
+        The phases are ``start``, ``end``, ``stop``, ``fail`` and ``abort``
+        (:class:`ReportPhase`); the clause comes from the ``[reports]`` templates.
+        """
         key = (phase, act)
         try:
             return self._reported[key]
@@ -363,8 +380,10 @@ class Lexicon:
         return app(lg["holds"], app(lg["higher"], higher, lower), sym(lg["now"]))
 
     def abort_term(self) -> Term:
-        """``Holds(abandon(everything), NOW)``: give up every act done for a command
-        (the executive's reasoned abort)."""
+        """Return ``Holds(abandon(everything), NOW)``: give up every act done for a command.
+
+        It is the executive's reasoned abort.
+        """
         lg = self.logic
         return app(lg["holds"], app(lg["abort"], sym(lg.get("everything", "everything"))), sym(lg["now"]))
 
@@ -379,9 +398,11 @@ class Lexicon:
         return inner.args[0], inner.args[1]
 
     def describe_priorities(self, ps: Iterable[Term], past: bool = False) -> list[str]:
-        """The priorities said as sentences, those of one act over several others in one:
+        """Return the priorities said as sentences, those of one act over others in one.
+
         "recharging the battery has higher priority than searching and talking to you"
-        (``past``: "had higher priority"). What cannot be said is left out."""
+        (``past``: "had higher priority"). What cannot be said is left out.
+        """
         lower: dict[str, list[str]] = {}
         for p in ps:
             pair = self.priority_pair(p)
@@ -397,8 +418,11 @@ class Lexicon:
         return [f"{a} {has} higher priority than {join_and(bs)}" for a, bs in lower.items()]
 
     def describe_priority(self, p: Term) -> str | None:
-        """"recharging the battery has higher priority than searching" for
-        ``Holds(p-higher(Recharge-battery, Search), NOW)``; None for anything else."""
+        """Return one priority said as a sentence; None for anything else.
+
+        "recharging the battery has higher priority than searching" for
+        ``Holds(p-higher(Recharge-battery, Search), NOW)``.
+        """
         said = self.describe_priorities([p])
         return said[0] if said else None
 

@@ -19,7 +19,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from sneps.english.lexicon import Lexicon, join_and, sentence
+from sneps.english.lexicon import Lexicon
+from sneps.english.loading import ReportPhase
+from sneps.english.words import join_and, sentence
 from sneps.terms import Term
 
 __all__ = ["Reporter"]
@@ -43,23 +45,23 @@ class Reporter:
     def act(self, phase: str, act: Term) -> None:
         """Report ``act`` entering ``phase``: start, end, stop, fail or abort."""
         clause = self.lexicon.report(phase, act)
-        if phase == "start":
+        if phase == ReportPhase.START:
             self.flush()
-            fail = self.lexicon.report("fail", act)
+            fail = self.lexicon.report(ReportPhase.FAIL, act)
             if fail is not None:  # a new attempt: its failure may be said again
                 self._failed_by_act.discard(fail)
                 self._failed_by_belief.discard(fail)
-        if phase == "abort":
+        if phase == ReportPhase.ABORT:
             # Given up as it failed (a motor that needs service): "I gave up going to Z4." says
             # it; the belief Failed(Goto(Z4)) is not said again as "I could not go to Z4."
-            fail = self.lexicon.report("fail", act)
+            fail = self.lexicon.report(ReportPhase.FAIL, act)
             if fail is not None:
                 self._pending = [(p, c) for p, c in self._pending if c != fail]
                 if clause is not None:
                     self._failed_by_act.add(fail)
         if clause is None:
             return
-        if phase == "fail":
+        if phase == ReportPhase.FAIL:
             if clause in self._failed_by_belief:
                 self._failed_by_belief.discard(clause)
                 return
@@ -71,7 +73,9 @@ class Reporter:
 
     def believed(self, p: Term) -> None:
         """Keep the newly believed state ``p`` to be said at the next :meth:`flush`.
-        Propositions the lexicon cannot say, or marks ``report = false``, are ignored."""
+
+        Propositions the lexicon cannot say, or marks ``report = false``, are ignored.
+        """
         if not self.lexicon.is_reported_state(p):
             return
         clause = self.lexicon.describe_state(p)
