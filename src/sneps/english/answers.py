@@ -112,11 +112,12 @@ _ANSWERS: dict[str, _Answerer] = {
     AskKind.WHERE: lambda q, c: _where(c.reasoner, c.lexicon),
     AskKind.GOING: lambda q, c: _going(c.ongoing, c.explain, c.lexicon),
     AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
-    AskKind.DOING_ACT: lambda q, c: None if q.term is None else _doing_act(q.term, c.ongoing, c.explain, c.lexicon),
+    AskKind.DOING_ACT: lambda q, c: (None if q.term is None
+                                     else _doing_act(q.term, c.ongoing, c.explain, c.lexicon)),
     AskKind.YES_NO: lambda q, c: None if q.term is None else _yes_no(q.term, c.reasoner, c.lexicon),
     AskKind.WHY: _answer_why,
-    AskKind.WHY_DID: lambda q, c: (None if q.term is None
-                                   else _why_did(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)),
+    AskKind.WHY_DID: lambda q, c: (None if q.term is None else
+                                   _why_did(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)),
     AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
     AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
     AskKind.DONE: _answer_done,
@@ -185,7 +186,8 @@ def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
     return sentence("I am " + join_and(phrases))
 
 
-def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+           lexicon: Lexicon) -> str:
     """"Where are you going?": the trips under way, with what each is for."""
     trips: list[str] = []
     for a in ongoing:
@@ -196,7 +198,8 @@ def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], l
         if said is None:
             continue
         why = explain(a)
-        purpose = None if why is None or why.purpose is None else lexicon.describe_act(why.purpose, "base")
+        purpose = (None if why is None or why.purpose is None
+                   else lexicon.describe_act(why.purpose, "base"))
         trips.append(said + (f" to {purpose}" if purpose else ""))
     if trips:
         return sentence("I am " + join_and(list(dict.fromkeys(trips))))
@@ -206,7 +209,8 @@ def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], l
     return "I am not going anywhere."
 
 
-def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+          lexicon: Lexicon) -> str:
     """"What are you trying to do?": what the on-going acts are done for, at the top."""
     tops: list[str] = []
     for a in ongoing:
@@ -269,7 +273,8 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
     if p in answers:
         return "Yes, " + said + "."
     if neg(p) in answers:
-        return "No, " + (lexicon.describe_negated_state(p) or f"it is not the case that {said}") + "."
+        negated = lexicon.describe_negated_state(p) or f"it is not the case that {said}"
+        return "No, " + negated + "."
     found = lexicon.state_entry(p)
     if found is not None:
         entry, _ = found
@@ -327,8 +332,10 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
         subjects = entry.subjects()
         subject = subjects[0] if subjects else None
         if entry.slots:
-            found = [a for a in _positive(reasoner.ask(entry.pattern)) if entry.match(a) is not None]
-            said.extend((subject, c, True) for a in found if (c := lexicon.describe_state(a)) is not None)
+            found = [a for a in _positive(reasoner.ask(entry.pattern))
+                     if entry.match(a) is not None]
+            said.extend((subject, c, True) for a in found
+                        if (c := lexicon.describe_state(a)) is not None)
             continue
         answers = reasoner.ask(entry.pattern)
         if entry.pattern in answers and (c := lexicon.describe_state(entry.pattern)) is not None:
@@ -427,7 +434,8 @@ def _why(
         # comes to hold).
         started = _started_by(act, why, explain)
         if started is not None:
-            gone = [c for c in _policy_conditions(started, reasoner, lexicon) if not reasoner.holds(c)]
+            gone = [c for c in _policy_conditions(started, reasoner, lexicon)
+                    if not reasoner.holds(c)]
             if len(gone) == 1:  # the one policy that could have started it
                 causes.insert(0, gone[0])
     for p in causes:

@@ -21,7 +21,8 @@ def _bind(pattern: Term, t: Term, s: dict[Variable, Term]) -> bool:
             return True
         return bound is t
     if isinstance(pattern, App):
-        if not isinstance(t, App) or t.functor != pattern.functor or len(t.args) != len(pattern.args):
+        if (not isinstance(t, App) or t.functor != pattern.functor
+                or len(t.args) != len(pattern.args)):
             return False
         return all(_bind(p, a, s) for p, a in zip(pattern.args, t.args, strict=True))
     return pattern is t

@@ -178,46 +178,73 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
         return NotUnderstood("I did not hear anything.")
     words = [w.lower() for w in original]
     verb = _verb_at(words, p.grammar.verbs)
-    for i, (w, o) in enumerate(zip(words, original, strict=True)):
-        if w not in p.vocabulary:
-            if lexicon.names and i > 0 and words[i - 1] in ("to", "in", "at", "from") and len(lexicon.names) <= 12:
-                # Most likely a place the map does not have: say which there are.
-                known = join_and(list(lexicon.names))
-                return NotUnderstood(f"I do not know the word {_quote([o])}: the {lexicon.names_kind}s "
-                                     f"I know are {known}.")
-            hint = _can(words[verb], p.grammar) if verb is not None and verb < i else _HELP_HINT
-            return NotUnderstood(f"I do not know the word {_quote([o])}. {hint}")
-    starts: dict[int, int] = {}
-    pos = 0
-    for i, w in enumerate(words):
-        starts[pos] = i
-        pos += len(w) + 1
+    unknown = _unknown_word(original, words, verb, p)
+    if unknown is not None:
+        return unknown
     try:
         tree = p.lark.parse(" ".join(words))
     except UnexpectedInput as exc:
-        unfinished = isinstance(exc, UnexpectedEOF) or (
-            isinstance(exc, UnexpectedToken) and exc.token.type == "$END")
-        if verb is not None:  # a command meant: what can be done with its verb
-            can = _can(words[verb], p.grammar)
-            if unfinished:
-                return NotUnderstood(f"I do not understand {_quote(original)}: it is not finished. {can}")
-            return NotUnderstood(f"I do not know how to {_asked(original, words, verb)}. {can}")
-        if unfinished:
-            return NotUnderstood(f"I do not understand {_quote(original)}: it is not finished. {_HELP_HINT}")
-        if isinstance(exc, UnexpectedToken):
-            return NotUnderstood(_at(original, starts.get(exc.token.start_pos or 0, 0)))
-        if isinstance(exc, UnexpectedCharacters):  # pragma: no cover - every word is known
-            return NotUnderstood(_at(original, starts.get(exc.pos_in_stream or 0, 0)))
-        return NotUnderstood(f"I do not understand {_quote(original)}. {_HELP_HINT}")  # pragma: no cover
+        return _not_parsed(exc, original, words, verb, p.grammar)
     result = p.build.transform(tree)
     if isinstance(result, tuple):
         return Tell(result, " ".join(text.split()))
     if isinstance(result, (Perform, StopCommand, Ask, NotUnderstood)):
         return result
-    return NotUnderstood(f"I do not understand {_quote(original)}. {_HELP_HINT}")  # pragma: no cover
+    return _not_understood(original)  # pragma: no cover
+
+
+def _not_understood(original: Sequence[str]) -> NotUnderstood:
+    return NotUnderstood(f"I do not understand {_quote(original)}. {_HELP_HINT}")
+
+
+def _unfinished(original: Sequence[str], hint: str) -> NotUnderstood:
+    return NotUnderstood(f"I do not understand {_quote(original)}: it is not finished. {hint}")
+
+
+def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | None,
+                  p: _Parser) -> NotUnderstood | None:
+    """Name the first word outside the vocabulary, with what the agent can do; None if none."""
+    lexicon = p.grammar.lexicon
+    for i, (w, o) in enumerate(zip(words, original, strict=True)):
+        if w in p.vocabulary:
+            continue
+        if (lexicon.names and i > 0 and words[i - 1] in ("to", "in", "at", "from")
+                and len(lexicon.names) <= 12):
+            # Most likely a place the map does not have: say which there are.
+            known = join_and(list(lexicon.names))
+            return NotUnderstood(f"I do not know the word {_quote([o])}: the "
+                                 f"{lexicon.names_kind}s I know are {known}.")
+        hint = _can(words[verb], p.grammar) if verb is not None and verb < i else _HELP_HINT
+        return NotUnderstood(f"I do not know the word {_quote([o])}. {hint}")
+    return None
+
+
+def _not_parsed(exc: UnexpectedInput, original: Sequence[str], words: Sequence[str],
+                verb: int | None, g: BuiltGrammar) -> NotUnderstood:
+    """Say where a sentence of known words went wrong, and what the agent can do."""
+    unfinished = isinstance(exc, UnexpectedEOF) or (
+        isinstance(exc, UnexpectedToken) and exc.token.type == "$END")
+    if verb is not None:  # a command meant: what can be done with its verb
+        can = _can(words[verb], g)
+        if unfinished:
+            return _unfinished(original, can)
+        return NotUnderstood(f"I do not know how to {_asked(original, words, verb)}. {can}")
+    if unfinished:
+        return _unfinished(original, _HELP_HINT)
+    starts: dict[int, int] = {}  # the index of the word at each position of the text parsed
+    pos = 0
+    for i, w in enumerate(words):
+        starts[pos] = i
+        pos += len(w) + 1
+    if isinstance(exc, UnexpectedToken):
+        return NotUnderstood(_at(original, starts.get(exc.token.start_pos or 0, 0)))
+    if isinstance(exc, UnexpectedCharacters):  # pragma: no cover - every word is known
+        return NotUnderstood(_at(original, starts.get(exc.pos_in_stream or 0, 0)))
+    return _not_understood(original)  # pragma: no cover
 
 
 def _at(original: Sequence[str], i: int) -> str:
     if i <= 0:
         return f"I do not understand {_quote(original)}. {_HELP_HINT}"
-    return f"I do not understand {_quote([original[i]])} after {_quote(original[:i])}. {_HELP_HINT}"
+    return (f"I do not understand {_quote([original[i]])} after {_quote(original[:i])}. "
+            f"{_HELP_HINT}")

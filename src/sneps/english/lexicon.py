@@ -105,7 +105,8 @@ class Lexicon:
             self._index.setdefault(_head(entry.pattern), []).append(entry)
         self._says: dict[Term, str] = {i.term: i.say for i in self.individuals}
         self._state_labels: dict[str, StateEntry] = {s.label: s for s in self.states}
-        self.parser_cache: _Parser | None = None  # the English parser of this lexicon, built on first use
+        # The English parser of this lexicon, built on first use.
+        self.parser_cache: _Parser | None = None
         # A lexicon does not change once built and terms are interned: what was found for a
         # term, and the report of an act in a phase, are remembered (the reporter asks for
         # the same few acts and states thousands of times in a long mission).
@@ -116,7 +117,8 @@ class Lexicon:
         for entry in self.states:  # exclusion is symmetric
             for other in entry.excludes:
                 if other not in self._state_labels:
-                    raise LexiconError(f"states.{entry.label}.excludes: no state {other!r}", file=source)
+                    raise LexiconError(f"states.{entry.label}.excludes: no state {other!r}",
+                                       file=source)
                 for a, b in ((entry.label, other), (other, entry.label)):
                     if b not in self._excluded.setdefault(a, []):
                         self._excluded[a].append(b)
@@ -232,7 +234,7 @@ class Lexicon:
     # ------------------------------------------------------------------ saying
 
     def options(self, kind: str) -> list[str]:
-        """Return how the agent names each argument of ``kind`` it knows (the zones, "you", "Bill")."""
+        """Return how the agent names each argument of ``kind`` it knows ("Z1", "you", "Bill")."""
         out: list[str] = []
         if kind == self.names_kind:
             out.extend(self.names)
@@ -297,7 +299,8 @@ class Lexicon:
         if form not in ACT_FORMS:
             raise ValueError(f"unknown form {form!r}; use one of {', '.join(ACT_FORMS)}")
         found = self.act_entry(act)
-        said = None if found is None else self.render(found[0].phrase(form), found[1], found[0].kinds)
+        said = (None if found is None
+                else self.render(found[0].phrase(form), found[1], found[0].kinds))
         self._described[key] = said
         return said
 
@@ -385,7 +388,8 @@ class Lexicon:
         It is the executive's reasoned abort.
         """
         lg = self.logic
-        return app(lg["holds"], app(lg["abort"], sym(lg.get("everything", "everything"))), sym(lg["now"]))
+        everything = sym(lg.get("everything", "everything"))
+        return app(lg["holds"], app(lg["abort"], everything), sym(lg["now"]))
 
     def priority_pair(self, p: Term) -> tuple[Term, Term] | None:
         """``(a, b)`` for ``Holds(p-higher(a, b), NOW)``; None for anything else."""

@@ -56,7 +56,8 @@ DEFAULT_LOGIC: dict[str, str] = {
     "sequence": "snsequence",
 }
 
-_TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "questions", "lexicon")
+_TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "questions",
+        "lexicon")
 _ROLE_KEYS = ("hear", "kind")
 _INDIVIDUAL_KEYS = ("kind", "say", "hear", "term")
 _ACT_KEYS = ("args", "term", "verb", "rest", "past_rest", "report", "commands")
@@ -107,7 +108,8 @@ def _maybe(table: Mapping[str, Any], key: str, kind: type[_T], where: str) -> _T
     return value
 
 
-def _strings(table: Mapping[str, Any], key: str, where: str, default: list[str] | None = None) -> list[str]:
+def _strings(table: Mapping[str, Any], key: str, where: str,
+             default: list[str] | None = None) -> list[str]:
     found: list[str] = _get(table, key, list, where, [] if default is None else default)
     return found
 
@@ -116,7 +118,8 @@ def _check_keys(table: Mapping[str, Any], allowed: Iterable[str], where: str) ->
     allowed = set(allowed)
     for key in table:
         if key not in allowed:
-            raise LexiconError(f"{where}: unknown key {key!r} (known: {', '.join(sorted(allowed))})")
+            known = ", ".join(sorted(allowed))
+            raise LexiconError(f"{where}: unknown key {key!r} (known: {known})")
 
 
 def _table(data: Mapping[str, Any], key: str) -> Mapping[str, Any]:
@@ -126,7 +129,8 @@ def _table(data: Mapping[str, Any], key: str) -> Mapping[str, Any]:
     return value
 
 
-def _entries(data: Mapping[str, Any], key: str, allowed: Iterable[str]) -> Iterable[tuple[str, str, Mapping[str, Any]]]:
+def _entries(data: Mapping[str, Any], key: str,
+             allowed: Iterable[str]) -> Iterable[tuple[str, str, Mapping[str, Any]]]:
     """Yield ``(label, where, table)`` for each table of ``[key]``, its keys checked."""
     for label, table in _table(data, key).items():
         where = f"{key}.{label}"
@@ -149,7 +153,8 @@ def _template(text: str, where: str, arity: int) -> Template:
         if index >= arity:
             raise LexiconError(f"{where}: {{{index}}} but the term has {arity} argument(s)")
         if form is not None and form not in ACT_FORMS:
-            raise LexiconError(f"{where}: unknown form {form!r} (use one of {', '.join(ACT_FORMS)})")
+            forms = ", ".join(ACT_FORMS)
+            raise LexiconError(f"{where}: unknown form {form!r} (use one of {forms})")
         out.append(Slot(index, form))
         pos = m.end()
     tail = text[pos:]
@@ -173,7 +178,8 @@ def _phrases(texts: Iterable[str]) -> tuple[tuple[str, ...], ...]:
     return tuple(h for h in said if h)
 
 
-def _pattern(label: str, table: Mapping[str, Any], where: str) -> tuple[Term, tuple[Variable, ...], tuple[str, ...]]:
+def _pattern(label: str, table: Mapping[str, Any],
+             where: str) -> tuple[Term, tuple[Variable, ...], tuple[str, ...]]:
     """The entry's term (``term``, or ``label`` applied to ``args``), its slots and kinds."""
     kinds = tuple(_strings(table, "args", where))
     text = table.get("term")
@@ -186,7 +192,8 @@ def _pattern(label: str, table: Mapping[str, Any], where: str) -> tuple[Term, tu
     slots = tuple(variables(pattern))
     if len(slots) != len(kinds):
         raise LexiconError(
-            f"{where}: the term {pattern} has {len(slots)} variable(s) but args names {len(kinds)} kind(s)"
+            f"{where}: the term {pattern} has {len(slots)} variable(s) but args names "
+            f"{len(kinds)} kind(s)"
         )
     return pattern, slots, kinds
 
@@ -211,7 +218,8 @@ def _roles(data: Mapping[str, Any], names_kind: str) -> tuple[dict[str, Role], l
     for role, where, table in _entries(data, "roles", _ROLE_KEYS):
         first = _strings(table, "hear", where)
         roles[role] = Role(_get(table, "kind", str, where, names_kind), _phrases(first))
-        individuals.append(Individual(sym(role), ROLE_KIND, first[0] if first else role, roles[role].hear))
+        said = first[0] if first else role
+        individuals.append(Individual(sym(role), ROLE_KIND, said, roles[role].hear))
     return roles, individuals
 
 

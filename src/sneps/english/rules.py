@@ -175,7 +175,8 @@ class BuiltGrammar:
         for phrase in self.lexicon.phrases():
             if phrase.kind in self._kinds:
                 by_kind[phrase.kind].append(
-                    self._alternative(self._kinds[phrase.kind], "an", None, phrase.words, phrase.term)
+                    self._alternative(self._kinds[phrase.kind], "an", None, phrase.words,
+                                      phrase.term)
                 )
         for kind, nt in list(self._kinds.items()):
             self._group(nt, by_kind.get(kind, []))
@@ -227,7 +228,8 @@ class BuiltGrammar:
 
     def text(self) -> str:
         """Return the whole grammar: the skeleton and the built rules."""
-        return static_grammar() + "\n// ---- built from the lexicon\n" + "\n".join(self.lines) + "\n"
+        built = "\n".join(self.lines)
+        return static_grammar() + "\n// ---- built from the lexicon\n" + built + "\n"
 
 
 @cache

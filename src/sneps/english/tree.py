@@ -72,8 +72,8 @@ class TreeToResult(Transformer[Token, Any]):
 
     def do_not(self, ch: list[Any]) -> NotUnderstood:
         doing = self.lex.describe_act(ch[0], "gerund") or "it"
-        return NotUnderstood(f"I cannot be told not to do something. Tell me what has higher priority "
-                             f"than {doing} instead.")
+        return NotUnderstood(f"I cannot be told not to do something. Tell me what has higher "
+                             f"priority than {doing} instead.")
 
     # knowledge
     def higher(self, ch: list[Any]) -> list[Term]:
@@ -143,7 +143,8 @@ class TreeToResult(Transformer[Token, Any]):
 
     def ask_how(self, ch: list[Any]) -> Ask:
         subject: Subject = ch[0]
-        return Ask(AskKind.HOW, terms=tuple(e.pattern for e in subject.states), subject=" ".join(subject.words))
+        return Ask(AskKind.HOW, terms=tuple(e.pattern for e in subject.states),
+                   subject=" ".join(subject.words))
 
     def ask_goal(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.GOAL)
