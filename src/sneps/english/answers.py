@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from sneps.english.lexicon import Lexicon
 from sneps.english.templates import ACT_KIND
@@ -320,12 +320,20 @@ def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
     return f"I do not know how {subject} is."
 
 
+class _Said(NamedTuple):
+    """A clause of "How are you?", the subject it is said of, and whether it holds."""
+
+    subject: tuple[str, ...] | None
+    clause: str
+    holds: bool
+
+
 def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
     """Answer "How are you?": the states that hold now, and what it is doing.
 
     The states are those the lexicon can say, its acts' failures aside.
     """
-    said: list[tuple[tuple[str, ...] | None, str, bool]] = []  # (subject, clause, holds)
+    said: list[_Said] = []
     for entry in lexicon.states:
         if not entry.report or any(k == ACT_KIND for k in entry.kinds):
             continue
@@ -334,14 +342,14 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
         if entry.slots:
             found = [a for a in _positive(reasoner.ask(entry.pattern))
                      if entry.match(a) is not None]
-            said.extend((subject, c, True) for a in found
+            said.extend(_Said(subject, c, True) for a in found
                         if (c := lexicon.describe_state(a)) is not None)
             continue
         answers = reasoner.ask(entry.pattern)
         if entry.pattern in answers and (c := lexicon.describe_state(entry.pattern)) is not None:
-            said.append((subject, c, True))
+            said.append(_Said(subject, c, True))
         elif neg(entry.pattern) in answers and (c := lexicon.describe_negated_state(entry.pattern)):
-            said.append((subject, c, False))
+            said.append(_Said(subject, c, False))
     # "the battery is low" says enough: not also "the battery is not full"
     known = {subject for subject, _, holds in said if holds and subject is not None}
     clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))

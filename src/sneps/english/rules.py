@@ -20,7 +20,7 @@ from sneps.english.templates import ACT_KIND, Slot, Template
 from sneps.english.words import words_of
 from sneps.terms import Term
 
-__all__ = ["BuiltGrammar", "Group", "Rule", "Subject", "static_grammar"]
+__all__ = ["BuiltGrammar", "Group", "BuiltRule", "Subject", "static_grammar"]
 
 
 class Group(StrEnum):
@@ -41,7 +41,7 @@ def _lit(word: str) -> str:
 
 
 @dataclass(frozen=True)
-class Rule:
+class BuiltRule:
     """A built rule: the term it makes from its children (slot values in text order)."""
 
     entry: Entry | None       # None for an argument phrase
@@ -67,7 +67,7 @@ class BuiltGrammar:
 
     def __init__(self, lexicon: Lexicon) -> None:
         self.lexicon = lexicon
-        self.rules: dict[str, Rule] = {}
+        self.rules: dict[str, BuiltRule] = {}
         self.subjects: dict[str, Subject] = {}
         # The first word of each way to command an act ("clear" -> Clear-field), for the
         # reply to a command that is not understood ("Clear Z1.").
@@ -109,7 +109,7 @@ class BuiltGrammar:
             return None
         self._seen.add(seen)
         name = f"{prefix}_{len(self.rules)}"
-        self.rules[name] = Rule(entry, tuple(order), term)
+        self.rules[name] = BuiltRule(entry, tuple(order), term)
         # A phrase without slots beats one with slots ("go to the parking zone" is Park,
         # not Goto(the parking zone)); a state asked about beats an act ("Are you looking at
         # Z3?" asks whether the robot faces Z3, not whether it is turning).
