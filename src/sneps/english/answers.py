@@ -1,24 +1,43 @@
-"""Answers to questions, from the knowledge base, the on-going acts and the executive's
-explanations: "I am in Z1.", "I am going to Z3 and talking to you.", "No, the battery is
-full.", "I am going to Z3 to recharge the battery, because the battery is low, and recharging
-the battery has higher priority than searching."
+"""Answers to questions, from the beliefs, the acts on-going and why they are done.
+
+"I am in Z1.", "I am going to Z3 and talking to you.", "No, the battery is full.", "I am
+going to Z3 to recharge the battery, because the battery is low, and recharging the
+battery has higher priority than searching."
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from enum import StrEnum
+from typing import NamedTuple, Protocol
 
-from sneps.english.grammar import Ask
-from sneps.english.lexicon import ACT_KIND, Lexicon, join_and, sentence
+from sneps.english.lexicon import Lexicon
+from sneps.english.templates import ACT_KIND
+from sneps.english.understood import Ask, AskKind
+from sneps.english.words import join_and, sentence
 from sneps.inference import Reasoner
 from sneps.terms import App, Not, Term, app, neg, sym, var
 
-__all__ = ["HOWS", "Explanation", "Reasons", "answer", "help_text"]
+__all__ = ["HOWS", "Explanation", "ReasonKind", "Reasons", "answer", "help_text"]
 
-#: How an act came to be done (:attr:`Explanation.how`).
-HOWS = ("precondition", "plan", "policy", "command", "priority")
+
+class ReasonKind(StrEnum):
+    """How an act came to be done (:attr:`Explanation.how`)."""
+
+    PRECONDITION = "precondition"  #: to achieve the precondition of its purpose
+    PLAN = "plan"                  #: a step of its purpose's plan
+    POLICY = "policy"              #: a policy triggered by a belief
+    COMMAND = "command"            #: the user asked for it
+    PRIORITY = "priority"          #: it went first because of priorities
+
+    def __repr__(self) -> str:
+        """Return the repr of the string, as ``Explanation`` showed before kinds were an enum."""
+        return repr(self.value)
+
+
+#: How an act came to be done (:attr:`Explanation.how`), as strings.
+HOWS: tuple[str, ...] = tuple(k.value for k in ReasonKind)
 
 
 @dataclass(frozen=True)
@@ -37,15 +56,18 @@ class Explanation:
 
     act: Term
     purpose: Term | None = None
-    how: str = "command"
+    how: str = ReasonKind.COMMAND
     trigger: Term | None = None
     priorities: tuple[Term, ...] = ()
     situation: tuple[Term, ...] = ()
 
 
 class Reasons(Protocol):
-    """What :func:`answer` reads of an explanation: an :class:`Explanation`, or any object
-    with the same attributes (the executive's own record of why it does an act)."""
+    """What :func:`answer` reads of an explanation of why an act is done.
+
+    An :class:`Explanation`, or any object with the same attributes (the executive's own
+    record of why it does an act).
+    """
 
     @property
     def act(self) -> Term: ...
@@ -61,6 +83,53 @@ class Reasons(Protocol):
     def situation(self) -> tuple[Term, ...]: ...
 
 
+_Answerer = Callable[[Ask, "_Context"], str | None]
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What an answer is made from: the beliefs, the acts on-going, their reasons, the words."""
+
+    reasoner: Reasoner
+    ongoing: Sequence[Term]
+    explain: Callable[[Term], Reasons | None]
+    lexicon: Lexicon
+
+
+def _answer_why(q: Ask, c: _Context) -> str:
+    if q.term is None:
+        return _why_now(c.ongoing, c.explain, c.reasoner, c.lexicon)
+    return _why(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)
+
+
+def _answer_done(q: Ask, c: _Context) -> str:
+    doing = _doing_phrases(c.ongoing, c.lexicon)
+    return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
+
+
+# The answer to each kind of question; those that need a term give None without one.
+_ANSWERS: dict[str, _Answerer] = {
+    AskKind.WHERE: lambda q, c: _where(c.reasoner, c.lexicon),
+    AskKind.GOING: lambda q, c: _going(c.ongoing, c.explain, c.lexicon),
+    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
+    AskKind.DOING_ACT: lambda q, c: (None if q.term is None
+                                     else _doing_act(q.term, c.ongoing, c.explain, c.lexicon)),
+    AskKind.YES_NO: lambda q, c: None if q.term is None else _yes_no(q.term, c.reasoner, c.lexicon),
+    AskKind.WHY: _answer_why,
+    AskKind.WHY_DID: lambda q, c: (None if q.term is None else
+                                   _why_did(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)),
+    AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
+    AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
+    AskKind.DONE: _answer_done,
+    AskKind.WHERE_IS: lambda q, c: None if q.term is None else _where_is(q.term, c.lexicon),
+    AskKind.NAMES: lambda q, c: _names(c.lexicon),
+    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon),
+    AskKind.HELP: lambda q, c: help_text(c.lexicon),
+    AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
+    AskKind.THANKS: lambda q, c: "You are welcome.",
+}
+
+
 def answer(
     q: Ask,
     *,
@@ -69,49 +138,18 @@ def answer(
     explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
 ) -> str:
-    """The agent's answer to ``q``, one or a few sentences of English."""
-    if q.kind == "where":
-        return _where(reasoner, lexicon)
-    if q.kind == "going":
-        return _going(ongoing, explain, lexicon)
-    if q.kind == "doing":
-        return _doing(ongoing, lexicon)
-    if q.kind == "doing-act" and q.term is not None:
-        return _doing_act(q.term, ongoing, explain, lexicon)
-    if q.kind == "yes-no" and q.term is not None:
-        return _yes_no(q.term, reasoner, lexicon)
-    if q.kind == "why":
-        if q.term is None:
-            return _why_now(ongoing, explain, reasoner, lexicon)
-        return _why(q.term, ongoing, explain, reasoner, lexicon)
-    if q.kind == "why-did" and q.term is not None:
-        return _why_did(q.term, ongoing, explain, reasoner, lexicon)
-    if q.kind == "how":
-        return _how(q, reasoner, lexicon)
-    if q.kind == "goal":
-        return _goal(ongoing, explain, lexicon)
-    if q.kind == "done":
-        doing = _doing_phrases(ongoing, lexicon)
-        return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
-    if q.kind == "where-is" and q.term is not None:
-        return _where_is(q.term, lexicon)
-    if q.kind == "names":
-        return _names(lexicon)
-    if q.kind == "status":
-        return _status(ongoing, reasoner, lexicon)
-    if q.kind == "help":
-        return help_text(lexicon)
-    if q.kind == "hello":
-        return "Hello. " + help_text(lexicon, short=True)
-    if q.kind == "thanks":
-        return "You are welcome."
-    return "I do not know how to answer that."
+    """Return the agent's answer to ``q``, one or a few sentences of English."""
+    found = _ANSWERS.get(q.kind)
+    said = None if found is None else found(q, _Context(reasoner, ongoing, explain, lexicon))
+    return "I do not know how to answer that." if said is None else said
 
 
 def help_text(lexicon: Lexicon, short: bool = False) -> str:
-    """What the agent can be told and asked, from its lexicon: "I can clear the field, ...".
+    """Say what the agent can be told and asked, from its lexicon: "I can clear the field, ...".
+
     ``short``: the tasks only (the acts not reported as they run, which are the complex
-    ones), and a pointer to "help"."""
+    ones), and a pointer to "help".
+    """
     tasks = [a for a in lexicon.acts if not a.report]
     acts = tasks if short and tasks else [*tasks, *(a for a in lexicon.acts if a.report)]
     can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
@@ -148,7 +186,8 @@ def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
     return sentence("I am " + join_and(phrases))
 
 
-def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+           lexicon: Lexicon) -> str:
     """"Where are you going?": the trips under way, with what each is for."""
     trips: list[str] = []
     for a in ongoing:
@@ -159,7 +198,8 @@ def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], l
         if said is None:
             continue
         why = explain(a)
-        purpose = None if why is None or why.purpose is None else lexicon.describe_act(why.purpose, "base")
+        purpose = (None if why is None or why.purpose is None
+                   else lexicon.describe_act(why.purpose, "base"))
         trips.append(said + (f" to {purpose}" if purpose else ""))
     if trips:
         return sentence("I am " + join_and(list(dict.fromkeys(trips))))
@@ -169,7 +209,8 @@ def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], l
     return "I am not going anywhere."
 
 
-def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None], lexicon: Lexicon) -> str:
+def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
+          lexicon: Lexicon) -> str:
     """"What are you trying to do?": what the on-going acts are done for, at the top."""
     tops: list[str] = []
     for a in ongoing:
@@ -213,8 +254,10 @@ def _names(lexicon: Lexicon) -> str:
 
 def _doing_act(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
                lexicon: Lexicon) -> str:
-    """"Are you searching?": yes when the act is under way (an act of the body on-going, or
-    an act done for, like clearing the field); no, with what is being done, otherwise."""
+    """Answer "Are you searching?": yes when the act is under way, else what is being done.
+
+    Under way: an act of the body on-going, or an act done for, like clearing the field.
+    """
     said = lexicon.describe_act(act, "progressive") or f"doing {act}"
     if act in ongoing or explain(act) is not None:
         return f"Yes, I am {said}."
@@ -230,7 +273,8 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
     if p in answers:
         return "Yes, " + said + "."
     if neg(p) in answers:
-        return "No, " + (lexicon.describe_negated_state(p) or f"it is not the case that {said}") + "."
+        negated = lexicon.describe_negated_state(p) or f"it is not the case that {said}"
+        return "No, " + negated + "."
     found = lexicon.state_entry(p)
     if found is not None:
         entry, _ = found
@@ -248,8 +292,10 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
 
 
 def _held(states: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> list[str]:
-    """The clauses of those of ``states`` (ground) that hold now, each once; when none
-    does, of those whose negation holds ("the battery is not full")."""
+    """Return the clauses of those of ``states`` (ground) that hold now, each once.
+
+    When none does, those of the states whose negation holds ("the battery is not full").
+    """
     held: list[str] = []
     negated: list[str] = []
     for p in states:
@@ -274,24 +320,36 @@ def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
     return f"I do not know how {subject} is."
 
 
+class _Said(NamedTuple):
+    """A clause of "How are you?", the subject it is said of, and whether it holds."""
+
+    subject: tuple[str, ...] | None
+    clause: str
+    holds: bool
+
+
 def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
-    """"How are you?": the states it can say that hold now (its acts' failures aside), and
-    what it is doing."""
-    said: list[tuple[tuple[str, ...] | None, str, bool]] = []  # (subject, clause, holds)
+    """Answer "How are you?": the states that hold now, and what it is doing.
+
+    The states are those the lexicon can say, its acts' failures aside.
+    """
+    said: list[_Said] = []
     for entry in lexicon.states:
         if not entry.report or any(k == ACT_KIND for k in entry.kinds):
             continue
         subjects = entry.subjects()
         subject = subjects[0] if subjects else None
         if entry.slots:
-            found = [a for a in _positive(reasoner.ask(entry.pattern)) if entry.match(a) is not None]
-            said.extend((subject, c, True) for a in found if (c := lexicon.describe_state(a)) is not None)
+            found = [a for a in _positive(reasoner.ask(entry.pattern))
+                     if entry.match(a) is not None]
+            said.extend(_Said(subject, c, True) for a in found
+                        if (c := lexicon.describe_state(a)) is not None)
             continue
         answers = reasoner.ask(entry.pattern)
         if entry.pattern in answers and (c := lexicon.describe_state(entry.pattern)) is not None:
-            said.append((subject, c, True))
+            said.append(_Said(subject, c, True))
         elif neg(entry.pattern) in answers and (c := lexicon.describe_negated_state(entry.pattern)):
-            said.append((subject, c, False))
+            said.append(_Said(subject, c, False))
     # "the battery is low" says enough: not also "the battery is not full"
     known = {subject for subject, _, holds in said if holds and subject is not None}
     clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))
@@ -313,8 +371,10 @@ def _why_now(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
 
 def _why_did(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
              reasoner: Reasoner, lexicon: Lexicon) -> str:
-    """"Why did you go to Z3?": the reasons of an act under way; of an act over, the
-    executive keeps none."""
+    """Answer "Why did you go to Z3?": the reasons of an act under way.
+
+    Of an act over, the executive keeps none.
+    """
     if act in ongoing or explain(act) is not None:
         return _why(act, ongoing, explain, reasoner, lexicon)
     done = lexicon.describe_act(act, "past") or f"did {act}"
@@ -322,8 +382,10 @@ def _why_did(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reaso
 
 
 def _policy_conditions(act: Term, reasoner: Reasoner, lexicon: Lexicon) -> list[Term]:
-    """The conditions of the policies believed that do ``act`` when they come to hold
-    (``wheneverdo(Battery-low, Talk-to(you))``: ``Battery-low``)."""
+    """Return the conditions of the policies believed that do ``act`` when they come to hold.
+
+    ``Battery-low`` for ``wheneverdo(Battery-low, Talk-to(you))``.
+    """
     pattern = app(lexicon.logic["policy"], var("?_condition"), act)
     out: list[Term] = []
     for p in reasoner.ask(pattern, infer=False):
@@ -333,16 +395,19 @@ def _policy_conditions(act: Term, reasoner: Reasoner, lexicon: Lexicon) -> list[
 
 
 def _started_by(act: Term, why: Reasons, explain: Callable[[Term], Reasons | None]) -> Term | None:
-    """The act that a policy started, for ``act`` (itself, or the act whose plan or
-    precondition it serves, and so on up); None when no policy started it."""
+    """Return the act that a policy started, for ``act``; None when no policy started it.
+
+    That act is ``act`` itself, or the act whose plan or precondition it serves, and so on
+    up.
+    """
     cur: Term | None = act
     reasons: Reasons | None = why
     seen: set[Term] = set()
     while cur is not None and reasons is not None and cur not in seen and len(seen) < 16:
         seen.add(cur)
-        if reasons.how == "policy":
+        if reasons.how == ReasonKind.POLICY:
             return cur
-        if reasons.how not in ("plan", "precondition") or reasons.purpose is None:
+        if reasons.how not in (ReasonKind.PLAN, ReasonKind.PRECONDITION) or reasons.purpose is None:
             return None
         cur = reasons.purpose
         reasons = explain(cur)
@@ -377,7 +442,8 @@ def _why(
         # comes to hold).
         started = _started_by(act, why, explain)
         if started is not None:
-            gone = [c for c in _policy_conditions(started, reasoner, lexicon) if not reasoner.holds(c)]
+            gone = [c for c in _policy_conditions(started, reasoner, lexicon)
+                    if not reasoner.holds(c)]
             if len(gone) == 1:  # the one policy that could have started it
                 causes.insert(0, gone[0])
     for p in causes:
@@ -394,7 +460,7 @@ def _why(
         reasons.append(join_and(states))
     if priorities:
         reasons.append(join_and(priorities))
-    if not reasons and why.how == "command":
+    if not reasons and why.how == ReasonKind.COMMAND:
         reasons.append("you told me to")
     if reasons:
         text += ", because " + ", and ".join(reasons)
