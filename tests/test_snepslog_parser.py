@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 from sneps.errors import SnepsError, SnepslogSyntaxError
 from sneps.snepslog import Command, parse, parse_term
+from sneps.snepslog.parser import free_query_variables
 from sneps.terms import (
     All,
     AndOr,
@@ -549,7 +550,9 @@ def test_every_printed_term_parses_back_to_itself(t: Term) -> None:
 @given(st.lists(wffs(depth=2), min_size=1, max_size=4))
 def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:
     # (a bare variable asked about is a command; asserted, it is an error: see below)
-    assume(not any(isinstance(t, Variable) and i % 4 < 2 for i, t in enumerate(ts)))
+    # (nor may a told wff hold a query variable ?x: see test_snepslog_limits)
+    assume(not any((isinstance(t, Variable) or free_query_variables(t)) and i % 4 < 2
+                   for i, t in enumerate(ts)))
     enders = [".", "!", "?", "??"]
     text = "\n".join(f"{t}{enders[i % 4]}" for i, t in enumerate(ts))
     commands = parse(text)

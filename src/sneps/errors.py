@@ -44,13 +44,35 @@ class SnepsError(Exception):
                 where += f":{self.column}"
         text = f"{where}: error: {self.message}"
         if self.source_line is not None:
-            text += "\n    " + self.source_line.rstrip("\n")
-            if self.column is not None:
-                text += "\n    " + " " * max(self.column - 1, 0) + "^"
+            shown, caret = window(self.source_line.rstrip("\n"), self.column)
+            text += "\n    " + shown
+            if caret is not None:
+                text += "\n    " + " " * caret + "^"
         return text
 
     def __str__(self) -> str:
         return self.format()
+
+
+WINDOW = 80  # columns of a long source line shown under an error message
+
+
+def window(line: str, column: int | None, width: int = WINDOW) -> tuple[str, int | None]:
+    """The part of ``line`` shown under an error, and the caret's offset in it.
+
+    A line of at most ``width`` characters is shown whole; a longer one as the ``width``
+    characters around ``column`` (1-based), with ``...`` where it is cut.
+    """
+    caret = None if column is None else max(column - 1, 0)
+    if len(line) <= width:
+        return line, caret
+    at = min(caret if caret is not None else 0, len(line))
+    start = max(0, min(at - width // 2, len(line) - width))
+    end = start + width
+    head = "..." if start > 0 else ""
+    tail = "..." if end < len(line) else ""
+    shown = head + line[start:end] + tail
+    return shown, None if caret is None else len(head) + at - start
 
 
 class SnepslogSyntaxError(SnepsError):
@@ -91,7 +113,7 @@ def read_source(path: str | os.PathLike[str]) -> str:
         shown = data[start : end if end >= 0 else len(data)].decode("utf-8", errors="replace")
         raise SnepsError(
             f"not UTF-8 text (byte 0x{data[exc.start]:02x})", file=name, line=line,
-            column=column, source_line=shown[:200],
+            column=column, source_line=shown,
         ) from None
 
 

@@ -42,6 +42,7 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
+from .connectives import TALLY_MIN, Tally, evaluate_connective
 from .kb import (
     ChangeKey,
     Justification,
@@ -224,6 +225,7 @@ class Rule:
     subgoals: list[Term] = field(default_factory=list)
     groups: list[tuple[Term, ...]] = field(default_factory=list)  # join alternatives per argument
     skips: int = 0  # how many groups a binding may leave unmatched
+    tallies: dict[frozenset[tuple[Variable, Term]], Tally] = field(default_factory=dict)
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -532,6 +534,7 @@ class Reasoner:
         self._forward = False
         self._warned: set[frozenset[Term]] = set()
         self._depths: dict[Term, int] = {}
+        self._tallied: dict[Term, list[Tally]] = {}  # the tallies each belief counts in
         self._answers: dict[Term, _Cached] = {}
         self._activations: dict[Term, _Activation] = {}
         self._asked: set[Term] = set()  # questions and goals met once (see _again)
@@ -705,6 +708,8 @@ class Reasoner:
     # ------------------------------------------------------------------ belief events
 
     def _believed(self, p: Term) -> None:
+        for tally in self._tallied.get(p, ()):
+            tally.believed(p)
         comp = complement(p)
         if self.kb.believes(comp):
             pair = frozenset((p, comp))
@@ -720,9 +725,19 @@ class Reasoner:
             self._agenda.append(p)
 
     def _disbelieved(self, p: Term) -> None:
+        for tally in self._tallied.get(p, ()):
+            tally.disbelieved(p)
         rule = self.rules.pop(p, None)
         if rule is None:
             return
+        for tally in rule.tallies.values():
+            for t in tally.places:
+                others = [x for x in self._tallied.get(t, ()) if x is not tally]
+                if others:
+                    self._tallied[t] = others
+                else:
+                    self._tallied.pop(t, None)
+        rule.tallies.clear()
         self._rules_version += 1
         for index, pats in ((self._by_trigger, rule.triggers), (self._by_conclusion, rule.conclusions)):
             for pat in pats:
@@ -955,33 +970,26 @@ class Reasoner:
                     self._conclude(substitute(c, s), rule, tuple(true[: rule.lo]))
             return
         if rule.kind in ("andor", "thresh"):
-            args = [substitute(a, s) for a in rule.args]
-            t = [a for a in args if kb.believes(a)]
-            f = [a for a in args if kb.believes(complement(a))]
-            n = len(args)
             lo, hi = rule.lo, rule.hi
             assert lo is not None and hi is not None
-            # What each argument must be, from what the *other* arguments are: an argument
-            # already believed is concluded about too, so that a knowledge base that breaks
-            # the constraint is seen to (xor{A, D}, A and D: ~D follows from A, and the
-            # contradiction is reported). Only what is not believed yet is concluded.
-            for a in args:
-                ta = [x for x in t if x is not a]
-                fa = [complement(x) for x in f if x is not a]
-                yes, no = a, complement(a)
-                if rule.kind == "andor":
-                    if hi < n and len(ta) >= hi and not kb.believes(no):
-                        self._conclude(no, rule, tuple(ta[:hi]))
-                    if len(fa) >= n - lo and not kb.believes(yes):
-                        self._conclude(yes, rule, tuple(fa[: n - lo]))
-                else:
-                    if len(ta) >= lo and len(fa) >= n - hi - 1 and not kb.believes(yes):
-                        self._conclude(yes, rule, tuple(ta[:lo]) + tuple(fa[: n - hi - 1]))
-                    if lo >= 1 and len(ta) >= lo - 1 and len(fa) >= n - hi and not kb.believes(no):
-                        self._conclude(no, rule, tuple(ta[: lo - 1]) + tuple(fa[: n - hi]))
+            tally = self._tally(rule, s) if len(rule.args) >= TALLY_MIN else None
+            args = tally.args if tally is not None else [substitute(a, s) for a in rule.args]
+            evaluate_connective(
+                kb, rule.kind, lo, hi, args, lambda p, why: self._conclude(p, rule, why), tally,
+            )
             return
         if rule.kind == "nexists":
             self._evaluate_nexists(rule, s)
+
+    def _tally(self, rule: Rule, s: Subst) -> Tally:
+        """The tally of the instance of ``rule`` under ``s`` (made on first use)."""
+        key = frozenset(s.items())
+        found = rule.tallies.get(key)
+        if found is None:
+            found = rule.tallies[key] = Tally.of([substitute(a, s) for a in rule.args], self.kb)
+            for t in found.places:
+                self._tallied.setdefault(t, []).append(found)
+        return found
 
     def _evaluate_nexists(self, rule: Rule, s: Subst) -> None:
         kb = self.kb

@@ -371,7 +371,11 @@ def sym(name: str) -> Constant:
 def num(value: int | float | str) -> Constant:
     """A number; ``num(2)``, ``num("2")`` and ``num(2.0)`` are all the term ``2``."""
     if isinstance(value, str):
-        value = float(value) if any(c in value for c in ".eE") else int(value)
+        if any(c in value for c in ".eE"):
+            value = float(value)
+        else:  # leading zeros do not count against Python's limit on an int's digits
+            sign, digits = ("-", value[1:]) if value.startswith("-") else ("", value)
+            value = int(sign + (digits.lstrip("0") or "0"))
     if isinstance(value, float) and value.is_integer():
         value = int(value)
     text = repr(value)

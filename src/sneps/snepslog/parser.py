@@ -25,6 +25,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cache
 from importlib import resources
+from operator import itemgetter
 from typing import Any
 
 from lark import Lark, Token, Transformer
@@ -35,6 +36,7 @@ from lark.parsers.lalr_analysis import Shift
 from sneps.errors import SnepslogSyntaxError
 from sneps.terms import (
     AndOr,
+    App,
     Not,
     Term,
     TermSet,
@@ -48,11 +50,13 @@ from sneps.terms import (
     neg,
     nexists,
     num,
+    parts,
     string,
     sym,
     thresh,
     tset,
     var,
+    variables,
 )
 
 __all__ = ["Command", "parse", "parse_term", "COMMAND_KINDS"]
@@ -104,7 +108,7 @@ class _State:
     """What one call of :func:`parse` or :func:`parse_term` knows while it parses."""
 
     __slots__ = ("text", "file", "arities", "bound", "first", "last1", "last2", "pending",
-                 "_lines")
+                 "qvars", "_lines")
 
     def __init__(self, text: str, file: str | None, arities: dict[str, int] | None) -> None:
         self.text = text
@@ -115,6 +119,7 @@ class _State:
         self.last1: Token | None = None  # the token lexed last
         self.last2: Token | None = None  # the one before it
         self.pending: list[_Pending] = []
+        self.qvars: list[Token] = []  # every query variable's token, in source order
         self._lines: list[str] | None = None
 
     def source_line(self, line: int) -> str:
@@ -173,12 +178,19 @@ class _Track(PostLex):
 # --------------------------------------------------------------------------- helpers
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
+_ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
+MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more is refused
 
 
 def _unquote(text: str) -> str:
     """The body of a ``"string"`` or ``|identifier|``, with ``\\c`` read as ``c``."""
     body = text[1:-1]
-    return _ESCAPE.sub(r"\1", body) if "\\" in body else body
+    return _ESCAPE.sub(_ESCAPED, body) if "\\" in body else body
+
+
+def _brief(text: str) -> str:
+    """``text`` as quoted in a message: at most 24 characters."""
+    return text if len(text) <= 24 else text[:21] + "..."
 
 
 def _name_of(tok: Token) -> str:
@@ -220,10 +232,17 @@ def _or(args: list[Term]) -> Term:
     return _andor(1, _count(args), args)
 
 
-def _whole(st: _State, tok: Token, what: str) -> int:
-    if not re.fullmatch(r"-?[0-9]+", tok.value):
-        raise st.error_at(tok, f"{what} takes whole numbers, not {tok.value}")
-    return int(tok.value)
+def _whole(st: _State, tok: Token, what: str, text: str | None = None) -> int:
+    """The whole number of ``tok`` (or ``text``, a part of it), a count of arguments:
+    one of more than :data:`MAX_COUNT_DIGITS` digits is refused, at the token."""
+    value = tok.value if text is None else text
+    if not re.fullmatch(r"-?[0-9]+", value):
+        raise st.error_at(tok, f"{what} takes whole numbers, not {_brief(value)}")
+    sign, digits = ("-", value[1:]) if value.startswith("-") else ("", value)
+    digits = digits.lstrip("0") or "0"
+    if len(digits) > MAX_COUNT_DIGITS:
+        raise st.error_at(tok, f"{what} takes a count, not a number of {len(digits)} digits")
+    return int(sign + digits)
 
 
 def _terms(children: list[Any]) -> list[Term]:
@@ -313,14 +332,16 @@ class _Builder(Transformer[Token, Any]):
     def number(self, c: list[Any]) -> Term:
         tok: Token = c[0]
         if not math.isfinite(float(tok.value)):
-            raise _state().error_at(tok, f"number out of range: {tok.value}")
+            raise _state().error_at(tok, f"number out of range: {_brief(tok.value)}")
         return num(tok.value)
 
     def string_(self, c: list[Any]) -> Term:
         return string(_unquote(c[0].value))
 
     def qvar(self, c: list[Any]) -> Term:
-        return var(c[0].value)
+        tok: Token = c[0]
+        _state().qvars.append(tok)
+        return var(tok.value)
 
     def application(self, c: list[Any]) -> Term:
         st = _state()
@@ -368,7 +389,7 @@ class _Builder(Transformer[Token, Any]):
             if op.type == "AIMPL":
                 return entail([left], [right], "and")
             if op.type == "NIMPL":
-                return entail([left], [right], "num", int(op.value[:-2]))
+                return entail([left], [right], "num", _whole(_state(), op, "a numerical entailment", op.value[:-2]))
             return entail([left], [right], "or")
         except ValueError as exc:
             raise _state().error_at(op, str(exc)) from None
@@ -663,6 +684,8 @@ def parse(
             raise st.error_at(first, f"{p.term} is a variable, not a proposition: it cannot be asserted")
         start_pos = first.start_pos or 0
         end_pos = last.end_pos if last.end_pos is not None else len(text)
+        if p.kind in ("assert", "assert-forward") and p.term is not None:
+            _refuse_free_query_variables(st, p.term, start_pos, end_pos)
         commands.append(
             Command(
                 kind=p.kind, term=p.term, line=first.line or 1, column=first.column or 1,
@@ -672,6 +695,53 @@ def parse(
     if arities is not None:
         arities.update(st.arities)
     return commands
+
+
+_BINDERS = frozenset({"withall", "withsome"})  # acts whose first argument binds ?x
+
+
+def free_query_variables(t: Term) -> set[Variable]:
+    """The query variables (``?x``) of ``t`` that nothing in it binds.
+
+    A ``withall`` or ``withsome`` act binds the variables it names and those of its
+    condition, in its variables, its condition and its act (not in its default act).
+    """
+    free: set[Variable] = set()
+    stack: list[tuple[Term, frozenset[Variable]]] = [(t, frozenset())]
+    seen: set[tuple[Term, frozenset[Variable]]] = set()
+    while stack:
+        item = stack.pop()
+        if item in seen:  # (a subterm met again: terms are shared)
+            continue
+        seen.add(item)
+        u, bound = item
+        if isinstance(u, Variable):
+            if u.name.startswith("?") and u not in bound:
+                free.add(u)
+            continue
+        if isinstance(u, App) and u.functor in _BINDERS and len(u.args) >= 2:
+            inner = bound | set(variables(u.args[0])) | set(variables(u.args[1]))
+            stack.extend((a, inner) for a in u.args[:3])
+            stack.extend((a, bound) for a in u.args[3:])
+            continue
+        stack.extend((a, bound) for a in parts(u))
+    return free
+
+
+def _refuse_free_query_variables(st: _State, term: Term, start: int, end: int) -> None:
+    """A told wff is a belief: a query variable in it, bound by nothing, is an error."""
+    free = {v.name for v in free_query_variables(term)}
+    if not free:
+        return
+    tok = next(
+        (q for q in st.qvars if q.value in free and start <= (q.start_pos or 0) < end), None
+    )
+    name = tok.value if tok is not None else min(free)
+    message = (f"{name} is a query variable: a told wff may not contain one "
+               "(ask with ?, or quantify with all(x)(...))")
+    if tok is None:  # pragma: no cover - every query variable comes from a token
+        raise st.error(message, 1, 1)
+    raise st.error_at(tok, message)
 
 
 def parse_term(

@@ -1,0 +1,155 @@
+"""What a believed ``andor`` or ``thresh`` concludes from the truth values of its arguments.
+
+An instance of the connective (its arguments with the rule's variables bound) is evaluated
+each time one of its arguments, or an argument's complement, becomes believed. For each
+argument, what the *other* arguments are says what it must be (see ``docs/reasoning.md``).
+
+A connective of many arguments keeps a :class:`Tally` of which arguments are believed
+true and false, updated as beliefs come and go, so that an evaluation costs what changed
+since the last one, not a look at every argument: ``andor`` over ``n`` arguments is
+evaluated ``n`` times as its arguments are decided, which would otherwise cost ``n**2``
+look-ups (``n**3`` with the premises gathered for each argument).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from .kb import KnowledgeBase
+from .terms import Term, complement
+
+__all__ = ["TALLY_MIN", "Tally", "evaluate_connective"]
+
+TALLY_MIN = 16  # arguments from which a connective's instance keeps a tally
+
+Conclude = Callable[[Term, tuple[Term, ...]], None]
+Vector = tuple[bool, ...]
+
+
+@dataclass(eq=False)
+class Tally:
+    """Which arguments of one connective instance are believed true, and which false.
+
+    ``places`` maps a term to the argument places where its belief counts: ``(i, True)``
+    when it is argument ``i``, ``(i, False)`` when it is that argument's complement.
+    ``changed`` holds the places whose class changed since the last evaluation; ``dirty``
+    says that a belief was withdrawn since (the next evaluation looks at everything).
+    """
+
+    args: tuple[Term, ...]
+    places: dict[Term, list[tuple[int, bool]]] = field(default_factory=dict)
+    true: set[int] = field(default_factory=set)
+    false: set[int] = field(default_factory=set)
+    changed: set[int] = field(default_factory=set)
+    dirty: bool = True
+    last: Vector | None = None
+
+    @classmethod
+    def of(cls, args: Sequence[Term], kb: KnowledgeBase) -> Tally:
+        """A tally of ``args``, counted from what ``kb`` believes now."""
+        t = cls(tuple(args))
+        for i, a in enumerate(t.args):
+            t.places.setdefault(a, []).append((i, True))
+            t.places.setdefault(complement(a), []).append((i, False))
+            if kb.believes(a):
+                t.true.add(i)
+            if kb.believes(complement(a)):
+                t.false.add(i)
+        return t
+
+    def believed(self, p: Term) -> None:
+        """``p`` became believed."""
+        for i, yes in self.places.get(p, ()):
+            (self.true if yes else self.false).add(i)
+            self.changed.add(i)
+
+    def disbelieved(self, p: Term) -> None:
+        """``p`` stopped being believed."""
+        for i, yes in self.places.get(p, ()):
+            (self.true if yes else self.false).discard(i)
+            self.dirty = True
+
+
+def _vector(kind: str, lo: int, hi: int, n: int, t: int, f: int) -> Vector:
+    """Which conclusions the counts allow, for an argument that is neither true nor false,
+    true, false, and both (in that order): what an argument's own class changes."""
+    out: list[bool] = []
+    for ta, fa in ((t, f), (t - 1, f), (t, f - 1), (t - 1, f - 1)):
+        if kind == "andor":
+            out += [hi < n and ta >= hi, fa >= n - lo]
+        else:
+            out += [ta >= lo and fa >= n - hi - 1, lo >= 1 and ta >= lo - 1 and fa >= n - hi]
+    return tuple(out)
+
+
+def evaluate_connective(
+    kb: KnowledgeBase, kind: str, lo: int, hi: int, args: Sequence[Term], conclude: Conclude,
+    tally: Tally | None = None,
+) -> None:
+    """Conclude what ``andor(lo, hi)`` (``kind`` ``"andor"``) or ``thresh(lo, hi)`` of
+    ``args`` says of each argument, from the other arguments.
+
+    An argument already believed is concluded about too, so that a knowledge base that
+    breaks the constraint is seen to (``xor{A, D}``, ``A`` and ``D``: ``~D`` follows from
+    ``A``, and the contradiction is reported); only what is not believed yet is concluded.
+    With a ``tally``, only the arguments that can conclude something new are looked at.
+    """
+    n = len(args)
+    if tally is None:
+        true = {i for i, a in enumerate(args) if kb.believes(a)}
+        false = {i for i, a in enumerate(args) if kb.believes(complement(a))}
+        places: Sequence[int] = range(n)
+    else:
+        true, false = set(tally.true), set(tally.false)  # (conclusions change the tally)
+        vec = _vector(kind, lo, hi, n, len(true), len(false))
+        places = range(n) if tally.dirty or vec != tally.last else sorted(tally.changed)
+        tally.changed = set()
+        tally.dirty = False
+        tally.last = vec
+        if not any(vec):
+            return
+    ordered = _Ordered(args, true, false)
+    for i in places:
+        a = args[i]
+        nt = len(true) - (i in true)
+        nf = len(false) - (i in false)
+        yes, no = a, complement(a)
+        if kind == "andor":
+            if hi < n and nt >= hi and not kb.believes(no):
+                conclude(no, ordered.true_but(i, hi))
+            if nf >= n - lo and not kb.believes(yes):
+                conclude(yes, ordered.false_but(i, n - lo))
+        else:
+            if nt >= lo and nf >= n - hi - 1 and not kb.believes(yes):
+                conclude(yes, ordered.true_but(i, lo) + ordered.false_but(i, n - hi - 1))
+            if lo >= 1 and nt >= lo - 1 and nf >= n - hi and not kb.believes(no):
+                conclude(no, ordered.true_but(i, lo - 1) + ordered.false_but(i, n - hi))
+
+
+class _Ordered:
+    """The premises of a conclusion: the first true (or false) arguments other than the
+    one concluded about, in the arguments' order (sorted only when a conclusion asks)."""
+
+    def __init__(self, args: Sequence[Term], true: set[int], false: set[int]) -> None:
+        self.args = args
+        self.sets = (true, false)
+        self.lists: list[list[int] | None] = [None, None]
+
+    def _first(self, which: int, but: int, k: int) -> list[Term]:
+        order = self.lists[which]
+        if order is None:
+            order = self.lists[which] = sorted(self.sets[which])
+        if k < 0:  # (as a slice counts from the end: thresh(0, n) asks for n - n - 1)
+            return [self.args[j] for j in order if j != but][:k]
+        return [self.args[j] for j in order[: k + 1] if j != but][:k]
+
+    def true_but(self, but: int, k: int) -> tuple[Term, ...]:
+        """The first ``k`` arguments believed true, but argument ``but``."""
+        return tuple(self._first(0, but, k))
+
+    def false_but(self, but: int, k: int) -> tuple[Term, ...]:
+        """The complements of the first ``k`` arguments believed false, but ``but``."""
+        return tuple(complement(x) for x in self._first(1, but, k))
+
+
