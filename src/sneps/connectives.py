@@ -1,4 +1,4 @@
-"""What a believed ``andor`` or ``thresh`` concludes from the truth values of its arguments.
+"""What a believed connective (``andor``, ``thresh``, ``nexists``) concludes from its arguments.
 
 An instance of the connective (its arguments with the rule's variables bound) is evaluated
 each time one of its arguments, or an argument's complement, becomes believed. For each
@@ -17,9 +17,10 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from .kb import KnowledgeBase
-from .terms import Term, complement
+from .matching import Subst, match_literal
+from .terms import Term, Variable, complement, conj, neg, substitute
 
-__all__ = ["TALLY_MIN", "Tally", "evaluate_connective"]
+__all__ = ["TALLY_MIN", "Tally", "evaluate_connective", "evaluate_nexists"]
 
 TALLY_MIN = 16  # arguments from which a connective's instance keeps a tally
 
@@ -153,3 +154,85 @@ class _Ordered:
         return tuple(complement(x) for x in self._first(1, but, k))
 
 
+# --------------------------------------------------------------------------- nexists
+
+Row = tuple[list[Term], list[Term]]  # an individual's restrictions and consequents
+
+
+def _rows(
+    kb: KnowledgeBase, ants: Sequence[Term], cqs: Sequence[Term], inner: Sequence[Variable],
+    s: Subst,
+) -> list[Row]:
+    """The individuals that satisfy every restriction (joined with believed literals),
+    each once, distinct from each other's and from the outer variables' values."""
+    outer_values = set(s.values())
+    rows: list[Row] = []
+    seen: set[tuple[Term, ...]] = set()
+
+    def rec(i: int, b: Subst) -> None:
+        if i == len(ants):
+            if not all(v in b for v in inner):
+                return
+            values = tuple(b[v] for v in inner)
+            if values in seen or outer_values & set(values) or len(set(values)) != len(values):
+                return
+            seen.add(values)
+            rows.append(([substitute(a, b) for a in ants], [substitute(c, b) for c in cqs]))
+            return
+        pat = substitute(ants[i], b)
+        for cand in list(kb.candidates(pat)):
+            b2 = match_literal(pat, cand, b)
+            if b2 is not None:
+                rec(i + 1, b2)
+
+    rec(0, dict(s))
+    return rows
+
+
+def _status(kb: KnowledgeBase, rows: list[Row]) -> list[tuple[str, list[Term]]]:
+    """Each row's status, ``"t"`` (every consequent believed), ``"f"`` (a consequent's
+    complement believed) or ``"u"``, with the premises that make it so."""
+    status: list[tuple[str, list[Term]]] = []
+    for ants, cqs in rows:
+        if all(kb.believes(c) for c in cqs):
+            status.append(("t", ants + cqs))
+        elif any(kb.believes(complement(c)) for c in cqs):
+            status.append(("f", ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))]))
+        else:
+            status.append(("u", []))
+    return status
+
+
+def evaluate_nexists(
+    kb: KnowledgeBase, ants: Sequence[Term], cqs: Sequence[Term], inner: Sequence[Variable],
+    numbers: tuple[int | None, int | None, int | None], s: Subst, conclude: Conclude,
+) -> None:
+    """Conclude what ``nexists(lo, hi, total)(inner)({ants}: {cqs})`` says of each
+    individual that satisfies the restrictions, from the *other* individuals.
+
+    A row already believed is concluded about too (a broken constraint is reported as a
+    contradiction); only what is not believed yet is concluded.
+    """
+    lo, hi, total = numbers
+    rows = _rows(kb, ants, cqs, inner, s)
+    status = _status(kb, rows)
+    of_kind = {k: [j for j, (kind, _) in enumerate(status) if kind == k] for k in ("t", "f")}
+
+    def others(kind: str, i: int, n: int) -> list[list[Term]] | None:
+        """The premises of the first ``n`` rows of ``kind`` other than row ``i`` (a look
+        at ``n + 1`` rows, not at all of them); None when there are fewer."""
+        rows_of = of_kind[kind]
+        if len(rows_of) - (status[i][0] == kind) < n:
+            return None
+        return [status[j][1] for j in rows_of[: n + 1] if j != i][:n]
+
+    for i, (row_ants, row_cqs) in enumerate(rows):
+        if hi is not None and (t := others("t", i, hi)) is not None:
+            concl = complement(row_cqs[0]) if len(row_cqs) == 1 else neg(conj(row_cqs))
+            if not kb.believes(concl):
+                conclude(concl, tuple(p for row in t for p in row) + tuple(row_ants))
+        if lo is not None and total is not None and (f := others("f", i, total - lo)) is not None:
+            premises = tuple(p for row in f for p in row)
+            for c in row_cqs:
+                if not kb.believes(c):
+                    conclude(c, premises + tuple(row_ants))

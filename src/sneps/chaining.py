@@ -1,0 +1,218 @@
+"""Forward chaining: firing the rules a new belief triggers, and what they conclude.
+
+Each newly believed proposition is matched against the rules that have an argument like it
+(an index on predicates); the rest of a rule's variables are bound by joining with believed
+literals (indexes on arguments), and each instance whose arguments are now decided is
+concluded. Conclusions are believed with their justification and propagate in turn, until
+nothing new follows. During a backward inference the same agenda runs, restricted to the
+rules the question activated.
+"""
+
+from __future__ import annotations
+
+import gc
+from collections import deque
+from collections.abc import Callable, Iterator
+
+from .backward import Query
+from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
+from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
+from .matching import Subst, distinct, match_literal
+from .rules import Rule
+from .terms import App, Not, Term, Variable, substitute
+
+__all__ = ["MAX_DEPTH", "Chaining"]
+
+MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
+
+
+class Chaining:
+    """The agenda of a :class:`~sneps.inference.Reasoner`: firing rules and concluding."""
+
+    kb: KnowledgeBase
+    on_warning: Callable[[str], None]
+    rules: dict[Term, Rule]
+    _by_trigger: dict[Key, list[tuple[Rule, Term]]]
+    _agenda: deque[Term | Rule] | None
+    _query: Query | None
+    _forward: bool
+    _warned: set[frozenset[Term]]
+    _depths: dict[Term, int]
+    _tallied: dict[Term, list[Tally]]
+
+    def _run_forward(self, start: Callable[[], object], seeds: list[Term]) -> None:
+        outer = (self._agenda, self._forward, self._query)
+        self._agenda = deque()
+        self._forward = True
+        self._query = None
+        try:
+            start()
+            queued = set(self._agenda)
+            for seed in seeds:
+                for s in (seed, *distribution(seed)):
+                    if self.kb.believes(s) and s not in queued:
+                        queued.add(s)
+                        self._agenda.append(s)
+            self._drain(None)
+        finally:
+            self._agenda, self._forward, self._query = outer
+
+
+    def _drain(self, q: Query | None) -> None:
+        # Inference makes many small, acyclic objects: the cyclic garbage collector only
+        # costs time here, so it waits until the agenda is empty.
+        was_enabled = gc.isenabled()
+        gc.disable()
+        try:
+            self._drain_agenda(q)
+        finally:
+            if was_enabled:
+                gc.enable()
+
+    def _drain_agenda(self, q: Query | None) -> None:
+        agenda = self._agenda
+        assert agenda is not None
+        while True:
+            if q is not None and q.fresh:
+                # subgoals put off for the seed's beliefs: those already believed bind them
+                sw = q.fresh.pop()
+                for cand in list(self.kb.candidates(sw.seed)):
+                    q.sideways_from(cand, sw)
+                continue
+            if q is not None and q.pending:
+                rule, binding = q.pending.popleft()
+                self._fire(rule, binding, q)
+                continue
+            if not agenda:
+                break
+            item = agenda.popleft()
+            if isinstance(item, Rule):
+                self._fire(item, {}, None)
+            else:
+                self._triggered(item, q)
+
+    def _triggered(self, p: Term, q: Query | None) -> None:
+        key = literal_key(p)
+        if key is None:
+            return
+        if q is not None and q.sideways:
+            q.sideways_from(p)
+        for rule, pat in self._by_trigger.get(key, ()):
+            if q is not None and rule not in q.activations:
+                continue
+            s = match_literal(pat, p, {})
+            if s is None or not distinct(s, rule.vars + rule.inner):
+                continue
+            if rule.kind == "nexists":
+                s = {v: t for v, t in s.items() if v not in rule.inner}
+            self._fire(rule, s, q)
+
+    def _fire(self, rule: Rule, s0: Subst, q: Query | None) -> None:
+        if rule.term not in self.rules:
+            return
+        if rule.kind == "generic":
+            if all(v in s0 for v in rule.vars):
+                self._conclude(substitute(rule.cqs[0], s0), rule, ())
+            return
+        for s in self._bindings(rule, s0):
+            if q is not None and not q.allowed(rule, s):
+                continue
+            self._evaluate(rule, s)
+
+    def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
+        """Complete ``s0`` to bindings of all the rule's variables by joining its argument
+        patterns with believed literals."""
+        if all(v in s0 for v in rule.vars):
+            yield s0
+            return
+        seen: set[frozenset[tuple[Variable, Term]]] = set()
+        group_vars = rule.group_vars
+        order = sorted(
+            range(len(rule.groups)), key=lambda i: sum(1 for v in group_vars[i] if v not in s0)
+        )
+        groups = [rule.groups[i] for i in order]
+        needs = [group_vars[i] for i in order]
+        want = rule.vars
+        kb = self.kb
+
+        def rec(i: int, s: Subst, skips: int) -> Iterator[Subst]:
+            if all(v in s for v in want):
+                frozen = frozenset((v, s[v]) for v in want)
+                if frozen not in seen:
+                    seen.add(frozen)
+                    yield {v: s[v] for v in want}
+                return
+            if i == len(groups):
+                return
+            group = groups[i]
+            if all(v in s for v in needs[i]):
+                yield from rec(i + 1, s, skips)
+                return
+            for alt in group:
+                pat = substitute(alt, s)
+                for cand in list(kb.candidates(pat)):
+                    s2 = match_literal(pat, cand, s)
+                    if s2 is not None and distinct(s2, want):
+                        yield from rec(i + 1, {v: t for v, t in s2.items() if v in want or v in s}, skips)
+            if skips < rule.skips:
+                yield from rec(i + 1, s, skips + 1)
+
+        yield from rec(0, dict(s0), 0)
+
+    # ------------------------------------------------------------------ evaluation
+
+    def _evaluate(self, rule: Rule, s: Subst) -> None:
+        kb = self.kb
+        if rule.kind == "entail":
+            ants = [substitute(a, s) for a in rule.args]
+            true = [a for a in ants if kb.believes(a)]
+            assert rule.lo is not None
+            if len(true) >= rule.lo:
+                for c in rule.cqs:
+                    self._conclude(substitute(c, s), rule, tuple(true[: rule.lo]))
+            return
+        if rule.kind in ("andor", "thresh"):
+            lo, hi = rule.lo, rule.hi
+            assert lo is not None and hi is not None
+            tally = self._tally(rule, s) if len(rule.args) >= TALLY_MIN else None
+            args = tally.args if tally is not None else [substitute(a, s) for a in rule.args]
+            evaluate_connective(
+                kb, rule.kind, lo, hi, args, lambda p, why: self._conclude(p, rule, why), tally,
+            )
+            return
+        if rule.kind == "nexists":
+            self._evaluate_nexists(rule, s)
+
+    def _tally(self, rule: Rule, s: Subst) -> Tally:
+        """The tally of the instance of ``rule`` under ``s`` (made on first use)."""
+        key = frozenset(s.items())
+        found = rule.tallies.get(key)
+        if found is None:
+            found = rule.tallies[key] = Tally.of([substitute(a, s) for a in rule.args], self.kb)
+            for t in found.places:
+                self._tallied.setdefault(t, []).append(found)
+        return found
+
+    def _evaluate_nexists(self, rule: Rule, s: Subst) -> None:
+        evaluate_nexists(
+            self.kb, rule.args, rule.cqs, rule.inner, (rule.lo, rule.hi, rule.total), s,
+            lambda p, why: self._conclude(p, rule, why),
+        )
+
+    def _conclude(self, p: Term, rule: Rule, premises: tuple[Term, ...]) -> None:
+        if self._depth(p) > MAX_DEPTH:
+            key = frozenset((rule.term,))
+            if key not in self._warned:
+                self._warned.add(key)
+                self.on_warning(f"inference stopped building ever deeper terms with {rule.term}")
+            return
+        self.kb.add_derived(p, Justification(rule.term, premises))
+
+    def _depth(self, t: Term) -> int:
+        if not isinstance(t, App):
+            return 0 if not isinstance(t, Not) else self._depth(t.arg)
+        d = self._depths.get(t)
+        if d is None:
+            d = 1 + max(self._depth(a) for a in t.args)
+            self._depths[t] = d
+        return d

@@ -1,0 +1,141 @@
+"""Matching and unification of terms, and the canonical form of a goal pattern."""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable
+
+from .terms import AndOr, App, Constant, Not, Term, TermSet, Variable, substitute, var, variables
+
+__all__ = ["Subst", "canonical", "distinct", "match", "match_literal", "resolve", "unify"]
+
+Subst = dict[Variable, Term]
+
+
+def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
+    """Extend ``s`` so that ``pattern`` instantiated by it is ``t`` (one-way matching; ``t``
+    has no variables of the pattern). Returns None when impossible."""
+    if pattern is t:
+        return s
+    if isinstance(pattern, Variable):
+        bound = s.get(pattern)
+        if bound is None:
+            s = dict(s)
+            s[pattern] = t
+            return s
+        return s if bound is t else None
+    if isinstance(pattern, App):
+        if not isinstance(t, App) or t.functor != pattern.functor or len(t.args) != len(pattern.args):
+            return None
+        for p, a in zip(pattern.args, t.args, strict=True):
+            out = match(p, a, s)
+            if out is None:
+                return None
+            s = out
+        return s
+    if isinstance(pattern, Not):
+        return match(pattern.arg, t.arg, s) if isinstance(t, Not) else None
+    if isinstance(pattern, AndOr):  # a conjunction with variables (a withall's condition)
+        if not isinstance(t, AndOr) or (t.lo, t.hi) != (pattern.lo, pattern.hi):
+            return None
+        return _match_unordered(sorted(pattern.args, key=str), sorted(t.args, key=str), s)
+    if isinstance(pattern, TermSet):
+        if not isinstance(t, TermSet):
+            return None
+        return _match_unordered(list(pattern), list(t), s)
+    return None
+
+
+def _match_unordered(pats: list[Term], items: list[Term], s: Subst) -> Subst | None:
+    """Match the members of a set (or a connective's arguments) in some order: the first
+    permutation of ``items`` that ``pats`` match (sets of up to 6 members)."""
+    if len(items) != len(pats) or len(items) > 6:
+        return None
+    for perm in itertools.permutations(items):
+        out: Subst | None = s
+        for p, a in zip(pats, perm, strict=True):
+            out = match(p, a, out) if out is not None else None
+        if out is not None:
+            return out
+    return None
+
+
+def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
+    """:func:`match` for a believed literal: a variable standing for a whole argument does
+    not match a set there (the set's members are believed one by one instead)."""
+    atom = t.arg if isinstance(t, Not) else t
+    patom = pattern.arg if isinstance(pattern, Not) else pattern
+    if isinstance(atom, App) and isinstance(patom, App):
+        for p, a in zip(patom.args, atom.args, strict=False):
+            if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
+                return None
+    return match(pattern, t, s)
+
+
+def _walk(t: Term, s: Subst) -> Term:
+    while isinstance(t, Variable) and t in s:
+        t = s[t]
+    return t
+
+
+def unify(a: Term, b: Term, s: Subst) -> Subst | None:
+    """Two-way unification (no occurs check). Sets and connectives unify when they are
+    identical or still have variables (an over-approximation, used only to find which
+    rules are relevant to a goal)."""
+    a = _walk(a, s)
+    b = _walk(b, s)
+    if a is b:
+        return s
+    if isinstance(a, Variable):
+        s = dict(s)
+        s[a] = b
+        return s
+    if isinstance(b, Variable):
+        s = dict(s)
+        s[b] = a
+        return s
+    if isinstance(a, App) and isinstance(b, App):
+        if a.functor != b.functor or len(a.args) != len(b.args):
+            return None
+        for x, y in zip(a.args, b.args, strict=True):
+            out = unify(x, y, s)
+            if out is None:
+                return None
+            s = out
+        return s
+    if isinstance(a, Not) and isinstance(b, Not):
+        return unify(a.arg, b.arg, s)
+    if type(a) is type(b) and not isinstance(a, (Constant, App, Not)):
+        return s if not (a.is_ground and b.is_ground) else None
+    return None
+
+
+def resolve(t: Term, s: Subst) -> Term:
+    t = _walk(t, s)
+    if isinstance(t, App):
+        return substitute(t, {v: resolve(v, s) for v in variables(t) if v in s})
+    return t
+
+
+_CANONICAL: dict[Term, Term] = {}
+
+
+def canonical(pattern: Term) -> Term:
+    """The pattern with its variables renamed ``#0``, ``#1``, ... in order: one goal per
+    pattern up to renaming (memoized: terms are interned and immutable)."""
+    found = _CANONICAL.get(pattern)
+    if found is not None:
+        return found
+    vs = list(variables(pattern))
+    result = pattern if not vs else substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
+    if len(_CANONICAL) < 1_000_000:
+        _CANONICAL[pattern] = result
+    return result
+
+
+
+def distinct(s: Subst, vs: Iterable[Variable]) -> bool:
+    """SNePS's Unique Variable Binding Rule: the variables ``vs`` bound in ``s`` are bound
+    to distinct terms."""
+    values = [s[v] for v in vs if v in s]
+    return len(values) == len(set(values))

@@ -1,0 +1,142 @@
+"""Compiling a believed connective or quantified proposition into a :class:`Rule`."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from .connectives import Tally
+from .terms import (
+    All,
+    AndOr,
+    Entail,
+    NExists,
+    Term,
+    TermSet,
+    Thresh,
+    Variable,
+    complement,
+    is_literal,
+    is_rule,
+    neg,
+    variables,
+)
+
+__all__ = ["Rule", "compile_rule", "conjunction_of"]
+
+
+@dataclass(eq=False)
+class Rule:
+    """A believed connective or quantified proposition, compiled for inference."""
+
+    term: Term
+    kind: str  # "entail" | "andor" | "thresh" | "nexists" | "generic"
+    vars: tuple[Variable, ...]
+    args: tuple[Term, ...]  # entail: antecedents; andor/thresh: arguments; nexists: restrictions
+    cqs: tuple[Term, ...]  # entail, nexists: consequents; generic: the body
+    lo: int | None = 0
+    hi: int | None = 0
+    total: int | None = None
+    inner: tuple[Variable, ...] = ()  # nexists: its own variables
+    triggers: list[Term] = field(default_factory=list)
+    conclusions: list[Term] = field(default_factory=list)
+    subgoals: list[Term] = field(default_factory=list)
+    groups: list[tuple[Term, ...]] = field(default_factory=list)  # join alternatives per argument
+    skips: int = 0  # how many groups a binding may leave unmatched
+    tallies: dict[frozenset[tuple[Variable, Term]], Tally] = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        return f"<Rule {self.term}>"
+
+    @property
+    def group_vars(self) -> tuple[tuple[Variable, ...], ...]:
+        """For each group, the rule's variables in its first pattern (computed once)."""
+        found: tuple[tuple[Variable, ...], ...] | None = self.__dict__.get("_group_vars")
+        if found is None or len(found) != len(self.groups):
+            found = tuple(tuple(v for v in variables(g[0]) if v in self.vars) for g in self.groups)
+            self.__dict__["_group_vars"] = found
+        return found
+
+
+def _deep_literals(t: Term) -> Iterator[Term]:
+    """The literal patterns a rule term could eventually conclude (for rules concluding rules)."""
+    if is_literal(t):
+        yield t
+        yield complement(t)
+    elif isinstance(t, All):
+        yield from _deep_literals(t.body)
+    elif isinstance(t, Entail):
+        for c in t.cqs:
+            yield from _deep_literals(c)
+    elif isinstance(t, (AndOr, Thresh)):
+        for c in t.args:
+            yield from _deep_literals(c)
+    elif isinstance(t, NExists):
+        for c in t.cqs:
+            yield from _deep_literals(c)
+
+
+def compile_rule(term: Term) -> Rule | None:
+    """Compile a believed proposition into a rule, or None when it is not one."""
+    vs: list[Variable] = []
+    body = term
+    while isinstance(body, All):
+        vs.extend(body.vars)
+        body = body.body
+    vt = tuple(vs)
+    if isinstance(body, Entail):
+        ants = tuple(sorted(body.ants, key=str))
+        cqs = tuple(sorted(body.cqs, key=str))
+        r = Rule(term, "entail", vt, ants, cqs, lo=body.threshold)
+        r.triggers = list(ants)
+        r.groups = [(a,) for a in ants]
+        r.skips = len(ants) - body.threshold
+        r.subgoals = list(ants)
+        for c in cqs:
+            r.conclusions.extend(_deep_literals(c) if is_rule(c) else (c,))
+        return r
+    if isinstance(body, (AndOr, Thresh)):
+        args = tuple(sorted(body.args, key=str))
+        kind = "andor" if isinstance(body, AndOr) else "thresh"
+        r = Rule(term, kind, vt, args, (), lo=body.lo, hi=body.hi)
+        for a in args:
+            r.triggers.extend((a, complement(a)))
+            r.conclusions.extend((a, complement(a)))
+            if is_rule(a):  # a rule among the arguments: what it concludes is looked for too
+                r.conclusions.extend(_deep_literals(a))
+            r.groups.append((a, complement(a)))
+        r.skips = len(args)
+        r.subgoals = list(args)
+        return r
+    if isinstance(body, NExists):
+        ants = tuple(sorted(body.ants, key=str))
+        cqs = tuple(sorted(body.cqs, key=str))
+        r = Rule(term, "nexists", vt, ants, cqs, lo=body.lo, hi=body.hi, total=body.total, inner=body.vars)
+        r.triggers = list(ants)
+        for c in cqs:
+            r.triggers.extend((c, complement(c)))
+            r.conclusions.extend((c, complement(c)))
+        r.groups = [(a,) for a in ants] + [(c, complement(c)) for c in cqs]
+        r.skips = len(r.groups)
+        r.subgoals = list(ants) + list(cqs)
+        return r
+    if isinstance(term, All) and (is_literal(body) or isinstance(body, TermSet)):
+        used = set(variables(body))
+        r = Rule(term, "generic", tuple(v for v in vt if v in used), (), (body,))
+        r.conclusions = [body]
+        return r
+    return None
+
+
+def conjunction_of(p: Term) -> tuple[AndOr, list[Term]] | None:
+    """When ``p`` is a conjunction or the negation of one, the conjunction and its parts:
+    ``and{A, B}`` and ``nand{A, B}`` give ``and{A, B}`` and ``[A, B]``; ``nor{A, B}`` and
+    ``or{A, B}`` give ``nor{A, B}`` and ``[~A, ~B]``. None otherwise."""
+    for c in (p, neg(p)) if isinstance(p, AndOr) else ():
+        if isinstance(c, AndOr) and len(c.args) > 1:
+            if c.lo == c.hi == len(c.args):
+                return c, sorted(c.args, key=str)
+            if c.lo == c.hi == 0:
+                return c, sorted((complement(a) for a in c.args), key=str)
+    return None
+
