@@ -1,0 +1,171 @@
+"""Human messages, at the right place, for what lark finds wrong in a SNePSLOG text."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from typing import Any
+
+from lark import Token
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.parsers.lalr_analysis import Shift
+
+from sneps.errors import SnepslogSyntaxError
+
+from .builder import State
+
+__all__ = ["translate"]
+
+# How the expected terminals are named in messages: as they are written.
+_SPELLING = {
+    "DOT": ".", "BANG": "!", "QQ": "??", "QMARK": "?", "RPAR": ")", "LPAR": "(",
+    "LBRACE": "{", "RBRACE": "}", "COMMA": ",", "COLON": ":", "TILDE": "~",
+    "PERFORM": "perform", "CLEARKB": "clearkb", "CLEARINFER": "clear-infer",
+    "SETMODE1": "set-mode-1", "SETMODE2": "set-mode-2", "SETMODE3": "set-mode-3",
+    "LISTASSERTED": "list-asserted-wffs", "LISTWFFS": "list-wffs",
+    "DEFINEFRAME": "define-frame", "AND": "and", "OR": "or", "NAND": "nand", "NOR": "nor",
+    "XOR": "xor", "IFF": "iff", "ANDOR": "andor", "THRESH": "thresh", "ALL": "all",
+    "NEXISTS": "nexists", "UNDERSCORE": "_", "IFFOP": "<=>", "IMPL": "=>", "VIMPL": "v=>",
+    "AIMPL": "&=>",
+}
+_DESCRIPTION = {
+    "NIMPL": "a numerical entailment like 2=>",
+    "ID": "an identifier",
+    "QID": "a |quoted| identifier",
+    "STRING": "a string",
+    "QVAR": "a query variable like ?x",
+    "NUMBER": "a number",
+    "$END": "end of input",
+}
+_TERMINATORS = frozenset({"DOT", "BANG", "QMARK", "QQ"})
+_CLOSERS = ("COMMA", "RPAR", "RBRACE", "COLON")
+_IGNORED = frozenset({"WS", "COMMENT"})
+_EMPTY = re.compile(
+    r"(?:(?<![\w*-])(?:(and|or|nand|nor|xor|iff)|(andor|thresh)\s*\([^()]*\))\s*)?"
+    r"\{\s*\Z"
+)
+
+
+
+def _spell(name: str) -> str:
+    if name in _SPELLING:
+        return f"'{_SPELLING[name]}'"
+    return _DESCRIPTION.get(name, name)
+
+
+def _join(names: list[str]) -> str:
+    spelled = [_spell(n) for n in names]
+    if len(spelled) == 1:
+        return spelled[0]
+    return ", ".join(spelled[:-1]) + " or " + spelled[-1]
+
+
+def _shown(tok: Token) -> str:
+    if tok.type == "$END":
+        return "end of input"
+    text = tok.value if len(tok.value) <= 24 else tok.value[:21] + "..."
+    return f"'{text}'"
+
+
+def _acceptable(state: Any, terminals: Iterable[str]) -> set[str] | None:
+    """The terminals the parser in ``state`` can go on with, found by running the LALR
+    table on a copy of its stack (lark's own ``expected`` set may name terminals that
+    only an LALR state merged with this one accepts)."""
+    try:
+        conf = state.parse_conf
+        states = conf.states
+        end_state = conf.end_state
+        stack0: list[Any] = list(state.state_stack)
+    except AttributeError:  # pragma: no cover
+        return None
+    names = [t for t in terminals if t not in _IGNORED] + ["$END"]
+    out: set[str] = set()
+    for name in names:
+        stack = list(stack0)
+        for _ in range(10_000):
+            entry = states[stack[-1]].get(name)
+            if entry is None:
+                break
+            action, arg = entry
+            if action is Shift:
+                out.add(name)
+                break
+            size = len(arg.expansion)
+            if size:
+                del stack[-size:]
+            stack.append(states[stack[-1]][arg.origin.name][1])
+            if name == "$END" and stack[-1] == end_state:
+                out.add(name)
+                break
+    return out
+
+
+def translate(st: State, exc: UnexpectedInput, terminals: Iterable[str]) -> SnepslogSyntaxError:
+    """A human message, at the right place, for lark's complaint (``terminals`` names
+    the grammar's terminals)."""
+    if isinstance(exc, UnexpectedCharacters):
+        return _unexpected_character(st, exc)
+    if isinstance(exc, UnexpectedToken):
+        return _unexpected_token(st, exc, terminals)
+    return st.error(str(exc), exc.line or 1, exc.column or 1)  # pragma: no cover
+
+
+def _unexpected_character(st: State, exc: UnexpectedCharacters) -> SnepslogSyntaxError:
+    text = st.text
+    pos: int = exc.pos_in_stream or 0
+    ch = text[pos] if pos < len(text) else ""
+    if text.startswith("^^", pos):
+        message = ("^^ (a Lisp escape in SNePS 2.8) is not supported: "
+                   "primitive acts are attached from Python")
+    elif ch == '"':
+        message = "unterminated string"
+    elif ch == "|":
+        message = "unterminated |quoted| identifier"
+    else:
+        message = f"unexpected character {ch!r}"
+    return st.error(message, exc.line, exc.column)
+
+
+def _unexpected_token(
+    st: State, exc: UnexpectedToken, terminals: Iterable[str]
+) -> SnepslogSyntaxError:
+    tok: Token = exc.token
+    expected = _acceptable(exc.state, terminals)
+    if expected is None:  # pragma: no cover - lark always gives the parser state
+        expected = {e for e in exc.expected if e not in _IGNORED}
+    line, column = tok.line or 1, tok.column or 1
+    if tok.type == "$END":
+        if getattr(tok, "end_line", None) is not None and st.last1 is not None:
+            line, column = tok.end_line or line, tok.end_column or column
+        else:
+            line, column = 1, 1
+    return st.error(_token_message(st.text, tok, expected), line, column)
+
+
+def _token_message(text: str, tok: Token, expected: set[str]) -> str:
+    """What to say of the unexpected token ``tok`` where ``expected`` could come."""
+    found = _shown(tok)
+    if _TERMINATORS <= expected:
+        if tok.type == "$END":
+            return "missing terminator (., !, ? or ??) at end of input"
+        return f"unexpected {found}: expected one of: ., !, ?, ?? after the wff"
+    if tok.type == "RBRACE" and (empty := _EMPTY.search(text, 0, tok.start_pos or 0)):
+        if empty.group(1):
+            return f"{empty.group(1)}{{}} needs at least one argument"
+        if empty.group(2):
+            return f"{empty.group(2)}(...){{}} needs at least one argument"
+        return "empty set {} where a wff is expected"
+    if "TILDE" in expected:  # a wff may start here
+        if "CLEARKB" not in expected:
+            what = "a wff"
+        elif "DOT" in expected:  # after `perform ACT` or a keyword command
+            what = "'.' or the next command"
+        else:
+            what = "a wff or a command"
+        return f"unexpected {found}: expected {what}"
+    if closers := [n for n in _CLOSERS if n in expected]:
+        extra = ["ID"] if "ID" in expected else []
+        return f"unexpected {found}: expected {_join(extra + closers)}"
+    if expected and len(expected) <= 5:
+        return f"unexpected {found}: expected {_join(sorted(expected, key=_spell))}"
+    return f"unexpected {found}"
