@@ -65,6 +65,22 @@ def run_files(paths: Sequence[str], jsonl: bool, trace: bool) -> int:
     return 0
 
 
+def _line_editing() -> None:
+    """Line editing and history at an interactive prompt, where Python has them."""
+    try:
+        import readline  # noqa: F401
+    except ImportError:  # pragma: no cover
+        pass
+
+
+def _say_error(parse_buffer: Callable[[], object]) -> None:
+    """Parse what is left at the end of the input, saying what is wrong with it."""
+    try:
+        parse_buffer()
+    except SnepsError as exc:
+        sys.stderr.write(exc.format() + "\n")
+
+
 def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
     jsonl: bool = False, trace: bool = False,
@@ -76,10 +92,7 @@ def repl(
         session = Session(printer(jsonl, out=o), trace=trace)
     interactive = inp.isatty()
     if interactive:
-        try:
-            import readline  # noqa: F401  (line editing and history at the prompt)
-        except ImportError:  # pragma: no cover
-            pass
+        _line_editing()
     buffer = ""
     lineno = 0
 
@@ -99,12 +112,8 @@ def repl(
             continue
         if not line:
             o.write("\n")
-            if buffer.strip():
-                # The input ended in the middle of a command: say so, as for a file.
-                try:
-                    parse_buffer()
-                except SnepsError as exc:
-                    sys.stderr.write(exc.format() + "\n")
+            if buffer.strip():  # the input ended in the middle of a command: say so
+                _say_error(parse_buffer)
             return 0
         lineno += 1
         if not interactive:

@@ -146,6 +146,8 @@ class Term:
         """True when no variable occurs in the term (computed once: terms are immutable)."""
         ground = self._ground
         if ground is None:
+            from .walks import variables  # (a module that builds on this one)
+
             ground = not any(True for _ in variables(self))
             object.__setattr__(self, "_ground", ground)
         return ground
@@ -571,111 +573,6 @@ def nexists(
     return result
 
 
-# --------------------------------------------------------------------------- queries
-
-
-def is_literal(t: Term) -> bool:
-    """An atomic proposition or the negation of one (what the belief indexes hold)."""
-    if isinstance(t, Not):
-        t = t.arg
-    return isinstance(t, (App, Constant))
-
-
-def is_rule(t: Term) -> bool:
-    """A connective or quantified proposition, which inference uses as a rule."""
-    return isinstance(t, (AndOr, Thresh, Entail, All, NExists)) or (
-        isinstance(t, Not) and not is_literal(t)
-    )
-
-
-def act_name(t: Term) -> str:
-    """The name of an act or predicate: ``Goto`` for ``Goto(Z4)``, ``Search`` for ``Search``."""
-    if isinstance(t, App):
-        return t.functor
-    if isinstance(t, Constant):
-        return t.name
-    return str(t)
-
-
-def atom_of(t: Term) -> Term:
-    """The atom of a literal: ``P`` for both ``P`` and ``~P``."""
-    return t.arg if isinstance(t, Not) else t
-
-
-def variables(t: Term) -> Iterator[Variable]:
-    """The free variables of ``t``, each once, in order of first occurrence."""
-    seen: set[Term] = set()
-
-    def walk(u: Term, bound: frozenset[Term]) -> Iterator[Variable]:
-        if isinstance(u, Variable):
-            if u not in bound and u not in seen:
-                seen.add(u)
-                yield u
-        elif isinstance(u, App):
-            for a in u.args:
-                yield from walk(a, bound)
-        elif isinstance(u, TermSet):
-            for a in u:
-                yield from walk(a, bound)
-        elif isinstance(u, Not):
-            yield from walk(u.arg, bound)
-        elif isinstance(u, (AndOr, Thresh)):
-            for a in sorted(u.args, key=str):
-                yield from walk(a, bound)
-        elif isinstance(u, Entail):
-            for a in sorted(u.ants, key=str):
-                yield from walk(a, bound)
-            for a in sorted(u.cqs, key=str):
-                yield from walk(a, bound)
-        elif isinstance(u, All):
-            yield from walk(u.body, bound | frozenset(u.vars))
-        elif isinstance(u, NExists):
-            inner = bound | frozenset(u.vars)
-            for a in sorted(u.ants, key=str):
-                yield from walk(a, inner)
-            for a in sorted(u.cqs, key=str):
-                yield from walk(a, inner)
-
-    return walk(t, frozenset())
-
-
-def substitute(t: Term, s: dict[Variable, Term]) -> Term:
-    """``t`` with each free variable in ``s`` replaced by its value."""
-    if not s:
-        return t
-    cls = type(t)
-    if cls is Variable:
-        assert isinstance(t, Variable)
-        return s.get(t, t)
-    if cls is Constant or t._ground or (t._ground is None and t.is_ground):
-        return t
-    if cls is App:
-        args = t.args  # type: ignore[attr-defined]
-        new = [a if type(a) is Constant else substitute(a, s) for a in args]
-        for x, y in zip(new, args, strict=True):
-            if x is not y:
-                return app(t.functor, *new)  # type: ignore[attr-defined]
-        return t
-    if isinstance(t, TermSet):
-        return tset(substitute(a, s) for a in t.items)
-    if isinstance(t, Not):
-        return neg(substitute(t.arg, s))
-    if isinstance(t, AndOr):
-        return _andor(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
-    if isinstance(t, Thresh):
-        return _thresh(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
-    if isinstance(t, Entail):
-        return entail(
-            [substitute(a, s) for a in t.ants], [substitute(a, s) for a in t.cqs],
-            t.kind, t.threshold,
-        )
-    if isinstance(t, All):
-        inner = {k: v for k, v in s.items() if k not in t.vars}
-        return forall(t.vars, substitute(t.body, inner))
-    if isinstance(t, NExists):
-        inner = {k: v for k, v in s.items() if k not in t.vars}
-        return nexists(
-            t.lo, t.hi, t.total, t.vars,
-            [substitute(a, inner) for a in t.ants], [substitute(a, inner) for a in t.cqs],
-        )
-    raise TypeError(f"not a term: {t!r}")  # pragma: no cover
+# What a term holds (its variables, substitution in it) is in :mod:`sneps.walks`; the
+# names are importable from here as they always were.
+from .walks import act_name, atom_of, is_literal, is_rule, substitute, variables  # noqa: E402

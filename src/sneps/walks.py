@@ -1,0 +1,140 @@
+"""What a term is and holds: literal or rule, its free variables, substitution in it."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+
+from .terms import (
+    All,
+    AndOr,
+    App,
+    Constant,
+    Entail,
+    NExists,
+    Not,
+    Term,
+    TermSet,
+    Thresh,
+    Variable,
+    _andor,
+    _thresh,
+    app,
+    entail,
+    forall,
+    neg,
+    nexists,
+    tset,
+)
+
+__all__ = ["act_name", "atom_of", "is_literal", "is_rule", "substitute", "variables"]
+
+
+# --------------------------------------------------------------------------- queries
+
+
+def is_literal(t: Term) -> bool:
+    """An atomic proposition or the negation of one (what the belief indexes hold)."""
+    if isinstance(t, Not):
+        t = t.arg
+    return isinstance(t, (App, Constant))
+
+
+def is_rule(t: Term) -> bool:
+    """A connective or quantified proposition, which inference uses as a rule."""
+    return isinstance(t, (AndOr, Thresh, Entail, All, NExists)) or (
+        isinstance(t, Not) and not is_literal(t)
+    )
+
+
+def act_name(t: Term) -> str:
+    """The name of an act or predicate: ``Goto`` for ``Goto(Z4)``, ``Search`` for ``Search``."""
+    if isinstance(t, App):
+        return t.functor
+    if isinstance(t, Constant):
+        return t.name
+    return str(t)
+
+
+def atom_of(t: Term) -> Term:
+    """The atom of a literal: ``P`` for both ``P`` and ``~P``."""
+    return t.arg if isinstance(t, Not) else t
+
+
+def variables(t: Term) -> Iterator[Variable]:
+    """The free variables of ``t``, each once, in order of first occurrence."""
+    seen: set[Term] = set()
+
+    def walk(u: Term, bound: frozenset[Term]) -> Iterator[Variable]:
+        if isinstance(u, Variable):
+            if u not in bound and u not in seen:
+                seen.add(u)
+                yield u
+            return
+        children, binds = _scoped_parts(u)
+        inner = bound | binds if binds else bound
+        for c in children:
+            yield from walk(c, inner)
+
+    return walk(t, frozenset())
+
+
+def _scoped_parts(u: Term) -> tuple[Iterable[Term], frozenset[Term]]:
+    """The parts of ``u`` in the order their variables are listed, and the variables ``u``
+    binds in them."""
+    if isinstance(u, App):
+        return u.args, frozenset()
+    if isinstance(u, TermSet):
+        return list(u), frozenset()
+    if isinstance(u, Not):
+        return (u.arg,), frozenset()
+    if isinstance(u, (AndOr, Thresh)):
+        return sorted(u.args, key=str), frozenset()
+    if isinstance(u, Entail):
+        return [*sorted(u.ants, key=str), *sorted(u.cqs, key=str)], frozenset()
+    if isinstance(u, All):
+        return (u.body,), frozenset(u.vars)
+    if isinstance(u, NExists):
+        return [*sorted(u.ants, key=str), *sorted(u.cqs, key=str)], frozenset(u.vars)
+    return (), frozenset()
+
+
+def substitute(t: Term, s: dict[Variable, Term]) -> Term:
+    """``t`` with each free variable in ``s`` replaced by its value."""
+    if not s:
+        return t
+    cls = type(t)
+    if cls is Variable:
+        assert isinstance(t, Variable)
+        return s.get(t, t)
+    if cls is Constant or t._ground or (t._ground is None and t.is_ground):
+        return t
+    if cls is App:
+        args = t.args  # type: ignore[attr-defined]
+        new = [a if type(a) is Constant else substitute(a, s) for a in args]
+        for x, y in zip(new, args, strict=True):
+            if x is not y:
+                return app(t.functor, *new)  # type: ignore[attr-defined]
+        return t
+    if isinstance(t, TermSet):
+        return tset(substitute(a, s) for a in t.items)
+    if isinstance(t, Not):
+        return neg(substitute(t.arg, s))
+    if isinstance(t, AndOr):
+        return _andor(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
+    if isinstance(t, Thresh):
+        return _thresh(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
+    if isinstance(t, Entail):
+        return entail(
+            [substitute(a, s) for a in t.ants], [substitute(a, s) for a in t.cqs],
+            t.kind, t.threshold,
+        )
+    if isinstance(t, All):
+        inner = {k: v for k, v in s.items() if k not in t.vars}
+        return forall(t.vars, substitute(t.body, inner))
+    if isinstance(t, NExists):
+        inner = {k: v for k, v in s.items() if k not in t.vars}
+        return nexists(
+            t.lo, t.hi, t.total, t.vars,
+            [substitute(a, inner) for a in t.ants], [substitute(a, inner) for a in t.cqs],
+        )
+    raise TypeError(f"not a term: {t!r}")  # pragma: no cover
