@@ -35,3 +35,9 @@ def test_importing_sneps_loads_no_parser_nor_executive_until_a_name_is_used() ->
             "print(any(m in sys.modules for m in ('lark', 'sneps.acting.executive', 'simpy')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+@pytest.mark.parametrize("module", ["sneps.walks", "sneps.terms", "sneps.inference",
+                                    "sneps.acting.executive", "sneps.english", "sneps.agent"])
+def test_each_module_can_be_imported_first_in_a_fresh_process(module: str) -> None:
+    subprocess.run([sys.executable, "-c", f"import {module}"], check=True)

@@ -24,6 +24,7 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
+from . import terms as terms  # first: sneps.walks and sneps.terms import each other
 from .errors import ActingError, InferenceError, SnepsError, SnepslogSyntaxError
 
 if TYPE_CHECKING:
