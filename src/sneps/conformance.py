@@ -40,7 +40,10 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import FrameType
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    from .session import Session
 
 __all__ = [
     "DemoCommand",
@@ -233,12 +236,7 @@ class DemoReader:
             if text:
                 break
         if text.startswith("^^"):
-            body = [text]
-            while (got := self._take_line()) is not None:
-                body.append(got[1])
-                if got[1].strip() in ("^^", "end"):
-                    break
-            return DemoCommand(first, "\n".join(body), "lisp", keyword="^^")
+            return self._lisp_block(first, text)
         if text.startswith(("^", "%")):
             body = [text]
             while _depth("\n".join(body)) > 0 and (got := self._take_line()) is not None:
@@ -246,20 +244,35 @@ class DemoReader:
             return DemoCommand(first, "\n".join(body).strip(), "lisp", keyword=text[0])
         m = _KEYWORD.match(text)
         if m and m.group(1).lower() in KEYWORDS:
-            body = [text]
-            # It goes on while its brackets are open, or its line ends with a backslash.
-            while (_depth("\n".join(body)) > 0 or body[-1].endswith("\\")) and (
-                got := self._take_line()
-            ) is not None:
-                body.append(_strip_comment(got[1]).strip())
-            whole = "\n".join(b.removesuffix("\\") for b in body).strip()
-            keyword = m.group(1).lower()
-            punct = ""
-            if keyword in QUESTION_KEYWORDS | FORWARD_KEYWORDS:
-                end = _wff_end(whole)
-                punct = end[1] if end else ""
-            return DemoCommand(first, whole, "keyword", keyword=keyword, punctuation=punct)
-        # A wff command: it goes on until a terminal punctuation mark outside brackets.
+            return self._keyword_command(first, text, m.group(1).lower())
+        return self._wff_command(first, text)
+
+    def _lisp_block(self, first: int, text: str) -> DemoCommand:
+        """A ``^^`` block, to its closing ``^^`` or ``end`` line."""
+        body = [text]
+        while (got := self._take_line()) is not None:
+            body.append(got[1])
+            if got[1].strip() in ("^^", "end"):
+                break
+        return DemoCommand(first, "\n".join(body), "lisp", keyword="^^")
+
+    def _keyword_command(self, first: int, text: str, keyword: str) -> DemoCommand:
+        """A keyword command: it goes on while its brackets are open, or its line ends with
+        a backslash."""
+        body = [text]
+        while (_depth("\n".join(body)) > 0 or body[-1].endswith("\\")) and (
+            got := self._take_line()
+        ) is not None:
+            body.append(_strip_comment(got[1]).strip())
+        whole = "\n".join(b.removesuffix("\\") for b in body).strip()
+        punct = ""
+        if keyword in QUESTION_KEYWORDS | FORWARD_KEYWORDS:
+            end = _wff_end(whole)
+            punct = end[1] if end else ""
+        return DemoCommand(first, whole, "keyword", keyword=keyword, punctuation=punct)
+
+    def _wff_command(self, first: int, text: str) -> DemoCommand:
+        """A wff command: it goes on until a terminal punctuation mark outside brackets."""
         body_text = text
         last = first
         while True:
@@ -707,20 +720,8 @@ def run_sneps(
             return
         out, err = io.StringIO(), io.StringIO()
         printer(False, out=out, err=err)(r)
-        p = printed.setdefault(r.line, Printed())
-        is_terms = r.type in ("answer", "listing")
-        for line in out.getvalue().splitlines():
-            if not line.strip() or any(n.match(line) for n in _NOISE):
-                continue
-            w = parse_wff_line(line)
-            if w is not None:
-                p.wffs.append(w)
-            elif is_terms:
-                p.wffs.append(Wff(line.strip()))
-            elif "contradiction" in line.lower():
-                p.contradiction = True
-            else:
-                p.lines.append(" ".join(line.split()))
+        _collect(printed.setdefault(r.line, Printed()), out.getvalue(),
+                 r.type in ("answer", "listing"))
 
     session = Session(emit)
     use_alarm = hasattr(signal, "setitimer") and _main_thread()
@@ -736,14 +737,7 @@ def run_sneps(
                 return {}, exc.located(str(path)).format().splitlines()[0]
             session.run(parsed, str(path))
         else:
-            for c in commands:
-                try:
-                    one = session.parse("\n" * (c.line - 1) + c.text + "\n", str(path))
-                except SnepsError as exc:
-                    if unparsed is not None:
-                        unparsed[c.line] = exc.message
-                    continue
-                session.run(one, str(path))
+            _run_one_by_one(session, path, commands, unparsed)
     except _Timeout:
         return printed, f"stopped after {seconds:g} s"
     except RecursionError:
@@ -755,6 +749,38 @@ def run_sneps(
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, old)
     return printed, ""
+
+
+def _collect(p: Printed, text: str, is_terms: bool) -> None:
+    """Sort what ``sneps`` printed for one command into wffs, plain lines and contradictions."""
+    for line in text.splitlines():
+        if not line.strip() or any(n.match(line) for n in _NOISE):
+            continue
+        w = parse_wff_line(line)
+        if w is not None:
+            p.wffs.append(w)
+        elif is_terms:
+            p.wffs.append(Wff(line.strip()))
+        elif "contradiction" in line.lower():
+            p.contradiction = True
+        else:
+            p.lines.append(" ".join(line.split()))
+
+
+def _run_one_by_one(session: Session, path: Path, commands: Sequence[DemoCommand],
+                    unparsed: dict[int, str] | None) -> None:
+    """The lenient measure: each command parsed and run alone; one that does not parse is
+    passed over (its line and error go in ``unparsed``)."""
+    from .errors import SnepsError
+
+    for c in commands:
+        try:
+            one = session.parse("\n" * (c.line - 1) + c.text + "\n", str(path))
+        except SnepsError as exc:
+            if unparsed is not None:
+                unparsed[c.line] = exc.message
+            continue
+        session.run(one, str(path))
 
 
 def _main_thread() -> bool:

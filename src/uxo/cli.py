@@ -293,33 +293,10 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
 
 def _main(argv: list[str]) -> int:
     ns = _parser().parse_args(argv)
-    if ns.events and ns.events != "-":
-        for path, what in _inputs(ns):
-            if _same_file(ns.events, path):
-                _stderr(f"{ns.events}: error: the event log would overwrite {what} of this run "
-                        f"({path}): give --events another file")
-                return 2
-    try:
-        if ns.command == "demo":
-            scenario = builtin_scenario(DEMOS[ns.which])
-        elif ns.scenario is not None:
-            scenario = load_scenario(Path(ns.scenario))
-        else:
-            scenario = builtin_scenario(DEMOS["gather"])
-    except SnepsError as err:
-        _stderr(err.format())
+    scenario = _inputs_checked(ns)
+    if scenario is None:
         return 2
-    except OSError as err:
-        _stderr(f"{ns.scenario}: error: cannot read: {err.strerror or err}")
-        return 2
-    for kb in ns.kb:
-        try:
-            read_source(kb)
-        except SnepsError as err:
-            _stderr(err.format())
-            return 2
-    commands = ns.say if getattr(ns, "say", None) else None
-    for warning in scenario.warnings(commands):
+    for warning in scenario.warnings(ns.say if getattr(ns, "say", None) else None):
         _stderr(warning)
     events: _EventLog | None = None
     if ns.events:
@@ -337,8 +314,40 @@ def _main(argv: list[str]) -> int:
             why = "interrupted" if isinstance(exc, KeyboardInterrupt) else "the run was cut short"
             events.keep_partial(why)
         raise
-    if events is None:
-        return status
+    return status if events is None else _close_log(events, status)
+
+
+def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
+    """The run's scenario, once every input is readable and no output is an input.
+
+    ``None`` when something is wrong, said on stderr (exit 2).
+    """
+    if ns.events and ns.events != "-":
+        for path, what in _inputs(ns):
+            if _same_file(ns.events, path):
+                _stderr(f"{ns.events}: error: the event log would overwrite {what} of this run "
+                        f"({path}): give --events another file")
+                return None
+    try:
+        if ns.command == "demo":
+            scenario = builtin_scenario(DEMOS[ns.which])
+        elif ns.scenario is not None:
+            scenario = load_scenario(Path(ns.scenario))
+        else:
+            scenario = builtin_scenario(DEMOS["gather"])
+        for kb in ns.kb:
+            read_source(kb)
+    except SnepsError as err:
+        _stderr(err.format())
+        return None
+    except OSError as err:
+        _stderr(f"{ns.scenario}: error: cannot read: {err.strerror or err}")
+        return None
+    return scenario
+
+
+def _close_log(events: _EventLog, status: int) -> int:
+    """Put the event log in place once the run is over (or drop it: refused before it ran)."""
     if status == 2:  # refused before it ran: the target is left as it was
         events.discard()
         return status
