@@ -118,3 +118,62 @@ def test_the_uxo_body_is_a_robot_body_and_the_controller_has_its_own_name() -> N
     assert body.Body is body.RobotBody
     assert scripted.clear_field is controller.clear_field
     assert scripted.blow_up is controller.blow_up
+
+
+def _run_bounded(env: simpy.Environment, until: float, steps: int = 10_000) -> None:
+    """Run ``env`` up to ``until``, but at most ``steps`` events: a world spinning in one
+    instant fails the test instead of hanging it."""
+    for _ in range(steps):
+        if env.peek() > until:
+            return
+        env.step()
+    raise AssertionError(f"{steps} events and the clock is still at {env.now}")
+
+
+def test_a_drain_too_fast_for_the_clock_makes_the_battery_flat_at_once() -> None:
+    for rate in (1e17, 1e20, 1e300):
+        env = simpy.Environment(initial_time=1000.0)  # late: 1e-18 s is under the resolution
+        b, said = _battery(RobotSpec(start=(0.0, 0.0), battery=100.0, battery_low=25.0), env)
+        b.catch_up()
+        b.set_rate(1, rate)
+        _run_bounded(env, 2000.0)
+        b.catch_up()
+        assert b.level == 0.0 and b.dead
+        assert said == [(1000, "battery-used"), (1000, "<<<THE BATTERY IS LOW>>>."),
+                        (1000, "battery-low"), (1000, "<<<THE BATTERY IS FLAT>>>."),
+                        (1000, "battery-flat")]
+
+
+def test_a_recharge_too_fast_for_the_clock_fills_the_battery_at_once() -> None:
+    env = simpy.Environment(initial_time=1000.0)
+    spec = RobotSpec(start=(0.0, 0.0), battery=100.0, battery_low=25.0, battery_start=40.0)
+    b, _ = _battery(spec, env)
+    full = b.when_full()
+    b.set_rate(1, -1e20)
+    _run_bounded(env, 2000.0)
+    assert full.triggered and env.now == 1000.0 and b.level == 100.0
+
+
+def test_a_world_whose_drain_is_too_fast_for_the_clock_still_comes_to_an_end() -> None:
+    from collections.abc import Generator
+    from dataclasses import replace
+    from typing import Any
+
+    from uxo.world import ActFailed, World, builtin_scenario
+
+    sc = builtin_scenario("appendix-a-gather")
+    for key, act in (("drain_per_metre", "goto"), ("drain_per_second", "turn")):
+        env = simpy.Environment()
+        w = World(replace(sc, robot=replace(sc.robot, **{key: 1e20})), env)
+
+        def later(w: World = w, act: str = act) -> Generator[Any, Any, str]:
+            yield w.env.timeout(1000.0)  # late: the time to flat is under the resolution
+            try:
+                yield from (w.goto("Z1") if act == "goto" else w.turn_to("Z3"))
+            except ActFailed as e:
+                return e.reason
+            return "done"
+
+        proc = env.process(later())
+        _run_bounded(env, 1e6)
+        assert proc.value == "the battery is flat" and w.snapshot()["battery_dead"]

@@ -105,23 +105,39 @@ class Battery:
         :meth:`set_rate` checks.
         """
         self._gen += 1
+        milestone = self._next_milestone()
+        if milestone is None:
+            return
+        target, dt = milestone
+        now = self.env.now
+        end = min(self._ends.values(), default=math.inf)
+        if not now + dt < end - 1e-9:
+            return
+        if now + dt <= now:
+            # Under the clock's resolution: waiting for it would wake at this same instant,
+            # and the level would not have moved, for ever. The milestone is reached now.
+            self.level = target
+            self.minimum = min(self.minimum, target)
+            self._check()
+            self.reschedule()
+            return
+        gen = self._gen
+        ev = self.env.timeout(max(dt, 0.0))
+        ev.callbacks.append(lambda _e: self._milestone(gen))
+
+    def _next_milestone(self) -> tuple[float, float] | None:
+        """The level of the next milestone at the current rate and the time to it, if any."""
         r = self.rate
         lvl = self.level
-        dt: float | None = None
         if r > 0:
             low = self.spec.battery_low
             if lvl > low + TOL and not self.low_sensed:
-                dt = (lvl - low) / r
-            elif lvl > 0:
-                dt = lvl / r
+                return low, (lvl - low) / r
+            if lvl > 0:
+                return 0.0, lvl / r
         elif r < 0 and lvl < self.spec.battery - TOL:
-            dt = (self.spec.battery - lvl) / -r
-        if dt is not None:
-            end = min(self._ends.values(), default=math.inf)
-            if self.env.now + dt < end - 1e-9:
-                gen = self._gen
-                ev = self.env.timeout(max(dt, 0.0))
-                ev.callbacks.append(lambda _e: self._milestone(gen))
+            return self.spec.battery, (self.spec.battery - lvl) / -r
+        return None
 
     def _milestone(self, gen: int) -> None:
         if gen != self._gen:
