@@ -157,7 +157,6 @@ def test_a_recharge_too_fast_for_the_clock_fills_the_battery_at_once() -> None:
 def test_a_world_whose_drain_is_too_fast_for_the_clock_still_comes_to_an_end() -> None:
     from collections.abc import Generator
     from dataclasses import replace
-    from typing import Any
 
     from uxo.world import ActFailed, World, builtin_scenario
 
