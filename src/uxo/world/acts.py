@@ -30,7 +30,7 @@ from uxo.world.geometry import (
     turn_between,
 )
 from uxo.world.records import PerceptKind
-from uxo.world.scenario import Zone
+from uxo.world.spec import Zone
 from uxo.world.things import DROP_OFF, FIELD, GRIPPER, TOL, Outcome
 
 if TYPE_CHECKING:

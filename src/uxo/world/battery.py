@@ -19,7 +19,7 @@ import simpy
 
 from uxo.world import records as rec
 from uxo.world.records import Percept, PerceptKind
-from uxo.world.scenario import RobotSpec
+from uxo.world.spec import RobotSpec
 from uxo.world.things import TOL
 
 

@@ -17,7 +17,7 @@ from collections.abc import Generator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from uxo.world.scenario import Zone
+from uxo.world.spec import Zone
 from uxo.world.world import Outcome, World
 
 __all__ = ["ClearReport", "blow_up", "clear_field"]

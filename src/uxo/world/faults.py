@@ -18,7 +18,7 @@ from uxo.world import records as rec
 from uxo.world.act_match import act_matches
 from uxo.world.geometry import fmt_point
 from uxo.world.records import PerceptKind
-from uxo.world.scenario import Fault
+from uxo.world.spec import Fault
 
 if TYPE_CHECKING:
     from uxo.world.world import World

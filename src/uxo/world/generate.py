@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import random
 
+from uxo.world.checks import COORD_LIMIT, MAX_OBJECTS
 from uxo.world.geometry import Rect
-from uxo.world.scenario import COORD_LIMIT, MAX_OBJECTS, ObjectSpec, RobotSpec, Scenario, Zone
+from uxo.world.spec import ObjectSpec, RobotSpec, Scenario, Zone
 
 
 def generate_field(

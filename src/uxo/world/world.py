@@ -48,8 +48,8 @@ from uxo.world.records import (
     PerceptSink,
     Snapshot,
 )
-from uxo.world.scenario import Fault, Scenario, Zone
 from uxo.world.spatial import PointIndex
+from uxo.world.spec import Fault, Scenario, Zone
 from uxo.world.things import (
     DESTROYED,
     DROP_OFF,
