@@ -18,12 +18,15 @@ from __future__ import annotations
 
 import io
 import math
+from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from rich.console import Console, ConsoleOptions, RenderResult
 from rich.text import Text
 
-from uxo.world.world import DESTROYED, DROP_OFF, FIELD, World
+from uxo.world.geometry import Rect
+from uxo.world.spec import Zone
+from uxo.world.world import DESTROYED, DROP_OFF, FIELD, World, WorldObject
 
 if TYPE_CHECKING:
     from rich.console import RenderableType
@@ -49,69 +52,18 @@ class WorldMap:
         """The picture as lines of styled text, ``width`` characters wide at most."""
         w = self.world
         b = w.bounds
-        cols = width
-        sx = max(b.width, 1e-9) / cols
+        sx = max(b.width, 1e-9) / width
         rows = max(1, min(self.max_rows, math.ceil(b.height / (2 * sx))))
-        sy = max(b.height, 1e-9) / rows
-        chars = [[" "] * cols for _ in range(rows)]
-        styles = [[""] * cols for _ in range(rows)]
-
-        def cell(x: float, y: float) -> tuple[int, int]:
-            c = min(max(int((x - b.x0) / sx), 0), cols - 1)
-            r = min(max(int((b.y1 - y) / sy), 0), rows - 1)
-            return r, c
-
-        def put(x: float, y: float, ch: str, style: str) -> None:
-            r, c = cell(x, y)
-            chars[r][c] = ch
-            styles[r][c] = style
-
-        # the biggest zones first, so that a small one stays visible over a big one
-        zones = sorted(w.zones, key=lambda z: -z.area.width * z.area.height)
-        boxes = []
-        for z in zones:
-            r0, c0 = cell(z.area.x0, z.area.y1)
-            r1, c1 = cell(z.area.x1, z.area.y0)
-            boxes.append((z, r0, c0, c1))
-            mark, style = ROLE_MARK.get(z.role, "."), ROLE_STYLE.get(z.role, "")
-            for r in range(r0, r1 + 1):
-                for c in range(c0, c1 + 1):
-                    chars[r][c] = mark
-                    styles[r][c] = f"dim {style}"
-        for z, r0, c0, c1 in boxes:
-            style = ROLE_STYLE.get(z.role, "")
-            for i, ch in enumerate(z.name[: max(c1 - c0 + 1, len(z.name))]):
-                if c0 + i < cols:
-                    chars[r0][c0 + i] = ch
-                    styles[r0][c0 + i] = f"bold {style}"
+        canvas = _Canvas(b, width, rows)
+        canvas.zones(w.zones)
         for o in w.objects:
-            if o.where == FIELD:
-                if not o.examined:
-                    put(*o.at, "?", "bold white")
-                elif o.kind == "uxo":
-                    put(*o.at, "X", "bold red")
-                else:
-                    put(*o.at, "c", "dim white")
-            elif o.where == DROP_OFF and o.kind == "uxo":
-                put(*o.at, "u", "bold magenta")
-            elif o.where == DESTROYED:
-                put(*o.at, "*", "red")
+            mark = _object_mark(o)
+            if mark is not None:
+                canvas.put(*o.at, *mark)
         for charge in list(w.armed):
-            put(*charge.at, "!", "bold red reverse")
-        put(*w.peek().at, "@", "bold cyan")
-
-        out: list[Text] = []
-        for r in range(rows):
-            line = Text()
-            run_style, run = styles[r][0], [chars[r][0]]
-            for c in range(1, cols):
-                if styles[r][c] == run_style:
-                    run.append(chars[r][c])
-                else:
-                    line.append("".join(run), style=run_style or None)
-                    run_style, run = styles[r][c], [chars[r][c]]
-            line.append("".join(run), style=run_style or None)
-            out.append(line)
+            canvas.put(*charge.at, "!", "bold red reverse")
+        canvas.put(*w.peek().at, "@", "bold cyan")
+        out = canvas.text()
         out.append(self.status())
         out.append(Text(LEGEND[:width], style="dim"))
         return out
@@ -147,3 +99,75 @@ def render_text(world: World, width: int = 80, max_rows: int = 30) -> str:
     console = Console(record=True, width=width, file=io.StringIO(), color_system=None)
     console.print(render(world, max_rows=max_rows))
     return console.export_text()
+
+
+def _object_mark(o: WorldObject) -> tuple[str, str] | None:
+    """The character and style an object is drawn with where it lies, or ``None``."""
+    if o.where == FIELD:
+        if not o.examined:
+            return "?", "bold white"
+        return ("X", "bold red") if o.kind == "uxo" else ("c", "dim white")
+    if o.where == DROP_OFF and o.kind == "uxo":
+        return "u", "bold magenta"
+    if o.where == DESTROYED:
+        return "*", "red"
+    return None
+
+
+class _Canvas:
+    """A grid of characters and styles over the rectangle ``b`` of the world."""
+
+    def __init__(self, b: Rect, cols: int, rows: int) -> None:
+        self.b, self.cols, self.rows = b, cols, rows
+        self.sx = max(b.width, 1e-9) / cols
+        self.sy = max(b.height, 1e-9) / rows
+        self.chars = [[" "] * cols for _ in range(rows)]
+        self.styles = [[""] * cols for _ in range(rows)]
+
+    def cell(self, x: float, y: float) -> tuple[int, int]:
+        """The row and column of the point ``(x, y)``."""
+        c = min(max(int((x - self.b.x0) / self.sx), 0), self.cols - 1)
+        r = min(max(int((self.b.y1 - y) / self.sy), 0), self.rows - 1)
+        return r, c
+
+    def put(self, x: float, y: float, ch: str, style: str) -> None:
+        """Draw ``ch`` at the point ``(x, y)``."""
+        r, c = self.cell(x, y)
+        self.chars[r][c] = ch
+        self.styles[r][c] = style
+
+    def zones(self, zones: Iterable[Zone]) -> None:
+        """Fill each zone with its role's mark, then write its name at its top left: the
+        biggest zones first, so that a small one stays visible over a big one."""
+        boxes = []
+        for z in sorted(zones, key=lambda z: -z.area.width * z.area.height):
+            r0, c0 = self.cell(z.area.x0, z.area.y1)
+            r1, c1 = self.cell(z.area.x1, z.area.y0)
+            boxes.append((z, r0, c0, c1))
+            mark, style = ROLE_MARK.get(z.role, "."), ROLE_STYLE.get(z.role, "")
+            for r in range(r0, r1 + 1):
+                for c in range(c0, c1 + 1):
+                    self.chars[r][c] = mark
+                    self.styles[r][c] = f"dim {style}"
+        for z, r0, c0, c1 in boxes:
+            style = ROLE_STYLE.get(z.role, "")
+            for i, ch in enumerate(z.name[: max(c1 - c0 + 1, len(z.name))]):
+                if c0 + i < self.cols:
+                    self.chars[r0][c0 + i] = ch
+                    self.styles[r0][c0 + i] = f"bold {style}"
+
+    def text(self) -> list[Text]:
+        """The grid as lines of styled text, a run of one style at a time."""
+        out: list[Text] = []
+        for chars, styles in zip(self.chars, self.styles, strict=True):
+            line = Text()
+            run_style, run = styles[0], [chars[0]]
+            for ch, style in zip(chars[1:], styles[1:], strict=True):
+                if style == run_style:
+                    run.append(ch)
+                else:
+                    line.append("".join(run), style=run_style or None)
+                    run_style, run = style, [ch]
+            line.append("".join(run), style=run_style or None)
+            out.append(line)
+        return out
