@@ -6,7 +6,8 @@ while charging) for a segment of activity; the battery schedules its next milest
 low mark, empty, or full) when it comes before the current segments end, and senses it then:
 ``battery-low`` once per crossing of the low mark, ``battery-flat`` (the acts drawing on it
 are made to fail), a waiting recharge woken at full, ``battery-used`` at the first draw on a
-full battery.
+full battery. A milestone closer than the clock's resolution is reached at once, so the
+world never waits in one instant for a level that cannot move.
 """
 
 from __future__ import annotations
