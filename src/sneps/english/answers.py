@@ -7,11 +7,13 @@ battery has higher priority than searching."
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import re
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import NamedTuple, Protocol
 
+from sneps.english.entries import Answer, Question
 from sneps.english.lexicon import Lexicon
 from sneps.english.templates import ACT_KIND
 from sneps.english.understood import Ask, AskKind
@@ -107,10 +109,10 @@ def _answer_done(q: Ask, c: _Context) -> str:
     return ("No, I am " + join_and(doing) + ".") if doing else "Yes: I am not doing anything."
 
 
-# The answer to each kind of question; those that need a term give None without one.
+# The answer to each kind of question the skeleton asks; those that need a term give None
+# without one. The lexicon's own questions (``[questions]``) are answered by what answers
+# them (:func:`_lexicon_answer`).
 _ANSWERS: dict[str, _Answerer] = {
-    AskKind.WHERE: lambda q, c: _where(c.reasoner, c.lexicon),
-    AskKind.GOING: lambda q, c: _going(c.ongoing, c.explain, c.lexicon),
     AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
     AskKind.DOING_ACT: lambda q, c: (None if q.term is None
                                      else _doing_act(q.term, c.ongoing, c.explain, c.lexicon)),
@@ -121,8 +123,6 @@ _ANSWERS: dict[str, _Answerer] = {
     AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
     AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
     AskKind.DONE: _answer_done,
-    AskKind.WHERE_IS: lambda q, c: None if q.term is None else _where_is(q.term, c.lexicon),
-    AskKind.NAMES: lambda q, c: _names(c.lexicon),
     AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon),
     AskKind.HELP: lambda q, c: help_text(c.lexicon),
     AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
@@ -139,8 +139,14 @@ def answer(
     lexicon: Lexicon,
 ) -> str:
     """Return the agent's answer to ``q``, one or a few sentences of English."""
-    found = _ANSWERS.get(q.kind)
-    said = None if found is None else found(q, _Context(reasoner, ongoing, explain, lexicon))
+    c = _Context(reasoner, ongoing, explain, lexicon)
+    asked = lexicon.question_named(q.kind)
+    said: str | None
+    if asked is not None:
+        said = _lexicon_answer(asked, q, c)
+    else:
+        found = _ANSWERS.get(q.kind)
+        said = None if found is None else found(q, c)
     return "I do not know how to answer that." if said is None else said
 
 
@@ -155,23 +161,14 @@ def help_text(lexicon: Lexicon, short: bool = False) -> str:
     can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
     if short:
         return f"I can {join_and(can)}; say \"help\" to hear more."
-    return (f"I can {join_and(can)}. Ask me where I am, what I am doing and why, or whether "
-            f"something holds; tell me what has priority over what; or say \"Stop.\".")
+    asked = [h for q in lexicon.questions.values() if (h := q.replies.get("help"))]
+    return (f"I can {join_and(can)}. Ask me {', '.join([*asked, 'what I am doing and why'])}, "
+            f"or whether something holds; tell me what has priority over what; or say "
+            f"\"Stop.\".")
 
 
 def _positive(answers: Sequence[Term]) -> list[Term]:
     return [a for a in answers if not isinstance(a, Not)]
-
-
-def _where(reasoner: Reasoner, lexicon: Lexicon) -> str:
-    entry = lexicon.state_named(lexicon.where) if lexicon.where else None
-    if entry is None:
-        return "I do not know where I am."
-    clauses = [c for a in _positive(reasoner.ask(entry.pattern))
-               if entry.match(a) is not None and (c := lexicon.describe_state(a)) is not None]
-    if not clauses:
-        return "I do not know where I am."
-    return sentence(join_and(list(dict.fromkeys(clauses))))
 
 
 def _doing_phrases(ongoing: Sequence[Term], lexicon: Lexicon) -> list[str]:
@@ -184,29 +181,6 @@ def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
     if not phrases:
         return "I am not doing anything."
     return sentence("I am " + join_and(phrases))
-
-
-def _going(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
-           lexicon: Lexicon) -> str:
-    """"Where are you going?": the trips under way, with what each is for."""
-    trips: list[str] = []
-    for a in ongoing:
-        found = lexicon.act_entry(a)
-        if found is None or found[0].label != lexicon.going:
-            continue
-        said = lexicon.describe_act(a, "progressive")
-        if said is None:
-            continue
-        why = explain(a)
-        purpose = (None if why is None or why.purpose is None
-                   else lexicon.describe_act(why.purpose, "base"))
-        trips.append(said + (f" to {purpose}" if purpose else ""))
-    if trips:
-        return sentence("I am " + join_and(list(dict.fromkeys(trips))))
-    doing = _doing_phrases(ongoing, lexicon)
-    if doing:
-        return sentence("I am not going anywhere: I am " + join_and(doing))
-    return "I am not going anywhere."
 
 
 def _goal(ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
@@ -234,22 +208,6 @@ def _role_phrase(name: Term, lexicon: Lexicon) -> str | None:
             hears = lexicon.roles[role][1]
             return " ".join(hears[0]) if hears else role
     return None
-
-
-def _where_is(name: Term, lexicon: Lexicon) -> str:
-    """"Where is the recharging station?": the name that plays the role, and its role."""
-    role = _role_phrase(name, lexicon)
-    if role is None:
-        return f"{name} is a {lexicon.names_kind}; I know nothing more of it."
-    return f"{name} is {role}."
-
-
-def _names(lexicon: Lexicon) -> str:
-    """"What zones do you know?": each name, with the role it plays."""
-    if not lexicon.names:
-        return f"I know no {lexicon.names_kind}s."
-    said = [n + (f" ({r})" if (r := _role_phrase(sym(n), lexicon)) else "") for n in lexicon.names]
-    return f"I know {join_and(said)}."
 
 
 def _doing_act(act: Term, ongoing: Sequence[Term], explain: Callable[[Term], Reasons | None],
@@ -355,6 +313,115 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
     clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))
     states = sentence(join_and(clauses)) if clauses else ""
     return (states + " " + _doing(ongoing, lexicon)).strip()
+
+
+# --------------------------------------------------------------------------- the lexicon's
+
+
+_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind)\}")
+
+# What a question of the lexicon says when its own replies do not say, by what answers it.
+_DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
+    Answer.STATE: {"none": "I do not know."},
+    Answer.ACT: {"none": "I am not doing that.", "busy": "I am not doing that: I am {doing}."},
+    Answer.NAME: {"unknown": "{0} is a {kind}; I know nothing more of it."},
+    Answer.NAMES: {"none": "I know no {kind}s."},
+}
+
+
+def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | None = None,
+           doing: str = "") -> str:
+    """The question's reply ``key``, its ``{0}``, ``{doing}`` and ``{kind}`` filled."""
+    text = q.replies.get(key) or _DEFAULT_REPLIES[q.answer][key]
+    kinds: Sequence[str] = ()
+    if q.answer is Answer.STATE and q.target is not None:
+        state = lexicon.state_named(q.target)
+        kinds = state.kinds if state is not None else ()
+
+    def fill(m: re.Match[str]) -> str:
+        name = m.group(1)
+        if name == "doing":
+            return doing
+        if name == "kind":
+            return lexicon.names_kind
+        t = (args or {}).get(int(name))
+        if t is None:
+            return m.group(0)
+        kind = kinds[int(name)] if int(name) < len(kinds) else lexicon.names_kind
+        return lexicon.say_arg(t, kind) or str(t)
+
+    return _REPLY_SLOT.sub(fill, text)
+
+
+def _lexicon_answer(q: Question, asked: Ask, c: _Context) -> str:
+    if q.answer is Answer.STATE:
+        return _state_answer(q, asked, c)
+    if q.answer is Answer.ACT:
+        return _act_answer(q, c)
+    if q.answer is Answer.NAME:
+        return ("I do not know how to answer that." if asked.term is None
+                else _where_is(q, asked.term, c.lexicon))
+    return _names(q, c.lexicon)
+
+
+def _state_answer(q: Question, asked: Ask, c: _Context) -> str:
+    """"Where are you?", "Where is the parcel?": the instances of the state that hold."""
+    lexicon = c.lexicon
+    entry = lexicon.state_named(q.target) if q.target else None
+    bound: dict[int, Term] = {}
+    if entry is not None and asked.term is not None:
+        matched = entry.match(asked.term)
+        if matched is not None:  # the open slots match themselves
+            bound = {i: a for i, a in enumerate(matched) if a is not entry.slots[i]}
+    if entry is None:
+        return _reply(q, "none", lexicon, bound)
+    pattern = asked.term if asked.term is not None else entry.pattern
+    clauses = [d for a in _positive(c.reasoner.ask(pattern))
+               if entry.match(a) is not None and (d := lexicon.describe_state(a)) is not None]
+    if not clauses:
+        return _reply(q, "none", lexicon, bound)
+    return sentence(join_and(list(dict.fromkeys(clauses))))
+
+
+def _act_answer(q: Question, c: _Context) -> str:
+    """"Where are you going?": the on-going instances of the act, with what each is for."""
+    lexicon = c.lexicon
+    found_any: list[str] = []
+    for a in c.ongoing:
+        found = lexicon.act_entry(a)
+        if found is None or found[0].label != q.target:
+            continue
+        said = lexicon.describe_act(a, "progressive")
+        if said is None:
+            continue
+        why = c.explain(a)
+        purpose = (None if why is None or why.purpose is None
+                   else lexicon.describe_act(why.purpose, "base"))
+        found_any.append(said + (f" to {purpose}" if purpose else ""))
+    if found_any:
+        return sentence("I am " + join_and(list(dict.fromkeys(found_any))))
+    doing = _doing_phrases(c.ongoing, lexicon)
+    if doing:
+        return _reply(q, "busy", lexicon, doing=join_and(doing))
+    return _reply(q, "none", lexicon)
+
+
+def _where_is(q: Question, name: Term, lexicon: Lexicon) -> str:
+    """"Where is the recharging station?": the name that plays the role, and its role."""
+    role = _role_phrase(name, lexicon)
+    said = lexicon.say_arg(name, lexicon.names_kind) or str(name)
+    if role is None:
+        return _reply(q, "unknown", lexicon, {0: name})
+    return sentence(f"{said} is {role}")
+
+
+def _names(q: Question, lexicon: Lexicon) -> str:
+    """"What zones do you know?": each name, with the role it plays."""
+    if not lexicon.names:
+        return _reply(q, "none", lexicon)
+    said = [lexicon.name_said(n) + (f" ({r})" if (r := _role_phrase(sym(n), lexicon)) else "")
+            for n in lexicon.names]
+    return sentence(f"I know {join_and(said)}")
 
 
 # --------------------------------------------------------------------------- why

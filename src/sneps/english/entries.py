@@ -4,13 +4,15 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import NamedTuple
 
 from sneps.english.forms import inflect, negative_of, past_of, question_of, shift_person, subject_of
-from sneps.english.templates import Template
+from sneps.english.templates import Slot, Template
 from sneps.terms import App, Term, Variable, app
 
-__all__ = ["ActEntry", "Entry", "Individual", "Phrase", "Role", "StateEntry"]
+__all__ = ["ActEntry", "Answer", "Entry", "Individual", "Phrase", "Question", "QuestionForm",
+           "Role", "StateEntry", "Word"]
 
 
 def _bind(pattern: Term, t: Term, s: dict[Variable, Term]) -> bool:
@@ -55,6 +57,10 @@ class Entry:
     def build(self, args: Sequence[Term]) -> Term:
         """Return the term with ``args`` in its slots."""
         return _fill(self.pattern, dict(zip(self.slots, args, strict=True)))
+
+    def build_some(self, args: Mapping[int, Term]) -> Term:
+        """Return the term with ``args`` (by slot index) in some of its slots, the others open."""
+        return _fill(self.pattern, {self.slots[i]: a for i, a in args.items()})
 
 
 def _unique(found: Sequence[Template]) -> list[Template]:
@@ -167,3 +173,42 @@ class Phrase:
     kind: str
     words: tuple[str, ...]
     term: Term
+
+
+class Answer(StrEnum):
+    """What answers a question of the lexicon's ``[questions]``."""
+
+    STATE = "state"  #: the instances of a state that hold: "I am in Z1."
+    ACT = "act"      #: the instances of an act on-going, with what each is done for
+    NAME = "name"    #: what a name of the run is: the role it plays ("Z3 is the field.")
+    NAMES = "names"  #: the names of the run, with their roles
+
+
+@dataclass(frozen=True)
+class Word:
+    """A placeholder of a question form: ``{verb}`` (the -ing verbs of the act that answers
+    it) or ``{names}`` (the names' kind in the plural, "zones")."""
+
+    name: str
+
+
+QuestionForm = tuple[str | Slot | Word, ...]
+"""A question as the user says it: words, slots of the state (or of the name) asked about,
+and placeholders."""
+
+
+@dataclass(frozen=True)
+class Question:
+    """A question of the lexicon: the user's words for it and what answers it.
+
+    ``target`` is the state or act label (for ``Answer.STATE`` and ``Answer.ACT``);
+    ``replies`` the sentences said when there is nothing to say otherwise (``none``,
+    ``busy``, ``unknown``), with ``{0}``.. for the arguments asked about.
+    """
+
+    name: str
+    answer: Answer
+    target: str | None
+    ask: tuple[QuestionForm, ...]
+    embedded: tuple[QuestionForm, ...]
+    replies: Mapping[str, str]

@@ -12,6 +12,7 @@ Perform(act=<App Goto(Z3)>, urgent=True)
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 
 from lark import Lark
@@ -122,6 +123,8 @@ _AFTER_ACT = frozenset({"please", "pls", "now", "immediately", "thanks", "thank"
 
 _HELP_HINT = 'Say "help" to hear what I can do.'
 
+_UNKNOWN_SLOT = re.compile(r"\{(word|kind|known)\}")
+
 
 def _expanded(original: Sequence[str], vocabulary: frozenset[str]) -> list[str]:
     out: list[str] = []
@@ -208,15 +211,21 @@ def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | Non
     for i, (w, o) in enumerate(zip(words, original, strict=True)):
         if w in p.vocabulary:
             continue
-        if (lexicon.names and i > 0 and words[i - 1] in ("to", "in", "at", "from")
-                and len(lexicon.names) <= 12):
-            # Most likely a place the map does not have: say which there are.
-            known = join_and(list(lexicon.names))
-            return NotUnderstood(f"I do not know the word {_quote([o])}: the "
-                                 f"{lexicon.names_kind}s I know are {known}.")
+        if (lexicon.unknown_name and lexicon.names and i > 0
+                and words[i - 1] in lexicon.unknown_after and len(lexicon.names) <= 12):
+            # Most likely a name the run does not have (the lexicon's [names] unknown and
+            # after): say which there are.
+            return NotUnderstood(_unknown_name(o, lexicon, lexicon.unknown_name))
         hint = _can(words[verb], p.grammar) if verb is not None and verb < i else _HELP_HINT
         return NotUnderstood(f"I do not know the word {_quote([o])}. {hint}")
     return None
+
+
+def _unknown_name(word: str, lexicon: Lexicon, template: str) -> str:
+    """The lexicon's reply to an unknown word that is most likely a name of the run."""
+    fills = {"word": _quote([word]), "kind": lexicon.names_kind,
+             "known": join_and([lexicon.name_said(n) for n in lexicon.names])}
+    return _UNKNOWN_SLOT.sub(lambda m: fills[m.group(1)], template)
 
 
 def _not_parsed(exc: UnexpectedInput, original: Sequence[str], words: Sequence[str],

@@ -15,7 +15,16 @@ from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
-from sneps.english.entries import ActEntry, Entry, Individual, Phrase, Role, StateEntry
+from sneps.english.entries import (
+    ActEntry,
+    Answer,
+    Entry,
+    Individual,
+    Phrase,
+    Question,
+    Role,
+    StateEntry,
+)
 from sneps.english.forms import (
     inflect,
     negative_of,
@@ -24,7 +33,13 @@ from sneps.english.forms import (
     shift_person,
     subject_of,
 )
-from sneps.english.loading import DEFAULT_LOGIC, DEFAULT_REPORTS, LexiconError, read_tables
+from sneps.english.loading import (
+    DEFAULT_LOGIC,
+    DEFAULT_REPORTS,
+    LexiconError,
+    default_questions,
+    read_tables,
+)
 from sneps.english.templates import ACT_FORMS, ACT_KIND, ROLE_KIND, Form, Slot, Template
 from sneps.english.words import join_and, sentence, words_of
 from sneps.terms import App, Constant, Term, app, sym
@@ -37,11 +52,13 @@ __all__ = [
     "ACT_KIND",
     "ROLE_KIND",
     "ActEntry",
+    "Answer",
     "Form",
     "Individual",
     "Lexicon",
     "LexiconError",
     "Phrase",
+    "Question",
     "Role",
     "Slot",
     "StateEntry",
@@ -86,6 +103,11 @@ class Lexicon:
         going: str | None = None,
         names: Sequence[str] = (),
         role_names: Mapping[str, str] | None = None,
+        questions: Sequence[Question] | None = None,
+        names_article: str = "",
+        unknown_name: str | None = None,
+        unknown_after: Sequence[str] = (),
+        task_words: Sequence[str] = (),
         source: str = "<lexicon>",
     ) -> None:
         self.acts: tuple[ActEntry, ...] = tuple(acts)
@@ -99,7 +121,14 @@ class Lexicon:
         self.going = going
         self.names: tuple[str, ...] = tuple(names)
         self.role_names: dict[str, str] = dict(role_names or {})
+        self.names_article = names_article
+        self.unknown_name = unknown_name
+        self.unknown_after: tuple[str, ...] = tuple(unknown_after)
+        self.task_words: tuple[str, ...] = tuple(task_words)
         self.source = source
+        # How the agent says each name of the run: with the names' article ("the kitchen").
+        self._name_says: dict[str, str] = {
+            n: f"{names_article} {n}" if names_article else n for n in self.names}
         self._index: dict[str, list[Entry]] = {}
         for entry in (*self.acts, *self.states):
             self._index.setdefault(_head(entry.pattern), []).append(entry)
@@ -126,6 +155,9 @@ class Lexicon:
             raise LexiconError(f"questions.where: no state {where!r}", file=source)
         if going is not None and not any(a.label == going for a in self.acts):
             raise LexiconError(f"questions.going: no act {going!r}", file=source)
+        if questions is None:  # the defaults, answered by ``where`` and ``going``
+            questions = default_questions(where, going, self.states, self.acts)
+        self.questions: dict[str, Question] = {q.name: q for q in questions}
 
     # ------------------------------------------------------------------ building
 
@@ -171,6 +203,9 @@ class Lexicon:
                        roles=self.roles, names_kind=self.names_kind, logic=self.logic,
                        reports=self.reports, where=self.where, going=self.going, names=given,
                        role_names={r: n for r, n in roles.items() if r in self.roles},
+                       questions=tuple(self.questions.values()),
+                       names_article=self.names_article, unknown_name=self.unknown_name,
+                       unknown_after=self.unknown_after, task_words=self.task_words,
                        source=self.source)
 
     # ------------------------------------------------------------------ looking up
@@ -222,9 +257,12 @@ class Lexicon:
         for ind in self.individuals:
             for h in ind.hear:
                 yield Phrase(ind.kind, h, ind.term)
+        article = tuple(w.lower() for w in words_of(self.names_article))
         for n in self.names:
             ws = tuple(w.lower() for w in words_of(n))
             if ws:
+                if article:  # "the kitchen", and "kitchen"
+                    yield Phrase(self.names_kind, article + ws, sym(n))
                 yield Phrase(self.names_kind, ws, sym(n))
         for role, name in self.role_names.items():
             kind, hears = self.roles[role]
@@ -237,9 +275,17 @@ class Lexicon:
         """Return how the agent names each argument of ``kind`` it knows ("Z1", "you", "Bill")."""
         out: list[str] = []
         if kind == self.names_kind:
-            out.extend(self.names)
+            out.extend(self.name_said(n) for n in self.names)
         out.extend(i.say for i in self.individuals if i.kind == kind)
         return list(dict.fromkeys(out))
+
+    def name_said(self, name: str) -> str:
+        """How the agent says a name of the run: with the names' article, if any."""
+        return self._name_says.get(name, name)
+
+    def question_named(self, name: str) -> Question | None:
+        """The question of ``[questions]`` with this name (``"where"``), if any."""
+        return self.questions.get(name)
 
     def command_phrase(self, act: ActEntry, t: Template | None = None) -> str:
         """Return a way to command ``act`` with its slots said as what may fill them.
@@ -283,7 +329,7 @@ class Lexicon:
         if said is not None:
             return said
         if isinstance(t, Constant):
-            return t.name
+            return self._name_says.get(t.name, t.name)
         return self.describe_act(t, form or "base") or self.describe_state(t)
 
     def describe_act(self, act: Term, form: str = "progressive") -> str | None:

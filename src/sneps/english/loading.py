@@ -7,19 +7,28 @@ fault (``acts.Goto.verb: ...``); :class:`~sneps.english.Lexicon` adds the file.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from enum import StrEnum
 from typing import Any, TypedDict, TypeVar, cast
 
-from sneps.english.entries import ActEntry, Individual, Role, StateEntry
+from sneps.english.entries import (
+    ActEntry,
+    Answer,
+    Individual,
+    Question,
+    QuestionForm,
+    Role,
+    StateEntry,
+    Word,
+)
 from sneps.english.templates import ACT_FORMS, ROLE_KIND, Slot, Template
 from sneps.english.words import words_of
 from sneps.errors import SnepsError, SnepslogSyntaxError
 from sneps.snepslog import parse_term
 from sneps.terms import Term, Variable, app, sym, var, variables
 
-__all__ = ["DEFAULT_LOGIC", "DEFAULT_REPORTS", "LexiconError", "LexiconTables", "ReportPhase",
-           "read_tables"]
+__all__ = ["BUILTIN_ASKS", "DEFAULT_LOGIC", "DEFAULT_QUESTIONS", "DEFAULT_REPORTS", "LexiconError",
+           "LexiconTables", "ReportPhase", "default_questions", "read_tables"]
 
 
 class LexiconError(SnepsError):
@@ -56,8 +65,36 @@ DEFAULT_LOGIC: dict[str, str] = {
     "sequence": "snsequence",
 }
 
+#: The questions of a lexicon whose ``[questions]`` declares none of its own (tables):
+#: "Where are you?" and "Where are you going?", which ``where = "State"`` and
+#: ``going = "Act"`` answer from a state and an on-going act.
+DEFAULT_QUESTIONS: dict[str, dict[str, Any]] = {
+    "where": {
+        "ask": ["where are you"],
+        "embedded": ["where you are"],
+        "help": "where I am",
+        "none": "I do not know where I am.",
+    },
+    "going": {
+        "ask": ["where are you {verb}", "where are you {verb} to", "where are you off to"],
+        "embedded": ["where you are {verb}", "where you are {verb} to"],
+        "none": "I am not going anywhere.",
+        "busy": "I am not going anywhere: I am {doing}.",
+    },
+}
+
+#: What the sentence skeleton asks of itself (``english.lark``): no question of a lexicon
+#: may be named so.
+BUILTIN_ASKS = ("doing", "doing-act", "yes-no", "why", "why-did", "how", "goal", "done",
+                "status", "help", "hello", "thanks")
+
 _TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "questions",
-        "lexicon")
+        "words", "lexicon")
+_NAMES_KEYS = ("kind", "article", "unknown", "after")
+_QUESTION_KEYS = ("ask", "embedded", "state", "act", "about", "help", "none", "busy", "unknown")
+_REPLY_KEYS = ("none", "busy", "unknown")
+_WORDS_KEYS = ("task",)
+_PLACEHOLDERS = ("verb", "names")
 _ROLE_KEYS = ("hear", "kind")
 _INDIVIDUAL_KEYS = ("kind", "say", "hear", "term")
 _ACT_KEYS = ("args", "term", "verb", "rest", "past_rest", "report", "commands")
@@ -77,6 +114,11 @@ class LexiconTables(TypedDict):
     reports: dict[str, str]
     where: str | None
     going: str | None
+    questions: list[Question]
+    names_article: str
+    unknown_name: str | None
+    unknown_after: tuple[str, ...]
+    task_words: tuple[str, ...]
     source: str
 
 
@@ -281,22 +323,145 @@ def _words_table(data: Mapping[str, Any], key: str, defaults: Mapping[str, str])
     return found
 
 
+_QWORD = re.compile(r"\{([a-z]+|\d+)\}")
+
+
+def _question_form(text: str, where: str, arity: int, placeholders: Iterable[str]) -> QuestionForm:
+    """Read a question form: words, ``{0}``.. (the arguments asked about) and placeholders."""
+    if not isinstance(text, str):
+        raise LexiconError(f"{where}: expected a string, got {text!r}")
+    allowed = tuple(placeholders)
+    out: list[str | Slot | Word] = []
+    pos = 0
+    for m in _QWORD.finditer(text):
+        out.extend(w.lower() for w in words_of(text[pos:m.start()]))
+        name = m.group(1)
+        if name.isdigit():
+            if int(name) >= arity:
+                raise LexiconError(f"{where}: {{{name}}} but what it asks about has {arity} "
+                                   f"argument(s)")
+            out.append(Slot(int(name)))
+        elif name in allowed:
+            out.append(Word(name))
+        else:
+            known = ", ".join("{" + a + "}" for a in allowed) or "none here"
+            raise LexiconError(f"{where}: unknown placeholder {{{name}}} (known: {known})")
+        pos = m.end()
+    tail = text[pos:]
+    if "{" in tail or "}" in tail:
+        raise LexiconError(f"{where}: a brace that is not a slot like {{0}} in {text!r}")
+    out.extend(w.lower() for w in words_of(tail))
+    if not out:
+        raise LexiconError(f"{where}: an empty question")
+    return tuple(out)
+
+
+def _question(name: str, table: Mapping[str, Any], where: str, states: Mapping[str, StateEntry],
+              acts: Mapping[str, ActEntry]) -> Question:
+    """Read a question of ``[questions]``, its target checked against the states and acts."""
+    _check_keys(table, _QUESTION_KEYS, where)
+    if name in BUILTIN_ASKS:
+        raise LexiconError(f"{where}: {name!r} is asked by the skeleton already "
+                           f"(reserved: {', '.join(BUILTIN_ASKS)})")
+    state = _maybe(table, "state", str, where)
+    act = _maybe(table, "act", str, where)
+    about = _maybe(table, "about", str, where)
+    given = [k for k, v in (("state", state), ("act", act), ("about", about)) if v is not None]
+    if len(given) > 1:
+        raise LexiconError(f"{where}: give one of state, act or about, not {' and '.join(given)}")
+    arity = 0
+    placeholders: tuple[str, ...] = ("names",)
+    target: str | None = None
+    if about is not None:
+        if about not in (Answer.NAME, Answer.NAMES):
+            raise LexiconError(f"{where}.about: expected \"name\" or \"names\", got {about!r}")
+        answer = Answer(about)
+        arity = 1 if answer is Answer.NAME else 0
+    elif act is not None:
+        answer = Answer.ACT
+        placeholders = ("verb", "names")
+        if act and act not in acts:
+            raise LexiconError(f"{where}.act: no act {act!r}")
+        target = act or None
+    else:
+        answer = Answer.STATE
+        if state and state not in states:
+            raise LexiconError(f"{where}.state: no state {state!r}")
+        target = state or None
+        arity = len(states[state].slots) if state else 0
+    forms = {k: tuple(_question_form(t, f"{where}.{k}", arity, placeholders)
+                      for t in _strings(table, k, where)) for k in ("ask", "embedded")}
+    replies = {k: v for k in _REPLY_KEYS if (v := _maybe(table, k, str, where)) is not None}
+    help_phrase = _maybe(table, "help", str, where)
+    if help_phrase is not None:
+        replies["help"] = help_phrase
+    return Question(name, answer, target, forms["ask"], forms["embedded"], replies)
+
+
+def _questions(data: Mapping[str, Any], states: Sequence[StateEntry],
+               acts: Sequence[ActEntry]) -> tuple[list[Question], str | None, str | None]:
+    """The questions of ``[questions]``: its tables, or the defaults its strings configure.
+
+    Returns them with the states and acts that answer ``where`` and ``going``.
+    """
+    by_state = {s.label: s for s in states}
+    by_act = {a.label: a for a in acts}
+    table = _table(data, "questions")
+    own = any(isinstance(v, dict) for v in table.values())
+    out: list[Question] = []
+    for name, value in table.items():
+        where = f"questions.{name}"
+        if isinstance(value, dict):
+            out.append(_question(name, value, where, by_state, by_act))
+            continue
+        if name not in DEFAULT_QUESTIONS:
+            raise LexiconError(f"{where}: expected a table (a string names the state or act of "
+                               f"a default question: {', '.join(DEFAULT_QUESTIONS)})")
+        if not isinstance(value, str):
+            raise LexiconError(f"{where}: expected a string, got {value!r}")
+        if name == "where" and value not in by_state:
+            raise LexiconError(f"{where}: no state {value!r}")
+        if name == "going" and value not in by_act:
+            raise LexiconError(f"{where}: no act {value!r}")
+    if not own:
+        out = default_questions(table.get("where"), table.get("going"), states, acts)
+    where_state = next((q.target for q in out if q.name == "where"), None)
+    going_act = next((q.target for q in out if q.name == "going"), None)
+    return out, where_state, going_act
+
+
+def default_questions(where: str | None, going: str | None, states: Sequence[StateEntry],
+                      acts: Sequence[ActEntry]) -> list[Question]:
+    """The questions of a lexicon that declares none: ``DEFAULT_QUESTIONS``, "Where are
+    you?" answered by the state ``where`` and "Where are you going?" by the act ``going``."""
+    by_state = {s.label: s for s in states}
+    by_act = {a.label: a for a in acts}
+    given = {"where": ("state", where or ""), "going": ("act", going or "")}
+    return [_question(name, {**default, given[name][0]: given[name][1]}, f"questions.{name}",
+                      by_state, by_act) for name, default in DEFAULT_QUESTIONS.items()]
+
+
 def read_tables(data: Mapping[str, Any], source: str) -> LexiconTables:
     """Read the tables of a TOML document as the arguments of a :class:`Lexicon`."""
     _check_keys(data, _TOP, source)
-    names_kind = _get(_table(data, "names"), "kind", str, "names", "name")
+    names = _table(data, "names")
+    _check_keys(names, _NAMES_KEYS, "names")
+    names_kind = _get(names, "kind", str, "names", "name")
+    words = _table(data, "words")
+    _check_keys(words, _WORDS_KEYS, "words")
     roles, role_individuals = _roles(data, names_kind)
     individuals = role_individuals + _individuals(data)
     acts = _acts(data)
     states = _states(data)
     logic = _words_table(data, "logic", DEFAULT_LOGIC)
     reports = _words_table(data, "reports", DEFAULT_REPORTS)
-    questions = _table(data, "questions")
-    _check_keys(questions, ("where", "going"), "questions")
+    questions, where, going = _questions(data, states, acts)
     return LexiconTables(
         acts=acts, states=states, individuals=individuals, roles=roles, names_kind=names_kind,
-        logic=logic, reports=reports,
-        where=_maybe(questions, "where", str, "questions"),
-        going=_maybe(questions, "going", str, "questions"),
+        logic=logic, reports=reports, where=where, going=going, questions=questions,
+        names_article=_get(names, "article", str, "names", ""),
+        unknown_name=_maybe(names, "unknown", str, "names"),
+        unknown_after=tuple(w.lower() for w in _strings(names, "after", "names")),
+        task_words=tuple(w.lower() for w in _strings(words, "task", "words")),
         source=source,
     )

@@ -14,13 +14,13 @@ from enum import StrEnum
 from functools import cache
 from importlib.resources import files
 
-from sneps.english.entries import ActEntry, Entry, StateEntry
+from sneps.english.entries import ActEntry, Answer, Entry, Question, QuestionForm, StateEntry, Word
 from sneps.english.lexicon import Lexicon
 from sneps.english.templates import ACT_KIND, Slot, Template
 from sneps.english.words import words_of
 from sneps.terms import Term
 
-__all__ = ["BuiltGrammar", "Group", "BuiltRule", "Subject", "static_grammar"]
+__all__ = ["AskRule", "BuiltGrammar", "Group", "BuiltRule", "Subject", "static_grammar"]
 
 
 class Group(StrEnum):
@@ -30,6 +30,8 @@ class Group(StrEnum):
     ACT_ING = "act_ing"        #: an act in its -ing form: "going to {0}"
     STATE_STMT = "state_stmt"  #: a state as the user states it: "you are in {0}"
     STATE_Q = "state_q"        #: a state asked about: "are you in {0}"
+    QUESTION = "lexicon_q"     #: a question of the lexicon: "where are you"
+    EMBEDDED = "lexicon_qe"    #: one embedded: "(tell me) where you are"
 
 
 _NOTHING = '"{nothing}"'  # a literal no input word can be (the splitter drops braces)
@@ -47,6 +49,14 @@ class BuiltRule:
     entry: Entry | None       # None for an argument phrase
     order: tuple[int, ...]     # the slot index of each child
     term: Term | None = None   # an argument phrase's term
+
+
+@dataclass(frozen=True)
+class AskRule:
+    """A built rule of a question of the lexicon: the question, and its children's slots."""
+
+    question: Question
+    order: tuple[int, ...]
 
 
 @dataclass(frozen=True)
@@ -69,6 +79,8 @@ class BuiltGrammar:
         self.lexicon = lexicon
         self.rules: dict[str, BuiltRule] = {}
         self.subjects: dict[str, Subject] = {}
+        self.asks: dict[str, AskRule] = {}
+        self._verb_rules: dict[str | None, str] = {}
         # The first word of each way to command an act ("clear" -> Clear-field), for the
         # reply to a command that is not understood ("Clear Z1.").
         self.verbs: dict[str, list[ActEntry]] = {}
@@ -134,7 +146,8 @@ class BuiltGrammar:
         self._group(Group.STATE_Q, questions)
         self._verbs_asked()
         self._subjects()
-        self._places()
+        self._questions()
+        self._task_words()
         self._arguments()
 
     def _acts(self) -> tuple[list[str | None], list[str | None]]:
@@ -182,15 +195,8 @@ class BuiltGrammar:
             self._group(nt, by_kind.get(kind, []))
 
     def _verbs_asked(self) -> None:
-        """The -ing verbs of "Where are you going?" (the act that answers it) and of all acts."""
+        """The first words of every -ing phrase ("Stop searching.")."""
         lex = self.lexicon
-        going: list[str] = []
-        for act in lex.acts:
-            if act.label == lex.going:
-                for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive")):
-                    if t and isinstance(t[0], str) and _lit(t[0]) not in going:
-                        going.append(_lit(t[0]))
-        self.lines.append("_going_verb: " + (" | ".join(going) if going else _NOTHING))
         ing = {_lit(str(t[0])) for act in lex.acts
                for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive"))
                if t and isinstance(t[0], str)}
@@ -216,15 +222,64 @@ class BuiltGrammar:
             alts.append(name)
         self._group("subject", alts)
 
-    def _places(self) -> None:
-        """"Where is the recharging station?", "What zones do you know?"."""
+    def _ing_verbs(self, label: str | None) -> str:
+        """The rule of the -ing verbs of act ``label`` ({verb} in a question), by name."""
+        made = self._verb_rules.get(label)
+        if made is not None:
+            return made
+        going: list[str] = []
+        for act in self.lexicon.acts:
+            if act.label == label:
+                for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive")):
+                    if t and isinstance(t[0], str) and _lit(t[0]) not in going:
+                        going.append(_lit(t[0]))
+        name = f"_qv_{len(self._verb_rules)}"
+        self._verb_rules[label] = name
+        self.lines.append(f"{name}: " + (" | ".join(going) if going else _NOTHING))
+        return name
+
+    def _question_rule(self, group: str, q: Question, form: QuestionForm) -> str:
         lex = self.lexicon
-        place = self._kinds.get(lex.names_kind)
-        self.lines.append("place: " + (place if place is not None and lex.names else _NOTHING))
-        plural = [w.lower() for w in words_of(lex.names_kind)]
-        if plural:
-            plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh")) else "s")
-        self.lines.append("_names: " + (" ".join(_lit(w) for w in plural) if plural else _NOTHING))
+        parts: list[str] = []
+        order: list[int] = []
+        for piece in form:
+            if isinstance(piece, Slot):
+                if q.answer is Answer.STATE and q.target is not None:
+                    state = lex.state_named(q.target)
+                    assert state is not None
+                    kind = state.kinds[piece.index]
+                else:
+                    kind = lex.names_kind
+                parts.append(self._nonterminal(kind, piece.form))
+                order.append(piece.index)
+            elif isinstance(piece, Word) and piece.name == "verb":
+                parts.append(self._ing_verbs(q.target))
+            elif isinstance(piece, Word):  # {names}: the names' kind in the plural
+                plural = [w.lower() for w in words_of(lex.names_kind)]
+                plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh"))
+                                           else "s")
+                parts.extend(_lit(w) for w in plural)
+            else:
+                parts.append(_lit(piece))
+        name = f"qa_{len(self.asks)}"
+        self.asks[name] = AskRule(q, tuple(order))
+        self.lines.append(f"{name}: {' '.join(parts)}")
+        return name
+
+    def _questions(self) -> None:
+        """The questions of the lexicon, asked straight and embedded ("tell me where you are")."""
+        direct: list[str | None] = []
+        embedded: list[str | None] = []
+        for q in self.lexicon.questions.values():
+            direct.extend(self._question_rule(Group.QUESTION, q, f) for f in q.ask)
+            embedded.extend(self._question_rule(Group.EMBEDDED, q, f) for f in q.embedded)
+        self._group(Group.QUESTION, direct)
+        self._group(Group.EMBEDDED, embedded)
+
+    def _task_words(self) -> None:
+        """The lexicon's words for the task ("Stop the mission.", "What is your mission?")."""
+        alts = [" ".join(_lit(w) for w in words_of(t)) for t in self.lexicon.task_words]
+        self.lines.append("_task_word: " + (" | ".join(a for a in alts if a) or _NOTHING))
 
     def text(self) -> str:
         """Return the whole grammar: the skeleton and the built rules."""

@@ -11,7 +11,8 @@ from typing import Any, Literal, NamedTuple
 
 from lark import Token, Transformer, Tree
 
-from sneps.english.rules import BuiltGrammar, Subject
+from sneps.english.entries import Answer
+from sneps.english.rules import AskRule, BuiltGrammar, Subject
 from sneps.english.understood import Ask, AskKind, NotUnderstood, Perform, StopCommand
 from sneps.terms import Term, app, entail
 
@@ -37,6 +38,9 @@ class TreeToResult(Transformer[Token, Any]):
         subject = self.g.subjects.get(str(data))
         if subject is not None:
             return subject
+        asked = self.g.asks.get(str(data))
+        if asked is not None:
+            return self._asked(asked, children)
         rule = self.g.rules.get(str(data))
         if rule is None:
             # a group (act_cmd, arg_0, ...) passes its one child through
@@ -49,6 +53,18 @@ class TreeToResult(Transformer[Token, Any]):
         for index, value in zip(rule.order, children, strict=True):
             args[index] = value
         return rule.entry.build([a for a in args if a is not None])
+
+    def _asked(self, asked: AskRule, children: list[Any]) -> Ask:
+        """A question of the lexicon: its name is the kind; the term what it asks about."""
+        q = asked.question
+        args: dict[int, Term] = dict(zip(asked.order, children, strict=True))
+        if not args:
+            return Ask(q.name)
+        if q.answer is Answer.STATE and q.target is not None:
+            state = self.lex.state_named(q.target)
+            assert state is not None
+            return Ask(q.name, state.build_some(args))
+        return Ask(q.name, args[0])
 
     # commands
     def perform(self, ch: list[Any]) -> Perform:
@@ -117,8 +133,9 @@ class TreeToResult(Transformer[Token, Any]):
         return (app(self.lex.logic["policy"], state, act),)
 
     # questions
-    def ask_where(self, ch: list[Any]) -> Ask:
-        return Ask(AskKind.WHERE)
+    def ask_lexicon(self, ch: list[Any]) -> Ask:
+        asked: Ask = ch[0]
+        return asked
 
     def ask_doing(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.DOING)
@@ -135,9 +152,6 @@ class TreeToResult(Transformer[Token, Any]):
     def ask_why_did(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.WHY_DID, ch[0])
 
-    def ask_going(self, ch: list[Any]) -> Ask:
-        return Ask(AskKind.GOING)
-
     def ask_doing_act(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.DOING_ACT, ch[0])
 
@@ -151,12 +165,6 @@ class TreeToResult(Transformer[Token, Any]):
 
     def ask_done(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.DONE)
-
-    def ask_where_is(self, ch: list[Any]) -> Ask:
-        return Ask(AskKind.WHERE_IS, ch[0])
-
-    def ask_names(self, ch: list[Any]) -> Ask:
-        return Ask(AskKind.NAMES)
 
     def ask_status(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.STATUS)
