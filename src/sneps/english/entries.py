@@ -157,6 +157,8 @@ class Individual:
     kind: str
     say: str
     hear: tuple[tuple[str, ...], ...]
+    #: the prepositions it takes instead of a template's ("in" -> "at": "I am at the dock")
+    prepositions: tuple[tuple[str, str], ...] = ()
 
 
 class Role(NamedTuple):

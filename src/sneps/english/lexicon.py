@@ -133,6 +133,8 @@ class Lexicon:
         for entry in (*self.acts, *self.states):
             self._index.setdefault(_head(entry.pattern), []).append(entry)
         self._says: dict[Term, str] = {i.term: i.say for i in self.individuals}
+        self._prepositions: dict[Term, dict[str, str]] = {
+            i.term: dict(i.prepositions) for i in self.individuals if i.prepositions}
         self._state_labels: dict[str, StateEntry] = {s.label: s for s in self.states}
         # The English parser of this lexicon, built on first use.
         self.parser_cache: _Parser | None = None
@@ -279,6 +281,25 @@ class Lexicon:
         out.extend(i.say for i in self.individuals if i.kind == kind)
         return list(dict.fromkeys(out))
 
+    def preposition_variants(self, t: Template, kinds: Sequence[str]) -> list[Template]:
+        """Return ``t`` and the templates in which a word before a slot is replaced by the
+        preposition an individual of the slot's kind takes instead ("you are at {0}")."""
+        out = [t]
+        for at, piece in enumerate(t[:-1]):
+            after = t[at + 1]
+            if not isinstance(piece, str) or not isinstance(after, Slot):
+                continue
+            for ind in self.individuals:
+                if ind.kind != kinds[after.index]:
+                    continue
+                for word, instead in ind.prepositions:
+                    if word == piece.lower():
+                        for v in list(out):
+                            alt = v[:at] + (instead,) + v[at + 1:]
+                            if alt not in out:
+                                out.append(alt)
+        return out
+
     def name_said(self, name: str) -> str:
         """How the agent says a name of the run: with the names' article, if any."""
         return self._name_says.get(name, name)
@@ -310,8 +331,11 @@ class Lexicon:
     def render(self, t: Template, args: Sequence[Term], kinds: Sequence[str]) -> str | None:
         """The words of a template with its slots filled; None when an argument cannot be said."""
         out: list[str] = []
-        for piece in t:
+        for at, piece in enumerate(t):
             if isinstance(piece, str):
+                after = t[at + 1] if at + 1 < len(t) else None
+                if self._prepositions and isinstance(after, Slot):  # "at the dock"
+                    piece = self._prepositions.get(args[after.index], {}).get(piece.lower(), piece)
                 out.append(piece)
                 continue
             word = self.say_arg(args[piece.index], kinds[piece.index], piece.form)

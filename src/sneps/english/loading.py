@@ -96,7 +96,7 @@ _REPLY_KEYS = ("none", "busy", "unknown")
 _WORDS_KEYS = ("task",)
 _PLACEHOLDERS = ("verb", "names")
 _ROLE_KEYS = ("hear", "kind")
-_INDIVIDUAL_KEYS = ("kind", "say", "hear", "term")
+_INDIVIDUAL_KEYS = ("kind", "say", "hear", "term", "prepositions")
 _ACT_KEYS = ("args", "term", "verb", "rest", "past_rest", "report", "commands")
 _STATE_KEYS = ("args", "term", "say", "hear", "question", "negative", "past", "unique",
                "excludes", "report")
@@ -271,7 +271,13 @@ def _individuals(data: Mapping[str, Any]) -> list[Individual]:
         term = _parse(_get(table, "term", str, where, label), f"{where}.term")
         say = _get(table, "say", str, where, label)
         hear = _phrases(_strings(table, "hear", where, [say]))
-        out.append(Individual(term, _get(table, "kind", str, where, "thing"), say, hear))
+        preps = _get(table, "prepositions", dict, where, {})
+        if not all(isinstance(k, str) and isinstance(v, str) and len(words_of(k)) == 1
+                   and len(words_of(v)) == 1 for k, v in preps.items()):
+            raise LexiconError(f"{where}.prepositions: expected one word for another, "
+                               f"e.g. {{ in = \"at\" }}")
+        out.append(Individual(term, _get(table, "kind", str, where, "thing"), say, hear,
+                              tuple((k.lower(), v) for k, v in preps.items())))
     return out
 
 

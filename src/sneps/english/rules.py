@@ -154,15 +154,18 @@ class BuiltGrammar:
         """The rules of each act as commanded and in its -ing form."""
         cmds: list[str | None] = []
         ings: list[str | None] = []
-        for act in self.lexicon.acts:
-            for t in act.heard_phrases("base"):
-                cmds.append(self._alternative(Group.ACT_CMD, "ac", act, t))
-                if t and isinstance(t[0], str):
-                    entries = self.verbs.setdefault(t[0].lower(), [])
+        lex = self.lexicon
+        for act in lex.acts:
+            for said in act.heard_phrases("base"):
+                for t in lex.preposition_variants(said, act.kinds):
+                    cmds.append(self._alternative(Group.ACT_CMD, "ac", act, t))
+                if said and isinstance(said[0], str):
+                    entries = self.verbs.setdefault(said[0].lower(), [])
                     if act not in entries:
                         entries.append(act)
-            for t in act.heard_phrases("progressive"):
-                ings.append(self._alternative(Group.ACT_ING, "ag", act, t))
+            for said in act.heard_phrases("progressive"):
+                for t in lex.preposition_variants(said, act.kinds):
+                    ings.append(self._alternative(Group.ACT_ING, "ag", act, t))
         for act in self.lexicon.acts:  # after every act's own phrases: "moving to z3", "recharging"
             for t in act.commands_in("progressive"):
                 ings.append(self._alternative(Group.ACT_ING, "ag", act, t, derived=True))
@@ -172,14 +175,17 @@ class BuiltGrammar:
         """The rules of each state as stated ("you are in {0}", "in {0}") and asked."""
         stmts: list[str | None] = []
         questions: list[str | None] = []
-        for state in self.lexicon.states:
-            for t in state.statements():
-                stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t))
-                low = [p.lower() if isinstance(p, str) else p for p in t[:2]]
-                if low == ["you", "are"] and len(t) > 2:  # "if in z4"
-                    stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t[2:]))
-            for t in state.question_forms():
-                questions.append(self._alternative(Group.STATE_Q, "sq", state, t))
+        lex = self.lexicon
+        for state in lex.states:
+            for said in state.statements():
+                for t in lex.preposition_variants(said, state.kinds):
+                    stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t))
+                    low = [p.lower() if isinstance(p, str) else p for p in t[:2]]
+                    if low == ["you", "are"] and len(t) > 2:  # "if in z4"
+                        stmts.append(self._alternative(Group.STATE_STMT, "ss", state, t[2:]))
+            for asked in state.question_forms():
+                for t in lex.preposition_variants(asked, state.kinds):
+                    questions.append(self._alternative(Group.STATE_Q, "sq", state, t))
         return stmts, questions
 
     def _arguments(self) -> None:
