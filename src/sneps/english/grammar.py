@@ -211,8 +211,11 @@ def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | Non
     for i, (w, o) in enumerate(zip(words, original, strict=True)):
         if w in p.vocabulary:
             continue
-        if (lexicon.unknown_name and lexicon.names and i > 0
-                and words[i - 1] in lexicon.unknown_after and len(lexicon.names) <= 12):
+        before = i - 1
+        if before > 0 and lexicon.names_article and words[before] == lexicon.names_article.lower():
+            before -= 1  # "to the cellar"
+        if (lexicon.unknown_name and lexicon.names and before >= 0
+                and words[before] in lexicon.unknown_after and len(lexicon.names) <= 12):
             # Most likely a name the run does not have (the lexicon's [names] unknown and
             # after): say which there are.
             return NotUnderstood(_unknown_name(o, lexicon, lexicon.unknown_name))
