@@ -35,7 +35,12 @@ class Tell:
 
 
 class AskKind(StrEnum):
-    """What a question asks (:attr:`Ask.kind`), with the example that asks it."""
+    """What a question asks (:attr:`Ask.kind`), with the example that asks it.
+
+    ``WHERE``, ``GOING``, ``WHERE_IS`` and ``NAMES`` are not the skeleton's: they are the
+    names of questions of a lexicon (``[questions.where]``...; the defaults, and the UXO
+    agent's). Any question of a lexicon is asked as an :class:`Ask` whose kind is its name.
+    """
 
     WHERE = "where"            #: "Where are you?"
     GOING = "going"            #: "Where are you going?"
