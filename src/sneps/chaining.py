@@ -17,13 +17,34 @@ from collections.abc import Callable, Iterator
 from .backward import Query
 from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
-from .matching import Subst, distinct, match_literal
+from .matching import Subst, distinct, match_literal, match_subsets
 from .rules import Rule
-from .terms import App, Not, Term, Variable, substitute
+from .terms import App, Not, Term, TermSet, Variable, app, neg, substitute, var
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
 MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
+
+
+_LOOSE: dict[Term, Term] = {}
+
+
+def loose(pattern: Term) -> Term:
+    """The literal ``pattern`` with a fresh variable for each set in an argument place: what
+    to look up the beliefs it may be reduced from by (``P({a, b}, c)`` gives ``P(#s0, c)``)."""
+    found = _LOOSE.get(pattern)
+    if found is not None:
+        return found
+    atom = pattern.arg if isinstance(pattern, Not) else pattern
+    if not isinstance(atom, App):
+        return pattern
+    args = [var(f"#s{i}") if type(a) is TermSet else a for i, a in enumerate(atom.args)]
+    result = app(atom.functor, *args)
+    if isinstance(pattern, Not):
+        result = neg(result)
+    if len(_LOOSE) < 100_000:
+        _LOOSE[pattern] = result
+    return result
 
 
 class Chaining:
@@ -39,6 +60,8 @@ class Chaining:
     _warned: set[frozenset[Term]]
     _depths: dict[Term, int]
     _tallied: dict[Term, list[Tally]]
+    # rules concluding a whendo or wheneverdo, by the key of the policy's condition
+    _by_policy: dict[Key, list[tuple[Rule, Term, Term]]]
 
     def _run_forward(self, start: Callable[[], object], seeds: list[Term]) -> None:
         outer = (self._agenda, self._forward, self._query)
@@ -100,12 +123,35 @@ class Chaining:
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
                 continue
+            if rule.set_pats and pat in rule.set_pats:
+                for s1 in list(match_subsets(pat, p, {})):
+                    if distinct(s1, rule.vars + rule.inner):
+                        if rule.kind == "nexists":
+                            s1 = {v: t for v, t in s1.items() if v not in rule.inner}
+                        self._fire(rule, s1, q)
+                continue
             s = match_literal(pat, p, {})
             if s is None or not distinct(s, rule.vars + rule.inner):
                 continue
             if rule.kind == "nexists":
                 s = {v: t for v, t in s.items() if v not in rule.inner}
             self._fire(rule, s, q)
+        if q is None and self._by_policy:
+            self._into_policies(p, key)
+
+    def _into_policies(self, p: Term, key: Key) -> None:
+        """Forward inference into a policy a rule concludes: ``p`` is like the condition of
+        a ``whendo`` or ``wheneverdo`` that a rule could conclude
+        (``all(p)(Person(p) => whendo(Is(p, here), say(p)))`` and ``Is(Bill, here)``), so
+        the policy's instance is asked for by backward inference; once believed, the
+        executive adopts it, and it acts on ``p``."""
+        for rule, concl, cond in list(self._by_policy.get(key, ())):
+            if rule.term not in self.rules:
+                continue
+            for s in list(match_subsets(cond, p, {})):
+                goal = substitute(concl, s)
+                if distinct(s, rule.vars) and not self.kb.believes(goal):
+                    self._ask_for(goal)
 
     def _fire(self, rule: Rule, s0: Subst, q: Query | None) -> None:
         if rule.term not in self.rules:
@@ -150,6 +196,12 @@ class Chaining:
                 return
             for alt in group:
                 pat = substitute(alt, s)
+                if rule.set_pats and alt in rule.set_pats:
+                    for cand in list(kb.candidates(loose(pat))):
+                        for s3 in list(match_subsets(pat, cand, s)):
+                            if distinct(s3, want):
+                                yield from rec(i + 1, {v: t for v, t in s3.items() if v in want or v in s}, skips)
+                    continue
                 for cand in list(kb.candidates(pat)):
                     s2 = match_literal(pat, cand, s)
                     if s2 is not None and distinct(s2, want):
@@ -165,7 +217,10 @@ class Chaining:
         kb = self.kb
         if rule.kind == "entail":
             ants = [substitute(a, s) for a in rule.args]
-            true = [a for a in ants if kb.believes(a)]
+            if rule.conj_ants or rule.set_pats or rule.rule_ants:
+                true = self._true_antecedents(rule, ants, s)
+            else:
+                true = [a for a in ants if kb.believes(a)]
             assert rule.lo is not None
             if len(true) >= rule.lo:
                 for c in rule.cqs:
@@ -182,6 +237,52 @@ class Chaining:
             return
         if rule.kind == "nexists":
             self._evaluate_nexists(rule, s)
+
+    def _true_antecedents(self, rule: Rule, ants: list[Term], s: Subst) -> list[Term]:
+        """The beliefs that make the antecedents ``ants`` (the instance of ``rule`` under
+        ``s``) true, one per true antecedent: the antecedent itself when believed; a
+        conjunction whose parts are (and-introduction: the conjunction is then believed);
+        a belief with a superset in a set's place (reduction inference); during backward
+        inference, an entailment proved by rule introduction."""
+        kb = self.kb
+        true: list[Term] = []
+        for pat, inst in zip(rule.args, ants, strict=True):
+            if kb.believes(inst):
+                true.append(inst)
+            elif pat in rule.conj_ants:
+                held = [self._held(substitute(x, s)) for x in rule.conj_ants[pat]]
+                if all(h is not None for h in held):
+                    kb.add_derived(inst, Justification(None, tuple(h for h in held if h is not None)))
+                    if kb.believes(inst):
+                        true.append(inst)
+            elif pat in rule.set_pats:
+                h = self._held(inst)
+                if h is not None:
+                    true.append(h)
+            elif pat in rule.rule_ants and self._query is not None and self._introduce(inst):
+                true.append(inst)
+        return true
+
+    def _held(self, p: Term) -> Term | None:
+        """The belief by which the literal ``p`` holds: ``p`` itself, or (reduction
+        inference) a belief with a superset of each of ``p``'s sets in its place."""
+        kb = self.kb
+        if kb.believes(p):
+            return p
+        atom = p.arg if isinstance(p, Not) else p
+        if not isinstance(atom, App) or not any(type(a) is TermSet for a in atom.args):
+            return None
+        for cand in kb.candidates(loose(p)):
+            if next(match_subsets(p, cand, {}), None) is not None:
+                return cand
+        return None
+
+    def _introduce(self, goal: Term) -> bool:
+        """Rule introduction (see :meth:`sneps.inference.Reasoner._introduce`)."""
+        return False
+
+    def _ask_for(self, goal: Term) -> None:
+        """Backward inference for ``goal`` (see :meth:`sneps.inference.Reasoner.ask`)."""
 
     def _tally(self, rule: Rule, s: Subst) -> Tally:
         """The tally of the instance of ``rule`` under ``s`` (made on first use)."""

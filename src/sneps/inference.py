@@ -16,12 +16,21 @@ from typing import Any
 from .backward import Activation, Query, relevant_keys
 from .chaining import MAX_DEPTH, Chaining
 from .connectives import Tally
-from .kb import ChangeKey, Key, KnowledgeBase, dependency_key, distribution, literal_key
+from .kb import (
+    ChangeKey,
+    Justification,
+    Key,
+    KnowledgeBase,
+    dependency_key,
+    distribution,
+    literal_key,
+)
 from .matching import Subst, canonical, distinct, match, match_literal, unify
 from .rules import Rule, compile_rule, conjunction_of
 from .terms import (
     AndOr,
     App,
+    Entail,
     Not,
     Term,
     TermSet,
@@ -49,6 +58,23 @@ _MAX_CACHED = 100_000  # answers (and activations) kept at most; beyond, the cac
 _Cached = tuple[tuple[Term, ...], frozenset[ChangeKey], int, int]
 
 
+# The policies forward inference looks into when a rule concludes them (SNeRE: "if SNIP
+# forward chains into p", for whendo(p, a) and wheneverdo(p, a)).
+FORWARD_POLICIES = frozenset({"whendo", "wheneverdo"})
+
+
+def _policies_concluded(rule: Rule) -> list[tuple[Key, Term, Term]]:
+    """The ``whendo``/``wheneverdo`` conclusions of ``rule``, each with its condition and
+    the condition's key."""
+    out: list[tuple[Key, Term, Term]] = []
+    for pat in rule.conclusions:
+        if type(pat) is App and pat.functor in FORWARD_POLICIES and len(pat.args) == 2:
+            cond = pat.args[0]
+            if (ckey := literal_key(cond)) is not None:
+                out.append((ckey, pat, cond))
+    return out
+
+
 class Reasoner(Chaining):
     """Inference over a :class:`~sneps.kb.KnowledgeBase`.
 
@@ -73,6 +99,11 @@ class Reasoner(Chaining):
         self._asked: set[Term] = set()  # questions and goals met once (see _again)
         self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
         self._rules_version = 0
+        self._by_policy: dict[Key, list[tuple[Rule, Term, Term]]] = {}
+        self._new: list[Term] | None = None  # what a forward inference believed, as it went
+        self._introducing: set[Term] = set()  # rules being introduced (a cycle proves nothing)
+        self._wonder_listeners: list[Callable[[Term], None]] = []
+        self._wondered: set[Term] = set()
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -80,22 +111,55 @@ class Reasoner(Chaining):
 
     # ------------------------------------------------------------------ public
 
-    def tell(self, p: Term, forward: bool = False) -> None:
-        """Assert ``p`` as a hypothesis; with ``forward``, derive what follows from it."""
+    def tell(self, p: Term, forward: bool = False) -> list[Term]:
+        """Assert ``p`` as a hypothesis; with ``forward``, derive what follows from it.
+
+        Returns the propositions that became believed, in the order they did: ``p`` first
+        when it was not believed before, then (with ``forward``) what was derived (SNePS
+        2.8's ``P!`` prints them). Members a set argument distributes to are among them
+        (their justification's rule is None)."""
         if not forward or (
             self._agenda is None and (lkey := literal_key(p)) is not None
             and not self._by_trigger.get(lkey) and not distribution(p)
+            and not self._by_policy.get(lkey)
         ):
             # Nothing could follow from it forward: no rule is triggered by such a literal
             # (and it distributes to no other literal), so it is simply asserted.
-            self.kb.assert_hypothesis(p)
-            return
-        self._run_forward(lambda: self.kb.assert_hypothesis(p), [p])
+            return [p] if self.kb.assert_hypothesis(p) else []
+        return self._recording(lambda: self._run_forward(lambda: self.kb.assert_hypothesis(p), [p]))
 
-    def forward(self, ps: Iterable[Term]) -> None:
-        """Forward-chain from beliefs already held (e.g. percepts just asserted)."""
+    def forward(self, ps: Iterable[Term]) -> list[Term]:
+        """Forward-chain from beliefs already held (e.g. percepts just asserted); returns
+        what became believed, in order."""
         ps = list(ps)
-        self._run_forward(lambda: None, ps)
+        return self._recording(lambda: self._run_forward(lambda: None, ps))
+
+    def _recording(self, run: Callable[[], None]) -> list[Term]:
+        """Run ``run``, returning what became believed during it."""
+        outer = self._new
+        new: list[Term] = []
+        self._new = new
+        try:
+            run()
+        finally:
+            self._new = outer
+        if outer is not None:
+            outer.extend(new)
+        return [t for t in dict.fromkeys(new) if self.kb.believes(t)]
+
+    def on_wonder(self, listener: Callable[[Term], None]) -> None:
+        """Call ``listener(goal)`` for each proposition backward inference takes up: the
+        question asked, and each subgoal it activates (a pattern, with variables renamed
+        ``#0``, ``#1``... and without its negation), once per question asked from outside
+        inference. (SNeRE's ``ifdo(P, a)`` performs ``a`` when SNIP backchains into ``P``.)"""
+        self._wonder_listeners.append(listener)
+
+    def _wonder(self, goal: Term) -> None:
+        if goal in self._wondered:
+            return
+        self._wondered.add(goal)
+        for listener in self._wonder_listeners:
+            listener(goal)
 
     def untell(self, p: Term) -> list[Term]:
         """Withdraw the hypothesis ``p`` and whatever rested on it; returns what was withdrawn."""
@@ -103,7 +167,15 @@ class Reasoner(Chaining):
 
     def ask(self, p: Term, infer: bool = True) -> list[Term]:
         """Every believed instance of ``p`` (or of its negation) after backward inference,
-        sorted and each once. With ``infer=False`` nothing is derived."""
+        sorted and each once. With ``infer=False`` nothing is derived.
+
+        A question that is an entailment (``robin => animal``, ``{a, ~b} &=> c``: one
+        antecedent, or an and-entailment) and is not believed is proved by rule
+        introduction (:meth:`_introduce`)."""
+        if infer and self._wonder_listeners:
+            if self._query is None and self._agenda is None:
+                self._wondered = set()  # a question from outside inference
+            self._wonder(p)
         if infer:
             cached = self._answers.get(p)
             if cached is not None and self._still_valid(cached):
@@ -138,7 +210,61 @@ class Reasoner(Chaining):
         found = conjunction_of(p) if infer else None
         if found is not None:
             return self._conjunction(*found)
-        return [p] if self.kb.believes(p) else []
+        if self.kb.believes(p):
+            return [p]
+        return [p] if infer and isinstance(p, Entail) and self._introduce(p) else []
+
+    def _introduce(self, goal: Term) -> bool:
+        """Rule introduction, as SNIP does it during backward inference: the ground
+        entailment ``goal`` (``=>``/``v=>`` with one antecedent, or ``&=>``) is proved by
+        assuming its antecedents and deriving every consequent from them; it is then
+        believed as derived, resting on the hypotheses the consequents rest on, but the
+        antecedents (their origin set less the assumptions, in SNePS's terms). Not for an
+        or-entailment of several antecedents, nor a numerical one, nor one with free
+        variables (no ``all``-introduction), as in SNePS 2.8. Returns whether ``goal`` is
+        believed.
+
+        The assumptions are made with the knowledge base's own operations and withdrawn
+        afterwards, with whatever rested on them: a hypothetical context, in one place."""
+        kb = self.kb
+        if kb.believes(goal):
+            return True
+        if not isinstance(goal, Entail) or not goal.is_ground or goal in self._introducing:
+            return False
+        if goal.kind == "num" or (goal.kind == "or" and len(goal.ants) != 1):
+            return False
+        ants = sorted(goal.ants, key=str)
+        if any(kb.believes(complement(a)) for a in ants):
+            return False  # (assuming them would be assuming a contradiction)
+        assumed = [a for a in ants if not kb.believes(a)]
+        support: set[Term] = set()
+        proved = True
+        outer = (self._agenda, self._forward, self._query, self._new)
+        self._introducing.add(goal)
+        self._agenda, self._forward, self._query, self._new = deque(), False, None, None
+        try:
+            for a in assumed:
+                kb.assert_hypothesis(a)
+            for c in sorted(goal.cqs, key=str):
+                if not (kb.believes(c) or c in self.ask(c)):
+                    proved = False
+                    break
+                support |= kb.support(c)
+        finally:
+            for a in reversed(assumed):
+                kb.unassert(a)
+            self._agenda, self._forward, self._query, self._new = outer
+            self._introducing.discard(goal)
+        if not proved:
+            return False
+        premises = tuple(sorted(support.difference(ants), key=str))
+        if not all(kb.believes(t) for t in premises):
+            return False
+        kb.add_derived(goal, Justification(None, premises))
+        return kb.believes(goal)
+
+    def _ask_for(self, goal: Term) -> None:
+        self.ask(goal)
 
     def _conjunction(self, c: AndOr, parts: list[Term]) -> list[Term]:
         """The answers to a conjunction ``c`` (``and{...}``, or ``nor{...}``: the conjunction
@@ -256,6 +382,8 @@ class Reasoner(Chaining):
                 self._register(rule)
         if self._agenda is not None:
             self._agenda.append(p)
+        if self._new is not None:
+            self._new.append(p)
 
     def _disbelieved(self, p: Term) -> None:
         for tally in self._tallied.get(p, ()):
@@ -272,6 +400,10 @@ class Reasoner(Chaining):
                     self._tallied.pop(t, None)
         rule.tallies.clear()
         self._rules_version += 1
+        for ckey, _, _ in _policies_concluded(rule):
+            self._by_policy[ckey] = [x for x in self._by_policy.get(ckey, ()) if x[0] is not rule]
+            if not self._by_policy[ckey]:
+                del self._by_policy[ckey]
         for index, pats in ((self._by_trigger, rule.triggers), (self._by_conclusion, rule.conclusions)):
             for pat in pats:
                 key = literal_key(pat)
@@ -291,6 +423,8 @@ class Reasoner(Chaining):
             key = literal_key(pat)
             if key is not None:
                 self._by_conclusion.setdefault(key, []).append((rule, pat))
+        for ckey, pat, cond in _policies_concluded(rule):
+            self._by_policy.setdefault(ckey, []).append((rule, pat, cond))
         if self._query is not None:
             self._query.on_new_rule(rule)
         elif self._forward and self._agenda is not None:
@@ -309,6 +443,9 @@ class Reasoner(Chaining):
         try:
             relevant = self._activate(q, goal)
             rules_version = self._rules_version
+            if self._wonder_listeners:
+                for g in sorted(q.goals, key=str):
+                    self._wonder(g)
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer

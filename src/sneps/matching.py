@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 
 from .terms import AndOr, App, Constant, Not, Term, TermSet, Variable, substitute, var, variables
 
-__all__ = ["Subst", "canonical", "distinct", "match", "match_literal", "resolve", "unify"]
+__all__ = [
+    "Subst", "canonical", "distinct", "has_set_pattern", "match", "match_literal", "match_subsets",
+    "resolve", "unify",
+]
 
 Subst = dict[Variable, Term]
 
@@ -70,6 +73,72 @@ def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
             if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
                 return None
     return match(pattern, t, s)
+
+
+def has_set_pattern(pattern: Term) -> bool:
+    """Does the literal ``pattern`` have a set with variables in an argument place (a
+    pattern that matches subsets, :func:`match_subsets`)?"""
+    atom = pattern.arg if isinstance(pattern, Not) else pattern
+    return isinstance(atom, App) and any(type(a) is TermSet and not a.is_ground for a in atom.args)
+
+
+def match_subsets(pattern: Term, t: Term, s: Subst) -> Iterator[Subst]:
+    """Every extension of ``s`` under which the literal ``pattern`` is ``t`` or follows from
+    it by SNePS's reduction inference: a set in the pattern matches any subset of the set
+    in the same place of ``t`` (``Brothers({b1, b2})`` matches ``Brothers({Bob, Joe,
+    Harry})`` six ways), its members assigned to distinct members of ``t``'s set (the
+    Unique Variable Binding Rule). A variable standing for a whole argument does not match
+    a set there, as in :func:`match_literal`."""
+    if isinstance(pattern, Not):
+        if isinstance(t, Not):
+            yield from match_subsets(pattern.arg, t.arg, s)
+        return
+    if not isinstance(pattern, App) or not isinstance(t, App):
+        found = match(pattern, t, s)
+        if found is not None:
+            yield found
+        return
+    if t.functor != pattern.functor or len(t.args) != len(pattern.args):
+        return
+    for p, a in zip(pattern.args, t.args, strict=True):
+        if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
+            return
+    yield from _args_subsets(pattern.args, t.args, 0, s)
+
+
+def _args_subsets(pats: tuple[Term, ...], items: tuple[Term, ...], i: int, s: Subst) -> Iterator[Subst]:
+    if i == len(pats):
+        yield s
+        return
+    p, a = pats[i], items[i]
+    if type(p) is TermSet and type(a) is TermSet:
+        for s2 in _injections(sorted(p.items, key=str), sorted(a.items, key=str), s):
+            yield from _args_subsets(pats, items, i + 1, s2)
+        return
+    found = match(p, a, s)
+    if found is not None:
+        yield from _args_subsets(pats, items, i + 1, found)
+
+
+def _injections(pats: list[Term], items: list[Term], s: Subst) -> Iterator[Subst]:
+    """Each assignment of the members ``pats`` to distinct members of ``items`` (ground
+    members first, so that they prune the search), extending ``s``."""
+    if len(pats) > len(items):
+        return
+    order = sorted(pats, key=lambda m: not m.is_ground)
+
+    def rec(j: int, used: frozenset[Term], s: Subst) -> Iterator[Subst]:
+        if j == len(order):
+            yield s
+            return
+        for item in items:
+            if item in used:
+                continue
+            s2 = match(order[j], item, s)
+            if s2 is not None:
+                yield from rec(j + 1, used | {item}, s2)
+
+    yield from rec(0, frozenset(), s)
 
 
 def _walk(t: Term, s: Subst) -> Term:

@@ -6,6 +6,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from .connectives import Tally
+from .matching import has_set_pattern
 from .terms import (
     All,
     AndOr,
@@ -44,6 +45,12 @@ class Rule:
     groups: list[tuple[Term, ...]] = field(default_factory=list)  # join alternatives per argument
     skips: int = 0  # how many groups a binding may leave unmatched
     tallies: dict[frozenset[tuple[Variable, Term]], Tally] = field(default_factory=dict)
+    # entail: the antecedents that are conjunctions, with their parts (and-introduction)
+    conj_ants: dict[Term, tuple[Term, ...]] = field(default_factory=dict)
+    # entail: the antecedents that are entailments (proved by rule introduction)
+    rule_ants: tuple[Term, ...] = ()
+    # the argument patterns with a set of variables in them (they match subsets)
+    set_pats: frozenset[Term] = frozenset()
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -78,6 +85,15 @@ def _deep_literals(t: Term) -> Iterator[Term]:
 
 def compile_rule(term: Term) -> Rule | None:
     """Compile a believed proposition into a rule, or None when it is not one."""
+    r = _compile(term)
+    if r is not None:
+        r.set_pats = frozenset(
+            p for p in (*r.triggers, *(alt for g in r.groups for alt in g)) if has_set_pattern(p)
+        )
+    return r
+
+
+def _compile(term: Term) -> Rule | None:
     vs: list[Variable] = []
     body = term
     while isinstance(body, All):
@@ -88,10 +104,20 @@ def compile_rule(term: Term) -> Rule | None:
         ants = tuple(sorted(body.ants, key=str))
         cqs = tuple(sorted(body.cqs, key=str))
         r = Rule(term, "entail", vt, ants, cqs, lo=body.threshold)
-        r.triggers = list(ants)
-        r.groups = [(a,) for a in ants]
         r.skips = len(ants) - body.threshold
-        r.subgoals = list(ants)
+        if r.skips == 0:
+            # Every antecedent is needed: one that is a conjunction (``(c(x) and b(x)) =>
+            # d(x)``) is needed part by part, its parts read, joined and asked for like
+            # antecedents of their own; the conjunction is then believed by and-introduction.
+            for a in ants:
+                found = conjunction_of(a)
+                if found is not None and found[0] is a and all(is_literal(x) for x in found[1]):
+                    r.conj_ants[a] = tuple(found[1])
+        reads = [x for a in ants for x in r.conj_ants.get(a, (a,))]
+        r.triggers = list(reads)
+        r.groups = [(a,) for a in reads]
+        r.subgoals = list(reads)
+        r.rule_ants = tuple(a for a in ants if isinstance(a, Entail))
         for c in cqs:
             r.conclusions.extend(_deep_literals(c) if is_rule(c) else (c,))
         return r
