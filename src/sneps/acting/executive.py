@@ -101,6 +101,7 @@ class Executive(Control):
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
+        reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
         for p in list(self.kb.beliefs()):
             self._believed(p)
 

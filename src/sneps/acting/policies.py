@@ -7,10 +7,12 @@ inference) fires it once the inference is over, and its act is scheduled on Σ. 
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 from ..inference import match
 from ..kb import literal_key as _key
+from ..matching import resolve, unify
 from ..terms import All, App, Constant, Term, Variable, members, substitute, variables
 from .base import Base
 from .provenance import How, Reason
@@ -41,6 +43,10 @@ def policy_of(p: Term) -> Policy | None:
     if isinstance(body, App) and body.functor in POLICIES and len(body.args) == 2:
         return Policy(p, body.functor, body.args[0], body.args[1], vs)
     return None
+
+
+def _ignore(ok: bool) -> None:
+    """The continuation of an act nothing waits for."""
 
 
 def _match(pattern: Term, t: Term, vs: tuple[Variable, ...]) -> dict[Variable, Term] | None:
@@ -94,6 +100,32 @@ class Policies(Base):
             s = _match(pol.condition, p, pol.vars)
             if s is not None:
                 self._deferred.append(_Firing(self, pol, p, s))
+
+    # --- issue 15 (SNIP helper): ifdo when the agent wonders --------------------------
+    _draining: bool
+
+    def _wondered(self, goal: Term) -> None:
+        """Backward inference took up ``goal`` (a question asked from outside, or one of
+        its subgoals): each adopted ``ifdo(P, a)`` whose ``P`` is like it has ``a``
+        performed once the question is over, whether ``P`` is believed or not ("if SNIP
+        backchains into p, perform a"). The executive's own questions (a ``snif``'s
+        conditions) are left to :meth:`_choose_clause`, which performs the ``ifdo`` first."""
+        if self._draining:
+            return
+        key = _key(goal)
+        if key is None:
+            return
+        for pol in list(self._by_condition.get(key, ())):
+            if pol.kind != "ifdo":
+                continue
+            s = unify(pol.condition, goal, {})
+            if s is None:
+                continue
+            act = substitute(pol.act, {v: t for v in pol.vars if (t := resolve(v, s)).is_ground})
+            if act.is_ground:
+                self.prov.set_purpose(act, Reason(How.POLICY, self._adopter.get(pol.term), pol.condition))
+                self._deferred.append(functools.partial(self._schedule, act, _ignore))
+    # --- end of issue 15 block ----------------------------------------------------------
 
     def _disbelieved(self, p: Term) -> None:
         policy = self._policies.pop(p, None)
