@@ -84,7 +84,6 @@ def test_a_priority_over_a_delivery_stops_its_going_when_the_battery_goes_low() 
     assert results == [True]
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16 item 1")
 def test_a_priority_over_a_delivery_still_stops_its_going_when_a_policy_fired_as_its_pick_ended() -> None:
     log, results = _run(DELIVERY + TALK, "Deliver", low_at=4)
     assert (1, "start", "Talk") in log
@@ -100,7 +99,6 @@ def test_stop_fails_a_three_act_task_once_when_no_policy_is_in_its_decisions() -
     assert results == [False]
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16 item 2")
 def test_stop_fails_a_three_act_task_once_when_its_tail_was_decided_with_a_policys_act() -> None:
     log, results = _run(TASK + TALK, "Task", stop_at=4)
     assert (1, "start", "Talk") in log

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 from ..terms import Term
 
-__all__ = ["K", "Item", "Join", "Planned", "Running", "call", "join_all", "through"]
+__all__ = ["K", "Item", "Join", "Once", "Planned", "Running", "call", "join_all", "through"]
 
 K = Callable[[bool], None]
 """A continuation: told once whether the act succeeded."""
@@ -77,6 +77,24 @@ class Join:
         self.results.append(ok)
         if len(self.results) == self.expected:
             self.then(self.results)
+
+
+@dataclass(eq=False)
+class Once:
+    """``k``, told only the first time: the one outcome of an act that two paths may tell.
+
+    A cascade whose first act a decision promoted is over when its first act fails, or when
+    its tail, waiting in the rest, is over (done, failed, or given up while the first act
+    still runs: "Stop."). Both tell the cascade's continuation through one :class:`Once`,
+    so that what waits for the cascade hears of it once."""
+
+    k: K
+    told: bool = False
+
+    def __call__(self, ok: bool) -> None:
+        if not self.told:
+            self.told = True
+            self.k(ok)
 
 
 def join_all(n: int, k: K) -> Join:

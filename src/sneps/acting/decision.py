@@ -13,7 +13,7 @@ from collections.abc import Iterable
 
 from ..terms import App, Term, app, var
 from .base import NOW, STAR_NOW
-from .continuations import Item, Join, K, Running, join_all
+from .continuations import Item, Join, K, Once, Running, join_all
 from .preconditions import Preconditions
 from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade
 
@@ -215,12 +215,14 @@ class Deciding(Preconditions):
             if t is not None:
                 self.prov.set_purpose(t, self.prov.reason_or_step(cascade))
                 self.prov.root[t] = self.prov.root.get(cascade, cascade)
+            # The cascade is over once, whether its first act or its tail ends it.
+            before = Item(cascade, owner.ks)
             if cascade in self._tails:
                 self._tails.discard(cascade)
+                owner.ks = [Once(before.done)]
             else:
                 self._untell(app("complete", cascade))
-                before = Item(cascade, owner.ks)
-                owner.ks = [self._completing(cascade, before.done)]
+                owner.ks = [Once(self._completing(cascade, before.done))]
             if t is not None:
                 self._tails.add(t)
                 tails[cascade] = Item(t, owner.ks)

@@ -47,9 +47,7 @@ class Preconditions(Abandon):
                 self._trace(f"preconditions of {act} first: {new}")
                 item = Item(new, item.ks)
                 # It keeps standing for what it was expanded from (also in later decisions).
-                self.prov.aliases[new] = self.prov.aliases.get(act, act)
-                if act in self.prov.purpose:
-                    self.prov.set_purpose(new, self.prov.purpose[act])
+                self.prov.expanded(new, act)
             if new in out:
                 out[new].ks.extend(item.ks)
             else:
@@ -59,9 +57,15 @@ class Preconditions(Abandon):
     def _expand_preconditions(self, act: Term, pre: dict[Term, list[Term]]) -> Term:
         if is_cascade(act):
             assert isinstance(act, App)
-            head = self._expand_preconditions(act.args[0], pre)
-            if head is act.args[0]:
+            original = act.args[0]
+            head = self._expand_preconditions(original, pre)
+            if head is original:
                 return act
+            # What the first act will do stands for it, and it is a step of the cascade,
+            # as when the cascade is performed and its first act expanded then: so the acts
+            # done to achieve its preconditions are done for what the cascade is done for.
+            self.prov.part_of(original, act)
+            self.prov.expanded(head, original)
             self._tails.discard(act)
             return app("cascade", head, *act.args[1:])
         conditions = pre.get(act)

@@ -89,6 +89,15 @@ class Provenance:
         if reason is None or reason.kind not in (How.PRECONDITION, How.PLAN):
             self.set_purpose(part, Reason(How.CASCADE, whole))
 
+    def expanded(self, new: Term, old: Term) -> None:
+        """Record that ``new`` is what ``old`` will do (its preconditions achieved first):
+        ``new`` stands for ``old`` (and for what ``old`` stood for), and is done for what
+        ``old`` was done for. Kept in later decisions too, however it is rescheduled."""
+        self.aliases[new] = self.aliases.get(old, old)
+        reason = self.purpose.get(old)
+        if reason is not None:
+            self.set_purpose(new, reason)
+
     def reason_or_step(self, act: Term) -> Reason:
         """The reason of ``act``, or: a step of it (for the rest of a sequence or cascade)."""
         return self.purpose.get(act) or Reason(How.CASCADE, act)
