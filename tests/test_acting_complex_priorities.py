@@ -1,14 +1,12 @@
 """Priorities over complex acts, and "Stop." over cascades: issue 16's items 1 and 2.
 
 Both are reproduced here with a scripted body, each beside its control (the same knowledge
-without the policy that sets the bug off), so that the one who fixes the executive has a
-failing test to start from. They are marked ``xfail(strict=True)``: fixed, they pass, and
-strictness makes the mark itself fail until it is removed.
+without the policy that sets the bug off). ``tests/test_acting_oracle.py`` checks the same
+promise on random plans, policies and priorities.
 """
 
 from __future__ import annotations
 
-import pytest
 import simpy
 
 from sneps.acting.executive import Executive
@@ -51,11 +49,12 @@ ACTS = {
     "Note": ActScript("arm", 1),
     "Recharge": ActScript("wheels", 3, unless=["Battery-low"]),
     "Talk": ActScript("speech", 1),
+    "Chat": ActScript("speech", 5),
 }
 
 
-def _run(kb: str, act: str, *, low_at: float | None = None, stop_at: float | None = None
-         ) -> tuple[list[tuple[float, str, str]], list[bool]]:
+def _run(kb: str, act: str, *, low_at: float | None = None, stop_at: float | None = None,
+         percepts: tuple[tuple[float, str], ...] = ()) -> tuple[list[tuple[float, str, str]], list[bool]]:
     env = simpy.Environment()
     body = ScriptedBody(env, dict(ACTS))
     reasoner = Reasoner()
@@ -68,6 +67,8 @@ def _run(kb: str, act: str, *, low_at: float | None = None, stop_at: float | Non
     ex.perform(parse_term(act), results.append)
     if low_at is not None:
         body.at(low_at, ["Battery-low"])
+    for t, p in percepts:
+        body.at(t, [p])
     if stop_at is not None:
         def stop() -> object:
             yield env.timeout(stop_at)
@@ -104,3 +105,24 @@ def test_stop_fails_a_three_act_task_once_when_its_tail_was_decided_with_a_polic
     assert (1, "start", "Talk") in log
     assert (4, "stop", "Go") in log
     assert results == [False]  # today: [False, False], "task FAILED" said twice
+
+
+# A sequence whose second act needs a precondition: the cascade that achieves it first is
+# made when the act comes up, and decided with a chat the agent began meanwhile.
+HANDING = """
+ActPlan(Task, snsequence(Pick, Hand)).
+Precondition(Hand, At-dest).
+GoalPlan(At-dest, Go).
+Goal(Go, At-dest).
+wheneverdo(Noise, Chat).
+Holds(p-higher(Hand, Chat), NOW).
+"""
+
+
+def test_going_to_hand_over_stops_a_chat_that_handing_over_is_over() -> None:
+    log, results = _run(HANDING, "Task", percepts=((0.5, "Noise"),))
+    assert (0.5, "start", "Chat") in log
+    # cascade(Go, Hand) is compared as going and as handing over, which is over chatting.
+    assert (1, "stop", "Chat") in log
+    assert (1, "start", "Go") in log
+    assert results == [True]

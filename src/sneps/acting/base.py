@@ -109,6 +109,7 @@ class Base:
     _steps: int
     _open: dict[Term, int]
     _prune_at: int
+    _observers: list[Callable[[Any], None]]
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""

@@ -10,6 +10,7 @@ acts above it are over.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import dataclass
 
 from ..terms import App, Term, app, var
 from .base import NOW, STAR_NOW
@@ -17,7 +18,26 @@ from .continuations import Item, Join, K, Once, Running, join_all
 from .preconditions import Preconditions
 from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade
 
-__all__ = ["Deciding"]
+__all__ = ["Decided", "Deciding"]
+
+
+@dataclass(frozen=True)
+class Decided:
+    """One decision as an observer sees it (:meth:`Executive.observe_decisions`).
+
+    What the ``decision`` record says (``decision.acts``, ``decision.top``, ``stopped``),
+    and what went into it: the on-going acts (Π), the priority pairs deduced at NOW, the
+    pairs the executive added as "ready first" (beyond the paper), and for each act of the
+    decision the acts it is done for (``done_for``: :meth:`Provenance.chain`) and the acts it
+    is compared as (``stands_for``)."""
+
+    decision: Decision
+    stopped: tuple[Term, ...]
+    ongoing: tuple[Term, ...]
+    deduced: tuple[tuple[Term, Term], ...]
+    ready_first: tuple[tuple[Term, Term], ...]
+    done_for: dict[Term, tuple[Term, ...]]
+    stands_for: dict[Term, tuple[Term, ...]]
 
 
 class Deciding(Preconditions):
@@ -70,10 +90,12 @@ class Deciding(Preconditions):
         running_by_act = {r.act: r for r in ongoing}
         for r in ongoing:
             add(r.act, None)
-        aliases = {a: self.prov.stands_for(a) for a in pool}
+        aliases = {a: self._compared_as(a) for a in pool}
         aliases = {a: chain for a, chain in aliases.items() if chain}
         higher = self._priorities([*pool, *(o for chain in aliases.values() for o in chain)])
-        higher = higher + self._ready_first(list(pool), aliases, higher)
+        deduced = higher
+        ready = self._ready_first(list(pool), aliases, higher)
+        higher = higher + ready
         d = decide(expand(pool), higher, aliases)
         self.decisions += 1
         if d.cycles:
@@ -92,8 +114,25 @@ class Deciding(Preconditions):
                 **({"priorities": sorted(f"{a} > {b}" for a, b in higher)} if self.trace else {}),
             }
         )
+        if self._observers:
+            seen = Decided(
+                d, tuple(stopped), tuple(running_by_act), tuple(deduced), tuple(ready),
+                {a: tuple(self.prov.chain(a)) for a in d.acts}, aliases,
+            )
+            for observe in list(self._observers):
+                observe(seen)
         self.prov.note_priorities(d, higher, aliases, NOW)
         self._carry_out(d, pool, running_by_act)
+
+    def _compared_as(self, act: Term) -> tuple[Term, ...]:
+        """The acts ``act`` stands for in a decision: those that it, or an act on its chain
+        of first elements, is done for (:meth:`Provenance.stands_for`). A cascade is
+        compared as its first act (Definition 4.1), and its first act as what that is done
+        for: ``cascade(Goto(Z4), Drop)`` as dropping, however the cascade was made."""
+        out: dict[Term, None] = {}
+        for h in heads_of(act):
+            out.update(dict.fromkeys(self.prov.stands_for(h)))
+        return tuple(out)
 
     def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
         """The pairs ``(a, b)`` for which ``Holds(p-higher(a, b), NOW)`` is deduced, by one
@@ -164,28 +203,6 @@ class Deciding(Preconditions):
         if out:
             self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
         return out
-
-    def _note_priorities(
-        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
-    ) -> None:
-        """Remember, for each act that came out on top, the priorities that put it above
-        the others of the decision (for :meth:`why`)."""
-        owners: dict[Term, list[Term]] = {}  # an act of a chain -> the acts it heads
-        for a in d.acts:
-            chain = heads_of(a)
-            for original in aliases.get(a, ()):
-                chain += heads_of(original)
-            for h in dict.fromkeys(chain):
-                owners.setdefault(h, []).append(a)
-        beaten: dict[Term, set[Term]] = {}
-        for x, y in higher:
-            for a in owners.get(x, ()):
-                if any(b is not a for b in owners.get(y, ())):
-                    beaten.setdefault(a, set()).add(app("Holds", app("p-higher", x, y), NOW))
-        for a, props in beaten.items():
-            keys = [a] + ([first(a)] if is_cascade(a) else []) + list(aliases.get(a, ()))
-            for key in keys:
-                self.prov.won[key] = sorted(props, key=str)
 
     def _carry_out(self, d: Decision, pool: dict[Term, Item], running_by_act: dict[Term, Running]) -> None:
         """Stop the on-going acts of the rest, start the top acts, and put the rest off."""

@@ -35,13 +35,14 @@ from ..terms import App, Term, TermSet, app
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
 from .continuations import Item, K, Running
 from .control import Control
+from .decision import Decided
 from .policies import Policy
 from .provenance import COMMAND, Provenance, Why
 
 PRUNE_SLACK = 64
 """Records of acts kept beyond twice those under way before they are pruned."""
 
-__all__ = ["CONTROL", "K", "MAX_STEPS", "MENTAL", "Body", "Executive", "Phase", "Why"]
+__all__ = ["CONTROL", "K", "MAX_STEPS", "MENTAL", "Body", "Decided", "Executive", "Phase", "Why"]
 
 
 class Executive(Control):
@@ -99,6 +100,7 @@ class Executive(Control):
         self._steps = 0  # acts performed since the executive began reacting to an event
         self._open = {}  # acts under way with a continuation to come
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
+        self._observers = []  # called with each decision (observe_decisions)
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         for p in list(self.kb.beliefs()):
@@ -115,6 +117,13 @@ class Executive(Control):
         self._schedule(act, k if k is not None else (lambda ok: None))
         if settle:
             self.drain()
+
+    def observe_decisions(self, observe: Callable[[Decided], None]) -> None:
+        """Call ``observe`` with each decision among acts, as it is made (before it is
+        carried out): what it decided over, its top acts and the acts it stops, with the
+        priorities and the provenance that went into it (:class:`Decided`). For tests
+        and tools; it changes nothing the executive does or records."""
+        self._observers.append(observe)
 
     def attach(self, name: str, fn: Callable[[Term, Executive], None]) -> None:
         """Attach an instantaneous primitive act implemented in Python (no body needed)."""
