@@ -121,7 +121,9 @@ class Deciding(Preconditions):
             )
             for observe in list(self._observers):
                 observe(seen)
-        self.prov.note_priorities(d, higher, aliases, NOW)
+        # (What ``why`` says is given by what each act itself stands for.)
+        own = {a: chain for a in pool if (chain := self.prov.stands_for(a))}
+        self.prov.note_priorities(d, higher, own, NOW)
         self._carry_out(d, pool, running_by_act)
 
     def _compared_as(self, act: Term) -> tuple[Term, ...]:

@@ -237,6 +237,5 @@ class Preconditions(Abandon):
             self.prov.chosen_steps[step] = None
         whole = app("cascade", *steps, act)
         self.prov.set_purpose(whole, self.prov.reason_or_step(act))
-        self.prov.aliases[whole] = self.prov.aliases.get(act, act)  # it stands for the act
         self.stack.append(Item(whole, [k]))
         return False
