@@ -22,7 +22,7 @@ from sneps.inference import Reasoner
 from sneps.snepslog import parse, parse_term
 from sneps.terms import Term, app, entail, forall, sym, var
 
-__all__ = ["RECURSIVE", "ITERATIVE", "count", "deep", "facts"]
+__all__ = ["ITERATIVE", "RECURSIVE", "count", "deep", "facts"]
 
 T = TypeVar("T")
 
@@ -49,7 +49,8 @@ def deep(fn: Callable[..., T], *args: Any, stack_mb: int = 512) -> T:
     """``fn(*args)`` in a thread with a ``stack_mb`` MiB stack and a recursion limit of a
     million. The executive's continuations unwind recursively when a nested act completes
     (each level of a recursive plan, each round of ``sniterate``): past a few hundred
-    levels that exceeds Python's default limit of 1,000 frames."""
+    levels that exceeds Python's default limit of 1,000 frames.
+    """
     out: dict[str, Any] = {}
 
     def run() -> None:
@@ -81,7 +82,8 @@ def _load(r: Reasoner, text: str) -> None:
 
 def count(n: int, how: str = "recursive") -> dict[str, Any]:
     """Count to ``n`` by subgoals (``how`` = ``recursive`` or ``sniterate``). ``setup`` is
-    telling the numbers and the plans; ``cpu`` the counting (``goals`` performed)."""
+    telling the numbers and the plans; ``cpu`` the counting (``goals`` performed).
+    """
     t0 = time.process_time()
     r = Reasoner()
     numbers = [sym(f"n{i}") for i in range(n + 1)]
@@ -104,7 +106,8 @@ def facts(n: int, queries: int = 1_000) -> dict[str, float]:
     ``all(x, y, z)({Parent(x, y), Parent(y, z)} &=> Grand(x, z))``: ``load`` tells the
     facts, ``ground`` answers ``queries`` questions ``Grand(pk, ?z)`` (mean per question),
     ``all`` answers ``Grand(?x, ?z)``; ``forward`` tells the rule first and the facts with
-    forward inference (every Grand derived as the facts come)."""
+    forward inference (every Grand derived as the facts come).
+    """
     people = [sym(f"p{i}") for i in range(n + 1)]
     edges = [app("Parent", people[p], people[c]) for p, c in tree_edges(n)]
     x, y, z = var("x"), var("y"), var("z")

@@ -24,13 +24,13 @@ from typing import Any
 
 __all__ = [
     "PEERS",
-    "available",
-    "version",
-    "pytrees_preempt",
-    "pytrees_selector_tick",
     "agentspeak_count",
+    "available",
     "datalog_chain",
     "datalog_facts",
+    "pytrees_preempt",
+    "pytrees_selector_tick",
+    "version",
 ]
 
 PEERS = {"py-trees": "py_trees", "agentspeak": "agentspeak", "pyDatalog": "pyDatalog"}
@@ -59,7 +59,8 @@ def version(distribution: str) -> str | None:
 @dataclass
 class _World:
     """The simulated clock and the acts under way, shared by the behaviours of the tree
-    (the tree only decides; acts take time in the world, as with our body)."""
+    (the tree only decides; acts take time in the world, as with our body).
+    """
 
     now: int = 0
     ends: dict[str, int] = field(default_factory=dict)  # act -> when it will be done
@@ -122,7 +123,8 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
     restarts from Step1 after each interrupt. With ``every_second`` the tree is ticked once
     per simulated second (the usual fixed-rate loop, 1 s being the resolution the scenario
     needs); otherwise only when something happens (an alarm, an act's end), the fewest
-    ticks that play the same timeline. Returns the ticks, CPU time, tasks completed."""
+    ticks that play the same timeline. Returns the ticks, CPU time, tasks completed.
+    """
     import py_trees
 
     py_trees.blackboard.Blackboard.clear()
@@ -177,7 +179,8 @@ def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
     """CPU seconds of one tick of a ``Selector`` (no memory) over ``n`` branches
     ``Sequence(Guard_i, Act_i)``, the priority being the order of the branches. With ``last``
     only the lowest-priority guard holds (every guard is checked, the worst case); else the
-    first one does (the best case). Best of three batches of ``ticks`` ticks."""
+    first one does (the best case). Best of three batches of ``ticks`` ticks.
+    """
     import py_trees
 
     status = py_trees.common.Status
@@ -224,7 +227,8 @@ as a subgoal until ``n``; the last one believes ``counted(n)`` (checked)."""
 
 def agentspeak_count(n: int) -> dict[str, Any]:
     """Count to ``n`` by subgoals in python-agentspeak. ``cpu`` excludes building the agent
-    (parsing the program), as our figure excludes loading the knowledge base."""
+    (parsing the program), as our figure excludes loading the knowledge base.
+    """
     import agentspeak.runtime  # type: ignore[import-untyped, import-not-found, unused-ignore]
     import agentspeak.stdlib  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
@@ -246,7 +250,8 @@ def agentspeak_count(n: int) -> dict[str, Any]:
 def datalog_chain(n: int, repeat: int = 3) -> float:
     """CPU seconds for pyDatalog to answer ``p{n+1}('a')`` through the chain
     ``p{i+1}(X) <= p{i}(X)``, i = 1..n, from ``+ p1('a')`` (best of ``repeat``, each on a
-    fresh program; loading the program is not counted)."""
+    fresh program; loading the program is not counted).
+    """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
     program = "\n".join(f"p{i + 1}(X) <= p{i}(X)" for i in range(1, n + 1)) + "\n+ p1('a')\n"
@@ -264,7 +269,8 @@ def datalog_chain(n: int, repeat: int = 3) -> float:
 
 def tree_edges(n: int) -> list[tuple[int, int]]:
     """``n`` parent edges of a binary tree: ``i // 2 -> i + 1`` (node k's children are
-    2k + 1 and 2k + 2)."""
+    2k + 1 and 2k + 2).
+    """
     return [(i // 2, i + 1) for i in range(n)]
 
 
@@ -279,7 +285,8 @@ def grandparents(n: int) -> int:
 def datalog_facts(n: int, queries: int = 1_000) -> dict[str, float]:
     """Grandparents over ``n`` facts ``parent(pi, pj)`` (a binary tree) in pyDatalog:
     ``load`` asserts the facts, ``ground`` answers ``queries`` questions
-    ``grand('pk', Z)``, ``all`` answers ``grand(X, Z)`` (every pair)."""
+    ``grand('pk', Z)``, ``all`` answers ``grand(X, Z)`` (every pair).
+    """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
     pyDatalog.clear()

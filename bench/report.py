@@ -63,7 +63,8 @@ QUICK = Sizes(
 @dataclass
 class Ratio:
     """One line of the summary: ``ours`` and ``peer`` in ``unit``; ``ratio`` is the peer's
-    cost over ours (or our rate over the peer's): above 1 we are faster."""
+    cost over ours (or our rate over the peer's): above 1 we are faster.
+    """
 
     workload: str
     measure: str
@@ -80,7 +81,8 @@ class Ratio:
 @dataclass
 class Results:
     """Everything measured: ``series`` (for the plot: name -> list of (size, seconds)),
-    ``ratios`` (the summary), ``figures`` (the raw dicts), ``missing`` (peers not installed)."""
+    ``ratios`` (the summary), ``figures`` (the raw dicts), ``missing`` (peers not installed).
+    """
 
     series: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
     ratios: list[Ratio] = field(default_factory=list)
@@ -108,7 +110,8 @@ def _ratio(peer: float | None, ours_: float | None) -> float | None:
 
 def _fresh() -> None:
     """Collect, then freeze what is left (interned terms are never freed): a measurement
-    then starts as in a fresh process, without the collector scanning earlier ones' heap."""
+    then starts as in a fresh process, without the collector scanning earlier ones' heap.
+    """
     gc.unfreeze()
     gc.collect()
     gc.freeze()
@@ -387,7 +390,8 @@ PANELS = [
 
 def plot(res: Results, path: Path) -> Path | None:
     """Cost against size, one panel per workload (log-log), and the preemption scenario's
-    CPU as bars; written to ``path`` (PNG, Agg backend). None without matplotlib."""
+    CPU as bars; written to ``path`` (PNG, Agg backend). None without matplotlib.
+    """
     if not peers.available("matplotlib"):
         _say("   (matplotlib is not installed: no plot)")
         return None
@@ -446,7 +450,8 @@ def plot(res: Results, path: Path) -> Path | None:
 
 def _area(file: str) -> str:
     """Where a profiled function lives: a package (``lark``, ``simpy``), one of our modules
-    (``sneps/inference.py``), or ``builtins`` (C functions: ``isinstance``, dict methods...)."""
+    (``sneps/inference.py``), or ``builtins`` (C functions: ``isinstance``, dict methods...).
+    """
     if "site-packages/" in file:
         return file.split("site-packages/", 1)[1].split("/", 1)[0]
     if "/src/" in file:
@@ -487,7 +492,8 @@ def _mission_job(scenario: Any, kind: str) -> Callable[[], object]:
 def profile(out: Path, top: int = 12) -> None:
     """cProfile the timed part of each workload where we are behind (set-up excluded);
     print the time by module and the functions with the most time of their own, and write
-    ``out/NAME.prof`` (``python -m pstats``, snakeviz...)."""
+    ``out/NAME.prof`` (``python -m pstats``, snakeviz...).
+    """
     from uxo.world import builtin_scenario
 
     gather = builtin_scenario("appendix-a-gather")
@@ -526,7 +532,8 @@ def profile(out: Path, top: int = 12) -> None:
 
 def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
     """Measure everything, print the tables and the summary, write the plot and the
-    figures (``benchmarks.png``, ``benchmarks.json``) to ``out``."""
+    figures (``benchmarks.png``, ``benchmarks.json``) to ``out``.
+    """
     res = Results()
     t0 = time.perf_counter()
     versions = {d: peers.version(d) for d in (*peers.PEERS, "matplotlib")}

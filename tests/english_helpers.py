@@ -1,5 +1,6 @@
 """Asking the English layer a question in a test: a lexicon, beliefs, acts under way and
-explanations, and the answer it gives."""
+explanations, and the answer it gives.
+"""
 
 from __future__ import annotations
 
@@ -21,7 +22,8 @@ NAMES = ["Z1", "Z2", "Z3", "Z4"]
 @cache
 def uxo_lexicon() -> Lexicon:
     """The agent's lexicon with the zones of Appendix A, built once (a grammar takes 0.5 s);
-    the ``lex`` fixture of ``conftest``."""
+    the ``lex`` fixture of ``conftest``.
+    """
     return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=NAMES)
 
 
@@ -37,7 +39,8 @@ def reply(
     why: Mapping[str, Any] | None = None,
 ) -> str:
     """The answer to ``question`` with these beliefs told, these acts under way and these
-    explanations (act -> what ``Executive.why`` would say) of them."""
+    explanations (act -> what ``Executive.why`` would say) of them.
+    """
     reasoner = Reasoner()
     for b in beliefs:
         reasoner.tell(t(b))

@@ -1,5 +1,6 @@
 """Running a whole mission in a test: the transcript's lines and the event log's records,
-and the worlds tests build from the shipped scenarios instead of retyping their maps."""
+and the worlds tests build from the shipped scenarios instead of retyping their maps.
+"""
 
 from __future__ import annotations
 
@@ -74,7 +75,8 @@ def appendix_a(
     """The map of Appendix A (Z1 the field, Z2 parking, Z3 the recharging station, Z4 the
     drop-off zone: ``builtin_scenario("appendix-a-gather")``'s zones, or ``zones``) with
     these objects, faults and commands, and a robot with the default figures of
-    :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20))."""
+    :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20)).
+    """
     base = shipped("appendix-a-gather")
     return replace(
         base, name=name, seed=seed, commands=tuple(commands),
@@ -92,7 +94,8 @@ def three_objects(*commands: str, faults: Iterable[Fault] = (), zones: Iterable[
                   seed: int = 1, **robot: Any) -> Scenario:
     """Appendix A's map with the first three objects of its gathering demonstration (a UXO, a
     piece of clutter, a UXO), told ``commands`` (default: "Clear the field."); see
-    :func:`appendix_a` for the robot."""
+    :func:`appendix_a` for the robot.
+    """
     return appendix_a(*(commands or ("Clear the field.",)),
                       objects=shipped("appendix-a-gather").objects[:3], faults=faults,
                       zones=zones, seed=seed, **robot)
@@ -107,7 +110,8 @@ def explorers_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Ite
                **robot: Any) -> Scenario:
     """An exploratory tester's map: a field Fld, a drop-off zone Dz west of it, a recharging
     station Chg north of that, a parking zone Park south of the field; two UXOs and a piece
-    of clutter in the field, and ``more``; the robot starts at (10, -10), in Park."""
+    of clutter in the field, and ``more``; the robot starts at (10, -10), in Park.
+    """
     return Scenario(
         name="base", seed=1,
         commands=("Clear the field.",) if commands is None else tuple(commands),
@@ -121,7 +125,8 @@ def explorers_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Ite
 
 def overlap_map() -> Scenario:
     """A map whose drop-off zone (Hole) and parking zone (Home) lie inside the field (Big),
-    with the robot starting in both, its battery just above the low mark."""
+    with the robot starting in both, its battery just above the low mark.
+    """
     return Scenario(
         name="scenario", seed=3, commands=("Clear the field.",),
         robot=RobotSpec(start=(50.0, 50.0), battery_start=26.0),

@@ -10,7 +10,7 @@ from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
 
 sys.path.insert(0, str(Path(__file__).parent))
-from acting_helpers import Agent  # noqa: E402
+from acting_helpers import Agent
 
 KB = """
 all(x)(wheneverdo(Tick(x), cascade(Go(x), Handle(x)))).

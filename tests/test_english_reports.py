@@ -29,7 +29,8 @@ class Heard:
 
     def run(self, script: str) -> list[str]:
         """One step a line: ``start ACT``, ``end ACT``, ``stop ACT``, ``fail ACT``, ``abort
-        ACT``, ``believe P``, ``flush``; the runner's calls, in the transcript's order."""
+        ACT``, ``believe P``, ``flush``; the runner's calls, in the transcript's order.
+        """
         for line in script.strip().splitlines():
             step, _, arg = line.strip().partition(" ")
             if step == "flush":

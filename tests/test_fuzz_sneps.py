@@ -1,6 +1,7 @@
 """Fuzzing ``sneps run`` (the ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` for
 the long one): generated and mutated SNePSLOG exits 0, or 2 with a located message, never an
-internal error or a traceback, in bounded time and memory."""
+internal error or a traceback, in bounded time and memory.
+"""
 
 from __future__ import annotations
 

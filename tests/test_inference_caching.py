@@ -1,5 +1,6 @@
 """Remembered answers and activations are never stale: every change that could alter an
-answer is seen, whatever the predicate, the head of the first argument or the rules."""
+answer is seen, whatever the predicate, the head of the first argument or the rules.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from sneps.kb import change_keys, dependency_key
 from sneps.snepslog import parse_term
 
 
-def t(text: str):  # noqa: ANN201 - a term
+def t(text: str):
     return parse_term(text)
 
 

@@ -1,6 +1,7 @@
 """The work inference does grows with what it has to derive, not with its cube.
 
-Work is counted as look-ups of a belief (``KnowledgeBase.believes``): no timing."""
+Work is counted as look-ups of a belief (``KnowledgeBase.believes``): no timing.
+"""
 
 from __future__ import annotations
 

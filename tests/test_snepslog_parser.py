@@ -483,7 +483,8 @@ def _n(args: list[Term]) -> int:
 @st.composite
 def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -> Term:
     """A term that may stand where a wff stands (never the empty set); the names in
-    ``scope`` are bound by an enclosing quantifier."""
+    ``scope`` are bound by an enclosing quantifier.
+    """
     leaves = [constants, numbers, strings, query_vars]
     if scope:
         leaves.append(st.sampled_from(sorted(scope)).map(var))

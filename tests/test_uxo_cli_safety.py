@@ -2,7 +2,8 @@
 in place only whole (a run cut short keeps its partial log beside the target), goes to
 standard output with ``--events -``; text echoed to the terminal cannot send it escape
 sequences; ``--say=-x`` says a sentence that begins with '-'; a run cut at the time limit
-says so."""
+says so.
+"""
 
 from __future__ import annotations
 

@@ -46,9 +46,9 @@ if TYPE_CHECKING:
     from .session import Session
 
 __all__ = [
+    "Chunk",
     "DemoCommand",
     "DemoReader",
-    "Chunk",
     "Item",
     "Printed",
     "Wff",
@@ -90,7 +90,8 @@ class DemoCommand:
 
     ``kind`` is ``lisp`` (``^^`` block, ``^`` form, ``%`` SNePSUL), ``keyword`` (``keyword``
     names it), ``wff`` (``punctuation`` is its terminal ``.``, ``!``, ``?``, ``??`` or
-    ``?(i j)``) or ``answer`` (a line taken by a question SNePS asked the user)."""
+    ``?(i j)``) or ``answer`` (a line taken by a question SNePS asked the user).
+    """
 
     line: int
     text: str
@@ -160,7 +161,8 @@ def _depth(text: str) -> int:
 def _wff_end(text: str) -> tuple[int, str] | None:
     """Where the first complete wff command of ``text`` ends, and its punctuation: at a
     terminal punctuation mark outside every bracket and string, followed by a space or the
-    end of the text."""
+    end of the text.
+    """
     depth = 0
     quote = ""
     escaped = False
@@ -195,7 +197,8 @@ def _wff_end(text: str) -> tuple[int, str] | None:
 
 class DemoReader:
     """Reads a demo file command by command (:meth:`next_command`) or line by line
-    (:meth:`next_answer`, for what a question SNePS asked the user takes)."""
+    (:meth:`next_answer`, for what a question SNePS asked the user takes).
+    """
 
     def __init__(self, text: str) -> None:
         self.lines = text.splitlines()
@@ -258,7 +261,8 @@ class DemoReader:
 
     def _keyword_command(self, first: int, text: str, keyword: str) -> DemoCommand:
         """A keyword command: it goes on while its brackets are open, or its line ends with
-        a backslash."""
+        a backslash.
+        """
         body = [text]
         while (_depth("\n".join(body)) > 0 or body[-1].endswith("\\")) and (
             got := self._take_line()
@@ -293,7 +297,8 @@ class DemoReader:
 def split_demo(text: str, prompts: Sequence[int] = ()) -> list[DemoCommand]:
     """The commands of a demo file; ``prompts[k]`` is how many questions SNePS asked the
     user during the k-th command (each takes the next line of the file as its answer, and
-    those lines come in the list as ``answer`` commands)."""
+    those lines come in the list as ``answer`` commands).
+    """
     reader = DemoReader(text)
     out: list[DemoCommand] = []
     k = 0
@@ -386,7 +391,8 @@ def parse_transcript(text: str) -> list[Chunk]:
     end at ``CPU time : ...`` lines (what follows the last is the end of the session); a
     transcript without them is cut at the prompts instead. The prompt that begins a chunk
     is removed from it; the warnings SNePS prints before a prompt are kept (they are noise
-    that :func:`parse_output_lines` drops)."""
+    that :func:`parse_output_lines` drops).
+    """
     lines = text.splitlines()
     start = next((i for i, ln in enumerate(lines) if _PROMPT.match(ln)), len(lines))
     body = lines[start:]
@@ -422,7 +428,8 @@ def parse_transcript(text: str) -> list[Chunk]:
 def parse_output_lines(text: str) -> Printed:
     """The wffs and the other printed lines of a chunk (blank lines, warnings, Lisp echoes
     and trace lines dropped; a chunk reporting a contradiction keeps only its wffs outside
-    SNeBR's dialogue)."""
+    SNeBR's dialogue).
+    """
     p = Printed()
     if "contradiction was detected" in text.lower():
         p.contradiction = True
@@ -631,7 +638,8 @@ def canonical_term(s: str) -> Any:
     case folded, quotes (``"..."``, ``|...|``) dropped, sets unordered, a set of one the
     same as its element, ``a and b`` the same as ``and{a, b}``, ``a => b`` the same as
     ``{a} v=> {b}`` and ``{a} &=> {b}``, redundant parentheses ignored. What cannot be read
-    is compared as written, spaces and case ignored."""
+    is compared as written, spaces and case ignored.
+    """
     try:
         return _TermParser(s).whole()
     except (_TermError, RecursionError):
@@ -656,7 +664,8 @@ _ANY_ORDER = re.compile(r"\b(do-all|withall|sniterate)\b", re.IGNORECASE)
 @dataclass
 class Item:
     """One thing compared: a command of a category, what SNePS 2.8 printed for it and what
-    ``sneps`` printed."""
+    ``sneps`` printed.
+    """
 
     command: DemoCommand
     category: str
@@ -708,7 +717,8 @@ def run_sneps(
     command beginning on each line, and the error that stopped it (``""`` if none).
 
     With ``commands`` (the lenient measure), each command is parsed and run alone, and one
-    that ``sneps`` cannot parse is passed over (its line and error go in ``unparsed``)."""
+    that ``sneps`` cannot parse is passed over (its line and error go in ``unparsed``).
+    """
     from .cli import printer
     from .errors import SnepsError
     from .session import Record, Session
@@ -742,7 +752,7 @@ def run_sneps(
         return printed, f"stopped after {seconds:g} s"
     except RecursionError:
         return printed, "too deeply nested for Python's stack"
-    except Exception as exc:  # noqa: BLE001 - a bug of sneps: measured, not fatal
+    except Exception as exc:
         return printed, f"internal error: {type(exc).__name__}: {exc}"
     finally:
         if use_alarm:
@@ -770,7 +780,8 @@ def _collect(p: Printed, text: str, is_terms: bool) -> None:
 def _run_one_by_one(session: Session, path: Path, commands: Sequence[DemoCommand],
                     unparsed: dict[int, str] | None) -> None:
     """The lenient measure: each command parsed and run alone; one that does not parse is
-    passed over (its line and error go in ``unparsed``)."""
+    passed over (its line and error go in ``unparsed``).
+    """
     from .errors import SnepsError
 
     for c in commands:
@@ -805,7 +816,8 @@ class FileResult:
 
 def items_of(demo_text: str, transcript_text: str) -> tuple[list[Item], str]:
     """The items to compare of a demo and its transcript (with nothing yet from
-    ``sneps``), and a note if the two do not line up one command a chunk."""
+    ``sneps``), and a note if the two do not line up one command a chunk.
+    """
     items, note, _ = _items(demo_text, transcript_text)
     return items, note
 
@@ -833,7 +845,8 @@ def compare_file(
     demo: Path, transcript: Path, seconds: float = 60.0, lenient: bool = False
 ) -> FileResult:
     """Run one demo and compare it with its transcript. ``lenient``: the commands
-    ``sneps`` cannot parse are passed over instead of failing the whole file."""
+    ``sneps`` cannot parse are passed over instead of failing the whole file.
+    """
     demo_text = demo.read_text(encoding="utf-8", errors="replace")
     transcript_text = transcript.read_text(encoding="utf-8", errors="replace")
     items, note, commands = _items(demo_text, transcript_text)
@@ -952,7 +965,7 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
         return 0
     except BrokenPipeError:
         return 0
-    except Exception as exc:  # noqa: BLE001 - a bug of this tool: one line, status 1
+    except Exception as exc:
         sys.stderr.write(f"sneps.conformance: internal error: {type(exc).__name__}: {exc}\n")
         return 1
 

@@ -112,7 +112,8 @@ def _file_name(text: str) -> str:
 class _EventLog:
     """The event log file. A failed write (the disk is full...) must not disturb the run (an
     exception raised in the world's processes would be taken for an act's failure): it is
-    remembered in ``error``, later records are dropped, and the command reports it at the end."""
+    remembered in ``error``, later records are dropped, and the command reports it at the end.
+    """
 
     def __init__(self, name: str, stream: IO[str], temp: str | None = None,
                  target: str | None = None) -> None:
@@ -173,7 +174,8 @@ class _EventLog:
 
     def keep_partial(self, why: str) -> None:
         """The run was cut short: the log so far is kept as ``NAME.partial`` beside the
-        target, which is left as it was; said on standard error."""
+        target, which is left as it was; said on standard error.
+        """
         self.close()
         if self.temp is None:
             return
@@ -189,7 +191,8 @@ class _EventLog:
 
 def _same_file(a: str, b: str) -> bool:
     """Whether the paths ``a`` and ``b`` name the same file: the same resolved path, or the
-    same file through a hard or symbolic link."""
+    same file through a hard or symbolic link.
+    """
     try:
         if os.path.samefile(a, b):
             return True
@@ -201,13 +204,14 @@ def _same_file(a: str, b: str) -> bool:
 def _open_log(name: str) -> _EventLog:
     """The event log of ``--events NAME``: standard output for ``-``; a file that is not a
     regular one (``/dev/null``, a pipe) written in place; else a temporary file beside NAME,
-    renamed to NAME when the run ends (:meth:`_EventLog.commit`)."""
+    renamed to NAME when the run ends (:meth:`_EventLog.commit`).
+    """
     if name == "-":
         return _EventLog("<stdout>", sys.stdout)
     if os.path.isdir(name):
         raise OSError(21, "is a directory")
     if os.path.exists(name) and not os.path.isfile(name):
-        return _EventLog(name, open(name, "w", encoding="utf-8"))  # noqa: SIM115
+        return _EventLog(name, open(name, "w", encoding="utf-8"))
     target = os.path.realpath(name)  # a symbolic link stays one: the file it names is replaced
     folder = os.path.dirname(target) or "."
     base = os.path.basename(target)
@@ -274,7 +278,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RecursionError:
         sys.stderr.write("uxo: error: a term, rule or plan is nested too deeply to be carried out\n")
         return 2
-    except Exception as exc:  # noqa: BLE001 - a bug of ours: said in one line, no traceback
+    except Exception as exc:
         return internal_error("uxo", exc)
 
 
@@ -383,7 +387,8 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
 
 def _run_with_map(mission: Mission, commands: list[str] | None, console: Console) -> None:
     """Run with the world drawn live at the bottom of the terminal; the transcript scrolls
-    above it (both go through the one console, so they do not garble each other)."""
+    above it (both go through the one console, so they do not garble each other).
+    """
     from rich.live import Live
 
     from uxo.world.map import render
@@ -409,7 +414,8 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
           prompt_to: IO[str] | None = None) -> int:
     """The ``: `` prompt. With pacing on a terminal, the world goes on while you type: a
     sentence is taken in the middle of a task ("Stop.", "Why are you going to Z3?"). Read
-    from a pipe, or with ``--fast``, each sentence is given once the previous task is over."""
+    from a pipe, or with ``--fast``, each sentence is given once the previous task is over.
+    """
     interactive = sys.stdin.isatty()
     if interactive:
         try:
@@ -436,7 +442,8 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
 
 def _input(prompt: str, prompt_to: IO[str] | None) -> str:
     """A line typed by the user, after ``prompt`` (written to ``prompt_to`` when the event
-    log, not the transcript, is on standard output)."""
+    log, not the transcript, is on standard output).
+    """
     if prompt_to is None or not prompt:
         return input(prompt)
     prompt_to.write(prompt)
@@ -451,7 +458,8 @@ class LiveClock:
     """The simulated time the live world should have reached: it grows with wall-clock time,
     ``speed`` simulated seconds a real second, from ``start``. (Advancing by a tick from
     ``env.now`` instead never reaches an event further than a tick away: ``env.now`` only
-    moves when an event is processed.)"""
+    moves when an event is processed.)
+    """
 
     def __init__(self, start: float, speed: float,
                  clock: Callable[[], float] = time.monotonic) -> None:
@@ -461,7 +469,8 @@ class LiveClock:
 
     def restart(self, now: float) -> None:
         """Count from simulated time ``now``, as of this moment (after the world waited for
-        the user, it does not race to catch up on the time it waited)."""
+        the user, it does not race to catch up on the time it waited).
+        """
         self.sim0 = now
         self.wall0 = self.clock()
 

@@ -57,7 +57,8 @@ def _save(out: Path, n: int, prop: str, case: Case, exc: BaseException) -> Path:
 
 class _ShrunkEnough(BaseException):
     """Raised once a failure has been shrunk for long enough: a BaseException, which
-    hypothesis does not take for a failure of the test, so the round ends at once."""
+    hypothesis does not take for a failure of the test, so the round ends at once.
+    """
 
 
 def _round(prop: suite.Property, seed: int, examples: int, shrink_seconds: float,
@@ -86,14 +87,15 @@ def _round(prop: suite.Property, seed: int, examples: int, shrink_seconds: float
         pass
     except HypothesisException:  # flaky (a timeout that did not repeat), or shrinking cut short
         pass
-    except Exception as exc:  # noqa: BLE001 - a bug of the fuzzer itself: say it, go on
+    except Exception as exc:
         print(f"  the fuzzer failed: {type(exc).__name__}: {exc}", flush=True)
     return found
 
 
 def replay(out: Path, seconds: float) -> int:
     """Run each saved reproducer's command again (in a copy of its directory) and say how it
-    ends now: for checking what a fix changed."""
+    ends now: for checking what a fix changed.
+    """
     import shlex
     import shutil
     import subprocess

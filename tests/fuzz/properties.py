@@ -120,14 +120,16 @@ class Outcome:
 
 class _Timeout(BaseException):
     """Raised by the wall-clock alarm; a BaseException, so that ``except Exception`` in the
-    commands does not take it for a bug of theirs."""
+    commands does not take it for a bug of theirs.
+    """
 
 
 @contextlib.contextmanager
 def _alarm(seconds: float) -> Iterator[list[bool]]:
     """Stop the run after ``seconds`` of this process's CPU time (a runaway computes; a
     loaded machine does not make a slow run of it), or four times as long by the wall clock
-    (a run that waits forever)."""
+    (a run that waits forever).
+    """
     fired = [False]
 
     def ring(signum: int, frame: FrameType | None) -> None:
@@ -171,7 +173,8 @@ def _main(program: str):  # type: ignore[no-untyped-def]
 def run_in_process(case: Case, limit: float, events: str | None = None) -> Outcome:
     """Run ``case`` by calling the command's ``main`` here, within ``limit`` seconds of CPU
     time (and four times that of wall clock); ``events`` names the event-log file of the
-    case, read back into the outcome."""
+    case, read back into the outcome.
+    """
     main = _main(case.program)
     out, err = io.StringIO(), io.StringIO()
     escaped = None
@@ -186,7 +189,7 @@ def run_in_process(case: Case, limit: float, events: str | None = None) -> Outco
                 code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
             except _Timeout:
                 pass
-            except BaseException as exc:  # noqa: BLE001 - what escaped main() is the finding
+            except BaseException as exc:
                 escaped = "".join(traceback.format_exception(exc))
         log = where / events if events else None
         data = log.read_bytes() if log is not None and log.is_file() else None
@@ -217,7 +220,8 @@ def run_in_subprocess(case: Case, limit: float, memory_mib: int) -> Outcome:
     """Run ``case`` in a child Python killed after ``limit`` seconds, whose address space is
     limited (to twice ``memory_mib`` MiB and 512 MiB more, for the interpreter's own
     mappings: a runaway gets a MemoryError instead of the machine's memory); the outcome says
-    the child's peak resident memory, which :func:`check_memory` holds to ``memory_mib``."""
+    the child's peak resident memory, which :func:`check_memory` holds to ``memory_mib``.
+    """
     start = time.monotonic()
     env = dict(os.environ)
     env.pop("SNEPS_DEBUG", None)
@@ -256,7 +260,8 @@ def _show(o: Outcome) -> str:
 def located(case: Case, err: str) -> bool:
     """Whether ``err`` says where the problem is: a line ``FILE[:LINE[:COL]]: error: ...``
     naming a file of the case's command line, or a usage error of the command line itself
-    (argparse's ``usage: ...`` then ``PROG: error: ...``)."""
+    (argparse's ``usage: ...`` then ``PROG: error: ...``).
+    """
     if err.startswith("usage: ") and LOCATED.search(err):
         return True
     names = [a for a in case.args if not a.startswith("-")] + list(case.files)
@@ -270,7 +275,8 @@ def located(case: Case, err: str) -> bool:
 
 def check_exit(o: Outcome, limit: float, case: Case | None = None) -> None:
     """Exit 0, or 2 with a located message (naming a file of ``case``); never 1, an
-    internal error or a traceback; and within the wall-clock limit."""
+    internal error or a traceback; and within the wall-clock limit.
+    """
     if o.timed_out:
         raise TooSlow(f"still running after {limit:g} s of CPU time (or {4 * limit:g} s of "
                       "wall clock)")
@@ -297,7 +303,8 @@ def check_memory(o: Outcome, memory_mib: int) -> None:
 def check_events(log: bytes | None, uxos: int) -> list[dict[str, object]]:
     """The event log's invariants: JSON Lines, every record with ``t`` and ``type``; ``t``
     never goes back; exactly one ``end`` record, the last; its UXO counts add up to the
-    total, which is the scenario's number of UXOs (``uxos``, when known: not negative)."""
+    total, which is the scenario's number of UXOs (``uxos``, when known: not negative).
+    """
     if log is None:
         raise EventLogBroken("the run exited 0 but wrote no event log")
     try:
@@ -355,7 +362,8 @@ _RAW_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f\x9b]")
 
 def check_printable(o: Outcome) -> None:
     """No control character (an escape sequence: clear-screen, a title) reaches the
-    transcript raw: what the input said is printed escaped."""
+    transcript raw: what the input said is printed escaped.
+    """
     m = _RAW_CONTROL.search(o.out) or _RAW_CONTROL.search(o.err)
     if m:
         where = o.out if _RAW_CONTROL.search(o.out) else o.err
@@ -368,7 +376,8 @@ def check_printable(o: Outcome) -> None:
 @dataclass(frozen=True)
 class Limits:
     """Seconds per in-process run (CPU time; four times that of wall clock), wall-clock
-    seconds per subprocess run, and MiB per subprocess."""
+    seconds per subprocess run, and MiB per subprocess.
+    """
 
     seconds: float = 20.0
     subprocess_seconds: float = 60.0
@@ -420,7 +429,8 @@ def stays_bounded(case: Case, limits: Limits) -> Outcome:
 
 def keeps_its_log(case: Case, uxos: int, limits: Limits, replay: bool = True) -> Outcome:
     """The run exits cleanly; when it ran (exit 0) its event log keeps its invariants, and
-    the same run again gives the same log byte for byte."""
+    the same run again gives the same log byte for byte.
+    """
     with about(case):
         o = exits_cleanly(case, limits)
         if o.code == 0:

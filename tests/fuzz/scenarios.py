@@ -51,7 +51,8 @@ def _string(s: str) -> str:
 
 class Raw(str):
     """A TOML value written as it is (a number of thousands of digits, which ``int`` would
-    refuse to convert to a string)."""
+    refuse to convert to a string).
+    """
 
 
 def _value(v: Any) -> str:

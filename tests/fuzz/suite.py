@@ -68,7 +68,8 @@ Check = Callable[[Any, Limits], Case]
 @dataclass(frozen=True)
 class Property:
     """A property: the input strategy, the check (which returns the case it ran, and raises
-    a ``PropertyFailed`` when the run breaks a promise) and its number of examples in CI."""
+    a ``PropertyFailed`` when the run breaks a promise) and its number of examples in CI.
+    """
 
     name: str
     strategy: Callable[[bool], st.SearchStrategy[Any]]  # huge: the long profile's inputs
@@ -118,7 +119,8 @@ def _uxo_valid(doc: dict[str, Any], limits: Limits) -> Case:
 
 def _count(data: bytes, known: int) -> int:
     """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it
-    (which takes some texts that ``tomllib`` refuses, such as a lone carriage return)."""
+    (which takes some texts that ``tomllib`` refuses, such as a lone carriage return).
+    """
     if known >= 0:
         return known
     try:
@@ -134,7 +136,7 @@ def _count(data: bytes, known: int) -> int:
         path.write_bytes(data)
         try:
             return sum(1 for o in load_scenario(path).objects if o.kind == "uxo")
-        except Exception:  # noqa: BLE001 - not loadable: the run did not get as far as a log
+        except Exception:
             return -1
 
 

@@ -45,7 +45,8 @@ _NAME = re.compile(r"\|[^|]*\||(?:[^\W\d]|\*)[\w\-*]*")
 
 def _quoted(text: str) -> str:
     """``text`` with every name that SNePSLOG prints quoted written quoted: ``Goto(and)``
-    is ``Goto(|and|)``, the way an act on a zone named ``and`` prints."""
+    is ``Goto(|and|)``, the way an act on a zone named ``and`` prints.
+    """
     from sneps.terms import sym
 
     return _NAME.sub(lambda m: m[0] if m[0].startswith("|") else str(sym(m[0])), text)
@@ -74,14 +75,16 @@ def pattern_key(pattern: str) -> str | None:
 
 def _key(t: Term) -> str:
     """``t`` printed, lower-cased, with SNePSLOG's quotes of reserved words left out (so
-    ``GOTO(AND)`` compares equal to ``Goto(|and|)``)."""
+    ``GOTO(AND)`` compares equal to ``Goto(|and|)``).
+    """
     return str(t).lower().replace("|", "")
 
 
 @functools.lru_cache(maxsize=1024)
 def sub_terms(act: str) -> frozenset[str]:
     """Every sub-term of the act term ``act`` (itself included, and the names of its
-    functions), canonical and lower-cased; just ``act`` lower-cased when it does not parse."""
+    functions), canonical and lower-cased; just ``act`` lower-cased when it does not parse.
+    """
     term = read_term(act)
     if term is None:
         return frozenset({act.strip().lower().replace("|", "")})
@@ -98,6 +101,7 @@ def sub_terms(act: str) -> frozenset[str]:
 
 def act_matches(pattern: str, act: str) -> bool:
     """Whether the fault pattern ``pattern`` (the text after ``start:`` or ``end:``) names
-    the act whose SNePSLOG term is ``act`` (see the module's docstring)."""
+    the act whose SNePSLOG term is ``act`` (see the module's docstring).
+    """
     key = pattern_key(pattern)
     return key is not None and key in sub_terms(act)

@@ -41,7 +41,8 @@ def printable(text: str, keep: str = "") -> str:
     ``\\u202e``...), so that text from a user or a scenario echoed to a terminal (the
     transcript, warnings, errors) cannot clear the screen, set the title or reorder what
     follows; characters in ``keep`` (say ``"\\n\\t"``) are left as they are. Normal text is
-    returned unchanged."""
+    returned unchanged.
+    """
     if text.isprintable() and not keep:
         return text
     out: list[str] = []

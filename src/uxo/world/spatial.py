@@ -168,7 +168,8 @@ class PointIndex(Generic[T]):
 
     def misplaced(self) -> list[int]:
         """The ids of the objects that moved since they were put in (the index has them in
-        the cell of where they were)."""
+        the cell of where they were).
+        """
         put = self._put_at
         return [oid for oid, o in self._items.items()
                 if o.at is not put[oid] and o.at != put[oid]]
@@ -178,7 +179,8 @@ class PointIndex(Generic[T]):
     def nearest(self, p: Point, area: Rect) -> T | None:
         """The object ``area.contains`` with the least squared distance to ``p`` (computed
         as ``(ox - x) * (ox - x) + (oy - y) * (oy - y)``), the least id among equals;
-        ``None`` if there is none."""
+        ``None`` if there is none.
+        """
         x, y = p
         best: T | None = None
         bd = math.inf
@@ -210,7 +212,8 @@ class PointIndex(Generic[T]):
 
     def first_swept(self, area: Rect) -> T | None:
         """The object ``area.contains`` with the least ``(at[1], at[0], id)``; ``None`` if
-        there is none."""
+        there is none.
+        """
         best: T | None = None
         bkey = (math.inf, math.inf, 0)
         for o in self._aside.values():
@@ -235,7 +238,8 @@ class PointIndex(Generic[T]):
         """The cells that may hold an object ``area.contains`` (widened by ``fz``), in
         increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold
         (a cell's is never below its parent's): the leaves, with their objects. The caller
-        stops when the bound passes the best it has found."""
+        stops when the bound passes the best it has found.
+        """
         ax0, ay0 = area.x0 - EPS - fz, area.y0 - EPS - fz
         ax1, ay1 = area.x1 + EPS + fz, area.y1 + EPS + fz
         ox0, oy0 = self._ox, self._oy
@@ -275,7 +279,8 @@ class PointIndex(Generic[T]):
 
     def around(self, p: Point, r: float) -> list[T]:
         """The objects that may lie within ``r`` of ``p`` (every one that does, and some
-        that do not: the caller tests the distance), by increasing id."""
+        that do not: the caller tests the distance), by increasing id.
+        """
         x, y = p
         found = list(self._aside.values())
         fz = self._fuzz(x, y)
@@ -311,5 +316,6 @@ class PointIndex(Generic[T]):
 
     def _fuzz(self, x: float, y: float) -> float:
         """How far past a cell's bounds an object filed in it may lie, as computed from
-        ``(x, y)``: a margin far wider than the rounding errors of the arithmetic."""
+        ``(x, y)``: a margin far wider than the rounding errors of the arithmetic.
+        """
         return _ROUND * (self._span + abs(x) + abs(y))
