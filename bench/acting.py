@@ -80,7 +80,13 @@ def preempt_and_resume(alarms: int = 2_000) -> dict[str, Any]:
     cpu = time.process_time() - t0
     completed = sum(1 for _, p, a in body.log if p == "end" and a == "Step4")
     stops = sum(1 for _, p, _ in body.log if p == "stop")
-    return {"decisions": ex.decisions, "cpu": cpu, "tasks": completed, "stops": stops, "alarms": alarms}
+    return {
+        "decisions": ex.decisions,
+        "cpu": cpu,
+        "tasks": completed,
+        "stops": stops,
+        "alarms": alarms,
+    }
 
 
 def main() -> None:

@@ -88,7 +88,9 @@ def ground(facts: int = 100_000, queries: int = 20_000) -> tuple[float, float]:
 
 def main() -> None:
     print("Inference: a chain of N rules all(x)(Pi(x) => Pi+1(x)), CPU seconds")
-    print(f"{'N':>7} {'forward':>10} {'x N=100':>8} {'vs SNePS':>9} {'backward':>10} {'x N=100':>8} {'vs SNePS':>9}")
+    print(
+        f"{'N':>7} {'forward':>10} {'x N=100':>8} {'vs SNePS':>9} {'backward':>10} {'x N=100':>8} {'vs SNePS':>9}"
+    )
     base: dict[str, float] = {}
     for n in (100, 1_000, 10_000):
         f, b = forward(n), backward(n)
@@ -96,12 +98,18 @@ def main() -> None:
         base.setdefault("b", b)
         vs_f = f"{SNEPS28['forward'] / f:8.0f}x" if n == 100 else ""
         vs_b = f"{SNEPS28['backward'] / b:8.0f}x" if n == 100 else ""
-        print(f"{n:>7} {f:>10.4f} {f / base['f']:>8.1f} {vs_f:>9} {b:>10.4f} {b / base['b']:>8.1f} {vs_b:>9}")
+        print(
+            f"{n:>7} {f:>10.4f} {f / base['f']:>8.1f} {vs_f:>9} {b:>10.4f} {b / base['b']:>8.1f} {vs_b:>9}"
+        )
     text = "\n".join(f"P{i}(a{i})." for i in range(10_000))
     parse("warm(up).")
     t0 = time.process_time()
     assert len(parse(text)) == 10_000
-    print(f"parsing 10,000 facts of SNePSLOG: {time.process_time() - t0:.3f} s (goal: well under 2 s)")
+    print(
+        f"parsing 10,000 facts of SNePSLOG: {time.process_time() - t0:.3f} s (goal: well under 2 s)"
+    )
     hit, miss = ground()
     print(f"ground question among 100,000 facts: {hit:.2f} us believed, {miss:.2f} us not believed")
-    print("(goals: 1,000 rules forward < 0.2 s, backward < 0.05 s, linear growth; ground in microseconds)")
+    print(
+        "(goals: 1,000 rules forward < 0.2 s, backward < 0.05 s, linear growth; ground in microseconds)"
+    )

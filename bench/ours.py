@@ -111,7 +111,10 @@ def facts(n: int, queries: int = 1_000) -> dict[str, float]:
     people = [sym(f"p{i}") for i in range(n + 1)]
     edges = [app("Parent", people[p], people[c]) for p, c in tree_edges(n)]
     x, y, z = var("x"), var("y"), var("z")
-    rule = forall([x, y, z], entail([app("Parent", x, y), app("Parent", y, z)], [app("Grand", x, z)], kind="and"))
+    rule = forall(
+        [x, y, z],
+        entail([app("Parent", x, y), app("Parent", y, z)], [app("Grand", x, z)], kind="and"),
+    )
     r = Reasoner()
     t0 = time.process_time()
     for e in edges:
@@ -135,4 +138,10 @@ def facts(n: int, queries: int = 1_000) -> dict[str, float]:
     for e in edges:
         r2.tell(e, forward=True)
     forward = time.process_time() - t0
-    return {"load": load, "ground": ground / queries, "all": every, "forward": forward, "answers": len(answers)}
+    return {
+        "load": load,
+        "ground": ground / queries,
+        "all": every,
+        "forward": forward,
+        "answers": len(answers),
+    }

@@ -112,7 +112,9 @@ def _durative(world: _World, name: str, duration: int) -> Any:
     return Durative(name=name)
 
 
-def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool = True) -> dict[str, Any]:
+def pytrees_preempt(
+    alarms: int = 2_000, resume: bool = True, every_second: bool = True
+) -> dict[str, Any]:
     """The scenario of ``bench.acting.preempt_and_resume`` as a behaviour tree.
 
     A task of four 3-second steps, repeated for ever, and an alarm every 5 seconds whose
@@ -136,7 +138,9 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
         task = py_trees.composites.Sequence(name="Task", memory=True, children=steps)
     alarm = py_trees.behaviours.CheckBlackboardVariableValue(
         name="Alarm?",
-        check=py_trees.common.ComparisonExpression(variable="alarm", value=True, operator=operator.eq),
+        check=py_trees.common.ComparisonExpression(
+            variable="alarm", value=True, operator=operator.eq
+        ),
     )
     handler = py_trees.composites.Sequence(
         name="Handler", memory=False, children=[alarm, _durative(world, "Handle", 1)]
@@ -167,12 +171,21 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
             continue  # the task is over: it starts again at once, as ours does
         else:
             nxt = world.next_end()
-            candidates = [t for t in (nxt, next_alarm if next_alarm <= alarms * 5 else None) if t is not None]
+            candidates = [
+                t for t in (nxt, next_alarm if next_alarm <= alarms * 5 else None) if t is not None
+            ]
             now = min(candidates) if candidates else end
     cpu = time.process_time() - t0
     tasks = sum(1 for _, phase, a in world.log if phase == "end" and a == "Step4")
     stops = sum(1 for _, phase, _ in world.log if phase == "stop")
-    return {"ticks": ticks, "cpu": cpu, "tasks": tasks, "stops": stops, "alarms": alarms, "sim": end}
+    return {
+        "ticks": ticks,
+        "cpu": cpu,
+        "tasks": tasks,
+        "stops": stops,
+        "alarms": alarms,
+        "sim": end,
+    }
 
 
 def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
@@ -201,9 +214,13 @@ def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
     for i in range(n):
         ok = (i == n - 1) if last else (i == 0)
         branches.append(
-            py_trees.composites.Sequence(name=f"B{i}", memory=False, children=[Guard(f"G{i}", ok), Running(f"A{i}")])
+            py_trees.composites.Sequence(
+                name=f"B{i}", memory=False, children=[Guard(f"G{i}", ok), Running(f"A{i}")]
+            )
         )
-    tree = py_trees.trees.BehaviourTree(py_trees.composites.Selector(name="Root", memory=False, children=branches))
+    tree = py_trees.trees.BehaviourTree(
+        py_trees.composites.Selector(name="Root", memory=False, children=branches)
+    )
     tree.tick()
     best = float("inf")
     for _ in range(3):

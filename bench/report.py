@@ -135,7 +135,9 @@ def preemption(res: Results, s: Sizes) -> None:
     run = _best(lambda: acting.preempt_and_resume(s.alarms), s.repeat)
     rate = run["decisions"] / run["cpu"] if run["cpu"] else float("inf")
     res.figures["preempt.ours"] = run
-    _say(f"   {'system':<44} {'decisions':>9} {'per CPU s':>10} {'tasks':>6} {'stops':>6} {'CPU s':>7}")
+    _say(
+        f"   {'system':<44} {'decisions':>9} {'per CPU s':>10} {'tasks':>6} {'stops':>6} {'CPU s':>7}"
+    )
     _say(f"   {'ours (priorities deduced from a rule)':<44} {run['decisions']:>9} {rate:>10,.0f} "
          f"{run['tasks']:>6} {run['stops']:>6} {run['cpu']:>7.3f}")
     if _have(res, "py-trees"):
@@ -145,17 +147,30 @@ def preemption(res: Results, s: Sizes) -> None:
             ("restarting (no idiom), every second", False, True),
         ]
         for label, resume, every in variants:
-            bt = _best(functools.partial(peers.pytrees_preempt, s.alarms, resume=resume, every_second=every), s.repeat)
+            bt = _best(
+                functools.partial(
+                    peers.pytrees_preempt, s.alarms, resume=resume, every_second=every
+                ),
+                s.repeat,
+            )
             res.figures[f"preempt.pytrees.{label}"] = bt
             bt_rate = bt["ticks"] / bt["cpu"] if bt["cpu"] else float("inf")
             _say(f"   {'py-trees, ' + label:<44} {bt['ticks']:>9} {bt_rate:>10,.0f} "
                  f"{bt['tasks']:>6} {bt['stops']:>6} {bt['cpu']:>7.3f}")
             if resume:
-                res.ratios.append(Ratio(
-                    "preempt & resume", f"scenario CPU, py-trees {label.replace('idiom, ', '')}", "s",
-                    run["cpu"], bt["cpu"], "py-trees", _ratio(bt["cpu"], run["cpu"]), ">= 1",
-                    f"tasks {run['tasks']} vs {bt['tasks']}",
-                ))
+                res.ratios.append(
+                    Ratio(
+                        "preempt & resume",
+                        f"scenario CPU, py-trees {label.replace('idiom, ', '')}",
+                        "s",
+                        run["cpu"],
+                        bt["cpu"],
+                        "py-trees",
+                        _ratio(bt["cpu"], run["cpu"]),
+                        ">= 1",
+                        f"tasks {run['tasks']} vs {bt['tasks']}",
+                    )
+                )
                 if every:
                     res.ratios.append(Ratio(
                         "preempt & resume", "decisions/s vs ticks/s (ticked every second)", "/s",
@@ -181,10 +196,19 @@ def preemption(res: Results, s: Sizes) -> None:
             res.point("tick: py-trees, last branch runs", n, last)
             line += f" {first * 1e3:>10.3f} {last * 1e3:>10.3f}"
             if n == s.acts[-1]:
-                res.ratios.append(Ratio(
-                    "prioritized choice", f"one choice among {n} acts (bt: last branch)", "s",
-                    warm, last, "py-trees", _ratio(last, warm), "", "ours: warm, priorities believed",
-                ))
+                res.ratios.append(
+                    Ratio(
+                        "prioritized choice",
+                        f"one choice among {n} acts (bt: last branch)",
+                        "s",
+                        warm,
+                        last,
+                        "py-trees",
+                        _ratio(last, warm),
+                        "",
+                        "ours: warm, priorities believed",
+                    )
+                )
         _say(line)
 
 
@@ -195,7 +219,9 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
     _say(f"2. Goal processing: count to N by subgoals (goals per CPU second); "
          f"our figure for {s.count_target:,} is extrapolated unless --full")
     rates: dict[str, dict[int, float]] = {"recursive": {}, "sniterate": {}, "agentspeak": {}}
-    sizes_ours = list(s.count_ours) + ([s.count_target] if full and s.count_target not in s.count_ours else [])
+    sizes_ours = list(s.count_ours) + (
+        [s.count_target] if full and s.count_target not in s.count_ours else []
+    )
     for how in ("recursive", "sniterate"):
         for n in sizes_ours:
             if how == "sniterate" and n == s.count_target and n > s.count_ours[-1]:
@@ -203,7 +229,11 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
             _fresh()
             r = ours.deep(ours.count, n, how)
             rates[how][n] = r["goals"] / r["cpu"]
-            res.point(f"count: ours, {'recursive plan' if how == 'recursive' else 'sniterate'}", n, r["cpu"])
+            res.point(
+                f"count: ours, {'recursive plan' if how == 'recursive' else 'sniterate'}",
+                n,
+                r["cpu"],
+            )
             res.figures[f"count.ours.{how}.{n}"] = r
     if _have(res, "agentspeak"):
         for n in s.count_peer:
@@ -215,7 +245,10 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
     all_sizes = sorted({*sizes_ours, *s.count_peer})
     _say(f"   {'N':>8} " + " ".join(f"{k:>12}" for k in rates))
     for n in all_sizes:
-        _say(f"   {n:>8} " + " ".join(f"{rates[k][n]:>12,.0f}" if n in rates[k] else f"{'':>12}" for k in rates))
+        _say(
+            f"   {n:>8} "
+            + " ".join(f"{rates[k][n]:>12,.0f}" if n in rates[k] else f"{'':>12}" for k in rates)
+        )
     target = s.count_target
     for how in ("recursive", "sniterate"):
         measured = target in rates[how]
@@ -226,7 +259,9 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
             label = "recursive plan" if how == "recursive" else "sniterate"
             res.point(f"count: ours, {label} (extrapolated)", largest, largest / rate)
             res.point(f"count: ours, {label} (extrapolated)", target, target / rate)
-        _say(f"   ours, {how}: {target:,} goals in {target / rate:.1f} s CPU, {rate:,.0f} goals/s{est}")
+        _say(
+            f"   ours, {how}: {target:,} goals in {target / rate:.1f} s CPU, {rate:,.0f} goals/s{est}"
+        )
         peer = rates["agentspeak"].get(target)
         res.ratios.append(Ratio(
             "counting", f"goals/s to {target:,}, ours by {how}", "/s", rate, peer, "agentspeak",
@@ -241,7 +276,10 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
 def chain(res: Results, s: Sizes) -> None:
     _say("3a. Inference: a chain of N rules Pi(x) => Pi+1(x) from P1(a); CPU seconds")
     have = _have(res, "pyDatalog")
-    _say(f"   {'N':>7} {'ours fwd':>10} {'ours bwd':>10}" + (f" {'pyDatalog':>10} {'ratio bwd':>10}" if have else ""))
+    _say(
+        f"   {'N':>7} {'ours fwd':>10} {'ours bwd':>10}"
+        + (f" {'pyDatalog':>10} {'ratio bwd':>10}" if have else "")
+    )
     for n in s.chain:
         _fresh()
         f = inference.forward(n)
@@ -255,10 +293,31 @@ def chain(res: Results, s: Sizes) -> None:
             res.point("chain: pyDatalog (top-down)", n, d)
             line += f" {d:>10.4f} {d / b:>10.2f}"
             if n == s.chain[-1] or n == 1_000:
-                res.ratios.append(Ratio("chain of rules", f"backward through {n:,} rules", "s", b, d,
-                                        "pyDatalog", _ratio(d, b), ">= 1"))
-                res.ratios.append(Ratio("chain of rules", f"our forward vs its query, {n:,} rules", "s", f, d,
-                                        "pyDatalog", _ratio(d, f), "", "pyDatalog has no forward mode"))
+                res.ratios.append(
+                    Ratio(
+                        "chain of rules",
+                        f"backward through {n:,} rules",
+                        "s",
+                        b,
+                        d,
+                        "pyDatalog",
+                        _ratio(d, b),
+                        ">= 1",
+                    )
+                )
+                res.ratios.append(
+                    Ratio(
+                        "chain of rules",
+                        f"our forward vs its query, {n:,} rules",
+                        "s",
+                        f,
+                        d,
+                        "pyDatalog",
+                        _ratio(d, f),
+                        "",
+                        "pyDatalog has no forward mode",
+                    )
+                )
         _say(line)
 
 
@@ -275,18 +334,32 @@ def facts(res: Results, s: Sizes) -> None:
         res.point("facts: ours, all answers", n, o["all"])
         res.point("facts: ours, load", n, o["load"])
         res.point("facts: ours, forward (derive while loading)", n, o["forward"])
-        _say(f"   {n:>7} {'ours':>9} {o['load']:>9.3f} {o['ground'] * 1e3:>7.3f}ms {o['all']:>9.3f} {o['forward']:>9.3f}")
+        _say(
+            f"   {n:>7} {'ours':>9} {o['load']:>9.3f} {o['ground'] * 1e3:>7.3f}ms {o['all']:>9.3f} {o['forward']:>9.3f}"
+        )
         if have:
             _fresh()
             d = peers.datalog_facts(n)
             res.figures[f"facts.pyDatalog.{n}"] = d
             res.point("facts: pyDatalog, all answers", n, d["all"])
             res.point("facts: pyDatalog, load", n, d["load"])
-            _say(f"   {'':>7} {'pyDatalog':>9} {d['load']:>9.3f} {d['ground'] * 1e3:>7.3f}ms {d['all']:>9.3f} {'-':>9}")
+            _say(
+                f"   {'':>7} {'pyDatalog':>9} {d['load']:>9.3f} {d['ground'] * 1e3:>7.3f}ms {d['all']:>9.3f} {'-':>9}"
+            )
             if n == s.facts[-1]:
                 for c in cols:
-                    res.ratios.append(Ratio("rules and facts", f"{c} ({n:,} facts)", "s", o[c], d[c],
-                                            "pyDatalog", _ratio(d[c], o[c]), ">= 1"))
+                    res.ratios.append(
+                        Ratio(
+                            "rules and facts",
+                            f"{c} ({n:,} facts)",
+                            "s",
+                            o[c],
+                            d[c],
+                            "pyDatalog",
+                            _ratio(d[c], o[c]),
+                            ">= 1",
+                        )
+                    )
 
 
 # --------------------------------------------------------------------------- 4. missions
@@ -297,14 +370,18 @@ def whole_agent(res: Results, s: Sizes) -> None:
     try:
         import uxo.mission  # noqa: F401
     except Exception as err:  # being finished by another engineer: say so, go on
-        res.notes.append(f"the whole agent could not be measured: uxo.mission failed to import ({err!r})")
+        res.notes.append(
+            f"the whole agent could not be measured: uxo.mission failed to import ({err!r})"
+        )
         _say(f"   skipped: uxo.mission does not import: {err!r}")
         return
     from uxo.world import builtin_scenario
 
     _say(f"   {'mission':<22} {'sim s':>8} {'agent':>7} {'=setup':>7} {'+english':>8} {'+run':>7} "
          f"{'scripted':>9} {'whole/scr':>9} {'run/scr':>8} {'agent/s':>8} {'scr/s':>7}")
-    cases: list[tuple[str, Any, str]] = [(name, builtin_scenario(name), kind) for name, kind in missions.APPENDIX_A.items()]
+    cases: list[tuple[str, Any, str]] = [
+        (name, builtin_scenario(name), kind) for name, kind in missions.APPENDIX_A.items()
+    ]
     for n in sorted({*s.objects, s.objects_main}):
         cases.append((f"field of {n:,} objects", missions.field(n), "gather"))
     for label, scenario, kind in cases:
@@ -321,24 +398,37 @@ def whole_agent(res: Results, s: Sizes) -> None:
             continue
         res.figures[f"mission.{label}"] = {"agent": a, "scripted": b}
         whole, run_ = a["whole"] / b["cpu"], a["run"] / b["cpu"]
-        _say(f"   {label:<22} {a['sim']:>8,.0f} {a['whole']:>7.3f} {a['setup']:>7.3f} {a['english']:>8.3f} "
-             f"{a['run']:>7.3f} {b['cpu']:>9.4f} {whole:>9.1f} {run_:>8.1f} {1 / a['whole']:>8.1f} {1 / b['cpu']:>7.0f}")
+        _say(
+            f"   {label:<22} {a['sim']:>8,.0f} {a['whole']:>7.3f} {a['setup']:>7.3f} {a['english']:>8.3f} "
+            f"{a['run']:>7.3f} {b['cpu']:>9.4f} {whole:>9.1f} {run_:>8.1f} {1 / a['whole']:>8.1f} {1 / b['cpu']:>7.0f}"
+        )
         if label.startswith("field"):
             res.point("mission: agent, whole", len(scenario.objects), a["whole"])
             res.point("mission: agent, run only", len(scenario.objects), a["run"])
             res.point("mission: scripted controller", len(scenario.objects), b["cpu"])
         if not label.startswith("field") or len(scenario.objects) == s.objects_main:
-            res.ratios.append(Ratio(
-                "whole agent", f"{label}, whole mission", "s", a["whole"], b["cpu"], "scripted",
-                _ratio(b["cpu"], a["whole"]), "< 3", f"{1 / a['whole']:.1f} vs {1 / b['cpu']:,.0f} missions/s",
-                price=True,
-            ))
+            res.ratios.append(
+                Ratio(
+                    "whole agent",
+                    f"{label}, whole mission",
+                    "s",
+                    a["whole"],
+                    b["cpu"],
+                    "scripted",
+                    _ratio(b["cpu"], a["whole"]),
+                    "< 3",
+                    f"{1 / a['whole']:.1f} vs {1 / b['cpu']:,.0f} missions/s",
+                    price=True,
+                )
+            )
             res.ratios.append(Ratio(
                 "whole agent", f"{label}, the run alone", "s", a["run"], b["cpu"], "scripted",
                 _ratio(b["cpu"], a["run"]), "< 3", "without setup and English parser", price=True,
             ))
-    _say("   (agent = setup + english (building its English parser) + run; whole/scr is the price of "
-         "reasoning, goal under 3; the first mission of a process, which also loads lark's grammars, is not counted)")
+    _say(
+        "   (agent = setup + english (building its English parser) + run; whole/scr is the price of "
+        "reasoning, goal under 3; the first mission of a process, which also loads lark's grammars, is not counted)"
+    )
 
 
 # --------------------------------------------------------------------------- the summary
@@ -430,14 +520,18 @@ def plot(res: Results, path: Path) -> Path | None:
             runs.append(("py-trees\n" + key.split(".", 2)[2].replace(", ", ",\n"), val))
     bars = [(k, v) for k, v in runs if v is not None]
     if bars:
-        ax.bar(range(len(bars)), [v["cpu"] for _, v in bars], color=["C0"] + ["C1"] * (len(bars) - 1))
+        ax.bar(
+            range(len(bars)), [v["cpu"] for _, v in bars], color=["C0"] + ["C1"] * (len(bars) - 1)
+        )
         for i, (_, v) in enumerate(bars):
             ax.annotate(f"{v['tasks']} tasks", (i, v["cpu"]), ha="center", va="bottom", fontsize=8)
         ax.set_xticks(range(len(bars)), [k for k, _ in bars], fontsize=7)
         ax.set_ylabel("CPU seconds")
         alarms = res.figures.get("preempt.ours", {}).get("alarms", 0)
         ax.set_title(f"Preempt and resume: {alarms:,} alarms")
-    fig.suptitle("sneps-uxo against its peers: cost against size (CPU seconds, log-log; dashed: peers)")
+    fig.suptitle(
+        "sneps-uxo against its peers: cost against size (CPU seconds, log-log; dashed: peers)"
+    )
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -537,8 +631,11 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
     res = Results()
     t0 = time.perf_counter()
     versions = {d: peers.version(d) for d in (*peers.PEERS, "matplotlib")}
-    _say("Side by side with the peers (CPU seconds; " + ", ".join(
-        f"{d} {v or 'not installed'}" for d, v in versions.items()) + f"; Python {sys.version.split()[0]})")
+    _say(
+        "Side by side with the peers (CPU seconds; "
+        + ", ".join(f"{d} {v or 'not installed'}" for d, v in versions.items())
+        + f"; Python {sys.version.split()[0]})"
+    )
     for section in (preemption, lambda r, s: counting(r, s, full), chain, facts, whole_agent):
         # Each section as if in a fresh process: what earlier ones left (interned terms are
         # never freed) is collected or frozen, so that the cyclic collector does not scan it.
@@ -562,10 +659,16 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m bench.report", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(
+        prog="python -m bench.report", description=__doc__.split("\n\n")[0]
+    )
     ap.add_argument("--quick", action="store_true", help="tiny sizes (a smoke run)")
-    ap.add_argument("--full", action="store_true", help="measure our count to 100,000 instead of extrapolating")
-    ap.add_argument("--profile", action="store_true", help="cProfile where we are behind (after the run)")
+    ap.add_argument(
+        "--full", action="store_true", help="measure our count to 100,000 instead of extrapolating"
+    )
+    ap.add_argument(
+        "--profile", action="store_true", help="cProfile where we are behind (after the run)"
+    )
     ap.add_argument("--out", type=Path, default=OUT, help="directory for the plot and the figures")
     args = ap.parse_args([] if argv is None else argv)
     run(QUICK if args.quick else Sizes(), full=args.full, out=args.out)

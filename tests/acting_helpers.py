@@ -17,7 +17,9 @@ class Agent:
         self.env = simpy.Environment()
         self.body = ScriptedBody(self.env, acts)
         self.records: list[dict[str, Any]] = []
-        self.reasoner = Reasoner(on_warning=lambda m: self.records.append({"type": "warning", "message": m}))
+        self.reasoner = Reasoner(
+            on_warning=lambda m: self.records.append({"type": "warning", "message": m})
+        )
         for c in parse(kb):
             assert c.term is not None and c.kind in ("assert", "assert-forward"), c
             self.reasoner.tell(c.term, forward=c.kind == "assert-forward")

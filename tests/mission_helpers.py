@@ -106,18 +106,27 @@ def with_robot(sc: Scenario, **robot: Any) -> Scenario:
     return replace(sc, robot=replace(sc.robot, **robot))
 
 
-def explorers_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Iterable[str] | None = None,
-               **robot: Any) -> Scenario:
+def explorers_map(
+    *more: ObjectSpec,
+    faults: Iterable[Fault] = (),
+    commands: Iterable[str] | None = None,
+    **robot: Any,
+) -> Scenario:
     """An exploratory tester's map: a field Fld, a drop-off zone Dz west of it, a recharging
     station Chg north of that, a parking zone Park south of the field; two UXOs and a piece
     of clutter in the field, and ``more``; the robot starts at (10, -10), in Park.
     """
     return Scenario(
-        name="base", seed=1,
+        name="base",
+        seed=1,
         commands=("Clear the field.",) if commands is None else tuple(commands),
         robot=RobotSpec(**{"start": (10.0, -10.0), **robot}),
-        zones=(zone("Fld", "field", 0.0, 0.0, 100.0, 100.0), zone("Dz", "drop-off", -30.0, 0.0, -10.0, 20.0),
-               zone("Chg", "recharge", -30.0, 30.0, -10.0, 50.0), zone("Park", "parking", 0.0, -30.0, 20.0, -5.0)),
+        zones=(
+            zone("Fld", "field", 0.0, 0.0, 100.0, 100.0),
+            zone("Dz", "drop-off", -30.0, 0.0, -10.0, 20.0),
+            zone("Chg", "recharge", -30.0, 30.0, -10.0, 50.0),
+            zone("Park", "parking", 0.0, -30.0, 20.0, -5.0),
+        ),
         objects=(uxo(50.0, 50.0), clutter(20.0, 20.0), uxo(80.0, 10.0), *more),
         faults=tuple(faults),
     )
@@ -128,9 +137,15 @@ def overlap_map() -> Scenario:
     with the robot starting in both, its battery just above the low mark.
     """
     return Scenario(
-        name="scenario", seed=3, commands=("Clear the field.",),
+        name="scenario",
+        seed=3,
+        commands=("Clear the field.",),
         robot=RobotSpec(start=(50.0, 50.0), battery_start=26.0),
-        zones=(zone("Big", "field", 0.0, 0.0, 100.0, 100.0), zone("Hole", "drop-off", 40.0, 40.0, 60.0, 60.0),
-               zone("Plug", "recharge", 90.0, 90.0, 110.0, 110.0), zone("Home", "parking", 45.0, 45.0, 55.0, 55.0)),
+        zones=(
+            zone("Big", "field", 0.0, 0.0, 100.0, 100.0),
+            zone("Hole", "drop-off", 40.0, 40.0, 60.0, 60.0),
+            zone("Plug", "recharge", 90.0, 90.0, 110.0, 110.0),
+            zone("Home", "parking", 45.0, 45.0, 55.0, 55.0),
+        ),
         objects=(uxo(10.0, 10.0), uxo(95.0, 95.0), uxo(50.0, 50.0), clutter(52.0, 52.0)),
     )

@@ -20,7 +20,9 @@ def _executive(text: str, **options: Any) -> tuple[Executive, list[dict[str, Any
         assert c.term is not None
         reasoner.tell(c.term)
     records: list[dict[str, Any]] = []
-    ex = Executive(reasoner, emit=lambda r: records.append(r) if r["type"] == "warning" else None, **options)
+    ex = Executive(
+        reasoner, emit=lambda r: records.append(r) if r["type"] == "warning" else None, **options
+    )
     return ex, records
 
 
@@ -36,15 +38,21 @@ def _peak(text: str, max_steps: int) -> tuple[int, list[str]]:
 
 
 @pytest.mark.timeout(60)
-def test_a_plan_that_performs_itself_without_acting_is_given_up_with_a_warning_and_the_script_goes_on() -> None:
+def test_a_plan_that_performs_itself_without_acting_is_given_up_with_a_warning_and_the_script_goes_on() -> (
+    None
+):
     records: list[Record] = []
     session = Session(records.append)
     started = time.process_time()
-    session.run_text("ActPlan(A, snsequence(A, A)).\nperform A\nperform say(\"after\")\n", "loop.snepslog")
+    session.run_text(
+        'ActPlan(A, snsequence(A, A)).\nperform A\nperform say("after")\n', "loop.snepslog"
+    )
     assert time.process_time() - started < 30  # it used to run until the machine killed it
     warnings = [r for r in records if r.type == "warning"]
     assert len(warnings) == 1 and warnings[0].line == 2
-    assert "gave up A" in (warnings[0].message or "") or "gave up snsequence(A, A)" in (warnings[0].message or "")
+    assert "gave up A" in (warnings[0].message or "") or "gave up snsequence(A, A)" in (
+        warnings[0].message or ""
+    )
     assert f"{MAX_STEPS} acts were performed in one instant" in (warnings[0].message or "")
     assert [r.text for r in records if r.type == "say"] == ["after"]
 

@@ -21,7 +21,10 @@ PRIMITIVE = {"Search", "Recharge-battery", "Goto", "Talk-to", "Drop", "Hide"}
 
 def check(extra: str) -> None:
     check_knowledge(
-        [("own.snepslog", parse(OWN, file="own.snepslog")), ("extra.snepslog", parse(extra, file="extra.snepslog"))],
+        [
+            ("own.snepslog", parse(OWN, file="own.snepslog")),
+            ("extra.snepslog", parse(extra, file="extra.snepslog")),
+        ],
         primitive=lambda name: name in PRIMITIVE,
         checked=lambda file: file != "own.snepslog",
     )
@@ -57,9 +60,13 @@ def test_an_act_with_no_plan_that_is_not_primitive_is_refused_where_it_is_writte
 
 
 def test_priorities_told_both_ways_are_refused_as_a_cycle() -> None:
-    err = refused("Holds(p-higher(Talk-to(you), Search), NOW).\nHolds(p-higher(Search, Talk-to(you)), NOW).\n")
+    err = refused(
+        "Holds(p-higher(Talk-to(you), Search), NOW).\nHolds(p-higher(Search, Talk-to(you)), NOW).\n"
+    )
     assert (err.line, err.column) == (2, 1) and "cycle" in err.message
-    assert "cycle" in refused("Holds(p-higher(Search, Recharge-battery), NOW).").message  # with the agent's own
+    assert (
+        "cycle" in refused("Holds(p-higher(Search, Recharge-battery), NOW).").message
+    )  # with the agent's own
 
 
 def test_an_act_told_over_itself_is_refused() -> None:
@@ -72,5 +79,8 @@ def test_a_proposition_told_whose_negation_is_told_is_refused_as_a_contradiction
 
 
 def test_the_knowledge_added_to_is_not_blamed_for_its_own_acts() -> None:
-    check_knowledge([("own.snepslog", parse("wheneverdo(P, Undefined-here).", file="own.snepslog"))],
-                    primitive=lambda name: False, checked=lambda file: file != "own.snepslog")
+    check_knowledge(
+        [("own.snepslog", parse("wheneverdo(P, Undefined-here).", file="own.snepslog"))],
+        primitive=lambda name: False,
+        checked=lambda file: file != "own.snepslog",
+    )

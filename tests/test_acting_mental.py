@@ -5,7 +5,9 @@ from __future__ import annotations
 from conftest import Runner, says
 
 
-def test_mental_acts_on_what_is_not_a_proposition_or_not_a_policy_are_refused_with_a_warning(kb: Runner) -> None:
+def test_mental_acts_on_what_is_not_a_proposition_or_not_a_policy_are_refused_with_a_warning(
+    kb: Runner,
+) -> None:
     kb("Man(socrates). all(x)(Man(x) => Mortal(x)).")
     kb("Mortal(socrates)?")
     kb("perform disbelieve(Mortal(socrates))")

@@ -12,10 +12,14 @@ from acting_helpers import Agent
 def uxo_acts() -> dict[str, ActScript]:
     return {
         "Search": ActScript("locomotion", 10, then=["Near(UXO)"]),
-        "Pick-up": ActScript("manipulation", 2, then=["Holding(UXO)"], unless=["Near(UXO)", "Empty-handed"]),
+        "Pick-up": ActScript(
+            "manipulation", 2, then=["Holding(UXO)"], unless=["Near(UXO)", "Empty-handed"]
+        ),
         "Drop": ActScript("manipulation", 3, then=["Empty-handed"], unless=["Holding(UXO)"]),
         "Goto": ActScript("locomotion", 8),
-        "Recharge-battery": ActScript("locomotion", 20, then=["Battery-full"], unless=["Battery-low"]),
+        "Recharge-battery": ActScript(
+            "locomotion", 20, then=["Battery-full"], unless=["Battery-low"]
+        ),
         "Talk-to": ActScript("speech", 4),
         "React": ActScript("locomotion", 5),
     }
@@ -47,7 +51,9 @@ def test_section_4_1_recharging_comes_before_the_search_loop_resumes() -> None:
     assert second["top"] == ["Recharge-battery"]
 
 
-def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_the_cascade() -> None:
+def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_the_cascade() -> (
+    None
+):
     agent = Agent(
         """
         wheneverdo(Battery-low, Recharge-battery).
@@ -70,7 +76,9 @@ def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_t
     assert sorted(after["acts"]) == ["Recharge-battery", "cascade(Goto(Safe-zone), Talk-to(Bill))"]
 
 
-def test_section_5_the_mental_act_takes_no_part_in_priorities_and_recharge_meets_the_rest_of_c1() -> None:
+def test_section_5_the_mental_act_takes_no_part_in_priorities_and_recharge_meets_the_rest_of_c1() -> (
+    None
+):
     agent = Agent(
         """
         In(Z1).
@@ -162,7 +170,11 @@ def test_priorities_are_deduced_from_the_situation_at_each_decision() -> None:
     away.body.at(1, ["Battery-low"])
     away.run()
     # Not in Z4: recharging is more urgent; the drop is stopped at once and done afterwards.
-    assert (1, "stop", "Drop") in away.body.log and (1, "start", "Recharge-battery") in away.body.log
+    assert (1, "stop", "Drop") in away.body.log and (
+        1,
+        "start",
+        "Recharge-battery",
+    ) in away.body.log
     assert away.acts("start", "end")[-2:] == [("start", "Drop"), ("end", "Drop")]
 
     there = Agent(SITUATED + "Holds(In(Z4), NOW).", uxo_acts())
@@ -171,7 +183,10 @@ def test_priorities_are_deduced_from_the_situation_at_each_decision() -> None:
     there.run()
     # In Z4: the drop goes on, recharging follows.
     assert there.acts("start", "end", "stop") == [
-        ("start", "Drop"), ("end", "Drop"), ("start", "Recharge-battery"), ("end", "Recharge-battery"),
+        ("start", "Drop"),
+        ("end", "Drop"),
+        ("start", "Recharge-battery"),
+        ("end", "Recharge-battery"),
     ]
 
 
@@ -191,7 +206,10 @@ def test_a_failed_act_becomes_a_belief_that_a_policy_reacts_to() -> None:
     agent.perform("cascade(Goto(Z4), Drop)")
     agent.run()
     assert agent.acts("start", "end", "fail") == [
-        ("start", "Goto(Z4)"), ("fail", "Goto(Z4)"), ("start", "Call-for-help"), ("end", "Call-for-help"),
+        ("start", "Goto(Z4)"),
+        ("fail", "Goto(Z4)"),
+        ("start", "Call-for-help"),
+        ("end", "Call-for-help"),
     ]
     assert agent.reasoner.kb.believes(parse_term("Failed(Goto(Z4))"))
     # The cascade did not go on to Drop: its first act did not succeed.
@@ -244,4 +262,8 @@ def test_an_act_of_the_rest_waits_only_for_the_top_acts_above_it_not_for_unrelat
     # Talking (unrelated to dropping) starts at once and goes on; recharging waits for the
     # drop only, not for the talk.
     assert (1, "start", "Talk-to(you)") in agent.body.log
-    assert (3, "end", "Drop") in agent.body.log and (3, "start", "Recharge-battery") in agent.body.log
+    assert (3, "end", "Drop") in agent.body.log and (
+        3,
+        "start",
+        "Recharge-battery",
+    ) in agent.body.log

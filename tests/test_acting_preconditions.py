@@ -5,7 +5,9 @@ from __future__ import annotations
 from conftest import Runner, says
 
 
-def test_a_goalplan_that_does_not_achieve_a_precondition_is_tried_three_times_then_warned(kb: Runner) -> None:
+def test_a_goalplan_that_does_not_achieve_a_precondition_is_tried_three_times_then_warned(
+    kb: Runner,
+) -> None:
     # The achieving plan says something, which moves NOW: it used to be tried for ever.
     kb('Precondition(fly, HasWings). GoalPlan(HasWings, say("trying to grow wings")).'
        ' ActPlan(fly, say("flying")).')

@@ -72,7 +72,9 @@ def intervals(log: list[tuple[float, str, str]]) -> list[tuple[str, float, float
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(situations())
-def test_every_act_is_performed_or_stopped_and_resumed_and_none_runs_twice_at_once(situation: dict[str, Any]) -> None:
+def test_every_act_is_performed_or_stopped_and_resumed_and_none_runs_twice_at_once(
+    situation: dict[str, Any],
+) -> None:
     log, _ = run(situation)
     ends = [a for _, p, a in log if p == "end"]
     assert sorted(ends) == sorted(situation["acts"])

@@ -106,7 +106,9 @@ def test_the_same_holds_for_placing_a_charge() -> None:
 # ------------------------------------------------------------------ 3. real concurrency
 
 
-def test_two_charges_armed_at_once_explode_while_the_robot_travels_and_it_talks_while_going() -> None:
+def test_two_charges_armed_at_once_explode_while_the_robot_travels_and_it_talks_while_going() -> (
+    None
+):
     _, events = run("concurrency")
     armed, most = 0, 0
     for e in events:
@@ -226,15 +228,20 @@ def scenarios(draw: Any) -> Scenario:
     # At most three obstacles: a trip blocked four times running is given up (MAX_RETRIES),
     # and the field is then not cleared, rightly (four obstacles can all fall on one trip,
     # its retries being starts of Goto too).
-    kinds = draw(st.lists(st.sampled_from(["battery-low", "obstacle", "false-battery-low"]), max_size=4)
-                 .filter(lambda ks: ks.count("obstacle") <= MAX_RETRIES))
+    kinds = draw(
+        st.lists(
+            st.sampled_from(["battery-low", "obstacle", "false-battery-low"]), max_size=4
+        ).filter(lambda ks: ks.count("obstacle") <= MAX_RETRIES)
+    )
     acts_ = ["Goto", "Search", "Pick-up", "Drop", "Turn-to"]
     faults = []
     for kind in kinds:
         on = f"{rng.choice(['start', 'end'])}:{rng.choice(acts_)}"
         if kind == "obstacle":
             on = "start:Goto"
-        faults.append(Fault(kind, on=on, nth=rng.randint(1, 4), after=5.0 if kind == "obstacle" else 0.0))
+        faults.append(
+            Fault(kind, on=on, nth=rng.randint(1, 4), after=5.0 if kind == "obstacle" else 0.0)
+        )
     start = zones[roles.index("parking") + 1].area.nearest((w / 2, -16.0))
     robot = RobotSpec(start=start, speed=2.0, turn_rate=180.0, battery=100.0, battery_low=40.0,
                       drain_per_metre=0.04, drain_per_second=0.01, recharge_rate=5.0, talk_time=5.0)
@@ -246,7 +253,9 @@ def scenarios(draw: Any) -> Scenario:
 @pytest.mark.slow
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(scenarios())
-def test_an_unseen_scenario_with_random_faults_still_ends_with_every_uxo_disposed_of(sc: Scenario) -> None:
+def test_an_unseen_scenario_with_random_faults_still_ends_with_every_uxo_disposed_of(
+    sc: Scenario,
+) -> None:
     _, events = run(sc)
     end = events[-1]
     assert end["type"] == "end" and end["status"] == "done", end

@@ -17,7 +17,11 @@ EXAMPLES = Path(__file__).parent.parent / "examples"
 
 def run(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "sneps", *args], capture_output=True, text=True, input=stdin, timeout=60
+        [sys.executable, "-m", "sneps", *args],
+        capture_output=True,
+        text=True,
+        input=stdin,
+        timeout=60,
     )
 
 
@@ -28,7 +32,11 @@ def write(tmp_path: Path, name: str, text: str) -> str:
 
 
 def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path) -> None:
-    f = write(tmp_path, "a.snepslog", 'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\nperform say("done", 3)\n')
+    f = write(
+        tmp_path,
+        "a.snepslog",
+        'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\nperform say("done", 3)\n',
+    )
     out = run("run", f)
     assert out.returncode == 0
     assert out.stdout == "Mortal(Plato)\nMortal(Socrates)\ndone 3\n"
@@ -36,11 +44,20 @@ def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path
 
 
 def test_jsonl_gives_one_record_a_line_with_the_line_and_query_as_written(tmp_path: Path) -> None:
-    f = write(tmp_path, "a.snepslog", "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\nMortal(Socrates)?\nGod(Socrates)?\n")
+    f = write(
+        tmp_path,
+        "a.snepslog",
+        "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\nMortal(Socrates)?\nGod(Socrates)?\n",
+    )
     out = run("run", "--jsonl", f)
     records = [json.loads(line) for line in out.stdout.splitlines()]
     assert records == [
-        {"type": "answer", "line": 5, "query": "Mortal(Socrates)?", "answers": ["Mortal(Socrates)"]},
+        {
+            "type": "answer",
+            "line": 5,
+            "query": "Mortal(Socrates)?",
+            "answers": ["Mortal(Socrates)"],
+        },
         {"type": "answer", "line": 6, "query": "God(Socrates)?", "answers": []},
     ]
 
@@ -54,7 +71,11 @@ def test_records_name_their_file_when_several_files_run(tmp_path: Path) -> None:
 
 
 def test_a_malformed_file_is_refused_whole_with_its_location_and_exit_2(tmp_path: Path) -> None:
-    f = write(tmp_path, "bad.snepslog", 'perform say("should not run")\nMan(Socrates).\nMortal(Socrates?\n')
+    f = write(
+        tmp_path,
+        "bad.snepslog",
+        'perform say("should not run")\nMan(Socrates).\nMortal(Socrates?\n',
+    )
     out = run("run", f)
     assert out.returncode == 2
     assert out.stdout == ""
@@ -99,7 +120,9 @@ def test_trace_shows_what_is_told_and_derived(tmp_path: Path) -> None:
 
 
 def test_list_asserted_wffs_lists_told_then_derived_beliefs(tmp_path: Path) -> None:
-    f = write(tmp_path, "l.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\nlist-asserted-wffs\n")
+    f = write(
+        tmp_path, "l.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\nlist-asserted-wffs\n"
+    )
     out = run("run", f)
     assert out.stdout.splitlines() == ["all(x)(Man(x) => Mortal(x))", "Man(Plato)", "Mortal(Plato)"]
 
@@ -111,7 +134,9 @@ def test_the_jobs_puzzle_example_runs_from_the_command_line() -> None:
 
 
 def test_the_prompt_reads_commands_that_span_lines_and_reports_errors() -> None:
-    stdin = io.StringIO("all(x)(Man(x)\n  => Mortal(x)).\nMan(Plato).\nMortal(Plato)?\nP(\n)).\nquit\n")
+    stdin = io.StringIO(
+        "all(x)(Man(x)\n  => Mortal(x)).\nMan(Plato).\nMortal(Plato)?\nP(\n)).\nquit\n"
+    )
     out = io.StringIO()
     assert repl(stdin=stdin, out=out) == 0
     text = out.getvalue()
@@ -182,7 +207,9 @@ def test_nexists_with_more_than_its_total_is_refused_where_it_is_written(tmp_pat
     assert f"{f}:2:" in done.stderr and "j <= k" in done.stderr
 
 
-def test_a_command_too_deeply_nested_is_given_up_on_its_line_and_the_script_goes_on(tmp_path: Path) -> None:
+def test_a_command_too_deeply_nested_is_given_up_on_its_line_and_the_script_goes_on(
+    tmp_path: Path,
+) -> None:
     plan = 'say("x")'
     for i in range(1000):
         plan = f'snsequence({plan}, say("{i}"))'

@@ -45,20 +45,28 @@ def test_a_script_whose_policies_fire_on_many_derived_beliefs_prints_the_same_in
 ) -> None:
     script = tmp_path / "order.snepslog"
     script.write_text(POLICIES)
-    outputs = {_run(["sneps", "run", str(script), *flags], seed, tmp_path) for seed in (1, 2, 3, 4, 5)}
+    outputs = {
+        _run(["sneps", "run", str(script), *flags], seed, tmp_path) for seed in (1, 2, 3, 4, 5)
+    }
     assert len(outputs) == 1
     assert "grandparent abe bart" in outputs.pop()
 
 
 # Slow: three uxo processes, each a whole Appendix A mission.
 @pytest.mark.slow
-def test_a_mission_with_extra_policies_gives_a_byte_identical_event_log_in_every_process(tmp_path: Path) -> None:
+def test_a_mission_with_extra_policies_gives_a_byte_identical_event_log_in_every_process(
+    tmp_path: Path,
+) -> None:
     kb = tmp_path / "extra.snepslog"
     kb.write_text(KB)
     logs = set()
     for seed in (1, 2, 3):
         log = tmp_path / f"events-{seed}.jsonl"
-        _run(["uxo", "demo", "gather", "--fast", "--kb", str(kb), "--events", str(log)], seed, tmp_path)
+        _run(
+            ["uxo", "demo", "gather", "--fast", "--kb", str(kb), "--events", str(log)],
+            seed,
+            tmp_path,
+        )
         logs.add(log.read_bytes())
     assert len(logs) == 1
     assert b"free both" in logs.pop()

@@ -66,11 +66,15 @@ def heard(text: str, lex: Lexicon) -> Understood:
         ("Wait.", "Wait"),
     ],
 )
-def test_every_command_of_the_brief_is_a_perform_of_its_act(text: str, act: str, lex: Lexicon) -> None:
+def test_every_command_of_the_brief_is_a_perform_of_its_act(
+    text: str, act: str, lex: Lexicon
+) -> None:
     assert heard(text, lex) == Perform(t(act))
 
 
-def test_go_to_the_parking_zone_is_parking_not_going_to_the_parking_zone_by_name(lex: Lexicon) -> None:
+def test_go_to_the_parking_zone_is_parking_not_going_to_the_parking_zone_by_name(
+    lex: Lexicon,
+) -> None:
     assert heard("Go to the parking zone.", lex) == Perform(t("Park"))
     assert heard("Go to Z2.", lex) == Perform(t("Goto(Z2)"))
 
@@ -78,7 +82,9 @@ def test_go_to_the_parking_zone_is_parking_not_going_to_the_parking_zone_by_name
 def test_now_makes_a_command_urgent(lex: Lexicon) -> None:
     assert heard("Go to Z3 now.", lex) == Perform(t("Goto(Z3)"), urgent=True)
     assert heard("Now go to Z3.", lex) == Perform(t("Goto(Z3)"), urgent=True)
-    assert heard("Recharge the battery immediately", lex) == Perform(t("Recharge-battery"), urgent=True)
+    assert heard("Recharge the battery immediately", lex) == Perform(
+        t("Recharge-battery"), urgent=True
+    )
     assert heard("Go to Z3.", lex) == Perform(t("Goto(Z3)"), urgent=False)
 
 
@@ -105,13 +111,25 @@ def test_zone_names_are_those_of_the_run(lex: Lexicon) -> None:
     assert isinstance(heard("Go to Z3.", other), NotUnderstood)
 
 
-@pytest.mark.parametrize("text", ["Stop.", "Stop what you are doing.", "stop", "Stop everything!", "Stop now.",
-                                  "Please stop immediately.", "Stop what you are doing right now."])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Stop.",
+        "Stop what you are doing.",
+        "stop",
+        "Stop everything!",
+        "Stop now.",
+        "Please stop immediately.",
+        "Stop what you are doing right now.",
+    ],
+)
 def test_stop_and_stop_what_you_are_doing_are_the_stop_command(text: str, lex: Lexicon) -> None:
     assert heard(text, lex) == StopCommand()
 
 
-@pytest.mark.parametrize("text", ["Abort.", "Abort what you are doing.", "Give up.", "Please abort everything."])
+@pytest.mark.parametrize(
+    "text", ["Abort.", "Abort what you are doing.", "Give up.", "Please abort everything."]
+)
 def test_abort_and_give_up_said_on_their_own_are_the_stop_command(text: str, lex: Lexicon) -> None:
     # (They were "not finished": only "If ..., abort what you are doing." was understood.)
     assert heard(text, lex) == StopCommand()
@@ -147,7 +165,8 @@ def test_the_papers_own_wording_of_the_drop_priority_is_understood(lex: Lexicon)
 
 def test_when_the_battery_is_low_gives_a_rule_from_battery_low(lex: Lexicon) -> None:
     assert told(
-        "When the battery is low, recharging the battery has higher priority than talking to me.", lex
+        "When the battery is low, recharging the battery has higher priority than talking to me.",
+        lex,
     ) == (t("Battery-low => Holds(p-higher(Recharge-battery, Talk-to(you)), NOW)"),)
 
 
@@ -182,7 +201,9 @@ def test_if_a_motor_needs_service_abort_is_a_rule_for_abort_on(lex: Lexicon) -> 
         ("in Z4", "In(Z4)"),
     ],
 )
-def test_every_state_of_the_lexicon_can_be_a_condition(clause: str, state: str, lex: Lexicon) -> None:
+def test_every_state_of_the_lexicon_can_be_a_condition(
+    clause: str, state: str, lex: Lexicon
+) -> None:
     assert told(f"If {clause}, searching has higher priority than hiding.", lex) == (
         t(f"{state} => Holds(p-higher(Search, Hide), NOW)"),
     )
@@ -190,7 +211,8 @@ def test_every_state_of_the_lexicon_can_be_a_condition(clause: str, state: str, 
 
 def test_conditions_joined_by_and_make_an_and_entailment(lex: Lexicon) -> None:
     assert told(
-        "If you are in Z4 and the battery is low, dropping the UXO has higher priority than searching.", lex
+        "If you are in Z4 and the battery is low, dropping the UXO has higher priority than searching.",
+        lex,
     ) == (t("{In(Z4), Battery-low} &=> Holds(p-higher(Drop, Search), NOW)"),)
 
 
@@ -201,7 +223,9 @@ def test_conditions_joined_by_or_make_an_or_entailment(lex: Lexicon) -> None:
 
 
 def test_priority_over_several_acts_gives_one_belief_each(lex: Lexicon) -> None:
-    assert told("Recharging the battery has higher priority than searching and talking to Bill.", lex) == (
+    assert told(
+        "Recharging the battery has higher priority than searching and talking to Bill.", lex
+    ) == (
         t("Holds(p-higher(Recharge-battery, Search), NOW)"),
         t("Holds(p-higher(Recharge-battery, Talk-to(Bill)), NOW)"),
     )
@@ -227,9 +251,9 @@ def test_other_ways_of_saying_higher_priority(text: str, lex: Lexicon) -> None:
 
 
 def test_acts_with_arguments_can_be_compared(lex: Lexicon) -> None:
-    assert told("Going to the parking zone has higher priority than recharging the battery.", lex) == (
-        t("Holds(p-higher(Goto(Z2), Recharge-battery), NOW)"),
-    )
+    assert told(
+        "Going to the parking zone has higher priority than recharging the battery.", lex
+    ) == (t("Holds(p-higher(Goto(Z2), Recharge-battery), NOW)"),)
     assert told("Placing a charge has higher priority than turning to Z4.", lex) == (
         t("Holds(p-higher(Place-charge, Turn-to(Z4)), NOW)"),
     )
@@ -295,7 +319,9 @@ def test_yes_no_questions_ask_about_a_state(text: str, state: str, lex: Lexicon)
         ("Why are you clearing the field?", "Clear-field"),
     ],
 )
-def test_why_questions_ask_about_an_act_in_the_progressive(text: str, act: str, lex: Lexicon) -> None:
+def test_why_questions_ask_about_an_act_in_the_progressive(
+    text: str, act: str, lex: Lexicon
+) -> None:
     assert heard(text, lex) == Ask("why", t(act))
 
 
@@ -323,7 +349,9 @@ HINT = 'Say "help" to hear what I can do.'
 
 
 def test_an_unknown_word_is_named_with_a_pointer_to_help(lex: Lexicon) -> None:
-    assert heard("Frobnicate the field.", lex) == NotUnderstood(f'I do not know the word "Frobnicate". {HINT}')
+    assert heard("Frobnicate the field.", lex) == NotUnderstood(
+        f'I do not know the word "Frobnicate". {HINT}'
+    )
     # After "to", "in", "at" or "from", an unknown word is most likely a place: the zones are said.
     assert heard("Go to Z9.", lex) == NotUnderstood(
         'I do not know the word "Z9": the zones I know are Z1, Z2, Z3, Z4 and Z5.')
@@ -331,16 +359,21 @@ def test_an_unknown_word_is_named_with_a_pointer_to_help(lex: Lexicon) -> None:
 
 def test_an_unknown_word_in_a_command_is_named_with_what_its_verb_can_do(lex: Lexicon) -> None:
     assert heard("Go to the purple zone.", lex) == NotUnderstood(
-        'I do not know the word "purple". I can go to Z1, Z2, Z3, Z4 or Z5 and go to the parking zone.')
+        'I do not know the word "purple". I can go to Z1, Z2, Z3, Z4 or Z5 and go to the parking zone.'
+    )
 
 
 def test_known_words_in_the_wrong_place_name_the_first_word_not_understood(lex: Lexicon) -> None:
-    assert heard("Where is the UXO?", lex) == NotUnderstood(f'I do not understand "UXO" after "Where is the". {HINT}')
+    assert heard("Where is the UXO?", lex) == NotUnderstood(
+        f'I do not understand "UXO" after "Where is the". {HINT}'
+    )
     assert heard("Battery low.", lex) == NotUnderstood(f'I do not understand "Battery low". {HINT}')
 
 
 def test_a_command_with_a_known_verb_not_understood_says_what_the_verb_can_do(lex: Lexicon) -> None:
-    assert heard("Clear Z1.", lex) == NotUnderstood("I do not know how to clear Z1. I can clear the field.")
+    assert heard("Clear Z1.", lex) == NotUnderstood(
+        "I do not know how to clear Z1. I can clear the field."
+    )
     assert heard("Please clear the battery now.", lex) == NotUnderstood(
         "I do not know how to clear the battery. I can clear the field.")
     assert heard("Could you talk to the field?", lex) == NotUnderstood(
@@ -350,8 +383,11 @@ def test_a_command_with_a_known_verb_not_understood_says_what_the_verb_can_do(le
 def test_an_unfinished_sentence_is_said_to_be_unfinished(lex: Lexicon) -> None:
     assert heard("Go to", lex) == NotUnderstood(
         'I do not understand "Go to": it is not finished. I can go to Z1, Z2, Z3, Z4 or Z5 and go to the '
-        'parking zone.')
-    assert heard("Is the battery", lex) == NotUnderstood(f'I do not understand "Is the battery": it is not finished. {HINT}')
+        "parking zone."
+    )
+    assert heard("Is the battery", lex) == NotUnderstood(
+        f'I do not understand "Is the battery": it is not finished. {HINT}'
+    )
 
 
 def test_an_empty_sentence_is_not_understood(lex: Lexicon) -> None:
@@ -382,7 +418,9 @@ def test_random_sentences_of_known_words_never_raise(data: st.DataObject) -> Non
     u = understand(" ".join(words), _shared())
     assert isinstance(u, (Perform, StopCommand, Tell, Ask, NotUnderstood))
     if isinstance(u, NotUnderstood):
-        assert u.message.startswith(("I do not understand", "I did not hear", "I do not know", "I cannot"))
+        assert u.message.startswith(
+            ("I do not understand", "I did not hear", "I do not know", "I cannot")
+        )
         assert u.message.endswith(".")
 
 

@@ -87,7 +87,9 @@ def test_why_cites_the_purpose_the_situation_and_the_priority(lex: Lexicon) -> N
         situation=(t("Battery-low"),),
     )
     now = ["Battery-low", "Holds(p-higher(Recharge-battery, Search), NOW)"]
-    assert reply("Why are you going to Z3?", lex, now, ongoing=["Goto(Z3)"], why={"Goto(Z3)": why}) == (
+    assert reply(
+        "Why are you going to Z3?", lex, now, ongoing=["Goto(Z3)"], why={"Goto(Z3)": why}
+    ) == (
         "I am going to Z3 to recharge the battery, because the battery is low, "
         "and recharging the battery has higher priority than searching."
     )
@@ -100,7 +102,9 @@ def test_why_dropping_first_cites_being_in_z4(lex: Lexicon) -> None:
         situation=(t("Role(Z4, drop-off)"), t("In(Z4)")),
     )
     now = ["In(Z4)", "Holds(p-higher(Drop, Recharge-battery), NOW)"]
-    assert reply("Why are you dropping the UXO?", lex, now, ongoing=["Drop"], why={"Drop": why}) == (
+    assert reply(
+        "Why are you dropping the UXO?", lex, now, ongoing=["Drop"], why={"Drop": why}
+    ) == (
         "I am dropping the UXO, because I am in Z4, "
         "and dropping the UXO has higher priority than recharging the battery."
     )
@@ -125,7 +129,9 @@ def test_why_for_an_act_not_being_done(lex: Lexicon) -> None:
 
 
 def test_why_for_an_act_being_done_without_an_explanation(lex: Lexicon) -> None:
-    assert reply("Why are you hiding?", lex, ongoing=["Hide"]) == "I am hiding, but I do not know why."
+    assert (
+        reply("Why are you hiding?", lex, ongoing=["Hide"]) == "I am hiding, but I do not know why."
+    )
 
 
 @dataclass(frozen=True)
@@ -142,8 +148,16 @@ class OtherWhy:
 
 def test_any_explanation_with_the_same_attributes_is_accepted(lex: Lexicon) -> None:
     why = OtherWhy(t("Recharge-battery"), None, "policy", t("Battery-low"), (), (t("Battery-low"),))
-    assert reply("Why are you recharging the battery?", lex, ["Battery-low"], ongoing=["Recharge-battery"],
-                 why={"Recharge-battery": why}) == "I am recharging the battery, because the battery is low."
+    assert (
+        reply(
+            "Why are you recharging the battery?",
+            lex,
+            ["Battery-low"],
+            ongoing=["Recharge-battery"],
+            why={"Recharge-battery": why},
+        )
+        == "I am recharging the battery, because the battery is low."
+    )
 
 
 def test_parts_of_an_explanation_the_lexicon_cannot_say_are_left_out(lex: Lexicon) -> None:
@@ -177,7 +191,10 @@ def test_where_are_you_going_names_the_trip_and_what_it_is_for(lex: Lexicon) -> 
     why = Explanation(act=t("Goto(Z3)"), purpose=t("Recharge-battery"), how="precondition")
     assert reply("Where are you going?", lex, ongoing=["Goto(Z3)", "Talk-to(you)"],
                  why={"Goto(Z3)": why}) == "I am going to Z3 to recharge the battery."
-    assert reply("Where are you going?", lex, ongoing=["Search"]) == "I am not going anywhere: I am searching."
+    assert (
+        reply("Where are you going?", lex, ongoing=["Search"])
+        == "I am not going anywhere: I am searching."
+    )
     assert reply("Where are you going?", lex) == "I am not going anywhere."
 
 
@@ -187,8 +204,9 @@ def test_are_you_doing_an_act_is_answered_yes_or_no_with_what_is_done(lex: Lexic
     assert reply("Are you searching?", lex) == "No, I am not doing anything."
     # a complex act is being done when the executive explains it
     why = Explanation(act=t("Clear-field"), how="command")
-    assert reply("Are you clearing the field?", lex, ongoing=["Search"], why={"Clear-field": why}) == (
-        "Yes, I am clearing the field.")
+    assert reply(
+        "Are you clearing the field?", lex, ongoing=["Search"], why={"Clear-field": why}
+    ) == ("Yes, I am clearing the field.")
 
 
 def test_how_is_the_battery_says_what_holds_of_the_battery(lex: Lexicon) -> None:
@@ -198,8 +216,9 @@ def test_how_is_the_battery_says_what_holds_of_the_battery(lex: Lexicon) -> None
 
 
 def test_how_are_you_says_the_states_that_hold_and_what_it_is_doing(lex: Lexicon) -> None:
-    assert reply("How are you?", lex, ["In(Z1)", "Empty-handed", "~Battery-full"], ongoing=["Search"]) == (
-        "I am in Z1, I am empty handed and the battery is not full. I am searching.")
+    assert reply(
+        "How are you?", lex, ["In(Z1)", "Empty-handed", "~Battery-full"], ongoing=["Search"]
+    ) == ("I am in Z1, I am empty handed and the battery is not full. I am searching.")
     # what holds of the battery says enough: not also what does not
     assert reply("How are you?", lex, ["Battery-low", "~Battery-full"]) == (
         "The battery is low. I am not doing anything.")
@@ -207,23 +226,31 @@ def test_how_are_you_says_the_states_that_hold_and_what_it_is_doing(lex: Lexicon
 
 def test_help_says_what_the_agent_can_do_from_its_lexicon(lex: Lexicon) -> None:
     said = reply("What can you do?", lex)
-    assert said.startswith("I can clear the field, blow up the UXOs, park, wait, go to Z1, Z2, Z3 or Z4,")
+    assert said.startswith(
+        "I can clear the field, blow up the UXOs, park, wait, go to Z1, Z2, Z3 or Z4,"
+    )
     assert "talk to you or Bill" in said and 'say "Stop."' in said
-    assert reply("Hi!", lex).startswith("Hello. I can clear the field, blow up the UXOs, park and wait")
+    assert reply("Hi!", lex).startswith(
+        "Hello. I can clear the field, blow up the UXOs, park and wait"
+    )
     assert reply("Thanks.", lex) == "You are welcome."
 
 
 def test_where_is_a_zone_says_its_role(lex: Lexicon) -> None:
     assert reply("Where is the recharging station?", lex) == "Z3 is the recharging station."
     assert reply("What zones do you know?", lex) == (
-        "I know Z1 (the field), Z2 (the parking zone), Z3 (the recharging station) and Z4 (the drop-off zone).")
+        "I know Z1 (the field), Z2 (the parking zone), Z3 (the recharging station) and Z4 (the drop-off zone)."
+    )
 
 
 def test_what_are_you_trying_to_do_follows_the_purposes_to_the_top(lex: Lexicon) -> None:
     why = {"Goto(Z1)": Explanation(act=t("Goto(Z1)"), purpose=t("Search"), how="precondition"),
            "Search": Explanation(act=t("Search"), purpose=t("Clear-field"), how="plan"),
            "Clear-field": Explanation(act=t("Clear-field"), how="command")}
-    assert reply("What are you trying to do?", lex, ongoing=["Goto(Z1)"], why=why) == "I am trying to clear the field."
+    assert (
+        reply("What are you trying to do?", lex, ongoing=["Goto(Z1)"], why=why)
+        == "I am trying to clear the field."
+    )
 
 
 def test_why_did_you_about_an_act_over_says_the_reasons_are_not_kept(lex: Lexicon) -> None:

@@ -29,11 +29,15 @@ from sneps.english import (
         ("Clear the field again, thanks.", "Clear-field"),
     ],
 )
-def test_politeness_before_and_after_a_command_does_not_change_the_act(lex: Lexicon, text: str, act: str) -> None:
+def test_politeness_before_and_after_a_command_does_not_change_the_act(
+    lex: Lexicon, text: str, act: str
+) -> None:
     assert understand(text, lex) == Perform(t(act)), text
 
 
-@pytest.mark.parametrize("text", ["Go and recharge.", "Go recharge.", "Please go and recharge the battery."])
+@pytest.mark.parametrize(
+    "text", ["Go and recharge.", "Go recharge.", "Please go and recharge the battery."]
+)
 def test_go_and_before_a_command_is_the_command(lex: Lexicon, text: str) -> None:
     assert understand(text, lex) == Perform(t("Recharge-battery"))
 
@@ -68,9 +72,13 @@ def test_synonyms_in_the_lexicon_are_commands(lex: Lexicon, text: str, act: str)
     assert understand(text, lex) == Perform(t(act)), text
 
 
-def test_a_command_for_something_the_agent_cannot_do_says_what_it_can_do_with_that_verb(lex: Lexicon) -> None:
+def test_a_command_for_something_the_agent_cannot_do_says_what_it_can_do_with_that_verb(
+    lex: Lexicon,
+) -> None:
     # The knowledge has no act for clearing one zone: the agent says it clears the field.
-    assert understand("Clear Z1.", lex) == NotUnderstood("I do not know how to clear Z1. I can clear the field.")
+    assert understand("Clear Z1.", lex) == NotUnderstood(
+        "I do not know how to clear Z1. I can clear the field."
+    )
     assert understand("Could you clear Z2, please?", lex) == NotUnderstood(
         "I do not know how to clear Z2. I can clear the field.")
 
@@ -86,7 +94,8 @@ def test_stopping_one_act_is_answered_with_what_stop_does(lex: Lexicon) -> None:
 
 def test_a_command_not_to_do_something_is_answered_with_what_can_be_told(lex: Lexicon) -> None:
     assert understand("Don't talk to Bill.", lex) == NotUnderstood(
-        "I cannot be told not to do something. Tell me what has higher priority than talking to Bill instead.")
+        "I cannot be told not to do something. Tell me what has higher priority than talking to Bill instead."
+    )
 
 
 def test_always_in_a_policy_is_the_policy(lex: Lexicon) -> None:

@@ -83,7 +83,9 @@ def kitchen() -> Lexicon:
 
 def test_another_domain_is_understood_from_its_own_lexicon(kitchen: Lexicon) -> None:
     assert understand("Cook the soup.", kitchen) == Perform(t("Cook(soup)"))
-    assert understand("Serve soup to Ann now", kitchen) == Perform(t("Serve(soup, Ann)"), urgent=True)
+    assert understand("Serve soup to Ann now", kitchen) == Perform(
+        t("Serve(soup, Ann)"), urgent=True
+    )
     assert understand("Walk to the kitchen.", kitchen) == Perform(t("Walk(Kitchen)"))
     assert understand("Sweep your floor.", kitchen) == Perform(t("Sweep"))
     assert understand("Is the oven hot?", kitchen) == Ask("yes-no", t("Hot"))
@@ -91,8 +93,12 @@ def test_another_domain_is_understood_from_its_own_lexicon(kitchen: Lexicon) -> 
         'I do not understand "hall" after "Are you in the". Say "help" to hear what I can do.'
     )
     assert understand("Are you in Hall?", kitchen) == Ask("yes-no", t("Location(robot, Hall)"))
-    assert understand("Why are you serving the soup to Ann?", kitchen) == Ask("why", t("Serve(soup, Ann)"))
-    u = understand("When the oven is hot, cooking soup has higher priority than sweeping your floor.", kitchen)
+    assert understand("Why are you serving the soup to Ann?", kitchen) == Ask(
+        "why", t("Serve(soup, Ann)")
+    )
+    u = understand(
+        "When the oven is hot, cooking soup has higher priority than sweeping your floor.", kitchen
+    )
     assert isinstance(u, Tell)
     assert u.terms == (t("Hot => Holds(p-higher(Cook(soup), Sweep), NOW)"),)
     assert understand("Launch the missiles.", kitchen) == NotUnderstood(
@@ -142,16 +148,22 @@ def test_the_shipped_lexicon_stores_no_verb_forms() -> None:
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ('[acts.Go]\nverb = "go"\nrest = "to {1}"', "acts.Go.rest: {1} but the term has 0 argument(s)"),
+        (
+            '[acts.Go]\nverb = "go"\nrest = "to {1}"',
+            "acts.Go.rest: {1} but the term has 0 argument(s)",
+        ),
         ('[acts.Go]\nrest = "to"', "acts.Go.verb: one verb lemma is needed"),
         ('[acts.Go]\nverb = "go"\ncolour = "red"', "acts.Go: unknown key 'colour'"),
         ('[states.Hot]\nhear = ["hot"]', "states.Hot.say: the sentence the agent says is needed"),
         ('[states.Hot]\nsay = "it is hot"\nexcludes = ["Cold"]', "no state 'Cold'"),
-        ('[states.In]\nargs = ["zone"]\nterm = "In(a, b)"\nsay = "I am in {0}"', "has 0 variable(s)"),
+        (
+            '[states.In]\nargs = ["zone"]\nterm = "In(a, b)"\nsay = "I am in {0}"',
+            "has 0 variable(s)",
+        ),
         ('[acts.Go]\nargs = ["zone"]\nverb = "go"\nrest = "to {0:later}"', "unknown form 'later'"),
         ('[acts.Go]\nverb = "go"\nreport = "yes"', "acts.Go.report: expected a bool"),
         ("[acts.Go\n", "Expected"),
-        ('[spells]\nx = 1', "unknown key 'spells'"),
+        ("[spells]\nx = 1", "unknown key 'spells'"),
     ],
 )
 def test_a_malformed_lexicon_is_refused_with_where_and_why(text: str, message: str) -> None:
@@ -198,8 +210,14 @@ _UXO_LEXICON: list[Lexicon] = []
 @pytest.mark.timeout(600)
 @settings(max_examples=12, deadline=None)
 @example(["A"])
-@given(st.lists(st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True), min_size=4, max_size=16,
-                unique_by=str.lower))
+@given(
+    st.lists(
+        st.from_regex(r"[A-Za-z][A-Za-z0-9_-]{0,8}", fullmatch=True),
+        min_size=4,
+        max_size=16,
+        unique_by=str.lower,
+    )
+)
 def test_any_zone_names_of_a_scenario_are_heard_as_themselves(names: list[str]) -> None:
     if not _UXO_LEXICON:
         _UXO_LEXICON.append(Lexicon.load(_UXO))

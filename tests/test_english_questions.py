@@ -56,7 +56,9 @@ def test_natural_questions_are_understood(lex: Lexicon, text: str, kind: str) ->
         ("Are you looking at Z3?", "Facing(Z3)"),  # the state, not the act of turning to it
     ],
 )
-def test_yes_no_questions_in_other_words_ask_about_the_state(lex: Lexicon, text: str, state: str) -> None:
+def test_yes_no_questions_in_other_words_ask_about_the_state(
+    lex: Lexicon, text: str, state: str
+) -> None:
     assert understand(text, lex) == Ask("yes-no", t(state)), text
 
 

@@ -65,7 +65,9 @@ def paper(text: str) -> list[str]:
         ("Hide", "I am hiding.", "I hid."),
     ],
 )
-def test_an_act_is_reported_when_it_starts_and_when_it_ends(act: str, start: str, end: str, lex: Lexicon) -> None:
+def test_an_act_is_reported_when_it_starts_and_when_it_ends(
+    act: str, start: str, end: str, lex: Lexicon
+) -> None:
     assert Heard(lex).run(f"start {act}\nend {act}") == [start, end]
 
 
@@ -92,7 +94,9 @@ def test_a_state_is_said_when_it_becomes_believed(state: str, said: str, lex: Le
 
 
 def test_states_believed_together_are_said_in_one_sentence(lex: Lexicon) -> None:
-    assert Heard(lex).run("believe In(Z4)\nbelieve Battery-low") == ["I am in Z4 and the battery is low."]
+    assert Heard(lex).run("believe In(Z4)\nbelieve Battery-low") == [
+        "I am in Z4 and the battery is low."
+    ]
     assert Heard(lex).run("believe In(Z4)\nbelieve Battery-low\nbelieve Empty-handed") == [
         "I am in Z4, the battery is low and I am empty handed."
     ]
@@ -145,7 +149,9 @@ def test_failed_and_aborted_acts(lex: Lexicon) -> None:
 
 def test_a_failure_is_said_once_when_both_the_act_and_the_belief_report_it(lex: Lexicon) -> None:
     assert Heard(lex).run("fail Goto(Z3)\nbelieve Failed(Goto(Z3))") == ["I could not go to Z3."]
-    assert Heard(lex).run("believe Failed(Goto(Z3))\nflush\nfail Goto(Z3)") == ["I could not go to Z3."]
+    assert Heard(lex).run("believe Failed(Goto(Z3))\nflush\nfail Goto(Z3)") == [
+        "I could not go to Z3."
+    ]
     assert Heard(lex).run("believe Failed(Goto(Z3))\nfail Goto(Z3)") == ["I could not go to Z3."]
     # a second attempt that fails again is reported again
     assert Heard(lex).run(

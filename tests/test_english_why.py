@@ -31,15 +31,32 @@ def test_why_says_a_cause_that_no_longer_holds_in_the_past(lex: Lexicon) -> None
                  why={"Talk-to(you)": why}) == "I am talking to you, because the battery was low."
 
 
-def test_why_finds_the_gone_cause_of_an_act_started_by_a_policy_in_the_policies(lex: Lexicon) -> None:
+def test_why_finds_the_gone_cause_of_an_act_started_by_a_policy_in_the_policies(
+    lex: Lexicon,
+) -> None:
     # The executive gives no trigger once it no longer holds; the policy that starts the act
     # says what it was.
-    policies = ["wheneverdo(Battery-low, Talk-to(you))", "wheneverdo(Battery-low, Recharge-battery)"]
+    policies = [
+        "wheneverdo(Battery-low, Talk-to(you))",
+        "wheneverdo(Battery-low, Recharge-battery)",
+    ]
     why = Explanation(act=t("Talk-to(you)"), how="policy")
-    assert reply("Why are you talking to me?", lex, [*policies, "Battery-full"], ongoing=["Talk-to(you)"],
-                 why={"Talk-to(you)": why}) == "I am talking to you, because the battery was low."
+    assert (
+        reply(
+            "Why are you talking to me?",
+            lex,
+            [*policies, "Battery-full"],
+            ongoing=["Talk-to(you)"],
+            why={"Talk-to(you)": why},
+        )
+        == "I am talking to you, because the battery was low."
+    )
     # and for an act done for it (going to the recharging station to recharge)
-    whys = {"Goto(Z3)": Explanation(act=t("Goto(Z3)"), purpose=t("Recharge-battery"), how="precondition"),
-            "Recharge-battery": Explanation(act=t("Recharge-battery"), how="policy")}
+    whys = {
+        "Goto(Z3)": Explanation(
+            act=t("Goto(Z3)"), purpose=t("Recharge-battery"), how="precondition"
+        ),
+        "Recharge-battery": Explanation(act=t("Recharge-battery"), how="policy"),
+    }
     assert reply("Why are you going to Z3?", lex, policies, ongoing=["Goto(Z3)"], why=whys) == (
         "I am going to Z3 to recharge the battery, because the battery was low.")

@@ -13,7 +13,9 @@ def test_a_syllogism_is_answered_by_backward_inference(kb: Runner) -> None:
 
 
 def test_a_query_with_a_variable_prints_every_derivable_instance_once(kb: Runner) -> None:
-    kb("all(x)(Man(x) => Mortal(x)). all(x)(Greek(x) => Man(x)). Man(Plato). Greek(Plato). Greek(Zeno).")
+    kb(
+        "all(x)(Man(x) => Mortal(x)). all(x)(Greek(x) => Man(x)). Man(Plato). Greek(Plato). Greek(Zeno)."
+    )
     assert kb.ask("Mortal(?x)?") == ["Mortal(Plato)", "Mortal(Zeno)"]
 
 
@@ -110,7 +112,9 @@ def test_nexists_concludes_the_others_false_once_its_maximum_is_met(kb: Runner) 
 
 
 def test_nexists_concludes_the_last_one_true_when_the_others_are_false(kb: Runner) -> None:
-    kb("Person({Ann, Bob, Cy}). nexists(1, 1, 3)(x)({Person(x)}: {Winner(x)}). ~Winner(Ann). ~Winner(Cy).")
+    kb(
+        "Person({Ann, Bob, Cy}). nexists(1, 1, 3)(x)({Person(x)}: {Winner(x)}). ~Winner(Ann). ~Winner(Cy)."
+    )
     assert kb.ask("Winner(Bob)?") == ["Winner(Bob)"]
 
 
@@ -186,24 +190,35 @@ def test_a_runaway_function_term_is_stopped_with_a_warning(kb: Runner) -> None:
     assert any("deeper" in w for w in kb.warnings())
 
 
-@pytest.mark.parametrize("recursion", ["{Parent(x, y), Ancestor(y, z)}", "{Ancestor(x, y), Parent(y, z)}"])
-def test_an_ancestor_rule_asked_about_one_person_derives_only_that_persons_ancestry(recursion: str) -> None:
+@pytest.mark.parametrize(
+    "recursion", ["{Parent(x, y), Ancestor(y, z)}", "{Ancestor(x, y), Parent(y, z)}"]
+)
+def test_an_ancestor_rule_asked_about_one_person_derives_only_that_persons_ancestry(
+    recursion: str,
+) -> None:
     # Right-recursive, the rule's Ancestor(y, z) is asked only for the y that Parent(a, y)
     # gives (sideways information passing), not for everyone: not the whole closure.
     run = Runner()
     n = 200
     run("\n".join(f"Parent(p{i}, p{i + 1})." for i in range(n)))
     run(f"all(x, y)(Parent(x, y) => Ancestor(x, y)). all(x, y, z)({recursion} &=> Ancestor(x, z)).")
-    assert run.ask(f"Ancestor(p{n - 5}, ?w)?") == sorted(f"Ancestor(p{n - 5}, p{j})" for j in range(n - 4, n + 1))
+    assert run.ask(f"Ancestor(p{n - 5}, ?w)?") == sorted(
+        f"Ancestor(p{n - 5}, p{j})" for j in range(n - 4, n + 1)
+    )
     derived = [p for p in run.session.kb.derived if str(p).startswith("Ancestor")]
     assert len(derived) <= 15  # 5 answers (and the 10 of the people after p195, at most)
     assert len(run.ask("Ancestor(?x, ?y)?")) == n * (n + 1) // 2
     assert run.ask("Ancestor(p3, p1)?") == []
 
 
-def test_a_negated_conjunction_with_variables_is_answered_by_the_instances_a_part_of_which_is_false(kb: Runner) -> None:
+def test_a_negated_conjunction_with_variables_is_answered_by_the_instances_a_part_of_which_is_false(
+    kb: Runner,
+) -> None:
     kb("P(a). Q(a). P(b). ~Q(b). P(c). ~(T(c) and U(c)).")
-    both = ["and{P(a), Q(a)}", "nand{P(b), Q(b)}"]  # as for a literal: the question and its negation
+    both = [
+        "and{P(a), Q(a)}",
+        "nand{P(b), Q(b)}",
+    ]  # as for a literal: the question and its negation
     assert kb.ask("~and{P(?x), Q(?x)}?") == both
     assert kb.ask("and{P(?x), Q(?x)}?") == both
     assert kb.ask("~and{P(a), Q(a)}?") == ["and{P(a), Q(a)}"]
@@ -221,7 +236,9 @@ def test_a_disjunction_is_answered_when_one_of_its_parts_follows(kb: Runner) -> 
     assert kb.ask("or{A(?x), B(?x)}?") == ["nor{A(e), B(e)}", "or{A(d), B(d)}", "or{A(f), B(f)}"]
 
 
-def test_an_open_question_lists_a_told_sets_members_not_the_set_as_sets_come_and_go(kb: Runner) -> None:
+def test_an_open_question_lists_a_told_sets_members_not_the_set_as_sets_come_and_go(
+    kb: Runner,
+) -> None:
     kb("P(a).")
     assert kb.ask("P(?x)?") == ["P(a)"]
     kb("perform believe(P({b, c}))")

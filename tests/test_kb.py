@@ -14,7 +14,9 @@ def mortal_rule() -> object:
 
 
 def test_building_the_same_term_twice_gives_the_same_object() -> None:
-    assert app("P", sym("a"), tset([sym("b"), sym("c")])) is app("P", sym("a"), tset([sym("c"), sym("b")]))
+    assert app("P", sym("a"), tset([sym("b"), sym("c")])) is app(
+        "P", sym("a"), tset([sym("c"), sym("b")])
+    )
     assert neg(app("P", sym("a"))) is neg(app("P", sym("a")))
     assert num(2) is num("2") is num(2.0)
     assert string("a") is not sym("a")

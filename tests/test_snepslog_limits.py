@@ -106,4 +106,7 @@ def test_a_told_wff_with_a_free_query_variable_is_refused_where_it_is(text: str,
 def test_query_variables_bound_by_withall_or_withsome_may_be_told() -> None:
     (c,) = parse("ActPlan(Greet, withsome(?x, Here(?x, ?y), say(?x, ?y), say(nobody))).")
     assert c.kind == "assert"
-    assert [c.kind for c in parse("P(?x)?\nperform withall(?x, P(?x), say(?x))")] == ["ask", "perform"]
+    assert [c.kind for c in parse("P(?x)?\nperform withall(?x, P(?x), say(?x))")] == [
+        "ask",
+        "perform",
+    ]

@@ -95,7 +95,9 @@ def test_perform_takes_an_act_and_an_optional_period() -> None:
         ("list-wffs", "list-wffs", None),
     ],
 )
-def test_keyword_commands_may_be_followed_by_a_period(text: str, kind: str, name: str | None) -> None:
+def test_keyword_commands_may_be_followed_by_a_period(
+    text: str, kind: str, name: str | None
+) -> None:
     c = one(text)
     assert (c.kind, c.term, c.name, c.text) == (kind, None, name, text)
 
@@ -137,7 +139,12 @@ def test_keywords_are_whole_words() -> None:
 def test_define_frame_records_the_arity_in_the_dictionary_given() -> None:
     arities: dict[str, int] = {}
     (c,) = parse("define-frame Holds (nil prop time)", arities=arities)
-    assert (c.kind, c.name, c.slots, c.term) == ("define-frame", "Holds", ("nil", "prop", "time"), None)
+    assert (c.kind, c.name, c.slots, c.term) == (
+        "define-frame",
+        "Holds",
+        ("nil", "prop", "time"),
+        None,
+    )
     assert arities == {"Holds": 2}
 
 
@@ -307,7 +314,9 @@ def test_a_connective_with_impossible_numbers_is_an_error_at_the_connective() ->
 def test_the_variables_of_all_are_variables_in_its_body_only() -> None:
     t = parse_term("all(x)(Man(x) => Mortal(x)) and Man(x)")
     x = var("x")
-    assert t is conj([forall([x], entail([app("Man", x)], [app("Mortal", x)])), app("Man", sym("x"))])
+    assert t is conj(
+        [forall([x], entail([app("Man", x)], [app("Mortal", x)])), app("Man", sym("x"))]
+    )
 
 
 def test_all_takes_several_variables() -> None:
@@ -359,9 +368,18 @@ def test_nexists_with_contradictory_numbers_is_an_error() -> None:
 @pytest.mark.parametrize(
     ("text", "line"),
     [
-        ("P(a) Q(b).", "t.snepslog:1:6: error: unexpected 'Q': expected one of: ., !, ?, ?? after the wff"),
-        ("P(a)).", "t.snepslog:1:5: error: unexpected ')': expected one of: ., !, ?, ?? after the wff"),
-        ("P(a).\nQ(b)", "t.snepslog:2:5: error: missing terminator (., !, ? or ??) at end of input"),
+        (
+            "P(a) Q(b).",
+            "t.snepslog:1:6: error: unexpected 'Q': expected one of: ., !, ?, ?? after the wff",
+        ),
+        (
+            "P(a)).",
+            "t.snepslog:1:5: error: unexpected ')': expected one of: ., !, ?, ?? after the wff",
+        ),
+        (
+            "P(a).\nQ(b)",
+            "t.snepslog:2:5: error: missing terminator (., !, ? or ??) at end of input",
+        ),
         ('say("abc).', "t.snepslog:1:5: error: unterminated string"),
         ("|abc.", "t.snepslog:1:1: error: unterminated |quoted| identifier"),
         ("P(a b).", "t.snepslog:1:5: error: unexpected 'b': expected ',' or ')'"),
@@ -374,9 +392,15 @@ def test_nexists_with_contradictory_numbers_is_an_error() -> None:
         ("nexists(1,2,3)(x)(A(x) C(x)).", "t.snepslog:1:24: error: unexpected 'C': expected ':'"),
         ("andor(a, 1){P}.", "t.snepslog:1:7: error: unexpected 'a': expected a number"),
         ("P(a) & Q.", "t.snepslog:1:6: error: unexpected character '&'"),
-        ("P(a) andy.", "t.snepslog:1:6: error: unexpected 'andy': expected one of: ., !, ?, ?? after the wff"),
+        (
+            "P(a) andy.",
+            "t.snepslog:1:6: error: unexpected 'andy': expected one of: ., !, ?, ?? after the wff",
+        ),
         ("perform a !", "t.snepslog:1:11: error: unexpected '!': expected '.' or the next command"),
-        ("define-frame P (a b", "t.snepslog:1:20: error: unexpected end of input: expected an identifier or ')'"),
+        (
+            "define-frame P (a b",
+            "t.snepslog:1:20: error: unexpected end of input: expected an identifier or ')'",
+        ),
         ("all(1)(P).", "t.snepslog:1:5: error: unexpected '1': expected an identifier"),
     ],
 )
@@ -430,7 +454,10 @@ def test_threads_may_parse_at_the_same_time() -> None:
         results = list(pool.map(work, range(64)))
     x = var("x")
     for i, terms in enumerate(results):
-        assert terms == [forall([x], entail([app(f"P{i}", x)], [app("Q", x)])), app(f"R{i}", sym("a"))]
+        assert terms == [
+            forall([x], entail([app(f"P{i}", x)], [app("Q", x)])),
+            app(f"R{i}", sym("a")),
+        ]
 
 
 # --------------------------------------------------------------------------- speed
@@ -492,7 +519,9 @@ def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -
         return draw(st.one_of(leaves))
     sub = wffs(depth - 1, scope)
     some = st.lists(sub, min_size=1, max_size=3)
-    arg = st.one_of(sub, st.just(_EMPTY), st.lists(st.one_of(sub, st.just(_EMPTY)), max_size=3).map(tset))
+    arg = st.one_of(
+        sub, st.just(_EMPTY), st.lists(st.one_of(sub, st.just(_EMPTY)), max_size=3).map(tset)
+    )
     kind = draw(st.integers(0, 11))
     if kind == 0:
         return draw(st.one_of(leaves))
@@ -569,7 +598,9 @@ def test_printed_wffs_parse_back_as_commands(ts: list[Term]) -> None:
 
 def test_nor_of_one_connective_is_its_dual() -> None:
     assert parse_term("nor{and{P, Q}}") is neg(conj([P, Q]))
-    assert parse_term("nor{and{P, Q}}") is parse_term("nand{P, Q}")  # a thresh that is an andor is it
+    assert parse_term("nor{and{P, Q}}") is parse_term(
+        "nand{P, Q}"
+    )  # a thresh that is an andor is it
 
 
 def test_the_kinds_of_term_all_round_trip() -> None:
@@ -579,14 +610,29 @@ def test_the_kinds_of_term_all_round_trip() -> None:
         neg(P), conj([P, Q]), thresh(1, 1, [P, Q, R]), entail([P, Q], [R], "num", 1),
         forall([x], app("P", x)), nexists(None, None, None, [x], [app("A", x)], [app("C", x)]),
     ]
-    kinds = (Constant, Constant, Constant, Variable, type(samples[4]), Not, AndOr, Thresh, Entail, All, NExists)
+    kinds = (
+        Constant,
+        Constant,
+        Constant,
+        Variable,
+        type(samples[4]),
+        Not,
+        AndOr,
+        Thresh,
+        Entail,
+        All,
+        NExists,
+    )
     for t, k in zip(samples, kinds, strict=True):
         assert isinstance(t, k)
         assert parse_term(str(t)) is t
 
 
 def test_a_bare_variable_cannot_be_asserted() -> None:
-    assert first_line("P(a).\n?x.") == "t.snepslog:2:1: error: ?x is a variable, not a proposition: it cannot be asserted"
+    assert (
+        first_line("P(a).\n?x.")
+        == "t.snepslog:2:1: error: ?x is a variable, not a proposition: it cannot be asserted"
+    )
 
 
 def test_identifiers_may_have_letters_of_any_alphabet(kb: Runner) -> None:

@@ -20,7 +20,12 @@ def test_say_prints_its_arguments_joined_by_spaces_without_quotes(kb: Runner) ->
 
 
 def test_snsequence_performs_any_number_of_acts_in_order(kb: Runner) -> None:
-    assert says(kb, 'perform snsequence(say("a"), say("b"), say("c"), say("d"))') == ["a", "b", "c", "d"]
+    assert says(kb, 'perform snsequence(say("a"), say("b"), say("c"), say("d"))') == [
+        "a",
+        "b",
+        "c",
+        "d",
+    ]
 
 
 def test_a_complex_act_is_performed_through_its_plan(kb: Runner) -> None:
@@ -53,7 +58,9 @@ def test_believe_forward_chains_so_that_rules_apply(kb: Runner) -> None:
 
 def test_snif_performs_the_act_whose_condition_holds_or_else(kb: Runner) -> None:
     kb("Raining.")
-    assert says(kb, 'perform snif({if(Raining, say("umbrella")), else(say("hat"))})') == ["umbrella"]
+    assert says(kb, 'perform snif({if(Raining, say("umbrella")), else(say("hat"))})') == [
+        "umbrella"
+    ]
     assert says(kb, 'perform snif({if(Snowing, say("boots")), else(say("hat"))})') == ["hat"]
 
 
@@ -154,8 +161,14 @@ def test_a_priority_cycle_is_a_warning_naming_the_acts_and_does_not_hang(kb: Run
 
 
 def test_p_do_all_performs_by_priority(kb: Runner) -> None:
-    kb('Holds(p-higher(say("first"), say("second")), NOW). Holds(p-higher(say("second"), say("third")), NOW).')
-    assert says(kb, 'perform p-do-all({say("third"), say("first"), say("second")})') == ["first", "second", "third"]
+    kb(
+        'Holds(p-higher(say("first"), say("second")), NOW). Holds(p-higher(say("second"), say("third")), NOW).'
+    )
+    assert says(kb, 'perform p-do-all({say("third"), say("first"), say("second")})') == [
+        "first",
+        "second",
+        "third",
+    ]
 
 
 def test_a_deeply_recursive_plan_does_not_overflow_the_stack(kb: Runner) -> None:
@@ -165,10 +178,15 @@ def test_a_deeply_recursive_plan_does_not_overflow_the_stack(kb: Runner) -> None
 
 
 def test_sniterate_runs_for_thousands_of_rounds(kb: Runner) -> None:
-    steps = [f"ActPlan(step(c{i}), snsequence(disbelieve(At(c{i})), believe(At(c{i + 1}))))." for i in range(2000)]
+    steps = [
+        f"ActPlan(step(c{i}), snsequence(disbelieve(At(c{i})), believe(At(c{i + 1}))))."
+        for i in range(2000)
+    ]
     last = "ActPlan(step(c2000), snsequence(disbelieve(At(c2000)), disbelieve(Counting)))."
     kb("Counting. At(c0).\n" + "\n".join(steps) + "\n" + last)
-    out = says(kb, 'perform sniterate({if(Counting, withsome(?y, At(?y), step(?y)))}, else(say("done")))')
+    out = says(
+        kb, 'perform sniterate({if(Counting, withsome(?y, At(?y), step(?y)))}, else(say("done")))'
+    )
     assert out == ["done"]
     assert kb.ask("At(?x)?") == []
     assert kb.warnings() == []
@@ -184,7 +202,9 @@ def test_sniterate_runs_for_thousands_of_rounds(kb: Runner) -> None:
         "sniterate({if(Ready, Work(a))})",
     ],
 )
-def test_an_act_chosen_by_a_control_act_of_a_commanded_plan_is_given_up_with_everything(plan: str) -> None:
+def test_an_act_chosen_by_a_control_act_of_a_commanded_plan_is_given_up_with_everything(
+    plan: str,
+) -> None:
     # The act a snif, withsome, withall, do-one or sniterate chooses is done for that
     # control act, and so for the command: giving up everything gives it up too.
     agent = Agent(
@@ -199,7 +219,9 @@ def test_an_act_chosen_by_a_control_act_of_a_commanded_plan_is_given_up_with_eve
     assert phases == ["start", "abort"]
 
 
-def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go_on_is_given_up() -> None:
+def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go_on_is_given_up() -> (
+    None
+):
     # Step's precondition P cannot be achieved, so the cascade resumes at Task, whose plan
     # adopts the policy again, which performs the cascade again ... in the same instant.
     agent = Agent(
@@ -215,7 +237,9 @@ def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go
     assert ("end", "Talk") in agent.acts()
 
 
-def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once_it_no_longer_holds() -> None:
+def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once_it_no_longer_holds() -> (
+    None
+):
     agent = Agent(
         "wheneverdo(Alarm, Ring).",
         {"Ring": ActScript("speech", 10)},
@@ -245,10 +269,15 @@ def test_giving_up_everything_when_nothing_is_under_way_gives_nothing_up() -> No
     agent.ex.perceive([parse_term("Alarm")])
     agent.run()
     assert agent.ex.aborted_task
-    assert [r["phase"] for r in agent.records if r["type"] == "act" and r["act"] == "Work"] == ["start", "abort"]
+    assert [r["phase"] for r in agent.records if r["type"] == "act" and r["act"] == "Work"] == [
+        "start",
+        "abort",
+    ]
 
 
-def test_a_precondition_step_begun_for_a_plan_that_no_longer_holds_is_planned_again_when_its_turn_comes() -> None:
+def test_a_precondition_step_begun_for_a_plan_that_no_longer_holds_is_planned_again_when_its_turn_comes() -> (
+    None
+):
     # Charge needs the robot at a station; the plan goes to the nearest one (S1 when it is
     # chosen). Its first step waits for Work to free the wheels; meanwhile S2 becomes the
     # nearest: the step for S1 is passed over and the plan for S2 is taken.

@@ -29,7 +29,9 @@ def test_a_robot_that_starts_with_a_low_battery_recharges_first_and_then_clears_
     assert end["uxo"]["in_dropoff"] == 2
 
 
-def test_a_real_low_battery_next_to_the_station_is_recharged_not_taken_for_a_false_reading() -> None:
+def test_a_real_low_battery_next_to_the_station_is_recharged_not_taken_for_a_false_reading() -> (
+    None
+):
     sc = three_objects(faults=[Fault("battery-low", at=0.0)], start=(20.0, -20.0))
     text, events = run(sc)
     assert "I recharged the battery." in text
@@ -65,9 +67,17 @@ def test_a_robot_whose_battery_goes_flat_says_so_asks_for_help_and_starts_nothin
     after = text[i:]
     assert "The battery is flat." in after
     assert "I cannot move any more: please come and recharge me." in after
-    flat_at = next(e["t"] for e in events if e["type"] == "percept" and e["percept"] == "battery-flat")
-    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["t"] > flat_at
-                and not e["act"].startswith("say(")]
+    flat_at = next(
+        e["t"] for e in events if e["type"] == "percept" and e["percept"] == "battery-flat"
+    )
+    assert not [
+        e
+        for e in events
+        if e["type"] == "act"
+        and e["phase"] == "start"
+        and e["t"] > flat_at
+        and not e["act"].startswith("say(")
+    ]
     assert events[-1]["status"] == "aborted"
 
 
@@ -88,17 +98,23 @@ def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_a
         i = text.index(said)
         assert text[i + 1] == answer
     assert "I am going to Z4." not in text and "I could not go to Z4." not in text
-    assert not [e for e in events if e["type"] == "act" and e["phase"] == "start" and e["act"] == "Goto(Z4)"]
+    assert not [
+        e for e in events if e["type"] == "act" and e["phase"] == "start" and e["act"] == "Goto(Z4)"
+    ]
 
 
-def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> None:
+def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> (
+    None
+):
     text, events = run(three_objects(battery_start=0.5))
     assert "I gave up clearing the field." in text
     assert "I cannot move any more: please come and recharge me." in text
     assert events[-1]["status"] == "aborted"
 
 
-def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_call_for_help() -> None:
+def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_call_for_help() -> (
+    None
+):
     sc = three_objects(battery_start=0.0, start=(10.0, -20.0))  # in Z3, the station
     text, _ = run(sc)
     assert "I gave up my task, and I am recharging the battery here." in text
@@ -119,11 +135,18 @@ def test_the_battery_is_full_only_until_it_is_used() -> None:
     text, _ = run(three_objects("Is the battery full?", "Go to Z3.", "Is the battery full?",
                                      "Recharge the battery.", "Is the battery full?"))
     answers = [text[i + 1] for i, s in enumerate(text) if s == ": Is the battery full?"]
-    assert answers == ["Yes, the battery is full.", "No, the battery is not full.", "Yes, the battery is full."]
+    assert answers == [
+        "Yes, the battery is full.",
+        "No, the battery is not full.",
+        "Yes, the battery is full.",
+    ]
 
 
 def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_reading() -> None:
-    faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Recharge-battery", after=5.0)]
+    faults = [
+        Fault("battery-low", on="start:Search"),
+        Fault("battery-low", on="start:Recharge-battery", after=5.0),
+    ]
     text, events = run(explorers_map(faults=faults))
     assert "The battery is not low after all." not in text
     assert not [e for e in events if e["type"] == "percept" and e["percept"] == "battery-ok"]
@@ -146,7 +169,9 @@ def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
     return True
 
 
-def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> None:
+def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> (
+    None
+):
     for second in ("false-battery-low", "battery-low"):
         faults = [Fault("battery-low", on="start:Search"), Fault(second, on="end:Recharge-battery")]
         text, events = run(explorers_map(faults=faults))
@@ -162,8 +187,17 @@ def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_
 def _out_of_reach(command: str) -> tuple[list[str], Events]:
     # 200 m of driving from full to the low mark; the second UXO is some 430 m from the
     # station: it cannot be reached on one charge above the mark.
-    return run(appendix_a(command, objects=[uxo(20.0, 50.0), uxo(200.0, 390.0)], battery=100.0,
-                          battery_low=80.0, drain_per_metre=0.1, blast_radius=40.0, charge_delay=90.0))
+    return run(
+        appendix_a(
+            command,
+            objects=[uxo(20.0, 50.0), uxo(200.0, 390.0)],
+            battery=100.0,
+            battery_low=80.0,
+            drain_per_metre=0.1,
+            blast_radius=40.0,
+            charge_delay=90.0,
+        )
+    )
 
 
 def test_a_task_out_of_reach_of_one_charge_is_given_up_not_recharged_for_ever() -> None:

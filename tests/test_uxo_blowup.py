@@ -26,8 +26,11 @@ def _blowup(*commands: str) -> tuple[list[str], Events]:
 
 
 def test_a_robot_out_of_charges_marks_the_uxo_and_parks_instead_of_staying_by_it() -> None:
-    lines, events = run(appendix_a("Blow up the UXOs.", objects=TWO_UXOS, charges=1, blast_radius=40.0,
-                                   charge_delay=90.0))
+    lines, events = run(
+        appendix_a(
+            "Blow up the UXOs.", objects=TWO_UXOS, charges=1, blast_radius=40.0, charge_delay=90.0
+        )
+    )
     assert "I have no charge left: I am marking the UXO for the team." in lines
     assert lines[-1] == "I am in Z2."
     end = events[-1]
@@ -35,7 +38,9 @@ def test_a_robot_out_of_charges_marks_the_uxo_and_parks_instead_of_staying_by_it
     assert end["uxo"]["destroyed"] == 1 and end["uxo"]["in_field"] == 1
 
 
-def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_before_searching() -> None:
+def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_before_searching() -> (
+    None
+):
     # "Stop." while the robot hides (the hiding goes on), then "Blow up the UXOs." again: the
     # new round's search is not to take the robot back into its own charge's blast.
     text, events = _blowup("Blow up the UXOs.", "@420 Stop.", "@430 Blow up the UXOs.")
@@ -74,14 +79,18 @@ at = [40.0, 40.0]
 """
 
 
-def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_at_that_uxo() -> None:
+def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_at_that_uxo() -> (
+    None
+):
     sc = parse_scenario(NO_ROOM.format(south=-30.0), file="x.toml")
     w = sc.warnings()
     assert len(w) == 1
     assert w[0].startswith("x.toml:19: warning: no point of the world is more than "
                            "robot.blast_radius (100 m) from the UXO at (40, 40)")
     assert "hide" in w[0]
-    assert not [x for x in sc.warnings(["Clear the field."]) if "blast" in x]  # nothing to hide from
+    assert not [
+        x for x in sc.warnings(["Clear the field."]) if "blast" in x
+    ]  # nothing to hide from
     text, _ = run(sc)
     assert "I could not hide." in text  # what the warning foretells
 
@@ -94,7 +103,9 @@ def test_no_warning_of_no_room_to_hide_when_some_point_of_the_world_is_out_of_th
     assert "I hid." in text
 
 
-def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> None:
+def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> (
+    None
+):
     # The station is 71 m from the charge (blast radius 100 m): the robot, safe where it hid,
     # used to drive there with the charge armed and be caught ("A motor needs service").
     text, events = run("stay-clear")
@@ -127,10 +138,15 @@ def test_a_trip_that_is_away_from_the_blast_when_the_charge_goes_off_does_not_wa
 
 
 def test_stop_while_hiding_from_an_armed_charge_stops_the_task_but_not_the_hiding() -> None:
-    sc = replace(builtin_scenario("stay-clear"), commands=("Blow up the UXOs.", "@30 Stop.", "@31 What are you doing?"))
+    sc = replace(
+        builtin_scenario("stay-clear"),
+        commands=("Blow up the UXOs.", "@30 Stop.", "@31 What are you doing?"),
+    )
     text, events = run(sc)
     assert text[text.index(": What are you doing?") + 1] == "I am hiding."
     assert "I hid." in text
-    assert not [e for e in events if e["type"] == "act" and e["act"] == "Hide" and e["phase"] == "abort"]
+    assert not [
+        e for e in events if e["type"] == "act" and e["act"] == "Hide" and e["phase"] == "abort"
+    ]
     assert not [e for e in events if e["type"] == "percept" and e["percept"] == "caught-in-blast"]
     assert events[-1]["status"] == "aborted"  # the task was given up

@@ -14,7 +14,11 @@ SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 
 def uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "uxo", *args], capture_output=True, text=True, input=stdin, timeout=120
+        [sys.executable, "-m", "uxo", *args],
+        capture_output=True,
+        text=True,
+        input=stdin,
+        timeout=120,
     )
 
 
@@ -29,7 +33,11 @@ def test_run_with_say_replaces_the_scenario_commands_and_answers_questions(tmp_p
     assert lines[:2] == [": Where are you?", "I am in Z2."]
     assert "I am in Z3." in lines[-2:]
     records = [json.loads(x) for x in events.read_text().splitlines()]
-    assert [r["text"] for r in records if r["type"] == "input"] == ["Where are you?", "Go to Z3.", "Where are you?"]
+    assert [r["text"] for r in records if r["type"] == "input"] == [
+        "Where are you?",
+        "Go to Z3.",
+        "Where are you?",
+    ]
     assert records[-1]["type"] == "end" and records[-1]["status"] == "done"
 
 
@@ -48,7 +56,13 @@ def test_a_question_in_the_middle_of_a_task_cites_the_priority_and_the_situation
 
 
 def test_a_sentence_it_cannot_understand_gets_a_reply_naming_the_word() -> None:
-    out = uxo("run", str(SCENARIOS / "appendix-a-gather.toml"), "--fast", "--say", "Frobnicate the widget.")
+    out = uxo(
+        "run",
+        str(SCENARIOS / "appendix-a-gather.toml"),
+        "--fast",
+        "--say",
+        "Frobnicate the widget.",
+    )
     assert out.returncode == 0
     assert 'I do not know the word "Frobnicate".' in out.stdout
 
@@ -76,7 +90,9 @@ def test_the_repl_reads_english_at_the_prompt() -> None:
 
 def test_a_malformed_scenario_is_refused_with_its_file_and_line_and_exit_2(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
-    bad.write_text('name = "x"\n[robot]\nstart = [0.0, 0.0]\nsped = 2.0\n[[zones]]\nname = "Z1"\nrole = "field"\narea = [0, 0, 10, 10]\n')
+    bad.write_text(
+        'name = "x"\n[robot]\nstart = [0.0, 0.0]\nsped = 2.0\n[[zones]]\nname = "Z1"\nrole = "field"\narea = [0, 0, 10, 10]\n'
+    )
     out = uxo("run", str(bad), "--fast")
     assert out.returncode == 2
     assert out.stderr.startswith(f"{bad}:4")
@@ -120,5 +136,7 @@ def test_a_bug_inside_the_agent_is_said_in_one_line_with_exit_1_and_no_traceback
     monkeypatch.delenv("UXO_DEBUG", raising=False)
     assert main(["demo", "gather", "--fast"]) == 1
     err = capsys.readouterr().err
-    assert err.endswith("uxo: internal error: KeyError: 'nowhere' (a bug in uxo; UXO_DEBUG=1 shows where)\n")
+    assert err.endswith(
+        "uxo: internal error: KeyError: 'nowhere' (a bug in uxo; UXO_DEBUG=1 shows where)\n"
+    )
     assert "Traceback" not in err

@@ -40,8 +40,16 @@ def test_a_positive_speed_is_taken() -> None:
     assert exit_status(["run", GATHER, "--speed", "1e6", "--say", "Where are you?"]) == 0
 
 
-@pytest.mark.parametrize("say", ["@nan Clear the field.", "@inf Clear the field.", "@abc Clear the field.",
-                                 "@-1 Stop.", "@100"])
+@pytest.mark.parametrize(
+    "say",
+    [
+        "@nan Clear the field.",
+        "@inf Clear the field.",
+        "@abc Clear the field.",
+        "@-1 Stop.",
+        "@100",
+    ],
+)
 def test_a_timed_sentence_with_a_malformed_time_is_refused_with_exit_2(
     say: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -50,7 +58,9 @@ def test_a_timed_sentence_with_a_malformed_time_is_refused_with_exit_2(
     assert "--say" in err and "Traceback" not in err
 
 
-def test_a_write_error_on_the_event_log_is_one_line_and_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_write_error_on_the_event_log_is_one_line_and_exit_2(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     if not Path("/dev/full").exists():
         pytest.skip("no /dev/full here")
     assert exit_status(["demo", "gather", "--fast", "--events", "/dev/full"]) == 2
@@ -62,7 +72,10 @@ def test_an_event_log_that_cannot_be_opened_is_one_line_and_exit_2(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     for bad in (tmp_path / "no" / "such" / "dir.jsonl", tmp_path):
-        assert exit_status(["run", GATHER, "--fast", "--events", str(bad), "--say", "Where are you?"]) == 2
+        assert (
+            exit_status(["run", GATHER, "--fast", "--events", str(bad), "--say", "Where are you?"])
+            == 2
+        )
         err = capsys.readouterr().err
         assert len(err.splitlines()) == 1 and err.startswith(f"{bad}: error: cannot write: ")
 
@@ -72,8 +85,22 @@ def test_a_scenario_with_the_default_blast_timing_warns_on_stderr_when_told_to_b
 ) -> None:
     assert exit_status(["run", GATHER, "--fast", "--say", "Where are you?"]) == 0
     assert "warning" not in capsys.readouterr().err
-    assert exit_status(["run", GATHER, "--fast", "--say", "Where are you?", "--say", "@1 Blow up the UXOs.",
-                        "--say", "@2 Stop."]) == 0
+    assert (
+        exit_status(
+            [
+                "run",
+                GATHER,
+                "--fast",
+                "--say",
+                "Where are you?",
+                "--say",
+                "@1 Blow up the UXOs.",
+                "--say",
+                "@2 Stop.",
+            ]
+        )
+        == 0
+    )
     err = capsys.readouterr().err
     assert f"{GATHER}:" in err and "warning:" in err and "robot.charge_delay" in err
 
@@ -84,7 +111,9 @@ def test_the_live_prompt_lets_the_world_reach_events_further_away_than_one_tick(
     # A drive of some 120 simulated seconds at 500 simulated seconds per real second: with a
     # clock that grows with wall-clock time the robot arrives in well under a real second.
     lines: list[str] = []
-    mission = Mission(builtin_scenario("appendix-a-gather"), line=lambda kind, text: lines.append(text))
+    mission = Mission(
+        builtin_scenario("appendix-a-gather"), line=lambda kind, text: lines.append(text)
+    )
     said = iter(["Go to Z3."])
     deadline = time.monotonic() + 5.0
 
@@ -117,8 +146,14 @@ def test_the_live_clock_grows_with_wall_clock_time_and_restarts_after_a_wait() -
     assert clock.target() == pytest.approx(30.0)
 
 
-@pytest.mark.parametrize("argv", [["run", GATHER, "--fast", "--say", ""], ["run", GATHER, "--fast", "--say", "  "],
-                                  ["demo", "gather", "--fast", "--events", ""]])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["run", GATHER, "--fast", "--say", ""],
+        ["run", GATHER, "--fast", "--say", "  "],
+        ["demo", "gather", "--fast", "--events", ""],
+    ],
+)
 def test_an_empty_sentence_or_event_log_name_is_refused_with_exit_2(
     argv: list[str], capsys: pytest.CaptureFixture[str]
 ) -> None:

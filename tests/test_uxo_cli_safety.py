@@ -145,7 +145,9 @@ def test_ctrl_c_in_a_paced_run_keeps_the_partial_log_and_the_old_one(
     assert "interrupted: the event log so far is kept in" in err
 
 
-def test_a_refused_knowledge_file_leaves_the_old_log_in_place(tmp_path: Path, scenario: Path) -> None:
+def test_a_refused_knowledge_file_leaves_the_old_log_in_place(
+    tmp_path: Path, scenario: Path
+) -> None:
     log = tmp_path / "log.jsonl"
     log.write_text("the old log\n")
     kb = tmp_path / "k.snepslog"
@@ -215,7 +217,9 @@ def test_say_equals_dash_text_is_taken_as_a_sentence_and_the_help_says_so(scenar
 def test_a_run_cut_at_the_time_limit_says_so_in_the_transcript_and_the_end_record(
         tmp_path: Path, scenario: Path) -> None:
     log = tmp_path / "log.jsonl"
-    out = uxo("run", str(scenario), "--fast", "--say", "@600000 Clear the field.", "--events", str(log))
+    out = uxo(
+        "run", str(scenario), "--fast", "--say", "@600000 Clear the field.", "--events", str(log)
+    )
     assert out.returncode == 0, out.stderr
     assert "timed after the run's limit of 500000 s" in out.stderr  # warned of up front
     assert "warning: the run was cut short at the time limit of 500000 s" in out.stdout
@@ -239,7 +243,9 @@ def test_a_charge_that_explodes_after_the_time_limit_ends_the_run_with_the_reaso
     assert "cut short at the time limit" in out.stdout
 
 
-def test_a_run_that_ends_in_time_has_no_reason_in_its_end_record(tmp_path: Path, scenario: Path) -> None:
+def test_a_run_that_ends_in_time_has_no_reason_in_its_end_record(
+    tmp_path: Path, scenario: Path
+) -> None:
     log = tmp_path / "log.jsonl"
     assert uxo("run", str(scenario), "--fast", "--events", str(log)).returncode == 0
     end = json.loads(log.read_text().splitlines()[-1])

@@ -40,7 +40,9 @@ def test_a_command_whose_goal_holds_is_not_done_not_even_its_preconditions() -> 
     assert started(events) == []
 
 
-def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_there_already() -> None:
+def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_there_already() -> (
+    None
+):
 
     sc = builtin_scenario("appendix-a-blowup")  # the robot starts in Z2
     text, events = run(replace(sc, commands=("Go to Z2 and then go to Z3.",)))
@@ -52,7 +54,9 @@ def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_
 def test_a_precondition_that_another_act_achieved_needs_no_plan_of_its_own() -> None:
     from uxo.world.scenario import builtin_scenario
 
-    sc = replace(builtin_scenario("appendix-a-blowup"), commands=("Blow up the UXOs.", "@700 Go to Z3 now."))
+    sc = replace(
+        builtin_scenario("appendix-a-blowup"), commands=("Blow up the UXOs.", "@700 Go to Z3 now.")
+    )
     text, _ = run(sc)
     i = text.index("I went to Z3.")
     assert text[i + 1] == "I am in Z3."
@@ -60,12 +64,16 @@ def test_a_precondition_that_another_act_achieved_needs_no_plan_of_its_own() -> 
 
 
 def test_a_priority_told_in_english_against_what_the_agent_knows_is_refused_not_taken() -> None:
-    sc = three_objects("Clear the field.", "@50 Searching has higher priority than recharging the battery.",
-                            "@60 Going to Z3 has higher priority than going to Z3.")
+    sc = three_objects(
+        "Clear the field.",
+        "@50 Searching has higher priority than recharging the battery.",
+        "@60 Going to Z3 has higher priority than going to Z3.",
+    )
     text, events = run(sc)
     i = text.index(": Searching has higher priority than recharging the battery.")
-    assert text[i + 1] == ("I cannot take that: I know that recharging the battery has higher priority"
-                           " than searching.")
+    assert text[i + 1] == (
+        "I cannot take that: I know that recharging the battery has higher priority than searching."
+    )
     i = text.index(": Going to Z3 has higher priority than going to Z3.")
     assert text[i + 1] == "I cannot take that: going to Z3 cannot have priority over itself."
     assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]

@@ -39,7 +39,10 @@ def test_the_demo_transcript_matches_the_golden_file(which: str) -> None:
 @pytest.mark.parametrize("which", ["gather", "blowup"])
 def test_the_demo_command_prints_the_golden_transcript(which: str) -> None:
     out = subprocess.run(
-        [sys.executable, "-m", "uxo", "demo", which, "--fast"], capture_output=True, text=True, timeout=120
+        [sys.executable, "-m", "uxo", "demo", which, "--fast"],
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert out.returncode == 0, out.stderr
     assert out.stdout == (GOLDEN / f"appendix-a-{which}.txt").read_text()
@@ -93,7 +96,9 @@ def test_blowup_finishes_hiding_then_recharges_and_the_explosion_does_not_interr
 
 
 @pytest.mark.parametrize("which", ["gather", "blowup"])
-def test_the_event_log_is_byte_identical_for_the_same_scenario_and_seed(which: str, tmp_path: Path) -> None:
+def test_the_event_log_is_byte_identical_for_the_same_scenario_and_seed(
+    which: str, tmp_path: Path
+) -> None:
     a, b = tmp_path / "a.jsonl", tmp_path / "b.jsonl"
     assert main(["demo", which, "--fast", "--events", str(a)]) == 0
     assert main(["demo", which, "--fast", "--events", str(b)]) == 0

@@ -30,11 +30,15 @@ def test_after_stop_the_task_does_not_restart_by_itself_and_can_be_given_again()
     assert events[-1]["uxo"]["in_dropoff"] == 2
 
 
-def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttle_for_ever() -> None:
+def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttle_for_ever() -> (
+    None
+):
     # Dropping (ready in the drop-off zone) and going back to search (for the new command)
     # are not ranked: the act that can be done here goes first, instead of each undoing
     # the precondition of the other.
-    sc = three_objects("Clear the field.", "@100 Search.", drain_per_metre=0.0, drain_per_second=0.0)
+    sc = three_objects(
+        "Clear the field.", "@100 Search.", drain_per_metre=0.0, drain_per_second=0.0
+    )
     text, events = run(sc)
     assert text.count("I went to Z4.") < 10
     assert events[-1]["uxo"]["in_dropoff"] == 2
@@ -45,7 +49,9 @@ def test_the_task_given_again_while_holding_a_uxo_drops_it_and_goes_on() -> None
     assert events[-1]["uxo"]["in_dropoff"] == 2 and events[-1]["uxo"]["held"] == 0
 
 
-def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_that_needs_it() -> None:
+def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_that_needs_it() -> (
+    None
+):
     # "Blow up the UXOs." while going to the field for "Clear the field.": the new search
     # needs the same trip. Its precondition cascade, not yet begun, was taken for an act
     # ready here, and put before the trip: Goto(Z1) was stopped and started again at once.
@@ -89,7 +95,10 @@ def _gather(*commands: str, faults: tuple[Fault, ...] = ()) -> tuple[list[str], 
 
 
 def test_a_motor_repair_due_after_the_task_was_given_up_still_happens_before_the_run_ends() -> None:
-    faults = (Fault("motor-fault", on="end:Pick-up"), Fault("motor-repair", on="end:Pick-up", after=50.0))
+    faults = (
+        Fault("motor-fault", on="end:Pick-up"),
+        Fault("motor-repair", on="end:Pick-up", after=50.0),
+    )
     text, events = _gather("Clear the field.", faults=faults)
     assert "My motors are serviced. I am ready for a new task." in text
     end = events[-1]

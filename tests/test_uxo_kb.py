@@ -17,7 +17,9 @@ SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 Events = list[dict[str, Any]]
 
 
-def uxo_run(tmp_path: Path, scenario: str | Path, kb: str) -> tuple[subprocess.CompletedProcess[str], Events]:
+def uxo_run(
+    tmp_path: Path, scenario: str | Path, kb: str
+) -> tuple[subprocess.CompletedProcess[str], Events]:
     """``uxo run SCENARIO --kb FILE --fast --events FILE`` with ``kb`` as the file."""
     kb_file = tmp_path / "extra.snepslog"
     kb_file.write_text(kb, encoding="utf-8")
@@ -48,7 +50,9 @@ def battery_low_in_the_first_search(tmp_path: Path) -> Path:
 
 # Slow: a uxo process running a whole mission.
 @pytest.mark.slow
-def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_aborted(tmp_path: Path) -> None:
+def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_aborted(
+    tmp_path: Path,
+) -> None:
     out, events = uxo_run(tmp_path, battery_low_in_the_first_search(tmp_path),
                           "Battery-low => Holds(abandon(Search), NOW).\n")
     assert out.returncode == 0, out.stderr
@@ -62,14 +66,20 @@ def test_an_abandoned_search_under_way_is_given_up_for_good_and_the_run_is_abort
 
 # Slow: a uxo process running a whole Appendix A mission.
 @pytest.mark.slow
-def test_a_search_cycle_scheduled_while_searching_is_to_be_given_up_is_given_up_not_resumed(tmp_path: Path) -> None:
+def test_a_search_cycle_scheduled_while_searching_is_to_be_given_up_is_given_up_not_resumed(
+    tmp_path: Path,
+) -> None:
     # Appendix A: the battery goes low in the drop-off zone; dropping comes first, and the
     # cycle that starts again once the robot is empty-handed would search: it is given up,
     # not put off until after the recharge.
-    out, events = uxo_run(tmp_path, "appendix-a-gather", "Battery-low => Holds(abandon(Search), NOW).\n")
+    out, events = uxo_run(
+        tmp_path, "appendix-a-gather", "Battery-low => Holds(abandon(Search), NOW).\n"
+    )
     assert out.returncode == 0, out.stderr
     acts = body_acts(events)
-    low = next(i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low")
+    low = next(
+        i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low"
+    )
     later = [(e["phase"], e["act"]) for e in events[low:] if e["type"] == "act"]
     assert ("end", "Drop") in later and ("end", "Recharge-battery") in later
     assert not any(a == "Search" for p, a in later if p == "start")
@@ -83,12 +93,18 @@ def test_added_knowledge_naming_an_act_nothing_can_perform_is_refused_with_its_l
 ) -> None:
     out, events = uxo_run(tmp_path, "appendix-a-gather", "; mine\nwheneverdo(Near(UXO), Dance).\n")
     assert out.returncode == 2 and events == []
-    assert out.stderr.startswith(f"{tmp_path / 'extra.snepslog'}:2:1: error: Dance cannot be performed")
+    assert out.stderr.startswith(
+        f"{tmp_path / 'extra.snepslog'}:2:1: error: Dance cannot be performed"
+    )
     assert "Traceback" not in out.stderr
 
 
-def test_added_knowledge_telling_a_priority_against_the_agents_own_is_refused_as_a_cycle(tmp_path: Path) -> None:
-    out, _ = uxo_run(tmp_path, "appendix-a-gather", "Holds(p-higher(Search, Recharge-battery), NOW).\n")
+def test_added_knowledge_telling_a_priority_against_the_agents_own_is_refused_as_a_cycle(
+    tmp_path: Path,
+) -> None:
+    out, _ = uxo_run(
+        tmp_path, "appendix-a-gather", "Holds(p-higher(Search, Recharge-battery), NOW).\n"
+    )
     assert out.returncode == 2
     assert "error: a priority cycle: Search is higher than Recharge-battery" in out.stderr
 

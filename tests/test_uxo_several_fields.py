@@ -82,7 +82,9 @@ def _end(events: list[dict[str, object]]) -> dict[str, object]:
     return [e for e in events if e["type"] == "end"][-1]
 
 
-def test_clearing_a_map_of_three_fields_takes_every_uxo_to_the_drop_off_zone_and_then_parks() -> None:
+def test_clearing_a_map_of_three_fields_takes_every_uxo_to_the_drop_off_zone_and_then_parks() -> (
+    None
+):
     text, events = _mission("Clear the field.")
     end = _end(events)
     assert end["status"] == "done"
@@ -106,7 +108,9 @@ def test_blowing_up_the_uxos_of_several_fields_destroys_all_of_them() -> None:
     assert end["uxo"]["destroyed"] == 4 and end["uxo"]["in_field"] == 0
 
 
-def test_a_battery_low_between_two_fields_is_recharged_and_the_next_field_is_still_cleared() -> None:
+def test_a_battery_low_between_two_fields_is_recharged_and_the_next_field_is_still_cleared() -> (
+    None
+):
     fault = '\n[[faults]]\nkind = "battery-low"\non = "end:Drop"\nnth = 2\n'
     _, events = _mission("Clear the field.", fault)
     acts = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "end"]
@@ -121,7 +125,11 @@ def test_the_fields_are_cleared_the_nearest_first() -> None:
     _, events = _mission("Clear the field.")
     said = [e["text"] for e in events if e["type"] == "say"]
     assert said.index("I am in North.") < said.index("I am in East.")
-    assert said.index("East is cleared.") < said.index("Empty is cleared.") < said.index("North is cleared.")
+    assert (
+        said.index("East is cleared.")
+        < said.index("Empty is cleared.")
+        < said.index("North is cleared.")
+    )
 
 
 def test_clearing_again_a_map_whose_fields_are_all_cleared_parks_and_ends() -> None:
@@ -137,17 +145,29 @@ def test_clearing_again_a_map_whose_fields_are_all_cleared_parks_and_ends() -> N
 Area = tuple[float, float, float, float]
 
 
-def _sharing(name: str, a: Area, b: Area, command: str = "Clear the field.", x: float = 120.0) -> dict[str, object]:
+def _sharing(
+    name: str, a: Area, b: Area, command: str = "Clear the field.", x: float = 120.0
+) -> dict[str, object]:
     # Appendix A's map with its parking zone, station and drop-off zone (called P, R and D)
     # and two fields, A and B, in place of Z1.
-    p, r, d = (replace(z, name=n) for z, n in zip(appendix_a_zones(dropoff=True)[1:], "PRD", strict=True))
-    sc = appendix_a(command, name=name, seed=3, zones=[zone("A", "field", *a), zone("B", "field", *b), p, r, d],
-                    objects=[uxo(x, 100.0), uxo(50.0, 50.0), uxo(200.0, 190.0)],
-                    blast_radius=30.0, charge_delay=80.0)
+    p, r, d = (
+        replace(z, name=n) for z, n in zip(appendix_a_zones(dropoff=True)[1:], "PRD", strict=True)
+    )
+    sc = appendix_a(
+        command,
+        name=name,
+        seed=3,
+        zones=[zone("A", "field", *a), zone("B", "field", *b), p, r, d],
+        objects=[uxo(x, 100.0), uxo(50.0, 50.0), uxo(200.0, 190.0)],
+        blast_radius=30.0,
+        charge_delay=80.0,
+    )
     return _end(run(sc)[1])
 
 
-def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> None:
+def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> (
+    None
+):
     # The robot reaches B at (100, 5), on the border it shares with A, which is cleared:
     # the search is in B, the field the agent went to, not again in A.
     end = _sharing("touching", (0.0, 5.0, 100.0, 200.0), (100.0, 5.0, 220.0, 200.0), x=100.0)

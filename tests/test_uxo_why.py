@@ -22,8 +22,14 @@ def test_why_of_an_act_that_is_over_says_it_is_not_being_done() -> None:
 
 
 def test_an_act_whose_preconditions_are_being_achieved_is_not_being_done_yet() -> None:
-    text, _ = run(three_objects("Clear the field.", "@10 Why are you searching?",
-                                     "@10 Why are you clearing the field?", "@10 Why are you going to Z1?"))
+    text, _ = run(
+        three_objects(
+            "Clear the field.",
+            "@10 Why are you searching?",
+            "@10 Why are you clearing the field?",
+            "@10 Why are you going to Z1?",
+        )
+    )
     i = text.index(": Why are you searching?")
     assert text[i + 1] == "I am not searching."
     assert text[i + 3] == "I am clearing the field, because you told me to."
@@ -33,7 +39,10 @@ def test_an_act_whose_preconditions_are_being_achieved_is_not_being_done_yet() -
 def test_why_does_not_give_a_priority_that_put_the_act_first_once_and_no_longer_holds() -> None:
     # Dropping came before recharging at the drop-off zone, the first time; on the second
     # trip there, with a full battery and far from the zone, that is no reason.
-    faults = [Fault("battery-low", on="start:Drop"), Fault("battery-low", on="start:Drop", nth=2, after=1.0)]
+    faults = [
+        Fault("battery-low", on="start:Drop"),
+        Fault("battery-low", on="start:Drop", nth=2, after=1.0),
+    ]
     text, _ = run(three_objects("Clear the field.", "@550 Why are you going to Z4?", faults=faults))
     i = text.index(": Why are you going to Z4?")
     assert text[i + 1] == "I am going to Z4 to drop the UXO."

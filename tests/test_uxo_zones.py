@@ -46,11 +46,15 @@ def test_a_map_without_a_drop_off_zone_ends_the_run_with_the_task_incomplete() -
 
 def test_an_act_given_up_before_it_began_is_not_reported_as_given_up() -> None:
     text, events = run(three_objects(zones=appendix_a_zones(dropoff=False)))
-    assert [e for e in events if e["type"] == "act" and e["phase"] == "abort" and e["act"] == "Drop"]
+    assert [
+        e for e in events if e["type"] == "act" and e["phase"] == "abort" and e["act"] == "Drop"
+    ]
     assert "I gave up dropping the UXO." not in text  # it never began dropping
 
 
-def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_its_only_uxo() -> None:
+def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_its_only_uxo() -> (
+    None
+):
     sc = appendix_a("Clear the field.", objects=[uxo(204.0638, 22.035358)],
                     zones=appendix_a_zones(dropoff=False))
     text, events = run(sc)
@@ -61,10 +65,20 @@ def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_i
 
 def _two_of_each(*commands: str) -> tuple[list[str], Events]:
     # Appendix A's map with two recharging stations (RA, RB) and two drop-off zones (DA, DB).
-    return run(appendix_a(*commands, objects=[uxo(204.0, 22.0)], zones=[
-        zone("Field", "field", 0.0, 5.0, 220.0, 400.0), zone("Park", "parking", 38.0, -30.0, 200.0, -5.0),
-        zone("RA", "recharge", 0.0, -30.0, 32.0, -5.0), zone("RB", "recharge", 200.0, -30.0, 240.0, -5.0),
-        zone("DA", "drop-off", 0.0, -4.0, 35.81, 3.69), zone("DB", "drop-off", 200.0, -4.0, 240.0, 3.69)]))
+    return run(
+        appendix_a(
+            *commands,
+            objects=[uxo(204.0, 22.0)],
+            zones=[
+                zone("Field", "field", 0.0, 5.0, 220.0, 400.0),
+                zone("Park", "parking", 38.0, -30.0, 200.0, -5.0),
+                zone("RA", "recharge", 0.0, -30.0, 32.0, -5.0),
+                zone("RB", "recharge", 200.0, -30.0, 240.0, -5.0),
+                zone("DA", "drop-off", 0.0, -4.0, 35.81, 3.69),
+                zone("DB", "drop-off", 200.0, -4.0, 240.0, 3.69),
+            ],
+        )
+    )
 
 
 def _goto_starts(events: Events) -> list[str]:
@@ -79,7 +93,9 @@ def test_going_to_the_recharging_station_of_a_map_with_two_goes_to_the_nearest()
     assert _goto_starts(events) == ["Goto(RB)"]
 
 
-def test_the_drop_off_zone_named_by_its_role_is_the_nearest_one_from_where_the_robot_is_now() -> None:
+def test_the_drop_off_zone_named_by_its_role_is_the_nearest_one_from_where_the_robot_is_now() -> (
+    None
+):
     _, events = _two_of_each("Go to RA.", "Go to the drop-off zone.")
     assert _goto_starts(events) == ["Goto(RA)", "Goto(DA)"]
     _, events = _two_of_each("Go to RB.", "Go to the drop-off zone.")
@@ -146,11 +162,15 @@ def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
     return out.getvalue().splitlines(), wrong
 
 
-def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> None:
+def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> (
+    None
+):
     text, wrong = wrongly_faced(overlap_map())
     assert wrong == []
     trips = [i for i, s in enumerate(text) if s == "I am going to Hole."]
     assert len(trips) == 2
-    assert all(text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips)
+    assert all(
+        text[i - 1] == "I am looking at Hole." and text[i - 2] == "I turned to Hole." for i in trips
+    )
     faults = [Fault("battery-low", on="start:Search"), Fault("battery-low", on="start:Drop", nth=2)]
     assert wrongly_faced(explorers_map(faults=faults))[1] == []

@@ -533,7 +533,9 @@ def test_recharging_fills_the_battery_over_time() -> None:
     assert "The robot is recharging the battery." in run.text()
 
 
-def test_a_full_battery_is_sensed_full_no_more_at_its_first_draw_and_full_again_only_at_the_capacity() -> None:
+def test_a_full_battery_is_sensed_full_no_more_at_its_first_draw_and_full_again_only_at_the_capacity() -> (
+    None
+):
     run = Run(small(recharge_rate=2.0))
     w = run.world
     assert w.is_battery_full
@@ -663,7 +665,10 @@ def test_a_battery_low_fault_while_going_is_real_and_the_going_goes_on() -> None
     run = Run(small(faults=(Fault("battery-low", at=10.0),)))
     assert run.act(run.world.goto("F")) is Outcome.DONE
     assert run.world.battery == pytest.approx(25.0 - 10 * 0.1)
-    assert run.percepts[:2] == [(0.0, "battery-used", {"level": 100.0}), (10.0, "battery-low", {"level": 25.0})]
+    assert run.percepts[:2] == [
+        (0.0, "battery-used", {"level": 100.0}),
+        (10.0, "battery-low", {"level": 25.0}),
+    ]
 
 
 def test_inject_makes_a_fault_happen_now() -> None:

@@ -217,7 +217,9 @@ def test_a_fault_on_without_a_phase_is_refused() -> None:
 
 def test_an_unknown_fault_kind_is_refused() -> None:
     err = refuse(BASE + '\n[[faults]]\nkind = "battery-lo"\nat = 1.0\n')
-    assert "unknown kind 'battery-lo'" in err.message and "did you mean 'battery-low'" in err.message
+    assert (
+        "unknown kind 'battery-lo'" in err.message and "did you mean 'battery-low'" in err.message
+    )
 
 
 def test_nth_goes_only_with_on() -> None:
@@ -274,9 +276,13 @@ def test_a_scenario_missing_its_zones_is_refused_at_a_line_of_the_file() -> None
     from uxo.world import ScenarioError
 
     with pytest.raises(ScenarioError) as info:
-        parse_scenario('commands = ["Clear the field."]\n[robot]\nstart = [0.0, 0.0]\n', file="z.toml")
+        parse_scenario(
+            'commands = ["Clear the field."]\n[robot]\nstart = [0.0, 0.0]\n', file="z.toml"
+        )
     assert info.value.line == 1
-    assert info.value.format().startswith("z.toml:1: error: the scenario is missing the key 'zones'")
+    assert info.value.format().startswith(
+        "z.toml:1: error: the scenario is missing the key 'zones'"
+    )
 
 
 def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_first_bad_byte(
@@ -293,7 +299,9 @@ def test_a_scenario_that_is_not_utf8_is_refused_at_the_line_and_column_of_its_fi
         load_scenario(path)
     err = info.value
     assert (err.line, err.column) == (text.count(b"\n") + 1, len('name = "caf') + 1)
-    assert err.format().startswith(f"{path}:{err.line}:{err.column}: error: the scenario is not UTF-8 text")
+    assert err.format().startswith(
+        f"{path}:{err.line}:{err.column}: error: the scenario is not UTF-8 text"
+    )
     path.write_bytes(b"\xff\xfe garbage\n")
     with pytest.raises(ScenarioError) as info:
         load_scenario(path)

@@ -41,7 +41,10 @@ def test_a_start_point_of_1e308_is_refused_at_its_line_as_out_of_the_worlds_rang
     text = scenario().replace("start = [150.0, -20.0]", "start = [1e308, 1e308]")
     err = refused(text)
     assert err.line == line_of(text, "start =")
-    assert "out of the world's range" in err.message and "-1,000,000 and 1,000,000 metres" in err.message
+    assert (
+        "out of the world's range" in err.message
+        and "-1,000,000 and 1,000,000 metres" in err.message
+    )
     edge = scenario().replace("start = [150.0, -20.0]", "start = [-1000000.0, 1000000]")
     assert parse_scenario(edge).robot.start == (-1e6, 1e6)  # the bound itself is in the world
 
@@ -49,7 +52,9 @@ def test_a_start_point_of_1e308_is_refused_at_its_line_as_out_of_the_worlds_rang
 @pytest.mark.parametrize("where", ["area", "at"])
 def test_a_zone_or_object_coordinate_past_the_bound_is_refused_at_its_line(where: str) -> None:
     if where == "area":
-        text = scenario().replace("area = [0.0, 5.0, 220.0, 400.0]", "area = [0.0, 5.0, 2e6, 400.0]")
+        text = scenario().replace(
+            "area = [0.0, 5.0, 220.0, 400.0]", "area = [0.0, 5.0, 2e6, 400.0]"
+        )
     else:
         text = scenario(more='[[objects]]\nkind = "uxo"\nat = [-3e6, 10.0]\n')
     err = refused(text)
@@ -74,7 +79,9 @@ def test_ten_million_bangs_are_refused_at_their_line() -> None:
     ("heading", "1e9", "at most 3600"),
     ("blast_radius", "1e300", "at most 4e+06"),
 ])
-def test_an_absurd_number_of_the_robot_is_refused_at_its_line(key: str, value: str, bound: str) -> None:
+def test_an_absurd_number_of_the_robot_is_refused_at_its_line(
+    key: str, value: str, bound: str
+) -> None:
     text = scenario(robot=f"{key} = {value}")
     err = refused(text)
     assert err.line == line_of(text, f"{key} =")

@@ -92,7 +92,11 @@ def test_a_zone_missing_a_key_is_refused_at_its_header_line() -> None:
 
 @pytest.mark.parametrize("role", ROLES)
 def test_a_zone_named_exactly_like_a_role_is_refused_with_the_reason(role: str) -> None:
-    text = ROBOT + ZONES + f'\n[[zones]]\nname = "{role}"\nrole = "parking"\narea = [38.0, -30.0, 220.0, -5.0]\n'
+    text = (
+        ROBOT
+        + ZONES
+        + f'\n[[zones]]\nname = "{role}"\nrole = "parking"\narea = [38.0, -30.0, 220.0, -5.0]\n'
+    )
     err = error(text)
     assert err.line == text.splitlines().index(f'name = "{role}"') + 1
     assert "role" in err.message and "rename" in err.message
@@ -107,12 +111,25 @@ def test_a_zone_named_like_its_own_role_is_refused_naming_the_unique_binding_rul
 
 def test_zone_names_that_only_look_like_roles_or_keywords_are_accepted() -> None:
     for name in ("Field", "Drop-off", "and", "Z1"):
-        text = ROBOT + f'\n[[zones]]\nname = "{name}"\nrole = "field"\narea = [0.0, 5.0, 220.0, 400.0]\n'
+        text = (
+            ROBOT
+            + f'\n[[zones]]\nname = "{name}"\nrole = "field"\narea = [0.0, 5.0, 220.0, 400.0]\n'
+        )
         assert parse_scenario(text).zones[0].name == name
 
 
-@pytest.mark.parametrize("command", ["@nan Stop.", "@inf Stop.", "@-inf Stop.", "@abc Clear the field.",
-                                     "@-5 Stop.", "@100", "@ Stop."])
+@pytest.mark.parametrize(
+    "command",
+    [
+        "@nan Stop.",
+        "@inf Stop.",
+        "@-inf Stop.",
+        "@abc Clear the field.",
+        "@-5 Stop.",
+        "@100",
+        "@ Stop.",
+    ],
+)
 def test_a_scenario_command_with_a_malformed_time_is_refused(command: str) -> None:
     text = f"commands = [{command!r}]\n".replace("'", '"') + ROBOT + ZONES
     err = error(text)
@@ -121,7 +138,9 @@ def test_a_scenario_command_with_a_malformed_time_is_refused(command: str) -> No
 
 
 def test_well_timed_commands_are_accepted() -> None:
-    s = parse_scenario('commands = ["Clear the field.", "@100 Stop.", "@0.5 Where are you?"]\n' + ROBOT + ZONES)
+    s = parse_scenario(
+        'commands = ["Clear the field.", "@100 Stop.", "@0.5 Where are you?"]\n' + ROBOT + ZONES
+    )
     assert s.commands == ("Clear the field.", "@100 Stop.", "@0.5 Where are you?")
     from uxo.world.scenario import timed_command_error
 
@@ -189,7 +208,9 @@ def test_a_blow_up_mission_needs_no_drop_off_zone_and_no_warning_says_it_does() 
     warnings = parse_scenario(text, file="b.toml").warnings()
     assert not any("drop-off" in w for w in warnings)
     text = 'name = "g"\ncommands = ["Clear the field."]\n' + ROBOT + zones
-    assert any("no zone has the role drop-off" in w for w in parse_scenario(text, file="g.toml").warnings())
+    assert any(
+        "no zone has the role drop-off" in w for w in parse_scenario(text, file="g.toml").warnings()
+    )
 
 
 def test_the_builtin_scenarios_lack_no_zone_their_missions_need() -> None:
@@ -200,7 +221,9 @@ def test_the_builtin_scenarios_lack_no_zone_their_missions_need() -> None:
 def test_a_blow_up_followed_by_a_clearing_command_warns_of_a_missing_drop_off_zone() -> None:
     zones = ZONES.replace('name = "Z4"\nrole = "drop-off"', 'name = "Z4"\nrole = "safe"')
     text = 'name = "w"\ncommands = ["Blow up the UXOs.", "Clear the field."]\n' + ROBOT + zones
-    assert any("no zone has the role drop-off" in w for w in parse_scenario(text, file="w.toml").warnings())
+    assert any(
+        "no zone has the role drop-off" in w for w in parse_scenario(text, file="w.toml").warnings()
+    )
 
 
 def test_a_clearing_or_blow_up_command_on_a_map_without_a_field_is_warned_of() -> None:
@@ -208,12 +231,16 @@ def test_a_clearing_or_blow_up_command_on_a_map_without_a_field_is_warned_of() -
     for command in ("Clear the field.", "Blow up the UXOs."):
         text = f'name = "n"\ncommands = ["{command}"]\n' + ROBOT + zones
         warnings = parse_scenario(text, file="n.toml").warnings()
-        assert any(w.startswith("n.toml: warning: no zone has the role field") for w in warnings), command
+        assert any(w.startswith("n.toml: warning: no zone has the role field") for w in warnings), (
+            command
+        )
     text = 'name = "n"\ncommands = ["Go to Z3."]\n' + ROBOT + zones
     assert not any("role field" in w for w in parse_scenario(text, file="n.toml").warnings())
 
 
-def test_an_object_of_the_field_out_of_reach_of_the_battery_from_every_station_is_warned_of() -> None:
+def test_an_object_of_the_field_out_of_reach_of_the_battery_from_every_station_is_warned_of() -> (
+    None
+):
     head = 'name = "r"\ncommands = ["Clear the field."]\n'
     uxo = '\n[[objects]]\nkind = "uxo"\nat = [204.0, 22.0]\n'  # 174 m from Z3
     small = ROBOT.replace("[robot]\n", "[robot]\nbattery = 10.0\nbattery_low = 2.5\n")

@@ -71,7 +71,9 @@ def test_generated_fields_are_the_same_for_the_same_seed() -> None:
     assert generate_field(50, seed=5) != generate_field(50, seed=6)
 
 
-def test_the_world_benchmark_runs_and_prints_its_figures(capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_world_benchmark_runs_and_prints_its_figures(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     spec = importlib.util.spec_from_file_location("bench_world", ROOT / "bench" / "world.py")
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)

@@ -833,7 +833,12 @@ def _items(demo_text: str, transcript_text: str) -> tuple[list[Item], str, list[
     for cmd, chunk in zip(own, chunks, strict=False):
         printed = parse_output_lines(chunk.text)
         category = cmd.category
-        if category == "other" and cmd.kind == "wff" and printed.lines and not printed.contradiction:
+        if (
+            category == "other"
+            and cmd.kind == "wff"
+            and printed.lines
+            and not printed.contradiction
+        ):
             category = "act"  # an assertion during which acts printed (a whendo fired)
         if category == "other":
             continue
@@ -912,7 +917,9 @@ def report(results: list[FileResult], verbose: bool, out: TextIO) -> None:
             totals[cat][1] += n
         exact += sum(i.exact for i in r.items if i.category == "question")
         k, n = counts["question"]
-        others = ", ".join(f"{name} {counts[cat][0]}/{counts[cat][1]}" for cat, name in CATEGORIES[1:])
+        others = ", ".join(
+            f"{name} {counts[cat][0]}/{counts[cat][1]}" for cat, name in CATEGORIES[1:]
+        )
         out.write(f"{r.name}: {k}/{n} questions agree ({others})\n")
         if r.error:
             out.write(f"  sneps: {r.error}\n")

@@ -232,7 +232,9 @@ def _open_log(name: str) -> _EventLog:
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="uxo", description="The UXO disposal agent in its ASCII world.")
+    p = argparse.ArgumentParser(
+        prog="uxo", description="The UXO disposal agent in its ASCII world."
+    )
     sub = p.add_subparsers(dest="command", required=True)
 
     def pacing(q: argparse.ArgumentParser) -> None:
@@ -276,7 +278,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except RecursionError:
-        sys.stderr.write("uxo: error: a term, rule or plan is nested too deeply to be carried out\n")
+        sys.stderr.write(
+            "uxo: error: a term, rule or plan is nested too deeply to be carried out\n"
+        )
         return 2
     except Exception as exc:
         return internal_error("uxo", exc)
@@ -422,7 +426,9 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
             import readline  # noqa: F401  (line editing at the prompt)
         except ImportError:  # pragma: no cover
             pass
-        transcript.console.print('Type English ("Clear the field.", "Where are you?"); "quit" to leave.')
+        transcript.console.print(
+            'Type English ("Clear the field.", "Where are you?"); "quit" to leave.'
+        )
     if interactive and speed is not None:
         _repl_live(mission, speed, prompt_to)
     else:

@@ -351,7 +351,9 @@ def check_replay(first: bytes | None, second: bytes | None) -> None:
     if first != second:
         a = (first or b"").split(b"\n")
         b = (second or b"").split(b"\n")
-        i = next((k for k, (x, y) in enumerate(zip(a, b, strict=False)) if x != y), min(len(a), len(b)))
+        i = next(
+            (k for k, (x, y) in enumerate(zip(a, b, strict=False)) if x != y), min(len(a), len(b))
+        )
         raise NotReplayable(f"the replay differs from line {i + 1}: "
                             f"{a[i][:200] if i < len(a) else b'<end>'!r} vs "
                             f"{b[i][:200] if i < len(b) else b'<end>'!r}")
@@ -387,7 +389,9 @@ class Limits:
 def sneps_case(script: bytes | str, jsonl: bool = False, trace: bool = False) -> Case:
     """``sneps run input.snepslog`` on ``script``."""
     data = script.encode("utf-8") if isinstance(script, str) else script
-    args = ["run", "input.snepslog"] + (["--jsonl"] if jsonl else []) + (["--trace"] if trace else [])
+    args = (
+        ["run", "input.snepslog"] + (["--jsonl"] if jsonl else []) + (["--trace"] if trace else [])
+    )
     return Case("sneps", args, {"input.snepslog": data})
 
 
@@ -411,7 +415,9 @@ def uxo_case(scenario: bytes | str, say: Sequence[str] = (), kb: bytes | None = 
 def exits_cleanly(case: Case, limits: Limits) -> Outcome:
     """The run exits 0, or 2 with a located message, in time."""
     with about(case):
-        o = run_in_process(case, limits.seconds, "events.jsonl" if "--events" in case.args else None)
+        o = run_in_process(
+            case, limits.seconds, "events.jsonl" if "--events" in case.args else None
+        )
         check_exit(o, limits.seconds, case)
         return o
 

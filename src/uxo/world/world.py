@@ -226,7 +226,9 @@ class World:
         Of ``zone``, by default the field the robot is in; None when it would find none.
         """
         for z in self.zones:
-            if z.name == zone or (zone is None and z.role == "field" and z.contains(self._robot.at)):
+            if z.name == zone or (
+                zone is None and z.role == "field" and z.contains(self._robot.at)
+            ):
                 obj = self._next_candidate(z)
                 return None if obj is None else obj.at
         return None
