@@ -98,6 +98,7 @@ def main() -> None:
     run = preempt_and_resume()
     rate = run["decisions"] / run["cpu"] if run["cpu"] else float("inf")
     print(
-        f"preempt-and-resume: {run['alarms']} alarms, {run['decisions']} decisions, {run['stops']} stops, "
-        f"{run['tasks']} tasks completed; {rate:,.0f} decisions per CPU second"
+        f"preempt-and-resume: {run['alarms']} alarms, {run['decisions']} decisions, "
+        f"{run['stops']} stops, {run['tasks']} tasks completed; "
+        f"{rate:,.0f} decisions per CPU second"
     )

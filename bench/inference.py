@@ -89,7 +89,8 @@ def ground(facts: int = 100_000, queries: int = 20_000) -> tuple[float, float]:
 def main() -> None:
     print("Inference: a chain of N rules all(x)(Pi(x) => Pi+1(x)), CPU seconds")
     print(
-        f"{'N':>7} {'forward':>10} {'x N=100':>8} {'vs SNePS':>9} {'backward':>10} {'x N=100':>8} {'vs SNePS':>9}"
+        f"{'N':>7} {'forward':>10} {'x N=100':>8} {'vs SNePS':>9} {'backward':>10} {'x N=100':>8} "
+        f"{'vs SNePS':>9}"
     )
     base: dict[str, float] = {}
     for n in (100, 1_000, 10_000):
@@ -99,7 +100,8 @@ def main() -> None:
         vs_f = f"{SNEPS28['forward'] / f:8.0f}x" if n == 100 else ""
         vs_b = f"{SNEPS28['backward'] / b:8.0f}x" if n == 100 else ""
         print(
-            f"{n:>7} {f:>10.4f} {f / base['f']:>8.1f} {vs_f:>9} {b:>10.4f} {b / base['b']:>8.1f} {vs_b:>9}"
+            f"{n:>7} {f:>10.4f} {f / base['f']:>8.1f} {vs_f:>9} {b:>10.4f} {b / base['b']:>8.1f} "
+            f"{vs_b:>9}"
         )
     text = "\n".join(f"P{i}(a{i})." for i in range(10_000))
     parse("warm(up).")
@@ -111,5 +113,6 @@ def main() -> None:
     hit, miss = ground()
     print(f"ground question among 100,000 facts: {hit:.2f} us believed, {miss:.2f} us not believed")
     print(
-        "(goals: 1,000 rules forward < 0.2 s, backward < 0.05 s, linear growth; ground in microseconds)"
+        "(goals: 1,000 rules forward < 0.2 s, backward < 0.05 s, linear growth; ground in "
+        "microseconds)"
     )

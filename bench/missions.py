@@ -7,8 +7,9 @@ plain SimPy process on the same :class:`~uxo.world.World`:
 
 - gathering (``Clear the field.``): :func:`uxo.world.controller.clear_field`, then going to
   the parking zone (the agent parks at the end too);
-- blowing up (``Blow up the UXOs.``): :func:`uxo.world.controller.blow_up`: search, place a charge, hide,
-  recharge when low, wait for the explosion, again until the field is clear; then park.
+- blowing up (``Blow up the UXOs.``): :func:`uxo.world.controller.blow_up`: search, place a
+  charge, hide, recharge when low, wait for the explosion, again until the field is clear;
+  then park.
 
 Both are timed in CPU seconds. The agent's figure is split into ``setup`` (building the
 mission: loading ``agent.snepslog``, the body, the lexicon), ``english`` (building the

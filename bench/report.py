@@ -136,7 +136,8 @@ def preemption(res: Results, s: Sizes) -> None:
     rate = run["decisions"] / run["cpu"] if run["cpu"] else float("inf")
     res.figures["preempt.ours"] = run
     _say(
-        f"   {'system':<44} {'decisions':>9} {'per CPU s':>10} {'tasks':>6} {'stops':>6} {'CPU s':>7}"
+        f"   {'system':<44} {'decisions':>9} {'per CPU s':>10} {'tasks':>6} {'stops':>6} "
+        f"{'CPU s':>7}"
     )
     _say(f"   {'ours (priorities deduced from a rule)':<44} {run['decisions']:>9} {rate:>10,.0f} "
          f"{run['tasks']:>6} {run['stops']:>6} {run['cpu']:>7.3f}")
@@ -260,7 +261,8 @@ def counting(res: Results, s: Sizes, full: bool) -> None:
             res.point(f"count: ours, {label} (extrapolated)", largest, largest / rate)
             res.point(f"count: ours, {label} (extrapolated)", target, target / rate)
         _say(
-            f"   ours, {how}: {target:,} goals in {target / rate:.1f} s CPU, {rate:,.0f} goals/s{est}"
+            f"   ours, {how}: {target:,} goals in {target / rate:.1f} s CPU, {rate:,.0f} "
+            f"goals/s{est}"
         )
         peer = rates["agentspeak"].get(target)
         res.ratios.append(Ratio(
@@ -335,7 +337,8 @@ def facts(res: Results, s: Sizes) -> None:
         res.point("facts: ours, load", n, o["load"])
         res.point("facts: ours, forward (derive while loading)", n, o["forward"])
         _say(
-            f"   {n:>7} {'ours':>9} {o['load']:>9.3f} {o['ground'] * 1e3:>7.3f}ms {o['all']:>9.3f} {o['forward']:>9.3f}"
+            f"   {n:>7} {'ours':>9} {o['load']:>9.3f} {o['ground'] * 1e3:>7.3f}ms {o['all']:>9.3f} "
+            f"{o['forward']:>9.3f}"
         )
         if have:
             _fresh()
@@ -344,7 +347,8 @@ def facts(res: Results, s: Sizes) -> None:
             res.point("facts: pyDatalog, all answers", n, d["all"])
             res.point("facts: pyDatalog, load", n, d["load"])
             _say(
-                f"   {'':>7} {'pyDatalog':>9} {d['load']:>9.3f} {d['ground'] * 1e3:>7.3f}ms {d['all']:>9.3f} {'-':>9}"
+                f"   {'':>7} {'pyDatalog':>9} {d['load']:>9.3f} {d['ground'] * 1e3:>7.3f}ms "
+                f"{d['all']:>9.3f} {'-':>9}"
             )
             if n == s.facts[-1]:
                 for c in cols:
@@ -399,8 +403,9 @@ def whole_agent(res: Results, s: Sizes) -> None:
         res.figures[f"mission.{label}"] = {"agent": a, "scripted": b}
         whole, run_ = a["whole"] / b["cpu"], a["run"] / b["cpu"]
         _say(
-            f"   {label:<22} {a['sim']:>8,.0f} {a['whole']:>7.3f} {a['setup']:>7.3f} {a['english']:>8.3f} "
-            f"{a['run']:>7.3f} {b['cpu']:>9.4f} {whole:>9.1f} {run_:>8.1f} {1 / a['whole']:>8.1f} {1 / b['cpu']:>7.0f}"
+            f"   {label:<22} {a['sim']:>8,.0f} {a['whole']:>7.3f} {a['setup']:>7.3f} "
+            f"{a['english']:>8.3f} {a['run']:>7.3f} {b['cpu']:>9.4f} {whole:>9.1f} {run_:>8.1f} "
+            f"{1 / a['whole']:>8.1f} {1 / b['cpu']:>7.0f}"
         )
         if label.startswith("field"):
             res.point("mission: agent, whole", len(scenario.objects), a["whole"])
@@ -426,8 +431,9 @@ def whole_agent(res: Results, s: Sizes) -> None:
                 _ratio(b["cpu"], a["run"]), "< 3", "without setup and English parser", price=True,
             ))
     _say(
-        "   (agent = setup + english (building its English parser) + run; whole/scr is the price of "
-        "reasoning, goal under 3; the first mission of a process, which also loads lark's grammars, is not counted)"
+        "   (agent = setup + english (building its English parser) + run; whole/scr is the price "
+        "of reasoning, goal under 3; the first mission of a process, which also loads lark's "
+        "grammars, is not counted)"
     )
 
 

@@ -1,4 +1,7 @@
-"""An act performed without end in one instant is given up; a loop that acts runs in constant memory."""
+"""An act performed without end in one instant is given up.
+
+A loop that acts runs in constant memory.
+"""
 
 from __future__ import annotations
 
@@ -38,9 +41,7 @@ def _peak(text: str, max_steps: int) -> tuple[int, list[str]]:
 
 
 @pytest.mark.timeout(60)
-def test_a_plan_that_performs_itself_without_acting_is_given_up_with_a_warning_and_the_script_goes_on() -> (
-    None
-):
+def test_a_plan_that_performs_itself_without_acting_is_given_up_with_a_warning_and_the_script_goes_on() -> None:  # noqa: E501 - the test name is its sentence
     records: list[Record] = []
     session = Session(records.append)
     started = time.process_time()

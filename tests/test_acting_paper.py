@@ -51,9 +51,7 @@ def test_section_4_1_recharging_comes_before_the_search_loop_resumes() -> None:
     assert second["top"] == ["Recharge-battery"]
 
 
-def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_the_cascade() -> (
-    None
-):
+def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_the_cascade() -> None:  # noqa: E501 - the test name is its sentence
     agent = Agent(
         """
         wheneverdo(Battery-low, Recharge-battery).
@@ -76,9 +74,7 @@ def test_section_4_2_the_ongoing_drop_continues_then_recharge_then_the_rest_of_t
     assert sorted(after["acts"]) == ["Recharge-battery", "cascade(Goto(Safe-zone), Talk-to(Bill))"]
 
 
-def test_section_5_the_mental_act_takes_no_part_in_priorities_and_recharge_meets_the_rest_of_c1() -> (
-    None
-):
+def test_section_5_the_mental_act_takes_no_part_in_priorities_and_recharge_meets_the_rest_of_c1() -> None:  # noqa: E501 - the test name is its sentence
     agent = Agent(
         """
         In(Z1).

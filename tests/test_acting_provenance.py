@@ -1,4 +1,7 @@
-"""What the executive records of each act (for why and for giving up) is forgotten when the act is over."""
+"""What the executive records of each act is forgotten when the act is over.
+
+That record serves why questions and giving up.
+"""
 
 from __future__ import annotations
 

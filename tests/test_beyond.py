@@ -106,9 +106,7 @@ def test_the_same_holds_for_placing_a_charge() -> None:
 # ------------------------------------------------------------------ 3. real concurrency
 
 
-def test_two_charges_armed_at_once_explode_while_the_robot_travels_and_it_talks_while_going() -> (
-    None
-):
+def test_two_charges_armed_at_once_explode_while_the_robot_travels_and_it_talks_while_going() -> None:  # noqa: E501 - the test name is its sentence
     _, events = run("concurrency")
     armed, most = 0, 0
     for e in events:

@@ -35,7 +35,8 @@ def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path
     f = write(
         tmp_path,
         "a.snepslog",
-        'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\nperform say("done", 3)\n',
+        'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\n'
+        'perform say("done", 3)\n',
     )
     out = run("run", f)
     assert out.returncode == 0
@@ -47,7 +48,8 @@ def test_jsonl_gives_one_record_a_line_with_the_line_and_query_as_written(tmp_pa
     f = write(
         tmp_path,
         "a.snepslog",
-        "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\nMortal(Socrates)?\nGod(Socrates)?\n",
+        "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\n"
+        "Mortal(Socrates)?\nGod(Socrates)?\n",
     )
     out = run("run", "--jsonl", f)
     records = [json.loads(line) for line in out.stdout.splitlines()]

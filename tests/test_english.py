@@ -211,7 +211,8 @@ def test_every_state_of_the_lexicon_can_be_a_condition(
 
 def test_conditions_joined_by_and_make_an_and_entailment(lex: Lexicon) -> None:
     assert told(
-        "If you are in Z4 and the battery is low, dropping the UXO has higher priority than searching.",
+        "If you are in Z4 and the battery is low, dropping the UXO has higher priority than "
+        "searching.",
         lex,
     ) == (t("{In(Z4), Battery-low} &=> Holds(p-higher(Drop, Search), NOW)"),)
 
@@ -359,7 +360,8 @@ def test_an_unknown_word_is_named_with_a_pointer_to_help(lex: Lexicon) -> None:
 
 def test_an_unknown_word_in_a_command_is_named_with_what_its_verb_can_do(lex: Lexicon) -> None:
     assert heard("Go to the purple zone.", lex) == NotUnderstood(
-        'I do not know the word "purple". I can go to Z1, Z2, Z3, Z4 or Z5 and go to the parking zone.'
+        'I do not know the word "purple". I can go to Z1, Z2, Z3, Z4 or Z5 and go to the parking '
+        'zone.'
     )
 
 
@@ -382,8 +384,8 @@ def test_a_command_with_a_known_verb_not_understood_says_what_the_verb_can_do(le
 
 def test_an_unfinished_sentence_is_said_to_be_unfinished(lex: Lexicon) -> None:
     assert heard("Go to", lex) == NotUnderstood(
-        'I do not understand "Go to": it is not finished. I can go to Z1, Z2, Z3, Z4 or Z5 and go to the '
-        "parking zone."
+        'I do not understand "Go to": it is not finished. I can go to Z1, Z2, Z3, Z4 or Z5 and go '
+        "to the parking zone."
     )
     assert heard("Is the battery", lex) == NotUnderstood(
         f'I do not understand "Is the battery": it is not finished. {HINT}'

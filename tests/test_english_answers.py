@@ -239,7 +239,8 @@ def test_help_says_what_the_agent_can_do_from_its_lexicon(lex: Lexicon) -> None:
 def test_where_is_a_zone_says_its_role(lex: Lexicon) -> None:
     assert reply("Where is the recharging station?", lex) == "Z3 is the recharging station."
     assert reply("What zones do you know?", lex) == (
-        "I know Z1 (the field), Z2 (the parking zone), Z3 (the recharging station) and Z4 (the drop-off zone)."
+        "I know Z1 (the field), Z2 (the parking zone), Z3 (the recharging station) and Z4 (the "
+        "drop-off zone)."
     )
 
 

@@ -94,7 +94,8 @@ def test_stopping_one_act_is_answered_with_what_stop_does(lex: Lexicon) -> None:
 
 def test_a_command_not_to_do_something_is_answered_with_what_can_be_told(lex: Lexicon) -> None:
     assert understand("Don't talk to Bill.", lex) == NotUnderstood(
-        "I cannot be told not to do something. Tell me what has higher priority than talking to Bill instead."
+        "I cannot be told not to do something. Tell me what has higher priority than talking to "
+        "Bill instead."
     )
 
 

@@ -18,9 +18,7 @@ def test_uxo_run_of_a_mutated_scenario_exits_0_or_2_with_a_located_message() -> 
     PROPERTIES["uxo-mutated"].test()()
 
 
-def test_uxo_run_of_english_and_odd_text_keeps_its_log_and_prints_no_raw_control_character() -> (
-    None
-):
+def test_uxo_run_of_english_and_odd_text_keeps_its_log_and_prints_no_raw_control_character() -> None:  # noqa: E501 - the test name is its sentence
     PROPERTIES["uxo-english"].test()()
 
 

@@ -14,7 +14,8 @@ def test_a_syllogism_is_answered_by_backward_inference(kb: Runner) -> None:
 
 def test_a_query_with_a_variable_prints_every_derivable_instance_once(kb: Runner) -> None:
     kb(
-        "all(x)(Man(x) => Mortal(x)). all(x)(Greek(x) => Man(x)). Man(Plato). Greek(Plato). Greek(Zeno)."
+        "all(x)(Man(x) => Mortal(x)). all(x)(Greek(x) => Man(x)). Man(Plato). Greek(Plato). "
+        "Greek(Zeno)."
     )
     assert kb.ask("Mortal(?x)?") == ["Mortal(Plato)", "Mortal(Zeno)"]
 
@@ -113,7 +114,8 @@ def test_nexists_concludes_the_others_false_once_its_maximum_is_met(kb: Runner) 
 
 def test_nexists_concludes_the_last_one_true_when_the_others_are_false(kb: Runner) -> None:
     kb(
-        "Person({Ann, Bob, Cy}). nexists(1, 1, 3)(x)({Person(x)}: {Winner(x)}). ~Winner(Ann). ~Winner(Cy)."
+        "Person({Ann, Bob, Cy}). nexists(1, 1, 3)(x)({Person(x)}: {Winner(x)}). ~Winner(Ann). "
+        "~Winner(Cy)."
     )
     assert kb.ask("Winner(Bob)?") == ["Winner(Bob)"]
 

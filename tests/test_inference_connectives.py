@@ -22,7 +22,7 @@ def test_a_double_negation_is_the_proposition_itself(kb: Runner) -> None:
     assert kb.ask("~~a?") == ["a"]
 
 
-def test_an_andor_whose_arguments_are_all_believed_still_concludes_and_reports_the_broken_constraint(
+def test_an_andor_whose_arguments_are_all_believed_still_concludes_and_reports_the_broken_constraint(  # noqa: E501 - the test name is its sentence
     kb: Runner,
 ) -> None:
     kb("xor{Alive(cat), Dead(cat)}. Alive(cat). Dead(cat).")
@@ -43,7 +43,8 @@ def test_an_andor_with_a_consistent_knowledge_base_concludes_nothing_new_about_w
 
 def test_an_nexists_whose_rows_are_all_believed_reports_the_broken_constraint(kb: Runner) -> None:
     kb(
-        "Runner({ann, bob, cal}). nexists(1, 1, 3)(x)({Runner(x)}: {Winner(x)}). Winner(ann). Winner(bob)."
+        "Runner({ann, bob, cal}). nexists(1, 1, 3)(x)({Runner(x)}: {Winner(x)}). Winner(ann). "
+        "Winner(bob)."
     )
     assert kb.ask("~Winner(bob)?") == ["Winner(bob)", "~Winner(bob)"]
     assert any("contradiction" in w and "Winner(bob)" in w for w in kb.warnings())
@@ -66,7 +67,8 @@ def test_a_believed_ground_question_also_finds_its_derivable_negation_the_first_
 
 def test_a_conjunction_with_variables_is_answered_by_joining_its_conjuncts(kb: Runner) -> None:
     kb(
-        "Parent(homer, bart). Parent(homer, lisa). Parent(homer, maggie). Female(lisa). Female(maggie)."
+        "Parent(homer, bart). Parent(homer, lisa). Parent(homer, maggie). Female(lisa). "
+        "Female(maggie)."
     )
     assert kb.ask("and{Parent(homer, ?k), Female(?k)}?") == [
         "and{Female(lisa), Parent(homer, lisa)}", "and{Female(maggie), Parent(homer, maggie)}"]

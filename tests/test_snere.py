@@ -75,7 +75,8 @@ def test_sniterate_repeats_while_a_condition_holds(kb: Runner) -> None:
     kb("ActPlan(tick(1), snsequence(say(1), disbelieve(Count(1)))).")
     out = says(
         kb,
-        'perform sniterate({if(Count(3), tick(3)), if(Count(2), tick(2)), if(Count(1), tick(1)), else(say("liftoff"))})',
+        'perform sniterate({if(Count(3), tick(3)), if(Count(2), tick(2)), if(Count(1), tick(1)), '
+        'else(say("liftoff"))})',
     )
     assert out == ["3", "2", "1", "liftoff"]
 
@@ -162,7 +163,8 @@ def test_a_priority_cycle_is_a_warning_naming_the_acts_and_does_not_hang(kb: Run
 
 def test_p_do_all_performs_by_priority(kb: Runner) -> None:
     kb(
-        'Holds(p-higher(say("first"), say("second")), NOW). Holds(p-higher(say("second"), say("third")), NOW).'
+        'Holds(p-higher(say("first"), say("second")), NOW). Holds(p-higher(say("second"), '
+        'say("third")), NOW).'
     )
     assert says(kb, 'perform p-do-all({say("third"), say("first"), say("second")})') == [
         "first",
@@ -219,9 +221,7 @@ def test_an_act_chosen_by_a_control_act_of_a_commanded_plan_is_given_up_with_eve
     assert phases == ["start", "abort"]
 
 
-def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go_on_is_given_up() -> (
-    None
-):
+def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go_on_is_given_up() -> None:  # noqa: E501 - the test name is its sentence
     # Step's precondition P cannot be achieved, so the cascade resumes at Task, whose plan
     # adopts the policy again, which performs the cascade again ... in the same instant.
     agent = Agent(
@@ -237,9 +237,7 @@ def test_a_plan_resumed_again_and_again_in_one_instant_for_an_act_that_cannot_go
     assert ("end", "Talk") in agent.acts()
 
 
-def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once_it_no_longer_holds() -> (
-    None
-):
+def test_why_an_act_a_policy_performs_gives_the_belief_that_set_it_off_even_once_it_no_longer_holds() -> None:  # noqa: E501 - the test name is its sentence
     agent = Agent(
         "wheneverdo(Alarm, Ring).",
         {"Ring": ActScript("speech", 10)},
@@ -275,9 +273,7 @@ def test_giving_up_everything_when_nothing_is_under_way_gives_nothing_up() -> No
     ]
 
 
-def test_a_precondition_step_begun_for_a_plan_that_no_longer_holds_is_planned_again_when_its_turn_comes() -> (
-    None
-):
+def test_a_precondition_step_begun_for_a_plan_that_no_longer_holds_is_planned_again_when_its_turn_comes() -> None:  # noqa: E501 - the test name is its sentence
     # Charge needs the robot at a station; the plan goes to the nearest one (S1 when it is
     # chosen). Its first step waits for Work to free the wheels; meanwhile S2 becomes the
     # nearest: the step for S1 is passed over and the plan for S2 is taken.

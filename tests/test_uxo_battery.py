@@ -29,9 +29,7 @@ def test_a_robot_that_starts_with_a_low_battery_recharges_first_and_then_clears_
     assert end["uxo"]["in_dropoff"] == 2
 
 
-def test_a_real_low_battery_next_to_the_station_is_recharged_not_taken_for_a_false_reading() -> (
-    None
-):
+def test_a_real_low_battery_next_to_the_station_is_recharged_not_taken_for_a_false_reading() -> None:  # noqa: E501 - the test name is its sentence
     sc = three_objects(faults=[Fault("battery-low", at=0.0)], start=(20.0, -20.0))
     text, events = run(sc)
     assert "I recharged the battery." in text
@@ -103,18 +101,14 @@ def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_a
     ]
 
 
-def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> (
-    None
-):
+def test_a_task_waiting_behind_a_recharge_when_the_battery_goes_flat_is_said_to_be_given_up() -> None:  # noqa: E501 - the test name is its sentence
     text, events = run(three_objects(battery_start=0.5))
     assert "I gave up clearing the field." in text
     assert "I cannot move any more: please come and recharge me." in text
     assert events[-1]["status"] == "aborted"
 
 
-def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_call_for_help() -> (
-    None
-):
+def test_a_battery_flat_at_the_recharging_station_is_recharged_there_without_a_call_for_help() -> None:  # noqa: E501 - the test name is its sentence
     sc = three_objects(battery_start=0.0, start=(10.0, -20.0))  # in Z3, the station
     text, _ = run(sc)
     assert "I gave up my task, and I am recharging the battery here." in text
@@ -169,9 +163,7 @@ def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
     return True
 
 
-def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> (
-    None
-):
+def test_a_battery_low_sensed_in_the_instant_the_battery_went_full_makes_it_low_not_full_and_low() -> None:  # noqa: E501 - the test name is its sentence
     for second in ("false-battery-low", "battery-low"):
         faults = [Fault("battery-low", on="start:Search"), Fault(second, on="end:Recharge-battery")]
         text, events = run(explorers_map(faults=faults))

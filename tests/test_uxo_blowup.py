@@ -38,9 +38,7 @@ def test_a_robot_out_of_charges_marks_the_uxo_and_parks_instead_of_staying_by_it
     assert end["uxo"]["destroyed"] == 1 and end["uxo"]["in_field"] == 1
 
 
-def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_before_searching() -> (
-    None
-):
+def test_blowing_up_again_while_hiding_from_an_armed_charge_waits_for_the_blast_before_searching() -> None:  # noqa: E501 - the test name is its sentence
     # "Stop." while the robot hides (the hiding goes on), then "Blow up the UXOs." again: the
     # new round's search is not to take the robot back into its own charge's blast.
     text, events = _blowup("Blow up the UXOs.", "@420 Stop.", "@430 Blow up the UXOs.")
@@ -79,9 +77,7 @@ at = [40.0, 40.0]
 """
 
 
-def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_at_that_uxo() -> (
-    None
-):
+def test_a_map_with_no_point_out_of_the_blast_of_a_uxo_is_loaded_with_a_warning_at_that_uxo() -> None:  # noqa: E501 - the test name is its sentence
     sc = parse_scenario(NO_ROOM.format(south=-30.0), file="x.toml")
     w = sc.warnings()
     assert len(w) == 1
@@ -103,9 +99,7 @@ def test_no_warning_of_no_room_to_hide_when_some_point_of_the_world_is_out_of_th
     assert "I hid." in text
 
 
-def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> (
-    None
-):
+def test_a_trip_that_would_be_within_the_blast_when_the_charge_goes_off_waits_for_the_blast() -> None:  # noqa: E501 - the test name is its sentence
     # The station is 71 m from the charge (blast radius 100 m): the robot, safe where it hid,
     # used to drive there with the charge armed and be caught ("A motor needs service").
     text, events = run("stay-clear")

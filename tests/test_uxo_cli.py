@@ -91,7 +91,8 @@ def test_the_repl_reads_english_at_the_prompt() -> None:
 def test_a_malformed_scenario_is_refused_with_its_file_and_line_and_exit_2(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text(
-        'name = "x"\n[robot]\nstart = [0.0, 0.0]\nsped = 2.0\n[[zones]]\nname = "Z1"\nrole = "field"\narea = [0, 0, 10, 10]\n'
+        'name = "x"\n[robot]\nstart = [0.0, 0.0]\nsped = 2.0\n[[zones]]\nname = "Z1"\nrole = '
+        '"field"\narea = [0, 0, 10, 10]\n'
     )
     out = uxo("run", str(bad), "--fast")
     assert out.returncode == 2

@@ -30,9 +30,7 @@ def test_after_stop_the_task_does_not_restart_by_itself_and_can_be_given_again()
     assert events[-1]["uxo"]["in_dropoff"] == 2
 
 
-def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttle_for_ever() -> (
-    None
-):
+def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttle_for_ever() -> None:  # noqa: E501 - the test name is its sentence
     # Dropping (ready in the drop-off zone) and going back to search (for the new command)
     # are not ranked: the act that can be done here goes first, instead of each undoing
     # the precondition of the other.
@@ -49,9 +47,7 @@ def test_the_task_given_again_while_holding_a_uxo_drops_it_and_goes_on() -> None
     assert events[-1]["uxo"]["in_dropoff"] == 2 and events[-1]["uxo"]["held"] == 0
 
 
-def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_that_needs_it() -> (
-    None
-):
+def test_a_trip_under_way_is_not_stopped_and_begun_again_for_a_second_command_that_needs_it() -> None:  # noqa: E501 - the test name is its sentence
     # "Blow up the UXOs." while going to the field for "Clear the field.": the new search
     # needs the same trip. Its precondition cascade, not yet begun, was taken for an act
     # ready here, and put before the trip: Goto(Z1) was stopped and started again at once.

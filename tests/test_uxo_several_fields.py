@@ -82,9 +82,7 @@ def _end(events: list[dict[str, object]]) -> dict[str, object]:
     return [e for e in events if e["type"] == "end"][-1]
 
 
-def test_clearing_a_map_of_three_fields_takes_every_uxo_to_the_drop_off_zone_and_then_parks() -> (
-    None
-):
+def test_clearing_a_map_of_three_fields_takes_every_uxo_to_the_drop_off_zone_and_then_parks() -> None:  # noqa: E501 - the test name is its sentence
     text, events = _mission("Clear the field.")
     end = _end(events)
     assert end["status"] == "done"
@@ -108,9 +106,7 @@ def test_blowing_up_the_uxos_of_several_fields_destroys_all_of_them() -> None:
     assert end["uxo"]["destroyed"] == 4 and end["uxo"]["in_field"] == 0
 
 
-def test_a_battery_low_between_two_fields_is_recharged_and_the_next_field_is_still_cleared() -> (
-    None
-):
+def test_a_battery_low_between_two_fields_is_recharged_and_the_next_field_is_still_cleared() -> None:  # noqa: E501 - the test name is its sentence
     fault = '\n[[faults]]\nkind = "battery-low"\non = "end:Drop"\nnth = 2\n'
     _, events = _mission("Clear the field.", fault)
     acts = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "end"]
@@ -165,9 +161,7 @@ def _sharing(
     return _end(run(sc)[1])
 
 
-def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> (
-    None
-):
+def test_two_fields_that_touch_are_both_cleared_though_the_robot_enters_the_second_on_the_border() -> None:  # noqa: E501 - the test name is its sentence
     # The robot reaches B at (100, 5), on the border it shares with A, which is cleared:
     # the search is in B, the field the agent went to, not again in A.
     end = _sharing("touching", (0.0, 5.0, 100.0, 200.0), (100.0, 5.0, 220.0, 200.0), x=100.0)

@@ -52,9 +52,7 @@ def test_an_act_given_up_before_it_began_is_not_reported_as_given_up() -> None:
     assert "I gave up dropping the UXO." not in text  # it never began dropping
 
 
-def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_its_only_uxo() -> (
-    None
-):
+def test_a_field_without_a_drop_off_zone_is_not_finished_while_the_robot_holds_its_only_uxo() -> None:  # noqa: E501 - the test name is its sentence
     sc = appendix_a("Clear the field.", objects=[uxo(204.0638, 22.035358)],
                     zones=appendix_a_zones(dropoff=False))
     text, events = run(sc)
@@ -93,9 +91,7 @@ def test_going_to_the_recharging_station_of_a_map_with_two_goes_to_the_nearest()
     assert _goto_starts(events) == ["Goto(RB)"]
 
 
-def test_the_drop_off_zone_named_by_its_role_is_the_nearest_one_from_where_the_robot_is_now() -> (
-    None
-):
+def test_the_drop_off_zone_named_by_its_role_is_the_nearest_one_from_where_the_robot_is_now() -> None:  # noqa: E501 - the test name is its sentence
     _, events = _two_of_each("Go to RA.", "Go to the drop-off zone.")
     assert _goto_starts(events) == ["Goto(RA)", "Goto(DA)"]
     _, events = _two_of_each("Go to RB.", "Go to the drop-off zone.")
@@ -162,9 +158,7 @@ def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
     return out.getvalue().splitlines(), wrong
 
 
-def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> (
-    None
-):
+def test_the_robot_believes_it_faces_a_zone_only_while_it_does_so_it_turns_before_each_trip() -> None:  # noqa: E501 - the test name is its sentence
     text, wrong = wrongly_faced(overlap_map())
     assert wrong == []
     trips = [i for i, s in enumerate(text) if s == "I am going to Hole."]

@@ -533,9 +533,7 @@ def test_recharging_fills_the_battery_over_time() -> None:
     assert "The robot is recharging the battery." in run.text()
 
 
-def test_a_full_battery_is_sensed_full_no_more_at_its_first_draw_and_full_again_only_at_the_capacity() -> (
-    None
-):
+def test_a_full_battery_is_sensed_full_no_more_at_its_first_draw_and_full_again_only_at_the_capacity() -> None:  # noqa: E501 - the test name is its sentence
     run = Run(small(recharge_rate=2.0))
     w = run.world
     assert w.is_battery_full

@@ -238,9 +238,7 @@ def test_a_clearing_or_blow_up_command_on_a_map_without_a_field_is_warned_of() -
     assert not any("role field" in w for w in parse_scenario(text, file="n.toml").warnings())
 
 
-def test_an_object_of_the_field_out_of_reach_of_the_battery_from_every_station_is_warned_of() -> (
-    None
-):
+def test_an_object_of_the_field_out_of_reach_of_the_battery_from_every_station_is_warned_of() -> None:  # noqa: E501 - the test name is its sentence
     head = 'name = "r"\ncommands = ["Clear the field."]\n'
     uxo = '\n[[objects]]\nkind = "uxo"\nat = [204.0, 22.0]\n'  # 174 m from Z3
     small = ROBOT.replace("[robot]\n", "[robot]\nbattery = 10.0\nbattery_low = 2.5\n")

@@ -397,7 +397,10 @@ def sneps_case(script: bytes | str, jsonl: bool = False, trace: bool = False) ->
 
 def uxo_case(scenario: bytes | str, say: Sequence[str] = (), kb: bytes | None = None,
              seed: int | None = None, events: bool = True) -> Case:
-    """``uxo run scenario.toml --fast [--events events.jsonl] [--say=TEXT]... [--kb kb.snepslog]``."""
+    """The case ``uxo run scenario.toml --fast``, with its options.
+
+    The options: ``[--events events.jsonl] [--say=TEXT]... [--kb kb.snepslog]``.
+    """
     data = scenario.encode("utf-8") if isinstance(scenario, str) else scenario
     args = ["run", "scenario.toml", "--fast"]
     files = {"scenario.toml": data}

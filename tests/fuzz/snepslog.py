@@ -89,7 +89,9 @@ def atoms(draw: st.DrawFn, bound: tuple[str, ...] = (), query: bool = False) -> 
     if kind == 0:
         return draw(st.sampled_from(PREDICATES[-3:]))  # a proposition with no argument
     if kind == 1:
-        return f"{draw(st.sampled_from(BINARY))}({draw(_arg(bound, query))}, {draw(_arg(bound, query))})"
+        pred = draw(st.sampled_from(BINARY))  # drawn in this order: predicate, first, second
+        first, second = draw(_arg(bound, query)), draw(_arg(bound, query))
+        return f"{pred}({first}, {second})"
     if kind == 2:
         a1, a2 = draw(st.sampled_from(ACTS)), draw(st.sampled_from(ACTS))
         return f"Holds(p-higher({a1}, {a2}), NOW)"
