@@ -1,5 +1,6 @@
-"""Our side of the workloads of :mod:`bench.peers`, where :mod:`bench.acting` and
-:mod:`bench.inference` do not already have it.
+"""Our side of the workloads of :mod:`bench.peers`.
+
+Only those that :mod:`bench.acting` and :mod:`bench.inference` do not already have.
 
 - :func:`count`: the recursive counting agent, by a recursive plan or by ``sniterate``;
 - :func:`facts`: grandparents over a tree of N ``Parent`` facts, one rule;
@@ -46,9 +47,10 @@ LOOP = "sniterate({if(Counting, withsome(?x, Counter(?x), step(?x)))})"
 
 
 def deep(fn: Callable[..., T], *args: Any, stack_mb: int = 512) -> T:
-    """``fn(*args)`` in a thread with a ``stack_mb`` MiB stack and a recursion limit of a
-    million. The executive's continuations unwind recursively when a nested act completes
-    (each level of a recursive plan, each round of ``sniterate``): past a few hundred
+    """Run ``fn(*args)`` in a thread with a big stack and a recursion limit of a million.
+
+    The stack is ``stack_mb`` MiB. The executive's continuations unwind recursively when a nested
+    act completes (each level of a recursive plan, each round of ``sniterate``): past a few hundred
     levels that exceeds Python's default limit of 1,000 frames.
     """
     out: dict[str, Any] = {}
@@ -81,8 +83,9 @@ def _load(r: Reasoner, text: str) -> None:
 
 
 def count(n: int, how: str = "recursive") -> dict[str, Any]:
-    """Count to ``n`` by subgoals (``how`` = ``recursive`` or ``sniterate``). ``setup`` is
-    telling the numbers and the plans; ``cpu`` the counting (``goals`` performed).
+    """Count to ``n`` by subgoals, ``how`` being ``recursive`` or ``sniterate``.
+
+    ``setup`` is telling the numbers and the plans; ``cpu`` the counting (``goals`` performed).
     """
     t0 = time.process_time()
     r = Reasoner()
@@ -101,12 +104,13 @@ def count(n: int, how: str = "recursive") -> dict[str, Any]:
 
 
 def facts(n: int, queries: int = 1_000) -> dict[str, float]:
-    """Grandparents over ``n`` facts ``Parent(pi, pj)`` (the tree of
-    :func:`bench.peers.tree_edges`) and the rule
-    ``all(x, y, z)({Parent(x, y), Parent(y, z)} &=> Grand(x, z))``: ``load`` tells the
-    facts, ``ground`` answers ``queries`` questions ``Grand(pk, ?z)`` (mean per question),
-    ``all`` answers ``Grand(?x, ?z)``; ``forward`` tells the rule first and the facts with
-    forward inference (every Grand derived as the facts come).
+    """Grandparents over ``n`` facts ``Parent(pi, pj)`` and one rule, four ways.
+
+    The facts are the tree of :func:`bench.peers.tree_edges`, the rule ``all(x, y, z)({Parent(x, y),
+    Parent(y, z)} &=> Grand(x, z))``: ``load`` tells the facts, ``ground`` answers ``queries``
+    questions ``Grand(pk, ?z)`` (mean per question), ``all`` answers ``Grand(?x, ?z)``; ``forward``
+    tells the rule first and the facts with forward inference (every Grand derived as the facts
+    come).
     """
     people = [sym(f"p{i}") for i in range(n + 1)]
     edges = [app("Parent", people[p], people[c]) for p, c in tree_edges(n)]

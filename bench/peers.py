@@ -58,8 +58,9 @@ def version(distribution: str) -> str | None:
 
 @dataclass
 class _World:
-    """The simulated clock and the acts under way, shared by the behaviours of the tree
-    (the tree only decides; acts take time in the world, as with our body).
+    """The simulated clock and the acts under way, shared by the behaviours of the tree.
+
+    The tree only decides; acts take time in the world, as with our body.
     """
 
     now: int = 0
@@ -189,9 +190,10 @@ def pytrees_preempt(
 
 
 def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
-    """CPU seconds of one tick of a ``Selector`` (no memory) over ``n`` branches
-    ``Sequence(Guard_i, Act_i)``, the priority being the order of the branches. With ``last``
-    only the lowest-priority guard holds (every guard is checked, the worst case); else the
+    """CPU seconds of one tick of a ``Selector`` (no memory) over ``n`` branches.
+
+    Each branch is ``Sequence(Guard_i, Act_i)``, the priority being the order of the branches. With
+    ``last`` only the lowest-priority guard holds (every guard is checked, the worst case); else the
     first one does (the best case). Best of three batches of ``ticks`` ticks.
     """
     import py_trees
@@ -243,8 +245,10 @@ as a subgoal until ``n``; the last one believes ``counted(n)`` (checked)."""
 
 
 def agentspeak_count(n: int) -> dict[str, Any]:
-    """Count to ``n`` by subgoals in python-agentspeak. ``cpu`` excludes building the agent
-    (parsing the program), as our figure excludes loading the knowledge base.
+    """Count to ``n`` by subgoals in python-agentspeak.
+
+    ``cpu`` excludes building the agent (parsing the program), as our figure excludes loading the
+    knowledge base.
     """
     import agentspeak.runtime  # type: ignore[import-untyped, import-not-found, unused-ignore]
     import agentspeak.stdlib  # type: ignore[import-untyped, import-not-found, unused-ignore]
@@ -265,9 +269,10 @@ def agentspeak_count(n: int) -> dict[str, Any]:
 
 
 def datalog_chain(n: int, repeat: int = 3) -> float:
-    """CPU seconds for pyDatalog to answer ``p{n+1}('a')`` through the chain
-    ``p{i+1}(X) <= p{i}(X)``, i = 1..n, from ``+ p1('a')`` (best of ``repeat``, each on a
-    fresh program; loading the program is not counted).
+    """CPU seconds for pyDatalog to answer ``p{n+1}('a')`` through a chain of ``n`` rules.
+
+    The chain is ``p{i+1}(X) <= p{i}(X)``, i = 1..n, from ``+ p1('a')`` (best of ``repeat``, each on
+    a fresh program; loading the program is not counted).
     """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
@@ -285,8 +290,9 @@ def datalog_chain(n: int, repeat: int = 3) -> float:
 
 
 def tree_edges(n: int) -> list[tuple[int, int]]:
-    """``n`` parent edges of a binary tree: ``i // 2 -> i + 1`` (node k's children are
-    2k + 1 and 2k + 2).
+    """``n`` parent edges of a binary tree: ``i // 2 -> i + 1``.
+
+    Node k's children are 2k + 1 and 2k + 2.
     """
     return [(i // 2, i + 1) for i in range(n)]
 
@@ -300,9 +306,10 @@ def grandparents(n: int) -> int:
 
 
 def datalog_facts(n: int, queries: int = 1_000) -> dict[str, float]:
-    """Grandparents over ``n`` facts ``parent(pi, pj)`` (a binary tree) in pyDatalog:
-    ``load`` asserts the facts, ``ground`` answers ``queries`` questions
-    ``grand('pk', Z)``, ``all`` answers ``grand(X, Z)`` (every pair).
+    """Grandparents over ``n`` facts ``parent(pi, pj)`` (a binary tree) in pyDatalog.
+
+    ``load`` asserts the facts, ``ground`` answers ``queries`` questions ``grand('pk', Z)``, ``all``
+    answers ``grand(X, Z)`` (every pair).
     """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 

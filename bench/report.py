@@ -62,8 +62,9 @@ QUICK = Sizes(
 
 @dataclass
 class Ratio:
-    """One line of the summary: ``ours`` and ``peer`` in ``unit``; ``ratio`` is the peer's
-    cost over ours (or our rate over the peer's): above 1 we are faster.
+    """One line of the summary: ``ours`` and ``peer`` in ``unit``.
+
+    ``ratio`` is the peer's cost over ours (or our rate over the peer's): above 1 we are faster.
     """
 
     workload: str
@@ -80,8 +81,10 @@ class Ratio:
 
 @dataclass
 class Results:
-    """Everything measured: ``series`` (for the plot: name -> list of (size, seconds)),
-    ``ratios`` (the summary), ``figures`` (the raw dicts), ``missing`` (peers not installed).
+    """Everything measured.
+
+    ``series`` (for the plot: name -> list of (size, seconds)), ``ratios`` (the summary),
+    ``figures`` (the raw dicts), ``missing`` (peers not installed).
     """
 
     series: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
@@ -109,8 +112,10 @@ def _ratio(peer: float | None, ours_: float | None) -> float | None:
 
 
 def _fresh() -> None:
-    """Collect, then freeze what is left (interned terms are never freed): a measurement
-    then starts as in a fresh process, without the collector scanning earlier ones' heap.
+    """Collect, then freeze what is left (interned terms are never freed).
+
+    A measurement then starts as in a fresh process, without the collector scanning earlier ones'
+    heap.
     """
     gc.unfreeze()
     gc.collect()
@@ -485,8 +490,9 @@ PANELS = [
 
 
 def plot(res: Results, path: Path) -> Path | None:
-    """Cost against size, one panel per workload (log-log), and the preemption scenario's
-    CPU as bars; written to ``path`` (PNG, Agg backend). None without matplotlib.
+    """Plot cost against size, one panel per workload, and the preemption CPU as bars.
+
+    The panels are log-log. Written to ``path`` (PNG, Agg backend). None without matplotlib.
     """
     if not peers.available("matplotlib"):
         _say("   (matplotlib is not installed: no plot)")
@@ -549,8 +555,10 @@ def plot(res: Results, path: Path) -> Path | None:
 
 
 def _area(file: str) -> str:
-    """Where a profiled function lives: a package (``lark``, ``simpy``), one of our modules
-    (``sneps/inference.py``), or ``builtins`` (C functions: ``isinstance``, dict methods...).
+    """Where a profiled function lives.
+
+    A package (``lark``, ``simpy``), one of our modules (``sneps/inference.py``), or ``builtins`` (C
+    functions: ``isinstance``, dict methods...).
     """
     if "site-packages/" in file:
         return file.split("site-packages/", 1)[1].split("/", 1)[0]
@@ -590,9 +598,10 @@ def _mission_job(scenario: Any, kind: str) -> Callable[[], object]:
 
 
 def profile(out: Path, top: int = 12) -> None:
-    """cProfile the timed part of each workload where we are behind (set-up excluded);
-    print the time by module and the functions with the most time of their own, and write
-    ``out/NAME.prof`` (``python -m pstats``, snakeviz...).
+    """Run cProfile on the timed part of each workload where we are behind.
+
+    Set-up is excluded. Print the time by module and the functions with the most time of their own,
+    and write ``out/NAME.prof`` (``python -m pstats``, snakeviz...).
     """
     from uxo.world import builtin_scenario
 
@@ -631,8 +640,9 @@ def profile(out: Path, top: int = 12) -> None:
 
 
 def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
-    """Measure everything, print the tables and the summary, write the plot and the
-    figures (``benchmarks.png``, ``benchmarks.json``) to ``out``.
+    """Measure everything, print the tables and the summary, write the plot and figures.
+
+    The plot and the figures go to ``out`` (``benchmarks.png``, ``benchmarks.json``).
     """
     res = Results()
     t0 = time.perf_counter()

@@ -1,5 +1,6 @@
-"""Asking the English layer a question in a test: a lexicon, beliefs, acts under way and
-explanations, and the answer it gives.
+"""Asking the English layer a question in a test.
+
+A lexicon, beliefs, acts under way and explanations, and the answer it gives.
 """
 
 from __future__ import annotations
@@ -21,8 +22,9 @@ NAMES = ["Z1", "Z2", "Z3", "Z4"]
 
 @cache
 def uxo_lexicon() -> Lexicon:
-    """The agent's lexicon with the zones of Appendix A, built once (a grammar takes 0.5 s);
-    the ``lex`` fixture of ``conftest``.
+    """The agent's lexicon with the zones of Appendix A, built once.
+
+    A grammar takes 0.5 s. This is the ``lex`` fixture of ``conftest``.
     """
     return Lexicon.load(LEXICON_PATH).with_names(ROLES, names=NAMES)
 
@@ -38,8 +40,9 @@ def reply(
     ongoing: Sequence[str] = (),
     why: Mapping[str, Any] | None = None,
 ) -> str:
-    """The answer to ``question`` with these beliefs told, these acts under way and these
-    explanations (act -> what ``Executive.why`` would say) of them.
+    """The answer to ``question`` with these beliefs told and these acts under way.
+
+    ``why`` gives the explanations of those acts (act -> what ``Executive.why`` would say).
     """
     reasoner = Reasoner()
     for b in beliefs:

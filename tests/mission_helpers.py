@@ -1,5 +1,7 @@
-"""Running a whole mission in a test: the transcript's lines and the event log's records,
-and the worlds tests build from the shipped scenarios instead of retyping their maps.
+"""Running a whole mission in a test: its transcript, its event log, and shared worlds.
+
+The transcript's lines and the event log's records; the worlds tests build from the shipped
+scenarios instead of retyping their maps.
 """
 
 from __future__ import annotations
@@ -72,10 +74,11 @@ def appendix_a(
     name: str = "appendix-a",
     **robot: Any,
 ) -> Scenario:
-    """The map of Appendix A (Z1 the field, Z2 parking, Z3 the recharging station, Z4 the
-    drop-off zone: ``builtin_scenario("appendix-a-gather")``'s zones, or ``zones``) with
-    these objects, faults and commands, and a robot with the default figures of
-    :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20)).
+    """The map of Appendix A with these objects, faults and commands, and a robot.
+
+    Z1 the field, Z2 parking, Z3 the recharging station, Z4 the drop-off zone:
+    ``builtin_scenario("appendix-a-gather")``'s zones, or ``zones``. The robot has the default
+    figures of :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20)).
     """
     base = shipped("appendix-a-gather")
     return replace(
@@ -92,9 +95,10 @@ TWO_UXOS = (uxo(204.0638, 22.035358), uxo(84.7668, 125.843216))
 
 def three_objects(*commands: str, faults: Iterable[Fault] = (), zones: Iterable[Zone] | None = None,
                   seed: int = 1, **robot: Any) -> Scenario:
-    """Appendix A's map with the first three objects of its gathering demonstration (a UXO, a
-    piece of clutter, a UXO), told ``commands`` (default: "Clear the field."); see
-    :func:`appendix_a` for the robot.
+    """Appendix A's map with the first three objects of its gathering demonstration.
+
+    Those are a UXO, a piece of clutter and a UXO; the robot is told ``commands`` (default: "Clear
+    the field."); see :func:`appendix_a` for the robot.
     """
     return appendix_a(*(commands or ("Clear the field.",)),
                       objects=shipped("appendix-a-gather").objects[:3], faults=faults,
@@ -112,9 +116,11 @@ def explorers_map(
     commands: Iterable[str] | None = None,
     **robot: Any,
 ) -> Scenario:
-    """An exploratory tester's map: a field Fld, a drop-off zone Dz west of it, a recharging
-    station Chg north of that, a parking zone Park south of the field; two UXOs and a piece
-    of clutter in the field, and ``more``; the robot starts at (10, -10), in Park.
+    """An exploratory tester's map, with two UXOs and a piece of clutter in its field.
+
+    A field Fld, a drop-off zone Dz west of it, a recharging station Chg north of that, a parking
+    zone Park south of the field; in the field, two UXOs, a piece of clutter and ``more``; the robot
+    starts at (10, -10), in Park.
     """
     return Scenario(
         name="base",
@@ -133,8 +139,9 @@ def explorers_map(
 
 
 def overlap_map() -> Scenario:
-    """A map whose drop-off zone (Hole) and parking zone (Home) lie inside the field (Big),
-    with the robot starting in both, its battery just above the low mark.
+    """A map whose drop-off zone (Hole) and parking zone (Home) lie inside the field (Big).
+
+    The robot starts in both, its battery just above the low mark.
     """
     return Scenario(
         name="scenario",

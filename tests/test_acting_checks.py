@@ -1,5 +1,6 @@
-"""Mistakes in knowledge added to an agent's, refused before anything runs
-(sneps.acting.checks), with the file, line and column of the command.
+"""Mistakes in knowledge added to an agent's, refused before anything runs.
+
+They are refused by sneps.acting.checks, with the file, line and column of the command.
 """
 
 from __future__ import annotations

@@ -1,5 +1,6 @@
-"""The same script, or the same scenario and seed, gives the same output in every process,
-whatever Python's hash seed (the order of sets of terms must never leak into what is done).
+"""The same script, or the same scenario and seed, gives the same output in every process.
+
+Whatever Python's hash seed (the order of sets of terms must never leak into what is done).
 """
 
 from __future__ import annotations

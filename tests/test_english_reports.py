@@ -28,8 +28,10 @@ class Heard:
         self.reporter = Reporter(lex, self.lines.append)
 
     def run(self, script: str) -> list[str]:
-        """One step a line: ``start ACT``, ``end ACT``, ``stop ACT``, ``fail ACT``, ``abort
-        ACT``, ``believe P``, ``flush``; the runner's calls, in the transcript's order.
+        """One step a line: the runner's calls, in the transcript's order.
+
+        The steps: ``start ACT``, ``end ACT``, ``stop ACT``, ``fail ACT``, ``abort ACT``, ``believe
+        P``, ``flush``.
         """
         for line in script.strip().splitlines():
             step, _, arg = line.strip().partition(" ")

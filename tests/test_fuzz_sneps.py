@@ -1,6 +1,8 @@
-"""Fuzzing ``sneps run`` (the ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` for
-the long one): generated and mutated SNePSLOG exits 0, or 2 with a located message, never an
-internal error or a traceback, in bounded time and memory.
+"""Fuzzing ``sneps run``: exit 0, or 2 with a located message, never a traceback.
+
+The ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` runs the long one. Generated and
+mutated SNePSLOG exits 0, or 2 with a located message, never an internal error or a traceback, in
+bounded time and memory.
 """
 
 from __future__ import annotations

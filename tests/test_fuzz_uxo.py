@@ -1,8 +1,10 @@
-"""Fuzzing ``uxo run`` (the ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` for
-the long one): generated scenarios run and keep the event log's invariants (JSON Lines, one
-``end`` record and it is last, time never goes back, every UXO accounted for, the same log
-on a replay); mutated scenarios, English and knowledge exit 0 or 2 with a located message,
-never an internal error or a traceback, in bounded time and memory.
+"""Fuzzing ``uxo run``: the event log's invariants, and no internal error.
+
+The ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` runs the long one. Generated
+scenarios run and keep the event log's invariants (JSON Lines, one ``end`` record and it is last,
+time never goes back, every UXO accounted for, the same log on a replay); mutated scenarios, English
+and knowledge exit 0 or 2 with a located message, never an internal error or a traceback, in bounded
+time and memory.
 """
 
 from __future__ import annotations

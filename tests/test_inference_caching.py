@@ -1,5 +1,7 @@
-"""Remembered answers and activations are never stale: every change that could alter an
-answer is seen, whatever the predicate, the head of the first argument or the rules.
+"""Remembered answers and activations are never stale.
+
+Every change that could alter an answer is seen, whatever the predicate, the head of the first
+argument or the rules.
 """
 
 from __future__ import annotations

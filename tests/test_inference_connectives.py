@@ -1,5 +1,6 @@
-"""The connectives in inference: conjunctions, negation, andor and nexists, answered and
-checked for broken constraints.
+"""The connectives in inference: conjunctions, negation, andor and nexists.
+
+Each is answered and checked for broken constraints.
 """
 
 from __future__ import annotations

@@ -1,6 +1,8 @@
-"""``python -m sneps.conformance``: reading SNePS 2.8 transcripts and demo files, comparing
-printed terms, and scoring ``sneps`` against them. The transcript snippets here are written
-for these tests in the form SNePS 2.8 prints (banner, ``: `` prompts, ``CPU time`` lines).
+"""``python -m sneps.conformance``: reading and scoring SNePS 2.8 transcripts.
+
+Reading SNePS 2.8 transcripts and demo files, comparing printed terms, and scoring ``sneps`` against
+them. The transcript snippets here are written for these tests in the form SNePS 2.8 prints (banner,
+``: `` prompts, ``CPU time`` lines).
 """
 
 from __future__ import annotations
@@ -23,8 +25,9 @@ Type `copyright' for detailed copyright information.
 
 
 def transcript(*outputs: str) -> str:
-    """A transcript in SNePS 2.8's form: the banner, then each output after a prompt,
-    ended by a CPU time line, then the final prompt.
+    """A transcript in SNePS 2.8's form.
+
+    The banner, then each output after a prompt, ended by a CPU time line, then the final prompt.
     """
     body = "".join(f": {out}\n\n CPU time : 0.00 \n\n" for out in outputs)
     return BANNER + body + ": "

@@ -509,8 +509,9 @@ def _n(args: list[Term]) -> int:
 
 @st.composite
 def wffs(draw: st.DrawFn, depth: int = 3, scope: frozenset[str] = frozenset()) -> Term:
-    """A term that may stand where a wff stands (never the empty set); the names in
-    ``scope`` are bound by an enclosing quantifier.
+    """A term that may stand where a wff stands (never the empty set).
+
+    The names in ``scope`` are bound by an enclosing quantifier.
     """
     leaves = [constants, numbers, strings, query_vars]
     if scope:

@@ -1,5 +1,6 @@
-"""The robot's battery in a mission: going low, going flat, false readings, recharging when
-told, and tasks out of reach of one charge.
+"""The robot's battery in a mission.
+
+Going low, going flat, false readings, recharging when told, and tasks out of reach of one charge.
 """
 
 from __future__ import annotations
@@ -151,8 +152,9 @@ def test_a_real_low_battery_sensed_while_recharging_is_not_taken_for_a_false_rea
 
 
 def battery_beliefs_never_clash(events: list[dict[str, Any]]) -> bool:
-    """Replay the belief records of the battery: are Battery-full and Battery-low ever
-    believed together?
+    """Replay the belief records of the battery.
+
+    Are Battery-full and Battery-low ever believed together?
     """
     held: set[str] = set()
     for e in events:

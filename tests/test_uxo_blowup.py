@@ -1,5 +1,6 @@
-"""Blowing UXOs up: hiding from the blast, waiting for it, running out of charges, and maps
-with no room to hide.
+"""Blowing UXOs up.
+
+Hiding from the blast, waiting for it, running out of charges, and maps with no room to hide.
 """
 
 from __future__ import annotations

@@ -1,5 +1,6 @@
-"""The uxo command's handling of its own input: pacing options, timed sentences, the event
-log file, and the live prompt's clock.
+"""The uxo command's handling of its own input.
+
+Pacing options, timed sentences, the event log file, and the live prompt's clock.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
-"""The uxo command loses nothing: an event log never overwrites an input of its run, is put
-in place only whole (a run cut short keeps its partial log beside the target), goes to
-standard output with ``--events -``; text echoed to the terminal cannot send it escape
-sequences; ``--say=-x`` says a sentence that begins with '-'; a run cut at the time limit
-says so.
+"""The uxo command loses nothing.
+
+An event log never overwrites an input of its run, is put in place only whole (a run cut short keeps
+its partial log beside the target), goes to standard output with ``--events -``; text echoed to the
+terminal cannot send it escape sequences; ``--say=-x`` says a sentence that begins with '-'; a run
+cut at the time limit says so.
 """
 
 from __future__ import annotations

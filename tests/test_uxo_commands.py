@@ -1,5 +1,6 @@
-"""Commands told to the agent: what it need not do, cannot begin or is told in a cascade,
-and priorities told in English.
+"""Commands told to the agent.
+
+What it need not do, cannot begin or is told in a cascade, and priorities told in English.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
-"""A fault's ``on = "PHASE:PATTERN"`` names acts by their terms, not by pieces of their text:
-the pattern matches an act when it is the act's term or a sub-term of it (a function's name
-counts), case-insensitively; a fault no act of the scenario can match is warned of.
+"""A fault's ``on = "PHASE:PATTERN"`` names acts by their terms, not by pieces of text.
+
+The pattern matches an act when it is the act's term or a sub-term of it (a function's name counts),
+case-insensitively; a fault no act of the scenario can match is warned of.
 """
 
 from __future__ import annotations

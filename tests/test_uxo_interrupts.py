@@ -1,5 +1,7 @@
-"""What comes in the middle of a task: faults of the motors and the battery, obstacles,
-"Stop." and second commands; the task goes on, is given up, or is given again.
+"""What comes in the middle of a task.
+
+Faults of the motors and the battery, obstacles, "Stop." and second commands; the task goes on, is
+given up, or is given again.
 """
 
 from __future__ import annotations

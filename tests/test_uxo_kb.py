@@ -1,5 +1,6 @@
-"""Knowledge added to the agent's own with ``uxo run --kb``, as a user writes it: new
-priorities, policies, aborts and mistakes, on the shipped scenarios.
+"""Knowledge added to the agent's own with ``uxo run --kb``, as a user writes it.
+
+New priorities, policies, aborts and mistakes, on the shipped scenarios.
 """
 
 from __future__ import annotations

@@ -1,5 +1,7 @@
-"""The zones of a map and their roles: zones named by role, maps missing a role, objects
-lying in zones other than the field, and what the robot believes it faces.
+"""The zones of a map and their roles.
+
+Zones named by role, maps missing a role, objects lying in zones other than the field, and what the
+robot believes it faces.
 """
 
 from __future__ import annotations
@@ -134,8 +136,10 @@ def test_a_uxo_lying_in_the_parking_zone_is_still_on_the_ground_and_counted_in_f
 # the first trip to the drop-off zone the robot searches, turning away from it, and went back
 # to it believing it still faced it (no Turn-to(Hole)).
 def wrongly_faced(sc: Any) -> tuple[list[str], list[tuple[float, str, str]]]:
-    """Run ``sc``, and at every start of an act check each believed ``Facing(z)`` against
-    the robot's heading: the (time, act, zone) where the robot did not face z.
+    """Run ``sc``, checking each believed ``Facing(z)`` against the robot's heading.
+
+    The check is made at every start of an act; the result is the (time, act, zone) where the robot
+    did not face z.
     """
     out = io.StringIO()
     mission = Mission(sc, line=Transcript(out), events=io.StringIO())

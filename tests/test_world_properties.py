@@ -142,8 +142,9 @@ def make_act(world: World, kind: str, zi: int) -> tuple[Generator[Any, Any, Outc
 
 def drive(scenario: Scenario, plan: Plan,
           check: bool = True) -> tuple[World, list[Any]]:
-    """Do the plan's acts one after the other, stopping some; check the world after every
-    SimPy event. Returns the world and everything it said and sensed.
+    """Do the plan's acts one after the other, stopping some.
+
+    Check the world after every SimPy event. Returns the world and everything it said and sensed.
     """
     env = simpy.Environment()
     record: list[Any] = []

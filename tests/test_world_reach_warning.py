@@ -1,6 +1,8 @@
-"""The reach warning measures the trips the robot makes: clearing a field, it carries each
-UXO to the drop-off zone before it can go to recharge, so a UXO near the station but far
-from the drop-off can leave it flat; that is warned of, for clearing commands.
+"""The reach warning measures the trips the robot makes.
+
+Clearing a field, it carries each UXO to the drop-off zone before it can go to recharge, so a UXO
+near the station but far from the drop-off can leave it flat; that is warned of, for clearing
+commands.
 """
 
 from __future__ import annotations

@@ -1,7 +1,8 @@
-"""A scenario asks only what is sane: absurd numbers (a world of 1e308 metres, ten million
-BANGs, an integer of thousands of digits, arrays nested thousands deep) and zone names that
-SNePSLOG cannot read back are refused at their line, as a ScenarioError (exit 2), never an
-internal error.
+"""A scenario asks only what is sane.
+
+Absurd numbers (a world of 1e308 metres, ten million BANGs, an integer of thousands of digits,
+arrays nested thousands deep) and zone names that SNePSLOG cannot read back are refused at their
+line, as a ScenarioError (exit 2), never an internal error.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
-"""What the scenario loader checks beyond the shape of the file: errors located at the line
-of the file, zone names the agent could not reason about, timed commands, act names, and
-robots that cannot outrun their own blast.
+"""What the scenario loader checks beyond the shape of the file.
+
+Errors located at the line of the file, zone names the agent could not reason about, timed commands,
+act names, and robots that cannot outrun their own blast.
 """
 
 from __future__ import annotations

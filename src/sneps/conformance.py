@@ -159,9 +159,10 @@ def _depth(text: str) -> int:
 
 
 def _wff_end(text: str) -> tuple[int, str] | None:
-    """Where the first complete wff command of ``text`` ends, and its punctuation: at a
-    terminal punctuation mark outside every bracket and string, followed by a space or the
-    end of the text.
+    """Where the first complete wff command of ``text`` ends, and its punctuation.
+
+    At a terminal punctuation mark outside every bracket and string, followed by a space or the end
+    of the text.
     """
     depth = 0
     quote = ""
@@ -196,8 +197,10 @@ def _wff_end(text: str) -> tuple[int, str] | None:
 
 
 class DemoReader:
-    """Reads a demo file command by command (:meth:`next_command`) or line by line
-    (:meth:`next_answer`, for what a question SNePS asked the user takes).
+    """Reads a demo file command by command or line by line.
+
+    Command by command with :meth:`next_command`; line by line with :meth:`next_answer`, for what a
+    question SNePS asked the user takes.
     """
 
     def __init__(self, text: str) -> None:
@@ -260,8 +263,9 @@ class DemoReader:
         return DemoCommand(first, "\n".join(body), "lisp", keyword="^^")
 
     def _keyword_command(self, first: int, text: str, keyword: str) -> DemoCommand:
-        """A keyword command: it goes on while its brackets are open, or its line ends with
-        a backslash.
+        """A keyword command: it goes on while its brackets are open.
+
+        It also goes on when its line ends with a backslash.
         """
         body = [text]
         while (_depth("\n".join(body)) > 0 or body[-1].endswith("\\")) and (
@@ -295,9 +299,11 @@ class DemoReader:
 
 
 def split_demo(text: str, prompts: Sequence[int] = ()) -> list[DemoCommand]:
-    """The commands of a demo file; ``prompts[k]`` is how many questions SNePS asked the
-    user during the k-th command (each takes the next line of the file as its answer, and
-    those lines come in the list as ``answer`` commands).
+    """The commands of a demo file, and how many questions SNePS asked during each.
+
+    ``prompts[k]`` is how many questions SNePS asked the user during the k-th command (each takes
+    the next line of the file as its answer, and those lines come in the list as ``answer``
+    commands).
     """
     reader = DemoReader(text)
     out: list[DemoCommand] = []
@@ -426,9 +432,10 @@ def parse_transcript(text: str) -> list[Chunk]:
 
 
 def parse_output_lines(text: str) -> Printed:
-    """The wffs and the other printed lines of a chunk (blank lines, warnings, Lisp echoes
-    and trace lines dropped; a chunk reporting a contradiction keeps only its wffs outside
-    SNeBR's dialogue).
+    """The wffs and the other printed lines of a chunk.
+
+    Blank lines, warnings, Lisp echoes and trace lines are dropped; a chunk reporting a
+    contradiction keeps only its wffs outside SNeBR's dialogue.
     """
     p = Printed()
     if "contradiction was detected" in text.lower():
@@ -634,11 +641,12 @@ def _members(t: Any) -> frozenset[Any]:
 
 
 def canonical_term(s: str) -> Any:
-    """A printed SNePSLOG term as a value equal for every printing of the same term:
-    case folded, quotes (``"..."``, ``|...|``) dropped, sets unordered, a set of one the
-    same as its element, ``a and b`` the same as ``and{a, b}``, ``a => b`` the same as
-    ``{a} v=> {b}`` and ``{a} &=> {b}``, redundant parentheses ignored. What cannot be read
-    is compared as written, spaces and case ignored.
+    """A printed SNePSLOG term as a value equal for every printing of the same term.
+
+    Case folded, quotes (``"..."``, ``|...|``) dropped, sets unordered, a set of one the same as its
+    element, ``a and b`` the same as ``and{a, b}``, ``a => b`` the same as ``{a} v=> {b}`` and ``{a}
+    &=> {b}``, redundant parentheses ignored. What cannot be read is compared as written, spaces and
+    case ignored.
     """
     try:
         return _TermParser(s).whole()
@@ -663,8 +671,9 @@ _ANY_ORDER = re.compile(r"\b(do-all|withall|sniterate)\b", re.IGNORECASE)
 
 @dataclass
 class Item:
-    """One thing compared: a command of a category, what SNePS 2.8 printed for it and what
-    ``sneps`` printed.
+    """One thing compared: a command, what SNePS 2.8 printed for it, what ``sneps`` printed.
+
+    The command is one of a category.
     """
 
     command: DemoCommand
@@ -713,8 +722,10 @@ def run_sneps(
     path: Path, text: str, seconds: float = 60.0, commands: Sequence[DemoCommand] | None = None,
     unparsed: dict[int, str] | None = None,
 ) -> tuple[dict[int, Printed], str]:
-    """Run a demo through a :class:`~sneps.session.Session`: what it printed for the
-    command beginning on each line, and the error that stopped it (``""`` if none).
+    """Run a demo through a :class:`~sneps.session.Session`.
+
+    What it printed for the command beginning on each line, and the error that stopped it (``""`` if
+    none).
 
     With ``commands`` (the lenient measure), each command is parsed and run alone, and one
     that ``sneps`` cannot parse is passed over (its line and error go in ``unparsed``).
@@ -779,8 +790,9 @@ def _collect(p: Printed, text: str, is_terms: bool) -> None:
 
 def _run_one_by_one(session: Session, path: Path, commands: Sequence[DemoCommand],
                     unparsed: dict[int, str] | None) -> None:
-    """The lenient measure: each command parsed and run alone; one that does not parse is
-    passed over (its line and error go in ``unparsed``).
+    """The lenient measure: each command parsed and run alone.
+
+    One that does not parse is passed over (its line and error go in ``unparsed``).
     """
     from .errors import SnepsError
 
@@ -815,8 +827,9 @@ class FileResult:
 
 
 def items_of(demo_text: str, transcript_text: str) -> tuple[list[Item], str]:
-    """The items to compare of a demo and its transcript (with nothing yet from
-    ``sneps``), and a note if the two do not line up one command a chunk.
+    """The items to compare of a demo and its transcript (with nothing yet from ``sneps``).
+
+    Also a note if the two do not line up one command a chunk.
     """
     items, note, _ = _items(demo_text, transcript_text)
     return items, note
@@ -849,8 +862,10 @@ def _items(demo_text: str, transcript_text: str) -> tuple[list[Item], str, list[
 def compare_file(
     demo: Path, transcript: Path, seconds: float = 60.0, lenient: bool = False
 ) -> FileResult:
-    """Run one demo and compare it with its transcript. ``lenient``: the commands
-    ``sneps`` cannot parse are passed over instead of failing the whole file.
+    """Run one demo and compare it with its transcript.
+
+    ``lenient``: the commands ``sneps`` cannot parse are passed over instead of failing the whole
+    file.
     """
     demo_text = demo.read_text(encoding="utf-8", errors="replace")
     transcript_text = transcript.read_text(encoding="utf-8", errors="replace")

@@ -118,9 +118,10 @@ def read_source(path: str | os.PathLike[str]) -> str:
 
 
 def internal_error(program: str, exc: Exception) -> int:
-    """A bug of ``program`` itself (not the user's input): said on stderr in one line, with
-    exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment
-    raises it again, for the traceback.
+    """A bug of ``program`` itself (not the user's input), said on stderr in one line.
+
+    With exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment raises
+    it again, for the traceback.
     """
     import sys
 

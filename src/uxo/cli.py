@@ -110,9 +110,11 @@ def _file_name(text: str) -> str:
 
 
 class _EventLog:
-    """The event log file. A failed write (the disk is full...) must not disturb the run (an
-    exception raised in the world's processes would be taken for an act's failure): it is
-    remembered in ``error``, later records are dropped, and the command reports it at the end.
+    """The event log file.
+
+    A failed write (the disk is full...) must not disturb the run (an exception raised in the
+    world's processes would be taken for an act's failure): it is remembered in ``error``, later
+    records are dropped, and the command reports it at the end.
     """
 
     def __init__(self, name: str, stream: IO[str], temp: str | None = None,
@@ -173,8 +175,9 @@ class _EventLog:
             self.temp = None
 
     def keep_partial(self, why: str) -> None:
-        """The run was cut short: the log so far is kept as ``NAME.partial`` beside the
-        target, which is left as it was; said on standard error.
+        """The run was cut short: keep the log so far as ``NAME.partial`` beside the target.
+
+        The target is left as it was; this is said on standard error.
         """
         self.close()
         if self.temp is None:
@@ -190,8 +193,9 @@ class _EventLog:
 
 
 def _same_file(a: str, b: str) -> bool:
-    """Whether the paths ``a`` and ``b`` name the same file: the same resolved path, or the
-    same file through a hard or symbolic link.
+    """Whether the paths ``a`` and ``b`` name the same file.
+
+    The same resolved path, or the same file through a hard or symbolic link.
     """
     try:
         if os.path.samefile(a, b):
@@ -202,9 +206,11 @@ def _same_file(a: str, b: str) -> bool:
 
 
 def _open_log(name: str) -> _EventLog:
-    """The event log of ``--events NAME``: standard output for ``-``; a file that is not a
-    regular one (``/dev/null``, a pipe) written in place; else a temporary file beside NAME,
-    renamed to NAME when the run ends (:meth:`_EventLog.commit`).
+    """The event log of ``--events NAME``.
+
+    Standard output for ``-``; a file that is not a regular one (``/dev/null``, a pipe) written in
+    place; else a temporary file beside NAME, renamed to NAME when the run ends
+    (:meth:`_EventLog.commit`).
     """
     if name == "-":
         return _EventLog("<stdout>", sys.stdout)
@@ -390,8 +396,10 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
 
 
 def _run_with_map(mission: Mission, commands: list[str] | None, console: Console) -> None:
-    """Run with the world drawn live at the bottom of the terminal; the transcript scrolls
-    above it (both go through the one console, so they do not garble each other).
+    """Run with the world drawn live at the bottom of the terminal.
+
+    The transcript scrolls above it (both go through the one console, so they do not garble each
+    other).
     """
     from rich.live import Live
 
@@ -416,9 +424,11 @@ QUIT = ("quit", "exit", "bye")
 
 def _repl(mission: Mission, transcript: Transcript, speed: float | None,
           prompt_to: IO[str] | None = None) -> int:
-    """The ``: `` prompt. With pacing on a terminal, the world goes on while you type: a
-    sentence is taken in the middle of a task ("Stop.", "Why are you going to Z3?"). Read
-    from a pipe, or with ``--fast``, each sentence is given once the previous task is over.
+    """The ``: `` prompt.
+
+    With pacing on a terminal, the world goes on while you type: a sentence is taken in the middle
+    of a task ("Stop.", "Why are you going to Z3?"). Read from a pipe, or with ``--fast``, each
+    sentence is given once the previous task is over.
     """
     interactive = sys.stdin.isatty()
     if interactive:
@@ -447,8 +457,10 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
 
 
 def _input(prompt: str, prompt_to: IO[str] | None) -> str:
-    """A line typed by the user, after ``prompt`` (written to ``prompt_to`` when the event
-    log, not the transcript, is on standard output).
+    """A line typed by the user, after ``prompt``.
+
+    The prompt is written to ``prompt_to`` when the event log, not the transcript, is on standard
+    output.
     """
     if prompt_to is None or not prompt:
         return input(prompt)
@@ -461,10 +473,11 @@ TICK = 0.1  # real seconds between two advances of the live world
 
 
 class LiveClock:
-    """The simulated time the live world should have reached: it grows with wall-clock time,
-    ``speed`` simulated seconds a real second, from ``start``. (Advancing by a tick from
-    ``env.now`` instead never reaches an event further than a tick away: ``env.now`` only
-    moves when an event is processed.)
+    """The simulated time the live world should have reached.
+
+    It grows with wall-clock time, ``speed`` simulated seconds a real second, from ``start``.
+    (Advancing by a tick from ``env.now`` instead never reaches an event further than a tick away:
+    ``env.now`` only moves when an event is processed.)
     """
 
     def __init__(self, start: float, speed: float,
@@ -474,8 +487,9 @@ class LiveClock:
         self.restart(start)
 
     def restart(self, now: float) -> None:
-        """Count from simulated time ``now``, as of this moment (after the world waited for
-        the user, it does not race to catch up on the time it waited).
+        """Count from simulated time ``now``, as of this moment.
+
+        After the world waited for the user, it does not race to catch up on the time it waited.
         """
         self.sim0 = now
         self.wall0 = self.clock()

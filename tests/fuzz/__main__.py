@@ -56,8 +56,10 @@ def _save(out: Path, n: int, prop: str, case: Case, exc: BaseException) -> Path:
 
 
 class _ShrunkEnough(BaseException):
-    """Raised once a failure has been shrunk for long enough: a BaseException, which
-    hypothesis does not take for a failure of the test, so the round ends at once.
+    """Raised once a failure has been shrunk for long enough.
+
+    A BaseException, which hypothesis does not take for a failure of the test, so the round ends at
+    once.
     """
 
 
@@ -93,8 +95,9 @@ def _round(prop: suite.Property, seed: int, examples: int, shrink_seconds: float
 
 
 def replay(out: Path, seconds: float) -> int:
-    """Run each saved reproducer's command again (in a copy of its directory) and say how it
-    ends now: for checking what a fix changed.
+    """Run each saved reproducer's command again and say how it ends now.
+
+    Each runs in a copy of its directory; this is for checking what a fix changed.
     """
     import shlex
     import shutil

@@ -38,8 +38,10 @@ def _lexicon() -> dict[str, object]:
 
 @functools.lru_cache(maxsize=64)
 def phrases(zones: tuple[str, ...] = ("Z1", "Z2", "Z3", "Z4")) -> tuple[list[str], list[str]]:
-    """The command phrases (``"go to Z3"``) and the state sentences (``"the battery is
-    low"``) of the lexicon, with ``{0}`` filled by zones, role phrases and people.
+    """The command phrases and the state sentences of the lexicon.
+
+    Commands such as ``"go to Z3"``, states such as ``"the battery is low"``; ``{0}`` is filled by
+    zones, role phrases and people.
     """
     lex = _lexicon()
     roles = [h for r in lex.get("roles", {}).values() for h in r.get("hear", [])]
@@ -92,8 +94,10 @@ def _gerund(phrase: str) -> str:
 @st.composite
 def sentences(draw: st.DrawFn, zones: tuple[str, ...] = ("Z1", "Z2", "Z3", "Z4"),
               timed: bool = True) -> str:
-    """An English sentence the agent may understand: a command (plainly, politely, two in a
-    row), a question, or knowledge; now and then timed (``"@T ..."``).
+    """An English sentence the agent may understand.
+
+    A command (plainly, politely, two in a row), a question, or knowledge; now and then timed (``"@T
+    ..."``).
     """
     commands, states = phrases(zones)
     kind = draw(st.integers(0, 9))
@@ -129,8 +133,9 @@ def sentences(draw: st.DrawFn, zones: tuple[str, ...] = ("Z1", "Z2", "Z3", "Z4")
 
 
 def odd_text() -> st.SearchStrategy[str]:
-    """Text that is not English the agent knows: any characters, escape sequences, long
-    words, huge times after ``@``, option-like words.
+    """Text that is not English the agent knows.
+
+    Any characters, escape sequences, long words, huge times after ``@``, option-like words.
     """
     return st.one_of(
         st.text(min_size=1, max_size=40),

@@ -119,16 +119,19 @@ class Outcome:
 
 
 class _Timeout(BaseException):
-    """Raised by the wall-clock alarm; a BaseException, so that ``except Exception`` in the
-    commands does not take it for a bug of theirs.
+    """Raised by the wall-clock alarm.
+
+    A BaseException, so that ``except Exception`` in the commands does not take it for a bug of
+    theirs.
     """
 
 
 @contextlib.contextmanager
 def _alarm(seconds: float) -> Iterator[list[bool]]:
-    """Stop the run after ``seconds`` of this process's CPU time (a runaway computes; a
-    loaded machine does not make a slow run of it), or four times as long by the wall clock
-    (a run that waits forever).
+    """Stop the run after ``seconds`` of CPU time, or four times as long by the wall clock.
+
+    A runaway computes; a loaded machine does not make a slow run of it. The wall clock catches a
+    run that waits forever.
     """
     fired = [False]
 
@@ -171,9 +174,10 @@ def _main(program: str):  # type: ignore[no-untyped-def]
 
 
 def run_in_process(case: Case, limit: float, events: str | None = None) -> Outcome:
-    """Run ``case`` by calling the command's ``main`` here, within ``limit`` seconds of CPU
-    time (and four times that of wall clock); ``events`` names the event-log file of the
-    case, read back into the outcome.
+    """Run ``case`` by calling the command's ``main`` here, within ``limit`` s of CPU time.
+
+    And within four times that of wall clock. ``events`` names the event-log file of the case, read
+    back into the outcome.
     """
     main = _main(case.program)
     out, err = io.StringIO(), io.StringIO()
@@ -217,10 +221,11 @@ _RSS = re.compile(r"\n@@fuzz-maxrss-kib (\d+)\n\Z")
 
 
 def run_in_subprocess(case: Case, limit: float, memory_mib: int) -> Outcome:
-    """Run ``case`` in a child Python killed after ``limit`` seconds, whose address space is
-    limited (to twice ``memory_mib`` MiB and 512 MiB more, for the interpreter's own
-    mappings: a runaway gets a MemoryError instead of the machine's memory); the outcome says
-    the child's peak resident memory, which :func:`check_memory` holds to ``memory_mib``.
+    """Run ``case`` in a child Python killed after ``limit`` seconds, its memory limited.
+
+    The address space is limited to twice ``memory_mib`` MiB and 512 MiB more, for the interpreter's
+    own mappings: a runaway gets a MemoryError instead of the machine's memory. The outcome says the
+    child's peak resident memory, which :func:`check_memory` holds to ``memory_mib``.
     """
     start = time.monotonic()
     env = dict(os.environ)
@@ -258,9 +263,10 @@ def _show(o: Outcome) -> str:
 
 
 def located(case: Case, err: str) -> bool:
-    """Whether ``err`` says where the problem is: a line ``FILE[:LINE[:COL]]: error: ...``
-    naming a file of the case's command line, or a usage error of the command line itself
-    (argparse's ``usage: ...`` then ``PROG: error: ...``).
+    """Whether ``err`` says where the problem is.
+
+    A line ``FILE[:LINE[:COL]]: error: ...`` naming a file of the case's command line, or a usage
+    error of the command line itself (argparse's ``usage: ...`` then ``PROG: error: ...``).
     """
     if err.startswith("usage: ") and LOCATED.search(err):
         return True
@@ -274,8 +280,9 @@ def located(case: Case, err: str) -> bool:
 
 
 def check_exit(o: Outcome, limit: float, case: Case | None = None) -> None:
-    """Exit 0, or 2 with a located message (naming a file of ``case``); never 1, an
-    internal error or a traceback; and within the wall-clock limit.
+    """Exit 0, or 2 with a located message (naming a file of ``case``).
+
+    Never 1, an internal error or a traceback; and within the wall-clock limit.
     """
     if o.timed_out:
         raise TooSlow(f"still running after {limit:g} s of CPU time (or {4 * limit:g} s of "
@@ -301,9 +308,11 @@ def check_memory(o: Outcome, memory_mib: int) -> None:
 
 
 def check_events(log: bytes | None, uxos: int) -> list[dict[str, object]]:
-    """The event log's invariants: JSON Lines, every record with ``t`` and ``type``; ``t``
-    never goes back; exactly one ``end`` record, the last; its UXO counts add up to the
-    total, which is the scenario's number of UXOs (``uxos``, when known: not negative).
+    """The event log's invariants.
+
+    JSON Lines, every record with ``t`` and ``type``; ``t`` never goes back; exactly one ``end``
+    record, the last; its UXO counts add up to the total, which is the scenario's number of UXOs
+    (``uxos``, when known: not negative).
     """
     if log is None:
         raise EventLogBroken("the run exited 0 but wrote no event log")
@@ -363,8 +372,9 @@ _RAW_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f\x9b]")
 
 
 def check_printable(o: Outcome) -> None:
-    """No control character (an escape sequence: clear-screen, a title) reaches the
-    transcript raw: what the input said is printed escaped.
+    """No control character (an escape sequence: clear-screen, a title) reaches the transcript raw.
+
+    What the input said is printed escaped.
     """
     m = _RAW_CONTROL.search(o.out) or _RAW_CONTROL.search(o.err)
     if m:
@@ -377,8 +387,10 @@ def check_printable(o: Outcome) -> None:
 
 @dataclass(frozen=True)
 class Limits:
-    """Seconds per in-process run (CPU time; four times that of wall clock), wall-clock
-    seconds per subprocess run, and MiB per subprocess.
+    """The time and memory limits of a run.
+
+    Seconds per in-process run (CPU time; four times that of wall clock), wall-clock seconds per
+    subprocess run, and MiB per subprocess.
     """
 
     seconds: float = 20.0
@@ -437,8 +449,10 @@ def stays_bounded(case: Case, limits: Limits) -> Outcome:
 
 
 def keeps_its_log(case: Case, uxos: int, limits: Limits, replay: bool = True) -> Outcome:
-    """The run exits cleanly; when it ran (exit 0) its event log keeps its invariants, and
-    the same run again gives the same log byte for byte.
+    """The run exits cleanly.
+
+    When it ran (exit 0) its event log keeps its invariants, and the same run again gives the same
+    log byte for byte.
     """
     with about(case):
         o = exits_cleanly(case, limits)

@@ -50,8 +50,9 @@ def _string(s: str) -> str:
 
 
 class Raw(str):
-    """A TOML value written as it is (a number of thousands of digits, which ``int`` would
-    refuse to convert to a string).
+    """A TOML value written as it is.
+
+    For example a number of thousands of digits, which ``int`` would refuse to convert to a string.
     """
 
 

@@ -281,8 +281,10 @@ def _odd_token(draw: st.DrawFn, huge: bool) -> bytes:
 
 @st.composite
 def mutated_scripts(draw: st.DrawFn, huge: bool = False) -> bytes:
-    """A well-formed script with a few tokens deleted, duplicated, swapped or replaced by odd
-    bytes, huge numbers or long names (``huge``: up to 5,000 digits and 20,000 letters).
+    """A well-formed script with a few tokens deleted, duplicated, swapped or replaced.
+
+    Replaced by odd bytes, huge numbers or long names (``huge``: up to 5,000 digits and 20,000
+    letters).
     """
     text = draw(scripts(6))
     tokens: list[bytes] = []

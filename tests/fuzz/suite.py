@@ -1,5 +1,7 @@
-"""The fuzz properties, each a strategy and a check, run by pytest (``tests/test_fuzz_*.py``,
-the ``ci`` profile) and by ``python -m tests.fuzz`` (random seeds until time is up).
+"""The fuzz properties, each a strategy and a check.
+
+They are run by pytest (``tests/test_fuzz_*.py``, the ``ci`` profile) and by ``python -m
+tests.fuzz`` (random seeds until time is up).
 
 Profiles (hypothesis settings, registered here and used only by these properties, so the
 rest of the suite keeps its own): ``ci`` (deterministic: ``derandomize=True``, few examples,
@@ -67,8 +69,10 @@ Check = Callable[[Any, Limits], Case]
 
 @dataclass(frozen=True)
 class Property:
-    """A property: the input strategy, the check (which returns the case it ran, and raises
-    a ``PropertyFailed`` when the run breaks a promise) and its number of examples in CI.
+    """A property: the input strategy, the check and its number of examples in CI.
+
+    The check returns the case it ran, and raises a ``PropertyFailed`` when the run breaks a
+    promise.
     """
 
     name: str
@@ -118,8 +122,9 @@ def _uxo_valid(doc: dict[str, Any], limits: Limits) -> Case:
 
 
 def _count(data: bytes, known: int) -> int:
-    """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it
-    (which takes some texts that ``tomllib`` refuses, such as a lone carriage return).
+    """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it.
+
+    That loader takes some texts that ``tomllib`` refuses, such as a lone carriage return.
     """
     if known >= 0:
         return known

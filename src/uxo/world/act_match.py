@@ -44,8 +44,9 @@ _NAME = re.compile(r"\|[^|]*\||(?:[^\W\d]|\*)[\w\-*]*")
 
 
 def _quoted(text: str) -> str:
-    """``text`` with every name that SNePSLOG prints quoted written quoted: ``Goto(and)``
-    is ``Goto(|and|)``, the way an act on a zone named ``and`` prints.
+    """``text`` with every name that SNePSLOG prints quoted written quoted.
+
+    ``Goto(and)`` is ``Goto(|and|)``, the way an act on a zone named ``and`` prints.
     """
     from sneps.terms import sym
 
@@ -54,7 +55,8 @@ def _quoted(text: str) -> str:
 
 @functools.lru_cache(maxsize=1024)
 def pattern_key(pattern: str) -> str | None:
-    """The pattern's canonical, lower-cased form (what sub-terms are compared with), or
+    """The pattern's canonical, lower-cased form (what sub-terms are compared with).
+
     ``None`` when it is neither a SNePSLOG term nor a bare name (it can match no act).
 
     Names are taken as written, reserved words too: ``Goto(and)`` and ``and`` name the act
@@ -74,16 +76,19 @@ def pattern_key(pattern: str) -> str | None:
 
 
 def _key(t: Term) -> str:
-    """``t`` printed, lower-cased, with SNePSLOG's quotes of reserved words left out (so
-    ``GOTO(AND)`` compares equal to ``Goto(|and|)``).
+    """``t`` printed, lower-cased, with SNePSLOG's quotes of reserved words left out.
+
+    So ``GOTO(AND)`` compares equal to ``Goto(|and|)``.
     """
     return str(t).lower().replace("|", "")
 
 
 @functools.lru_cache(maxsize=1024)
 def sub_terms(act: str) -> frozenset[str]:
-    """Every sub-term of the act term ``act`` (itself included, and the names of its
-    functions), canonical and lower-cased; just ``act`` lower-cased when it does not parse.
+    """Every sub-term of the act term ``act``, canonical and lower-cased.
+
+    Itself included, and the names of its functions; just ``act`` lower-cased when it does not
+    parse.
     """
     term = read_term(act)
     if term is None:
@@ -100,8 +105,9 @@ def sub_terms(act: str) -> frozenset[str]:
 
 
 def act_matches(pattern: str, act: str) -> bool:
-    """Whether the fault pattern ``pattern`` (the text after ``start:`` or ``end:``) names
-    the act whose SNePSLOG term is ``act`` (see the module's docstring).
+    """Whether the fault pattern ``pattern`` names the act whose SNePSLOG term is ``act``.
+
+    The pattern is the text after ``start:`` or ``end:``; see the module's docstring.
     """
     key = pattern_key(pattern)
     return key is not None and key in sub_terms(act)

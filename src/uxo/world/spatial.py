@@ -167,8 +167,9 @@ class PointIndex(Generic[T]):
         return obj
 
     def misplaced(self) -> list[int]:
-        """The ids of the objects that moved since they were put in (the index has them in
-        the cell of where they were).
+        """The ids of the objects that moved since they were put in.
+
+        The index has them in the cell of where they were.
         """
         put = self._put_at
         return [oid for oid, o in self._items.items()
@@ -177,9 +178,10 @@ class PointIndex(Generic[T]):
     # -- queries ---------------------------------------------------------------------
 
     def nearest(self, p: Point, area: Rect) -> T | None:
-        """The object ``area.contains`` with the least squared distance to ``p`` (computed
-        as ``(ox - x) * (ox - x) + (oy - y) * (oy - y)``), the least id among equals;
-        ``None`` if there is none.
+        """The object ``area.contains`` with the least squared distance to ``p``.
+
+        The squared distance is computed as ``(ox - x) * (ox - x) + (oy - y) * (oy - y)``; the least
+        id wins among equals; ``None`` if there is none.
         """
         x, y = p
         best: T | None = None
@@ -211,8 +213,9 @@ class PointIndex(Generic[T]):
         return best
 
     def first_swept(self, area: Rect) -> T | None:
-        """The object ``area.contains`` with the least ``(at[1], at[0], id)``; ``None`` if
-        there is none.
+        """The object ``area.contains`` with the least ``(at[1], at[0], id)``.
+
+        ``None`` if there is none.
         """
         best: T | None = None
         bkey = (math.inf, math.inf, 0)
@@ -235,10 +238,11 @@ class PointIndex(Generic[T]):
     def _best_first(
         self, area: Rect, fz: float, lower: Callable[[float, float, float], float]
     ) -> Iterator[tuple[float, ValuesView[T]]]:
-        """The cells that may hold an object ``area.contains`` (widened by ``fz``), in
-        increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold
-        (a cell's is never below its parent's): the leaves, with their objects. The caller
-        stops when the bound passes the best it has found.
+        """The cells that may hold an object ``area.contains`` (widened by ``fz``).
+
+        In increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold (a
+        cell's is never below its parent's): the leaves, with their objects. The caller stops when
+        the bound passes the best it has found.
         """
         ax0, ay0 = area.x0 - EPS - fz, area.y0 - EPS - fz
         ax1, ay1 = area.x1 + EPS + fz, area.y1 + EPS + fz
@@ -278,8 +282,9 @@ class PointIndex(Generic[T]):
                     push(heap, (lower(cx0, cy0, s), k, ci, cj))
 
     def around(self, p: Point, r: float) -> list[T]:
-        """The objects that may lie within ``r`` of ``p`` (every one that does, and some
-        that do not: the caller tests the distance), by increasing id.
+        """The objects that may lie within ``r`` of ``p``, by increasing id.
+
+        Every one that does, and some that do not: the caller tests the distance.
         """
         x, y = p
         found = list(self._aside.values())
@@ -315,7 +320,8 @@ class PointIndex(Generic[T]):
         return (math.floor(fx), math.floor(fy))
 
     def _fuzz(self, x: float, y: float) -> float:
-        """How far past a cell's bounds an object filed in it may lie, as computed from
-        ``(x, y)``: a margin far wider than the rounding errors of the arithmetic.
+        """How far past a cell's bounds an object filed in it may lie.
+
+        As computed from ``(x, y)``: a margin far wider than the rounding errors of the arithmetic.
         """
         return _ROUND * (self._span + abs(x) + abs(y))
