@@ -21,6 +21,7 @@ BENCHES: dict[str, Callable[[], object]] = {
 
 
 def main(argv: list[str]) -> int:
+    """Run the benchmarks named in ``argv`` (all of them when it is empty); 2 for a bad name."""
     names = argv or list(BENCHES)
     for name in names:
         if name not in BENCHES:

@@ -11,6 +11,7 @@
 
 from __future__ import annotations
 
+import itertools
 import time
 from typing import Any
 
@@ -24,6 +25,7 @@ from sneps.terms import Term, app, sym
 
 
 def load(r: Reasoner, text: str) -> None:
+    """Tell ``r`` every command of the SNePSLOG ``text``."""
     for c in parse(text):
         assert c.term is not None
         r.tell(c.term)
@@ -34,7 +36,7 @@ def decision(n: int, repeat: int = 5) -> tuple[float, float]:
     r = Reasoner()
     load(r, "all(x, y)(Before(x, y) => Holds(p-higher(x, y), NOW)).")
     acts: list[Term] = [sym(f"A{i}") for i in range(n)]
-    for a, b in zip(acts, acts[1:], strict=False):
+    for a, b in itertools.pairwise(acts):
         r.tell(app("Before", a, b))
     ex = Executive(r)
     t0 = time.process_time()
@@ -90,6 +92,7 @@ def preempt_and_resume(alarms: int = 2_000) -> dict[str, Any]:
 
 
 def main() -> None:
+    """Print the acting benchmarks: the decision over N acts, then preempt-and-resume."""
     print("Acting: one p-do-all decision over N acts, priorities deduced from a rule (CPU ms)")
     print(f"{'N':>6} {'cold':>9} {'warm':>9} {'warm/N us':>10}")
     for n in (10, 100, 1_000):

@@ -45,6 +45,7 @@ def best(setup: Callable[[], Callable[[], object]], repeat: int = 3) -> float:
 
 
 def forward(n: int) -> float:
+    """CPU seconds to derive the end of a chain of ``n`` rules by forward inference."""
     def setup() -> Callable[[], object]:
         r, first, last = chain(n)
 
@@ -58,6 +59,7 @@ def forward(n: int) -> float:
 
 
 def backward(n: int) -> float:
+    """CPU seconds to answer the end of a chain of ``n`` rules by backward inference."""
     def setup() -> Callable[[], object]:
         r, first, last = chain(n)
         r.tell(first)
@@ -87,6 +89,7 @@ def ground(facts: int = 100_000, queries: int = 20_000) -> tuple[float, float]:
 
 
 def main() -> None:
+    """Print the inference benchmarks: chains of rules, parsing, ground questions."""
     print("Inference: a chain of N rules all(x)(Pi(x) => Pi+1(x)), CPU seconds")
     print(
         f"{'N':>7} {'forward':>10} {'x N=100':>8} {'vs SNePS':>9} {'backward':>10} {'x N=100':>8} "

@@ -11,6 +11,7 @@ All times are CPU seconds (``time.process_time``).
 
 from __future__ import annotations
 
+import itertools
 import sys
 import threading
 import time
@@ -90,7 +91,7 @@ def count(n: int, how: str = "recursive") -> dict[str, Any]:
     t0 = time.process_time()
     r = Reasoner()
     numbers = [sym(f"n{i}") for i in range(n + 1)]
-    for a, b in zip(numbers, numbers[1:], strict=False):
+    for a, b in itertools.pairwise(numbers):
         r.tell(app("Succ", a, b))
     _load(r, (RECURSIVE if how == "recursive" else ITERATIVE).format(n=n))
     ex = Executive(r)

@@ -94,6 +94,7 @@ class Results:
     notes: list[str] = field(default_factory=list)
 
     def point(self, name: str, size: float, seconds: float) -> None:
+        """Add the point (``size``, ``seconds``) to the series ``name`` of the plot."""
         self.series.setdefault(name, []).append((size, seconds))
 
 
@@ -675,6 +676,7 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The ``python -m bench.report`` command: measure, print, plot; the exit status."""
     ap = argparse.ArgumentParser(
         prog="python -m bench.report", description=__doc__.split("\n\n")[0]
     )

@@ -76,7 +76,7 @@ def test_which_interruptions_mean_abort_can_be_told_in_english() -> None:
 
 
 def test_after_recharging_it_searches_again_instead_of_picking_up_that_uxo() -> None:
-    text, events = run("resume-pick-up")
+    _text, events = run("resume-pick-up")
     aborted = [e for e in events if e["type"] == "act" and e["phase"] == "abort"]
     assert [e["act"] for e in aborted] == ["Pick-up"]
     # Resumed at the whole cycle: as written, or with Search's precondition steps expanded

@@ -53,7 +53,7 @@ def test_after_a_false_battery_reading_the_user_can_still_have_the_battery_recha
 
     sc = replace(builtin_scenario("false-battery-low"),
                  commands=("Clear the field.", "@300 Recharge the battery now."))
-    text, events = run(sc)
+    text, _events = run(sc)
     after = text[text.index(": Recharge the battery now."):]
     assert "I recharged the battery." in after
     assert "I gave up recharging the battery." not in after

@@ -44,7 +44,7 @@ def test_a_command_whose_goal_holds_is_not_done_not_even_its_preconditions() -> 
 def test_go_somewhere_and_then_elsewhere_skips_the_first_trip_when_the_robot_is_there_already() -> None:  # noqa: E501 - the test name is its sentence
 
     sc = builtin_scenario("appendix-a-blowup")  # the robot starts in Z2
-    text, events = run(replace(sc, commands=("Go to Z2 and then go to Z3.",)))
+    _text, events = run(replace(sc, commands=("Go to Z2 and then go to Z3.",)))
     starts = [e["act"] for e in events if e["type"] == "act" and e["phase"] == "start"]
     assert "Goto(Z2)" not in starts and "Goto(Z3)" in starts
     assert events[-1]["status"] == "done"

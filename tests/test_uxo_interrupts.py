@@ -45,7 +45,7 @@ def test_a_second_command_in_the_middle_of_a_task_does_not_make_the_robot_shuttl
 
 
 def test_the_task_given_again_while_holding_a_uxo_drops_it_and_goes_on() -> None:
-    text, events = run(three_objects("Clear the field.", "@100 Stop.", "@200 Clear the field."))
+    _text, events = run(three_objects("Clear the field.", "@100 Stop.", "@200 Clear the field."))
     assert events[-1]["uxo"]["in_dropoff"] == 2 and events[-1]["uxo"]["held"] == 0
 
 

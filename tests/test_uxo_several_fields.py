@@ -83,7 +83,7 @@ def _end(events: list[dict[str, object]]) -> dict[str, object]:
 
 
 def test_clearing_a_map_of_three_fields_takes_every_uxo_to_the_drop_off_zone_and_then_parks() -> None:  # noqa: E501 - the test name is its sentence
-    text, events = _mission("Clear the field.")
+    _text, events = _mission("Clear the field.")
     end = _end(events)
     assert end["status"] == "done"
     assert end["uxo"] == {"total": 4, "in_dropoff": 4, "destroyed": 0, "in_field": 0, "held": 0}

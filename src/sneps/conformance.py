@@ -204,6 +204,7 @@ class DemoReader:
     """
 
     def __init__(self, text: str) -> None:
+        """Read the demo file's ``text`` from its first line."""
         self.lines = text.splitlines()
         self.row = 0  # index of the next line to read
         self.rest = ""  # what is left of the current line after a command ended on it
@@ -364,6 +365,7 @@ class Printed:
     contradiction: bool = False
 
     def show(self) -> str:
+        """The chunk in one line, for a report: its wffs (with support) and what it says."""
         parts = [w.term + (f"  {w.support}" if w.support else "") for w in self.wffs]
         parts += [f"says {line!r}" for line in self.lines]
         return "; ".join(parts) if parts else "(nothing)"

@@ -22,6 +22,7 @@ class SnepsError(Exception):
         column: int | None = None,
         source_line: str | None = None,
     ) -> None:
+        """An error ``message``, at ``file``, ``line`` and ``column`` when known."""
         super().__init__(message)
         self.message = message
         self.file = file
@@ -51,6 +52,7 @@ class SnepsError(Exception):
         return text
 
     def __str__(self) -> str:
+        """The error as :meth:`format` writes it."""
         return self.format()
 
 

@@ -1,4 +1,4 @@
-"""The ``uxo`` command: the disposal agent in its world (CONTRACT section 3).
+r"""The ``uxo`` command: the disposal agent in its world (CONTRACT section 3).
 
 ::
 
@@ -432,10 +432,8 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
     """
     interactive = sys.stdin.isatty()
     if interactive:
-        try:
-            import readline  # noqa: F401  (line editing at the prompt)
-        except ImportError:  # pragma: no cover
-            pass
+        with contextlib.suppress(ImportError):  # line editing at the prompt, where there is one
+            import readline  # noqa: F401
         transcript.console.print(
             'Type English ("Clear the field.", "Where are you?"); "quit" to leave.'
         )

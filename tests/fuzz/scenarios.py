@@ -310,7 +310,7 @@ def mutated_texts(draw: st.DrawFn, huge: bool = False) -> bytes:
             lines[i] = lines[i][:cut]
         else:
             at = draw(st.integers(0, len(lines[i])))
-            odd = draw(st.sampled_from(sl.ODD_BYTES + (b"[", b"]", b"=", b"#", b'"""', b"'")))
+            odd = draw(st.sampled_from((*sl.ODD_BYTES, b"[", b"]", b"=", b"#", b'"""', b"'")))
             lines[i] = lines[i][:at] + odd + lines[i][at:]
         if not lines:
             lines = [b""]

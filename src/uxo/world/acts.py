@@ -88,6 +88,7 @@ class Failure:
     __slots__ = ("act_id", "reason")
 
     def __init__(self, reason: str, act_id: int) -> None:
+        """The failure of the act ``act_id``, for ``reason``."""
         self.reason = reason
         self.act_id = act_id
 

@@ -27,6 +27,7 @@ class ActFailed(Exception):
     """
 
     def __init__(self, reason: str, act: str | None = None) -> None:
+        """The act ``act`` (if any) failed for ``reason``; the message names both."""
         super().__init__(reason if act is None else f"{act}: {reason}")
         self.reason = reason
         self.act = act
@@ -37,11 +38,11 @@ _BIDI = frozenset("\u061c\u200e\u200f\u202a\u202b\u202c\u202d\u202e\u2066\u2067\
 
 
 def printable(text: str, keep: str = "") -> str:
-    """``text`` with its control characters written as escapes (``\\x1b``, ``\\x07``,
-    ``\\u202e``...), so that text from a user or a scenario echoed to a terminal (the
-    transcript, warnings, errors) cannot clear the screen, set the title or reorder what
-    follows; characters in ``keep`` (say ``"\\n\\t"``) are left as they are. Normal text is
-    returned unchanged.
+    r"""``text`` with its control characters written as escapes (``\x1b``, ``\x07``...).
+
+    Text from a user or a scenario echoed to a terminal (the transcript, warnings, errors) then
+    cannot clear the screen, set the title or reorder what follows (``\u202e``...); characters
+    in ``keep`` (say ``"\n\t"``) are left as they are. Normal text is returned unchanged.
     """
     if text.isprintable() and not keep:
         return text

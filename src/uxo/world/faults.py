@@ -42,6 +42,7 @@ class FaultSchedule:
     def __init__(
         self, faults: Sequence[Fault], env: simpy.Environment, fire: Callable[[Fault], None]
     ) -> None:
+        """Wait for ``faults`` in ``env``; ``fire`` is called with each fault when it fires."""
         self.env = env
         self._fire = fire
         self._on: list[Fault] = [f for f in faults if f.on is not None]

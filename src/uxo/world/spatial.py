@@ -43,10 +43,14 @@ class Located(Protocol):
     """What :class:`PointIndex` can hold: an object with an id and a position."""
 
     @property
-    def id(self) -> int: ...
+    def id(self) -> int:
+        """The object's id."""
+        ...
 
     @property
-    def at(self) -> Point: ...
+    def at(self) -> Point:
+        """The object's position."""
+        ...
 
 
 T = TypeVar("T", bound=Located)
@@ -104,15 +108,19 @@ class PointIndex(Generic[T]):
     # -- the dict's operations -------------------------------------------------------
 
     def __len__(self) -> int:
+        """The number of objects held."""
         return len(self._items)
 
     def __contains__(self, oid: object) -> bool:
+        """Whether the id ``oid`` is held."""
         return oid in self._items
 
     def __iter__(self) -> Iterator[int]:
+        """The ids held, in the order they were put in."""
         return iter(self._items)
 
     def __getitem__(self, oid: int) -> T:
+        """The object whose id is ``oid``."""
         return self._items[oid]
 
     def values(self) -> ValuesView[T]:

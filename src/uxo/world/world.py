@@ -74,6 +74,7 @@ class World:
         on_line: LineSink | None = None,
         on_percept: PerceptSink | None = None,
     ) -> None:
+        """The world of ``scenario`` in ``env``, saying its lines and percepts to the sinks."""
         self.scenario = scenario
         self.spec = scenario.robot
         self.env = env
