@@ -1,5 +1,6 @@
-"""Our side of the workloads of :mod:`bench.peers`, where :mod:`bench.acting` and
-:mod:`bench.inference` do not already have it.
+"""Our side of the workloads of :mod:`bench.peers`.
+
+Only those that :mod:`bench.acting` and :mod:`bench.inference` do not already have.
 
 - :func:`count`: the recursive counting agent, by a recursive plan or by ``sniterate``;
 - :func:`facts`: grandparents over a tree of N ``Parent`` facts, one rule;
@@ -10,6 +11,7 @@ All times are CPU seconds (``time.process_time``).
 
 from __future__ import annotations
 
+import itertools
 import sys
 import threading
 import time
@@ -22,7 +24,7 @@ from sneps.inference import Reasoner
 from sneps.snepslog import parse, parse_term
 from sneps.terms import Term, app, entail, forall, sym, var
 
-__all__ = ["RECURSIVE", "ITERATIVE", "count", "deep", "facts"]
+__all__ = ["ITERATIVE", "RECURSIVE", "count", "deep", "facts"]
 
 T = TypeVar("T")
 
@@ -46,10 +48,12 @@ LOOP = "sniterate({if(Counting, withsome(?x, Counter(?x), step(?x)))})"
 
 
 def deep(fn: Callable[..., T], *args: Any, stack_mb: int = 512) -> T:
-    """``fn(*args)`` in a thread with a ``stack_mb`` MiB stack and a recursion limit of a
-    million. The executive's continuations unwind recursively when a nested act completes
-    (each level of a recursive plan, each round of ``sniterate``): past a few hundred
-    levels that exceeds Python's default limit of 1,000 frames."""
+    """Run ``fn(*args)`` in a thread with a big stack and a recursion limit of a million.
+
+    The stack is ``stack_mb`` MiB. The executive's continuations unwind recursively when a nested
+    act completes (each level of a recursive plan, each round of ``sniterate``): past a few hundred
+    levels that exceeds Python's default limit of 1,000 frames.
+    """
     out: dict[str, Any] = {}
 
     def run() -> None:
@@ -80,12 +84,14 @@ def _load(r: Reasoner, text: str) -> None:
 
 
 def count(n: int, how: str = "recursive") -> dict[str, Any]:
-    """Count to ``n`` by subgoals (``how`` = ``recursive`` or ``sniterate``). ``setup`` is
-    telling the numbers and the plans; ``cpu`` the counting (``goals`` performed)."""
+    """Count to ``n`` by subgoals, ``how`` being ``recursive`` or ``sniterate``.
+
+    ``setup`` is telling the numbers and the plans; ``cpu`` the counting (``goals`` performed).
+    """
     t0 = time.process_time()
     r = Reasoner()
     numbers = [sym(f"n{i}") for i in range(n + 1)]
-    for a, b in zip(numbers, numbers[1:], strict=False):
+    for a, b in itertools.pairwise(numbers):
         r.tell(app("Succ", a, b))
     _load(r, (RECURSIVE if how == "recursive" else ITERATIVE).format(n=n))
     ex = Executive(r)
@@ -99,16 +105,21 @@ def count(n: int, how: str = "recursive") -> dict[str, Any]:
 
 
 def facts(n: int, queries: int = 1_000) -> dict[str, float]:
-    """Grandparents over ``n`` facts ``Parent(pi, pj)`` (the tree of
-    :func:`bench.peers.tree_edges`) and the rule
-    ``all(x, y, z)({Parent(x, y), Parent(y, z)} &=> Grand(x, z))``: ``load`` tells the
-    facts, ``ground`` answers ``queries`` questions ``Grand(pk, ?z)`` (mean per question),
-    ``all`` answers ``Grand(?x, ?z)``; ``forward`` tells the rule first and the facts with
-    forward inference (every Grand derived as the facts come)."""
+    """Grandparents over ``n`` facts ``Parent(pi, pj)`` and one rule, four ways.
+
+    The facts are the tree of :func:`bench.peers.tree_edges`, the rule ``all(x, y, z)({Parent(x, y),
+    Parent(y, z)} &=> Grand(x, z))``: ``load`` tells the facts, ``ground`` answers ``queries``
+    questions ``Grand(pk, ?z)`` (mean per question), ``all`` answers ``Grand(?x, ?z)``; ``forward``
+    tells the rule first and the facts with forward inference (every Grand derived as the facts
+    come).
+    """
     people = [sym(f"p{i}") for i in range(n + 1)]
     edges = [app("Parent", people[p], people[c]) for p, c in tree_edges(n)]
     x, y, z = var("x"), var("y"), var("z")
-    rule = forall([x, y, z], entail([app("Parent", x, y), app("Parent", y, z)], [app("Grand", x, z)], kind="and"))
+    rule = forall(
+        [x, y, z],
+        entail([app("Parent", x, y), app("Parent", y, z)], [app("Grand", x, z)], kind="and"),
+    )
     r = Reasoner()
     t0 = time.process_time()
     for e in edges:
@@ -132,4 +143,10 @@ def facts(n: int, queries: int = 1_000) -> dict[str, float]:
     for e in edges:
         r2.tell(e, forward=True)
     forward = time.process_time() - t0
-    return {"load": load, "ground": ground / queries, "all": every, "forward": forward, "answers": len(answers)}
+    return {
+        "load": load,
+        "ground": ground / queries,
+        "all": every,
+        "forward": forward,
+        "answers": len(answers),
+    }

@@ -24,13 +24,13 @@ from typing import Any
 
 __all__ = [
     "PEERS",
-    "available",
-    "version",
-    "pytrees_preempt",
-    "pytrees_selector_tick",
     "agentspeak_count",
+    "available",
     "datalog_chain",
     "datalog_facts",
+    "pytrees_preempt",
+    "pytrees_selector_tick",
+    "version",
 ]
 
 PEERS = {"py-trees": "py_trees", "agentspeak": "agentspeak", "pyDatalog": "pyDatalog"}
@@ -58,8 +58,10 @@ def version(distribution: str) -> str | None:
 
 @dataclass
 class _World:
-    """The simulated clock and the acts under way, shared by the behaviours of the tree
-    (the tree only decides; acts take time in the world, as with our body)."""
+    """The simulated clock and the acts under way, shared by the behaviours of the tree.
+
+    The tree only decides; acts take time in the world, as with our body.
+    """
 
     now: int = 0
     ends: dict[str, int] = field(default_factory=dict)  # act -> when it will be done
@@ -111,7 +113,9 @@ def _durative(world: _World, name: str, duration: int) -> Any:
     return Durative(name=name)
 
 
-def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool = True) -> dict[str, Any]:
+def pytrees_preempt(
+    alarms: int = 2_000, resume: bool = True, every_second: bool = True
+) -> dict[str, Any]:
     """The scenario of ``bench.acting.preempt_and_resume`` as a behaviour tree.
 
     A task of four 3-second steps, repeated for ever, and an alarm every 5 seconds whose
@@ -122,7 +126,8 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
     restarts from Step1 after each interrupt. With ``every_second`` the tree is ticked once
     per simulated second (the usual fixed-rate loop, 1 s being the resolution the scenario
     needs); otherwise only when something happens (an alarm, an act's end), the fewest
-    ticks that play the same timeline. Returns the ticks, CPU time, tasks completed."""
+    ticks that play the same timeline. Returns the ticks, CPU time, tasks completed.
+    """
     import py_trees
 
     py_trees.blackboard.Blackboard.clear()
@@ -134,7 +139,9 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
         task = py_trees.composites.Sequence(name="Task", memory=True, children=steps)
     alarm = py_trees.behaviours.CheckBlackboardVariableValue(
         name="Alarm?",
-        check=py_trees.common.ComparisonExpression(variable="alarm", value=True, operator=operator.eq),
+        check=py_trees.common.ComparisonExpression(
+            variable="alarm", value=True, operator=operator.eq
+        ),
     )
     handler = py_trees.composites.Sequence(
         name="Handler", memory=False, children=[alarm, _durative(world, "Handle", 1)]
@@ -165,19 +172,30 @@ def pytrees_preempt(alarms: int = 2_000, resume: bool = True, every_second: bool
             continue  # the task is over: it starts again at once, as ours does
         else:
             nxt = world.next_end()
-            candidates = [t for t in (nxt, next_alarm if next_alarm <= alarms * 5 else None) if t is not None]
+            candidates = [
+                t for t in (nxt, next_alarm if next_alarm <= alarms * 5 else None) if t is not None
+            ]
             now = min(candidates) if candidates else end
     cpu = time.process_time() - t0
     tasks = sum(1 for _, phase, a in world.log if phase == "end" and a == "Step4")
     stops = sum(1 for _, phase, _ in world.log if phase == "stop")
-    return {"ticks": ticks, "cpu": cpu, "tasks": tasks, "stops": stops, "alarms": alarms, "sim": end}
+    return {
+        "ticks": ticks,
+        "cpu": cpu,
+        "tasks": tasks,
+        "stops": stops,
+        "alarms": alarms,
+        "sim": end,
+    }
 
 
 def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
-    """CPU seconds of one tick of a ``Selector`` (no memory) over ``n`` branches
-    ``Sequence(Guard_i, Act_i)``, the priority being the order of the branches. With ``last``
-    only the lowest-priority guard holds (every guard is checked, the worst case); else the
-    first one does (the best case). Best of three batches of ``ticks`` ticks."""
+    """CPU seconds of one tick of a ``Selector`` (no memory) over ``n`` branches.
+
+    Each branch is ``Sequence(Guard_i, Act_i)``, the priority being the order of the branches. With
+    ``last`` only the lowest-priority guard holds (every guard is checked, the worst case); else the
+    first one does (the best case). Best of three batches of ``ticks`` ticks.
+    """
     import py_trees
 
     status = py_trees.common.Status
@@ -198,9 +216,13 @@ def pytrees_selector_tick(n: int, last: bool = True, ticks: int = 200) -> float:
     for i in range(n):
         ok = (i == n - 1) if last else (i == 0)
         branches.append(
-            py_trees.composites.Sequence(name=f"B{i}", memory=False, children=[Guard(f"G{i}", ok), Running(f"A{i}")])
+            py_trees.composites.Sequence(
+                name=f"B{i}", memory=False, children=[Guard(f"G{i}", ok), Running(f"A{i}")]
+            )
         )
-    tree = py_trees.trees.BehaviourTree(py_trees.composites.Selector(name="Root", memory=False, children=branches))
+    tree = py_trees.trees.BehaviourTree(
+        py_trees.composites.Selector(name="Root", memory=False, children=branches)
+    )
     tree.tick()
     best = float("inf")
     for _ in range(3):
@@ -223,8 +245,11 @@ as a subgoal until ``n``; the last one believes ``counted(n)`` (checked)."""
 
 
 def agentspeak_count(n: int) -> dict[str, Any]:
-    """Count to ``n`` by subgoals in python-agentspeak. ``cpu`` excludes building the agent
-    (parsing the program), as our figure excludes loading the knowledge base."""
+    """Count to ``n`` by subgoals in python-agentspeak.
+
+    ``cpu`` excludes building the agent (parsing the program), as our figure excludes loading the
+    knowledge base.
+    """
     import agentspeak.runtime  # type: ignore[import-untyped, import-not-found, unused-ignore]
     import agentspeak.stdlib  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
@@ -244,9 +269,11 @@ def agentspeak_count(n: int) -> dict[str, Any]:
 
 
 def datalog_chain(n: int, repeat: int = 3) -> float:
-    """CPU seconds for pyDatalog to answer ``p{n+1}('a')`` through the chain
-    ``p{i+1}(X) <= p{i}(X)``, i = 1..n, from ``+ p1('a')`` (best of ``repeat``, each on a
-    fresh program; loading the program is not counted)."""
+    """CPU seconds for pyDatalog to answer ``p{n+1}('a')`` through a chain of ``n`` rules.
+
+    The chain is ``p{i+1}(X) <= p{i}(X)``, i = 1..n, from ``+ p1('a')`` (best of ``repeat``, each on
+    a fresh program; loading the program is not counted).
+    """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
     program = "\n".join(f"p{i + 1}(X) <= p{i}(X)" for i in range(1, n + 1)) + "\n+ p1('a')\n"
@@ -263,8 +290,10 @@ def datalog_chain(n: int, repeat: int = 3) -> float:
 
 
 def tree_edges(n: int) -> list[tuple[int, int]]:
-    """``n`` parent edges of a binary tree: ``i // 2 -> i + 1`` (node k's children are
-    2k + 1 and 2k + 2)."""
+    """``n`` parent edges of a binary tree: ``i // 2 -> i + 1``.
+
+    Node k's children are 2k + 1 and 2k + 2.
+    """
     return [(i // 2, i + 1) for i in range(n)]
 
 
@@ -277,9 +306,11 @@ def grandparents(n: int) -> int:
 
 
 def datalog_facts(n: int, queries: int = 1_000) -> dict[str, float]:
-    """Grandparents over ``n`` facts ``parent(pi, pj)`` (a binary tree) in pyDatalog:
-    ``load`` asserts the facts, ``ground`` answers ``queries`` questions
-    ``grand('pk', Z)``, ``all`` answers ``grand(X, Z)`` (every pair)."""
+    """Grandparents over ``n`` facts ``parent(pi, pj)`` (a binary tree) in pyDatalog.
+
+    ``load`` asserts the facts, ``ground`` answers ``queries`` questions ``grand('pk', Z)``, ``all``
+    answers ``grand(X, Z)`` (every pair).
+    """
     from pyDatalog import pyDatalog  # type: ignore[import-untyped, import-not-found, unused-ignore]
 
     pyDatalog.clear()

@@ -1,5 +1,8 @@
-"""Running a whole mission in a test: the transcript's lines and the event log's records,
-and the worlds tests build from the shipped scenarios instead of retyping their maps."""
+"""Running a whole mission in a test: its transcript, its event log, and shared worlds.
+
+The transcript's lines and the event log's records; the worlds tests build from the shipped
+scenarios instead of retyping their maps.
+"""
 
 from __future__ import annotations
 
@@ -71,10 +74,12 @@ def appendix_a(
     name: str = "appendix-a",
     **robot: Any,
 ) -> Scenario:
-    """The map of Appendix A (Z1 the field, Z2 parking, Z3 the recharging station, Z4 the
-    drop-off zone: ``builtin_scenario("appendix-a-gather")``'s zones, or ``zones``) with
-    these objects, faults and commands, and a robot with the default figures of
-    :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20))."""
+    """The map of Appendix A with these objects, faults and commands, and a robot.
+
+    Z1 the field, Z2 parking, Z3 the recharging station, Z4 the drop-off zone:
+    ``builtin_scenario("appendix-a-gather")``'s zones, or ``zones``. The robot has the default
+    figures of :class:`RobotSpec` but for ``robot`` (it starts parked in Z2 at (150, -20)).
+    """
     base = shipped("appendix-a-gather")
     return replace(
         base, name=name, seed=seed, commands=tuple(commands),
@@ -90,9 +95,11 @@ TWO_UXOS = (uxo(204.0638, 22.035358), uxo(84.7668, 125.843216))
 
 def three_objects(*commands: str, faults: Iterable[Fault] = (), zones: Iterable[Zone] | None = None,
                   seed: int = 1, **robot: Any) -> Scenario:
-    """Appendix A's map with the first three objects of its gathering demonstration (a UXO, a
-    piece of clutter, a UXO), told ``commands`` (default: "Clear the field."); see
-    :func:`appendix_a` for the robot."""
+    """Appendix A's map with the first three objects of its gathering demonstration.
+
+    Those are a UXO, a piece of clutter and a UXO; the robot is told ``commands`` (default: "Clear
+    the field."); see :func:`appendix_a` for the robot.
+    """
     return appendix_a(*(commands or ("Clear the field.",)),
                       objects=shipped("appendix-a-gather").objects[:3], faults=faults,
                       zones=zones, seed=seed, **robot)
@@ -103,29 +110,49 @@ def with_robot(sc: Scenario, **robot: Any) -> Scenario:
     return replace(sc, robot=replace(sc.robot, **robot))
 
 
-def explorers_map(*more: ObjectSpec, faults: Iterable[Fault] = (), commands: Iterable[str] | None = None,
-               **robot: Any) -> Scenario:
-    """An exploratory tester's map: a field Fld, a drop-off zone Dz west of it, a recharging
-    station Chg north of that, a parking zone Park south of the field; two UXOs and a piece
-    of clutter in the field, and ``more``; the robot starts at (10, -10), in Park."""
+def explorers_map(
+    *more: ObjectSpec,
+    faults: Iterable[Fault] = (),
+    commands: Iterable[str] | None = None,
+    **robot: Any,
+) -> Scenario:
+    """An exploratory tester's map, with two UXOs and a piece of clutter in its field.
+
+    A field Fld, a drop-off zone Dz west of it, a recharging station Chg north of that, a parking
+    zone Park south of the field; in the field, two UXOs, a piece of clutter and ``more``; the robot
+    starts at (10, -10), in Park.
+    """
     return Scenario(
-        name="base", seed=1,
+        name="base",
+        seed=1,
         commands=("Clear the field.",) if commands is None else tuple(commands),
         robot=RobotSpec(**{"start": (10.0, -10.0), **robot}),
-        zones=(zone("Fld", "field", 0.0, 0.0, 100.0, 100.0), zone("Dz", "drop-off", -30.0, 0.0, -10.0, 20.0),
-               zone("Chg", "recharge", -30.0, 30.0, -10.0, 50.0), zone("Park", "parking", 0.0, -30.0, 20.0, -5.0)),
+        zones=(
+            zone("Fld", "field", 0.0, 0.0, 100.0, 100.0),
+            zone("Dz", "drop-off", -30.0, 0.0, -10.0, 20.0),
+            zone("Chg", "recharge", -30.0, 30.0, -10.0, 50.0),
+            zone("Park", "parking", 0.0, -30.0, 20.0, -5.0),
+        ),
         objects=(uxo(50.0, 50.0), clutter(20.0, 20.0), uxo(80.0, 10.0), *more),
         faults=tuple(faults),
     )
 
 
 def overlap_map() -> Scenario:
-    """A map whose drop-off zone (Hole) and parking zone (Home) lie inside the field (Big),
-    with the robot starting in both, its battery just above the low mark."""
+    """A map whose drop-off zone (Hole) and parking zone (Home) lie inside the field (Big).
+
+    The robot starts in both, its battery just above the low mark.
+    """
     return Scenario(
-        name="scenario", seed=3, commands=("Clear the field.",),
+        name="scenario",
+        seed=3,
+        commands=("Clear the field.",),
         robot=RobotSpec(start=(50.0, 50.0), battery_start=26.0),
-        zones=(zone("Big", "field", 0.0, 0.0, 100.0, 100.0), zone("Hole", "drop-off", 40.0, 40.0, 60.0, 60.0),
-               zone("Plug", "recharge", 90.0, 90.0, 110.0, 110.0), zone("Home", "parking", 45.0, 45.0, 55.0, 55.0)),
+        zones=(
+            zone("Big", "field", 0.0, 0.0, 100.0, 100.0),
+            zone("Hole", "drop-off", 40.0, 40.0, 60.0, 60.0),
+            zone("Plug", "recharge", 90.0, 90.0, 110.0, 110.0),
+            zone("Home", "parking", 45.0, 45.0, 55.0, 55.0),
+        ),
         objects=(uxo(10.0, 10.0), uxo(95.0, 95.0), uxo(50.0, 50.0), clutter(52.0, 52.0)),
     )

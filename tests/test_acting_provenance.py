@@ -1,4 +1,7 @@
-"""What the executive records of each act (for why and for giving up) is forgotten when the act is over."""
+"""What the executive records of each act is forgotten when the act is over.
+
+That record serves why questions and giving up.
+"""
 
 from __future__ import annotations
 
@@ -10,7 +13,7 @@ from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
 
 sys.path.insert(0, str(Path(__file__).parent))
-from acting_helpers import Agent  # noqa: E402
+from acting_helpers import Agent
 
 KB = """
 all(x)(wheneverdo(Tick(x), cascade(Go(x), Handle(x)))).

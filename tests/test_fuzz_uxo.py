@@ -1,8 +1,11 @@
-"""Fuzzing ``uxo run`` (the ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` for
-the long one): generated scenarios run and keep the event log's invariants (JSON Lines, one
-``end`` record and it is last, time never goes back, every UXO accounted for, the same log
-on a replay); mutated scenarios, English and knowledge exit 0 or 2 with a located message,
-never an internal error or a traceback, in bounded time and memory."""
+"""Fuzzing ``uxo run``: the event log's invariants, and no internal error.
+
+The ``ci`` profile of ``tests/fuzz``; ``python -m tests.fuzz`` runs the long one. Generated
+scenarios run and keep the event log's invariants (JSON Lines, one ``end`` record and it is last,
+time never goes back, every UXO accounted for, the same log on a replay); mutated scenarios, English
+and knowledge exit 0 or 2 with a located message, never an internal error or a traceback, in bounded
+time and memory.
+"""
 
 from __future__ import annotations
 
@@ -17,7 +20,7 @@ def test_uxo_run_of_a_mutated_scenario_exits_0_or_2_with_a_located_message() -> 
     PROPERTIES["uxo-mutated"].test()()
 
 
-def test_uxo_run_of_english_and_odd_text_keeps_its_log_and_prints_no_raw_control_character() -> None:
+def test_uxo_run_of_english_and_odd_text_keeps_its_log_and_prints_no_raw_control_character() -> None:  # noqa: E501 - the test name is its sentence
     PROPERTIES["uxo-english"].test()()
 
 

@@ -22,6 +22,7 @@ class SnepsError(Exception):
         column: int | None = None,
         source_line: str | None = None,
     ) -> None:
+        """An error ``message``, at ``file``, ``line`` and ``column`` when known."""
         super().__init__(message)
         self.message = message
         self.file = file
@@ -51,6 +52,7 @@ class SnepsError(Exception):
         return text
 
     def __str__(self) -> str:
+        """The error as :meth:`format` writes it."""
         return self.format()
 
 
@@ -118,9 +120,11 @@ def read_source(path: str | os.PathLike[str]) -> str:
 
 
 def internal_error(program: str, exc: Exception) -> int:
-    """A bug of ``program`` itself (not the user's input): said on stderr in one line, with
-    exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment
-    raises it again, for the traceback."""
+    """A bug of ``program`` itself (not the user's input), said on stderr in one line.
+
+    With exit status 1, instead of a Python traceback; ``PROGRAM_DEBUG=1`` in the environment raises
+    it again, for the traceback.
+    """
     import sys
 
     if os.environ.get(f"{program.upper()}_DEBUG"):

@@ -1,5 +1,7 @@
-"""The fuzz properties, each a strategy and a check, run by pytest (``tests/test_fuzz_*.py``,
-the ``ci`` profile) and by ``python -m tests.fuzz`` (random seeds until time is up).
+"""The fuzz properties, each a strategy and a check.
+
+They are run by pytest (``tests/test_fuzz_*.py``, the ``ci`` profile) and by ``python -m
+tests.fuzz`` (random seeds until time is up).
 
 Profiles (hypothesis settings, registered here and used only by these properties, so the
 rest of the suite keeps its own): ``ci`` (deterministic: ``derandomize=True``, few examples,
@@ -67,8 +69,11 @@ Check = Callable[[Any, Limits], Case]
 
 @dataclass(frozen=True)
 class Property:
-    """A property: the input strategy, the check (which returns the case it ran, and raises
-    a ``PropertyFailed`` when the run breaks a promise) and its number of examples in CI."""
+    """A property: the input strategy, the check and its number of examples in CI.
+
+    The check returns the case it ran, and raises a ``PropertyFailed`` when the run breaks a
+    promise.
+    """
 
     name: str
     strategy: Callable[[bool], st.SearchStrategy[Any]]  # huge: the long profile's inputs
@@ -117,8 +122,10 @@ def _uxo_valid(doc: dict[str, Any], limits: Limits) -> Case:
 
 
 def _count(data: bytes, known: int) -> int:
-    """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it
-    (which takes some texts that ``tomllib`` refuses, such as a lone carriage return)."""
+    """The scenario's UXOs: ``known``, or (for a mutated text) as uxo's own loader reads it.
+
+    That loader takes some texts that ``tomllib`` refuses, such as a lone carriage return.
+    """
     if known >= 0:
         return known
     try:
@@ -134,7 +141,7 @@ def _count(data: bytes, known: int) -> int:
         path.write_bytes(data)
         try:
             return sum(1 for o in load_scenario(path).objects if o.kind == "uxo")
-        except Exception:  # noqa: BLE001 - not loadable: the run did not get as far as a log
+        except Exception:
             return -1
 
 

@@ -43,10 +43,14 @@ class Located(Protocol):
     """What :class:`PointIndex` can hold: an object with an id and a position."""
 
     @property
-    def id(self) -> int: ...
+    def id(self) -> int:
+        """The object's id."""
+        ...
 
     @property
-    def at(self) -> Point: ...
+    def at(self) -> Point:
+        """The object's position."""
+        ...
 
 
 T = TypeVar("T", bound=Located)
@@ -104,15 +108,19 @@ class PointIndex(Generic[T]):
     # -- the dict's operations -------------------------------------------------------
 
     def __len__(self) -> int:
+        """The number of objects held."""
         return len(self._items)
 
     def __contains__(self, oid: object) -> bool:
+        """Whether the id ``oid`` is held."""
         return oid in self._items
 
     def __iter__(self) -> Iterator[int]:
+        """The ids held, in the order they were put in."""
         return iter(self._items)
 
     def __getitem__(self, oid: int) -> T:
+        """The object whose id is ``oid``."""
         return self._items[oid]
 
     def values(self) -> ValuesView[T]:
@@ -167,8 +175,10 @@ class PointIndex(Generic[T]):
         return obj
 
     def misplaced(self) -> list[int]:
-        """The ids of the objects that moved since they were put in (the index has them in
-        the cell of where they were)."""
+        """The ids of the objects that moved since they were put in.
+
+        The index has them in the cell of where they were.
+        """
         put = self._put_at
         return [oid for oid, o in self._items.items()
                 if o.at is not put[oid] and o.at != put[oid]]
@@ -176,9 +186,11 @@ class PointIndex(Generic[T]):
     # -- queries ---------------------------------------------------------------------
 
     def nearest(self, p: Point, area: Rect) -> T | None:
-        """The object ``area.contains`` with the least squared distance to ``p`` (computed
-        as ``(ox - x) * (ox - x) + (oy - y) * (oy - y)``), the least id among equals;
-        ``None`` if there is none."""
+        """The object ``area.contains`` with the least squared distance to ``p``.
+
+        The squared distance is computed as ``(ox - x) * (ox - x) + (oy - y) * (oy - y)``; the least
+        id wins among equals; ``None`` if there is none.
+        """
         x, y = p
         best: T | None = None
         bd = math.inf
@@ -209,8 +221,10 @@ class PointIndex(Generic[T]):
         return best
 
     def first_swept(self, area: Rect) -> T | None:
-        """The object ``area.contains`` with the least ``(at[1], at[0], id)``; ``None`` if
-        there is none."""
+        """The object ``area.contains`` with the least ``(at[1], at[0], id)``.
+
+        ``None`` if there is none.
+        """
         best: T | None = None
         bkey = (math.inf, math.inf, 0)
         for o in self._aside.values():
@@ -232,10 +246,12 @@ class PointIndex(Generic[T]):
     def _best_first(
         self, area: Rect, fz: float, lower: Callable[[float, float, float], float]
     ) -> Iterator[tuple[float, ValuesView[T]]]:
-        """The cells that may hold an object ``area.contains`` (widened by ``fz``), in
-        increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold
-        (a cell's is never below its parent's): the leaves, with their objects. The caller
-        stops when the bound passes the best it has found."""
+        """The cells that may hold an object ``area.contains`` (widened by ``fz``).
+
+        In increasing order of ``lower(x0, y0, side)``, a lower bound of what a cell can hold (a
+        cell's is never below its parent's): the leaves, with their objects. The caller stops when
+        the bound passes the best it has found.
+        """
         ax0, ay0 = area.x0 - EPS - fz, area.y0 - EPS - fz
         ax1, ay1 = area.x1 + EPS + fz, area.y1 + EPS + fz
         ox0, oy0 = self._ox, self._oy
@@ -274,8 +290,10 @@ class PointIndex(Generic[T]):
                     push(heap, (lower(cx0, cy0, s), k, ci, cj))
 
     def around(self, p: Point, r: float) -> list[T]:
-        """The objects that may lie within ``r`` of ``p`` (every one that does, and some
-        that do not: the caller tests the distance), by increasing id."""
+        """The objects that may lie within ``r`` of ``p``, by increasing id.
+
+        Every one that does, and some that do not: the caller tests the distance.
+        """
         x, y = p
         found = list(self._aside.values())
         fz = self._fuzz(x, y)
@@ -310,6 +328,8 @@ class PointIndex(Generic[T]):
         return (math.floor(fx), math.floor(fy))
 
     def _fuzz(self, x: float, y: float) -> float:
-        """How far past a cell's bounds an object filed in it may lie, as computed from
-        ``(x, y)``: a margin far wider than the rounding errors of the arithmetic."""
+        """How far past a cell's bounds an object filed in it may lie.
+
+        As computed from ``(x, y)``: a margin far wider than the rounding errors of the arithmetic.
+        """
         return _ROUND * (self._span + abs(x) + abs(y))

@@ -77,6 +77,7 @@ class World:
         on_line: LineSink | None = None,
         on_percept: PerceptSink | None = None,
     ) -> None:
+        """The world of ``scenario`` in ``env``, saying its lines and percepts to the sinks."""
         self.scenario = scenario
         self.spec = scenario.robot
         self.env = env
@@ -229,7 +230,9 @@ class World:
         Of ``zone``, by default the field the robot is in; None when it would find none.
         """
         for z in self.zones:
-            if z.name == zone or (zone is None and z.role == "field" and z.contains(self._robot.at)):
+            if z.name == zone or (
+                zone is None and z.role == "field" and z.contains(self._robot.at)
+            ):
                 obj = self._next_candidate(z)
                 return None if obj is None else obj.at
         return None
