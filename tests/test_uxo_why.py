@@ -33,7 +33,9 @@ def test_an_act_whose_preconditions_are_being_achieved_is_not_being_done_yet() -
     i = text.index(": Why are you searching?")
     assert text[i + 1] == "I am not searching."
     assert text[i + 3] == "I am clearing the field, because you told me to."
-    assert text[i + 5] == "I am going to Z1 to search."
+    # Searching heads the cascade a policy scheduled when the robot was empty handed; since
+    # an act keeps what it is done for through a decision (issue 16), the why says so.
+    assert text[i + 5] == "I am going to Z1 to search, because I am empty handed."
 
 
 def test_why_does_not_give_a_priority_that_put_the_act_first_once_and_no_longer_holds() -> None:
