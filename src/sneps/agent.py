@@ -209,7 +209,12 @@ class Agent:
     acts), ``due()`` (something is still to happen in the world, which a run waits for),
     ``end_fields()`` (the domain's keys of the ``end`` record), ``lexicon_now(lexicon)``
     (the words as the user means them now). ``attach`` maps names of instantaneous
-    primitive acts done in Python to their functions (``Executive.attach``)."""
+    primitive acts done in Python to their functions (``Executive.attach``).
+
+    ``limit`` is the simulated time after which a run is cut short (``incomplete``, with a
+    warning and ``reason: "time limit"`` in the ``end`` record); ``timed`` splits a
+    command of :meth:`run` into its ``@T`` time, if any, and its text (default
+    :func:`timed`)."""
 
     def __init__(
         self,
@@ -229,6 +234,8 @@ class Agent:
         end_fields: Callable[[], dict[str, Any]] | None = None,
         lexicon_now: Callable[[Lexicon], Lexicon] | None = None,
         attach: Mapping[str, Callable[[Term, Executive], None]] | None = None,
+        limit: float = MAX_TIME,
+        timed: Callable[[str], tuple[float | None, str]] = timed,
     ) -> None:
         self.line: Line = line if line is not None else (lambda kind, text: None)
         if events is None:
@@ -241,10 +248,14 @@ class Agent:
         found = env if env is not None else getattr(body, "env", None)
         self.env: simpy.Environment = found if found is not None else simpy.Environment()
         self._quiet_hook = quiet
+        busy = getattr(body, "busy", None)
+        self._busy: Callable[[], bool] | None = busy if callable(busy) else None
         self._due_hook = due
         self._end_fields = end_fields
         self._lexicon_now = lexicon_now
         self._attach = dict(attach or {})
+        self.limit = limit
+        self._timed = timed
         self.reasoner = Reasoner(on_warning=self._warning)
         texts = [knowledge_source(s) for s in knowledge]
         batches = [_parsed(text, name) for name, text in texts]  # a bad file is refused whole
@@ -274,6 +285,7 @@ class Agent:
         self._gave_up: set[int] = set()  # those open when a task was given up
         self._logged: set[Term] = set()
         self._timed_left = 0
+        self._cut_at: float | None = None  # when the next event was, if the time limit cut the run
         self.on_step: Callable[[], None] | None = None  # called after each simulation step
         initial = getattr(body, "initial_beliefs", None)
         if callable(initial):
@@ -467,8 +479,8 @@ class Agent:
     def quiet(self) -> bool:
         """Nothing is left to do: the executive is idle, the body has no percept of this
         instant left to deliver, and the world's ``quiet`` hook agrees."""
-        busy = getattr(self.body, "busy", None)
-        return (self.executive.idle() and not (callable(busy) and busy())
+        busy = self._busy
+        return (self.executive.idle() and not (busy is not None and busy())
                 and (self._quiet_hook is None or self._quiet_hook()))
 
     def step(self) -> None:
@@ -479,9 +491,11 @@ class Agent:
         if self.on_step is not None:
             self.on_step()
 
-    def run_until_quiet(self, limit: float = MAX_TIME) -> bool:
-        """Run the world until :meth:`quiet`; False when the time limit came first, or the
-        world ran out of events with the agent not idle."""
+    def run_until_quiet(self, limit: float | None = None) -> bool:
+        """Run the world until :meth:`quiet`; False when the time limit (default
+        :attr:`limit`) came first, or the world ran out of events with the agent not idle."""
+        if limit is None:
+            limit = self.limit
         while not self.quiet():
             when = self.env.peek()
             if when == float("inf"):
@@ -489,6 +503,7 @@ class Agent:
                 return self.executive.idle()
             if when > limit:
                 self.reporter.flush()
+                self._cut_at = when
                 return False
             self.step()
         self.reporter.flush()
@@ -500,14 +515,14 @@ class Agent:
             self.step()
         self.reporter.flush()
 
-    def run(self, commands: Iterable[str] = (), limit: float = MAX_TIME) -> str:
+    def run(self, commands: Iterable[str] = ()) -> str:
         """Give each English command when the previous task has ended (one written
         ``@T text`` at simulated time T instead, whatever the agent is doing then), run
         until nothing more is to happen (the ``due`` hook), and :meth:`finish`. Returns the
-        run's status."""
+        run's status. A run reaching the time limit (:attr:`limit`) is cut short."""
         sequential: list[str] = []
         for text in commands:
-            when, said = timed(text)
+            when, said = self._timed(text)
             if when is None:
                 sequential.append(said)
             else:
@@ -515,25 +530,39 @@ class Agent:
                 self.env.process(self._say_at(when, said))
         for text in sequential:
             self.tell(text)
-            if not self.run_until_quiet(limit):
+            if not self.run_until_quiet():
                 self.status = "incomplete"
                 break
         while self.status == "done" and self._timed_left and self.env.peek() < float("inf"):
+            if self._past_limit():
+                break
             self.env.step()
-            if not self.run_until_quiet(limit):
+            if not self.run_until_quiet():
                 self.status = "incomplete"
         if self._due_hook is not None and self._due_hook():
             # What the world still has due happens too; every command is over by then, so
             # what it gives up is no task of the user's.
             over = not self.executive.aborted_task and not self.executive.standing_policies()
             while self.status == "done" and self._due_hook() and self.env.peek() < float("inf"):
+                if self._past_limit():
+                    break
                 self.env.step()
-                if not self.run_until_quiet(limit):
+                if not self.run_until_quiet():
                     self.status = "incomplete"
             if over:
                 self.executive.aborted_task = False
         self.finish()
         return self.status
+
+    def _past_limit(self) -> bool:
+        """Whether the next event comes after the time limit: the run is then cut short
+        (``incomplete``, and the end record says why)."""
+        when = self.env.peek()
+        if when <= self.limit:
+            return False
+        self._cut_at = when
+        self.status = "incomplete"
+        return True
 
     def _say_at(self, when: float, text: str) -> Generator[simpy.Event, Any, None]:
         yield self.env.timeout(max(when - self.env.now, 0.0))
@@ -552,11 +581,20 @@ class Agent:
 
     def finish(self) -> dict[str, Any]:
         """Settle the status and write the ``end`` record (with the ``end_fields`` hook's
-        keys); returns the record."""
+        keys, then ``reason: "time limit"`` when the time limit cut the run short); returns
+        the record."""
         self.status = self.outcome()
+        cut: dict[str, Any] = {}
+        if self._cut_at is not None and self.status != "aborted":
+            self.status = "incomplete"  # the time limit came first (at the prompt too)
+            self.reporter.flush()
+            self._warning(f"the run was cut short at the time limit of {self.limit:g} s of simulated "
+                          f"time: what was still to happen (next at {self._cut_at:.0f} s) did not")
+            cut["reason"] = "time limit"
         record: dict[str, Any] = {"type": "end", "status": self.status}
         if self._end_fields is not None:
             record.update(self._end_fields())
+        record.update(cut)
         self.record(record)
         return record
 

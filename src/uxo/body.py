@@ -169,6 +169,13 @@ class RobotBody:
         self._since_full: str | None = None
         self._short_runs = 0
 
+    def bind(self, executive: Executive, log: Log | None = None) -> None:
+        """Serve ``executive``; ``log`` receives the body's ``percept`` records (the
+        :class:`~sneps.agent.Agent` binds its body so)."""
+        self.executive = executive
+        if log is not None:
+            self.log = log
+
     # ------------------------------------------------------------------ the start
 
     def initial_beliefs(self) -> list[Term]:
