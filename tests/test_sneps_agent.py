@@ -166,6 +166,29 @@ def test_the_end_record_carries_the_domains_keys_and_the_log_is_json_lines() -> 
     assert all(list(r)[:2] == ["t", "type"] for r in lines)
 
 
+def test_a_run_reaching_the_agents_time_limit_is_cut_short_with_a_warning_and_its_reason() -> None:
+    agent, out, records = lamp(limit=3.0)  # the walk to the kitchen ends at 5 s
+    assert agent.run(["Light the kitchen."]) == "incomplete"
+    assert records[-1] == {"t": 0.0, "type": "end", "status": "incomplete", "reason": "time limit"}
+    assert out.getvalue().splitlines()[-1] == (
+        "warning: the run was cut short at the time limit of 3 s of simulated time: "
+        "what was still to happen (next at 5 s) did not")
+
+
+def test_a_timed_command_after_the_time_limit_is_never_given() -> None:
+    agent, out, records = lamp(limit=10.0)
+    assert agent.run(["Light the kitchen.", "@20 Where are you?"]) == "incomplete"
+    assert [r["text"] for r in records if r["type"] == "input"] == ["Light the kitchen."]
+    assert records[-1]["reason"] == "time limit"
+
+
+def test_an_agent_reads_its_timed_commands_with_the_timed_hook_it_is_given() -> None:
+    agent, out, records = lamp(timed=lambda text: (2.0, text) if text == "Where?" else (None, text))
+    agent.run(["Light the kitchen.", "Where?"])
+    assert [(r["t"], r["text"]) for r in records if r["type"] == "input"] == [
+        (0.0, "Light the kitchen."), (2.0, "Where?")]
+
+
 def test_knowledge_that_names_an_act_nothing_can_do_is_refused_with_its_line() -> None:
     from sneps.english import Lexicon
 

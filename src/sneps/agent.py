@@ -65,6 +65,7 @@ __all__ = [
     "load_knowledge",
     "timed",
     "transcript",
+    "voiced",
 ]
 
 Line = Callable[[str, str], None]
@@ -148,19 +149,24 @@ class JsonLines:
         self.stream.write(json.dumps(record) + "\n")
 
 
+def voiced(kind: str, text: str) -> str:
+    """A line of the transcript as it is printed, in the paper's two voices: the agent's
+    reports (``agent``) plain, the world's lines between asterisks (``**...**``), the
+    user's input after the prompt (``: ...``), warnings as ``warning: ...``."""
+    if kind == "world":
+        return f"**{text}**"
+    if kind == "input":
+        return f": {text}"
+    if kind == "warning":
+        return f"warning: {text}"
+    return text
+
+
 def transcript(out: IO[str]) -> Line:
-    """A :data:`Line` printing the transcript in the paper's two voices: the agent's
-    reports plain, the world's lines between asterisks (``**...**``), the user's input
-    after the prompt (``: ...``), warnings as ``warning: ...``."""
+    """A :data:`Line` printing the transcript to ``out``, each line :func:`voiced`."""
 
     def line(kind: str, text: str) -> None:
-        if kind == "world":
-            text = f"**{text}**"
-        elif kind == "input":
-            text = f": {text}"
-        elif kind == "warning":
-            text = f"warning: {text}"
-        out.write(text + "\n")
+        out.write(voiced(kind, text) + "\n")
 
     return line
 

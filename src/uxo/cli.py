@@ -38,6 +38,7 @@ from typing import IO, Any, cast
 from rich.console import Console
 from rich.markup import escape
 
+from sneps.agent import voiced
 from sneps.errors import SnepsError, internal_error, read_source
 from uxo.mission import Mission
 from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
@@ -61,13 +62,7 @@ class Transcript:
         self.color = self.console.is_terminal
 
     def __call__(self, kind: str, text: str) -> None:
-        if kind == "world":
-            text = f"**{text}**"
-        elif kind == "input":
-            text = f": {text}"
-        elif kind == "warning":
-            text = f"warning: {text}"
-        text = printable(text)
+        text = printable(voiced(kind, text))
         if self.color and STYLES.get(kind):
             self.console.print(f"[{STYLES[kind]}]{escape(text)}[/]")
         else:
