@@ -33,3 +33,10 @@ def test_a_set_pattern_fires_on_forward_inference(kb: Runner) -> None:
     kb("all(s1, s2)(Siblings({s1, s2}) => Knows(s1, s2)).")
     kb("Siblings({ann, ben})!")
     assert kb.ask("Knows(?x, ?y)??") == ["Knows(ann, ben)", "Knows(ben, ann)"]
+
+
+def test_a_question_about_a_subset_of_a_believed_set_is_answered(kb: Runner) -> None:
+    kb("Team({ann, ben, cy}).")
+    assert kb.ask("Team({ann, cy})?") == ["Team({ann, cy})"]
+    assert kb.ask("Team({ann, dee})?") == []
+    assert kb.ask("Team({ann, ?x})?") == ["Team({ann, ben})", "Team({ann, cy})"]

@@ -217,7 +217,7 @@ class Chaining:
         kb = self.kb
         if rule.kind == "entail":
             ants = [substitute(a, s) for a in rule.args]
-            if rule.conj_ants or rule.set_pats or rule.rule_ants:
+            if rule.special:
                 true = self._true_antecedents(rule, ants, s)
             else:
                 true = [a for a in ants if kb.believes(a)]

@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from .backward import Activation, Query, relevant_keys
-from .chaining import MAX_DEPTH, Chaining
+from .chaining import MAX_DEPTH, Chaining, loose
 from .connectives import Tally
 from .kb import (
     ChangeKey,
@@ -25,7 +25,7 @@ from .kb import (
     distribution,
     literal_key,
 )
-from .matching import Subst, canonical, distinct, match, match_literal, unify
+from .matching import Subst, canonical, distinct, match, match_literal, match_subsets, unify
 from .rules import Rule, compile_rule, conjunction_of
 from .terms import (
     AndOr,
@@ -525,6 +525,12 @@ class Reasoner(Chaining):
                     c = cand.arg if isinstance(cand, Not) else cand
                     if isinstance(c, App) and not any(type(a) is TermSet for a in c.args):
                         out.add(cand)
+                continue
+            if isinstance(atom, App) and any(type(a) is TermSet for a in atom.args):
+                # reduction inference: P({a, b}) holds where P({a, b, c}) is believed
+                for cand in self.kb.candidates(loose(pat)):
+                    for s in match_subsets(pat, cand, {}):
+                        out.add(substitute(pat, s))
                 continue
             for cand in self.kb.candidates(pat):
                 if match_literal(pat, cand, {}) is not None:

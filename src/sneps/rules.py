@@ -51,6 +51,7 @@ class Rule:
     rule_ants: tuple[Term, ...] = ()
     # the argument patterns with a set of variables in them (they match subsets)
     set_pats: frozenset[Term] = frozenset()
+    special: bool = False  # any of the three above (one test where rules fire)
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -90,6 +91,7 @@ def compile_rule(term: Term) -> Rule | None:
         r.set_pats = frozenset(
             p for p in (*r.triggers, *(alt for g in r.groups for alt in g)) if has_set_pattern(p)
         )
+        r.special = bool(r.conj_ants or r.rule_ants or r.set_pats)
     return r
 
 
