@@ -444,8 +444,9 @@ class Reasoner(Chaining):
             relevant = self._activate(q, goal)
             rules_version = self._rules_version
             if self._wonder_listeners:
-                for g in sorted(q.goals, key=str):
-                    self._wonder(g)
+                for goals in list(q.goals_by_key.values()):  # (in activation order)
+                    for g in goals:
+                        self._wonder(g)
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
