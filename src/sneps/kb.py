@@ -273,6 +273,10 @@ class KnowledgeBase:
         out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
         return out
 
+    def order_told(self, p: Term) -> int:
+        """The rank of ``p`` among the hypotheses, in the order first told (for sorting)."""
+        return self._bit_of(p)
+
     def mask_of(self, ps: Iterable[Term]) -> int:
         """The mask of hypotheses ``ps`` (each given a bit if it has none yet)."""
         m = 0

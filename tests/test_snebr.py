@@ -1,0 +1,214 @@
+"""Supports, contexts and belief revision (SNeBR), as SNePS 2.8's manual describes them."""
+
+from __future__ import annotations
+
+from sneps.inference import Reasoner
+from sneps.kb import DEFAULT_CONTEXT, KnowledgeBase
+from sneps.snebr import BeliefRevision, Choice
+from sneps.snepslog import parse_term
+from sneps.terms import Term
+
+
+def t(text: str) -> Term:
+    return parse_term(text)
+
+
+def told(r: Reasoner, *texts: str, forward: bool = True) -> None:
+    for text in texts:
+        r.tell(t(text), forward=forward)
+
+
+def sets(kb: KnowledgeBase, text: str) -> list[tuple[str, set[str]]]:
+    return [(tag, {str(h) for h in s}) for tag, s in kb.origin_sets(t(text))]
+
+
+# --------------------------------------------------------------------------- supports
+
+
+def test_a_told_wff_has_the_hyp_support_of_itself() -> None:
+    r = Reasoner()
+    told(r, "P(a)")
+    assert sets(r.kb, "P(a)") == [("hyp", {"P(a)"})]
+
+
+def test_a_derived_belief_rests_on_the_union_of_what_derived_it() -> None:
+    r = Reasoner()
+    told(r, "all(x)(P(x) => Q(x))", "all(x)(Q(x) => R(x))", "P(a)")
+    assert sets(r.kb, "R(a)") == [
+        ("der", {"all(x)(P(x) => Q(x))", "all(x)(Q(x) => R(x))", "P(a)"})
+    ]
+
+
+def test_a_belief_derived_two_ways_has_two_origin_sets() -> None:
+    r = Reasoner()
+    told(r, "all(x)(P(x) => R(x))", "all(x)(Q(x) => R(x))", "P(a)", "Q(a)")
+    got = sorted(sorted(s) for _, s in sets(r.kb, "R(a)"))
+    assert got == [["P(a)", "all(x)(P(x) => R(x))"], ["Q(a)", "all(x)(Q(x) => R(x))"]]
+
+
+def test_a_new_derivation_of_a_premise_reaches_what_was_derived_from_it() -> None:
+    r = Reasoner()
+    told(r, "all(x)(P(x) => Q(x))", "all(x)(Q(x) => R(x))", "P(a)")
+    told(r, "Q(a)")  # Q(a) is now a hypothesis too: R(a) rests on it alone with the rule
+    got = sorted(sorted(s) for _, s in sets(r.kb, "R(a)"))
+    assert ["Q(a)", "all(x)(Q(x) => R(x))"] in got
+
+
+# --------------------------------------------------------------------------- contexts
+
+
+def test_switching_context_filters_beliefs_by_their_origin_sets_without_deriving() -> None:
+    r = Reasoner()
+    kb = r.kb
+    told(r, "all(x)(P(x) => Q(x))", "P(a)")
+    assert kb.believes(t("Q(a)"))
+    kb.define_context("bare", [t("all(x)(P(x) => Q(x))")])
+    kb.set_context("bare")
+    assert not kb.believes(t("Q(a)")) and not kb.believes(t("P(a)"))
+    assert list(kb.candidates(t("Q(?x)"))) == []
+    kb.set_context(DEFAULT_CONTEXT)
+    assert kb.believes(t("Q(a)"))
+    assert sets(kb, "Q(a)")[0][0] == "der"
+
+
+def test_a_wff_told_goes_into_the_current_context_only() -> None:
+    r = Reasoner()
+    kb = r.kb
+    kb.define_context("other")
+    kb.set_context("other")
+    told(r, "P(a)")
+    kb.set_context(DEFAULT_CONTEXT)
+    assert not kb.believes(t("P(a)"))
+    assert t("P(a)") in kb.contexts["other"]
+
+
+def test_removing_a_hypothesis_from_the_context_withdraws_what_rests_on_it() -> None:
+    r = Reasoner()
+    kb = r.kb
+    told(r, "all(x)(P(x) => Q(x))", "all(x)(Q(x) => R(x))", "P(a)")
+    gone = kb.remove_from_context(DEFAULT_CONTEXT, [t("P(a)")])
+    assert {str(g) for g in gone} == {"P(a)", "Q(a)", "R(a)"}
+    kb.add_to_context(DEFAULT_CONTEXT, [t("P(a)")])
+    assert kb.believes(t("R(a)"))  # held again, without inference
+
+
+# --------------------------------------------------------------------------- SNeBR
+
+
+def revising(r: Reasoner, **kw: object) -> BeliefRevision:
+    return BeliefRevision(r.kb, holds=r.holds, ask=r.ask, mode="auto", tie_mode="auto", **kw)  # type: ignore[arg-type]
+
+
+def test_a_told_contradiction_of_a_derived_belief_is_recognised_with_both_sides_supports() -> None:
+    r = Reasoner()
+    br = revising(r)
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
+    (c,) = br.contradictions()
+    assert str(c.proposition) == "Educated(bb)" and str(c.against) == "~Educated(bb)"
+    assert [{str(h) for h in ng} for ng in c.nogoods] == [
+        {"all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)"}
+    ]
+
+
+def test_auto_revision_removes_one_culprit_with_what_rests_on_it_and_believes_its_negation() -> None:
+    r = Reasoner()
+    br = revising(r)
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["all(x)(Pirate(x) => ~Educated(x))"]  # first told
+    assert "~Educated(bb)" in {str(w) for w in rev.withdrawn}
+    assert not (r.kb.believes(t("Educated(bb)")) and r.kb.believes(t("~Educated(bb)")))
+    n = t("~all(x)(Pirate(x) => ~Educated(x))")
+    assert r.kb.believes(n)
+    assert sets(r.kb, str(n)) == [("ext", {"Pirate(bb)", "Educated(bb)"})]
+
+
+def test_the_explicit_order_removes_what_is_said_to_be_less_entrenched() -> None:
+    r = Reasoner()
+    br = revising(r, order="explicit")
+    rule = "all(x)(Pirate(x) => ~Educated(x))"
+    told(r, rule, "Pirate(bb)", f"IsLessEntrenched(Pirate(bb), {rule})",
+         f"IsLessEntrenched(Pirate(bb), Educated(bb))", "Educated(bb)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["Pirate(bb)"]
+    assert r.kb.believes(t(rule)) and r.kb.believes(t("Educated(bb)"))
+
+
+def test_the_fluent_order_removes_a_fluent_first() -> None:
+    r = Reasoner()
+    br = revising(r, order="fluent")
+    br.fluents = {"At"}
+    told(r, "all(x)(At(x) => ~Home(x))", "At(me)", "Home(me)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["At(me)"]
+
+
+def test_the_source_order_keeps_what_the_better_source_says() -> None:
+    r = Reasoner()
+    br = revising(r, order="source")
+    told(r, "Wet(road)", "~Wet(road)", forward=False)
+    told(r, "HasSource(Wet(road), radio)", "HasSource(~Wet(road), eyes)",
+         "IsBetterSource(eyes, radio)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["Wet(road)"]
+
+
+def test_one_culprit_is_chosen_in_each_minimal_inconsistent_set() -> None:
+    r = Reasoner()
+    br = revising(r)
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "all(x)(Criminal(x) => ~Educated(x))",
+         "Pirate(bb)", "Criminal(bb)", "Educated(bb)")
+    (rev,) = br.settle()
+    assert len(rev.culprits) == 2
+    assert not r.kb.believes(t("~Educated(bb)")) or not r.kb.believes(t("Educated(bb)"))
+
+
+def test_a_tie_in_manual_tie_mode_is_broken_by_the_user() -> None:
+    r = Reasoner()
+    asked: list[Choice] = []
+
+    def choose(c: Choice) -> str:
+        asked.append(c)
+        return "3"
+
+    br = BeliefRevision(r.kb, holds=r.holds, choose=choose, mode="auto", tie_mode="manual")
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
+    (rev,) = br.settle()
+    assert asked[0].kind == "culprit" and len(asked[0].candidates) == 3
+    assert rev.culprits == [asked[0].candidates[2]]
+
+
+def test_manual_mode_asks_what_to_do_and_continue_keeps_both() -> None:
+    r = Reasoner()
+    br = BeliefRevision(r.kb, choose=lambda c: "c", mode="manual")
+    told(r, "P", "~P", forward=False)
+    (rev,) = br.settle()
+    assert rev.how == "continue" and r.kb.believes(t("P")) and r.kb.believes(t("~P"))
+    assert br.settle() == []
+
+
+def test_manual_mode_discard_takes_the_new_assertion_back() -> None:
+    r = Reasoner()
+    br = BeliefRevision(r.kb, choose=lambda c: "d", mode="manual")
+    told(r, "P", "~P", forward=False)
+    (rev,) = br.settle()
+    assert rev.how == "discard" and r.kb.believes(t("P")) and not r.kb.believes(t("~P"))
+
+
+def test_manual_mode_with_nobody_to_ask_revises_automatically() -> None:
+    r = Reasoner()
+    br = BeliefRevision(r.kb, choose=lambda c: None, mode="manual", tie_mode="manual")
+    told(r, "P", "~P", forward=False)
+    (rev,) = br.settle()
+    assert rev.how == "auto" and [str(c) for c in rev.culprits] == ["P"]
+
+
+def test_culprit_found_among_ten_thousand_hypotheses() -> None:
+    r = Reasoner()
+    br = revising(r)
+    for i in range(10_000):
+        r.kb.assert_hypothesis(t(f"F(a{i})"))
+    told(r, "all(x)(F(x) => G(x))", "~G(a5000)")
+    (rev,) = br.settle()
+    assert len(rev.culprits) == 1
+    assert not (r.kb.believes(t("G(a5000)")) and r.kb.believes(t("~G(a5000)")))
