@@ -37,9 +37,9 @@ def pytest_configure(config: pytest.Config) -> None:
 class Runner:
     """A session whose records are kept; ``ask`` returns the answers of one query."""
 
-    def __init__(self) -> None:
+    def __init__(self, revision: bool = True) -> None:
         self.records: list[Record] = []
-        self.session = Session(self.records.append)
+        self.session = Session(self.records.append, revision=revision)
 
     def __call__(self, text: str) -> list[Record]:
         start = len(self.records)
@@ -68,6 +68,12 @@ def sneps() -> Callable[[], Runner]:
 @pytest.fixture
 def kb() -> Runner:
     return Runner()
+
+
+@pytest.fixture
+def paraconsistent() -> Runner:
+    """A session that keeps both sides of a contradiction (SNeBR off: the agent's way)."""
+    return Runner(revision=False)
 
 
 @pytest.fixture(scope="session")

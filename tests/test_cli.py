@@ -84,12 +84,23 @@ def test_a_missing_file_is_an_error_with_exit_2(tmp_path: Path) -> None:
     assert out.returncode == 2 and "cannot read" in out.stderr and "Traceback" not in out.stderr
 
 
-def test_a_contradiction_is_a_warning_on_stderr_and_the_run_goes_on(tmp_path: Path) -> None:
-    f = write(tmp_path, "c.snepslog", "P.\n~P.\nQ.\nQ?\n")
+def test_a_contradiction_with_nobody_to_ask_is_revised_automatically_and_reported(tmp_path: Path) -> None:
+    f = write(tmp_path, "c.snepslog", "P.\n~P.\nQ.\nP?\nQ?\n")
     out = run("run", f)
     assert out.returncode == 0
-    assert out.stdout == "Q\n"
-    assert out.stderr == f"{f}:2: warning: contradiction: both P and ~P are believed\n"
+    assert out.stdout == "~P\nQ\n"  # the first told, P, was the culprit (ties: order told)
+    assert out.stderr == (
+        f"{f}:2: contradiction: ~P and P in context default-defaultct\n"
+        f"{f}:2: belief revision (auto): culprit P; 1 belief withdrawn\n"
+    )
+
+
+def test_a_contradiction_in_manual_mode_takes_the_answers_from_the_following_lines(tmp_path: Path) -> None:
+    f = write(tmp_path, "c.snepslog", "br-mode manual\nP.\n~P.\nc\nP?\n")
+    out = run("run", f)
+    assert "You have the following options:" in out.stdout
+    assert out.stdout.endswith("P\n~P\n")  # continued: both stay
+    assert "belief revision (continue)" in out.stderr
 
 
 def test_trace_shows_what_is_told_and_derived(tmp_path: Path) -> None:

@@ -159,7 +159,8 @@ def test_a_conjunctive_question_is_answered_when_each_part_follows(kb: Runner) -
     assert kb.ask("and{A, C}?") == ["and{A, C}"]
 
 
-def test_a_contradiction_is_a_warning_naming_both_and_loses_nothing(kb: Runner) -> None:
+def test_a_contradiction_is_a_warning_naming_both_and_loses_nothing(paraconsistent: Runner) -> None:
+    kb = paraconsistent
     kb("all(x)(Bird(x) => Flies(x)). Bird(Tweety). ~Flies(Tweety). Penguin(Tweety).")
     assert kb.ask("Flies(Tweety)?") == ["Flies(Tweety)", "~Flies(Tweety)"]
     assert kb.warnings() == ["contradiction: both Flies(Tweety) and ~Flies(Tweety) are believed"]

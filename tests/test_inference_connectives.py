@@ -21,7 +21,8 @@ def test_a_double_negation_is_the_proposition_itself(kb: Runner) -> None:
     assert kb.ask("~~a?") == ["a"]
 
 
-def test_an_andor_whose_arguments_are_all_believed_still_concludes_and_reports_the_broken_constraint(kb: Runner) -> None:
+def test_an_andor_whose_arguments_are_all_believed_still_concludes_and_reports_the_broken_constraint(paraconsistent: Runner) -> None:
+    kb = paraconsistent
     kb("xor{Alive(cat), Dead(cat)}. Alive(cat). Dead(cat).")
     assert kb.ask("~Dead(cat)?") == ["Dead(cat)", "~Dead(cat)"]
     assert any("contradiction" in w and "Dead(cat)" in w for w in kb.warnings())
@@ -36,7 +37,8 @@ def test_an_andor_with_a_consistent_knowledge_base_concludes_nothing_new_about_w
     assert not [w for w in kb.warnings() if "contradiction" in w]
 
 
-def test_an_nexists_whose_rows_are_all_believed_reports_the_broken_constraint(kb: Runner) -> None:
+def test_an_nexists_whose_rows_are_all_believed_reports_the_broken_constraint(paraconsistent: Runner) -> None:
+    kb = paraconsistent
     kb("Runner({ann, bob, cal}). nexists(1, 1, 3)(x)({Runner(x)}: {Winner(x)}). Winner(ann). Winner(bob).")
     assert kb.ask("~Winner(bob)?") == ["Winner(bob)", "~Winner(bob)"]
     assert any("contradiction" in w and "Winner(bob)" in w for w in kb.warnings())
@@ -48,7 +50,8 @@ def test_an_nexists_with_one_row_believed_true_makes_the_others_false_without_co
     assert not [w for w in kb.warnings() if "contradiction" in w]
 
 
-def test_a_believed_ground_question_also_finds_its_derivable_negation_the_first_time(kb: Runner) -> None:
+def test_a_believed_ground_question_also_finds_its_derivable_negation_the_first_time(paraconsistent: Runner) -> None:
+    kb = paraconsistent
     kb("Mortal(zeus). all(x)(God(x) => ~Mortal(x)). God(zeus).")
     assert kb.ask("Mortal(zeus)?") == ["Mortal(zeus)", "~Mortal(zeus)"]
 

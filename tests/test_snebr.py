@@ -128,7 +128,7 @@ def test_the_explicit_order_removes_what_is_said_to_be_less_entrenched() -> None
     br = revising(r, order="explicit")
     rule = "all(x)(Pirate(x) => ~Educated(x))"
     told(r, rule, "Pirate(bb)", f"IsLessEntrenched(Pirate(bb), {rule})",
-         f"IsLessEntrenched(Pirate(bb), Educated(bb))", "Educated(bb)")
+         "IsLessEntrenched(Pirate(bb), Educated(bb))", "Educated(bb)")
     (rev,) = br.settle()
     assert [str(c) for c in rev.culprits] == ["Pirate(bb)"]
     assert r.kb.believes(t(rule)) and r.kb.believes(t("Educated(bb)"))

@@ -39,6 +39,12 @@ def printer(
         elif r.type == "listing":
             for w in r.wffs or ():
                 o.write(w + "\n")
+        elif r.type in ("message", "contradiction", "culprit"):  # ---- SNeBR, contexts
+            if r.text:
+                o.write(r.text + "\n")
+            if r.message:
+                where = f"{r.file}:{r.line}: " if r.file and r.line else ""
+                e.write(f"{where}{r.message}\n")
         elif r.type in ("trace", "decision"):
             o.write(f"; {r.text}\n")
         elif r.type == "warning":

@@ -266,6 +266,47 @@ class Builder(Transformer[Token, Any]):
         st.arities[name] = len(slots) - 1
         self._command("define-frame", None, name=name, slots=slots)
 
+    # ---- contexts and belief revision (SNeBR): begin
+
+    def _word(self, c: list[Any], i: int) -> str | None:
+        toks = [x for x in c if isinstance(x, Token) and x.type in ("ID", "QID", "BRARG")]
+        return _name_of(toks[i]) if len(toks) > i else None
+
+    def _ctx_terms(self, c: list[Any]) -> Term | None:
+        return next((x for x in c if isinstance(x, Term)), None)
+
+    def br_mode(self, c: list[Any]) -> None:
+        self._command("br-mode", None, name=self._word(c, 0))
+
+    def br_tie_mode(self, c: list[Any]) -> None:
+        self._command("br-tie-mode", None, name=self._word(c, 0))
+
+    def set_order(self, c: list[Any]) -> None:
+        self._command("set-order", None, name=self._word(c, 0))
+
+    def set_context(self, c: list[Any]) -> None:
+        self._command("set-context", self._ctx_terms(c), name=self._word(c, 0))
+
+    def set_default_context(self, c: list[Any]) -> None:
+        self._command("set-default-context", None, name=self._word(c, 0))
+
+    def add_to_context(self, c: list[Any]) -> None:
+        self._command("add-to-context", self._ctx_terms(c), name=self._word(c, 0))
+
+    def remove_from_context(self, c: list[Any]) -> None:
+        self._command("remove-from-context", self._ctx_terms(c), name=self._word(c, 0))
+
+    def list_contexts(self, c: list[Any]) -> None:
+        self._command("list-contexts", None)
+
+    def describe_context(self, c: list[Any]) -> None:
+        self._command("describe-context", None, name=self._word(c, 0))
+
+    def reply(self, c: list[Any]) -> None:
+        self._command("reply", None, name=str(c[0].value))
+
+    # ---- contexts and belief revision (SNeBR): end
+
     def start(self, c: list[Any]) -> None:
         return None
 

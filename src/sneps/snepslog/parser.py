@@ -29,6 +29,11 @@ COMMAND_KINDS = frozenset(
         "assert", "assert-forward", "ask", "ask-noinfer", "perform", "clearkb",
         "clear-infer", "set-mode", "define-frame", "list-asserted-wffs", "list-wffs",
     }
+) | frozenset(  # ---- contexts and belief revision (SNeBR)
+    {
+        "br-mode", "br-tie-mode", "set-order", "set-context", "set-default-context",
+        "add-to-context", "remove-from-context", "list-contexts", "describe-context", "reply",
+    }
 )
 
 
