@@ -10,10 +10,11 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
-from bench import acting, inference, report, world
+from bench import acting, inference, report, revision, world
 
 BENCHES: dict[str, Callable[[], object]] = {
     "inference": inference.main,
+    "revision": revision.main,
     "acting": acting.main,
     "world": lambda: world.main([]),
     "compare": lambda: report.main([]),

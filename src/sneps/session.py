@@ -130,6 +130,10 @@ class Session:
         if kind in _SNEBR_KINDS:
             self._snebr_command(c)
             return
+        if kind == "set-mode":  # ---- SNeBR: each mode's defaults (mode 3: auto, fluent)
+            three = c.name == "set-mode-3"
+            self.revision.mode = self.revision.tie_mode = "auto" if three else "manual"
+            self.revision.order = "fluent" if three else "null-order"
         if kind == "assert":
             assert c.term is not None
             r.tell(c.term)
