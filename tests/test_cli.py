@@ -31,14 +31,18 @@ def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path
     f = write(tmp_path, "a.snepslog", 'all(x)(Man(x) => Mortal(x)).\nMan({Socrates, Plato}).\nMortal(?x)?\nperform say("done", 3)\n')
     out = run("run", f)
     assert out.returncode == 0
-    assert out.stdout == "Mortal(Plato)\nMortal(Socrates)\ndone 3\n"
+    # issue 15: as SNePS 2.8 prints (normal mode): each told wff and each answer named.
+    assert out.stdout == (
+        "wff1!:  all(x)(Man(x) => Mortal(x))\nwff2!:  Man({Plato, Socrates})\n"
+        "wff5!:  Mortal(Plato)\nwff6!:  Mortal(Socrates)\ndone 3\n"
+    )
     assert out.stderr == ""
 
 
 def test_jsonl_gives_one_record_a_line_with_the_line_and_query_as_written(tmp_path: Path) -> None:
     f = write(tmp_path, "a.snepslog", "Man(Socrates).\n; a comment\nall(x)(Man(x) => Mortal(x)).\n\nMortal(Socrates)?\nGod(Socrates)?\n")
     out = run("run", "--jsonl", f)
-    records = [json.loads(line) for line in out.stdout.splitlines()]
+    records = [r for line in out.stdout.splitlines() if (r := json.loads(line))["type"] == "answer"]
     assert records == [
         {"type": "answer", "line": 5, "query": "Mortal(Socrates)?", "answers": ["Mortal(Socrates)"]},
         {"type": "answer", "line": 6, "query": "God(Socrates)?", "answers": []},
@@ -49,7 +53,7 @@ def test_records_name_their_file_when_several_files_run(tmp_path: Path) -> None:
     a = write(tmp_path, "a.snepslog", "all(x)(Man(x) => Mortal(x)).\n")
     b = write(tmp_path, "b.snepslog", "Man(Plato).\nMortal(Plato)?\n")
     out = run("run", "--jsonl", a, b)
-    (record,) = [json.loads(line) for line in out.stdout.splitlines()]
+    (record,) = [r for line in out.stdout.splitlines() if (r := json.loads(line))["type"] == "answer"]
     assert record["file"] == b and record["line"] == 2 and record["answers"] == ["Mortal(Plato)"]
 
 
@@ -72,11 +76,13 @@ def test_a_malformed_second_file_stops_the_first_from_running(tmp_path: Path) ->
     assert out.returncode == 2 and out.stdout == "" and out.stderr.startswith(f"{b}:")
 
 
-def test_a_lisp_escape_is_refused_with_a_clear_message(tmp_path: Path) -> None:
-    f = write(tmp_path, "lisp.snepslog", "^^(defun f () 1)\n")
+def test_a_lisp_escape_is_skipped_with_a_warning_naming_its_line(tmp_path: Path) -> None:
+    # Changed for issue 15: SNePS 2.8's files have ^^ blocks; the rest of the file runs.
+    f = write(tmp_path, "lisp.snepslog", "P(a).\n^^(defun f () 1)\n^^\nP(a)?\n")
     out = run("run", f)
-    assert out.returncode == 2
-    assert "primitive acts are attached from Python" in out.stderr
+    assert out.returncode == 0
+    assert out.stderr.startswith(f"{f}:2: warning: a Lisp read-eval-print loop")
+    assert out.stdout == "wff1!:  P(a)\nwff1!:  P(a)\n"
 
 
 def test_a_missing_file_is_an_error_with_exit_2(tmp_path: Path) -> None:
@@ -88,7 +94,7 @@ def test_a_contradiction_is_a_warning_on_stderr_and_the_run_goes_on(tmp_path: Pa
     f = write(tmp_path, "c.snepslog", "P.\n~P.\nQ.\nQ?\n")
     out = run("run", f)
     assert out.returncode == 0
-    assert out.stdout == "Q\n"
+    assert out.stdout.splitlines()[-1] == "wff3!:  Q"  # issue 15: named, as SNePS prints
     assert out.stderr == f"{f}:2: warning: contradiction: both P and ~P are believed\n"
 
 
@@ -101,13 +107,15 @@ def test_trace_shows_what_is_told_and_derived(tmp_path: Path) -> None:
 def test_list_asserted_wffs_lists_told_then_derived_beliefs(tmp_path: Path) -> None:
     f = write(tmp_path, "l.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\nlist-asserted-wffs\n")
     out = run("run", f)
-    assert out.stdout.splitlines() == ["all(x)(Man(x) => Mortal(x))", "Man(Plato)", "Mortal(Plato)"]
+    assert out.stdout.splitlines()[-3:] == [  # issue 15: named, as SNePS prints
+        "wff1!:  all(x)(Man(x) => Mortal(x))", "wff2!:  Man(Plato)", "wff3!:  Mortal(Plato)"
+    ]
 
 
 def test_the_jobs_puzzle_example_runs_from_the_command_line() -> None:
     out = run("run", str(EXAMPLES / "jobs-puzzle.snepslog"))
     assert out.returncode == 0
-    assert "Has-job(Thelma, chef)" in out.stdout.splitlines()
+    assert any(line.endswith("!:  Has-job(Thelma, chef)") for line in out.stdout.splitlines())
 
 
 def test_the_prompt_reads_commands_that_span_lines_and_reports_errors() -> None:
@@ -122,7 +130,7 @@ def test_the_prompt_reads_commands_that_span_lines_and_reports_errors() -> None:
 def test_sneps_with_no_arguments_opens_the_prompt() -> None:
     out = run(stdin="P.\nP?\n")
     assert out.returncode == 0
-    assert "\nP\n" in out.stdout
+    assert "\nwff1!:  P\n" in out.stdout
 
 
 def test_an_unknown_subcommand_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
@@ -164,7 +172,8 @@ def test_a_term_nested_thousands_deep_is_printed_without_a_traceback(tmp_path: P
     done = _sneps("run", str(f))
     assert done.returncode == 0, done.stderr
     assert "Traceback" not in done.stderr
-    assert done.stdout.strip() == "P(" + "f(" * n + "a" + ")" * n + ")"
+    term = "P(" + "f(" * n + "a" + ")" * n + ")"
+    assert done.stdout.splitlines()[-1].endswith("!:  " + term)
 
 
 def test_the_prompt_reports_an_error_at_the_line_it_is_on() -> None:

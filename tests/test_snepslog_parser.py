@@ -217,10 +217,10 @@ def test_the_empty_set_is_allowed_only_where_terms_are_expected() -> None:
     assert first_line("and{}.") == "t.snepslog:1:5: error: and{} needs at least one argument"
 
 
-def test_a_function_applied_to_nothing_is_an_error() -> None:
-    assert first_line("f().") == (
-        "t.snepslog:1:1: error: f() has no arguments: write the constant f without parentheses"
-    )
+def test_a_function_applied_to_nothing_is_a_term_of_its_own() -> None:
+    # Changed for issue 15: SNePS 2.8 accepts zero-argument predicates and functions.
+    (c,) = parse("f().")
+    assert c.term is not None and str(c.term) == "f()" and c.term is not sym("f")
 
 
 # --------------------------------------------------------------------------- logic
@@ -387,7 +387,7 @@ def test_malformed_text_gets_a_human_message_at_the_first_problem(text: str, lin
 def test_the_lisp_escape_is_refused_where_it_stands() -> None:
     err = error_of('P(a).\nperform ^^(format t "hi")')
     assert err.format().splitlines() == [
-        "t.snepslog:2:9: error: ^^ (a Lisp escape in SNePS 2.8) is not supported: "
+        "t.snepslog:2:9: error: a Lisp escape (^^, ^ or %) may only begin a command: "
         "primitive acts are attached from Python",
         '    perform ^^(format t "hi")',
         "            ^",

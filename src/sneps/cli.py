@@ -10,13 +10,14 @@ from collections.abc import Callable, Sequence
 from typing import TextIO
 
 from .errors import SnepsError, internal_error, read_source
-from .session import Record, Session
+from .session import Record, Session, entry_point_acts, load_acts
 from .snepslog import Command
 
 __all__ = ["main", "printer", "repl"]
 
 USAGE = """\
-sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace]   run SNePSLOG scripts
+sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace] [--acts MODULE.py] [--max-steps N]
+                                                       run SNePSLOG scripts
 sneps [--jsonl] [--trace]                              interactive prompt ": "
 """
 
@@ -31,6 +32,11 @@ def printer(
         e = err if err is not None else sys.stderr
         if jsonl:
             o.write(json.dumps(r.to_json(with_file), ensure_ascii=False) + "\n")
+        elif r.lines is not None:  # issue 15: as SNePS 2.8 prints it (wff names, supports)
+            for a in r.lines:
+                o.write(a + "\n")
+        elif r.type == "message":
+            o.write((r.text or "") + "\n")
         elif r.type == "answer":
             for a in r.answers or ():
                 o.write(a + "\n")
@@ -49,9 +55,26 @@ def printer(
     return emit
 
 
-def run_files(paths: Sequence[str], jsonl: bool, trace: bool) -> int:
-    """``sneps run``: parse every file first (all or nothing), then run them in order."""
-    session = Session(printer(jsonl, with_file=len(paths) > 1), trace=trace)
+def run_files(
+    paths: Sequence[str], jsonl: bool, trace: bool, acts: Sequence[str] = (),
+    max_steps: int | None = None,
+) -> int:
+    """``sneps run``: parse every file first (all or nothing), then run them in order.
+
+    ``acts`` are Python module files registering primitive acts (with those of the installed
+    ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant."""
+    try:
+        table = entry_point_acts()
+        for module in acts:
+            table.update(load_acts(module))
+    except SnepsError as exc:
+        sys.stderr.write(f"error: {exc.message}\n")
+        return 2
+    except (OSError, ImportError, SyntaxError) as exc:
+        sys.stderr.write(f"error: --acts: cannot load {exc}\n")
+        return 2
+    session = Session(printer(jsonl, with_file=len(paths) > 1), trace=trace, acts=table,
+                      max_steps=max_steps)
     parsed = []
     for path in paths:
         try:
@@ -169,6 +192,10 @@ def _main(argv: Sequence[str] | None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run SNePSLOG scripts")
     run.add_argument("files", nargs="+", metavar="FILE")
+    run.add_argument("--acts", action="append", default=[], metavar="MODULE.py",
+                     help="a Python module file that registers primitive acts (ACTS)")
+    run.add_argument("--max-steps", type=int, default=None, metavar="N",
+                     help="the most acts performed in one instant")
     prompt = sub.add_parser("repl", help="the interactive prompt")
     for q in (run, prompt):
         q.add_argument("--jsonl", action="store_true", help="one JSON object a line")
@@ -176,7 +203,9 @@ def _main(argv: Sequence[str] | None) -> int:
     ns = parser.parse_args(args)
     if ns.command == "repl":
         return repl(jsonl=ns.jsonl, trace=ns.trace)
-    return run_files(ns.files, ns.jsonl, ns.trace)
+    if ns.max_steps is not None and ns.max_steps < 1:
+        parser.error("--max-steps takes a positive number")
+    return run_files(ns.files, ns.jsonl, ns.trace, ns.acts, ns.max_steps)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -9,16 +9,20 @@ tests can collect them.
 
 from __future__ import annotations
 
+import importlib.util
+import os
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from importlib import metadata
 from typing import Any
 
 from .acting.executive import Executive
-from .errors import SnepsError
+from .errors import SnepsError, read_source
 from .inference import Reasoner
 from .kb import KnowledgeBase
 from .snepslog import Command, parse
-from .terms import Term
+from .terms import App, Term
+from .wffnames import WffTable
 
 __all__ = ["Record", "Session"]
 
@@ -37,6 +41,7 @@ class Record:
     message: str | None = None
     wffs: list[str] | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    lines: list[str] | None = None  # issue 15: as printed (wff names, supports); not JSON
 
     def to_json(self, with_file: bool) -> dict[str, Any]:
         """The JSON object of CONTRACT section 2 (``file`` only when asked for)."""
@@ -60,7 +65,10 @@ Emit = Callable[[Record], None]
 class Session:
     """A knowledge base, its reasoner, and the SNePSLOG commands run against them."""
 
-    def __init__(self, emit: Emit, trace: bool = False) -> None:
+    def __init__(
+        self, emit: Emit, trace: bool = False, acts: dict[str, PrimitiveAct] | None = None,
+        max_steps: int | None = None,
+    ) -> None:
         self.emit = emit
         self.trace = trace
         self.kb = KnowledgeBase()
@@ -68,9 +76,20 @@ class Session:
         self.arities: dict[str, int] = {}
         self.file: str | None = None
         self.line: int | None = None
-        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace)
-        if trace:
-            self.kb.on_believe(self._trace_belief)
+        steps = {} if max_steps is None else {"max_steps": max_steps}
+        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace, **steps)
+        # ---- begin: issue 15 (sneps-commands) ----
+        self.print_mode = "normal"  # normal | expert | unlabeled (SNePS 2.8's printing modes)
+        self.trace_inference = trace
+        self.trace_acting = trace
+        self.wff_table = WffTable()
+        self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
+        self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
+        self.loading: list[str] = []  # the files being loaded, outermost first
+        self._new: list[Term] | None = None  # what the command in progress came to believe
+        self.kb.on_believe(self._believed)
+        # ---- end: issue 15 ----
+        self.kb.on_believe(self._trace_belief)
 
     # ------------------------------------------------------------------ running
 
@@ -87,7 +106,7 @@ class Session:
         for command in commands:
             self.file, self.line = file, command.line
             try:
-                self.execute(command)
+                self._dispatch(command)
             except SnepsError as err:
                 self._warn(err.message)
             except RecursionError:
@@ -105,30 +124,273 @@ class Session:
         if kind == "assert":
             assert c.term is not None
             r.tell(c.term)
+            self._told(c, c.term)
             self.executive.settle()  # a policy whose condition now holds acts at once
         elif kind == "assert-forward":
             assert c.term is not None
             r.tell(c.term, forward=True)
+            self._told(c, c.term)
             self.executive.settle()
         elif kind in ("ask", "ask-noinfer"):
             assert c.term is not None
             answers = r.ask(c.term, infer=(kind == "ask"))
-            self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers]))
+            self._answer(c, answers)
             self.executive.settle()  # what the question derived may trigger a policy
         elif kind == "perform":
             assert c.term is not None
             self.perform(c.term)
         elif kind == "clearkb":
             r.clearkb()
+            self.wff_table.clear()
+            self._message(c, "Knowledge Base Cleared")
         elif kind == "clear-infer":
             r.clear_infer()
         elif kind in ("list-asserted-wffs", "list-wffs"):
-            wffs = [str(p) for p in self.kb.beliefs()]
-            self.emit(Record("listing", c.line, self.file, query=c.text, wffs=wffs))
-        elif kind in ("set-mode", "define-frame"):
-            pass  # accepted; the parser has recorded a frame's arity
-        else:  # pragma: no cover - the parser makes no other kind
+            beliefs = list(self.kb.beliefs())
+            self._listing(c, beliefs)
+        elif kind == "define-frame":
+            if c.name is not None and c.arg is not None:
+                self.glosses[c.name] = (c.slots, c.arg)
+        elif kind == "set-mode":
+            self._reset_net(c)
+        elif not self._execute_sneps28(c):  # pragma: no cover - the parser makes no other kind
             raise SnepsError(f"unknown command {kind}")
+
+    # ---- begin: SNePS 2.8 commands of issue 15 (sneps-commands) ----
+
+    def _dispatch(self, c: Command) -> None:
+        """Carry out one command, its ``wffN`` names resolved, noting what it built."""
+        if c.term is not None:
+            term = self.wff_table.resolve(c.term)
+            if term is not c.term:
+                c = Command(c.kind, term, c.line, c.column, c.text, c.name, c.slots, c.arg)
+            self.wff_table.build(term)
+        self._new = []
+        try:
+            self.execute(c)
+        finally:
+            self._new = None
+
+    def _execute_sneps28(self, c: Command) -> bool:
+        kind = c.kind
+        r = self.reasoner
+        if kind in ("expert", "normal", "unlabeled"):
+            self.print_mode = kind
+        elif kind == "lisp":
+            what = {"^^": "a Lisp read-eval-print loop (^^ ... ^^)", "^": "a Lisp form (^)",
+                    "%": "a SNePSUL command (%)"}.get(c.name or "^", "a Lisp escape")
+            self._warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
+            self._attach_pairs(c.slots)
+        elif kind == "attach-primaction":
+            self._attach_pairs(c.slots)
+        elif kind in ("trace", "untrace"):
+            on = kind == "trace"
+            words = c.slots or ("inference", "acting")
+            for w in words:
+                if w.lower() == "inference":
+                    self.trace_inference = on
+                elif w.lower() == "acting":
+                    self.trace_acting = on
+                    self.executive.trace = on
+                else:
+                    self._warn(f"{kind} {w}: only inference and acting can be traced")
+        elif kind == "copyright":
+            self._message(c, COPYRIGHT)
+        elif kind == "resetnet":
+            r.clearkb()
+            self.wff_table.clear()
+            self._message(c, "Net reset")
+        elif kind in ("list-terms", "describe-terms", "beliefs-about"):
+            self._terms_command(c)
+        elif kind == "undefine-frame":
+            self.glosses.pop(c.name or "", None)
+            self.arities.pop(c.name or "", None)
+        elif kind in ("ask-pos", "askifnot", "askwh", "askwhnot"):
+            assert c.term is not None
+            self._ask_kind(c, c.term)
+        elif kind in ("activate", "activate!"):
+            assert c.term is not None
+            if kind == "activate!":
+                r.tell(c.term, forward=True)
+            else:
+                self._activate(c.term)
+            self._told(c, c.term)
+            self.executive.settle()
+        elif kind in ("load", "demo"):
+            if c.arg is None:
+                self._warn("demo without a file: sneps has no menu of demonstrations; give the file")
+            else:
+                self._load(c, c.arg, echo=(kind == "demo"))
+        else:
+            return False
+        return True
+
+    def _reset_net(self, c: Command) -> None:
+        """set-mode-N: SNePS 2.8 clears the network ("Net reset") and its wff names."""
+        self.reasoner.clearkb()
+        self.wff_table.clear()
+        mode = (c.name or "set-mode-1")[-1]
+        text = f"Net reset\nIn SNePSLOG Mode {mode}."
+        if mode == "3":
+            text += "\nUse define-frame <pred> <list-of-arc-labels>."
+        self._message(c, text)
+
+    def _activate(self, p: Term) -> None:
+        """Forward inference from ``p`` and from the believed propositions that dominate it."""
+        r = self.reasoner
+        if self.kb.believes(p):
+            r.tell(p, forward=True)
+        for q in list(self.kb.beliefs()):
+            if q is not p and _dominates(q, p):
+                r.tell(q, forward=True)
+
+    def _ask_kind(self, c: Command, term: Term) -> None:
+        from .walks import variables
+        from .matching import match
+
+        answers = self.reasoner.ask(term)
+        positive = [a for a in answers if not _is_negation_of(a, term)]
+        negative = [a for a in answers if _is_negation_of(a, term)]
+        if c.kind == "ask-pos":
+            self._answer(c, positive)
+        elif c.kind == "askifnot":
+            self._answer(c, negative)
+        else:
+            chosen = positive if c.kind == "askwh" else negative
+            qvars = list(variables(term))
+            subs: list[str] = []
+            for a in chosen:
+                target = a.arg if c.kind == "askwhnot" and hasattr(a, "arg") else a
+                s = match(term, target, {})
+                if s is not None:
+                    subs.append("{" + ", ".join(f"{v}/{s.get(v, v)}" for v in qvars) + "}")
+            self.emit(Record("answer", c.line, self.file, query=c.text, answers=subs, lines=subs))
+        self.executive.settle()
+
+    def _terms_command(self, c: Command) -> None:
+        from .matching import match
+
+        terms = list(self.wff_table.terms)
+        if c.term is not None:
+            patterns = list(c.term.items) if hasattr(c.term, "items") else [c.term]
+            terms = [t for t in terms if any(p is t or match(p, t, {}) is not None for p in patterns)]
+        if c.kind == "beliefs-about":
+            about = set(terms)
+            terms = [b for b in self.kb.beliefs() if any(b is t or _dominates(b, t) for t in about)]
+            self._listing(c, terms)
+        elif c.kind == "list-terms":
+            self._listing(c, terms)
+        else:
+            lines = [self.describe(t) for t in terms]
+            self.emit(Record("listing", c.line, self.file, query=c.text, wffs=[str(t) for t in terms], lines=lines))
+
+    def describe(self, t: Term) -> str:
+        """The gloss of ``t`` from its frame's description (describe-terms)."""
+        return _capital(self._gloss(t)) + "."
+
+    def _gloss(self, t: Term) -> str:
+        if isinstance(t, App) and t.functor in self.glosses:
+            slots, text = self.glosses[t.functor]
+            out = text.replace(f"[{slots[0]}]", t.functor) if slots else text
+            for rel, a in zip(slots[1:], t.args, strict=False):
+                out = out.replace(f"[{rel}]", self._gloss(a))
+            return out
+        if hasattr(t, "kind") and getattr(t, "kind", None) == "string":
+            return str(getattr(t, "name", t))
+        return str(t)
+
+    def _attach_pairs(self, slots: tuple[str, ...]) -> None:
+        for name, fn_name in zip(slots[0::2], slots[1::2], strict=True):
+            fn = self.acts.get(fn_name)
+            if fn is not None:
+                self.executive.attach(name, fn)
+            elif fn_name in BUILTIN_ACTS and name == fn_name:
+                pass  # the engine's own primitive act, attached already
+            elif fn_name in BUILTIN_ACTS:
+                self._warn(f"attach-primaction {name} {fn_name}: another name for a built-in act is not supported")
+            else:
+                self._warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
+                           "(give its module with --acts MODULE.py)")
+
+    def _load(self, c: Command, path: str, echo: bool) -> None:
+        here = self.file if self.file and not self.file.startswith("<") else None
+        base = os.path.dirname(os.path.abspath(here)) if here else os.getcwd()
+        full = os.path.normpath(os.path.join(base, os.path.expanduser(path)))
+        if full in self.loading or (here and os.path.abspath(here) == full):
+            raise SnepsError(f"{c.kind} {path}: {full} is already being loaded (a cycle of loads)")
+        text = read_source(full)
+        commands = self.parse(text, full)
+        outer_file, outer_line = self.file, self.line
+        self.loading.append(os.path.abspath(here) if here else "")
+        self.loading.append(full)
+        try:
+            self.run(commands, full)
+        finally:
+            self.loading.pop()
+            self.loading.pop()
+            self.file, self.line = outer_file, outer_line
+
+    # ------------------------------------------------------------ printing as SNePS 2.8
+
+    def wff_line(self, p: Term) -> str:
+        """``p`` as SNePS 2.8 prints it in the current mode: ``wffN!:  P`` (normal),
+        with its support (expert), or the term alone (unlabeled)."""
+        if self.print_mode == "unlabeled":
+            return str(p)
+        name = self.wff_table.name(p)
+        bang = "!" if self.kb.believes(p) else ""
+        line = f"{name}{bang}:  {p}"
+        if self.print_mode == "expert" and self.kb.believes(p):
+            line += "  " + self.support_text(p)
+        return line
+
+    def support_text(self, p: Term) -> str:
+        """The support of ``p`` as SNePS prints it: ``{<hyp,{wff1}>}``."""
+        parts = []
+        for tag, hyps in origin_sets(self.kb, p):
+            names = ",".join(sorted((self.wff_table.name(h) for h in hyps), key=_wff_key))
+            parts.append(f"<{tag},{{{names}}}>")
+        return "{" + ",".join(parts) + "}"
+
+    def _told(self, c: Command, p: Term) -> None:
+        new = [q for q in (self._new or []) if q is not p]
+        if c.kind in ("assert", "activate") or self.kb.believes(p):
+            self.emit(Record("asserted", c.line, self.file, text=str(p), lines=[self.wff_line(p)],
+                             extra={"wff": self.wff_table.name(p)}))
+        if c.kind in ("assert-forward", "activate", "activate!"):
+            for q in new:
+                if self.kb.believes(q):
+                    self.emit(Record("derived", c.line, self.file, text=str(q), lines=[self.wff_line(q)],
+                                     extra={"wff": self.wff_table.name(q)}))
+
+    def _answer(self, c: Command, answers: list[Term]) -> None:
+        limit = [int(n) for n in c.slots] if c.kind == "ask" and c.slots else None
+        if limit is not None:
+            pos_max = limit[0]
+            neg_max = limit[1] if len(limit) > 1 else limit[0]
+            pos = [a for a in answers if not _is_negation_of(a, c.term)][:pos_max] if c.term else []
+            negs = [a for a in answers if c.term is not None and _is_negation_of(a, c.term)][:neg_max]
+            answers = [a for a in answers if a in pos or a in negs]
+        for a in answers:
+            self.wff_table.build(a)
+        self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers],
+                         lines=[self.wff_line(a) for a in answers]))
+
+    def _listing(self, c: Command, terms: list[Term]) -> None:
+        for t in terms:
+            self.wff_table.build(t)
+        self.emit(Record("listing", c.line, self.file, query=c.text, wffs=[str(t) for t in terms],
+                         lines=[self.wff_line(t) for t in terms]))
+
+    def _message(self, c: Command, text: str) -> None:
+        self.emit(Record("message", c.line, self.file, text=text))
+
+    def _believed(self, p: Term) -> None:
+        self.wff_table.build(p)
+        if self._new is not None:
+            self._new.append(p)
+
+    # ---- end: issue 15 ----
 
     def perform(self, act: Term) -> None:
         """Perform an act with the acting executive, until nothing more is to be done
@@ -141,7 +403,7 @@ class Session:
             self.emit(Record("say", self.line, self.file, text=r["text"]))
         elif kind == "warning":
             self._warn(r["message"])
-        elif self.trace:
+        elif self.trace_acting:
             if kind == "trace":
                 self.emit(Record("trace", self.line, self.file, text=r["text"]))
             elif kind == "decision":
@@ -161,6 +423,110 @@ class Session:
         self.emit(Record("warning", self.line, self.file, message=message))
 
     def _trace_belief(self, p: Term) -> None:
+        if not self.trace_inference:
+            return
         how = "told" if self.kb.is_hypothesis(p) else "derived"
         self.emit(Record("trace", self.line, self.file, text=f"{how}: {p}"))
 
+
+
+# ---- begin: issue 15 (sneps-commands) ----
+
+PrimitiveAct = Callable[[Term, Executive], None]
+"""A primitive act implemented in Python: called with the act and the executive."""
+
+BUILTIN_ACTS = frozenset(
+    """believe disbelieve adopt unadopt achieve do-one do-all snsequence snif sniterate
+    withsome withall say cascade p-do-all""".split()
+)
+
+COPYRIGHT = """sneps: a Python implementation of SNePS 2.8's SNePSLOG, SNIP and SNeRE.
+SNePS 2.8 is Copyright (C) 1984--2013 by Research Foundation of State University of
+New York, distributed under the University at Buffalo Public License (UBPL)."""
+
+
+def origin_sets(kb: KnowledgeBase, p: Term) -> list[tuple[str, frozenset[Term]]]:
+    """The supports of ``p`` as ``(tag, hypotheses)`` pairs, ``tag`` ``hyp``, ``der`` or
+    ``ext``: the knowledge base's own origin sets when it keeps them (``kb.origin_sets``),
+    else one origin set computed from its justifications."""
+    own = getattr(kb, "origin_sets", None)
+    if callable(own):
+        return [(str(tag).lower(), frozenset(hyps)) for tag, hyps in own(p)]
+    out: list[tuple[str, frozenset[Term]]] = []
+    if kb.is_hypothesis(p):
+        out.append(("hyp", frozenset({p})))
+    if kb.justifications(p):
+        out.append(("der", kb.support(p) - ({p} if kb.is_hypothesis(p) else set())))
+    return out
+
+
+def load_acts(path: str) -> dict[str, PrimitiveAct]:
+    """The primitive acts a Python module file registers: its ``ACTS`` dictionary (function
+    name to function), or what its ``register()`` returns. The module is the user's own
+    code, named on the command line."""
+    name = "sneps_user_acts_" + os.path.splitext(os.path.basename(path))[0].replace("-", "_")
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise SnepsError(f"--acts {path}: not a Python module")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return _acts_of(module, path)
+
+
+def entry_point_acts(group: str = "sneps.acts") -> dict[str, PrimitiveAct]:
+    """The primitive acts registered by installed packages under the entry point group."""
+    acts: dict[str, PrimitiveAct] = {}
+    for ep in metadata.entry_points(group=group):
+        obj = ep.load()
+        if callable(obj) and not isinstance(obj, dict):
+            try:
+                got = obj()
+            except TypeError:
+                acts[ep.name] = obj
+                continue
+            acts.update(got if isinstance(got, dict) else {ep.name: obj})
+        elif isinstance(obj, dict):
+            acts.update(obj)
+    return acts
+
+
+def _acts_of(module: Any, where: str) -> dict[str, PrimitiveAct]:
+    table = getattr(module, "ACTS", None)
+    if table is None and callable(getattr(module, "register", None)):
+        table = module.register()
+    if not isinstance(table, dict) or not all(callable(f) for f in table.values()):
+        raise SnepsError(f"--acts {where}: the module must define ACTS, a dict of name to function")
+    return {str(k): v for k, v in table.items()}
+
+
+def _is_negation_of(a: Term, query: Term | None) -> bool:
+    from .terms import Not
+
+    return isinstance(a, Not) and not isinstance(query, Not)
+
+
+def _dominates(q: Term, p: Term) -> bool:
+    from .terms import parts
+
+    stack = list(parts(q))
+    seen: set[Term] = set()
+    while stack:
+        u = stack.pop()
+        if u is p:
+            return True
+        if u in seen:
+            continue
+        seen.add(u)
+        stack.extend(parts(u))
+    return False
+
+
+def _wff_key(name: str) -> tuple[int, str]:
+    digits = name[3:]
+    return (int(digits), name) if name.startswith("wff") and digits.isdigit() else (1 << 30, name)
+
+
+def _capital(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+# ---- end: issue 15 ----

@@ -64,6 +64,7 @@ __all__ = [
     "parts",
     "atom_of",
     "act_name",
+    "app0",
 ]
 
 _IDENT = re.compile(r"(?:[^\W\d]|\*)[\w\-*]*\Z")
@@ -402,6 +403,13 @@ def app(functor: str, *args: Term) -> Term:
     if not args:
         return sym(functor)
     result: App = App._intern(("a", functor, args), functor=functor, args=args)
+    return result
+
+
+def app0(functor: str) -> Term:
+    """The functional term ``functor()`` of no arguments (a term of its own, printed
+    ``functor()``, not the constant ``functor``)."""
+    result: App = App._intern(("a", functor, ()), functor=functor, args=())
     return result
 
 

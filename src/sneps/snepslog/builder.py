@@ -32,6 +32,7 @@ from sneps.terms import (
     Variable,
     andor,
     app,
+    app0,
     entail,
     forall,
     members,
@@ -56,13 +57,14 @@ class Pending:
     slots: tuple[str, ...]
     last: Token | None  # the command's last token, unless it is the file's last command
     lookahead: Token | None  # the token lexed last when the command was reduced
+    arg: str | None = None  # issue 15: a command's other argument (a gloss, a path)
 
 
 class State:
     """What one call of :func:`parse` or :func:`parse_term` knows while it parses."""
 
     __slots__ = ("text", "file", "arities", "bound", "first", "last1", "last2", "pending",
-                 "qvars", "_lines")
+                 "qvars", "_lines", "escapes")
 
     def __init__(self, text: str, file: str | None, arities: dict[str, int] | None) -> None:
         self.text = text
@@ -75,6 +77,7 @@ class State:
         self.pending: list[Pending] = []
         self.qvars: list[Token] = []  # every query variable's token, in source order
         self._lines: list[str] | None = None
+        self.escapes: dict[int, Any] = {}  # issue 15: Lisp escapes by offset (lisp.Escape)
 
     def source_line(self, line: int) -> str:
         if self._lines is None:
@@ -113,19 +116,53 @@ def state() -> State:
     return st
 
 
+# ---- begin: issue 15 (sneps-commands) ----
+#: The keyword commands whose optional arguments end with their line (SNePS 2.8 reads a
+#: command on, past its line, only when it could not end there): after one of these, the
+#: post-lexer puts an ``EOL`` token before the first token of a later line met outside
+#: brackets, unless a ``.`` ended the command first.
+LINE_COMMANDS = {
+    "EXPERT", "NORMAL", "UNLABELED", "COPYRIGHT", "RESETNET", "TRACE", "UNTRACE",
+    "DESCRIBETERMS", "LISTTERMS", "BELIEFSABOUT", "UNDEFINEFRAME", "LISTASSERTEDCTX",
+    "LOAD", "DEMO", "SETMODE1", "SETMODE2", "SETMODE3", "ATTACHPRIMACTION", "DEFINEFRAME",
+}
+_OPENERS = frozenset({"LPAR", "LBRACE"})
+_CLOSERS_ = frozenset({"RPAR", "RBRACE"})
+# ---- end: issue 15 ----
+
+
 class Track(PostLex):
     """Sees every significant token on its way from the lexer to the parser, and remembers
-    the first and the last two: a command's first and last tokens are found from them."""
+    the first and the last two: a command's first and last tokens are found from them.
+    It also ends a keyword command of :data:`LINE_COMMANDS` at the end of its line."""
 
     always_accept: tuple[str, ...] = ()
 
     def process(self, stream: Iterator[Token]) -> Iterator[Token]:
         st: State = LOCAL.state
+        line_mode = False
+        depth = 0
+        prev: Token | None = None
         for tok in stream:
+            if line_mode:
+                if depth == 0 and prev is not None and (tok.line or 0) > (prev.end_line or prev.line or 0):
+                    eol = Token.new_borrow_pos("EOL", "", prev)
+                    st.last2, st.last1 = st.last1, eol
+                    yield eol
+                    line_mode = False
+                elif depth == 0 and tok.type == "DOT":
+                    line_mode = False
+                elif tok.type in _OPENERS:
+                    depth += 1
+                elif tok.type in _CLOSERS_:
+                    depth = max(0, depth - 1)
+            if tok.type in LINE_COMMANDS:
+                line_mode, depth = True, 0
             if st.first is None:
                 st.first = tok
             st.last2 = st.last1
             st.last1 = tok
+            prev = tok
             yield tok
 
 
@@ -218,10 +255,10 @@ class Builder(Transformer[Token, Any]):
 
     def _command(
         self, kind: str, term: Term | None, name: str | None = None,
-        slots: tuple[str, ...] = (),
+        slots: tuple[str, ...] = (), arg: str | None = None,
     ) -> None:
         st = state()
-        st.pending.append(Pending(kind, term, name, slots, st.last2, st.last1))
+        st.pending.append(Pending(kind, term, name, slots, st.last2, st.last1, arg))
 
     def assert_cmd(self, c: list[Any]) -> None:
         self._command("assert", c[0])
@@ -257,6 +294,7 @@ class Builder(Transformer[Token, Any]):
         st = state()
         name_tok: Token = c[1]
         slots = tuple(t.value for t in c[2:] if t.type == "ID")
+        gloss = next((_unquote(t.value) for t in c[2:] if t.type == "STRING"), None)
         name = _name_of(name_tok)
         if not slots:
             rpar = next(t for t in c if t.type == "RPAR")
@@ -264,7 +302,93 @@ class Builder(Transformer[Token, Any]):
                 rpar, f"define-frame {name} needs at least one slot (the first names the function)"
             )
         st.arities[name] = len(slots) - 1
-        self._command("define-frame", None, name=name, slots=slots)
+        self._command("define-frame", None, name=name, slots=slots, arg=gloss)
+
+    # ---- begin: SNePS 2.8 commands of issue 15 (sneps-commands) ----
+
+    def cend(self, c: list[Any]) -> Token:
+        tok: Token = c[0]
+        return tok
+
+    def punct(self, c: list[Any]) -> Token:
+        tok: Token = c[0]
+        return tok
+
+    def lisp_escape(self, c: list[Any]) -> None:
+        tok: Token = c[0]
+        st = state()
+        esc = st.escapes.get(tok.start_pos or 0)
+        self._command("lisp", None, name=esc.marker if esc is not None else "^")
+
+    def simple_cmd(self, c: list[Any]) -> None:
+        self._command(str(c[0].value), None)
+
+    def trace_cmd(self, c: list[Any]) -> None:
+        words = tuple(_name_of(t) for t in c[1:] if t.type in ("ID", "QID"))
+        self._command(str(c[0].value), None, slots=words)
+
+    def term_listing(self, c: list[Any]) -> None:
+        term = next((t for t in c[1:] if isinstance(t, Term)), None)
+        self._command(str(c[0].value), term)
+
+    def undefine_frame(self, c: list[Any]) -> None:
+        st = state()
+        name = _name_of(c[1])
+        st.arities.pop(name, None)
+        self._command("undefine-frame", None, name=name)
+
+    def list_asserted_in(self, c: list[Any]) -> None:
+        self._command("list-asserted-wffs", None, name=_name_of(c[1]))
+
+    def ask_cmd(self, c: list[Any]) -> None:
+        kw: Token = c[0]
+        limits = ()
+        if len(c) > 2 and c[2].type == "QLIMIT":
+            limits = tuple(re.findall(r"[0-9]+", c[2].value))
+        kind = "ask-pos" if kw.type == "ASK" else str(kw.value)
+        self._command(kind, c[1], slots=limits)
+
+    def ask_limited(self, c: list[Any]) -> None:
+        tok: Token = c[1]
+        limits = tuple(re.findall(r"[0-9]+", tok.value))
+        st = state()
+        for n in limits:
+            _whole(st, tok, "a question's limit", n)
+        self._command("ask", c[0], slots=limits)
+
+    def activate(self, c: list[Any]) -> None:
+        self._command("activate", c[1])
+
+    def activate_forward(self, c: list[Any]) -> None:
+        self._command("activate!", c[1])
+
+    def load_cmd(self, c: list[Any]) -> None:
+        kw: Token = c[0]
+        tok: Token = c[1]
+        path = _unquote(tok.value) if tok.type == "STRING" else tok.value
+        if tok.type == "PATH" and path.endswith(".") and len(path) > 1 and len(c) == 2:
+            path = path[:-1]  # `load file.` : the command's own full stop
+        if not path:
+            raise state().error_at(tok, f"{kw.value} needs a file")
+        self._command(str(kw.value), None, arg=path)
+
+    def demo_menu(self, c: list[Any]) -> None:
+        self._command("demo", None)
+
+    def set_mode_arg(self, c: list[Any]) -> None:
+        flag: Token = c[1]
+        if flag.value.lower() not in ("t", "nil"):
+            raise state().error_at(flag, f"set-mode-3 takes t or nil, not {_brief(flag.value)}")
+        self._command("set-mode", None, name="set-mode-3", arg=flag.value.lower())
+
+    def attach_primaction(self, c: list[Any]) -> None:
+        st = state()
+        names = [t for t in c[1:] if t.type in ("ID", "QID")]
+        if len(names) % 2:
+            raise st.error_at(names[-1], "attach-primaction takes pairs: an act name, then its function")
+        self._command("attach-primaction", None, slots=tuple(_name_of(t) for t in names))
+
+    # ---- end: issue 15 ----
 
     def start(self, c: list[Any]) -> None:
         return None
@@ -313,11 +437,19 @@ class Builder(Transformer[Token, Any]):
         return app(name, *args)
 
     def empty_application(self, c: list[Any]) -> Term:
+        # A predicate or function of no arguments (SNePS 2.8: Zero-Argument Predicates and
+        # Functions): ``adult()``, a term of its own, not the constant ``adult``.
+        st = state()
         tok: Token = c[0]
-        raise state().error_at(
-            tok,
-            f"{tok.value}() has no arguments: write the constant {tok.value} without parentheses",
-        )
+        name = _name_of(tok)
+        expected = st.arities.get(name)
+        if expected is not None and expected != 0:
+            raise st.error_at(
+                tok,
+                f"function {name} takes {expected} argument{'' if expected == 1 else 's'}"
+                " (define-frame), given 0",
+            )
+        return app0(name)
 
     def set_(self, c: list[Any]) -> Term:
         return tset(c)

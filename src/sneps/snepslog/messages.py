@@ -145,6 +145,9 @@ def _unexpected_token(
 def _token_message(text: str, tok: Token, expected: set[str]) -> str:
     """What to say of the unexpected token ``tok`` where ``expected`` could come."""
     found = _shown(tok)
+    if tok.type == "LISPESC":  # issue 15: a Lisp escape inside a command
+        return ("a Lisp escape (^^, ^ or %) may only begin a command: "
+                "primitive acts are attached from Python")
     if _TERMINATORS <= expected:
         if tok.type == "$END":
             return "missing terminator (., !, ? or ??) at end of input"

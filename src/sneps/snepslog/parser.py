@@ -20,6 +20,7 @@ from lark.exceptions import UnexpectedInput
 from sneps.terms import App, Term, Variable, parts, variables
 
 from .builder import LOCAL, Builder, State, Track
+from .lisp import attach_pairs, blank_escapes
 from .messages import translate
 
 __all__ = ["Command", "parse", "parse_term", "COMMAND_KINDS"]
@@ -28,6 +29,11 @@ COMMAND_KINDS = frozenset(
     {
         "assert", "assert-forward", "ask", "ask-noinfer", "perform", "clearkb",
         "clear-infer", "set-mode", "define-frame", "list-asserted-wffs", "list-wffs",
+        # issue 15 (sneps-commands): SNePS 2.8's other commands
+        "lisp", "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
+        "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask-pos",
+        "askifnot", "askwh", "askwhnot", "activate", "activate!", "load", "demo",
+        "attach-primaction",
     }
 )
 
@@ -43,6 +49,13 @@ class Command:
     (comments inside it included). ``name`` is the frame name of ``define-frame`` and the
     mode of ``set-mode`` (``"set-mode-1"``...); ``slots`` the slot names of
     ``define-frame``.
+
+    Issue 15: ``arg`` is the gloss of ``define-frame``, the file of ``load`` and ``demo``,
+    ``t``/``nil`` of ``set-mode-3``; ``slots`` also holds the words of ``trace`` and
+    ``untrace``, the limits ``i j`` of ``?(i j)`` (an ``ask`` command), and the act and
+    function names, in pairs, of ``attach-primaction`` and of a Lisp escape (``lisp``,
+    whose ``name`` is its marker ``^^``, ``^`` or ``%``). ``ask`` of the ``ask`` keyword is
+    the kind ``ask-pos``.
     """
 
     kind: str
@@ -52,6 +65,7 @@ class Command:
     text: str
     name: str | None = None
     slots: tuple[str, ...] = ()
+    arg: str | None = None
 
 
 
@@ -94,7 +108,11 @@ def parse(
     Raises :class:`~sneps.errors.SnepslogSyntaxError` for the first problem of the text;
     nothing of a text with a problem is returned.
     """
-    st = State(text, file, arities)
+    blanked, escapes = blank_escapes(text)
+    st = State(blanked, file, arities)
+    st.escapes = escapes
+    if escapes:
+        st._lines = text.split("\n")  # errors quote the text as written
     _run(st, "start")
     commands: list[Command] = []
     count = len(st.pending)
@@ -108,10 +126,16 @@ def parse(
         end_pos = last.end_pos if last.end_pos is not None else len(text)
         if p.kind in ("assert", "assert-forward") and p.term is not None:
             _refuse_free_query_variables(st, p.term, start_pos, end_pos)
+        kind, slots = p.kind, p.slots
+        if kind == "lisp":
+            esc = escapes.get(start_pos)
+            if esc is not None:
+                end_pos = esc.end
+                slots = tuple(x for pair in attach_pairs(esc.forms) for x in pair)
         commands.append(
             Command(
-                kind=p.kind, term=p.term, line=first.line or 1, column=first.column or 1,
-                text=text[start_pos:end_pos], name=p.name, slots=p.slots,
+                kind=kind, term=p.term, line=first.line or 1, column=first.column or 1,
+                text=text[start_pos:end_pos], name=p.name, slots=slots, arg=p.arg,
             )
         )
     if arities is not None:

@@ -1,0 +1,190 @@
+"""SNePS 2.8's Lisp escapes in a SNePSLOG text, found and read as data (never evaluated).
+
+``^^`` enters a Lisp read-eval-print loop left by ``^^`` or ``end``; ``^ FORM`` evaluates
+one Lisp form; ``% FORM`` runs one SNePSUL command. ``sneps`` has no Lisp: it finds each
+escape (outside strings, ``|quoted|`` names and comments), reads its forms with a small
+s-expression reader, and blanks it out of the text the SNePSLOG grammar sees, leaving a
+single ``^`` token (the ``LISPESC`` terminal) at its first character, so that lines and
+columns stay where they were. The session then skips it with a warning, and takes from it
+only ``(attach-primaction NAME FN ...)``, read as data.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+__all__ = ["Escape", "Form", "attach_pairs", "blank_escapes"]
+
+Form = str | list["Form"]
+"""A Lisp form as read: an atom (its text, strings with their quotes) or a list."""
+
+
+@dataclass(slots=True)
+class Escape:
+    """One Lisp escape: ``marker`` is ``^^``, ``^`` or ``%``; ``start``/``end`` are
+    offsets in the text; ``forms`` the forms read in it."""
+
+    marker: str
+    start: int
+    end: int
+    forms: list[Form] = field(default_factory=list)
+
+
+_DELIMS = frozenset(" \t\r\n\f()\";'`,")
+
+
+class _Reader:
+    def __init__(self, text: str, pos: int) -> None:
+        self.text = text
+        self.pos = pos
+
+    def skip(self) -> None:
+        t = self.text
+        while self.pos < len(t):
+            ch = t[self.pos]
+            if ch in " \t\r\n\f":
+                self.pos += 1
+            elif ch == ";":
+                nl = t.find("\n", self.pos)
+                self.pos = len(t) if nl < 0 else nl + 1
+            elif t.startswith("#|", self.pos):
+                close = t.find("|#", self.pos + 2)
+                self.pos = len(t) if close < 0 else close + 2
+            else:
+                return
+
+    def form(self) -> Form | None:
+        """The next form, or ``None`` at the end of the text."""
+        self.skip()
+        t = self.text
+        if self.pos >= len(t):
+            return None
+        ch = t[self.pos]
+        if ch == "(":
+            self.pos += 1
+            items: list[Form] = []
+            while True:
+                self.skip()
+                if self.pos >= len(t):
+                    return items  # unclosed: the rest of the text
+                if t[self.pos] == ")":
+                    self.pos += 1
+                    return items
+                item = self.form()
+                if item is None:
+                    return items
+                items.append(item)
+        if ch == ")":  # a stray closer: an atom of its own
+            self.pos += 1
+            return ")"
+        if ch in "'`,":
+            self.pos += 1
+            if t.startswith("@", self.pos):
+                self.pos += 1
+            inner = self.form()
+            return ["quote", inner] if inner is not None else "quote"
+        if ch == '"' or ch == "|":
+            return self._quoted(ch)
+        if t.startswith("#\\", self.pos):
+            start = self.pos
+            self.pos += 3
+            while self.pos < len(t) and t[self.pos] not in _DELIMS:
+                self.pos += 1
+            return t[start:self.pos]
+        if t.startswith("#'", self.pos):
+            self.pos += 2
+            inner = self.form()
+            return ["function", inner] if inner is not None else "function"
+        start = self.pos
+        while self.pos < len(t) and t[self.pos] not in _DELIMS:
+            if t[self.pos] == "|":  # a |quoted| part inside a symbol
+                self._quoted("|")
+                continue
+            self.pos += 1
+        return t[start:self.pos]
+
+    def _quoted(self, q: str) -> str:
+        t = self.text
+        start = self.pos
+        self.pos += 1
+        while self.pos < len(t) and t[self.pos] != q:
+            self.pos += 2 if t[self.pos] == "\\" else 1
+        self.pos = min(len(t), self.pos + 1)
+        return t[start:self.pos]
+
+
+def _read_escape(text: str, start: int) -> Escape:
+    if text.startswith("^^", start):
+        r = _Reader(text, start + 2)
+        forms: list[Form] = []
+        while True:
+            f = r.form()
+            if f is None or (isinstance(f, str) and f.lower() in ("^^", "end")):
+                break
+            forms.append(f)
+        return Escape("^^", start, r.pos, forms)
+    marker = text[start]
+    r = _Reader(text, start + 1)
+    f = r.form()
+    return Escape(marker, start, r.pos, [f] if f is not None else [])
+
+
+def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
+    """``text`` with every Lisp escape blanked to one ``^`` (newlines kept), and the
+    escapes by their offset."""
+    out: list[str] = []
+    escapes: dict[int, Escape] = {}
+    i = 0
+    last = 0
+    n = len(text)
+    while i < n:
+        ch = text[i]
+        if ch == ";":
+            nl = text.find("\n", i)
+            i = n if nl < 0 else nl + 1
+        elif ch == '"' or ch == "|":
+            j = i + 1
+            while j < n and text[j] != ch:
+                j += 2 if text[j] == "\\" else 1
+            i = j + 1
+        elif ch in "^%":
+            esc = _read_escape(text, i)
+            escapes[i] = esc
+            out.append(text[last:i])
+            body = text[i + 1:esc.end]
+            out.append("^" + "".join(c if c == "\n" else " " for c in body))
+            i = last = esc.end
+        else:
+            i += 1
+    if not escapes:
+        return text, escapes
+    out.append(text[last:])
+    return "".join(out), escapes
+
+
+def attach_pairs(forms: list[Form]) -> list[tuple[str, str]]:
+    """The ``(act name, function name)`` pairs of the ``(attach-primaction ...)`` forms
+    among ``forms`` (at any depth), read as data; a pair whose act is not a plain symbol
+    (a SNePSUL form) is passed over."""
+    pairs: list[tuple[str, str]] = []
+    stack = list(reversed(forms))
+    while stack:
+        f = stack.pop()
+        if not isinstance(f, list) or not f:
+            continue
+        head = f[0]
+        if isinstance(head, str) and head.lower() == "attach-primaction":
+            rest = f[1:]
+            for k in range(0, len(rest) - 1, 2):
+                node, fn = rest[k], rest[k + 1]
+                if isinstance(node, str) and isinstance(fn, str):
+                    pairs.append((_symbol(node), _symbol(fn)))
+            continue
+        stack.extend(reversed(f))
+    return pairs
+
+
+def _symbol(atom: str) -> str:
+    if atom.startswith("|") and atom.endswith("|") and len(atom) >= 2:
+        return atom[1:-1]
+    return atom
