@@ -451,6 +451,10 @@ _KEYWORDS = {
     "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists", "perform",
     "clearkb", "clear-infer", "set-mode-1", "set-mode-2", "set-mode-3", "list-asserted-wffs",
     "list-wffs", "define-frame",
+    # issue 15: SNePS 2.8's other command keywords
+    "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
+    "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask", "askifnot",
+    "askwh", "askwhnot", "activate", "demo", "attach-primaction",
 }
 _VARS = ["x", "y", "z", "u", "w2"]
 _EMPTY = tset([])

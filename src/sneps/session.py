@@ -76,8 +76,9 @@ class Session:
         self.arities: dict[str, int] = {}
         self.file: str | None = None
         self.line: int | None = None
-        steps = {} if max_steps is None else {"max_steps": max_steps}
-        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace, **steps)
+        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace)
+        if max_steps is not None:
+            self.executive.max_steps = max_steps
         # ---- begin: issue 15 (sneps-commands) ----
         self.print_mode = "normal"  # normal | expert | unlabeled (SNePS 2.8's printing modes)
         self.trace_inference = trace
@@ -245,8 +246,8 @@ class Session:
                 r.tell(q, forward=True)
 
     def _ask_kind(self, c: Command, term: Term) -> None:
-        from .walks import variables
         from .matching import match
+        from .walks import variables
 
         answers = self.reasoner.ask(term)
         positive = [a for a in answers if not _is_negation_of(a, term)]

@@ -73,6 +73,10 @@ _RESERVED = frozenset(
         "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",
         "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs", "list-wffs",
         "set-mode-1", "set-mode-2", "set-mode-3",
+        # SNePS 2.8's other command keywords (issue 15): a symbol so named is quoted
+        "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
+        "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask", "askifnot",
+        "askwh", "askwhnot", "activate", "demo", "attach-primaction",
     }
 )
 

@@ -124,7 +124,7 @@ def state() -> State:
 LINE_COMMANDS = {
     "EXPERT", "NORMAL", "UNLABELED", "COPYRIGHT", "RESETNET", "TRACE", "UNTRACE",
     "DESCRIBETERMS", "LISTTERMS", "BELIEFSABOUT", "UNDEFINEFRAME", "LISTASSERTEDCTX",
-    "LOAD", "DEMO", "SETMODE1", "SETMODE2", "SETMODE3", "ATTACHPRIMACTION", "DEFINEFRAME",
+    "LOADFILE", "DEMO", "SETMODE1", "SETMODE2", "SETMODE3", "ATTACHPRIMACTION", "DEFINEFRAME",
 }
 _OPENERS = frozenset({"LPAR", "LBRACE"})
 _CLOSERS_ = frozenset({"RPAR", "RBRACE"})
@@ -363,14 +363,15 @@ class Builder(Transformer[Token, Any]):
         self._command("activate!", c[1])
 
     def load_cmd(self, c: list[Any]) -> None:
-        kw: Token = c[0]
-        tok: Token = c[1]
-        path = _unquote(tok.value) if tok.type == "STRING" else tok.value
-        if tok.type == "PATH" and path.endswith(".") and len(path) > 1 and len(c) == 2:
+        tok: Token = c[0]
+        kw, rest = tok.value.split(None, 1)
+        quoted = rest.startswith('"')
+        path = rest[1:-1] if quoted else rest
+        if not quoted and path.endswith(".") and len(path) > 1:
             path = path[:-1]  # `load file.` : the command's own full stop
         if not path:
-            raise state().error_at(tok, f"{kw.value} needs a file")
-        self._command(str(kw.value), None, arg=path)
+            raise state().error_at(tok, f"{kw} needs a file")
+        self._command(kw, None, arg=path)
 
     def demo_menu(self, c: list[Any]) -> None:
         self._command("demo", None)

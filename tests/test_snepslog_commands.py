@@ -1,0 +1,176 @@
+"""SNePS 2.8's SNePSLOG commands, as its manual describes them (issue 15)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sneps.session import Record, Session
+from sneps.snepslog import parse
+from sneps.terms import Term
+
+
+class Run:
+    def __init__(self, **kw: object) -> None:
+        self.records: list[Record] = []
+        self.session = Session(self.records.append, **kw)  # type: ignore[arg-type]
+
+    def __call__(self, text: str, file: str = "<test>") -> list[Record]:
+        start = len(self.records)
+        self.session.run_text(text, file)
+        return self.records[start:]
+
+    def printed(self, text: str, file: str = "<test>") -> list[str]:
+        out: list[str] = []
+        for r in self(text, file):
+            if r.lines is not None:
+                out.extend(r.lines)
+            elif r.type in ("message", "say"):
+                out.extend((r.text or "").splitlines())
+        return out
+
+
+def test_a_told_wff_is_printed_with_its_wff_name_parts_numbered_first() -> None:
+    run = Run()
+    assert run.printed("~Is(Stu, here).") == ["wff2!:  ~Is(Stu, here)"]
+    assert run.printed("Is(Stu, here)?") == ["wff2!:  ~Is(Stu, here)"]  # its negation
+
+
+def test_a_term_keeps_its_number_and_clearkb_starts_the_numbering_again() -> None:
+    run = Run()
+    run("a(b).\nc(d).")
+    assert run.printed("a(b)?") == ["wff1!:  a(b)"]
+    assert run.printed("clearkb\nc(d).") == ["Knowledge Base Cleared", "wff1!:  c(d)"]
+
+
+def test_a_wff_name_stands_for_its_wff_once_assigned_and_is_a_constant_before() -> None:
+    run = Run()
+    run("all(x)(Robin(x) => Bird(x)).")
+    assert run.printed("Source(wff1, World-Book).") == [
+        "wff2!:  Source(all(x)(Robin(x) => Bird(x)), World-Book)"
+    ]
+    assert run.printed("About(wff9).") == ["wff3!:  About(wff9)"]
+    assert run.printed("wff1?") == ["wff1!:  all(x)(Robin(x) => Bird(x))"]
+
+
+def test_expert_mode_shows_each_wff_with_its_support() -> None:
+    run = Run()
+    run("expert")
+    assert run.printed("Man(Socrates).") == ["wff1!:  Man(Socrates)  {<hyp,{wff1}>}"]
+    run("all(x)(Man(x) => Mortal(x)).")
+    (line,) = run.printed("Mortal(Socrates)?")
+    assert line.startswith("wff3!:  Mortal(Socrates)  {<der,{")
+    assert "wff1" in line and "wff2" in line
+    run("unlabeled")
+    assert run.printed("Mortal(Socrates)?") == ["Mortal(Socrates)"]
+
+
+def test_set_mode_resets_the_net_and_says_so() -> None:
+    run = Run()
+    run("P(a).")
+    assert run.printed("set-mode-3 t") == [
+        "Net reset", "In SNePSLOG Mode 3.", "Use define-frame <pred> <list-of-arc-labels>."
+    ]
+    assert run.printed("P(a)?") == []
+    assert run.printed("set-mode-1")[:2] == ["Net reset", "In SNePSLOG Mode 1."]
+
+
+def test_zero_argument_predicates_are_terms_of_their_own() -> None:
+    run = Run()
+    assert run.printed("adult().\nrobin().") == ["wff1!:  adult()", "wff2!:  robin()"]
+    assert run.printed("adult and robin?") == []
+    assert run.printed("adult()?") == ["wff1!:  adult()"]
+
+
+def test_names_that_begin_with_a_digit_are_symbols_and_numbers_stay_numbers() -> None:
+    (c,) = parse("Model(16R, 13RC8-C2, 1e2, 7).")
+    assert c.term is not None
+    kinds = [(getattr(a, "name", ""), getattr(a, "kind", "")) for a in getattr(c.term, "args", ())]
+    assert kinds == [("16R", "symbol"), ("13RC8-C2", "symbol"), ("100", "number"), ("7", "number")]
+
+
+def test_a_lisp_escape_is_skipped_with_a_warning_and_the_file_goes_on() -> None:
+    run = Run()
+    records = run('P(a).\n^^\n(setf x "^^ not the end")\n(foo)\n^^\n^ (car x)\n% (assert a b)\nP(a)?\n')
+    warnings = [(r.line, r.message) for r in records if r.type == "warning"]
+    assert [line for line, _ in warnings] == [2, 6, 7]
+    assert [r.answers for r in records if r.type == "answer"] == [["P(a)"]]
+
+
+def _shout(act: Term, executive: object) -> None:
+    words = [getattr(a, "name", str(a)) for a in getattr(act, "args", ())]
+    executive.emit({"type": "say", "text": " ".join(words).upper()})  # type: ignore[attr-defined]
+
+
+def test_attach_primaction_in_a_lisp_block_names_a_python_act_without_evaluating_it() -> None:
+    run = Run(acts={"shoutfun": _shout})
+    run("^^\n(define-primaction shoutfun (object1) (print object1))\n(attach-primaction shout shoutfun)\n^^\n")
+    assert run.printed('perform shout("hello")') == ["HELLO"]
+
+
+def test_attach_primaction_as_a_command_and_an_unknown_function_is_a_warning() -> None:
+    run = Run(acts={"shoutfun": _shout})
+    records = run("attach-primaction yell shoutfun\nattach-primaction x nosuchfun\n")
+    assert [r.message for r in records if r.type == "warning"][0].startswith(
+        "attach-primaction x nosuchfun: no primitive act nosuchfun"
+    )
+    assert run.printed('perform yell("hi")') == ["HI"]
+
+
+def test_ask_prints_positive_instances_and_askifnot_negative_ones() -> None:
+    run = Run()
+    run("P(a).\n~P(b).")
+    assert run.printed("ask P(?x)?") == ["wff1!:  P(a)"]
+    assert run.printed("askifnot P(?x)") == ["wff3!:  ~P(b)"]
+    assert run("askwh P(?x)")[-1].answers == ["{?x/a}"]
+    assert run("askwhnot P(?x)")[-1].answers == ["{?x/b}"]
+
+
+def test_a_question_with_limits_stops_at_i_positive_and_j_negative_answers() -> None:
+    run = Run()
+    run("P(a).\nP(b).\nP(c).\n~P(d).")
+    (answer,) = [r for r in run("P(?x)?(1 1)") if r.type == "answer"]
+    assert answer.answers == ["P(a)", "~P(d)"]
+
+
+def test_load_runs_a_file_relative_to_the_including_file_and_refuses_a_cycle(tmp_path: Path) -> None:
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "b.snlog").write_text("Q(b).\nload ../a.snlog\n")
+    (tmp_path / "a.snlog").write_text("P(a).\nload sub/b.snlog\n")
+    run = Run()
+    records = run(f"load {tmp_path / 'a.snlog'}\nQ(b)?\n")
+    assert [r.answers for r in records if r.type == "answer"] == [["Q(b)"]]
+    (warning,) = [r for r in records if r.type == "warning"]
+    assert warning.file == str(tmp_path / "sub" / "b.snlog") and warning.line == 2
+    assert "cycle" in (warning.message or "")
+
+
+def test_a_keyword_command_ends_with_its_line() -> None:
+    kinds = [c.kind for c in parse("list-asserted-wffs\nP(a).\ntrace\ninference(a).\ndemo x.snlog\nQ.\n")]
+    assert kinds == ["list-asserted-wffs", "assert", "trace", "assert", "demo", "assert"]
+
+
+def test_trace_and_untrace_turn_inference_tracing_on_and_off() -> None:
+    run = Run()
+    run("all(x)(Man(x) => Mortal(x)).")
+    assert any(r.type == "trace" for r in run("trace inference\nMan(Plato)!"))
+    assert not any(r.type == "trace" for r in run("untrace inference\nMan(Socrates)!"))
+
+
+def test_forward_inference_prints_the_told_wff_and_what_it_derived() -> None:
+    run = Run()
+    run("all(x)(Man(x) => Mortal(x)).")
+    assert run.printed("Man(Plato)!") == ["wff2!:  Man(Plato)", "wff3!:  Mortal(Plato)"]
+
+
+def test_describe_terms_glosses_a_term_from_its_frames_description() -> None:
+    run = Run()
+    run('define-frame mother (nil motherof) "the mother of [motherof]"\n'
+        'define-frame female (property object) "[object] is [property]"\n'
+        "female(mother(Betty)).")
+    assert run.printed("describe-terms female(mother(Betty))") == ["The mother of Betty is female."]
+    assert run.printed("list-terms") == ["wff1:  mother(Betty)", "wff2!:  female(mother(Betty))"]
+
+
+def test_max_steps_bounds_the_acts_of_one_instant() -> None:
+    run = Run(max_steps=3)
+    assert run.session.executive.max_steps == 3
