@@ -174,3 +174,33 @@ def test_describe_terms_glosses_a_term_from_its_frames_description() -> None:
 def test_max_steps_bounds_the_acts_of_one_instant() -> None:
     run = Run(max_steps=3)
     assert run.session.executive.max_steps == 3
+
+
+def test_sneps_run_takes_primitive_acts_from_a_python_module_named_with_acts() -> None:
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parent.parent / "examples" / "acts"
+    done = subprocess.run(
+        [sys.executable, "-m", "sneps", "run", str(root / "greet.snepslog"),
+         "--acts", str(root / "greet_acts.py"), "--max-steps", "50"],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == "Net reset"
+    assert "Hello Bill!" in lines and lines[-1] == "Hello Stu!"
+    assert ":4: warning: a Lisp read-eval-print loop" in done.stderr
+
+
+def test_an_acts_module_without_acts_is_refused_with_exit_2(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    (tmp_path / "m.py").write_text("X = 1\n")
+    (tmp_path / "f.snlog").write_text("P.\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "sneps", "run", str(tmp_path / "f.snlog"), "--acts", str(tmp_path / "m.py")],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert done.returncode == 2 and "ACTS" in done.stderr and "Traceback" not in done.stderr
