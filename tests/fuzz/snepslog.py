@@ -45,6 +45,15 @@ _EXPLICIT = {
     "NIMPL": st.sampled_from(["1=>", "2=>", "0=>", "9=>"]),
     "WS": st.sampled_from([" ", "\n", "\t", "  "]),
     "COMMENT": st.sampled_from(["; note\n", ";\n"]),
+    # issue 15: SNePS 2.8's other commands and names
+    "EOL": st.just("\n"),
+    "DIGITID": st.sampled_from(["16R ", "13RC8-C2 ", "2b "]),
+    "LOADFILE": st.sampled_from(["load nosuch.snlog", 'demo "no such.snlog"']),
+    "LISTASSERTEDCTX": st.just("list-asserted-wffs "),
+    "ACTIVATE": st.just("activate "),
+    "ACTIVATEBANG": st.just("activate! "),
+    "QLIMIT": st.sampled_from(["?(1)", "?(2 1)"]),
+    "LISPESC": st.sampled_from(["^^\n(f x)\n^^\n", "^ (car x)\n", "% (assert a b)\n"]),
 }
 
 
