@@ -224,10 +224,10 @@ def test_the_empty_set_is_allowed_only_where_terms_are_expected() -> None:
     assert first_line("and{}.") == "t.snepslog:1:5: error: and{} needs at least one argument"
 
 
-def test_a_function_applied_to_nothing_is_an_error() -> None:
-    assert first_line("f().") == (
-        "t.snepslog:1:1: error: f() has no arguments: write the constant f without parentheses"
-    )
+def test_a_function_applied_to_nothing_is_a_term_of_its_own() -> None:
+    # Changed for issue 15: SNePS 2.8 accepts zero-argument predicates and functions.
+    (c,) = parse("f().")
+    assert c.term is not None and str(c.term) == "f()" and c.term is not sym("f")
 
 
 # --------------------------------------------------------------------------- logic
@@ -411,7 +411,7 @@ def test_malformed_text_gets_a_human_message_at_the_first_problem(text: str, lin
 def test_the_lisp_escape_is_refused_where_it_stands() -> None:
     err = error_of('P(a).\nperform ^^(format t "hi")')
     assert err.format().splitlines() == [
-        "t.snepslog:2:9: error: ^^ (a Lisp escape in SNePS 2.8) is not supported: "
+        "t.snepslog:2:9: error: a Lisp escape (^^, ^ or %) may only begin a command: "
         "primitive acts are attached from Python",
         '    perform ^^(format t "hi")',
         "            ^",
@@ -478,6 +478,10 @@ _KEYWORDS = {
     "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists", "perform",
     "clearkb", "clear-infer", "set-mode-1", "set-mode-2", "set-mode-3", "list-asserted-wffs",
     "list-wffs", "define-frame",
+    # issue 15: SNePS 2.8's other command keywords
+    "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
+    "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask", "askifnot",
+    "askwh", "askwhnot", "activate", "demo", "attach-primaction",
 }
 _VARS = ["x", "y", "z", "u", "w2"]
 _EMPTY = tset([])

@@ -64,6 +64,7 @@ __all__ = [
     "parts",
     "atom_of",
     "act_name",
+    "app0",
 ]
 
 _IDENT = re.compile(r"(?:[^\W\d]|\*)[\w\-*]*\Z")
@@ -72,6 +73,10 @@ _RESERVED = frozenset(
         "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",
         "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs", "list-wffs",
         "set-mode-1", "set-mode-2", "set-mode-3",
+        # SNePS 2.8's other command keywords (issue 15): a symbol so named is quoted
+        "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
+        "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask", "askifnot",
+        "askwh", "askwhnot", "activate", "demo", "attach-primaction",
     }
 )
 
@@ -402,6 +407,13 @@ def app(functor: str, *args: Term) -> Term:
     if not args:
         return sym(functor)
     result: App = App._intern(("a", functor, args), functor=functor, args=args)
+    return result
+
+
+def app0(functor: str) -> Term:
+    """The functional term ``functor()`` of no arguments (a term of its own, printed
+    ``functor()``, not the constant ``functor``)."""
+    result: App = App._intern(("a", functor, ()), functor=functor, args=())
     return result
 
 
