@@ -101,3 +101,8 @@ def test_a_conjunction_as_antecedent_fires_on_forward_inference(kb: Runner) -> N
     assert kb.ask("Sprouts(s1)??") == ["Sprouts(s1)"]
     kb("Warm(s2)!")
     assert kb.ask("Sprouts(s2)??") == []
+
+
+def test_a_rule_between_predicates_of_no_arguments_is_introduced(kb: Runner) -> None:
+    kb("robin() => bird(). bird() => animal().")
+    assert kb.ask("robin() => animal()?") == ["robin() => animal()"]

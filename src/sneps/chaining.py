@@ -314,6 +314,6 @@ class Chaining:
             return 0 if not isinstance(t, Not) else self._depth(t.arg)
         d = self._depths.get(t)
         if d is None:
-            d = 1 + max(self._depth(a) for a in t.args)
+            d = 1 + max((self._depth(a) for a in t.args), default=0)
             self._depths[t] = d
         return d
