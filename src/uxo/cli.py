@@ -6,6 +6,8 @@ r"""The ``uxo`` command: the disposal agent in its world (CONTRACT section 3).
     uxo demo blowup [--events FILE] [--fast]     Appendix A, "Blow up the UXOs."
     uxo run SCENARIO.toml [--say "TEXT"]... [--events FILE] [--kb FILE] [--fast] [--seed N]
     uxo repl [SCENARIO.toml]                     type English at the ": " prompt
+    uxo sweep [--worlds N] [--seed N] [--workers N | --ray ADDRESS] [--kb FILE]... [--out DIR]
+                                                 the agent over generated worlds (uxo.sweep)
 
 The transcript reads like Appendix A: the user's input after ``: ``, the agent's reports,
 and the world's lines between asterisks (coloured on a terminal). Exit status 0 when the
@@ -266,6 +268,9 @@ def _parser() -> argparse.ArgumentParser:
     repl = sub.add_parser("repl", help='type English at the ": " prompt')
     repl.add_argument("scenario", metavar="SCENARIO.toml", nargs="?")
     pacing(repl)
+    from uxo.sweep.command import add_parser as add_sweep
+
+    add_sweep(sub)
     return p
 
 
@@ -302,6 +307,10 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
 
 def _main(argv: list[str]) -> int:
     ns = _parser().parse_args(argv)
+    if ns.command == "sweep":
+        from uxo.sweep.command import main as sweep
+
+        return sweep(ns)
     scenario = _inputs_checked(ns)
     if scenario is None:
         return 2

@@ -1,0 +1,189 @@
+"""Running one world: the scenario as ``uxo run`` reads it, some knowledge, and what the
+run gives (its result record).
+
+:func:`run_job` is what every back end calls, in whatever process: it reads the world's
+TOML with :func:`uxo.scenario.parse_scenario`, builds :class:`uxo.mission.Mission` exactly
+as ``uxo run FILE --fast [--kb K]...`` does, runs the scenario's commands, and reads its
+event log into a flat record. Everything in the record but ``cpu`` follows from the job
+alone: the same job gives the same record on any back end.
+
+The verdict of a run:
+
+- ``ok``: every task finished (``done``), no UXO left in a field or held, the battery never
+  flat;
+- ``expected``: the run was aborted after the motors needed service (a ``motor-fault``
+  percept), which is what the knowledge says to do (``docs/beyond.md``);
+- ``fail``: anything else, with the reason (``reason``);
+- ``error``: the run raised (an internal error of the agent: ``reason`` says what).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import time
+import traceback
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+__all__ = ["Arm", "Job", "run_batch", "run_job", "verdict"]
+
+
+@dataclass(frozen=True, slots=True)
+class Arm:
+    """The knowledge a world is run with: the agent's own and ``kb`` files (``--kb``), each
+    with the SHA-256 of its text, so that a worker can tell it has the same file."""
+
+    label: str
+    kb: tuple[tuple[str, str], ...] = ()
+
+    def as_dict(self) -> dict[str, Any]:
+        """The arm as plain data (for ``sweep.json``)."""
+        return {"label": self.label, "kb": [{"path": p, "sha256": h} for p, h in self.kb]}
+
+
+@dataclass(frozen=True, slots=True)
+class Job:
+    """One run: world ``world`` (its scenario TOML) with the knowledge of ``arm``; ``meta``
+    is copied into the result."""
+
+    world: int
+    name: str
+    toml: str
+    arm: Arm
+    meta: dict[str, Any]
+    keep_log: bool = True
+
+    @property
+    def key(self) -> str:
+        """What identifies the run in the results file: ``"WORLD:ARM"``."""
+        return f"{self.world}:{self.arm.label}"
+
+
+def sha256_file(path: str) -> str:
+    """The SHA-256 of a file's bytes."""
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def _kb_files(arm: Arm) -> list[Path]:
+    out: list[Path] = []
+    for path, digest in arm.kb:
+        try:
+            same = sha256_file(path) == digest
+        except OSError:
+            same = False
+        if not same:
+            raise FileNotFoundError(
+                f"the --kb file {path} is not here, or not the same as where the sweep began "
+                f"(cwd {os.getcwd()}): every worker must read the same file at the same path")
+        out.append(Path(path))
+    return out
+
+
+def verdict(end: dict[str, Any], percepts: set[str]) -> tuple[str, str]:
+    """``(verdict, reason)`` of a run from its ``end`` record and the percepts it had."""
+    status = end.get("status")
+    uxo = end.get("uxo", {})
+    if end.get("battery_dead"):
+        return "fail", "the battery went flat"
+    if status == "aborted":
+        if "motor-fault" in percepts:
+            return "expected", "aborted: the motors need service"
+        return "fail", "aborted with no motor fault"
+    if status == "incomplete":
+        if end.get("reason") == "time limit":
+            return "fail", "cut short at the time limit"
+        return "fail", "incomplete: a task failed or never ended"
+    if uxo.get("held"):
+        return "fail", "done, but still holding a UXO"
+    if uxo.get("in_field"):
+        return "fail", f"done, but {uxo['in_field']} UXO left in the field"
+    return "ok", ""
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    """Run ``job``; its result record (see the module's docstring). The event log's text is
+    in ``log`` when the verdict is ``fail`` and ``job.keep_log``."""
+    from uxo.mission import Mission
+    from uxo.scenario import parse_scenario
+
+    t0 = time.process_time()
+    record: dict[str, Any] = {"key": job.key, **job.meta, "arm": job.arm.label}
+    buf = io.StringIO()
+    try:
+        scenario = parse_scenario(job.toml, file=f"{job.name}.toml", default_name=job.name)
+        mission = Mission(scenario, events=buf, kb_files=_kb_files(job.arm),
+                          line=lambda kind, text: None)
+        mission.run(None)
+    except Exception as exc:  # an internal error of the agent: a result, not the sweep's end
+        where = traceback.extract_tb(exc.__traceback__)[-1:]
+        at = f" at {Path(where[0].filename).name}:{where[0].lineno}" if where else ""
+        record.update(verdict="error", reason=f"{type(exc).__name__}: {exc}{at}",
+                      status="error", cpu=round(time.process_time() - t0, 4))
+        return record
+    cpu = time.process_time() - t0
+    text = buf.getvalue()
+    record.update(_measures(text))
+    record["cpu"] = round(cpu, 4)
+    if record["verdict"] == "fail" and job.keep_log:
+        record["log"] = text
+    return record
+
+
+def _measures(text: str) -> dict[str, Any]:
+    """What a run's event log says: the ``end`` record's keys, counts of its records, the
+    verdict, the log's SHA-256."""
+    types: Counter[str] = Counter()
+    phases: Counter[str] = Counter()
+    percepts: set[str] = set()
+    warnings: list[str] = []
+    end: dict[str, Any] = {}
+    acts = 0
+    for line in text.splitlines():
+        r = json.loads(line)
+        kind = r["type"]
+        types[kind] += 1
+        if kind == "act":
+            phases[r["phase"]] += 1
+            if r["phase"] == "start" and "modality" in r:
+                acts += 1
+        elif kind == "percept":
+            percepts.add(r["percept"])
+        elif kind == "warning":
+            warnings.append(r["message"])
+        elif kind == "end":
+            end = r
+    v, reason = verdict(end, percepts)
+    uxo = end.get("uxo", {})
+    return {
+        "verdict": v,
+        "reason": reason,
+        "status": end.get("status"),
+        "uxo_total": uxo.get("total", 0),
+        "uxo_in_dropoff": uxo.get("in_dropoff", 0),
+        "uxo_destroyed": uxo.get("destroyed", 0),
+        "uxo_in_field": uxo.get("in_field", 0),
+        "uxo_held": uxo.get("held", 0),
+        "battery_min": end.get("battery_min"),
+        "battery_dead": bool(end.get("battery_dead")),
+        "sim_time": end.get("t"),
+        "acts": acts,
+        "decisions": types["decision"],
+        "stops": phases["stop"],
+        "act_fails": phases["fail"],
+        "warnings": len(warnings),
+        "first_warning": warnings[0][:200] if warnings else "",
+        "percepts": sorted(percepts),
+        "log_lines": len(text.splitlines()),
+        "log_sha256": hashlib.sha256(text.encode("utf-8")).hexdigest(),
+    }
+
+
+def run_batch(jobs: list[Job]) -> list[dict[str, Any]]:
+    """:func:`run_job` of each job, in order (a Ray task runs a batch)."""
+    return [run_job(j) for j in jobs]
