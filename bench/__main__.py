@@ -10,13 +10,14 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
-from bench import acting, inference, report, revision, world
+from bench import acting, inference, report, revision, sweep, world
 
 BENCHES: dict[str, Callable[[], object]] = {
     "inference": inference.main,
     "revision": revision.main,
     "acting": acting.main,
     "world": lambda: world.main([]),
+    "sweep": lambda: sweep.main([]),
     "compare": lambda: report.main([]),
 }
 

@@ -121,8 +121,8 @@ def main(ns: argparse.Namespace) -> int:
         return 2
     out = Path(ns.out)
     results = ResultsFile(out / "results.jsonl")
-    meta = {"version": 1, "seed": seed, "spec": spec.as_dict(),
-            "arms": [a.as_dict() for a in arms]}
+    meta = json.loads(json.dumps({"version": 1, "seed": seed, "spec": spec.as_dict(),
+                                  "arms": [a.as_dict() for a in arms]}))  # as sweep.json reads
     problem = _out_problem(out, meta, ns.resume)
     if problem is not None:
         _err(f"{out}: error: {problem}")
@@ -238,6 +238,8 @@ def _finish(ns: argparse.Namespace, out: Path, records: list[dict[str, Any]], ar
     summary = summarize(records, labels)
     write_summary(summary, out)
     console = Console(highlight=False, soft_wrap=True)
+    if not console.is_terminal:
+        console = Console(highlight=False, soft_wrap=True, width=160)  # no wrapped cells
     print_summary(summary, console)
     drawn = False if ns.no_plot else plot(summary, out / "sweep.png")
     repro = write_reproducers(out, records, {a.label: [p for p, _ in a.kb] for a in arms},

@@ -33,7 +33,7 @@ def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
 def _binom_cdf(k: int, n: int) -> float:
     """P(X <= k) for X ~ Binomial(n, 1/2), exactly (as a float)."""
     total: int = sum(math.comb(n, i) for i in range(k + 1))
-    return total / 2**n
+    return total / (1 << n)
 
 
 def mcnemar(only_a: int, only_b: int) -> float:
