@@ -21,6 +21,7 @@ aside) is the same whichever ran it.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import importlib
 import multiprocessing
 import signal
 from collections.abc import Iterator
@@ -77,7 +78,7 @@ def ray_results(jobs: Iterator[Job], address: str = "auto",
     """Each job's record as its batch finishes, run as Ray tasks on the cluster at
     ``address``; :class:`RayUnavailable` when Ray is not installed or not reachable."""
     try:
-        import ray
+        ray: Any = importlib.import_module("ray")  # an optional extra: typed loosely
     except ImportError:
         raise RayUnavailable("Ray is not installed: pip install 'sneps-uxo[ray]'") from None
     started = False
