@@ -16,7 +16,7 @@ import pytest
 from uxo.cli import main
 from uxo.scenario import load_scenario
 from uxo.sweep import command as sweep_command
-from uxo.sweep.report import summarize
+from uxo.sweep.report import summarize, surprising
 from uxo.sweep.runner import Job
 from uxo.sweep.spec import Draw, SpecError, parse_spec
 from uxo.sweep.stats import mcnemar, paired_difference, wilson
@@ -186,6 +186,20 @@ def test_an_ab_summary_pairs_the_worlds_and_tests_the_difference() -> None:
     assert s["ab"]["fault kind"]["none"]["p"] == ab["p"]
 
 
+def test_a_run_much_slower_than_its_peers_or_that_warned_is_surprising() -> None:
+    def run(world: int, sim: float, objects: int = 2, warnings: int = 0) -> dict[str, Any]:
+        return {"key": f"{world}:agent", "world": world, "arm": "agent", "verdict": "ok",
+                "sim_time": sim, "objects": objects, "mission": "m", "warnings": warnings,
+                "first_warning": "w" if warnings else ""}
+
+    rows = [run(w, 100.0 + w) for w in range(12)]
+    rows += [run(12, 500.0), run(13, 390.0), run(14, 100.0, warnings=1),
+             run(15, 5000.0, objects=40)]  # no peers of 40 objects to compare with
+    odd = surprising(rows, ["agent"])
+    assert sorted(odd) == ["12:agent", "14:agent"]
+    assert "slowly" in odd["12:agent"] and "warned" in odd["14:agent"]
+
+
 # ------------------------------------------------------------------ whole sweeps
 
 
@@ -320,13 +334,18 @@ def test_one_worker_and_two_give_the_same_results_and_a_fresh_process_replays_th
 
 
 @pytest.mark.slow  # starting a local Ray instance takes some 10 s
-def test_a_sweep_on_a_local_ray_gives_the_local_back_ends_results(tmp_path: Path) -> None:
+def test_a_sweep_on_a_local_ray_gives_the_local_back_ends_results(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     ray = pytest.importorskip("ray", reason="Ray is not installed: pip install 'sneps-uxo[ray]'")
-    assert sweep(tmp_path, "--worlds", "5", out="local")[0] == 0
+    monkeypatch.chdir(tmp_path)  # the --kb path is relative: Ray's workers must read it too
+    Path("same.snepslog").write_text(SAME)
+    assert sweep(tmp_path, "--worlds", "5", "--kb", "same.snepslog", out="local")[0] == 0
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
-        assert sweep(tmp_path, "--worlds", "5", "--ray", "auto", "--batch", "2",
-                     out="ray")[0] == 0
+        assert sweep(tmp_path, "--worlds", "5", "--kb", "same.snepslog", "--ray", "auto",
+                     "--batch", "2", out="ray")[0] == 0
     finally:
         ray.shutdown()
-    same_but_cpu(records(tmp_path / "local"), records(tmp_path / "ray"))
+    ray_records = records(tmp_path / "ray")
+    assert {r["verdict"] for r in ray_records.values()} <= {"ok", "expected", "fail"}
+    same_but_cpu(records(tmp_path / "local"), ray_records)

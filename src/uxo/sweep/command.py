@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -90,7 +91,7 @@ def _arms(kbs: list[str]) -> list[Arm]:
             n += 1
             label = f"{Path(path).stem}-{n}"
         seen.add(label)
-        arms.append(Arm(label, ((str(Path(path)), sha256_file(path)),)))
+        arms.append(Arm(label, ((str(Path(path)), sha256_file(path)),), cwd=os.getcwd()))
     return arms
 
 

@@ -9,8 +9,8 @@ With two arms it adds, for each group, the paired difference and the exact McNem
 p-value (:mod:`uxo.sweep.stats`).
 
 A run is *surprising* when it succeeded but logged a warning, or took more than
-:data:`SLOW_FACTOR` times the median simulated time per object of the successful runs of
-its mission; with two arms, every world where the arms' successes differ is surprising
+:data:`SLOW_FACTOR` times the median simulated time of the successful runs of its mission
+with about as many objects (the same group of the summary, among 10 runs or more); with two arms, every world where the arms' successes differ is surprising
 too. Every failing run (``fail``, ``error``) and every surprising one gets a reproducer: its
 world as a scenario TOML, with the command that replays it and the SHA-256 its event log
 must have, under ``DIR/reproducers/{fail,surprising,ab}/``.
@@ -249,21 +249,26 @@ def surprising(records: Iterable[dict[str, Any]], arms: Sequence[str]) -> dict[s
     """The surprising runs (see the module's docstring): key -> why."""
     rows = list(records)
     out: dict[str, str] = {}
-    per_object: dict[str, list[float]] = defaultdict(list)
+
+    def peers(r: dict[str, Any]) -> tuple[str, str]:
+        return str(r["mission"]), _bin(r["objects"], _OBJECT_BINS)
+
+    times: dict[tuple[str, str], list[float]] = defaultdict(list)
     for r in rows:
         if r.get("verdict") == "ok" and r.get("sim_time") is not None:
-            per_object[r["mission"]].append(r["sim_time"] / max(1, r["objects"]))
-    median = {m: statistics.median(v) for m, v in per_object.items() if len(v) >= 10}
+            times[peers(r)].append(float(r["sim_time"]))
+    median = {k: statistics.median(v) for k, v in times.items() if len(v) >= 10}
     for r in rows:
         if not succeeded(r):
             continue
+        m = median.get(peers(r))
         if r.get("warnings"):
             out[r["key"]] = f"succeeded, but warned: {r.get('first_warning', '')}"
-        elif r.get("verdict") == "ok" and r["mission"] in median and r.get("sim_time") and \
-                r["sim_time"] / max(1, r["objects"]) > SLOW_FACTOR * median[r["mission"]]:
-            out[r["key"]] = (f"succeeded, but slowly: {r['sim_time']:.0f} s of simulated time "
-                             f"for {r['objects']} objects, over {SLOW_FACTOR:g} times the "
-                             f"median per object")
+        elif r.get("verdict") == "ok" and m and r.get("sim_time") and \
+                r["sim_time"] > SLOW_FACTOR * m:
+            out[r["key"]] = (f"succeeded, but slowly: {r['sim_time']:.0f} s of simulated time, "
+                             f"over {SLOW_FACTOR:g} times the median ({m:.0f} s) of the "
+                             f"successful runs of its mission with {peers(r)[1]} objects")
     return out
 
 

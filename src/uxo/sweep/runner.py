@@ -40,6 +40,8 @@ class Arm:
 
     label: str
     kb: tuple[tuple[str, str], ...] = ()
+    cwd: str = ""
+    """The directory the sweep began in, against which a relative ``kb`` path is read."""
 
     def as_dict(self) -> dict[str, Any]:
         """The arm as plain data (for ``sweep.json``)."""
@@ -71,6 +73,9 @@ def sha256_file(path: str) -> str:
 
 
 def _kb_files(arm: Arm) -> list[Path]:
+    if arm.cwd and any(not os.path.isabs(p) for p, _ in arm.kb) and os.getcwd() != arm.cwd \
+            and os.path.isdir(arm.cwd):
+        os.chdir(arm.cwd)  # a worker started elsewhere (Ray's) reads the paths as given
     out: list[Path] = []
     for path, digest in arm.kb:
         try:
