@@ -6,6 +6,8 @@ r"""The ``uxo`` command: the disposal agent in its world (CONTRACT section 3).
     uxo demo blowup [--events FILE] [--fast]     Appendix A, "Blow up the UXOs."
     uxo run SCENARIO.toml [--say "TEXT"]... [--events FILE] [--kb FILE] [--fast] [--seed N]
     uxo repl [SCENARIO.toml]                     type English at the ": " prompt
+    uxo report LOG.jsonl [-o FILE.html] [--png FILE.png]   the mind inspector's page
+    uxo run|repl|demo ... [--inspect] [--web [PORT]]       its records; the page, live
 
 The transcript reads like Appendix A: the user's input after ``: ``, the agent's reports,
 and the world's lines between asterisks (coloured on a terminal). Exit status 0 when the
@@ -41,6 +43,7 @@ from rich.markup import escape
 from sneps.agent import voiced
 from sneps.errors import SnepsError, internal_error, read_source
 from uxo.mission import Mission
+from uxo.report.commands import Inspection, add_report_parser, add_run_options, report
 from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
 from uxo.world.errors import printable
 from uxo.world.scenario import timed_command_error
@@ -252,6 +255,7 @@ def _parser() -> argparse.ArgumentParser:
         q.add_argument("--kb", metavar="FILE", action="append", default=[],
                        help="more SNePSLOG knowledge for the agent (repeatable)")
         q.add_argument("--seed", type=int, help="override the scenario's seed")
+        add_run_options(q)
 
     demo = sub.add_parser("demo", help="the demonstrations of Appendix A")
     demo.add_argument("which", choices=sorted(DEMOS))
@@ -266,6 +270,7 @@ def _parser() -> argparse.ArgumentParser:
     repl = sub.add_parser("repl", help='type English at the ": " prompt')
     repl.add_argument("scenario", metavar="SCENARIO.toml", nargs="?")
     pacing(repl)
+    add_report_parser(sub)
     return p
 
 
@@ -302,6 +307,8 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
 
 def _main(argv: list[str]) -> int:
     ns = _parser().parse_args(argv)
+    if ns.command == "report":
+        return report(ns)
     scenario = _inputs_checked(ns)
     if scenario is None:
         return 2
@@ -315,15 +322,23 @@ def _main(argv: list[str]) -> int:
             _stderr(f"{ns.events}: error: cannot write: {err.strerror or err}")
             return 2
     out = sys.stderr if events is not None and events.stream is sys.stdout else None
+    inspection = Inspection(ns, cast("IO[str] | None", events), scenario.name)
+    problem = inspection.start()
+    if problem is not None:
+        _stderr(problem)
+        return 2
     try:
-        status = _run(ns, scenario, cast("IO[str] | None", events), out)
+        status = _run(ns, scenario, cast("IO[str] | None", events), out, inspection)
     except BaseException as exc:
         if events is not None:
             sys.stdout.flush()
             why = "interrupted" if isinstance(exc, KeyboardInterrupt) else "the run was cut short"
             events.keep_partial(why)
         raise
-    return status if events is None else _close_log(events, status)
+    status = status if events is None else _close_log(events, status)
+    if status != 2 and ns.command != "repl":
+        inspection.linger()
+    return status
 
 
 def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
@@ -369,18 +384,23 @@ def _close_log(events: _EventLog, status: int) -> int:
 
 
 def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
-         out: IO[str] | None = None) -> int:
+         out: IO[str] | None = None, inspection: Inspection | None = None) -> int:
     transcript = Transcript(out)
     speed = None if ns.fast else ns.speed
     try:
         mission = Mission(
-            scenario, line=transcript, events=events, kb_files=[Path(k) for k in ns.kb],
-            speed=speed, seed=ns.seed, trace=ns.trace,
+            scenario, line=transcript,
+            events=inspection.sink if inspection is not None else events,
+            kb_files=[Path(k) for k in ns.kb], speed=speed, seed=ns.seed, trace=ns.trace,
         )
     except SnepsError as err:
         _stderr(err.format())
         return 2
+    if inspection is not None:
+        inspection.attach(mission)
     if ns.command == "repl":
+        if inspection is not None and inspection.hub is not None:
+            return _repl_web(mission, transcript, speed, inspection, out)
         return _repl(mission, transcript, speed, prompt_to=out)
     commands = ns.say if getattr(ns, "say", None) else None
     if ns.map:
@@ -446,6 +466,25 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
                 mission.tell(text, echo=not interactive)
                 mission.run_until_quiet()
     mission.finish()
+    return 0
+
+
+def _repl_web(mission: Mission, transcript: Transcript, speed: float | None,
+              inspection: Inspection, prompt_to: IO[str] | None) -> int:
+    """``uxo repl --web``: the prompt and the page's box both tell the agent."""
+    from uxo.report.live import repl_web
+
+    assert inspection.hub is not None
+    interactive = sys.stdin.isatty()
+    if interactive:
+        transcript.console.print('Type English here or in the page; "quit" to leave.')
+    repl_web(mission, inspection.hub, speed, interactive=interactive,
+             prompt=lambda: _input(": " if interactive else "", prompt_to),
+             live_clock=None if speed is None else LiveClock(mission.env.now, speed))
+    mission.finish()
+    inspection.hub.over = True
+    if inspection.page is not None:
+        inspection.page.close()
     return 0
 
 

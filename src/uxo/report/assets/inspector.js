@@ -1,0 +1,429 @@
+// The mind inspector: draws the model of an event log (uxo.report.model) and follows a cursor.
+// No library, no network: the model is embedded in the page (or, live, polled from the server
+// that served the page).
+"use strict";
+(function () {
+  const NS = "http://www.w3.org/2000/svg";
+  const LANE_H = 24, TOP = 22, LEFT = 104, RIGHT = 12, AXIS = 16;
+  const POLICY = /^(whendo|wheneverdo|ifdo)\(/;
+  let M = null;            // the model
+  let cursor = -1;         // the index of the record the cursor is at
+  let follow = true;       // live: the cursor follows the newest record
+  let zoom = 1;
+  const $ = (id) => document.getElementById(id);
+
+  function esc(s) {
+    return String(s).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" }[c]));
+  }
+  function fmt(t) { return (Math.round(t * 100) / 100).toFixed(2); }
+
+  // -------------------------------------------------------------------- the cursor
+  function lastAtOrBefore(list, i, key) {  // the last element of list (sorted by key) with key <= i
+    let lo = 0, hi = list.length - 1, best = -1;
+    while (lo <= hi) {
+      const mid = (lo + hi) >> 1;
+      if (key(list[mid]) <= i) { best = mid; lo = mid + 1; } else { hi = mid - 1; }
+    }
+    return best;
+  }
+  function indexAtTime(t) {  // the last record at or before time t
+    return lastAtOrBefore(M.times, t, (x) => x);
+  }
+  function setCursor(i, opts) {
+    if (!M) return;
+    cursor = Math.max(-1, Math.min(M.n - 1, i));
+    follow = cursor >= M.n - 1;
+    drawCursor();
+    drawMap();
+    drawMind();
+    markTranscript(!(opts && opts.fromTranscript));
+  }
+  function cursorTime() { return cursor >= 0 ? M.times[cursor] : 0; }
+
+  // -------------------------------------------------------------------- the timeline
+  let xScale = 1, width = 800;
+  function x(t) { return LEFT + t * xScale; }
+  function drawTimeline() {
+    const wrap = $("timeline-wrap");
+    width = Math.max(400, (wrap.clientWidth || 900) * zoom);
+    const span = Math.max(M.t_end, 1e-9);
+    xScale = (width - LEFT - RIGHT) / span;
+    const lanes = M.lanes, H = TOP + lanes.length * LANE_H + AXIS;
+    const out = [];
+    out.push(`<svg xmlns="${NS}" id="timeline" width="${width}" height="${H}" data-lanes="${lanes.length}" data-bars="${M.bars.length}" data-decisions="${M.decisions.length}">`);
+    lanes.forEach((name, n) => {
+      const y = TOP + n * LANE_H;
+      out.push(`<g class="lane" data-lane="${esc(name)}"><rect class="lane-bg${n % 2 ? " odd" : ""}" x="0" y="${y}" width="${width}" height="${LANE_H}"/>` +
+        `<text class="lane-label" x="6" y="${y + 15}">${esc(name)}</text></g>`);
+    });
+    // the axis
+    const step = niceStep(span / Math.max(2, (width - LEFT) / 90));
+    out.push(`<g class="axis">`);
+    for (let t = 0; t <= span + 1e-9; t += step) {
+      out.push(`<line x1="${x(t)}" x2="${x(t)}" y1="${TOP + lanes.length * LANE_H}" y2="${H - 10}"/><text x="${x(t) + 2}" y="${H - 2}">${Math.round(t)} s</text>`);
+    }
+    out.push(`</g><text class="lane-label" x="6" y="14">told · warned</text>`);
+    const tEnd = M.t_end;
+    for (let k = 0; k < M.bars.length; k++) {
+      const b = M.bars[k];
+      const t1 = b[3] === null ? tEnd : b[3];
+      const y = TOP + b[0] * LANE_H + 4;
+      const w = Math.max(1.5, (t1 - b[2]) * xScale);
+      out.push(`<rect class="bar ${b[6]}${b[7] ? " resumed" : ""}" data-k="${k}" data-i="${b[4]}" x="${x(b[2]).toFixed(1)}" y="${y}" width="${w.toFixed(1)}" height="${LANE_H - 8}"/>`);
+    }
+    for (let k = 0; k < M.marks.length; k++) {
+      const [kind, lane, t, i] = M.marks[k];
+      const cx = x(t).toFixed(1);
+      const tip = `data-m="${k}" data-i="${i}"`;
+      if (lane < 0) {
+        const y = kind === "input" ? 4 : 4;
+        const shape = kind === "input" ? `M${cx - 5},${y} h10 l-5,9 z` : `M${cx},${y} l5,9 h-10 z`;
+        out.push(`<path class="mark ${kind}" ${tip} d="${shape}"/>`);
+        continue;
+      }
+      const y = TOP + lane * LANE_H;
+      if (kind === "percept") {
+        out.push(`<circle class="mark percept" ${tip} cx="${cx}" cy="${y + LANE_H / 2}" r="3"/>`);
+      } else if (kind === "stop") {
+        out.push(`<path class="mark stop" ${tip} d="M${cx - 4},${y + 1} h8 l-4,6 z"/>`);
+      } else if (kind === "resume") {
+        out.push(`<path class="mark resume" ${tip} d="M${cx},${y + LANE_H - 7} l6,3.5 l-6,3.5 z"/>`);
+      } else {
+        out.push(`<path class="mark ${kind} cross" ${tip} d="M${cx - 4},${y + 2} l8,8 m0,-8 l-8,8"/>`);
+      }
+    }
+    const y2 = TOP + lanes.length * LANE_H;
+    M.decisions.forEach((d, k) => {
+      out.push(`<line class="decision" data-d="${k}" data-i="${d[1]}" x1="${x(d[0])}" x2="${x(d[0])}" y1="${TOP - 4}" y2="${y2}"/>`);
+    });
+    out.push(`<line id="cursor" x1="0" x2="0" y1="0" y2="${y2}"/></svg>`);
+    wrap.innerHTML = out.join("");
+    const svg = $("timeline");
+    let dragging = false;
+    const pick = (ev) => {
+      const r = svg.getBoundingClientRect();
+      const t = Math.max(0, (ev.clientX - r.left - LEFT) / xScale);
+      const hit = ev.target && ev.target.dataset && ev.target.dataset.i;
+      setCursor(hit !== undefined && !dragging ? Number(hit) : indexAtTime(t));
+    };
+    svg.addEventListener("mousedown", (ev) => { pick(ev); dragging = true; });
+    svg.addEventListener("mouseover", (ev) => tip(ev.target, ev));
+    svg.addEventListener("mouseout", () => { $("tip").hidden = true; });
+    svg.addEventListener("mousemove", (ev) => { if (dragging) pick(ev); });
+    window.addEventListener("mouseup", () => { dragging = false; });
+  }
+  function tip(el, ev) {  // what a bar, a mark or a decision line is, under the mouse
+    const box = $("tip"), ds = el.dataset || {};
+    let text = null;
+    if (ds.k !== undefined && el.classList.contains("bar")) {
+      const b = M.bars[Number(ds.k)];
+      text = `${b[1]} (${M.lanes[b[0]]}): ${fmt(b[2])}–${b[3] === null ? "…" : fmt(b[3])} s, ${b[6]}${b[7] ? ", resumed" : ""}`;
+    } else if (ds.m !== undefined) {
+      const m = M.marks[Number(ds.m)];
+      text = `${m[0]} at ${fmt(m[2])} s: ${m[4]}`;
+    } else if (ds.d !== undefined) {
+      const d = M.decisions[Number(ds.d)];
+      text = `decision at ${fmt(d[0])} s: top ${d[3].join(", ")}${d[4].length ? "; stopped " + d[4].join(", ") : ""}`;
+    }
+    if (text === null) { box.hidden = true; return; }
+    box.textContent = text;
+    box.hidden = false;
+    box.style.left = Math.min(ev.clientX + 12, window.innerWidth - 420) + "px";
+    box.style.top = ev.clientY + 14 + "px";
+  }
+  function niceStep(raw) {
+    const p = Math.pow(10, Math.floor(Math.log10(Math.max(raw, 1e-9))));
+    for (const m of [1, 2, 5, 10]) if (m * p >= raw) return m * p;
+    return 10 * p;
+  }
+  function drawCursor() {
+    const c = $("cursor");
+    if (!c) return;
+    const cx = x(cursorTime());
+    c.setAttribute("x1", cx); c.setAttribute("x2", cx);
+    $("clock").textContent = cursor >= 0 ? `t = ${fmt(cursorTime())} s · record ${cursor + 1}/${M.n}` : "t = 0";
+    const k = lastDecision();
+    document.querySelectorAll("#timeline .decision.current").forEach((e) => e.classList.remove("current"));
+    if (k >= 0) {
+      const e = document.querySelector(`#timeline .decision[data-d="${k}"]`);
+      if (e) e.classList.add("current");
+    }
+  }
+  function lastDecision() { return lastAtOrBefore(M.decisions, cursor, (d) => d[1]); }
+
+  // -------------------------------------------------------------------- the map
+  function robotAt() {
+    const k = lastAtOrBefore(M.poses, cursor, (p) => p[0]);
+    if (k < 0) return null;
+    const p = M.poses[k], T = cursorTime();
+    let px = p[2], py = p[3], h = p[4];
+    const until = p[9];
+    if (until !== null && until !== undefined && until > p[1]) {
+      const f = Math.max(0, Math.min(1, (T - p[1]) / (until - p[1])));
+      if (p[7] !== null && p[7] !== undefined) { px = p[2] + (p[7] - p[2]) * f; py = p[3] + (p[8] - p[3]) * f; }
+      if (p[10] !== null && p[10] !== undefined) {
+        let d = ((p[10] - p[4]) % 360 + 540) % 360 - 180;
+        h = p[4] + d * f;
+      }
+    }
+    return { k, x: px, y: py, h, battery: p[5], holding: p[6] };
+  }
+  function drawMap() {
+    const box = $("map-view");
+    const S = M.scene;
+    if (!S) {
+      box.innerHTML = `<p class="nomap">This log has no map: the default event log does not say where things are. Run the mission with <code>--inspect</code> (or <code>--web</code>) to have it.</p>`;
+      $("robot-state").textContent = "";
+      return;
+    }
+    const [x0, y0, x1, y1] = S.bounds;
+    const pad = Math.max(x1 - x0, y1 - y0) * 0.03;
+    const vb = [x0 - pad, -(y1 + pad), x1 - x0 + 2 * pad, y1 - y0 + 2 * pad];
+    const unit = Math.max(vb[2], vb[3]) / 300;  // a pixel, roughly, of a 300-pixel-wide map
+    const out = [`<svg xmlns="${NS}" viewBox="${vb.join(" ")}" data-objects="${S.objects.length}"><g transform="scale(1,-1)">`];
+    for (const z of S.zones) {
+      const [a, b, c, d] = z.area;
+      const role = ["field", "parking", "recharge", "drop-off", "safe"].includes(z.role) ? z.role : "other";
+      out.push(`<rect class="zone ${role}" x="${a}" y="${b}" width="${c - a}" height="${d - b}"><title>${esc(z.name)} (${esc(z.role)})</title></rect>`);
+    }
+    // objects as they were at the cursor
+    const state = new Map();
+    for (const o of S.objects) state.set(o.id, { kind: o.kind, x: o.at[0], y: o.at[1], where: o.where, examined: false });
+    for (const c of M.objects) {
+      if (c[0] > cursor) break;
+      const o = state.get(c[1]);
+      if (o) { o.x = c[2]; o.y = c[3]; o.where = c[4]; o.examined = c[5]; }
+    }
+    const r = Math.max(unit * 2.2, 0.5);
+    for (const [id, o] of state) {
+      if (o.where === "gripper") continue;
+      const cls = `obj ${o.kind}${o.examined ? " examined" : ""}${o.where !== "field" ? " " + o.where : ""}`;
+      if (o.where === "destroyed") {
+        out.push(`<path class="${cls}" data-id="${id}" d="M${o.x - r},${o.y - r} l${2 * r},${2 * r} m0,${-2 * r} l${-2 * r},${2 * r}"/>`);
+      } else {
+        out.push(`<circle class="${cls}" data-id="${id}" cx="${o.x}" cy="${o.y}" r="${r}"><title>${o.kind} at (${fmt(o.x)}, ${fmt(o.y)}): ${o.where}</title></circle>`);
+      }
+    }
+    // charges and blasts
+    const T = cursorTime();
+    for (const c of M.charges) {
+      if (c[0] > cursor) continue;
+      const rad = c[5] !== null ? c[5] : S.blast_radius;
+      if (c[1] === null || c[1] > cursor) {
+        out.push(`<circle class="armed" cx="${c[2]}" cy="${c[3]}" r="${rad}"/>`);
+      } else {
+        const recent = T - M.times[c[1]] < 30 ? " recent" : "";
+        out.push(`<circle class="blast${c[4] ? " dud" : ""}${recent}" cx="${c[2]}" cy="${c[3]}" r="${rad}"/>`);
+      }
+    }
+    const rob = robotAt();
+    if (rob) {
+      const pts = [];
+      for (let k = 0; k <= rob.k; k++) pts.push(`${M.poses[k][2]},${M.poses[k][3]}`);
+      pts.push(`${rob.x},${rob.y}`);
+      out.push(`<polyline class="path" points="${pts.join(" ")}"/>`);
+      const s = unit * 7;
+      out.push(`<path class="robot${rob.holding ? " holding" : ""}" transform="translate(${rob.x},${rob.y}) rotate(${rob.h})" d="M${s},0 L${-s * 0.7},${s * 0.6} L${-s * 0.7},${-s * 0.6} z"/>`);
+    }
+    out.push(`</g>`);
+    for (const z of S.zones) {
+      out.push(`<text class="zone-label" x="${z.area[0] + unit * 3}" y="${-z.area[3] + unit * 11}" font-size="${unit * 10}">${esc(z.name)} · ${esc(z.role)}</text>`);
+    }
+    out.push(`</svg>`);
+    box.innerHTML = out.join("");
+    $("robot-state").textContent = rob
+      ? `robot at (${fmt(rob.x)}, ${fmt(rob.y)}), heading ${Math.round(rob.h)}°` +
+        (rob.battery !== null && rob.battery !== undefined ? `, battery ${fmt(rob.battery)}` : "") +
+        (rob.holding ? `, holding a ${rob.holding}` : "")
+      : "";
+  }
+
+  // -------------------------------------------------------------------- the mind
+  function list(id, items, render, emptyText) {
+    const ul = $(id);
+    ul.innerHTML = items.length ? items.map(render).join("") : `<li class="empty">${esc(emptyText)}</li>`;
+    const counter = $(id + "-n");
+    if (counter) counter.textContent = String(items.length);
+  }
+  function drawMind() {
+    const i = cursor;
+    const held = M.beliefs.filter((b) => b[1] <= i && (b[2] === null || b[2] > i));
+    held.sort((a, b) => b[1] - a[1]);
+    const at = (j) => (j < 0 ? "start" : fmt(M.times[j]) + " s");
+    const li = (b) => `<li class="${b[1] === i ? "new" : ""}" data-i="${b[1]}">${esc(b[0])}<span class="when">${at(b[1])}</span></li>`;
+    list("policies", held.filter((b) => POLICY.test(b[0])), li, "none");
+    list("beliefs", held.filter((b) => !POLICY.test(b[0])), li, "none");
+    const ongoing = M.bars.filter((b) => b[4] <= i && (b[5] === null || b[5] > i));
+    list("pi", ongoing, (b) => `<li>${esc(b[1])} <span class="when">${esc(M.lanes[b[0]])} since ${fmt(b[2])} s${b[7] ? ", resumed" : ""}</span></li>`, "none");
+    const k = lastDecision();
+    const dbox = $("decision");
+    if (k < 0) {
+      list("sigma", [], (a) => a, "no decision yet");
+      dbox.innerHTML = `<p class="empty">No p-do-all decision yet.</p>`;
+      return;
+    }
+    const d = M.decisions[k], mind = d[6];
+    const sigma = mind ? mind.sigma : d[2];
+    list("sigma", sigma, (a) => `<li>${esc(a)}</li>`, "empty");
+    $("sigma-note").textContent = mind ? "the acts it decided over, besides Π" : "the acts decided over (Σ ∪ Π: this log has no mind records)";
+    const top = new Set(d[3]), stopped = new Set(d[4]);
+    const prios = mind ? mind.priorities.concat(mind.ready_first.map((p) => p + " (ready first)")) : d[5];
+    const why = mind ? mind.stopped_by : null;
+    const rows = d[2].map((a) => {
+      const cls = top.has(a) ? "top" : (stopped.has(a) ? "stopped" : "");
+      return `<li class="${cls}">${esc(a)}</li>`;
+    });
+    // a top act that is a part of an act decided over (a cascade's first act)
+    for (const a of d[3]) if (!d[2].includes(a)) rows.push(`<li class="top">${esc(a)} <span class="when">first of its cascade</span></li>`);
+    let html = `<p>at <a href="#" data-i="${d[1]}" class="goto">${fmt(d[0])} s</a>, over ${d[2].length} act(s): <b>top</b> in bold, <span style="color:var(--stop)">stopped</span> in orange.</p><ul class="terms" id="decision-acts">${rows.join("")}</ul>`;
+    html += `<h2>Priorities used <small>(p-higher pairs deduced at NOW)</small></h2>`;
+    if (prios === null || prios === undefined) html += `<p class="empty">Not in this log (run with --trace or --inspect).</p>`;
+    else html += prios.length ? `<ul class="terms" id="priorities">${prios.map((p) => `<li>${esc(p)}</li>`).join("")}</ul>` : `<p class="empty">none</p>`;
+    html += `<h2>Why stopped</h2>`;
+    if (!d[4].length) html += `<p class="empty">Nothing was stopped.</p>`;
+    else html += `<ul class="terms" id="why-stopped">${d[4].map((s) => {
+      const pairs = why ? (why[s] || []) : (prios || []).filter((p) => p.endsWith(" > " + s) && d[3].some((t) => p.startsWith(t + " > ")));
+      return `<li class="stopped">${esc(s)}<span class="why">${pairs.length ? "below " + pairs.map(esc).join("; ") : (why ? "below a top act" : "(the priorities are not in this log)")}</span></li>`;
+    }).join("")}</ul>`;
+    dbox.innerHTML = html;
+    dbox.querySelectorAll("a.goto").forEach((a) => a.addEventListener("click", (ev) => { ev.preventDefault(); setCursor(Number(a.dataset.i)); }));
+  }
+
+  // -------------------------------------------------------------------- the transcript
+  // Only a window of the transcript is in the page (a long log has tens of thousands of lines):
+  // the lines around the cursor, more as the transcript is scrolled to either end.
+  const WINDOW = 300;
+  let currentLine = null, winLo = 0, winHi = 0;
+  function lineHtml(n) {
+    const l = M.lines[n];
+    return `<div class="line voice-${l[2]}" data-n="${n}" data-i="${l[0]}"><span class="t">${fmt(l[1])}</span>${esc(l[3])}</div>`;
+  }
+  function renderLines(lo, hi) {
+    winLo = lo; winHi = hi;
+    const out = [];
+    for (let n = lo; n < hi; n++) out.push(lineHtml(n));
+    $("lines").innerHTML = out.join("");
+    currentLine = null;
+  }
+  function drawTranscript() {
+    const L = M.lines.length;
+    const n = Math.max(0, lastAtOrBefore(M.lines, cursor, (l) => l[0]));
+    renderLines(Math.max(0, n - WINDOW), Math.min(L, n + WINDOW));
+  }
+  function moreLines() {
+    const box = $("transcript"), lines = $("lines"), L = M.lines.length;
+    if (box.scrollTop < 40 && winLo > 0) {
+      const lo = Math.max(0, winLo - WINDOW), before = lines.scrollHeight;
+      const out = [];
+      for (let n = lo; n < winLo; n++) out.push(lineHtml(n));
+      lines.insertAdjacentHTML("afterbegin", out.join(""));
+      winLo = lo;
+      box.scrollTop += lines.scrollHeight - before;
+    } else if (box.scrollTop + box.clientHeight > box.scrollHeight - 40 && winHi < L) {
+      const hi = Math.min(L, winHi + WINDOW), out = [];
+      for (let n = winHi; n < hi; n++) out.push(lineHtml(n));
+      lines.insertAdjacentHTML("beforeend", out.join(""));
+      winHi = hi;
+    }
+  }
+  function markTranscript(scroll) {
+    if (currentLine) currentLine.classList.remove("current");
+    const n = lastAtOrBefore(M.lines, cursor, (l) => l[0]);
+    if (n >= 0 && (n < winLo || n >= winHi)) {
+      renderLines(Math.max(0, n - WINDOW), Math.min(M.lines.length, n + WINDOW));
+    }
+    currentLine = n >= 0 ? $("lines").children[n - winLo] : null;
+    if (currentLine) {
+      currentLine.classList.add("current");
+      if (scroll) currentLine.scrollIntoView({ block: "center" });
+    }
+    const ans = $("answers");
+    if (ans) {
+      const inputs = M.lines.filter((l) => l[2] === "input");
+      const from = inputs.length ? inputs[inputs.length - 1][0] : M.n;
+      ans.textContent = M.lines.filter((l) => l[0] > from && l[2] === "agent").slice(0, 6).map((l) => l[3]).join(" ");
+    }
+  }
+
+  // -------------------------------------------------------------------- the whole
+  function header() {
+    $("title").textContent = M.title || (M.scene && M.scene.name) || "event log";
+    const st = $("status");
+    if (M.end) { st.textContent = M.end.status; st.className = "status " + M.end.status; }
+    else { st.textContent = window.UXO_LIVE ? "running" : "no end record"; st.className = "status"; }
+  }
+  function draw(model) {
+    M = model;
+    cursor = follow ? M.n - 1 : Math.min(cursor, M.n - 1);
+    header();
+    drawTimeline();
+    drawTranscript();
+    setCursor(cursor);
+  }
+  function keys(ev) {
+    if (ev.target && ev.target.tagName === "INPUT") return;
+    const lines = M.lines;
+    if (ev.key === "ArrowRight" || ev.key === "ArrowLeft") {
+      const n = lastAtOrBefore(lines, cursor, (l) => l[0]);
+      const m = ev.key === "ArrowRight" ? Math.min(lines.length - 1, n + 1) : Math.max(0, n - (lines[n] && lines[n][0] === cursor ? 1 : 0));
+      if (lines[m]) setCursor(lines[m][0]);
+      ev.preventDefault();
+    } else if (ev.key === "PageDown" || ev.key === "PageUp") {
+      stepDecision(ev.key === "PageDown" ? 1 : -1); ev.preventDefault();
+    } else if (ev.key === "Home") { setCursor(0); } else if (ev.key === "End") { setCursor(M.n - 1); }
+  }
+  function stepDecision(dir) {
+    const k = lastDecision();
+    const j = dir > 0 ? k + 1 : (k >= 0 && M.decisions[k][1] === cursor ? k - 1 : k);
+    if (j >= 0 && j < M.decisions.length) setCursor(M.decisions[j][1]);
+  }
+  function start() {
+    $("lines").addEventListener("click", (ev) => {
+      const el = ev.target.closest(".line");
+      if (el) setCursor(Number(el.dataset.i), { fromTranscript: true });
+    });
+    $("transcript").addEventListener("scroll", moreLines);
+    $("prev-decision").addEventListener("click", () => stepDecision(-1));
+    $("next-decision").addEventListener("click", () => stepDecision(1));
+    $("zoom").addEventListener("input", (ev) => { zoom = Number(ev.target.value); drawTimeline(); drawCursor(); });
+    document.addEventListener("keydown", keys);
+    window.addEventListener("resize", () => { drawTimeline(); drawCursor(); });
+    const embedded = $("model");
+    if (embedded && embedded.textContent.trim()) draw(JSON.parse(embedded.textContent));
+    if (window.UXO_LIVE) live();
+    window.inspector = {
+      model: () => M, cursor: () => cursor, setCursor, setTime: (t) => setCursor(indexAtTime(t)),
+      parts: { draw: () => draw(M), lines: drawTranscript, timeline: drawTimeline, cursor: drawCursor, map: drawMap, mind: drawMind, transcript: markTranscript },
+      ready: true,
+    };
+  }
+
+  // -------------------------------------------------------------------- live
+  function live() {
+    let busy = false;
+    const poll = () => {
+      if (busy) return;
+      busy = true;
+      fetch(`model.json?n=${M ? M.n : -1}${M && M.end ? "&end=1" : ""}`, { cache: "no-store" })
+        .then((r) => (r.status === 200 ? r.json() : null))
+        .then((m) => { if (m) draw(m); $("live-state").textContent = "live"; })
+        .catch(() => { $("live-state").textContent = "the run is over (the server is gone)"; })
+        .finally(() => { busy = false; });
+    };
+    setInterval(poll, 400);
+    poll();
+    const form = $("tell");
+    form.hidden = false;
+    form.addEventListener("submit", (ev) => {
+      ev.preventDefault();
+      const box = $("say");
+      const text = box.value.trim();
+      if (!text) return;
+      box.value = "";
+      follow = true;
+      fetch("tell", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify({ text }) })
+        .then((r) => r.json()).then((r) => { if (!r.ok) $("answers").textContent = r.error || "not taken"; poll(); });
+    });
+  }
+  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start); else start();
+})();
