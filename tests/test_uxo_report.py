@@ -8,6 +8,7 @@ beliefs that the log says held.
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import os
@@ -16,6 +17,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -26,13 +28,9 @@ from typing import Any
 
 import pytest
 
-from sneps.agent import JsonLines
 from uxo.cli import main
-from uxo.mission import Mission
 from uxo.report import INSPECTOR_TYPES, LANES, build_model, parse_log, render_page
-from uxo.report.commands import _Tap
 from uxo.report.live import Hub, WebPage
-from uxo.report.recorder import InspectorRecorder
 from uxo.world import builtin_scenario
 
 Records = list[dict[str, Any]]
@@ -42,16 +40,13 @@ RUNS = ("appendix-a-gather", "appendix-a-blowup", "motor-fault")
 
 
 def _run(name: str, inspect: bool) -> str:
-    """The event log of the builtin scenario ``name`` (with the inspector's records)."""
-    out = io.StringIO()
-    if inspect:
-        tap = _Tap(JsonLines(out), None, True)
-        m = Mission(builtin_scenario(name), events=tap)
-        InspectorRecorder(m, tap).install()
-    else:
-        m = Mission(builtin_scenario(name), events=out)
-    m.run()
-    return out.getvalue()
+    """The event log of ``uxo run NAME --fast [--inspect]`` (the builtin scenario NAME)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        log = Path(tmp) / "run.jsonl"
+        with contextlib.redirect_stdout(io.StringIO()):
+            assert main(["run", str(SCENARIOS / f"{name}.toml"), "--fast", "--events", str(log),
+                         *(["--inspect"] if inspect else [])]) == 0
+        return log.read_text()
 
 
 @cache

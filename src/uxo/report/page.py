@@ -68,7 +68,7 @@ def render_page(model: dict[str, Any] | None, *, live: bool = False, title: str 
 </section>
 <section id="transcript"><h2>Transcript <small>(click a line to move the cursor; ← → step)</small></h2>
 <form id="tell" hidden><input id="say" autocomplete="off" placeholder="Tell the agent (English): Where are you?"><button>Tell</button></form>
-<div id="answers"></div>
+<div id="answers" hidden></div>
 <div id="lines"></div></section>
 </main>
 <script type="application/json" id="model">{data}</script>

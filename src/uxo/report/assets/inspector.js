@@ -8,6 +8,7 @@
   const POLICY = /^(whendo|wheneverdo|ifdo)\(/;
   let M = null;            // the model
   let cursor = -1;         // the index of the record the cursor is at
+  let cursorT = 0;         // and its time (between that record's and the next one's)
   let follow = true;       // live: the cursor follows the newest record
   let zoom = 1;
   const $ = (id) => document.getElementById(id);
@@ -32,13 +33,16 @@
   function setCursor(i, opts) {
     if (!M) return;
     cursor = Math.max(-1, Math.min(M.n - 1, i));
+    const t0 = cursor >= 0 ? M.times[cursor] : 0;
+    const t1 = cursor + 1 < M.n ? M.times[cursor + 1] : M.t_end;
+    cursorT = opts && opts.t !== undefined ? Math.max(t0, Math.min(t1, opts.t)) : t0;
     follow = cursor >= M.n - 1;
     drawCursor();
     drawMap();
     drawMind();
     markTranscript(!(opts && opts.fromTranscript));
   }
-  function cursorTime() { return cursor >= 0 ? M.times[cursor] : 0; }
+  function cursorTime() { return cursorT; }
 
   // -------------------------------------------------------------------- the timeline
   let xScale = 1, width = 800;
@@ -104,7 +108,8 @@
       const r = svg.getBoundingClientRect();
       const t = Math.max(0, (ev.clientX - r.left - LEFT) / xScale);
       const hit = ev.target && ev.target.dataset && ev.target.dataset.i;
-      setCursor(hit !== undefined && !dragging ? Number(hit) : indexAtTime(t));
+      if (hit !== undefined && !dragging) setCursor(Number(hit));
+      else setCursor(indexAtTime(t), { t });
     };
     svg.addEventListener("mousedown", (ev) => { pick(ev); dragging = true; });
     svg.addEventListener("mouseover", (ev) => tip(ev.target, ev));
@@ -166,7 +171,12 @@
         h = p[4] + d * f;
       }
     }
-    return { k, x: px, y: py, h, battery: p[5], holding: p[6] };
+    let battery = p[5];
+    const q = M.poses[k + 1];  // the battery drains (or charges) steadily between two poses
+    if (q && battery !== null && q[5] !== null && q[1] > p[1]) {
+      battery = p[5] + (q[5] - p[5]) * Math.max(0, Math.min(1, (T - p[1]) / (q[1] - p[1])));
+    }
+    return { k, x: px, y: py, h, battery, holding: p[6] };
   }
   function drawMap() {
     const box = $("map-view");
@@ -195,13 +205,13 @@
       if (o) { o.x = c[2]; o.y = c[3]; o.where = c[4]; o.examined = c[5]; }
     }
     const r = Math.max(unit * 2.2, 0.5);
-    for (const [id, o] of state) {
+    for (const o of state.values()) {
       if (o.where === "gripper") continue;
       const cls = `obj ${o.kind}${o.examined ? " examined" : ""}${o.where !== "field" ? " " + o.where : ""}`;
       if (o.where === "destroyed") {
-        out.push(`<path class="${cls}" data-id="${id}" d="M${o.x - r},${o.y - r} l${2 * r},${2 * r} m0,${-2 * r} l${-2 * r},${2 * r}"/>`);
+        out.push(`<path class="${cls}" d="M${o.x - r},${o.y - r} l${2 * r},${2 * r} m0,${-2 * r} l${-2 * r},${2 * r}"/>`);
       } else {
-        out.push(`<circle class="${cls}" data-id="${id}" cx="${o.x}" cy="${o.y}" r="${r}"><title>${o.kind} at (${fmt(o.x)}, ${fmt(o.y)}): ${o.where}</title></circle>`);
+        out.push(`<circle class="${cls}" cx="${o.x}" cy="${o.y}" r="${r}"/>`);
       }
     }
     // charges and blasts
@@ -227,7 +237,8 @@
     }
     out.push(`</g>`);
     for (const z of S.zones) {
-      out.push(`<text class="zone-label" x="${z.area[0] + unit * 3}" y="${-z.area[3] + unit * 11}" font-size="${unit * 10}">${esc(z.name)} · ${esc(z.role)}</text>`);
+      const size = Math.min(unit * 10, (z.area[3] - z.area[1]) * 0.45, (z.area[2] - z.area[0]) / 8);
+      out.push(`<text class="zone-label" x="${z.area[0] + size * 0.3}" y="${-z.area[3] + size * 1.1}" font-size="${size}">${esc(z.name)} · ${esc(z.role)}</text>`);
     }
     out.push(`</svg>`);
     box.innerHTML = out.join("");
@@ -292,7 +303,7 @@
   // -------------------------------------------------------------------- the transcript
   // Only a window of the transcript is in the page (a long log has tens of thousands of lines):
   // the lines around the cursor, more as the transcript is scrolled to either end.
-  const WINDOW = 300;
+  const WINDOW = 120;
   let currentLine = null, winLo = 0, winHi = 0;
   function lineHtml(n) {
     const l = M.lines[n];
@@ -389,12 +400,20 @@
     document.addEventListener("keydown", keys);
     window.addEventListener("resize", () => { drawTimeline(); drawCursor(); });
     const embedded = $("model");
-    if (embedded && embedded.textContent.trim()) draw(JSON.parse(embedded.textContent));
+    const t0 = performance.now();
+    let t1 = t0;
+    if (embedded && embedded.textContent.trim()) {
+      const model = JSON.parse(embedded.textContent);
+      t1 = performance.now();
+      draw(model);
+    }
+    const timing = { parse: t1 - t0, draw: performance.now() - t1, start: t0 };
     if (window.UXO_LIVE) live();
     window.inspector = {
-      model: () => M, cursor: () => cursor, setCursor, setTime: (t) => setCursor(indexAtTime(t)),
+      model: () => M, cursor: () => cursor, time: () => cursorT, setCursor,
+      setTime: (t) => setCursor(indexAtTime(t), { t }),
       parts: { draw: () => draw(M), lines: drawTranscript, timeline: drawTimeline, cursor: drawCursor, map: drawMap, mind: drawMind, transcript: markTranscript },
-      ready: true,
+      timing, ready: true,
     };
   }
 
@@ -414,6 +433,7 @@
     poll();
     const form = $("tell");
     form.hidden = false;
+    $("answers").hidden = false;
     form.addEventListener("submit", (ev) => {
       ev.preventDefault();
       const box = $("say");
