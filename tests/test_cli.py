@@ -264,3 +264,50 @@ def test_a_question_too_deeply_nested_still_gets_its_empty_answer_record(tmp_pat
     assert done.returncode == 0, done.stderr
     answers = [line for line in done.stdout.splitlines() if '"type": "answer"' in line]
     assert len(answers) == 2 and '"line": 1' in answers[0] and '"answers": ["Q(b)"]' in answers[1]
+
+
+# ---- issue 18: the command's usage texts, its version, the prompt's source name
+
+
+def test_sneps_run_with_no_file_says_its_own_usage_and_what_is_missing(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(["run"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("usage: sneps run [-h]")
+    assert "sneps run: error: the following arguments are required: FILE" in err
+    assert 'interactive prompt ": " run' not in err  # the garbled prog of before
+
+
+@pytest.mark.parametrize("command", ["run", "repl"])
+def test_the_help_of_each_sneps_command_begins_with_its_own_usage_line(
+    command: str, capsys: pytest.CaptureFixture[str],
+) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main([command, "--help"])
+    assert stop.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: sneps {command} [-h]")
+    assert out.count("usage:") == 1
+    assert "--jsonl" in out and "--trace" in out
+
+
+def test_sneps_version_is_the_installed_distributions(capsys: pytest.CaptureFixture[str]) -> None:
+    from importlib.metadata import version
+
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0
+    assert capsys.readouterr().out == f"sneps {version('sneps-uxo')}\n"
+
+
+def test_the_prompt_names_its_source_alike_in_warnings_and_errors(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    out = io.StringIO()
+    repl(stdin=io.StringIO("^^ (+ 1 2) ^^\nP(a.\n"), out=out)
+    err = capsys.readouterr().err.splitlines()
+    assert err[0].startswith("<stdin>:1: warning: a Lisp read-eval-print loop")
+    assert err[1].startswith("<stdin>:2:4: error: ")

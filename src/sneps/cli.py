@@ -17,8 +17,9 @@ __all__ = ["main", "printer", "repl"]
 
 USAGE = """\
 sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace] [--acts MODULE.py] [--max-steps N]
-                                                       run SNePSLOG scripts
-sneps [--jsonl] [--trace]                              interactive prompt ": "
+                                                run SNePSLOG scripts
+       sneps [repl] [--jsonl] [--trace]         the interactive prompt ": "
+       sneps --version | --help
 """
 
 
@@ -163,7 +164,7 @@ def repl(
             continue
         buffer = ""
         try:
-            session.run(commands, None)
+            session.run(commands, "<stdin>")  # named as its errors are: <stdin>:LINE:
         except KeyboardInterrupt:
             o.write("interrupted\n")
 
@@ -194,24 +195,54 @@ def _main(argv: Sequence[str] | None) -> int:
         return repl()
     if all(a in ("--jsonl", "--trace") for a in args):  # the prompt, with run's options
         return repl(jsonl="--jsonl" in args, trace="--trace" in args)
-    parser = argparse.ArgumentParser(prog="sneps", usage=USAGE, description="SNePS in Python.")
-    sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="run SNePSLOG scripts")
-    run.add_argument("files", nargs="+", metavar="FILE")
-    run.add_argument("--acts", action="append", default=[], metavar="MODULE.py",
-                     help="a Python module file that registers primitive acts (ACTS)")
-    run.add_argument("--max-steps", type=int, default=None, metavar="N",
-                     help="the most acts performed in one instant")
-    prompt = sub.add_parser("repl", help="the interactive prompt")
-    for q in (run, prompt):
-        q.add_argument("--jsonl", action="store_true", help="one JSON object a line")
-        q.add_argument("--trace", action="store_true", help="show what is told and derived")
+    parser, run = _parser()
     ns = parser.parse_args(args)
     if ns.command == "repl":
         return repl(jsonl=ns.jsonl, trace=ns.trace)
     if ns.max_steps is not None and ns.max_steps < 1:
-        parser.error("--max-steps takes a positive number")
+        run.error("--max-steps takes a positive number")
     return run_files(ns.files, ns.jsonl, ns.trace, ns.acts, ns.max_steps)
+
+
+def version() -> str:
+    """The installed version of the ``sneps-uxo`` distribution (its package metadata)."""
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as installed
+
+    try:
+        return installed("sneps-uxo")
+    except PackageNotFoundError:  # pragma: no cover - run from a source tree not installed
+        return "unknown (not installed)"
+
+
+def _parser() -> tuple[argparse.ArgumentParser, argparse.ArgumentParser]:
+    """The ``sneps`` command line, and its ``run`` subcommand (issue 18: clean usage texts)."""
+    parser = argparse.ArgumentParser(
+        prog="sneps", usage=USAGE.rstrip(),
+        description="SNePS in Python: run SNePSLOG scripts, or type SNePSLOG at the \": \" "
+                    "prompt (the default, with no command).",
+        epilog="At the prompt a command may span lines; \"exit\", \"quit\" or end of input "
+               "(Ctrl-D) leave. \"sneps COMMAND --help\" tells more of each command.",
+    )
+    parser.add_argument("--version", action="version", version=f"sneps {version()}")
+    sub = parser.add_subparsers(dest="command", required=True, prog="sneps", metavar="COMMAND")
+    run = sub.add_parser(
+        "run", help="run SNePSLOG scripts", description="Run SNePSLOG scripts: every file is "
+        "parsed first (a malformed one is refused whole: FILE:LINE:COL: error:, exit 2), then "
+        "they run in order, printing what SNePS 2.8 prints for each command.")
+    run.add_argument("files", nargs="+", metavar="FILE", help="a SNePSLOG script (.snepslog)")
+    run.add_argument("--acts", action="append", default=[], metavar="MODULE.py",
+                     help="a Python module file that registers primitive acts (ACTS)")
+    run.add_argument("--max-steps", type=int, default=None, metavar="N",
+                     help="the most acts performed in one instant")
+    prompt = sub.add_parser(
+        "repl", help="the interactive prompt (the same as sneps with no command)",
+        description="Type SNePSLOG at the \": \" prompt; a command may span lines; \"exit\", "
+                    "\"quit\" or end of input leave.")
+    for q in (run, prompt):
+        q.add_argument("--jsonl", action="store_true", help="one JSON object a line")
+        q.add_argument("--trace", action="store_true", help="show what is told and derived")
+    return parser, run
 
 
 if __name__ == "__main__":  # pragma: no cover
