@@ -38,7 +38,7 @@ ACT_NAMES = (
     "Wait",
     "Put-down",
 )
-SEARCH_ORDERS = ("nearest", "sweep")
+SEARCH_ORDERS = ("nearest", "sweep", "random")
 
 
 @dataclass(frozen=True, slots=True)

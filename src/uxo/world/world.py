@@ -499,11 +499,16 @@ class World:
     def _next_candidate(self, z: Zone) -> WorldObject | None:
         """The unexamined object in the zone to search next, ``None`` when there is none.
 
-        By ``search_order``: the one nearest the robot (the least id among equals), or the
-        southernmost (then westernmost, then least id).
+        By ``search_order``: the one nearest the robot (the least id among equals), the
+        southernmost (then westernmost, then least id), or one drawn by :attr:`rng` (the
+        scenario's seed) among those of the zone, by id.
         """
         if self.spec.search_order == "sweep":
             return self._pending.first_swept(z.area)
+        if self.spec.search_order == "random":
+            left = sorted((o for o in self._pending.values() if z.area.contains(o.at)),
+                          key=lambda o: o.id)
+            return self.rng.choice(left) if left else None
         return self._pending.nearest(self._robot.at, z.area)
 
     def _near(self, kind: str | None) -> WorldObject | None:
