@@ -85,7 +85,8 @@ def test_the_repl_reads_english_at_the_prompt() -> None:
     out = uxo("repl", "--fast", stdin="Is the battery low?\nGo to Z4.\nWhere are you?\nquit\n")
     assert out.returncode == 0, out.stderr
     assert ": Is the battery low?\nNo, the battery is full." in out.stdout
-    assert out.stdout.rstrip().endswith("I am in Z4.")
+    *said, summary = out.stdout.rstrip().splitlines()
+    assert said[-1] == "I am in Z4." and summary.startswith("== done: ")
 
 
 def test_a_malformed_scenario_is_refused_with_its_file_and_line_and_exit_2(tmp_path: Path) -> None:

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from uxo.cli import main
+from uxo.world import builtin_scenario
 
 GOLDEN = Path(__file__).parent / "golden"
 
@@ -30,8 +31,12 @@ def demo(which: str, *extra: str) -> tuple[str, list[dict[str, object]]]:
 
 @pytest.mark.parametrize("which", ["gather", "blowup"])
 def test_the_demo_transcript_matches_the_golden_file(which: str) -> None:
-    text, _ = demo(which)
-    assert text == (GOLDEN / f"appendix-a-{which}.txt").read_text()
+    from uxo.cli import summary
+
+    text, events = demo(which)
+    end = events[-1]  # the command ends the transcript with the summary of this end record
+    said = summary(str(end["status"]), end, builtin_scenario(f"appendix-a-{which}").robot.battery)
+    assert text + said + "\n" == (GOLDEN / f"appendix-a-{which}.txt").read_text()
 
 
 # Slow: a uxo process running a whole demonstration.

@@ -21,7 +21,7 @@ from typing import IO, Any
 import simpy
 import simpy.rt
 
-from sneps.agent import Agent, Line
+from sneps.agent import Agent, Line, Sink
 from sneps.english import Lexicon
 from sneps.errors import read_source
 from uxo.body import MODALITIES, Body
@@ -79,7 +79,7 @@ class Mission(Agent):
         scenario: Scenario,
         *,
         line: Line | None = None,
-        events: IO[str] | None = None,
+        events: IO[str] | Sink | None = None,
         kb_files: Iterable[Path] = (),
         speed: float | None = None,
         seed: int | None = None,
