@@ -498,6 +498,10 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
                             else _input(": " if interactive else "", prompt_to)).strip()
                 except EOFError:
                     break
+                except KeyboardInterrupt:
+                    if read is None:
+                        raise
+                    continue  # Ctrl-C at the terminal prompt: the line typed is dropped
                 if text.lower().rstrip(".") in QUIT:
                     break
                 if text:
@@ -571,18 +575,22 @@ def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
     def reader() -> None:
         while True:
             try:
-                lines.put(read() if read is not None else _input(": ", prompt_to))
+                text = read() if read is not None else _input(": ", prompt_to)
             except KeyboardInterrupt:  # Ctrl-C at the prompt: the line typed is dropped
                 continue
             except (EOFError, OSError):
                 lines.put(None)
                 return
+            lines.put(text)
+            if text.strip().lower().rstrip(".") in QUIT:
+                return  # no prompt left open on the terminal as the command ends
 
     threading.Thread(target=reader, daemon=True).start()
     restart()
     while True:
         if mission.quiet() and pending:
             mission.tell(pending.pop(0))
+            restart()  # understanding it took time the world did not take
             continue
         if mission.quiet() and not waiting[0]:
             text = lines.get()
@@ -792,12 +800,21 @@ def _terminal(transcript: Transcript) -> Iterator[None]:
     from prompt_toolkit.patch_stdout import patch_stdout
 
     before = transcript.console.file
+    try:
+        import termios
+
+        mode: list[Any] | None = termios.tcgetattr(sys.stdin.fileno())
+    except (ImportError, OSError, ValueError):  # pragma: no cover - not a POSIX terminal
+        mode = None
     with patch_stdout(raw=True):
         transcript.console.file = sys.stdout
         try:
             yield
         finally:
             transcript.console.file = before
+            if mode is not None:  # a prompt still open in its thread leaves the terminal raw
+                with contextlib.suppress(OSError, ValueError):
+                    termios.tcsetattr(sys.stdin.fileno(), termios.TCSADRAIN, mode)
 
 
 def _lexicon_words(mission: Mission) -> list[str]:
