@@ -1,7 +1,8 @@
 """The transcripts shown in the README and docs/ are what the commands print.
 
-A fenced block is checked when its first line is a command (``$ uxo ...``, continued with
-``\\``) or when the line before it is ``<!-- checked: COMMAND -->``. The block's lines must
+A fenced block is checked when the line before it is ``<!-- checked: COMMAND -->``, or
+``<!-- checked -->`` and the block's first line is the command (``$ uxo ...``, continued
+with ``\\``). The block's lines must
 appear in the command's output in order; a line ``...`` stands for any lines; lines are
 compared with their whitespace collapsed, so a sentence wrapped in the docs matches its
 one line of output. Each check runs the agent once (about a second).
@@ -20,7 +21,7 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 PROGRAMS = {"uxo": [sys.executable, "-m", "uxo"], "sneps": [sys.executable, "-m", "sneps"]}
-_MARK = re.compile(r"<!-- checked: (.+?) -->")
+_MARK = re.compile(r"<!-- checked(?:: (.+?))? -->")
 
 
 def _blocks(path: Path) -> list[tuple[str, int, str, list[str]]]:
@@ -36,8 +37,8 @@ def _blocks(path: Path) -> list[tuple[str, int, str, list[str]]]:
                 body.append(lines[i])
                 i += 1
             mark = _MARK.fullmatch(lines[start - 1].strip()) if start else None
-            command = mark.group(1) if mark else ""
-            if not command and body and body[0].startswith("$ "):
+            command = (mark.group(1) or "") if mark else ""
+            if mark and not command and body and body[0].startswith("$ "):
                 command = body.pop(0)[2:]
                 while command.endswith("\\") and body:
                     command = command[:-1] + " " + body.pop(0).strip()
