@@ -38,6 +38,19 @@ def test_importing_sneps_loads_no_parser_nor_executive_until_a_name_is_used() ->
 
 
 @pytest.mark.parametrize("module", ["sneps.walks", "sneps.terms", "sneps.inference",
-                                    "sneps.acting.executive", "sneps.english", "sneps.agent"])
+                                    "sneps.acting.executive", "sneps.english", "sneps.agent",
+                                    "sneps.knowledge", "sneps.records"])
 def test_each_module_can_be_imported_first_in_a_fresh_process(module: str) -> None:
     subprocess.run([sys.executable, "-c", f"import {module}"], check=True)
+
+
+def test_the_agent_modules_names_stay_importable_from_sneps_agent_after_the_split() -> None:
+    import sneps.agent
+    import sneps.knowledge
+    import sneps.records
+
+    for name in sneps.agent.__all__:
+        assert hasattr(sneps.agent, name), name
+    assert sneps.agent.load_knowledge is sneps.knowledge.load_knowledge
+    assert sneps.agent.JsonLines is sneps.records.JsonLines
+    assert sneps.agent.transcript is sneps.records.transcript

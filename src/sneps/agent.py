@@ -18,6 +18,9 @@
   ``warning``, ``end``) goes to one sink, with its time ``t``; :class:`JsonLines` writes
   them one JSON object a line.
 
+Loading knowledge is :mod:`sneps.knowledge`, the record writers and the transcript's voices
+:mod:`sneps.records`; their names are also importable from here.
+
 What is the domain's is given as hooks: what else keeps the world from being quiet (a
 charge still armed), what is still due in it (a fault scheduled later), the keys of the
 ``end`` record (UXO counts, the battery's lowest level), and the lexicon as the user means
@@ -26,8 +29,6 @@ it now (a role's phrase naming the zone nearest now).
 
 from __future__ import annotations
 
-import functools
-import json
 import os
 from collections.abc import Callable, Generator, Iterable, Mapping
 from dataclasses import dataclass
@@ -49,9 +50,18 @@ from .english import (
     sentence,
     understand,
 )
-from .errors import read_source
 from .inference import Reasoner
-from .snepslog import Command, parse, parse_term
+from .knowledge import (
+    ACCEPTED_KINDS,
+    KNOWLEDGE_KINDS,
+    Source,
+    knowledge_source,
+    load_knowledge,
+    parsed,
+    tell_commands,
+)
+from .records import JsonLines, Line, Sink, transcript, voiced
+from .snepslog import parse, parse_term
 from .terms import App, Term, app, is_rule, sym
 
 __all__ = [
@@ -68,107 +78,8 @@ __all__ = [
     "voiced",
 ]
 
-Line = Callable[[str, str], None]
-"""Receives ``(kind, text)`` of the transcript: kind ``input``, ``agent``, ``world`` or
-``warning``."""
-
-Sink = Callable[[dict[str, Any]], None]
-"""Receives each record of the event log (a dict with ``t`` and ``type`` first)."""
-
-Source = str | os.PathLike[str] | tuple[str, str]
-"""Knowledge: a path, SNePSLOG text, or ``(name, text)``."""
-
 MAX_TIME = 500_000.0
 """Simulated seconds after which a run is cut short (``incomplete``)."""
-
-KNOWLEDGE_KINDS = frozenset({"assert", "assert-forward"})
-ACCEPTED_KINDS = frozenset({"define-frame", "set-mode"})
-
-
-# ---------------------------------------------------------------------- loading knowledge
-
-
-def knowledge_source(source: Source) -> tuple[str, str]:
-    """``(name, text)`` of a knowledge source. A path object is read; a string is a path
-    when it is one line ending in ``.snepslog`` (or naming an existing file), and SNePSLOG
-    text otherwise (named ``<text>``); a pair is taken as it is. A file that cannot be read
-    is a located :class:`~sneps.errors.SnepsError`."""
-    if isinstance(source, tuple):
-        return source
-    if isinstance(source, os.PathLike):
-        return os.fspath(source), read_source(source)
-    if "\n" not in source and (source.strip().endswith(".snepslog") or os.path.isfile(source)):
-        return source, read_source(source)
-    return "<text>", source
-
-
-@functools.lru_cache(maxsize=32)
-def _parsed(text: str, name: str) -> tuple[Command, ...]:
-    """The commands of a knowledge text, parsed once per text (terms are interned)."""
-    return tuple(parse(text, file=name))
-
-
-def load_knowledge(
-    reasoner: Reasoner,
-    source: Source,
-    *,
-    on_warning: Callable[[str], None] | None = None,
-) -> list[Command]:
-    """Tell ``reasoner`` the knowledge of ``source`` (see :func:`knowledge_source`):
-    ``WFF.`` is told, ``WFF!`` told with forward inference; ``define-frame`` and
-    ``set-mode`` are accepted; any other command (a question, ``perform``) is not knowledge
-    and is passed over with a warning naming its line (``on_warning``, default the
-    reasoner's). The whole text is parsed first: a text with a syntax error tells nothing
-    and raises :class:`~sneps.errors.SnepslogSyntaxError` (``FILE:LINE:COL: error:``).
-    Returns the commands parsed."""
-    name, text = knowledge_source(source)
-    commands = list(_parsed(text, name))
-    _tell_commands(reasoner, name, commands, on_warning or reasoner.on_warning)
-    return commands
-
-
-def _tell_commands(reasoner: Reasoner, name: str, commands: Iterable[Command],
-                   warn: Callable[[str], None]) -> None:
-    for c in commands:
-        if c.term is not None and c.kind in KNOWLEDGE_KINDS:
-            reasoner.tell(c.term, forward=c.kind == "assert-forward")
-        elif c.kind not in ACCEPTED_KINDS:
-            warn(f"{name}:{c.line}: only knowledge is taken from it; ignored: {c.text}")
-
-
-# ---------------------------------------------------------------------- records, transcript
-
-
-class JsonLines:
-    """A :data:`Sink` writing each record as one line of JSON to ``stream``."""
-
-    def __init__(self, stream: IO[str]) -> None:
-        self.stream = stream
-
-    def __call__(self, record: dict[str, Any]) -> None:
-        self.stream.write(json.dumps(record) + "\n")
-
-
-def voiced(kind: str, text: str) -> str:
-    """A line of the transcript as it is printed, in the paper's two voices: the agent's
-    reports (``agent``) plain, the world's lines between asterisks (``**...**``), the
-    user's input after the prompt (``: ...``), warnings as ``warning: ...``."""
-    if kind == "world":
-        return f"**{text}**"
-    if kind == "input":
-        return f": {text}"
-    if kind == "warning":
-        return f"warning: {text}"
-    return text
-
-
-def transcript(out: IO[str]) -> Line:
-    """A :data:`Line` printing the transcript to ``out``, each line :func:`voiced`."""
-
-    def line(kind: str, text: str) -> None:
-        out.write(voiced(kind, text) + "\n")
-
-    return line
 
 
 def timed(command: str) -> tuple[float | None, str]:
@@ -264,13 +175,13 @@ class Agent:
         self._timed = timed
         self.reasoner = Reasoner(on_warning=self._warning)
         texts = [knowledge_source(s) for s in knowledge]
-        batches = [_parsed(text, name) for name, text in texts]  # a bad file is refused whole
+        batches = [parsed(text, name) for name, text in texts]  # a bad file is refused whole
         if primitive is None:
             primitive = self._body_can
         check_knowledge(list(zip([n for n, _ in texts], batches, strict=True)),
                         primitive=primitive, checked=checked)
         for (name, _), batch in zip(texts, batches, strict=True):
-            _tell_commands(self.reasoner, name, batch, self._warning)
+            tell_commands(self.reasoner, name, batch, self._warning)
         self.executive = Executive(self.reasoner, body, emit=self._executive_record, seed=seed,
                                    trace=trace)
         for name, fn in self._attach.items():

@@ -537,3 +537,22 @@ class Reasoner(Chaining):
                 if match_literal(pat, cand, {}) is not None:
                     out.add(cand)
         return sorted(out, key=str)
+
+    def load(self, source: Source) -> list[Command]:
+        """Tell this reasoner the SNePSLOG knowledge of ``source``: a path (a path object, or
+        a one-line string ending in ``.snepslog`` or naming a file), SNePSLOG text, or
+        ``(name, text)``. ``WFF.`` is told, ``WFF!`` told with forward inference;
+        questions and ``perform`` are passed over with a warning naming their line. The
+        whole text is parsed first: one with a syntax error tells nothing and raises a
+        located :class:`~sneps.errors.SnepsError`. Returns the commands parsed
+        (:func:`sneps.knowledge.load_knowledge`)."""
+        from .knowledge import load_knowledge
+
+        return load_knowledge(self, source)
+
+
+import typing  # noqa: E402
+
+if typing.TYPE_CHECKING:  # the names of Reasoner.load's signature (no import at run time)
+    from .knowledge import Source
+    from .snepslog import Command
