@@ -9,8 +9,9 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import TextIO
 
+from .acting.checks import find_mistakes
 from .errors import SnepsError, internal_error, read_source
-from .session import Record, Session, entry_point_acts, load_acts
+from .session import Record, Session, entry_point_acts
 from .snepslog import Command
 
 __all__ = ["main", "printer", "repl"]
@@ -53,8 +54,12 @@ def printer(
                 e.write(f"{where}{r.message}\n")
         elif r.type in ("trace", "decision"):
             o.write(f"; {r.text}\n")
+        elif r.type == "world":  # issue 16: a simulated body's voice (sneps.simrun)
+            o.write(f"**{r.text}**\n")
         elif r.type == "warning":
             where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
+            if "column" in r.extra and where:  # issue 16: a mistake seen before the file runs
+                where = f"{where[:-2]}:{r.extra['column']}: "
             e.write(f"{where}warning: {r.message}\n")
         o.flush()
 
@@ -69,10 +74,15 @@ def run_files(
 
     ``acts`` are Python module files registering primitive acts (with those of the installed
     ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant."""
+    from .simrun import load_acts_module, simulate  # issue 16: a simulated body, if given
+
+    body = None
     try:
         table = entry_point_acts()
         for module in acts:
-            table.update(load_acts(module))
+            loaded = load_acts_module(module)
+            table.update(loaded.acts)
+            body = loaded.body or body
     except SnepsError as exc:
         sys.stderr.write(f"error: {exc.message}\n")
         return 2
@@ -89,6 +99,17 @@ def run_files(
         except SnepsError as exc:
             sys.stderr.write(exc.located(path).format() + "\n")
             return 2
+    # ---- issue 16 (agent-checks): mistakes seen before anything runs; a simulated body
+    for path, commands in parsed:
+        for m in find_mistakes(path, commands):
+            session.emit(Record("warning", m.line, path, message=m.message, extra={"column": m.column}))
+    if body is not None:
+        try:
+            simulate(session, body)
+        except SnepsError as exc:
+            sys.stderr.write(f"error: {exc.message}\n")
+            return 2
+    # ---- end issue 16
     for path, commands in parsed:
         session.run(commands, path)
     return 0

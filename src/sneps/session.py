@@ -105,6 +105,7 @@ class Session:
         self._upcoming: list[Command] = []
         self._at = 0
         # ---- contexts and belief revision (SNeBR): end
+        self.after_command: Callable[[], None] | None = None  # issue 16: see sneps.simrun
 
     # ------------------------------------------------------------------ running
 
@@ -132,6 +133,8 @@ class Session:
             self.file, self.line = file, command.line
             try:
                 self._dispatch(command)
+                if self.after_command is not None:  # issue 16: a simulated world runs (simrun)
+                    self.after_command()
             except SnepsError as err:
                 self._warn(err.message)
             except RecursionError:

@@ -107,6 +107,8 @@ class Base:
     _abandon_checked: int
     _abandon_now: tuple[int, set[Term]]
     _steps: int
+    _drains: int
+    _planning: dict[Term, tuple[int, int]]
     _open: dict[Term, int]
     _prune_at: int
     _observers: list[Callable[[Any], None]]
@@ -122,6 +124,32 @@ class Base:
     def _perform_control(self, f: str, act: Term, args: tuple[Term, ...], k: K) -> None:
         """Perform a control act (defined by :mod:`.control`)."""
         raise NotImplementedError
+
+    def _instant(self) -> tuple[int, int]:
+        """Where the executive is: the reaction to which event (one instant: no time passes
+        within it) and the version of the knowledge base. Two acts begun with the same
+        instant had nothing changed between them."""
+        return self._drains, self.kb.version
+
+    def _done_for_itself(self, act: Term) -> bool:
+        """Is ``act`` done, through the acts it is done for, for ``act`` itself (its plan
+        performs it again)?"""
+        reason = self.prov.purpose.get(act)
+        seen: set[Term] = set()
+        cur = reason.parent if reason is not None else None
+        while cur is not None and cur not in seen:
+            if cur is act:
+                return True
+            seen.add(cur)
+            reason = self.prov.purpose.get(cur)
+            cur = reason.parent if reason is not None else None
+        return False
+
+    def _no_progress(self, act: Term, why: str) -> None:
+        """Warn that ``act`` is given up: performing it again would change nothing, for
+        ever, in this instant (``why`` says what it did)."""
+        self._warn(f"gave up {act}: {why}, in the same instant, with no belief changed since: "
+                   "it would go on for ever")
 
     def _runnings(self) -> list[Running]:
         """The on-going acts, each once (an act may hold several modalities)."""

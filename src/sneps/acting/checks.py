@@ -10,22 +10,46 @@ knowledge it is added to, and refused with ``FILE:LINE:COL: error: MESSAGE`` for
   ``Holds(p-higher(b, a), NOW)``): no situation can make them consistent. Priorities
   concluded by rules may still meet in a cycle in some situation; the executive warns of
   that and treats the acts as equal (docs/acting.md);
-- a proposition told outright whose negation is told outright too.
+- a proposition told outright whose negation is told outright too;
+- the mistakes :func:`find_mistakes` finds in one command: an act told as a belief
+  (``disbelieve(Lit(hall)).``, where ``perform`` was meant: it is stored, never done); a
+  variable nothing binds, which makes a policy or a plan that can never be used as meant
+  (``all(x)(wheneverdo(Lit, say(x)))``: ``x`` is not in the condition; ``all(r)(ActPlan(
+  Clean, snif(if(Dark(r), ...))))``: no ``Clean`` binds ``r``), or a performed act whose
+  condition never holds (``perform sniterate(if(Dark(?r), ...))``: only ``withsome`` and
+  ``withall`` bind a variable).
+
+``sneps run`` warns of the mistakes of :func:`find_mistakes` (with ``FILE:LINE:COL``)
+before a file runs, and runs it all the same, as SNePS 2.8 would.
 
 Nothing read is evaluated; the check only looks at the terms.
 """
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 
 from ..errors import SnepsError
 from ..snepslog import Command
-from ..terms import App, Constant, Term, TermSet, Variable, act_name, complement, is_literal, parts
+from ..terms import (
+    All,
+    App,
+    Constant,
+    Term,
+    TermSet,
+    Variable,
+    act_name,
+    complement,
+    is_literal,
+    parts,
+    var,
+)
 from .base import CONTROL, MENTAL
 from .policies import POLICIES
 
-__all__ = ["check_knowledge"]
+__all__ = ["Mistake", "check_knowledge", "find_mistakes"]
 
 _NOW = ("NOW", "*NOW")
 
@@ -60,6 +84,8 @@ def check_knowledge(
             if c.term is None or c.kind not in ("assert", "assert-forward", "perform"):
                 continue
             if blamed:
+                for mistake in find_mistakes(file, [c], primitive):
+                    raise mistake.error()
                 for act in _acts_in(c.term, top=c.kind == "perform"):
                     if not performable(act_name(act)):
                         raise _error(f"{act} cannot be performed: it is not a primitive act and "
@@ -177,3 +203,140 @@ def _clause_terms(args: Sequence[Term]) -> Iterator[App]:
         for c in (arg.items if isinstance(arg, TermSet) else (arg,)):
             if isinstance(c, App) and c.functor in ("if", "else"):
                 yield c
+
+
+# ---------------------------------------------------------------------- one command's mistakes
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A mistake in a command, where it is: ``FILE:LINE:COL``, and what it is."""
+
+    message: str
+    file: str
+    line: int
+    column: int
+    source_line: str | None = None
+
+    def error(self) -> SnepsError:
+        """The mistake as a located error (an agent refuses the file)."""
+        return SnepsError(self.message, file=self.file, line=self.line, column=self.column,
+                          source_line=self.source_line)
+
+    def format(self, severity: str = "warning") -> str:
+        """``FILE:LINE:COL: warning: MESSAGE``."""
+        return f"{self.file}:{self.line}:{self.column}: {severity}: {self.message}"
+
+
+def find_mistakes(
+    file: str, commands: Sequence[Command], primitive: Callable[[str], bool] = lambda name: False,
+) -> list[Mistake]:
+    """The mistakes each command of ``commands`` makes on its own, in order: a told wff
+    that is an act (a mental or control act, or one for which ``primitive(name)`` holds),
+    and variables that nothing binds (see the module's text)."""
+    out: list[Mistake] = []
+    for c in commands:
+        t = c.term
+        if t is None:
+            continue
+        if c.kind in ("assert", "assert-forward"):
+            name = act_name(t) if isinstance(t, App | Constant) else None
+            if name is not None and (name in MENTAL or name in CONTROL or primitive(name)):
+                out.append(_mistake(
+                    f"{t} is an act, told here as a belief: it is stored, not done "
+                    f"(perform {t} performs it)", file, c))
+                continue
+            out.extend(_mistake(m, file, c, v) for m, v in _unbound_in_told(t))
+        elif c.kind == "perform":
+            for v, where in _free_in_act(t, frozenset()):
+                out.append(_mistake(
+                    f"the variable {v} of {where} is bound to nothing (only withsome and "
+                    f"withall bind the variables of an act performed): {where} never holds "
+                    "and is never done", file, c, v))
+    return out
+
+
+def _unbound_in_told(t: Term) -> Iterator[tuple[str, Variable]]:
+    """A told ``all(...)(P)`` whose ``P`` is a policy, ``ActPlan`` or ``GoalPlan`` with a
+    variable in its act (or plan) that is not in its condition (or act, or goal)."""
+    vs: set[Variable] = set()
+    body = t
+    while isinstance(body, All):
+        vs.update(body.vars)
+        body = body.body
+    if not vs or not (isinstance(body, App) and len(body.args) == 2):
+        return
+    f = body.functor
+    if f not in POLICIES and f not in ("ActPlan", "GoalPlan"):
+        return
+    head, act = body.args
+    binding = set(_vars(head))
+    for v, _ in _free_in_act(act, frozenset(binding)):
+        if v not in vs:
+            continue
+        if f in POLICIES:
+            yield (f"the variable {v.name} of {body} is not in its condition {head}: nothing "
+                   f"binds it when the policy fires"), v
+        elif f == "ActPlan":
+            yield (f"the variable {v.name} of the plan {act} is not in the act {head}: no "
+                   f"act binds it, and {head} has no plan"), v
+        else:
+            yield (f"the variable {v.name} of the plan {act} is not in the goal {head}: "
+                   f"nothing binds it"), v
+        return
+
+
+def _vars(t: Term) -> Iterator[Variable]:
+    for s in _subterms(t):
+        if isinstance(s, Variable):
+            yield s
+
+
+def _free_in_act(t: Term, bound: frozenset[Variable]) -> Iterator[tuple[Variable, Term]]:
+    """The variables of the act ``t`` that nothing binds (a ``withsome`` or ``withall``
+    binds its variables, a bare name ``x`` there standing for ``?x``; ``all(x)(...)``
+    binds ``x``), each once, with the smallest term around it that is an act's part."""
+    seen: set[Variable] = set()
+    todo: list[tuple[Term, frozenset[Variable], Term]] = [(t, bound, t)]
+    while todo:
+        cur, b, around = todo.pop()
+        if isinstance(cur, Variable):
+            if cur not in b and cur not in seen:
+                seen.add(cur)
+                yield cur, around
+            continue
+        if isinstance(cur, All):
+            todo.append((cur.body, b | set(cur.vars), around))
+            continue
+        if isinstance(cur, App) and cur.functor in ("withsome", "withall") and len(cur.args) >= 3:
+            named = {m if isinstance(m, Variable) else var("?" + str(m).lstrip("?"))
+                     for m in _members(cur.args[0])}
+            todo.extend((a, b | named, a) for a in reversed(cur.args[1:]))
+            continue
+        if isinstance(cur, App) and cur.functor in ("if", "else"):
+            todo.extend((a, b, a) for a in reversed(cur.args))
+            continue
+        todo.extend((a, b, cur if isinstance(cur, App) else around) for a in reversed(parts(cur)))
+
+
+def _members(t: Term) -> tuple[Term, ...]:
+    return tuple(t.items) if isinstance(t, TermSet) else (t,)
+
+
+def _mistake(message: str, file: str, c: Command, v: Variable | None = None) -> Mistake:
+    """A mistake of ``c``, at the variable ``v``'s first place in its text after the
+    quantifiers (at the command's start when there is none)."""
+    lines = c.text.splitlines() or [""]
+    line, column = c.line, c.column
+    if v is not None:
+        head = re.match(r"\s*(?:perform\s+)?(?:all\([^)]*\)\s*\(\s*)*", c.text)
+        name = re.escape(v.name.lstrip("?"))
+        found = re.compile(rf"(?<![\w?-])\??{name}(?![\w-])").search(c.text, head.end() if head else 0)
+        if found is not None:
+            before = c.text[:found.start()]
+            nl = before.count("\n")
+            line = c.line + nl
+            column = (c.column + len(before)) if nl == 0 else len(before) - before.rfind("\n")
+    shown = lines[line - c.line] if line - c.line < len(lines) else lines[0]
+    source = " " * (c.column - 1) + shown if line == c.line else shown
+    return Mistake(message, file, line, column, source)

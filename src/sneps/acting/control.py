@@ -200,10 +200,16 @@ class Control(Performing):
             return
         if isinstance(chosen, Term):
             self._hold(act)
+            began = self._instant()
 
             def again(ok: bool) -> None:
                 self._release(act)
-                if ok:
+                if ok and self._instant() == began:
+                    # The round changed nothing (a disbelieve that cannot withdraw what it
+                    # names): every round would be this one.
+                    self._no_progress(act, f"its round performed {chosen} and another would follow")
+                    k(False)
+                elif ok:
                     self.stack.append(Item(act, [k]))
                 else:
                     k(False)

@@ -98,6 +98,8 @@ class Executive(Control):
         self._abandon_checked = -1
         self._abandon_now = (-1, set())  # kb version -> abandoned acts
         self._steps = 0  # acts performed since the executive began reacting to an event
+        self._drains = 0  # the events reacted to so far (the instants)
+        self._planning = {}  # acts whose plans began in this instant -> the instant then
         self._open = {}  # acts under way with a continuation to come
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self._observers = []  # called with each decision (observe_decisions)
@@ -228,6 +230,8 @@ class Executive(Control):
             return
         self._draining = True
         self._steps = 0
+        self._drains += 1
+        self._planning.clear()
         try:
             while True:
                 if self._deferred:

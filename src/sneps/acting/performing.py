@@ -86,6 +86,13 @@ class Performing(Deciding):
             self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan")
             k(False)
             return
+        if self._planning.get(act) == self._instant() and self._done_for_itself(act):
+            # Its plan performs it again with nothing changed: the same plan would be
+            # chosen again and again (ActPlan(A, snsequence(A, A))).
+            self._no_progress(act, "its plan performs it again")
+            k(False)
+            return
+        self._planning[act] = self._instant()
         plan = self._choose(plans)
         self._trace(f"plan for {act}: {plan}")
         outer = through(k)
