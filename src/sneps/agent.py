@@ -188,7 +188,7 @@ class Agent:
             self.executive.attach(name, fn)
         bind = getattr(body, "bind", None)
         if callable(bind):
-            bind(self.executive, self.record)
+            bind(self.executive, self._body_record)
         elif body is not None and hasattr(body, "executive"):
             body.executive = self.executive  # e.g. sneps.acting.scripted.ScriptedBody
         self.lexicon = lexicon if isinstance(lexicon, Lexicon) else Lexicon.load(os.fspath(lexicon))
@@ -532,6 +532,13 @@ class Agent:
             reporter.flush()
         self.record({"type": "world", "text": text})
         self.line("world", text)
+
+    def _body_record(self, r: dict[str, Any]) -> None:
+        """A record of the body: a line in the world's voice goes to the transcript too."""
+        if r.get("type") == "world":
+            self.world_line(str(r.get("text", "")))
+        else:
+            self.record(r)
 
     def _say(self, text: str) -> None:
         self.record({"type": "say", "text": text})

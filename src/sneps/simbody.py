@@ -275,6 +275,12 @@ class SimBody:
             self._settle_due = True
             self._later(self._settle)
 
+    def world(self, text: str) -> None:
+        """A line in the world's own voice (``The robot stops in the corridor.``): a
+        ``world`` record. An :class:`~sneps.agent.Agent` puts it in its transcript too
+        (``**...**``); ``sneps run --acts`` prints it (:mod:`sneps.simrun`)."""
+        self.record({"type": "world", "text": text})
+
     def work(self, key: Hashable, seconds: float) -> ActProcess:
         """Wait until ``seconds`` of work on ``key`` (usually the act) are done, counting the
         work done before a stop: ``yield from self.work(act, 5.0)`` stopped after 2 s waits
