@@ -8,5 +8,5 @@ out=${1:-docs/api}
 python -W error -m pdoc -o "$out" \
   sneps sneps.errors sneps.terms sneps.kb sneps.inference sneps.snepslog sneps.session \
   sneps.acting sneps.acting.executive sneps.acting.scripted sneps.acting.checks \
-  sneps.acting.priority sneps.english sneps.agent sneps.knowledge sneps.records sneps.simbody
+  sneps.acting.priority sneps.english sneps.agent sneps.knowledge sneps.records sneps.simbody sneps.simrun
 echo "API reference written to $out/index.html"
