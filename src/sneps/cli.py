@@ -54,16 +54,29 @@ def printer(
                 e.write(f"{where}{r.message}\n")
         elif r.type in ("trace", "decision"):
             o.write(f"; {r.text}\n")
-        elif r.type == "world":  # issue 16: a simulated body's voice (sneps.simrun)
-            o.write(f"**{r.text}**\n")
         elif r.type == "warning":
             where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
-            if "column" in r.extra and where:  # issue 16: a mistake seen before the file runs
-                where = f"{where[:-2]}:{r.extra['column']}: "
             e.write(f"{where}warning: {r.message}\n")
         o.flush()
 
     return emit
+
+
+def _issue16_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[Record], None]:
+    """Issue 16: ``emit``, and as plain text, a simulated body's ``world`` lines between
+    asterisks and a mistake's warning at its ``FILE:LINE:COL`` (sneps.simrun, checks)."""
+    if jsonl:
+        return emit
+
+    def text(r: Record) -> None:
+        if r.type == "world":
+            sys.stdout.write(f"**{r.text}**\n")
+        elif r.type == "warning" and "column" in r.extra and r.file:
+            sys.stderr.write(f"{r.file}:{r.line}:{r.extra['column']}: warning: {r.message}\n")
+        else:
+            emit(r)
+
+    return text
 
 
 def run_files(
@@ -89,7 +102,7 @@ def run_files(
     except (OSError, ImportError, SyntaxError) as exc:
         sys.stderr.write(f"error: --acts: cannot load {exc}\n")
         return 2
-    session = Session(printer(jsonl, with_file=len(paths) > 1), trace=trace, acts=table,
+    session = Session(_issue16_printer(printer(jsonl, with_file=len(paths) > 1), jsonl), trace=trace, acts=table,
                       max_steps=max_steps)
     parsed = []
     for path in paths:

@@ -84,14 +84,22 @@ def check_knowledge(
             if c.term is None or c.kind not in ("assert", "assert-forward", "perform"):
                 continue
             if blamed:
-                for mistake in find_mistakes(file, [c], primitive):
-                    raise mistake.error()
-                for act in _acts_in(c.term, top=c.kind == "perform"):
-                    if not performable(act_name(act)):
-                        raise _error(f"{act} cannot be performed: it is not a primitive act and "
-                                     "no ActPlan is known for it", file, c)
+                _check_command(file, c, primitive, performable)
             if c.kind != "perform":
                 _check_told(c.term, file, c, blamed, told, edges)
+
+
+def _check_command(file: str, c: Command, primitive: Callable[[str], bool],
+                   performable: Callable[[str], bool]) -> None:
+    """Raise the first mistake of one command on its own: one of :func:`find_mistakes`, or
+    an act that nothing can perform."""
+    for mistake in find_mistakes(file, [c], primitive):
+        raise mistake.error()
+    assert c.term is not None
+    for act in _acts_in(c.term, top=c.kind == "perform"):
+        if not performable(act_name(act)):
+            raise _error(f"{act} cannot be performed: it is not a primitive act and "
+                         "no ActPlan is known for it", file, c)
 
 
 def _check_told(

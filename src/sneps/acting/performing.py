@@ -81,6 +81,10 @@ class Performing(Deciding):
             self._log_act(act, Phase.END, None)
             k(self._finished(act))
             return
+        self._perform_by_plan(act, k)
+
+    def _perform_by_plan(self, act: Term, k: K) -> None:
+        """Perform ``act`` by one of its plans (chosen when there are several)."""
         plans = self._about("ActPlan", act)
         if not plans:
             self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan")
