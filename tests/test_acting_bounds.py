@@ -1,6 +1,7 @@
 """An act performed without end in one instant is given up.
 
-A loop that acts runs in constant memory.
+A loop that changes nothing is given up as it comes round again; one whose rounds change
+beliefs, at the bound on the acts of one instant. A loop that acts runs in constant memory.
 """
 
 from __future__ import annotations
@@ -51,15 +52,25 @@ def test_a_plan_that_performs_itself_without_acting_is_given_up_with_a_warning_a
     assert time.process_time() - started < 30  # it used to run until the machine killed it
     warnings = [r for r in records if r.type == "warning"]
     assert len(warnings) == 1 and warnings[0].line == 2
-    assert "gave up A" in (warnings[0].message or "") or "gave up snsequence(A, A)" in (
-        warnings[0].message or ""
-    )
-    assert f"{MAX_STEPS} acts were performed in one instant" in (warnings[0].message or "")
+    assert (warnings[0].message or "").startswith("gave up A: its plan performs it again")
     assert [r.text for r in records if r.type == "say"] == ["after"]
 
 
+TOGGLE = "snif(if(On, disbelieve(On)), else(believe(On)))"
+"""An act that changes a belief each time: a loop doing it makes progress of a kind."""
+
+
+@pytest.mark.timeout(60)
+def test_a_plan_that_performs_itself_changing_beliefs_is_given_up_at_the_bound() -> None:
+    records: list[Record] = []
+    session = Session(records.append)
+    session.run_text(f"ActPlan(A, snsequence({TOGGLE}, A, A)).\nperform A\n", "loop.snepslog")
+    warnings = [r.message or "" for r in records if r.type == "warning"]
+    assert len(warnings) == 1 and f"{MAX_STEPS} acts were performed in one instant" in warnings[0]
+
+
 def test_a_recursing_plan_is_stopped_within_the_bound_in_bounded_memory() -> None:
-    peak, warnings = _peak("ActPlan(A, snsequence(A, A)).", max_steps=5_000)
+    peak, warnings = _peak(f"ActPlan(A, snsequence({TOGGLE}, A, A)).", max_steps=5_000)
     assert len(warnings) == 1 and "5000 acts were performed in one instant" in warnings[0]
     assert peak < 20_000_000
 
@@ -72,7 +83,7 @@ def test_the_bound_on_acts_in_one_instant_is_counted_afresh_at_every_event() -> 
 
 
 def test_a_loop_that_acts_runs_in_constant_memory() -> None:
-    loop = "ActPlan(A, snsequence(say(x), A))."
+    loop = f"ActPlan(A, snsequence(say(x), {TOGGLE}, A))."
     small, warnings_small = _peak(loop, max_steps=2_000)
     large, warnings_large = _peak(loop, max_steps=20_000)
     assert len(warnings_small) == len(warnings_large) == 1
