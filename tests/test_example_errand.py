@@ -112,7 +112,7 @@ def test_an_acts_module_may_give_a_body_and_no_acts(tmp_path: Path) -> None:
 def test_an_acts_module_with_neither_acts_nor_a_body_is_refused(tmp_path: Path) -> None:
     f = tmp_path / "empty.py"
     f.write_text("X = 1\n")
-    with pytest.raises(SnepsError, match="must define ACTS \\(or BODY\\)"):
+    with pytest.raises(SnepsError, match="must define ACTS \\(a dict of name to function\\) or BODY"):
         load_acts_module(str(f))
 
 

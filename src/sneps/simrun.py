@@ -70,15 +70,14 @@ def load_acts_module(path: str) -> ActsModule:
         raise SnepsError(f"--acts {path}: BODY must be a SimBody subclass or a function of a "
                          "SimPy environment returning a body")
     has_acts = getattr(module, "ACTS", None) is not None or callable(getattr(module, "register", None))
-    if body is not None and not has_acts:
+    if not has_acts and body is None:
+        raise SnepsError(f"--acts {path}: the module must define ACTS (a dict of name to "
+                         "function) or BODY (a SimBody)")
+    if not has_acts:
         return ActsModule({}, body)
     from .session import _acts_of  # the same rules as ``load_acts``
 
-    try:
-        acts = _acts_of(module, path)
-    except SnepsError as err:
-        raise SnepsError(err.message.replace("must define ACTS,", "must define ACTS (or BODY),")) from None
-    return ActsModule(acts, body)
+    return ActsModule(_acts_of(module, path), body)
 
 
 class SimulatedWorld:
