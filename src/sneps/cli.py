@@ -9,8 +9,9 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import TextIO
 
+from .acting.checks import find_mistakes
 from .errors import SnepsError, internal_error, read_source
-from .session import Record, Session, entry_point_acts, load_acts
+from .session import Record, Session, entry_point_acts
 from .snepslog import Command
 
 __all__ = ["main", "printer", "repl"]
@@ -62,6 +63,23 @@ def printer(
     return emit
 
 
+def _issue16_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[Record], None]:
+    """Issue 16: ``emit``, and as plain text, a simulated body's ``world`` lines between
+    asterisks and a mistake's warning at its ``FILE:LINE:COL`` (sneps.simrun, checks)."""
+    if jsonl:
+        return emit
+
+    def text(r: Record) -> None:
+        if r.type == "world":
+            sys.stdout.write(f"**{r.text}**\n")
+        elif r.type == "warning" and "column" in r.extra and r.file:
+            sys.stderr.write(f"{r.file}:{r.line}:{r.extra['column']}: warning: {r.message}\n")
+        else:
+            emit(r)
+
+    return text
+
+
 def run_files(
     paths: Sequence[str], jsonl: bool, trace: bool, acts: Sequence[str] = (),
     max_steps: int | None = None,
@@ -70,17 +88,22 @@ def run_files(
 
     ``acts`` are Python module files registering primitive acts (with those of the installed
     ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant."""
+    from .simrun import load_acts_module, simulate  # issue 16: a simulated body, if given
+
+    body = None
     try:
         table = entry_point_acts()
         for module in acts:
-            table.update(load_acts(module))
+            loaded = load_acts_module(module)
+            table.update(loaded.acts)
+            body = loaded.body or body
     except SnepsError as exc:
         sys.stderr.write(f"error: {exc.message}\n")
         return 2
     except (OSError, ImportError, SyntaxError) as exc:
         sys.stderr.write(f"error: --acts: cannot load {exc}\n")
         return 2
-    session = Session(printer(jsonl, with_file=len(paths) > 1), trace=trace, acts=table,
+    session = Session(_issue16_printer(printer(jsonl, with_file=len(paths) > 1), jsonl), trace=trace, acts=table,
                       max_steps=max_steps)
     parsed = []
     for path in paths:
@@ -90,6 +113,17 @@ def run_files(
         except SnepsError as exc:
             sys.stderr.write(exc.located(path).format() + "\n")
             return 2
+    # ---- issue 16 (agent-checks): mistakes seen before anything runs; a simulated body
+    for path, commands in parsed:
+        for m in find_mistakes(path, commands):
+            session.emit(Record("warning", m.line, path, message=m.message, extra={"column": m.column}))
+    if body is not None:
+        try:
+            simulate(session, body)
+        except SnepsError as exc:
+            sys.stderr.write(f"error: {exc.message}\n")
+            return 2
+    # ---- end issue 16
     for path, commands in parsed:
         session.run(commands, path)
     return 0
