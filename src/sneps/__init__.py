@@ -7,7 +7,9 @@ it. What is public is documented, typed and kept working; anything else may chan
 The layers, each in one place:
 
 - :mod:`sneps.terms`: interned terms (the Uniqueness Principle) and their canonical form;
-- :mod:`sneps.kb`: beliefs, hypotheses and derived beliefs with their support, indexes;
+- :mod:`sneps.kb`: beliefs, hypotheses and derived beliefs with their support, indexes
+  (:mod:`sneps.origins` their origin sets, :mod:`sneps.contexts` the contexts,
+  :mod:`sneps.keys` the index keys); :mod:`sneps.snebr`: belief revision;
 - :mod:`sneps.inference`: rules, connectives, quantifiers; forward and backward inference;
 - :mod:`sneps.snepslog`: the SNePSLOG language (a lark grammar shipped as package data);
 - :mod:`sneps.acting`: SNeRE and the paper's prioritized acting (the executive);

@@ -1,0 +1,113 @@
+"""Literal keys: how a proposition is indexed and how its changes are counted.
+
+:func:`literal_key` gives a literal's ``(negated, functor, arity)``, the key of the
+knowledge base's indexes and of the rules' trigger and conclusion indexes;
+:func:`change_keys` and :func:`dependency_key` the keys under which a change of a literal is
+counted and a cached answer depends (see :class:`~sneps.kb.KnowledgeBase`'s ``changed``);
+:func:`distribution` the atoms a set argument distributes to.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable
+from typing import TypeVar
+
+from .terms import App, Constant, Not, Term, TermSet, app
+
+__all__ = ["ChangeKey", "Key", "change_keys", "dependency_key", "distribution", "literal_key"]
+
+Key = tuple[bool, str, int]
+ChangeKey = tuple[str, ...]
+
+
+V = TypeVar("V")
+_MEMO_LIMIT = 1_000_000  # terms whose keys are remembered (terms are interned and immutable)
+_LITERAL_KEYS: dict[Term, Key | None] = {}
+_CHANGE_KEYS: dict[Term, tuple[ChangeKey, ...]] = {}
+
+
+def _remember(table: dict[Term, V], compute: Callable[[Term], V], t: Term) -> V:
+    """``compute(t)``, kept in ``table`` (while it is not too big)."""
+    value = compute(t)
+    if len(table) < _MEMO_LIMIT:
+        table[t] = value
+    return value
+
+
+def literal_key(t: Term) -> Key | None:
+    """``(negated, functor, arity)`` of a literal, or None for anything else."""
+    try:
+        return _LITERAL_KEYS[t]
+    except KeyError:
+        return _remember(_LITERAL_KEYS, _literal_key, t)
+
+
+def _literal_key(t: Term) -> Key | None:
+    negated = False
+    if isinstance(t, Not):
+        negated = True
+        t = t.arg
+    if isinstance(t, App):
+        return (negated, t.functor, len(t.args))
+    if isinstance(t, Constant):
+        return (negated, t.name, 0)
+    return None
+
+
+def _head(t: Term) -> str | None:
+    if isinstance(t, App):
+        return t.functor
+    if isinstance(t, Constant):
+        return t.name
+    return None
+
+
+def change_keys(t: Term) -> tuple[ChangeKey, ...]:
+    """The keys under which a change of the literal ``t`` is counted: its predicate
+    ``(functor, arity)`` and, when it has arguments, the predicate with the head of its first
+    argument (``("Holds", "2", "abandon")`` for ``Holds(abandon(a), NOW)``), so that a cached
+    answer about ``Holds(abandon(?x), NOW)`` outlives a change of ``Holds(p-higher(a, b), NOW)``.
+    A set in first place counts under each of its members' heads. Nothing for a non-literal."""
+    try:
+        return _CHANGE_KEYS[t]
+    except KeyError:
+        return _remember(_CHANGE_KEYS, _change_keys, t)
+
+
+def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
+    if isinstance(t, Not):
+        t = t.arg
+    if isinstance(t, Constant):
+        return ((t.name, "0"),)
+    if not isinstance(t, App):
+        return ()
+    pred = (t.functor, str(len(t.args)))
+    first = t.args[0] if t.args else None
+    if isinstance(first, TermSet):
+        heads = {h for m in first.items if (h := _head(m)) is not None}
+        return (pred, *((*pred, h) for h in sorted(heads)))
+    h = None if first is None else _head(first)
+    return (pred,) if h is None else (pred, (*pred, h))
+
+
+def dependency_key(pattern: Term) -> ChangeKey | None:
+    """The change key an answer about the literal ``pattern`` depends on: the predicate with
+    the head of its first argument when that is known (a constant, or a function term even
+    with variables inside), else the predicate alone. None for a non-literal."""
+    atom = pattern.arg if isinstance(pattern, Not) else pattern
+    keys = change_keys(atom)
+    if not keys:
+        return None
+    if isinstance(atom, App) and atom.args and isinstance(atom.args[0], TermSet):
+        return keys[0]
+    return keys[-1]
+
+
+def distribution(p: Term) -> list[Term]:
+    """The atoms a set argument distributes to: ``P({a, b}, c)`` gives ``P(a, c)`` and
+    ``P(b, c)``; an atom with no set argument gives nothing."""
+    if type(p) is not App or not any(type(a) is TermSet for a in p.args):
+        return []
+    choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
+    return [app(p.functor, *combo) for combo in itertools.product(*choices)]

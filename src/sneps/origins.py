@@ -1,0 +1,185 @@
+"""Supports and origin sets: the hypotheses each belief rests on, as bit masks.
+
+As SNePS 2.8 does, every belief keeps its *supports*: an origin tag (``hyp`` told, ``der``
+derived, ``ext`` extended by belief revision) and an *origin set*, the hypotheses it rests
+on. A derivation's origin sets are the unions of its premises' (one per combination, the
+minimal ones kept, at most :data:`MAX_ORIGIN_SETS`), computed when the justification is
+added and passed on to what depends on it when a belief gains a support. Origin sets are bit
+masks over the hypotheses (each hypothesis gets a bit, in the order told), so a union is one
+``|`` and "holds in this context" one ``&``. :class:`OriginSets` is the part of
+:class:`~sneps.kb.KnowledgeBase` that keeps them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+from .terms import Term
+
+if TYPE_CHECKING:
+    from .kb import Justification
+
+__all__ = ["MAX_ORIGIN_SETS", "OriginSets", "Support"]
+
+Support = tuple[str, frozenset[Term]]
+
+MAX_ORIGIN_SETS = 16  # origin sets kept per belief (the first minimal ones found)
+
+
+class OriginSets:
+    """The origin sets of the beliefs of a knowledge base (a part of
+    :class:`~sneps.kb.KnowledgeBase`, which holds the beliefs themselves)."""
+
+    hypotheses: dict[Term, None]  # the current context's, in the order told
+    derived: dict[Term, list[Justification]]
+    _dependents: dict[Term, dict[Term, None]]
+    _mask: int  # the current context's hypotheses, as a mask
+
+    def _init_origins(self) -> None:
+        # Each hypothesis (of any context) has a bit; a derived belief's origin sets are
+        # masks of those bits, with their tags, in the order found.
+        self._bit: dict[Term, int] = {}
+        self._own: dict[Term, int] = {}  # 1 << its bit, for each hypothesis
+        self._by_bit: list[Term] = []
+        self._origins: dict[Term, list[tuple[str, int]]] = {}
+
+    def _clear_origins(self) -> None:
+        self._bit.clear()
+        self._own.clear()
+        self._by_bit.clear()
+        self._origins.clear()
+
+    def origin_sets(self, p: Term) -> list[Support]:
+        """The supports of ``p``: ``("hyp", {p})`` when it is a hypothesis of the current
+        context, then each ``("der" | "ext", origin set)`` of its derivations, in the order
+        found (SNePS 2.8's support set, printed ``{<hyp,{wff1}>}`` in expert mode)."""
+        out: list[Support] = []
+        if p in self.hypotheses:
+            out.append(("hyp", frozenset((p,))))
+        for tag, m in self._origins.get(p, ()):
+            out.append((tag, self.hypotheses_of(m)))
+        return out
+
+    def hypotheses_of(self, mask: int) -> frozenset[Term]:
+        """The hypotheses whose bits are in ``mask``."""
+        out: list[Term] = []
+        while mask:
+            low = mask & -mask
+            out.append(self._by_bit[low.bit_length() - 1])
+            mask ^= low
+        return frozenset(out)
+
+    def origin_masks(self, p: Term) -> list[int]:
+        """The origin sets of ``p`` that hold in the current context, as masks (``p``'s own
+        bit first when it is a hypothesis here)."""
+        out = [self._own[p]] if p in self.hypotheses else []
+        ctx = self._mask
+        out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
+        return out
+
+    def order_told(self, p: Term) -> int:
+        """The rank of ``p`` among the hypotheses, in the order first told (for sorting)."""
+        return self._bit_of(p)
+
+    def mask_of(self, ps: Iterable[Term]) -> int:
+        """The mask of hypotheses ``ps`` (each given a bit if it has none yet)."""
+        m = 0
+        for q in ps:
+            m |= 1 << self._bit_of(q)
+        return m
+
+    def _bit_of(self, p: Term) -> int:
+        bit = self._bit.get(p)
+        if bit is None:
+            bit = self._bit[p] = len(self._by_bit)
+            self._own[p] = 1 << bit
+            self._by_bit.append(p)
+        return bit
+
+    def _masks(self, t: Term) -> list[int]:
+        """Every origin set of ``t`` as a mask, its own bit first if it is a hypothesis here."""
+        own = [self._own[t]] if t in self.hypotheses else []
+        found = self._origins.get(t)
+        if found:
+            own.extend(m for _, m in found)
+        return own
+
+    def _combine(self, terms: Iterable[Term], fixed: Term | None, fixed_masks: int) -> list[int]:
+        """The origin sets of a derivation from ``terms``: one union per combination of
+        their origin sets, the minimal ones, at most :data:`MAX_ORIGIN_SETS` (``fixed``,
+        when given, contributes only ``fixed_masks``: a new support passed on)."""
+        if fixed is None:  # the common case: every term has one origin set
+            one = 0
+            hyps, origins, own = self.hypotheses, self._origins, self._own
+            for t in terms:
+                found = origins.get(t)
+                if t in hyps:
+                    if found:
+                        break
+                    one |= own[t]
+                elif found is not None and len(found) == 1:
+                    one |= found[0][1]
+                else:
+                    break
+            else:
+                return [one]
+        acc = [0]
+        for t in terms:
+            ms = [fixed_masks] if t is fixed else self._masks(t)
+            if not ms:
+                return []
+            if len(ms) == 1 and len(acc) == 1:
+                acc[0] |= ms[0]
+                continue
+            nxt: list[int] = []
+            for a in acc:
+                for m in ms:
+                    _keep_minimal(nxt, a | m)
+            acc = nxt[:MAX_ORIGIN_SETS]
+        return acc
+
+    def _add_origins(self, p: Term, tag: str, masks: list[int]) -> list[int]:
+        """Add origin sets to ``p``'s supports; returns those that were new (not a superset
+        of one it had)."""
+        if not masks:
+            return []
+        have = self._origins.get(p)
+        if have is None:
+            self._origins[p] = [(tag, m) for m in masks]
+            return masks
+        gained: list[int] = []
+        for m in masks:
+            if any(h & m == h for _, h in have):
+                continue
+            have[:] = [(t, h) for t, h in have if m & h != m]
+            if len(have) < MAX_ORIGIN_SETS:
+                have.append((tag, m))
+                gained.append(m)
+        return gained
+
+    def _propagate(self, p: Term, gained: list[int]) -> None:
+        """``p`` gained origin sets: pass them on to what was derived from it."""
+        work = [(p, gained)]
+        while work:
+            q, masks = work.pop()
+            for d in list(self._dependents.get(q, ())):
+                for j in self.derived.get(d, ()):
+                    terms = j.terms()
+                    if q not in terms:
+                        continue
+                    new: list[int] = []
+                    for m in masks:
+                        new.extend(self._combine(terms, q, m))
+                    more = self._add_origins(d, j.tag, new)
+                    if more:
+                        work.append((d, more))
+
+
+def _keep_minimal(masks: list[int], m: int) -> None:
+    """Add ``m`` to ``masks`` unless it has a subset there; drop its supersets."""
+    for h in masks:
+        if h & m == h:
+            return
+    masks[:] = [h for h in masks if m & h != m]
+    masks.append(m)
