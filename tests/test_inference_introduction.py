@@ -5,7 +5,7 @@ which operate during backward chaining), and a conjunction as an antecedent
 from __future__ import annotations
 
 from sneps.inference import Reasoner
-from sneps.terms import app, entail, sym
+from sneps.terms import app, conj, entail, sym
 
 from conftest import Runner
 
@@ -106,3 +106,57 @@ def test_a_conjunction_as_antecedent_fires_on_forward_inference(kb: Runner) -> N
 def test_a_rule_between_predicates_of_no_arguments_is_introduced(kb: Runner) -> None:
     kb("robin() => bird(). bird() => animal().")
     assert kb.ask("robin() => animal()?") == ["robin() => animal()"]
+
+
+# andor(n,n)-Introduction and andor(0,0)-Introduction (manual, Rules of Inference: "operates
+# during backward chaining"): a conjunction asked whose parts hold becomes a derived belief.
+
+
+def test_a_conjunction_asked_becomes_believed_once_its_parts_are(kb: Runner) -> None:
+    kb("Hungry(rex).")
+    assert kb.ask("Hungry(rex) and Tired(rex)?") == []
+    assert listed(kb) == ["Hungry(rex)"]
+    kb("Tired(rex).")
+    assert kb.ask("Hungry(rex) and Tired(rex)?") == ["and{Hungry(rex), Tired(rex)}"]
+    assert "and{Hungry(rex), Tired(rex)}" in listed(kb)
+
+
+def test_an_introduced_conjunction_rests_on_its_parts_and_goes_with_them() -> None:
+    r = Reasoner()
+    hungry, tired = app("Hungry", sym("rex")), app("Tired", sym("rex"))
+    r.tell(hungry)
+    r.tell(tired)
+    both = conj([hungry, tired])
+    assert r.ask(both) == [both]
+    assert r.kb.believes(both) and not r.kb.is_hypothesis(both)
+    assert r.kb.origin_sets(both) == [("der", frozenset({hungry, tired}))]
+    r.untell(tired)
+    assert not r.kb.believes(both)
+
+
+def test_a_conjunction_whose_part_is_derived_is_introduced_and_rests_on_its_hypotheses() -> None:
+    r = Reasoner()
+    dog, animal, hungry = (app(f, sym("rex")) for f in ("Dog", "Animal", "Hungry"))
+    rule = entail([dog], [animal])
+    for p in (dog, rule, hungry):
+        r.tell(p)
+    both = conj([animal, hungry])
+    assert r.ask(both) == [both]
+    assert r.kb.origin_sets(both) == [("der", frozenset({dog, rule, hungry}))]
+    r.untell(dog)
+    assert not r.kb.believes(both)
+
+
+def test_each_instance_of_an_open_conjunction_asked_is_introduced(kb: Runner) -> None:
+    kb("Dog(rex). Dog(fido). Hungry(rex). Hungry(fido). Dog(tom).")
+    assert kb.ask("and{Dog(?x), Hungry(?x)}?") == ["and{Dog(fido), Hungry(fido)}", "and{Dog(rex), Hungry(rex)}"]
+    assert {"and{Dog(fido), Hungry(fido)}", "and{Dog(rex), Hungry(rex)}"} <= set(listed(kb))
+
+
+def test_a_nor_asked_becomes_believed_once_each_part_is_denied(kb: Runner) -> None:
+    kb("~Flies(rex).")
+    assert kb.ask("nor{Flies(rex), Swims(rex)}?") == []
+    assert listed(kb) == ["~Flies(rex)"]
+    kb("~Swims(rex).")
+    assert kb.ask("nor{Flies(rex), Swims(rex)}?") == ["nor{Flies(rex), Swims(rex)}"]
+    assert "nor{Flies(rex), Swims(rex)}" in listed(kb)

@@ -282,7 +282,11 @@ class Reasoner(Chaining):
                 for t in self.rules:
                     if isinstance(t, AndOr) and match(inst, t, {}) is not None:
                         out.add(t)
-        out.update(substitute(c, s) for s in self._join(parts))
+        for joined in self._join(parts):
+            inst = substitute(c, joined)
+            out.add(inst)
+            if inst.is_ground and not kb.believes(inst):
+                self._introduce_conjunction(inst, [substitute(x, joined) for x in parts])
         for part in parts:
             against = complement(part)
             for answer in self.ask(part):
@@ -290,6 +294,17 @@ class Reasoner(Chaining):
                 if s is not None and distinct(s, s) and (inst := substitute(c, s)).is_ground:
                     out.add(neg(inst))
         return sorted(out, key=str)
+
+    def _introduce_conjunction(self, c: Term, parts: list[Term]) -> None:
+        """And-introduction (``andor(n,n)``: ``P1, ..., Pn`` give ``and{P1, ..., Pn}``) and
+        ``andor(0,0)``-introduction (``~P1, ..., ~Pn`` give ``nor{P1, ..., Pn}``), as SNIP
+        does during backward chaining: the ground conjunction ``c`` whose ``parts`` all hold
+        is believed as derived from the beliefs they hold by (its origin sets are theirs,
+        joined); it is withdrawn with them."""
+        held = [self._held(x) for x in parts]
+        premises = tuple(h for h in held if h is not None)
+        if len(premises) == len(parts):
+            self.kb.add_derived(c, Justification(None, premises))
 
     def _join(self, parts: list[Term]) -> list[Subst]:
         """The bindings under which every part follows: the parts' answers joined, the part
