@@ -123,6 +123,22 @@ def test_auto_revision_removes_one_culprit_with_what_rests_on_it_and_believes_it
     assert sets(r.kb, str(n)) == [("ext", {"Pirate(bb)", "Educated(bb)"})]
 
 
+def test_a_proposition_told_against_a_nor_of_it_is_a_contradiction_revised() -> None:
+    # The manual: SNeBR recognises a contradiction when p and nor{p, ...} are asserted, in
+    # either order (no inference needed to meet ~p).
+    for order in (("nor{Icy(road), Wet(road)}", "Wet(road)"), ("Wet(road)", "nor{Icy(road), Wet(road)}")):
+        r = Reasoner()
+        br = revising(r)
+        told(r, *order, forward=False)
+        (c,) = br.contradictions()
+        assert {str(c.proposition), str(c.against)} == set(order)
+        assert c.nogoods == ((t(order[0]), t(order[1])),)
+        (rev,) = br.settle()
+        assert [str(x) for x in rev.culprits] == [order[0]]  # (a tie: the first told)
+        assert not r.kb.believes(t(order[0])) and r.kb.believes(t(order[1]))
+        assert sets(r.kb, f"~{order[0]}") == [("ext", {order[1]})]
+
+
 def test_the_explicit_order_removes_what_is_said_to_be_less_entrenched() -> None:
     r = Reasoner()
     br = revising(r, order="explicit")
@@ -132,6 +148,32 @@ def test_the_explicit_order_removes_what_is_said_to_be_less_entrenched() -> None
     (rev,) = br.settle()
     assert [str(c) for c in rev.culprits] == ["Pirate(bb)"]
     assert r.kb.believes(t(rule)) and r.kb.believes(t("Educated(bb)"))
+
+
+def test_the_explicit_order_asks_what_each_possible_culprit_is_less_entrenched_than() -> None:
+    # As SNePS 2.8 does, each possible culprit h is asked about (IsLessEntrenched(h, ?x)), by
+    # inference, and what that derives stays believed (here: the culprit, the rule, is less
+    # entrenched than Sailor(bb) too, which is no possible culprit).
+    r = Reasoner()
+    asked: list[str] = []
+
+    def ask(p: Term) -> list[Term]:
+        asked.append(str(p))
+        return r.ask(p)
+
+    br = BeliefRevision(r.kb, holds=r.holds, ask=ask, mode="auto", tie_mode="auto", order="explicit")
+    trans = "all(x, y, z)({IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=> IsLessEntrenched(x, z))"
+    rule = "all(x)(Pirate(x) => ~Educated(x))"
+    told(r, trans, forward=False)
+    told(r, rule, "Pirate(bb)")
+    told(r, f"IsLessEntrenched({rule}, Pirate(bb))", "IsLessEntrenched(Pirate(bb), Educated(bb))",
+         "IsLessEntrenched(Pirate(bb), Sailor(bb))", forward=False)
+    told(r, "Educated(bb)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == [rule]
+    assert asked == [f"IsLessEntrenched({h}, ?x)" for h in (rule, "Pirate(bb)", "Educated(bb)")]
+    derived = t(f"IsLessEntrenched({rule}, Sailor(bb))")
+    assert r.kb.believes(derived) and not r.kb.is_hypothesis(derived)
 
 
 def test_the_fluent_order_removes_a_fluent_first() -> None:
@@ -212,3 +254,45 @@ def test_culprit_found_among_ten_thousand_hypotheses() -> None:
     (rev,) = br.settle()
     assert len(rev.culprits) == 1
     assert not (r.kb.believes(t("G(a5000)")) and r.kb.believes(t("~G(a5000)")))
+
+
+def test_a_culprit_candidate_lists_the_beliefs_it_supports() -> None:
+    # The manual's assisted revision lists, with each possible culprit, every proposition
+    # it supports (itself first).
+    r = Reasoner()
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "and{Pirate(bb), Criminal(bb)}")
+    assert [str(p) for p in r.kb.supported_by(t("and{Pirate(bb), Criminal(bb)}"))] == [
+        "and{Criminal(bb), Pirate(bb)}", "Criminal(bb)", "Pirate(bb)", "~Educated(bb)",
+    ]
+    assert [str(p) for p in r.kb.supported_by(t("all(x)(Pirate(x) => ~Educated(x))"))] == [
+        "all(x)(Pirate(x) => ~Educated(x))", "~Educated(bb)",
+    ]
+    assert r.kb.supported_by(t("~Educated(bb)")) == []  # (no hypothesis)
+
+
+def test_a_proposition_believed_with_priority_is_more_entrenched_than_any_other_culprit() -> None:
+    # Prioritized belief revision (the believe act): p is more entrenched than any other
+    # possible culprit, though the ordering says it is less entrenched.
+    r = Reasoner()
+    br = revising(r, order="explicit")
+    told(r, "Wet(road)", "IsLessEntrenched(~Wet(road), Wet(road))")
+    br.prioritize(t("~Wet(road)"))
+    told(r, "~Wet(road)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["Wet(road)"]
+    assert r.kb.believes(t("~Wet(road)"))
+    assert not br.prioritized  # for that revision only: the ordering decides the next
+    told(r, "Wet(road)")
+    (rev,) = br.settle()
+    assert [str(c) for c in rev.culprits] == ["~Wet(road)"]
+
+
+def test_a_context_within_a_known_nogood_is_known_to_be_contradictory() -> None:
+    r = Reasoner()
+    br = revising(r)
+    told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
+    assert br.known_nogoods() == []
+    (rev,) = br.settle()
+    (ng,) = br.nogoods
+    assert br.known_nogoods() == []  # the culprit left the context
+    assert br.known_nogoods(ng | {t("Sailor(bb)")}) == [ng]

@@ -70,6 +70,21 @@ class OriginSets:
             mask ^= low
         return frozenset(out)
 
+    def supported_by(self, h: Term) -> list[Term]:
+        """What the hypothesis ``h`` supports in the current context: ``h`` itself, then
+        each derived belief with an origin set that holds here and has ``h`` in it, in the
+        order derived. (Removing ``h`` removes them too, but those with another origin set;
+        SNeBR's manual revision lists them with each possible culprit.)"""
+        bit = self._own.get(h, 0)
+        if not bit or h not in self.hypotheses:
+            return []
+        ctx = self._mask
+        out = [h]
+        for p, sets in self._origins.items():
+            if p in self.derived and p is not h and any(m & bit and m & ctx == m for _, m in sets):
+                out.append(p)
+        return out
+
     def origin_masks(self, p: Term) -> list[int]:
         """The origin sets of ``p`` that hold in the current context, as masks (``p``'s own
         bit first when it is a hypothesis here)."""

@@ -2,9 +2,10 @@
 
 As SNePS 2.8's manual describes it (chapter "SNeBR"):
 
-- a *contradiction* is a proposition and its complement both holding in the current context,
-  told or derived, in either order; :class:`BeliefRevision` hears of every belief the
-  knowledge base comes to hold and notes each contradiction at once;
+- a *contradiction* is a proposition and its complement (or a ``nor{...}`` of which it is an
+  argument) both holding in the current context, told or derived, in either order;
+  :class:`BeliefRevision` hears of every belief the knowledge base comes to hold and notes
+  each contradiction at once;
 - its *possible culprits* are the nogoods ``σ ∪ σ'``, one origin set of each side: at least
   one hypothesis of each must go for the context not to be known to be contradictory;
 - in ``auto`` mode a culprit is chosen in each nogood by the epistemic entrenchment ordering
@@ -24,11 +25,11 @@ ordered.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from .kb import Justification, KnowledgeBase, Support
-from .terms import App, Constant, Not, Term, app, complement, neg, var
+from .terms import AndOr, App, Constant, Not, Term, app, complement, neg, var
 
 __all__ = [
     "BR_MODES", "ORDERS", "TIE_MODES", "BeliefRevision", "Choice", "Contradiction", "Ele",
@@ -46,8 +47,9 @@ ORDERS = ("null-order", "fluent", "source", "explicit")
 
 @dataclass(frozen=True)
 class Contradiction:
-    """``proposition`` came to hold while ``against``, its complement, did: each with its
-    supports, and the minimal sets of hypotheses known to be inconsistent (nogoods)."""
+    """``proposition`` came to hold while ``against`` (its complement, or a ``nor`` of which
+    it is an argument) did: each with its supports, and the minimal sets of hypotheses
+    known to be inconsistent (nogoods)."""
 
     proposition: Term
     against: Term
@@ -114,14 +116,27 @@ class BeliefRevision:
         self.nogoods: list[frozenset[Term]] = []  # every minimal nogood known
         self._pending: list[tuple[Term, Term]] = []
         self._less: set[tuple[Term, Term]] = set()  # ties the user broke: (less, more)
+        self._nors: dict[Term, list[Term]] = {}  # each argument of a nor{...} told or derived
+        self.prioritized: set[Term] = set()  # believed by the believe act (see prioritize)
         kb.on_believe(self._believed)
 
     # ------------------------------------------------------------------ detection
 
     def _believed(self, p: Term) -> None:
+        kb = self.kb
         comp = complement(p)
-        if self.kb.believes(comp) and frozenset((p, comp)) not in self.inconsistent:
+        if kb.believes(comp) and frozenset((p, comp)) not in self.inconsistent:
             self._pending.append((p, comp))
+        # "p and nor{p, ...} both asserted" (the manual's definition): a nor of several
+        # arguments against each believed argument, and each such nor against p.
+        if isinstance(p, AndOr) and p.lo == p.hi == 0 and len(p.args) > 1:
+            for a in sorted(p.args, key=str):
+                self._nors.setdefault(a, []).append(p)
+                if kb.believes(a) and frozenset((p, a)) not in self.inconsistent:
+                    self._pending.append((p, a))
+        for n in self._nors.get(p, ()):
+            if kb.believes(n) and frozenset((p, n)) not in self.inconsistent:
+                self._pending.append((p, n))
 
     def contradictions(self) -> list[Contradiction]:
         """The contradictions noted and not yet revised that still hold."""
@@ -147,6 +162,20 @@ class BeliefRevision:
             p, against, tuple(kb.origin_sets(p)), tuple(kb.origin_sets(against)), nogoods
         )
 
+    def known_nogoods(self, hypotheses: Iterable[Term] | None = None) -> list[frozenset[Term]]:
+        """The minimal nogoods met so far that are within ``hypotheses`` (by default, the
+        current context's): a context with one is already known to be contradictory, and
+        the manual has SNeBR warn whoever makes it."""
+        hs = set(self.kb.hypotheses if hypotheses is None else hypotheses)
+        return [ng for ng in self.nogoods if ng <= hs]
+
+    def prioritize(self, p: Term) -> None:
+        """Prioritized belief revision (the manual: the SNeRE ``believe`` act): ``p`` is
+        more entrenched than any other possible culprit in the revision of the
+        contradictions noted until the next :meth:`settle`, and is not offered to the user
+        as a culprit; it is a culprit only of a nogood of prioritized propositions alone."""
+        self.prioritized.add(p)
+
     # ------------------------------------------------------------------ revision
 
     def settle(self) -> list[Revision]:
@@ -160,6 +189,7 @@ class BeliefRevision:
             if frozenset((p, comp)) in self.inconsistent:
                 continue
             done.append(self.revise(self.contradiction(p, comp)))
+        self.prioritized.clear()
         return done
 
     def revise(self, c: Contradiction) -> Revision:
@@ -175,6 +205,8 @@ class BeliefRevision:
                 return self._discard(c)
             how = "manual" if answer.startswith("r") else "auto"
         self._learn(c)
+        if self.order == "explicit":
+            self._ask_entrenchment(c)
         culprits: list[Term] = []
         chosen: list[tuple[Term, tuple[Term, ...]]] = []
         for ng in c.nogoods:
@@ -222,6 +254,7 @@ class BeliefRevision:
         """The least entrenched hypothesis of the nogood ``ng``: those no other is strictly
         below, ties broken by the tie mode."""
         ele = self.orders.get(self.order, self.orders["null-order"])
+        ng = tuple(a for a in ng if a not in self.prioritized) or ng
 
         def le(a: Term, b: Term) -> bool:
             if (b, a) in self._less:
@@ -243,7 +276,7 @@ class BeliefRevision:
         return self._first(least)
 
     def _by_user(self, c: Contradiction, ng: tuple[Term, ...]) -> Term:
-        picked = self._pick(c, ng)
+        picked = self._pick(c, tuple(a for a in ng if a not in self.prioritized) or ng)
         return picked if picked is not None else self._least(c, ng)
 
     def _pick(self, c: Contradiction, candidates: tuple[Term, ...]) -> Term | None:
@@ -264,6 +297,20 @@ class BeliefRevision:
         return min(ps, key=self.kb.order_told)
 
     # ------------------------------------------------------------------ orderings
+
+    def _ask_entrenchment(self, c: Contradiction) -> None:
+        """Ask, of each possible culprit ``h`` (in the order told), what it is less
+        entrenched than (``IsLessEntrenched(h, ?x)``), by inference, as SNePS 2.8's
+        ``explicit`` ordering does: what that derives (the transitive closure of a rule
+        such as ``{IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=>
+        IsLessEntrenched(x, z)``) stays believed, and the pairwise questions of
+        :meth:`_explicit` find it."""
+        seen: set[Term] = set()
+        for ng in c.nogoods:
+            for h in ng:
+                if h not in seen:
+                    seen.add(h)
+                    self.ask(app("IsLessEntrenched", h, var("?x")))
 
     def _explicit(self, p1: Term, p2: Term) -> bool:
         """``p1 <= p2`` unless ``IsLessEntrenched(p2, p1)`` holds."""
