@@ -53,7 +53,7 @@ class Contexts(OriginSets):
         (``set-context``). Redefining the current context filters the beliefs."""
         hs: dict[Term, None] = dict.fromkeys(hypotheses)
         for h in hs:
-            self._bit_of(h)
+            self.order_told(h)
         if name == self.current_context:
             self._switch(name, hs)
         else:
@@ -77,7 +77,7 @@ class Contexts(OriginSets):
         new = [p for p in ps if p not in hs]
         for p in new:
             hs[p] = None
-            self._bit_of(p)
+            self.order_told(p)
         return new
 
     def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
@@ -92,7 +92,9 @@ class Contexts(OriginSets):
         seeds = [p for p in ps if p in self.hypotheses]
         for p in seeds:
             del self.hypotheses[p]
-            self._mask &= ~self._own[p]
+            own = self._own.get(p)
+            if own is not None:
+                self._mask &= ~own
         return self._filter(seeds)
 
     def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:

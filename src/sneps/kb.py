@@ -172,30 +172,44 @@ class KnowledgeBase(Contexts):
             return False
         was = self.believes(p)
         self.hypotheses[p] = None
-        self._bit_of(p)
-        bit = self._own[p]
-        self._mask |= bit
+        self.order_told(p)
+        own = self._own.get(p)
+        if own is not None:
+            self._mask |= own  # (else p has its bit, and the mask gains it, when first used)
         if not was:
             self._became_believed(p)
         if self._dependents.get(p):
-            self._propagate(p, [bit])  # what rests on p now rests on p itself too
+            self._propagate(p, [self._own_mask(p)])  # what rests on p now rests on p itself too
         if self._dormant:
             self._revive()
         return not was
 
     def add_derived(self, p: Term, why: Justification) -> bool:
         """Record that ``p`` follows by ``why``. Returns True when ``p`` is newly believed."""
-        was = self.believes(p)
-        js = self.derived.get(p)
+        derived = self.derived
+        was = p in self.hypotheses or p in derived
+        js = derived.get(p)
         if js is None:
-            self.derived[p] = [why]
+            derived[p] = [why]
         elif why in js:
             return False
         else:
             js.append(why)
-        for t in why.terms():
-            self._dependents.setdefault(t, {})[p] = None
-        gained = self._add_origins(p, why.tag, self._combine(why.terms(), None, 0))
+        terms = why.terms()
+        dependents = self._dependents
+        for t in terms:
+            ds = dependents.get(t)
+            if ds is None:
+                dependents[t] = {p: None}
+            else:
+                ds[p] = None
+        masks = self._combine(terms, None, 0)
+        if p in self._origins:
+            gained = self._add_origins(p, why.tag, masks)
+        else:  # (the common case: a first derivation)
+            gained = masks
+            if masks:
+                self._origins[p] = [(why.tag, m) for m in masks]
         if not was:
             self._became_believed(p)
         if gained and self._dependents.get(p):
@@ -208,7 +222,9 @@ class KnowledgeBase(Contexts):
         if p not in self.hypotheses:
             return []
         del self.hypotheses[p]
-        self._mask &= ~self._own[p]
+        own = self._own.get(p)
+        if own is not None:
+            self._mask &= ~own
         if self._well_founded({p}, p):
             return []
         return self._withdraw({p})

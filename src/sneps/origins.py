@@ -5,8 +5,9 @@ derived, ``ext`` extended by belief revision) and an *origin set*, the hypothese
 on. A derivation's origin sets are the unions of its premises' (one per combination, the
 minimal ones kept, at most :data:`MAX_ORIGIN_SETS`), computed when the justification is
 added and passed on to what depends on it when a belief gains a support. Origin sets are bit
-masks over the hypotheses (each hypothesis gets a bit, in the order told), so a union is one
-``|`` and "holds in this context" one ``&``. :class:`OriginSets` is the part of
+masks over the hypotheses (each gets a bit when first used in one, so that the masks are only
+as wide as the hypotheses derivations used), so a union is one ``|`` and "holds in this
+context" one ``&``. :class:`OriginSets` is the part of
 :class:`~sneps.kb.KnowledgeBase` that keeps them.
 """
 
@@ -39,15 +40,20 @@ class OriginSets:
     def _init_origins(self) -> None:
         # Each hypothesis (of any context) has a bit; a derived belief's origin sets are
         # masks of those bits, with their tags, in the order found.
+        # A hypothesis gets its bit when first needed (in an origin set, a context's mask),
+        # so that the masks are as narrow as the hypotheses actually used; ``_rank`` is the
+        # order hypotheses were first told (or put in a context), for ties.
         self._bit: dict[Term, int] = {}
-        self._own: dict[Term, int] = {}  # 1 << its bit, for each hypothesis
+        self._own: dict[Term, int] = {}  # 1 << its bit, for each hypothesis with one
         self._by_bit: list[Term] = []
+        self._rank: dict[Term, int] = {}
         self._origins: dict[Term, list[tuple[str, int]]] = {}
 
     def _clear_origins(self) -> None:
         self._bit.clear()
         self._own.clear()
         self._by_bit.clear()
+        self._rank.clear()
         self._origins.clear()
 
     def origin_sets(self, p: Term) -> list[Support]:
@@ -75,9 +81,9 @@ class OriginSets:
         each derived belief with an origin set that holds here and has ``h`` in it, in the
         order derived. (Removing ``h`` removes them too, but those with another origin set;
         SNeBR's manual revision lists them with each possible culprit.)"""
-        bit = self._own.get(h, 0)
-        if not bit or h not in self.hypotheses:
+        if h not in self.hypotheses:
             return []
+        bit = self._own.get(h, 0)  # (none: nothing was derived from it)
         ctx = self._mask
         out = [h]
         for p, sets in self._origins.items():
@@ -88,14 +94,17 @@ class OriginSets:
     def origin_masks(self, p: Term) -> list[int]:
         """The origin sets of ``p`` that hold in the current context, as masks (``p``'s own
         bit first when it is a hypothesis here)."""
-        out = [self._own[p]] if p in self.hypotheses else []
+        out = [self._own_mask(p)] if p in self.hypotheses else []
         ctx = self._mask
         out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
         return out
 
     def order_told(self, p: Term) -> int:
         """The rank of ``p`` among the hypotheses, in the order first told (for sorting)."""
-        return self._bit_of(p)
+        rank = self._rank.get(p)
+        if rank is None:
+            rank = self._rank[p] = len(self._rank)
+        return rank
 
     def mask_of(self, ps: Iterable[Term]) -> int:
         """The mask of hypotheses ``ps`` (each given a bit if it has none yet)."""
@@ -108,13 +117,23 @@ class OriginSets:
         bit = self._bit.get(p)
         if bit is None:
             bit = self._bit[p] = len(self._by_bit)
-            self._own[p] = 1 << bit
+            own = self._own[p] = 1 << bit
             self._by_bit.append(p)
+            if p in self.hypotheses:
+                self._mask |= own  # (the current context's mask gains it)
         return bit
+
+    def _own_mask(self, p: Term) -> int:
+        """``1 << p``'s bit (given one if it has none yet)."""
+        own = self._own.get(p)
+        if own is None:
+            self._bit_of(p)
+            own = self._own[p]
+        return own
 
     def _masks(self, t: Term) -> list[int]:
         """Every origin set of ``t`` as a mask, its own bit first if it is a hypothesis here."""
-        own = [self._own[t]] if t in self.hypotheses else []
+        own = [self._own_mask(t)] if t in self.hypotheses else []
         found = self._origins.get(t)
         if found:
             own.extend(m for _, m in found)
@@ -132,7 +151,8 @@ class OriginSets:
                 if t in hyps:
                     if found:
                         break
-                    one |= own[t]
+                    bit = own.get(t)
+                    one |= bit if bit is not None else self._own_mask(t)
                 elif found is not None and len(found) == 1:
                     one |= found[0][1]
                 else:
