@@ -32,33 +32,45 @@ def printer(
         e = err if err is not None else sys.stderr
         if jsonl:
             o.write(json.dumps(r.to_json(with_file), ensure_ascii=False) + "\n")
-        elif r.lines is not None:  # issue 15: as SNePS 2.8 prints it (wff names, supports)
-            for a in r.lines:
-                o.write(a + "\n")
-        elif r.type == "message":
-            o.write((r.text or "") + "\n")
-        elif r.type == "answer":
-            for a in r.answers or ():
-                o.write(a + "\n")
-        elif r.type == "say":
-            o.write((r.text or "") + "\n")
-        elif r.type == "listing":
-            for w in r.wffs or ():
-                o.write(w + "\n")
-        elif r.type in ("message", "contradiction", "culprit"):  # ---- SNeBR, contexts
-            if r.text:
-                o.write(r.text + "\n")
-            if r.message:
-                where = f"{r.file}:{r.line}: " if r.file and r.line else ""
-                e.write(f"{where}{r.message}\n")
-        elif r.type in ("trace", "decision"):
-            o.write(f"; {r.text}\n")
-        elif r.type == "warning":
-            where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
-            e.write(f"{where}warning: {r.message}\n")
+        else:
+            for line in _text_of(r):
+                o.write(line + "\n")
+            said = _said_apart(r)
+            if said is not None:
+                e.write(said + "\n")
         o.flush()
 
     return emit
+
+
+def _text_of(r: Record) -> list[str]:
+    """The lines a record prints on standard output as plain text."""
+    if r.lines is not None:  # issue 15: as SNePS 2.8 prints it (wff names, supports)
+        return list(r.lines)
+    if r.type in ("message", "say"):
+        return [r.text or ""]
+    if r.type == "answer":
+        return list(r.answers or ())
+    if r.type == "listing":
+        return list(r.wffs or ())
+    if r.type in ("contradiction", "culprit"):  # SNeBR
+        return [r.text] if r.text else []
+    if r.type in ("trace", "decision"):
+        return [f"; {r.text}"]
+    return []
+
+
+def _said_apart(r: Record) -> str | None:
+    """What a record prints on standard error as plain text (warnings, SNeBR's reports)."""
+    if r.lines is not None:
+        return None
+    if r.type in ("contradiction", "culprit") and r.message:
+        where = f"{r.file}:{r.line}: " if r.file and r.line else ""
+        return f"{where}{r.message}"
+    if r.type == "warning":
+        where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
+        return f"{where}warning: {r.message}"
+    return None
 
 
 def run_files(

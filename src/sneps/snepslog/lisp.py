@@ -61,19 +61,7 @@ class _Reader:
             return None
         ch = t[self.pos]
         if ch == "(":
-            self.pos += 1
-            items: list[Form] = []
-            while True:
-                self.skip()
-                if self.pos >= len(t):
-                    return items  # unclosed: the rest of the text
-                if t[self.pos] == ")":
-                    self.pos += 1
-                    return items
-                item = self.form()
-                if item is None:
-                    return items
-                items.append(item)
+            return self._list()
         if ch == ")":  # a stray closer: an atom of its own
             self.pos += 1
             return ")"
@@ -95,6 +83,27 @@ class _Reader:
             self.pos += 2
             inner = self.form()
             return ["function", inner] if inner is not None else "function"
+        return self._symbol()
+
+    def _list(self) -> list[Form]:
+        """A list, its ``(`` read (an unclosed one takes the rest of the text)."""
+        t = self.text
+        self.pos += 1
+        items: list[Form] = []
+        while True:
+            self.skip()
+            if self.pos >= len(t):
+                return items
+            if t[self.pos] == ")":
+                self.pos += 1
+                return items
+            item = self.form()
+            if item is None:
+                return items
+            items.append(item)
+
+    def _symbol(self) -> str:
+        t = self.text
         start = self.pos
         while self.pos < len(t) and t[self.pos] not in _DELIMS:
             if t[self.pos] == "|":  # a |quoted| part inside a symbol

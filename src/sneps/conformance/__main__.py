@@ -1,0 +1,5 @@
+"""``python -m sneps.conformance``."""
+
+from . import main
+
+raise SystemExit(main())

@@ -1,0 +1,62 @@
+"""Primitive acts written in Python: loading them from ``--acts`` modules and entry points."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+from collections.abc import Callable
+from importlib import metadata
+from typing import Any
+
+from ..acting.executive import Executive
+from ..errors import SnepsError
+from ..terms import Term
+
+__all__ = ["BUILTIN_ACTS", "PrimitiveAct", "entry_point_acts", "load_acts"]
+
+PrimitiveAct = Callable[[Term, Executive], None]
+"""A primitive act implemented in Python: called with the act and the executive."""
+
+BUILTIN_ACTS = frozenset(
+    """believe disbelieve adopt unadopt achieve do-one do-all snsequence snif sniterate
+    withsome withall say cascade p-do-all""".split()
+)
+
+
+def load_acts(path: str) -> dict[str, PrimitiveAct]:
+    """The primitive acts a Python module file registers: its ``ACTS`` dictionary (function
+    name to function), or what its ``register()`` returns. The module is the user's own
+    code, named on the command line."""
+    name = "sneps_user_acts_" + os.path.splitext(os.path.basename(path))[0].replace("-", "_")
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise SnepsError(f"--acts {path}: not a Python module")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return _acts_of(module, path)
+
+
+def entry_point_acts(group: str = "sneps.acts") -> dict[str, PrimitiveAct]:
+    """The primitive acts registered by installed packages under the entry point group."""
+    acts: dict[str, PrimitiveAct] = {}
+    for ep in metadata.entry_points(group=group):
+        obj = ep.load()
+        if callable(obj) and not isinstance(obj, dict):
+            try:
+                got = obj()
+            except TypeError:
+                acts[ep.name] = obj
+                continue
+            acts.update(got if isinstance(got, dict) else {ep.name: obj})
+        elif isinstance(obj, dict):
+            acts.update(obj)
+    return acts
+
+
+def _acts_of(module: Any, where: str) -> dict[str, PrimitiveAct]:
+    table = getattr(module, "ACTS", None)
+    if table is None and callable(getattr(module, "register", None)):
+        table = module.register()
+    if not isinstance(table, dict) or not all(callable(f) for f in table.values()):
+        raise SnepsError(f"--acts {where}: the module must define ACTS, a dict of name to function")
+    return {str(k): v for k, v in table.items()}

@@ -1,0 +1,289 @@
+"""The SNePSLOG commands a session carries out, each a handler in one registry by its kind."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+from ..errors import SnepsError, read_source
+from ..matching import match
+from ..snepslog import Command
+from ..terms import Not, Term, parts
+from ..walks import variables
+from .acts import BUILTIN_ACTS
+from .printing import describe
+from .record import Record
+
+if TYPE_CHECKING:
+    from .core import Session
+
+__all__ = ["COMMANDS", "COPYRIGHT", "Handler", "handles"]
+
+Handler = Callable[["Session", Command], None]
+
+COMMANDS: dict[str, Handler] = {}
+"""The handler of each command kind (``Command.kind``, as the parser names it)."""
+
+
+def handles(*kinds: str) -> Callable[[Handler], Handler]:
+    """Register the decorated function as the handler of the command kinds."""
+
+    def register(fn: Handler) -> Handler:
+        for kind in kinds:
+            COMMANDS[kind] = fn
+        return fn
+
+    return register
+
+
+COPYRIGHT = """sneps: a Python implementation of SNePS 2.8's SNePSLOG, SNIP and SNeRE.
+SNePS 2.8 is Copyright (C) 1984--2013 by Research Foundation of State University of
+New York, distributed under the University at Buffalo Public License (UBPL)."""
+
+
+# ---------------------------------------------------------------- telling and asking
+
+
+@handles("assert", "assert-forward")
+def _assert(s: Session, c: Command) -> None:
+    assert c.term is not None
+    s.reasoner.tell(c.term, forward=(c.kind == "assert-forward"))
+    s.told(c, c.term)
+    s.executive.settle()  # a policy whose condition now holds acts at once
+
+
+@handles("ask", "ask-noinfer")
+def _ask(s: Session, c: Command) -> None:
+    assert c.term is not None
+    answers = s.reasoner.ask(c.term, infer=(c.kind == "ask"))
+    if s.settle():  # a contradiction met on the way: answer what holds after it
+        answers = [a for a in answers if s.kb.believes(a)]
+    s.answer(c, answers)
+    s.executive.settle()  # what the question derived may trigger a policy
+
+
+@handles("ask-pos", "askifnot", "askwh", "askwhnot")
+def _ask_kind(s: Session, c: Command) -> None:
+    assert c.term is not None
+    term = c.term
+    answers = s.reasoner.ask(term)
+    positive = [a for a in answers if not is_negation_of(a, term)]
+    negative = [a for a in answers if is_negation_of(a, term)]
+    if c.kind == "ask-pos":
+        s.answer(c, positive)
+    elif c.kind == "askifnot":
+        s.answer(c, negative)
+    else:
+        chosen = positive if c.kind == "askwh" else negative
+        qvars = list(variables(term))
+        subs: list[str] = []
+        for a in chosen:
+            target = a.arg if c.kind == "askwhnot" and isinstance(a, Not) else a
+            m = match(term, target, {})
+            if m is not None:
+                subs.append("{" + ", ".join(f"{v}/{m.get(v, v)}" for v in qvars) + "}")
+        s.emit(Record("answer", c.line, s.file, query=c.text, answers=subs, lines=subs))
+    s.executive.settle()
+
+
+@handles("activate", "activate!")
+def _activate(s: Session, c: Command) -> None:
+    """Forward inference from ``p`` and from the believed propositions that dominate it."""
+    assert c.term is not None
+    p, r = c.term, s.reasoner
+    if c.kind == "activate!":
+        r.tell(p, forward=True)
+    else:
+        if s.kb.believes(p):
+            r.tell(p, forward=True)
+        for q in list(s.kb.beliefs()):
+            if q is not p and dominates(q, p):
+                r.tell(q, forward=True)
+    s.told(c, p)
+    s.executive.settle()
+
+
+@handles("perform")
+def _perform(s: Session, c: Command) -> None:
+    assert c.term is not None
+    s.perform(c.term)
+
+
+# ---------------------------------------------------------------- the network
+
+
+@handles("clearkb")
+def _clearkb(s: Session, c: Command) -> None:
+    s.reasoner.clearkb()
+    s.wff_table.clear()
+    s.message("Knowledge Base Cleared")
+
+
+@handles("clear-infer")
+def _clear_infer(s: Session, c: Command) -> None:
+    s.reasoner.clear_infer()
+
+
+@handles("resetnet")
+def _resetnet(s: Session, c: Command) -> None:
+    s.reasoner.clearkb()
+    s.wff_table.clear()
+    s.message("Net reset")
+
+
+@handles("set-mode")
+def _set_mode(s: Session, c: Command) -> None:
+    """set-mode-N: SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears
+    the network ("Net reset") and its wff names."""
+    three = c.name == "set-mode-3"
+    s.revision.mode = s.revision.tie_mode = "auto" if three else "manual"
+    s.revision.order = "fluent" if three else "null-order"
+    s.reasoner.clearkb()
+    s.wff_table.clear()
+    mode = (c.name or "set-mode-1")[-1]
+    text = f"Net reset\nIn SNePSLOG Mode {mode}."
+    if mode == "3":
+        text += "\nUse define-frame <pred> <list-of-arc-labels>."
+    s.message(text)
+
+
+@handles("define-frame")
+def _define_frame(s: Session, c: Command) -> None:
+    if c.name is not None and c.arg is not None:
+        s.glosses[c.name] = (c.slots, c.arg)
+
+
+@handles("undefine-frame")
+def _undefine_frame(s: Session, c: Command) -> None:
+    s.glosses.pop(c.name or "", None)
+    s.arities.pop(c.name or "", None)
+
+
+# ---------------------------------------------------------------- listings and printing
+
+
+@handles("list-asserted-wffs", "list-wffs")
+def _list_wffs(s: Session, c: Command) -> None:
+    s.listing(c, list(s.kb.beliefs()))
+
+
+@handles("list-terms", "describe-terms", "beliefs-about")
+def _terms_command(s: Session, c: Command) -> None:
+    terms = list(s.wff_table.terms)
+    if c.term is not None:
+        patterns = list(c.term.items) if hasattr(c.term, "items") else [c.term]
+        terms = [t for t in terms if any(p is t or match(p, t, {}) is not None for p in patterns)]
+    if c.kind == "beliefs-about":
+        about = set(terms)
+        terms = [b for b in s.kb.beliefs() if any(b is t or dominates(b, t) for t in about)]
+        s.listing(c, terms)
+    elif c.kind == "list-terms":
+        s.listing(c, terms)
+    else:
+        lines = [describe(s, t) for t in terms]
+        s.emit(Record("listing", c.line, s.file, query=c.text, wffs=[str(t) for t in terms], lines=lines))
+
+
+@handles("expert", "normal", "unlabeled")
+def _print_mode(s: Session, c: Command) -> None:
+    s.print_mode = c.kind
+
+
+@handles("trace", "untrace")
+def _trace(s: Session, c: Command) -> None:
+    on = c.kind == "trace"
+    for w in c.slots or ("inference", "acting"):
+        if w.lower() == "inference":
+            s.trace_inference = on
+        elif w.lower() == "acting":
+            s.trace_acting = on
+            s.executive.trace = on
+        else:
+            s.warn(f"{c.kind} {w}: only inference and acting can be traced")
+
+
+@handles("copyright")
+def _copyright(s: Session, c: Command) -> None:
+    s.message(COPYRIGHT)
+
+
+# ---------------------------------------------------------------- files, Lisp, primitive acts
+
+_LISP_WHAT = {"^^": "a Lisp read-eval-print loop (^^ ... ^^)", "^": "a Lisp form (^)",
+              "%": "a SNePSUL command (%)"}
+
+
+@handles("lisp")
+def _lisp(s: Session, c: Command) -> None:
+    what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
+    s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
+    _attach_pairs(s, c.slots)
+
+
+@handles("attach-primaction")
+def _attach_primaction(s: Session, c: Command) -> None:
+    _attach_pairs(s, c.slots)
+
+
+def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
+    for name, fn_name in zip(slots[0::2], slots[1::2], strict=True):
+        fn = s.acts.get(fn_name)
+        if fn is not None:
+            s.executive.attach(name, fn)
+        elif fn_name in BUILTIN_ACTS and name == fn_name:
+            pass  # the engine's own primitive act, attached already
+        elif fn_name in BUILTIN_ACTS:
+            s.warn(f"attach-primaction {name} {fn_name}: another name for a built-in act is not supported")
+        else:
+            s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
+                   "(give its module with --acts MODULE.py)")
+
+
+@handles("load", "demo")
+def _load(s: Session, c: Command) -> None:
+    """``load FILE`` / ``demo FILE``: the file's commands, its path relative to the file
+    that names it (or to the current directory at the prompt)."""
+    if c.arg is None:
+        s.warn("demo without a file: sneps has no menu of demonstrations; give the file")
+        return
+    path = c.arg
+    here = s.file if s.file and not s.file.startswith("<") else None
+    base = os.path.dirname(os.path.abspath(here)) if here else os.getcwd()
+    full = os.path.normpath(os.path.join(base, os.path.expanduser(path)))
+    if full in s.loading or (here and os.path.abspath(here) == full):
+        raise SnepsError(f"{c.kind} {path}: {full} is already being loaded (a cycle of loads)")
+    text = read_source(full)
+    commands = s.parse(text, full)
+    outer_file, outer_line = s.file, s.line
+    s.loading.append(os.path.abspath(here) if here else "")
+    s.loading.append(full)
+    try:
+        s.run(commands, full)
+    finally:
+        s.loading.pop()
+        s.loading.pop()
+        s.file, s.line = outer_file, outer_line
+
+
+# ---------------------------------------------------------------- helpers
+
+
+def is_negation_of(a: Term, query: Term | None) -> bool:
+    """Whether the answer ``a`` is the negative answer to ``query`` (``~P`` to ``P?``)."""
+    return isinstance(a, Not) and not isinstance(query, Not)
+
+
+def dominates(q: Term, p: Term) -> bool:
+    """Whether ``p`` is a part of ``q`` at some depth."""
+    stack = list(parts(q))
+    seen: set[Term] = set()
+    while stack:
+        u = stack.pop()
+        if u is p:
+            return True
+        if u in seen:
+            continue
+        seen.add(u)
+        stack.extend(parts(u))
+    return False

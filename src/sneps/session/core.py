@@ -1,0 +1,262 @@
+"""The :class:`Session`: a knowledge base, its reasoner and executive, running commands in order."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from typing import Any
+
+from ..acting.executive import Executive
+from ..errors import SnepsError
+from ..inference import Reasoner
+from ..kb import KnowledgeBase
+from ..snebr import BeliefRevision, Choice, Revision
+from ..snepslog import Command, parse
+from ..terms import Term
+from ..wffnames import WffTable
+from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
+from .acts import PrimitiveAct
+from .commands import COMMANDS, is_negation_of
+from .printing import describe, dialogue, support_record, support_text, wff_line
+from .record import Emit, Record
+
+__all__ = ["Session"]
+
+
+class Session:
+    """A knowledge base, its reasoner, and the SNePSLOG commands run against them.
+
+    Everything it has to say (answers, what ``say`` prints, warnings, listings, trace
+    lines) goes out as :class:`Record` objects through one callback, so that the command
+    line can print them as text or as JSON Lines and tests can collect them."""
+
+    def __init__(
+        self, emit: Emit, trace: bool = False, revision: bool = True,
+        acts: dict[str, PrimitiveAct] | None = None, max_steps: int | None = None,
+    ) -> None:
+        self.emit = emit
+        self.trace = trace
+        self.kb = KnowledgeBase()
+        self.reasoner = Reasoner(self.kb, on_warning=self.warn)
+        self.arities: dict[str, int] = {}
+        self.file: str | None = None
+        self.line: int | None = None
+        self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace)
+        if max_steps is not None:
+            self.executive.max_steps = max_steps
+        self.print_mode = "normal"  # normal | expert | unlabeled (SNePS 2.8's printing modes)
+        self.trace_inference = trace
+        self.trace_acting = trace
+        self.wff_table = WffTable()
+        self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
+        self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
+        self.loading: list[str] = []  # the files being loaded, outermost first
+        self._new: list[Term] | None = None  # what the command in progress came to believe
+        self.kb.on_believe(self._believed)
+        self.kb.on_believe(self._trace_belief)
+        # SNePS 2.8's defaults for modes 1 and 2 (mode 1 is the default): manual revision,
+        # manual tie-breaking, null-order. ``ask_user`` (set by an interactive prompt) asks
+        # the user; in a file, the lines that follow answer; with neither, revision is auto.
+        self.revision = BeliefRevision(
+            self.kb, holds=self.reasoner.holds, ask=self.reasoner.ask, choose=self._choose,
+            mode="manual", tie_mode="manual", order="null-order",
+        )
+        self.revising = revision  # False: contradictions are warnings, both stay (the agent's way)
+        self.ask_user: Callable[[str], str | None] | None = None
+        self._upcoming: list[Command] = []
+        self._at = 0
+
+    # ------------------------------------------------------------------ running
+
+    def parse(self, text: str, file: str | None = None) -> list[Command]:
+        """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
+        return parse(text, file=file, arities=self.arities)
+
+    def run_text(self, text: str, file: str | None = None) -> None:
+        """Parse then run a whole text; nothing runs if it does not parse."""
+        self.run(self.parse(text, file), file)
+
+    def run(self, commands: Iterable[Command], file: str | None = None) -> None:
+        """Carry out parsed commands in order."""
+        outer = (self._upcoming, self._at)
+        self._upcoming, self._at = list(commands), 0
+        try:
+            self._run_upcoming(file)
+        finally:
+            self._upcoming, self._at = outer
+
+    def _run_upcoming(self, file: str | None) -> None:
+        while self._at < len(self._upcoming):
+            command = self._upcoming[self._at]
+            self._at += 1
+            self.file, self.line = file, command.line
+            try:
+                self._dispatch(command)
+            except SnepsError as err:
+                self.warn(err.message)
+            except RecursionError:
+                # One command too deep for Python's stack is given up on its own line; the
+                # script (or the prompt) goes on with the next. A question still gets its
+                # answer record (with nothing in it).
+                self.warn("this command's term, rule or plan is nested too deeply to be carried out")
+                if command.kind in ("ask", "ask-noinfer"):
+                    self.emit(Record("answer", command.line, self.file, query=command.text, answers=[]))
+            self.settle()
+
+    def _dispatch(self, c: Command) -> None:
+        """Carry out one command, its ``wffN`` names resolved, noting what it built."""
+        if c.term is not None:
+            term = self.wff_table.resolve(c.term)
+            if term is not c.term:
+                c = Command(c.kind, term, c.line, c.column, c.text, c.name, c.slots, c.arg)
+            self.wff_table.build(term)
+        self._new = []
+        try:
+            self.execute(c)
+        finally:
+            self._new = None
+
+    def execute(self, c: Command) -> None:
+        """Carry out one command by the handler of its kind."""
+        handler = COMMANDS.get(c.kind)
+        if handler is None:  # pragma: no cover - the parser makes no other kind
+            raise SnepsError(f"unknown command {c.kind}")
+        handler(self, c)
+
+    def perform(self, act: Term) -> None:
+        """Perform an act with the acting executive, until nothing more is to be done
+        (without a body, every primitive act is instantaneous)."""
+        self.executive.perform(act)
+
+    # ------------------------------------------------------------ printing as SNePS 2.8
+
+    def wff_line(self, p: Term) -> str:
+        """``p`` as SNePS 2.8 prints it in the current mode (see :func:`printing.wff_line`)."""
+        return wff_line(self, p)
+
+    def support_text(self, p: Term) -> str:
+        """The support of ``p`` as SNePS prints it: ``{<hyp,{wff1}>}``."""
+        return support_text(self, p)
+
+    def describe(self, t: Term) -> str:
+        """The gloss of ``t`` from its frame's description (describe-terms)."""
+        return describe(self, t)
+
+    # ------------------------------------------------------------------ reports
+
+    def told(self, c: Command, p: Term) -> None:
+        """Report an assertion (``asserted``) and, for forward inference, what it derived."""
+        new = [q for q in (self._new or []) if q is not p]
+        if c.kind in ("assert", "activate") or self.kb.believes(p):
+            self.emit(Record("asserted", c.line, self.file, text=str(p), lines=[self.wff_line(p)],
+                             extra={"wff": self.wff_table.name(p)}))
+        if c.kind in ("assert-forward", "activate", "activate!"):
+            for q in new:
+                if self.kb.believes(q):
+                    self.emit(Record("derived", c.line, self.file, text=str(q), lines=[self.wff_line(q)],
+                                     extra={"wff": self.wff_table.name(q)}))
+
+    def answer(self, c: Command, answers: list[Term]) -> None:
+        """Report the answers to a question (``?(i j)`` keeps the first i and j of them)."""
+        limit = [int(n) for n in c.slots] if c.kind == "ask" and c.slots else None
+        if limit is not None:
+            pos_max = limit[0]
+            neg_max = limit[1] if len(limit) > 1 else limit[0]
+            pos = [a for a in answers if not is_negation_of(a, c.term)][:pos_max] if c.term else []
+            negs = [a for a in answers if c.term is not None and is_negation_of(a, c.term)][:neg_max]
+            answers = [a for a in answers if a in pos or a in negs]
+        for a in answers:
+            self.wff_table.build(a)
+        self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers],
+                         lines=[self.wff_line(a) for a in answers]))
+
+    def listing(self, c: Command, terms: list[Term]) -> None:
+        """Report a listing of terms, each as SNePS prints it."""
+        for t in terms:
+            self.wff_table.build(t)
+        self.emit(Record("listing", c.line, self.file, query=c.text, wffs=[str(t) for t in terms],
+                         lines=[self.wff_line(t) for t in terms]))
+
+    def warn(self, message: str) -> None:
+        """Report a warning on the current line."""
+        if self.revising and message.startswith("contradiction: both "):
+            return  # SNeBR reports and revises it (see settle)
+        self.emit(Record("warning", self.line, self.file, message=message))
+
+    def message(self, text: str) -> None:
+        """Report what SNePS 2.8 prints for a command (``Net reset``...)."""
+        self.emit(Record("message", self.line, self.file, text=text))
+
+    def _believed(self, p: Term) -> None:
+        self.wff_table.build(p)
+        if self._new is not None:
+            self._new.append(p)
+
+    def _trace_belief(self, p: Term) -> None:
+        if not self.trace_inference:
+            return
+        how = "told" if self.kb.is_hypothesis(p) else "derived"
+        self.emit(Record("trace", self.line, self.file, text=f"{how}: {p}"))
+
+    def _acting_record(self, r: dict[str, Any]) -> None:
+        kind = r["type"]
+        if kind == "say":
+            self.emit(Record("say", self.line, self.file, text=r["text"]))
+        elif kind == "warning":
+            self.warn(r["message"])
+        elif self.trace_acting:
+            if kind == "trace":
+                self.emit(Record("trace", self.line, self.file, text=r["text"]))
+            elif kind == "decision":
+                fields = {k: r.get(k, []) for k in ("acts", "priorities", "top", "stopped")}
+                text = "decision: " + "; ".join(
+                    f"{k} {{{', '.join(v)}}}" if k != "priorities" else f"{k} {', '.join(v) or '(none)'}"
+                    for k, v in fields.items()
+                )
+                self.emit(Record("decision", self.line, self.file, text=text, extra=fields))
+            elif kind == "act":
+                text = f"act {r['phase']}: {r['act']}"
+                self.emit(Record("trace", self.line, self.file, text=text))
+
+    # ------------------------------------------------------------ belief revision (SNeBR)
+
+    def settle(self) -> list[Revision]:
+        """Revise the contradictions met so far, reporting each; the revisions made."""
+        if not self.revising:
+            return []
+        done = self.revision.settle()
+        for rev in done:
+            self._report(rev)
+        return done
+
+    def _report(self, rev: Revision) -> None:
+        c = rev.contradiction
+        fields: dict[str, Any] = {
+            "context": self.kb.current_context, "proposition": str(c.proposition),
+            "against": str(c.against),
+            "supports": [support_record(s) for s in c.supports],
+            "against_supports": [support_record(s) for s in c.against_supports],
+            "nogoods": [[str(h) for h in ng] for ng in c.nogoods],
+        }
+        self.emit(Record("contradiction", self.line, self.file, extra=fields,
+                         message=f"contradiction: {c.proposition} and {c.against} in context "
+                                 f"{self.kb.current_context}"))
+        culprits = ", ".join(str(p) for p in rev.culprits) or "none"
+        self.emit(Record("culprit", self.line, self.file, extra={
+            "how": rev.how, "culprits": [str(p) for p in rev.culprits],
+            "withdrawn": [str(p) for p in rev.withdrawn],
+            "extended": [str(p) for p in rev.extended],
+        }, message=f"belief revision ({rev.how}): culprit {culprits}; "
+                   f"{len(rev.withdrawn)} belief{'' if len(rev.withdrawn) == 1 else 's'} withdrawn"))
+
+    def _choose(self, choice: Choice) -> str | None:
+        """SNeBR's question: the user's answer at the prompt, else a reply line that follows
+        the command in the file, else None (automatic revision)."""
+        text = dialogue(self, choice)
+        if self.ask_user is not None:
+            return self.ask_user(text)
+        if self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
+            answer = self._upcoming[self._at].name
+            self._at += 1
+            self.emit(Record("message", self.line, self.file, text=text))
+            return answer
+        return None
