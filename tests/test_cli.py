@@ -43,7 +43,7 @@ def test_sneps_run_prints_each_answer_on_a_line_and_what_say_says(tmp_path: Path
     # issue 15: as SNePS 2.8 prints (normal mode): each told wff and each answer named.
     assert out.stdout == (
         "wff1!:  all(x)(Man(x) => Mortal(x))\nwff2!:  Man({Plato, Socrates})\n"
-        "wff5!:  Mortal(Plato)\nwff6!:  Mortal(Socrates)\ndone 3\n"
+        "wff6!:  Mortal(Socrates)\nwff5!:  Mortal(Plato)\ndone 3\n"  # newest first
     )
     assert out.stderr == ""
 
@@ -129,7 +129,7 @@ def test_a_contradiction_in_manual_mode_takes_the_answers_from_the_following_lin
     f = write(tmp_path, "c.snepslog", "br-mode manual\nP.\n~P.\nc\nP?\n")
     out = run("run", f)
     assert "You have the following options:" in out.stdout
-    assert out.stdout.endswith("wff1!:  P\nwff2!:  ~P\n")  # continued: both stay
+    assert out.stdout.endswith("wff2!:  ~P\nwff1!:  P\n")  # continued: both stay
     assert "belief revision (continue)" in out.stderr
 
 
@@ -139,13 +139,13 @@ def test_trace_shows_what_is_told_and_derived(tmp_path: Path) -> None:
     assert "; derived: Mortal(Plato)" in out.stdout.splitlines()
 
 
-def test_list_asserted_wffs_lists_told_then_derived_beliefs(tmp_path: Path) -> None:
+def test_list_asserted_wffs_lists_the_newest_wff_first(tmp_path: Path) -> None:
     f = write(
         tmp_path, "l.snepslog", "all(x)(Man(x) => Mortal(x)).\nMan(Plato)!\nlist-asserted-wffs\n"
     )
     out = run("run", f)
-    assert out.stdout.splitlines()[-3:] == [  # issue 15: named, as SNePS prints
-        "wff1!:  all(x)(Man(x) => Mortal(x))", "wff2!:  Man(Plato)", "wff3!:  Mortal(Plato)"
+    assert out.stdout.splitlines()[-3:] == [  # issue 15: named, newest first, as SNePS prints
+        "wff3!:  Mortal(Plato)", "wff2!:  Man(Plato)", "wff1!:  all(x)(Man(x) => Mortal(x))"
     ]
 
 

@@ -156,10 +156,12 @@ def test_trace_and_untrace_turn_inference_tracing_on_and_off() -> None:
     assert not any(r.type == "trace" for r in run("untrace inference\nMan(Socrates)!"))
 
 
-def test_forward_inference_prints_the_told_wff_and_what_it_derived() -> None:
+def test_forward_inference_prints_the_told_wff_and_what_it_derived_newest_first() -> None:
+    # Manual, Semantics of wffCommands: "!" prints the wff "and all wffs newly asserted";
+    # SNePS 2.8 prints a set of wffs newest (highest wffN) first.
     run = Run()
     run("all(x)(Man(x) => Mortal(x)).")
-    assert run.printed("Man(Plato)!") == ["wff2!:  Man(Plato)", "wff3!:  Mortal(Plato)"]
+    assert run.printed("Man(Plato)!") == ["wff3!:  Mortal(Plato)", "wff2!:  Man(Plato)"]
 
 
 def test_describe_terms_glosses_a_term_from_its_frames_description() -> None:

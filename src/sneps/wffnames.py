@@ -2,7 +2,8 @@
 
 SNePS numbers its molecular nodes (``m1``, ``m2``... which SNePSLOG prints ``wff1``,
 ``wff2``...) in the order it builds them, the parts of a term before the term, left to
-right; a term keeps its number; ``clearkb`` (and a mode change) starts again at 1. Terms
+right (as they were written: the members of a set in the order of the text); a term
+keeps its number; ``clearkb`` (and a mode change) starts again at 1. Terms
 with free variables are pattern nodes, which SNePS does not number. A ``wffN`` written in a
 SNePSLOG command names the term numbered N once there is one, and is a constant before
 (Semantics of wffNameCommands).
@@ -11,6 +12,7 @@ SNePSLOG command names the term numbered N once there is one, and is a constant 
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 
 from .terms import (
     All,
@@ -32,6 +34,7 @@ from .terms import (
     forall,
     neg,
     nexists,
+    parts,
     tset,
 )
 
@@ -96,6 +99,21 @@ class WffTable:
             stack.append((u, True))
             stack.extend((p, False) for p in reversed(_parts_in_order(u)))
 
+    def build_in_order(self, t: Term, written: Iterable[Term] = (), resolve: bool = False) -> None:
+        """Number ``t`` as SNePS 2.8 does when a command builds it: its parts in the order
+        they were written (``written``, the parser's, which keeps the order of a set's
+        members), then whatever :meth:`build` finds left. ``resolve``: the parts name wffs
+        (``wffN``) to be replaced first. Only the parts that are in ``t`` count."""
+        if t in self.number:
+            return
+        inside = _subterms(t)
+        for u in written:
+            if resolve:
+                u = self.resolve(u)
+            if u in inside:
+                self.build(u)
+        self.build(t)
+
     def resolve(self, t: Term) -> Term:
         """``t`` with each ``wffN`` constant that names a wff replaced by that wff."""
         if not self.terms or not self._names_some(t):
@@ -126,6 +144,18 @@ class WffTable:
             return None
         n = int(m.group(1))
         return self.terms[n - 1] if n <= len(self.terms) else None
+
+
+def _subterms(t: Term) -> set[Term]:
+    """``t`` and all its parts at any depth (an iterative walk)."""
+    seen: set[Term] = set()
+    stack = [t]
+    while stack:
+        u = stack.pop()
+        if u not in seen:
+            seen.add(u)
+            stack.extend(parts(u))
+    return seen
 
 
 def _parts_in_order(u: Term) -> list[Term]:

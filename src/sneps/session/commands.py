@@ -78,7 +78,7 @@ def _ask_kind(s: Session, c: Command) -> None:
         chosen = positive if c.kind == "askwh" else negative
         qvars = list(variables(term))
         subs: list[str] = []
-        for a in chosen:
+        for a in sorted(chosen, key=s.newest_first):
             target = a.arg if c.kind == "askwhnot" and isinstance(a, Not) else a
             m = match(term, target, {})
             if m is not None:
@@ -179,7 +179,7 @@ def _terms_command(s: Session, c: Command) -> None:
         terms = [b for b in s.kb.beliefs() if any(b is t or dominates(b, t) for t in about)]
         s.listing(c, terms)
     elif c.kind == "list-terms":
-        s.listing(c, terms)
+        s.listing(c, terms, newest_first=False)
     else:
         lines = [describe(s, t) for t in terms]
         s.emit(Record("listing", c.line, s.file, query=c.text, wffs=[str(t) for t in terms], lines=lines))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
+from dataclasses import replace
 from typing import Any
 
 from ..acting.executive import Executive
@@ -106,9 +107,10 @@ class Session:
         """Carry out one command, its ``wffN`` names resolved, noting what it built."""
         if c.term is not None:
             term = self.wff_table.resolve(c.term)
-            if term is not c.term:
-                c = Command(c.kind, term, c.line, c.column, c.text, c.name, c.slots, c.arg)
-            self.wff_table.build(term)
+            renamed = term is not c.term
+            if renamed:
+                c = replace(c, term=term)
+            self.wff_table.build_in_order(term, c.built, resolve=renamed)
         self._new = []
         try:
             self.execute(c)
@@ -144,19 +146,28 @@ class Session:
     # ------------------------------------------------------------------ reports
 
     def told(self, c: Command, p: Term) -> None:
-        """Report an assertion (``asserted``) and, for forward inference, what it derived."""
-        new = [q for q in (self._new or []) if q is not p]
+        """Report an assertion (``asserted``) and, for forward inference, what it derived,
+        newest first as SNePS 2.8 prints them (``P!`` prints P and every wff it derived)."""
+        shown: list[tuple[str, Term]] = []
         if c.kind in ("assert", "activate") or self.kb.believes(p):
-            self.emit(Record("asserted", c.line, self.file, text=str(p), lines=[self.wff_line(p)],
-                             extra={"wff": self.wff_table.name(p)}))
+            shown.append(("asserted", p))
         if c.kind in ("assert-forward", "activate", "activate!"):
-            for q in new:
-                if self.kb.believes(q):
-                    self.emit(Record("derived", c.line, self.file, text=str(q), lines=[self.wff_line(q)],
-                                     extra={"wff": self.wff_table.name(q)}))
+            shown += [("derived", q) for q in (self._new or []) if q is not p and self.kb.believes(q)]
+        if len(shown) > 1:
+            shown.sort(key=lambda kq: self.newest_first(kq[1]))
+        for kind, q in shown:
+            self.emit(Record(kind, c.line, self.file, text=str(q), lines=[self.wff_line(q)],
+                             extra={"wff": self.wff_table.name(q)}))
+
+    def newest_first(self, p: Term) -> int:
+        """The key that orders wffs as SNePS 2.8 prints a set of them: newest (highest
+        ``wffN``) first."""
+        return -int(self.wff_table.name(p)[3:])
 
     def answer(self, c: Command, answers: list[Term]) -> None:
-        """Report the answers to a question (``?(i j)`` keeps the first i and j of them)."""
+        """Report the answers to a question: the record's ``answers`` in the reasoner's
+        (canonical) order, its printed ``lines`` newest first as SNePS 2.8 prints them
+        (``?(i j)`` keeps the first i positive and j negative ones)."""
         limit = [int(n) for n in c.slots] if c.kind == "ask" and c.slots else None
         if limit is not None:
             pos_max = limit[0]
@@ -166,15 +177,19 @@ class Session:
             answers = [a for a in answers if a in pos or a in negs]
         for a in answers:
             self.wff_table.build(a)
+        printed = sorted(answers, key=self.newest_first)
         self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers],
-                         lines=[self.wff_line(a) for a in answers]))
+                         lines=[self.wff_line(a) for a in printed]))
 
-    def listing(self, c: Command, terms: list[Term]) -> None:
-        """Report a listing of terms, each as SNePS prints it."""
+    def listing(self, c: Command, terms: list[Term], newest_first: bool = True) -> None:
+        """Report a listing of terms (``wffs`` in the order given), each printed as SNePS
+        prints it: newest first (as SNePS 2.8 lists wffs), or, with ``newest_first`` false,
+        oldest first (``list-terms``)."""
         for t in terms:
             self.wff_table.build(t)
+        printed = sorted(terms, key=self.newest_first, reverse=not newest_first)
         self.emit(Record("listing", c.line, self.file, query=c.text, wffs=[str(t) for t in terms],
-                         lines=[self.wff_line(t) for t in terms]))
+                         lines=[self.wff_line(t) for t in printed]))
 
     def warn(self, message: str) -> None:
         """Report a warning on the current line."""

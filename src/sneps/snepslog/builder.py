@@ -12,6 +12,7 @@ one parse lives in a thread-local slot that the callbacks read (:func:`state`).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from lark import Token
@@ -288,3 +289,26 @@ class Builder(CommandCallbacks):
             return nexists(nums[0], nums[1], nums[2], vs, [c[1]], [c[2]])
         except ValueError as exc:
             raise st.error_at(kw, str(exc)) from None
+
+
+# SNePS 2.8 numbers a command's wffs as it builds them, in the order written (the members of
+# a set too, which a TermSet does not keep): each molecular term a callback builds is noted.
+_MOLECULAR_CALLBACKS = (
+    "application", "empty_application", "negation", "and_infix", "or_infix", "entail_op",
+    "biconditional", "connective", "andor_", "thresh_", "all_", "nexists_",
+)
+
+
+def _noting(fn: Callable[[Builder, list[Any]], Term]) -> Callable[[Builder, list[Any]], Term]:
+    def built(self: Builder, c: list[Any]) -> Term:
+        t = fn(self, c)
+        state().built.append(t)
+        return t
+
+    built.__name__ = fn.__name__
+    built.__doc__ = fn.__doc__
+    return built
+
+
+for _name in _MOLECULAR_CALLBACKS:
+    setattr(Builder, _name, _noting(getattr(Builder, _name)))

@@ -22,7 +22,8 @@ class CommandCallbacks(Transformer[Token, Any]):
         slots: tuple[str, ...] = (), arg: str | None = None,
     ) -> None:
         st = state()
-        st.pending.append(Pending(kind, term, name, slots, st.last2, st.last1, arg))
+        st.pending.append(Pending(kind, term, name, slots, st.last2, st.last1, arg, tuple(st.built)))
+        st.built.clear()
 
     def assert_cmd(self, c: list[Any]) -> None:
         self._command("assert", c[0])

@@ -9,7 +9,7 @@ from several threads.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from importlib import resources
 from typing import Any
@@ -71,6 +71,8 @@ class Command:
     name: str | None = None
     slots: tuple[str, ...] = ()
     arg: str | None = None
+    # its molecular terms in the order written (SNePS 2.8 numbers wffs so): not compared
+    built: tuple[Term, ...] = field(default=(), compare=False, repr=False)
 
 
 
@@ -141,6 +143,7 @@ def parse(
             Command(
                 kind=kind, term=p.term, line=first.line or 1, column=first.column or 1,
                 text=text[start_pos:end_pos], name=p.name, slots=slots, arg=p.arg,
+                built=p.built,
             )
         )
     if arities is not None:

@@ -27,13 +27,14 @@ class Pending:
     last: Token | None  # the command's last token, unless it is the file's last command
     lookahead: Token | None  # the token lexed last when the command was reduced
     arg: str | None = None  # issue 15: a command's other argument (a gloss, a path)
+    built: tuple[Term, ...] = ()  # the molecular terms built for it, in source order
 
 
 class State:
     """What one call of :func:`parse` or :func:`parse_term` knows while it parses."""
 
     __slots__ = ("text", "file", "arities", "bound", "first", "last1", "last2", "pending",
-                 "qvars", "_lines", "escapes")
+                 "qvars", "_lines", "escapes", "built")
 
     def __init__(self, text: str, file: str | None, arities: dict[str, int] | None) -> None:
         self.text = text
@@ -47,6 +48,7 @@ class State:
         self.qvars: list[Token] = []  # every query variable's token, in source order
         self._lines: list[str] | None = None
         self.escapes: dict[int, Any] = {}  # issue 15: Lisp escapes by offset (lisp.Escape)
+        self.built: list[Term] = []  # molecular terms built since the last command, in order
 
     def source_line(self, line: int) -> str:
         if self._lines is None:
