@@ -137,6 +137,23 @@ def repl(
     buffer = ""
     lineno = 0
 
+    def ask(question: str) -> str | None:
+        """SNeBR's question to the user (manual belief revision), answered on the next line."""
+        nonlocal lineno
+        o.write(question + "\n=><= ")
+        o.flush()
+        answer = inp.readline()
+        if not answer:
+            o.write("\n")
+            return None  # the input ended: SNeBR revises automatically
+        lineno += 1
+        if not interactive:
+            o.write(answer if answer.endswith("\n") else answer + "\n")
+        return answer.strip() or None
+
+    if session.ask_user is None:
+        session.ask_user = ask
+
     def parse_buffer() -> list[Command]:
         # Parsed at its own lines of the input, so that errors and records say where.
         first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)

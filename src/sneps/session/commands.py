@@ -137,6 +137,7 @@ def _set_mode(s: Session, c: Command) -> None:
     """set-mode-N: SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears
     the network ("Net reset") and its wff names."""
     three = c.name == "set-mode-3"
+    s.snepslog_mode = int((c.name or "set-mode-1")[-1])
     s.revision.mode = s.revision.tie_mode = "auto" if three else "manual"
     s.revision.order = "fluent" if three else "null-order"
     s.reasoner.clearkb()
@@ -150,8 +151,17 @@ def _set_mode(s: Session, c: Command) -> None:
 
 @handles("define-frame")
 def _define_frame(s: Session, c: Command) -> None:
-    if c.name is not None and c.arg is not None:
+    """Note the frame's gloss; in Mode 3, say how its terms are represented, as SNePS 2.8
+    does (``say(x1,x2) will be represented by {<action, say>, <object1, x1>, ...}``)."""
+    if c.name is None:
+        return
+    if c.arg is not None:
         s.glosses[c.name] = (c.slots, c.arg)
+    if s.snepslog_mode == 3 and c.slots:
+        xs = [f"x{i}" for i in range(1, len(c.slots))]
+        arcs = [] if c.slots[0].lower() == "nil" else [f"<{c.slots[0]}, {c.name}>"]
+        arcs += [f"<{rel}, {x}>" for rel, x in zip(c.slots[1:], xs, strict=True)]
+        s.message(f"{c.name}({','.join(xs)}) will be represented by {{{', '.join(arcs)}}}")
 
 
 @handles("undefine-frame")
@@ -258,9 +268,12 @@ def _load(s: Session, c: Command) -> None:
     outer_file, outer_line = s.file, s.line
     s.loading.append(os.path.abspath(here) if here else "")
     s.loading.append(full)
+    quiet = 1 if c.kind == "load" else 0  # load prints nothing (manual); demo echoes
+    s.quiet += quiet
     try:
         s.run(commands, full)
     finally:
+        s.quiet -= quiet
         s.loading.pop()
         s.loading.pop()
         s.file, s.line = outer_file, outer_line

@@ -34,7 +34,7 @@ class Session:
         self, emit: Emit, trace: bool = False, revision: bool = True,
         acts: dict[str, PrimitiveAct] | None = None, max_steps: int | None = None,
     ) -> None:
-        self.emit = emit
+        self._sink = emit
         self.trace = trace
         self.kb = KnowledgeBase()
         self.reasoner = Reasoner(self.kb, on_warning=self.warn)
@@ -45,6 +45,8 @@ class Session:
         if max_steps is not None:
             self.executive.max_steps = max_steps
         self.print_mode = "normal"  # normal | expert | unlabeled (SNePS 2.8's printing modes)
+        self.snepslog_mode = 1  # set-mode-1, -2, -3
+        self.quiet = 0  # > 0 while a file is loaded with ``load`` (which prints nothing)
         self.trace_inference = trace
         self.trace_acting = trace
         self.wff_table = WffTable()
@@ -65,6 +67,13 @@ class Session:
         self.ask_user: Callable[[str], str | None] | None = None
         self._upcoming: list[Command] = []
         self._at = 0
+
+    def emit(self, r: Record) -> None:
+        """Send a record out. While ``load`` runs a file, SNePS 2.8 prints nothing of its
+        commands: the records still go out (JSON Lines has them all), printing no line."""
+        if self.quiet and r.type in _PRINTED_BY_COMMANDS:
+            r.lines = []
+        self._sink(r)
 
     # ------------------------------------------------------------------ running
 
@@ -275,3 +284,7 @@ class Session:
             self.emit(Record("message", self.line, self.file, text=text))
             return answer
         return None
+
+
+_PRINTED_BY_COMMANDS = frozenset({"answer", "asserted", "derived", "listing", "message"})
+"""What a command prints (not what acts say, warnings, SNeBR's reports, traces)."""
