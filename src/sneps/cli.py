@@ -122,48 +122,61 @@ def _say_error(parse_buffer: Callable[[], object]) -> None:
         sys.stderr.write(exc.format() + "\n")
 
 
+class _Input:
+    """The prompt's input: its lines, counted (errors and records say where), echoed when
+    it is not a terminal."""
+
+    def __init__(self, inp: TextIO, out: TextIO) -> None:
+        self.inp, self.out = inp, out
+        self.interactive = inp.isatty()
+        self.lineno = 0
+
+    def readline(self) -> str:
+        line = self.inp.readline()
+        if line:
+            self.lineno += 1
+            if not self.interactive:
+                self.out.write(line if line.endswith("\n") else line + "\n")
+        return line
+
+    def ask(self, question: str) -> str | None:
+        """SNeBR's question to the user (manual belief revision), answered on the next line;
+        ``None`` at the end of the input (SNeBR then revises automatically)."""
+        self.out.write(question + "\n=><= ")
+        self.out.flush()
+        answer = self.readline()
+        if not answer:
+            self.out.write("\n")
+            return None
+        return answer.strip() or None
+
+
 def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
     jsonl: bool = False, trace: bool = False,
 ) -> int:
-    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave."""
-    inp = stdin if stdin is not None else sys.stdin
+    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave.
+    Manual belief revision asks its questions here."""
     o = out if out is not None else sys.stdout
+    src = _Input(stdin if stdin is not None else sys.stdin, o)
     if session is None:
         session = Session(printer(jsonl, out=o), trace=trace)
-    interactive = inp.isatty()
-    if interactive:
+    if src.interactive:
         _line_editing()
-    buffer = ""
-    lineno = 0
-
-    def ask(question: str) -> str | None:
-        """SNeBR's question to the user (manual belief revision), answered on the next line."""
-        nonlocal lineno
-        o.write(question + "\n=><= ")
-        o.flush()
-        answer = inp.readline()
-        if not answer:
-            o.write("\n")
-            return None  # the input ended: SNeBR revises automatically
-        lineno += 1
-        if not interactive:
-            o.write(answer if answer.endswith("\n") else answer + "\n")
-        return answer.strip() or None
-
     if session.ask_user is None:
-        session.ask_user = ask
+        session.ask_user = src.ask
+    buffer = ""
 
     def parse_buffer() -> list[Command]:
         # Parsed at its own lines of the input, so that errors and records say where.
-        first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
+        first = src.lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
         return session.parse("\n" * (first - 1) + buffer, "<stdin>")
 
     while True:
         o.write(": " if not buffer else "  ")
         o.flush()
         try:
-            line = inp.readline()
+            line = src.readline()
         except KeyboardInterrupt:
             o.write("\n")
             buffer = ""
@@ -173,9 +186,6 @@ def repl(
             if buffer.strip():  # the input ended in the middle of a command: say so
                 _say_error(parse_buffer)
             return 0
-        lineno += 1
-        if not interactive:
-            o.write(line if line.endswith("\n") else line + "\n")
         if not buffer and line.strip() in ("exit", "quit", "lisp", "exit.", "quit."):
             return 0
         buffer += line
