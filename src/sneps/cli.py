@@ -34,37 +34,19 @@ def printer(
         e = err if err is not None else sys.stderr
         if jsonl:
             o.write(json.dumps(r.to_json(with_file), ensure_ascii=False) + "\n")
-        elif r.lines is not None:  # issue 15: as SNePS 2.8 prints it (wff names, supports)
-            for a in r.lines:
-                o.write(a + "\n")
-        elif r.type == "message":
-            o.write((r.text or "") + "\n")
-        elif r.type == "answer":
-            for a in r.answers or ():
-                o.write(a + "\n")
-        elif r.type == "say":
-            o.write((r.text or "") + "\n")
-        elif r.type == "listing":
-            for w in r.wffs or ():
-                o.write(w + "\n")
-        elif r.type in ("message", "contradiction", "culprit"):  # ---- SNeBR, contexts
-            if r.text:
-                o.write(r.text + "\n")
-            if r.message:
-                where = f"{r.file}:{r.line}: " if r.file and r.line else ""
-                e.write(f"{where}{r.message}\n")
-        elif r.type in ("trace", "decision"):
-            o.write(f"; {r.text}\n")
-        elif r.type == "warning":
-            where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
-            e.write(f"{where}warning: {r.message}\n")
+        else:
+            for line in _text_of(r):
+                o.write(line + "\n")
+            said = _said_apart(r)
+            if said is not None:
+                e.write(said + "\n")
         o.flush()
 
     return emit
 
 
-def _issue16_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[Record], None]:
-    """Issue 16: ``emit``, and as plain text, a simulated body's ``world`` lines between
+def _world_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[Record], None]:
+    """``emit``, and as plain text, a simulated body's ``world`` lines between
     asterisks and a mistake's warning at its ``FILE:LINE:COL`` (sneps.simrun, checks)."""
     if jsonl:
         return emit
@@ -78,6 +60,36 @@ def _issue16_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[R
             emit(r)
 
     return text
+
+
+def _text_of(r: Record) -> list[str]:
+    """The lines a record prints on standard output as plain text."""
+    if r.lines is not None:  # issue 15: as SNePS 2.8 prints it (wff names, supports)
+        return list(r.lines)
+    if r.type in ("message", "say"):
+        return [r.text or ""]
+    if r.type == "answer":
+        return list(r.answers or ())
+    if r.type == "listing":
+        return list(r.wffs or ())
+    if r.type in ("contradiction", "culprit"):  # SNeBR
+        return [r.text] if r.text else []
+    if r.type in ("trace", "decision"):
+        return [f"; {r.text}"]
+    return []
+
+
+def _said_apart(r: Record) -> str | None:
+    """What a record prints on standard error as plain text (warnings, SNeBR's reports)."""
+    if r.lines is not None:
+        return None
+    if r.type in ("contradiction", "culprit") and r.message:
+        where = f"{r.file}:{r.line}: " if r.file and r.line else ""
+        return f"{where}{r.message}"
+    if r.type == "warning":
+        where = f"{r.file}:{r.line}: " if r.file and r.line else (f"{r.line}: " if r.line else "")
+        return f"{where}warning: {r.message}"
+    return None
 
 
 def run_files(
@@ -103,7 +115,7 @@ def run_files(
     except (OSError, ImportError, SyntaxError) as exc:
         sys.stderr.write(f"error: --acts: cannot load {exc}\n")
         return 2
-    session = Session(_issue16_printer(printer(jsonl, with_file=len(paths) > 1), jsonl), trace=trace, acts=table,
+    session = Session(_world_printer(printer(jsonl, with_file=len(paths) > 1), jsonl), trace=trace, acts=table,
                       max_steps=max_steps)
     parsed = []
     for path in paths:
@@ -145,31 +157,61 @@ def _say_error(parse_buffer: Callable[[], object]) -> None:
         sys.stderr.write(exc.format() + "\n")
 
 
+class _Input:
+    """The prompt's input: its lines, counted (errors and records say where), echoed when
+    it is not a terminal."""
+
+    def __init__(self, inp: TextIO, out: TextIO) -> None:
+        self.inp, self.out = inp, out
+        self.interactive = inp.isatty()
+        self.lineno = 0
+
+    def readline(self) -> str:
+        line = self.inp.readline()
+        if line:
+            self.lineno += 1
+            if not self.interactive:
+                self.out.write(line if line.endswith("\n") else line + "\n")
+        return line
+
+    def ask(self, question: str) -> str | None:
+        """SNeBR's question to the user (manual belief revision), answered on the next line;
+        ``None`` at the end of the input (SNeBR then revises automatically)."""
+        self.out.write(question + "\n=><= ")
+        self.out.flush()
+        answer = self.readline()
+        if not answer:
+            self.out.write("\n")
+            return None
+        return answer.strip() or None
+
+
 def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
     jsonl: bool = False, trace: bool = False,
 ) -> int:
-    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave."""
-    inp = stdin if stdin is not None else sys.stdin
+    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave.
+    Manual belief revision asks its questions here."""
     o = out if out is not None else sys.stdout
+    src = _Input(stdin if stdin is not None else sys.stdin, o)
     if session is None:
         session = Session(printer(jsonl, out=o), trace=trace)
-    interactive = inp.isatty()
-    if interactive:
+    if src.interactive:
         _line_editing()
+    if session.ask_user is None:
+        session.ask_user = src.ask
     buffer = ""
-    lineno = 0
 
     def parse_buffer() -> list[Command]:
         # Parsed at its own lines of the input, so that errors and records say where.
-        first = lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
+        first = src.lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
         return session.parse("\n" * (first - 1) + buffer, "<stdin>")
 
     while True:
         o.write(": " if not buffer else "  ")
         o.flush()
         try:
-            line = inp.readline()
+            line = src.readline()
         except KeyboardInterrupt:
             o.write("\n")
             buffer = ""
@@ -179,9 +221,6 @@ def repl(
             if buffer.strip():  # the input ended in the middle of a command: say so
                 _say_error(parse_buffer)
             return 0
-        lineno += 1
-        if not interactive:
-            o.write(line if line.endswith("\n") else line + "\n")
         if not buffer and line.strip() in ("exit", "quit", "lisp", "exit.", "quit."):
             return 0
         buffer += line

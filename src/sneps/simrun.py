@@ -75,7 +75,7 @@ def load_acts_module(path: str) -> ActsModule:
                          "function) or BODY (a SimBody)")
     if not has_acts:
         return ActsModule({}, body)
-    from .session import _acts_of  # the same rules as ``load_acts``
+    from .session.acts import _acts_of  # the same rules as ``load_acts``
 
     return ActsModule(_acts_of(module, path), body)
 
@@ -113,7 +113,7 @@ class SimulatedWorld:
             if when > self.limit:
                 if not self.cut:
                     self.cut = True
-                    self.session._warn(f"the world was cut short at {self.limit:g} s of simulated "
+                    self.session.warn(f"the world was cut short at {self.limit:g} s of simulated "
                                        f"time, with {', '.join(map(str, ex.ongoing())) or 'acts'} "
                                        "still under way")
                 return
