@@ -9,6 +9,7 @@ from dataclasses import replace
 
 from mission_helpers import (
     run,
+    shipped,
     started,
     three_objects,
 )
@@ -77,3 +78,41 @@ def test_a_priority_told_in_english_against_what_the_agent_knows_is_refused_not_
     assert text[i + 1] == "I cannot take that: going to Z3 cannot have priority over itself."
     assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
     assert events[-1]["status"] == "done"
+
+
+def test_a_told_priority_that_a_condition_would_close_in_a_cycle_is_refused_saying_why() -> None:
+    text, events = run(three_objects(
+        "If the battery is low, searching has higher priority than recharging the battery.",
+        "Clear the field.",
+    ))
+    i = text.index(": If the battery is low, searching has higher priority than recharging the battery.")
+    assert text[i + 1] == (
+        "I cannot take that: when the battery is low, searching would have higher priority than "
+        "recharging the battery, which has higher priority than searching: neither could go "
+        "first, and I would go back and forth between them."
+    )
+    assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
+    assert events[-1]["status"] == "done"
+
+
+def test_a_cycle_through_a_rule_with_variables_and_a_third_act_is_refused_too() -> None:
+    # Hiding is above every urgent act while a charge is armed; recharging is above searching.
+    text, _ = run(three_objects("Searching has higher priority than hiding."))
+    assert text[1].startswith("I cannot take that: when the charge is armed, searching would have "
+                              "higher priority than hiding, which has higher priority than "
+                              "recharging the battery, which has higher priority than searching")
+
+
+def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_and_forth() -> None:
+    sc = replace(shipped("appendix-a-gather"),
+                 knowledge="Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
+    text, events = run(sc)
+    gotos = [a for a in started(events) if a.startswith("Goto(")]
+    assert events[-1]["status"] == "done" and not events[-1]["battery_dead"]
+    assert events[-1]["uxo"]["in_dropoff"] == events[-1]["uxo"]["total"]
+    # Once the tie is broken for recharging, it keeps the robot's wheels until it is done.
+    low = next(i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low")
+    after = [e["act"] for e in events[low:] if e["type"] == "act" and e["phase"] == "start"
+             and e["act"].startswith("Goto(")]
+    assert after[:2] == ["Goto(Z3)", "Goto(Z1)"], after
+    assert len(gotos) < 12

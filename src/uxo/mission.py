@@ -23,6 +23,8 @@ import simpy.rt
 
 from sneps.agent import Agent, Line
 from sneps.english import Lexicon
+from sneps.english.refusals import cycle_refusal
+from sneps.terms import Term
 from sneps.errors import read_source
 from uxo.body import MODALITIES, Body
 from uxo.world import Scenario, World
@@ -119,6 +121,16 @@ class Mission(Agent):
             limit=MAX_TIME,
             timed=timed,
         )
+
+    def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
+        """The refusal of a priority told in English: one the knowledge contradicts now,
+        one of an act over itself, or one that would close a cycle of priorities in a
+        situation its conditions can make (:func:`~sneps.english.refusals.cycle_refusal`);
+        None when all can be taken."""
+        told = list(terms)
+        kb = self.reasoner.kb
+        return super()._contradicted_priority(told) or cycle_refusal(
+            told, [p for p in kb.beliefs() if kb.is_hypothesis(p)], self.lexicon)
 
     def _words_now(self, lexicon: Lexicon) -> Lexicon:
         """The words as the user means them now: a role's phrase ("the recharging station")

@@ -5,6 +5,11 @@ they stand for, ranked with the priorities deduced at ``NOW`` by one query, spli
 top acts and the rest (:mod:`.priority`, Definitions 4.1 to 4.3); the on-going acts of the
 rest are stopped, the top acts started, and each act of the rest goes back on Σ when the top
 acts above it are over.
+
+Acts whose priorities meet in a cycle are equal for the decision; of those that need one
+modality, the one chosen in the first such tie keeps it in the decisions that follow, as
+long as the tie lasts (until something believed ranks them again): the robot does not go
+back and forth between what each of them needs.
 """
 
 from __future__ import annotations
@@ -42,6 +47,9 @@ class Decided:
 
 class Deciding(Preconditions):
     """Deciding what Σ ∪ Π does now, and doing it."""
+
+    _kept: frozenset[Term] = frozenset()
+    """What the act chosen in a tie stands for (:meth:`_tie`), while the tie lasts."""
 
     def prioritize(self, acts: Iterable[Term]) -> Decision:
         """The decision ``p-do-all(acts)`` would make now (Definitions 4.1 to 4.4, with the
@@ -96,7 +104,7 @@ class Deciding(Preconditions):
         deduced = higher
         ready = self._ready_first(list(pool), aliases, higher)
         higher = higher + ready
-        d = decide(expand(pool), higher, aliases)
+        d = self._tie(decide(expand(pool), higher, aliases), higher, aliases)
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -125,6 +133,39 @@ class Deciding(Preconditions):
         own = {a: chain for a in pool if (chain := self.prov.stands_for(a))}
         self.prov.note_priorities(d, higher, own, NOW)
         self._carry_out(d, pool, running_by_act)
+
+    def _tie(
+        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
+    ) -> Decision:
+        """The decision ``d`` once its ties are broken for the modalities: of the acts of a
+        cycle that need one modality, the one standing for what was chosen in the last tie
+        goes first, or the first of them; the others wait for it. The choice is kept while
+        the tie lasts: a decision where the chosen act is in no cycle forgets it."""
+        if not d.cycles:
+            if self._kept and any(self._kept & self._standing_for(a, aliases) for a in d.acts):
+                self._kept = frozenset()
+            return d
+        tied = [a for group in d.cycles for a in group]
+        needs = {a: m for a in tied if (m := self._needs(a))}
+        contend = [(a, b) for i, a in enumerate(tied) for b in tied[i + 1:]
+                   if a in needs and b in needs and needs[a] & needs[b]]
+        if not contend:
+            return d
+        tied_d = decide(d.acts, higher, aliases, contend, self._kept)
+        if tied_d.chosen:
+            self._kept = frozenset(h for a in tied_d.chosen for h in self._standing_for(a, aliases))
+            self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
+        return tied_d
+
+    def _standing_for(self, act: Term, aliases: dict[Term, tuple[Term, ...]]) -> frozenset[Term]:
+        """``act``, the acts on its chain of first elements and those of what it stands for."""
+        return frozenset({*heads_of(act), *(h for o in aliases.get(act, ()) for h in heads_of(o))})
+
+    def _needs(self, act: Term) -> frozenset[str]:
+        """The modalities the act it begins with needs (none for an act not of the body)."""
+        head = heads_of(act)[-1]
+        m = self._primitive_modality(head)
+        return frozenset(self._modalities_needed(head, m)) if m is not None else frozenset()
 
     def _compared_as(self, act: Term) -> tuple[Term, ...]:
         """The acts ``act`` stands for in a decision: those that it, or an act on its chain

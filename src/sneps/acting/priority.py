@@ -20,7 +20,13 @@ deduced at this decision (found by one query, not one per pair). From it:
 Each of these is linear in the number of acts plus the number of priority pairs: ``>p`` is
 never computed for all pairs. A cycle among the priorities of the acts (``a >p b >p a``) is
 resolved by ignoring the priorities among the acts of the cycle for this decision (they are
-treated as equal) and is reported by naming the acts; the result is deterministic.
+treated as equal) and is reported by naming the acts; the result is deterministic. Acts
+that ``contend`` for a modality are not left to race for it: one is chosen, the one
+``kept`` from an earlier decision when there is one, and the others wait for it.
+
+Before anything is told, :func:`rankings` reads the priorities a belief can conclude (a
+rule's antecedents are their conditions) and :func:`closing_cycle` finds a cycle of them
+whose conditions can hold together: a priority that would make one is refused.
 """
 
 from __future__ import annotations
@@ -28,9 +34,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from ..terms import App, Term, TermSet, app, members, sym
+from ..terms import All, App, Constant, Entail, Term, TermSet, Variable, app, complement, members, sym
 
-__all__ = ["ANYTHING", "Decision", "decide", "expand", "first", "heads_of", "is_cascade", "tail"]
+__all__ = [
+    "ANYTHING", "Decision", "Ranking", "closing_cycle", "decide", "expand", "first", "heads_of",
+    "is_cascade", "rankings", "tail",
+]
 
 ANYTHING = sym("anything")
 """``Holds(p-higher(a, anything), NOW)``: ``a`` has priority over every other act of a
@@ -103,35 +112,79 @@ class Decision:
     promoted: dict[Term, Term | None]
     cycles: tuple[tuple[Term, ...], ...]
     blockers: dict[Term, tuple[Term, ...]] = field(default_factory=dict)
+    chosen: tuple[Term, ...] = ()
+    """The acts of the cycles chosen over the others of their cycle that contend with them
+    for a modality (see ``kept`` in :func:`decide`)."""
 
 
 def decide(
     acts: Iterable[Term],
     higher: Iterable[tuple[Term, Term]],
     aliases: dict[Term, tuple[Term, ...]] | None = None,
+    contend: Iterable[tuple[Term, Term]] = (),
+    kept: Iterable[Term] = (),
 ) -> Decision:
     """Definitions 4.1 to 4.3 on the expanded set ``acts`` (already through :func:`expand`).
 
     ``aliases`` maps an act to the acts it stands for: an act expanded to achieve its
     preconditions first (``cascade(Goto(Z3), Recharge-battery)`` for ``Recharge-battery``),
     or done to achieve a precondition of another act (``Goto(Z3)`` for ``Recharge-battery``),
-    is compared both as what it does first and as the acts it stands for."""
+    is compared both as what it does first and as the acts it stands for.
+
+    The acts of a cycle are equal, but for a modality: of those that ``contend`` for one
+    (pairs of acts, either way round), the one standing for an act of ``kept`` (as itself,
+    an act on its chain of first elements or an act it stands for) goes first, or else the
+    first of them; the others wait for it. Without that, each decision would let another
+    one take the modality, and undo what the last one began (going back and forth between
+    two zones)."""
     acts_t = tuple(dict.fromkeys(acts))
     pairs = set(higher)
-    edges = _domination(acts_t, pairs, aliases or {})
+    al = aliases or {}
+    edges = _domination(acts_t, pairs, al)
     cycles = _cycles(len(acts_t), edges)
+    chosen: list[Term] = []
     if cycles:
         members_of = {i: k for k, group in enumerate(cycles) for i in group}
         for i in list(edges):
             if i in members_of:
                 edges[i] = {j for j in edges[i] if members_of.get(j) != members_of[i]}
+        rivals = {frozenset(p) for p in contend}
+        keep = set(kept)
+        for group in cycles:
+            for i in _tie_break(acts_t, group, rivals, keep, al):
+                chosen.append(acts_t[i])
+                for j in group:
+                    if j != i and frozenset((acts_t[i], acts_t[j])) in rivals:
+                        edges.setdefault(i, set()).add(j)
     top, rest, promoted, performs, blockers = _split(acts_t, pairs, edges)
     _block(acts_t, edges, performs, blockers)
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
     waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
-    return Decision(acts_t, top_u, rest_u, promoted, groups, waits)
+    return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen))
+
+
+def _tie_break(
+    acts_t: tuple[Term, ...], group: list[int], rivals: set[frozenset[Term]], keep: set[Term],
+    aliases: dict[Term, tuple[Term, ...]],
+) -> list[int]:
+    """The act of a cycle that goes first on the modality it contends for (none when no two
+    acts of the group contend)."""
+    contending = [i for i in group
+                  if any(j != i and frozenset((acts_t[i], acts_t[j])) in rivals for j in group)]
+    if not contending:
+        return []
+
+    def stands_for(i: int) -> set[Term]:
+        a = acts_t[i]
+        return {*_heads(a), *(h for o in aliases.get(a, ()) for h in _heads(o))}
+
+    marked = [i for i in contending if stands_for(i) & keep]
+    unmarked = [i for i in contending if i not in marked]
+    if marked and unmarked:
+        return marked[:1]
+    return contending[:1]
 
 
 def _domination(
@@ -271,3 +324,150 @@ def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
                 if len(group) > 1:
                     out.append(sorted(group))
     return out
+
+
+# --------------------------------------------------------------------------- told priorities
+
+
+@dataclass(frozen=True)
+class Ranking:
+    """A priority a belief concludes: ``higher`` over ``lower`` whenever every one of
+    ``conditions`` holds (none: always). ``source`` is the belief that says so. The acts
+    and conditions may hold variables of the rule (``all(a)(Urgent(a) => ...)``)."""
+
+    higher: Term
+    lower: Term
+    conditions: tuple[Term, ...] = ()
+    source: Term | None = None
+
+
+def rankings(belief: Term, holds: str = "Holds", higher: str = "p-higher",
+             now: tuple[str, ...] = ("NOW", "*NOW")) -> list[Ranking]:
+    """The priorities ``belief`` concludes: ``Holds(p-higher(a, b), NOW)`` itself, and the
+    consequents of that form of a rule (``=>``, ``&=>``, ``v=>``, ``i=>``, nested, under
+    ``all``), with its antecedents as the conditions (for an or-entailment, each antecedent
+    alone). ``p-higher(a, anything)`` is left out: it never ranks an act over one said to
+    be above it, so it closes no cycle."""
+    out: list[Ranking] = []
+
+    def walk(t: Term, conds: tuple[Term, ...]) -> None:
+        if isinstance(t, All):
+            walk(t.body, conds)
+        elif isinstance(t, Entail):
+            ants = sorted(t.ants, key=str)
+            options = [(a,) for a in ants] if t.kind == "or" else [tuple(ants)]
+            for cq in sorted(t.cqs, key=str):
+                for extra in options:
+                    walk(cq, conds + extra)
+        elif (isinstance(t, App) and t.functor == holds and len(t.args) == 2
+              and isinstance(t.args[1], Constant) and t.args[1].name in now):
+            p = t.args[0]
+            if (isinstance(p, App) and p.functor == higher and len(p.args) == 2
+                    and p.args[1] is not ANYTHING):
+                out.append(Ranking(p.args[0], p.args[1], conds, belief))
+
+    walk(belief, ())
+    return out
+
+
+def closing_cycle(new: Iterable[Ranking], known: Iterable[Ranking]) -> list[Ranking] | None:
+    """A cycle of priorities through one of ``new`` (the others of ``new`` and ``known``
+    may make it) whose conditions can all hold at once: none is the negation of another.
+    Returned as the rankings in order, the new one first (its higher act is the lower act
+    of the last); None when there is none. The acts of a ranking with variables stand for
+    every act they match, the conditions so bound.
+
+    Such a cycle is a situation where each act of it is above the next: no decision could
+    say which goes first."""
+    new_l = list(new)
+    pool = [*new_l, *known]
+    for start in new_l:
+        if _variables(start.higher) or _variables(start.lower):
+            continue
+        found = _path(start.lower, start.higher, pool, list(start.conditions))
+        if found is not None:
+            return [start, *found]
+    return None
+
+
+def _path(frm: Term, goal: Term, pool: list[Ranking], conds: list[Term]) -> list[Ranking] | None:
+    """Rankings leading from ``frm`` to ``goal`` whose conditions, with ``conds``, can hold
+    together (depth first, each act at most once on a path)."""
+    seen: set[Term] = set()
+
+    def go(x: Term, held: list[Term]) -> list[Ranking] | None:
+        if x in seen:
+            return None
+        seen.add(x)
+        found = steps(x, held)
+        seen.discard(x)
+        return found
+
+    def steps(x: Term, held: list[Term]) -> list[Ranking] | None:
+        for r in pool:
+            s = _match(r.higher, x, {})
+            if s is None:
+                continue
+            lower = _bind(r.lower, s)
+            ends: list[tuple[Term, dict[Variable, Term]]] = []
+            if _variables(lower):
+                s2 = _match(lower, goal, dict(s))
+                if s2 is not None:
+                    ends.append((goal, s2))
+            else:
+                ends.append((lower, s))
+            for y, sy in ends:
+                now_held = held + [_bind(c, sy) for c in r.conditions]
+                if not _consistent(now_held):
+                    continue
+                step = Ranking(_bind(r.higher, sy), y, tuple(_bind(c, sy) for c in r.conditions),
+                               r.source)
+                if y == goal:
+                    return [step]
+                rest = go(y, now_held)
+                if rest is not None:
+                    return [step, *rest]
+        return None
+
+    return go(frm, conds)
+
+
+def _consistent(conds: list[Term]) -> bool:
+    have = set(conds)
+    return not any(complement(c) in have for c in conds)
+
+
+def _variables(t: Term) -> bool:
+    return not t.is_ground
+
+
+def _match(pattern: Term, t: Term, s: dict[Variable, Term]) -> dict[Variable, Term] | None:
+    """Bind the variables of ``pattern`` so that it is ``t`` (a ground term), or None."""
+    if isinstance(pattern, Variable):
+        bound = s.get(pattern)
+        if bound is None:
+            s = dict(s)
+            s[pattern] = t
+            return s
+        return s if bound == t else None
+    if pattern.is_ground:
+        return s if pattern == t else None
+    if isinstance(pattern, App) and isinstance(t, App) and pattern.functor == t.functor \
+            and len(pattern.args) == len(t.args):
+        for pa, ta in zip(pattern.args, t.args, strict=True):
+            got = _match(pa, ta, s)
+            if got is None:
+                return None
+            s = got
+        return s
+    return None
+
+
+def _bind(t: Term, s: dict[Variable, Term]) -> Term:
+    if not s or t.is_ground:
+        return t
+    if isinstance(t, Variable):
+        return s.get(t, t)
+    if isinstance(t, App):
+        return app(t.functor, *(_bind(a, s) for a in t.args))
+    return t
