@@ -68,17 +68,19 @@ def test_a_sentence_it_cannot_understand_gets_a_reply_naming_the_word() -> None:
 
 
 def test_priorities_can_be_told_in_english_and_change_what_it_does() -> None:
-    # Told that talking matters more than dropping, the agent talks before it drops.
+    # Told that dropping matters more than talking, the agent drops before it talks (it
+    # talks as it drops otherwise). ("Recharging the battery has higher priority than
+    # dropping the UXO." is refused: in the drop-off zone dropping is above recharging.)
     out = uxo(
         "run", str(SCENARIOS / "appendix-a-gather.toml"), "--fast",
-        "--say", "Recharging the battery has higher priority than dropping the UXO.",
+        "--say", "Dropping the UXO has higher priority than talking to me.",
         "--say", "Clear the field.",
     )
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()
     assert lines[1] == "I understand."
     low = lines.index("I am in Z4 and the battery is low.")
-    assert lines.index("I am turning to Z3.", low) < lines.index("I am dropping the UXO.", low)
+    assert lines.index("I dropped the UXO.", low) < lines.index("I am talking to you.", low)
 
 
 def test_the_repl_reads_english_at_the_prompt() -> None:
