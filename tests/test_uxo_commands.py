@@ -5,7 +5,10 @@ What it need not do, cannot begin or is told in a cascade, and priorities told i
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 from mission_helpers import (
     run,
@@ -116,3 +119,35 @@ def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_an
              and e["act"].startswith("Goto(")]
     assert after[:2] == ["Goto(Z3)", "Goto(Z1)"], after
     assert len(gotos) < 12
+
+
+def _uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "uxo", *args], input=stdin, capture_output=True,
+                          text=True, timeout=600, check=False)
+
+
+GATHER = str(Path(__file__).parent.parent / "src" / "uxo" / "scenarios" / "appendix-a-gather.toml")
+
+
+def test_every_command_typed_once_the_motors_need_service_is_answered_why_it_cannot_be() -> None:
+    out = _uxo("repl", "--fast", GATHER,
+               stdin="Blow up the UXOs.\nGo to Z1 and then search.\nGo to Z3.\n")
+    lines = out.stdout.splitlines()
+    i = lines.index(": Go to Z1 and then search.")
+    assert lines[i + 1] == "I cannot go to Z1 and then search: a motor needs service."
+    i = lines.index(": Go to Z3.")
+    assert lines[i + 1:] == ["I cannot go to Z3: a motor needs service."]
+
+
+def test_the_repl_world_with_no_scenario_lets_the_robot_hide_from_its_own_blast() -> None:
+    out = _uxo("repl", "--fast", stdin="Blow up the UXOs.\n")
+    assert out.returncode == 0, out.stderr
+    assert "MOTOR NEEDS SERVICE" not in out.stdout and "BANG" in out.stdout
+    assert "too short" not in out.stderr
+
+
+def test_the_charge_delay_warning_is_given_for_explode_and_at_the_prompt() -> None:
+    out = _uxo("run", GATHER, "--fast", "--say", "Explode the UXOs.")
+    assert "warning: robot.charge_delay (60 s) is too short for the robot to hide" in out.stderr
+    out = _uxo("repl", "--fast", GATHER, stdin="Where are you?\nExplode the UXOs.\nBlow up the UXOs.\n")
+    assert out.stderr.count("warning: robot.charge_delay (60 s) is too short") == 1, out.stderr

@@ -48,6 +48,9 @@ from uxo.world.scenario import timed_command_error
 __all__ = ["main"]
 
 DEMOS = {"gather": "appendix-a-gather", "blowup": "appendix-a-blowup"}
+REPL_WORLD = DEMOS["blowup"]
+"""The world of ``uxo repl`` with no scenario: Appendix A's map, with a charge delay the robot
+can hide in (in the gathering demonstration's, a blow-up catches it in its own blast)."""
 DEFAULT_SPEED = 25.0
 
 STYLES = {"world": "cyan", "input": "bold", "warning": "yellow", "agent": ""}
@@ -295,7 +298,7 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
     elif ns.scenario is not None:
         out.append((ns.scenario, "the scenario"))
     else:
-        out.append((str(builtin_scenario_path(DEMOS["gather"])), "the scenario"))
+        out.append((str(builtin_scenario_path(REPL_WORLD)), "the scenario"))
     out += [(kb, "a --kb file") for kb in ns.kb]
     return out
 
@@ -343,7 +346,7 @@ def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
         elif ns.scenario is not None:
             scenario = load_scenario(Path(ns.scenario))
         else:
-            scenario = builtin_scenario(DEMOS["gather"])
+            scenario = builtin_scenario(REPL_WORLD)
         for kb in ns.kb:
             read_source(kb)
     except SnepsError as err:
@@ -426,6 +429,7 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
     sentence is given once the previous task is over.
     """
     interactive = sys.stdin.isatty()
+    warned = set(mission.scenario.warnings())
     if interactive:
         with contextlib.suppress(ImportError):  # line editing at the prompt, where there is one
             import readline  # noqa: F401
@@ -433,7 +437,7 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
             'Type English ("Clear the field.", "Where are you?"); "quit" to leave.'
         )
     if interactive and speed is not None:
-        _repl_live(mission, speed, prompt_to)
+        _repl_live(mission, speed, prompt_to, warned)
     else:
         while True:
             try:
@@ -443,10 +447,22 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
             if text.lower().rstrip(".") in QUIT:
                 break
             if text:
+                _warn_for(mission, text, warned)
                 mission.tell(text, echo=not interactive)
                 mission.run_until_quiet()
     mission.finish()
     return 0
+
+
+def _warn_for(mission: Mission, text: str, given: set[str]) -> None:
+    """The scenario's warnings for a sentence typed at the prompt, as ``uxo run`` gives them
+    for its commands (a charge delay too short to hide in, for "Blow up the UXOs."), each
+    once: ``given`` are those said already (as the run began, or for an earlier sentence)."""
+    for warning in mission.scenario.warnings([text]):
+        if warning not in given:
+            given.add(warning)
+            sys.stdout.flush()
+            _stderr(warning)
 
 
 def _input(prompt: str, prompt_to: IO[str] | None) -> str:
@@ -492,7 +508,9 @@ class LiveClock:
         return self.sim0 + (self.clock() - self.wall0) * self.speed
 
 
-def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None) -> None:
+def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
+               warned: set[str] | None = None) -> None:
+    warned = set(mission.scenario.warnings()) if warned is None else warned
     lines: queue.Queue[str | None] = queue.Queue()
     live = LiveClock(mission.env.now, speed)
 
@@ -525,5 +543,6 @@ def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None)
         if text is None or text.strip().lower().rstrip(".") in QUIT:
             return
         if text.strip():
+            _warn_for(mission, text.strip(), warned)
             mission.tell(text.strip(), echo=False)
             mission.advance(live.target())

@@ -21,11 +21,13 @@ from typing import IO, Any
 import simpy
 import simpy.rt
 
+from sneps.acting.base import EVERYTHING, NOW
+from sneps.acting.priority import heads_of
 from sneps.agent import Agent, Line
-from sneps.english import Lexicon
+from sneps.english import Lexicon, sentence
 from sneps.english.refusals import cycle_refusal
-from sneps.terms import Term
 from sneps.errors import read_source
+from sneps.terms import App, Term, app, var
 from uxo.body import MODALITIES, Body
 from uxo.world import Scenario, World
 from uxo.world.scenario import RUN_TIME_LIMIT
@@ -131,6 +133,27 @@ class Mission(Agent):
         kb = self.reasoner.kb
         return super()._contradicted_priority(told) or cycle_refusal(
             told, [p for p in kb.beliefs() if kb.is_hypothesis(p)], self.lexicon)
+
+    def _needless(self, act: Term) -> str | None:
+        """The reply to a command that is not begun: its goal holds already, or the agent
+        has given up, and would give up at once, everything it is told (or this act) for a
+        reason it believes ("I cannot go to Z3: a motor needs service.")."""
+        return super()._needless(act) or self._cannot_begin(act)
+
+    def _cannot_begin(self, act: Term) -> str | None:
+        acts = set(heads_of(act))
+        for held in self.reasoner.ask(app("Holds", app("abandon", var("?a")), NOW)):
+            if not (isinstance(held, App) and isinstance(held.args[0], App)):
+                continue
+            target = held.args[0].args[0]
+            if target is not EVERYTHING and target not in acts:
+                continue
+            kb = self.reasoner.kb
+            why = [said for p in sorted(kb.support(held), key=str)
+                   if p is not held and (said := self.lexicon.describe_state(p)) is not None]
+            doing = self.lexicon.describe_command(act, "base") or str(act)
+            return sentence(f"I cannot {doing}" + (f": {' and '.join(why)}" if why else " now"))
+        return None
 
     def _words_now(self, lexicon: Lexicon) -> Lexicon:
         """The words as the user means them now: a role's phrase ("the recharging station")

@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from sneps.errors import SnepsError
-from sneps.terms import App
+from sneps.terms import App, Term
 from uxo.world.act_match import pattern_key, read_term, sub_terms
 from uxo.world.checks import RUN_TIME_LIMIT, TIME_LIMIT, check_scenario
 from uxo.world.errors import ScenarioError
@@ -207,11 +207,65 @@ def involves_blowing_up(sc: Scenario, commands: Sequence[str] | None = None) -> 
     """Whether ``commands`` (default: the scenario's own), the scenario's knowledge or the
     acts its faults are tied to speak of blowing UXOs up (placing charges, hiding)."""
     said = sc.commands if commands is None else commands
-    if any(_BLOWUP_RE.search(c) for c in said):
+    if any(_BLOWUP_RE.search(c) for c in said) or _commands_place_charges(sc, said):
         return True
     if any(f.text and any(a in f.text for a in _BLOWUP_ACTS) for f in sc.faults):
         return True
     return any(a in sc.knowledge.lower() for a in _BLOWUP_ACTS[:2])
+
+
+def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
+    """Whether a command, as the agent understands it ("Explode the UXOs."), is an act
+    whose plans (in the agent's knowledge and the scenario's) come to placing a charge."""
+    from sneps.english import Perform, understand
+    from sneps.snepslog import parse
+    from sneps.terms import Constant, parts
+    from sneps.walks import act_name
+    from uxo.mission import _lexicon_for, agent_knowledge, timed
+
+    acts = [u.act for c in said
+            if isinstance(u := understand(timed(c)[1], _lexicon_for(
+                tuple(sorted({z.role: z.name for z in reversed(sc.zones)}.items())),
+                tuple(z.name for z in sc.zones))), Perform)]
+    if not acts:
+        return False
+    uses: dict[str, set[str]] = {}
+    for text in (agent_knowledge(), sc.knowledge):
+        try:
+            commands = parse(text)
+        except SnepsError:
+            continue
+        for cmd in commands:
+            todo = [cmd.term] if cmd.term is not None else []
+            while todo:
+                t = todo.pop()
+                if isinstance(t, App) and t.functor == "ActPlan" and len(t.args) == 2:
+                    named = uses.setdefault(act_name(t.args[0]), set())
+                    inner = [t.args[1]]
+                    while inner:
+                        step = inner.pop()
+                        if isinstance(step, App | Constant):
+                            named.add(act_name(step))
+                        inner.extend(parts(step))
+                todo.extend(parts(t))
+    placing = {"Place-charge"}
+    grew = True
+    while grew:
+        grew = False
+        for name, used in uses.items():
+            if name not in placing and used & placing:
+                placing.add(name)
+                grew = True
+    return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
+
+
+def _heads_and_steps(a: Term) -> list[Term]:
+    """The act and the acts of a cascade or sequence it is ("X and then Y")."""
+    out = [a]
+    if isinstance(a, App) and a.functor in ("cascade", "snsequence"):
+        for b in a.args:
+            out.extend(_heads_and_steps(b))
+    return out
 
 
 def warnings(sc: Scenario, commands: Sequence[str] | None = None) -> list[str]:

@@ -48,7 +48,7 @@ class Decided:
 class Deciding(Preconditions):
     """Deciding what Σ ∪ Π does now, and doing it."""
 
-    _kept: frozenset[Term] = frozenset()
+    _tie_kept: frozenset[Term] = frozenset()
     """What the act chosen in a tie stands for (:meth:`_tie`), while the tie lasts."""
 
     def prioritize(self, acts: Iterable[Term]) -> Decision:
@@ -142,8 +142,8 @@ class Deciding(Preconditions):
         goes first, or the first of them; the others wait for it. The choice is kept while
         the tie lasts: a decision where the chosen act is in no cycle forgets it."""
         if not d.cycles:
-            if self._kept and any(self._kept & self._standing_for(a, aliases) for a in d.acts):
-                self._kept = frozenset()
+            if self._tie_kept and any(self._tie_kept & self._standing_for(a, aliases) for a in d.acts):
+                self._tie_kept = frozenset()
             return d
         tied = [a for group in d.cycles for a in group]
         needs = {a: m for a in tied if (m := self._needs(a))}
@@ -151,9 +151,9 @@ class Deciding(Preconditions):
                    if a in needs and b in needs and needs[a] & needs[b]]
         if not contend:
             return d
-        tied_d = decide(d.acts, higher, aliases, contend, self._kept)
+        tied_d = decide(d.acts, higher, aliases, contend, self._tie_kept)
         if tied_d.chosen:
-            self._kept = frozenset(h for a in tied_d.chosen for h in self._standing_for(a, aliases))
+            self._tie_kept = frozenset(h for a in tied_d.chosen for h in self._standing_for(a, aliases))
             self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
         return tied_d
 

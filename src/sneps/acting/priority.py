@@ -34,7 +34,19 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from ..terms import All, App, Constant, Entail, Term, TermSet, Variable, app, complement, members, sym
+from ..terms import (
+    All,
+    App,
+    Constant,
+    Entail,
+    Term,
+    TermSet,
+    Variable,
+    app,
+    complement,
+    members,
+    sym,
+)
 
 __all__ = [
     "ANYTHING", "Decision", "Ranking", "closing_cycle", "decide", "expand", "first", "heads_of",

@@ -374,6 +374,17 @@ class Lexicon:
         self._described[key] = said
         return said
 
+    def describe_command(self, act: Term, form: str = "base") -> str | None:
+        """Return the phrase of a command's act, one told in steps included: "go to Z1 and
+        then search" for ``cascade(Goto(Z1), Search)`` (every step said, or None)."""
+        said = self.describe_act(act, form)
+        if said is None and isinstance(act, App) and act.functor in ("cascade", "snsequence") \
+                and act.args:
+            steps = [self.describe_command(a, form) for a in act.args]
+            if all(s is not None for s in steps):
+                said = " and then ".join(s for s in steps if s is not None)
+        return said
+
     def describe_state(self, p: Term) -> str | None:
         """Return the agent's clause for a believed state; None for one it does not know.
 
