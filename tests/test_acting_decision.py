@@ -59,8 +59,8 @@ def test_of_acts_tied_in_a_cycle_that_need_one_modality_the_one_kept_goes_first(
     higher = [(a, b), (b, a)]
     d = decide([b, a], higher)
     assert set(d.top) == {a, b} and d.cycles  # equal: both would start, and race
-    d = decide([b, a], higher, contend=[(a, b)])
-    assert d.top == (b,) and d.rest == (a,) and d.chosen == (b,)
+    d = decide([b, a], higher, contend=[(a, b)])  # the first tie: the first takes it
+    assert set(d.top) == {a, b} and d.chosen == (b,)
     d = decide([b, a], higher, contend=[(a, b)], kept=[a])
     assert d.top == (a,) and d.rest == (b,) and d.chosen == (a,)
     # Acts of different modalities still run side by side.

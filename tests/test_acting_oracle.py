@@ -176,7 +176,8 @@ class Expected:
 
 
 def oracle(w: World, acts: tuple[Term, ...], ongoing: tuple[Term, ...],
-           ready: tuple[tuple[Term, Term], ...]) -> Expected:
+           ready: tuple[tuple[Term, Term], ...],
+           ties: tuple[tuple[Term, Term], ...] = ()) -> Expected:
     told = set(w.pairs)
     direct = told | {(str(a), str(b)) for a, b in ready}
     stands = [_stands(w, a) for a in acts]
@@ -191,6 +192,11 @@ def oracle(w: World, acts: tuple[Term, ...], ongoing: tuple[Term, ...],
     reach = {i: _reach(edges, i) for i in range(n)}
     for i in list(edges):
         edges[i] = {j for j in edges[i] if i not in reach[j]}
+    # Beyond the paper: of acts of a cycle that need one modality, the one chosen in the
+    # tie before goes first (the executive's ``ties``, as it gives the ready-first pairs).
+    index = {str(a): i for i, a in enumerate(acts)}
+    for a, b in ties:
+        edges.setdefault(index[str(a)], set()).add(index[str(b)])
     dominated = {j for js in edges.values() for j in js}
     top: set[str] = set()
     for i, a in enumerate(acts):
@@ -242,7 +248,7 @@ def test_every_decision_stops_exactly_the_ongoing_acts_whose_purpose_falls_in_th
     for k, d in enumerate(seen):
         acts = d.decision.acts
         assert {str(o) for o in d.ongoing} <= {str(a) for a in acts}, f"decision {k}: Π ⊄ A"
-        expected = oracle(w, acts, d.ongoing, d.ready_first)
+        expected = oracle(w, acts, d.ongoing, d.ready_first, d.decision.ties)
         where = (f"decision {k} over {[str(a) for a in acts]} (on-going "
                  f"{[str(o) for o in d.ongoing]}):\n{w.text()}")
         assert {str(a) for a in d.decision.top} == expected.top, "top acts of " + where

@@ -83,7 +83,7 @@ def test_a_robot_whose_battery_goes_flat_says_so_asks_for_help_and_starts_nothin
 def test_a_robot_that_starts_with_a_flat_battery_says_so_and_gives_up_the_task() -> None:
     text, events = run(three_objects(battery_start=0.0))
     assert "I cannot move any more: please come and recharge me." in text
-    assert "I gave up clearing the field." in text
+    assert "I cannot clear the field: the battery is flat." in text
     assert events[-1]["status"] == "aborted"
 
 
@@ -92,8 +92,8 @@ def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_a
     # must drive to.)
     sc = three_objects("Clear the field.", "Go to Z4.", "Recharge the battery.", battery_start=0.0)
     text, events = run(sc)
-    for said, answer in ((": Go to Z4.", "I gave up going to Z4."),
-                         (": Recharge the battery.", "I gave up recharging the battery.")):
+    for said, answer in ((": Go to Z4.", "I cannot go to Z4: the battery is flat."),
+                         (": Recharge the battery.", "I cannot recharge the battery: the battery is flat.")):
         i = text.index(said)
         assert text[i + 1] == answer
     assert "I am going to Z4." not in text and "I could not go to Z4." not in text

@@ -64,7 +64,7 @@ def test_a_command_given_while_a_motor_needs_service_is_answered_not_dropped_in_
     faults = [Fault("motor-fault", at=100.0)]
     text, _ = run(three_objects("Clear the field.", "@200 Clear the field.", faults=faults))
     i = text.index(": Clear the field.", 1)
-    assert text[i + 1] == "I gave up clearing the field."
+    assert text[i + 1] == "I cannot clear the field: a motor needs service."
 
 
 MOTOR = (Fault("motor-fault", on="start:Goto(Z4)", after=60.0), Fault("motor-repair", at=500.0))
@@ -76,7 +76,7 @@ def test_a_task_given_up_is_behind_the_agent_once_a_later_command_completes() ->
     assert events[-1]["status"] == "done"
     # Told before the motors are serviced, the command is given up too: the run is aborted.
     text, events = run(three_objects("Clear the field.", "@300 Go to Z3.", faults=MOTOR))
-    assert "I gave up going to Z3." in text and events[-1]["status"] == "aborted"
+    assert "I cannot go to Z3: a motor needs service." in text and events[-1]["status"] == "aborted"
     # And a task given up by "Stop." is behind the agent once the task given again is done.
     _, events = run(three_objects("Clear the field.", "@100 Stop.", "@200 Clear the field."))
     assert events[-1]["status"] == "done" and events[-1]["uxo"]["in_dropoff"] == 2

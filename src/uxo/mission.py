@@ -152,6 +152,7 @@ class Mission(Agent):
             why = [said for p in sorted(kb.support(held), key=str)
                    if p is not held and (said := self.lexicon.describe_state(p)) is not None]
             doing = self.lexicon.describe_command(act, "base") or str(act)
+            self.executive.aborted_task = True  # the command is given up as it is given
             return sentence(f"I cannot {doing}" + (f": {' and '.join(why)}" if why else " now"))
         return None
 

@@ -104,7 +104,7 @@ class Deciding(Preconditions):
         deduced = higher
         ready = self._ready_first(list(pool), aliases, higher)
         higher = higher + ready
-        d = self._tie(decide(expand(pool), higher, aliases), higher, aliases)
+        d = self._tie(decide(expand(pool), higher, aliases), higher, aliases, set(running_by_act))
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -135,17 +135,20 @@ class Deciding(Preconditions):
         self._carry_out(d, pool, running_by_act)
 
     def _tie(
-        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
+        self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]],
+        ongoing: set[Term],
     ) -> Decision:
         """The decision ``d`` once its ties are broken for the modalities: of the acts of a
         cycle that need one modality, the one standing for what was chosen in the last tie
         goes first, or the first of them; the others wait for it. The choice is kept while
-        the tie lasts: a decision where the chosen act is in no cycle forgets it."""
+        the tie lasts: a decision where the chosen act is in no cycle forgets it. An act
+        on-going has its modality already: it is not stopped for a tie (what contends with
+        it waits for the modality)."""
         if not d.cycles:
             if self._tie_kept and any(self._tie_kept & self._standing_for(a, aliases) for a in d.acts):
                 self._tie_kept = frozenset()
             return d
-        tied = [a for group in d.cycles for a in group]
+        tied = [a for group in d.cycles for a in group if a not in ongoing]
         needs = {a: m for a in tied if (m := self._needs(a))}
         contend = [(a, b) for i, a in enumerate(tied) for b in tied[i + 1:]
                    if a in needs and b in needs and needs[a] & needs[b]]

@@ -125,8 +125,10 @@ class Decision:
     cycles: tuple[tuple[Term, ...], ...]
     blockers: dict[Term, tuple[Term, ...]] = field(default_factory=dict)
     chosen: tuple[Term, ...] = ()
-    """The acts of the cycles chosen over the others of their cycle that contend with them
-    for a modality (see ``kept`` in :func:`decide`)."""
+    """The acts of the cycles chosen to go first among those of their cycle that contend
+    with them for a modality (see ``kept`` in :func:`decide`)."""
+    ties: tuple[tuple[Term, Term], ...] = ()
+    """The pairs ``(a, b)`` of a cycle that the choice ranked: ``b`` waits for ``a``."""
 
 
 def decide(
@@ -145,8 +147,9 @@ def decide(
 
     The acts of a cycle are equal, but for a modality: of those that ``contend`` for one
     (pairs of acts, either way round), the one standing for an act of ``kept`` (as itself,
-    an act on its chain of first elements or an act it stands for) goes first, or else the
-    first of them; the others wait for it. Without that, each decision would let another
+    an act on its chain of first elements or an act it stands for) goes first, and the
+    others wait for it; with none kept they are all top, and ``chosen`` is the first of
+    them, the one that takes the modality when they are begun in order. Without that, each decision would let another
     one take the modality, and undo what the last one began (going back and forth between
     two zones)."""
     acts_t = tuple(dict.fromkeys(acts))
@@ -155,6 +158,7 @@ def decide(
     edges = _domination(acts_t, pairs, al)
     cycles = _cycles(len(acts_t), edges)
     chosen: list[Term] = []
+    ties: list[tuple[Term, Term]] = []
     if cycles:
         members_of = {i: k for k, group in enumerate(cycles) for i in group}
         for i in list(edges):
@@ -163,30 +167,34 @@ def decide(
         rivals = {frozenset(p) for p in contend}
         keep = set(kept)
         for group in cycles:
-            for i in _tie_break(acts_t, group, rivals, keep, al):
-                chosen.append(acts_t[i])
-                for j in group:
-                    if j != i and frozenset((acts_t[i], acts_t[j])) in rivals:
-                        edges.setdefault(i, set()).add(j)
+            first_, ranked = _tie_break(acts_t, group, rivals, keep, al)
+            if first_ is None:
+                continue
+            chosen.append(acts_t[first_])
+            for j in group if ranked else ():
+                if j != first_ and frozenset((acts_t[first_], acts_t[j])) in rivals:
+                    edges.setdefault(first_, set()).add(j)
+                    ties.append((acts_t[first_], acts_t[j]))
     top, rest, promoted, performs, blockers = _split(acts_t, pairs, edges)
     _block(acts_t, edges, performs, blockers)
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
     waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
-    return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen))
+    return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen), tuple(ties))
 
 
 def _tie_break(
     acts_t: tuple[Term, ...], group: list[int], rivals: set[frozenset[Term]], keep: set[Term],
     aliases: dict[Term, tuple[Term, ...]],
-) -> list[int]:
-    """The act of a cycle that goes first on the modality it contends for (none when no two
-    acts of the group contend)."""
+) -> tuple[int | None, bool]:
+    """The act of a cycle that goes first on the modality it contends for (None when no two
+    acts of the group contend), and whether it is ranked over the others (it stands for
+    what was kept): else it is only the first of them."""
     contending = [i for i in group
                   if any(j != i and frozenset((acts_t[i], acts_t[j])) in rivals for j in group)]
     if not contending:
-        return []
+        return None, False
 
     def stands_for(i: int) -> set[Term]:
         a = acts_t[i]
@@ -195,8 +203,8 @@ def _tie_break(
     marked = [i for i in contending if stands_for(i) & keep]
     unmarked = [i for i in contending if i not in marked]
     if marked and unmarked:
-        return marked[:1]
-    return contending[:1]
+        return marked[0], True
+    return contending[0], False
 
 
 def _domination(
