@@ -5,10 +5,14 @@ What it need not do, cannot begin or is told in a cascade, and priorities told i
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from dataclasses import replace
+from pathlib import Path
 
 from mission_helpers import (
     run,
+    shipped,
     started,
     three_objects,
 )
@@ -77,3 +81,73 @@ def test_a_priority_told_in_english_against_what_the_agent_knows_is_refused_not_
     assert text[i + 1] == "I cannot take that: going to Z3 cannot have priority over itself."
     assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
     assert events[-1]["status"] == "done"
+
+
+def test_a_told_priority_that_a_condition_would_close_in_a_cycle_is_refused_saying_why() -> None:
+    text, events = run(three_objects(
+        "If the battery is low, searching has higher priority than recharging the battery.",
+        "Clear the field.",
+    ))
+    i = text.index(": If the battery is low, searching has higher priority than recharging the battery.")
+    assert text[i + 1] == (
+        "I cannot take that: when the battery is low, searching would have higher priority than "
+        "recharging the battery, which has higher priority than searching: neither could go "
+        "first, and I would go back and forth between them."
+    )
+    assert not [e for e in events if e["type"] == "warning" and "priority cycle" in e["message"]]
+    assert events[-1]["status"] == "done"
+
+
+def test_a_cycle_through_a_rule_with_variables_and_a_third_act_is_refused_too() -> None:
+    # Hiding is above every urgent act while a charge is armed; recharging is above searching.
+    text, _ = run(three_objects("Searching has higher priority than hiding."))
+    assert text[1].startswith("I cannot take that: when the charge is armed, searching would have "
+                              "higher priority than hiding, which has higher priority than "
+                              "recharging the battery, which has higher priority than searching")
+
+
+def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_and_forth() -> None:
+    sc = replace(shipped("appendix-a-gather"),
+                 knowledge="Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
+    text, events = run(sc)
+    gotos = [a for a in started(events) if a.startswith("Goto(")]
+    assert events[-1]["status"] == "done" and not events[-1]["battery_dead"]
+    assert events[-1]["uxo"]["in_dropoff"] == events[-1]["uxo"]["total"]
+    # Once the tie is broken for recharging, it keeps the robot's wheels until it is done.
+    low = next(i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low")
+    after = [e["act"] for e in events[low:] if e["type"] == "act" and e["phase"] == "start"
+             and e["act"].startswith("Goto(")]
+    assert after[:2] == ["Goto(Z3)", "Goto(Z1)"], after
+    assert len(gotos) < 12
+
+
+def _uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "uxo", *args], input=stdin, capture_output=True,
+                          text=True, timeout=600, check=False)
+
+
+GATHER = str(Path(__file__).parent.parent / "src" / "uxo" / "scenarios" / "appendix-a-gather.toml")
+
+
+def test_every_command_typed_once_the_motors_need_service_is_answered_why_it_cannot_be() -> None:
+    out = _uxo("repl", "--fast", GATHER,
+               stdin="Blow up the UXOs.\nGo to Z1 and then search.\nGo to Z3.\n")
+    lines = out.stdout.splitlines()
+    i = lines.index(": Go to Z1 and then search.")
+    assert lines[i + 1] == "I cannot go to Z1 and then search: a motor needs service."
+    i = lines.index(": Go to Z3.")
+    assert lines[i + 1:] == ["I cannot go to Z3: a motor needs service."]
+
+
+def test_the_repl_world_with_no_scenario_lets_the_robot_hide_from_its_own_blast() -> None:
+    out = _uxo("repl", "--fast", stdin="Blow up the UXOs.\n")
+    assert out.returncode == 0, out.stderr
+    assert "MOTOR NEEDS SERVICE" not in out.stdout and "BANG" in out.stdout
+    assert "too short" not in out.stderr
+
+
+def test_the_charge_delay_warning_is_given_for_explode_and_at_the_prompt() -> None:
+    out = _uxo("run", GATHER, "--fast", "--say", "Explode the UXOs.")
+    assert "warning: robot.charge_delay (60 s) is too short for the robot to hide" in out.stderr
+    out = _uxo("repl", "--fast", GATHER, stdin="Where are you?\nExplode the UXOs.\nBlow up the UXOs.\n")
+    assert out.stderr.count("warning: robot.charge_delay (60 s) is too short") == 1, out.stderr

@@ -64,6 +64,9 @@ if TYPE_CHECKING:
 __all__ = ["main"]
 
 DEMOS = {"gather": "appendix-a-gather", "blowup": "appendix-a-blowup"}
+REPL_WORLD = DEMOS["blowup"]
+"""The world of ``uxo repl`` with no scenario: Appendix A's map, with a charge delay the robot
+can hide in (in the gathering demonstration's, a blow-up catches it in its own blast)."""
 DEFAULT_SPEED = 25.0
 
 STYLES = {"world": "cyan", "input": "bold", "warning": "yellow", "agent": "", "trace": "dim",
@@ -339,7 +342,7 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
     elif ns.scenario is not None:
         out.append((ns.scenario, "the scenario"))
     else:
-        out.append((str(builtin_scenario_path(DEMOS["gather"])), "the scenario"))
+        out.append((str(builtin_scenario_path(REPL_WORLD)), "the scenario"))
     out += [(kb, "a --kb file") for kb in ns.kb]
     return out
 
@@ -407,7 +410,7 @@ def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
         elif ns.scenario is not None:
             scenario = load_scenario(Path(ns.scenario))
         else:
-            scenario = builtin_scenario(DEMOS["gather"])
+            scenario = builtin_scenario(REPL_WORLD)
         for kb in ns.kb:
             read_source(kb)
     except SnepsError as err:
@@ -508,6 +511,7 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
     """
     interactive = sys.stdin.isatty()
     terminal = interactive and sys.stdout.isatty() and prompt_to is None
+    warned = set(mission.scenario.warnings())
     if interactive:
         transcript.console.print(
             'Type English ("Clear the field.", "Where are you?"); "quit" or Ctrl-D to leave.'
@@ -520,7 +524,8 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
     with _terminal(transcript) if terminal else contextlib.nullcontext():
         read = _terminal_prompt(_lexicon_words(mission)) if terminal else None
         if interactive and speed is not None:
-            _repl_live(mission, speed, prompt_to, read=read, given=given, timed=timed)
+            _repl_live(mission, speed, prompt_to, read=read, given=given, timed=timed,
+                           warned=warned)
         else:
             _give_all(mission, given, timed)
             while True:
@@ -536,6 +541,7 @@ def _repl(mission: Mission, transcript: Transcript, speed: float | None,
                 if text.lower().rstrip(".") in QUIT:
                     break
                 if text:
+                    _warn_for(mission, text, warned)
                     mission.tell(text, echo=not interactive)
                     mission.run_until_quiet()
     mission.finish()
@@ -559,6 +565,17 @@ def _repl_web(mission: Mission, transcript: Transcript, speed: float | None,
     if inspection.page is not None:
         inspection.page.close()
     return 0
+
+
+def _warn_for(mission: Mission, text: str, given: set[str]) -> None:
+    """The scenario's warnings for a sentence typed at the prompt, as ``uxo run`` gives them
+    for its commands (a charge delay too short to hide in, for "Blow up the UXOs."), each
+    once: ``given`` are those said already (as the run began, or for an earlier sentence)."""
+    for warning in mission.scenario.warnings([text]):
+        if warning not in given:
+            given.add(warning)
+            sys.stdout.flush()
+            _stderr(warning)
 
 
 def _input(prompt: str, prompt_to: IO[str] | None) -> str:
@@ -606,11 +623,13 @@ class LiveClock:
 
 def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
                read: Callable[[], str] | None = None, given: list[str] | None = None,
-               timed: list[int] | None = None) -> None:
+               timed: list[int] | None = None, warned: set[str] | None = None) -> None:
     """The live prompt: the world advances with the clock while ``read`` (default: a plain
     ``input``) waits for a line in a thread of its own. The ``given`` commands are told first,
     each when the world is quiet; while ``timed`` ones are still to come, the clock runs on
-    even when the agent is idle."""
+    even when the agent is idle. The scenario's warnings for a line typed are given once
+    (``warned``: those said already)."""
+    warned = set(mission.scenario.warnings()) if warned is None else warned
     lines: queue.Queue[str | None] = queue.Queue()
     live = LiveClock(mission.env.now, speed)
     pending = given if given is not None else []
@@ -654,6 +673,7 @@ def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
         if text is None or text.strip().lower().rstrip(".") in QUIT:
             return
         if text.strip():
+            _warn_for(mission, text.strip(), warned)
             mission.tell(text.strip(), echo=False)
             _advance(mission, live.target(), waiting)
 
