@@ -5,6 +5,7 @@ What it need not do, cannot begin or is told in a cascade, and priorities told i
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from dataclasses import replace
@@ -129,14 +130,22 @@ def _uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[st
 GATHER = str(Path(__file__).parent.parent / "src" / "uxo" / "scenarios" / "appendix-a-gather.toml")
 
 
-def test_every_command_typed_once_the_motors_need_service_is_answered_why_it_cannot_be() -> None:
-    out = _uxo("repl", "--fast", GATHER,
+def test_every_command_typed_once_the_motors_need_service_is_answered_why_it_cannot_be(
+    tmp_path: Path,
+) -> None:
+    # The world of Appendix A's gathering, whose charge delay is too short to hide in, with no
+    # command of its own (the REPL gives a scenario's commands first).
+    text = Path(GATHER).read_text(encoding="utf-8")
+    world = tmp_path / "gather-no-commands.toml"
+    world.write_text(re.sub(r"(?m)^commands = .*$", "commands = []", text), encoding="utf-8")
+    out = _uxo("repl", "--fast", str(world),
                stdin="Blow up the UXOs.\nGo to Z1 and then search.\nGo to Z3.\n")
     lines = out.stdout.splitlines()
     i = lines.index(": Go to Z1 and then search.")
     assert lines[i + 1] == "I cannot go to Z1 and then search: a motor needs service."
     i = lines.index(": Go to Z3.")
-    assert lines[i + 1:] == ["I cannot go to Z3: a motor needs service."]
+    assert lines[i + 1] == "I cannot go to Z3: a motor needs service."
+    assert [line for line in lines[i + 2:] if not line.startswith("== ")] == []  # the summary
 
 
 def test_the_repl_world_with_no_scenario_lets_the_robot_hide_from_its_own_blast() -> None:
