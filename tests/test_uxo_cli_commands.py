@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pytest
 
-from uxo import cli
+from uxo import cli, repl
 from uxo.cli import main
 from uxo.mission import Mission
 from uxo.world import ObjectSpec, RobotSpec, Scenario, World, Zone, builtin_scenario
@@ -240,10 +240,10 @@ def test_the_terminal_prompt_keeps_a_history_and_completes_the_agents_words() ->
     from prompt_toolkit.input import create_pipe_input
     from prompt_toolkit.output import DummyOutput
 
-    words = cli._lexicon_words(Mission(builtin_scenario("appendix-a-gather")))
+    words = repl._lexicon_words(Mission(builtin_scenario("appendix-a-gather")))
     assert {"clear", "field", "battery", "Z3", "recharge", "where"} <= set(words)
     with create_pipe_input() as pipe:
-        read = cli._terminal_prompt(words, input=pipe, output=DummyOutput())
+        read = repl._terminal_prompt(words, input=pipe, output=DummyOutput())
         pipe.send_text("Where are you?\r")
         assert read() == "Where are you?"
         pipe.send_text("\x1b[A\r")  # the up arrow brings the last line back
@@ -257,7 +257,7 @@ def test_the_prompts_completion_offers_the_agents_words_a_sentence_beginning_cap
     from prompt_toolkit.completion import CompleteEvent
     from prompt_toolkit.document import Document
 
-    completer = cli.word_completer(["clear", "field", "Z3", "recharge"])
+    completer = repl.word_completer(["clear", "field", "Z3", "recharge"])
 
     def offered(text: str) -> list[str]:
         return [c.text for c in completer.get_completions(Document(text), CompleteEvent())]
@@ -359,7 +359,7 @@ def test_on_a_terminal_the_agents_reports_are_printed_above_the_prompt() -> None
 
 def test_off_a_terminal_the_plain_prompt_is_used(monkeypatch: pytest.MonkeyPatch) -> None:
     called: list[object] = []
-    monkeypatch.setattr(cli, "_terminal_prompt", lambda *a, **k: called.append(a))
+    monkeypatch.setattr(repl, "_terminal_prompt", lambda *a, **k: called.append(a))
     monkeypatch.setattr(sys, "stdin", io.StringIO("Where are you?\n"))
     assert main(["repl", "--fast"]) == 0
     assert called == []

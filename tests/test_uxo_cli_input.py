@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from uxo import cli
+from uxo import cli, repl
 from uxo.mission import Mission
 from uxo.world import builtin_scenario
 
@@ -126,7 +126,7 @@ def test_the_live_prompt_lets_the_world_reach_events_further_away_than_one_tick(
         return "quit"
 
     monkeypatch.setattr(builtins, "input", fake_input)
-    worker = threading.Thread(target=cli._repl_live, args=(mission, 500.0), daemon=True)
+    worker = threading.Thread(target=repl._repl_live, args=(mission, 500.0), daemon=True)
     worker.start()
     worker.join(10.0)
     assert not worker.is_alive()
@@ -136,7 +136,7 @@ def test_the_live_prompt_lets_the_world_reach_events_further_away_than_one_tick(
 
 def test_the_live_clock_grows_with_wall_clock_time_and_restarts_after_a_wait() -> None:
     wall = [10.0]
-    clock = cli.LiveClock(3.0, speed=50.0, clock=lambda: wall[0])
+    clock = repl.LiveClock(3.0, speed=50.0, clock=lambda: wall[0])
     assert clock.target() == 3.0
     wall[0] = 10.1
     assert clock.target() == pytest.approx(8.0)

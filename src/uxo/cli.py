@@ -32,34 +32,28 @@ in text echoed to the terminal (commands, reports, warnings, errors) are shown e
 from __future__ import annotations
 
 import argparse
-import contextlib
 import math
 import os
-import queue
 import sys
-import threading
 import time
-from collections.abc import Callable, Generator, Iterable, Iterator, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from importlib import resources
 from pathlib import Path
-from typing import IO, TYPE_CHECKING, Any, cast
+from typing import IO, Any, cast
 
 from rich.console import Console
 from rich.markup import escape
 
 from sneps.agent import JsonLines, Sink, voiced
 from sneps.errors import SnepsError, internal_error, read_source
+from uxo.eventlog import EventLog, open_log, same_file
 from uxo.mission import Mission
-from uxo.mission import timed as timed_command
+from uxo.repl import repl, repl_web
 from uxo.report.commands import Inspection, add_report_parser, add_run_options, report
 from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
 from uxo.world.errors import printable
 from uxo.world.scenario import SEARCH_ORDERS, timed_command_error
-
-if TYPE_CHECKING:
-    from prompt_toolkit.completion import CompleteEvent, Completer, Completion
-    from prompt_toolkit.document import Document
 
 __all__ = ["main"]
 
@@ -122,134 +116,6 @@ def _file_name(text: str) -> str:
     if not text.strip():
         raise argparse.ArgumentTypeError("is empty: give the name of the file to write")
     return text
-
-
-class _EventLog:
-    """The event log file.
-
-    A failed write (the disk is full...) must not disturb the run (an exception raised in the
-    world's processes would be taken for an act's failure): it is remembered in ``error``, later
-    records are dropped, and the command reports it at the end.
-    """
-
-    def __init__(self, name: str, stream: IO[str], temp: str | None = None,
-                 target: str | None = None) -> None:
-        self.name = name
-        self.stream = stream
-        self.temp = temp  # the file written, renamed to ``target`` at the end (None: ``name``)
-        self.target = name if target is None else target  # ``name``, its links followed
-        self.error: str | None = None
-
-    def _failed(self, err: OSError) -> None:
-        if self.error is None:
-            self.error = f"{self.name}: error: cannot write: {err.strerror or err}"
-
-    def write(self, text: str) -> int:
-        if self.error is None:
-            try:
-                self.stream.write(text)
-            except OSError as err:
-                self._failed(err)
-        return len(text)
-
-    def flush(self) -> None:
-        if self.error is None:
-            try:
-                self.stream.flush()
-            except OSError as err:
-                self._failed(err)
-
-    def close(self) -> None:
-        try:
-            if self.stream is sys.stdout:
-                self.stream.flush()
-            else:
-                self.stream.close()
-        except OSError as err:
-            self._failed(err)
-
-    def commit(self) -> None:
-        """The run is over: the whole log takes the place of the target."""
-        self.close()
-        if self.temp is not None and self.error is None:
-            try:
-                os.replace(self.temp, self.target)
-            except OSError as err:
-                self._failed(err)
-            else:
-                self.temp = None
-        if self.error is not None:
-            self.keep_partial("the log could not be written whole")
-
-    def discard(self) -> None:
-        """Nothing was run (the knowledge was refused): the target is left as it was."""
-        self.close()
-        if self.temp is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(self.temp)
-            self.temp = None
-
-    def keep_partial(self, why: str) -> None:
-        """The run was cut short: keep the log so far as ``NAME.partial`` beside the target.
-
-        The target is left as it was; this is said on standard error.
-        """
-        self.close()
-        if self.temp is None:
-            return
-        partial = f"{self.name}.partial"
-        try:
-            os.replace(self.temp, partial)
-        except OSError:
-            partial = self.temp
-        self.temp = None
-        _stderr(f"uxo: {why}: the event log so far is kept in {partial}; {self.name} is left as "
-                f"it was")
-
-
-def _same_file(a: str, b: str) -> bool:
-    """Whether the paths ``a`` and ``b`` name the same file.
-
-    The same resolved path, or the same file through a hard or symbolic link.
-    """
-    try:
-        if os.path.samefile(a, b):
-            return True
-    except OSError:
-        pass
-    return os.path.realpath(a) == os.path.realpath(b)
-
-
-def _open_log(name: str) -> _EventLog:
-    """The event log of ``--events NAME``.
-
-    Standard output for ``-``; a file that is not a regular one (``/dev/null``, a pipe) written in
-    place; else a temporary file beside NAME, renamed to NAME when the run ends
-    (:meth:`_EventLog.commit`).
-    """
-    if name == "-":
-        return _EventLog("<stdout>", sys.stdout)
-    if os.path.isdir(name):
-        raise OSError(21, "is a directory")
-    if os.path.exists(name) and not os.path.isfile(name):
-        return _EventLog(name, open(name, "w", encoding="utf-8"))
-    target = os.path.realpath(name)  # a symbolic link stays one: the file it names is replaced
-    folder = os.path.dirname(target) or "."
-    base = os.path.basename(target)
-    try:
-        mode = os.stat(name).st_mode & 0o777
-    except OSError:
-        umask = os.umask(0)
-        os.umask(umask)
-        mode = 0o666 & ~umask
-    for n in range(1000):
-        temp = os.path.join(folder, f".{base}.{os.getpid()}.{n}.tmp")
-        try:
-            fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, mode)
-        except FileExistsError:
-            continue
-        return _EventLog(name, os.fdopen(fd, "w", encoding="utf-8"), temp=temp, target=target)
-    raise OSError(17, "cannot make a temporary file beside it")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -366,10 +232,10 @@ def _main(argv: list[str]) -> int:
         return 2
     for warning in scenario.warnings(ns.say if getattr(ns, "say", None) else None):
         _stderr(warning)
-    events: _EventLog | None = None
+    events: EventLog | None = None
     if ns.events:
         try:
-            events = _open_log(ns.events)
+            events = open_log(ns.events)
         except OSError as err:
             _stderr(f"{ns.events}: error: cannot write: {err.strerror or err}")
             return 2
@@ -400,7 +266,7 @@ def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
     """
     if ns.events and ns.events != "-":
         for path, what in _inputs(ns):
-            if _same_file(ns.events, path):
+            if same_file(ns.events, path):
                 _stderr(f"{ns.events}: error: the event log would overwrite {what} of this run "
                         f"({path}): give --events another file")
                 return None
@@ -424,7 +290,7 @@ def _inputs_checked(ns: argparse.Namespace) -> Scenario | None:
     return scenario
 
 
-def _close_log(events: _EventLog, status: int) -> int:
+def _close_log(events: EventLog, status: int) -> int:
     """Put the event log in place once the run is over (or drop it: refused before it ran)."""
     if status == 2:  # refused before it ran: the target is left as it was
         events.discard()
@@ -456,10 +322,10 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
         inspection.attach(mission)
     if ns.command == "repl":
         if inspection is not None and inspection.hub is not None:
-            _repl_web(mission, transcript, speed, inspection, out)
+            repl_web(mission, transcript, speed, inspection, out)
             return _ended(ns, mission, transcript)
         given = scenario.commands if ns.scenario is not None else ()
-        _repl(mission, transcript, speed, prompt_to=out, commands=given)
+        repl(mission, transcript, speed, prompt_to=out, commands=given)
         return _ended(ns, mission, transcript)
     commands = ns.say if getattr(ns, "say", None) else None
     if ns.map:
@@ -493,189 +359,6 @@ def _run_with_map(mission: Mission, commands: list[str] | None, console: Console
         live.update(render(mission.world))
     if not console.is_terminal:
         console.line()  # the map drawn once, at the end, has no line end of its own
-
-
-QUIT = ("quit", "exit", "bye")
-
-
-def _repl(mission: Mission, transcript: Transcript, speed: float | None,
-          prompt_to: IO[str] | None = None, commands: Sequence[str] = ()) -> int:
-    """The ``: `` prompt, after the scenario's ``commands`` (each when the previous task has
-    ended; one written ``@T TEXT`` at simulated time T, if the world gets there).
-
-    With pacing on a terminal, the world goes on while you type: a sentence is taken in the middle
-    of a task ("Stop.", "Why are you going to Z3?"). Read from a pipe, or with ``--fast``, each
-    sentence is given once the previous task is over. On a terminal the line is edited with
-    prompt_toolkit (history, completion of the lexicon's words, the world's lines printed above
-    the prompt); off one, lines are read plainly.
-    """
-    interactive = sys.stdin.isatty()
-    terminal = interactive and sys.stdout.isatty() and prompt_to is None
-    warned = set(mission.scenario.warnings())
-    if interactive:
-        transcript.console.print(
-            'Type English ("Clear the field.", "Where are you?"); "quit" or Ctrl-D to leave.'
-            + (" The scenario's commands come first." if commands else "")
-        )
-    if interactive and not terminal:
-        with contextlib.suppress(ImportError):  # line editing where prompt_toolkit cannot be
-            import readline  # noqa: F401
-    given, timed = _given_commands(mission, commands)
-    with _terminal(transcript) if terminal else contextlib.nullcontext():
-        read = _terminal_prompt(_lexicon_words(mission)) if terminal else None
-        if interactive and speed is not None:
-            _repl_live(mission, speed, prompt_to, read=read, given=given, timed=timed,
-                           warned=warned)
-        else:
-            _give_all(mission, given, timed)
-            while True:
-                try:
-                    text = (read() if read is not None
-                            else _input(": " if interactive else "", prompt_to)).strip()
-                except EOFError:
-                    break
-                except KeyboardInterrupt:
-                    if read is None:
-                        raise
-                    continue  # Ctrl-C at the terminal prompt: the line typed is dropped
-                if text.lower().rstrip(".") in QUIT:
-                    break
-                if text:
-                    _warn_for(mission, text, warned)
-                    mission.tell(text, echo=not interactive)
-                    mission.run_until_quiet()
-    mission.finish()
-    return 0
-
-
-def _repl_web(mission: Mission, transcript: Transcript, speed: float | None,
-              inspection: Inspection, prompt_to: IO[str] | None) -> int:
-    """``uxo repl --web``: the prompt and the page's box both tell the agent."""
-    from uxo.report.live import repl_web
-
-    assert inspection.hub is not None
-    interactive = sys.stdin.isatty()
-    if interactive:
-        transcript.console.print('Type English here or in the page; "quit" to leave.')
-    repl_web(mission, inspection.hub, speed, interactive=interactive,
-             prompt=lambda: _input(": " if interactive else "", prompt_to),
-             live_clock=None if speed is None else LiveClock(mission.env.now, speed))
-    mission.finish()
-    inspection.hub.over = True
-    if inspection.page is not None:
-        inspection.page.close()
-    return 0
-
-
-def _warn_for(mission: Mission, text: str, given: set[str]) -> None:
-    """The scenario's warnings for a sentence typed at the prompt, as ``uxo run`` gives them
-    for its commands (a charge delay too short to hide in, for "Blow up the UXOs."), each
-    once: ``given`` are those said already (as the run began, or for an earlier sentence)."""
-    for warning in mission.scenario.warnings([text]):
-        if warning not in given:
-            given.add(warning)
-            sys.stdout.flush()
-            _stderr(warning)
-
-
-def _input(prompt: str, prompt_to: IO[str] | None) -> str:
-    """A line typed by the user, after ``prompt``.
-
-    The prompt is written to ``prompt_to`` when the event log, not the transcript, is on standard
-    output.
-    """
-    if prompt_to is None or not prompt:
-        return input(prompt)
-    prompt_to.write(prompt)
-    prompt_to.flush()
-    return input()
-
-
-TICK = 0.1  # real seconds between two advances of the live world
-
-
-class LiveClock:
-    """The simulated time the live world should have reached.
-
-    It grows with wall-clock time, ``speed`` simulated seconds a real second, from ``start``.
-    (Advancing by a tick from ``env.now`` instead never reaches an event further than a tick away:
-    ``env.now`` only moves when an event is processed.)
-    """
-
-    def __init__(self, start: float, speed: float,
-                 clock: Callable[[], float] = time.monotonic) -> None:
-        self.speed = speed
-        self.clock = clock
-        self.restart(start)
-
-    def restart(self, now: float) -> None:
-        """Count from simulated time ``now``, as of this moment.
-
-        After the world waited for the user, it does not race to catch up on the time it waited.
-        """
-        self.sim0 = now
-        self.wall0 = self.clock()
-
-    def target(self) -> float:
-        """The simulated time the world should be at now."""
-        return self.sim0 + (self.clock() - self.wall0) * self.speed
-
-
-def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
-               read: Callable[[], str] | None = None, given: list[str] | None = None,
-               timed: list[int] | None = None, warned: set[str] | None = None) -> None:
-    """The live prompt: the world advances with the clock while ``read`` (default: a plain
-    ``input``) waits for a line in a thread of its own. The ``given`` commands are told first,
-    each when the world is quiet; while ``timed`` ones are still to come, the clock runs on
-    even when the agent is idle. The scenario's warnings for a line typed are given once
-    (``warned``: those said already)."""
-    warned = set(mission.scenario.warnings()) if warned is None else warned
-    lines: queue.Queue[str | None] = queue.Queue()
-    live = LiveClock(mission.env.now, speed)
-    pending = given if given is not None else []
-    waiting = timed if timed is not None else [0]
-
-    def restart() -> None:
-        live.restart(mission.env.now)
-        sync = getattr(mission.env, "sync", None)  # the real-time environment's own clock
-        if sync is not None:
-            sync()
-
-    def reader() -> None:
-        while True:
-            try:
-                text = read() if read is not None else _input(": ", prompt_to)
-            except KeyboardInterrupt:  # Ctrl-C at the prompt: the line typed is dropped
-                continue
-            except (EOFError, OSError):
-                lines.put(None)
-                return
-            lines.put(text)
-            if text.strip().lower().rstrip(".") in QUIT:
-                return  # no prompt left open on the terminal as the command ends
-
-    threading.Thread(target=reader, daemon=True).start()
-    restart()
-    while True:
-        if mission.quiet() and pending:
-            mission.tell(pending.pop(0))
-            restart()  # understanding it took time the world did not take
-            continue
-        if mission.quiet() and not waiting[0]:
-            text = lines.get()
-            restart()
-        else:
-            try:
-                text = lines.get(timeout=TICK)
-            except queue.Empty:
-                _advance(mission, live.target(), waiting)
-                continue
-        if text is None or text.strip().lower().rstrip(".") in QUIT:
-            return
-        if text.strip():
-            _warn_for(mission, text.strip(), warned)
-            mission.tell(text.strip(), echo=False)
-            _advance(mission, live.target(), waiting)
 
 
 # ---------------------------------------------------------------------- issue 18: the commands
@@ -824,131 +507,3 @@ def _ended(ns: argparse.Namespace, mission: Mission, transcript: Transcript) -> 
                                   mission.scenario.robot.battery))
     return CHECK_EXIT.get(mission.status, 4) if ns.check else 0
 
-
-def _given_commands(mission: Mission, commands: Sequence[str]) -> tuple[list[str], list[int]]:
-    """The scenario's commands for the prompt: those given in turn, and a count of the timed
-    ones (``@T TEXT``) still to come, each scheduled at its time."""
-    given: list[str] = []
-    timed = [0]
-
-    def at(when: float, text: str) -> Generator[Any, Any, None]:
-        yield mission.env.timeout(max(when - mission.env.now, 0.0))
-        timed[0] -= 1
-        mission.tell(text)
-
-    for command in commands:
-        when, text = timed_command(command)
-        if when is None:
-            given.append(text)
-        else:
-            timed[0] += 1
-            mission.env.process(at(when, text))
-    return given, timed
-
-
-def _give_all(mission: Mission, given: list[str], timed: list[int]) -> None:
-    """Give the scenario's commands at the plain prompt, as ``uxo run`` would."""
-    for text in given:
-        mission.tell(text)
-        mission.run_until_quiet()
-    while timed[0] and mission.env.peek() < math.inf:
-        mission.step()
-        mission.run_until_quiet()
-
-
-def _advance(mission: Mission, until: float, timed: list[int]) -> None:
-    """Run the live world up to ``until``; while timed commands are to come, through the
-    instants where the agent is idle too."""
-    mission.advance(until)
-    while timed[0] and mission.quiet() and mission.env.peek() <= until:
-        mission.step()
-        mission.advance(until)
-
-
-@contextlib.contextmanager
-def _terminal(transcript: Transcript) -> Iterator[None]:
-    """While the prompt is on the terminal, what is printed goes above it."""
-    from prompt_toolkit.patch_stdout import patch_stdout
-
-    before = transcript.console.file
-    try:
-        import termios
-
-        mode: list[Any] | None = termios.tcgetattr(sys.stdin.fileno())
-    except (ImportError, OSError, ValueError):  # pragma: no cover - not a POSIX terminal
-        mode = None
-    with patch_stdout(raw=True):
-        transcript.console.file = sys.stdout
-        try:
-            yield
-        finally:
-            transcript.console.file = before
-            if mode is not None:  # a prompt still open in its thread leaves the terminal raw
-                with contextlib.suppress(OSError, ValueError):
-                    termios.tcsetattr(sys.stdin.fileno(), termios.TCSADRAIN, mode)
-
-
-def _lexicon_words(mission: Mission) -> list[str]:
-    """The words the agent understands: its acts' verbs and phrases, its questions, the names
-    and phrases of the run (for completion at the prompt)."""
-    lexicon = mission.lexicon
-    found: dict[str, None] = {}
-
-    def add(words: Iterable[object]) -> None:
-        for w in words:
-            if isinstance(w, str):
-                for part in w.replace(",", " ").split():
-                    found.setdefault(part, None)
-
-    for act in lexicon.acts:
-        add([act.verb, *act.rest])
-        for command in act.commands:
-            add(command)
-    for question in lexicon.questions.values():
-        for ask in question.ask:
-            add(ask)
-    for phrase in lexicon.phrases():
-        add(phrase.words)
-    add(lexicon.names)
-    return sorted(found, key=str.lower)
-
-
-def word_completer(words: Iterable[str]) -> Completer:
-    """A prompt_toolkit completer of the word being typed from ``words`` (in any case); the
-    first word of the line is completed with a capital letter, as a sentence begins."""
-    from prompt_toolkit.completion import Completer, Completion
-
-    known = list(dict.fromkeys(words))
-
-    class Words(Completer):
-        def get_completions(self, document: Document,
-                            complete_event: CompleteEvent) -> Iterator[Completion]:
-            typed = document.get_word_before_cursor(WORD=True)
-            if not typed:
-                return
-            first = not document.text_before_cursor[: -len(typed)].strip()
-            for w in known:
-                if w.lower().startswith(typed.lower()) and w.lower() != typed.lower():
-                    said = w[:1].upper() + w[1:] if first else w
-                    yield Completion(said, start_position=-len(typed))
-
-    return Words()
-
-
-def _terminal_prompt(words: Iterable[str], input: Any = None,
-                     output: Any = None) -> Callable[[], str]:
-    """A reader of lines at the ``: `` prompt with prompt_toolkit: editing, history (up and
-    down arrows), completion of ``words`` (Tab). Raises EOFError at Ctrl-D, KeyboardInterrupt
-    at Ctrl-C (the line is dropped)."""
-    from prompt_toolkit import PromptSession
-    from prompt_toolkit.history import InMemoryHistory
-
-    session: PromptSession[str] = PromptSession(
-        history=InMemoryHistory(), completer=word_completer(words), input=input, output=output,
-        complete_while_typing=False,
-    )
-
-    def read() -> str:
-        return session.prompt(": ")
-
-    return read

@@ -204,7 +204,7 @@ def repl_web(mission: Mission, hub: Hub, speed: float | None, *, interactive: bo
     they come; the world runs in real time (``speed``) or, with ``--fast``, until quiet after
     each. It ends at "quit" (typed or told), or Ctrl-C; the end of standard input does not end
     it while the page is up."""
-    from uxo.cli import QUIT
+    from uxo.repl import QUIT
 
     def read() -> None:
         while True:
