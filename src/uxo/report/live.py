@@ -157,16 +157,7 @@ def _handler(hub: Hub, page: bytes, port: Callable[[], int]) -> type[BaseHTTPReq
             if url.path in ("/", "/index.html"):
                 self._send(200, page, "text/html; charset=utf-8")
             elif url.path == "/model.json":
-                asked = parse_qs(url.query)
-                try:
-                    seen = int(asked.get("n", ["-1"])[0])
-                except ValueError:
-                    seen = -1
-                if seen == len(hub):
-                    self._send(204, b"", "application/json")
-                    return
-                body = json.dumps(hub.model(), separators=(",", ":")).encode("utf-8")
-                self._send(200, body, "application/json")
+                self._send(*_model_reply(hub, url.query), "application/json")
             else:
                 self._send(404, b"not found\n", "text/plain")
 
@@ -176,26 +167,39 @@ def _handler(hub: Hub, page: bytes, port: Callable[[], int]) -> type[BaseHTTPReq
             if urlsplit(self.path).path != "/tell":
                 self._send(404, b"not found\n", "text/plain")
                 return
-            if not self.headers.get("Content-Type", "").startswith("application/json"):
-                self._send(415, b'{"ok": false, "error": "send JSON"}', "application/json")
-                return
-            try:
-                size = int(self.headers.get("Content-Length", "0"))
-            except ValueError:
-                size = -1
-            if not 0 <= size <= 4 * MAX_TELL + 100:
-                self._send(413, b'{"ok": false, "error": "too long"}', "application/json")
-                return
-            try:
-                text = json.loads(self.rfile.read(size).decode("utf-8")).get("text", "")
-            except (ValueError, AttributeError, UnicodeDecodeError):
-                text = None
-            problem = "send {\"text\": ...}" if not isinstance(text, str) else hub.tell(text)
-            answer = {"ok": problem is None, **({"error": problem} if problem else {})}
-            self._send(200 if problem is None else 400, json.dumps(answer).encode("utf-8"),
-                       "application/json")
+            self._send(*_tell_reply(hub, self.headers, self.rfile), "application/json")
 
     return Handler
+
+
+def _model_reply(hub: Hub, query: str) -> tuple[int, bytes]:
+    """``GET /model.json?n=N``: 204 when the page has the hub's N records already."""
+    try:
+        seen = int(parse_qs(query).get("n", ["-1"])[0])
+    except ValueError:
+        seen = -1
+    if seen == len(hub):
+        return 204, b""
+    return 200, json.dumps(hub.model(), separators=(",", ":")).encode("utf-8")
+
+
+def _tell_reply(hub: Hub, headers: Any, rfile: Any) -> tuple[int, bytes]:
+    """``POST /tell`` with ``{"text": ...}``: the sentence told, or why it is refused."""
+    if not headers.get("Content-Type", "").startswith("application/json"):
+        return 415, b'{"ok": false, "error": "send JSON"}'
+    try:
+        size = int(headers.get("Content-Length", "0"))
+    except ValueError:
+        size = -1
+    if not 0 <= size <= 4 * MAX_TELL + 100:
+        return 413, b'{"ok": false, "error": "too long"}'
+    try:
+        text = json.loads(rfile.read(size).decode("utf-8")).get("text", "")
+    except (ValueError, AttributeError, UnicodeDecodeError):
+        text = None
+    problem = "send {\"text\": ...}" if not isinstance(text, str) else hub.tell(text)
+    answer = {"ok": problem is None, **({"error": problem} if problem else {})}
+    return (200 if problem is None else 400), json.dumps(answer).encode("utf-8")
 
 
 def repl_web(mission: Mission, hub: Hub, speed: float | None, *, interactive: bool,

@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -102,133 +102,164 @@ def _strs(value: Any) -> list[str]:
 def build_model(records: Iterable[dict[str, Any]], title: str = "") -> dict[str, Any]:
     """The page's model of ``records`` (see the module's documentation)."""
     recs = list(records)
-    lanes: list[str] = list(LANES)
-    lane_of: dict[str, int] = {m: n for n, m in enumerate(lanes)}
-
-    def lane(modality: Any) -> int:
-        name = modality if isinstance(modality, str) and modality else OTHER
-        if name not in lane_of:
-            lane_of[name] = len(lanes)
-            lanes.append(name)
-        return lane_of[name]
-
-    times: list[float] = []
-    bars: list[list[Any]] = []
-    marks: list[list[Any]] = []
-    decisions: list[list[Any]] = []
-    beliefs: list[list[Any]] = []
-    lines: list[list[Any]] = []
-    poses: list[list[Any]] = []
-    objects: list[list[Any]] = []
-    charges: list[list[Any]] = []
-    open_bars: dict[str, int] = {}  # act -> index in bars of its on-going bar
-    stopped: set[str] = set()  # acts last stopped, whose next start is a resumption
-    held: dict[str, int] = {}  # prop -> index in beliefs of its open stretch
-    armed: dict[tuple[float, float], int] = {}
-    scene: dict[str, Any] | None = None
-    end: dict[str, Any] | None = None
+    b = _Builder()
     for i, r in enumerate(recs):
         t = float(r["t"])
-        times.append(t)
-        kind = r["type"]
-        if kind == "act":
-            act = _text(r.get("act", "?"))
-            phase = r.get("phase")
-            ln = lane(r.get("modality"))
-            if phase == "start":
-                resumed = act in stopped
-                stopped.discard(act)
-                if act in open_bars:  # started again without an end: close the first
-                    _close(bars[open_bars.pop(act)], t, i, "open")
-                open_bars[act] = len(bars)
-                bars.append([ln, act, t, None, i, None, "open", resumed])
-                if resumed:
-                    marks.append(["resume", ln, t, i, act])
-            elif phase in ENDS:
-                how = "nogoal" if phase == "end" and "goal" in r else phase
-                n = open_bars.pop(act, None)
-                if n is not None:
-                    _close(bars[n], t, i, how)
-                if phase == "stop":
-                    stopped.add(act)
-                if phase != "end":
-                    why = f"{act}: {r['reason']}" if isinstance(r.get("reason"), str) else act
-                    marks.append([phase, ln, t, i, why])
-        elif kind == "percept":
-            marks.append(["percept", lane("perception"), t, i,
-                          f"{_text(r.get('percept', '?'))}: {_text(r.get('prop', ''))}"])
-        elif kind == "belief":
-            prop = _text(r.get("prop", "?"))
-            if r.get("op") == "assert":
-                if prop not in held:
-                    held[prop] = len(beliefs)
-                    beliefs.append([prop, i, None])
-            elif r.get("op") == "retract":
-                n = held.pop(prop, None)
-                if n is not None:
-                    beliefs[n][2] = i
-        elif kind == "decision":
-            decisions.append([t, i, _strs(r.get("acts")), _strs(r.get("top")),
-                              _strs(r.get("stopped")),
-                              _strs(r["priorities"]) if "priorities" in r else None, None])
-        elif kind == "mind":
-            if decisions and decisions[-1][6] is None:
-                decisions[-1][6] = {k: v for k, v in r.items() if k not in ("t", "type")}
-        elif kind == "scene" and scene is None:
-            scene = {k: v for k, v in r.items() if k not in ("t", "type")}
-            for prop in _strs(scene.get("beliefs")):
-                if prop not in held:
-                    held[prop] = len(beliefs)
-                    beliefs.append([prop, -1, None])
-            rob = scene.get("robot")
-            if isinstance(rob, dict) and isinstance(rob.get("at"), list):
-                poses.append(_pose(i, t, {**rob, "holding": None}))
-        elif kind == "pose":
-            poses.append(_pose(i, t, r))
-        elif kind == "object":
-            at = _xy(r.get("at"))
-            objects.append([i, r.get("id"), at[0], at[1], _text(r.get("where", "")),
-                            bool(r.get("examined"))])
-        elif kind == "charge":
-            at = _xy(r.get("at"))
-            armed[(at[0], at[1])] = len(charges)
-            charges.append([i, None, at[0], at[1], False, None])
-        elif kind == "blast":
-            at = _xy(r.get("at"))
-            n = armed.pop((at[0], at[1]), None)
-            if n is None:
-                n = len(charges)
-                charges.append([i, None, at[0], at[1], False, None])
-            charges[n][1] = i
-            charges[n][4] = bool(r.get("dud"))
-            charges[n][5] = r.get("radius")
-        elif kind in ("input", "say", "world", "warning"):
-            text = _text(r.get("message" if kind == "warning" else "text", ""))
-            voice = "agent" if kind == "say" else kind
-            lines.append([i, t, voice, voiced(voice, text)])
-            if kind == "input":
-                marks.append(["input", -1, t, i, text])
-            elif kind == "warning":
-                marks.append(["warning", -1, t, i, text])
-        elif kind == "end":
-            end = {k: v for k, v in r.items() if k != "type"}
+        b.times.append(t)
+        handle = _HANDLERS.get(r["type"])
+        if handle is not None:
+            handle(b, i, t, r)
     return {
         "title": title,
         "n": len(recs),
-        "t_end": times[-1] if times else 0.0,
-        "times": times,
-        "lanes": lanes,
-        "bars": bars,
-        "marks": marks,
-        "decisions": decisions,
-        "beliefs": beliefs,
-        "lines": lines,
-        "scene": scene,
-        "poses": poses,
-        "objects": objects,
-        "charges": charges,
-        "end": end,
+        "t_end": b.times[-1] if b.times else 0.0,
+        "times": b.times,
+        "lanes": b.lanes,
+        "bars": b.bars,
+        "marks": b.marks,
+        "decisions": b.decisions,
+        "beliefs": b.beliefs,
+        "lines": b.lines,
+        "scene": b.scene,
+        "poses": b.poses,
+        "objects": b.objects,
+        "charges": b.charges,
+        "end": b.end,
     }
+
+
+class _Builder:
+    """The model as it is built, a record at a time: one method a kind of record."""
+
+    def __init__(self) -> None:
+        self.lanes: list[str] = list(LANES)
+        self.lane_of: dict[str, int] = {m: n for n, m in enumerate(self.lanes)}
+        self.times: list[float] = []
+        self.bars: list[list[Any]] = []
+        self.marks: list[list[Any]] = []
+        self.decisions: list[list[Any]] = []
+        self.beliefs: list[list[Any]] = []
+        self.lines: list[list[Any]] = []
+        self.poses: list[list[Any]] = []
+        self.objects: list[list[Any]] = []
+        self.charges: list[list[Any]] = []
+        self.open_bars: dict[str, int] = {}  # act -> index in bars of its on-going bar
+        self.stopped: set[str] = set()  # acts last stopped, whose next start is a resumption
+        self.held: dict[str, int] = {}  # prop -> index in beliefs of its open stretch
+        self.armed: dict[tuple[float, float], int] = {}
+        self.scene: dict[str, Any] | None = None
+        self.end: dict[str, Any] | None = None
+
+    def lane(self, modality: Any) -> int:
+        name = modality if isinstance(modality, str) and modality else OTHER
+        if name not in self.lane_of:
+            self.lane_of[name] = len(self.lanes)
+            self.lanes.append(name)
+        return self.lane_of[name]
+
+    def act(self, i: int, t: float, r: dict[str, Any]) -> None:
+        act = _text(r.get("act", "?"))
+        phase = r.get("phase")
+        ln = self.lane(r.get("modality"))
+        if phase == "start":
+            resumed = act in self.stopped
+            self.stopped.discard(act)
+            if act in self.open_bars:  # started again without an end: close the first
+                _close(self.bars[self.open_bars.pop(act)], t, i, "open")
+            self.open_bars[act] = len(self.bars)
+            self.bars.append([ln, act, t, None, i, None, "open", resumed])
+            if resumed:
+                self.marks.append(["resume", ln, t, i, act])
+        elif phase in ENDS:
+            how = "nogoal" if phase == "end" and "goal" in r else phase
+            n = self.open_bars.pop(act, None)
+            if n is not None:
+                _close(self.bars[n], t, i, how)
+            if phase == "stop":
+                self.stopped.add(act)
+            if phase != "end":
+                why = f"{act}: {r['reason']}" if isinstance(r.get("reason"), str) else act
+                self.marks.append([phase, ln, t, i, why])
+
+    def percept(self, i: int, t: float, r: dict[str, Any]) -> None:
+        self.marks.append(["percept", self.lane("perception"), t, i,
+                           f"{_text(r.get('percept', '?'))}: {_text(r.get('prop', ''))}"])
+
+    def hold(self, prop: str, i: int) -> None:
+        if prop not in self.held:
+            self.held[prop] = len(self.beliefs)
+            self.beliefs.append([prop, i, None])
+
+    def belief(self, i: int, t: float, r: dict[str, Any]) -> None:
+        prop = _text(r.get("prop", "?"))
+        if r.get("op") == "assert":
+            self.hold(prop, i)
+        elif r.get("op") == "retract":
+            n = self.held.pop(prop, None)
+            if n is not None:
+                self.beliefs[n][2] = i
+
+    def decision(self, i: int, t: float, r: dict[str, Any]) -> None:
+        self.decisions.append([t, i, _strs(r.get("acts")), _strs(r.get("top")),
+                               _strs(r.get("stopped")),
+                               _strs(r["priorities"]) if "priorities" in r else None, None])
+
+    def mind(self, i: int, t: float, r: dict[str, Any]) -> None:
+        if self.decisions and self.decisions[-1][6] is None:
+            self.decisions[-1][6] = {k: v for k, v in r.items() if k not in ("t", "type")}
+
+    def scene_of(self, i: int, t: float, r: dict[str, Any]) -> None:
+        if self.scene is not None:
+            return
+        self.scene = scene = {k: v for k, v in r.items() if k not in ("t", "type")}
+        for prop in _strs(scene.get("beliefs")):
+            self.hold(prop, -1)
+        rob = scene.get("robot")
+        if isinstance(rob, dict) and isinstance(rob.get("at"), list):
+            self.poses.append(_pose(i, t, {**rob, "holding": None}))
+
+    def pose(self, i: int, t: float, r: dict[str, Any]) -> None:
+        self.poses.append(_pose(i, t, r))
+
+    def object(self, i: int, t: float, r: dict[str, Any]) -> None:
+        at = _xy(r.get("at"))
+        self.objects.append([i, r.get("id"), at[0], at[1], _text(r.get("where", "")),
+                             bool(r.get("examined"))])
+
+    def charge(self, i: int, t: float, r: dict[str, Any]) -> None:
+        at = _xy(r.get("at"))
+        self.armed[(at[0], at[1])] = len(self.charges)
+        self.charges.append([i, None, at[0], at[1], False, None])
+
+    def blast(self, i: int, t: float, r: dict[str, Any]) -> None:
+        at = _xy(r.get("at"))
+        n = self.armed.pop((at[0], at[1]), None)
+        if n is None:
+            n = len(self.charges)
+            self.charges.append([i, None, at[0], at[1], False, None])
+        self.charges[n][1] = i
+        self.charges[n][4] = bool(r.get("dud"))
+        self.charges[n][5] = r.get("radius")
+
+    def line(self, i: int, t: float, r: dict[str, Any]) -> None:
+        kind = r["type"]
+        text = _text(r.get("message" if kind == "warning" else "text", ""))
+        voice = "agent" if kind == "say" else kind
+        self.lines.append([i, t, voice, voiced(voice, text)])
+        if kind in ("input", "warning"):
+            self.marks.append([kind, -1, t, i, text])
+
+    def end_of(self, i: int, t: float, r: dict[str, Any]) -> None:
+        self.end = {k: v for k, v in r.items() if k != "type"}
+
+
+_HANDLERS: dict[str, Callable[[_Builder, int, float, dict[str, Any]], None]] = {
+    "act": _Builder.act, "percept": _Builder.percept, "belief": _Builder.belief,
+    "decision": _Builder.decision, "mind": _Builder.mind, "scene": _Builder.scene_of,
+    "pose": _Builder.pose, "object": _Builder.object, "charge": _Builder.charge,
+    "blast": _Builder.blast, "input": _Builder.line, "say": _Builder.line,
+    "world": _Builder.line, "warning": _Builder.line, "end": _Builder.end_of,
+}
 
 
 def _xy(value: Any) -> list[float]:
