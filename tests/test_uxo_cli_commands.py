@@ -283,6 +283,22 @@ def read_until(fd: int, want: str, seen: list[str], timeout: float = 60.0) -> st
     return "".join(seen)
 
 
+def wait_for_prompt(fd: int, after: str, seen: list[str], timeout: float = 30.0) -> None:
+    """Read until the prompt is drawn again on a line below the line ``after``."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        lines = screen_lines("".join(seen))
+        at = [i for i, line in enumerate(lines) if line == after]
+        if at and any(line.startswith(":") for line in lines[at[-1] + 1:]):
+            return
+        ready, _, _ = select.select([fd], [], [], 0.1)
+        if ready:
+            try:
+                seen.append(os.read(fd, 4096).decode("utf-8", "replace"))
+            except OSError:
+                return
+
+
 ESCAPE = re.compile(r"\x1b\[([0-9;?]*)([A-Za-z])|\x1b[()][A-Z0-9]|\x1b[=>]")
 
 
@@ -338,6 +354,7 @@ def test_on_a_terminal_the_agents_reports_are_printed_above_the_prompt() -> None
         time.sleep(1.0)
         os.write(fd, b"Go to Z3.\r")
         read_until(fd, "I am in Z3.", seen)
+        wait_for_prompt(fd, "I am in Z3.", seen)  # typed before it is drawn, quit has no ": "
         os.write(fd, b"quit\r")
         text = read_until(fd, "== done: ", seen)
     finally:
