@@ -25,8 +25,6 @@ line, as ``ACTS`` is.
 
 from __future__ import annotations
 
-import importlib.util
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -35,6 +33,7 @@ import simpy
 
 from .errors import SnepsError
 from .session import PrimitiveAct, Record, Session
+from .session.acts import _acts_of, import_acts_module  # the same rules as ``load_acts``
 from .simbody import SimBody
 
 __all__ = ["MAX_TIME", "ActsModule", "SimulatedWorld", "load_acts_module", "simulate"]
@@ -59,12 +58,7 @@ def load_acts_module(path: str) -> ActsModule:
 
     A module with a ``BODY`` needs no ``ACTS``; one with neither is refused
     (:class:`~sneps.errors.SnepsError`)."""
-    name = "sneps_user_acts_" + os.path.splitext(os.path.basename(path))[0].replace("-", "_")
-    spec = importlib.util.spec_from_file_location(name, path)
-    if spec is None or spec.loader is None:
-        raise SnepsError(f"--acts {path}: not a Python module")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = import_acts_module(path)
     body = getattr(module, "BODY", None)
     if body is not None and not callable(body):
         raise SnepsError(f"--acts {path}: BODY must be a SimBody subclass or a function of a "
@@ -75,8 +69,6 @@ def load_acts_module(path: str) -> ActsModule:
                          "function) or BODY (a SimBody)")
     if not has_acts:
         return ActsModule({}, body)
-    from .session.acts import _acts_of  # the same rules as ``load_acts``
-
     return ActsModule(_acts_of(module, path), body)
 
 

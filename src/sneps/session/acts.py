@@ -6,6 +6,7 @@ import importlib.util
 import os
 from collections.abc import Callable
 from importlib import metadata
+from types import ModuleType
 from typing import Any
 
 from ..acting.executive import Executive
@@ -27,13 +28,19 @@ def load_acts(path: str) -> dict[str, PrimitiveAct]:
     """The primitive acts a Python module file registers: its ``ACTS`` dictionary (function
     name to function), or what its ``register()`` returns. The module is the user's own
     code, named on the command line."""
+    return _acts_of(import_acts_module(path), path)
+
+
+def import_acts_module(path: str) -> ModuleType:
+    """Import the Python module file ``path`` given with ``--acts`` (the user's own code,
+    named on the command line), under a name of its own."""
     name = "sneps_user_acts_" + os.path.splitext(os.path.basename(path))[0].replace("-", "_")
     spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:
         raise SnepsError(f"--acts {path}: not a Python module")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    return _acts_of(module, path)
+    return module
 
 
 def entry_point_acts(group: str = "sneps.acts") -> dict[str, PrimitiveAct]:

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from uxo.world.errors import ScenarioError
+from uxo.world.load import ROBOT_INTS, is_number, type_name
 from uxo.world.locate import Locator
 from uxo.world.spec import FAULT_KINDS, SEARCH_ORDERS, KeyPath, RobotSpec
 
@@ -147,33 +148,12 @@ _FAULT_KEYS: dict[str, tuple[str, float, float]] = {
     "repair": ("prob", 0.0, 1.0),
     "repair_after": ("float", 0.0, 1e7),
 }
-_ROBOT_INTS = {"charges", "bang_count"}
 _ROBOT_KEYS: dict[str, tuple[str, float, float]] = {
     f.name: ("order", 0, 0) if f.name == "search_order"
-    else ("int" if f.name in _ROBOT_INTS else "float", 0.0, 1e9)
+    else ("int" if f.name in ROBOT_INTS else "float", 0.0, 1e9)
     for f in fields(RobotSpec) if f.name != "start"
 }
 _ROBOT_KEYS["heading"] = ("float", -3600.0, 3600.0)
-
-
-def _type_name(v: object) -> str:
-    if isinstance(v, bool):
-        return "a boolean"
-    if isinstance(v, int):
-        return "an integer"
-    if isinstance(v, float):
-        return "a float"
-    if isinstance(v, str):
-        return "a string"
-    if isinstance(v, list):
-        return "an array"
-    if isinstance(v, dict):
-        return "a table"
-    return "a date or time"
-
-
-def _number(v: object) -> bool:
-    return isinstance(v, int | float) and not isinstance(v, bool)
 
 
 class _Reader:
@@ -198,17 +178,17 @@ class _Reader:
     def table(self, name: str) -> dict[str, Any]:
         v = self.data.get(name, {})
         if not isinstance(v, dict):
-            raise self.fail(f"[{name}] must be a table, not {_type_name(v)}", (name,))
+            raise self.fail(f"[{name}] must be a table, not {type_name(v)}", (name,))
         return v
 
     def value(self, kind: str, lo: float, hi: float, v: Any, path: KeyPath) -> None:
         """Check one value (fixed, an end of a range or a choice) of a key of ``kind``."""
         what = ".".join(str(p) for p in path)
         if kind in ("int", "float", "prob"):
-            if not _number(v) or (kind == "int" and not isinstance(v, int)):
+            if not is_number(v) or (kind == "int" and not isinstance(v, int)):
                 want = "an integer" if kind == "int" else "a number"
                 raise self.fail(f"{what} must be {want} (or a range [lo, hi] of them), not "
-                                f"{_type_name(v)}", path)
+                                f"{type_name(v)}", path)
             if not math.isfinite(float(v)) or not lo <= v <= hi:
                 raise self.fail(f"{what} must be from {lo:g} to {hi:g}, not {v!r}", path)
             return
@@ -216,7 +196,7 @@ class _Reader:
             ok = isinstance(v, str) or (isinstance(v, list) and all(isinstance(c, str) for c in v))
             if not ok:
                 raise self.fail(f"{what}: each choice must be an English command or an array of "
-                                f"them, not {_type_name(v)}", path)
+                                f"them, not {type_name(v)}", path)
             from uxo.scenario import timed_command_error
 
             for c in [v] if isinstance(v, str) else v:
@@ -227,7 +207,7 @@ class _Reader:
         choices = {"layout": LAYOUTS, "kind": FAULT_KINDS, "order": SEARCH_ORDERS}.get(kind)
         if not isinstance(v, str):
             raise self.fail(f"{what} must be a string (or an array of them), not "
-                            f"{_type_name(v)}", path)
+                            f"{type_name(v)}", path)
         if choices is not None and v not in choices:
             raise self.fail(f"{what}: {v!r} is none of {', '.join(choices)}", path)
         if kind == "act":
@@ -287,7 +267,7 @@ class _Reader:
                             ("worlds",))
         seed = self.data.get("seed", defaults.seed if defaults else 1)
         if not isinstance(seed, int) or isinstance(seed, bool):
-            raise self.fail(f"seed must be an integer, not {_type_name(seed)}", ("seed",))
+            raise self.fail(f"seed must be an integer, not {type_name(seed)}", ("seed",))
         if "commands" in self.data:
             v = self.data["commands"]
             if isinstance(v, list) and v and all(isinstance(c, str) for c in v):

@@ -46,10 +46,11 @@ from uxo.world.locate import Locator, deepest, int_digits, long_integer
 from uxo.world.spec import Fault, KeyPath, ObjectSpec, RobotSpec, Scenario, Zone
 
 _ROBOT_FIELDS = {f.name: f for f in fields(RobotSpec)}
-_ROBOT_INTS = {"charges", "bang_count"}
+ROBOT_INTS = {"charges", "bang_count"}
 
 
-def _type_name(v: object) -> str:
+def type_name(v: object) -> str:
+    """How a TOML value's type is named in an error: "an integer", "a table", ..."""
     if isinstance(v, bool):
         return "a boolean"
     if isinstance(v, int):
@@ -65,7 +66,8 @@ def _type_name(v: object) -> str:
     return "a date or time"
 
 
-def _is_number(v: object) -> bool:
+def is_number(v: object) -> bool:
+    """Whether a TOML value is a number (an integer or a float, not a boolean)."""
     return isinstance(v, int | float) and not isinstance(v, bool)
 
 
@@ -165,8 +167,8 @@ class _Reader:
     # -- values ---------------------------------------------------------------------
     def number(self, v: object, what: str, path: KeyPath) -> float:
         """A finite number (an integer too big for a float is refused, not overflowed)."""
-        if not _is_number(v):
-            raise self.fail(f"{what} must be a number, not {_type_name(v)}", path)
+        if not is_number(v):
+            raise self.fail(f"{what} must be a number, not {type_name(v)}", path)
         try:
             f = float(v)  # type: ignore[arg-type]
         except OverflowError:
@@ -178,7 +180,7 @@ class _Reader:
     def integer(self, v: object, what: str, path: KeyPath) -> int:
         """An integer (not a boolean)."""
         if not isinstance(v, int) or isinstance(v, bool):
-            raise self.fail(f"{what} must be an integer, not {_type_name(v)}", path)
+            raise self.fail(f"{what} must be an integer, not {type_name(v)}", path)
         return v
 
     def coordinate(self, v: object, what: str, path: KeyPath) -> float:
@@ -190,13 +192,13 @@ class _Reader:
     def string(self, v: object, what: str, path: KeyPath) -> str:
         """A string."""
         if not isinstance(v, str):
-            raise self.fail(f"{what} must be a string, not {_type_name(v)}", path)
+            raise self.fail(f"{what} must be a string, not {type_name(v)}", path)
         return v
 
     def table(self, v: object, what: str, path: KeyPath) -> dict[str, Any]:
         """A table."""
         if not isinstance(v, dict):
-            raise self.fail(f"{what} must be a table, not {_type_name(v)}", path)
+            raise self.fail(f"{what} must be a table, not {type_name(v)}", path)
         return v
 
     def array_of_tables(self, key: str) -> list[dict[str, Any]]:
@@ -209,7 +211,7 @@ class _Reader:
     def point(self, v: object, what: str, path: KeyPath) -> Point:
         """``[x, y]``, two coordinates."""
         if not isinstance(v, list) or len(v) != 2:
-            raise self.fail(f"{what} must be a point [x, y], not {_type_name(v)} {v!r}", path)
+            raise self.fail(f"{what} must be a point [x, y], not {type_name(v)} {v!r}", path)
         return (self.coordinate(v[0], what, path), self.coordinate(v[1], what, path))
 
     # -- the whole ------------------------------------------------------------------
@@ -236,7 +238,7 @@ class _Reader:
         """The English commands, each a string."""
         commands_v = self.data.get("commands", [])
         if not isinstance(commands_v, list):
-            raise self.fail(f"commands must be an array of strings, not {_type_name(commands_v)}",
+            raise self.fail(f"commands must be an array of strings, not {type_name(commands_v)}",
                             ("commands",))
         check_count(len(commands_v), MAX_COMMANDS, "commands", ("commands",), self.fail)
         commands = tuple(self.string(c, "each of commands", ("commands",)) for c in commands_v)
@@ -254,7 +256,7 @@ class _Reader:
                 values[key] = self.point(v, what, path)
             elif key == "search_order":
                 values[key] = self.string(v, what, path)
-            elif key in _ROBOT_INTS:
+            elif key in ROBOT_INTS:
                 values[key] = self.integer(v, what, path)
             else:
                 values[key] = self.number(v, what, path)
@@ -282,7 +284,7 @@ class _Reader:
             a = t["area"]
             what = f"zone {name}'s area"
             if not isinstance(a, list) or len(a) != 4:
-                raise self.fail(f"{what} must be [x0, y0, x1, y1], not {_type_name(a)} {a!r}",
+                raise self.fail(f"{what} must be [x0, y0, x1, y1], not {type_name(a)} {a!r}",
                                 (*path, "area"))
             x0, y0, x1, y1 = (self.coordinate(v, what, (*path, "area")) for v in a)
             area = Rect(x0, y0, x1, y1)
