@@ -9,6 +9,7 @@ from dataclasses import replace
 from typing import Any
 
 from mission_helpers import (
+    TWO_UXOS,
     Events,
     appendix_a,
     appendix_a_zones,
@@ -206,3 +207,17 @@ def test_a_task_out_of_reach_of_one_charge_is_given_up_not_recharged_for_ever() 
         assert any("out of reach of one charge" in line for line in text), command
         assert not end["battery_dead"]
         assert end["uxo"]["in_field"] == 1  # the near UXO is disposed of, the far one is not
+
+
+def test_a_battery_that_falls_low_on_the_way_again_and_again_is_recharged_each_time() -> None:
+    # Each of the first three searches starts with the battery falling to its low mark at
+    # once (a failing cell, not the task's use of it): the meter shows the acts drew almost
+    # nothing, so the task is not out of reach of one charge, and is not given up.
+    faults = [Fault("battery-low", on="start:Search", nth=n) for n in (1, 2, 3)]
+    text, events = run(appendix_a("Clear the field.", objects=TWO_UXOS, faults=faults))
+    assert not any("out of reach of one charge" in line for line in text)
+    recharges = [e for e in events if e["type"] == "act" and e["phase"] == "end"
+                 and e["act"] == "Recharge-battery"]
+    assert len(recharges) >= 3
+    assert events[-1]["status"] == "done"
+    assert events[-1]["uxo"]["in_dropoff"] == 2

@@ -115,6 +115,8 @@ CHARGING = frozenset({"Recharge-battery"})
 PROGRESS = frozenset({"near-object", "holding", "empty-handed", "zone-clear", "charge-placed",
                       "explosion", "dud-charge"})
 SHORT_AFTER = 2
+# A run counts only if the acts drew the fall from full to the low mark, to this fraction.
+DRAWN_TOL = 0.01
 
 # How long an event percept (an explosion, an obstacle) stays believed: the instant it
 # happens, and not one moment more.
@@ -385,7 +387,9 @@ class RobotBody:
 
         Getting on is a :data:`PROGRESS` percept; the SHORT_AFTER-th such run in a row is
         sensed as ``battery-short``. A low reading before the robot has left the station (a
-        battery that failed there) is no such run, nor one found false after all.
+        battery that failed there) is no such run, nor one found false after all, nor one
+        whose fall the acts did not draw (a battery that failed on the way: recharged, it may
+        well hold the next time).
         """
         if kind in PROGRESS:
             self._since_full = "on" if self._since_full is not None else None
@@ -397,7 +401,7 @@ class RobotBody:
         elif kind == "battery-ok" and self._short_runs:
             self._short_runs -= 1
         elif kind == "battery-low" and self._since_full is not None:
-            if self._since_full == "out":
+            if self._since_full == "out" and self._drawn_to_low():
                 self._short_runs += 1
             elif self._since_full == "on":
                 self._short_runs = 0
@@ -405,6 +409,11 @@ class RobotBody:
             if self._short_runs >= SHORT_AFTER:
                 self._short_runs = 0
                 self.percept(self.env.now, "battery-short", {"runs": SHORT_AFTER})
+
+    def _drawn_to_low(self) -> bool:
+        """Did the acts draw the battery from full down to its low mark (by the meter)?"""
+        spec = self.world.spec
+        return self.world.battery_drawn >= (spec.battery - spec.battery_low) * (1 - DRAWN_TOL)
 
     def _charging(self) -> bool:
         """Is one of the CHARGING acts on-going?"""

@@ -432,6 +432,7 @@ def recharge(w: World, ctx: Ctx) -> ActProcess:
             battery.forget_waiter(ev)
         w._set_rate(ctx, 0.0)
     battery.full = True
+    battery.drawn = 0.0
     w._percept(PerceptKind.BATTERY_FULL, rec.level(battery.level))
     return Outcome.DONE
 

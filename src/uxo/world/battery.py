@@ -7,7 +7,9 @@ low mark, empty, or full) when it comes before the current segments end, and sen
 ``battery-low`` once per crossing of the low mark, ``battery-flat`` (the acts drawing on it
 are made to fail), a waiting recharge woken at full, ``battery-used`` at the first draw on a
 full battery. A milestone closer than the clock's resolution is reached at once, so the
-world never waits in one instant for a level that cannot move.
+world never waits in one instant for a level that cannot move. It also meters the charge the
+acts have drawn since it was last full (:attr:`Battery.drawn`), as a robot's current meter
+does: a level that falls without being drawn (the ``battery-low`` fault) is not counted.
 """
 
 from __future__ import annotations
@@ -59,6 +61,8 @@ class Battery:
         # Full: at the capacity and sensed so, not drawn on (the first draw is sensed) nor
         # read low since.
         self.full = self.level >= spec.battery - TOL
+        # The charge drawn by the acts since the battery was last full (or since the start).
+        self.drawn = 0.0
         self._full_waiters: list[simpy.Event] = []
 
     def catch_up(self) -> None:
@@ -67,7 +71,9 @@ class Battery:
         if now > self.t_level:
             if self.rate:
                 lvl = self.level - self.rate * (now - self.t_level)
-                self.level = min(max(lvl, 0.0), self.spec.battery)
+                lvl = min(max(lvl, 0.0), self.spec.battery)
+                self.drawn += max(self.level - lvl, 0.0)
+                self.level = lvl
                 if self.level < self.minimum:
                     self.minimum = self.level
                 if self.level > self.spec.battery_low:
@@ -117,6 +123,7 @@ class Battery:
         if now + dt <= now:
             # Under the clock's resolution: waiting for it would wake at this same instant,
             # and the level would not have moved, for ever. The milestone is reached now.
+            self.drawn += max(self.level - target, 0.0)
             self.level = target
             self.minimum = min(self.minimum, target)
             self._check()
@@ -161,6 +168,7 @@ class Battery:
                 self._flat()
         elif r < 0 and self.level >= spec.battery - TOL and self._full_waiters:
             self.level = spec.battery
+            self.drawn = 0.0
             waiters, self._full_waiters = self._full_waiters, []
             for ev in waiters:
                 ev.succeed()

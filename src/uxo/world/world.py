@@ -149,6 +149,12 @@ class World:
         return self._battery.minimum
 
     @property
+    def battery_drawn(self) -> float:
+        """The charge the acts have drawn since the battery was last full (its current meter)."""
+        self._catch_up()
+        return self._battery.drawn
+
+    @property
     def battery_dead(self) -> bool:
         """Whether the battery has ever been flat."""
         return self._battery.dead
