@@ -26,9 +26,11 @@ class Abandon(Policies):
     """Giving up acts, by reasoning or when told to stop."""
 
     def stop_everything(self) -> None:
-        """The user said "Stop.": every act under way or waiting is abandoned (phase
-        ``abort``: it will not resume; ``Aborted(a)`` is believed), and nothing is left to do
-        but what new percepts bring."""
+        """Abandon every act, as the user said "Stop.".
+
+        Every act under way or waiting is abandoned (phase ``abort``: it will not resume;
+        ``Aborted(a)`` is believed), and nothing is left to do but what new percepts bring.
+        """
         self.aborted_task = True
         kept = self._kept()
         self._abort_where(lambda act: not self._spared(act, kept))
@@ -36,9 +38,13 @@ class Abandon(Policies):
         self._drain()
 
     def standing_policies(self) -> list[Term]:
-        """The policies adopted for a command of the user that are still in force (a task
-        such as "Clear the field." goes on through them until it unadopts them)."""
-        return [p for p, a in self._adopter.items() if p in self._policies and self.prov.commanded(a)]
+        """The policies adopted for a command of the user that are still in force.
+
+        A task such as "Clear the field." goes on through them until it unadopts them.
+        """
+        return [
+            p for p, a in self._adopter.items() if p in self._policies and self.prov.commanded(a)
+        ]
 
     def _drop_standing_policies(self) -> None:
         """Giving up a command's task gives up its policies too: they would start it again."""
@@ -49,9 +55,12 @@ class Abandon(Policies):
                 self.reasoner.untell(p)
 
     def _abort_where(self, doomed: Callable[[Term], bool]) -> None:
-        """Abandon every act (on-going, scheduled, waiting for its turn or its modality) for
-        which ``doomed`` holds: on-going ones are stopped, the others dropped; the acts that
-        contain them fail, and what waited for them goes on."""
+        """Abandon every act for which ``doomed`` holds.
+
+        Acts on-going, scheduled, or waiting for their turn or their modality: on-going ones are
+        stopped, the others dropped; the acts that contain them fail, and what waited for
+        them goes on.
+        """
         items: list[Item] = []
         keep: list[Item] = []
         for it in self.stack:
@@ -78,10 +87,13 @@ class Abandon(Policies):
             it.done(False)
 
     def _abandon(self) -> None:
-        """Abort instead of resume, by reasoning: the acts ``a`` for which
-        ``Holds(abandon(a), NOW)`` is deduced are abandoned, with every act done for them;
-        ``abandon(everything)`` abandons every act done for a command of the user (but not
-        the agent's own reactions to what it senses). One query a change of beliefs."""
+        """Abort instead of resume, by reasoning.
+
+        The acts ``a`` for which ``Holds(abandon(a), NOW)`` is deduced are abandoned, with
+        every act done for them; ``abandon(everything)`` abandons every act done for a
+        command of the user (but not the agent's own reactions to what it senses). One query
+        a change of beliefs.
+        """
         targets = self._abandoned_now()
         if targets:
             kept = self._kept()
@@ -98,10 +110,13 @@ class Abandon(Policies):
                 self._drop_standing_policies()
 
     def _given_up_now(self, act: Term, k: K) -> bool:
-        """An act about to be performed while ``Holds(abandon(a), NOW)`` holds of it (or of
-        an act it is done for) is given up instead (phase ``abort``, ``Aborted(act)``), like
-        one under way when the abandon came to hold: a search scheduled after the battery
-        went low is not begun when the battery being low means giving up searching."""
+        """An act about to be performed while its abandon holds is given up instead.
+
+        That is, while ``Holds(abandon(a), NOW)`` holds of it (or of an act it is done for);
+        it is given up (phase ``abort``, ``Aborted(act)``) like one under way when the
+        abandon came to hold: a search scheduled after the battery went low is not begun
+        when the battery being low means giving up searching.
+        """
         targets = self._abandoned_now()
         if not self._doomed(act, targets) or self._spared(act, self._kept()):
             return False
@@ -112,24 +127,31 @@ class Abandon(Policies):
         return True
 
     def _abandoned_now(self) -> set[Term]:
-        """The acts ``a`` with ``Holds(abandon(a), NOW)``, asked again only when a belief
-        has changed since."""
+        """The acts ``a`` with ``Holds(abandon(a), NOW)``.
+
+        Asked again only when a belief has changed since.
+        """
         version = self.kb.version
         if self._abandon_now[0] != version:
             self._abandon_now = (version, self._acts_held(_ABANDONED))
         return self._abandon_now[1]
 
     def _give_up_first_acts(self, pool: dict[Term, Item]) -> None:
-        """Σ's acts whose first act (down their cascades, or the act it is done for) is to be
-        given up now are given up, not put off: a search cycle scheduled while searching is
-        to be given up does not wait in the rest of a decision, to resume later."""
+        """Σ's acts whose first act is to be given up now are given up, not put off.
+
+        The first act down their cascades, or the act it is done for. A search cycle scheduled while
+        searching is to be given up does not wait in the rest of a decision, to resume
+        later.
+        """
         targets = self._abandoned_now()
         if not targets:
             return
         kept = self._kept()
         for a in list(pool):
             heads = heads_of(a)
-            if not any(self._doomed(h, targets) for h in heads) or any(self._spared(h, kept) for h in heads):
+            if not any(self._doomed(h, targets) for h in heads) or any(
+                self._spared(h, kept) for h in heads
+            ):
                 continue
             it = pool.pop(a)
             self._gave_up_commanded(a, targets)
@@ -138,15 +160,19 @@ class Abandon(Policies):
             it.done(False)
 
     def _gave_up_commanded(self, act: Term, targets: set[Term]) -> None:
-        """Giving up by reasoning an act done for a command of the user gives up the task:
-        the run is ``aborted``, not left ``incomplete``."""
+        """Giving up by reasoning an act done for a command of the user gives up the task.
+
+        The run is ``aborted``, not left ``incomplete``.
+        """
         if EVERYTHING in targets or self.prov.commanded(act):
             self.aborted_task = True
 
     def _kept(self) -> set[Term]:
-        """The acts ``a`` for which ``Holds(keep(a), NOW)`` is deduced now: giving up
-        everything, by reasoning or by "Stop.", does not give them up (hiding from an armed
-        charge). Beyond the paper."""
+        """The acts ``a`` for which ``Holds(keep(a), NOW)`` is deduced now.
+
+        Giving up everything, by reasoning or by "Stop.", does not give them up (hiding from
+        an armed charge). Beyond the paper.
+        """
         return self._acts_held(_KEPT)
 
     def _acts_held(self, query: Term) -> set[Term]:
@@ -159,8 +185,10 @@ class Abandon(Policies):
         return bool(kept) and any(a in kept for a in self.prov.chain(act))
 
     def _doomed(self, act: Term, targets: set[Term]) -> bool:
-        """Is ``act`` to be given up (it, or an act it is done for, is among the abandoned
-        ``targets``)?"""
+        """Is ``act`` to be given up?
+
+        It, or an act it is done for, is among the abandoned ``targets``.
+        """
         if not targets:
             return False
         if any(a in targets for a in self.prov.chain(act)):

@@ -64,13 +64,17 @@ class Body(Protocol):
     ``"end"``, ``"fail"`` or ``"stop"``, after asserting what it perceived meanwhile.
 
     A body may also have ``also_uses(act) -> tuple[str, ...]``: the other modalities an act
-    needs to be free (an arm that works only while the base stands still)."""
+    needs to be free (an arm that works only while the base stands still).
+    """
 
-    def modality_of(self, act: Term) -> str | None: ...
+    def modality_of(self, act: Term) -> str | None:
+        """The modality ``act`` runs on, or None when it is not one of the body's acts."""
 
-    def start(self, act: Term) -> None: ...
+    def start(self, act: Term) -> None:
+        """Begin the primitive act ``act``."""
 
-    def stop(self, act: Term) -> None: ...
+    def stop(self, act: Term) -> None:
+        """Ask for ``act`` to be stopped; the body reports its end later."""
 
 
 class Base:
@@ -126,14 +130,19 @@ class Base:
         raise NotImplementedError
 
     def _instant(self) -> tuple[int, int]:
-        """Where the executive is: the reaction to which event (one instant: no time passes
-        within it) and the version of the knowledge base. Two acts begun with the same
-        instant had nothing changed between them."""
+        """Where the executive is.
+
+        The reaction to which event (one instant: no time passes within it) and the version
+        of the knowledge base. Two acts begun with the same instant had nothing changed
+        between them.
+        """
         return self._drains, self.kb.version
 
     def _done_for_itself(self, act: Term) -> bool:
-        """Is ``act`` done, through the acts it is done for, for ``act`` itself (its plan
-        performs it again)?"""
+        """Is ``act`` done, through the acts it is done for, for ``act`` itself?
+
+        Its plan performs it again.
+        """
         reason = self.prov.purpose.get(act)
         seen: set[Term] = set()
         cur = reason.parent if reason is not None else None
@@ -146,8 +155,11 @@ class Base:
         return False
 
     def _no_progress(self, act: Term, why: str) -> None:
-        """Warn that ``act`` is given up: performing it again would change nothing, for
-        ever, in this instant (``why`` says what it did)."""
+        """Warn that ``act`` is given up.
+
+        Performing it again would change nothing, for ever, in this instant (``why`` says
+        what it did).
+        """
         self._warn(f"gave up {act}: {why}, in the same instant, with no belief changed since: "
                    "it would go on for ever")
 
@@ -162,8 +174,10 @@ class Base:
             self.stack.append(Item(act, [k]))
 
     def _modalities_needed(self, act: Term, modality: str) -> list[str]:
-        """``modality`` and the other modalities the body says the act needs to be still
-        (``also_uses``: the arm works only while the base does not move)."""
+        """``modality`` and the other modalities the body says the act needs to be still.
+
+        ``also_uses``: the arm works only while the base does not move.
+        """
         also = getattr(self.body, "also_uses", None)
         return [modality, *(also(act) if also is not None else ())]
 
@@ -190,20 +204,27 @@ class Base:
             self._open.pop(act, None)
 
     def goal_of(self, act: Term) -> Term | None:
-        """The goal of an act: ``p`` where ``Goal(act, p)`` is believed or derivable;
-        ``complete(c)`` for a cascade ``c``; None when no goal is known."""
+        """The goal of an act.
+
+        ``p`` where ``Goal(act, p)`` is believed or derivable; ``complete(c)`` for a cascade
+        ``c``; None when no goal is known.
+        """
         if is_cascade(act):
             return app("complete", act)
         goals = self._about("Goal", act)
         return goals[0] if goals else None
 
     def _about(self, frame: str, act: Term) -> list[Term]:
-        """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
-        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. (Remembering the
-        question's term per act would cost more: the garbage collector scans every entry.)
-        A question nothing could answer (no such belief was ever held, no rule concludes
-        one: the preconditions of a cascade, usually) is not asked."""
-        head = act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
+        """The ``x`` for which ``frame(act, x)`` is believed or derivable, sorted.
+
+        ``Goal``, ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``. (Remembering the
+        question's term per act would cost more: the garbage collector scans every entry.) A
+        question nothing could answer (no such belief was ever held, no rule concludes one:
+        the preconditions of a cascade, usually) is not asked.
+        """
+        head = (
+            act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
+        )
         if head is not None and self.reasoner.never_about(frame, 2, head):
             return []
         return self._answers(app(frame, act, _X), 1)

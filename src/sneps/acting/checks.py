@@ -64,7 +64,8 @@ def check_knowledge(
     ``files`` are ``(file name, commands)``, in the order they are told (the mistakes are
     in the module's text). ``primitive(name)`` says whether the body has a primitive act of
     that name; only the files for which ``checked(name)`` holds are blamed (the agent's own
-    knowledge is taken as it is, but a file added to it may close a cycle with it)."""
+    knowledge is taken as it is, but a file added to it may close a cycle with it).
+    """
     planned: set[str] = set()
     for _, commands in files:
         for c in commands:
@@ -91,8 +92,10 @@ def check_knowledge(
 
 def _check_command(file: str, c: Command, primitive: Callable[[str], bool],
                    performable: Callable[[str], bool]) -> None:
-    """Raise the first mistake of one command on its own: one of :func:`find_mistakes`, or
-    an act that nothing can perform."""
+    """Raise the first mistake of one command on its own.
+
+    One of :func:`find_mistakes`, or an act that nothing can perform.
+    """
     for mistake in find_mistakes(file, [c], primitive):
         raise mistake.error()
     assert c.term is not None
@@ -126,8 +129,13 @@ def _check_told(
 
 def _error(message: str, file: str, c: Command) -> SnepsError:
     first_line = c.text.splitlines()[0] if c.text else None
-    return SnepsError(message, file=file, line=c.line, column=c.column,
-                      source_line=" " * (c.column - 1) + first_line if first_line is not None else None)
+    return SnepsError(
+        message,
+        file=file,
+        line=c.line,
+        column=c.column,
+        source_line=" " * (c.column - 1) + first_line if first_line is not None else None,
+    )
 
 
 def _priority(t: Term) -> tuple[Term, Term] | None:
@@ -168,14 +176,21 @@ def _subterms(t: Term) -> Iterator[Term]:
 
 
 def _acts_in(t: Term, top: bool = False) -> Iterator[Term]:
-    """The acts named in act positions of ``t``: the act of a policy, the plan of an
-    ``ActPlan`` or ``GoalPlan``, and the acts inside control acts there (a term with a
-    variable for its name, or a variable, is not an act name)."""
+    """The acts named in act positions of ``t``.
+
+    The act of a policy, the plan of an ``ActPlan`` or ``GoalPlan``, and the acts inside
+    control acts there (a term with a variable for its name, or a variable, is not an act
+    name).
+    """
     if top:
         yield from _act_terms(t)
         return
     for s in _subterms(t):
-        if isinstance(s, App) and len(s.args) == 2 and (s.functor in POLICIES or s.functor in ("ActPlan", "GoalPlan")):
+        if (
+            isinstance(s, App)
+            and len(s.args) == 2
+            and (s.functor in POLICIES or s.functor in ("ActPlan", "GoalPlan"))
+        ):
             yield from _act_terms(s.args[1])
 
 
@@ -239,9 +254,11 @@ class Mistake:
 def find_mistakes(
     file: str, commands: Sequence[Command], primitive: Callable[[str], bool] = lambda name: False,
 ) -> list[Mistake]:
-    """The mistakes each command of ``commands`` makes on its own, in order: a told wff
-    that is an act (a mental or control act, or one for which ``primitive(name)`` holds),
-    and variables that nothing binds (see the module's text)."""
+    """The mistakes each command of ``commands`` makes on its own, in order.
+
+    A told wff that is an act (a mental or control act, or one for which ``primitive(name)``
+    holds), and variables that nothing binds (see the module's text).
+    """
     out: list[Mistake] = []
     for c in commands:
         t = c.term
@@ -265,8 +282,11 @@ def find_mistakes(
 
 
 def _unbound_in_told(t: Term) -> Iterator[tuple[str, Variable]]:
-    """A told ``all(...)(P)`` whose ``P`` is a policy, ``ActPlan`` or ``GoalPlan`` with a
-    variable in its act (or plan) that is not in its condition (or act, or goal)."""
+    """A told ``all(...)(P)`` with a variable in its act that is not in its condition.
+
+    ``P`` is a policy, ``ActPlan`` or ``GoalPlan`` with a variable in its act (or plan) that
+    is not in its condition (or act, or goal).
+    """
     vs: set[Variable] = set()
     body = t
     while isinstance(body, All):
@@ -301,9 +321,12 @@ def _vars(t: Term) -> Iterator[Variable]:
 
 
 def _free_in_act(t: Term, bound: frozenset[Variable]) -> Iterator[tuple[Variable, Term]]:
-    """The variables of the act ``t`` that nothing binds (a ``withsome`` or ``withall``
-    binds its variables, a bare name ``x`` there standing for ``?x``; ``all(x)(...)``
-    binds ``x``), each once, with the smallest term around it that is an act's part."""
+    """The variables of the act ``t`` that nothing binds, each once.
+
+    Each comes with the smallest term around it that is an act's part. A ``withsome`` or
+    ``withall`` binds its variables, a bare name ``x`` there standing for ``?x``;
+    ``all(x)(...)`` binds ``x``.
+    """
     seen: set[Variable] = set()
     todo: list[tuple[Term, frozenset[Variable], Term]] = [(t, bound, t)]
     while todo:
@@ -332,14 +355,18 @@ def _members(t: Term) -> tuple[Term, ...]:
 
 
 def _mistake(message: str, file: str, c: Command, v: Variable | None = None) -> Mistake:
-    """A mistake of ``c``, at the variable ``v``'s first place in its text after the
-    quantifiers (at the command's start when there is none)."""
+    """A mistake of ``c``, at the variable ``v``'s first place in its text after the quantifiers.
+
+    At the command's start when there is none.
+    """
     lines = c.text.splitlines() or [""]
     line, column = c.line, c.column
     if v is not None:
         head = re.match(r"\s*(?:perform\s+)?(?:all\([^)]*\)\s*\(\s*)*", c.text)
         name = re.escape(v.name.lstrip("?"))
-        found = re.compile(rf"(?<![\w?-])\??{name}(?![\w-])").search(c.text, head.end() if head else 0)
+        found = re.compile(rf"(?<![\w?-])\??{name}(?![\w-])").search(
+            c.text, head.end() if head else 0
+        )
         if found is not None:
             before = c.text[:found.start()]
             nl = before.count("\n")

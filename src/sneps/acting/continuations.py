@@ -86,12 +86,14 @@ class Once:
     A cascade whose first act a decision promoted is over when its first act fails, or when
     its tail, waiting in the rest, is over (done, failed, or given up while the first act
     still runs: "Stop."). Both tell the cascade's continuation through one :class:`Once`,
-    so that what waits for the cascade hears of it once."""
+    so that what waits for the cascade hears of it once.
+    """
 
     k: K
     told: bool = False
 
     def __call__(self, ok: bool) -> None:
+        """Pass the first outcome on to ``k``; later calls do nothing."""
         if not self.told:
             self.told = True
             self.k(ok)
@@ -107,13 +109,15 @@ class Planned:
     """The continuation of an act performed by its plan.
 
     Once the plan is done, the act is finished (``finish``: its effects believed, its goal
-    checked) and ``k`` is told."""
+    checked) and ``k`` is told.
+    """
 
     finish: Callable[[Term], bool]
     act: Term
     k: K
 
     def __call__(self, ok: bool) -> None:
+        """Finish ``act`` when it succeeded, then pass the outcome on to ``k``."""
         if ok:
             ok = self.finish(self.act)
         self.k(ok)
@@ -122,7 +126,8 @@ class Planned:
 def through(k: K) -> K:
     """``k`` seen through the continuations that only pass their result on.
 
-    Those are the acts of Σ with one continuation waiting for them."""
+    Those are the acts of Σ with one continuation waiting for them.
+    """
     while getattr(k, "__func__", None) is Item.done:
         item = k.__self__  # type: ignore[attr-defined]
         if len(item.ks) != 1:

@@ -41,9 +41,11 @@ class Control(Performing):
         CONTROL_ACTS[f](self, act, args, k)
 
     def _perform_part(self, part: Term, whole: Term, k: K) -> None:
-        """Perform ``part`` as the act that the control act ``whole`` does now (an act of
-        a do-all, the chosen act of a snif, a withsome's instance...): it is done for
-        ``whole``, and so for what ``whole`` is done for (a "Stop." gives it up too)."""
+        """Perform ``part`` as the act that the control act ``whole`` does now.
+
+        An act of a do-all, the chosen act of a snif, a withsome's instance...: it is done
+        for ``whole``, and so for what ``whole`` is done for (a "Stop." gives it up too).
+        """
         self.prov.part_of(part, whole)
         self._perform(part, k)
 
@@ -83,8 +85,12 @@ class Control(Performing):
             return
         for step in (act, a1):
             reason = self.prov.purpose.get(step)
-            if reason is not None and reason.kind is How.PRECONDITION and reason.parent is not None \
-                    and self._preconditions_hold(reason.parent):
+            if (
+                reason is not None
+                and reason.kind is How.PRECONDITION
+                and reason.parent is not None
+                and self._preconditions_hold(reason.parent)
+            ):
                 # Steps to achieve a precondition that holds by now (another act brought
                 # the robot there): nothing to achieve.
                 self._trace(f"skipping {a1}: the preconditions of {reason.parent} hold")
@@ -162,9 +168,12 @@ class Control(Performing):
                     raise ActingError(f"{m} is neither if(condition, act) nor else(act)")
         return ifs, default
 
-    def _choose_clause(self, act: Term, ifs: list[tuple[Term, Term]], k: K) -> Term | None | bool:
-        """The act of a clause whose condition holds (seeded choice), None when none
-        does, or False when an ``ifdo`` act has been scheduled to find out first."""
+    def _choose_clause(self, act: Term, ifs: list[tuple[Term, Term]], k: K) -> Term | bool | None:
+        """The act of a clause whose condition holds (seeded choice).
+
+        None when none does, or False when an ``ifdo`` act has been scheduled to find out
+        first.
+        """
         true = [a for c, a in ifs if self._holds(c)]
         if true:
             self._ifdo_tried.discard(act)
@@ -223,10 +232,14 @@ class Control(Performing):
     def _condition(
         self, args: tuple[Term, ...], name: str
     ) -> tuple[Term, Term, list[Variable], Term | None]:
-        """A withall's or withsome's condition and act, with their variables as query
-        variables, and its default act."""
+        """A withall's or withsome's condition, act and default act.
+
+        The condition and the act have their variables as query variables.
+        """
         if len(args) not in (3, 4):
-            raise ActingError(f"{name} needs (variable, condition, act) and an optional default act")
+            raise ActingError(
+                f"{name} needs (variable, condition, act) and an optional default act"
+            )
         default = args[3] if len(args) == 4 else None
         # The variables: one, or a set of them ({?x, ?y}); a bare name x stands for ?x.
         cond, body = args[1], args[2]
@@ -237,7 +250,9 @@ class Control(Performing):
             qvs.append(qv)
         return cond, body, qvs, default
 
-    def _binding(self, cond: Term, answer: Term, qvs: list[Variable]) -> dict[Variable, Term] | None:
+    def _binding(
+        self, cond: Term, answer: Term, qvs: list[Variable]
+    ) -> dict[Variable, Term] | None:
         # Every instance of the condition as written (a negated condition is matched by
         # negated answers); the other variables of the condition are bound too.
         s = match(cond, answer, {})
@@ -302,7 +317,10 @@ CONTROL_ACTS: dict[str, ControlAct] = {
     "withsome": Control._act_withsome,
     "achieve": Control._act_achieve,
 }
-"""The control acts by name: each is performed by ``CONTROL_ACTS[name](executive, act, args, k)``."""
+"""The control acts by name.
+
+Each is performed by ``CONTROL_ACTS[name](executive, act, args, k)``.
+"""
 assert frozenset(CONTROL_ACTS) == CONTROL
 
 

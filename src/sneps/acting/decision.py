@@ -34,7 +34,8 @@ class Decided:
     and what went into it: the on-going acts (Π), the priority pairs deduced at NOW, the
     pairs the executive added as "ready first" (beyond the paper), and for each act of the
     decision the acts it is done for (``done_for``: :meth:`Provenance.chain`) and the acts it
-    is compared as (``stands_for``)."""
+    is compared as (``stands_for``).
+    """
 
     decision: Decision
     stopped: tuple[Term, ...]
@@ -52,8 +53,11 @@ class Deciding(Preconditions):
     """What the act chosen in a tie stands for (:meth:`_tie`), while the tie lasts."""
 
     def prioritize(self, acts: Iterable[Term]) -> Decision:
-        """The decision ``p-do-all(acts)`` would make now (Definitions 4.1 to 4.4, with the
-        priorities deduced at NOW by one query); nothing is performed."""
+        """The decision ``p-do-all(acts)`` would make now.
+
+        Definitions 4.1 to 4.4, with the priorities deduced at NOW by one query. Nothing is
+        performed.
+        """
         acts = expand(acts)
         return decide(acts, self._priorities(acts))
 
@@ -138,14 +142,18 @@ class Deciding(Preconditions):
         self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]],
         ongoing: set[Term],
     ) -> Decision:
-        """The decision ``d`` once its ties are broken for the modalities: of the acts of a
-        cycle that need one modality, the one standing for what was chosen in the last tie
-        goes first, or the first of them; the others wait for it. The choice is kept while
-        the tie lasts: a decision where the chosen act is in no cycle forgets it. An act
-        on-going has its modality already: it is not stopped for a tie (what contends with
-        it waits for the modality)."""
+        """The decision ``d`` once its ties are broken for the modalities.
+
+        Of the acts of a cycle that need one modality, the one standing for what was chosen
+        in the last tie goes first, or the first of them; the others wait for it. The choice
+        is kept while the tie lasts: a decision where the chosen act is in no cycle forgets
+        it. An act on-going has its modality already: it is not stopped for a tie (what
+        contends with it waits for the modality).
+        """
         if not d.cycles:
-            if self._tie_kept and any(self._tie_kept & self._standing_for(a, aliases) for a in d.acts):
+            if self._tie_kept and any(
+                self._tie_kept & self._standing_for(a, aliases) for a in d.acts
+            ):
                 self._tie_kept = frozenset()
             return d
         tied = [a for group in d.cycles for a in group if a not in ongoing]
@@ -156,7 +164,9 @@ class Deciding(Preconditions):
             return d
         tied_d = decide(d.acts, higher, aliases, contend, self._tie_kept)
         if tied_d.chosen:
-            self._tie_kept = frozenset(h for a in tied_d.chosen for h in self._standing_for(a, aliases))
+            self._tie_kept = frozenset(
+                h for a in tied_d.chosen for h in self._standing_for(a, aliases)
+            )
             self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
         return tied_d
 
@@ -171,21 +181,26 @@ class Deciding(Preconditions):
         return frozenset(self._modalities_needed(head, m)) if m is not None else frozenset()
 
     def _compared_as(self, act: Term) -> tuple[Term, ...]:
-        """The acts ``act`` stands for in a decision: those that it, or an act on its chain
-        of first elements, is done for (:meth:`Provenance.stands_for`). A cascade is
-        compared as its first act (Definition 4.1), and its first act as what that is done
-        for: ``cascade(Goto(Z4), Drop)`` as dropping, however the cascade was made."""
+        """The acts ``act`` stands for in a decision.
+
+        Those that it, or an act on its chain of first elements, is done for
+        (:meth:`Provenance.stands_for`). A cascade is compared as its first act (Definition
+        4.1), and its first act as what that is done for: ``cascade(Goto(Z4), Drop)`` as
+        dropping, however the cascade was made.
+        """
         out: dict[Term, None] = {}
         for h in heads_of(act):
             out.update(dict.fromkeys(self.prov.stands_for(h)))
         return tuple(out)
 
     def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
-        """The pairs ``(a, b)`` for which ``Holds(p-higher(a, b), NOW)`` is deduced, by one
-        query. A rule that ranks an act over (or under) *every* act, with a variable nothing
-        binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``), cannot answer an
+        """The pairs ``(a, b)`` for which ``Holds(p-higher(a, b), NOW)`` is deduced, by one query.
+
+        A rule that ranks an act over (or under) *every* act, with a variable nothing binds
+        (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``), cannot answer an
         open question: then the question is also asked about each act of the decision
-        (``acts`` and the acts on their chains), on either side."""
+        (``acts`` and the acts on their chains), on either side.
+        """
         pairs: dict[tuple[Term, Term], None] = {}
         chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
         for now in (NOW, STAR_NOW):
@@ -206,13 +221,18 @@ class Deciding(Preconditions):
         return list(pairs)
 
     def _ready_first(
-        self, acts: list[Term], aliases: dict[Term, tuple[Term, ...]], higher: list[tuple[Term, Term]]
+        self,
+        acts: list[Term],
+        aliases: dict[Term, tuple[Term, ...]],
+        higher: list[tuple[Term, Term]],
     ) -> list[tuple[Term, Term]]:
-        """Among acts that no priority ranks, one that can be done here and now goes before
-        one that must first go and achieve a precondition of another act with a modality
-        the first one needs: otherwise each undoes what the other needs (the robot drives
-        off to search before it drops the UXO it brought, then back to drop, and so on).
-        Priorities of this decision only, beyond the paper."""
+        """Among acts no priority ranks, one that can be done here and now goes first.
+
+        It goes before one that must first go and achieve a precondition of another act with
+        a modality the first one needs: otherwise each undoes what the other needs (the
+        robot drives off to search before it drops the UXO it brought, then back to drop,
+        and so on). Priorities of this decision only, beyond the paper.
+        """
         if self.body is None:
             return []
         ready: list[tuple[Term, set[str]]] = []
@@ -250,7 +270,9 @@ class Deciding(Preconditions):
             self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
         return out
 
-    def _carry_out(self, d: Decision, pool: dict[Term, Item], running_by_act: dict[Term, Running]) -> None:
+    def _carry_out(
+        self, d: Decision, pool: dict[Term, Item], running_by_act: dict[Term, Running]
+    ) -> None:
         """Stop the on-going acts of the rest, start the top acts, and put the rest off."""
         cancelled: set[int] = set()
         tails = self._promote(d, pool)
@@ -292,7 +314,11 @@ class Deciding(Preconditions):
         return tails
 
     def _rest_items(
-        self, d: Decision, pool: dict[Term, Item], tails: dict[Term, Item], running_by_act: dict[Term, Running]
+        self,
+        d: Decision,
+        pool: dict[Term, Item],
+        tails: dict[Term, Item],
+        running_by_act: dict[Term, Running],
     ) -> list[Item]:
         """The acts of the rest, the on-going ones among them asked to stop."""
         rest: list[Item] = []
@@ -310,11 +336,14 @@ class Deciding(Preconditions):
                 rest.append(pool[a])
         return rest
 
-    def _wait_for_tops(self, d: Decision, rest: list[Item], cancelled: set[int]) -> dict[Term, list[K]]:
+    def _wait_for_tops(
+        self, d: Decision, rest: list[Item], cancelled: set[int]
+    ) -> dict[Term, list[K]]:
         """Each act of the rest waits for the top acts above it, then goes back on Σ.
 
         (The tail of a promoted cascade waits for its first act.) Returns what each top act
-        is to tell when it is over."""
+        is to tell when it is over.
+        """
         waiters: dict[Term, list[K]] = {}
         for it in rest:
             tops = d.blockers.get(it.act) or d.top
@@ -334,7 +363,8 @@ class Deciding(Preconditions):
 
         On failure the cascade fails and its tail is dropped from the rest (or, when the
         head's situation is gone, the cascade resumes at a higher level); a cascade with no
-        tail is done with it."""
+        tail is done with it.
+        """
         self._hold(owner.act)
 
         def done(ok: bool) -> None:

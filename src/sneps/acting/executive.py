@@ -51,7 +51,8 @@ class Executive(Control):
     ``emit`` receives the executive's records (dicts with ``type`` ``act``, ``decision``,
     ``say``, ``warning``, ``trace``); ``seed`` fixes every nondeterministic choice;
     ``max_steps`` bounds the acts performed in reaction to one event (one instant: no time
-    passes), past which the act about to be performed is given up with a warning."""
+    passes), past which the act about to be performed is given up with a warning.
+    """
 
     def __init__(
         self,
@@ -122,10 +123,12 @@ class Executive(Control):
             self.drain()
 
     def observe_decisions(self, observe: Callable[[Decided], None]) -> None:
-        """Call ``observe`` with each decision among acts, as it is made (before it is
-        carried out): what it decided over, its top acts and the acts it stops, with the
-        priorities and the provenance that went into it (:class:`Decided`). For tests
-        and tools; it changes nothing the executive does or records."""
+        """Call ``observe`` with each decision among acts, as it is made (before it is carried out).
+
+        What it decided over, its top acts and the acts it stops, with the priorities and
+        the provenance that went into it (:class:`Decided`). For tests and tools; it changes
+        nothing the executive does or records.
+        """
         self._observers.append(observe)
 
     def attach(self, name: str, fn: Callable[[Term, Executive], None]) -> None:
@@ -136,7 +139,8 @@ class Executive(Control):
         """The body reports that an act it started ended, failed or was stopped.
 
         ``phase`` is ``end``, ``fail`` or ``stop``. Percepts should have been asserted
-        before."""
+        before.
+        """
         running = next((r for r in self._runnings() if r.act is act), None)
         if running is None:
             self._warn(f"the body reported {phase} of {act}, which is not on-going")
@@ -196,7 +200,8 @@ class Executive(Control):
     ) -> None:
         """Percepts: withdraw what no longer holds, assert what now holds, then drain.
 
-        Asserted with forward inference, so the policies they trigger schedule acts (PFI)."""
+        Asserted with forward inference, so the policies they trigger schedule acts (PFI).
+        """
         changed = False
         for p in retractions:
             if self.kb.is_hypothesis(p):
@@ -213,7 +218,12 @@ class Executive(Control):
 
     def idle(self) -> bool:
         """Nothing scheduled, queued or on-going."""
-        return not self.stack and not self.queue and not self.registers and not any(self.waiting.values())
+        return (
+            not self.stack
+            and not self.queue
+            and not self.registers
+            and not any(self.waiting.values())
+        )
 
     def ongoing(self) -> list[Term]:
         """Π: the acts in the modality registers."""
@@ -225,7 +235,8 @@ class Executive(Control):
         """Perform what Q holds, then decide and start what Σ holds, until both are empty.
 
         The executive's reaction to an event; then what is recorded of the acts that are
-        over is forgotten. Called again while draining, it returns at once."""
+        over is forgotten. Called again while draining, it returns at once.
+        """
         if self._draining:
             return
         self._draining = True
@@ -263,7 +274,8 @@ class Executive(Control):
         """The acts under way, what they are done for, and the acts they are made of.
 
         Under way: on-going, scheduled, waiting for their turn or their modality, with a
-        continuation to come, or the adopters of the policies in force."""
+        continuation to come, or the adopters of the policies in force.
+        """
         roots = [r.act for r in self._runnings()]
         roots.extend(it.act for it in self.stack)
         roots.extend(act for act, _ in self.queue)
@@ -289,7 +301,8 @@ class Executive(Control):
 
         Done once the records have doubled since they were last pruned: memory stays
         within a constant factor of what the acts under way need, and the work of pruning
-        within a constant factor of the work of recording."""
+        within a constant factor of the work of recording.
+        """
         if len(self.prov.purpose) + len(self._retries) <= self._prune_at:
             return
         live = self._live()
@@ -310,7 +323,8 @@ class Executive(Control):
         """The acts the executive keeps records of: those under way, and what they are for.
 
         The records of an act (what it is done for, the priorities that put it first...)
-        are forgotten once it is over."""
+        are forgotten once it is over.
+        """
         return {*self.prov.acts(), *self._retries, *self._tails, *self._gone, *self._ifdo_tried,
                 *self._open}
 
@@ -319,7 +333,8 @@ class Executive(Control):
 
         What it is for (the act whose plan or precondition it serves, or the policy and
         belief that scheduled it, or a command), the priorities that put it first and still
-        hold, and the beliefs those priorities rest on (:meth:`Provenance.why`)."""
+        hold, and the beliefs those priorities rest on (:meth:`Provenance.why`).
+        """
         if not self.prov.knows(act) or not self._underway(act):
             return None
         return self.prov.why(act, self._holds, self.kb)
@@ -329,7 +344,8 @@ class Executive(Control):
 
         A primitive act of the body when it is on-going (going to the field to search is
         not searching yet); any other act when an act on-going or scheduled is done for it
-        (clearing the field, while going to the field)."""
+        (clearing the field, while going to the field).
+        """
         running = [r.act for r in self._runnings()]
         if self._primitive_modality(act) is not None:
             return act in running
@@ -341,5 +357,6 @@ class Executive(Control):
     def done_for(self, act: Term) -> list[Term]:
         """``act`` and every act it is done for, up to the command it serves.
 
-        The cascade, the plan, the policy's adopter..."""
+        The cascade, the plan, the policy's adopter...
+        """
         return self.prov.chain(act)

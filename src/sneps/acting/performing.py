@@ -47,7 +47,11 @@ class Performing(Deciding):
             return
         if self._given_up_now(act, k):
             return
-        f = act.functor if isinstance(act, App) else (act.name if isinstance(act, Constant) else None)
+        f = (
+            act.functor
+            if isinstance(act, App)
+            else (act.name if isinstance(act, Constant) else None)
+        )
         if f is None:
             self._warn(f"cannot perform {act}: not an act")
             k(False)
@@ -103,7 +107,11 @@ class Performing(Deciding):
         # An act performed as the last act of its own plan (a loop: ActPlan(A,
         # snsequence(say(x), A))) is finished when its plan is: the one continuation serves
         # every round, so the loop runs in constant memory.
-        planned = outer if isinstance(outer, Planned) and outer.act is act else Planned(self._finished, act, k)
+        planned = (
+            outer
+            if isinstance(outer, Planned) and outer.act is act
+            else Planned(self._finished, act, k)
+        )
         self.prov.set_purpose(plan, Reason(How.PLAN, act))
         self._schedule(plan, planned)
 
@@ -143,8 +151,11 @@ class Performing(Deciding):
         self.body.start(act)
 
     def _free(self, modality: str) -> None:
-        """A modality is free again: what waited for it is scheduled on Σ, so that it is
-        prioritized against what is going on now before it starts."""
+        """A modality is free again.
+
+        What waited for it is scheduled on Σ, so that it is prioritized against what is
+        going on now before it starts.
+        """
         queue = self.waiting.pop(modality, None)
         while queue:
             self.stack.append(queue.popleft())

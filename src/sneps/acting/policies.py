@@ -105,11 +105,14 @@ class Policies(Base):
     _draining: bool
 
     def _wondered(self, goal: Term) -> None:
-        """Backward inference took up ``goal`` (a question asked from outside, or one of
-        its subgoals): each adopted ``ifdo(P, a)`` whose ``P`` is like it has ``a``
-        performed once the question is over, whether ``P`` is believed or not ("if SNIP
-        backchains into p, perform a"). The executive's own questions (a ``snif``'s
-        conditions) are left to :meth:`_choose_clause`, which performs the ``ifdo`` first."""
+        """Backward inference took up ``goal``.
+
+        A question asked from outside, or one of its subgoals: each adopted ``ifdo(P, a)``
+        whose ``P`` is like it has ``a`` performed once the question is over, whether ``P``
+        is believed or not ("if SNIP backchains into p, perform a"). The executive's own
+        questions (a ``snif``'s conditions) are left to :meth:`_choose_clause`, which
+        performs the ``ifdo`` first.
+        """
         if self._draining:
             return
         key = _key(goal)
@@ -123,7 +126,9 @@ class Policies(Base):
                 continue
             act = substitute(pol.act, {v: t for v in pol.vars if (t := resolve(v, s)).is_ground})
             if act.is_ground:
-                self.prov.set_purpose(act, Reason(How.POLICY, self._adopter.get(pol.term), pol.condition))
+                self.prov.set_purpose(
+                    act, Reason(How.POLICY, self._adopter.get(pol.term), pol.condition)
+                )
                 self._deferred.append(functools.partial(self._schedule, act, _ignore))
     # --- end of issue 15 block ----------------------------------------------------------
 
@@ -158,7 +163,9 @@ class Policies(Base):
         self._trace(f"mental act {act}")
         for p in (m for a in act.args for m in members(a)):
             if isinstance(p, Variable):
-                self._warn(f"cannot {act.functor} {p}: it is an unbound variable, not a proposition")
+                self._warn(
+                    f"cannot {act.functor} {p}: it is an unbound variable, not a proposition"
+                )
                 continue
             if isinstance(p, Constant) and p.kind != "symbol":
                 self._warn(f"cannot {act.functor} {p}: a {p.kind} is not a proposition")
@@ -168,7 +175,9 @@ class Policies(Base):
                 self._warn(f"cannot {act.functor} {p}: its variable {free} is bound to nothing")
                 continue
             if act.functor in ("adopt", "unadopt") and policy_of(p) is None:
-                self._warn(f"cannot {act.functor} {p}: it is not a policy (whendo, wheneverdo or ifdo)")
+                self._warn(
+                    f"cannot {act.functor} {p}: it is not a policy (whendo, wheneverdo or ifdo)"
+                )
                 continue
             if act.functor == "adopt":
                 self._adopter[p] = act  # the policy's acts are done for what adopted it

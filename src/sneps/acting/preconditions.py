@@ -23,10 +23,13 @@ class Preconditions(Abandon):
     """Achieving preconditions, and resuming higher up when an act cannot go on."""
 
     def _achieving_preconditions(self, pool: dict[Term, Item]) -> dict[Term, Item]:
-        """Each act (or first act of a cascade) whose preconditions do not hold is replaced
-        by what it will do: ``cascade(plan for each precondition..., act)`` (the paper's c2
-        of Section 5), and compared both as that and as the act it stands for (returned as
-        aliases). One query finds every precondition of this decision."""
+        """Each act whose preconditions do not hold is replaced by what it will do.
+
+        The act, or the first act of a cascade, becomes
+        ``cascade(plan for each precondition..., act)`` (the
+        paper's c2 of Section 5), and compared both as that and as the act it stands for
+        (returned as aliases). One query finds every precondition of this decision.
+        """
         pre: dict[Term, list[Term]] = {}
         for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
             if isinstance(answer, App):
@@ -82,9 +85,11 @@ class Preconditions(Abandon):
         return app("cascade", *steps, act)
 
     def _stale_step(self, act: Term) -> bool:
-        """Is ``act`` one of the steps chosen to achieve the unmet preconditions of an act (the
-        steps themselves, their first act, or their rest), when those steps are no GoalPlan
-        of any of its unmet preconditions now?"""
+        """Is ``act`` one of the steps chosen to achieve the unmet preconditions of an act?
+
+        The steps themselves, their first act, or their rest; only while those steps are no
+        GoalPlan of any of its unmet preconditions now.
+        """
         cur = act
         for _ in range(3):
             reason = self.prov.purpose.get(cur)
@@ -110,8 +115,10 @@ class Preconditions(Abandon):
         return False
 
     def _try_preconditions(self, act: Term) -> bool:
-        """One more attempt at achieving the preconditions of ``act``: refused after a few
-        attempts (an achieving plan that does not achieve them)."""
+        """One more attempt at achieving the preconditions of ``act``.
+
+        Refused after a few attempts (an achieving plan that does not achieve them).
+        """
         # A try is over when its achieving plan ran and the act came back with its
         # preconditions still unmet. Tries are counted until they are met (whatever time
         # the plans took), except that a preemption in between starts the count again:
@@ -125,8 +132,10 @@ class Preconditions(Abandon):
         return True
 
     def _impossible(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> list[Term]:
-        """The preconditions of ``act`` (of its first act, for a cascade) that do not hold
-        and that no ``GoalPlan`` can achieve."""
+        """The preconditions of ``act`` that do not hold and that no ``GoalPlan`` can achieve.
+
+        Of its first act, for a cascade.
+        """
         while is_cascade(act):
             act = first(act)
         if pre is None:
@@ -139,10 +148,13 @@ class Preconditions(Abandon):
         ]
 
     def _resume_level(self, act: Term, pre: dict[Term, list[Term]] | None = None) -> Term:
-        """Section 6, point 2: an act whose situation no longer holds (a precondition that
-        cannot be achieved again, such as being near *that* UXO) is resumed at the nearest
-        enclosing act whose preconditions can be achieved: the cascade it is the rest of, or
-        the act whose plan or precondition it serves. The act itself when it can go on."""
+        """The act to resume at when ``act``'s situation is gone (Section 6, point 2).
+
+        An act whose situation no longer holds (a precondition that cannot be achieved
+        again, such as being near *that* UXO) is resumed at the nearest enclosing act whose
+        preconditions can be achieved: the cascade it is the rest of, or the act whose plan
+        or precondition it serves. The act itself when it can go on.
+        """
         impossible = self._impossible(act, pre)
         if not impossible:
             return act
@@ -156,15 +168,19 @@ class Preconditions(Abandon):
             f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
             f"resuming {candidate} instead"
         )
-        self._log_act(head, Phase.ABORT, self._primitive_modality(head), "resumed at " + str(candidate))
+        self._log_act(
+            head, Phase.ABORT, self._primitive_modality(head), "resumed at " + str(candidate)
+        )
         return candidate
 
     def _resumable(
         self, given_up: Term, start: Term, pre: dict[Term, list[Term]] | None = None
     ) -> Term | None:
-        """The nearest act enclosing ``start`` (``start`` itself excluded when it is
-        ``given_up``) that can be resumed: a cascade or an act with a plan, whose
-        preconditions can be achieved."""
+        """The nearest act enclosing ``start`` that can be resumed.
+
+        ``start`` itself excluded when it is ``given_up``: a cascade or an act with a plan,
+        whose preconditions can be achieved.
+        """
         for candidate in self.prov.chain(start):
             if candidate is given_up or self._impossible(candidate, pre):
                 continue
@@ -174,8 +190,11 @@ class Preconditions(Abandon):
         return None
 
     def _resume_higher(self, head: Term, cascade: Term, k: K) -> bool:
-        """``head`` was given up because its situation is gone: schedule, with the
-        continuation ``k`` of ``cascade``, the nearest enclosing act that can be resumed."""
+        """``head`` was given up because its situation is gone.
+
+        Schedule, with the continuation ``k`` of ``cascade``, the nearest enclosing act that
+        can be resumed.
+        """
         if head not in self._gone:
             return False
         self._gone.discard(head)
@@ -188,10 +207,12 @@ class Preconditions(Abandon):
         return True
 
     def _may_resume(self, candidate: Term, head: Term) -> bool:
-        """May ``candidate`` be resumed as ``head`` cannot go on? Resuming comes back to the
-        same act when nothing was done in between (the acts before it are skipped, their
-        goals holding, or the same act cannot go on again): after a few rounds without a
-        primitive act started, it is given up."""
+        """May ``candidate`` be resumed as ``head`` cannot go on?
+
+        Resuming comes back to the same act when nothing was done in between (the acts
+        before it are skipped, their goals holding, or the same act cannot go on again):
+        after a few rounds without a primitive act started, it is given up.
+        """
         starts, rounds = self._resumes.get(candidate, (-1, 0))
         rounds = rounds + 1 if starts == self.starts else 1
         self._resumes[candidate] = (self.starts, rounds)
@@ -227,7 +248,10 @@ class Preconditions(Abandon):
             return False
         if not self._try_preconditions(act):
             self._pre_tries.pop(act, None)
-            self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved")
+            self._warn(
+                f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} "
+                "were not achieved"
+            )
             k(False)
             return False
         steps = self._precondition_steps(act, unmet)

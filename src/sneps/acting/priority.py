@@ -89,8 +89,11 @@ def _heads(a: Term) -> list[Term]:
 
 
 def expand(acts: Iterable[Term]) -> list[Term]:
-    """Definition 4.4: the acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or
-    ``p-do-all`` of a single act replaced by the act. Order is kept, duplicates dropped."""
+    """The heads of a set of acts (Definition 4.4).
+
+    The acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or ``p-do-all`` of a
+    single act replaced by the act. Order is kept, duplicates dropped.
+    """
     out: dict[Term, None] = {}
     stack = list(acts)[::-1]
     while stack:
@@ -116,7 +119,8 @@ class Decision:
     whose first element is in ``top`` to its tail (None when it has no tail);
     ``cycles`` lists the groups of acts whose priorities formed a cycle; ``blockers`` maps
     each act of the rest to the top acts it waits for: those with priority over it, directly
-    or through other acts of the set (for the tail of a promoted cascade, its first act)."""
+    or through other acts of the set (for the tail of a promoted cascade, its first act).
+    """
 
     acts: tuple[Term, ...]
     top: tuple[Term, ...]
@@ -149,9 +153,11 @@ def decide(
     (pairs of acts, either way round), the one standing for an act of ``kept`` (as itself,
     an act on its chain of first elements or an act it stands for) goes first, and the
     others wait for it; with none kept they are all top, and ``chosen`` is the first of
-    them, the one that takes the modality when they are begun in order. Without that, each decision would let another
+    them, the one that takes the modality when they are begun in order. Without that, each
+    decision would let another
     one take the modality, and undo what the last one began (going back and forth between
-    two zones)."""
+    two zones).
+    """
     acts_t = tuple(dict.fromkeys(acts))
     pairs = set(higher)
     al = aliases or {}
@@ -188,9 +194,11 @@ def _tie_break(
     acts_t: tuple[Term, ...], group: list[int], rivals: set[frozenset[Term]], keep: set[Term],
     aliases: dict[Term, tuple[Term, ...]],
 ) -> tuple[int | None, bool]:
-    """The act of a cycle that goes first on the modality it contends for (None when no two
-    acts of the group contend), and whether it is ranked over the others (it stands for
-    what was kept): else it is only the first of them."""
+    """The act of a cycle that goes first on the modality it contends for.
+
+    None when no two acts of the group contend. Also whether it is ranked over the others
+    (it stands for what was kept): else it is only the first of them.
+    """
     contending = [i for i in group
                   if any(j != i and frozenset((acts_t[i], acts_t[j])) in rivals for j in group)]
     if not contending:
@@ -243,11 +251,14 @@ def _domination(
 
 def _split(
     acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], edges: dict[int, set[int]]
-) -> tuple[list[Term], list[Term], dict[Term, Term | None], dict[int, Term], dict[Term, list[Term]]]:
+) -> tuple[
+    list[Term], list[Term], dict[Term, Term | None], dict[int, Term], dict[Term, list[Term]]
+]:
     """The top acts and the rest (Definitions 4.2 and 4.3).
 
     Also the promoted cascades and their tails, the act performed for each top act of A,
-    and the first act each tail waits for."""
+    and the first act each tail waits for.
+    """
     dominated = {j for js in edges.values() for j in js}
     top: list[Term] = []
     rest: list[Term] = []
@@ -284,7 +295,8 @@ def _block(
     """Each dominated act waits for the top acts it is reachable from.
 
     The domination graph is acyclic once cycles are set aside, so every dominated act has
-    at least one."""
+    at least one.
+    """
     for i, head in performs.items():
         seen = {i}
         stack = [i]
@@ -351,9 +363,12 @@ def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
 
 @dataclass(frozen=True)
 class Ranking:
-    """A priority a belief concludes: ``higher`` over ``lower`` whenever every one of
-    ``conditions`` holds (none: always). ``source`` is the belief that says so. The acts
-    and conditions may hold variables of the rule (``all(a)(Urgent(a) => ...)``)."""
+    """A priority a belief concludes.
+
+    ``higher`` over ``lower`` whenever every one of ``conditions`` holds (none: always).
+    ``source`` is the belief that says so. The acts and conditions may hold variables of the
+    rule (``all(a)(Urgent(a) => ...)``).
+    """
 
     higher: Term
     lower: Term
@@ -363,11 +378,13 @@ class Ranking:
 
 def rankings(belief: Term, holds: str = "Holds", higher: str = "p-higher",
              now: tuple[str, ...] = ("NOW", "*NOW")) -> list[Ranking]:
-    """The priorities ``belief`` concludes: ``Holds(p-higher(a, b), NOW)`` itself, and the
-    consequents of that form of a rule (``=>``, ``&=>``, ``v=>``, ``i=>``, nested, under
-    ``all``), with its antecedents as the conditions (for an or-entailment, each antecedent
-    alone). ``p-higher(a, anything)`` is left out: it never ranks an act over one said to
-    be above it, so it closes no cycle."""
+    """The priorities ``belief`` concludes.
+
+    ``Holds(p-higher(a, b), NOW)`` itself, and the consequents of that form of a rule
+    (``=>``, ``&=>``, ``v=>``, ``i=>``, nested, under ``all``), with its antecedents as the
+    conditions (for an or-entailment, each antecedent alone). ``p-higher(a, anything)`` is
+    left out: it never ranks an act over one said to be above it, so it closes no cycle.
+    """
     out: list[Ranking] = []
 
     def walk(t: Term, conds: tuple[Term, ...]) -> None:
@@ -391,14 +408,16 @@ def rankings(belief: Term, holds: str = "Holds", higher: str = "p-higher",
 
 
 def closing_cycle(new: Iterable[Ranking], known: Iterable[Ranking]) -> list[Ranking] | None:
-    """A cycle of priorities through one of ``new`` (the others of ``new`` and ``known``
-    may make it) whose conditions can all hold at once: none is the negation of another.
-    Returned as the rankings in order, the new one first (its higher act is the lower act
-    of the last); None when there is none. The acts of a ranking with variables stand for
-    every act they match, the conditions so bound.
+    """A cycle of priorities through one of ``new`` whose conditions can all hold at once.
+
+    The others of ``new`` and ``known`` may make it; none is the negation of another.
+    Returned as the rankings in order, the new one first (its higher act is the lower act of
+    the last); None when there is none. The acts of a ranking with variables stand for every
+    act they match, the conditions so bound.
 
     Such a cycle is a situation where each act of it is above the next: no decision could
-    say which goes first."""
+    say which goes first.
+    """
     new_l = list(new)
     pool = [*new_l, *known]
     for start in new_l:
@@ -411,8 +430,10 @@ def closing_cycle(new: Iterable[Ranking], known: Iterable[Ranking]) -> list[Rank
 
 
 def _path(frm: Term, goal: Term, pool: list[Ranking], conds: list[Term]) -> list[Ranking] | None:
-    """Rankings leading from ``frm`` to ``goal`` whose conditions, with ``conds``, can hold
-    together (depth first, each act at most once on a path)."""
+    """Rankings from ``frm`` to ``goal`` whose conditions, with ``conds``, can hold together.
+
+    Depth first, each act at most once on a path.
+    """
     seen: set[Term] = set()
 
     def go(x: Term, held: list[Term]) -> list[Ranking] | None:

@@ -77,22 +77,26 @@ class Provenance:
         """Record what ``act`` is done for.
 
         Terms are shared (the rest of two cascades can be the same term): a reason that
-        would make an act done for itself is not recorded."""
+        would make an act done for itself is not recorded.
+        """
         if reason.parent is not act:
             self.purpose[act] = reason
 
     def part_of(self, part: Term, whole: Term) -> None:
         """Record that ``part`` is done as a step of ``whole``.
 
-        Unless it was scheduled to achieve a precondition or as a plan, which says more."""
+        Unless it was scheduled to achieve a precondition or as a plan, which says more.
+        """
         reason = self.purpose.get(part)
         if reason is None or reason.kind not in (How.PRECONDITION, How.PLAN):
             self.set_purpose(part, Reason(How.CASCADE, whole))
 
     def expanded(self, new: Term, old: Term) -> None:
-        """Record that ``new`` is what ``old`` will do (its preconditions achieved first):
+        """Record that ``new`` is what ``old`` will do (its preconditions achieved first).
+
         ``new`` stands for ``old`` (and for what ``old`` stood for), and is done for what
-        ``old`` was done for. Kept in later decisions too, however it is rescheduled."""
+        ``old`` was done for. Kept in later decisions too, however it is rescheduled.
+        """
         self.aliases[new] = self.aliases.get(old, old)
         reason = self.purpose.get(old)
         if reason is not None:
@@ -144,7 +148,8 @@ class Provenance:
         """The acts ``act`` is done for, which it is compared as too.
 
         The act it was expanded from to achieve its preconditions, and, up through the
-        cascades it is in, the acts whose preconditions or plans it serves."""
+        cascades it is in, the acts whose preconditions or plans it serves.
+        """
         out: list[Term] = []
         seen: set[Term] = set()
         cur: Term | None = act
@@ -157,7 +162,11 @@ class Provenance:
             if reason is None or reason.kind in (How.COMMAND, How.POLICY):
                 break
             parent = reason.parent
-            if reason.kind in (How.PRECONDITION, How.PLAN) and parent is not None and parent not in out:
+            if (
+                reason.kind in (How.PRECONDITION, How.PLAN)
+                and parent is not None
+                and parent not in out
+            ):
                 out.append(parent)
             cur = parent
         return tuple(out)
@@ -213,12 +222,15 @@ class Provenance:
         return how, purpose, trigger, priorities
 
     def why(self, act: Term, holds: Callable[[Term], bool], kb: KnowledgeBase) -> Why:
-        """Why ``act`` is done: its purpose, the priorities that put it first and still
-        hold, and the beliefs those rest on.
+        """Why ``act`` is done.
+
+        Its purpose, the priorities that put it first and still hold, and the beliefs those
+        rest on.
 
         The belief that set off the policy performing it is given even when it no longer
         holds (said in the past), unless the act is a step done for another (its purpose
-        says why)."""
+        says why).
+        """
         how, purpose, trigger, priorities = self._reasons(act)
         # A priority that put the act first once, and no longer holds, is no reason now.
         priorities = [p for p in priorities if holds(p)]

@@ -30,9 +30,11 @@ def _parsed(text: str) -> Term:
 
 @dataclass
 class ActScript:
-    """What one primitive act (by functor) does: its modality, its duration, what the body
-    perceives when it ends (``then``) and what stops holding (``unless``), and on which
-    of its starts (1-based) it fails instead."""
+    """What one primitive act (by functor) does.
+
+    Its modality, its duration, what the body perceives when it ends (``then``) and what
+    stops holding (``unless``), and on which of its starts (1-based) it fails instead.
+    """
 
     modality: str = "locomotion"
     duration: float = 1.0
@@ -55,16 +57,19 @@ class ScriptedBody:
     # the Body protocol -------------------------------------------------------
 
     def modality_of(self, act: Term) -> str | None:
+        """The modality of ``act``'s script, or None when the body has no such act."""
         script = self.acts.get(act_name(act))
         return script.modality if script is not None else None
 
     def start(self, act: Term) -> None:
+        """Begin ``act`` as its script says, counting its starts."""
         f = act_name(act)
         self.starts[f] = self.starts.get(f, 0) + 1
         self.log.append((self.env.now, "start", str(act)))
         self._procs[act] = self.env.process(self._run(act, self.acts[f], self.starts[f]))
 
     def stop(self, act: Term) -> None:
+        """Interrupt ``act`` if it is still running."""
         proc = self._procs.get(act)
         if proc is not None and proc.is_alive:
             proc.interrupt("stop")
@@ -104,6 +109,8 @@ class ScriptedBody:
             ex.ended(act, "fail", "scripted failure")
             return
         self.log.append((self.env.now, "end", str(act)))
-        ex.perceive([_parsed(x) for x in script.then], [_parsed(x) for x in script.unless], settle=False)
+        ex.perceive(
+            [_parsed(x) for x in script.then], [_parsed(x) for x in script.unless], settle=False
+        )
         ex.ended(act, "end")
 
