@@ -72,17 +72,23 @@ class Reasons(Protocol):
     """
 
     @property
-    def act(self) -> Term: ...
+    def act(self) -> Term:
+        """The act explained."""
     @property
-    def purpose(self) -> Term | None: ...
+    def purpose(self) -> Term | None:
+        """The act it is done for, if any."""
     @property
-    def how(self) -> str: ...
+    def how(self) -> str:
+        """How it came to be done (a :class:`ReasonKind`)."""
     @property
-    def trigger(self) -> Term | None: ...
+    def trigger(self) -> Term | None:
+        """The belief or percept that triggered it, if any."""
     @property
-    def priorities(self) -> tuple[Term, ...]: ...
+    def priorities(self) -> tuple[Term, ...]:
+        """The priorities that put it first."""
     @property
-    def situation(self) -> tuple[Term, ...]: ...
+    def situation(self) -> tuple[Term, ...]:
+        """The beliefs those priorities rest on."""
 
 
 _Answerer = Callable[[Ask, "_Context"], str | None]

@@ -188,8 +188,11 @@ class Answer(StrEnum):
 
 @dataclass(frozen=True)
 class Word:
-    """A placeholder of a question form: ``{verb}`` (the -ing verbs of the act that answers
-    it) or ``{names}`` (the names' kind in the plural, "zones")."""
+    """A placeholder of a question form.
+
+    ``{verb}`` (the -ing verbs of the act that answers it) or ``{names}`` (the names' kind
+    in the plural, "zones").
+    """
 
     name: str
 

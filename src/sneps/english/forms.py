@@ -101,7 +101,7 @@ def _verb_index(t: Template) -> tuple[int, str, str] | None:
 
 
 def _has_not(t: Template) -> bool:
-    return any(isinstance(p, str) and p.lower() in ("not", "never") or
+    return any((isinstance(p, str) and p.lower() in ("not", "never")) or
                (isinstance(p, str) and p.lower().endswith("n't")) for p in t)
 
 

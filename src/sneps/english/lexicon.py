@@ -282,8 +282,11 @@ class Lexicon:
         return list(dict.fromkeys(out))
 
     def preposition_variants(self, t: Template, kinds: Sequence[str]) -> list[Template]:
-        """Return ``t`` and the templates in which a word before a slot is replaced by the
-        preposition an individual of the slot's kind takes instead ("you are at {0}")."""
+        """Return ``t`` and its templates with the preposition a slot's kind takes.
+
+        In those templates a word before a slot is replaced by the preposition an individual
+        of the slot's kind takes instead ("you are at {0}").
+        """
         out = [t]
         for at, piece in enumerate(t[:-1]):
             after = t[at + 1]
@@ -375,8 +378,11 @@ class Lexicon:
         return said
 
     def describe_command(self, act: Term, form: str = "base") -> str | None:
-        """Return the phrase of a command's act, one told in steps included: "go to Z1 and
-        then search" for ``cascade(Goto(Z1), Search)`` (every step said, or None)."""
+        """Return the phrase of a command's act, one told in steps included.
+
+        "go to Z1 and then search" for ``cascade(Goto(Z1), Search)`` (every step said, or
+        None).
+        """
         said = self.describe_act(act, form)
         if said is None and isinstance(act, App) and act.functor in ("cascade", "snsequence") \
                 and act.args:

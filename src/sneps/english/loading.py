@@ -438,8 +438,11 @@ def _questions(data: Mapping[str, Any], states: Sequence[StateEntry],
 
 def default_questions(where: str | None, going: str | None, states: Sequence[StateEntry],
                       acts: Sequence[ActEntry]) -> list[Question]:
-    """The questions of a lexicon that declares none: ``DEFAULT_QUESTIONS``, "Where are
-    you?" answered by the state ``where`` and "Where are you going?" by the act ``going``."""
+    """The questions of a lexicon that declares none.
+
+    ``DEFAULT_QUESTIONS``, "Where are you?" answered by the state ``where`` and "Where are
+    you going?" by the act ``going``.
+    """
     by_state = {s.label: s for s in states}
     by_act = {a.label: a for a in acts}
     given = {"where": ("state", where or ""), "going": ("act", going or "")}

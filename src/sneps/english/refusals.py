@@ -20,9 +20,12 @@ __all__ = ["cycle_refusal"]
 
 
 def cycle_refusal(told: Iterable[Term], known: Iterable[Term], lexicon: Lexicon) -> str | None:
-    """The refusal of the priorities in ``told`` when, with the priorities ``known`` (the
-    beliefs told before: rules that conclude priorities among them) and each other, they
-    close a cycle whose conditions can hold together; None when they close none."""
+    """The refusal of the priorities in ``told``, or None when they close no cycle.
+
+    They are refused when, with the priorities ``known`` (the beliefs told before: rules
+    that conclude priorities among them) and each other, they close a cycle whose conditions
+    can hold together.
+    """
     lg = lexicon.logic
     new = [r for t in told for r in rankings(t, lg["holds"], lg["higher"])]
     if not new:
