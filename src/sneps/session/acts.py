@@ -25,15 +25,19 @@ BUILTIN_ACTS = frozenset(
 
 
 def load_acts(path: str) -> dict[str, PrimitiveAct]:
-    """The primitive acts a Python module file registers: its ``ACTS`` dictionary (function
-    name to function), or what its ``register()`` returns. The module is the user's own
-    code, named on the command line."""
+    """The primitive acts a Python module file registers.
+
+    Its ``ACTS`` dictionary (function name to function), or what its ``register()`` returns.
+    The module is the user's own code, named on the command line.
+    """
     return _acts_of(import_acts_module(path), path)
 
 
 def import_acts_module(path: str) -> ModuleType:
-    """Import the Python module file ``path`` given with ``--acts`` (the user's own code,
-    named on the command line), under a name of its own."""
+    """Import the Python module file ``path`` given with ``--acts``, under a name of its own.
+
+    The user's own code, named on the command line.
+    """
     name = "sneps_user_acts_" + os.path.splitext(os.path.basename(path))[0].replace("-", "_")
     spec = importlib.util.spec_from_file_location(name, path)
     if spec is None or spec.loader is None:

@@ -134,8 +134,11 @@ def _resetnet(s: Session, c: Command) -> None:
 
 @handles("set-mode")
 def _set_mode(s: Session, c: Command) -> None:
-    """set-mode-N: SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears
-    the network ("Net reset") and its wff names."""
+    """Do ``set-mode-N``.
+
+    SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears the network ("Net
+    reset") and its wff names.
+    """
     three = c.name == "set-mode-3"
     s.snepslog_mode = int((c.name or "set-mode-1")[-1])
     s.revision.mode = s.revision.tie_mode = "auto" if three else "manual"
@@ -151,8 +154,11 @@ def _set_mode(s: Session, c: Command) -> None:
 
 @handles("define-frame")
 def _define_frame(s: Session, c: Command) -> None:
-    """Note the frame's gloss; in Mode 3, say how its terms are represented, as SNePS 2.8
-    does (``say(x1,x2) will be represented by {<action, say>, <object1, x1>, ...}``)."""
+    """Note the frame's gloss.
+
+    In Mode 3, say how its terms are represented, as SNePS 2.8 does (``say(x1,x2) will be
+    represented by {<action, say>, <object1, x1>, ...}``).
+    """
     if c.name is None:
         return
     if c.arg is not None:
@@ -192,7 +198,11 @@ def _terms_command(s: Session, c: Command) -> None:
         s.listing(c, terms, newest_first=False)
     else:
         lines = [describe(s, t) for t in terms]
-        s.emit(Record("listing", c.line, s.file, query=c.text, wffs=[str(t) for t in terms], lines=lines))
+        s.emit(
+            Record(
+                "listing", c.line, s.file, query=c.text, wffs=[str(t) for t in terms], lines=lines
+            )
+        )
 
 
 @handles("expert", "normal", "unlabeled")
@@ -244,7 +254,10 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
         elif fn_name in BUILTIN_ACTS and name == fn_name:
             pass  # the engine's own primitive act, attached already
         elif fn_name in BUILTIN_ACTS:
-            s.warn(f"attach-primaction {name} {fn_name}: another name for a built-in act is not supported")
+            s.warn(
+                f"attach-primaction {name} {fn_name}: "
+                "another name for a built-in act is not supported"
+            )
         else:
             s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
                    "(give its module with --acts MODULE.py)")
@@ -252,8 +265,11 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
 
 @handles("load", "demo")
 def _load(s: Session, c: Command) -> None:
-    """``load FILE`` / ``demo FILE``: the file's commands, its path relative to the file
-    that names it (or to the current directory at the prompt)."""
+    """``load FILE`` / ``demo FILE``.
+
+    The file's commands, its path relative to the file that names it (or to the current
+    directory at the prompt).
+    """
     if c.arg is None:
         s.warn("demo without a file: sneps has no menu of demonstrations; give the file")
         return

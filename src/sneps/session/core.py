@@ -28,7 +28,8 @@ class Session:
 
     Everything it has to say (answers, what ``say`` prints, warnings, listings, trace
     lines) goes out as :class:`Record` objects through one callback, so that the command
-    line can print them as text or as JSON Lines and tests can collect them."""
+    line can print them as text or as JSON Lines and tests can collect them.
+    """
 
     def __init__(
         self, emit: Emit, trace: bool = False, revision: bool = True,
@@ -70,8 +71,11 @@ class Session:
         self.after_command: Callable[[], None] | None = None  # a simulated world runs (simrun)
 
     def emit(self, r: Record) -> None:
-        """Send a record out. While ``load`` runs a file, SNePS 2.8 prints nothing of its
-        commands: the records still go out (JSON Lines has them all), printing no line."""
+        """Send a record out.
+
+        While ``load`` runs a file, SNePS 2.8 prints nothing of its commands: the records
+        still go out (JSON Lines has them all), printing no line.
+        """
         if self.quiet and r.type in _PRINTED_BY_COMMANDS:
             r.lines = []
         self._sink(r)
@@ -110,9 +114,13 @@ class Session:
                 # One command too deep for Python's stack is given up on its own line; the
                 # script (or the prompt) goes on with the next. A question still gets its
                 # answer record (with nothing in it).
-                self.warn("this command's term, rule or plan is nested too deeply to be carried out")
+                self.warn(
+                    "this command's term, rule or plan is nested too deeply to be carried out"
+                )
                 if command.kind in ("ask", "ask-noinfer"):
-                    self.emit(Record("answer", command.line, self.file, query=command.text, answers=[]))
+                    self.emit(
+                        Record("answer", command.line, self.file, query=command.text, answers=[])
+                    )
             self.settle()
 
     def _dispatch(self, c: Command) -> None:
@@ -137,8 +145,10 @@ class Session:
         handler(self, c)
 
     def perform(self, act: Term) -> None:
-        """Perform an act with the acting executive, until nothing more is to be done
-        (without a body, every primitive act is instantaneous)."""
+        """Perform an act with the acting executive, until nothing more is to be done.
+
+        Without a body, every primitive act is instantaneous.
+        """
         self.executive.perform(act)
 
     # ------------------------------------------------------------ printing as SNePS 2.8
@@ -158,13 +168,18 @@ class Session:
     # ------------------------------------------------------------------ reports
 
     def told(self, c: Command, p: Term) -> None:
-        """Report an assertion (``asserted``) and, for forward inference, what it derived,
-        newest first as SNePS 2.8 prints them (``P!`` prints P and every wff it derived)."""
+        """Report an assertion and, for forward inference, what it derived.
+
+        ``asserted`` is reported, then what it derived, newest first as SNePS 2.8 prints
+        them (``P!`` prints P and every wff it derived).
+        """
         shown: list[tuple[str, Term]] = []
         if c.kind in ("assert", "activate") or self.kb.believes(p):
             shown.append(("asserted", p))
         if c.kind in ("assert-forward", "activate", "activate!"):
-            shown += [("derived", q) for q in (self._new or []) if q is not p and self.kb.believes(q)]
+            shown += [
+                ("derived", q) for q in (self._new or []) if q is not p and self.kb.believes(q)
+            ]
         if len(shown) > 1:
             shown.sort(key=lambda kq: self.newest_first(kq[1]))
         for kind, q in shown:
@@ -172,31 +187,48 @@ class Session:
                              extra={"wff": self.wff_table.name(q)}))
 
     def newest_first(self, p: Term) -> int:
-        """The key that orders wffs as SNePS 2.8 prints a set of them: newest (highest
-        ``wffN``) first."""
+        """The key that orders wffs as SNePS 2.8 prints a set of them.
+
+        Newest (highest ``wffN``) first.
+        """
         return -int(self.wff_table.name(p)[3:])
 
     def answer(self, c: Command, answers: list[Term]) -> None:
-        """Report the answers to a question: the record's ``answers`` in the reasoner's
-        (canonical) order, its printed ``lines`` newest first as SNePS 2.8 prints them
-        (``?(i j)`` keeps the first i positive and j negative ones)."""
+        """Report the answers to a question.
+
+        The record's ``answers`` in the reasoner's (canonical) order, its printed ``lines``
+        newest first as SNePS 2.8 prints them (``?(i j)`` keeps the first i positive and j
+        negative ones).
+        """
         limit = [int(n) for n in c.slots] if c.kind == "ask" and c.slots else None
         if limit is not None:
             pos_max = limit[0]
             neg_max = limit[1] if len(limit) > 1 else limit[0]
             pos = [a for a in answers if not is_negation_of(a, c.term)][:pos_max] if c.term else []
-            negs = [a for a in answers if c.term is not None and is_negation_of(a, c.term)][:neg_max]
+            negs = [a for a in answers if c.term is not None and is_negation_of(a, c.term)][
+                :neg_max
+            ]
             answers = [a for a in answers if a in pos or a in negs]
         for a in answers:
             self.wff_table.build(a)
         printed = sorted(answers, key=self.newest_first)
-        self.emit(Record("answer", c.line, self.file, query=c.text, answers=[str(a) for a in answers],
-                         lines=[self.wff_line(a) for a in printed]))
+        self.emit(
+            Record(
+                "answer",
+                c.line,
+                self.file,
+                query=c.text,
+                answers=[str(a) for a in answers],
+                lines=[self.wff_line(a) for a in printed],
+            )
+        )
 
     def listing(self, c: Command, terms: list[Term], newest_first: bool = True) -> None:
-        """Report a listing of terms (``wffs`` in the order given), each printed as SNePS
-        prints it: newest first (as SNePS 2.8 lists wffs), or, with ``newest_first`` false,
-        oldest first (``list-terms``)."""
+        """Report a listing of terms (``wffs`` in the order given), each printed as SNePS prints it.
+
+        Newest first (as SNePS 2.8 lists wffs), or, with ``newest_first`` false, oldest
+        first (``list-terms``).
+        """
         for t in terms:
             self.wff_table.build(t)
         printed = sorted(terms, key=self.newest_first, reverse=not newest_first)
@@ -236,7 +268,9 @@ class Session:
             elif kind == "decision":
                 fields = {k: r.get(k, []) for k in ("acts", "priorities", "top", "stopped")}
                 text = "decision: " + "; ".join(
-                    f"{k} {{{', '.join(v)}}}" if k != "priorities" else f"{k} {', '.join(v) or '(none)'}"
+                    f"{k} {{{', '.join(v)}}}"
+                    if k != "priorities"
+                    else f"{k} {', '.join(v) or '(none)'}"
                     for k, v in fields.items()
                 )
                 self.emit(Record("decision", self.line, self.file, text=text, extra=fields))
@@ -268,16 +302,28 @@ class Session:
                          message=f"contradiction: {c.proposition} and {c.against} in context "
                                  f"{self.kb.current_context}"))
         culprits = ", ".join(str(p) for p in rev.culprits) or "none"
-        self.emit(Record("culprit", self.line, self.file, extra={
-            "how": rev.how, "culprits": [str(p) for p in rev.culprits],
-            "withdrawn": [str(p) for p in rev.withdrawn],
-            "extended": [str(p) for p in rev.extended],
-        }, message=f"belief revision ({rev.how}): culprit {culprits}; "
-                   f"{len(rev.withdrawn)} belief{'' if len(rev.withdrawn) == 1 else 's'} withdrawn"))
+        self.emit(
+            Record(
+                "culprit",
+                self.line,
+                self.file,
+                extra={
+                    "how": rev.how,
+                    "culprits": [str(p) for p in rev.culprits],
+                    "withdrawn": [str(p) for p in rev.withdrawn],
+                    "extended": [str(p) for p in rev.extended],
+                },
+                message=f"belief revision ({rev.how}): culprit {culprits}; "
+                f"{len(rev.withdrawn)} belief{'' if len(rev.withdrawn) == 1 else 's'} withdrawn",
+            )
+        )
 
     def _choose(self, choice: Choice) -> str | None:
-        """SNeBR's question: the user's answer at the prompt, else a reply line that follows
-        the command in the file, else None (automatic revision)."""
+        """SNeBR's question.
+
+        The user's answer at the prompt, else a reply line that follows the command in the
+        file, else None (automatic revision).
+        """
         text = dialogue(self, choice)
         if self.ask_user is not None:
             return self.ask_user(text)

@@ -1,4 +1,7 @@
-"""SNePS 2.8's printing of wffs: ``wffN!:  P``, supports ``{<hyp,{wff1}>}``, glosses, SNeBR's questions."""
+"""SNePS 2.8's printing of wffs.
+
+The wffs as ``wffN!:  P``, supports as ``{<hyp,{wff1}>}``, glosses, SNeBR's questions.
+"""
 
 from __future__ import annotations
 
@@ -15,9 +18,11 @@ __all__ = ["describe", "dialogue", "origin_sets", "support_text", "wff_line"]
 
 
 def origin_sets(kb: KnowledgeBase, p: Term) -> list[tuple[str, frozenset[Term]]]:
-    """The supports of ``p`` as ``(tag, hypotheses)`` pairs, ``tag`` ``hyp``, ``der`` or
-    ``ext``: the knowledge base's own origin sets when it keeps them (``kb.origin_sets``),
-    else one origin set computed from its justifications."""
+    """The supports of ``p`` as ``(tag, hypotheses)`` pairs, ``tag`` ``hyp``, ``der`` or ``ext``.
+
+    The knowledge base's own origin sets when it keeps them (``kb.origin_sets``), else one
+    origin set computed from its justifications.
+    """
     own = getattr(kb, "origin_sets", None)
     if callable(own):
         return [(str(tag).lower(), frozenset(hyps)) for tag, hyps in own(p)]
@@ -30,8 +35,10 @@ def origin_sets(kb: KnowledgeBase, p: Term) -> list[tuple[str, frozenset[Term]]]
 
 
 def wff_line(s: Session, p: Term) -> str:
-    """``p`` as SNePS 2.8 prints it in the session's mode: ``wffN!:  P`` (normal), with its
-    support (expert), or the term alone (unlabeled)."""
+    """``p`` as SNePS 2.8 prints it in the session's mode.
+
+    ``wffN!:  P`` (normal), with its support (expert), or the term alone (unlabeled).
+    """
     if s.print_mode == "unlabeled":
         return str(p)
     name = s.wff_table.name(p)

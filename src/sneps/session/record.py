@@ -11,9 +11,12 @@ __all__ = ["Emit", "Record"]
 
 @dataclass
 class Record:
-    """One thing the session reports. ``type`` is ``answer``, ``say``, ``warning``,
-    ``listing``, ``trace``, ``asserted``, ``derived``, ``message``, ``contradiction`` or
-    ``culprit`` (docs/records.md); the other fields are filled as the type needs."""
+    """One thing the session reports.
+
+    ``type`` is ``answer``, ``say``, ``warning``, ``listing``, ``trace``, ``asserted``,
+    ``derived``, ``message``, ``contradiction`` or ``culprit`` (docs/records.md); the other
+    fields are filled as the type needs.
+    """
 
     type: str
     line: int | None = None
@@ -33,7 +36,9 @@ class Record:
             out["line"] = self.line
         if with_file and self.file is not None:
             out["file"] = self.file
-        keys: tuple[str, ...] = () if self.type == "decision" else ("query", "answers", "text", "message", "wffs")
+        keys: tuple[str, ...] = (
+            () if self.type == "decision" else ("query", "answers", "text", "message", "wffs")
+        )
         for key in keys:
             value = getattr(self, key)
             if value is not None:
