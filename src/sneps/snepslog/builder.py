@@ -75,8 +75,11 @@ def _nonempty(kw: Token, args: list[Term]) -> int:
 
 
 def _andor(lo: int, hi: int, args: list[Term]) -> Term:
-    """``andor(lo, hi){args}``, where ``andor(0, 0){P}`` is ``neg(P)``: for a connective P
-    that is its dual (``~and{...}`` is ``thresh(n, n){...}``), as it reads back from str()."""
+    """``andor(lo, hi){args}``, where ``andor(0, 0){P}`` is ``neg(P)``.
+
+    For a connective P that is its dual (``~and{...}`` is ``thresh(n, n){...}``), as it
+    reads back from str().
+    """
     t = andor(lo, hi, args)
     if isinstance(t, Not) and isinstance(t.arg, (AndOr, Thresh)):
         return neg(t.arg)
@@ -192,7 +195,12 @@ class Builder(CommandCallbacks):
             if op.type == "AIMPL":
                 return entail([left], [right], "and")
             if op.type == "NIMPL":
-                return entail([left], [right], "num", _whole(state(), op, "a numerical entailment", op.value[:-2]))
+                return entail(
+                    [left],
+                    [right],
+                    "num",
+                    _whole(state(), op, "a numerical entailment", op.value[:-2]),
+                )
             return entail([left], [right], "or")
         except ValueError as exc:
             raise state().error_at(op, str(exc)) from None

@@ -15,14 +15,19 @@ __all__ = ["CommandCallbacks"]
 
 
 class CommandCallbacks(Transformer[Token, Any]):
-    """The callbacks of the grammar's command rules (the terms' are :class:`~.builder.Builder`'s)."""
+    """The callbacks of the grammar's command rules.
+
+    The terms' callbacks are :class:`~.builder.Builder`'s.
+    """
 
     def _command(
         self, kind: str, term: Term | None, name: str | None = None,
         slots: tuple[str, ...] = (), arg: str | None = None,
     ) -> None:
         st = state()
-        st.pending.append(Pending(kind, term, name, slots, st.last2, st.last1, arg, tuple(st.built)))
+        st.pending.append(
+            Pending(kind, term, name, slots, st.last2, st.last1, arg, tuple(st.built))
+        )
         st.built.clear()
 
     def assert_cmd(self, c: list[Any]) -> None:
@@ -151,7 +156,9 @@ class CommandCallbacks(Transformer[Token, Any]):
         st = state()
         names = [t for t in c[1:] if t.type in ("ID", "QID")]
         if len(names) % 2:
-            raise st.error_at(names[-1], "attach-primaction takes pairs: an act name, then its function")
+            raise st.error_at(
+                names[-1], "attach-primaction takes pairs: an act name, then its function"
+            )
         self._command("attach-primaction", None, slots=tuple(_name_of(t) for t in names))
 
     # ---- end: issue 15 ----

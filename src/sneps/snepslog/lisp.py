@@ -21,8 +21,11 @@ Form = str | list["Form"]
 
 @dataclass(slots=True)
 class Escape:
-    """One Lisp escape: ``marker`` is ``^^``, ``^`` or ``%``; ``start``/``end`` are
-    offsets in the text; ``forms`` the forms read in it."""
+    """One Lisp escape.
+
+    ``marker`` is ``^^``, ``^`` or ``%``; ``start``/``end`` are offsets in the text;
+    ``forms`` the forms read in it.
+    """
 
     marker: str
     start: int
@@ -139,8 +142,10 @@ def _read_escape(text: str, start: int) -> Escape:
 
 
 def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
-    """``text`` with every Lisp escape blanked to one ``^`` (newlines kept), and the
-    escapes by their offset."""
+    """``text`` with every Lisp escape blanked to one ``^``, and the escapes by their offset.
+
+    Newlines kept.
+    """
     out: list[str] = []
     escapes: dict[int, Escape] = {}
     i = 0
@@ -172,9 +177,11 @@ def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
 
 
 def attach_pairs(forms: list[Form]) -> list[tuple[str, str]]:
-    """The ``(act name, function name)`` pairs of the ``(attach-primaction ...)`` forms
-    among ``forms`` (at any depth), read as data; a pair whose act is not a plain symbol
-    (a SNePSUL form) is passed over."""
+    """The ``(act name, function name)`` pairs of the ``attach-primaction`` forms in ``forms``.
+
+    The ``(attach-primaction ...)`` forms are found at any depth and read as data; a pair
+    whose act is not a plain symbol (a SNePSUL form) is passed over.
+    """
     pairs: list[tuple[str, str]] = []
     stack = list(reversed(forms))
     while stack:

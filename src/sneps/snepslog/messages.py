@@ -68,9 +68,11 @@ def _shown(tok: Token) -> str:
 
 
 def _acceptable(state: Any, terminals: Iterable[str]) -> set[str] | None:
-    """The terminals the parser in ``state`` can go on with, found by running the LALR
-    table on a copy of its stack (lark's own ``expected`` set may name terminals that
-    only an LALR state merged with this one accepts)."""
+    """The terminals the parser in ``state`` can go on with.
+
+    They are found by running the LALR table on a copy of its stack (lark's own ``expected``
+    set may name terminals that only an LALR state merged with this one accepts).
+    """
     try:
         conf = state.parse_conf
         states = conf.states
@@ -101,8 +103,10 @@ def _acceptable(state: Any, terminals: Iterable[str]) -> set[str] | None:
 
 
 def translate(st: State, exc: UnexpectedInput, terminals: Iterable[str]) -> SnepslogSyntaxError:
-    """A human message, at the right place, for lark's complaint (``terminals`` names
-    the grammar's terminals)."""
+    """A human message, at the right place, for lark's complaint.
+
+    ``terminals`` names the grammar's terminals.
+    """
     if isinstance(exc, UnexpectedCharacters):
         return _unexpected_character(st, exc)
     if isinstance(exc, UnexpectedToken):
@@ -148,7 +152,7 @@ def _token_message(text: str, tok: Token, expected: set[str]) -> str:
     if tok.type == "LISPESC":  # issue 15: a Lisp escape inside a command
         return ("a Lisp escape (^^, ^ or %) may only begin a command: "
                 "primitive acts are attached from Python")
-    if _TERMINATORS <= expected:
+    if expected >= _TERMINATORS:
         if tok.type == "$END":
             return "missing terminator (., !, ? or ??) at end of input"
         return f"unexpected {found}: expected one of: ., !, ?, ?? after the wff"

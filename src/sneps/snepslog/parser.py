@@ -128,7 +128,9 @@ def parse(
         last = p.lookahead if i == count - 1 else p.last
         assert first is not None and last is not None
         if p.kind in ("assert", "assert-forward") and isinstance(p.term, Variable):
-            raise st.error_at(first, f"{p.term} is a variable, not a proposition: it cannot be asserted")
+            raise st.error_at(
+                first, f"{p.term} is a variable, not a proposition: it cannot be asserted"
+            )
         start_pos = first.start_pos or 0
         end_pos = last.end_pos if last.end_pos is not None else len(text)
         if p.kind in ("assert", "assert-forward") and p.term is not None:

@@ -20,6 +20,7 @@ __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Tr
 
 @dataclass(slots=True)
 class Pending:
+    """A command reduced by the parser, waiting to be checked and carried out."""
     kind: str
     term: Term | None
     name: str | None
@@ -51,6 +52,7 @@ class State:
         self.built: list[Term] = []  # molecular terms built since the last command, in order
 
     def source_line(self, line: int) -> str:
+        """The text of line ``line`` of the source (empty when there is none)."""
         if self._lines is None:
             self._lines = self.text.split("\n")
         if 1 <= line <= len(self._lines):
@@ -58,19 +60,23 @@ class State:
         return ""
 
     def error(self, message: str, line: int, column: int) -> SnepslogSyntaxError:
+        """A syntax error at ``line`` and ``column``, with its source line."""
         return SnepslogSyntaxError(
             message, file=self.file, line=line, column=column,
             source_line=self.source_line(line),
         )
 
     def error_at(self, tok: Token, message: str) -> SnepslogSyntaxError:
+        """A syntax error at the token ``tok``."""
         return self.error(message, tok.line or 1, tok.column or 1)
 
     def bind(self, names: list[str]) -> None:
+        """The quantified variables ``names`` come into scope."""
         for n in names:
             self.bound[n] = self.bound.get(n, 0) + 1
 
     def unbind(self, names: tuple[str, ...]) -> None:
+        """The quantified variables ``names`` go out of scope."""
         for n in names:
             left = self.bound[n] - 1
             if left:
@@ -83,6 +89,7 @@ LOCAL = threading.local()
 
 
 def state() -> State:
+    """The parse state of this thread's parse."""
     st: State = LOCAL.state
     return st
 
@@ -103,20 +110,28 @@ _CLOSERS_ = frozenset({"RPAR", "RBRACE"})
 
 
 class Track(PostLex):
-    """Sees every significant token on its way from the lexer to the parser, and remembers
-    the first and the last two: a command's first and last tokens are found from them.
-    It also ends a keyword command of :data:`LINE_COMMANDS` at the end of its line."""
+    """Sees every significant token on its way from the lexer to the parser.
+
+    It remembers the first and the last two: a command's first and last tokens are found
+    from them. It also ends a keyword command of :data:`LINE_COMMANDS` at the end of its
+    line.
+    """
 
     always_accept: tuple[str, ...] = ()
 
     def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        """Pass each token on, ending a line command's arguments at its line's end."""
         st: State = LOCAL.state
         line_mode = False
         depth = 0
         prev: Token | None = None
         for tok in stream:
             if line_mode:
-                if depth == 0 and prev is not None and (tok.line or 0) > (prev.end_line or prev.line or 0):
+                if (
+                    depth == 0
+                    and prev is not None
+                    and (tok.line or 0) > (prev.end_line or prev.line or 0)
+                ):
                     eol = Token.new_borrow_pos("EOL", "", prev)
                     st.last2, st.last1 = st.last1, eol
                     yield eol
@@ -144,7 +159,7 @@ MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more i
 
 
 def _unquote(text: str) -> str:
-    """The body of a ``"string"`` or ``|identifier|``, with ``\\c`` read as ``c``."""
+    r"""The body of a ``"string"`` or ``|identifier|``, with ``\c`` read as ``c``."""
     body = text[1:-1]
     return _ESCAPE.sub(_ESCAPED, body) if "\\" in body else body
 
@@ -159,8 +174,10 @@ def _name_of(tok: Token) -> str:
 
 
 def _whole(st: State, tok: Token, what: str, text: str | None = None) -> int:
-    """The whole number of ``tok`` (or ``text``, a part of it), a count of arguments:
-    one of more than :data:`MAX_COUNT_DIGITS` digits is refused, at the token."""
+    """The whole number of ``tok`` (or ``text``, a part of it), a count of arguments.
+
+    One of more than :data:`MAX_COUNT_DIGITS` digits is refused, at the token.
+    """
     value = tok.value if text is None else text
     if not re.fullmatch(r"-?[0-9]+", value):
         raise st.error_at(tok, f"{what} takes whole numbers, not {_brief(value)}")
