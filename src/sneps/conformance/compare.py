@@ -66,6 +66,7 @@ class FileResult:
     alignment: str = ""
 
     def count(self, category: str) -> tuple[int, int]:
+        """How many items of ``category`` agree, and how many there are."""
         mine = [i for i in self.items if i.category == category]
         return sum(i.agree for i in mine), len(mine)
 
