@@ -83,8 +83,10 @@ MAX_TIME = 500_000.0
 
 
 def timed(command: str) -> tuple[float | None, str]:
-    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``; a
-    command with no ``@T`` prefix is ``(None, command)``."""
+    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``.
+
+    A command with no ``@T`` prefix is ``(None, command)``.
+    """
     text = command.strip()
     if text.startswith("@"):
         head, _, rest = text[1:].partition(" ")
@@ -101,7 +103,8 @@ class Task:
 
     ``status``: ``open`` (under way), ``done`` (its act succeeded), ``failed`` (its act
     failed: the run is ``incomplete``), ``aborted`` (given up: by "Stop.", or by reasoning,
-    ``Holds(abandon(...), NOW)``)."""
+    ``Holds(abandon(...), NOW)``).
+    """
 
     number: int
     act: Term
@@ -131,7 +134,8 @@ class Agent:
     ``limit`` is the simulated time after which a run is cut short (``incomplete``, with a
     warning and ``reason: "time limit"`` in the ``end`` record); ``timed`` splits a
     command of :meth:`run` into its ``@T`` time, if any, and its text (default
-    :func:`timed`)."""
+    :func:`timed`).
+    """
 
     def __init__(
         self,
@@ -233,9 +237,11 @@ class Agent:
     # ------------------------------------------------------------------ telling
 
     def tell(self, text: str, echo: bool = True) -> str | None:
-        """Give the agent one English sentence; returns its reply, if any (an answer, "I
-        understand.", what it did not understand). A command becomes a :class:`Task`.
-        ``echo`` puts the sentence in the transcript."""
+        """Give the agent one English sentence.
+
+        Returns its reply, if any (an answer, "I understand.", what it did not understand).
+        A command becomes a :class:`Task`. ``echo`` puts the sentence in the transcript.
+        """
         self.record({"type": "input", "text": text})
         if echo:
             self.line("input", text)
@@ -267,8 +273,10 @@ class Agent:
         return reply
 
     def perform(self, act: Term | str, text: str | None = None) -> Task:
-        """Give the agent a command as a SNePSLOG act (``"Deliver(parcel)"``): a
-        :class:`Task`, as an English command is."""
+        """Give the agent a command as a SNePSLOG act (``"Deliver(parcel)"``).
+
+        A :class:`Task`, as an English command is.
+        """
         term = parse_term(act) if isinstance(act, str) else act
         return self._command(term, text if text is not None else str(term))
 
@@ -277,10 +285,13 @@ class Agent:
         return self.reasoner.ask(parse_term(query) if isinstance(query, str) else query)
 
     def tell_snepslog(self, text: str, name: str = "<told>") -> list[str]:
-        """Run SNePSLOG commands: ``WFF.`` and ``WFF!`` are told (then the agent settles:
-        policies may fire), ``WFF?`` is answered (its answers are returned, each as a
-        SNePSLOG term), ``perform ACT`` gives a command (a :class:`Task`). The text is
-        parsed whole first (a syntax error raises, and nothing runs)."""
+        """Run SNePSLOG commands.
+
+        ``WFF.`` and ``WFF!`` are told (then the agent settles: policies may fire), ``WFF?``
+        is answered (its answers are returned, each as a SNePSLOG term), ``perform ACT``
+        gives a command (a :class:`Task`). The text is parsed whole first (a syntax error
+        raises, and nothing runs).
+        """
         commands = parse(text, file=name)
         self.record({"type": "input", "text": text})
         out: list[str] = []
@@ -325,8 +336,11 @@ class Agent:
         return task
 
     def _needless(self, act: Term) -> str | None:
-        """The reply to a command whose act's goal already holds (it is not performed, as a
-        cascade skips such an act, and none of its preconditions is achieved), or None."""
+        """The reply to a command whose act's goal already holds, or None.
+
+        It is not performed, as a cascade skips such an act, and none of its preconditions
+        is achieved.
+        """
         goal = self.executive.goal_of(act)
         if goal is None or not self.reasoner.holds(goal):
             return None
@@ -335,16 +349,22 @@ class Agent:
         return sentence(f"I need not {doing}: {state}")
 
     def _new_task(self) -> None:
-        """A command is given: a task given up before it is behind the agent (the run is
-        ``aborted`` only when the giving up is the last word). The tasks still open then
-        are given up: their ends, which may come later, are no failures."""
+        """A command is given.
+
+        A task given up before it is behind the agent (the run is ``aborted`` only when the
+        giving up is the last word). The tasks still open then are given up: their ends,
+        which may come later, are no failures.
+        """
         if self.executive.aborted_task:
             self._gave_up.update(self._open)
             self.executive.aborted_task = False
 
     def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
-        """The refusal of a priority told in English that the knowledge contradicts now
-        (the other way round holds), or of an act over itself; None when all can be taken."""
+        """The refusal of a priority told in English, or None when all can be taken.
+
+        A priority is refused when the knowledge contradicts it now (the other way round
+        holds), or when it ranks an act over itself.
+        """
         for t in terms:
             pair = self.lexicon.priority_pair(t)
             if pair is None or not isinstance(t, App) or not isinstance(t.args[0], App):
@@ -360,9 +380,11 @@ class Agent:
         return None
 
     def _task_ended(self, task: Task, ok: bool) -> None:
-        """The act of a command is over: one that failed, and was not given up on purpose,
-        leaves the run ``incomplete`` (and the agent says it could not, when nothing was
-        begun for it)."""
+        """The act of a command is over.
+
+        One that failed, and was not given up on purpose, leaves the run ``incomplete`` (and
+        the agent says it could not, when nothing was begun for it).
+        """
         self._open.pop(task.number, None)
         if ok:
             task.status = "done"
@@ -380,8 +402,11 @@ class Agent:
                 self._say(sentence(f"I could not {doing}"))
 
     def _given_up(self, act: Term) -> None:
-        """``act`` was given up with the task: a command it was done for, for which nothing
-        had begun, would pass without a word; the agent says it gave it up."""
+        """``act`` was given up with the task.
+
+        A command it was done for, for which nothing had begun, would pass without a word;
+        the agent says it gave it up.
+        """
         for command in self.executive.done_for(act):
             if command not in self._unbegun:
                 continue
@@ -394,8 +419,11 @@ class Agent:
     # ------------------------------------------------------------------ running
 
     def quiet(self) -> bool:
-        """Nothing is left to do: the executive is idle, the body has no percept of this
-        instant left to deliver, and the world's ``quiet`` hook agrees."""
+        """Nothing is left to do.
+
+        The executive is idle, the body has no percept of this instant left to deliver, and
+        the world's ``quiet`` hook agrees.
+        """
         busy = self._busy
         return (self.executive.idle() and not (busy is not None and busy())
                 and (self._quiet_hook is None or self._quiet_hook()))
@@ -409,8 +437,11 @@ class Agent:
             self.on_step()
 
     def run_until_quiet(self, limit: float | None = None) -> bool:
-        """Run the world until :meth:`quiet`; False when the time limit (default
-        :attr:`limit`) came first, or the world ran out of events with the agent not idle."""
+        """Run the world until :meth:`quiet`.
+
+        False when the time limit (default :attr:`limit`) came first, or the world ran out
+        of events with the agent not idle.
+        """
         if limit is None:
             limit = self.limit
         while not self.quiet():
@@ -433,10 +464,13 @@ class Agent:
         self.reporter.flush()
 
     def run(self, commands: Iterable[str] = ()) -> str:
-        """Give each English command when the previous task has ended (one written
-        ``@T text`` at simulated time T instead, whatever the agent is doing then), run
-        until nothing more is to happen (the ``due`` hook), and :meth:`finish`. Returns the
-        run's status. A run reaching the time limit (:attr:`limit`) is cut short."""
+        """Run the commands, then :meth:`finish`; returns the run's status.
+
+        Each English command is given when the previous task has ended (one written ``@T
+        text`` at simulated time T instead, whatever the agent is doing then); the run goes
+        on until nothing more is to happen (the ``due`` hook). A run reaching the time limit
+        (:attr:`limit`) is cut short.
+        """
         sequential: list[str] = []
         for text in commands:
             when, said = self._timed(text)
@@ -472,8 +506,10 @@ class Agent:
         return self.status
 
     def _past_limit(self) -> bool:
-        """Whether the next event comes after the time limit: the run is then cut short
-        (``incomplete``, and the end record says why)."""
+        """Whether the next event comes after the time limit.
+
+        The run is then cut short (``incomplete``, and the end record says why).
+        """
         when = self.env.peek()
         if when <= self.limit:
             return False
@@ -487,9 +523,12 @@ class Agent:
         self.tell(text)
 
     def outcome(self) -> str:
-        """The run's status as it stands: ``aborted`` (a task was given up, and nothing told
-        since), ``incomplete`` (a task failed, or its policies still wait for what would end
-        it), else what :attr:`status` says (``done``, or ``incomplete`` when cut short)."""
+        """The run's status as it stands.
+
+        ``aborted`` (a task was given up, and nothing told since), ``incomplete`` (a task
+        failed, or its policies still wait for what would end it), else what :attr:`status`
+        says (``done``, or ``incomplete`` when cut short).
+        """
         if self.status == "done" and self.executive.aborted_task:
             return "aborted"
         if self.status == "done" and (self._failed_task or self.executive.standing_policies()):
@@ -497,16 +536,20 @@ class Agent:
         return self.status
 
     def finish(self) -> dict[str, Any]:
-        """Settle the status and write the ``end`` record (with the ``end_fields`` hook's
-        keys, then ``reason: "time limit"`` when the time limit cut the run short); returns
-        the record."""
+        """Settle the status and write the ``end`` record; returns the record.
+
+        The record has the ``end_fields`` hook's keys, then ``reason: "time limit"`` when
+        the time limit cut the run short.
+        """
         self.status = self.outcome()
         cut: dict[str, Any] = {}
         if self._cut_at is not None and self.status != "aborted":
             self.status = "incomplete"  # the time limit came first (at the prompt too)
             self.reporter.flush()
-            self._warning(f"the run was cut short at the time limit of {self.limit:g} s of simulated "
-                          f"time: what was still to happen (next at {self._cut_at:.0f} s) did not")
+            self._warning(
+                f"the run was cut short at the time limit of {self.limit:g} s of simulated "
+                f"time: what was still to happen (next at {self._cut_at:.0f} s) did not"
+            )
             cut["reason"] = "time limit"
         record: dict[str, Any] = {"type": "end", "status": self.status}
         if self._end_fields is not None:
@@ -518,15 +561,19 @@ class Agent:
     # ------------------------------------------------------------------ records
 
     def record(self, r: dict[str, Any]) -> None:
-        """Send a record to the event log, with the time (keys beginning with ``_``, the
-        executive's terms, are left out)."""
+        """Send a record to the event log, with the time.
+
+        Keys beginning with ``_``, the executive's terms, are left out.
+        """
         if self.sink is not None:
             fields = {k: v for k, v in r.items() if not k.startswith("_")}
             self.sink({"t": round(float(self.env.now), 6), **fields})
 
     def world_line(self, text: str) -> None:
-        """A line of the world's own voice (``**The robot is ...**``): in the transcript,
-        after what the agent had yet to say, and in the log (``world``)."""
+        """A line of the world's own voice (``**The robot is ...**``).
+
+        In the transcript, after what the agent had yet to say, and in the log (``world``).
+        """
         reporter = getattr(self, "reporter", None)  # the world may speak while we set up
         if reporter is not None:
             reporter.flush()

@@ -49,7 +49,9 @@ class Query:
         self.goals_by_key: dict[Key, list[Term]] = {}
         self.activations: dict[Rule, set[frozenset[tuple[Variable, Term]]]] = {}
         # the same, by the variables an activation binds (what ``allowed`` looks up)
-        self.shapes: dict[Rule, dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]]] = {}
+        self.shapes: dict[
+            Rule, dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]]
+        ] = {}
         self.pending: deque[tuple[Rule, Subst]] = deque()
         # Sideways: subgoals put off until a belief binds them (see ``_split``), by the key
         # of the antecedent pattern whose beliefs do; ``fresh`` are yet to be matched
@@ -59,6 +61,7 @@ class Query:
         self.grew = False  # goals were activated sideways, during evaluation
 
     def activate_goal(self, pattern: Term) -> None:
+        """Take up ``pattern`` as a goal, and the subgoals the rules that conclude it ask for."""
         stack = [pattern]
         r = self.reasoner
         while stack:
@@ -102,14 +105,16 @@ class Query:
         return subgoals
 
     def _split(self, subgoals: list[Term]) -> list[Term]:
-        """Sideways information passing for a rule that needs all its antecedents: the
-        antecedent with the fewest variables left (``Parent(a, ?y)`` in
-        ``{Parent(x, y), Ancestor(y, z)} &=> Ancestor(x, z)`` asked ``Ancestor(a, ?w)``) is
-        the seed, activated now; an antecedent that shares a variable with it, that some
-        rule concludes and that is not a goal already (``Ancestor(?y, ?z)``) is activated
-        only with the bindings the seed's beliefs give (``Ancestor(b, ?z)`` once
-        ``Parent(a, b)`` is believed). Without it, a right-recursive rule asked about one
-        individual derives the whole closure (quadratic in a chain)."""
+        """Sideways information passing for a rule that needs all its antecedents.
+
+        The antecedent with the fewest variables left (``Parent(a, ?y)`` in ``{Parent(x, y),
+        Ancestor(y, z)} &=> Ancestor(x, z)`` asked ``Ancestor(a, ?w)``) is the seed,
+        activated now; an antecedent that shares a variable with it, that some rule
+        concludes and that is not a goal already (``Ancestor(?y, ?z)``) is activated only
+        with the bindings the seed's beliefs give (``Ancestor(b, ?z)`` once ``Parent(a, b)``
+        is believed). Without it, a right-recursive rule asked about one individual derives
+        the whole closure (quadratic in a chain).
+        """
         by = self.reasoner._by_conclusion
         seed = min(subgoals, key=lambda g: len(set(variables(g))))
         seed_vars = set(variables(seed))
@@ -130,13 +135,16 @@ class Query:
         return now
 
     def add_sideways(self, sw: _Sideways) -> None:
+        """Put off the subgoals of ``sw`` until a belief like its seed binds them."""
         key = literal_key(sw.seed)
         assert key is not None
         self.sideways.setdefault((key, _first_ground(sw.seed)), []).append(sw)
 
     def sideways_from(self, p: Term, only: _Sideways | None = None) -> None:
-        """Activate the subgoals put off until a belief like ``p`` bound them (those of
-        ``only``, or of every seed that ``p`` could match)."""
+        """Activate the subgoals put off until a belief like ``p`` bound them.
+
+        Those of ``only``, or of every seed that ``p`` could match.
+        """
         if only is not None:
             found: Iterable[_Sideways] = (only,)
         else:
@@ -144,7 +152,10 @@ class Query:
             if key is None:
                 return
             head = _first_ground(p)
-            found = [*self.sideways.get((key, None), ()), *(self.sideways.get((key, head), ()) if head is not None else ())]
+            found = [
+                *self.sideways.get((key, None), ()),
+                *(self.sideways.get((key, head), ()) if head is not None else ()),
+            ]
         for sw in found:
             s = match_literal(sw.seed, p, {})
             if s is not None:
@@ -155,6 +166,7 @@ class Query:
                         self.activate_goal(goal)
 
     def allowed(self, rule: Rule, s: Subst) -> bool:
+        """Whether ``rule`` may fire under ``s`` for one of the goals taken up."""
         shapes = self.shapes.get(rule)
         if not shapes:
             return False
@@ -166,6 +178,7 @@ class Query:
         return False
 
     def on_new_rule(self, rule: Rule) -> None:
+        """A rule came: activate it for each goal taken up that it concludes."""
         more: list[Term] = []
         for concl in rule.conclusions:
             key = literal_key(concl)
@@ -180,8 +193,10 @@ class Query:
 
 @dataclass(frozen=True)
 class Activation:
-    """What activating a goal did (the rules and bindings to fire, the subgoals), at a
-    version of the rules."""
+    """What activating a goal did, at a version of the rules.
+
+    The rules and bindings to fire, the subgoals.
+    """
 
     rules_version: int
     goals: frozenset[Term]
@@ -195,6 +210,9 @@ class Activation:
 def relevant_keys(q: Query) -> frozenset[ChangeKey]:
     """The change keys of every goal of ``q``: what its answers depend on."""
     return frozenset(
-        k for goals in q.goals_by_key.values() for g in goals if (k := dependency_key(g)) is not None
+        k
+        for goals in q.goals_by_key.values()
+        for g in goals
+        if (k := dependency_key(g)) is not None
     )
 

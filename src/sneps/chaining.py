@@ -30,8 +30,11 @@ _LOOSE: dict[Term, Term] = {}
 
 
 def loose(pattern: Term) -> Term:
-    """The literal ``pattern`` with a fresh variable for each set in an argument place: what
-    to look up the beliefs it may be reduced from by (``P({a, b}, c)`` gives ``P(#s0, c)``)."""
+    """The literal ``pattern`` with a fresh variable for each set in an argument place.
+
+    What to look up the beliefs it may be reduced from by (``P({a, b}, c)`` gives ``P(#s0,
+    c)``).
+    """
     found = _LOOSE.get(pattern)
     if found is not None:
         return found
@@ -140,11 +143,13 @@ class Chaining:
             self._into_policies(p, key)
 
     def _into_policies(self, p: Term, key: Key) -> None:
-        """Forward inference into a policy a rule concludes: ``p`` is like the condition of
-        a ``whendo`` or ``wheneverdo`` that a rule could conclude
-        (``all(p)(Person(p) => whendo(Is(p, here), say(p)))`` and ``Is(Bill, here)``), so
-        the policy's instance is asked for by backward inference; once believed, the
-        executive adopts it, and it acts on ``p``."""
+        """Forward inference into a policy a rule concludes.
+
+        ``p`` is like the condition of a ``whendo`` or ``wheneverdo`` that a rule could
+        conclude (``all(p)(Person(p) => whendo(Is(p, here), say(p)))`` and ``Is(Bill,
+        here)``), so the policy's instance is asked for by backward inference; once
+        believed, the executive adopts it, and it acts on ``p``.
+        """
         for rule, concl, cond in list(self._by_policy.get(key, ())):
             if rule.term not in self.rules:
                 continue
@@ -166,8 +171,10 @@ class Chaining:
             self._evaluate(rule, s)
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
-        """Complete ``s0`` to bindings of all the rule's variables by joining its argument
-        patterns with believed literals."""
+        """Complete ``s0`` to bindings of all the rule's variables.
+
+        Its argument patterns are joined with believed literals.
+        """
         if all(v in s0 for v in rule.vars):
             yield s0
             return
@@ -200,12 +207,18 @@ class Chaining:
                     for cand in list(kb.candidates(loose(pat))):
                         for s3 in list(match_subsets(pat, cand, s)):
                             if distinct(s3, want):
-                                yield from rec(i + 1, {v: t for v, t in s3.items() if v in want or v in s}, skips)
+                                yield from rec(
+                                    i + 1,
+                                    {v: t for v, t in s3.items() if v in want or v in s},
+                                    skips,
+                                )
                     continue
                 for cand in list(kb.candidates(pat)):
                     s2 = match_literal(pat, cand, s)
                     if s2 is not None and distinct(s2, want):
-                        yield from rec(i + 1, {v: t for v, t in s2.items() if v in want or v in s}, skips)
+                        yield from rec(
+                            i + 1, {v: t for v, t in s2.items() if v in want or v in s}, skips
+                        )
             if skips < rule.skips:
                 yield from rec(i + 1, s, skips + 1)
 
@@ -239,11 +252,13 @@ class Chaining:
             self._evaluate_nexists(rule, s)
 
     def _true_antecedents(self, rule: Rule, ants: list[Term], s: Subst) -> list[Term]:
-        """The beliefs that make the antecedents ``ants`` (the instance of ``rule`` under
-        ``s``) true, one per true antecedent: the antecedent itself when believed; a
-        conjunction whose parts are (and-introduction: the conjunction is then believed);
-        a belief with a superset in a set's place (reduction inference); during backward
-        inference, an entailment proved by rule introduction."""
+        """The beliefs that make the antecedents ``ants`` true, one per true antecedent.
+
+        ``ants`` is the instance of ``rule`` under ``s``. A belief is the antecedent itself
+        when believed; a conjunction whose parts are (and-introduction: the conjunction is
+        then believed); a belief with a superset in a set's place (reduction inference);
+        during backward inference, an entailment proved by rule introduction.
+        """
         kb = self.kb
         true: list[Term] = []
         for pat, inst in zip(rule.args, ants, strict=True):
@@ -252,7 +267,9 @@ class Chaining:
             elif pat in rule.conj_ants:
                 held = [self._held(substitute(x, s)) for x in rule.conj_ants[pat]]
                 if all(h is not None for h in held):
-                    kb.add_derived(inst, Justification(None, tuple(h for h in held if h is not None)))
+                    kb.add_derived(
+                        inst, Justification(None, tuple(h for h in held if h is not None))
+                    )
                     if kb.believes(inst):
                         true.append(inst)
             elif pat in rule.set_pats:
@@ -264,8 +281,11 @@ class Chaining:
         return true
 
     def _held(self, p: Term) -> Term | None:
-        """The belief by which the literal ``p`` holds: ``p`` itself, or (reduction
-        inference) a belief with a superset of each of ``p``'s sets in its place."""
+        """The belief by which the literal ``p`` holds.
+
+        ``p`` itself, or (reduction inference) a belief with a superset of each of ``p``'s
+        sets in its place.
+        """
         kb = self.kb
         if kb.believes(p):
             return p

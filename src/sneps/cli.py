@@ -46,8 +46,11 @@ def printer(
 
 
 def _world_printer(emit: Callable[[Record], None], jsonl: bool) -> Callable[[Record], None]:
-    """``emit``, and as plain text, a simulated body's ``world`` lines between
-    asterisks and a mistake's warning at its ``FILE:LINE:COL`` (sneps.simrun, checks)."""
+    """``emit``, and print a simulated body's lines as plain text.
+
+    The ``world`` lines go between asterisks and a mistake's warning at its
+    ``FILE:LINE:COL`` (sneps.simrun, checks).
+    """
     if jsonl:
         return emit
 
@@ -99,7 +102,8 @@ def run_files(
     """``sneps run``: parse every file first (all or nothing), then run them in order.
 
     ``acts`` are Python module files registering primitive acts (with those of the installed
-    ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant."""
+    ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant.
+    """
     from .simrun import load_acts_module, simulate  # issue 16: a simulated body, if given
 
     body = None
@@ -115,8 +119,12 @@ def run_files(
     except (OSError, ImportError, SyntaxError) as exc:
         sys.stderr.write(f"error: --acts: cannot load {exc}\n")
         return 2
-    session = Session(_world_printer(printer(jsonl, with_file=len(paths) > 1), jsonl), trace=trace, acts=table,
-                      max_steps=max_steps)
+    session = Session(
+        _world_printer(printer(jsonl, with_file=len(paths) > 1), jsonl),
+        trace=trace,
+        acts=table,
+        max_steps=max_steps,
+    )
     parsed = []
     for path in paths:
         try:
@@ -128,7 +136,9 @@ def run_files(
     # ---- issue 16 (agent-checks): mistakes seen before anything runs; a simulated body
     for path, commands in parsed:
         for m in find_mistakes(path, commands):
-            session.emit(Record("warning", m.line, path, message=m.message, extra={"column": m.column}))
+            session.emit(
+                Record("warning", m.line, path, message=m.message, extra={"column": m.column})
+            )
     if body is not None:
         try:
             simulate(session, body)
@@ -158,8 +168,10 @@ def _say_error(parse_buffer: Callable[[], object]) -> None:
 
 
 class _Input:
-    """The prompt's input: its lines, counted (errors and records say where), echoed when
-    it is not a terminal."""
+    """The prompt's input.
+
+    Its lines, counted (errors and records say where), echoed when it is not a terminal.
+    """
 
     def __init__(self, inp: TextIO, out: TextIO) -> None:
         self.inp, self.out = inp, out
@@ -175,8 +187,10 @@ class _Input:
         return line
 
     def ask(self, question: str) -> str | None:
-        """SNeBR's question to the user (manual belief revision), answered on the next line;
-        ``None`` at the end of the input (SNeBR then revises automatically)."""
+        """SNeBR's question to the user (manual belief revision), answered on the next line.
+
+        ``None`` at the end of the input (SNeBR then revises automatically).
+        """
         self.out.write(question + "\n=><= ")
         self.out.flush()
         answer = self.readline()
@@ -190,8 +204,11 @@ def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
     jsonl: bool = False, trace: bool = False,
 ) -> int:
-    """The ``: `` prompt. A command may span lines; ``exit``, ``quit`` or end of input leave.
-    Manual belief revision asks its questions here."""
+    """The ``: `` prompt.
+
+    A command may span lines; ``exit``, ``quit`` or end of input leave. Manual belief
+    revision asks its questions here.
+    """
     o = out if out is not None else sys.stdout
     src = _Input(stdin if stdin is not None else sys.stdin, o)
     if session is None:
@@ -258,7 +275,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except RecursionError:
         sys.stderr.write("error: a term, rule or plan is nested too deeply to be carried out\n")
         return 2
-    except Exception as exc:  # noqa: BLE001 - a bug of ours: said in one line, no traceback
+    except Exception as exc:  # a bug of ours: said in one line, no traceback
         return internal_error("sneps", exc)
 
 

@@ -73,8 +73,11 @@ class Tally:
 
 
 def _vector(kind: str, lo: int, hi: int, n: int, t: int, f: int) -> Vector:
-    """Which conclusions the counts allow, for an argument that is neither true nor false,
-    true, false, and both (in that order): what an argument's own class changes."""
+    """Which conclusions the counts allow, for each class of argument.
+
+    The classes are: neither true nor false, true, false, and both (in that order); the
+    result says what an argument's own class changes.
+    """
     out: list[bool] = []
     for ta, fa in ((t, f), (t - 1, f), (t, f - 1), (t - 1, f - 1)):
         if kind == "andor":
@@ -88,8 +91,10 @@ def evaluate_connective(
     kb: KnowledgeBase, kind: str, lo: int, hi: int, args: Sequence[Term], conclude: Conclude,
     tally: Tally | None = None,
 ) -> None:
-    """Conclude what ``andor(lo, hi)`` (``kind`` ``"andor"``) or ``thresh(lo, hi)`` of
-    ``args`` says of each argument, from the other arguments.
+    """Conclude what ``andor(lo, hi)`` or ``thresh(lo, hi)`` of ``args`` says of each argument.
+
+    ``kind`` is ``"andor"`` or ``"thresh"``; each argument is concluded about from the other
+    arguments.
 
     An argument already believed is concluded about too, so that a knowledge base that
     breaks the constraint is seen to (``xor{A, D}``, ``A`` and ``D``: ``~D`` follows from
@@ -129,8 +134,11 @@ def evaluate_connective(
 
 
 class _Ordered:
-    """The premises of a conclusion: the first true (or false) arguments other than the
-    one concluded about, in the arguments' order (sorted only when a conclusion asks)."""
+    """The premises of a conclusion.
+
+    The first true (or false) arguments other than the one concluded about, in the
+    arguments' order (sorted only when a conclusion asks).
+    """
 
     def __init__(self, args: Sequence[Term], true: set[int], false: set[int]) -> None:
         self.args = args
@@ -163,8 +171,11 @@ def _rows(
     kb: KnowledgeBase, ants: Sequence[Term], cqs: Sequence[Term], inner: Sequence[Variable],
     s: Subst,
 ) -> list[Row]:
-    """The individuals that satisfy every restriction (joined with believed literals),
-    each once, distinct from each other's and from the outer variables' values."""
+    """The individuals that satisfy every restriction, each once.
+
+    The restrictions are joined with believed literals; the individuals are distinct from
+    each other's and from the outer variables' values.
+    """
     outer_values = set(s.values())
     rows: list[Row] = []
     seen: set[tuple[Term, ...]] = set()
@@ -190,14 +201,18 @@ def _rows(
 
 
 def _status(kb: KnowledgeBase, rows: list[Row]) -> list[tuple[str, list[Term]]]:
-    """Each row's status, ``"t"`` (every consequent believed), ``"f"`` (a consequent's
-    complement believed) or ``"u"``, with the premises that make it so."""
+    """Each row's status, ``"t"``, ``"f"`` or ``"u"``, with the premises that make it so.
+
+    Every consequent believed. A consequent's complement believed.
+    """
     status: list[tuple[str, list[Term]]] = []
     for ants, cqs in rows:
         if all(kb.believes(c) for c in cqs):
             status.append(("t", ants + cqs))
         elif any(kb.believes(complement(c)) for c in cqs):
-            status.append(("f", ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))]))
+            status.append(
+                ("f", ants + [next(complement(c) for c in cqs if kb.believes(complement(c)))])
+            )
         else:
             status.append(("u", []))
     return status
@@ -207,8 +222,10 @@ def evaluate_nexists(
     kb: KnowledgeBase, ants: Sequence[Term], cqs: Sequence[Term], inner: Sequence[Variable],
     numbers: tuple[int | None, int | None, int | None], s: Subst, conclude: Conclude,
 ) -> None:
-    """Conclude what ``nexists(lo, hi, total)(inner)({ants}: {cqs})`` says of each
-    individual that satisfies the restrictions, from the *other* individuals.
+    """Conclude what a ``nexists`` rule says of each individual that satisfies its restrictions.
+
+    The rule is ``nexists(lo, hi, total)(inner)({ants}: {cqs})``; each individual is
+    concluded about from the *other* individuals.
 
     A row already believed is concluded about too (a broken constraint is reported as a
     contradiction); only what is not believed yet is concluded.
@@ -219,8 +236,10 @@ def evaluate_nexists(
     of_kind = {k: [j for j, (kind, _) in enumerate(status) if kind == k] for k in ("t", "f")}
 
     def others(kind: str, i: int, n: int) -> list[list[Term]] | None:
-        """The premises of the first ``n`` rows of ``kind`` other than row ``i`` (a look
-        at ``n + 1`` rows, not at all of them); None when there are fewer."""
+        """The premises of the first ``n`` rows of ``kind`` other than row ``i``.
+
+        A look at ``n + 1`` rows, not at all of them. None when there are fewer.
+        """
         rows_of = of_kind[kind]
         if len(rows_of) - (status[i][0] == kind) < n:
             return None

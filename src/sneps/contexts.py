@@ -31,7 +31,8 @@ class Contexts(OriginSets):
     _disbelieve_listeners: list[Callable[[Term], None]]
 
     if TYPE_CHECKING:
-        def assert_hypothesis(self, p: Term) -> bool: ...
+        def assert_hypothesis(self, p: Term) -> bool:
+            """Make ``p`` a hypothesis of the current context (the knowledge base's)."""
         def _became_believed(self, p: Term) -> None: ...
         def _unindex(self, p: Term) -> None: ...
 
@@ -49,8 +50,10 @@ class Contexts(OriginSets):
         self._dormant.clear()
 
     def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
-        """Define (or redefine) the context ``name`` with these hypotheses
-        (``set-context``). Redefining the current context filters the beliefs."""
+        """Define (or redefine) the context ``name`` with these hypotheses (``set-context``).
+
+        Redefining the current context filters the beliefs.
+        """
         hs: dict[Term, None] = dict.fromkeys(hypotheses)
         for h in hs:
             self.order_told(h)
@@ -60,8 +63,10 @@ class Contexts(OriginSets):
             self.contexts[name] = hs
 
     def set_context(self, name: str) -> None:
-        """Make ``name`` the current context (``set-default-context``): the beliefs are
-        filtered by their origin sets; nothing is derived again."""
+        """Make ``name`` the current context (``set-default-context``).
+
+        The beliefs are filtered by their origin sets; nothing is derived again.
+        """
         if name not in self.contexts:
             raise KeyError(name)
         self._switch(name, self.contexts[name])
@@ -81,9 +86,12 @@ class Contexts(OriginSets):
         return new
 
     def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
-        """Remove hypotheses from the context ``name``. In the current context, returns
-        every belief that stops holding (the hypotheses, then what rested on them); what
-        was derived is kept aside, to hold again if they come back."""
+        """Remove hypotheses from the context ``name``.
+
+        In the current context, returns every belief that stops holding (the hypotheses,
+        then what rested on them); what was derived is kept aside, to hold again if they
+        come back.
+        """
         if name != self.current_context:
             hs = self.contexts.get(name, {})
             for p in ps:
@@ -98,8 +106,10 @@ class Contexts(OriginSets):
         return self._filter(seeds)
 
     def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:
-        """Would ``p`` hold in a context of these hypotheses (one of its origin sets a
-        subset of them)?"""
+        """Would ``p`` hold in a context of these hypotheses?
+
+        One of its origin sets a subset of them.
+        """
         ctx = self.mask_of(hypotheses)
         if p in self._bit and ctx >> self._bit[p] & 1:
             return True
@@ -118,8 +128,11 @@ class Contexts(OriginSets):
         self._revive()
 
     def _filter(self, seeds: list[Term]) -> list[Term]:
-        """After the hypotheses ``seeds`` left the current context: withdraw what no longer
-        holds (downstream of them, no origin set within the context), keeping it dormant."""
+        """After the hypotheses ``seeds`` left the current context.
+
+        Withdraw what no longer holds (downstream of them, no origin set within the
+        context), keeping it dormant.
+        """
         ctx = self._mask
         order: list[Term] = []
         seen: set[Term] = set()

@@ -43,7 +43,16 @@ from .terms import (
     variables,
 )
 
-__all__ = ["MAX_DEPTH", "Reasoner", "Rule", "canonical", "compile_rule", "match", "match_literal", "unify"]
+__all__ = [
+    "MAX_DEPTH",
+    "Reasoner",
+    "Rule",
+    "canonical",
+    "compile_rule",
+    "match",
+    "match_literal",
+    "unify",
+]
 
 # The names this module held before it was split, importable from here as before.
 _Query, _Activation, _relevant, _distinct = Query, Activation, relevant_keys, distinct
@@ -64,8 +73,10 @@ FORWARD_POLICIES = frozenset({"whendo", "wheneverdo"})
 
 
 def _policies_concluded(rule: Rule) -> list[tuple[Key, Term, Term]]:
-    """The ``whendo``/``wheneverdo`` conclusions of ``rule``, each with its condition and
-    the condition's key."""
+    """The ``whendo``/``wheneverdo`` conclusions of ``rule``.
+
+    Each comes with its condition and the condition's key.
+    """
     out: list[tuple[Key, Term, Term]] = []
     for pat in rule.conclusions:
         if type(pat) is App and pat.functor in FORWARD_POLICIES and len(pat.args) == 2:
@@ -80,7 +91,8 @@ class Reasoner(Chaining):
 
     ``tell`` asserts (and with ``forward=True`` forward-chains), ``ask`` answers by
     backward inference, ``untell`` withdraws. Contradictions are reported through
-    ``on_warning`` and never raised."""
+    ``on_warning`` and never raised.
+    """
 
     def __init__(self, kb: KnowledgeBase | None = None, on_warning: Warn | None = None) -> None:
         self.kb = kb if kb is not None else KnowledgeBase()
@@ -117,7 +129,8 @@ class Reasoner(Chaining):
         Returns the propositions that became believed, in the order they did: ``p`` first
         when it was not believed before, then (with ``forward``) what was derived (SNePS
         2.8's ``P!`` prints them). Members a set argument distributes to are among them
-        (their justification's rule is None)."""
+        (their justification's rule is None).
+        """
         if not forward or (
             self._agenda is None and (lkey := literal_key(p)) is not None
             and not self._by_trigger.get(lkey) and not distribution(p)
@@ -129,8 +142,10 @@ class Reasoner(Chaining):
         return self._recording(lambda: self._run_forward(lambda: self.kb.assert_hypothesis(p), [p]))
 
     def forward(self, ps: Iterable[Term]) -> list[Term]:
-        """Forward-chain from beliefs already held (e.g. percepts just asserted); returns
-        what became believed, in order."""
+        """Forward-chain from beliefs already held (e.g. percepts just asserted).
+
+        Returns what became believed, in order.
+        """
         ps = list(ps)
         return self._recording(lambda: self._run_forward(lambda: None, ps))
 
@@ -148,10 +163,12 @@ class Reasoner(Chaining):
         return [t for t in dict.fromkeys(new) if self.kb.believes(t)]
 
     def on_wonder(self, listener: Callable[[Term], None]) -> None:
-        """Call ``listener(goal)`` for each proposition backward inference takes up: the
-        question asked, and each subgoal it activates (a pattern, with variables renamed
+        """Call ``listener(goal)`` for each proposition backward inference takes up.
+
+        The question asked, and each subgoal it activates (a pattern, with variables renamed
         ``#0``, ``#1``... and without its negation), once per question asked from outside
-        inference. (SNeRE's ``ifdo(P, a)`` performs ``a`` when SNIP backchains into ``P``.)"""
+        inference. (SNeRE's ``ifdo(P, a)`` performs ``a`` when SNIP backchains into ``P``.)
+        """
         self._wonder_listeners.append(listener)
 
     def _wonder(self, goal: Term) -> None:
@@ -166,12 +183,14 @@ class Reasoner(Chaining):
         return self.kb.unassert(p)
 
     def ask(self, p: Term, infer: bool = True) -> list[Term]:
-        """Every believed instance of ``p`` (or of its negation) after backward inference,
-        sorted and each once. With ``infer=False`` nothing is derived.
+        """Every believed instance of ``p`` after backward inference, sorted and each once.
+
+        Or of its negation. With ``infer=False`` nothing is derived.
 
         A question that is an entailment (``robin => animal``, ``{a, ~b} &=> c``: one
         antecedent, or an and-entailment) and is not believed is proved by rule
-        introduction (:meth:`_introduce`)."""
+        introduction (:meth:`_introduce`).
+        """
         if infer and self._wonder_listeners:
             if self._query is None and self._agenda is None:
                 self._wondered = set()  # a question from outside inference
@@ -205,7 +224,12 @@ class Reasoner(Chaining):
                 relevant = self._backward(p)
             answers = self._instances(p)
             if self._again(key, self._answers):
-                self._answers[key] = (tuple(answers), relevant, self.kb.version, self._rules_version)
+                self._answers[key] = (
+                    tuple(answers),
+                    relevant,
+                    self.kb.version,
+                    self._rules_version,
+                )
             return answers
         found = conjunction_of(p) if infer else None
         if found is not None:
@@ -215,17 +239,19 @@ class Reasoner(Chaining):
         return [p] if infer and isinstance(p, Entail) and self._introduce(p) else []
 
     def _introduce(self, goal: Term) -> bool:
-        """Rule introduction, as SNIP does it during backward inference: the ground
-        entailment ``goal`` (``=>``/``v=>`` with one antecedent, or ``&=>``) is proved by
-        assuming its antecedents and deriving every consequent from them; it is then
-        believed as derived, resting on the hypotheses the consequents rest on, but the
+        """Rule introduction, as SNIP does it during backward inference.
+
+        The ground entailment ``goal`` (``=>``/``v=>`` with one antecedent, or ``&=>``) is
+        proved by assuming its antecedents and deriving every consequent from them; it is
+        then believed as derived, resting on the hypotheses the consequents rest on, but the
         antecedents (their origin set less the assumptions, in SNePS's terms). Not for an
         or-entailment of several antecedents, nor a numerical one, nor one with free
         variables (no ``all``-introduction), as in SNePS 2.8. Returns whether ``goal`` is
         believed.
 
         The assumptions are made with the knowledge base's own operations and withdrawn
-        afterwards, with whatever rested on them: a hypothetical context, in one place."""
+        afterwards, with whatever rested on them: a hypothetical context, in one place.
+        """
         kb = self.kb
         if kb.believes(goal):
             return True
@@ -267,11 +293,14 @@ class Reasoner(Chaining):
         self.ask(goal)
 
     def _conjunction(self, c: AndOr, parts: list[Term]) -> list[Term]:
-        """The answers to a conjunction ``c`` (``and{...}``, or ``nor{...}``: the conjunction
-        of the complements) or to its negation: the instances of ``c`` that hold (its
-        parts' answers joined: ``and{Parent(homer, ?k), Female(?k)}``), and the instances of
-        its negation (``nand{...}``, ``or{...}``) that hold because one part's complement
-        does, or because they are believed as such. Each once, sorted, as for a literal."""
+        """The answers to a conjunction ``c`` or to its negation.
+
+        ``c`` is ``and{...}``, or ``nor{...}``: the conjunction of the complements. The
+        answers are the instances of ``c`` that hold (its parts' answers joined:
+        ``and{Parent(homer, ?k), Female(?k)}``), and the instances of its negation
+        (``nand{...}``, ``or{...}``) that hold because one part's complement does, or
+        because they are believed as such. Each once, sorted, as for a literal.
+        """
         kb = self.kb
         out: set[Term] = set()
         for inst in (c, neg(c)):
@@ -296,19 +325,23 @@ class Reasoner(Chaining):
         return sorted(out, key=str)
 
     def _introduce_conjunction(self, c: Term, parts: list[Term]) -> None:
-        """And-introduction (``andor(n,n)``: ``P1, ..., Pn`` give ``and{P1, ..., Pn}``) and
-        ``andor(0,0)``-introduction (``~P1, ..., ~Pn`` give ``nor{P1, ..., Pn}``), as SNIP
-        does during backward chaining: the ground conjunction ``c`` whose ``parts`` all hold
-        is believed as derived from the beliefs they hold by (its origin sets are theirs,
-        joined); it is withdrawn with them."""
+        """And-introduction and ``andor(0,0)``-introduction, as SNIP does in backward chaining.
+
+        With ``andor(n,n)``, ``P1, ..., Pn`` give ``and{P1, ..., Pn}``; ``~P1, ..., ~Pn``
+        give ``nor{P1, ..., Pn}``. The ground conjunction ``c`` whose ``parts`` all hold is
+        believed as derived from the beliefs they hold by (its origin sets are theirs,
+        joined); it is withdrawn with them.
+        """
         held = [self._held(x) for x in parts]
         premises = tuple(h for h in held if h is not None)
         if len(premises) == len(parts):
             self.kb.add_derived(c, Justification(None, premises))
 
     def _join(self, parts: list[Term]) -> list[Subst]:
-        """The bindings under which every part follows: the parts' answers joined, the part
-        with the fewest unbound variables first."""
+        """The bindings under which every part follows.
+
+        The parts' answers joined, the part with the fewest unbound variables first.
+        """
         bindings: list[Subst] = [{}]
         todo = list(parts)
         while todo and bindings:
@@ -327,22 +360,27 @@ class Reasoner(Chaining):
         return bindings
 
     def never_about(self, functor: str, arity: int, head: str) -> bool:
-        """Is a question ``functor(h..., ...)`` with an argument of head ``h`` in first place
-        sure to have no answer, because no such literal was ever believed (either sign) and
-        no rule concludes ``functor``? Two index look-ups, no term built: the executive asks
-        it before the questions about an act's preconditions, effects and plans."""
+        """Is a question ``functor(h..., ...)`` sure to have no answer?
+
+        The question has an argument of head ``h`` in first place; it has none when no such
+        literal was ever believed (either sign) and no rule concludes ``functor``. Two index
+        look-ups, no term built: the executive asks it before the questions about an act's
+        preconditions, effects and plans.
+        """
         by = self._by_conclusion
         if by.get((False, functor, arity)) or by.get((True, functor, arity)):
             return False
         return (functor, str(arity), head) not in self.kb.changed
 
     def open_conclusions(self, pattern: Term) -> bool:
-        """Could a rule conclude an instance of the literal ``pattern`` with a variable that
-        nothing it reads binds (``all(x)(Emergency => Holds(p-higher(fight-fire, x), NOW))``,
-        ``all(a)(Holds(p-higher(first, a), NOW))``)? Such an instance holds of whatever the
-        variable is, so an open question (``Holds(p-higher(?a, ?b), NOW)``) cannot list it:
-        the asker must name what it wants to know about. (It depends on the rules only: it
-        is remembered until they change.)"""
+        """Could a rule conclude an instance of ``pattern`` with a variable nothing binds?
+
+        That is, a variable that nothing the rule reads binds (``all(x)(Emergency =>
+        Holds(p-higher(fight-fire, x), NOW))``, ``all(a)(Holds(p-higher(first, a), NOW))``).
+        Such an instance holds of whatever the variable is, so an open question
+        (``Holds(p-higher(?a, ?b), NOW)``) cannot list it: the asker must name what it wants
+        to know about. (It depends on the rules only: it is remembered until they change.)
+        """
         known = self._open.get(pattern)
         if known is not None and known[0] == self._rules_version:
             return known[1]
@@ -350,7 +388,10 @@ class Reasoner(Chaining):
         key = literal_key(pattern)
         for k in (() if key is None else ((False, key[1], key[2]), (True, key[1], key[2]))):
             for rule, concl in self._by_conclusion.get(k, ()):
-                if unify(concl, pattern if not isinstance(concl, Not) else neg(pattern), {}) is None:
+                if (
+                    unify(concl, pattern if not isinstance(concl, Not) else neg(pattern), {})
+                    is None
+                ):
                     continue
                 read = {v for a in rule.args for v in variables(a)}
                 if any(v in rule.vars and v not in read for v in variables(concl)):
@@ -419,7 +460,10 @@ class Reasoner(Chaining):
             self._by_policy[ckey] = [x for x in self._by_policy.get(ckey, ()) if x[0] is not rule]
             if not self._by_policy[ckey]:
                 del self._by_policy[ckey]
-        for index, pats in ((self._by_trigger, rule.triggers), (self._by_conclusion, rule.conclusions)):
+        for index, pats in (
+            (self._by_trigger, rule.triggers),
+            (self._by_conclusion, rule.conclusions),
+        ):
             for pat in pats:
                 key = literal_key(pat)
                 if key is not None and key in index:
@@ -470,8 +514,11 @@ class Reasoner(Chaining):
         return relevant
 
     def _activate(self, q: Query, goal: Term) -> frozenset[ChangeKey]:
-        """Activate the rules relevant to ``goal`` in ``q``. Which rules, with which
-        bindings, depends only on the rules: it is remembered per goal until they change."""
+        """Activate the rules relevant to ``goal`` in ``q``.
+
+        Which rules, with which bindings, depends only on the rules: it is remembered per
+        goal until they change.
+        """
         key = canonical(goal)
         found = self._activations.get(key)
         if found is not None and found.rules_version == self._rules_version:
@@ -500,9 +547,11 @@ class Reasoner(Chaining):
         return relevant
 
     def _again(self, key: Term, cache: dict[Term, Any]) -> bool:
-        """Is it worth remembering something about ``key`` in ``cache``: was it asked
-        before? What is asked once only (each goal of a long recursion) is not kept: the
-        cyclic garbage collector would only scan it, again and again."""
+        """Is it worth remembering something about ``key`` in ``cache``.
+
+        Was it asked before? What is asked once only (each goal of a long recursion) is not
+        kept: the cyclic garbage collector would only scan it, again and again.
+        """
         if key in cache:
             return True
         if key not in self._asked:
@@ -515,16 +564,16 @@ class Reasoner(Chaining):
         return True
 
     def _still_valid(self, cached: _Cached) -> bool:
-        """A cached answer stands while no rule came or went and no belief with a predicate
-        the question depended on changed since it was computed."""
+        """A cached answer stands while nothing it depended on changed.
+
+        That is, while no rule came or went and no belief with a predicate the question
+        depended on changed since it was computed.
+        """
         _, relevant, version, rules_version = cached
         if rules_version != self._rules_version:
             return False
         changed = self.kb.changed
-        for k in relevant:
-            if changed.get(k, 0) > version:
-                return False
-        return True
+        return all(changed.get(k, 0) <= version for k in relevant)
 
     def _instances(self, p: Term) -> list[Term]:
         out: set[Term] = set()
@@ -554,13 +603,15 @@ class Reasoner(Chaining):
         return sorted(out, key=str)
 
     def load(self, source: Source) -> list[Command]:
-        """Tell this reasoner the SNePSLOG knowledge of ``source``: a path (a path object, or
-        a one-line string ending in ``.snepslog`` or naming a file), SNePSLOG text, or
-        ``(name, text)``. ``WFF.`` is told, ``WFF!`` told with forward inference;
-        questions and ``perform`` are passed over with a warning naming their line. The
-        whole text is parsed first: one with a syntax error tells nothing and raises a
-        located :class:`~sneps.errors.SnepsError`. Returns the commands parsed
-        (:func:`sneps.knowledge.load_knowledge`)."""
+        """Tell this reasoner the SNePSLOG knowledge of ``source``.
+
+        A path (a path object, or a one-line string ending in ``.snepslog`` or naming a
+        file), SNePSLOG text, or ``(name, text)``. ``WFF.`` is told, ``WFF!`` told with
+        forward inference; questions and ``perform`` are passed over with a warning naming
+        their line. The whole text is parsed first: one with a syntax error tells nothing
+        and raises a located :class:`~sneps.errors.SnepsError`. Returns the commands parsed
+        (:func:`sneps.knowledge.load_knowledge`).
+        """
         from .knowledge import load_knowledge
 
         return load_knowledge(self, source)

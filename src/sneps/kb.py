@@ -37,8 +37,11 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Justification:
-    """Why a derived belief is believed: ``rule`` (the rule's proposition, or None for the
-    distribution of a set argument) applied to ``premises``."""
+    """Why a derived belief is believed.
+
+    ``rule`` (the rule's proposition, or None for the distribution of a set argument)
+    applied to ``premises``.
+    """
 
     rule: Term | None
     premises: tuple[Term, ...]
@@ -57,7 +60,8 @@ class KnowledgeBase(Contexts):
 
     Listeners registered with :meth:`on_believe` and :meth:`on_disbelieve` hear of every
     proposition that becomes believed or stops being believed (the inference engine keeps
-    its rules up to date that way; the acting executive hears of percepts)."""
+    its rules up to date that way; the acting executive hears of percepts).
+    """
 
     def __init__(self) -> None:
         self.hypotheses: dict[Term, None] = {}  # ordered set: the order they were told
@@ -118,8 +122,10 @@ class KnowledgeBase(Contexts):
         return list(self.derived.get(p, ()))
 
     def support(self, p: Term) -> frozenset[Term]:
-        """The hypotheses ``p`` rests on, through its first well-founded justification chain
-        (``{p}`` for a hypothesis): its origin set, in SNePS's terms."""
+        """The hypotheses ``p`` rests on, through its first well-founded justification chain.
+
+        ``{p}`` for a hypothesis: its origin set, in SNePS's terms.
+        """
         out: set[Term] = set()
         seen: set[Term] = set()
         stack = [p]
@@ -138,9 +144,11 @@ class KnowledgeBase(Contexts):
         return frozenset(out)
 
     def candidates(self, pattern: Term) -> Iterable[Term]:
-        """The believed literals that might match ``pattern`` (a literal, possibly with
-        variables): those sharing its predicate and, where the pattern has ground
-        arguments, the smallest set of those with the same argument in that place."""
+        """The believed literals that might match ``pattern`` (a literal, possibly with variables).
+
+        Those sharing its predicate and, where the pattern has ground arguments, the
+        smallest set of those with the same argument in that place.
+        """
         key = literal_key(pattern)
         if key is None:
             return (pattern,) if self.believes(pattern) else ()
@@ -166,8 +174,10 @@ class KnowledgeBase(Contexts):
     # ------------------------------------------------------------------ changes
 
     def assert_hypothesis(self, p: Term) -> bool:
-        """Tell the knowledge base ``p`` (a hypothesis of the current context). Returns True
-        when ``p`` was not believed before."""
+        """Tell the knowledge base ``p`` (a hypothesis of the current context).
+
+        Returns True when ``p`` was not believed before.
+        """
         if p in self.hypotheses:
             return False
         was = self.believes(p)
@@ -217,8 +227,11 @@ class KnowledgeBase(Contexts):
         return not was
 
     def unassert(self, p: Term) -> list[Term]:
-        """Withdraw the hypothesis ``p``. Returns every proposition that stopped being
-        believed because of it (``p`` first), in the order they were withdrawn."""
+        """Withdraw the hypothesis ``p``.
+
+        Returns every proposition that stopped being believed because of it (``p`` first),
+        in the order they were withdrawn.
+        """
         if p not in self.hypotheses:
             return []
         del self.hypotheses[p]
@@ -230,8 +243,11 @@ class KnowledgeBase(Contexts):
         return self._withdraw({p})
 
     def clear_inferences(self) -> list[Term]:
-        """Forget every derived belief (hypotheses stay); returns the forgotten ones. The
-        distribution of told set arguments (``P({a, b})`` gives ``P(a)``) is kept."""
+        """Forget every derived belief (hypotheses stay).
+
+        Returns the forgotten ones. The distribution of told set arguments (``P({a, b})``
+        gives ``P(a)``) is kept.
+        """
         gone = [p for p in self.derived if p not in self.hypotheses]
         self.derived.clear()
         self._dependents.clear()

@@ -64,11 +64,14 @@ def _head(t: Term) -> str | None:
 
 
 def change_keys(t: Term) -> tuple[ChangeKey, ...]:
-    """The keys under which a change of the literal ``t`` is counted: its predicate
-    ``(functor, arity)`` and, when it has arguments, the predicate with the head of its first
-    argument (``("Holds", "2", "abandon")`` for ``Holds(abandon(a), NOW)``), so that a cached
-    answer about ``Holds(abandon(?x), NOW)`` outlives a change of ``Holds(p-higher(a, b), NOW)``.
-    A set in first place counts under each of its members' heads. Nothing for a non-literal."""
+    """The keys under which a change of the literal ``t`` is counted.
+
+    Its predicate ``(functor, arity)`` and, when it has arguments, the predicate with the
+    head of its first argument (``("Holds", "2", "abandon")`` for ``Holds(abandon(a),
+    NOW)``), so that a cached answer about ``Holds(abandon(?x), NOW)`` outlives a change of
+    ``Holds(p-higher(a, b), NOW)``. A set in first place counts under each of its members'
+    heads. Nothing for a non-literal.
+    """
     try:
         return _CHANGE_KEYS[t]
     except KeyError:
@@ -92,9 +95,12 @@ def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
 
 
 def dependency_key(pattern: Term) -> ChangeKey | None:
-    """The change key an answer about the literal ``pattern`` depends on: the predicate with
-    the head of its first argument when that is known (a constant, or a function term even
-    with variables inside), else the predicate alone. None for a non-literal."""
+    """The change key an answer about the literal ``pattern`` depends on.
+
+    The predicate with the head of its first argument when that is known (a constant, or a
+    function term even with variables inside), else the predicate alone. None for a
+    non-literal.
+    """
     atom = pattern.arg if isinstance(pattern, Not) else pattern
     keys = change_keys(atom)
     if not keys:
@@ -105,8 +111,11 @@ def dependency_key(pattern: Term) -> ChangeKey | None:
 
 
 def distribution(p: Term) -> list[Term]:
-    """The atoms a set argument distributes to: ``P({a, b}, c)`` gives ``P(a, c)`` and
-    ``P(b, c)``; an atom with no set argument gives nothing."""
+    """The atoms a set argument distributes to.
+
+    ``P({a, b}, c)`` gives ``P(a, c)`` and ``P(b, c)``; an atom with no set argument gives
+    nothing.
+    """
     if type(p) is not App or not any(type(a) is TermSet for a in p.args):
         return []
     choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]

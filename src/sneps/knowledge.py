@@ -29,10 +29,13 @@ ACCEPTED_KINDS = frozenset({"define-frame", "set-mode"})
 
 
 def knowledge_source(source: Source) -> tuple[str, str]:
-    """``(name, text)`` of a knowledge source. A path object is read; a string is a path
-    when it is one line ending in ``.snepslog`` (or naming an existing file), and SNePSLOG
-    text otherwise (named ``<text>``); a pair is taken as it is. A file that cannot be read
-    is a located :class:`~sneps.errors.SnepsError`."""
+    """``(name, text)`` of a knowledge source.
+
+    A path object is read; a string is a path when it is one line ending in ``.snepslog``
+    (or naming an existing file), and SNePSLOG text otherwise (named ``<text>``); a pair is
+    taken as it is. A file that cannot be read is a located
+    :class:`~sneps.errors.SnepsError`.
+    """
     if isinstance(source, tuple):
         return source
     if isinstance(source, os.PathLike):
@@ -54,13 +57,15 @@ def load_knowledge(
     *,
     on_warning: Callable[[str], None] | None = None,
 ) -> list[Command]:
-    """Tell ``reasoner`` the knowledge of ``source`` (see :func:`knowledge_source`):
+    """Tell ``reasoner`` the knowledge of ``source`` (see :func:`knowledge_source`).
+
     ``WFF.`` is told, ``WFF!`` told with forward inference; ``define-frame`` and
     ``set-mode`` are accepted; any other command (a question, ``perform``) is not knowledge
     and is passed over with a warning naming its line (``on_warning``, default the
     reasoner's). The whole text is parsed first: a text with a syntax error tells nothing
     and raises :class:`~sneps.errors.SnepslogSyntaxError` (``FILE:LINE:COL: error:``).
-    Returns the commands parsed."""
+    Returns the commands parsed.
+    """
     name, text = knowledge_source(source)
     commands = list(parsed(text, name))
     tell_commands(reasoner, name, commands, on_warning or reasoner.on_warning)
@@ -69,8 +74,10 @@ def load_knowledge(
 
 def tell_commands(reasoner: Reasoner, name: str, commands: Iterable[Command],
                    warn: Callable[[str], None]) -> None:
-    """Tell ``reasoner`` the knowledge among ``commands`` (of the file ``name``); warn of
-    the others with ``warn``."""
+    """Tell ``reasoner`` the knowledge among ``commands`` (of the file ``name``).
+
+    Warn of the others with ``warn``.
+    """
     for c in commands:
         if c.term is not None and c.kind in KNOWLEDGE_KINDS:
             reasoner.tell(c.term, forward=c.kind == "assert-forward")

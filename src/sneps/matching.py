@@ -16,8 +16,10 @@ Subst = dict[Variable, Term]
 
 
 def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
-    """Extend ``s`` so that ``pattern`` instantiated by it is ``t`` (one-way matching; ``t``
-    has no variables of the pattern). Returns None when impossible."""
+    """Extend ``s`` so that ``pattern`` instantiated by it is ``t``.
+
+    One-way matching; ``t`` has no variables of the pattern. Returns None when impossible.
+    """
     if pattern is t:
         return s
     if isinstance(pattern, Variable):
@@ -28,7 +30,11 @@ def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
             return s
         return s if bound is t else None
     if isinstance(pattern, App):
-        if not isinstance(t, App) or t.functor != pattern.functor or len(t.args) != len(pattern.args):
+        if (
+            not isinstance(t, App)
+            or t.functor != pattern.functor
+            or len(t.args) != len(pattern.args)
+        ):
             return None
         for p, a in zip(pattern.args, t.args, strict=True):
             out = match(p, a, s)
@@ -50,8 +56,10 @@ def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
 
 
 def _match_unordered(pats: list[Term], items: list[Term], s: Subst) -> Subst | None:
-    """Match the members of a set (or a connective's arguments) in some order: the first
-    permutation of ``items`` that ``pats`` match (sets of up to 6 members)."""
+    """Match the members of a set (or a connective's arguments) in some order.
+
+    The first permutation of ``items`` that ``pats`` match (sets of up to 6 members).
+    """
     if len(items) != len(pats) or len(items) > 6:
         return None
     for perm in itertools.permutations(items):
@@ -64,8 +72,11 @@ def _match_unordered(pats: list[Term], items: list[Term], s: Subst) -> Subst | N
 
 
 def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
-    """:func:`match` for a believed literal: a variable standing for a whole argument does
-    not match a set there (the set's members are believed one by one instead)."""
+    """:func:`match` for a believed literal.
+
+    A variable standing for a whole argument does not match a set there (the set's members
+    are believed one by one instead).
+    """
     atom = t.arg if isinstance(t, Not) else t
     patom = pattern.arg if isinstance(pattern, Not) else pattern
     if isinstance(atom, App) and isinstance(patom, App):
@@ -76,19 +87,23 @@ def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
 
 
 def has_set_pattern(pattern: Term) -> bool:
-    """Does the literal ``pattern`` have a set with variables in an argument place (a
-    pattern that matches subsets, :func:`match_subsets`)?"""
+    """Does the literal ``pattern`` have a set with variables in an argument place?
+
+    A pattern that matches subsets, :func:`match_subsets`.
+    """
     atom = pattern.arg if isinstance(pattern, Not) else pattern
     return isinstance(atom, App) and any(type(a) is TermSet and not a.is_ground for a in atom.args)
 
 
 def match_subsets(pattern: Term, t: Term, s: Subst) -> Iterator[Subst]:
-    """Every extension of ``s`` under which the literal ``pattern`` is ``t`` or follows from
-    it by SNePS's reduction inference: a set in the pattern matches any subset of the set
-    in the same place of ``t`` (``Brothers({b1, b2})`` matches ``Brothers({Bob, Joe,
-    Harry})`` six ways), its members assigned to distinct members of ``t``'s set (the
-    Unique Variable Binding Rule). A variable standing for a whole argument does not match
-    a set there, as in :func:`match_literal`."""
+    """Every extension of ``s`` under which ``pattern`` is ``t`` or follows from it.
+
+    It follows by SNePS's reduction inference: a set in the pattern matches any subset of
+    the set in the same place of ``t`` (``Brothers({b1, b2})`` matches ``Brothers({Bob, Joe,
+    Harry})`` six ways), its members assigned to distinct members of ``t``'s set (the Unique
+    Variable Binding Rule). A variable standing for a whole argument does not match a set
+    there, as in :func:`match_literal`.
+    """
     if isinstance(pattern, Not):
         if isinstance(t, Not):
             yield from match_subsets(pattern.arg, t.arg, s)
@@ -106,7 +121,9 @@ def match_subsets(pattern: Term, t: Term, s: Subst) -> Iterator[Subst]:
     yield from _args_subsets(pattern.args, t.args, 0, s)
 
 
-def _args_subsets(pats: tuple[Term, ...], items: tuple[Term, ...], i: int, s: Subst) -> Iterator[Subst]:
+def _args_subsets(
+    pats: tuple[Term, ...], items: tuple[Term, ...], i: int, s: Subst
+) -> Iterator[Subst]:
     if i == len(pats):
         yield s
         return
@@ -121,8 +138,10 @@ def _args_subsets(pats: tuple[Term, ...], items: tuple[Term, ...], i: int, s: Su
 
 
 def _injections(pats: list[Term], items: list[Term], s: Subst) -> Iterator[Subst]:
-    """Each assignment of the members ``pats`` to distinct members of ``items`` (ground
-    members first, so that they prune the search), extending ``s``."""
+    """Each assignment of the members ``pats`` to distinct members of ``items``, extending ``s``.
+
+    Ground members first, so that they prune the search.
+    """
     if len(pats) > len(items):
         return
     order = sorted(pats, key=lambda m: not m.is_ground)
@@ -148,9 +167,11 @@ def _walk(t: Term, s: Subst) -> Term:
 
 
 def unify(a: Term, b: Term, s: Subst) -> Subst | None:
-    """Two-way unification (no occurs check). Sets and connectives unify when they are
-    identical or still have variables (an over-approximation, used only to find which
-    rules are relevant to a goal)."""
+    """Two-way unification (no occurs check).
+
+    Sets and connectives unify when they are identical or still have variables (an
+    over-approximation, used only to find which rules are relevant to a goal).
+    """
     a = _walk(a, s)
     b = _walk(b, s)
     if a is b:
@@ -180,6 +201,7 @@ def unify(a: Term, b: Term, s: Subst) -> Subst | None:
 
 
 def resolve(t: Term, s: Subst) -> Term:
+    """``t`` with the bindings of ``s`` followed all the way down."""
     t = _walk(t, s)
     if isinstance(t, App):
         return substitute(t, {v: resolve(v, s) for v in variables(t) if v in s})
@@ -190,8 +212,11 @@ _CANONICAL: dict[Term, Term] = {}
 
 
 def canonical(pattern: Term) -> Term:
-    """The pattern with its variables renamed ``#0``, ``#1``, ... in order: one goal per
-    pattern up to renaming (memoized: terms are interned and immutable)."""
+    """The pattern with its variables renamed ``#0``, ``#1``, ...
+
+    In order: one goal per pattern up to renaming (memoized: terms are interned and
+    immutable).
+    """
     found = _CANONICAL.get(pattern)
     if found is not None:
         return found
@@ -204,7 +229,9 @@ def canonical(pattern: Term) -> Term:
 
 
 def distinct(s: Subst, vs: Iterable[Variable]) -> bool:
-    """SNePS's Unique Variable Binding Rule: the variables ``vs`` bound in ``s`` are bound
-    to distinct terms."""
+    """SNePS's Unique Variable Binding Rule.
+
+    The variables ``vs`` bound in ``s`` are bound to distinct terms.
+    """
     values = [s[v] for v in vs if v in s]
     return len(values) == len(set(values))

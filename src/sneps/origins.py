@@ -29,8 +29,10 @@ MAX_ORIGIN_SETS = 16  # origin sets kept per belief (the first minimal ones foun
 
 
 class OriginSets:
-    """The origin sets of the beliefs of a knowledge base (a part of
-    :class:`~sneps.kb.KnowledgeBase`, which holds the beliefs themselves)."""
+    """The origin sets of the beliefs of a knowledge base.
+
+    A part of :class:`~sneps.kb.KnowledgeBase`, which holds the beliefs themselves.
+    """
 
     hypotheses: dict[Term, None]  # the current context's, in the order told
     derived: dict[Term, list[Justification]]
@@ -57,9 +59,12 @@ class OriginSets:
         self._origins.clear()
 
     def origin_sets(self, p: Term) -> list[Support]:
-        """The supports of ``p``: ``("hyp", {p})`` when it is a hypothesis of the current
-        context, then each ``("der" | "ext", origin set)`` of its derivations, in the order
-        found (SNePS 2.8's support set, printed ``{<hyp,{wff1}>}`` in expert mode)."""
+        """The supports of ``p``.
+
+        ``("hyp", {p})`` when it is a hypothesis of the current context, then each ``("der"
+        | "ext", origin set)`` of its derivations, in the order found (SNePS 2.8's support
+        set, printed ``{<hyp,{wff1}>}`` in expert mode).
+        """
         out: list[Support] = []
         if p in self.hypotheses:
             out.append(("hyp", frozenset((p,))))
@@ -77,10 +82,12 @@ class OriginSets:
         return frozenset(out)
 
     def supported_by(self, h: Term) -> list[Term]:
-        """What the hypothesis ``h`` supports in the current context: ``h`` itself, then
-        each derived belief with an origin set that holds here and has ``h`` in it, in the
-        order derived. (Removing ``h`` removes them too, but those with another origin set;
-        SNeBR's manual revision lists them with each possible culprit.)"""
+        """What the hypothesis ``h`` supports in the current context.
+
+        ``h`` itself, then each derived belief with an origin set that holds here and has
+        ``h`` in it, in the order derived. (Removing ``h`` removes them too, but those with
+        another origin set; SNeBR's manual revision lists them with each possible culprit.)
+        """
         if h not in self.hypotheses:
             return []
         bit = self._own.get(h, 0)  # (none: nothing was derived from it)
@@ -92,8 +99,10 @@ class OriginSets:
         return out
 
     def origin_masks(self, p: Term) -> list[int]:
-        """The origin sets of ``p`` that hold in the current context, as masks (``p``'s own
-        bit first when it is a hypothesis here)."""
+        """The origin sets of ``p`` that hold in the current context, as masks.
+
+        ``p``'s own bit first when it is a hypothesis here.
+        """
         out = [self._own_mask(p)] if p in self.hypotheses else []
         ctx = self._mask
         out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
@@ -140,9 +149,12 @@ class OriginSets:
         return own
 
     def _combine(self, terms: Iterable[Term], fixed: Term | None, fixed_masks: int) -> list[int]:
-        """The origin sets of a derivation from ``terms``: one union per combination of
-        their origin sets, the minimal ones, at most :data:`MAX_ORIGIN_SETS` (``fixed``,
-        when given, contributes only ``fixed_masks``: a new support passed on)."""
+        """The origin sets of a derivation from ``terms``.
+
+        One union per combination of their origin sets, the minimal ones, at most
+        :data:`MAX_ORIGIN_SETS` (``fixed``, when given, contributes only ``fixed_masks``: a
+        new support passed on).
+        """
         if fixed is None:  # the common case: every term has one origin set
             one = 0
             hyps, origins, own = self.hypotheses, self._origins, self._own
@@ -175,8 +187,10 @@ class OriginSets:
         return acc
 
     def _add_origins(self, p: Term, tag: str, masks: list[int]) -> list[int]:
-        """Add origin sets to ``p``'s supports; returns those that were new (not a superset
-        of one it had)."""
+        """Add origin sets to ``p``'s supports.
+
+        Returns those that were new (not a superset of one it had).
+        """
         if not masks:
             return []
         have = self._origins.get(p)

@@ -29,13 +29,17 @@ class JsonLines:
         self.stream = stream
 
     def __call__(self, record: dict[str, Any]) -> None:
+        """Write ``record`` as one JSON object on a line."""
         self.stream.write(json.dumps(record) + "\n")
 
 
 def voiced(kind: str, text: str) -> str:
-    """A line of the transcript as it is printed, in the paper's two voices: the agent's
-    reports (``agent``) plain, the world's lines between asterisks (``**...**``), the
-    user's input after the prompt (``: ...``), warnings as ``warning: ...``."""
+    """A line of the transcript as it is printed, in the paper's two voices.
+
+    The agent's reports (``agent``) plain, the world's lines between asterisks
+    (``**...**``), the user's input after the prompt (``: ...``), warnings as ``warning:
+    ...``.
+    """
     if kind == "world":
         return f"**{text}**"
     if kind == "input":

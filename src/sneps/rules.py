@@ -139,7 +139,17 @@ def _compile(term: Term) -> Rule | None:
     if isinstance(body, NExists):
         ants = tuple(sorted(body.ants, key=str))
         cqs = tuple(sorted(body.cqs, key=str))
-        r = Rule(term, "nexists", vt, ants, cqs, lo=body.lo, hi=body.hi, total=body.total, inner=body.vars)
+        r = Rule(
+            term,
+            "nexists",
+            vt,
+            ants,
+            cqs,
+            lo=body.lo,
+            hi=body.hi,
+            total=body.total,
+            inner=body.vars,
+        )
         r.triggers = list(ants)
         for c in cqs:
             r.triggers.extend((c, complement(c)))
@@ -157,9 +167,11 @@ def _compile(term: Term) -> Rule | None:
 
 
 def conjunction_of(p: Term) -> tuple[AndOr, list[Term]] | None:
-    """When ``p`` is a conjunction or the negation of one, the conjunction and its parts:
+    """When ``p`` is a conjunction or the negation of one, the conjunction and its parts.
+
     ``and{A, B}`` and ``nand{A, B}`` give ``and{A, B}`` and ``[A, B]``; ``nor{A, B}`` and
-    ``or{A, B}`` give ``nor{A, B}`` and ``[~A, ~B]``. None otherwise."""
+    ``or{A, B}`` give ``nor{A, B}`` and ``[~A, ~B]``. None otherwise.
+    """
     for c in (p, neg(p)) if isinstance(p, AndOr) else ():
         if isinstance(c, AndOr) and len(c.args) > 1:
             if c.lo == c.hi == len(c.args):

@@ -106,9 +106,12 @@ EVENT_LASTS = 1e-6
 
 @dataclass(frozen=True)
 class Act:
-    """One primitive act of a body: the modality it runs on, the name of the generator
-    method that does it (default ``do_<name>``), and the other modalities it needs free
-    (``also_uses``: an arm that works only while the base stands still)."""
+    """One primitive act of a body.
+
+    The modality it runs on, the name of the generator method that does it (default
+    ``do_<name>``), and the other modalities it needs free (``also_uses``: an arm that works
+    only while the base stands still).
+    """
 
     modality: str
     run: str | None = None
@@ -142,7 +145,8 @@ class SimBody:
 
     Subclasses set :attr:`acts` (functor -> :class:`Act`) and write one generator per act;
     they call :meth:`sense` for percepts and may override :meth:`initial_beliefs`. The
-    executive is bound with :meth:`bind` (the :class:`~sneps.agent.Agent` does it)."""
+    executive is bound with :meth:`bind` (the :class:`~sneps.agent.Agent` does it).
+    """
 
     acts: ClassVar[Mapping[str, Act]] = {}
 
@@ -170,12 +174,14 @@ class SimBody:
     # ------------------------------------------------------------------ what it knows
 
     def initial_beliefs(self) -> list[Term | str]:
-        """What the agent senses of itself and its world at the start (told before the
-        agent's first decision). None by default."""
+        """What the agent senses of itself and its world at the start.
+
+        Told before the agent's first decision. None by default.
+        """
         return []
 
     def has_act(self, name: str) -> bool:
-        """Is ``name`` one of the body's primitive acts? (For knowledge checks.)"""
+        """Is ``name`` one of the body's primitive acts (for knowledge checks)?"""
         return name in self.acts
 
     def busy(self) -> bool:
@@ -189,14 +195,17 @@ class SimBody:
     # ------------------------------------------------------------------ the Body protocol
 
     def modality_of(self, act: Term) -> str | None:
+        """The modality of ``act``, or None when it is not one of the body's acts."""
         spec = self.acts.get(act_name(act))
         return spec.modality if spec is not None else None
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
+        """The other modalities ``act`` needs to be still."""
         spec = self.acts.get(act_name(act))
         return spec.also_uses if spec is not None else ()
 
     def start(self, act: Term) -> None:
+        """Begin ``act`` as a SimPy process (failing soon when the body has no such act)."""
         spec = self.acts.get(act_name(act))
         if spec is None:
             self._fail_soon(act, f"{act} is not an act of this body")
@@ -224,6 +233,7 @@ class SimBody:
         proc.callbacks.append(functools.partial(self._finished, act, spec.modality))
 
     def stop(self, act: Term) -> None:
+        """Interrupt ``act``'s process, unless it is over or being stopped already."""
         proc = self._procs.get(act)
         if proc is None or not proc.is_alive or act in self._stopping:
             return  # over already (its end will be reported), or being stopped
@@ -236,12 +246,16 @@ class SimBody:
     # ------------------------------------------------------------------ hooks
 
     def on_start(self, act: Term) -> None:
-        """Called as ``act`` starts, before its process first runs (beliefs an act ends
-        when it starts can be withdrawn here with :meth:`sense`)."""
+        """Called as ``act`` starts, before its process first runs.
+
+        Beliefs an act ends when it starts can be withdrawn here with :meth:`sense`.
+        """
 
     def on_end(self, act: Term, phase: str) -> None:
-        """Called as ``act`` is over (``end``, ``fail`` or ``stop``), before its percepts
-        are delivered and its end reported (what the body senses after every act)."""
+        """Called as ``act`` is over, before its percepts are delivered and its end reported.
+
+        ``end``, ``fail`` or ``stop``. What the body senses after every act.
+        """
 
     # ------------------------------------------------------------------ for the acts
 
@@ -253,11 +267,13 @@ class SimBody:
         *,
         event: bool = False,
     ) -> None:
-        """A percept of kind ``kind``: ``believe`` now holds, ``retract`` no longer does.
-        Delivered with the other percepts of the instant, after the current process yields
-        (or with the end of the act that sensed it). A later percept of the instant wins:
-        its retraction cancels an earlier pending belief. ``event``: believed for the
-        instant only."""
+        """A percept of kind ``kind``.
+
+        ``believe`` now holds, ``retract`` no longer does. Delivered with the other percepts
+        of the instant, after the current process yields (or with the end of the act that
+        sensed it). A later percept of the instant wins: its retraction cancels an earlier
+        pending belief. ``event``: believed for the instant only.
+        """
         beliefs = [as_term(b) for b in believe]
         retractions = [as_term(r) for r in retract]
         if retractions:
@@ -276,15 +292,19 @@ class SimBody:
             self._later(self._settle)
 
     def world(self, text: str) -> None:
-        """A line in the world's own voice (``The robot stops in the corridor.``): a
-        ``world`` record. An :class:`~sneps.agent.Agent` puts it in its transcript too
-        (``**...**``); ``sneps run --acts`` prints it (:mod:`sneps.simrun`)."""
+        """A line in the world's own voice (``The robot stops in the corridor.``).
+
+        A ``world`` record. An :class:`~sneps.agent.Agent` puts it in its transcript too
+        (``**...**``); ``sneps run --acts`` prints it (:mod:`sneps.simrun`).
+        """
         self.record({"type": "world", "text": text})
 
     def work(self, key: Hashable, seconds: float) -> ActProcess:
-        """Wait until ``seconds`` of work on ``key`` (usually the act) are done, counting the
-        work done before a stop: ``yield from self.work(act, 5.0)`` stopped after 2 s waits
-        3 s when the act is started again. The progress is forgotten once the work is done."""
+        """Wait until ``seconds`` of work on ``key`` are done, counting the work done before a stop.
+
+        Usually the act. ``yield from self.work(act, 5.0)`` stopped after 2 s waits 3 s when
+        the act is started again. The progress is forgotten once the work is done.
+        """
         done = self._progress.get(key, 0.0)
         began = self.env.now
         try:

@@ -57,13 +57,16 @@ def load_acts_module(path: str) -> ActsModule:
     """The ``ACTS`` (or ``register()``) and ``BODY`` of the Python module file ``path``.
 
     A module with a ``BODY`` needs no ``ACTS``; one with neither is refused
-    (:class:`~sneps.errors.SnepsError`)."""
+    (:class:`~sneps.errors.SnepsError`).
+    """
     module = import_acts_module(path)
     body = getattr(module, "BODY", None)
     if body is not None and not callable(body):
         raise SnepsError(f"--acts {path}: BODY must be a SimBody subclass or a function of a "
                          "SimPy environment returning a body")
-    has_acts = getattr(module, "ACTS", None) is not None or callable(getattr(module, "register", None))
+    has_acts = getattr(module, "ACTS", None) is not None or callable(
+        getattr(module, "register", None)
+    )
     if not has_acts and body is None:
         raise SnepsError(f"--acts {path}: the module must define ACTS (a dict of name to "
                          "function) or BODY (a SimBody)")
@@ -75,7 +78,8 @@ def load_acts_module(path: str) -> ActsModule:
 class SimulatedWorld:
     """A body in a SimPy environment serving a session's executive (see the module's text).
 
-    Called after each command of the session, it runs the world until it is quiet."""
+    Called after each command of the session, it runs the world until it is quiet.
+    """
 
     def __init__(self, session: Session, make_body: BodyFactory, limit: float = MAX_TIME) -> None:
         self.session = session
@@ -122,8 +126,10 @@ class SimulatedWorld:
 
 
 def simulate(session: Session, make_body: BodyFactory, limit: float = MAX_TIME) -> SimulatedWorld:
-    """Give ``session`` the body ``make_body`` makes, in simulated time: the world runs
-    after each of its commands (``session.after_command``)."""
+    """Give ``session`` the body ``make_body`` makes, in simulated time.
+
+    The world runs after each of its commands (``session.after_command``).
+    """
     world = SimulatedWorld(session, make_body, limit)
     session.after_command = world
     return world

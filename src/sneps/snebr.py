@@ -47,9 +47,11 @@ ORDERS = ("null-order", "fluent", "source", "explicit")
 
 @dataclass(frozen=True)
 class Contradiction:
-    """``proposition`` came to hold while ``against`` (its complement, or a ``nor`` of which
-    it is an argument) did: each with its supports, and the minimal sets of hypotheses
-    known to be inconsistent (nogoods)."""
+    """``proposition`` came to hold while ``against`` did.
+
+    ``against`` is its complement, or a ``nor`` of which it is an argument; each comes with
+    its supports, and the minimal sets of hypotheses known to be inconsistent (nogoods).
+    """
 
     proposition: Term
     against: Term
@@ -60,8 +62,11 @@ class Contradiction:
 
 @dataclass(frozen=True)
 class Choice:
-    """What the user is asked: ``kind`` is ``"mode"`` (the options ``a c r d``) or
-    ``"culprit"`` (choose one of ``candidates`` by number, 1 first)."""
+    """What the user is asked.
+
+    ``kind`` is ``"mode"`` (the options ``a c r d``) or ``"culprit"`` (choose one of
+    ``candidates`` by number, 1 first).
+    """
 
     kind: str
     contradiction: Contradiction
@@ -73,9 +78,11 @@ Chooser = Callable[[Choice], str | None]  # None: no answer (automatic revision 
 
 @dataclass
 class Revision:
-    """What was done about one contradiction: ``how`` is ``auto``, ``manual``, ``continue``
-    (both stay, the context is known to be inconsistent) or ``discard`` (the new hypothesis
-    taken back)."""
+    """What was done about one contradiction.
+
+    ``how`` is ``auto``, ``manual``, ``continue`` (both stay, the context is known to be
+    inconsistent) or ``discard`` (the new hypothesis taken back).
+    """
 
     contradiction: Contradiction
     how: str
@@ -85,12 +92,14 @@ class Revision:
 
 
 class BeliefRevision:
-    """SNeBR over a knowledge base. ``holds`` answers a ground question with inference (the
-    ``explicit`` and ``source`` orderings ask ``IsLessEntrenched``, ``HasSource``,
-    ``IsBetterSource``); ``ask`` lists the believed instances of a pattern; ``choose`` asks
-    the user (None: nobody to ask, so automatic revision); ``name`` names a proposition for
-    ties broken in ``auto`` tie mode (SNePS: the lexicographic order of wff names; by default
-    the order told)."""
+    """SNeBR over a knowledge base.
+
+    ``holds`` answers a ground question with inference (the ``explicit`` and ``source``
+    orderings ask ``IsLessEntrenched``, ``HasSource``, ``IsBetterSource``); ``ask`` lists
+    the believed instances of a pattern; ``choose`` asks the user (None: nobody to ask, so
+    automatic revision); ``name`` names a proposition for ties broken in ``auto`` tie mode
+    (SNePS: the lexicographic order of wff names; by default the order told).
+    """
 
     def __init__(
         self, kb: KnowledgeBase, holds: Holds | None = None, ask: Ask | None = None,
@@ -163,24 +172,30 @@ class BeliefRevision:
         )
 
     def known_nogoods(self, hypotheses: Iterable[Term] | None = None) -> list[frozenset[Term]]:
-        """The minimal nogoods met so far that are within ``hypotheses`` (by default, the
-        current context's): a context with one is already known to be contradictory, and
-        the manual has SNeBR warn whoever makes it."""
+        """The minimal nogoods met so far that are within ``hypotheses``.
+
+        ``hypotheses`` are by default the current context's. A context with a nogood is
+        already known to be contradictory, and the manual has SNeBR warn whoever makes it.
+        """
         hs = set(self.kb.hypotheses if hypotheses is None else hypotheses)
         return [ng for ng in self.nogoods if ng <= hs]
 
     def prioritize(self, p: Term) -> None:
-        """Prioritized belief revision (the manual: the SNeRE ``believe`` act): ``p`` is
-        more entrenched than any other possible culprit in the revision of the
+        """Prioritized belief revision (the manual: the SNeRE ``believe`` act).
+
+        ``p`` is more entrenched than any other possible culprit in the revision of the
         contradictions noted until the next :meth:`settle`, and is not offered to the user
-        as a culprit; it is a culprit only of a nogood of prioritized propositions alone."""
+        as a culprit; it is a culprit only of a nogood of prioritized propositions alone.
+        """
         self.prioritized.add(p)
 
     # ------------------------------------------------------------------ revision
 
     def settle(self) -> list[Revision]:
-        """Revise every contradiction noted since the last time (those that inference
-        during revision brings too); returns what was done, in order."""
+        """Revise every contradiction noted since the last time; returns what was done, in order.
+
+        Those that inference during revision brings are revised too.
+        """
         done: list[Revision] = []
         while self._pending:
             p, comp = self._pending.pop(0)
@@ -224,8 +239,11 @@ class BeliefRevision:
                 self.nogoods.append(s)
 
     def _discard(self, c: Contradiction) -> Revision:
-        """Take back the input that led to the contradiction: the newest hypothesis of the
-        new proposition's origin sets (the proposition itself when it was told)."""
+        """Take back the input that led to the contradiction.
+
+        The newest hypothesis of the new proposition's origin sets (the proposition itself
+        when it was told).
+        """
         kb = self.kb
         told = [h for ng in c.nogoods for h in ng if h in kb.hypotheses]
         newest = c.proposition if c.proposition in kb.hypotheses else max(told, key=kb.order_told)
@@ -251,8 +269,10 @@ class BeliefRevision:
     # ------------------------------------------------------------------ choosing
 
     def _least(self, c: Contradiction, ng: tuple[Term, ...]) -> Term:
-        """The least entrenched hypothesis of the nogood ``ng``: those no other is strictly
-        below, ties broken by the tie mode."""
+        """The least entrenched hypothesis of the nogood ``ng``.
+
+        Those no other is strictly below, ties broken by the tie mode.
+        """
         ele = self.orders.get(self.order, self.orders["null-order"])
         ng = tuple(a for a in ng if a not in self.prioritized) or ng
 
@@ -299,12 +319,14 @@ class BeliefRevision:
     # ------------------------------------------------------------------ orderings
 
     def _ask_entrenchment(self, c: Contradiction) -> None:
-        """Ask, of each possible culprit ``h`` (in the order told), what it is less
-        entrenched than (``IsLessEntrenched(h, ?x)``), by inference, as SNePS 2.8's
-        ``explicit`` ordering does: what that derives (the transitive closure of a rule
-        such as ``{IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=>
+        """Ask of each possible culprit ``h`` what it is less entrenched than, by inference.
+
+        The culprits are asked in the order told (``IsLessEntrenched(h, ?x)``), as SNePS
+        2.8's ``explicit`` ordering does: what that derives (the transitive closure of a
+        rule such as ``{IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=>
         IsLessEntrenched(x, z)``) stays believed, and the pairwise questions of
-        :meth:`_explicit` find it."""
+        :meth:`_explicit` find it.
+        """
         seen: set[Term] = set()
         for ng in c.nogoods:
             for h in ng:

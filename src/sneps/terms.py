@@ -82,8 +82,11 @@ _RESERVED = frozenset(
 
 
 class Term:
-    """The root of all terms. Terms are immutable and interned: compare them with ``is``
-    or ``==`` (which is identity) and use them as dictionary keys."""
+    """The root of all terms.
+
+    Terms are immutable and interned: compare them with ``is`` or ``==`` (which is identity)
+    and use them as dictionary keys.
+    """
 
     __slots__ = ("_text", "_ground", "__weakref__")
     _table: ClassVar[dict[tuple[Any, ...], Term]] = {}
@@ -159,8 +162,10 @@ class Term:
 
 
 class Constant(Term):
-    """An identifier, a number or a string. ``kind`` is ``"symbol"``, ``"number"`` or
-    ``"string"``."""
+    """An identifier, a number or a string.
+
+    ``kind`` is ``"symbol"``, ``"number"`` or ``"string"``.
+    """
 
     __slots__ = ("name", "kind")
     name: str
@@ -176,9 +181,11 @@ class Constant(Term):
 
 
 class Variable(Term):
-    """A variable: ``x`` bound by a quantifier, or a query variable ``?x`` (its name keeps
-    the question mark). Names starting with ``#`` are the engine's own and cannot be
-    written in SNePSLOG."""
+    """A variable.
+
+    ``x`` bound by a quantifier, or a query variable ``?x`` (its name keeps the question
+    mark). Names starting with ``#`` are the engine's own and cannot be written in SNePSLOG.
+    """
 
     __slots__ = ("name",)
     name: str
@@ -249,8 +256,11 @@ class AndOr(Term):
 
 
 class Thresh(Term):
-    """``thresh(lo, hi){P1, ..., Pn}``: fewer than ``lo`` or more than ``hi`` of the Pi are
-    true (the negation of ``andor(lo, hi)``). ``iff{...}`` is ``thresh(1, n-1)``."""
+    """``thresh(lo, hi){P1, ..., Pn}``.
+
+    Fewer than ``lo`` or more than ``hi`` of the Pi are true (the negation of ``andor(lo,
+    hi)``). ``iff{...}`` is ``thresh(1, n-1)``.
+    """
 
     __slots__ = ("lo", "hi", "args")
     lo: int
@@ -266,9 +276,12 @@ class Thresh(Term):
 
 
 class Entail(Term):
-    """An entailment ``ants => cqs``. ``threshold`` is how many antecedents must be true:
-    1 for or-entailment (``=>``, ``v=>``), ``len(ants)`` for and-entailment (``&=>``), any
-    ``i`` for numerical entailment (``i=>``). ``kind`` is ``"or"``, ``"and"`` or ``"num"``."""
+    """An entailment ``ants => cqs``.
+
+    ``threshold`` is how many antecedents must be true: 1 for or-entailment (``=>``,
+    ``v=>``), ``len(ants)`` for and-entailment (``&=>``), any ``i`` for numerical entailment
+    (``i=>``). ``kind`` is ``"or"``, ``"and"`` or ``"num"``.
+    """
 
     __slots__ = ("kind", "threshold", "ants", "cqs")
     kind: str
@@ -298,9 +311,11 @@ class All(Term):
 
 
 class NExists(Term):
-    """``nexists(lo, hi, total)(x, ...)({A...}: {C...})``: of the ``total`` individuals that
-    satisfy every A, at least ``lo`` and at most ``hi`` also satisfy every C. An
-    unspecified number (``_``) is ``None``."""
+    """``nexists(lo, hi, total)(x, ...)({A...}: {C...})``.
+
+    Of the ``total`` individuals that satisfy every A, at least ``lo`` and at most ``hi``
+    also satisfy every C. An unspecified number (``_``) is ``None``.
+    """
 
     __slots__ = ("lo", "hi", "total", "vars", "ants", "cqs")
     lo: int | None
@@ -411,8 +426,10 @@ def app(functor: str, *args: Term) -> Term:
 
 
 def app0(functor: str) -> Term:
-    """The functional term ``functor()`` of no arguments (a term of its own, printed
-    ``functor()``, not the constant ``functor``)."""
+    """The functional term ``functor()`` of no arguments.
+
+    A term of its own, printed ``functor()``, not the constant ``functor``.
+    """
     result: App = App._intern(("a", functor, ()), functor=functor, args=())
     return result
 
@@ -428,17 +445,22 @@ def tset(items: Iterable[Term]) -> Term:
 
 
 def members(t: Term) -> tuple[Term, ...]:
-    """The members of a set, in their printed order, or ``(t,)`` for any other term. (The
-    order is the text's, not the hashes': acts and beliefs taken from a set follow it in every
-    process.)"""
+    """The members of a set, in their printed order, or ``(t,)`` for any other term.
+
+    (The order is the text's, not the hashes': acts and beliefs taken from a set follow it
+    in every process.)
+    """
     if isinstance(t, TermSet):
         return tuple(sorted(t.items, key=str))
     return (t,)
 
 
 def neg(p: Term) -> Term:
-    """``~p``. The negation of a connective is the dual connective (``~andor(i, j)`` is
-    ``thresh(i, j)`` and back), as in SNePS; ``~~p`` is ``p``."""
+    """``~p``.
+
+    The negation of a connective is the dual connective (``~andor(i, j)`` is ``thresh(i,
+    j)`` and back), as in SNePS; ``~~p`` is ``p``.
+    """
     if isinstance(p, Not):
         return p.arg  # ~~p is p, as ~andor(0, 0){p} is thresh(0, 0){p}
     if isinstance(p, AndOr):
@@ -464,8 +486,11 @@ def _flat(args: Iterable[Term]) -> frozenset[Term]:
 
 
 def andor(lo: int, hi: int, args: Iterable[Term]) -> Term:
-    """``andor(lo, hi){args}``. ``andor(0, 0){P}`` is ``~P`` and ``andor(1, 1){P}`` is ``P``.
-    Sets among ``args`` are spliced in (once)."""
+    """``andor(lo, hi){args}``.
+
+    ``andor(0, 0){P}`` is ``~P`` and ``andor(1, 1){P}`` is ``P``. Sets among ``args`` are
+    spliced in (once).
+    """
     return _andor(lo, hi, _flat(args))
 
 
@@ -484,8 +509,10 @@ def _andor(lo: int, hi: int, frozen: frozenset[Term]) -> Term:
 
 
 def thresh(lo: int, hi: int, args: Iterable[Term]) -> Term:
-    """``thresh(lo, hi){args}``; ``hi`` defaults (by the parser) to ``n - 1``. Sets among
-    ``args`` are spliced in (once)."""
+    """``thresh(lo, hi){args}``.
+
+    ``hi`` defaults (by the parser) to ``n - 1``. Sets among ``args`` are spliced in (once).
+    """
     return _thresh(lo, hi, _flat(args))
 
 
@@ -522,7 +549,9 @@ def disj(args: Iterable[Term]) -> Term:
     return _andor(1, len(frozen), frozen)
 
 
-def entail(ants: Iterable[Term], cqs: Iterable[Term], kind: str = "or", threshold: int | None = None) -> Term:
+def entail(
+    ants: Iterable[Term], cqs: Iterable[Term], kind: str = "or", threshold: int | None = None
+) -> Term:
     """An entailment. ``kind`` is ``"or"``, ``"and"`` or ``"num"`` (with ``threshold``)."""
     a = _flat(ants)
     c = _flat(cqs)

@@ -79,8 +79,10 @@ def variables(t: Term) -> Iterator[Variable]:
 
 
 def _scoped_parts(u: Term) -> tuple[Iterable[Term], frozenset[Term]]:
-    """The parts of ``u`` in the order their variables are listed, and the variables ``u``
-    binds in them."""
+    """The parts of ``u`` in the order their variables are listed, and the variables it binds.
+
+    The variables are those ``u`` binds in the parts.
+    """
     if isinstance(u, App):
         return u.args, frozenset()
     if isinstance(u, TermSet):

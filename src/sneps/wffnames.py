@@ -54,12 +54,16 @@ class WffTable:
         self.terms: list[Term] = []
 
     def clear(self) -> None:
+        """Forget every number given."""
         self.number.clear()
         self.terms.clear()
 
     def name(self, t: Term) -> str:
-        """``wffN`` of ``t`` (numbered now if it had no number: a proposition that is an
-        atomic symbol, which SNePS 2.8 does not have, is numbered when it is printed)."""
+        """``wffN`` of ``t``.
+
+        Numbered now if it had no number: a proposition that is an atomic symbol, which
+        SNePS 2.8 does not have, is numbered when it is printed.
+        """
         n = self.number.get(t)
         if n is None:
             self.build(t)
@@ -100,10 +104,13 @@ class WffTable:
             stack.extend((p, False) for p in reversed(_parts_in_order(u)))
 
     def build_in_order(self, t: Term, written: Iterable[Term] = (), resolve: bool = False) -> None:
-        """Number ``t`` as SNePS 2.8 does when a command builds it: its parts in the order
-        they were written (``written``, the parser's, which keeps the order of a set's
-        members), then whatever :meth:`build` finds left. ``resolve``: the parts name wffs
-        (``wffN``) to be replaced first. Only the parts that are in ``t`` count."""
+        """Number ``t`` as SNePS 2.8 does when a command builds it.
+
+        Its parts in the order they were written (``written``, the parser's, which keeps the
+        order of a set's members), then whatever :meth:`build` finds left. ``resolve``: the
+        parts name wffs (``wffN``) to be replaced first. Only the parts that are in ``t``
+        count.
+        """
         if t in self.number:
             return
         inside = _subterms(t)
