@@ -72,8 +72,10 @@ _LOADERS = ("builtin_scenario", "load_scenario", "parse_scenario")
 
 
 def __getattr__(name: str) -> Any:
-    """The loaders, which check what the agent needs too, come from :mod:`uxo.scenario`
-    (imported when first asked for: it imports this package)."""
+    """The loaders, which check what the agent needs too, come from :mod:`uxo.scenario`.
+
+    Imported when first asked for: it imports this package.
+    """
     if name in _LOADERS:
         import uxo.scenario
 

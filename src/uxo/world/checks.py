@@ -324,9 +324,11 @@ def _check_fault(i: int, f: Fault, zones: Sequence[Zone], fail: Fail) -> None:
 
 
 def check_scenario(sc: Scenario, vet: Vetting | None = None) -> Scenario:
-    """Check a scenario built in code (or changed with ``dataclasses.replace``) as a file
-    is checked: bounds, zone names and roles, objects in zones, faults, commands (errors at
-    the lines of ``sc.lines`` when it has them). Returns ``sc``; the knowledge is ``vet``'s."""
+    """Check a scenario built in code (or changed with ``dataclasses.replace``) as a file is.
+
+    Bounds, zone names and roles, objects in zones, faults, commands (errors at the lines of
+    ``sc.lines`` when it has them). Returns ``sc``; the knowledge is ``vet``'s.
+    """
     file = sc.file or sc.name
 
     def fail(message: str, path: KeyPath) -> ScenarioError:

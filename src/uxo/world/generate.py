@@ -22,8 +22,10 @@ def generate_field(
     size: float = 500.0,
     robot: RobotSpec | None = None,
 ) -> Scenario:
-    """A scenario with ``n_objects`` objects (about ``uxo_fraction`` of them UXOs), within
-    the bounds a scenario file may ask (``ValueError`` past them)."""
+    """A scenario with ``n_objects`` objects, within the bounds a scenario file may ask.
+
+    About ``uxo_fraction`` of them UXOs. ``ValueError`` past them.
+    """
     if not 0 <= n_objects <= MAX_OBJECTS:
         raise ValueError(f"n_objects must be from 0 to {MAX_OBJECTS}, not {n_objects}")
     if not 100.0 <= size <= COORD_LIMIT - 5.0:

@@ -345,8 +345,10 @@ class _Reader:
 
 
 def _not_utf8(p: Path, err: UnicodeDecodeError) -> ScenarioError:
-    """The error for a file that is not UTF-8, at the line and column of its first bad byte
-    (the file is read again as bytes, to count the lines before it)."""
+    """The error for a file that is not UTF-8, at the line and column of its first bad byte.
+
+    The file is read again as bytes, to count the lines before it.
+    """
     try:
         data = p.read_bytes()
         data.decode("utf-8")

@@ -25,8 +25,11 @@ def int_digits() -> int:
 
 
 def long_integer(text: str) -> tuple[int, int]:
-    """Where the first run of more digits than Python reads as an integer is (strings and
-    comments are not told apart: such a run is rare anywhere): line 1, column 1 if none."""
+    """Where the first run of more digits than Python reads as an integer is.
+
+    Strings and comments are not told apart: such a run is rare anywhere. Line 1, column 1
+    if none.
+    """
     m = re.search(rf"(?<![\w.])[+-]?\d(?:_?\d){{{int_digits()},}}", text)
     return position(text, m.start()) if m else (1, 1)
 
@@ -96,7 +99,10 @@ class Locator:
                     table = tuple(names)
                     self.where.setdefault(table, (lineno, col))
                     continue
-                m = re.match(r"((?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*')(?:\s*\.\s*(?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*'))*)\s*=", stripped)
+                m = re.match(
+                    r"((?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*')(?:\s*\.\s*(?:[A-Za-z0-9_-]+|\"[^\"]*\"|'[^']*'))*)\s*=",
+                    stripped,
+                )
                 if m:
                     path = (*table, *_split_key(m.group(1)))
                     self.where.setdefault(path, (lineno, col))
@@ -113,8 +119,10 @@ class Locator:
 
     def find(self, path: KeyPath, value: bool = False
              ) -> tuple[int | None, int | None, str | None]:
-        """The line, column and text of ``path`` (the column of its value if ``value``), or of
-        its nearest enclosing key or table."""
+        """The line, column and text of ``path``, or of its nearest enclosing key or table.
+
+        The column of its value if ``value``.
+        """
         for k in range(len(path), 0, -1):
             hit = self.where.get(path[:k])
             if hit is not None:
@@ -123,7 +131,9 @@ class Locator:
                     col = self.value_col.get(path, col)
                 return line, col, self.lines[line - 1]
         # ``robot.start = ...`` at the top level: the first key under ``path``
-        under = [hit for p, hit in self.where.items() if len(p) > len(path) and p[: len(path)] == path]
+        under = [
+            hit for p, hit in self.where.items() if len(p) > len(path) and p[: len(path)] == path
+        ]
         if path and under:
             line, col = min(under)
             return line, col, self.lines[line - 1]
@@ -173,8 +183,11 @@ def _scan(text: str, depth: int, in_ml: str | None) -> tuple[int, str | None]:
 
 
 def line_of(lines: Mapping[KeyPath, int], path: KeyPath) -> int | None:
-    """The line of ``path`` in a map made by :attr:`Locator.lines_by_key`, or of its nearest
-    enclosing key, or of the first key under it (as :meth:`Locator.find`)."""
+    """The line of ``path`` in a map made by :attr:`Locator.lines_by_key`.
+
+    Or the line of its nearest enclosing key, or of the first key under it (as
+    :meth:`Locator.find`).
+    """
     for k in range(len(path), 0, -1):
         hit = lines.get(path[:k])
         if hit is not None:

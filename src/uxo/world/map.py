@@ -137,8 +137,10 @@ class _Canvas:
         self.styles[r][c] = style
 
     def zones(self, zones: Iterable[Zone]) -> None:
-        """Fill each zone with its role's mark, then write its name at its top left: the
-        biggest zones first, so that a small one stays visible over a big one."""
+        """Fill each zone with its role's mark, then write its name at its top left.
+
+        The biggest zones first, so that a small one stays visible over a big one.
+        """
         boxes = []
         for z in sorted(zones, key=lambda z: -z.area.width * z.area.height):
             r0, c0 = self.cell(z.area.x0, z.area.y1)

@@ -123,8 +123,11 @@ class Fault:
 
     @property
     def pattern(self) -> str | None:
-        """The TEXT of an ``on`` fault as written: a SNePSLOG term or a bare name, matched
-        against the term of each act and its sub-terms (:mod:`uxo.world.act_match`)."""
+        """The TEXT of an ``on`` fault as written.
+
+        A SNePSLOG term or a bare name, matched against the term of each act and its
+        sub-terms (:mod:`uxo.world.act_match`).
+        """
         return None if self.on is None else self.on.split(":", 1)[1].strip()
 
 
@@ -157,7 +160,10 @@ class Scenario:
         return tuple(z for z in self.zones if z.role == role)
 
     def involves_blowing_up(self, commands: Sequence[str] | None = None) -> bool:
-        """Whether the scenario speaks of blowing UXOs up (:func:`uxo.scenario.involves_blowing_up`)."""
+        """Whether the scenario speaks of blowing UXOs up.
+
+        See :func:`uxo.scenario.involves_blowing_up`.
+        """
         from uxo.scenario import involves_blowing_up
 
         return involves_blowing_up(self, commands)

@@ -22,7 +22,8 @@ reach into that state, are :mod:`~uxo.world.battery` (the level over time),
 The world knows nothing of SNePS: zone roles are data, and what a scenario says to the
 agent is :mod:`uxo.scenario`'s. The one exception is :mod:`~uxo.world.act_match`: the body
 tells the world of each act by its SNePSLOG term, and a fault's ``on`` is matched against
-that term's sub-terms, which takes reading it (and its errors are SNePS's located errors). It is deterministic: the same
+that term's sub-terms, which takes reading it (and its errors are SNePS's located errors).
+It is deterministic: the same
 scenario gives the same lines and percepts at the same times (``rng``, seeded with the
 scenario's seed, is the only source of chance any extension may use).
 """
