@@ -30,7 +30,9 @@ def _port(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a port number (0 to 65535), not {text!r}") from None
+        raise argparse.ArgumentTypeError(
+            f"must be a port number (0 to 65535), not {text!r}"
+        ) from None
     if not 0 <= value <= 65535:
         raise argparse.ArgumentTypeError(f"must be a port number (0 to 65535), not {text!r}")
     return value
@@ -73,14 +75,18 @@ def report(ns: argparse.Namespace) -> int:
         why = err.strerror if isinstance(err, OSError) and err.strerror else str(err)
         sys.stderr.write(f"{ns.log}: error: cannot read: {why}\n")
         return 2
-    model = build_model(records, title=ns.title if ns.title is not None else os.path.basename(ns.log))
+    model = build_model(
+        records, title=ns.title if ns.title is not None else os.path.basename(ns.log)
+    )
     out = ns.output
     if out is None and ns.png is None:
         base, _ = os.path.splitext(ns.log)
         out = base + ".html"
     if out is not None:
         if os.path.abspath(out) == os.path.abspath(ns.log):
-            sys.stderr.write(f"{out}: error: the page would overwrite the log: give -o another file\n")
+            sys.stderr.write(
+                f"{out}: error: the page would overwrite the log: give -o another file\n"
+            )
             return 2
         try:
             with open(out, "w", encoding="utf-8") as f:
@@ -106,8 +112,11 @@ def report(ns: argparse.Namespace) -> int:
 
 
 class _Tap:
-    """The run's sink: every record to the page's hub; to the log file, the inspector's records
-    only when ``--inspect`` asked for them."""
+    """The run's sink.
+
+    Every record to the page's hub; to the log file, the inspector's records only when
+    ``--inspect`` asked for them.
+    """
 
     def __init__(self, log: Sink | None, hub: Hub | None, inspect: bool) -> None:
         self.log = log
@@ -122,8 +131,10 @@ class _Tap:
 
 
 class Inspection:
-    """What ``--inspect`` and ``--web`` add to a run: the sink to give the mission
-    (:attr:`sink`), then :meth:`attach` once it is built."""
+    """What ``--inspect`` and ``--web`` add to a run.
+
+    The sink to give the mission (:attr:`sink`), then :meth:`attach` once it is built.
+    """
 
     def __init__(self, ns: argparse.Namespace, events: IO[str] | None, title: str) -> None:
         self.inspect = bool(getattr(ns, "inspect", False))
@@ -158,7 +169,9 @@ class Inspection:
         try:
             self.page = WebPage(self.hub, self.port)
         except OSError as err:
-            return f"uxo: error: cannot serve the page on 127.0.0.1:{self.port}: {err.strerror or err}"
+            return (
+                f"uxo: error: cannot serve the page on 127.0.0.1:{self.port}: {err.strerror or err}"
+            )
         sys.stderr.write(f"uxo: the mind inspector is at {self.page.url}\n")
         sys.stderr.flush()
         return None

@@ -131,7 +131,7 @@ def _handler(hub: Hub, page: bytes, port: Callable[[], int]) -> type[BaseHTTPReq
     class Handler(BaseHTTPRequestHandler):
         server_version = "uxo-inspector"
 
-        def log_message(self, format: str, *args: Any) -> None:  # noqa: A002 - the base's name
+        def log_message(self, format: str, *args: Any) -> None:  # the base class names it so
             pass
 
         def _host_ok(self) -> bool:
@@ -150,7 +150,7 @@ def _handler(hub: Hub, page: bytes, port: Callable[[], int]) -> type[BaseHTTPReq
             if body and self.command != "HEAD":
                 self.wfile.write(body)
 
-        def do_GET(self) -> None:  # noqa: N802 - the base's name
+        def do_GET(self) -> None:  # the base class names it so
             if not self._host_ok():
                 return
             url = urlsplit(self.path)
@@ -161,7 +161,7 @@ def _handler(hub: Hub, page: bytes, port: Callable[[], int]) -> type[BaseHTTPReq
             else:
                 self._send(404, b"not found\n", "text/plain")
 
-        def do_POST(self) -> None:  # noqa: N802 - the base's name
+        def do_POST(self) -> None:  # the base class names it so
             if not self._host_ok():
                 return
             if urlsplit(self.path).path != "/tell":
@@ -204,10 +204,13 @@ def _tell_reply(hub: Hub, headers: Any, rfile: Any) -> tuple[int, bytes]:
 
 def repl_web(mission: Mission, hub: Hub, speed: float | None, *, interactive: bool,
              prompt: Callable[[], str], live_clock: Any = None) -> None:
-    """``uxo repl --web``: sentences typed at the prompt and told from the page, in the order
-    they come; the world runs in real time (``speed``) or, with ``--fast``, until quiet after
-    each. It ends at "quit" (typed or told), or Ctrl-C; the end of standard input does not end
-    it while the page is up."""
+    """``uxo repl --web``.
+
+    Sentences typed at the prompt and told from the page, in the order they come; the world
+    runs in real time (``speed``) or, with ``--fast``, until quiet after each. It ends at
+    "quit" (typed or told), or Ctrl-C; the end of standard input does not end it while the
+    page is up.
+    """
     from uxo.repl import QUIT
 
     def read() -> None:

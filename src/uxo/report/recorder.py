@@ -76,8 +76,7 @@ class InspectorRecorder:
     # ------------------------------------------------------------------ installing
 
     def install(self) -> None:
-        """Make this recorder the mission's sink, write the ``scene``, observe decisions and
-        steps."""
+        """Make this recorder the mission's sink, write the scene, observe decisions and steps."""
         m = self.mission
         self._scene()
         m.sink = self
@@ -163,8 +162,11 @@ class InspectorRecorder:
         self._emit(rec)
 
     def _signature(self) -> tuple[Any, ...]:
-        """What changes whenever an object does: the counts of the world's indexes of the
-        objects on the ground and not yet examined, and what the robot holds."""
+        """What changes whenever an object does.
+
+        The counts of the world's indexes of the objects on the ground and not yet examined,
+        and what the robot holds.
+        """
         w = self.world
         pending = getattr(w, "_pending", None)
         ground = getattr(w, "_on_ground", None)
@@ -187,8 +189,14 @@ class InspectorRecorder:
             return
         for key, c in self._charges.items():
             if key not in armed:
-                self._emit({"type": "blast", "at": _pt(c.at), "radius": self.world.spec.blast_radius,
-                            "dud": bool(c.dud)})
+                self._emit(
+                    {
+                        "type": "blast",
+                        "at": _pt(c.at),
+                        "radius": self.world.spec.blast_radius,
+                        "dud": bool(c.dud),
+                    }
+                )
         for key, c in armed.items():
             if key not in self._charges:
                 self._emit({"type": "charge", "at": _pt(c.at), "explodes": round(c.explodes, 6)})
