@@ -43,8 +43,10 @@ def _quiet_worker() -> None:
 
 
 def local_results(jobs: Iterator[Job], workers: int = 1) -> Iterator[dict[str, Any]]:
-    """Each job's record as it finishes, run here (``workers == 1``) or in a pool of
-    ``workers`` processes."""
+    """Each job's record as it finishes, run here or in a pool of ``workers`` processes.
+
+    ``workers == 1``.
+    """
     if workers <= 1:
         for job in jobs:
             yield run_job(job)
@@ -75,8 +77,10 @@ def _batches(jobs: Iterator[Job], size: int) -> Iterator[list[Job]]:
 
 def ray_results(jobs: Iterator[Job], address: str = "auto",
                 batch: int = 8) -> Iterator[dict[str, Any]]:
-    """Each job's record as its batch finishes, run as Ray tasks on the cluster at
-    ``address``; :class:`RayUnavailable` when Ray is not installed or not reachable."""
+    """Each job's record as its batch finishes, run as Ray tasks on the cluster at ``address``.
+
+    :class:`RayUnavailable` when Ray is not installed or not reachable.
+    """
     try:
         ray: Any = importlib.import_module("ray")  # an optional extra: typed loosely
     except ImportError:

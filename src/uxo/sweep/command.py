@@ -1,4 +1,6 @@
-"""The ``uxo sweep`` command (CONTRACT section 3)::
+"""The ``uxo sweep`` command.
+
+Its usage (CONTRACT section 3)::
 
     uxo sweep [--worlds N] [--seed N] [--workers N | --ray ADDRESS|auto|local]
               [--spec FILE.toml] [--kb FILE]... [--out DIR] [--resume]
@@ -178,8 +180,10 @@ def _jobs(spec: SweepSpec, seed: int, worlds: int, arms: list[Arm],
 def _sweep(ns: argparse.Namespace, spec: SweepSpec, seed: int, worlds: int, arms: list[Arm],
            done: dict[str, dict[str, Any]], todo: int, results: ResultsFile,
            logs: dict[str, str]) -> int:
-    """Run what is to do, each record into ``done`` and the results file as it comes; 0, or
-    130 when interrupted, 2 when the back end cannot be had."""
+    """Run what is to do, each record into ``done`` and the results file as it comes.
+
+    0, or 130 when interrupted, 2 when the back end cannot be had.
+    """
     from rich.console import Console
     from rich.progress import (
         BarColumn,

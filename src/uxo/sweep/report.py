@@ -3,14 +3,16 @@
 A run succeeds when its verdict is ``ok`` or ``expected`` (:mod:`uxo.sweep.runner`). The
 summary gives, for each arm (each ``--kb``), the success rate with its 95 % Wilson interval
 over all worlds and by group: by fault kind (a world with two kinds counts in both; ``none``
-for a world without faults), by number of objects, by field size, by mission (its commands), by layout, and by whether the scenario's own checks warned of
+for a world without faults), by number of objects, by field size, by mission (its
+commands), by layout, and by whether the scenario's own checks warned of
 the world (:func:`uxo.scenario.warnings`: a failure they did not foresee is the agent's).
 With two arms it adds, for each group, the paired difference and the exact McNemar
 p-value (:mod:`uxo.sweep.stats`).
 
 A run is *surprising* when it succeeded but logged a warning, or took more than
 :data:`SLOW_FACTOR` times the median simulated time of the successful runs of its mission
-with about as many objects (the same group of the summary, among 10 runs or more); with two arms, every world where the arms' successes differ is surprising
+with about as many objects (the same group of the summary, among 10 runs or more); with
+two arms, every world where the arms' successes differ is surprising
 too. Every failing run (``fail``, ``error``) and every surprising one gets a reproducer: its
 world as a scenario TOML, with the command that replays it and the SHA-256 its event log
 must have, under ``DIR/reproducers/{fail,surprising,ab}/``.
@@ -80,8 +82,11 @@ def _ab(a: dict[int, dict[str, Any]], b: dict[int, dict[str, Any]],
 
 
 def summarize(records: Iterable[dict[str, Any]], arms: Sequence[str]) -> dict[str, Any]:
-    """The summary of the records: per arm, the overall rate and each group's (see the
-    module's docstring); with two arms, ``ab``, the comparison of the second with the first."""
+    """The summary of the records.
+
+    Per arm, the overall rate and each group's (see the module's docstring); with two arms,
+    ``ab``, the comparison of the second with the first.
+    """
     by_arm: dict[str, dict[int, dict[str, Any]]] = {a: {} for a in arms}
     for r in records:
         if r["arm"] in by_arm:
@@ -206,8 +211,11 @@ def write_summary(summary: dict[str, Any], out: Path) -> None:
 
 
 def plot(summary: dict[str, Any], path: Path) -> bool:
-    """``path`` (PNG): the success rate, with its interval, by number of objects and by
-    fault kind, for each arm; ``False`` when matplotlib is not installed."""
+    """Plot the success rates to ``path`` (PNG).
+
+    The success rate, with its interval, by number of objects and by fault kind, for each
+    arm; ``False`` when matplotlib is not installed.
+    """
     try:
         import matplotlib
 
@@ -280,10 +288,12 @@ def _replay(path: str, kb: Sequence[str]) -> str:
 def write_reproducers(out: Path, records: Iterable[dict[str, Any]],
                       arms: dict[str, list[str]], toml_of: Callable[[int], str],
                       logs: dict[str, str]) -> list[Path]:
-    """Write the reproducer of every failing and surprising run (see the module's docstring)
-    in ``out/reproducers/``; ``arms`` maps each arm to its ``--kb`` paths, ``toml_of(i)``
+    """Write the reproducer of every failing and surprising run in ``out/reproducers/``.
+
+    See the module's docstring. ``arms`` maps each arm to its ``--kb`` paths, ``toml_of(i)``
     gives world ``i``'s scenario text, ``logs`` the event logs kept by key (written beside
-    the reproducer as ``NAME.jsonl``). Returns the files written."""
+    the reproducer as ``NAME.jsonl``). Returns the files written.
+    """
     rows = sorted(records, key=lambda r: (r["world"], r["arm"]))
     odd = surprising(rows, list(arms))
     by_world: dict[int, dict[str, dict[str, Any]]] = defaultdict(dict)

@@ -1,7 +1,8 @@
-"""The results of a sweep on disk: ``results.jsonl`` (a record a line, appended as each run
-finishes), ``sweep.json`` (what the sweep was: its seed, spec and knowledge, so that
-``--resume`` goes on only with the same sweep) and ``results.csv`` (every record, sorted by
-world, written at the end).
+"""The results of a sweep on disk.
+
+``results.jsonl`` (a record a line, appended as each run finishes), ``sweep.json`` (what the
+sweep was: its seed, spec and knowledge, so that ``--resume`` goes on only with the same
+sweep) and ``results.csv`` (every record, sorted by world, written at the end).
 """
 
 from __future__ import annotations
@@ -38,8 +39,10 @@ class ResultsFile:
         self._out: IO[str] | None = None
 
     def load(self) -> dict[str, dict[str, Any]]:
-        """The records in the file, by key (``"WORLD:ARM"``); the file is cut back to its
-        last whole line."""
+        """The records in the file, by key (``"WORLD:ARM"``).
+
+        The file is cut back to its last whole line.
+        """
         out: dict[str, dict[str, Any]] = {}
         if not self.path.exists():
             return out
@@ -64,7 +67,7 @@ class ResultsFile:
         """Write a record (without its ``log``) and flush it."""
         if self._out is None:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._out = open(self.path, "a", encoding="utf-8")
+            self._out = open(self.path, "a", encoding="utf-8")  # noqa: SIM115 - open until close()
         kept = {k: v for k, v in record.items() if k != "log"}
         self._out.write(json.dumps(kept, sort_keys=True) + "\n")
         self._out.flush()

@@ -1,5 +1,7 @@
-"""Running one world: the scenario as ``uxo run`` reads it, some knowledge, and what the
-run gives (its result record).
+"""Running one world.
+
+The scenario as ``uxo run`` reads it, some knowledge, and what the run gives (its result
+record).
 
 :func:`run_job` is what every back end calls, in whatever process: it reads the world's
 TOML with :func:`uxo.scenario.parse_scenario`, builds :class:`uxo.mission.Mission` exactly
@@ -35,8 +37,11 @@ __all__ = ["Arm", "Job", "run_batch", "run_job", "verdict"]
 
 @dataclass(frozen=True, slots=True)
 class Arm:
-    """The knowledge a world is run with: the agent's own and ``kb`` files (``--kb``), each
-    with the SHA-256 of its text, so that a worker can tell it has the same file."""
+    """The knowledge a world is run with.
+
+    The agent's own and ``kb`` files (``--kb``), each with the SHA-256 of its text, so that
+    a worker can tell it has the same file.
+    """
 
     label: str
     kb: tuple[tuple[str, str], ...] = ()
@@ -50,8 +55,11 @@ class Arm:
 
 @dataclass(frozen=True, slots=True)
 class Job:
-    """One run: world ``world`` (its scenario TOML) with the knowledge of ``arm``; ``meta``
-    is copied into the result."""
+    """One run.
+
+    World ``world`` (its scenario TOML) with the knowledge of ``arm``; ``meta`` is copied
+    into the result.
+    """
 
     world: int
     name: str
@@ -112,8 +120,11 @@ def verdict(end: dict[str, Any], percepts: set[str]) -> tuple[str, str]:
 
 
 def run_job(job: Job) -> dict[str, Any]:
-    """Run ``job``; its result record (see the module's docstring). The event log's text is
-    in ``log`` when the verdict is ``fail`` and ``job.keep_log``."""
+    """Run ``job``.
+
+    Its result record (see the module's docstring). The event log's text is in ``log`` when
+    the verdict is ``fail`` and ``job.keep_log``.
+    """
     from uxo.mission import Mission
     from uxo.scenario import parse_scenario
 
@@ -141,8 +152,10 @@ def run_job(job: Job) -> dict[str, Any]:
 
 
 def _measures(text: str) -> dict[str, Any]:
-    """What a run's event log says: the ``end`` record's keys, counts of its records, the
-    verdict, the log's SHA-256."""
+    """What a run's event log says.
+
+    The ``end`` record's keys, counts of its records, the verdict, the log's SHA-256.
+    """
     types: Counter[str] = Counter()
     phases: Counter[str] = Counter()
     percepts: set[str] = set()

@@ -43,8 +43,11 @@ class SpecError(ScenarioError):
 
 @dataclass(frozen=True, slots=True)
 class Draw:
-    """A value drawn for each world: ``fixed`` (one value), ``range`` (``lo``..``hi``,
-    both included) or ``choice`` (one of ``values``)."""
+    """A value drawn for each world.
+
+    ``fixed`` (one value), ``range`` (``lo``..``hi``, both included) or ``choice`` (one of
+    ``values``).
+    """
 
     how: str
     values: tuple[Any, ...]
@@ -314,8 +317,11 @@ def default_spec() -> SweepSpec:
 
 
 def parse_spec(text: str, file: str = "<spec>") -> SweepSpec:
-    """Read a spec's TOML text; each key left out is the default spec's
-    (:data:`DEFAULT_TEXT`). Raises :class:`SpecError`, located at its line."""
+    """Read a spec's TOML text.
+
+    Each key left out is the default spec's (:data:`DEFAULT_TEXT`). Raises
+    :class:`SpecError`, located at its line.
+    """
     return _read(text, file, default_spec())
 
 

@@ -19,8 +19,10 @@ Z95 = 1.959963984540054
 
 
 def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """The 95 % (by default) Wilson interval of ``successes`` out of ``n``; ``(0, 1)`` for
-    no runs."""
+    """The 95 % (by default) Wilson interval of ``successes`` out of ``n``.
+
+    ``(0, 1)`` for no runs.
+    """
     if n <= 0:
         return 0.0, 1.0
     p = successes / n
@@ -37,8 +39,11 @@ def _binom_cdf(k: int, n: int) -> float:
 
 
 def mcnemar(only_a: int, only_b: int) -> float:
-    """The two-sided exact p-value of McNemar's test: ``only_a`` worlds where arm A alone
-    succeeded, ``only_b`` where B alone did. 1.0 when they never disagree."""
+    """The two-sided exact p-value of McNemar's test.
+
+    ``only_a`` worlds where arm A alone succeeded, ``only_b`` where B alone did. 1.0 when
+    they never disagree.
+    """
     n = only_a + only_b
     if n == 0:
         return 1.0
@@ -47,8 +52,10 @@ def mcnemar(only_a: int, only_b: int) -> float:
 
 def paired_difference(only_a: int, only_b: int, n: int,
                       z: float = Z95) -> tuple[float, float, float]:
-    """``(B's rate - A's rate, low, high)`` over ``n`` worlds run by both arms, with the 95 %
-    interval of the difference."""
+    """``(B's rate - A's rate, low, high)`` over ``n`` worlds run by both arms.
+
+    ``low`` and ``high`` bound the 95 % interval of the difference.
+    """
     if n <= 0:
         return 0.0, -1.0, 1.0
     d = (only_b - only_a) / n

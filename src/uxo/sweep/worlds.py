@@ -33,8 +33,11 @@ _GAP = 10.0  # metres between the two halves of a split field
 
 @dataclass(frozen=True, slots=True)
 class World:
-    """One generated world: its scenario (as read back from :attr:`toml`), its TOML text,
-    and what the summary groups runs by (:attr:`meta`)."""
+    """One generated world.
+
+    Its scenario (as read back from :attr:`toml`), its TOML text, and what the summary
+    groups runs by (:attr:`meta`).
+    """
 
     index: int
     scenario: Scenario
@@ -94,9 +97,11 @@ def _faults(spec: SweepSpec, rng: random.Random) -> tuple[Fault, ...]:
 
 
 def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
-    """World ``index`` of the sweep of ``seed`` over ``spec``; a :class:`SpecError` (at the
-    spec's file) when what was drawn is no valid scenario (a ``battery_low`` over the
-    drawn ``battery``, say)."""
+    """World ``index`` of the sweep of ``seed`` over ``spec``.
+
+    A :class:`SpecError` (at the spec's file) when what was drawn is no valid scenario (a
+    ``battery_low`` over the drawn ``battery``, say).
+    """
     rng = random.Random(f"uxo-sweep:{seed}:{index}")
     w = spec.world
     layout = str(w["layout"].draw(rng))
@@ -171,9 +176,11 @@ def _value(v: Any) -> str:
 
 
 def to_toml(sc: Scenario, header: str = "") -> str:
-    """``sc`` as a scenario file that :func:`uxo.scenario.load_scenario` reads back equal to
-    it: every key of the robot that differs from its default, every zone, object and fault.
-    ``header`` (lines of text) is written first, as comments."""
+    """``sc`` as a scenario file that :func:`uxo.scenario.load_scenario` reads back equal to it.
+
+    Every key of the robot that differs from its default, every zone, object and fault.
+    ``header`` (lines of text) is written first, as comments.
+    """
     out = [f"# {line}".rstrip() for line in header.splitlines()]
     out += [f"name = {_string(sc.name)}", f"seed = {sc.seed}",
             f"commands = {_value(list(sc.commands))}"]
