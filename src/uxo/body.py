@@ -83,8 +83,10 @@ PERCEPTS: dict[str, Percept] = {
     "battery-used": Percept(("~Battery-full", "~Battery-low"), ("Battery-full",)),
     "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok", "~Battery-low")),
     "battery-flat": Percept(("Battery-flat",)),
-    "battery-full": Percept(("Battery-full",),
-                            ("~Battery-full", "~Battery-low", "Battery-low", "Battery-flat", "Battery-ok")),
+    "battery-full": Percept(
+        ("Battery-full",),
+        ("~Battery-full", "~Battery-low", "Battery-low", "Battery-flat", "Battery-ok"),
+    ),
     # The correction of a false reading holds for the instant it is made: it gives up the
     # recharge that reading started, not every recharge after.
     "battery-ok": Percept(("Battery-ok",), ("Battery-low",), event=True),
@@ -143,7 +145,8 @@ class RobotBody:
     """The robot's body in a :class:`~uxo.world.World`, for an :class:`Executive`.
 
     ``log`` receives ``percept`` and ``world``-independent records of the body (the event
-    log's ``percept`` records)."""
+    log's ``percept`` records).
+    """
 
     def __init__(self, world: World, env: simpy.Environment, log: Log | None = None) -> None:
         self.world = world
@@ -170,8 +173,11 @@ class RobotBody:
         self._short_runs = 0
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
-        """Serve ``executive``; ``log`` receives the body's ``percept`` records (the
-        :class:`~sneps.agent.Agent` binds its body so)."""
+        """Serve ``executive``.
+
+        ``log`` receives the body's ``percept`` records (the :class:`~sneps.agent.Agent`
+        binds its body so).
+        """
         self.executive = executive
         if log is not None:
             self.log = log
@@ -195,7 +201,10 @@ class RobotBody:
         heading = w.robot.heading
         for z in w.zones:
             target = z.nearest(here)
-            if distance(here, target) > 1e-6 and abs(_angle(heading_to(here, target) - heading)) < 1.0:
+            if (
+                distance(here, target) > 1e-6
+                and abs(_angle(heading_to(here, target) - heading)) < 1.0
+            ):
                 out.append(app("Facing", sym(z.name)))
         out.append(sym("Empty-handed"))
         if w.is_battery_full:
@@ -273,7 +282,7 @@ class RobotBody:
         self._pending[1].extend(t for t in before if t not in now)
         self._pending[0].extend(t for t in now if t not in before)
 
-    # ------------------------------------------------------------------ sneps.acting's Body protocol
+    # ---------------------------------------------------------- sneps.acting's Body protocol
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
@@ -366,7 +375,9 @@ class RobotBody:
             self.log({"type": "percept", "percept": kind, "prop": str(b)})
         if not beliefs:
             ended = retractions + [b for b in cancelled if b not in retractions]
-            self.log({"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in ended)})
+            self.log(
+                {"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in ended)}
+            )
         pending.extend(beliefs)
         unpending.extend(retractions)
         if spec.event:
@@ -500,7 +511,9 @@ class RobotBody:
 
     # ------------------------------------------------------------------ helpers
 
-    def _matching(self, pattern: str, fill: dict[str, str | int | float] | None = None) -> list[Term]:
+    def _matching(
+        self, pattern: str, fill: dict[str, str | int | float] | None = None
+    ) -> list[Term]:
         """The believed hypotheses a retraction pattern names (``*`` for any argument)."""
         assert self.executive is not None
         kb = self.executive.kb
@@ -558,7 +571,9 @@ def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
     t = _template(pattern)
     if t.is_ground:
         return t
-    return substitute(t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in fill.items()})
+    return substitute(
+        t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in fill.items()}
+    )
 
 
 def _angle(d: float) -> float:

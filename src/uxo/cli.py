@@ -418,8 +418,11 @@ def _scenarios_parser(sub: Any) -> None:
 
 
 def builtin_scenarios() -> dict[str, str]:
-    """The builtin scenarios: name -> what it shows (the first sentence of the file's leading
-    comment), read as package data (so after a wheel install too)."""
+    """The builtin scenarios.
+
+    Name -> what it shows (the first sentence of the file's leading comment), read as
+    package data (so after a wheel install too).
+    """
     folder = resources.files("uxo").joinpath("scenarios")
     found: dict[str, str] = {}
     for entry in sorted(folder.iterdir(), key=lambda e: e.name):
@@ -449,8 +452,11 @@ def _list_scenarios() -> int:
 
 
 def _scenario_file(given: str) -> str | None:
-    """The file of a SCENARIO argument: the file itself, else the builtin of that name;
-    ``None`` (said on stderr) for a name that is neither."""
+    """The file of a SCENARIO argument.
+
+    The file itself, else the builtin of that name; ``None`` (said on stderr) for a name
+    that is neither.
+    """
     if os.path.exists(given) or os.sep in given or given.endswith(".toml"):
         return given
     entry = resources.files("uxo").joinpath("scenarios").joinpath(f"{given}.toml")
@@ -463,8 +469,11 @@ def _scenario_file(given: str) -> str | None:
 
 def _records(events: IO[str] | Sink | None, transcript: Transcript,
              trace: bool) -> IO[str] | Sink | None:
-    """Where the run's records go: the event log; with ``--trace`` the executive's reasoning
-    is printed on the transcript too (as ``; `` lines), whether or not there is a log."""
+    """Where the run's records go.
+
+    The event log; with ``--trace`` the executive's reasoning is printed on the transcript
+    too (as ``; `` lines), whether or not there is a log.
+    """
     if not trace:
         return events
     log = events if callable(events) else JsonLines(events) if events is not None else None
@@ -491,8 +500,11 @@ def _say_what_options_do(ns: argparse.Namespace, scenario: Scenario,
 
 
 def summary(status: str, world: Mapping[str, Any], capacity: float) -> str:
-    """The one-line summary that ends a run's transcript: its status, where the UXOs are, the
-    lowest battery level and the simulated time (``world``: :meth:`World.snapshot`)."""
+    """The one-line summary that ends a run's transcript.
+
+    Its status, where the UXOs are, the lowest battery level and the simulated time
+    (``world``: :meth:`World.snapshot`).
+    """
     u = world["uxo"]
     flat = " (it ran flat)" if world["battery_dead"] else ""
     return (f"== {status}: of {u['total']} UXO{'s' if u['total'] != 1 else ''}, "

@@ -1,6 +1,9 @@
-"""The event log of a ``uxo`` run: written to a temporary file renamed into place at the
-end, its partial records kept as ``FILE.partial`` when the run is cut short, ``-`` for
-standard output, and never a path that is an input of the same run."""
+"""The event log of a ``uxo`` run.
+
+Written to a temporary file renamed into place at the end, its partial records kept as
+``FILE.partial`` when the run is cut short, ``-`` for standard output, and never a path that
+is an input of the same run.
+"""
 
 from __future__ import annotations
 
@@ -40,6 +43,7 @@ class EventLog:
             self.error = f"{self.name}: error: cannot write: {err.strerror or err}"
 
     def write(self, text: str) -> int:
+        """Write ``text``, unless writing failed before; returns its length."""
         if self.error is None:
             try:
                 self.stream.write(text)
@@ -48,6 +52,7 @@ class EventLog:
         return len(text)
 
     def flush(self) -> None:
+        """Flush the stream, unless writing failed before."""
         if self.error is None:
             try:
                 self.stream.flush()
@@ -55,6 +60,7 @@ class EventLog:
                 self._failed(err)
 
     def close(self) -> None:
+        """Close the stream (only flush it when it is standard output)."""
         try:
             if self.stream is sys.stdout:
                 self.stream.flush()

@@ -38,8 +38,10 @@ MAX_TIME = RUN_TIME_LIMIT  # simulated seconds after which a run is cut short ("
 
 
 def timed(command: str) -> tuple[float | None, str]:
-    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``; a
-    command with no ``@T`` prefix is ``(None, command)``."""
+    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``.
+
+    A command with no ``@T`` prefix is ``(None, command)``.
+    """
     text = command.strip()
     if text.startswith("@"):
         head, _, rest = text[1:].partition(" ")
@@ -65,8 +67,10 @@ def load_lexicon() -> Lexicon:
 
 @functools.lru_cache(maxsize=32)
 def _lexicon_for(roles: tuple[tuple[str, str], ...], names: tuple[str, ...]) -> Lexicon:
-    """The lexicon with a map's zone names and roles (its English parser is built once per
-    map, not once per mission)."""
+    """The lexicon with a map's zone names and roles.
+
+    Its English parser is built once per map, not once per mission.
+    """
     return load_lexicon().with_names(dict(roles), names=list(names))
 
 
@@ -76,7 +80,8 @@ class Mission(Agent):
     The knowledge added to the agent's own (the scenario's, ``kb_files``) is refused for
     mistakes seen before anything runs: an act nothing can perform, priorities told in a
     cycle, a told contradiction. ``speed`` paces the world in real time (simulated seconds
-    a real second); ``seed`` replaces the scenario's."""
+    a real second); ``seed`` replaces the scenario's.
+    """
 
     def __init__(
         self,
@@ -93,7 +98,9 @@ class Mission(Agent):
             scenario = replace(scenario, seed=seed)
         self.scenario = scenario
         env: simpy.Environment = (
-            simpy.Environment() if speed is None else simpy.rt.RealtimeEnvironment(factor=1.0 / speed, strict=False)
+            simpy.Environment()
+            if speed is None
+            else simpy.rt.RealtimeEnvironment(factor=1.0 / speed, strict=False)
         )
         # The world speaks, and senses, only from its processes, once the agent is set up.
         self.world = World(scenario, env, on_line=lambda t, text: self.world_line(text),
@@ -125,19 +132,24 @@ class Mission(Agent):
         )
 
     def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
-        """The refusal of a priority told in English: one the knowledge contradicts now,
-        one of an act over itself, or one that would close a cycle of priorities in a
-        situation its conditions can make (:func:`~sneps.english.refusals.cycle_refusal`);
-        None when all can be taken."""
+        """The refusal of a priority told in English.
+
+        One the knowledge contradicts now, one of an act over itself, or one that would
+        close a cycle of priorities in a situation its conditions can make
+        (:func:`~sneps.english.refusals.cycle_refusal`); None when all can be taken.
+        """
         told = list(terms)
         kb = self.reasoner.kb
         return super()._contradicted_priority(told) or cycle_refusal(
             told, [p for p in kb.beliefs() if kb.is_hypothesis(p)], self.lexicon)
 
     def _needless(self, act: Term) -> str | None:
-        """The reply to a command that is not begun: its goal holds already, or the agent
-        has given up, and would give up at once, everything it is told (or this act) for a
-        reason it believes ("I cannot go to Z3: a motor needs service.")."""
+        """The reply to a command that is not begun.
+
+        Its goal holds already, or the agent has given up, and would give up at once,
+        everything it is told (or this act) for a reason it believes ("I cannot go to Z3: a
+        motor needs service.").
+        """
         return super()._needless(act) or self._cannot_begin(act)
 
     def _cannot_begin(self, act: Term) -> str | None:
@@ -157,27 +169,34 @@ class Mission(Agent):
         return None
 
     def _words_now(self, lexicon: Lexicon) -> Lexicon:
-        """The words as the user means them now: a role's phrase ("the recharging station")
-        names the zone of that role the body senses nearest (``Nearest(role, z)``), the one
-        the knowledge's plans to be at that role go to; a role with no zone nearest (its
-        fields all cleared) names the first of the map."""
+        """The words as the user means them now.
+
+        A role's phrase ("the recharging station") names the zone of that role the body
+        senses nearest (``Nearest(role, z)``), the one the knowledge's plans to be at that
+        role go to; a role with no zone nearest (its fields all cleared) names the first of
+        the map.
+        """
         roles = {**self._roles, **self._robot.nearest_zones()}
         if roles == self._roles:
             return lexicon
         return _lexicon_for(tuple(sorted(roles.items())), self._names)
 
     def _end_counts(self) -> dict[str, Any]:
-        """The UXO's keys of the ``end`` record: where the UXO are, the battery's lowest
-        level, whether it was ever flat."""
+        """The UXO's keys of the ``end`` record.
+
+        Where the UXO are, the battery's lowest level, whether it was ever flat.
+        """
         snap = self.world.snapshot()
         return {"uxo": snap["uxo"], "battery_min": snap["battery_min"],
                 "battery_dead": snap["battery_dead"]}
 
     def run(self, commands: Iterable[str] | None = None) -> str:
-        """Give each command (default: the scenario's) when the previous task has ended;
-        returns the status (``done``, ``aborted`` or ``incomplete``) and writes the ``end``
+        """Give each command (default: the scenario's) when the previous task has ended.
+
+        Returns the status (``done``, ``aborted`` or ``incomplete``) and writes the ``end``
         record. A command written ``@T text`` is given instead at simulated time T, whatever
         the agent is doing then (a question, or an order, in the middle of a task). The
         faults of the scenario due later happen too, as the user wrote them (a motor
-        repaired after the task was given up)."""
+        repaired after the task was given up).
+        """
         return super().run(self.scenario.commands if commands is None else commands)

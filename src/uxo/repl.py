@@ -1,5 +1,7 @@
-"""The ``: `` prompt of ``uxo repl``: plain, live (the world runs while you type), or with
-prompt_toolkit on a terminal (history, completion of the agent's words).
+"""The ``: `` prompt of ``uxo repl``.
+
+Plain, live (the world runs while you type), or with prompt_toolkit on a terminal (history,
+completion of the agent's words).
 
 ``uxo.cli`` parses the options and builds the mission; this module reads the sentences and
 gives them to it, each when the previous task is over or, live, at once.
@@ -40,8 +42,10 @@ QUIT = ("quit", "exit", "bye")
 
 def repl(mission: Mission, transcript: Transcript, speed: float | None,
           prompt_to: IO[str] | None = None, commands: Sequence[str] = ()) -> int:
-    """The ``: `` prompt, after the scenario's ``commands`` (each when the previous task has
-    ended; one written ``@T TEXT`` at simulated time T, if the world gets there).
+    """The ``: `` prompt, after the scenario's ``commands``.
+
+    Each when the previous task has ended; one written ``@T TEXT`` at simulated time T, if
+    the world gets there.
 
     With pacing on a terminal, the world goes on while you type: a sentence is taken in the middle
     of a task ("Stop.", "Why are you going to Z3?"). Read from a pipe, or with ``--fast``, each
@@ -108,9 +112,12 @@ def repl_web(mission: Mission, transcript: Transcript, speed: float | None,
 
 
 def _warn_for(mission: Mission, text: str, given: set[str]) -> None:
-    """The scenario's warnings for a sentence typed at the prompt, as ``uxo run`` gives them
-    for its commands (a charge delay too short to hide in, for "Blow up the UXOs."), each
-    once: ``given`` are those said already (as the run began, or for an earlier sentence)."""
+    """The scenario's warnings for a sentence typed at the prompt, each once.
+
+    They are those ``uxo run`` gives for its commands (a charge delay too short to hide in,
+    for "Blow up the UXOs."); ``given`` are those said already (as the run began, or for an
+    earlier sentence).
+    """
     for warning in mission.scenario.warnings([text]):
         if warning not in given:
             given.add(warning)
@@ -164,11 +171,14 @@ class LiveClock:
 def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
                read: Callable[[], str] | None = None, given: list[str] | None = None,
                timed: list[int] | None = None, warned: set[str] | None = None) -> None:
-    """The live prompt: the world advances with the clock while ``read`` (default: a plain
-    ``input``) waits for a line in a thread of its own. The ``given`` commands are told first,
-    each when the world is quiet; while ``timed`` ones are still to come, the clock runs on
-    even when the agent is idle. The scenario's warnings for a line typed are given once
-    (``warned``: those said already)."""
+    """The live prompt.
+
+    The world advances with the clock while ``read`` (default: a plain ``input``) waits for
+    a line in a thread of its own. The ``given`` commands are told first, each when the
+    world is quiet; while ``timed`` ones are still to come, the clock runs on even when the
+    agent is idle. The scenario's warnings for a line typed are given once (``warned``:
+    those said already).
+    """
     warned = set(mission.scenario.warnings()) if warned is None else warned
     lines: queue.Queue[str | None] = queue.Queue()
     live = LiveClock(mission.env.now, speed)
@@ -219,8 +229,11 @@ def _repl_live(mission: Mission, speed: float, prompt_to: IO[str] | None = None,
 
 
 def _given_commands(mission: Mission, commands: Sequence[str]) -> tuple[list[str], list[int]]:
-    """The scenario's commands for the prompt: those given in turn, and a count of the timed
-    ones (``@T TEXT``) still to come, each scheduled at its time."""
+    """The scenario's commands for the prompt.
+
+    Those given in turn, and a count of the timed ones (``@T TEXT``) still to come, each
+    scheduled at its time.
+    """
     given: list[str] = []
     timed = [0]
 
@@ -250,8 +263,10 @@ def _give_all(mission: Mission, given: list[str], timed: list[int]) -> None:
 
 
 def _advance(mission: Mission, until: float, timed: list[int]) -> None:
-    """Run the live world up to ``until``; while timed commands are to come, through the
-    instants where the agent is idle too."""
+    """Run the live world up to ``until``.
+
+    While timed commands are to come, through the instants where the agent is idle too.
+    """
     mission.advance(until)
     while timed[0] and mission.quiet() and mission.env.peek() <= until:
         mission.step()
@@ -282,8 +297,11 @@ def _terminal(transcript: Transcript) -> Iterator[None]:
 
 
 def _lexicon_words(mission: Mission) -> list[str]:
-    """The words the agent understands: its acts' verbs and phrases, its questions, the names
-    and phrases of the run (for completion at the prompt)."""
+    """The words the agent understands.
+
+    Its acts' verbs and phrases, its questions, the names and phrases of the run (for
+    completion at the prompt).
+    """
     lexicon = mission.lexicon
     found: dict[str, None] = {}
 
@@ -307,8 +325,10 @@ def _lexicon_words(mission: Mission) -> list[str]:
 
 
 def word_completer(words: Iterable[str]) -> Completer:
-    """A prompt_toolkit completer of the word being typed from ``words`` (in any case); the
-    first word of the line is completed with a capital letter, as a sentence begins."""
+    """A prompt_toolkit completer of the word being typed from ``words`` (in any case).
+
+    The first word of the line is completed with a capital letter, as a sentence begins.
+    """
     from prompt_toolkit.completion import Completer, Completion
 
     known = list(dict.fromkeys(words))
@@ -330,9 +350,11 @@ def word_completer(words: Iterable[str]) -> Completer:
 
 def _terminal_prompt(words: Iterable[str], input: Any = None,
                      output: Any = None) -> Callable[[], str]:
-    """A reader of lines at the ``: `` prompt with prompt_toolkit: editing, history (up and
-    down arrows), completion of ``words`` (Tab). Raises EOFError at Ctrl-D, KeyboardInterrupt
-    at Ctrl-C (the line is dropped)."""
+    """A reader of lines at the ``: `` prompt with prompt_toolkit.
+
+    Editing, history (up and down arrows), completion of ``words`` (Tab). Raises EOFError at
+    Ctrl-D, KeyboardInterrupt at Ctrl-C (the line is dropped).
+    """
     from prompt_toolkit import PromptSession
     from prompt_toolkit.history import InMemoryHistory
 

@@ -55,8 +55,11 @@ _GATHER_RE = re.compile(r"\b(?:clear|gather|collect|pick|drop)\b", re.IGNORECASE
 
 
 def _timed_parts(command: str) -> tuple[str, float | None, str] | None:
-    """``(T as written, T or None if it is no number, the rest)`` of a command written
-    ``"@T text"``; ``None`` when it does not start with ``@``. The one parser of ``@T``."""
+    """Split a command written ``"@T text"``; the one parser of ``@T``.
+
+    Returns ``(T as written, T or None if it is no number, the rest)``, or ``None`` when the
+    command does not start with ``@``.
+    """
     text = command.strip()
     if not text.startswith("@"):
         return None
@@ -69,8 +72,10 @@ def _timed_parts(command: str) -> tuple[str, float | None, str] | None:
 
 
 def timed(command: str) -> tuple[float | None, str]:
-    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``; a
-    command with no ``@T`` prefix is ``(None, command)``."""
+    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``.
+
+    A command with no ``@T`` prefix is ``(None, command)``.
+    """
     parts = _timed_parts(command)
     if parts is None or parts[1] is None:
         return None, command.strip()
@@ -149,8 +154,11 @@ AGENT_VETTING = _AgentVetting()
 
 def _knowledge_error_in_file(err: SnepsError, knowledge: str, file: str,
                              loc: Locator) -> ScenarioError | None:
-    """``err`` at its line (and column) in the file, when the file's text there is the
-    string's text (no escapes or line continuations in between), or ``None``."""
+    """``err`` at its line (and column) in the file, or ``None``.
+
+    The place is known when the file's text there is the string's text (no escapes or line
+    continuations in between).
+    """
     start = loc.where.get(("knowledge",))
     vcol = loc.value_col.get(("knowledge",))
     if start is None or vcol is None or err.line is None:
@@ -193,9 +201,12 @@ def builtin_scenario(name: str) -> Scenario:
 
 
 def validate(sc: Scenario) -> Scenario:
-    """Check a scenario built in code (``dataclasses.replace(builtin_scenario(...), ...)``)
-    as a file is checked; raise :class:`ScenarioError`, else return it. Its warnings are
-    worked out from it whenever asked (:func:`warnings`), so they are never stale."""
+    """Check a scenario built in code as a file is checked.
+
+    A scenario such as ``dataclasses.replace(builtin_scenario(...), ...)``: raise
+    :class:`ScenarioError`, else return it. Its warnings are worked out from it whenever
+    asked (:func:`warnings`), so they are never stale.
+    """
     return check_scenario(sc, AGENT_VETTING)
 
 
@@ -204,8 +215,11 @@ def validate(sc: Scenario) -> Scenario:
 
 
 def involves_blowing_up(sc: Scenario, commands: Sequence[str] | None = None) -> bool:
-    """Whether ``commands`` (default: the scenario's own), the scenario's knowledge or the
-    acts its faults are tied to speak of blowing UXOs up (placing charges, hiding)."""
+    """Whether the scenario speaks of blowing UXOs up (placing charges, hiding).
+
+    It does when ``commands`` (default: the scenario's own), the scenario's knowledge or the
+    acts its faults are tied to do.
+    """
     said = sc.commands if commands is None else commands
     if any(_BLOWUP_RE.search(c) for c in said) or _commands_place_charges(sc, said):
         return True
@@ -215,8 +229,11 @@ def involves_blowing_up(sc: Scenario, commands: Sequence[str] | None = None) -> 
 
 
 def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
-    """Whether a command, as the agent understands it ("Explode the UXOs."), is an act
-    whose plans (in the agent's knowledge and the scenario's) come to placing a charge."""
+    """Whether a command is an act whose plans come to placing a charge.
+
+    The command is taken as the agent understands it ("Explode the UXOs."); its plans are
+    those in the agent's knowledge and the scenario's.
+    """
     from sneps.english import Perform, understand
     from sneps.snepslog import parse
     from sneps.terms import Constant, parts
@@ -269,8 +286,10 @@ def _heads_and_steps(a: Term) -> list[Term]:
 
 
 def warnings(sc: Scenario, commands: Sequence[str] | None = None) -> list[str]:
-    """What is wrong with the scenario without making it unloadable, for ``commands``
-    (default: the scenario's own): ``FILE:LINE: warning: MESSAGE`` lines."""
+    """What is wrong with the scenario without making it unloadable, for ``commands``.
+
+    Default: the scenario's own. ``FILE:LINE: warning: MESSAGE`` lines.
+    """
     said = sc.commands if commands is None else commands
     blowing_up = involves_blowing_up(sc, commands)
     gathering = any(_GATHER_RE.search(c) for c in said)
@@ -288,8 +307,10 @@ def warnings(sc: Scenario, commands: Sequence[str] | None = None) -> list[str]:
 
 
 def _where(sc: Scenario, path: KeyPath) -> str:
-    """``FILE:LINE`` of ``path`` in the scenario's file (line 1 if it cannot be told), or
-    the scenario's name for one built in code."""
+    """``FILE:LINE`` of ``path`` in the scenario's file, or the name of a scenario built in code.
+
+    Line 1 if the line cannot be told.
+    """
     if sc.file is None:
         return sc.name
     return f"{sc.file}:{line_of(sc.lines, path) or 1}"
@@ -340,10 +361,12 @@ def hide_warning(sc: Scenario) -> str | None:
 
 
 def room_warning(sc: Scenario) -> str | None:
-    """The warning that a UXO of a field lies where the world (the smallest rectangle
-    holding every zone, object and the start) has no point farther than the blast radius
-    from it: the robot cannot hide from a charge placed on it (the farthest point of the
-    world from the UXO is one of the world's corners)."""
+    """The warning that the robot cannot hide from a charge placed on a UXO of a field.
+
+    The UXO lies where the world (the smallest rectangle holding every zone, object and the
+    start) has no point farther than the blast radius from it (the farthest point of the
+    world from the UXO is one of the world's corners).
+    """
     b, radius = sc.bounds, sc.robot.blast_radius
     corners = ((b.x0, b.y0), (b.x0, b.y1), (b.x1, b.y0), (b.x1, b.y1))
     fields = sc.zones_with_role("field")
@@ -369,10 +392,12 @@ def _ranges(r: RobotSpec) -> tuple[float, float]:
 
 
 def reach_warning(sc: Scenario) -> str | None:
-    """The warning that an object of a field lies farther from every recharging station
-    than the battery takes the robot: from full to the low mark (it goes low on every
-    run out before it gets there, and gives its task up), or from the mark to flat (a
-    low reading there leaves too little to get back)."""
+    """The warning that an object of a field is out of the battery's reach of every station.
+
+    It lies farther from every recharging station than the battery takes the robot: from
+    full to the low mark (it goes low on every run out before it gets there, and gives its
+    task up), or from the mark to flat (a low reading there leaves too little to get back).
+    """
     r = sc.robot
     stations = sc.zones_with_role("recharge")
     fields = sc.zones_with_role("field")
@@ -402,11 +427,14 @@ def reach_warning(sc: Scenario) -> str | None:
 
 
 def carry_warning(sc: Scenario) -> str | None:
-    """The warning that a UXO of a field, carried to the nearest drop-off zone when the
-    field is cleared, leaves the robot farther from every recharging station than the
-    battery takes it from its low mark: a low reading at the UXO (or on the way to the
-    drop-off) leaves too little to get back, and the battery goes flat. Only UXOs the
-    plain reach warning (:func:`reach_warning`) says nothing of are counted."""
+    """The warning that carrying a UXO of a field to its drop-off leaves the robot out of reach.
+
+    The UXO, carried to the nearest drop-off zone when the field is cleared, leaves the
+    robot farther from every recharging station than the battery takes it from its low mark:
+    a low reading at the UXO (or on the way to the drop-off) leaves too little to get back,
+    and the battery goes flat. Only UXOs the plain reach warning (:func:`reach_warning`)
+    says nothing of are counted.
+    """
     r = sc.robot
     stations = sc.zones_with_role("recharge")
     drop_offs = sc.zones_with_role("drop-off")
@@ -440,9 +468,11 @@ def carry_warning(sc: Scenario) -> str | None:
 
 
 def fault_warnings(sc: Scenario) -> list[str]:
-    """A warning for each fault whose ``on`` can match no act the robot may do: the
-    primitive acts, on each zone for those that take one (``Goto(Z1)``), on anything for
-    ``Talk-to`` and ``Wait``, and every primitive act the scenario's knowledge names."""
+    """A warning for each fault whose ``on`` can match no act the robot may do.
+
+    The primitive acts, on each zone for those that take one (``Goto(Z1)``), on anything for
+    ``Talk-to`` and ``Wait``, and every primitive act the scenario's knowledge names.
+    """
     if not any(f.pattern is not None for f in sc.faults):
         return []
     possible = _possible_sub_terms(sc)
@@ -466,9 +496,11 @@ def fault_warnings(sc: Scenario) -> list[str]:
 
 
 def _possible_sub_terms(sc: Scenario) -> frozenset[str]:
-    """The sub-terms (canonical, lower-cased) of every act the robot of ``sc`` may do: each
-    primitive act, on each zone for those that take one, ``Talk-to(you)``, and the primitive
-    acts the scenario's knowledge names (its ``Talk-to(Bill)``...)."""
+    """The sub-terms (canonical, lower-cased) of every act the robot of ``sc`` may do.
+
+    Each primitive act, on each zone for those that take one, ``Talk-to(you)``, and the
+    primitive acts the scenario's knowledge names (its ``Talk-to(Bill)``...).
+    """
     acts = [*ACT_NAMES, "Talk-to(you)"]
     acts += [f"{a}({z.name})" for a in _ZONE_ACTS for z in sc.zones]
     if sc.knowledge:
