@@ -22,6 +22,7 @@ GOAL_MS = 50.0
 
 
 def setup(order: str) -> tuple[Reasoner, BeliefRevision]:
+    """A reasoner with many hypotheses and a rule, and its belief revision."""
     r = Reasoner()
     br = BeliefRevision(r.kb, holds=r.holds, ask=r.ask, mode="auto", tie_mode="auto", order=order)
     rule = parse_term("all(x)(F(x) => G(x))")
@@ -59,6 +60,7 @@ def once(order: str, rule_least: bool = False) -> tuple[float, float]:
 
 
 def main() -> None:
+    """Time each entrenchment order's revision and print the figures."""
     print(f"Belief revision: a culprit among {N:,} hypotheses (goal: under {GOAL_MS:.0f} ms)")
     for order, rule_least, what in (
         ("null-order", False, "culprit F(a5000), 1 belief withdrawn"),

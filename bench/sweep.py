@@ -5,7 +5,8 @@ of N generated worlds (default 200, the default spec, seed 1) once for each numb
 workers, each into a fresh directory, through the command itself
 (:func:`uxo.sweep.command.main`), and prints the wall-clock time, worlds per second and
 the speed-up over one worker, and the CPU time of the runs themselves (their records'
-``cpu``: loading the agent in each process is not in it); it checks that every run gives the same record (its CPU
+``cpu``: loading the agent in each process is not in it); it checks that every run gives
+the same record (its CPU
 time aside) whatever the number of workers. One worker runs in this process; more are a
 pool of fresh processes, each paying for loading the agent once (some 1.5 s). The machine
 is shared: a speed-up measured while other work runs is below the one an idle machine
