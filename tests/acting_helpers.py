@@ -13,6 +13,8 @@ from sneps.snepslog import parse, parse_term
 
 
 class Agent:
+    """A reasoner told ``kb``, an executive over a scripted body, and the records they emit."""
+
     def __init__(self, kb: str, acts: dict[str, ActScript], seed: int = 0) -> None:
         self.env = simpy.Environment()
         self.body = ScriptedBody(self.env, acts)
@@ -30,9 +32,11 @@ class Agent:
         self.records.append({**r, "t": self.env.now})
 
     def perform(self, act: str, settle: bool = True) -> None:
+        """Give the executive the act written ``act`` (SNePSLOG)."""
         self.ex.perform(parse_term(act), settle=settle)
 
     def run(self, until: float | None = None) -> None:
+        """Run the simulation, until ``until`` or until nothing more happens."""
         self.body.run(until)
 
     def acts(self, *phases: str) -> list[tuple[str, str]]:
@@ -40,7 +44,9 @@ class Agent:
         return [(p, a) for _, p, a in self.body.log if not phases or p in phases]
 
     def decisions(self) -> list[dict[str, Any]]:
+        """The ``decision`` records, in order."""
         return [r for r in self.records if r["type"] == "decision"]
 
     def warnings(self) -> list[str]:
+        """The messages of the ``warning`` records, in order."""
         return [r["message"] for r in self.records if r["type"] == "warning"]

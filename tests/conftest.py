@@ -42,16 +42,19 @@ class Runner:
         self.session = Session(self.records.append, revision=revision)
 
     def __call__(self, text: str) -> list[Record]:
+        """Run SNePSLOG ``text``; returns the records it made."""
         start = len(self.records)
         self.session.run_text(text, "<test>")
         return self.records[start:]
 
     def ask(self, query: str) -> list[str]:
+        """The answers of the one question ``query``."""
         out = [r for r in self(query) if r.type == "answer"]
         assert len(out) == 1, out
         return out[0].answers or []
 
     def warnings(self) -> list[str]:
+        """Every warning's message so far, in order."""
         return [r.message or "" for r in self.records if r.type == "warning"]
 
 

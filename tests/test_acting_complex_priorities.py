@@ -53,8 +53,14 @@ ACTS = {
 }
 
 
-def _run(kb: str, act: str, *, low_at: float | None = None, stop_at: float | None = None,
-         percepts: tuple[tuple[float, str], ...] = ()) -> tuple[list[tuple[float, str, str]], list[bool]]:
+def _run(
+    kb: str,
+    act: str,
+    *,
+    low_at: float | None = None,
+    stop_at: float | None = None,
+    percepts: tuple[tuple[float, str], ...] = (),
+) -> tuple[list[tuple[float, str, str]], list[bool]]:
     env = simpy.Environment()
     body = ScriptedBody(env, dict(ACTS))
     reasoner = Reasoner()
@@ -85,7 +91,8 @@ def test_a_priority_over_a_delivery_stops_its_going_when_the_battery_goes_low() 
     assert results == [True]
 
 
-def test_a_priority_over_a_delivery_still_stops_its_going_when_a_policy_fired_as_its_pick_ended() -> None:
+def test_a_priority_over_a_delivery_still_stops_its_going_when_a_policy_fired_as_its_pick_ended(
+) -> None:
     log, results = _run(DELIVERY + TALK, "Deliver", low_at=4)
     assert (1, "start", "Talk") in log
     # Going on is doing the delivery, which recharging is over: it is stopped for the dock.

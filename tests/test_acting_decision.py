@@ -29,13 +29,21 @@ def test_a_priority_that_a_condition_closes_in_a_cycle_is_found_with_the_conditi
     known = [r for t in ("Holds(p-higher(Recharge, Search), NOW)",
                          "all(a)({Urgent(a), Armed} &=> Holds(p-higher(Hide, a), NOW))")
              for r in rankings(parse_term(t))]
-    cycle = closing_cycle(rankings(parse_term("Low => Holds(p-higher(Search, Recharge), NOW)")), known)
+    cycle = closing_cycle(
+        rankings(parse_term("Low => Holds(p-higher(Search, Recharge), NOW)")), known
+    )
     assert cycle is not None
-    assert [(str(r.higher), str(r.lower)) for r in cycle] == [("Search", "Recharge"), ("Recharge", "Search")]
+    assert [(str(r.higher), str(r.lower)) for r in cycle] == [
+        ("Search", "Recharge"),
+        ("Recharge", "Search"),
+    ]
     assert cycle[0].conditions == (parse_term("Low"),)
     # Through a rule with a variable: hiding over searching when searching is urgent.
     cycle = closing_cycle(rankings(parse_term("Holds(p-higher(Search, Hide), NOW)")), known)
-    assert cycle is not None and [str(c) for c in cycle[-1].conditions] == ["Armed", "Urgent(Search)"]
+    assert cycle is not None and [str(c) for c in cycle[-1].conditions] == [
+        "Armed",
+        "Urgent(Search)",
+    ]
 
 
 def test_a_cycle_whose_conditions_cannot_hold_together_is_no_cycle() -> None:
@@ -48,7 +56,10 @@ def test_a_cycle_whose_conditions_cannot_hold_together_is_no_cycle() -> None:
     assert closing_cycle(rankings(parse_term("Holds(p-higher(Recharge, Drop), NOW)")), known)
     # p-higher(a, anything) is over every act but those said to be above it: no cycle.
     anything = rankings(parse_term("all(a)(Urgent(a) => Holds(p-higher(a, anything), NOW))"))
-    assert closing_cycle(rankings(parse_term("Holds(p-higher(Drop, Recharge), NOW)")), anything) is None
+    assert (
+        closing_cycle(rankings(parse_term("Holds(p-higher(Drop, Recharge), NOW)")), anything)
+        is None
+    )
 
 
 def test_of_acts_tied_in_a_cycle_that_need_one_modality_the_one_kept_goes_first() -> None:

@@ -1,7 +1,8 @@
 """Mistakes in acting knowledge that SNePS would take silently are warned of or refused.
 
 An act told as a belief, a variable nothing binds, and an act loop that makes no progress in
-one instant (issue 16, item 3)."""
+one instant (issue 16, item 3).
+"""
 
 from __future__ import annotations
 
@@ -51,15 +52,21 @@ def test_a_control_act_told_without_perform_is_a_mistake_too() -> None:
         'k.snepslog:1:1: warning: snsequence(say("a"), say("b")) is an act, told here as a belief')
 
 
-def test_a_policy_whose_act_has_a_variable_not_in_its_condition_is_a_mistake_at_the_variable() -> None:
+def test_a_policy_whose_act_has_a_variable_not_in_its_condition_is_a_mistake_at_the_variable(
+) -> None:
     assert mistakes("all(x)(wheneverdo(Lit, say(x))).") == [
         "k.snepslog:1:28: warning: the variable x of wheneverdo(Lit, say(x)) is not in its "
         "condition Lit: nothing binds it when the policy fires"]
-    assert mistakes("all(x)(whendo(Lit, say(x))).")[0].startswith("k.snepslog:1:24: warning: the variable x")
-    assert mistakes("all(x)(ifdo(Lit, say(x))).")[0].startswith("k.snepslog:1:22: warning: the variable x")
+    assert mistakes("all(x)(whendo(Lit, say(x))).")[0].startswith(
+        "k.snepslog:1:24: warning: the variable x"
+    )
+    assert mistakes("all(x)(ifdo(Lit, say(x))).")[0].startswith(
+        "k.snepslog:1:22: warning: the variable x"
+    )
 
 
-def test_a_plan_with_a_variable_its_act_does_not_have_is_a_mistake_on_the_line_of_the_variable() -> None:
+def test_a_plan_with_a_variable_its_act_does_not_have_is_a_mistake_on_the_line_of_the_variable(
+) -> None:
     assert mistakes("all(r)(ActPlan(Clean,\n    snif(if(Dark(r), say(r))))).") == [
         "k.snepslog:2:18: warning: the variable r of the plan snif(if(Dark(r), say(r))) is not "
         "in the act Clean: no act binds it, and Clean has no plan"]
@@ -123,7 +130,9 @@ def test_sneps_run_gives_a_mistakes_column_in_its_json_warning(
     f.write_text("Lit(hall).\n  believe(Lit(kitchen)).\n")
     assert main(["run", str(f), "--jsonl"]) == 0
     first = capsys.readouterr().out.splitlines()[0]
-    assert first.startswith('{"type": "warning", "line": 2, "message": "believe(Lit(kitchen)) is an act')
+    assert first.startswith(
+        '{"type": "warning", "line": 2, "message": "believe(Lit(kitchen)) is an act'
+    )
     assert first.endswith('"column": 3}')
 
 
@@ -131,7 +140,9 @@ def test_sneps_run_gives_a_mistakes_column_in_its_json_warning(
 
 
 LOOP = "ActPlan(A, snsequence(A, A)).\nperform A\n"
-ITERATE = "Dark({kitchen, office}).\nperform sniterate(if(Dark(kitchen), disbelieve(Dark(kitchen))))\n"
+ITERATE = (
+    "Dark({kitchen, office}).\nperform sniterate(if(Dark(kitchen), disbelieve(Dark(kitchen))))\n"
+)
 
 
 def test_an_act_its_own_plan_performs_again_with_nothing_changed_is_given_up_at_once() -> None:
@@ -142,7 +153,8 @@ def test_an_act_its_own_plan_performs_again_with_nothing_changed_is_given_up_at_
     assert time.perf_counter() - began < 2.0  # not 100 000 acts first
 
 
-def test_a_sniterate_whose_round_cannot_withdraw_its_condition_is_given_up_after_one_round() -> None:
+def test_a_sniterate_whose_round_cannot_withdraw_its_condition_is_given_up_after_one_round(
+) -> None:
     found = warnings(session_run(ITERATE))
     assert found == [
         "disbelieve Dark(kitchen): it was derived, not told, and is still derivable; only what was "
@@ -175,7 +187,8 @@ def test_an_agent_given_such_a_loop_fails_the_task_and_says_why(text: str) -> No
 def test_loops_that_change_beliefs_each_round_run_to_their_end() -> None:
     records = session_run("""
 Left(a). Left(b). Left(c).
-perform sniterate(if(Left(a), disbelieve(Left(a))), if(Left(b), disbelieve(Left(b))), if(Left(c), disbelieve(Left(c))))
+perform sniterate(if(Left(a), disbelieve(Left(a))), if(Left(b), disbelieve(Left(b))), """
+"""if(Left(c), disbelieve(Left(c))))
 More.
 ActPlan(Count, snif(if(More, snsequence(say("tick"), disbelieve(More), Count)), else(say("done")))).
 perform Count

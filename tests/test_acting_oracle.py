@@ -2,9 +2,10 @@
 
 Random knowledge: a command whose plan nests cascades and snsequences of primitive and
 complex acts, preconditions achieved by GoalPlans, ``wheneverdo`` policies on percepts the
-scripted body delivers at random times (or perceives as an act ends), "Stop." at a random time, and priorities
-``Holds(p-higher(a, b), NOW)`` between acts of every level, complex acts included. Every act
-name is used once, so what each act is done for is known from the knowledge alone: the act
+scripted body delivers at random times (or perceives as an act ends), "Stop." at a random
+time, and priorities ``Holds(p-higher(a, b), NOW)`` between acts of every level, complex acts
+included. Every act name is used once, so what each act is done for is known from the
+knowledge alone: the act
 whose plan it is part of, the act whose precondition it achieves, up to the command or
 policy. The oracle below knows nothing of the executive (it does not import
 ``sneps.acting.priority``); it reads the paper:
@@ -74,7 +75,9 @@ def worlds(draw: Any) -> World:
     def primitive(with_pre: bool = True) -> str:
         name = f"P{next(counter)}"
         then = [draw(st.sampled_from(events))] if events and draw(st.integers(0, 4)) == 0 else []
-        w.acts[name] = ActScript(draw(st.sampled_from(MODALITIES)), draw(st.integers(1, 4)), then=then)
+        w.acts[name] = ActScript(
+            draw(st.sampled_from(MODALITIES)), draw(st.integers(1, 4)), then=then
+        )
         w.named.append(name)
         if with_pre:
             precondition(name)
@@ -153,8 +156,11 @@ def _up(w: World, a: str) -> list[str]:
 
 
 def _stands(w: World, a: Term) -> set[str]:
-    """What ``a`` is compared as: the acts of its chain of first elements and what they
-    are done for (Definition 4.1, with an act done for another standing for it)."""
+    """What ``a`` is compared as.
+
+    The acts of its chain of first elements and what they are done for (Definition 4.1, with
+    an act done for another standing for it).
+    """
     return {x for h in _heads(a) for x in _up(w, str(h))}
 
 
@@ -243,8 +249,10 @@ def run(w: World) -> tuple[list[Decided], list[bool], Executive]:
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(worlds())
-def test_every_decision_stops_exactly_the_ongoing_acts_whose_purpose_falls_in_the_rest(w: World) -> None:
-    seen, results, ex = run(w)
+def test_every_decision_stops_exactly_the_ongoing_acts_whose_purpose_falls_in_the_rest(
+    w: World,
+) -> None:
+    seen, _results, _ex = run(w)
     for k, d in enumerate(seen):
         acts = d.decision.acts
         assert {str(o) for o in d.ongoing} <= {str(a) for a in acts}, f"decision {k}: Π ⊄ A"

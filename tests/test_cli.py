@@ -72,7 +72,9 @@ def test_records_name_their_file_when_several_files_run(tmp_path: Path) -> None:
     a = write(tmp_path, "a.snepslog", "all(x)(Man(x) => Mortal(x)).\n")
     b = write(tmp_path, "b.snepslog", "Man(Plato).\nMortal(Plato)?\n")
     out = run("run", "--jsonl", a, b)
-    (record,) = [r for line in out.stdout.splitlines() if (r := json.loads(line))["type"] == "answer"]
+    (record,) = [
+        r for line in out.stdout.splitlines() if (r := json.loads(line))["type"] == "answer"
+    ]
     assert record["file"] == b and record["line"] == 2 and record["answers"] == ["Mortal(Plato)"]
 
 
@@ -113,7 +115,9 @@ def test_a_missing_file_is_an_error_with_exit_2(tmp_path: Path) -> None:
     assert out.returncode == 2 and "cannot read" in out.stderr and "Traceback" not in out.stderr
 
 
-def test_a_contradiction_with_nobody_to_ask_is_revised_automatically_and_reported(tmp_path: Path) -> None:
+def test_a_contradiction_with_nobody_to_ask_is_revised_automatically_and_reported(
+    tmp_path: Path,
+) -> None:
     f = write(tmp_path, "c.snepslog", "P.\n~P.\nQ.\nP?\nQ?\n")
     out = run("run", f)
     assert out.returncode == 0
@@ -125,7 +129,9 @@ def test_a_contradiction_with_nobody_to_ask_is_revised_automatically_and_reporte
     )
 
 
-def test_a_contradiction_in_manual_mode_takes_the_answers_from_the_following_lines(tmp_path: Path) -> None:
+def test_a_contradiction_in_manual_mode_takes_the_answers_from_the_following_lines(
+    tmp_path: Path,
+) -> None:
     f = write(tmp_path, "c.snepslog", "br-mode manual\nP.\n~P.\nc\nP?\n")
     out = run("run", f)
     assert "You have the following options:" in out.stdout

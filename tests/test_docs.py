@@ -1,8 +1,8 @@
-"""The transcripts shown in the README and docs/ are what the commands print.
+r"""The transcripts shown in the README and docs/ are what the commands print.
 
 A fenced block is checked when the line before it is ``<!-- checked: COMMAND -->``, or
 ``<!-- checked -->`` and the block's first line is the command (``$ uxo ...``, continued
-with ``\\``). The block's lines must
+with ``\``). The block's lines must
 appear in the command's output in order; a line ``...`` stands for any lines; lines are
 compared with their whitespace collapsed, so a sentence wrapped in the docs matches its
 one line of output. Each check runs the agent once (about a second).
@@ -54,14 +54,18 @@ CHECKED = [b for path in DOCS for b in _blocks(path)]
 def _chunks(expected: list[str]) -> list[str]:
     """The expected text between the ``...`` lines, whitespace collapsed."""
     text = "\n".join(expected)
-    return [" ".join(part.split()) for part in re.split(r"^\.\.\.$", text, flags=re.M) if part.strip()]
+    return [
+        " ".join(part.split()) for part in re.split(r"^\.\.\.$", text, flags=re.M) if part.strip()
+    ]
 
 
 def test_some_transcripts_of_the_docs_are_checked() -> None:
     assert len(CHECKED) >= 2
 
 
-@pytest.mark.parametrize("where, line, command, expected", CHECKED, ids=[f"{b[0]}:{b[1]}" for b in CHECKED])
+@pytest.mark.parametrize(
+    "where, line, command, expected", CHECKED, ids=[f"{b[0]}:{b[1]}" for b in CHECKED]
+)
 def test_a_transcript_in_the_docs_is_what_its_command_prints(
     where: str, line: int, command: str, expected: list[str]
 ) -> None:
@@ -73,5 +77,7 @@ def test_a_transcript_in_the_docs_is_what_its_command_prints(
     at = 0
     for chunk in _chunks(expected):
         found = printed.find(chunk, at)
-        assert found >= 0, f"{where}:{line}: `{command}` does not print, after what came before:\n{chunk}"
+        assert found >= 0, (
+            f"{where}:{line}: `{command}` does not print, after what came before:\n{chunk}"
+        )
         at = found + len(chunk)

@@ -157,9 +157,11 @@ def test_a_yes_no_question_of_a_state_needs_no_question_table(lamp: Lexicon) -> 
 
 def test_the_help_names_the_lexicons_questions_and_no_others(lamp: Lexicon) -> None:
     said = reply("Help.", lamp)
-    assert said.startswith("I can carry the light to the kitchen, the hall or the porch, shine and dim "
-                           "the light. Ask me which room I light, how bright a room is, what I "
-                           "am doing and why, or whether something holds;"), said
+    assert said.startswith(
+        "I can carry the light to the kitchen, the hall or the porch, shine and dim "
+        "the light. Ask me which room I light, how bright a room is, what I "
+        "am doing and why, or whether something holds;"
+    ), said
 
 
 def test_questions_the_lexicon_does_not_declare_are_not_understood(lamp: Lexicon) -> None:

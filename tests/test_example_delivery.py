@@ -1,5 +1,8 @@
-"""The second agent of examples/: a delivery robot in its house, end to end (its golden
-transcript, its three kinds of interrupt, its event log), on the public API of sneps only."""
+"""The second agent of examples/.
+
+A delivery robot in its house, end to end (its golden transcript, its three kinds of
+interrupt, its event log), on the public API of sneps only.
+"""
 
 from __future__ import annotations
 
@@ -22,7 +25,9 @@ from examples.delivery import COMMANDS, HERE, build  # noqa: E402
 GOLDEN = ROOT / "tests" / "golden" / "delivery.txt"
 
 
-def story(commands: tuple[str, ...] | list[str] = COMMANDS) -> tuple[list[dict[str, Any]], Any, Any]:
+def story(
+    commands: tuple[str, ...] | list[str] = COMMANDS,
+) -> tuple[list[dict[str, Any]], Any, Any]:
     records: list[dict[str, Any]] = []
     agent, house = build(events=records.append)
     agent.run(commands)
@@ -55,8 +60,9 @@ def test_the_transcript_speaks_in_two_voices() -> None:
     assert "**<<<THE BATTERY IS LOW>>>.**" in text
 
 
-def test_a_low_battery_while_carrying_the_parcel_stops_the_trip_for_the_dock_and_resumes_it() -> None:
-    records, agent, house = story(COMMANDS[:1])
+def test_a_low_battery_while_carrying_the_parcel_stops_the_trip_for_the_dock_and_resumes_it(
+) -> None:
+    records, _agent, house = story(COMMANDS[:1])
     a = acts(records)
     low = next(r["t"] for r in records if r["type"] == "percept" and r["percept"] == "battery-low")
     assert (low, "Go(office)", "stop") in a
@@ -69,8 +75,9 @@ def test_a_low_battery_while_carrying_the_parcel_stops_the_trip_for_the_dock_and
     assert house.delivered == ["parcel"]
 
 
-def test_the_doorbell_while_charging_stops_the_charge_which_resumes_with_the_charge_it_had() -> None:
-    records, agent, house = story(COMMANDS[:1])
+def test_the_doorbell_while_charging_stops_the_charge_which_resumes_with_the_charge_it_had(
+) -> None:
+    records, _agent, _house = story(COMMANDS[:1])
     a = acts(records)
     ring = next(r["t"] for r in records if r["type"] == "percept" and r["percept"] == "doorbell")
     assert (ring, "Charge", "stop") in a
@@ -93,7 +100,7 @@ def test_a_priority_told_in_english_makes_the_doorbell_stop_the_letters_delivery
 
 
 def test_the_story_ends_done_with_every_parcel_delivered_in_its_end_record() -> None:
-    records, agent, house = story()
+    records, agent, _house = story()
     assert records[-1]["type"] == "end"
     assert records[-1]["status"] == "done"
     assert records[-1]["delivered"] == ["box", "letter", "parcel"]
@@ -113,7 +120,9 @@ def test_the_same_story_gives_the_same_event_log() -> None:
     assert all(json.loads(x)["type"] for x in first.splitlines())
 
 
-def test_knowledge_added_that_names_an_act_the_robot_cannot_do_is_refused_with_its_line(tmp_path: Path) -> None:
+def test_knowledge_added_that_names_an_act_the_robot_cannot_do_is_refused_with_its_line(
+    tmp_path: Path,
+) -> None:
     kb = tmp_path / "more.snepslog"
     kb.write_text("; more\nwheneverdo(Doorbell, Bark).\n")
     out = subprocess.run([sys.executable, "-m", "examples.delivery", "--kb", str(kb)], cwd=ROOT,

@@ -1,5 +1,8 @@
-"""``sneps run FILE --acts MODULE.py`` with a body: durative acts, modalities and an
-interrupt in simulated time, with no agent written in Python (examples/acts/errand.*)."""
+"""``sneps run FILE --acts MODULE.py`` with a body.
+
+Durative acts, modalities and an interrupt in simulated time, with no agent written in
+Python (examples/acts/errand.*).
+"""
 
 from __future__ import annotations
 
@@ -29,8 +32,13 @@ def run_errand(text: str | None = None, tmp_path: Path | None = None) -> list[di
         assert tmp_path is not None
         path = tmp_path / "errand.snepslog"
         path.write_text(text)
-    out = subprocess.run([sys.executable, "-m", "sneps", "run", str(path), "--acts", str(ACTS), "--jsonl"],
-                         capture_output=True, text=True, timeout=60, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "sneps", "run", str(path), "--acts", str(ACTS), "--jsonl"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
+    ).stdout
     return [json.loads(line) for line in out.splitlines()]
 
 
@@ -59,7 +67,9 @@ def test_two_modalities_act_at_once_and_a_stopped_durative_act_keeps_its_progres
 
 
 def test_without_the_priority_the_charge_waits_for_the_legs(tmp_path: Path) -> None:
-    text = "\n".join(line for line in ERRAND.read_text().splitlines() if not line.startswith("Holds("))
+    text = "\n".join(
+        line for line in ERRAND.read_text().splitlines() if not line.startswith("Holds(")
+    )
     said = world(run_errand(text, tmp_path))
     assert not any("stopped" in s for _, s in said)
     assert (4.0, "in the kitchen") in said and (4.0, "charging from 20%") in said
@@ -68,7 +78,12 @@ def test_without_the_priority_the_charge_waits_for_the_legs(tmp_path: Path) -> N
 def test_the_files_commands_go_on_after_the_world_is_quiet() -> None:
     records = run_errand()
     assert [r["text"] for r in records if r["type"] == "say"] == ["Errand done."]
-    assert records[-1] == {"type": "answer", "line": 16, "query": "In(?r)?", "answers": ["In(office)"]}
+    assert records[-1] == {
+        "type": "answer",
+        "line": 16,
+        "query": "In(?r)?",
+        "answers": ["In(office)"],
+    }
 
 
 # ---------------------------------------------------------------- the mechanism
@@ -112,7 +127,9 @@ def test_an_acts_module_may_give_a_body_and_no_acts(tmp_path: Path) -> None:
 def test_an_acts_module_with_neither_acts_nor_a_body_is_refused(tmp_path: Path) -> None:
     f = tmp_path / "empty.py"
     f.write_text("X = 1\n")
-    with pytest.raises(SnepsError, match="must define ACTS \\(a dict of name to function\\) or BODY"):
+    with pytest.raises(
+        SnepsError, match="must define ACTS \\(a dict of name to function\\) or BODY"
+    ):
         load_acts_module(str(f))
 
 
@@ -136,7 +153,9 @@ def test_a_bodys_world_line_is_in_an_agents_transcript_between_asterisks() -> No
     from sneps.english import Lexicon
 
     out = io.StringIO()
-    agent = Agent([], Lexicon.loads("[questions]\n"), Clock(simpy.Environment()), line=transcript(out))
+    agent = Agent(
+        [], Lexicon.loads("[questions]\n"), Clock(simpy.Environment()), line=transcript(out)
+    )
     agent.perform("Tick")
     assert agent.run_until_quiet()
     assert "**tick**" in out.getvalue().splitlines()

@@ -1,6 +1,8 @@
-"""Rule introduction (SNePS 2.8 manual, Rules of Inference: ``v=>``- and ``&=>``-Introduction,
-which operate during backward chaining), and a conjunction as an antecedent
-(``andor(n,n)``-Introduction during backward chaining)."""
+"""Rule introduction, and a conjunction as an antecedent.
+
+SNePS 2.8 manual, Rules of Inference: ``v=>``- and ``&=>``-Introduction, which operate
+during backward chaining. ``andor(n,n)``-Introduction during backward chaining.
+"""
 
 from __future__ import annotations
 
@@ -25,7 +27,11 @@ def test_the_assumed_antecedents_are_not_left_believed(kb: Runner) -> None:
     kb.ask("Cat(tom) => Animal(tom)?")
     assert kb.ask("Cat(tom)?") == []
     assert kb.ask("Animal(tom)?") == []
-    assert listed(kb) == ["Cat(tom) => Mammal(tom)", "Mammal(tom) => Animal(tom)", "Cat(tom) => Animal(tom)"]
+    assert listed(kb) == [
+        "Cat(tom) => Mammal(tom)",
+        "Mammal(tom) => Animal(tom)",
+        "Cat(tom) => Animal(tom)",
+    ]
 
 
 def test_an_introduced_rule_is_derived_and_rests_on_the_rules_that_proved_it() -> None:
@@ -42,14 +48,21 @@ def test_an_introduced_rule_is_derived_and_rests_on_the_rules_that_proved_it() -
     assert not r.kb.believes(goal)
 
 
-def test_an_and_entailment_is_proved_when_its_antecedents_together_give_each_consequent(kb: Runner) -> None:
-    kb("Cat(tom) => Pet(tom). Kitten(tom) or Grown(tom). {Pet(tom), Grown(tom)} &=> {Fed(tom), Vaccinated(tom)}.")
+def test_an_and_entailment_is_proved_when_its_antecedents_together_give_each_consequent(
+    kb: Runner,
+) -> None:
+    kb(
+        "Cat(tom) => Pet(tom). Kitten(tom) or Grown(tom). "
+        "{Pet(tom), Grown(tom)} &=> {Fed(tom), Vaccinated(tom)}."
+    )
     q = "{Cat(tom), ~Kitten(tom)} &=> {Fed(tom), Vaccinated(tom)}?"
     assert kb.ask(q) == ["{Cat(tom), ~Kitten(tom)} &=> {Fed(tom), Vaccinated(tom)}"]
     assert kb.ask("Grown(tom)?") == []
 
 
-def test_an_and_entailment_one_of_whose_consequents_does_not_follow_is_not_proved(kb: Runner) -> None:
+def test_an_and_entailment_one_of_whose_consequents_does_not_follow_is_not_proved(
+    kb: Runner,
+) -> None:
     kb("Cat(tom) => Pet(tom). {Pet(tom), Grown(tom)} &=> Fed(tom).")
     assert kb.ask("{Cat(tom), Grown(tom)} &=> {Fed(tom), Vaccinated(tom)}?") == []
     assert kb.ask("{Cat(tom), Grown(tom)} &=> Fed(tom)?") == ["{Cat(tom), Grown(tom)} &=> Fed(tom)"]
@@ -61,7 +74,9 @@ def test_an_or_entailment_of_several_antecedents_is_not_introduced_as_in_sneps(k
     assert kb.ask("{Cat(tom)} v=> Pet(tom)?") == ["Cat(tom) => Pet(tom)"]
 
 
-def test_an_entailment_with_free_variables_or_a_quantified_one_is_not_introduced(kb: Runner) -> None:
+def test_an_entailment_with_free_variables_or_a_quantified_one_is_not_introduced(
+    kb: Runner,
+) -> None:
     kb("all(x)(Cat(x) => Pet(x)). all(x)(Pet(x) => Fed(x)).")
     assert kb.ask("all(x)(Cat(x) => Fed(x))?") == []
     assert kb.ask("Cat(tom) => Fed(tom)?") == ["Cat(tom) => Fed(tom)"]
@@ -76,7 +91,9 @@ def test_an_entailment_of_zero_argument_propositions_is_introduced() -> None:
     assert r.ask(entail([animal], [robin])) == []
 
 
-def test_an_entailment_that_is_the_antecedent_of_a_quantified_rule_is_proved_as_a_subgoal(kb: Runner) -> None:
+def test_an_entailment_that_is_the_antecedent_of_a_quantified_rule_is_proved_as_a_subgoal(
+    kb: Runner,
+) -> None:
     kb("Cat(tom) => Pet(tom). Kitten(tom) or Grown(tom). {Pet(tom), Grown(tom)} &=> Fed(tom).")
     kb("all(x)(({Cat(x), Grown(x)} &=> Fed(x)) => CaredFor(x)).")
     assert kb.ask("CaredFor(tom)?") == ["CaredFor(tom)"]
@@ -90,7 +107,10 @@ def test_a_rule_subgoal_with_an_unbound_variable_is_not_introduced(kb: Runner) -
 
 
 def test_a_conjunction_as_antecedent_is_proved_part_by_part_backward(kb: Runner) -> None:
-    kb("all(x)(Seed(x) => Wet(x)). all(x)(Seed(x) => Warm(x)). all(x)((Wet(x) and Warm(x)) => Sprouts(x)). Seed(s1).")
+    kb(
+        "all(x)(Seed(x) => Wet(x)). all(x)(Seed(x) => Warm(x)). "
+        "all(x)((Wet(x) and Warm(x)) => Sprouts(x)). Seed(s1)."
+    )
     assert kb.ask("Sprouts(?what)?") == ["Sprouts(s1)"]
     assert "and{Warm(s1), Wet(s1)}" in listed(kb)
 
@@ -149,7 +169,10 @@ def test_a_conjunction_whose_part_is_derived_is_introduced_and_rests_on_its_hypo
 
 def test_each_instance_of_an_open_conjunction_asked_is_introduced(kb: Runner) -> None:
     kb("Dog(rex). Dog(fido). Hungry(rex). Hungry(fido). Dog(tom).")
-    assert kb.ask("and{Dog(?x), Hungry(?x)}?") == ["and{Dog(fido), Hungry(fido)}", "and{Dog(rex), Hungry(rex)}"]
+    assert kb.ask("and{Dog(?x), Hungry(?x)}?") == [
+        "and{Dog(fido), Hungry(fido)}",
+        "and{Dog(rex), Hungry(rex)}",
+    ]
     assert {"and{Dog(fido), Hungry(fido)}", "and{Dog(rex), Hungry(rex)}"} <= set(listed(kb))
 
 

@@ -1,6 +1,8 @@
-"""What inference does for SNeRE's policies (SNePS 2.8 manual, SNeRE in SNePSLOG):
+"""What inference does for SNeRE's policies (SNePS 2.8 manual, SNeRE in SNePSLOG).
+
 ``ifdo(p, a)`` acts when SNIP backchains into ``p``; a ``whendo``/``wheneverdo`` that a rule
-concludes acts when SNIP forward chains into its condition; ``P!`` reports what it derived."""
+concludes acts when SNIP forward chains into its condition; ``P!`` reports what it derived.
+"""
 
 from __future__ import annotations
 

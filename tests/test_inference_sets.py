@@ -1,5 +1,7 @@
-"""Set-valued arguments matched by subsets (SNePS 2.8 manual, Rules of Inference: Reduction
-Inference), with the Unique Variable Binding Rule."""
+"""Set-valued arguments matched by subsets, with the Unique Variable Binding Rule.
+
+SNePS 2.8 manual, Rules of Inference: Reduction Inference.
+"""
 
 from __future__ import annotations
 
@@ -12,7 +14,12 @@ from conftest import Runner
 def test_a_set_of_variables_matches_each_ordered_pair_of_distinct_members(kb: Runner) -> None:
     kb("Siblings({ann, ben, cy}). all(s1, s2)(Siblings({s1, s2}) => Knows(s1, s2)).")
     assert kb.ask("Knows(?x, ?y)?") == [
-        "Knows(ann, ben)", "Knows(ann, cy)", "Knows(ben, ann)", "Knows(ben, cy)", "Knows(cy, ann)", "Knows(cy, ben)",
+        "Knows(ann, ben)",
+        "Knows(ann, cy)",
+        "Knows(ben, ann)",
+        "Knows(ben, cy)",
+        "Knows(cy, ann)",
+        "Knows(cy, ben)",
     ]
     assert kb.ask("Knows(ann, ann)?") == []
 

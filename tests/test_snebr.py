@@ -110,7 +110,8 @@ def test_a_told_contradiction_of_a_derived_belief_is_recognised_with_both_sides_
     ]
 
 
-def test_auto_revision_removes_one_culprit_with_what_rests_on_it_and_believes_its_negation() -> None:
+def test_auto_revision_removes_one_culprit_with_what_rests_on_it_and_believes_its_negation(
+) -> None:
     r = Reasoner()
     br = revising(r)
     told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
@@ -126,7 +127,10 @@ def test_auto_revision_removes_one_culprit_with_what_rests_on_it_and_believes_it
 def test_a_proposition_told_against_a_nor_of_it_is_a_contradiction_revised() -> None:
     # The manual: SNeBR recognises a contradiction when p and nor{p, ...} are asserted, in
     # either order (no inference needed to meet ~p).
-    for order in (("nor{Icy(road), Wet(road)}", "Wet(road)"), ("Wet(road)", "nor{Icy(road), Wet(road)}")):
+    for order in (
+        ("nor{Icy(road), Wet(road)}", "Wet(road)"),
+        ("Wet(road)", "nor{Icy(road), Wet(road)}"),
+    ):
         r = Reasoner()
         br = revising(r)
         told(r, *order, forward=False)
@@ -161,8 +165,12 @@ def test_the_explicit_order_asks_what_each_possible_culprit_is_less_entrenched_t
         asked.append(str(p))
         return r.ask(p)
 
-    br = BeliefRevision(r.kb, holds=r.holds, ask=ask, mode="auto", tie_mode="auto", order="explicit")
-    trans = "all(x, y, z)({IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=> IsLessEntrenched(x, z))"
+    br = BeliefRevision(
+        r.kb, holds=r.holds, ask=ask, mode="auto", tie_mode="auto", order="explicit"
+    )
+    trans = (
+        "all(x, y, z)({IsLessEntrenched(x, y), IsLessEntrenched(y, z)} &=> IsLessEntrenched(x, z))"
+    )
     rule = "all(x)(Pirate(x) => ~Educated(x))"
     told(r, trans, forward=False)
     told(r, rule, "Pirate(bb)")
@@ -292,7 +300,7 @@ def test_a_context_within_a_known_nogood_is_known_to_be_contradictory() -> None:
     br = revising(r)
     told(r, "all(x)(Pirate(x) => ~Educated(x))", "Pirate(bb)", "Educated(bb)")
     assert br.known_nogoods() == []
-    (rev,) = br.settle()
+    (_rev,) = br.settle()
     (ng,) = br.nogoods
     assert br.known_nogoods() == []  # the culprit left the context
     assert br.known_nogoods(ng | {t("Sailor(bb)")}) == [ng]

@@ -1,6 +1,9 @@
-"""The agent runner and the SimPy body base class: a small agent in a few dozen lines, and
-the timing rules a SimPy body must keep (a stop in the instant of its start, a percept from
-inside the sensing process, a stopped act resumed with its progress)."""
+"""The agent runner and the SimPy body base class.
+
+A small agent in a few dozen lines, and the timing rules a SimPy body must keep (a stop in
+the instant of its start, a percept from inside the sensing process, a stopped act resumed
+with its progress).
+"""
 
 from __future__ import annotations
 
@@ -117,15 +120,18 @@ def test_a_lamp_robot_built_with_the_runner_lights_the_kitchen_when_told_in_engl
 
 
 def test_the_lamp_robot_answers_questions_and_says_a_needless_command_is_needless() -> None:
-    agent, out, _ = lamp()
+    agent, _out, _ = lamp()
     assert agent.tell("Where are you?") == "I am in the hall."
     agent.run(["Light the kitchen."])
     assert agent.tell("Is the light in the kitchen on?") == "Yes, the light in the kitchen is on."
-    assert agent.tell("Light the kitchen.") == "I need not light the kitchen: the light in the kitchen is on."
+    assert (
+        agent.tell("Light the kitchen.")
+        == "I need not light the kitchen: the light in the kitchen is on."
+    )
 
 
 def test_the_agent_takes_snepslog_commands_questions_and_performs_as_tasks() -> None:
-    agent, out, _ = lamp()
+    agent, _out, _ = lamp()
     assert agent.tell_snepslog("In(?r)?") == ["In(hall)"]
     agent.tell_snepslog("perform Light(kitchen)")
     agent.run_until_quiet()
@@ -134,17 +140,19 @@ def test_the_agent_takes_snepslog_commands_questions_and_performs_as_tasks() -> 
 
 
 def test_a_command_that_fails_makes_the_run_incomplete_and_its_task_failed() -> None:
-    agent, out, records = lamp()
+    agent, _out, records = lamp()
     agent.tell_snepslog("Room(attic).")
     task = agent.perform("Light(attic)")  # its door is locked: the walk there fails
     agent.run_until_quiet()
-    assert ("act", "Walk-to(attic)", "fail") in [(r["type"], r.get("act"), r.get("phase")) for r in records]
+    assert ("act", "Walk-to(attic)", "fail") in [
+        (r["type"], r.get("act"), r.get("phase")) for r in records
+    ]
     assert task.status == "failed"
     assert agent.finish()["status"] == "incomplete"
 
 
 def test_stop_gives_up_the_task_and_the_run_is_aborted() -> None:
-    agent, out, _ = lamp()
+    agent, _out, _ = lamp()
     agent.tell("Light the kitchen.")
     agent.advance(2.0)
     assert agent.tell("Stop.") == "I stopped."
@@ -176,14 +184,16 @@ def test_a_run_reaching_the_agents_time_limit_is_cut_short_with_a_warning_and_it
 
 
 def test_a_timed_command_after_the_time_limit_is_never_given() -> None:
-    agent, out, records = lamp(limit=10.0)
+    agent, _out, records = lamp(limit=10.0)
     assert agent.run(["Light the kitchen.", "@20 Where are you?"]) == "incomplete"
     assert [r["text"] for r in records if r["type"] == "input"] == ["Light the kitchen."]
     assert records[-1]["reason"] == "time limit"
 
 
 def test_an_agent_reads_its_timed_commands_with_the_timed_hook_it_is_given() -> None:
-    agent, out, records = lamp(timed=lambda text: (2.0, text) if text == "Where?" else (None, text))
+    agent, _out, records = lamp(
+        timed=lambda text: (2.0, text) if text == "Where?" else (None, text)
+    )
     agent.run(["Light the kitchen.", "Where?"])
     assert [(r["t"], r["text"]) for r in records if r["type"] == "input"] == [
         (0.0, "Light the kitchen."), (2.0, "Where?")]
@@ -201,7 +211,9 @@ def test_knowledge_that_names_an_act_nothing_can_do_is_refused_with_its_line() -
 def test_load_knowledge_tells_a_text_and_warns_of_what_is_not_knowledge() -> None:
     warnings: list[str] = []
     r = Reasoner(on_warning=warnings.append)
-    load_knowledge(r, ("k.snepslog", "Man(socrates).\nall(x)(Man(x) => Mortal(x)).\nMortal(socrates)?"))
+    load_knowledge(
+        r, ("k.snepslog", "Man(socrates).\nall(x)(Man(x) => Mortal(x)).\nMortal(socrates)?")
+    )
     assert r.holds(parse_term("Mortal(socrates)"))
     assert warnings == ["k.snepslog:3: only knowledge is taken from it; ignored: Mortal(socrates)?"]
 
@@ -237,7 +249,9 @@ class FakeExecutive:
 
     def perceive(self, beliefs: Any = (), retractions: Any = (), settle: bool = True) -> None:
         assert self.env is not None
-        self.percepts.append((self.env.now, [str(b) for b in beliefs], [str(r) for r in retractions]))
+        self.percepts.append(
+            (self.env.now, [str(b) for b in beliefs], [str(r) for r in retractions])
+        )
 
 
 class Worker(SimBody):
@@ -283,7 +297,8 @@ def test_a_stopped_act_started_again_goes_on_from_the_progress_the_world_kept() 
     assert body.progress(job) == 0.0
 
 
-def test_percepts_sensed_during_an_act_are_delivered_after_the_process_yields_and_before_its_end() -> None:
+def test_percepts_sensed_during_an_act_are_delivered_after_the_process_yields_and_before_its_end(
+) -> None:
     body, ex, env = worker()
     body.start(parse_term("Sense"))
     env.run()
@@ -300,8 +315,11 @@ def test_an_act_that_cannot_begin_fails_after_start_returns() -> None:
 
 
 class Guard(SimBody):
-    """Walks its round; sensing an intruder from inside the walk makes the executive stop the
-    walk (fleeing is higher) in the very process that sensed it."""
+    """Walks its round.
+
+    Sensing an intruder from inside the walk makes the executive stop the walk (fleeing is
+    higher) in the very process that sensed it.
+    """
 
     acts = {"Walk": Act("legs"), "Flee": Act("legs")}
 

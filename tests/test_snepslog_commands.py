@@ -90,7 +90,9 @@ def test_names_that_begin_with_a_digit_are_symbols_and_numbers_stay_numbers() ->
 
 def test_a_lisp_escape_is_skipped_with_a_warning_and_the_file_goes_on() -> None:
     run = Run()
-    records = run('P(a).\n^^\n(setf x "^^ not the end")\n(foo)\n^^\n^ (car x)\n% (assert a b)\nP(a)?\n')
+    records = run(
+        'P(a).\n^^\n(setf x "^^ not the end")\n(foo)\n^^\n^ (car x)\n% (assert a b)\nP(a)?\n'
+    )
     warnings = [(r.line, r.message) for r in records if r.type == "warning"]
     assert [line for line, _ in warnings] == [2, 6, 7]
     assert [r.answers for r in records if r.type == "answer"] == [["P(a)"]]
@@ -103,14 +105,17 @@ def _shout(act: Term, executive: object) -> None:
 
 def test_attach_primaction_in_a_lisp_block_names_a_python_act_without_evaluating_it() -> None:
     run = Run(acts={"shoutfun": _shout})
-    run("^^\n(define-primaction shoutfun (object1) (print object1))\n(attach-primaction shout shoutfun)\n^^\n")
+    run(
+        "^^\n(define-primaction shoutfun (object1) (print object1))\n"
+        "(attach-primaction shout shoutfun)\n^^\n"
+    )
     assert run.printed('perform shout("hello")') == ["HELLO"]
 
 
 def test_attach_primaction_as_a_command_and_an_unknown_function_is_a_warning() -> None:
     run = Run(acts={"shoutfun": _shout})
     records = run("attach-primaction yell shoutfun\nattach-primaction x nosuchfun\n")
-    assert [r.message for r in records if r.type == "warning"][0].startswith(
+    assert next(r.message for r in records if r.type == "warning").startswith(
         "attach-primaction x nosuchfun: no primitive act nosuchfun"
     )
     assert run.printed('perform yell("hi")') == ["HI"]
@@ -132,7 +137,9 @@ def test_a_question_with_limits_stops_at_i_positive_and_j_negative_answers() -> 
     assert answer.answers == ["P(a)", "~P(d)"]
 
 
-def test_load_runs_a_file_relative_to_the_including_file_and_refuses_a_cycle(tmp_path: Path) -> None:
+def test_load_runs_a_file_relative_to_the_including_file_and_refuses_a_cycle(
+    tmp_path: Path,
+) -> None:
     (tmp_path / "sub").mkdir()
     (tmp_path / "sub" / "b.snlog").write_text("Q(b).\nload ../a.snlog\n")
     (tmp_path / "a.snlog").write_text("P(a).\nload sub/b.snlog\n")
@@ -145,7 +152,9 @@ def test_load_runs_a_file_relative_to_the_including_file_and_refuses_a_cycle(tmp
 
 
 def test_a_keyword_command_ends_with_its_line() -> None:
-    kinds = [c.kind for c in parse("list-asserted-wffs\nP(a).\ntrace\ninference(a).\ndemo x.snlog\nQ.\n")]
+    kinds = [
+        c.kind for c in parse("list-asserted-wffs\nP(a).\ntrace\ninference(a).\ndemo x.snlog\nQ.\n")
+    ]
     assert kinds == ["list-asserted-wffs", "assert", "trace", "assert", "demo", "assert"]
 
 
@@ -202,7 +211,17 @@ def test_an_acts_module_without_acts_is_refused_with_exit_2(tmp_path: Path) -> N
     (tmp_path / "m.py").write_text("X = 1\n")
     (tmp_path / "f.snlog").write_text("P.\n")
     done = subprocess.run(
-        [sys.executable, "-m", "sneps", "run", str(tmp_path / "f.snlog"), "--acts", str(tmp_path / "m.py")],
-        capture_output=True, text=True, timeout=60,
+        [
+            sys.executable,
+            "-m",
+            "sneps",
+            "run",
+            str(tmp_path / "f.snlog"),
+            "--acts",
+            str(tmp_path / "m.py"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
     )
     assert done.returncode == 2 and "ACTS" in done.stderr and "Traceback" not in done.stderr

@@ -92,8 +92,10 @@ def test_with_a_flat_battery_a_command_is_given_up_at_once_without_starting_an_a
     # must drive to.)
     sc = three_objects("Clear the field.", "Go to Z4.", "Recharge the battery.", battery_start=0.0)
     text, events = run(sc)
-    for said, answer in ((": Go to Z4.", "I cannot go to Z4: the battery is flat."),
-                         (": Recharge the battery.", "I cannot recharge the battery: the battery is flat.")):
+    for said, answer in (
+        (": Go to Z4.", "I cannot go to Z4: the battery is flat."),
+        (": Recharge the battery.", "I cannot recharge the battery: the battery is flat."),
+    ):
         i = text.index(said)
         assert text[i + 1] == answer
     assert "I am going to Z4." not in text and "I could not go to Z4." not in text

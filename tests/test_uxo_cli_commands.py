@@ -1,6 +1,9 @@
-"""The uxo command as a tool used every day (issue 18): its version, the summary that ends a
-run and ``--check``, what ``--trace``, ``--seed`` and ``--map`` do, the builtin scenarios by
-name, the prompt's scenario commands and its line editing on a terminal."""
+"""The uxo command as a tool used every day (issue 18).
+
+Its version, the summary that ends a run and ``--check``, what ``--trace``, ``--seed`` and
+``--map`` do, the builtin scenarios by name, the prompt's scenario commands and its line
+editing on a terminal.
+"""
 
 from __future__ import annotations
 
@@ -211,7 +214,10 @@ def test_a_name_that_is_neither_a_file_nor_a_builtin_is_refused_naming_the_built
 def test_the_builtin_scenarios_are_read_as_package_data() -> None:
     found = cli.builtin_scenarios()
     assert set(found) == {p.stem for p in SCENARIOS.glob("*.toml")}
-    assert found["stop"] == "Section 6, point 4: 'Stop.' in the middle of the task: everything is given up."
+    assert (
+        found["stop"]
+        == "Section 6, point 4: 'Stop.' in the middle of the task: everything is given up."
+    )
 
 
 def test_the_repl_gives_a_named_scenarios_commands_first_then_reads_the_prompt(
@@ -303,8 +309,11 @@ ESCAPE = re.compile(r"\x1b\[([0-9;?]*)([A-Za-z])|\x1b[()][A-Z0-9]|\x1b[=>]")
 
 
 def screen_lines(stream: str) -> list[str]:
-    """The lines a terminal shows for ``stream``: a small emulator of the cursor moves and
-    erasures prompt_toolkit uses on one line (CR, BS, ESC[nC, ESC[nD, ESC[J, ESC[K)."""
+    """The lines a terminal shows for ``stream``.
+
+    A small emulator of the cursor moves and erasures prompt_toolkit uses on one line (CR,
+    BS, ESC[nC, ESC[nD, ESC[J, ESC[K).
+    """
     lines: list[str] = []
     line: list[str] = []
     col = 0

@@ -89,7 +89,9 @@ def test_a_told_priority_that_a_condition_would_close_in_a_cycle_is_refused_sayi
         "If the battery is low, searching has higher priority than recharging the battery.",
         "Clear the field.",
     ))
-    i = text.index(": If the battery is low, searching has higher priority than recharging the battery.")
+    i = text.index(
+        ": If the battery is low, searching has higher priority than recharging the battery."
+    )
     assert text[i + 1] == (
         "I cannot take that: when the battery is low, searching would have higher priority than "
         "recharging the battery, which has higher priority than searching: neither could go "
@@ -110,12 +112,14 @@ def test_a_cycle_through_a_rule_with_variables_and_a_third_act_is_refused_too() 
 def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_and_forth() -> None:
     sc = replace(shipped("appendix-a-gather"),
                  knowledge="Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
-    text, events = run(sc)
+    _text, events = run(sc)
     gotos = [a for a in started(events) if a.startswith("Goto(")]
     assert events[-1]["status"] == "done" and not events[-1]["battery_dead"]
     assert events[-1]["uxo"]["in_dropoff"] == events[-1]["uxo"]["total"]
     # Once the tie is broken for recharging, it keeps the robot's wheels until it is done.
-    low = next(i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low")
+    low = next(
+        i for i, e in enumerate(events) if e["type"] == "percept" and e["percept"] == "battery-low"
+    )
     after = [e["act"] for e in events[low:] if e["type"] == "act" and e["phase"] == "start"
              and e["act"].startswith("Goto(")]
     assert after[:2] == ["Goto(Z3)", "Goto(Z1)"], after
@@ -158,5 +162,7 @@ def test_the_repl_world_with_no_scenario_lets_the_robot_hide_from_its_own_blast(
 def test_the_charge_delay_warning_is_given_for_explode_and_at_the_prompt() -> None:
     out = _uxo("run", GATHER, "--fast", "--say", "Explode the UXOs.")
     assert "warning: robot.charge_delay (60 s) is too short for the robot to hide" in out.stderr
-    out = _uxo("repl", "--fast", GATHER, stdin="Where are you?\nExplode the UXOs.\nBlow up the UXOs.\n")
+    out = _uxo(
+        "repl", "--fast", GATHER, stdin="Where are you?\nExplode the UXOs.\nBlow up the UXOs.\n"
+    )
     assert out.stderr.count("warning: robot.charge_delay (60 s) is too short") == 1, out.stderr

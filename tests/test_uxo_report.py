@@ -259,7 +259,9 @@ def test_the_live_server_serves_the_page_and_the_model_and_takes_sentences() -> 
         assert _post(page.url + "tell", json.dumps({"text": "Where are you?"}).encode()) == (
             200, {"ok": True})
         assert hub.inputs.get_nowait() == (True, "Where are you?")
-        assert _post(page.url + "tell", b"text=Stop.", "application/x-www-form-urlencoded")[0] == 415
+        assert (
+            _post(page.url + "tell", b"text=Stop.", "application/x-www-form-urlencoded")[0] == 415
+        )
         assert _get(page.url, host="evil.example:80")[0] == 403
         hub.over = True
         status, answer = _post(page.url + "tell", json.dumps({"text": "Stop."}).encode())
@@ -347,7 +349,9 @@ def test_the_page_of_each_appendix_a_run_and_a_fault_shows_what_its_log_implies(
                      if r["type"] == "decision" and r["stopped"]), None)
         if stop is not None:
             svg = browser.find_element("css selector", "#timeline")
-            decision = browser.find_element("css selector", f'#timeline line.decision[data-i="{stop}"]')
+            decision = browser.find_element(
+                "css selector", f'#timeline line.decision[data-i="{stop}"]'
+            )
             from selenium.webdriver.common.action_chains import ActionChains
 
             x = float(decision.get_attribute("x1")) - svg.size["width"] / 2
@@ -385,8 +389,11 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         assert _wait(browser, "return [...document.querySelectorAll('#lines .voice-input')]"
                               ".some(e => e.textContent.includes('Where are you?'))")
         assert _wait(browser, "return /I am /.test(document.getElementById('answers').textContent)")
-        assert _wait(browser, f"return document.querySelectorAll('#timeline rect.bar').length > {first}",
-                     seconds=20)
+        assert _wait(
+            browser,
+            f"return document.querySelectorAll('#timeline rect.bar').length > {first}",
+            seconds=20,
+        )
         browser.save_screenshot(str(tmp_path / "live.png"))
     finally:
         proc.send_signal(signal.SIGINT)

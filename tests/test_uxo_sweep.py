@@ -141,7 +141,7 @@ def test_the_same_seed_draws_the_same_worlds_and_another_seed_others() -> None:
         [generate_world(spec, 1, i).toml for i in range(5)]
     assert generate_world(spec, 1, 0).toml != generate_world(spec, 2, 0).toml
     # world i does not depend on how many are drawn, nor on which were drawn before
-    assert generate_world(spec, 1, 4).toml == [generate_world(spec, 1, i) for i in (4, 3)][0].toml
+    assert generate_world(spec, 1, 4).toml == next(generate_world(spec, 1, i) for i in (4, 3)).toml
 
 
 def test_every_layout_and_fault_kind_of_the_default_spec_is_drawn_and_valid() -> None:

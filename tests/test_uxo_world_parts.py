@@ -121,8 +121,10 @@ def test_the_uxo_body_is_a_robot_body_and_the_controller_has_its_own_name() -> N
 
 
 def _run_bounded(env: simpy.Environment, until: float, steps: int = 10_000) -> None:
-    """Run ``env`` up to ``until``, but at most ``steps`` events: a world spinning in one
-    instant fails the test instead of hanging it."""
+    """Run ``env`` up to ``until``, but at most ``steps`` events.
+
+    A world spinning in one instant fails the test instead of hanging it.
+    """
     for _ in range(steps):
         if env.peek() > until:
             return

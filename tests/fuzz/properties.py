@@ -108,6 +108,8 @@ class Case:
 
 @dataclass
 class Outcome:
+    """How one run of a command went: its exit code, its output and its time."""
+
     code: int
     out: str
     err: str
