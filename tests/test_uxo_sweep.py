@@ -333,6 +333,26 @@ def test_one_worker_and_two_give_the_same_results_and_a_fresh_process_replays_th
     assert hashlib.sha256(log.read_bytes()).hexdigest() == one["5:agent"]["log_sha256"]
 
 
+@pytest.mark.slow  # a forkserver loads the agent once (some 3 s), then two workers run
+def test_a_local_worker_starts_with_the_agent_loaded_and_pays_nothing_on_its_first_run(
+        tmp_path: Path) -> None:
+    assert sweep(tmp_path, "--worlds", "4", "--workers", "2")[0] == 0
+    cpu = [r["cpu"] for r in records(tmp_path / "out").values()]
+    # loading the agent (the English parser, the lexicon) costs seconds; a run of these
+    # small worlds a tenth of one: every worker's first run must be like the others
+    assert len(cpu) == 4 and max(cpu) < 1.0, cpu
+
+
+@pytest.mark.slow  # the worlds are drawn in the workers, which are started first
+def test_a_world_drawn_in_a_worker_that_is_no_valid_scenario_is_still_the_specs_error(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    status, _ = sweep(tmp_path, "--worlds", "2", "--workers", "2",
+                      spec="[robot]\nbattery = 10.0\nbattery_low = 20.0\n")
+    assert status == 2
+    err = capsys.readouterr().err
+    assert "drawn from this spec is no valid scenario" in err and "Traceback" not in err
+
+
 @pytest.mark.slow  # starting a local Ray instance takes some 10 s
 def test_a_sweep_on_a_local_ray_gives_the_local_back_ends_results(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

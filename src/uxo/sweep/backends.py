@@ -8,7 +8,13 @@ has been yielded is kept by the caller, runs still going are dropped.
 
 - :func:`local_results` with ``workers == 1``: in this process, one run after the other;
 - :func:`local_results` with more: a pool of that many processes
-  (:mod:`concurrent.futures`; each ignores Ctrl-C, which the sweep's own process handles);
+  (:mod:`concurrent.futures`; each ignores Ctrl-C, which the sweep's own process handles),
+  living for the whole sweep. They are forked from a ``forkserver`` that has loaded, once,
+  what every run needs (:mod:`uxo.sweep.preload`): a worker starts at once, with the
+  modules, the lexicon and its English parser loaded, instead of paying some seconds of CPU
+  for them. The forkserver is a fresh process of one thread, not the sweep's own (whose
+  progress bar runs a thread), so forking it is safe; where there is no forkserver
+  (Windows), the workers are spawned and each loads what it needs;
 - :func:`ray_results`: Ray tasks (``pip install 'sneps-uxo[ray]'``), a batch of jobs each,
   on the cluster at ``address`` (``"auto"``: the one this machine belongs to; ``"local"``:
   a Ray instance of its own started here). A Ray already initialised by the caller
@@ -30,7 +36,7 @@ from typing import Any
 
 from uxo.sweep.runner import Job, run_batch, run_job
 
-__all__ = ["RayUnavailable", "local_results", "ray_results"]
+__all__ = ["RayUnavailable", "local_results", "ray_results", "worker_context"]
 
 
 class RayUnavailable(Exception):
@@ -42,6 +48,19 @@ def _quiet_worker() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+PRELOAD = "uxo.sweep.preload"
+
+
+def worker_context() -> multiprocessing.context.BaseContext:
+    """How the local workers are started: forked from a forkserver that has imported
+    :data:`PRELOAD` (the runs' modules and data, loaded once), else spawned."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload([PRELOAD])  # read when the forkserver starts
+    return ctx
+
+
 def local_results(jobs: Iterator[Job], workers: int = 1) -> Iterator[dict[str, Any]]:
     """Each job's record as it finishes, run here (``workers == 1``) or in a pool of
     ``workers`` processes."""
@@ -49,9 +68,8 @@ def local_results(jobs: Iterator[Job], workers: int = 1) -> Iterator[dict[str, A
         for job in jobs:
             yield run_job(job)
         return
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_quiet_worker)
+    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=worker_context(),
+                                  initializer=_quiet_worker)
     pending: set[cf.Future[dict[str, Any]]] = set()
     window = 4 * workers
     try:

@@ -29,7 +29,7 @@ from uxo.sweep.report import plot, print_summary, summarize, write_reproducers, 
 from uxo.sweep.results import ResultsFile, write_csv
 from uxo.sweep.runner import Arm, Job, sha256_file
 from uxo.sweep.spec import MAX_WORLDS, SpecError, SweepSpec, default_spec, load_spec
-from uxo.sweep.worlds import generate_world
+from uxo.sweep.worlds import generate_world, world_toml
 
 __all__ = ["add_parser", "main"]
 
@@ -99,6 +99,8 @@ def _check_knowledge(arms: list[Arm], spec: SweepSpec, seed: int) -> None:
     """Refuse knowledge the agent would refuse (as ``uxo run --kb`` does), before any run."""
     from uxo.mission import Mission
 
+    if not any(arm.kb for arm in arms):
+        return  # the agent's own: nothing to load here (the workers do)
     world = generate_world(spec, seed, 0)
     for arm in arms:
         if arm.kb:
@@ -169,10 +171,9 @@ def _jobs(spec: SweepSpec, seed: int, worlds: int, arms: list[Arm],
         keys = [f"{i}:{a.label}" for a in arms]
         if all(k in done for k in keys):
             continue
-        w = generate_world(spec, seed, i)
         for arm, key in zip(arms, keys, strict=True):
             if key not in done:
-                yield Job(i, w.meta["name"], w.toml, arm, w.meta)
+                yield Job(i, spec, seed, arm)  # drawn where it runs
 
 
 def _sweep(ns: argparse.Namespace, spec: SweepSpec, seed: int, worlds: int, arms: list[Arm],
@@ -244,7 +245,7 @@ def _finish(ns: argparse.Namespace, out: Path, records: list[dict[str, Any]], ar
     print_summary(summary, console)
     drawn = False if ns.no_plot else plot(summary, out / "sweep.png")
     repro = write_reproducers(out, records, {a.label: [p for p, _ in a.kb] for a in arms},
-                              lambda i: generate_world(spec, seed, i).toml, logs)
+                              lambda i: world_toml(spec, seed, i), logs)
     console.print(f"results: {out / 'results.jsonl'} and {out / 'results.csv'}; summary: "
                   f"{out / 'summary.md'}; reproducers: {len(repro)} in {out / 'reproducers'}")
     if not ns.no_plot:

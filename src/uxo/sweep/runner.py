@@ -1,11 +1,19 @@
 """Running one world: the scenario as ``uxo run`` reads it, some knowledge, and what the
 run gives (its result record).
 
-:func:`run_job` is what every back end calls, in whatever process: it reads the world's
-TOML with :func:`uxo.scenario.parse_scenario`, builds :class:`uxo.mission.Mission` exactly
-as ``uxo run FILE --fast [--kb K]...`` does, runs the scenario's commands, and reads its
-event log into a flat record. Everything in the record but ``cpu`` follows from the job
-alone: the same job gives the same record on any back end.
+:func:`run_job` is what every back end calls, in whatever process: it draws the world
+(:func:`uxo.sweep.worlds.generate_world`, which reads its TOML back with
+:func:`uxo.scenario.parse_scenario` as ``uxo run FILE`` does), builds
+:class:`uxo.mission.Mission` exactly as ``uxo run FILE --fast [--kb K]...`` does, runs the
+scenario's commands, and reads its event log into a flat record. A job is only the spec,
+the seed, the world's number and the knowledge: the drawing is done where the run is, so
+that the sweep's own process, which hands the jobs out, does not become the bottleneck of
+its workers. Everything in the record but ``cpu`` (the run's, the drawing's not in it)
+follows from the job alone: the same job gives the same record on any back end.
+
+:func:`warm` loads, once in a process, what every run needs (the modules, the lexicon and
+its English parser, the agent's knowledge as read): :mod:`uxo.sweep.preload` calls it in the
+process the local workers are forked from, so that each worker starts with it loaded.
 
 The verdict of a run:
 
@@ -28,9 +36,12 @@ import traceback
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-__all__ = ["Arm", "Job", "run_batch", "run_job", "verdict"]
+if TYPE_CHECKING:
+    from uxo.sweep.spec import SweepSpec
+
+__all__ = ["Arm", "Job", "run_batch", "run_job", "verdict", "warm"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -50,14 +61,13 @@ class Arm:
 
 @dataclass(frozen=True, slots=True)
 class Job:
-    """One run: world ``world`` (its scenario TOML) with the knowledge of ``arm``; ``meta``
-    is copied into the result."""
+    """One run: world ``world`` of the sweep of ``seed`` over ``spec``, with the knowledge
+    of ``arm``; the world's description (its ``meta``) is copied into the result."""
 
     world: int
-    name: str
-    toml: str
+    spec: SweepSpec
+    seed: int
     arm: Arm
-    meta: dict[str, Any]
     keep_log: bool = True
 
     @property
@@ -115,14 +125,14 @@ def run_job(job: Job) -> dict[str, Any]:
     """Run ``job``; its result record (see the module's docstring). The event log's text is
     in ``log`` when the verdict is ``fail`` and ``job.keep_log``."""
     from uxo.mission import Mission
-    from uxo.scenario import parse_scenario
+    from uxo.sweep.worlds import generate_world
 
+    world = generate_world(job.spec, job.seed, job.world)  # a SpecError is the sweep's
     t0 = time.process_time()
-    record: dict[str, Any] = {"key": job.key, **job.meta, "arm": job.arm.label}
+    record: dict[str, Any] = {"key": job.key, **world.meta, "arm": job.arm.label}
     buf = io.StringIO()
     try:
-        scenario = parse_scenario(job.toml, file=f"{job.name}.toml", default_name=job.name)
-        mission = Mission(scenario, events=buf, kb_files=_kb_files(job.arm),
+        mission = Mission(world.scenario, events=buf, kb_files=_kb_files(job.arm),
                           line=lambda kind, text: None)
         mission.run(None)
     except Exception as exc:  # an internal error of the agent: a result, not the sweep's end
@@ -192,3 +202,24 @@ def _measures(text: str) -> dict[str, Any]:
 def run_batch(jobs: list[Job]) -> list[dict[str, Any]]:
     """:func:`run_job` of each job, in order (a Ray task runs a batch)."""
     return [run_job(j) for j in jobs]
+
+
+_warmed = False
+
+
+def warm() -> None:
+    """Load in this process what every run needs, once: run world 0 of the default spec,
+    which imports the modules and builds the lexicon, its English parser and the agent's
+    knowledge as read, all of which later runs reuse (each run has its own agent, world and
+    clock: a run after it gives the same record as a run in a fresh process). It never
+    raises: what it could not load, a run loads as it would have."""
+    global _warmed
+    if _warmed:
+        return
+    _warmed = True
+    from uxo.sweep.spec import default_spec
+
+    try:
+        run_job(Job(0, default_spec(), 1, Arm("warm-up"), keep_log=False))
+    except Exception:  # warming up is only ever a saving: a run loads what is missing
+        pass

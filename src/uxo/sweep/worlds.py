@@ -26,7 +26,7 @@ from uxo.world.generate import generate_field
 from uxo.world.geometry import Rect
 from uxo.world.spec import Fault, ObjectSpec, RobotSpec, Scenario, Zone
 
-__all__ = ["World", "generate_world", "to_toml", "world_name"]
+__all__ = ["World", "generate_world", "to_toml", "world_name", "world_toml"]
 
 _GAP = 10.0  # metres between the two halves of a split field
 
@@ -93,10 +93,9 @@ def _faults(spec: SweepSpec, rng: random.Random) -> tuple[Fault, ...]:
     return tuple(out)
 
 
-def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
-    """World ``index`` of the sweep of ``seed`` over ``spec``; a :class:`SpecError` (at the
-    spec's file) when what was drawn is no valid scenario (a ``battery_low`` over the
-    drawn ``battery``, say)."""
+def _draw(spec: SweepSpec, seed: int, index: int) -> tuple[Scenario, str, float]:
+    """World ``index`` of the sweep of ``seed`` over ``spec`` as drawn (not yet read back
+    from its TOML), its layout and the field's side."""
     rng = random.Random(f"uxo-sweep:{seed}:{index}")
     w = spec.world
     layout = str(w["layout"].draw(rng))
@@ -119,6 +118,21 @@ def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
     objects = tuple(_inside(o, zones) for o in base.objects)
     name = world_name(seed, index)
     drawn = Scenario(name, robot, zones, objects, faults, seed=scenario_seed, commands=commands)
+    return drawn, layout, size
+
+
+def world_toml(spec: SweepSpec, seed: int, index: int) -> str:
+    """The scenario TOML of world ``index`` (:attr:`World.toml`), drawn but neither read
+    back nor checked: what the reproducer of a run that has run writes, with no parsing."""
+    return to_toml(_draw(spec, seed, index)[0])
+
+
+def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
+    """World ``index`` of the sweep of ``seed`` over ``spec``; a :class:`SpecError` (at the
+    spec's file) when what was drawn is no valid scenario (a ``battery_low`` over the
+    drawn ``battery``, say)."""
+    drawn, layout, size = _draw(spec, seed, index)
+    name = drawn.name
     text = to_toml(drawn)
     try:
         scenario = parse_scenario(text, file=f"{name}.toml", default_name=name)
@@ -127,15 +141,16 @@ def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
                         f"{err.message}", file=spec.file, line=1) from None
     if replace(scenario, faults=tuple(replace(f, line=None) for f in scenario.faults)) != drawn:
         raise AssertionError(f"world #{index} does not read back as it was written")  # a bug
+    faults, commands = drawn.faults, drawn.commands
     kinds = sorted({f.kind for f in faults if f.kind != "motor-repair"})
     meta = {
         "world": index,
         "name": name,
-        "seed": scenario_seed,
+        "seed": drawn.seed,
         "layout": layout,
         "size": size,
-        "objects": n_objects,
-        "uxo": sum(1 for o in objects if o.kind == "uxo"),
+        "objects": len(drawn.objects),
+        "uxo": sum(1 for o in drawn.objects if o.kind == "uxo"),
         "faults": "+".join(f.kind for f in faults) or "none",
         "fault_kinds": kinds,
         "mission": " ".join(commands),
