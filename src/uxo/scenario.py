@@ -19,7 +19,13 @@ from pathlib import Path
 from sneps.errors import SnepsError
 from sneps.terms import App, Term
 from uxo.world.act_match import pattern_key, read_term, sub_terms
-from uxo.world.checks import RUN_TIME_LIMIT, TIME_LIMIT, check_scenario
+from uxo.world.checks import (
+    RUN_TIME_LIMIT,
+    TIME_LIMIT,
+    charges_warning,
+    check_scenario,
+    time_warning,
+)
 from uxo.world.errors import ScenarioError
 from uxo.world.load import builtin_scenario_path, read_scenario, read_scenario_file
 from uxo.world.locate import Locator, line_of
@@ -281,6 +287,10 @@ def warnings(sc: Scenario, commands: Sequence[str] | None = None) -> list[str]:
         out.extend(w for w in (reach_warning(sc),) if w)
     if gathering:
         out.extend(w for w in (carry_warning(sc),) if w)
+    if blowing_up and not gathering:
+        out.extend(w for w in (charges_warning(sc),) if w)
+    if blowing_up or gathering:
+        out.extend(w for w in (time_warning(sc, RUN_TIME_LIMIT, gathering=gathering),) if w)
     out.extend(fault_warnings(sc))
     out.extend(_late_command_warnings(sc, said))
     out.extend(_missing_role_warnings(sc, blowing_up, gathering))

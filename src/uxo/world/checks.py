@@ -4,11 +4,17 @@ The same for a file (:mod:`uxo.world.load` calls each as it reads) and for a
 :class:`~uxo.world.spec.Scenario` built in code (:func:`check_scenario`). Each check raises
 the error its ``fail`` makes, located at the key it is about. The bounds are documented in
 ``docs/scenarios.md``; what the agent's side checks too comes in as a :class:`Vetting`.
+
+Beside the errors, the warnings of a world that loads but where a mission cannot succeed
+whatever the agent does (:func:`charges_warning`, :func:`time_warning`): the agent's side
+(:func:`uxo.scenario.warnings`) says which missions the commands give and adds them to its
+own warnings, each ``FILE:LINE: warning: ...`` at the key it is about.
 """
 
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import fields
@@ -359,3 +365,94 @@ def check_scenario(sc: Scenario, vet: Vetting | None = None) -> Scenario:
     for i, f in enumerate(sc.faults):
         _check_fault(i, f, sc.zones, fail)
     return sc
+
+
+# --------------------------------------------------------------------------------------
+# Warnings: worlds where a mission cannot succeed, whatever the agent does
+
+
+def _where(sc: Scenario, path: KeyPath) -> str:
+    """``FILE:LINE`` of ``path`` (or of the nearest key above it that the file has; line 1
+    if none), or the scenario's name for one built in code."""
+    if sc.file is None:
+        return sc.name
+    while path and line_of(sc.lines, path) is None:
+        path = path[:-1]
+    return f"{sc.file}:{line_of(sc.lines, path) or 1}"
+
+
+def _uxos_in_fields(sc: Scenario) -> list[int]:
+    """The indexes of the UXOs that lie in a field (the ones a mission has to deal with)."""
+    fields_ = sc.zones_with_role("field")
+    return [i for i, o in enumerate(sc.objects)
+            if o.kind == "uxo" and any(z.contains(o.at) for z in fields_)]
+
+
+def _apart(sc: Scenario, uxos: list[int]) -> int:
+    """How many of ``uxos`` lie more than twice the blast radius from each other (chosen in
+    file order): no one charge, set on a UXO, can destroy two of them, so each needs its own."""
+    reach = 2 * sc.robot.blast_radius
+    chosen: list[Point] = []
+    for i in uxos:
+        at = sc.objects[i].at
+        if all(math.dist(at, c) > reach for c in chosen):
+            chosen.append(at)
+    return len(chosen)
+
+
+def charges_warning(sc: Scenario) -> str | None:
+    """The warning that the robot has fewer charges than there are UXOs in its fields (and
+    ``dud-charge`` faults, each of which wastes one when it happens), so that blowing them
+    all up can succeed only if blasts destroy UXOs near the ones they are set on, and cannot
+    at all when more of them lie twice the blast radius apart than there are charges."""
+    uxos = _uxos_in_fields(sc)
+    charges = sc.robot.charges
+    duds = sum(1 for f in sc.faults if f.kind == "dud-charge")
+    if charges >= len(uxos) + duds:
+        return None
+    apart = _apart(sc, uxos)
+    radius = sc.robot.blast_radius
+    n = len(uxos)
+    with_duds = (f" and {duds} dud-charge fault{'s' if duds > 1 else ''}, each wasting a "
+                 f"charge when it happens" if duds else "")
+    if charges < apart:
+        why = (f"blowing them up cannot succeed: {apart} of them lie more than twice "
+               f"robot.blast_radius ({radius:g} m) from each other, so each needs a charge of "
+               f"its own, and the robot runs out with UXOs left")
+    else:
+        why = (f"blowing them all up can succeed only if blasts destroy UXOs within "
+               f"robot.blast_radius ({radius:g} m) of the ones the charges are set on; else "
+               f"the robot runs out of charges with UXOs left")
+    return (f"{_where(sc, ('robot', 'charges'))}: warning: robot.charges is {charges}, for "
+            f"{n} UXO{'' if n == 1 else 's'} in the fields{with_duds}: {why} (give "
+            f"robot.charges at least {n + duds})")
+
+
+def time_warning(sc: Scenario, limit: float, *, gathering: bool) -> str | None:
+    """The warning that the mission cannot be done within ``limit`` simulated seconds (the
+    run's limit, when it is cut short): clearing the fields takes at least, for each UXO,
+    picking it up, carrying it to the nearest drop-off zone (the robot carries one at a
+    time) and dropping it; any mission takes at least driving to the farthest UXO."""
+    uxos = _uxos_in_fields(sc)
+    r = sc.robot
+    if not uxos:
+        return None
+    drop_offs = sc.zones_with_role("drop-off")
+    start = r.start
+    farthest = max(uxos, key=lambda i: math.dist(start, sc.objects[i].at))
+    least = math.dist(start, sc.objects[farthest].at) / r.speed
+    what = f"driving to the UXO at object #{farthest + 1}"
+    if gathering and drop_offs:
+        carry = sum(min(math.dist(sc.objects[i].at, z.nearest(sc.objects[i].at))
+                        for z in drop_offs) for i in uxos)
+        gather = carry / r.speed + len(uxos) * (r.pick_time + r.drop_time)
+        if gather > least:
+            least = gather
+            what = (f"picking up each of the {len(uxos)} UXOs, carrying it to the nearest "
+                    f"drop-off zone at robot.speed {r.speed:g} m/s and dropping it")
+    if least <= limit:
+        return None
+    return (f"{_where(sc, ('robot', 'speed'))}: warning: the mission cannot be done within "
+            f"the run's limit of {limit:g} s of simulated time: {what} alone takes at least "
+            f"{least:.0f} s, so the run is cut short before it ends (make the world smaller, "
+            f"or robot.speed higher)")
