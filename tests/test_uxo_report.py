@@ -24,7 +24,7 @@ import urllib.request
 from collections.abc import Iterator
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import pytest
 
@@ -98,6 +98,39 @@ def test_a_pose_record_while_driving_says_where_to_and_till_when() -> None:
     goto = next(r for r in records if r["type"] == "pose" and "to" in r)
     arrived = next(r for r in records if r["type"] == "pose" and r["t"] == goto["until"])
     assert arrived["at"] == goto["to"]
+
+
+class _PublicOnly:
+    """A world seen through its public reads alone: a private name is not there."""
+
+    def __init__(self, world: Any) -> None:
+        self.world = world
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(f"{name} is private to the World")
+        return getattr(self.world, name)
+
+
+def _inspected(name: str, public_only: bool) -> list[str]:
+    from uxo.mission import Mission
+    from uxo.report.recorder import InspectorRecorder
+
+    out: list[str] = []
+    mission = Mission(builtin_scenario(name), line=lambda kind, text: None)
+    recorder = InspectorRecorder(mission, lambda r: out.append(json.dumps(r, sort_keys=True)))
+    if public_only:
+        recorder.world = cast(Any, _PublicOnly(mission.world))
+    recorder.install()
+    mission.run(None)
+    return out
+
+
+@pytest.mark.parametrize("name", ["appendix-a-gather", "appendix-a-blowup"])
+def test_the_recorder_reads_the_world_through_its_public_reads_alone(name: str) -> None:
+    public = _inspected(name, public_only=True)
+    assert public == _inspected(name, public_only=False)
+    assert any('"to": [' in r for r in public)  # the drives were seen, through World.motion
 
 
 def test_the_mind_record_says_which_priority_stopped_an_act() -> None:

@@ -18,7 +18,8 @@ to the mission's records (``docs/inspector.md``):
   first"), for each stopped act the pairs that put a top act above it, and what each act was
   done for.
 
-The records only read the world (``World.peek``, never what would change it) and observe the
+The records only read the world (its public reads: ``World.peek``, ``motion``, ``turn``,
+``held``, ``ground_counts``, never what would change it) and observe the
 executive (``Executive.observe_decisions``): a run with them does the same as one without, and
 the records the log has anyway are the same, byte for byte. They are written only when asked
 for (``--inspect``, or the live page of ``--web``).
@@ -143,8 +144,7 @@ class InspectorRecorder:
     def _pose(self) -> None:
         w = self.world
         view = w.peek()
-        motion = getattr(w, "_motion", None)
-        turn = getattr(w, "_turn", None)
+        motion, turn = w.motion, w.turn
         at = _pt(view.at)
         key = (tuple(at), _r(view.heading), view.holding, view.charges, view.motor_ok,
                id(motion) if motion is not None else None, id(turn) if turn is not None else None)
@@ -166,12 +166,8 @@ class InspectorRecorder:
         """What changes whenever an object does: the counts of the world's indexes of the
         objects on the ground and not yet examined, and what the robot holds."""
         w = self.world
-        pending = getattr(w, "_pending", None)
-        ground = getattr(w, "_on_ground", None)
-        if pending is None or ground is None:
-            return (object(),)  # not this world: look at every object each time
-        held = w._robot.holding
-        return (len(pending), len(ground), None if held is None else held.id)
+        held = w.held
+        return (*w.ground_counts(), None if held is None else held.id)
 
     def _objects_now(self) -> None:
         for o in self.world.objects:

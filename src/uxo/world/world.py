@@ -182,6 +182,28 @@ class World:
                          None if r.holding is None else r.holding.kind, r.motor_ok)
 
     @property
+    def motion(self) -> Motion | None:
+        """The drive under way (from where and when, to where and when), or None. A new
+        drive is a new :class:`Motion`, never this one changed. For observers: read it only."""
+        return self._motion
+
+    @property
+    def turn(self) -> Turn | None:
+        """The turn under way (from which heading, by how much, till when), or None; a new
+        turn is a new :class:`Turn`. For observers: read it only."""
+        return self._turn
+
+    @property
+    def held(self) -> WorldObject | None:
+        """The object the robot holds, or None (read without bringing anything up to now)."""
+        return self._robot.holding
+
+    def ground_counts(self) -> tuple[int, int]:
+        """How many objects lie on the ground not yet examined, and how many on the ground:
+        one of them changes whenever an object is examined, picked up, dropped or destroyed."""
+        return len(self._pending), len(self._on_ground)
+
+    @property
     def is_battery_full(self) -> bool:
         """Whether the battery is full: at its capacity and sensed so.
 
