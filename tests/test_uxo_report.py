@@ -428,3 +428,41 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+@pytest.mark.slow  # a mission paced at its real speed, watched in a browser (about 5 s)
+def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_event(
+        browser: Any, tmp_path: Path) -> None:
+    # at --speed 1 the robot's first drive (to Z1) takes 25 real seconds with no world event
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "uxo", "run", str(SCENARIOS / "appendix-a-gather.toml"),
+         "--web", "0", "--speed", "1"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        assert proc.stderr is not None
+        line = proc.stderr.readline()
+        url = re.search(r"http://127\.0\.0\.1:\d+/", line)
+        assert url is not None, line
+        browser.get(url.group(0))
+        assert _wait(browser, "return window.inspector && window.inspector.model() && "
+                              "document.querySelectorAll('#timeline rect.bar').length > 0")
+        told = time.monotonic()
+        browser.find_element("css selector", "#say").send_keys("Where are you?\n")
+        answered = ("const L = window.inspector.model().lines;"
+                    "const k = L.findIndex(l => l[2] === 'input' && l[3].includes('Where are'));"
+                    "return k >= 0 && L.slice(k + 1).some(l => l[2] === 'agent');")
+        assert _wait(browser, answered, seconds=6.0), "not heard and answered within 6 s"
+        waited = time.monotonic() - told
+        lines = browser.execute_script("return window.inspector.model().lines")
+        asked = next(x for x in lines if x[2] == "input" and "Where are you?" in x[3])
+        assert "I am " in browser.find_element("css selector", "#answers").text
+        # heard while still driving, a few simulated seconds in, not at the arrival (t = 25)
+        assert 0.0 < asked[1] < 20.0, (waited, asked)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()

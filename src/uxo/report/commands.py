@@ -169,9 +169,10 @@ class Inspection:
             return
         InspectorRecorder(mission, self.sink).install()
         if self.hub is not None:
-            from uxo.report.live import take_inputs
+            from uxo.report.live import hear_at_once, take_inputs
 
             hub = self.hub
+            hear_at_once(mission.env, hub)
             before = mission.on_step
 
             def on_step() -> None:

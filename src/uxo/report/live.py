@@ -8,8 +8,14 @@ serves the page on 127.0.0.1 only (the standard library's HTTP server, in a thre
 - ``GET /model.json?n=N``: the model of the records so far (204, nothing, while there are
   still ``N`` records and the run has not ended);
 - ``POST /tell`` with ``{"text": "..."}`` (JSON): a sentence for the agent, given to it by the
-  thread that runs the mission (:meth:`Hub.take`); its answers are ``say`` records, which the
-  page shows.
+  thread that runs the mission (:func:`take_inputs`); its answers are ``say`` records, which
+  the page shows.
+
+A world paced in real time waits, between two of its events, as long as the time between
+them takes at its speed (a drive of 25 s: 25 real seconds at ``--speed 1``): :func:`hear_at_once`
+makes that wait end as soon as a sentence is told, at the simulated time that the real
+time has reached, so that the agent hears it then, as ``uxo repl --web`` does, not at the
+world's next event.
 
 Requests whose ``Host`` is not this address are refused (a web page elsewhere cannot reach the
 agent through the browser by a name that resolves here), and so is a ``POST`` that is not
@@ -35,7 +41,7 @@ from uxo.report.page import render_page
 if TYPE_CHECKING:
     from uxo.mission import Mission
 
-__all__ = ["HOST", "Hub", "WebPage", "repl_web", "take_inputs"]
+__all__ = ["HOST", "Hub", "WebPage", "hear_at_once", "repl_web", "take_inputs"]
 
 HOST = "127.0.0.1"
 MAX_TELL = 2000  # characters of a sentence told from the page
@@ -52,6 +58,7 @@ class Hub:
         self._model: dict[str, Any] | None = None
         self._model_n = -1
         self.inputs: queue.Queue[tuple[bool, str]] = queue.Queue()  # (echo it?, sentence)
+        self.told = threading.Event()  # set when a sentence is told: a waiting world wakes
         self.over = False  # the run has ended: nothing more is told
 
     def __call__(self, record: dict[str, Any]) -> None:
@@ -82,6 +89,7 @@ class Hub:
         if self.over:
             return "the run is over: nothing more can be told"
         self.inputs.put((True, text))
+        self.told.set()
         return None
 
 
@@ -94,6 +102,38 @@ def take_inputs(hub: Hub, mission: Mission) -> None:
             return
         if text.strip():
             mission.tell(text.strip())
+
+
+def hear_at_once(env: Any, hub: Hub) -> None:
+    """Make a real-time environment ``env`` (:class:`simpy.rt.RealtimeEnvironment`) end its
+    wait for its next event as soon as a sentence is told from the page: it then steps to the
+    simulated time the real time has reached (an event of its own, which does nothing), so
+    that :func:`take_inputs`, after that step, gives the sentence to the agent at once. An
+    environment of another kind (``--fast``) is left as it is; so is a run where nothing is
+    told, whose events are the same, at the same times."""
+    import simpy
+    import simpy.rt
+
+    if not isinstance(env, simpy.rt.RealtimeEnvironment):
+        return
+    plain_step = simpy.Environment.step
+
+    def step() -> None:
+        due = env.peek()
+        if due != float("inf"):
+            real = env.real_start + (due - env.env_start) * env.factor
+            while (delay := real - time.monotonic()) > 0:
+                if not hub.told.wait(delay):
+                    continue
+                hub.told.clear()
+                if hub.inputs.empty():
+                    continue
+                reached = env.env_start + (time.monotonic() - env.real_start) / env.factor
+                env.timeout(min(max(reached, env.now), due) - env.now)  # now, in the world
+                break
+        plain_step(env)
+
+    env.step = step  # type: ignore[method-assign]  # this environment alone steps so
 
 
 class WebPage:
