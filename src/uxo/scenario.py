@@ -11,6 +11,7 @@ checks a scenario built in code the same way.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Sequence
@@ -224,8 +225,6 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
     """Whether a command, as the agent understands it ("Explode the UXOs."), is an act
     whose plans (in the agent's knowledge and the scenario's) come to placing a charge."""
     from sneps.english import Perform, understand
-    from sneps.snepslog import parse
-    from sneps.terms import Constant, parts
     from sneps.walks import act_name
     from uxo.mission import _lexicon_for, agent_knowledge, timed
 
@@ -235,8 +234,20 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
                 tuple(z.name for z in sc.zones))), Perform)]
     if not acts:
         return False
+    placing = _placing_acts(agent_knowledge(), sc.knowledge)
+    return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
+
+
+@functools.lru_cache(maxsize=8)
+def _placing_acts(*texts: str) -> frozenset[str]:
+    """The names of the acts whose plans, in the SNePSLOG ``texts``, come to placing a
+    charge (read once for the same texts: a sweep asks it of every world it draws)."""
+    from sneps.snepslog import parse
+    from sneps.terms import Constant, parts
+    from sneps.walks import act_name
+
     uses: dict[str, set[str]] = {}
-    for text in (agent_knowledge(), sc.knowledge):
+    for text in texts:
         try:
             commands = parse(text)
         except SnepsError:
@@ -262,7 +273,7 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
             if name not in placing and used & placing:
                 placing.add(name)
                 grew = True
-    return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
+    return frozenset(placing)
 
 
 def _heads_and_steps(a: Term) -> list[Term]:
