@@ -24,7 +24,7 @@ import urllib.request
 from collections.abc import Iterator
 from functools import cache
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import pytest
 
@@ -98,6 +98,39 @@ def test_a_pose_record_while_driving_says_where_to_and_till_when() -> None:
     goto = next(r for r in records if r["type"] == "pose" and "to" in r)
     arrived = next(r for r in records if r["type"] == "pose" and r["t"] == goto["until"])
     assert arrived["at"] == goto["to"]
+
+
+class _PublicOnly:
+    """A world seen through its public reads alone: a private name is not there."""
+
+    def __init__(self, world: Any) -> None:
+        self.world = world
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(f"{name} is private to the World")
+        return getattr(self.world, name)
+
+
+def _inspected(name: str, public_only: bool) -> list[str]:
+    from uxo.mission import Mission
+    from uxo.report.recorder import InspectorRecorder
+
+    out: list[str] = []
+    mission = Mission(builtin_scenario(name), line=lambda kind, text: None)
+    recorder = InspectorRecorder(mission, lambda r: out.append(json.dumps(r, sort_keys=True)))
+    if public_only:
+        recorder.world = cast(Any, _PublicOnly(mission.world))
+    recorder.install()
+    mission.run(None)
+    return out
+
+
+@pytest.mark.parametrize("name", ["appendix-a-gather", "appendix-a-blowup"])
+def test_the_recorder_reads_the_world_through_its_public_reads_alone(name: str) -> None:
+    public = _inspected(name, public_only=True)
+    assert public == _inspected(name, public_only=False)
+    assert any('"to": [' in r for r in public)  # the drives were seen, through World.motion
 
 
 def test_the_mind_record_says_which_priority_stopped_an_act() -> None:
@@ -395,6 +428,44 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
             seconds=20,
         )
         browser.save_screenshot(str(tmp_path / "live.png"))
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+@pytest.mark.slow  # a mission paced at its real speed, watched in a browser (about 5 s)
+def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_event(
+        browser: Any, tmp_path: Path) -> None:
+    # at --speed 1 the robot's first drive (to Z1) takes 25 real seconds with no world event
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "uxo", "run", str(SCENARIOS / "appendix-a-gather.toml"),
+         "--web", "0", "--speed", "1"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        assert proc.stderr is not None
+        line = proc.stderr.readline()
+        url = re.search(r"http://127\.0\.0\.1:\d+/", line)
+        assert url is not None, line
+        browser.get(url.group(0))
+        assert _wait(browser, "return window.inspector && window.inspector.model() && "
+                              "document.querySelectorAll('#timeline rect.bar').length > 0")
+        told = time.monotonic()
+        browser.find_element("css selector", "#say").send_keys("Where are you?\n")
+        answered = ("const L = window.inspector.model().lines;"
+                    "const k = L.findIndex(l => l[2] === 'input' && l[3].includes('Where are'));"
+                    "return k >= 0 && L.slice(k + 1).some(l => l[2] === 'agent');")
+        assert _wait(browser, answered, seconds=6.0), "not heard and answered within 6 s"
+        waited = time.monotonic() - told
+        lines = browser.execute_script("return window.inspector.model().lines")
+        asked = next(x for x in lines if x[2] == "input" and "Where are you?" in x[3])
+        assert "I am " in browser.find_element("css selector", "#answers").text
+        # heard while still driving, a few simulated seconds in, not at the arrival (t = 25)
+        assert 0.0 < asked[1] < 20.0, (waited, asked)
     finally:
         proc.send_signal(signal.SIGINT)
         try:

@@ -11,6 +11,7 @@ checks a scenario built in code the same way.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Sequence
@@ -19,7 +20,13 @@ from pathlib import Path
 from sneps.errors import SnepsError
 from sneps.terms import App, Term
 from uxo.world.act_match import pattern_key, read_term, sub_terms
-from uxo.world.checks import RUN_TIME_LIMIT, TIME_LIMIT, check_scenario
+from uxo.world.checks import (
+    RUN_TIME_LIMIT,
+    TIME_LIMIT,
+    charges_warning,
+    check_scenario,
+    time_warning,
+)
 from uxo.world.errors import ScenarioError
 from uxo.world.load import builtin_scenario_path, read_scenario, read_scenario_file
 from uxo.world.locate import Locator, line_of
@@ -235,8 +242,6 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
     those in the agent's knowledge and the scenario's.
     """
     from sneps.english import Perform, understand
-    from sneps.snepslog import parse
-    from sneps.terms import Constant, parts
     from sneps.walks import act_name
     from uxo.mission import _lexicon_for, agent_knowledge, timed
 
@@ -246,8 +251,21 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
                 tuple(z.name for z in sc.zones))), Perform)]
     if not acts:
         return False
+    placing = _placing_acts(agent_knowledge(), sc.knowledge)
+    return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
+
+
+@functools.lru_cache(maxsize=8)
+def _placing_acts(*texts: str) -> frozenset[str]:
+    """The names of the acts whose plans, in the SNePSLOG ``texts``, come to placing a
+    charge (read once for the same texts: a sweep asks it of every world it draws).
+    """
+    from sneps.snepslog import parse
+    from sneps.terms import Constant, parts
+    from sneps.walks import act_name
+
     uses: dict[str, set[str]] = {}
-    for text in (agent_knowledge(), sc.knowledge):
+    for text in texts:
         try:
             commands = parse(text)
         except SnepsError:
@@ -273,7 +291,7 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
             if name not in placing and used & placing:
                 placing.add(name)
                 grew = True
-    return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
+    return frozenset(placing)
 
 
 def _heads_and_steps(a: Term) -> list[Term]:
@@ -300,6 +318,10 @@ def warnings(sc: Scenario, commands: Sequence[str] | None = None) -> list[str]:
         out.extend(w for w in (reach_warning(sc),) if w)
     if gathering:
         out.extend(w for w in (carry_warning(sc),) if w)
+    if blowing_up and not gathering:
+        out.extend(w for w in (charges_warning(sc),) if w)
+    if blowing_up or gathering:
+        out.extend(w for w in (time_warning(sc, RUN_TIME_LIMIT, gathering=gathering),) if w)
     out.extend(fault_warnings(sc))
     out.extend(_late_command_warnings(sc, said))
     out.extend(_missing_role_warnings(sc, blowing_up, gathering))
