@@ -7,8 +7,11 @@ in the environment or by ``pytest --hypothesis-profile ci``.
 
 from __future__ import annotations
 
+import io
 import os
-from collections.abc import Callable
+import subprocess
+import sys
+from collections.abc import Callable, Sequence
 
 import pytest
 from hypothesis import HealthCheck, settings
@@ -56,6 +59,29 @@ class Runner:
     def warnings(self) -> list[str]:
         """Every warning's message so far, in order."""
         return [r.message or "" for r in self.records if r.type == "warning"]
+
+
+def in_process(
+    main: Callable[[Sequence[str]], int], *args: str, stdin: str | None = None
+) -> subprocess.CompletedProcess[str]:
+    """Run a command's ``main(argv)`` here as its console script would, output captured.
+
+    What ``subprocess.run([sys.executable, "-m", ...], capture_output=True, text=True)``
+    gives, without starting Python and loading the agent again: ``main`` reads ``stdin``
+    (nothing when None) and writes to pipes that are no terminal; an exit by ``SystemExit``
+    (argparse's usage errors) is its code. What a process alone shows (signals, a fresh
+    interpreter, the hash seed) is left to the tests that start one.
+    """
+    out, err = io.StringIO(), io.StringIO()
+    saved = sys.stdin, sys.stdout, sys.stderr
+    sys.stdin, sys.stdout, sys.stderr = io.StringIO(stdin or ""), out, err
+    try:
+        code = main(list(args))
+    except SystemExit as exit_:
+        code = exit_.code if isinstance(exit_.code, int) else int(exit_.code is not None)
+    finally:
+        sys.stdin, sys.stdout, sys.stderr = saved
+    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
 
 
 def says(kb: Runner, text: str) -> list[str]:

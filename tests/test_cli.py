@@ -12,17 +12,17 @@ import pytest
 
 from sneps.cli import main, repl
 
+from conftest import in_process
+
 EXAMPLES = Path(__file__).parent.parent / "examples"
 
 
 def run(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "sneps", *args],
-        capture_output=True,
-        text=True,
-        input=stdin,
-        timeout=60,
-    )
+    """The ``sneps`` command with ``args``, run in this process: its code, stdout and stderr.
+
+    Terms nested thousands deep are run in a process of their own (:func:`_sneps`).
+    """
+    return in_process(main, *args, stdin=stdin)
 
 
 def write(tmp_path: Path, name: str, text: str) -> str:

@@ -4,22 +4,23 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+
+from uxo.cli import main
+
+from conftest import in_process
 
 SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 
 
 def uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "uxo", *args],
-        capture_output=True,
-        text=True,
-        input=stdin,
-        timeout=120,
-    )
+    """The ``uxo`` command with ``args``, run in this process: its code, stdout and stderr.
+
+    The command as a process of its own is ``test_uxo_cli_commands``'s.
+    """
+    return in_process(main, *args, stdin=stdin)
 
 
 def test_run_with_say_replaces_the_scenario_commands_and_answers_questions(tmp_path: Path) -> None:

@@ -19,13 +19,20 @@ from pathlib import Path
 
 import pytest
 
+from uxo.cli import main
+
+from conftest import in_process
+
 SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 GATHER = SCENARIOS / "appendix-a-gather.toml"
 
 
 def uxo(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "uxo", *args], capture_output=True, text=True,
-                          timeout=120)
+    """The ``uxo`` command with ``args``, run in this process: its code, stdout and stderr.
+
+    A run interrupted by a signal starts a process of its own.
+    """
+    return in_process(main, *args)
 
 
 @pytest.fixture

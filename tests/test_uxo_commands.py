@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import re
 import subprocess
-import sys
 from dataclasses import replace
 from pathlib import Path
 
@@ -17,7 +16,10 @@ from mission_helpers import (
     started,
     three_objects,
 )
+from uxo.cli import main
 from uxo.world import builtin_scenario
+
+from conftest import in_process
 
 
 def test_a_command_that_cannot_even_begin_is_answered_that_it_could_not() -> None:
@@ -127,8 +129,8 @@ def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_an
 
 
 def _uxo(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "uxo", *args], input=stdin, capture_output=True,
-                          text=True, timeout=600, check=False)
+    """The ``uxo`` command with ``args``, run in this process: its code, stdout and stderr."""
+    return in_process(main, *args, stdin=stdin)
 
 
 GATHER = str(Path(__file__).parent.parent / "src" / "uxo" / "scenarios" / "appendix-a-gather.toml")

@@ -7,11 +7,14 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
+
+from uxo.cli import main
+
+from conftest import in_process
 
 SCENARIOS = Path(__file__).parent.parent / "src" / "uxo" / "scenarios"
 
@@ -21,15 +24,16 @@ Events = list[dict[str, Any]]
 def uxo_run(
     tmp_path: Path, scenario: str | Path, kb: str
 ) -> tuple[subprocess.CompletedProcess[str], Events]:
-    """``uxo run SCENARIO --kb FILE --fast --events FILE`` with ``kb`` as the file."""
+    """``uxo run SCENARIO --kb FILE --fast --events FILE`` with ``kb`` as the file.
+
+    The command runs in this process (:func:`conftest.in_process`).
+    """
     kb_file = tmp_path / "extra.snepslog"
     kb_file.write_text(kb, encoding="utf-8")
     events = tmp_path / "events.jsonl"
     path = scenario if isinstance(scenario, Path) else SCENARIOS / f"{scenario}.toml"
-    out = subprocess.run(
-        [sys.executable, "-m", "uxo", "run", str(path), "--kb", str(kb_file), "--fast",
-         "--events", str(events)],
-        capture_output=True, text=True, timeout=120,
+    out = in_process(
+        main, "run", str(path), "--kb", str(kb_file), "--fast", "--events", str(events)
     )
     records = [json.loads(x) for x in events.read_text().splitlines()] if events.exists() else []
     return out, records
