@@ -60,6 +60,8 @@ TOGGLE = "snif(if(On, disbelieve(On)), else(believe(On)))"
 """An act that changes a belief each time: a loop doing it makes progress of a kind."""
 
 
+# Slow: the plan runs until the bound of acts in one instant (MAX_STEPS of them).
+@pytest.mark.slow
 @pytest.mark.timeout(60)
 def test_a_plan_that_performs_itself_changing_beliefs_is_given_up_at_the_bound() -> None:
     records: list[Record] = []
@@ -82,6 +84,8 @@ def test_the_bound_on_acts_in_one_instant_is_counted_afresh_at_every_event() -> 
     assert not [r for r in records if r["type"] == "warning"]
 
 
+# Slow: 2,000 then 20,000 acts of a loop, traced by tracemalloc, to see its memory flat.
+@pytest.mark.slow
 def test_a_loop_that_acts_runs_in_constant_memory() -> None:
     loop = f"ActPlan(A, snsequence(say(x), {TOGGLE}, A))."
     small, warnings_small = _peak(loop, max_steps=2_000)

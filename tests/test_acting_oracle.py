@@ -32,6 +32,7 @@ import itertools
 from dataclasses import dataclass, field
 from typing import Any
 
+import pytest
 import simpy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -247,6 +248,8 @@ def run(w: World) -> tuple[list[Decided], list[bool], Executive]:
     return seen, results, ex
 
 
+# Slow: 150 random worlds, each run to its end and checked decision by decision.
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(worlds())
 def test_every_decision_stops_exactly_the_ongoing_acts_whose_purpose_falls_in_the_rest(
@@ -275,6 +278,8 @@ def test_an_ongoing_act_is_done_for_every_act_it_serves_in_the_knowledge(w: Worl
                                  f"(chain {[str(x) for x in d.done_for.get(o, ())]}):\n{w.text()}")
 
 
+# Slow: 100 random worlds, each run to its end.
+@pytest.mark.slow
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(worlds())
 def test_a_command_hears_of_its_end_once(w: World) -> None:

@@ -8,6 +8,8 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import pytest
+
 from sneps.acting.executive import PRUNE_SLACK
 from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
@@ -40,6 +42,8 @@ def _ticks(n: int) -> tuple[Agent, list[int]]:
     return agent, sizes
 
 
+# Slow: 200 rounds of acts come and go, to see the records kept do not grow.
+@pytest.mark.slow
 def test_the_records_of_acts_that_are_over_are_forgotten() -> None:
     agent, sizes = _ticks(200)
     handled = [a for p, a in agent.acts("end") if a.startswith("Handle")]

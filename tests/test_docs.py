@@ -63,6 +63,8 @@ def test_some_transcripts_of_the_docs_are_checked() -> None:
     assert len(CHECKED) >= 2
 
 
+# Slow: each block runs its command (a whole mission) in a process of its own.
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "where, line, command, expected", CHECKED, ids=[f"{b[0]}:{b[1]}" for b in CHECKED]
 )

@@ -9,9 +9,13 @@ time and memory.
 
 from __future__ import annotations
 
+import pytest
+
 from fuzz.suite import PROPERTIES
 
 
+# Slow: whole missions on generated scenarios, each replayed to compare its log.
+@pytest.mark.slow
 def test_uxo_run_of_a_scenario_the_schema_allows_runs_and_keeps_its_event_log() -> None:
     PROPERTIES["uxo-scenarios"].test()()
 
@@ -28,5 +32,7 @@ def test_uxo_run_with_generated_knowledge_exits_0_or_2_with_a_located_message() 
     PROPERTIES["uxo-kb"].test()()
 
 
+# Slow: each example is a uxo process of its own, under its time and memory limits.
+@pytest.mark.slow
 def test_uxo_run_stays_within_its_time_and_memory_in_a_child_process() -> None:
     PROPERTIES["uxo-bounded"].test()()

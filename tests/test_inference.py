@@ -193,6 +193,8 @@ def test_a_runaway_function_term_is_stopped_with_a_warning(kb: Runner) -> None:
     assert any("deeper" in w for w in kb.warnings())
 
 
+# Slow: a chain of 200 parents, long enough that deriving everyone's ancestry would show.
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "recursion", ["{Parent(x, y), Ancestor(y, z)}", "{Ancestor(x, y), Parent(y, z)}"]
 )

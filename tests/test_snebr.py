@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from sneps.inference import Reasoner
 from sneps.kb import DEFAULT_CONTEXT, KnowledgeBase
 from sneps.snebr import BeliefRevision, Choice
@@ -253,6 +255,8 @@ def test_manual_mode_with_nobody_to_ask_revises_automatically() -> None:
     assert rev.how == "auto" and [str(c) for c in rev.culprits] == ["P"]
 
 
+# Slow: ten thousand hypotheses told and revised.
+@pytest.mark.slow
 def test_culprit_found_among_ten_thousand_hypotheses() -> None:
     r = Reasoner()
     br = revising(r)

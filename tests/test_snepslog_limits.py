@@ -51,6 +51,8 @@ def test_sneps_run_and_uxo_kb_refuse_a_huge_count_with_exit_2(tmp_path: Path) ->
         assert len(done.stderr) < 400
 
 
+# Slow: a megabyte of text parsed with tracemalloc measuring every allocation.
+@pytest.mark.slow
 @pytest.mark.parametrize("body", ["a" * 1_000_000, '\\"' * 500_000, "\\\\" * 500_000])
 def test_a_megabyte_string_literal_is_read_in_linear_memory(body: str) -> None:
     text = f'say("{body}", |{body.replace(chr(34), "|")}|).'

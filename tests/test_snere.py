@@ -179,6 +179,8 @@ def test_a_deeply_recursive_plan_does_not_overflow_the_stack(kb: Runner) -> None
     assert says(kb, "perform count(c0)") == ["counted"]
 
 
+# Slow: 2,000 rounds of a loop, each a plan performed and two beliefs changed.
+@pytest.mark.slow
 def test_sniterate_runs_for_thousands_of_rounds(kb: Runner) -> None:
     steps = [
         f"ActPlan(step(c{i}), snsequence(disbelieve(At(c{i})), believe(At(c{i + 1}))))."

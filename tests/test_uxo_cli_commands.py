@@ -405,6 +405,8 @@ def test_the_uxo_command_help_names_every_command_and_check(
     assert "--check" in out and "name of a builtin" in out and "--search-order" in out
 
 
+# Slow: a uxo process of its own, loading the agent, runs a whole mission.
+@pytest.mark.slow
 def test_the_uxo_command_runs_as_a_process_and_ends_with_the_summary() -> None:
     done = subprocess.run([sys.executable, "-m", "uxo", "run", "stop", "--fast", "--check"],
                           capture_output=True, text=True, timeout=120)
