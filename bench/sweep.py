@@ -35,8 +35,10 @@ PR_SET_CHILD_SUBREAPER = 36
 
 
 def _subreaper() -> bool:
-    """Make this process the reaper of its orphaned descendants (Linux), so that their CPU
-    time (the forkserver's, which outlives the command by a moment) is counted.
+    """Make this process the reaper of its orphaned descendants (Linux).
+
+    So that their CPU time (the forkserver's, which outlives the command by a moment) is
+    counted.
     """
     try:
         libc = ctypes.CDLL(None, use_errno=True)
@@ -60,8 +62,9 @@ def _children_cpu() -> float:
 
 
 def measure(worlds: int, workers: int, seed: int = 1) -> dict[str, Any]:
-    """One ``uxo sweep`` of ``worlds`` worlds with ``workers`` workers, in a fresh process:
-    its times and records.
+    """One ``uxo sweep`` of ``worlds`` worlds with ``workers`` workers, in a fresh process.
+
+    Returns its times and records.
     """
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "sweep"

@@ -1,6 +1,7 @@
-"""Worlds where a mission cannot succeed whatever the agent does are warned of, at the key
-they are about: fewer charges than UXOs for a blow-up (dud-charge faults waste more), and a
-mission longer than the run's limit of simulated time.
+"""Worlds where a mission cannot succeed whatever the agent does are warned of.
+
+Each at the key they are about: fewer charges than UXOs for a blow-up (dud-charge faults waste
+more), and a mission longer than the run's limit of simulated time.
 """
 
 from __future__ import annotations

@@ -257,8 +257,9 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
 
 @functools.lru_cache(maxsize=8)
 def _placing_acts(*texts: str) -> frozenset[str]:
-    """The names of the acts whose plans, in the SNePSLOG ``texts``, come to placing a
-    charge (read once for the same texts: a sweep asks it of every world it draws).
+    """The names of the acts whose plans, in the SNePSLOG ``texts``, come to placing a charge.
+
+    Read once for the same texts: a sweep asks it of every world it draws.
     """
     from sneps.snepslog import parse
     from sneps.terms import Constant, parts

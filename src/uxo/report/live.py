@@ -105,12 +105,13 @@ def take_inputs(hub: Hub, mission: Mission) -> None:
 
 
 def hear_at_once(env: Any, hub: Hub) -> None:
-    """Make a real-time environment ``env`` (:class:`simpy.rt.RealtimeEnvironment`) end its
-    wait for its next event as soon as a sentence is told from the page: it then steps to the
-    simulated time the real time has reached (an event of its own, which does nothing), so
-    that :func:`take_inputs`, after that step, gives the sentence to the agent at once. An
-    environment of another kind (``--fast``) is left as it is; so is a run where nothing is
-    told, whose events are the same, at the same times.
+    """Make a real-time ``env`` stop waiting for its next event when a sentence is told.
+
+    ``env`` is a :class:`simpy.rt.RealtimeEnvironment`; it then steps to the simulated time the real
+    time has reached (an event of its own, which does nothing), so that :func:`take_inputs`, after
+    that step, gives the sentence to the agent at once. An environment of another kind (``--fast``)
+    is left as it is; so is a run where nothing is told, whose events are the same, at the same
+    times.
     """
     import simpy
     import simpy.rt

@@ -52,8 +52,9 @@ PRELOAD = "uxo.sweep.preload"
 
 
 def worker_context() -> multiprocessing.context.BaseContext:
-    """How the local workers are started: forked from a forkserver that has imported
-    :data:`PRELOAD` (the runs' modules and data, loaded once), else spawned.
+    """How the local workers are started: forked from a preloaded forkserver, else spawned.
+
+    The forkserver has imported :data:`PRELOAD` (the runs' modules and data, loaded once).
     """
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return multiprocessing.get_context("spawn")

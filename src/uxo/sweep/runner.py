@@ -66,8 +66,9 @@ class Arm:
 
 @dataclass(frozen=True, slots=True)
 class Job:
-    """One run: world ``world`` of the sweep of ``seed`` over ``spec``, with the knowledge
-    of ``arm``; the world's description (its ``meta``) is copied into the result.
+    """One run: world ``world`` of the sweep of ``seed`` over ``spec``, with ``arm``'s knowledge.
+
+    The world's description (its ``meta``) is copied into the result.
     """
 
     world: int
@@ -219,11 +220,12 @@ _warmed = False
 
 
 def warm() -> None:
-    """Load in this process what every run needs, once: run world 0 of the default spec,
-    which imports the modules and builds the lexicon, its English parser and the agent's
-    knowledge as read, all of which later runs reuse (each run has its own agent, world and
-    clock: a run after it gives the same record as a run in a fresh process). It never
-    raises: what it could not load, a run loads as it would have.
+    """Load in this process what every run needs, once.
+
+    It runs world 0 of the default spec, which imports the modules and builds the lexicon, its
+    English parser and the agent's knowledge as read, all of which later runs reuse (each run has
+    its own agent, world and clock: a run after it gives the same record as a run in a fresh
+    process). It never raises: what it could not load, a run loads as it would have.
     """
     global _warmed
     if _warmed:

@@ -97,8 +97,9 @@ def _faults(spec: SweepSpec, rng: random.Random) -> tuple[Fault, ...]:
 
 
 def _draw(spec: SweepSpec, seed: int, index: int) -> tuple[Scenario, str, float]:
-    """World ``index`` of the sweep of ``seed`` over ``spec`` as drawn (not yet read back
-    from its TOML), its layout and the field's side.
+    """World ``index`` of the sweep of ``seed`` over ``spec`` as drawn, its layout and size.
+
+    Drawn, not yet read back from its TOML; the size is the field's side.
     """
     rng = random.Random(f"uxo-sweep:{seed}:{index}")
     w = spec.world
@@ -126,16 +127,19 @@ def _draw(spec: SweepSpec, seed: int, index: int) -> tuple[Scenario, str, float]
 
 
 def world_toml(spec: SweepSpec, seed: int, index: int) -> str:
-    """The scenario TOML of world ``index`` (:attr:`World.toml`), drawn but neither read
-    back nor checked: what the reproducer of a run that has run writes, with no parsing.
+    """The scenario TOML of world ``index`` (:attr:`World.toml`), drawn but not read back.
+
+    Neither read back nor checked: what the reproducer of a run that has run writes, with no
+    parsing.
     """
     return to_toml(_draw(spec, seed, index)[0])
 
 
 def generate_world(spec: SweepSpec, seed: int, index: int) -> World:
-    """World ``index`` of the sweep of ``seed`` over ``spec``; a :class:`SpecError` (at the
-    spec's file) when what was drawn is no valid scenario (a ``battery_low`` over the
-    drawn ``battery``, say).
+    """World ``index`` of the sweep of ``seed`` over ``spec``.
+
+    Raises a :class:`SpecError` (at the spec's file) when what was drawn is no valid scenario
+    (a ``battery_low`` over the drawn ``battery``, say).
     """
     drawn, layout, size = _draw(spec, seed, index)
     name = drawn.name

@@ -374,8 +374,9 @@ def check_scenario(sc: Scenario, vet: Vetting | None = None) -> Scenario:
 
 
 def _where(sc: Scenario, path: KeyPath) -> str:
-    """``FILE:LINE`` of ``path`` (or of the nearest key above it that the file has; line 1
-    if none), or the scenario's name for one built in code.
+    """``FILE:LINE`` of ``path``, or the scenario's name for one built in code.
+
+    The line is that of the nearest key above ``path`` that the file has; line 1 if none.
     """
     if sc.file is None:
         return sc.name
@@ -392,8 +393,10 @@ def _uxos_in_fields(sc: Scenario) -> list[int]:
 
 
 def _apart(sc: Scenario, uxos: list[int]) -> int:
-    """How many of ``uxos`` lie more than twice the blast radius from each other (chosen in
-    file order): no one charge, set on a UXO, can destroy two of them, so each needs its own.
+    """How many of ``uxos`` lie more than twice the blast radius from each other.
+
+    Chosen in file order: no one charge, set on a UXO, can destroy two of them, so each needs
+    its own.
     """
     reach = 2 * sc.robot.blast_radius
     chosen: list[Point] = []
@@ -405,9 +408,10 @@ def _apart(sc: Scenario, uxos: list[int]) -> int:
 
 
 def charges_warning(sc: Scenario) -> str | None:
-    """The warning that the robot has fewer charges than there are UXOs in its fields (and
-    ``dud-charge`` faults, each of which wastes one when it happens), so that blowing them
-    all up can succeed only if blasts destroy UXOs near the ones they are set on, and cannot
+    """The warning that the robot has fewer charges than its fields have UXOs, if it has.
+
+    The UXOs count with the ``dud-charge`` faults, each of which wastes one when it happens,
+    so that blowing them all up can succeed only if blasts destroy UXOs near the ones they are set on, and cannot
     at all when more of them lie twice the blast radius apart than there are charges.
     """
     uxos = _uxos_in_fields(sc)
@@ -434,10 +438,11 @@ def charges_warning(sc: Scenario) -> str | None:
 
 
 def time_warning(sc: Scenario, limit: float, *, gathering: bool) -> str | None:
-    """The warning that the mission cannot be done within ``limit`` simulated seconds (the
-    run's limit, when it is cut short): clearing the fields takes at least, for each UXO,
-    picking it up, carrying it to the nearest drop-off zone (the robot carries one at a
-    time) and dropping it; any mission takes at least driving to the farthest UXO.
+    """The warning that the mission cannot be done within ``limit`` simulated seconds.
+
+    ``limit`` is the run's limit, when it is cut short. Clearing the fields takes at least, for each
+    UXO, picking it up, carrying it to the nearest drop-off zone (the robot carries one at a time)
+    and dropping it; any mission takes at least driving to the farthest UXO.
     """
     uxos = _uxos_in_fields(sc)
     r = sc.robot

@@ -190,15 +190,18 @@ class World:
 
     @property
     def motion(self) -> Motion | None:
-        """The drive under way (from where and when, to where and when), or None. A new
-        drive is a new :class:`Motion`, never this one changed. For observers: read it only.
+        """The drive under way (from where and when, to where and when), or None.
+
+        A new drive is a new :class:`Motion`, never this one changed. For observers: read it
+        only.
         """
         return self._motion
 
     @property
     def turn(self) -> Turn | None:
-        """The turn under way (from which heading, by how much, till when), or None; a new
-        turn is a new :class:`Turn`. For observers: read it only.
+        """The turn under way (from which heading, by how much, till when), or None.
+
+        A new turn is a new :class:`Turn`. For observers: read it only.
         """
         return self._turn
 
@@ -208,8 +211,9 @@ class World:
         return self._robot.holding
 
     def ground_counts(self) -> tuple[int, int]:
-        """How many objects lie on the ground not yet examined, and how many on the ground:
-        one of them changes whenever an object is examined, picked up, dropped or destroyed.
+        """How many objects lie on the ground not yet examined, and how many on the ground.
+
+        One of them changes whenever an object is examined, picked up, dropped or destroyed.
         """
         return len(self._pending), len(self._on_ground)
 
