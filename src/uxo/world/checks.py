@@ -410,9 +410,9 @@ def _apart(sc: Scenario, uxos: list[int]) -> int:
 def charges_warning(sc: Scenario) -> str | None:
     """The warning that the robot has fewer charges than its fields have UXOs, if it has.
 
-    The UXOs count with the ``dud-charge`` faults, each of which wastes one when it happens,
-    so that blowing them all up can succeed only if blasts destroy UXOs near the ones they are set on, and cannot
-    at all when more of them lie twice the blast radius apart than there are charges.
+    The UXOs count with the ``dud-charge`` faults, each of which wastes one when it happens, so that
+    blowing them all up can succeed only if blasts destroy UXOs near the ones they are set on, and
+    cannot at all when more of them lie twice the blast radius apart than there are charges.
     """
     uxos = _uxos_in_fields(sc)
     charges = sc.robot.charges
