@@ -89,3 +89,22 @@ def test_a_loop_that_acts_runs_in_constant_memory() -> None:
     assert len(warnings_small) == len(warnings_large) == 1
     # 4,500 more rounds of the loop: it used to cost 1.2 KB a round (5 MB here).
     assert large - small < 100_000, (small, large)
+
+
+def test_a_loop_written_with_cascade_runs_in_constant_memory() -> None:
+    loop = "ActPlan(A, cascade(believe(P), disbelieve(P), A))."
+    small, warnings_small = _peak(loop, max_steps=2_000)
+    large, warnings_large = _peak(loop, max_steps=20_000)
+    assert len(warnings_small) == len(warnings_large) == 1
+    # 6,000 more rounds: each used to keep its cascade's continuations (about 270 bytes).
+    assert large - small < 100_000, (small, large)
+
+
+def test_a_loop_through_two_acts_written_with_cascade_runs_in_constant_memory() -> None:
+    loop = ("ActPlan(A, cascade(believe(P), B)).\n"
+            "ActPlan(B, cascade(disbelieve(P), say(x), A)).")
+    small, warnings_small = _peak(loop, max_steps=2_000)
+    large, warnings_large = _peak(loop, max_steps=20_000)
+    assert len(warnings_small) == len(warnings_large) == 1
+    assert large - small < 100_000, (small, large)
+

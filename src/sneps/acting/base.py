@@ -18,7 +18,7 @@ from typing import Any, Protocol
 from ..inference import Reasoner
 from ..kb import KnowledgeBase
 from ..terms import App, Constant, Term, app, complement, sym, var
-from .continuations import Item, K, Running
+from .continuations import Completing, Item, K, Running
 from .priority import is_cascade
 from .provenance import Provenance
 
@@ -169,14 +169,10 @@ class Base:
 
     def _completing(self, cascade: Term, k: K) -> K:
         """``k``, after the mental act ``believe(complete(cascade))`` when it succeeded."""
+        return Completing(self._complete, cascade, k)
 
-        def done(ok: bool) -> None:
-            if ok:
-                self.queue.append((app("believe", app("complete", cascade)), k))
-            else:
-                k(False)
-
-        return done
+    def _complete(self, cascade: Term, k: K) -> None:
+        self.queue.append((app("believe", app("complete", cascade)), k))
 
     def _hold(self, act: Term) -> None:
         """``act`` is under way until :meth:`_release`: what is recorded of it is kept."""

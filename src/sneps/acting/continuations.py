@@ -15,7 +15,10 @@ from dataclasses import dataclass, field
 
 from ..terms import Term
 
-__all__ = ["K", "Item", "Join", "Once", "Planned", "Running", "call", "join_all", "through"]
+__all__ = [
+    "CascadeEnd", "Completing", "K", "Item", "Join", "Once", "Planned", "Running", "call", "join_all",
+    "loop_frames", "through",
+]
 
 K = Callable[[bool], None]
 """A continuation: told once whether the act succeeded."""
@@ -129,3 +132,61 @@ def through(k: K) -> K:
             break
         k = item.ks[0]
     return k
+
+
+@dataclass(eq=False)
+class Completing:
+    """``k``, after the mental act ``believe(complete(cascade))`` when the cascade
+    succeeded (``complete`` queues it, with ``k`` to follow)."""
+
+    complete: Callable[[Term, K], None]
+    cascade: Term
+    k: K
+
+    def __call__(self, ok: bool) -> None:
+        if ok:
+            self.complete(self.cascade, self.k)
+        else:
+            self.k(False)
+
+
+@dataclass(eq=False)
+class CascadeEnd:
+    """The continuation of the last act of a cascade: the cascade is over with it
+    (``over(cascade, last, k, ok)``)."""
+
+    over: Callable[[Term, Term, K, bool], None]
+    cascade: Term
+    last: Term
+    k: K
+
+    def __call__(self, ok: bool) -> None:
+        self.over(self.cascade, self.last, self.k, ok)
+
+
+LOOP_WALK = 64
+"""Continuations looked through, at most, for the plan of an act already under way."""
+
+Frame = Planned | Completing | CascadeEnd
+
+
+def loop_frames(k: K, act: Term) -> tuple[Planned | None, list[Frame]]:
+    """The continuation of ``act`` done by its plan that ``k`` leads to, through the
+    continuations that only pass their result on or whose work is the same however many
+    times it is done (a cascade's end, ``complete(c)`` believed, another act's plan done):
+    that continuation and those frames, nearest first; (None, frames) when there is none."""
+    frames: list[Frame] = []
+    for _ in range(LOOP_WALK):
+        k = through(k)
+        if isinstance(k, Planned) and k.act is act:
+            return k, frames
+        if not isinstance(k, (Planned, Completing, CascadeEnd)):
+            break
+        frames.append(k)
+        k = k.k
+    return None, frames
+
+
+def frame_key(f: Frame) -> tuple[type, Term]:
+    """What a frame does, to compare two rounds of a loop."""
+    return (type(f), f.cascade if not isinstance(f, Planned) else f.act)

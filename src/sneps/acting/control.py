@@ -26,7 +26,7 @@ from ..terms import (
     var,
 )
 from .base import CONTROL, Phase
-from .continuations import Item, K, join_all
+from .continuations import CascadeEnd, Item, K, join_all
 from .performing import Performing
 from .priority import is_cascade, tail
 from .provenance import How
@@ -65,17 +65,14 @@ class Control(Performing):
         self._hold(act)
 
         def go_on(ok: bool) -> None:
+            if not ok or rest is None:
+                self._cascade_over(act, a1, k, ok)
+                return
             self._release(act)
-            if not ok:
-                if not self._resume_higher(a1, act, k):
-                    k(False)
-            elif rest is not None:
-                self._tails.add(rest)
-                self.prov.set_purpose(rest, self.prov.reason_or_step(act))
-                self.prov.root[rest] = self.prov.root.get(act, act)
-                self.stack.append(Item(rest, [k]))
-            else:
-                k(True)
+            self._tails.add(rest)
+            self.prov.set_purpose(rest, self.prov.reason_or_step(act))
+            self.prov.root[rest] = self.prov.root.get(act, act)
+            self.stack.append(Item(rest, [k]))
 
         if goal is not None and self._holds(goal):
             self._trace(f"skipping {a1}: its goal {goal} holds")
@@ -95,7 +92,17 @@ class Control(Performing):
                     go_on(True)
                 return
         self.prov.part_of(a1, act)
-        self._perform(a1, go_on)
+        # The last act is done with a continuation a loop can recognise (issue 13): an act
+        # performed again as the last act of its own cascade plan runs in constant memory.
+        self._perform(a1, go_on if rest is not None else CascadeEnd(self._cascade_over, act, a1, k))
+
+    def _cascade_over(self, act: Term, last: Term, k: K, ok: bool) -> None:
+        """The cascade ``act`` is over with its act ``last`` (or failed at it)."""
+        self._release(act)
+        if ok:
+            k(True)
+        elif not self._resume_higher(last, act, k):
+            k(False)
 
     def _act_snsequence(self, act: Term, args: tuple[Term, ...], k: K) -> None:
         if not args:

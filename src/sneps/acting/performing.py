@@ -11,7 +11,7 @@ from collections import deque
 from ..errors import ActingError
 from ..terms import App, Constant, Term, TermSet, app, members
 from .base import CONTROL, Phase
-from .continuations import Item, K, Planned, Running, through
+from .continuations import CascadeEnd, Item, K, Planned, Running, frame_key, loop_frames
 from .decision import Deciding
 from .provenance import How, Reason
 
@@ -99,13 +99,34 @@ class Performing(Deciding):
         self._planning[act] = self._instant()
         plan = self._choose(plans)
         self._trace(f"plan for {act}: {plan}")
-        outer = through(k)
         # An act performed as the last act of its own plan (a loop: ActPlan(A,
-        # snsequence(say(x), A))) is finished when its plan is: the one continuation serves
-        # every round, so the loop runs in constant memory.
-        planned = outer if isinstance(outer, Planned) and outer.act is act else Planned(self._finished, act, k)
+        # snsequence(say(x), A)) or ActPlan(A, cascade(say(x), A))) is finished when its
+        # plan is: the one continuation serves every round, so the loop runs in constant
+        # memory.
+        planned = self._loop_continuation(act, k) or Planned(self._finished, act, k)
         self.prov.set_purpose(plan, Reason(How.PLAN, act))
         self._schedule(plan, planned)
+
+    def _loop_continuation(self, act: Term, k: K) -> Planned | None:
+        """The continuation of ``act`` done by its plan, already waiting at the end of
+        ``k``, that can serve this round too; None when there is none.
+
+        Reached through continuations that only pass their result on, it serves at once.
+        Reached through the ends of cascades, ``complete(c)`` believed and other plans
+        done, it serves when the round before ended the same way: doing those a second
+        time, after the same work, changes nothing, so this round's are dropped (the
+        cascades they end are no longer held by them)."""
+        first, frames = loop_frames(k, act)
+        if first is None:
+            return None
+        if frames:
+            second, before = loop_frames(first.k, act)
+            if second is None or [frame_key(f) for f in frames] != [frame_key(f) for f in before]:
+                return None
+            for f in frames:
+                if isinstance(f, CascadeEnd):
+                    self._release(f.cascade)
+        return first
 
     def _believing(self, effects: list[Term], k: K) -> K:
         """``k``, once the ``effects`` are believed when the act succeeded."""
