@@ -16,7 +16,7 @@ from enum import StrEnum
 from typing import Any, Protocol
 
 from ..inference import Reasoner
-from ..kb import KnowledgeBase
+from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
 from .continuations import Completing, Item, K, Running
 from .priority import is_cascade
@@ -38,6 +38,9 @@ STAR_NOW = sym("*NOW")
 MAX_PRECONDITION_TRIES = 3
 MAX_RETRIES = 3
 MAX_STEPS = 100_000
+MAX_DESCRIPTORS = 4_096
+"""Acts' descriptors (their goals, preconditions, effects, plans) kept at most; beyond,
+the executive starts again."""
 """The default bound on the acts performed in one instant (see :class:`Executive`)."""
 EVERYTHING = sym("everything")
 _X = var("?x")
@@ -112,6 +115,9 @@ class Base:
     _open: dict[Term, int]
     _prune_at: int
     _observers: list[Callable[[Any], None]]
+    _draining: bool
+    _by_condition: dict[tuple[bool, str, int], list[Any]]
+    _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""
@@ -195,14 +201,36 @@ class Base:
 
     def _about(self, frame: str, act: Term) -> list[Term]:
         """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
-        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted. (Remembering the
-        question's term per act would cost more: the garbage collector scans every entry.)
+        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted.
+
         A question nothing could answer (no such belief was ever held, no rule concludes
-        one: the preconditions of a cascade, usually) is not asked."""
+        one: the preconditions of a cascade, usually) is not asked. While the executive
+        reacts to an event, the act's descriptor (each frame's answers, with its question)
+        serves again as long as the reasoner's answers it was made of stand: the knowledge
+        base's change keys say when they no longer do (issue 17)."""
         head = act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         if head is not None and self.reasoner.never_about(frame, 2, head):
             return []
-        return self._answers(app(frame, act, _X), 1)
+        key = (frame, act)
+        known = self._descriptors.get(key)
+        if known is not None and (self._draining or not self._ifdo_on(known[0])):
+            query, token, kept = known
+            if self.reasoner.stands(query, token):
+                return list(kept)
+        query = known[0] if known is not None else app(frame, act, _X)
+        answers = self._answers(query, 1)
+        token = self.reasoner.remembered(query)
+        if token is not None:
+            if len(self._descriptors) >= MAX_DESCRIPTORS:
+                self._descriptors.clear()
+            self._descriptors[key] = (query, token, tuple(answers))
+        return answers
+
+    def _ifdo_on(self, query: Term) -> bool:
+        """Is an ``ifdo`` policy adopted whose condition is like ``query`` (the executive
+        must then hear of the question, :meth:`~.policies.Policies._wondered`)?"""
+        key = literal_key(query)
+        return key is not None and any(p.kind == "ifdo" for p in self._by_condition.get(key, ()))
 
     def _answers(self, query: Term, position: int) -> list[Term]:
         out = [a.args[position] for a in self.reasoner.ask(query) if isinstance(a, App)]

@@ -103,6 +103,7 @@ class Executive(Control):
         self._open = {}  # acts under way with a continuation to come
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self._observers = []  # called with each decision (observe_decisions)
+        self._descriptors = {}  # (frame, act) -> its question, the answers' token, the answers
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
