@@ -20,8 +20,7 @@ def _loaded(text: str) -> tuple[Reasoner, list[str]]:
     ask = reasoner.ask
 
     def counting(p: Term, infer: bool = True) -> list[Term]:
-        if isinstance(p, App):
-            asked.append(p.functor)
+        asked.append(p.functor if isinstance(p, App) else str(p))
         return ask(p, infer)
 
     reasoner.ask = counting  # type: ignore[method-assign]
@@ -44,3 +43,19 @@ def test_an_acts_preconditions_are_asked_again_only_when_what_they_rest_on_chang
     reasoner.tell(parse_term("Effect(Work, Worked)"))
     ex.perform(parse_term("Work"))
     assert reasoner.kb.believes(parse_term("Worked"))
+
+
+
+def test_a_condition_that_a_rule_could_conclude_is_asked_again_only_when_what_it_rests_on_changes() -> None:  # noqa: E501 - the test name is its sentence
+    step = "snif(if(Late, say(late)), else(Work))"
+    reasoner, asked = _loaded(
+        f"Dark => Late.\nActPlan(Shift, snsequence({', '.join([step] * 8)})).")
+    ex = Executive(reasoner)
+    done: list[Any] = []
+    ex.attach("Work", lambda act, _ex: done.append(act))
+    ex.perform(parse_term("Shift"))
+    assert len(done) == 8
+    assert asked.count("Late") <= 2, asked.count("Late")
+    reasoner.tell(parse_term("Dark"))
+    ex.perform(parse_term("Shift"))
+    assert len(done) == 8  # it is late now: every step says so

@@ -151,7 +151,7 @@ class Abandon(Policies):
 
     def _acts_held(self, query: Term) -> set[Term]:
         """The acts ``a`` of the answers to ``Holds(f(?a), NOW)``."""
-        return {answer.args[0].args[0] for answer in self.reasoner.ask(query)
+        return {answer.args[0].args[0] for answer in self._ask(query)
                 if isinstance(answer, App) and isinstance(answer.args[0], App)}
 
     def _spared(self, act: Term, kept: set[Term]) -> bool:

@@ -117,6 +117,8 @@ class Base:
     _observers: list[Callable[[Any], None]]
     _draining: bool
     _by_condition: dict[tuple[bool, str, int], list[Any]]
+    _asked: dict[Term, tuple[object, tuple[Term, ...]]]
+    _held: dict[Term, tuple[object, bool]]
     _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
 
     def _perform(self, act: Term, k: K) -> None:
@@ -232,12 +234,42 @@ class Base:
         key = literal_key(query)
         return key is not None and any(p.kind == "ifdo" for p in self._by_condition.get(key, ()))
 
+    def _ask(self, query: Term) -> list[Term]:
+        """The reasoner's answers to ``query``; what it answered serves again while it
+        stands, as an act's descriptor does (:meth:`_about`)."""
+        known = self._asked.get(query)
+        if known is not None and (self._draining or not self._ifdo_on(query)) \
+                and self.reasoner.stands(query, known[0]):
+            return list(known[1])
+        answers = self.reasoner.ask(query)
+        token = self.reasoner.remembered(query)
+        if token is not None:
+            if len(self._asked) >= MAX_DESCRIPTORS:
+                self._asked.clear()
+            self._asked[query] = (token, tuple(answers))
+        return answers
+
     def _answers(self, query: Term, position: int) -> list[Term]:
         out = [a.args[position] for a in self.reasoner.ask(query) if isinstance(a, App)]
         return out if len(out) <= 1 else sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
-        return self.reasoner.holds(p)
+        """Is ``p`` believed or derivable? What the reasoner answered serves again while
+        it stands, as an act's descriptor does (:meth:`_about`)."""
+        kb = self.kb
+        if p in kb.hypotheses or p in kb.derived:
+            return True
+        known = self._held.get(p)
+        if known is not None and (self._draining or not self._ifdo_on(p)) \
+                and self.reasoner.stands(p, known[0]):
+            return known[1]
+        held = self.reasoner.holds(p)
+        token = self.reasoner.remembered(p)
+        if token is not None:
+            if len(self._held) >= MAX_DESCRIPTORS:
+                self._held.clear()
+            self._held[p] = (token, held)
+        return held
 
     def _known(self, p: Term) -> bool:
         return bool(self.reasoner.ask(p))

@@ -196,7 +196,7 @@ class Deciding(Preconditions):
                     questions.append(app("Holds", app("p-higher", h, var("?b")), now))
                     questions.append(app("Holds", app("p-higher", var("?a"), h), now))
             for q in questions:
-                for answer in self.reasoner.ask(q):
+                for answer in self._ask(q):
                     if isinstance(answer, App):
                         ph = answer.args[0]
                         # (an act over every act is not over itself)

@@ -104,6 +104,8 @@ class Executive(Control):
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self._observers = []  # called with each decision (observe_decisions)
         self._descriptors = {}  # (frame, act) -> its question, the answers' token, the answers
+        self._asked = {}  # question -> the reasoner's token, its answers
+        self._held = {}  # proposition -> the reasoner's token, whether it holds
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)

@@ -18,6 +18,8 @@ from .provenance import How, Reason
 
 __all__ = ["Preconditions"]
 
+_ALL_PRECONDITIONS = app("Precondition", var("?a"), var("?c"))
+
 
 class Preconditions(Abandon):
     """Achieving preconditions, and resuming higher up when an act cannot go on."""
@@ -28,7 +30,7 @@ class Preconditions(Abandon):
         of Section 5), and compared both as that and as the act it stands for (returned as
         aliases). One query finds every precondition of this decision."""
         pre: dict[Term, list[Term]] = {}
-        for answer in self.reasoner.ask(app("Precondition", var("?a"), var("?c"))):
+        for answer in self._ask(_ALL_PRECONDITIONS):
             if isinstance(answer, App):
                 pre.setdefault(answer.args[0], []).extend(members(answer.args[1]))
         if not pre:
