@@ -1,5 +1,8 @@
-"""What the executive knows of an act (its preconditions, effects, goal, plans) is asked
-of the reasoner again only when the beliefs it rests on change (issue 17)."""
+"""What the executive knows of an act is asked of the reasoner again only when needed.
+
+Its preconditions, effects, goal and plans, and the conditions it tests, are asked again
+only when the beliefs they rest on change (issue 17).
+"""
 
 from __future__ import annotations
 

@@ -215,15 +215,20 @@ class Reasoner(Chaining):
         return [p] if infer and isinstance(p, Entail) and self._introduce(p) else []
 
     def remembered(self, p: Term) -> object | None:
-        """What is remembered of the answers to the question ``p``, when they stand (what
-        :meth:`ask` would answer now without inferring anything), or None. A token for
-        :meth:`stands`, for an asker keeping what it made of the answers."""
+        """What is remembered of the answers to the question ``p``, when they stand, or None.
+
+        They are what :meth:`ask` would answer now without inferring anything. A token for
+        :meth:`stands`, for an asker keeping what it made of the answers.
+        """
         cached = self._answers.get(p)
         return cached if cached is not None and self._still_valid(cached) else None
 
     def stands(self, p: Term, remembered: object) -> bool:
-        """Does what :meth:`remembered` gave for ``p`` still stand (no rule came or went,
-        no belief the answers depend on changed, the answers were not forgotten)?"""
+        """Does what :meth:`remembered` gave for ``p`` still stand?
+
+        It does while no rule came or went, no belief the answers depend on changed, and
+        the answers were not forgotten.
+        """
         cached = self._answers.get(p)
         return cached is remembered and cached is not None and self._still_valid(cached)
 

@@ -202,14 +202,16 @@ class Base:
         return goals[0] if goals else None
 
     def _about(self, frame: str, act: Term) -> list[Term]:
-        """The ``x`` for which ``frame(act, x)`` is believed or derivable (``Goal``,
-        ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``), sorted.
+        """The ``x`` for which ``frame(act, x)`` is believed or derivable, sorted.
 
-        A question nothing could answer (no such belief was ever held, no rule concludes
-        one: the preconditions of a cascade, usually) is not asked. While the executive
-        reacts to an event, the act's descriptor (each frame's answers, with its question)
-        serves again as long as the reasoner's answers it was made of stand: the knowledge
-        base's change keys say when they no longer do (issue 17)."""
+        ``Goal``, ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``. A question nothing
+        could answer (no such belief was ever held, no rule concludes one: the
+        preconditions of a cascade, usually) is not asked. The act's descriptor (each
+        frame's answers, with its question) serves again as long as the reasoner's answers
+        it was made of stand: the knowledge base's change keys say when they no longer do
+        (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
+        unless the executive is reacting to an event (it wonders about nothing then).
+        """
         head = act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         if head is not None and self.reasoner.never_about(frame, 2, head):
             return []
@@ -229,14 +231,19 @@ class Base:
         return answers
 
     def _ifdo_on(self, query: Term) -> bool:
-        """Is an ``ifdo`` policy adopted whose condition is like ``query`` (the executive
-        must then hear of the question, :meth:`~.policies.Policies._wondered`)?"""
+        """Is an ``ifdo`` policy adopted whose condition is like ``query``?
+
+        The executive must then hear of the question (:meth:`~.policies.Policies._wondered`).
+        """
         key = literal_key(query)
         return key is not None and any(p.kind == "ifdo" for p in self._by_condition.get(key, ()))
 
     def _ask(self, query: Term) -> list[Term]:
-        """The reasoner's answers to ``query``; what it answered serves again while it
-        stands, as an act's descriptor does (:meth:`_about`)."""
+        """The reasoner's answers to ``query``.
+
+        What it answered serves again while it stands, as an act's descriptor does
+        (:meth:`_about`).
+        """
         known = self._asked.get(query)
         if known is not None and (self._draining or not self._ifdo_on(query)) \
                 and self.reasoner.stands(query, known[0]):
@@ -254,8 +261,11 @@ class Base:
         return out if len(out) <= 1 else sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
-        """Is ``p`` believed or derivable? What the reasoner answered serves again while
-        it stands, as an act's descriptor does (:meth:`_about`)."""
+        """Is ``p`` believed or derivable?
+
+        What the reasoner answered serves again while it stands, as an act's descriptor
+        does (:meth:`_about`).
+        """
         kb = self.kb
         if p in kb.hypotheses or p in kb.derived:
             return True

@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 from ..terms import Term
 
 __all__ = [
-    "CascadeEnd", "Completing", "K", "Item", "Join", "Once", "Planned", "Running", "call", "join_all",
-    "loop_frames", "through",
+    "CascadeEnd", "Completing", "K", "Item", "Join", "Once", "Planned", "Running", "call",
+    "join_all", "loop_frames", "through",
 ]
 
 K = Callable[[bool], None]
@@ -136,14 +136,17 @@ def through(k: K) -> K:
 
 @dataclass(eq=False)
 class Completing:
-    """``k``, after the mental act ``believe(complete(cascade))`` when the cascade
-    succeeded (``complete`` queues it, with ``k`` to follow)."""
+    """``k``, after the mental act ``believe(complete(cascade))`` when the cascade succeeded.
+
+    ``complete`` queues that mental act, with ``k`` to follow it.
+    """
 
     complete: Callable[[Term, K], None]
     cascade: Term
     k: K
 
     def __call__(self, ok: bool) -> None:
+        """Believe the cascade complete when it succeeded, then pass the outcome on."""
         if ok:
             self.complete(self.cascade, self.k)
         else:
@@ -152,8 +155,10 @@ class Completing:
 
 @dataclass(eq=False)
 class CascadeEnd:
-    """The continuation of the last act of a cascade: the cascade is over with it
-    (``over(cascade, last, k, ok)``)."""
+    """The continuation of the last act of a cascade: the cascade is over with it.
+
+    ``over(cascade, last, k, ok)`` ends it.
+    """
 
     over: Callable[[Term, Term, K, bool], None]
     cascade: Term
@@ -161,6 +166,7 @@ class CascadeEnd:
     k: K
 
     def __call__(self, ok: bool) -> None:
+        """End the cascade with the outcome of its last act."""
         self.over(self.cascade, self.last, self.k, ok)
 
 
@@ -171,10 +177,13 @@ Frame = Planned | Completing | CascadeEnd
 
 
 def loop_frames(k: K, act: Term) -> tuple[Planned | None, list[Frame]]:
-    """The continuation of ``act`` done by its plan that ``k`` leads to, through the
-    continuations that only pass their result on or whose work is the same however many
-    times it is done (a cascade's end, ``complete(c)`` believed, another act's plan done):
-    that continuation and those frames, nearest first; (None, frames) when there is none."""
+    """The continuation of ``act`` done by its plan that ``k`` leads to, and the frames between.
+
+    It is looked for through the continuations that only pass their result on or whose
+    work is the same however many times it is done (a cascade's end, ``complete(c)``
+    believed, another act's plan done): that continuation and those frames, nearest first;
+    (None, frames) when there is none.
+    """
     frames: list[Frame] = []
     for _ in range(LOOP_WALK):
         k = through(k)

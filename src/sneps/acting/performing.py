@@ -108,14 +108,15 @@ class Performing(Deciding):
         self._schedule(plan, planned)
 
     def _loop_continuation(self, act: Term, k: K) -> Planned | None:
-        """The continuation of ``act`` done by its plan, already waiting at the end of
-        ``k``, that can serve this round too; None when there is none.
+        """The continuation of ``act`` done by its plan, at the end of ``k``, if it can serve.
 
-        Reached through continuations that only pass their result on, it serves at once.
-        Reached through the ends of cascades, ``complete(c)`` believed and other plans
-        done, it serves when the round before ended the same way: doing those a second
-        time, after the same work, changes nothing, so this round's are dropped (the
-        cascades they end are no longer held by them)."""
+        That continuation is already waiting; None when there is none or it cannot serve
+        this round too. Reached through continuations that only pass their result on, it
+        serves at once. Reached through the ends of cascades, ``complete(c)`` believed and
+        other plans done, it serves when the round before ended the same way: doing those
+        a second time, after the same work, changes nothing, so this round's are dropped
+        (the cascades they end are no longer held by them).
+        """
         first, frames = loop_frames(k, act)
         if first is None:
             return None
