@@ -16,9 +16,9 @@ from enum import StrEnum
 from typing import Any, Protocol
 
 from ..inference import Reasoner
-from ..kb import KnowledgeBase
+from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
-from .continuations import Item, K, Running
+from .continuations import Completing, Item, K, Running
 from .priority import is_cascade
 from .provenance import Provenance
 
@@ -38,6 +38,9 @@ STAR_NOW = sym("*NOW")
 MAX_PRECONDITION_TRIES = 3
 MAX_RETRIES = 3
 MAX_STEPS = 100_000
+MAX_DESCRIPTORS = 4_096
+"""Acts' descriptors (their goals, preconditions, effects, plans) kept at most; beyond,
+the executive starts again."""
 """The default bound on the acts performed in one instant (see :class:`Executive`)."""
 EVERYTHING = sym("everything")
 _X = var("?x")
@@ -116,6 +119,11 @@ class Base:
     _open: dict[Term, int]
     _prune_at: int
     _observers: list[Callable[[Any], None]]
+    _draining: bool
+    _by_condition: dict[tuple[bool, str, int], list[Any]]
+    _asked: dict[Term, tuple[object, tuple[Term, ...]]]
+    _held: dict[Term, tuple[object, bool]]
+    _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""
@@ -183,14 +191,10 @@ class Base:
 
     def _completing(self, cascade: Term, k: K) -> K:
         """``k``, after the mental act ``believe(complete(cascade))`` when it succeeded."""
+        return Completing(self._complete, cascade, k)
 
-        def done(ok: bool) -> None:
-            if ok:
-                self.queue.append((app("believe", app("complete", cascade)), k))
-            else:
-                k(False)
-
-        return done
+    def _complete(self, cascade: Term, k: K) -> None:
+        self.queue.append((app("believe", app("complete", cascade)), k))
 
     def _hold(self, act: Term) -> None:
         """``act`` is under way until :meth:`_release`: what is recorded of it is kept."""
@@ -217,24 +221,84 @@ class Base:
     def _about(self, frame: str, act: Term) -> list[Term]:
         """The ``x`` for which ``frame(act, x)`` is believed or derivable, sorted.
 
-        ``Goal``, ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``. (Remembering the
-        question's term per act would cost more: the garbage collector scans every entry.) A
-        question nothing could answer (no such belief was ever held, no rule concludes one:
-        the preconditions of a cascade, usually) is not asked.
+        ``Goal``, ``Precondition``, ``Effect``, ``ActPlan``, ``GoalPlan``. A question nothing
+        could answer (no such belief was ever held, no rule concludes one: the
+        preconditions of a cascade, usually) is not asked. The act's descriptor (each
+        frame's answers, with its question) serves again as long as the reasoner's answers
+        it was made of stand: the knowledge base's change keys say when they no longer do
+        (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
+        unless the executive is reacting to an event (it wonders about nothing then).
         """
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
         if head is not None and self.reasoner.never_about(frame, 2, head):
             return []
-        return self._answers(app(frame, act, _X), 1)
+        key = (frame, act)
+        known = self._descriptors.get(key)
+        if known is not None and (self._draining or not self._ifdo_on(known[0])):
+            query, token, kept = known
+            if self.reasoner.stands(query, token):
+                return list(kept)
+        query = known[0] if known is not None else app(frame, act, _X)
+        answers = self._answers(query, 1)
+        token = self.reasoner.remembered(query)
+        if token is not None:
+            if len(self._descriptors) >= MAX_DESCRIPTORS:
+                self._descriptors.clear()
+            self._descriptors[key] = (query, token, tuple(answers))
+        return answers
+
+    def _ifdo_on(self, query: Term) -> bool:
+        """Is an ``ifdo`` policy adopted whose condition is like ``query``?
+
+        The executive must then hear of the question (:meth:`~.policies.Policies._wondered`).
+        """
+        key = literal_key(query)
+        return key is not None and any(p.kind == "ifdo" for p in self._by_condition.get(key, ()))
+
+    def _ask(self, query: Term) -> list[Term]:
+        """The reasoner's answers to ``query``.
+
+        What it answered serves again while it stands, as an act's descriptor does
+        (:meth:`_about`).
+        """
+        known = self._asked.get(query)
+        if known is not None and (self._draining or not self._ifdo_on(query)) \
+                and self.reasoner.stands(query, known[0]):
+            return list(known[1])
+        answers = self.reasoner.ask(query)
+        token = self.reasoner.remembered(query)
+        if token is not None:
+            if len(self._asked) >= MAX_DESCRIPTORS:
+                self._asked.clear()
+            self._asked[query] = (token, tuple(answers))
+        return answers
 
     def _answers(self, query: Term, position: int) -> list[Term]:
         out = [a.args[position] for a in self.reasoner.ask(query) if isinstance(a, App)]
         return out if len(out) <= 1 else sorted(set(out), key=str)
 
     def _holds(self, p: Term) -> bool:
-        return self.reasoner.holds(p)
+        """Is ``p`` believed or derivable?
+
+        What the reasoner answered serves again while it stands, as an act's descriptor
+        does (:meth:`_about`).
+        """
+        kb = self.kb
+        if p in kb.hypotheses or p in kb.derived:
+            return True
+        known = self._held.get(p)
+        if known is not None and (self._draining or not self._ifdo_on(p)) \
+                and self.reasoner.stands(p, known[0]):
+            return known[1]
+        held = self.reasoner.holds(p)
+        token = self.reasoner.remembered(p)
+        if token is not None:
+            if len(self._held) >= MAX_DESCRIPTORS:
+                self._held.clear()
+            self._held[p] = (token, held)
+        return held
 
     def _known(self, p: Term) -> bool:
         return bool(self.reasoner.ask(p))
