@@ -76,6 +76,11 @@ class Abandon(Policies):
             self._log_act(it.act, Phase.ABORT, self._primitive_modality(it.act))
             self._believe(app("Aborted", it.act))
             it.done(False)
+        # An act going on through the policies its plan adopted is given up with them.
+        given_up = [entry for entry in self._awaiting if doomed(entry[0])]
+        self._awaiting = [entry for entry in self._awaiting if entry not in given_up]
+        for _, over in given_up:
+            over(False)
 
     def _abandon(self) -> None:
         """Abort instead of resume, by reasoning: the acts ``a`` for which

@@ -107,13 +107,23 @@ class Planned:
     """The continuation of an act performed by its plan.
 
     Once the plan is done, the act is finished (``finish``: its effects believed, its goal
-    checked) and ``k`` is told."""
+    checked) and ``k`` is told; an act whose plan adopted policies still in force is over
+    only once they are done with (``awaits``)."""
 
     finish: Callable[[Term], bool]
     act: Term
     k: K
+    awaits: Callable[[Term, K], bool] | None = None
+    """Whether the act goes on after its plan, through the policies the plan adopted:
+    ``awaits(act, over)`` then calls ``over`` once they are done with (issue 18)."""
 
     def __call__(self, ok: bool) -> None:
+        if ok and self.awaits is not None and self.awaits(self.act, self.over):
+            return
+        self.over(ok)
+
+    def over(self, ok: bool) -> None:
+        """The act is over: finished (effects, goal) when its plan succeeded; ``k`` told."""
         if ok:
             ok = self.finish(self.act)
         self.k(ok)

@@ -103,6 +103,7 @@ class Executive(Control):
         self._open = {}  # acts under way with a continuation to come
         self._prune_at = PRUNE_SLACK  # records past which the executive prunes them
         self._observers = []  # called with each decision (observe_decisions)
+        self._awaiting = []  # acts whose plans are done, going on through their policies
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
@@ -250,6 +251,8 @@ class Executive(Control):
                 if self.stack:
                     self._decide()
                     continue
+                if self._awaiting and self._awaited_over():
+                    continue
                 break
             self._prune()
         finally:
@@ -271,6 +274,7 @@ class Executive(Control):
         roots.extend(it.act for queue in self.waiting.values() for it in queue)
         roots.extend(a for p, a in self._adopter.items() if p in self._policies)
         roots.extend(self._open)
+        roots.extend(a for a, _ in self._awaiting)
         live: set[Term] = set()
         while roots:
             act = roots.pop()

@@ -103,7 +103,8 @@ class Performing(Deciding):
         # An act performed as the last act of its own plan (a loop: ActPlan(A,
         # snsequence(say(x), A))) is finished when its plan is: the one continuation serves
         # every round, so the loop runs in constant memory.
-        planned = outer if isinstance(outer, Planned) and outer.act is act else Planned(self._finished, act, k)
+        planned = (outer if isinstance(outer, Planned) and outer.act is act
+                   else Planned(self._finished, act, k, self._awaits_policies))
         self.prov.set_purpose(plan, Reason(How.PLAN, act))
         self._schedule(plan, planned)
 

@@ -15,6 +15,7 @@ from ..kb import literal_key as _key
 from ..matching import resolve, unify
 from ..terms import All, App, Constant, Term, Variable, members, substitute, variables
 from .base import Base
+from .continuations import K, call
 from .provenance import How, Reason
 
 __all__ = ["POLICIES", "Policy"]
@@ -126,6 +127,46 @@ class Policies(Base):
                 self.prov.set_purpose(act, Reason(How.POLICY, self._adopter.get(pol.term), pol.condition))
                 self._deferred.append(functools.partial(self._schedule, act, _ignore))
     # --- end of issue 15 block ----------------------------------------------------------
+
+    # --- issue 18: an act that goes on through the policies its plan adopted -----------
+    _awaiting: list[tuple[Term, K]]
+
+    def _adopted_for(self, act: Term) -> list[Term]:
+        """The policies in force adopted for ``act`` (by its plan, or an act done for it)."""
+        return [p for p, a in self._adopter.items()
+                if p in self._policies and act in self.prov.chain(a)]
+
+    def _awaits_policies(self, act: Term, over: K) -> bool:
+        """The plan of ``act`` is done: if it adopted policies still in force, ``act`` is
+        not over (a task such as "Clear the field." goes on through them), and ``over`` is
+        kept until :meth:`_awaited_over` finds it is. True when it is kept."""
+        if not self._adopted_for(act):
+            return False
+        self._trace(f"{act} goes on through the policies its plan adopted")
+        self._awaiting.append((act, over))
+        return True
+
+    def _awaited_over(self) -> bool:
+        """Tell the first act awaiting its policies that is over: its goal holds, or no
+        policy adopted for it is in force any more and nothing done for it is under way
+        (on-going, scheduled, waiting, or itself awaiting). True when one was told."""
+        under_way = [r.act for r in self._runnings()]
+        under_way.extend(it.act for it in self.stack)
+        under_way.extend(it.act for it in self._pending.values())
+        under_way.extend(it.act for queue in self.waiting.values() for it in queue)
+        under_way.extend(a for a, _ in self._awaiting)
+        for i, (act, over) in enumerate(self._awaiting):
+            goal = self.goal_of(act)
+            if not (goal is not None and self._holds(goal)) and (
+                    self._adopted_for(act)
+                    or any(b is not act and act in self.prov.chain(b) for b in under_way)):
+                continue
+            del self._awaiting[i]
+            self._trace(f"{act} is over: what its policies were for is done")
+            call(over, True)
+            return True
+        return False
+    # --- end of issue 18 block ----------------------------------------------------------
 
     def _disbelieved(self, p: Term) -> None:
         policy = self._policies.pop(p, None)
