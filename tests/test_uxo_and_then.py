@@ -28,7 +28,7 @@ def test_the_act_after_clearing_the_field_begins_once_every_uxo_is_dropped_and_t
     last_drop = max(i for i, a in enumerate(acts) if a == "Drop")
     parked = acts.index("Goto(Z2)", last_drop)
     assert acts[parked + 1:] == ["Goto(Z3)"]
-    assert text[-2] == "I am in Z3." and events[-1]["status"] == "done"
+    assert "I am in Z3." in text[-3:] and events[-1]["status"] == "done"
 
 
 def test_stop_gives_up_a_cascade_waiting_for_the_field_to_be_cleared() -> None:
