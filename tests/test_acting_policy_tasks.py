@@ -7,10 +7,10 @@ adopted for it is in force and nothing done for it is under way.
 
 from __future__ import annotations
 
-from acting_helpers import Agent
-
 from sneps.acting.scripted import ActScript
 from sneps.snepslog import parse_term
+
+from acting_helpers import Agent
 
 ACTS = {
     "Ring": ActScript("speech", 1.0),

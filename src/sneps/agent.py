@@ -50,6 +50,7 @@ from .english import (
     sentence,
     understand,
 )
+from .english.troubles import say_trouble
 from .inference import Reasoner
 from .knowledge import (
     ACCEPTED_KINDS,
@@ -567,11 +568,25 @@ class Agent:
             if "goal" not in r:  # an act that ended without its goal is not reported done
                 self.reporter.act(phase, term)
         elif kind == "warning":
-            self._warning(r["message"])
+            self._trouble(r)
         elif kind == "say":
             self._say(r["text"])
         else:
             self.record(r)
+
+    def _trouble(self, r: dict[str, Any]) -> None:
+        """A warning of the executive: one a user can meet by a command is said in the
+        agent's words (:func:`~sneps.english.troubles.say_trouble`), the engine's words kept
+        in the event log (and in the transcript with ``trace``); any other is a warning."""
+        said = say_trouble(r.get("_cause"), self.words())
+        if said is None:
+            self._warning(r["message"])
+            return
+        self.reporter.flush()
+        self.record({"type": "warning", "message": r["message"]})
+        if self.executive.trace:
+            self.line("warning", r["message"])
+        self._say(said)
 
     def _believed(self, p: Term) -> None:
         if self.sink is not None and self.reasoner.kb.is_hypothesis(p) and not is_rule(p):

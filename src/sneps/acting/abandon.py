@@ -79,8 +79,8 @@ class Abandon(Policies):
         # An act going on through the policies its plan adopted is given up with them.
         given_up = [entry for entry in self._awaiting if doomed(entry[0])]
         self._awaiting = [entry for entry in self._awaiting if entry not in given_up]
-        for _, over in given_up:
-            over(False)
+        for _, k in given_up:
+            k(False)
 
     def _abandon(self) -> None:
         """Abort instead of resume, by reasoning: the acts ``a`` for which

@@ -149,7 +149,7 @@ class Base:
         """Warn that ``act`` is given up: performing it again would change nothing, for
         ever, in this instant (``why`` says what it did)."""
         self._warn(f"gave up {act}: {why}, in the same instant, with no belief changed since: "
-                   "it would go on for ever")
+                   "it would go on for ever", "no-progress", act)
 
     def _runnings(self) -> list[Running]:
         """The on-going acts, each once (an act may hold several modalities)."""
@@ -256,8 +256,11 @@ class Base:
             record["reason"] = reason
         self.emit(record)
 
-    def _warn(self, message: str) -> None:
-        self.emit({"type": "warning", "message": message})
+    def _warn(self, message: str, *cause: Any) -> None:
+        """Emit a warning; ``cause`` (a kind and its terms, ``("no-goal-plan", goal)``) lets
+        a language layer say it in the agent's words: it goes in the record's ``_cause``,
+        which no log keeps (issue 18)."""
+        self.emit({"type": "warning", "message": message, **({"_cause": cause} if cause else {})})
 
     def _trace(self, text: str) -> None:
         if self.trace:

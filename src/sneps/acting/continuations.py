@@ -115,17 +115,13 @@ class Planned:
     k: K
     awaits: Callable[[Term, K], bool] | None = None
     """Whether the act goes on after its plan, through the policies the plan adopted:
-    ``awaits(act, over)`` then calls ``over`` once they are done with (issue 18)."""
+    ``awaits(act, k)`` then tells ``k`` once they are done with (issue 18)."""
 
     def __call__(self, ok: bool) -> None:
-        if ok and self.awaits is not None and self.awaits(self.act, self.over):
-            return
-        self.over(ok)
-
-    def over(self, ok: bool) -> None:
-        """The act is over: finished (effects, goal) when its plan succeeded; ``k`` told."""
         if ok:
             ok = self.finish(self.act)
+            if self.awaits is not None and self.awaits(self.act, self.k):
+                return
         self.k(ok)
 
 

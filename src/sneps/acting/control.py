@@ -281,7 +281,7 @@ class Control(Performing):
             return
         plans = self._about("GoalPlan", goal)
         if not plans:
-            self._warn(f"cannot achieve {goal}: no GoalPlan for it")
+            self._warn(f"cannot achieve {goal}: no GoalPlan for it", "no-goal-plan", goal)
             k(False)
             return
         self._schedule(self._choose(plans), lambda ok: k(self._holds(goal)))

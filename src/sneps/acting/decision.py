@@ -109,7 +109,8 @@ class Deciding(Preconditions):
         if d.cycles:
             for group in d.cycles:
                 names = ", ".join(str(a) for a in group)
-                self._warn(f"priority cycle among {names}: treated as equal for this decision")
+                self._warn(f"priority cycle among {names}: treated as equal for this decision",
+                           "priority-cycle", *group)
         stopped = [a for a in d.rest if a in running_by_act]
         if d.rest:
             self._preemptions += 1  # acts stopped or put off: their tries start again

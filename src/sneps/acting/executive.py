@@ -188,7 +188,7 @@ class Executive(Control):
             self.stack.append(Item(act, running.ks))
             return
         if tries >= MAX_RETRIES and self._holds(app("Holds", app("retry", act), NOW)):
-            self._warn(f"{act} failed {tries + 1} times: giving it up")
+            self._warn(f"{act} failed {tries + 1} times: giving it up", "failed-again", act)
         self._retries.pop(act, None)
         running.done(False)
 

@@ -28,7 +28,7 @@ class Performing(Deciding):
             self._steps = 0
             self._warn(
                 f"gave up {act}: {self.max_steps} acts were performed in one instant, with no "
-                "time passing (a plan that performs itself without end?)"
+                "time passing (a plan that performs itself without end?)", "no-progress", act
             )
             k(False)
             return
@@ -87,7 +87,8 @@ class Performing(Deciding):
         """Perform ``act`` by one of its plans (chosen when there are several)."""
         plans = self._about("ActPlan", act)
         if not plans:
-            self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan")
+            self._warn(f"cannot perform {act}: it is not a primitive act and has no ActPlan",
+                       "no-plan", act)
             k(False)
             return
         if self._planning.get(act) == self._instant() and self._done_for_itself(act):

@@ -136,34 +136,36 @@ class Policies(Base):
         return [p for p, a in self._adopter.items()
                 if p in self._policies and act in self.prov.chain(a)]
 
-    def _awaits_policies(self, act: Term, over: K) -> bool:
-        """The plan of ``act`` is done: if it adopted policies still in force, ``act`` is
-        not over (a task such as "Clear the field." goes on through them), and ``over`` is
-        kept until :meth:`_awaited_over` finds it is. True when it is kept."""
-        if not self._adopted_for(act):
+    def _awaits_policies(self, act: Term, k: K) -> bool:
+        """The plan of ``act`` is done (and ``act`` finished: its effects believed, its
+        goal checked): if it adopted policies still in force and its goal does not hold,
+        ``act`` is not over (a task such as "Clear the field." goes on through them), and
+        ``k`` waits until :meth:`_awaited_over` finds it is. True when it waits."""
+        goal = self.goal_of(act)
+        if (goal is not None and self._holds(goal)) or not self._adopted_for(act):
             return False
-        self._trace(f"{act} goes on through the policies its plan adopted")
-        self._awaiting.append((act, over))
+        self._awaiting.append((act, k))
         return True
 
     def _awaited_over(self) -> bool:
         """Tell the first act awaiting its policies that is over: its goal holds, or no
         policy adopted for it is in force any more and nothing done for it is under way
-        (on-going, scheduled, waiting, or itself awaiting). True when one was told."""
+        (on-going, scheduled, waiting, or itself awaiting); it succeeded unless it has a
+        goal that does not hold. True when one was told."""
         under_way = [r.act for r in self._runnings()]
         under_way.extend(it.act for it in self.stack)
         under_way.extend(it.act for it in self._pending.values())
         under_way.extend(it.act for queue in self.waiting.values() for it in queue)
         under_way.extend(a for a, _ in self._awaiting)
-        for i, (act, over) in enumerate(self._awaiting):
+        for i, (act, k) in enumerate(self._awaiting):
             goal = self.goal_of(act)
-            if not (goal is not None and self._holds(goal)) and (
+            reached = goal is not None and self._holds(goal)
+            if not reached and (
                     self._adopted_for(act)
                     or any(b is not act and act in self.prov.chain(b) for b in under_way)):
                 continue
             del self._awaiting[i]
-            self._trace(f"{act} is over: what its policies were for is done")
-            call(over, True)
+            call(k, goal is None or reached)
             return True
         return False
     # --- end of issue 18 block ----------------------------------------------------------

@@ -196,7 +196,8 @@ class Preconditions(Abandon):
         rounds = rounds + 1 if starts == self.starts else 1
         self._resumes[candidate] = (self.starts, rounds)
         if rounds > MAX_RETRIES:
-            self._warn(f"cannot go on with {candidate}: {head} cannot be performed")
+            self._warn(f"cannot go on with {candidate}: {head} cannot be performed",
+                       "cannot-go-on", candidate, head)
             return False
         return True
 
@@ -227,7 +228,8 @@ class Preconditions(Abandon):
             return False
         if not self._try_preconditions(act):
             self._pre_tries.pop(act, None)
-            self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved")
+            self._warn(f"cannot perform {act}: its preconditions {', '.join(map(str, unmet))} were not achieved",
+                       "preconditions", act, *unmet)
             k(False)
             return False
         steps = self._precondition_steps(act, unmet)
