@@ -44,7 +44,7 @@ def refused(extra: str) -> SnepsError:
         "whendo(Holding(UXO), snsequence(Talk-to(you), Park)).",
         "Battery-low => Holds(abandon(Search), NOW).",
         "Holds(p-higher(Talk-to(you), Recharge-battery), NOW).",
-        "Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).",  # a cycle only when low
+        "At(drop-off) => Holds(p-higher(Drop, Talk-to(you)), NOW).",  # a condition, no cycle
         "ActPlan(Dance, cascade(Goto(Z1), Talk-to(you))). wheneverdo(Near(UXO), Dance).",
         "all(x)(Urgent(x) => Holds(p-higher(x, anything), NOW)).",
         "Holds(keep(Search), NOW). all(a)(Blocked => Holds(retry(a), NOW)).",
@@ -68,6 +68,20 @@ def test_priorities_told_both_ways_are_refused_as_a_cycle() -> None:
     assert (
         "cycle" in refused("Holds(p-higher(Search, Recharge-battery), NOW).").message
     )  # with the agent's own
+
+
+def test_a_rule_that_closes_a_priority_cycle_when_its_condition_holds_is_refused() -> None:
+    err = refused("; when low\nBattery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
+    assert (err.line, err.column) == (2, 1)
+    assert err.message == ("a priority cycle when Battery-low: Search would be higher than "
+                           "Recharge-battery, which is higher than Search: none of them could go first")
+
+
+def test_a_cycle_closed_through_two_rules_of_the_added_file_is_refused_at_the_second() -> None:
+    err = refused("Armed => Holds(p-higher(Talk-to(you), Hide), NOW).\n"
+                  "Holds(p-higher(Search, Talk-to(you)), NOW).\n"
+                  "Armed => Holds(p-higher(Hide, Search), NOW).\n")
+    assert err.line == 3 and err.message.startswith("a priority cycle when Armed: ")
 
 
 def test_an_act_told_over_itself_is_refused() -> None:

@@ -5,11 +5,15 @@ What it need not do, cannot begin or is told in a cascade, and priorities told i
 
 from __future__ import annotations
 
+import io
+import json
 import re
 import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
+
+import pytest
 
 from mission_helpers import (
     run,
@@ -17,6 +21,9 @@ from mission_helpers import (
     started,
     three_objects,
 )
+from sneps.errors import SnepsError
+from uxo.cli import Transcript
+from uxo.mission import Mission
 from uxo.world import builtin_scenario
 
 
@@ -107,10 +114,20 @@ def test_a_cycle_through_a_rule_with_variables_and_a_third_act_is_refused_too() 
                               "recharging the battery, which has higher priority than searching")
 
 
-def test_a_priority_cycle_in_a_knowledge_file_does_not_make_the_robot_go_back_and_forth() -> None:
+def test_a_priority_cycle_in_a_knowledge_file_is_refused_before_the_run() -> None:
     sc = replace(shipped("appendix-a-gather"),
                  knowledge="Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
-    text, events = run(sc)
+    with pytest.raises(SnepsError, match="a priority cycle when Battery-low: Search would be higher"):
+        run(sc)
+
+
+def test_a_priority_cycle_told_at_run_time_does_not_make_the_robot_go_back_and_forth() -> None:
+    out, log = io.StringIO(), io.StringIO()
+    mission = Mission(shipped("appendix-a-gather"), line=Transcript(out), events=log)
+    # SNePSLOG told to a running agent is not checked: the decision must cope with the cycle.
+    mission.tell_snepslog("Battery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
+    mission.run()
+    events = [json.loads(x) for x in log.getvalue().splitlines()]
     gotos = [a for a in started(events) if a.startswith("Goto(")]
     assert events[-1]["status"] == "done" and not events[-1]["battery_dead"]
     assert events[-1]["uxo"]["in_dropoff"] == events[-1]["uxo"]["total"]

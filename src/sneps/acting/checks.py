@@ -48,6 +48,7 @@ from ..terms import (
 )
 from .base import CONTROL, MENTAL
 from .policies import POLICIES
+from .priority import Ranking, closing_cycle, rankings
 
 __all__ = ["Mistake", "check_knowledge", "find_mistakes"]
 
@@ -78,6 +79,7 @@ def check_knowledge(
 
     told: dict[Term, tuple[str, Command]] = {}
     edges: dict[Term, list[Term]] = {}
+    ranked: list[Ranking] = []
     for file, commands in files:
         blamed = checked(file)
         for c in commands:
@@ -87,6 +89,25 @@ def check_knowledge(
                 _check_command(file, c, primitive, performable)
             if c.kind != "perform":
                 _check_told(c.term, file, c, blamed, told, edges)
+                _check_ranked(c.term, file, c, blamed, ranked)
+
+
+def _check_ranked(term: Term, file: str, c: Command, blamed: bool, ranked: list[Ranking]) -> None:
+    """A priority told, or concluded by a rule, that closes a cycle with those told before
+    in a situation its conditions can make (:func:`~.priority.closing_cycle`), as a told
+    sentence is refused in English (issue 18): in that situation no act of the cycle could
+    go first. ``ranked`` are the rankings told before; this one's are added to them."""
+    new = rankings(term)
+    if not new:
+        return
+    cycle = closing_cycle(new, ranked) if blamed else None
+    if cycle is not None:
+        chain = ", which is higher than ".join(str(r.lower) for r in cycle)
+        conds = list(dict.fromkeys(str(x) for r in cycle for x in r.conditions))
+        when = f" when {' and '.join(conds)}" if conds else ""
+        raise _error(f"a priority cycle{when}: {cycle[0].higher} would be higher than {chain}:"
+                     " none of them could go first", file, c)
+    ranked.extend(new)
 
 
 def _check_command(file: str, c: Command, primitive: Callable[[str], bool],

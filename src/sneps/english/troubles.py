@@ -16,13 +16,22 @@ from typing import Any
 
 from sneps.english.lexicon import Lexicon
 from sneps.english.words import join_and, sentence
-from sneps.terms import Term
+from sneps.terms import App, Term
 
 __all__ = ["TROUBLES", "say_trouble"]
 
 
 def _act(lexicon: Lexicon, act: Term, form: str) -> str | None:
     return lexicon.describe_command(act, form) or lexicon.describe_act(act, form)
+
+
+def _aim(lexicon: Lexicon, act: Term) -> str | None:
+    """The -ing phrase of what ``act`` is for: a cascade or sequence is said as its last act
+    (the act its steps lead to: ``cascade(Goto(Z3), Recharge-battery)`` is recharging)."""
+    said = lexicon.describe_act(act, "gerund")
+    if said is None and isinstance(act, App) and act.functor in ("cascade", "snsequence") and act.args:
+        return _aim(lexicon, act.args[-1])
+    return said
 
 
 def _no_goal_plan(lexicon: Lexicon, goal: Term) -> str | None:
@@ -69,11 +78,11 @@ def _no_plan(lexicon: Lexicon, act: Term) -> str | None:
 
 def _priority_cycle(lexicon: Lexicon, *acts: Term) -> str | None:
     """The priorities among some acts go round in a cycle: they are taken as equal."""
-    said = [_act(lexicon, a, "gerund") for a in acts]
+    said = [_aim(lexicon, a) for a in acts]
     if not said or any(s is None for s in said):
         return None
-    return (f"what I know of the priorities of {join_and([s for s in said if s])} goes round in "
-            "a circle: I take them as equal")
+    return (f"what I know of the priorities of {join_and(list(dict.fromkeys(s for s in said if s)))}"
+            " goes round in a circle: I take them as equal")
 
 
 TROUBLES: dict[str, Callable[..., str | None]] = {
