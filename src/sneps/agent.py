@@ -50,6 +50,7 @@ from .english import (
     sentence,
     understand,
 )
+from .english.sentences import sentences
 from .english.troubles import say_trouble
 from .inference import Reasoner
 from .knowledge import (
@@ -236,7 +237,14 @@ class Agent:
     def tell(self, text: str, echo: bool = True) -> str | None:
         """Give the agent one English sentence; returns its reply, if any (an answer, "I
         understand.", what it did not understand). A command becomes a :class:`Task`.
-        ``echo`` puts the sentence in the transcript."""
+        ``echo`` puts the sentence in the transcript. A line of several sentences ("Where
+        are you? What are you doing?") is told a sentence at a time, each answered."""
+        several = sentences(text)
+        if len(several) > 1:
+            if echo:
+                self.line("input", text)
+            replies = [self.tell(one, echo=False) for one in several]
+            return " ".join(r for r in replies if r) or None
         self.record({"type": "input", "text": text})
         if echo:
             self.line("input", text)

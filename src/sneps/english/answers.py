@@ -101,7 +101,30 @@ class _Context:
 def _answer_why(q: Ask, c: _Context) -> str:
     if q.term is None:
         return _why_now(c.ongoing, c.explain, c.reasoner, c.lexicon)
+    if c.lexicon.act_entry(q.term) is None and c.lexicon.state_entry(q.term) is not None:
+        return _why_state(q.term, c.reasoner, c.lexicon)
     return _why(q.term, c.ongoing, c.explain, c.reasoner, c.lexicon)
+
+
+def _why_state(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
+    """"Why are you holding the UXO?": what the belief rests on. A state derived is said
+    with the beliefs it rests on ("I am at the field because I am in Z1"); one perceived,
+    with the act that has it as its goal ("because I picked up the UXO"), else as sensed.
+    (Issue 18.)"""
+    said = lexicon.describe_state(p) or str(p)
+    if not reasoner.holds(p):
+        return sentence(lexicon.describe_negated_state(p) or f"it is not so that {said}")
+    kb = reasoner.kb
+    if not kb.is_hypothesis(p):
+        rests = [s for q in sorted(kb.support(p), key=str)
+                 if q is not p and (s := lexicon.describe_state(q)) is not None]
+        if rests:
+            return sentence(f"{said} because {join_and(list(dict.fromkeys(rests)))}")
+    acts = [a for g in reasoner.ask(app("Goal", var("?a"), p))
+            if isinstance(g, App) and (a := lexicon.describe_act(g.args[0], "past")) is not None]
+    if acts:
+        return sentence(f"{said} because I {acts[0]}")
+    return sentence(f"{said}: that is what I sense")
 
 
 def _answer_done(q: Ask, c: _Context) -> str:
