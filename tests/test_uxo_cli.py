@@ -119,12 +119,14 @@ def test_a_malformed_knowledge_file_is_refused_whole_with_exit_2(tmp_path: Path)
 
 def test_more_knowledge_from_a_kb_file_changes_the_behaviour(tmp_path: Path) -> None:
     kb = tmp_path / "more.snepslog"
-    kb.write_text("Holds(p-higher(Recharge-battery, Drop), NOW).\n")
+    # (Recharging over dropping, told outright, is refused now: at the drop-off zone the
+    # agent's own rule says the opposite, a cycle. A policy changes what it does instead.)
+    kb.write_text('wheneverdo(Battery-low, say("My battery is low: I am going to recharge it.")).\n')
     out = uxo("run", str(SCENARIOS / "appendix-a-gather.toml"), "--fast", "--kb", str(kb))
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()
     low = lines.index("I am in Z4 and the battery is low.")
-    assert lines.index("I am turning to Z3.", low) < lines.index("I am dropping the UXO.", low)
+    assert "My battery is low: I am going to recharge it." in lines[low:low + 4]
 
 
 def test_a_bug_inside_the_agent_is_said_in_one_line_with_exit_1_and_no_traceback(
