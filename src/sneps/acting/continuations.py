@@ -112,17 +112,23 @@ class Planned:
     """The continuation of an act performed by its plan.
 
     Once the plan is done, the act is finished (``finish``: its effects believed, its goal
-    checked) and ``k`` is told.
+    checked) and ``k`` is told; an act whose plan adopted policies still in force is over
+    only once they are done with (``awaits``).
     """
 
     finish: Callable[[Term], bool]
     act: Term
     k: K
+    awaits: Callable[[Term, K], bool] | None = None
+    """Whether the act goes on after its plan, through the policies the plan adopted:
+    ``awaits(act, k)`` then tells ``k`` once they are done with (issue 18)."""
 
     def __call__(self, ok: bool) -> None:
         """Finish ``act`` when it succeeded, then pass the outcome on to ``k``."""
         if ok:
             ok = self.finish(self.act)
+            if self.awaits is not None and self.awaits(self.act, self.k):
+                return
         self.k(ok)
 
 

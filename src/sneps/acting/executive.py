@@ -107,6 +107,7 @@ class Executive(Control):
         self._descriptors = {}  # (frame, act) -> its question, the answers' token, the answers
         self._asked = {}  # question -> the reasoner's token, its answers
         self._held = {}  # proposition -> the reasoner's token, whether it holds
+        self._awaiting = []  # acts whose plans are done, going on through their policies
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
@@ -194,7 +195,7 @@ class Executive(Control):
             self.stack.append(Item(act, running.ks))
             return
         if tries >= MAX_RETRIES and self._holds(app("Holds", app("retry", act), NOW)):
-            self._warn(f"{act} failed {tries + 1} times: giving it up")
+            self._warn(f"{act} failed {tries + 1} times: giving it up", "failed-again", act)
         self._retries.pop(act, None)
         running.done(False)
 
@@ -264,6 +265,8 @@ class Executive(Control):
                 if self.stack:
                     self._decide()
                     continue
+                if self._awaiting and self._awaited_over():
+                    continue
                 break
             self._prune()
         finally:
@@ -286,6 +289,7 @@ class Executive(Control):
         roots.extend(it.act for queue in self.waiting.values() for it in queue)
         roots.extend(a for p, a in self._adopter.items() if p in self._policies)
         roots.extend(self._open)
+        roots.extend(a for a, _ in self._awaiting)
         live: set[Term] = set()
         while roots:
             act = roots.pop()

@@ -15,6 +15,7 @@ from ..kb import literal_key as _key
 from ..matching import resolve, unify
 from ..terms import All, App, Constant, Term, Variable, members, substitute, variables
 from .base import Base
+from .continuations import K, call
 from .provenance import How, Reason
 
 __all__ = ["POLICIES", "Policy"]
@@ -131,6 +132,50 @@ class Policies(Base):
                 )
                 self._deferred.append(functools.partial(self._schedule, act, _ignore))
     # --- end of issue 15 block ----------------------------------------------------------
+
+    # --- issue 18: an act that goes on through the policies its plan adopted -----------
+    _awaiting: list[tuple[Term, K]]
+
+    def _adopted_for(self, act: Term) -> list[Term]:
+        """The policies in force adopted for ``act`` (by its plan, or an act done for it)."""
+        return [p for p, a in self._adopter.items()
+                if p in self._policies and act in self.prov.chain(a)]
+
+    def _awaits_policies(self, act: Term, k: K) -> bool:
+        """The plan of ``act`` is done (and ``act`` finished: its effects believed, its
+        goal checked): if it adopted policies still in force and its goal does not hold,
+        ``act`` is not over (a task such as "Clear the field." goes on through them), and
+        ``k`` waits until :meth:`_awaited_over` finds it is. True when it waits.
+        """
+        goal = self.goal_of(act)
+        if (goal is not None and self._holds(goal)) or not self._adopted_for(act):
+            return False
+        self._awaiting.append((act, k))
+        return True
+
+    def _awaited_over(self) -> bool:
+        """Tell the first act awaiting its policies that is over: its goal holds, or no
+        policy adopted for it is in force any more and nothing done for it is under way
+        (on-going, scheduled, waiting, or itself awaiting); it succeeded unless it has a
+        goal that does not hold. True when one was told.
+        """
+        under_way = [r.act for r in self._runnings()]
+        under_way.extend(it.act for it in self.stack)
+        under_way.extend(it.act for it in self._pending.values())
+        under_way.extend(it.act for queue in self.waiting.values() for it in queue)
+        under_way.extend(a for a, _ in self._awaiting)
+        for i, (act, k) in enumerate(self._awaiting):
+            goal = self.goal_of(act)
+            reached = goal is not None and self._holds(goal)
+            if not reached and (
+                    self._adopted_for(act)
+                    or any(b is not act and act in self.prov.chain(b) for b in under_way)):
+                continue
+            del self._awaiting[i]
+            call(k, goal is None or reached)
+            return True
+        return False
+    # --- end of issue 18 block ----------------------------------------------------------
 
     def _disbelieved(self, p: Term) -> None:
         policy = self._policies.pop(p, None)
