@@ -164,6 +164,21 @@ def test_forward_inference_prints_the_told_wff_and_what_it_derived_newest_first(
     assert run.printed("Man(Plato)!") == ["wff3!:  Mortal(Plato)", "wff2!:  Man(Plato)"]
 
 
+def test_forward_inference_that_fires_a_policy_prints_only_what_the_acts_say() -> None:
+    # A policy reached by forward inference acts at once ("if SNIP forward chains into p");
+    # SNePS 2.8 then prints what the acts said and not the wffs. The records still go out.
+    run = Run()
+    run('all(x)(Dog(x) => Barks(x)).\nwheneverdo(Barks(Rex), say("Woof")).')
+    records = run("Dog(Rex)!")
+    assert [r.text for r in records if r.type == "say"] == ["Woof"]
+    assert {r.text for r in records if r.type in ("asserted", "derived")} == {"Dog(Rex)", "Barks(Rex)"}
+    assert all(r.lines == [] for r in records if r.type in ("asserted", "derived"))
+    assert run.printed("Dog(Fido)!") == ["wff7!:  Barks(Fido)", "wff6!:  Dog(Fido)"]  # no act: wffs
+    # "." prints the wff (Semantics of wffCommands), whatever a policy then does.
+    run('wheneverdo(Barks(Max), say("Grr")).')
+    assert run.printed("Barks(Max).") == ["wff8!:  Barks(Max)", "Grr"]
+
+
 def test_describe_terms_glosses_a_term_from_its_frames_description() -> None:
     run = Run()
     run('define-frame mother (nil motherof) "the mother of [motherof]"\n'

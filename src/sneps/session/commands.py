@@ -48,7 +48,13 @@ New York, distributed under the University at Buffalo Public License (UBPL)."""
 @handles("assert", "assert-forward")
 def _assert(s: Session, c: Command) -> None:
     assert c.term is not None
-    s.reasoner.tell(c.term, forward=(c.kind == "assert-forward"))
+    if c.kind == "assert-forward":
+        started = s.acts_started
+        s.reasoner.tell(c.term, forward=True)
+        s.executive.settle()  # a policy forward inference reached acts at once
+        s.told(c, c.term, acted=s.acts_started != started)
+        return
+    s.reasoner.tell(c.term)
     s.told(c, c.term)
     s.executive.settle()  # a policy whose condition now holds acts at once
 
@@ -92,6 +98,7 @@ def _activate(s: Session, c: Command) -> None:
     """Forward inference from ``p`` and from the believed propositions that dominate it."""
     assert c.term is not None
     p, r = c.term, s.reasoner
+    started = s.acts_started
     if c.kind == "activate!":
         r.tell(p, forward=True)
     else:
@@ -100,8 +107,8 @@ def _activate(s: Session, c: Command) -> None:
         for q in list(s.kb.beliefs()):
             if q is not p and dominates(q, p):
                 r.tell(q, forward=True)
-    s.told(c, p)
     s.executive.settle()
+    s.told(c, p, acted=s.acts_started != started)
 
 
 @handles("perform")

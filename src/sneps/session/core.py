@@ -54,6 +54,7 @@ class Session:
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
         self.loading: list[str] = []  # the files being loaded, outermost first
         self._new: list[Term] | None = None  # what the command in progress came to believe
+        self.acts_started = 0  # acts the executive began, counted (did a command act?)
         self.kb.on_believe(self._believed)
         self.kb.on_believe(self._trace_belief)
         # SNePS 2.8's defaults for modes 1 and 2 (mode 1 is the default): manual revision,
@@ -157,9 +158,13 @@ class Session:
 
     # ------------------------------------------------------------------ reports
 
-    def told(self, c: Command, p: Term) -> None:
+    def told(self, c: Command, p: Term, acted: bool = False) -> None:
         """Report an assertion (``asserted``) and, for forward inference, what it derived,
-        newest first as SNePS 2.8 prints them (``P!`` prints P and every wff it derived)."""
+        newest first as SNePS 2.8 prints them (``P!`` prints P and every wff it derived).
+
+        ``acted``: acts ran during the forward inference (a policy it reached fired). Then,
+        as SNePS 2.8 does, what the acts said is all the command prints: the records still
+        go out (JSON Lines has them), printing no line."""
         shown: list[tuple[str, Term]] = []
         if c.kind in ("assert", "activate") or self.kb.believes(p):
             shown.append(("asserted", p))
@@ -168,7 +173,8 @@ class Session:
         if len(shown) > 1:
             shown.sort(key=lambda kq: self.newest_first(kq[1]))
         for kind, q in shown:
-            self.emit(Record(kind, c.line, self.file, text=str(q), lines=[self.wff_line(q)],
+            self.emit(Record(kind, c.line, self.file, text=str(q),
+                             lines=[] if acted else [self.wff_line(q)],
                              extra={"wff": self.wff_table.name(q)}))
 
     def newest_first(self, p: Term) -> int:
@@ -226,6 +232,8 @@ class Session:
 
     def _acting_record(self, r: dict[str, Any]) -> None:
         kind = r["type"]
+        if kind == "act" and r.get("phase") == "start":
+            self.acts_started += 1
         if kind == "say":
             self.emit(Record("say", self.line, self.file, text=r["text"]))
         elif kind == "warning":
