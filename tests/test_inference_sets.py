@@ -40,3 +40,37 @@ def test_a_question_about_a_subset_of_a_believed_set_is_answered(kb: Runner) -> 
     assert kb.ask("Team({ann, cy})?") == ["Team({ann, cy})"]
     assert kb.ask("Team({ann, dee})?") == []
     assert kb.ask("Team({ann, ?x})?") == ["Team({ann, ben})", "Team({ann, cy})"]
+
+
+
+def listed(kb: Runner) -> list[str]:
+    return [r for r in kb("list-asserted-wffs") if r.type == "listing"][0].wffs or []
+
+
+def test_a_told_set_argument_is_one_belief_until_its_members_are_asked_for(kb: Runner) -> None:
+    # SNePS 2.8 keeps P({a, b}) as one wff and derives P(a) by reduction inference when
+    # asked: before the question, the listing holds the one wff; after it, the members too.
+    kb("Person({Stu, Bill}).")
+    assert listed(kb) == ["Person({Bill, Stu})"]
+    assert kb.ask("Person(Stu)?") == ["Person(Stu)"]
+    assert listed(kb) == ["Person({Bill, Stu})", "Person(Stu)"]
+    assert kb.ask("Person(?who)?") == ["Person(Bill)", "Person(Stu)"]
+
+
+def test_a_rule_and_an_act_find_the_members_of_a_told_set_when_they_need_them(kb: Runner) -> None:
+    kb("Dark({kitchen, office}). all(r)(Dark(r) => Lamp(r)).")
+    assert "Dark(kitchen)" not in listed(kb)
+    assert kb.ask("Lamp(?r)?") == ["Lamp(kitchen)", "Lamp(office)"]
+    assert "Dark(kitchen)" in listed(kb)
+    kb("Light({hall, den}).")
+    said = [r.text for r in kb('perform withall(?r, Light(?r), say("lit", ?r), say("none"))') if r.type == "say"]
+    assert sorted(said) == ["lit den", "lit hall"]
+
+
+def test_forward_inference_from_a_set_argument_derives_its_members(kb: Runner) -> None:
+    kb("all(x)(Person(x) => Mortal(x)).")
+    kb("Person({Stu, Bill})!")
+    assert kb.ask("Mortal(?x)??") == ["Mortal(Bill)", "Mortal(Stu)"]
+    kb("clear-infer")
+    assert listed(kb) == ["all(x)(Person(x) => Mortal(x))", "Person({Bill, Stu})"]
+    assert kb.ask("Mortal(Stu)?") == ["Mortal(Stu)"]

@@ -72,10 +72,9 @@ class Chaining:
             start()
             queued = set(self._agenda)
             for seed in seeds:
-                for s in (seed, *distribution(seed)):
-                    if self.kb.believes(s) and s not in queued:
-                        queued.add(s)
-                        self._agenda.append(s)
+                if self.kb.believes(seed) and seed not in queued:
+                    queued.add(seed)
+                    self._agenda.append(seed)
             self._drain(None)
         finally:
             self._agenda, self._forward, self._query = outer
@@ -99,6 +98,7 @@ class Chaining:
             if q is not None and q.fresh:
                 # subgoals put off for the seed's beliefs: those already believed bind them
                 sw = q.fresh.pop()
+                self.kb.reduce(sw.seed)
                 for cand in list(self.kb.candidates(sw.seed)):
                     q.sideways_from(cand, sw)
                 continue
@@ -118,6 +118,11 @@ class Chaining:
         key = literal_key(p)
         if key is None:
             return
+        if q is None and type(p) is App and self.kb.with_sets.get(key) and distribution(p):
+            # Forward inference from P({a, b}) derives its members (reduction inference),
+            # which go on the agenda in turn.
+            for member in distribution(p):
+                self.kb.believes(member)
         if q is not None and q.sideways:
             q.sideways_from(p)
         for rule, pat in self._by_trigger.get(key, ()):
@@ -202,6 +207,7 @@ class Chaining:
                             if distinct(s3, want):
                                 yield from rec(i + 1, {v: t for v, t in s3.items() if v in want or v in s}, skips)
                     continue
+                kb.reduce(pat)
                 for cand in list(kb.candidates(pat)):
                     s2 = match_literal(pat, cand, s)
                     if s2 is not None and distinct(s2, want):

@@ -180,6 +180,7 @@ def _rows(
             rows.append(([substitute(a, b) for a in ants], [substitute(c, b) for c in cqs]))
             return
         pat = substitute(ants[i], b)
+        kb.reduce(pat)
         for cand in list(kb.candidates(pat)):
             b2 = match_literal(pat, cand, b)
             if b2 is not None:

@@ -529,6 +529,7 @@ class Reasoner(Chaining):
     def _instances(self, p: Term) -> list[Term]:
         out: set[Term] = set()
         for pat in (p, complement(p)):
+            self.kb.reduce(pat)  # the members of believed sets it matches (when asked)
             atom = pat.arg if isinstance(pat, Not) else pat
             if (isinstance(atom, App) and all(type(a) is Variable for a in atom.args)
                     and len(set(atom.args)) == len(atom.args)):

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from .contexts import DEFAULT_CONTEXT, Contexts
 from .keys import ChangeKey, Key, change_keys, dependency_key, distribution, literal_key
+from .matching import match as _match
 from .origins import MAX_ORIGIN_SETS, Support
 from .terms import App, Constant, Not, Term, TermSet, Variable
 
@@ -67,8 +68,10 @@ class KnowledgeBase(Contexts):
         # inference, and the policies it fires, take the same course in every process.
         self._dependents: dict[Term, dict[Term, None]] = {}
         self._by_key: dict[Key, dict[Term, None]] = {}
-        # how many believed literals of each key have a set argument (most keys: none)
+        # how many believed literals of each key have a set argument (most keys: none),
+        # and the believed atoms with one, by key (what reduction inference reads)
         self.with_sets: dict[Key, int] = {}
+        self._set_atoms: dict[Key, dict[Term, None]] = {}
         # Change counters, so that answers can be cached: ``version`` counts every change;
         # ``changed[k]``, for each of the keys :func:`change_keys` gives a literal, is the
         # version at which a literal with that key (either sign) was last believed or
@@ -94,8 +97,12 @@ class KnowledgeBase(Contexts):
     # ------------------------------------------------------------------ questions
 
     def believes(self, p: Term) -> bool:
-        """Is ``p`` believed (told, or derived)?"""
-        return p in self.hypotheses or p in self.derived
+        """Is ``p`` believed (told, or derived)? A member of a believed set argument
+        (``P(a)`` where ``P({a, b})`` is believed) is derived when first asked about
+        (reduction inference, :meth:`reduce`), and is then believed."""
+        if p in self.hypotheses or p in self.derived:
+            return True
+        return bool(self._set_atoms) and type(p) is App and self._reduce_ground(p)
 
     __contains__ = believes
 
@@ -136,6 +143,40 @@ class KnowledgeBase(Contexts):
                     stack.extend(j.terms())
                     break
         return frozenset(out)
+
+    def reduce(self, pattern: Term, within: Term | None = None) -> None:
+        """Reduction inference for the atom ``pattern`` (possibly with variables): each
+        member of a believed set argument that it matches (``P(a, c)`` and ``P(b, c)`` for
+        ``P(?x, c)`` where ``P({a, b}, c)`` is believed) is derived, resting on the belief
+        with the set. SNePS 2.8 keeps ``P({a, b}, c)`` as one wff and derives its members
+        only when they are asked for; the inference engine calls this where it looks for
+        the instances of a pattern (``within``: of that belief only)."""
+        if type(pattern) is not App or not self._set_atoms:
+            return
+        atoms = self._set_atoms.get((False, pattern.functor, len(pattern.args)))
+        if not atoms:
+            return
+        for atom in [within] if within is not None else list(atoms):
+            if atom not in atoms:
+                continue
+            for member in distribution(atom):
+                if (member not in self.hypotheses and member not in self.derived
+                        and _match(pattern, member, {}) is not None):
+                    self.add_derived(member, Justification(None, (atom,)))
+
+    def _reduce_ground(self, p: App) -> bool:
+        """:meth:`reduce` for the ground atom ``p``: is it a member of a believed set
+        argument (then derived)?"""
+        atoms = self._set_atoms.get((False, p.functor, len(p.args)))
+        if not atoms:
+            return False
+        for atom in list(atoms):
+            assert type(atom) is App
+            if all(b is a or (type(a) is TermSet and b in a.items)
+                   for a, b in zip(atom.args, p.args, strict=True)):
+                self.add_derived(p, Justification(None, (atom,)))
+                return p in self.derived
+        return False
 
     def candidates(self, pattern: Term) -> Iterable[Term]:
         """The believed literals that might match ``pattern`` (a literal, possibly with
@@ -230,8 +271,8 @@ class KnowledgeBase(Contexts):
         return self._withdraw({p})
 
     def clear_inferences(self) -> list[Term]:
-        """Forget every derived belief (hypotheses stay); returns the forgotten ones. The
-        distribution of told set arguments (``P({a, b})`` gives ``P(a)``) is kept."""
+        """Forget every derived belief (hypotheses stay); returns the forgotten ones (the
+        members of told set arguments among them: they are derived again when asked)."""
         gone = [p for p in self.derived if p not in self.hypotheses]
         self.derived.clear()
         self._dependents.clear()
@@ -242,8 +283,6 @@ class KnowledgeBase(Contexts):
         for p in gone:
             for listener in self._disbelieve_listeners:
                 listener(p)
-        for h in list(self.hypotheses):
-            self._distribute_sets(h)
         return gone
 
     def clear(self) -> None:
@@ -256,6 +295,7 @@ class KnowledgeBase(Contexts):
         self._dependents.clear()
         self._by_key.clear()
         self.with_sets.clear()
+        self._set_atoms.clear()
         self._by_arg.clear()
         self.version += 1
         self.changed.clear()
@@ -269,13 +309,6 @@ class KnowledgeBase(Contexts):
         self._index(p)
         for listener in self._believe_listeners:
             listener(p)
-        self._distribute_sets(p)
-
-    def _distribute_sets(self, p: Term) -> None:
-        """``P({a, b}, c)`` holds of each member: believe ``P(a, c)`` and ``P(b, c)``."""
-        for member in distribution(p):
-            self.add_derived(member, Justification(None, (p,)))
-
 
     def _touch(self, p: Term) -> None:
         self.version += 1
@@ -297,6 +330,8 @@ class KnowledgeBase(Contexts):
                 self._by_arg.setdefault((key, i, a), {})[p] = None
             if any(type(a) is TermSet for a in atom.args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
+                if p is atom:
+                    self._set_atoms.setdefault(key, {})[p] = None
 
     def _unindex(self, p: Term) -> None:
         key = literal_key(p)
@@ -311,6 +346,11 @@ class KnowledgeBase(Contexts):
         if isinstance(atom, App):
             if any(type(a) is TermSet for a in atom.args):
                 self.with_sets[key] -= 1
+                atoms = self._set_atoms.get(key)
+                if atoms is not None:
+                    atoms.pop(p, None)
+                    if not atoms:
+                        del self._set_atoms[key]
             for i, a in enumerate(atom.args):
                 b = self._by_arg.get((key, i, a))
                 if b is not None:
