@@ -65,3 +65,70 @@ def test_an_answer_line_where_no_question_was_asked_is_a_warning() -> None:
     kb = Runner()
     kb("a\n")
     assert kb.warnings() == ["a: an answer, but SNeBR asked no question"]
+
+
+_ENTRENCHED = """br-mode auto
+set-order explicit
+all(x)(Rain(x) => Wet(x)).
+Rain(road)!
+IsLessEntrenched(~Wet(road), {Rain(road), wff1}).
+"""
+
+
+def test_the_believe_act_revises_with_priority_to_what_it_believes() -> None:
+    # SNeBR, Prioritized Belief Revision: believe(p) makes p more entrenched than any
+    # other possible culprit; told with "." it is as liable as any other.
+    told = Runner()
+    told(_ENTRENCHED + "~Wet(road).")
+    assert told.ask("Wet(road)?") == ["Wet(road)"]
+    believed = Runner()
+    records = believed(_ENTRENCHED + "perform believe(~Wet(road))")
+    (k,) = [r for r in records if r.type == "culprit"]
+    assert k.extra["culprits"] == ["all(x)(Rain(x) => Wet(x))"]
+    assert believed.ask("Wet(road)?") == ["~Wet(road)"]
+
+
+def test_manual_revision_of_a_believe_act_offers_no_discarding_it() -> None:
+    kb = Runner()
+    kb.session.ask_user = asked = _Asked("a")
+    kb(_ENTRENCHED.replace("br-mode auto", "br-mode manual") + "perform believe(~Wet(road))")
+    assert asked.texts and "(please type a, c or r)" in asked.texts[0]
+    assert "[d] to discard" not in asked.texts[0]
+
+
+def test_the_culprit_dialogue_lists_what_each_possible_culprit_supports() -> None:
+    # SNeBR, Manual Culprit Choosing: each possible culprit with every proposition it
+    # supports, and how many.
+    kb = Runner()
+    kb.session.ask_user = asked = _Asked("r", "1")
+    kb("all(x)(Pirate(x) => ~Educated(x)).\nPirate(bb)!\nEducated(bb).")
+    text = asked.texts[1]
+    assert "(2 supported propositions: (wff4 wff1) )" in text  # the rule, ~Educated(bb)
+    assert "(2 supported propositions: (wff4 wff2) )" in text  # Pirate(bb), ~Educated(bb)
+    assert "(1 supported proposition: (wff3) )" in text  # Educated(bb)
+
+
+def test_a_context_made_a_superset_of_a_known_nogood_is_warned_of() -> None:
+    # SNeBR, Warning About a Belief Space Known to be Contradictory.
+    kb = Runner()
+    kb("br-mode auto\nP.\nQ.\nall(x)(P => ~Q).")
+    kb("~P.")
+    assert not any("known to be contradictory" in w for w in kb.warnings())
+    kb("set-context both {P, ~P}")
+    assert kb.warnings()[-1] == "context both is known to be contradictory: it holds the nogood {P, ~P}"
+    kb("set-context one {P}")
+    assert "context one" not in kb.warnings()[-1]
+    kb("add-to-context one {~P}")
+    assert kb.warnings()[-1].startswith("context one is known to be contradictory")
+
+
+class _Asked:
+    """An interactive user who gives these answers in turn (and keeps what was asked)."""
+
+    def __init__(self, *answers: str) -> None:
+        self.answers = list(answers)
+        self.texts: list[str] = []
+
+    def __call__(self, text: str) -> str | None:
+        self.texts.append(text)
+        return self.answers.pop(0) if self.answers else None

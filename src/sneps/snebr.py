@@ -176,6 +176,11 @@ class BeliefRevision:
         as a culprit; it is a culprit only of a nogood of prioritized propositions alone."""
         self.prioritized.add(p)
 
+    def is_prioritized(self, c: Contradiction) -> bool:
+        """Is a hypothesis of ``c``'s nogoods prioritized (:meth:`prioritize`)? Then the
+        manual's dialogue offers no discarding of the new assertion."""
+        return bool(self.prioritized) and any(h in self.prioritized for ng in c.nogoods for h in ng)
+
     # ------------------------------------------------------------------ revision
 
     def settle(self) -> list[Revision]:
@@ -201,7 +206,7 @@ class BeliefRevision:
                 self.inconsistent.add(frozenset((c.proposition, c.against)))
                 self._learn(c)
                 return Revision(c, "continue")
-            if answer.startswith("d"):
+            if answer.startswith("d") and not self.is_prioritized(c):
                 return self._discard(c)
             how = "manual" if answer.startswith("r") else "auto"
         self._learn(c)

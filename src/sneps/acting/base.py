@@ -112,6 +112,9 @@ class Base:
     _open: dict[Term, int]
     _prune_at: int
     _observers: list[Callable[[Any], None]]
+    believing: tuple[Callable[[Term], None], ...] = ()
+    """Called with ``p`` when the ``believe`` act is performed on it, before it is told
+    (a session's belief revision gives ``p`` priority: SNeBR's prioritized revision)."""
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""

@@ -172,6 +172,9 @@ class Policies(Base):
                 continue
             if act.functor == "adopt":
                 self._adopter[p] = act  # the policy's acts are done for what adopted it
+            if act.functor == "believe":
+                for hook in self.believing:
+                    hook(p)
             if act.functor in ("believe", "adopt"):
                 self._believe(p)
             elif self.kb.is_hypothesis(p):

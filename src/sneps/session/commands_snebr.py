@@ -34,24 +34,24 @@ def _members(t: Term | None) -> list[Term]:
     return sorted(t.items, key=str) if isinstance(t, TermSet) else [t]
 
 
-@handles("br-mode")
-def _br_mode(s: Session, c: Command) -> None:
-    br, name = s.revision, c.name
-    if name is None:
-        s.message(f"Belief revision mode currently set to '{br.mode}'")
-    elif name.lower() in BR_MODES:
-        br.mode = name.lower()
-        s.message(f"Belief revision mode will now be set to '{br.mode}'.")
+_MODES = {  # command: (BeliefRevision attribute, its values, "currently" text, "now" text)
+    "br-mode": ("mode", BR_MODES, "Belief revision mode currently set to '{}'",
+                "Belief revision mode will now be set to '{}'."),
+    "br-tie-mode": ("tie_mode", TIE_MODES, "Entrenchment tie mode currently set to '{}'",
+                    None),
+}
 
 
-@handles("br-tie-mode")
-def _br_tie_mode(s: Session, c: Command) -> None:
+@handles("br-mode", "br-tie-mode")
+def _revision_mode(s: Session, c: Command) -> None:
+    """``br-mode [auto|manual]``, ``br-tie-mode [auto|manual]``: print the mode, or set it."""
+    attr, values, current, now = _MODES[c.kind]
     br, name = s.revision, c.name
     if name is None:
-        s.message(f"Entrenchment tie mode currently set to '{br.tie_mode}'")
-    elif name.lower() in TIE_MODES:
-        br.tie_mode = name.lower()
-        s.message(_TIE_TEXT[br.tie_mode])
+        s.message(current.format(getattr(br, attr)))
+    elif name.lower() in values:
+        setattr(br, attr, name.lower())
+        s.message(now.format(name.lower()) if now is not None else _TIE_TEXT[name.lower()])
 
 
 @handles("set-order")
@@ -65,10 +65,23 @@ def _set_order(s: Session, c: Command) -> None:
     s.message(_ORDER_TEXT.get(order, f"The epistemic ordering is now {order}."))
 
 
-@handles("set-context")
-def _set_context(s: Session, c: Command) -> None:
+@handles("set-context", "add-to-context", "remove-from-context")
+def _change_context(s: Session, c: Command) -> None:
+    """Define a context, or add hypotheses to one or remove some from it. SNeBR warns of a
+    context made a superset of a nogood (a set of hypotheses known to be contradictory,
+    met in an earlier revision): the manual's "Warning About a Belief Space Known to be
+    Contradictory"."""
     assert c.name is not None
-    s.kb.define_context(c.name, _members(c.term))
+    hyps = _members(c.term)
+    if c.kind == "set-context":
+        s.kb.define_context(c.name, hyps)
+    elif c.kind == "add-to-context":
+        s.kb.add_to_context(c.name, hyps)
+    else:
+        s.kb.remove_from_context(c.name, hyps)
+    for ng in s.revision.known_nogoods(s.kb.contexts.get(c.name, {})):
+        held = ", ".join(str(h) for h in sorted(ng, key=s.kb.order_told))
+        s.warn(f"context {c.name} is known to be contradictory: it holds the nogood {{{held}}}")
 
 
 @handles("set-default-context")
@@ -77,18 +90,6 @@ def _set_default_context(s: Session, c: Command) -> None:
     if c.name not in s.kb.contexts:
         raise SnepsError(f"set-default-context: no context named {c.name}")
     s.kb.set_context(c.name)
-
-
-@handles("add-to-context")
-def _add_to_context(s: Session, c: Command) -> None:
-    assert c.name is not None
-    s.kb.add_to_context(c.name, _members(c.term))
-
-
-@handles("remove-from-context")
-def _remove_from_context(s: Session, c: Command) -> None:
-    assert c.name is not None
-    s.kb.remove_from_context(c.name, _members(c.term))
 
 
 @handles("list-contexts")

@@ -65,6 +65,7 @@ class Session:
             mode="manual", tie_mode="manual", order="null-order",
         )
         self.revising = revision  # False: contradictions are warnings, both stay (the agent's way)
+        self.executive.believing = (self._believing,)
         self.ask_user: Callable[[str], str | None] | None = None
         self._upcoming: list[Command] = []
         self._at = 0
@@ -282,6 +283,13 @@ class Session:
             "extended": [str(p) for p in rev.extended],
         }, message=f"belief revision ({rev.how}): culprit {culprits}; "
                    f"{len(rev.withdrawn)} belief{'' if len(rev.withdrawn) == 1 else 's'} withdrawn"))
+
+    def _believing(self, p: Term) -> None:
+        """The ``believe`` act: a contradiction it brings is revised giving ``p`` priority
+        (the manual's prioritized belief revision: ``p`` is more entrenched than any other
+        possible culprit, and is not offered as one)."""
+        if self.revising:
+            self.revision.prioritize(p)
 
     def _choose(self, choice: Choice) -> str | None:
         """SNeBR's question: the user's answer at the prompt, else a reply line that follows

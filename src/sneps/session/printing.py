@@ -82,6 +82,8 @@ def dialogue(s: Session, choice: Choice) -> str:
     """What SNePS 2.8 prints when it asks (SNeBR, Manual Culprit Choosing)."""
     c = choice.contradiction
     if choice.kind == "mode":
+        # Prioritized revision (the believe act) offers no discarding of the new belief.
+        discard = not s.revision.is_prioritized(c)
         return (
             f"A contradiction was detected within context {s.kb.current_context}.\n"
             f"The contradiction involves the proposition you want to assert:\n"
@@ -92,14 +94,28 @@ def dialogue(s: Session, choice: Choice) -> str:
             " 1. [a] to attempt to resolve the contradiction automatically\n"
             " 2. [c] to continue anyway, knowing that a contradiction is derivable;\n"
             " 3. [r] to revise the inconsistent part of the context manually\n"
-            " 4. [d] to discard this contradictory new assertion from the context\n"
-            "(please type a, c, r or d)"
+            + (" 4. [d] to discard this contradictory new assertion from the context\n"
+               "(please type a, c, r or d)" if discard else "(please type a, c or r)")
         )
     lines = ["Please choose from the following hypotheses the one that you would",
              "least like to keep:"]
     for i, h in enumerate(choice.candidates, 1):
         lines.append(f"{i} : {_with_supports(s, h)}")
+        lines.append(f"         ({_supported(s, h)})")
     return "\n".join(lines)
+
+
+def _supported(s: Session, h: Term) -> str:
+    """What the possible culprit ``h`` supports, as SNeBR lists it beside ``h`` (the
+    manual: "listing all the propositions it supports, and showing how many"): ``2
+    supported propositions: (wff7 wff2)``, newest first. Removing ``h`` removes them, but
+    those with another origin set."""
+    supported = s.kb.supported_by(h) or [h]
+    for p in supported:
+        s.wff_table.build(p)
+    names = sorted((s.wff_table.name(p) for p in supported), key=_wff_key, reverse=True)
+    n = len(names)
+    return f"{n} supported proposition{'' if n == 1 else 's'}: ({' '.join(names)}) "
 
 
 def _wff_key(name: str) -> tuple[int, str]:
