@@ -12,7 +12,7 @@ SNePSLOG command names the term numbered N once there is one, and is a constant 
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 from .terms import (
     All,
@@ -176,10 +176,10 @@ def _parts_in_order(u: Term) -> list[Term]:
     return []
 
 
-def _replace(t: Term, f: object) -> Term:
-    fn = f  # Callable[[Constant], Term | None]
+def _replace(t: Term, f: Callable[[Constant], Term | None]) -> Term:
+    """``t`` with each constant ``c`` for which ``f(c)`` is a term replaced by it."""
     if isinstance(t, Constant):
-        got = fn(t)  # type: ignore[operator]
+        got = f(t)
         return got if got is not None else t
     if isinstance(t, App):
         args = [_replace(a, f) for a in t.args]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 # ----------------------------------------------------------------------------- demo files
@@ -65,28 +65,13 @@ class DemoCommand:
         return "other"
 
 
-def _strip_comment(line: str) -> str:
-    """The line without its ``;`` comment (a ``;`` in a string or ``|...|`` stays)."""
-    quote = ""
-    for i, ch in enumerate(line):
-        if quote:
-            if ch == "\\":
-                continue
-            if ch == quote:
-                quote = ""
-        elif ch in "\"|":
-            quote = ch
-        elif ch == ";":
-            return line[:i]
-    return line
-
-
-def _depth(text: str) -> int:
-    """How many brackets ``text`` leaves open (strings and ``|...|`` skipped)."""
+def _outside(text: str) -> Iterator[tuple[int, str, int]]:
+    """Each character of ``text`` outside strings and ``|...|`` (a backslash escapes the
+    next character inside them), with its index and the bracket depth after it."""
     depth = 0
     quote = ""
     escaped = False
-    for ch in text:
+    for i, ch in enumerate(text):
         if quote:
             if escaped:
                 escaped = False
@@ -94,13 +79,29 @@ def _depth(text: str) -> int:
                 escaped = True
             elif ch == quote:
                 quote = ""
-        elif ch in "\"|":
+            continue
+        if ch in "\"|":
             quote = ch
-        elif ch in "([{":
+            continue
+        if ch in "([{":
             depth += 1
         elif ch in ")]}":
             depth -= 1
-    return depth
+        yield i, ch, depth
+
+
+def _strip_comment(line: str) -> str:
+    """The line without its ``;`` comment (a ``;`` in a string or ``|...|`` stays)."""
+    for i, ch, _ in _outside(line):
+        if ch == ";":
+            return line[:i]
+    return line
+
+
+def _depth(text: str) -> int:
+    """How many brackets ``text`` leaves open (strings and ``|...|`` skipped)."""
+    depths = [depth for _, _, depth in _outside(text)]
+    return depths[-1] if depths else 0
 
 
 def _wff_end(text: str) -> tuple[int, str] | None:
@@ -109,35 +110,17 @@ def _wff_end(text: str) -> tuple[int, str] | None:
     At a terminal punctuation mark outside every bracket and string, followed by a space or the end
     of the text.
     """
-    depth = 0
-    quote = ""
-    escaped = False
-    i = 0
-    while i < len(text):
-        ch = text[i]
-        if quote:
-            if escaped:
-                escaped = False
-            elif ch == "\\":
-                escaped = True
-            elif ch == quote:
-                quote = ""
-        elif ch in "\"|":
-            quote = ch
-        elif ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        elif depth <= 0 and ch in ".!?":
-            m = _TERMINAL.match(text, i)
-            assert m is not None
-            end = m.end()
-            # `wff1!` inside a term, `1.5`, `v=>`... are followed by no space.
-            if end == len(text) or text[end].isspace():
-                return end, re.sub(r"\s*([()])\s*", r"\1", " ".join(m.group(1).split()))
-            i = end
+    skip = 0
+    for i, ch, depth in _outside(text):
+        if i < skip or depth > 0 or ch not in ".!?":
             continue
-        i += 1
+        m = _TERMINAL.match(text, i)
+        assert m is not None
+        end = m.end()
+        # `wff1!` inside a term, `1.5`, `v=>`... are followed by no space.
+        if end == len(text) or text[end].isspace():
+            return end, re.sub(r"\s*([()])\s*", r"\1", " ".join(m.group(1).split()))
+        skip = end
     return None
 
 
