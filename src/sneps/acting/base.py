@@ -124,6 +124,11 @@ class Base:
     _asked: dict[Term, tuple[object, tuple[Term, ...]]]
     _held: dict[Term, tuple[object, bool]]
     _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
+    believing: tuple[Callable[[Term], None], ...] = ()
+    """Called with ``p`` when the ``believe`` act is performed on it, before it is told.
+
+    A session's belief revision gives ``p`` priority: SNeBR's prioritized revision.
+    """
 
     def _perform(self, act: Term, k: K) -> None:
         """Perform one act now (defined by :mod:`.performing`)."""
