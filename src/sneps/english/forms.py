@@ -4,20 +4,156 @@ The agent's words for a state ("I am in {0}") give what the user says ("you are 
 by the person shift), its yes-no question ("are you in {0}"), its negation ("I am not in
 {0}") and its past ("I was in {0}"): by subject-auxiliary inversion, or by do-support for
 a verb in the third person or the past ("does a motor need service"). Verb forms are never
-stored: lemminflect gives them ("going"/"went", "hiding"/"hid").
+written in a lexicon: lemminflect gives them ("going"/"went", "hiding"/"hid").
+
+lemminflect's tables (and numpy, which it imports) take a third of a second and 68 MiB to
+load, so what it says of each word of a lexicon is computed once, when the lexicon is
+built, and shipped beside it as data (``LEXICON.forms.tsv``, written by ``python -m
+sneps.english.make_forms LEXICON.toml``; :meth:`~sneps.english.Lexicon.load` reads it). A word
+the data does not have (another lexicon, a word added since) is asked of lemminflect itself,
+imported only then: its answer is the same as ever, where regular rules would get
+irregular verbs wrong.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from functools import lru_cache
-
-from lemminflect import getAllInflections, getInflection, getLemma
+from pathlib import Path
+from typing import Any, NamedTuple
 
 from sneps.english.templates import Slot, Template
 
-__all__ = ["inflect", "negative_of", "past_of", "question_of", "shift_person", "subject_of"]
+__all__ = ["VerbForms", "add_forms", "forms_file", "forms_of", "inflect", "lemminflect_forms",
+           "lexicon_words", "negative_of", "past_of", "question_of", "read_forms",
+           "shift_person", "subject_of", "write_forms"]
 
 _TAGS = {"progressive": "VBG", "gerund": "VBG", "past": "VBD", "third": "VBZ"}
+
+
+class VerbForms(NamedTuple):
+    """What lemminflect says of one (lowercase) word, as this module asks it.
+
+    ``inflections`` are its first VBG, VBD and VBZ forms as a lemma ("" for none);
+    ``lemma`` and ``tense`` say that the word is the third person (``"third"``) or the
+    past (``"past"``) of another verb, ``lemma`` (both "" otherwise); ``verb`` that it is
+    a verb lemminflect knows in its plain form.
+    """
+
+    ing: str
+    past: str
+    third: str
+    lemma: str
+    tense: str
+    verb: bool
+
+    def inflection(self, tag: str) -> str:
+        """The form of tag ``VBG``, ``VBD`` or ``VBZ``; "" for none."""
+        return {"VBG": self.ing, "VBD": self.past, "VBZ": self.third}[tag]
+
+
+_SHIPPED: dict[str, VerbForms] = {}  # what the lexicons' data files say, by word
+
+
+def lemminflect_forms(word: str) -> VerbForms:
+    """Ask lemminflect (imported on first use) what it says of ``word``, lowercased."""
+    from lemminflect import getAllInflections, getInflection, getLemma
+
+    lower = word.lower()
+
+    def first(lemma: str, tag: str) -> str:
+        forms: tuple[str, ...] = getInflection(lemma, tag=tag) or ()
+        return str(forms[0]) if forms else ""
+
+    lemma, tense = "", ""
+    for found in getLemma(lower, upos="VERB") or ():
+        if found == lower:
+            continue
+        if lower in (getInflection(found, tag="VBZ") or ()):
+            lemma, tense = str(found), "third"
+            break
+        if lower in (getInflection(found, tag="VBD") or ()):
+            lemma, tense = str(found), "past"
+            break
+    # A verb lemminflect knows in that form (its table of inflections: its table of
+    # lemmas takes a tenth of a second more to load).
+    verb = bool(getAllInflections(lower, upos="VERB"))
+    return VerbForms(first(lower, "VBG"), first(lower, "VBD"), first(lower, "VBZ"), lemma,
+                     tense, verb)
+
+
+@lru_cache(maxsize=8192)
+def forms_of(word: str) -> VerbForms:
+    """What lemminflect says of ``word``: from a lexicon's data, else from lemminflect."""
+    lower = word.lower()
+    found = _SHIPPED.get(lower)
+    return found if found is not None else lemminflect_forms(lower)
+
+
+def add_forms(table: Mapping[str, VerbForms]) -> None:
+    """Add what a lexicon's data file says (:func:`read_forms`) to what is known."""
+    _SHIPPED.update(table)
+
+
+_HEADER = "# word\ting\tpast\tthird\tlemma\ttense\tverb"
+_COLUMNS = 7
+
+
+def read_forms(text: str, file: str = "<forms>") -> dict[str, VerbForms]:
+    """Read a data file of verb forms: a line a word, tab-separated, ``#`` comments.
+
+    Raises :class:`ValueError` naming ``file`` and the line for a line of another shape.
+    """
+    out: dict[str, VerbForms] = {}
+    for n, line in enumerate(text.splitlines(), 1):
+        if not line or line.startswith("#"):
+            continue
+        cols = line.split("\t")
+        if len(cols) != _COLUMNS or cols[6] not in ("0", "1") or not cols[0]:
+            raise ValueError(f"{file}:{n}: expected {_COLUMNS} tab-separated columns "
+                             f"(word, ing, past, third, lemma, tense, verb 0 or 1)")
+        out[cols[0]] = VerbForms(*cols[1:6], verb=cols[6] == "1")
+    return out
+
+
+def write_forms(words: Iterable[str]) -> str:
+    """The data file of ``words`` (lowercased, sorted), each asked of lemminflect."""
+    import lemminflect
+
+    lines = [f"# Verb forms by lemminflect {lemminflect.__version__}, generated: do not edit.",
+             "# Regenerate with: python -m sneps.english.make_forms LEXICON.toml", _HEADER]
+    for w in sorted({w.lower() for w in words if w and "\t" not in w}):
+        f = lemminflect_forms(w)
+        lines.append("\t".join((w, *f[:5], "1" if f.verb else "0")))
+    return "\n".join(lines) + "\n"
+
+
+def forms_file(lexicon: Path) -> Path:
+    """Where the verb forms of the lexicon file ``lexicon`` are shipped: NAME.forms.tsv."""
+    return lexicon.with_name(lexicon.stem + ".forms.tsv")
+
+
+def lexicon_words(data: Any) -> set[str]:
+    """Every word of a lexicon's TOML tables (keys and strings), and the person-shifted ones.
+
+    A superset of the words whose forms building and saying the lexicon asks.
+    """
+    from sneps.english.words import words_of
+
+    out: set[str] = set()
+    todo: list[Any] = [data]
+    while todo:
+        v = todo.pop()
+        if isinstance(v, dict):
+            todo.extend(v.keys())
+            todo.extend(v.values())
+        elif isinstance(v, list):
+            todo.extend(v)
+        elif isinstance(v, str):
+            out.update(w.lower() for w in words_of(v))
+    out.update(_SHIFT.values())
+    out.add("were")
+    return out
 
 
 @lru_cache(maxsize=4096)
@@ -30,27 +166,18 @@ def inflect(lemma: str, form: str) -> str:
     tag = _TAGS.get(form)
     if tag is None or not lemma:
         return lemma
-    forms: tuple[str, ...] = getInflection(lemma.lower(), tag=tag) or ()
-    if forms:
-        return str(forms[0])
+    found = forms_of(lemma.lower()).inflection(tag)
+    if found:
+        return found
     if tag == "VBG":  # pragma: no cover - lemminflect inflects unknown words itself
         return (lemma[:-1] if lemma.endswith("e") and not lemma.endswith("ee") else lemma) + "ing"
     return lemma + ("d" if lemma.endswith("e") else "ed")  # pragma: no cover
 
 
-@lru_cache(maxsize=4096)
 def _verb_lemma(word: str) -> tuple[str, str] | None:
     """``(lemma, "third"|"past")`` when ``word`` is a third-person or past form of a verb."""
-    lower = word.lower()
-    lemmas: tuple[str, ...] = getLemma(lower, upos="VERB") or ()
-    for lemma in lemmas:
-        if lemma == lower:
-            continue
-        if lower in (getInflection(lemma, tag="VBZ") or ()):
-            return str(lemma), "third"
-        if lower in (getInflection(lemma, tag="VBD") or ()):
-            return str(lemma), "past"
-    return None
+    f = forms_of(word.lower())
+    return (f.lemma, f.tense) if f.tense else None
 
 
 _SHIFT = {
@@ -118,9 +245,7 @@ def _plain_verb_after_pronoun(t: Template) -> bool:
     subject, verb = str(t[0]).lower(), str(t[1]).lower()
     if subject not in _PRONOUNS or verb in _AUX:
         return False
-    # A verb lemminflect knows in that form (its table of inflections, already loaded for
-    # the acts' forms: its table of lemmas takes a tenth of a second more to load).
-    return bool(getAllInflections(verb, upos="VERB"))
+    return forms_of(verb).verb
 
 
 def question_of(t: Template) -> Template | None:
@@ -210,3 +335,4 @@ def subject_of(t: Template) -> tuple[str, ...] | None:
     if not head or not all(isinstance(p, str) for p in head):
         return None
     return tuple(str(p).lower() for p in head)
+

@@ -26,10 +26,13 @@ from sneps.english.entries import (
     StateEntry,
 )
 from sneps.english.forms import (
+    add_forms,
+    forms_file,
     inflect,
     negative_of,
     past_of,
     question_of,
+    read_forms,
     shift_person,
     subject_of,
 )
@@ -171,6 +174,12 @@ class Lexicon:
             text = p.read_text(encoding="utf-8")
         except OSError as exc:
             raise LexiconError(f"cannot read the lexicon: {exc.strerror}", file=str(p)) from None
+        shipped = forms_file(p)  # its verb forms, computed when it was written (forms.py)
+        if shipped.is_file():
+            try:
+                add_forms(read_forms(shipped.read_text(encoding="utf-8"), str(shipped)))
+            except (OSError, ValueError):
+                pass  # lemminflect gives the forms instead
         return cls.loads(text, source=str(p))
 
     @classmethod

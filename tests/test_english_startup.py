@@ -1,0 +1,75 @@
+"""Start-up: verb forms shipped as data, one English parser per process, cached grammars."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from sneps.english.forms import (
+    forms_file,
+    forms_of,
+    lemminflect_forms,
+    lexicon_words,
+    read_forms,
+    write_forms,
+)
+
+ROOT = Path(__file__).resolve().parents[1]
+SHIPPED = [ROOT / "src" / "uxo" / "lexicon.toml", ROOT / "examples" / "delivery" / "lexicon.toml"]
+
+
+@pytest.mark.parametrize("lexicon", SHIPPED, ids=lambda p: p.parent.name)
+def test_the_shipped_verb_forms_are_what_lemminflect_says(lexicon: Path) -> None:
+    pytest.importorskip("lemminflect")
+    shipped = read_forms(forms_file(lexicon).read_text(encoding="utf-8"), str(lexicon))
+    wrong = {w: f for w, f in shipped.items() if lemminflect_forms(w) != f}
+    assert not wrong, f"regenerate: python -m sneps.english.make_forms {lexicon}"
+
+
+@pytest.mark.parametrize("lexicon", SHIPPED, ids=lambda p: p.parent.name)
+def test_the_shipped_verb_forms_cover_every_word_of_their_lexicon(lexicon: Path) -> None:
+    shipped = read_forms(forms_file(lexicon).read_text(encoding="utf-8"), str(lexicon))
+    words = lexicon_words(tomllib.loads(lexicon.read_text(encoding="utf-8")))
+    missing = sorted(words - set(shipped))
+    assert not missing, (f"{missing[:10]}: regenerate with "
+                         f"python -m sneps.english.make_forms {lexicon.relative_to(ROOT)}")
+
+
+def test_the_demo_runs_without_loading_lemminflect_or_numpy() -> None:
+    code = (
+        "import runpy, sys\n"
+        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
+        "try:\n"
+        "    runpy.run_module('uxo', run_name='__main__')\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "sys.stderr.write(repr(sorted(m for m in ('lemminflect', 'numpy') if m in sys.modules)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    assert "I am in Z1." in done.stdout
+    assert done.stderr.endswith("[]"), done.stderr
+
+
+def test_a_word_no_data_file_has_gets_its_forms_from_lemminflect() -> None:
+    pytest.importorskip("lemminflect")
+    forms = forms_of("forsake")  # in no shipped lexicon
+    assert (forms.ing, forms.past, forms.verb) == ("forsaking", "forsook", True)
+    assert forms_of("forsook")[3:5] == ("forsake", "past")
+
+
+def test_a_data_file_of_verb_forms_reads_back_what_was_written() -> None:
+    pytest.importorskip("lemminflect")
+    table = read_forms(write_forms(["Hide", "hid", "battery"]))
+    assert set(table) == {"hide", "hid", "battery"}
+    assert table["hide"].past == "hid" and table["hide"].verb
+    assert (table["hid"].lemma, table["hid"].tense) == ("hide", "past")
+
+
+def test_a_malformed_data_file_of_verb_forms_is_refused_with_its_line() -> None:
+    with pytest.raises(ValueError, match=r"^f\.tsv:2: expected 7 tab-separated columns"):
+        read_forms("# a comment\ngo\tgoing\n", "f.tsv")
