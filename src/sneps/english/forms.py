@@ -112,7 +112,7 @@ def read_forms(text: str, file: str = "<forms>") -> dict[str, VerbForms]:
         if len(cols) != _COLUMNS or cols[6] not in ("0", "1") or not cols[0]:
             raise ValueError(f"{file}:{n}: expected {_COLUMNS} tab-separated columns "
                              f"(word, ing, past, third, lemma, tense, verb 0 or 1)")
-        out[cols[0]] = VerbForms(*cols[1:6], verb=cols[6] == "1")
+        out[cols[0]] = VerbForms(cols[1], cols[2], cols[3], cols[4], cols[5], cols[6] == "1")
     return out
 
 
