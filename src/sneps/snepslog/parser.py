@@ -17,6 +17,7 @@ from typing import Any
 from lark import Lark
 from lark.exceptions import UnexpectedInput
 
+from sneps.caching import lark_cache
 from sneps.terms import App, Term, Variable, parts, variables
 
 from .builder import LOCAL, Builder, State, Track
@@ -87,6 +88,9 @@ def _lark() -> Lark:
         transformer=Builder(),
         postlex=Track(),
         maybe_placeholders=False,
+        # The grammar's analysis (its LALR tables), saved by the grammar's digest: a later
+        # process loads it in a fifth of the time (sneps.caching).
+        cache=lark_cache("snepslog", grammar),
     )
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tomllib
@@ -73,3 +74,26 @@ def test_a_data_file_of_verb_forms_reads_back_what_was_written() -> None:
 def test_a_malformed_data_file_of_verb_forms_is_refused_with_its_line() -> None:
     with pytest.raises(ValueError, match=r"^f\.tsv:2: expected 7 tab-separated columns"):
         read_forms("# a comment\ngo\tgoing\n", "f.tsv")
+
+
+def _snepslog_in_a_process(cache: Path) -> subprocess.CompletedProcess[str]:
+    code = ("from sneps.snepslog import parse\n"
+            "print(len(parse('man(socrates).\\nall(x)(man(x) => mortal(x)).\\nmortal(socrates)?')))\n")
+    env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True, env=env)
+
+
+def test_the_snepslog_grammar_is_analysed_once_and_kept_in_the_user_cache(tmp_path: Path) -> None:
+    assert _snepslog_in_a_process(tmp_path).stdout == "3\n"
+    kept = list((tmp_path / "sneps-uxo").glob("snepslog-*.pickle"))
+    assert len(kept) == 1 and kept[0].stat().st_size > 0
+    assert (tmp_path / "sneps-uxo").stat().st_mode & 0o077 == 0  # private
+
+
+def test_a_damaged_grammar_cache_is_rebuilt_not_trusted(tmp_path: Path) -> None:
+    _snepslog_in_a_process(tmp_path)
+    (kept,) = (tmp_path / "sneps-uxo").glob("snepslog-*.pickle")
+    kept.write_bytes(b"not a cache")
+    assert _snepslog_in_a_process(tmp_path).stdout == "3\n"
+    assert kept.read_bytes() != b"not a cache"
