@@ -97,3 +97,26 @@ def test_a_damaged_grammar_cache_is_rebuilt_not_trusted(tmp_path: Path) -> None:
     kept.write_bytes(b"not a cache")
     assert _snepslog_in_a_process(tmp_path).stdout == "3\n"
     assert kept.read_bytes() != b"not a cache"
+
+
+def test_two_lexicons_of_one_grammar_share_one_parser_in_a_process() -> None:
+    from sneps.english import Lexicon, understand
+    from sneps.english.grammar import _parser
+
+    text = '[acts.Goto]\nargs = ["name"]\nverb = "go"\nrest = "to {0}"'
+    a = Lexicon.loads(text).with_names({}, names=["Z3"])
+    b = Lexicon.loads(text).with_names({}, names=["Z3"])
+    assert understand("Go to Z3.", a) == understand("Go to Z3.", b)
+    assert _parser(a) is not _parser(b) and _parser(a).lark is _parser(b).lark
+
+
+def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: Path) -> None:
+    code = ("from sneps.english import Lexicon, understand\n"
+            "lex = Lexicon.loads('[acts.Goto]\\nargs = [\"name\"]\\nverb = \"go\"\\n"
+            "rest = \"to {0}\"').with_names({}, names=['Z3', 'Z4'])\n"
+            "print(understand('Go to Z4 now.', lex), understand('Go to Z5.', lex))\n")
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           timeout=60, check=True, env=env).stdout for _ in range(2)]
+    assert runs[0] == runs[1] and "Goto(Z4)" in runs[0] and "I do not know the word" in runs[0]
+    assert len(list((tmp_path / "sneps-uxo").glob("english-*.pickle"))) == 1

@@ -11,9 +11,14 @@ from __future__ import annotations
 
 import hashlib
 import os
+import pickle
+import sys
 from pathlib import Path
+from typing import Any
 
-__all__ = ["cache_dir", "lark_cache"]
+__all__ = ["cache_dir", "lark_cache", "load_pickled", "save_pickled"]
+
+_KEEP = 64  # files of one name kept: the newest
 
 
 def cache_dir() -> Path | None:
@@ -36,3 +41,48 @@ def lark_cache(name: str, grammar: str) -> str | bool:
         return False
     digest = hashlib.sha256(grammar.encode("utf-8")).hexdigest()[:20]
     return str(where / f"{name}-{digest}-lark{lark.__version__}.pickle")
+
+
+def _path(name: str, text: str, suffix: str) -> Path | None:
+    import lark
+
+    where = cache_dir()
+    if where is None:
+        return None
+    digest = hashlib.sha256(text.encode("utf-8")).hexdigest()[:20]
+    py = "".join(map(str, sys.version_info[:2]))
+    return where / f"{name}-{digest}-lark{lark.__version__}-py{py}.{suffix}"
+
+
+def load_pickled(name: str, text: str) -> Any:
+    """What :func:`save_pickled` kept for ``text`` under ``name``; None when nothing is.
+
+    A file that cannot be read back (damaged, another version) counts as nothing.
+    """
+    path = _path(name, text, "pickle")
+    if path is None or not path.is_file():
+        return None
+    try:
+        with path.open("rb") as f:
+            kept_text, value = pickle.load(f)
+    except Exception:  # damaged or of another version: built again
+        return None
+    return value if kept_text == text else None
+
+
+def save_pickled(name: str, text: str, value: Any) -> None:
+    """Keep ``value``, computed from ``text``, for later processes (the newest few of
+    ``name``); nothing when it cannot be written."""
+    path = _path(name, text, "pickle")
+    if path is None:
+        return
+    part = path.with_name(f"{path.name}.{os.getpid()}.part")
+    try:
+        with part.open("wb") as f:
+            pickle.dump((text, value), f, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(part, path)  # whole or not at all, whatever other processes do
+        kept = sorted(path.parent.glob(f"{name}-*.pickle"), key=lambda p: p.stat().st_mtime)
+        for old in kept[:-_KEEP]:
+            old.unlink(missing_ok=True)
+    except OSError:
+        part.unlink(missing_ok=True)

@@ -14,10 +14,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 from lark import Lark
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.load_grammar import Grammar, load_grammar
 
+from sneps.caching import load_pickled, save_pickled
 from sneps.english.entries import ActEntry
 from sneps.english.lexicon import Lexicon
 from sneps.english.rules import BuiltGrammar
@@ -54,10 +57,49 @@ def grammar_text(lexicon: Lexicon) -> str:
 # --------------------------------------------------------------------------- the parser
 
 
+class _Compiled(Grammar):
+    """A grammar compiled already (lark's BNF rules and terminals), for :class:`Lark`."""
+
+    def __init__(self, compiled: tuple[Any, Any, Any]) -> None:
+        self.compiled = compiled
+
+    def compile(self, start: Any, terminals_to_keep: Any) -> Any:
+        """The rules, terminals and ignored terminals, as compiled for ``start``."""
+        if list(start) != _START or terminals_to_keep:  # pragma: no cover - not ours
+            raise ValueError("compiled for another start symbol")
+        return self.compiled
+
+
+_START = ["start"]
+_LARKS: dict[str, Lark] = {}  # the parser of each grammar text, per process
+_LARKS_LIMIT = 16
+
+
+def _lark(text: str) -> Lark:
+    """The Earley parser of a grammar text: one per text and process.
+
+    Lark's reading and compiling of the text (most of the 0.3-0.5 s of a build) is kept
+    between processes in the user's cache (:mod:`sneps.caching`).
+    """
+    found = _LARKS.get(text)
+    if found is not None:
+        return found
+    compiled = load_pickled("english", text)
+    if compiled is None:
+        grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
+        compiled = grammar.compile(_START, set())
+        save_pickled("english", text, compiled)
+    made = Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
+    if len(_LARKS) >= _LARKS_LIMIT:
+        del _LARKS[next(iter(_LARKS))]
+    _LARKS[text] = made
+    return made
+
+
 class _Parser:
     def __init__(self, lexicon: Lexicon) -> None:
         self.grammar = BuiltGrammar(lexicon)
-        self.lark = Lark(self.grammar.text(), parser="earley", lexer="basic", start="start")
+        self.lark = _lark(self.grammar.text())
         self.vocabulary = frozenset(
             str(t.pattern.value) for t in self.lark.terminals if t.pattern.type == "str"
         )
