@@ -49,7 +49,6 @@ from sneps.agent import JsonLines, Sink, voiced
 from sneps.errors import SnepsError, internal_error, read_source
 from uxo.eventlog import EventLog, open_log, same_file
 from uxo.mission import Mission
-from uxo.repl import repl, repl_web
 from uxo.report.commands import Inspection, add_report_parser, add_run_options, report
 from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
 from uxo.world.errors import printable
@@ -321,6 +320,8 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
     if inspection is not None:
         inspection.attach(mission)
     if ns.command == "repl":
+        from uxo.repl import repl, repl_web  # not imported by a run that does not use it
+
         if inspection is not None and inspection.hub is not None:
             repl_web(mission, transcript, speed, inspection, out)
             return _ended(ns, mission, transcript)

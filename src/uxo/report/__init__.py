@@ -8,9 +8,27 @@ with ``--inspect`` logs what the map and the mind panels need besides
 
 from __future__ import annotations
 
-from uxo.report.model import LANES, LogError, build_model, parse_log, read_log
-from uxo.report.page import render_page
+from typing import TYPE_CHECKING, Any
+
 from uxo.report.recorder import INSPECTOR_TYPES, InspectorRecorder
+
+if TYPE_CHECKING:
+    from uxo.report.model import LANES, LogError, build_model, parse_log, read_log
+    from uxo.report.page import render_page
+
+# The model and the page are imported when first asked for: a run that draws no page (every
+# ``uxo run``) does not load them.
+_LAZY = {"LANES": "model", "LogError": "model", "build_model": "model", "parse_log": "model",
+         "read_log": "model", "render_page": "page"}
+
+
+def __getattr__(name: str) -> Any:
+    """The model's and the page's names, imported on first use."""
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f"uxo.report.{_LAZY[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 __all__ = ["INSPECTOR_TYPES", "LANES", "InspectorRecorder", "LogError", "build_model",
            "parse_log", "read_log", "render_page", "write_report"]
