@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
-from bench import acting, inference, report, revision, sweep, world
+from bench import acting, inference, report, revision, startup, sweep, world
 
 BENCHES: dict[str, Callable[[], object]] = {
     "inference": inference.main,
@@ -18,6 +18,7 @@ BENCHES: dict[str, Callable[[], object]] = {
     "acting": acting.main,
     "world": lambda: world.main([]),
     "sweep": lambda: sweep.main([]),
+    "startup": lambda: startup.main([]),
     "compare": lambda: report.main([]),
 }
 

@@ -31,7 +31,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from bench import acting, inference, missions, ours, peers
+from bench import acting, inference, missions, ours, peers, startup
 
 __all__ = ["Ratio", "Results", "Sizes", "main", "plot", "run"]
 
@@ -472,6 +472,8 @@ def summary(res: Results) -> None:
 def _fmt(v: float, unit: str) -> str:
     if unit == "/s":
         return f"{v:,.0f}/s"
+    if unit == "MiB":
+        return f"{v:.1f} MiB"
     if v >= 1:
         return f"{v:.2f} s"
     if v >= 1e-3:
@@ -653,7 +655,8 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
         + ", ".join(f"{d} {v or 'not installed'}" for d, v in versions.items())
         + f"; Python {sys.version.split()[0]})"
     )
-    for section in (preemption, lambda r, s: counting(r, s, full), chain, facts, whole_agent):
+    for section in (preemption, lambda r, s: counting(r, s, full), chain, facts, whole_agent,
+                    startup.section):
         # Each section as if in a fresh process: what earlier ones left (interned terms are
         # never freed) is collected or frozen, so that the cyclic collector does not scan it.
         _fresh()

@@ -1,0 +1,168 @@
+"""Start-up: what a whole process costs before it reasons, and the English parser.
+
+``python -m bench startup``, or ``python bench/startup.py [--runs N]``. Measured side by side:
+
+- **whole process**: CPU (user + system) and peak memory (max RSS) of ``uxo demo gather
+  --fast``, each run next to a process that only imports simpy, lark and rich (the floor
+  any such program pays); medians of ``--runs`` pairs, with the user's cache of compiled
+  grammars as it is (warm), and once more with an empty one (the first run after an install
+  or a grammar change);
+- **one new sentence**: ``understand`` of sentences the parser has not seen, once each, with
+  the demo's map (its parser built beforehand);
+- **a second map**: building the parser of another map in the same process, with an empty
+  cache (a map never seen) and with the first run's cache (a map seen before).
+
+Goals (issue 17): the process under 3x the floor and under 50 MiB, a sentence under 1 ms,
+one parser per process.
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from typing import Any
+
+__all__ = ["main", "measure", "process", "section"]
+
+FLOOR = [sys.executable, "-c", "import simpy, lark, rich"]
+DEMO = [sys.executable, "-m", "uxo", "demo", "gather", "--fast"]
+
+SENTENCES = [
+    "Go to Z3 now.", "Where are you going?", "Could you please clear the field for me?",
+    "Why are you going to Z4?", "Is the battery low?", "Recharging the battery has higher "
+    "priority than searching.", "Tell me what you are doing.", "Go to the parking zone and "
+    "then search.", "Are you in Z2?", "How is the battery?", "Stop.", "Go to Z9.",
+    "If the battery is low then recharging the battery has priority over searching.",
+    "What is your goal?", "Pick up the UXO, please.",
+]
+
+
+def process(cmd: list[str], env: dict[str, str] | None = None) -> dict[str, float]:
+    """Run ``cmd`` to its end: its CPU seconds (user + system) and peak RSS in MiB."""
+    child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    _, status, usage = os.wait4(child.pid, 0)
+    child.returncode = os.waitstatus_to_exitcode(status)
+    if child.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited with {child.returncode}")
+    return {"cpu": usage.ru_utime + usage.ru_stime, "rss": usage.ru_maxrss / 1024}
+
+
+def _demo_map() -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
+    from uxo.world import builtin_scenario
+
+    sc = builtin_scenario("appendix-a-gather")
+    return (tuple(sorted({z.role: z.name for z in reversed(sc.zones)}.items())),
+            tuple(z.name for z in sc.zones))
+
+
+def _english(cold_cache: str) -> dict[str, Any]:
+    """The first parse of new sentences, and the parser of a second map (cold and warm)."""
+    from sneps.english import understand
+    from uxo.mission import _lexicon_for
+
+    roles, names = _demo_map()
+    lex = _lexicon_for(roles, names)
+    understand("Clear the field.", lex)  # the demo's parser, built
+    times = []
+    for s in SENTENCES:
+        t0 = time.process_time()
+        understand(s, lex)
+        times.append(time.process_time() - t0)
+    other = tuple(n.replace("Z", "Y") for n in names)
+    other_roles = tuple((r, n.replace("Z", "Y")) for r, n in roles)
+    saved = os.environ.get("XDG_CACHE_HOME")
+    os.environ["XDG_CACHE_HOME"] = cold_cache  # a map never seen: nothing in the cache
+    try:
+        t0 = time.process_time()
+        understand("Clear the field.", _lexicon_for(other_roles, other))
+        cold = time.process_time() - t0
+    finally:
+        if saved is None:
+            del os.environ["XDG_CACHE_HOME"]
+        else:
+            os.environ["XDG_CACHE_HOME"] = saved
+    from sneps.english import grammar
+    from uxo.mission import load_lexicon
+
+    grammar._LARKS.clear()  # the same map in a new process: its compiled grammar cached
+    os.environ["XDG_CACHE_HOME"] = cold_cache
+    try:
+        t0 = time.process_time()
+        understand("Clear the field.", load_lexicon().with_names(dict(other_roles), other))
+        warm = time.process_time() - t0
+    finally:
+        if saved is None:
+            del os.environ["XDG_CACHE_HOME"]
+        else:
+            os.environ["XDG_CACHE_HOME"] = saved
+    return {"sentence_median": statistics.median(times), "sentence_max": max(times),
+            "sentences": len(times), "second_map_new": cold, "second_map_seen": warm}
+
+
+def measure(runs: int = 5) -> dict[str, Any]:
+    """Everything this module measures, as a dict of figures (seconds, MiB)."""
+    process(DEMO)  # the user's cache warmed, as after any earlier run
+    floor, demo = [], []
+    for _ in range(max(1, runs)):
+        floor.append(process(FLOOR))
+        demo.append(process(DEMO))
+    with tempfile.TemporaryDirectory() as empty:
+        cold = process(DEMO, env={**os.environ, "XDG_CACHE_HOME": empty})
+    with tempfile.TemporaryDirectory() as empty:
+        english = _english(empty)
+    med = {k: {m: statistics.median(r[m] for r in rows) for m in ("cpu", "rss")}
+           for k, rows in (("floor", floor), ("demo", demo))}
+    return {"floor": med["floor"], "demo": med["demo"], "demo_cold_cache": cold,
+            "runs": len(demo), **english}
+
+
+def _print(f: dict[str, Any]) -> None:
+    fl, de, co = f["floor"], f["demo"], f["demo_cold_cache"]
+    print(f"start-up: uxo demo gather --fast, whole process, against importing simpy, lark, rich "
+          f"(medians of {f['runs']} pairs)")
+    print(f"   {'process':<34} {'CPU s':>7} {'max RSS':>9} {'x floor':>8}")
+    print(f"   {'floor: import simpy, lark, rich':<34} {fl['cpu']:>7.3f} {fl['rss']:>6.1f} MiB "
+          f"{1:>8.2f}")
+    print(f"   {'uxo demo gather --fast':<34} {de['cpu']:>7.3f} {de['rss']:>6.1f} MiB "
+          f"{de['cpu'] / fl['cpu']:>8.2f}   (goal <= 3x, <= 50 MiB)")
+    print(f"   {'  the same, empty grammar cache':<34} {co['cpu']:>7.3f} {co['rss']:>6.1f} MiB "
+          f"{co['cpu'] / fl['cpu']:>8.2f}")
+    print(f"   English, a new sentence: median {f['sentence_median'] * 1e3:.2f} ms, max "
+          f"{f['sentence_max'] * 1e3:.2f} ms over {f['sentences']} (goal < 1 ms)")
+    print(f"   English, the parser of a second map: {f['second_map_new']:.3f} s new, "
+          f"{f['second_map_seen']:.3f} s seen before (goal: one parser per process)")
+
+
+def section(res: Any, sizes: Any) -> None:
+    """The start-up rows of the side-by-side table (``bench.report``)."""
+    from bench.report import Ratio
+
+    f = measure(3 if sizes.repeat > 1 else 1)
+    _print(f)
+    res.figures["startup"] = f
+    fl, de = f["floor"], f["demo"]
+    res.ratios += [
+        Ratio("start-up", "uxo demo gather --fast, whole process CPU", "s", de["cpu"], fl["cpu"],
+              "import simpy+lark+rich", fl["cpu"] / de["cpu"], "<= 3x behind"),
+        Ratio("start-up", "the same, peak memory (max RSS)", "MiB", de["rss"], 50.0,
+              "the goal, 50 MiB", 50.0 / de["rss"], ">= 1"),
+        Ratio("English", "one new sentence, median", "s", f["sentence_median"], 1e-3,
+              "the goal, 1 ms", 1e-3 / f["sentence_median"], ">= 1"),
+    ]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Measure and print; the exit status."""
+    args = sys.argv[1:] if argv is None else argv
+    runs = int(args[args.index("--runs") + 1]) if "--runs" in args else 5
+    _print(measure(runs))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent.parent))
+    raise SystemExit(main())
