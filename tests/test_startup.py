@@ -120,3 +120,24 @@ def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: P
                            timeout=60, check=True, env=env).stdout for _ in range(2)]
     assert runs[0] == runs[1] and "Goto(Z4)" in runs[0] and "I do not know the word" in runs[0]
     assert len(list((tmp_path / "sneps-uxo").glob("english-*.pickle"))) == 1
+
+
+def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from sneps.english import grammar, understand
+    from uxo.mission import load_lexicon
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    sentences = ["Go to the parking zone.", "Go to Z3 now, please.", "Are you going to Z4?",
+                 "If the battery is low then recharging has priority over searching.",
+                 "Searching has higher priority than going to Z2 and talking to me.",
+                 "Go to the field Z1.", "Stop searching.", "Go to Z9.", "Tell me where you are.",
+                 "Clear", "Why did you go to Z3?", "How is the battery?", "Could you clear it"]
+    said = []
+    for _ in range(2):  # afresh (and kept), then from what was kept
+        grammar._LARKS.clear()
+        lex = load_lexicon().with_names({"field": "Z1", "parking": "Z5"},
+                                        names=["Z1", "Z2", "Z3", "Z4", "Z5"])
+        said.append([understand(s, lex) for s in sentences])
+    assert list((tmp_path / "sneps-uxo").glob("english-*.pickle"))
+    assert said[0] == said[1]

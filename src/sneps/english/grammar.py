@@ -13,12 +13,14 @@ Perform(act=<App Goto(Z3)>, urgent=True)
 from __future__ import annotations
 
 import re
+import threading
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 from lark import Lark
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.load_grammar import Grammar, load_grammar
+from lark.parsers import earley as lark_earley
 
 from sneps.caching import load_pickled, save_pickled
 from sneps.english.entries import ActEntry
@@ -75,21 +77,72 @@ _LARKS: dict[str, Lark] = {}  # the parser of each grammar text, per process
 _LARKS_LIMIT = 16
 
 
+class _Analysis:
+    """lark's analysis of a grammar for Earley (FIRST, NULLABLE, the predictions), kept.
+
+    Standing in for :class:`lark.parsers.grammar_analysis.GrammarAnalyzer` while a parser
+    of kept rules is built: it gives what was computed for those rules (the same objects),
+    and lets lark analyse any other rules itself.
+    """
+
+    def __init__(self, rules: Any, first: Any, nullable: Any, predictions: Any) -> None:
+        self.rules = rules
+        self.FIRST = first
+        self.NULLABLE = nullable
+        self.predictions = predictions
+
+    def expand_rule(self, origin: Any) -> list[Any]:
+        """What lark's analyser gives: items whose ``rule`` is each rule predicted."""
+        return [_Item(r) for r in self.predictions[origin]]
+
+
+class _Item(NamedTuple):
+    rule: Any
+
+
+_ANALYSING = threading.Lock()
+
+
+def _built(compiled: tuple[Any, Any, Any], analysis: _Analysis | None) -> Lark:
+    """The Earley parser of compiled rules; with their kept analysis when there is one."""
+    if analysis is None:
+        return Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
+    real = getattr(lark_earley, "GrammarAnalyzer")  # noqa: B009 - not in its __all__
+
+    def analyser(parser_conf: Any, *args: Any, **kwargs: Any) -> Any:
+        if parser_conf.rules is analysis.rules:
+            return analysis
+        return real(parser_conf, *args, **kwargs)
+
+    with _ANALYSING:
+        setattr(lark_earley, "GrammarAnalyzer", analyser)  # noqa: B010
+        try:
+            return Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
+        finally:
+            setattr(lark_earley, "GrammarAnalyzer", real)  # noqa: B010
+
+
 def _lark(text: str) -> Lark:
     """The Earley parser of a grammar text: one per text and process.
 
-    Lark's reading and compiling of the text (most of the 0.3-0.5 s of a build) is kept
-    between processes in the user's cache (:mod:`sneps.caching`).
+    Lark's reading and compiling of the text and its analysis of the rules (nearly all of
+    the 0.3-0.5 s of a build) are kept between processes in the user's cache
+    (:mod:`sneps.caching`).
     """
     found = _LARKS.get(text)
     if found is not None:
         return found
-    compiled = load_pickled("english", text)
-    if compiled is None:
+    kept = load_pickled("english", text)
+    if kept is not None:
+        compiled, analysis = kept
+        made = _built(compiled, analysis)
+    else:
         grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
         compiled = grammar.compile(_START, set())
-        save_pickled("english", text, compiled)
-    made = Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
+        made = _built(compiled, None)
+        earley = made.parser.parser
+        save_pickled("english", text, (compiled, _Analysis(
+            compiled[1], earley.FIRST, earley.NULLABLE, earley.predictions)))
     if len(_LARKS) >= _LARKS_LIMIT:
         del _LARKS[next(iter(_LARKS))]
     _LARKS[text] = made
