@@ -141,3 +141,41 @@ def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
         said.append([understand(s, lex) for s in sentences])
     assert list((tmp_path / "sneps-uxo").glob("english-*.pickle"))
     assert said[0] == said[1]
+
+
+CORPUS = [
+    "go to z3 now", "where are you going", "could you please clear the field for me",
+    "why are you going to z4", "is the battery low", "go to the parking zone and then search",
+    "recharging the battery has higher priority than searching and talking to me",
+    "if the battery is low and you are in z2 then recharging the battery has priority over "
+    "searching", "tell me what you are doing", "are you in z2", "how is the battery", "stop",
+    "what is your goal", "pick up the uxo please", "go to z1 and then go to z2 and then go to z3",
+    "when the battery is low talk to me", "talk to me when the battery is low", "abort",
+    "are you searching", "why did you go to z3", "stop searching now", "do not search",
+    "i want you to go to z2", "hello", "thanks", "help",
+]
+
+
+@pytest.mark.parametrize("sentence", CORPUS)
+def test_the_first_pass_parses_a_sentence_as_the_whole_grammar_does(sentence: str) -> None:
+    from sneps.english.grammar import _parser
+    from uxo.mission import load_lexicon
+
+    lex = load_lexicon().with_names({"field": "Z1", "parking": "Z5", "recharge": "Z3"},
+                                    names=["Z1", "Z2", "Z3", "Z4", "Z5"])
+    p = _parser(lex)
+    first = p.pruning.parse(sentence.split())
+    assert first is not None and first == p.lark.parse(sentence)
+    assert len(p.pruning.alive(frozenset(p.pruning.types[w] for w in sentence.split()))) < 200
+
+
+def test_a_sentence_the_first_pass_cannot_parse_is_refused_as_before() -> None:
+    from sneps.english import NotUnderstood, understand
+    from sneps.english.grammar import _parser
+    from uxo.mission import load_lexicon
+
+    lex = load_lexicon().with_names({"field": "Z1"}, names=["Z1", "Z2"])
+    assert _parser(lex).pruning.parse("is the field z1".split()) is None
+    said = understand("Is the field Z1?", lex)
+    assert said == NotUnderstood('I do not understand "Z1" after "Is the field". Say "help" to '
+                                 'hear what I can do.')

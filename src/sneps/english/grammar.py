@@ -12,12 +12,13 @@ Perform(act=<App Goto(Z3)>, urgent=True)
 
 from __future__ import annotations
 
+import copy
 import re
 import threading
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from typing import Any, NamedTuple
 
-from lark import Lark
+from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.load_grammar import Grammar, load_grammar
 from lark.parsers import earley as lark_earley
@@ -101,6 +102,17 @@ class _Item(NamedTuple):
 
 
 _ANALYSING = threading.Lock()
+_PRUNINGS: dict[int, tuple[Lark, _Pruning]] = {}
+
+
+def _pruning(parser: Lark) -> _Pruning:
+    """The first pass of ``parser``, made once per parser."""
+    found = _PRUNINGS.get(id(parser))
+    if found is None or found[0] is not parser:
+        if len(_PRUNINGS) >= _LARKS_LIMIT:
+            del _PRUNINGS[next(iter(_PRUNINGS))]
+        found = _PRUNINGS[id(parser)] = (parser, _Pruning(parser))
+    return found[1]
 
 
 def _built(compiled: tuple[Any, Any, Any], analysis: _Analysis | None) -> Lark:
@@ -149,10 +161,120 @@ def _lark(text: str) -> Lark:
     return made
 
 
+class _Words:
+    """The tokens of a sentence of known words, for lark's Earley parser (``lex``)."""
+
+    def __init__(self, tokens: list[Token]) -> None:
+        self.tokens = tokens
+
+    def lex(self, expects: Any) -> Iterator[Token]:
+        """The tokens, one a word, as lark's basic lexer makes them."""
+        return iter(self.tokens)
+
+
+class _Pruned(dict[Any, list[Any]]):
+    """lark's predictions, each list without the rules a sentence cannot use."""
+
+    def __init__(self, full: Mapping[Any, list[Any]], alive: set[Any]) -> None:
+        super().__init__()
+        self.full = full
+        self.alive = alive
+
+    def __missing__(self, origin: Any) -> list[Any]:
+        kept = [r for r in self.full[origin] if r in self.alive]
+        self[origin] = kept
+        return kept
+
+
+class _Pruning:
+    """A cheap first pass before the Earley parse: the rules a sentence can use.
+
+    A rule with a word the sentence does not have, or a part that derives nothing from its
+    words, can take no part in a parse of it. The Earley parser predicts only the others
+    (a tenth of the grammar's thousand rules or fewer), so it does the same work for those
+    and none for the rest: the same parse, the same tree. A sentence that does not parse so
+    is parsed again with every rule, for lark to say where it goes wrong as it always did.
+    """
+
+    def __init__(self, parser: Lark) -> None:
+        self.frontend = parser.parser
+        self.earley = self.frontend.parser
+        self.types = {str(t.pattern.value): t.name for t in parser.terminals
+                      if t.pattern.type == "str"}
+        self.terms: dict[Any, frozenset[str]] = {}
+        self.need: dict[Any, int] = {}
+        self.by_term: dict[str, list[Any]] = {}
+        self.users: dict[Any, list[Any]] = {}
+        self.empty: list[Any] = []
+        for r in parser.rules:
+            terms = frozenset(x.name for x in r.expansion if x.is_term)
+            parts = {x for x in r.expansion if not x.is_term}
+            self.terms[r], self.need[r] = terms, len(parts)
+            for t in terms:
+                self.by_term.setdefault(t, []).append(r)
+            for n in parts:
+                self.users.setdefault(n, []).append(r)
+            if not r.expansion:
+                self.empty.append(r)
+
+    def alive(self, types: frozenset[str]) -> set[Any]:
+        """The rules all of whose words are among ``types`` and whose parts derive some."""
+        alive: set[Any] = set()
+        derived: set[Any] = set()
+        todo: list[Any] = []
+        left: dict[Any, int] = {}
+
+        def done(r: Any) -> None:
+            alive.add(r)
+            if r.origin not in derived:
+                derived.add(r.origin)
+                todo.append(r.origin)
+
+        for r in self.empty:
+            done(r)
+        for t in types:
+            for r in self.by_term.get(t, ()):
+                if self.need[r] == 0 and self.terms[r] <= types:
+                    done(r)
+        while todo:
+            for r in self.users.get(todo.pop(), ()):
+                count = left.get(r)
+                if count is None:
+                    count = self.need[r] if self.terms[r] <= types else -1
+                if count < 0:
+                    left[r] = count
+                    continue
+                left[r] = count = count - 1
+                if count == 0:
+                    done(r)
+        return alive
+
+    def parse(self, words: Sequence[str]) -> Tree[Token] | None:
+        """The tree of ``words``, or None when it does not parse with the rules it can use."""
+        tokens: list[Token] = []
+        pos = 0
+        for w in words:
+            kind = self.types.get(w)
+            if kind is None:
+                return None
+            end = pos + len(w)
+            tokens.append(Token(kind, w, pos, 1, pos + 1, 1, end + 1, end))
+            pos = end + 1
+        pruned = copy.copy(self.earley)
+        pruned.predictions = _Pruned(self.earley.predictions,
+                                     self.alive(frozenset(t.type for t in tokens)))
+        try:
+            tree: Tree[Token] = pruned.parse(_Words(tokens), _START[0])
+        except UnexpectedInput:
+            return None
+        return tree
+
+
 class _Parser:
     def __init__(self, lexicon: Lexicon) -> None:
         self.grammar = BuiltGrammar(lexicon)
         self.lark = _lark(self.grammar.text())
+        self.pruning = _pruning(self.lark)
         self.vocabulary = frozenset(
             str(t.pattern.value) for t in self.lark.terminals if t.pattern.type == "str"
         )
@@ -279,10 +401,12 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
     unknown = _unknown_word(original, words, verb, p)
     if unknown is not None:
         return unknown
-    try:
-        tree = p.lark.parse(" ".join(words))
-    except UnexpectedInput as exc:
-        return _not_parsed(exc, original, words, verb, p.grammar)
+    tree = p.pruning.parse(words)
+    if tree is None:
+        try:
+            tree = p.lark.parse(" ".join(words))
+        except UnexpectedInput as exc:
+            return _not_parsed(exc, original, words, verb, p.grammar)
     result = p.build.transform(tree)
     if isinstance(result, tuple):
         return Tell(result, " ".join(text.split()))
