@@ -103,15 +103,20 @@ def _english(cold_cache: str) -> dict[str, Any]:
             "sentences": len(times), "second_map_new": cold, "second_map_seen": warm}
 
 
-def measure(runs: int = 5) -> dict[str, Any]:
-    """Everything this module measures, as a dict of figures (seconds, MiB)."""
-    process(DEMO)  # the user's cache warmed, as after any earlier run
+def measure(runs: int = 5, quick: bool = False) -> dict[str, Any]:
+    """Everything this module measures, as a dict of figures (seconds, MiB).
+
+    ``quick``: one pair, no warm-up and no run with an empty cache (the smoke test)."""
+    if not quick:
+        process(DEMO)  # the user's cache warmed, as after any earlier run
     floor, demo = [], []
     for _ in range(max(1, runs)):
         floor.append(process(FLOOR))
         demo.append(process(DEMO))
-    with tempfile.TemporaryDirectory() as empty:
-        cold = process(DEMO, env={**os.environ, "XDG_CACHE_HOME": empty})
+    cold = demo[0]
+    if not quick:
+        with tempfile.TemporaryDirectory() as empty:
+            cold = process(DEMO, env={**os.environ, "XDG_CACHE_HOME": empty})
     with tempfile.TemporaryDirectory() as empty:
         english = _english(empty)
     med = {k: {m: statistics.median(r[m] for r in rows) for m in ("cpu", "rss")}
@@ -141,7 +146,7 @@ def section(res: Any, sizes: Any) -> None:
     """The start-up rows of the side-by-side table (``bench.report``)."""
     from bench.report import Ratio
 
-    f = measure(3 if sizes.repeat > 1 else 1)
+    f = measure(3, quick=False) if sizes.repeat > 1 else measure(1, quick=True)
     _print(f)
     res.figures["startup"] = f
     fl, de = f["floor"], f["demo"]

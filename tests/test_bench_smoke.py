@@ -117,4 +117,5 @@ def test_the_report_skips_the_peers_that_are_not_installed(
     out = capsys.readouterr().out
     assert sorted(res.missing) == sorted(peers.PEERS)
     assert "not installed" in out and not (tmp_path / "benchmarks.png").exists()
-    assert all(r.peer_name == "scripted" or r.ratio is None for r in res.ratios)
+    assert all(r.peer_name == "scripted" or r.ratio is None or r.workload in ("start-up", "English")
+               for r in res.ratios)  # the start-up rows measure no peer
