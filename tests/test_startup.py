@@ -179,3 +179,17 @@ def test_a_sentence_the_first_pass_cannot_parse_is_refused_as_before() -> None:
     said = understand("Is the field Z1?", lex)
     assert said == NotUnderstood('I do not understand "Z1" after "Is the field". Say "help" to '
                                  'hear what I can do.')
+
+
+def test_a_cache_directory_others_can_write_into_is_not_used(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from sneps.caching import cache_dir
+
+    shared = tmp_path / "sneps-uxo"
+    shared.mkdir()
+    shared.chmod(0o777)  # anyone could leave a pickle there
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert cache_dir() is None
+    shared.chmod(0o700)
+    assert cache_dir() == shared

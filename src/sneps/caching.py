@@ -4,7 +4,8 @@ A grammar's LALR tables take a quarter of a second to compute and a twentieth to
 lark saves them (``cache=``) to a file named by the grammar's digest and lark's version, in
 the user's own cache directory (``$XDG_CACHE_HOME/sneps-uxo``, by default
 ``~/.cache/sneps-uxo``), not the shared temporary directory, since lark loads it with
-pickle. Where that directory cannot be made, nothing is cached.
+pickle. Where that directory cannot be made, or is another user's or writable by others,
+nothing is cached.
 """
 
 from __future__ import annotations
@@ -27,7 +28,13 @@ def cache_dir() -> Path | None:
     path = Path(base) / "sneps-uxo"
     try:
         path.mkdir(mode=0o700, parents=True, exist_ok=True)
+        st = path.stat()
     except OSError:
+        return None
+    # Pickles are loaded from it: only from a directory of this user's that no one else can
+    # write into (one given through XDG_CACHE_HOME may be shared).
+    getuid = getattr(os, "getuid", None)
+    if getuid is not None and (st.st_uid != getuid() or st.st_mode & 0o022):
         return None
     return path if os.access(path, os.W_OK) else None
 
