@@ -106,7 +106,8 @@ def _english(cold_cache: str) -> dict[str, Any]:
 def measure(runs: int = 5, quick: bool = False) -> dict[str, Any]:
     """Everything this module measures, as a dict of figures (seconds, MiB).
 
-    ``quick``: one pair, no warm-up and no run with an empty cache (the smoke test)."""
+    ``quick``: one pair, no warm-up and no run with an empty cache (the smoke test).
+    """
     if not quick:
         process(DEMO)  # the user's cache warmed, as after any earlier run
     floor, demo = [], []

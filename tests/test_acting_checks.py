@@ -73,8 +73,10 @@ def test_priorities_told_both_ways_are_refused_as_a_cycle() -> None:
 def test_a_rule_that_closes_a_priority_cycle_when_its_condition_holds_is_refused() -> None:
     err = refused("; when low\nBattery-low => Holds(p-higher(Search, Recharge-battery), NOW).")
     assert (err.line, err.column) == (2, 1)
-    assert err.message == ("a priority cycle when Battery-low: Search would be higher than "
-                           "Recharge-battery, which is higher than Search: none of them could go first")
+    assert err.message == (
+        "a priority cycle when Battery-low: Search would be higher than "
+        "Recharge-battery, which is higher than Search: none of them could go first"
+    )
 
 
 def test_a_cycle_closed_through_two_rules_of_the_added_file_is_refused_at_the_second() -> None:

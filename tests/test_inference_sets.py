@@ -51,7 +51,7 @@ def test_a_question_about_a_subset_of_a_believed_set_is_answered(kb: Runner) -> 
 
 
 def listed(kb: Runner) -> list[str]:
-    return [r for r in kb("list-asserted-wffs") if r.type == "listing"][0].wffs or []
+    return next(r for r in kb("list-asserted-wffs") if r.type == "listing").wffs or []
 
 
 def test_a_told_set_argument_is_one_belief_until_its_members_are_asked_for(kb: Runner) -> None:
@@ -70,7 +70,8 @@ def test_a_rule_and_an_act_find_the_members_of_a_told_set_when_they_need_them(kb
     assert kb.ask("Lamp(?r)?") == ["Lamp(kitchen)", "Lamp(office)"]
     assert "Dark(kitchen)" in listed(kb)
     kb("Light({hall, den}).")
-    said = [r.text for r in kb('perform withall(?r, Light(?r), say("lit", ?r), say("none"))') if r.type == "say"]
+    records = kb('perform withall(?r, Light(?r), say("lit", ?r), say("none"))')
+    said = [r.text for r in records if r.type == "say"]
     assert sorted(said) == ["lit den", "lit hall"]
 
 

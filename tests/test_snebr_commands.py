@@ -115,7 +115,9 @@ def test_a_context_made_a_superset_of_a_known_nogood_is_warned_of() -> None:
     kb("~P.")
     assert not any("known to be contradictory" in w for w in kb.warnings())
     kb("set-context both {P, ~P}")
-    assert kb.warnings()[-1] == "context both is known to be contradictory: it holds the nogood {P, ~P}"
+    assert kb.warnings()[-1] == (
+        "context both is known to be contradictory: it holds the nogood {P, ~P}"
+    )
     kb("set-context one {P}")
     assert "context one" not in kb.warnings()[-1]
     kb("add-to-context one {~P}")

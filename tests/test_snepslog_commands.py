@@ -180,7 +180,8 @@ def test_forward_inference_that_fires_a_policy_prints_only_what_the_acts_say() -
     run('all(x)(Dog(x) => Barks(x)).\nwheneverdo(Barks(Rex), say("Woof")).')
     records = run("Dog(Rex)!")
     assert [r.text for r in records if r.type == "say"] == ["Woof"]
-    assert {r.text for r in records if r.type in ("asserted", "derived")} == {"Dog(Rex)", "Barks(Rex)"}
+    told = {r.text for r in records if r.type in ("asserted", "derived")}
+    assert told == {"Dog(Rex)", "Barks(Rex)"}
     assert all(r.lines == [] for r in records if r.type in ("asserted", "derived"))
     assert run.printed("Dog(Fido)!") == ["wff7!:  Barks(Fido)", "wff6!:  Dog(Fido)"]  # no act: wffs
     # "." prints the wff (Semantics of wffCommands), whatever a policy then does.

@@ -77,8 +77,11 @@ def test_a_malformed_data_file_of_verb_forms_is_refused_with_its_line() -> None:
 
 
 def _snepslog_in_a_process(cache: Path) -> subprocess.CompletedProcess[str]:
-    code = ("from sneps.snepslog import parse\n"
-            "print(len(parse('man(socrates).\\nall(x)(man(x) => mortal(x)).\\nmortal(socrates)?')))\n")
+    code = (
+        "from sneps.snepslog import parse\n"
+        "print(len(parse("
+        "'man(socrates).\\nall(x)(man(x) => mortal(x)).\\nmortal(socrates)?')))\n"
+    )
     env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=60, check=True, env=env)

@@ -12,7 +12,9 @@ from mission_helpers import run, shipped, started
 
 
 def test_clear_the_field_and_then_park_parks_only_once_the_field_is_cleared() -> None:
-    sc = replace(shipped("appendix-a-gather"), commands=("Go to Z3.", "Clear the field and then park."))
+    sc = replace(
+        shipped("appendix-a-gather"), commands=("Go to Z3.", "Clear the field and then park.")
+    )
     text, events = run(sc)
     acts = started(events)
     first = acts.index("Search")
@@ -32,7 +34,9 @@ def test_the_act_after_clearing_the_field_begins_once_every_uxo_is_dropped_and_t
 
 
 def test_stop_gives_up_a_cascade_waiting_for_the_field_to_be_cleared() -> None:
-    sc = replace(shipped("appendix-a-gather"), commands=("Clear the field and then go to Z3.", "@300 Stop."))
-    text, events = run(sc)
+    sc = replace(
+        shipped("appendix-a-gather"), commands=("Clear the field and then go to Z3.", "@300 Stop.")
+    )
+    _text, events = run(sc)
     assert "Goto(Z3)" not in started(events)
     assert events[-1]["status"] == "aborted"

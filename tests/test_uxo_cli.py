@@ -122,7 +122,9 @@ def test_more_knowledge_from_a_kb_file_changes_the_behaviour(tmp_path: Path) -> 
     kb = tmp_path / "more.snepslog"
     # (Recharging over dropping, told outright, is refused now: at the drop-off zone the
     # agent's own rule says the opposite, a cycle. A policy changes what it does instead.)
-    kb.write_text('wheneverdo(Battery-low, say("My battery is low: I am going to recharge it.")).\n')
+    kb.write_text(
+        'wheneverdo(Battery-low, say("My battery is low: I am going to recharge it.")).\n'
+    )
     out = uxo("run", str(SCENARIOS / "appendix-a-gather.toml"), "--fast", "--kb", str(kb))
     assert out.returncode == 0, out.stderr
     lines = out.stdout.splitlines()

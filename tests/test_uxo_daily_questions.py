@@ -1,5 +1,6 @@
-"""Questions and lines a new user tries (issue 18): why a state holds, and two sentences
-on one line, each in the phrasings of a few people.
+"""Questions and lines a new user tries (issue 18).
+
+Why a state holds, and two sentences on one line, each in the phrasings of a few people.
 """
 
 from __future__ import annotations
@@ -34,7 +35,9 @@ def test_why_the_robot_holds_the_uxo_is_answered_with_the_act_that_made_it_so() 
 
     assert reply("Why are you holding the UXO?") == "I am not holding the UXO."
     assert reply("Why are you at the field?") == "I am at the field because I am in Z1."
-    assert reply("Why are you carrying a UXO?") == "I am holding the UXO because I picked up the UXO."
+    assert reply("Why are you carrying a UXO?") == (
+        "I am holding the UXO because I picked up the UXO."
+    )
     assert reply("Why are you in Z1?") == "I am in Z1 because I went to Z1."
 
 

@@ -631,9 +631,11 @@ class Agent:
             self.record(r)
 
     def _trouble(self, r: dict[str, Any]) -> None:
-        """A warning of the executive: one a user can meet by a command is said in the
-        agent's words (:func:`~sneps.english.troubles.say_trouble`), the engine's words kept
-        in the event log (and in the transcript with ``trace``); any other is a warning.
+        """A warning of the executive, said in the agent's words where a user can meet it.
+
+        One a user can meet by a command is said in the agent's words
+        (:func:`~sneps.english.troubles.say_trouble`), the engine's words kept in the event log (and
+        in the transcript with ``trace``); any other is a warning.
         """
         said = say_trouble(r.get("_cause"), self.words())
         if said is None:

@@ -78,8 +78,10 @@ def load_pickled(name: str, text: str) -> Any:
 
 
 def save_pickled(name: str, text: str, value: Any) -> None:
-    """Keep ``value``, computed from ``text``, for later processes (the newest few of
-    ``name``); nothing when it cannot be written."""
+    """Keep ``value``, computed from ``text``, for later processes.
+
+    The newest few of ``name`` are kept; nothing when it cannot be written.
+    """
     path = _path(name, text, "pickle")
     if path is None:
         return

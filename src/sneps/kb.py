@@ -101,9 +101,10 @@ class KnowledgeBase(Contexts):
     # ------------------------------------------------------------------ questions
 
     def believes(self, p: Term) -> bool:
-        """Is ``p`` believed (told, or derived)? A member of a believed set argument
-        (``P(a)`` where ``P({a, b})`` is believed) is derived when first asked about
-        (reduction inference, :meth:`reduce`), and is then believed.
+        """Is ``p`` believed (told, or derived)?
+
+        A member of a believed set argument (``P(a)`` where ``P({a, b})`` is believed) is derived
+        when first asked about (reduction inference, :meth:`reduce`), and is then believed.
         """
         if p in self.hypotheses or p in self.derived:
             return True
@@ -152,8 +153,9 @@ class KnowledgeBase(Contexts):
         return frozenset(out)
 
     def reduce(self, pattern: Term, within: Term | None = None) -> None:
-        """Reduction inference for the atom ``pattern`` (possibly with variables): each
-        member of a believed set argument that it matches (``P(a, c)`` and ``P(b, c)`` for
+        """Reduction inference for the atom ``pattern`` (possibly with variables).
+
+        Each member of a believed set argument that it matches (``P(a, c)`` and ``P(b, c)`` for
         ``P(?x, c)`` where ``P({a, b}, c)`` is believed) is derived, resting on the belief
         with the set. SNePS 2.8 keeps ``P({a, b}, c)`` as one wff and derives its members
         only when they are asked for; the inference engine calls this where it looks for
@@ -173,8 +175,9 @@ class KnowledgeBase(Contexts):
                     self.add_derived(member, Justification(None, (atom,)))
 
     def _reduce_ground(self, p: App) -> bool:
-        """:meth:`reduce` for the ground atom ``p``: is it a member of a believed set
-        argument (then derived)?
+        """:meth:`reduce` for the ground atom ``p``: is it a member of a believed set argument?
+
+        If it is, it is derived.
         """
         atoms = self._set_atoms.get((False, p.functor, len(p.args)))
         if not atoms:

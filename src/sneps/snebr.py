@@ -190,8 +190,9 @@ class BeliefRevision:
         self.prioritized.add(p)
 
     def is_prioritized(self, c: Contradiction) -> bool:
-        """Is a hypothesis of ``c``'s nogoods prioritized (:meth:`prioritize`)? Then the
-        manual's dialogue offers no discarding of the new assertion.
+        """Is a hypothesis of ``c``'s nogoods prioritized (:meth:`prioritize`)?
+
+        Then the manual's dialogue offers no discarding of the new assertion.
         """
         return bool(self.prioritized) and any(h in self.prioritized for ng in c.nogoods for h in ng)
 

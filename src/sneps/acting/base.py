@@ -347,9 +347,10 @@ class Base:
         self.emit(record)
 
     def _warn(self, message: str, *cause: Any) -> None:
-        """Emit a warning; ``cause`` (a kind and its terms, ``("no-goal-plan", goal)``) lets
-        a language layer say it in the agent's words: it goes in the record's ``_cause``,
-        which no log keeps (issue 18).
+        """Emit a warning, with its cause for a language layer.
+
+        ``cause`` (a kind and its terms, ``("no-goal-plan", goal)``) lets a language layer say it in
+        the agent's words: it goes in the record's ``_cause``, which no log keeps (issue 18).
         """
         self.emit({"type": "warning", "message": message, **({"_cause": cause} if cause else {})})
 

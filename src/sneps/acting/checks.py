@@ -94,7 +94,9 @@ def check_knowledge(
 
 
 def _check_ranked(term: Term, file: str, c: Command, blamed: bool, ranked: list[Ranking]) -> None:
-    """A priority told, or concluded by a rule, that closes a cycle with those told before
+    """Refuse a priority that closes a cycle with those told before, in some situation.
+
+    A priority told, or concluded by a rule, that closes a cycle with those told before
     in a situation its conditions can make (:func:`~.priority.closing_cycle`), as a told
     sentence is refused in English (issue 18): in that situation no act of the cycle could
     go first. ``ranked`` are the rankings told before; this one's are added to them.

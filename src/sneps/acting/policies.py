@@ -142,7 +142,9 @@ class Policies(Base):
                 if p in self._policies and act in self.prov.chain(a)]
 
     def _awaits_policies(self, act: Term, k: K) -> bool:
-        """The plan of ``act`` is done (and ``act`` finished: its effects believed, its
+        """Whether ``act``, its plan done, goes on through the policies its plan adopted.
+
+        The plan of ``act`` is done (and ``act`` finished: its effects believed, its
         goal checked): if it adopted policies still in force and its goal does not hold,
         ``act`` is not over (a task such as "Clear the field." goes on through them), and
         ``k`` waits until :meth:`_awaited_over` finds it is. True when it waits.
@@ -154,10 +156,11 @@ class Policies(Base):
         return True
 
     def _awaited_over(self) -> bool:
-        """Tell the first act awaiting its policies that is over: its goal holds, or no
-        policy adopted for it is in force any more and nothing done for it is under way
-        (on-going, scheduled, waiting, or itself awaiting); it succeeded unless it has a
-        goal that does not hold. True when one was told.
+        """Tell the first act awaiting its policies that is over.
+
+        Over: its goal holds, or no policy adopted for it is in force any more and nothing done for
+        it is under way (on-going, scheduled, waiting, or itself awaiting); it succeeded unless it
+        has a goal that does not hold. True when one was told.
         """
         under_way = [r.act for r in self._runnings()]
         under_way.extend(it.act for it in self.stack)

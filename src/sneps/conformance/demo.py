@@ -66,8 +66,10 @@ class DemoCommand:
 
 
 def _outside(text: str) -> Iterator[tuple[int, str, int]]:
-    """Each character of ``text`` outside strings and ``|...|`` (a backslash escapes the
-    next character inside them), with its index and the bracket depth after it.
+    """Each character of ``text`` outside strings and ``|...|``, its index, the depth after it.
+
+    A backslash escapes the next character inside strings and bars; the depth is that of
+    brackets after the character.
     """
     depth = 0
     quote = ""

@@ -113,7 +113,9 @@ def _answer_why(q: Ask, c: _Context) -> str:
 
 
 def _why_state(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
-    """"Why are you holding the UXO?": what the belief rests on. A state derived is said
+    """Answer "Why are you holding the UXO?": what the belief rests on.
+
+    A state derived is said
     with the beliefs it rests on ("I am at the field because I am in Z1"); one perceived,
     with the act that has it as its goal ("because I picked up the UXO"), else as sensed.
     (Issue 18.)

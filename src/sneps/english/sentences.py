@@ -12,8 +12,9 @@ _END = re.compile(r"(?<=[.?!])\s+(?=[\"'\u201c(]?[A-Za-z0-9])")
 
 
 def sentences(text: str) -> list[str]:
-    """Return the sentences of ``text``, each with its own punctuation; one sentence (or
-    none, for a blank line) when there is only one.
+    """Return the sentences of ``text``, each with its own punctuation.
+
+    One sentence (or none, for a blank line) when there is only one.
     """
     parts = [p.strip() for p in _END.split(text.strip())]
     return [p for p in parts if p]

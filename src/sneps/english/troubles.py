@@ -26,11 +26,14 @@ def _act(lexicon: Lexicon, act: Term, form: str) -> str | None:
 
 
 def _aim(lexicon: Lexicon, act: Term) -> str | None:
-    """The -ing phrase of what ``act`` is for: a cascade or sequence is said as its last act
-    (the act its steps lead to: ``cascade(Goto(Z3), Recharge-battery)`` is recharging).
+    """The -ing phrase of what ``act`` is for.
+
+    A cascade or sequence is said as its last act (the act its steps lead to:
+    ``cascade(Goto(Z3), Recharge-battery)`` is recharging).
     """
     said = lexicon.describe_act(act, "gerund")
-    if said is None and isinstance(act, App) and act.functor in ("cascade", "snsequence") and act.args:
+    sequence = isinstance(act, App) and act.functor in ("cascade", "snsequence")
+    if said is None and sequence and isinstance(act, App) and act.args:
         return _aim(lexicon, act.args[-1])
     return said
 
@@ -47,7 +50,8 @@ def _preconditions(lexicon: Lexicon, act: Term, *unmet: Term) -> str | None:
     states = [lexicon.describe_negated_state(p) for p in unmet]
     if doing is None or not states or any(s is None for s in states):
         return None
-    return f"I tried three times to be ready to {doing}, and still {join_and([s for s in states if s])}"
+    still = join_and([s for s in states if s])
+    return f"I tried three times to be ready to {doing}, and still {still}"
 
 
 def _cannot_go_on(lexicon: Lexicon, candidate: Term, head: Term) -> str | None:
@@ -62,13 +66,17 @@ def _cannot_go_on(lexicon: Lexicon, candidate: Term, head: Term) -> str | None:
 def _failed_again(lexicon: Lexicon, act: Term) -> str | None:
     """An act the knowledge said to try again failed each time."""
     doing = _act(lexicon, act, "base")
-    return None if doing is None else f"I tried to {doing} again and again, and it failed each time: I am giving it up"
+    if doing is None:
+        return None
+    return f"I tried to {doing} again and again, and it failed each time: I am giving it up"
 
 
 def _no_progress(lexicon: Lexicon, act: Term) -> str | None:
     """An act given up because performing it again would change nothing, for ever."""
     doing = _act(lexicon, act, "gerund")
-    return None if doing is None else f"I gave up {doing}: it would have gone round in circles for ever"
+    if doing is None:
+        return None
+    return f"I gave up {doing}: it would have gone round in circles for ever"
 
 
 def _no_plan(lexicon: Lexicon, act: Term) -> str | None:
@@ -82,8 +90,8 @@ def _priority_cycle(lexicon: Lexicon, *acts: Term) -> str | None:
     said = [_aim(lexicon, a) for a in acts]
     if not said or any(s is None for s in said):
         return None
-    return (f"what I know of the priorities of {join_and(list(dict.fromkeys(s for s in said if s)))}"
-            " goes round in a circle: I take them as equal")
+    among = join_and(list(dict.fromkeys(s for s in said if s)))
+    return f"what I know of the priorities of {among} goes round in a circle: I take them as equal"
 
 
 TROUBLES: dict[str, Callable[..., str | None]] = {
@@ -99,9 +107,10 @@ TROUBLES: dict[str, Callable[..., str | None]] = {
 
 
 def say_trouble(cause: Sequence[Any] | None, lexicon: Lexicon) -> str | None:
-    """The sentence saying the warning whose ``cause`` is ``(kind, term, ...)`` in the
-    agent's words, or None (no cause, a kind not known here, or terms the lexicon cannot
-    say).
+    """The sentence saying the warning whose ``cause`` is ``(kind, term, ...)``, or None.
+
+    Said in the agent's words; None for no cause, a kind not known here, or terms the lexicon
+    cannot say.
     """
     if not cause or not isinstance(cause[0], str) or cause[0] not in TROUBLES:
         return None

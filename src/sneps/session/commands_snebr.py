@@ -67,10 +67,11 @@ def _set_order(s: Session, c: Command) -> None:
 
 @handles("set-context", "add-to-context", "remove-from-context")
 def _change_context(s: Session, c: Command) -> None:
-    """Define a context, or add hypotheses to one or remove some from it. SNeBR warns of a
-    context made a superset of a nogood (a set of hypotheses known to be contradictory,
-    met in an earlier revision): the manual's "Warning About a Belief Space Known to be
-    Contradictory".
+    """Define a context, or add hypotheses to one or remove some from it.
+
+    SNeBR warns of a context made a superset of a nogood (a set of hypotheses known to be
+    contradictory, met in an earlier revision): the manual's "Warning About a Belief Space Known to
+    be Contradictory".
     """
     assert c.name is not None
     hyps = _members(c.term)

@@ -327,8 +327,9 @@ class Session:
         )
 
     def _believing(self, p: Term) -> None:
-        """The ``believe`` act: a contradiction it brings is revised giving ``p`` priority
-        (the manual's prioritized belief revision: ``p`` is more entrenched than any other
+        """The ``believe`` act: a contradiction it brings is revised giving ``p`` priority.
+
+        That is the manual's prioritized belief revision: ``p`` is more entrenched than any other
         possible culprit, and is not offered as one).
         """
         if self.revising:

@@ -113,8 +113,9 @@ def dialogue(s: Session, choice: Choice) -> str:
 
 
 def _supported(s: Session, h: Term) -> str:
-    """What the possible culprit ``h`` supports, as SNeBR lists it beside ``h`` (the
-    manual: "listing all the propositions it supports, and showing how many"): ``2
+    """What the possible culprit ``h`` supports, as SNeBR lists it beside ``h``.
+
+    The manual: "listing all the propositions it supports, and showing how many"): ``2
     supported propositions: (wff7 wff2)``, newest first. Removing ``h`` removes them, but
     those with another origin set.
     """
