@@ -19,7 +19,8 @@
   them one JSON object a line.
 
 Loading knowledge is :mod:`sneps.knowledge`, the record writers and the transcript's voices
-:mod:`sneps.records`; their names are also importable from here.
+:mod:`sneps.records` (their names are also importable from here), and how the agent's
+records reach them :mod:`sneps.recording`.
 
 What is the domain's is given as hooks: what else keeps the world from being quiet (a
 charge still armed), what is still due in it (a fault scheduled later), the keys of the
@@ -51,7 +52,6 @@ from .english import (
     understand,
 )
 from .english.sentences import sentences
-from .english.troubles import say_trouble
 from .inference import Reasoner
 from .knowledge import (
     ACCEPTED_KINDS,
@@ -62,9 +62,10 @@ from .knowledge import (
     parsed,
     tell_commands,
 )
+from .recording import Recording
 from .records import JsonLines, Line, Sink, transcript, voiced
 from .snepslog import parse, parse_term
-from .terms import App, Term, app, is_rule, sym
+from .terms import App, Term, app, sym
 
 __all__ = [
     "Agent",
@@ -117,7 +118,7 @@ class Task:
 # ---------------------------------------------------------------------- the agent
 
 
-class Agent:
+class Agent(Recording):
     """An agent: knowledge in a reasoner, an executive over ``body``, English in and out.
 
     ``knowledge`` are :data:`Source` s (told in order; only those for which ``checked(name)``
@@ -567,94 +568,3 @@ class Agent:
         record.update(cut)
         self.record(record)
         return record
-
-    # ------------------------------------------------------------------ records
-
-    def record(self, r: dict[str, Any]) -> None:
-        """Send a record to the event log, with the time.
-
-        Keys beginning with ``_``, the executive's terms, are left out.
-        """
-        if self.sink is not None:
-            fields = {k: v for k, v in r.items() if not k.startswith("_")}
-            self.sink({"t": round(float(self.env.now), 6), **fields})
-
-    def world_line(self, text: str) -> None:
-        """A line of the world's own voice (``**The robot is ...**``).
-
-        In the transcript, after what the agent had yet to say, and in the log (``world``).
-        """
-        reporter = getattr(self, "reporter", None)  # the world may speak while we set up
-        if reporter is not None:
-            reporter.flush()
-        self.record({"type": "world", "text": text})
-        self.line("world", text)
-
-    def _body_record(self, r: dict[str, Any]) -> None:
-        """A record of the body: a line in the world's voice goes to the transcript too."""
-        if r.get("type") == "world":
-            self.world_line(str(r.get("text", "")))
-        else:
-            self.record(r)
-
-    def _say(self, text: str) -> None:
-        self.record({"type": "say", "text": text})
-        self.line("agent", text)
-
-    def _warning(self, message: str) -> None:
-        self.record({"type": "warning", "message": message})
-        self.line("warning", message)
-
-    def _executive_record(self, r: dict[str, Any]) -> None:
-        kind = r["type"]
-        if kind == "act":
-            self.record(r)
-            term, phase = r["_term"], r["phase"]
-            if phase == "start":
-                self._begun.add(term)
-                if self._unbegun:
-                    self._unbegun.difference_update(self.executive.done_for(term))
-            elif phase in ("end", "fail", "abort"):
-                begun = term in self._begun
-                self._begun.discard(term)
-                if phase == "abort" and self._unbegun and self.executive.aborted_task:
-                    self._given_up(term)
-                if phase == "abort" and not begun:
-                    return  # "I gave up ..." only of an act it had begun
-            if "goal" not in r:  # an act that ended without its goal is not reported done
-                self.reporter.act(phase, term)
-        elif kind == "warning":
-            self._trouble(r)
-        elif kind == "say":
-            self._say(r["text"])
-        else:
-            self.record(r)
-
-    def _trouble(self, r: dict[str, Any]) -> None:
-        """A warning of the executive, said in the agent's words where a user can meet it.
-
-        One a user can meet by a command is said in the agent's words
-        (:func:`~sneps.english.troubles.say_trouble`), the engine's words kept in the event log (and
-        in the transcript with ``trace``); any other is a warning.
-        """
-        said = say_trouble(r.get("_cause"), self.words())
-        if said is None:
-            self._warning(r["message"])
-            return
-        self.reporter.flush()
-        self.record({"type": "warning", "message": r["message"]})
-        if self.executive.trace:
-            self.line("warning", r["message"])
-        self._say(said)
-
-    def _believed(self, p: Term) -> None:
-        if self.sink is not None and self.reasoner.kb.is_hypothesis(p) and not is_rule(p):
-            self._logged.add(p)
-            self.record({"type": "belief", "op": "assert", "prop": str(p)})
-        self.reporter.believed(p)
-
-    def _disbelieved(self, p: Term) -> None:
-        if self._logged and p in self._logged:
-            self._logged.discard(p)
-            self.record({"type": "belief", "op": "retract", "prop": str(p)})
-
