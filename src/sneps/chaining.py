@@ -19,7 +19,7 @@ from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
 from .matching import Subst, distinct, match_literal, match_subsets
 from .rules import Rule
-from .terms import App, Not, Term, TermSet, Variable, app, neg, substitute, var
+from .terms import App, Constant, Not, Term, TermSet, Variable, app, neg, substitute, var
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
@@ -160,6 +160,11 @@ class Chaining:
             if all(v in s0 for v in rule.vars):
                 self._conclude(substitute(rule.cqs[0], s0), rule, ())
             return
+        if len(s0) >= len(rule.vars) and all(v in s0 for v in rule.vars):
+            # (what _bindings would yield: s0 alone, without a generator)
+            if q is None or q.allowed(rule, s0):
+                self._evaluate(rule, s0)
+            return
         for s in self._bindings(rule, s0):
             if q is not None and not q.allowed(rule, s):
                 continue
@@ -216,6 +221,12 @@ class Chaining:
     def _evaluate(self, rule: Rule, s: Subst) -> None:
         kb = self.kb
         if rule.kind == "entail":
+            if len(rule.args) == 1 and not rule.special:  # (the common rule: one antecedent)
+                ant = substitute(rule.args[0], s)
+                if ant in kb.hypotheses or ant in kb.derived:
+                    for c in rule.cqs:
+                        self._conclude(substitute(c, s), rule, (ant,))
+                return
             ants = [substitute(a, s) for a in rule.args]
             if rule.special:
                 true = self._true_antecedents(rule, ants, s)
@@ -310,6 +321,16 @@ class Chaining:
         self.kb.add_derived(p, Justification(rule.term, premises))
 
     def _depth(self, t: Term) -> int:
+        if type(t) is App:
+            d = self._depths.get(t)
+            if d is not None:
+                return d
+            for a in t.args:  # (most terms: constants in every place, depth 1)
+                if type(a) is not Constant:
+                    break
+            else:
+                self._depths[t] = 1
+                return 1
         if not isinstance(t, App):
             return 0 if not isinstance(t, Not) else self._depth(t.arg)
         d = self._depths.get(t)

@@ -35,6 +35,7 @@ from .terms import (
     Term,
     TermSet,
     Variable,
+    built_complement,
     complement,
     is_literal,
     is_rule,
@@ -384,8 +385,8 @@ class Reasoner(Chaining):
     def _believed(self, p: Term) -> None:
         for tally in self._tallied.get(p, ()):
             tally.believed(p)
-        comp = complement(p)
-        if self.kb.believes(comp):
+        comp = built_complement(p)
+        if comp is not None and self.kb.believes(comp):
             pair = frozenset((p, comp))
             if pair not in self._warned:
                 self._warned.add(pair)

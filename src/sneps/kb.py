@@ -22,7 +22,7 @@ the propositions with that constant in that place.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
 from .keys import ChangeKey, Key, change_keys, dependency_key, distribution, literal_key
@@ -35,10 +35,10 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class Justification:
+class Justification(NamedTuple):
     """Why a derived belief is believed: ``rule`` (the rule's proposition, or None for the
-    distribution of a set argument) applied to ``premises``."""
+    distribution of a set argument) applied to ``premises``. (Immutable, compared by its
+    fields; a named tuple, which costs a fraction of a frozen dataclass to make.)"""
 
     rule: Term | None
     premises: tuple[Term, ...]

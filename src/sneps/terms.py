@@ -49,6 +49,7 @@ __all__ = [
     "tset",
     "neg",
     "complement",
+    "built_complement",
     "andor",
     "thresh",
     "conj",
@@ -368,6 +369,8 @@ def _braces(items: Iterable[Term]) -> str:
 
 # --------------------------------------------------------------------------- constructors
 
+_TABLE = Term._table  # every term built, by its key (see Term._intern)
+
 
 def sym(name: str) -> Constant:
     """The constant named by an identifier."""
@@ -406,7 +409,11 @@ def app(functor: str, *args: Term) -> Term:
     """The functional term ``functor(args...)``; with no arguments, the constant ``functor``."""
     if not args:
         return sym(functor)
-    result: App = App._intern(("a", functor, args), functor=functor, args=args)
+    key = ("a", functor, args)
+    found: App | None = _TABLE.get(key)  # type: ignore[assignment]
+    if found is not None:  # (the common case, without _intern's keyword arguments)
+        return found
+    result: App = App._intern(key, functor=functor, args=args)
     return result
 
 
@@ -445,6 +452,9 @@ def neg(p: Term) -> Term:
         return _thresh(p.lo, p.hi, p.args)
     if isinstance(p, Thresh):
         return _andor(p.lo, p.hi, p.args)
+    found: Not | None = _TABLE.get(("n", p))  # type: ignore[assignment]
+    if found is not None:
+        return found
     result: Not = Not._intern(("n", p), arg=p)
     return result
 
@@ -454,6 +464,17 @@ def complement(p: Term) -> Term:
     if isinstance(p, Not):
         return p.arg
     return neg(p)
+
+
+def built_complement(p: Term) -> Term | None:
+    """:func:`complement` of ``p`` when that term has been built, else None (a term never
+    built is not believed): asking whether ``~P`` is believed need not build it."""
+    if isinstance(p, Not):
+        return p.arg
+    if isinstance(p, (AndOr, Thresh)):
+        return neg(p)
+    found: Term | None = _TABLE.get(("n", p))
+    return found
 
 
 def _flat(args: Iterable[Term]) -> frozenset[Term]:

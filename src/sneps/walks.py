@@ -110,7 +110,11 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
         return t
     if cls is App:
         args = t.args  # type: ignore[attr-defined]
-        new = [a if type(a) is Constant else substitute(a, s) for a in args]
+        new = [
+            a if (k := type(a)) is Constant else s.get(a, a) if k is Variable  # type: ignore[call-overload]
+            else substitute(a, s)
+            for a in args
+        ]
         for x, y in zip(new, args, strict=True):
             if x is not y:
                 return app(t.functor, *new)  # type: ignore[attr-defined]
