@@ -111,7 +111,7 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
     if cls is App:
         args = t.args  # type: ignore[attr-defined]
         new = [
-            a if (k := type(a)) is Constant else s.get(a, a) if k is Variable  # type: ignore[call-overload]
+            a if (k := type(a)) is Constant else s.get(a, a) if k is Variable
             else substitute(a, s)
             for a in args
         ]
