@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from .kb import ChangeKey, Key, dependency_key, literal_key
 from .matching import Subst, canonical, distinct, match_literal, resolve, unify
 from .rules import Rule
-from .terms import App, Not, Term, Variable, neg, substitute, variables
+from .terms import App, Constant, Not, Term, Variable, neg, substitute, variables
 
 if TYPE_CHECKING:
     from .inference import Reasoner
@@ -30,6 +30,35 @@ def _first_ground(p: Term) -> Term | None:
     if isinstance(atom, App) and atom.args and atom.args[0].is_ground:
         return atom.args[0]
     return None
+
+
+_FLAT: dict[Term, bool] = {}
+
+
+def _flat(pattern: Term) -> bool:
+    """Is every argument of the atom ``pattern`` a variable or a constant (remembered)?"""
+    found = _FLAT.get(pattern)
+    if found is None:
+        found = all(type(a) is Variable or type(a) is Constant for a in pattern.args)  # type: ignore[attr-defined]
+        if len(_FLAT) < 100_000:
+            _FLAT[pattern] = found
+    return found
+
+
+def _match_flat(pattern: Term, goal: Term) -> Subst | None:
+    """:func:`~sneps.matching.unify` of a pattern of variables and constants with a ground
+    atom of the same predicate (what it binds, or None)."""
+    s: Subst = {}
+    for pa, ga in zip(pattern.args, goal.args, strict=True):  # type: ignore[attr-defined]
+        if type(pa) is Variable:
+            prev = s.get(pa)
+            if prev is None:
+                s[pa] = ga
+            elif prev is not ga:
+                return None
+        elif pa is not ga:
+            return None
+    return s
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,16 +106,26 @@ class Query:
                     stack.extend(self._activate(rule, concl, goal))
 
     def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
-        s = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
-        if s is None and isinstance(concl, Not):
-            s = unify(concl.arg, goal, {})
-        if s is None:
-            return []
         binding: Subst = {}
-        for v in rule.vars:
-            value = resolve(v, s)
-            if value is not v and value.is_ground:
-                binding[v] = value
+        if type(concl) is App and goal.is_ground and _flat(concl):
+            # A ground goal against a conclusion of variables and constants: unification
+            # is matching, argument by argument, and every value is ground.
+            s = _match_flat(concl, goal)
+            if s is None:
+                return []
+            for v in rule.vars:
+                if v in s:
+                    binding[v] = s[v]
+        else:
+            found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
+            if found is None and isinstance(concl, Not):
+                found = unify(concl.arg, goal, {})
+            if found is None:
+                return []
+            for v in rule.vars:
+                value = resolve(v, found)
+                if value is not v and value.is_ground:
+                    binding[v] = value
         if not distinct(binding, rule.vars):
             return []
         frozen = frozenset(binding.items())
@@ -161,7 +200,11 @@ class Query:
         for vs, acts in shapes.items():
             if not vs:
                 return True
-            if all(v in s for v in vs) and frozenset((v, s[v]) for v in vs) in acts:
+            if len(vs) == 1:
+                (v,) = vs
+                if v in s and frozenset(((v, s[v]),)) in acts:
+                    return True
+            elif all(v in s for v in vs) and frozenset((v, s[v]) for v in vs) in acts:
                 return True
         return False
 

@@ -125,13 +125,13 @@ class Chaining:
                 continue
             if rule.set_pats and pat in rule.set_pats:
                 for s1 in list(match_subsets(pat, p, {})):
-                    if distinct(s1, rule.vars + rule.inner):
+                    if distinct(s1, rule.vars + rule.inner if rule.inner else rule.vars):
                         if rule.kind == "nexists":
                             s1 = {v: t for v, t in s1.items() if v not in rule.inner}
                         self._fire(rule, s1, q)
                 continue
             s = match_literal(pat, p, {})
-            if s is None or not distinct(s, rule.vars + rule.inner):
+            if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
                 continue
             if rule.kind == "nexists":
                 s = {v: t for v, t in s.items() if v not in rule.inner}
@@ -281,7 +281,7 @@ class Chaining:
         if kb.believes(p):
             return p
         atom = p.arg if isinstance(p, Not) else p
-        if not isinstance(atom, App) or not any(type(a) is TermSet for a in atom.args):
+        if not isinstance(atom, App) or TermSet not in map(type, atom.args):
             return None
         for cand in kb.candidates(loose(p)):
             if next(match_subsets(p, cand, {}), None) is not None:

@@ -9,6 +9,7 @@ connective concludes and how the two kinds of chaining work together.
 
 from __future__ import annotations
 
+import gc
 from collections import deque
 from collections.abc import Callable, Iterable
 from typing import Any
@@ -456,6 +457,11 @@ class Reasoner(Chaining):
         self._agenda = deque()
         self._forward = False
         self._query = q
+        # Activation, like the agenda (see Chaining._drain), makes many small acyclic
+        # objects: the cyclic garbage collector waits until the question is answered (it
+        # cost a third of a 10,000-rule chain, rescanning the activations as they grew).
+        collecting = gc.isenabled()
+        gc.disable()
         try:
             relevant = self._activate(q, goal)
             rules_version = self._rules_version
@@ -466,6 +472,8 @@ class Reasoner(Chaining):
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
+            if collecting:
+                gc.enable()
         if self._rules_version != rules_version or q.grew:  # rules or goals came during it
             relevant = relevant_keys(q)
         return relevant
@@ -540,10 +548,10 @@ class Reasoner(Chaining):
                     continue
                 for cand in self.kb.candidates(pat):
                     c = cand.arg if isinstance(cand, Not) else cand
-                    if isinstance(c, App) and not any(type(a) is TermSet for a in c.args):
+                    if isinstance(c, App) and TermSet not in map(type, c.args):
                         out.add(cand)
                 continue
-            if isinstance(atom, App) and any(type(a) is TermSet for a in atom.args):
+            if isinstance(atom, App) and TermSet in map(type, atom.args):
                 # reduction inference: P({a, b}) holds where P({a, b, c}) is believed
                 for cand in self.kb.candidates(loose(pat)):
                     for s in match_subsets(pat, cand, {}):

@@ -295,7 +295,7 @@ class KnowledgeBase(Contexts):
         if isinstance(atom, App):
             for i, a in enumerate(atom.args):
                 self._by_arg.setdefault((key, i, a), {})[p] = None
-            if any(type(a) is TermSet for a in atom.args):
+            if TermSet in map(type, atom.args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
 
     def _unindex(self, p: Term) -> None:
@@ -309,7 +309,7 @@ class KnowledgeBase(Contexts):
         bucket.pop(p)
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
-            if any(type(a) is TermSet for a in atom.args):
+            if TermSet in map(type, atom.args):
                 self.with_sets[key] -= 1
             for i, a in enumerate(atom.args):
                 b = self._by_arg.get((key, i, a))

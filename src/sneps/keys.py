@@ -107,7 +107,7 @@ def dependency_key(pattern: Term) -> ChangeKey | None:
 def distribution(p: Term) -> list[Term]:
     """The atoms a set argument distributes to: ``P({a, b}, c)`` gives ``P(a, c)`` and
     ``P(b, c)``; an atom with no set argument gives nothing."""
-    if type(p) is not App or not any(type(a) is TermSet for a in p.args):
+    if type(p) is not App or TermSet not in map(type, p.args):
         return []
     choices = [sorted(a.items, key=str) if isinstance(a, TermSet) else [a] for a in p.args]
     return [app(p.functor, *combo) for combo in itertools.product(*choices)]

@@ -206,5 +206,7 @@ def canonical(pattern: Term) -> Term:
 def distinct(s: Subst, vs: Iterable[Variable]) -> bool:
     """SNePS's Unique Variable Binding Rule: the variables ``vs`` bound in ``s`` are bound
     to distinct terms."""
+    if len(s) < 2:
+        return True  # (one binding at most: nothing to tell apart)
     values = [s[v] for v in vs if v in s]
     return len(values) == len(set(values))
