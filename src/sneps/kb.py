@@ -181,6 +181,8 @@ class KnowledgeBase(Contexts):
         if self._dependents.get(p):
             self._propagate(p, [self._own_mask(p)])  # what rests on p now rests on p itself too
         if self._dormant:
+            if self._lazy:
+                self._force()
             self._revive()
         return not was
 
@@ -203,10 +205,13 @@ class KnowledgeBase(Contexts):
                 dependents[t] = {p: None}
             else:
                 ds[p] = None
-        masks = self._combine(terms, None, 0)
-        if p in self._origins:
-            gained = self._add_origins(p, why.tag, masks)
-        else:  # (the common case: a first derivation)
+        if p in self._origins or p in self._lazy:
+            gained = self._add_origins(p, why.tag, self._combine(terms, None, 0))
+        elif (len(terms) == 2 and why.rule is not None and not self._dependents.get(p)
+              and self._defer(p, why.tag, why.rule, terms[1])):
+            gained = []  # (its origin set is computed when first needed)
+        else:  # (a first derivation)
+            masks = self._combine(terms, None, 0)
             gained = masks
             if masks:
                 self._origins[p] = [(why.tag, m) for m in masks]
@@ -221,6 +226,8 @@ class KnowledgeBase(Contexts):
         believed because of it (``p`` first), in the order they were withdrawn."""
         if p not in self.hypotheses:
             return []
+        if self._lazy:
+            self._force()
         del self.hypotheses[p]
         own = self._own.get(p)
         if own is not None:
@@ -236,6 +243,7 @@ class KnowledgeBase(Contexts):
         self.derived.clear()
         self._dependents.clear()
         self._origins.clear()
+        self._lazy.clear()
         self._dormant.clear()
         for p in gone:
             self._unindex(p)
@@ -262,6 +270,27 @@ class KnowledgeBase(Contexts):
         for p in everything:
             for listener in self._disbelieve_listeners:
                 listener(p)
+
+    # ------------------------------------------------------------------ contexts
+
+    # What reads the origin sets of the contexts' beliefs (sneps.contexts) sees them all:
+    # those deferred (OriginSets._defer) are computed first.
+
+    def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
+        self._force()
+        super().define_context(name, hypotheses)
+
+    def set_context(self, name: str) -> None:
+        self._force()
+        super().set_context(name)
+
+    def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
+        self._force()
+        return super().remove_from_context(name, ps)
+
+    def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:
+        self._force()
+        return super().holds_in(p, hypotheses)
 
     # ------------------------------------------------------------------ internals
 
@@ -352,6 +381,7 @@ class KnowledgeBase(Contexts):
         for d in gone:
             self.derived.pop(d, None)
             self._origins.pop(d, None)
+            self._lazy.pop(d, None)
             self._unindex(d)
             self._dependents.pop(d, None)
         for d in gone:

@@ -48,6 +48,9 @@ class OriginSets:
         self._by_bit: list[Term] = []
         self._rank: dict[Term, int] = {}
         self._origins: dict[Term, list[tuple[str, int]]] = {}
+        # Origin sets not computed yet (see _defer): p -> (tag, rule, premise, whether the
+        # premise counts as a hypothesis), in the order derived.
+        self._lazy: dict[Term, tuple[str, Term, Term, bool]] = {}
 
     def _clear_origins(self) -> None:
         self._bit.clear()
@@ -55,11 +58,14 @@ class OriginSets:
         self._by_bit.clear()
         self._rank.clear()
         self._origins.clear()
+        self._lazy.clear()
 
     def origin_sets(self, p: Term) -> list[Support]:
         """The supports of ``p``: ``("hyp", {p})`` when it is a hypothesis of the current
         context, then each ``("der" | "ext", origin set)`` of its derivations, in the order
         found (SNePS 2.8's support set, printed ``{<hyp,{wff1}>}`` in expert mode)."""
+        if self._lazy:
+            self._force()
         out: list[Support] = []
         if p in self.hypotheses:
             out.append(("hyp", frozenset((p,))))
@@ -83,6 +89,8 @@ class OriginSets:
         SNeBR's manual revision lists them with each possible culprit.)"""
         if h not in self.hypotheses:
             return []
+        if self._lazy:
+            self._force()
         bit = self._own.get(h, 0)  # (none: nothing was derived from it)
         ctx = self._mask
         out = [h]
@@ -94,6 +102,8 @@ class OriginSets:
     def origin_masks(self, p: Term) -> list[int]:
         """The origin sets of ``p`` that hold in the current context, as masks (``p``'s own
         bit first when it is a hypothesis here)."""
+        if self._lazy:
+            self._force()
         out = [self._own_mask(p)] if p in self.hypotheses else []
         ctx = self._mask
         out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
@@ -133,16 +143,21 @@ class OriginSets:
 
     def _masks(self, t: Term) -> list[int]:
         """Every origin set of ``t`` as a mask, its own bit first if it is a hypothesis here."""
+        if t in self._lazy:
+            self._force()
         own = [self._own_mask(t)] if t in self.hypotheses else []
         found = self._origins.get(t)
         if found:
             own.extend(m for _, m in found)
         return own
 
-    def _combine(self, terms: Iterable[Term], fixed: Term | None, fixed_masks: int) -> list[int]:
+    def _combine(self, terms: tuple[Term, ...], fixed: Term | None, fixed_masks: int) -> list[int]:
         """The origin sets of a derivation from ``terms``: one union per combination of
         their origin sets, the minimal ones, at most :data:`MAX_ORIGIN_SETS` (``fixed``,
         when given, contributes only ``fixed_masks``: a new support passed on)."""
+        lazy = self._lazy
+        if lazy and any(t in lazy for t in terms):
+            self._force()
         if fixed is None:  # the common case: every term has one origin set
             one = 0
             hyps, origins, own = self.hypotheses, self._origins, self._own
@@ -174,9 +189,46 @@ class OriginSets:
             acc = nxt[:MAX_ORIGIN_SETS]
         return acc
 
+    def _defer(self, p: Term, tag: str, rule: Term, premise: Term) -> bool:
+        """A first derivation of ``p`` from a rule and one premise, both with one origin
+        set: its one origin set is their union, computed when first needed (:meth:`_force`),
+        not now. In a chain of N rules each step's set holds every rule before it: O(N^2)
+        bits built at every step for nothing, unless belief revision or a listing asks.
+        Returns whether it was deferred (else the caller computes it)."""
+        hyps, origins, lazy = self.hypotheses, self._origins, self._lazy
+        if rule not in hyps or rule in origins or rule in lazy:
+            return False
+        if premise in hyps:
+            if premise in origins or premise in lazy:
+                return False
+            lazy[p] = (tag, rule, premise, True)
+            return True
+        if premise in lazy:
+            lazy[p] = (tag, rule, premise, False)
+            return True
+        found = origins.get(premise)
+        if found is None or len(found) != 1:
+            return False
+        lazy[p] = (tag, rule, premise, False)
+        return True
+
+    def _force(self) -> None:
+        """Compute every deferred origin set (in the order derived, so each premise's is
+        known before what rests on it). Called before anything reads or changes origin sets
+        or the context's mask."""
+        lazy = self._lazy
+        origins = self._origins
+        own = self._own_mask
+        for p, (tag, rule, premise, as_hyp) in lazy.items():
+            m = own(rule) | (own(premise) if as_hyp else origins[premise][0][1])
+            origins[p] = [(tag, m)]
+        lazy.clear()
+
     def _add_origins(self, p: Term, tag: str, masks: list[int]) -> list[int]:
         """Add origin sets to ``p``'s supports; returns those that were new (not a superset
         of one it had)."""
+        if self._lazy:
+            self._force()
         if not masks:
             return []
         have = self._origins.get(p)
@@ -195,6 +247,8 @@ class OriginSets:
 
     def _propagate(self, p: Term, gained: list[int]) -> None:
         """``p`` gained origin sets: pass them on to what was derived from it."""
+        if self._lazy:
+            self._force()
         work = [(p, gained)]
         while work:
             q, masks = work.pop()

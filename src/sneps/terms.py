@@ -152,9 +152,13 @@ class Term:
         """True when no variable occurs in the term (computed once: terms are immutable)."""
         ground = self._ground
         if ground is None:
-            from .walks import variables  # (a module that builds on this one)
+            if isinstance(self, (App, Not, TermSet)):
+                # (no variable bound inside: ground when its parts are, each known once)
+                ground = all(p.is_ground for p in parts(self))
+            else:
+                from .walks import variables  # (a module that builds on this one)
 
-            ground = not any(True for _ in variables(self))
+                ground = not any(True for _ in variables(self))
             object.__setattr__(self, "_ground", ground)
         return ground
 
@@ -337,11 +341,21 @@ def parts(t: Term) -> tuple[Term, ...]:
     return ()
 
 
+_NAMES: dict[str, str] = {}
+
+
 def _name(functor: str) -> str:
+    found = _NAMES.get(functor)
+    if found is not None:
+        return found
     if _IDENT.match(functor) and functor not in _RESERVED:
-        return functor
-    escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
-    return f"|{escaped}|"
+        found = functor
+    else:
+        escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
+        found = f"|{escaped}|"
+    if len(_NAMES) < 100_000:
+        _NAMES[functor] = found
+    return found
 
 
 def _is_infix(t: Term) -> bool:

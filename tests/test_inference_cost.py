@@ -1,0 +1,90 @@
+"""Inference does no work nobody asked for: no origin set built before it is needed, no
+negation built to be looked up, no cyclic collection in the middle of a question.
+
+Work is observed, not timed: what the knowledge base holds, which terms exist, what the
+garbage collector reports.
+"""
+
+from __future__ import annotations
+
+import gc
+
+from sneps.inference import Reasoner
+from sneps.terms import Term, Variable, app, entail, forall, sym, var
+
+x = var("x")
+
+
+def _chain(n: int, v: Variable = x) -> tuple[Reasoner, list[Term], list[Term]]:
+    """A reasoner told ``all(x)(Pi(x) => Pi+1(x))``, i = 1..n; its rules and the atoms
+    ``Pi(c)`` for a constant of its own (so that no other test built them)."""
+    r = Reasoner()
+    rules = [forall([v], entail([app(f"Cost{i}", v)], [app(f"Cost{i + 1}", v)])) for i in range(1, n + 1)]
+    for rule in rules:
+        r.tell(rule)
+    c = sym(f"cost-{n}-{id(r)}")
+    return r, rules, [app(f"Cost{i}", c) for i in range(1, n + 2)]
+
+
+def test_a_forward_chain_computes_no_origin_set_until_one_is_asked_for() -> None:
+    r, rules, atoms = _chain(300)
+    r.tell(atoms[0], forward=True)
+    assert r.kb.believes(atoms[-1])
+    assert not any(a in r.kb._origins for a in atoms[1:])  # deferred, not built
+    (support,) = r.kb.origin_sets(atoms[-1])
+    assert support == ("der", frozenset([atoms[0], *rules]))
+    (middle,) = r.kb.origin_sets(atoms[150])
+    assert middle == ("der", frozenset([atoms[0], *rules[:150]]))
+
+
+def test_a_deferred_origin_set_still_decides_what_a_smaller_context_keeps() -> None:
+    r, rules, atoms = _chain(5)
+    r.tell(atoms[0], forward=True)
+    gone = r.kb.remove_from_context(r.kb.current_context, [rules[2]])
+    assert gone == [rules[2], *atoms[3:]]
+    assert all(r.kb.believes(a) for a in atoms[:3])
+    assert not any(r.kb.believes(a) for a in atoms[3:])
+
+
+def test_withdrawing_a_rule_of_a_deferred_chain_withdraws_what_rested_on_it() -> None:
+    r, rules, atoms = _chain(6)
+    r.tell(atoms[0], forward=True)
+    assert r.kb.unassert(rules[3]) == [rules[3], *atoms[4:]]
+    assert r.kb.believes(atoms[3]) and not r.kb.believes(atoms[4])
+    (support,) = r.kb.origin_sets(atoms[3])
+    assert support == ("der", frozenset([atoms[0], *rules[:3]]))
+
+
+def test_a_second_derivation_of_a_deferred_belief_keeps_both_origin_sets() -> None:
+    r, rules, atoms = _chain(3)
+    r.tell(atoms[0], forward=True)
+    shortcut = forall([x], entail([app("Cost1", x)], [app("Cost4", x)]))
+    r.tell(shortcut, forward=True)
+    r.forward([atoms[0]])
+    sets = sorted(r.kb.origin_sets(atoms[3]), key=lambda s: len(s[1]))
+    assert sets == [("der", frozenset([atoms[0], shortcut])), ("der", frozenset([atoms[0], *rules]))]
+
+
+def test_deriving_a_belief_does_not_build_its_negation_to_look_it_up() -> None:
+    r, _, atoms = _chain(3)
+    r.tell(atoms[0], forward=True)
+    assert r.kb.believes(atoms[-1])
+    assert all(("n", a) not in Term._table for a in atoms)
+
+
+def test_a_backward_chain_runs_no_cyclic_collection_while_it_is_answered() -> None:
+    r, _, atoms = _chain(3_000, var("y"))
+    r.tell(atoms[0])
+    runs: list[int] = []  # the generations collected
+
+    def heard(phase: str, info: dict[str, int]) -> None:
+        if phase == "start":
+            runs.append(info["generation"])
+
+    gc.collect()
+    gc.callbacks.append(heard)
+    try:
+        assert r.ask(atoms[-1]) == [atoms[-1]]
+    finally:
+        gc.callbacks.remove(heard)
+    assert len(runs) <= 1, runs  # (at most the one put off until the answer)
