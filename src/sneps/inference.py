@@ -9,6 +9,7 @@ connective concludes and how the two kinds of chaining work together.
 
 from __future__ import annotations
 
+import gc
 from collections import deque
 from collections.abc import Callable, Iterable
 from typing import Any
@@ -35,6 +36,7 @@ from .terms import (
     Term,
     TermSet,
     Variable,
+    built_complement,
     complement,
     is_literal,
     is_rule,
@@ -443,8 +445,8 @@ class Reasoner(Chaining):
     def _believed(self, p: Term) -> None:
         for tally in self._tallied.get(p, ()):
             tally.believed(p)
-        comp = complement(p)
-        if self.kb.believes(comp):
+        comp = built_complement(p)
+        if comp is not None and self.kb.believes(comp):
             pair = frozenset((p, comp))
             if pair not in self._warned:
                 self._warned.add(pair)
@@ -517,6 +519,11 @@ class Reasoner(Chaining):
         self._agenda = deque()
         self._forward = False
         self._query = q
+        # Activation, like the agenda (see Chaining._drain), makes many small acyclic
+        # objects: the cyclic garbage collector waits until the question is answered (it
+        # cost a third of a 10,000-rule chain, rescanning the activations as they grew).
+        collecting = gc.isenabled()
+        gc.disable()
         try:
             relevant = self._activate(q, goal)
             rules_version = self._rules_version
@@ -527,6 +534,8 @@ class Reasoner(Chaining):
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
+            if collecting:
+                gc.enable()
         if self._rules_version != rules_version or q.grew:  # rules or goals came during it
             relevant = relevant_keys(q)
         return relevant
@@ -607,10 +616,10 @@ class Reasoner(Chaining):
                     continue
                 for cand in self.kb.candidates(pat):
                     c = cand.arg if isinstance(cand, Not) else cand
-                    if isinstance(c, App) and not any(type(a) is TermSet for a in c.args):
+                    if isinstance(c, App) and TermSet not in map(type, c.args):
                         out.add(cand)
                 continue
-            if isinstance(atom, App) and any(type(a) is TermSet for a in atom.args):
+            if isinstance(atom, App) and TermSet in map(type, atom.args):
                 # reduction inference: P({a, b}) holds where P({a, b, c}) is believed
                 for cand in self.kb.candidates(loose(pat)):
                     for s in match_subsets(pat, cand, {}):

@@ -22,7 +22,7 @@ the propositions with that constant in that place.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
 from .keys import ChangeKey, Key, change_keys, dependency_key, distribution, literal_key
@@ -36,12 +36,12 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class Justification:
+class Justification(NamedTuple):
     """Why a derived belief is believed.
 
     ``rule`` (the rule's proposition, or None for the distribution of a set argument)
-    applied to ``premises``.
+    applied to ``premises``. Immutable, compared by its fields; a named tuple, which costs a
+    fraction of a frozen dataclass to make.
     """
 
     rule: Term | None
@@ -238,6 +238,8 @@ class KnowledgeBase(Contexts):
         if self._dependents.get(p):
             self._propagate(p, [self._own_mask(p)])  # what rests on p now rests on p itself too
         if self._dormant:
+            if self._lazy:
+                self._force()
             self._revive()
         return not was
 
@@ -260,10 +262,13 @@ class KnowledgeBase(Contexts):
                 dependents[t] = {p: None}
             else:
                 ds[p] = None
-        masks = self._combine(terms, None, 0)
-        if p in self._origins:
-            gained = self._add_origins(p, why.tag, masks)
-        else:  # (the common case: a first derivation)
+        if p in self._origins or p in self._lazy:
+            gained = self._add_origins(p, why.tag, self._combine(terms, None, 0))
+        elif (len(terms) == 2 and why.rule is not None and not self._dependents.get(p)
+              and self._defer(p, why.tag, why.rule, terms[1])):
+            gained = []  # (its origin set is computed when first needed)
+        else:  # (a first derivation)
+            masks = self._combine(terms, None, 0)
             gained = masks
             if masks:
                 self._origins[p] = [(why.tag, m) for m in masks]
@@ -281,6 +286,8 @@ class KnowledgeBase(Contexts):
         """
         if p not in self.hypotheses:
             return []
+        if self._lazy:
+            self._force()
         del self.hypotheses[p]
         own = self._own.get(p)
         if own is not None:
@@ -299,6 +306,7 @@ class KnowledgeBase(Contexts):
         self.derived.clear()
         self._dependents.clear()
         self._origins.clear()
+        self._lazy.clear()
         self._dormant.clear()
         for p in gone:
             self._unindex(p)
@@ -325,6 +333,31 @@ class KnowledgeBase(Contexts):
             for listener in self._disbelieve_listeners:
                 listener(p)
 
+    # ------------------------------------------------------------------ contexts
+
+    # What reads the origin sets of the contexts' beliefs (sneps.contexts) sees them all:
+    # those deferred (OriginSets._defer) are computed first.
+
+    def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
+        """Define the context ``name`` (deferred origin sets computed first)."""
+        self._force()
+        super().define_context(name, hypotheses)
+
+    def set_context(self, name: str) -> None:
+        """Make ``name`` the current context (deferred origin sets computed first)."""
+        self._force()
+        super().set_context(name)
+
+    def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
+        """Remove ``ps`` from the context ``name`` (deferred origin sets computed first)."""
+        self._force()
+        return super().remove_from_context(name, ps)
+
+    def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:
+        """Does ``p`` hold given ``hypotheses`` (deferred origin sets computed first)?"""
+        self._force()
+        return super().holds_in(p, hypotheses)
+
     # ------------------------------------------------------------------ internals
 
     def _became_believed(self, p: Term) -> None:
@@ -350,7 +383,7 @@ class KnowledgeBase(Contexts):
         if isinstance(atom, App):
             for i, a in enumerate(atom.args):
                 self._by_arg.setdefault((key, i, a), {})[p] = None
-            if any(type(a) is TermSet for a in atom.args):
+            if TermSet in map(type, atom.args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None
@@ -366,7 +399,7 @@ class KnowledgeBase(Contexts):
         bucket.pop(p)
         atom = p.arg if isinstance(p, Not) else p
         if isinstance(atom, App):
-            if any(type(a) is TermSet for a in atom.args):
+            if TermSet in map(type, atom.args):
                 self.with_sets[key] -= 1
                 atoms = self._set_atoms.get(key)
                 if atoms is not None:
@@ -414,6 +447,7 @@ class KnowledgeBase(Contexts):
         for d in gone:
             self.derived.pop(d, None)
             self._origins.pop(d, None)
+            self._lazy.pop(d, None)
             self._unindex(d)
             self._dependents.pop(d, None)
         for d in gone:

@@ -49,6 +49,7 @@ __all__ = [
     "tset",
     "neg",
     "complement",
+    "built_complement",
     "andor",
     "thresh",
     "conj",
@@ -154,9 +155,13 @@ class Term:
         """True when no variable occurs in the term (computed once: terms are immutable)."""
         ground = self._ground
         if ground is None:
-            from .walks import variables  # (a module that builds on this one)
+            if isinstance(self, (App, Not, TermSet)):
+                # (no variable bound inside: ground when its parts are, each known once)
+                ground = all(p.is_ground for p in parts(self))
+            else:
+                from .walks import variables  # (a module that builds on this one)
 
-            ground = not any(True for _ in variables(self))
+                ground = not any(True for _ in variables(self))
             object.__setattr__(self, "_ground", ground)
         return ground
 
@@ -351,11 +356,21 @@ def parts(t: Term) -> tuple[Term, ...]:
     return ()
 
 
+_NAMES: dict[str, str] = {}
+
+
 def _name(functor: str) -> str:
+    found = _NAMES.get(functor)
+    if found is not None:
+        return found
     if _IDENT.match(functor) and functor not in _RESERVED:
-        return functor
-    escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
-    return f"|{escaped}|"
+        found = functor
+    else:
+        escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
+        found = f"|{escaped}|"
+    if len(_NAMES) < 100_000:
+        _NAMES[functor] = found
+    return found
 
 
 def _is_infix(t: Term) -> bool:
@@ -382,6 +397,8 @@ def _braces(items: Iterable[Term]) -> str:
 
 
 # --------------------------------------------------------------------------- constructors
+
+_TABLE = Term._table  # every term built, by its key (see Term._intern)
 
 
 def sym(name: str) -> Constant:
@@ -421,7 +438,11 @@ def app(functor: str, *args: Term) -> Term:
     """The functional term ``functor(args...)``; with no arguments, the constant ``functor``."""
     if not args:
         return sym(functor)
-    result: App = App._intern(("a", functor, args), functor=functor, args=args)
+    key = ("a", functor, args)
+    found: App | None = _TABLE.get(key)  # type: ignore[assignment]
+    if found is not None:  # (the common case, without _intern's keyword arguments)
+        return found
+    result: App = App._intern(key, functor=functor, args=args)
     return result
 
 
@@ -467,6 +488,9 @@ def neg(p: Term) -> Term:
         return _thresh(p.lo, p.hi, p.args)
     if isinstance(p, Thresh):
         return _andor(p.lo, p.hi, p.args)
+    found: Not | None = _TABLE.get(("n", p))  # type: ignore[assignment]
+    if found is not None:
+        return found
     result: Not = Not._intern(("n", p), arg=p)
     return result
 
@@ -476,6 +500,19 @@ def complement(p: Term) -> Term:
     if isinstance(p, Not):
         return p.arg
     return neg(p)
+
+
+def built_complement(p: Term) -> Term | None:
+    """:func:`complement` of ``p`` when that term has been built, else None.
+
+    A term never built is not believed: asking whether ``~P`` is believed need not build it.
+    """
+    if isinstance(p, Not):
+        return p.arg
+    if isinstance(p, (AndOr, Thresh)):
+        return neg(p)
+    found: Term | None = _TABLE.get(("n", p))
+    return found
 
 
 def _flat(args: Iterable[Term]) -> frozenset[Term]:
