@@ -242,7 +242,7 @@ class Chaining:
         if rule.kind == "entail":
             if len(rule.args) == 1 and not rule.special:  # (the common rule: one antecedent)
                 ant = substitute(rule.args[0], s)
-                if ant in kb.hypotheses or ant in kb.derived:
+                if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
                     for c in rule.cqs:
                         self._conclude(substitute(c, s), rule, (ant,))
                 return
