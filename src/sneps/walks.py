@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 
+from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
     All,
     AndOr,
@@ -16,13 +17,8 @@ from .terms import (
     TermSet,
     Thresh,
     Variable,
-    _andor,
-    _thresh,
     app,
-    entail,
-    forall,
     neg,
-    nexists,
     tset,
 )
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable
 
+from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
     All,
     AndOr,
@@ -26,14 +27,9 @@ from .terms import (
     TermSet,
     Thresh,
     Variable,
-    _andor,
-    _thresh,
     app,
     app0,
-    entail,
-    forall,
     neg,
-    nexists,
     parts,
     tset,
 )
