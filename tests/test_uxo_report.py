@@ -243,7 +243,8 @@ def test_the_page_is_one_file_that_asks_nothing_of_the_network(tmp_path: Path) -
 def test_text_of_the_log_cannot_close_the_pages_script() -> None:
     log = json.dumps({"t": 0, "type": "input", "text": "</script><script>alert(1)</script>"})
     page = render_page(build_model(parse_log(log)))
-    assert page.count("</script>") == 3  # the model's, the live flag's and the script's own
+    # the model's two parts', the live flag's and the script's own
+    assert page.count("</script>") == 4
 
 
 @pytest.mark.slow  # matplotlib's import and first figure (about 3 s)
@@ -343,6 +344,31 @@ def _count(driver: Any, selector: str) -> int:
     return int(driver.execute_script(f"return document.querySelectorAll({selector!r}).length"))
 
 
+def _painted(driver: Any) -> dict[str, int]:
+    """What the timeline's canvas says it painted: bars, and marks by kind."""
+    return {k: int(v) for k, v in driver.execute_script(
+        "return {...document.getElementById('timeline-marks').dataset}").items()}
+
+
+def _a_bar_is_painted_and_found_where_it_is(driver: Any) -> None:
+    """The middle of the longest bar: painted in its colour, and the bar under the mouse there."""
+    found = driver.execute_script("""
+        const M = window.inspector.model(), I = window.inspector;
+        let k = 0;
+        M.bars.forEach((b, n) => { if ((b[3] ?? M.t_end) - b[2] > (M.bars[k][3] ?? M.t_end)
+                                        - M.bars[k][2]) k = n; });
+        const b = M.bars[k], t1 = b[3] ?? M.t_end;
+        const px = (I.x(b[2]) + I.x(t1)) / 2, py = 22 + b[0] * 24 + 7;
+        const c = document.getElementById('timeline-marks'), r = c.width / c.clientWidth;
+        const d = c.getContext('2d').getImageData(Math.round(px * r), Math.round(py * r), 1, 1);
+        const want = getComputedStyle(document.documentElement)
+          .getPropertyValue('--' + (b[6] === 'end' ? 'done' : b[6])).trim();
+        return [k, I.barAt(px, py), [...d.data].slice(0, 3), want];""")
+    k, hit, rgb, want = found
+    assert hit == k
+    assert "#" + "".join(f"{v:02x}" for v in rgb) == want.lower()
+
+
 def _beliefs_shown(driver: Any) -> set[str]:
     texts = driver.execute_script(
         "return [...document.querySelectorAll('#beliefs li:not(.empty), #policies li:not(.empty)')]"
@@ -363,11 +389,14 @@ def test_the_page_of_each_appendix_a_run_and_a_fault_shows_what_its_log_implies(
         assert _wait(browser, "return window.inspector && window.inspector.ready")
         modalities = {r.get("modality") or "other" for r in records if r["type"] == "act"}
         assert _count(browser, "#timeline .lane") == len(set(LANES) | modalities)
-        assert _count(browser, "#timeline rect.bar") == starts(records)
+        painted = _painted(browser)
+        assert painted["bars"] == starts(records)
         assert _count(browser, "#timeline line.decision") == sum(
             1 for r in records if r["type"] == "decision")
-        assert _count(browser, "#timeline .mark.percept") == sum(
-            1 for r in records if r["type"] == "percept")
+        assert painted["percept"] == sum(1 for r in records if r["type"] == "percept")
+        assert painted["stop"] == sum(
+            1 for r in records if r["type"] == "act" and r["phase"] == "stop")
+        _a_bar_is_painted_and_found_where_it_is(browser)
         assert _count(browser, "#map-view .zone") == 4
         # the cursor on a line of the transcript: the beliefs of the log at that record
         lines = browser.find_elements("css selector", "#lines .line")
@@ -414,8 +443,9 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         assert url is not None, line
         browser.get(url.group(0))
         assert _wait(browser, "return window.inspector && window.inspector.model() && "
-                              "document.querySelectorAll('#timeline rect.bar').length > 0")
-        first = _count(browser, "#timeline rect.bar")
+                              "(window.inspector.model().bars || []).length > 0 && "
+                              "window.inspector.drawn() !== null")
+        first = _painted(browser)["bars"]
         assert _count(browser, "#map-view .zone") == 4
         box = browser.find_element("css selector", "#say")
         box.send_keys("Where are you?\n")
@@ -424,7 +454,7 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         assert _wait(browser, "return /I am /.test(document.getElementById('answers').textContent)")
         assert _wait(
             browser,
-            f"return document.querySelectorAll('#timeline rect.bar').length > {first}",
+            f"return Number(document.getElementById('timeline-marks').dataset.bars) > {first}",
             seconds=20,
         )
         browser.save_screenshot(str(tmp_path / "live.png"))
@@ -453,7 +483,8 @@ def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_e
         assert url is not None, line
         browser.get(url.group(0))
         assert _wait(browser, "return window.inspector && window.inspector.model() && "
-                              "document.querySelectorAll('#timeline rect.bar').length > 0")
+                              "(window.inspector.model().bars || []).length > 0 && "
+                              "window.inspector.drawn() !== null")
         told = time.monotonic()
         browser.find_element("css selector", "#say").send_keys("Where are you?\n")
         answered = ("const L = window.inspector.model().lines;"

@@ -3,6 +3,12 @@
 :func:`render_page` puts a model (:func:`uxo.report.model.build_model`) in the page; the live
 page (:mod:`uxo.report.live`) is the same page with no model in it, which it polls from the
 server that served it.
+
+The page opens fast whatever the size of the run (docs/inspector.md, *Measured*): the model is
+put in it in a compact form (:func:`compact_model`, which the page's script turns back into the
+model), in two parts. The first, before the script, is what the first draw needs (the timeline
+and the map); the second, after the script, is the transcript and the beliefs, which the page
+reads and draws once the first draw is on the screen.
 """
 
 from __future__ import annotations
@@ -13,12 +19,59 @@ import json
 from importlib import resources
 from typing import Any
 
-__all__ = ["render_page"]
+__all__ = ["FIRST", "compact_model", "render_page"]
+
+FIRST = ("title", "n", "t_end", "times", "lanes", "bars", "marks", "decisions", "scene",
+         "poses", "objects", "charges", "end")
+"""The keys of the model in the page's first part: what the timeline and the map need."""
 
 
 @functools.lru_cache(maxsize=4)
 def _asset(name: str) -> str:
     return resources.files("uxo.report").joinpath("assets", name).read_text(encoding="utf-8")
+
+
+def _runs(times: list[float]) -> list[float]:
+    """``times`` as ``[t, count, t, count, ...]``: the runs of equal times, in order."""
+    out: list[float] = []
+    for t in times:
+        if out and out[-2] == t:
+            out[-1] += 1
+        else:
+            out += [t, 1]
+    return out
+
+
+def _lines(lines: list[list[Any]]) -> dict[str, Any]:
+    """The transcript's lines ``[i, t, kind, text]`` as each distinct text once.
+
+    ``rows`` is ``[i, kind, text, i, kind, text, ...]``, ``kind`` and ``text`` indexes in
+    ``kinds`` and ``texts``; the time of a line is that of its record, ``times[i]``.
+    """
+    kinds: dict[str, int] = {}
+    texts: dict[str, int] = {}
+    rows: list[int] = []
+    for i, _t, kind, text in lines:
+        rows += [i, kinds.setdefault(kind, len(kinds)), texts.setdefault(text, len(texts))]
+    return {"kinds": list(kinds), "texts": list(texts), "rows": rows}
+
+
+def compact_model(model: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The model as the page holds it: its first part (:data:`FIRST`) and the rest.
+
+    Lossless: the page's script turns them back into ``model``. The times are run-length
+    coded (a long run has some 8 records a distinct time), the transcript's texts are each
+    given once (a mission repeats its few thousand sentences), and a line's time is dropped
+    when it is its record's (it always is in a model of :func:`build_model`).
+    """
+    first = {k: model[k] for k in FIRST if k in model}
+    first["times"] = {"runs": _runs(list(model["times"]))}
+    rest = {k: v for k, v in model.items() if k not in FIRST}
+    times = model["times"]
+    lines = model.get("lines", [])
+    if all(0 <= ln[0] < len(times) and ln[1] == times[ln[0]] for ln in lines):
+        rest["lines"] = _lines(lines)
+    return first, rest
 
 
 def _json_in_html(model: dict[str, Any]) -> str:
@@ -30,7 +83,9 @@ def _json_in_html(model: dict[str, Any]) -> str:
 def render_page(model: dict[str, Any] | None, *, live: bool = False, title: str = "") -> str:
     """The page; ``model`` embedded (``None``: polled from the server, ``live``)."""
     name = title or (model or {}).get("title") or "mind inspector"
-    data = "" if model is None else _json_in_html(model)
+    first, rest = ({}, {}) if model is None else compact_model(model)
+    data = "" if model is None else _json_in_html(first)
+    more = "" if model is None else _json_in_html(rest)
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
@@ -74,5 +129,6 @@ def render_page(model: dict[str, Any] | None, *, live: bool = False, title: str 
 <script type="application/json" id="model">{data}</script>
 <script>window.UXO_LIVE = {"true" if live else "false"};</script>
 <script>{_asset("inspector.js")}</script>
+<script type="application/json" id="model-rest">{more}</script>
 </body></html>
 """

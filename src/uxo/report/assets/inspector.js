@@ -45,8 +45,75 @@
   function cursorTime() { return cursorT; }
 
   // -------------------------------------------------------------------- the timeline
-  let xScale = 1, width = 800;
+  // The lanes, the axis, the decision lines and the cursor are SVG elements (a few hundred);
+  // the bars and the marks (thousands in a long run) are painted on a canvas under them, and
+  // found under the mouse by their coordinates (barAt, markAt), not as elements.
+  let xScale = 1, width = 800, drawn = null;
   function x(t) { return LEFT + t * xScale; }
+  function colours() {
+    const css = getComputedStyle(document.documentElement), c = {};
+    for (const v of ["done", "stop", "fail", "abort", "nogoal", "open", "percept", "input", "warning"]) {
+      c[v] = css.getPropertyValue("--" + v).trim() || "#888";
+    }
+    c.end = c.done;
+    return c;
+  }
+  function paintMarks(g, C) {  // the bars and the marks on the canvas; what was painted, counted
+    const count = { bars: 0, percept: 0, input: 0, warning: 0, stop: 0, resume: 0, fail: 0, abort: 0 };
+    const tEnd = M.t_end, h = LANE_H - 8;
+    g.lineWidth = 0.5;
+    for (let k = 0; k < M.bars.length; k++) {
+      const b = M.bars[k];
+      const t1 = b[3] === null ? tEnd : b[3];
+      const bx = x(b[2]), y = TOP + b[0] * LANE_H + 4, w = Math.max(1.5, (t1 - b[2]) * xScale);
+      g.fillStyle = C[b[6]] || C.nogoal;
+      g.fillRect(bx, y, w, h);
+      g.strokeStyle = "rgba(0,0,0,.25)"; g.lineWidth = 0.5;
+      g.strokeRect(bx, y, w, h);
+      if (b[7]) { g.strokeStyle = C.stop; g.lineWidth = 1.5; g.strokeRect(bx, y, w, h); }
+      count.bars++;
+    }
+    for (let k = 0; k < M.marks.length; k++) {
+      const [kind, lane, t] = M.marks[k];
+      const cx = x(t);
+      g.beginPath();
+      if (lane < 0) {
+        if (kind === "input") { g.moveTo(cx - 5, 4); g.lineTo(cx + 5, 4); g.lineTo(cx, 13); }
+        else { g.moveTo(cx, 4); g.lineTo(cx + 5, 13); g.lineTo(cx - 5, 13); }
+        g.closePath(); g.fillStyle = C[kind] || C.input; g.fill();
+      } else {
+        const y = TOP + lane * LANE_H;
+        if (kind === "percept") { g.arc(cx, y + LANE_H / 2, 3, 0, 2 * Math.PI); g.fillStyle = C.percept; g.fill(); }
+        else if (kind === "stop") { g.moveTo(cx - 4, y + 1); g.lineTo(cx + 4, y + 1); g.lineTo(cx, y + 7); g.closePath(); g.fillStyle = C.stop; g.fill(); }
+        else if (kind === "resume") { g.moveTo(cx, y + LANE_H - 7); g.lineTo(cx + 6, y + LANE_H - 3.5); g.lineTo(cx, y + LANE_H); g.closePath(); g.fillStyle = C.stop; g.fill(); }
+        else { g.moveTo(cx - 4, y + 2); g.lineTo(cx + 4, y + 10); g.moveTo(cx + 4, y + 2); g.lineTo(cx - 4, y + 10); g.strokeStyle = C[kind] || C.fail; g.lineWidth = 2.2; g.stroke(); }
+      }
+      if (kind in count) count[kind]++;
+    }
+    return count;
+  }
+  function barAt(px, py) {  // the bar under the point (px, py) of the timeline, or -1
+    const lane = Math.floor((py - TOP) / LANE_H), dy = py - TOP - lane * LANE_H;
+    if (lane < 0 || lane >= M.lanes.length || dy < 4 || dy > LANE_H - 4) return -1;
+    let best = -1;
+    for (let k = 0; k < M.bars.length; k++) {
+      const b = M.bars[k];
+      if (b[0] !== lane) continue;
+      const x0 = x(b[2]), x1 = x0 + Math.max(1.5, ((b[3] === null ? M.t_end : b[3]) - b[2]) * xScale);
+      if (px >= x0 - 0.5 && px <= x1 + 0.5) best = k;  // the last painted, on top
+    }
+    return best;
+  }
+  function markAt(px, py) {  // the mark nearest the point, within 6 pixels, or -1
+    let best = -1, dist = 6;
+    for (let k = 0; k < M.marks.length; k++) {
+      const [kind, lane, t] = M.marks[k];
+      const my = lane < 0 ? 8 : TOP + lane * LANE_H + (kind === "percept" ? LANE_H / 2 : kind === "resume" ? LANE_H - 3.5 : kind === "stop" ? 4 : 6);
+      const dd = Math.hypot(px - x(t), py - my);
+      if (dd <= dist) { dist = dd; best = k; }
+    }
+    return best;
+  }
   function drawTimeline() {
     const wrap = $("timeline-wrap");
     width = Math.max(400, (wrap.clientWidth || 900) * zoom);
@@ -54,11 +121,12 @@
     xScale = (width - LEFT - RIGHT) / span;
     const lanes = M.lanes, H = TOP + lanes.length * LANE_H + AXIS;
     const out = [];
-    out.push(`<svg xmlns="${NS}" id="timeline" width="${width}" height="${H}" data-lanes="${lanes.length}" data-bars="${M.bars.length}" data-decisions="${M.decisions.length}">`);
+    out.push(`<div id="timeline-box" style="position:relative;width:${width}px;height:${H}px">`);
+    out.push(`<canvas id="timeline-marks" width="1" height="1" style="position:absolute;left:0;top:0;width:${width}px;height:${H}px"></canvas>`);
+    out.push(`<svg xmlns="${NS}" id="timeline" width="${width}" height="${H}" data-lanes="${lanes.length}" data-bars="${M.bars.length}" data-decisions="${M.decisions.length}" style="position:absolute;left:0;top:0">`);
     lanes.forEach((name, n) => {
       const y = TOP + n * LANE_H;
-      out.push(`<g class="lane" data-lane="${esc(name)}"><rect class="lane-bg${n % 2 ? " odd" : ""}" x="0" y="${y}" width="${width}" height="${LANE_H}"/>` +
-        `<text class="lane-label" x="6" y="${y + 15}">${esc(name)}</text></g>`);
+      out.push(`<g class="lane" data-lane="${esc(name)}"><text class="lane-label" x="6" y="${y + 15}">${esc(name)}</text></g>`);
     });
     // the axis
     const step = niceStep(span / Math.max(2, (width - LEFT) / 90));
@@ -67,68 +135,63 @@
       out.push(`<line x1="${x(t)}" x2="${x(t)}" y1="${TOP + lanes.length * LANE_H}" y2="${H - 10}"/><text x="${x(t) + 2}" y="${H - 2}">${Math.round(t)} s</text>`);
     }
     out.push(`</g><text class="lane-label" x="6" y="14">told · warned</text>`);
-    const tEnd = M.t_end;
-    for (let k = 0; k < M.bars.length; k++) {
-      const b = M.bars[k];
-      const t1 = b[3] === null ? tEnd : b[3];
-      const y = TOP + b[0] * LANE_H + 4;
-      const w = Math.max(1.5, (t1 - b[2]) * xScale);
-      out.push(`<rect class="bar ${b[6]}${b[7] ? " resumed" : ""}" data-k="${k}" data-i="${b[4]}" x="${x(b[2]).toFixed(1)}" y="${y}" width="${w.toFixed(1)}" height="${LANE_H - 8}"/>`);
-    }
-    for (let k = 0; k < M.marks.length; k++) {
-      const [kind, lane, t, i] = M.marks[k];
-      const cx = x(t).toFixed(1);
-      const tip = `data-m="${k}" data-i="${i}"`;
-      if (lane < 0) {
-        const y = kind === "input" ? 4 : 4;
-        const shape = kind === "input" ? `M${cx - 5},${y} h10 l-5,9 z` : `M${cx},${y} l5,9 h-10 z`;
-        out.push(`<path class="mark ${kind}" ${tip} d="${shape}"/>`);
-        continue;
-      }
-      const y = TOP + lane * LANE_H;
-      if (kind === "percept") {
-        out.push(`<circle class="mark percept" ${tip} cx="${cx}" cy="${y + LANE_H / 2}" r="3"/>`);
-      } else if (kind === "stop") {
-        out.push(`<path class="mark stop" ${tip} d="M${cx - 4},${y + 1} h8 l-4,6 z"/>`);
-      } else if (kind === "resume") {
-        out.push(`<path class="mark resume" ${tip} d="M${cx},${y + LANE_H - 7} l6,3.5 l-6,3.5 z"/>`);
-      } else {
-        out.push(`<path class="mark ${kind} cross" ${tip} d="M${cx - 4},${y + 2} l8,8 m0,-8 l-8,8"/>`);
-      }
-    }
     const y2 = TOP + lanes.length * LANE_H;
     M.decisions.forEach((d, k) => {
       out.push(`<line class="decision" data-d="${k}" data-i="${d[1]}" x1="${x(d[0])}" x2="${x(d[0])}" y1="${TOP - 4}" y2="${y2}"/>`);
     });
-    out.push(`<line id="cursor" x1="0" x2="0" y1="0" y2="${y2}"/></svg>`);
+    out.push(`<line id="cursor" x1="0" x2="0" y1="0" y2="${y2}"/></svg></div>`);
     wrap.innerHTML = out.join("");
+    // the canvas: as sharp as the screen, within the size a canvas may have
+    const canvas = $("timeline-marks");
+    const ratio = Math.min(window.devicePixelRatio || 1, 32000 / width, 32000 / H);
+    canvas.width = Math.round(width * ratio); canvas.height = Math.round(H * ratio);
+    const g = canvas.getContext("2d");
+    g.setTransform(ratio, 0, 0, ratio, 0, 0);
+    const css = getComputedStyle(document.documentElement);
+    lanes.forEach((name, n) => {
+      g.fillStyle = n % 2 ? (css.getPropertyValue("--lane-odd").trim() || "#efefea") : (css.getPropertyValue("--lane").trim() || "#f6f6f2");
+      g.fillRect(0, TOP + n * LANE_H, width, LANE_H);
+    });
+    drawn = paintMarks(g, colours());
+    for (const [k, v] of Object.entries(drawn)) canvas.dataset[k] = String(v);
     const svg = $("timeline");
     let dragging = false;
+    const at = (ev) => { const r = svg.getBoundingClientRect(); return [ev.clientX - r.left, ev.clientY - r.top]; };
+    const hitOf = (ev) => {  // the record of what is under the mouse: a decision line, a mark, a bar
+      const ds = ev.target && ev.target.dataset;
+      if (ds && ds.i !== undefined) return Number(ds.i);
+      const [px, py] = at(ev);
+      const m = markAt(px, py);
+      if (m >= 0) return M.marks[m][3];
+      const b = barAt(px, py);
+      return b >= 0 ? M.bars[b][4] : null;
+    };
     const pick = (ev) => {
-      const r = svg.getBoundingClientRect();
-      const t = Math.max(0, (ev.clientX - r.left - LEFT) / xScale);
-      const hit = ev.target && ev.target.dataset && ev.target.dataset.i;
-      if (hit !== undefined && !dragging) setCursor(Number(hit));
+      const t = Math.max(0, (at(ev)[0] - LEFT) / xScale);
+      const hit = dragging ? null : hitOf(ev);
+      if (hit !== null) setCursor(hit);
       else setCursor(indexAtTime(t), { t });
     };
     svg.addEventListener("mousedown", (ev) => { pick(ev); dragging = true; });
-    svg.addEventListener("mouseover", (ev) => tip(ev.target, ev));
+    svg.addEventListener("mousemove", (ev) => { if (dragging) pick(ev); else tip(ev); });
     svg.addEventListener("mouseout", () => { $("tip").hidden = true; });
-    svg.addEventListener("mousemove", (ev) => { if (dragging) pick(ev); });
     window.addEventListener("mouseup", () => { dragging = false; });
   }
-  function tip(el, ev) {  // what a bar, a mark or a decision line is, under the mouse
-    const box = $("tip"), ds = el.dataset || {};
+  function tip(ev) {  // what a bar, a mark or a decision line is, under the mouse
+    const box = $("tip"), ds = (ev.target && ev.target.dataset) || {};
+    const r = $("timeline").getBoundingClientRect(), px = ev.clientX - r.left, py = ev.clientY - r.top;
     let text = null;
-    if (ds.k !== undefined && el.classList.contains("bar")) {
-      const b = M.bars[Number(ds.k)];
-      text = `${b[1]} (${M.lanes[b[0]]}): ${fmt(b[2])}–${b[3] === null ? "…" : fmt(b[3])} s, ${b[6]}${b[7] ? ", resumed" : ""}`;
-    } else if (ds.m !== undefined) {
-      const m = M.marks[Number(ds.m)];
-      text = `${m[0]} at ${fmt(m[2])} s: ${m[4]}`;
-    } else if (ds.d !== undefined) {
+    const m = ds.d === undefined ? markAt(px, py) : -1;
+    const k = ds.d === undefined && m < 0 ? barAt(px, py) : -1;
+    if (ds.d !== undefined) {
       const d = M.decisions[Number(ds.d)];
       text = `decision at ${fmt(d[0])} s: top ${d[3].join(", ")}${d[4].length ? "; stopped " + d[4].join(", ") : ""}`;
+    } else if (m >= 0) {
+      const mk = M.marks[m];
+      text = `${mk[0]} at ${fmt(mk[2])} s: ${mk[4]}`;
+    } else if (k >= 0) {
+      const b = M.bars[k];
+      text = `${b[1]} (${M.lanes[b[0]]}): ${fmt(b[2])}–${b[3] === null ? "…" : fmt(b[3])} s, ${b[6]}${b[7] ? ", resumed" : ""}`;
     }
     if (text === null) { box.hidden = true; return; }
     box.textContent = text;
@@ -388,33 +451,89 @@
     const j = dir > 0 ? k + 1 : (k >= 0 && M.decisions[k][1] === cursor ? k - 1 : k);
     if (j >= 0 && j < M.decisions.length) setCursor(M.decisions[j][1]);
   }
+  // The page holds the model in a compact form (uxo.report.page.compact_model), in two parts:
+  // the first (before this script) is what the timeline and the map need, drawn at once; the
+  // rest (after it: the transcript and the beliefs) is read and drawn once that is on screen.
+  function unpackTimes(times) {
+    if (Array.isArray(times)) return times;
+    const runs = times.runs, out = [];
+    for (let k = 0; k < runs.length; k += 2) for (let c = 0; c < runs[k + 1]; c++) out.push(runs[k]);
+    return out;
+  }
+  function unpackLines(lines, times) {
+    if (Array.isArray(lines)) return lines;
+    const rows = lines.rows, kinds = lines.kinds, texts = lines.texts, out = new Array(rows.length / 3);
+    for (let k = 0, n = 0; k < rows.length; k += 3, n++) out[n] = [rows[k], times[rows[k]], kinds[rows[k + 1]], texts[rows[k + 2]]];
+    return out;
+  }
+  function drawFirst(first) {  // the timeline and the map, at the last record
+    M = Object.assign({ lines: [], beliefs: [] }, first);
+    M.times = unpackTimes(first.times);
+    cursor = M.n - 1;
+    cursorT = cursor >= 0 ? M.times[cursor] : 0;
+    header();
+    drawTimeline();
+    drawCursor();
+    drawMap();
+  }
+  function drawRest(rest) {  // the transcript and the mind
+    Object.assign(M, rest);
+    M.lines = unpackLines(rest.lines || [], M.times);
+    M.beliefs = rest.beliefs || [];
+    drawTranscript();
+    setCursor(cursor);
+  }
   function start() {
+    const timing = { start: performance.now(), parse: 0, first: null, painted: null, ready: null, draw: 0 };
+    window.inspector = {
+      model: () => M, cursor: () => cursor, time: () => cursorT, setCursor,
+      setTime: (t) => setCursor(indexAtTime(t), { t }),
+      drawn: () => drawn, barAt, markAt, x: (t) => x(t),
+      parts: { draw: () => draw(M), lines: drawTranscript, timeline: drawTimeline, cursor: drawCursor, map: drawMap, mind: drawMind, transcript: markTranscript },
+      timing, ready: false,
+    };
     $("lines").addEventListener("click", (ev) => {
       const el = ev.target.closest(".line");
       if (el) setCursor(Number(el.dataset.i), { fromTranscript: true });
     });
     $("transcript").addEventListener("scroll", moreLines);
-    $("prev-decision").addEventListener("click", () => stepDecision(-1));
-    $("next-decision").addEventListener("click", () => stepDecision(1));
-    $("zoom").addEventListener("input", (ev) => { zoom = Number(ev.target.value); drawTimeline(); drawCursor(); });
-    document.addEventListener("keydown", keys);
-    window.addEventListener("resize", () => { drawTimeline(); drawCursor(); });
+    $("prev-decision").addEventListener("click", () => { if (M) stepDecision(-1); });
+    $("next-decision").addEventListener("click", () => { if (M) stepDecision(1); });
+    $("zoom").addEventListener("input", (ev) => { zoom = Number(ev.target.value); if (M) { drawTimeline(); drawCursor(); } });
+    document.addEventListener("keydown", (ev) => { if (M) keys(ev); });
+    window.addEventListener("resize", () => { if (M) { drawTimeline(); drawCursor(); } });
     const embedded = $("model");
-    const t0 = performance.now();
-    let t1 = t0;
-    if (embedded && embedded.textContent.trim()) {
-      const model = JSON.parse(embedded.textContent);
-      t1 = performance.now();
-      draw(model);
+    if (window.UXO_LIVE || !embedded || !embedded.textContent.trim()) {
+      timing.ready = performance.now();
+      window.inspector.ready = true;
+      if (window.UXO_LIVE) live();
+      return;
     }
-    const timing = { parse: t1 - t0, draw: performance.now() - t1, start: t0 };
-    if (window.UXO_LIVE) live();
-    window.inspector = {
-      model: () => M, cursor: () => cursor, time: () => cursorT, setCursor,
-      setTime: (t) => setCursor(indexAtTime(t), { t }),
-      parts: { draw: () => draw(M), lines: drawTranscript, timeline: drawTimeline, cursor: drawCursor, map: drawMap, mind: drawMind, transcript: markTranscript },
-      timing, ready: true,
+    let t = performance.now();
+    const first = JSON.parse(embedded.textContent);
+    timing.parse = performance.now() - t;
+    t = performance.now();
+    drawFirst(first);
+    timing.first = performance.now();
+    timing.draw = timing.first - t;
+    const rest = () => {
+      let t2 = performance.now();
+      const more = $("model-rest");
+      const r = more && more.textContent.trim() ? JSON.parse(more.textContent) : {};
+      timing.parse += performance.now() - t2;
+      t2 = performance.now();
+      drawRest(r);
+      timing.ready = performance.now();
+      timing.draw += timing.ready - t2;
+      window.inspector.ready = true;
     };
+    // after the frame that shows the first draw (a task queued from its animation frame runs
+    // once that frame is painted), and once the rest of the page is read
+    requestAnimationFrame(() => setTimeout(() => {
+      timing.painted = performance.now();
+      if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", rest);
+      else rest();
+    }, 0));
   }
 
   // -------------------------------------------------------------------- live
@@ -445,5 +564,5 @@
         .then((r) => r.json()).then((r) => { if (!r.ok) $("answers").textContent = r.error || "not taken"; poll(); });
     });
   }
-  if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", start); else start();
+  start();  // the elements it needs are before this script; the model's rest is read later
 })();
