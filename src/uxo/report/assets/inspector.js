@@ -241,6 +241,14 @@
     }
     return { k, x: px, y: py, h, battery, holding: p[6] };
   }
+  // The zones and their names are SVG elements; the objects, the charges and the blasts (a
+  // thousand or more in a big field), the robot's path and the robot are painted on a canvas
+  // over them, in the same coordinates (the SVG's viewBox, fitted to the box and centred).
+  const INK = {
+    uxo: "#ff8c1a", clutter: "#fff", dropped: "#b35900", edge: "#555", examined: "#000",
+    destroyed: "#aaa", path: "rgba(21,101,192,.8)", fail: "#c62828", dud: "#999",
+    robot: "#0d47a1", holding: "#ff6f00",
+  };
   function drawMap() {
     const box = $("map-view");
     const S = M.scene;
@@ -259,6 +267,32 @@
       const role = ["field", "parking", "recharge", "drop-off", "safe"].includes(z.role) ? z.role : "other";
       out.push(`<rect class="zone ${role}" x="${a}" y="${b}" width="${c - a}" height="${d - b}"><title>${esc(z.name)} (${esc(z.role)})</title></rect>`);
     }
+    out.push(`</g>`);
+    for (const z of S.zones) {
+      const size = Math.min(unit * 10, (z.area[3] - z.area[1]) * 0.45, (z.area[2] - z.area[0]) / 8);
+      out.push(`<text class="zone-label" x="${z.area[0] + size * 0.3}" y="${-z.area[3] + size * 1.1}" font-size="${size}">${esc(z.name)} · ${esc(z.role)}</text>`);
+    }
+    out.push(`</svg><canvas id="map-marks" width="1" height="1"></canvas>`);
+    box.innerHTML = out.join("");
+    const rob = robotAt();
+    paintMap(S, vb, unit, rob);
+    $("robot-state").textContent = rob
+      ? `robot at (${fmt(rob.x)}, ${fmt(rob.y)}), heading ${Math.round(rob.h)}°` +
+        (rob.battery !== null && rob.battery !== undefined ? `, battery ${fmt(rob.battery)}` : "") +
+        (rob.holding ? `, holding a ${rob.holding}` : "")
+      : "";
+  }
+  function paintMap(S, vb, unit, rob) {  // the canvas of the map; what was painted, counted
+    const canvas = $("map-marks"), svg = canvas.previousElementSibling;
+    const W = svg.clientWidth || 300, H = svg.clientHeight || 300;
+    const ratio = window.devicePixelRatio || 1;
+    canvas.width = Math.round(W * ratio); canvas.height = Math.round(H * ratio);
+    const g = canvas.getContext("2d");
+    // the viewBox fitted and centred (preserveAspectRatio xMidYMid meet), y up (scale(1,-1))
+    const k = Math.min(W / vb[2], H / vb[3]);
+    const ox = (W - vb[2] * k) / 2 - vb[0] * k, oy = (H - vb[3] * k) / 2 - vb[1] * k;
+    g.setTransform(ratio * k, 0, 0, -ratio * k, ratio * ox, ratio * oy);
+    const px = 1 / k;  // a screen pixel, in the map's units
     // objects as they were at the cursor
     const state = new Map();
     for (const o of S.objects) state.set(o.id, { kind: o.kind, x: o.at[0], y: o.at[1], where: o.where, examined: false });
@@ -267,49 +301,55 @@
       const o = state.get(c[1]);
       if (o) { o.x = c[2]; o.y = c[3]; o.where = c[4]; o.examined = c[5]; }
     }
+    const count = { objects: 0, destroyed: 0, armed: 0, blasts: 0, path: 0, robot: 0 };
     const r = Math.max(unit * 2.2, 0.5);
     for (const o of state.values()) {
       if (o.where === "gripper") continue;
-      const cls = `obj ${o.kind}${o.examined ? " examined" : ""}${o.where !== "field" ? " " + o.where : ""}`;
+      g.beginPath();
       if (o.where === "destroyed") {
-        out.push(`<path class="${cls}" d="M${o.x - r},${o.y - r} l${2 * r},${2 * r} m0,${-2 * r} l${-2 * r},${2 * r}"/>`);
+        g.moveTo(o.x - r, o.y - r); g.lineTo(o.x + r, o.y + r); g.moveTo(o.x + r, o.y - r); g.lineTo(o.x - r, o.y + r);
+        g.strokeStyle = INK.destroyed; g.lineWidth = 0.7 * px; g.stroke();
+        count.destroyed++;
       } else {
-        out.push(`<circle class="${cls}" cx="${o.x}" cy="${o.y}" r="${r}"/>`);
+        g.arc(o.x, o.y, r, 0, 2 * Math.PI);
+        g.fillStyle = o.where === "drop-off" ? INK.dropped : (o.kind === "uxo" ? INK.uxo : INK.clutter);
+        g.fill();
+        g.strokeStyle = o.examined ? INK.examined : INK.edge; g.lineWidth = (o.examined ? 1.4 : 0.7) * px;
+        g.stroke();
       }
+      count.objects++;
     }
     // charges and blasts
     const T = cursorTime();
     for (const c of M.charges) {
       if (c[0] > cursor) continue;
       const rad = c[5] !== null ? c[5] : S.blast_radius;
+      g.beginPath(); g.arc(c[2], c[3], rad, 0, 2 * Math.PI);
       if (c[1] === null || c[1] > cursor) {
-        out.push(`<circle class="armed" cx="${c[2]}" cy="${c[3]}" r="${rad}"/>`);
+        g.setLineDash([4 * px, 3 * px]); g.strokeStyle = INK.fail; g.lineWidth = px; g.stroke(); g.setLineDash([]);
+        count.armed++;
       } else {
-        const recent = T - M.times[c[1]] < 30 ? " recent" : "";
-        out.push(`<circle class="blast${c[4] ? " dud" : ""}${recent}" cx="${c[2]}" cy="${c[3]}" r="${rad}"/>`);
+        const colour = c[4] ? INK.dud : INK.fail;
+        g.globalAlpha = T - M.times[c[1]] < 30 ? 0.3 : 0.08; g.fillStyle = colour; g.fill();
+        g.globalAlpha = 0.3; g.strokeStyle = colour; g.lineWidth = px; g.stroke(); g.globalAlpha = 1;
+        count.blasts++;
       }
     }
-    const rob = robotAt();
-    if (rob) {
-      const pts = [];
-      for (let k = 0; k <= rob.k; k++) pts.push(`${M.poses[k][2]},${M.poses[k][3]}`);
-      pts.push(`${rob.x},${rob.y}`);
-      out.push(`<polyline class="path" points="${pts.join(" ")}"/>`);
-      const s = unit * 7;
-      out.push(`<path class="robot${rob.holding ? " holding" : ""}" transform="translate(${rob.x},${rob.y}) rotate(${rob.h})" d="M${s},0 L${-s * 0.7},${s * 0.6} L${-s * 0.7},${-s * 0.6} z"/>`);
+    if (rob) {  // the robot's path so far
+      g.beginPath();
+      g.moveTo(M.poses[0][2], M.poses[0][3]);
+      for (let n = 1; n <= rob.k; n++) g.lineTo(M.poses[n][2], M.poses[n][3]);
+      g.lineTo(rob.x, rob.y);
+      g.strokeStyle = INK.path; g.lineWidth = 1.2 * px; g.stroke();
+      count.path = rob.k + 2;
+      const s = unit * 7;  // the robot, pointing where it heads
+      g.save(); g.translate(rob.x, rob.y); g.rotate(rob.h * Math.PI / 180);
+      g.beginPath(); g.moveTo(s, 0); g.lineTo(-s * 0.7, s * 0.6); g.lineTo(-s * 0.7, -s * 0.6); g.closePath();
+      g.fillStyle = rob.holding ? INK.holding : INK.robot; g.fill();
+      g.strokeStyle = "#fff"; g.lineWidth = px; g.stroke(); g.restore();
+      count.robot = 1;
     }
-    out.push(`</g>`);
-    for (const z of S.zones) {
-      const size = Math.min(unit * 10, (z.area[3] - z.area[1]) * 0.45, (z.area[2] - z.area[0]) / 8);
-      out.push(`<text class="zone-label" x="${z.area[0] + size * 0.3}" y="${-z.area[3] + size * 1.1}" font-size="${size}">${esc(z.name)} · ${esc(z.role)}</text>`);
-    }
-    out.push(`</svg>`);
-    box.innerHTML = out.join("");
-    $("robot-state").textContent = rob
-      ? `robot at (${fmt(rob.x)}, ${fmt(rob.y)}), heading ${Math.round(rob.h)}°` +
-        (rob.battery !== null && rob.battery !== undefined ? `, battery ${fmt(rob.battery)}` : "") +
-        (rob.holding ? `, holding a ${rob.holding}` : "")
-      : "";
+    for (const [name, v] of Object.entries(count)) canvas.dataset[name] = String(v);
   }
 
   // -------------------------------------------------------------------- the mind
@@ -501,7 +541,7 @@
     $("next-decision").addEventListener("click", () => { if (M) stepDecision(1); });
     $("zoom").addEventListener("input", (ev) => { zoom = Number(ev.target.value); if (M) { drawTimeline(); drawCursor(); } });
     document.addEventListener("keydown", (ev) => { if (M) keys(ev); });
-    window.addEventListener("resize", () => { if (M) { drawTimeline(); drawCursor(); } });
+    window.addEventListener("resize", () => { if (M) { drawTimeline(); drawCursor(); drawMap(); } });
     const embedded = $("model");
     if (window.UXO_LIVE || !embedded || !embedded.textContent.trim()) {
       timing.ready = performance.now();
