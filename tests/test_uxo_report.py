@@ -504,3 +504,55 @@ def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_e
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+def _big_mission_page(n_objects: int) -> tuple[str, dict[str, Any]]:
+    """The page (and model) of "Clear the field." on a generated field, with --inspect's records."""
+    from uxo.mission import Mission
+    from uxo.report.recorder import InspectorRecorder
+    from uxo.world.generate import generate_field
+
+    out: list[str] = []
+    sink = lambda r: out.append(json.dumps(r))  # noqa: E731 (the mission's and the recorder's)
+    mission = Mission(generate_field(n_objects), line=lambda kind, text: None, events=sink)
+    InspectorRecorder(mission, sink).install()
+    mission.run(["Clear the field."])
+    model = build_model(parse_log("\n".join(out)), title=f"{n_objects} objects")
+    return render_page(model), model
+
+
+FIRST_DRAW_MS = 1000.0
+"""The bound on opening the page of a 1,000-object mission: the issue's "under 1 s".
+
+Measured as the best of three loads (the page's own clock, from the navigation's start to
+the first task after the animation frame that shows the timeline and the map): on this
+2-core machine shared with other test suites, a load's wall time is the page's work plus
+the time the neighbours had the cores, and the best of three is the page's. It takes 0.15 to
+0.3 s idle, 0.5 to 1.0 s with the browser's CPU slowed four times (docs/inspector.md).
+"""
+
+
+@pytest.mark.slow  # a 1,000-object mission (about 8 s of CPU), then three loads of its page
+def test_the_page_of_a_1000_object_mission_draws_its_timeline_and_map_in_under_a_second(
+        browser: Any, tmp_path: Path) -> None:
+    html, model = _big_mission_page(1000)
+    assert model["n"] > 30_000 and len(model["bars"]) > 2_000
+    page = tmp_path / "big.html"
+    page.write_text(html, encoding="utf-8")
+    painted = []
+    for _ in range(3):
+        browser.get("about:blank")
+        browser.get(page.as_uri())
+        assert _wait(browser, "return window.inspector && window.inspector.ready", seconds=60)
+        timing = browser.execute_script("return window.inspector.timing")
+        assert timing["first"] <= timing["painted"] <= timing["ready"]
+        painted.append(timing["painted"])
+    # what the first draw painted: every bar, every object still on the ground or dropped
+    assert _painted(browser)["bars"] == len(model["bars"])
+    on_map = int(browser.execute_script(
+        "return Number(document.getElementById('map-marks').dataset.objects)"))
+    assert 0 < on_map <= 1000
+    # the page's elements do not grow with the run (the timeline's and the map's thousands of
+    # marks are painted): a load-independent measure of what the first draw costs
+    assert browser.execute_script("return document.getElementsByTagName('*').length") < 1000
+    assert min(painted) < FIRST_DRAW_MS, painted
