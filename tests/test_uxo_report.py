@@ -544,6 +544,9 @@ def test_the_page_of_a_1000_object_mission_draws_its_timeline_and_map_in_under_a
         browser.get("about:blank")
         browser.get(page.as_uri())
         assert _wait(browser, "return window.inspector && window.inspector.ready", seconds=60)
+        # the page's elements do not grow with the run (the timeline's and the map's thousands
+        # of marks are painted): a load-independent measure of what the first draw costs
+        assert browser.execute_script("return document.getElementsByTagName('*').length") < 1000
         timing = browser.execute_script("return window.inspector.timing")
         assert timing["first"] <= timing["painted"] <= timing["ready"]
         painted.append(timing["painted"])
@@ -552,7 +555,4 @@ def test_the_page_of_a_1000_object_mission_draws_its_timeline_and_map_in_under_a
     on_map = int(browser.execute_script(
         "return Number(document.getElementById('map-marks').dataset.objects)"))
     assert 0 < on_map <= 1000
-    # the page's elements do not grow with the run (the timeline's and the map's thousands of
-    # marks are painted): a load-independent measure of what the first draw costs
-    assert browser.execute_script("return document.getElementsByTagName('*').length") < 1000
     assert min(painted) < FIRST_DRAW_MS, painted
