@@ -369,6 +369,11 @@ def _a_bar_is_painted_and_found_where_it_is(driver: Any) -> None:
     assert "#" + "".join(f"{v:02x}" for v in rgb) == want.lower()
 
 
+def _model_in_page(driver: Any) -> Any:
+    """The model as the page's script rebuilt it from the page's compact form."""
+    return json.loads(driver.execute_script("return JSON.stringify(window.inspector.model())"))
+
+
 def _beliefs_shown(driver: Any) -> set[str]:
     texts = driver.execute_script(
         "return [...document.querySelectorAll('#beliefs li:not(.empty), #policies li:not(.empty)')]"
@@ -387,6 +392,7 @@ def test_the_page_of_each_appendix_a_run_and_a_fault_shows_what_its_log_implies(
         assert main(["report", str(log), "-o", str(page)]) == 0
         browser.get(page.as_uri())
         assert _wait(browser, "return window.inspector && window.inspector.ready")
+        assert _model_in_page(browser) == json.loads(json.dumps(build_model(records, log.name)))
         modalities = {r.get("modality") or "other" for r in records if r["type"] == "act"}
         assert _count(browser, "#timeline .lane") == len(set(LANES) | modalities)
         painted = _painted(browser)
@@ -550,6 +556,7 @@ def test_the_page_of_a_1000_object_mission_draws_its_timeline_and_map_in_under_a
         timing = browser.execute_script("return window.inspector.timing")
         assert timing["first"] <= timing["painted"] <= timing["ready"]
         painted.append(timing["painted"])
+    assert _model_in_page(browser) == json.loads(json.dumps(model))  # its compact form, lossless
     # what the first draw painted: every bar, every object still on the ground or dropped
     assert _painted(browser)["bars"] == len(model["bars"])
     on_map = int(browser.execute_script(

@@ -56,20 +56,52 @@ def _lines(lines: list[list[Any]]) -> dict[str, Any]:
     return {"kinds": list(kinds), "texts": list(texts), "rows": rows}
 
 
+def _poses(poses: list[list[Any]]) -> dict[str, Any]:
+    """The robot's poses ``[i, t, x, y, heading, battery, holding, to_x, to_y, until, turn_to]``.
+
+    ``rows`` is ``[i, x, y, heading, battery, holding, ...]`` (``holding`` an index in
+    ``holding``, -1 for none), ``moving`` is ``[row, to_x, to_y, until, turn_to, ...]`` for
+    the poses of a drive or a turn; the time of a pose is that of its record.
+    """
+    held: dict[str, int] = {}
+    rows: list[Any] = []
+    moving: list[Any] = []
+    for n, (i, _t, x, y, h, battery, holding, to_x, to_y, until, turn) in enumerate(poses):
+        rows += [i, x, y, h, battery, -1 if holding is None else held.setdefault(holding, len(held))]
+        if to_x is not None or to_y is not None or until is not None or turn is not None:
+            moving += [n, to_x, to_y, until, turn]
+    return {"rows": rows, "holding": list(held), "moving": moving}
+
+
+def _at_their_times(rows: list[list[Any]], times: list[float]) -> bool:
+    """Whether each row ``[i, t, ...]`` is at the time of its record ``i``."""
+    return all(isinstance(r[0], int) and 0 <= r[0] < len(times) and r[1] == times[r[0]]
+               for r in rows)
+
+
 def compact_model(model: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """The model as the page holds it: its first part (:data:`FIRST`) and the rest.
 
     Lossless: the page's script turns them back into ``model``. The times are run-length
     coded (a long run has some 8 records a distinct time), the transcript's texts are each
-    given once (a mission repeats its few thousand sentences), and a line's time is dropped
-    when it is its record's (it always is in a model of :func:`build_model`).
+    given once (a mission repeats its few thousand sentences), the poses' empty fields are
+    left out, a line's or a pose's time is dropped when it is its record's (it always is in a
+    model of :func:`build_model`), and the decisions' mind records go with the rest.
     """
-    first = {k: model[k] for k in FIRST if k in model}
-    first["times"] = {"runs": _runs(list(model["times"]))}
-    rest = {k: v for k, v in model.items() if k not in FIRST}
     times = model["times"]
+    first = {k: model[k] for k in FIRST if k in model}
+    first["times"] = {"runs": _runs(list(times))}
+    poses = model.get("poses", [])
+    if _at_their_times(poses, times) and all(p[6] is None or isinstance(p[6], str)
+                                             for p in poses):
+        first["poses"] = _poses(poses)
+    # a decision's mind record is the mind panel's, drawn with the rest
+    decisions = model.get("decisions", [])
+    first["decisions"] = [[*d[:6], None] for d in decisions]
+    rest = {k: v for k, v in model.items() if k not in FIRST}
+    rest["minds"] = [d[6] for d in decisions]
     lines = model.get("lines", [])
-    if all(0 <= ln[0] < len(times) and ln[1] == times[ln[0]] for ln in lines):
+    if _at_their_times(lines, times):
         rest["lines"] = _lines(lines)
     return first, rest
 

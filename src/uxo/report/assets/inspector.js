@@ -506,9 +506,23 @@
     for (let k = 0, n = 0; k < rows.length; k += 3, n++) out[n] = [rows[k], times[rows[k]], kinds[rows[k + 1]], texts[rows[k + 2]]];
     return out;
   }
+  function unpackPoses(poses, times) {
+    if (Array.isArray(poses)) return poses;
+    const rows = poses.rows, held = poses.holding, mv = poses.moving, out = new Array(rows.length / 6);
+    for (let k = 0, n = 0; k < rows.length; k += 6, n++) {
+      out[n] = [rows[k], times[rows[k]], rows[k + 1], rows[k + 2], rows[k + 3], rows[k + 4],
+        rows[k + 5] < 0 ? null : held[rows[k + 5]], null, null, null, null];
+    }
+    for (let k = 0; k < mv.length; k += 5) {
+      const p = out[mv[k]];
+      p[7] = mv[k + 1]; p[8] = mv[k + 2]; p[9] = mv[k + 3]; p[10] = mv[k + 4];
+    }
+    return out;
+  }
   function drawFirst(first) {  // the timeline and the map, at the last record
     M = Object.assign({ lines: [], beliefs: [] }, first);
     M.times = unpackTimes(first.times);
+    M.poses = unpackPoses(first.poses || [], M.times);
     cursor = M.n - 1;
     cursorT = cursor >= 0 ? M.times[cursor] : 0;
     header();
@@ -517,7 +531,9 @@
     drawMap();
   }
   function drawRest(rest) {  // the transcript and the mind
-    Object.assign(M, rest);
+    const { minds, ...more } = rest;
+    Object.assign(M, more);
+    if (minds) M.decisions.forEach((d, k) => { d[6] = minds[k] === undefined ? null : minds[k]; });
     M.lines = unpackLines(rest.lines || [], M.times);
     M.beliefs = rest.beliefs || [];
     drawTranscript();
