@@ -363,10 +363,17 @@ def _a_bar_is_painted_and_found_where_it_is(driver: Any) -> None:
         const d = c.getContext('2d').getImageData(Math.round(px * r), Math.round(py * r), 1, 1);
         const want = getComputedStyle(document.documentElement)
           .getPropertyValue('--' + (b[6] === 'end' ? 'done' : b[6])).trim();
-        return [k, I.barAt(px, py), [...d.data].slice(0, 3), want];""")
-    k, hit, rgb, want = found
+        return [k, I.barAt(px, py), [...d.data].slice(0, 3), want, px, py, b[1]];""")
+    k, hit, rgb, want, px, py, act = found
     assert hit == k
     assert "#" + "".join(f"{v:02x}" for v in rgb) == want.lower()
+    # the mouse over it: what it is, in the tip
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    svg = driver.find_element("css selector", "#timeline")
+    ActionChains(driver).move_to_element_with_offset(
+        svg, int(px - svg.size["width"] / 2), int(py - svg.size["height"] / 2)).perform()
+    assert driver.find_element("css selector", "#tip").text.startswith(f"{act} (")
 
 
 def _model_in_page(driver: Any) -> Any:
