@@ -243,7 +243,8 @@ def test_the_page_is_one_file_that_asks_nothing_of_the_network(tmp_path: Path) -
 def test_text_of_the_log_cannot_close_the_pages_script() -> None:
     log = json.dumps({"t": 0, "type": "input", "text": "</script><script>alert(1)</script>"})
     page = render_page(build_model(parse_log(log)))
-    assert page.count("</script>") == 3  # the model's, the live flag's and the script's own
+    # the model's two parts', the live flag's and the script's own
+    assert page.count("</script>") == 4
 
 
 @pytest.mark.slow  # matplotlib's import and first figure (about 3 s)
@@ -343,6 +344,43 @@ def _count(driver: Any, selector: str) -> int:
     return int(driver.execute_script(f"return document.querySelectorAll({selector!r}).length"))
 
 
+def _painted(driver: Any) -> dict[str, int]:
+    """What the timeline's canvas says it painted: bars, and marks by kind."""
+    return {k: int(v) for k, v in driver.execute_script(
+        "return {...document.getElementById('timeline-marks').dataset}").items()}
+
+
+def _a_bar_is_painted_and_found_where_it_is(driver: Any) -> None:
+    """The middle of the longest bar: painted in its colour, and the bar under the mouse there."""
+    found = driver.execute_script("""
+        const M = window.inspector.model(), I = window.inspector;
+        let k = 0;
+        M.bars.forEach((b, n) => { if ((b[3] ?? M.t_end) - b[2] > (M.bars[k][3] ?? M.t_end)
+                                        - M.bars[k][2]) k = n; });
+        const b = M.bars[k], t1 = b[3] ?? M.t_end;
+        const px = (I.x(b[2]) + I.x(t1)) / 2, py = 22 + b[0] * 24 + 7;
+        const c = document.getElementById('timeline-marks'), r = c.width / c.clientWidth;
+        const d = c.getContext('2d').getImageData(Math.round(px * r), Math.round(py * r), 1, 1);
+        const want = getComputedStyle(document.documentElement)
+          .getPropertyValue('--' + (b[6] === 'end' ? 'done' : b[6])).trim();
+        return [k, I.barAt(px, py), [...d.data].slice(0, 3), want, px, py, b[1]];""")
+    k, hit, rgb, want, px, py, act = found
+    assert hit == k
+    assert "#" + "".join(f"{v:02x}" for v in rgb) == want.lower()
+    # the mouse over it: what it is, in the tip
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    svg = driver.find_element("css selector", "#timeline")
+    ActionChains(driver).move_to_element_with_offset(
+        svg, int(px - svg.size["width"] / 2), int(py - svg.size["height"] / 2)).perform()
+    assert driver.find_element("css selector", "#tip").text.startswith(f"{act} (")
+
+
+def _model_in_page(driver: Any) -> Any:
+    """The model as the page's script rebuilt it from the page's compact form."""
+    return json.loads(driver.execute_script("return JSON.stringify(window.inspector.model())"))
+
+
 def _beliefs_shown(driver: Any) -> set[str]:
     texts = driver.execute_script(
         "return [...document.querySelectorAll('#beliefs li:not(.empty), #policies li:not(.empty)')]"
@@ -361,13 +399,17 @@ def test_the_page_of_each_appendix_a_run_and_a_fault_shows_what_its_log_implies(
         assert main(["report", str(log), "-o", str(page)]) == 0
         browser.get(page.as_uri())
         assert _wait(browser, "return window.inspector && window.inspector.ready")
+        assert _model_in_page(browser) == json.loads(json.dumps(build_model(records, log.name)))
         modalities = {r.get("modality") or "other" for r in records if r["type"] == "act"}
         assert _count(browser, "#timeline .lane") == len(set(LANES) | modalities)
-        assert _count(browser, "#timeline rect.bar") == starts(records)
+        painted = _painted(browser)
+        assert painted["bars"] == starts(records)
         assert _count(browser, "#timeline line.decision") == sum(
             1 for r in records if r["type"] == "decision")
-        assert _count(browser, "#timeline .mark.percept") == sum(
-            1 for r in records if r["type"] == "percept")
+        assert painted["percept"] == sum(1 for r in records if r["type"] == "percept")
+        assert painted["stop"] == sum(
+            1 for r in records if r["type"] == "act" and r["phase"] == "stop")
+        _a_bar_is_painted_and_found_where_it_is(browser)
         assert _count(browser, "#map-view .zone") == 4
         # the cursor on a line of the transcript: the beliefs of the log at that record
         lines = browser.find_elements("css selector", "#lines .line")
@@ -414,8 +456,9 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         assert url is not None, line
         browser.get(url.group(0))
         assert _wait(browser, "return window.inspector && window.inspector.model() && "
-                              "document.querySelectorAll('#timeline rect.bar').length > 0")
-        first = _count(browser, "#timeline rect.bar")
+                              "(window.inspector.model().bars || []).length > 0 && "
+                              "window.inspector.drawn() !== null")
+        first = _painted(browser)["bars"]
         assert _count(browser, "#map-view .zone") == 4
         box = browser.find_element("css selector", "#say")
         box.send_keys("Where are you?\n")
@@ -424,7 +467,7 @@ def test_the_live_page_follows_a_running_mission_and_answers_what_it_is_told(
         assert _wait(browser, "return /I am /.test(document.getElementById('answers').textContent)")
         assert _wait(
             browser,
-            f"return document.querySelectorAll('#timeline rect.bar').length > {first}",
+            f"return Number(document.getElementById('timeline-marks').dataset.bars) > {first}",
             seconds=20,
         )
         browser.save_screenshot(str(tmp_path / "live.png"))
@@ -453,7 +496,8 @@ def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_e
         assert url is not None, line
         browser.get(url.group(0))
         assert _wait(browser, "return window.inspector && window.inspector.model() && "
-                              "document.querySelectorAll('#timeline rect.bar').length > 0")
+                              "(window.inspector.model().bars || []).length > 0 && "
+                              "window.inspector.drawn() !== null")
         told = time.monotonic()
         browser.find_element("css selector", "#say").send_keys("Where are you?\n")
         answered = ("const L = window.inspector.model().lines;"
@@ -473,3 +517,58 @@ def test_a_sentence_told_in_the_page_of_a_run_is_heard_at_once_not_at_the_next_e
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+def _big_mission_page(n_objects: int) -> tuple[str, dict[str, Any]]:
+    """The page (and model) of "Clear the field." on a generated field, with --inspect's records."""
+    from uxo.mission import Mission
+    from uxo.report.recorder import InspectorRecorder
+    from uxo.world.generate import generate_field
+
+    out: list[str] = []
+    sink = lambda r: out.append(json.dumps(r))  # noqa: E731 (the mission's and the recorder's)
+    mission = Mission(generate_field(n_objects), line=lambda kind, text: None, events=sink)
+    InspectorRecorder(mission, sink).install()
+    mission.run(["Clear the field."])
+    model = build_model(parse_log("\n".join(out)), title=f"{n_objects} objects")
+    return render_page(model), model
+
+
+FIRST_DRAW_MS = 1000.0
+"""The bound on opening the page of a 1,000-object mission: the issue's "under 1 s".
+
+Measured as the best of three loads, or of up to five while none is under the bound (the
+page's own clock, from the navigation's start to the first task after the animation frame
+that shows the timeline and the map): on this 2-core machine shared with other test suites,
+a load's wall time is the page's work plus the time the neighbours had the cores, and the
+best load is the page's. It takes 0.15 to 0.5 s at a load average of 3 to 4.5, about 1 s
+with the browser's CPU slowed four times (docs/inspector.md); the page before took 6,450
+elements and, slowed four times, 1.7 to 3.9 s.
+"""
+
+
+@pytest.mark.slow  # a 1,000-object mission (about 8 s of CPU), then three to five loads of its page
+def test_the_page_of_a_1000_object_mission_draws_its_timeline_and_map_in_under_a_second(
+        browser: Any, tmp_path: Path) -> None:
+    html, model = _big_mission_page(1000)
+    assert model["n"] > 30_000 and len(model["bars"]) > 2_000
+    page = tmp_path / "big.html"
+    page.write_text(html, encoding="utf-8")
+    painted: list[float] = []
+    while len(painted) < 5 and (len(painted) < 3 or min(painted) >= FIRST_DRAW_MS):
+        browser.get("about:blank")
+        browser.get(page.as_uri())
+        assert _wait(browser, "return window.inspector && window.inspector.ready", seconds=60)
+        # the page's elements do not grow with the run (the timeline's and the map's thousands
+        # of marks are painted): a load-independent measure of what the first draw costs
+        assert browser.execute_script("return document.getElementsByTagName('*').length") < 1000
+        timing = browser.execute_script("return window.inspector.timing")
+        assert timing["first"] <= timing["painted"] <= timing["ready"]
+        painted.append(timing["painted"])
+    assert _model_in_page(browser) == json.loads(json.dumps(model))  # its compact form, lossless
+    # what the first draw painted: every bar, every object still on the ground or dropped
+    assert _painted(browser)["bars"] == len(model["bars"])
+    on_map = int(browser.execute_script(
+        "return Number(document.getElementById('map-marks').dataset.objects)"))
+    assert 0 < on_map <= 1000
+    assert min(painted) < FIRST_DRAW_MS, painted
