@@ -6,7 +6,6 @@ one instant (issue 16, item 3).
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Any
 
@@ -146,11 +145,14 @@ ITERATE = (
 
 
 def test_an_act_its_own_plan_performs_again_with_nothing_changed_is_given_up_at_once() -> None:
-    began = time.perf_counter()
-    found = warnings(session_run(LOOP))
-    assert found == ["gave up A: its plan performs it again, in the same instant, with no belief "
-                     "changed since: it would go on for ever"]
-    assert time.perf_counter() - began < 2.0  # not 100 000 acts first
+    # With the bound on acts in one instant at 50, a loop found only by the bound would say
+    # "50 acts were performed in one instant"; found at once, it is named for what it is.
+    records: list[Record] = []
+    Session(records.append, max_steps=50).run_text(LOOP, "k.snepslog")
+    assert warnings(records) == [
+        "gave up A: its plan performs it again, in the same instant, with no belief "
+        "changed since: it would go on for ever"
+    ]
 
 
 def test_a_sniterate_whose_round_cannot_withdraw_its_condition_is_given_up_after_one_round(
