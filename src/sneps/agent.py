@@ -45,9 +45,11 @@ from .english import (
     NotUnderstood,
     Perform,
     Reporter,
+    ResumeCommand,
     StopCommand,
     Tell,
     answer,
+    join_and,
     sentence,
     understand,
 )
@@ -207,6 +209,7 @@ class Agent(Recording):
         self._unbegun: set[Term] = set()  # commands given for which no act has started yet
         self._open: dict[int, Task] = {}  # the tasks not ended yet
         self._gave_up: set[int] = set()  # those open when a task was given up
+        self._stopped: list[Task] = []  # the tasks the last "Stop." gave up ("Continue.")
         self._logged: set[Term] = set()
         self._timed_left = 0
         self._cut_at: float | None = None  # when the next event was, if the time limit cut the run
@@ -263,8 +266,11 @@ class Agent(Recording):
             reply = needless
         elif isinstance(u, Perform):
             self._command(u.act, text, urgent=u.urgent)
+            reply = self._unreported(u.act, words)
         elif isinstance(u, StopCommand):
             reply = self.stop()
+        elif isinstance(u, ResumeCommand):
+            self.resume()
         elif isinstance(u, Tell):
             refusal = self._contradicted_priority(u.terms)
             if refusal is not None:
@@ -322,8 +328,39 @@ class Agent(Recording):
         """"Stop.": give up every task under way. Returns the reply."""
         if self.executive.idle() and not self.executive.standing_policies():
             return "I am not doing anything."  # nothing to stop, nothing given up
+        self._stopped = sorted(self._open.values(), key=lambda t: t.number)
         self.executive.stop_everything()
         return "I stopped."
+
+    def resume(self) -> list[Task]:
+        """"Continue.": command again the tasks the last "Stop." gave up, in their order.
+
+        Each is a new :class:`Task` of the same act, planned afresh from what is believed
+        now (what was done already is not done again: a cascade skips an act whose goal
+        holds). The reply is said first (with nothing stopped, that there is nothing to
+        continue). Returns the new tasks.
+        """
+        stopped, self._stopped = self._stopped, []
+        if not stopped:
+            busy = not self.executive.idle()
+            self._say("Nothing was stopped: I am going on with what I am doing." if busy
+                      else "Nothing was stopped, so there is nothing to continue.")
+            return []
+        said = [d for t in stopped if (d := self.words().describe_command(t.act)) is not None]
+        self._say(sentence("I am going on: I will " + join_and(said)) if said
+                  else "I am going on.")
+        return [self._command(t.act, t.text) for t in stopped]
+
+    def _unreported(self, act: Term, words: Lexicon) -> str | None:
+        """Return the reply to a command of the body's that no report says; None for others.
+
+        "Wait 10 seconds.": "I will wait 10 seconds." (no report says waiting).
+        """
+        name = act.functor if isinstance(act, App) else str(act)
+        if words.is_reported(act) or not self._body_can(name):
+            return None
+        said = words.describe_act(act, "base")
+        return None if said is None else sentence("I will " + said)
 
     def _command(self, act: Term, text: str, urgent: bool = False) -> Task:
         self._new_task()

@@ -4,7 +4,7 @@ The layer knows no domain: a :class:`Lexicon` (TOML data, e.g. ``uxo/lexicon.tom
 the words of one.
 
 - :func:`understand` turns a sentence into a :class:`Perform`, :class:`StopCommand`,
-  :class:`Tell`, :class:`Ask` or :class:`NotUnderstood`;
+  :class:`ResumeCommand`, :class:`Tell`, :class:`Ask` or :class:`NotUnderstood`;
 - :class:`Reporter` says what the agent does and comes to believe ("I am going to Z1.",
   "I am in Z4 and the battery is low.");
 - :func:`answer` answers an :class:`Ask` from the knowledge base, the on-going acts and
@@ -26,6 +26,7 @@ from sneps.english.understood import (
     AskKind,
     NotUnderstood,
     Perform,
+    ResumeCommand,
     StopCommand,
     Tell,
     Understood,
@@ -47,6 +48,7 @@ __all__ = [
     "Reasons",
     "ReportPhase",
     "Reporter",
+    "ResumeCommand",
     "StopCommand",
     "Tell",
     "Understood",

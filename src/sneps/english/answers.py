@@ -145,7 +145,7 @@ def _answer_done(q: Ask, c: _Context) -> str:
 # without one. The lexicon's own questions (``[questions]``) are answered by what answers
 # them (:func:`_lexicon_answer`).
 _ANSWERS: dict[str, _Answerer] = {
-    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
+    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon, c.explain),
     AskKind.DOING_ACT: lambda q, c: (None if q.term is None
                                      else _doing_act(q.term, c.ongoing, c.explain, c.lexicon)),
     AskKind.YES_NO: lambda q, c: None if q.term is None else _yes_no(q.term, c.reasoner, c.lexicon),
@@ -208,8 +208,16 @@ def _doing_phrases(ongoing: Sequence[Term], lexicon: Lexicon) -> list[str]:
                               and (d := lexicon.describe_act(a, "progressive")) is not None))
 
 
-def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
+def _doing(ongoing: Sequence[Term], lexicon: Lexicon,
+           explain: Callable[[Term], Reasons | None] | None = None) -> str:
     phrases = _doing_phrases(ongoing, lexicon)
+    if not phrases and explain is not None:
+        # An act not reported as it runs is said when the user asked for it ("Wait 10
+        # seconds.": "I am waiting 10 seconds."), not when a plan does it.
+        phrases = list(dict.fromkeys(
+            d for a in ongoing if (why := explain(a)) is not None
+            and why.how == ReasonKind.COMMAND and why.purpose is None
+            and (d := lexicon.describe_act(a, "progressive")) is not None))
     if not phrases:
         return "I am not doing anything."
     return sentence("I am " + join_and(phrases))

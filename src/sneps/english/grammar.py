@@ -33,6 +33,7 @@ from sneps.english.understood import (
     AskKind,
     NotUnderstood,
     Perform,
+    ResumeCommand,
     StopCommand,
     Tell,
     Understood,
@@ -44,6 +45,7 @@ __all__ = [
     "AskKind",
     "NotUnderstood",
     "Perform",
+    "ResumeCommand",
     "StopCommand",
     "Tell",
     "Understood",
@@ -254,7 +256,7 @@ class _Pruning:
         tokens: list[Token] = []
         pos = 0
         for w in words:
-            kind = self.types.get(w)
+            kind = _NUMBER if _is_number(w) else self.types.get(w)
             if kind is None:
                 return None
             end = pos + len(w)
@@ -268,6 +270,14 @@ class _Pruning:
         except UnexpectedInput:
             return None
         return tree
+
+
+_NUMBER = "NUMBER"  # the skeleton's terminal of a number ("10", "10.5")
+_NUMERAL = re.compile(r"[0-9]+(?:\.[0-9]+)?")
+
+
+def _is_number(word: str) -> bool:
+    return _NUMERAL.fullmatch(word) is not None
 
 
 class _Parser:
@@ -410,7 +420,7 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
     result = p.build.transform(tree)
     if isinstance(result, tuple):
         return Tell(result, " ".join(text.split()))
-    if isinstance(result, (Perform, StopCommand, Ask, NotUnderstood)):
+    if isinstance(result, (Perform, StopCommand, ResumeCommand, Ask, NotUnderstood)):
         return result
     return _not_understood(original)  # pragma: no cover
 
@@ -428,7 +438,7 @@ def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | Non
     """Name the first word outside the vocabulary, with what the agent can do; None if none."""
     lexicon = p.grammar.lexicon
     for i, (w, o) in enumerate(zip(words, original, strict=True)):
-        if w in p.vocabulary:
+        if w in p.vocabulary or _is_number(w):
             continue
         before = i - 1
         if before > 0 and lexicon.names_article and words[before] == lexicon.names_article.lower():

@@ -43,7 +43,15 @@ from sneps.english.loading import (
     default_questions,
     read_tables,
 )
-from sneps.english.templates import ACT_FORMS, ACT_KIND, ROLE_KIND, Form, Slot, Template
+from sneps.english.templates import (
+    ACT_FORMS,
+    ACT_KIND,
+    NUMBER_KIND,
+    ROLE_KIND,
+    Form,
+    Slot,
+    Template,
+)
 from sneps.english.words import join_and, sentence, words_of
 from sneps.terms import App, Constant, Term, app, sym
 
@@ -333,7 +341,9 @@ class Lexicon:
                 continue
             kind = act.kinds[piece.index]
             choices = self.options(kind)
-            if 0 < len(choices) <= 6:
+            if kind == NUMBER_KIND:  # "wait some number of seconds"
+                out.append("some number of")
+            elif 0 < len(choices) <= 6:
                 out.append(choices[0] if len(choices) == 1 else
                            ", ".join(choices[:-1]) + " or " + choices[-1])
             else:

@@ -16,7 +16,7 @@ from importlib.resources import files
 
 from sneps.english.entries import ActEntry, Answer, Entry, Question, QuestionForm, StateEntry, Word
 from sneps.english.lexicon import Lexicon
-from sneps.english.templates import ACT_KIND, Slot, Template
+from sneps.english.templates import ACT_KIND, NUMBER_KIND, Slot, Template
 from sneps.english.words import words_of
 from sneps.terms import Term
 
@@ -92,6 +92,8 @@ class BuiltGrammar:
     def _nonterminal(self, kind: str, form: str | None) -> str:
         if kind == ACT_KIND:
             return Group.ACT_ING if form in ("progressive", "gerund") else Group.ACT_CMD
+        if kind == NUMBER_KIND:  # the skeleton's: any number of digits
+            return "number"
         name = self._kinds.get(kind)
         if name is None:
             name = f"arg_{len(self._kinds)}"

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import StrEnum
 
-__all__ = ["ACT_FORMS", "ACT_KIND", "ROLE_KIND", "Form", "Slot", "Template"]
+__all__ = ["ACT_FORMS", "ACT_KIND", "NUMBER_KIND", "ROLE_KIND", "Form", "Slot", "Template"]
 
 
 class Form(StrEnum):
@@ -28,6 +28,9 @@ ACT_FORMS: tuple[str, ...] = tuple(f.value for f in Form)
 
 ACT_KIND = "act"
 """The kind of an argument that is itself an act (``Failed(Goto(Z3))``)."""
+
+NUMBER_KIND = "number"
+"""The kind of an argument said as a number of digits (``Wait(10)``: "wait 10 seconds")."""
 
 ROLE_KIND = "role"
 """The kind of the roles of ``[roles]`` as arguments (``At(drop-off)``)."""

@@ -13,8 +13,15 @@ from lark import Token, Transformer, Tree
 
 from sneps.english.entries import Answer
 from sneps.english.rules import AskRule, BuiltGrammar, Subject
-from sneps.english.understood import Ask, AskKind, NotUnderstood, Perform, StopCommand
-from sneps.terms import Term, app, entail
+from sneps.english.understood import (
+    Ask,
+    AskKind,
+    NotUnderstood,
+    Perform,
+    ResumeCommand,
+    StopCommand,
+)
+from sneps.terms import Term, app, entail, num
 
 __all__ = ["TreeToResult"]
 
@@ -177,6 +184,12 @@ class TreeToResult(Transformer[Token, Any]):
 
     def ask_thanks(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.THANKS)
+
+    def resume(self, ch: list[Any]) -> ResumeCommand:
+        return ResumeCommand()
+
+    def number(self, ch: list[Any]) -> Term:
+        return num(str(ch[0]))
 
     def start(self, ch: list[Any]) -> Any:
         return ch[0]

@@ -7,7 +7,8 @@ from enum import StrEnum
 
 from sneps.terms import Term
 
-__all__ = ["Ask", "AskKind", "NotUnderstood", "Perform", "StopCommand", "Tell", "Understood"]
+__all__ = ["Ask", "AskKind", "NotUnderstood", "Perform", "ResumeCommand", "StopCommand", "Tell",
+           "Understood"]
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,11 @@ class Perform:
 @dataclass(frozen=True)
 class StopCommand:
     """A command to stop everything: "Stop." / "Stop what you are doing."."""
+
+
+@dataclass(frozen=True)
+class ResumeCommand:
+    """A command to take up again what "Stop." gave up: "Continue." / "Carry on."."""
 
 
 @dataclass(frozen=True)
@@ -86,4 +92,4 @@ class NotUnderstood:
     message: str
 
 
-Understood = Perform | StopCommand | Tell | Ask | NotUnderstood
+Understood = Perform | StopCommand | ResumeCommand | Tell | Ask | NotUnderstood

@@ -1,7 +1,8 @@
 """Words: splitting a sentence into words, joining phrases, making a sentence.
 
 Separators are whitespace and the punctuation a sentence may carry; hyphens, apostrophes
-inside words, digits and underscores stay in words ("drop-off", "Z1", "don't").
+inside words, digits and underscores stay in words ("drop-off", "Z1", "don't"), and so
+does a decimal point ("10.5").
 """
 
 from __future__ import annotations
@@ -11,7 +12,8 @@ from collections.abc import Sequence
 
 __all__ = ["join_and", "sentence", "words_of"]
 
-_SPLIT = re.compile(r"[\s,;:!?.\"()\[\]{}<>\u201c\u201d\u00ab\u00bb]+")
+# A full stop between digits is a decimal point ("10.5").
+_SPLIT = re.compile(r"(?:[\s,;:!?\"()\[\]{}<>\u201c\u201d\u00ab\u00bb]|(?<!\d)\.|\.(?!\d))+")
 _QUOTES = "'`\u2018\u2019"
 
 
