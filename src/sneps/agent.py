@@ -282,7 +282,7 @@ class Agent(Recording):
                 reply = "I understand."
         elif isinstance(u, Ask):
             reply = answer(u, reasoner=self.reasoner, ongoing=self.executive.ongoing(),
-                           explain=self.executive.why, lexicon=words)
+                           explain=self.executive.why, lexicon=words, read=self._reading)
         elif isinstance(u, NotUnderstood):
             reply = u.message
         if reply:
@@ -350,6 +350,18 @@ class Agent(Recording):
         self._say(sentence("I am going on: I will " + join_and(said)) if said
                   else "I am going on.")
         return [self._command(t.act, t.text) for t in stopped]
+
+    def _reading(self, name: str) -> int | float | str | None:
+        """The body's reading ``name`` (its optional ``reading(name)``), None if it has none.
+
+        A question of the lexicon's ``reading = NAME`` is answered so ("What is the battery
+        level?"): the body is asked, as a robot's PML is asked to sense; nothing is believed.
+        """
+        read = getattr(self.body, "reading", None)
+        if not callable(read):
+            return None
+        value = read(name)
+        return value if isinstance(value, (int, float, str)) else None
 
     def _unreported(self, act: Term, words: Lexicon) -> str | None:
         """Return the reply to a command of the body's that no report says; None for others.

@@ -173,6 +173,12 @@ class RobotBody:
         # And how many runs out from a recharge to a low reading in a row it did not get on.
         self._since_full: str | None = None
         self._short_runs = 0
+        # What the robot has sensed of the UXOs, for its readings (never beliefs): those
+        # found (by id), those disposed of (put in a drop-off zone or destroyed), and the
+        # kind of the object in its gripper.
+        self._uxos_found: set[int] = set()
+        self._uxos_disposed = 0
+        self._holding_kind: str | None = None
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
         """Serve ``executive``.
@@ -369,6 +375,7 @@ class RobotBody:
         # asserted again, and what it triggers is triggered again (a new low reading is
         # acted on even when the battery was low before it was full).
         self._battery_reading(kind)
+        self._count_uxos(kind, data)
         pending, unpending = self._pending
         cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)]
         if cancelled:
@@ -392,6 +399,38 @@ class RobotBody:
             self._charged_since_low = self._charging()
             self.env.process(self._read_battery_again())
         self._schedule_delivery()
+
+    def _count_uxos(self, kind: str, data: dict[str, Any]) -> None:
+        """Count the UXOs sensed found and disposed of (for :meth:`reading`)."""
+        if kind == "near-object" and data.get("kind") == "uxo" and isinstance(data.get("id"), int):
+            self._uxos_found.add(data["id"])
+        elif kind == "holding":
+            self._holding_kind = str(data.get("kind", "uxo"))
+        elif kind == "empty-handed":
+            # one destroyed in the gripper is counted by the explosion's ``destroyed``
+            if self._holding_kind == "uxo" and data.get("where") == "drop-off":
+                self._uxos_disposed += 1
+            self._holding_kind = None
+        elif kind == "explosion" and isinstance(data.get("destroyed"), int):
+            self._uxos_disposed += data["destroyed"]
+
+    def reading(self, name: str) -> int | float | str | None:
+        """A reading of the body, asked for by a question ("What is the battery level?").
+
+        ``battery``: the level, in percent of the capacity; ``uxos-found``: the UXOs it has
+        found; ``uxos-disposed``: those it has put in a drop-off zone or blown up;
+        ``uxos-left``: those it has found and not disposed of (it knows no others: it sees
+        only what it searches). None for any other name. Reading changes nothing.
+        """
+        if name == "battery":
+            return round(100 * self.world.battery_now() / self.world.spec.battery)
+        if name == "uxos-found":
+            return len(self._uxos_found)
+        if name == "uxos-disposed":
+            return self._uxos_disposed
+        if name == "uxos-left":
+            return max(len(self._uxos_found) - self._uxos_disposed, 0)
+        return None
 
     def _battery_reading(self, kind: str) -> None:
         """Count the runs out from a recharge to a low reading that did not get the task on.

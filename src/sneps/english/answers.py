@@ -21,7 +21,7 @@ from sneps.english.words import join_and, sentence
 from sneps.inference import Reasoner
 from sneps.terms import App, Not, Term, app, neg, sym, var
 
-__all__ = ["HOWS", "Explanation", "ReasonKind", "Reasons", "answer", "help_text"]
+__all__ = ["HOWS", "Explanation", "ReasonKind", "Reading", "Reasons", "answer", "help_text"]
 
 
 class ReasonKind(StrEnum):
@@ -93,6 +93,9 @@ class Reasons(Protocol):
 
 _Answerer = Callable[[Ask, "_Context"], str | None]
 
+#: A reading of the body (:func:`answer`'s ``read``): a number, or a word.
+Reading = int | float | str
+
 
 @dataclass(frozen=True)
 class _Context:
@@ -102,6 +105,7 @@ class _Context:
     ongoing: Sequence[Term]
     explain: Callable[[Term], Reasons | None]
     lexicon: Lexicon
+    read: Callable[[str], Reading | None] | None = None
 
 
 def _answer_why(q: Ask, c: _Context) -> str:
@@ -169,9 +173,15 @@ def answer(
     ongoing: Sequence[Term],
     explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
+    read: Callable[[str], Reading | None] | None = None,
 ) -> str:
-    """Return the agent's answer to ``q``, one or a few sentences of English."""
-    c = _Context(reasoner, ongoing, explain, lexicon)
+    """Return the agent's answer to ``q``, one or a few sentences of English.
+
+    ``read`` gives the body's reading of a name (``"battery"``), or None when the body
+    reads no such thing: what answers a question of the lexicon's ``reading = NAME``.
+    Nothing read is told to the knowledge base.
+    """
+    c = _Context(reasoner, ongoing, explain, lexicon, read)
     asked = lexicon.question_named(q.kind)
     said: str | None
     if asked is not None:
@@ -358,7 +368,7 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
 # --------------------------------------------------------------------------- the lexicon's
 
 
-_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind)\}")
+_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind|value|list)\}")
 
 # What a question of the lexicon says when its own replies do not say, by what answers it.
 _DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
@@ -366,13 +376,21 @@ _DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
     Answer.ACT: {"none": "I am not doing that.", "busy": "I am not doing that: I am {doing}."},
     Answer.NAME: {"unknown": "{0} is a {kind}; I know nothing more of it."},
     Answer.NAMES: {"none": "I know no {kind}s."},
+    Answer.COUNT: {"zero": "None that I know of.", "one": "One that I know of: {list}.",
+                   "say": "{value} that I know of: {list}."},
+    Answer.READING: {"none": "I cannot tell.", "say": "{value}.", "one": "", "zero": ""},
 }
 
 
 def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | None = None,
-           doing: str = "") -> str:
-    """The question's reply ``key``, its ``{0}``, ``{doing}`` and ``{kind}`` filled."""
-    text = q.replies.get(key) or _DEFAULT_REPLIES[q.answer][key]
+           doing: str = "", value: str = "", listed: str = "") -> str:
+    """The question's reply ``key``, its ``{0}``, ``{doing}``, ``{kind}``, ``{value}``... filled.
+
+    A reply ``one`` or ``zero`` not given is ``say``.
+    """
+    text = q.replies.get(key) or _DEFAULT_REPLIES[q.answer].get(key, "")
+    if not text and key in ("one", "zero"):
+        text = q.replies.get("say") or _DEFAULT_REPLIES[q.answer]["say"]
     kinds: Sequence[str] = ()
     if q.answer is Answer.STATE and q.target is not None:
         state = lexicon.state_named(q.target)
@@ -382,6 +400,10 @@ def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | N
         name = m.group(1)
         if name == "doing":
             return doing
+        if name == "value":
+            return value
+        if name == "list":
+            return listed
         if name == "kind":
             return lexicon.names_kind
         t = (args or {}).get(int(name))
@@ -394,6 +416,10 @@ def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | N
 
 
 def _lexicon_answer(q: Question, asked: Ask, c: _Context) -> str:
+    if q.answer is Answer.COUNT:
+        return _count(q, c)
+    if q.answer is Answer.READING:
+        return _reading(q, c)
     if q.answer is Answer.STATE:
         return _state_answer(q, asked, c)
     if q.answer is Answer.ACT:
@@ -421,6 +447,42 @@ def _state_answer(q: Question, asked: Ask, c: _Context) -> str:
     if not clauses:
         return _reply(q, "none", lexicon, bound)
     return sentence(join_and(list(dict.fromkeys(clauses))))
+
+
+def _said_number(value: Reading) -> str:
+    """A reading as said: 72, 72.5 (never 72.50000001), a word as it is."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return str(value)
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _count(q: Question, c: _Context) -> str:
+    """"How many zones are cleared?": how many instances of the state are believed, which.
+
+    Only what is believed is counted: the agent knows what it has sensed and been told.
+    """
+    entry = c.lexicon.state_named(q.target) if q.target else None
+    if entry is None:
+        return _reply(q, "zero", c.lexicon)
+    found = [a for a in _positive(c.reasoner.ask(entry.pattern)) if entry.match(a) is not None]
+    said: list[str] = []
+    for a in sorted(dict.fromkeys(found), key=str):
+        matched = entry.match(a) or ()
+        words = [c.lexicon.say_arg(t, entry.kinds[i]) or str(t) for i, t in enumerate(matched)]
+        said.append(" ".join(words) if words else (c.lexicon.describe_state(a) or str(a)))
+    key = "zero" if not said else "one" if len(said) == 1 else "say"
+    return _reply(q, key, c.lexicon, value=str(len(said)), listed=join_and(said))
+
+
+def _reading(q: Question, c: _Context) -> str:
+    """"What is the battery level?": the body's reading, said by the question's replies."""
+    value = None if c.read is None or q.target is None else c.read(q.target)
+    if value is None:
+        return _reply(q, "none", c.lexicon)
+    key = "say"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        key = "zero" if value == 0 else "one" if value == 1 else "say"
+    return _reply(q, key, c.lexicon, value=_said_number(value))
 
 
 def _act_answer(q: Question, c: _Context) -> str:

@@ -184,6 +184,8 @@ class Answer(StrEnum):
     ACT = "act"      #: the instances of an act on-going, with what each is done for
     NAME = "name"    #: what a name of the run is: the role it plays ("Z3 is the field.")
     NAMES = "names"  #: the names of the run, with their roles
+    COUNT = "count"  #: how many instances of a state are believed: "How many zones are cleared?"
+    READING = "reading"  #: a reading of the body, never a belief: "What is the battery level?"
 
 
 @dataclass(frozen=True)
@@ -206,7 +208,8 @@ and placeholders."""
 class Question:
     """A question of the lexicon: the user's words for it and what answers it.
 
-    ``target`` is the state or act label (for ``Answer.STATE`` and ``Answer.ACT``);
+    ``target`` is the state or act label (for ``Answer.STATE``, ``Answer.ACT`` and
+    ``Answer.COUNT``), or the name of the body's reading (``Answer.READING``);
     ``replies`` the sentences said when there is nothing to say otherwise (``none``,
     ``busy``, ``unknown``), with ``{0}``.. for the arguments asked about.
     """

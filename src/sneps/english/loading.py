@@ -91,8 +91,9 @@ BUILTIN_ASKS = ("doing", "doing-act", "yes-no", "why", "why-did", "how", "goal",
 _TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "questions",
         "words", "lexicon")
 _NAMES_KEYS = ("kind", "article", "unknown", "after")
-_QUESTION_KEYS = ("ask", "embedded", "state", "act", "about", "help", "none", "busy", "unknown")
-_REPLY_KEYS = ("none", "busy", "unknown")
+_QUESTION_KEYS = ("ask", "embedded", "state", "act", "about", "count", "reading", "help", "none",
+                  "busy", "unknown", "say", "one", "zero")
+_REPLY_KEYS = ("none", "busy", "unknown", "say", "one", "zero")
 _WORDS_KEYS = ("task",)
 _PLACEHOLDERS = ("verb", "names")
 _ROLE_KEYS = ("hear", "kind")
@@ -372,13 +373,25 @@ def _question(name: str, table: Mapping[str, Any], where: str, states: Mapping[s
     state = _maybe(table, "state", str, where)
     act = _maybe(table, "act", str, where)
     about = _maybe(table, "about", str, where)
-    given = [k for k, v in (("state", state), ("act", act), ("about", about)) if v is not None]
+    count = _maybe(table, "count", str, where)
+    reading = _maybe(table, "reading", str, where)
+    given = [k for k, v in (("state", state), ("act", act), ("about", about), ("count", count),
+                            ("reading", reading)) if v is not None]
     if len(given) > 1:
-        raise LexiconError(f"{where}: give one of state, act or about, not {' and '.join(given)}")
+        raise LexiconError(f"{where}: give one of state, act, about, count or reading, not "
+                           f"{' and '.join(given)}")
     arity = 0
     placeholders: tuple[str, ...] = ("names",)
     target: str | None = None
-    if about is not None:
+    if count is not None:  # how many instances of a state are believed
+        if count not in states:
+            raise LexiconError(f"{where}.count: no state {count!r}")
+        answer, target = Answer.COUNT, count
+    elif reading is not None:  # a reading the body gives when asked
+        if not reading:
+            raise LexiconError(f"{where}.reading: an empty name")
+        answer, target = Answer.READING, reading
+    elif about is not None:
         if about not in (Answer.NAME, Answer.NAMES):
             raise LexiconError(f"{where}.about: expected \"name\" or \"names\", got {about!r}")
         answer = Answer(about)

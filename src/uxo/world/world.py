@@ -144,6 +144,10 @@ class World:
         self._catch_up()
         return self._battery.level
 
+    def battery_now(self) -> float:
+        """The battery's level now, worked out without changing anything (a reading)."""
+        return self._battery.level_at(self.now)
+
     @property
     def battery_min(self) -> float:
         """The lowest level the battery has come down to."""
