@@ -13,6 +13,7 @@ from sneps.english import (
     Lexicon,
     NotUnderstood,
     Perform,
+    ResumeCommand,
     StopCommand,
     Tell,
     Understood,
@@ -20,7 +21,7 @@ from sneps.english import (
     understand,
 )
 from sneps.snepslog import parse_term
-from sneps.terms import Term
+from sneps.terms import Term, num
 
 LEXICON_PATH = Path(__file__).resolve().parents[1] / "src" / "uxo" / "lexicon.toml"
 ROLES = {"field": "Z1", "parking": "Z2", "recharge": "Z3", "drop-off": "Z4", "safe": "Z5"}
@@ -330,14 +331,15 @@ def test_every_act_said_in_the_progressive_is_understood_in_a_why_question(lex: 
     for entry in lex.acts:
         if "person" in entry.kinds:
             continue
-        act = entry.build([t("Z3")] * len(entry.slots))
+        act = entry.build([num(10) if k == "number" else t("Z3") for k in entry.kinds])
         text = f"Why are you {lex.describe_act(act, 'progressive')}?"
         assert heard(text, lex) == Ask("why", act), text
 
 
 def test_every_act_said_in_the_base_form_is_understood_as_a_command(lex: Lexicon) -> None:
     for entry in lex.acts:
-        args = [t("Bill") if k == "person" else t("Z4") for k in entry.kinds]
+        args = [t("Bill") if k == "person" else num(10) if k == "number" else t("Z4")
+                for k in entry.kinds]
         act = entry.build(args)
         text = f"{lex.describe_act(act, 'base')}."
         assert heard(text, lex) == Perform(act), text
@@ -408,7 +410,7 @@ def test_a_statement_of_a_state_is_not_taken_as_knowledge(lex: Lexicon) -> None:
 def test_random_garbage_never_raises(text: str) -> None:
     lex = _shared()
     u = understand(text, lex)
-    assert isinstance(u, (Perform, StopCommand, Tell, Ask, NotUnderstood))
+    assert isinstance(u, (Perform, StopCommand, ResumeCommand, Tell, Ask, NotUnderstood))
 
 
 # Slow: 300 Earley parses of up to 12 words of the grammar.
@@ -418,7 +420,7 @@ def test_random_garbage_never_raises(text: str) -> None:
 def test_random_sentences_of_known_words_never_raise(data: st.DataObject) -> None:
     words = data.draw(st.lists(st.sampled_from(_words_of_grammar()), max_size=12))
     u = understand(" ".join(words), _shared())
-    assert isinstance(u, (Perform, StopCommand, Tell, Ask, NotUnderstood))
+    assert isinstance(u, (Perform, StopCommand, ResumeCommand, Tell, Ask, NotUnderstood))
     if isinstance(u, NotUnderstood):
         assert u.message.startswith(
             ("I do not understand", "I did not hear", "I do not know", "I cannot")

@@ -227,11 +227,12 @@ def test_how_are_you_says_the_states_that_hold_and_what_it_is_doing(lex: Lexicon
 def test_help_says_what_the_agent_can_do_from_its_lexicon(lex: Lexicon) -> None:
     said = reply("What can you do?", lex)
     assert said.startswith(
-        "I can clear the field, blow up the UXOs, park, wait, go to Z1, Z2, Z3 or Z4,"
+        "I can clear the field, blow up the UXOs, park, wait some number of seconds, go to Z1, "
+        "Z2, Z3 or Z4,"
     )
     assert "talk to you or Bill" in said and 'say "Stop."' in said
     assert reply("Hi!", lex).startswith(
-        "Hello. I can clear the field, blow up the UXOs, park and wait"
+        "Hello. I can clear the field, blow up the UXOs, park and wait some number of seconds"
     )
     assert reply("Thanks.", lex) == "You are welcome."
 

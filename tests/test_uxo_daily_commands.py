@@ -12,7 +12,8 @@ import pytest
 
 from english_helpers import uxo_lexicon
 from mission_helpers import run, shipped
-from sneps.english import NotUnderstood, Perform, ResumeCommand, understand
+from sneps.english import Ask, Lexicon, Perform, ResumeCommand, answer, understand
+from sneps.inference import Reasoner
 from sneps.snepslog import parse_term
 
 
@@ -70,11 +71,6 @@ def test_wait_a_number_of_seconds_is_the_wait_act(said: str, seconds: str) -> No
     assert understand(said, uxo_lexicon()) == Perform(parse_term(f"Wait({seconds})"))
 
 
-def test_wait_without_a_number_says_what_it_needs() -> None:
-    u = understand("Wait.", uxo_lexicon())
-    assert isinstance(u, NotUnderstood) and "wait some number of seconds" in u.message
-
-
 def test_waiting_is_said_and_takes_its_seconds() -> None:
     sc = replace(shipped("appendix-a-gather"), commands=(
         "Wait 10 seconds.", "@5 What are you doing?", "@12 What are you doing?"))
@@ -85,3 +81,125 @@ def test_waiting_is_said_and_takes_its_seconds() -> None:
     i = text.index(": What are you doing?")
     assert text[i + 1] == "I am waiting 10 seconds."
     assert text[i + 3] == "I am not doing anything."
+
+
+# --------------------------------------------------------------------------- how many, level
+
+LAMP = """
+[names]
+kind = "room"
+
+[acts.Shine]
+verb = "shine"
+
+[states.Bright]
+args = ["room"]
+say = "{0} is bright"
+
+[states.Bulb-hot]
+say = "the bulb is hot"
+
+[questions.bright-count]
+ask = ["how many {names} are bright", "how many {names} have you lit"]
+count = "Bright"
+zero = "No room is bright."
+one = "Only {list} is bright."
+say = "{value} rooms are bright: {list}."
+
+[questions.heat]
+ask = ["how hot is the bulb", "what is the bulb temperature"]
+embedded = ["how hot the bulb is"]
+reading = "heat"
+subject = "the bulb"
+say = "The bulb is at {value} degrees."
+none = "I cannot feel the bulb."
+"""
+
+
+def _lamp_answer(said: str, beliefs: tuple[str, ...] = (),
+                 read: dict[str, float] | None = None) -> str:
+    lex = Lexicon.loads(LAMP).with_names({}, names=["hall", "attic", "cellar"])
+    r = Reasoner()
+    for b in beliefs:
+        r.tell(parse_term(b))
+    u = understand(said, lex)
+    assert isinstance(u, Ask), u
+    return answer(u, reasoner=r, ongoing=[], explain=lambda a: None, lexicon=lex,
+                  read=None if read is None else read.get)
+
+
+@pytest.mark.parametrize(("beliefs", "reply"), [
+    ((), "No room is bright."),
+    (("Bright(attic)",), "Only attic is bright."),
+    (("Bright(hall)", "Bright(attic)", "~Bright(cellar)"), "2 rooms are bright: attic and hall."),
+])
+def test_how_many_counts_what_another_agent_believes(beliefs: tuple[str, ...],
+                                                    reply: str) -> None:
+    assert _lamp_answer("How many rooms are bright?", beliefs) == reply
+    assert _lamp_answer("how many rooms have you lit", beliefs) == reply
+
+
+def test_a_reading_of_another_agents_body_is_said_with_its_number() -> None:
+    assert _lamp_answer("How hot is the bulb?", read={"heat": 61.5}) == (
+        "The bulb is at 61.5 degrees.")
+    assert _lamp_answer("Tell me how hot the bulb is.", read={"heat": 40}) == (
+        "The bulb is at 40 degrees.")
+
+
+def test_without_a_reading_what_is_believed_of_its_subject_is_said() -> None:
+    assert _lamp_answer("What is the bulb temperature?", ("Bulb-hot",), read={}) == (
+        "The bulb is hot.")
+    assert _lamp_answer("What is the bulb temperature?", read={}) == "I cannot feel the bulb."
+    assert _lamp_answer("What is the bulb temperature?") == "I cannot feel the bulb."
+
+
+@pytest.mark.parametrize("said", [
+    "What is the battery level?", "What's your battery level?", "How much battery do you have?",
+    "How much charge is left?", "How full is your battery?", "Can you tell me what the battery "
+    "level is?", "What is the battery at?", "How charged is the battery?",
+])
+def test_the_battery_level_is_the_bodys_reading_in_percent(said: str) -> None:
+    sc = replace(shipped("appendix-a-gather"), commands=(said,))
+    text, events = run(sc)
+    assert _replies(text, said) == ["The battery is at 100 percent."]
+    assert not [e for e in events if e["type"] == "belief"]  # a reading is not believed
+
+
+def test_the_battery_level_falls_as_the_robot_works() -> None:
+    sc = replace(shipped("appendix-a-gather"), commands=(
+        "Clear the field.", "@300 What is the battery level?"))
+    text, _ = run(sc)
+    level = _replies(text, "What is the battery level?")[0]
+    assert level.startswith("The battery is at ") and level != "The battery is at 100 percent."
+
+
+@pytest.mark.parametrize(("said", "before", "after"), [
+    ("How many UXOs are left?",
+     "I know of none left to dispose of; I see only what I search, so there may be more "
+     "where I have not searched.",
+     "I know of none left to dispose of; I see only what I search, so there may be more "
+     "where I have not searched."),
+    ("How many UXOs have you found?", "I have found no UXO yet; I see only what I search.",
+     "I have found 2 UXOs so far; I see only what I search, so there may be more."),
+    ("How many UXOs are there?", "I have found no UXO yet; I see only what I search.",
+     "I have found 2 UXOs so far; I see only what I search, so there may be more."),
+    ("How many UXOs have you disposed of?", "I have disposed of no UXO yet.",
+     "I have disposed of 2 UXOs."),
+    ("How many zones are cleared?", "None that I know of: I have not found any zone clear yet.",
+     "One: Z1."),
+])
+def test_how_many_uxos_says_what_the_robot_has_sensed(said: str, before: str, after: str) -> None:
+    sc = replace(shipped("appendix-a-gather"), commands=(said, "Clear the field.", said))
+    text, _ = run(sc)
+    i = text.index(f": {said}")
+    assert text[i + 1] == before
+    assert _replies(text, said) == [after]
+
+
+def test_a_uxo_found_and_not_yet_disposed_of_is_left() -> None:
+    sc = replace(shipped("appendix-a-gather"), commands=(
+        "Go to Z1.", "Search.", "How many UXOs are left?", "How many are left?"))
+    text, _ = run(sc)
+    assert _replies(text, "How many UXOs are left?") == [
+        "I know of one UXO I have not disposed of yet; I see only what I search, so there may "
+        "be more."]

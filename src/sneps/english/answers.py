@@ -15,6 +15,7 @@ from typing import NamedTuple, Protocol
 
 from sneps.english.entries import Answer, Question
 from sneps.english.lexicon import Lexicon
+from sneps.english.measures import Reading, counted, held_clauses, read_for, subject_states
 from sneps.english.templates import ACT_KIND
 from sneps.english.understood import Ask, AskKind
 from sneps.english.words import join_and, sentence
@@ -92,9 +93,6 @@ class Reasons(Protocol):
 
 
 _Answerer = Callable[[Ask, "_Context"], str | None]
-
-#: A reading of the body (:func:`answer`'s ``read``): a number, or a word.
-Reading = int | float | str
 
 
 @dataclass(frozen=True)
@@ -201,6 +199,8 @@ def help_text(lexicon: Lexicon, short: bool = False) -> str:
     tasks = [a for a in lexicon.acts if not a.report]
     acts = tasks if short and tasks else [*tasks, *(a for a in lexicon.acts if a.report)]
     can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
+    # "wait" says less than "wait some number of seconds": only the longer is said
+    can = [p for p in can if not any(o != p and o.startswith(p + " ") for o in can)]
     if short:
         return f"I can {join_and(can)}; say \"help\" to hear more."
     asked = [h for q in lexicon.questions.values() if (h := q.replies.get("help"))]
@@ -299,29 +299,9 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
     return f"I do not know whether {said}."
 
 
-def _held(states: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> list[str]:
-    """Return the clauses of those of ``states`` (ground) that hold now, each once.
-
-    When none does, those of the states whose negation holds ("the battery is not full").
-    """
-    held: list[str] = []
-    negated: list[str] = []
-    for p in states:
-        answers = reasoner.ask(p)
-        if p in answers:
-            c = lexicon.describe_state(p)
-            if c is not None and c not in held:
-                held.append(c)
-        elif neg(p) in answers:
-            c = lexicon.describe_negated_state(p)
-            if c is not None and c not in negated:
-                negated.append(c)
-    return held or negated
-
-
 def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
     """"How is the battery?": what holds of the battery ("The battery is full.")."""
-    clauses = _held(q.terms, reasoner, lexicon)
+    clauses = held_clauses(q.terms, reasoner, lexicon)
     if clauses:
         return sentence(join_and(clauses))
     subject = " ".join("my" if w == "your" else w for w in q.subject.split())
@@ -449,40 +429,23 @@ def _state_answer(q: Question, asked: Ask, c: _Context) -> str:
     return sentence(join_and(list(dict.fromkeys(clauses))))
 
 
-def _said_number(value: Reading) -> str:
-    """A reading as said: 72, 72.5 (never 72.50000001), a word as it is."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        return str(value)
-    return f"{value:g}" if isinstance(value, float) else str(value)
-
-
 def _count(q: Question, c: _Context) -> str:
-    """"How many zones are cleared?": how many instances of the state are believed, which.
-
-    Only what is believed is counted: the agent knows what it has sensed and been told.
-    """
-    entry = c.lexicon.state_named(q.target) if q.target else None
-    if entry is None:
-        return _reply(q, "zero", c.lexicon)
-    found = [a for a in _positive(c.reasoner.ask(entry.pattern)) if entry.match(a) is not None]
-    said: list[str] = []
-    for a in sorted(dict.fromkeys(found), key=str):
-        matched = entry.match(a) or ()
-        words = [c.lexicon.say_arg(t, entry.kinds[i]) or str(t) for i, t in enumerate(matched)]
-        said.append(" ".join(words) if words else (c.lexicon.describe_state(a) or str(a)))
-    key = "zero" if not said else "one" if len(said) == 1 else "say"
-    return _reply(q, key, c.lexicon, value=str(len(said)), listed=join_and(said))
+    """"How many zones are cleared?": how many instances of the state are believed, which."""
+    key, value, listed = counted(q, c.reasoner, c.lexicon)
+    return _reply(q, key, c.lexicon, value=value, listed=listed)
 
 
 def _reading(q: Question, c: _Context) -> str:
-    """"What is the battery level?": the body's reading, said by the question's replies."""
-    value = None if c.read is None or q.target is None else c.read(q.target)
-    if value is None:
-        return _reply(q, "none", c.lexicon)
-    key = "say"
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        key = "zero" if value == 0 else "one" if value == 1 else "say"
-    return _reply(q, key, c.lexicon, value=_said_number(value))
+    """"What is the battery level?": the body's reading; without one, what is believed."""
+    found = read_for(q, c.read)
+    if found is not None:
+        return _reply(q, found[0], c.lexicon, value=found[1])
+    subject = q.replies.get("subject")
+    if subject:  # what holds of the reading's subject, as "How is the battery?" says
+        clauses = held_clauses(subject_states(subject, c.lexicon), c.reasoner, c.lexicon)
+        if clauses:
+            return sentence(join_and(clauses))
+    return _reply(q, "none", c.lexicon)
 
 
 def _act_answer(q: Question, c: _Context) -> str:

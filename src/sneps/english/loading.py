@@ -92,8 +92,8 @@ _TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "
         "words", "lexicon")
 _NAMES_KEYS = ("kind", "article", "unknown", "after")
 _QUESTION_KEYS = ("ask", "embedded", "state", "act", "about", "count", "reading", "help", "none",
-                  "busy", "unknown", "say", "one", "zero")
-_REPLY_KEYS = ("none", "busy", "unknown", "say", "one", "zero")
+                  "busy", "unknown", "say", "one", "zero", "subject")
+_REPLY_KEYS = ("none", "busy", "unknown", "say", "one", "zero", "subject")
 _WORDS_KEYS = ("task",)
 _PLACEHOLDERS = ("verb", "names")
 _ROLE_KEYS = ("hear", "kind")
