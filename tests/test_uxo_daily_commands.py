@@ -96,6 +96,11 @@ verb = "shine"
 args = ["room"]
 say = "{0} is bright"
 
+[states.Dark]
+args = ["room"]
+say = "{0} is dark"
+hear = ["{0} is unlit"]
+
 [states.Bulb-hot]
 say = "the bulb is hot"
 
@@ -137,6 +142,18 @@ def test_how_many_counts_what_another_agent_believes(beliefs: tuple[str, ...],
                                                     reply: str) -> None:
     assert _lamp_answer("How many rooms are bright?", beliefs) == reply
     assert _lamp_answer("how many rooms have you lit", beliefs) == reply
+
+
+@pytest.mark.parametrize(("beliefs", "reply"), [
+    ((), "None that I know of."),
+    (("Dark(cellar)", "Bright(hall)"), "One that I know of: cellar."),
+    (("Dark(cellar)", "Dark(attic)"), "2 that I know of: attic and cellar."),
+])
+def test_how_many_of_any_state_of_a_name_is_derived_from_how_it_is_said(
+        beliefs: tuple[str, ...], reply: str) -> None:
+    assert _lamp_answer("How many rooms are dark?", beliefs) == reply
+    assert _lamp_answer("how many rooms are unlit", beliefs) == reply
+    assert _lamp_answer("Can you tell me how many rooms are dark?", beliefs) == reply
 
 
 def test_a_reading_of_another_agents_body_is_said_with_its_number() -> None:

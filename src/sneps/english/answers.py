@@ -7,15 +7,23 @@ battery has higher priority than searching."
 
 from __future__ import annotations
 
-import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import NamedTuple, Protocol
 
 from sneps.english.entries import Answer, Question
 from sneps.english.lexicon import Lexicon
-from sneps.english.measures import Reading, counted, held_clauses, read_for, subject_states
+from sneps.english.measures import (
+    DEFAULT_REPLIES,
+    Reading,
+    counted,
+    counted_state,
+    held_clauses,
+    read_for,
+    reply,
+    subject_states,
+)
 from sneps.english.templates import ACT_KIND
 from sneps.english.understood import Ask, AskKind
 from sneps.english.words import join_and, sentence
@@ -161,6 +169,7 @@ _ANSWERS: dict[str, _Answerer] = {
     AskKind.HELP: lambda q, c: help_text(c.lexicon),
     AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
     AskKind.THANKS: lambda q, c: "You are welcome.",
+    AskKind.COUNT: lambda q, c: _count_any(q, c),
 }
 
 
@@ -348,53 +357,6 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
 # --------------------------------------------------------------------------- the lexicon's
 
 
-_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind|value|list)\}")
-
-# What a question of the lexicon says when its own replies do not say, by what answers it.
-_DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
-    Answer.STATE: {"none": "I do not know."},
-    Answer.ACT: {"none": "I am not doing that.", "busy": "I am not doing that: I am {doing}."},
-    Answer.NAME: {"unknown": "{0} is a {kind}; I know nothing more of it."},
-    Answer.NAMES: {"none": "I know no {kind}s."},
-    Answer.COUNT: {"zero": "None that I know of.", "one": "One that I know of: {list}.",
-                   "say": "{value} that I know of: {list}."},
-    Answer.READING: {"none": "I cannot tell.", "say": "{value}.", "one": "", "zero": ""},
-}
-
-
-def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | None = None,
-           doing: str = "", value: str = "", listed: str = "") -> str:
-    """The question's reply ``key``, its ``{0}``, ``{doing}``, ``{kind}``, ``{value}``... filled.
-
-    A reply ``one`` or ``zero`` not given is ``say``.
-    """
-    text = q.replies.get(key) or _DEFAULT_REPLIES[q.answer].get(key, "")
-    if not text and key in ("one", "zero"):
-        text = q.replies.get("say") or _DEFAULT_REPLIES[q.answer]["say"]
-    kinds: Sequence[str] = ()
-    if q.answer is Answer.STATE and q.target is not None:
-        state = lexicon.state_named(q.target)
-        kinds = state.kinds if state is not None else ()
-
-    def fill(m: re.Match[str]) -> str:
-        name = m.group(1)
-        if name == "doing":
-            return doing
-        if name == "value":
-            return value
-        if name == "list":
-            return listed
-        if name == "kind":
-            return lexicon.names_kind
-        t = (args or {}).get(int(name))
-        if t is None:
-            return m.group(0)
-        kind = kinds[int(name)] if int(name) < len(kinds) else lexicon.names_kind
-        return lexicon.say_arg(t, kind) or str(t)
-
-    return _REPLY_SLOT.sub(fill, text)
-
-
 def _lexicon_answer(q: Question, asked: Ask, c: _Context) -> str:
     if q.answer is Answer.COUNT:
         return _count(q, c)
@@ -420,32 +382,40 @@ def _state_answer(q: Question, asked: Ask, c: _Context) -> str:
         if matched is not None:  # the open slots match themselves
             bound = {i: a for i, a in enumerate(matched) if a is not entry.slots[i]}
     if entry is None:
-        return _reply(q, "none", lexicon, bound)
+        return reply(q, "none", lexicon, bound)
     pattern = asked.term if asked.term is not None else entry.pattern
     clauses = [d for a in _positive(c.reasoner.ask(pattern))
                if entry.match(a) is not None and (d := lexicon.describe_state(a)) is not None]
     if not clauses:
-        return _reply(q, "none", lexicon, bound)
+        return reply(q, "none", lexicon, bound)
     return sentence(join_and(list(dict.fromkeys(clauses))))
 
 
 def _count(q: Question, c: _Context) -> str:
     """"How many zones are cleared?": how many instances of the state are believed, which."""
     key, value, listed = counted(q, c.reasoner, c.lexicon)
-    return _reply(q, key, c.lexicon, value=value, listed=listed)
+    return reply(q, key, c.lexicon, value=value, listed=listed)
+
+
+def _count_any(q: Ask, c: _Context) -> str:
+    """"How many zones are cleared?" asked of a state no question of the lexicon counts."""
+    found = None if q.term is None else c.lexicon.state_entry(q.term)
+    key, value, listed = counted_state(None if found is None else found[0], c.reasoner,
+                                       c.lexicon)
+    return DEFAULT_REPLIES[Answer.COUNT][key].format(value=value, list=listed)
 
 
 def _reading(q: Question, c: _Context) -> str:
     """"What is the battery level?": the body's reading; without one, what is believed."""
     found = read_for(q, c.read)
     if found is not None:
-        return _reply(q, found[0], c.lexicon, value=found[1])
+        return reply(q, found[0], c.lexicon, value=found[1])
     subject = q.replies.get("subject")
     if subject:  # what holds of the reading's subject, as "How is the battery?" says
         clauses = held_clauses(subject_states(subject, c.lexicon), c.reasoner, c.lexicon)
         if clauses:
             return sentence(join_and(clauses))
-    return _reply(q, "none", c.lexicon)
+    return reply(q, "none", c.lexicon)
 
 
 def _act_answer(q: Question, c: _Context) -> str:
@@ -467,8 +437,8 @@ def _act_answer(q: Question, c: _Context) -> str:
         return sentence("I am " + join_and(list(dict.fromkeys(found_any))))
     doing = _doing_phrases(c.ongoing, lexicon)
     if doing:
-        return _reply(q, "busy", lexicon, doing=join_and(doing))
-    return _reply(q, "none", lexicon)
+        return reply(q, "busy", lexicon, doing=join_and(doing))
+    return reply(q, "none", lexicon)
 
 
 def _where_is(q: Question, name: Term, lexicon: Lexicon) -> str:
@@ -476,14 +446,14 @@ def _where_is(q: Question, name: Term, lexicon: Lexicon) -> str:
     role = _role_phrase(name, lexicon)
     said = lexicon.say_arg(name, lexicon.names_kind) or str(name)
     if role is None:
-        return _reply(q, "unknown", lexicon, {0: name})
+        return reply(q, "unknown", lexicon, {0: name})
     return sentence(f"{said} is {role}")
 
 
 def _names(q: Question, lexicon: Lexicon) -> str:
     """"What zones do you know?": each name, with the role it plays."""
     if not lexicon.names:
-        return _reply(q, "none", lexicon)
+        return reply(q, "none", lexicon)
     said = [lexicon.name_said(n) + (f" ({r})" if (r := _role_phrase(sym(n), lexicon)) else "")
             for n in lexicon.names]
     return sentence(f"I know {join_and(said)}")

@@ -86,7 +86,7 @@ DEFAULT_QUESTIONS: dict[str, dict[str, Any]] = {
 #: What the sentence skeleton asks of itself (``english.lark``): no question of a lexicon
 #: may be named so.
 BUILTIN_ASKS = ("doing", "doing-act", "yes-no", "why", "why-did", "how", "goal", "done",
-                "status", "help", "hello", "thanks")
+                "status", "help", "hello", "thanks", "count")
 
 _TOP = ("names", "roles", "individuals", "acts", "states", "logic", "reports", "questions",
         "words", "lexicon")

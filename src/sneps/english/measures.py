@@ -1,4 +1,6 @@
-"""Answers of how many and of the body's readings: what is counted, what is read.
+"""The replies of the lexicon's questions; what is counted and what is read for them.
+
+:func:`reply` fills a question's reply (``none``, ``say``...) with what was asked about.
 
 "How many zones are cleared?" counts the instances of a state that are believed (the
 lexicon's ``count = STATE``); "What is the battery level?" asks the body for a reading (the
@@ -9,18 +11,67 @@ with; :mod:`sneps.english.answers` says them.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import re
+from collections.abc import Callable, Mapping, Sequence
 
-from sneps.english.entries import Question, StateEntry
+from sneps.english.entries import Answer, Question, StateEntry
 from sneps.english.lexicon import Lexicon
 from sneps.english.words import join_and, words_of
 from sneps.inference import Reasoner
 from sneps.terms import Not, Term, neg
 
-__all__ = ["Reading", "counted", "held_clauses", "read_for", "said_number", "subject_states"]
+__all__ = ["DEFAULT_REPLIES", "Reading", "counted", "counted_state", "held_clauses", "read_for",
+           "reply", "said_number", "subject_states"]
 
 #: A reading of the body (the ``read`` of :func:`sneps.english.answer`): a number or a word.
 Reading = int | float | str
+
+
+_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind|value|list)\}")
+
+#: What a question of the lexicon says when its own replies do not say, by what answers it.
+DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
+    Answer.STATE: {"none": "I do not know."},
+    Answer.ACT: {"none": "I am not doing that.", "busy": "I am not doing that: I am {doing}."},
+    Answer.NAME: {"unknown": "{0} is a {kind}; I know nothing more of it."},
+    Answer.NAMES: {"none": "I know no {kind}s."},
+    Answer.COUNT: {"zero": "None that I know of.", "one": "One that I know of: {list}.",
+                   "say": "{value} that I know of: {list}."},
+    Answer.READING: {"none": "I cannot tell.", "say": "{value}.", "one": "", "zero": ""},
+}
+
+
+def reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | None = None,
+           doing: str = "", value: str = "", listed: str = "") -> str:
+    """The question's reply ``key``, its ``{0}``, ``{doing}``, ``{kind}``, ``{value}``... filled.
+
+    A reply ``one`` or ``zero`` not given is ``say``.
+    """
+    text = q.replies.get(key) or DEFAULT_REPLIES[q.answer].get(key, "")
+    if not text and key in ("one", "zero"):
+        text = q.replies.get("say") or DEFAULT_REPLIES[q.answer]["say"]
+    kinds: Sequence[str] = ()
+    if q.answer is Answer.STATE and q.target is not None:
+        state = lexicon.state_named(q.target)
+        kinds = state.kinds if state is not None else ()
+
+    def fill(m: re.Match[str]) -> str:
+        name = m.group(1)
+        if name == "doing":
+            return doing
+        if name == "value":
+            return value
+        if name == "list":
+            return listed
+        if name == "kind":
+            return lexicon.names_kind
+        t = (args or {}).get(int(name))
+        if t is None:
+            return m.group(0)
+        kind = kinds[int(name)] if int(name) < len(kinds) else lexicon.names_kind
+        return lexicon.say_arg(t, kind) or str(t)
+
+    return _REPLY_SLOT.sub(fill, text)
 
 
 def said_number(value: Reading) -> str:
@@ -40,7 +91,12 @@ def counted(q: Question, reasoner: Reasoner, lexicon: Lexicon) -> tuple[str, str
     Only what is believed is counted: the agent knows what it has sensed and been told.
     Each instance is said by its arguments ("Z1 and Z3").
     """
-    entry = lexicon.state_named(q.target) if q.target else None
+    return counted_state(lexicon.state_named(q.target) if q.target else None, reasoner, lexicon)
+
+
+def counted_state(entry: StateEntry | None, reasoner: Reasoner,
+                  lexicon: Lexicon) -> tuple[str, str, str]:
+    """Return the reply key, the number and the list of the instances of ``entry`` believed."""
     if entry is None:
         return "zero", "0", ""
     found = [a for a in reasoner.ask(entry.pattern)

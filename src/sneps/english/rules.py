@@ -80,6 +80,7 @@ class BuiltGrammar:
         self.rules: dict[str, BuiltRule] = {}
         self.subjects: dict[str, Subject] = {}
         self.asks: dict[str, AskRule] = {}
+        self.counts: dict[str, StateEntry] = {}  # "how many zones are cleared": the state
         self._verb_rules: dict[str | None, str] = {}
         # The first word of each way to command an act ("clear" -> Clear-field), for the
         # reply to a command that is not understood ("Clear Z1.").
@@ -149,6 +150,7 @@ class BuiltGrammar:
         self._verbs_asked()
         self._subjects()
         self._questions()
+        self._counts()
         self._task_words()
         self._arguments()
 
@@ -263,16 +265,45 @@ class BuiltGrammar:
             elif isinstance(piece, Word) and piece.name == "verb":
                 parts.append(self._ing_verbs(q.target))
             elif isinstance(piece, Word):  # {names}: the names' kind in the plural
-                plural = [w.lower() for w in words_of(lex.names_kind)]
-                plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh"))
-                                           else "s")
-                parts.extend(_lit(w) for w in plural)
+                parts.extend(self._names_plural())
             else:
                 parts.append(_lit(piece))
         name = f"qa_{len(self.asks)}"
         self.asks[name] = AskRule(q, tuple(order))
         self.lines.append(f"{name}: {' '.join(parts)}")
         return name
+
+    def _names_plural(self) -> list[str]:
+        """The literals of the names' kind in the plural ("zones")."""
+        plural = [w.lower() for w in words_of(self.lexicon.names_kind)]
+        plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh")) else "s")
+        return [_lit(w) for w in plural]
+
+    def _counts(self) -> None:
+        """"How many zones are cleared?": each state of one name said "{0} is ...", counted.
+
+        A state a question of the lexicon counts already (``count``) is asked by that one.
+        """
+        lex = self.lexicon
+        taken = {q.target for q in lex.questions.values() if q.answer is Answer.COUNT}
+        alts: list[str] = []
+        seen: set[tuple[str, ...]] = set()
+        for state in lex.states:
+            if len(state.slots) != 1 or state.kinds[0] != lex.names_kind or state.label in taken:
+                continue
+            for t in state.statements():
+                if not isinstance(t[0], Slot) or not all(isinstance(p, str) for p in t[1:]):
+                    continue
+                words = [w.lower() for p in t[1:] if isinstance(p, str) for w in words_of(p)]
+                if len(words) < 2 or words[0] != "is" or tuple(words[1:]) in seen:
+                    continue
+                seen.add(tuple(words[1:]))
+                name = f"cq_{len(self.counts)}"
+                self.counts[name] = state
+                said = " ".join(_lit(w) for w in words[1:])
+                self.lines.append(f"{name}: {' '.join(self._names_plural())} \"are\" {said}")
+                alts.append(name)
+        self._group("count_q", alts)
 
     def _questions(self) -> None:
         """The questions of the lexicon, asked straight and embedded ("tell me where you are")."""

@@ -11,7 +11,7 @@ from typing import Any, Literal, NamedTuple
 
 from lark import Token, Transformer, Tree
 
-from sneps.english.entries import Answer
+from sneps.english.entries import Answer, StateEntry
 from sneps.english.rules import AskRule, BuiltGrammar, Subject
 from sneps.english.understood import (
     Ask,
@@ -45,6 +45,9 @@ class TreeToResult(Transformer[Token, Any]):
         subject = self.g.subjects.get(str(data))
         if subject is not None:
             return subject
+        counted = self.g.counts.get(str(data))
+        if counted is not None:
+            return counted
         asked = self.g.asks.get(str(data))
         if asked is not None:
             return self._asked(asked, children)
@@ -184,6 +187,10 @@ class TreeToResult(Transformer[Token, Any]):
 
     def ask_thanks(self, ch: list[Any]) -> Ask:
         return Ask(AskKind.THANKS)
+
+    def ask_count(self, ch: list[Any]) -> Ask:
+        state: StateEntry = ch[0]
+        return Ask(AskKind.COUNT, state.pattern)
 
     def resume(self, ch: list[Any]) -> ResumeCommand:
         return ResumeCommand()

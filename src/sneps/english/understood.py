@@ -64,6 +64,7 @@ class AskKind(StrEnum):
     HELP = "help"              #: "Help.", "What can you do?"
     HELLO = "hello"            #: "Hello."
     THANKS = "thanks"          #: "Thank you."
+    COUNT = "count"            #: "How many zones are cleared?" (``term``: the state, open)
 
     def __repr__(self) -> str:
         """Return the repr of the string, as ``Ask`` showed before kinds were an enum."""
