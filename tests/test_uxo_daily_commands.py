@@ -73,14 +73,16 @@ def test_wait_a_number_of_seconds_is_the_wait_act(said: str, seconds: str) -> No
 
 def test_waiting_is_said_and_takes_its_seconds() -> None:
     sc = replace(shipped("appendix-a-gather"), commands=(
-        "Wait 10 seconds.", "@5 What are you doing?", "@12 What are you doing?"))
+        "Wait 10 seconds.", "@5 What are you doing?", "@6 How are you?",
+        "@12 What are you doing?"))
     text, events = run(sc)
     assert _replies(text, "Wait 10 seconds.") == ["I will wait 10 seconds."]
     acts = [(e["t"], e["phase"]) for e in events if e["type"] == "act" and e["act"] == "Wait(10)"]
     assert acts == [(0.0, "start"), (10.0, "end")]
     i = text.index(": What are you doing?")
     assert text[i + 1] == "I am waiting 10 seconds."
-    assert text[i + 3] == "I am not doing anything."
+    assert _replies(text, "How are you?")[0].endswith(" I am waiting 10 seconds.")
+    assert _replies(text, "What are you doing?") == ["I am not doing anything."]
 
 
 # --------------------------------------------------------------------------- how many, level

@@ -165,7 +165,7 @@ _ANSWERS: dict[str, _Answerer] = {
     AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
     AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
     AskKind.DONE: _answer_done,
-    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon),
+    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon, c.explain),
     AskKind.HELP: lambda q, c: help_text(c.lexicon),
     AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
     AskKind.THANKS: lambda q, c: "You are welcome.",
@@ -325,7 +325,8 @@ class _Said(NamedTuple):
     holds: bool
 
 
-def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
+def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon,
+            explain: Callable[[Term], Reasons | None] | None = None) -> str:
     """Answer "How are you?": the states that hold now, and what it is doing.
 
     The states are those the lexicon can say, its acts' failures aside.
@@ -351,7 +352,7 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
     known = {subject for subject, _, holds in said if holds and subject is not None}
     clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))
     states = sentence(join_and(clauses)) if clauses else ""
-    return (states + " " + _doing(ongoing, lexicon)).strip()
+    return (states + " " + _doing(ongoing, lexicon, explain)).strip()
 
 
 # --------------------------------------------------------------------------- the lexicon's
