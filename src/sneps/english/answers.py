@@ -7,21 +7,30 @@ battery has higher priority than searching."
 
 from __future__ import annotations
 
-import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import NamedTuple, Protocol
 
 from sneps.english.entries import Answer, Question
 from sneps.english.lexicon import Lexicon
+from sneps.english.measures import (
+    DEFAULT_REPLIES,
+    Reading,
+    counted,
+    counted_state,
+    held_clauses,
+    read_for,
+    reply,
+    subject_states,
+)
 from sneps.english.templates import ACT_KIND
 from sneps.english.understood import Ask, AskKind
 from sneps.english.words import join_and, sentence
 from sneps.inference import Reasoner
 from sneps.terms import App, Not, Term, app, neg, sym, var
 
-__all__ = ["HOWS", "Explanation", "ReasonKind", "Reasons", "answer", "help_text"]
+__all__ = ["HOWS", "Explanation", "ReasonKind", "Reading", "Reasons", "answer", "help_text"]
 
 
 class ReasonKind(StrEnum):
@@ -102,6 +111,7 @@ class _Context:
     ongoing: Sequence[Term]
     explain: Callable[[Term], Reasons | None]
     lexicon: Lexicon
+    read: Callable[[str], Reading | None] | None = None
 
 
 def _answer_why(q: Ask, c: _Context) -> str:
@@ -145,7 +155,7 @@ def _answer_done(q: Ask, c: _Context) -> str:
 # without one. The lexicon's own questions (``[questions]``) are answered by what answers
 # them (:func:`_lexicon_answer`).
 _ANSWERS: dict[str, _Answerer] = {
-    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon),
+    AskKind.DOING: lambda q, c: _doing(c.ongoing, c.lexicon, c.explain),
     AskKind.DOING_ACT: lambda q, c: (None if q.term is None
                                      else _doing_act(q.term, c.ongoing, c.explain, c.lexicon)),
     AskKind.YES_NO: lambda q, c: None if q.term is None else _yes_no(q.term, c.reasoner, c.lexicon),
@@ -155,10 +165,11 @@ _ANSWERS: dict[str, _Answerer] = {
     AskKind.HOW: lambda q, c: _how(q, c.reasoner, c.lexicon),
     AskKind.GOAL: lambda q, c: _goal(c.ongoing, c.explain, c.lexicon),
     AskKind.DONE: _answer_done,
-    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon),
+    AskKind.STATUS: lambda q, c: _status(c.ongoing, c.reasoner, c.lexicon, c.explain),
     AskKind.HELP: lambda q, c: help_text(c.lexicon),
     AskKind.HELLO: lambda q, c: "Hello. " + help_text(c.lexicon, short=True),
     AskKind.THANKS: lambda q, c: "You are welcome.",
+    AskKind.COUNT: lambda q, c: _count_any(q, c),
 }
 
 
@@ -169,9 +180,15 @@ def answer(
     ongoing: Sequence[Term],
     explain: Callable[[Term], Reasons | None],
     lexicon: Lexicon,
+    read: Callable[[str], Reading | None] | None = None,
 ) -> str:
-    """Return the agent's answer to ``q``, one or a few sentences of English."""
-    c = _Context(reasoner, ongoing, explain, lexicon)
+    """Return the agent's answer to ``q``, one or a few sentences of English.
+
+    ``read`` gives the body's reading of a name (``"battery"``), or None when the body
+    reads no such thing: what answers a question of the lexicon's ``reading = NAME``.
+    Nothing read is told to the knowledge base.
+    """
+    c = _Context(reasoner, ongoing, explain, lexicon, read)
     asked = lexicon.question_named(q.kind)
     said: str | None
     if asked is not None:
@@ -191,6 +208,8 @@ def help_text(lexicon: Lexicon, short: bool = False) -> str:
     tasks = [a for a in lexicon.acts if not a.report]
     acts = tasks if short and tasks else [*tasks, *(a for a in lexicon.acts if a.report)]
     can = list(dict.fromkeys(lexicon.command_phrase(a) for a in acts))
+    # "wait" says less than "wait some number of seconds": only the longer is said
+    can = [p for p in can if not any(o != p and o.startswith(p + " ") for o in can)]
     if short:
         return f"I can {join_and(can)}; say \"help\" to hear more."
     asked = [h for q in lexicon.questions.values() if (h := q.replies.get("help"))]
@@ -208,8 +227,16 @@ def _doing_phrases(ongoing: Sequence[Term], lexicon: Lexicon) -> list[str]:
                               and (d := lexicon.describe_act(a, "progressive")) is not None))
 
 
-def _doing(ongoing: Sequence[Term], lexicon: Lexicon) -> str:
+def _doing(ongoing: Sequence[Term], lexicon: Lexicon,
+           explain: Callable[[Term], Reasons | None] | None = None) -> str:
     phrases = _doing_phrases(ongoing, lexicon)
+    if not phrases and explain is not None:
+        # An act not reported as it runs is said when the user asked for it ("Wait 10
+        # seconds.": "I am waiting 10 seconds."), not when a plan does it.
+        phrases = list(dict.fromkeys(
+            d for a in ongoing if (why := explain(a)) is not None
+            and why.how == ReasonKind.COMMAND and why.purpose is None
+            and (d := lexicon.describe_act(a, "progressive")) is not None))
     if not phrases:
         return "I am not doing anything."
     return sentence("I am " + join_and(phrases))
@@ -281,29 +308,9 @@ def _yes_no(p: Term, reasoner: Reasoner, lexicon: Lexicon) -> str:
     return f"I do not know whether {said}."
 
 
-def _held(states: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> list[str]:
-    """Return the clauses of those of ``states`` (ground) that hold now, each once.
-
-    When none does, those of the states whose negation holds ("the battery is not full").
-    """
-    held: list[str] = []
-    negated: list[str] = []
-    for p in states:
-        answers = reasoner.ask(p)
-        if p in answers:
-            c = lexicon.describe_state(p)
-            if c is not None and c not in held:
-                held.append(c)
-        elif neg(p) in answers:
-            c = lexicon.describe_negated_state(p)
-            if c is not None and c not in negated:
-                negated.append(c)
-    return held or negated
-
-
 def _how(q: Ask, reasoner: Reasoner, lexicon: Lexicon) -> str:
     """"How is the battery?": what holds of the battery ("The battery is full.")."""
-    clauses = _held(q.terms, reasoner, lexicon)
+    clauses = held_clauses(q.terms, reasoner, lexicon)
     if clauses:
         return sentence(join_and(clauses))
     subject = " ".join("my" if w == "your" else w for w in q.subject.split())
@@ -318,7 +325,8 @@ class _Said(NamedTuple):
     holds: bool
 
 
-def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> str:
+def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon,
+            explain: Callable[[Term], Reasons | None] | None = None) -> str:
     """Answer "How are you?": the states that hold now, and what it is doing.
 
     The states are those the lexicon can say, its acts' failures aside.
@@ -344,48 +352,17 @@ def _status(ongoing: Sequence[Term], reasoner: Reasoner, lexicon: Lexicon) -> st
     known = {subject for subject, _, holds in said if holds and subject is not None}
     clauses = list(dict.fromkeys(c for subject, c, holds in said if holds or subject not in known))
     states = sentence(join_and(clauses)) if clauses else ""
-    return (states + " " + _doing(ongoing, lexicon)).strip()
+    return (states + " " + _doing(ongoing, lexicon, explain)).strip()
 
 
 # --------------------------------------------------------------------------- the lexicon's
 
 
-_REPLY_SLOT = re.compile(r"\{(\d+|doing|kind)\}")
-
-# What a question of the lexicon says when its own replies do not say, by what answers it.
-_DEFAULT_REPLIES: dict[Answer, dict[str, str]] = {
-    Answer.STATE: {"none": "I do not know."},
-    Answer.ACT: {"none": "I am not doing that.", "busy": "I am not doing that: I am {doing}."},
-    Answer.NAME: {"unknown": "{0} is a {kind}; I know nothing more of it."},
-    Answer.NAMES: {"none": "I know no {kind}s."},
-}
-
-
-def _reply(q: Question, key: str, lexicon: Lexicon, args: Mapping[int, Term] | None = None,
-           doing: str = "") -> str:
-    """The question's reply ``key``, its ``{0}``, ``{doing}`` and ``{kind}`` filled."""
-    text = q.replies.get(key) or _DEFAULT_REPLIES[q.answer][key]
-    kinds: Sequence[str] = ()
-    if q.answer is Answer.STATE and q.target is not None:
-        state = lexicon.state_named(q.target)
-        kinds = state.kinds if state is not None else ()
-
-    def fill(m: re.Match[str]) -> str:
-        name = m.group(1)
-        if name == "doing":
-            return doing
-        if name == "kind":
-            return lexicon.names_kind
-        t = (args or {}).get(int(name))
-        if t is None:
-            return m.group(0)
-        kind = kinds[int(name)] if int(name) < len(kinds) else lexicon.names_kind
-        return lexicon.say_arg(t, kind) or str(t)
-
-    return _REPLY_SLOT.sub(fill, text)
-
-
 def _lexicon_answer(q: Question, asked: Ask, c: _Context) -> str:
+    if q.answer is Answer.COUNT:
+        return _count(q, c)
+    if q.answer is Answer.READING:
+        return _reading(q, c)
     if q.answer is Answer.STATE:
         return _state_answer(q, asked, c)
     if q.answer is Answer.ACT:
@@ -406,13 +383,40 @@ def _state_answer(q: Question, asked: Ask, c: _Context) -> str:
         if matched is not None:  # the open slots match themselves
             bound = {i: a for i, a in enumerate(matched) if a is not entry.slots[i]}
     if entry is None:
-        return _reply(q, "none", lexicon, bound)
+        return reply(q, "none", lexicon, bound)
     pattern = asked.term if asked.term is not None else entry.pattern
     clauses = [d for a in _positive(c.reasoner.ask(pattern))
                if entry.match(a) is not None and (d := lexicon.describe_state(a)) is not None]
     if not clauses:
-        return _reply(q, "none", lexicon, bound)
+        return reply(q, "none", lexicon, bound)
     return sentence(join_and(list(dict.fromkeys(clauses))))
+
+
+def _count(q: Question, c: _Context) -> str:
+    """"How many zones are cleared?": how many instances of the state are believed, which."""
+    key, value, listed = counted(q, c.reasoner, c.lexicon)
+    return reply(q, key, c.lexicon, value=value, listed=listed)
+
+
+def _count_any(q: Ask, c: _Context) -> str:
+    """"How many zones are cleared?" asked of a state no question of the lexicon counts."""
+    found = None if q.term is None else c.lexicon.state_entry(q.term)
+    key, value, listed = counted_state(None if found is None else found[0], c.reasoner,
+                                       c.lexicon)
+    return DEFAULT_REPLIES[Answer.COUNT][key].format(value=value, list=listed)
+
+
+def _reading(q: Question, c: _Context) -> str:
+    """"What is the battery level?": the body's reading; without one, what is believed."""
+    found = read_for(q, c.read)
+    if found is not None:
+        return reply(q, found[0], c.lexicon, value=found[1])
+    subject = q.replies.get("subject")
+    if subject:  # what holds of the reading's subject, as "How is the battery?" says
+        clauses = held_clauses(subject_states(subject, c.lexicon), c.reasoner, c.lexicon)
+        if clauses:
+            return sentence(join_and(clauses))
+    return reply(q, "none", c.lexicon)
 
 
 def _act_answer(q: Question, c: _Context) -> str:
@@ -434,8 +438,8 @@ def _act_answer(q: Question, c: _Context) -> str:
         return sentence("I am " + join_and(list(dict.fromkeys(found_any))))
     doing = _doing_phrases(c.ongoing, lexicon)
     if doing:
-        return _reply(q, "busy", lexicon, doing=join_and(doing))
-    return _reply(q, "none", lexicon)
+        return reply(q, "busy", lexicon, doing=join_and(doing))
+    return reply(q, "none", lexicon)
 
 
 def _where_is(q: Question, name: Term, lexicon: Lexicon) -> str:
@@ -443,14 +447,14 @@ def _where_is(q: Question, name: Term, lexicon: Lexicon) -> str:
     role = _role_phrase(name, lexicon)
     said = lexicon.say_arg(name, lexicon.names_kind) or str(name)
     if role is None:
-        return _reply(q, "unknown", lexicon, {0: name})
+        return reply(q, "unknown", lexicon, {0: name})
     return sentence(f"{said} is {role}")
 
 
 def _names(q: Question, lexicon: Lexicon) -> str:
     """"What zones do you know?": each name, with the role it plays."""
     if not lexicon.names:
-        return _reply(q, "none", lexicon)
+        return reply(q, "none", lexicon)
     said = [lexicon.name_said(n) + (f" ({r})" if (r := _role_phrase(sym(n), lexicon)) else "")
             for n in lexicon.names]
     return sentence(f"I know {join_and(said)}")

@@ -7,7 +7,8 @@ from enum import StrEnum
 
 from sneps.terms import Term
 
-__all__ = ["Ask", "AskKind", "NotUnderstood", "Perform", "StopCommand", "Tell", "Understood"]
+__all__ = ["Ask", "AskKind", "NotUnderstood", "Perform", "ResumeCommand", "StopCommand", "Tell",
+           "Understood"]
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,11 @@ class Perform:
 @dataclass(frozen=True)
 class StopCommand:
     """A command to stop everything: "Stop." / "Stop what you are doing."."""
+
+
+@dataclass(frozen=True)
+class ResumeCommand:
+    """A command to take up again what "Stop." gave up: "Continue." / "Carry on."."""
 
 
 @dataclass(frozen=True)
@@ -58,6 +64,7 @@ class AskKind(StrEnum):
     HELP = "help"              #: "Help.", "What can you do?"
     HELLO = "hello"            #: "Hello."
     THANKS = "thanks"          #: "Thank you."
+    COUNT = "count"            #: "How many zones are cleared?" (``term``: the state, open)
 
     def __repr__(self) -> str:
         """Return the repr of the string, as ``Ask`` showed before kinds were an enum."""
@@ -86,4 +93,4 @@ class NotUnderstood:
     message: str
 
 
-Understood = Perform | StopCommand | Tell | Ask | NotUnderstood
+Understood = Perform | StopCommand | ResumeCommand | Tell | Ask | NotUnderstood
