@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Generator, Iterable, Mapping
-from dataclasses import dataclass
 from typing import IO, Any
 
 import simpy
@@ -67,6 +66,7 @@ from .knowledge import (
 from .recording import Recording
 from .records import JsonLines, Line, Sink, transcript, voiced
 from .snepslog import parse, parse_term
+from .tasks import MAX_TIME, Task, timed
 from .terms import App, Term, app, sym
 
 __all__ = [
@@ -82,40 +82,6 @@ __all__ = [
     "transcript",
     "voiced",
 ]
-
-MAX_TIME = 500_000.0
-"""Simulated seconds after which a run is cut short (``incomplete``)."""
-
-
-def timed(command: str) -> tuple[float | None, str]:
-    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``.
-
-    A command with no ``@T`` prefix is ``(None, command)``.
-    """
-    text = command.strip()
-    if text.startswith("@"):
-        head, _, rest = text[1:].partition(" ")
-        try:
-            return float(head), rest.strip()
-        except ValueError:
-            pass
-    return None, text
-
-
-@dataclass
-class Task:
-    """A command given to the agent, and how its task went.
-
-    ``status``: ``open`` (under way), ``done`` (its act succeeded), ``failed`` (its act
-    failed: the run is ``incomplete``), ``aborted`` (given up: by "Stop.", or by reasoning,
-    ``Holds(abandon(...), NOW)``).
-    """
-
-    number: int
-    act: Term
-    text: str
-    status: str = "open"
-
 
 # ---------------------------------------------------------------------- the agent
 

@@ -8,24 +8,22 @@ executive (prioritized forward inference). The body asserts what it perceived du
 before it reports the act's end, and lets everything that happened in one instant of
 simulated time settle together, so that "I am in Z4 and the battery is low" is one situation.
 
-The table :data:`PERCEPTS` says which belief each percept of the world becomes (and which
-beliefs it ends). It is the body's sensing, not the agent's knowledge: what the agent does
-about a percept is in its knowledge base.
+The table :data:`~uxo.percepts.PERCEPTS` says which belief each percept of the world becomes
+(and which beliefs it ends). It is the body's sensing, not the agent's knowledge: what the
+agent does about a percept is in its knowledge base.
 """
 
 from __future__ import annotations
 
 import functools
-import re
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import simpy
 
 from sneps.acting.executive import Executive
-from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, act_name, app, neg, num, substitute, sym, var
+from sneps.terms import App, Term, act_name, app, neg, sym
+from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
@@ -49,54 +47,6 @@ MODALITIES: dict[str, str] = {
 """The body's primitive acts, by functor, and the modality each runs on."""
 
 
-@dataclass(frozen=True)
-class Percept:
-    """What a percept of the world becomes.
-
-    ``believe``: SNePSLOG, with ``{zone}`` and the other keys of the percept's data filled
-    in; ``retract``: the beliefs it ends (``*`` matches any argument); ``event``: whether it
-    is believed for the instant it happens only.
-    """
-
-    believe: tuple[str, ...] = ()
-    retract: tuple[str, ...] = ()
-    event: bool = False
-
-
-PERCEPTS: dict[str, Percept] = {
-    "in-zone": Percept(("In({zone})",)),
-    "left-zone": Percept((), ("In({zone})",)),
-    "facing": Percept(("Facing({zone})",)),
-    "near-object:uxo": Percept(("Near(UXO)",)),
-    "zone-clear": Percept(("Cleared({zone})",)),
-    "holding:uxo": Percept(("Holding(UXO)",), ("Empty-handed", "Near(UXO)")),
-    "holding:clutter": Percept(("Holding(object)",), ("Empty-handed",)),
-    "empty-handed": Percept(("Empty-handed",), ("Holding(UXO)", "Holding(object)")),
-    "charge-placed": Percept(("Charge-placed", "Armed"), ("Near(UXO)",)),
-    "explosion": Percept(("Explosion",), ("Charge-placed", "Armed"), event=True),
-    "dud-charge": Percept(("Dud-charge",), ("Charge-placed", "Armed"), event=True),
-    "caught-in-blast": Percept(("Caught-in-blast",), (), event=True),
-    "safe": Percept(("Safe",)),
-    # Full means full: the first draw on a full battery ends it, and only a recharge to the
-    # capacity brings it back; in between the battery is neither full nor low ("Is the
-    # battery full?" "No, the battery is not full."), until it is sensed low.
-    "battery-used": Percept(("~Battery-full", "~Battery-low"), ("Battery-full",)),
-    "battery-low": Percept(("Battery-low",), ("Battery-full", "Battery-ok", "~Battery-low")),
-    "battery-flat": Percept(("Battery-flat",)),
-    "battery-full": Percept(
-        ("Battery-full",),
-        ("~Battery-full", "~Battery-low", "Battery-low", "Battery-flat", "Battery-ok"),
-    ),
-    # The correction of a false reading holds for the instant it is made: it gives up the
-    # recharge that reading started, not every recharge after.
-    "battery-ok": Percept(("Battery-ok",), ("Battery-low",), event=True),
-    "motor-fault": Percept(("Motor-fault",), ("Motor-ok",)),
-    "motor-ok": Percept(("Motor-ok",), ("Motor-fault",)),
-    "obstacle": Percept(("Blocked",), (), event=True),
-    # The body's own reading of its battery against its task (see RobotBody._battery_reading).
-    "battery-short": Percept(("Battery-short",), (), event=True),
-}
-"""Percept kinds of the world (``kind`` or ``kind:object-kind``) and the beliefs they become."""
 
 # Acts of the body that are another act of the world: putting a UXO down where the robot
 # is (as a disabled robot does) is the world's drop outside a drop-off zone.
@@ -582,46 +532,6 @@ class RobotBody:
 
 Body = RobotBody
 """The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
-
-
-@functools.lru_cache(maxsize=256)
-def _any_pattern(functor: str, arity: int) -> Term:
-    """``functor(?x1, ..., ?xn)``: any believed literal of that predicate."""
-    return app(functor, *(var(f"x{i}") for i in range(arity)))
-
-
-def _fits(t: Term, pattern: str, fill: dict[str, str | int | float]) -> bool:
-    """Does ``t`` fit a retraction pattern (``*`` for any argument)?"""
-    if "*" not in pattern:
-        return t == _term(pattern, fill)
-    functor = pattern.split("(", 1)[0]
-    return isinstance(t, App) and t.functor == functor and len(t.args) == pattern.count(",") + 1
-
-
-def _name(t: Term) -> str:
-    return t.name if isinstance(t, Constant) else str(t)
-
-
-_SLOT = re.compile(r"\{(\w+)\}")
-
-
-@functools.lru_cache(maxsize=256)
-def _template(pattern: str) -> Term:
-    """A percept's proposition with its slots (``{zone}``) as the variables ``?zone``."""
-    return parse_term(_SLOT.sub(r"?\1", pattern))
-
-
-def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
-    """The proposition of ``pattern`` with its slots filled by the percept's data.
-
-    The values become constants as they are: a zone may be named ``and`` or ``field``.
-    """
-    t = _template(pattern)
-    if t.is_ground:
-        return t
-    return substitute(
-        t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in fill.items()}
-    )
 
 
 def _angle(d: float) -> float:
