@@ -53,6 +53,14 @@ class Justification(NamedTuple):
         return self.premises if self.rule is None else (self.rule, *self.premises)
 
 
+# The named tuple's generated constructor keeps its annotations as text to be read in a
+# namespace of its own, where ``Term`` is unknown: give it the types themselves (for the API
+# reference, and anything else that reads the signature).
+setattr(  # noqa: B010 - mypy does not know a function's __annotations__ here
+    Justification.__new__, "__annotations__",
+    {"rule": Term | None, "premises": tuple[Term, ...], "tag": str},
+)
+
 Listener = Callable[[Term], None]
 
 
