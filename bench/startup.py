@@ -41,14 +41,30 @@ SENTENCES = [
 ]
 
 
+# Linux carries a process's peak RSS over fork and exec: a child of this process (which has
+# grown large by the time the report runs this) would report at least this process's peak.
+# So the command is forked from a small launcher, which reports its child's figures.
+_LAUNCH = """import os, sys
+pid = os.fork()
+if pid == 0:
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    os.dup2(null, 2)
+    os.execv(sys.argv[1], sys.argv[1:])
+_, status, usage = os.wait4(pid, 0)
+print(usage.ru_utime + usage.ru_stime, usage.ru_maxrss)
+sys.exit(os.waitstatus_to_exitcode(status))
+"""
+
+
 def process(cmd: list[str], env: dict[str, str] | None = None) -> dict[str, float]:
     """Run ``cmd`` to its end: its CPU seconds (user + system) and peak RSS in MiB."""
-    child = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-    _, status, usage = os.wait4(child.pid, 0)
-    child.returncode = os.waitstatus_to_exitcode(status)
-    if child.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} exited with {child.returncode}")
-    return {"cpu": usage.ru_utime + usage.ru_stime, "rss": usage.ru_maxrss / 1024}
+    done = subprocess.run([sys.executable, "-c", _LAUNCH, *cmd], capture_output=True,
+                          text=True, env=env, check=False)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} exited with {done.returncode}")
+    cpu, rss = done.stdout.split()
+    return {"cpu": float(cpu), "rss": int(rss) / 1024}
 
 
 def _demo_map() -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
