@@ -38,7 +38,6 @@ class Recording:
     _given_up: Callable[[Term], None]
     words: Callable[[], Lexicon]
 
-
     def record(self, r: dict[str, Any]) -> None:
         """Send a record to the event log, with the time.
 
