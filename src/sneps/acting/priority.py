@@ -34,6 +34,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
+from ..matching import match
 from ..terms import (
     All,
     App,
@@ -45,6 +46,7 @@ from ..terms import (
     app,
     complement,
     members,
+    substitute,
     sym,
 )
 
@@ -446,23 +448,23 @@ def _path(frm: Term, goal: Term, pool: list[Ranking], conds: list[Term]) -> list
 
     def steps(x: Term, held: list[Term]) -> list[Ranking] | None:
         for r in pool:
-            s = _match(r.higher, x, {})
+            s = match(r.higher, x, {})
             if s is None:
                 continue
-            lower = _bind(r.lower, s)
+            lower = substitute(r.lower, s)
             ends: list[tuple[Term, dict[Variable, Term]]] = []
             if _variables(lower):
-                s2 = _match(lower, goal, dict(s))
+                s2 = match(lower, goal, dict(s))
                 if s2 is not None:
                     ends.append((goal, s2))
             else:
                 ends.append((lower, s))
             for y, sy in ends:
-                now_held = held + [_bind(c, sy) for c in r.conditions]
+                now_held = held + [substitute(c, sy) for c in r.conditions]
                 if not _consistent(now_held):
                     continue
-                step = Ranking(_bind(r.higher, sy), y, tuple(_bind(c, sy) for c in r.conditions),
-                               r.source)
+                step = Ranking(substitute(r.higher, sy), y,
+                               tuple(substitute(c, sy) for c in r.conditions), r.source)
                 if y == goal:
                     return [step]
                 rest = go(y, now_held)
@@ -480,35 +482,3 @@ def _consistent(conds: list[Term]) -> bool:
 
 def _variables(t: Term) -> bool:
     return not t.is_ground
-
-
-def _match(pattern: Term, t: Term, s: dict[Variable, Term]) -> dict[Variable, Term] | None:
-    """Bind the variables of ``pattern`` so that it is ``t`` (a ground term), or None."""
-    if isinstance(pattern, Variable):
-        bound = s.get(pattern)
-        if bound is None:
-            s = dict(s)
-            s[pattern] = t
-            return s
-        return s if bound == t else None
-    if pattern.is_ground:
-        return s if pattern == t else None
-    if isinstance(pattern, App) and isinstance(t, App) and pattern.functor == t.functor \
-            and len(pattern.args) == len(t.args):
-        for pa, ta in zip(pattern.args, t.args, strict=True):
-            got = _match(pa, ta, s)
-            if got is None:
-                return None
-            s = got
-        return s
-    return None
-
-
-def _bind(t: Term, s: dict[Variable, Term]) -> Term:
-    if not s or t.is_ground:
-        return t
-    if isinstance(t, Variable):
-        return s.get(t, t)
-    if isinstance(t, App):
-        return app(t.functor, *(_bind(a, s) for a in t.args))
-    return t
