@@ -23,7 +23,7 @@ import simpy.rt
 
 from sneps.acting.base import EVERYTHING, NOW
 from sneps.acting.priority import heads_of
-from sneps.agent import Agent, Line, Sink
+from sneps.agent import Agent, Line, Sink, timed
 from sneps.english import Lexicon, sentence
 from sneps.english.refusals import cycle_refusal
 from sneps.errors import read_source
@@ -35,21 +35,6 @@ from uxo.world.scenario import RUN_TIME_LIMIT
 __all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon", "timed"]
 
 MAX_TIME = RUN_TIME_LIMIT  # simulated seconds after which a run is cut short ("incomplete")
-
-
-def timed(command: str) -> tuple[float | None, str]:
-    """``"@530 Why are you going to Z3?"`` is ``(530.0, "Why are you going to Z3?")``.
-
-    A command with no ``@T`` prefix is ``(None, command)``.
-    """
-    text = command.strip()
-    if text.startswith("@"):
-        head, _, rest = text[1:].partition(" ")
-        try:
-            return float(head), rest.strip()
-        except ValueError:
-            pass
-    return None, text
 
 
 def agent_knowledge() -> str:
@@ -128,7 +113,6 @@ class Mission(Agent):
             end_fields=self._end_counts,
             lexicon_now=self._words_now,
             limit=MAX_TIME,
-            timed=timed,
         )
 
     def _contradicted_priority(self, terms: Iterable[Term]) -> str | None:
