@@ -10,12 +10,13 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
-from bench import acting, inference, report, revision, startup, sweep, world
+from bench import acting, inference, latency, report, revision, startup, sweep, world
 
 BENCHES: dict[str, Callable[[], object]] = {
     "inference": inference.main,
     "revision": revision.main,
     "acting": acting.main,
+    "latency": lambda: latency.main([]),
     "world": lambda: world.main([]),
     "sweep": lambda: sweep.main([]),
     "startup": lambda: startup.main([]),

@@ -31,7 +31,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from bench import acting, inference, missions, ours, peers, startup
+from bench import acting, inference, latency, missions, ours, peers, startup
 
 __all__ = ["Ratio", "Results", "Sizes", "main", "plot", "run"]
 
@@ -656,7 +656,7 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
         + f"; Python {sys.version.split()[0]})"
     )
     for section in (preemption, lambda r, s: counting(r, s, full), chain, facts, whole_agent,
-                    startup.section):
+                    latency.section, startup.section):
         # Each section as if in a fresh process: what earlier ones left (interned terms are
         # never freed) is collected or frozen, so that the cyclic collector does not scan it.
         _fresh()

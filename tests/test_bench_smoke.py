@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:  # bench/ is not an installed package
     sys.path.insert(0, str(ROOT))
 
-from bench import acting, missions, ours, peers, report  # noqa: E402
+from bench import acting, latency, missions, ours, peers, report  # noqa: E402
 from uxo.world import builtin_scenario  # noqa: E402
 
 
@@ -65,6 +65,15 @@ def test_the_agent_and_the_scripted_controller_clear_the_same_field() -> None:
     b = missions.scripted_mission(field, "gather")
     assert a["uxo"] == b["uxo"]
     assert a["whole"] >= a["run"] and a["decisions"] >= 0
+
+
+def test_the_latency_benchmark_times_each_battery_low_that_stops_a_search() -> None:
+    r = latency.interrupts(100, 1)
+    assert len(r["latencies"]) >= 3 and all(0 < t < 1 for t in r["latencies"])
+    m = latency.measure(1, 100)
+    assert m["n"] == len(r["latencies"]) and m["p50"] <= m["p99"] <= m["max"]
+    assert latency.percentile([3.0, 1.0, 2.0], 50) == 2.0
+    assert latency.percentile([float(i) for i in range(1, 101)], 99) == 99.0
 
 
 def test_py_trees_plays_the_same_timeline_as_our_executive() -> None:
@@ -117,5 +126,5 @@ def test_the_report_skips_the_peers_that_are_not_installed(
     out = capsys.readouterr().out
     assert sorted(res.missing) == sorted(peers.PEERS)
     assert "not installed" in out and not (tmp_path / "benchmarks.png").exists()
-    assert all(r.peer_name == "scripted" or r.ratio is None or r.workload in ("start-up", "English")
-               for r in res.ratios)  # the start-up rows measure no peer
+    assert all(r.peer_name == "scripted" or r.ratio is None or r.workload in (
+        "start-up", "English", "interrupt latency") for r in res.ratios)  # rows against a goal
