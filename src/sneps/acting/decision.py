@@ -134,6 +134,9 @@ class Deciding(Preconditions):
             )
             for observe in list(self._observers):
                 observe(seen)
+        # The acts the decision stops are stopped at once: how soon the robot stops is the
+        # interrupt's latency. What is recorded of the decision comes after.
+        self._stop_rest(d, running_by_act)
         # (What ``why`` says is given by what each act itself stands for.)
         own = {a: chain for a in pool if (chain := self.prov.stands_for(a))}
         self.prov.note_priorities(d, higher, own, NOW)
@@ -314,6 +317,19 @@ class Deciding(Preconditions):
                 tails[cascade] = Item(t, owner.ks)
         return tails
 
+    def _stop_rest(self, d: Decision, running_by_act: dict[Term, Running]) -> None:
+        """Ask the body to stop the on-going acts of the rest (but the tails of cascades begun).
+
+        The body reports their ends later (:class:`~.base.Body`), once the decision is
+        carried out.
+        """
+        tails = {t for t in d.promoted.values() if t is not None}
+        for a in d.rest:
+            if a not in tails and a in running_by_act:
+                running_by_act[a].stopping = True
+                if self.body is not None:
+                    self.body.stop(a)
+
     def _rest_items(
         self,
         d: Decision,
@@ -321,18 +337,14 @@ class Deciding(Preconditions):
         tails: dict[Term, Item],
         running_by_act: dict[Term, Running],
     ) -> list[Item]:
-        """The acts of the rest, the on-going ones among them asked to stop."""
+        """The acts of the rest, the on-going ones among them already asked to stop."""
         rest: list[Item] = []
         tail_of = {item.act: item for item in tails.values()}
         for a in d.rest:
             if a in tail_of:
                 rest.append(tail_of[a])
             elif a in running_by_act:
-                r = running_by_act[a]
-                r.stopping = True
-                rest.append(Item(a, r.ks))
-                if self.body is not None:
-                    self.body.stop(a)
+                rest.append(Item(a, running_by_act[a].ks))
             else:
                 rest.append(pool[a])
         return rest
