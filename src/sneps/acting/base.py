@@ -234,17 +234,19 @@ class Base:
         (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
         unless the executive is reacting to an event (it wonders about nothing then).
         """
+        key = (frame, act)
+        known = self._descriptors.get(key)
+        if known is not None and (self._draining or not self._ifdo_on(known[0])):
+            # (Looked up first: a descriptor stands only while the rules and the beliefs it
+            # was made of are the same, so a question it answers cannot be one of none.)
+            query, token, kept = known
+            if self.reasoner.stands(query, token):
+                return list(kept)
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
         if head is not None and self.reasoner.never_about(frame, 2, head):
             return []
-        key = (frame, act)
-        known = self._descriptors.get(key)
-        if known is not None and (self._draining or not self._ifdo_on(known[0])):
-            query, token, kept = known
-            if self.reasoner.stands(query, token):
-                return list(kept)
         query = known[0] if known is not None else app(frame, act, _X)
         answers = self._answers(query, 1)
         token = self.reasoner.remembered(query)

@@ -136,10 +136,10 @@ class Policies(Base):
     # --- issue 18: an act that goes on through the policies its plan adopted -----------
     _awaiting: list[tuple[Term, K]]
 
-    def _adopted_for(self, act: Term) -> list[Term]:
-        """The policies in force adopted for ``act`` (by its plan, or an act done for it)."""
-        return [p for p, a in self._adopter.items()
-                if p in self._policies and act in self.prov.chain(a)]
+    def _adopted_for(self, act: Term) -> bool:
+        """Is a policy in force adopted for ``act`` (by its plan, or an act done for it)?"""
+        policies, chain = self._policies, self.prov.chain
+        return any(p in policies and act in chain(a) for p, a in self._adopter.items())
 
     def _awaits_policies(self, act: Term, k: K) -> bool:
         """Whether ``act``, its plan done, goes on through the policies its plan adopted.
