@@ -8,7 +8,8 @@ Each time, the knowledge's policy on ``Battery-low`` makes the executive stop ``
 ``Battery-low`` to the executive (:meth:`Executive.perceive`) to the moment the executive
 tells the body to stop ``Search`` (:meth:`RobotBody.stop`): forward inference on the
 percept, the policies it triggers, the decision among the acts, the stop. Reported as
-p50, p99 and max over all the interrupts; the goal is a p99 under 0.3 ms.
+p50, p99 and max over all the interrupts (the first of each field, whose questions are
+asked afresh, included; the p99 of the others is shown too); the goal is a p99 under 0.3 ms.
 
 ``python -m bench latency``, or ``python -m bench.latency [--missions N] [--objects N]``.
 """
@@ -98,15 +99,18 @@ def percentile(xs: list[float], p: float) -> float:
 def measure(missions: int = 6, objects: int = 600) -> dict[str, Any]:
     """Run ``missions`` fields (seeds 1, 2, ...); p50, p99, max of every interrupt (seconds)."""
     lat: list[float] = []
+    warm: list[float] = []  # but the first of each mission (its questions asked afresh)
     other = 0
     for seed in range(1, missions + 1):
         r = interrupts(objects, seed)
         lat.extend(r["latencies"])
+        warm.extend(r["latencies"][1:])
         other += r["other"]
     assert lat, "no battery-low came during a Search"
     return {
         "n": len(lat), "p50": statistics.median(lat), "p99": percentile(lat, 99),
-        "max": max(lat), "other": other, "missions": missions, "objects": objects,
+        "max": max(lat), "p99_warm": percentile(warm or lat, 99), "other": other,
+        "missions": missions, "objects": objects,
     }
 
 
@@ -116,7 +120,8 @@ def _print(r: dict[str, Any]) -> None:
         f"Interrupt latency (battery-low percept to the stop of Search, CPU): {r['n']} "
         f"interrupts in {r['missions']} fields of {r['objects']} objects; "
         f"p50 {r['p50'] * 1e3:.3f} ms, p99 {r['p99'] * 1e3:.3f} ms, max {r['max'] * 1e3:.3f} ms "
-        f"(goal p99 < {GOAL_P99 * 1e3:.1f} ms: {verdict})",
+        f"(goal p99 < {GOAL_P99 * 1e3:.1f} ms: {verdict}); p99 without the first interrupt of "
+        f"each field {r['p99_warm'] * 1e3:.3f} ms",
         flush=True,
     )
 
