@@ -206,11 +206,14 @@ class Deciding(Preconditions):
         (``acts`` and the acts on their chains), on either side.
         """
         pairs: dict[tuple[Term, Term], None] = {}
-        chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
+        acts = list(acts)
+        chains: list[Term] | None = None  # (made when a rule needs them)
         for now in (NOW, STAR_NOW):
             query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
             questions = [query]
-            if chains and self.reasoner.open_conclusions(query):
+            if acts and self.reasoner.open_conclusions(query):
+                if chains is None:
+                    chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
                 for h in chains:
                     questions.append(app("Holds", app("p-higher", h, var("?b")), now))
                     questions.append(app("Holds", app("p-higher", var("?a"), h), now))
