@@ -46,8 +46,14 @@ class Decided:
     stands_for: dict[Term, tuple[Term, ...]]
 
 
+MAX_DECISIONS = 256
+"""Decisions remembered (:meth:`Deciding._decided`) before they are forgotten."""
+
+
 class Deciding(Preconditions):
     """Deciding what Σ ∪ Π does now, and doing it."""
+
+    _decisions: dict[tuple[object, ...], Decision]
 
     _tie_kept: frozenset[Term] = frozenset()
     """What the act chosen in a tie stands for (:meth:`_tie`), while the tie lasts."""
@@ -108,7 +114,8 @@ class Deciding(Preconditions):
         deduced = higher
         ready = self._ready_first(list(pool), aliases, higher)
         higher = higher + ready
-        d = self._tie(decide(expand(pool), higher, aliases), higher, aliases, set(running_by_act))
+        d = self._tie(self._decided(expand(pool), higher, aliases), higher, aliases,
+                      set(running_by_act))
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -142,6 +149,32 @@ class Deciding(Preconditions):
         self.prov.note_priorities(d, higher, own, NOW)
         self._carry_out(d, pool, running_by_act)
 
+    def _decided(
+        self,
+        acts: list[Term] | tuple[Term, ...],
+        higher: list[tuple[Term, Term]],
+        aliases: dict[Term, tuple[Term, ...]],
+        contend: list[tuple[Term, Term]] | None = None,
+        kept: frozenset[Term] = frozenset(),
+    ) -> Decision:
+        """:func:`decide` on these arguments, remembered.
+
+        It is a pure function of them, and the same decision comes back again and again (each
+        battery-low stops the same search for the same recharge): given the same acts and
+        priorities in the same order, it is not made again. (Decisions are read, never changed.)
+        """
+        key = (tuple(acts), tuple(higher), frozenset(aliases.items()),
+               None if contend is None else tuple(contend), kept)
+        found = self._decisions.get(key)
+        if found is None:
+            if len(self._decisions) >= MAX_DECISIONS:
+                self._decisions.clear()
+            found = self._decisions[key] = (
+                decide(key[0], higher, aliases) if contend is None
+                else decide(key[0], higher, aliases, contend, kept)
+            )
+        return found
+
     def _tie(
         self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]],
         ongoing: set[Term],
@@ -166,7 +199,7 @@ class Deciding(Preconditions):
                    if a in needs and b in needs and needs[a] & needs[b]]
         if not contend:
             return d
-        tied_d = decide(d.acts, higher, aliases, contend, self._tie_kept)
+        tied_d = self._decided(d.acts, higher, aliases, contend, self._tie_kept)
         if tied_d.chosen:
             self._tie_kept = frozenset(
                 h for a in tied_d.chosen for h in self._standing_for(a, aliases)

@@ -108,6 +108,7 @@ class Executive(Control):
         self._asked = {}  # question -> the reasoner's token, its answers
         self._held = {}  # proposition -> the reasoner's token, whether it holds
         self._awaiting = []  # acts whose plans are done, going on through their policies
+        self._decisions = {}  # decide()'s arguments -> its decision (Deciding._decided)
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
