@@ -25,7 +25,7 @@ from typing import Any
 
 from sneps.terms import Term, act_name, sym
 
-__all__ = ["GOAL_P99", "interrupts", "main", "measure", "percentile", "section"]
+__all__ = ["GOAL_P99", "calls", "interrupts", "main", "measure", "percentile", "section"]
 
 GOAL_P99 = 0.3e-3
 """The goal of issue 17: p99 of the latency under 0.3 ms of CPU."""
@@ -87,6 +87,52 @@ def interrupts(objects: int = 600, seed: int = 1) -> dict[str, Any]:
     status = m.run(["Clear the field."])
     assert status == "done", status
     return {"latencies": latencies, "other": other, "sim": float(m.env.now)}
+
+
+def calls(objects: int = 300, seed: int = 1) -> list[int]:
+    """The Python calls made from each battery-low percept to the stop of Search.
+
+    A measure of the work of an interrupt that does not depend on the machine's load (the
+    same code gives the same counts).
+    """
+    from uxo.mission import Mission
+
+    m = Mission(_scenario(objects, seed))
+    ex, body = m.executive, m.body
+    assert body is not None
+    counts: list[int] = []
+    n = [0]
+    on = [False]
+
+    def count(frame: Any, event: str, arg: Any) -> None:
+        if event in ("call", "c_call"):
+            n[0] += 1
+
+    perceive, stop = ex.perceive, body.stop
+
+    def counted_perceive(beliefs: Any = (), retractions: Any = (), settle: bool = True) -> None:
+        beliefs = list(beliefs)
+        if BATTERY_LOW in beliefs and any(act_name(a) == "Search" for a in ex.ongoing()):
+            n[0], on[0] = 0, True
+            sys.setprofile(count)
+        try:
+            perceive(beliefs, retractions, settle)
+        finally:
+            if on[0]:
+                sys.setprofile(None)
+                on[0] = False
+
+    def counted_stop(act: Term) -> None:
+        if on[0] and act_name(act) == "Search":
+            sys.setprofile(None)
+            on[0] = False
+            counts.append(n[0])
+        stop(act)
+
+    ex.perceive = counted_perceive  # type: ignore[method-assign]
+    body.stop = counted_stop  # type: ignore[method-assign]
+    assert m.run(["Clear the field."]) == "done"
+    return counts
 
 
 def percentile(xs: list[float], p: float) -> float:

@@ -7,6 +7,7 @@ not needed by the tests: what needs one is skipped when it is not installed.
 from __future__ import annotations
 
 import json
+import statistics
 import sys
 from pathlib import Path
 
@@ -74,6 +75,14 @@ def test_the_latency_benchmark_times_each_battery_low_that_stops_a_search() -> N
     assert m["n"] == len(r["latencies"]) and m["p50"] <= m["p99"] <= m["max"]
     assert latency.percentile([3.0, 1.0, 2.0], 50) == 2.0
     assert latency.percentile([float(i) for i in range(1, 101)], 99) == 99.0
+
+
+def test_a_battery_low_stops_the_search_in_fewer_calls_than_before_issue_17() -> None:
+    # Python calls from the percept to the stop of Search: 1,755 each on main before this
+    # round's executive work (a decision made again, stops asked first), 1,450 after.
+    counts = latency.calls(300, 1)
+    assert len(counts) >= 5
+    assert statistics.median(counts) < 1_600, counts
 
 
 def test_py_trees_plays_the_same_timeline_as_our_executive() -> None:
