@@ -46,8 +46,14 @@ class Decided:
     stands_for: dict[Term, tuple[Term, ...]]
 
 
+MAX_DECISIONS = 256
+"""Decisions remembered (:meth:`Deciding._decided`) before they are forgotten."""
+
+
 class Deciding(Preconditions):
     """Deciding what Σ ∪ Π does now, and doing it."""
+
+    _decisions: dict[tuple[object, ...], Decision]
 
     _tie_kept: frozenset[Term] = frozenset()
     """What the act chosen in a tie stands for (:meth:`_tie`), while the tie lasts."""
@@ -108,7 +114,8 @@ class Deciding(Preconditions):
         deduced = higher
         ready = self._ready_first(list(pool), aliases, higher)
         higher = higher + ready
-        d = self._tie(decide(expand(pool), higher, aliases), higher, aliases, set(running_by_act))
+        d = self._tie(self._decided(expand(pool), higher, aliases), higher, aliases,
+                      set(running_by_act))
         self.decisions += 1
         if d.cycles:
             for group in d.cycles:
@@ -134,10 +141,39 @@ class Deciding(Preconditions):
             )
             for observe in list(self._observers):
                 observe(seen)
+        # The acts the decision stops are stopped at once: how soon the robot stops is the
+        # interrupt's latency. What is recorded of the decision comes after.
+        self._stop_rest(d, running_by_act)
         # (What ``why`` says is given by what each act itself stands for.)
         own = {a: chain for a in pool if (chain := self.prov.stands_for(a))}
         self.prov.note_priorities(d, higher, own, NOW)
         self._carry_out(d, pool, running_by_act)
+
+    def _decided(
+        self,
+        acts: list[Term] | tuple[Term, ...],
+        higher: list[tuple[Term, Term]],
+        aliases: dict[Term, tuple[Term, ...]],
+        contend: list[tuple[Term, Term]] | None = None,
+        kept: frozenset[Term] = frozenset(),
+    ) -> Decision:
+        """:func:`decide` on these arguments, remembered.
+
+        It is a pure function of them, and the same decision comes back again and again (each
+        battery-low stops the same search for the same recharge): given the same acts and
+        priorities in the same order, it is not made again. (Decisions are read, never changed.)
+        """
+        key = (tuple(acts), tuple(higher), frozenset(aliases.items()),
+               None if contend is None else tuple(contend), kept)
+        found = self._decisions.get(key)
+        if found is None:
+            if len(self._decisions) >= MAX_DECISIONS:
+                self._decisions.clear()
+            found = self._decisions[key] = (
+                decide(key[0], higher, aliases) if contend is None
+                else decide(key[0], higher, aliases, contend, kept)
+            )
+        return found
 
     def _tie(
         self, d: Decision, higher: list[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]],
@@ -163,7 +199,7 @@ class Deciding(Preconditions):
                    if a in needs and b in needs and needs[a] & needs[b]]
         if not contend:
             return d
-        tied_d = decide(d.acts, higher, aliases, contend, self._tie_kept)
+        tied_d = self._decided(d.acts, higher, aliases, contend, self._tie_kept)
         if tied_d.chosen:
             self._tie_kept = frozenset(
                 h for a in tied_d.chosen for h in self._standing_for(a, aliases)
@@ -203,11 +239,14 @@ class Deciding(Preconditions):
         (``acts`` and the acts on their chains), on either side.
         """
         pairs: dict[tuple[Term, Term], None] = {}
-        chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
+        acts = list(acts)
+        chains: list[Term] | None = None  # (made when a rule needs them)
         for now in (NOW, STAR_NOW):
             query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
             questions = [query]
-            if chains and self.reasoner.open_conclusions(query):
+            if acts and self.reasoner.open_conclusions(query):
+                if chains is None:
+                    chains = list(dict.fromkeys(h for a in acts for h in heads_of(a)))
                 for h in chains:
                     questions.append(app("Holds", app("p-higher", h, var("?b")), now))
                     questions.append(app("Holds", app("p-higher", var("?a"), h), now))
@@ -314,6 +353,19 @@ class Deciding(Preconditions):
                 tails[cascade] = Item(t, owner.ks)
         return tails
 
+    def _stop_rest(self, d: Decision, running_by_act: dict[Term, Running]) -> None:
+        """Ask the body to stop the on-going acts of the rest (but the tails of cascades begun).
+
+        The body reports their ends later (:class:`~.base.Body`), once the decision is
+        carried out.
+        """
+        tails = {t for t in d.promoted.values() if t is not None}
+        for a in d.rest:
+            if a not in tails and a in running_by_act:
+                running_by_act[a].stopping = True
+                if self.body is not None:
+                    self.body.stop(a)
+
     def _rest_items(
         self,
         d: Decision,
@@ -321,18 +373,14 @@ class Deciding(Preconditions):
         tails: dict[Term, Item],
         running_by_act: dict[Term, Running],
     ) -> list[Item]:
-        """The acts of the rest, the on-going ones among them asked to stop."""
+        """The acts of the rest, the on-going ones among them already asked to stop."""
         rest: list[Item] = []
         tail_of = {item.act: item for item in tails.values()}
         for a in d.rest:
             if a in tail_of:
                 rest.append(tail_of[a])
             elif a in running_by_act:
-                r = running_by_act[a]
-                r.stopping = True
-                rest.append(Item(a, r.ks))
-                if self.body is not None:
-                    self.body.stop(a)
+                rest.append(Item(a, running_by_act[a].ks))
             else:
                 rest.append(pool[a])
         return rest
