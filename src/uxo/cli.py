@@ -34,16 +34,14 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import re
 import sys
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from importlib import resources
 from pathlib import Path
-from typing import IO, Any, cast
-
-from rich.console import Console
-from rich.markup import escape
+from typing import IO, TYPE_CHECKING, Any, cast
 
 from sneps.agent import JsonLines, Sink, voiced
 from sneps.errors import SnepsError, internal_error, read_source
@@ -53,6 +51,9 @@ from uxo.report.commands import Inspection, add_report_parser, add_run_options, 
 from uxo.world import Scenario, builtin_scenario, builtin_scenario_path, load_scenario
 from uxo.world.errors import printable
 from uxo.world.scenario import SEARCH_ORDERS, timed_command_error
+
+if TYPE_CHECKING:
+    from rich.console import Console
 
 __all__ = ["main"]
 
@@ -66,20 +67,73 @@ STYLES = {"world": "cyan", "input": "bold", "warning": "yellow", "agent": "", "t
           "summary": "bold"}
 
 
+# Text that rich's console would print otherwise than as it is: markup or an escape, or
+# what may be an emoji's code (``:smile:``; rich's own pattern matches only within these).
+_NOT_PLAIN = re.compile(r"[\[\\]|:[^\s:]+:")
+
+
 class Transcript:
-    """Prints the transcript: plain text, with colours on a terminal."""
+    """Prints the transcript: plain text, with colours on a terminal.
+
+    Off a terminal, a line that rich would print as it is is written without rich's console,
+    which is made (and imported) only when a line needs it, or its user does
+    (:attr:`console`): what is printed is the same either way.
+    """
 
     def __init__(self, out: IO[str] | None = None) -> None:
-        stream = out if out is not None else sys.stdout
-        self.console = Console(file=stream, highlight=False, soft_wrap=True)
-        self.color = self.console.is_terminal
+        self._stream = out if out is not None else sys.stdout
+        self._console: Console | None = None
+        self._plain = _plainly_written(self._stream)
+        self.color = not self._plain and self.console.is_terminal
+
+    @property
+    def console(self) -> Console:
+        """The rich console of the transcript; once it is made, every line goes through it."""
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(file=self._stream, highlight=False, soft_wrap=True)
+        return self._console
 
     def __call__(self, kind: str, text: str) -> None:
         text = printable(voiced(kind, text))
+        if self._console is None and self._plain and not _NOT_PLAIN.search(text):
+            self._write(text + "\n")
+            return
+        from rich.markup import escape
+
         if self.color and STYLES.get(kind):
             self.console.print(f"[{STYLES[kind]}]{escape(text)}[/]")
         else:
             self.console.print(escape(text))
+
+    def _write(self, text: str) -> None:
+        """Write and flush as rich's console does (a closed pipe ends the process alike)."""
+        try:
+            try:
+                self._stream.write(text)
+            except UnicodeEncodeError as error:
+                error.reason = (f"{error.reason}\n*** You may need to add PYTHONIOENCODING=utf-8 "
+                                f"to your environment ***")
+                raise
+            self._stream.flush()
+        except BrokenPipeError:
+            self.console.on_broken_pipe()
+
+
+def _plainly_written(stream: IO[str]) -> bool:
+    """Whether rich's console would surely take ``stream`` for no terminal.
+
+    Not a terminal, and nothing in the environment that makes rich decide otherwise
+    (``TTY_COMPATIBLE``, ``FORCE_COLOR``, a notebook); when in doubt, ``False``: rich decides.
+    """
+    if "TTY_COMPATIBLE" in os.environ or "FORCE_COLOR" in os.environ or "IPython" in sys.modules:
+        return False
+    isatty = getattr(stream, "isatty", None)
+    try:
+        return isatty is not None and not isatty()
+    except ValueError:
+        return False
 
 
 def _speed(text: str) -> float:
@@ -173,7 +227,7 @@ def _parser() -> argparse.ArgumentParser:
                       help="a scenario file or a builtin's name, whose commands are given first "
                            "(default: the world of Appendix A, with no command)")
     pacing(repl)
-    from uxo.sweep.command import add_parser as add_sweep
+    from uxo.sweep.options import add_parser as add_sweep
 
     add_sweep(sub)
     add_report_parser(sub)

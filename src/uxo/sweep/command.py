@@ -27,52 +27,16 @@ from typing import Any
 
 from sneps.errors import SnepsError, read_source
 from uxo.sweep.backends import RayUnavailable, local_results, ray_results
+from uxo.sweep.options import add_parser
 from uxo.sweep.report import plot, print_summary, summarize, write_reproducers, write_summary
 from uxo.sweep.results import ResultsFile, write_csv
 from uxo.sweep.runner import Arm, Job, sha256_file
-from uxo.sweep.spec import MAX_WORLDS, SpecError, SweepSpec, default_spec, load_spec
+from uxo.sweep.spec import SpecError, SweepSpec, default_spec, load_spec
 from uxo.sweep.worlds import generate_world, world_toml
 
 __all__ = ["add_parser", "main"]
 
 MAX_LOGS = 500  # event logs of failing runs kept beside their reproducers
-
-
-def _positive(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, not {text!r}") from None
-    if not 1 <= n <= MAX_WORLDS:
-        raise argparse.ArgumentTypeError(f"must be from 1 to {MAX_WORLDS}, not {n}")
-    return n
-
-
-def add_parser(sub: Any) -> argparse.ArgumentParser:
-    """Add ``sweep`` to the ``uxo`` command's sub-commands (``sub``: its subparsers)."""
-    p: argparse.ArgumentParser = sub.add_parser(
-        "sweep", help="the agent over many generated worlds: results, summary, reproducers")
-    p.add_argument("--worlds", type=_positive, help="how many worlds (default: the spec's, 100)")
-    p.add_argument("--seed", type=int, help="the seed the worlds are drawn from (default: the "
-                                            "spec's, 1)")
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=_positive, default=1,
-                       help="local worker processes (default 1: in this process)")
-    where.add_argument("--ray", metavar="ADDRESS",
-                       help="run on the Ray cluster at ADDRESS ('auto': the one this machine is "
-                            "in; 'local': a Ray of its own here); pip install 'sneps-uxo[ray]'")
-    p.add_argument("--batch", type=_positive, default=8,
-                   help="runs per Ray task (default 8)")
-    p.add_argument("--spec", metavar="FILE.toml", help="the ranges the worlds are drawn from")
-    p.add_argument("--kb", metavar="FILE", action="append", default=[],
-                   help="more SNePSLOG knowledge; each --kb is one arm, run on the same worlds "
-                        "(two: an A/B comparison)")
-    p.add_argument("--out", metavar="DIR", default="sweep-results",
-                   help="where the results go (default sweep-results)")
-    p.add_argument("--resume", action="store_true",
-                   help="go on with DIR's results: skip the runs already there")
-    p.add_argument("--no-plot", action="store_true", help="do not draw sweep.png")
-    return p
 
 
 def _err(text: str) -> None:

@@ -13,7 +13,6 @@ own warnings, each ``FILE:LINE: warning: ...`` at the key it is about.
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 from collections.abc import Callable, Sequence
@@ -221,7 +220,9 @@ def check_zone_name(name: str, role: object, seen: set[str], path: KeyPath, fail
 def check_role(name: str, role: str, path: KeyPath, fail: Fail) -> None:
     """Refuse a role that is none of :data:`ROLES`."""
     if role not in ROLES:
-        close = difflib.get_close_matches(role, ROLES, n=1)
+        from difflib import get_close_matches  # an error's hint: imported only then
+
+        close = get_close_matches(role, ROLES, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise fail(f"zone {name} has the unknown role {role!r} (roles: "
                    f"{', '.join(ROLES)}){hint}", path)
@@ -254,7 +255,9 @@ def check_object_place(what: str, at: Point, zones: Sequence[Zone], path: KeyPat
 def check_fault_kind(what: str, kind: str, path: KeyPath, fail: Fail) -> None:
     """Refuse a kind of fault that is none of :data:`FAULT_KINDS`."""
     if kind not in FAULT_KINDS:
-        close = difflib.get_close_matches(kind, FAULT_KINDS, n=1)
+        from difflib import get_close_matches  # an error's hint: imported only then
+
+        close = get_close_matches(kind, FAULT_KINDS, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise fail(f"{what} has the unknown kind {kind!r} (kinds: "
                    f"{', '.join(FAULT_KINDS)}){hint}", path)

@@ -8,7 +8,6 @@ agent's checks (:mod:`uxo.scenario`), is :func:`uxo.scenario.load_scenario`.
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 import tomllib
@@ -156,7 +155,9 @@ class _Reader:
         """Refuse an unknown key (with a "did you mean") or a missing required one."""
         for key in table:
             if key not in known:
-                close = difflib.get_close_matches(key, known, n=1)
+                from difflib import get_close_matches  # an error's hint: imported only then
+
+                close = get_close_matches(key, known, n=1)
                 hint = (f"; did you mean {close[0]!r}?" if close
                         else f" (known keys: {', '.join(known)})")
                 raise self.fail(f"unknown key {key!r} in {what}{hint}", (*path, key), key=True)
