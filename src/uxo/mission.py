@@ -32,7 +32,8 @@ from uxo.body import MODALITIES, Body
 from uxo.world import Scenario, World
 from uxo.world.scenario import RUN_TIME_LIMIT
 
-__all__ = ["Mission", "Line", "agent_knowledge", "load_lexicon", "timed"]
+__all__ = ["Line", "Mission", "agent_knowledge", "knowledge_sources", "load_lexicon",
+           "scenario_knowledge_name", "timed"]
 
 MAX_TIME = RUN_TIME_LIMIT  # simulated seconds after which a run is cut short ("incomplete")
 
@@ -40,6 +41,23 @@ MAX_TIME = RUN_TIME_LIMIT  # simulated seconds after which a run is cut short ("
 def agent_knowledge() -> str:
     """The text of the shipped ``agent.snepslog``."""
     return resources.files("uxo").joinpath("agent.snepslog").read_text(encoding="utf-8")
+
+
+def knowledge_sources(scenario: Scenario) -> list[tuple[str, str]]:
+    """The agent's own knowledge and the scenario's, ``(name, text)``, as a mission tells them.
+
+    Named alike wherever they are read, so that their parse (:func:`sneps.knowledge.parsed`,
+    once per text and name) is shared: the scenario's warnings read them before the mission.
+    """
+    knowledge = [("agent.snepslog", agent_knowledge())]
+    if scenario.knowledge:
+        knowledge.append((scenario_knowledge_name(scenario), scenario.knowledge))
+    return knowledge
+
+
+def scenario_knowledge_name(scenario: Scenario) -> str:
+    """The name the scenario's knowledge is told (and parsed) under."""
+    return f"{scenario.file or scenario.name} (knowledge)"
 
 
 @functools.lru_cache(maxsize=1)
@@ -91,9 +109,7 @@ class Mission(Agent):
         self.world = World(scenario, env, on_line=lambda t, text: self.world_line(text),
                            on_percept=lambda t, kind, data: self._robot.percept(t, kind, data))
         self._robot = Body(self.world, env)
-        knowledge: list[tuple[str, str]] = [("agent.snepslog", agent_knowledge())]
-        if scenario.knowledge:
-            knowledge.append((f"{scenario.file or scenario.name} (knowledge)", scenario.knowledge))
+        knowledge = knowledge_sources(scenario)
         knowledge.extend((str(path), read_source(path)) for path in kb_files)
         self._roles = {z.role: z.name for z in reversed(scenario.zones)}
         self._names = tuple(z.name for z in scenario.zones)

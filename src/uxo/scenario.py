@@ -142,10 +142,10 @@ class _AgentVetting:
 
     def knowledge(self, knowledge: str, file: str, loc: Locator | None) -> ScenarioError | None:
         """The error of parsing the knowledge, at its line in the file when that can be told."""
-        from sneps.snepslog import parse
+        from sneps.knowledge import parsed
 
         try:
-            parse(knowledge, file=f"{file} (knowledge)")
+            parsed(knowledge, f"{file} (knowledge)")  # the parse the mission takes, when it runs
         except SnepsError as err:
             moved = None if loc is None else _knowledge_error_in_file(err, knowledge, file, loc)
             if moved is not None:
@@ -243,7 +243,7 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
     """
     from sneps.english import Perform, understand
     from sneps.walks import act_name
-    from uxo.mission import _lexicon_for, agent_knowledge, timed
+    from uxo.mission import _lexicon_for, knowledge_sources, timed
 
     acts = [u.act for c in said
             if isinstance(u := understand(timed(c)[1], _lexicon_for(
@@ -251,24 +251,26 @@ def _commands_place_charges(sc: Scenario, said: Sequence[str]) -> bool:
                 tuple(z.name for z in sc.zones))), Perform)]
     if not acts:
         return False
-    placing = _placing_acts(agent_knowledge(), sc.knowledge)
+    placing = _placing_acts(*knowledge_sources(sc))
     return any(act_name(h) in placing for a in acts for h in _heads_and_steps(a))
 
 
 @functools.lru_cache(maxsize=8)
-def _placing_acts(*texts: str) -> frozenset[str]:
-    """The names of the acts whose plans, in the SNePSLOG ``texts``, come to placing a charge.
+def _placing_acts(*sources: tuple[str, str]) -> frozenset[str]:
+    """The names of the acts whose plans, in the SNePSLOG ``sources``, come to placing a charge.
 
-    Read once for the same texts: a sweep asks it of every world it draws.
+    ``sources``: ``(name, text)``, named as the mission names them, so that the mission
+    takes their parse from here (:func:`sneps.knowledge.parsed`). Read once for the same
+    sources: a sweep asks it of every world it draws.
     """
-    from sneps.snepslog import parse
+    from sneps.knowledge import parsed
     from sneps.terms import Constant, parts
     from sneps.walks import act_name
 
     uses: dict[str, set[str]] = {}
-    for text in texts:
+    for name, text in sources:
         try:
-            commands = parse(text)
+            commands = parsed(text, name)
         except SnepsError:
             continue
         for cmd in commands:
@@ -527,21 +529,26 @@ def _possible_sub_terms(sc: Scenario) -> frozenset[str]:
     acts = [*ACT_NAMES, "Talk-to(you)"]
     acts += [f"{a}({z.name})" for a in _ZONE_ACTS for z in sc.zones]
     if sc.knowledge:
-        acts += _named_acts(sc.knowledge)
+        from uxo.mission import scenario_knowledge_name
+
+        acts += _named_acts(sc.knowledge, scenario_knowledge_name(sc))
     out: set[str] = set()
     for a in acts:
         out |= sub_terms(a)
     return frozenset(out)
 
 
-def _named_acts(knowledge: str) -> list[str]:
-    """Every ground primitive act term (``Talk-to(Bill)``, ``Wait(5)``) in the knowledge."""
-    from sneps.snepslog import parse
+def _named_acts(knowledge: str, name: str) -> list[str]:
+    """Every ground primitive act term (``Talk-to(Bill)``, ``Wait(5)``) in the knowledge.
+
+    ``name``: the knowledge's, as the mission names it, so that they share its parse.
+    """
+    from sneps.knowledge import parsed
     from sneps.terms import Constant, parts
 
     names = {a.lower() for a in ACT_NAMES}
     try:
-        commands = parse(knowledge, file="<knowledge>")
+        commands = parsed(knowledge, name)
     except (SnepsError, RecursionError, ValueError):
         return []
     found: list[str] = []

@@ -1,0 +1,127 @@
+"""The ``uxo`` process's start-up: what a run imports, and what it reads only once."""
+
+from __future__ import annotations
+
+import io
+import subprocess
+import sys
+from collections.abc import Iterator
+from dataclasses import replace
+from typing import Any
+
+import pytest
+from rich.console import Console
+from rich.markup import escape
+
+import sneps.knowledge
+import sneps.snepslog
+import uxo.scenario
+from uxo.cli import Transcript
+from uxo.mission import Mission, agent_knowledge
+from uxo.world import builtin_scenario, parse_scenario
+
+
+def test_a_run_off_a_terminal_imports_neither_rich_console_nor_the_sweep() -> None:
+    code = (
+        "import runpy, sys\n"
+        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
+        "try:\n"
+        "    runpy.run_module('uxo', run_name='__main__')\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "sys.stderr.write(repr(sorted(m for m in ('rich.console', 'uxo.sweep.command', "
+        "'multiprocessing', 'statistics', 'difflib') if m in sys.modules)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    assert "I am in Z1." in done.stdout
+    assert done.stderr.endswith("[]"), done.stderr
+
+
+LINES = ["I am going to Z1.", "The robot is going to WORLD:Z1.",
+         "(WORLD::ORANGE 204.0638 22.035358)", "a [bold]tag[/] and [link]", "ends in \\",
+         "\\[not a tag]", "a :smile: and :thumbs_up-emoji:", "\u4e2d\u6587 \U0001F600 caf\u00e9",
+         "  spaces around  ", "x" * 300, "\x1b[2J cleared?", ""]
+
+
+def _by_rich(kind: str, text: str) -> str:
+    """What rich's console prints of the line (as the transcript printed every line before)."""
+    from sneps.agent import voiced
+    from uxo.world.errors import printable
+
+    out = io.StringIO()
+    Console(file=out, highlight=False, soft_wrap=True).print(
+        escape(printable(voiced(kind, text))))
+    return out.getvalue()
+
+
+@pytest.mark.parametrize("text", LINES)
+@pytest.mark.parametrize("kind", ["agent", "world", "input"])
+def test_the_transcript_off_a_terminal_prints_each_line_as_rich_does(kind: str,
+                                                                      text: str) -> None:
+    out = io.StringIO()
+    transcript = Transcript(out)
+    transcript(kind, text)
+    assert out.getvalue() == _by_rich(kind, text)
+
+
+def test_a_plain_line_off_a_terminal_is_written_without_making_a_console() -> None:
+    out = io.StringIO()
+    transcript = Transcript(out)
+    transcript("agent", "I am in Z1.")
+    assert transcript._console is None
+    transcript("agent", "a :smile:")  # an emoji's code: rich's to print
+    assert transcript._console is not None
+    transcript("agent", "I am in Z2.")  # once made, every line goes through it
+    assert out.getvalue() == "I am in Z1.\na \U0001F604\nI am in Z2.\n"
+
+
+@pytest.fixture
+def parses(monkeypatch: pytest.MonkeyPatch) -> Iterator[list[tuple[str, str]]]:
+    """Every SNePSLOG text parsed, with its file name; nothing parsed before remembered."""
+    seen: list[tuple[str, str]] = []
+    real = sneps.snepslog.parse
+
+    def counted(text: str, *args: Any, **kwargs: Any) -> Any:
+        seen.append((text, kwargs.get("file", args[0] if args else "")))
+        return real(text, *args, **kwargs)
+
+    monkeypatch.setattr(sneps.snepslog, "parse", counted)
+    monkeypatch.setattr(sneps.knowledge, "parse", counted)
+    sneps.knowledge.parsed.cache_clear()
+    uxo.scenario._placing_acts.cache_clear()
+    yield seen
+    sneps.knowledge.parsed.cache_clear()
+    uxo.scenario._placing_acts.cache_clear()
+
+
+def test_the_agents_knowledge_is_parsed_once_for_the_warnings_and_the_mission(
+        parses: list[tuple[str, str]]) -> None:
+    sc = builtin_scenario("appendix-a-gather")
+    assert sc.warnings() == []  # which understand "Clear the field." and read the plans
+    Mission(sc, line=lambda kind, text: None)
+    assert [f for t, f in parses if t == agent_knowledge()] == ["agent.snepslog"]
+
+
+KNOWLEDGE_SCENARIO = '''
+name = "told"
+commands = ["Clear the field."]
+knowledge = "ActPlan(Wave, Talk-to(Bill))."
+[robot]
+start = [0.0, 0.0]
+[[zones]]
+name = "F"
+role = "field"
+area = [0.0, 0.0, 10.0, 10.0]
+[[faults]]
+kind = "motor-fault"
+on = "start:Talk-to(Bill)"
+'''
+
+
+def test_a_scenarios_knowledge_is_parsed_once_for_its_checks_warnings_and_mission(
+        parses: list[tuple[str, str]]) -> None:
+    sc = parse_scenario(KNOWLEDGE_SCENARIO, file="told.toml")
+    sc.warnings()
+    Mission(replace(sc), line=lambda kind, text: None)
+    assert [f for t, f in parses if t == sc.knowledge] == ["told.toml (knowledge)"]
