@@ -5,8 +5,10 @@ from __future__ import annotations
 import io
 import subprocess
 import sys
+import tomllib
 from collections.abc import Iterator
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -125,3 +127,29 @@ def test_a_scenarios_knowledge_is_parsed_once_for_its_checks_warnings_and_missio
     sc.warnings()
     Mission(replace(sc), line=lambda kind, text: None)
     assert [f for t, f in parses if t == sc.knowledge] == ["told.toml (knowledge)"]
+
+
+@pytest.mark.parametrize("command", ["uxo", "sneps"])
+def test_a_command_imports_its_modules_frozen_and_runs_with_the_collector_on(
+        command: str) -> None:
+    code = (
+        "import gc, importlib, sys\n"
+        f"sys.argv = ['{command}', '--help']\n"
+        f"entry = importlib.import_module('{command}.__main__')\n"
+        "try:\n"
+        "    entry.main()\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        f"sys.stderr.write(repr((gc.isenabled(), '{command}.cli' in sys.modules, "
+        "gc.get_freeze_count() > 10000)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    assert "usage:" in done.stdout
+    assert done.stderr.endswith("(True, True, True)"), done.stderr
+
+
+def test_the_console_scripts_start_through_that_entry() -> None:
+    root = Path(__file__).resolve().parents[1]
+    scripts = tomllib.loads((root / "pyproject.toml").read_text("utf-8"))["project"]["scripts"]
+    assert scripts == {"sneps": "sneps.__main__:main", "uxo": "uxo.__main__:main"}

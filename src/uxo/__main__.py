@@ -1,5 +1,26 @@
-"""``python -m uxo``: the same as the ``uxo`` command."""
+"""``python -m uxo``: the same as the ``uxo`` command (whose entry point is :func:`main`)."""
 
-from uxo.cli import main
+import gc
 
-raise SystemExit(main())
+
+def main() -> int:
+    """Import the command with the cyclic garbage collector off, then run it.
+
+    The imports make some hundred thousand objects that live as long as the process; the
+    collector would scan them again and again as they are made (a tenth of the start-up's
+    CPU). They are moved to its permanent generation (:func:`gc.freeze`), and it is back
+    on for the run.
+    """
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        from uxo.cli import main as command
+    finally:
+        gc.freeze()
+        if collecting:
+            gc.enable()
+    return command()
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
