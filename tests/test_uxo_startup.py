@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import io
 import subprocess
 import sys
@@ -18,7 +19,7 @@ from rich.markup import escape
 import sneps.knowledge
 import sneps.snepslog
 import uxo.scenario
-from uxo.cli import Transcript
+from uxo.cli import Transcript, _parser
 from uxo.mission import Mission, agent_knowledge
 from uxo.world import builtin_scenario, parse_scenario
 
@@ -153,3 +154,18 @@ def test_the_console_scripts_start_through_that_entry() -> None:
     root = Path(__file__).resolve().parents[1]
     scripts = tomllib.loads((root / "pyproject.toml").read_text("utf-8"))["project"]["scripts"]
     assert scripts == {"sneps": "sneps.__main__:main", "uxo": "uxo.__main__:main"}
+
+
+def _commands(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return dict(sub.choices)
+
+
+def test_the_command_line_of_a_run_holds_the_options_of_its_command_only() -> None:
+    argv = ["demo", "gather", "--fast"]
+    lean, whole = _parser(argv), _parser()
+    assert lean.format_help() == whole.format_help()
+    assert _commands(lean)["demo"].format_help() == _commands(whole)["demo"].format_help()
+    assert lean.parse_args(argv) == whole.parse_args(argv)
+    assert all(len(q._actions) == 1 for name, q in _commands(lean).items()
+               if name in ("run", "repl", "sweep")), "only their -h"

@@ -171,7 +171,18 @@ def _file_name(text: str) -> str:
     return text
 
 
-def _parser() -> argparse.ArgumentParser:
+def _parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """The ``uxo`` command line.
+
+    With ``argv``, the options of only the commands it names are added (each command's
+    parser is used alone, and the top level's help and errors name the commands only):
+    a run does not pay for building the options of every other command.
+    """
+    named = None if argv is None else set(argv)
+
+    def wanted(command: str) -> bool:
+        return named is None or command in named
+
     p = argparse.ArgumentParser(
         prog="uxo", description="The UXO disposal agent of Shapiro and Ismail (1999) in its "
         "ASCII world: tell it in English what to do, and watch it reason and act.",
@@ -207,29 +218,32 @@ def _parser() -> argparse.ArgumentParser:
     demo = sub.add_parser("demo", help="the demonstrations of Appendix A",
                           description="Appendix A's demonstrations: gather (\"Clear the field."
                                       "\") and blowup (\"Blow up the UXOs.\").")
-    demo.add_argument("which", choices=sorted(DEMOS))
-    pacing(demo)
+    if wanted("demo"):
+        demo.add_argument("which", choices=sorted(DEMOS))
+        pacing(demo)
     run = sub.add_parser("run", help="run a scenario",
                          description="Run a scenario: give the agent its commands (or --say's), "
                                      "each when the previous task has ended, and end with a "
                                      "summary of the outcome.")
-    run.add_argument("scenario", metavar="SCENARIO",
-                     help="a scenario file (.toml), or the name of a builtin scenario "
-                          "(uxo scenarios lists them)")
-    run.add_argument("--say", metavar="TEXT", action="append", type=_sentence,
-                     help="an English command (repeatable; replaces the scenario's commands); "
-                          "\"@T TEXT\" is said at simulated time T; a TEXT that begins with "
-                          "'-' is written --say=-TEXT")
-    pacing(run)
+    if wanted("run"):
+        run.add_argument("scenario", metavar="SCENARIO",
+                         help="a scenario file (.toml), or the name of a builtin scenario "
+                              "(uxo scenarios lists them)")
+        run.add_argument("--say", metavar="TEXT", action="append", type=_sentence,
+                         help="an English command (repeatable; replaces the scenario's "
+                              "commands); \"@T TEXT\" is said at simulated time T; a TEXT that "
+                              "begins with '-' is written --say=-TEXT")
+        pacing(run)
     repl = sub.add_parser("repl", help='type English at the ": " prompt',
                           description=REPL_HELP)
-    repl.add_argument("scenario", metavar="SCENARIO", nargs="?",
-                      help="a scenario file or a builtin's name, whose commands are given first "
-                           "(default: the world of Appendix A, with no command)")
-    pacing(repl)
+    if wanted("repl"):
+        repl.add_argument("scenario", metavar="SCENARIO", nargs="?",
+                          help="a scenario file or a builtin's name, whose commands are given "
+                               "first (default: the world of Appendix A, with no command)")
+        pacing(repl)
     from uxo.sweep.options import add_parser as add_sweep
 
-    add_sweep(sub)
+    add_sweep(sub, options=wanted("sweep"))
     add_report_parser(sub)
     _scenarios_parser(sub)
     return p
@@ -267,7 +281,7 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
 
 
 def _main(argv: list[str]) -> int:
-    ns = _parser().parse_args(argv)
+    ns = _parser(argv).parse_args(argv)
     if ns.command == "sweep":
         from uxo.sweep.command import main as sweep
 

@@ -24,10 +24,15 @@ def _positive(text: str) -> int:
     return n
 
 
-def add_parser(sub: Any) -> argparse.ArgumentParser:
-    """Add ``sweep`` to the ``uxo`` command's sub-commands (``sub``: its subparsers)."""
+def add_parser(sub: Any, options: bool = True) -> argparse.ArgumentParser:
+    """Add ``sweep`` to the ``uxo`` command's sub-commands (``sub``: its subparsers).
+
+    With ``options`` false, only its name and help (a command line that does not sweep).
+    """
     p: argparse.ArgumentParser = sub.add_parser(
         "sweep", help="the agent over many generated worlds: results, summary, reproducers")
+    if not options:
+        return p
     p.add_argument("--worlds", type=_positive, help="how many worlds (default: the spec's, 100)")
     p.add_argument("--seed", type=int, help="the seed the worlds are drawn from (default: the "
                                             "spec's, 1)")
