@@ -6,7 +6,8 @@
   --fast``, each run next to a process that only imports simpy, lark and rich (the floor
   any such program pays); medians of ``--runs`` pairs, with the user's cache of compiled
   grammars as it is (warm), and once more with an empty one (the first run after an install
-  or a grammar change);
+  or a grammar change), and on a map never seen (the demo's scenario, its zones renamed for
+  each run); and where the demo's time goes, step by step (:data:`PHASES`);
 - **one new sentence**: ``understand`` of sentences the parser has not seen, once each, with
   the demo's map (its parser built beforehand);
 - **a second map**: building the parser of another map in the same process, with an empty
@@ -18,7 +19,9 @@ one parser per process.
 
 from __future__ import annotations
 
+import json
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -26,7 +29,7 @@ import tempfile
 import time
 from typing import Any
 
-__all__ = ["main", "measure", "process", "section"]
+__all__ = ["PHASES", "main", "measure", "phases", "process", "section"]
 
 FLOOR = [sys.executable, "-c", "import simpy, lark, rich"]
 DEMO = [sys.executable, "-m", "uxo", "demo", "gather", "--fast"]
@@ -119,6 +122,70 @@ def _english(cold_cache: str) -> dict[str, Any]:
             "sentences": len(times), "second_map_new": cold, "second_map_seen": warm}
 
 
+# Where a whole process's time goes: the demo's steps, one after the other, in a process of
+# its own (the imports as the command's entry point makes them), CPU seconds each.
+_PHASES = """import gc, io, json, sys, time
+T = time.process_time
+t = [T()]
+collecting = gc.isenabled()
+gc.disable()
+import simpy, lark, rich
+t.append(T())
+from uxo.cli import main
+gc.freeze()
+if collecting:
+    gc.enable()
+t.append(T())
+from sneps.snepslog import parse
+parse("a.")
+t.append(T())
+from sneps.knowledge import parsed
+from uxo.mission import agent_knowledge
+parsed(agent_knowledge(), "agent.snepslog")
+t.append(T())
+from uxo.world import builtin_scenario
+sc = builtin_scenario("appendix-a-gather")
+t.append(T())
+sc.warnings()
+t.append(T())
+out, sys.stdout = sys.stdout, io.StringIO()
+main(["demo", "gather", "--fast"])
+sys.stdout = out
+t.append(T())
+print(json.dumps([b - a for a, b in zip(t, t[1:])]))
+"""
+PHASES = ("imports of simpy, lark, rich", "imports of our own", "SNePSLOG: the parser made",
+          "SNePSLOG: agent.snepslog parsed", "the scenario read and checked",
+          "English: its parser, the command understood (warnings)",
+          "the rest: the command's set-up and the run")
+
+
+def phases(runs: int = 5, env: dict[str, str] | None = None) -> dict[str, float]:
+    """The medians of the demo's steps, CPU seconds each (:data:`PHASES`), and its total."""
+    rows: list[list[float]] = []
+    totals: list[float] = []
+    for _ in range(max(1, runs)):
+        done = subprocess.run([sys.executable, "-c", _PHASES], capture_output=True, text=True,
+                              env=env, check=True)
+        rows.append(json.loads(done.stdout.splitlines()[-1]))
+        totals.append(process([sys.executable, "-c", _PHASES], env=env)["cpu"])
+    out = {name: statistics.median(r[i] for r in rows) for i, name in enumerate(PHASES)}
+    out["whole process"] = statistics.median(totals)
+    return out
+
+
+def _new_map(folder: str, n: int) -> str:
+    """The demo's scenario with zone names no run has seen (a new map): its file."""
+    from uxo.world import builtin_scenario_path
+
+    text = builtin_scenario_path("appendix-a-gather").read_text(encoding="utf-8")
+    renamed = re.sub(r"\bZ(\d+)\b", lambda m: f"M{os.getpid()}n{n}z{m[1]}", text)
+    path = os.path.join(folder, f"new-map-{n}.toml")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(renamed)
+    return path
+
+
 def measure(runs: int = 5, quick: bool = False) -> dict[str, Any]:
     """Everything this module measures, as a dict of figures (seconds, MiB).
 
@@ -126,20 +193,27 @@ def measure(runs: int = 5, quick: bool = False) -> dict[str, Any]:
     """
     if not quick:
         process(DEMO)  # the user's cache warmed, as after any earlier run
-    floor, demo = [], []
-    for _ in range(max(1, runs)):
-        floor.append(process(FLOOR))
-        demo.append(process(DEMO))
+    floor, demo, new_map = [], [], []
+    with tempfile.TemporaryDirectory() as maps:
+        for i in range(max(1, runs)):
+            floor.append(process(FLOOR))
+            demo.append(process(DEMO))
+            if not quick:  # a map never seen, the user's cache warm for the rest
+                new_map.append(process([sys.executable, "-m", "uxo", "run", _new_map(maps, i),
+                                        "--fast"]))
     cold = demo[0]
+    steps: dict[str, float] = {}
     if not quick:
         with tempfile.TemporaryDirectory() as empty:
             cold = process(DEMO, env={**os.environ, "XDG_CACHE_HOME": empty})
+        steps = phases(runs)
     with tempfile.TemporaryDirectory() as empty:
         english = _english(empty)
     med = {k: {m: statistics.median(r[m] for r in rows) for m in ("cpu", "rss")}
            for k, rows in (("floor", floor), ("demo", demo))}
     return {"floor": med["floor"], "demo": med["demo"], "demo_cold_cache": cold,
-            "runs": len(demo), **english}
+            "demo_new_map": {m: statistics.median(r[m] for r in new_map) for m in ("cpu", "rss")}
+            if new_map else cold, "phases": steps, "runs": len(demo), **english}
 
 
 def _print(f: dict[str, Any]) -> None:
@@ -153,6 +227,13 @@ def _print(f: dict[str, Any]) -> None:
           f"{de['cpu'] / fl['cpu']:>8.2f}   (goal <= 3x, <= 50 MiB)")
     print(f"   {'  the same, empty grammar cache':<34} {co['cpu']:>7.3f} {co['rss']:>6.1f} MiB "
           f"{co['cpu'] / fl['cpu']:>8.2f}")
+    nm = f["demo_new_map"]
+    print(f"   {'  the same on a map never seen':<34} {nm['cpu']:>7.3f} {nm['rss']:>6.1f} MiB "
+          f"{nm['cpu'] / fl['cpu']:>8.2f}")
+    if f["phases"]:
+        print("   where the demo's time goes (CPU s, medians; the process's steps in order):")
+        for name, cpu in f["phases"].items():
+            print(f"     {name:<56} {cpu:>7.3f}")
     print(f"   English, a new sentence: median {f['sentence_median'] * 1e3:.2f} ms, max "
           f"{f['sentence_max'] * 1e3:.2f} ms over {f['sentences']} (goal < 1 ms)")
     print(f"   English, the parser of a second map: {f['second_map_new']:.3f} s new, "
