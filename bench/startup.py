@@ -123,18 +123,15 @@ def _english(cold_cache: str) -> dict[str, Any]:
 
 
 # Where a whole process's time goes: the demo's steps, one after the other, in a process of
-# its own (the imports as the command's entry point makes them), CPU seconds each.
+# its own (the collector held off as the command's entry point holds it), CPU seconds each.
 _PHASES = """import gc, io, json, sys, time
 T = time.process_time
 t = [T()]
-collecting = gc.isenabled()
 gc.disable()
 import simpy, lark, rich
 t.append(T())
-from uxo.cli import main
+from uxo.cli import hold_collector, main
 gc.freeze()
-if collecting:
-    gc.enable()
 t.append(T())
 from sneps.snepslog import parse
 parse("a.")
@@ -149,6 +146,7 @@ t.append(T())
 sc.warnings()
 t.append(T())
 out, sys.stdout = sys.stdout, io.StringIO()
+hold_collector()
 main(["demo", "gather", "--fast"])
 sys.stdout = out
 t.append(T())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 import io
 import subprocess
 import sys
@@ -169,3 +170,41 @@ def test_the_command_line_of_a_run_holds_the_options_of_its_command_only() -> No
     assert lean.parse_args(argv) == whole.parse_args(argv)
     assert all(len(q._actions) == 1 for name, q in _commands(lean).items()
                if name in ("run", "repl", "sweep")), "only their -h"
+
+
+def test_a_run_is_set_up_with_the_collector_off_and_runs_with_it_on() -> None:
+    code = (
+        "import gc, sys\n"
+        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
+        "import uxo.__main__ as entry\n"
+        "from uxo.mission import Mission\n"
+        "seen = []\n"
+        "made, ran = Mission.__init__, Mission.run\n"
+        "def init(self, *a, **k):\n"
+        "    seen.append(('set-up', gc.isenabled()))\n"
+        "    made(self, *a, **k)\n"
+        "def run(self, *a, **k):\n"
+        "    seen.append(('run', gc.isenabled()))\n"
+        "    return ran(self, *a, **k)\n"
+        "Mission.__init__, Mission.run = init, run\n"
+        "code = entry.main()\n"
+        "sys.stderr.write(repr((code, seen, gc.isenabled())))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    assert "I am in Z1." in done.stdout
+    assert done.stderr.endswith("(0, [('set-up', False), ('run', True)], True)"), done.stderr
+
+
+def test_a_run_called_in_a_process_leaves_the_collector_as_it_finds_it() -> None:
+    from uxo.cli import main
+
+    out = io.StringIO()
+    saved = sys.stdout
+    sys.stdout = out
+    try:
+        assert main(["demo", "gather", "--fast"]) == 0
+    finally:
+        sys.stdout = saved
+    assert gc.isenabled()
+    assert "I am in Z1." in out.getvalue()
