@@ -130,7 +130,8 @@ t = [T()]
 gc.disable()
 import simpy, lark, rich
 t.append(T())
-from uxo.cli import hold_collector, main
+from uxo.cli import main
+from sneps.collector import hold
 gc.freeze()
 t.append(T())
 from sneps.snepslog import parse
@@ -146,7 +147,7 @@ t.append(T())
 sc.warnings()
 t.append(T())
 out, sys.stdout = sys.stdout, io.StringIO()
-hold_collector()
+hold()
 main(["demo", "gather", "--fast"])
 sys.stdout = out
 t.append(T())

@@ -208,3 +208,28 @@ def test_a_run_called_in_a_process_leaves_the_collector_as_it_finds_it() -> None
         sys.stdout = saved
     assert gc.isenabled()
     assert "I am in Z1." in out.getvalue()
+
+
+def test_sneps_run_parses_its_files_with_the_collector_off_and_runs_them_with_it_on() -> None:
+    root = Path(__file__).resolve().parents[1]
+    code = (
+        "import gc, sys\n"
+        f"sys.argv = ['sneps', 'run', {str(root / 'examples' / 'socrates.snepslog')!r}]\n"
+        "import sneps.__main__ as entry\n"
+        "from sneps.session import Session\n"
+        "seen = []\n"
+        "parse, run = Session.parse, Session.run\n"
+        "def parsed(self, *a, **k):\n"
+        "    seen.append(('parse', gc.isenabled()))\n"
+        "    return parse(self, *a, **k)\n"
+        "def ran(self, *a, **k):\n"
+        "    seen.append(('run', gc.isenabled()))\n"
+        "    return run(self, *a, **k)\n"
+        "Session.parse, Session.run = parsed, ran\n"
+        "code = entry.main()\n"
+        "sys.stderr.write(repr((code, seen, gc.isenabled())))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    assert done.stdout
+    assert done.stderr.endswith("(0, [('parse', False), ('run', True)], True)"), done.stderr

@@ -1,24 +1,14 @@
 """``python -m sneps``: the same as the ``sneps`` command (whose entry point is :func:`main`)."""
 
-import gc
+from sneps.collector import run_command
 
 
 def main() -> int:
-    """Import the command with the cyclic garbage collector off, then run it.
+    """Import and set up the command with the cyclic garbage collector off, then run it.
 
-    The imports make tens of thousands of objects that live as long as the process; the
-    collector would scan them again and again as they are made. They are moved to its
-    permanent generation (:func:`gc.freeze`), and it is back on for the run.
+    See :mod:`sneps.collector`: the command turns the collector on when its run begins.
     """
-    collecting = gc.isenabled()
-    gc.disable()
-    try:
-        from sneps.cli import main as command
-    finally:
-        gc.freeze()
-        if collecting:
-            gc.enable()
-    return command()
+    return run_command("sneps.cli")
 
 
 if __name__ == "__main__":

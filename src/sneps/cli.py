@@ -10,6 +10,7 @@ from collections.abc import Callable, Sequence
 from typing import TextIO
 
 from .acting.checks import find_mistakes
+from .collector import release
 from .errors import SnepsError, internal_error, read_source
 from .session import Record, Session, entry_point_acts
 from .snepslog import Command
@@ -146,6 +147,7 @@ def run_files(
             sys.stderr.write(f"error: {exc.message}\n")
             return 2
     # ---- end issue 16
+    release()  # the collector (sneps.collector): the set-up is over, the run begins
     for path, commands in parsed:
         session.run(commands, path)
     return 0
@@ -209,6 +211,7 @@ def repl(
     A command may span lines; ``exit``, ``quit`` or end of input leave. Manual belief
     revision asks its questions here.
     """
+    release()  # the collector (sneps.collector): the prompt's work begins
     o = out if out is not None else sys.stdout
     src = _Input(stdin if stdin is not None else sys.stdin, o)
     if session is None:
@@ -287,6 +290,8 @@ def _main(argv: Sequence[str] | None) -> int:
         return repl(jsonl="--jsonl" in args, trace="--trace" in args)
     parser, run = _parser()
     ns = parser.parse_args(args)
+    if ns.command != "run":
+        release()
     if ns.command == "repl":
         return repl(jsonl=ns.jsonl, trace=ns.trace)
     if ns.max_steps is not None and ns.max_steps < 1:

@@ -32,7 +32,6 @@ in text echoed to the terminal (commands, reports, warnings, errors) are shown e
 from __future__ import annotations
 
 import argparse
-import gc
 import math
 import os
 import re
@@ -45,6 +44,7 @@ from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, cast
 
 from sneps.agent import JsonLines, Sink, voiced
+from sneps.collector import release
 from sneps.errors import SnepsError, internal_error, read_source
 from uxo.eventlog import EventLog, open_log, same_file
 from uxo.mission import Mission
@@ -281,39 +281,10 @@ def _inputs(ns: argparse.Namespace) -> list[tuple[str, str]]:
     return out
 
 
-# The cyclic garbage collector, held off by the command's entry point (uxo.__main__) from
-# the imports to the end of the run's set-up.
-_COLLECTOR = {"held": False}
-
-
-def hold_collector() -> None:
-    """Keep the collector off (the caller has turned it off) until the run is set up.
-
-    What the set-up makes (the parsers, the knowledge, the world) lives as long as the run,
-    and the collector would only scan it while it is made. The entry point of the command
-    (:func:`uxo.__main__.main`) calls this; :func:`main` without it leaves the collector
-    as it finds it.
-    """
-    _COLLECTOR["held"] = True
-
-
-def _collector_back() -> None:
-    """The set-up is over: the collector is back on (if it was held off).
-
-    The garbage of the set-up collected, what is left of it is moved to the collector's
-    permanent generation (:func:`gc.freeze`): it is never scanned again.
-    """
-    if _COLLECTOR["held"]:
-        _COLLECTOR["held"] = False
-        gc.collect()
-        gc.freeze()
-        gc.enable()
-
-
 def _main(argv: list[str]) -> int:
     ns = _parser(argv).parse_args(argv)
     if ns.command not in ("demo", "run", "repl"):
-        _collector_back()  # no run to set up: the command's own work begins here
+        release()  # the collector (sneps.collector): no run to set up, the work begins
     if ns.command == "sweep":
         from uxo.sweep.command import main as sweep
 
@@ -419,7 +390,7 @@ def _run(ns: argparse.Namespace, scenario: Scenario, events: IO[str] | None,
         return 2
     if inspection is not None:
         inspection.attach(mission)
-    _collector_back()  # the run begins
+    release()  # the collector (sneps.collector): the run begins
     if ns.command == "repl":
         from uxo.repl import repl, repl_web  # not imported by a run that does not use it
 
