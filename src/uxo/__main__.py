@@ -1,5 +1,15 @@
-"""``python -m uxo``: the same as the ``uxo`` command."""
+"""``python -m uxo``: the same as the ``uxo`` command (whose entry point is :func:`main`)."""
 
-from uxo.cli import main
+from sneps.collector import run_command
 
-raise SystemExit(main())
+
+def main() -> int:
+    """Import and set up the command with the cyclic garbage collector off, then run it.
+
+    See :mod:`sneps.collector`: the command turns the collector on when its run begins.
+    """
+    return run_command("uxo.cli")
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
