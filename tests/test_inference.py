@@ -252,3 +252,13 @@ def test_an_open_question_lists_a_told_sets_members_not_the_set_as_sets_come_and
     assert kb.ask("P(?x)?") == ["P(a)"]
     kb("perform believe(P({c, d}))")
     assert kb.ask("P(?x)?") == ["P(a)", "P(c)", "P(d)"]
+
+
+def test_a_rule_whose_subgoals_nest_ever_deeper_is_cut_off_as_sneps_depth_cutoff_back(
+    kb: Runner,
+) -> None:
+    kb("all(x)(Duck(motherOf(x)) => Duck(x)).")
+    assert kb.ask("Duck(Donald)?") == []
+    kb("Duck(motherOf(motherOf(Daisy))).")
+    assert kb.ask("Duck(Daisy)?") == ["Duck(Daisy)"]
+    assert kb.warnings() == []

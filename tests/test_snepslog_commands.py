@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from sneps.session import Record, Session
 from sneps.snepslog import parse
 from sneps.terms import Term
@@ -241,3 +243,62 @@ def test_an_acts_module_without_acts_is_refused_with_exit_2(tmp_path: Path) -> N
         timeout=60,
     )
     assert done.returncode == 2 and "ACTS" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_list_asserted_wffs_of_another_context_lists_what_holds_there() -> None:
+    kb = Run()
+    kb("Owns(Ann, car).\nOwns(Ben, bike).\nall(p)(Owns(p, car) => Drives(p)).\nDrives(Ann)?")
+    kb("set-context small {Owns(Ben, bike)}")
+    assert kb.printed("list-asserted-wffs small") == ["wff2!:  Owns(Ben, bike)"]
+    kb("add-to-context small {wff1, wff3}")
+    assert kb.printed("list-asserted-wffs small") == [
+        "wff4!:  Drives(Ann)", "wff3!:  all(p)(Owns(p, car) => Drives(p))",
+        "wff2!:  Owns(Ben, bike)", "wff1!:  Owns(Ann, car)"]
+    kb("remove-from-context small Owns(Ann, car)")
+    assert kb.printed("list-asserted-wffs small") == [
+        "wff3!:  all(p)(Owns(p, car) => Drives(p))", "wff2!:  Owns(Ben, bike)"]
+
+
+def test_list_wffs_lists_what_is_asserted_in_any_context_marking_the_current_ones() -> None:
+    kb = Run()
+    kb("Owns(Ann, car).\nOwns(Ben, bike).\nall(p)(Owns(p, car) => Drives(p)).\nDrives(Ann)?")
+    kb("set-context small {Owns(Ben, bike), wff3}\nset-default-context small")
+    assert kb.printed("list-asserted-wffs") == [
+        "wff3!:  all(p)(Owns(p, car) => Drives(p))", "wff2!:  Owns(Ben, bike)"]
+    assert kb.printed("list-wffs") == [
+        "wff4:  Drives(Ann)", "wff3!:  all(p)(Owns(p, car) => Drives(p))",
+        "wff2!:  Owns(Ben, bike)", "wff1:  Owns(Ann, car)"]
+
+
+def test_list_asserted_wffs_of_no_such_context_is_a_warning() -> None:
+    kb = Run()
+    records = kb("list-asserted-wffs nowhere")
+    assert [r.message for r in records if r.type == "warning"] == [
+        "there is no context named nowhere"]
+
+
+def test_beliefs_about_an_individual_lists_the_asserted_wffs_that_dominate_it() -> None:
+    kb = Run()
+    kb("Tall(Bob) and Strong(Bob).\nLikes(Ann, Bob).\nTall(Cy).")
+    assert kb.printed("beliefs-about Bob") == [
+        "wff4!:  Likes(Ann, Bob)", "wff3!:  and{Strong(Bob), Tall(Bob)}"]
+    assert kb.printed("beliefs-about {Bob, Cy}")[0] == "wff5!:  Tall(Cy)"
+
+
+def test_an_act_attached_to_a_control_act_performs_as_it() -> None:
+    kb = Run()
+    kb("set-mode-3\ndefine-frame snsequence4 (action object1 object2 object3 object4)")
+    kb("^(attach-primaction snsequence4 snsequence)")
+    assert kb.printed('perform snsequence4(say("a"), say("b"), say("c"), say("d"))') == [
+        "a", "b", "c", "d"]
+    kb("attach-primaction speak say")
+    assert kb.printed('perform speak("hello", "there")') == ["hello there"]
+
+
+@pytest.mark.xfail(strict=True, reason="needs parser: a line ending with \\ goes on to the next")
+def test_a_command_that_could_end_on_its_line_goes_on_after_a_backslash() -> None:
+    # The manual (SNePSLOG Syntax): a command goes on over lines while it could not end;
+    # if it could, a line ending with "\" goes on all the same.
+    kb = Run()
+    text = "Tall(Bob) and Strong(Bob).\nlist-asserted-wffs \\\n  default-defaultct"
+    assert kb.printed(text) == ["wff3!:  and{Strong(Bob), Tall(Bob)}"] * 2

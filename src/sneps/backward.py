@@ -93,6 +93,8 @@ class Query:
 
     def activate_goal(self, pattern: Term) -> None:
         """Take up ``pattern`` as a goal, and the subgoals the rules that conclude it ask for."""
+        from .chaining import MAX_DEPTH  # (chaining imports this module)
+
         stack = [pattern]
         r = self.reasoner
         while stack:
@@ -108,7 +110,11 @@ class Query:
             self.goals_by_key.setdefault(key, []).append(goal)
             for k in (key, (True, key[1], key[2])):
                 for rule, concl in r._by_conclusion.get(k, ()):
-                    stack.extend(self._activate(rule, concl, goal))
+                    for sub in self._activate(rule, concl, goal):
+                        # SNePS's *depthCutoffBack*: a subgoal nested deeper than this is
+                        # not pursued (``all(x)(Duck(motherOf(x)) => Duck(x))``)
+                        if r._depth(sub) <= MAX_DEPTH:
+                            stack.append(sub)
 
     def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
         binding: Subst = {}

@@ -11,7 +11,7 @@ when the context comes back. :class:`Contexts` is that part of
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING
 
 from .origins import OriginSets
@@ -35,6 +35,8 @@ class Contexts(OriginSets):
             """Make ``p`` a hypothesis of the current context (the knowledge base's)."""
         def _became_believed(self, p: Term) -> None: ...
         def _unindex(self, p: Term) -> None: ...
+        def beliefs(self) -> Iterator[Term]:
+            """Every proposition believed in the current context (the knowledge base's)."""
 
     def _init_contexts(self) -> None:
         # name -> ordered set of hypotheses; ``hypotheses`` is the current one's.
@@ -110,10 +112,35 @@ class Contexts(OriginSets):
 
         One of its origin sets a subset of them.
         """
+        if self._lazy:
+            self._force()
         ctx = self.mask_of(hypotheses)
         if p in self._bit and ctx >> self._bit[p] & 1:
             return True
         return any(m & ctx == m for _, m in self._origins.get(p, ()))
+
+    def beliefs_in(self, name: str) -> list[Term]:
+        """The propositions asserted in the context ``name`` (``list-asserted-wffs NAME``).
+
+        Its hypotheses in the order told, then each derived proposition (holding here or
+        kept aside) one of whose origin sets is within them. ``KeyError`` for no such context.
+        """
+        if name == self.current_context:
+            return list(self.beliefs())
+        hs = self.contexts[name]
+        out = dict.fromkeys(hs)
+        for p in [*self.derived, *self._dormant]:
+            if p not in out and self.holds_in(p, hs):
+                out[p] = None
+        return list(out)
+
+    def beliefs_anywhere(self) -> list[Term]:
+        """The propositions asserted in any context (``list-wffs``): the current one's first."""
+        out = dict.fromkeys(self.beliefs())
+        for name in self.contexts:
+            if name != self.current_context:
+                out.update(dict.fromkeys(self.beliefs_in(name)))
+        return list(out)
 
     def _switch(self, name: str, hs: dict[Term, None]) -> None:
         old = self.hypotheses

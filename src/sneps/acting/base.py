@@ -94,6 +94,7 @@ class Base:
     registers: dict[str, Running]
     waiting: dict[str, deque[Item]]
     attached: dict[str, Callable[[Term, Any], None]]
+    aliases: dict[str, str]  # attach-primaction NAME CONTROL-ACT: NAME performs as it
     decisions: int
     now: int
     starts: int

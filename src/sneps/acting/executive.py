@@ -75,6 +75,7 @@ class Executive(Control):
         self.registers = {}
         self.waiting = {}
         self.attached = {}
+        self.aliases = {}
         self.decisions = 0
         self.now = 0  # how many times *NOW has moved
         self.starts = 0  # primitive acts started so far

@@ -57,6 +57,8 @@ class Performing(Deciding):
             k(False)
             return
         args = act.args if isinstance(act, App) else ()
+        if self.aliases:
+            f = self.aliases.get(f, f)
         if f in CONTROL and not self._primitive_modality(act):
             # A control act (say included) has preconditions and effects like any act.
             if not self._preconditions_met(act, k):

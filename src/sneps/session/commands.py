@@ -6,6 +6,7 @@ import os
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from ..acting.base import CONTROL
 from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
@@ -188,7 +189,15 @@ def _undefine_frame(s: Session, c: Command) -> None:
 
 @handles("list-asserted-wffs", "list-wffs")
 def _list_wffs(s: Session, c: Command) -> None:
-    s.listing(c, list(s.kb.beliefs()))
+    if c.kind == "list-wffs":
+        s.listing(c, s.kb.beliefs_anywhere())
+    elif c.name is not None and c.name != s.kb.current_context:
+        if c.name not in s.kb.contexts:
+            s.warn(f"there is no context named {c.name}")
+            return
+        s.listing(c, s.kb.beliefs_in(c.name))
+    else:
+        s.listing(c, list(s.kb.beliefs()))
 
 
 @handles("list-terms", "describe-terms", "beliefs-about")
@@ -198,7 +207,11 @@ def _terms_command(s: Session, c: Command) -> None:
         patterns = list(c.term.items) if hasattr(c.term, "items") else [c.term]
         terms = [t for t in terms if any(p is t or match(p, t, {}) is not None for p in patterns)]
     if c.kind == "beliefs-about":
+        # the terms the patterns describe: the closed ones matched, and a ground pattern
+        # itself (an individual constant such as ``Bob``, which is no functional term)
         about = set(terms)
+        if c.term is not None:
+            about.update(p for p in patterns if p.is_ground)
         terms = [b for b in s.kb.beliefs() if any(b is t or dominates(b, t) for t in about)]
         s.listing(c, terms)
     elif c.kind == "list-terms":
@@ -260,10 +273,13 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
             s.executive.attach(name, fn)
         elif fn_name in BUILTIN_ACTS and name == fn_name:
             pass  # the engine's own primitive act, attached already
+        elif fn_name in CONTROL:
+            # another name for a control act (the manual's ``snsequence4`` of four acts)
+            s.executive.aliases[name] = fn_name
         elif fn_name in BUILTIN_ACTS:
             s.warn(
                 f"attach-primaction {name} {fn_name}: "
-                "another name for a built-in act is not supported"
+                "another name for a mental act is not supported"
             )
         else:
             s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
