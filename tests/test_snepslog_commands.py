@@ -302,3 +302,16 @@ def test_a_command_that_could_end_on_its_line_goes_on_after_a_backslash() -> Non
     kb = Run()
     text = "Tall(Bob) and Strong(Bob).\nlist-asserted-wffs \\\n  default-defaultct"
     assert kb.printed(text) == ["wff3!:  and{Strong(Bob), Tall(Bob)}"] * 2
+
+
+def test_a_loaded_file_that_does_not_parse_is_a_warning_naming_it_and_where(
+    tmp_path: Path,
+) -> None:
+    (tmp_path / "bad.snlog").write_text("P(a).\nQ(b.\n")
+    main = tmp_path / "main.snlog"
+    kb = Run()
+    records = kb("load bad.snlog\nload missing.snlog\n", str(main))
+    warned = [(r.line, r.message or "") for r in records if r.type == "warning"]
+    assert [line for line, _ in warned] == [1, 2]
+    assert warned[0][1].startswith("load bad.snlog: line 2, column 4: ")
+    assert warned[1][1] == "load missing.snlog: cannot read: no such file or directory"

@@ -302,8 +302,12 @@ def _load(s: Session, c: Command) -> None:
     full = os.path.normpath(os.path.join(base, os.path.expanduser(path)))
     if full in s.loading or (here and os.path.abspath(here) == full):
         raise SnepsError(f"{c.kind} {path}: {full} is already being loaded (a cycle of loads)")
-    text = read_source(full)
-    commands = s.parse(text, full)
+    try:
+        commands = s.parse(read_source(full), full)
+    except SnepsError as err:  # said on the line of the load, naming the file and where in it
+        where = "" if err.line is None else f"line {err.line}" + (
+            "" if err.column is None else f", column {err.column}") + ": "
+        raise SnepsError(f"{c.kind} {path}: {where}{err.message}") from None
     outer_file, outer_line = s.file, s.line
     s.loading.append(os.path.abspath(here) if here else "")
     s.loading.append(full)
