@@ -315,3 +315,12 @@ def test_a_loaded_file_that_does_not_parse_is_a_warning_naming_it_and_where(
     assert [line for line, _ in warned] == [1, 2]
     assert warned[0][1].startswith("load bad.snlog: line 2, column 4: ")
     assert warned[1][1] == "load missing.snlog: cannot read: no such file or directory"
+
+
+@pytest.mark.xfail(strict=True, reason="needs parser: a query variable as the function symbol")
+def test_a_query_variable_may_stand_for_the_function_symbol_in_mode_1() -> None:
+    # The manual (Syntax of SNePSLOG Wffs: atomicTerm ::= (qvar | SNePSLOGsymbol)(...);
+    # set-mode-2: "unlike in Mode 1, variables may not be used as function symbols").
+    kb = Run()
+    kb("Tall(Bob).\nLikes(Ann, Bob).")
+    assert kb.printed("?p(Bob)?") == ["wff1!:  Tall(Bob)"]
