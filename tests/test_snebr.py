@@ -308,3 +308,13 @@ def test_a_context_within_a_known_nogood_is_known_to_be_contradictory() -> None:
     (ng,) = br.nogoods
     assert br.known_nogoods() == []  # the culprit left the context
     assert br.known_nogoods(ng | {t("Sailor(bb)")}) == [ng]
+
+
+def test_watching_for_contradictions_builds_no_negation_of_what_is_believed() -> None:
+    from sneps.terms import built_complement
+
+    r = Reasoner(KnowledgeBase())
+    BeliefRevision(r.kb, holds=r.holds, ask=r.ask, mode="auto", tie_mode="auto")
+    told(r, "Unusual(Zebedee, 17)", "all(x)(Unusual(x, 17) => Rare(x))")
+    assert built_complement(t("Rare(Zebedee)")) is None
+    assert built_complement(t("Unusual(Zebedee, 17)")) is None

@@ -29,7 +29,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from .kb import Justification, KnowledgeBase, Support
-from .terms import AndOr, App, Constant, Not, Term, app, complement, neg, var
+from .terms import AndOr, App, Constant, Not, Term, app, built_complement, neg, var
 
 __all__ = [
     "BR_MODES", "ORDERS", "TIE_MODES", "BeliefRevision", "Choice", "Contradiction", "Ele",
@@ -133,8 +133,8 @@ class BeliefRevision:
 
     def _believed(self, p: Term) -> None:
         kb = self.kb
-        comp = complement(p)
-        if kb.believes(comp) and frozenset((p, comp)) not in self.inconsistent:
+        comp = built_complement(p)  # (a ~P never built is not believed: none is built here)
+        if comp is not None and kb.believes(comp) and frozenset((p, comp)) not in self.inconsistent:
             self._pending.append((p, comp))
         # "p and nor{p, ...} both asserted" (the manual's definition): a nor of several
         # arguments against each believed argument, and each such nor against p.

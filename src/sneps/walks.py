@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 
 from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
@@ -18,11 +18,14 @@ from .terms import (
     Thresh,
     Variable,
     app,
+    app0,
     neg,
     tset,
 )
 
-__all__ = ["act_name", "atom_of", "is_literal", "is_rule", "substitute", "variables"]
+__all__ = [
+    "act_name", "atom_of", "is_literal", "is_rule", "rebuild", "substitute", "variables",
+]
 
 
 # --------------------------------------------------------------------------- queries
@@ -117,26 +120,40 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
             if x is not y:
                 return app(t.functor, *new)  # type: ignore[attr-defined]
         return t
+    if isinstance(t, (All, NExists)):
+        inner = {k: v for k, v in s.items() if k not in t.vars}
+        return rebuild(t, lambda a: substitute(a, inner))
+    return rebuild(t, lambda a: substitute(a, s))
+
+
+def rebuild(t: Term, f: Callable[[Term], Term]) -> Term:
+    """``t`` with each of its parts ``p`` replaced by ``f(p)``, one level down.
+
+    A term of the same kind (an ``all``'s or ``nexists``'s variables kept), ``t`` itself when
+    it has no parts (a constant or a variable). The walks that replace leaves are written
+    with it: :func:`substitute`, and :meth:`sneps.wffnames.WffTable.resolve`.
+    """
+    if isinstance(t, App):
+        args = [f(a) for a in t.args]
+        if all(x is y for x, y in zip(args, t.args, strict=True)):
+            return t
+        return app(t.functor, *args) if args else app0(t.functor)
     if isinstance(t, TermSet):
-        return tset(substitute(a, s) for a in t.items)
+        return tset(f(a) for a in t.items)
     if isinstance(t, Not):
-        return neg(substitute(t.arg, s))
+        return neg(f(t.arg))
     if isinstance(t, AndOr):
-        return _andor(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
+        return _andor(t.lo, t.hi, frozenset(f(a) for a in t.args))
     if isinstance(t, Thresh):
-        return _thresh(t.lo, t.hi, frozenset(substitute(a, s) for a in t.args))
+        return _thresh(t.lo, t.hi, frozenset(f(a) for a in t.args))
     if isinstance(t, Entail):
-        return entail(
-            [substitute(a, s) for a in t.ants], [substitute(a, s) for a in t.cqs],
-            t.kind, t.threshold,
-        )
+        return entail([f(a) for a in t.ants], [f(a) for a in t.cqs], t.kind, t.threshold)
     if isinstance(t, All):
-        inner = {k: v for k, v in s.items() if k not in t.vars}
-        return forall(t.vars, substitute(t.body, inner))
+        return forall(t.vars, f(t.body))
     if isinstance(t, NExists):
-        inner = {k: v for k, v in s.items() if k not in t.vars}
         return nexists(
-            t.lo, t.hi, t.total, t.vars,
-            [substitute(a, inner) for a in t.ants], [substitute(a, inner) for a in t.cqs],
+            t.lo, t.hi, t.total, t.vars, [f(a) for a in t.ants], [f(a) for a in t.cqs]
         )
+    if isinstance(t, (Constant, Variable)):
+        return t
     raise TypeError(f"not a term: {t!r}")  # pragma: no cover

@@ -14,7 +14,6 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterable
 
-from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
     All,
     AndOr,
@@ -27,12 +26,9 @@ from .terms import (
     TermSet,
     Thresh,
     Variable,
-    app,
-    app0,
-    neg,
     parts,
-    tset,
 )
+from .walks import rebuild
 
 __all__ = ["WffTable", "WFF_NAME"]
 
@@ -184,25 +180,4 @@ def _replace(t: Term, f: Callable[[Constant], Term | None]) -> Term:
     if isinstance(t, Constant):
         got = f(t)
         return got if got is not None else t
-    if isinstance(t, App):
-        args = [_replace(a, f) for a in t.args]
-        if all(x is y for x, y in zip(args, t.args, strict=True)):
-            return t
-        return app(t.functor, *args) if args else app0(t.functor)
-    if isinstance(t, TermSet):
-        return tset(_replace(a, f) for a in t.items)
-    if isinstance(t, Not):
-        return neg(_replace(t.arg, f))
-    if isinstance(t, AndOr):
-        return _andor(t.lo, t.hi, frozenset(_replace(a, f) for a in t.args))
-    if isinstance(t, Thresh):
-        return _thresh(t.lo, t.hi, frozenset(_replace(a, f) for a in t.args))
-    if isinstance(t, Entail):
-        return entail([_replace(a, f) for a in t.ants], [_replace(a, f) for a in t.cqs],
-                      t.kind, t.threshold)
-    if isinstance(t, All):
-        return forall(t.vars, _replace(t.body, f))
-    if isinstance(t, NExists):
-        return nexists(t.lo, t.hi, t.total, t.vars, [_replace(a, f) for a in t.ants],
-                       [_replace(a, f) for a in t.cqs])
-    return t
+    return rebuild(t, lambda u: _replace(u, f))
