@@ -324,3 +324,12 @@ def test_a_query_variable_may_stand_for_the_function_symbol_in_mode_1() -> None:
     kb = Run()
     kb("Tall(Bob).\nLikes(Ann, Bob).")
     assert kb.printed("?p(Bob)?") == ["wff1!:  Tall(Bob)"]
+
+
+@pytest.mark.xfail(strict=True, reason="needs parser: a wff name with its ! inside a term")
+def test_a_wff_name_may_be_written_with_its_exclamation_mark_as_sneps_prints_it() -> None:
+    # The manual (Syntax of SNePSLOG Wffs): wffName ::= wffi [!], wffi naming a wff.
+    kb = Run()
+    kb("all(x)(Robin(x) => Bird(x)).")
+    assert kb.printed('Source(wff1!, "World Book").') == [
+        'wff2!:  Source(all(x)(Robin(x) => Bird(x)), "World Book")']
