@@ -333,3 +333,13 @@ def test_a_wff_name_may_be_written_with_its_exclamation_mark_as_sneps_prints_it(
     kb("all(x)(Robin(x) => Bird(x)).")
     assert kb.printed('Source(wff1!, "World Book").') == [
         'wff2!:  Source(all(x)(Robin(x) => Bird(x)), "World Book")']
+
+
+@pytest.mark.xfail(strict=True, reason="needs parser: demo's pause controls t, b, bv, av, n")
+@pytest.mark.parametrize("pause", ["t", "b", "bv", "a", "av", "n"])
+def test_demo_takes_a_pause_control_after_its_file(tmp_path: Path, pause: str) -> None:
+    # The manual (Syntax of SNePSLOG Commands): demo [filePath | ? | i] [t|b|bv|a|av|n] [.]
+    (tmp_path / "shown.snlog").write_text("Color(sky, blue).\n")
+    kb = Run()
+    lines = kb.printed(f"demo shown.snlog {pause}\nColor(?x, blue)?\n", str(tmp_path / "m.snlog"))
+    assert lines == ["wff1!:  Color(sky, blue)"] * 2
