@@ -318,3 +318,12 @@ def test_watching_for_contradictions_builds_no_negation_of_what_is_believed() ->
     told(r, "Unusual(Zebedee, 17)", "all(x)(Unusual(x, 17) => Rare(x))")
     assert built_complement(t("Rare(Zebedee)")) is None
     assert built_complement(t("Unusual(Zebedee, 17)")) is None
+
+
+def test_a_culprit_whose_negation_is_told_gives_that_negation_no_extended_support() -> None:
+    r = Reasoner(KnowledgeBase())
+    br = revising(r)
+    told(r, "Hot(now)", "~Hot(now)")
+    br.settle()
+    assert not r.kb.believes(t("Hot(now)"))
+    assert sets(r.kb, "~Hot(now)") == [("hyp", {"~Hot(now)"})]

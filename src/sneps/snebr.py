@@ -268,6 +268,8 @@ class BeliefRevision:
             rest = tuple(h for h in ng if h is not culprit)
             if rest and all(h in kb.hypotheses for h in rest):
                 n = neg(culprit)
+                if n in kb.hypotheses and n in rest:
+                    continue  # its own origin set {~H} is within the rest: nothing to add
                 kb.add_derived(n, Justification(None, rest, tag="ext"))
                 if n not in extended:
                     extended.append(n)
