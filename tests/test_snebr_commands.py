@@ -134,3 +134,13 @@ class _Asked:
     def __call__(self, text: str) -> str | None:
         self.texts.append(text)
         return self.answers.pop(0) if self.answers else None
+
+
+def test_a_lisp_form_setting_fluents_is_read_as_data_for_the_fluent_order() -> None:
+    kb = Runner()
+    kb("set-mode-3\n^^\n(setq *fluents* '(Location |At|))\n^^")
+    assert kb.session.revision.fluents == {"Location", "At"}
+    kb("^(setf *fluents* nil)")
+    assert kb.session.revision.fluents == set()
+    kb("^(setq *fluents* (compute-them))")
+    assert kb.session.revision.fluents == set()

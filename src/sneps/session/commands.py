@@ -10,6 +10,7 @@ from ..acting.base import CONTROL
 from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
+from ..snepslog.lisp import Form, blank_escapes
 from ..terms import Not, Term, parts
 from ..walks import variables
 from .acts import BUILTIN_ACTS
@@ -259,6 +260,49 @@ def _lisp(s: Session, c: Command) -> None:
     what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
     s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
     _attach_pairs(s, c.slots)
+    fluents = _fluents_set(c.text)
+    if fluents is not None:
+        s.revision.fluents = set(fluents)
+
+
+def _fluents_set(text: str) -> list[str] | None:
+    """The predicate names a Lisp escape gives ``*fluents*`` (``set-order fluent``), if it does.
+
+    ``(setq *fluents* '(P Q))`` (or ``setf``, or ``nil``), read as data, never evaluated; the
+    last such setting in the escape counts.
+    """
+    found: list[str] | None = None
+    for esc in blank_escapes(text)[1].values():
+        stack = list(reversed(esc.forms))
+        while stack:
+            f = stack.pop()
+            if not isinstance(f, list) or not f:
+                continue
+            head = f[0]
+            if isinstance(head, str) and head.lower() in ("setq", "setf"):
+                for var, value in zip(f[1::2], f[2::2], strict=False):
+                    if isinstance(var, str) and var.lower() == "*fluents*":
+                        names = _quoted_symbols(value)
+                        if names is not None:
+                            found = names
+                continue
+            stack.extend(reversed(f))
+    return found
+
+
+def _quoted_symbols(value: Form) -> list[str] | None:
+    """The symbols of ``'(a b)`` (``(quote (a b))``) or of ``nil``; None for anything else."""
+    if isinstance(value, str):
+        return [] if value.lower() == "nil" else None
+    if len(value) != 2 or value[0] != "quote":
+        return None
+    quoted = value[1]
+    if isinstance(quoted, str):
+        return [] if quoted.lower() == "nil" else None
+    names = [x for x in quoted if isinstance(x, str)]
+    if len(names) != len(quoted):
+        return None
+    return [x[1:-1] if len(x) >= 2 and x[0] == x[-1] == "|" else x for x in names]
 
 
 @handles("attach-primaction")
