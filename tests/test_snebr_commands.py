@@ -144,3 +144,12 @@ def test_a_lisp_form_setting_fluents_is_read_as_data_for_the_fluent_order() -> N
     assert kb.session.revision.fluents == set()
     kb("^(setq *fluents* (compute-them))")
     assert kb.session.revision.fluents == set()
+
+
+def test_set_context_and_remove_from_context_take_the_terms_their_patterns_match() -> None:
+    kb = Runner()
+    kb("Owns(Ann, car).\nOwns(Ben, car).\nOwns(Cy, bike).")
+    kb("set-context cars {Owns(?x, car)}")
+    assert [str(h) for h in kb.session.kb.contexts["cars"]] == ["Owns(Ann, car)", "Owns(Ben, car)"]
+    kb("remove-from-context cars Owns(Ann, ?y)")
+    assert [str(h) for h in kb.session.kb.contexts["cars"]] == ["Owns(Ben, car)"]

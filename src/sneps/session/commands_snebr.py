@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..errors import SnepsError
+from ..matching import match
 from ..snebr import BR_MODES, TIE_MODES
 from ..snepslog import Command
 from ..terms import Term, TermSet
@@ -32,6 +33,17 @@ def _members(t: Term | None) -> list[Term]:
     if t is None:
         return []
     return sorted(t.items, key=str) if isinstance(t, TermSet) else [t]
+
+
+def _matching(s: Session, patterns: list[Term]) -> list[Term]:
+    """The terms a pTermSet denotes: a closed term itself, a pattern the terms built that match."""
+    out: dict[Term, None] = {}
+    for p in patterns:
+        if p.is_ground:
+            out[p] = None
+        else:
+            out.update((t, None) for t in s.wff_table.terms if match(p, t, {}) is not None)
+    return list(out)
 
 
 _MODES = {  # command: (BeliefRevision attribute, its values, "currently" text, "now" text)
@@ -75,6 +87,8 @@ def _change_context(s: Session, c: Command) -> None:
     """
     assert c.name is not None
     hyps = _members(c.term)
+    if c.kind != "add-to-context":  # a pTermSet: each pattern denotes the terms it matches
+        hyps = _matching(s, hyps)
     if c.kind == "set-context":
         s.kb.define_context(c.name, hyps)
     elif c.kind == "add-to-context":
