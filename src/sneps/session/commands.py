@@ -6,9 +6,11 @@ import os
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from ..acting.base import CONTROL
 from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
+from ..snepslog.lisp import Form, blank_escapes
 from ..terms import Not, Term, parts
 from ..walks import variables
 from .acts import BUILTIN_ACTS
@@ -188,7 +190,15 @@ def _undefine_frame(s: Session, c: Command) -> None:
 
 @handles("list-asserted-wffs", "list-wffs")
 def _list_wffs(s: Session, c: Command) -> None:
-    s.listing(c, list(s.kb.beliefs()))
+    if c.kind == "list-wffs":
+        s.listing(c, s.kb.beliefs_anywhere())
+    elif c.name is not None and c.name != s.kb.current_context:
+        if c.name not in s.kb.contexts:
+            s.warn(f"there is no context named {c.name}")
+            return
+        s.listing(c, s.kb.beliefs_in(c.name))
+    else:
+        s.listing(c, list(s.kb.beliefs()))
 
 
 @handles("list-terms", "describe-terms", "beliefs-about")
@@ -198,7 +208,11 @@ def _terms_command(s: Session, c: Command) -> None:
         patterns = list(c.term.items) if hasattr(c.term, "items") else [c.term]
         terms = [t for t in terms if any(p is t or match(p, t, {}) is not None for p in patterns)]
     if c.kind == "beliefs-about":
+        # the terms the patterns describe: the closed ones matched, and a ground pattern
+        # itself (an individual constant such as ``Bob``, which is no functional term)
         about = set(terms)
+        if c.term is not None:
+            about.update(p for p in patterns if p.is_ground)
         terms = [b for b in s.kb.beliefs() if any(b is t or dominates(b, t) for t in about)]
         s.listing(c, terms)
     elif c.kind == "list-terms":
@@ -246,6 +260,49 @@ def _lisp(s: Session, c: Command) -> None:
     what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
     s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
     _attach_pairs(s, c.slots)
+    fluents = _fluents_set(c.text)
+    if fluents is not None:
+        s.revision.fluents = set(fluents)
+
+
+def _fluents_set(text: str) -> list[str] | None:
+    """The predicate names a Lisp escape gives ``*fluents*`` (``set-order fluent``), if it does.
+
+    ``(setq *fluents* '(P Q))`` (or ``setf``, or ``nil``), read as data, never evaluated; the
+    last such setting in the escape counts.
+    """
+    found: list[str] | None = None
+    for esc in blank_escapes(text)[1].values():
+        stack = list(reversed(esc.forms))
+        while stack:
+            f = stack.pop()
+            if not isinstance(f, list) or not f:
+                continue
+            head = f[0]
+            if isinstance(head, str) and head.lower() in ("setq", "setf"):
+                for var, value in zip(f[1::2], f[2::2], strict=False):
+                    if isinstance(var, str) and var.lower() == "*fluents*":
+                        names = _quoted_symbols(value)
+                        if names is not None:
+                            found = names
+                continue
+            stack.extend(reversed(f))
+    return found
+
+
+def _quoted_symbols(value: Form) -> list[str] | None:
+    """The symbols of ``'(a b)`` (``(quote (a b))``) or of ``nil``; None for anything else."""
+    if isinstance(value, str):
+        return [] if value.lower() == "nil" else None
+    if len(value) != 2 or value[0] != "quote":
+        return None
+    quoted = value[1]
+    if isinstance(quoted, str):
+        return [] if quoted.lower() == "nil" else None
+    names = [x for x in quoted if isinstance(x, str)]
+    if len(names) != len(quoted):
+        return None
+    return [x[1:-1] if len(x) >= 2 and x[0] == x[-1] == "|" else x for x in names]
 
 
 @handles("attach-primaction")
@@ -260,10 +317,13 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
             s.executive.attach(name, fn)
         elif fn_name in BUILTIN_ACTS and name == fn_name:
             pass  # the engine's own primitive act, attached already
+        elif fn_name in CONTROL:
+            # another name for a control act (the manual's ``snsequence4`` of four acts)
+            s.executive.aliases[name] = fn_name
         elif fn_name in BUILTIN_ACTS:
             s.warn(
                 f"attach-primaction {name} {fn_name}: "
-                "another name for a built-in act is not supported"
+                "another name for a mental act is not supported"
             )
         else:
             s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
@@ -286,8 +346,12 @@ def _load(s: Session, c: Command) -> None:
     full = os.path.normpath(os.path.join(base, os.path.expanduser(path)))
     if full in s.loading or (here and os.path.abspath(here) == full):
         raise SnepsError(f"{c.kind} {path}: {full} is already being loaded (a cycle of loads)")
-    text = read_source(full)
-    commands = s.parse(text, full)
+    try:
+        commands = s.parse(read_source(full), full)
+    except SnepsError as err:  # said on the line of the load, naming the file and where in it
+        where = "" if err.line is None else f"line {err.line}" + (
+            "" if err.column is None else f", column {err.column}") + ": "
+        raise SnepsError(f"{c.kind} {path}: {where}{err.message}") from None
     outer_file, outer_line = s.file, s.line
     s.loading.append(os.path.abspath(here) if here else "")
     s.loading.append(full)
