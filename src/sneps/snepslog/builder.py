@@ -18,18 +18,13 @@ from typing import Any
 from lark import Token
 
 from sneps.terms import (
-    AndOr,
-    Not,
     Term,
     TermSet,
-    Thresh,
     Variable,
-    andor,
     app,
     app0,
     entail,
     forall,
-    members,
     neg,
     nexists,
     num,
@@ -41,6 +36,7 @@ from sneps.terms import (
 )
 
 from .commands import CommandCallbacks
+from .common import and_, andor_term, count, or_
 from .state import (
     LOCAL,
     MAX_COUNT_DIGITS,
@@ -57,12 +53,7 @@ from .state import (
 __all__ = ["MAX_COUNT_DIGITS", "LOCAL", "Builder", "Pending", "State", "Track", "state"]
 
 
-def _count(args: list[Term]) -> int:
-    """The number of distinct members of a connective's arguments (sets flattened)."""
-    out: set[Term] = set()
-    for a in args:
-        out.update(members(a))
-    return len(out)
+_count = count
 
 
 def _nonempty(kw: Token, args: list[Term]) -> int:
@@ -74,25 +65,9 @@ def _nonempty(kw: Token, args: list[Term]) -> int:
     return n
 
 
-def _andor(lo: int, hi: int, args: list[Term]) -> Term:
-    """``andor(lo, hi){args}``, where ``andor(0, 0){P}`` is ``neg(P)``.
-
-    For a connective P that is its dual (``~and{...}`` is ``thresh(n, n){...}``), as it
-    reads back from str().
-    """
-    t = andor(lo, hi, args)
-    if isinstance(t, Not) and isinstance(t.arg, (AndOr, Thresh)):
-        return neg(t.arg)
-    return t
-
-
-def _and(args: list[Term]) -> Term:
-    n = _count(args)
-    return _andor(n, n, args)
-
-
-def _or(args: list[Term]) -> Term:
-    return _andor(1, _count(args), args)
+_andor = andor_term
+_and = and_
+_or = or_
 
 
 def _terms(children: list[Any]) -> list[Term]:

@@ -1,28 +1,26 @@
 """The SNePSLOG parser: text to :class:`Command` objects holding interned terms.
 
-The grammar (``snepslog.lark``, shipped beside this module) is LALR(1); the terms are built
-while it parses (:mod:`sneps.snepslog.builder`) and lark's complaints are said in words
-(:mod:`sneps.snepslog.messages`). The :class:`lark.Lark` object is built once, on first
-use, and shared; the state of one parse lives in a thread-local slot, so parsing is safe
-from several threads.
+The language is the LALR(1) grammar ``snepslog.lark`` (shipped beside this module). A text
+is read by a hand-written lexer and recursive descent (:mod:`sneps.snepslog.fast`), which
+needs no grammar analysis and builds the very commands and terms lark's parser builds; a
+text it gives up on (one with a problem, or a construct it leaves to the grammar) is read
+again by lark's parser (:mod:`sneps.snepslog.lalr`, built on first use), whose words say
+what is wrong. So a text without a problem never loads lark. Each call's state is its
+own: parsing is safe from several threads.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cache
-from importlib import resources
-from typing import Any
+from typing import TYPE_CHECKING
 
-from lark import Lark
-from lark.exceptions import UnexpectedInput
-
-from sneps.caching import lark_cache
 from sneps.terms import App, Term, Variable, parts, variables
 
-from .builder import LOCAL, Builder, State, Track
+from .fast import Unparsed, parse_commands, parse_single
 from .lisp import attach_pairs, blank_escapes
-from .messages import translate
+
+if TYPE_CHECKING:
+    from .state import State
 
 __all__ = ["Command", "parse", "parse_term", "COMMAND_KINDS"]
 
@@ -77,34 +75,6 @@ class Command:
 
 
 
-@cache
-def _lark() -> Lark:
-    grammar = resources.files("sneps.snepslog").joinpath("snepslog.lark").read_text("utf-8")
-    return Lark(
-        grammar,
-        parser="lalr",
-        lexer="contextual",
-        start=["start", "single"],
-        transformer=Builder(),
-        postlex=Track(),
-        maybe_placeholders=False,
-        # The grammar's analysis (its LALR tables), saved by the grammar's digest: a later
-        # process loads it in a fifth of the time (sneps.caching).
-        cache=lark_cache("snepslog", grammar),
-    )
-
-
-def _run(st: State, start: str) -> Any:
-    previous = getattr(LOCAL, "state", None)
-    LOCAL.state = st
-    try:
-        return _lark().parse(st.text, start=start)
-    except UnexpectedInput as exc:
-        raise translate(st, exc, [t.name for t in _lark().terminals]) from None
-    finally:
-        LOCAL.state = previous
-
-
 def parse(
     text: str, file: str | None = None, arities: dict[str, int] | None = None
 ) -> list[Command]:
@@ -119,42 +89,55 @@ def parse(
     Raises :class:`~sneps.errors.SnepslogSyntaxError` for the first problem of the text;
     nothing of a text with a problem is returned.
     """
+    try:
+        commands, found = _parse_fast(text, arities)
+    except Exception:  # a problem, or what the fast parser leaves to the grammar (its depth)
+        from .lalr import parse_lalr
+
+        return parse_lalr(text, file, arities)
+    if arities is not None:
+        arities.update(found)
+    return commands
+
+
+def _parse_fast(
+    text: str, arities: dict[str, int] | None
+) -> tuple[list[Command], dict[str, int]]:
+    """The commands of ``text`` by the fast parser, and the arities after them.
+
+    Raises :class:`~sneps.snepslog.fast.Unparsed` where the LALR parser must say more.
+    """
     blanked, escapes = blank_escapes(text)
-    st = State(blanked, file, arities)
-    st.escapes = escapes
-    if escapes:
-        st._lines = text.split("\n")  # errors quote the text as written
-    _run(st, "start")
+    parsed, found = parse_commands(blanked, arities)
     commands: list[Command] = []
-    count = len(st.pending)
-    for i, p in enumerate(st.pending):
-        first = st.first if i == 0 else st.pending[i - 1].lookahead
-        last = p.lookahead if i == count - 1 else p.last
-        assert first is not None and last is not None
-        if p.kind in ("assert", "assert-forward") and isinstance(p.term, Variable):
-            raise st.error_at(
-                first, f"{p.term} is a variable, not a proposition: it cannot be asserted"
-            )
-        start_pos = first.start_pos or 0
-        end_pos = last.end_pos if last.end_pos is not None else len(text)
-        if p.kind in ("assert", "assert-forward") and p.term is not None:
-            _refuse_free_query_variables(st, p.term, start_pos, end_pos)
-        kind, slots = p.kind, p.slots
+    line, line_start, seen = 1, 0, 0
+    name: str | None
+    for p in parsed:
+        term, start, end, kind, slots = p.term, p.start, p.end, p.kind, p.slots
+        if kind in ("assert", "assert-forward") and term is not None and (
+            isinstance(term, Variable) or free_query_variables(term)
+        ):
+            raise Unparsed  # told: a variable, or a wff with a free query variable
         if kind == "lisp":
-            esc = escapes.get(start_pos)
+            esc = escapes.get(start)
+            name = esc.marker if esc is not None else "^"
             if esc is not None:
-                end_pos = esc.end
+                end = esc.end
                 slots = tuple(x for pair in attach_pairs(esc.forms) for x in pair)
+        else:
+            name = p.name
+        newlines = blanked.count("\n", seen, start)
+        if newlines:
+            line += newlines
+            line_start = blanked.rfind("\n", 0, start) + 1
+        seen = start
         commands.append(
             Command(
-                kind=kind, term=p.term, line=first.line or 1, column=first.column or 1,
-                text=text[start_pos:end_pos], name=p.name, slots=slots, arg=p.arg,
-                built=p.built,
+                kind=kind, term=term, line=line, column=start - line_start + 1,
+                text=text[start:end], name=name, slots=slots, arg=p.arg, built=p.built,
             )
         )
-    if arities is not None:
-        arities.update(st.arities)
-    return commands
+    return commands, found
 
 
 _BINDERS = frozenset({"withall", "withsome"})  # acts whose first argument binds ?x
@@ -211,6 +194,9 @@ def parse_term(
 
     ``arities`` (read, not changed) are the ``define-frame`` arities to check against.
     """
-    st = State(text, file, arities)
-    term: Term = _run(st, "single")
-    return term
+    try:
+        return parse_single(text, arities)
+    except Exception:  # see parse()
+        from .lalr import parse_term_lalr
+
+        return parse_term_lalr(text, file, arities)

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import re
 import threading
 from collections.abc import Iterator
 from dataclasses import dataclass
-from operator import itemgetter
 from typing import Any
 
 from lark import Token
@@ -14,6 +12,8 @@ from lark.lark import PostLex
 
 from sneps.errors import SnepslogSyntaxError
 from sneps.terms import Term
+
+from .common import MAX_COUNT_DIGITS, brief, count_value, unquote
 
 __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Track", "state"]
 
@@ -153,20 +153,8 @@ class Track(PostLex):
 
 
 
-_ESCAPE = re.compile(r"\\(.)", re.S)
-_ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
-MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more is refused
-
-
-def _unquote(text: str) -> str:
-    r"""The body of a ``"string"`` or ``|identifier|``, with ``\c`` read as ``c``."""
-    body = text[1:-1]
-    return _ESCAPE.sub(_ESCAPED, body) if "\\" in body else body
-
-
-def _brief(text: str) -> str:
-    """``text`` as quoted in a message: at most 24 characters."""
-    return text if len(text) <= 24 else text[:21] + "..."
+_unquote = unquote
+_brief = brief
 
 
 def _name_of(tok: Token) -> str:
@@ -179,10 +167,10 @@ def _whole(st: State, tok: Token, what: str, text: str | None = None) -> int:
     One of more than :data:`MAX_COUNT_DIGITS` digits is refused, at the token.
     """
     value = tok.value if text is None else text
-    if not re.fullmatch(r"-?[0-9]+", value):
+    n = count_value(value)
+    if n == "whole":
         raise st.error_at(tok, f"{what} takes whole numbers, not {_brief(value)}")
-    sign, digits = ("-", value[1:]) if value.startswith("-") else ("", value)
-    digits = digits.lstrip("0") or "0"
-    if len(digits) > MAX_COUNT_DIGITS:
-        raise st.error_at(tok, f"{what} takes a count, not a number of {len(digits)} digits")
-    return int(sign + digits)
+    if isinstance(n, str):
+        digits = len(value.lstrip("-").lstrip("0") or "0")
+        raise st.error_at(tok, f"{what} takes a count, not a number of {digits} digits")
+    return n

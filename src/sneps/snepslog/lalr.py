@@ -1,0 +1,121 @@
+"""The LALR(1) SNePSLOG parser (lark, ``snepslog.lark``): the reference, and the words of errors.
+
+:func:`sneps.snepslog.parse` reads a text with the hand-written parser
+(:mod:`sneps.snepslog.fast`); only a text that parser gives up on comes here, so that
+every refusal is said as the grammar's parser says it. The terms are built while it parses
+(:mod:`sneps.snepslog.builder`) and lark's complaints are said in words
+(:mod:`sneps.snepslog.messages`). The :class:`lark.Lark` object is built once, on first
+use, and shared; the state of one parse lives in a thread-local slot, so parsing is safe
+from several threads.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+from typing import Any
+
+from lark import Lark
+from lark.exceptions import UnexpectedInput
+
+from sneps.caching import lark_cache
+from sneps.terms import Term, Variable
+
+from .builder import LOCAL, Builder, State, Track
+from .lisp import attach_pairs, blank_escapes
+from .messages import translate
+from .parser import Command, _refuse_free_query_variables
+
+__all__ = ["parse_lalr", "parse_term_lalr"]
+
+
+@cache
+def _lark() -> Lark:
+    grammar = resources.files("sneps.snepslog").joinpath("snepslog.lark").read_text("utf-8")
+    return Lark(
+        grammar,
+        parser="lalr",
+        lexer="contextual",
+        start=["start", "single"],
+        transformer=Builder(),
+        postlex=Track(),
+        maybe_placeholders=False,
+        # The grammar's analysis (its LALR tables), saved by the grammar's digest: a later
+        # process loads it in a fifth of the time (sneps.caching).
+        cache=lark_cache("snepslog", grammar),
+    )
+
+
+def _run(st: State, start: str) -> Any:
+    previous = getattr(LOCAL, "state", None)
+    LOCAL.state = st
+    try:
+        return _lark().parse(st.text, start=start)
+    except UnexpectedInput as exc:
+        raise translate(st, exc, [t.name for t in _lark().terminals]) from None
+    finally:
+        LOCAL.state = previous
+
+
+def parse_lalr(
+    text: str, file: str | None = None, arities: dict[str, int] | None = None
+) -> list[Command]:
+    """Parse a SNePSLOG text into its commands, in order.
+
+    ``file`` names the text in error messages. ``arities`` maps function names to their
+    number of arguments, as declared by ``define-frame``: an application with another
+    number of arguments is an error. The ``define-frame`` commands of ``text`` add to it,
+    and the dictionary passed in is updated with them when, and only when, the whole text
+    parses, so a caller keeps one dictionary across files and commands.
+
+    Raises :class:`~sneps.errors.SnepslogSyntaxError` for the first problem of the text;
+    nothing of a text with a problem is returned.
+    """
+    blanked, escapes = blank_escapes(text)
+    st = State(blanked, file, arities)
+    st.escapes = escapes
+    if escapes:
+        st._lines = text.split("\n")  # errors quote the text as written
+    _run(st, "start")
+    commands: list[Command] = []
+    count = len(st.pending)
+    for i, p in enumerate(st.pending):
+        first = st.first if i == 0 else st.pending[i - 1].lookahead
+        last = p.lookahead if i == count - 1 else p.last
+        assert first is not None and last is not None
+        if p.kind in ("assert", "assert-forward") and isinstance(p.term, Variable):
+            raise st.error_at(
+                first, f"{p.term} is a variable, not a proposition: it cannot be asserted"
+            )
+        start_pos = first.start_pos or 0
+        end_pos = last.end_pos if last.end_pos is not None else len(text)
+        if p.kind in ("assert", "assert-forward") and p.term is not None:
+            _refuse_free_query_variables(st, p.term, start_pos, end_pos)
+        kind, slots = p.kind, p.slots
+        if kind == "lisp":
+            esc = escapes.get(start_pos)
+            if esc is not None:
+                end_pos = esc.end
+                slots = tuple(x for pair in attach_pairs(esc.forms) for x in pair)
+        commands.append(
+            Command(
+                kind=kind, term=p.term, line=first.line or 1, column=first.column or 1,
+                text=text[start_pos:end_pos], name=p.name, slots=slots, arg=p.arg,
+                built=p.built,
+            )
+        )
+    if arities is not None:
+        arities.update(st.arities)
+    return commands
+
+
+def parse_term_lalr(
+    text: str, file: str | None = None, arities: dict[str, int] | None = None
+) -> Term:
+    """Parse one wff or term, with no terminator: ``parse_term(str(t)) is t``.
+
+    ``arities`` (read, not changed) are the ``define-frame`` arities to check against.
+    """
+    st = State(text, file, arities)
+    term: Term = _run(st, "single")
+    return term
