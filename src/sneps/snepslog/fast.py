@@ -173,7 +173,9 @@ _ALL_TERMINALS = frozenset(KEYWORDS.values()) | frozenset(PATTERNS) | frozenset(
 _CMD = _Context(COMMAND_FIRST)  # where a command may begin (and a keyword's arguments)
 _BR = _Context(COMMAND_FIRST | {"BRARG"})  # after br-mode and br-tie-mode
 _TERM = _Context(WFF_FIRST)  # where a term must begin
-_AFTER = _Context(_ALL_TERMINALS)  # after a term: lark's root lexer
+# after a term: every terminal but the two only a count and br-mode take (lark's states
+# after a term have every other one)
+_AFTER = _Context(_ALL_TERMINALS - {"BRARG", "UNDERSCORE"})
 _NAME = _Context(frozenset({"ID", "QID"}), any_name=True)  # a frame, context or variable
 _NUMS = _Context(frozenset({"NUMBER", "UNDERSCORE"}))  # andor, thresh and nexists counts
 
