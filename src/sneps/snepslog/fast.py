@@ -931,17 +931,23 @@ def parse_commands(
     Raises :class:`Unparsed` at the first thing it does not expect.
     """
     p = _Parse(text, arities)
-    p.advance(_CMD)
-    while p.t != "$END":
-        p.command()
+    try:
+        p.advance(_CMD)
+        while p.t != "$END":
+            p.command()
+    except RecursionError:  # nested deeper than Python's stack: lark's parser has none
+        raise Unparsed from None
     return p.out, p.arities
 
 
 def parse_single(text: str, arities: dict[str, int] | None = None) -> Term:
     """One wff or term, with no terminator (``{}`` too); raises :class:`Unparsed`."""
     p = _Parse(text, arities)
-    p.advance(_TERM)
-    term = p.arg()
+    try:
+        p.advance(_TERM)
+        term = p.arg()
+    except RecursionError:
+        raise Unparsed from None
     if p.t != "$END":
         raise Unparsed
     return term
