@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 
-from bench import acting, inference, report, revision, startup, sweep, world
+from bench import acting, inference, report, revision, snepslog, startup, sweep, world
 
 BENCHES: dict[str, Callable[[], object]] = {
     "inference": inference.main,
@@ -19,6 +19,7 @@ BENCHES: dict[str, Callable[[], object]] = {
     "world": lambda: world.main([]),
     "sweep": lambda: sweep.main([]),
     "startup": lambda: startup.main([]),
+    "snepslog": lambda: snepslog.main([]),
     "compare": lambda: report.main([]),
 }
 

@@ -109,6 +109,11 @@ _ARROWS = {"<": ("<=>", "IFFOP"), "=": ("=>", "IMPL"), "&": ("&=>", "AIMPL")}
 _RE = {name: re.compile(p, re.S) if name in ("QID", "STRING") else re.compile(p)
        for name, p in PATTERNS.items()}
 _SKIP = re.compile(r"(?:\s+|;[^\n]*)*")
+# where a blank or a comment may begin: ";" and what \s matches (str.isspace)
+_BLANK_START = frozenset(
+    ";\x09\x0a\x0b\x0c\x0d\x1c\x1d\x1e\x1f \x85\xa0\u1680"
+    "\u2000\u2001\u2002\u2003\u2004\u2005\u2006\u2007\u2008\u2009\u200a\u2028\u2029\u202f\u205f\u3000"
+)
 _WORD = _RE["ID"]
 _DIGITS = frozenset("0123456789")
 _LIMIT_DIGITS = re.compile(r"[0-9]+")
@@ -232,14 +237,22 @@ class _Parse:
             self.t, self.v, self.s, self.e = pending
             return
         text = self.text
-        pos = _SKIP.match(text, self.pos).end()  # type: ignore[union-attr]  # matches ""
+        pos = self.pos
+        if pos < self.n and text[pos] in _BLANK_START:
+            pos = _SKIP.match(text, pos).end()  # type: ignore[union-attr]  # matches ""
         if pos >= self.n:
             self.t, self.v, self.s, self.e = "$END", "", pos, pos
             self.pos = pos
             return
-        typ, end = self._lex(ctx, pos)
+        c = text[pos]
+        typ = _PUNCT.get(c)
+        if typ is not None:
+            end = pos + 1
+            value = c
+        else:
+            typ, end = self._lex(ctx, pos)
+            value = text[pos:end]
         self.pos = end
-        value = text[pos:end]
         if self.line_mode:
             if self.depth == 0 and text.find("\n", self.e, pos) >= 0:
                 self.pending = (typ, value, pos, end)
@@ -262,9 +275,6 @@ class _Parse:
         """The terminal at ``pos`` (not blank) in ``ctx``, and where it ends."""
         text = self.text
         c = text[pos]
-        typ = _PUNCT.get(c)
-        if typ is not None:
-            return typ, pos + 1
         if c in _DIGITS:
             for ok, name in ((ctx.digitid, "DIGITID"), (ctx.answernum, "ANSWERNUM"),
                              (ctx.nimpl, "NIMPL"), (ctx.number, "NUMBER")):

@@ -11,6 +11,7 @@ only ``(attach-primaction NAME FN ...)``, read as data.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 __all__ = ["Escape", "Form", "attach_pairs", "blank_escapes"]
@@ -33,6 +34,7 @@ class Escape:
     forms: list[Form] = field(default_factory=list)
 
 
+_SPECIAL = re.compile(r'[;"|^%]')  # what begins a comment, a quoted text or an escape
 _DELIMS = frozenset(" \t\r\n\f()\";'`,")
 
 
@@ -152,6 +154,10 @@ def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
     last = 0
     n = len(text)
     while i < n:
+        found = _SPECIAL.search(text, i)  # the characters in between are passed over
+        if found is None:
+            break
+        i = found.start()
         ch = text[i]
         if ch == ";":
             nl = text.find("\n", i)
@@ -168,8 +174,6 @@ def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
             body = text[i + 1:esc.end]
             out.append("^" + "".join(c if c == "\n" else " " for c in body))
             i = last = esc.end
-        else:
-            i += 1
     if not escapes:
         return text, escapes
     out.append(text[last:])

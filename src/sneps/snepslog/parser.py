@@ -115,7 +115,8 @@ def _parse_fast(
     for p in parsed:
         term, start, end, kind, slots = p.term, p.start, p.end, p.kind, p.slots
         if kind in ("assert", "assert-forward") and term is not None and (
-            isinstance(term, Variable) or free_query_variables(term)
+            isinstance(term, Variable)
+            or ("?" in blanked[start:end] and free_query_variables(term))  # from ?x tokens
         ):
             raise Unparsed  # told: a variable, or a wff with a free query variable
         if kind == "lisp":
