@@ -168,7 +168,8 @@ def test_the_fast_parser_reads_what_lark_reads_by_context(text: str) -> None:
 
 @pytest.mark.parametrize("text", [
     "P(a", "P(a)", "and{}.", "andor(2, 1){P}.", "f(a) foo.", "P(a)?x.", "all(x, x)(P(x)).",
-    "?x.", "P(?x).", "{}.", "perform", "^ (x) and", "set-mode-3 maybe", "load \"\"",
+    "add-to-context ;c\n0\n", "P(a ;b\n#)", "?x.", "P(?x).", "{}.", "perform", "^ (x) and",
+    "set-mode-3 maybe", "load \"\"",
     "P(" * 3000 + "a" + ")" * 3000,
 ])
 def test_a_text_with_a_problem_is_refused_in_the_lalr_parsers_words(text: str) -> None:
