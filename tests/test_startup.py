@@ -77,10 +77,13 @@ def test_a_malformed_data_file_of_verb_forms_is_refused_with_its_line() -> None:
 
 
 def _snepslog_in_a_process(cache: Path) -> subprocess.CompletedProcess[str]:
+    # issue 17: lark's LALR parser (and its grammar's analysis) only words a refusal
     code = (
         "from sneps.snepslog import parse\n"
         "print(len(parse("
         "'man(socrates).\\nall(x)(man(x) => mortal(x)).\\nmortal(socrates)?')))\n"
+        "try:\n    parse('man(socrates')\n"
+        "except Exception as exc:\n    assert 'error' in str(exc)\n"
     )
     env = {**os.environ, "XDG_CACHE_HOME": str(cache)}
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
