@@ -170,11 +170,16 @@ class Role(NamedTuple):
 
 @dataclass(frozen=True)
 class Phrase:
-    """A phrase the user says for an argument of some kind, and the term it means."""
+    """A phrase the user says for an argument of some kind, and the term it means.
+
+    A role's phrase has its ``role``; in a grammar built apart from the run's names
+    (:class:`sneps.english.rules.BuiltGrammar`), its term and a name's are the run's to say.
+    """
 
     kind: str
     words: tuple[str, ...]
     term: Term
+    role: str | None = None
 
 
 class Answer(StrEnum):

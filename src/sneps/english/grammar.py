@@ -15,18 +15,28 @@ from __future__ import annotations
 import copy
 import re
 import threading
+from collections import deque
 from collections.abc import Iterator, Mapping, Sequence
+from functools import cache
 from typing import Any, NamedTuple
 
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.exceptions import (
+    GrammarError,
+    UnexpectedCharacters,
+    UnexpectedEOF,
+    UnexpectedInput,
+    UnexpectedToken,
+)
+from lark.grammar import NonTerminal, Rule, RuleOptions, Terminal
+from lark.lexer import PatternStr, TerminalDef
 from lark.load_grammar import Grammar, load_grammar
 from lark.parsers import earley as lark_earley
 
 from sneps.caching import load_pickled, save_pickled
 from sneps.english.entries import ActEntry
 from sneps.english.lexicon import Lexicon
-from sneps.english.rules import BuiltGrammar
+from sneps.english.rules import NAME, SLOTS, BuiltGrammar, Lit, static_grammar
 from sneps.english.tree import TreeToResult
 from sneps.english.understood import (
     Ask,
@@ -39,6 +49,7 @@ from sneps.english.understood import (
     Understood,
 )
 from sneps.english.words import join_and, words_of
+from sneps.terms import Term, sym
 
 __all__ = [
     "Ask",
@@ -136,27 +147,136 @@ def _built(compiled: tuple[Any, Any, Any], analysis: _Analysis | None) -> Lark:
             setattr(lark_earley, "GrammarAnalyzer", real)  # noqa: B010
 
 
-def _lark(text: str) -> Lark:
-    """The Earley parser of a grammar text: one per text and process.
+class _Skeleton(NamedTuple):
+    """The sentence skeleton as lark compiles it, once per process (and kept between them)."""
 
-    Lark's reading and compiling of the text and its analysis of the rules (nearly all of
-    the 0.3-0.5 s of a build) are kept between processes in the user's cache
-    (:mod:`sneps.caching`).
+    terminals: list[TerminalDef]
+    rules: list[Rule]    # its own rules, in the order of the text
+    helpers: list[Rule]  # the rules lark makes of its EBNF (``_pre*``), put after every other
+    ignore: list[str]
+
+
+@cache
+def _skeleton() -> _Skeleton:
+    """The skeleton compiled by lark, with its slots (``act_cmd``...) left for the built rules.
+
+    Each slot is defined by a placeholder for lark to compile the text, and the placeholders
+    are dropped; ``number`` is kept whether or not the skeleton uses it (the built rules do).
+    What lark makes of the text is kept in the user's cache (:mod:`sneps.caching`).
     """
+    text = static_grammar() + "".join(f'\n{slot}: "{{nothing}}"' for slot in SLOTS) + "\n"
+    kept = load_pickled("english-skeleton", text)
+    if isinstance(kept, _Skeleton):
+        return kept
+    grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
+    terminals, rules, ignore = grammar.compile([*_START, "number"], set())
+    slots = set(SLOTS)
+    own = [r for r in rules if r.origin.name not in slots and not r.origin.name.startswith("__")]
+    helpers = [r for r in rules if r.origin.name.startswith("__")]
+    made = _Skeleton(terminals, own, helpers, list(ignore))
+    save_pickled("english-skeleton", text, made)
+    return made
+
+
+def _compiled(g: BuiltGrammar) -> tuple[list[TerminalDef], list[Rule], list[str]]:
+    """What lark's compilation of ``g.text()`` gives, made from the built rules themselves.
+
+    The skeleton's rules (compiled once), the built rules, then the skeleton's EBNF helpers,
+    which is lark's order; then, as lark does, the rules nothing uses and their words are
+    dropped. Only the names of the words lark would call ``__ANON_n`` differ.
+    """
+    sk = _skeleton()
+    terminals = list(sk.terminals)
+    by_word = {str(t.pattern.value): t.name for t in terminals if t.pattern.type == "str"}
+    rules = list(sk.rules)
+    for name, priority, alternatives in g.definitions:
+        origin = NonTerminal(name)
+        options = RuleOptions(priority=priority)
+        for i, alt in enumerate(alternatives):
+            expansion: list[Any] = []
+            for part in alt:
+                if isinstance(part, Lit):
+                    term = by_word.get(part)
+                    if term is None:
+                        term = by_word[part] = f"'{part}'"  # never a name lark gives
+                        terminals.append(TerminalDef(term, PatternStr(str(part))))
+                    expansion.append(Terminal(term, filter_out=True))
+                elif part == NAME:  # a name of the run: its word kept in the tree
+                    expansion.append(Terminal(NAME, filter_out=False))
+                else:
+                    expansion.append(NonTerminal(part))
+            rules.append(Rule(origin, expansion, i, None, options))
+    rules += sk.helpers
+    if len(set(rules)) != len(rules):
+        raise GrammarError("Rules defined twice")
+    while True:  # lark's: drop the rules nothing uses, until none is left
+        count = len(rules)
+        used = {s for r in rules for s in r.expansion if not s.is_term and s != r.origin}
+        used.add(NonTerminal(_START[0]))
+        rules = [r for r in rules if r.origin in used]
+        if len(rules) == count:
+            break
+    words = {s.name for r in rules for s in r.expansion if s.is_term}
+    terminals = [t for t in terminals if t.name in words or t.name in sk.ignore]
+    return terminals, rules, sk.ignore
+
+
+def _analysis(rules: list[Rule]) -> _Analysis:
+    """What lark's analyser gives the Earley parser, computed as it does, without FOLLOW.
+
+    The predictions of a rule's origin are the rules of each part reached by first parts,
+    breadth first, in the order of the rules (lark's ``expand_rule``).
+    """
+    by_origin: dict[Any, list[Rule]] = {}
+    for r in rules:
+        by_origin.setdefault(r.origin, []).append(r)
+    predictions: dict[Any, list[Rule]] = {}
+    for origin in by_origin:
+        seen = {origin}
+        todo = deque([origin])
+        found: list[Rule] = []
+        while todo:
+            for r in by_origin[todo.popleft()]:
+                found.append(r)
+                if r.expansion and not r.expansion[0].is_term and r.expansion[0] not in seen:
+                    seen.add(r.expansion[0])
+                    todo.append(r.expansion[0])
+        predictions[origin] = found
+    nullable: set[Any] = set()
+    first: dict[Any, set[Any]] = {s: {s} for r in rules for s in r.expansion if s.is_term}
+    for origin in by_origin:
+        first[origin] = set()
+    changed = True
+    while changed:  # lark's FIRST and NULLABLE, to their fixpoint
+        changed = False
+        for r in rules:
+            if r.origin not in nullable and all(s in nullable for s in r.expansion):
+                nullable.add(r.origin)
+                changed = True
+            into = first[r.origin]
+            for s in r.expansion:
+                more = first[s] - into
+                if more:
+                    into |= more
+                    changed = True
+                if s not in nullable:
+                    break
+    return _Analysis(rules, first, nullable, predictions)
+
+
+def _lark(g: BuiltGrammar) -> Lark:
+    """The Earley parser of a built grammar: one per grammar text and process.
+
+    Built from the rules themselves, not from the text: lark reads and compiles only the
+    skeleton, once, so a new lexicon or map costs milliseconds, not the half second lark
+    takes to read and analyse a grammar of a thousand rules.
+    """
+    text = g.text()
     found = _LARKS.get(text)
     if found is not None:
         return found
-    kept = load_pickled("english", text)
-    if kept is not None:
-        compiled, analysis = kept
-        made = _built(compiled, analysis)
-    else:
-        grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
-        compiled = grammar.compile(_START, set())
-        made = _built(compiled, None)
-        earley = made.parser.parser
-        save_pickled("english", text, (compiled, _Analysis(
-            compiled[1], earley.FIRST, earley.NULLABLE, earley.predictions)))
+    compiled = _compiled(g)
+    made = _built(compiled, _analysis(compiled[1]))
     if len(_LARKS) >= _LARKS_LIMIT:
         del _LARKS[next(iter(_LARKS))]
     _LARKS[text] = made
@@ -177,13 +297,16 @@ class _Words:
 class _Pruned(dict[Any, list[Any]]):
     """lark's predictions, each list without the rules a sentence cannot use."""
 
-    def __init__(self, full: Mapping[Any, list[Any]], alive: set[Any]) -> None:
+    def __init__(self, full: Mapping[Any, list[int]], rules: Sequence[Any],
+                 alive: bytearray) -> None:
         super().__init__()
         self.full = full
+        self.rules = rules
         self.alive = alive
 
     def __missing__(self, origin: Any) -> list[Any]:
-        kept = [r for r in self.full[origin] if r in self.alive]
+        rules, alive = self.rules, self.alive
+        kept = [rules[i] for i in self.full[origin] if alive[i]]
         self[origin] = kept
         return kept
 
@@ -196,6 +319,9 @@ class _Pruning:
     (a tenth of the grammar's thousand rules or fewer), so it does the same work for those
     and none for the rest: the same parse, the same tree. A sentence that does not parse so
     is parsed again with every rule, for lark to say where it goes wrong as it always did.
+
+    Rules are numbered, and everything is looked up by number or by name, not by lark's
+    objects (whose hashes are computed in Python).
     """
 
     def __init__(self, parser: Lark) -> None:
@@ -203,46 +329,58 @@ class _Pruning:
         self.earley = self.frontend.parser
         self.types = {str(t.pattern.value): t.name for t in parser.terminals
                       if t.pattern.type == "str"}
-        self.terms: dict[Any, frozenset[str]] = {}
-        self.need: dict[Any, int] = {}
-        self.by_term: dict[str, list[Any]] = {}
-        self.users: dict[Any, list[Any]] = {}
-        self.empty: list[Any] = []
-        for r in parser.rules:
+        self.rules: list[Any] = list(parser.rules)
+        number = {id(r): i for i, r in enumerate(self.rules)}
+        self.predictions: dict[Any, list[int]] = {
+            origin: [number[id(r)] for r in predicted]
+            for origin, predicted in self.earley.predictions.items()}
+        self.origins: list[str] = [r.origin.name for r in self.rules]
+        self.terms: list[frozenset[str]] = []
+        self.need: list[int] = []
+        self.by_term: dict[str, list[int]] = {}
+        self.users: dict[str, list[int]] = {}
+        self.empty: list[int] = []
+        for i, r in enumerate(self.rules):
             terms = frozenset(x.name for x in r.expansion if x.is_term)
-            parts = {x for x in r.expansion if not x.is_term}
-            self.terms[r], self.need[r] = terms, len(parts)
+            parts = {x.name for x in r.expansion if not x.is_term}
+            self.terms.append(terms)
+            self.need.append(len(parts))
             for t in terms:
-                self.by_term.setdefault(t, []).append(r)
+                self.by_term.setdefault(t, []).append(i)
             for n in parts:
-                self.users.setdefault(n, []).append(r)
+                self.users.setdefault(n, []).append(i)
             if not r.expansion:
-                self.empty.append(r)
+                self.empty.append(i)
 
-    def alive(self, types: frozenset[str]) -> set[Any]:
-        """The rules all of whose words are among ``types`` and whose parts derive some."""
-        alive: set[Any] = set()
-        derived: set[Any] = set()
-        todo: list[Any] = []
-        left: dict[Any, int] = {}
+    def alive(self, types: frozenset[str], dead: frozenset[int] = frozenset()) -> bytearray:
+        """The rules all of whose words are among ``types`` and whose parts derive some.
 
-        def done(r: Any) -> None:
-            alive.add(r)
-            if r.origin not in derived:
-                derived.add(r.origin)
-                todo.append(r.origin)
+        ``dead``: rules that are not to be used at all (a role the run has no name for).
+        """
+        alive = bytearray(len(self.rules))
+        derived: set[str] = set()
+        todo: list[str] = []
+        left: dict[int, int] = {}
+        terms, need, origins = self.terms, self.need, self.origins
+
+        def done(r: int) -> None:
+            alive[r] = 1
+            if origins[r] not in derived:
+                derived.add(origins[r])
+                todo.append(origins[r])
 
         for r in self.empty:
-            done(r)
+            if r not in dead:
+                done(r)
         for t in types:
             for r in self.by_term.get(t, ()):
-                if self.need[r] == 0 and self.terms[r] <= types:
+                if need[r] == 0 and terms[r] <= types and r not in dead:
                     done(r)
         while todo:
             for r in self.users.get(todo.pop(), ()):
                 count = left.get(r)
                 if count is None:
-                    count = self.need[r] if self.terms[r] <= types else -1
+                    count = need[r] if terms[r] <= types and r not in dead else -1
                 if count < 0:
                     left[r] = count
                     continue
@@ -251,25 +389,39 @@ class _Pruning:
                     done(r)
         return alive
 
-    def parse(self, words: Sequence[str]) -> Tree[Token] | None:
-        """The tree of ``words``, or None when it does not parse with the rules it can use."""
+    def tokens(self, words: Sequence[str], types: Mapping[str, str]) -> list[Token] | None:
+        """The tokens of ``words`` as lark's lexer makes them; None for a word it does not know."""
         tokens: list[Token] = []
         pos = 0
         for w in words:
-            kind = _NUMBER if _is_number(w) else self.types.get(w)
+            kind = _NUMBER if _is_number(w) else types.get(w)
             if kind is None:
                 return None
             end = pos + len(w)
             tokens.append(Token(kind, w, pos, 1, pos + 1, 1, end + 1, end))
             pos = end + 1
+        return tokens
+
+    def parse(self, tokens: list[Token], alive: bytearray) -> Tree[Token]:
+        """The tree of ``tokens`` with the rules ``alive``; lark's error where there is none."""
         pruned = copy.copy(self.earley)
-        pruned.predictions = _Pruned(self.earley.predictions,
-                                     self.alive(frozenset(t.type for t in tokens)))
+        pruned.predictions = _Pruned(self.predictions, self.rules, alive)
+        tree: Tree[Token] = pruned.parse(_Words(tokens), _START[0])
+        return tree
+
+    def first(self, tokens: list[Token], dead: frozenset[int]) -> Tree[Token] | None:
+        """The tree of ``tokens`` with the rules they can use, or None."""
         try:
-            tree: Tree[Token] = pruned.parse(_Words(tokens), _START[0])
+            return self.parse(tokens, self.alive(frozenset(t.type for t in tokens), dead))
         except UnexpectedInput:
             return None
-        return tree
+
+    def whole(self, tokens: list[Token], dead: frozenset[int]) -> Tree[Token]:
+        """The tree of ``tokens`` with every rule but ``dead``; lark's error where there is none."""
+        alive = bytearray(b"\x01") * len(self.rules)
+        for r in dead:
+            alive[r] = 0
+        return self.parse(tokens, alive)
 
 
 _NUMBER = "NUMBER"  # the skeleton's terminal of a number ("10", "10.5")
@@ -280,15 +432,51 @@ def _is_number(word: str) -> bool:
     return _NUMERAL.fullmatch(word) is not None
 
 
+def _apart(lexicon: Lexicon) -> BuiltGrammar | None:
+    """The lexicon's grammar apart from the run's names, if it serves them; else None.
+
+    It serves names that are each one word of its own: not a word of the grammar, not a
+    number, so that a word is a name or something else, never both, and a name has one
+    word as each of its phrases had. Such a grammar is built once for every lexicon made
+    from one by :meth:`Lexicon.with_names` whose roles come in the same order.
+    """
+    origin = lexicon.origin
+    order = (*lexicon.role_names, *(r for r in lexicon.roles if r not in lexicon.role_names))
+    g = origin.apart_cache.get(order)
+    if not isinstance(g, BuiltGrammar):
+        g = origin.apart_cache[order] = BuiltGrammar(lexicon, names_apart=True)
+    words = {w for t in g.definitions for alt in t[2] for w in alt if isinstance(w, Lit)}
+    for n in lexicon.names:
+        said = words_of(n)
+        if len(said) != 1 or said[0].lower() in words or _is_number(said[0]):
+            return None
+    return g
+
+
 class _Parser:
+    """The parser of one lexicon (one run's names): a grammar's, and what the run says of it."""
+
     def __init__(self, lexicon: Lexicon) -> None:
-        self.grammar = BuiltGrammar(lexicon)
-        self.lark = _lark(self.grammar.text())
+        self.lexicon = lexicon
+        self.grammar = _apart(lexicon) or BuiltGrammar(lexicon)
+        self.lark = _lark(self.grammar)
         self.pruning = _pruning(self.lark)
-        self.vocabulary = frozenset(
-            str(t.pattern.value) for t in self.lark.terminals if t.pattern.type == "str"
-        )
-        self.build = TreeToResult(self.grammar)
+        self.types: Mapping[str, str] = self.pruning.types
+        self.names: dict[str, Term] = {}  # the run's names by their word, apart
+        dead: set[int] = set()
+        if self.grammar.names_apart:
+            if any(r.named for r in self.grammar.rules.values()):
+                for n in lexicon.names:
+                    self.names.setdefault(n.lower(), sym(n))
+                self.types = {**self.types, **dict.fromkeys(self.names, NAME)}
+            # the phrases of a role no name plays are not there
+            idle = {name for name, r in self.grammar.rules.items()
+                    if r.role is not None and r.role not in lexicon.role_names}
+            dead = {i for i, r in enumerate(self.pruning.rules) if r.origin.name in idle
+                    or any(s.name in idle for s in r.expansion)}
+        self.dead = frozenset(dead)
+        self.vocabulary = frozenset(self.types)
+        self.build = TreeToResult(self.grammar, lexicon, self.names)
         # What each text was understood as: an Earley parse with this grammar takes some
         # milliseconds, and users say the same few sentences again and again.
         self.understood: dict[str, Understood] = {}
@@ -388,9 +576,9 @@ def _asked(original: Sequence[str], words: Sequence[str], at: int) -> str:
     return " ".join([original[at].lower(), *original[at + 1:end]])
 
 
-def _can(verb: str, g: BuiltGrammar) -> str:
+def _can(verb: str, p: _Parser) -> str:
     """What the agent can do with ``verb``: "I can clear the field."."""
-    lex = g.lexicon
+    lex, g = p.lexicon, p.grammar
     can: list[str] = []
     for act in g.verbs[verb]:
         phrases = [t for t in act.heard_phrases("base") if t and isinstance(t[0], str)
@@ -411,12 +599,14 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
     unknown = _unknown_word(original, words, verb, p)
     if unknown is not None:
         return unknown
-    tree = p.pruning.parse(words)
+    tokens = p.pruning.tokens(words, p.types)
+    assert tokens is not None  # every word is known
+    tree = p.pruning.first(tokens, p.dead)
     if tree is None:
         try:
-            tree = p.lark.parse(" ".join(words))
+            tree = p.pruning.whole(tokens, p.dead)
         except UnexpectedInput as exc:
-            return _not_parsed(exc, original, words, verb, p.grammar)
+            return _not_parsed(exc, original, words, verb, p)
     result = p.build.transform(tree)
     if isinstance(result, tuple):
         return Tell(result, " ".join(text.split()))
@@ -436,7 +626,7 @@ def _unfinished(original: Sequence[str], hint: str) -> NotUnderstood:
 def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | None,
                   p: _Parser) -> NotUnderstood | None:
     """Name the first word outside the vocabulary, with what the agent can do; None if none."""
-    lexicon = p.grammar.lexicon
+    lexicon = p.lexicon
     for i, (w, o) in enumerate(zip(words, original, strict=True)):
         if w in p.vocabulary or _is_number(w):
             continue
@@ -448,7 +638,7 @@ def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | Non
             # Most likely a name the run does not have (the lexicon's [names] unknown and
             # after): say which there are.
             return NotUnderstood(_unknown_name(o, lexicon, lexicon.unknown_name))
-        hint = _can(words[verb], p.grammar) if verb is not None and verb < i else _HELP_HINT
+        hint = _can(words[verb], p) if verb is not None and verb < i else _HELP_HINT
         return NotUnderstood(f"I do not know the word {_quote([o])}. {hint}")
     return None
 
@@ -461,12 +651,12 @@ def _unknown_name(word: str, lexicon: Lexicon, template: str) -> str:
 
 
 def _not_parsed(exc: UnexpectedInput, original: Sequence[str], words: Sequence[str],
-                verb: int | None, g: BuiltGrammar) -> NotUnderstood:
+                verb: int | None, p: _Parser) -> NotUnderstood:
     """Say where a sentence of known words went wrong, and what the agent can do."""
     unfinished = isinstance(exc, UnexpectedEOF) or (
         isinstance(exc, UnexpectedToken) and exc.token.type == "$END")
     if verb is not None:  # a command meant: what can be done with its verb
-        can = _can(words[verb], g)
+        can = _can(words[verb], p)
         if unfinished:
             return _unfinished(original, can)
         return NotUnderstood(f"I do not know how to {_asked(original, words, verb)}. {can}")

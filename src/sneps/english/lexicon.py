@@ -149,6 +149,10 @@ class Lexicon:
         self._state_labels: dict[str, StateEntry] = {s.label: s for s in self.states}
         # The English parser of this lexicon, built on first use.
         self.parser_cache: _Parser | None = None
+        # The lexicon this one was made from by with_names (or itself), and what the English
+        # parser keeps on it for every lexicon made so: its grammar apart from the names.
+        self.origin: Lexicon = self
+        self.apart_cache: dict[tuple[str, ...], Any] = {}
         # A lexicon does not change once built and terms are interned: what was found for a
         # term, and the report of an act in a phase, are remembered (the reporter asks for
         # the same few acts and states thousands of times in a long mission).
@@ -218,7 +222,7 @@ class Lexicon:
         for n in roles.values():
             if n not in given:
                 given.append(n)
-        return Lexicon(acts=self.acts, states=self.states, individuals=self.individuals,
+        made = Lexicon(acts=self.acts, states=self.states, individuals=self.individuals,
                        roles=self.roles, names_kind=self.names_kind, logic=self.logic,
                        reports=self.reports, where=self.where, going=self.going, names=given,
                        role_names={r: n for r, n in roles.items() if r in self.roles},
@@ -226,6 +230,8 @@ class Lexicon:
                        names_article=self.names_article, unknown_name=self.unknown_name,
                        unknown_after=self.unknown_after, task_words=self.task_words,
                        source=self.source)
+        made.origin = self.origin
+        return made
 
     # ------------------------------------------------------------------ looking up
 
@@ -271,22 +277,27 @@ class Lexicon:
         found = self.state_entry(p)
         return found is not None and found[0].report
 
-    def phrases(self) -> Iterator[Phrase]:
-        """The phrases a user says for arguments: individuals, run-time names, roles."""
+    def phrases(self, names: Sequence[str] | None = None,
+                roles: Sequence[str] | None = None) -> Iterator[Phrase]:
+        """The phrases a user says for arguments: individuals, run-time names, roles.
+
+        ``names`` and ``roles`` stand for the run's (``names`` taken as words, as they are:
+        a grammar's terminal of any name); a role that no name plays means the role itself.
+        """
         for ind in self.individuals:
             for h in ind.hear:
                 yield Phrase(ind.kind, h, ind.term)
         article = tuple(w.lower() for w in words_of(self.names_article))
-        for n in self.names:
-            ws = tuple(w.lower() for w in words_of(n))
+        for n in self.names if names is None else names:
+            ws = tuple(w.lower() for w in words_of(n)) if names is None else (n,)
             if ws:
                 if article:  # "the kitchen", and "kitchen"
                     yield Phrase(self.names_kind, article + ws, sym(n))
                 yield Phrase(self.names_kind, ws, sym(n))
-        for role, name in self.role_names.items():
+        for role in self.role_names if roles is None else roles:
             kind, hears = self.roles[role]
             for h in hears:
-                yield Phrase(kind, h, sym(name))
+                yield Phrase(kind, h, sym(self.role_names.get(role, role)), role)
 
     # ------------------------------------------------------------------ saying
 

@@ -20,7 +20,8 @@ from sneps.english.templates import ACT_KIND, NUMBER_KIND, Slot, Template
 from sneps.english.words import words_of
 from sneps.terms import Term
 
-__all__ = ["AskRule", "BuiltGrammar", "Group", "BuiltRule", "Subject", "static_grammar"]
+__all__ = ["NAME", "SLOTS", "AskRule", "BuiltGrammar", "BuiltRule", "Definition", "Group", "Lit",
+           "Subject", "static_grammar"]
 
 
 class Group(StrEnum):
@@ -34,12 +35,45 @@ class Group(StrEnum):
     EMBEDDED = "lexicon_qe"    #: one embedded: "(tell me) where you are"
 
 
-_NOTHING = '"{nothing}"'  # a literal no input word can be (the splitter drops braces)
+class Lit(str):
+    """A word of a built rule (a literal, lowercase), as against the name of a rule."""
+
+    __slots__ = ()
+
+
+#: The terminal of a name of the run, in a grammar built with its names apart: the parser is
+#: given it for each word that is a name (a name lark would never give a word of its own).
+NAME = "$NAME"
+
+
+#: The rules the skeleton leaves to the built grammar, which always defines each.
+SLOTS = (*Group, "subject", "count_q", "_task_word", "_ing_verb")
+
+_NOTHING = Lit("{nothing}")  # a literal no input word can be (the splitter drops braces)
+
+#: A symbol of a built rule: a word (:class:`Lit`) or the name of a rule.
+Symbol = str
+
+#: A built rule as its parser takes it: the rule's name, its priority (lark's ``name.2``), and
+#: its alternatives, each a sequence of symbols.
+Definition = tuple[str, int | None, tuple[tuple[Symbol, ...], ...]]
+
+
+def _word(word: str) -> Lit:
+    """The literal of ``word``, lowercase."""
+    return Lit(word.lower())
 
 
 def _lit(word: str) -> str:
     """The lark literal of ``word``, lowercase."""
     return '"' + word.lower().replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _said(symbol: Symbol) -> str:
+    """A symbol as the grammar text writes it."""
+    if symbol == NAME:
+        return "NAME"
+    return _lit(symbol) if isinstance(symbol, Lit) else symbol
 
 
 @dataclass(frozen=True)
@@ -49,6 +83,8 @@ class BuiltRule:
     entry: Entry | None       # None for an argument phrase
     order: tuple[int, ...]     # the slot index of each child
     term: Term | None = None   # an argument phrase's term
+    role: str | None = None    # a role's phrase: the role (its term is the name that plays it)
+    named: bool = False        # the phrase of any name of the run, its word the child (NAME)
 
 
 @dataclass(frozen=True)
@@ -73,10 +109,18 @@ _NO_SUBJECT = frozenset({"there", "it", "you", "i", "something", "we", "they", "
 
 
 class BuiltGrammar:
-    """The grammar of one lexicon: its text and the tables its rules index."""
+    """The grammar of one lexicon: its text and the tables its rules index.
 
-    def __init__(self, lexicon: Lexicon) -> None:
+    With ``names_apart``, the names of the run are not in it: a name is the terminal
+    :data:`NAME` (with the names' article before it, or not), and every role of the lexicon
+    has its phrases, those of the lexicon's roles first in their order; which name a rule
+    means is the run's to say (:attr:`BuiltRule.named`, :attr:`BuiltRule.role`). So one such
+    grammar serves every run whose names are words of their own.
+    """
+
+    def __init__(self, lexicon: Lexicon, names_apart: bool = False) -> None:
         self.lexicon = lexicon
+        self.names_apart = names_apart
         self.rules: dict[str, BuiltRule] = {}
         self.subjects: dict[str, Subject] = {}
         self.asks: dict[str, AskRule] = {}
@@ -86,6 +130,7 @@ class BuiltGrammar:
         # reply to a command that is not understood ("Clear Z1.").
         self.verbs: dict[str, list[ActEntry]] = {}
         self.lines: list[str] = []
+        self.definitions: list[Definition] = []  # the same rules, for the parser to take
         self._kinds: dict[str, str] = {}
         self._seen: set[tuple[str, tuple[str, ...]]] = set()
         self._build()
@@ -102,8 +147,9 @@ class BuiltGrammar:
         return name
 
     def _alternative(self, group: str, prefix: str, entry: Entry | None, t: Template,
-                     term: Term | None = None, derived: bool = False) -> str | None:
-        parts: list[str] = []
+                     term: Term | None = None, derived: bool = False,
+                     role: str | None = None) -> str | None:
+        parts: list[Symbol] = []
         order: list[int] = []
         key: list[str] = []
         for piece in t:
@@ -113,9 +159,12 @@ class BuiltGrammar:
                 parts.append(nt)
                 order.append(piece.index)
                 key.append("<" + nt + ">")
+            elif piece == NAME:
+                parts.append(NAME)
+                key.append(NAME)
             else:
                 for w in words_of(piece):
-                    parts.append(_lit(w))
+                    parts.append(_word(w))
                     key.append(w.lower())
         if not parts:
             return None
@@ -124,21 +173,28 @@ class BuiltGrammar:
             return None
         self._seen.add(seen)
         name = f"{prefix}_{len(self.rules)}"
-        self.rules[name] = BuiltRule(entry, tuple(order), term)
+        self.rules[name] = BuiltRule(entry, tuple(order), term, role, named=NAME in parts)
         # A phrase without slots beats one with slots ("go to the parking zone" is Park,
         # not Goto(the parking zone)); a state asked about beats an act ("Are you looking at
         # Z3?" asks whether the robot faces Z3, not whether it is turning).
-        priority = ".2" if not order and entry is not None else ""
+        priority = 2 if not order and entry is not None else None
         if group == Group.STATE_Q:
-            priority = ".3" if not order else ".1"
+            priority = 3 if not order else 1
         if derived:  # a form made from a command yields to every phrase said as written
-            priority = ".-1"
-        self.lines.append(f"{name}{priority}: {' '.join(parts)}")
+            priority = -1
+        self._define(name, [parts], priority)
         return name
 
+    def _define(self, name: str, alternatives: Sequence[Sequence[Symbol]],
+                priority: int | None = None) -> None:
+        """Add the rule ``name``: its line of the grammar text, and its definition."""
+        said = " | ".join(" ".join(_said(s) for s in alt) for alt in alternatives)
+        self.lines.append(f"{name}{'' if priority is None else f'.{priority}'}: {said}")
+        self.definitions.append((name, priority, tuple(tuple(alt) for alt in alternatives)))
+
     def _group(self, group: str, names: Sequence[str | None]) -> None:
-        alts = [n for n in names if n is not None]
-        self.lines.append(f"{group}: " + (" | ".join(alts) if alts else _NOTHING))
+        alts = [[n] for n in names if n is not None]
+        self._define(group, alts or [[_NOTHING]])
 
     def _build(self) -> None:
         cmds, ings = self._acts()
@@ -195,11 +251,16 @@ class BuiltGrammar:
     def _arguments(self) -> None:
         """The rules of the phrases for each kind of argument the acts and states take."""
         by_kind: dict[str, list[str | None]] = {k: [] for k in self._kinds}
-        for phrase in self.lexicon.phrases():
+        lex = self.lexicon
+        roles = [*lex.role_names, *(r for r in lex.roles if r not in lex.role_names)]
+        phrases = lex.phrases(names=[NAME], roles=roles) if self.names_apart else lex.phrases()
+        for phrase in phrases:
             if phrase.kind in self._kinds:
+                # apart from the run's names, the term of a name or a role is the run's
+                run_says = self.names_apart and (phrase.role is not None or NAME in phrase.words)
                 by_kind[phrase.kind].append(
                     self._alternative(self._kinds[phrase.kind], "an", None, phrase.words,
-                                      phrase.term)
+                                      None if run_says else phrase.term, role=phrase.role)
                 )
         for kind, nt in list(self._kinds.items()):
             self._group(nt, by_kind.get(kind, []))
@@ -207,10 +268,10 @@ class BuiltGrammar:
     def _verbs_asked(self) -> None:
         """The first words of every -ing phrase ("Stop searching.")."""
         lex = self.lexicon
-        ing = {_lit(str(t[0])) for act in lex.acts
+        ing = {_word(str(t[0])) for act in lex.acts
                for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive"))
                if t and isinstance(t[0], str)}
-        self.lines.append("_ing_verb: " + (" | ".join(sorted(ing)) if ing else _NOTHING))
+        self._define("_ing_verb", [[w] for w in sorted(ing, key=_lit)] or [[_NOTHING]])
 
     def _subjects(self) -> None:
         """"How is the battery?": the subjects of the states, each with the states said of it."""
@@ -228,7 +289,7 @@ class BuiltGrammar:
         for subject, entries in by_subject.items():
             name = f"sj_{len(self.subjects)}"
             self.subjects[name] = Subject(subject, tuple(entries))
-            self.lines.append(f"{name}: {' '.join(_lit(w) for w in subject)}")
+            self._define(name, [[_word(w) for w in subject]])
             alts.append(name)
         self._group("subject", alts)
 
@@ -237,20 +298,20 @@ class BuiltGrammar:
         made = self._verb_rules.get(label)
         if made is not None:
             return made
-        going: list[str] = []
+        going: list[Lit] = []
         for act in self.lexicon.acts:
             if act.label == label:
                 for t in (*act.heard_phrases("progressive"), *act.commands_in("progressive")):
-                    if t and isinstance(t[0], str) and _lit(t[0]) not in going:
-                        going.append(_lit(t[0]))
+                    if t and isinstance(t[0], str) and _word(t[0]) not in going:
+                        going.append(_word(t[0]))
         name = f"_qv_{len(self._verb_rules)}"
         self._verb_rules[label] = name
-        self.lines.append(f"{name}: " + (" | ".join(going) if going else _NOTHING))
+        self._define(name, [[w] for w in going] or [[_NOTHING]])
         return name
 
     def _question_rule(self, group: str, q: Question, form: QuestionForm) -> str:
         lex = self.lexicon
-        parts: list[str] = []
+        parts: list[Symbol] = []
         order: list[int] = []
         for piece in form:
             if isinstance(piece, Slot):
@@ -267,17 +328,17 @@ class BuiltGrammar:
             elif isinstance(piece, Word):  # {names}: the names' kind in the plural
                 parts.extend(self._names_plural())
             else:
-                parts.append(_lit(piece))
+                parts.append(_word(piece))
         name = f"qa_{len(self.asks)}"
         self.asks[name] = AskRule(q, tuple(order))
-        self.lines.append(f"{name}: {' '.join(parts)}")
+        self._define(name, [parts])
         return name
 
-    def _names_plural(self) -> list[str]:
+    def _names_plural(self) -> list[Lit]:
         """The literals of the names' kind in the plural ("zones")."""
         plural = [w.lower() for w in words_of(self.lexicon.names_kind)]
         plural[-1] = plural[-1] + ("es" if plural[-1].endswith(("s", "x", "ch", "sh")) else "s")
-        return [_lit(w) for w in plural]
+        return [_word(w) for w in plural]
 
     def _counts(self) -> None:
         """"How many zones are cleared?": each state of one name said "{0} is ...", counted.
@@ -300,8 +361,8 @@ class BuiltGrammar:
                 seen.add(tuple(words[1:]))
                 name = f"cq_{len(self.counts)}"
                 self.counts[name] = state
-                said = " ".join(_lit(w) for w in words[1:])
-                self.lines.append(f"{name}: {' '.join(self._names_plural())} \"are\" {said}")
+                self._define(name, [[*self._names_plural(), Lit("are"),
+                                     *(_word(w) for w in words[1:])]])
                 alts.append(name)
         self._group("count_q", alts)
 
@@ -317,13 +378,14 @@ class BuiltGrammar:
 
     def _task_words(self) -> None:
         """The lexicon's words for the task ("Stop the mission.", "What is your mission?")."""
-        alts = [" ".join(_lit(w) for w in words_of(t)) for t in self.lexicon.task_words]
-        self.lines.append("_task_word: " + (" | ".join(a for a in alts if a) or _NOTHING))
+        alts = [[_word(w) for w in words_of(t)] for t in self.lexicon.task_words]
+        self._define("_task_word", [a for a in alts if a] or [[_NOTHING]])
 
     def text(self) -> str:
         """Return the whole grammar: the skeleton and the built rules."""
         built = "\n".join(self.lines)
-        return static_grammar() + "\n// ---- built from the lexicon\n" + built + "\n"
+        declared = "%declare NAME\n" if self.names_apart else ""
+        return static_grammar() + "\n// ---- built from the lexicon\n" + declared + built + "\n"
 
 
 @cache

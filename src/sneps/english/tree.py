@@ -7,11 +7,13 @@ is a method of :class:`TreeToResult` of the same name. Nothing is evaluated.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any, Literal, NamedTuple
 
 from lark import Token, Transformer, Tree
 
 from sneps.english.entries import Answer, StateEntry
+from sneps.english.lexicon import Lexicon
 from sneps.english.rules import AskRule, BuiltGrammar, Subject
 from sneps.english.understood import (
     Ask,
@@ -21,7 +23,7 @@ from sneps.english.understood import (
     ResumeCommand,
     StopCommand,
 )
-from sneps.terms import Term, app, entail, num
+from sneps.terms import Term, app, entail, num, sym
 
 __all__ = ["TreeToResult"]
 
@@ -36,10 +38,16 @@ class _Conditions(NamedTuple):
 class TreeToResult(Transformer[Token, Any]):
     """Turn a parse tree into what it says: a built rule by its table, a skeleton rule by name."""
 
-    def __init__(self, grammar: BuiltGrammar) -> None:
+    def __init__(self, grammar: BuiltGrammar, lexicon: Lexicon | None = None,
+                 names: Mapping[str, Term] | None = None) -> None:
+        """Read trees of ``grammar`` for ``lexicon``, the run's (default: the grammar's).
+
+        ``names`` are the run's names by their word, for a grammar built apart from them.
+        """
         super().__init__()
         self.g = grammar
-        self.lex = grammar.lexicon
+        self.lex = grammar.lexicon if lexicon is None else lexicon
+        self.names: Mapping[str, Term] = names or {}
 
     def __default__(self, data: str, children: list[Any], meta: Any) -> Any:
         subject = self.g.subjects.get(str(data))
@@ -58,7 +66,12 @@ class TreeToResult(Transformer[Token, Any]):
                 return children[0]
             return Tree(data, children, meta)
         if rule.entry is None:
-            return rule.term
+            if rule.term is not None:
+                return rule.term
+            if rule.named:  # a name of the run, its word the last child
+                return self.names[str(children[-1])]
+            assert rule.role is not None
+            return sym(self.lex.role_names[rule.role])  # the name that plays the role
         args: list[Term | None] = [None] * len(rule.entry.slots)
         for index, value in zip(rule.order, children, strict=True):
             args[index] = value
