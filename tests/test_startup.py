@@ -127,7 +127,7 @@ def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: P
 
 def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from sneps.english import grammar, understand
+    from sneps.english import grammar, parsing, understand
     from uxo.mission import load_lexicon
 
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
@@ -139,6 +139,7 @@ def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
     said = []
     for _ in range(2):  # afresh (and kept), then from what was kept
         grammar._LARKS.clear()
+        parsing._skeleton.cache_clear()
         lex = load_lexicon().with_names({"field": "Z1", "parking": "Z5"},
                                         names=["Z1", "Z2", "Z3", "Z4", "Z5"])
         said.append([understand(s, lex) for s in sentences])
@@ -167,9 +168,11 @@ def test_the_first_pass_parses_a_sentence_as_the_whole_grammar_does(sentence: st
     lex = load_lexicon().with_names({"field": "Z1", "parking": "Z5", "recharge": "Z3"},
                                     names=["Z1", "Z2", "Z3", "Z4", "Z5"])
     p = _parser(lex)
-    first = p.pruning.parse(sentence.split())
-    assert first is not None and first == p.lark.parse(sentence)
-    assert len(p.pruning.alive(frozenset(p.pruning.types[w] for w in sentence.split()))) < 200
+    tokens = p.pruning.tokens(sentence.split(), p.types)
+    assert tokens is not None
+    first = p.pruning.first(tokens, p.dead)
+    assert first is not None and first == p.pruning.whole(tokens, p.dead)
+    assert sum(p.pruning.alive(frozenset(t.type for t in tokens), p.dead)) < 200
 
 
 def test_a_sentence_the_first_pass_cannot_parse_is_refused_as_before() -> None:
@@ -178,7 +181,9 @@ def test_a_sentence_the_first_pass_cannot_parse_is_refused_as_before() -> None:
     from uxo.mission import load_lexicon
 
     lex = load_lexicon().with_names({"field": "Z1"}, names=["Z1", "Z2"])
-    assert _parser(lex).pruning.parse("is the field z1".split()) is None
+    p = _parser(lex)
+    tokens = p.pruning.tokens("is the field z1".split(), p.types)
+    assert tokens is not None and p.pruning.first(tokens, p.dead) is None
     said = understand("Is the field Z1?", lex)
     assert said == NotUnderstood('I do not understand "Z1" after "Is the field". Say "help" to '
                                  'hear what I can do.')

@@ -113,14 +113,16 @@ class BuiltGrammar:
 
     With ``names_apart``, the names of the run are not in it: a name is the terminal
     :data:`NAME` (with the names' article before it, or not), and every role of the lexicon
-    has its phrases, those of the lexicon's roles first in their order; which name a rule
+    has its phrases, in the order of ``roles`` (default: the lexicon's); which name a rule
     means is the run's to say (:attr:`BuiltRule.named`, :attr:`BuiltRule.role`). So one such
     grammar serves every run whose names are words of their own.
     """
 
-    def __init__(self, lexicon: Lexicon, names_apart: bool = False) -> None:
+    def __init__(self, lexicon: Lexicon, names_apart: bool = False,
+                 roles: Sequence[str] | None = None) -> None:
         self.lexicon = lexicon
         self.names_apart = names_apart
+        self._roles = list(lexicon.roles) if roles is None else list(roles)
         self.rules: dict[str, BuiltRule] = {}
         self.subjects: dict[str, Subject] = {}
         self.asks: dict[str, AskRule] = {}
@@ -252,8 +254,8 @@ class BuiltGrammar:
         """The rules of the phrases for each kind of argument the acts and states take."""
         by_kind: dict[str, list[str | None]] = {k: [] for k in self._kinds}
         lex = self.lexicon
-        roles = [*lex.role_names, *(r for r in lex.roles if r not in lex.role_names)]
-        phrases = lex.phrases(names=[NAME], roles=roles) if self.names_apart else lex.phrases()
+        phrases = (lex.phrases(names=[NAME], roles=self._roles) if self.names_apart
+                   else lex.phrases())
         for phrase in phrases:
             if phrase.kind in self._kinds:
                 # apart from the run's names, the term of a name or a role is the run's
