@@ -23,8 +23,8 @@ import pytest
 from lark import Lark, Token
 from lark.exceptions import UnexpectedInput
 
-from sneps.english import Lexicon, grammar, understand
-from sneps.english.grammar import _parser, _understand
+from sneps.english import Lexicon, NotUnderstood, understand
+from sneps.english.grammar import _expanded, _parser, _understand
 from sneps.english.parsing import LARKS, is_number
 from sneps.english.rules import BuiltGrammar
 from sneps.english.tree import TreeToResult
@@ -140,25 +140,40 @@ class _Tokens:
 _TEXTS: dict[str, Lark] = {}
 
 
+_MADE: dict[int, tuple[Lexicon, BuiltGrammar, Lark, frozenset[str]]] = {}
+
+
+def _reference_lark(lex: Lexicon) -> tuple[BuiltGrammar, Lark]:
+    made = _MADE.get(id(lex))
+    if made is None or made[0] is not lex:
+        g = BuiltGrammar(lex)  # the names in it
+        source = g.text()
+        if source not in _TEXTS:
+            _TEXTS[source] = Lark(source, parser="earley", lexer="basic", start="start")
+        lark = _TEXTS[source]
+        made = _MADE[id(lex)] = (lex, g, lark, frozenset(
+            str(t.pattern.value) for t in lark.terminals if t.pattern.type == "str"))
+    return made[1], made[2]
+
+
+def _reference_vocabulary(lex: Lexicon) -> frozenset[str]:
+    _reference_lark(lex)
+    return _MADE[id(lex)][3]
+
+
 def _reference_understand(text: str, lex: Lexicon) -> Understood:
     """``understand`` as it was, through lark's parser of the whole grammar text."""
     made = _parser(lex)
-    g = BuiltGrammar(lex)  # the names in it
-    source = g.text()
-    if source not in _TEXTS:
-        _TEXTS[source] = Lark(source, parser="earley", lexer="basic", start="start")
-    lark = _TEXTS[source]
+    g, lark = _reference_lark(lex)
     ref = object.__new__(type(made))
     ref.__dict__.update(made.__dict__)
     ref.grammar, ref.lark, ref.pruning = g, lark, _Reference(lark)
-    ref.vocabulary = frozenset(str(t.pattern.value) for t in lark.terminals
-                               if t.pattern.type == "str")
+    ref.vocabulary = _reference_vocabulary(lex)
     ref.build, ref.names, ref.dead, ref.understood = TreeToResult(g, lex), {}, frozenset(), {}
     lex.parser_cache = ref
     try:
         return _understand(text, lex)
     except Exception:  # as understand says a bug
-        from sneps.english import NotUnderstood
         return NotUnderstood("I do not understand that.")
     finally:
         lex.parser_cache = made
@@ -253,15 +268,55 @@ MAPS = {
 }
 
 
-@pytest.mark.slow  # lark reads each map's whole grammar text, and parses with every rule
+def _heard(lex: Lexicon, sentences: list[str]) -> list[str]:
+    """The sentences all of whose words the parser knows: the others are refused before it."""
+    vocabulary = _parser(lex).vocabulary
+    return [s for s in sentences
+            if (ws := _expanded(words_of(s), vocabulary))
+            and all(w.lower() in vocabulary or is_number(w) for w in ws)]
+
+
+def _first_pass_parses(text: str, lex: Lexicon) -> bool:
+    """Whether the parser as it was understands ``text`` with its first pass (cheaply)."""
+    vocabulary = _reference_vocabulary(lex)
+    lark = _reference_lark(lex)[1]
+    if lark not in _REFERENCES:
+        _REFERENCES[lark] = _Reference(lark)
+    words = [w.lower() for w in _expanded(words_of(text), vocabulary)]
+    return _REFERENCES[lark].first(words, None) is not None
+
+
+_REFERENCES: dict[Lark, _Reference] = {}
+
+
+@pytest.mark.slow  # lark reads each map's whole grammar (1 s), and parses with every rule
+@pytest.mark.timeout(600)
 @pytest.mark.parametrize("name", list(MAPS))
 def test_every_sentence_is_understood_as_lark_reading_the_whole_grammar_understands_it(
         name: str) -> None:
+    """Every sentence understood, and every refusal's words for a tenth of those refused.
+
+    lark's whole parse of a sentence refused (which says where it goes wrong) takes 50 ms
+    or more: the other refusals are checked to be refused by the first pass as it was, and
+    every sentence with a word that is both a number and a word of the grammar is checked
+    in full. (The demo's map takes every sentence; the others a third of them.)
+    """
     lex = MAPS[name]()
-    sentences = collected() + generated(lex, seed=17, count=400)
-    assert len(sentences) > 1500
-    differ = [(s, understand(s, lex), _reference_understand(s, lex)) for s in sentences]
-    differ = [d for d in differ if d[1] != d[2]]
+    every = collected() + generated(lex, seed=17, count=400)
+    heard = _heard(lex, every)
+    assert len(every) > 3000 and len(heard) > 400
+    vocabulary = _parser(lex).vocabulary
+    assert vocabulary == _reference_vocabulary(lex)
+    if name != "the demo's map":  # a third of them: the same code with other names
+        heard = heard[::3]
+    differ, refused = [], 0
+    for s in heard:
+        now = understand(s, lex)
+        both = any(is_number(w) and w.lower() in vocabulary for w in words_of(s))
+        if ((_first_pass_parses(s, lex) or not isinstance(now, NotUnderstood)
+                or refused % 10 == 0 or both) and now != _reference_understand(s, lex)):
+            differ.append((s, now, _reference_understand(s, lex)))
+        refused += isinstance(now, NotUnderstood)
     assert differ == []
 
 
@@ -271,10 +326,11 @@ def test_a_map_whose_names_are_words_of_their_own_shares_the_parser_of_every_oth
         ["A1", "A2", "A3", "A4", "A5", "A6"])
     assert _parser(demo).lark is _parser(other).lark
     assert _parser(demo).grammar is _parser(other).grammar
-    assert understand("Go to A6 now.", other).act == understand("Go to Z3.", demo).act.__class__(
-        "Goto", (understand("Go to A6.", other).act.args[0],))  # type: ignore[union-attr]
-    assert str(understand("Go to the parking zone.", other)) != str(understand(
-        "Go to the parking zone.", demo))
+    assert str(understand("Go to A6 now.", other)) == "Perform(act=<App Goto(A6)>, urgent=True)"
+    assert str(understand("Go to the safe zone.", other)) == (
+        "Perform(act=<App Goto(A2)>, urgent=False)")
+    assert str(understand("Go to the safe zone.", demo)) == (
+        "Perform(act=<App Goto(Z2)>, urgent=False)")
 
 
 def test_a_name_that_is_a_word_of_the_grammar_gets_a_parser_with_the_names_in_it() -> None:
@@ -293,8 +349,14 @@ def test_a_role_the_map_has_no_zone_for_is_not_understood_as_a_name() -> None:
 
 def test_a_new_map_costs_no_new_parser(monkeypatch: pytest.MonkeyPatch) -> None:
     understand("Search.", MAPS["the demo's map"]())
-    built = dict(LARKS)
-    monkeypatch.setattr(grammar, "BuiltGrammar", None)  # a new grammar would fail
+    built, made = dict(LARKS), []
+    real = BuiltGrammar.__init__
+
+    def counted(self: BuiltGrammar, *args: Any, **kwargs: Any) -> None:
+        made.append(args)
+        real(self, *args, **kwargs)
+
+    monkeypatch.setattr(BuiltGrammar, "__init__", counted)
     lex = _uxo({"field": "B1", "parking": "B2"}, ["B1", "B2", "B3"])
-    assert type(understand("Go to B3.", lex)).__name__ == "Perform"
-    assert built == LARKS
+    assert str(understand("Go to B3.", lex)) == "Perform(act=<App Goto(B3)>, urgent=False)"
+    assert made == [] and built == LARKS
