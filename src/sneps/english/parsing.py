@@ -23,6 +23,7 @@ from lark.grammar import NonTerminal, Rule, RuleOptions, Terminal
 from lark.lexer import PatternStr, TerminalDef
 from lark.load_grammar import Grammar, load_grammar
 from lark.parsers import earley as lark_earley
+from lark.parsers.earley_forest import ForestSumVisitor, ForestToParseTree, TokenNode
 
 from sneps.caching import load_pickled, save_pickled
 from sneps.english.rules import NAME, SLOTS, BuiltGrammar, Lit, static_grammar
@@ -372,7 +373,16 @@ class Pruning:
         """The tree of ``tokens`` with the rules ``alive``; lark's error where there is none."""
         pruned = copy.copy(self.earley)
         pruned.predictions = _Pruned(self.predictions, self.rules, alive)
-        tree: Tree[Token] = pruned.parse(_Words(tokens), _START[0])
+        pruned.Tree = None  # the forest: its tree is made here
+        forest = pruned.parse(_Words(tokens), _START[0])
+        tree: Tree[Token]
+        try:
+            tree = _Forest(self.earley.callbacks).tree(forest)
+        except _Cycle:  # lark's way with a cycle (none is known in these grammars)
+            lark_tree = ForestToParseTree(  # type: ignore[no-untyped-call]
+                self.earley.Tree, self.earley.callbacks,
+                ForestSumVisitor(), True, False)  # type: ignore[no-untyped-call]
+            tree = lark_tree.transform(forest)  # type: ignore[no-untyped-call]
         return tree
 
     def first(self, tokens: list[Token], dead: frozenset[int]) -> Tree[Token] | None:
@@ -394,6 +404,75 @@ class Pruning:
         for r in dead:
             alive[r] = 0
         return self.parse(tokens, alive)
+
+
+class _Cycle(Exception):
+    """A forest with a cycle: left to lark."""
+
+
+class _Forest:
+    """The tree lark makes of a parse forest (``ambiguity="resolve"``), made more directly.
+
+    Of each node's derivations lark takes the first by (empty, -priority, the rule's order),
+    a derivation's priority being its rule's (not for a part of a rule) and its children's,
+    a node's the best of its derivations'; then it builds the tree of the one taken with the
+    rules' callbacks. So does this, without lark's two walks of every node of the forest:
+    priorities are computed only where a node has more than one derivation to choose from.
+    A forest with a cycle is left to lark (:class:`_Cycle`).
+    """
+
+    def __init__(self, callbacks: Mapping[Any, Any]) -> None:
+        self.callbacks = callbacks
+        self.priorities: dict[int, float] = {}
+        self.on_the_way: set[int] = set()
+
+    def tree(self, node: Any) -> Any:
+        """The tree of a symbol node (a rule complete), or a token's."""
+        if isinstance(node, TokenNode):
+            return node.token
+        packed = self._taken(node)
+        return self.callbacks[packed.rule](self._children(packed))
+
+    def _children(self, packed: Any) -> list[Any]:
+        out: list[Any] = []
+        left, right = packed.left, packed.right
+        while left is not None and left.is_intermediate:  # the parts before, right to left
+            if right is not None:
+                out.append(right)
+            inner = self._taken(left)
+            left, right = inner.left, inner.right
+        if right is not None:
+            out.append(right)
+        if left is not None:
+            out.append(left)
+        out.reverse()
+        return [self.tree(n) for n in out]
+
+    def _taken(self, node: Any) -> Any:
+        if node.paths:  # pragma: no cover - lark's Leo items, which it no longer makes
+            raise _Cycle
+        kids = node._children
+        if len(kids) == 1:
+            return next(iter(kids))
+        return min(kids, key=lambda p: (p.is_empty, -self._packed(p), p.rule.order))
+
+    def _priority(self, node: Any) -> float:
+        if node is None or isinstance(node, TokenNode):
+            return 0 if node is None else node.priority
+        found = self.priorities.get(id(node))
+        if found is not None:
+            return found
+        if id(node) in self.on_the_way:
+            raise _Cycle
+        self.on_the_way.add(id(node))
+        best = max(self._packed(p) for p in node._children)
+        self.on_the_way.discard(id(node))
+        self.priorities[id(node)] = best
+        return best
+
+    def _packed(self, p: Any) -> float:
+        own = p.rule.options.priority if not p.parent.is_intermediate else 0
+        return (own or 0) + self._priority(p.right) + self._priority(p.left)
 
 
 _NUMBER = "NUMBER"  # the skeleton's terminal of a number ("10", "10.5")
