@@ -360,3 +360,43 @@ def test_a_new_map_costs_no_new_parser(monkeypatch: pytest.MonkeyPatch) -> None:
     lex = _uxo({"field": "B1", "parking": "B2"}, ["B1", "B2", "B3"])
     assert str(understand("Go to B3.", lex)) == "Perform(act=<App Goto(B3)>, urgent=False)"
     assert made == [] and built == LARKS
+
+
+SMALL_GRAMMARS = {
+    "ambiguous, with priorities": (
+        """
+        start: s
+        s: a b | c | a _x
+        a: "go" | "go" "to"
+        b: "to" "z" | "z"
+        c.2: "go" "to" "z"
+        _x: "to" "z"
+        %ignore " "
+        """, ["go to z", "go z"]),
+    "ambiguous, no priorities, splits alike": (
+        """
+        start: w+
+        w: "a" | "a" "a"
+        %ignore " "
+        """, ["a", "a a", "a a a", "a a a a"]),
+    "a cycle": (
+        """
+        start: x
+        x: x | y | "a"
+        y: x
+        %ignore " "
+        """, ["a"]),
+}
+
+
+@pytest.mark.parametrize("name", list(SMALL_GRAMMARS))
+def test_the_tree_of_a_forest_is_the_one_lark_makes_of_it(name: str) -> None:
+    from sneps.english.parsing import Pruning
+
+    text, sentences = SMALL_GRAMMARS[name]
+    lark = Lark(text, parser="earley", lexer="basic", start="start")
+    first = Pruning(lark)
+    for s in sentences:
+        tokens = first.tokens(s.split(), first.types)
+        assert tokens is not None
+        assert first.whole(tokens, frozenset()) == lark.parse(s), s
