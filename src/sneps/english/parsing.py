@@ -199,25 +199,56 @@ def _analysis(rules: list[Rule]) -> _Analysis:
                     todo.append(r.expansion[0])
         predictions[origin] = found
     nullable: set[Any] = set()
-    first: dict[Any, set[Any]] = {s: {s} for r in rules for s in r.expansion if s.is_term}
-    for origin in by_origin:
-        first[origin] = set()
     changed = True
-    while changed:  # lark's FIRST and NULLABLE, to their fixpoint
+    while changed:  # lark's NULLABLE, to its fixpoint
         changed = False
         for r in rules:
             if r.origin not in nullable and all(s in nullable for s in r.expansion):
                 nullable.add(r.origin)
                 changed = True
-            into = first[r.origin]
-            for s in r.expansion:
-                more = first[s] - into
-                if more:
-                    into |= more
-                    changed = True
-                if s not in nullable:
-                    break
-    return _Analysis(rules, first, nullable, predictions)
+    return _Analysis(rules, _First(rules, nullable), nullable, predictions)
+
+
+class _First(Mapping[Any, set[Any]]):
+    """lark's FIRST sets, computed when first read (lark's Earley parser keeps, never reads them).
+
+    They are a third of the time of making a parser of a thousand rules.
+    """
+
+    def __init__(self, rules: list[Rule], nullable: set[Any]) -> None:
+        self.rules = rules
+        self.nullable = nullable
+        self.sets: dict[Any, set[Any]] | None = None
+
+    def _computed(self) -> dict[Any, set[Any]]:
+        if self.sets is None:
+            first: dict[Any, set[Any]] = {s: {s} for r in self.rules for s in r.expansion
+                                          if s.is_term}
+            for r in self.rules:
+                first[r.origin] = set()
+            changed = True
+            while changed:  # lark's FIRST, to its fixpoint
+                changed = False
+                for r in self.rules:
+                    into = first[r.origin]
+                    for s in r.expansion:
+                        more = first[s] - into
+                        if more:
+                            into |= more
+                            changed = True
+                        if s not in self.nullable:
+                            break
+            self.sets = first
+        return self.sets
+
+    def __getitem__(self, symbol: Any) -> set[Any]:
+        return self._computed()[symbol]
+
+    def __iter__(self) -> Iterator[Any]:
+        return iter(self._computed())
+
+    def __len__(self) -> int:
+        return len(self._computed())
 
 
 def earley_parser(g: BuiltGrammar) -> Lark:
