@@ -12,21 +12,16 @@ Perform(act=<App Goto(Z3)>, urgent=True)
 
 from __future__ import annotations
 
-import copy
 import re
-import threading
-from collections.abc import Iterator, Mapping, Sequence
-from typing import Any, NamedTuple
+from collections.abc import Mapping, Sequence
 
-from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
-from lark.load_grammar import Grammar, load_grammar
-from lark.parsers import earley as lark_earley
 
-from sneps.caching import load_pickled, save_pickled
 from sneps.english.entries import ActEntry
 from sneps.english.lexicon import Lexicon
-from sneps.english.rules import BuiltGrammar
+from sneps.english.parsing import LARKS as _LARKS  # noqa: F401 - the parsers, for tests to clear
+from sneps.english.parsing import earley_parser, is_number, pruning
+from sneps.english.rules import NAME, BuiltGrammar, Lit
 from sneps.english.tree import TreeToResult
 from sneps.english.understood import (
     Ask,
@@ -39,6 +34,7 @@ from sneps.english.understood import (
     Understood,
 )
 from sneps.english.words import join_and, words_of
+from sneps.terms import Term, sym
 
 __all__ = [
     "Ask",
@@ -59,236 +55,59 @@ def grammar_text(lexicon: Lexicon) -> str:
     return _parser(lexicon).grammar.text()
 
 
-# --------------------------------------------------------------------------- the parser
+def _apart(lexicon: Lexicon) -> BuiltGrammar | None:
+    """The lexicon's grammar apart from the run's names, if it serves them; else None.
 
-
-class _Compiled(Grammar):
-    """A grammar compiled already (lark's BNF rules and terminals), for :class:`Lark`."""
-
-    def __init__(self, compiled: tuple[Any, Any, Any]) -> None:
-        self.compiled = compiled
-
-    def compile(self, start: Any, terminals_to_keep: Any) -> Any:
-        """The rules, terminals and ignored terminals, as compiled for ``start``."""
-        if list(start) != _START or terminals_to_keep:  # pragma: no cover - not ours
-            raise ValueError("compiled for another start symbol")
-        return self.compiled
-
-
-_START = ["start"]
-_LARKS: dict[str, Lark] = {}  # the parser of each grammar text, per process
-_LARKS_LIMIT = 16
-
-
-class _Analysis:
-    """lark's analysis of a grammar for Earley (FIRST, NULLABLE, the predictions), kept.
-
-    Standing in for :class:`lark.parsers.grammar_analysis.GrammarAnalyzer` while a parser
-    of kept rules is built: it gives what was computed for those rules (the same objects),
-    and lets lark analyse any other rules itself.
+    It serves names that are each one word of its own: not a word of the grammar, not a
+    number, so that a word is a name or something else, never both, and a name has one
+    word as each of its phrases had. One such grammar serves every lexicon made from one
+    by :meth:`Lexicon.with_names`: its roles are in the lexicon's order, not the run's, which
+    changes nothing unless a role's phrase ends another's ("the zone", "the parking zone"),
+    when the two could end a parse at the same word, or is another's (the first role would
+    claim it): then the run's order is kept, and the grammar serves the runs with roles in
+    that order.
     """
-
-    def __init__(self, rules: Any, first: Any, nullable: Any, predictions: Any) -> None:
-        self.rules = rules
-        self.FIRST = first
-        self.NULLABLE = nullable
-        self.predictions = predictions
-
-    def expand_rule(self, origin: Any) -> list[Any]:
-        """What lark's analyser gives: items whose ``rule`` is each rule predicted."""
-        return [_Item(r) for r in self.predictions[origin]]
-
-
-class _Item(NamedTuple):
-    rule: Any
-
-
-_ANALYSING = threading.Lock()
-_PRUNINGS: dict[int, tuple[Lark, _Pruning]] = {}
-
-
-def _pruning(parser: Lark) -> _Pruning:
-    """The first pass of ``parser``, made once per parser."""
-    found = _PRUNINGS.get(id(parser))
-    if found is None or found[0] is not parser:
-        if len(_PRUNINGS) >= _LARKS_LIMIT:
-            del _PRUNINGS[next(iter(_PRUNINGS))]
-        found = _PRUNINGS[id(parser)] = (parser, _Pruning(parser))
-    return found[1]
-
-
-def _built(compiled: tuple[Any, Any, Any], analysis: _Analysis | None) -> Lark:
-    """The Earley parser of compiled rules; with their kept analysis when there is one."""
-    if analysis is None:
-        return Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
-    real = getattr(lark_earley, "GrammarAnalyzer")  # noqa: B009 - not in its __all__
-
-    def analyser(parser_conf: Any, *args: Any, **kwargs: Any) -> Any:
-        if parser_conf.rules is analysis.rules:
-            return analysis
-        return real(parser_conf, *args, **kwargs)
-
-    with _ANALYSING:
-        setattr(lark_earley, "GrammarAnalyzer", analyser)  # noqa: B010
-        try:
-            return Lark(_Compiled(compiled), parser="earley", lexer="basic", start=_START[0])
-        finally:
-            setattr(lark_earley, "GrammarAnalyzer", real)  # noqa: B010
-
-
-def _lark(text: str) -> Lark:
-    """The Earley parser of a grammar text: one per text and process.
-
-    Lark's reading and compiling of the text and its analysis of the rules (nearly all of
-    the 0.3-0.5 s of a build) are kept between processes in the user's cache
-    (:mod:`sneps.caching`).
-    """
-    found = _LARKS.get(text)
-    if found is not None:
-        return found
-    kept = load_pickled("english", text)
-    if kept is not None:
-        compiled, analysis = kept
-        made = _built(compiled, analysis)
-    else:
-        grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
-        compiled = grammar.compile(_START, set())
-        made = _built(compiled, None)
-        earley = made.parser.parser
-        save_pickled("english", text, (compiled, _Analysis(
-            compiled[1], earley.FIRST, earley.NULLABLE, earley.predictions)))
-    if len(_LARKS) >= _LARKS_LIMIT:
-        del _LARKS[next(iter(_LARKS))]
-    _LARKS[text] = made
-    return made
-
-
-class _Words:
-    """The tokens of a sentence of known words, for lark's Earley parser (``lex``)."""
-
-    def __init__(self, tokens: list[Token]) -> None:
-        self.tokens = tokens
-
-    def lex(self, expects: Any) -> Iterator[Token]:
-        """The tokens, one a word, as lark's basic lexer makes them."""
-        return iter(self.tokens)
-
-
-class _Pruned(dict[Any, list[Any]]):
-    """lark's predictions, each list without the rules a sentence cannot use."""
-
-    def __init__(self, full: Mapping[Any, list[Any]], alive: set[Any]) -> None:
-        super().__init__()
-        self.full = full
-        self.alive = alive
-
-    def __missing__(self, origin: Any) -> list[Any]:
-        kept = [r for r in self.full[origin] if r in self.alive]
-        self[origin] = kept
-        return kept
-
-
-class _Pruning:
-    """A cheap first pass before the Earley parse: the rules a sentence can use.
-
-    A rule with a word the sentence does not have, or a part that derives nothing from its
-    words, can take no part in a parse of it. The Earley parser predicts only the others
-    (a tenth of the grammar's thousand rules or fewer), so it does the same work for those
-    and none for the rest: the same parse, the same tree. A sentence that does not parse so
-    is parsed again with every rule, for lark to say where it goes wrong as it always did.
-    """
-
-    def __init__(self, parser: Lark) -> None:
-        self.frontend = parser.parser
-        self.earley = self.frontend.parser
-        self.types = {str(t.pattern.value): t.name for t in parser.terminals
-                      if t.pattern.type == "str"}
-        self.terms: dict[Any, frozenset[str]] = {}
-        self.need: dict[Any, int] = {}
-        self.by_term: dict[str, list[Any]] = {}
-        self.users: dict[Any, list[Any]] = {}
-        self.empty: list[Any] = []
-        for r in parser.rules:
-            terms = frozenset(x.name for x in r.expansion if x.is_term)
-            parts = {x for x in r.expansion if not x.is_term}
-            self.terms[r], self.need[r] = terms, len(parts)
-            for t in terms:
-                self.by_term.setdefault(t, []).append(r)
-            for n in parts:
-                self.users.setdefault(n, []).append(r)
-            if not r.expansion:
-                self.empty.append(r)
-
-    def alive(self, types: frozenset[str]) -> set[Any]:
-        """The rules all of whose words are among ``types`` and whose parts derive some."""
-        alive: set[Any] = set()
-        derived: set[Any] = set()
-        todo: list[Any] = []
-        left: dict[Any, int] = {}
-
-        def done(r: Any) -> None:
-            alive.add(r)
-            if r.origin not in derived:
-                derived.add(r.origin)
-                todo.append(r.origin)
-
-        for r in self.empty:
-            done(r)
-        for t in types:
-            for r in self.by_term.get(t, ()):
-                if self.need[r] == 0 and self.terms[r] <= types:
-                    done(r)
-        while todo:
-            for r in self.users.get(todo.pop(), ()):
-                count = left.get(r)
-                if count is None:
-                    count = self.need[r] if self.terms[r] <= types else -1
-                if count < 0:
-                    left[r] = count
-                    continue
-                left[r] = count = count - 1
-                if count == 0:
-                    done(r)
-        return alive
-
-    def parse(self, words: Sequence[str]) -> Tree[Token] | None:
-        """The tree of ``words``, or None when it does not parse with the rules it can use."""
-        tokens: list[Token] = []
-        pos = 0
-        for w in words:
-            kind = _NUMBER if _is_number(w) else self.types.get(w)
-            if kind is None:
-                return None
-            end = pos + len(w)
-            tokens.append(Token(kind, w, pos, 1, pos + 1, 1, end + 1, end))
-            pos = end + 1
-        pruned = copy.copy(self.earley)
-        pruned.predictions = _Pruned(self.earley.predictions,
-                                     self.alive(frozenset(t.type for t in tokens)))
-        try:
-            tree: Tree[Token] = pruned.parse(_Words(tokens), _START[0])
-        except UnexpectedInput:
+    origin = lexicon.origin
+    roles = tuple(lexicon.roles)
+    ends = [tuple(w.lower() for w in h) for r in roles for h in lexicon.roles[r].hear]
+    if any(i != j and len(a) <= len(b) and b[-len(a):] == a
+           for i, a in enumerate(ends) for j, b in enumerate(ends)):
+        roles = (*lexicon.role_names, *(r for r in roles if r not in lexicon.role_names))
+    g = origin.apart_cache.get(roles)
+    if not isinstance(g, BuiltGrammar):
+        g = origin.apart_cache[roles] = BuiltGrammar(lexicon, names_apart=True, roles=roles)
+    words = {w for t in g.definitions for alt in t[2] for w in alt if isinstance(w, Lit)}
+    for n in lexicon.names:
+        said = words_of(n)
+        if len(said) != 1 or said[0].lower() in words or is_number(said[0]):
             return None
-        return tree
-
-
-_NUMBER = "NUMBER"  # the skeleton's terminal of a number ("10", "10.5")
-_NUMERAL = re.compile(r"[0-9]+(?:\.[0-9]+)?")
-
-
-def _is_number(word: str) -> bool:
-    return _NUMERAL.fullmatch(word) is not None
+    return g
 
 
 class _Parser:
+    """The parser of one lexicon (one run's names): a grammar's, and what the run says of it."""
+
     def __init__(self, lexicon: Lexicon) -> None:
-        self.grammar = BuiltGrammar(lexicon)
-        self.lark = _lark(self.grammar.text())
-        self.pruning = _pruning(self.lark)
-        self.vocabulary = frozenset(
-            str(t.pattern.value) for t in self.lark.terminals if t.pattern.type == "str"
-        )
-        self.build = TreeToResult(self.grammar)
+        self.lexicon = lexicon
+        self.grammar = _apart(lexicon) or BuiltGrammar(lexicon)
+        self.lark = earley_parser(self.grammar)
+        self.pruning = pruning(self.lark)
+        self.types: Mapping[str, str] = self.pruning.types
+        self.names: dict[str, Term] = {}  # the run's names by their word, apart
+        dead: set[int] = set()
+        if self.grammar.names_apart:
+            if any(r.named for r in self.grammar.rules.values()):
+                for n in lexicon.names:
+                    self.names.setdefault(n.lower(), sym(n))
+                self.types = {**self.types, **dict.fromkeys(self.names, NAME)}
+            # the phrases of a role no name plays are not there
+            idle = {name for name, r in self.grammar.rules.items()
+                    if r.role is not None and r.role not in lexicon.role_names}
+            dead = {i for i, r in enumerate(self.pruning.rules) if r.origin.name in idle
+                    or any(s.name in idle for s in r.expansion)}
+        self.dead = frozenset(dead)
+        self.vocabulary = frozenset(self.types)
+        self.build = TreeToResult(self.grammar, lexicon, self.names)
         # What each text was understood as: an Earley parse with this grammar takes some
         # milliseconds, and users say the same few sentences again and again.
         self.understood: dict[str, Understood] = {}
@@ -388,9 +207,9 @@ def _asked(original: Sequence[str], words: Sequence[str], at: int) -> str:
     return " ".join([original[at].lower(), *original[at + 1:end]])
 
 
-def _can(verb: str, g: BuiltGrammar) -> str:
+def _can(verb: str, p: _Parser) -> str:
     """What the agent can do with ``verb``: "I can clear the field."."""
-    lex = g.lexicon
+    lex, g = p.lexicon, p.grammar
     can: list[str] = []
     for act in g.verbs[verb]:
         phrases = [t for t in act.heard_phrases("base") if t and isinstance(t[0], str)
@@ -411,12 +230,16 @@ def _understand(text: str, lexicon: Lexicon) -> Understood:
     unknown = _unknown_word(original, words, verb, p)
     if unknown is not None:
         return unknown
-    tree = p.pruning.parse(words)
+    tokens = p.pruning.tokens(words, p.types)
+    assert tokens is not None  # every word is known
+    tree = p.pruning.first(tokens, p.dead)
     if tree is None:
         try:
-            tree = p.lark.parse(" ".join(words))
+            lexed = p.pruning.tokens(words, p.types, numbers=False)
+            assert lexed is not None
+            tree = p.pruning.whole(lexed, p.dead)
         except UnexpectedInput as exc:
-            return _not_parsed(exc, original, words, verb, p.grammar)
+            return _not_parsed(exc, original, words, verb, p)
     result = p.build.transform(tree)
     if isinstance(result, tuple):
         return Tell(result, " ".join(text.split()))
@@ -436,9 +259,9 @@ def _unfinished(original: Sequence[str], hint: str) -> NotUnderstood:
 def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | None,
                   p: _Parser) -> NotUnderstood | None:
     """Name the first word outside the vocabulary, with what the agent can do; None if none."""
-    lexicon = p.grammar.lexicon
+    lexicon = p.lexicon
     for i, (w, o) in enumerate(zip(words, original, strict=True)):
-        if w in p.vocabulary or _is_number(w):
+        if w in p.vocabulary or is_number(w):
             continue
         before = i - 1
         if before > 0 and lexicon.names_article and words[before] == lexicon.names_article.lower():
@@ -448,7 +271,7 @@ def _unknown_word(original: Sequence[str], words: Sequence[str], verb: int | Non
             # Most likely a name the run does not have (the lexicon's [names] unknown and
             # after): say which there are.
             return NotUnderstood(_unknown_name(o, lexicon, lexicon.unknown_name))
-        hint = _can(words[verb], p.grammar) if verb is not None and verb < i else _HELP_HINT
+        hint = _can(words[verb], p) if verb is not None and verb < i else _HELP_HINT
         return NotUnderstood(f"I do not know the word {_quote([o])}. {hint}")
     return None
 
@@ -461,12 +284,12 @@ def _unknown_name(word: str, lexicon: Lexicon, template: str) -> str:
 
 
 def _not_parsed(exc: UnexpectedInput, original: Sequence[str], words: Sequence[str],
-                verb: int | None, g: BuiltGrammar) -> NotUnderstood:
+                verb: int | None, p: _Parser) -> NotUnderstood:
     """Say where a sentence of known words went wrong, and what the agent can do."""
     unfinished = isinstance(exc, UnexpectedEOF) or (
         isinstance(exc, UnexpectedToken) and exc.token.type == "$END")
     if verb is not None:  # a command meant: what can be done with its verb
-        can = _can(words[verb], g)
+        can = _can(words[verb], p)
         if unfinished:
             return _unfinished(original, can)
         return NotUnderstood(f"I do not know how to {_asked(original, words, verb)}. {can}")
