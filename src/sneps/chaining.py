@@ -17,13 +17,16 @@ from collections.abc import Callable, Iterator
 from .backward import Query
 from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
-from .matching import Subst, distinct, match_literal, match_subsets
+from .matching import Subst, distinct, literal_args, match_args, match_literal, match_subsets
 from .rules import Rule
 from .terms import App, Constant, Not, Term, TermSet, Variable, app, neg, substitute, var
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
 MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
+
+# Justification(rule, premises), without the named tuple's constructor in Python
+_justification = tuple.__new__
 
 
 _LOOSE: dict[Term, Term] = {}
@@ -175,10 +178,41 @@ class Chaining:
             if q is None or q.allowed(rule, s0):
                 self._evaluate(rule, s0)
             return
+        if rule.one:
+            self._fire_one(rule, s0, q)
+            return
         for s in self._bindings(rule, s0):
             if q is not None and not q.allowed(rule, s):
                 continue
             self._evaluate(rule, s)
+
+    def _fire_one(self, rule: Rule, s0: Subst, q: Query | None) -> None:
+        """:meth:`_bindings` then :meth:`_evaluate`, for a rule of one literal antecedent.
+
+        (:attr:`~sneps.rules.Rule.one`.) Each believed literal its antecedent matches binds
+        every variable of the rule and is the antecedent's instance: it is concluded from at
+        once, in the order the literals were believed, as the general path would.
+        """
+        kb = self.kb
+        pat = substitute(rule.args[0], s0)
+        kb.reduce(pat)
+        cands = list(kb.candidates(pat))
+        if not cands:
+            return
+        want = rule.vars
+        hyps, derived = kb.hypotheses, kb.derived
+        pargs = literal_args(pat)
+        for cand in cands:
+            s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
+            if s is None or not distinct(s, want):
+                continue
+            if len(s) != len(want):
+                s = {v: s[v] for v in want}
+            if q is not None and not q.allowed(rule, s):
+                continue
+            if cand in hyps or cand in derived or kb.believes(cand):
+                for c in rule.cqs:
+                    self._conclude(substitute(c, s), rule, (cand,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
@@ -344,21 +378,25 @@ class Chaining:
                 self._warned.add(key)
                 self.on_warning(f"inference stopped building ever deeper terms with {rule.term}")
             return
-        self.kb.add_derived(p, Justification(rule.term, premises))
+        self.kb.add_derived(p, _justification(Justification, (rule.term, premises, "der")))
 
     def _depth(self, t: Term) -> int:
         if type(t) is App:
             d = self._depths.get(t)
             if d is not None:
                 return d
+            d = 0
             for a in t.args:  # (most terms: constants in every place, depth 1)
-                if type(a) is not Constant:
-                    break
-            else:
-                self._depths[t] = 1
-                return 1
+                k = type(a)
+                if k is not Constant and k is not Variable:
+                    d = max(d, self._depth(a))
+            d += 1
+            self._depths[t] = d
+            return d
+        if isinstance(t, Not):
+            return self._depth(t.arg)
         if not isinstance(t, App):
-            return 0 if not isinstance(t, Not) else self._depth(t.arg)
+            return 0
         d = self._depths.get(t)
         if d is None:
             d = 1 + max((self._depth(a) for a in t.args), default=0)

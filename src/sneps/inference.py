@@ -27,7 +27,16 @@ from .kb import (
     distribution,
     literal_key,
 )
-from .matching import canonical, distinct, match, match_literal, match_subsets, unify
+from .matching import (
+    canonical,
+    distinct,
+    literal_args,
+    match,
+    match_args,
+    match_literal,
+    match_subsets,
+    unify,
+)
 from .rules import Rule, compile_rule, conjunction_of
 from .terms import (
     App,
@@ -64,6 +73,8 @@ _conjunction_of = conjunction_of
 Warn = Callable[[str], None]
 _MAX_CACHED = 100_000  # answers (and activations) kept at most; beyond, the cache starts again
 
+
+_TABLE = Term._table  # every term built (the complement of an atom is found there, if built)
 
 # answers, the change keys they depend on, the knowledge base's version, the rules' version
 _Cached = tuple[tuple[Term, ...], frozenset[ChangeKey], int, int]
@@ -325,16 +336,17 @@ class Reasoner(Introduction):
     # ------------------------------------------------------------------ belief events
 
     def _believed(self, p: Term) -> None:
-        for tally in self._tallied.get(p, ()):
-            tally.believed(p)
-        comp = built_complement(p)
+        if self._tallied:
+            for tally in self._tallied.get(p, ()):
+                tally.believed(p)
+        comp = _TABLE.get(("n", p)) if type(p) is App else built_complement(p)
         if comp is not None and self.kb.believes(comp):
             pair = frozenset((p, comp))
             if pair not in self._warned:
                 self._warned.add(pair)
                 a, b = sorted((p, comp), key=str)
                 self.on_warning(f"contradiction: both {a} and {b} are believed")
-        if is_rule(p):
+        if type(p) is not App and is_rule(p):
             rule = compile_rule(p)
             if rule is not None:
                 self._register(rule)
@@ -507,8 +519,10 @@ class Reasoner(Introduction):
                     for s in match_subsets(pat, cand, {}):
                         out.add(substitute(pat, s))
                 continue
+            pargs = literal_args(pat)
             for cand in self.kb.candidates(pat):
-                if match_literal(pat, cand, {}) is not None:
+                if (match_literal(pat, cand, {}) if pargs is None
+                        else match_args(pargs, cand, {})) is not None:
                     out.add(cand)
         return sorted(out, key=str)
 

@@ -262,7 +262,7 @@ class KnowledgeBase(Contexts):
             return False
         else:
             js.append(why)
-        terms = why.terms()
+        terms = why.premises if why.rule is None else (why.rule, *why.premises)  # (terms())
         dependents = self._dependents
         for t in terms:
             ds = dependents.get(t)
@@ -380,18 +380,31 @@ class KnowledgeBase(Contexts):
 
     def _index(self, p: Term) -> None:
         key = literal_key(p)
-        self._touch(p)
+        version = self.version = self.version + 1  # (what _touch does)
+        changed = self.changed
+        for k in change_keys(p):
+            changed[k] = version
         if key is None:
             return
-        bucket = self._by_key.setdefault(key, {})
-        if p in bucket:
+        bucket = self._by_key.get(key)
+        if bucket is None:
+            bucket = self._by_key[key] = {}
+        elif p in bucket:
             return
         bucket[p] = None
-        atom = p.arg if isinstance(p, Not) else p
-        if isinstance(atom, App):
+        atom = p.arg if type(p) is Not else p
+        if type(atom) is App:
+            by_arg = self._by_arg
+            sets = False
             for i, a in enumerate(atom.args):
-                self._by_arg.setdefault((key, i, a), {})[p] = None
-            if TermSet in map(type, atom.args):
+                found = by_arg.get((key, i, a))
+                if found is None:
+                    by_arg[(key, i, a)] = {p: None}
+                else:
+                    found[p] = None
+                if type(a) is TermSet:
+                    sets = True
+            if sets:
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None

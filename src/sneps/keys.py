@@ -35,12 +35,15 @@ def _remember(table: dict[Term, V], compute: Callable[[Term], V], t: Term) -> V:
     return value
 
 
+_UNKNOWN = ("?",)  # (not a key: what a table gives for a term not yet in it)
+
+
 def literal_key(t: Term) -> Key | None:
     """``(negated, functor, arity)`` of a literal, or None for anything else."""
-    try:
-        return _LITERAL_KEYS[t]
-    except KeyError:
+    found = _LITERAL_KEYS.get(t, _UNKNOWN)
+    if found is _UNKNOWN:
         return _remember(_LITERAL_KEYS, _literal_key, t)
+    return found  # type: ignore[return-value]
 
 
 def _literal_key(t: Term) -> Key | None:
@@ -72,13 +75,21 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
     ``Holds(p-higher(a, b), NOW)``. A set in first place counts under each of its members'
     heads. Nothing for a non-literal.
     """
-    try:
-        return _CHANGE_KEYS[t]
-    except KeyError:
+    found = _CHANGE_KEYS.get(t, _UNKNOWN)
+    if found is _UNKNOWN:
         return _remember(_CHANGE_KEYS, _change_keys, t)
+    return found  # type: ignore[return-value]
 
 
 def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
+    if type(t) is App:  # (the common case)
+        first = t.args[0] if t.args else None
+        if first is None or type(first) is Constant:
+            pred = (t.functor, str(len(t.args)))
+            return (pred,) if first is None else (pred, (*pred, first.name))
+        if type(first) is App:
+            pred = (t.functor, str(len(t.args)))
+            return (pred, (*pred, first.functor))
     if isinstance(t, Not):
         t = t.arg
     if isinstance(t, Constant):

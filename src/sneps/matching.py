@@ -8,8 +8,8 @@ from collections.abc import Iterable, Iterator
 from .terms import AndOr, App, Constant, Not, Term, TermSet, Variable, substitute, var, variables
 
 __all__ = [
-    "Subst", "canonical", "distinct", "has_set_pattern", "match", "match_literal", "match_subsets",
-    "resolve", "unify",
+    "Subst", "canonical", "distinct", "has_set_pattern", "literal_args", "match", "match_args",
+    "match_literal", "match_subsets", "resolve", "unify",
 ]
 
 Subst = dict[Variable, Term]
@@ -84,6 +84,82 @@ def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
             if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
                 return None
     return match(pattern, t, s)
+
+
+_LITERAL_ARGS: dict[Term, tuple[Term, ...] | None] = {}
+
+
+def literal_args(pattern: Term) -> tuple[Term, ...] | None:
+    """The arguments of a literal pattern's atom, for :func:`match_args`; None for a constant.
+
+    (Remembered: terms are interned and immutable.)
+    """
+    try:
+        return _LITERAL_ARGS[pattern]
+    except KeyError:
+        pass
+    atom = pattern.arg if type(pattern) is Not else pattern
+    found = atom.args if type(atom) is App else None
+    if len(_LITERAL_ARGS) < 100_000:
+        _LITERAL_ARGS[pattern] = found
+    return found
+
+
+def match_args(pargs: tuple[Term, ...], t: Term, s: Subst) -> Subst | None:
+    """:func:`match_literal` of a pattern of arguments ``pargs`` (:func:`literal_args`).
+
+    Against ``t``, a literal of the pattern's sign, functor and arity (what the knowledge
+    base's indexes give for it), argument by argument: a variable is bound, a ground argument
+    is the same term (terms are interned), anything else is matched.
+    """
+    out = dict(s)
+    atom = t.arg if type(t) is Not else t
+    for pa, ca in zip(pargs, atom.args, strict=True):  # type: ignore[attr-defined]
+        if pa is ca:
+            continue
+        k = type(pa)
+        if k is Variable:
+            prev = out.get(pa)  # type: ignore[call-overload]
+            if prev is None:
+                if type(ca) is TermSet:
+                    return None  # (a variable for a whole argument does not match a set)
+                out[pa] = ca  # type: ignore[index]
+            elif prev is not ca:
+                return None
+        elif pa._ground or (pa._ground is None and pa.is_ground):
+            return None
+        elif k is App and type(ca) is App and pa.functor == ca.functor:  # type: ignore[attr-defined]
+            found = _match_inner(pa.args, ca.args, out)  # type: ignore[attr-defined]
+            if found is None:
+                return None
+            out = found
+        else:
+            found = match(pa, ca, out)
+            if found is None:
+                return None
+            out = found
+    return out
+
+
+def _match_inner(pargs: tuple[Term, ...], args: tuple[Term, ...], s: Subst) -> Subst | None:
+    """:func:`match` of the arguments of a functional term, extending ``s`` in place."""
+    if len(pargs) != len(args):
+        return None
+    for pa, ca in zip(pargs, args, strict=True):
+        if pa is ca:
+            continue
+        if type(pa) is Variable:
+            prev = s.get(pa)
+            if prev is None:
+                s[pa] = ca
+            elif prev is not ca:
+                return None
+        else:
+            found = match(pa, ca, s)
+            if found is None:
+                return None
+            s = found
+    return s
 
 
 def has_set_pattern(pattern: Term) -> bool:

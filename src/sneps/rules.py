@@ -52,6 +52,9 @@ class Rule:
     # the argument patterns with a set of variables in them (they match subsets)
     set_pats: frozenset[Term] = frozenset()
     special: bool = False  # any of the three above (one test where rules fire)
+    # entail: one literal antecedent, not special, whose variables are all the rule's: its
+    # instances are found by matching it against believed literals alone (``Chaining._fire``)
+    one: bool = False
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -92,6 +95,10 @@ def compile_rule(term: Term) -> Rule | None:
             p for p in (*r.triggers, *(alt for g in r.groups for alt in g)) if has_set_pattern(p)
         )
         r.special = bool(r.conj_ants or r.rule_ants or r.set_pats)
+        r.one = (
+            r.kind == "entail" and len(r.args) == 1 and not r.special and is_literal(r.args[0])
+            and all(v in r.vars for v in variables(r.args[0]))
+        )
     return r
 
 

@@ -125,6 +125,14 @@ class Term:
     def __str__(self) -> str:
         text = self._text
         if text is None:
+            k = type(self)
+            if k is App:
+                return _app_text(self, 16)  # type: ignore[arg-type]
+            if k is Constant or k is Variable:
+                text = self._render()
+                _set_text(self, text)
+                return text
+        if text is None:
             # The subterms are rendered first, innermost first, with a stack of our own:
             # a term nested thousands deep prints without exhausting Python's.
             stack: list[tuple[Term, bool]] = [(self, False)]
@@ -373,6 +381,22 @@ def _name(functor: str) -> str:
     return found
 
 
+def _app_text(t: App, depth: int) -> str:
+    """Render (and keep) the text of ``t``, and of the functional terms in it ``depth`` deep.
+
+    What ``str`` gives, without its stack: most terms are a few applications of constants.
+    """
+    texts = []
+    for a in t.args:
+        x = a._text
+        if x is None:
+            x = _app_text(a, depth - 1) if type(a) is App and depth else str(a)
+        texts.append(f"({x})" if type(a) is Entail else x)
+    text = f"{_name(t.functor)}({', '.join(texts)})"
+    object.__setattr__(t, "_text", text)
+    return text
+
+
 def _is_infix(t: Term) -> bool:
     return isinstance(t, Entail)
 
@@ -399,6 +423,11 @@ def _braces(items: Iterable[Term]) -> str:
 # --------------------------------------------------------------------------- constructors
 
 _TABLE = Term._table  # every term built, by its key (see Term._intern)
+# The slots' setters, for the constructors built most often (a third of ``_intern``'s cost).
+_new = object.__new__
+_set_text, _set_ground = Term.__dict__["_text"].__set__, Term.__dict__["_ground"].__set__
+_set_functor, _set_args = App.__dict__["functor"].__set__, App.__dict__["args"].__set__
+_set_arg = Not.__dict__["arg"].__set__
 
 
 def sym(name: str) -> Constant:
@@ -442,8 +471,13 @@ def app(functor: str, *args: Term) -> Term:
     found: App | None = _TABLE.get(key)  # type: ignore[assignment]
     if found is not None:  # (the common case, without _intern's keyword arguments)
         return found
-    result: App = App._intern(key, functor=functor, args=args)
-    return result
+    obj = _new(App)  # (what App._intern does, through the slots' own setters)
+    _set_functor(obj, functor)
+    _set_args(obj, args)
+    _set_text(obj, None)
+    _set_ground(obj, None)
+    _TABLE[key] = obj
+    return obj
 
 
 def app0(functor: str) -> Term:
@@ -491,8 +525,12 @@ def neg(p: Term) -> Term:
     found: Not | None = _TABLE.get(("n", p))  # type: ignore[assignment]
     if found is not None:
         return found
-    result: Not = Not._intern(("n", p), arg=p)
-    return result
+    obj = _new(Not)
+    _set_arg(obj, p)
+    _set_text(obj, None)
+    _set_ground(obj, None)
+    _TABLE[("n", p)] = obj
+    return obj
 
 
 def complement(p: Term) -> Term:
