@@ -20,6 +20,7 @@ from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
 from .matching import Subst, distinct, literal_args, match_args, match_literal, match_subsets
 from .rules import Rule
 from .terms import App, Constant, Not, Term, TermSet, Variable, app, neg, substitute, var
+from .walks import instantiator
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
@@ -212,7 +213,7 @@ class Chaining:
                 continue
             if cand in hyps or cand in derived or kb.believes(cand):
                 for c in rule.cqs:
-                    self._conclude(substitute(c, s), rule, (cand,))
+                    self._conclude(instantiator(c)(s), rule, (cand,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
@@ -275,10 +276,10 @@ class Chaining:
         kb = self.kb
         if rule.kind == "entail":
             if len(rule.args) == 1 and not rule.special:  # (the common rule: one antecedent)
-                ant = substitute(rule.args[0], s)
+                ant = instantiator(rule.args[0])(s)
                 if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
                     for c in rule.cqs:
-                        self._conclude(substitute(c, s), rule, (ant,))
+                        self._conclude(instantiator(c)(s), rule, (ant,))
                 return
             ants = [substitute(a, s) for a in rule.args]
             if rule.special:

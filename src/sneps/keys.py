@@ -40,6 +40,11 @@ _UNKNOWN = ("?",)  # (not a key: what a table gives for a term not yet in it)
 
 def literal_key(t: Term) -> Key | None:
     """``(negated, functor, arity)`` of a literal, or None for anything else."""
+    k = type(t)
+    if k is App:  # (made at once: cheaper than remembering it)
+        return (False, t.functor, len(t.args))  # type: ignore[attr-defined]
+    if k is Not and type(t.arg) is App:  # type: ignore[attr-defined]
+        return (True, t.arg.functor, len(t.arg.args))  # type: ignore[attr-defined]
     found = _LITERAL_KEYS.get(t, _UNKNOWN)
     if found is _UNKNOWN:
         return _remember(_LITERAL_KEYS, _literal_key, t)

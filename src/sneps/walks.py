@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 
 from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
@@ -22,7 +22,9 @@ from .terms import (
     tset,
 )
 
-__all__ = ["act_name", "atom_of", "is_literal", "is_rule", "substitute", "variables"]
+__all__ = [
+    "act_name", "atom_of", "instantiator", "is_literal", "is_rule", "substitute", "variables",
+]
 
 
 # --------------------------------------------------------------------------- queries
@@ -140,3 +142,47 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
             [substitute(a, inner) for a in t.ants], [substitute(a, inner) for a in t.cqs],
         )
     raise TypeError(f"not a term: {t!r}")  # pragma: no cover
+
+
+Instantiate = Callable[[dict[Variable, Term]], Term]
+_INSTANTIATORS: dict[Term, Instantiate] = {}
+
+
+def instantiator(t: Term) -> Instantiate:
+    """A function of ``s`` giving :func:`substitute` ``(t, s)``, made once per term.
+
+    For a functional term (or the negation of one) whose arguments are variables, ground
+    terms or such terms in turn, it takes each argument from ``s`` with one look-up and
+    builds the term with one constructor call per level, instead of walking it.
+    (Remembered: terms are interned and immutable.)
+    """
+    found = _INSTANTIATORS.get(t)
+    if found is None:
+        found = _instantiator(t)
+        if len(_INSTANTIATORS) < 100_000:
+            _INSTANTIATORS[t] = found
+    return found
+
+
+def _instantiator(t: Term) -> Instantiate:
+    if t.is_ground:
+        return lambda s: t
+    if type(t) is Not:
+        inner = _instantiator(t.arg)
+        return lambda s: neg(inner(s))
+    if type(t) is not App:
+        return lambda s: substitute(t, s)
+    functor, args = t.functor, t.args
+    nested = [(i, a) for i, a in enumerate(args) if type(a) is not Variable and not a.is_ground]
+    if not nested:
+        # (a ground argument, or a variable s does not bind, is its own value: s.get(a, a))
+        return lambda s: app(functor, *map(s.get, args, args))  # type: ignore[arg-type]
+    parts = [(i, _instantiator(a)) for i, a in nested]
+
+    def build(s: dict[Variable, Term]) -> Term:
+        new: list[Term] = list(map(s.get, args, args))  # type: ignore[arg-type]
+        for i, part in parts:
+            new[i] = part(s)
+        return app(functor, *new)
+
+    return build
