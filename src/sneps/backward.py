@@ -17,6 +17,7 @@ from .kb import ChangeKey, Key, dependency_key, literal_key
 from .matching import Subst, canonical, distinct, match_literal, resolve, unify
 from .rules import Rule
 from .terms import App, Constant, Not, Term, Variable, neg, substitute, variables
+from .walks import instantiator
 
 if TYPE_CHECKING:
     from .inference import Reasoner
@@ -140,6 +141,8 @@ class Query:
         acts.add(frozen)
         self.shapes.setdefault(rule, {}).setdefault(frozenset(binding), set()).add(frozen)
         self.pending.append((rule, binding))
+        if rule.one:  # (its one subgoal: its antecedent)
+            return [instantiator(rule.args[0])(binding)]
         subgoals = [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
         if rule.kind == "entail" and rule.lo == len(rule.args) and len(subgoals) > 1:
             return self._split(subgoals)

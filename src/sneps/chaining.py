@@ -111,7 +111,18 @@ class Chaining:
                 continue
             if q is not None and q.pending:
                 rule, binding = q.pending.popleft()
-                self._fire(rule, binding, q)
+                if rule.one and len(binding) == len(rule.vars):
+                    # (what _fire does, at once: an activated rule whose antecedent is not
+                    # believed yet fires when it is, from the agenda)
+                    if rule.term in self.rules:
+                        ant = instantiator(rule.args[0])(binding)
+                        kb = self.kb
+                        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
+                            for c in rule.cqs:
+                                self._conclude(instantiator(c)(binding), rule, (ant,))
+                    continue
+                # (every extension of an activation's binding is allowed: no need to ask q)
+                self._fire(rule, binding, None)
                 continue
             if not agenda:
                 break
@@ -134,6 +145,17 @@ class Chaining:
             q.sideways_from(p)
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
+                continue
+            if rule.one:  # (what _fire and _evaluate do for it: p is its antecedent's instance)
+                pargs = literal_args(pat)
+                s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
+                if (s is None or not distinct(s, rule.vars) or rule.term not in self.rules
+                        or (q is not None and not q.allowed(rule, s))):
+                    continue
+                kb = self.kb
+                if p in kb.hypotheses or p in kb.derived or kb.believes(p):
+                    for c in rule.cqs:
+                        self._conclude(instantiator(c)(s), rule, (p,))
                 continue
             if rule.set_pats and pat in rule.set_pats:
                 for s1 in list(match_subsets(pat, p, {})):

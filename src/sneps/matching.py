@@ -296,6 +296,8 @@ def canonical(pattern: Term) -> Term:
     found = _CANONICAL.get(pattern)
     if found is not None:
         return found
+    if pattern.is_ground:
+        return pattern  # (not remembered: nothing to rename)
     vs = list(variables(pattern))
     result = pattern if not vs else substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
     if len(_CANONICAL) < 1_000_000:

@@ -52,7 +52,7 @@ class Rule:
     # the argument patterns with a set of variables in them (they match subsets)
     set_pats: frozenset[Term] = frozenset()
     special: bool = False  # any of the three above (one test where rules fire)
-    # entail: one literal antecedent, not special, whose variables are all the rule's: its
+    # entail: one literal antecedent, not special, whose variables are the rule's: its
     # instances are found by matching it against believed literals alone (``Chaining._fire``)
     one: bool = False
 
@@ -97,7 +97,7 @@ def compile_rule(term: Term) -> Rule | None:
         r.special = bool(r.conj_ants or r.rule_ants or r.set_pats)
         r.one = (
             r.kind == "entail" and len(r.args) == 1 and not r.special and is_literal(r.args[0])
-            and all(v in r.vars for v in variables(r.args[0]))
+            and set(variables(r.args[0])) == set(r.vars)
         )
     return r
 

@@ -163,7 +163,17 @@ class Term:
         """True when no variable occurs in the term (computed once: terms are immutable)."""
         ground = self._ground
         if ground is None:
-            if isinstance(self, (App, Not, TermSet)):
+            k = type(self)
+            if k is App:
+                ground = True
+                for a in self.args:  # type: ignore[attr-defined]
+                    g = a._ground
+                    if not (g or (g is None and a.is_ground)):
+                        ground = False
+                        break
+            elif k is Constant or k is Variable:
+                ground = k is Constant
+            elif isinstance(self, (Not, TermSet)):
                 # (no variable bound inside: ground when its parts are, each known once)
                 ground = all(p.is_ground for p in parts(self))
             else:
