@@ -115,11 +115,7 @@ class Chaining:
                     # (what _fire does, at once: an activated rule whose antecedent is not
                     # believed yet fires when it is, from the agenda)
                     if rule.term in self.rules:
-                        ant = instantiator(rule.args[0])(binding)
-                        kb = self.kb
-                        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
-                            for c in rule.cqs:
-                                self._conclude(instantiator(c)(binding), rule, (ant,))
+                        self._from_one(rule, binding, instantiator(rule.args[0])(binding))
                     continue
                 # (every extension of an activation's binding is allowed: no need to ask q)
                 self._fire(rule, binding, None)
@@ -146,16 +142,8 @@ class Chaining:
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
                 continue
-            if rule.one:  # (what _fire and _evaluate do for it: p is its antecedent's instance)
-                pargs = literal_args(pat)
-                s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
-                if (s is None or not distinct(s, rule.vars) or rule.term not in self.rules
-                        or (q is not None and not q.allowed(rule, s))):
-                    continue
-                kb = self.kb
-                if p in kb.hypotheses or p in kb.derived or kb.believes(p):
-                    for c in rule.cqs:
-                        self._conclude(instantiator(c)(s), rule, (p,))
+            if rule.one:
+                self._one_triggered(rule, pat, p, q)
                 continue
             if rule.set_pats and pat in rule.set_pats:
                 for s1 in list(match_subsets(pat, p, {})):
@@ -223,7 +211,6 @@ class Chaining:
         if not cands:
             return
         want = rule.vars
-        hyps, derived = kb.hypotheses, kb.derived
         pargs = literal_args(pat)
         for cand in cands:
             s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
@@ -233,9 +220,30 @@ class Chaining:
                 s = {v: s[v] for v in want}
             if q is not None and not q.allowed(rule, s):
                 continue
-            if cand in hyps or cand in derived or kb.believes(cand):
-                for c in rule.cqs:
-                    self._conclude(instantiator(c)(s), rule, (cand,))
+            self._from_one(rule, s, cand)
+
+    def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for a rule of one antecedent ``pat`` that ``p`` is like.
+
+        ``p`` binds every variable of ``rule`` (:attr:`~sneps.rules.Rule.one`) and is its
+        antecedent's instance.
+        """
+        pargs = literal_args(pat)
+        s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
+        if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
+                and (q is None or q.allowed(rule, s))):
+            self._from_one(rule, s, p)
+
+    def _from_one(self, rule: Rule, s: Subst, ant: Term) -> None:
+        """Conclude from ``ant``, when believed, the instances under ``s`` of ``rule``.
+
+        ``rule`` has one antecedent (:attr:`~sneps.rules.Rule.one`) whose instance under
+        ``s`` is ``ant``: what :meth:`_evaluate` does for it.
+        """
+        kb = self.kb
+        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
+            for c in rule.cqs:
+                self._conclude(instantiator(c)(s), rule, (ant,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
