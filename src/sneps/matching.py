@@ -5,7 +5,20 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterable, Iterator
 
-from .terms import AndOr, App, Constant, Not, Term, TermSet, Variable, substitute, var, variables
+from .terms import (
+    AndOr,
+    App,
+    Constant,
+    Not,
+    Term,
+    TermSet,
+    Variable,
+    app,
+    neg,
+    substitute,
+    var,
+    variables,
+)
 
 __all__ = [
     "Subst", "canonical", "distinct", "has_set_pattern", "literal_args", "match", "match_args",
@@ -298,6 +311,18 @@ def canonical(pattern: Term) -> Term:
         return found
     if pattern.is_ground:
         return pattern  # (not remembered: nothing to rename)
+    atom = pattern.arg if type(pattern) is Not else pattern
+    if type(atom) is App and all(type(a) is Variable or a.is_ground for a in atom.args):
+        # (variables in argument places only: renamed in the order they occur, at once)
+        renamed: dict[Term, Term] = {}
+        for a in atom.args:
+            if type(a) is Variable and a not in renamed:
+                renamed[a] = var(f"#{len(renamed)}")
+        result = app(atom.functor, *map(renamed.get, atom.args, atom.args))
+        result = neg(result) if atom is not pattern else result
+        if len(_CANONICAL) < 1_000_000:
+            _CANONICAL[pattern] = result
+        return result
     vs = list(variables(pattern))
     result = pattern if not vs else substitute(pattern, {v: var(f"#{i}") for i, v in enumerate(vs)})
     if len(_CANONICAL) < 1_000_000:
