@@ -127,7 +127,9 @@ class Term:
         if text is None:
             k = type(self)
             if k is App:
-                return _app_text(self, 16)  # type: ignore[arg-type]
+                quick = _app_text(self, 16)  # type: ignore[arg-type]
+                if quick is not None:
+                    return quick
             if k is Constant or k is Variable:
                 text = self._render()
                 _set_text(self, text)
@@ -391,16 +393,23 @@ def _name(functor: str) -> str:
     return found
 
 
-def _app_text(t: App, depth: int) -> str:
+def _app_text(t: App, depth: int) -> str | None:
     """Render (and keep) the text of ``t``, and of the functional terms in it ``depth`` deep.
 
     What ``str`` gives, without its stack: most terms are a few applications of constants.
+    None when a functional term deeper than that is not rendered yet (``str`` then renders
+    with its stack).
     """
     texts = []
     for a in t.args:
         x = a._text
         if x is None:
-            x = _app_text(a, depth - 1) if type(a) is App and depth else str(a)
+            if type(a) is App:
+                x = _app_text(a, depth - 1) if depth else None
+                if x is None:
+                    return None
+            else:
+                x = str(a)
         texts.append(f"({x})" if type(a) is Entail else x)
     text = f"{_name(t.functor)}({', '.join(texts)})"
     object.__setattr__(t, "_text", text)
