@@ -17,13 +17,17 @@ from collections.abc import Callable, Iterator
 from .backward import Query
 from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
-from .matching import Subst, distinct, match_literal, match_subsets
+from .matching import Subst, distinct, literal_args, match_args, match_literal, match_subsets
 from .rules import Rule
 from .terms import App, Constant, Not, Term, TermSet, Variable, app, neg, substitute, var
+from .walks import instantiator
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
 MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
+
+# Justification(rule, premises), without the named tuple's constructor in Python
+_justification = tuple.__new__
 
 
 _LOOSE: dict[Term, Term] = {}
@@ -107,7 +111,14 @@ class Chaining:
                 continue
             if q is not None and q.pending:
                 rule, binding = q.pending.popleft()
-                self._fire(rule, binding, q)
+                if rule.one and len(binding) == len(rule.vars):
+                    # (what _fire does, at once: an activated rule whose antecedent is not
+                    # believed yet fires when it is, from the agenda)
+                    if rule.term in self.rules:
+                        self._from_one(rule, binding, instantiator(rule.args[0])(binding))
+                    continue
+                # (every extension of an activation's binding is allowed: no need to ask q)
+                self._fire(rule, binding, None)
                 continue
             if not agenda:
                 break
@@ -130,6 +141,9 @@ class Chaining:
             q.sideways_from(p)
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
+                continue
+            if rule.one:
+                self._one_triggered(rule, pat, p, q)
                 continue
             if rule.set_pats and pat in rule.set_pats:
                 for s1 in list(match_subsets(pat, p, {})):
@@ -175,10 +189,61 @@ class Chaining:
             if q is None or q.allowed(rule, s0):
                 self._evaluate(rule, s0)
             return
+        if rule.one:
+            self._fire_one(rule, s0, q)
+            return
         for s in self._bindings(rule, s0):
             if q is not None and not q.allowed(rule, s):
                 continue
             self._evaluate(rule, s)
+
+    def _fire_one(self, rule: Rule, s0: Subst, q: Query | None) -> None:
+        """:meth:`_bindings` then :meth:`_evaluate`, for a rule of one literal antecedent.
+
+        (:attr:`~sneps.rules.Rule.one`.) Each believed literal its antecedent matches binds
+        every variable of the rule and is the antecedent's instance: it is concluded from at
+        once, in the order the literals were believed, as the general path would.
+        """
+        kb = self.kb
+        pat = substitute(rule.args[0], s0)
+        kb.reduce(pat)
+        cands = list(kb.candidates(pat))
+        if not cands:
+            return
+        want = rule.vars
+        pargs = literal_args(pat)
+        for cand in cands:
+            s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
+            if s is None or not distinct(s, want):
+                continue
+            if len(s) != len(want):
+                s = {v: s[v] for v in want}
+            if q is not None and not q.allowed(rule, s):
+                continue
+            self._from_one(rule, s, cand)
+
+    def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for a rule of one antecedent ``pat`` that ``p`` is like.
+
+        ``p`` binds every variable of ``rule`` (:attr:`~sneps.rules.Rule.one`) and is its
+        antecedent's instance.
+        """
+        pargs = literal_args(pat)
+        s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
+        if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
+                and (q is None or q.allowed(rule, s))):
+            self._from_one(rule, s, p)
+
+    def _from_one(self, rule: Rule, s: Subst, ant: Term) -> None:
+        """Conclude from ``ant``, when believed, the instances under ``s`` of ``rule``.
+
+        ``rule`` has one antecedent (:attr:`~sneps.rules.Rule.one`) whose instance under
+        ``s`` is ``ant``: what :meth:`_evaluate` does for it.
+        """
+        kb = self.kb
+        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
+            for c in rule.cqs:
+                self._conclude(instantiator(c)(s), rule, (ant,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
@@ -241,10 +306,10 @@ class Chaining:
         kb = self.kb
         if rule.kind == "entail":
             if len(rule.args) == 1 and not rule.special:  # (the common rule: one antecedent)
-                ant = substitute(rule.args[0], s)
+                ant = instantiator(rule.args[0])(s)
                 if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
                     for c in rule.cqs:
-                        self._conclude(substitute(c, s), rule, (ant,))
+                        self._conclude(instantiator(c)(s), rule, (ant,))
                 return
             ants = [substitute(a, s) for a in rule.args]
             if rule.special:
@@ -344,21 +409,25 @@ class Chaining:
                 self._warned.add(key)
                 self.on_warning(f"inference stopped building ever deeper terms with {rule.term}")
             return
-        self.kb.add_derived(p, Justification(rule.term, premises))
+        self.kb.add_derived(p, _justification(Justification, (rule.term, premises, "der")))
 
     def _depth(self, t: Term) -> int:
         if type(t) is App:
             d = self._depths.get(t)
             if d is not None:
                 return d
+            d = 0
             for a in t.args:  # (most terms: constants in every place, depth 1)
-                if type(a) is not Constant:
-                    break
-            else:
-                self._depths[t] = 1
-                return 1
+                k = type(a)
+                if k is not Constant and k is not Variable:
+                    d = max(d, self._depth(a))
+            d += 1
+            self._depths[t] = d
+            return d
+        if isinstance(t, Not):
+            return self._depth(t.arg)
         if not isinstance(t, App):
-            return 0 if not isinstance(t, Not) else self._depth(t.arg)
+            return 0
         d = self._depths.get(t)
         if d is None:
             d = 1 + max((self._depth(a) for a in t.args), default=0)
