@@ -1,10 +1,11 @@
 """The Earley parser of a built grammar, and the first pass that prunes it for a sentence.
 
-lark reads and compiles only the sentence skeleton (``english.lark``), once per process
-(and keeps it in the user's cache); the rules built from a lexicon become lark's rules
-directly, with the analysis its Earley parser needs computed as lark computes it: the same
-rules in the same order, the same predictions, so the same parse, in milliseconds rather
-than the half second lark takes to read and analyse a text of a thousand rules.
+lark compiles only the sentence skeleton (``english.lark``), and only when what it compiles
+to, shipped as data, is stale (it is then kept in the user's cache); the rules built from a
+lexicon become lark's rules directly, with the analysis its Earley parser needs computed
+as lark computes it: the same rules in the same order, the same predictions, so the same
+parse, in milliseconds rather than the half second lark takes to read and analyse a text of
+a thousand rules.
 """
 
 from __future__ import annotations
@@ -26,9 +27,11 @@ from lark.parsers import earley as lark_earley
 from lark.parsers.earley_forest import ForestSumVisitor, ForestToParseTree, TokenNode
 
 from sneps.caching import load_pickled, save_pickled
+from sneps.english import skeleton
 from sneps.english.rules import NAME, SLOTS, BuiltGrammar, Lit, static_grammar
 
-__all__ = ["LARKS", "Pruning", "earley_parser", "is_number", "pruning"]
+__all__ = ["LARKS", "Pruning", "compile_skeleton", "earley_parser", "is_number", "pruning",
+           "skeleton_text"]
 
 
 class _Compiled(Grammar):
@@ -112,24 +115,39 @@ class _Skeleton(NamedTuple):
     ignore: list[str]
 
 
+def skeleton_text() -> str:
+    """What lark compiles of the skeleton: ``english.lark``, each slot with a placeholder."""
+    return static_grammar() + "".join(f'\n{slot}: "{{nothing}}"' for slot in SLOTS) + "\n"
+
+
+def compile_skeleton(text: str) -> _Skeleton:
+    """The skeleton ``text`` compiled by lark, its slots' placeholders dropped."""
+    grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
+    terminals, rules, ignore = grammar.compile([*_START, "number"], set())
+    slots = set(SLOTS)
+    own = [r for r in rules if r.origin.name not in slots and not r.origin.name.startswith("__")]
+    helpers = [r for r in rules if r.origin.name.startswith("__")]
+    return _Skeleton(terminals, own, helpers, list(ignore))
+
+
 @cache
 def _skeleton() -> _Skeleton:
     """The skeleton compiled by lark, with its slots (``act_cmd``...) left for the built rules.
 
     Each slot is defined by a placeholder for lark to compile the text, and the placeholders
     are dropped; ``number`` is kept whether or not the skeleton uses it (the built rules do).
-    What lark makes of the text is kept in the user's cache (:mod:`sneps.caching`).
+    What lark makes of the text is shipped as plain data (:mod:`sneps.english.skeleton`),
+    used when it was made from this very text by this very version of lark; else it is
+    compiled, once, and kept in the user's cache (:mod:`sneps.caching`).
     """
-    text = static_grammar() + "".join(f'\n{slot}: "{{nothing}}"' for slot in SLOTS) + "\n"
+    text = skeleton_text()
+    shipped = skeleton.shipped(text)
+    if shipped is not None:
+        return _Skeleton(*shipped)
     kept = load_pickled("english-skeleton", text)
     if isinstance(kept, _Skeleton):
         return kept
-    grammar, _ = load_grammar(text, "<english>", [], False)  # type: ignore[no-untyped-call]
-    terminals, rules, ignore = grammar.compile([*_START, "number"], set())
-    slots = set(SLOTS)
-    own = [r for r in rules if r.origin.name not in slots and not r.origin.name.startswith("__")]
-    helpers = [r for r in rules if r.origin.name.startswith("__")]
-    made = _Skeleton(terminals, own, helpers, list(ignore))
+    made = compile_skeleton(text)
     save_pickled("english-skeleton", text, made)
     return made
 
