@@ -116,8 +116,12 @@ def test_two_lexicons_of_one_grammar_share_one_parser_in_a_process() -> None:
     assert _parser(a) is not _parser(b) and _parser(a).lark is _parser(b).lark
 
 
+_STALE = ("import sneps.english._skeleton_data as shipped\n"
+          "shipped.SHA256 = 'stale'  # english.lark edited since the data were written\n")
+
+
 def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: Path) -> None:
-    code = ("from sneps.english import Lexicon, understand\n"
+    code = (_STALE + "from sneps.english import Lexicon, understand\n"
             "lex = Lexicon.loads('[acts.Goto]\\nargs = [\"name\"]\\nverb = \"go\"\\n"
             "rest = \"to {0}\"').with_names({}, names=['Z3', 'Z4'])\n"
             "print(understand('Go to Z4 now.', lex), understand('Go to Z5.', lex))\n")
@@ -128,9 +132,26 @@ def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: P
     assert len(list((tmp_path / "sneps-uxo").glob("english-*.pickle"))) == 1
 
 
+def test_the_first_run_with_an_empty_cache_compiles_no_english_grammar(tmp_path: Path) -> None:
+    code = ("import lark.load_grammar\n"
+            "def refused(*args, **kwargs):\n"
+            "    raise AssertionError('lark compiled a grammar')\n"
+            "lark.load_grammar.load_grammar = refused\n"
+            "from sneps.english import parsing, understand\n"
+            "parsing.load_grammar = refused\n"
+            "from uxo.mission import load_lexicon\n"
+            "lex = load_lexicon().with_names({'field': 'Z1'}, names=['Z1', 'Z2'])\n"
+            "print(understand('Go to Z2 now.', lex), understand('Clear the field.', lex))\n")
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True, env=env)
+    assert "Goto(Z2)" in done.stdout and "NotUnderstood" not in done.stdout
+    assert not list((tmp_path / "sneps-uxo").glob("english-*.pickle"))
+
+
 def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    from sneps.english import grammar, parsing, understand
+    from sneps.english import _skeleton_data, grammar, parsing, understand
     from uxo.mission import load_lexicon
 
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
@@ -140,14 +161,18 @@ def test_a_parser_built_from_the_cache_understands_as_one_built_afresh(
                  "Go to the field Z1.", "Stop searching.", "Go to Z9.", "Tell me where you are.",
                  "Clear", "Why did you go to Z3?", "How is the battery?", "Could you clear it"]
     said = []
-    for _ in range(2):  # afresh (and kept), then from what was kept
+    for stale in (False, True, True):  # shipped, then afresh (and kept), then from what was kept
+        if stale:
+            monkeypatch.setattr(_skeleton_data, "SHA256", "stale")
         grammar._LARKS.clear()
         parsing._skeleton.cache_clear()
         lex = load_lexicon().with_names({"field": "Z1", "parking": "Z5"},
                                         names=["Z1", "Z2", "Z3", "Z4", "Z5"])
         said.append([understand(s, lex) for s in sentences])
+    parsing._skeleton.cache_clear()
+    grammar._LARKS.clear()
     assert list((tmp_path / "sneps-uxo").glob("english-*.pickle"))
-    assert said[0] == said[1]
+    assert said[0] == said[1] == said[2]
 
 
 CORPUS = [
