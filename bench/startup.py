@@ -13,6 +13,9 @@
 - **a second map**: building the parser of another map in the same process, with an empty
   cache (a map never seen) and with the first run's cache (a map seen before).
 
+Every process runs with the bytecode of our packages compiled beforehand, as an installed
+package has it (:func:`compiled_once`), whatever ``PYTHONDONTWRITEBYTECODE`` says.
+
 Goals (issue 17): the process under 3x the floor and under 50 MiB, a sentence under 1 ms,
 one parser per process.
 """
@@ -29,7 +32,7 @@ import tempfile
 import time
 from typing import Any
 
-__all__ = ["PHASES", "main", "measure", "phases", "process", "section"]
+__all__ = ["PHASES", "compiled_once", "main", "measure", "phases", "process", "section"]
 
 FLOOR = [sys.executable, "-c", "import simpy, lark, rich"]
 DEMO = [sys.executable, "-m", "uxo", "demo", "gather", "--fast"]
@@ -68,6 +71,28 @@ def process(cmd: list[str], env: dict[str, str] | None = None) -> dict[str, floa
         raise RuntimeError(f"{' '.join(cmd)} exited with {done.returncode}")
     cpu, rss = done.stdout.split()
     return {"cpu": float(cpu), "rss": int(rss) / 1024}
+
+
+def compiled_once() -> list[str]:
+    """Compile our packages' bytecode once, as installing them does; the folders compiled.
+
+    The processes timed here inherit this one's environment, where
+    ``PYTHONDONTWRITEBYTECODE`` may be set (as in the project's test environment): none of
+    them then writes the bytecode of ``src/``, and each would compile every module of it
+    again, a quarter of a second or more that no installed package pays. Bytecode written
+    here is read by them all (the variable stops writing it, not reading it).
+    """
+    import compileall
+    from pathlib import Path
+
+    import sneps
+    import uxo
+
+    folders = [str(Path(m.__file__).resolve().parent) for m in (sneps, uxo)
+               if m.__file__ is not None]
+    for folder in folders:
+        compileall.compile_dir(folder, quiet=1)
+    return folders
 
 
 def _demo_map() -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
@@ -161,6 +186,7 @@ PHASES = ("imports of simpy, lark, rich", "imports of our own", "SNePSLOG: the p
 
 def phases(runs: int = 5, env: dict[str, str] | None = None) -> dict[str, float]:
     """The medians of the demo's steps, CPU seconds each (:data:`PHASES`), and its total."""
+    compiled_once()
     rows: list[list[float]] = []
     totals: list[float] = []
     for _ in range(max(1, runs)):
@@ -190,6 +216,7 @@ def measure(runs: int = 5, quick: bool = False) -> dict[str, Any]:
 
     ``quick``: one pair, no warm-up and no run with an empty cache (the smoke test).
     """
+    compiled_once()  # as installed: the bytecode there, not compiled in every process
     if not quick:
         process(DEMO)  # the user's cache warmed, as after any earlier run
     floor, demo, new_map = [], [], []
