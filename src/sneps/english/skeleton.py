@@ -50,7 +50,7 @@ def digest(text: str) -> str:
 
 def _checked(value: Any, kinds: tuple[type, ...], what: str) -> Any:
     """``value`` if of one of ``kinds`` (a str subclass, such as lark's Token, as a str)."""
-    if isinstance(value, str) and not isinstance(value, bool) and str in kinds:
+    if isinstance(value, str) and str in kinds:
         return str(value)
     if type(value) not in kinds:
         names = " or ".join(k.__name__ for k in kinds)
