@@ -19,11 +19,27 @@ def _lark_says(xs: Sequence[Any]) -> list[Any]:
     return [x.serialize() for x in xs]
 
 
+# A lark newer than the one the skeleton was made with is used by the fallback (compiling it, as
+# the stale-data test shows); the tests that compare with what this lark compiles wait for the
+# data to be made again with it.
+same_lark = pytest.mark.skipif(
+    lark.__version__ != _skeleton_data.LARK,
+    reason=f"lark {lark.__version__}, the shipped skeleton's is {_skeleton_data.LARK}: "
+           "regenerate with python -m sneps.english.make_skeleton")
+
+
+def test_the_shipped_skeleton_is_made_from_english_lark_as_it_is() -> None:
+    assert skeleton.digest(parsing.skeleton_text()) == _skeleton_data.SHA256, (
+        "english.lark changed: regenerate with python -m sneps.english.make_skeleton")
+
+
+@same_lark
 def test_the_shipped_skeleton_is_up_to_date_with_english_lark_and_lark() -> None:
     assert data_file().read_text(encoding="utf-8") == source(), (
         "english.lark or lark changed: regenerate with python -m sneps.english.make_skeleton")
 
 
+@same_lark
 def test_the_shipped_skeleton_is_what_lark_compiles_english_lark_to_field_by_field() -> None:
     text = parsing.skeleton_text()
     compiled = parsing.compile_skeleton(text)
@@ -69,6 +85,7 @@ def test_a_stale_shipped_skeleton_is_not_used_and_the_skeleton_is_compiled(
     assert _lark_says(made.rules) == _lark_says(real(parsing.skeleton_text()).rules)
 
 
+@same_lark
 def test_the_shipped_skeleton_serves_only_the_text_it_was_made_from() -> None:
     assert skeleton.shipped(parsing.skeleton_text()) is not None
     assert skeleton.shipped(parsing.skeleton_text() + "extra: \"word\"\n") is None

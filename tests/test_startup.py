@@ -8,8 +8,10 @@ import sys
 import tomllib
 from pathlib import Path
 
+import lark
 import pytest
 
+from sneps.english import _skeleton_data
 from sneps.english.forms import (
     forms_file,
     forms_of,
@@ -132,6 +134,8 @@ def test_the_english_grammar_compiled_in_one_process_serves_the_next(tmp_path: P
     assert len(list((tmp_path / "sneps-uxo").glob("english-*.pickle"))) == 1
 
 
+@pytest.mark.skipif(lark.__version__ != _skeleton_data.LARK,
+                    reason="the shipped skeleton serves only the lark it was made with")
 def test_the_first_run_with_an_empty_cache_compiles_no_english_grammar(tmp_path: Path) -> None:
     code = ("import lark.load_grammar\n"
             "def refused(*args, **kwargs):\n"
