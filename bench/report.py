@@ -195,6 +195,11 @@ def preemption(res: Results, s: Sizes) -> None:
         cold, warm = acting.decision(n)
         res.point("decision: ours, first (priorities derived)", n, cold)
         res.point("decision: ours, later (priorities believed)", n, warm)
+        if n == 100:  # issue 17's goal: the first decision among 100 acts under 1 ms
+            res.ratios.append(Ratio(
+                "prioritized choice", "first p-do-all decision among 100 acts", "s", cold,
+                1e-3, "the goal, 1 ms", 1e-3 / cold, ">= 1",
+                "priorities derived from a rule (cold)"))
         line = f"   {n:>6} {cold * 1e3:>10.3f} {warm * 1e3:>10.3f}"
         if have_bt:
             first = peers.pytrees_selector_tick(n, last=False)

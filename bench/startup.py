@@ -276,7 +276,8 @@ def section(res: Any, sizes: Any) -> None:
     fl, de = f["floor"], f["demo"]
     res.ratios += [
         Ratio("start-up", "uxo demo gather --fast, whole process CPU", "s", de["cpu"], fl["cpu"],
-              "import simpy+lark+rich", fl["cpu"] / de["cpu"], "<= 3x behind"),
+              "import simpy+lark+rich", fl["cpu"] / de["cpu"], "<= 3x behind",
+              "goal: within 3x"),
         Ratio("start-up", "the same, peak memory (max RSS)", "MiB", de["rss"], 50.0,
               "the goal, 50 MiB", 50.0 / de["rss"], ">= 1"),
         Ratio("English", "one new sentence, median", "s", f["sentence_median"], 1e-3,
