@@ -295,7 +295,6 @@ def test_an_act_attached_to_a_control_act_performs_as_it() -> None:
     assert kb.printed('perform speak("hello", "there")') == ["hello there"]
 
 
-@pytest.mark.xfail(strict=True, reason="needs parser: a line ending with \\ goes on to the next")
 def test_a_command_that_could_end_on_its_line_goes_on_after_a_backslash() -> None:
     # The manual (SNePSLOG Syntax): a command goes on over lines while it could not end;
     # if it could, a line ending with "\" goes on all the same.
@@ -317,7 +316,6 @@ def test_a_loaded_file_that_does_not_parse_is_a_warning_naming_it_and_where(
     assert warned[1][1] == "load missing.snlog: cannot read: no such file or directory"
 
 
-@pytest.mark.xfail(strict=True, reason="needs parser: a query variable as the function symbol")
 def test_a_query_variable_may_stand_for_the_function_symbol_in_mode_1() -> None:
     # The manual (Syntax of SNePSLOG Wffs: atomicTerm ::= (qvar | SNePSLOGsymbol)(...);
     # set-mode-2: "unlike in Mode 1, variables may not be used as function symbols").
@@ -326,7 +324,6 @@ def test_a_query_variable_may_stand_for_the_function_symbol_in_mode_1() -> None:
     assert kb.printed("?p(Bob)?") == ["wff1!:  Tall(Bob)"]
 
 
-@pytest.mark.xfail(strict=True, reason="needs parser: a wff name with its ! inside a term")
 def test_a_wff_name_may_be_written_with_its_exclamation_mark_as_sneps_prints_it() -> None:
     # The manual (Syntax of SNePSLOG Wffs): wffName ::= wffi [!], wffi naming a wff.
     kb = Run()
@@ -335,7 +332,6 @@ def test_a_wff_name_may_be_written_with_its_exclamation_mark_as_sneps_prints_it(
         'wff2!:  Source(all(x)(Robin(x) => Bird(x)), "World Book")']
 
 
-@pytest.mark.xfail(strict=True, reason="needs parser: demo's pause controls t, b, bv, av, n")
 @pytest.mark.parametrize("pause", ["t", "b", "bv", "a", "av", "n"])
 def test_demo_takes_a_pause_control_after_its_file(tmp_path: Path, pause: str) -> None:
     # The manual (Syntax of SNePSLOG Commands): demo [filePath | ? | i] [t|b|bv|a|av|n] [.]

@@ -48,12 +48,16 @@ _EXPLICIT = {
     # issue 15: SNePS 2.8's other commands and names
     "EOL": st.just("\n"),
     "DIGITID": st.sampled_from(["16R ", "13RC8-C2 ", "2b "]),
-    "LOADFILE": st.sampled_from(["load nosuch.snlog", 'demo "no such.snlog"']),
+    "LOADFILE": st.sampled_from(["load nosuch.snlog", 'demo "no such.snlog"',
+                                 "demo nosuch.snlog t", "demo \\\n nosuch.snlog bv"]),
     "LISTASSERTEDCTX": st.just("list-asserted-wffs "),
     "ACTIVATE": st.just("activate "),
     "ACTIVATEBANG": st.just("activate! "),
     "QLIMIT": st.sampled_from(["?(1)", "?(2 1)"]),
     "LISPESC": st.sampled_from(["^^\n(f x)\n^^\n", "^ (car x)\n", "% (assert a b)\n"]),
+    # issue 15 (parser2): a continued line, a wff's name with its !, demo's pause controls
+    "CONT": st.sampled_from(["\\\n", " \\ \n"]),
+    "WFFNAME": st.sampled_from(["wff1!", "WFF2!"]),
 }
 
 

@@ -70,6 +70,14 @@ _and = and_
 _or = or_
 
 
+def _functor_variable(st: State, tok: Token, name: str) -> None:
+    """``?p(a)``: a function symbol that is a query variable (SNePS 2.8's Mode 1), noted as
+    the query variables are (a told wff may not have one free). As in SNePS 2.8, where a
+    query variable is a symbol whose name begins with ``?``, ``|?p|(a)`` is the same term."""
+    if name.startswith("?"):
+        st.qvars.append(tok if tok.type == "QVAR" else Token.new_borrow_pos("QVAR", name, tok))
+
+
 def _terms(children: list[Any]) -> list[Term]:
     return [c for c in children if isinstance(c, Term)]
 
@@ -116,10 +124,15 @@ class Builder(CommandCallbacks):
         state().qvars.append(tok)
         return var(tok.value)
 
+    def wffname(self, c: list[Any]) -> Term:
+        # ``wffi!``, a wff's name as SNePS 2.8 prints it: the name ``wffi``
+        return sym(c[0].value[:-1])
+
     def application(self, c: list[Any]) -> Term:
         st = state()
         tok: Token = c[0]
         name = _name_of(tok)
+        _functor_variable(st, tok, name)
         args: list[Term] = c[1:]
         expected = st.arities.get(name)
         if expected is not None and expected != len(args):
@@ -136,6 +149,7 @@ class Builder(CommandCallbacks):
         st = state()
         tok: Token = c[0]
         name = _name_of(tok)
+        _functor_variable(st, tok, name)
         expected = st.arities.get(name)
         if expected is not None and expected != 0:
             raise st.error_at(
@@ -182,10 +196,16 @@ class Builder(CommandCallbacks):
 
     def biconditional(self, c: list[Any]) -> Term:
         left: Term = c[0]
+        op: Token = c[1]
         right: Term = c[2]
-        if isinstance(left, TermSet) or isinstance(right, TermSet) or left is right:
-            return _and([entail([left], [right], "and"), entail([right], [left], "and")])
-        return thresh(1, 1, [left, right])
+        try:
+            if isinstance(left, TermSet) or isinstance(right, TermSet) or left is right:
+                return _and([entail([left], [right], "and"), entail([right], [left], "and")])
+            return thresh(1, 1, [left, right])
+        except ValueError:  # {{}} <=> P: a side with nothing in it
+            raise state().error_at(
+                op, "<=> needs a wff on each side, and an empty set is none"
+            ) from None
 
     def body(self, c: list[Any]) -> list[Term]:
         # The members, as one set: the connective flattens it once, so a set written as a

@@ -9,6 +9,7 @@ from lark import Token, Transformer
 
 from sneps.terms import Term
 
+from .common import load_parts
 from .state import Pending, _brief, _name_of, _unquote, _whole, state
 
 __all__ = ["CommandCallbacks"]
@@ -134,14 +135,12 @@ class CommandCallbacks(Transformer[Token, Any]):
 
     def load_cmd(self, c: list[Any]) -> None:
         tok: Token = c[0]
-        kw, rest = tok.value.split(None, 1)
-        quoted = rest.startswith('"')
-        path = rest[1:-1] if quoted else rest
+        kw, path, quoted, pause = load_parts(tok.value)
         if not quoted and path.endswith(".") and len(path) > 1:
             path = path[:-1]  # `load file.` : the command's own full stop
         if not path:
             raise state().error_at(tok, f"{kw} needs a file")
-        self._command(kw, None, arg=path)
+        self._command(kw, None, name=pause, arg=path)
 
     def demo_menu(self, c: list[Any]) -> None:
         self._command("demo", None)

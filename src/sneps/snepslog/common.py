@@ -12,12 +12,45 @@ from operator import itemgetter
 from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
 
 __all__ = ["MAX_COUNT_DIGITS", "and_", "andor_term", "brief", "count", "count_value",
-           "or_", "unquote"]
+           "line_ends", "load_parts", "or_", "unquote"]
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
 _WHOLE = re.compile(r"-?[0-9]+")
 MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more is refused
+
+
+def line_ends(text: str, start: int, end: int) -> bool:
+    r"""Whether a line ends in ``text[start:end]``, the blanks between two tokens.
+
+    A newline ends its line unless the line ends with a backslash (``\``, perhaps followed
+    by spaces) that is not in a comment: SNePS 2.8's continuation of a command on the next
+    line. Between two tokens a ``;`` can only begin a comment and a backslash only continue
+    its line.
+    """
+    i = text.find("\n", start, end)
+    while i >= 0:
+        begin = max(start, text.rfind("\n", start, i) + 1)
+        seg = text[begin:i]
+        if ";" in seg or not seg.rstrip(" \t\r").endswith("\\"):
+            return True
+        i = text.find("\n", i + 1, end)
+    return False
+
+
+_SEP = r"(?:[ \t]|\\[ \t]*\r?\n)+"  # blanks within a line, and continued line ends
+_LOAD = re.compile(rf'(load|demo){_SEP}("[^"\n]*"|\S+?)(?:{_SEP}(bv|av|[tban]))?', re.S)
+
+
+def load_parts(value: str) -> tuple[str, str, bool, str | None]:
+    """The parts of a ``LOADFILE`` token: ``load`` or ``demo``, the file as written,
+    whether it is quoted, and demo's pause control (``t``, ``b``, ``bv``, ``a``, ``av``,
+    ``n``) or ``None``."""
+    m = _LOAD.fullmatch(value)
+    assert m is not None, value
+    path = m.group(2)
+    quoted = path.startswith('"')
+    return m.group(1), path[1:-1] if quoted else path, quoted, m.group(3)
 
 
 def unquote(text: str) -> str:

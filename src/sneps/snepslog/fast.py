@@ -51,7 +51,7 @@ from sneps.terms import (
     var,
 )
 
-from .common import and_, andor_term, count, count_value, or_, unquote
+from .common import and_, andor_term, count, count_value, line_ends, load_parts, or_, unquote
 
 __all__ = ["Parsed", "Unparsed", "parse_commands", "parse_single"]
 
@@ -64,12 +64,20 @@ class Unparsed(Exception):
 # The patterns of snepslog.lark (tests/test_snepslog_fast.py checks them against it).
 
 PATTERNS = {
-    "LOADFILE": r'(?:load|demo)[ \t]+(?:"[^"\n]*"|[^\s"(){},;]+)',
+    "LOADFILE": (
+        r'(?:load(?:[ \t]|\\[ \t]*\r?\n)+(?:"[^"\n]*"|(?:[^\s"(){},;\\]|\\(?![ \t]*(?:\r?\n|$)))+)'
+        r'|demo(?:[ \t]|\\[ \t]*\r?\n)+(?:"[^"\n]*"|(?:[^\s"(){},;\\]|\\(?![ \t]*(?:\r?\n|$)))+)'
+        r'(?:(?:[ \t]|\\[ \t]*\r?\n)+(?:bv|av|[tban])(?=[\s.;\\]|$))?)'
+    ),
     "ANSWER": r"[acrdACRD](?=[ \t]*(?:;[^\n]*)?(?:\r?\n|$))",
     "ANSWERNUM": r"[0-9]+(?=[ \t]*(?:;[^\n]*)?(?:\r?\n|$))",
     "QLIMIT": r"\?\([ \t]*[0-9]+(?:[ \t]+[0-9]+)?[ \t]*\)",
-    "LISTASSERTEDCTX": r"list-asserted-wffs(?=[ \t]+[^\s.;])",
+    "LISTASSERTEDCTX": r"list-asserted-wffs(?=(?:[ \t]|\\[ \t]*\r?\n)+[^\s.;\\])",
     "ACTIVATEBANG": r"activate!",
+    "WFFNAME": (
+        r"[wW][fF][fF][1-9][0-9]*!(?=\s*(?:[,)}:.!]|\?(?![^\W\d]|\*)|<=>|&=>|v=>|[0-9]+=>|=>"
+        r"|(?:and|or)(?![\w*-])\s*[^\s{]))"
+    ),
     "DIGITID": r"(?![0-9]+(?:\.[0-9]+)?(?:[eE][-+]?[0-9]+)?(?![\w*-]))[0-9][\w*-]*",
     "NIMPL": r"[0-9]+=>",
     "ID": r"(?:[^\W\d]|\*)[\w*-]*",
@@ -77,6 +85,7 @@ PATTERNS = {
     "STRING": r'"[^"\\]*(?:\\.[^"\\]*)*+"',
     "QVAR": r"\?(?:[^\W\d]|\*)[\w*-]*",
     "NUMBER": r"-?[0-9]+(?:\.[0-9]+)?(?:[eE][-+]?[0-9]+)?",
+    "CONT": r"\\[ \t]*(?:\r?\n|$)",  # ignored: a blank (in _SKIP)
 }
 
 #: The keywords: ``WORD(?![\w*-])`` in the grammar (``ACTIVATE`` also refuses a ``!``).
@@ -108,10 +117,10 @@ _ARROWS = {"<": ("<=>", "IFFOP"), "=": ("=>", "IMPL"), "&": ("&=>", "AIMPL")}
 
 _RE = {name: re.compile(p, re.S) if name in ("QID", "STRING") else re.compile(p)
        for name, p in PATTERNS.items()}
-_SKIP = re.compile(r"(?:\s+|;[^\n]*)*")
-# where a blank or a comment may begin: ";" and what \s matches (str.isspace)
+_SKIP = re.compile(r"(?:\s+|;[^\n]*|\\[ \t]*(?:\r?\n|$))*")
+# where a blank or a comment may begin: ";", "\\" (a continued line) and what \s matches
 _BLANK_START = frozenset(
-    ";\x09\x0a\x0b\x0c\x0d\x1c\x1d\x1e\x1f \x85\xa0\u1680"
+    "\\;\x09\x0a\x0b\x0c\x0d\x1c\x1d\x1e\x1f \x85\xa0\u1680"
     "\u2000\u2001\u2002\u2003\u2004\u2005\u2006\u2007\u2008\u2009\u200a\u2028\u2029\u202f\u205f\u3000"
 )
 _WORD = _RE["ID"]
@@ -120,7 +129,7 @@ _LIMIT_DIGITS = re.compile(r"[0-9]+")
 
 _CONNECTIVES = frozenset({"AND", "OR", "NAND", "NOR", "XOR", "IFF"})
 WFF_FIRST = frozenset({
-    "ID", "DIGITID", "QID", "NUMBER", "STRING", "QVAR", "LPAR", "LBRACE", "TILDE",
+    "ID", "DIGITID", "QID", "NUMBER", "STRING", "QVAR", "WFFNAME", "LPAR", "LBRACE", "TILDE",
     "ANDOR", "THRESH", "ALL", "NEXISTS",
 }) | _CONNECTIVES
 _COMMAND_WORDS = frozenset({
@@ -149,7 +158,7 @@ class _Context:
 
     __slots__ = ("names", "keywords", "id", "loadfile", "answer", "listctx", "actbang",
                  "vimpl", "qid", "digitid", "answernum", "nimpl", "number", "qlimit",
-                 "qvar", "qq", "qmark", "string", "any_name")
+                 "qvar", "qq", "qmark", "string", "wffname", "any_name")
 
     def __init__(self, names: frozenset[str], any_name: bool = False) -> None:
         self.names = names
@@ -170,6 +179,7 @@ class _Context:
         self.qq = "QQ" in names
         self.qmark = "QMARK" in names
         self.string = "STRING" in names
+        self.wffname = "WFFNAME" in names
         self.any_name = any_name  # a word is a name, whatever it spells
 
 
@@ -254,7 +264,7 @@ class _Parse:
             value = text[pos:end]
         self.pos = end
         if self.line_mode:
-            if self.depth == 0 and text.find("\n", self.e, pos) >= 0:
+            if self.depth == 0 and line_ends(text, self.e, pos):
                 self.pending = (typ, value, pos, end)
                 self.line_mode = False
                 self.t, self.v, self.s = "EOL", "", self.e  # at the end of the last token
@@ -334,6 +344,10 @@ class _Parse:
             text, pos
         ):
             return "LISTASSERTEDCTX", end
+        if ctx.wffname and text.startswith("!", end) and word[:3].lower() == "wff" and (
+            _RE["WFFNAME"].match(text, pos)
+        ):
+            return "WFFNAME", end + 1
         if word == "activate" and text.startswith("!", end):
             if ctx.actbang:
                 return "ACTIVATEBANG", end + 1
@@ -591,16 +605,14 @@ class _Parse:
         self.emit(kind, term, start, slots=limits)
 
     def c_load(self, start: int) -> None:
-        kw, rest = self.v.split(None, 1)
-        quoted = rest.startswith('"')
-        path = rest[1:-1] if quoted else rest
+        kw, path, quoted, pause = load_parts(self.v)
         if not quoted and path.endswith(".") and len(path) > 1:
             path = path[:-1]  # `load file.` : the command's own full stop
         if not path:
             raise Unparsed
         self.advance(_CMD)
         self.cend()
-        self.emit(kw, None, start, arg=path)
+        self.emit(kw, None, start, name=pause, arg=path)
 
     def c_demo(self, start: int) -> None:
         self.advance(_CMD)
@@ -638,10 +650,13 @@ class _Parse:
             return left
         self.advance(_TERM)
         right = self.wff()
-        if isinstance(left, TermSet) or isinstance(right, TermSet) or left is right:
-            t = and_([entail([left], [right], "and"), entail([right], [left], "and")])
-        else:
-            t = thresh(1, 1, [left, right])
+        try:
+            if isinstance(left, TermSet) or isinstance(right, TermSet) or left is right:
+                t = and_([entail([left], [right], "and"), entail([right], [left], "and")])
+            else:
+                t = thresh(1, 1, [left, right])
+        except ValueError:  # {{}} <=> P
+            raise Unparsed from None
         self.built.append(t)
         return t
 
@@ -723,7 +738,12 @@ class _Parse:
             return string(unquote(value))
         if typ == "QVAR":
             self.advance(_AFTER)
+            if self.t == "LPAR":  # ?p(a): a query variable as the function symbol (Mode 1)
+                return self.application(value)
             return var(value)
+        if typ == "WFFNAME":  # wffi!, a wff's name as SNePS 2.8 prints it
+            self.advance(_AFTER)
+            return sym(value[:-1])
         if typ == "LPAR":
             self.advance(_TERM)
             t = self.wff()

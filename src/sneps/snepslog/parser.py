@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from sneps.terms import App, Term, Variable, parts, variables
+from sneps.terms import App, Term, Variable, parts, var, variables
 
 from .fast import Unparsed, parse_commands, parse_single
 from .lisp import attach_pairs, blank_escapes
@@ -147,6 +147,7 @@ _BINDERS = frozenset({"withall", "withsome"})  # acts whose first argument binds
 def free_query_variables(t: Term) -> set[Variable]:
     """The query variables (``?x``) of ``t`` that nothing in it binds.
 
+    A function symbol that is a query variable (``?p(a)``, Mode 1) is one too.
     A ``withall`` or ``withsome`` act binds the variables it names and those of its
     condition, in its variables, its condition and its act (not in its default act).
     """
@@ -163,7 +164,11 @@ def free_query_variables(t: Term) -> set[Variable]:
             if u.name.startswith("?") and u not in bound:
                 free.add(u)
             continue
-        if isinstance(u, App) and u.functor in _BINDERS and len(u.args) >= 2:
+        if isinstance(u, App) and u.functor.startswith("?"):  # ?p(a): Mode 1
+            f = var(u.functor)
+            if f not in bound:
+                free.add(f)
+        elif isinstance(u, App) and u.functor in _BINDERS and len(u.args) >= 2:
             inner = bound | set(variables(u.args[0])) | set(variables(u.args[1]))
             stack.extend((a, inner) for a in u.args[:3])
             stack.extend((a, bound) for a in u.args[3:])
@@ -177,8 +182,9 @@ def _refuse_free_query_variables(st: State, term: Term, start: int, end: int) ->
     free = {v.name for v in free_query_variables(term)}
     if not free:
         return
-    tok = next(
-        (q for q in st.qvars if q.value in free and start <= (q.start_pos or 0) < end), None
+    tok = min(
+        (q for q in st.qvars if q.value in free and start <= (q.start_pos or 0) < end),
+        key=lambda q: q.start_pos or 0, default=None,
     )
     name = tok.value if tok is not None else min(free)
     message = (f"{name} is a query variable: a told wff may not contain one "

@@ -13,7 +13,7 @@ from lark.lark import PostLex
 from sneps.errors import SnepslogSyntaxError
 from sneps.terms import Term
 
-from .common import MAX_COUNT_DIGITS, brief, count_value, unquote
+from .common import MAX_COUNT_DIGITS, brief, count_value, line_ends, unquote
 
 __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Track", "state"]
 
@@ -130,7 +130,7 @@ class Track(PostLex):
                 if (
                     depth == 0
                     and prev is not None
-                    and (tok.line or 0) > (prev.end_line or prev.line or 0)
+                    and line_ends(st.text, prev.end_pos or 0, tok.start_pos or 0)
                 ):
                     eol = Token.new_borrow_pos("EOL", "", prev)
                     st.last2, st.last1 = st.last1, eol
