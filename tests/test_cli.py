@@ -317,3 +317,22 @@ def test_the_prompt_names_its_source_alike_in_warnings_and_errors(
     err = capsys.readouterr().err.splitlines()
     assert err[0].startswith("<stdin>:1: warning: a Lisp read-eval-print loop")
     assert err[1].startswith("<stdin>:2:4: error: ")
+
+
+def test_at_the_prompt_a_line_ending_with_a_backslash_waits_for_the_next() -> None:
+    out = io.StringIO()
+    text = "Tall(Bob).\nlist-asserted-wffs \\\n  default-defaultct\nP(a). ; a note \\\nQ(b).\n"
+    assert repl(stdin=io.StringIO(text), out=out) == 0
+    printed = [x for x in out.getvalue().splitlines() if x.startswith("wff")]
+    assert printed == ["wff1!:  Tall(Bob)", "wff1!:  Tall(Bob)", "wff2!:  P(a)", "wff3!:  Q(b)"]
+
+
+@pytest.mark.parametrize("text", ["{{}} <=> P.\n", "P <=> {{}}.\n", "{{}} or {{}}.\n"])
+def test_a_connective_with_an_empty_side_is_refused_with_its_location_and_exit_2(
+    tmp_path: Path, text: str,
+) -> None:
+    f = write(tmp_path, "empty.snepslog", 'perform say("should not run")\n' + text)
+    out = run("run", f)
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.startswith(f"{f}:2:") and ": error: " in out.stderr
+    assert "Traceback" not in out.stderr

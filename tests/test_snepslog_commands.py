@@ -339,3 +339,22 @@ def test_demo_takes_a_pause_control_after_its_file(tmp_path: Path, pause: str) -
     kb = Run()
     lines = kb.printed(f"demo shown.snlog {pause}\nColor(?x, blue)?\n", str(tmp_path / "m.snlog"))
     assert lines == ["wff1!:  Color(sky, blue)"] * 2
+
+
+def test_a_query_variable_as_the_function_symbol_is_answered_through_rules() -> None:
+    kb = Run()
+    kb("all(x)(Man(x) => Mortal(x)).\nMan(Socrates).\nLikes(Socrates, Plato).")
+    assert kb.printed("?p(Socrates)?") == ["wff4!:  Mortal(Socrates)", "wff2!:  Man(Socrates)"]
+    assert kb.printed("askwh ?p(Socrates)") == ["{?p/Mortal}", "{?p/Man}"]
+    assert kb.printed("?r(Socrates, ?x)??") == ["wff3!:  Likes(Socrates, Plato)"]
+    # the questions, patterns, take no wff number
+    assert kb.printed("Tall(Plato).") == ["wff5!:  Tall(Plato)"]
+
+
+def test_a_query_variable_as_the_function_symbol_is_mode_1_only() -> None:
+    kb = Run()
+    kb("set-mode-2\nTall(Bob).")
+    records = kb("?p(Bob)?")
+    assert [r.message for r in records if r.type == "warning"] == [
+        "?p: a query variable as a function symbol is allowed in Mode 1 only (set-mode-1)"]
+    assert [r.answers for r in records if r.type == "answer"] == [[]]

@@ -48,17 +48,10 @@ def _same_as_lalr(text: str) -> bool:
     before = {"Old": 1}
     ref_arities = dict(before)
     ref = _lalr(text, ref_arities)
-    try:
-        ref_exc: Exception | None = None
+    try:  # any exception but a syntax error is a defect (a traceback to the user)
         public = parse(text, "t.snlog", dict(before))
     except SnepsError as exc:
         public = str(exc)  # type: ignore[assignment]
-    except Exception as exc:
-        ref_exc = exc
-    if ref_exc is not None:
-        with pytest.raises(type(ref_exc)):
-            parse_lalr(text, "t.snlog", dict(before))
-        return False
     assert public == ref
     if isinstance(ref, list):
         assert [c.built for c in public] == [c.built for c in ref]  # type: ignore[union-attr]
@@ -96,7 +89,7 @@ def test_the_fast_parser_knows_the_terminals_as_the_grammar_writes_them() -> Non
             for word in (m.group(1) or m.group(2)).split("|"):
                 keywords[word] = t.name
     assert keywords == fast.KEYWORDS
-    assert set(terminals) - {"WS", "COMMENT"} == fast._ALL_TERMINALS
+    assert set(terminals) - {"WS", "COMMENT"} == fast._ALL_TERMINALS  # CONT: a pattern too
     # lark's priorities: what the fast lexer tries first, it tries first
     prio = {name: terminals[name].priority for name in fast.PATTERNS}
     assert prio["LOADFILE"] > prio["ANSWER"] == prio["LISTASSERTEDCTX"] == prio["DIGITID"]
@@ -203,7 +196,8 @@ _WORDS = (
     "P Q x a c 1 2 -1 1.5 16R perform clearkb set-mode-3 t list-asserted-wffs define-frame "
     "br-mode auto set-context describe-context trace describe-terms undefine-frame ask askwh "
     "activate activate! demo attach-primaction and or nand iff andor thresh all nexists _ v "
-    "v=> => &=> 2=> <=> ( ) { } , . ! ? ?? ?x ?(1) ?(2~1) : ~ |q| \"s\" load~f.snlog ^ andy"
+    "v=> => &=> 2=> <=> ( ) { } , . ! ? ?? ?x ?(1) ?(2~1) : ~ |q| \"s\" load~f.snlog ^ andy "
+    "{{}} wff1! ?p( \\ demo~f.snlog~bv"
 ).split()
 _SEPARATORS = (" ", " ", "", "\n", "\t", " ;c\n")
 

@@ -12,6 +12,7 @@ from sneps.snepslog.parser import free_query_variables
 from sneps.terms import (
     All,
     AndOr,
+    App,
     Constant,
     Entail,
     NExists,
@@ -644,3 +645,84 @@ def test_identifiers_may_have_letters_of_any_alphabet(kb: Runner) -> None:
     kb("Stadt(München). Stadt(Zürich). Café(Zoë_2).")
     assert kb.ask("Stadt(?straße)?") == ["Stadt(München)", "Stadt(Zürich)"]
     assert kb.ask("Café(?x)?") == ["Café(Zoë_2)"]
+
+
+# ---------------------------------------------------------------- issue 15 (parser2)
+
+
+def _kinds(text: str) -> list[tuple[str, str | None, str | None, str | None, tuple[str, ...]]]:
+    return [(c.kind, None if c.term is None else str(c.term), c.name, c.arg, c.slots)
+            for c in parse(text, "t.snlog")]
+
+
+def test_a_backslash_ending_a_line_continues_the_command_on_the_next() -> None:
+    assert _kinds("trace inference \\\n  acting\nP(a).") == [
+        ("trace", None, None, None, ("inference", "acting")), ("assert", "P(a)", None, None, ())]
+    # a letter before a continued line end is not SNeBR's answer alone on its line
+    assert _kinds("a \\\n(b).") == [("assert", "a(b)", None, None, ())]
+    assert _kinds("load \\\n  f.snlog\nP.")[0] == ("load", None, None, "f.snlog", ())
+    with pytest.raises(SnepslogSyntaxError) as exc:  # a backslash elsewhere is still refused
+        parse("P(a) \\ Q.", "t.snlog")
+    assert (exc.value.line, exc.value.column) == (1, 6)
+
+
+def test_a_backslash_in_a_comment_does_not_continue_its_line() -> None:
+    assert _kinds("trace inference ; a note \\\nP(a).") == [
+        ("trace", None, None, None, ("inference",)), ("assert", "P(a)", None, None, ())]
+
+
+def test_a_wff_name_with_its_exclamation_mark_is_the_wff_name_where_a_term_can_be() -> None:
+    assert _kinds("Source({wff1!, WFF2!}, wff3! and P).") == [
+        ("assert", "Source({WFF2, wff1}, and{P, wff3})", None, None, ())]
+    assert _kinds("wff1!? wff2!. wff3!!") == [
+        ("ask", "wff1", None, None, ()), ("assert", "wff2", None, None, ()),
+        ("assert-forward", "wff3", None, None, ())]
+    # wffi! ending a command is still the command wffi!, and the next command follows
+    assert _kinds("wff1!\nand{P, Q}.") == [
+        ("assert-forward", "wff1", None, None, ()), ("assert", "and{P, Q}", None, None, ())]
+
+
+@pytest.mark.parametrize("pause", ["t", "b", "bv", "a", "av", "n"])
+def test_demo_reads_its_pause_control_after_its_file(pause: str) -> None:
+    assert _kinds(f"demo f.snlog {pause}.\nP.")[0] == ("demo", None, pause, "f.snlog", ())
+    assert _kinds(f'demo "a b.snlog" {pause}')[0] == ("demo", None, pause, "a b.snlog", ())
+    # a word that begins the next command is not a pause control
+    assert _kinds(f"demo f.snlog {pause}(x).") == [
+        ("demo", None, None, "f.snlog", ()), ("assert", f"{pause}(x)", None, None, ())]
+
+
+def test_a_query_variable_may_be_the_function_symbol_of_a_question_not_of_a_told_wff() -> None:
+    (c,) = parse("?p(Bob, ?x)?")
+    assert isinstance(c.term, App) and c.term.functor == "?p"
+    assert free_query_variables(c.term) == {var("?p"), var("?x")}
+    with pytest.raises(SnepslogSyntaxError) as exc:
+        parse("P(a).\n?p(Bob).", "t.snlog")
+    assert (exc.value.line, exc.value.column) == (2, 1)
+    assert exc.value.message.startswith("?p is a query variable")
+    (c,) = parse("perform withall(?p, ?p(a), say(?p))")  # bound by withall
+    assert c.kind == "perform"
+
+
+@pytest.mark.parametrize("text, column", [
+    ("{{}} <=> P.", 6), ("P <=> {{}}.", 3), ("{{}} or {{}}.", 6),
+])
+def test_a_connective_with_an_empty_side_is_refused_at_its_operator(text: str, column: int) -> None:
+    with pytest.raises(SnepslogSyntaxError) as exc:
+        parse(text, "t.snlog")
+    assert (exc.value.line, exc.value.column) == (1, column)
+    assert "an empty set is none" in exc.value.message
+
+
+def test_a_term_constructor_refusing_what_was_written_is_a_located_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.snepslog import builder, fast
+
+    def refuse(*args: object) -> Term:
+        raise ValueError("no such term")
+
+    monkeypatch.setattr(builder, "neg", refuse)  # (the fast parser then gives the text up)
+    monkeypatch.setattr(fast, "neg", refuse)
+    with pytest.raises(SnepslogSyntaxError) as exc:
+        parse("P.\n~Q(a).", "t.snlog")
+    assert exc.value.message == "no such term" and exc.value.line == 2

@@ -14,6 +14,7 @@ from .collector import release
 from .errors import SnepsError, internal_error, read_source
 from .session import Record, Session, entry_point_acts
 from .snepslog import Command
+from .snepslog.common import line_ends
 
 __all__ = ["main", "printer", "repl"]
 
@@ -202,6 +203,41 @@ class _Input:
         return answer.strip() or None
 
 
+def _complete(
+    parse_buffer: Callable[[], list[Command]], buffer: str, first: int
+) -> list[Command] | None:
+    """The prompt's commands, or None while they go on.
+
+    They go on when the input ends in the middle of a command, or when its last line ends
+    with a backslash.
+    """
+    try:
+        commands = parse_buffer()
+    except SnepsError as exc:
+        if "end of input" in exc.message:
+            return None
+        raise
+    return None if _continued(buffer, commands, first) else commands
+
+
+def _continued(buffer: str, commands: list[Command], first: int) -> bool:
+    """Whether the last line of ``buffer`` ends with a backslash that continues it.
+
+    ``buffer`` holds the input's lines from ``first`` on, and ``commands`` are parsed from
+    it: a command may go on on the next line.
+    """
+    if not buffer.endswith("\n") or not buffer.rstrip("\r\n").rstrip(" \t").endswith("\\"):
+        return False
+    end = 0
+    if commands:  # the end of the last command: a backslash after it, not in a comment
+        last = commands[-1]
+        lines = buffer.split("\n")
+        end = sum(len(x) + 1 for x in lines[: last.line - first]) + last.column - 1
+        end += len(last.text)
+    last_line = buffer.rfind("\n", 0, len(buffer.rstrip("\r\n"))) + 1
+    return not line_ends(buffer, max(end, last_line), len(buffer))
+
+
 def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
     jsonl: bool = False, trace: bool = False,
@@ -222,10 +258,13 @@ def repl(
         session.ask_user = src.ask
     buffer = ""
 
+    def first_line() -> int:
+        return src.lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
+
     def parse_buffer() -> list[Command]:
         # Parsed at its own lines of the input, so that errors and records say where.
-        first = src.lineno - buffer.count("\n") + (1 if buffer.endswith("\n") else 0)
-        return session.parse("\n" * (first - 1) + buffer, "<stdin>")
+        return session.parse("\n" * (first_line() - 1) + buffer, "<stdin>")
+
 
     while True:
         o.write(": " if not buffer else "  ")
@@ -248,12 +287,12 @@ def repl(
             buffer = ""
             continue
         try:
-            commands = parse_buffer()
+            commands = _complete(parse_buffer, buffer, first_line())
         except SnepsError as exc:
-            if "end of input" in exc.message:
-                continue
             sys.stderr.write(exc.format() + "\n")
             buffer = ""
+            continue
+        if commands is None:
             continue
         buffer = ""
         try:

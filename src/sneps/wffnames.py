@@ -85,6 +85,8 @@ class WffTable:
                     fv: frozenset[Term] = frozenset({u})
                 else:
                     fv = frozenset().union(*(free.get(p, frozenset()) for p in _parts_in_order(u)))
+                    if isinstance(u, App) and u.functor.startswith("?"):
+                        fv = fv | {u}  # ?p(a): its function symbol a query variable (Mode 1)
                     if isinstance(u, (All, NExists)):
                         fv = fv - frozenset(u.vars)
                 free[u] = fv

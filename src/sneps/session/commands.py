@@ -14,6 +14,7 @@ from ..snepslog.lisp import Form, blank_escapes
 from ..terms import Not, Term, parts
 from ..walks import variables
 from .acts import BUILTIN_ACTS
+from .functors import answers_with_functors, functor_variables, with_functors
 from .printing import describe
 from .record import Record
 
@@ -64,7 +65,10 @@ def _assert(s: Session, c: Command) -> None:
 @handles("ask", "ask-noinfer")
 def _ask(s: Session, c: Command) -> None:
     assert c.term is not None
-    answers = s.reasoner.ask(c.term, infer=(c.kind == "ask"))
+    if functor_variables(c.term):  # ?p(a)? (Mode 1)
+        answers = [a for a, _ in answers_with_functors(s, c.term, infer=(c.kind == "ask"))]
+    else:
+        answers = s.reasoner.ask(c.term, infer=(c.kind == "ask"))
     if s.settle():  # a contradiction met on the way: answer what holds after it
         answers = [a for a in answers if s.kb.believes(a)]
     s.answer(c, answers)
@@ -75,7 +79,12 @@ def _ask(s: Session, c: Command) -> None:
 def _ask_kind(s: Session, c: Command) -> None:
     assert c.term is not None
     term = c.term
-    answers = s.reasoner.ask(term)
+    functors: dict[Term, dict[str, str]] = {}
+    if functor_variables(term):  # ?p(a) (Mode 1): each answer with what ?p stands for
+        functors = dict(answers_with_functors(s, term))
+        answers = list(functors)
+    else:
+        answers = s.reasoner.ask(term)
     positive = [a for a in answers if not is_negation_of(a, term)]
     negative = [a for a in answers if is_negation_of(a, term)]
     if c.kind == "ask-pos":
@@ -84,13 +93,17 @@ def _ask_kind(s: Session, c: Command) -> None:
         s.answer(c, negative)
     else:
         chosen = positive if c.kind == "askwh" else negative
-        qvars = list(variables(term))
+        qvars = [str(v) for v in variables(term)]
+        named = functor_variables(term)
         subs: list[str] = []
         for a in sorted(chosen, key=s.newest_first):
             target = a.arg if c.kind == "askwhnot" and isinstance(a, Not) else a
-            m = match(term, target, {})
+            binding = functors.get(a, {})
+            m = match(with_functors(term, binding) if binding else term, target, {})
             if m is not None:
-                subs.append("{" + ", ".join(f"{v}/{m.get(v, v)}" for v in qvars) + "}")
+                got = {str(v): str(x) for v, x in m.items()} | binding
+                subs.append("{" + ", ".join(
+                    f"{v}/{got.get(v, v)}" for v in [*sorted(named), *qvars]) + "}")
         s.emit(Record("answer", c.line, s.file, query=c.text, answers=subs, lines=subs))
     s.executive.settle()
 

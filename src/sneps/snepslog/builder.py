@@ -71,15 +71,32 @@ _or = or_
 
 
 def _functor_variable(st: State, tok: Token, name: str) -> None:
-    """``?p(a)``: a function symbol that is a query variable (SNePS 2.8's Mode 1), noted as
-    the query variables are (a told wff may not have one free). As in SNePS 2.8, where a
-    query variable is a symbol whose name begins with ``?``, ``|?p|(a)`` is the same term."""
+    """``?p(a)``: a function symbol that is a query variable (SNePS 2.8's Mode 1).
+
+    Noted as the query variables are (a told wff may not have one free). As in SNePS 2.8,
+    where a query variable is a symbol whose name begins with ``?``, ``|?p|(a)`` is the same
+    term.
+    """
     if name.startswith("?"):
         st.qvars.append(tok if tok.type == "QVAR" else Token.new_borrow_pos("QVAR", name, tok))
 
 
 def _terms(children: list[Any]) -> list[Term]:
     return [c for c in children if isinstance(c, Term)]
+
+
+def _infix(build: Callable[[list[Term]], Term], c: list[Any]) -> Term:
+    """``P and Q ...``, ``P or Q ...``; refused at the first operator when nothing is in it.
+
+    As ``{{}} or {{}}``, every side an empty set.
+    """
+    try:
+        return build(_terms(c))
+    except ValueError:
+        op = next(t for t in c if isinstance(t, Token))
+        raise state().error_at(
+            op, f"{op.value} needs a wff on one side at least, and an empty set is none"
+        ) from None
 
 
 # --------------------------------------------------------------------------- builder
@@ -171,10 +188,10 @@ class Builder(CommandCallbacks):
         return neg(c[0])
 
     def and_infix(self, c: list[Any]) -> Term:
-        return _and(_terms(c))
+        return _infix(_and, c)
 
     def or_infix(self, c: list[Any]) -> Term:
-        return _or(_terms(c))
+        return _infix(_or, c)
 
     def entail_op(self, c: list[Any]) -> Term:
         left: Term = c[0]

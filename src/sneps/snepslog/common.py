@@ -43,9 +43,11 @@ _LOAD = re.compile(rf'(load|demo){_SEP}("[^"\n]*"|\S+?)(?:{_SEP}(bv|av|[tban]))?
 
 
 def load_parts(value: str) -> tuple[str, str, bool, str | None]:
-    """The parts of a ``LOADFILE`` token: ``load`` or ``demo``, the file as written,
-    whether it is quoted, and demo's pause control (``t``, ``b``, ``bv``, ``a``, ``av``,
-    ``n``) or ``None``."""
+    """The parts of a ``LOADFILE`` token.
+
+    ``load`` or ``demo``, the file (unquoted), whether it was quoted, and demo's pause
+    control (``t``, ``b``, ``bv``, ``a``, ``av``, ``n``) or ``None``.
+    """
     m = _LOAD.fullmatch(value)
     assert m is not None, value
     path = m.group(2)

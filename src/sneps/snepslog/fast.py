@@ -691,7 +691,10 @@ class _Parse:
         while self.t == "OR":
             self.advance(_TERM)
             items.append(self.conjunction())
-        t = or_(items)
+        try:
+            t = or_(items)
+        except ValueError:  # {{}} or {{}}
+            raise Unparsed from None
         self.built.append(t)
         return t
 
@@ -703,7 +706,10 @@ class _Parse:
         while self.t == "AND":
             self.advance(_TERM)
             items.append(self.unary())
-        t = and_(items)
+        try:
+            t = and_(items)
+        except ValueError:
+            raise Unparsed from None
         self.built.append(t)
         return t
 
@@ -736,14 +742,8 @@ class _Parse:
         if typ == "STRING":
             self.advance(_AFTER)
             return string(unquote(value))
-        if typ == "QVAR":
-            self.advance(_AFTER)
-            if self.t == "LPAR":  # ?p(a): a query variable as the function symbol (Mode 1)
-                return self.application(value)
-            return var(value)
-        if typ == "WFFNAME":  # wffi!, a wff's name as SNePS 2.8 prints it
-            self.advance(_AFTER)
-            return sym(value[:-1])
+        if typ == "QVAR" or typ == "WFFNAME":
+            return self.query_or_wff_name(typ, value)
         if typ == "LPAR":
             self.advance(_TERM)
             t = self.wff()
@@ -761,6 +761,15 @@ class _Parse:
         if typ == "NEXISTS":
             return self.nexists()
         raise Unparsed
+
+    def query_or_wff_name(self, typ: str, value: str) -> Term:
+        """``?x``, ``?p(a)`` (a query variable as the function symbol, Mode 1) or ``wffi!``."""
+        self.advance(_AFTER)
+        if typ == "WFFNAME":  # a wff's name as SNePS 2.8 prints it
+            return sym(value[:-1])
+        if self.t == "LPAR":
+            return self.application(value)
+        return var(value)
 
     def members(self) -> list[Term]:
         """``arg, arg, ... }``, the ``{`` taken."""

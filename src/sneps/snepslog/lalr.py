@@ -53,6 +53,12 @@ def _run(st: State, start: str) -> Any:
         return _lark().parse(st.text, start=start)
     except UnexpectedInput as exc:
         raise translate(st, exc, [t.name for t in _lark().terminals]) from None
+    except ValueError as exc:  # a term's constructor refused what was written (a defect):
+        # said at the token lexed last, never a traceback
+        tok = st.last1
+        if tok is None:  # pragma: no cover - a term is built from tokens
+            raise st.error(str(exc), 1, 1) from None
+        raise st.error_at(tok, str(exc)) from None
     finally:
         LOCAL.state = previous
 

@@ -1,0 +1,86 @@
+"""Questions whose function symbols are query variables: ``?p(Bob)?`` (SNePS 2.8's Mode 1).
+
+In Mode 1 SNePS 2.8 represents ``P(a)`` with the function symbol at an arc of its own, so a
+query variable may stand there: ``?p(Bob)?`` asks for every ``f(Bob)`` that holds, whatever
+``f``. The parser writes such a term as an application whose function symbol is the query
+variable's name (``?p``); the reasoner matches function symbols as they are, so the session
+asks the question once for each function symbol of the knowledge base that is used with
+that many arguments, and gathers the answers. Modes 2 and 3 do not allow it (the manual,
+``set-mode-2``).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Iterator
+from typing import TYPE_CHECKING
+
+from ..terms import App, Term, app, app0, parts
+from ..walks import rebuild
+
+if TYPE_CHECKING:
+    from .core import Session
+
+__all__ = ["answers_with_functors", "functor_variables", "with_functors"]
+
+
+def functor_variables(t: Term) -> dict[str, set[int]]:
+    """The function symbols of ``t`` that are query variables, each with its arities."""
+    found: dict[str, set[int]] = {}
+    for u in _walk([t]):
+        if isinstance(u, App) and u.functor.startswith("?"):
+            found.setdefault(u.functor, set()).add(len(u.args))
+    return found
+
+
+def answers_with_functors(
+    s: Session, term: Term, infer: bool = True
+) -> list[tuple[Term, dict[str, str]]]:
+    """The answers to ``term``, whose function symbols are query variables, each once.
+
+    Each with the function symbol each such variable stands for in it, in the reasoner's
+    order. Outside Mode 1 a warning, and no answer.
+    """
+    wanted = functor_variables(term)
+    if s.snepslog_mode != 1:
+        names = ", ".join(sorted(wanted))
+        s.warn(f"{names}: a query variable as a function symbol is allowed in Mode 1 only "
+               "(set-mode-1)")
+        return []
+    known: dict[int, set[str]] = {}
+    for u in _walk([*s.wff_table.terms, *s.kb.beliefs()]):
+        if isinstance(u, App) and not u.functor.startswith("?"):
+            known.setdefault(len(u.args), set()).add(u.functor)
+    order = sorted(wanted)
+    choices: list[list[str]] = []
+    for name in order:
+        fits = set.intersection(*(known.get(n, set()) for n in wanted[name]))
+        choices.append(sorted(fits))
+    found: dict[Term, dict[str, str]] = {}
+    for chosen in itertools.product(*choices):
+        binding = dict(zip(order, chosen, strict=True))
+        for a in s.reasoner.ask(with_functors(term, binding), infer=infer):
+            found.setdefault(a, binding)
+    return sorted(found.items(), key=lambda item: str(item[0]))
+
+
+def with_functors(t: Term, binding: dict[str, str]) -> Term:
+    """``t`` with each function symbol that is a query variable of ``binding`` replaced."""
+    if isinstance(t, App):
+        args = [with_functors(a, binding) for a in t.args]
+        functor = binding.get(t.functor, t.functor)
+        return app(functor, *args) if args else app0(functor)
+    return rebuild(t, lambda u: with_functors(u, binding))
+
+
+def _walk(terms: Iterable[Term]) -> Iterator[Term]:
+    """``terms`` and their parts at any depth, each once (iteratively)."""
+    seen: set[Term] = set()
+    stack = list(terms)
+    while stack:
+        u = stack.pop()
+        if u in seen:
+            continue
+        seen.add(u)
+        yield u
+        stack.extend(parts(u))
