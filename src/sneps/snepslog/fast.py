@@ -344,7 +344,7 @@ class _Parse:
             text, pos
         ):
             return "LISTASSERTEDCTX", end
-        if ctx.wffname and text.startswith("!", end) and word[:3].lower() == "wff" and (
+        if word[0] in "wW" and ctx.wffname and text.startswith("!", end) and (
             _RE["WFFNAME"].match(text, pos)
         ):
             return "WFFNAME", end + 1
