@@ -664,9 +664,7 @@ def test_a_backslash_ending_a_line_continues_the_command_on_the_next() -> None:
     with pytest.raises(SnepslogSyntaxError) as exc:  # a backslash elsewhere is still refused
         parse("P(a) \\ Q.", "t.snlog")
     assert (exc.value.line, exc.value.column) == (1, 6)
-
-
-def test_a_backslash_in_a_comment_does_not_continue_its_line() -> None:
+    # a backslash in a comment is the comment's: its line ends
     assert _kinds("trace inference ; a note \\\nP(a).") == [
         ("trace", None, None, None, ("inference",)), ("assert", "P(a)", None, None, ())]
 
