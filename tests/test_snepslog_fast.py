@@ -24,7 +24,7 @@ from lark import Lark
 
 from fuzz.snepslog import GRAMMAR, grammar_scripts, mutated_scripts, scripts
 from sneps.errors import SnepsError
-from sneps.snepslog import Command, fast, parse, parse_term
+from sneps.snepslog import Command, fast, lexer, parse, parse_term
 from sneps.snepslog.lalr import parse_lalr, parse_term_lalr
 from sneps.snepslog.parser import _parse_fast
 
@@ -77,9 +77,9 @@ def _parsed(pattern: str) -> str:
 def test_the_fast_parser_knows_the_terminals_as_the_grammar_writes_them() -> None:
     grammar = Lark(GRAMMAR.read_text("utf-8"), parser="lalr", start=["start", "single"])
     terminals = {t.name: t for t in grammar.terminals}
-    for name, pattern in fast.PATTERNS.items():  # lark writes \t and \n as the characters
+    for name, pattern in lexer.PATTERNS.items():  # lark writes \t and \n as the characters
         assert _parsed(terminals[name].pattern.value) == _parsed(pattern), name
-        assert fast._RE[name].flags & re.S == (re.S if "s" in terminals[name].pattern.flags
+        assert lexer._RE[name].flags & re.S == (re.S if "s" in terminals[name].pattern.flags
                                                else 0), name
     keywords: dict[str, str] = {}
     for t in grammar.terminals:
@@ -88,10 +88,10 @@ def test_the_fast_parser_knows_the_terminals_as_the_grammar_writes_them() -> Non
         if m:
             for word in (m.group(1) or m.group(2)).split("|"):
                 keywords[word] = t.name
-    assert keywords == fast.KEYWORDS
-    assert set(terminals) - {"WS", "COMMENT"} == fast._ALL_TERMINALS  # CONT: a pattern too
+    assert keywords == lexer.KEYWORDS
+    assert set(terminals) - {"WS", "COMMENT"} == lexer._ALL_TERMINALS  # CONT: a pattern too
     # lark's priorities: what the fast lexer tries first, it tries first
-    prio = {name: terminals[name].priority for name in fast.PATTERNS}
+    prio = {name: terminals[name].priority for name in lexer.PATTERNS}
     assert prio["LOADFILE"] > prio["ANSWER"] == prio["LISTASSERTEDCTX"] == prio["DIGITID"]
     assert prio["DIGITID"] > terminals["PERFORM"].priority > terminals["VIMPL"].priority
     assert terminals["VIMPL"].priority == prio["NIMPL"] > prio["ID"] == prio["NUMBER"]

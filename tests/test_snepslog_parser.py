@@ -714,13 +714,13 @@ def test_a_connective_with_an_empty_side_is_refused_at_its_operator(text: str, c
 def test_a_term_constructor_refusing_what_was_written_is_a_located_error(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    from sneps.snepslog import builder, fast
+    from sneps.snepslog import builder, wffs
 
     def refuse(*args: object) -> Term:
         raise ValueError("no such term")
 
     monkeypatch.setattr(builder, "neg", refuse)  # (the fast parser then gives the text up)
-    monkeypatch.setattr(fast, "neg", refuse)
+    monkeypatch.setattr(wffs, "neg", refuse)
     with pytest.raises(SnepslogSyntaxError) as exc:
         parse("P.\n~Q(a).", "t.snlog")
     assert exc.value.message == "no such term" and exc.value.line == 2
