@@ -54,8 +54,6 @@ from .wffs import WffReader
 __all__ = ["Parsed", "Unparsed", "parse_commands", "parse_single"]
 
 
-
-
 @dataclass(slots=True)
 class Parsed:
     """One command as read: what :class:`~sneps.snepslog.parser.Command` is made from."""

@@ -24,6 +24,7 @@ __all__ = ["COMMAND_FIRST", "KEYWORDS", "LINE_COMMANDS", "PATTERNS", "WFF_FIRST"
 class Unparsed(Exception):
     """The fast parser met something it does not expect: the LALR parser says what."""
 
+
 # ------------------------------------------------------------------ terminals
 # The patterns of snepslog.lark (tests/test_snepslog_fast.py checks them against it).
 
