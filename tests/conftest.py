@@ -109,3 +109,23 @@ def paraconsistent() -> Runner:
 def lex() -> Lexicon:
     """The agent's lexicon with the zones of Appendix A (one grammar for the whole run)."""
     return uxo_lexicon()
+
+
+@pytest.fixture(scope="session")
+def demo_modules() -> tuple[str, frozenset[str]]:
+    """What ``uxo demo gather --fast`` prints, and the modules it loaded, in a process of its own.
+
+    (One process for every test of what the demo does not load: a process costs about 0.4 s.)
+    """
+    code = (
+        "import runpy, sys\n"
+        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
+        "try:\n"
+        "    runpy.run_module('uxo', run_name='__main__')\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "sys.stderr.write('\\n' + ' '.join(sorted(sys.modules)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=60, check=True)
+    return done.stdout, frozenset(done.stderr.rsplit("\n", 1)[-1].split())

@@ -42,20 +42,12 @@ def test_the_shipped_verb_forms_cover_every_word_of_their_lexicon(lexicon: Path)
                          f"python -m sneps.english.make_forms {lexicon.relative_to(ROOT)}")
 
 
-def test_the_demo_runs_without_loading_lemminflect_or_numpy() -> None:
-    code = (
-        "import runpy, sys\n"
-        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
-        "try:\n"
-        "    runpy.run_module('uxo', run_name='__main__')\n"
-        "except SystemExit:\n"
-        "    pass\n"
-        "sys.stderr.write(repr(sorted(m for m in ('lemminflect', 'numpy') if m in sys.modules)))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          timeout=60, check=True)
-    assert "I am in Z1." in done.stdout
-    assert done.stderr.endswith("[]"), done.stderr
+def test_the_demo_runs_without_loading_lemminflect_or_numpy(
+    demo_modules: tuple[str, frozenset[str]],
+) -> None:
+    out, loaded = demo_modules
+    assert "I am in Z1." in out
+    assert not loaded.intersection(("lemminflect", "numpy"))
 
 
 def test_a_word_no_data_file_has_gets_its_forms_from_lemminflect() -> None:

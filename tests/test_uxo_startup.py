@@ -25,21 +25,13 @@ from uxo.mission import Mission, agent_knowledge
 from uxo.world import builtin_scenario, parse_scenario
 
 
-def test_a_run_off_a_terminal_imports_neither_rich_console_nor_the_sweep() -> None:
-    code = (
-        "import runpy, sys\n"
-        "sys.argv = ['uxo', 'demo', 'gather', '--fast']\n"
-        "try:\n"
-        "    runpy.run_module('uxo', run_name='__main__')\n"
-        "except SystemExit:\n"
-        "    pass\n"
-        "sys.stderr.write(repr(sorted(m for m in ('rich.console', 'uxo.sweep.command', "
-        "'multiprocessing', 'statistics', 'difflib') if m in sys.modules)))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          timeout=60, check=True)
-    assert "I am in Z1." in done.stdout
-    assert done.stderr.endswith("[]"), done.stderr
+def test_a_run_off_a_terminal_imports_neither_rich_console_nor_the_sweep(
+    demo_modules: tuple[str, frozenset[str]],
+) -> None:
+    out, loaded = demo_modules
+    assert "I am in Z1." in out
+    unwanted = ("rich.console", "uxo.sweep.command", "multiprocessing", "statistics", "difflib")
+    assert not loaded.intersection(unwanted)
 
 
 LINES = ["I am going to Z1.", "The robot is going to WORLD:Z1.",
