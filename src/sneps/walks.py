@@ -20,12 +20,13 @@ from .terms import (
     app,
     app0,
     neg,
+    parts,
     tset,
 )
 
 __all__ = [
     "act_name", "atom_of", "instantiator", "is_literal", "is_rule", "rebuild", "substitute",
-    "variables",
+    "subterms", "variables",
 ]
 
 
@@ -58,6 +59,19 @@ def act_name(t: Term) -> str:
 def atom_of(t: Term) -> Term:
     """The atom of a literal: ``P`` for both ``P`` and ``~P``."""
     return t.arg if isinstance(t, Not) else t
+
+
+def subterms(terms: Iterable[Term]) -> Iterator[Term]:
+    """``terms`` and every term inside them, at any depth, each once (an iterative walk)."""
+    seen: set[Term] = set()
+    stack = list(terms)
+    while stack:
+        u = stack.pop()
+        if u in seen:
+            continue
+        seen.add(u)
+        yield u
+        stack.extend(parts(u))
 
 
 def variables(t: Term) -> Iterator[Variable]:

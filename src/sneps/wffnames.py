@@ -26,9 +26,8 @@ from .terms import (
     TermSet,
     Thresh,
     Variable,
-    parts,
 )
-from .walks import rebuild
+from .walks import rebuild, subterms
 
 __all__ = ["WffTable", "WFF_NAME"]
 
@@ -107,7 +106,7 @@ class WffTable:
         """
         if t in self.number:
             return
-        inside = _subterms(t)
+        inside = set(subterms([t]))
         for u in written:
             if resolve:
                 u = self.resolve(u)
@@ -145,18 +144,6 @@ class WffTable:
             return None
         n = int(m.group(1))
         return self.terms[n - 1] if n <= len(self.terms) else None
-
-
-def _subterms(t: Term) -> set[Term]:
-    """``t`` and all its parts at any depth (an iterative walk)."""
-    seen: set[Term] = set()
-    stack = [t]
-    while stack:
-        u = stack.pop()
-        if u not in seen:
-            seen.add(u)
-            stack.extend(parts(u))
-    return seen
 
 
 def _parts_in_order(u: Term) -> list[Term]:

@@ -12,7 +12,7 @@ from ..matching import match
 from ..snepslog import Command
 from ..snepslog.lisp import Form, blank_escapes
 from ..terms import Not, Term, parts
-from ..walks import variables
+from ..walks import subterms, variables
 from .acts import BUILTIN_ACTS
 from .functors import answers_with_functors, functor_variables, with_functors
 from .printing import describe
@@ -389,14 +389,4 @@ def is_negation_of(a: Term, query: Term | None) -> bool:
 
 def dominates(q: Term, p: Term) -> bool:
     """Whether ``p`` is a part of ``q`` at some depth."""
-    stack = list(parts(q))
-    seen: set[Term] = set()
-    while stack:
-        u = stack.pop()
-        if u is p:
-            return True
-        if u in seen:
-            continue
-        seen.add(u)
-        stack.extend(parts(u))
-    return False
+    return any(u is p for u in subterms(parts(q)))

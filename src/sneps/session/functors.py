@@ -12,11 +12,10 @@ that many arguments, and gathers the answers. Modes 2 and 3 do not allow it (the
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
-from ..terms import App, Term, app, app0, parts
-from ..walks import rebuild
+from ..terms import App, Term, app, app0
+from ..walks import rebuild, subterms
 
 if TYPE_CHECKING:
     from .core import Session
@@ -27,7 +26,7 @@ __all__ = ["answers_with_functors", "functor_variables", "with_functors"]
 def functor_variables(t: Term) -> dict[str, set[int]]:
     """The function symbols of ``t`` that are query variables, each with its arities."""
     found: dict[str, set[int]] = {}
-    for u in _walk([t]):
+    for u in subterms([t]):
         if isinstance(u, App) and u.functor.startswith("?"):
             found.setdefault(u.functor, set()).add(len(u.args))
     return found
@@ -48,7 +47,7 @@ def answers_with_functors(
                "(set-mode-1)")
         return []
     known: dict[int, set[str]] = {}
-    for u in _walk([*s.wff_table.terms, *s.kb.beliefs()]):
+    for u in subterms([*s.wff_table.terms, *s.kb.beliefs()]):
         if isinstance(u, App) and not u.functor.startswith("?"):
             known.setdefault(len(u.args), set()).add(u.functor)
     order = sorted(wanted)
@@ -71,16 +70,3 @@ def with_functors(t: Term, binding: dict[str, str]) -> Term:
         functor = binding.get(t.functor, t.functor)
         return app(functor, *args) if args else app0(functor)
     return rebuild(t, lambda u: with_functors(u, binding))
-
-
-def _walk(terms: Iterable[Term]) -> Iterator[Term]:
-    """``terms`` and their parts at any depth, each once (iteratively)."""
-    seen: set[Term] = set()
-    stack = list(terms)
-    while stack:
-        u = stack.pop()
-        if u in seen:
-            continue
-        seen.add(u)
-        yield u
-        stack.extend(parts(u))
