@@ -22,6 +22,7 @@ one parser per process.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -30,6 +31,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from typing import Any
 
 __all__ = ["PHASES", "compiled_once", "main", "measure", "phases", "process", "section"]
@@ -103,6 +105,20 @@ def _demo_map() -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
             tuple(z.name for z in sc.zones))
 
 
+@contextlib.contextmanager
+def _cache_at(directory: str) -> Iterator[None]:
+    """The user's cache directory (``XDG_CACHE_HOME``) is ``directory`` while in the block."""
+    saved = os.environ.get("XDG_CACHE_HOME")
+    os.environ["XDG_CACHE_HOME"] = directory
+    try:
+        yield
+    finally:
+        if saved is None:
+            del os.environ["XDG_CACHE_HOME"]
+        else:
+            os.environ["XDG_CACHE_HOME"] = saved
+
+
 def _english(cold_cache: str) -> dict[str, Any]:
     """The first parse of new sentences, and the parser of a second map (cold and warm)."""
     from sneps.english import understand
@@ -118,31 +134,18 @@ def _english(cold_cache: str) -> dict[str, Any]:
         times.append(time.process_time() - t0)
     other = tuple(n.replace("Z", "Y") for n in names)
     other_roles = tuple((r, n.replace("Z", "Y")) for r, n in roles)
-    saved = os.environ.get("XDG_CACHE_HOME")
-    os.environ["XDG_CACHE_HOME"] = cold_cache  # a map never seen: nothing in the cache
-    try:
+    with _cache_at(cold_cache):  # a map never seen: nothing in the cache
         t0 = time.process_time()
         understand("Clear the field.", _lexicon_for(other_roles, other))
         cold = time.process_time() - t0
-    finally:
-        if saved is None:
-            del os.environ["XDG_CACHE_HOME"]
-        else:
-            os.environ["XDG_CACHE_HOME"] = saved
     from sneps.english import grammar
     from uxo.mission import load_lexicon
 
     grammar._LARKS.clear()  # the same map in a new process: its compiled grammar cached
-    os.environ["XDG_CACHE_HOME"] = cold_cache
-    try:
+    with _cache_at(cold_cache):
         t0 = time.process_time()
         understand("Clear the field.", load_lexicon().with_names(dict(other_roles), other))
         warm = time.process_time() - t0
-    finally:
-        if saved is None:
-            del os.environ["XDG_CACHE_HOME"]
-        else:
-            os.environ["XDG_CACHE_HOME"] = saved
     return {"sentence_median": statistics.median(times), "sentence_max": max(times),
             "sentences": len(times), "second_map_new": cold, "second_map_seen": warm}
 

@@ -66,16 +66,10 @@ def _run(st: State, start: str) -> Any:
 def parse_lalr(
     text: str, file: str | None = None, arities: dict[str, int] | None = None
 ) -> list[Command]:
-    """Parse a SNePSLOG text into its commands, in order.
+    """:func:`sneps.snepslog.parse` by lark's LALR(1) parser of ``snepslog.lark``.
 
-    ``file`` names the text in error messages. ``arities`` maps function names to their
-    number of arguments, as declared by ``define-frame``: an application with another
-    number of arguments is an error. The ``define-frame`` commands of ``text`` add to it,
-    and the dictionary passed in is updated with them when, and only when, the whole text
-    parses, so a caller keeps one dictionary across files and commands.
-
-    Raises :class:`~sneps.errors.SnepslogSyntaxError` for the first problem of the text;
-    nothing of a text with a problem is returned.
+    The same arguments, result and errors; this is the parser whose words for a problem
+    are the reference (``parse`` hands it what the fast parser gives up on).
     """
     blanked, escapes = blank_escapes(text)
     st = State(blanked, file, arities)
