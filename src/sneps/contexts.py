@@ -43,12 +43,14 @@ class Contexts(OriginSets):
         self.contexts: dict[str, dict[Term, None]] = {DEFAULT_CONTEXT: self.hypotheses}
         self.current_context = DEFAULT_CONTEXT
         self._mask = 0
+        self._gained = []
         self._dormant: dict[Term, list[Justification]] = {}  # derived, not holding here
 
     def _clear_contexts(self) -> None:
         self.contexts = {DEFAULT_CONTEXT: self.hypotheses}
         self.current_context = DEFAULT_CONTEXT
         self._mask = 0
+        self._gained.clear()
         self._dormant.clear()
 
     def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
@@ -102,9 +104,7 @@ class Contexts(OriginSets):
         seeds = [p for p in ps if p in self.hypotheses]
         for p in seeds:
             del self.hypotheses[p]
-            own = self._own.get(p)
-            if own is not None:
-                self._mask &= ~own
+            self._context_lost(p)
         return self._filter(seeds)
 
     def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:
@@ -114,10 +114,20 @@ class Contexts(OriginSets):
         """
         if self._lazy:
             self._force()
-        ctx = self.mask_of(hypotheses)
-        if p in self._bit and ctx >> self._bit[p] & 1:
+        hs = dict.fromkeys(hypotheses)
+        if p in hs:
             return True
-        return any(m & ctx == m for _, m in self._origins.get(p, ()))
+        keys = hs.keys()
+        mask = None
+        for _, m in self._origins.get(p, ()):
+            if type(m) is int:
+                if mask is None:
+                    mask = self._context_mask(hs)
+                if m & mask == m:
+                    return True
+            elif keys >= m:  # type: ignore[operator]
+                return True
+        return False
 
     def beliefs_in(self, name: str) -> list[Term]:
         """The propositions asserted in the context ``name`` (``list-asserted-wffs NAME``).
@@ -147,7 +157,8 @@ class Contexts(OriginSets):
         self.contexts[name] = hs
         self.current_context = name
         self.hypotheses = hs
-        self._mask = self.mask_of(hs)
+        self._mask = self._context_mask(hs)
+        self._gained.clear()
         self._filter([h for h in old if h not in hs])
         for h in hs:
             if h not in old and h not in self.derived:
@@ -160,7 +171,7 @@ class Contexts(OriginSets):
         Withdraw what no longer holds (downstream of them, no origin set within the
         context), keeping it dormant.
         """
-        ctx = self._mask
+        holds = self._holds
         order: list[Term] = []
         seen: set[Term] = set()
         stack = list(seeds)
@@ -176,7 +187,7 @@ class Contexts(OriginSets):
             if d in self.hypotheses:
                 continue
             if d in self.derived:
-                if any(m & ctx == m for _, m in self._origins.get(d, ())):
+                if any(holds(m) for _, m in self._origins.get(d, ())):
                     continue
                 self._dormant[d] = self.derived.pop(d)
             elif d not in seeds:
@@ -191,8 +202,8 @@ class Contexts(OriginSets):
 
     def _revive(self) -> None:
         """Dormant beliefs with an origin set within the current context hold again."""
-        ctx = self._mask
-        back = [d for d in self._dormant if any(m & ctx == m for _, m in self._origins.get(d, ()))]
+        holds = self._holds
+        back = [d for d in self._dormant if any(holds(m) for _, m in self._origins.get(d, ()))]
         for d in back:
             self.derived[d] = self._dormant.pop(d)
         for d in back:

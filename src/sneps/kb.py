@@ -10,8 +10,8 @@ A proposition is believed when it is a hypothesis or has a justification whose p
 all believed. Withdrawing a hypothesis (:meth:`KnowledgeBase.unassert`) withdraws every
 belief that has no other well-founded support, and nothing else: the knowledge base keeps,
 for each belief, the derived beliefs whose justifications use it, and re-examines only those
-(a justification-based truth maintenance system). Each belief's supports (origin sets, as
-bit masks) are kept by :mod:`sneps.origins`; the contexts hypotheses live in by
+(a justification-based truth maintenance system). Each belief's supports (origin sets) are
+kept by :mod:`sneps.origins`; the contexts hypotheses live in by
 :mod:`sneps.contexts`; the keys of the indexes are :mod:`sneps.keys`'s.
 
 Literals (atoms and negated atoms) are indexed by predicate and by each ground argument, so
@@ -238,13 +238,11 @@ class KnowledgeBase(Contexts):
         was = self.believes(p)
         self.hypotheses[p] = None
         self.order_told(p)
-        own = self._own.get(p)
-        if own is not None:
-            self._mask |= own  # (else p has its bit, and the mask gains it, when first used)
+        self._context_gained(p)  # (the context's mask gains p's bit, if it has one)
         if not was:
             self._became_believed(p)
         if self._dependents.get(p):
-            self._propagate(p, [self._own_mask(p)])  # what rests on p now rests on p itself too
+            self._propagate(p, [self._own_set(p)])  # what rests on p now rests on p itself too
         if self._dormant:
             if self._lazy:
                 self._force()
@@ -297,9 +295,7 @@ class KnowledgeBase(Contexts):
         if self._lazy:
             self._force()
         del self.hypotheses[p]
-        own = self._own.get(p)
-        if own is not None:
-            self._mask &= ~own
+        self._context_lost(p)
         if self._well_founded({p}, p):
             return []
         return self._withdraw({p})

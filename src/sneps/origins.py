@@ -1,14 +1,26 @@
-"""Supports and origin sets: the hypotheses each belief rests on, as bit masks.
+"""Supports and origin sets: the hypotheses each belief rests on.
 
 As SNePS 2.8 does, every belief keeps its *supports*: an origin tag (``hyp`` told, ``der``
 derived, ``ext`` extended by belief revision) and an *origin set*, the hypotheses it rests
 on. A derivation's origin sets are the unions of its premises' (one per combination, the
 minimal ones kept, at most :data:`MAX_ORIGIN_SETS`), computed when the justification is
-added and passed on to what depends on it when a belief gains a support. Origin sets are bit
-masks over the hypotheses (each gets a bit when first used in one, so that the masks are only
-as wide as the hypotheses derivations used), so a union is one ``|`` and "holds in this
-context" one ``&``. :class:`OriginSets` is the part of
-:class:`~sneps.kb.KnowledgeBase` that keeps them.
+added and passed on to what depends on it when a belief gains a support.
+:class:`OriginSets` is the part of :class:`~sneps.kb.KnowledgeBase` that keeps them.
+
+An origin set (:data:`Origin`) is kept in the cheaper of two forms, chosen by its contents
+alone (so that equal sets have the same form):
+
+- a frozenset of the hypotheses themselves, when it has at most :data:`SMALL` of them, or
+  when they are sparse among the hypotheses that have bits;
+- a bit mask, when it is larger and its members' bits are dense (its width at most
+  :data:`DENSE` bits per member): a chain of N rules has sets of 1, 2, ... N rules, N^2/2
+  members in all, which masks hold in N^2/16 bytes where frozensets would take some 30
+  bytes a member.
+
+A hypothesis gets a bit only when it first enters a mask, so a set's cost (memory, and the
+time of a union or of "holds in this context") is in proportion to its own size, never to
+the number of hypotheses told before its members. (With a mask for every set, one bit per
+hypothesis, the memory of N premises with a rule grew as N^2: 2 GB for 100,000.)
 """
 
 from __future__ import annotations
@@ -21,11 +33,14 @@ from .terms import Term
 if TYPE_CHECKING:
     from .kb import Justification
 
-__all__ = ["MAX_ORIGIN_SETS", "OriginSets", "Support"]
+__all__ = ["DENSE", "MAX_ORIGIN_SETS", "SMALL", "Origin", "OriginSets", "Support"]
 
 Support = tuple[str, frozenset[Term]]
+Origin = int | frozenset[Term]  # an origin set: a frozenset of hypotheses, or a bit mask
 
 MAX_ORIGIN_SETS = 16  # origin sets kept per belief (the first minimal ones found)
+SMALL = 8  # an origin set of at most this many hypotheses is a frozenset
+DENSE = 64  # a larger one is a mask when it is at most this many bits wide per member
 
 
 class OriginSets:
@@ -37,30 +52,33 @@ class OriginSets:
     hypotheses: dict[Term, None]  # the current context's, in the order told
     derived: dict[Term, list[Justification]]
     _dependents: dict[Term, dict[Term, None]]
-    _mask: int  # the current context's hypotheses, as a mask
+    _mask: int  # the current context's hypotheses that have bits, as a mask
+    _gained: list[int]  # bits of the current context's not folded into _mask yet
 
     def _init_origins(self) -> None:
-        # Each hypothesis (of any context) has a bit; a derived belief's origin sets are
-        # masks of those bits, with their tags, in the order found.
-        # A hypothesis gets its bit when first needed (in an origin set, a context's mask),
-        # so that the masks are as narrow as the hypotheses actually used; ``_rank`` is the
-        # order hypotheses were first told (or put in a context), for ties.
+        # The hypotheses that are in some mask have a bit (``_bit``; ``_by_bit`` the other
+        # way), given in the order they first entered one; ``_rank`` is the order hypotheses
+        # were first told (or put in a context), for ties. A derived belief's origin sets are
+        # kept with their tags, in the order found.
         self._bit: dict[Term, int] = {}
-        self._own: dict[Term, int] = {}  # 1 << its bit, for each hypothesis with one
         self._by_bit: list[Term] = []
         self._rank: dict[Term, int] = {}
-        self._origins: dict[Term, list[tuple[str, int]]] = {}
+        self._origins: dict[Term, list[tuple[str, Origin]]] = {}
         # Origin sets not computed yet (see _defer): p -> (tag, rule, premise, whether the
         # premise counts as a hypothesis), in the order derived.
         self._lazy: dict[Term, tuple[str, Term, Term, bool]] = {}
+        # Deferred origin sets already read (see _force_one): p -> (its entry in _lazy, set).
+        self._early: dict[Term, tuple[tuple[str, Term, Term, bool], Origin]] = {}
 
     def _clear_origins(self) -> None:
         self._bit.clear()
-        self._own.clear()
         self._by_bit.clear()
         self._rank.clear()
         self._origins.clear()
         self._lazy.clear()
+        self._early.clear()
+
+    # ------------------------------------------------------------------ reading
 
     def origin_sets(self, p: Term) -> list[Support]:
         """The supports of ``p``.
@@ -69,23 +87,38 @@ class OriginSets:
         | "ext", origin set)`` of its derivations, in the order found (SNePS 2.8's support
         set, printed ``{<hyp,{wff1}>}`` in expert mode).
         """
-        if self._lazy:
-            self._force()
         out: list[Support] = []
         if p in self.hypotheses:
             out.append(("hyp", frozenset((p,))))
-        for tag, m in self._origins.get(p, ()):
+        for tag, m in self._read(p):
             out.append((tag, self.hypotheses_of(m)))
         return out
 
-    def hypotheses_of(self, mask: int) -> frozenset[Term]:
-        """The hypotheses whose bits are in ``mask``."""
-        out: list[Term] = []
-        while mask:
-            low = mask & -mask
-            out.append(self._by_bit[low.bit_length() - 1])
-            mask ^= low
-        return frozenset(out)
+    def hypotheses_of(self, m: Origin) -> frozenset[Term]:
+        """The hypotheses of the origin set ``m``."""
+        if type(m) is not int:
+            return m  # type: ignore[return-value]
+        by_bit = self._by_bit
+        return frozenset(by_bit[b] for b in _bits(m))
+
+    def holding_origin_sets(self, p: Term) -> list[Origin]:
+        """The origin sets of ``p`` that hold in the current context.
+
+        ``{p}`` first when it is a hypothesis here.
+        """
+        out: list[Origin] = [frozenset((p,))] if p in self.hypotheses else []
+        found = self._read(p)
+        if found:
+            holds = self._holds
+            out.extend(m for _, m in found if holds(m))
+        return out
+
+    def _read(self, p: Term) -> list[tuple[str, Origin]]:
+        """The origin sets of ``p`` with their tags (a deferred one computed, kept deferred)."""
+        entry = self._lazy.get(p)
+        if entry is not None:
+            return [(entry[0], self._force_one(p))]
+        return self._origins.get(p, [])
 
     def supported_by(self, h: Term) -> list[Term]:
         """What the hypothesis ``h`` supports in the current context.
@@ -98,24 +131,15 @@ class OriginSets:
             return []
         if self._lazy:
             self._force()
-        bit = self._own.get(h, 0)  # (none: nothing was derived from it)
-        ctx = self._mask
+        bit = self._bit.get(h)
+        holds = self._holds
         out = [h]
         for p, sets in self._origins.items():
-            if p in self.derived and p is not h and any(m & bit and m & ctx == m for _, m in sets):
+            if p in self.derived and p is not h and any(
+                ((bit is not None and m >> bit & 1) if type(m) is int else h in m)  # type: ignore[operator]
+                and holds(m) for _, m in sets
+            ):
                 out.append(p)
-        return out
-
-    def origin_masks(self, p: Term) -> list[int]:
-        """The origin sets of ``p`` that hold in the current context, as masks.
-
-        ``p``'s own bit first when it is a hypothesis here.
-        """
-        if self._lazy:
-            self._force()
-        out = [self._own_mask(p)] if p in self.hypotheses else []
-        ctx = self._mask
-        out.extend(m for _, m in self._origins.get(p, ()) if m & ctx == m)
         return out
 
     def order_told(self, p: Term) -> int:
@@ -125,42 +149,139 @@ class OriginSets:
             rank = self._rank[p] = len(self._rank)
         return rank
 
-    def mask_of(self, ps: Iterable[Term]) -> int:
-        """The mask of hypotheses ``ps`` (each given a bit if it has none yet)."""
-        m = 0
-        for q in ps:
-            m |= 1 << self._bit_of(q)
-        return m
+    def union(self, a: Origin, b: Origin) -> Origin:
+        """The union of two origin sets."""
+        if type(a) is int:
+            if type(b) is int:
+                return self._check(a | b)
+            return self._widen(a, b)  # type: ignore[arg-type]
+        if type(b) is int:
+            return self._widen(b, a)  # type: ignore[arg-type]
+        s: frozenset[Term] = a | b  # type: ignore[operator,assignment]
+        return s if len(s) <= SMALL else self._pack(s)
+
+    def within(self, a: Origin, b: Origin) -> bool:
+        """Is the origin set ``a`` a subset of ``b``?"""
+        if type(a) is int:
+            if type(b) is int:
+                return a & b == a
+            return self.hypotheses_of(a) <= b  # type: ignore[operator]
+        if type(b) is int:
+            bits = self._bit
+            for t in a:  # type: ignore[union-attr]
+                x = bits.get(t)
+                if x is None or not b >> x & 1:
+                    return False
+            return True
+        return a <= b  # type: ignore[operator]
+
+    def origin_set_bytes(self) -> int:
+        """The memory the origin sets take: their objects' sizes, in bytes (for benchmarks)."""
+        from sys import getsizeof
+
+        if self._lazy:
+            self._force()
+        return sum(getsizeof(m) for sets in self._origins.values() for _, m in sets)
+
+    # ------------------------------------------------------------------ the context
+
+    def _holds(self, m: Origin) -> bool:
+        """Does the origin set ``m`` hold in the current context (a subset of it)?"""
+        if type(m) is int:
+            return m & self._ctx_mask() == m
+        return self.hypotheses.keys() >= m  # type: ignore[operator]
+
+    def _ctx_mask(self) -> int:
+        """The current context's hypotheses that have bits, as a mask."""
+        if self._gained:
+            self._mask |= _mask_from(self._gained)
+            self._gained.clear()
+        return self._mask
+
+    def _context_gained(self, p: Term) -> None:
+        """``p`` became a hypothesis of the current context."""
+        bit = self._bit.get(p)
+        if bit is not None:
+            self._gained.append(bit)
+
+    def _context_lost(self, p: Term) -> None:
+        """``p`` is no longer a hypothesis of the current context."""
+        bit = self._bit.get(p)
+        if bit is not None and self._ctx_mask() >> bit & 1:
+            self._mask ^= 1 << bit
+
+    def _context_mask(self, hs: Iterable[Term]) -> int:
+        """The mask of the hypotheses ``hs`` that have bits."""
+        bits = self._bit
+        return _mask_from([bits[h] for h in hs if h in bits])
+
+    # ------------------------------------------------------------------ building
+
+    def _own_set(self, p: Term) -> Origin:
+        """The origin set of a hypothesis on its own: ``{p}``."""
+        return frozenset((p,))
 
     def _bit_of(self, p: Term) -> int:
         bit = self._bit.get(p)
         if bit is None:
             bit = self._bit[p] = len(self._by_bit)
-            own = self._own[p] = 1 << bit
             self._by_bit.append(p)
             if p in self.hypotheses:
-                self._mask |= own  # (the current context's mask gains it)
+                self._gained.append(bit)  # (the current context's mask gains it)
         return bit
 
-    def _own_mask(self, p: Term) -> int:
-        """``1 << p``'s bit (given one if it has none yet)."""
-        own = self._own.get(p)
-        if own is None:
-            self._bit_of(p)
-            own = self._own[p]
-        return own
+    def _pack(self, s: frozenset[Term]) -> Origin:
+        """The set ``s`` of more than :data:`SMALL` hypotheses as kept: a mask if dense."""
+        bits = self._bit
+        new = [t for t in s if t not in bits]
+        if new:
+            new.sort(key=self.order_told)
+            for t in new:
+                self._bit_of(t)
+        found = [bits[t] for t in s]
+        if max(found) >= DENSE * len(found):
+            return s
+        return _mask_from(found)
 
-    def _masks(self, t: Term) -> list[int]:
-        """Every origin set of ``t`` as a mask, its own bit first if it is a hypothesis here."""
+    def _check(self, m: int) -> Origin:
+        """The mask ``m`` as kept: itself if dense and large enough, else a frozenset."""
+        n = m.bit_count()
+        if n > SMALL and m.bit_length() <= DENSE * n:
+            return m
+        by_bit = self._by_bit
+        return frozenset(by_bit[b] for b in _bits(m))
+
+    def _widen(self, m: int, s: frozenset[Term]) -> Origin:
+        """The union of the mask ``m`` and the frozenset ``s``."""
+        if len(s) > SMALL:
+            return self._pack(self.hypotheses_of(m) | s)
+        bit_of = self._bit_of
+        for t in s:
+            m |= 1 << bit_of(t)
+        return self._check(m)
+
+    def _plus(self, m: Origin, t: Term) -> Origin:
+        """The origin set ``m`` with the hypothesis ``t``."""
+        if type(m) is int:
+            return self._check(m | 1 << self._bit_of(t))
+        if t in m:  # type: ignore[operator]
+            return m
+        s = m.union((t,))  # type: ignore[union-attr]
+        return s if len(s) <= SMALL else self._pack(s)
+
+    def _masks(self, t: Term) -> list[Origin]:
+        """Every origin set of ``t``, ``{t}`` first if it is a hypothesis here."""
         if t in self._lazy:
             self._force()
-        own = [self._own_mask(t)] if t in self.hypotheses else []
+        own: list[Origin] = [frozenset((t,))] if t in self.hypotheses else []
         found = self._origins.get(t)
         if found:
             own.extend(m for _, m in found)
         return own
 
-    def _combine(self, terms: tuple[Term, ...], fixed: Term | None, fixed_masks: int) -> list[int]:
+    def _combine(
+        self, terms: tuple[Term, ...], fixed: Term | None, fixed_masks: Origin
+    ) -> list[Origin]:
         """The origin sets of a derivation from ``terms``.
 
         One union per combination of their origin sets, the minimal ones, at most
@@ -171,42 +292,55 @@ class OriginSets:
         if lazy and any(t in lazy for t in terms):
             self._force()
         if fixed is None:  # the common case: every term has one origin set
-            one = 0
-            hyps, origins, own = self.hypotheses, self._origins, self._own
+            singles: list[Term] = []
+            sets: list[Origin] = []
+            hyps, origins = self.hypotheses, self._origins
             for t in terms:
                 found = origins.get(t)
                 if t in hyps:
                     if found:
                         break
-                    bit = own.get(t)
-                    one |= bit if bit is not None else self._own_mask(t)
+                    singles.append(t)
                 elif found is not None and len(found) == 1:
-                    one |= found[0][1]
+                    sets.append(found[0][1])
                 else:
                     break
             else:
+                first = frozenset(singles)
+                one: Origin = first if len(first) <= SMALL else self._pack(first)
+                for m in sets:
+                    one = self.union(one, m)
                 return [one]
-        acc = [0]
+        acc: list[Origin] = [frozenset()]
         for t in terms:
             ms = [fixed_masks] if t is fixed else self._masks(t)
             if not ms:
                 return []
             if len(ms) == 1 and len(acc) == 1:
-                acc[0] |= ms[0]
+                acc[0] = self.union(acc[0], ms[0])
                 continue
-            nxt: list[int] = []
+            nxt: list[Origin] = []
             for a in acc:
                 for m in ms:
-                    _keep_minimal(nxt, a | m)
+                    self._keep_minimal(nxt, self.union(a, m))
             acc = nxt[:MAX_ORIGIN_SETS]
         return acc
+
+    def _keep_minimal(self, sets: list[Origin], m: Origin) -> None:
+        """Add ``m`` to ``sets`` unless it has a subset there; drop its supersets."""
+        within = self.within
+        for h in sets:
+            if within(h, m):
+                return
+        sets[:] = [h for h in sets if not within(m, h)]
+        sets.append(m)
 
     def _defer(self, p: Term, tag: str, rule: Term, premise: Term) -> bool:
         """Defer the origin set of a first derivation of ``p`` from a rule and one premise.
 
         Both with one origin set: its one origin set is their union, computed when first needed
         (:meth:`_force`), not now. In a chain of N rules each step's set holds every rule before it:
-        O(N^2) bits built at every step for nothing, unless belief revision or a listing asks.
+        O(N^2) members built at every step for nothing, unless belief revision or a listing asks.
         Returns whether it was deferred (else the caller computes it).
         """
         hyps, origins, lazy = self.hypotheses, self._origins, self._lazy
@@ -232,15 +366,56 @@ class OriginSets:
         In the order derived, so each premise's is known before what rests on it. Called before
         anything reads or changes origin sets or the context's mask.
         """
-        lazy = self._lazy
+        lazy, early = self._lazy, self._early
         origins = self._origins
-        own = self._own_mask
-        for p, (tag, rule, premise, as_hyp) in lazy.items():
-            m = own(rule) | (own(premise) if as_hyp else origins[premise][0][1])
+        plus = self._plus
+        for p, entry in lazy.items():
+            tag, rule, premise, as_hyp = entry
+            known = early.get(p)
+            if known is not None and known[0] is entry:
+                m: Origin = known[1]  # (read before: see _force_one)
+            elif as_hyp:
+                m = frozenset((rule, premise))
+            else:
+                m = plus(origins[premise][0][1], rule)
             origins[p] = [(tag, m)]
         lazy.clear()
+        early.clear()
 
-    def _add_origins(self, p: Term, tag: str, masks: list[int]) -> list[int]:
+    def _force_one(self, p: Term) -> Origin:
+        """The deferred origin set of ``p``, computed with those of the premises it rests on.
+
+        For a reading: one belief's origin set costs the chain it rests on, not every deferred
+        one. They stay deferred (kept in ``_early``), so that :meth:`_force` adds every one to
+        ``_origins`` in the order derived, as if none had been read; what changes origin sets
+        forces them all first, so the premises' sets are the same then as now.
+        """
+        lazy, early = self._lazy, self._early
+        chain: list[Term] = []
+        q = p
+        while q in lazy and not (q in early and early[q][0] is lazy[q]):
+            chain.append(q)
+            _, _, premise, as_hyp = lazy[q]
+            if as_hyp:
+                break
+            q = premise
+        origins = self._origins
+        for q in reversed(chain):
+            entry = lazy[q]
+            _, rule, premise, as_hyp = entry
+            if as_hyp:
+                m: Origin = frozenset((rule, premise))
+            else:
+                known = early.get(premise)
+                if known is not None and known[0] is lazy.get(premise):
+                    base = known[1]
+                else:
+                    base = origins[premise][0][1]
+                m = self._plus(base, rule)
+            early[q] = (entry, m)
+        return early[p][1]
+
+    def _add_origins(self, p: Term, tag: str, masks: list[Origin]) -> list[Origin]:
         """Add origin sets to ``p``'s supports.
 
         Returns those that were new (not a superset of one it had).
@@ -253,17 +428,18 @@ class OriginSets:
         if have is None:
             self._origins[p] = [(tag, m) for m in masks]
             return masks
-        gained: list[int] = []
+        within = self.within
+        gained: list[Origin] = []
         for m in masks:
-            if any(h & m == h for _, h in have):
+            if any(within(h, m) for _, h in have):
                 continue
-            have[:] = [(t, h) for t, h in have if m & h != m]
+            have[:] = [(t, h) for t, h in have if not within(m, h)]
             if len(have) < MAX_ORIGIN_SETS:
                 have.append((tag, m))
                 gained.append(m)
         return gained
 
-    def _propagate(self, p: Term, gained: list[int]) -> None:
+    def _propagate(self, p: Term, gained: list[Origin]) -> None:
         """``p`` gained origin sets: pass them on to what was derived from it."""
         if self._lazy:
             self._force()
@@ -275,7 +451,7 @@ class OriginSets:
                     terms = j.terms()
                     if q not in terms:
                         continue
-                    new: list[int] = []
+                    new: list[Origin] = []
                     for m in masks:
                         new.extend(self._combine(terms, q, m))
                     more = self._add_origins(d, j.tag, new)
@@ -283,10 +459,23 @@ class OriginSets:
                         work.append((d, more))
 
 
-def _keep_minimal(masks: list[int], m: int) -> None:
-    """Add ``m`` to ``masks`` unless it has a subset there; drop its supersets."""
-    for h in masks:
-        if h & m == h:
-            return
-    masks[:] = [h for h in masks if m & h != m]
-    masks.append(m)
+def _bits(m: int) -> list[int]:
+    """The bits of the mask ``m``, lowest first (in time linear in its width)."""
+    s = bin(m)[:1:-1]  # (least significant first)
+    out: list[int] = []
+    i = s.find("1")
+    while i >= 0:
+        out.append(i)
+        i = s.find("1", i + 1)
+    return out
+
+
+def _mask_from(bits: Iterable[int]) -> int:
+    """The mask of these bits (in time linear in its width, not in bits times width)."""
+    bits = list(bits)
+    if not bits:
+        return 0
+    buf = bytearray((max(bits) >> 3) + 1)
+    for b in bits:
+        buf[b >> 3] |= 1 << (b & 7)
+    return int.from_bytes(buf, "little")

@@ -29,6 +29,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from .kb import Justification, KnowledgeBase, Support
+from .origins import Origin
 from .terms import AndOr, App, Constant, Not, Term, app, built_complement, neg, var
 
 __all__ = [
@@ -158,15 +159,16 @@ class BeliefRevision:
     def contradiction(self, p: Term, against: Term) -> Contradiction:
         """The contradiction between ``p`` and ``against``, both holding, with its nogoods."""
         kb = self.kb
-        masks: list[int] = []
-        for a in kb.origin_masks(p):
-            for b in kb.origin_masks(against):
-                m = a | b
-                if any(h & m == h for h in masks):
+        within = kb.within
+        sets: list[Origin] = []
+        for a in kb.holding_origin_sets(p):
+            for b in kb.holding_origin_sets(against):
+                m = kb.union(a, b)
+                if any(within(h, m) for h in sets):
                     continue
-                masks = [h for h in masks if m & h != m]
-                masks.append(m)
-        nogoods = tuple(tuple(sorted(kb.hypotheses_of(m), key=kb.order_told)) for m in masks)
+                sets = [h for h in sets if not within(m, h)]
+                sets.append(m)
+        nogoods = tuple(tuple(sorted(kb.hypotheses_of(m), key=kb.order_told)) for m in sets)
         return Contradiction(
             p, against, tuple(kb.origin_sets(p)), tuple(kb.origin_sets(against)), nogoods
         )
