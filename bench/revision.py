@@ -5,11 +5,25 @@ every ``G(ai)`` derived from them; then ``~G(a5000)`` is told. SNeBR recognises 
 contradiction, finds its nogood (``{F(a5000), the rule, ~G(a5000)}``), orders its hypotheses
 (``null-order``, and ``explicit``, which asks ``IsLessEntrenched`` of each pair by inference),
 removes the culprit with what rested on it, and believes its negation. The time is that of
-``settle()``: detection is a listener, nothing is walked. Run with ``python -m bench revision``.
+``settle()``: detection is a listener, nothing is walked. Every run must meet the goal: the
+median and the slowest of :data:`RUNS` are printed, and the verdict is the slowest's.
+
+The memory rows hold N premises ``F(ai)`` with the rule, their N origin sets forced (as belief
+revision or a listing forces them), for N = 10,000, 30,000 and 100,000, each in a process of
+its own: the origin sets' own bytes per premise (deterministic), the growth of the process's
+maximum resident set, and the CPU time to compute them. All three must grow linearly with N:
+origin sets as masks over one bit per hypothesis made them grow as N^2 (59 MB at 10,000,
+238 MB at 30,000). Run with ``python -m bench revision``.
 """
 
 from __future__ import annotations
 
+import gc
+import json
+import resource
+import statistics
+import subprocess
+import sys
 import time
 
 from sneps.inference import Reasoner
@@ -19,21 +33,24 @@ from sneps.terms import app, neg, sym
 
 N = 10_000
 GOAL_MS = 50.0
+RUNS = 5
+PREMISES = (10_000, 30_000, 100_000)  # the memory rows
+BYTES_PER_PREMISE = 400  # the origin sets' own bytes allowed per premise, at any N
 
 
-def setup(order: str) -> tuple[Reasoner, BeliefRevision]:
+def setup(order: str, n: int = N) -> tuple[Reasoner, BeliefRevision]:
     """A reasoner with many hypotheses and a rule, and its belief revision."""
     r = Reasoner()
     br = BeliefRevision(r.kb, holds=r.holds, ask=r.ask, mode="auto", tie_mode="auto", order=order)
     rule = parse_term("all(x)(F(x) => G(x))")
-    for i in range(N):
+    for i in range(n):
         r.kb.assert_hypothesis(app("F", sym(f"a{i}")))
     r.tell(rule, forward=True)
     return r, br
 
 
 def once(order: str, rule_least: bool = False) -> tuple[float, float]:
-    """(ms to find the culprit, ms for the whole revision) for one contradiction."""
+    """(CPU ms to find the culprit, CPU ms for the whole revision) for one contradiction."""
     r, br = setup(order)
     bad = neg(app("G", sym(f"a{N // 2}")))
     if rule_least:  # the rule goes, and with it the 10,000 beliefs derived from it
@@ -46,29 +63,69 @@ def once(order: str, rule_least: bool = False) -> tuple[float, float]:
     spent: list[float] = []
 
     def timed(name: str, ps: object) -> list[object]:
-        t = time.perf_counter()
+        t = time.process_time()
         out = removing(name, ps)  # type: ignore[arg-type]
-        spent.append(time.perf_counter() - t)
+        spent.append(time.process_time() - t)
         return out  # type: ignore[return-value]
 
     kb.remove_from_context = timed  # type: ignore[assignment,method-assign]
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     done = br.settle()
-    total = time.perf_counter() - t0
+    total = time.process_time() - t0
     assert len(done) == 1 and len(done[0].culprits) == 1
     return (total - sum(spent)) * 1000, total * 1000
 
 
+def forced(n: int) -> dict[str, float]:
+    """N premises and the rule, their origin sets forced: bytes, max RSS growth, CPU ms."""
+    r, _ = setup("null-order", n)
+    gc.collect()
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    t0 = time.process_time()
+    r.kb.holds_in(app("G", sym("a0")), ())  # (forces every origin set, as a listing does)
+    cpu = time.process_time() - t0
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    scale = 1024 if sys.platform != "darwin" else 1  # (ru_maxrss: KiB on Linux, bytes on macOS)
+    return {"n": n, "bytes": r.kb.origin_set_bytes(), "rss_mb": (after - before) * scale / 2**20,
+            "cpu_ms": cpu * 1000}
+
+
+def forced_apart(n: int) -> dict[str, float]:
+    """:func:`forced` in a process of its own (so that its maximum resident set is its own)."""
+    done = subprocess.run([sys.executable, "-m", "bench.revision", "forced", str(n)],
+                          capture_output=True, text=True, check=True)
+    row: dict[str, float] = json.loads(done.stdout)
+    return row
+
+
 def main() -> None:
-    """Time each entrenchment order's revision and print the figures."""
-    print(f"Belief revision: a culprit among {N:,} hypotheses (goal: under {GOAL_MS:.0f} ms)")
+    """Time each entrenchment order's revision, measure the forced origin sets, print both."""
+    print(f"Belief revision: a culprit among {N:,} hypotheses (goal: under {GOAL_MS:.0f} ms"
+          f" in every run; CPU, median and slowest of {RUNS})")
     for order, rule_least, what in (
         ("null-order", False, "culprit F(a5000), 1 belief withdrawn"),
         ("explicit", False, "culprit F(a5000), 1 belief withdrawn"),
         ("explicit", True, "culprit the rule, 10,000 beliefs withdrawn"),
     ):
-        runs = [once(order, rule_least) for _ in range(3)]
-        find, total = min(f for f, _ in runs), min(t for _, t in runs)
-        verdict = "ok" if find < GOAL_MS else "SLOW"
-        print(f"  set-order {order:<10} culprit found {find:7.2f} ms {verdict:<4}"
-              f" revised (withdrawals included) {total:8.2f} ms  ({what})")
+        runs = [once(order, rule_least) for _ in range(RUNS)]
+        finds, totals = [f for f, _ in runs], [t for _, t in runs]
+        verdict = "ok" if max(finds) < GOAL_MS else "SLOW"
+        print(f"  set-order {order:<10} culprit found {statistics.median(finds):6.2f} ms"
+              f" (slowest {max(finds):6.2f}) {verdict:<4} revised (withdrawals included)"
+              f" {statistics.median(totals):7.2f} ms (slowest {max(totals):7.2f})  ({what})")
+    print("Origin sets of N premises with a rule, forced (each N in a process of its own;"
+          f" goal: linear, at most {BYTES_PER_PREMISE} bytes a premise)")
+    for n in PREMISES:
+        row = forced_apart(n)
+        per = row["bytes"] / n
+        verdict = "ok" if per <= BYTES_PER_PREMISE else "GROWS"
+        print(f"  N = {n:>7,}  origin sets {row['bytes'] / 2**20:7.2f} MiB ({per:5.0f} B a premise)"
+              f" {verdict:<5} max RSS +{row['rss_mb']:7.1f} MiB  computed in"
+              f" {row['cpu_ms']:7.1f} ms CPU ({row['cpu_ms'] * 1000 / n:4.2f} us a premise)")
+
+
+if __name__ == "__main__":
+    if sys.argv[1:2] == ["forced"]:
+        print(json.dumps(forced(int(sys.argv[2]))))
+    else:
+        main()

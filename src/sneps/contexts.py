@@ -171,7 +171,7 @@ class Contexts(OriginSets):
         Withdraw what no longer holds (downstream of them, no origin set within the
         context), keeping it dormant.
         """
-        holds = self._holds
+        holding = self._holding
         order: list[Term] = []
         seen: set[Term] = set()
         stack = list(seeds)
@@ -187,7 +187,7 @@ class Contexts(OriginSets):
             if d in self.hypotheses:
                 continue
             if d in self.derived:
-                if any(holds(m) for _, m in self._origins.get(d, ())):
+                if holding(d):
                     continue
                 self._dormant[d] = self.derived.pop(d)
             elif d not in seeds:
@@ -202,8 +202,8 @@ class Contexts(OriginSets):
 
     def _revive(self) -> None:
         """Dormant beliefs with an origin set within the current context hold again."""
-        holds = self._holds
-        back = [d for d in self._dormant if any(holds(m) for _, m in self._origins.get(d, ()))]
+        holding = self._holding
+        back = [d for d in self._dormant if holding(d)]
         for d in back:
             self.derived[d] = self._dormant.pop(d)
         for d in back:

@@ -352,11 +352,6 @@ class KnowledgeBase(Contexts):
         self._force()
         super().set_context(name)
 
-    def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
-        """Remove ``ps`` from the context ``name`` (deferred origin sets computed first)."""
-        self._force()
-        return super().remove_from_context(name, ps)
-
     def holds_in(self, p: Term, hypotheses: Iterable[Term]) -> bool:
         """Does ``p`` hold given ``hypotheses`` (deferred origin sets computed first)?"""
         self._force()

@@ -120,6 +120,13 @@ class OriginSets:
             return [(entry[0], self._force_one(p))]
         return self._origins.get(p, [])
 
+    def _holding(self, p: Term) -> bool:
+        """Does one of the origin sets of ``p`` (a derived one) hold in the current context?"""
+        if p in self._lazy:
+            return self._holds(self._force_one(p))
+        holds = self._holds
+        return any(holds(m) for _, m in self._origins.get(p, ()))
+
     def supported_by(self, h: Term) -> list[Term]:
         """What the hypothesis ``h`` supports in the current context.
 
