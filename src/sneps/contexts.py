@@ -172,6 +172,7 @@ class Contexts(OriginSets):
         context), keeping it dormant.
         """
         holding = self._holding
+        walked: dict[Term, bool] = {}
         order: list[Term] = []
         seen: set[Term] = set()
         stack = list(seeds)
@@ -187,7 +188,7 @@ class Contexts(OriginSets):
             if d in self.hypotheses:
                 continue
             if d in self.derived:
-                if holding(d):
+                if holding(d, walked):
                     continue
                 self._dormant[d] = self.derived.pop(d)
             elif d not in seeds:
@@ -203,7 +204,8 @@ class Contexts(OriginSets):
     def _revive(self) -> None:
         """Dormant beliefs with an origin set within the current context hold again."""
         holding = self._holding
-        back = [d for d in self._dormant if holding(d)]
+        walked: dict[Term, bool] = {}
+        back = [d for d in self._dormant if holding(d, walked)]
         for d in back:
             self.derived[d] = self._dormant.pop(d)
         for d in back:

@@ -120,12 +120,46 @@ class OriginSets:
             return [(entry[0], self._force_one(p))]
         return self._origins.get(p, [])
 
-    def _holding(self, p: Term) -> bool:
-        """Does one of the origin sets of ``p`` (a derived one) hold in the current context?"""
-        if p in self._lazy:
-            return self._holds(self._force_one(p))
-        holds = self._holds
-        return any(holds(m) for _, m in self._origins.get(p, ()))
+    def _holding(self, p: Term, seen: dict[Term, bool]) -> bool:
+        """Does one of the origin sets of ``p`` (a derived one) hold in the current context?
+
+        A deferred one is its rule with its premise's set: it holds when each rule down its
+        chain is a hypothesis here and so is the chain's base, which is asked without building
+        any set. ``seen`` keeps the answers for the deferred beliefs walked (a walk's answer is
+        the same for every belief on it), so that asking of every belief of a chain of N rules
+        walks it once, not N^2/2 steps.
+        """
+        lazy = self._lazy
+        if p not in lazy:
+            holds = self._holds
+            return any(holds(m) for _, m in self._origins.get(p, ()))
+        hyps, early = self.hypotheses, self._early
+        walked: list[Term] = []
+        q = p
+        while True:
+            answer = seen.get(q)
+            if answer is not None:
+                break
+            entry = lazy.get(q)
+            if entry is None:  # (the base: a premise whose one origin set is computed)
+                answer = self._holds(self._origins[q][0][1])
+                break
+            known = early.get(q)
+            if known is not None and known[0] is entry:
+                answer = self._holds(known[1])
+                break
+            walked.append(q)
+            _, rule, premise, as_hyp = entry
+            if rule not in hyps:
+                answer = False
+                break
+            if as_hyp:
+                answer = premise in hyps
+                break
+            q = premise
+        for w in walked:
+            seen[w] = answer
+        return answer
 
     def supported_by(self, h: Term) -> list[Term]:
         """What the hypothesis ``h`` supports in the current context.
