@@ -10,10 +10,12 @@ median and the slowest of :data:`RUNS` are printed, and the verdict is the slowe
 
 The memory rows hold N premises ``F(ai)`` with the rule, their N origin sets forced (as belief
 revision or a listing forces them), for N = 10,000, 30,000 and 100,000, each in a process of
-its own: the origin sets' own bytes per premise (deterministic), the growth of the process's
-maximum resident set, and the CPU time to compute them. All three must grow linearly with N:
-origin sets as masks over one bit per hypothesis made them grow as N^2 (59 MB at 10,000,
-238 MB at 30,000). Run with ``python -m bench revision``.
+its own: the origin sets' own bytes per premise (deterministic), the process's maximum
+resident set (and its growth while forcing), and the CPU time to compute them. All three
+must grow linearly with N: origin sets as masks over one bit per hypothesis made them grow
+as N^2 (59 MB at 10,000, 238 MB at 30,000). A last row forces the origin sets of a chain of
+10,000 rules, the case where masks are cheaper (N^2/2 members in all). Run with
+``python -m bench revision``.
 """
 
 from __future__ import annotations
@@ -29,13 +31,14 @@ import time
 from sneps.inference import Reasoner
 from sneps.snebr import BeliefRevision
 from sneps.snepslog import parse_term
-from sneps.terms import app, neg, sym
+from sneps.terms import Term, app, entail, forall, neg, sym, var
 
 N = 10_000
 GOAL_MS = 50.0
 RUNS = 5
 PREMISES = (10_000, 30_000, 100_000)  # the memory rows
 BYTES_PER_PREMISE = 400  # the origin sets' own bytes allowed per premise, at any N
+CHAIN = 10_000  # the rules of the chain whose origin sets are forced (dense masks)
 
 
 def setup(order: str, n: int = N) -> tuple[Reasoner, BeliefRevision]:
@@ -77,22 +80,52 @@ def once(order: str, rule_least: bool = False) -> tuple[float, float]:
 
 
 def forced(n: int) -> dict[str, float]:
-    """N premises and the rule, their origin sets forced: bytes, max RSS growth, CPU ms."""
+    """N premises and the rule, their origin sets forced (see :func:`measured`)."""
     r, _ = setup("null-order", n)
+    return measured(r, app("G", sym("a0")), n)
+
+
+def forced_chain(n: int) -> dict[str, float]:
+    """A chain of N rules forward-chained, its origin sets (1, 2, ... N rules) forced."""
+    x = var("x")
+    r = Reasoner()
+    for i in range(1, n + 1):
+        r.tell(forall([x], entail([app(f"P{i}", x)], [app(f"P{i + 1}", x)])))
+    r.tell(app("P1", sym("a")), forward=True)
+    return measured(r, app(f"P{n + 1}", sym("a")), n)
+
+
+def measured(r: Reasoner, p: Term, n: int) -> dict[str, float]:
+    """Force the origin sets of ``r``'s beliefs: their bytes, max RSS (and growth), CPU ms."""
     gc.collect()
-    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    before = max_rss_mb()
     t0 = time.process_time()
-    r.kb.holds_in(app("G", sym("a0")), ())  # (forces every origin set, as a listing does)
+    r.kb.holds_in(p, ())  # (forces every origin set, as a listing does)
     cpu = time.process_time() - t0
-    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    scale = 1024 if sys.platform != "darwin" else 1  # (ru_maxrss: KiB on Linux, bytes on macOS)
-    return {"n": n, "bytes": r.kb.origin_set_bytes(), "rss_mb": (after - before) * scale / 2**20,
+    after = max_rss_mb()
+    return {"n": n, "bytes": r.kb.origin_set_bytes(), "rss_mb": after, "grew_mb": after - before,
             "cpu_ms": cpu * 1000}
 
 
-def forced_apart(n: int) -> dict[str, float]:
-    """:func:`forced` in a process of its own (so that its maximum resident set is its own)."""
-    done = subprocess.run([sys.executable, "-m", "bench.revision", "forced", str(n)],
+def max_rss_mb() -> float:
+    """This process's maximum resident set so far, in MiB.
+
+    Linux's ``VmHWM``: ``ru_maxrss`` survives ``exec``, so a child would report its parent's.
+    """
+    try:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    scale = 1 if sys.platform == "darwin" else 1024  # (ru_maxrss: bytes on macOS, else KiB)
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * scale / 2**20
+
+
+def forced_apart(n: int, what: str = "forced") -> dict[str, float]:
+    """:func:`forced` (or ``forced_chain``) in a process of its own (its own max RSS)."""
+    done = subprocess.run([sys.executable, "-m", "bench.revision", what, str(n)],
                           capture_output=True, text=True, check=True)
     row: dict[str, float] = json.loads(done.stdout)
     return row
@@ -119,13 +152,20 @@ def main() -> None:
         row = forced_apart(n)
         per = row["bytes"] / n
         verdict = "ok" if per <= BYTES_PER_PREMISE else "GROWS"
-        print(f"  N = {n:>7,}  origin sets {row['bytes'] / 2**20:7.2f} MiB ({per:5.0f} B a premise)"
-              f" {verdict:<5} max RSS +{row['rss_mb']:7.1f} MiB  computed in"
-              f" {row['cpu_ms']:7.1f} ms CPU ({row['cpu_ms'] * 1000 / n:4.2f} us a premise)")
+        print(f"  N = {n:>7,}  origin sets {row['bytes'] / 2**20:6.2f} MiB ({per:4.0f} B a premise)"
+              f" {verdict:<5} max RSS {row['rss_mb']:6.1f} MiB (+{row['grew_mb']:5.1f})"
+              f"  computed in {row['cpu_ms']:6.1f} ms CPU ({row['cpu_ms'] * 1000 / n:4.2f} us a"
+              " premise)")
+    row = forced_apart(CHAIN, "forced_chain")
+    print(f"  a chain of {CHAIN:,} rules (sets of 1 to {CHAIN:,} rules, as dense masks):"
+          f" {row['bytes'] / 2**20:6.2f} MiB, max RSS {row['rss_mb']:6.1f} MiB"
+          f" (+{row['grew_mb']:5.1f}), computed in {row['cpu_ms']:6.1f} ms CPU")
 
 
 if __name__ == "__main__":
     if sys.argv[1:2] == ["forced"]:
         print(json.dumps(forced(int(sys.argv[2]))))
+    elif sys.argv[1:2] == ["forced_chain"]:
+        print(json.dumps(forced_chain(int(sys.argv[2]))))
     else:
         main()

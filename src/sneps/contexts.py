@@ -114,7 +114,7 @@ class Contexts(OriginSets):
         """
         if self._lazy:
             self._force()
-        hs = dict.fromkeys(hypotheses)
+        hs = hypotheses if isinstance(hypotheses, dict) else dict.fromkeys(hypotheses)
         if p in hs:
             return True
         keys = hs.keys()

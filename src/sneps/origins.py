@@ -172,16 +172,19 @@ class OriginSets:
             return []
         if self._lazy:
             self._force()
-        bit = self._bit.get(h)
-        holds = self._holds
+        has, holds = self._has, self._holds
         out = [h]
         for p, sets in self._origins.items():
-            if p in self.derived and p is not h and any(
-                ((bit is not None and m >> bit & 1) if type(m) is int else h in m)  # type: ignore[operator]
-                and holds(m) for _, m in sets
-            ):
+            if p in self.derived and p is not h and any(has(m, h) and holds(m) for _, m in sets):
                 out.append(p)
         return out
+
+    def _has(self, m: Origin, h: Term) -> bool:
+        """Is the hypothesis ``h`` in the origin set ``m``?"""
+        if type(m) is int:
+            bit = self._bit.get(h)
+            return bit is not None and bool(m >> bit & 1)
+        return h in m  # type: ignore[operator]
 
     def order_told(self, p: Term) -> int:
         """The rank of ``p`` among the hypotheses, in the order first told (for sorting)."""
