@@ -8,7 +8,7 @@ added and passed on to what depends on it when a belief gains a support.
 :class:`OriginSets` is the part of :class:`~sneps.kb.KnowledgeBase` that keeps them.
 
 An origin set (:data:`Origin`) is kept in the cheaper of two forms, chosen by its contents
-alone (so that equal sets have the same form):
+and its members' bits, which never change (so that equal sets have the same form):
 
 - a frozenset of the hypotheses themselves, when it has at most :data:`SMALL` of them, or
   when they are sparse among the hypotheses that have bits;
