@@ -37,6 +37,7 @@ from .matching import (
     match_subsets,
     unify,
 )
+from .replay import Situation, Watch, watched_matches
 from .rules import Rule, compile_rule, conjunction_of
 from .terms import (
     App,
@@ -120,6 +121,7 @@ class Reasoner(Introduction):
         self._depths: dict[Term, int] = {}
         self._tallied: dict[Term, list[Tally]] = {}  # the tallies each belief counts in
         self._answers: dict[Term, _Cached] = {}
+        self._situations: dict[Term, list[Situation]] = {}  # (sneps.replay)
         self._activations: dict[Term, Activation] = {}
         self._asked: set[Term] = set()  # questions and goals met once (see _again)
         self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
@@ -326,12 +328,14 @@ class Reasoner(Introduction):
         self.kb.clear_inferences()
         self._warned.clear()
         self._answers.clear()
+        self._situations.clear()
 
     def clearkb(self) -> None:
         """Forget everything."""
         self.kb.clear()
         self._warned.clear()
         self._answers.clear()
+        self._situations.clear()
 
     # ------------------------------------------------------------------ belief events
 
@@ -407,7 +411,17 @@ class Reasoner(Introduction):
 
 
     def _backward(self, goal: Term) -> frozenset[ChangeKey]:
-        """Backward inference for ``goal``; returns the change keys it depended on."""
+        """Backward inference for ``goal``; returns the change keys it depended on.
+
+        In a situation seen before for this question (:mod:`sneps.replay`), what the
+        inference did then is done again.
+        """
+        kb = self.kb
+        if kb.watched is not None:
+            kb.watched.append(None)  # (an inference within one watched: that one is spoiled)
+        for sit in reversed(self._situations.get(goal, ())):
+            if watched_matches(kb, sit, self._rules_version) and self._replay(sit):
+                return sit.relevant
         outer = (self._agenda, self._forward, self._query)
         q = Query(self)
         self._agenda = deque()
@@ -418,24 +432,52 @@ class Reasoner(Introduction):
         # cost a third of a 10,000-rule chain, rescanning the activations as they grew).
         collecting = gc.isenabled()
         gc.disable()
+        watch: Watch | None = None
         try:
-            relevant = self._activate(q, goal)
+            relevant, again = self._activate(q, goal)
             rules_version = self._rules_version
+            if again:  # (asked before: worth watching, to replay it)
+                watch = Watch(kb, relevant, rules_version, len(self._warned))
             if self._wonder_listeners:
                 for goals in list(q.goals_by_key.values()):  # (in activation order)
                     for g in goals:
                         self._wonder(g)
+                if watch is not None:
+                    watch.check()
             self._drain(q)
         finally:
             self._agenda, self._forward, self._query = outer
+            if watch is not None:
+                watch.stop()
             if collecting:
                 gc.enable()
         if self._rules_version != rules_version or q.grew:  # rules or goals came during it
             relevant = relevant_keys(q)
+        elif watch is not None:
+            watch.keep(self._situations, goal, q, len(self._warned))
         return relevant
 
-    def _activate(self, q: Query, goal: Term) -> frozenset[ChangeKey]:
-        """Activate the rules relevant to ``goal`` in ``q``.
+    def _replay(self, sit: Situation) -> bool:
+        """Do again what backward inference did in ``sit``; False when it cannot be."""
+        kb = self.kb
+        outer = (self._agenda, self._forward, self._query)
+        self._agenda, self._forward, self._query = deque(), False, None
+        try:
+            if self._wonder_listeners:
+                version = kb.version
+                for g in sit.wondered:
+                    self._wonder(g)
+                if kb.version != version and kb.contents(sit.keys) != sit.before:
+                    return False  # (a listener changed the situation: infer; wondered once)
+            add = kb.add_derived
+            for p, why in sit.derived:
+                add(p, why)
+        finally:
+            self._agenda, self._forward, self._query = outer
+        return True
+
+    def _activate(self, q: Query, goal: Term) -> tuple[frozenset[ChangeKey], bool]:
+        """Activate the rules relevant to ``goal`` in ``q``; the keys, and if it was remembered.
 
         Which rules, with which bindings, depends only on the rules: it is remembered per
         goal until they change.
@@ -454,18 +496,18 @@ class Reasoner(Introduction):
             for sw in found.sideways:
                 q.add_sideways(sw)
             q.fresh = list(found.sideways)
-            return found.relevant
+            return found.relevant, True
         q.activate_goal(goal)
         relevant = relevant_keys(q)
         if not self._again(key, self._activations):
-            return relevant
+            return relevant, False
         self._activations[key] = Activation(
             self._rules_version, frozenset(q.goals),
             {k: tuple(v) for k, v in q.goals_by_key.items()},
             {r: frozenset(a) for r, a in q.activations.items()}, tuple(q.pending), relevant,
             tuple(q.fresh),
         )
-        return relevant
+        return relevant, False
 
     def _again(self, key: Term, cache: dict[Term, Any]) -> bool:
         """Is it worth remembering something about ``key`` in ``cache``.

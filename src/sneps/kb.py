@@ -93,6 +93,10 @@ class KnowledgeBase(Contexts):
         self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
+        # What a derivation does, while the reasoner watches one (a list): each (p, why) given
+        # to add_derived, in order; None for any other change (the trace is then spoiled).
+        self.watched: list[tuple[Term, Justification] | None] | None = None
+        self._contents: dict[ChangeKey, tuple[int, tuple[Term, ...]]] = {}
         self._init_origins()  # supports (sneps.origins)
         self._init_contexts()  # contexts (sneps.contexts)
 
@@ -226,6 +230,31 @@ class KnowledgeBase(Contexts):
                     break
         return best
 
+    def contents(self, keys: Iterable[ChangeKey]) -> tuple[tuple[Term, ...], ...]:
+        """The believed literals counted under each of ``keys`` (:func:`change_keys`).
+
+        For each key, those of either sign, each sign in the order they came: what an
+        inference that reads only literals under these keys sees of the knowledge base.
+        (Each key's are remembered until a literal under it changes.)
+        """
+        out = []
+        memo, changed, version = self._contents, self.changed, self.version
+        for k in keys:
+            known = memo.get(k)
+            if known is None or changed.get(k, 0) > known[0]:
+                known = memo[k] = (version, self._under(k))
+            out.append(known[1])
+        return tuple(out)
+
+    def _under(self, k: ChangeKey) -> tuple[Term, ...]:
+        n = int(k[1])
+        found: list[Term] = []
+        for negated in (False, True):
+            bucket = self._by_key.get((negated, k[0], n))
+            if bucket:
+                found.extend(bucket if len(k) == 2 else (p for p in bucket if k in change_keys(p)))
+        return tuple(found)
+
     # ------------------------------------------------------------------ changes
 
     def assert_hypothesis(self, p: Term) -> bool:
@@ -233,6 +262,8 @@ class KnowledgeBase(Contexts):
 
         Returns True when ``p`` was not believed before.
         """
+        if self.watched is not None:
+            self.watched.append(None)
         if p in self.hypotheses:
             return False
         was = self.believes(p)
@@ -253,6 +284,8 @@ class KnowledgeBase(Contexts):
 
     def add_derived(self, p: Term, why: Justification) -> bool:
         """Record that ``p`` follows by ``why``. Returns True when ``p`` is newly believed."""
+        if self.watched is not None:
+            self.watched.append((p, why))
         derived = self.derived
         was = p in self.hypotheses or p in derived
         js = derived.get(p)
@@ -292,6 +325,8 @@ class KnowledgeBase(Contexts):
         Returns every proposition that stopped being believed because of it (``p`` first),
         in the order they were withdrawn.
         """
+        if self.watched is not None:
+            self.watched.append(None)
         if p not in self.hypotheses:
             return []
         if self._lazy:
@@ -310,6 +345,8 @@ class KnowledgeBase(Contexts):
         Returns the forgotten ones (the members of told set arguments among them: they are
         derived again when asked).
         """
+        if self.watched is not None:
+            self.watched.append(None)
         gone = [p for p in self.derived if p not in self.hypotheses]
         self.derived.clear()
         self._dependents.clear()
@@ -325,6 +362,8 @@ class KnowledgeBase(Contexts):
 
     def clear(self) -> None:
         """Forget everything (``clearkb``)."""
+        if self.watched is not None:
+            self.watched.append(None)
         everything = list(self.beliefs())
         self.hypotheses.clear()
         self._clear_contexts()
@@ -348,16 +387,19 @@ class KnowledgeBase(Contexts):
 
     def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
         """Define the context ``name`` (deferred origin sets computed first)."""
+        self._spoil()
         self._force()
         super().define_context(name, hypotheses)
 
     def set_context(self, name: str) -> None:
         """Make ``name`` the current context (deferred origin sets computed first)."""
+        self._spoil()
         self._force()
         super().set_context(name)
 
     def remove_from_context(self, name: str, ps: Iterable[Term]) -> list[Term]:
         """Remove ``ps`` from the context ``name`` (deferred origin sets computed first)."""
+        self._spoil()
         self._force()
         return super().remove_from_context(name, ps)
 
@@ -367,6 +409,11 @@ class KnowledgeBase(Contexts):
         return super().holds_in(p, hypotheses)
 
     # ------------------------------------------------------------------ internals
+
+    def _spoil(self) -> None:
+        """A change other than a derivation: what is watched cannot be replayed."""
+        if self.watched is not None:
+            self.watched.append(None)
 
     def _became_believed(self, p: Term) -> None:
         self._index(p)
