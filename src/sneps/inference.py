@@ -436,7 +436,8 @@ class Reasoner(Introduction):
         try:
             relevant, again = self._activate(q, goal)
             rules_version = self._rules_version
-            if again:  # (asked before: worth watching, to replay it)
+            if again or goal in self._asked or goal in self._answers:
+                # (asked before: worth watching, to replay it)
                 watch = Watch(kb, relevant, rules_version, len(self._warned))
             if self._wonder_listeners:
                 for goals in list(q.goals_by_key.values()):  # (in activation order)
