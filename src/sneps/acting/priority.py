@@ -188,7 +188,8 @@ def decide(
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
-    waits = {a: tuple(dict.fromkeys(blockers.get(a, top_u))) for a in rest_u}
+    waits = {a: top_u if (b := blockers.get(a)) is None else tuple(dict.fromkeys(b))
+             if len(b) > 1 else (b[0],) for a in rest_u}
     return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen), tuple(ties))
 
 
@@ -217,17 +218,32 @@ def _tie_break(
     return contending[0], False
 
 
-def _domination(
-    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
-) -> dict[int, set[int]]:
-    """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
+def _owners(
+    acts_t: tuple[Term, ...], aliases: dict[Term, tuple[Term, ...]]
+) -> dict[Term, list[int]]:
+    """The acts of A each act is on the chain of (or on that of what it stands for)."""
     owners: dict[Term, list[int]] = {}
     for i, a in enumerate(acts_t):
+        if (type(a) is not App or a.functor != "cascade") and a not in aliases:
+            found = owners.get(a)  # (an act that is its own chain, and stands for no other)
+            if found is None:
+                owners[a] = [i]
+            else:
+                found.append(i)
+            continue
         chain = _heads(a)
         for original in aliases.get(a, ()):
             chain += _heads(original)
         for h in dict.fromkeys(chain):
             owners.setdefault(h, []).append(i)
+    return owners
+
+
+def _domination(
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
+) -> dict[int, set[int]]:
+    """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
+    owners = _owners(acts_t, aliases)
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
     for x, y in pairs:
@@ -237,10 +253,17 @@ def _domination(
         if y is ANYTHING:
             wild.extend(ox)
             continue
+        oy = owners.get(y)
+        if not oy:
+            continue
         for i in ox:
-            for j in owners.get(y, ()):
+            for j in oy:
                 if i != j:
-                    edges.setdefault(i, set()).add(j)
+                    found_j = edges.get(i)
+                    if found_j is None:
+                        edges[i] = {j}
+                    else:
+                        found_j.add(j)
     # ``p-higher(a, anything)``: a is above every other act, except those said explicitly
     # to be above it.
     for i in dict.fromkeys(wild):
@@ -311,8 +334,30 @@ def _block(
                     blockers.setdefault(acts_t[w], []).append(head)
 
 
+def _acyclic(n: int, edges: dict[int, set[int]]) -> bool:
+    """Is the graph of ``n`` acts without a cycle?
+
+    (Kahn: every act with an edge out can be taken off in turn.)
+    """
+    into = [0] * n
+    for js in edges.values():
+        for j in js:
+            into[j] += 1
+    free = [i for i in edges if not into[i]]
+    left = len(edges)  # (an act with no edge out is on no cycle)
+    while free:
+        left -= 1
+        for j in edges[free.pop()]:
+            into[j] -= 1
+            if not into[j] and j in edges:
+                free.append(j)
+    return not left
+
+
 def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
     """Strongly connected components of more than one act (Tarjan, iterative)."""
+    if _acyclic(n, edges):
+        return []
     index_of: dict[int, int] = {}
     low: dict[int, int] = {}
     on_stack: set[int] = set()
