@@ -536,8 +536,13 @@ class Reasoner(Introduction):
         _, relevant, version, rules_version = cached
         if rules_version != self._rules_version:
             return False
+        if version == self.kb.version:
+            return True  # (nothing changed at all)
         changed = self.kb.changed
-        return all(changed.get(k, 0) <= version for k in relevant)
+        for k in relevant:  # (a loop: cheaper than all() over a generator, for a few keys)
+            if changed.get(k, 0) > version:
+                return False
+        return True
 
     def _instances(self, p: Term) -> list[Term]:
         out: set[Term] = set()
