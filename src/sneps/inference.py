@@ -468,7 +468,7 @@ class Reasoner(Introduction):
                 version = kb.version
                 for g in sit.wondered:
                     self._wonder(g)
-                if kb.version != version and kb.contents(sit.keys) != sit.before:
+                if kb.version != version and not watched_matches(kb, sit, sit.rules_version):
                     return False  # (a listener changed the situation: infer; wondered once)
             add = kb.add_derived
             for p, why in sit.derived:
@@ -539,7 +539,7 @@ class Reasoner(Introduction):
         if version == self.kb.version:
             return True  # (nothing changed at all)
         changed = self.kb.changed
-        for k in relevant:  # (a loop: cheaper than all() over a generator, for a few keys)
+        for k in relevant:  # noqa: SIM110 (a loop: cheaper than all() over a generator)
             if changed.get(k, 0) > version:
                 return False
         return True

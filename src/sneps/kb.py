@@ -230,21 +230,31 @@ class KnowledgeBase(Contexts):
                     break
         return best
 
-    def contents(self, keys: Iterable[ChangeKey]) -> tuple[tuple[Term, ...], ...]:
+    def contents(
+        self, keys: Iterable[ChangeKey], limit: int | None = None
+    ) -> tuple[tuple[Term, ...], ...] | None:
         """The believed literals counted under each of ``keys`` (:func:`change_keys`).
 
         For each key, those of either sign, each sign in the order they came: what an
         inference that reads only literals under these keys sees of the knowledge base.
-        (Each key's are remembered until a literal under it changes.)
+        (Each key's are remembered until a literal under it changes.) None when a key's
+        predicate has more than ``limit`` believed literals.
         """
         out = []
         memo, changed, version = self._contents, self.changed, self.version
         for k in keys:
             known = memo.get(k)
             if known is None or changed.get(k, 0) > known[0]:
+                if limit is not None and self._many(k, limit):
+                    return None
                 known = memo[k] = (version, self._under(k))
-            out.append(known[1])
+            out.append(known[1])  # (remembered: no more than the limit, when it was made)
         return tuple(out)
+
+    def _many(self, k: ChangeKey, limit: int) -> bool:
+        n = int(k[1])
+        by = self._by_key
+        return len(by.get((False, k[0], n), ())) + len(by.get((True, k[0], n), ())) > limit
 
     def _under(self, k: ChangeKey) -> tuple[Term, ...]:
         n = int(k[1])

@@ -35,6 +35,11 @@ __all__ = ["MAX_SITUATIONS", "Situation", "Watch", "watched_matches"]
 
 MAX_SITUATIONS = 4
 """Situations remembered per question (the latest)."""
+MAX_QUESTIONS = 100_000
+"""Questions whose situations are remembered; beyond, they start again."""
+MAX_LITERALS = 256
+"""An inference reading a predicate with more believed literals than this is not watched:
+comparing situations would cost more than it saves, and they seldom come back."""
 
 
 class Situation(NamedTuple):
@@ -74,13 +79,14 @@ class Watch:
         self.rules_version = rules_version
         self.warned = warned
         self.keys = tuple(sorted(relevant))
-        self.before = kb.contents(self.keys)
-        self.log: list[tuple[Term, Justification] | None] = []
+        before = kb.contents(self.keys, MAX_LITERALS)
+        self.before = () if before is None else before
+        self.log: list[tuple[Term, Justification] | None] = [] if before is not None else [None]
         kb.watched = self.log
 
     def check(self) -> None:
         """Spoil the watch if the situation changed since it began (a listener did it)."""
-        if self.log or self.kb.contents(self.keys) != self.before:
+        if self.log or self.kb.contents(self.keys, MAX_LITERALS) != self.before:
             self.log.append(None)
 
     def stop(self) -> None:
@@ -92,8 +98,11 @@ class Watch:
 
         ``warned``: the warnings given so far (none may have come during it).
         """
-        if warned != self.warned or None in self.log or not all(_pure(r) for r in q.activations):
+        if warned != self.warned or None in self.log:
             return
+        for r in q.activations:
+            if not _pure(r):
+                return
         keyset = set(self.keys)
         derived: list[tuple[Term, Justification]] = []
         for entry in self.log:
@@ -103,6 +112,8 @@ class Watch:
                     return  # (read or derived outside what the situation says)
             derived.append(entry)
         wondered = tuple(g for goals in q.goals_by_key.values() for g in goals)
+        if goal not in kept and len(kept) >= MAX_QUESTIONS:
+            kept.clear()
         sits = kept.setdefault(goal, [])
         sits.append(Situation(self.rules_version, self.keys, self.before, wondered,
                               tuple(derived), self.relevant))
@@ -112,4 +123,5 @@ class Watch:
 
 def watched_matches(kb: KnowledgeBase, sit: Situation, rules_version: int) -> bool:
     """Is the knowledge base now in ``sit`` (same rules, same literals under its keys)?"""
-    return sit.rules_version == rules_version and kb.contents(sit.keys) == sit.before
+    return (sit.rules_version == rules_version
+            and kb.contents(sit.keys, MAX_LITERALS) == sit.before)
