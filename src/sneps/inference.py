@@ -433,11 +433,11 @@ class Reasoner(Introduction):
         collecting = gc.isenabled()
         gc.disable()
         watch: Watch | None = None
+        asked = goal in self._asked or goal in self._answers  # (before activation notes it)
         try:
             relevant, again = self._activate(q, goal)
             rules_version = self._rules_version
-            if again or goal in self._asked or goal in self._answers:
-                # (asked before: worth watching, to replay it)
+            if again or asked:  # (asked before: worth watching, to replay it)
                 watch = Watch(kb, relevant, rules_version, len(self._warned))
             if self._wonder_listeners:
                 for goals in list(q.goals_by_key.values()):  # (in activation order)
