@@ -46,6 +46,11 @@ class Decided:
     stands_for: dict[Term, tuple[Term, ...]]
 
 
+_PRIORITY_QUESTIONS = tuple(
+    (now, app("Holds", app("p-higher", var("?a"), var("?b")), now)) for now in (NOW, STAR_NOW)
+)
+"""The questions of every decision: what is p-higher than what, at NOW and at *NOW."""
+
 MAX_DECISIONS = 256
 """Decisions remembered (:meth:`Deciding._decided`) before they are forgotten."""
 
@@ -241,8 +246,7 @@ class Deciding(Preconditions):
         pairs: dict[tuple[Term, Term], None] = {}
         acts = list(acts)
         chains: list[Term] | None = None  # (made when a rule needs them)
-        for now in (NOW, STAR_NOW):
-            query = app("Holds", app("p-higher", var("?a"), var("?b")), now)
+        for now, query in _PRIORITY_QUESTIONS:
             questions = [query]
             if acts and self.reasoner.open_conclusions(query):
                 if chains is None:
