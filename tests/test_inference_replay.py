@@ -221,3 +221,15 @@ def test_a_mission_replaying_situations_does_exactly_what_inferring_afresh_does(
     assert replays > 50
     assert replayed_beliefs == inferred_beliefs
     assert replayed == inferred
+
+
+def test_what_is_believed_under_a_key_is_seen_anew_after_the_knowledge_base_is_cleared() -> None:
+    r, _ = field_reasoner()
+    r.tell(t("In(Z1)"))
+    keys = (("In", "1"), ("Role", "2", "Z1"))
+    assert r.kb.contents(keys) == ((t("In(Z1)"),), (t("Role(Z1, field)"),))
+    r.kb.clear()
+    assert r.kb.contents(keys) == ((), ())
+    r.tell(t("~In(Z2)"))
+    r.tell(t("In(Z3)"))
+    assert r.kb.contents(keys) == ((t("In(Z3)"), t("~In(Z2)")), ())

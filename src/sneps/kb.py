@@ -386,6 +386,7 @@ class KnowledgeBase(Contexts):
         self._by_arg.clear()
         self.version += 1
         self.changed.clear()
+        self._contents.clear()
         for p in everything:
             for listener in self._disbelieve_listeners:
                 listener(p)
