@@ -54,15 +54,17 @@ class Situation(NamedTuple):
     relevant: frozenset[ChangeKey]
 
 
+_PURE = frozenset({"entail", "generic"})
+_TALLIED = frozenset({"andor", "thresh"})
+
+
 def _pure(rule: Rule) -> bool:
     """Does firing ``rule`` read the knowledge base and nothing else?
 
     (A tally of a connective of many arguments keeps counts that firing advances.)
     """
     kind = rule.kind
-    return kind in ("entail", "generic") or (
-        kind in ("andor", "thresh") and len(rule.args) < TALLY_MIN
-    )
+    return kind in _PURE or (kind in _TALLIED and len(rule.args) < TALLY_MIN)
 
 
 class Watch:
@@ -79,6 +81,7 @@ class Watch:
         self.rules_version = rules_version
         self.warned = warned
         self.keys = tuple(sorted(relevant))
+        self.version = kb.version
         before = kb.contents(self.keys, MAX_LITERALS)
         self.before = () if before is None else before
         self.log: list[tuple[Term, Justification] | None] = [] if before is not None else [None]
@@ -86,7 +89,9 @@ class Watch:
 
     def check(self) -> None:
         """Spoil the watch if the situation changed since it began (a listener did it)."""
-        if self.log or self.kb.contents(self.keys, MAX_LITERALS) != self.before:
+        kb = self.kb
+        if self.log or (kb.version != self.version
+                        and kb.contents(self.keys, MAX_LITERALS) != self.before):
             self.log.append(None)
 
     def stop(self) -> None:
@@ -101,22 +106,23 @@ class Watch:
         if warned != self.warned or None in self.log:
             return
         for r in q.activations:
-            if not _pure(r):
+            if r.kind not in _PURE and not _pure(r):
                 return
-        keyset = set(self.keys)
-        derived: list[tuple[Term, Justification]] = []
+        keyset = set(self.keys) if self.log else set()
         for entry in self.log:
             assert entry is not None
             for t in (entry[0], *entry[1].premises):
                 if keyset.isdisjoint(change_keys(t)):
                     return  # (read or derived outside what the situation says)
-            derived.append(entry)
-        wondered = tuple(g for goals in q.goals_by_key.values() for g in goals)
+        derived: tuple[tuple[Term, Justification], ...] = tuple(self.log)  # type: ignore[arg-type]
+        goals: list[Term] = []
+        for some in q.goals_by_key.values():
+            goals.extend(some)
         if goal not in kept and len(kept) >= MAX_QUESTIONS:
             kept.clear()
         sits = kept.setdefault(goal, [])
-        sits.append(Situation(self.rules_version, self.keys, self.before, wondered,
-                              tuple(derived), self.relevant))
+        sits.append(Situation(self.rules_version, self.keys, self.before, tuple(goals),
+                              derived, self.relevant))
         if len(sits) > MAX_SITUATIONS:
             del sits[0]
 
