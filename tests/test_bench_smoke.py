@@ -137,3 +137,12 @@ def test_the_report_skips_the_peers_that_are_not_installed(
     assert "not installed" in out and not (tmp_path / "benchmarks.png").exists()
     assert all(r.peer_name == "scripted" or r.ratio is None or r.workload in (
         "start-up", "English", "interrupt latency") for r in res.ratios)  # rows against a goal
+
+
+def test_a_battery_low_in_a_situation_seen_before_stops_the_search_without_inferring_again(
+) -> None:
+    # The priority question and recharging's precondition, asked again in the field, replay
+    # what their inference did there before (sneps.replay): 1,410-1,422 calls on main before
+    # it, 950-980 with it.
+    counts = latency.calls(300, 1)
+    assert statistics.median(counts) < 1_150, counts
