@@ -358,3 +358,34 @@ def test_a_query_variable_as_the_function_symbol_is_mode_1_only() -> None:
     assert [r.message for r in records if r.type == "warning"] == [
         "?p: a query variable as a function symbol is allowed in Mode 1 only (set-mode-1)"]
     assert [r.answers for r in records if r.type == "answer"] == [[]]
+
+
+# ------------------------------------------------ symbols read as SNePS 2.8 reads them (issue 15)
+
+
+def test_a_session_reads_names_without_regard_to_case_and_prints_them_as_first_written() -> None:
+    run = Run()
+    run("Dog(rex). all(X)(DOG(x) => barks(X)).")
+    assert run.printed("Barks(REX)?") == ["wff3!:  barks(rex)"]
+
+
+def test_a_session_made_case_sensitive_keeps_names_apart_as_the_library_does() -> None:
+    run = Run(fold_case=False)
+    run("Dog(rex). all(X)(DOG(x) => barks(X)).")
+    assert run.printed("Barks(REX)?") == []
+
+
+def test_snere_names_and_primitive_functions_are_found_whatever_their_case() -> None:
+    said: list[str] = []
+
+    def shout(act: Term, executive: object) -> None:
+        said.append(str(act))
+
+    run = Run(acts={"shoutFn": shout})
+    out = run.printed(
+        "attach-primaction Shout SHOUTFN\n"
+        "all(x)(Pet(x) => ACTPLAN(Greet(x), SNSEQUENCE(shout(x), Say(\"hi\", X)))).\n"
+        "pet(Rex).\nperform GREET(rex)\n"
+    )
+    assert said == ["Shout(Rex)"]
+    assert out[-1] == "hi Rex"

@@ -290,3 +290,56 @@ def test_a_text_without_a_problem_never_imports_lark() -> None:
     out = subprocess.run([sys.executable, "-c", code, str(agent)], capture_output=True,
                          text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+# ------------------------------------------- names read without regard to case (SNePS 2.8)
+
+
+def _same_folded(text: str) -> bool:
+    """With a table of symbols, both parsers read the same commands and the same spellings."""
+    before = {"OLD": "Old", "SAY": "say"}
+    ref_symbols = dict(before)
+    try:
+        ref: list[Command] | str = parse_lalr(text, "t.snlog", None, ref_symbols)
+    except SnepsError as exc:
+        ref = str(exc)
+        assert ref_symbols == before  # a text that does not parse adds no symbol
+    symbols = dict(before)
+    try:
+        public: list[Command] | str = parse(text, "t.snlog", None, symbols)
+    except SnepsError as exc:
+        public = str(exc)
+    assert public == ref
+    assert symbols == ref_symbols
+    if isinstance(ref, list):
+        assert [c.built for c in public] == [c.built for c in ref]  # type: ignore[union-attr]
+    fast_symbols = dict(before)
+    try:
+        commands, _ = _parse_fast(text, None, fast_symbols)
+    except fast.Unparsed:
+        return False
+    assert commands == ref
+    assert fast_symbols == ref_symbols
+    return True
+
+
+@pytest.mark.parametrize("text", [
+    *_TRICKY,
+    "Man(socrates). all(X)(man(x) => MORTAL(X)). Mortal(?WHO)? mortal(?who)?",
+    "P(|Bob|, bob, BOB, \"Bob\", 16r, 16R). old(x). ?P(Bob)? ?p(bob)?",
+    "define-frame Likes (nil agent object)\nlikes(a, b). LIKES(b, c).",
+    "define-frame Likes (nil agent object)\nlikes(a).",
+])
+def test_the_two_parsers_fold_the_case_of_names_alike(text: str) -> None:
+    assert _same_folded(text) or text.endswith("likes(a).")
+
+
+@pytest.mark.parametrize("path", _files(), ids=lambda p: str(p.relative_to(ROOT)))
+def test_every_snepslog_file_reads_alike_in_both_parsers_with_case_folded(path: Path) -> None:
+    assert _same_folded(path.read_text("utf-8")), "left to the LALR parser"
+
+
+@_SETTINGS
+@given(scripts())
+def test_well_formed_scripts_fold_case_alike_in_both_parsers(text: str) -> None:
+    _same_folded(text)

@@ -724,3 +724,43 @@ def test_a_term_constructor_refusing_what_was_written_is_a_located_error(
     with pytest.raises(SnepslogSyntaxError) as exc:
         parse("P.\n~Q(a).", "t.snlog")
     assert exc.value.message == "no such term" and exc.value.line == 2
+
+
+# ---------------------------------------------- names without regard to case (SNePS 2.8, issue 15)
+
+
+def test_names_that_differ_in_case_only_are_one_symbol_spelled_as_first_written() -> None:
+    symbols: dict[str, str] = {}
+    cs = parse("Man(socrates). all(X)(man(x) => MORTAL(X)). mortal(Socrates)? Is(?Who, ?WHO)?",
+               symbols=symbols)
+    assert [str(c.term) for c in cs] == [
+        "Man(socrates)", "all(X)(Man(X) => MORTAL(X))", "MORTAL(socrates)", "Is(?Who, ?Who)",
+    ]
+    assert symbols["SOCRATES"] == "socrates"
+    assert parse_term("mortal(SOCRATES)", symbols=symbols) is cs[2].term
+
+
+def test_without_a_table_of_symbols_names_keep_their_case_as_the_library_does() -> None:
+    cs = parse("Man(socrates). man(Socrates).")
+    assert [str(c.term) for c in cs] == ["Man(socrates)", "man(Socrates)"]
+
+
+def test_escaped_names_and_strings_keep_their_case_when_names_fold() -> None:
+    cs = parse('P(bob). Q(|Bob|, "BOB", BOB).', symbols={})
+    assert [str(c.term) for c in cs] == ["P(bob)", 'Q(Bob, "BOB", bob)']
+
+
+def test_a_frames_arity_is_checked_whatever_the_case_its_name_is_written_in() -> None:
+    symbols: dict[str, str] = {}
+    arities: dict[str, int] = {}
+    parse("define-frame Likes (nil agent object)", arities=arities, symbols=symbols)
+    assert str(parse("LIKES(a, b).", arities=arities, symbols=symbols)[0].term) == "Likes(a, b)"
+    with pytest.raises(SnepslogSyntaxError, match="Likes takes 2 arguments"):
+        parse("likes(a).", arities=arities, symbols=symbols)
+
+
+def test_a_text_that_does_not_parse_adds_no_symbol_to_the_table() -> None:
+    symbols = {"A": "a"}
+    with pytest.raises(SnepslogSyntaxError):
+        parse("Foo(bar). Baz(", symbols=symbols)
+    assert symbols == {"A": "a"}

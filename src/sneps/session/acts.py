@@ -10,10 +10,13 @@ from types import ModuleType
 from typing import Any
 
 from ..acting.executive import Executive
+from ..acting.policies import POLICIES
+from ..contexts import DEFAULT_CONTEXT
 from ..errors import SnepsError
 from ..terms import Term
 
-__all__ = ["BUILTIN_ACTS", "PrimitiveAct", "entry_point_acts", "load_acts"]
+__all__ = ["BUILTIN_ACTS", "BUILTIN_NAMES", "PrimitiveAct", "builtin_symbols",
+           "entry_point_acts", "load_acts"]
 
 PrimitiveAct = Callable[[Term, Executive], None]
 """A primitive act implemented in Python: called with the act and the executive."""
@@ -22,6 +25,27 @@ BUILTIN_ACTS = frozenset(
     """believe disbelieve adopt unadopt achieve do-one do-all snsequence snif sniterate
     withsome withall say cascade p-do-all""".split()
 )
+
+
+#: The symbols the engine gives a meaning to, spelled as it knows them: SNeRE's frames and
+#: acts, SNeBR's relations, the default context's name (not ``NOW``: a SNePS 2.8 file's
+#: ``now`` is its own symbol, printed as written).
+BUILTIN_NAMES = BUILTIN_ACTS | POLICIES | frozenset(
+    """ActPlan GoalPlan Precondition Effect Goal if else Holds p-higher IsLessEntrenched
+    HasSource IsBetterSource""".split()
+) | {DEFAULT_CONTEXT}
+
+
+def builtin_symbols(acts: dict[str, PrimitiveAct] | None = None) -> dict[str, str]:
+    """A table of symbols read without regard to case (:func:`sneps.snepslog.common.spelled`).
+
+    The engine's own names and the primitive acts ``acts`` are in it first, so that a SNePS
+    2.8 file's ``actplan`` or ``SNSEQUENCE`` is the engine's ``ActPlan`` and ``snsequence``.
+    """
+    table: dict[str, str] = {}
+    for name in sorted(BUILTIN_NAMES) + sorted(acts or ()):
+        table.setdefault(name.upper(), name)
+    return table
 
 
 def load_acts(path: str) -> dict[str, PrimitiveAct]:

@@ -275,7 +275,7 @@ def _lisp(s: Session, c: Command) -> None:
     _attach_pairs(s, c.slots)
     fluents = _fluents_set(c.text)
     if fluents is not None:
-        s.revision.fluents = set(fluents)
+        s.revision.fluents = {s.spelled(n) for n in fluents}
 
 
 def _fluents_set(text: str) -> list[str] | None:
@@ -324,7 +324,10 @@ def _attach_primaction(s: Session, c: Command) -> None:
 
 
 def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
-    for name, fn_name in zip(slots[0::2], slots[1::2], strict=True):
+    for written, fn_written in zip(slots[0::2], slots[1::2], strict=True):
+        # Lisp symbols both (an escape's are read here, not by the parser): the act's name
+        # is the session's symbol, the function's any registered one of that name's case
+        name, fn_name = s.spelled(written), _function_named(s, fn_written)
         fn = s.acts.get(fn_name)
         if fn is not None:
             s.executive.attach(name, fn)
@@ -341,6 +344,18 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
         else:
             s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
                    "(give its module with --acts MODULE.py)")
+
+
+def _function_named(s: Session, name: str) -> str:
+    """The name of a primitive function as registered, ``name`` read as SNePS 2.8 does.
+
+    Its own spelling if registered (or if the session's names are case-sensitive), else one
+    registered, or of the engine's acts, that differs from it in case only.
+    """
+    if s.symbols is None or name in s.acts or name in BUILTIN_ACTS:
+        return name
+    key = name.upper()
+    return next((n for n in sorted(s.acts) + sorted(BUILTIN_ACTS) if n.upper() == key), name)
 
 
 @handles("load", "demo")

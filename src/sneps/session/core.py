@@ -12,10 +12,11 @@ from ..inference import Reasoner
 from ..kb import KnowledgeBase
 from ..snebr import BeliefRevision, Choice, Revision
 from ..snepslog import Command, parse
+from ..snepslog.common import spelled
 from ..terms import Term
 from ..wffnames import WffTable
 from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
-from .acts import PrimitiveAct
+from .acts import PrimitiveAct, builtin_symbols
 from .commands import COMMANDS, is_negation_of
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
@@ -34,6 +35,7 @@ class Session:
     def __init__(
         self, emit: Emit, trace: bool = False, revision: bool = True,
         acts: dict[str, PrimitiveAct] | None = None, max_steps: int | None = None,
+        fold_case: bool = True,
     ) -> None:
         self._sink = emit
         self.trace = trace
@@ -53,6 +55,12 @@ class Session:
         self.wff_table = WffTable()
         self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
+        # SNePS 2.8 reads symbols with the Lisp reader: ``socrates`` is ``Socrates``. Each
+        # symbol is printed as first written; the engine's own names (ActPlan, snsequence,
+        # the acts of --acts...) are written first. None: names are case-sensitive.
+        self.symbols: dict[str, str] | None = (
+            builtin_symbols(self.acts) if fold_case else None
+        )
         self.loading: list[str] = []  # the files being loaded, outermost first
         self._new: list[Term] | None = None  # what the command in progress came to believe
         self.acts_started = 0  # acts the executive began, counted (did a command act?)
@@ -86,7 +94,11 @@ class Session:
 
     def parse(self, text: str, file: str | None = None) -> list[Command]:
         """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
-        return parse(text, file=file, arities=self.arities)
+        return parse(text, file=file, arities=self.arities, symbols=self.symbols)
+
+    def spelled(self, name: str) -> str:
+        """The symbol ``name`` as this session reads it (its first spelling, if case folds)."""
+        return name if self.symbols is None else spelled(self.symbols, name)
 
     def run_text(self, text: str, file: str | None = None) -> None:
         """Parse then run a whole text; nothing runs if it does not parse."""

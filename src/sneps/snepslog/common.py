@@ -11,13 +11,35 @@ from operator import itemgetter
 
 from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
 
-__all__ = ["MAX_COUNT_DIGITS", "and_", "andor_term", "brief", "count", "count_value",
-           "line_ends", "load_parts", "or_", "unquote"]
+__all__ = ["FOLDED", "MAX_COUNT_DIGITS", "and_", "andor_term", "brief", "count", "count_value",
+           "line_ends", "load_parts", "or_", "spelled", "unquote"]
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
 _WHOLE = re.compile(r"-?[0-9]+")
 MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more is refused
+
+
+#: The terminals whose text is a Lisp symbol as SNePS 2.8 reads it (names, names that begin
+#: with a digit, query variables): read without regard to case when symbols are folded.
+#: ``|escaped|`` names and ``"strings"`` keep their case, as in Lisp.
+FOLDED = frozenset({"ID", "DIGITID", "QVAR"})
+
+
+def spelled(symbols: dict[str, str], name: str) -> str:
+    """``name`` as the symbol it is in SNePS 2.8: the spelling first written for it.
+
+    SNePS 2.8 reads a SNePSLOG symbol with the Lisp reader, which reads ``socrates`` and
+    ``Socrates`` as one symbol (``SOCRATES``). ``symbols`` maps each symbol (its name in
+    capitals) to the spelling it was first written with, which is how it is printed; a
+    name met for the first time is added.
+    """
+    key = name.upper()
+    first = symbols.get(key)
+    if first is None:
+        symbols[key] = name
+        return name
+    return first
 
 
 def line_ends(text: str, start: int, end: int) -> bool:

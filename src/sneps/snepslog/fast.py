@@ -73,8 +73,10 @@ class _Parse(WffReader):
 
     __slots__ = ("out",)
 
-    def __init__(self, text: str, arities: dict[str, int] | None) -> None:
-        super().__init__(text, arities)
+    def __init__(
+        self, text: str, arities: dict[str, int] | None, symbols: dict[str, str] | None = None
+    ) -> None:
+        super().__init__(text, arities, symbols)
         self.out: list[Parsed] = []
 
     # -------------------------------------------------------------- commands
@@ -351,13 +353,14 @@ _HANDLERS = {
 
 
 def parse_commands(
-    text: str, arities: dict[str, int] | None = None
+    text: str, arities: dict[str, int] | None = None, symbols: dict[str, str] | None = None
 ) -> tuple[list[Parsed], dict[str, int]]:
     """The commands of ``text`` (Lisp escapes blanked) and the arities after them.
 
-    Raises :class:`Unparsed` at the first thing it does not expect.
+    ``symbols``, if given, makes names case-insensitive (:func:`~.common.spelled`) and is
+    added to. Raises :class:`Unparsed` at the first thing it does not expect.
     """
-    p = _Parse(text, arities)
+    p = _Parse(text, arities, symbols)
     try:
         p.advance(_CMD)
         while p.t != "$END":
@@ -367,9 +370,11 @@ def parse_commands(
     return p.out, p.arities
 
 
-def parse_single(text: str, arities: dict[str, int] | None = None) -> Term:
+def parse_single(
+    text: str, arities: dict[str, int] | None = None, symbols: dict[str, str] | None = None
+) -> Term:
     """One wff or term, with no terminator (``{}`` too); raises :class:`Unparsed`."""
-    p = _Parse(text, arities)
+    p = _Parse(text, arities, symbols)
     try:
         p.advance(_TERM)
         term = p.arg()

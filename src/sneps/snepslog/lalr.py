@@ -64,7 +64,8 @@ def _run(st: State, start: str) -> Any:
 
 
 def parse_lalr(
-    text: str, file: str | None = None, arities: dict[str, int] | None = None
+    text: str, file: str | None = None, arities: dict[str, int] | None = None,
+    symbols: dict[str, str] | None = None,
 ) -> list[Command]:
     """:func:`sneps.snepslog.parse` by lark's LALR(1) parser of ``snepslog.lark``.
 
@@ -72,7 +73,8 @@ def parse_lalr(
     are the reference (``parse`` hands it what the fast parser gives up on).
     """
     blanked, escapes = blank_escapes(text)
-    st = State(blanked, file, arities)
+    seen = None if symbols is None else dict(symbols)
+    st = State(blanked, file, arities, seen)
     st.escapes = escapes
     if escapes:
         st._lines = text.split("\n")  # errors quote the text as written
@@ -106,16 +108,23 @@ def parse_lalr(
         )
     if arities is not None:
         arities.update(st.arities)
+    if symbols is not None and seen is not None:
+        symbols.update(seen)
     return commands
 
 
 def parse_term_lalr(
-    text: str, file: str | None = None, arities: dict[str, int] | None = None
+    text: str, file: str | None = None, arities: dict[str, int] | None = None,
+    symbols: dict[str, str] | None = None,
 ) -> Term:
     """Parse one wff or term, with no terminator: ``parse_term(str(t)) is t``.
 
-    ``arities`` (read, not changed) are the ``define-frame`` arities to check against.
+    ``arities`` (read, not changed) are the ``define-frame`` arities to check against;
+    ``symbols`` as for :func:`sneps.snepslog.parse`.
     """
-    st = State(text, file, arities)
+    seen = None if symbols is None else dict(symbols)
+    st = State(text, file, arities, seen)
     term: Term = _run(st, "single")
+    if symbols is not None and seen is not None:
+        symbols.update(seen)
     return term

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import re
 
-from .common import line_ends, unquote
+from .common import FOLDED, line_ends, spelled, unquote
 
 __all__ = ["COMMAND_FIRST", "KEYWORDS", "LINE_COMMANDS", "PATTERNS", "WFF_FIRST", "Lexer",
            "Unparsed"]
@@ -168,10 +168,11 @@ class Lexer:
     """One call's lexer state: the current token (terminal ``t``, text ``v``, ``s``-``e``)."""
 
     __slots__ = ("text", "n", "pos", "t", "v", "s", "e", "pending", "line_mode", "depth",
-                 "last_end")
+                 "last_end", "symbols")
 
-    def __init__(self, text: str) -> None:
+    def __init__(self, text: str, symbols: dict[str, str] | None = None) -> None:
         self.text = text
+        self.symbols = symbols  # names read without regard to case (common.spelled), if given
         self.n = len(text)
         self.pos = 0  # where the next token is looked for
         self.t = ""  # the current token: its terminal, text, start and end
@@ -207,6 +208,8 @@ class Lexer:
         else:
             typ, end = self._lex(ctx, pos)
             value = text[pos:end]
+            if self.symbols is not None and typ in FOLDED:
+                value = spelled(self.symbols, value)
         self.pos = end
         if self.line_mode:
             if self.depth == 0 and line_ends(text, self.e, pos):

@@ -76,7 +76,8 @@ class Command:
 
 
 def parse(
-    text: str, file: str | None = None, arities: dict[str, int] | None = None
+    text: str, file: str | None = None, arities: dict[str, int] | None = None,
+    symbols: dict[str, str] | None = None,
 ) -> list[Command]:
     """Parse a SNePSLOG text into its commands, in order.
 
@@ -86,29 +87,38 @@ def parse(
     and the dictionary passed in is updated with them when, and only when, the whole text
     parses, so a caller keeps one dictionary across files and commands.
 
+    ``symbols``, if given, makes names (symbols and query variables, not ``|escaped|``
+    ones nor strings) case-insensitive as SNePS 2.8 reads them: each is read as the
+    spelling first written for it (:func:`~sneps.snepslog.common.spelled`), which
+    ``symbols`` holds by the name in capitals. Like ``arities`` it is updated when the
+    whole text parses. ``None`` (the default) keeps every name as written.
+
     Raises :class:`~sneps.errors.SnepslogSyntaxError` for the first problem of the text;
     nothing of a text with a problem is returned.
     """
+    seen = None if symbols is None else dict(symbols)
     try:
-        commands, found = _parse_fast(text, arities)
+        commands, found = _parse_fast(text, arities, seen)
     except Exception:  # a problem, or what the fast parser leaves to the grammar (its depth)
         from .lalr import parse_lalr
 
-        return parse_lalr(text, file, arities)
+        return parse_lalr(text, file, arities, symbols)
     if arities is not None:
         arities.update(found)
+    if symbols is not None and seen is not None:
+        symbols.update(seen)
     return commands
 
 
 def _parse_fast(
-    text: str, arities: dict[str, int] | None
+    text: str, arities: dict[str, int] | None, symbols: dict[str, str] | None = None
 ) -> tuple[list[Command], dict[str, int]]:
     """The commands of ``text`` by the fast parser, and the arities after them.
 
     Raises :class:`~sneps.snepslog.fast.Unparsed` where the LALR parser must say more.
     """
     blanked, escapes = blank_escapes(text)
-    parsed, found = parse_commands(blanked, arities)
+    parsed, found = parse_commands(blanked, arities, symbols)
     commands: list[Command] = []
     line, line_start, seen = 1, 0, 0
     name: str | None
@@ -195,15 +205,21 @@ def _refuse_free_query_variables(st: State, term: Term, start: int, end: int) ->
 
 
 def parse_term(
-    text: str, file: str | None = None, arities: dict[str, int] | None = None
+    text: str, file: str | None = None, arities: dict[str, int] | None = None,
+    symbols: dict[str, str] | None = None,
 ) -> Term:
     """Parse one wff or term, with no terminator: ``parse_term(str(t)) is t``.
 
-    ``arities`` (read, not changed) are the ``define-frame`` arities to check against.
+    ``arities`` (read, not changed) are the ``define-frame`` arities to check against;
+    ``symbols`` as for :func:`parse` (updated when the term parses).
     """
+    seen = None if symbols is None else dict(symbols)
     try:
-        return parse_single(text, arities)
+        term = parse_single(text, arities, seen)
     except Exception:  # see parse()
         from .lalr import parse_term_lalr
 
-        return parse_term_lalr(text, file, arities)
+        return parse_term_lalr(text, file, arities, symbols)
+    if symbols is not None and seen is not None:
+        symbols.update(seen)
+    return term

@@ -13,7 +13,7 @@ from lark.lark import PostLex
 from sneps.errors import SnepslogSyntaxError
 from sneps.terms import Term
 
-from .common import MAX_COUNT_DIGITS, brief, count_value, line_ends, unquote
+from .common import FOLDED, MAX_COUNT_DIGITS, brief, count_value, line_ends, spelled, unquote
 
 __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Track", "state"]
 
@@ -35,10 +35,14 @@ class State:
     """What one call of :func:`parse` or :func:`parse_term` knows while it parses."""
 
     __slots__ = ("text", "file", "arities", "bound", "first", "last1", "last2", "pending",
-                 "qvars", "_lines", "escapes", "built")
+                 "qvars", "_lines", "escapes", "built", "symbols")
 
-    def __init__(self, text: str, file: str | None, arities: dict[str, int] | None) -> None:
+    def __init__(
+        self, text: str, file: str | None, arities: dict[str, int] | None,
+        symbols: dict[str, str] | None = None,
+    ) -> None:
         self.text = text
+        self.symbols = symbols  # names read without regard to case (common.spelled), if given
         self.file = file
         self.arities: dict[str, int] = dict(arities) if arities else {}
         self.bound: dict[str, int] = {}  # names bound by an enclosing quantifier -> depth
@@ -125,7 +129,10 @@ class Track(PostLex):
         line_mode = False
         depth = 0
         prev: Token | None = None
+        symbols = st.symbols
         for tok in stream:
+            if symbols is not None and tok.type in FOLDED:
+                tok = Token.new_borrow_pos(tok.type, spelled(symbols, tok.value), tok)
             if line_mode:
                 if (
                     depth == 0

@@ -48,8 +48,10 @@ class WffReader(Lexer):
 
     __slots__ = ("arities", "bound", "built")
 
-    def __init__(self, text: str, arities: dict[str, int] | None) -> None:
-        super().__init__(text)
+    def __init__(
+        self, text: str, arities: dict[str, int] | None, symbols: dict[str, str] | None = None
+    ) -> None:
+        super().__init__(text, symbols)
         self.arities: dict[str, int] = dict(arities) if arities else {}
         self.bound: dict[str, int] = {}
         self.built: list[Term] = []
