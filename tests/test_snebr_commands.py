@@ -47,7 +47,7 @@ def test_list_contexts_names_every_context_defined() -> None:
     kb = Runner()
     kb("set-context c1\nset-context c2 {P}")
     assert messages(kb, "list-contexts") == ["default-defaultct", "c1", "c2"]
-    assert "(P)" in messages(kb, "describe-context c2")[0]
+    assert "(assertions (wff1))" in messages(kb, "describe-context c2")[0]  # its wff names
 
 
 def test_a_contradiction_gives_a_contradiction_and_a_culprit_record() -> None:

@@ -389,3 +389,22 @@ def test_snere_names_and_primitive_functions_are_found_whatever_their_case() -> 
     )
     assert said == ["Shout(Rex)"]
     assert out[-1] == "hi Rex"
+
+
+def test_describe_context_lists_the_context_s_hypotheses_by_their_wff_names() -> None:
+    run = Run()
+    run("Man(socrates).\nall(x)(Man(x) => Mortal(x)).\nMortal(socrates)?\n"
+        "set-context few {Man(socrates)}\n")
+    assert run.printed("describe-context") == [
+        "((assertions (wff1 wff2))", " (restriction nil)", " (named (default-defaultct)))",
+    ]
+    assert run.printed("describe-context few")[0] == "((assertions (wff1))"
+
+
+def test_describe_terms_describes_a_term_of_no_frame_description_as_itself() -> None:
+    run = Run()
+    run('set-mode-3\ndefine-frame Man (nil member) "[member] is a man"\n'
+        "Man(socrates).\nall(x)(Man(x) => Mortal(x)).\n")
+    assert run.printed("describe-terms") == [
+        "Socrates is a man.", "all(x)(Man(x) => Mortal(x)).",
+    ]

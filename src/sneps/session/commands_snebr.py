@@ -119,8 +119,9 @@ def _describe_context(s: Session, c: Command) -> None:
     ctx = c.name or s.kb.current_context
     if ctx not in s.kb.contexts:
         raise SnepsError(f"describe-context: no context named {ctx}")
-    hyps = ", ".join(str(h) for h in s.kb.contexts[ctx])
-    s.message(f"((assertions ({hyps}))\n (restriction nil)\n (named ({ctx})))")
+    # SNePS 2.8 lists a context's hypotheses by their wff names, in the order of the names
+    names = sorted((s.wff_table.name(h) for h in s.kb.contexts[ctx]), key=lambda n: int(n[3:]))
+    s.message(f"((assertions ({' '.join(names)}))\n (restriction nil)\n (named ({ctx})))")
 
 
 @handles("reply")

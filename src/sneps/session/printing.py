@@ -59,8 +59,15 @@ def support_text(s: Session, p: Term) -> str:
 
 
 def describe(s: Session, t: Term) -> str:
-    """The gloss of ``t`` from its frame's description (describe-terms)."""
-    return _capital(_gloss(s, t)) + "."
+    """The gloss of ``t`` from its frame's description (describe-terms).
+
+    A sentence made of the description, with a capital; a term whose function symbol has no
+    description (a rule, a connective, a term of no frame) is described as itself, as
+    written (the manual: "the description of an individual constant is itself").
+    """
+    if isinstance(t, App) and t.functor in s.glosses:
+        return _capital(_gloss(s, t)) + "."
+    return _gloss(s, t) + "."
 
 
 def _gloss(s: Session, t: Term) -> str:
