@@ -8,6 +8,7 @@ from ..errors import SnepsError
 from ..matching import match
 from ..snebr import BR_MODES, TIE_MODES
 from ..snepslog import Command
+from ..snepslog.parser import free_query_variables
 from ..terms import Term, TermSet
 from .commands import handles
 
@@ -89,6 +90,11 @@ def _change_context(s: Session, c: Command) -> None:
     hyps = _members(c.term)
     if c.kind != "add-to-context":  # a pTermSet: each pattern denotes the terms it matches
         hyps = _matching(s, hyps)
+    else:  # a termSet: hypotheses, which a query variable cannot be in
+        for h in [h for h in hyps if free_query_variables(h)]:
+            s.warn(f"add-to-context {c.name}: {h} is a pattern, not a proposition "
+                   "(add-to-context takes terms; set-context takes patterns)")
+            hyps = [x for x in hyps if x is not h]
     if c.kind == "set-context":
         s.kb.define_context(c.name, hyps)
     elif c.kind == "add-to-context":
