@@ -764,3 +764,40 @@ def test_a_text_that_does_not_parse_adds_no_symbol_to_the_table() -> None:
     with pytest.raises(SnepslogSyntaxError):
         parse("Foo(bar). Baz(", symbols=symbols)
     assert symbols == {"A": "a"}
+
+
+# ------------------------------------------------ a SNePS 2.8 user's mistakes (issue 15)
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [
+        (  # a forgotten full stop at the end of a line
+            "Man(socrates)\nMortal(socrates)?",
+            "t.snepslog:1:14: error: missing terminator (., !, ? or ??) after the wff: "
+            "the next line begins with 'Mortal'",
+        ),
+        (  # a command SNePSLOG does not have
+            "Man(socrates).\nlist-beliefs\nMan(plato).",
+            "t.snepslog:2:1: error: list-beliefs is not a SNePSLOG command (as a wff, it would "
+            "need ., !, ? or ?? after it)",
+        ),
+        ("and{Man(a), Man(b).", "t.snepslog:1:19: error: unexpected '.': expected ',' or '}'"),
+        (
+            "P(a)}.",
+            "t.snepslog:1:5: error: unexpected '}': expected one of: ., !, ?, ?? after the wff",
+        ),
+        (
+            "set-mode-3\ndefine-frame Likes (nil agent object)\nlikes(a).",
+            "t.snepslog:3:1: error: function Likes takes 2 arguments (define-frame), given 1",
+        ),
+    ],
+)
+def test_a_sneps_users_mistake_is_said_where_it_is(text: str, line: str) -> None:
+    symbols: dict[str, str] = {}
+    try:
+        parse(text, file="t.snepslog", symbols=symbols)
+    except SnepslogSyntaxError as err:
+        assert err.format().splitlines()[0] == line
+    else:
+        raise AssertionError("parsed")

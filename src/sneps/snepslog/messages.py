@@ -138,12 +138,44 @@ def _unexpected_token(
     if expected is None:  # pragma: no cover - lark always gives the parser state
         expected = {e for e in exc.expected if e not in _IGNORED}
     line, column = tok.line or 1, tok.column or 1
+    word = _lone_word(st, tok) if expected >= _TERMINATORS else None
+    if word is not None:  # a word alone on its line: meant as a command, not a wff
+        return st.error_at(word, f"{word.value} is not a SNePSLOG command (as a wff, it "
+                           "would need ., !, ? or ?? after it)")
+    prev = st.last2
+    if (expected >= _TERMINATORS and tok.type != "$END" and prev is not None
+            and prev is not tok and prev.end_line is not None and (tok.line or 1) > prev.end_line):
+        # a wff ends its line, the next begins another: the terminator was forgotten
+        return st.error(f"missing terminator (., !, ? or ??) after the wff: the next line "
+                        f"begins with {_shown(tok)}", prev.end_line, prev.end_column or 1)
     if tok.type == "$END":
         if getattr(tok, "end_line", None) is not None and st.last1 is not None:
             line, column = tok.end_line or line, tok.end_column or column
         else:
             line, column = 1, 1
     return st.error(_token_message(st.text, tok, expected), line, column)
+
+
+def _lone_word(st: State, tok: Token) -> Token | None:
+    """The word before ``tok`` if it is alone on its line and ``tok`` is on a later line.
+
+    ``list-beliefs`` (a command SNePSLOG does not have) is read as the wff of that name,
+    still waiting for its terminator when the next line (or the end) comes.
+    """
+    prev = st.last1 if tok.type == "$END" else st.last2
+    if prev is None or prev is tok or prev.type != "ID" or prev.start_pos is None:
+        return None
+    start, end = prev.start_pos, prev.end_pos or prev.start_pos
+    begin = st.text.rfind("\n", 0, start) + 1
+    after = st.text.find("\n", end)
+    if st.text[begin:start].strip() or (after < 0 and tok.type != "$END"):
+        return None
+    rest = st.text[end:after if after >= 0 else len(st.text)]
+    if rest.strip() and not rest.lstrip().startswith(";"):
+        return None
+    if tok.type != "$END" and (tok.start_pos or 0) < after:
+        return None
+    return prev
 
 
 def _token_message(text: str, tok: Token, expected: set[str]) -> str:
