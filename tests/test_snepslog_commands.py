@@ -408,3 +408,13 @@ def test_describe_terms_describes_a_term_of_no_frame_description_as_itself() -> 
     assert run.printed("describe-terms") == [
         "Socrates is a man.", "all(x)(Man(x) => Mortal(x)).",
     ]
+
+
+def test_a_variable_as_a_function_symbol_that_sneps_cannot_use_is_said_not_left_silent() -> None:
+    run = Run()
+    records = run("all(p)(p(a) => Q(p)).\nperform withall(?p, ?p(a), say(?p))\n")
+    warned = [r.message or "" for r in records if r.type == "warning"]
+    assert len(warned) == 2
+    assert warned[0].startswith("p(a): the quantified variable p as a function symbol")
+    assert warned[1].startswith("withall over a query variable as the function symbol")
+    assert not [r for r in run("all(x)(P(x) => Q(x)).") if r.type == "warning"]

@@ -18,6 +18,7 @@ from ..wffnames import WffTable
 from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
 from .acts import PrimitiveAct, builtin_symbols
 from .commands import COMMANDS, is_negation_of
+from .functors import unsupported_functors
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
 
@@ -145,6 +146,8 @@ class Session:
             if renamed:
                 c = replace(c, term=term)
             self.wff_table.build_in_order(term, c.built, resolve=renamed)
+            for message in unsupported_functors(term):
+                self.warn(message)
         self._new = []
         try:
             self.execute(c)

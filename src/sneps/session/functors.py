@@ -14,13 +14,14 @@ from __future__ import annotations
 import itertools
 from typing import TYPE_CHECKING
 
-from ..terms import App, Term, app, app0
+from ..terms import All, App, NExists, Term, app, app0
 from ..walks import rebuild, subterms
 
 if TYPE_CHECKING:
     from .core import Session
 
-__all__ = ["answers_with_functors", "functor_variables", "with_functors"]
+__all__ = ["answers_with_functors", "functor_variables", "unsupported_functors",
+           "with_functors"]
 
 
 def functor_variables(t: Term) -> dict[str, set[int]]:
@@ -70,3 +71,27 @@ def with_functors(t: Term, binding: dict[str, str]) -> Term:
         functor = binding.get(t.functor, t.functor)
         return app(functor, *args) if args else app0(functor)
     return rebuild(t, lambda u: with_functors(u, binding))
+
+
+def unsupported_functors(t: Term) -> list[str]:
+    """What ``t`` asks of variables as function symbols that ``sneps`` does not do, said.
+
+    In Mode 1 SNePS 2.8 lets a quantified variable stand as a function symbol
+    (``all(p)(p(a) => Q(p))``) and a ``withall``/``withsome`` range over one (``withall(?p,
+    ?p(a), ...)``). ``sneps`` reads the first as a function symbol named ``p`` and finds no
+    instance for the second: each is said, so that no answer is missing silently.
+    """
+    out: list[str] = []
+    for u in subterms([t]):
+        if isinstance(u, (All, NExists)):
+            names = {v.name for v in u.vars}
+            for w in subterms(list(u.ants) + list(u.cqs) if isinstance(u, NExists) else [u.body]):
+                if isinstance(w, App) and w.functor in names:
+                    out.append(f"{w}: the quantified variable {w.functor} as a function symbol "
+                               f"is not supported (read as a function symbol named {w.functor})")
+                    names.discard(w.functor)
+        elif (isinstance(u, App) and u.functor in ("withall", "withsome") and len(u.args) >= 2
+              and functor_variables(u.args[1])):
+            out.append(f"{u.functor} over a query variable as the function symbol of its "
+                       f"condition ({u.args[1]}) is not supported: it finds no instance")
+    return out
