@@ -418,3 +418,13 @@ def test_a_variable_as_a_function_symbol_that_sneps_cannot_use_is_said_not_left_
     assert warned[0].startswith("p(a): the quantified variable p as a function symbol")
     assert warned[1].startswith("withall over a query variable as the function symbol")
     assert not [r for r in run("all(x)(P(x) => Q(x)).") if r.type == "warning"]
+
+
+def test_a_frames_description_names_its_relations_whatever_their_case() -> None:
+    run = Run()
+    run('set-mode-3\ndefine-frame mother (nil motherof) "the mother of [MotherOf]"\n'
+        'define-frame says (nil agent object) "[Agent] says [object]"\n'
+        'says(mother(Ann), "[agent] is here").\n')
+    assert run.printed('describe-terms says(?x, ?y)') == [
+        "The mother of Ann says [agent] is here."
+    ]

@@ -5,6 +5,7 @@ The wffs as ``wffN!:  P``, supports as ``{<hyp,{wff1}>}``, glosses, SNeBR's ques
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING
 
 from ..kb import KnowledgeBase
@@ -58,6 +59,9 @@ def support_text(s: Session, p: Term) -> str:
     return "{" + ",".join(parts) + "}"
 
 
+_SLOT = re.compile(r"\[([^\[\]]+)\]")  # "[rel]" in a frame's description
+
+
 def describe(s: Session, t: Term) -> str:
     """The gloss of ``t`` from its frame's description (describe-terms).
 
@@ -73,10 +77,14 @@ def describe(s: Session, t: Term) -> str:
 def _gloss(s: Session, t: Term) -> str:
     if isinstance(t, App) and t.functor in s.glosses:
         slots, text = s.glosses[t.functor]
-        out = text.replace(f"[{slots[0]}]", t.functor) if slots else text
-        for rel, a in zip(slots[1:], t.args, strict=False):
-            out = out.replace(f"[{rel}]", _gloss(s, a))
-        return out
+        # each "[rel]" of the description, in one pass (a filler's own description is not
+        # read again); a relation is a symbol, so it is found whatever its case when the
+        # session's symbols fold
+        fold = str.upper if s.symbols is not None else str
+        fillers = {fold(rel): _gloss(s, a) for rel, a in zip(slots[1:], t.args, strict=False)}
+        if slots:
+            fillers.setdefault(fold(slots[0]), t.functor)
+        return _SLOT.sub(lambda m: fillers.get(fold(m.group(1)), m.group(0)), text)
     if hasattr(t, "kind") and getattr(t, "kind", None) == "string":
         return str(getattr(t, "name", t))
     return str(t)
