@@ -153,3 +153,14 @@ def test_set_context_and_remove_from_context_take_the_terms_their_patterns_match
     assert [str(h) for h in kb.session.kb.contexts["cars"]] == ["Owns(Ann, car)", "Owns(Ben, car)"]
     kb("remove-from-context cars Owns(Ann, ?y)")
     assert [str(h) for h in kb.session.kb.contexts["cars"]] == ["Owns(Ben, car)"]
+
+
+def test_a_reply_line_that_answers_no_question_is_said_and_the_next_line_answers() -> None:
+    kb = Runner()
+    records = kb("br-mode manual\nall(x)(Fish(x) => ~Flies(x)).\nFlies(nemo).\nFish(nemo)!\n"
+                 "5\nr\n7\n3\n")
+    warned = [r.message or "" for r in records if r.type == "warning"]
+    assert [w.split(":")[0] for w in warned] == ["5", "7"]
+    assert "a number from 1 to 3" in warned[1]
+    (k,) = [r for r in records if r.type == "culprit"]
+    assert k.extra["how"] == "manual" and k.extra["culprits"] == ["Fish(nemo)"]

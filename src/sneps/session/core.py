@@ -359,12 +359,36 @@ class Session:
         text = dialogue(self, choice)
         if self.ask_user is not None:
             return self.ask_user(text)
-        if self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
-            answer = self._upcoming[self._at].name
+        asked = False
+        while self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
+            reply = self._upcoming[self._at]
             self._at += 1
-            self.emit(Record("message", self.line, self.file, text=text))
-            return answer
+            if not asked:
+                self.emit(Record("message", self.line, self.file, text=text))
+                asked = True
+            answer = reply.name or ""
+            if _fits(choice, answer):
+                return answer
+            # SNePS 2.8 asks again: the next line answers
+            self.emit(Record("warning", reply.line, self.file,
+                             message=f"{answer}: not an answer to this question "
+                             f"({_answers(choice)}); the next line is read"))
         return None
+
+
+def _answers(choice: Choice) -> str:
+    """The answers SNeBR's question ``choice`` takes, in words."""
+    if choice.kind == "mode":
+        return "a, c, r or d"
+    return f"a number from 1 to {len(choice.candidates)}"
+
+
+def _fits(choice: Choice, answer: str) -> bool:
+    """Whether ``answer`` (a reply line of the file) answers SNeBR's question ``choice``."""
+    word = answer.strip().lower()
+    if choice.kind == "mode":
+        return word[:1] in ("a", "c", "r", "d")
+    return word.isdigit() and 1 <= int(word) <= len(choice.candidates)
 
 
 _PRINTED_BY_COMMANDS = frozenset({"answer", "asserted", "derived", "listing", "message"})
