@@ -336,3 +336,13 @@ def test_a_connective_with_an_empty_side_is_refused_with_its_location_and_exit_2
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr.startswith(f"{f}:2:") and ": error: " in out.stderr
     assert "Traceback" not in out.stderr
+
+
+def test_the_prompt_is_a_star_while_a_contradiction_kept_by_the_user_holds() -> None:
+    stdin = io.StringIO("all(x)(Fish(x) => ~Flies(x)).\nFlies(nemo).\nFish(nemo)!\nc\n"
+                        "P(a).\nremove-from-context default-defaultct {Flies(nemo)}\nQ(a).\n")
+    out = io.StringIO()
+    assert repl(stdin=stdin, out=out) == 0
+    prompts = [line.split(" ")[0] for line in out.getvalue().splitlines()
+               if line[:2] in (": ", "*:")]
+    assert prompts == [":", ":", ":", "*:", "*:", ":", ":"]  # the last two: Flies(nemo) gone

@@ -267,7 +267,7 @@ def repl(
 
 
     while True:
-        o.write(": " if not buffer else "  ")
+        o.write(("*: " if session.inconsistent() else ": ") if not buffer else "  ")
         o.flush()
         try:
             line = src.readline()

@@ -97,6 +97,14 @@ class Session:
         """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
         return parse(text, file=file, arities=self.arities, symbols=self.symbols)
 
+    def inconsistent(self) -> bool:
+        """Whether the current context holds a contradiction the user chose to keep (``c``).
+
+        SNePS 2.8 then prompts ``*:`` instead of ``:`` (SNeBR, Manual Culprit Choosing).
+        """
+        believes = self.kb.believes
+        return any(all(believes(p) for p in pair) for pair in self.revision.inconsistent)
+
     def spelled(self, name: str) -> str:
         """The symbol ``name`` as this session reads it (its first spelling, if case folds)."""
         return name if self.symbols is None else spelled(self.symbols, name)
