@@ -31,6 +31,11 @@ class Session:
     Everything it has to say (answers, what ``say`` prints, warnings, listings, trace
     lines) goes out as :class:`Record` objects through one callback, so that the command
     line can print them as text or as JSON Lines and tests can collect them.
+
+    ``fold_case`` (the default, SNePS 2.8's way, as ``sneps run`` and the prompt use it):
+    symbols are read without regard to case (``socrates`` is ``Socrates``), each printed as
+    first written. ``False`` keeps names case-sensitive, as the engine as a library does
+    (``sneps.snepslog.parse``, ``sneps.Agent``, the UXO agent's knowledge).
     """
 
     def __init__(
