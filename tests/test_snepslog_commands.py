@@ -428,3 +428,13 @@ def test_a_frames_description_names_its_relations_whatever_their_case() -> None:
     assert run.printed('describe-terms says(?x, ?y)') == [
         "The mother of Ann says [agent] is here."
     ]
+
+
+def test_a_frames_relations_are_printed_as_its_define_frame_writes_them() -> None:
+    run = Run()
+    run("set-mode-3")
+    assert run.printed('define-frame Mother (nil mother child) "[mother] is the mother of '
+                       '[child]"') == ["Mother(x1,x2) will be represented by "
+                                       "{<mother, x1>, <child, x2>}"]
+    run("Mother(Liz, ann).")
+    assert run.printed("describe-terms MOTHER(liz, Ann)") == ["Liz is the mother of ann."]

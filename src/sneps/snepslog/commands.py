@@ -64,7 +64,9 @@ class CommandCallbacks(Transformer[Token, Any]):
     def define_frame(self, c: list[Any]) -> None:
         st = state()
         name_tok: Token = c[1]
-        slots = tuple(t.value for t in c[2:] if t.type == "ID")
+        # the relations as written (not read as symbols of the knowledge base: a frame's
+        # relation prints in its own command's case)
+        slots = tuple(st.text[t.start_pos:t.end_pos] for t in c[2:] if t.type == "ID")
         gloss = next((_unquote(t.value) for t in c[2:] if t.type == "STRING"), None)
         name = _name_of(name_tok)
         if not slots:

@@ -173,7 +173,7 @@ class _Parse(WffReader):
         self.expect("LPAR", _NAME)
         slots: list[str] = []
         while self.t == "ID":
-            slots.append(self.v)
+            slots.append(self.text[self.s:self.e])  # as written (commands.define_frame)
             self.advance(_NAME)
         if self.t != "RPAR" or not slots:
             raise Unparsed
