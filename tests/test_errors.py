@@ -29,3 +29,9 @@ def test_a_missing_file_says_so(tmp_path: Path) -> None:
 
 def test_a_device_such_as_dev_null_reads_as_empty_knowledge() -> None:
     assert read_source("/dev/null") == ""
+
+
+def test_a_byte_order_mark_at_the_start_of_a_file_is_not_read_as_text(tmp_path: Path) -> None:
+    f = tmp_path / "k.snlog"
+    f.write_bytes("\ufeffMan(a).\r\nMan(?x)?\r\n".encode())
+    assert read_source(f) == "Man(a).\r\nMan(?x)?\r\n"

@@ -94,7 +94,7 @@ def read_source(path: str | os.PathLike[str]) -> str:
 
     A directory, a missing or unreadable file and bytes that are not UTF-8 are each said
     as ``FILE: error: ...`` (with ``LINE:COL`` of the first bad byte); a device such as
-    ``/dev/null`` is read like any file.
+    ``/dev/null`` is read like any file; a byte-order mark at its start is left out.
     """
     name = os.fspath(path)
     if os.path.isdir(name):
@@ -105,7 +105,9 @@ def read_source(path: str | os.PathLike[str]) -> str:
     except OSError as exc:
         raise SnepsError(f"cannot read: {(exc.strerror or str(exc)).lower()}", file=name) from None
     try:
-        return data.decode("utf-8")
+        text = data.decode("utf-8")
+        # a byte-order mark (what some editors begin a UTF-8 file with) is not text
+        return text[1:] if text.startswith("\ufeff") else text
     except UnicodeDecodeError as exc:
         before = data[: exc.start]
         line = before.count(b"\n") + 1
