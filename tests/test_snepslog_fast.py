@@ -151,6 +151,7 @@ _TRICKY = [
     "andor(0, 1){P, Q}. thresh(1){P, Q}. thresh(1, 2){P, Q, R}. iff{P, Q}.",
     "attach-primaction f g\nh(i). describe-context\ndescribe-context c\nreply.",
     "ask P(a). askwh Q(?x)? askifnot R?(1) askwhnot S",
+    '"is a"(Bob, dog). 16R(a, "x"). "p"(). P("s").',  # strings, digit names as functors
 ]
 
 

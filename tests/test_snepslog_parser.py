@@ -801,3 +801,11 @@ def test_a_sneps_users_mistake_is_said_where_it_is(text: str, line: str) -> None
         assert err.format().splitlines()[0] == line
     else:
         raise AssertionError("parsed")
+
+
+def test_a_string_or_a_name_beginning_with_a_digit_may_be_a_function_symbol() -> None:
+    # SNePS 2.8: a SNePSLOGsymbol may be a Lisp string, coerced to the symbol of that name
+    cs = parse('"is a"(Bob, dog). |is a|(Bob, dog). 16R(a). "likes"().')
+    assert cs[0].term is cs[1].term and str(cs[0].term) == "|is a|(Bob, dog)"
+    assert isinstance(cs[2].term, App) and cs[2].term.functor == "16R"
+    assert isinstance(cs[3].term, App) and cs[3].term.functor == "likes" and not cs[3].term.args

@@ -165,7 +165,7 @@ _brief = brief
 
 
 def _name_of(tok: Token) -> str:
-    return _unquote(tok.value) if tok.type == "QID" else tok.value
+    return _unquote(tok.value) if tok.type in ("QID", "STRING") else tok.value
 
 
 def _whole(st: State, tok: Token, what: str, text: str | None = None) -> int:

@@ -153,15 +153,12 @@ class WffReader(Lexer):
         """A name, variable, number, string, application, set, connective or quantifier."""
         typ = self.t
         value = self.v
-        if typ == "ID" or typ == "QID":
+        if typ == "ID" or typ == "QID" or typ == "DIGITID":  # a name begins with a digit too
             self.advance(_AFTER)
             if self.t == "LPAR":
                 return self.application(unquote(value) if typ == "QID" else value)
             if typ == "QID":
                 return sym(unquote(value))
-            return var(value) if value in self.bound else sym(value)
-        if typ == "DIGITID":
-            self.advance(_AFTER)
             return var(value) if value in self.bound else sym(value)
         if typ == "NUMBER":
             if not math.isfinite(float(value)):
@@ -170,6 +167,8 @@ class WffReader(Lexer):
             return num(value)
         if typ == "STRING":
             self.advance(_AFTER)
+            if self.t == "LPAR":  # a string as a function symbol: the symbol of that name
+                return self.application(unquote(value))
             return string(unquote(value))
         if typ == "QVAR" or typ == "WFFNAME":
             return self.query_or_wff_name(typ, value)
