@@ -438,3 +438,15 @@ def test_a_frames_relations_are_printed_as_its_define_frame_writes_them() -> Non
                                        "{<mother, x1>, <child, x2>}"]
     run("Mother(Liz, ann).")
     assert run.printed("describe-terms MOTHER(liz, Ann)") == ["Liz is the mother of ann."]
+
+
+def test_activate_fires_a_rule_told_before_on_what_is_believed_of_its_antecedents() -> None:
+    run = Run()
+    run("Bird(tweety).\nall(x)(Bird(x) => Flies(x)).\nandor(0, 1){Cat(tom), Dog(tom)}.\n"
+        "Cat(tom).\n")
+    assert run.printed("Flies(tweety)??") == []
+    assert run.printed("activate all(x)(Bird(x) => Flies(x)).") == [
+        "wff6!:  Flies(tweety)", "wff2!:  all(x)(Bird(x) => Flies(x))",
+    ]
+    run("activate andor(0, 1){Cat(tom), Dog(tom)}.")
+    assert run.printed("Dog(tom)??") == ["wff7!:  ~Dog(tom)"]

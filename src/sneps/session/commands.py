@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING
 
 from ..acting.base import CONTROL
@@ -11,7 +11,7 @@ from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
 from ..snepslog.lisp import Form, blank_escapes
-from ..terms import Not, Term, parts
+from ..terms import All, AndOr, Entail, NExists, Not, Term, Thresh, members, neg, parts
 from ..walks import subterms, variables
 from .acts import BUILTIN_ACTS
 from .functors import answers_with_functors, functor_variables, with_functors
@@ -116,12 +116,20 @@ def _activate(s: Session, c: Command) -> None:
     started = s.acts_started
     if c.kind == "activate!":
         r.tell(p, forward=True)
+        activated = [p]
     else:
-        if s.kb.believes(p):
+        activated = [p] if s.kb.believes(p) else []
+        if activated:
             r.tell(p, forward=True)
         for q in list(s.kb.beliefs()):
             if q is not p and dominates(q, p):
                 r.tell(q, forward=True)
+                activated.append(q)
+    # A rule believed already fires on what is believed of its antecedents, as a rule told
+    # with ! does: forward inference from those beliefs.
+    seeds = _antecedent_instances(s, [q for q in activated if s.kb.believes(q)])
+    if seeds:
+        r.forward(seeds)
     s.executive.settle()
     s.told(c, p, acted=s.acts_started != started)
 
@@ -400,6 +408,33 @@ def _load(s: Session, c: Command) -> None:
 def is_negation_of(a: Term, query: Term | None) -> bool:
     """Whether the answer ``a`` is the negative answer to ``query`` (``~P`` to ``P?``)."""
     return isinstance(a, Not) and not isinstance(query, Not)
+
+
+def _antecedent_instances(s: Session, rules: list[Term]) -> list[Term]:
+    """The beliefs the rules among ``rules`` fire on, oldest first.
+
+    Those that match an antecedent of an entailment, a restriction or scope of ``nexists``,
+    or an argument of ``andor`` and ``thresh`` (or its negation), through the quantifiers.
+    """
+    patterns: list[Term] = []
+    for q in rules:
+        while isinstance(q, All):
+            q = q.body
+        if isinstance(q, Entail):
+            patterns += members_of(q.ants)
+        elif isinstance(q, NExists):
+            patterns += members_of(q.ants) + members_of(q.cqs)
+        elif isinstance(q, (AndOr, Thresh)):
+            args = members_of(q.args)
+            patterns += args + [neg(a) for a in args]
+    if not patterns:
+        return []
+    return [b for b in s.kb.beliefs() if any(match(a, b, {}) is not None for a in patterns)]
+
+
+def members_of(ts: Iterable[Term]) -> list[Term]:
+    """The members of ``ts``, a set argument's members in its place."""
+    return [m for t in ts for m in members(t)]
 
 
 def dominates(q: Term, p: Term) -> bool:
