@@ -783,6 +783,16 @@ def test_a_text_that_does_not_parse_adds_no_symbol_to_the_table() -> None:
             "need ., !, ? or ?? after it)",
         ),
         ("and{Man(a), Man(b).", "t.snepslog:1:19: error: unexpected '.': expected ',' or '}'"),
+        (  # a bracket left open at the end of a line
+            'all(x)(Man(x) => Mortal(x)\nMan(a).',
+            "t.snepslog:2:1: error: unexpected 'Man': expected ')' (to close the '(' of line 1, "
+            "column 7)",
+        ),
+        (  # brackets in strings, |names| and comments are not counted
+            'and{Says(a, "(}"), ; a { comment\n Says(|)|, b).',
+            "t.snepslog:2:14: error: unexpected '.': expected ',' or '}' (to close the '{' of "
+            "line 1, column 4)",
+        ),
         (
             "P(a)}.",
             "t.snepslog:1:5: error: unexpected '}': expected one of: ., !, ?, ?? after the wff",

@@ -178,6 +178,37 @@ def _lone_word(st: State, tok: Token) -> Token | None:
     return prev
 
 
+_OPEN = {"(": ")", "{": "}"}
+
+
+def _unclosed(text: str, end: int) -> tuple[int, int, str] | None:
+    """The innermost bracket of ``text[:end]`` left open: its line, column and character.
+
+    Strings, ``|names|`` and ``;`` comments are skipped (Lisp escapes are blanked already).
+    """
+    stack: list[int] = []
+    i = 0
+    while i < end:
+        c = text[i]
+        if c in "\"|":
+            i += 1
+            while i < end and text[i] != c:
+                i += 2 if text[i] == "\\" else 1
+        elif c == ";":
+            nl = text.find("\n", i)
+            i = end if nl < 0 else nl
+        elif c in _OPEN:
+            stack.append(i)
+        elif c in ")}" and stack:
+            stack.pop()
+        i += 1
+    if not stack:
+        return None
+    at = stack[-1]
+    line_start = text.rfind("\n", 0, at) + 1
+    return text.count("\n", 0, at) + 1, at - line_start + 1, text[at]
+
+
 def _token_message(text: str, tok: Token, expected: set[str]) -> str:
     """What to say of the unexpected token ``tok`` where ``expected`` could come."""
     found = _shown(tok)
@@ -204,7 +235,12 @@ def _token_message(text: str, tok: Token, expected: set[str]) -> str:
         return f"unexpected {found}: expected {what}"
     if closers := [n for n in _CLOSERS if n in expected]:
         extra = ["ID"] if "ID" in expected else []
-        return f"unexpected {found}: expected {_join(extra + closers)}"
+        message = f"unexpected {found}: expected {_join(extra + closers)}"
+        opener = _unclosed(text, tok.start_pos if tok.start_pos is not None else len(text))
+        if opener is not None and opener[0] < (tok.line or opener[0]):
+            # a bracket left open on an earlier line: say which
+            message += f" (to close the {opener[2]!r} of line {opener[0]}, column {opener[1]})"
+        return message
     if expected and len(expected) <= 5:
         return f"unexpected {found}: expected {_join(sorted(expected, key=_spell))}"
     return f"unexpected {found}"
