@@ -421,18 +421,18 @@ def _antecedent_instances(s: Session, rules: list[Term]) -> list[Term]:
         while isinstance(q, All):
             q = q.body
         if isinstance(q, Entail):
-            patterns += members_of(q.ants)
+            patterns += _members_of(q.ants)
         elif isinstance(q, NExists):
-            patterns += members_of(q.ants) + members_of(q.cqs)
+            patterns += _members_of(q.ants) + _members_of(q.cqs)
         elif isinstance(q, (AndOr, Thresh)):
-            args = members_of(q.args)
+            args = _members_of(q.args)
             patterns += args + [neg(a) for a in args]
     if not patterns:
         return []
     return [b for b in s.kb.beliefs() if any(match(a, b, {}) is not None for a in patterns)]
 
 
-def members_of(ts: Iterable[Term]) -> list[Term]:
+def _members_of(ts: Iterable[Term]) -> list[Term]:
     """The members of ``ts``, a set argument's members in its place."""
     return [m for t in ts for m in members(t)]
 
