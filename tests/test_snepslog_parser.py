@@ -783,6 +783,10 @@ def test_a_text_that_does_not_parse_adds_no_symbol_to_the_table() -> None:
             "need ., !, ? or ?? after it)",
         ),
         ("and{Man(a), Man(b).", "t.snepslog:1:19: error: unexpected '.': expected ',' or '}'"),
+        (  # br-mode's argument misspelt
+            "br-mode often\nP(a).",
+            "t.snepslog:1:9: error: br-mode takes auto or manual (or nothing), not often",
+        ),
         (  # a bracket left open at the end of a line
             'all(x)(Man(x) => Mortal(x)\nMan(a).',
             "t.snepslog:2:1: error: unexpected 'Man': expected ')' (to close the '(' of line 1, "

@@ -13,6 +13,7 @@ from lark.parsers.lalr_analysis import Shift
 from sneps.errors import SnepslogSyntaxError
 
 from .builder import State
+from .common import brief as _brief
 
 __all__ = ["translate"]
 
@@ -138,6 +139,11 @@ def _unexpected_token(
     if expected is None:  # pragma: no cover - lark always gives the parser state
         expected = {e for e in exc.expected if e not in _IGNORED}
     line, column = tok.line or 1, tok.column or 1
+    word = _br_argument(st, tok) if expected >= _TERMINATORS else None
+    if word is not None:  # br-mode often: the word read as a wff of its own
+        command = st.text[:word.start_pos].split()[-1]
+        return st.error_at(word, f"{command} takes auto or manual (or nothing), not "
+                           f"{_brief(word.value)}")
     word = _lone_word(st, tok) if expected >= _TERMINATORS else None
     if word is not None:  # a word alone on its line: meant as a command, not a wff
         return st.error_at(word, f"{word.value} is not a SNePSLOG command (as a wff, it "
@@ -154,6 +160,21 @@ def _unexpected_token(
         else:
             line, column = 1, 1
     return st.error(_token_message(st.text, tok, expected), line, column)
+
+
+_BR_COMMAND = re.compile(r"(?:^|\n)[ \t]*br-(?:tie-)?mode[ \t]+\Z")
+
+
+def _br_argument(st: State, tok: Token) -> Token | None:
+    """The word after ``br-mode`` or ``br-tie-mode`` on its line, if ``tok`` comes after it.
+
+    Only ``auto`` and ``manual`` are its arguments: another word begins a wff of its own.
+    """
+    prev = st.last1 if tok.type == "$END" else st.last2
+    if prev is None or prev is tok or prev.type != "ID" or prev.start_pos is None:
+        return None
+    begin = st.text.rfind("\n", 0, prev.start_pos)
+    return prev if _BR_COMMAND.search(st.text, max(begin, 0), prev.start_pos) else None
 
 
 def _lone_word(st: State, tok: Token) -> Token | None:
