@@ -346,3 +346,14 @@ def test_the_prompt_is_a_star_while_a_contradiction_kept_by_the_user_holds() -> 
     prompts = [line.split(" ")[0] for line in out.getvalue().splitlines()
                if line[:2] in (": ", "*:")]
     assert prompts == [":", ":", ":", "*:", "*:", ":", ":"]  # the last two: Flies(nemo) gone
+
+
+def test_at_the_prompt_snebr_asks_again_when_the_answer_is_none_of_its_options() -> None:
+    stdin = io.StringIO("br-mode manual\nall(x)(Fish(x) => ~Flies(x)).\nFlies(nemo).\n"
+                        "Fish(nemo)!\nx\nr\n9\n1\nFlies(nemo)?\n")
+    out = io.StringIO()
+    assert repl(stdin=stdin, out=out) == 0
+    text = out.getvalue()
+    assert "x: not an answer (a, c, r or d)\n=><= " in text
+    assert "9: not an answer (a number from 1 to 3)\n=><= " in text
+    assert text.rstrip().endswith("wff2!:  Flies(nemo)\n:")

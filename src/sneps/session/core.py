@@ -371,7 +371,11 @@ class Session:
         """
         text = dialogue(self, choice)
         if self.ask_user is not None:
-            return self.ask_user(text)
+            answer = self.ask_user(text)
+            while answer is not None and not _fits(choice, answer):
+                # SNePS 2.8 asks again
+                answer = self.ask_user(f"{answer}: not an answer ({_answers(choice)})")
+            return answer
         asked = False
         while self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
             reply = self._upcoming[self._at]
