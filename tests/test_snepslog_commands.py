@@ -450,3 +450,16 @@ def test_activate_fires_a_rule_told_before_on_what_is_believed_of_its_antecedent
     ]
     run("activate andor(0, 1){Cat(tom), Dog(tom)}.")
     assert run.printed("Dog(tom)??") == ["wff7!:  ~Dog(tom)"]
+
+
+def test_define_path_show_and_lisp_are_skipped_with_a_warning_and_the_file_runs_on() -> None:
+    run = Run()
+    records = run(
+        "define-path class (compose class (kstar (compose subclass- ! superclass)))\n"
+        "P(a).\nundefine-path class\nshow P(a)\nlisp\n(defun f (x)\n  x)\n(snepslog)\n"
+        "show(x).\nQ(b).\n"
+    )
+    warned = [(r.line, (r.message or "").split(" skipped")[0]) for r in records
+              if r.type == "warning"]
+    assert warned == [(1, "define-path"), (3, "undefine-path"), (4, "show"), (5, "lisp")]
+    assert [r.text for r in records if r.type == "asserted"] == ["P(a)", "show(x)", "Q(b)"]

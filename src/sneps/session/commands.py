@@ -276,10 +276,23 @@ _LISP_WHAT = {"^^": "a Lisp read-eval-print loop (^^ ... ^^)", "^": "a Lisp form
               "%": "a SNePSUL command (%)"}
 
 
+_WORD_SKIPPED = {
+    "define-path": "define-path skipped: sneps has no path-based inference",
+    "undefine-path": "undefine-path skipped: sneps has no path-based inference",
+    "show": "show skipped: sneps draws no network (list-terms and describe-terms list it)",
+    "lisp": "lisp skipped, with the Lisp up to (snepslog): sneps has no Lisp "
+            "(primitive acts come from Python)",
+}
+
+
 @handles("lisp")
 def _lisp(s: Session, c: Command) -> None:
-    what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
-    s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
+    skipped = _WORD_SKIPPED.get(c.name or "^")
+    if skipped is not None:
+        s.warn(skipped)
+    else:
+        what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
+        s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
     _attach_pairs(s, c.slots)
     fluents = _fluents_set(c.text)
     if fluents is not None:

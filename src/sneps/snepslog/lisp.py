@@ -7,6 +7,11 @@ s-expression reader, and blanks it out of the text the SNePSLOG grammar sees, le
 single ``^`` token (the ``LISPESC`` terminal) at its first character, so that lines and
 columns stay where they were. The session then skips it with a warning, and takes from it
 only ``(attach-primaction NAME FN ...)``, read as data.
+
+The SNePSLOG commands whose arguments are Lisp or SNePSUL, ``define-path REL PATH``,
+``undefine-path REL``, ``show [pTermSet]`` (a drawing) and ``lisp`` (Lisp's listener, up
+to ``(snepslog)``), are found the same way at the start of a line (:data:`WORD_ESCAPES`)
+and skipped with a warning too: a SNePS 2.8 file that uses them runs on.
 """
 
 from __future__ import annotations
@@ -14,7 +19,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-__all__ = ["Escape", "Form", "attach_pairs", "blank_escapes"]
+__all__ = ["WORD_ESCAPES", "Escape", "Form", "attach_pairs", "blank_escapes"]
 
 Form = str | list["Form"]
 """A Lisp form as read: an atom (its text, strings with their quotes) or a list."""
@@ -24,7 +29,8 @@ Form = str | list["Form"]
 class Escape:
     """One Lisp escape.
 
-    ``marker`` is ``^^``, ``^`` or ``%``; ``start``/``end`` are offsets in the text;
+    ``marker`` is ``^^``, ``^`` or ``%``, or a command of :data:`WORD_ESCAPES`
+    (``define-path``...); ``start``/``end`` are offsets in the text;
     ``forms`` the forms read in it.
     """
 
@@ -34,7 +40,17 @@ class Escape:
     forms: list[Form] = field(default_factory=list)
 
 
-_SPECIAL = re.compile(r'[;"|^%]')  # what begins a comment, a quoted text or an escape
+# what begins a comment, a quoted text or an escape; and, at the start of a line, the
+# commands whose arguments are Lisp or SNePSUL (define-path's path, show's network, lisp's
+# Lisp loop), which sneps skips as it skips an escape
+_SPECIAL = re.compile(
+    r'[;"|^%]|(?m:^)[ \t]*(?:define-path|undefine-path|show|lisp)(?=[ \t\r\n]|\Z)'
+)
+#: The commands found as escapes, and the forms each reads: a number, or None for the rest
+#: of its line (``show``'s pTermSet) or "lisp" for the forms up to ``(snepslog)``.
+WORD_ESCAPES: dict[str, int | str | None] = {
+    "define-path": 2, "undefine-path": 1, "show": None, "lisp": "lisp",
+}
 _DELIMS = frozenset(" \t\r\n\f()\";'`,")
 
 
@@ -127,6 +143,31 @@ class _Reader:
         return t[start:self.pos]
 
 
+def _read_word_escape(text: str, start: int, word: str) -> Escape:
+    """A command of :data:`WORD_ESCAPES` at ``start``, with what it reads."""
+    reads = WORD_ESCAPES[word]
+    r = _Reader(text, start + len(word))
+    forms: list[Form] = []
+    if reads is None:  # the rest of its line
+        nl = text.find("\n", start)
+        return Escape(word, start, len(text) if nl < 0 else nl, forms)
+    if reads == "lisp":  # SNePS 2.8's Lisp listener, until (snepslog) comes back
+        while True:
+            f = r.form()
+            if f is None:
+                break
+            if isinstance(f, list) and f and isinstance(f[0], str) and f[0].lower() == "snepslog":
+                break
+            forms.append(f)
+        return Escape(word, start, r.pos, forms)
+    for _ in range(int(reads)):
+        f = r.form()
+        if f is None:
+            break
+        forms.append(f)
+    return Escape(word, start, r.pos, forms)
+
+
 def _read_escape(text: str, start: int) -> Escape:
     if text.startswith("^^", start):
         r = _Reader(text, start + 2)
@@ -167,8 +208,13 @@ def blank_escapes(text: str) -> tuple[str, dict[int, Escape]]:
             while j < n and text[j] != ch:
                 j += 2 if text[j] == "\\" else 1
             i = j + 1
-        elif ch in "^%":
-            esc = _read_escape(text, i)
+        elif ch in "^%" or ch in " \t" or ch.isalpha():
+            word = found.group().lstrip(" \t")
+            if word in WORD_ESCAPES:
+                i = found.end() - len(word)
+                esc = _read_word_escape(text, i, word)
+            else:
+                esc = _read_escape(text, i)
             escapes[i] = esc
             out.append(text[last:i])
             body = text[i + 1:esc.end]
