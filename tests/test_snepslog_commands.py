@@ -358,3 +358,108 @@ def test_a_query_variable_as_the_function_symbol_is_mode_1_only() -> None:
     assert [r.message for r in records if r.type == "warning"] == [
         "?p: a query variable as a function symbol is allowed in Mode 1 only (set-mode-1)"]
     assert [r.answers for r in records if r.type == "answer"] == [[]]
+
+
+# ------------------------------------------------ symbols read as SNePS 2.8 reads them (issue 15)
+
+
+def test_a_session_reads_names_without_regard_to_case_and_prints_them_as_first_written() -> None:
+    run = Run()
+    run("Dog(rex). all(X)(DOG(x) => barks(X)).")
+    assert run.printed("Barks(REX)?") == ["wff3!:  barks(rex)"]
+
+
+def test_a_session_made_case_sensitive_keeps_names_apart_as_the_library_does() -> None:
+    run = Run(fold_case=False)
+    run("Dog(rex). all(X)(DOG(x) => barks(X)).")
+    assert run.printed("Barks(REX)?") == []
+
+
+def test_snere_names_and_primitive_functions_are_found_whatever_their_case() -> None:
+    said: list[str] = []
+
+    def shout(act: Term, executive: object) -> None:
+        said.append(str(act))
+
+    run = Run(acts={"shoutFn": shout})
+    out = run.printed(
+        "attach-primaction Shout SHOUTFN\n"
+        "all(x)(Pet(x) => ACTPLAN(Greet(x), SNSEQUENCE(shout(x), Say(\"hi\", X)))).\n"
+        "pet(Rex).\nperform GREET(rex)\n"
+    )
+    assert said == ["Shout(Rex)"]
+    assert out[-1] == "hi Rex"
+
+
+def test_describe_context_lists_the_context_s_hypotheses_by_their_wff_names() -> None:
+    run = Run()
+    run("Man(socrates).\nall(x)(Man(x) => Mortal(x)).\nMortal(socrates)?\n"
+        "set-context few {Man(socrates)}\n")
+    assert run.printed("describe-context") == [
+        "((assertions (wff1 wff2))", " (restriction nil)", " (named (default-defaultct)))",
+    ]
+    assert run.printed("describe-context few")[0] == "((assertions (wff1))"
+
+
+def test_describe_terms_describes_a_term_of_no_frame_description_as_itself() -> None:
+    run = Run()
+    run('set-mode-3\ndefine-frame Man (nil member) "[member] is a man"\n'
+        "Man(socrates).\nall(x)(Man(x) => Mortal(x)).\n")
+    assert run.printed("describe-terms") == [
+        "Socrates is a man.", "all(x)(Man(x) => Mortal(x)).",
+    ]
+
+
+def test_a_variable_as_a_function_symbol_that_sneps_cannot_use_is_said_not_left_silent() -> None:
+    run = Run()
+    records = run("all(p)(p(a) => Q(p)).\nperform withall(?p, ?p(a), say(?p))\n")
+    warned = [r.message or "" for r in records if r.type == "warning"]
+    assert len(warned) == 2
+    assert warned[0].startswith("p(a): the quantified variable p as a function symbol")
+    assert warned[1].startswith("withall over a query variable as the function symbol")
+    assert not [r for r in run("all(x)(P(x) => Q(x)).") if r.type == "warning"]
+
+
+def test_a_frames_description_names_its_relations_whatever_their_case() -> None:
+    run = Run()
+    run('set-mode-3\ndefine-frame mother (nil motherof) "the mother of [MotherOf]"\n'
+        'define-frame says (nil agent object) "[Agent] says [object]"\n'
+        'says(mother(Ann), "[agent] is here").\n')
+    assert run.printed('describe-terms says(?x, ?y)') == [
+        "The mother of Ann says [agent] is here."
+    ]
+
+
+def test_a_frames_relations_are_printed_as_its_define_frame_writes_them() -> None:
+    run = Run()
+    run("set-mode-3")
+    assert run.printed('define-frame Mother (nil mother child) "[mother] is the mother of '
+                       '[child]"') == ["Mother(x1,x2) will be represented by "
+                                       "{<mother, x1>, <child, x2>}"]
+    run("Mother(Liz, ann).")
+    assert run.printed("describe-terms MOTHER(liz, Ann)") == ["Liz is the mother of ann."]
+
+
+def test_activate_fires_a_rule_told_before_on_what_is_believed_of_its_antecedents() -> None:
+    run = Run()
+    run("Bird(tweety).\nall(x)(Bird(x) => Flies(x)).\nandor(0, 1){Cat(tom), Dog(tom)}.\n"
+        "Cat(tom).\n")
+    assert run.printed("Flies(tweety)??") == []
+    assert run.printed("activate all(x)(Bird(x) => Flies(x)).") == [
+        "wff6!:  Flies(tweety)", "wff2!:  all(x)(Bird(x) => Flies(x))",
+    ]
+    run("activate andor(0, 1){Cat(tom), Dog(tom)}.")
+    assert run.printed("Dog(tom)??") == ["wff7!:  ~Dog(tom)"]
+
+
+def test_define_path_show_and_lisp_are_skipped_with_a_warning_and_the_file_runs_on() -> None:
+    run = Run()
+    records = run(
+        "define-path class (compose class (kstar (compose subclass- ! superclass)))\n"
+        "P(a).\nundefine-path class\nshow P(a)\nlisp\n(defun f (x)\n  x)\n(snepslog)\n"
+        "show(x).\nQ(b).\n"
+    )
+    warned = [(r.line, (r.message or "").split(" skipped")[0]) for r in records
+              if r.type == "warning"]
+    assert warned == [(1, "define-path"), (3, "undefine-path"), (4, "show"), (5, "lisp")]
+    assert [r.text for r in records if r.type == "asserted"] == ["P(a)", "show(x)", "Q(b)"]

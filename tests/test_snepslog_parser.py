@@ -724,3 +724,102 @@ def test_a_term_constructor_refusing_what_was_written_is_a_located_error(
     with pytest.raises(SnepslogSyntaxError) as exc:
         parse("P.\n~Q(a).", "t.snlog")
     assert exc.value.message == "no such term" and exc.value.line == 2
+
+
+# ---------------------------------------------- names without regard to case (SNePS 2.8, issue 15)
+
+
+def test_names_that_differ_in_case_only_are_one_symbol_spelled_as_first_written() -> None:
+    symbols: dict[str, str] = {}
+    cs = parse("Man(socrates). all(X)(man(x) => MORTAL(X)). mortal(Socrates)? Is(?Who, ?WHO)?",
+               symbols=symbols)
+    assert [str(c.term) for c in cs] == [
+        "Man(socrates)", "all(X)(Man(X) => MORTAL(X))", "MORTAL(socrates)", "Is(?Who, ?Who)",
+    ]
+    assert symbols["SOCRATES"] == "socrates"
+    assert parse_term("mortal(SOCRATES)", symbols=symbols) is cs[2].term
+
+
+def test_without_a_table_of_symbols_names_keep_their_case_as_the_library_does() -> None:
+    cs = parse("Man(socrates). man(Socrates).")
+    assert [str(c.term) for c in cs] == ["Man(socrates)", "man(Socrates)"]
+
+
+def test_escaped_names_and_strings_keep_their_case_when_names_fold() -> None:
+    cs = parse('P(bob). Q(|Bob|, "BOB", BOB).', symbols={})
+    assert [str(c.term) for c in cs] == ["P(bob)", 'Q(Bob, "BOB", bob)']
+
+
+def test_a_frames_arity_is_checked_whatever_the_case_its_name_is_written_in() -> None:
+    symbols: dict[str, str] = {}
+    arities: dict[str, int] = {}
+    parse("define-frame Likes (nil agent object)", arities=arities, symbols=symbols)
+    assert str(parse("LIKES(a, b).", arities=arities, symbols=symbols)[0].term) == "Likes(a, b)"
+    with pytest.raises(SnepslogSyntaxError, match="Likes takes 2 arguments"):
+        parse("likes(a).", arities=arities, symbols=symbols)
+
+
+def test_a_text_that_does_not_parse_adds_no_symbol_to_the_table() -> None:
+    symbols = {"A": "a"}
+    with pytest.raises(SnepslogSyntaxError):
+        parse("Foo(bar). Baz(", symbols=symbols)
+    assert symbols == {"A": "a"}
+
+
+# ------------------------------------------------ a SNePS 2.8 user's mistakes (issue 15)
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [
+        (  # a forgotten full stop at the end of a line
+            "Man(socrates)\nMortal(socrates)?",
+            "t.snepslog:1:14: error: missing terminator (., !, ? or ??) after the wff: "
+            "the next line begins with 'Mortal'",
+        ),
+        (  # a command SNePSLOG does not have
+            "Man(socrates).\nlist-beliefs\nMan(plato).",
+            "t.snepslog:2:1: error: list-beliefs is not a SNePSLOG command (as a wff, it would "
+            "need ., !, ? or ?? after it)",
+        ),
+        ("and{Man(a), Man(b).", "t.snepslog:1:19: error: unexpected '.': expected ',' or '}'"),
+        (  # br-mode's argument misspelt
+            "br-mode often\nP(a).",
+            "t.snepslog:1:9: error: br-mode takes auto or manual (or nothing), not often",
+        ),
+        (  # a bracket left open at the end of a line
+            'all(x)(Man(x) => Mortal(x)\nMan(a).',
+            "t.snepslog:2:1: error: unexpected 'Man': expected ')' (to close the '(' of line 1, "
+            "column 7)",
+        ),
+        (  # brackets in strings, |names| and comments are not counted
+            'and{Says(a, "(}"), ; a { comment\n Says(|)|, b).',
+            "t.snepslog:2:14: error: unexpected '.': expected ',' or '}' (to close the '{' of "
+            "line 1, column 4)",
+        ),
+        (
+            "P(a)}.",
+            "t.snepslog:1:5: error: unexpected '}': expected one of: ., !, ?, ?? after the wff",
+        ),
+        (
+            "set-mode-3\ndefine-frame Likes (nil agent object)\nlikes(a).",
+            "t.snepslog:3:1: error: function Likes takes 2 arguments (define-frame), given 1",
+        ),
+    ],
+)
+def test_a_sneps_users_mistake_is_said_where_it_is(text: str, line: str) -> None:
+    symbols: dict[str, str] = {}
+    try:
+        parse(text, file="t.snepslog", symbols=symbols)
+    except SnepslogSyntaxError as err:
+        assert err.format().splitlines()[0] == line
+    else:
+        raise AssertionError("parsed")
+
+
+def test_a_string_or_a_name_beginning_with_a_digit_may_be_a_function_symbol() -> None:
+    # SNePS 2.8: a SNePSLOGsymbol may be a Lisp string, coerced to the symbol of that name
+    cs = parse('"is a"(Bob, dog). |is a|(Bob, dog). 16R(a). "likes"().')
+    assert cs[0].term is cs[1].term and str(cs[0].term) == "|is a|(Bob, dog)"
+    assert isinstance(cs[2].term, App) and cs[2].term.functor == "16R"
+    assert isinstance(cs[3].term, App) and cs[3].term.functor == "likes" and not cs[3].term.args

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING
 
 from ..acting.base import CONTROL
@@ -11,7 +11,7 @@ from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
 from ..snepslog.lisp import Form, blank_escapes
-from ..terms import Not, Term, parts
+from ..terms import All, AndOr, Entail, NExists, Not, Term, Thresh, members, neg, parts
 from ..walks import subterms, variables
 from .acts import BUILTIN_ACTS
 from .functors import answers_with_functors, functor_variables, with_functors
@@ -116,12 +116,20 @@ def _activate(s: Session, c: Command) -> None:
     started = s.acts_started
     if c.kind == "activate!":
         r.tell(p, forward=True)
+        activated = [p]
     else:
-        if s.kb.believes(p):
+        activated = [p] if s.kb.believes(p) else []
+        if activated:
             r.tell(p, forward=True)
         for q in list(s.kb.beliefs()):
             if q is not p and dominates(q, p):
                 r.tell(q, forward=True)
+                activated.append(q)
+    # A rule believed already fires on what is believed of its antecedents, as a rule told
+    # with ! does: forward inference from those beliefs.
+    seeds = _antecedent_instances(s, [q for q in activated if s.kb.believes(q)])
+    if seeds:
+        r.forward(seeds)
     s.executive.settle()
     s.told(c, p, acted=s.acts_started != started)
 
@@ -268,14 +276,27 @@ _LISP_WHAT = {"^^": "a Lisp read-eval-print loop (^^ ... ^^)", "^": "a Lisp form
               "%": "a SNePSUL command (%)"}
 
 
+_WORD_SKIPPED = {
+    "define-path": "define-path skipped: sneps has no path-based inference",
+    "undefine-path": "undefine-path skipped: sneps has no path-based inference",
+    "show": "show skipped: sneps draws no network (list-terms and describe-terms list it)",
+    "lisp": "lisp skipped, with the Lisp up to (snepslog): sneps has no Lisp "
+            "(primitive acts come from Python)",
+}
+
+
 @handles("lisp")
 def _lisp(s: Session, c: Command) -> None:
-    what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
-    s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
+    skipped = _WORD_SKIPPED.get(c.name or "^")
+    if skipped is not None:
+        s.warn(skipped)
+    else:
+        what = _LISP_WHAT.get(c.name or "^", "a Lisp escape")
+        s.warn(f"{what} skipped: sneps has no Lisp (primitive acts come from Python)")
     _attach_pairs(s, c.slots)
     fluents = _fluents_set(c.text)
     if fluents is not None:
-        s.revision.fluents = set(fluents)
+        s.revision.fluents = {s.spelled(n) for n in fluents}
 
 
 def _fluents_set(text: str) -> list[str] | None:
@@ -324,7 +345,10 @@ def _attach_primaction(s: Session, c: Command) -> None:
 
 
 def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
-    for name, fn_name in zip(slots[0::2], slots[1::2], strict=True):
+    for written, fn_written in zip(slots[0::2], slots[1::2], strict=True):
+        # Lisp symbols both (an escape's are read here, not by the parser): the act's name
+        # is the session's symbol, the function's any registered one of that name's case
+        name, fn_name = s.spelled(written), _function_named(s, fn_written)
         fn = s.acts.get(fn_name)
         if fn is not None:
             s.executive.attach(name, fn)
@@ -341,6 +365,18 @@ def _attach_pairs(s: Session, slots: tuple[str, ...]) -> None:
         else:
             s.warn(f"attach-primaction {name} {fn_name}: no primitive act {fn_name} is registered "
                    "(give its module with --acts MODULE.py)")
+
+
+def _function_named(s: Session, name: str) -> str:
+    """The name of a primitive function as registered, ``name`` read as SNePS 2.8 does.
+
+    Its own spelling if registered (or if the session's names are case-sensitive), else one
+    registered, or of the engine's acts, that differs from it in case only.
+    """
+    if s.symbols is None or name in s.acts or name in BUILTIN_ACTS:
+        return name
+    key = name.upper()
+    return next((n for n in sorted(s.acts) + sorted(BUILTIN_ACTS) if n.upper() == key), name)
 
 
 @handles("load", "demo")
@@ -385,6 +421,33 @@ def _load(s: Session, c: Command) -> None:
 def is_negation_of(a: Term, query: Term | None) -> bool:
     """Whether the answer ``a`` is the negative answer to ``query`` (``~P`` to ``P?``)."""
     return isinstance(a, Not) and not isinstance(query, Not)
+
+
+def _antecedent_instances(s: Session, rules: list[Term]) -> list[Term]:
+    """The beliefs the rules among ``rules`` fire on, oldest first.
+
+    Those that match an antecedent of an entailment, a restriction or scope of ``nexists``,
+    or an argument of ``andor`` and ``thresh`` (or its negation), through the quantifiers.
+    """
+    patterns: list[Term] = []
+    for q in rules:
+        while isinstance(q, All):
+            q = q.body
+        if isinstance(q, Entail):
+            patterns += _members_of(q.ants)
+        elif isinstance(q, NExists):
+            patterns += _members_of(q.ants) + _members_of(q.cqs)
+        elif isinstance(q, (AndOr, Thresh)):
+            args = _members_of(q.args)
+            patterns += args + [neg(a) for a in args]
+    if not patterns:
+        return []
+    return [b for b in s.kb.beliefs() if any(match(a, b, {}) is not None for a in patterns)]
+
+
+def _members_of(ts: Iterable[Term]) -> list[Term]:
+    """The members of ``ts``, a set argument's members in its place."""
+    return [m for t in ts for m in members(t)]
 
 
 def dominates(q: Term, p: Term) -> bool:

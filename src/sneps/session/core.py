@@ -12,11 +12,13 @@ from ..inference import Reasoner
 from ..kb import KnowledgeBase
 from ..snebr import BeliefRevision, Choice, Revision
 from ..snepslog import Command, parse
+from ..snepslog.common import spelled
 from ..terms import Term
 from ..wffnames import WffTable
 from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
-from .acts import PrimitiveAct
+from .acts import PrimitiveAct, builtin_symbols
 from .commands import COMMANDS, is_negation_of
+from .functors import unsupported_functors
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
 
@@ -29,11 +31,17 @@ class Session:
     Everything it has to say (answers, what ``say`` prints, warnings, listings, trace
     lines) goes out as :class:`Record` objects through one callback, so that the command
     line can print them as text or as JSON Lines and tests can collect them.
+
+    ``fold_case`` (the default, SNePS 2.8's way, as ``sneps run`` and the prompt use it):
+    symbols are read without regard to case (``socrates`` is ``Socrates``), each printed as
+    first written. ``False`` keeps names case-sensitive, as the engine as a library does
+    (``sneps.snepslog.parse``, ``sneps.Agent``, the UXO agent's knowledge).
     """
 
     def __init__(
         self, emit: Emit, trace: bool = False, revision: bool = True,
         acts: dict[str, PrimitiveAct] | None = None, max_steps: int | None = None,
+        fold_case: bool = True,
     ) -> None:
         self._sink = emit
         self.trace = trace
@@ -53,6 +61,12 @@ class Session:
         self.wff_table = WffTable()
         self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
+        # SNePS 2.8 reads symbols with the Lisp reader: ``socrates`` is ``Socrates``. Each
+        # symbol is printed as first written; the engine's own names (ActPlan, snsequence,
+        # the acts of --acts...) are written first. None: names are case-sensitive.
+        self.symbols: dict[str, str] | None = (
+            builtin_symbols(self.acts) if fold_case else None
+        )
         self.loading: list[str] = []  # the files being loaded, outermost first
         self._new: list[Term] | None = None  # what the command in progress came to believe
         self.acts_started = 0  # acts the executive began, counted (did a command act?)
@@ -86,7 +100,19 @@ class Session:
 
     def parse(self, text: str, file: str | None = None) -> list[Command]:
         """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
-        return parse(text, file=file, arities=self.arities)
+        return parse(text, file=file, arities=self.arities, symbols=self.symbols)
+
+    def inconsistent(self) -> bool:
+        """Whether the current context holds a contradiction the user chose to keep (``c``).
+
+        SNePS 2.8 then prompts ``*:`` instead of ``:`` (SNeBR, Manual Culprit Choosing).
+        """
+        believes = self.kb.believes
+        return any(all(believes(p) for p in pair) for pair in self.revision.inconsistent)
+
+    def spelled(self, name: str) -> str:
+        """The symbol ``name`` as this session reads it (its first spelling, if case folds)."""
+        return name if self.symbols is None else spelled(self.symbols, name)
 
     def run_text(self, text: str, file: str | None = None) -> None:
         """Parse then run a whole text; nothing runs if it does not parse."""
@@ -133,6 +159,8 @@ class Session:
             if renamed:
                 c = replace(c, term=term)
             self.wff_table.build_in_order(term, c.built, resolve=renamed)
+            for message in unsupported_functors(term):
+                self.warn(message)
         self._new = []
         try:
             self.execute(c)
@@ -343,13 +371,41 @@ class Session:
         """
         text = dialogue(self, choice)
         if self.ask_user is not None:
-            return self.ask_user(text)
-        if self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
-            answer = self._upcoming[self._at].name
-            self._at += 1
-            self.emit(Record("message", self.line, self.file, text=text))
+            answer = self.ask_user(text)
+            while answer is not None and not _fits(choice, answer):
+                # SNePS 2.8 asks again
+                answer = self.ask_user(f"{answer}: not an answer ({_answers(choice)})")
             return answer
+        asked = False
+        while self._at < len(self._upcoming) and self._upcoming[self._at].kind == "reply":
+            reply = self._upcoming[self._at]
+            self._at += 1
+            if not asked:
+                self.emit(Record("message", self.line, self.file, text=text))
+                asked = True
+            answer = reply.name or ""
+            if _fits(choice, answer):
+                return answer
+            # SNePS 2.8 asks again: the next line answers
+            self.emit(Record("warning", reply.line, self.file,
+                             message=f"{answer}: not an answer to this question "
+                             f"({_answers(choice)}); the next line is read"))
         return None
+
+
+def _answers(choice: Choice) -> str:
+    """The answers SNeBR's question ``choice`` takes, in words."""
+    if choice.kind == "mode":
+        return "a, c, r or d"
+    return f"a number from 1 to {len(choice.candidates)}"
+
+
+def _fits(choice: Choice, answer: str) -> bool:
+    """Whether ``answer`` (a reply line of the file) answers SNeBR's question ``choice``."""
+    word = answer.strip().lower()
+    if choice.kind == "mode":
+        return word[:1] in ("a", "c", "r", "d")
+    return word.isdigit() and 1 <= int(word) <= len(choice.candidates)
 
 
 _PRINTED_BY_COMMANDS = frozenset({"answer", "asserted", "derived", "listing", "message"})

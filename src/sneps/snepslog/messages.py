@@ -13,6 +13,7 @@ from lark.parsers.lalr_analysis import Shift
 from sneps.errors import SnepslogSyntaxError
 
 from .builder import State
+from .common import brief as _brief
 
 __all__ = ["translate"]
 
@@ -138,12 +139,95 @@ def _unexpected_token(
     if expected is None:  # pragma: no cover - lark always gives the parser state
         expected = {e for e in exc.expected if e not in _IGNORED}
     line, column = tok.line or 1, tok.column or 1
+    word = _br_argument(st, tok) if expected >= _TERMINATORS else None
+    if word is not None:  # br-mode often: the word read as a wff of its own
+        command = st.text[:word.start_pos].split()[-1]
+        return st.error_at(word, f"{command} takes auto or manual (or nothing), not "
+                           f"{_brief(word.value)}")
+    word = _lone_word(st, tok) if expected >= _TERMINATORS else None
+    if word is not None:  # a word alone on its line: meant as a command, not a wff
+        return st.error_at(word, f"{word.value} is not a SNePSLOG command (as a wff, it "
+                           "would need ., !, ? or ?? after it)")
+    prev = st.last2
+    if (expected >= _TERMINATORS and tok.type != "$END" and prev is not None
+            and prev is not tok and prev.end_line is not None and (tok.line or 1) > prev.end_line):
+        # a wff ends its line, the next begins another: the terminator was forgotten
+        return st.error(f"missing terminator (., !, ? or ??) after the wff: the next line "
+                        f"begins with {_shown(tok)}", prev.end_line, prev.end_column or 1)
     if tok.type == "$END":
         if getattr(tok, "end_line", None) is not None and st.last1 is not None:
             line, column = tok.end_line or line, tok.end_column or column
         else:
             line, column = 1, 1
     return st.error(_token_message(st.text, tok, expected), line, column)
+
+
+_BR_COMMAND = re.compile(r"(?:^|\n)[ \t]*br-(?:tie-)?mode[ \t]+\Z")
+
+
+def _br_argument(st: State, tok: Token) -> Token | None:
+    """The word after ``br-mode`` or ``br-tie-mode`` on its line, if ``tok`` comes after it.
+
+    Only ``auto`` and ``manual`` are its arguments: another word begins a wff of its own.
+    """
+    prev = st.last1 if tok.type == "$END" else st.last2
+    if prev is None or prev is tok or prev.type != "ID" or prev.start_pos is None:
+        return None
+    begin = st.text.rfind("\n", 0, prev.start_pos)
+    return prev if _BR_COMMAND.search(st.text, max(begin, 0), prev.start_pos) else None
+
+
+def _lone_word(st: State, tok: Token) -> Token | None:
+    """The word before ``tok`` if it is alone on its line and ``tok`` is on a later line.
+
+    ``list-beliefs`` (a command SNePSLOG does not have) is read as the wff of that name,
+    still waiting for its terminator when the next line (or the end) comes.
+    """
+    prev = st.last1 if tok.type == "$END" else st.last2
+    if prev is None or prev is tok or prev.type != "ID" or prev.start_pos is None:
+        return None
+    start, end = prev.start_pos, prev.end_pos or prev.start_pos
+    begin = st.text.rfind("\n", 0, start) + 1
+    after = st.text.find("\n", end)
+    if st.text[begin:start].strip() or (after < 0 and tok.type != "$END"):
+        return None
+    rest = st.text[end:after if after >= 0 else len(st.text)]
+    if rest.strip() and not rest.lstrip().startswith(";"):
+        return None
+    if tok.type != "$END" and (tok.start_pos or 0) < after:
+        return None
+    return prev
+
+
+_OPEN = {"(": ")", "{": "}"}
+
+
+def _unclosed(text: str, end: int) -> tuple[int, int, str] | None:
+    """The innermost bracket of ``text[:end]`` left open: its line, column and character.
+
+    Strings, ``|names|`` and ``;`` comments are skipped (Lisp escapes are blanked already).
+    """
+    stack: list[int] = []
+    i = 0
+    while i < end:
+        c = text[i]
+        if c in "\"|":
+            i += 1
+            while i < end and text[i] != c:
+                i += 2 if text[i] == "\\" else 1
+        elif c == ";":
+            nl = text.find("\n", i)
+            i = end if nl < 0 else nl
+        elif c in _OPEN:
+            stack.append(i)
+        elif c in ")}" and stack:
+            stack.pop()
+        i += 1
+    if not stack:
+        return None
+    at = stack[-1]
+    line_start = text.rfind("\n", 0, at) + 1
+    return text.count("\n", 0, at) + 1, at - line_start + 1, text[at]
 
 
 def _token_message(text: str, tok: Token, expected: set[str]) -> str:
@@ -172,7 +256,12 @@ def _token_message(text: str, tok: Token, expected: set[str]) -> str:
         return f"unexpected {found}: expected {what}"
     if closers := [n for n in _CLOSERS if n in expected]:
         extra = ["ID"] if "ID" in expected else []
-        return f"unexpected {found}: expected {_join(extra + closers)}"
+        message = f"unexpected {found}: expected {_join(extra + closers)}"
+        opener = _unclosed(text, tok.start_pos if tok.start_pos is not None else len(text))
+        if opener is not None and opener[0] < (tok.line or opener[0]):
+            # a bracket left open on an earlier line: say which
+            message += f" (to close the {opener[2]!r} of line {opener[0]}, column {opener[1]})"
+        return message
     if expected and len(expected) <= 5:
         return f"unexpected {found}: expected {_join(sorted(expected, key=_spell))}"
     return f"unexpected {found}"
