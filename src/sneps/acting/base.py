@@ -18,7 +18,7 @@ from typing import Any, Protocol
 from ..inference import Reasoner
 from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
-from .continuations import Completing, Item, K, Running
+from .continuations import Completing, Item, K, PlanLedger, Running
 from .priority import is_cascade
 from .provenance import Provenance
 
@@ -125,6 +125,7 @@ class Base:
     _asked: dict[Term, tuple[object, tuple[Term, ...]]]
     _held: dict[Term, tuple[object, bool]]
     _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
+    _ledger: PlanLedger | None  # None when compiled plans are off (:mod:`.compiled`)
     believing: tuple[Callable[[Term], None], ...] = ()
     """Called with ``p`` when the ``believe`` act is performed on it, before it is told.
 

@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 from ..terms import Term
 
 __all__ = [
-    "CascadeEnd", "Completing", "K", "Item", "Join", "Once", "Planned", "Running", "call",
-    "join_all", "loop_frames", "through",
+    "CascadeEnd", "Completing", "K", "Item", "Join", "Once", "PlanLedger", "Planned", "Running",
+    "call", "join_all", "loop_frames", "through",
 ]
 
 K = Callable[[bool], None]
@@ -108,6 +108,37 @@ def join_all(n: int, k: K) -> Join:
 
 
 @dataclass(eq=False)
+class PlanLedger:
+    """How many continuations of each act done by its plan (:class:`Planned`) still wait.
+
+    A :class:`Planned` made with the ledger counts itself in when made and out when first
+    called. An act with none waiting has no continuation a walk of :func:`loop_frames` could
+    find, so the walk is not made (counting by subgoals walked 64 frames a goal for nothing).
+    ``sure`` turns false, for good, if a continuation is ever called twice: its count is
+    then no proof, and every walk is made.
+    """
+
+    waiting: dict[Term, int] = field(default_factory=dict)
+    sure: bool = True
+
+    def none_waiting(self, act: Term) -> bool:
+        """Is no continuation of ``act`` done by its plan waiting (so none can be found)?"""
+        return self.sure and act not in self.waiting
+
+    def opened(self, act: Term) -> None:
+        """One more continuation of ``act`` waits."""
+        self.waiting[act] = self.waiting.get(act, 0) + 1
+
+    def closed(self, act: Term) -> None:
+        """One continuation of ``act`` was called."""
+        n = self.waiting.get(act, 0) - 1
+        if n > 0:
+            self.waiting[act] = n
+        else:
+            self.waiting.pop(act, None)
+
+
+@dataclass(eq=False)
 class Planned:
     """The continuation of an act performed by its plan.
 
@@ -122,9 +153,22 @@ class Planned:
     awaits: Callable[[Term, K], bool] | None = None
     """Whether the act goes on after its plan, through the policies the plan adopted:
     ``awaits(act, k)`` then tells ``k`` once they are done with (issue 18)."""
+    ledger: PlanLedger | None = None
+    """Where it is counted while it waits (:class:`PlanLedger`)."""
+    told: bool = False
+
+    def __post_init__(self) -> None:
+        if self.ledger is not None:
+            self.ledger.opened(self.act)
 
     def __call__(self, ok: bool) -> None:
         """Finish ``act`` when it succeeded, then pass the outcome on to ``k``."""
+        if self.ledger is not None:
+            if self.told:
+                self.ledger.sure = False
+            else:
+                self.ledger.closed(self.act)
+        self.told = True
         if ok:
             ok = self.finish(self.act)
             if self.awaits is not None and self.awaits(self.act, self.k):

@@ -33,7 +33,8 @@ from collections.abc import Callable, Iterable
 from ..inference import Reasoner
 from ..terms import App, Term, TermSet, app
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
-from .continuations import Item, K, Running
+from .compiled import compiled_plans
+from .continuations import Item, K, PlanLedger, Running
 from .control import Control
 from .decision import Decided
 from .policies import Policy
@@ -52,6 +53,9 @@ class Executive(Control):
     ``say``, ``warning``, ``trace``); ``seed`` fixes every nondeterministic choice;
     ``max_steps`` bounds the acts performed in reaction to one event (one instant: no time
     passes), past which the act about to be performed is given up with a warning.
+    ``compiled`` turns the executive's compiled shortcuts (:mod:`.compiled`) on or off; by
+    default they are on unless the environment sets ``SNEPS_COMPILED=0``. They change
+    nothing it does or records, only how fast.
     """
 
     def __init__(
@@ -63,6 +67,7 @@ class Executive(Control):
         seed: int = 0,
         trace: bool = False,
         max_steps: int = MAX_STEPS,
+        compiled: bool | None = None,
     ) -> None:
         self.reasoner = reasoner
         self.kb = reasoner.kb
@@ -110,6 +115,8 @@ class Executive(Control):
         self._held = {}  # proposition -> the reasoner's token, whether it holds
         self._awaiting = []  # acts whose plans are done, going on through their policies
         self._decisions = {}  # decide()'s arguments -> its decision (Deciding._decided)
+        self.compiled = compiled_plans() if compiled is None else compiled
+        self._ledger = PlanLedger() if self.compiled else None
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)

@@ -111,7 +111,7 @@ class Performing(Deciding):
         # plan is: the one continuation serves every round, so the loop runs in constant
         # memory.
         planned = self._loop_continuation(act, k) or Planned(
-            self._finished, act, k, self._awaits_policies
+            self._finished, act, k, self._awaits_policies, self._ledger
         )
         self.prov.set_purpose(plan, Reason(How.PLAN, act))
         self._schedule(plan, planned)
@@ -126,6 +126,8 @@ class Performing(Deciding):
         a second time, after the same work, changes nothing, so this round's are dropped
         (the cascades they end are no longer held by them).
         """
+        if self._ledger is not None and self._ledger.none_waiting(act):
+            return None  # (no such continuation waits anywhere: the walk would find none)
         first, frames = loop_frames(k, act)
         if first is None:
             return None
