@@ -1,0 +1,202 @@
+"""The executive's compiled shortcuts change nothing it does or records (sneps.acting.compiled).
+
+Each agent here is run twice, with the shortcuts off (``Executive(compiled=False)``, or
+``SNEPS_COMPILED=0`` for a whole agent) and on, and the two runs' records compared: acts,
+decisions, says, warnings, traces, percepts, beliefs, in the same order with the same times.
+None of the agents is the UXO agent: a delivery robot with three kinds of interrupt, a lamp
+robot whose preconditions fail and whose knowledge changes mid-plan, and loops and counts of
+the executive alone.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+import simpy
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from sneps.acting import continuations
+from sneps.acting.compiled import compiled_plans
+from sneps.acting.executive import Executive
+from sneps.inference import Reasoner
+from sneps.snepslog import parse, parse_term
+from sneps.terms import Term
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from examples.delivery import COMMANDS, SCENARIO, build  # noqa: E402
+from examples.delivery.world import Courier, HouseSpec, Parcel  # noqa: E402
+
+
+def _plain(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The records as a log keeps them (no private ``_`` fields)."""
+    return [{k: v for k, v in r.items() if not k.startswith("_")} for r in records]
+
+
+def _delivery(monkeypatch: pytest.MonkeyPatch, compiled: bool, spec: HouseSpec,
+              commands: tuple[str, ...]) -> list[dict[str, Any]]:
+    monkeypatch.setenv("SNEPS_COMPILED", "1" if compiled else "0")
+    records: list[dict[str, Any]] = []
+    agent, _house = build(spec, events=records.append)
+    assert agent.executive.compiled is compiled
+    agent.run(commands)
+    return _plain(records)
+
+
+def test_the_switch_is_read_from_the_environment_and_is_on_by_default(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.delenv("SNEPS_COMPILED", raising=False)
+    assert compiled_plans()
+    monkeypatch.setenv("SNEPS_COMPILED", "0")
+    assert not compiled_plans()
+    assert not Executive(Reasoner()).compiled
+    assert Executive(Reasoner(), compiled=True).compiled
+
+
+def test_the_delivery_robot_records_the_same_story_with_compiled_plans_on_and_off(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    off = _delivery(monkeypatch, False, SCENARIO, COMMANDS)
+    on = _delivery(monkeypatch, True, SCENARIO, COMMANDS)
+    assert any(r["type"] == "decision" and r["stopped"] for r in off)  # it was interrupted
+    assert on == off
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    battery=st.floats(min_value=20.0, max_value=100.0),
+    ring=st.floats(min_value=0.0, max_value=80.0),
+    delay=st.floats(min_value=0.0, max_value=10.0),
+    to=st.sampled_from(["bedroom", "office", "kitchen"]),
+)
+def test_a_delivery_interrupted_at_any_moment_records_the_same_with_compiled_plans_on_and_off(
+    monkeypatch: pytest.MonkeyPatch, battery: float, ring: float, delay: float, to: str,
+) -> None:
+    spec = HouseSpec(
+        battery=battery,
+        parcels=(Parcel("parcel", room="kitchen", to=to),),
+        couriers=(Courier(Parcel("letter", room="hall", to="bedroom"), at=ring),
+                  Courier(Parcel("box", room="hall", to="kitchen"), after="Go(bedroom)",
+                          delay=delay)),
+    )
+    commands = ("Deliver the parcel.", "Deliver the letter.", "Deliver the box.")
+    assert _delivery(monkeypatch, True, spec, commands) == _delivery(
+        monkeypatch, False, spec, commands)
+
+
+def _lamp(monkeypatch: pytest.MonkeyPatch, compiled: bool) -> list[dict[str, Any]]:
+    from test_sneps_agent import lamp
+
+    monkeypatch.setenv("SNEPS_COMPILED", "1" if compiled else "0")
+    agent, out, records = lamp()
+    agent.tell_snepslog("Room(attic).")
+    agent.perform("Light(attic)")  # the walk there fails: its precondition is not achieved
+    agent.run_until_quiet()
+    agent.tell("Light the kitchen.")
+    agent.advance(2.0)
+    # Knowledge changed mid-plan: the switch of the kitchen now needs the hall lit first.
+    agent.tell_snepslog("Precondition(Switch-on(kitchen), Lit(hall)).")
+    agent.advance(1.0)
+    agent.tell("Stop.")
+    agent.run_until_quiet()
+    agent.tell("Light the kitchen.")
+    agent.run_until_quiet()
+    return _plain(records) + [{"transcript": out.getvalue()}]
+
+
+def test_a_lamp_robot_whose_preconditions_fail_and_knowledge_changes_mid_plan_records_the_same(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    off = _lamp(monkeypatch, False)
+    assert any(r.get("phase") == "fail" for r in off)
+    assert _lamp(monkeypatch, True) == off
+
+
+LOOPS = """
+Counter(n0).
+Succ(n0, n1). Succ(n1, n2). Succ(n2, n3). Succ(n3, n4). Succ(n4, n5).
+all(x, y)(Succ(x, y) => ActPlan(count(x), snsequence(say(x), count(y)))).
+ActPlan(count(n5), believe(Counted(n5))).
+all(x, y)(Succ(x, y) => ActPlan(tick(x), snsequence(disbelieve(Counter(x)), believe(Counter(y))))).
+ActPlan(tick(n5), disbelieve(Going)).
+ActPlan(loop, cascade(say(round), snif({if(Going, loop)}))).
+ActPlan(loop2, cascade(say(round), change, snif({if(Going, loop2)}))).
+Going.
+"""
+
+
+def _executive(compiled: bool, act: str, mid: str | None = None) -> list[dict[str, Any]]:
+    r = Reasoner()
+    for c in parse(LOOPS):
+        assert c.term is not None
+        r.tell(c.term)
+    records: list[dict[str, Any]] = []
+    ex = Executive(r, emit=records.append, trace=True, compiled=compiled)
+    if mid is not None:
+        told = parse_term(mid)
+
+        def change(t: Term, e: Executive) -> None:
+            e.reasoner.tell(told)
+
+        ex.attach("change", change)
+    ex.perform(parse_term(act))
+    return _plain(records) + [{"beliefs": sorted(map(str, r.kb.beliefs()))}]
+
+
+@pytest.mark.parametrize("act", [
+    "count(n0)",
+    "snsequence(count(n2), count(n0))",
+    "sniterate({if(Going, withsome(?x, Counter(?x), tick(?x)))})",
+    "loop",
+    "do-all({loop, count(n1)})",
+    "snsequence(count(n0), loop, count(n3))",
+])
+def test_loops_and_counts_of_the_executive_record_the_same_with_compiled_plans_on_and_off(
+    act: str,
+) -> None:
+    assert _executive(True, act) == _executive(False, act)
+
+
+def test_a_loop_whose_plan_changes_as_it_runs_records_the_same_with_compiled_plans_on_and_off(
+) -> None:
+    act = "loop2"  # its second round has two plans to choose from
+    mid = "ActPlan(loop2, cascade(say(other), disbelieve(Going)))"
+    off = _executive(False, act, mid)
+    assert _executive(True, act, mid) == off
+    assert "ActPlan(loop2, cascade(say(other), disbelieve(Going)))" in off[-1]["beliefs"]
+
+
+def test_counting_by_subgoals_looks_for_no_loop_when_no_plan_of_the_act_waits(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    walks: list[Term] = []
+    walk = continuations.loop_frames
+
+    def counted(k: Any, act: Term) -> Any:
+        walks.append(act)
+        return walk(k, act)
+
+    monkeypatch.setattr("sneps.acting.performing.loop_frames", counted)
+    _executive(True, "count(n0)")
+    assert walks == []  # no count(ni) had its plan's continuation waiting
+    _executive(False, "count(n0)")
+    assert len(walks) == 6
+
+
+def test_a_continuation_called_twice_turns_the_ledgers_proof_off() -> None:
+    ledger = continuations.PlanLedger()
+    act = parse_term("a")
+    planned = continuations.Planned(lambda t: True, act, lambda ok: None, None, ledger)
+    assert not ledger.none_waiting(act)
+    planned(True)
+    assert ledger.none_waiting(act)
+    planned(True)
+    assert not ledger.none_waiting(act)
+
