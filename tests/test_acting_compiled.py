@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import simpy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
