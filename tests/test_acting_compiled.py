@@ -68,7 +68,8 @@ def test_the_delivery_robot_records_the_same_story_with_compiled_plans_on_and_of
     assert on == off
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=12, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(
     battery=st.floats(min_value=20.0, max_value=100.0),
     ring=st.floats(min_value=0.0, max_value=80.0),
