@@ -180,7 +180,10 @@ class Base:
 
     def _runnings(self) -> list[Running]:
         """The on-going acts, each once (an act may hold several modalities)."""
-        return list({id(r): r for r in self.registers.values()}.values())
+        registers = self.registers
+        if len(registers) < 2:
+            return list(registers.values())
+        return list({id(r): r for r in registers.values()}.values())
 
     def _schedule(self, act: Term, k: K) -> None:
         if self._is_mental(act):

@@ -162,22 +162,33 @@ class Policies(Base):
         it is under way (on-going, scheduled, waiting, or itself awaiting); it succeeded unless it
         has a goal that does not hold. True when one was told.
         """
-        under_way = [r.act for r in self._runnings()]
-        under_way.extend(it.act for it in self.stack)
-        under_way.extend(it.act for it in self._pending.values())
-        under_way.extend(it.act for queue in self.waiting.values() for it in queue)
-        under_way.extend(a for a, _ in self._awaiting)
+        # What is under way is made when first needed (seldom), as it was at the start: a
+        # belief derived on the way may only have scheduled more acts, after these.
+        under_way: list[Term] | None = None
+        scheduled = len(self.stack)
         for i, (act, k) in enumerate(self._awaiting):
             goal = self.goal_of(act)
             reached = goal is not None and self._holds(goal)
-            if not reached and (
-                    self._adopted_for(act)
-                    or any(b is not act and act in self.prov.chain(b) for b in under_way)):
-                continue
+            if not reached:
+                if self._adopted_for(act):
+                    continue
+                if under_way is None:
+                    under_way = self._under_way(scheduled)
+                if any(b is not act and act in self.prov.chain(b) for b in under_way):
+                    continue
             del self._awaiting[i]
             call(k, goal is None or reached)
             return True
         return False
+
+    def _under_way(self, scheduled: int) -> list[Term]:
+        """The acts on-going, scheduled (the first ``scheduled`` of Σ), waiting, or awaiting."""
+        under_way = [r.act for r in self._runnings()]
+        under_way.extend(it.act for it in self.stack[:scheduled])
+        under_way.extend(it.act for it in self._pending.values())
+        under_way.extend(it.act for queue in self.waiting.values() for it in queue)
+        under_way.extend(a for a, _ in self._awaiting)
+        return under_way
     # --- end of issue 18 block ----------------------------------------------------------
 
     def _disbelieved(self, p: Term) -> None:
