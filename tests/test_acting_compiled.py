@@ -200,3 +200,101 @@ def test_a_continuation_called_twice_turns_the_ledgers_proof_off() -> None:
     planned(True)
     assert not ledger.none_waiting(act)
 
+
+
+# ---------------------------------------------------------------- compiled answers
+
+FRAMES = """
+all(r)(Room(r) => Goal(Go(r), In(r))).
+all(r)(Open(r) => Precondition(Go(r), Unlocked(r))).
+all(r)(Room(r) => GoalPlan(Unlocked(r), unlock(r))).
+Room(a). Room(b).
+ActPlan(tour, snsequence(say(start), Go(a), change, Go(b), Go(a))).
+"""
+
+
+class _Rooms:
+    """A body with one act, Go(r): it ends at once in r (the agent hears In(r))."""
+
+    def __init__(self) -> None:
+        self.executive: Executive | None = None
+
+    def modality_of(self, act: Term) -> str | None:
+        return "legs" if str(act).startswith("Go(") else None
+
+    def start(self, act: Term) -> None:
+        assert self.executive is not None
+        ex = self.executive
+        room = parse_term(str(act)[3:-1])
+        ex.perceive([parse_term(f"In({room})")],
+                    [p for p in ex.kb.beliefs() if str(p).startswith("In(")], settle=False)
+        ex.ended(act, "end")
+
+    def stop(self, act: Term) -> None:
+        pass
+
+
+def _rooms(compiled: bool, told: str) -> tuple[list[dict[str, Any]], Executive]:
+    r = Reasoner()
+    for c in parse(FRAMES):
+        assert c.term is not None
+        r.tell(c.term)
+    records: list[dict[str, Any]] = []
+    body = _Rooms()
+    ex = Executive(r, body, emit=records.append, trace=True, compiled=compiled)
+    body.executive = ex
+
+    def change(t: Term, e: Executive) -> None:
+        for c in parse(told):
+            assert c.term is not None
+            e.reasoner.tell(c.term)
+
+    ex.attach("unlock", lambda t, e: e.reasoner.tell(parse_term(f"Unlocked({t.args[0]})")))
+    ex.attach("change", change)
+    ex.perform(parse_term("tour"))
+    return _plain(records) + [{"beliefs": sorted(map(str, r.kb.beliefs()))}], ex
+
+
+@pytest.mark.parametrize("told", [
+    "Open(b).",  # a precondition of Go(b) now derivable, from a belief of its closure
+    "Open(a).",  # the same of Go(a), compiled already (it was performed before)
+    "all(r)(Room(r) => Precondition(Go(r), Unlocked(r))).",  # a rule: everything forgotten
+    "Goal(Go(b), Near(b)).",  # a second goal of Go(b), told
+    "Room(c).",
+])
+def test_knowledge_told_mid_plan_is_heeded_by_the_compiled_answers_as_by_the_general_path(
+    told: str,
+) -> None:
+    off, _ = _rooms(False, told)
+    on, ex = _rooms(True, told)
+    assert on == off
+    assert ex._frames is not None and ex._frames.get(("Goal", parse_term("Go(a)"))) is not None
+
+
+def test_a_precondition_made_derivable_mid_plan_is_achieved_first_with_compiled_plans() -> None:
+    records, _ = _rooms(True, "Open(a).")
+    acts = [r["act"] for r in records if r.get("type") == "act" and r.get("phase") == "start"]
+    # Go(a) was compiled with no precondition; Open(a) came: the second Go(a) unlocks a first.
+    assert acts == ["say(start)", "Go(a)", "change", "Go(b)", "unlock(a)", "Go(a)"]
+
+
+def test_the_closure_of_a_frame_is_its_rules_literals_not_their_arguments() -> None:
+    from sneps.acting.compiled import CompiledFrames
+
+    r = Reasoner()
+    for c in parse(FRAMES):
+        assert c.term is not None
+        r.tell(c.term)
+    frames = CompiledFrames(r)
+    assert frames._closure(("Goal", "2")) == {("Goal", "2"), ("Room", "1")}
+    assert frames._closure(("Precondition", "2")) == {("Precondition", "2"), ("Open", "1")}
+    key = ("Goal", parse_term("Go(a)"))
+    frames.put(key, ("Goal", "2"), (parse_term("In(a)"),), frames.changes)
+    frames.changed(parse_term("In(a)"))  # not in the closure: the answer stands
+    assert frames.get(key) == (parse_term("In(a)"),)
+    frames.changed(parse_term("Room(c)"))
+    assert frames.get(key) is None
+    since = frames.changes
+    frames.changed(parse_term("In(b)"))
+    frames.put(key, ("Goal", "2"), (), since)  # computed while a belief changed: not kept
+    assert frames.get(key) is None

@@ -13,11 +13,12 @@ import random
 from collections import deque
 from collections.abc import Callable
 from enum import StrEnum
-from typing import Any, Protocol
+from typing import Any, Protocol, cast
 
 from ..inference import Reasoner
 from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
+from .compiled import CompiledFrames
 from .continuations import Completing, Item, K, PlanLedger, Running
 from .priority import is_cascade
 from .provenance import Provenance
@@ -126,6 +127,7 @@ class Base:
     _held: dict[Term, tuple[object, bool]]
     _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
     _ledger: PlanLedger | None  # None when compiled plans are off (:mod:`.compiled`)
+    _frames: CompiledFrames | None  # the same
     believing: tuple[Callable[[Term], None], ...] = ()
     """Called with ``p`` when the ``believe`` act is performed on it, before it is told.
 
@@ -239,6 +241,20 @@ class Base:
         (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
         unless the executive is reacting to an event (it wonders about nothing then).
         """
+        frames = self._frames
+        if frames is not None and self._draining:
+            key = (frame, act)
+            compiled = frames.get(key)
+            if compiled is not None:
+                return list(cast(tuple[Term, ...], compiled))
+            since = frames.changes
+            answers = self._about_now(frame, act)
+            frames.put(key, (frame, "2"), tuple(answers), since)
+            return answers
+        return self._about_now(frame, act)
+
+    def _about_now(self, frame: str, act: Term) -> list[Term]:
+        """:meth:`_about` by the general path: the act's descriptor, or the reasoner."""
         key = (frame, act)
         known = self._descriptors.get(key)
         if known is not None and (self._draining or not self._ifdo_on(known[0])):

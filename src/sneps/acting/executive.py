@@ -33,7 +33,7 @@ from collections.abc import Callable, Iterable
 from ..inference import Reasoner
 from ..terms import App, Term, TermSet, app
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
-from .compiled import compiled_plans
+from .compiled import CompiledFrames, compiled_plans
 from .continuations import Item, K, PlanLedger, Running
 from .control import Control
 from .decision import Decided
@@ -117,6 +117,11 @@ class Executive(Control):
         self._decisions = {}  # decide()'s arguments -> its decision (Deciding._decided)
         self.compiled = compiled_plans() if compiled is None else compiled
         self._ledger = PlanLedger() if self.compiled else None
+        self._frames = CompiledFrames(reasoner) if self.compiled else None
+        if self._frames is not None:
+            # (Before the executive's own listeners: what they do may ask about acts.)
+            self.kb.on_believe(self._frames.changed)
+            self.kb.on_disbelieve(self._frames.changed)
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
