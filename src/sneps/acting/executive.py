@@ -20,7 +20,8 @@ This module is the front: the events from outside. The rest is one concern to a 
 pure functions), :mod:`.control` (the control acts, cascade among them),
 :mod:`.performing` (one act), :mod:`.preconditions` (goals, preconditions, resuming),
 :mod:`.abandon` (abort and keep), :mod:`.policies` (and the mental acts),
-:mod:`.provenance` (why each act is done), :mod:`.continuations`, :mod:`.base` (the shared
+:mod:`.provenance` (why each act is done), :mod:`.continuations`, :mod:`.compiled`
+(compiled plans: answers kept until what they rest on changes), :mod:`.base` (the shared
 state). ``docs/acting.md`` tells how they work together.
 """
 
