@@ -268,7 +268,7 @@ def test_knowledge_told_mid_plan_is_heeded_by_the_compiled_answers_as_by_the_gen
     off, _ = _rooms(False, told)
     on, ex = _rooms(True, told)
     assert on == off
-    assert ex._frames is not None and ex._frames.get(("Goal", parse_term("Go(a)"))) is not None
+    assert ex._frames is not None and ex._frames.answers  # some answers were compiled
 
 
 def test_a_precondition_made_derivable_mid_plan_is_achieved_first_with_compiled_plans() -> None:

@@ -13,11 +13,12 @@ import random
 from collections import deque
 from collections.abc import Callable
 from enum import StrEnum
-from typing import Any, Protocol, cast
+from typing import Any, Protocol
 
 from ..inference import Reasoner
 from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
+from .compiled import MAX_COMPILED as MAX_SEEN
 from .compiled import CompiledFrames
 from .continuations import Completing, Item, K, PlanLedger, Running
 from .priority import is_cascade
@@ -241,32 +242,35 @@ class Base:
         (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
         unless the executive is reacting to an event (it wonders about nothing then).
         """
-        frames = self._frames
-        if frames is not None and self._draining:
-            key = (frame, act)
-            compiled = frames.get(key)
-            if compiled is not None:
-                return list(cast(tuple[Term, ...], compiled))
-            since = frames.changes
-            answers = self._about_now(frame, act)
-            frames.put(key, (frame, "2"), tuple(answers), since)
-            return answers
-        return self._about_now(frame, act)
-
-    def _about_now(self, frame: str, act: Term) -> list[Term]:
-        """:meth:`_about` by the general path: the act's descriptor, or the reasoner."""
         key = (frame, act)
+        frames = self._frames
+        since = -1  # the compiled answers' count of changes when this began (-1: not compiled)
+        if frames is not None and self._draining:
+            compiled = frames.answers.get(key)
+            if compiled is not None:
+                return list(compiled)
+            seen = frames.seen
+            if key in seen:
+                since = frames.changes
+            elif len(seen) < MAX_SEEN:
+                seen.add(key)  # compiled the second time it is asked (CompiledFrames.first)
+            else:
+                frames.first(key)
         known = self._descriptors.get(key)
         if known is not None and (self._draining or not self._ifdo_on(known[0])):
             # (Looked up first: a descriptor stands only while the rules and the beliefs it
             # was made of are the same, so a question it answers cannot be one of none.)
             query, token, kept = known
             if self.reasoner.stands(query, token):
+                if since >= 0:
+                    frames.put(key, (frame, "2"), kept, since)  # type: ignore[union-attr]
                 return list(kept)
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
         if head is not None and self.reasoner.never_about(frame, 2, head):
+            if since >= 0:
+                frames.put(key, (frame, "2"), (), since)  # type: ignore[union-attr]
             return []
         query = known[0] if known is not None else app(frame, act, _X)
         answers = self._answers(query, 1)
@@ -275,6 +279,8 @@ class Base:
             if len(self._descriptors) >= MAX_DESCRIPTORS:
                 self._descriptors.clear()
             self._descriptors[key] = (query, token, tuple(answers))
+        if since >= 0:
+            frames.put(key, (frame, "2"), tuple(answers), since)  # type: ignore[union-attr]
         return answers
 
     def _ifdo_on(self, query: Term) -> bool:

@@ -24,7 +24,9 @@ What is not compiled (falls back to the general path at once):
   wonder about it, and must hear of it);
 - a question whose closure cannot be known: a rule concludes something that is not a
   literal (a rule, a variable);
-- an answer computed while some belief changed (it is not stored).
+- an answer computed while some belief changed (it is not stored);
+- a question asked for the first time (most are asked once only in a count by subgoals:
+  keeping them would cost more than it saves).
 
 The switch: ``Executive(compiled=False)``, or ``SNEPS_COMPILED=0`` in the environment, turns
 compiled plans off, so that the general path can be compared with the compiled one (the
@@ -36,6 +38,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Hashable, Iterable, Iterator
+from typing import Any
 
 from ..inference import Reasoner
 from ..keys import change_keys, literal_key
@@ -94,16 +97,29 @@ class CompiledFrames:
         self.reasoner = reasoner
         self.changes = 0
         """Beliefs come or gone so far: an answer computed while this moved is not kept."""
-        self._answers: dict[Hashable, object] = {}
+        self.answers: dict[Hashable, Any] = {}
+        """The compiled answers, by question (read directly on the executive's hot path)."""
+        self.seen: set[Hashable] = set()
+        """The questions asked once (see :meth:`put`)."""
         self._watch: dict[Pred, list[Hashable]] = {}
         self._watched = 0  # entries of _watch (some stale): all is forgotten past a bound
         self._closures: dict[Pred, frozenset[Pred] | None] = {}
         self._rules: dict[Pred, list[frozenset[Pred]]] | None = None
         self._rules_known = False  # _rules is up to date (None: a closure cannot be known)
 
-    def get(self, key: Hashable) -> object | None:
+    def get(self, key: Hashable) -> Any:
         """The compiled answer of the question ``key``, or None when there is none."""
-        return self._answers.get(key)
+        return self.answers.get(key)
+
+    def first(self, key: Hashable) -> None:
+        """The question ``key`` is asked for the first time: it is only noted.
+
+        It is compiled (:meth:`put`) the second time: a question asked once only (each act
+        of a count by subgoals) is not worth its upkeep.
+        """
+        if len(self.seen) >= MAX_COMPILED:
+            self.seen.clear()
+        self.seen.add(key)
 
     def put(self, key: Hashable, about: Term | Pred, answer: object, since: int) -> None:
         """Keep ``answer`` to the question ``key`` about ``about`` (a proposition, or a predicate).
@@ -117,9 +133,9 @@ class CompiledFrames:
         closure = None if pred is None else self._closure(pred)
         if closure is None:
             return
-        if len(self._answers) >= MAX_COMPILED or self._watched >= 8 * MAX_COMPILED:
+        if len(self.answers) >= MAX_COMPILED or self._watched >= 8 * MAX_COMPILED:
             self._forget()
-        self._answers[key] = answer
+        self.answers[key] = answer
         watch = self._watch
         for q in closure:
             keys = watch.get(q)
@@ -132,23 +148,23 @@ class CompiledFrames:
     def changed(self, p: Term) -> None:
         """The belief ``p`` came or went: forget what rested on it (everything, for a rule)."""
         self.changes += 1
-        if is_rule(p):
+        if type(p) is not App and is_rule(p):
             self._forget()
             self._rules_known = False
             self._closures.clear()
             return
-        if not self._answers:
+        if not self.answers:
             return
+        watch = self._watch
         for k in change_keys(p):
-            if len(k) == 2:
-                stale = self._watch.pop(k, None)
-                if stale:
-                    answers = self._answers
-                    for key in stale:
-                        answers.pop(key, None)
+            stale = watch.pop(k, None)  # type: ignore[arg-type]  # (only predicates are there)
+            if stale:
+                answers = self.answers
+                for key in stale:
+                    answers.pop(key, None)
 
     def _forget(self) -> None:
-        self._answers.clear()
+        self.answers.clear()
         self._watch.clear()
         self._watched = 0
 
