@@ -155,13 +155,12 @@ class CompiledFrames:
             return
         if not self.answers:
             return
-        watch = self._watch
-        for k in change_keys(p):
-            stale = watch.pop(k, None)  # type: ignore[arg-type]  # (only predicates are there)
-            if stale:
-                answers = self.answers
-                for key in stale:
-                    answers.pop(key, None)
+        keys = change_keys(p)  # (the first is the predicate; the others name its first argument)
+        stale = self._watch.pop(keys[0], None) if keys else None  # type: ignore[arg-type]
+        if stale:
+            answers = self.answers
+            for key in stale:
+                answers.pop(key, None)
 
     def _forget(self) -> None:
         self.answers.clear()
