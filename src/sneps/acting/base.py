@@ -241,6 +241,8 @@ class Base:
         it was made of stand: the knowledge base's change keys say when they no longer do
         (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
         unless the executive is reacting to an event (it wonders about nothing then).
+        While it reacts to an event, a question asked before is answered by its compiled
+        answer, kept until a belief it rests on changes (:mod:`.compiled`).
         """
         key = (frame, act)
         frames = self._frames
