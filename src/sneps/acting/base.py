@@ -18,7 +18,9 @@ from typing import Any, Protocol
 from ..inference import Reasoner
 from ..kb import KnowledgeBase, literal_key
 from ..terms import App, Constant, Term, app, complement, sym, var
-from .continuations import Completing, Item, K, Running
+from .compiled import MAX_COMPILED as MAX_SEEN
+from .compiled import CompiledFrames
+from .continuations import Completing, Item, K, PlanLedger, Running
 from .priority import is_cascade
 from .provenance import Provenance
 
@@ -125,6 +127,8 @@ class Base:
     _asked: dict[Term, tuple[object, tuple[Term, ...]]]
     _held: dict[Term, tuple[object, bool]]
     _descriptors: dict[tuple[str, Term], tuple[Term, object, tuple[Term, ...]]]
+    _ledger: PlanLedger | None  # None when compiled plans are off (:mod:`.compiled`)
+    _frames: CompiledFrames | None  # the same
     believing: tuple[Callable[[Term], None], ...] = ()
     """Called with ``p`` when the ``believe`` act is performed on it, before it is told.
 
@@ -179,7 +183,10 @@ class Base:
 
     def _runnings(self) -> list[Running]:
         """The on-going acts, each once (an act may hold several modalities)."""
-        return list({id(r): r for r in self.registers.values()}.values())
+        registers = self.registers
+        if len(registers) < 2:
+            return list(registers.values())
+        return list({id(r): r for r in registers.values()}.values())
 
     def _schedule(self, act: Term, k: K) -> None:
         if self._is_mental(act):
@@ -234,19 +241,38 @@ class Base:
         it was made of stand: the knowledge base's change keys say when they no longer do
         (issue 17). A question an adopted ``ifdo`` could wonder about is asked again,
         unless the executive is reacting to an event (it wonders about nothing then).
+        While it reacts to an event, a question asked before is answered by its compiled
+        answer, kept until a belief it rests on changes (:mod:`.compiled`).
         """
         key = (frame, act)
+        frames = self._frames
+        since = -1  # the compiled answers' count of changes when this began (-1: not compiled)
+        if frames is not None and self._draining:
+            compiled = frames.answers.get(key)
+            if compiled is not None:
+                return list(compiled)
+            seen = frames.seen
+            if key in seen:
+                since = frames.changes
+            elif len(seen) < MAX_SEEN:
+                seen.add(key)  # compiled the second time it is asked (CompiledFrames.first)
+            else:
+                frames.first(key)
         known = self._descriptors.get(key)
         if known is not None and (self._draining or not self._ifdo_on(known[0])):
             # (Looked up first: a descriptor stands only while the rules and the beliefs it
             # was made of are the same, so a question it answers cannot be one of none.)
             query, token, kept = known
             if self.reasoner.stands(query, token):
+                if since >= 0:
+                    frames.put(key, (frame, "2"), kept, since)  # type: ignore[union-attr]
                 return list(kept)
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
         if head is not None and self.reasoner.never_about(frame, 2, head):
+            if since >= 0:
+                frames.put(key, (frame, "2"), (), since)  # type: ignore[union-attr]
             return []
         query = known[0] if known is not None else app(frame, act, _X)
         answers = self._answers(query, 1)
@@ -255,6 +281,8 @@ class Base:
             if len(self._descriptors) >= MAX_DESCRIPTORS:
                 self._descriptors.clear()
             self._descriptors[key] = (query, token, tuple(answers))
+        if since >= 0:
+            frames.put(key, (frame, "2"), tuple(answers), since)  # type: ignore[union-attr]
         return answers
 
     def _ifdo_on(self, query: Term) -> bool:

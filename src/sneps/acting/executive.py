@@ -20,7 +20,8 @@ This module is the front: the events from outside. The rest is one concern to a 
 pure functions), :mod:`.control` (the control acts, cascade among them),
 :mod:`.performing` (one act), :mod:`.preconditions` (goals, preconditions, resuming),
 :mod:`.abandon` (abort and keep), :mod:`.policies` (and the mental acts),
-:mod:`.provenance` (why each act is done), :mod:`.continuations`, :mod:`.base` (the shared
+:mod:`.provenance` (why each act is done), :mod:`.continuations`, :mod:`.compiled`
+(compiled plans: answers kept until what they rest on changes), :mod:`.base` (the shared
 state). ``docs/acting.md`` tells how they work together.
 """
 
@@ -33,7 +34,8 @@ from collections.abc import Callable, Iterable
 from ..inference import Reasoner
 from ..terms import App, Term, TermSet, app
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
-from .continuations import Item, K, Running
+from .compiled import CompiledFrames, compiled_plans
+from .continuations import Item, K, PlanLedger, Running
 from .control import Control
 from .decision import Decided
 from .policies import Policy
@@ -52,6 +54,9 @@ class Executive(Control):
     ``say``, ``warning``, ``trace``); ``seed`` fixes every nondeterministic choice;
     ``max_steps`` bounds the acts performed in reaction to one event (one instant: no time
     passes), past which the act about to be performed is given up with a warning.
+    ``compiled`` turns the executive's compiled shortcuts (:mod:`.compiled`) on or off; by
+    default they are on unless the environment sets ``SNEPS_COMPILED=0``. They change
+    nothing it does or records, only how fast.
     """
 
     def __init__(
@@ -63,6 +68,7 @@ class Executive(Control):
         seed: int = 0,
         trace: bool = False,
         max_steps: int = MAX_STEPS,
+        compiled: bool | None = None,
     ) -> None:
         self.reasoner = reasoner
         self.kb = reasoner.kb
@@ -110,6 +116,13 @@ class Executive(Control):
         self._held = {}  # proposition -> the reasoner's token, whether it holds
         self._awaiting = []  # acts whose plans are done, going on through their policies
         self._decisions = {}  # decide()'s arguments -> its decision (Deciding._decided)
+        self.compiled = compiled_plans() if compiled is None else compiled
+        self._ledger = PlanLedger() if self.compiled else None
+        self._frames = CompiledFrames(reasoner) if self.compiled else None
+        if self._frames is not None:
+            # (Before the executive's own listeners: what they do may ask about acts.)
+            self.kb.on_believe(self._frames.changed)
+            self.kb.on_disbelieve(self._frames.changed)
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
         reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
