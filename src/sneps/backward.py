@@ -16,8 +16,7 @@ from typing import TYPE_CHECKING
 from .kb import ChangeKey, Key, dependency_key, literal_key
 from .matching import Subst, canonical, distinct, match_literal, resolve, unify
 from .rules import Rule
-from .terms import App, Constant, Not, Term, Variable, neg, substitute, variables
-from .walks import instantiator
+from .terms import App, Not, Term, Variable, neg, substitute, variables
 
 if TYPE_CHECKING:
     from .inference import Reasoner
@@ -33,35 +32,25 @@ def _first_ground(p: Term) -> Term | None:
     return None
 
 
-_FLAT: dict[Term, bool] = {}
+_EMPTY: frozenset[tuple[Variable, Term]] = frozenset()
 
 
-def _flat(pattern: Term) -> bool:
-    """Is every argument of the atom ``pattern`` a variable or a constant (remembered)?"""
-    found = _FLAT.get(pattern)
-    if found is None:
-        found = all(type(a) is Variable or type(a) is Constant for a in pattern.args)  # type: ignore[attr-defined]
-        if len(_FLAT) < 100_000:
-            _FLAT[pattern] = found
-    return found
+def _unified(rule: Rule, concl: Term, goal: Term) -> Subst | None:
+    """The ground values unifying ``concl`` with ``goal`` gives the variables of ``rule``.
 
-
-def _match_flat(pattern: Term, goal: Term) -> Subst | None:
-    """Unify a pattern of variables and constants with a ground atom of its predicate.
-
-    As :func:`~sneps.matching.unify` does: what it binds, or None.
+    None when they do not unify.
     """
-    s: Subst = {}
-    for pa, ga in zip(pattern.args, goal.args, strict=True):  # type: ignore[attr-defined]
-        if type(pa) is Variable:
-            prev = s.get(pa)
-            if prev is None:
-                s[pa] = ga
-            elif prev is not ga:
-                return None
-        elif pa is not ga:
-            return None
-    return s
+    found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
+    if found is None and isinstance(concl, Not):
+        found = unify(concl.arg, goal, {})
+    if found is None:
+        return None
+    binding: Subst = {}
+    for v in rule.vars:
+        value = resolve(v, found)
+        if value is not v and value.is_ground:
+            binding[v] = value
+    return binding
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,7 +73,12 @@ class Query:
         self.shapes: dict[
             Rule, dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]]
         ] = {}
-        self.pending: deque[tuple[Rule, Subst]] = deque()
+        # the activations yet to be evaluated: a rule, its binding and (``Rule.one``) the
+        # instance of its antecedent
+        self.pending: deque[tuple[Rule, Subst, Term | None]] = deque()
+        # ``Rule.one`` activations binding every variable, evaluated while their antecedent
+        # was not believed: by the antecedent's instance, then by rule (what a belief wakes)
+        self.waiting: dict[Term, dict[Rule, Subst]] = {}
         # Sideways: subgoals put off until a belief binds them (see ``_split``), by the key
         # of the antecedent pattern whose beliefs do; ``fresh`` are yet to be matched
         # against what is already believed.
@@ -99,7 +93,9 @@ class Query:
         stack = [pattern]
         r = self.reasoner
         while stack:
-            goal = canonical(stack.pop())
+            goal = stack.pop()
+            if not goal.is_ground:
+                goal = canonical(goal)
             if isinstance(goal, Not):
                 goal = goal.arg
             if goal in self.goals:
@@ -118,37 +114,48 @@ class Query:
                             stack.append(sub)
 
     def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
-        binding: Subst = {}
-        if type(concl) is App and goal.is_ground and _flat(concl):
-            # A ground goal against a conclusion of variables and constants: unification
-            # is matching, argument by argument, and every value is ground.
-            s = _match_flat(concl, goal)
-            if s is None:
-                return []
-            for v in rule.vars:
-                if v in s:
-                    binding[v] = s[v]
+        plan = rule.plans.get(concl) if goal.is_ground else None
+        if plan is not None:
+            # A ground goal against a conclusion of variables and constants: unifying is
+            # matching, place by place, and every value is ground (:data:`~sneps.rules.Plan`).
+            consts, sames, keep, shape = plan
+            gargs = goal.args if type(goal) is App else ()
+            for i, c in consts:
+                if gargs[i] is not c:
+                    return []
+            for i, j in sames:
+                if gargs[i] is not gargs[j]:
+                    return []
+            binding: Subst = {v: gargs[i] for v, i in keep}
         else:
-            found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
-            if found is None and isinstance(concl, Not):
-                found = unify(concl.arg, goal, {})
-            if found is None:
+            unified = _unified(rule, concl, goal)
+            if unified is None:
                 return []
-            for v in rule.vars:
-                value = resolve(v, found)
-                if value is not v and value.is_ground:
-                    binding[v] = value
-        if not distinct(binding, rule.vars):
+            binding = unified
+            shape = frozenset(binding)
+        if len(binding) > 1 and not distinct(binding, rule.vars):
             return []
         frozen = frozenset(binding.items())
-        acts = self.activations.setdefault(rule, set())
-        if frozen in acts or frozenset() in acts:
+        acts = self.activations.get(rule)
+        if acts is None:
+            acts = self.activations[rule] = set()
+        elif frozen in acts or _EMPTY in acts:
             return []
         acts.add(frozen)
-        self.shapes.setdefault(rule, {}).setdefault(frozenset(binding), set()).add(frozen)
-        self.pending.append((rule, binding))
-        if rule.one:  # (its one subgoal: its antecedent)
-            return [instantiator(rule.args[0])(binding)]
+        shapes = self.shapes.get(rule)
+        if shapes is None:
+            shapes = self.shapes[rule] = {}
+        same = shapes.get(shape)
+        if same is None:
+            shapes[shape] = {frozen}
+        else:
+            same.add(frozen)
+        if rule.one:  # (its one subgoal: its antecedent, kept with the activation)
+            assert rule.ant_make is not None
+            ant = rule.ant_make(binding)
+            self.pending.append((rule, binding, ant))
+            return [ant]
+        self.pending.append((rule, binding, None))
         subgoals = [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
         if rule.kind == "entail" and rule.lo == len(rule.args) and len(subgoals) > 1:
             return self._split(subgoals)
@@ -256,7 +263,7 @@ class Activation:
     goals: frozenset[Term]
     goals_by_key: dict[Key, tuple[Term, ...]]
     activations: dict[Rule, frozenset[frozenset[tuple[Variable, Term]]]]
-    pending: tuple[tuple[Rule, Subst], ...]
+    pending: tuple[tuple[Rule, Subst, Term | None], ...]
     relevant: frozenset[ChangeKey]
     sideways: tuple[_Sideways, ...] = ()
 

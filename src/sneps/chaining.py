@@ -110,12 +110,24 @@ class Chaining:
                     q.sideways_from(cand, sw)
                 continue
             if q is not None and q.pending:
-                rule, binding = q.pending.popleft()
+                rule, binding, ant = q.pending.popleft()
                 if rule.one and len(binding) == len(rule.vars):
                     # (what _fire does, at once: an activated rule whose antecedent is not
-                    # believed yet fires when it is, from the agenda)
+                    # believed yet waits for it, and fires when it is, from the agenda)
                     if rule.term in self.rules:
-                        self._from_one(rule, binding, instantiator(rule.args[0])(binding))
+                        assert ant is not None
+                        kb = self.kb
+                        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
+                            for make in rule.cq_make:
+                                self._conclude(make(binding), rule, (ant,))
+                        elif TermSet not in map(type, binding.values()):
+                            # (a set bound to a variable: its antecedent's instance is not
+                            # matched by a belief, the general path decides)
+                            waiting = q.waiting.get(ant)
+                            if waiting is None:
+                                q.waiting[ant] = {rule: binding}
+                            else:
+                                waiting[rule] = binding
                     continue
                 # (every extension of an activation's binding is allowed: no need to ask q)
                 self._fire(rule, binding, None)
@@ -137,20 +149,19 @@ class Chaining:
             # which go on the agenda in turn.
             for member in distribution(p):
                 self.kb.believes(member)
-        if q is not None and q.sideways:
-            q.sideways_from(p)
+        waiting = None
+        if q is not None:
+            if q.sideways:
+                q.sideways_from(p)
+            waiting = q.waiting.get(p)
         for rule, pat in self._by_trigger.get(key, ()):
             if q is not None and rule not in q.activations:
                 continue
             if rule.one:
-                self._one_triggered(rule, pat, p, q)
+                self._one_triggered(rule, pat, p, q, waiting)
                 continue
             if rule.set_pats and pat in rule.set_pats:
-                for s1 in list(match_subsets(pat, p, {})):
-                    if distinct(s1, rule.vars + rule.inner if rule.inner else rule.vars):
-                        if rule.kind == "nexists":
-                            s1 = {v: t for v, t in s1.items() if v not in rule.inner}
-                        self._fire(rule, s1, q)
+                self._set_triggered(rule, pat, p, q)
                 continue
             s = match_literal(pat, p, {})
             if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
@@ -160,6 +171,14 @@ class Chaining:
             self._fire(rule, s, q)
         if q is None and self._by_policy:
             self._into_policies(p, key)
+
+    def _set_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for ``rule`` when ``p`` is like ``pat``, a set pattern."""
+        for s1 in list(match_subsets(pat, p, {})):
+            if distinct(s1, rule.vars + rule.inner if rule.inner else rule.vars):
+                if rule.kind == "nexists":
+                    s1 = {v: t for v, t in s1.items() if v not in rule.inner}
+                self._fire(rule, s1, q)
 
     def _into_policies(self, p: Term, key: Key) -> None:
         """Forward inference into a policy a rule concludes.
@@ -222,12 +241,24 @@ class Chaining:
                 continue
             self._from_one(rule, s, cand)
 
-    def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+    def _one_triggered(
+        self, rule: Rule, pat: Term, p: Term, q: Query | None,
+        waiting: dict[Rule, Subst] | None = None,
+    ) -> None:
         """What :meth:`_fire` does for a rule of one antecedent ``pat`` that ``p`` is like.
 
         ``p`` binds every variable of ``rule`` (:attr:`~sneps.rules.Rule.one`) and is its
-        antecedent's instance.
+        antecedent's instance. ``waiting``: the activations of the question waiting for
+        ``p`` (``Query.waiting``), by rule.
         """
+        if waiting is not None:
+            s = waiting.get(rule)
+            if s is not None:
+                # an activation waiting for p: p is its antecedent's instance, and what
+                # matching p binds is its binding, allowed
+                if rule.term in self.rules:
+                    self._from_one(rule, s, p)
+                return
         pargs = literal_args(pat)
         s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
         if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
@@ -242,8 +273,8 @@ class Chaining:
         """
         kb = self.kb
         if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
-            for c in rule.cqs:
-                self._conclude(instantiator(c)(s), rule, (ant,))
+            for make in rule.cq_make:
+                self._conclude(make(s), rule, (ant,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.

@@ -10,6 +10,8 @@ from .matching import has_set_pattern
 from .terms import (
     All,
     AndOr,
+    App,
+    Constant,
     Entail,
     NExists,
     Term,
@@ -22,8 +24,17 @@ from .terms import (
     neg,
     variables,
 )
+from .walks import Instantiate, instantiator
 
-__all__ = ["Rule", "compile_rule", "conjunction_of"]
+__all__ = ["Plan", "Rule", "compile_rule", "conjunction_of"]
+
+Plan = tuple[
+    tuple[tuple[int, Term], ...],  # the places that must hold given constants
+    tuple[tuple[int, int], ...],  # the pairs of places that must hold the same term
+    tuple[tuple[Variable, int], ...],  # the rule's variables, in its order, and their places
+    frozenset[Variable],  # the variables a goal binds
+]
+"""How a ground goal binds a rule through a conclusion of variables and constants."""
 
 
 @dataclass(eq=False)
@@ -55,6 +66,11 @@ class Rule:
     # entail: one literal antecedent, not special, whose variables are the rule's: its
     # instances are found by matching it against believed literals alone (``Chaining._fire``)
     one: bool = False
+    # ``one``: its antecedent's and its consequents' instantiators, made when it is compiled
+    ant_make: Instantiate | None = None
+    cq_make: tuple[Instantiate, ...] = ()
+    # how a ground goal binds the rule through each flat conclusion (see :func:`plan`)
+    plans: dict[Term, Plan] = field(default_factory=dict)
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -99,7 +115,40 @@ def compile_rule(term: Term) -> Rule | None:
             r.kind == "entail" and len(r.args) == 1 and not r.special and is_literal(r.args[0])
             and set(variables(r.args[0])) == set(r.vars)
         )
+        for c in r.conclusions:
+            found = plan(r, c)
+            if found is not None:
+                r.plans[c] = found
+        if r.one:
+            r.ant_make = instantiator(r.args[0])
+            r.cq_make = tuple(instantiator(c) for c in r.cqs)
     return r
+
+
+def plan(rule: Rule, concl: Term) -> Plan | None:
+    """The :data:`Plan` of ``concl``, a conclusion of ``rule``, or None when it is not flat.
+
+    Flat: a functional term whose every argument is a variable or a constant. Unifying it
+    with a ground goal of its predicate is then matching, place by place, and every value is
+    ground (``sneps.backward`` activates the rule so, without unifying).
+    """
+    if type(concl) is not App:
+        return None
+    consts: list[tuple[int, Term]] = []
+    sames: list[tuple[int, int]] = []
+    first: dict[Variable, int] = {}
+    for i, a in enumerate(concl.args):
+        if type(a) is Variable:
+            if a in first:
+                sames.append((first[a], i))
+            else:
+                first[a] = i
+        elif type(a) is Constant:
+            consts.append((i, a))
+        else:
+            return None
+    keep = tuple((v, first[v]) for v in rule.vars if v in first)
+    return tuple(consts), tuple(sames), keep, frozenset(v for v, _ in keep)
 
 
 def _compile(term: Term) -> Rule | None:
