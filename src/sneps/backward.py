@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from .kb import ChangeKey, Key, dependency_key, literal_key
 from .matching import Subst, canonical, distinct, match_literal, resolve, unify
 from .rules import Rule
-from .terms import App, Not, Term, Variable, neg, substitute, variables
+from .terms import App, Not, Term, Variable, _set_ground, neg, substitute, variables
 
 if TYPE_CHECKING:
     from .inference import Reasoner
@@ -33,6 +33,17 @@ def _first_ground(p: Term) -> Term | None:
 
 
 _EMPTY: frozenset[tuple[Variable, Term]] = frozenset()
+
+
+def _fits(
+    consts: tuple[tuple[int, Term], ...], sames: tuple[tuple[int, int], ...],
+    gargs: tuple[Term, ...],
+) -> bool:
+    """Do the arguments ``gargs`` hold the constants and the repeats of a plan?
+
+    (:data:`~sneps.rules.Plan`.)
+    """
+    return all(gargs[i] is c for i, c in consts) and all(gargs[i] is gargs[j] for i, j in sames)
 
 
 def _unified(rule: Rule, concl: Term, goal: Term) -> Subst | None:
@@ -92,41 +103,60 @@ class Query:
 
         stack = [pattern]
         r = self.reasoner
+        goals, by_key, by_conclusion, depths = (
+            self.goals, self.goals_by_key, r._by_conclusion, r._depths
+        )
         while stack:
             goal = stack.pop()
-            if not goal.is_ground:
+            ground = goal._ground  # (what is_ground gives, once known)
+            if ground is None:
+                ground = goal.is_ground
+            if not ground:
                 goal = canonical(goal)
             if isinstance(goal, Not):
                 goal = goal.arg
-            if goal in self.goals:
+            if goal in goals:
                 continue
-            self.goals.add(goal)
-            key = literal_key(goal)
+            goals.add(goal)
+            key = (
+                (False, goal.functor, len(goal.args))
+                if type(goal) is App else literal_key(goal)
+            )
             if key is None:
                 continue
-            self.goals_by_key.setdefault(key, []).append(goal)
+            same = by_key.get(key)
+            if same is None:
+                by_key[key] = [goal]
+            else:
+                same.append(goal)
             for k in (key, (True, key[1], key[2])):
-                for rule, concl in r._by_conclusion.get(k, ()):
-                    for sub in self._activate(rule, concl, goal):
+                for rule, concl in by_conclusion.get(k, ()):
+                    for sub in self._activate(rule, concl, goal, ground):
                         # SNePS's *depthCutoffBack*: a subgoal nested deeper than this is
                         # not pursued (``all(x)(Duck(motherOf(x)) => Duck(x))``)
-                        if r._depth(sub) <= MAX_DEPTH:
+                        depth = depths.get(sub)
+                        if (depth if depth is not None else r._depth(sub)) <= MAX_DEPTH:
                             stack.append(sub)
 
-    def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
-        plan = rule.plans.get(concl) if goal.is_ground else None
+    def _activate(self, rule: Rule, concl: Term, goal: Term, ground: bool) -> list[Term]:
+        """Activate ``rule`` for ``goal`` through its conclusion ``concl``; its subgoals.
+
+        ``ground``: whether ``goal`` is ground.
+        """
+        plan = rule.plans.get(concl) if ground else None
         if plan is not None:
             # A ground goal against a conclusion of variables and constants: unifying is
             # matching, place by place, and every value is ground (:data:`~sneps.rules.Plan`).
             consts, sames, keep, shape = plan
             gargs = goal.args if type(goal) is App else ()
-            for i, c in consts:
-                if gargs[i] is not c:
-                    return []
-            for i, j in sames:
-                if gargs[i] is not gargs[j]:
-                    return []
-            binding: Subst = {v: gargs[i] for v, i in keep}
+            if (consts or sames) and not _fits(consts, sames, gargs):
+                return []
+            if len(keep) == 1:
+                binding: Subst = {keep[0][0]: gargs[keep[0][1]]}
+            else:
+                binding = {}
+                for v, i in keep:
+                    binding[v] = gargs[i]
         else:
             unified = _unified(rule, concl, goal)
             if unified is None:
@@ -153,6 +183,14 @@ class Query:
         if rule.one:  # (its one subgoal: its antecedent, kept with the activation)
             assert rule.ant_make is not None
             ant = rule.ant_make(binding)
+            if len(binding) == len(rule.vars):
+                # every variable bound to a ground term: so is the antecedent; and when it is
+                # an atom of variables and constants, and the goal one of constants, both are
+                # of depth 1 (what Chaining._depth would find)
+                _set_ground(ant, True)
+                depths = self.reasoner._depths
+                if rule.ant_flat and depths.get(goal) == 1:
+                    depths[ant] = 1
             self.pending.append((rule, binding, ant))
             return [ant]
         self.pending.append((rule, binding, None))
@@ -246,7 +284,7 @@ class Query:
             if key is None:
                 continue
             for goal in self.goals_by_key.get((False, key[1], key[2]), ()):
-                more.extend(self._activate(rule, concl, goal))
+                more.extend(self._activate(rule, concl, goal, goal.is_ground))
         for g in more:
             self.activate_goal(g)
 
@@ -268,12 +306,21 @@ class Activation:
     sideways: tuple[_Sideways, ...] = ()
 
 
+_DEPENDENCY: dict[Term, ChangeKey | None] = {}  # (remembered: terms are interned, immutable)
+_UNKNOWN = ("?",)  # (not a change key: what the table gives for a goal not in it)
+
+
 def relevant_keys(q: Query) -> frozenset[ChangeKey]:
     """The change keys of every goal of ``q``: what its answers depend on."""
-    return frozenset(
-        k
-        for goals in q.goals_by_key.values()
-        for g in goals
-        if (k := dependency_key(g)) is not None
-    )
-
+    out: set[ChangeKey] = set()
+    known = _DEPENDENCY
+    for goals in q.goals_by_key.values():
+        for g in goals:
+            k = known.get(g, _UNKNOWN)
+            if k is _UNKNOWN:
+                k = dependency_key(g)
+                if len(known) < 1_000_000:
+                    known[g] = k
+            if k is not None:
+                out.add(k)
+    return frozenset(out)

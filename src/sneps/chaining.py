@@ -144,33 +144,58 @@ class Chaining:
         key = literal_key(p)
         if key is None:
             return
-        if q is None and type(p) is App and self.kb.with_sets.get(key) and distribution(p):
+        if q is not None:
+            self._triggered_in(p, key, q)
+            return
+        if type(p) is App and self.kb.with_sets.get(key) and distribution(p):
             # Forward inference from P({a, b}) derives its members (reduction inference),
             # which go on the agenda in turn.
             for member in distribution(p):
                 self.kb.believes(member)
-        waiting = None
-        if q is not None:
-            if q.sideways:
-                q.sideways_from(p)
-            waiting = q.waiting.get(p)
         for rule, pat in self._by_trigger.get(key, ()):
-            if q is not None and rule not in q.activations:
-                continue
             if rule.one:
-                self._one_triggered(rule, pat, p, q, waiting)
-                continue
-            if rule.set_pats and pat in rule.set_pats:
-                self._set_triggered(rule, pat, p, q)
-                continue
-            s = match_literal(pat, p, {})
-            if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
-                continue
-            if rule.kind == "nexists":
-                s = {v: t for v, t in s.items() if v not in rule.inner}
-            self._fire(rule, s, q)
-        if q is None and self._by_policy:
+                self._one_triggered(rule, pat, p, None)
+            else:
+                self._rule_triggered(rule, pat, p, None)
+        if self._by_policy:
             self._into_policies(p, key)
+
+    def _triggered_in(self, p: Term, key: Key, q: Query) -> None:
+        """:meth:`_triggered` during the backward inference ``q``: its activated rules only."""
+        if q.sideways:
+            q.sideways_from(p)
+        waiting = q.waiting.get(p)
+        activated = q.activations
+        for rule, pat in self._by_trigger.get(key, ()):
+            if rule not in activated:
+                continue
+            if not rule.one:
+                self._rule_triggered(rule, pat, p, q)
+                continue
+            s = waiting.get(rule) if waiting is not None else None
+            if s is None:
+                self._one_triggered(rule, pat, p, q)
+                continue
+            # An activation waiting for p: p is its antecedent's instance, and what matching
+            # p binds is its binding, allowed (what _one_triggered and _from_one do, at once).
+            kb = self.kb
+            if rule.term in self.rules and (
+                p in kb.hypotheses or p in kb.derived or kb.believes(p)
+            ):
+                for make in rule.cq_make:
+                    self._conclude(make(s), rule, (p,))
+
+    def _rule_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for ``rule`` (not ``one``) when ``p`` is like ``pat``."""
+        if rule.set_pats and pat in rule.set_pats:
+            self._set_triggered(rule, pat, p, q)
+            return
+        s = match_literal(pat, p, {})
+        if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
+            return
+        if rule.kind == "nexists":
+            s = {v: t for v, t in s.items() if v not in rule.inner}
+        self._fire(rule, s, q)
 
     def _set_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
         """What :meth:`_fire` does for ``rule`` when ``p`` is like ``pat``, a set pattern."""
@@ -241,24 +266,12 @@ class Chaining:
                 continue
             self._from_one(rule, s, cand)
 
-    def _one_triggered(
-        self, rule: Rule, pat: Term, p: Term, q: Query | None,
-        waiting: dict[Rule, Subst] | None = None,
-    ) -> None:
+    def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
         """What :meth:`_fire` does for a rule of one antecedent ``pat`` that ``p`` is like.
 
         ``p`` binds every variable of ``rule`` (:attr:`~sneps.rules.Rule.one`) and is its
-        antecedent's instance. ``waiting``: the activations of the question waiting for
-        ``p`` (``Query.waiting``), by rule.
+        antecedent's instance.
         """
-        if waiting is not None:
-            s = waiting.get(rule)
-            if s is not None:
-                # an activation waiting for p: p is its antecedent's instance, and what
-                # matching p binds is its binding, allowed
-                if rule.term in self.rules:
-                    self._from_one(rule, s, p)
-                return
         pargs = literal_args(pat)
         s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
         if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
@@ -434,7 +447,8 @@ class Chaining:
         )
 
     def _conclude(self, p: Term, rule: Rule, premises: tuple[Term, ...]) -> None:
-        if self._depth(p) > MAX_DEPTH:
+        depth = self._depths.get(p)
+        if (depth if depth is not None else self._depth(p)) > MAX_DEPTH:
             key = frozenset((rule.term,))
             if key not in self._warned:
                 self._warned.add(key)

@@ -69,6 +69,7 @@ class Rule:
     # ``one``: its antecedent's and its consequents' instantiators, made when it is compiled
     ant_make: Instantiate | None = None
     cq_make: tuple[Instantiate, ...] = ()
+    ant_flat: bool = False  # ``one``: its antecedent is an atom of variables and constants
     # how a ground goal binds the rule through each flat conclusion (see :func:`plan`)
     plans: dict[Term, Plan] = field(default_factory=dict)
 
@@ -122,6 +123,10 @@ def compile_rule(term: Term) -> Rule | None:
         if r.one:
             r.ant_make = instantiator(r.args[0])
             r.cq_make = tuple(instantiator(c) for c in r.cqs)
+            ant = r.args[0]
+            r.ant_flat = type(ant) is App and all(
+                type(a) is Variable or type(a) is Constant for a in ant.args
+            )
     return r
 
 
