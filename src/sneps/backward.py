@@ -14,7 +14,16 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .kb import ChangeKey, Key, dependency_key, literal_key
-from .matching import Subst, canonical, distinct, match_literal, resolve, unify
+from .matching import (
+    Subst,
+    canonical,
+    distinct,
+    linear,
+    match_literal,
+    resolve,
+    unify,
+    unify_linear,
+)
 from .rules import Rule
 from .terms import App, Not, Term, Variable, _set_ground, neg, substitute, variables
 
@@ -46,11 +55,15 @@ def _fits(
     return all(gargs[i] is c for i, c in consts) and all(gargs[i] is gargs[j] for i, j in sames)
 
 
-def _unified(rule: Rule, concl: Term, goal: Term) -> Subst | None:
+def _unified(rule: Rule, concl: Term, goal: Term, ground: bool) -> Subst | None:
     """The ground values unifying ``concl`` with ``goal`` gives the variables of ``rule``.
 
-    None when they do not unify.
+    None when they do not unify. (``ground``: whether ``goal`` is.)
     """
+    pattern = rule.linear.get(concl)
+    if pattern is not None and (ground or linear(goal)):
+        # (~P(x) unifies with ~goal as P(x) with goal, goal being an atom)
+        return unify_linear(pattern, goal, rule.vars)
     found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
     if found is None and isinstance(concl, Not):
         found = unify(concl.arg, goal, {})
@@ -158,7 +171,7 @@ class Query:
                 for v, i in keep:
                     binding[v] = gargs[i]
         else:
-            unified = _unified(rule, concl, goal)
+            unified = _unified(rule, concl, goal, ground)
             if unified is None:
                 return []
             binding = unified

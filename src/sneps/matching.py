@@ -22,7 +22,7 @@ from .terms import (
 
 __all__ = [
     "Subst", "canonical", "distinct", "has_set_pattern", "literal_args", "match", "match_args",
-    "match_literal", "match_subsets", "resolve", "unify",
+    "match_literal", "match_subsets", "resolve", "unify", "unify_linear",
 ]
 
 Subst = dict[Variable, Term]
@@ -287,6 +287,62 @@ def unify(a: Term, b: Term, s: Subst) -> Subst | None:
     if type(a) is type(b) and not isinstance(a, (Constant, App, Not)):
         return s if not (a.is_ground and b.is_ground) else None
     return None
+
+
+_LINEAR: dict[Term, bool] = {}
+
+
+def linear(t: Term) -> bool:
+    """Is ``t`` built of functional terms, constants and variables, each variable once?
+
+    (Remembered: terms are interned and immutable.)
+    """
+    found = _LINEAR.get(t)
+    if found is not None:
+        return found
+    seen: set[Term] = set()
+    stack = [t]
+    found = True
+    while stack and found:
+        u = stack.pop()
+        k = type(u)
+        if k is App:
+            stack.extend(u.args)  # type: ignore[attr-defined]
+        elif k is Variable:
+            found = u not in seen
+            seen.add(u)
+        elif k is not Constant:
+            found = False
+    if len(_LINEAR) < 1_000_000:
+        _LINEAR[t] = found
+    return found
+
+
+def unify_linear(pattern: Term, goal: Term, want: tuple[Variable, ...]) -> Subst | None:
+    """The ground values unifying ``pattern`` with ``goal`` gives the variables ``want``.
+
+    Both are :func:`linear` and share no variable; None when they do not unify. What
+    :func:`unify` then :func:`resolve` give: no variable occurs twice, so a variable of
+    either side is bound to the other side's term there and to nothing else, and a
+    variable of ``want`` has a ground value only where ``goal`` holds a ground term.
+    """
+    found: Subst = {}
+    stack = [(pattern, goal)]
+    while stack:
+        p, g = stack.pop()
+        if type(g) is Variable:
+            continue
+        k = type(p)
+        if k is Variable:
+            if g.is_ground:
+                found[p] = g  # type: ignore[index]
+        elif p is not g:
+            if k is not App or type(g) is not App or p.functor != g.functor or (  # type: ignore[attr-defined]
+                len(p.args) != len(g.args)  # type: ignore[attr-defined]
+            ):
+                return None
+            stack.extend(zip(p.args, g.args, strict=True))  # type: ignore[attr-defined]
+    return {v: found[v] for v in want if v in found}
 
 
 def resolve(t: Term, s: Subst) -> Term:

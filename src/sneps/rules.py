@@ -6,7 +6,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 from .connectives import Tally
-from .matching import has_set_pattern
+from .matching import has_set_pattern, linear
 from .terms import (
     All,
     AndOr,
@@ -14,6 +14,7 @@ from .terms import (
     Constant,
     Entail,
     NExists,
+    Not,
     Term,
     TermSet,
     Thresh,
@@ -72,6 +73,9 @@ class Rule:
     ant_flat: bool = False  # ``one``: its antecedent is an atom of variables and constants
     # how a ground goal binds the rule through each flat conclusion (see :func:`plan`)
     plans: dict[Term, Plan] = field(default_factory=dict)
+    # the atoms of the conclusions that are :func:`~sneps.matching.linear`, by conclusion:
+    # a goal of distinct variables unifies with one without the general unification
+    linear: dict[Term, Term] = field(default_factory=dict)
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -120,6 +124,9 @@ def compile_rule(term: Term) -> Rule | None:
             found = plan(r, c)
             if found is not None:
                 r.plans[c] = found
+            atom = c.arg if type(c) is Not else c
+            if (type(atom) is App or type(atom) is Constant) and linear(atom):
+                r.linear[c] = atom
         if r.one:
             r.ant_make = instantiator(r.args[0])
             r.cq_make = tuple(instantiator(c) for c in r.cqs)
