@@ -30,7 +30,9 @@ from .terms import App, Not, Term, Variable, _set_ground, neg, substitute, varia
 if TYPE_CHECKING:
     from .inference import Reasoner
 
-__all__ = ["Activation", "Query", "relevant_keys"]
+__all__ = ["MAX_DEPTH", "Activation", "Query", "relevant_keys"]
+
+MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
 
 
 def _first_ground(p: Term) -> Term | None:
@@ -112,8 +114,6 @@ class Query:
 
     def activate_goal(self, pattern: Term) -> None:
         """Take up ``pattern`` as a goal, and the subgoals the rules that conclude it ask for."""
-        from .chaining import MAX_DEPTH  # (chaining imports this module)
-
         stack = [pattern]
         r = self.reasoner
         goals, by_key, by_conclusion, depths = (

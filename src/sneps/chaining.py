@@ -14,7 +14,7 @@ import gc
 from collections import deque
 from collections.abc import Callable, Iterator
 
-from .backward import Query
+from .backward import MAX_DEPTH, Query
 from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
 from .matching import Subst, distinct, literal_args, match_args, match_literal, match_subsets
@@ -24,7 +24,6 @@ from .walks import instantiator
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
-MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
 
 # Justification(rule, premises), without the named tuple's constructor in Python
 _justification = tuple.__new__
@@ -249,7 +248,8 @@ class Chaining:
         once, in the order the literals were believed, as the general path would.
         """
         kb = self.kb
-        pat = substitute(rule.args[0], s0)
+        assert rule.ant_make is not None
+        pat = rule.ant_make(s0)
         kb.reduce(pat)
         cands = list(kb.candidates(pat))
         if not cands:

@@ -354,6 +354,7 @@ def resolve(t: Term, s: Subst) -> Term:
 
 
 _CANONICAL: dict[Term, Term] = {}
+_RENAMED = tuple(var(f"#{i}") for i in range(8))  # (the first variables of canonical forms)
 
 
 def canonical(pattern: Term) -> Term:
@@ -373,7 +374,8 @@ def canonical(pattern: Term) -> Term:
         renamed: dict[Term, Term] = {}
         for a in atom.args:
             if type(a) is Variable and a not in renamed:
-                renamed[a] = var(f"#{len(renamed)}")
+                n = len(renamed)
+                renamed[a] = _RENAMED[n] if n < len(_RENAMED) else var(f"#{n}")
         result = app(atom.functor, *map(renamed.get, atom.args, atom.args))
         result = neg(result) if atom is not pattern else result
         if len(_CANONICAL) < 1_000_000:
