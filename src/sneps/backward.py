@@ -14,15 +14,25 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .kb import ChangeKey, Key, dependency_key, literal_key
-from .matching import Subst, canonical, distinct, match_literal, resolve, unify
+from .matching import (
+    Subst,
+    canonical,
+    distinct,
+    linear,
+    match_literal,
+    resolve,
+    unify,
+    unify_linear,
+)
 from .rules import Rule
-from .terms import App, Constant, Not, Term, Variable, neg, substitute, variables
-from .walks import instantiator
+from .terms import App, Not, Term, Variable, _set_ground, neg, substitute, variables
 
 if TYPE_CHECKING:
     from .inference import Reasoner
 
-__all__ = ["Activation", "Query", "relevant_keys"]
+__all__ = ["MAX_DEPTH", "Activation", "Query", "relevant_keys"]
+
+MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
 
 
 def _first_ground(p: Term) -> Term | None:
@@ -33,35 +43,40 @@ def _first_ground(p: Term) -> Term | None:
     return None
 
 
-_FLAT: dict[Term, bool] = {}
+_EMPTY: frozenset[tuple[Variable, Term]] = frozenset()
 
 
-def _flat(pattern: Term) -> bool:
-    """Is every argument of the atom ``pattern`` a variable or a constant (remembered)?"""
-    found = _FLAT.get(pattern)
-    if found is None:
-        found = all(type(a) is Variable or type(a) is Constant for a in pattern.args)  # type: ignore[attr-defined]
-        if len(_FLAT) < 100_000:
-            _FLAT[pattern] = found
-    return found
+def _fits(
+    consts: tuple[tuple[int, Term], ...], sames: tuple[tuple[int, int], ...],
+    gargs: tuple[Term, ...],
+) -> bool:
+    """Do the arguments ``gargs`` hold the constants and the repeats of a plan?
 
-
-def _match_flat(pattern: Term, goal: Term) -> Subst | None:
-    """Unify a pattern of variables and constants with a ground atom of its predicate.
-
-    As :func:`~sneps.matching.unify` does: what it binds, or None.
+    (:data:`~sneps.rules.Plan`.)
     """
-    s: Subst = {}
-    for pa, ga in zip(pattern.args, goal.args, strict=True):  # type: ignore[attr-defined]
-        if type(pa) is Variable:
-            prev = s.get(pa)
-            if prev is None:
-                s[pa] = ga
-            elif prev is not ga:
-                return None
-        elif pa is not ga:
-            return None
-    return s
+    return all(gargs[i] is c for i, c in consts) and all(gargs[i] is gargs[j] for i, j in sames)
+
+
+def _unified(rule: Rule, concl: Term, goal: Term, ground: bool) -> Subst | None:
+    """The ground values unifying ``concl`` with ``goal`` gives the variables of ``rule``.
+
+    None when they do not unify. (``ground``: whether ``goal`` is.)
+    """
+    pattern = rule.linear.get(concl)
+    if pattern is not None and (ground or linear(goal)):
+        # (~P(x) unifies with ~goal as P(x) with goal, goal being an atom)
+        return unify_linear(pattern, goal, rule.vars)
+    found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
+    if found is None and isinstance(concl, Not):
+        found = unify(concl.arg, goal, {})
+    if found is None:
+        return None
+    binding: Subst = {}
+    for v in rule.vars:
+        value = resolve(v, found)
+        if value is not v and value.is_ground:
+            binding[v] = value
+    return binding
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,7 +99,12 @@ class Query:
         self.shapes: dict[
             Rule, dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]]
         ] = {}
-        self.pending: deque[tuple[Rule, Subst]] = deque()
+        # the activations yet to be evaluated: a rule, its binding and (``Rule.one``) the
+        # instance of its antecedent
+        self.pending: deque[tuple[Rule, Subst, Term | None]] = deque()
+        # ``Rule.one`` activations binding every variable, evaluated while their antecedent
+        # was not believed: by the antecedent's instance, then by rule (what a belief wakes)
+        self.waiting: dict[Term, dict[Rule, Subst]] = {}
         # Sideways: subgoals put off until a belief binds them (see ``_split``), by the key
         # of the antecedent pattern whose beliefs do; ``fresh`` are yet to be matched
         # against what is already believed.
@@ -94,61 +114,99 @@ class Query:
 
     def activate_goal(self, pattern: Term) -> None:
         """Take up ``pattern`` as a goal, and the subgoals the rules that conclude it ask for."""
-        from .chaining import MAX_DEPTH  # (chaining imports this module)
-
         stack = [pattern]
         r = self.reasoner
+        goals, by_key, by_conclusion, depths = (
+            self.goals, self.goals_by_key, r._by_conclusion, r._depths
+        )
         while stack:
-            goal = canonical(stack.pop())
+            goal = stack.pop()
+            ground = goal._ground  # (what is_ground gives, once known)
+            if ground is None:
+                ground = goal.is_ground
+            if not ground:
+                goal = canonical(goal)
             if isinstance(goal, Not):
                 goal = goal.arg
-            if goal in self.goals:
+            if goal in goals:
                 continue
-            self.goals.add(goal)
-            key = literal_key(goal)
+            goals.add(goal)
+            key = (
+                (False, goal.functor, len(goal.args))
+                if type(goal) is App else literal_key(goal)
+            )
             if key is None:
                 continue
-            self.goals_by_key.setdefault(key, []).append(goal)
+            same = by_key.get(key)
+            if same is None:
+                by_key[key] = [goal]
+            else:
+                same.append(goal)
             for k in (key, (True, key[1], key[2])):
-                for rule, concl in r._by_conclusion.get(k, ()):
-                    for sub in self._activate(rule, concl, goal):
+                for rule, concl in by_conclusion.get(k, ()):
+                    for sub in self._activate(rule, concl, goal, ground):
                         # SNePS's *depthCutoffBack*: a subgoal nested deeper than this is
                         # not pursued (``all(x)(Duck(motherOf(x)) => Duck(x))``)
-                        if r._depth(sub) <= MAX_DEPTH:
+                        depth = depths.get(sub)
+                        if (depth if depth is not None else r._depth(sub)) <= MAX_DEPTH:
                             stack.append(sub)
 
-    def _activate(self, rule: Rule, concl: Term, goal: Term) -> list[Term]:
-        binding: Subst = {}
-        if type(concl) is App and goal.is_ground and _flat(concl):
-            # A ground goal against a conclusion of variables and constants: unification
-            # is matching, argument by argument, and every value is ground.
-            s = _match_flat(concl, goal)
-            if s is None:
+    def _activate(self, rule: Rule, concl: Term, goal: Term, ground: bool) -> list[Term]:
+        """Activate ``rule`` for ``goal`` through its conclusion ``concl``; its subgoals.
+
+        ``ground``: whether ``goal`` is ground.
+        """
+        plan = rule.plans.get(concl) if ground else None
+        if plan is not None:
+            # A ground goal against a conclusion of variables and constants: unifying is
+            # matching, place by place, and every value is ground (:data:`~sneps.rules.Plan`).
+            consts, sames, keep, shape = plan
+            gargs = goal.args if type(goal) is App else ()
+            if (consts or sames) and not _fits(consts, sames, gargs):
                 return []
-            for v in rule.vars:
-                if v in s:
-                    binding[v] = s[v]
+            if len(keep) == 1:
+                binding: Subst = {keep[0][0]: gargs[keep[0][1]]}
+            else:
+                binding = {}
+                for v, i in keep:
+                    binding[v] = gargs[i]
         else:
-            found = unify(concl, goal if not isinstance(concl, Not) else neg(goal), {})
-            if found is None and isinstance(concl, Not):
-                found = unify(concl.arg, goal, {})
-            if found is None:
+            unified = _unified(rule, concl, goal, ground)
+            if unified is None:
                 return []
-            for v in rule.vars:
-                value = resolve(v, found)
-                if value is not v and value.is_ground:
-                    binding[v] = value
-        if not distinct(binding, rule.vars):
+            binding = unified
+            shape = frozenset(binding)
+        if len(binding) > 1 and not distinct(binding, rule.vars):
             return []
         frozen = frozenset(binding.items())
-        acts = self.activations.setdefault(rule, set())
-        if frozen in acts or frozenset() in acts:
+        acts = self.activations.get(rule)
+        if acts is None:
+            acts = self.activations[rule] = set()
+        elif frozen in acts or _EMPTY in acts:
             return []
         acts.add(frozen)
-        self.shapes.setdefault(rule, {}).setdefault(frozenset(binding), set()).add(frozen)
-        self.pending.append((rule, binding))
-        if rule.one:  # (its one subgoal: its antecedent)
-            return [instantiator(rule.args[0])(binding)]
+        shapes = self.shapes.get(rule)
+        if shapes is None:
+            shapes = self.shapes[rule] = {}
+        same = shapes.get(shape)
+        if same is None:
+            shapes[shape] = {frozen}
+        else:
+            same.add(frozen)
+        if rule.one:  # (its one subgoal: its antecedent, kept with the activation)
+            assert rule.ant_make is not None
+            ant = rule.ant_make(binding)
+            if len(binding) == len(rule.vars):
+                # every variable bound to a ground term: so is the antecedent; and when it is
+                # an atom of variables and constants, and the goal one of constants, both are
+                # of depth 1 (what Chaining._depth would find)
+                _set_ground(ant, True)
+                depths = self.reasoner._depths
+                if rule.ant_flat and depths.get(goal) == 1:
+                    depths[ant] = 1
+            self.pending.append((rule, binding, ant))
+            return [ant]
+        self.pending.append((rule, binding, None))
         subgoals = [substitute(g, binding) for g in rule.subgoals if literal_key(g) is not None]
         if rule.kind == "entail" and rule.lo == len(rule.args) and len(subgoals) > 1:
             return self._split(subgoals)
@@ -239,7 +297,7 @@ class Query:
             if key is None:
                 continue
             for goal in self.goals_by_key.get((False, key[1], key[2]), ()):
-                more.extend(self._activate(rule, concl, goal))
+                more.extend(self._activate(rule, concl, goal, goal.is_ground))
         for g in more:
             self.activate_goal(g)
 
@@ -256,17 +314,26 @@ class Activation:
     goals: frozenset[Term]
     goals_by_key: dict[Key, tuple[Term, ...]]
     activations: dict[Rule, frozenset[frozenset[tuple[Variable, Term]]]]
-    pending: tuple[tuple[Rule, Subst], ...]
+    pending: tuple[tuple[Rule, Subst, Term | None], ...]
     relevant: frozenset[ChangeKey]
     sideways: tuple[_Sideways, ...] = ()
 
 
+_DEPENDENCY: dict[Term, ChangeKey | None] = {}  # (remembered: terms are interned, immutable)
+_UNKNOWN = ("?",)  # (not a change key: what the table gives for a goal not in it)
+
+
 def relevant_keys(q: Query) -> frozenset[ChangeKey]:
     """The change keys of every goal of ``q``: what its answers depend on."""
-    return frozenset(
-        k
-        for goals in q.goals_by_key.values()
-        for g in goals
-        if (k := dependency_key(g)) is not None
-    )
-
+    out: set[ChangeKey] = set()
+    known = _DEPENDENCY
+    for goals in q.goals_by_key.values():
+        for g in goals:
+            k = known.get(g, _UNKNOWN)
+            if k is _UNKNOWN:
+                k = dependency_key(g)
+                if len(known) < 1_000_000:
+                    known[g] = k
+            if k is not None:
+                out.add(k)
+    return frozenset(out)

@@ -14,7 +14,7 @@ import gc
 from collections import deque
 from collections.abc import Callable, Iterator
 
-from .backward import Query
+from .backward import MAX_DEPTH, Query
 from .connectives import TALLY_MIN, Tally, evaluate_connective, evaluate_nexists
 from .kb import Justification, Key, KnowledgeBase, distribution, literal_key
 from .matching import Subst, distinct, literal_args, match_args, match_literal, match_subsets
@@ -24,7 +24,6 @@ from .walks import instantiator
 
 __all__ = ["MAX_DEPTH", "Chaining"]
 
-MAX_DEPTH = 24  # deepest term forward inference builds (guards P(x) => P(f(x)))
 
 # Justification(rule, premises), without the named tuple's constructor in Python
 _justification = tuple.__new__
@@ -110,12 +109,24 @@ class Chaining:
                     q.sideways_from(cand, sw)
                 continue
             if q is not None and q.pending:
-                rule, binding = q.pending.popleft()
+                rule, binding, ant = q.pending.popleft()
                 if rule.one and len(binding) == len(rule.vars):
                     # (what _fire does, at once: an activated rule whose antecedent is not
-                    # believed yet fires when it is, from the agenda)
+                    # believed yet waits for it, and fires when it is, from the agenda)
                     if rule.term in self.rules:
-                        self._from_one(rule, binding, instantiator(rule.args[0])(binding))
+                        assert ant is not None
+                        kb = self.kb
+                        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
+                            for make in rule.cq_make:
+                                self._conclude(make(binding), rule, (ant,))
+                        elif TermSet not in map(type, binding.values()):
+                            # (a set bound to a variable: its antecedent's instance is not
+                            # matched by a belief, the general path decides)
+                            waiting = q.waiting.get(ant)
+                            if waiting is None:
+                                q.waiting[ant] = {rule: binding}
+                            else:
+                                waiting[rule] = binding
                     continue
                 # (every extension of an activation's binding is allowed: no need to ask q)
                 self._fire(rule, binding, None)
@@ -132,34 +143,66 @@ class Chaining:
         key = literal_key(p)
         if key is None:
             return
-        if q is None and type(p) is App and self.kb.with_sets.get(key) and distribution(p):
+        if q is not None:
+            self._triggered_in(p, key, q)
+            return
+        if type(p) is App and self.kb.with_sets.get(key) and distribution(p):
             # Forward inference from P({a, b}) derives its members (reduction inference),
             # which go on the agenda in turn.
             for member in distribution(p):
                 self.kb.believes(member)
-        if q is not None and q.sideways:
-            q.sideways_from(p)
         for rule, pat in self._by_trigger.get(key, ()):
-            if q is not None and rule not in q.activations:
-                continue
             if rule.one:
+                self._one_triggered(rule, pat, p, None)
+            else:
+                self._rule_triggered(rule, pat, p, None)
+        if self._by_policy:
+            self._into_policies(p, key)
+
+    def _triggered_in(self, p: Term, key: Key, q: Query) -> None:
+        """:meth:`_triggered` during the backward inference ``q``: its activated rules only."""
+        if q.sideways:
+            q.sideways_from(p)
+        waiting = q.waiting.get(p)
+        activated = q.activations
+        for rule, pat in self._by_trigger.get(key, ()):
+            if rule not in activated:
+                continue
+            if not rule.one:
+                self._rule_triggered(rule, pat, p, q)
+                continue
+            s = waiting.get(rule) if waiting is not None else None
+            if s is None:
                 self._one_triggered(rule, pat, p, q)
                 continue
-            if rule.set_pats and pat in rule.set_pats:
-                for s1 in list(match_subsets(pat, p, {})):
-                    if distinct(s1, rule.vars + rule.inner if rule.inner else rule.vars):
-                        if rule.kind == "nexists":
-                            s1 = {v: t for v, t in s1.items() if v not in rule.inner}
-                        self._fire(rule, s1, q)
-                continue
-            s = match_literal(pat, p, {})
-            if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
-                continue
-            if rule.kind == "nexists":
-                s = {v: t for v, t in s.items() if v not in rule.inner}
-            self._fire(rule, s, q)
-        if q is None and self._by_policy:
-            self._into_policies(p, key)
+            # An activation waiting for p: p is its antecedent's instance, and what matching
+            # p binds is its binding, allowed (what _one_triggered and _from_one do, at once).
+            kb = self.kb
+            if rule.term in self.rules and (
+                p in kb.hypotheses or p in kb.derived or kb.believes(p)
+            ):
+                for make in rule.cq_make:
+                    self._conclude(make(s), rule, (p,))
+
+    def _rule_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for ``rule`` (not ``one``) when ``p`` is like ``pat``."""
+        if rule.set_pats and pat in rule.set_pats:
+            self._set_triggered(rule, pat, p, q)
+            return
+        s = match_literal(pat, p, {})
+        if s is None or not distinct(s, rule.vars + rule.inner if rule.inner else rule.vars):
+            return
+        if rule.kind == "nexists":
+            s = {v: t for v, t in s.items() if v not in rule.inner}
+        self._fire(rule, s, q)
+
+    def _set_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
+        """What :meth:`_fire` does for ``rule`` when ``p`` is like ``pat``, a set pattern."""
+        for s1 in list(match_subsets(pat, p, {})):
+            if distinct(s1, rule.vars + rule.inner if rule.inner else rule.vars):
+                if rule.kind == "nexists":
+                    s1 = {v: t for v, t in s1.items() if v not in rule.inner}
+                self._fire(rule, s1, q)
 
     def _into_policies(self, p: Term, key: Key) -> None:
         """Forward inference into a policy a rule concludes.
@@ -205,7 +248,8 @@ class Chaining:
         once, in the order the literals were believed, as the general path would.
         """
         kb = self.kb
-        pat = substitute(rule.args[0], s0)
+        assert rule.ant_make is not None
+        pat = rule.ant_make(s0)
         kb.reduce(pat)
         cands = list(kb.candidates(pat))
         if not cands:
@@ -242,8 +286,8 @@ class Chaining:
         """
         kb = self.kb
         if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
-            for c in rule.cqs:
-                self._conclude(instantiator(c)(s), rule, (ant,))
+            for make in rule.cq_make:
+                self._conclude(make(s), rule, (ant,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
@@ -403,7 +447,8 @@ class Chaining:
         )
 
     def _conclude(self, p: Term, rule: Rule, premises: tuple[Term, ...]) -> None:
-        if self._depth(p) > MAX_DEPTH:
+        depth = self._depths.get(p)
+        if (depth if depth is not None else self._depth(p)) > MAX_DEPTH:
             key = frozenset((rule.term,))
             if key not in self._warned:
                 self._warned.add(key)
