@@ -11,6 +11,7 @@ All times are CPU seconds (``time.process_time``).
 
 from __future__ import annotations
 
+import gc
 import itertools
 import sys
 import threading
@@ -129,6 +130,7 @@ def facts(n: int, queries: int = 1_000) -> dict[str, float]:
     queries = max(1, min(queries, n // 4))
     step = max(1, (n // 4) // queries)
     qz = var("?z")
+    gc.collect()  # (the load's garbage, so that where a full collection falls is not timed)
     t0 = time.process_time()
     for k in range(queries):
         r.ask(app("Grand", people[k * step], qz))

@@ -15,6 +15,7 @@ called. All times are CPU seconds (``time.process_time``).
 
 from __future__ import annotations
 
+import gc
 import importlib.util
 import io
 import operator
@@ -322,6 +323,7 @@ def datalog_facts(n: int, queries: int = 1_000) -> dict[str, float]:
     pyDatalog.load("grand(X, Z) <= parent(X, Y) & parent(Y, Z)")
     queries = max(1, min(queries, n // 4))
     step = max(1, (n // 4) // queries)
+    gc.collect()  # (as for ours: bench.ours.facts)
     t0 = time.process_time()
     for k in range(queries):
         pyDatalog.ask(f"grand('p{k * step}', Z)")
