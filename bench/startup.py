@@ -23,6 +23,7 @@ one parser per process.
 from __future__ import annotations
 
 import contextlib
+import gc
 import json
 import os
 import re
@@ -127,11 +128,19 @@ def _english(cold_cache: str) -> dict[str, Any]:
     roles, names = _demo_map()
     lex = _lexicon_for(roles, names)
     understand("Clear the field.", lex)  # the demo's parser, built
+    # What the process holds is frozen, as a command's set-up is (sneps.collector.release):
+    # in the report's process, the terms of every earlier benchmark would otherwise be
+    # scanned by the collections a sentence sets off (0.97 ms a sentence there, 0.59 alone).
+    gc.collect()
+    gc.freeze()
     times = []
-    for s in SENTENCES:
-        t0 = time.process_time()
-        understand(s, lex)
-        times.append(time.process_time() - t0)
+    try:
+        for s in SENTENCES:
+            t0 = time.process_time()
+            understand(s, lex)
+            times.append(time.process_time() - t0)
+    finally:
+        gc.unfreeze()
     other = tuple(n.replace("Z", "Y") for n in names)
     other_roles = tuple((r, n.replace("Z", "Y")) for r, n in roles)
     with _cache_at(cold_cache):  # a map never seen: nothing in the cache
