@@ -25,6 +25,7 @@ from .matching import (
     unify_linear,
 )
 from .rules import Rule
+from .shapes import _Sideways, compile_template, instantiate, relevant, shape_of
 from .terms import App, Not, Term, Variable, _set_ground, neg, substitute, variables
 
 if TYPE_CHECKING:
@@ -79,14 +80,6 @@ def _unified(rule: Rule, concl: Term, goal: Term, ground: bool) -> Subst | None:
     return binding
 
 
-@dataclass(frozen=True, eq=False)
-class _Sideways:
-    """Subgoals of an activated rule put off until a belief matching ``seed`` binds them."""
-
-    seed: Term
-    later: tuple[Term, ...]
-
-
 class Query:
     """The activation state of one backward inference."""
 
@@ -111,6 +104,37 @@ class Query:
         self.sideways: dict[tuple[Key, Term | None], list[_Sideways]] = {}
         self.fresh: list[_Sideways] = []
         self.grew = False  # goals were activated sideways, during evaluation
+
+    def activate_question(self, goal: Term, key: Term) -> frozenset[ChangeKey] | None:
+        """Take up the question ``goal`` (``key``: its canonical form), as :meth:`activate_goal`.
+
+        Through the template of its shape when one serves (:mod:`sneps.shapes`); the second
+        time a shape is asked at a version of the rules, its template is made. What
+        :func:`relevant_keys` would give, when the template tells it; else None.
+        """
+        r = self.reasoner
+        opened = shape_of(key)
+        if opened is None:
+            self.activate_goal(goal)
+            return None
+        shape, values = opened
+        table = r._shapes
+        known = table.get(shape)
+        version = r._rules_version
+        if known is not None and known[0] == version:
+            t = known[1]
+            if t is not None and t.consts.isdisjoint(values):
+                instantiate(t, self, values)
+                return relevant(t, values)
+            self.activate_goal(goal)
+            if t is None and not known[2]:  # (seen once: twice now, worth a template)
+                table[shape] = (version, compile_template(self, values, r._by_conclusion), True)
+            return None
+        self.activate_goal(goal)
+        if len(table) >= 100_000:
+            table.clear()
+        table[shape] = (version, None, False)
+        return None
 
     def activate_goal(self, pattern: Term) -> None:
         """Take up ``pattern`` as a goal, and the subgoals the rules that conclude it ask for."""

@@ -39,6 +39,7 @@ from .matching import (
 )
 from .replay import Situation, Watch, watched_matches
 from .rules import Rule, compile_rule, conjunction_of
+from .shapes import Shape, Template
 from .terms import (
     App,
     Entail,
@@ -126,6 +127,7 @@ class Reasoner(Introduction):
         self._asked: set[Term] = set()  # questions and goals met once (see _again)
         self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
         self._rules_version = 0
+        self._shapes: dict[Shape, tuple[int, Template | None, bool]] = {}  # (sneps.shapes)
         self._by_policy: dict[Key, list[tuple[Rule, Term, Term]]] = {}
         self._new: list[Term] | None = None  # what a forward inference believed, as it went
         self._introducing: set[Term] = set()  # rules being introduced (a cycle proves nothing)
@@ -498,8 +500,9 @@ class Reasoner(Introduction):
                 q.add_sideways(sw)
             q.fresh = list(found.sideways)
             return found.relevant, True
-        q.activate_goal(goal)
-        relevant = relevant_keys(q)
+        relevant = q.activate_question(goal, key)  # (sneps.shapes: keys from a template)
+        if relevant is None:
+            relevant = relevant_keys(q)
         if not self._again(key, self._activations):
             return relevant, False
         self._activations[key] = Activation(

@@ -25,7 +25,7 @@ from .terms import (
     neg,
     variables,
 )
-from .walks import Instantiate, instantiator
+from .walks import Instantiate, instantiator, subterms
 
 __all__ = ["Plan", "Rule", "compile_rule", "conjunction_of"]
 
@@ -76,6 +76,10 @@ class Rule:
     # the atoms of the conclusions that are :func:`~sneps.matching.linear`, by conclusion:
     # a goal of distinct variables unifies with one without the general unification
     linear: dict[Term, Term] = field(default_factory=dict)
+    # the constants of its term, and whether a subgoal or conclusion of it is a bare variable
+    # (what :mod:`sneps.shapes` needs to know to reuse an activation for other constants)
+    consts: frozenset[Term] = frozenset()
+    bare: bool = False
 
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
@@ -116,6 +120,11 @@ def compile_rule(term: Term) -> Rule | None:
             p for p in (*r.triggers, *(alt for g in r.groups for alt in g)) if has_set_pattern(p)
         )
         r.special = bool(r.conj_ants or r.rule_ants or r.set_pats)
+        r.consts = frozenset(t for t in subterms((term,)) if type(t) is Constant)
+        r.bare = any(
+            type(t.arg if type(t) is Not else t) is Variable
+            for t in (*r.subgoals, *r.conclusions, *r.triggers)
+        )
         r.one = (
             r.kind == "entail" and len(r.args) == 1 and not r.special and is_literal(r.args[0])
             and set(variables(r.args[0])) == set(r.vars)
