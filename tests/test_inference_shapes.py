@@ -80,7 +80,8 @@ ShOn(l1). ShOff(l2).
 QUESTIONS = [
     "ShPlan(shc(s0), ?x)", "ShPlan(shc(s1), ?x)", "ShPlan(shc(s2), ?x)", "ShPlan(shc(s9), ?x)",
     "ShQ(b1)", "ShQ(b2)", "ShQ(sha)", "ShQ(c1)", "ShQ(c2)", "ShQ(b4)", "ShQ(?w)",
-    "ShAnc(p0, ?z)", "ShAnc(q0, ?z)", "ShAnc(r0, ?z)", "ShAnc(p1, ?z)", "ShAnc(p2, p3)", "ShAnc(q0, q1)",
+    "ShAnc(p0, ?z)", "ShAnc(q0, ?z)", "ShAnc(r0, ?z)", "ShAnc(p1, ?z)", "ShAnc(p2, p3)",
+    "ShAnc(q0, q1)",
     "ShOn(l1)", "ShOn(l2)", "ShOff(l1)", "ShOff(l2)", "ShOn(l3)", "~ShOn(l2)", "~ShOff(l1)",
     "ShR(c1, c1)", "ShR(c2, c2)",
 ]
