@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from .connectives import Tally
 from .matching import has_set_pattern, linear
@@ -76,13 +77,24 @@ class Rule:
     # the atoms of the conclusions that are :func:`~sneps.matching.linear`, by conclusion:
     # a goal of distinct variables unifies with one without the general unification
     linear: dict[Term, Term] = field(default_factory=dict)
-    # the constants of its term, and whether a subgoal or conclusion of it is a bare variable
-    # (what :mod:`sneps.shapes` needs to know to reuse an activation for other constants)
-    consts: frozenset[Term] = frozenset()
-    bare: bool = False
-
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
+
+    @cached_property
+    def consts(self) -> frozenset[Term]:
+        """The constants of its term (:mod:`sneps.shapes`: what a question may not name)."""
+        return frozenset(t for t in subterms((self.term,)) if type(t) is Constant)
+
+    @cached_property
+    def bare(self) -> bool:
+        """Is a subgoal, trigger or conclusion of it a bare variable (or its negation)?
+
+        (``all(p)(Says(p) => p)``: :mod:`sneps.shapes` makes no template through it.)
+        """
+        return any(
+            type(t.arg if type(t) is Not else t) is Variable
+            for t in (*self.subgoals, *self.conclusions, *self.triggers)
+        )
 
     @property
     def group_vars(self) -> tuple[tuple[Variable, ...], ...]:
@@ -120,11 +132,6 @@ def compile_rule(term: Term) -> Rule | None:
             p for p in (*r.triggers, *(alt for g in r.groups for alt in g)) if has_set_pattern(p)
         )
         r.special = bool(r.conj_ants or r.rule_ants or r.set_pats)
-        r.consts = frozenset(t for t in subterms((term,)) if type(t) is Constant)
-        r.bare = any(
-            type(t.arg if type(t) is Not else t) is Variable
-            for t in (*r.subgoals, *r.conclusions, *r.triggers)
-        )
         r.one = (
             r.kind == "entail" and len(r.args) == 1 and not r.special and is_literal(r.args[0])
             and set(variables(r.args[0])) == set(r.vars)
