@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 from .kb import ChangeKey, Key, dependency_key
 from .rules import Rule
@@ -86,8 +86,7 @@ _Ref = int | Term  # a term of a template: its number among those made, or itsel
 _Binding = tuple[tuple[Variable, _Ref], ...]
 
 
-@dataclass(frozen=True, eq=False)
-class Template:
+class Template(NamedTuple):
     """What activating a question did, its constants replaced by parameters.
 
     (``Query``'s fields, in the order activation made them.) The terms that hold a
