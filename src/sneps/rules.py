@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from .connectives import Tally
 from .matching import has_set_pattern, linear
@@ -25,7 +26,7 @@ from .terms import (
     neg,
     variables,
 )
-from .walks import Instantiate, instantiator
+from .walks import Instantiate, instantiator, subterms
 
 __all__ = ["Plan", "Rule", "compile_rule", "conjunction_of"]
 
@@ -76,9 +77,24 @@ class Rule:
     # the atoms of the conclusions that are :func:`~sneps.matching.linear`, by conclusion:
     # a goal of distinct variables unifies with one without the general unification
     linear: dict[Term, Term] = field(default_factory=dict)
-
     def __repr__(self) -> str:
         return f"<Rule {self.term}>"
+
+    @cached_property
+    def consts(self) -> frozenset[Term]:
+        """The constants of its term (:mod:`sneps.shapes`: what a question may not name)."""
+        return frozenset(t for t in subterms((self.term,)) if type(t) is Constant)
+
+    @cached_property
+    def bare(self) -> bool:
+        """Is a subgoal, trigger or conclusion of it a bare variable (or its negation)?
+
+        (``all(p)(Says(p) => p)``: :mod:`sneps.shapes` makes no template through it.)
+        """
+        return any(
+            type(t.arg if type(t) is Not else t) is Variable
+            for t in (*self.subgoals, *self.conclusions, *self.triggers)
+        )
 
     @property
     def group_vars(self) -> tuple[tuple[Variable, ...], ...]:
