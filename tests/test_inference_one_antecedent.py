@@ -135,3 +135,39 @@ def test_an_instantiator_builds_what_substitute_does(
     pattern: Term, s: dict[Variable, Term]
 ) -> None:
     assert instantiator(pattern)(s) is substitute(pattern, s)
+
+
+@pytest.mark.parametrize("pattern, t", [
+    (app("P", app("f", var("x")), var("x")), app("P", app("f", tset([sym("a"), sym("b")])),
+                                                  tset([sym("a"), sym("b")]))),
+    (app("P", var("x"), app("f", var("x"))), app("P", tset([sym("a"), sym("b")]),
+                                                  app("f", tset([sym("a"), sym("b")])))),
+    (neg(app("P", app("g", var("x"), var("y")), var("x"), var("y"))),
+     neg(app("P", app("g", tset([sym("a"), sym("b")]), sym("c")), tset([sym("a"), sym("b")]),
+             sym("c")))),
+])
+def test_a_variable_for_a_whole_argument_takes_no_set_another_argument_binds_it_to(
+    pattern: Term, t: Term
+) -> None:
+    # (the case hypothesis found: matched argument by argument, the set bound inside f(x)
+    # was let through at the whole argument x)
+    pargs = literal_args(pattern)
+    assert pargs is not None
+    assert match_literal(pattern, t, {}) is None
+    assert match_args(pargs, t, {}) is None
+    x = var("x")
+    bound = {x: tset([sym("a"), sym("b")])}  # (bound before, by another antecedent: it matches)
+    assert match_args(pargs, t, bound) == match_literal(pattern, t, dict(bound)) is not None
+
+
+@pytest.mark.parametrize("rule, fact", [
+    ("all(x)(OneSetP(f(x), x) => OneSetQ(x)).", "OneSetP(f({a, b}), {a, b})."),
+    ("all(x)(OneSetP(x, f(x)) => OneSetQ(x)).", "OneSetP({a, b}, f({a, b}))."),
+])
+def test_a_rule_of_one_antecedent_binds_no_set_to_a_whole_argument_in_either_order(
+    rule: str, fact: str
+) -> None:
+    for text in (f"{rule}\n{fact}", f"{fact}\n{rule}"):
+        r = _told(text)
+        assert r.ask(app("OneSetQ", var("?x"))) == []
+        assert not [p for p in r.kb.derived if str(p).startswith("OneSetQ")]

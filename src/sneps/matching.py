@@ -88,7 +88,11 @@ def match_literal(pattern: Term, t: Term, s: Subst) -> Subst | None:
     """:func:`match` for a believed literal.
 
     A variable standing for a whole argument does not match a set there (the set's members
-    are believed one by one instead).
+    are believed one by one instead, by reduction inference), unless ``s`` already binds it
+    to that set; another argument of the same literal binding it to the set inside a
+    functional term does not count (``P(f(x), x)`` does not match ``P(f({a, b}), {a, b})``):
+    a literal's own variables take no set for a whole argument, whatever the order of its
+    arguments.
     """
     atom = t.arg if isinstance(t, Not) else t
     patom = pattern.arg if isinstance(pattern, Not) else pattern
@@ -124,6 +128,11 @@ def match_args(pargs: tuple[Term, ...], t: Term, s: Subst) -> Subst | None:
     Against ``t``, a literal of the pattern's sign, functor and arity (what the knowledge
     base's indexes give for it), argument by argument: a variable is bound, a ground argument
     is the same term (terms are interned), anything else is matched.
+
+    A variable for a whole argument matches a set there only if ``s`` binds it to that set,
+    as in :func:`match_literal`: whether or not another argument, before or after it, binds
+    it to the set inside a functional term (``P(f(x), x)`` and ``P(x, f(x))`` alike do not
+    match ``P(f({a, b}), {a, b})``), so the order of the arguments does not matter.
     """
     out = dict(s)
     atom = t.arg if type(t) is Not else t
@@ -137,8 +146,8 @@ def match_args(pargs: tuple[Term, ...], t: Term, s: Subst) -> Subst | None:
                 if type(ca) is TermSet:
                     return None  # (a variable for a whole argument does not match a set)
                 out[pa] = ca  # type: ignore[index]
-            elif prev is not ca:
-                return None
+            elif prev is not ca or (type(ca) is TermSet and pa not in s):
+                return None  # (nor a set an earlier argument bound it to)
         elif pa._ground or (pa._ground is None and pa.is_ground):
             return None
         elif k is App and type(ca) is App and pa.functor == ca.functor:  # type: ignore[attr-defined]
