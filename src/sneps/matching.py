@@ -264,9 +264,30 @@ def _walk(t: Term, s: Subst) -> Term:
     return t
 
 
-def unify(a: Term, b: Term, s: Subst) -> Subst | None:
-    """Two-way unification (no occurs check).
+def _occurs(v: Variable, t: Term, s: Subst) -> bool:
+    """Does ``v`` occur in ``t``, the bindings of ``s`` followed (the occurs check)?
 
+    A ground part is not looked into.
+    """
+    stack = [t]
+    while stack:
+        u = stack.pop()
+        if type(u) is Variable:
+            if u is v:
+                return True
+            bound = s.get(u)
+            if bound is not None:
+                stack.append(bound)
+        elif not (u._ground or (u._ground is None and u.is_ground)):
+            stack.extend(u.args if type(u) is App else variables(u))
+    return False
+
+
+def unify(a: Term, b: Term, s: Subst) -> Subst | None:
+    """Two-way unification, with the occurs check.
+
+    A variable is not bound to a term it occurs in, the bindings followed (``Q(f(y, y),
+    f(y, y))`` and ``Q(#1, f(#1, #1))`` do not unify: the bindings would be cyclic).
     Sets and connectives unify when they are identical or still have variables (an
     over-approximation, used only to find which rules are relevant to a goal).
     """
@@ -275,10 +296,14 @@ def unify(a: Term, b: Term, s: Subst) -> Subst | None:
     if a is b:
         return s
     if isinstance(a, Variable):
+        if type(b) is not Variable and _occurs(a, b, s):
+            return None
         s = dict(s)
         s[a] = b
         return s
     if isinstance(b, Variable):
+        if _occurs(b, a, s):
+            return None
         s = dict(s)
         s[b] = a
         return s
