@@ -265,21 +265,23 @@ def _walk(t: Term, s: Subst) -> Term:
 
 
 def _occurs(v: Variable, t: Term, s: Subst) -> bool:
-    """Does ``v`` occur in ``t``, the bindings of ``s`` followed (the occurs check)?
+    """Does ``v`` occur in ``t``, a term other than a variable, the bindings of ``s`` followed?
 
-    A ground part is not looked into.
+    (The occurs check.) A ground part is not looked into.
     """
-    stack = [t]
-    while stack:
-        u = stack.pop()
-        if type(u) is Variable:
+    if t._ground or (t._ground is None and t.is_ground):
+        return False
+    for u in t.args if type(t) is App else variables(t):
+        while type(u) is Variable:
             if u is v:
                 return True
             bound = s.get(u)
-            if bound is not None:
-                stack.append(bound)
-        elif not (u._ground or (u._ground is None and u.is_ground)):
-            stack.extend(u.args if type(u) is App else variables(u))
+            if bound is None:
+                break
+            u = bound
+        else:
+            if not u._ground and _occurs(v, u, s):
+                return True
     return False
 
 
@@ -296,13 +298,13 @@ def unify(a: Term, b: Term, s: Subst) -> Subst | None:
     if a is b:
         return s
     if isinstance(a, Variable):
-        if type(b) is not Variable and _occurs(a, b, s):
+        if type(b) is not Variable and not b._ground and _occurs(a, b, s):
             return None
         s = dict(s)
         s[a] = b
         return s
     if isinstance(b, Variable):
-        if _occurs(b, a, s):
+        if not a._ground and _occurs(b, a, s):
             return None
         s = dict(s)
         s[b] = a
