@@ -68,6 +68,8 @@ class Chaining:
     _tallied: dict[Term, list[Tally]]
     # rules concluding a whendo or wheneverdo, by the key of the policy's condition
     _by_policy: dict[Key, list[tuple[Rule, Term, Term]]]
+    # rules whose conclusions are shallow enough (Chaining._shallow), by rule
+    _shallows: dict[Rule, bool]
 
     def _run_forward(self, start: Callable[[], object], seeds: list[Term]) -> None:
         outer = (self._agenda, self._forward, self._query)
@@ -255,16 +257,57 @@ class Chaining:
         if not cands:
             return
         want = rule.vars
+        nwant = len(want)
         pargs = literal_args(pat)
+        hyps, derived = kb.hypotheses, kb.derived
+        makes = rule.cq_make
+        shallow = self._shallow(rule)
+        add = kb.add_derived
+        term = rule.term
+        # (a pattern of distinct variables s0 does not bind, P(?x, ?y): each candidate's
+        # arguments are the binding, unless one is a set, which a variable does not match)
+        plain = (pargs is not None and not s0 and len(set(pargs)) == len(pargs)
+                 and all(type(a) is Variable for a in pargs))
+        s: Subst | None
         for cand in cands:
-            s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
-            if s is None or not distinct(s, want):
+            if plain:
+                cargs = (cand.arg if type(cand) is Not else cand).args  # type: ignore[attr-defined]
+                if TermSet in map(type, cargs):
+                    continue
+                s = dict(zip(pargs, cargs, strict=True))  # type: ignore[arg-type]
+            else:
+                s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
+            if s is None:
                 continue
-            if len(s) != len(want):
+            if len(s) != nwant:
+                if not distinct(s, want):
+                    continue
                 s = {v: s[v] for v in want}
+            elif nwant > 1 and len(set(s.values())) != nwant:
+                continue  # (what distinct says when s binds the rule's variables only)
             if q is not None and not q.allowed(rule, s):
                 continue
-            self._from_one(rule, s, cand)
+            # (what _from_one does, at once; a conclusion of constants in every variable's
+            # place is as deep as the rule's: no depth to compute)
+            if not (cand in hyps or cand in derived or kb.believes(cand)):
+                continue
+            if shallow and all(type(t) is Constant for t in s.values()):
+                why = _justification(Justification, (term, (cand,), "der"))
+                for make in makes:
+                    add(make(s), why)
+            else:
+                for make in makes:
+                    self._conclude(make(s), rule, (cand,))
+
+    def _shallow(self, rule: Rule) -> bool:
+        """Are the conclusions of ``rule`` within MAX_DEPTH when constants bind its variables?
+
+        (A variable counts as a constant in :meth:`_depth`: the instance is as deep.)
+        """
+        found = self._shallows.get(rule)
+        if found is None:
+            found = self._shallows[rule] = all(self._depth(c) <= MAX_DEPTH for c in rule.cqs)
+        return found
 
     def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
         """What :meth:`_fire` does for a rule of one antecedent ``pat`` that ``p`` is like.

@@ -119,6 +119,7 @@ class Reasoner(Introduction):
         self._forward = False
         self._warned: set[frozenset[Term]] = set()
         self._depths: dict[Term, int] = {}
+        self._shallows: dict[Rule, bool] = {}
         self._tallied: dict[Term, list[Tally]] = {}  # the tallies each belief counts in
         self._answers: dict[Term, _Cached] = {}
         self._situations: dict[Term, list[Situation]] = {}  # (sneps.replay)

@@ -25,7 +25,15 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
-from .keys import ChangeKey, Key, change_keys, dependency_key, distribution, literal_key
+from .keys import (
+    _CHANGE_KEYS,
+    ChangeKey,
+    Key,
+    change_keys,
+    dependency_key,
+    distribution,
+    literal_key,
+)
 from .matching import match as _match
 from .origins import MAX_ORIGIN_SETS, Support
 from .terms import App, Constant, Not, Term, TermSet, Variable
@@ -322,7 +330,9 @@ class KnowledgeBase(Contexts):
             if masks:
                 self._origins[p] = [(why.tag, m) for m in masks]
         if not was:
-            self._became_believed(p)
+            self._index(p)  # (what _became_believed does, without its call)
+            for listener in self._believe_listeners:
+                listener(p)
         if gained and self._dependents.get(p):
             self._propagate(p, gained)
         return not was
@@ -432,10 +442,14 @@ class KnowledgeBase(Contexts):
             self.changed[k] = self.version
 
     def _index(self, p: Term) -> None:
-        key = literal_key(p)
+        if type(p) is App:  # (what literal_key gives, at once)
+            key: Key | None = (False, p.functor, len(p.args))
+        else:
+            key = literal_key(p)
         version = self.version = self.version + 1  # (what _touch does)
         changed = self.changed
-        for k in change_keys(p):
+        ckeys = _CHANGE_KEYS.get(p)
+        for k in ckeys if ckeys is not None else change_keys(p):
             changed[k] = version
         if key is None:
             return

@@ -77,6 +77,12 @@ class Policies(Base):
     _fired: dict[Term, set[frozenset[tuple[Variable, Term]]]]
 
     def _believed(self, p: Term) -> None:
+        if type(p) is App and p.functor not in POLICIES:
+            # (not a policy, what policy_of would say: only its condition's key is asked)
+            conds = self._by_condition.get((False, p.functor, len(p.args)))
+            if conds:
+                self._condition_met(p, conds)
+            return
         policy = policy_of(p)
         if policy is not None:
             self._policies[p] = policy
@@ -95,7 +101,13 @@ class Policies(Base):
         key = _key(p)
         if key is None:
             return
-        for pol in list(self._by_condition.get(key, ())):
+        conds = self._by_condition.get(key)
+        if conds:
+            self._condition_met(p, conds)
+
+    def _condition_met(self, p: Term, conds: list[Policy]) -> None:
+        """``p`` came to be believed, and is like the condition of each of ``conds``."""
+        for pol in list(conds):
             if pol.kind == "ifdo":
                 continue
             s = _match(pol.condition, p, pol.vars)
