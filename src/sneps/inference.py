@@ -16,8 +16,9 @@ from collections.abc import Callable, Iterable
 from typing import Any
 
 from .backward import Activation, Query, relevant_keys
-from .chaining import MAX_DEPTH, loose
+from .chaining import MAX_DEPTH
 from .connectives import Tally
+from .instances import instances
 from .introduction import Introduction
 from .kb import (
     ChangeKey,
@@ -30,11 +31,8 @@ from .kb import (
 from .matching import (
     canonical,
     distinct,
-    literal_args,
     match,
-    match_args,
     match_literal,
-    match_subsets,
     unify,
 )
 from .replay import Situation, Watch, watched_matches
@@ -44,14 +42,11 @@ from .terms import (
     Entail,
     Not,
     Term,
-    TermSet,
-    Variable,
     built_complement,
     complement,
     is_literal,
     is_rule,
     neg,
-    substitute,
     variables,
 )
 
@@ -546,34 +541,7 @@ class Reasoner(Introduction):
         return True
 
     def _instances(self, p: Term) -> list[Term]:
-        out: set[Term] = set()
-        for pat in (p, complement(p)):
-            self.kb.reduce(pat)  # the members of believed sets it matches (when asked)
-            atom = pat.arg if isinstance(pat, Not) else pat
-            if (isinstance(atom, App) and all(type(a) is Variable for a in atom.args)
-                    and len(set(atom.args)) == len(atom.args)):
-                # P(?x, ?y): every believed literal of the predicate is an instance, but for
-                # a set in an argument place (its members are the instances).
-                if (pkey := literal_key(pat)) is not None and not self.kb.with_sets.get(pkey):
-                    out.update(self.kb.candidates(pat))
-                    continue
-                for cand in self.kb.candidates(pat):
-                    c = cand.arg if isinstance(cand, Not) else cand
-                    if isinstance(c, App) and TermSet not in map(type, c.args):
-                        out.add(cand)
-                continue
-            if isinstance(atom, App) and TermSet in map(type, atom.args):
-                # reduction inference: P({a, b}) holds where P({a, b, c}) is believed
-                for cand in self.kb.candidates(loose(pat)):
-                    for s in match_subsets(pat, cand, {}):
-                        out.add(substitute(pat, s))
-                continue
-            pargs = literal_args(pat)
-            for cand in self.kb.candidates(pat):
-                if (match_literal(pat, cand, {}) if pargs is None
-                        else match_args(pargs, cand, {})) is not None:
-                    out.add(cand)
-        return sorted(out, key=str)
+        return instances(self.kb, p)
 
     def load(self, source: Source) -> list[Command]:
         """Tell this reasoner the SNePSLOG knowledge of ``source``.
