@@ -303,15 +303,17 @@ class KnowledgeBase(Contexts):
         if self.watched is not None:
             self.watched.append((p, why))
         derived = self.derived
-        was = p in self.hypotheses or p in derived
         js = derived.get(p)
         if js is None:
+            was = p in self.hypotheses
             derived[p] = [why]
         elif why in js:
             return False
         else:
+            was = True
             js.append(why)
-        terms = why.premises if why.rule is None else (why.rule, *why.premises)  # (terms())
+        rule, premises, tag = why
+        terms = premises if rule is None else (rule, *premises)  # (why.terms())
         dependents = self._dependents
         for t in terms:
             ds = dependents.get(t)
@@ -320,15 +322,15 @@ class KnowledgeBase(Contexts):
             else:
                 ds[p] = None
         if p in self._origins or p in self._lazy:
-            gained = self._add_origins(p, why.tag, self._combine(terms, None, 0))
-        elif (len(terms) == 2 and why.rule is not None and not self._dependents.get(p)
-              and self._defer(p, why.tag, why.rule, terms[1])):
+            gained = self._add_origins(p, tag, self._combine(terms, None, 0))
+        elif (len(terms) == 2 and rule is not None and not dependents.get(p)
+              and self._defer(p, tag, rule, terms[1])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
             masks = self._combine(terms, None, 0)
             gained = masks
             if masks:
-                self._origins[p] = [(why.tag, m) for m in masks]
+                self._origins[p] = [(tag, m) for m in masks]
         if not was:
             self._index(p)  # (what _became_believed does, without its call)
             for listener in self._believe_listeners:
@@ -462,16 +464,15 @@ class KnowledgeBase(Contexts):
         atom = p.arg if type(p) is Not else p
         if type(atom) is App:
             by_arg = self._by_arg
-            sets = False
-            for i, a in enumerate(atom.args):
-                found = by_arg.get((key, i, a))
+            args = atom.args
+            for i, a in enumerate(args):
+                place = (key, i, a)
+                found = by_arg.get(place)
                 if found is None:
-                    by_arg[(key, i, a)] = {p: None}
+                    by_arg[place] = {p: None}
                 else:
                     found[p] = None
-                if type(a) is TermSet:
-                    sets = True
-            if sets:
+            if TermSet in map(type, args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None
