@@ -53,6 +53,14 @@ def loose(pattern: Term) -> Term:
     return result
 
 
+def _constants(s: Subst) -> bool:
+    """Does ``s`` bind constants only?"""
+    for t in s.values():  # noqa: SIM110 (a loop: cheaper than all() over a generator)
+        if type(t) is not Constant:
+            return False
+    return True
+
+
 class Chaining:
     """The agenda of a :class:`~sneps.inference.Reasoner`: firing rules and concluding."""
 
@@ -291,7 +299,7 @@ class Chaining:
             # place is as deep as the rule's: no depth to compute)
             if not (cand in hyps or cand in derived or kb.believes(cand)):
                 continue
-            if shallow and all(type(t) is Constant for t in s.values()):
+            if shallow and _constants(s):
                 why = _justification(Justification, (term, (cand,), "der"))
                 for make in makes:
                     add(make(s), why)
@@ -306,7 +314,11 @@ class Chaining:
         """
         found = self._shallows.get(rule)
         if found is None:
-            found = self._shallows[rule] = all(self._depth(c) <= MAX_DEPTH for c in rule.cqs)
+            found = True
+            for c in rule.cqs:
+                if self._depth(c) > MAX_DEPTH:
+                    found = False
+            self._shallows[rule] = found
         return found
 
     def _one_triggered(self, rule: Rule, pat: Term, p: Term, q: Query | None) -> None:
