@@ -150,9 +150,13 @@ class Chaining:
                 self._triggered(item, q)
 
     def _triggered(self, p: Term, q: Query | None) -> None:
-        key = literal_key(p)
-        if key is None:
-            return
+        if type(p) is App:  # (what literal_key gives, at once)
+            key: Key = (False, p.functor, len(p.args))
+        else:
+            found = literal_key(p)
+            if found is None:
+                return
+            key = found
         if q is not None:
             self._triggered_in(p, key, q)
             return
