@@ -25,7 +25,15 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
-from .keys import ChangeKey, Key, change_keys, dependency_key, distribution, literal_key
+from .keys import (
+    _CHANGE_KEYS,
+    ChangeKey,
+    Key,
+    change_keys,
+    dependency_key,
+    distribution,
+    literal_key,
+)
 from .matching import match as _match
 from .origins import MAX_ORIGIN_SETS, Support
 from .terms import App, Constant, Not, Term, TermSet, Variable
@@ -295,15 +303,17 @@ class KnowledgeBase(Contexts):
         if self.watched is not None:
             self.watched.append((p, why))
         derived = self.derived
-        was = p in self.hypotheses or p in derived
         js = derived.get(p)
         if js is None:
+            was = p in self.hypotheses
             derived[p] = [why]
         elif why in js:
             return False
         else:
+            was = True
             js.append(why)
-        terms = why.premises if why.rule is None else (why.rule, *why.premises)  # (terms())
+        rule, premises, tag = why
+        terms = premises if rule is None else (rule, *premises)  # (why.terms())
         dependents = self._dependents
         for t in terms:
             ds = dependents.get(t)
@@ -312,17 +322,19 @@ class KnowledgeBase(Contexts):
             else:
                 ds[p] = None
         if p in self._origins or p in self._lazy:
-            gained = self._add_origins(p, why.tag, self._combine(terms, None, 0))
-        elif (len(terms) == 2 and why.rule is not None and not self._dependents.get(p)
-              and self._defer(p, why.tag, why.rule, terms[1])):
+            gained = self._add_origins(p, tag, self._combine(terms, None, 0))
+        elif (len(terms) == 2 and rule is not None and not dependents.get(p)
+              and self._defer(p, tag, rule, terms[1])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
             masks = self._combine(terms, None, 0)
             gained = masks
             if masks:
-                self._origins[p] = [(why.tag, m) for m in masks]
+                self._origins[p] = [(tag, m) for m in masks]
         if not was:
-            self._became_believed(p)
+            self._index(p)  # (what _became_believed does, without its call)
+            for listener in self._believe_listeners:
+                listener(p)
         if gained and self._dependents.get(p):
             self._propagate(p, gained)
         return not was
@@ -432,10 +444,14 @@ class KnowledgeBase(Contexts):
             self.changed[k] = self.version
 
     def _index(self, p: Term) -> None:
-        key = literal_key(p)
+        if type(p) is App:  # (what literal_key gives, at once)
+            key: Key | None = (False, p.functor, len(p.args))
+        else:
+            key = literal_key(p)
         version = self.version = self.version + 1  # (what _touch does)
         changed = self.changed
-        for k in change_keys(p):
+        ckeys = _CHANGE_KEYS.get(p)
+        for k in ckeys if ckeys is not None else change_keys(p):
             changed[k] = version
         if key is None:
             return
@@ -448,16 +464,15 @@ class KnowledgeBase(Contexts):
         atom = p.arg if type(p) is Not else p
         if type(atom) is App:
             by_arg = self._by_arg
-            sets = False
-            for i, a in enumerate(atom.args):
-                found = by_arg.get((key, i, a))
+            args = atom.args
+            for i, a in enumerate(args):
+                place = (key, i, a)
+                found = by_arg.get(place)
                 if found is None:
-                    by_arg[(key, i, a)] = {p: None}
+                    by_arg[place] = {p: None}
                 else:
                     found[p] = None
-                if type(a) is TermSet:
-                    sets = True
-            if sets:
+            if TermSet in map(type, args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None
