@@ -357,3 +357,25 @@ def test_at_the_prompt_snebr_asks_again_when_the_answer_is_none_of_its_options()
     assert "x: not an answer (a, c, r or d)\n=><= " in text
     assert "9: not an answer (a number from 1 to 3)\n=><= " in text
     assert text.rstrip().endswith("wff2!:  Flies(nemo)\n:")
+
+
+def test_sneps_run_reads_a_symbol_in_any_case_as_one_unless_told_case_sensitive(
+    tmp_path: Path,
+) -> None:
+    f = write(tmp_path, "case.snepslog", "all(x)(man(x) => Mortal(x)).\nMan(socrates).\n"
+                                         "mortal(Socrates)?\n")
+    folded = run("run", f)
+    assert folded.returncode == 0
+    assert "Mortal(socrates)\n" in folded.stdout  # each symbol as first written
+    kept = run("run", f, "--case-sensitive")
+    assert kept.returncode == 0
+    assert "Mortal" not in kept.stdout.splitlines()[-1]  # mortal(Socrates) follows from nothing
+    assert kept.stdout.splitlines()[:2] == [
+        "wff1!:  all(x)(man(x) => Mortal(x))", "wff2!:  Man(socrates)"]
+
+
+def test_the_prompt_keeps_names_apart_when_told_case_sensitive() -> None:
+    said = {flag: [line for line in run(*flag, stdin="P(a).\np(A)?\nP(a)?\n").stdout.splitlines()
+                   if line.startswith("wff")] for flag in ((), ("--case-sensitive",))}
+    assert said[()] == ["wff1!:  P(a)"] * 3  # told, then the answer to each question
+    assert said[("--case-sensitive",)] == ["wff1!:  P(a)"] * 2  # p(A)? has no answer

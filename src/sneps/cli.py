@@ -20,8 +20,9 @@ __all__ = ["main", "printer", "repl"]
 
 USAGE = """\
 sneps run FILE.snepslog [FILE ...] [--jsonl] [--trace] [--acts MODULE.py] [--max-steps N]
-                                                run SNePSLOG scripts
-       sneps [repl] [--jsonl] [--trace]         the interactive prompt ": "
+                 [--case-sensitive]             run SNePSLOG scripts
+       sneps [repl] [--jsonl] [--trace] [--case-sensitive]
+                                                the interactive prompt ": "
        sneps --version | --help
 """
 
@@ -99,12 +100,14 @@ def _said_apart(r: Record) -> str | None:
 
 def run_files(
     paths: Sequence[str], jsonl: bool, trace: bool, acts: Sequence[str] = (),
-    max_steps: int | None = None,
+    max_steps: int | None = None, case_sensitive: bool = False,
 ) -> int:
     """``sneps run``: parse every file first (all or nothing), then run them in order.
 
     ``acts`` are Python module files registering primitive acts (with those of the installed
-    ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant.
+    ``sneps.acts`` entry points); ``max_steps`` bounds the acts performed in one instant;
+    ``case_sensitive`` keeps ``socrates`` and ``Socrates`` apart (SNePS 2.8 reads them as
+    one symbol, and so does ``sneps`` by default).
     """
     from .simrun import load_acts_module, simulate  # issue 16: a simulated body, if given
 
@@ -126,6 +129,7 @@ def run_files(
         trace=trace,
         acts=table,
         max_steps=max_steps,
+        fold_case=not case_sensitive,
     )
     parsed = []
     for path in paths:
@@ -240,18 +244,18 @@ def _continued(buffer: str, commands: list[Command], first: int) -> bool:
 
 def repl(
     session: Session | None = None, stdin: TextIO | None = None, out: TextIO | None = None,
-    jsonl: bool = False, trace: bool = False,
+    jsonl: bool = False, trace: bool = False, case_sensitive: bool = False,
 ) -> int:
     """The ``: `` prompt.
 
     A command may span lines; ``exit``, ``quit`` or end of input leave. Manual belief
-    revision asks its questions here.
+    revision asks its questions here. ``case_sensitive`` as for :func:`run_files`.
     """
     release()  # the collector (sneps.collector): the prompt's work begins
     o = out if out is not None else sys.stdout
     src = _Input(stdin if stdin is not None else sys.stdin, o)
     if session is None:
-        session = Session(printer(jsonl, out=o), trace=trace)
+        session = Session(printer(jsonl, out=o), trace=trace, fold_case=not case_sensitive)
     if src.interactive:
         _line_editing()
     if session.ask_user is None:
@@ -321,21 +325,25 @@ def main(argv: Sequence[str] | None = None) -> int:
         return internal_error("sneps", exc)
 
 
+_PROMPT_FLAGS = ("--jsonl", "--trace", "--case-sensitive")
+
+
 def _main(argv: Sequence[str] | None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args:
         return repl()
-    if all(a in ("--jsonl", "--trace") for a in args):  # the prompt, with run's options
-        return repl(jsonl="--jsonl" in args, trace="--trace" in args)
+    if all(a in _PROMPT_FLAGS for a in args):  # the prompt, with run's options
+        return repl(jsonl="--jsonl" in args, trace="--trace" in args,
+                    case_sensitive="--case-sensitive" in args)
     parser, run = _parser()
     ns = parser.parse_args(args)
     if ns.command != "run":
         release()
     if ns.command == "repl":
-        return repl(jsonl=ns.jsonl, trace=ns.trace)
+        return repl(jsonl=ns.jsonl, trace=ns.trace, case_sensitive=ns.case_sensitive)
     if ns.max_steps is not None and ns.max_steps < 1:
         run.error("--max-steps takes a positive number")
-    return run_files(ns.files, ns.jsonl, ns.trace, ns.acts, ns.max_steps)
+    return run_files(ns.files, ns.jsonl, ns.trace, ns.acts, ns.max_steps, ns.case_sensitive)
 
 
 def version() -> str:
@@ -376,6 +384,8 @@ def _parser() -> tuple[argparse.ArgumentParser, argparse.ArgumentParser]:
     for q in (run, prompt):
         q.add_argument("--jsonl", action="store_true", help="one JSON object a line")
         q.add_argument("--trace", action="store_true", help="show what is told and derived")
+        q.add_argument("--case-sensitive", action="store_true",
+                       help="keep socrates and Socrates apart (SNePS 2.8 reads them as one)")
     return parser, run
 
 
