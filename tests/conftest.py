@@ -84,6 +84,19 @@ def in_process(
     return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
 
 
+def calls_of(monkeypatch: pytest.MonkeyPatch, owner: object, name: str) -> list[object]:
+    """The calls of ``owner.<name>`` from now on, each its arguments (a method's self first)."""
+    calls: list[object] = []
+    original = getattr(owner, name)
+
+    def counted(*args: object) -> object:
+        calls.append(args)
+        return original(*args)
+
+    monkeypatch.setattr(owner, name, counted)
+    return calls
+
+
 def says(kb: Runner, text: str) -> list[str]:
     """What ``text`` makes the agent say (its ``say`` records)."""
     return [r.text or "" for r in kb(text) if r.type == "say"]

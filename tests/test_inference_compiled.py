@@ -22,6 +22,8 @@ from sneps.rules import compile_rule
 from sneps.snepslog import parse
 from sneps.terms import App, Term, Variable, app, entail, forall, sym, var
 
+from conftest import calls_of
+
 
 def _told(text: str) -> Reasoner:
     r = Reasoner()
@@ -31,19 +33,6 @@ def _told(text: str) -> Reasoner:
     return r
 
 
-def _counting(monkeypatch: pytest.MonkeyPatch, owner: object, name: str) -> list[object]:
-    """Count the calls of ``owner.<name>``."""
-    calls: list[object] = []
-    original = getattr(owner, name)
-
-    def counted(*args: object) -> object:
-        calls.append(args)
-        return original(*args)
-
-    monkeypatch.setattr(owner, name, counted)
-    return calls
-
-
 def test_a_backward_chain_wakes_each_rule_by_its_antecedent_without_matching(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
@@ -51,7 +40,7 @@ def test_a_backward_chain_wakes_each_rule_by_its_antecedent_without_matching(
     r = _told("\n".join(f"all(x)(CmpP{i}(x) => CmpP{i + 1}(x))." for i in range(1, n + 1)))
     a = sym("cmp-chain-a")
     r.tell(app("CmpP1", a))
-    matched = _counting(monkeypatch, Chaining, "_one_triggered")
+    matched = calls_of(monkeypatch, Chaining, "_one_triggered")
     assert r.ask(app(f"CmpP{n + 1}", a)) == [app(f"CmpP{n + 1}", a)]
     assert matched == []  # (before: each rule matched its antecedent when it came)
     derived = [p for p in r.kb.derived if str(p).startswith("CmpP")]
@@ -66,7 +55,7 @@ def test_a_question_through_a_nested_conclusion_is_answered_without_unifying(
 ) -> None:
     r = _told("all(x, y)(CmpSucc(x, y) => CmpPlan(cmp-count(x), cmp-count(y))).\n"
               "CmpSucc(cmp-n1, cmp-n2).\nCmpSucc(cmp-n2, cmp-n3).")
-    unified = _counting(monkeypatch, backward, "unify")
+    unified = calls_of(monkeypatch, backward, "unify")
     answers = r.ask(app("CmpPlan", app("cmp-count", sym("cmp-n2")), var("?p")))
     assert answers == [
         app("CmpPlan", app("cmp-count", sym("cmp-n2")), app("cmp-count", sym("cmp-n3")))

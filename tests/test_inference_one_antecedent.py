@@ -22,6 +22,8 @@ from sneps.snepslog import parse
 from sneps.terms import App, Not, Term, Variable, app, neg, sym, tset, var
 from sneps.walks import instantiator, substitute
 
+from conftest import calls_of
+
 
 def _told(text: str) -> Reasoner:
     r = Reasoner()
@@ -31,19 +33,6 @@ def _told(text: str) -> Reasoner:
     return r
 
 
-def _counting(monkeypatch: pytest.MonkeyPatch, name: str) -> list[object]:
-    """Count the calls of ``Chaining.<name>``."""
-    calls: list[object] = []
-    original = getattr(Chaining, name)
-
-    def counted(self: Chaining, *args: object) -> object:
-        calls.append(args)
-        return original(self, *args)
-
-    monkeypatch.setattr(Chaining, name, counted)
-    return calls
-
-
 def test_an_open_question_through_a_rule_of_one_antecedent_joins_nothing(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
@@ -51,7 +40,7 @@ def test_an_open_question_through_a_rule_of_one_antecedent_joins_nothing(
     acts = [sym(f"one-act-{i}") for i in range(6)]
     for a, b in itertools.pairwise(acts):
         r.tell(app("OneBefore", a, b))
-    joins = _counting(monkeypatch, "_bindings")
+    joins = calls_of(monkeypatch, Chaining, "_bindings")
     answers = r.ask(app("Holds", app("p-higher", var("?a"), var("?b")), sym("NOW")))
     assert answers == sorted(
         (app("Holds", app("p-higher", a, b), sym("NOW")) for a, b in itertools.pairwise(acts)),
@@ -75,7 +64,7 @@ def test_a_backward_chain_evaluates_no_rule_through_the_general_path(
     r = _told("\n".join(f"all(x)(OneP{i}(x) => OneP{i + 1}(x))." for i in range(1, n + 1)))
     a = sym("one-chain-a")
     r.tell(app("OneP1", a))
-    evaluations = _counting(monkeypatch, "_evaluate")
+    evaluations = calls_of(monkeypatch, Chaining, "_evaluate")
     assert r.ask(app(f"OneP{n + 1}", a)) == [app(f"OneP{n + 1}", a)]
     assert evaluations == []  # (before: each rule twice, once before its antecedent came)
     assert [p for p in r.kb.derived] == [app(f"OneP{i}", a) for i in range(2, n + 2)]

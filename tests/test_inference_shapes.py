@@ -18,24 +18,13 @@ from sneps.inference import Reasoner
 from sneps.snepslog import parse, parse_term
 from sneps.terms import Term, app, sym, var
 
+from conftest import calls_of
+
 
 def _told(r: Reasoner, text: str) -> None:
     for c in parse(text):
         assert c.term is not None
         r.tell(c.term)
-
-
-def _counting(monkeypatch: pytest.MonkeyPatch, owner: object, name: str) -> list[object]:
-    """Count the calls of ``owner.<name>``."""
-    calls: list[object] = []
-    original = getattr(owner, name)
-
-    def counted(*args: object) -> object:
-        calls.append(args)
-        return original(*args)
-
-    monkeypatch.setattr(owner, name, counted)
-    return calls
 
 
 def test_a_question_of_a_shape_asked_twice_is_not_activated_for_a_new_constant(
@@ -51,7 +40,7 @@ def test_a_question_of_a_shape_asked_twice_is_not_activated_for_a_new_constant(
         assert r.ask(app("ShcPlan", app("shc", ns[i]), x)) == [
             app("ShcPlan", app("shc", ns[i]), app("shc", ns[i + 1]))
         ]
-    activated = _counting(monkeypatch, Query, "activate_goal")
+    activated = calls_of(monkeypatch, Query, "activate_goal")
     assert r.ask(app("ShcPlan", app("shc", ns[2]), x)) == [
         app("ShcPlan", app("shc", ns[2]), app("shc", ns[3]))
     ]
@@ -94,7 +83,7 @@ def _run(monkeypatch: pytest.MonkeyPatch, templates: bool) -> tuple[list[object]
     with monkeypatch.context() as m:
         if not templates:
             m.setattr(backward, "shape_of", lambda goal: None)
-        filled = _counting(m, backward, "instantiate")
+        filled = calls_of(m, backward, "instantiate")
         r = Reasoner()
         wondered: list[Term] = []
         r.on_wonder(wondered.append)
