@@ -647,6 +647,25 @@ def profile(out: Path, top: int = 12) -> None:
 # --------------------------------------------------------------------------- main
 
 
+def _calibrate() -> float:
+    """CPU seconds of a fixed loop of plain Python: how fast the machine runs at this moment."""
+    t0 = time.process_time()
+    n = 0
+    for i in range(500_000):
+        n += i & 7
+    return time.process_time() - t0
+
+
+def _machine(res: Results, loops: list[float]) -> None:
+    """Say how the machine's speed varied over the run (the fixed loop between sections)."""
+    low, high = min(loops), max(loops)
+    res.figures["calibration"] = {"loop_cpu": loops, "spread": high / low}
+    verdict = ("steady" if high / low < 1.2 else "it varied: ratios hold (measured side by "
+               "side), absolute times of the slower sections do not compare across runs")
+    _say(f"machine: a fixed loop took {low * 1e3:.1f}-{high * 1e3:.1f} ms between the sections "
+         f"(x{high / low:.2f}; {verdict})")
+
+
 def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
     """Measure everything, print the tables and the summary, write the plot and figures.
 
@@ -660,16 +679,20 @@ def run(sizes: Sizes = Sizes(), full: bool = False, out: Path = OUT) -> Results:
         + ", ".join(f"{d} {v or 'not installed'}" for d, v in versions.items())
         + f"; Python {sys.version.split()[0]})"
     )
+    loops = []
     for section in (preemption, lambda r, s: counting(r, s, full), chain, facts, whole_agent,
                     latency.section, startup.section):
         # Each section as if in a fresh process: what earlier ones left (interned terms are
         # never freed) is collected or frozen, so that the cyclic collector does not scan it.
         _fresh()
+        loops.append(_calibrate())
         try:
             section(res, sizes)
         finally:
             gc.unfreeze()
         _say()
+    loops.append(_calibrate())
+    _machine(res, loops)
     summary(res)
     png = plot(res, out / "benchmarks.png")
     out.mkdir(parents=True, exist_ok=True)

@@ -117,6 +117,7 @@ def test_the_report_prints_the_ratios_and_writes_its_figures(
     assert any(r.workload == "counting" for r in res.ratios)
     data = json.loads((tmp_path / "benchmarks.json").read_text(encoding="utf-8"))
     assert data["series"] and "ratios" in data
+    assert "machine: a fixed loop took" in out and data["figures"]["calibration"]["spread"] >= 1
     if peers.available("matplotlib"):
         assert (tmp_path / "benchmarks.png").stat().st_size > 0
     for dist, module in peers.PEERS.items():
