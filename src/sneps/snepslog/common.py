@@ -7,12 +7,13 @@ grammar's callbacks (:mod:`sneps.snepslog.builder`) build the same terms with th
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from operator import itemgetter
 
 from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
 
-__all__ = ["FOLDED", "MAX_COUNT_DIGITS", "and_", "andor_term", "brief", "count", "count_value",
-           "line_ends", "load_parts", "or_", "spelled", "unquote"]
+__all__ = ["FOLDED", "MAX_COUNT_DIGITS", "and_", "andor_term", "bind", "brief", "count",
+           "count_value", "line_ends", "load_parts", "or_", "spelled", "unbind", "unquote"]
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
@@ -24,6 +25,22 @@ MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more i
 #: with a digit, query variables): read without regard to case when symbols are folded.
 #: ``|escaped|`` names and ``"strings"`` keep their case, as in Lisp.
 FOLDED = frozenset({"ID", "DIGITID", "QVAR"})
+
+
+def bind(bound: dict[str, int], names: Iterable[str]) -> None:
+    """A quantifier's ``names`` come into scope: ``bound`` counts each name's enclosing binders."""
+    for n in names:
+        bound[n] = bound.get(n, 0) + 1
+
+
+def unbind(bound: dict[str, int], names: Iterable[str]) -> None:
+    """A quantifier's ``names`` go out of scope (its body is read): undo :func:`bind`."""
+    for n in names:
+        left = bound[n] - 1
+        if left:
+            bound[n] = left
+        else:
+            del bound[n]
 
 
 def spelled(symbols: dict[str, str], name: str) -> str:

@@ -13,7 +13,17 @@ from lark.lark import PostLex
 from sneps.errors import SnepslogSyntaxError
 from sneps.terms import Term
 
-from .common import FOLDED, MAX_COUNT_DIGITS, brief, count_value, line_ends, spelled, unquote
+from .common import (
+    FOLDED,
+    MAX_COUNT_DIGITS,
+    bind,
+    brief,
+    count_value,
+    line_ends,
+    spelled,
+    unbind,
+    unquote,
+)
 
 __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Track", "state"]
 
@@ -76,17 +86,11 @@ class State:
 
     def bind(self, names: list[str]) -> None:
         """The quantified variables ``names`` come into scope."""
-        for n in names:
-            self.bound[n] = self.bound.get(n, 0) + 1
+        bind(self.bound, names)
 
     def unbind(self, names: tuple[str, ...]) -> None:
         """The quantified variables ``names`` go out of scope."""
-        for n in names:
-            left = self.bound[n] - 1
-            if left:
-                self.bound[n] = left
-            else:
-                del self.bound[n]
+        unbind(self.bound, names)
 
 
 LOCAL = threading.local()

@@ -28,7 +28,7 @@ from sneps.terms import (
     var,
 )
 
-from .common import and_, andor_term, count, count_value, or_, unquote
+from .common import and_, andor_term, bind, count, count_value, or_, unbind, unquote
 from .lexer import (
     _AFTER,
     _CONNECTIVES,
@@ -309,18 +309,8 @@ class WffReader(Lexer):
                 break
             self.advance(_NAME)
         self.expect("RPAR", _TERM)
-        for n in names:
-            self.bound[n] = self.bound.get(n, 0) + 1
+        bind(self.bound, names)
         return names
-
-    def unbind(self, names: list[str]) -> None:
-        """A quantifier's ``names`` are no longer bound (its body is read)."""
-        for n in names:
-            left = self.bound[n] - 1
-            if left:
-                self.bound[n] = left
-            else:
-                del self.bound[n]
 
     def forall(self) -> Term:
         """``all(x, ...)(body)``."""
@@ -330,7 +320,7 @@ class WffReader(Lexer):
         body = self.wff()
         if self.t != "RPAR":
             raise Unparsed
-        self.unbind(names)
+        unbind(self.bound, names)
         self.advance(_AFTER)
         t = forall([var(n) for n in names], body)
         self.built.append(t)
@@ -359,7 +349,7 @@ class WffReader(Lexer):
         second = self.wff()
         if self.t != "RPAR":
             raise Unparsed
-        self.unbind(names)
+        unbind(self.bound, names)
         self.advance(_AFTER)
         vs: list[Variable] = [var(n) for n in names]
         try:
