@@ -18,7 +18,9 @@ from hypothesis import HealthCheck, settings
 
 from english_helpers import uxo_lexicon
 from sneps.english import Lexicon
+from sneps.inference import Reasoner
 from sneps.session import Record, Session
+from sneps.snepslog import parse
 
 # Both from hypothesis's plain default, not from whatever profile it chose at import (it
 # loads its own ci profile when it sees a CI variable).
@@ -82,6 +84,15 @@ def in_process(
     finally:
         sys.stdin, sys.stdout, sys.stderr = saved
     return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+
+
+def tell_all(text: str, r: Reasoner | None = None) -> Reasoner:
+    """Tell ``r`` (a new reasoner when None) every wff of the SNePSLOG ``text``; return it."""
+    r = Reasoner() if r is None else r
+    for c in parse(text):
+        assert c.term is not None
+        r.tell(c.term)
+    return r
 
 
 def calls_of(monkeypatch: pytest.MonkeyPatch, owner: object, name: str) -> list[object]:

@@ -19,25 +19,16 @@ from sneps.chaining import Chaining
 from sneps.inference import Reasoner
 from sneps.matching import canonical, linear, resolve, unify, unify_linear
 from sneps.rules import compile_rule
-from sneps.snepslog import parse
 from sneps.terms import App, Term, Variable, app, entail, forall, sym, var
 
-from conftest import calls_of
-
-
-def _told(text: str) -> Reasoner:
-    r = Reasoner()
-    for c in parse(text):
-        assert c.term is not None
-        r.tell(c.term)
-    return r
+from conftest import calls_of, tell_all
 
 
 def test_a_backward_chain_wakes_each_rule_by_its_antecedent_without_matching(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     n = 30
-    r = _told("\n".join(f"all(x)(CmpP{i}(x) => CmpP{i + 1}(x))." for i in range(1, n + 1)))
+    r = tell_all("\n".join(f"all(x)(CmpP{i}(x) => CmpP{i + 1}(x))." for i in range(1, n + 1)))
     a = sym("cmp-chain-a")
     r.tell(app("CmpP1", a))
     matched = calls_of(monkeypatch, Chaining, "_one_triggered")
@@ -53,7 +44,7 @@ def test_a_backward_chain_wakes_each_rule_by_its_antecedent_without_matching(
 def test_a_question_through_a_nested_conclusion_is_answered_without_unifying(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    r = _told("all(x, y)(CmpSucc(x, y) => CmpPlan(cmp-count(x), cmp-count(y))).\n"
+    r = tell_all("all(x, y)(CmpSucc(x, y) => CmpPlan(cmp-count(x), cmp-count(y))).\n"
               "CmpSucc(cmp-n1, cmp-n2).\nCmpSucc(cmp-n2, cmp-n3).")
     unified = calls_of(monkeypatch, backward, "unify")
     answers = r.ask(app("CmpPlan", app("cmp-count", sym("cmp-n2")), var("?p")))

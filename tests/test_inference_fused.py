@@ -18,21 +18,16 @@ from sneps.acting.executive import Executive
 from sneps.inference import Reasoner
 from sneps.instances import args_test
 from sneps.matching import match_args
-from sneps.snepslog import parse
 from sneps.terms import Term, app, sym, tset, var
 
-
-def _tell(r: Reasoner, text: str) -> None:
-    for c in parse(text):
-        assert c.term is not None
-        r.tell(c.term)
+from conftest import tell_all
 
 
 def test_the_first_decision_among_100_acts_makes_fewer_python_calls_than_before() -> None:
     # Python calls of the first p-do-all decision among 100 acts whose priorities one rule
     # derives: 4,027 on main before this change.
     r = Reasoner()
-    _tell(r, "all(x, y)(Before(x, y) => Holds(p-higher(x, y), NOW)).")
+    tell_all("all(x, y)(Before(x, y) => Holds(p-higher(x, y), NOW)).", r)
     acts = [sym(f"Fused{i}") for i in range(100)]
     for a, b in itertools.pairwise(acts):
         r.tell(app("Before", a, b))
@@ -55,7 +50,7 @@ def test_the_first_decision_among_100_acts_makes_fewer_python_calls_than_before(
 
 def test_a_rule_of_one_antecedent_concludes_from_each_candidate_in_the_order_believed() -> None:
     r = Reasoner()
-    _tell(r, "all(x, y)(Link(x, y) => Reach(f(x), y)).")
+    tell_all("all(x, y)(Link(x, y) => Reach(f(x), y)).", r)
     for a, b in [("c", "d"), ("a", "b"), ("b", "b"), ("e", "f")]:
         r.tell(app("Link", sym(a), sym(b)))
     answers = r.ask(app("Reach", var("?p"), var("?q")))

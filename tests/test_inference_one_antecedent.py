@@ -15,28 +15,18 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from sneps.chaining import Chaining
-from sneps.inference import Reasoner
 from sneps.keys import literal_key
 from sneps.matching import literal_args, match_args, match_literal
-from sneps.snepslog import parse
 from sneps.terms import App, Not, Term, Variable, app, neg, sym, tset, var
 from sneps.walks import instantiator, substitute
 
-from conftest import calls_of
-
-
-def _told(text: str) -> Reasoner:
-    r = Reasoner()
-    for c in parse(text):
-        assert c.term is not None
-        r.tell(c.term)
-    return r
+from conftest import calls_of, tell_all
 
 
 def test_an_open_question_through_a_rule_of_one_antecedent_joins_nothing(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    r = _told("all(x, y)(OneBefore(x, y) => Holds(p-higher(x, y), NOW)).")
+    r = tell_all("all(x, y)(OneBefore(x, y) => Holds(p-higher(x, y), NOW)).")
     acts = [sym(f"one-act-{i}") for i in range(6)]
     for a, b in itertools.pairwise(acts):
         r.tell(app("OneBefore", a, b))
@@ -61,7 +51,7 @@ def test_a_backward_chain_evaluates_no_rule_through_the_general_path(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     n = 30
-    r = _told("\n".join(f"all(x)(OneP{i}(x) => OneP{i + 1}(x))." for i in range(1, n + 1)))
+    r = tell_all("\n".join(f"all(x)(OneP{i}(x) => OneP{i + 1}(x))." for i in range(1, n + 1)))
     a = sym("one-chain-a")
     r.tell(app("OneP1", a))
     evaluations = calls_of(monkeypatch, Chaining, "_evaluate")
@@ -71,7 +61,7 @@ def test_a_backward_chain_evaluates_no_rule_through_the_general_path(
 
 
 def test_a_rule_whose_antecedent_holds_a_set_still_takes_the_general_path() -> None:
-    r = _told("all(x)(OneMember({x, b}) => OneGot(x)).\nOneMember({a, b}).")
+    r = tell_all("all(x)(OneMember({x, b}) => OneGot(x)).\nOneMember({a, b}).")
     assert not next(iter(r.rules.values())).one
     assert r.ask(app("OneGot", var("?x"))) == [app("OneGot", sym("a"))]
 
@@ -157,6 +147,6 @@ def test_a_rule_of_one_antecedent_binds_no_set_to_a_whole_argument_in_either_ord
     rule: str, fact: str
 ) -> None:
     for text in (f"{rule}\n{fact}", f"{fact}\n{rule}"):
-        r = _told(text)
+        r = tell_all(text)
         assert r.ask(app("OneSetQ", var("?x"))) == []
         assert not [p for p in r.kb.derived if str(p).startswith("OneSetQ")]

@@ -15,23 +15,17 @@ import sneps.backward as backward
 import sneps.shapes as shapes
 from sneps.backward import Query
 from sneps.inference import Reasoner
-from sneps.snepslog import parse, parse_term
+from sneps.snepslog import parse_term
 from sneps.terms import Term, app, sym, var
 
-from conftest import calls_of
-
-
-def _told(r: Reasoner, text: str) -> None:
-    for c in parse(text):
-        assert c.term is not None
-        r.tell(c.term)
+from conftest import calls_of, tell_all
 
 
 def test_a_question_of_a_shape_asked_twice_is_not_activated_for_a_new_constant(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     r = Reasoner()
-    _told(r, "all(x, y)(ShcSucc(x, y) => ShcPlan(shc(x), shc(y))).")
+    tell_all("all(x, y)(ShcSucc(x, y) => ShcPlan(shc(x), shc(y))).", r)
     ns = [sym(f"shc-n{i}") for i in range(5)]
     for a, b in itertools.pairwise(ns):
         r.tell(app("ShcSucc", a, b))
@@ -87,12 +81,12 @@ def _run(monkeypatch: pytest.MonkeyPatch, templates: bool) -> tuple[list[object]
         r = Reasoner()
         wondered: list[Term] = []
         r.on_wonder(wondered.append)
-        _told(r, KNOWLEDGE)
+        tell_all(KNOWLEDGE, r)
         seen: list[object] = []
         for text in [*QUESTIONS, *QUESTIONS]:
             seen.append((text, r.ask(parse_term(text)), list(wondered)))
             wondered.clear()
-        _told(r, LATER)
+        tell_all(LATER, r)
         for text in [*AFTER, *AFTER, *QUESTIONS]:
             seen.append((text, r.ask(parse_term(text)), list(wondered)))
             wondered.clear()
@@ -111,8 +105,8 @@ def test_answers_wonders_and_supports_through_templates_are_those_of_activation(
 
 
 def test_a_constant_a_reached_rule_names_is_not_given_the_template_of_another() -> None:
-    r = Reasoner()
-    _told(r, "all(x)(ShxP(x) => ShxQ(x)). ShxR(shx-a) => ShxQ(shx-a). ShxR(shx-a). ShxP(shx-c2).")
+    r = tell_all("all(x)(ShxP(x) => ShxQ(x)). ShxR(shx-a) => ShxQ(shx-a). ShxR(shx-a). "
+                 "ShxP(shx-c2).")
     for name in ("shx-c1", "shx-c2"):
         r.ask(app("ShxQ", sym(name)))
     (known,) = [t for _, t, _ in r._shapes.values() if t is not None]
