@@ -110,7 +110,9 @@ def _test(
 def instances(kb: KnowledgeBase, p: Term) -> list[Term]:
     """The believed instances of the literal ``p`` or of its complement, sorted by text."""
     out: set[Term] = set()
-    for pat in (p, complement(p)):
+    # (no negated literal of its predicate believed: ~p has no instance to look for)
+    alone = type(p) is App and not kb._by_key.get((True, p.functor, len(p.args)))
+    for pat in (p,) if alone else (p, complement(p)):
         kb.reduce(pat)  # the members of believed sets it matches (when asked)
         atom = pat.arg if isinstance(pat, Not) else pat
         if (isinstance(atom, App) and all(type(a) is Variable for a in atom.args)
@@ -132,14 +134,18 @@ def instances(kb: KnowledgeBase, p: Term) -> list[Term]:
                     out.add(substitute(pat, s))
             continue
         pargs = literal_args(pat)
-        test = None if pargs is None else args_test(pargs)
+        cands = kb.candidates(pat)
+        # (a test is compiled for two candidates or more: one is matched as it is)
+        test = None if pargs is None or len(cands) < 2 else args_test(pargs)  # type: ignore[arg-type]
         if test is not None:
-            for cand in kb.candidates(pat):
+            for cand in cands:
                 if test((cand.arg if type(cand) is Not else cand).args):  # type: ignore[attr-defined]
                     out.add(cand)
             continue
-        for cand in kb.candidates(pat):
+        for cand in cands:
             if (match_literal(pat, cand, {}) if pargs is None
                     else match_args(pargs, cand, {})) is not None:
                 out.add(cand)
+    if len(out) < 2:
+        return list(out)  # (one answer: no text to render for a sort)
     return sorted(out, key=str)

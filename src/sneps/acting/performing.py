@@ -105,7 +105,8 @@ class Performing(Deciding):
             return
         self._planning[act] = self._instant()
         plan = self._choose(plans)
-        self._trace(f"plan for {act}: {plan}")
+        if self.trace:  # (no text rendered for no one)
+            self._trace(f"plan for {act}: {plan}")
         # An act performed as the last act of its own plan (a loop: ActPlan(A,
         # snsequence(say(x), A)) or ActPlan(A, cascade(say(x), A))) is finished when its
         # plan is: the one continuation serves every round, so the loop runs in constant

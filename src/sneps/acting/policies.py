@@ -231,7 +231,8 @@ class Policies(Base):
 
     def _mental(self, act: Term) -> None:
         assert isinstance(act, App)
-        self._trace(f"mental act {act}")
+        if self.trace:  # (no text rendered for no one)
+            self._trace(f"mental act {act}")
         for p in (m for a in act.args for m in members(a)):
             if isinstance(p, Variable):
                 self._warn(
