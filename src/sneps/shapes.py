@@ -20,13 +20,15 @@ rules found by name), nor when a constant of the question is one a reached rule 
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from operator import itemgetter
 from typing import TYPE_CHECKING, NamedTuple
 
 from .kb import ChangeKey, Key, dependency_key
 from .rules import Rule
-from .terms import App, Constant, Not, Term, TermSet, Variable, var
-from .walks import Instantiate, instantiator, rebuild
+from .terms import _TABLE, App, Constant, Not, Term, TermSet, Variable, app, neg, var
+from .walks import instantiator, rebuild, variables
 
 if TYPE_CHECKING:
     from .backward import Query
@@ -47,23 +49,24 @@ Shape = tuple[object, ...]
 _PARAMS = tuple(var(f"\x00shape{i}") for i in range(64))  # (what a template's holes are)
 
 def _open(t: Term, values: dict[Term, int]) -> object | None:
-    cls = type(t)
-    if cls is Constant:
-        i = values.get(t)
-        if i is None:
-            i = values[t] = len(values)
-        return i
-    if cls is Variable:
-        return t
-    if cls is App:
-        out: list[object] = [t.functor]  # type: ignore[attr-defined]
-        for a in t.args:  # type: ignore[attr-defined]
+    if type(t) is not App:
+        return None  # (a set, a rule...: a question of that kind is activated as it comes)
+    out: list[object] = [t.functor]  # type: ignore[attr-defined]
+    for a in t.args:  # type: ignore[attr-defined]
+        cls = type(a)
+        if cls is Constant:
+            i = values.get(a)
+            if i is None:
+                i = values[a] = len(values)
+            out.append(i)
+        elif cls is Variable:
+            out.append(a)
+        else:
             o = _open(a, values)
             if o is None:
                 return None
             out.append(o)
-        return tuple(out)
-    return None  # (a set, a rule...: a question of that kind is activated as it comes)
+    return tuple(out)
 
 
 def shape_of(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
@@ -82,26 +85,44 @@ def shape_of(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
     return (atom is not goal, found), tuple(values)
 
 
-_Ref = int | Term  # a term of a template: its number among those made, or itself
-_Binding = tuple[tuple[Variable, _Ref], ...]
+_Getter = Callable[[list[Term]], tuple[Term, ...]]
+"""The terms of a template at some numbers, from the list of those it has made."""
+
+
+def _getter(idxs: tuple[int, ...]) -> _Getter:
+    if len(idxs) > 1:
+        return itemgetter(*idxs)
+    if idxs:
+        (i,) = idxs
+        return lambda made: (made[i],)
+    return lambda made: ()
+
+
+_Step = tuple[int, object, object]
+"""A term a template makes: ``(_APP, functor, getter of its arguments)``, ``(_NEG, number
+of its atom, None)`` or ``(_WALK, instantiator, None)`` (of a set, a rule...)."""
+_APP, _NEG, _WALK = 0, 1, 2
+_Binding = tuple[tuple[Variable, ...], _Getter]  # (its variables, the getter of their values)
 
 
 class Template(NamedTuple):
     """What activating a question did, its constants replaced by parameters.
 
-    (``Query``'s fields, in the order activation made them.) The terms that hold a
-    parameter are made once each (``makers``) and referred to by number, after the
-    question's constants: ``0`` is the first constant, ``len(values)`` the first made.
+    (``Query``'s fields, in the order activation made them.) Each term is referred to by
+    its number in the list an instance makes: the question's constants first, then the
+    terms without a parameter (``fixed``), then those the ``steps`` make, bottom up.
     """
 
     consts: frozenset[Term]  # the constants of the rules reached: not the question's
-    makers: tuple[Instantiate, ...]
-    goals: tuple[_Ref, ...]
-    goals_by_key: tuple[tuple[Key, tuple[_Ref, ...]], ...]
+    fixed: tuple[Term, ...]
+    steps: tuple[_Step, ...]
+    walks: bool  # a step walks a term (the question's constants by parameter are needed)
+    goals: _Getter
+    goals_by_key: tuple[tuple[Key, _Getter], ...]
     # each rule's bindings, with the variables each binds
     activations: tuple[tuple[Rule, tuple[tuple[_Binding, frozenset[Variable]], ...]], ...]
-    pending: tuple[tuple[Rule, _Binding, _Ref | None], ...]
-    sideways: tuple[tuple[_Ref, tuple[_Ref, ...]], ...]
+    pending: tuple[tuple[Rule, _Binding, int | None], ...]
+    sideways: tuple[tuple[int, _Getter], ...]
     # the change keys of its goals (``relevant_keys``): those that hold for any constants,
     # and the predicates whose key names the constant in first place (its number); None
     # when a goal's key cannot be told so (a set in first place)
@@ -115,6 +136,72 @@ def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
     if cls is Variable:
         return t
     return rebuild(t, lambda a: _abstract(a, holes))
+
+
+class _Numbering:
+    """The numbers of the terms of a template being compiled (see :class:`Template`)."""
+
+    def __init__(self, holes: dict[Term, Term]) -> None:
+        self.holes = holes
+        self.params = frozenset(holes.values())
+        # (a term's place: ("p", i) a parameter, ("f", i) fixed, ("s", i) made by a step)
+        self.places: dict[Term, tuple[str, int]] = {
+            p: ("p", i) for i, p in enumerate(holes.values())
+        }
+        self.fixed: list[Term] = []
+        self.steps: list[tuple[int, object, tuple[tuple[str, int], ...] | tuple[str, int]]] = []
+        self.walks = False
+
+    def ref(self, t: Term) -> tuple[str, int]:
+        """The place of the term ``t`` of the activation (its constants to be opened)."""
+        return self._place(_abstract(t, self.holes))
+
+    def _place(self, a: Term) -> tuple[str, int]:
+        found = self.places.get(a)
+        if found is not None:
+            return found
+        cls = type(a)
+        made: tuple[str, int] | None = None
+        if cls is App:
+            args = tuple(self._place(x) for x in a.args)  # type: ignore[attr-defined]
+            if any(k != "f" for k, _ in args):
+                self.steps.append((_APP, a.functor, args))  # type: ignore[attr-defined]
+                made = ("s", len(self.steps) - 1)
+        elif cls is Not:
+            inner = self._place(a.arg)  # type: ignore[attr-defined]
+            if inner[0] != "f":
+                self.steps.append((_NEG, None, inner))
+                made = ("s", len(self.steps) - 1)
+        elif cls is not Constant and cls is not Variable and not self.params.isdisjoint(
+            variables(a)
+        ):
+            self.steps.append((_WALK, instantiator(a), ()))
+            self.walks = True
+            made = ("s", len(self.steps) - 1)
+        if made is None:
+            self.fixed.append(a)
+            made = ("f", len(self.fixed) - 1)
+        self.places[a] = made
+        return made
+
+    def number(self, place: tuple[str, int]) -> int:
+        """The number of a term at ``place`` in the list an instance makes."""
+        kind, i = place
+        return i if kind == "p" else len(self.holes) + i if kind == "f" else (
+            len(self.holes) + len(self.fixed) + i
+        )
+
+    def compiled_steps(self) -> tuple[_Step, ...]:
+        out: list[_Step] = []
+        for kind, x, places in self.steps:
+            if kind == _APP:
+                assert isinstance(places, tuple)
+                out.append((_APP, x, _getter(tuple(self.number(p) for p in places))))  # type: ignore[arg-type]
+            elif kind == _NEG:
+                out.append((_NEG, self.number(places), None))  # type: ignore[arg-type]
+            else:
+                out.append((_WALK, x, None))
+        return tuple(out)
 
 
 def compile_template(
@@ -136,33 +223,40 @@ def compile_template(
     if not consts.isdisjoint(values):
         return None
     holes: dict[Term, Term] = dict(zip(values, _PARAMS, strict=False))
-    refs: dict[Term, int] = {p: i for i, p in enumerate(_PARAMS[: len(values)])}
-    makers: list[Instantiate] = []
+    n = _Numbering(holes)
 
-    def ref(t: Term) -> _Ref:
-        a = _abstract(t, holes)
-        if a is t:
-            return t  # (no constant of the question in it: itself)
-        found = refs.get(a)
-        if found is None:
-            found = refs[a] = len(values) + len(makers)
-            makers.append(instantiator(a))
-        return found
+    def refs(ts: Iterable[Term]) -> list[tuple[str, int]]:
+        return [n.ref(t) for t in ts]
 
-    def binding(b: dict[Variable, Term] | frozenset[tuple[Variable, Term]]) -> _Binding:
-        return tuple((v, ref(x)) for v, x in (b.items() if isinstance(b, dict) else b))
+    def binding(
+        b: dict[Variable, Term] | frozenset[tuple[Variable, Term]],
+    ) -> tuple[tuple[Variable, ...], list[tuple[str, int]]]:
+        pairs = list(b.items() if isinstance(b, dict) else b)
+        return tuple(v for v, _ in pairs), refs(x for _, x in pairs)
 
-    goals = tuple(ref(g) for g in q.goals)
-    by_key = tuple((k, tuple(ref(g) for g in gs)) for k, gs in q.goals_by_key.items())
-    acts = tuple(
-        (r, tuple((binding(b), frozenset(v for v, _ in b)) for b in a))
+    goals = refs(q.goals)
+    by_key = [(k, refs(gs)) for k, gs in q.goals_by_key.items()]
+    acts = [
+        (r, [(binding(b), frozenset(v for v, _ in b)) for b in a])
         for r, a in q.activations.items()
-    )
-    pending = tuple((r, binding(b), None if a is None else ref(a)) for r, b, a in q.pending)
-    sideways = tuple((ref(sw.seed), tuple(ref(g) for g in sw.later)) for sw in q.fresh)
+    ]
+    pending = [(r, binding(b), None if a is None else n.ref(a)) for r, b, a in q.pending]
+    sideways = [(n.ref(sw.seed), refs(sw.later)) for sw in q.fresh]
+    number = n.number  # (from here on, every term has its place: numbers are final)
+
+    def get(places: list[tuple[str, int]]) -> _Getter:
+        return _getter(tuple(number(p) for p in places))
+
+    def bound(b: tuple[tuple[Variable, ...], list[tuple[str, int]]]) -> _Binding:
+        return b[0], get(b[1])
+
     return Template(
-        frozenset(consts), tuple(makers), goals, by_key, acts, pending, sideways,
-        _relevant(q, holes, refs),
+        frozenset(consts), tuple(n.fixed), n.compiled_steps(), n.walks, get(goals),
+        tuple((k, get(gs)) for k, gs in by_key),
+        tuple((r, tuple((bound(b), vs) for b, vs in a)) for r, a in acts),
+        tuple((r, bound(b), None if a is None else number(a)) for r, b, a in pending),
+        tuple((number(seed), get(later)) for seed, later in sideways),
+        _relevant(q, holes, {p: i for i, p in enumerate(_PARAMS[: len(values)])}),
     )
 
 
@@ -199,18 +293,26 @@ def relevant(t: Template, values: tuple[Term, ...]) -> frozenset[ChangeKey] | No
 
 def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
     """Fill ``q`` in with what activating the question of constants ``values`` does."""
-    fill: dict[Variable, Term] = dict(zip(_PARAMS, values, strict=False))
-    made: list[Term] = [*values, *(mk(fill) for mk in t.makers)]
-    q.goals = {made[g] if isinstance(g, int) else g for g in t.goals}
-    q.goals_by_key = {
-        k: [made[g] if isinstance(g, int) else g for g in gs]
-        for k, gs in t.goals_by_key
-    }
+    made: list[Term] = [*values, *t.fixed]
+    fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
+    table = _TABLE
+    for kind, x, y in t.steps:
+        if kind == _APP:
+            args = y(made)  # type: ignore[operator]
+            found = table.get(("a", x, args))  # (what app gives, at once when it exists)
+            made.append(found if found is not None else app(x, *args))  # type: ignore[arg-type]
+        elif kind == _NEG:
+            made.append(neg(made[x]))  # type: ignore[call-overload]
+        else:
+            assert fill is not None
+            made.append(x(fill))  # type: ignore[operator]
+    q.goals = set(t.goals(made))
+    q.goals_by_key = {k: list(get(made)) for k, get in t.goals_by_key}
     for rule, acts in t.activations:
         shapes: dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]] = {}
         frozen: set[frozenset[tuple[Variable, Term]]] = set()
-        for b, vs in acts:
-            f = frozenset((v, made[x] if isinstance(x, int) else x) for v, x in b)
+        for (vs_, get), vs in acts:
+            f = frozenset(zip(vs_, get(made), strict=True))
             frozen.add(f)
             same = shapes.get(vs)
             if same is None:
@@ -220,17 +322,10 @@ def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
         q.activations[rule] = frozen
         q.shapes[rule] = shapes
     q.pending = deque(
-        (
-            rule,
-            {v: made[x] if isinstance(x, int) else x for v, x in b},
-            None if a is None else made[a] if isinstance(a, int) else a,
-        )
-        for rule, b, a in t.pending
+        (rule, dict(zip(vs_, get(made), strict=True)), None if a is None else made[a])
+        for rule, (vs_, get), a in t.pending
     )
     for seed, later in t.sideways:
-        sw = _Sideways(
-            made[seed] if isinstance(seed, int) else seed,
-            tuple(made[g] if isinstance(g, int) else g for g in later),
-        )
+        sw = _Sideways(made[seed], later(made))
         q.add_sideways(sw)
         q.fresh.append(sw)
