@@ -139,6 +139,10 @@ class Chaining:
                                 waiting[rule] = binding
                     continue
                 # (every extension of an activation's binding is allowed: no need to ask q)
+                if ant is not None:  # (what _fire does, with the antecedent activation made)
+                    if rule.term in self.rules:
+                        self._fire_one(rule, binding, None, ant)
+                    continue
                 self._fire(rule, binding, None)
                 continue
             if not agenda:
@@ -254,16 +258,18 @@ class Chaining:
                 continue
             self._evaluate(rule, s)
 
-    def _fire_one(self, rule: Rule, s0: Subst, q: Query | None) -> None:
+    def _fire_one(self, rule: Rule, s0: Subst, q: Query | None, pat: Term | None = None) -> None:
         """:meth:`_bindings` then :meth:`_evaluate`, for a rule of one literal antecedent.
 
         (:attr:`~sneps.rules.Rule.one`.) Each believed literal its antecedent matches binds
         every variable of the rule and is the antecedent's instance: it is concluded from at
-        once, in the order the literals were believed, as the general path would.
+        once, in the order the literals were believed, as the general path would. (``pat``:
+        the antecedent's instance by ``s0``, when made already.)
         """
         kb = self.kb
         assert rule.ant_make is not None
-        pat = rule.ant_make(s0)
+        if pat is None:
+            pat = rule.ant_make(s0)
         kb.reduce(pat)
         cands = list(kb.candidates(pat))
         if not cands:
