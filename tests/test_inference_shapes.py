@@ -58,6 +58,9 @@ ShP(b1). ShR(c1, c1). ShR(c2, c3). ShT(b4).
 ShPar(p0, p1). ShPar(p1, p2). ShPar(p2, p3). ShPar(q0, q1).
 ShPar(r0, r1). ShPar(r1, r2). ShPar(r2, r3).
 ShOn(l1). ShOff(l2).
+all(x)(ShU({x, shu-k}) => ShV(x)). ShU({b1, shu-k}).
+all(x)(ShW(x) => ~ShY(shf(x))). ShW(b2).
+all(x)(~ShZ(x) => ShZZ(x)). ~ShZ(b1). ~ShZ(b3).
 """
 
 QUESTIONS = [
@@ -67,6 +70,8 @@ QUESTIONS = [
     "ShAnc(q0, q1)",
     "ShOn(l1)", "ShOn(l2)", "ShOff(l1)", "ShOff(l2)", "ShOn(l3)", "~ShOn(l2)", "~ShOff(l1)",
     "ShR(c1, c1)", "ShR(c2, c2)",
+    "ShV(b1)", "ShV(b2)", "ShV(b3)", "ShY(shf(b2))", "ShY(shf(b3))", "~ShY(shf(b2))",
+    "ShZZ(b1)", "ShZZ(b2)", "ShZZ(b3)",
 ]
 LATER = "all(x)(ShS(x) => ShQ(x)). ShS(b5). ShS(sha)."
 AFTER = ["ShQ(b5)", "ShQ(b6)", "ShQ(sha)", "ShQ(b1)", "ShQ(b7)"]
