@@ -51,8 +51,8 @@ _PARAMS = tuple(var(f"\x00shape{i}") for i in range(64))  # (what a template's h
 def _open(t: Term, values: dict[Term, int]) -> object | None:
     if type(t) is not App:
         return None  # (a set, a rule...: a question of that kind is activated as it comes)
-    out: list[object] = [t.functor]  # type: ignore[attr-defined]
-    for a in t.args:  # type: ignore[attr-defined]
+    out: list[object] = [t.functor]
+    for a in t.args:
         cls = type(a)
         if cls is Constant:
             i = values.get(a)
@@ -309,6 +309,12 @@ def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
     q.goals = set(t.goals(made))
     q.goals_by_key = {k: list(get(made)) for k, get in t.goals_by_key}
     for rule, acts in t.activations:
+        if len(acts) == 1:  # (the usual: one binding of the rule)
+            (vs_, get), vs = acts[0]
+            f = frozenset(zip(vs_, get(made), strict=True))
+            q.activations[rule] = {f}
+            q.shapes[rule] = {vs: {f}}
+            continue
         shapes: dict[frozenset[Variable], set[frozenset[tuple[Variable, Term]]]] = {}
         frozen: set[frozenset[tuple[Variable, Term]]] = set()
         for (vs_, get), vs in acts:
