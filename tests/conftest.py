@@ -1,8 +1,10 @@
 """Shared fixtures: a SNePSLOG session, the test helpers, and the hypothesis profiles.
 
-Hypothesis has two profiles: ``dev`` (the default: random examples, as many as each test
-asks for) and ``ci`` (the same examples on every run, no deadline), chosen by ``CI=true``
-in the environment or by ``pytest --hypothesis-profile ci``.
+Hypothesis has three profiles: ``dev`` (the default: random examples, as many as each test
+asks for), ``ci`` (the same examples on every run, no deadline), chosen by ``CI=true``
+in the environment or by ``pytest --hypothesis-profile ci``, and ``deep`` (random, ten
+times as many examples where a test does not fix its own number), asked for by name: CI's
+fixed examples cannot find a failure that one example in a thousand shows.
 """
 
 from __future__ import annotations
@@ -28,6 +30,10 @@ _PLAIN = settings.get_profile("default")
 settings.register_profile("dev", parent=_PLAIN, deadline=None, derandomize=False)
 settings.register_profile(
     "ci", parent=_PLAIN, deadline=None, derandomize=True, database=None, print_blob=True,
+    suppress_health_check=[HealthCheck.too_slow],
+)
+settings.register_profile(
+    "deep", parent=_PLAIN, deadline=None, derandomize=False, max_examples=1000,
     suppress_health_check=[HealthCheck.too_slow],
 )
 
