@@ -298,3 +298,38 @@ def test_the_closure_of_a_frame_is_its_rules_literals_not_their_arguments() -> N
     frames.changed(parse_term("In(b)"))
     frames.put(key, ("Goal", "2"), (), since)  # computed while a belief changed: not kept
     assert frames.get(key) is None
+
+
+def _activations_before_the_first_interrupt(
+    monkeypatch: pytest.MonkeyPatch, compiled: bool
+) -> tuple[list[str], list[dict[str, Any]]]:
+    """The goals activated afresh from the percept of the first interrupt to its decision."""
+    from sneps import backward
+
+    monkeypatch.setenv("SNEPS_COMPILED", "1" if compiled else "0")
+    records: list[dict[str, Any]] = []
+    activate = backward.Query.activate_goal
+
+    def noted(self: backward.Query, pattern: Term) -> None:
+        records.append({"type": "activated", "goal": str(pattern)})
+        activate(self, pattern)
+
+    monkeypatch.setattr(backward.Query, "activate_goal", noted)
+    agent, _house = build(SCENARIO, events=records.append)
+    agent.run(COMMANDS)
+    stop = next(i for i, r in enumerate(records) if r["type"] == "decision" and r["stopped"])
+    percept = max(i for i, r in enumerate(records[:stop]) if r["type"] == "percept")
+    fresh = [r["goal"] for r in records[percept:stop] if r["type"] == "activated"]
+    return fresh, _plain([r for r in records if r["type"] != "activated"])
+
+
+def test_the_first_interrupt_of_the_delivery_robot_takes_up_no_question_afresh(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # Its questions (every precondition, the priorities...) were prepared ahead, between
+    # events (sneps.acting.ahead); the general path takes them up then, for the first time.
+    fresh_off, off = _activations_before_the_first_interrupt(monkeypatch, False)
+    fresh_on, on = _activations_before_the_first_interrupt(monkeypatch, True)
+    assert "Holds(p-higher(?a, ?b), NOW)" in fresh_off
+    assert fresh_on == []
+    assert on == off

@@ -269,6 +269,23 @@ class Reasoner(Introduction):
         cached = self._answers.get(p)
         return cached is remembered and cached is not None and self._still_valid(cached)
 
+    def prepare(self, p: Term) -> None:
+        """Take up the question ``p`` ahead of need, as a question asked before (issue 17).
+
+        Its activation, which depends on the rules only, is made and kept: nothing is
+        derived or wondered, no answer changes; the first time ``p`` is asked after costs
+        what a second time does (the executive prepares its questions between events).
+        """
+        lkey = literal_key(p) if self._query is None and self._agenda is None else None
+        by = self._by_conclusion
+        if lkey is None or not (by.get((False, lkey[1], lkey[2])) or by.get((True, *lkey[1:]))):
+            return  # (no rule concludes it: ask answers it from the index)
+        key = canonical(p)
+        found = self._activations.get(key)
+        if found is None or found.rules_version != self._rules_version:
+            self._asked.update((p, key))
+            self._activate(Query(self), p)
+
     def _ask_for(self, goal: Term) -> None:
         self.ask(goal)
 

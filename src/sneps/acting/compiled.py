@@ -97,6 +97,8 @@ class CompiledFrames:
         self.reasoner = reasoner
         self.changes = 0
         """Beliefs come or gone so far: an answer computed while this moved is not kept."""
+        self.rule_changes = 0
+        """Rules come or gone so far (what is prepared ahead is for one version of them)."""
         self.answers: dict[Hashable, Any] = {}
         """The compiled answers, by question (read directly on the executive's hot path)."""
         self.seen: set[Hashable] = set()
@@ -149,6 +151,7 @@ class CompiledFrames:
         """The belief ``p`` came or went: forget what rested on it (everything, for a rule)."""
         self.changes += 1
         if type(p) is not App and is_rule(p):
+            self.rule_changes += 1
             self._forget()
             self._rules_known = False
             self._closures.clear()

@@ -33,12 +33,15 @@ from collections.abc import Callable, Iterable
 
 from ..inference import Reasoner
 from ..terms import App, Term, TermSet, app
+from .abandon import _ABANDONED, _KEPT
+from .ahead import prepare
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
 from .compiled import CompiledFrames, compiled_plans
 from .continuations import Item, K, PlanLedger, Running
 from .control import Control
-from .decision import Decided
+from .decision import _PRIORITY_QUESTIONS, Decided
 from .policies import Policy
+from .preconditions import _ALL_PRECONDITIONS
 from .provenance import COMMAND, Provenance, Why
 
 PRUNE_SLACK = 64
@@ -117,6 +120,9 @@ class Executive(Control):
         self._awaiting = []  # acts whose plans are done, going on through their policies
         self._decisions = {}  # decide()'s arguments -> its decision (Deciding._decided)
         self.compiled = compiled_plans() if compiled is None else compiled
+        self._policy_changes = 0
+        self._ahead = (-1, -1)  # the rules' and policies' changes when last prepared (.ahead)
+        self._ahead_done: set[Term] = set()  # the acts prepared for this version of the rules
         self._ledger = PlanLedger() if self.compiled else None
         self._frames = CompiledFrames(reasoner) if self.compiled else None
         if self._frames is not None:
@@ -284,8 +290,25 @@ class Executive(Control):
                     continue
                 break
             self._prune()
+            if self._frames is not None:
+                self._prepare()
         finally:
             self._draining = False
+
+    def _prepare(self) -> None:
+        """Prepare the questions of the next decisions ahead of need, when new (:mod:`.ahead`)."""
+        assert self._frames is not None
+        now = (self._frames.rule_changes, self._policy_changes)
+        if now == self._ahead:
+            return
+        questions: tuple[Term, ...] = ()
+        if now[0] != self._ahead[0]:
+            self._ahead_done.clear()
+            questions = (_ALL_PRECONDITIONS, *(q for _, q in _PRIORITY_QUESTIONS), _ABANDONED,
+                         _KEPT)
+        self._ahead = now
+        prepare(self.reasoner, questions, [p.act for p in self._policies.values()],
+                self._ahead_done)
 
     settle = drain
     _drain = drain

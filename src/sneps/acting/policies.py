@@ -75,6 +75,7 @@ class Policies(Base):
     _policies: dict[Term, Policy]
     _by_condition: dict[tuple[bool, str, int], list[Policy]]
     _fired: dict[Term, set[frozenset[tuple[Variable, Term]]]]
+    _policy_changes: int  # policies adopted or unadopted so far (what is prepared, ahead)
 
     def _believed(self, p: Term) -> None:
         if type(p) is App and p.functor not in POLICIES:
@@ -86,6 +87,7 @@ class Policies(Base):
         policy = policy_of(p)
         if policy is not None:
             self._policies[p] = policy
+            self._policy_changes += 1
             key = _key(policy.condition)
             if key is not None:
                 self._by_condition.setdefault(key, []).append(policy)
@@ -207,6 +209,7 @@ class Policies(Base):
         policy = self._policies.pop(p, None)
         self._fired.pop(p, None)  # adopted again, its instances fire again
         if policy is not None:
+            self._policy_changes += 1
             key = _key(policy.condition)
             if key is not None and key in self._by_condition:
                 self._by_condition[key] = [q for q in self._by_condition[key] if q is not policy]
