@@ -333,3 +333,29 @@ def test_the_first_interrupt_of_the_delivery_robot_takes_up_no_question_afresh(
     assert "Holds(p-higher(?a, ?b), NOW)" in fresh_off
     assert fresh_on == []
     assert on == off
+
+
+def test_a_frame_no_rule_can_conclude_of_such_an_act_is_not_asked_with_compiled_plans(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import tell_all
+
+    for compiled in (False, True):
+        r = tell_all("all(z)(Near(z) => Precondition(Search, In(z))).\nNear(a).\n"
+                     "Precondition(Talk(you), Awake).\n")
+        ex = Executive(r, compiled=compiled)
+        asked: list[str] = []
+        ask = r.ask
+
+        def noted(p: Term, infer: bool = True, ask: Any = ask, asked: list[str] = asked) -> Any:
+            asked.append(str(p))
+            return ask(p, infer)
+
+        monkeypatch.setattr(r, "ask", noted)
+        # The rule concludes preconditions of Search only: none of Wave(me), ever.
+        assert ex._about("Precondition", parse_term("Wave(me)")) == []
+        assert ex._about("Precondition", parse_term("Talk(you)")) == [parse_term("Awake")]
+        assert ex._about("Precondition", parse_term("Search")) == [parse_term("In(a)")]
+        general = ["Precondition(Wave(me), ?x)", "Precondition(Talk(you), ?x)",
+                   "Precondition(Search, ?x)"]
+        assert asked == (general[1:] if compiled else general)

@@ -270,7 +270,10 @@ class Base:
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
-        if head is not None and self.reasoner.never_about(frame, 2, head):
+        if head is not None and (self.reasoner.never_about(frame, 2, head) or (
+                frames is not None and (frame, "2", head) not in self.kb.changed
+                and frames.never_concluded((frame, "2"), head))):
+            # (No such belief was ever held, and no rule concludes one about such an act.)
             if since >= 0:
                 frames.put(key, (frame, "2"), (), since)  # type: ignore[union-attr]
             return []

@@ -107,6 +107,7 @@ class CompiledFrames:
         self._watched = 0  # entries of _watch (some stale): all is forgotten past a bound
         self._closures: dict[Pred, frozenset[Pred] | None] = {}
         self._rules: dict[Pred, list[frozenset[Pred]]] | None = None
+        self._heads: dict[Pred, frozenset[str] | None] = {}  # (see never_concluded)
         self._rules_known = False  # _rules is up to date (None: a closure cannot be known)
 
     def get(self, key: Hashable) -> Any:
@@ -165,6 +166,18 @@ class CompiledFrames:
             for key in stale:
                 answers.pop(key, None)
 
+    def never_concluded(self, pred: Pred, head: str) -> bool:
+        """Is no rule able to conclude a literal of ``pred`` whose first argument has ``head``?
+
+        ``Precondition(Talk-to(you), ?x)`` when the only rule that concludes a precondition
+        concludes ``Precondition(Search, In(z))``: the heads of the first arguments of the
+        rules' conclusions are compared (a variable there could be anything).
+        """
+        if self._by_conclusion() is None:
+            return False
+        heads = self._heads.get(pred, frozenset())
+        return heads is not None and head not in heads
+
     def _forget(self) -> None:
         self.answers.clear()
         self._watch.clear()
@@ -199,13 +212,26 @@ class CompiledFrames:
             return self._rules
         self._rules_known = True
         self._rules = None
+        self._heads = {}
         by: dict[Pred, list[frozenset[Pred]]] = {}
+        heads: dict[Pred, set[str] | None] = {}
         for rule in self.reasoner.rules.values():
             mentioned = frozenset(_literals([*rule.args, *rule.cqs, *rule.conclusions]))
             for c in rule.conclusions:
                 key = literal_key(c)
                 if key is None:
                     return None
-                by.setdefault((key[1], str(key[2])), []).append(mentioned)
+                pred = (key[1], str(key[2]))
+                by.setdefault(pred, []).append(mentioned)
+                atom = c.arg if isinstance(c, Not) else c
+                first = atom.args[0] if isinstance(atom, App) and atom.args else None
+                head = first.functor if isinstance(first, App) else (
+                    first.name if isinstance(first, Constant) else None)
+                known = heads.setdefault(pred, set())
+                if head is None:
+                    heads[pred] = None
+                elif known is not None:
+                    known.add(head)
+        self._heads = {p: None if h is None else frozenset(h) for p, h in heads.items()}
         self._rules = by
         return by
