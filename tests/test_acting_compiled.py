@@ -359,3 +359,23 @@ def test_a_frame_no_rule_can_conclude_of_such_an_act_is_not_asked_with_compiled_
         general = ["Precondition(Wave(me), ?x)", "Precondition(Talk(you), ?x)",
                    "Precondition(Search, ?x)"]
         assert asked == (general[1:] if compiled else general)
+
+
+def test_a_proposition_asked_again_while_reacting_is_answered_by_its_compiled_answer(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled in (False, True):
+        r = tell_all("all(z)(In(z) => At(z)).\nIn(a).\n")
+        ex = Executive(r, compiled=compiled)
+        holds, stands = calls_of(monkeypatch, r, "holds"), calls_of(monkeypatch, r, "stands")
+        ex._draining = True  # (as while it reacts to an event: no ifdo hears a question then)
+        answers = [ex._holds(parse_term("At(b)")) for _ in range(3)]
+        counts = (len(holds), len(stands))
+        r.tell(parse_term("In(b)"))  # what At(b) rests on changed: asked again
+        answers.append(ex._holds(parse_term("At(b)")))
+        assert answers == [False, False, False, True]
+        seen[compiled] = counts
+    assert seen == {False: (1, 2), True: (1, 1)}

@@ -322,21 +322,36 @@ class Base:
         """Is ``p`` believed or derivable?
 
         What the reasoner answered serves again while it stands, as an act's descriptor
-        does (:meth:`_about`).
+        does (:meth:`_about`); while the executive reacts to an event, a proposition asked
+        about before is answered by its compiled answer, as a descriptor's question is.
         """
         kb = self.kb
         if p in kb.hypotheses or p in kb.derived:
             return True
+        frames = self._frames
+        since = -1  # as in _about: the compiled answers' count of changes, when compiled
+        if frames is not None and self._draining:
+            compiled = frames.answers.get(p)
+            if compiled is not None:
+                return compiled  # type: ignore[no-any-return]
+            seen = frames.seen
+            if p in seen:
+                since = frames.changes
+            else:
+                frames.first(p)
         known = self._held.get(p)
         if known is not None and (self._draining or not self._ifdo_on(p)) \
                 and self.reasoner.stands(p, known[0]):
-            return known[1]
-        held = self.reasoner.holds(p)
-        token = self.reasoner.remembered(p)
-        if token is not None:
-            if len(self._held) >= MAX_DESCRIPTORS:
-                self._held.clear()
-            self._held[p] = (token, held)
+            held = known[1]
+        else:
+            held = self.reasoner.holds(p)
+            token = self.reasoner.remembered(p)
+            if token is not None:
+                if len(self._held) >= MAX_DESCRIPTORS:
+                    self._held.clear()
+                self._held[p] = (token, held)
+        if since >= 0:
+            frames.put(p, p, held, since)  # type: ignore[union-attr]
         return held
 
     def _known(self, p: Term) -> bool:

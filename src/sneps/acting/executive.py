@@ -290,17 +290,18 @@ class Executive(Control):
                     continue
                 break
             self._prune()
-            if self._frames is not None:
-                self._prepare()
+            frames = self._frames
+            if frames is not None and (frames.rule_changes, self._policy_changes) != self._ahead:
+                self._prepare(frames)
         finally:
             self._draining = False
 
-    def _prepare(self) -> None:
-        """Prepare the questions of the next decisions ahead of need, when new (:mod:`.ahead`)."""
-        assert self._frames is not None
-        now = (self._frames.rule_changes, self._policy_changes)
-        if now == self._ahead:
-            return
+    def _prepare(self, frames: CompiledFrames) -> None:
+        """Prepare the questions of the next decisions ahead of need (:mod:`.ahead`).
+
+        When the rules or the policies changed since they were last prepared.
+        """
+        now = (frames.rule_changes, self._policy_changes)
         questions: tuple[Term, ...] = ()
         if now[0] != self._ahead[0]:
             self._ahead_done.clear()
