@@ -63,3 +63,25 @@ def test_why_still_answers_for_an_act_under_way_after_earlier_rounds_are_forgott
     why = agent.ex.why(parse_term("Go(T9)"))
     assert why is not None and why.trigger == parse_term("Tick(T9)")
     assert parse_term("Holds(p-higher(Go(T9), Talk), NOW)") in why.priorities
+
+
+def test_whether_an_act_is_in_the_chain_of_another_is_what_the_chain_says() -> None:
+    import random
+
+    from sneps.acting.provenance import How, Provenance, Reason
+    from sneps.terms import sym
+
+    acts = [sym(f"a{i}") for i in range(6)]
+    rng = random.Random(7)
+    for _ in range(300):
+        prov = Provenance()
+        for a in acts:  # parents, aliases and roots at random: cycles and repeats too
+            if rng.random() < 0.7:
+                prov.purpose[a] = Reason(How.CASCADE, rng.choice(acts))
+            if rng.random() < 0.2:
+                prov.aliases[a] = rng.choice(acts)
+            if rng.random() < 0.2:
+                prov.root[a] = rng.choice(acts)
+        for a in acts:
+            chain = prov.chain(a)
+            assert [b for b in acts if prov.in_chain(b, a)] == [b for b in acts if b in chain]

@@ -152,8 +152,8 @@ class Policies(Base):
 
     def _adopted_for(self, act: Term) -> bool:
         """Is a policy in force adopted for ``act`` (by its plan, or an act done for it)?"""
-        policies, chain = self._policies, self.prov.chain
-        return any(p in policies and act in chain(a) for p, a in self._adopter.items())
+        policies, in_chain = self._policies, self.prov.in_chain
+        return any(p in policies and in_chain(act, a) for p, a in self._adopter.items())
 
     def _awaits_policies(self, act: Term, k: K) -> bool:
         """Whether ``act``, its plan done, goes on through the policies its plan adopted.

@@ -122,6 +122,24 @@ class Provenance:
             cur = None if reason is None else reason.parent
         return out
 
+    def in_chain(self, act: Term, of: Term) -> bool:
+        """Is ``act`` in the :meth:`chain` of ``of``? The same walk, with no list made."""
+        aliases, root, purpose = self.aliases, self.root, self.purpose
+        listed: set[Term] = set()
+        cur: Term | None = of
+        while cur is not None and cur not in listed:
+            if cur == act:
+                return True
+            listed.add(cur)
+            for more in (aliases.get(cur), root.get(cur)):
+                if more is not None:
+                    if more == act:
+                        return True
+                    listed.add(more)
+            reason = purpose.get(cur)
+            cur = None if reason is None else reason.parent
+        return False
+
     def commanded(self, act: Term) -> bool:
         """Is ``act`` done, at the end of its chain, for a command?"""
         for a in self.chain(act):
