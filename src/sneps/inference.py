@@ -283,6 +283,8 @@ class Reasoner(Introduction):
         key = canonical(p)
         found = self._activations.get(key)
         if found is None or found.rules_version != self._rules_version:
+            if len(self._asked) >= _MAX_CACHED:
+                self._asked.clear()
             self._asked.update((p, key))
             self._activate(Query(self), p)
 
