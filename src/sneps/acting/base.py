@@ -337,21 +337,22 @@ class Base:
             seen = frames.seen
             if p in seen:
                 since = frames.changes
+            elif len(seen) < MAX_SEEN:
+                seen.add(p)  # (compiled the second time, once its answer stood)
             else:
                 frames.first(p)
         known = self._held.get(p)
         if known is not None and (self._draining or not self._ifdo_on(p)) \
                 and self.reasoner.stands(p, known[0]):
-            held = known[1]
-        else:
-            held = self.reasoner.holds(p)
-            token = self.reasoner.remembered(p)
-            if token is not None:
-                if len(self._held) >= MAX_DESCRIPTORS:
-                    self._held.clear()
-                self._held[p] = (token, held)
-        if since >= 0:
-            frames.put(p, p, held, since)  # type: ignore[union-attr]
+            if since >= 0:  # (compiled once its answer stood: one that changes is not worth it)
+                frames.put(p, p, known[1], since)  # type: ignore[union-attr]
+            return known[1]
+        held = self.reasoner.holds(p)
+        token = self.reasoner.remembered(p)
+        if token is not None:
+            if len(self._held) >= MAX_DESCRIPTORS:
+                self._held.clear()
+            self._held[p] = (token, held)
         return held
 
     def _known(self, p: Term) -> bool:
