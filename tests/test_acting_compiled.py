@@ -298,3 +298,84 @@ def test_the_closure_of_a_frame_is_its_rules_literals_not_their_arguments() -> N
     frames.changed(parse_term("In(b)"))
     frames.put(key, ("Goal", "2"), (), since)  # computed while a belief changed: not kept
     assert frames.get(key) is None
+
+
+def _activations_before_the_first_interrupt(
+    monkeypatch: pytest.MonkeyPatch, compiled: bool
+) -> tuple[list[str], list[dict[str, Any]]]:
+    """The goals activated afresh from the percept of the first interrupt to its decision."""
+    from sneps import backward
+
+    monkeypatch.setenv("SNEPS_COMPILED", "1" if compiled else "0")
+    records: list[dict[str, Any]] = []
+    activate = backward.Query.activate_goal
+
+    def noted(self: backward.Query, pattern: Term) -> None:
+        records.append({"type": "activated", "goal": str(pattern)})
+        activate(self, pattern)
+
+    monkeypatch.setattr(backward.Query, "activate_goal", noted)
+    agent, _house = build(SCENARIO, events=records.append)
+    agent.run(COMMANDS)
+    stop = next(i for i, r in enumerate(records) if r["type"] == "decision" and r["stopped"])
+    percept = max(i for i, r in enumerate(records[:stop]) if r["type"] == "percept")
+    fresh = [r["goal"] for r in records[percept:stop] if r["type"] == "activated"]
+    return fresh, _plain([r for r in records if r["type"] != "activated"])
+
+
+def test_the_first_interrupt_of_the_delivery_robot_takes_up_no_question_afresh(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # Its questions (every precondition, the priorities...) were prepared ahead, between
+    # events (sneps.acting.ahead); the general path takes them up then, for the first time.
+    fresh_off, off = _activations_before_the_first_interrupt(monkeypatch, False)
+    fresh_on, on = _activations_before_the_first_interrupt(monkeypatch, True)
+    assert "Holds(p-higher(?a, ?b), NOW)" in fresh_off
+    assert fresh_on == []
+    assert on == off
+
+
+def test_a_frame_no_rule_can_conclude_of_such_an_act_is_not_asked_with_compiled_plans(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import tell_all
+
+    for compiled in (False, True):
+        r = tell_all("all(z)(Near(z) => Precondition(Search, In(z))).\nNear(a).\n"
+                     "Precondition(Talk(you), Awake).\n")
+        ex = Executive(r, compiled=compiled)
+        asked: list[str] = []
+        ask = r.ask
+
+        def noted(p: Term, infer: bool = True, ask: Any = ask, asked: list[str] = asked) -> Any:
+            asked.append(str(p))
+            return ask(p, infer)
+
+        monkeypatch.setattr(r, "ask", noted)
+        # The rule concludes preconditions of Search only: none of Wave(me), ever.
+        assert ex._about("Precondition", parse_term("Wave(me)")) == []
+        assert ex._about("Precondition", parse_term("Talk(you)")) == [parse_term("Awake")]
+        assert ex._about("Precondition", parse_term("Search")) == [parse_term("In(a)")]
+        general = ["Precondition(Wave(me), ?x)", "Precondition(Talk(you), ?x)",
+                   "Precondition(Search, ?x)"]
+        assert asked == (general[1:] if compiled else general)
+
+
+def test_a_proposition_asked_again_while_reacting_is_answered_by_its_compiled_answer(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled in (False, True):
+        r = tell_all("all(z)(In(z) => At(z)).\nIn(a).\n")
+        ex = Executive(r, compiled=compiled)
+        holds, stands = calls_of(monkeypatch, r, "holds"), calls_of(monkeypatch, r, "stands")
+        ex._draining = True  # (as while it reacts to an event: no ifdo hears a question then)
+        answers = [ex._holds(parse_term("At(b)")) for _ in range(3)]
+        counts = (len(holds), len(stands))
+        r.tell(parse_term("In(b)"))  # what At(b) rests on changed: asked again
+        answers.append(ex._holds(parse_term("At(b)")))
+        assert answers == [False, False, False, True]
+        seen[compiled] = counts
+    assert seen == {False: (1, 2), True: (1, 1)}

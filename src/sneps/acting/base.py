@@ -270,7 +270,10 @@ class Base:
         head = (
             act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
         )
-        if head is not None and self.reasoner.never_about(frame, 2, head):
+        if head is not None and (self.reasoner.never_about(frame, 2, head) or (
+                frames is not None and (frame, "2", head) not in self.kb.changed
+                and frames.never_concluded((frame, "2"), head))):
+            # (No such belief was ever held, and no rule concludes one about such an act.)
             if since >= 0:
                 frames.put(key, (frame, "2"), (), since)  # type: ignore[union-attr]
             return []
@@ -319,14 +322,30 @@ class Base:
         """Is ``p`` believed or derivable?
 
         What the reasoner answered serves again while it stands, as an act's descriptor
-        does (:meth:`_about`).
+        does (:meth:`_about`); while the executive reacts to an event, a proposition asked
+        about before is answered by its compiled answer, as a descriptor's question is.
         """
         kb = self.kb
         if p in kb.hypotheses or p in kb.derived:
             return True
+        frames = self._frames
+        since = -1  # as in _about: the compiled answers' count of changes, when compiled
+        if frames is not None and self._draining:
+            compiled = frames.answers.get(p)
+            if compiled is not None:
+                return compiled  # type: ignore[no-any-return]
+            seen = frames.seen
+            if p in seen:
+                since = frames.changes
+            elif len(seen) < MAX_SEEN:
+                seen.add(p)  # (compiled the second time, once its answer stood)
+            else:
+                frames.first(p)
         known = self._held.get(p)
         if known is not None and (self._draining or not self._ifdo_on(p)) \
                 and self.reasoner.stands(p, known[0]):
+            if since >= 0:  # (compiled once its answer stood: one that changes is not worth it)
+                frames.put(p, p, known[1], since)  # type: ignore[union-attr]
             return known[1]
         held = self.reasoner.holds(p)
         token = self.reasoner.remembered(p)
