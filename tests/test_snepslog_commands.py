@@ -414,9 +414,8 @@ def test_a_variable_as_a_function_symbol_that_sneps_cannot_use_is_said_not_left_
     run = Run()
     records = run("all(p)(p(a) => Q(p)).\nperform withall(?p, ?p(a), say(?p))\n")
     warned = [r.message or "" for r in records if r.type == "warning"]
-    assert len(warned) == 2
-    assert warned[0].startswith("p(a): the quantified variable p as a function symbol")
-    assert warned[1].startswith("withall over a query variable as the function symbol")
+    assert len(warned) == 1
+    assert warned[0].startswith("withall over a query variable as the function symbol")
     assert not [r for r in run("all(x)(P(x) => Q(x)).") if r.type == "warning"]
 
 
@@ -463,3 +462,71 @@ def test_define_path_show_and_lisp_are_skipped_with_a_warning_and_the_file_runs_
               if r.type == "warning"]
     assert warned == [(1, "define-path"), (3, "undefine-path"), (4, "show"), (5, "lisp")]
     assert [r.text for r in records if r.type == "asserted"] == ["P(a)", "show(x)", "Q(b)"]
+
+
+# ---------------------------------- a quantified variable as a function symbol (Mode 1, issue 15)
+# The manual: atomicTerm ::= (qvar | SNePSLOGsymbol)(termSetSequence), and set-mode-1/-2: in
+# Mode 1 the function symbol is at an arc of its own ({<r, {P}>, <a1, {x1}>, ...}), so a
+# variable may stand there; "unlike in Mode 1, variables may not be used as function symbols"
+# in Mode 2.
+
+
+def test_a_rule_over_function_symbols_answers_a_question_by_backward_inference() -> None:
+    run = Run()
+    run("expert\nall(r)(Transitive(r) => all(x, y, z)({r(x, y), r(y, z)} &=> r(x, z))).\n"
+        "Transitive(ancestor).\nancestor(Ann, Bob).\nancestor(Bob, Cy).\n")
+    assert run.printed("ancestor(Ann, Cy)?") == [
+        "wff6!:  ancestor(Ann, Cy)  {<der,{wff2,wff3,wff4,wff5}>}"]
+    assert run.printed("Transitive(likes).\nlikes(a, b).\nlikes(b, c).\nlikes(a, ?w)?")[-2:] == [
+        "wff12!:  likes(a, c)  {<der,{wff2,wff8,wff9,wff10}>}",
+        "wff9!:  likes(a, b)  {<hyp,{wff9}>}"]
+
+
+def test_a_rule_over_function_symbols_binds_the_symbol_to_a_term_of_the_conclusion() -> None:
+    run = Run()
+    run("all(p)(p(Bob) => Fact(p)).\nTall(Bob).\nRich(Ann).\n")
+    assert run.printed("Fact(?q)?") == ["wff5!:  Fact(Tall)"]
+
+
+def test_a_rule_whose_conclusion_s_function_symbol_is_a_variable_concludes_on_forward_inference(
+) -> None:
+    run = Run()
+    run("all(p)(Property(p) => p(Rex)).\n")
+    assert run.printed("Property(Furry)!") == ["wff4!:  Furry(Rex)", "wff3!:  Property(Furry)"]
+    assert run.printed("?f(Rex)?") == ["wff4!:  Furry(Rex)"]
+
+
+def test_a_function_symbol_told_after_the_rule_is_reached_by_it() -> None:
+    run = Run()
+    run("all(p)(p(a) => Seen(p)).\n")
+    assert run.printed("Seen(Blue)?") == []
+    run("Blue(a).\n")
+    assert run.printed("Seen(Blue)?") == ["wff3!:  Seen(Blue)"]
+
+
+def test_a_variable_stands_for_no_symbol_of_its_own_rule_and_two_for_distinct_ones() -> None:
+    # The Unique Variable Binding Rule (the manual, allTerm).
+    run = Run()
+    run("all(p)(p(a) => Q(p)).\nQ(a).\nall(p, q)({p(b), q(b)} &=> Two(p, q)).\nR(b).\n")
+    assert run.printed("Q(?x)?") == ["wff3!:  Q(a)"]
+    assert run.printed("Two(?x, ?y)?") == []
+
+
+def test_instances_of_a_rule_over_function_symbols_are_not_listed_and_go_with_it() -> None:
+    run = Run()
+    run("all(p)(p(a) => Q(p)).\nBlue(a).\n")
+    assert run.printed("list-asserted-wffs") == [
+        "wff3!:  Blue(a)", "wff2!:  all(p)(p(a) => Q(p))"]
+    run("clear-infer\n")
+    assert run.printed("Q(Blue)?") == ["wff4!:  Q(Blue)"]
+    run("remove-from-context default-defaultct {wff2}\n")
+    assert run.printed("Q(?x)?") == []
+
+
+def test_a_quantified_variable_as_a_function_symbol_is_mode_1_only() -> None:
+    run = Run()
+    records = run("set-mode-2\nall(p)(p(a) => Q(p)).\nBlue(a).\n")
+    assert [r.message for r in records if r.type == "warning"] == [
+        "p(a): a quantified variable (p) as a function symbol is allowed in Mode 1 only "
+        "(read as a function symbol named p)"]
+    assert run.printed("Q(?x)?") == []

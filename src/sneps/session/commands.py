@@ -121,7 +121,7 @@ def _activate(s: Session, c: Command) -> None:
         activated = [p] if s.kb.believes(p) else []
         if activated:
             r.tell(p, forward=True)
-        for q in list(s.kb.beliefs()):
+        for q in s.beliefs():
             if q is not p and dominates(q, p):
                 r.tell(q, forward=True)
                 activated.append(q)
@@ -147,18 +147,21 @@ def _perform(s: Session, c: Command) -> None:
 def _clearkb(s: Session, c: Command) -> None:
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.schemas.clear()
     s.message("Knowledge Base Cleared")
 
 
 @handles("clear-infer")
 def _clear_infer(s: Session, c: Command) -> None:
     s.reasoner.clear_infer()
+    s.schemas.renew()
 
 
 @handles("resetnet")
 def _resetnet(s: Session, c: Command) -> None:
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.schemas.clear()
     s.message("Net reset")
 
 
@@ -175,6 +178,7 @@ def _set_mode(s: Session, c: Command) -> None:
     s.revision.order = "fluent" if three else "null-order"
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.schemas.clear()
     mode = (c.name or "set-mode-1")[-1]
     text = f"Net reset\nIn SNePSLOG Mode {mode}."
     if mode == "3":
@@ -212,14 +216,14 @@ def _undefine_frame(s: Session, c: Command) -> None:
 @handles("list-asserted-wffs", "list-wffs")
 def _list_wffs(s: Session, c: Command) -> None:
     if c.kind == "list-wffs":
-        s.listing(c, s.kb.beliefs_anywhere())
+        s.listing(c, s.beliefs(s.kb.beliefs_anywhere()))
     elif c.name is not None and c.name != s.kb.current_context:
         if c.name not in s.kb.contexts:
             s.warn(f"there is no context named {c.name}")
             return
-        s.listing(c, s.kb.beliefs_in(c.name))
+        s.listing(c, s.beliefs(s.kb.beliefs_in(c.name)))
     else:
-        s.listing(c, list(s.kb.beliefs()))
+        s.listing(c, s.beliefs())
 
 
 @handles("list-terms", "describe-terms", "beliefs-about")
@@ -234,7 +238,7 @@ def _terms_command(s: Session, c: Command) -> None:
         about = set(terms)
         if c.term is not None:
             about.update(p for p in patterns if p.is_ground)
-        terms = [b for b in s.kb.beliefs() if any(b is t or dominates(b, t) for t in about)]
+        terms = [b for b in s.beliefs() if any(b is t or dominates(b, t) for t in about)]
         s.listing(c, terms)
     elif c.kind == "list-terms":
         s.listing(c, terms, newest_first=False)
@@ -442,7 +446,7 @@ def _antecedent_instances(s: Session, rules: list[Term]) -> list[Term]:
             patterns += args + [neg(a) for a in args]
     if not patterns:
         return []
-    return [b for b in s.kb.beliefs() if any(match(a, b, {}) is not None for a in patterns)]
+    return [b for b in s.beliefs() if any(match(a, b, {}) is not None for a in patterns)]
 
 
 def _members_of(ts: Iterable[Term]) -> list[Term]:

@@ -13,7 +13,7 @@ from ..kb import KnowledgeBase
 from ..snebr import BeliefRevision, Choice, Revision
 from ..snepslog import Command, parse
 from ..snepslog.common import spelled
-from ..terms import Term
+from ..terms import All, Term
 from ..wffnames import WffTable
 from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
 from .acts import PrimitiveAct, builtin_symbols
@@ -21,6 +21,7 @@ from .commands import COMMANDS, is_negation_of
 from .functors import unsupported_functors
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
+from .schemas import Schemas
 
 __all__ = ["Session"]
 
@@ -59,6 +60,7 @@ class Session:
         self.trace_inference = trace
         self.trace_acting = trace
         self.wff_table = WffTable()
+        self.schemas = Schemas(self)  # rules with variables as function symbols (Mode 1)
         self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
         # SNePS 2.8 reads symbols with the Lisp reader: ``socrates`` is ``Socrates``. Each
@@ -159,8 +161,10 @@ class Session:
             if renamed:
                 c = replace(c, term=term)
             self.wff_table.build_in_order(term, c.built, resolve=renamed)
-            for message in unsupported_functors(term):
+            for message in unsupported_functors(term, self.snepslog_mode):
                 self.warn(message)
+            if self.schemas.schemas:
+                self.schemas.noticed(term)
         self._new = []
         try:
             self.execute(c)
@@ -280,9 +284,25 @@ class Session:
         self.emit(Record("message", self.line, self.file, text=text))
 
     def _believed(self, p: Term) -> None:
+        schemas = self.schemas
+        if schemas.instances and p in schemas.instances:
+            return  # (an instance of a schema: the session's own, with no wff name)
         self.wff_table.build(p)
         if self._new is not None:
             self._new.append(p)
+        if schemas.schemas or type(p) is All:
+            schemas.believed(p)
+
+    def beliefs(self, terms: Iterable[Term] | None = None) -> list[Term]:
+        """What the current context believes (or ``terms``), as SNePS 2.8 lists it.
+
+        Without the instances of schemas, the session's own (:mod:`.schemas`).
+        """
+        found = self.kb.beliefs() if terms is None else terms
+        instances, hyps = self.schemas.instances, self.kb.hypotheses
+        if not instances:
+            return list(found)
+        return [p for p in found if p not in instances or p in hyps]
 
     def _trace_belief(self, p: Term) -> None:
         if not self.trace_inference:

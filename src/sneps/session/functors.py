@@ -73,22 +73,24 @@ def with_functors(t: Term, binding: dict[str, str]) -> Term:
     return rebuild(t, lambda u: with_functors(u, binding))
 
 
-def unsupported_functors(t: Term) -> list[str]:
+def unsupported_functors(t: Term, mode: int = 1) -> list[str]:
     """What ``t`` asks of variables as function symbols that ``sneps`` does not do, said.
 
-    In Mode 1 SNePS 2.8 lets a quantified variable stand as a function symbol
-    (``all(p)(p(a) => Q(p))``) and a ``withall``/``withsome`` range over one (``withall(?p,
-    ?p(a), ...)``). ``sneps`` reads the first as a function symbol named ``p`` and finds no
-    instance for the second: each is said, so that no answer is missing silently.
+    In Mode 1 a quantified variable may stand as a function symbol (``all(p)(p(a) =>
+    Q(p))``: :mod:`.schemas`); in Modes 2 and 3 it may not (the manual, ``set-mode-2``), and
+    ``sneps`` reads it as a function symbol named ``p``. A ``withall``/``withsome`` ranging
+    over one (``withall(?p, ?p(a), ...)``) finds no instance: SNePS 2.8's acts are Mode 3's.
+    Each is said, so that no answer is missing silently.
     """
     out: list[str] = []
     for u in subterms([t]):
-        if isinstance(u, (All, NExists)):
+        if isinstance(u, (All, NExists)) and mode != 1:
             names = {v.name for v in u.vars}
             for w in subterms(list(u.ants) + list(u.cqs) if isinstance(u, NExists) else [u.body]):
                 if isinstance(w, App) and w.functor in names:
-                    out.append(f"{w}: the quantified variable {w.functor} as a function symbol "
-                               f"is not supported (read as a function symbol named {w.functor})")
+                    out.append(f"{w}: a quantified variable ({w.functor}) as a function symbol "
+                               f"is allowed in Mode 1 only (read as a function symbol named "
+                               f"{w.functor})")
                     names.discard(w.functor)
         elif (isinstance(u, App) and u.functor in ("withall", "withsome") and len(u.args) >= 2
               and functor_variables(u.args[1])):
