@@ -344,3 +344,39 @@ def test_every_snepslog_file_reads_alike_in_both_parsers_with_case_folded(path: 
 @given(scripts())
 def test_well_formed_scripts_fold_case_alike_in_both_parsers(text: str) -> None:
     _same_folded(text)
+
+
+# ---------------------------- keywords and |escaped| names as SNePS 2.8's reader reads them
+# SNePS 2.8 reads a SNePSLOG text with the Lisp reader, which reads every unescaped word in
+# capitals: PERFORM is perform, ALL is all, |FOO| is foo; |foo| is a symbol of its own.
+
+
+@pytest.mark.parametrize("text", [
+    "ALL(X)(DOG(X) => Barks(X)). PERFORM Say(\"hi\"). P(a) AND Q(a) Or R(a).",
+    "Br-Mode AUTO\nBR-TIE-MODE Manual\nSET-MODE-3 T\nEXPERT\nList-Asserted-Wffs\n",
+    "Dog(|REX|). dog(rex)? |ALL|(x). P(|16R|, |Foo|, |A B|). ACTIVATE! P(a). P v=> Q. P V=> Q.",
+    "LOAD f.snlog\nDEMO g.snlog T\nANDOR(0, 1){P, Q}. NEXISTS(1, _, 2)(x)({P(x)}: {Q(x)}).",
+])
+def test_keywords_in_capitals_read_alike_in_both_parsers_with_case_folded(text: str) -> None:
+    assert _same_folded(text)
+
+
+def test_keywords_in_capitals_are_keywords_where_names_are_read_without_regard_to_case() -> None:
+    (told, perform, mode, br) = parse(
+        'ALL(X)(DOG(X) => Barks(X)).\nPERFORM Say("hi")\nSET-MODE-3 T\nBR-MODE AUTO\n',
+        symbols={})
+    assert str(told.term) == "all(X)(DOG(X) => Barks(X))"
+    assert (perform.kind, mode.kind, mode.arg, br.kind, br.name) == (
+        "perform", "set-mode", "t", "br-mode", "auto")
+    with pytest.raises(SnepsError):  # the library's names and keywords keep their case
+        parse("PERFORM Say(\"hi\")\n")
+
+
+def test_an_escaped_name_in_capitals_is_the_unescaped_name_and_in_small_letters_its_own() -> None:
+    (a, b, c) = parse("P(|FOO|). P(foo). all(x)(Q(|X|) => R(x)).", symbols={})
+    assert a.term is b.term
+    assert str(c.term) == "all(x)(Q(x) => R(x))"
+    (d, e) = parse("P(|Foo|). P(foo).", symbols={})
+    assert d.term is not e.term
+    (f, g) = parse("P(|FOO|). P(foo).")  # (the library: as written)
+    assert f.term is not g.term

@@ -12,8 +12,9 @@ from operator import itemgetter
 
 from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
 
-__all__ = ["FOLDED", "MAX_COUNT_DIGITS", "and_", "andor_term", "bind", "brief", "count",
-           "count_value", "line_ends", "load_parts", "or_", "spelled", "unbind", "unquote"]
+__all__ = ["FOLDED", "KEYWORD_TYPES", "MAX_COUNT_DIGITS", "and_", "andor_term", "bind", "brief",
+           "count", "count_value", "keyword_text", "line_ends", "load_parts", "or_", "spelled",
+           "unbind", "unquote"]
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
@@ -25,6 +26,32 @@ MAX_COUNT_DIGITS = 18  # digits of a count (andor, thresh, nexists, i=>): more i
 #: with a digit, query variables): read without regard to case when symbols are folded.
 #: ``|escaped|`` names and ``"strings"`` keep their case, as in Lisp.
 FOLDED = frozenset({"ID", "DIGITID", "QVAR"})
+#: The keyword terminals, read without regard to case where names are (SNePS 2.8's reader).
+KEYWORD_TYPES = frozenset({
+    "PERFORM", "CLEARKB", "CLEARINFER", "SETMODE1", "SETMODE2", "SETMODE3", "LISTASSERTED",
+    "LISTWFFS", "DEFINEFRAME", "BRMODE", "BRTIEMODE", "BRARG", "SETORDER", "SETCONTEXT",
+    "SETDEFAULTCONTEXT", "ADDTOCONTEXT", "REMOVEFROMCONTEXT", "LISTCONTEXTS",
+    "DESCRIBECONTEXT", "EXPERT", "NORMAL", "UNLABELED", "COPYRIGHT", "RESETNET", "TRACE",
+    "UNTRACE", "DESCRIBETERMS", "LISTTERMS", "BELIEFSABOUT", "UNDEFINEFRAME",
+    "LISTASSERTEDCTX", "ASK", "ASKIFNOT", "ASKWH", "ASKWHNOT", "ACTIVATE", "ACTIVATEBANG",
+    "LOADFILE", "DEMO", "ATTACHPRIMACTION", "AND", "OR", "NAND", "NOR", "XOR", "IFF", "ANDOR",
+    "THRESH", "ALL", "NEXISTS", "VIMPL",
+})
+
+
+def keyword_text(typ: str, value: str) -> str:
+    """A keyword token's text as the grammar spells it: SNePS 2.8 reads ``PERFORM`` as ``perform``.
+
+    (Its Lisp reader reads every unescaped word in capitals.) A ``load``/``demo`` command
+    keeps its file's name as written, and its pause control is read in small letters.
+    """
+    if typ != "LOADFILE":
+        return value.lower()
+    m = _LOAD_I.fullmatch(value)
+    if m is None:  # pragma: no cover - the token's pattern is _LOAD's
+        return value
+    end = m.end(2)
+    return value[:4].lower() + value[4:end] + value[end:].lower()
 
 
 def bind(bound: dict[str, int], names: Iterable[str]) -> None:
@@ -79,6 +106,7 @@ def line_ends(text: str, start: int, end: int) -> bool:
 
 _SEP = r"(?:[ \t]|\\[ \t]*\r?\n)+"  # blanks within a line, and continued line ends
 _LOAD = re.compile(rf'(load|demo){_SEP}("[^"\n]*"|\S+?)(?:{_SEP}(bv|av|[tban]))?', re.S)
+_LOAD_I = re.compile(_LOAD.pattern, re.S | re.I)
 
 
 def load_parts(value: str) -> tuple[str, str, bool, str | None]:

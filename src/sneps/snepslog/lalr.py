@@ -11,6 +11,7 @@ from several threads.
 
 from __future__ import annotations
 
+import re
 from functools import cache
 from importlib import resources
 from typing import Any
@@ -22,6 +23,7 @@ from sneps.caching import lark_cache
 from sneps.terms import Term, Variable
 
 from .builder import LOCAL, Builder, State, Track
+from .common import KEYWORD_TYPES
 from .lisp import attach_pairs, blank_escapes
 from .messages import translate
 from .parser import Command, _refuse_free_query_variables
@@ -30,8 +32,11 @@ __all__ = ["parse_lalr", "parse_term_lalr"]
 
 
 @cache
-def _lark() -> Lark:
+def _lark(fold: bool = False) -> Lark:
+    """The parser; with ``fold``, its keywords read without regard to case (:func:`_folded`)."""
     grammar = resources.files("sneps.snepslog").joinpath("snepslog.lark").read_text("utf-8")
+    if fold:
+        grammar = _folded(grammar)
     return Lark(
         grammar,
         parser="lalr",
@@ -46,13 +51,37 @@ def _lark() -> Lark:
     )
 
 
+_KEYWORD_RULE = re.compile(r"^([A-Z0-9]+)(\.[0-9]+)?: /(.*)/$", re.M)
+_WORDS = re.compile(r"\b(load|demo|auto|manual|activate)\b|^[a-z][a-z0-9-]*")
+
+
+def _folded(grammar: str) -> str:
+    """``grammar`` with the words of its keyword terminals matched in any case.
+
+    As SNePS 2.8's reader reads them (``PERFORM``, ``ALL``, ``br-mode AUTO``): each
+    keyword's word becomes ``(?i:word)``; names stay as the grammar reads them.
+    """
+    def fold(m: re.Match[str]) -> str:
+        name, pattern = m.group(1), m.group(3)
+        if name not in KEYWORD_TYPES:
+            return m.group(0)
+        if name == "LOADFILE":  # (its pause control too)
+            pattern = f"(?i:{pattern})"
+        else:
+            pattern = _WORDS.sub(lambda w: f"(?i:{w.group(0)})", pattern)
+        return f"{name}{m.group(2) or ''}: /{pattern}/"
+
+    return _KEYWORD_RULE.sub(fold, grammar).replace('VIMPL.2: "v=>"\n', 'VIMPL.2: "v=>"i\n')
+
+
 def _run(st: State, start: str) -> Any:
     previous = getattr(LOCAL, "state", None)
     LOCAL.state = st
     try:
-        return _lark().parse(st.text, start=start)
+        return _lark(st.symbols is not None).parse(st.text, start=start)
     except UnexpectedInput as exc:
-        raise translate(st, exc, [t.name for t in _lark().terminals]) from None
+        names = [t.name for t in _lark(st.symbols is not None).terminals]
+        raise translate(st, exc, names) from None
     except ValueError as exc:  # a term's constructor refused what was written (a defect):
         # said at the token lexed last, never a traceback
         tok = st.last1

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import re
 
-from .common import FOLDED, line_ends, spelled, unquote
+from .common import FOLDED, KEYWORD_TYPES, keyword_text, line_ends, spelled, unquote
 
 __all__ = ["COMMAND_FIRST", "KEYWORDS", "LINE_COMMANDS", "PATTERNS", "WFF_FIRST", "Lexer",
-           "Unparsed"]
+           "Unparsed", "escaped_symbol"]
 
 
 class Unparsed(Exception):
@@ -89,6 +89,25 @@ _BLANK_START = frozenset(
     "\u2000\u2001\u2002\u2003\u2004\u2005\u2006\u2007\u2008\u2009\u200a\u2028\u2029\u202f\u205f\u3000"
 )
 _WORD = _RE["ID"]
+_LOADFILE_I = re.compile(PATTERNS["LOADFILE"], re.I)
+
+
+def escaped_symbol(symbols: dict[str, str], value: str) -> tuple[str, str] | None:
+    """The name a ``|QID|`` token is where names are read without regard to case, if a name.
+
+    SNePS 2.8's Lisp reader reads an unescaped ``foo`` as ``FOO``: ``|FOO|`` is that very
+    symbol, and so is read as the word ``foo`` is (terminal ``ID`` or ``DIGITID``, spelled as
+    first written); ``|foo|``, with small letters, is a symbol of its own (None: it stays a
+    ``QID``).
+    """
+    body = value[1:-1]
+    if not body or "\\" in body or body != body.upper():
+        return None
+    if _WORD.fullmatch(body):
+        return "ID", spelled(symbols, body)
+    if _RE["DIGITID"].fullmatch(body):
+        return "DIGITID", spelled(symbols, body)
+    return None
 _DIGITS = frozenset("0123456789")
 _LIMIT_DIGITS = re.compile(r"[0-9]+")
 
@@ -116,6 +135,17 @@ LINE_COMMANDS = frozenset({
 _TERMINATORS = {"DOT": "assert", "BANG": "assert-forward", "QMARK": "ask", "QQ": "ask-noinfer"}
 _PUNCTS = frozenset({"DOT", "BANG", "QMARK", "QQ", "QLIMIT"})
 _ENTAILMENTS = frozenset({"IMPL", "VIMPL", "AIMPL", "NIMPL"})
+
+
+def _as_read(symbols: dict[str, str], typ: str, value: str) -> tuple[str, str]:
+    """A token as SNePS 2.8's reader reads it: a name as first spelled, a keyword in any case."""
+    if typ in FOLDED:
+        return typ, spelled(symbols, value)
+    if typ in KEYWORD_TYPES:
+        return typ, keyword_text(typ, value)
+    if typ == "QID" and (named := escaped_symbol(symbols, value)):
+        return named
+    return typ, value
 
 
 class _Context:
@@ -208,8 +238,8 @@ class Lexer:
         else:
             typ, end = self._lex(ctx, pos)
             value = text[pos:end]
-            if self.symbols is not None and typ in FOLDED:
-                value = spelled(self.symbols, value)
+            if self.symbols is not None:
+                typ, value = _as_read(self.symbols, typ, value)
         self.pos = end
         if self.line_mode:
             if self.depth == 0 and line_ends(text, self.e, pos):
@@ -280,6 +310,9 @@ class Lexer:
         if ctx.any_name:
             return "ID", end
         word = text[pos:end]
+        if self.symbols is not None and not word.islower():
+            # SNePS 2.8's reader reads words in capitals: PERFORM, ALL, br-mode AUTO
+            return self._lex_upper(ctx, pos, end, word)
         if ctx.loadfile and (word == "load" or word == "demo") and (
             lm := _RE["LOADFILE"].match(text, pos)
         ):
@@ -304,6 +337,39 @@ class Lexer:
             if kw is not None:
                 return kw, end
         if ctx.vimpl and word == "v" and text.startswith("=>", end):
+            return "VIMPL", end + 2
+        if ctx.id:
+            return "ID", end
+        raise Unparsed
+
+    def _lex_upper(self, ctx: _Context, pos: int, end: int, word: str) -> tuple[str, int]:
+        """:meth:`_lex_word` of a word with capitals, names read without regard to case."""
+        text = self.text
+        low = word.lower()
+        if ctx.loadfile and (low == "load" or low == "demo") and (
+            lm := _LOADFILE_I.match(text, pos)
+        ):
+            return "LOADFILE", lm.end()
+        if ctx.answer and end == pos + 1 and word in "acrdACRD" and _RE["ANSWER"].match(
+            text, pos
+        ):
+            return "ANSWER", end
+        if ctx.listctx and low == "list-asserted-wffs" and _RE["LISTASSERTEDCTX"].match(
+            text, pos
+        ):
+            return "LISTASSERTEDCTX", end
+        if low[0] == "w" and ctx.wffname and text.startswith("!", end) and (
+            _RE["WFFNAME"].match(text, pos)
+        ):
+            return "WFFNAME", end + 1
+        if low == "activate" and text.startswith("!", end):
+            if ctx.actbang:
+                return "ACTIVATEBANG", end + 1
+        else:
+            kw = ctx.keywords.get(low)
+            if kw is not None:
+                return kw, end
+        if ctx.vimpl and low == "v" and text.startswith("=>", end):
             return "VIMPL", end + 2
         if ctx.id:
             return "ID", end

@@ -15,15 +15,18 @@ from sneps.terms import Term
 
 from .common import (
     FOLDED,
+    KEYWORD_TYPES,
     MAX_COUNT_DIGITS,
     bind,
     brief,
     count_value,
+    keyword_text,
     line_ends,
     spelled,
     unbind,
     unquote,
 )
+from .lexer import escaped_symbol
 
 __all__ = ["LINE_COMMANDS", "LOCAL", "MAX_COUNT_DIGITS", "Pending", "State", "Track", "state"]
 
@@ -135,8 +138,13 @@ class Track(PostLex):
         prev: Token | None = None
         symbols = st.symbols
         for tok in stream:
-            if symbols is not None and tok.type in FOLDED:
-                tok = Token.new_borrow_pos(tok.type, spelled(symbols, tok.value), tok)
+            if symbols is not None:
+                if tok.type in FOLDED:
+                    tok = Token.new_borrow_pos(tok.type, spelled(symbols, tok.value), tok)
+                elif tok.type in KEYWORD_TYPES:
+                    tok = Token.new_borrow_pos(tok.type, keyword_text(tok.type, tok.value), tok)
+                elif tok.type == "QID" and (named := escaped_symbol(symbols, tok.value)):
+                    tok = Token.new_borrow_pos(named[0], named[1], tok)
             if line_mode:
                 if (
                     depth == 0
