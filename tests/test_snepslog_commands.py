@@ -281,7 +281,7 @@ def test_beliefs_about_an_individual_lists_the_asserted_wffs_that_dominate_it() 
     kb = Run()
     kb("Tall(Bob) and Strong(Bob).\nLikes(Ann, Bob).\nTall(Cy).")
     assert kb.printed("beliefs-about Bob") == [
-        "wff4!:  Likes(Ann, Bob)", "wff3!:  and{Strong(Bob), Tall(Bob)}"]
+        "wff4!:  Likes(Ann, Bob)", "wff3!:  Strong(Bob) and Tall(Bob)"]
     assert kb.printed("beliefs-about {Bob, Cy}")[0] == "wff5!:  Tall(Cy)"
 
 
@@ -300,7 +300,7 @@ def test_a_command_that_could_end_on_its_line_goes_on_after_a_backslash() -> Non
     # if it could, a line ending with "\" goes on all the same.
     kb = Run()
     text = "Tall(Bob) and Strong(Bob).\nlist-asserted-wffs \\\n  default-defaultct"
-    assert kb.printed(text) == ["wff3!:  and{Strong(Bob), Tall(Bob)}"] * 2
+    assert kb.printed(text) == ["wff3!:  Strong(Bob) and Tall(Bob)"] * 2
 
 
 def test_a_loaded_file_that_does_not_parse_is_a_warning_naming_it_and_where(

@@ -34,7 +34,7 @@ def test_the_members_of_a_set_are_numbered_in_the_order_they_are_written() -> No
     run = Run()
     run("and{Tall(Sam), Bald(Sam)}.")
     assert run.printed("list-terms") == [
-        "wff1:  Tall(Sam)", "wff2:  Bald(Sam)", "wff3!:  and{Bald(Sam), Tall(Sam)}"
+        "wff1:  Tall(Sam)", "wff2:  Bald(Sam)", "wff3!:  Bald(Sam) and Tall(Sam)"
     ]
 
 
@@ -157,3 +157,32 @@ def test_at_the_prompt_manual_belief_revision_asks_the_user_on_the_next_line() -
     assert "You have the following options:" in text and "=><= d" in text
     after = text.split("=><= d\n", 1)[1]
     assert after.startswith(": P??\nwff1!:  P\n") and "!:  ~P" not in after  # ~P discarded
+
+
+# ------------------------------------------- wffs printed as SNePS 2.8's printer prints them
+# (its transcripts: a set is a list with the node made last at its front)
+
+
+def test_a_conjunction_or_disjunction_of_two_is_printed_infix_newest_first() -> None:
+    run = Run()
+    assert run.printed("and{Tall(Sam), Bald(Sam)}.") == ["wff3!:  Bald(Sam) and Tall(Sam)"]
+    assert run.printed("Rich(Sam) or Poor(Sam).") == ["wff6!:  Poor(Sam) or Rich(Sam)"]
+    assert run.printed("iff{Up(a), Down(a)}.") == ["wff9!:  Down(a) <=> Up(a)"]
+    assert run.printed("and{P(a), Q(a), R(a)}.") == ["wff13!:  and{R(a), Q(a), P(a)}"]
+
+
+def test_a_set_s_members_and_a_quantifier_s_variables_are_printed_newest_first() -> None:
+    run = Run()
+    run("Knows(a, b).\n")
+    assert run.printed("all(x, y)({Knows(x, y), Met(x, y)} &=> Likes(x, y)).") == [
+        "wff2!:  all(y, x)({Met(x, y), Knows(x, y)} &=> {Likes(x, y)})"]
+    # a closed term is one node, made when first written: Knows(a, b) is the older
+    assert run.printed("xor{Met(a, b), Knows(a, b)}.") == ["wff4!:  xor{Met(a, b), Knows(a, b)}"]
+
+
+def test_a_connective_beside_an_entailment_is_in_parentheses() -> None:
+    run = Run()
+    assert run.printed("all(x)((Big(x) and Red(x)) => ~Small(x)).") == [
+        "wff1!:  all(x)((Red(x) and Big(x)) => (~Small(x)))"]
+    assert run.printed("Work(m) => {Goes(Al, m), Goes(Bo, m)}.") == [
+        "wff5!:  {Work(m)} v=> {Goes(Bo, m), Goes(Al, m)}"]

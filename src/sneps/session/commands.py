@@ -147,6 +147,7 @@ def _perform(s: Session, c: Command) -> None:
 def _clearkb(s: Session, c: Command) -> None:
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.made.clear()
     s.schemas.clear()
     s.message("Knowledge Base Cleared")
 
@@ -161,6 +162,7 @@ def _clear_infer(s: Session, c: Command) -> None:
 def _resetnet(s: Session, c: Command) -> None:
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.made.clear()
     s.schemas.clear()
     s.message("Net reset")
 
@@ -178,6 +180,7 @@ def _set_mode(s: Session, c: Command) -> None:
     s.revision.order = "fluent" if three else "null-order"
     s.reasoner.clearkb()
     s.wff_table.clear()
+    s.made.clear()
     s.schemas.clear()
     mode = (c.name or "set-mode-1")[-1]
     text = f"Net reset\nIn SNePSLOG Mode {mode}."

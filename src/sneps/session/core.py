@@ -60,6 +60,9 @@ class Session:
         self.trace_inference = trace
         self.trace_acting = trace
         self.wff_table = WffTable()
+        # when each term was made, as SNePS 2.8 makes nodes (it prints a set newest first)
+        self.made: dict[Term, int] = {}
+        self._made = 0
         self.schemas = Schemas(self)  # rules with variables as function symbols (Mode 1)
         self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
@@ -161,6 +164,13 @@ class Session:
             if renamed:
                 c = replace(c, term=term)
             self.wff_table.build_in_order(term, c.built, resolve=renamed)
+            # A closed term is one node, made once; a term with variables is made anew by
+            # each command that writes it (each rule has variables of its own).
+            made = self.made
+            for u in (self.wff_table.resolve(b) for b in c.built) if renamed else c.built:
+                if u not in made or not u.is_ground:
+                    self._made += 1
+                    made[u] = self._made
             for message in unsupported_functors(term, self.snepslog_mode):
                 self.warn(message)
             if self.schemas.schemas:
@@ -288,6 +298,9 @@ class Session:
         if schemas.instances and p in schemas.instances:
             return  # (an instance of a schema: the session's own, with no wff name)
         self.wff_table.build(p)
+        if p not in self.made:
+            self._made += 1
+            self.made[p] = self._made
         if self._new is not None:
             self._new.append(p)
         if schemas.schemas or type(p) is All:

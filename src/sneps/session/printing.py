@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 from ..kb import KnowledgeBase
 from ..snebr import Choice
 from ..terms import App, Term
+from .notation import printed
 
 if TYPE_CHECKING:
     from .core import Session
@@ -40,11 +41,12 @@ def wff_line(s: Session, p: Term) -> str:
 
     ``wffN!:  P`` (normal), with its support (expert), or the term alone (unlabeled).
     """
+    text = printed(p, s.made.get)
     if s.print_mode == "unlabeled":
-        return str(p)
+        return text
     name = s.wff_table.name(p)
     bang = "!" if s.kb.believes(p) else ""
-    line = f"{name}{bang}:  {p}"
+    line = f"{name}{bang}:  {text}"
     if s.print_mode == "expert" and s.kb.believes(p):
         line += "  " + support_text(s, p)
     return line
@@ -97,7 +99,7 @@ def support_record(support: tuple[str, frozenset[Term]]) -> str:
 
 def _with_supports(s: Session, p: Term) -> str:
     s.wff_table.build(p)
-    return f"{s.wff_table.name(p)}!:  {p}  {support_text(s, p)}"
+    return f"{s.wff_table.name(p)}!:  {printed(p, s.made.get)}  {support_text(s, p)}"
 
 
 def dialogue(s: Session, choice: Choice) -> str:
