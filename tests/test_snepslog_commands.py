@@ -530,3 +530,35 @@ def test_a_quantified_variable_as_a_function_symbol_is_mode_1_only() -> None:
         "p(a): a quantified variable (p) as a function symbol is allowed in Mode 1 only "
         "(read as a function symbol named p)"]
     assert run.printed("Q(?x)?") == []
+
+
+# ------------------------------------------ reduction by number of arguments (Modes 1 and 2)
+# The manual (SNePSLOG semantics): "Function symbols do not have fixed arity in SNePSLOG. In
+# fact p(a,b,c) implies p(a,b) by reduction inference."
+
+
+def test_a_wff_implies_the_wffs_of_its_first_arguments_by_reduction() -> None:
+    run = Run()
+    run("expert\nGives(Ann, book, Bob).\n")
+    assert run.printed("Gives(Ann, book)?") == ["wff2!:  Gives(Ann, book)  {<der,{wff1}>}"]
+    assert run.printed("Gives(?x)?") == ["wff3!:  Gives(Ann)  {<der,{wff1}>}"]
+    assert run.printed("Gives(book, Bob)?") == []  # (only the last places are dropped)
+
+
+def test_what_reduction_derives_reaches_rules_and_is_listed_once_it_answers() -> None:
+    run = Run()
+    run("all(x, y)(Gives(x, y) => Generous(x)).\nGives(Ann, book, Bob).\n")
+    assert run.printed("Generous(?who)?") == ["wff3!:  Generous(Ann)"]
+    assert run.printed("list-asserted-wffs") == [
+        "wff3!:  Generous(Ann)", "wff2!:  Gives(Ann, book, Bob)",
+        "wff1!:  all(y, x)(Gives(x, y) => Generous(x))"]
+    assert run.printed("Gives(Ann, book)?\nlist-asserted-wffs")[:3] == [
+        "wff4!:  Gives(Ann, book)", "wff4!:  Gives(Ann, book)", "wff3!:  Generous(Ann)"]
+
+
+def test_reduction_rests_on_the_longer_wff_and_leaves_negations_alone() -> None:
+    run = Run()
+    run("Gives(Ann, book, Bob).\n~Sells(Ann, car, Cy).\n")
+    assert run.printed("Sells(Ann, car)?") == []
+    run("remove-from-context default-defaultct {wff1}\n")
+    assert run.printed("Gives(Ann, book)?") == []

@@ -149,6 +149,8 @@ def _clearkb(s: Session, c: Command) -> None:
     s.wff_table.clear()
     s.made.clear()
     s.schemas.clear()
+    s.reductions.clear()
+    s.hidden.clear()
     s.message("Knowledge Base Cleared")
 
 
@@ -156,6 +158,7 @@ def _clearkb(s: Session, c: Command) -> None:
 def _clear_infer(s: Session, c: Command) -> None:
     s.reasoner.clear_infer()
     s.schemas.renew()
+    s.reductions.renew()
 
 
 @handles("resetnet")
@@ -164,6 +167,8 @@ def _resetnet(s: Session, c: Command) -> None:
     s.wff_table.clear()
     s.made.clear()
     s.schemas.clear()
+    s.reductions.clear()
+    s.hidden.clear()
     s.message("Net reset")
 
 
@@ -182,6 +187,8 @@ def _set_mode(s: Session, c: Command) -> None:
     s.wff_table.clear()
     s.made.clear()
     s.schemas.clear()
+    s.reductions.clear()
+    s.hidden.clear()
     mode = (c.name or "set-mode-1")[-1]
     text = f"Net reset\nIn SNePSLOG Mode {mode}."
     if mode == "3":

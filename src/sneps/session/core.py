@@ -21,6 +21,7 @@ from .commands import COMMANDS, is_negation_of
 from .functors import unsupported_functors
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
+from .reduction import Reductions
 from .schemas import Schemas
 
 __all__ = ["Session"]
@@ -63,7 +64,11 @@ class Session:
         # when each term was made, as SNePS 2.8 makes nodes (it prints a set newest first)
         self.made: dict[Term, int] = {}
         self._made = 0
+        # what the session derives of its own, with no wff name, not listed until it answers
+        # a question: the instances of schemas, the atoms reduction derives
+        self.hidden: set[Term] = set()
         self.schemas = Schemas(self)  # rules with variables as function symbols (Mode 1)
+        self.reductions = Reductions(self)  # p(a, b, c) implies p(a, b) (Modes 1 and 2)
         self.glosses: dict[str, tuple[tuple[str, ...], str]] = {}  # define-frame glosses
         self.acts: dict[str, PrimitiveAct] = dict(acts or {})  # primitive functions by name
         # SNePS 2.8 reads symbols with the Lisp reader: ``socrates`` is ``Socrates``. Each
@@ -166,11 +171,12 @@ class Session:
             self.wff_table.build_in_order(term, c.built, resolve=renamed)
             # A closed term is one node, made once; a term with variables is made anew by
             # each command that writes it (each rule has variables of its own).
-            made = self.made
+            made, used = self.made, self.reductions.used
             for u in (self.wff_table.resolve(b) for b in c.built) if renamed else c.built:
                 if u not in made or not u.is_ground:
                     self._made += 1
                     made[u] = self._made
+                used(u)
             for message in unsupported_functors(term, self.snepslog_mode):
                 self.warn(message)
             if self.schemas.schemas:
@@ -258,6 +264,11 @@ class Session:
             ]
             answers = [a for a in answers if a in pos or a in negs]
         for a in answers:
+            if self.hidden and a in self.hidden and a not in self.schemas.instances:
+                self.hidden.discard(a)  # (derived by reduction: shown once it answers)
+                if a not in self.made:
+                    self._made += 1
+                    self.made[a] = self._made
             self.wff_table.build(a)
         printed = sorted(answers, key=self.newest_first)
         self.emit(
@@ -294,28 +305,31 @@ class Session:
         self.emit(Record("message", self.line, self.file, text=text))
 
     def _believed(self, p: Term) -> None:
-        schemas = self.schemas
-        if schemas.instances and p in schemas.instances:
-            return  # (an instance of a schema: the session's own, with no wff name)
+        if self.hidden and p in self.hidden:
+            return  # (the session's own, with no wff name)
         self.wff_table.build(p)
         if p not in self.made:
             self._made += 1
             self.made[p] = self._made
         if self._new is not None:
             self._new.append(p)
-        if schemas.schemas or type(p) is All:
-            schemas.believed(p)
+        if self.schemas.schemas or type(p) is All:
+            self.schemas.believed(p)
+        reductions = self.reductions
+        reductions.used(p)
+        if reductions.many:
+            reductions.believed(p)
 
     def beliefs(self, terms: Iterable[Term] | None = None) -> list[Term]:
         """What the current context believes (or ``terms``), as SNePS 2.8 lists it.
 
-        Without the instances of schemas, the session's own (:mod:`.schemas`).
+        Without what the session derives of its own (:attr:`hidden`) and was not told.
         """
         found = self.kb.beliefs() if terms is None else terms
-        instances, hyps = self.schemas.instances, self.kb.hypotheses
-        if not instances:
+        hidden, hyps = self.hidden, self.kb.hypotheses
+        if not hidden:
             return list(found)
-        return [p for p in found if p not in instances or p in hyps]
+        return [p for p in found if p not in hidden or p in hyps]
 
     def _trace_belief(self, p: Term) -> None:
         if not self.trace_inference:

@@ -254,4 +254,5 @@ class Schemas:
             if inst is term or kb.believes(inst):
                 continue
             self.instances.add(inst)
+            self._s.hidden.add(inst)
             kb.add_derived(inst, Justification(None, (term,)))
