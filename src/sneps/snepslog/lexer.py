@@ -90,6 +90,19 @@ _BLANK_START = frozenset(
 )
 _WORD = _RE["ID"]
 _LOADFILE_I = re.compile(PATTERNS["LOADFILE"], re.I)
+# the words a keyword is spelled with (KEYWORDS, and those _lex_word compares with)
+_KEYWORD_WORDS = frozenset(KEYWORDS) | {"load", "demo", "list-asserted-wffs", "activate", "v"}
+_FOLDS: dict[str, str | None] = {}  # a word, and the keyword it spells in capitals, if any
+_MISS = ""
+
+
+def _fold(word: str) -> str | None:
+    """The keyword ``word`` spells in other letters than the grammar's (``PERFORM``), if any."""
+    low = word.lower()
+    found = low if low != word and low in _KEYWORD_WORDS else None
+    if len(_FOLDS) < 100_000:
+        _FOLDS[word] = found
+    return found
 
 
 def escaped_symbol(symbols: dict[str, str], value: str) -> tuple[str, str] | None:
@@ -310,11 +323,16 @@ class Lexer:
         if ctx.any_name:
             return "ID", end
         word = text[pos:end]
-        if self.symbols is not None and not word.islower():
+        loadfile = _RE["LOADFILE"]
+        if self.symbols is not None:
             # SNePS 2.8's reader reads words in capitals: PERFORM, ALL, br-mode AUTO
-            return self._lex_upper(ctx, pos, end, word)
+            folded = _FOLDS.get(word, _MISS)
+            if folded is _MISS:
+                folded = _fold(word)
+            if folded is not None:
+                word, loadfile = folded, _LOADFILE_I
         if ctx.loadfile and (word == "load" or word == "demo") and (
-            lm := _RE["LOADFILE"].match(text, pos)
+            lm := loadfile.match(text, pos)
         ):
             return "LOADFILE", lm.end()
         if ctx.answer and end == pos + 1 and word in "acrdACRD" and _RE["ANSWER"].match(
@@ -337,39 +355,6 @@ class Lexer:
             if kw is not None:
                 return kw, end
         if ctx.vimpl and word == "v" and text.startswith("=>", end):
-            return "VIMPL", end + 2
-        if ctx.id:
-            return "ID", end
-        raise Unparsed
-
-    def _lex_upper(self, ctx: _Context, pos: int, end: int, word: str) -> tuple[str, int]:
-        """:meth:`_lex_word` of a word with capitals, names read without regard to case."""
-        text = self.text
-        low = word.lower()
-        if ctx.loadfile and (low == "load" or low == "demo") and (
-            lm := _LOADFILE_I.match(text, pos)
-        ):
-            return "LOADFILE", lm.end()
-        if ctx.answer and end == pos + 1 and word in "acrdACRD" and _RE["ANSWER"].match(
-            text, pos
-        ):
-            return "ANSWER", end
-        if ctx.listctx and low == "list-asserted-wffs" and _RE["LISTASSERTEDCTX"].match(
-            text, pos
-        ):
-            return "LISTASSERTEDCTX", end
-        if low[0] == "w" and ctx.wffname and text.startswith("!", end) and (
-            _RE["WFFNAME"].match(text, pos)
-        ):
-            return "WFFNAME", end + 1
-        if low == "activate" and text.startswith("!", end):
-            if ctx.actbang:
-                return "ACTIVATEBANG", end + 1
-        else:
-            kw = ctx.keywords.get(low)
-            if kw is not None:
-                return kw, end
-        if ctx.vimpl and low == "v" and text.startswith("=>", end):
             return "VIMPL", end + 2
         if ctx.id:
             return "ID", end
