@@ -92,14 +92,13 @@ _WORD = _RE["ID"]
 _LOADFILE_I = re.compile(PATTERNS["LOADFILE"], re.I)
 # the words a keyword is spelled with (KEYWORDS, and those _lex_word compares with)
 _KEYWORD_WORDS = frozenset(KEYWORDS) | {"load", "demo", "list-asserted-wffs", "activate", "v"}
-_FOLDS: dict[str, str | None] = {}  # a word, and the keyword it spells in capitals, if any
-_MISS = ""
+_FOLDS: dict[str, str] = {}  # a word, and the keyword it spells in capitals (else itself)
 
 
-def _fold(word: str) -> str | None:
-    """The keyword ``word`` spells in other letters than the grammar's (``PERFORM``), if any."""
+def _fold(word: str) -> str:
+    """The keyword ``word`` spells in other letters than the grammar's (``PERFORM``), else it."""
     low = word.lower()
-    found = low if low != word and low in _KEYWORD_WORDS else None
+    found = low if low != word and low in _KEYWORD_WORDS else word
     if len(_FOLDS) < 100_000:
         _FOLDS[word] = found
     return found
@@ -150,10 +149,11 @@ _PUNCTS = frozenset({"DOT", "BANG", "QMARK", "QQ", "QLIMIT"})
 _ENTAILMENTS = frozenset({"IMPL", "VIMPL", "AIMPL", "NIMPL"})
 
 
+_READ_OTHERWISE = KEYWORD_TYPES | {"QID"}
+
+
 def _as_read(symbols: dict[str, str], typ: str, value: str) -> tuple[str, str]:
-    """A token as SNePS 2.8's reader reads it: a name as first spelled, a keyword in any case."""
-    if typ in FOLDED:
-        return typ, spelled(symbols, value)
+    """A keyword or ``|QID|`` token as SNePS 2.8's reader reads it (a keyword in any case)."""
     if typ in KEYWORD_TYPES:
         return typ, keyword_text(typ, value)
     if typ == "QID" and (named := escaped_symbol(symbols, value)):
@@ -252,7 +252,10 @@ class Lexer:
             typ, end = self._lex(ctx, pos)
             value = text[pos:end]
             if self.symbols is not None:
-                typ, value = _as_read(self.symbols, typ, value)
+                if typ in FOLDED:
+                    value = spelled(self.symbols, value)
+                elif typ in _READ_OTHERWISE:
+                    typ, value = _as_read(self.symbols, typ, value)
         self.pos = end
         if self.line_mode:
             if self.depth == 0 and line_ends(text, self.e, pos):
@@ -323,16 +326,15 @@ class Lexer:
         if ctx.any_name:
             return "ID", end
         word = text[pos:end]
-        loadfile = _RE["LOADFILE"]
         if self.symbols is not None:
             # SNePS 2.8's reader reads words in capitals: PERFORM, ALL, br-mode AUTO
-            folded = _FOLDS.get(word, _MISS)
-            if folded is _MISS:
+            folded = _FOLDS.get(word)
+            if folded is None:
                 folded = _fold(word)
-            if folded is not None:
-                word, loadfile = folded, _LOADFILE_I
+            if folded is not word:
+                return self._lex_keyword(ctx, pos, end, folded)
         if ctx.loadfile and (word == "load" or word == "demo") and (
-            lm := loadfile.match(text, pos)
+            lm := _RE["LOADFILE"].match(text, pos)
         ):
             return "LOADFILE", lm.end()
         if ctx.answer and end == pos + 1 and word in "acrdACRD" and _RE["ANSWER"].match(
@@ -347,6 +349,30 @@ class Lexer:
             _RE["WFFNAME"].match(text, pos)
         ):
             return "WFFNAME", end + 1
+        if word == "activate" and text.startswith("!", end):
+            if ctx.actbang:
+                return "ACTIVATEBANG", end + 1
+        else:
+            kw = ctx.keywords.get(word)
+            if kw is not None:
+                return kw, end
+        if ctx.vimpl and word == "v" and text.startswith("=>", end):
+            return "VIMPL", end + 2
+        if ctx.id:
+            return "ID", end
+        raise Unparsed
+
+    def _lex_keyword(self, ctx: _Context, pos: int, end: int, word: str) -> tuple[str, int]:
+        """:meth:`_lex_word` of a keyword written in capitals (``word``: in small letters)."""
+        text = self.text
+        if ctx.loadfile and (word == "load" or word == "demo") and (
+            lm := _LOADFILE_I.match(text, pos)
+        ):
+            return "LOADFILE", lm.end()
+        if ctx.listctx and word == "list-asserted-wffs" and _RE["LISTASSERTEDCTX"].match(
+            text, pos
+        ):
+            return "LISTASSERTEDCTX", end
         if word == "activate" and text.startswith("!", end):
             if ctx.actbang:
                 return "ACTIVATEBANG", end + 1
