@@ -148,8 +148,17 @@ class _Printer:
 
 
 def _special(t: Term) -> bool:
-    """Whether SNePS 2.8 prints ``t`` otherwise than ``str`` does: sets, connectives, rules."""
+    """Whether SNePS 2.8 prints ``t`` otherwise than ``str`` does: sets, connectives, rules.
+
+    Not a functional term of such terms, nor a rule ``all(x)(A => C)`` of one variable
+    between two of them (the most common rule, printed alike).
+    """
     k = type(t)
     if k is App:
         return any(_special(a) for a in t.args)  # type: ignore[attr-defined]
+    if k is All and len(t.vars) == 1:  # type: ignore[attr-defined]
+        t = t.body  # type: ignore[attr-defined]
+        k = type(t)
+    if k is Entail and t.kind == "or" and len(t.ants) == 1 and len(t.cqs) == 1:  # type: ignore[attr-defined]
+        return any(type(u) is not App or _special(u) for u in (*t.ants, *t.cqs))  # type: ignore[attr-defined]
     return k is not Constant and k is not Variable
