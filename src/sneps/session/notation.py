@@ -8,8 +8,8 @@ user (``wffN!:  P`` lines):
 - The members of a set, and the variables of a quantifier, newest first: SNePS keeps a set
   as a list with the node made last at its front (``xor{official(m), class(m), work(m),
   social(m)}`` prints as ``xor{social(m), work(m), class(m), official(m)}``; ``all(m1, m2,
-  p)`` as ``all(p, m2, m1)``). Members made when no command wrote them (by inference) come
-  after, in the engine's order.
+  p)`` as ``all(p, m2, m1)``). A set with a member whose making is not known (an individual
+  constant, or a term only inference made) keeps the engine's order.
 - A side of an entailment that is a connective or a negation is in parentheses
   (``all(x)((b(x) and c(x)) => d(x))``, ``P(x) => (~Q(x))``); ``=>`` joins one antecedent
   and one consequent, and otherwise ``v=>`` sets in braces (``{a} v=> {b, c}``), as ``&=>``
@@ -22,7 +22,7 @@ its body in brackets), and the engine's text (``str``) in JSON Lines records.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Collection
 
 from ..terms import (
     All,
@@ -46,7 +46,10 @@ Age = Callable[[Term], int | None]
 
 def printed(t: Term, age: Age) -> str:
     """``t`` as SNePS 2.8 prints it; ``age(u)``: when ``u`` was made (None: not known)."""
-    return _Printer(age).text(t)
+    try:
+        return _Printer(age).text(t)
+    except RecursionError:  # (nested thousands deep: the engine's text, made with a stack)
+        return str(t)
 
 
 class _Printer:
@@ -56,17 +59,16 @@ class _Printer:
         self.age = age
         self.memo: dict[Term, str] = {}
 
-    def newest_first(self, items: Iterable[Term]) -> list[Term]:
+    def newest_first(self, items: Collection[Term]) -> list[Term]:
+        """Newest first, when each was made is known; else in the engine's order."""
         known: list[tuple[int, Term]] = []
-        rest: list[Term] = []
         for u in items:
             n = self.age(u)
             if n is None:
-                rest.append(u)
-            else:
-                known.append((n, u))
+                return sorted(items, key=str)
+            known.append((n, u))
         known.sort(key=lambda nu: -nu[0])
-        return [u for _, u in known] + sorted(rest, key=str)
+        return [u for _, u in known]
 
     def text(self, t: Term) -> str:
         if not _special(t):
@@ -143,7 +145,7 @@ class _Printer:
         text = self.text(t)
         return f"({text})" if isinstance(t, Entail) else text
 
-    def braces(self, items: Iterable[Term]) -> str:
+    def braces(self, items: Collection[Term]) -> str:
         return "{" + ", ".join(self.arg(a) for a in self.newest_first(items)) + "}"
 
 
