@@ -411,7 +411,8 @@ def _app_text(t: App, depth: int) -> str | None:
             else:
                 x = str(a)
         texts.append(f"({x})" if type(a) is Entail else x)
-    text = f"{_name(t.functor)}({', '.join(texts)})"
+    name = _NAMES.get(t.functor) or _name(t.functor)
+    text = f"{name}({', '.join(texts)})"
     object.__setattr__(t, "_text", text)
     return text
 
@@ -447,12 +448,27 @@ _new = object.__new__
 _set_text, _set_ground = Term.__dict__["_text"].__set__, Term.__dict__["_ground"].__set__
 _set_functor, _set_args = App.__dict__["functor"].__set__, App.__dict__["args"].__set__
 _set_arg = Not.__dict__["arg"].__set__
+_set_name, _set_kind = Constant.__dict__["name"].__set__, Constant.__dict__["kind"].__set__
+_set_var_name = Variable.__dict__["name"].__set__
 
 
 def sym(name: str) -> Constant:
     """The constant named by an identifier."""
-    result: Constant = Constant._intern(("c", name, "symbol"), name=name, kind="symbol")
-    return result
+    found: Constant | None = _TABLE.get(("c", name, "symbol"))  # type: ignore[assignment]
+    if found is not None:
+        return found
+    return _constant(("c", name, "symbol"), name, "symbol")
+
+
+def _constant(key: tuple[str, str, str], name: str, kind: str) -> Constant:
+    """A new constant, its text rendered at once (what a constant is printed by: its name)."""
+    obj = _new(Constant)
+    _set_name(obj, name)
+    _set_kind(obj, kind)
+    _set_text(obj, obj._render())
+    _set_ground(obj, True)
+    _TABLE[key] = obj
+    return obj
 
 
 def num(value: int | float | str) -> Constant:
@@ -466,20 +482,29 @@ def num(value: int | float | str) -> Constant:
     if isinstance(value, float) and value.is_integer():
         value = int(value)
     text = repr(value)
-    result: Constant = Constant._intern(("c", text, "number"), name=text, kind="number")
-    return result
+    found: Constant | None = _TABLE.get(("c", text, "number"))  # type: ignore[assignment]
+    return found if found is not None else _constant(("c", text, "number"), text, "number")
 
 
 def string(text: str) -> Constant:
     """A string constant (printed with its quotes)."""
-    result: Constant = Constant._intern(("c", text, "string"), name=text, kind="string")
-    return result
+    found: Constant | None = _TABLE.get(("c", text, "string"))  # type: ignore[assignment]
+    if found is not None:
+        return found
+    return _constant(("c", text, "string"), text, "string")
 
 
 def var(name: str) -> Variable:
     """A variable; ``var("?x")`` is a query variable."""
-    result: Variable = Variable._intern(("v", name), name=name)
-    return result
+    found: Variable | None = _TABLE.get(("v", name))  # type: ignore[assignment]
+    if found is not None:
+        return found
+    obj = _new(Variable)
+    _set_var_name(obj, name)
+    _set_text(obj, name)  # (a variable is printed by its name)
+    _set_ground(obj, False)
+    _TABLE[("v", name)] = obj
+    return obj
 
 
 def app(functor: str, *args: Term) -> Term:
