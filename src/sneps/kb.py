@@ -98,7 +98,11 @@ class KnowledgeBase(Contexts):
         # withdrawn.
         self.version = 0
         self.changed: dict[ChangeKey, int] = {}
+        # The believed literals of each key by the argument in a place, for the places a
+        # question with a ground argument there was asked about (``_places``: by key, those
+        # places), made when first asked (:meth:`_place`) and kept from then on.
         self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
+        self._places: dict[Key, list[int]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
         # What a derivation does, while the reasoner watches one (a list): each (p, why) given
@@ -226,9 +230,12 @@ class KnowledgeBase(Contexts):
         best: dict[Term, None] | None = self._by_key.get(key)
         if not best:
             return ()
+        places = self._places.get(key)
         for i, a in enumerate(atom.args):
             if isinstance(a, Variable) or not a.is_ground:
                 continue
+            if places is None or i not in places:
+                places = self._place(key, i)
             found = self._by_arg.get((key, i, a))
             if not found:
                 return ()
@@ -237,6 +244,25 @@ class KnowledgeBase(Contexts):
                 if len(best) == 1:
                     break
         return best
+
+    def _place(self, key: Key, i: int) -> list[int]:
+        """Index the believed literals of ``key`` by their argument in place ``i``, from now on.
+
+        Returns the places of ``key`` so indexed. Each literal goes under its argument in the
+        order the literals came, as if it had been indexed when it came.
+        """
+        by_arg = self._by_arg
+        for p in self._by_key.get(key, ()):
+            atom = p.arg if type(p) is Not else p
+            place = (key, i, atom.args[i])  # type: ignore[attr-defined]
+            found = by_arg.get(place)
+            if found is None:
+                by_arg[place] = {p: None}
+            else:
+                found[p] = None
+        places = self._places.setdefault(key, [])
+        places.append(i)
+        return places
 
     def contents(
         self, keys: Iterable[ChangeKey], limit: int | None = None
@@ -392,6 +418,7 @@ class KnowledgeBase(Contexts):
         self.with_sets.clear()
         self._set_atoms.clear()
         self._by_arg.clear()
+        self._places.clear()
         self.version += 1
         self.changed.clear()
         self._contents.clear()
@@ -463,15 +490,17 @@ class KnowledgeBase(Contexts):
         bucket[p] = None
         atom = p.arg if type(p) is Not else p
         if type(atom) is App:
-            by_arg = self._by_arg
             args = atom.args
-            for i, a in enumerate(args):
-                place = (key, i, a)
-                found = by_arg.get(place)
-                if found is None:
-                    by_arg[place] = {p: None}
-                else:
-                    found[p] = None
+            places = self._places.get(key)
+            if places is not None:
+                by_arg = self._by_arg
+                for i in places:
+                    place = (key, i, args[i])
+                    found = by_arg.get(place)
+                    if found is None:
+                        by_arg[place] = {p: None}
+                    else:
+                        found[p] = None
             if TermSet in map(type, args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
@@ -495,12 +524,13 @@ class KnowledgeBase(Contexts):
                     atoms.pop(p, None)
                     if not atoms:
                         del self._set_atoms[key]
-            for i, a in enumerate(atom.args):
-                b = self._by_arg.get((key, i, a))
+            for i in self._places.get(key, ()):
+                place = (key, i, atom.args[i])
+                b = self._by_arg.get(place)
                 if b is not None:
                     b.pop(p, None)
                     if not b:
-                        del self._by_arg[(key, i, a)]
+                        del self._by_arg[place]
 
     def _well_founded(self, out: set[Term], p: Term) -> bool:
         """Is ``p`` still believed once the beliefs in ``out`` are withdrawn?"""
