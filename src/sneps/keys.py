@@ -80,21 +80,29 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
     ``Holds(p-higher(a, b), NOW)``. A set in first place counts under each of its members'
     heads. Nothing for a non-literal.
     """
-    found = _CHANGE_KEYS.get(t, _UNKNOWN)
-    if found is _UNKNOWN:
-        return _remember(_CHANGE_KEYS, _change_keys, t)
-    return found  # type: ignore[return-value]
+    found = _CHANGE_KEYS.get(t)
+    if found is None:  # (what _remember does, without its call)
+        found = _change_keys(t)
+        if len(_CHANGE_KEYS) < _MEMO_LIMIT:
+            _CHANGE_KEYS[t] = found
+    return found
+
+
+_ARITIES = tuple(str(n) for n in range(16))  # (an arity's text, without a call to str)
 
 
 def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
     if type(t) is App:  # (the common case)
-        first = t.args[0] if t.args else None
+        args = t.args
+        n = len(args)
+        first = args[0] if args else None
         if first is None or type(first) is Constant:
-            pred = (t.functor, str(len(t.args)))
-            return (pred,) if first is None else (pred, (*pred, first.name))
+            arity = _ARITIES[n] if n < 16 else str(n)
+            pred = (t.functor, arity)
+            return (pred,) if first is None else (pred, (t.functor, arity, first.name))
         if type(first) is App:
-            pred = (t.functor, str(len(t.args)))
-            return (pred, (*pred, first.functor))
+            arity = _ARITIES[n] if n < 16 else str(n)
+            return ((t.functor, arity), (t.functor, arity, first.functor))
     if isinstance(t, Not):
         t = t.arg
     if isinstance(t, Constant):
@@ -117,11 +125,11 @@ def dependency_key(pattern: Term) -> ChangeKey | None:
     function term even with variables inside), else the predicate alone. None for a
     non-literal.
     """
-    atom = pattern.arg if isinstance(pattern, Not) else pattern
-    keys = change_keys(atom)
+    atom = pattern.arg if type(pattern) is Not else pattern
+    keys = _CHANGE_KEYS.get(atom) or change_keys(atom)
     if not keys:
         return None
-    if isinstance(atom, App) and atom.args and isinstance(atom.args[0], TermSet):
+    if type(atom) is App and atom.args and type(atom.args[0]) is TermSet:
         return keys[0]
     return keys[-1]
 
