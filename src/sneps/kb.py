@@ -339,20 +339,27 @@ class KnowledgeBase(Contexts):
             was = True
             js.append(why)
         rule, premises, tag = why
-        terms = premises if rule is None else (rule, *premises)  # (why.terms())
         dependents = self._dependents
-        for t in terms:
+        if rule is not None:
+            ds = dependents.get(rule)
+            if ds is None:
+                dependents[rule] = {p: None}
+            else:
+                ds[p] = None
+        for t in premises:
             ds = dependents.get(t)
             if ds is None:
                 dependents[t] = {p: None}
             else:
                 ds[p] = None
         if p in self._origins or p in self._lazy:
+            terms = premises if rule is None else (rule, *premises)  # (why.terms())
             gained = self._add_origins(p, tag, self._combine(terms, None, 0))
-        elif (len(terms) == 2 and rule is not None and not dependents.get(p)
-              and self._defer(p, tag, rule, terms[1])):
+        elif (rule is not None and len(premises) == 1 and not dependents.get(p)
+              and self._defer(p, tag, rule, premises[0])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
+            terms = premises if rule is None else (rule, *premises)
             masks = self._combine(terms, None, 0)
             gained = masks
             if masks:

@@ -400,8 +400,16 @@ def _app_text(t: App, depth: int) -> str | None:
     None when a functional term deeper than that is not rendered yet (``str`` then renders
     with its stack).
     """
+    args = t.args
+    if len(args) == 2:  # (the commonest: two arguments already rendered, neither infix)
+        a, b = args
+        x, y = a._text, b._text
+        if x is not None and y is not None and type(a) is not Entail and type(b) is not Entail:
+            text = f"{_NAMES.get(t.functor) or _name(t.functor)}({x}, {y})"
+            _set_text(t, text)
+            return text
     texts = []
-    for a in t.args:
+    for a in args:
         x = a._text
         if x is None:
             if type(a) is App:
@@ -413,7 +421,7 @@ def _app_text(t: App, depth: int) -> str | None:
         texts.append(f"({x})" if type(a) is Entail else x)
     name = _NAMES.get(t.functor) or _name(t.functor)
     text = f"{name}({', '.join(texts)})"
-    object.__setattr__(t, "_text", text)
+    _set_text(t, text)
     return text
 
 
