@@ -401,9 +401,17 @@ def _app_text(t: App, depth: int) -> str | None:
     with its stack).
     """
     args = t.args
-    if len(args) == 2:  # (the commonest: two arguments already rendered, neither infix)
+    if len(args) == 2:  # (the commonest: two arguments, neither infix)
         a, b = args
         x, y = a._text, b._text
+        if x is None and type(a) is App:
+            x = _app_text(a, depth - 1) if depth else None
+            if x is None:
+                return None
+        if y is None and type(b) is App:
+            y = _app_text(b, depth - 1) if depth else None
+            if y is None:
+                return None
         if x is not None and y is not None and type(a) is not Entail and type(b) is not Entail:
             text = f"{_NAMES.get(t.functor) or _name(t.functor)}({x}, {y})"
             _set_text(t, text)
