@@ -25,7 +25,6 @@ Kinds of term:
 
 from __future__ import annotations
 
-import re
 from collections.abc import Iterable, Iterator
 from typing import Any, ClassVar
 
@@ -68,18 +67,6 @@ __all__ = [
     "app0",
 ]
 
-_IDENT = re.compile(r"(?:[^\W\d]|\*)[\w\-*]*\Z")
-_RESERVED = frozenset(
-    {
-        "and", "or", "nand", "nor", "xor", "iff", "andor", "thresh", "all", "nexists",
-        "clearkb", "clear-infer", "perform", "define-frame", "list-asserted-wffs", "list-wffs",
-        "set-mode-1", "set-mode-2", "set-mode-3",
-        # SNePS 2.8's other command keywords (issue 15): a symbol so named is quoted
-        "expert", "normal", "unlabeled", "copyright", "resetnet", "trace", "untrace",
-        "describe-terms", "list-terms", "beliefs-about", "undefine-frame", "ask", "askifnot",
-        "askwh", "askwhnot", "activate", "demo", "attach-primaction",
-    }
-)
 
 
 class Term:
@@ -356,106 +343,6 @@ class NExists(Term):
         return f"nexists({nums})({vs})({_braces(self.ants)}: {_braces(self.cqs)})"
 
 
-# --------------------------------------------------------------------------- printing
-
-
-def parts(t: Term) -> tuple[Term, ...]:
-    """The terms ``t`` is made of, one level down (what its text is made of)."""
-    if isinstance(t, (App, AndOr, Thresh)):
-        return tuple(t.args)
-    if isinstance(t, Not):
-        return (t.arg,)
-    if isinstance(t, TermSet):
-        return tuple(t.items)
-    if isinstance(t, Entail):
-        return (*t.ants, *t.cqs)
-    if isinstance(t, All):
-        return (*t.vars, t.body)
-    if isinstance(t, NExists):
-        return (*t.vars, *t.ants, *t.cqs)
-    return ()
-
-
-_NAMES: dict[str, str] = {}
-
-
-def _name(functor: str) -> str:
-    found = _NAMES.get(functor)
-    if found is not None:
-        return found
-    if _IDENT.match(functor) and functor not in _RESERVED:
-        found = functor
-    else:
-        escaped = functor.replace("\\", "\\\\").replace("|", "\\|")
-        found = f"|{escaped}|"
-    if len(_NAMES) < 100_000:
-        _NAMES[functor] = found
-    return found
-
-
-def _app_text(t: App, depth: int) -> str | None:
-    """Render (and keep) the text of ``t``, and of the functional terms in it ``depth`` deep.
-
-    What ``str`` gives, without its stack: most terms are a few applications of constants.
-    None when a functional term deeper than that is not rendered yet (``str`` then renders
-    with its stack).
-    """
-    args = t.args
-    if len(args) == 2:  # (the commonest: two arguments, neither infix)
-        a, b = args
-        x, y = a._text, b._text
-        if x is None and type(a) is App:
-            x = _app_text(a, depth - 1) if depth else None
-            if x is None:
-                return None
-        if y is None and type(b) is App:
-            y = _app_text(b, depth - 1) if depth else None
-            if y is None:
-                return None
-        if x is not None and y is not None and type(a) is not Entail and type(b) is not Entail:
-            text = f"{_NAMES.get(t.functor) or _name(t.functor)}({x}, {y})"
-            _set_text(t, text)
-            return text
-    texts = []
-    for a in args:
-        x = a._text
-        if x is None:
-            if type(a) is App:
-                x = _app_text(a, depth - 1) if depth else None
-                if x is None:
-                    return None
-            else:
-                x = str(a)
-        texts.append(f"({x})" if type(a) is Entail else x)
-    name = _NAMES.get(t.functor) or _name(t.functor)
-    text = f"{name}({', '.join(texts)})"
-    _set_text(t, text)
-    return text
-
-
-def _is_infix(t: Term) -> bool:
-    return isinstance(t, Entail)
-
-
-def _arg(t: Term) -> str:
-    return f"({t})" if _is_infix(t) else str(t)
-
-
-def _tight(t: Term) -> str:
-    return f"({t})" if _is_infix(t) else str(t)
-
-
-def _side(items: frozenset[Term]) -> str:
-    if len(items) == 1:
-        (only,) = items
-        return _tight(only)
-    return _braces(items)
-
-
-def _braces(items: Iterable[Term]) -> str:
-    return "{" + ", ".join(_arg(a) for a in sorted(items, key=str)) + "}"
-
-
 # --------------------------------------------------------------------------- constructors
 
 _TABLE = Term._table  # every term built, by its key (see Term._intern)
@@ -613,8 +500,10 @@ def built_complement(p: Term) -> Term | None:
     return found
 
 
-# The connectives' and quantifiers' constructors are in :mod:`sneps.formulas`, what a term
+# How terms are printed (their text, made once) is in :mod:`sneps.printing`; the
+# connectives' and quantifiers' constructors are in :mod:`sneps.formulas`, what a term
 # holds (its variables, substitution in it) in :mod:`sneps.walks`; the names are importable
 # from here as they always were.
 from .formulas import _andor, _thresh, andor, conj, disj, entail, forall, nexists, thresh  # noqa: E402
+from .printing import _app_text, _arg, _braces, _name, _side, _tight, parts  # noqa: E402
 from .walks import act_name, atom_of, is_literal, is_rule, substitute, variables  # noqa: E402
