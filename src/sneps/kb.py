@@ -98,9 +98,10 @@ class KnowledgeBase(Contexts):
         # withdrawn.
         self.version = 0
         self.changed: dict[ChangeKey, int] = {}
-        # The believed literals of each key by the argument in a place, for the places a
-        # question with a ground argument there was asked about (``_places``: by key, those
-        # places), made when first asked (:meth:`_place`) and kept from then on.
+        # The believed literals of each key by the argument in a place (``_places``: by key,
+        # the places so indexed): every place of a key a literal of which was told, and of
+        # other keys the places a question with a ground argument there asked about, made
+        # when first asked (:meth:`_place`). Kept up to date from then on.
         self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
         self._places: dict[Key, list[int]] = {}
         self._believe_listeners: list[Listener] = []
@@ -264,6 +265,25 @@ class KnowledgeBase(Contexts):
         places.append(i)
         return places
 
+    def _told_places(self, p: Term) -> None:
+        """Index the key of the told literal ``p`` by every place, from now on.
+
+        Questions about told facts ask by their arguments (``F(a, ?x)``): their places are
+        indexed as they are told, as questions about derived beliefs index theirs when
+        first asked (:meth:`_place`).
+        """
+        atom = p.arg if type(p) is Not else p
+        if type(atom) is not App:
+            return
+        key = literal_key(p)
+        assert key is not None
+        places = self._places.get(key)
+        n = len(atom.args)
+        if places is None or len(places) < n:
+            for i in range(n):
+                if places is None or i not in places:
+                    places = self._place(key, i)
+
     def contents(
         self, keys: Iterable[ChangeKey], limit: int | None = None
     ) -> tuple[tuple[Term, ...], ...] | None:
@@ -315,6 +335,7 @@ class KnowledgeBase(Contexts):
         self.order_told(p)
         self._context_gained(p)  # (the context's mask gains p's bit, if it has one)
         if not was:
+            self._told_places(p)
             self._became_believed(p)
         if self._dependents.get(p):
             self._propagate(p, [self._own_set(p)])  # what rests on p now rests on p itself too
