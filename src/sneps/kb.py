@@ -249,8 +249,7 @@ class KnowledgeBase(Contexts):
     def _place(self, key: Key, i: int) -> list[int]:
         """Index the believed literals of ``key`` by their argument in place ``i``, from now on.
 
-        Returns the places of ``key`` so indexed. Each literal goes under its argument in the
-        order the literals came, as if it had been indexed when it came.
+        Returns the places of ``key`` so indexed. Each goes in the order they came.
         """
         by_arg = self._by_arg
         for p in self._by_key.get(key, ()):
@@ -268,9 +267,7 @@ class KnowledgeBase(Contexts):
     def _told_places(self, p: Term) -> None:
         """Index the key of the told literal ``p`` by every place, from now on.
 
-        Questions about told facts ask by their arguments (``F(a, ?x)``): their places are
-        indexed as they are told, as questions about derived beliefs index theirs when
-        first asked (:meth:`_place`).
+        (Questions about told facts ask by their arguments, ``F(a, ?x)``.)
         """
         atom = p.arg if type(p) is Not else p
         if type(atom) is not App:
