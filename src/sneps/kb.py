@@ -98,7 +98,12 @@ class KnowledgeBase(Contexts):
         # withdrawn.
         self.version = 0
         self.changed: dict[ChangeKey, int] = {}
+        # The believed literals of each key by the argument in a place (``_places``: by key,
+        # the places so indexed): every place of a key a literal of which was told, and of
+        # other keys the places a question with a ground argument there asked about, made
+        # when first asked (:meth:`_place`). Kept up to date from then on.
         self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
+        self._places: dict[Key, list[int]] = {}
         self._believe_listeners: list[Listener] = []
         self._disbelieve_listeners: list[Listener] = []
         # What a derivation does, while the reasoner watches one (a list): each (p, why) given
@@ -226,9 +231,12 @@ class KnowledgeBase(Contexts):
         best: dict[Term, None] | None = self._by_key.get(key)
         if not best:
             return ()
+        places = self._places.get(key)
         for i, a in enumerate(atom.args):
             if isinstance(a, Variable) or not a.is_ground:
                 continue
+            if places is None or i not in places:
+                places = self._place(key, i)
             found = self._by_arg.get((key, i, a))
             if not found:
                 return ()
@@ -237,6 +245,41 @@ class KnowledgeBase(Contexts):
                 if len(best) == 1:
                     break
         return best
+
+    def _place(self, key: Key, i: int) -> list[int]:
+        """Index the believed literals of ``key`` by their argument in place ``i``, from now on.
+
+        Returns the places of ``key`` so indexed. Each goes in the order they came.
+        """
+        by_arg = self._by_arg
+        for p in self._by_key.get(key, ()):
+            atom = p.arg if type(p) is Not else p
+            place = (key, i, atom.args[i])  # type: ignore[attr-defined]
+            found = by_arg.get(place)
+            if found is None:
+                by_arg[place] = {p: None}
+            else:
+                found[p] = None
+        places = self._places.setdefault(key, [])
+        places.append(i)
+        return places
+
+    def _told_places(self, p: Term) -> None:
+        """Index the key of the told literal ``p`` by every place, from now on.
+
+        (Questions about told facts ask by their arguments, ``F(a, ?x)``.)
+        """
+        atom = p.arg if type(p) is Not else p
+        if type(atom) is not App:
+            return
+        key = literal_key(p)
+        assert key is not None
+        places = self._places.get(key)
+        n = len(atom.args)
+        if places is None or len(places) < n:
+            for i in range(n):
+                if places is None or i not in places:
+                    places = self._place(key, i)
 
     def contents(
         self, keys: Iterable[ChangeKey], limit: int | None = None
@@ -289,6 +332,7 @@ class KnowledgeBase(Contexts):
         self.order_told(p)
         self._context_gained(p)  # (the context's mask gains p's bit, if it has one)
         if not was:
+            self._told_places(p)
             self._became_believed(p)
         if self._dependents.get(p):
             self._propagate(p, [self._own_set(p)])  # what rests on p now rests on p itself too
@@ -313,20 +357,27 @@ class KnowledgeBase(Contexts):
             was = True
             js.append(why)
         rule, premises, tag = why
-        terms = premises if rule is None else (rule, *premises)  # (why.terms())
         dependents = self._dependents
-        for t in terms:
+        if rule is not None:
+            ds = dependents.get(rule)
+            if ds is None:
+                dependents[rule] = {p: None}
+            else:
+                ds[p] = None
+        for t in premises:
             ds = dependents.get(t)
             if ds is None:
                 dependents[t] = {p: None}
             else:
                 ds[p] = None
         if p in self._origins or p in self._lazy:
+            terms = premises if rule is None else (rule, *premises)  # (why.terms())
             gained = self._add_origins(p, tag, self._combine(terms, None, 0))
-        elif (len(terms) == 2 and rule is not None and not dependents.get(p)
-              and self._defer(p, tag, rule, terms[1])):
+        elif (rule is not None and len(premises) == 1 and not dependents.get(p)
+              and self._defer(p, tag, rule, premises[0])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
+            terms = premises if rule is None else (rule, *premises)
             masks = self._combine(terms, None, 0)
             gained = masks
             if masks:
@@ -392,6 +443,7 @@ class KnowledgeBase(Contexts):
         self.with_sets.clear()
         self._set_atoms.clear()
         self._by_arg.clear()
+        self._places.clear()
         self.version += 1
         self.changed.clear()
         self._contents.clear()
@@ -463,15 +515,17 @@ class KnowledgeBase(Contexts):
         bucket[p] = None
         atom = p.arg if type(p) is Not else p
         if type(atom) is App:
-            by_arg = self._by_arg
             args = atom.args
-            for i, a in enumerate(args):
-                place = (key, i, a)
-                found = by_arg.get(place)
-                if found is None:
-                    by_arg[place] = {p: None}
-                else:
-                    found[p] = None
+            places = self._places.get(key)
+            if places is not None:
+                by_arg = self._by_arg
+                for i in places:
+                    place = (key, i, args[i])
+                    found = by_arg.get(place)
+                    if found is None:
+                        by_arg[place] = {p: None}
+                    else:
+                        found[p] = None
             if TermSet in map(type, args):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
@@ -495,12 +549,13 @@ class KnowledgeBase(Contexts):
                     atoms.pop(p, None)
                     if not atoms:
                         del self._set_atoms[key]
-            for i, a in enumerate(atom.args):
-                b = self._by_arg.get((key, i, a))
+            for i in self._places.get(key, ()):
+                place = (key, i, atom.args[i])
+                b = self._by_arg.get(place)
                 if b is not None:
                     b.pop(p, None)
                     if not b:
-                        del self._by_arg[(key, i, a)]
+                        del self._by_arg[place]
 
     def _well_founded(self, out: set[Term], p: Term) -> bool:
         """Is ``p`` still believed once the beliefs in ``out`` are withdrawn?"""
