@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection
 
+from ..printing import _name as _functor_text  # (a function symbol as the engine writes it)
 from ..terms import (
     All,
     AndOr,
@@ -37,7 +38,6 @@ from ..terms import (
     Thresh,
     Variable,
 )
-from ..terms import _name as _functor_text  # (a function symbol as the engine writes it)
 
 __all__ = ["printed"]
 
