@@ -16,14 +16,14 @@ agent does about a percept is in its knowledge base.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import simpy
 
 from sneps.acting.executive import Executive
 from sneps.terms import App, Term, act_name, app, neg, sym
-from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term
+from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term, _wildcard
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
@@ -315,7 +315,7 @@ class RobotBody:
         spec = PERCEPTS.get(key)
         if spec is None:
             return
-        fill = {k: v for k, v in data.items() if isinstance(v, (str, int, float))}
+        fill = data  # the slots take its strings and numbers (see percepts._term)
         beliefs = [_term(b, fill) for b in spec.believe]
         retractions = [r for pat in spec.retract for r in self._matching(pat, fill)]
         # The percepts of one instant are delivered together, as if one after the other: a
@@ -327,7 +327,8 @@ class RobotBody:
         self._battery_reading(kind)
         self._count_uxos(kind, data)
         pending, unpending = self._pending
-        cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)]
+        cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)
+                     ] if pending and spec.retract else []
         if cancelled:
             pending[:] = [b for b in pending if b not in cancelled]
         for b in beliefs:
@@ -509,18 +510,15 @@ class RobotBody:
 
     # ------------------------------------------------------------------ helpers
 
-    def _matching(
-        self, pattern: str, fill: dict[str, str | int | float] | None = None
-    ) -> list[Term]:
+    def _matching(self, pattern: str, fill: Mapping[str, object] | None = None) -> list[Term]:
         """The believed hypotheses a retraction pattern names (``*`` for any argument)."""
         assert self.executive is not None
         kb = self.executive.kb
-        if "*" not in pattern:
+        wild = _wildcard(pattern)
+        if wild is None:
             t = _term(pattern, fill or {})
             return [t] if kb.is_hypothesis(t) else []
-        functor = pattern.split("(", 1)[0]
-        found = [p for p in kb.candidates(_any_pattern(functor, pattern.count(",") + 1))
-                 if kb.is_hypothesis(p)]
+        found = [p for p in kb.candidates(_any_pattern(*wild)) if kb.is_hypothesis(p)]
         return sorted(found, key=str) if len(found) > 1 else found
 
     def _retract_patterns(self, patterns: tuple[str, ...], kept: list[Term] | None = None) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from sneps.snepslog import parse_term
@@ -74,12 +75,20 @@ def _any_pattern(functor: str, arity: int) -> Term:
     return app(functor, *(var(f"x{i}") for i in range(arity)))
 
 
-def _fits(t: Term, pattern: str, fill: dict[str, str | int | float]) -> bool:
-    """Does ``t`` fit a retraction pattern (``*`` for any argument)?"""
+@functools.lru_cache(maxsize=256)
+def _wildcard(pattern: str) -> tuple[str, int] | None:
+    """The functor and arity a retraction pattern with ``*`` names; None for a literal."""
     if "*" not in pattern:
-        return t == _term(pattern, fill)
-    functor = pattern.split("(", 1)[0]
-    return isinstance(t, App) and t.functor == functor and len(t.args) == pattern.count(",") + 1
+        return None
+    return pattern.split("(", 1)[0], pattern.count(",") + 1
+
+
+def _fits(t: Term, pattern: str, fill: Mapping[str, object]) -> bool:
+    """Does ``t`` fit a retraction pattern (``*`` for any argument)?"""
+    wild = _wildcard(pattern)
+    if wild is None:
+        return t is _term(pattern, fill)
+    return isinstance(t, App) and t.functor == wild[0] and len(t.args) == wild[1]
 
 
 def _name(t: Term) -> str:
@@ -95,14 +104,36 @@ def _template(pattern: str) -> Term:
     return parse_term(_SLOT.sub(r"?\1", pattern))
 
 
-def _term(pattern: str, fill: dict[str, str | int | float]) -> Term:
+@functools.lru_cache(maxsize=256)
+def _slots(pattern: str) -> tuple[str, ...]:
+    """The names of the slots of ``pattern`` (``{zone}``), each once, in their order."""
+    return tuple(dict.fromkeys(_SLOT.findall(pattern)))
+
+
+_FILLED: dict[tuple[object, ...], Term] = {}
+"""The propositions filled so far, by pattern and slot values (with their types)."""
+
+_FILLED_MAX = 4096
+
+
+def _term(pattern: str, fill: Mapping[str, object]) -> Term:
     """The proposition of ``pattern`` with its slots filled by the percept's data.
 
-    The values become constants as they are: a zone may be named ``and`` or ``field``.
+    The values become constants as they are: a zone may be named ``and`` or ``field``. Only
+    the data's strings and numbers fill a slot (a slot with none stays a variable). Filled
+    once per pattern and values: terms are interned, so the same values give the same term.
     """
     t = _template(pattern)
     if t.is_ground:
         return t
-    return substitute(
-        t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in fill.items()}
-    )
+    values = [(k, v) for k in _slots(pattern)
+              if isinstance(v := fill.get(k), (str, int, float))]
+    key = (pattern, *((k, type(v), v) for k, v in values))
+    found = _FILLED.get(key)
+    if found is None:
+        if len(_FILLED) >= _FILLED_MAX:
+            _FILLED.clear()
+        found = _FILLED[key] = substitute(
+            t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in values}
+        )
+    return found

@@ -57,6 +57,8 @@ class FaultSchedule:
 
         Now, or ``after`` seconds; other phases are ignored.
         """
+        if not self._on:
+            return  # no fault waits for an act (the body tells of every start and end)
         try:
             p = ActPhase(phase.strip().lower())
         except ValueError:
