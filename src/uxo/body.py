@@ -16,6 +16,7 @@ agent does about a percept is in its knowledge base.
 from __future__ import annotations
 
 import functools
+import heapq
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -108,6 +109,7 @@ class RobotBody:
         self._procs: dict[Term, Any] = {}
         self._started_at: dict[Term, float] = {}
         self._delivery_pending = False
+        self._delivery_event: simpy.Event | None = None  # the delivery of this instant's percepts
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -269,10 +271,53 @@ class RobotBody:
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
-        proc = self.env.process(gen)
+        proc = self.env.process(self._run(act, gen))
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act))
+
+    def _run(self, act: Term, gen: Any) -> Any:
+        """The process of ``act``: the world's act, whose end is reported as it comes.
+
+        When nothing else is to happen in the instant the act ends, its end is reported
+        there and then (what the process's end event would have done next, one SimPy step
+        saved, and the percepts' own delivery with it), and the process is left waiting
+        for nothing: it is over for the body. Otherwise the process ends, and its end event
+        reports the act's end in its turn (:meth:`_finished`).
+        """
+        try:
+            value = yield from gen
+        except Exception as err:
+            if not self._ends_alone():
+                raise
+            self._report_end(act, False, err)
+        else:
+            if not self._ends_alone():
+                return value
+            self._report_end(act, True, value)
+        yield self.env.event()  # never triggered: the body has let go of this process
+
+    def _ends_alone(self) -> bool:
+        """Is nothing but this instant's percept delivery left to happen in this instant?
+
+        Then the act's end event would be the next event: reporting the end now is the same.
+        The delivery is taken out of SimPy's queue: with the act's process over, it would
+        have done nothing (the percepts go with the end, see :meth:`_deliver_instant`).
+        """
+        env = self.env
+        now = env.now
+        if env.peek() > now:
+            return True
+        queue = getattr(env, "_queue", None)  # SimPy's event heap: (time, priority, id, event)
+        ev = self._delivery_event
+        if not queue or ev is None or queue[0][3] is not ev:
+            return False
+        if any(len(queue) > i and queue[i][0] <= now for i in (1, 2)):
+            return False  # another event in this instant (the heap's second is one of these)
+        heapq.heappop(queue)
+        self._delivery_pending = False
+        self._delivery_event = None
+        return True
 
     def _search_field(self) -> list[str]:
         """Where a ``Search`` searches: the field the agent came to search, if the robot is in it.
@@ -297,7 +342,7 @@ class RobotBody:
         if proc is None or not proc.is_alive:
             return
         if self._started_at.get(act) == self.env.now:
-            self.env.process(self._interrupt_soon(proc))
+            self.env.process(self._interrupt_soon(act, proc))
         else:
             proc.interrupt("stop")
 
@@ -442,12 +487,13 @@ class RobotBody:
         if self._delivery_pending:
             return
         self._delivery_pending = True
-        ev = self.env.timeout(0)
+        ev = self._delivery_event = self.env.timeout(0)
         ev.callbacks.append(lambda _: self._deliver_instant())
 
     def _deliver_instant(self) -> None:
         """Deliver the percepts of this instant, together, and let the executive decide."""
         self._delivery_pending = False
+        self._delivery_event = None
         # An act whose process has just finished reports its end later in this same
         # instant (its end event is already scheduled): it delivers these percepts with the
         # end and settles then, so that the situation settles as one.
@@ -476,20 +522,31 @@ class RobotBody:
     # ------------------------------------------------------------------ act ends
 
     def _finished(self, act: Term, event: Any) -> None:
+        """The end event of ``act``'s process: its end is reported (unless it was already)."""
+        ours: Any = self._procs.get(act)
+        if ours is not event:
+            return  # reported as the act ended (see _run)
+        if not event.ok:
+            event.defused = True
+        self._report_end(act, event.ok, event.value)
+
+    def _report_end(self, act: Term, ok: bool, value: Any) -> None:
+        """``act`` is over: what the body senses after every act, then its end to the executive.
+
+        ``ok`` and ``value`` as the process's: its outcome, or the exception it raised.
+        """
         self._procs.pop(act, None)
         self._started_at.pop(act, None)
         self._sense_nearest()
         self._sense_danger()
         ex = self.executive
         assert ex is not None
-        if not event.ok:
-            event.defused = True
-            err = event.value
-            reason = err.reason if isinstance(err, ActFailed) else str(err)
+        if not ok:
+            reason = value.reason if isinstance(value, ActFailed) else str(value)
             self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "fail", reason)
-        elif event.value is Outcome.STOPPED:
+        elif value is Outcome.STOPPED:
             self._deliver(settle=False)
             ex.ended(act, "stop")
         else:
@@ -503,9 +560,10 @@ class RobotBody:
         assert self.executive is not None
         self.executive.ended(act, "fail", reason)
 
-    def _interrupt_soon(self, proc: Any) -> Any:
+    def _interrupt_soon(self, act: Term, proc: Any) -> Any:
         yield self.env.timeout(0)
-        if proc.is_alive:
+        ours: Any = self._procs.get(act)
+        if proc.is_alive and ours is proc:  # not over, even for the body
             proc.interrupt("stop")
 
     # ------------------------------------------------------------------ helpers

@@ -1,0 +1,90 @@
+"""The body's acts in SimPy: how many events an act costs, and that its end keeps its turn.
+
+An act's end is reported in the SimPy event it ends in when nothing else is to happen in
+that instant (its process's own end event would have been the next one), with the percepts
+it sensed as it ended; with another event due in that instant, it waits for its turn.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import simpy
+
+from mission_helpers import three_objects
+from sneps.terms import Term, app, num, sym
+from uxo.body import RobotBody
+from uxo.world import World
+
+
+class _Kb:
+    def is_hypothesis(self, t: Term) -> bool:
+        return False
+
+    def candidates(self, pattern: Term) -> list[Term]:
+        return []
+
+
+class _Executive:
+    """What the body calls, written down with the time and the SimPy step it came in."""
+
+    def __init__(self, log: list[tuple[Any, ...]], steps: list[int]) -> None:
+        self.kb = _Kb()
+        self.log = log
+        self.steps = steps
+
+    def ended(self, act: Term, phase: str, reason: str | None = None) -> None:
+        self.log.append(("ended", str(act), phase, self.steps[0]))
+
+    def perceive(self, beliefs: Any, retractions: Any, settle: bool) -> None:
+        self.log.append(("perceive", [str(b) for b in beliefs], settle, self.steps[0]))
+
+
+def _body() -> tuple[simpy.Environment, RobotBody, list[tuple[Any, ...]], list[int]]:
+    env = simpy.Environment()
+    world = World(three_objects("Clear the field."), env,
+                  on_percept=lambda t, kind, data: body.percept(t, kind, data))
+    body = RobotBody(world, env)
+    log: list[tuple[Any, ...]] = []
+    steps = [0]
+    body.bind(_Executive(log, steps))  # type: ignore[arg-type]
+    return env, body, log, steps
+
+
+def _run(env: simpy.Environment, steps: list[int], limit: int = 100) -> None:
+    while env.peek() < float("inf") and steps[0] < limit:
+        steps[0] += 1
+        env.step()
+
+
+def test_an_act_ending_alone_in_its_instant_is_reported_in_the_event_it_ends_in() -> None:
+    env, body, log, steps = _body()
+    body.start(app("Wait", num(5)))
+    _run(env, steps)
+    # its start, its 5 s: no event of its own for its end
+    assert log == [("ended", "Wait(5)", "end", 2)] and env.now == 5.0
+
+
+def test_the_percepts_of_an_act_ending_alone_go_with_its_end_in_the_same_event() -> None:
+    env, body, log, steps = _body()
+    body.start(app("Turn-to", sym("Z3")))  # a turn of 1 s, which draws on the full battery
+    _run(env, steps)
+    assert log == [
+        ("perceive", ["~Battery-full", "~Battery-low"], True, 2),  # delivered as it yields
+        ("perceive", ["Facing(Z3)"], False, 3),  # with the end, in the event the turn ends
+        ("ended", "Turn-to(Z3)", "end", 3),
+    ]
+    assert steps[0] == 3 and not body.busy()
+
+
+def test_an_act_ending_with_another_event_in_its_instant_is_reported_after_that_event() -> None:
+    env, body, log, steps = _body()
+    body.start(app("Wait", num(5)))
+
+    def other() -> Any:  # its 5 s begin after the act's: its event comes after the act's end
+        yield env.timeout(5)
+        log.append(("other", env.now, steps[0]))
+
+    env.process(other())
+    _run(env, steps)
+    assert log == [("other", 5.0, 4), ("ended", "Wait(5)", "end", 5)]
