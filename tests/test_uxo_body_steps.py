@@ -88,3 +88,23 @@ def test_an_act_ending_with_another_event_in_its_instant_is_reported_after_that_
     env.process(other())
     _run(env, steps)
     assert log == [("other", 5.0, 4), ("ended", "Wait(5)", "end", 5)]
+
+
+def test_the_zones_the_robot_is_in_follow_it_from_one_point_to_the_next() -> None:
+    env, body, _log, steps = _body()
+    w = body.world
+    before = [z.name for z in w.zones_at()]
+    body.start(app("Goto", sym("Z3")))
+    _run(env, steps)
+    assert [z.name for z in w.zones_at()] == [z.name for z in w.zones if z.contains(w.robot.at)]
+    assert "Z3" in [z.name for z in w.zones_at()] and "Z3" not in before
+    assert [z.name for z in w.zones_at((1e9, 1e9))] == []
+
+
+def test_the_world_is_told_of_act_starts_and_ends_only_when_a_fault_waits_for_one() -> None:
+    from uxo.world import Fault
+
+    env = simpy.Environment()
+    assert not World(three_objects("Clear the field."), env).watches_acts
+    faults = [Fault("motor-fault", on="start:Goto")]
+    assert World(three_objects("Clear the field.", faults=faults), env).watches_acts

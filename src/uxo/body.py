@@ -131,6 +131,10 @@ class RobotBody:
         self._uxos_found: set[int] = set()
         self._uxos_disposed = 0
         self._holding_kind: str | None = None
+        # How each act the executive has started is started (see _start_plan), and whether
+        # the world's faults wait for acts to start or end (it is told of them only then).
+        self._plans: dict[Term, StartPlan] = {}
+        self._acts_watched = world.watches_acts
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
         """Serve ``executive``.
@@ -208,6 +212,8 @@ class RobotBody:
         """
         w = self.world
         here = w.robot.at
+        if not w.armed and not self._endangered:
+            return  # nothing armed, nothing was endangered: nothing to sense
         now = [app("Endangered", sym(name)) for name in sorted(
             z.name for z in w.zones if w.endangered(z.nearest(here)))] if w.armed else []
         # A search goes to the next object it finds (it finds it before it moves): it is
@@ -257,17 +263,20 @@ class RobotBody:
 
     def start(self, act: Term) -> None:
         """Start the world process of ``act``."""
-        f = act_name(act)
-        args = [_name(a) for a in act.args] if isinstance(act, App) else []
+        plan = self._plans.get(act)
+        if plan is None:
+            plan = self._plans[act] = _start_plan(act)
+        f, args, kept, ended, world_act = plan
         if f == "Search" and not args:
             args = self._search_field()
-        kept = [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
-        self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
+            kept = _kept(f, args)
+        self._retract_patterns(ended, kept)
         if f in CHARGING:
             self._charged_since_low = True
-        self.world.notify_act(ActPhase.START, str(act))
+        if self._acts_watched:
+            self.world.notify_act(ActPhase.START, str(act))
         try:
-            gen = self.world.act(WORLD_ACT.get(f, f), *args)
+            gen = self.world.act(world_act, *args)
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
@@ -543,14 +552,16 @@ class RobotBody:
         assert ex is not None
         if not ok:
             reason = value.reason if isinstance(value, ActFailed) else str(value)
-            self.world.notify_act(ActPhase.END, str(act))
+            if self._acts_watched:
+                self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "fail", reason)
         elif value is Outcome.STOPPED:
             self._deliver(settle=False)
             ex.ended(act, "stop")
         else:
-            self.world.notify_act(ActPhase.END, str(act))
+            if self._acts_watched:
+                self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "end")
         self._end_events()
@@ -587,6 +598,23 @@ class RobotBody:
 
 
 Body = RobotBody
+
+StartPlan = tuple[str, list[str], list[Term], tuple[str, ...], str]
+"""How an act is started: its functor, the names of its arguments, the beliefs kept and
+those ended by its start (:data:`KEPT_BY_START`, :data:`ENDED_BY_START`), its act in the
+world."""
+
+
+def _start_plan(act: Term) -> StartPlan:
+    """How ``act`` is started (the same each time: the act's term says it all)."""
+    f = act_name(act)
+    args = [_name(a) for a in act.args] if isinstance(act, App) else []
+    return f, args, _kept(f, args), ENDED_BY_START.get(f, ()), WORLD_ACT.get(f, f)
+
+
+def _kept(f: str, args: list[str]) -> list[Term]:
+    """The beliefs the start of the act ``f`` on ``args`` keeps (:data:`KEPT_BY_START`)."""
+    return [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
 """The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
 
 

@@ -113,7 +113,7 @@ def run(
         raise ActFailed("the battery is flat", name)
     w._next_id += 1
     ctx = Ctx(w._next_id, name, w.env.active_process, locomotion,
-              frozenset(z.name for z in w.zones if z.contains(r.at)))
+              frozenset(z.name for z in w._zones_containing(r.at)))
     w._ctxs[ctx.id] = ctx
     if locomotion:
         w._loco = ctx
@@ -158,7 +158,7 @@ def _end(w: World, ctx: Ctx, stopped: bool) -> None:
         w._motion = None
         w._turn = None
     at = w._robot.at
-    now_in = [z for z in w.zones if z.contains(at)]
+    now_in = w._zones_containing(at)
     names = {z.name for z in now_in}
     for z in w.zones:
         if z.name in ctx.zones_before and z.name not in names:

@@ -52,6 +52,11 @@ class FaultSchedule:
             if f.at is not None:
                 self.fire_later(f.at - env.now, f)
 
+    @property
+    def watches_acts(self) -> bool:
+        """Does a fault wait for an act to start or end (an ``on``)?"""
+        return bool(self._on)
+
     def notify(self, phase: str, act_term: str) -> None:
         """An act started or ended: the faults ``on`` its nth such phase fire.
 

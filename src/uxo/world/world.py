@@ -119,6 +119,9 @@ class World:
         self._motion: Motion | None = None
         self._turn: Turn | None = None
         self._loco: Ctx | None = None
+        self._zones_of: tuple[Point, tuple[Zone, ...]] = (
+            (math.nan, math.nan), ()  # (NaN is equal to nothing: the first point is looked at)
+        )
         # faults
         self._faults = FaultSchedule(scenario.faults, env, self._fire)
         if self._battery.low_sensed:
@@ -242,7 +245,25 @@ class World:
     def zones_at(self, p: Point | None = None) -> list[Zone]:
         """The zones containing ``p`` (by default the robot's position)."""
         q = self.robot.at if p is None else p
-        return [z for z in self.zones if z.contains(q)]
+        return list(self._zones_containing(q))
+
+    def _zones_containing(self, p: Point) -> tuple[Zone, ...]:
+        """The zones containing ``p``, in the map's order.
+
+        Those of the last point asked are kept: the robot asks at each act's start and end,
+        mostly where it stood for the one before.
+        """
+        if p != self._zones_of[0]:
+            self._zones_of = (p, tuple(z for z in self.zones if z.contains(p)))
+        return self._zones_of[1]
+
+    @property
+    def watches_acts(self) -> bool:
+        """Do faults of the scenario wait for an act to start or end (``on``)?
+
+        Only then need the body tell the world of its acts (:meth:`notify_act`).
+        """
+        return self._faults.watches_acts
 
     def near_object(self, kind: str | None = None) -> WorldObject | None:
         """The object on the ground near the robot (the last one examined first), if any."""
