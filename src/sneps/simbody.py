@@ -83,6 +83,7 @@ generator that catches the interrupt and returns has ended its act: that is an `
 from __future__ import annotations
 
 import functools
+import heapq
 from collections.abc import Callable, Generator, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar, cast
@@ -93,7 +94,7 @@ from .acting.executive import Executive
 from .snepslog import parse_term
 from .terms import App, Constant, Term, act_name
 
-__all__ = ["Act", "ActFailed", "ActProcess", "SimBody", "EVENT_LASTS"]
+__all__ = ["Act", "ActFailed", "ActProcess", "SimBody", "EVENT_LASTS", "ends_alone"]
 
 ActProcess = Generator[simpy.Event, Any, Any]
 """What an act's generator is: a SimPy process body."""
@@ -162,6 +163,7 @@ class SimBody:
         self._beliefs: list[Term] = []
         self._retractions: list[Term] = []
         self._settle_due = False
+        self._settle_event: simpy.Event | None = None
         self._events: list[Term] = []
         self._events_due = False
 
@@ -227,7 +229,7 @@ class SimBody:
             return
         self._modalities[spec.modality] = act
         self.on_start(act)
-        proc = self.env.process(self._process(act, gen))
+        proc = self.env.process(self._process(act, gen, spec.modality))
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act, spec.modality))
@@ -239,7 +241,8 @@ class SimBody:
             return  # over already (its end will be reported), or being stopped
         self._stopping.add(act)
         if self._started_at.get(act) == self.env.now or self.env.active_process is proc:
-            self._later(lambda: proc.interrupt("stop") if proc.is_alive else None)
+            self._later(lambda: proc.interrupt("stop")
+                        if proc.is_alive and self._procs.get(act) is proc else None)
         else:
             proc.interrupt("stop")
 
@@ -289,7 +292,7 @@ class SimBody:
             self._events.extend(beliefs)
         if not self._settle_due:
             self._settle_due = True
-            self._later(self._settle)
+            self._settle_event = self._later(self._settle)
 
     def world(self, text: str) -> None:
         """A line in the world's own voice (``The robot stops in the corridor.``).
@@ -321,31 +324,58 @@ class SimBody:
 
     # ------------------------------------------------------------------ the machinery
 
-    def _later(self, f: Callable[[], Any], delay: float = 0.0) -> None:
+    def _later(self, f: Callable[[], Any], delay: float = 0.0) -> simpy.Event:
         """Call ``f`` from an event of its own (after the current process yields)."""
         ev = self.env.timeout(delay)
         ev.callbacks.append(lambda _: f())
+        return ev
 
-    def _process(self, act: Term, gen: ActProcess) -> ActProcess:
+    def _process(self, act: Term, gen: ActProcess, modality: str) -> ActProcess:
         try:
             yield from gen
         except simpy.Interrupt:
-            return ("stop", None)
+            outcome: tuple[str, str | None] = ("stop", None)
         except ActFailed as err:
-            return ("fail", err.reason)
-        # Returned: the act is done, even when a stop was asked in this instant (the
-        # deferred interrupt finds the process over and does nothing).
-        return ("end", None)
+            outcome = ("fail", err.reason)
+        else:
+            # Returned: the act is done, even when a stop was asked in this instant (the
+            # deferred interrupt finds the act over and does nothing).
+            outcome = ("end", None)
+        if not self._ends_alone():
+            return outcome  # the process's end event reports it, in its turn
+        # Nothing else is due in this instant: the end is reported at once, as the end event
+        # would have next, and the process waits for nothing (it is over for the body).
+        self._report_end(act, modality, outcome)
+        yield self.env.event()
+
+    def _ends_alone(self) -> bool:
+        if not ends_alone(self.env, self._settle_event):
+            return False
+        if self._settle_event is not None:
+            # Taken out of the queue: it would have found the act over and done nothing
+            # (the percepts go with the end).
+            self._settle_due = False
+            self._settle_event = None
+        return True
 
     def _finished(self, act: Term, modality: str, event: simpy.Event) -> None:
+        if self._procs.get(act) is not event:
+            return  # reported as the act ended (see _process)
+        if not event.ok:
+            self._forget(act, modality)
+            return  # a bug in the act's generator: SimPy raises it from env.step()
+        self._report_end(act, modality, cast(tuple[str, 'str | None'], event.value))
+
+    def _forget(self, act: Term, modality: str) -> None:
         self._procs.pop(act, None)
         self._started_at.pop(act, None)
         self._stopping.discard(act)
         if self._modalities.get(modality) is act:
             del self._modalities[modality]
-        if not event.ok:
-            return  # a bug in the act's generator: SimPy raises it from env.step()
-        phase, reason = cast(tuple[str, 'str | None'], event.value)
+
+    def _report_end(self, act: Term, modality: str, outcome: tuple[str, str | None]) -> None:
+        self._forget(act, modality)
+        phase, reason = outcome
         self.on_end(act, phase)
         self._deliver(settle=False)
         ex = self.executive
@@ -368,6 +398,7 @@ class SimBody:
 
     def _settle(self) -> None:
         self._settle_due = False
+        self._settle_event = None
         # An act whose process has just returned reports its end later in this instant
         # (its end event is scheduled already): the percepts go with that end.
         if any(not proc.is_alive for proc in self._procs.values()):
@@ -387,6 +418,26 @@ class SimBody:
             self.executive.perceive((), events, settle=True)
 
         self._later(withdraw, EVENT_LASTS)
+
+
+def ends_alone(env: simpy.Environment, pending: simpy.Event | None = None) -> bool:
+    """Is nothing due in this instant of ``env`` but ``pending`` (if given)?
+
+    Called by a process about to end: then its end event would be the very next event, and
+    what it would do can be done at once, in the same order. ``pending`` is an event of the
+    body's own that would do nothing once the process is over (a delivery of percepts that
+    go with the end): when it is the one event due, it is taken out of SimPy's queue.
+    """
+    now = env.now
+    if env.peek() > now:
+        return True
+    queue = getattr(env, "_queue", None)  # SimPy's event heap: (time, priority, id, event)
+    if pending is None or not queue or queue[0][3] is not pending:
+        return False
+    if any(len(queue) > i and queue[i][0] <= now for i in (1, 2)):
+        return False  # another event in this instant (the heap's second is one of these)
+    heapq.heappop(queue)
+    return True
 
 
 def _method_name(functor: str) -> str:

@@ -16,13 +16,13 @@ agent does about a percept is in its knowledge base.
 from __future__ import annotations
 
 import functools
-import heapq
 from collections.abc import Callable, Mapping
 from typing import Any
 
 import simpy
 
 from sneps.acting.executive import Executive
+from sneps.simbody import ends_alone
 from sneps.terms import App, Term, act_name, app, neg, sym
 from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term, _wildcard
 from uxo.world import ActFailed, Outcome, World
@@ -310,22 +310,15 @@ class RobotBody:
         """Is nothing but this instant's percept delivery left to happen in this instant?
 
         Then the act's end event would be the next event: reporting the end now is the same.
-        The delivery is taken out of SimPy's queue: with the act's process over, it would
-        have done nothing (the percepts go with the end, see :meth:`_deliver_instant`).
+        The delivery is taken out of SimPy's queue (:func:`sneps.simbody.ends_alone`): with
+        the act's process over, it would have done nothing (the percepts go with the end, see
+        :meth:`_deliver_instant`).
         """
-        env = self.env
-        now = env.now
-        if env.peek() > now:
-            return True
-        queue = getattr(env, "_queue", None)  # SimPy's event heap: (time, priority, id, event)
-        ev = self._delivery_event
-        if not queue or ev is None or queue[0][3] is not ev:
+        if not ends_alone(self.env, self._delivery_event):
             return False
-        if any(len(queue) > i and queue[i][0] <= now for i in (1, 2)):
-            return False  # another event in this instant (the heap's second is one of these)
-        heapq.heappop(queue)
-        self._delivery_pending = False
-        self._delivery_event = None
+        if self._delivery_event is not None:
+            self._delivery_pending = False
+            self._delivery_event = None
         return True
 
     def _search_field(self) -> list[str]:
