@@ -434,7 +434,8 @@ def ends_alone(env: simpy.Environment, pending: simpy.Event | None = None) -> bo
     queue = getattr(env, "_queue", None)  # SimPy's event heap: (time, priority, id, event)
     if pending is None or not queue or queue[0][3] is not pending:
         return False
-    if any(len(queue) > i and queue[i][0] <= now for i in (1, 2)):
+    n = len(queue)
+    if (n > 1 and queue[1][0] <= now) or (n > 2 and queue[2][0] <= now):
         return False  # another event in this instant (the heap's second is one of these)
     heapq.heappop(queue)
     return True

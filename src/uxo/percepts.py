@@ -115,6 +115,9 @@ _FILLED: dict[tuple[object, ...], Term] = {}
 
 _FILLED_MAX = 4096
 
+_COMPILED: dict[str, tuple[Term, tuple[str, ...]]] = {}
+"""Each pattern's template, and its slots (none when the template is ground)."""
+
 
 def _term(pattern: str, fill: Mapping[str, object]) -> Term:
     """The proposition of ``pattern`` with its slots filled by the percept's data.
@@ -123,17 +126,24 @@ def _term(pattern: str, fill: Mapping[str, object]) -> Term:
     the data's strings and numbers fill a slot (a slot with none stays a variable). Filled
     once per pattern and values: terms are interned, so the same values give the same term.
     """
-    t = _template(pattern)
-    if t.is_ground:
+    compiled = _COMPILED.get(pattern)
+    if compiled is None:
+        t = _template(pattern)
+        compiled = _COMPILED[pattern] = (t, () if t.is_ground else _slots(pattern))
+    t, slots = compiled
+    if not slots:
         return t
-    values = [(k, v) for k in _slots(pattern)
-              if isinstance(v := fill.get(k), (str, int, float))]
-    key = (pattern, *((k, type(v), v) for k, v in values))
-    found = _FILLED.get(key)
+    key: list[object] = [pattern]
+    for k in slots:
+        v = fill.get(k)
+        if isinstance(v, (str, int, float)):
+            key += (k, type(v), v)
+    found = _FILLED.get(tkey := tuple(key))
     if found is None:
         if len(_FILLED) >= _FILLED_MAX:
             _FILLED.clear()
-        found = _FILLED[key] = substitute(
-            t, {var("?" + k): sym(v) if isinstance(v, str) else num(v) for k, v in values}
-        )
+        found = _FILLED[tkey] = substitute(t, {
+            var("?" + k): sym(v) if isinstance(v, str) else num(v)
+            for k in slots if isinstance(v := fill.get(k), (str, int, float))
+        })
     return found
