@@ -82,3 +82,20 @@ def test_a_stop_asked_in_the_instant_a_simbody_act_started_stops_it_and_only_it(
     body.start(act)  # started again: none of it was done
     _run(env, steps)
     assert log[-1][:3] == ("ended", "Walk-to(hall)", "end") and env.now == 10.0
+
+
+def test_a_process_over_for_the_body_is_freed_once_the_next_act_ends() -> None:
+    import gc
+    import weakref
+
+    env, body, log, steps = _body()
+    gc.disable()  # freed by their counts of references, not by the collector
+    try:
+        body.start(app("Walk-to", sym("hall")))
+        first = weakref.ref(body._procs[app("Walk-to", sym("hall"))])
+        _run(env, steps)
+        body.start(app("Walk-to", sym("kitchen")))
+        _run(env, steps)
+        assert first() is None and log[-1][:3] == ("ended", "Walk-to(kitchen)", "end")
+    finally:
+        gc.enable()

@@ -94,7 +94,7 @@ from .acting.executive import Executive
 from .snepslog import parse_term
 from .terms import App, Constant, Term, act_name
 
-__all__ = ["Act", "ActFailed", "ActProcess", "SimBody", "EVENT_LASTS", "ends_alone"]
+__all__ = ["Act", "ActFailed", "ActProcess", "SimBody", "EVENT_LASTS", "ends_alone", "park"]
 
 ActProcess = Generator[simpy.Event, Any, Any]
 """What an act's generator is: a SimPy process body."""
@@ -164,6 +164,7 @@ class SimBody:
         self._retractions: list[Term] = []
         self._settle_due = False
         self._settle_event: simpy.Event | None = None
+        self._parked = env.event()  # never triggered: what processes over for the body wait on
         self._events: list[Term] = []
         self._events_due = False
 
@@ -346,7 +347,7 @@ class SimBody:
         # Nothing else is due in this instant: the end is reported at once, as the end event
         # would have next, and the process waits for nothing (it is over for the body).
         self._report_end(act, modality, outcome)
-        yield self.env.event()
+        yield park(self._parked)
 
     def _ends_alone(self) -> bool:
         if not ends_alone(self.env, self._settle_event):
@@ -439,6 +440,17 @@ def ends_alone(env: simpy.Environment, pending: simpy.Event | None = None) -> bo
         return False  # another event in this instant (the heap's second is one of these)
     heapq.heappop(queue)
     return True
+
+
+def park(never: simpy.Event) -> simpy.Event:
+    """The event a process whose act is over for the body waits on for ever: ``never``.
+
+    ``never`` is never triggered; the process parked on it before is let go of (its
+    callback taken off), so that nothing refers to it any more and it is freed at once,
+    not left to the garbage collector. Nothing may interrupt a parked process.
+    """
+    never.callbacks.clear()
+    return never
 
 
 def _method_name(functor: str) -> str:

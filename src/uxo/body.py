@@ -22,7 +22,7 @@ from typing import Any
 import simpy
 
 from sneps.acting.executive import Executive
-from sneps.simbody import ends_alone
+from sneps.simbody import ends_alone, park
 from sneps.terms import App, Term, act_name, app, neg, sym
 from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term, _wildcard
 from uxo.world import ActFailed, Outcome, World
@@ -110,6 +110,7 @@ class RobotBody:
         self._started_at: dict[Term, float] = {}
         self._delivery_pending = False
         self._delivery_event: simpy.Event | None = None  # the delivery of this instant's percepts
+        self._parked = env.event()  # never triggered: what processes over for the body wait on
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -304,7 +305,7 @@ class RobotBody:
             if not self._ends_alone():
                 return value
             self._report_end(act, True, value)
-        yield self.env.event()  # never triggered: the body has let go of this process
+        yield park(self._parked)  # never triggered: the body has let go of this process
 
     def _ends_alone(self) -> bool:
         """Is nothing but this instant's percept delivery left to happen in this instant?
