@@ -23,13 +23,26 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.simbody import ends_alone, park
-from sneps.terms import App, Term, act_name, app, neg, sym
-from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term, _wildcard
+from sneps.terms import Term, act_name, app, neg, sym
+from uxo.percepts import (
+    ENDED_BY_START,
+    KEPT_BY_START,
+    PERCEPTS,
+    Percept,
+    StartPlan,
+    _any_pattern,
+    _fits,
+    _kept,
+    _start_plan,
+    _term,
+    _wildcard,
+)
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
 
-__all__ = ["MODALITIES", "PERCEPTS", "Body", "Percept", "RobotBody"]
+__all__ = ["ENDED_BY_START", "KEPT_BY_START", "MODALITIES", "PERCEPTS", "Body", "Percept",
+           "RobotBody"]
 
 MODALITIES: dict[str, str] = {
     "Goto": "locomotion",
@@ -49,9 +62,6 @@ MODALITIES: dict[str, str] = {
 
 
 
-# Acts of the body that are another act of the world: putting a UXO down where the robot
-# is (as a disabled robot does) is the world's drop outside a drop-off zone.
-WORLD_ACT = {"Put-down": "Drop"}
 
 # How long after sensing "battery low" the body reads the battery again; a reading that the
 # battery is in fact above its low mark corrects the first one (a false battery-low), unless
@@ -74,22 +84,6 @@ DRAWN_TOL = 0.01
 # How long an event percept (an explosion, an obstacle) stays believed: the instant it
 # happens, and not one moment more.
 EVENT_LASTS = 1e-6
-
-# Beliefs an act ends when it starts (the robot moves away, turns away...). Every act
-# that turns the robot ends what it faced: a search turns towards each object it goes to,
-# a hide towards its safe place, a goto towards its zone ...
-ENDED_BY_START: dict[str, tuple[str, ...]] = {
-    "Goto": ("Near(UXO)", "Safe", "Facing(*)"),
-    "Search": ("Near(UXO)", "Safe", "Charge-placed", "Facing(*)"),
-    "Hide": ("Safe", "Facing(*)"),
-    "Turn-to": ("Facing(*)",),
-}
-# ... except what stays true through the act, ``{zone}`` being the act's zone: a goto turns
-# towards the zone's nearest point and drives straight to it, so a robot facing that zone
-# when it sets off faces it all the way.
-KEPT_BY_START: dict[str, tuple[str, ...]] = {
-    "Goto": ("Facing({zone})",),
-}
 
 Log = Callable[[dict[str, Any]], None]
 
@@ -592,24 +586,6 @@ class RobotBody:
 
 
 Body = RobotBody
-
-StartPlan = tuple[str, list[str], list[Term], tuple[str, ...], str]
-"""How an act is started: its functor, the names of its arguments, the beliefs kept and
-those ended by its start (:data:`KEPT_BY_START`, :data:`ENDED_BY_START`), its act in the
-world."""
-
-
-def _start_plan(act: Term) -> StartPlan:
-    """How ``act`` is started (the same each time: the act's term says it all)."""
-    f = act_name(act)
-    args = [_name(a) for a in act.args] if isinstance(act, App) else []
-    return f, args, _kept(f, args), ENDED_BY_START.get(f, ()), WORLD_ACT.get(f, f)
-
-
-def _kept(f: str, args: list[str]) -> list[Term]:
-    """The beliefs the start of the act ``f`` on ``args`` keeps (:data:`KEPT_BY_START`)."""
-    return [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
-"""The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
 
 
 def _angle(d: float) -> float:

@@ -14,9 +14,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from sneps.snepslog import parse_term
-from sneps.terms import App, Constant, Term, app, num, substitute, sym, var
+from sneps.terms import App, Constant, Term, act_name, app, num, substitute, sym, var
 
-__all__ = ["PERCEPTS", "Percept"]
+__all__ = ["ENDED_BY_START", "KEPT_BY_START", "PERCEPTS", "WORLD_ACT", "Percept", "StartPlan"]
 
 
 @dataclass(frozen=True)
@@ -147,3 +147,42 @@ def _term(pattern: str, fill: Mapping[str, object]) -> Term:
             for k in slots if isinstance(v := fill.get(k), (str, int, float))
         })
     return found
+
+
+# Beliefs an act ends when it starts (the robot moves away, turns away...). Every act
+# that turns the robot ends what it faced: a search turns towards each object it goes to,
+# a hide towards its safe place, a goto towards its zone ...
+ENDED_BY_START: dict[str, tuple[str, ...]] = {
+    "Goto": ("Near(UXO)", "Safe", "Facing(*)"),
+    "Search": ("Near(UXO)", "Safe", "Charge-placed", "Facing(*)"),
+    "Hide": ("Safe", "Facing(*)"),
+    "Turn-to": ("Facing(*)",),
+}
+# ... except what stays true through the act, ``{zone}`` being the act's zone: a goto turns
+# towards the zone's nearest point and drives straight to it, so a robot facing that zone
+# when it sets off faces it all the way.
+KEPT_BY_START: dict[str, tuple[str, ...]] = {
+    "Goto": ("Facing({zone})",),
+}
+
+# Acts of the body that are another act of the world: putting a UXO down where the robot
+# is (as a disabled robot does) is the world's drop outside a drop-off zone.
+WORLD_ACT = {"Put-down": "Drop"}
+
+StartPlan = tuple[str, list[str], list[Term], tuple[str, ...], str]
+"""How an act is started: its functor, the names of its arguments, the beliefs kept and
+those ended by its start (:data:`KEPT_BY_START`, :data:`ENDED_BY_START`), its act in the
+world."""
+
+
+def _start_plan(act: Term) -> StartPlan:
+    """How ``act`` is started (the same each time: the act's term says it all)."""
+    f = act_name(act)
+    args = [_name(a) for a in act.args] if isinstance(act, App) else []
+    return f, args, _kept(f, args), ENDED_BY_START.get(f, ()), WORLD_ACT.get(f, f)
+
+
+def _kept(f: str, args: list[str]) -> list[Term]:
+    """The beliefs the start of the act ``f`` on ``args`` keeps (:data:`KEPT_BY_START`)."""
+    return [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
+"""The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""

@@ -119,9 +119,7 @@ class World:
         self._motion: Motion | None = None
         self._turn: Turn | None = None
         self._loco: Ctx | None = None
-        self._zones_of: tuple[Point, tuple[Zone, ...]] = (
-            (math.nan, math.nan), ()  # (NaN is equal to nothing: the first point is looked at)
-        )
+        self._zones_of: tuple[Point, tuple[Zone, ...]] = ((math.nan, math.nan), ())  # NaN: none
         # faults
         self._faults = FaultSchedule(scenario.faults, env, self._fire)
         if self._battery.low_sensed:
@@ -248,21 +246,14 @@ class World:
         return list(self._zones_containing(q))
 
     def _zones_containing(self, p: Point) -> tuple[Zone, ...]:
-        """The zones containing ``p``, in the map's order.
-
-        Those of the last point asked are kept: the robot asks at each act's start and end,
-        mostly where it stood for the one before.
-        """
+        """The zones containing ``p``, in the map's order (those of the last point are kept)."""
         if p != self._zones_of[0]:
             self._zones_of = (p, tuple(z for z in self.zones if z.contains(p)))
         return self._zones_of[1]
 
     @property
     def watches_acts(self) -> bool:
-        """Do faults of the scenario wait for an act to start or end (``on``)?
-
-        Only then need the body tell the world of its acts (:meth:`notify_act`).
-        """
+        """Does a fault wait for an act's start or end (``on``)? Else :meth:`notify_act` idles."""
         return self._faults.watches_acts
 
     def near_object(self, kind: str | None = None) -> WorldObject | None:
