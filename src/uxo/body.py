@@ -16,19 +16,33 @@ agent does about a percept is in its knowledge base.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import simpy
 
 from sneps.acting.executive import Executive
-from sneps.terms import App, Term, act_name, app, neg, sym
-from uxo.percepts import PERCEPTS, Percept, _any_pattern, _fits, _name, _term
+from sneps.simbody import ends_alone, park
+from sneps.terms import Term, act_name, app, neg, sym
+from uxo.percepts import (
+    ENDED_BY_START,
+    KEPT_BY_START,
+    PERCEPTS,
+    Percept,
+    StartPlan,
+    _any_pattern,
+    _fits,
+    _kept,
+    _start_plan,
+    _term,
+    _wildcard,
+)
 from uxo.world import ActFailed, Outcome, World
 from uxo.world.faults import ActPhase
 from uxo.world.geometry import distance, heading_to
 
-__all__ = ["MODALITIES", "PERCEPTS", "Body", "Percept", "RobotBody"]
+__all__ = ["ENDED_BY_START", "KEPT_BY_START", "MODALITIES", "PERCEPTS", "Body", "Percept",
+           "RobotBody"]
 
 MODALITIES: dict[str, str] = {
     "Goto": "locomotion",
@@ -48,9 +62,6 @@ MODALITIES: dict[str, str] = {
 
 
 
-# Acts of the body that are another act of the world: putting a UXO down where the robot
-# is (as a disabled robot does) is the world's drop outside a drop-off zone.
-WORLD_ACT = {"Put-down": "Drop"}
 
 # How long after sensing "battery low" the body reads the battery again; a reading that the
 # battery is in fact above its low mark corrects the first one (a false battery-low), unless
@@ -74,22 +85,6 @@ DRAWN_TOL = 0.01
 # happens, and not one moment more.
 EVENT_LASTS = 1e-6
 
-# Beliefs an act ends when it starts (the robot moves away, turns away...). Every act
-# that turns the robot ends what it faced: a search turns towards each object it goes to,
-# a hide towards its safe place, a goto towards its zone ...
-ENDED_BY_START: dict[str, tuple[str, ...]] = {
-    "Goto": ("Near(UXO)", "Safe", "Facing(*)"),
-    "Search": ("Near(UXO)", "Safe", "Charge-placed", "Facing(*)"),
-    "Hide": ("Safe", "Facing(*)"),
-    "Turn-to": ("Facing(*)",),
-}
-# ... except what stays true through the act, ``{zone}`` being the act's zone: a goto turns
-# towards the zone's nearest point and drives straight to it, so a robot facing that zone
-# when it sets off faces it all the way.
-KEPT_BY_START: dict[str, tuple[str, ...]] = {
-    "Goto": ("Facing({zone})",),
-}
-
 Log = Callable[[dict[str, Any]], None]
 
 
@@ -108,6 +103,8 @@ class RobotBody:
         self._procs: dict[Term, Any] = {}
         self._started_at: dict[Term, float] = {}
         self._delivery_pending = False
+        self._delivery_event: simpy.Event | None = None  # the delivery of this instant's percepts
+        self._parked = env.event()  # never triggered: what processes over for the body wait on
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -129,6 +126,10 @@ class RobotBody:
         self._uxos_found: set[int] = set()
         self._uxos_disposed = 0
         self._holding_kind: str | None = None
+        # How each act the executive has started is started (see _start_plan), and whether
+        # the world's faults wait for acts to start or end (it is told of them only then).
+        self._plans: dict[Term, StartPlan] = {}
+        self._acts_watched = world.watches_acts
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
         """Serve ``executive``.
@@ -206,6 +207,8 @@ class RobotBody:
         """
         w = self.world
         here = w.robot.at
+        if not w.armed and not self._endangered:
+            return  # nothing armed, nothing was endangered: nothing to sense
         now = [app("Endangered", sym(name)) for name in sorted(
             z.name for z in w.zones if w.endangered(z.nearest(here)))] if w.armed else []
         # A search goes to the next object it finds (it finds it before it moves): it is
@@ -255,24 +258,63 @@ class RobotBody:
 
     def start(self, act: Term) -> None:
         """Start the world process of ``act``."""
-        f = act_name(act)
-        args = [_name(a) for a in act.args] if isinstance(act, App) else []
+        plan = self._plans.get(act)
+        if plan is None:
+            plan = self._plans[act] = _start_plan(act)
+        f, args, kept, ended, world_act = plan
         if f == "Search" and not args:
             args = self._search_field()
-        kept = [_term(k, {"zone": args[0]}) for k in KEPT_BY_START.get(f, ()) if args]
-        self._retract_patterns(ENDED_BY_START.get(f, ()), kept)
+            kept = _kept(f, args)
+        self._retract_patterns(ended, kept)
         if f in CHARGING:
             self._charged_since_low = True
-        self.world.notify_act(ActPhase.START, str(act))
+        if self._acts_watched:
+            self.world.notify_act(ActPhase.START, str(act))
         try:
-            gen = self.world.act(WORLD_ACT.get(f, f), *args)
+            gen = self.world.act(world_act, *args)
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
-        proc = self.env.process(gen)
+        proc = self.env.process(self._run(act, gen))
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act))
+
+    def _run(self, act: Term, gen: Any) -> Any:
+        """The process of ``act``: the world's act, whose end is reported as it comes.
+
+        When nothing else is to happen in the instant the act ends, its end is reported
+        there and then (what the process's end event would have done next, one SimPy step
+        saved, and the percepts' own delivery with it), and the process is left waiting
+        for nothing: it is over for the body. Otherwise the process ends, and its end event
+        reports the act's end in its turn (:meth:`_finished`).
+        """
+        try:
+            value = yield from gen
+        except Exception as err:
+            if not self._ends_alone():
+                raise
+            self._report_end(act, False, err)
+        else:
+            if not self._ends_alone():
+                return value
+            self._report_end(act, True, value)
+        yield park(self._parked)  # never triggered: the body has let go of this process
+
+    def _ends_alone(self) -> bool:
+        """Is nothing but this instant's percept delivery left to happen in this instant?
+
+        Then the act's end event would be the next event: reporting the end now is the same.
+        The delivery is taken out of SimPy's queue (:func:`sneps.simbody.ends_alone`): with
+        the act's process over, it would have done nothing (the percepts go with the end, see
+        :meth:`_deliver_instant`).
+        """
+        if not ends_alone(self.env, self._delivery_event):
+            return False
+        if self._delivery_event is not None:
+            self._delivery_pending = False
+            self._delivery_event = None
+        return True
 
     def _search_field(self) -> list[str]:
         """Where a ``Search`` searches: the field the agent came to search, if the robot is in it.
@@ -297,7 +339,7 @@ class RobotBody:
         if proc is None or not proc.is_alive:
             return
         if self._started_at.get(act) == self.env.now:
-            self.env.process(self._interrupt_soon(proc))
+            self.env.process(self._interrupt_soon(act, proc))
         else:
             proc.interrupt("stop")
 
@@ -315,7 +357,7 @@ class RobotBody:
         spec = PERCEPTS.get(key)
         if spec is None:
             return
-        fill = {k: v for k, v in data.items() if isinstance(v, (str, int, float))}
+        fill = data  # the slots take its strings and numbers (see percepts._term)
         beliefs = [_term(b, fill) for b in spec.believe]
         retractions = [r for pat in spec.retract for r in self._matching(pat, fill)]
         # The percepts of one instant are delivered together, as if one after the other: a
@@ -327,7 +369,8 @@ class RobotBody:
         self._battery_reading(kind)
         self._count_uxos(kind, data)
         pending, unpending = self._pending
-        cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)]
+        cancelled = [b for b in pending if any(_fits(b, pat, fill) for pat in spec.retract)
+                     ] if pending and spec.retract else []
         if cancelled:
             pending[:] = [b for b in pending if b not in cancelled]
         for b in beliefs:
@@ -441,12 +484,13 @@ class RobotBody:
         if self._delivery_pending:
             return
         self._delivery_pending = True
-        ev = self.env.timeout(0)
+        ev = self._delivery_event = self.env.timeout(0)
         ev.callbacks.append(lambda _: self._deliver_instant())
 
     def _deliver_instant(self) -> None:
         """Deliver the percepts of this instant, together, and let the executive decide."""
         self._delivery_pending = False
+        self._delivery_event = None
         # An act whose process has just finished reports its end later in this same
         # instant (its end event is already scheduled): it delivers these percepts with the
         # end and settles then, so that the situation settles as one.
@@ -475,24 +519,37 @@ class RobotBody:
     # ------------------------------------------------------------------ act ends
 
     def _finished(self, act: Term, event: Any) -> None:
+        """The end event of ``act``'s process: its end is reported (unless it was already)."""
+        ours: Any = self._procs.get(act)
+        if ours is not event:
+            return  # reported as the act ended (see _run)
+        if not event.ok:
+            event.defused = True
+        self._report_end(act, event.ok, event.value)
+
+    def _report_end(self, act: Term, ok: bool, value: Any) -> None:
+        """``act`` is over: what the body senses after every act, then its end to the executive.
+
+        ``ok`` and ``value`` as the process's: its outcome, or the exception it raised.
+        """
         self._procs.pop(act, None)
         self._started_at.pop(act, None)
         self._sense_nearest()
         self._sense_danger()
         ex = self.executive
         assert ex is not None
-        if not event.ok:
-            event.defused = True
-            err = event.value
-            reason = err.reason if isinstance(err, ActFailed) else str(err)
-            self.world.notify_act(ActPhase.END, str(act))
+        if not ok:
+            reason = value.reason if isinstance(value, ActFailed) else str(value)
+            if self._acts_watched:
+                self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "fail", reason)
-        elif event.value is Outcome.STOPPED:
+        elif value is Outcome.STOPPED:
             self._deliver(settle=False)
             ex.ended(act, "stop")
         else:
-            self.world.notify_act(ActPhase.END, str(act))
+            if self._acts_watched:
+                self.world.notify_act(ActPhase.END, str(act))
             self._deliver(settle=False)
             ex.ended(act, "end")
         self._end_events()
@@ -502,25 +559,23 @@ class RobotBody:
         assert self.executive is not None
         self.executive.ended(act, "fail", reason)
 
-    def _interrupt_soon(self, proc: Any) -> Any:
+    def _interrupt_soon(self, act: Term, proc: Any) -> Any:
         yield self.env.timeout(0)
-        if proc.is_alive:
+        ours: Any = self._procs.get(act)
+        if proc.is_alive and ours is proc:  # not over, even for the body
             proc.interrupt("stop")
 
     # ------------------------------------------------------------------ helpers
 
-    def _matching(
-        self, pattern: str, fill: dict[str, str | int | float] | None = None
-    ) -> list[Term]:
+    def _matching(self, pattern: str, fill: Mapping[str, object] | None = None) -> list[Term]:
         """The believed hypotheses a retraction pattern names (``*`` for any argument)."""
         assert self.executive is not None
         kb = self.executive.kb
-        if "*" not in pattern:
+        wild = _wildcard(pattern)
+        if wild is None:
             t = _term(pattern, fill or {})
             return [t] if kb.is_hypothesis(t) else []
-        functor = pattern.split("(", 1)[0]
-        found = [p for p in kb.candidates(_any_pattern(functor, pattern.count(",") + 1))
-                 if kb.is_hypothesis(p)]
+        found = [p for p in kb.candidates(_any_pattern(*wild)) if kb.is_hypothesis(p)]
         return sorted(found, key=str) if len(found) > 1 else found
 
     def _retract_patterns(self, patterns: tuple[str, ...], kept: list[Term] | None = None) -> None:
@@ -531,7 +586,6 @@ class RobotBody:
 
 
 Body = RobotBody
-"""The old name of :class:`RobotBody` (``sneps.acting`` calls its protocol ``Body``)."""
 
 
 def _angle(d: float) -> float:

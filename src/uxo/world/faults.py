@@ -52,11 +52,18 @@ class FaultSchedule:
             if f.at is not None:
                 self.fire_later(f.at - env.now, f)
 
+    @property
+    def watches_acts(self) -> bool:
+        """Does a fault wait for an act to start or end (an ``on``)?"""
+        return bool(self._on)
+
     def notify(self, phase: str, act_term: str) -> None:
         """An act started or ended: the faults ``on`` its nth such phase fire.
 
         Now, or ``after`` seconds; other phases are ignored.
         """
+        if not self._on:
+            return  # no fault waits for an act (the body tells of every start and end)
         try:
             p = ActPhase(phase.strip().lower())
         except ValueError:
