@@ -376,6 +376,10 @@ class Reasoner(Introduction):
         if self._new is not None:
             self._new.append(p)
 
+    def forget_rule(self, p: Term) -> None:
+        """Use the believed rule ``p`` no more in inference; it stays believed (a schema)."""
+        self._disbelieved(p)
+
     def _disbelieved(self, p: Term) -> None:
         for tally in self._tallied.get(p, ()):
             tally.disbelieved(p)

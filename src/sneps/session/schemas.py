@@ -174,7 +174,7 @@ class Schemas:
         if schema is not None:
             # Not a rule of its own: the reasoner would read its variables as function
             # symbols of those names (its instances are the rules).
-            self._s.reasoner._disbelieved(p)
+            self._s.reasoner.forget_rule(p)
             self._instantiate(schema, None)
         elif self.schemas:
             self.noticed(p)
