@@ -38,6 +38,7 @@ from .matching import (
 from .replay import Situation, Watch, watched_matches
 from .rules import Rule, compile_rule, conjunction_of
 from .shapes import Shape, Template
+from .whole import whole_step
 from .terms import (
     App,
     Entail,
@@ -103,6 +104,8 @@ class Reasoner(Introduction):
     backward inference, ``untell`` withdraws. Contradictions are reported through
     ``on_warning`` and never raised.
     """
+
+    whole_step = True  # a question of one activation in one step (sneps.whole); False: off
 
     def __init__(self, kb: KnowledgeBase | None = None, on_warning: Warn | None = None) -> None:
         self.kb = kb if kb is not None else KnowledgeBase()
@@ -439,6 +442,9 @@ class Reasoner(Introduction):
         for sit in reversed(self._situations.get(goal, ())):
             if watched_matches(kb, sit, self._rules_version) and self._replay(sit):
                 return sit.relevant
+        asked = goal in self._asked or goal in self._answers  # (before activation notes it)
+        if not asked and self.whole_step and (found := whole_step(self, goal)) is not None:
+            return found  # (sneps.whole: one activation of a one-antecedent rule, one step)
         outer = (self._agenda, self._forward, self._query)
         q = Query(self)
         self._agenda = deque()
@@ -450,7 +456,6 @@ class Reasoner(Introduction):
         collecting = gc.isenabled()
         gc.disable()
         watch: Watch | None = None
-        asked = goal in self._asked or goal in self._answers  # (before activation notes it)
         try:
             relevant, again = self._activate(q, goal)
             rules_version = self._rules_version

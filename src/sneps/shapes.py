@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from operator import itemgetter
 from typing import TYPE_CHECKING, NamedTuple
 
-from .kb import ChangeKey, Key, dependency_key
+from .kb import ChangeKey, Key, dependency_key, literal_key
 from .rules import Rule
 from .terms import _TABLE, App, Constant, Not, Term, TermSet, Variable, app, neg, var
 from .walks import instantiator, rebuild, variables
@@ -41,7 +41,9 @@ class _Sideways:
     seed: Term
     later: tuple[Term, ...]
 
-__all__ = ["Shape", "Template", "compile_template", "instantiate", "relevant", "shape_of"]
+__all__ = [
+    "Shape", "Template", "compile_template", "instantiate", "made", "relevant", "shape_of",
+]
 
 Shape = tuple[object, ...]
 """A question with its constants open: nested tuples, a constant replaced by its number."""
@@ -127,6 +129,9 @@ class Template(NamedTuple):
     # and the predicates whose key names the constant in first place (its number); None
     # when a goal's key cannot be told so (a set in first place)
     relevant: tuple[frozenset[ChangeKey], tuple[tuple[int, tuple[str, str]], ...]] | None
+    # one activation of a one-antecedent rule, nothing else to evaluate, and no conclusion
+    # that triggers it: what :mod:`sneps.whole` does in one step
+    whole: bool = False
 
 
 def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
@@ -257,7 +262,25 @@ def compile_template(
         tuple((r, bound(b), None if a is None else number(a)) for r, b, a in pending),
         tuple((number(seed), get(later)) for seed, later in sideways),
         _relevant(q, holes, {p: i for i, p in enumerate(_PARAMS[: len(values)])}),
+        _whole(q),
     )
+
+
+def _whole(q: Query) -> bool:
+    """Is the activation ``q`` one a single step evaluates (:attr:`Template.whole`)?"""
+    if len(q.activations) != 1 or len(q.pending) != 1 or q.fresh or q.sideways or q.waiting:
+        return False
+    rule, binding, ant = q.pending[0]
+    if ant is None or not rule.one or len(binding) >= len(rule.vars):
+        return False  # (all bound: it may wait for its antecedent, the general path decides)
+    if len(q.activations[rule]) != 1:
+        return False
+    triggers = {literal_key(t) for t in rule.triggers}
+    for c in rule.cqs:  # (a literal not triggering it: its agenda item does nothing)
+        atom = c.arg if type(c) is Not else c
+        if type(atom) is not App or literal_key(c) in triggers:
+            return False
+    return True
 
 
 def _relevant(
@@ -291,8 +314,8 @@ def relevant(t: Template, values: tuple[Term, ...]) -> frozenset[ChangeKey] | No
     return fixed.union([(*pred, values[i].name) for i, pred in named])  # type: ignore[attr-defined]
 
 
-def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
-    """Fill ``q`` in with what activating the question of constants ``values`` does."""
+def made(t: Template, values: tuple[Term, ...]) -> list[Term]:
+    """The terms of ``t`` for the constants ``values``, by number."""
     made: list[Term] = [*values, *t.fixed]
     fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
     table = _TABLE
@@ -306,6 +329,20 @@ def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
         else:
             assert fill is not None
             made.append(x(fill))  # type: ignore[operator]
+    return made
+
+
+def instantiate(t: Template, q: Query, values: tuple[Term, ...], terms: list[Term] | None = None,
+                ) -> None:
+    """Fill ``q`` in with what activating the question of constants ``values`` does.
+
+    (``terms``: what :func:`made` gives for them, when made already.)
+    """
+    made_ = made(t, values) if terms is None else terms
+    _fill(t, q, made_)
+
+
+def _fill(t: Template, q: Query, made: list[Term]) -> None:
     q.goals = set(t.goals(made))
     q.goals_by_key = {k: list(get(made)) for k, get in t.goals_by_key}
     for rule, acts in t.activations:
