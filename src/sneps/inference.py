@@ -38,7 +38,6 @@ from .matching import (
 from .replay import Situation, Watch, watched_matches
 from .rules import Rule, compile_rule, conjunction_of
 from .shapes import Shape, Template
-from .whole import whole_step
 from .terms import (
     App,
     Entail,
@@ -51,6 +50,7 @@ from .terms import (
     neg,
     variables,
 )
+from .whole import whole_step
 
 __all__ = [
     "MAX_DEPTH",

@@ -21,7 +21,7 @@ import gc
 from collections import deque
 from typing import TYPE_CHECKING
 
-from .backward import Query
+from .backward import Query, relevant_keys
 from .kb import ChangeKey, literal_key
 from .matching import canonical
 from .rules import Rule
@@ -66,19 +66,11 @@ def whole_step(r: Reasoner, goal: Term) -> frozenset[ChangeKey] | None:
     having done the same. ``goal`` was not asked before (no watch, no replay).
     """
     key = canonical(goal)
-    if key in r._activations or key in r._asked:
+    found = _template(r, key)
+    if found is None:
         return None
-    opened = shape_of(key)
-    if opened is None:
-        return None
-    shape, values = opened
-    known = r._shapes.get(shape)
+    t, values = found
     version = r._rules_version
-    if known is None or known[0] != version:
-        return None
-    t = known[1]
-    if t is None or not t.whole or not t.consts.isdisjoint(values):
-        return None
     asked = r._asked  # (what Reasoner._again does for the activation: met once now)
     if len(asked) >= _MAX_ASKED:
         asked.clear()
@@ -115,11 +107,26 @@ def whole_step(r: Reasoner, goal: Term) -> frozenset[ChangeKey] | None:
         if collecting:
             gc.enable()
     if r._rules_version != version or q.grew or keys is None:
-        from .backward import relevant_keys
-
         q.fill()
         return relevant_keys(q)
     return keys
+
+
+def _template(r: Reasoner, key: Term) -> tuple[Template, tuple[Term, ...]] | None:
+    """The template of one step for the canonical question ``key``, and its constants."""
+    if key in r._activations or key in r._asked:
+        return None  # (the general path would remember its activation)
+    opened = shape_of(key)
+    if opened is None:
+        return None
+    shape, values = opened
+    known = r._shapes.get(shape)
+    if known is None or known[0] != r._rules_version:
+        return None
+    t = known[1]
+    if t is None or not t.whole or not t.consts.isdisjoint(values):
+        return None
+    return t, values
 
 
 def _inert(r: Reasoner, rule: Rule, agenda: deque[Term | Rule]) -> bool:

@@ -1,0 +1,171 @@
+"""The whole question in one step (issue 17, :mod:`sneps.whole`): the same as without it.
+
+A question whose template is one activation of a one-antecedent rule is answered in one
+step; every observable (answers, supports, wonders, beliefs announced in order) is what
+the general path gives, which ``Reasoner.whole_step = False`` keeps to.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sneps.chaining import Chaining
+from sneps.inference import Reasoner
+from sneps.snepslog import parse, parse_term
+from sneps.terms import Term
+
+RULES = [
+    "all(x, y)(WhP(x, y) => WhQ(whf(x), whf(y))).",  # (one activation: the step)
+    "all(x, y)(WhP(x, y) => WhP(y, x)).",  # (it triggers itself)
+    "all(x, y)(WhR(x, y) => WhQ(whf(x), whg(y))).",  # (a second rule concluding WhQ)
+    "all(x, y)({WhP(x, y), WhR(y, x)} &=> WhS(x, y)).",  # (two antecedents)
+    "all(x, y)(WhR(x, y) => WhT(x, y)).",
+    "all(x)(WhT(x, wha0) => WhP(x, wha1)).",  # (a chain: WhT's question reaches WhP)
+    "all(x, y)(WhS(x, y) => ~WhT(y, x)).",
+]
+ATOMS = [f"wha{i}" for i in range(8)]
+
+
+def _run(
+    whole: bool, rules: list[int], facts: list[tuple[str, int, int]],
+    asks: list[tuple[int, int]], untell: int | None, react: bool = False,
+) -> list[object]:
+    r = Reasoner()
+    r.whole_step = whole
+    seen: list[object] = []
+    r.on_wonder(lambda g: seen.append(("wonder", str(g))))
+    r.kb.on_believe(lambda p: seen.append(("believed", str(p))))
+    def reacting(p: Term) -> None:  # (a listener believing what the rule is triggered by)
+        text = str(p)
+        if react and text.startswith("WhQ(whf("):
+            late = parse_term(f"WhP({text[8:text.index(')')]}, wha7)")
+            if not r.kb.believes(late):
+                r.tell(late)
+
+    r.kb.on_believe(reacting)
+    told: list[Term] = []
+    for i in sorted(set(rules)):
+        (c,) = parse(RULES[i])
+        assert c.term is not None
+        r.tell(c.term)
+    for pred, a, b in facts:
+        t = parse_term(f"{pred}({ATOMS[a]}, {ATOMS[b]})")
+        told.append(t)
+        r.tell(t)
+    questions = ["WhQ(whf({a}), ?z)", "WhP({a}, ?z)", "WhT({a}, ?z)", "WhS({a}, ?z)"]
+    for n, (which, a) in enumerate(asks):
+        if untell is not None and n == len(asks) // 2 and told:
+            seen.append(("untold", [str(t) for t in r.untell(told[untell % len(told)])]))
+        q = parse_term(questions[which].format(a=ATOMS[a]))
+        answers = r.ask(q)
+        seen.append(("answers", [str(t) for t in answers]))
+        for p in answers:
+            js = r.kb.derived.get(p, ())
+            why = sorted((str(j.rule), [str(x) for x in j.premises]) for j in js)
+            sets = [(tag, sorted(map(str, hs))) for tag, hs in r.kb.origin_sets(p)]
+            seen.append(("support", str(p), why, sets))
+    return seen
+
+
+@settings(max_examples=60)
+@given(
+    rules=st.lists(st.sampled_from([0, 0, 0, 0, 0, 0, *range(1, len(RULES))]), min_size=1,
+                   max_size=3),
+    facts=st.lists(
+        st.tuples(st.sampled_from(["WhP", "WhR"]), st.integers(0, 7), st.integers(0, 7)),
+        max_size=16,
+    ),
+    asks=st.lists(
+        st.tuples(st.sampled_from([0, 0, 0, 1, 2, 3]), st.integers(0, 7)), min_size=1,
+        max_size=14,
+    ),
+    untell=st.none() | st.integers(0, 9),
+    react=st.booleans(),
+)
+def test_questions_answered_in_one_step_observe_what_the_general_path_does(
+    rules: list[int], facts: list[tuple[str, int, int]], asks: list[tuple[int, int]],
+    untell: int | None, react: bool,
+) -> None:
+    assert _run(True, rules, facts, asks, untell, react) == _run(
+        False, rules, facts, asks, untell, react
+    )
+
+
+def _counting(n: int) -> tuple[Reasoner, list[Term]]:
+    r = Reasoner()
+    (c,) = parse("all(x, y)(WhSucc(x, y) => WhPlan(whc(x), whc(y))).")
+    assert c.term is not None
+    r.tell(c.term)
+    ns = [parse_term(f"whn{i}") for i in range(n)]
+    for a, b in itertools.pairwise(ns):
+        r.tell(parse_term(f"WhSucc({a}, {b})"))
+    return r, ns
+
+
+@pytest.mark.parametrize("whole", [True, False])
+def test_a_new_numbers_question_of_a_known_shape_drains_no_agenda_unless_turned_off(
+    whole: bool, monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    r, ns = _counting(8)
+    r.whole_step = whole
+    drained: list[object] = []
+    original = Chaining._drain_agenda
+
+    def counted(self: Chaining, q: object) -> None:
+        drained.append(q)
+        original(self, q)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(Chaining, "_drain_agenda", counted)
+    for i in range(6):
+        assert [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))] == [
+            f"WhPlan(whc({ns[i]}), whc({ns[i + 1]}))"
+        ]
+    # the first two make the shape's template; the others take the one step
+    assert len(drained) == (2 if whole else 6)
+
+
+def test_a_rule_told_by_a_wonder_listener_is_activated_as_in_the_general_path() -> None:
+    def run(whole: bool) -> list[str]:
+        r, ns = _counting(6)
+        r.whole_step = whole
+        extra = parse("all(x, y)(WhSucc(y, x) => WhPlan(whc(x), whback(y))).")[0].term
+        assert extra is not None
+
+        def tell_rule(g: Term) -> None:
+            if str(g).startswith("WhSucc(whn3") and extra not in r.kb.hypotheses:
+                r.tell(extra)
+
+        r.on_wonder(tell_rule)
+        out: list[str] = []
+        for i in range(5):
+            out += [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))]
+        return out
+
+    got = run(True)
+    assert got == run(False)
+    assert "WhPlan(whc(whn3), whback(whn2))" in got
+
+
+def test_a_belief_a_listener_adds_while_deriving_is_drained_as_in_the_general_path() -> None:
+    def run(whole: bool) -> list[str]:
+        r, ns = _counting(6)
+        r.whole_step = whole
+
+        def more(p: Term) -> None:  # (what the rule is triggered by, told as it concludes)
+            late = parse_term("WhSucc(whn3, whextra)")
+            if str(p).startswith("WhPlan(whc(whn3)") and not r.kb.believes(late):
+                r.tell(late)
+
+        r.kb.on_believe(more)
+        out: list[str] = []
+        for i in range(5):
+            out += [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))]
+        return out
+
+    got = run(True)
+    assert got == run(False)
+    assert "WhPlan(whc(whn3), whc(whextra))" in got
