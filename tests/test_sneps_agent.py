@@ -372,3 +372,35 @@ def test_an_event_percept_is_believed_for_its_instant_and_withdrawn_just_after()
     (t1, believed, _), (t2, _, withdrawn) = ex.percepts
     assert (t1, believed) == (1.0, ["Ring"])
     assert withdrawn == ["Ring"] and 1.0 < t2 < 1.001
+
+
+def test_an_agent_with_no_log_and_no_transcript_builds_no_record_of_what_it_says(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.english import Lexicon
+
+    built: list[dict[str, Any]] = []
+    monkeypatch.setattr(Agent, "record", lambda self, r: built.append(r))
+    agent = Agent([("lamp.snepslog", LAMP_KB)], Lexicon.loads(LAMP_LEXICON),
+                  LampBody(simpy.Environment()))
+    assert agent.run(["Light the kitchen."]) == "done"
+    assert not [r for r in built if r["type"] in ("say", "world", "warning")]
+
+
+def test_a_transcript_given_to_an_agent_in_the_middle_of_its_run_hears_the_rest() -> None:
+    from sneps.english import Lexicon
+
+    agent = Agent([("lamp.snepslog", LAMP_KB)], Lexicon.loads(LAMP_LEXICON),
+                  LampBody(simpy.Environment()))
+    agent.tell("Light the kitchen.")
+    agent.advance(4.0)
+    out = io.StringIO()
+    agent.line = transcript(out)
+    agent.run_until_quiet()
+    assert out.getvalue().splitlines() == [
+        "I walked to the kitchen.",
+        "I am in the kitchen.",
+        "I am switching on the light in the kitchen.",
+        "I switched on the light in the kitchen.",
+        "The light in the kitchen is on.",
+    ]

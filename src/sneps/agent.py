@@ -64,7 +64,7 @@ from .knowledge import (
     tell_commands,
 )
 from .recording import Recording
-from .records import JsonLines, Line, Sink, transcript, voiced
+from .records import JsonLines, Line, Sink, silent, transcript, voiced
 from .snepslog import parse, parse_term
 from .tasks import MAX_TIME, Task, timed
 from .terms import App, Term, app, sym
@@ -129,7 +129,7 @@ class Agent(Recording):
         limit: float = MAX_TIME,
         timed: Callable[[str], tuple[float | None, str]] = timed,
     ) -> None:
-        self.line: Line = line if line is not None else (lambda kind, text: None)
+        self.line: Line = line if line is not None else silent
         if events is None:
             self.sink: Sink | None = None
         elif callable(events):

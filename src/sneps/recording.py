@@ -17,7 +17,7 @@ from .acting.executive import Executive
 from .english import Lexicon, Reporter
 from .english.troubles import say_trouble
 from .inference import Reasoner
-from .records import Line, Sink
+from .records import Line, Sink, silent
 from .terms import Term, is_rule
 
 __all__ = ["Recording"]
@@ -53,10 +53,12 @@ class Recording:
         In the transcript, after what the agent had yet to say, and in the log (``world``).
         """
         reporter = getattr(self, "reporter", None)  # the world may speak while we set up
-        if reporter is not None:
+        if reporter is not None and reporter._pending:  # (what flush would say: none, often)
             reporter.flush()
-        self.record({"type": "world", "text": text})
-        self.line("world", text)
+        if self.sink is not None:
+            self.record({"type": "world", "text": text})
+        if self.line is not silent:
+            self.line("world", text)
 
     def _body_record(self, r: dict[str, Any]) -> None:
         """A record of the body: a line in the world's voice goes to the transcript too."""
@@ -66,12 +68,16 @@ class Recording:
             self.record(r)
 
     def _say(self, text: str) -> None:
-        self.record({"type": "say", "text": text})
-        self.line("agent", text)
+        if self.sink is not None:
+            self.record({"type": "say", "text": text})
+        if self.line is not silent:
+            self.line("agent", text)
 
     def _warning(self, message: str) -> None:
-        self.record({"type": "warning", "message": message})
-        self.line("warning", message)
+        if self.sink is not None:
+            self.record({"type": "warning", "message": message})
+        if self.line is not silent:
+            self.line("warning", message)
 
     def _executive_record(self, r: dict[str, Any]) -> None:
         kind = r["type"]

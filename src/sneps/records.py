@@ -12,7 +12,7 @@ import json
 from collections.abc import Callable
 from typing import IO, Any
 
-__all__ = ["JsonLines", "Line", "Sink", "transcript", "voiced"]
+__all__ = ["JsonLines", "Line", "Sink", "silent", "transcript", "voiced"]
 
 Line = Callable[[str, str], None]
 """Receives ``(kind, text)`` of the transcript: kind ``input``, ``agent``, ``world`` or
@@ -20,6 +20,13 @@ Line = Callable[[str, str], None]
 
 Sink = Callable[[dict[str, Any]], None]
 """Receives each record of the event log (a dict with ``t`` and ``type`` first)."""
+
+
+def silent(kind: str, text: str) -> None:
+    """The :data:`Line` of an agent with no transcript: it prints nothing.
+
+    An agent whose line is this one does not call it at all.
+    """
 
 
 class JsonLines:
