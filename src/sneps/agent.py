@@ -65,7 +65,9 @@ from .knowledge import (
 )
 from .recording import Recording
 from .records import JsonLines, Line, Sink, silent, transcript, voiced
+from .simstarts import Starts
 from .snepslog import parse, parse_term
+from .stepping import Stepping
 from .tasks import MAX_TIME, Task, timed
 from .terms import App, Term, app, sym
 
@@ -86,7 +88,7 @@ __all__ = [
 # ---------------------------------------------------------------------- the agent
 
 
-class Agent(Recording):
+class Agent(Recording, Stepping):
     """An agent: knowledge in a reasoner, an executive over ``body``, English in and out.
 
     ``knowledge`` are :data:`Source` s (told in order; only those for which ``checked(name)``
@@ -161,6 +163,7 @@ class Agent(Recording):
                                    trace=trace)
         for name, fn in self._attach.items():
             self.executive.attach(name, fn)
+        self._starts = s if isinstance(s := getattr(body, "starts", None), Starts) else None
         bind = getattr(body, "bind", None)
         if callable(bind):
             bind(self.executive, self._body_record)
@@ -444,51 +447,6 @@ class Agent(Recording):
 
     # ------------------------------------------------------------------ running
 
-    def quiet(self) -> bool:
-        """Nothing is left to do.
-
-        The executive is idle, the body has no percept of this instant left to deliver, and
-        the world's ``quiet`` hook agrees.
-        """
-        busy = self._busy
-        return (self.executive.idle() and not (busy is not None and busy())
-                and (self._quiet_hook is None or self._quiet_hook()))
-
-    def step(self) -> None:
-        """One event of the simulation (the reports of an instant are said once it is over)."""
-        if self.env.peek() > self.env.now:
-            self.reporter.flush()
-        self.env.step()
-        if self.on_step is not None:
-            self.on_step()
-
-    def run_until_quiet(self, limit: float | None = None) -> bool:
-        """Run the world until :meth:`quiet`.
-
-        False when the time limit (default :attr:`limit`) came first, or the world ran out
-        of events with the agent not idle.
-        """
-        if limit is None:
-            limit = self.limit
-        while not self.quiet():
-            when = self.env.peek()
-            if when == float("inf"):
-                self.reporter.flush()
-                return self.executive.idle()
-            if when > limit:
-                self.reporter.flush()
-                self._cut_at = when
-                return False
-            self.step()
-        self.reporter.flush()
-        return True
-
-    def advance(self, until: float) -> None:
-        """Run the world up to simulated time ``until`` (or until it is quiet)."""
-        while not self.quiet() and self.env.peek() <= until:
-            self.step()
-        self.reporter.flush()
-
     def run(self, commands: Iterable[str] = ()) -> str:
         """Run the commands, then :meth:`finish`; returns the run's status.
 
@@ -513,7 +471,7 @@ class Agent(Recording):
         while self.status == "done" and self._timed_left and self.env.peek() < float("inf"):
             if self._past_limit():
                 break
-            self.env.step()
+            self._step_between()
             if not self.run_until_quiet():
                 self.status = "incomplete"
         if self._due_hook is not None and self._due_hook():
@@ -523,7 +481,7 @@ class Agent(Recording):
             while self.status == "done" and self._due_hook() and self.env.peek() < float("inf"):
                 if self._past_limit():
                     break
-                self.env.step()
+                self._step_between()
                 if not self.run_until_quiet():
                     self.status = "incomplete"
             if over:

@@ -23,6 +23,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.simbody import ends_alone, park
+from sneps.simstarts import Starts
 from sneps.terms import Term, act_name, app, neg, sym
 from uxo.percepts import (
     ENDED_BY_START,
@@ -105,6 +106,7 @@ class RobotBody:
         self._delivery_pending = False
         self._delivery_event: simpy.Event | None = None  # the delivery of this instant's percepts
         self._parked = env.event()  # never triggered: what processes over for the body wait on
+        self.starts = Starts(env)  # act processes begun in an agent's step start after it
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -275,7 +277,7 @@ class RobotBody:
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
-        proc = self.env.process(self._run(act, gen))
+        proc = self.starts.process(self._run(act, gen))
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act))
