@@ -438,3 +438,48 @@ I am talking to you.
 
 def test_the_blow_up_objects_transcript_of_appendix_a_is_said_as_printed(lex: Lexicon) -> None:
     assert Heard(lex).run(BLOWUP) == paper(BLOWUP_PAPER)
+
+
+class _CountingLexicon:
+    """A lexicon that counts how often it is asked for an act's or a state's words."""
+
+    def __init__(self, lex: Lexicon) -> None:
+        self.lex = lex
+        self.asked = 0
+
+    def report(self, phase: str, act: Term) -> str | None:
+        self.asked += 1
+        return self.lex.report(phase, act)
+
+    def is_reported_state(self, p: Term) -> bool:
+        self.asked += 1
+        return self.lex.is_reported_state(p)
+
+    def describe_state(self, p: Term) -> str | None:
+        self.asked += 1
+        return self.lex.describe_state(p)
+
+
+def test_a_reporter_asks_its_lexicon_for_the_words_of_an_act_or_state_once(
+    lex: Lexicon,
+) -> None:
+    counting = _CountingLexicon(lex)
+    lines: list[str] = []
+    r = Reporter(counting, lines.append)  # type: ignore[arg-type]
+    for _ in range(3):
+        r.act("start", t("Goto(Z3)"))
+        r.believed(t("In(Z3)"))
+        r.act("end", t("Goto(Z3)"))
+    assert counting.asked == 5  # start and its failure, end, the state's two questions
+    assert lines == ["I am going to Z3.", "I went to Z3.", "I am in Z3."] * 2 + [
+        "I am going to Z3.", "I went to Z3."]
+
+
+def test_a_reporter_given_another_lexicon_says_its_words(lex: Lexicon) -> None:
+    lines: list[str] = []
+    r = Reporter(lex, lines.append)
+    r.act("start", t("Hide"))
+    r.lexicon = Lexicon.loads('[reports]\nstart = "I am starting to {gerund}"\n'
+                              '[acts.Hide]\nverb = "hide"\n')
+    r.act("start", t("Hide"))
+    assert lines == ["I am hiding.", "I am starting to hiding."]

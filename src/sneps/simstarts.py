@@ -59,9 +59,10 @@ class Starts:
     def run_due(self, go_on: Callable[[], bool]) -> bool:
         """Start the first waiting process if its ``Initialize`` would be the next event.
 
-        There must be one (:attr:`waiting`). ``go_on`` says whether the agent would step on now (it is not quiet). When it
-        would not, or another event comes first, every waiting process is put back in
-        SimPy's queue (:meth:`requeue`) and False is returned.
+        There must be one (:attr:`waiting`). ``go_on`` says whether the agent would step on
+        now (it is not quiet). When it would not, or another event comes first, every
+        waiting process is put back in SimPy's queue (:meth:`requeue`) and False is
+        returned.
         """
         env = self.env
         eid, init = self.waiting[0]

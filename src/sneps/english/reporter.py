@@ -36,6 +36,11 @@ class Reporter:
         self._pending: list[tuple[Term, str]] = []
         self._failed_by_act: set[str] = set()     # failure clauses said by act("fail")
         self._failed_by_belief: set[str] = set()  # clauses of the last flush
+        # The lexicon's words for each act in each phase and for each state, as it says them
+        # (its clauses are the same every time it is asked): kept for the lexicon they came from.
+        self._words_of: Lexicon | None = None
+        self._acts: dict[tuple[str, Term], tuple[str | None, str | None, str]] = {}
+        self._states: dict[Term, str | None] = {}
 
     @property
     def pending(self) -> tuple[Term, ...]:
@@ -44,21 +49,24 @@ class Reporter:
 
     def act(self, phase: str, act: Term) -> None:
         """Report ``act`` entering ``phase``: start, end, stop, fail or abort."""
-        clause = self.lexicon.report(phase, act)
+        if self.lexicon is not self._words_of:
+            self._forget_words()
+        words = self._acts.get((phase, act))
+        if words is None:
+            words = self._acts[(phase, act)] = self._act_words(phase, act)
+        clause, fail, said = words
         if phase == ReportPhase.START:
-            self.flush()
-            fail = self.lexicon.report(ReportPhase.FAIL, act)
+            if self._pending:
+                self.flush()
             if fail is not None:  # a new attempt: its failure may be said again
                 self._failed_by_act.discard(fail)
                 self._failed_by_belief.discard(fail)
-        if phase == ReportPhase.ABORT:
+        elif phase == ReportPhase.ABORT and fail is not None:
             # Given up as it failed (a motor that needs service): "I gave up going to Z4." says
             # it; the belief Failed(Goto(Z4)) is not said again as "I could not go to Z4."
-            fail = self.lexicon.report(ReportPhase.FAIL, act)
-            if fail is not None:
-                self._pending = [(p, c) for p, c in self._pending if c != fail]
-                if clause is not None:
-                    self._failed_by_act.add(fail)
+            self._pending = [(p, c) for p, c in self._pending if c != fail]
+            if clause is not None:
+                self._failed_by_act.add(fail)
         if clause is None:
             return
         if phase == ReportPhase.FAIL:
@@ -69,16 +77,32 @@ class Reporter:
             self._pending = [(p, c) for p, c in self._pending if c != clause]
             if len(self._pending) == before:
                 self._failed_by_act.add(clause)
-        self.say(sentence(clause))
+        self.say(said)
+
+    def _act_words(self, phase: str, act: Term) -> tuple[str | None, str | None, str]:
+        """The clause of ``act`` in ``phase``, its failure's (start, abort) and its sentence."""
+        clause = self.lexicon.report(phase, act)
+        fail = (self.lexicon.report(ReportPhase.FAIL, act)
+                if phase in (ReportPhase.START, ReportPhase.ABORT) else None)
+        return clause, fail, sentence(clause) if clause is not None else ""
+
+    def _forget_words(self) -> None:
+        self._words_of = self.lexicon
+        self._acts = {}
+        self._states = {}
 
     def believed(self, p: Term) -> None:
         """Keep the newly believed state ``p`` to be said at the next :meth:`flush`.
 
         Propositions the lexicon cannot say, or marks ``report = false``, are ignored.
         """
-        if not self.lexicon.is_reported_state(p):
-            return
-        clause = self.lexicon.describe_state(p)
+        if self.lexicon is not self._words_of:
+            self._forget_words()
+        try:
+            clause = self._states[p]
+        except KeyError:
+            clause = self._states[p] = (
+                self.lexicon.describe_state(p) if self.lexicon.is_reported_state(p) else None)
         if clause is None or any(q is p for q, _ in self._pending):
             return
         if clause in self._failed_by_act:
