@@ -404,3 +404,16 @@ def test_a_transcript_given_to_an_agent_in_the_middle_of_its_run_hears_the_rest(
         "I switched on the light in the kitchen.",
         "The light in the kitchen is on.",
     ]
+
+
+def test_an_agent_with_no_log_passes_none_of_its_executives_or_bodys_records_on(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.english import Lexicon
+
+    built: list[str] = []
+    monkeypatch.setattr(Agent, "record", lambda self, r: built.append(r["type"]))
+    agent = Agent([("lamp.snepslog", LAMP_KB)], Lexicon.loads(LAMP_LEXICON),
+                  LampBody(simpy.Environment()))
+    assert agent.run(["Light the kitchen."]) == "done"
+    assert built == ["input", "end"]

@@ -64,7 +64,7 @@ class Recording:
         """A record of the body: a line in the world's voice goes to the transcript too."""
         if r.get("type") == "world":
             self.world_line(str(r.get("text", "")))
-        else:
+        elif self.sink is not None:
             self.record(r)
 
     def _say(self, text: str) -> None:
@@ -82,7 +82,8 @@ class Recording:
     def _executive_record(self, r: dict[str, Any]) -> None:
         kind = r["type"]
         if kind == "act":
-            self.record(r)
+            if self.sink is not None:
+                self.record(r)
             term, phase = r["_term"], r["phase"]
             if phase == "start":
                 self._begun.add(term)
@@ -101,7 +102,7 @@ class Recording:
             self._trouble(r)
         elif kind == "say":
             self._say(r["text"])
-        else:
+        elif self.sink is not None:
             self.record(r)
 
     def _trouble(self, r: dict[str, Any]) -> None:

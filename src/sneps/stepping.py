@@ -49,7 +49,7 @@ class Stepping:
         step (:attr:`on_step` is called after each, as after a step).
         """
         env = self.env
-        if env.peek() > env.now:
+        if self.reporter._pending and env.peek() > env.now:  # (flush has something to say)
             self.reporter.flush()
         starts = self._starts
         if starts is None:

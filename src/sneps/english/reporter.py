@@ -18,6 +18,7 @@ whatever state the lexicon says with the same words) arrives, and the other way 
 from __future__ import annotations
 
 from collections.abc import Callable
+from operator import itemgetter
 
 from sneps.english.lexicon import Lexicon
 from sneps.english.loading import ReportPhase
@@ -103,8 +104,11 @@ class Reporter:
         except KeyError:
             clause = self._states[p] = (
                 self.lexicon.describe_state(p) if self.lexicon.is_reported_state(p) else None)
-        if clause is None or any(q is p for q, _ in self._pending):
+        if clause is None:
             return
+        for q, _ in self._pending:
+            if q is p:
+                return
         if clause in self._failed_by_act:
             self._failed_by_act.discard(clause)
             return
@@ -118,7 +122,7 @@ class Reporter:
         """Say the kept states in one sentence (nothing when there are none)."""
         if not self._pending:
             return
-        clauses = list(dict.fromkeys(c for _, c in self._pending))
+        clauses = list(dict.fromkeys(map(itemgetter(1), self._pending)))
         self._pending = []
         self._failed_by_belief = set(clauses)  # what a "fail" report right after would repeat
         self.say(sentence(join_and(clauses)))
