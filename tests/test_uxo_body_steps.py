@@ -108,3 +108,17 @@ def test_the_world_is_told_of_act_starts_and_ends_only_when_a_fault_waits_for_on
     assert not World(three_objects("Clear the field."), env).watches_acts
     faults = [Fault("motor-fault", on="start:Goto")]
     assert World(three_objects("Clear the field.", faults=faults), env).watches_acts
+
+
+def test_the_body_works_out_the_modality_of_an_act_once(monkeypatch: Any) -> None:
+    import uxo.body as body_module
+
+    asked: list[Term] = []
+    real = body_module.act_name
+    monkeypatch.setattr(body_module, "act_name", lambda t: asked.append(t) or real(t))
+    env = simpy.Environment()
+    body = RobotBody(World(three_objects(), env), env)
+    goto, search = app("Goto", sym("Z1")), sym("Search")
+    assert [body.modality_of(a) for a in (goto, search, goto, search, sym("Dance"))] == [
+        "locomotion", "locomotion", "locomotion", "locomotion", None]
+    assert asked.count(goto) == 1 and asked.count(search) == 1

@@ -131,6 +131,7 @@ class RobotBody:
         # How each act the executive has started is started (see _start_plan), and whether
         # the world's faults wait for acts to start or end (it is told of them only then).
         self._plans: dict[Term, StartPlan] = {}
+        self._modality: dict[Term, str | None] = {}  # of each act asked about
         self._acts_watched = world.watches_acts
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
@@ -249,7 +250,11 @@ class RobotBody:
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
-        return MODALITIES.get(act_name(act))
+        try:
+            return self._modality[act]
+        except KeyError:
+            found = self._modality[act] = MODALITIES.get(act_name(act))
+            return found
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
         """The arm works only while the robot stands still.
