@@ -23,6 +23,7 @@ import simpy
 
 from sneps.acting.executive import Executive
 from sneps.simbody import ends_alone, park
+from sneps.simstarts import Starts
 from sneps.terms import Term, act_name, app, neg, sym
 from uxo.percepts import (
     ENDED_BY_START,
@@ -105,6 +106,7 @@ class RobotBody:
         self._delivery_pending = False
         self._delivery_event: simpy.Event | None = None  # the delivery of this instant's percepts
         self._parked = env.event()  # never triggered: what processes over for the body wait on
+        self.starts = Starts(env)  # act processes begun in an agent's step start after it
         self._events: list[Term] = []
         self._events_ending = False
         self._pending: tuple[list[Term], list[Term]] = ([], [])
@@ -129,6 +131,7 @@ class RobotBody:
         # How each act the executive has started is started (see _start_plan), and whether
         # the world's faults wait for acts to start or end (it is told of them only then).
         self._plans: dict[Term, StartPlan] = {}
+        self._modality: dict[Term, str | None] = {}  # of each act asked about
         self._acts_watched = world.watches_acts
 
     def bind(self, executive: Executive, log: Log | None = None) -> None:
@@ -247,7 +250,11 @@ class RobotBody:
 
     def modality_of(self, act: Term) -> str | None:
         """The modality of one of the body's primitive acts, or None."""
-        return MODALITIES.get(act_name(act))
+        try:
+            return self._modality[act]
+        except KeyError:
+            found = self._modality[act] = MODALITIES.get(act_name(act))
+            return found
 
     def also_uses(self, act: Term) -> tuple[str, ...]:
         """The arm works only while the robot stands still.
@@ -275,7 +282,7 @@ class RobotBody:
         except (ValueError, TypeError, KeyError) as err:
             self.env.process(self._fail_soon(act, f"the world cannot {act}: {err}"))
             return
-        proc = self.env.process(self._run(act, gen))
+        proc = self.starts.process(self._run(act, gen))
         self._procs[act] = proc
         self._started_at[act] = self.env.now
         proc.callbacks.append(functools.partial(self._finished, act))
