@@ -44,7 +44,7 @@ class Contexts(OriginSets):
         self.current_context = DEFAULT_CONTEXT
         self._mask = 0
         self._gained = []
-        self._dormant: dict[Term, list[Justification]] = {}  # derived, not holding here
+        self._dormant: dict[Term, Justification | list[Justification]] = {}  # not holding
 
     def _clear_contexts(self) -> None:
         self.contexts = {DEFAULT_CONTEXT: self.hypotheses}

@@ -11,8 +11,7 @@ all believed. Withdrawing a hypothesis (:meth:`KnowledgeBase.unassert`) withdraw
 belief that has no other well-founded support, and nothing else: the knowledge base keeps,
 for each belief, the derived beliefs whose justifications use it, and re-examines only those
 (a justification-based truth maintenance system). Each belief's supports (origin sets) are
-kept by :mod:`sneps.origins`; the contexts hypotheses live in by
-:mod:`sneps.contexts`; the keys of the indexes are :mod:`sneps.keys`'s.
+kept by :mod:`sneps.origins`, contexts by :mod:`sneps.contexts`, index keys by :mod:`sneps.keys`.
 
 Literals (atoms and negated atoms) are indexed by predicate and by each ground argument, so
 a ground question is one dictionary look-up and a pattern with a constant in it looks only at
@@ -61,9 +60,8 @@ class Justification(NamedTuple):
         return self.premises if self.rule is None else (self.rule, *self.premises)
 
 
-# The named tuple's generated constructor keeps its annotations as text to be read in a
-# namespace of its own, where ``Term`` is unknown: give it the types themselves (for the API
-# reference, and anything else that reads the signature).
+# The named tuple's generated constructor keeps its annotations as text, read in a namespace
+# where ``Term`` is unknown: give it the types themselves (for the API reference, and more).
 setattr(  # noqa: B010 - mypy does not know a function's __annotations__ here
     Justification.__new__, "__annotations__",
     {"rule": Term | None, "premises": tuple[Term, ...], "tag": str},
@@ -82,7 +80,7 @@ class KnowledgeBase(Contexts):
 
     def __init__(self) -> None:
         self.hypotheses: dict[Term, None] = {}  # ordered set: the order they were told
-        self.derived: dict[Term, list[Justification]] = {}
+        self.derived: dict[Term, Justification | list[Justification]] = {}  # (see _whys)
         # The indexes are ordered sets (dicts with None values): iterating them goes in the
         # order beliefs came, not in the order of the terms' hashes (their addresses), so that
         # inference, and the policies it fires, take the same course in every process.
@@ -93,15 +91,14 @@ class KnowledgeBase(Contexts):
         self.with_sets: dict[Key, int] = {}
         self._set_atoms: dict[Key, dict[Term, None]] = {}
         # Change counters, so that answers can be cached: ``version`` counts every change;
-        # ``changed[k]``, for each of the keys :func:`change_keys` gives a literal, is the
-        # version at which a literal with that key (either sign) was last believed or
-        # withdrawn.
+        # ``changed[k]``, for each key :func:`change_keys` gives a literal, the version at
+        # which a literal with that key (either sign) was last believed or withdrawn.
         self.version = 0
         self.changed: dict[ChangeKey, int] = {}
         # The believed literals of each key by the argument in a place (``_places``: by key,
         # the places so indexed): every place of a key a literal of which was told, and of
-        # other keys the places a question with a ground argument there asked about, made
-        # when first asked (:meth:`_place`). Kept up to date from then on.
+        # other keys the places a question with a ground argument asked about, made when
+        # first asked (:meth:`_place`), kept up to date from then on.
         self._by_arg: dict[tuple[Key, int, Term], dict[Term, None]] = {}
         self._places: dict[Key, list[int]] = {}
         self._believe_listeners: list[Listener] = []
@@ -153,7 +150,7 @@ class KnowledgeBase(Contexts):
 
     def justifications(self, p: Term) -> list[Justification]:
         """The recorded justifications of a derived belief (empty for a pure hypothesis)."""
-        return list(self.derived.get(p, ()))
+        return list(self._whys(p))
 
     def support(self, p: Term) -> frozenset[Term]:
         """The hypotheses ``p`` rests on, through its first well-founded justification chain.
@@ -171,7 +168,7 @@ class KnowledgeBase(Contexts):
             if q in self.hypotheses:
                 out.add(q)
                 continue
-            for j in self.derived.get(q, ()):
+            for j in self._whys(q):
                 if all(self.believes(t) for t in j.terms()):
                     stack.extend(j.terms())
                     break
@@ -350,12 +347,11 @@ class KnowledgeBase(Contexts):
         js = derived.get(p)
         if js is None:
             was = p in self.hypotheses
-            derived[p] = [why]
-        elif why in js:
+            derived[p] = why  # (one justification: no list of its own)
+        elif not self._another(p, js, why):
             return False
         else:
             was = True
-            js.append(why)
         rule, premises, tag = why
         dependents = self._dependents
         if rule is not None:
@@ -452,9 +448,7 @@ class KnowledgeBase(Contexts):
                 listener(p)
 
     # ------------------------------------------------------------------ contexts
-
-    # What reads the origin sets of the contexts' beliefs (sneps.contexts) sees them all:
-    # those deferred (OriginSets._defer) are computed first.
+    # (what reads the contexts' beliefs' origin sets sees them all: deferred ones computed)
 
     def define_context(self, name: str, hypotheses: Iterable[Term] = ()) -> None:
         """Define the context ``name`` (deferred origin sets computed first)."""
@@ -563,7 +557,7 @@ class KnowledgeBase(Contexts):
             return True
         return any(
             all(t not in out and self.believes(t) for t in j.terms())
-            for j in self.derived.get(p, ())
+            for j in self._whys(p)
         )
 
     def _withdraw(self, seeds: set[Term]) -> list[Term]:

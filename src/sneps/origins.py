@@ -50,7 +50,9 @@ class OriginSets:
     """
 
     hypotheses: dict[Term, None]  # the current context's, in the order told
-    derived: dict[Term, list[Justification]]
+    # a derived belief's justifications: its one, or from a second on a list of them (a
+    # belief with one justification, most, keeps no list of its own); read by _whys
+    derived: dict[Term, Justification | list[Justification]]
     _dependents: dict[Term, dict[Term, None]]
     _mask: int  # the current context's hypotheses that have bits, as a mask
     _gained: list[int]  # bits of the current context's not folded into _mask yet
@@ -79,6 +81,27 @@ class OriginSets:
         self._early.clear()
 
     # ------------------------------------------------------------------ reading
+
+    def _whys(self, p: Term) -> list[Justification] | tuple[Justification, ...]:
+        """The justifications of ``p`` (none for a belief that is not derived), in order."""
+        js = self.derived.get(p)
+        if js is None:
+            return ()
+        return js if type(js) is list else (js,)  # type: ignore[return-value]
+
+    def _another(
+        self, p: Term, js: Justification | list[Justification], why: Justification
+    ) -> bool:
+        """Add ``why`` to the justifications ``js`` of ``p``: False when it is one of them."""
+        if type(js) is list:
+            if why in js:
+                return False
+            js.append(why)
+        elif js == why:
+            return False
+        else:
+            self.derived[p] = [js, why]  # type: ignore[list-item]
+        return True
 
     def origin_sets(self, p: Term) -> list[Support]:
         """The supports of ``p``.
@@ -491,7 +514,7 @@ class OriginSets:
         while work:
             q, masks = work.pop()
             for d in list(self._dependents.get(q, ())):
-                for j in self.derived.get(d, ()):
+                for j in self._whys(d):
                     terms = j.terms()
                     if q not in terms:
                         continue
