@@ -2,6 +2,7 @@
 
 A belief with one justification (most) keeps that justification without a list of its own;
 a list is made from the second on. The justifications read back are the same either way.
+A deferred origin set keeps the justification it is computed from, not a record of its own.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ def test_a_belief_with_one_justification_keeps_it_without_a_list_of_its_own() ->
     assert kb.justifications(p) == []
 
 
-def test_a_derived_belief_in_a_chain_keeps_at_most_four_objects_alive() -> None:
+def test_a_derived_belief_in_a_chain_keeps_at_most_three_objects_alive() -> None:
     kb = KnowledgeBase()
     start = app("P0", sym("a"))
     kb.assert_hypothesis(start)
@@ -55,4 +56,4 @@ def test_a_derived_belief_in_a_chain_keeps_at_most_four_objects_alive() -> None:
         if was:
             gc.enable()
     assert kb.support(made[-1]) == frozenset({start, *rules})
-    assert per_belief < 4.5
+    assert per_belief < 3.5

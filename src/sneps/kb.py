@@ -370,7 +370,7 @@ class KnowledgeBase(Contexts):
             terms = premises if rule is None else (rule, *premises)  # (why.terms())
             gained = self._add_origins(p, tag, self._combine(terms, None, 0))
         elif (rule is not None and len(premises) == 1 and not dependents.get(p)
-              and self._defer(p, tag, rule, premises[0])):
+              and self._defer(p, why, rule, premises[0])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
             terms = premises if rule is None else (rule, *premises)
@@ -417,6 +417,8 @@ class KnowledgeBase(Contexts):
         self._dependents.clear()
         self._origins.clear()
         self._lazy.clear()
+        self._lazy_hyp.clear()
+        self._early.clear()
         self._dormant.clear()
         for p in gone:
             self._unindex(p)
@@ -584,8 +586,7 @@ class KnowledgeBase(Contexts):
         gone = [d for d in order if d in suspect]
         for d in gone:
             self.derived.pop(d, None)
-            self._origins.pop(d, None)
-            self._lazy.pop(d, None)
+            self._drop_origins(d)
             self._unindex(d)
             self._dependents.pop(d, None)
         for d in gone:

@@ -66,11 +66,13 @@ class OriginSets:
         self._by_bit: list[Term] = []
         self._rank: dict[Term, int] = {}
         self._origins: dict[Term, list[tuple[str, Origin]]] = {}
-        # Origin sets not computed yet (see _defer): p -> (tag, rule, premise, whether the
-        # premise counts as a hypothesis), in the order derived.
-        self._lazy: dict[Term, tuple[str, Term, Term, bool]] = {}
+        # Origin sets not computed yet (see _defer): p -> the justification (a rule and one
+        # premise) it is computed from, in the order derived; ``_lazy_hyp``, those whose
+        # premise counts as a hypothesis (no record of its own made for either).
+        self._lazy: dict[Term, Justification] = {}
+        self._lazy_hyp: dict[Term, None] = {}
         # Deferred origin sets already read (see _force_one): p -> (its entry in _lazy, set).
-        self._early: dict[Term, tuple[tuple[str, Term, Term, bool], Origin]] = {}
+        self._early: dict[Term, tuple[Justification, Origin]] = {}
 
     def _clear_origins(self) -> None:
         self._bit.clear()
@@ -78,7 +80,15 @@ class OriginSets:
         self._rank.clear()
         self._origins.clear()
         self._lazy.clear()
+        self._lazy_hyp.clear()
         self._early.clear()
+
+    def _drop_origins(self, p: Term) -> None:
+        """Forget the origin sets of ``p`` (computed or deferred): it is no longer derived."""
+        self._origins.pop(p, None)
+        if self._lazy.pop(p, None) is not None:
+            self._lazy_hyp.pop(p, None)
+            self._early.pop(p, None)
 
     # ------------------------------------------------------------------ reading
 
@@ -140,7 +150,7 @@ class OriginSets:
         """The origin sets of ``p`` with their tags (a deferred one computed, kept deferred)."""
         entry = self._lazy.get(p)
         if entry is not None:
-            return [(entry[0], self._force_one(p))]
+            return [(entry.tag, self._force_one(p))]
         return self._origins.get(p, [])
 
     def _holding(self, p: Term, seen: dict[Term, bool]) -> bool:
@@ -156,7 +166,7 @@ class OriginSets:
         if p not in lazy:
             holds = self._holds
             return any(holds(m) for _, m in self._origins.get(p, ()))
-        hyps, early = self.hypotheses, self._early
+        hyps, early, lazy_hyp = self.hypotheses, self._early, self._lazy_hyp
         walked: list[Term] = []
         q = p
         while True:
@@ -172,11 +182,11 @@ class OriginSets:
                 answer = self._holds(known[1])
                 break
             walked.append(q)
-            _, rule, premise, as_hyp = entry
-            if rule not in hyps:
+            premise = entry.premises[0]
+            if entry.rule not in hyps:
                 answer = False
                 break
-            if as_hyp:
+            if q in lazy_hyp:
                 answer = premise in hyps
                 break
             q = premise
@@ -402,8 +412,8 @@ class OriginSets:
         sets[:] = [h for h in sets if not within(m, h)]
         sets.append(m)
 
-    def _defer(self, p: Term, tag: str, rule: Term, premise: Term) -> bool:
-        """Defer the origin set of a first derivation of ``p`` from a rule and one premise.
+    def _defer(self, p: Term, why: Justification, rule: Term, premise: Term) -> bool:
+        """Defer the origin set of ``p``'s first derivation ``why`` from ``rule`` and ``premise``.
 
         Both with one origin set: its one origin set is their union, computed when first needed
         (:meth:`_force`), not now. In a chain of N rules each step's set holds every rule before it:
@@ -416,15 +426,16 @@ class OriginSets:
         if premise in hyps:
             if premise in origins or premise in lazy:
                 return False
-            lazy[p] = (tag, rule, premise, True)
+            lazy[p] = why
+            self._lazy_hyp[p] = None
             return True
         if premise in lazy:
-            lazy[p] = (tag, rule, premise, False)
+            lazy[p] = why
             return True
         found = origins.get(premise)
         if found is None or len(found) != 1:
             return False
-        lazy[p] = (tag, rule, premise, False)
+        lazy[p] = why
         return True
 
     def _force(self) -> None:
@@ -433,20 +444,21 @@ class OriginSets:
         In the order derived, so each premise's is known before what rests on it. Called before
         anything reads or changes origin sets or the context's mask.
         """
-        lazy, early = self._lazy, self._early
+        lazy, early, lazy_hyp = self._lazy, self._early, self._lazy_hyp
         origins = self._origins
         plus = self._plus
         for p, entry in lazy.items():
-            tag, rule, premise, as_hyp = entry
+            rule, premises, tag = entry
             known = early.get(p)
             if known is not None and known[0] is entry:
                 m: Origin = known[1]  # (read before: see _force_one)
-            elif as_hyp:
-                m = frozenset((rule, premise))
+            elif p in lazy_hyp:
+                m = frozenset((rule, premises[0]))  # type: ignore[arg-type]
             else:
-                m = plus(origins[premise][0][1], rule)
+                m = plus(origins[premises[0]][0][1], rule)  # type: ignore[arg-type]
             origins[p] = [(tag, m)]
         lazy.clear()
+        lazy_hyp.clear()
         early.clear()
 
     def _force_one(self, p: Term) -> Origin:
@@ -457,20 +469,20 @@ class OriginSets:
         ``_origins`` in the order derived, as if none had been read; what changes origin sets
         forces them all first, so the premises' sets are the same then as now.
         """
-        lazy, early = self._lazy, self._early
+        lazy, early, lazy_hyp = self._lazy, self._early, self._lazy_hyp
         chain: list[Term] = []
         q = p
         while q in lazy and not (q in early and early[q][0] is lazy[q]):
             chain.append(q)
-            _, _, premise, as_hyp = lazy[q]
-            if as_hyp:
+            if q in lazy_hyp:
                 break
-            q = premise
+            q = lazy[q].premises[0]
         origins = self._origins
         for q in reversed(chain):
             entry = lazy[q]
-            _, rule, premise, as_hyp = entry
-            if as_hyp:
+            rule, premise = entry.rule, entry.premises[0]
+            assert rule is not None
+            if q in lazy_hyp:
                 m: Origin = frozenset((rule, premise))
             else:
                 known = early.get(premise)
