@@ -3,6 +3,7 @@
 A belief with one justification (most) keeps that justification without a list of its own;
 a list is made from the second on. The justifications read back are the same either way.
 A deferred origin set keeps the justification it is computed from, not a record of its own.
+A functional term is found by its functor and its own tuple of arguments: no key of its own.
 """
 
 from __future__ import annotations
@@ -57,3 +58,21 @@ def test_a_derived_belief_in_a_chain_keeps_at_most_three_objects_alive() -> None
             gc.enable()
     assert kb.support(made[-1]) == frozenset({start, *rules})
     assert per_belief < 3.5
+
+
+def test_a_functional_term_keeps_only_itself_and_its_arguments_alive() -> None:
+    names = [sym(f"objects-c{i}") for i in range(100)]
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        gc.collect()
+        before = len(gc.get_objects())
+        made = [app("ObjectsQ", c, c) for c in names]
+        gc.collect()
+        per_term = (len(gc.get_objects()) - before - 2) / len(made)  # (less list, functor)
+    finally:
+        if was:
+            gc.enable()
+    assert made == [app("ObjectsQ", c, c) for c in names]  # (interned: the same terms)
+    assert app("ObjectsQ", names[0], names[1]) is not made[0]
+    assert per_term == 2  # (the term and its tuple of arguments)

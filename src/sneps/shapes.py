@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from .kb import ChangeKey, Key, dependency_key
 from .rules import Rule
-from .terms import _TABLE, App, Constant, Not, Term, TermSet, Variable, app, neg, var
+from .terms import _APPS, App, Constant, Not, Term, TermSet, Variable, app, neg, var
 from .walks import instantiator, rebuild, variables
 
 if TYPE_CHECKING:
@@ -295,11 +295,11 @@ def instantiate(t: Template, q: Query, values: tuple[Term, ...]) -> None:
     """Fill ``q`` in with what activating the question of constants ``values`` does."""
     made: list[Term] = [*values, *t.fixed]
     fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
-    table = _TABLE
+    table = _APPS
     for kind, x, y in t.steps:
         if kind == _APP:
             args = y(made)  # type: ignore[operator]
-            found = table.get(("a", x, args))  # (what app gives, at once when it exists)
+            found = table[x].get(args) if x in table else None  # (app's, when it exists)
             made.append(found if found is not None else app(x, *args))  # type: ignore[arg-type]
         elif kind == _NEG:
             made.append(neg(made[x]))  # type: ignore[call-overload]

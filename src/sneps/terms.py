@@ -345,7 +345,7 @@ class NExists(Term):
 
 # --------------------------------------------------------------------------- constructors
 
-_TABLE = Term._table  # every term built, by its key (see Term._intern)
+_TABLE = Term._table  # every term built but functional ones (_APPS), by its key
 # The slots' setters, for the constructors built most often (a third of ``_intern``'s cost).
 _new = object.__new__
 _set_text, _set_ground = Term.__dict__["_text"].__set__, Term.__dict__["_ground"].__set__
@@ -410,20 +410,29 @@ def var(name: str) -> Variable:
     return obj
 
 
+# The functional terms, by functor, then by their arguments: the key is the term's own
+# tuple of arguments, so that a term keeps no key of its own alive (an object fewer for the
+# cyclic garbage collector to walk per term built).
+_APPS: dict[str, dict[tuple[Term, ...], App]] = {}
+
+
 def app(functor: str, *args: Term) -> Term:
     """The functional term ``functor(args...)``; with no arguments, the constant ``functor``."""
     if not args:
         return sym(functor)
-    key = ("a", functor, args)
-    found: App | None = _TABLE.get(key)  # type: ignore[assignment]
-    if found is not None:  # (the common case, without _intern's keyword arguments)
-        return found
-    obj = _new(App)  # (what App._intern does, through the slots' own setters)
+    by_args = _APPS.get(functor)
+    if by_args is None:
+        by_args = _APPS[functor] = {}
+    else:
+        found = by_args.get(args)
+        if found is not None:  # (the common case)
+            return found
+    obj = _new(App)  # (through the slots' own setters: a third of a generic constructor's cost)
     _set_functor(obj, functor)
     _set_args(obj, args)
     _set_text(obj, None)
     _set_ground(obj, None)
-    _TABLE[key] = obj
+    by_args[args] = obj
     return obj
 
 
@@ -432,8 +441,17 @@ def app0(functor: str) -> Term:
 
     A term of its own, printed ``functor()``, not the constant ``functor``.
     """
-    result: App = App._intern(("a", functor, ()), functor=functor, args=())
-    return result
+    by_args = _APPS.setdefault(functor, {})
+    found = by_args.get(())
+    if found is not None:
+        return found
+    obj = _new(App)
+    _set_functor(obj, functor)
+    _set_args(obj, ())
+    _set_text(obj, None)
+    _set_ground(obj, None)
+    by_args[()] = obj
+    return obj
 
 
 def tset(items: Iterable[Term]) -> Term:
