@@ -3,7 +3,9 @@
 A belief with one justification (most) keeps that justification without a list of its own;
 a list is made from the second on. The justifications read back are the same either way.
 A deferred origin set keeps the justification it is computed from, not a record of its own.
-A functional term is found by its functor and its own tuple of arguments: no key of its own.
+A belief that one derived belief rests on keeps it as its one dependent, not in a set of its
+own (a set from the second on). A functional term is found by its functor and its own tuple
+of arguments: no key of its own.
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ def test_a_belief_with_one_justification_keeps_it_without_a_list_of_its_own() ->
     assert kb.justifications(p) == []
 
 
-def test_a_derived_belief_in_a_chain_keeps_at_most_three_objects_alive() -> None:
+def test_a_derived_belief_in_a_chain_keeps_little_more_than_one_object_alive() -> None:
     kb = KnowledgeBase()
     start = app("P0", sym("a"))
     kb.assert_hypothesis(start)
@@ -57,7 +59,7 @@ def test_a_derived_belief_in_a_chain_keeps_at_most_three_objects_alive() -> None
         if was:
             gc.enable()
     assert kb.support(made[-1]) == frozenset({start, *rules})
-    assert per_belief < 3.5
+    assert per_belief < 1.5
 
 
 def test_a_functional_term_keeps_only_itself_and_its_arguments_alive() -> None:

@@ -182,7 +182,7 @@ class Contexts(OriginSets):
                 continue
             seen.add(q)
             order.append(q)
-            stack.extend(self._dependents.get(q, ()))
+            stack.extend(self._dependents_of(q))
         gone: list[Term] = []
         for d in order:
             if d in self.hypotheses:

@@ -84,7 +84,7 @@ class KnowledgeBase(Contexts):
         # The indexes are ordered sets (dicts with None values): iterating them goes in the
         # order beliefs came, not in the order of the terms' hashes (their addresses), so that
         # inference, and the policies it fires, take the same course in every process.
-        self._dependents: dict[Term, dict[Term, None]] = {}
+        self._dependents: dict[Term, Term | dict[Term, None]] = {}  # (see _dependents_of)
         self._by_key: dict[Key, dict[Term, None]] = {}
         # how many believed literals of each key have a set argument (most keys: none),
         # and the believed atoms with one, by key (what reduction inference reads)
@@ -331,7 +331,7 @@ class KnowledgeBase(Contexts):
         if not was:
             self._told_places(p)
             self._became_believed(p)
-        if self._dependents.get(p):
+        if p in self._dependents:
             self._propagate(p, [self._own_set(p)])  # what rests on p now rests on p itself too
         if self._dormant:
             if self._lazy:
@@ -357,19 +357,21 @@ class KnowledgeBase(Contexts):
         if rule is not None:
             ds = dependents.get(rule)
             if ds is None:
-                dependents[rule] = {p: None}
-            else:
+                dependents[rule] = p
+            elif type(ds) is dict:  # (a rule's, most often)
                 ds[p] = None
+            else:
+                self._depend(rule, ds, p)
         for t in premises:
             ds = dependents.get(t)
-            if ds is None:
-                dependents[t] = {p: None}
+            if ds is None:  # (a premise's, most often: one dependent, no set of its own)
+                dependents[t] = p
             else:
-                ds[p] = None
+                self._depend(t, ds, p)
         if p in self._origins or p in self._lazy:
             terms = premises if rule is None else (rule, *premises)  # (why.terms())
             gained = self._add_origins(p, tag, self._combine(terms, None, 0))
-        elif (rule is not None and len(premises) == 1 and not dependents.get(p)
+        elif (rule is not None and len(premises) == 1 and p not in dependents
               and self._defer(p, why, rule, premises[0])):
             gained = []  # (its origin set is computed when first needed)
         else:  # (a first derivation)
@@ -382,7 +384,7 @@ class KnowledgeBase(Contexts):
             self._index(p)  # (what _became_believed does, without its call)
             for listener in self._believe_listeners:
                 listener(p)
-        if gained and self._dependents.get(p):
+        if gained and p in self._dependents:
             self._propagate(p, gained)
         return not was
 
@@ -571,7 +573,7 @@ class KnowledgeBase(Contexts):
         stack = list(seeds)
         while stack:
             q = stack.pop()
-            for d in self._dependents.get(q, ()):
+            for d in self._dependents_of(q):
                 if d not in suspect and d in self.derived and d not in self.hypotheses:
                     suspect.add(d)
                     order.append(d)

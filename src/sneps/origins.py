@@ -53,7 +53,8 @@ class OriginSets:
     # a derived belief's justifications: its one, or from a second on a list of them (a
     # belief with one justification, most, keeps no list of its own); read by _whys
     derived: dict[Term, Justification | list[Justification]]
-    _dependents: dict[Term, dict[Term, None]]
+    # the derived beliefs a justification of which uses a belief: its one, or an ordered set
+    _dependents: dict[Term, Term | dict[Term, None]]
     _mask: int  # the current context's hypotheses that have bits, as a mask
     _gained: list[int]  # bits of the current context's not folded into _mask yet
 
@@ -98,6 +99,22 @@ class OriginSets:
         if js is None:
             return ()
         return js if type(js) is list else (js,)  # type: ignore[return-value]
+
+    def _dependents_of(self, q: Term) -> Iterable[Term]:
+        """The derived beliefs a justification of which uses ``q``, in the order derived."""
+        ds = self._dependents.get(q)
+        if ds is None:
+            return ()
+        return ds if type(ds) is dict else (ds,)  # type: ignore[return-value]
+
+    def _depend(self, t: Term, ds: Term | dict[Term, None] | None, p: Term) -> None:
+        """Record that ``p`` is derived from ``t``, whose dependents were ``ds``."""
+        if ds is None:
+            self._dependents[t] = p
+        elif type(ds) is dict:
+            ds[p] = None
+        elif ds is not p:
+            self._dependents[t] = {ds: None, p: None}  # type: ignore[dict-item]
 
     def _another(
         self, p: Term, js: Justification | list[Justification], why: Justification
@@ -525,7 +542,7 @@ class OriginSets:
         work = [(p, gained)]
         while work:
             q, masks = work.pop()
-            for d in list(self._dependents.get(q, ())):
+            for d in list(self._dependents_of(q)):
                 for j in self._whys(d):
                     terms = j.terms()
                     if q not in terms:
