@@ -44,7 +44,7 @@ class Contexts(OriginSets):
         self.current_context = DEFAULT_CONTEXT
         self._mask = 0
         self._gained = []
-        self._dormant: dict[Term, list[Justification]] = {}  # derived, not holding here
+        self._dormant: dict[Term, Justification | list[Justification]] = {}  # not holding
 
     def _clear_contexts(self) -> None:
         self.contexts = {DEFAULT_CONTEXT: self.hypotheses}
@@ -182,7 +182,7 @@ class Contexts(OriginSets):
                 continue
             seen.add(q)
             order.append(q)
-            stack.extend(self._dependents.get(q, ()))
+            stack.extend(self._dependents_of(q))
         gone: list[Term] = []
         for d in order:
             if d in self.hypotheses:
