@@ -64,7 +64,7 @@ def _run(
         answers = r.ask(q)
         seen.append(("answers", [str(t) for t in answers]))
         for p in answers:
-            js = r.kb.derived.get(p, ())
+            js = r.kb.justifications(p)
             why = sorted((str(j.rule), [str(x) for x in j.premises]) for j in js)
             sets = [(tag, sorted(map(str, hs))) for tag, hs in r.kb.origin_sets(p)]
             seen.append(("support", str(p), why, sets))
