@@ -119,5 +119,20 @@ def _side(items: frozenset[Term]) -> str:
     return _braces(items)
 
 
+def andor_word(lo: int, hi: int, n: int) -> str:
+    """How ``andor(lo, hi)`` of ``n`` members is written (``and``, ``or``, ``nor``, ...)."""
+    if lo == n and hi == n:
+        return "and"
+    if lo == 1 and hi == n:
+        return "or"
+    if lo == 0 and hi == 0:
+        return "nor"
+    if lo == 1 and hi == 1:
+        return "xor"
+    if lo == 0 and hi == n - 1:
+        return "nand"
+    return f"andor({lo}, {hi})"
+
+
 def _braces(items: Iterable[Term]) -> str:
     return "{" + ", ".join(_arg(a) for a in sorted(items, key=str)) + "}"

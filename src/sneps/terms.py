@@ -252,19 +252,7 @@ class AndOr(Term):
     args: frozenset[Term]
 
     def _render(self) -> str:
-        n = len(self.args)
-        body = _braces(self.args)
-        if self.lo == n and self.hi == n:
-            return "and" + body
-        if self.lo == 1 and self.hi == n:
-            return "or" + body
-        if self.lo == 0 and self.hi == 0:
-            return "nor" + body
-        if self.lo == 1 and self.hi == 1:
-            return "xor" + body
-        if self.lo == 0 and self.hi == n - 1:
-            return "nand" + body
-        return f"andor({self.lo}, {self.hi}){body}"
+        return andor_word(self.lo, self.hi, len(self.args)) + _braces(self.args)
 
 
 class Thresh(Term):
@@ -523,5 +511,14 @@ def built_complement(p: Term) -> Term | None:
 # holds (its variables, substitution in it) in :mod:`sneps.walks`; the names are importable
 # from here as they always were.
 from .formulas import _andor, _thresh, andor, conj, disj, entail, forall, nexists, thresh  # noqa: E402
-from .printing import _app_text, _arg, _braces, _name, _side, _tight, parts  # noqa: E402
+from .printing import (  # noqa: E402
+    _app_text,
+    _arg,
+    _braces,
+    _name,
+    _side,
+    _tight,
+    andor_word,
+    parts,
+)
 from .walks import act_name, atom_of, is_literal, is_rule, substitute, variables  # noqa: E402

@@ -25,6 +25,7 @@ from __future__ import annotations
 from collections.abc import Callable, Collection
 
 from ..printing import _name as _functor_text  # (a function symbol as the engine writes it)
+from ..printing import andor_word
 from ..terms import (
     All,
     AndOr,
@@ -111,18 +112,7 @@ class _Printer:
         if n == 2 and t.hi == 2 and t.lo in (1, 2):
             op = " and " if t.lo == 2 else " or "
             return op.join(self.tight(a) for a in self.newest_first(t.args))
-        body = self.braces(t.args)
-        if t.lo == n and t.hi == n:
-            return "and" + body
-        if t.lo == 1 and t.hi == n:
-            return "or" + body
-        if t.lo == 0 and t.hi == 0:
-            return "nor" + body
-        if t.lo == 1 and t.hi == 1:
-            return "xor" + body
-        if t.lo == 0 and t.hi == n - 1:
-            return "nand" + body
-        return f"andor({t.lo}, {t.hi}){body}"
+        return andor_word(t.lo, t.hi, n) + self.braces(t.args)
 
     def entail(self, t: Entail) -> str:
         if t.kind == "or" and len(t.ants) == 1 and len(t.cqs) == 1:
