@@ -25,6 +25,7 @@ hypothesis, the memory of N premises with a rule grew as N^2: 2 GB for 100,000.)
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
@@ -462,18 +463,28 @@ class OriginSets:
         anything reads or changes origin sets or the context's mask.
         """
         lazy, early, lazy_hyp = self._lazy, self._early, self._lazy_hyp
+        if not lazy:
+            return
         origins = self._origins
         plus = self._plus
-        for p, entry in lazy.items():
-            rule, premises, tag = entry
-            known = early.get(p)
-            if known is not None and known[0] is entry:
-                m: Origin = known[1]  # (read before: see _force_one)
-            elif p in lazy_hyp:
-                m = frozenset((rule, premises[0]))  # type: ignore[arg-type]
-            else:
-                m = plus(origins[premises[0]][0][1], rule)  # type: ignore[arg-type]
-            origins[p] = [(tag, m)]
+        # Origin sets are acyclic: the cyclic collector waits until they are all made (as
+        # for activation and the agenda), instead of rescanning the heap while they grow.
+        collecting = gc.isenabled()
+        gc.disable()
+        try:
+            for p, entry in lazy.items():
+                rule, premises, tag = entry
+                known = early.get(p)
+                if known is not None and known[0] is entry:
+                    m: Origin = known[1]  # (read before: see _force_one)
+                elif p in lazy_hyp:
+                    m = frozenset((rule, premises[0]))  # type: ignore[arg-type]
+                else:
+                    m = plus(origins[premises[0]][0][1], rule)  # type: ignore[arg-type]
+                origins[p] = [(tag, m)]
+        finally:
+            if collecting:
+                gc.enable()
         lazy.clear()
         lazy_hyp.clear()
         early.clear()
