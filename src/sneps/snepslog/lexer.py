@@ -326,53 +326,29 @@ class Lexer:
         if ctx.any_name:
             return "ID", end
         word = text[pos:end]
+        capitals = False  # a keyword written in capitals (SNePS 2.8's reader: PERFORM, ALL)
         if self.symbols is not None:
-            # SNePS 2.8's reader reads words in capitals: PERFORM, ALL, br-mode AUTO
             folded = _FOLDS.get(word)
             if folded is None:
                 folded = _fold(word)
             if folded is not word:
-                return self._lex_keyword(ctx, pos, end, folded)
+                word, capitals = folded, True
         if ctx.loadfile and (word == "load" or word == "demo") and (
-            lm := _RE["LOADFILE"].match(text, pos)
+            lm := (_LOADFILE_I if capitals else _RE["LOADFILE"]).match(text, pos)
         ):
             return "LOADFILE", lm.end()
-        if ctx.answer and end == pos + 1 and word in "acrdACRD" and _RE["ANSWER"].match(
-            text, pos
+        if not capitals and ctx.answer and end == pos + 1 and word in "acrdACRD" and (
+            _RE["ANSWER"].match(text, pos)
         ):
             return "ANSWER", end
         if ctx.listctx and word == "list-asserted-wffs" and _RE["LISTASSERTEDCTX"].match(
             text, pos
         ):
             return "LISTASSERTEDCTX", end
-        if word[0] in "wW" and ctx.wffname and text.startswith("!", end) and (
+        if not capitals and word[0] in "wW" and ctx.wffname and text.startswith("!", end) and (
             _RE["WFFNAME"].match(text, pos)
         ):
             return "WFFNAME", end + 1
-        if word == "activate" and text.startswith("!", end):
-            if ctx.actbang:
-                return "ACTIVATEBANG", end + 1
-        else:
-            kw = ctx.keywords.get(word)
-            if kw is not None:
-                return kw, end
-        if ctx.vimpl and word == "v" and text.startswith("=>", end):
-            return "VIMPL", end + 2
-        if ctx.id:
-            return "ID", end
-        raise Unparsed
-
-    def _lex_keyword(self, ctx: _Context, pos: int, end: int, word: str) -> tuple[str, int]:
-        """:meth:`_lex_word` of a keyword written in capitals (``word``: in small letters)."""
-        text = self.text
-        if ctx.loadfile and (word == "load" or word == "demo") and (
-            lm := _LOADFILE_I.match(text, pos)
-        ):
-            return "LOADFILE", lm.end()
-        if ctx.listctx and word == "list-asserted-wffs" and _RE["LISTASSERTEDCTX"].match(
-            text, pos
-        ):
-            return "LISTASSERTEDCTX", end
         if word == "activate" and text.startswith("!", end):
             if ctx.actbang:
                 return "ACTIVATEBANG", end + 1
