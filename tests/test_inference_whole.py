@@ -106,6 +106,11 @@ def _counting(n: int) -> tuple[Reasoner, list[Term]]:
     return r, ns
 
 
+def _plans_asked(r: Reasoner, ns: list[Term]) -> list[str]:
+    """The answers to ``WhPlan(whc(n), ?x)`` for each of ``ns``, in turn."""
+    return [str(a) for n in ns for a in r.ask(parse_term(f"WhPlan(whc({n}), ?x)"))]
+
+
 @pytest.mark.parametrize("whole", [True, False])
 def test_a_new_numbers_question_of_a_known_shape_drains_no_agenda_unless_turned_off(
     whole: bool, monkeypatch: pytest.MonkeyPatch,
@@ -140,10 +145,7 @@ def test_a_rule_told_by_a_wonder_listener_is_activated_as_in_the_general_path() 
                 r.tell(extra)
 
         r.on_wonder(tell_rule)
-        out: list[str] = []
-        for i in range(5):
-            out += [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))]
-        return out
+        return _plans_asked(r, ns[:5])
 
     got = run(True)
     assert got == run(False)
@@ -161,10 +163,7 @@ def test_a_belief_a_listener_adds_while_deriving_is_drained_as_in_the_general_pa
                 r.tell(late)
 
         r.kb.on_believe(more)
-        out: list[str] = []
-        for i in range(5):
-            out += [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))]
-        return out
+        return _plans_asked(r, ns[:5])
 
     got = run(True)
     assert got == run(False)

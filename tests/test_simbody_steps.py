@@ -10,20 +10,9 @@ from typing import Any
 
 import simpy
 
+from body_helpers import StepLog, run_steps
 from sneps.simbody import Act, ActProcess, SimBody
 from sneps.terms import Term, app, sym
-
-
-class _Executive:
-    def __init__(self, log: list[tuple[Any, ...]], steps: list[int]) -> None:
-        self.log = log
-        self.steps = steps
-
-    def ended(self, act: Term, phase: str, reason: str | None = None) -> None:
-        self.log.append(("ended", str(act), phase, self.steps[0]))
-
-    def perceive(self, beliefs: Any, retractions: Any, settle: bool) -> None:
-        self.log.append(("perceive", [str(b) for b in beliefs], settle, self.steps[0]))
 
 
 class _Legs(SimBody):
@@ -39,20 +28,14 @@ def _body() -> tuple[simpy.Environment, _Legs, list[tuple[Any, ...]], list[int]]
     body = _Legs(env)
     log: list[tuple[Any, ...]] = []
     steps = [0]
-    body.bind(_Executive(log, steps))  # type: ignore[arg-type]
+    body.bind(StepLog(log, steps))  # type: ignore[arg-type]
     return env, body, log, steps
-
-
-def _run(env: simpy.Environment, steps: list[int]) -> None:
-    while env.peek() < float("inf") and steps[0] < 100:
-        steps[0] += 1
-        env.step()
 
 
 def test_a_simbody_act_ending_alone_is_reported_with_its_percepts_in_the_event_it_ends_in() -> None:
     env, body, log, steps = _body()
     body.start(app("Walk-to", sym("hall")))
-    _run(env, steps)
+    run_steps(env, steps)
     assert log == [("perceive", ["In(hall)"], False, 2), ("ended", "Walk-to(hall)", "end", 2)]
     assert steps[0] == 2 and not body.busy() and body.ongoing() == []
 
@@ -66,7 +49,7 @@ def test_a_simbody_act_ending_with_another_event_in_its_instant_is_reported_afte
         log.append(("other", env.now))
 
     env.process(other())
-    _run(env, steps)
+    run_steps(env, steps)
     assert [entry[0] for entry in log] == ["other", "perceive", "ended"]
     assert log[1][2] is False  # the percepts still go with the end
 
@@ -76,11 +59,11 @@ def test_a_stop_asked_in_the_instant_a_simbody_act_started_stops_it_and_only_it(
     act = app("Walk-to", sym("hall"))
     body.start(act)
     body.stop(act)
-    _run(env, steps)
+    run_steps(env, steps)
     assert [entry[:3] for entry in log] == [("ended", "Walk-to(hall)", "stop")]
     assert env.now == 5.0  # (the stopped walk's timeout has passed, with nothing waiting on it)
     body.start(act)  # started again: none of it was done
-    _run(env, steps)
+    run_steps(env, steps)
     assert log[-1][:3] == ("ended", "Walk-to(hall)", "end") and env.now == 10.0
 
 
@@ -93,9 +76,9 @@ def test_a_process_over_for_the_body_is_freed_once_the_next_act_ends() -> None:
     try:
         body.start(app("Walk-to", sym("hall")))
         first = weakref.ref(body._procs[app("Walk-to", sym("hall"))])
-        _run(env, steps)
+        run_steps(env, steps)
         body.start(app("Walk-to", sym("kitchen")))
-        _run(env, steps)
+        run_steps(env, steps)
         assert first() is None and log[-1][:3] == ("ended", "Walk-to(kitchen)", "end")
     finally:
         gc.enable()

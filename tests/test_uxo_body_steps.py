@@ -11,33 +11,11 @@ from typing import Any
 
 import simpy
 
+from body_helpers import StepLog, run_steps
 from mission_helpers import three_objects
 from sneps.terms import Term, app, num, sym
 from uxo.body import RobotBody
 from uxo.world import World
-
-
-class _Kb:
-    def is_hypothesis(self, t: Term) -> bool:
-        return False
-
-    def candidates(self, pattern: Term) -> list[Term]:
-        return []
-
-
-class _Executive:
-    """What the body calls, written down with the time and the SimPy step it came in."""
-
-    def __init__(self, log: list[tuple[Any, ...]], steps: list[int]) -> None:
-        self.kb = _Kb()
-        self.log = log
-        self.steps = steps
-
-    def ended(self, act: Term, phase: str, reason: str | None = None) -> None:
-        self.log.append(("ended", str(act), phase, self.steps[0]))
-
-    def perceive(self, beliefs: Any, retractions: Any, settle: bool) -> None:
-        self.log.append(("perceive", [str(b) for b in beliefs], settle, self.steps[0]))
 
 
 def _body() -> tuple[simpy.Environment, RobotBody, list[tuple[Any, ...]], list[int]]:
@@ -47,20 +25,14 @@ def _body() -> tuple[simpy.Environment, RobotBody, list[tuple[Any, ...]], list[i
     body = RobotBody(world, env)
     log: list[tuple[Any, ...]] = []
     steps = [0]
-    body.bind(_Executive(log, steps))  # type: ignore[arg-type]
+    body.bind(StepLog(log, steps))  # type: ignore[arg-type]
     return env, body, log, steps
-
-
-def _run(env: simpy.Environment, steps: list[int], limit: int = 100) -> None:
-    while env.peek() < float("inf") and steps[0] < limit:
-        steps[0] += 1
-        env.step()
 
 
 def test_an_act_ending_alone_in_its_instant_is_reported_in_the_event_it_ends_in() -> None:
     env, body, log, steps = _body()
     body.start(app("Wait", num(5)))
-    _run(env, steps)
+    run_steps(env, steps)
     # its start, its 5 s: no event of its own for its end
     assert log == [("ended", "Wait(5)", "end", 2)] and env.now == 5.0
 
@@ -68,7 +40,7 @@ def test_an_act_ending_alone_in_its_instant_is_reported_in_the_event_it_ends_in(
 def test_the_percepts_of_an_act_ending_alone_go_with_its_end_in_the_same_event() -> None:
     env, body, log, steps = _body()
     body.start(app("Turn-to", sym("Z3")))  # a turn of 1 s, which draws on the full battery
-    _run(env, steps)
+    run_steps(env, steps)
     assert log == [
         ("perceive", ["~Battery-full", "~Battery-low"], True, 2),  # delivered as it yields
         ("perceive", ["Facing(Z3)"], False, 3),  # with the end, in the event the turn ends
@@ -86,7 +58,7 @@ def test_an_act_ending_with_another_event_in_its_instant_is_reported_after_that_
         log.append(("other", env.now, steps[0]))
 
     env.process(other())
-    _run(env, steps)
+    run_steps(env, steps)
     assert log == [("other", 5.0, 4), ("ended", "Wait(5)", "end", 5)]
 
 
@@ -95,7 +67,7 @@ def test_the_zones_the_robot_is_in_follow_it_from_one_point_to_the_next() -> Non
     w = body.world
     before = [z.name for z in w.zones_at()]
     body.start(app("Goto", sym("Z3")))
-    _run(env, steps)
+    run_steps(env, steps)
     assert [z.name for z in w.zones_at()] == [z.name for z in w.zones if z.contains(w.robot.at)]
     assert "Z3" in [z.name for z in w.zones_at()] and "Z3" not in before
     assert [z.name for z in w.zones_at((1e9, 1e9))] == []
