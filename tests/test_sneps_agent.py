@@ -417,3 +417,33 @@ def test_an_agent_with_no_log_passes_none_of_its_executives_or_bodys_records_on(
                   LampBody(simpy.Environment()))
     assert agent.run(["Light the kitchen."]) == "done"
     assert built == ["input", "end"]
+
+
+def test_an_agent_with_no_log_is_given_no_percept_record_by_its_body(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.english import Lexicon
+
+    given: list[str] = []
+    real = Agent._body_record
+    monkeypatch.setattr(Agent, "_body_record", lambda self, r: (given.append(r["type"]),
+                                                                real(self, r)))
+    agent = Agent([("lamp.snepslog", LAMP_KB)], Lexicon.loads(LAMP_LEXICON),
+                  LampBody(simpy.Environment()))
+    assert agent.run(["Light the kitchen."]) == "done"
+    assert "percept" not in given
+
+
+def test_a_log_given_to_an_agent_in_the_middle_of_its_run_hears_the_rest_of_its_percepts() -> None:
+    from sneps.english import Lexicon
+
+    agent = Agent([("lamp.snepslog", LAMP_KB)], Lexicon.loads(LAMP_LEXICON),
+                  LampBody(simpy.Environment()))
+    agent.tell("Light the kitchen.")
+    agent.advance(4.0)
+    records: list[dict[str, Any]] = []
+    agent.sink = records.append
+    agent.run_until_quiet()
+    assert [(r["t"], r["prop"]) for r in records if r["type"] == "percept"] == [
+        (5.0, "In(kitchen)"), (6.0, "Lit(kitchen)"),
+    ]

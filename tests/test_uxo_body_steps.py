@@ -94,3 +94,22 @@ def test_the_body_works_out_the_modality_of_an_act_once(monkeypatch: Any) -> Non
     assert [body.modality_of(a) for a in (goto, search, goto, search, sym("Dance"))] == [
         "locomotion", "locomotion", "locomotion", "locomotion", None]
     assert asked.count(goto) == 1 and asked.count(search) == 1
+
+
+def test_the_body_builds_a_percept_record_only_while_its_log_hears_percepts() -> None:
+    from sneps.records import Heard
+
+    env = simpy.Environment()
+    world = World(three_objects("Clear the field."), env,
+                  on_percept=lambda t, kind, data: body.percept(t, kind, data))
+    body = RobotBody(world, env)
+    records: list[dict[str, Any]] = []
+    hearing = [False]
+    body.bind(StepLog([], [0]), Heard(records.append,  # type: ignore[arg-type]
+                                      lambda kind: hearing[0]))
+    body.start(app("Turn-to", sym("Z3")))
+    env.run(until=0.5)
+    assert records == []  # the battery's readings as the turn began: heard by no one
+    hearing[0] = True
+    env.run()
+    assert [r["prop"] for r in records] == ["Facing(Z3)"]

@@ -64,7 +64,7 @@ from .knowledge import (
     tell_commands,
 )
 from .recording import Recording
-from .records import JsonLines, Line, Sink, silent, transcript, voiced
+from .records import Heard, JsonLines, Line, Sink, silent, transcript, voiced
 from .simstarts import Starts
 from .snepslog import parse, parse_term
 from .stepping import Stepping
@@ -166,7 +166,7 @@ class Agent(Recording, Stepping):
         self._starts = s if isinstance(s := getattr(body, "starts", None), Starts) else None
         bind = getattr(body, "bind", None)
         if callable(bind):
-            bind(self.executive, self._body_record)
+            bind(self.executive, Heard(self._body_record, self._hears_body))
         elif body is not None and hasattr(body, "executive"):
             body.executive = self.executive  # e.g. sneps.acting.scripted.ScriptedBody
         self.lexicon = lexicon if isinstance(lexicon, Lexicon) else Lexicon.load(os.fspath(lexicon))

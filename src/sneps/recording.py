@@ -60,6 +60,10 @@ class Recording:
         if self.line is not silent:
             self.line("world", text)
 
+    def _hears_body(self, kind: str) -> bool:
+        """Would a record of the body of type ``kind`` be heard now (the world's lines are)?"""
+        return kind == "world" or self.sink is not None
+
     def _body_record(self, r: dict[str, Any]) -> None:
         """A record of the body: a line in the world's voice goes to the transcript too."""
         if r.get("type") == "world":

@@ -12,7 +12,7 @@ import json
 from collections.abc import Callable
 from typing import IO, Any
 
-__all__ = ["JsonLines", "Line", "Sink", "silent", "transcript", "voiced"]
+__all__ = ["Heard", "JsonLines", "Line", "Sink", "heard", "silent", "transcript", "voiced"]
 
 Line = Callable[[str, str], None]
 """Receives ``(kind, text)`` of the transcript: kind ``input``, ``agent``, ``world`` or
@@ -20,6 +20,38 @@ Line = Callable[[str, str], None]
 
 Sink = Callable[[dict[str, Any]], None]
 """Receives each record of the event log (a dict with ``t`` and ``type`` first)."""
+
+
+class Heard:
+    """A record callable that also says which records would be heard now.
+
+    A body is bound with one (``bind(executive, record)``): before it builds a record of
+    type ``t`` (a ``percept`` record: a dict and a rendered proposition, for each percept)
+    it may ask ``record.hears(t)``, and build none when it is not heard. Asked at each
+    record: a sink set after the body was bound hears the rest of the run.
+    """
+
+    __slots__ = ("hears", "record")
+
+    def __init__(self, record: Callable[[dict[str, Any]], None],
+                 hears: Callable[[str], bool]) -> None:
+        self.record = record
+        self.hears = hears
+
+    def __call__(self, r: dict[str, Any]) -> None:
+        """Pass the record on."""
+        self.record(r)
+
+
+def heard(record: Callable[[dict[str, Any]], None] | None, kind: str) -> bool:
+    """Would a record of type ``kind`` given to ``record`` be heard?
+
+    True unless ``record`` is a :class:`Heard` that says no (or there is no ``record``).
+    """
+    if record is None:
+        return False
+    hears = getattr(record, "hears", None)
+    return hears is None or bool(hears(kind))
 
 
 def silent(kind: str, text: str) -> None:

@@ -155,6 +155,7 @@ class SimBody:
         self.env = env
         self.executive: Executive | None = None
         self.record: Record = lambda r: None
+        self._hears: Callable[[str], bool] | None = None  # (sneps.records.Heard)
         self._procs: dict[Term, simpy.Process] = {}
         self._started_at: dict[Term, float] = {}
         self._stopping: set[Term] = set()
@@ -169,10 +170,14 @@ class SimBody:
         self._events_due = False
 
     def bind(self, executive: Executive, record: Record | None = None) -> None:
-        """Serve ``executive``; ``record`` receives the body's ``percept`` records."""
+        """Serve ``executive``; ``record`` receives the body's ``percept`` records.
+
+        A :class:`~sneps.records.Heard` ``record`` gets only the records it hears.
+        """
         self.executive = executive
         if record is not None:
             self.record = record
+            self._hears = getattr(record, "hears", None)
 
     # ------------------------------------------------------------------ what it knows
 
@@ -282,11 +287,12 @@ class SimBody:
         retractions = [as_term(r) for r in retract]
         if retractions:
             self._beliefs = [b for b in self._beliefs if b not in retractions]
-        for b in beliefs:
-            self.record({"type": "percept", "percept": kind, "prop": str(b)})
-        if not beliefs:
-            self.record({"type": "percept", "percept": kind,
-                         "prop": ", ".join(f"~{r}" for r in retractions)})
+        if self._hears is None or self._hears("percept"):  # (no record built for no one)
+            for b in beliefs:
+                self.record({"type": "percept", "percept": kind, "prop": str(b)})
+            if not beliefs:
+                self.record({"type": "percept", "percept": kind,
+                             "prop": ", ".join(f"~{r}" for r in retractions)})
         self._retractions.extend(retractions)
         self._beliefs.extend(beliefs)
         if event:

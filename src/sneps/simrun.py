@@ -32,6 +32,7 @@ from typing import Any
 import simpy
 
 from .errors import SnepsError
+from .records import Heard
 from .session import PrimitiveAct, Record, Session
 from .session.acts import _acts_of, import_acts_module  # the same rules as ``load_acts``
 from .simbody import SimBody
@@ -92,7 +93,7 @@ class SimulatedWorld:
         self.cut = False
         executive = session.executive
         executive.body = body
-        body.bind(executive, self._record)
+        body.bind(executive, Heard(self._record, self._hears))
         for p in body.initial_beliefs():
             from .simbody import as_term
 
@@ -114,6 +115,10 @@ class SimulatedWorld:
                                        "still under way")
                 return
             env.step()
+
+    def _hears(self, kind: str) -> bool:
+        """Would a body's record of type ``kind`` be heard (a percept: only when tracing)?"""
+        return kind != "percept" or self.session.trace_acting
 
     def _record(self, r: dict[str, Any]) -> None:
         s = self.session

@@ -46,10 +46,7 @@ __all__ = ["ENDED_BY_START", "KEPT_BY_START", "MODALITIES", "PERCEPTS", "Body", 
            "RobotBody"]
 
 MODALITIES: dict[str, str] = {
-    "Goto": "locomotion",
-    "Turn-to": "locomotion",
-    "Search": "locomotion",
-    "Hide": "locomotion",
+    "Goto": "locomotion", "Turn-to": "locomotion", "Search": "locomotion", "Hide": "locomotion",
     "Recharge-battery": "locomotion",  # docked: the robot cannot drive while charging
     "Wait": "locomotion",
     "Stay-clear": "locomotion",  # keeps the robot where it is until the blast
@@ -101,6 +98,7 @@ class RobotBody:
         self.env = env
         self.executive: Executive | None = None
         self.log: Log = log if log is not None else (lambda r: None)
+        self._hears: Callable[[str], bool] | None = getattr(log, "hears", None)  # (Heard)
         self._procs: dict[Term, Any] = {}
         self._started_at: dict[Term, float] = {}
         self._delivery_pending = False
@@ -138,11 +136,12 @@ class RobotBody:
         """Serve ``executive``.
 
         ``log`` receives the body's ``percept`` records (the :class:`~sneps.agent.Agent`
-        binds its body so).
+        binds its body so): a :class:`~sneps.records.Heard` one gets only what it hears.
         """
         self.executive = executive
         if log is not None:
             self.log = log
+            self._hears = getattr(log, "hears", None)
 
     # ------------------------------------------------------------------ the start
 
@@ -380,13 +379,14 @@ class RobotBody:
                      ] if pending and spec.retract else []
         if cancelled:
             pending[:] = [b for b in pending if b not in cancelled]
-        for b in beliefs:
-            self.log({"type": "percept", "percept": kind, "prop": str(b)})
-        if not beliefs:
-            ended = retractions + [b for b in cancelled if b not in retractions]
-            self.log(
-                {"type": "percept", "percept": kind, "prop": ", ".join(f"~{r}" for r in ended)}
-            )
+        hears = self._hears
+        if hears is None or hears("percept"):
+            for b in beliefs:
+                self.log({"type": "percept", "percept": kind, "prop": str(b)})
+            if not beliefs:
+                ended = retractions + [b for b in cancelled if b not in retractions]
+                self.log({"type": "percept", "percept": kind,
+                          "prop": ", ".join(f"~{r}" for r in ended)})
         pending.extend(beliefs)
         unpending.extend(retractions)
         if spec.event:
