@@ -379,3 +379,25 @@ def test_a_proposition_asked_again_while_reacting_is_answered_by_its_compiled_an
         assert answers == [False, False, False, True]
         seen[compiled] = counts
     assert seen == {False: (1, 2), True: (1, 1)}
+
+
+def test_an_acts_goal_asked_again_between_reactions_is_answered_compiled_unless_an_ifdo_hears(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled, ifdo in ((False, False), (True, False), (True, True)):
+        r = tell_all("all(z)(Room(z) => Goal(go(z), In(z))).\nRoom(a).\n")
+        ex = Executive(r, compiled=compiled)
+        if ifdo:  # (an ifdo about other goals: it must hear of every question about goals)
+            r.tell(parse_term("ifdo(Goal(go(b), ?x), say(wondered))"))
+        stands, asks = calls_of(monkeypatch, r, "stands"), calls_of(monkeypatch, r, "ask")
+        ex._draining = True  # asked twice while reacting: compiled (when on)
+        goals = [ex.goal_of(parse_term("go(a)")) for _ in range(2)]
+        ex._draining = False  # then as the body reports an act's end
+        before = len(stands) + len(asks)
+        goals += [ex.goal_of(parse_term("go(a)")) for _ in range(2)]
+        assert [str(g) for g in goals] == ["In(a)"] * 4
+        seen[(compiled, ifdo)] = len(stands) + len(asks) - before
+    assert seen == {(False, False): 2, (True, False): 0, (True, True): 2}

@@ -247,7 +247,13 @@ class Base:
         key = (frame, act)
         frames = self._frames
         since = -1  # the compiled answers' count of changes when this began (-1: not compiled)
-        if frames is not None and self._draining:
+        if frames is not None and not self._draining and not self._ifdo_keyed((False, frame, 2)):
+            # (Between reactions, as an act's end is reported: no ifdo could wonder about
+            # it, so its compiled answer serves as it does while reacting.)
+            compiled = frames.answers.get(key)
+            if compiled is not None:
+                return list(compiled)
+        elif frames is not None and self._draining:
             compiled = frames.answers.get(key)
             if compiled is not None:
                 return list(compiled)
@@ -294,7 +300,12 @@ class Base:
         The executive must then hear of the question (:meth:`~.policies.Policies._wondered`).
         """
         key = literal_key(query)
-        return key is not None and any(p.kind == "ifdo" for p in self._by_condition.get(key, ()))
+        return key is not None and self._ifdo_keyed(key)
+
+    def _ifdo_keyed(self, key: tuple[bool, str, int]) -> bool:
+        """Is an ``ifdo`` policy adopted whose condition has the literal key ``key``?"""
+        by = self._by_condition
+        return bool(by) and any(p.kind == "ifdo" for p in by.get(key, ()))
 
     def _ask(self, query: Term) -> list[Term]:
         """The reasoner's answers to ``query``.
@@ -330,7 +341,11 @@ class Base:
             return True
         frames = self._frames
         since = -1  # as in _about: the compiled answers' count of changes, when compiled
-        if frames is not None and self._draining:
+        if frames is not None and not self._draining and not self._ifdo_on(p):
+            compiled = frames.answers.get(p)  # (between reactions: as in _about)
+            if compiled is not None:
+                return compiled  # type: ignore[no-any-return]
+        elif frames is not None and self._draining:
             compiled = frames.answers.get(p)
             if compiled is not None:
                 return compiled  # type: ignore[no-any-return]
