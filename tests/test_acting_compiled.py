@@ -401,3 +401,26 @@ def test_an_acts_goal_asked_again_between_reactions_is_answered_compiled_unless_
         assert [str(g) for g in goals] == ["In(a)"] * 4
         seen[(compiled, ifdo)] = len(stands) + len(asks) - before
     assert seen == {(False, False): 2, (True, False): 0, (True, True): 2}
+
+
+def test_an_atom_no_rule_concludes_is_held_from_the_knowledge_base_without_a_question(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled, ifdo in ((False, False), (True, False), (True, True)):
+        r = tell_all("all(z)(In(z) => At(z)).\nIn({a, b}).\nFacing(c).\n")
+        ex = Executive(r, compiled=compiled)
+        if ifdo:  # (an ifdo about facing: it must hear of the question)
+            r.tell(parse_term("ifdo(Facing(d), say(wondered))"))
+        asks = calls_of(monkeypatch, r, "ask")
+        held = [ex._holds(parse_term(p)) for p in ("Facing(c)", "Facing(d)", "In(a)", "In(e)")]
+        assert held == [True, False, True, False]  # (In(a): a member of a believed set)
+        assert ex._holds(parse_term("At(b)"))  # a rule concludes At: asked
+        seen[(compiled, ifdo)] = [str(q[0]) for q in asks]  # type: ignore[index]
+    assert seen == {
+        (False, False): ["Facing(d)", "In(a)", "In(e)", "At(b)"],
+        (True, False): ["At(b)"],
+        (True, True): ["Facing(d)", "At(b)"],
+    }

@@ -335,11 +335,16 @@ class Base:
         What the reasoner answered serves again while it stands, as an act's descriptor
         does (:meth:`_about`); while the executive reacts to an event, a proposition asked
         about before is answered by its compiled answer, as a descriptor's question is.
+
+        A ground atom that no rule concludes (nor its negation) and that no ``ifdo`` hears
+        is answered by the knowledge base at once (:meth:`_told_only`).
         """
         kb = self.kb
         if p in kb.hypotheses or p in kb.derived:
             return True
         frames = self._frames
+        if frames is not None and self._told_only(p):
+            return kb.believes(p)
         since = -1  # as in _about: the compiled answers' count of changes, when compiled
         if frames is not None and not self._draining and not self._ifdo_on(p):
             compiled = frames.answers.get(p)  # (between reactions: as in _about)
@@ -369,6 +374,27 @@ class Base:
                 self._held.clear()
             self._held[p] = (token, held)
         return held
+
+    def _told_only(self, p: Term) -> bool:
+        """Is ``p`` a ground atom that only a belief can make hold, and no ``ifdo`` hears of?
+
+        No rule concludes it or its negation: the reasoner would answer it from the
+        knowledge base's index (a member of a believed set argument included,
+        :meth:`~sneps.kb.KnowledgeBase.believes`), deriving nothing; asked while no
+        ``ifdo`` could wonder about it, nothing else hears of the question. ``In(F)``,
+        ``Facing(D)``, the goals of acts that change at every move.
+        """
+        k = type(p)
+        if k is App:
+            key = (False, p.functor, len(p.args))  # type: ignore[attr-defined]
+        elif k is Constant and p.kind == "symbol":  # type: ignore[attr-defined]
+            key = (False, p.name, 0)  # type: ignore[attr-defined]
+        else:
+            return False
+        by = self.reasoner._by_conclusion  # (what ask looks at first, the same way)
+        if by.get(key) or by.get((True, key[1], key[2])) or not p.is_ground:
+            return False
+        return self._draining or not self._ifdo_keyed(key)
 
     def _known(self, p: Term) -> bool:
         return bool(self.reasoner.ask(p))
