@@ -424,3 +424,27 @@ def test_an_atom_no_rule_concludes_is_held_from_the_knowledge_base_without_a_que
         (True, False): ["At(b)"],
         (True, True): ["Facing(d)", "At(b)"],
     }
+
+
+def test_a_question_of_acts_asked_again_while_reacting_is_answered_by_its_compiled_answer(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled in (False, True):
+        r = tell_all("all(a)(Tired(a) => Holds(abandon(a), NOW)).\nTired(run).\nAwake(me).\n")
+        ex = Executive(r, compiled=compiled)
+        stands = calls_of(monkeypatch, r, "stands")
+        ex._draining = True
+        q = parse_term("Holds(abandon(?a), NOW)")
+        answers = [ex._ask(q) for _ in range(3)]
+        r.tell(parse_term("Awake(you)"))  # a belief the question does not rest on
+        answers.append(ex._ask(q))
+        counts = len(stands)
+        r.tell(parse_term("Tired(walk)"))  # one it rests on: asked again
+        answers.append(ex._ask(q))
+        assert [sorted(map(str, a)) for a in answers] == [["Holds(abandon(run), NOW)"]] * 4 + [
+            ["Holds(abandon(run), NOW)", "Holds(abandon(walk), NOW)"]]
+        seen[compiled] = counts
+    assert seen == {False: 2, True: 1}

@@ -311,11 +311,29 @@ class Base:
         """The reasoner's answers to ``query``.
 
         What it answered serves again while it stands, as an act's descriptor does
-        (:meth:`_about`).
+        (:meth:`_about`); while the executive reacts to an event, a question asked before is
+        answered by its compiled answer, as a descriptor's question is (the questions of
+        abandoning and keeping acts, asked again at every change of belief).
         """
+        frames = self._frames
+        since = -1  # as in _about: the compiled answers' count of changes, when compiled
+        key = ("?", query)
+        if frames is not None and self._draining:
+            compiled = frames.answers.get(key)
+            if compiled is not None:
+                return list(compiled)
+            seen = frames.seen
+            if key in seen:
+                since = frames.changes
+            elif len(seen) < MAX_SEEN:
+                seen.add(key)  # (compiled the second time, once its answer stood)
+            else:
+                frames.first(key)
         known = self._asked.get(query)
         if known is not None and (self._draining or not self._ifdo_on(query)) \
                 and self.reasoner.stands(query, known[0]):
+            if since >= 0:
+                frames.put(key, query, known[1], since)  # type: ignore[union-attr]
             return list(known[1])
         answers = self.reasoner.ask(query)
         token = self.reasoner.remembered(query)
