@@ -166,7 +166,11 @@ class Executive(Control):
         ``phase`` is ``end``, ``fail`` or ``stop``. Percepts should have been asserted
         before.
         """
-        running = next((r for r in self._runnings() if r.act is act), None)
+        running = None
+        for r in self.registers.values():  # (the first, as in _runnings: no list made)
+            if r.act is act:
+                running = r
+                break
         if running is None:
             self._warn(f"the body reported {phase} of {act}, which is not on-going")
             return

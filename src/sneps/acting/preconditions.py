@@ -239,7 +239,12 @@ class Preconditions(Abandon):
         return all(self._holds(c) for p in self._about("Precondition", act) for c in members(p))
 
     def _preconditions_met(self, act: Term, k: K) -> bool:
-        conditions = [m for c in self._about("Precondition", act) for m in members(c)]
+        found = self._about("Precondition", act)
+        if not found:  # (most acts: none to check, nothing to sort)
+            if self._pre_tries:
+                self._pre_tries.pop(act, None)
+            return True
+        conditions = [m for c in found for m in members(c)]
         unmet = [c for c in sorted(set(conditions), key=str) if not self._holds(c)]
         if not unmet:
             self._pre_tries.pop(act, None)
