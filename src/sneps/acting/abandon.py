@@ -20,6 +20,7 @@ __all__ = ["Abandon"]
 
 _ABANDONED = app("Holds", app("abandon", var("?a")), NOW)  # the question of abandonment
 _KEPT = app("Holds", app("keep", var("?a")), NOW)  # acts no giving up may take
+_ABANDONED_KEY = ("?", _ABANDONED)  # its compiled answer's key (Base._ask)
 
 
 class Abandon(Policies):
@@ -137,8 +138,17 @@ class Abandon(Policies):
         Asked again only when a belief has changed since.
         """
         version = self.kb.version
-        if self._abandon_now[0] != version:
-            self._abandon_now = (version, self._acts_held(_ABANDONED))
+        now = self._abandon_now
+        if now[0] != version:
+            # (While its compiled answer is the one they were made of, they are the same.)
+            frames = self._frames
+            answer = frames.answers.get(_ABANDONED_KEY) if frames is not None else None
+            if answer is None or answer is not now[2] or not self._draining:
+                acts = self._acts_held(_ABANDONED)
+                answer = frames.answers.get(_ABANDONED_KEY) if frames is not None else None
+                self._abandon_now = (version, acts, answer)
+            else:
+                self._abandon_now = (version, now[1], answer)
         return self._abandon_now[1]
 
     def _give_up_first_acts(self, pool: dict[Term, Item]) -> None:

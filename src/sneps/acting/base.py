@@ -115,7 +115,7 @@ class Base:
     _retries: dict[Term, int]
     _gone: set[Term]
     _abandon_checked: int
-    _abandon_now: tuple[int, set[Term]]
+    _abandon_now: tuple[int, set[Term], object]
     _steps: int
     _drains: int
     _planning: dict[Term, tuple[int, int]]

@@ -107,7 +107,7 @@ class Executive(Control):
         self._retries = {}
         self._gone = set()  # acts given up because their situation is gone
         self._abandon_checked = -1
-        self._abandon_now = (-1, set())  # kb version -> abandoned acts
+        self._abandon_now = (-1, set(), None)  # kb version -> abandoned acts (and from what)
         self._steps = 0  # acts performed since the executive began reacting to an event
         self._drains = 0  # the events reacted to so far (the instants)
         self._planning = {}  # acts whose plans began in this instant -> the instant then
