@@ -21,7 +21,8 @@ have changed, the general path asks, as before, at the same point.
 
 What is not compiled (falls back to the general path at once):
 - a question asked while the executive is not reacting to an event (an ``ifdo`` may then
-  wonder about it, and must hear of it);
+  wonder about it, and must hear of it), though a compiled answer serves then when no
+  adopted ``ifdo`` has a condition of its predicate;
 - a question whose closure cannot be known: a rule concludes something that is not a
   literal (a rule, a variable);
 - an answer computed while some belief changed (it is not stored);
