@@ -17,6 +17,12 @@ abandoned or kept) and, for each act an adopted policy may schedule (and the act
 made of), the questions about it that performing it asks (``Goal``, ``Precondition``,
 ``Effect``, ``ActPlan``) and, for each precondition already known, whether it holds and
 what ``GoalPlan`` achieves it. Off with compiled plans (:mod:`.compiled`).
+
+A :class:`Foresight` keeps the questions prepared and, between events (at the end of every
+reaction), foresees each (:class:`sneps.shadow.Shadow`): the inference asking it would do
+in the situation now is done in a shadow nobody hears, so that, asked in that situation,
+the question is answered by a replay (what the inference would derive, derived and
+announced as it would be), at the cost of a later interrupt.
 """
 
 from __future__ import annotations
@@ -24,9 +30,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 
 from ..inference import Reasoner
+from ..shadow import Shadow
 from ..terms import App, Constant, Term, TermSet, app, members, var
 
-__all__ = ["FRAMES", "MAX_AHEAD", "acts_within", "prepare"]
+__all__ = ["FRAMES", "MAX_AHEAD", "Foresight", "acts_within", "prepare"]
 
 FRAMES = ("Goal", "Precondition", "Effect", "ActPlan")
 """The questions performing an act asks about it (:meth:`~.base.Base._about`)."""
@@ -55,11 +62,38 @@ def _head(act: Term) -> str | None:
     return act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
 
 
+class Foresight:
+    """The questions prepared for ``reasoner``, foreseen between events in its shadow."""
+
+    def __init__(self, reasoner: Reasoner) -> None:
+        self.shadow = Shadow(reasoner)
+        self.questions: dict[Term, None] = {}  # (in the order prepared: the decision's first)
+
+    def prepared(self, q: Term) -> None:
+        """``q`` was prepared: foresee it from now on."""
+        if q not in self.questions and len(self.questions) < MAX_AHEAD * 8:
+            self.questions[q] = None
+
+    def foresee(self) -> int:
+        """Foresee each question prepared; the situations made ahead."""
+        made = 0
+        foresee = self.shadow.foresee
+        for q in self.questions:
+            made += foresee(q)
+        return made
+
+
 def prepare(reasoner: Reasoner, questions: Iterable[Term], acts: Iterable[Term],
-            done: set[Term]) -> None:
-    """Prepare ``questions``, and those about each of ``acts`` not in ``done`` (noted there)."""
+            done: set[Term], foresight: Foresight | None = None) -> None:
+    """Prepare ``questions``, and those about each of ``acts`` not in ``done`` (noted there).
+
+    With ``foresight``, each question prepared is noted there.
+    """
+    note = foresight.prepared if foresight is not None else None
     for q in questions:
         reasoner.prepare(q)
+        if note is not None:
+            note(q)
     for act in acts:
         for a in acts_within(act):
             if a in done or not a.is_ground or len(done) >= MAX_AHEAD:
@@ -70,11 +104,16 @@ def prepare(reasoner: Reasoner, questions: Iterable[Term], acts: Iterable[Term],
                 continue
             for frame in FRAMES:
                 if not reasoner.never_about(frame, 2, head):
-                    reasoner.prepare(app(frame, a, _X))
+                    reasoner.prepare(q := app(frame, a, _X))
+                    if note is not None:
+                        note(q)
             if reasoner.never_about("Precondition", 2, head):
                 continue
             for answer in reasoner.ask(app("Precondition", a, _X), infer=False):
                 if isinstance(answer, App) and len(answer.args) == 2:
                     for c in members(answer.args[1]):
                         reasoner.prepare(c)
-                        reasoner.prepare(app("GoalPlan", c, _X))
+                        reasoner.prepare(g := app("GoalPlan", c, _X))
+                        if note is not None:
+                            note(c)
+                            note(g)

@@ -34,7 +34,7 @@ from collections.abc import Callable, Iterable
 from ..inference import Reasoner
 from ..terms import App, Term, TermSet, app
 from .abandon import _ABANDONED, _KEPT
-from .ahead import prepare
+from .ahead import Foresight, prepare
 from .base import CONTROL, MAX_RETRIES, MAX_STEPS, MENTAL, NOW, Body, Emit, Phase
 from .compiled import CompiledFrames, compiled_plans
 from .continuations import Item, K, PlanLedger, Running
@@ -123,6 +123,7 @@ class Executive(Control):
         self._policy_changes = 0
         self._ahead = (-1, -1)  # the rules' and policies' changes when last prepared (.ahead)
         self._ahead_done: set[Term] = set()  # the acts prepared for this version of the rules
+        self._foresight = Foresight(reasoner)  # (.ahead: the questions foreseen between events)
         self._ledger = PlanLedger() if self.compiled else None
         self._frames = CompiledFrames(reasoner) if self.compiled else None
         if self._frames is not None:
@@ -293,6 +294,8 @@ class Executive(Control):
             frames = self._frames
             if frames is not None and (frames.rule_changes, self._policy_changes) != self._ahead:
                 self._prepare(frames)
+            if frames is not None:
+                self._foresight.foresee()
         finally:
             self._draining = False
 
@@ -309,7 +312,7 @@ class Executive(Control):
                          _KEPT)
         self._ahead = now
         prepare(self.reasoner, questions, [p.act for p in self._policies.values()],
-                self._ahead_done)
+                self._ahead_done, self._foresight)
 
     settle = drain
     _drain = drain

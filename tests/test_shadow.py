@@ -1,0 +1,269 @@
+"""Inference foreseen in a shadow nobody hears changes nothing anyone sees (sneps.shadow).
+
+A question foreseen between events is answered, when asked in that situation, by replaying
+what the shadow's inference did: the same answers, the same beliefs derived and announced
+in the same order with the same justifications and supports, the same goals wondered
+about, as the inference asked afresh would give. Each run here is done twice, with the
+shadow off (``sneps.shadow.ENABLED``) and on, and compared.
+"""
+
+from __future__ import annotations
+
+import io
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sneps import shadow
+from sneps.inference import Reasoner
+from sneps.shadow import Shadow
+from sneps.snepslog import parse_term
+from sneps.terms import Term
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def t(text: str) -> Term:
+    return parse_term(text)
+
+
+def counting_drains(r: Reasoner) -> list[int]:
+    """Count the agendas ``r`` drains (each backward inference drains one)."""
+    n = [0]
+    drain = r._drain
+
+    def counted(q: Any) -> None:
+        n[0] += 1
+        drain(q)
+
+    r._drain = counted  # type: ignore[method-assign]
+    return n
+
+
+FIELD = ("all(z, r)({Role(z, r), In(z)} &=> At(r))",
+         "At(field) => Holds(p-higher(Search, Recharge), NOW)",
+         "At(dock) => Holds(p-higher(Recharge, Talk), NOW)",
+         "Role(Z1, field)", "Role(Z2, dock)", "In(Z1)")
+
+
+def _field(heard: list[str]) -> Reasoner:
+    r = Reasoner()
+    for text in FIELD:
+        r.tell(t(text))
+    kb = r.kb
+    kb.on_believe(lambda p: heard.append(
+        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
+    kb.on_disbelieve(lambda p: heard.append(f"-{p}"))
+    return r
+
+
+def test_a_question_foreseen_is_answered_by_a_replay_that_derives_what_inference_would(
+) -> None:
+    q = t("Holds(p-higher(?a, ?b), NOW)")
+    heard_off: list[str] = []
+    off = _field(heard_off)
+    off.prepare(q)
+    answers_off = off.ask(q)
+    heard_on: list[str] = []
+    on = _field(heard_on)
+    on.prepare(q)
+    ahead = Shadow(on)
+    assert ahead.foresee(q)
+    assert heard_on == [] and on.kb.derived == {}  # nothing derived or heard ahead
+    assert not ahead.foresee(q)  # (the situation now is foreseen already)
+    drains = counting_drains(on)
+    assert on.ask(q) == answers_off == [t("Holds(p-higher(Search, Recharge), NOW)")]
+    assert drains[0] == 0  # replayed: nothing inferred in the latency window
+    assert heard_on == heard_off
+    assert heard_on[0].startswith("+At(field) ")
+
+
+def test_a_situation_changed_after_it_was_foreseen_is_inferred_afresh() -> None:
+    q = t("At(?r)")
+    heard: list[str] = []
+    r = _field(heard)
+    r.prepare(q)
+    assert Shadow(r).foresee(q)
+    r.untell(t("In(Z1)"))
+    r.tell(t("In(Z2)"))
+    drains = counting_drains(r)
+    assert [str(a) for a in r.ask(q)] == ["At(dock)"]
+    assert drains[0] == 1
+
+
+def test_a_question_not_prepared_or_whose_answer_stands_is_not_foreseen() -> None:
+    r = _field([])
+    ahead = Shadow(r)
+    q = t("At(?r)")
+    assert not ahead.foresee(q)  # (not prepared: no activation of these rules)
+    r.prepare(q)
+    r.ask(q)
+    r.ask(q)
+    assert not ahead.foresee(q)  # (its answer is remembered and stands)
+    assert not ahead.foresee(t("Role(?z, ?r)"))  # (no rule concludes it)
+
+
+def test_the_switch_turns_the_shadow_off_and_is_read_from_the_environment(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    r = _field([])
+    q = t("At(?r)")
+    r.prepare(q)
+    monkeypatch.setattr(shadow, "ENABLED", False)
+    assert not Shadow(r).foresee(q)
+    monkeypatch.setattr(shadow, "ENABLED", True)
+    assert Shadow(r).foresee(q)
+    code = "import sneps.shadow as s; print(s.ENABLED)"
+    for value, expected in (("0", "False"), ("1", "True")):
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                             env={"SNEPS_SHADOW": value, "PATH": ""}, check=True,
+                             cwd=ROOT).stdout.strip()
+        assert out == expected
+
+
+# ---------------------------------------------------------------- random knowledge, both ways
+
+RULES = (
+    "all(x)(P(x) => Q(x))",
+    "all(x, y)({R(x, y), P(y)} &=> Q(x))",
+    "all(x)(Q(x) => S(x))",
+    "all(x)(P(x) => ~S(x))",
+    "all(x)({Q(x), T(x)} &=> U(x))",
+    "all(x)(andor(0, 1){P(x), T(x)})",
+    "all(x)(thresh(1){Q(x), T(x)})",
+    "all(x, y)({R(x, y), Q(y)} &=> Holds(p(x, y), NOW))",
+    "all(x)(U(x) => Holds(p(x, x), NOW))",
+)
+LITERALS = tuple(
+    [f"{p}({x})" for p in ("P", "T", "Q") for x in ("a", "b", "c")]
+    + [f"R({x}, {y})" for x in ("a", "b") for y in ("b", "c")]
+    + ["~S(a)", "~P(b)", "~T(c)"]
+)
+QUESTIONS = ("Q(?x)", "S(?x)", "~S(?x)", "U(?x)", "Holds(p(?a, ?b), NOW)", "S(b)", "U(a)",
+             "~P(?x)", "Holds(p(a, ?b), NOW)")
+
+_op = st.one_of(
+    st.tuples(st.just("tell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("untell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("ask"), st.sampled_from(QUESTIONS)),
+    st.tuples(st.just("foresee"), st.sampled_from(QUESTIONS)),
+    st.tuples(st.just("rule"), st.sampled_from(RULES)),
+)
+
+
+def _run(rules: list[str], ops: list[tuple[str, str]], on: bool) -> tuple[list[str], int]:
+    """What is seen of running ``ops``: answers, beliefs heard, wonders, warnings, supports."""
+    seen: list[str] = []
+    r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
+    kb = r.kb
+    kb.on_believe(lambda p: seen.append(
+        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
+    kb.on_disbelieve(lambda p: seen.append(f"-{p}"))
+    r.on_wonder(lambda g: seen.append(f"? {g}"))
+    for text in rules:
+        r.tell(t(text))
+    ahead = Shadow(r)
+    foreseen = 0
+    for kind, text in ops:
+        p = t(text)
+        if kind == "tell":
+            r.tell(p)
+        elif kind == "untell":
+            r.untell(p)
+        elif kind == "rule":
+            r.tell(p)
+        elif kind == "ask":
+            seen.append(f"= {text}: {r.ask(p)}")
+        else:
+            r.prepare(p)  # (both ways: it changes nothing seen)
+            if on:
+                foreseen += ahead.foresee(p)
+    for p in sorted(kb.beliefs(), key=str):
+        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
+                    f"{sorted(map(str, kb.support(p)))}")
+    return seen, foreseen
+
+
+@settings(max_examples=150, deadline=None)
+@given(rules=st.lists(st.sampled_from(RULES), min_size=1, max_size=6, unique=True),
+       ops=st.lists(_op, min_size=1, max_size=40))
+def test_random_knowledge_asked_with_questions_foreseen_is_seen_as_without(
+    rules: list[str], ops: list[tuple[str, str]],
+) -> None:
+    off, _ = _run(rules, ops, on=False)
+    on, _ = _run(rules, ops, on=True)
+    assert on == off
+
+
+def test_the_random_knowledge_does_foresee_situations_that_are_replayed() -> None:
+    rules = list(RULES[:3]) + [RULES[7]]
+    ops: list[tuple[str, str]] = [("tell", "P(a)"), ("tell", "R(a, b)"), ("tell", "P(b)")]
+    for q in ("Q(?x)", "Holds(p(?a, ?b), NOW)"):
+        ops += [("foresee", q), ("ask", q), ("untell", "P(b)"), ("foresee", q), ("ask", q),
+                ("tell", "P(b)")]
+    off, _ = _run(rules, ops, on=False)
+    on, foreseen = _run(rules, ops, on=True)
+    assert foreseen >= 3
+    assert on == off
+
+
+# ---------------------------------------------------------------- whole agents, both ways
+
+def _mission(on: bool, monkeypatch: pytest.MonkeyPatch) -> tuple[str, list[str], int]:
+    from uxo.mission import Mission
+    from uxo.world import RobotSpec
+    from uxo.world.generate import generate_field
+
+    monkeypatch.setattr(shadow, "ENABLED", on)
+    robot = RobotSpec(start=(150.0, -12.5), speed=2.0, turn_rate=180.0, battery=100.0,
+                      battery_low=30.0, drain_per_metre=0.04, drain_per_second=0.02,
+                      recharge_rate=5.0)
+    events = io.StringIO()
+    lines: list[str] = []
+    m = Mission(generate_field(120, seed=3, size=300.0, robot=robot), events=events,
+                line=lambda kind, text: lines.append(f"{kind}: {text}"), trace=True)
+    kb = m.executive.reasoner.kb
+    beliefs: list[str] = []
+    kb.on_believe(lambda p: beliefs.append(
+        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
+    kb.on_disbelieve(lambda p: beliefs.append(f"-{p}"))
+    m.executive.reasoner.on_wonder(lambda g: beliefs.append(f"? {g}"))
+    assert m.run(["Clear the field."]) == "done"
+    foreseen = m.executive._foresight.shadow.foreseen
+    return events.getvalue() + "\n".join(lines), beliefs, foreseen
+
+
+def test_a_mission_with_its_questions_foreseen_does_exactly_what_it_does_without(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    log_off, beliefs_off, none = _mission(False, monkeypatch)
+    log_on, beliefs_on, foreseen = _mission(True, monkeypatch)
+    assert none == 0 and foreseen > 5
+    assert beliefs_on == beliefs_off
+    assert log_on == log_off
+
+
+def _delivery(on: bool, monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
+    if str(ROOT) not in sys.path:
+        sys.path.insert(0, str(ROOT))
+    from examples.delivery import COMMANDS, SCENARIO, build
+
+    monkeypatch.setattr(shadow, "ENABLED", on)
+    records: list[dict[str, Any]] = []
+    agent, _house = build(SCENARIO, events=records.append)
+    agent.run(COMMANDS)
+    return [{k: v for k, v in r.items() if not k.startswith("_")} for r in records]
+
+
+def test_the_delivery_robot_records_the_same_story_with_the_shadow_on_and_off(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    off = _delivery(False, monkeypatch)
+    on = _delivery(True, monkeypatch)
+    assert any(r["type"] == "decision" and r["stopped"] for r in off)
+    assert on == off
