@@ -233,3 +233,28 @@ def test_what_is_believed_under_a_key_is_seen_anew_after_the_knowledge_base_is_c
     r.tell(t("~In(Z2)"))
     r.tell(t("In(Z3)"))
     assert r.kb.contents(keys) == ((t("In(Z3)"), t("~In(Z2)")), ())
+
+
+def test_the_situations_of_a_question_are_matched_reading_what_is_believed_once() -> None:
+    r, _ = field_reasoner()
+    q = t("At(?r)")
+    r.tell(t("In(Z1)"))
+    here = "Z1"
+    for z in ("Z2", "Z1", "Z3", "Z4", "Z2"):  # (four kept, the one of Z1 the oldest)
+        move(r, here, z)
+        r.ask(q)
+        here = z
+    kept = [s.before[1] for s in r._situations[q]]
+    assert kept == [(t(f"In({z})"),) for z in ("Z1", "Z3", "Z4", "Z2")]
+    move(r, "Z2", "Z1")
+    reads = [0]
+    contents = r.kb.contents
+
+    def counted(*args: Any) -> Any:
+        reads[0] += 1
+        return contents(*args)
+
+    r.kb.contents = counted  # type: ignore[method-assign]
+    drains = counting_drains(r)
+    assert [str(a) for a in r.ask(q)] == ["At(field)"]
+    assert drains[0] == 0 and reads[0] == 1

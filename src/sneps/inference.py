@@ -35,7 +35,7 @@ from .matching import (
     match_literal,
     unify,
 )
-from .replay import Situation, Watch, watched_matches
+from .replay import Situation, Watch, matching, watched_matches
 from .rules import Rule, compile_rule, conjunction_of
 from .shapes import Shape, Template
 from .terms import (
@@ -443,8 +443,8 @@ class Reasoner(Introduction):
         kb = self.kb
         if kb.watched is not None:
             kb.watched.append(None)  # (an inference within one watched: that one is spoiled)
-        for sit in reversed(self._situations.get(goal, ())):
-            if watched_matches(kb, sit, self._rules_version) and self._replay(sit):
+        for sit in matching(kb, self._situations.get(goal), self._rules_version):
+            if self._replay(sit):
                 return sit.relevant
         asked = goal in self._asked or goal in self._answers  # (before activation notes it)
         if not asked and self.whole_step and (found := whole_step(self, goal)) is not None:

@@ -21,6 +21,7 @@ belief it derived or read counted under the keys.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import TYPE_CHECKING, NamedTuple
 
 from .connectives import TALLY_MIN
@@ -31,7 +32,7 @@ from .terms import Term
 if TYPE_CHECKING:
     from .backward import Query
 
-__all__ = ["MAX_SITUATIONS", "Situation", "Watch", "watched_matches"]
+__all__ = ["MAX_SITUATIONS", "Situation", "Watch", "matching", "watched_matches"]
 
 MAX_SITUATIONS = 4
 """Situations remembered per question (the latest)."""
@@ -131,3 +132,26 @@ def watched_matches(kb: KnowledgeBase, sit: Situation, rules_version: int) -> bo
     """Is the knowledge base now in ``sit`` (same rules, same literals under its keys)?"""
     return (sit.rules_version == rules_version
             and kb.contents(sit.keys, MAX_LITERALS) == sit.before)
+
+
+def matching(kb: KnowledgeBase, sits: list[Situation] | None,
+             rules_version: int) -> Iterator[Situation]:
+    """The situations of ``sits`` the knowledge base is in now, the latest first.
+
+    What :func:`watched_matches` says of each, with what is believed under their keys read
+    once for all (a question's situations have the keys of its activation), and read again
+    only when the knowledge base changed (a replay's listeners changed it).
+    """
+    if not sits:
+        return
+    keys: tuple[ChangeKey, ...] | None = None
+    now: tuple[tuple[Term, ...], ...] | None = None
+    version = -1
+    for sit in reversed(sits):
+        if sit.rules_version != rules_version:
+            continue
+        if sit.keys != keys or kb.version != version:
+            keys, version = sit.keys, kb.version
+            now = kb.contents(keys, MAX_LITERALS)
+        if now == sit.before:
+            yield sit
