@@ -38,10 +38,15 @@ from .matching import canonical
 from .replay import MAX_LITERALS, MAX_SITUATIONS
 from .terms import Term, is_literal
 
-__all__ = ["ENABLED", "Shadow"]
+__all__ = ["ENABLED", "Shadow", "shadow_enabled"]
 
 ENABLED = os.environ.get("SNEPS_SHADOW", "1") != "0"
 """Whether :meth:`Shadow.foresee` does anything (False: off; the differential tests)."""
+
+
+def shadow_enabled() -> bool:
+    """Is the shadow on (:data:`ENABLED`)?"""
+    return ENABLED
 
 
 class Shadow:
@@ -70,7 +75,7 @@ class Shadow:
             return False
         if kb.watched is not None:
             return False
-        keys = self._keys_of(goal)
+        keys = self.keys_of(goal)
         if keys is None or real.remembered(goal) is not None:
             return False
         if goal.is_ground and kb.believes(goal):
@@ -83,6 +88,7 @@ class Shadow:
         for sit in kept:
             if sit.rules_version == version and sit.keys == keys and sit.before == before:
                 return False
+        seen = kb.version
         shadow = self._mirror(keys)
         if shadow is None:
             return False
@@ -93,7 +99,7 @@ class Shadow:
         if not made:
             return False
         sit = made[-1]
-        if sit.keys != keys or sit.before != before or kb.contents(keys, MAX_LITERALS) != before:
+        if sit.keys != keys or sit.before != before or kb.version != seen:
             return False
         mine = real._situations.setdefault(goal, [])
         mine.append(sit._replace(rules_version=version))
@@ -102,7 +108,7 @@ class Shadow:
         self.foreseen += 1
         return True
 
-    def _keys_of(self, goal: Term) -> tuple[ChangeKey, ...] | None:
+    def keys_of(self, goal: Term) -> tuple[ChangeKey, ...] | None:
         """The change keys of ``goal``'s prepared activation (sorted), or None."""
         real = self.real
         version = real._rules_version

@@ -27,11 +27,13 @@ announced as it would be), at the cost of a later interrupt.
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Iterable, Iterator
 
 from ..inference import Reasoner
-from ..shadow import Shadow
-from ..terms import App, Constant, Term, TermSet, app, members, var
+from ..kb import ChangeKey, change_keys
+from ..shadow import Shadow, shadow_enabled
+from ..terms import App, Constant, Not, Term, TermSet, app, members, var
 
 __all__ = ["FRAMES", "MAX_AHEAD", "Foresight", "acts_within", "prepare"]
 
@@ -40,6 +42,9 @@ FRAMES = ("Goal", "Precondition", "Effect", "ActPlan")
 
 MAX_AHEAD = 256
 """Acts prepared at most for one version of the rules (beyond, no more are)."""
+
+MAX_HEARD = 4096
+"""Changes of beliefs a :class:`Foresight` keeps between events (beyond: all is foreseen)."""
 
 _X = var("?x")
 _CONTROL_ARGS = frozenset({"cascade", "snsequence", "do-all", "do-one", "p-do-all"})
@@ -58,28 +63,77 @@ def acts_within(act: Term, depth: int = 3) -> Iterator[Term]:
             yield from acts_within(a, depth - 1)
 
 
+def _head_of(literal: Term) -> str | None:
+    """The predicate of ``literal`` (None for what is not an atom or a negated atom)."""
+    t = literal.arg if type(literal) is Not else literal
+    return t.functor if type(t) is App else t.name if type(t) is Constant else None
+
+
 def _head(act: Term) -> str | None:
     return act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
 
 
 class Foresight:
-    """The questions prepared for ``reasoner``, foreseen between events in its shadow."""
+    """The questions prepared for ``reasoner``, foreseen between events in its shadow.
+
+    A question is foreseen again only when a literal under one of its change keys was
+    believed or withdrawn since it last was (or the rules changed): its situation can have
+    changed only then. (What it hears of the knowledge base to know that changes nothing.)
+    """
 
     def __init__(self, reasoner: Reasoner) -> None:
         self.shadow = Shadow(reasoner)
+        self.reasoner = reasoner
         self.questions: dict[Term, None] = {}  # (in the order prepared: the decision's first)
+        self._fresh: dict[Term, None] = {}  # questions noted, not foreseen yet
+        # the literals believed or withdrawn since last foreseen (none kept past MAX_HEARD:
+        # every question is foreseen then)
+        self._heard: deque[Term] = deque(maxlen=MAX_HEARD)
+        self._by_key: dict[ChangeKey, list[Term]] = {}  # key -> the questions it is one of
+        self._heads: set[str] = set()  # the predicates of those keys
+        self._rules_version = -1  # (of the rules _by_key was made for)
+        reasoner.kb.on_believe(self._heard.append)
+        reasoner.kb.on_disbelieve(self._heard.append)
 
     def prepared(self, q: Term) -> None:
         """``q`` was prepared: foresee it from now on."""
         if q not in self.questions and len(self.questions) < MAX_AHEAD * 8:
             self.questions[q] = None
+            self._fresh[q] = None
 
     def foresee(self) -> int:
-        """Foresee each question prepared; the situations made ahead."""
+        """Foresee each question prepared whose situation may have changed; how many made."""
+        if not shadow_enabled():
+            return 0
+        if self.reasoner._rules_version != self._rules_version:
+            self._rules_version = self.reasoner._rules_version
+            self._by_key.clear()
+            self._heads.clear()
+            self._fresh = dict.fromkeys(self.questions)
+        heard = self._heard
+        if not heard and not self._fresh:
+            return 0
+        by_key, keys_of = self._by_key, self.shadow.keys_of
+        for q in self._fresh:
+            for k in keys_of(q) or ():
+                by_key.setdefault(k, []).append(q)
+                self._heads.add(k[0])
+        due = self._fresh
+        if len(heard) == MAX_HEARD:
+            due = dict.fromkeys(self.questions)
+        else:
+            heads = self._heads
+            for k in {k for p in dict.fromkeys(heard) if _head_of(p) in heads
+                      for k in change_keys(p)}:
+                for q in by_key.get(k, ()):
+                    due[q] = None
+        heard.clear()
+        self._fresh = {}
         made = 0
         foresee = self.shadow.foresee
-        for q in self.questions:
-            made += foresee(q)
+        for q in self.questions:  # (in the order prepared)
+            if q in due:
+                made += foresee(q)
         return made
 
 
