@@ -152,12 +152,18 @@ _op = st.one_of(
     st.tuples(st.just("untell"), st.sampled_from(LITERALS)),
     st.tuples(st.just("ask"), st.sampled_from(QUESTIONS)),
     st.tuples(st.just("foresee"), st.sampled_from(QUESTIONS)),
+    st.tuples(st.just("foresee and ask"), st.sampled_from(QUESTIONS)),
     st.tuples(st.just("rule"), st.sampled_from(RULES)),
 )
 
 
-def _run(rules: list[str], ops: list[tuple[str, str]], on: bool) -> tuple[list[str], int]:
-    """What is seen of running ``ops``: answers, beliefs heard, wonders, warnings, supports."""
+def _run(rules: list[str], ops: list[tuple[str, str]], on: bool,
+         drains: list[int] | None = None) -> tuple[list[str], int]:
+    """What is seen of running ``ops``: answers, beliefs heard, wonders, warnings, supports.
+
+    And how many situations were foreseen; ``drains`` (if given) gets the inferences made
+    by the questions asked.
+    """
     seen: list[str] = []
     r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
     kb = r.kb
@@ -169,6 +175,7 @@ def _run(rules: list[str], ops: list[tuple[str, str]], on: bool) -> tuple[list[s
         r.tell(t(text))
     ahead = Shadow(r)
     foreseen = 0
+    inferred = counting_drains(r)
     for kind, text in ops:
         p = t(text)
         if kind == "tell":
@@ -178,11 +185,16 @@ def _run(rules: list[str], ops: list[tuple[str, str]], on: bool) -> tuple[list[s
         elif kind == "rule":
             r.tell(p)
         elif kind == "ask":
+            before = inferred[0]
             seen.append(f"= {text}: {r.ask(p)}")
+            if drains is not None:
+                drains.append(inferred[0] - before)
         else:
             r.prepare(p)  # (both ways: it changes nothing seen)
             if on:
                 foreseen += ahead.foresee(p)
+            if kind == "foresee and ask":
+                seen.append(f"= {text}: {r.ask(p)}")
     for p in sorted(kb.beliefs(), key=str):
         seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
                     f"{sorted(map(str, kb.support(p)))}")
@@ -206,10 +218,13 @@ def test_the_random_knowledge_does_foresee_situations_that_are_replayed() -> Non
     for q in ("Q(?x)", "Holds(p(?a, ?b), NOW)"):
         ops += [("foresee", q), ("ask", q), ("untell", "P(b)"), ("foresee", q), ("ask", q),
                 ("tell", "P(b)")]
-    off, _ = _run(rules, ops, on=False)
-    on, foreseen = _run(rules, ops, on=True)
+    drains_off: list[int] = []
+    drains_on: list[int] = []
+    off, _ = _run(rules, ops, on=False, drains=drains_off)
+    on, foreseen = _run(rules, ops, on=True, drains=drains_on)
     assert foreseen >= 3
     assert on == off
+    assert sum(drains_on) < sum(drains_off)  # (what was foreseen was replayed, not inferred)
 
 
 # ---------------------------------------------------------------- whole agents, both ways
