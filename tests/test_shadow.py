@@ -249,7 +249,8 @@ def _mission(on: bool, monkeypatch: pytest.MonkeyPatch) -> tuple[str, list[str],
     kb.on_disbelieve(lambda p: beliefs.append(f"-{p}"))
     m.executive.reasoner.on_wonder(lambda g: beliefs.append(f"? {g}"))
     assert m.run(["Clear the field."]) == "done"
-    foreseen = m.executive._foresight.shadow.foreseen
+    foresight = m.executive._foresight
+    foreseen = foresight.shadow.foreseen if foresight is not None else 0
     return events.getvalue() + "\n".join(lines), beliefs, foreseen
 
 
@@ -261,6 +262,13 @@ def test_a_mission_with_its_questions_foreseen_does_exactly_what_it_does_without
     assert none == 0 and foreseen > 5
     assert beliefs_on == beliefs_off
     assert log_on == log_off
+
+
+def test_an_executive_without_compiled_plans_foresees_nothing() -> None:
+    from sneps.acting.executive import Executive
+
+    assert Executive(Reasoner(), compiled=False)._foresight is None
+    assert Executive(Reasoner(), compiled=True)._foresight is not None
 
 
 def _delivery(on: bool, monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:

@@ -123,8 +123,9 @@ class Executive(Control):
         self._policy_changes = 0
         self._ahead = (-1, -1)  # the rules' and policies' changes when last prepared (.ahead)
         self._ahead_done: set[Term] = set()  # the acts prepared for this version of the rules
-        self._foresight = Foresight(reasoner)  # (.ahead: the questions foreseen between events)
         self._ledger = PlanLedger() if self.compiled else None
+        # (.ahead: the questions foreseen between events)
+        self._foresight = Foresight(reasoner) if self.compiled else None
         self._frames = CompiledFrames(reasoner) if self.compiled else None
         if self._frames is not None:
             # (Before the executive's own listeners: what they do may ask about acts.)
@@ -294,7 +295,7 @@ class Executive(Control):
             frames = self._frames
             if frames is not None and (frames.rule_changes, self._policy_changes) != self._ahead:
                 self._prepare(frames)
-            if frames is not None:
+            if self._foresight is not None:
                 self._foresight.foresee()
         finally:
             self._draining = False
