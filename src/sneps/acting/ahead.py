@@ -63,12 +63,6 @@ def acts_within(act: Term, depth: int = 3) -> Iterator[Term]:
             yield from acts_within(a, depth - 1)
 
 
-def _head_of(literal: Term) -> str | None:
-    """The predicate of ``literal`` (None for what is not an atom or a negated atom)."""
-    t = literal.arg if type(literal) is Not else literal
-    return t.functor if type(t) is App else t.name if type(t) is Constant else None
-
-
 def _head(act: Term) -> str | None:
     return act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
 
@@ -123,8 +117,13 @@ class Foresight:
             due = dict.fromkeys(self.questions)
         else:
             heads = self._heads
-            for k in {k for p in dict.fromkeys(heard) if _head_of(p) in heads
-                      for k in change_keys(p)}:
+            changed: set[ChangeKey] = set()
+            for p in heard:
+                t = p.arg if type(p) is Not else p  # (the head of the literal, inline)
+                if (t.functor if type(t) is App else t.name if type(t) is Constant
+                        else None) in heads:
+                    changed.update(change_keys(p))
+            for k in changed:
                 for q in by_key.get(k, ()):
                     due[q] = None
         heard.clear()
