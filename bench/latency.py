@@ -11,7 +11,10 @@ percept, the policies it triggers, the decision among the acts, the stop. Report
 p50, p99 and max over all the interrupts (the first of each field, whose questions are
 asked afresh, included; the p99 of the others is shown too); the goal is a p99 under 0.3 ms.
 
-``python -m bench latency``, or ``python -m bench.latency [--missions N] [--objects N]``.
+``python -m bench latency``, or ``python -m bench.latency [--missions N] [--objects N]
+[--calls]``; with ``--calls``, the Python calls of the first interrupt of each field and the
+median of the others are printed too (:func:`calls`: a measure the machine's load does not
+change).
 """
 
 from __future__ import annotations
@@ -191,8 +194,16 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench.latency", description=__doc__.split("\n")[0])
     ap.add_argument("--missions", type=int, default=6, help="fields cleared (default 6)")
     ap.add_argument("--objects", type=int, default=600, help="objects a field (default 600)")
+    ap.add_argument("--calls", action="store_true",
+                    help="also the calls of each field's first interrupt and of the others")
     args = ap.parse_args([] if argv is None else argv)
     _print(measure(args.missions, args.objects))
+    if args.calls:
+        for seed in range(1, args.missions + 1):
+            c = calls(args.objects, seed)
+            later = statistics.median(c[1:]) if len(c) > 1 else float("nan")
+            print(f"field {seed}: {len(c)} interrupts; calls of the first {c[0]:,}, "
+                  f"median of the others {later:,.0f}", flush=True)
     return 0
 
 

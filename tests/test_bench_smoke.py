@@ -147,3 +147,11 @@ def test_a_battery_low_in_a_situation_seen_before_stops_the_search_without_infer
     # it, 950-980 with it.
     counts = latency.calls(300, 1)
     assert statistics.median(counts) < 1_150, counts
+
+
+def test_the_first_battery_low_of_a_field_costs_about_what_a_later_one_does() -> None:
+    # The first interrupt's questions are foreseen in a shadow between events
+    # (sneps.shadow) and replayed: on main before it, 1,792 calls against 871-913 later.
+    counts = latency.calls(300, 2)
+    assert counts[0] < 1.4 * statistics.median(counts[1:]), counts
+    assert statistics.median(counts[1:]) < 850, counts
