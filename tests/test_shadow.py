@@ -108,6 +108,44 @@ def test_a_question_not_prepared_or_whose_answer_stands_is_not_foreseen() -> Non
     assert not ahead.foresee(t("Role(?z, ?r)"))  # (no rule concludes it)
 
 
+def test_an_inference_that_fails_in_the_shadow_is_inferred_when_asked_as_without_it(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    heard: list[str] = []
+    r = _field(heard)
+    q = t("At(?r)")
+    r.prepare(q)
+    ahead = Shadow(r)
+
+    def fail(self: Reasoner, p: Term, infer: bool = True) -> list[Term]:
+        raise RecursionError("too deep")
+
+    real_ask = Reasoner.ask
+    monkeypatch.setattr(Reasoner, "ask", fail)
+    assert not ahead.foresee(q)
+    monkeypatch.setattr(Reasoner, "ask", real_ask)
+    assert [str(a) for a in r.ask(q)] == ["At(field)"]
+    assert heard[0].startswith("+At(field) ")
+    assert ahead.foresee(t("Holds(p-higher(?a, ?b), NOW)")) is False  # (not prepared)
+    r.prepare(t("Holds(p-higher(?a, ?b), NOW)"))
+    assert ahead.foresee(t("Holds(p-higher(?a, ?b), NOW)"))  # (a new shadow, made again)
+
+
+def test_a_question_is_inferred_in_the_shadow_a_bounded_number_of_times(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setattr(shadow, "MAX_RUNS", 3)
+    r = _field([])
+    q = t("At(?r)")
+    r.prepare(q)
+    ahead = Shadow(r)
+    made = []
+    for i in range(5):  # (a new zone each time: a situation not seen before)
+        r.tell(t(f"In(Y{i})"))
+        made.append(ahead.foresee(q))
+    assert made == [True, True, True, False, False]
+
+
 def test_the_switch_turns_the_shadow_off_and_is_read_from_the_environment(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:

@@ -43,6 +43,13 @@ __all__ = ["ENABLED", "Shadow", "shadow_enabled"]
 ENABLED = os.environ.get("SNEPS_SHADOW", "1") != "0"
 """Whether :meth:`Shadow.foresee` does anything (False: off; the differential tests)."""
 
+MAX_QUESTIONS = 4096
+"""Questions whose keys a :class:`Shadow` remembers (beyond, it starts again)."""
+MAX_RUNS = 64
+"""Inferences done in the shadow for one question and one version of the rules, at most
+(beyond, its new situations are inferred when asked, as without the shadow): what the
+shadow costs between events stays bounded, however often a question's situation is new."""
+
 
 def shadow_enabled() -> bool:
     """Is the shadow on (:data:`ENABLED`)?"""
@@ -58,6 +65,7 @@ class Shadow:
         self._rules_version = -1  # the real reasoner's, when the shadow took its rules
         self._mirrored: dict[tuple[str, str], tuple[Term, ...]] = {}  # predicate -> literals
         self._keys: dict[Term, tuple[int, tuple[ChangeKey, ...] | None]] = {}
+        self._runs: dict[Term, tuple[int, int]] = {}  # question -> rules' version, inferences
         self.foreseen = 0
         """Situations made ahead so far (for the benchmarks)."""
 
@@ -89,12 +97,22 @@ class Shadow:
             if sit.rules_version == version and sit.keys == keys and sit.before == before:
                 return False
         seen = kb.version
-        shadow = self._mirror(keys)
-        if shadow is None:
+        runs = self._runs.get(goal, (version, 0))
+        if runs[0] != version:
+            runs = (version, 0)
+        if runs[1] >= MAX_RUNS:
             return False
-        shadow.prepare(goal)
-        shadow._asked.add(goal)  # (asked before: the inference is watched)
-        shadow.ask(goal)
+        self._runs[goal] = (version, runs[1] + 1)
+        try:
+            shadow = self._mirror(keys)
+            if shadow is None:
+                return False
+            shadow.prepare(goal)
+            shadow._asked.add(goal)  # (asked before: the inference is watched)
+            shadow.ask(goal)
+        except Exception:  # (what fails in the shadow is inferred when asked, as without it)
+            self._reasoner = None
+            return False
         made = shadow._situations.get(goal)
         if not made:
             return False
@@ -120,10 +138,12 @@ class Shadow:
         by = real._by_conclusion
         if lkey is not None and (by.get((False, lkey[1], lkey[2])) or by.get((True, *lkey[1:]))):
             found = real._activations.get(canonical(goal))
-            if found is not None and found.rules_version == version:
-                keys = tuple(sorted(found.relevant))
-        if keys is not None or len(self._keys) < 4096:
-            self._keys[goal] = (version, keys)
+            if found is None or found.rules_version != version:
+                return None  # (not prepared yet: not remembered)
+            keys = tuple(sorted(found.relevant))
+        if len(self._keys) >= MAX_QUESTIONS:
+            self._keys.clear()
+        self._keys[goal] = (version, keys)
         return keys
 
     def _mirror(self, keys: tuple[ChangeKey, ...]) -> Reasoner | None:
