@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from sneps import shadow
@@ -309,15 +309,16 @@ def test_an_executive_without_compiled_plans_foresees_nothing() -> None:
     assert Executive(Reasoner(), compiled=True)._foresight is not None
 
 
-def _delivery(on: bool, monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
+def _delivery(on: bool, monkeypatch: pytest.MonkeyPatch, spec: Any = None,
+              commands: tuple[str, ...] | None = None) -> list[dict[str, Any]]:
     if str(ROOT) not in sys.path:
         sys.path.insert(0, str(ROOT))
     from examples.delivery import COMMANDS, SCENARIO, build
 
     monkeypatch.setattr(shadow, "ENABLED", on)
     records: list[dict[str, Any]] = []
-    agent, _house = build(SCENARIO, events=records.append)
-    agent.run(COMMANDS)
+    agent, _house = build(SCENARIO if spec is None else spec, events=records.append)
+    agent.run(COMMANDS if commands is None else commands)
     return [{k: v for k, v in r.items() if not k.startswith("_")} for r in records]
 
 
@@ -328,3 +329,28 @@ def test_the_delivery_robot_records_the_same_story_with_the_shadow_on_and_off(
     on = _delivery(True, monkeypatch)
     assert any(r["type"] == "decision" and r["stopped"] for r in off)
     assert on == off
+
+
+@settings(max_examples=10, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    battery=st.floats(min_value=20.0, max_value=100.0),
+    ring=st.floats(min_value=0.0, max_value=80.0),
+    delay=st.floats(min_value=0.0, max_value=10.0),
+    to=st.sampled_from(["bedroom", "office", "kitchen"]),
+)
+def test_a_delivery_interrupted_at_any_moment_records_the_same_with_the_shadow_on_and_off(
+    monkeypatch: pytest.MonkeyPatch, battery: float, ring: float, delay: float, to: str,
+) -> None:
+    from examples.delivery.world import Courier, HouseSpec, Parcel
+
+    spec = HouseSpec(
+        battery=battery,
+        parcels=(Parcel("parcel", room="kitchen", to=to),),
+        couriers=(Courier(Parcel("letter", room="hall", to="bedroom"), at=ring),
+                  Courier(Parcel("box", room="hall", to="kitchen"), after="Go(bedroom)",
+                          delay=delay)),
+    )
+    commands = ("Deliver the parcel.", "Deliver the letter.", "Deliver the box.")
+    assert _delivery(True, monkeypatch, spec, commands) == _delivery(
+        False, monkeypatch, spec, commands)
