@@ -17,22 +17,34 @@ abandoned or kept) and, for each act an adopted policy may schedule (and the act
 made of), the questions about it that performing it asks (``Goal``, ``Precondition``,
 ``Effect``, ``ActPlan``) and, for each precondition already known, whether it holds and
 what ``GoalPlan`` achieves it. Off with compiled plans (:mod:`.compiled`).
+
+A :class:`Foresight` keeps the questions prepared and, between events (at the end of every
+reaction), foresees each (:class:`sneps.shadow.Shadow`): the inference asking it would do
+in the situation now is done in a shadow nobody hears, so that, asked in that situation,
+the question is answered by a replay (what the inference would derive, derived and
+announced as it would be), at the cost of a later interrupt.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Iterable, Iterator
 
 from ..inference import Reasoner
-from ..terms import App, Constant, Term, TermSet, app, members, var
+from ..kb import ChangeKey, change_keys
+from ..shadow import Shadow, shadow_enabled
+from ..terms import App, Constant, Not, Term, TermSet, app, members, var
 
-__all__ = ["FRAMES", "MAX_AHEAD", "acts_within", "prepare"]
+__all__ = ["FRAMES", "MAX_AHEAD", "Foresight", "acts_within", "prepare"]
 
 FRAMES = ("Goal", "Precondition", "Effect", "ActPlan")
 """The questions performing an act asks about it (:meth:`~.base.Base._about`)."""
 
 MAX_AHEAD = 256
 """Acts prepared at most for one version of the rules (beyond, no more are)."""
+
+MAX_HEARD = 4096
+"""Changes of beliefs a :class:`Foresight` keeps between events (beyond: all is foreseen)."""
 
 _X = var("?x")
 _CONTROL_ARGS = frozenset({"cascade", "snsequence", "do-all", "do-one", "p-do-all"})
@@ -55,11 +67,86 @@ def _head(act: Term) -> str | None:
     return act.functor if isinstance(act, App) else act.name if isinstance(act, Constant) else None
 
 
+class Foresight:
+    """The questions prepared for ``reasoner``, foreseen between events in its shadow.
+
+    A question is foreseen again only when a literal under one of its change keys was
+    believed or withdrawn since it last was (or the rules changed): its situation can have
+    changed only then. (What it hears of the knowledge base to know that changes nothing.)
+    """
+
+    def __init__(self, reasoner: Reasoner) -> None:
+        self.shadow = Shadow(reasoner)
+        self.reasoner = reasoner
+        self.questions: dict[Term, None] = {}  # (in the order prepared: the decision's first)
+        self._fresh: dict[Term, None] = {}  # questions noted, not foreseen yet
+        # the literals believed or withdrawn since last foreseen (none kept past MAX_HEARD:
+        # every question is foreseen then)
+        self._heard: deque[Term] = deque(maxlen=MAX_HEARD)
+        self._by_key: dict[ChangeKey, list[Term]] = {}  # key -> the questions it is one of
+        self._heads: set[str] = set()  # the predicates of those keys
+        self._rules_version = -1  # (of the rules _by_key was made for)
+        reasoner.kb.on_believe(self._heard.append)
+        reasoner.kb.on_disbelieve(self._heard.append)
+
+    def prepared(self, q: Term) -> None:
+        """``q`` was prepared: foresee it from now on."""
+        if q not in self.questions and len(self.questions) < MAX_AHEAD * 8:
+            self.questions[q] = None
+            self._fresh[q] = None
+
+    def foresee(self) -> int:
+        """Foresee each question prepared whose situation may have changed; how many made."""
+        if not shadow_enabled():
+            return 0
+        if self.reasoner._rules_version != self._rules_version:
+            self._rules_version = self.reasoner._rules_version
+            self._by_key.clear()
+            self._heads.clear()
+            self._fresh = dict.fromkeys(self.questions)
+        heard = self._heard
+        if not heard and not self._fresh:
+            return 0
+        by_key, keys_of = self._by_key, self.shadow.keys_of
+        for q in self._fresh:
+            for k in keys_of(q) or ():
+                by_key.setdefault(k, []).append(q)
+                self._heads.add(k[0])
+        due = self._fresh
+        if len(heard) == MAX_HEARD:
+            due = dict.fromkeys(self.questions)
+        else:
+            heads = self._heads
+            changed: set[ChangeKey] = set()
+            for p in heard:
+                t = p.arg if type(p) is Not else p  # (the head of the literal, inline)
+                if (t.functor if type(t) is App else t.name if type(t) is Constant
+                        else None) in heads:
+                    changed.update(change_keys(p))
+            for k in changed:
+                for q in by_key.get(k, ()):
+                    due[q] = None
+        heard.clear()
+        self._fresh = {}
+        made = 0
+        foresee = self.shadow.foresee
+        for q in self.questions:  # (in the order prepared)
+            if q in due:
+                made += foresee(q)
+        return made
+
+
 def prepare(reasoner: Reasoner, questions: Iterable[Term], acts: Iterable[Term],
-            done: set[Term]) -> None:
-    """Prepare ``questions``, and those about each of ``acts`` not in ``done`` (noted there)."""
+            done: set[Term], foresight: Foresight | None = None) -> None:
+    """Prepare ``questions``, and those about each of ``acts`` not in ``done`` (noted there).
+
+    With ``foresight``, each question prepared is noted there.
+    """
+    note = foresight.prepared if foresight is not None else None
     for q in questions:
         reasoner.prepare(q)
+        if note is not None:
+            note(q)
     for act in acts:
         for a in acts_within(act):
             if a in done or not a.is_ground or len(done) >= MAX_AHEAD:
@@ -70,11 +157,16 @@ def prepare(reasoner: Reasoner, questions: Iterable[Term], acts: Iterable[Term],
                 continue
             for frame in FRAMES:
                 if not reasoner.never_about(frame, 2, head):
-                    reasoner.prepare(app(frame, a, _X))
+                    reasoner.prepare(q := app(frame, a, _X))
+                    if note is not None:
+                        note(q)
             if reasoner.never_about("Precondition", 2, head):
                 continue
             for answer in reasoner.ask(app("Precondition", a, _X), infer=False):
                 if isinstance(answer, App) and len(answer.args) == 2:
                     for c in members(answer.args[1]):
                         reasoner.prepare(c)
-                        reasoner.prepare(app("GoalPlan", c, _X))
+                        reasoner.prepare(g := app("GoalPlan", c, _X))
+                        if note is not None:
+                            note(c)
+                            note(g)
