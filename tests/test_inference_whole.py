@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sneps.chaining import Chaining
@@ -168,3 +168,78 @@ def test_a_belief_a_listener_adds_while_deriving_is_drained_as_in_the_general_pa
     got = run(True)
     assert got == run(False)
     assert "WhPlan(whc(whn3), whc(whextra))" in got
+
+
+LOOKUPS = [
+    "all(x, y, z)(WhX(x, y, z) => WhW(x, y, whf(z))).",  # (two ground places of three)
+    "all(x, y)(~WhN(x, y) => WhV(whf(x), whg(y))).",  # (a negated antecedent)
+    "all(x, y, z)(WhX(x, y, z) => WhV(whf(x), whg(z))).",
+    "all(x, y)(WhX(x, y, wha0) => WhW(y, x, wha1)).",  # (all bound: not one step)
+]
+FACTS = [
+    "WhX({a}, {b}, {c})", "~WhN({a}, {b})", "WhN({a}, {b})", "WhX({a}, {b}, wha0)",
+    "~WhW({a}, {b}, whf({c}))", "WhW({a}, {b}, whf({c}))", "WhV(whf({a}), whg({b}))",
+    "WhX({{{a}, {b}}}, {c}, {b})", "~WhV(whf({a}), {b})",
+]
+QUESTIONS = [
+    "WhW({a}, {b}, ?z)", "WhW({a}, ?y, ?z)", "WhV(whf({a}), ?z)", "WhW(?x, {a}, whf(?z))",
+    "WhW({a}, {a}, ?z)", "WhV(?x, whg({a}))",
+]
+
+
+def _looked_up(
+    whole: bool, rules: list[int], facts: list[tuple[int, int, int, int]],
+    asks: list[tuple[int, int, int]], untell: int | None,
+) -> list[object]:
+    r = Reasoner()
+    r.whole_step = whole
+    seen: list[object] = []
+    r.on_wonder(lambda g: seen.append(("wonder", str(g))))
+    r.kb.on_believe(lambda p: seen.append(("believed", str(p))))
+    for i in sorted(set(rules)):
+        (c,) = parse(LOOKUPS[i])
+        assert c.term is not None
+        r.tell(c.term)
+    told: list[Term] = []
+    for which, a, b, c in facts:
+        t = parse_term(FACTS[which].format(a=ATOMS[a], b=ATOMS[b], c=ATOMS[c]))
+        told.append(t)
+        r.tell(t)
+    for n, (which, a, b) in enumerate(asks):
+        if untell is not None and n == len(asks) // 2 and told:
+            seen.append(("untold", [str(t) for t in r.untell(told[untell % len(told)])]))
+        answers = r.ask(parse_term(QUESTIONS[which].format(a=ATOMS[a], b=ATOMS[b])))
+        seen.append(("answers", [str(t) for t in answers]))
+        for p in answers:
+            why = sorted((str(j.rule), [str(x) for x in j.premises])
+                         for j in r.kb.justifications(p))
+            sets = [(tag, sorted(map(str, hs))) for tag, hs in r.kb.origin_sets(p)]
+            seen.append(("support", str(p), why, sets))
+    return seen
+
+
+@settings(max_examples=80)
+@given(
+    rules=st.lists(st.sampled_from([0, 0, 1, 1, 2, 3]), min_size=1, max_size=3),
+    facts=st.lists(
+        st.tuples(st.sampled_from([0, 0, 0, 1, 1, 2, 3, 4, 5, 6, 7, 8]), st.integers(0, 5),
+                  st.integers(0, 5), st.integers(0, 5)),
+        max_size=14,
+    ),
+    asks=st.lists(st.tuples(st.integers(0, len(QUESTIONS) - 1), st.integers(0, 5),
+                            st.integers(0, 5)), min_size=1, max_size=14),
+    untell=st.none() | st.integers(0, 9),
+)
+# (the third question of a shape takes the step: a belief of the antecedent's first place
+# but not its second; a negated belief among the answers; a set in the antecedent's place)
+@example(rules=[0], facts=[(0, 0, 1, 2), (0, 0, 3, 4)], asks=[(0, 0, 1), (0, 2, 3), (0, 0, 3)],
+         untell=None)
+@example(rules=[0], facts=[(4, 0, 1, 2)], asks=[(0, 3, 4), (0, 4, 5), (0, 0, 1)], untell=None)
+@example(rules=[0], facts=[(7, 0, 1, 2)], asks=[(0, 3, 4), (0, 4, 5), (0, 0, 2)], untell=None)
+def test_a_step_looking_beliefs_up_by_place_finds_what_the_general_path_finds(
+    rules: list[int], facts: list[tuple[int, int, int, int]], asks: list[tuple[int, int, int]],
+    untell: int | None,
+) -> None:
+    assert _looked_up(True, rules, facts, asks, untell) == _looked_up(
+        False, rules, facts, asks, untell
+    )

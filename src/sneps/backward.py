@@ -128,7 +128,8 @@ class Query:
                 return relevant(t, values)
             self.activate_goal(goal)
             if t is None and not known[2]:  # (seen once: twice now, worth a template)
-                table[shape] = (version, compile_template(self, values, r._by_conclusion), True)
+                made = compile_template(self, values, r._by_conclusion, key)
+                table[shape] = (version, made, True)
             return None
         self.activate_goal(goal)
         if len(table) >= 100_000:

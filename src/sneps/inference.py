@@ -50,7 +50,7 @@ from .terms import (
     neg,
     variables,
 )
-from .whole import whole_step
+from .whole import whole_ask
 
 __all__ = [
     "MAX_DEPTH",
@@ -236,9 +236,12 @@ class Reasoner(Introduction):
                 # literal it could match changes (and no rule comes).
                 dep = dependency_key(p)
                 relevant = frozenset(() if dep is None else (dep,))
-            else:
+                answers = self._instances(p)
+            elif not self.whole_step or (stepped := whole_ask(self, p)) is None:
                 relevant = self._backward(p)
-            answers = self._instances(p)
+                answers = self._instances(p)
+            else:
+                relevant, answers = stepped  # (sneps.whole: one activation, one step)
             if self._again(key, self._answers):
                 self._answers[key] = (
                     tuple(answers),
@@ -447,8 +450,6 @@ class Reasoner(Introduction):
             if watched_matches(kb, sit, self._rules_version) and self._replay(sit):
                 return sit.relevant
         asked = goal in self._asked or goal in self._answers  # (before activation notes it)
-        if not asked and self.whole_step and (found := whole_step(self, goal)) is not None:
-            return found  # (sneps.whole: one activation of a one-antecedent rule, one step)
         outer = (self._agenda, self._forward, self._query)
         q = Query(self)
         self._agenda = deque()

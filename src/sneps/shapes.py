@@ -26,6 +26,7 @@ from operator import itemgetter
 from typing import TYPE_CHECKING, NamedTuple
 
 from .kb import ChangeKey, Key, dependency_key, literal_key
+from .matching import _RENAMED
 from .rules import Rule
 from .terms import _APPS, App, Constant, Not, Term, TermSet, Variable, app, neg, var
 from .walks import instantiator, rebuild, variables
@@ -42,7 +43,8 @@ class _Sideways:
     later: tuple[Term, ...]
 
 __all__ = [
-    "Shape", "Template", "compile_template", "instantiate", "made", "relevant", "shape_of",
+    "Lookup", "Shape", "Template", "compile_template", "instantiate", "made", "open_question",
+    "relevant", "shape_of",
 ]
 
 Shape = tuple[object, ...]
@@ -85,6 +87,47 @@ def shape_of(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
     if found is None or not values or len(values) > len(_PARAMS):
         return None
     return (atom is not goal, found), tuple(values)
+
+
+def open_question(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
+    """:func:`shape_of` the canonical form of ``goal``, without making that form.
+
+    (Its variables are renamed as :func:`~sneps.matching.canonical` does, in the order they
+    occur, as the walk meets them.)
+    """
+    atom = goal.arg if type(goal) is Not else goal
+    if type(atom) is not App:
+        return None
+    values: dict[Term, int] = {}
+    found = _open_renaming(atom, values, {})
+    if found is None or not values or len(values) > len(_PARAMS):
+        return None
+    return (atom is not goal, found), tuple(values)
+
+
+def _open_renaming(t: Term, values: dict[Term, int], renamed: dict[Term, Term]) -> object | None:
+    out: list[object] = [t.functor]  # type: ignore[attr-defined]
+    for a in t.args:  # type: ignore[attr-defined]
+        cls = type(a)
+        if cls is Constant:
+            i = values.get(a)
+            if i is None:
+                i = values[a] = len(values)
+            out.append(i)
+        elif cls is Variable:
+            v = renamed.get(a)
+            if v is None:
+                n = len(renamed)
+                v = renamed[a] = _RENAMED[n] if n < len(_RENAMED) else var(f"#{n}")
+            out.append(v)
+        elif cls is App:
+            o = _open_renaming(a, values, renamed)
+            if o is None:
+                return None
+            out.append(o)
+        else:
+            return None
+    return tuple(out)
 
 
 _Getter = Callable[[list[Term]], tuple[Term, ...]]
@@ -132,6 +175,25 @@ class Template(NamedTuple):
     # one activation of a one-antecedent rule, nothing else to evaluate, and no conclusion
     # that triggers it: what :mod:`sneps.whole` does in one step
     whole: bool = False
+    # the number of the canonical question (-1: not known), and for a whole template how
+    # its antecedent's instance and its question look beliefs up (:class:`Lookup`; None:
+    # as the general path does)
+    question: int = -1
+    fire: Lookup | None = None
+    answer: Lookup | None = None
+
+
+class Lookup(NamedTuple):
+    """How a literal of a template is matched against beliefs, place by place.
+
+    Its key; its ground arguments, by place and number in the list an instance makes; its
+    variables, each once, by place (a literal with any other argument has no lookup).
+    """
+
+    key: Key
+    negated: bool
+    grounds: tuple[tuple[int, int], ...]
+    frees: tuple[tuple[int, Variable], ...]
 
 
 def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
@@ -211,10 +273,12 @@ class _Numbering:
 
 def compile_template(
     q: Query, values: tuple[Term, ...], by_conclusion: dict[Key, list[tuple[Rule, Term]]],
+    key: Term | None = None,
 ) -> Template | None:
     """The template of the activation ``q`` holds, of a question of constants ``values``.
 
-    None when it cannot serve other constants (see the module's docstring).
+    (``key``: the canonical question, when known.) None when it cannot serve other
+    constants (see the module's docstring).
     """
     if any(g in values for g in q.goals):
         return None  # (a constant of the question became a goal: its rules found by name)
@@ -247,6 +311,11 @@ def compile_template(
     ]
     pending = [(r, binding(b), None if a is None else n.ref(a)) for r, b, a in q.pending]
     sideways = [(n.ref(sw.seed), refs(sw.later)) for sw in q.fresh]
+    whole = _whole(q)
+    question = None if key is None else n.ref(key)
+    fire = _lookup(q.pending[0][2], n, frozenset(q.pending[0][1]), q.pending[0][0]) if (
+        whole) else None
+    answer = _lookup(key, n, frozenset(), None) if whole and key is not None else None
     number = n.number  # (from here on, every term has its place: numbers are final)
 
     def get(places: list[tuple[str, int]]) -> _Getter:
@@ -262,8 +331,47 @@ def compile_template(
         tuple((r, bound(b), None if a is None else number(a)) for r, b, a in pending),
         tuple((number(seed), get(later)) for seed, later in sideways),
         _relevant(q, holes, {p: i for i, p in enumerate(_PARAMS[: len(values)])}),
-        _whole(q),
+        whole, -1 if question is None else number(question), _numbered(fire, number),
+        _numbered(answer, number),
     )
+
+
+_Places = tuple[Key, bool, list[tuple[int, tuple[str, int]]], list[tuple[int, Variable]]]
+
+
+def _lookup(lit: Term | None, n: _Numbering, bound: frozenset[Variable], rule: Rule | None,
+            ) -> _Places | None:
+    """The places of the literal ``lit`` of an activation, for a :class:`Lookup`.
+
+    With ``rule``: its antecedent's instance, whose variables (``bound`` are not) must be
+    all the rule's that ``bound`` leaves; else a question of variables.
+    """
+    if lit is None or (key := literal_key(lit)) is None:
+        return None
+    atom = lit.arg if type(lit) is Not else lit
+    if type(atom) is not App:
+        return None
+    grounds: list[tuple[int, tuple[str, int]]] = []
+    frees: list[tuple[int, Variable]] = []
+    for i, a in enumerate(atom.args):
+        if type(a) is Variable:
+            if a in bound or any(v is a for _, v in frees):
+                return None
+            frees.append((i, a))
+        elif a.is_ground:
+            grounds.append((i, n.ref(a)))
+        else:
+            return None
+    if rule is not None and {v for _, v in frees} != set(rule.vars) - bound:
+        return None
+    return key, atom is not lit, grounds, frees
+
+
+def _numbered(found: _Places | None, number: Callable[[tuple[str, int]], int]) -> Lookup | None:
+    if found is None:
+        return None
+    key, negated, grounds, frees = found
+    return Lookup(key, negated, tuple((i, number(p)) for i, p in grounds), tuple(frees))
 
 
 def _whole(q: Query) -> bool:

@@ -7,7 +7,7 @@ y) => ActPlan(count(x), count(y)))``), is answered without filling a :class:`Que
 draining an agenda: its wonders are given, the antecedent's instance is looked up in the
 index and each conclusion is derived as the agenda would (same rule, same order, same
 justification), and nothing else happens, since nothing the conclusions trigger is
-activated.
+activated. Its answers are read from the index too, by the places the template knows.
 
 What a listener does meanwhile is what could make it differ: a rule told while wondering or
 deriving (which the question's activation would take up), a belief that triggers the rule.
@@ -19,28 +19,34 @@ from __future__ import annotations
 
 import gc
 from collections import deque
+from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from .backward import Query, relevant_keys
-from .kb import ChangeKey, literal_key
-from .matching import canonical
+from .chaining import _constants, _justification
+from .instances import instances
+from .kb import ChangeKey, Justification, KnowledgeBase, literal_key
 from .rules import Rule
-from .shapes import Template, _fill, made, relevant, shape_of
-from .terms import Term
+from .shapes import Lookup, Template, _fill, made, open_question, relevant
+from .terms import Term, Variable
 
 if TYPE_CHECKING:
     from .inference import Reasoner
 
-__all__ = ["whole_step"]
+__all__ = ["whole_ask"]
 
 _MAX_ASKED = 100_000  # (Reasoner._asked's bound, as inference._MAX_CACHED)
 
 
 class _Lazy(Query):
-    """The query of a question taken in one step: filled in from its template when needed."""
+    """The query of a question taken in one step: filled in from its template when needed.
+
+    (Until then, its tables are not made: only a rule told meanwhile asks anything of it.)
+    """
 
     def __init__(self, reasoner: Reasoner, t: Template, terms: list[Term]) -> None:
-        super().__init__(reasoner)
+        # (no Query.__init__ yet: its tables are made when it is filled in)
+        self.reasoner = reasoner
         self.template = t
         self.terms = terms
         self.filled = False
@@ -50,6 +56,7 @@ class _Lazy(Query):
         """Fill the query in, as activating its question did (what remains of it)."""
         if not self.filled:
             self.filled = True
+            Query.__init__(self, self.reasoner)
             _fill(self.template, self, self.terms)
             if self.fired:
                 self.pending.clear()
@@ -59,23 +66,28 @@ class _Lazy(Query):
         super().on_new_rule(rule)
 
 
-def whole_step(r: Reasoner, goal: Term) -> frozenset[ChangeKey] | None:
-    """Backward inference for ``goal`` in one step, when its shape allows; else None.
+def whole_ask(r: Reasoner, p: Term) -> tuple[frozenset[ChangeKey], list[Term]] | None:
+    """Backward inference for the literal ``p`` in one step, when its shape allows; else None.
 
     What :meth:`Reasoner._backward` would return (the change keys the answers depend on),
-    having done the same. ``goal`` was not asked before (no watch, no replay).
+    having done the same, and the answers (:func:`~sneps.instances.instances`). Only for a
+    question not asked before (no watch, no replay), outside a watched inference.
     """
-    key = canonical(goal)
-    found = _template(r, key)
+    if r.kb.watched is not None or p in r._asked or p in r._answers or p in r._situations:
+        return None
+    found = _template(r, p)
     if found is None:
         return None
     t, values = found
+    terms = made(t, values)
+    key = terms[t.question]
+    if key in r._activations or key in r._asked:
+        return None  # (the general path would remember its activation)
     version = r._rules_version
     asked = r._asked  # (what Reasoner._again does for the activation: met once now)
     if len(asked) >= _MAX_ASKED:
         asked.clear()
     asked.add(key)
-    terms = made(t, values)
     keys = relevant(t, values)
     kb = r.kb
     q = _Lazy(r, t, terms)
@@ -97,7 +109,7 @@ def whole_step(r: Reasoner, goal: Term) -> frozenset[ChangeKey] | None:
             assert a is not None
             q.fired = True
             if rule.term in r.rules:
-                r._fire_one(rule, dict(zip(vs, get(terms), strict=True)), None, terms[a])
+                _fire(r, t.fire, terms, rule, dict(zip(vs, get(terms), strict=True)), terms[a])
             if not q.filled and not _inert(r, rule, agenda):
                 q.fill()
         if q.filled:
@@ -106,17 +118,15 @@ def whole_step(r: Reasoner, goal: Term) -> frozenset[ChangeKey] | None:
         r._agenda, r._forward, r._query = outer
         if collecting:
             gc.enable()
-    if r._rules_version != version or q.grew or keys is None:
+    if r._rules_version != version or (q.filled and q.grew) or keys is None:
         q.fill()
-        return relevant_keys(q)
-    return keys
+        keys = relevant_keys(q)
+    return keys, _answers(kb, t.answer, terms, p)
 
 
-def _template(r: Reasoner, key: Term) -> tuple[Template, tuple[Term, ...]] | None:
-    """The template of one step for the canonical question ``key``, and its constants."""
-    if key in r._activations or key in r._asked:
-        return None  # (the general path would remember its activation)
-    opened = shape_of(key)
+def _template(r: Reasoner, p: Term) -> tuple[Template, tuple[Term, ...]] | None:
+    """The template of one step for the question ``p``, and its constants."""
+    opened = open_question(p)
     if opened is None:
         return None
     shape, values = opened
@@ -124,9 +134,89 @@ def _template(r: Reasoner, key: Term) -> tuple[Template, tuple[Term, ...]] | Non
     if known is None or known[0] != r._rules_version:
         return None
     t = known[1]
-    if t is None or not t.whole or not t.consts.isdisjoint(values):
+    if t is None or not t.whole or t.question < 0 or not t.consts.isdisjoint(values):
         return None
     return t, values
+
+
+def _bucket(
+    kb: KnowledgeBase, look: Lookup, terms: list[Term], lit: Term,
+) -> tuple[Iterable[Term], tuple[tuple[int, int], ...]]:
+    """The beliefs that may be like ``lit``, and the ground places left to check them for.
+
+    (What ``kb.candidates`` gives, or as many.) Those of the first ground place indexed:
+    every index of a key keeps its beliefs in the order they came, so any gives them in the
+    same order.
+    """
+    key, _, grounds, _ = look
+    if not grounds:
+        return kb._by_key.get(key, ()), ()
+    places = kb._places.get(key)
+    if places is not None:
+        for n, (i, at) in enumerate(grounds):
+            if i in places:
+                return kb._by_arg.get((key, i, terms[at]), ()), grounds[:n] + grounds[n + 1:]
+    return kb.candidates(lit), grounds
+
+
+def _fire(
+    r: Reasoner, look: Lookup | None, terms: list[Term], rule: Rule, s0: dict[Variable, Term],
+    ant: Term,
+) -> None:
+    """``r._fire_one(rule, s0, None, ant)``, by the places of the antecedent's instance ``ant``.
+
+    (When no belief has a set in an argument place: then a variable binds what is in its
+    place, and a ground argument is the same term.)
+    """
+    kb = r.kb
+    if look is None or kb._set_atoms or kb.with_sets.get(look.key):
+        r._fire_one(rule, s0, None, ant)
+        return
+    found, rest = _bucket(kb, look, terms, ant)
+    if not found:
+        return
+    cands = list(found)  # (what a listener believes meanwhile is not among them)
+    frees, negated = look.frees, look.negated
+    nwant = len(rule.vars)
+    hyps, derived = kb.hypotheses, kb.derived
+    makes = rule.cq_make
+    shallow = r._shallow(rule)
+    add = kb.add_derived
+    for cand in cands:
+        args = (cand.arg if negated else cand).args  # type: ignore[attr-defined, union-attr]
+        if rest and any(args[i] is not terms[at] for i, at in rest):
+            continue
+        s = dict(s0)
+        for i, v in frees:
+            s[v] = args[i]
+        if nwant > 1 and len(set(s.values())) != nwant:
+            continue  # (SNePS's Unique Variable Binding Rule, as _fire_one has it)
+        if not (cand in hyps or cand in derived or kb.believes(cand)):
+            continue
+        if shallow and _constants(s):
+            why = _justification(Justification, (rule.term, (cand,), "der"))
+            for make in makes:
+                add(make(s), why)
+        else:
+            for make in makes:
+                r._conclude(make(s), rule, (cand,))
+
+
+def _answers(kb: KnowledgeBase, look: Lookup | None, terms: list[Term], p: Term) -> list[Term]:
+    """``instances(kb, p)``, by the places of the question ``p`` (of lookup ``look``).
+
+    When no belief of its predicate is negated nor has a set in an argument place, its
+    instances are the beliefs with its ground arguments in their places.
+    """
+    if look is None or look.negated:
+        return instances(kb, p)
+    key = look.key
+    if kb._by_key.get((True, key[1], key[2])) or kb.with_sets.get(key):
+        return instances(kb, p)
+    found, rest = _bucket(kb, look, terms, p)
+    out = [c for c in found if not any(
+        c.args[i] is not terms[at] for i, at in rest)] if rest else list(found)  # type: ignore[attr-defined]
+    return out if len(out) < 2 else sorted(out, key=str)
 
 
 def _inert(r: Reasoner, rule: Rule, agenda: deque[Term | Rule]) -> bool:
@@ -139,3 +229,4 @@ def _inert(r: Reasoner, rule: Rule, agenda: deque[Term | Rule]) -> bool:
         if k is not None and any(rr is rule for rr, _ in by_trigger.get(k, ())):
             return False
     return True
+
