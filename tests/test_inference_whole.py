@@ -243,3 +243,26 @@ def test_a_step_looking_beliefs_up_by_place_finds_what_the_general_path_finds(
     assert _looked_up(True, rules, facts, asks, untell) == _looked_up(
         False, rules, facts, asks, untell
     )
+
+
+def test_a_question_a_listener_asks_again_meanwhile_keeps_answers_that_go_stale_as_before(
+) -> None:
+    def run(whole: bool) -> list[str]:
+        r, ns = _counting(6)
+        r.whole_step = whole
+        inner = parse_term(f"WhPlan(whc({ns[3]}), ?x)")
+
+        def again(g: Term) -> None:  # (the question itself, asked while it is taken up)
+            if str(g).startswith(f"WhSucc({ns[3]}") and not asked:
+                asked.append(r.ask(inner))
+
+        asked: list[object] = []
+
+        r.on_wonder(again)
+        got = _plans_asked(r, ns[:5])
+        r.tell(parse_term(f"WhSucc({ns[3]}, whextra)"))  # (the kept answers go stale)
+        return got + [str(a) for a in r.ask(inner)]
+
+    got = run(True)
+    assert got == run(False)
+    assert got[-2:] == ["WhPlan(whc(whn3), whc(whextra))", "WhPlan(whc(whn3), whc(whn4))"]

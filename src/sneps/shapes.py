@@ -143,10 +143,13 @@ def _getter(idxs: tuple[int, ...]) -> _Getter:
     return lambda made: ()
 
 
-_Step = tuple[int, object, object]
-"""A term a template makes: ``(_APP, functor, getter of its arguments)``, ``(_NEG, number
-of its atom, None)`` or ``(_WALK, instantiator, None)`` (of a set, a rule...)."""
-_APP, _NEG, _WALK = 0, 1, 2
+_Step = tuple[int, object, object, object]
+"""A term a template makes: ``(_APP, functor, getter of its arguments, the functor's table
+of terms)``, ``(_APP1, functor, number of its one argument, table)``, ``(_NEG, number of its
+atom, None, None)`` or ``(_WALK, instantiator, None, None)`` (of a set, a rule...). (The
+table is :data:`sneps.terms._APPS`'s, where ``app`` finds the term when it exists: a
+functional term, once made, stays there.)"""
+_APP, _NEG, _WALK, _APP1 = 0, 1, 2, 3
 _Binding = tuple[tuple[Variable, ...], _Getter]  # (its variables, the getter of their values)
 
 
@@ -194,6 +197,7 @@ class Lookup(NamedTuple):
     negated: bool
     grounds: tuple[tuple[int, int], ...]
     frees: tuple[tuple[int, Variable], ...]
+    rests: tuple[tuple[tuple[int, int], ...], ...]  # the other ground places, for each
 
 
 def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
@@ -263,11 +267,16 @@ class _Numbering:
         for kind, x, places in self.steps:
             if kind == _APP:
                 assert isinstance(places, tuple)
-                out.append((_APP, x, _getter(tuple(self.number(p) for p in places))))  # type: ignore[arg-type]
+                nums = tuple(self.number(p) for p in places)  # type: ignore[arg-type]
+                table = _APPS.setdefault(x, {})  # type: ignore[arg-type]
+                if len(nums) == 1:
+                    out.append((_APP1, x, nums[0], table))
+                else:
+                    out.append((_APP, x, _getter(nums), table))
             elif kind == _NEG:
-                out.append((_NEG, self.number(places), None))  # type: ignore[arg-type]
+                out.append((_NEG, self.number(places), None, None))  # type: ignore[arg-type]
             else:
-                out.append((_WALK, x, None))
+                out.append((_WALK, x, None, None))
         return tuple(out)
 
 
@@ -370,8 +379,10 @@ def _lookup(lit: Term | None, n: _Numbering, bound: frozenset[Variable], rule: R
 def _numbered(found: _Places | None, number: Callable[[tuple[str, int]], int]) -> Lookup | None:
     if found is None:
         return None
-    key, negated, grounds, frees = found
-    return Lookup(key, negated, tuple((i, number(p)) for i, p in grounds), tuple(frees))
+    key, negated, places, frees = found
+    grounds = tuple((i, number(p)) for i, p in places)
+    rests = tuple(grounds[:n] + grounds[n + 1:] for n in range(len(grounds)))
+    return Lookup(key, negated, grounds, tuple(frees), rests)
 
 
 def _whole(q: Query) -> bool:
@@ -426,11 +437,14 @@ def made(t: Template, values: tuple[Term, ...]) -> list[Term]:
     """The terms of ``t`` for the constants ``values``, by number."""
     made: list[Term] = [*values, *t.fixed]
     fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
-    table = _APPS
-    for kind, x, y in t.steps:
-        if kind == _APP:
+    for kind, x, y, table in t.steps:
+        if kind == _APP1:
+            arg = made[y]  # type: ignore[call-overload]
+            found = table.get((arg,))  # type: ignore[attr-defined]
+            made.append(found if found is not None else app(x, arg))  # type: ignore[arg-type]
+        elif kind == _APP:
             args = y(made)  # type: ignore[operator]
-            found = table[x].get(args) if x in table else None  # (app's, when it exists)
+            found = table.get(args)  # type: ignore[attr-defined]
             made.append(found if found is not None else app(x, *args))  # type: ignore[arg-type]
         elif kind == _NEG:
             made.append(neg(made[x]))  # type: ignore[call-overload]

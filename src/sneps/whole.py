@@ -25,10 +25,10 @@ from typing import TYPE_CHECKING
 from .backward import Query, relevant_keys
 from .chaining import _constants, _justification
 from .instances import instances
-from .kb import ChangeKey, Justification, KnowledgeBase, literal_key
+from .kb import ChangeKey, Justification, Key, KnowledgeBase, literal_key
 from .rules import Rule
 from .shapes import Lookup, Template, _fill, made, open_question, relevant
-from .terms import Term, Variable
+from .terms import App, Term, Variable
 
 if TYPE_CHECKING:
     from .inference import Reasoner
@@ -36,6 +36,7 @@ if TYPE_CHECKING:
 __all__ = ["whole_ask"]
 
 _MAX_ASKED = 100_000  # (Reasoner._asked's bound, as inference._MAX_CACHED)
+_UNKEPT: frozenset[ChangeKey] = frozenset()
 
 
 class _Lazy(Query):
@@ -71,7 +72,9 @@ def whole_ask(r: Reasoner, p: Term) -> tuple[frozenset[ChangeKey], list[Term]] |
 
     What :meth:`Reasoner._backward` would return (the change keys the answers depend on),
     having done the same, and the answers (:func:`~sneps.instances.instances`). Only for a
-    question not asked before (no watch, no replay), outside a watched inference.
+    question not asked before (no watch, no replay), outside a watched inference. (The keys
+    are worked out only if :meth:`Reasoner.ask` is to keep the answers: when the question
+    was met meanwhile, by a listener; else they are an empty set, which it does not read.)
     """
     if r.kb.watched is not None or p in r._asked or p in r._answers or p in r._situations:
         return None
@@ -88,9 +91,22 @@ def whole_ask(r: Reasoner, p: Term) -> tuple[frozenset[ChangeKey], list[Term]] |
     if len(asked) >= _MAX_ASKED:
         asked.clear()
     asked.add(key)
-    keys = relevant(t, values)
-    kb = r.kb
     q = _Lazy(r, t, terms)
+    _step(r, t, terms, q)
+    if p not in r._asked and p not in r._answers:
+        keys = _UNKEPT  # (ask keeps no answers to a question asked once)
+    elif r._rules_version == version and not (q.filled and q.grew) and (
+            found_keys := relevant(t, values)) is not None:
+        keys = found_keys
+    else:
+        q.fill()
+        keys = relevant_keys(q)
+    return keys, _answers(r.kb, t.answer, terms, p)
+
+
+def _step(r: Reasoner, t: Template, terms: list[Term], q: _Lazy) -> None:
+    """Wonder, and fire the template's one activation, as draining its query would."""
+    kb = r.kb
     outer = (r._agenda, r._forward, r._query)
     agenda: deque[Term | Rule] = deque()
     r._agenda, r._forward, r._query = agenda, False, q
@@ -118,10 +134,6 @@ def whole_ask(r: Reasoner, p: Term) -> tuple[frozenset[ChangeKey], list[Term]] |
         r._agenda, r._forward, r._query = outer
         if collecting:
             gc.enable()
-    if r._rules_version != version or (q.filled and q.grew) or keys is None:
-        q.fill()
-        keys = relevant_keys(q)
-    return keys, _answers(kb, t.answer, terms, p)
 
 
 def _template(r: Reasoner, p: Term) -> tuple[Template, tuple[Term, ...]] | None:
@@ -148,14 +160,14 @@ def _bucket(
     every index of a key keeps its beliefs in the order they came, so any gives them in the
     same order.
     """
-    key, _, grounds, _ = look
+    key, _, grounds, _, rests = look
     if not grounds:
         return kb._by_key.get(key, ()), ()
     places = kb._places.get(key)
     if places is not None:
         for n, (i, at) in enumerate(grounds):
             if i in places:
-                return kb._by_arg.get((key, i, terms[at]), ()), grounds[:n] + grounds[n + 1:]
+                return kb._by_arg.get((key, i, terms[at]), ()), rests[n]
     return kb.candidates(lit), grounds
 
 
@@ -223,10 +235,15 @@ def _inert(r: Reasoner, rule: Rule, agenda: deque[Term | Rule]) -> bool:
     """Would draining ``agenda`` do nothing, ``rule`` being the one activated?"""
     by_trigger = r._by_trigger
     for item in agenda:
-        if isinstance(item, Rule):
+        if type(item) is App:  # (what literal_key gives, at once)
+            k: Key | None = (False, item.functor, len(item.args))
+        elif isinstance(item, Rule):
             return False
-        k = literal_key(item)
-        if k is not None and any(rr is rule for rr, _ in by_trigger.get(k, ())):
-            return False
+        else:
+            k = literal_key(item)
+        if k is not None:
+            for rr, _ in by_trigger.get(k, ()):
+                if rr is rule:
+                    return False
     return True
 
