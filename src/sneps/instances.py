@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from .chaining import loose
-from .kb import KnowledgeBase, literal_key
+from .kb import Key, KnowledgeBase, literal_key
 from .matching import literal_args, match_args, match_literal, match_subsets
 from .terms import App, Not, Term, TermSet, Variable, complement, substitute
 
@@ -109,6 +109,16 @@ def _test(
 
 def instances(kb: KnowledgeBase, p: Term) -> list[Term]:
     """The believed instances of the literal ``p`` or of its complement, sorted by text."""
+    if type(p) is App:
+        f, n = p.functor, len(p.args)
+        if not kb.with_sets.get(key := (False, f, n)) and not kb._by_key.get((True, f, n)):
+            found = _plain(kb, p, key)
+            if found is not None:
+                return found
+    return _general(kb, p)
+
+
+def _general(kb: KnowledgeBase, p: Term) -> list[Term]:
     out: set[Term] = set()
     # (no negated literal of its predicate believed: ~p has no instance to look for)
     alone = type(p) is App and not kb._by_key.get((True, p.functor, len(p.args)))
@@ -149,3 +159,30 @@ def instances(kb: KnowledgeBase, p: Term) -> list[Term]:
     if len(out) < 2:
         return list(out)  # (one answer: no text to render for a sort)
     return sorted(out, key=str)
+
+
+def _plain(kb: KnowledgeBase, p: App, key: Key) -> list[Term] | None:
+    """:func:`instances` of ``p``, an atom of ``key``, when it is simple; else None.
+
+    No believed literal of ``key`` is negated or has a set in an argument place: there is
+    no complement to look for and nothing to reduce. None when ``p`` has a set in an
+    argument place itself.
+    """
+    args = p.args
+    for a in args:
+        if type(a) is not Variable:
+            break
+    else:
+        if len(set(args)) == len(args):  # (P(?x, ?y): every belief of the key)
+            out = list(kb._by_key.get(key, ()))
+            return out if len(out) < 2 else sorted(out, key=str)
+    if TermSet in map(type, args):
+        return None
+    cands = kb.candidates(p)
+    # (a test is compiled for two candidates or more: one is matched as it is)
+    test = None if len(cands) < 2 else args_test(args)  # type: ignore[arg-type]
+    if test is not None:
+        out = [c for c in cands if test(c.args)]  # type: ignore[attr-defined]
+    else:
+        out = [c for c in cands if match_args(args, c, {}) is not None]
+    return out if len(out) < 2 else sorted(out, key=str)
