@@ -130,6 +130,8 @@ class Query:
             if t is None and not known[2]:  # (seen once: twice now, worth a template)
                 made = compile_template(self, values, r._by_conclusion, key)
                 table[shape] = (version, made, True)
+                if made is not None and made.whole:  # (a question of its key may take it)
+                    r._whole_keys[literal_key(key)] = version
             return None
         self.activate_goal(goal)
         if len(table) >= 100_000:

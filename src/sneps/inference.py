@@ -127,6 +127,7 @@ class Reasoner(Introduction):
         self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
         self._rules_version = 0
         self._shapes: dict[Shape, tuple[int, Template | None, bool]] = {}  # (sneps.shapes)
+        self._whole_keys: dict[Key | None, int] = {}  # (sneps.whole: at which rules' version)
         self._by_policy: dict[Key, list[tuple[Rule, Term, Term]]] = {}
         self._new: list[Term] | None = None  # what a forward inference believed, as it went
         self._introducing: set[Term] = set()  # rules being introduced (a cycle proves nothing)
@@ -237,7 +238,7 @@ class Reasoner(Introduction):
                 dep = dependency_key(p)
                 relevant = frozenset(() if dep is None else (dep,))
                 answers = self._instances(p)
-            elif not self.whole_step or (stepped := whole_ask(self, p)) is None:
+            elif not self.whole_step or (stepped := whole_ask(self, p, lkey)) is None:
                 relevant = self._backward(p)
                 answers = self._instances(p)
             else:

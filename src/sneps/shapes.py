@@ -23,7 +23,7 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from operator import itemgetter
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING
 
 from .kb import ChangeKey, Key, dependency_key, literal_key
 from .matching import _RENAMED
@@ -153,51 +153,82 @@ _APP, _NEG, _WALK, _APP1 = 0, 1, 2, 3
 _Binding = tuple[tuple[Variable, ...], _Getter]  # (its variables, the getter of their values)
 
 
-class Template(NamedTuple):
+class Template:
     """What activating a question did, its constants replaced by parameters.
 
     (``Query``'s fields, in the order activation made them.) Each term is referred to by
     its number in the list an instance makes: the question's constants first, then the
-    terms without a parameter (``fixed``), then those the ``steps`` make, bottom up.
+    terms without a parameter (``fixed``), then those the ``steps`` make, bottom up. (A
+    plain class, as :class:`Lookup`.)
     """
 
-    consts: frozenset[Term]  # the constants of the rules reached: not the question's
-    fixed: tuple[Term, ...]
-    steps: tuple[_Step, ...]
-    walks: bool  # a step walks a term (the question's constants by parameter are needed)
-    goals: _Getter
-    goals_by_key: tuple[tuple[Key, _Getter], ...]
-    # each rule's bindings, with the variables each binds
-    activations: tuple[tuple[Rule, tuple[tuple[_Binding, frozenset[Variable]], ...]], ...]
-    pending: tuple[tuple[Rule, _Binding, int | None], ...]
-    sideways: tuple[tuple[int, _Getter], ...]
-    # the change keys of its goals (``relevant_keys``): those that hold for any constants,
-    # and the predicates whose key names the constant in first place (its number); None
-    # when a goal's key cannot be told so (a set in first place)
-    relevant: tuple[frozenset[ChangeKey], tuple[tuple[int, tuple[str, str]], ...]] | None
-    # one activation of a one-antecedent rule, nothing else to evaluate, and no conclusion
-    # that triggers it: what :mod:`sneps.whole` does in one step
-    whole: bool = False
-    # the number of the canonical question (-1: not known), and for a whole template how
-    # its antecedent's instance and its question look beliefs up (:class:`Lookup`; None:
-    # as the general path does)
-    question: int = -1
-    fire: Lookup | None = None
-    answer: Lookup | None = None
+    __slots__ = (
+        "activations", "answer", "consts", "fire", "fixed", "goals", "goals_by_key",
+        "pending", "question", "relevant", "sideways", "steps", "walks", "whole",
+    )
+
+    def __init__(
+        self,
+        consts: frozenset[Term],  # the constants of the rules reached: not the question's
+        fixed: tuple[Term, ...],
+        steps: tuple[_Step, ...],
+        walks: bool,  # a step walks a term (the question's constants by parameter are needed)
+        goals: _Getter,
+        goals_by_key: tuple[tuple[Key, _Getter], ...],
+        # each rule's bindings, with the variables each binds
+        activations: tuple[tuple[Rule, tuple[tuple[_Binding, frozenset[Variable]], ...]], ...],
+        pending: tuple[tuple[Rule, _Binding, int | None], ...],
+        sideways: tuple[tuple[int, _Getter], ...],
+        # the change keys of its goals (``relevant_keys``): those that hold for any
+        # constants, and the predicates whose key names the constant in first place (its
+        # number); None when a goal's key cannot be told so (a set in first place)
+        relevant: tuple[frozenset[ChangeKey], tuple[tuple[int, tuple[str, str]], ...]] | None,
+        # one activation of a one-antecedent rule, nothing else to evaluate, and no
+        # conclusion that triggers it: what :mod:`sneps.whole` does in one step
+        whole: bool = False,
+        # the number of the canonical question (-1: not known), and for a whole template
+        # how its antecedent's instance and its question look beliefs up (None: as the
+        # general path does)
+        question: int = -1,
+        fire: Lookup | None = None,
+        answer: Lookup | None = None,
+    ) -> None:
+        self.consts = consts
+        self.fixed = fixed
+        self.steps = steps
+        self.walks = walks
+        self.goals = goals
+        self.goals_by_key = goals_by_key
+        self.activations = activations
+        self.pending = pending
+        self.sideways = sideways
+        self.relevant = relevant
+        self.whole = whole
+        self.question = question
+        self.fire = fire
+        self.answer = answer
 
 
-class Lookup(NamedTuple):
+class Lookup:
     """How a literal of a template is matched against beliefs, place by place.
 
     Its key; its ground arguments, by place and number in the list an instance makes; its
-    variables, each once, by place (a literal with any other argument has no lookup).
+    variables, each once, by place (a literal with any other argument has no lookup); for
+    each ground place, the others. (A plain class: a named tuple's is made by ``exec`` when
+    the module is imported.)
     """
 
-    key: Key
-    negated: bool
-    grounds: tuple[tuple[int, int], ...]
-    frees: tuple[tuple[int, Variable], ...]
-    rests: tuple[tuple[tuple[int, int], ...], ...]  # the other ground places, for each
+    __slots__ = ("frees", "grounds", "key", "negated", "rests")
+
+    def __init__(
+        self, key: Key, negated: bool, grounds: tuple[tuple[int, int], ...],
+        frees: tuple[tuple[int, Variable], ...],
+    ) -> None:
+        self.key = key
+        self.negated = negated
+        self.grounds = grounds
+        self.frees = frees
+        self.rests = tuple(grounds[:n] + grounds[n + 1:] for n in range(len(grounds)))
 
 
 def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
@@ -380,9 +411,7 @@ def _numbered(found: _Places | None, number: Callable[[tuple[str, int]], int]) -
     if found is None:
         return None
     key, negated, places, frees = found
-    grounds = tuple((i, number(p)) for i, p in places)
-    rests = tuple(grounds[:n] + grounds[n + 1:] for n in range(len(grounds)))
-    return Lookup(key, negated, grounds, tuple(frees), rests)
+    return Lookup(key, negated, tuple((i, number(p)) for i, p in places), tuple(frees))
 
 
 def _whole(q: Query) -> bool:

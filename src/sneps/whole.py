@@ -67,16 +67,20 @@ class _Lazy(Query):
         super().on_new_rule(rule)
 
 
-def whole_ask(r: Reasoner, p: Term) -> tuple[frozenset[ChangeKey], list[Term]] | None:
+def whole_ask(
+    r: Reasoner, p: Term, lkey: Key | None,
+) -> tuple[frozenset[ChangeKey], list[Term]] | None:
     """Backward inference for the literal ``p`` in one step, when its shape allows; else None.
 
     What :meth:`Reasoner._backward` would return (the change keys the answers depend on),
     having done the same, and the answers (:func:`~sneps.instances.instances`). Only for a
-    question not asked before (no watch, no replay), outside a watched inference. (The keys
+    question not asked before (no watch, no replay), outside a watched inference, of a key
+    (``lkey``) that a template at this version of the rules takes in one step. (The keys
     are worked out only if :meth:`Reasoner.ask` is to keep the answers: when the question
     was met meanwhile, by a listener; else they are an empty set, which it does not read.)
     """
-    if r.kb.watched is not None or p in r._asked or p in r._answers or p in r._situations:
+    if r._whole_keys.get(lkey) != r._rules_version or r.kb.watched is not None or (
+            p in r._asked or p in r._answers or p in r._situations):
         return None
     found = _template(r, p)
     if found is None:
@@ -160,14 +164,14 @@ def _bucket(
     every index of a key keeps its beliefs in the order they came, so any gives them in the
     same order.
     """
-    key, _, grounds, _, rests = look
+    key, grounds = look.key, look.grounds
     if not grounds:
         return kb._by_key.get(key, ()), ()
     places = kb._places.get(key)
     if places is not None:
         for n, (i, at) in enumerate(grounds):
             if i in places:
-                return kb._by_arg.get((key, i, terms[at]), ()), rests[n]
+                return kb._by_arg.get((key, i, terms[at]), ()), look.rests[n]
     return kb.candidates(lit), grounds
 
 
