@@ -6,6 +6,7 @@ from collections.abc import Callable, Iterable, Iterator
 
 from .formulas import _andor, _thresh, entail, forall, nexists
 from .terms import (
+    _APPS,
     All,
     AndOr,
     App,
@@ -203,16 +204,36 @@ def _instantiator(t: Term) -> Instantiate:
     if type(t) is not App:
         return lambda s: substitute(t, s)
     functor, args = t.functor, t.args
+    # (the functor's table of terms, where app finds a term that exists: once made, a
+    # functional term stays there)
+    table = _APPS.setdefault(functor, {})
     nested = [(i, a) for i, a in enumerate(args) if type(a) is not Variable and not a.is_ground]
     if not nested:
-        # (a ground argument, or a variable s does not bind, is its own value: s.get(a, a))
-        return lambda s: app(functor, *map(s.get, args, args))  # type: ignore[arg-type]
+        if len(args) == 1:
+            (only,) = args
+
+            def one(s: dict[Variable, Term]) -> Term:
+                x = s.get(only, only)  # type: ignore[call-overload]
+                found = table.get((x,))
+                return found if found is not None else app(functor, x)
+
+            return one
+
+        def flat(s: dict[Variable, Term]) -> Term:
+            # (a ground argument, or a variable s does not bind, is its own value)
+            new: tuple[Term, ...] = tuple(map(s.get, args, args))  # type: ignore[arg-type]
+            found = table.get(new)
+            return found if found is not None else app(functor, *new)
+
+        return flat
     parts = [(i, _instantiator(a)) for i, a in nested]
 
     def build(s: dict[Variable, Term]) -> Term:
         new: list[Term] = list(map(s.get, args, args))  # type: ignore[arg-type]
         for i, part in parts:
             new[i] = part(s)
-        return app(functor, *new)
+        key = tuple(new)
+        found = table.get(key)
+        return found if found is not None else app(functor, *key)
 
     return build
