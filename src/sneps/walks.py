@@ -227,6 +227,8 @@ def _instantiator(t: Term) -> Instantiate:
 
         return flat
     parts = [(i, _instantiator(a)) for i, a in nested]
+    if len(args) <= 2:
+        return _few(functor, args, dict(parts), table)
 
     def build(s: dict[Variable, Term]) -> Term:
         new: list[Term] = list(map(s.get, args, args))  # type: ignore[arg-type]
@@ -237,3 +239,34 @@ def _instantiator(t: Term) -> Instantiate:
         return found if found is not None else app(functor, *key)
 
     return build
+
+
+def _few(
+    functor: str, args: tuple[Term, ...], parts: dict[int, Instantiate],
+    table: dict[tuple[Term, ...], App],
+) -> Instantiate:
+    """The instantiator of ``functor(args)``, of one or two arguments, some made by ``parts``.
+
+    (Each argument is made by its part, or is its value in ``s``, or is itself: no list.)
+    """
+    if len(args) == 1:
+        part = parts[0]
+
+        def one(s: dict[Variable, Term]) -> Term:
+            x = part(s)
+            found = table.get((x,))
+            return found if found is not None else app(functor, x)
+
+        return one
+    a, b = args
+    pa, pb = parts.get(0), parts.get(1)
+
+    def two(s: dict[Variable, Term]) -> Term:
+        key = (
+            pa(s) if pa is not None else s.get(a, a),  # type: ignore[call-overload]
+            pb(s) if pb is not None else s.get(b, b),  # type: ignore[call-overload]
+        )
+        found = table.get(key)
+        return found if found is not None else app(functor, *key)
+
+    return two
