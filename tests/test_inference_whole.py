@@ -183,7 +183,7 @@ FACTS = [
 ]
 QUESTIONS = [
     "WhW({a}, {b}, ?z)", "WhW({a}, ?y, ?z)", "WhV(whf({a}), ?z)", "WhW(?x, {a}, whf(?z))",
-    "WhW({a}, {a}, ?z)", "WhV(?x, whg({a}))",
+    "WhW({a}, {a}, ?z)", "WhV(?x, whg({a}))", "~WhW({a}, {b}, ?z)",
 ]
 
 

@@ -352,7 +352,7 @@ def compile_template(
     pending = [(r, binding(b), None if a is None else n.ref(a)) for r, b, a in q.pending]
     sideways = [(n.ref(sw.seed), refs(sw.later)) for sw in q.fresh]
     whole = _whole(q)
-    question = None if key is None else n.ref(key)
+    question = None if key is None or not whole else n.ref(key)
     fire = _lookup(q.pending[0][2], n, frozenset(q.pending[0][1]), q.pending[0][0]) if (
         whole) else None
     answer = _lookup(key, n, frozenset(), None) if whole and key is not None else None
