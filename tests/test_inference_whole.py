@@ -266,3 +266,40 @@ def test_a_question_a_listener_asks_again_meanwhile_keeps_answers_that_go_stale_
     got = run(True)
     assert got == run(False)
     assert got[-2:] == ["WhPlan(whc(whn3), whc(whextra))", "WhPlan(whc(whn3), whc(whn4))"]
+
+
+@pytest.mark.parametrize("whole", [True, False])
+def test_a_step_reads_its_antecedent_and_answers_by_place_without_the_general_matchers(
+    whole: bool, monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import sneps.inference
+    import sneps.whole
+
+    r, ns = _counting(8)
+    r.whole_step = whole
+    for n in ns[:2]:  # (the first two make the shape's template)
+        r.ask(parse_term(f"WhPlan(whc({n}), ?x)"))
+    general: list[str] = []
+    fire_one = Chaining._fire_one
+
+    def firing(self: Chaining, *args: object) -> None:
+        general.append("fire")
+        fire_one(self, *args)  # type: ignore[arg-type]
+
+    def listing(name: str, found: object) -> object:
+        def listed(*args: object) -> object:
+            general.append(name)
+            return found(*args)  # type: ignore[operator]
+
+        return listed
+
+    monkeypatch.setattr(Chaining, "_fire_one", firing)
+    for module in (sneps.inference, sneps.whole):
+        found = getattr(module, "instances", None)
+        if found is not None:
+            monkeypatch.setattr(module, "instances", listing("instances", found))
+    for i in range(2, 6):
+        assert [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))] == [
+            f"WhPlan(whc({ns[i]}), whc({ns[i + 1]}))"
+        ]
+    assert general == ([] if whole else ["fire", "instances"] * 4)
