@@ -43,8 +43,8 @@ class _Sideways:
     later: tuple[Term, ...]
 
 __all__ = [
-    "Lookup", "Shape", "Template", "compile_template", "instantiate", "made", "open_question",
-    "relevant", "shape_of",
+    "Lookup", "Shape", "Template", "compile_template", "complete", "instantiate", "made",
+    "open_question", "relevant", "shape_of",
 ]
 
 Shape = tuple[object, ...]
@@ -163,7 +163,7 @@ class Template:
     """
 
     __slots__ = (
-        "activations", "answer", "consts", "fire", "fixed", "goals", "goals_by_key",
+        "activations", "answer", "consts", "eager", "fire", "fixed", "goals", "goals_by_key",
         "pending", "question", "relevant", "sideways", "steps", "walks", "whole",
     )
 
@@ -192,6 +192,7 @@ class Template:
         question: int = -1,
         fire: Lookup | None = None,
         answer: Lookup | None = None,
+        eager: int = -1,  # the steps the one step needs made at once (-1: all of them)
     ) -> None:
         self.consts = consts
         self.fixed = fixed
@@ -207,6 +208,7 @@ class Template:
         self.question = question
         self.fire = fire
         self.answer = answer
+        self.eager = eager
 
 
 class Lookup:
@@ -364,6 +366,11 @@ def compile_template(
     def bound(b: tuple[tuple[Variable, ...], list[tuple[str, int]]]) -> _Binding:
         return b[0], get(b[1])
 
+    eager = -1
+    if whole and question is not None:  # (the terms the step reads: the others when needed)
+        read = [question, *pending[0][1][1], *(p for _, gs in by_key for p in gs)]
+        read += [p for found in (fire, answer) if found is not None for _, p in found[2]]
+        eager = max(0, max(number(p) for p in read) + 1 - len(holes) - len(n.fixed))
     return Template(
         frozenset(consts), tuple(n.fixed), n.compiled_steps(), n.walks, get(goals),
         tuple((k, get(gs)) for k, gs in by_key),
@@ -372,7 +379,7 @@ def compile_template(
         tuple((number(seed), get(later)) for seed, later in sideways),
         _relevant(q, holes, {p: i for i, p in enumerate(_PARAMS[: len(values)])}),
         whole, -1 if question is None else number(question), _numbered(fire, number),
-        _numbered(answer, number),
+        _numbered(answer, number), eager,
     )
 
 
@@ -462,11 +469,27 @@ def relevant(t: Template, values: tuple[Term, ...]) -> frozenset[ChangeKey] | No
     return fixed.union([(*pred, values[i].name) for i, pred in named])  # type: ignore[attr-defined]
 
 
-def made(t: Template, values: tuple[Term, ...]) -> list[Term]:
-    """The terms of ``t`` for the constants ``values``, by number."""
+def made(t: Template, values: tuple[Term, ...], steps: int = -1) -> list[Term]:
+    """The terms of ``t`` for the constants ``values``, by number.
+
+    (Those of its first ``steps`` steps only, when not -1: :func:`complete` makes the rest.)
+    """
     made: list[Term] = [*values, *t.fixed]
+    _make(t, made, values, 0, len(t.steps) if steps < 0 else steps)
+    return made
+
+
+def complete(t: Template, made: list[Term], values: tuple[Term, ...]) -> None:
+    """Make the terms of ``t`` that :func:`made` left to make, if any."""
+    done = len(made) - len(values) - len(t.fixed)
+    if done < len(t.steps):
+        _make(t, made, values, done, len(t.steps))
+
+
+def _make(t: Template, made: list[Term], values: tuple[Term, ...], start: int, stop: int,
+          ) -> None:
     fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
-    for kind, x, y, table in t.steps:
+    for kind, x, y, table in t.steps[start:stop] if start or stop < len(t.steps) else t.steps:
         if kind == _APP1:
             arg = made[y]  # type: ignore[call-overload]
             found = table.get((arg,))  # type: ignore[attr-defined]
@@ -480,7 +503,6 @@ def made(t: Template, values: tuple[Term, ...]) -> list[Term]:
         else:
             assert fill is not None
             made.append(x(fill))  # type: ignore[operator]
-    return made
 
 
 def instantiate(t: Template, q: Query, values: tuple[Term, ...], terms: list[Term] | None = None,

@@ -27,7 +27,7 @@ from .chaining import _constants, _justification
 from .instances import instances
 from .kb import ChangeKey, Justification, Key, KnowledgeBase, literal_key
 from .rules import Rule
-from .shapes import Lookup, Template, _fill, made, open_question, relevant
+from .shapes import Lookup, Template, _fill, complete, made, open_question, relevant
 from .terms import App, Term, Variable
 
 if TYPE_CHECKING:
@@ -45,11 +45,14 @@ class _Lazy(Query):
     (Until then, its tables are not made: only a rule told meanwhile asks anything of it.)
     """
 
-    def __init__(self, reasoner: Reasoner, t: Template, terms: list[Term]) -> None:
+    def __init__(
+        self, reasoner: Reasoner, t: Template, terms: list[Term], values: tuple[Term, ...],
+    ) -> None:
         # (no Query.__init__ yet: its tables are made when it is filled in)
         self.reasoner = reasoner
         self.template = t
-        self.terms = terms
+        self.terms = terms  # (the terms the step reads; the others made when needed)
+        self.values = values
         self.filled = False
         self.fired = False  # (its one activation was evaluated: no longer pending)
 
@@ -58,6 +61,7 @@ class _Lazy(Query):
         if not self.filled:
             self.filled = True
             Query.__init__(self, self.reasoner)
+            complete(self.template, self.terms, self.values)
             _fill(self.template, self, self.terms)
             if self.fired:
                 self.pending.clear()
@@ -86,7 +90,7 @@ def whole_ask(
     if found is None:
         return None
     t, values = found
-    terms = made(t, values)
+    terms = made(t, values, t.eager)
     key = terms[t.question]
     if key in r._activations or key in r._asked:
         return None  # (the general path would remember its activation)
@@ -95,7 +99,7 @@ def whole_ask(
     if len(asked) >= _MAX_ASKED:
         asked.clear()
     asked.add(key)
-    q = _Lazy(r, t, terms)
+    q = _Lazy(r, t, terms, values)
     _step(r, t, terms, q)
     if p not in r._asked and p not in r._answers:
         keys = _UNKEPT  # (ask keeps no answers to a question asked once)
@@ -129,7 +133,7 @@ def _step(r: Reasoner, t: Template, terms: list[Term], q: _Lazy) -> None:
             assert a is not None
             q.fired = True
             if rule.term in r.rules:
-                _fire(r, t.fire, terms, rule, dict(zip(vs, get(terms), strict=True)), terms[a])
+                _fire(r, q, rule, dict(zip(vs, get(terms), strict=True)), a)
             if not q.filled and not _inert(r, rule, agenda):
                 q.fill()
         if q.filled:
@@ -156,13 +160,13 @@ def _template(r: Reasoner, p: Term) -> tuple[Template, tuple[Term, ...]] | None:
 
 
 def _bucket(
-    kb: KnowledgeBase, look: Lookup, terms: list[Term], lit: Term,
-) -> tuple[Iterable[Term], tuple[tuple[int, int], ...]]:
+    kb: KnowledgeBase, look: Lookup, terms: list[Term], lit: Term | None,
+) -> tuple[Iterable[Term] | None, tuple[tuple[int, int], ...]]:
     """The beliefs that may be like ``lit``, and the ground places left to check them for.
 
     (What ``kb.candidates`` gives, or as many.) Those of the first ground place indexed:
     every index of a key keeps its beliefs in the order they came, so any gives them in the
-    same order.
+    same order. (None, when no place is indexed and ``lit`` is not given.)
     """
     key, grounds = look.key, look.grounds
     if not grounds:
@@ -172,23 +176,26 @@ def _bucket(
         for n, (i, at) in enumerate(grounds):
             if i in places:
                 return kb._by_arg.get((key, i, terms[at]), ()), look.rests[n]
-    return kb.candidates(lit), grounds
+    return (None if lit is None else kb.candidates(lit)), grounds
 
 
-def _fire(
-    r: Reasoner, look: Lookup | None, terms: list[Term], rule: Rule, s0: dict[Variable, Term],
-    ant: Term,
-) -> None:
-    """``r._fire_one(rule, s0, None, ant)``, by the places of the antecedent's instance ``ant``.
+def _fire(r: Reasoner, q: _Lazy, rule: Rule, s0: dict[Variable, Term], a: int) -> None:
+    """``r._fire_one(rule, s0, None, ant)``, by the places of the antecedent's instance.
 
-    (When no belief has a set in an argument place: then a variable binds what is in its
-    place, and a ground argument is the same term.)
+    (Its number is ``a`` in the terms of ``q``.) When no belief has a set in an argument
+    place: then a variable binds what is in its place, and a ground argument is the same
+    term (the instance itself is not made).
     """
     kb = r.kb
+    look, terms = q.template.fire, q.terms
     if look is None or kb._set_atoms or kb.with_sets.get(look.key):
-        r._fire_one(rule, s0, None, ant)
+        complete(q.template, terms, q.values)
+        r._fire_one(rule, s0, None, terms[a])
         return
-    found, rest = _bucket(kb, look, terms, ant)
+    found, rest = _bucket(kb, look, terms, None)
+    if found is None:
+        complete(q.template, terms, q.values)
+        found = kb.candidates(terms[a])
     if not found:
         return
     cands = list(found)  # (what a listener believes meanwhile is not among them)
@@ -230,6 +237,7 @@ def _answers(kb: KnowledgeBase, look: Lookup | None, terms: list[Term], p: Term)
     if kb._by_key.get((True, key[1], key[2])) or kb.with_sets.get(key):
         return instances(kb, p)
     found, rest = _bucket(kb, look, terms, p)
+    assert found is not None
     out = [c for c in found if not any(
         c.args[i] is not terms[at] for i, at in rest)] if rest else list(found)  # type: ignore[attr-defined]
     return out if len(out) < 2 else sorted(out, key=str)
