@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sneps.chaining import Chaining
@@ -168,3 +168,138 @@ def test_a_belief_a_listener_adds_while_deriving_is_drained_as_in_the_general_pa
     got = run(True)
     assert got == run(False)
     assert "WhPlan(whc(whn3), whc(whextra))" in got
+
+
+LOOKUPS = [
+    "all(x, y, z)(WhX(x, y, z) => WhW(x, y, whf(z))).",  # (two ground places of three)
+    "all(x, y)(~WhN(x, y) => WhV(whf(x), whg(y))).",  # (a negated antecedent)
+    "all(x, y, z)(WhX(x, y, z) => WhV(whf(x), whg(z))).",
+    "all(x, y)(WhX(x, y, wha0) => WhW(y, x, wha1)).",  # (all bound: not one step)
+]
+FACTS = [
+    "WhX({a}, {b}, {c})", "~WhN({a}, {b})", "WhN({a}, {b})", "WhX({a}, {b}, wha0)",
+    "~WhW({a}, {b}, whf({c}))", "WhW({a}, {b}, whf({c}))", "WhV(whf({a}), whg({b}))",
+    "WhX({{{a}, {b}}}, {c}, {b})", "~WhV(whf({a}), {b})",
+]
+QUESTIONS = [
+    "WhW({a}, {b}, ?z)", "WhW({a}, ?y, ?z)", "WhV(whf({a}), ?z)", "WhW(?x, {a}, whf(?z))",
+    "WhW({a}, {a}, ?z)", "WhV(?x, whg({a}))", "~WhW({a}, {b}, ?z)",
+]
+
+
+def _looked_up(
+    whole: bool, rules: list[int], facts: list[tuple[int, int, int, int]],
+    asks: list[tuple[int, int, int]], untell: int | None,
+) -> list[object]:
+    r = Reasoner()
+    r.whole_step = whole
+    seen: list[object] = []
+    r.on_wonder(lambda g: seen.append(("wonder", str(g))))
+    r.kb.on_believe(lambda p: seen.append(("believed", str(p))))
+    for i in sorted(set(rules)):
+        (c,) = parse(LOOKUPS[i])
+        assert c.term is not None
+        r.tell(c.term)
+    told: list[Term] = []
+    for which, a, b, c in facts:
+        t = parse_term(FACTS[which].format(a=ATOMS[a], b=ATOMS[b], c=ATOMS[c]))
+        told.append(t)
+        r.tell(t)
+    for n, (which, a, b) in enumerate(asks):
+        if untell is not None and n == len(asks) // 2 and told:
+            seen.append(("untold", [str(t) for t in r.untell(told[untell % len(told)])]))
+        answers = r.ask(parse_term(QUESTIONS[which].format(a=ATOMS[a], b=ATOMS[b])))
+        seen.append(("answers", [str(t) for t in answers]))
+        for p in answers:
+            why = sorted((str(j.rule), [str(x) for x in j.premises])
+                         for j in r.kb.justifications(p))
+            sets = [(tag, sorted(map(str, hs))) for tag, hs in r.kb.origin_sets(p)]
+            seen.append(("support", str(p), why, sets))
+    return seen
+
+
+@settings(max_examples=80)
+@given(
+    rules=st.lists(st.sampled_from([0, 0, 1, 1, 2, 3]), min_size=1, max_size=3),
+    facts=st.lists(
+        st.tuples(st.sampled_from([0, 0, 0, 1, 1, 2, 3, 4, 5, 6, 7, 8]), st.integers(0, 5),
+                  st.integers(0, 5), st.integers(0, 5)),
+        max_size=14,
+    ),
+    asks=st.lists(st.tuples(st.integers(0, len(QUESTIONS) - 1), st.integers(0, 5),
+                            st.integers(0, 5)), min_size=1, max_size=14),
+    untell=st.none() | st.integers(0, 9),
+)
+# (the third question of a shape takes the step: a belief of the antecedent's first place
+# but not its second; a negated belief among the answers; a set in the antecedent's place)
+@example(rules=[0], facts=[(0, 0, 1, 2), (0, 0, 3, 4)], asks=[(0, 0, 1), (0, 2, 3), (0, 0, 3)],
+         untell=None)
+@example(rules=[0], facts=[(4, 0, 1, 2)], asks=[(0, 3, 4), (0, 4, 5), (0, 0, 1)], untell=None)
+@example(rules=[0], facts=[(7, 0, 1, 2)], asks=[(0, 3, 4), (0, 4, 5), (0, 0, 2)], untell=None)
+def test_a_step_looking_beliefs_up_by_place_finds_what_the_general_path_finds(
+    rules: list[int], facts: list[tuple[int, int, int, int]], asks: list[tuple[int, int, int]],
+    untell: int | None,
+) -> None:
+    assert _looked_up(True, rules, facts, asks, untell) == _looked_up(
+        False, rules, facts, asks, untell
+    )
+
+
+def test_a_question_a_listener_asks_again_meanwhile_keeps_answers_that_go_stale_as_before(
+) -> None:
+    def run(whole: bool) -> list[str]:
+        r, ns = _counting(6)
+        r.whole_step = whole
+        inner = parse_term(f"WhPlan(whc({ns[3]}), ?x)")
+
+        def again(g: Term) -> None:  # (the question itself, asked while it is taken up)
+            if str(g).startswith(f"WhSucc({ns[3]}") and not asked:
+                asked.append(r.ask(inner))
+
+        asked: list[object] = []
+
+        r.on_wonder(again)
+        got = _plans_asked(r, ns[:5])
+        r.tell(parse_term(f"WhSucc({ns[3]}, whextra)"))  # (the kept answers go stale)
+        return got + [str(a) for a in r.ask(inner)]
+
+    got = run(True)
+    assert got == run(False)
+    assert got[-2:] == ["WhPlan(whc(whn3), whc(whextra))", "WhPlan(whc(whn3), whc(whn4))"]
+
+
+@pytest.mark.parametrize("whole", [True, False])
+def test_a_step_reads_its_antecedent_and_answers_by_place_without_the_general_matchers(
+    whole: bool, monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import sneps.inference
+    import sneps.whole
+
+    r, ns = _counting(8)
+    r.whole_step = whole
+    for n in ns[:2]:  # (the first two make the shape's template)
+        r.ask(parse_term(f"WhPlan(whc({n}), ?x)"))
+    general: list[str] = []
+    fire_one = Chaining._fire_one
+
+    def firing(self: Chaining, *args: object) -> None:
+        general.append("fire")
+        fire_one(self, *args)  # type: ignore[arg-type]
+
+    def listing(name: str, found: object) -> object:
+        def listed(*args: object) -> object:
+            general.append(name)
+            return found(*args)  # type: ignore[operator]
+
+        return listed
+
+    monkeypatch.setattr(Chaining, "_fire_one", firing)
+    for module in (sneps.inference, sneps.whole):
+        found = getattr(module, "instances", None)
+        if found is not None:
+            monkeypatch.setattr(module, "instances", listing("instances", found))
+    for i in range(2, 6):
+        assert [str(a) for a in r.ask(parse_term(f"WhPlan(whc({ns[i]}), ?x)"))] == [
+            f"WhPlan(whc({ns[i]}), whc({ns[i + 1]}))"
+        ]
+    assert general == ([] if whole else ["fire", "instances"] * 4)

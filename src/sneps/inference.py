@@ -50,7 +50,7 @@ from .terms import (
     neg,
     variables,
 )
-from .whole import whole_step
+from .whole import whole_ask
 
 __all__ = [
     "MAX_DEPTH",
@@ -127,6 +127,7 @@ class Reasoner(Introduction):
         self._open: dict[Term, tuple[int, bool]] = {}  # open_conclusions, per rules' version
         self._rules_version = 0
         self._shapes: dict[Shape, tuple[int, Template | None, bool]] = {}  # (sneps.shapes)
+        self._whole_keys: dict[Key | None, int] = {}  # (sneps.whole: at which rules' version)
         self._by_policy: dict[Key, list[tuple[Rule, Term, Term]]] = {}
         self._new: list[Term] | None = None  # what a forward inference believed, as it went
         self._introducing: set[Term] = set()  # rules being introduced (a cycle proves nothing)
@@ -236,9 +237,12 @@ class Reasoner(Introduction):
                 # literal it could match changes (and no rule comes).
                 dep = dependency_key(p)
                 relevant = frozenset(() if dep is None else (dep,))
-            else:
+                answers = self._instances(p)
+            elif not self.whole_step or (stepped := whole_ask(self, p, lkey)) is None:
                 relevant = self._backward(p)
-            answers = self._instances(p)
+                answers = self._instances(p)
+            else:
+                relevant, answers = stepped  # (sneps.whole: one activation, one step)
             if self._again(key, self._answers):
                 self._answers[key] = (
                     tuple(answers),
@@ -447,8 +451,6 @@ class Reasoner(Introduction):
             if self._replay(sit):
                 return sit.relevant
         asked = goal in self._asked or goal in self._answers  # (before activation notes it)
-        if not asked and self.whole_step and (found := whole_step(self, goal)) is not None:
-            return found  # (sneps.whole: one activation of a one-antecedent rule, one step)
         outer = (self._agenda, self._forward, self._query)
         q = Query(self)
         self._agenda = deque()

@@ -23,9 +23,10 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from operator import itemgetter
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING
 
 from .kb import ChangeKey, Key, dependency_key, literal_key
+from .matching import _RENAMED
 from .rules import Rule
 from .terms import _APPS, App, Constant, Not, Term, TermSet, Variable, app, neg, var
 from .walks import instantiator, rebuild, variables
@@ -42,7 +43,8 @@ class _Sideways:
     later: tuple[Term, ...]
 
 __all__ = [
-    "Shape", "Template", "compile_template", "instantiate", "made", "relevant", "shape_of",
+    "Lookup", "Shape", "Template", "compile_template", "complete", "instantiate", "made",
+    "open_question", "relevant", "shape_of",
 ]
 
 Shape = tuple[object, ...]
@@ -87,6 +89,47 @@ def shape_of(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
     return (atom is not goal, found), tuple(values)
 
 
+def open_question(goal: Term) -> tuple[Shape, tuple[Term, ...]] | None:
+    """:func:`shape_of` the canonical form of ``goal``, without making that form.
+
+    (Its variables are renamed as :func:`~sneps.matching.canonical` does, in the order they
+    occur, as the walk meets them.)
+    """
+    atom = goal.arg if type(goal) is Not else goal
+    if type(atom) is not App:
+        return None
+    values: dict[Term, int] = {}
+    found = _open_renaming(atom, values, {})
+    if found is None or not values or len(values) > len(_PARAMS):
+        return None
+    return (atom is not goal, found), tuple(values)
+
+
+def _open_renaming(t: Term, values: dict[Term, int], renamed: dict[Term, Term]) -> object | None:
+    out: list[object] = [t.functor]  # type: ignore[attr-defined]
+    for a in t.args:  # type: ignore[attr-defined]
+        cls = type(a)
+        if cls is Constant:
+            i = values.get(a)
+            if i is None:
+                i = values[a] = len(values)
+            out.append(i)
+        elif cls is Variable:
+            v = renamed.get(a)
+            if v is None:
+                n = len(renamed)
+                v = renamed[a] = _RENAMED[n] if n < len(_RENAMED) else var(f"#{n}")
+            out.append(v)
+        elif cls is App:
+            o = _open_renaming(a, values, renamed)
+            if o is None:
+                return None
+            out.append(o)
+        else:
+            return None
+    return tuple(out)
+
+
 _Getter = Callable[[list[Term]], tuple[Term, ...]]
 """The terms of a template at some numbers, from the list of those it has made."""
 
@@ -100,38 +143,94 @@ def _getter(idxs: tuple[int, ...]) -> _Getter:
     return lambda made: ()
 
 
-_Step = tuple[int, object, object]
-"""A term a template makes: ``(_APP, functor, getter of its arguments)``, ``(_NEG, number
-of its atom, None)`` or ``(_WALK, instantiator, None)`` (of a set, a rule...)."""
-_APP, _NEG, _WALK = 0, 1, 2
+_Step = tuple[int, object, object, object]
+"""A term a template makes: ``(_APP, functor, getter of its arguments, the functor's table
+of terms)``, ``(_APP1, functor, number of its one argument, table)``, ``(_NEG, number of its
+atom, None, None)`` or ``(_WALK, instantiator, None, None)`` (of a set, a rule...). (The
+table is :data:`sneps.terms._APPS`'s, where ``app`` finds the term when it exists: a
+functional term, once made, stays there.)"""
+_APP, _NEG, _WALK, _APP1 = 0, 1, 2, 3
 _Binding = tuple[tuple[Variable, ...], _Getter]  # (its variables, the getter of their values)
 
 
-class Template(NamedTuple):
+class Template:
     """What activating a question did, its constants replaced by parameters.
 
     (``Query``'s fields, in the order activation made them.) Each term is referred to by
     its number in the list an instance makes: the question's constants first, then the
-    terms without a parameter (``fixed``), then those the ``steps`` make, bottom up.
+    terms without a parameter (``fixed``), then those the ``steps`` make, bottom up. (A
+    plain class, as :class:`Lookup`.)
     """
 
-    consts: frozenset[Term]  # the constants of the rules reached: not the question's
-    fixed: tuple[Term, ...]
-    steps: tuple[_Step, ...]
-    walks: bool  # a step walks a term (the question's constants by parameter are needed)
-    goals: _Getter
-    goals_by_key: tuple[tuple[Key, _Getter], ...]
-    # each rule's bindings, with the variables each binds
-    activations: tuple[tuple[Rule, tuple[tuple[_Binding, frozenset[Variable]], ...]], ...]
-    pending: tuple[tuple[Rule, _Binding, int | None], ...]
-    sideways: tuple[tuple[int, _Getter], ...]
-    # the change keys of its goals (``relevant_keys``): those that hold for any constants,
-    # and the predicates whose key names the constant in first place (its number); None
-    # when a goal's key cannot be told so (a set in first place)
-    relevant: tuple[frozenset[ChangeKey], tuple[tuple[int, tuple[str, str]], ...]] | None
-    # one activation of a one-antecedent rule, nothing else to evaluate, and no conclusion
-    # that triggers it: what :mod:`sneps.whole` does in one step
-    whole: bool = False
+    __slots__ = (
+        "activations", "answer", "consts", "eager", "fire", "fixed", "goals", "goals_by_key",
+        "pending", "question", "relevant", "sideways", "steps", "walks", "whole",
+    )
+
+    def __init__(
+        self,
+        consts: frozenset[Term],  # the constants of the rules reached: not the question's
+        fixed: tuple[Term, ...],
+        steps: tuple[_Step, ...],
+        walks: bool,  # a step walks a term (the question's constants by parameter are needed)
+        goals: _Getter,
+        goals_by_key: tuple[tuple[Key, _Getter], ...],
+        # each rule's bindings, with the variables each binds
+        activations: tuple[tuple[Rule, tuple[tuple[_Binding, frozenset[Variable]], ...]], ...],
+        pending: tuple[tuple[Rule, _Binding, int | None], ...],
+        sideways: tuple[tuple[int, _Getter], ...],
+        # the change keys of its goals (``relevant_keys``): those that hold for any
+        # constants, and the predicates whose key names the constant in first place (its
+        # number); None when a goal's key cannot be told so (a set in first place)
+        relevant: tuple[frozenset[ChangeKey], tuple[tuple[int, tuple[str, str]], ...]] | None,
+        # one activation of a one-antecedent rule, nothing else to evaluate, and no
+        # conclusion that triggers it: what :mod:`sneps.whole` does in one step
+        whole: bool = False,
+        # the number of the canonical question (-1: not known), and for a whole template
+        # how its antecedent's instance and its question look beliefs up (None: as the
+        # general path does)
+        question: int = -1,
+        fire: Lookup | None = None,
+        answer: Lookup | None = None,
+        eager: int = -1,  # the steps the one step needs made at once (-1: all of them)
+    ) -> None:
+        self.consts = consts
+        self.fixed = fixed
+        self.steps = steps
+        self.walks = walks
+        self.goals = goals
+        self.goals_by_key = goals_by_key
+        self.activations = activations
+        self.pending = pending
+        self.sideways = sideways
+        self.relevant = relevant
+        self.whole = whole
+        self.question = question
+        self.fire = fire
+        self.answer = answer
+        self.eager = eager
+
+
+class Lookup:
+    """How a literal of a template is matched against beliefs, place by place.
+
+    Its key; its ground arguments, by place and number in the list an instance makes; its
+    variables, each once, by place (a literal with any other argument has no lookup); for
+    each ground place, the others. (A plain class: a named tuple's is made by ``exec`` when
+    the module is imported.)
+    """
+
+    __slots__ = ("frees", "grounds", "key", "negated", "rests")
+
+    def __init__(
+        self, key: Key, negated: bool, grounds: tuple[tuple[int, int], ...],
+        frees: tuple[tuple[int, Variable], ...],
+    ) -> None:
+        self.key = key
+        self.negated = negated
+        self.grounds = grounds
+        self.frees = frees
+        self.rests = tuple(grounds[:n] + grounds[n + 1:] for n in range(len(grounds)))
 
 
 def _abstract(t: Term, holes: dict[Term, Term]) -> Term:
@@ -201,20 +300,27 @@ class _Numbering:
         for kind, x, places in self.steps:
             if kind == _APP:
                 assert isinstance(places, tuple)
-                out.append((_APP, x, _getter(tuple(self.number(p) for p in places))))  # type: ignore[arg-type]
+                nums = tuple(self.number(p) for p in places)  # type: ignore[arg-type]
+                table = _APPS.setdefault(x, {})  # type: ignore[arg-type]
+                if len(nums) == 1:
+                    out.append((_APP1, x, nums[0], table))
+                else:
+                    out.append((_APP, x, _getter(nums), table))
             elif kind == _NEG:
-                out.append((_NEG, self.number(places), None))  # type: ignore[arg-type]
+                out.append((_NEG, self.number(places), None, None))  # type: ignore[arg-type]
             else:
-                out.append((_WALK, x, None))
+                out.append((_WALK, x, None, None))
         return tuple(out)
 
 
 def compile_template(
     q: Query, values: tuple[Term, ...], by_conclusion: dict[Key, list[tuple[Rule, Term]]],
+    key: Term | None = None,
 ) -> Template | None:
     """The template of the activation ``q`` holds, of a question of constants ``values``.
 
-    None when it cannot serve other constants (see the module's docstring).
+    (``key``: the canonical question, when known.) None when it cannot serve other
+    constants (see the module's docstring).
     """
     if any(g in values for g in q.goals):
         return None  # (a constant of the question became a goal: its rules found by name)
@@ -247,6 +353,11 @@ def compile_template(
     ]
     pending = [(r, binding(b), None if a is None else n.ref(a)) for r, b, a in q.pending]
     sideways = [(n.ref(sw.seed), refs(sw.later)) for sw in q.fresh]
+    whole = _whole(q)
+    question = None if key is None or not whole else n.ref(key)
+    fire = _lookup(q.pending[0][2], n, frozenset(q.pending[0][1]), q.pending[0][0]) if (
+        whole) else None
+    answer = _lookup(key, n, frozenset(), None) if whole and key is not None else None
     number = n.number  # (from here on, every term has its place: numbers are final)
 
     def get(places: list[tuple[str, int]]) -> _Getter:
@@ -255,6 +366,11 @@ def compile_template(
     def bound(b: tuple[tuple[Variable, ...], list[tuple[str, int]]]) -> _Binding:
         return b[0], get(b[1])
 
+    eager = -1
+    if whole and question is not None:  # (the terms the step reads: the others when needed)
+        read = [question, *pending[0][1][1], *(p for _, gs in by_key for p in gs)]
+        read += [p for found in (fire, answer) if found is not None for _, p in found[2]]
+        eager = max(0, max(number(p) for p in read) + 1 - len(holes) - len(n.fixed))
     return Template(
         frozenset(consts), tuple(n.fixed), n.compiled_steps(), n.walks, get(goals),
         tuple((k, get(gs)) for k, gs in by_key),
@@ -262,8 +378,47 @@ def compile_template(
         tuple((r, bound(b), None if a is None else number(a)) for r, b, a in pending),
         tuple((number(seed), get(later)) for seed, later in sideways),
         _relevant(q, holes, {p: i for i, p in enumerate(_PARAMS[: len(values)])}),
-        _whole(q),
+        whole, -1 if question is None else number(question), _numbered(fire, number),
+        _numbered(answer, number), eager,
     )
+
+
+_Places = tuple[Key, bool, list[tuple[int, tuple[str, int]]], list[tuple[int, Variable]]]
+
+
+def _lookup(lit: Term | None, n: _Numbering, bound: frozenset[Variable], rule: Rule | None,
+            ) -> _Places | None:
+    """The places of the literal ``lit`` of an activation, for a :class:`Lookup`.
+
+    With ``rule``: its antecedent's instance, whose variables (``bound`` are not) must be
+    all the rule's that ``bound`` leaves; else a question of variables.
+    """
+    if lit is None or (key := literal_key(lit)) is None:
+        return None
+    atom = lit.arg if type(lit) is Not else lit
+    if type(atom) is not App:
+        return None
+    grounds: list[tuple[int, tuple[str, int]]] = []
+    frees: list[tuple[int, Variable]] = []
+    for i, a in enumerate(atom.args):
+        if type(a) is Variable:
+            if a in bound or any(v is a for _, v in frees):
+                return None
+            frees.append((i, a))
+        elif a.is_ground:
+            grounds.append((i, n.ref(a)))
+        else:
+            return None
+    if rule is not None and {v for _, v in frees} != set(rule.vars) - bound:
+        return None
+    return key, atom is not lit, grounds, frees
+
+
+def _numbered(found: _Places | None, number: Callable[[tuple[str, int]], int]) -> Lookup | None:
+    if found is None:
+        return None
+    key, negated, places, frees = found
+    return Lookup(key, negated, tuple((i, number(p)) for i, p in places), tuple(frees))
 
 
 def _whole(q: Query) -> bool:
@@ -314,22 +469,40 @@ def relevant(t: Template, values: tuple[Term, ...]) -> frozenset[ChangeKey] | No
     return fixed.union([(*pred, values[i].name) for i, pred in named])  # type: ignore[attr-defined]
 
 
-def made(t: Template, values: tuple[Term, ...]) -> list[Term]:
-    """The terms of ``t`` for the constants ``values``, by number."""
+def made(t: Template, values: tuple[Term, ...], steps: int = -1) -> list[Term]:
+    """The terms of ``t`` for the constants ``values``, by number.
+
+    (Those of its first ``steps`` steps only, when not -1: :func:`complete` makes the rest.)
+    """
     made: list[Term] = [*values, *t.fixed]
+    _make(t, made, values, 0, len(t.steps) if steps < 0 else steps)
+    return made
+
+
+def complete(t: Template, made: list[Term], values: tuple[Term, ...]) -> None:
+    """Make the terms of ``t`` that :func:`made` left to make, if any."""
+    done = len(made) - len(values) - len(t.fixed)
+    if done < len(t.steps):
+        _make(t, made, values, done, len(t.steps))
+
+
+def _make(t: Template, made: list[Term], values: tuple[Term, ...], start: int, stop: int,
+          ) -> None:
     fill = dict(zip(_PARAMS, values, strict=False)) if t.walks else None
-    table = _APPS
-    for kind, x, y in t.steps:
-        if kind == _APP:
+    for kind, x, y, table in t.steps[start:stop] if start or stop < len(t.steps) else t.steps:
+        if kind == _APP1:
+            arg = made[y]  # type: ignore[call-overload]
+            found = table.get((arg,))  # type: ignore[attr-defined]
+            made.append(found if found is not None else app(x, arg))  # type: ignore[arg-type]
+        elif kind == _APP:
             args = y(made)  # type: ignore[operator]
-            found = table[x].get(args) if x in table else None  # (app's, when it exists)
+            found = table.get(args)  # type: ignore[attr-defined]
             made.append(found if found is not None else app(x, *args))  # type: ignore[arg-type]
         elif kind == _NEG:
             made.append(neg(made[x]))  # type: ignore[call-overload]
         else:
             assert fill is not None
             made.append(x(fill))  # type: ignore[operator]
-    return made
 
 
 def instantiate(t: Template, q: Query, values: tuple[Term, ...], terms: list[Term] | None = None,
