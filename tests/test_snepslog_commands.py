@@ -69,9 +69,7 @@ def test_expert_mode_shows_each_wff_with_its_support() -> None:
 def test_set_mode_resets_the_net_and_says_so() -> None:
     run = Run()
     run("P(a).")
-    assert run.printed("set-mode-3 t") == [
-        "Net reset", "In SNePSLOG Mode 3.", "Use define-frame <pred> <list-of-arc-labels>."
-    ]
+    assert run.printed("set-mode-3 t") == ["Net reset"]  # t: no feedback (the manual)
     assert run.printed("P(a)?") == []
     assert run.printed("set-mode-1")[:2] == ["Net reset", "In SNePSLOG Mode 1."]
 
@@ -562,3 +560,68 @@ def test_reduction_rests_on_the_longer_wff_and_leaves_negations_alone() -> None:
     assert run.printed("Sells(Ann, car)?") == []
     run("remove-from-context default-defaultct {wff1}\n")
     assert run.printed("Gives(Ann, book)?") == []
+
+
+# ------------------------------------------------- Mode 3's frames as the manual has them
+
+
+def test_in_mode_3_snsequence_takes_two_acts_and_more_is_refused_at_its_line() -> None:
+    from sneps.errors import SnepslogSyntaxError
+
+    text = ("set-mode-3\ndefine-frame say (action object1)\n"
+            "perform snsequence(say(a), say(b), say(c))")
+    with pytest.raises(SnepslogSyntaxError) as exc:
+        Run()(text, "k.snlog")
+    message = str(exc.value)
+    assert message.startswith("k.snlog:3:9: error: function snsequence takes 2 arguments in "
+                              "Mode 3 (its predefined frame), given 3")
+    assert "define-frame snsequence3" in message
+    # in Mode 1 it takes any number of acts, as sneps's snsequence does
+    assert Run().printed("perform snsequence(say(a), say(b), say(c))") == ["a", "b", "c"]
+
+
+def test_a_frame_defined_before_set_mode_1_no_longer_fixes_its_arity() -> None:
+    run = Run()
+    run("set-mode-3\ndefine-frame Likes (nil agent object)\nset-mode-1\nLikes(a).")
+    assert run.printed("Likes(?x)?") == ["wff1!:  Likes(a)"]
+    run("set-mode-3\ndefine-frame Likes (nil agent object)")
+    run("set-mode-2")
+    assert run.printed("Likes(a).") == ["wff1!:  Likes(a)"]
+
+
+def test_set_mode_3_lists_its_predefined_frames_and_with_t_says_only_net_reset() -> None:
+    run = Run()
+    out = run.printed("set-mode-3")
+    assert out[:4] == [
+        "Net reset", "In SNePSLOG Mode 3.", "Use define-frame <pred> <list-of-arc-labels>.",
+        "achieve(x1) will be represented by {<action, achieve>, <object1, x1>}",
+    ]
+    assert "ActPlan(x1,x2) will be represented by {<act, x1>, <plan, x2>}" in out
+    assert len(out) == 3 + 21
+    assert run.printed("set-mode-3 t") == ["Net reset"]
+    assert run.printed("define-frame say (action object1)") == []  # no feedback, as asked
+    assert run.printed("set-mode-3\ndefine-frame say (action object1)")[-1] == (
+        "say(x1) will be represented by {<action, say>, <object1, x1>}")
+
+
+def test_a_function_symbol_with_no_frame_in_mode_3_is_warned_of_once_at_its_line() -> None:
+    run = Run()
+    run("set-mode-3 t\ndefine-frame Man (class member)\nMan(Socrates).\n"
+        "all(x)(Man(x) => Mortal(x)).\nMortal(Plato).")
+    assert [r.message for r in run.records if r.type == "warning"] == [
+        "Mortal: no frame for it in Mode 3 (SNePS 2.8 builds no term of a function symbol "
+        "without one: define-frame Mortal (...)); read as in Mode 1"
+    ]
+    assert [r.line for r in run.records if r.type == "warning"] == [4]
+    assert run.printed("Mortal(Socrates)?") == ["wff4!:  Mortal(Socrates)"]
+    run("set-mode-1\nMortal(Plato).")  # Mode 1 needs no frames
+    assert len([r for r in run.records if r.type == "warning"]) == 1
+
+
+def test_a_file_loaded_reads_the_frames_in_force_when_its_load_runs(tmp_path: Path) -> None:
+    (tmp_path / "inner.snlog").write_text("Likes(a).\n")
+    outer = tmp_path / "outer.snlog"
+    outer.write_text("define-frame Likes (nil agent object)\nset-mode-1\nload inner.snlog\n")
+    run = Run()
+    run(outer.read_text(), str(outer))  # Likes(a) is read in Mode 1: no frame fixes it
+    assert run.printed("Likes(?x)?") == ["wff1!:  Likes(a)"]

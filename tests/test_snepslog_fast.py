@@ -62,7 +62,7 @@ def _same_as_lalr(text: str) -> bool:
     assert isinstance(ref, list), f"the fast parser reads what lark refuses: {ref}"
     assert commands == ref
     assert [c.built for c in commands] == [c.built for c in ref]
-    assert {**before, **arities} == ref_arities
+    assert arities == ref_arities  # the frames after the text (set-mode-N forgets)
     return True
 
 
@@ -191,7 +191,7 @@ def test_define_frame_arities_are_read_and_kept_as_the_lalr_parser_keeps_them() 
     text = "define-frame Likes (nil a b)\nLikes(x, y).\nundefine-frame Old\nOld(a)."
     assert _same_as_lalr(text)
     parse(text, None, arities)
-    assert arities == {"Old": 2, "Likes": 2}
+    assert arities == {"Likes": 2}  # the frames after the text: Old undefined
     with pytest.raises(SnepsError) as exc:
         parse("Likes(a).", "t.snlog", {"Likes": 2})
     assert str(exc.value) == _lalr("Likes(a).", {"Likes": 2})
@@ -387,3 +387,14 @@ def test_an_escaped_name_in_capitals_is_the_unescaped_name_and_in_small_letters_
     assert d.term is not e.term
     (f, g) = parse("P(|FOO|). P(foo).")  # (the library: as written)
     assert f.term is not g.term
+
+
+def test_set_mode_n_resets_the_frames_alike_in_both_parsers() -> None:
+    # set-mode-1 and -2 forget the frames; set-mode-3 puts in Mode 3's predefined ones
+    assert _same_as_lalr("define-frame L (nil a)\nset-mode-1\nL(a, b).\nset-mode-2\nL(a, b, c).")
+    assert _same_as_lalr("set-mode-3\nActPlan(a, b).\nset-mode-1\nActPlan(a, b, c).")
+    assert not _same_as_lalr("set-mode-3\nActPlan(a, b, c).")
+    assert not _same_as_lalr("set-mode-3 t\nwithall(?x, P(?x), say(?x)).")
+    arities: dict[str, int] = {"Old": 1}
+    parse("set-mode-1\ndefine-frame New (nil a)", None, arities)
+    assert arities == {"New": 1}

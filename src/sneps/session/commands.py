@@ -10,6 +10,7 @@ from ..acting.base import CONTROL
 from ..errors import SnepsError, read_source
 from ..matching import match
 from ..snepslog import Command
+from ..snepslog.common import MODE3_FRAMES, set_mode_frames
 from ..snepslog.lisp import Form, blank_escapes
 from ..terms import All, AndOr, Entail, NExists, Not, Term, Thresh, members, neg, parts
 from ..walks import subterms, variables
@@ -177,10 +178,13 @@ def _set_mode(s: Session, c: Command) -> None:
     """Do ``set-mode-N``.
 
     SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears the network ("Net
-    reset") and its wff names.
+    reset") and its wff names, and undefines the frames: Mode 3 has its predefined ones,
+    which it lists, unless ``set-mode-3 t`` asks for no feedback (then ``define-frame``
+    says nothing either, until the mode changes).
     """
-    three = c.name == "set-mode-3"
-    s.snepslog_mode = int((c.name or "set-mode-1")[-1])
+    name = c.name or "set-mode-1"
+    three = name == "set-mode-3"
+    s.snepslog_mode = int(name[-1])
     s.revision.mode = s.revision.tie_mode = "auto" if three else "manual"
     s.revision.order = "fluent" if three else "null-order"
     s.reasoner.clearkb()
@@ -189,29 +193,43 @@ def _set_mode(s: Session, c: Command) -> None:
     s.schemas.clear()
     s.reductions.clear()
     s.hidden.clear()
-    mode = (c.name or "set-mode-1")[-1]
-    text = f"Net reset\nIn SNePSLOG Mode {mode}."
-    if mode == "3":
-        text += "\nUse define-frame <pred> <list-of-arc-labels>."
+    set_mode_frames(s.arities, name)
+    s.glosses.clear()
+    s.frameless_told.clear()
+    s.frames_quiet = three and c.arg == "t"
+    if s.frames_quiet:
+        s.message("Net reset")
+        return
+    text = f"Net reset\nIn SNePSLOG Mode {name[-1]}."
+    if three:
+        text += "\nUse define-frame <pred> <list-of-arc-labels>.\n" + "\n".join(
+            _represented(f, rels) for f, rels in MODE3_FRAMES.items()
+        )
     s.message(text)
+
+
+def _represented(name: str, rels: tuple[str, ...]) -> str:
+    """How SNePS 2.8 says a frame represents its terms: ``say(x1) will be represented by ...``."""
+    xs = [f"x{i}" for i in range(1, len(rels))]
+    arcs = [] if rels[0].lower() == "nil" else [f"<{rels[0]}, {name}>"]
+    arcs += [f"<{rel}, {x}>" for rel, x in zip(rels[1:], xs, strict=True)]
+    return f"{name}({','.join(xs)}) will be represented by {{{', '.join(arcs)}}}"
 
 
 @handles("define-frame")
 def _define_frame(s: Session, c: Command) -> None:
-    """Note the frame's gloss.
+    """Define the frame: its symbol's arity from now on, its gloss.
 
     In Mode 3, say how its terms are represented, as SNePS 2.8 does (``say(x1,x2) will be
     represented by {<action, say>, <object1, x1>, ...}``).
     """
-    if c.name is None:
+    if c.name is None or not c.slots:
         return
+    s.arities[c.name] = len(c.slots) - 1
     if c.arg is not None:
         s.glosses[c.name] = (c.slots, c.arg)
-    if s.snepslog_mode == 3 and c.slots:
-        xs = [f"x{i}" for i in range(1, len(c.slots))]
-        arcs = [] if c.slots[0].lower() == "nil" else [f"<{c.slots[0]}, {c.name}>"]
-        arcs += [f"<{rel}, {x}>" for rel, x in zip(c.slots[1:], xs, strict=True)]
-        s.message(f"{c.name}({','.join(xs)}) will be represented by {{{', '.join(arcs)}}}")
+    if s.snepslog_mode == 3 and not s.frames_quiet:
+        s.message(_represented(c.name, c.slots))
 
 
 @handles("undefine-frame")

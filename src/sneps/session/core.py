@@ -18,7 +18,7 @@ from ..wffnames import WffTable
 from . import commands_snebr  # noqa: F401 - registers the SNeBR and context commands
 from .acts import PrimitiveAct, builtin_symbols
 from .commands import COMMANDS, is_negation_of
-from .functors import unsupported_functors
+from .functors import frameless, unsupported_functors
 from .printing import describe, dialogue, support_record, support_text, wff_line
 from .record import Emit, Record
 from .reduction import Reductions
@@ -49,7 +49,9 @@ class Session:
         self.trace = trace
         self.kb = KnowledgeBase()
         self.reasoner = Reasoner(self.kb, on_warning=self.warn)
-        self.arities: dict[str, int] = {}
+        self.arities: dict[str, int] = {}  # the frames' arities (snepslog.common.set_mode_frames)
+        self.frames_quiet = False  # set-mode-3 t: no feedback of define-frame
+        self.frameless_told: set[str] = set()  # Mode 3's symbols with no frame, warned of
         self.file: str | None = None
         self.line: int | None = None
         self.executive = Executive(self.reasoner, emit=self._acting_record, trace=trace)
@@ -110,7 +112,9 @@ class Session:
 
     def parse(self, text: str, file: str | None = None) -> list[Command]:
         """Parse a whole text (raises :class:`~sneps.errors.SnepslogSyntaxError`)."""
-        return parse(text, file=file, arities=self.arities, symbols=self.symbols)
+        # the frames as they are now: the commands' own define-frame, undefine-frame and
+        # set-mode-N change self.arities as they run (a file loaded on the way reads those)
+        return parse(text, file=file, arities=dict(self.arities), symbols=self.symbols)
 
     def inconsistent(self) -> bool:
         """Whether the current context holds a contradiction the user chose to keep (``c``).
@@ -179,6 +183,9 @@ class Session:
                 used(u)
             for message in unsupported_functors(term, self.snepslog_mode):
                 self.warn(message)
+            if self.snepslog_mode == 3:
+                for message in frameless(term, self.arities, self.frameless_told):
+                    self.warn(message)
             if self.schemas.schemas:
                 self.schemas.noticed(term)
         self._new = []

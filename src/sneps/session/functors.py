@@ -97,3 +97,33 @@ def unsupported_functors(t: Term, mode: int = 1) -> list[str]:
             out.append(f"{u.functor} over a query variable as the function symbol of its "
                        f"condition ({u.args[1]}) is not supported: it finds no instance")
     return out
+
+
+#: ``sneps``'s own acts, which SNePS 2.8 does not have: ``say`` takes any number of things.
+_OWN_ACTS = frozenset({"say", "cascade", "p-do-all"})
+
+
+def frameless(t: Term, arities: dict[str, int], told: set[str]) -> list[str]:
+    """In Mode 3, the function symbols of ``t`` with no frame, said once each (``told``).
+
+    SNePS 2.8's Mode 3 builds a term by its symbol's frame ("the user must specify how terms
+    are represented by using define-frame"), and has none for the others. ``sneps`` reads
+    such a term as in Mode 1, saying so once a symbol, so that a file written for ``sneps``
+    runs and a SNePS 2.8 user learns what SNePS 2.8 would refuse. The variables of a
+    quantifier or query standing as a function symbol are said of elsewhere; ``sneps``'s own
+    acts (``say``, ``cascade``, ``p-do-all``), which SNePS 2.8 lacks, need no frame.
+    """
+    out: list[str] = []
+    bound: set[str] = set()
+    for u in subterms([t]):
+        if isinstance(u, (All, NExists)):
+            bound.update(v.name for v in u.vars)
+        elif isinstance(u, App):
+            f = u.functor
+            if (f in arities or f in told or f in bound or f.startswith("?")
+                    or f in _OWN_ACTS):
+                continue
+            told.add(f)
+            out.append(f"{f}: no frame for it in Mode 3 (SNePS 2.8 builds no term of a function "
+                       f"symbol without one: define-frame {f} (...)); read as in Mode 1")
+    return out

@@ -36,7 +36,7 @@ from sneps.terms import (
 )
 
 from .commands import CommandCallbacks
-from .common import and_, andor_term, count, or_
+from .common import and_, andor_term, arity_error, count, or_
 from .state import (
     LOCAL,
     MAX_COUNT_DIGITS,
@@ -79,6 +79,18 @@ def _functor_variable(st: State, tok: Token, name: str) -> None:
     """
     if name.startswith("?"):
         st.qvars.append(tok if tok.type == "QVAR" else Token.new_borrow_pos("QVAR", name, tok))
+
+
+def _check_arity(st: State, tok: Token, name: str, given: int) -> None:
+    """``name`` applied to ``given`` arguments: refused if its frame says otherwise.
+
+    A quantified or query variable standing as the function symbol has no frame.
+    """
+    if not st.arities or name in st.bound or name.startswith("?"):
+        return
+    message = arity_error(st.arities, name, given)
+    if message is not None:
+        raise st.error_at(tok, message)
 
 
 def _terms(children: list[Any]) -> list[Term]:
@@ -151,13 +163,7 @@ class Builder(CommandCallbacks):
         name = _name_of(tok)
         _functor_variable(st, tok, name)
         args: list[Term] = c[1:]
-        expected = st.arities.get(name)
-        if expected is not None and expected != len(args):
-            raise st.error_at(
-                tok,
-                f"function {name} takes {expected} argument{'' if expected == 1 else 's'}"
-                f" (define-frame), given {len(args)}",
-            )
+        _check_arity(st, tok, name, len(args))
         return app(name, *args)
 
     def empty_application(self, c: list[Any]) -> Term:
@@ -167,13 +173,7 @@ class Builder(CommandCallbacks):
         tok: Token = c[0]
         name = _name_of(tok)
         _functor_variable(st, tok, name)
-        expected = st.arities.get(name)
-        if expected is not None and expected != 0:
-            raise st.error_at(
-                tok,
-                f"function {name} takes {expected} argument{'' if expected == 1 else 's'}"
-                " (define-frame), given 0",
-            )
+        _check_arity(st, tok, name, 0)
         return app0(name)
 
     def set_(self, c: list[Any]) -> Term:

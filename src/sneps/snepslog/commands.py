@@ -9,7 +9,7 @@ from lark import Token, Transformer
 
 from sneps.terms import Term
 
-from .common import load_parts
+from .common import load_parts, set_mode_frames
 from .state import Pending, _brief, _name_of, _unquote, _whole, state
 
 __all__ = ["CommandCallbacks"]
@@ -53,7 +53,9 @@ class CommandCallbacks(Transformer[Token, Any]):
         self._command("clear-infer", None)
 
     def set_mode(self, c: list[Any]) -> None:
-        self._command("set-mode", None, name=str(c[0].value))
+        mode = str(c[0].value)
+        set_mode_frames(state().arities, mode)  # what follows is read in the new mode
+        self._command("set-mode", None, name=mode)
 
     def list_asserted_wffs(self, c: list[Any]) -> None:
         self._command("list-asserted-wffs", None)
@@ -151,6 +153,7 @@ class CommandCallbacks(Transformer[Token, Any]):
         flag: Token = c[1]
         if flag.value.lower() not in ("t", "nil"):
             raise state().error_at(flag, f"set-mode-3 takes t or nil, not {_brief(flag.value)}")
+        set_mode_frames(state().arities, "set-mode-3")
         self._command("set-mode", None, name="set-mode-3", arg=flag.value.lower())
 
     def attach_primaction(self, c: list[Any]) -> None:

@@ -12,9 +12,9 @@ from operator import itemgetter
 
 from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
 
-__all__ = ["FOLDED", "KEYWORD_TYPES", "MAX_COUNT_DIGITS", "and_", "andor_term", "bind", "brief",
-           "count", "count_value", "keyword_text", "line_ends", "load_parts", "or_", "spelled",
-           "unbind", "unquote"]
+__all__ = ["FOLDED", "KEYWORD_TYPES", "MAX_COUNT_DIGITS", "MODE3", "MODE3_FRAMES", "and_",
+           "andor_term", "arity_error", "bind", "brief", "count", "count_value", "keyword_text",
+           "line_ends", "load_parts", "or_", "set_mode_frames", "spelled", "unbind", "unquote"]
 
 _ESCAPE = re.compile(r"\\(.)", re.S)
 _ESCAPED = itemgetter(1)  # what an escape stands for (much faster than a template "\1")
@@ -37,6 +37,60 @@ KEYWORD_TYPES = frozenset({
     "LOADFILE", "DEMO", "ATTACHPRIMACTION", "AND", "OR", "NAND", "NOR", "XOR", "IFF", "ANDOR",
     "THRESH", "ALL", "NEXISTS", "VIMPL",
 })
+
+
+#: SNePS 2.8's frames predefined in Mode 3 (its ``set-mode-3`` lists them in this order): each
+#: function symbol, as the engine spells it, with its relations (the first, ``nil`` or the
+#: arc to the symbol itself, then one a place; so ``snsequence`` takes two acts).
+MODE3_FRAMES: dict[str, tuple[str, ...]] = {
+    "achieve": ("action", "object1"), "ActPlan": ("nil", "act", "plan"),
+    "believe": ("action", "object1"), "disbelieve": ("action", "object1"),
+    "adopt": ("action", "object1"), "unadopt": ("action", "object1"),
+    "do-all": ("action", "object1"), "do-one": ("action", "object1"),
+    "Effect": ("nil", "act", "effect"), "else": ("nil", "else"),
+    "GoalPlan": ("nil", "goal", "plan"), "if": ("nil", "condition", "then"),
+    "ifdo": ("nil", "if", "do"), "Precondition": ("nil", "act", "precondition"),
+    "snif": ("action", "object1"), "sniterate": ("action", "object1"),
+    "snsequence": ("action", "object1", "object2"), "whendo": ("nil", "when", "do"),
+    "wheneverdo": ("nil", "whenever", "do"),
+    "withall": ("action", "vars", "suchthat", "do", "else"),
+    "withsome": ("action", "vars", "suchthat", "do", "else"),
+}
+#: The key of a frames' arities table that says the text is read in Mode 3, where every
+#: function symbol is to have a frame (no SNePSLOG symbol is spelled so).
+MODE3 = "(mode 3)"
+
+
+def set_mode_frames(arities: dict[str, int], mode: str) -> None:
+    """``set-mode-1``, ``-2`` or ``-3`` (``mode``): the frames defined before are forgotten.
+
+    SNePS 2.8's ``set-mode-N`` resets the network and undefines the frames; Mode 3 has its
+    predefined ones (:data:`MODE3_FRAMES`), and every other function symbol needs a
+    ``define-frame`` (its manual: "the user must specify how terms are represented"), which
+    the key :data:`MODE3` says.
+    """
+    arities.clear()
+    if mode == "set-mode-3":
+        arities.update({name: len(rels) - 1 for name, rels in MODE3_FRAMES.items()})
+        arities[MODE3] = 0
+
+
+def arity_error(arities: dict[str, int], name: str, given: int) -> str | None:
+    """What is wrong with ``name`` applied to ``given`` arguments, with these frames (or None).
+
+    A frame fixes its symbol's number of arguments. (A symbol with no frame in Mode 3 is
+    not refused here: the session warns of it as it runs the command.)
+    """
+    expected = arities.get(name)
+    if expected is None or expected == given:
+        return None
+    plural = "" if expected == 1 else "s"
+    rels = MODE3_FRAMES.get(name)
+    if MODE3 in arities and rels is not None and len(rels) - 1 == expected:
+        return (f"function {name} takes {expected} argument{plural} in Mode 3 (its predefined "
+                f"frame), given {given}: for more, define a frame of another name "
+                f"(define-frame {name}{given} ...) and attach it to the same act")
+    return f"function {name} takes {expected} argument{plural} (define-frame), given {given}"
 
 
 def keyword_text(typ: str, value: str) -> str:

@@ -37,7 +37,7 @@ from sneps.terms import (
     Term,
 )
 
-from .common import count_value, load_parts, unquote
+from .common import count_value, load_parts, set_mode_frames, unquote
 from .lexer import (
     _BR,
     _CMD,
@@ -155,6 +155,7 @@ class _Parse(WffReader):
     def c_set_mode(self, start: int) -> None:
         mode = self.v
         self.advance(_CMD)
+        set_mode_frames(self.arities, mode)  # what follows is read in the new mode
         if mode == "set-mode-3" and self.t == "ID":
             flag = self.v.lower()
             if flag not in ("t", "nil"):

@@ -135,7 +135,8 @@ def parse_lalr(
                 built=p.built,
             )
         )
-    if arities is not None:
+    if arities is not None:  # the frames after the text (a set-mode-N forgets those before)
+        arities.clear()
         arities.update(st.arities)
     if symbols is not None and seen is not None:
         symbols.update(seen)

@@ -84,7 +84,10 @@ def parse(
     ``file`` names the text in error messages. ``arities`` maps function names to their
     number of arguments, as declared by ``define-frame``: an application with another
     number of arguments is an error. The ``define-frame`` commands of ``text`` add to it,
-    and the dictionary passed in is updated with them when, and only when, the whole text
+    ``undefine-frame`` takes from it, and ``set-mode-N`` forgets it (``set-mode-3`` puts in
+    the frames SNePS 2.8 predefines in Mode 3, and a key that makes a function symbol with
+    no frame an error: :func:`~sneps.snepslog.common.set_mode_frames`). The dictionary
+    passed in is set to the frames after the text when, and only when, the whole text
     parses, so a caller keeps one dictionary across files and commands.
 
     ``symbols``, if given, makes names (symbols and query variables, not ``|escaped|``
@@ -103,7 +106,8 @@ def parse(
         from .lalr import parse_lalr
 
         return parse_lalr(text, file, arities, symbols)
-    if arities is not None:
+    if arities is not None:  # the frames after the text (a set-mode-N forgets those before)
+        arities.clear()
         arities.update(found)
     if symbols is not None and seen is not None:
         symbols.update(seen)
