@@ -251,3 +251,16 @@ def test_the_tool_scores_the_sample_of_sneps_2_8_demos() -> None:
     k, n = map(int, totals[-1].split()[0].split("/"))
     assert n > 0 and 0 <= k <= n
     assert "note:" not in text  # every demo lines up with its transcript, one command a chunk
+
+
+def test_a_symbol_sneps_2_8_says_in_capitals_agrees_in_any_case_and_a_string_only_as_written(
+    tmp_path: Path,
+) -> None:
+    # SNePS 2.8's reader read Bill as BILL, and its say prints it so; "Hello" stays a string
+    demo = ('perform say("Hello", Bill)\nperform say("hello", Bill)\n'
+            'perform do-all({say("Hi", Ann), say("Ho", Bob)})\n')
+    out = transcript("\nHello BILL\n", "\nHello BILL\n", "\nHo BOB\nHi ANN\n")
+    write_pair(tmp_path, "case", demo, out)
+    text = run_tool(str(tmp_path), "-v")
+    assert "(act outputs 2/3" in text
+    assert "line 2 (act)" in text

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,14 +30,44 @@ class Item:
     note: str = ""
 
 
+def _same_line(want: str, got: str) -> bool:
+    """Whether ``sneps`` printed the line SNePS 2.8 printed, word for word.
+
+    SNePS 2.8's Lisp reader reads an unescaped symbol in capitals, and its printer prints it
+    so (``say("Hello", Bill)`` prints ``Hello BILL``), while ``sneps`` prints a symbol in the
+    case the user wrote (issue 15) and a string as written, as SNePS 2.8 does: a word SNePS
+    2.8 printed in capitals agrees with the same word in any case, any other word only with
+    itself.
+    """
+    if want == got:
+        return True
+    a, b = want.split(), got.split()
+    return len(a) == len(b) and all(
+        x == y or (x.isupper() and x == y.upper()) for x, y in zip(a, b, strict=True)
+    )
+
+
+def _same_bag(want: list[str], got: list[str]) -> bool:
+    """The same lines in any order (each of ``want`` matched to one of ``got``)."""
+    if len(want) != len(got):
+        return False
+    left = list(got)
+    for w in want:
+        i = next((k for k, g in enumerate(left) if _same_line(w, g)), None)
+        if i is None:
+            return False
+        del left[i]
+    return True
+
+
 def _same_lines(cmd: DemoCommand, want: list[str], got: list[str]) -> bool:
-    a = [x.casefold() for x in want]
-    b = [x.casefold() for x in got]
     if _CHOOSES.search(cmd.text):
-        return len(a) == len(b)
+        return len(want) == len(got)
     if _ANY_ORDER.search(cmd.text):
-        return Counter(a) == Counter(b)
-    return a == b
+        return _same_bag(want, got)
+    return len(want) == len(got) and all(
+        _same_line(w, g) for w, g in zip(want, got, strict=True)
+    )
 
 
 def _judge(item: Item) -> None:
@@ -47,7 +76,8 @@ def _judge(item: Item) -> None:
         item.agree = _same_lines(item.command, want.lines, got.lines)
         item.exact = item.agree
         if not item.agree and len(want.lines) == len(got.lines):
-            item.note = "as many lines: perhaps a choice SNePS 2.8 made arbitrarily (a plan)"
+            item.note = ("as many lines: perhaps a choice SNePS 2.8 made at random (it performs "
+                         "do-one on a defined act's plans, at random by default)")
         return
     same_terms = {w.key for w in want.wffs} == {w.key for w in got.wffs}
     item.agree = same_terms and _same_lines(item.command, want.lines, got.lines)
