@@ -86,7 +86,7 @@ def _check_arity(st: State, tok: Token, name: str, given: int) -> None:
 
     A quantified or query variable standing as the function symbol has no frame.
     """
-    if not st.arities or name in st.bound or name.startswith("?"):
+    if name in st.bound or name.startswith("?"):
         return
     message = arity_error(st.arities, name, given)
     if message is not None:
@@ -163,7 +163,8 @@ class Builder(CommandCallbacks):
         name = _name_of(tok)
         _functor_variable(st, tok, name)
         args: list[Term] = c[1:]
-        _check_arity(st, tok, name, len(args))
+        if st.arities:
+            _check_arity(st, tok, name, len(args))
         return app(name, *args)
 
     def empty_application(self, c: list[Any]) -> Term:
@@ -173,7 +174,8 @@ class Builder(CommandCallbacks):
         tok: Token = c[0]
         name = _name_of(tok)
         _functor_variable(st, tok, name)
-        _check_arity(st, tok, name, 0)
+        if st.arities:
+            _check_arity(st, tok, name, 0)
         return app0(name)
 
     def set_(self, c: list[Any]) -> Term:
