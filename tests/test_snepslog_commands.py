@@ -575,7 +575,16 @@ def test_in_mode_3_snsequence_takes_two_acts_and_more_is_refused_at_its_line() -
     message = str(exc.value)
     assert message.startswith("k.snlog:3:9: error: function snsequence takes 2 arguments in "
                               "Mode 3 (its predefined frame), given 3")
-    assert "define-frame snsequence3" in message
+    assert message.splitlines()[0].endswith(
+        "for more, define an act of its own, as the manual does for four (define-frame "
+        "snsequence3 (action object1 object2 object3), then attach-primaction snsequence3 "
+        "snsequence)")
+    run = Run()  # which does what it says
+    assert run.printed(
+        "set-mode-3 t\ndefine-frame say (action object1)\n"
+        "define-frame snsequence3 (action object1 object2 object3)\n"
+        "attach-primaction snsequence3 snsequence\n"
+        "perform snsequence3(say(a), say(b), say(c))") == ["Net reset", "a", "b", "c"]
     # in Mode 1 it takes any number of acts, as sneps's snsequence does
     assert Run().printed("perform snsequence(say(a), say(b), say(c))") == ["a", "b", "c"]
 

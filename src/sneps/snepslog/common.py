@@ -87,9 +87,14 @@ def arity_error(arities: dict[str, int], name: str, given: int) -> str | None:
     plural = "" if expected == 1 else "s"
     rels = MODE3_FRAMES.get(name)
     if MODE3 in arities and rels is not None and len(rels) - 1 == expected:
-        return (f"function {name} takes {expected} argument{plural} in Mode 3 (its predefined "
-                f"frame), given {given}: for more, define a frame of another name "
-                f"(define-frame {name}{given} ...) and attach it to the same act")
+        said = (f"function {name} takes {expected} argument{plural} in Mode 3 (its predefined "
+                f"frame), given {given}")
+        if rels[0] != "action" or given < expected:
+            return said
+        objects = " ".join(f"object{i}" for i in range(1, given + 1))
+        return (f"{said}: for more, define an act of its own, as the manual does for four "
+                f"(define-frame {name}{given} (action {objects}), then attach-primaction "
+                f"{name}{given} {name})")
     return f"function {name} takes {expected} argument{plural} (define-frame), given {given}"
 
 
