@@ -71,7 +71,8 @@ def test_set_mode_resets_the_net_and_says_so() -> None:
     run("P(a).")
     assert run.printed("set-mode-3 t") == ["Net reset"]  # t: no feedback (the manual)
     assert run.printed("P(a)?") == []
-    assert run.printed("set-mode-1")[:2] == ["Net reset", "In SNePSLOG Mode 1."]
+    assert run.printed("set-mode-1") == ["Net reset"]  # as SNePS 2.8's transcripts show
+    assert run.printed("set-mode-2") == ["Net reset"]
 
 
 def test_zero_argument_predicates_are_terms_of_their_own() -> None:

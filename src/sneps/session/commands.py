@@ -178,7 +178,8 @@ def _set_mode(s: Session, c: Command) -> None:
     """Do ``set-mode-N``.
 
     SNeBR's defaults of the mode (mode 3: auto, fluent); SNePS 2.8 clears the network ("Net
-    reset") and its wff names, and undefines the frames: Mode 3 has its predefined ones,
+    reset", all that ``set-mode-1`` prints in its transcripts; Mode 2 is taken to print the
+    same) and its wff names, and undefines the frames: Mode 3 has its predefined ones,
     which it lists, unless ``set-mode-3 t`` asks for no feedback (then ``define-frame``
     says nothing either, until the mode changes).
     """
@@ -197,15 +198,11 @@ def _set_mode(s: Session, c: Command) -> None:
     s.glosses.clear()
     s.frameless_told.clear()
     s.frames_quiet = three and c.arg == "t"
-    if s.frames_quiet:
+    if s.frames_quiet or not three:  # the transcripts' set-mode-1 says "Net reset" alone
         s.message("Net reset")
         return
-    text = f"Net reset\nIn SNePSLOG Mode {name[-1]}."
-    if three:
-        text += "\nUse define-frame <pred> <list-of-arc-labels>.\n" + "\n".join(
-            _represented(f, rels) for f, rels in MODE3_FRAMES.items()
-        )
-    s.message(text)
+    s.message("Net reset\nIn SNePSLOG Mode 3.\nUse define-frame <pred> <list-of-arc-labels>.\n"
+              + "\n".join(_represented(f, rels) for f, rels in MODE3_FRAMES.items()))
 
 
 def _represented(name: str, rels: tuple[str, ...]) -> str:
