@@ -635,3 +635,19 @@ def test_a_file_loaded_reads_the_frames_in_force_when_its_load_runs(tmp_path: Pa
     run = Run()
     run(outer.read_text(), str(outer))  # Likes(a) is read in Mode 1: no frame fixes it
     assert run.printed("Likes(?x)?") == ["wff1!:  Likes(a)"]
+
+
+def test_withall_and_withsome_name_their_variables_one_by_one_and_may_leave_out_else() -> None:
+    # The manual's grammar: (withsome | withall)(symbolSequence, termSet, termSet [, termSet])
+    text = ("set-mode-3\ndefine-frame Is (nil agent location)\n"
+            "define-frame say (action object1 object2)\n"
+            "Is(Bill, here).\nIs(Stu, there).\n"
+            "perform withall(?x, ?y, Is(?x, ?y), say(?x, ?y))\n"
+            "perform withsome(?x, Is(?x, nowhere), say(?x, ?x))\n"
+            "perform withsome(?x, ?y, Is(?x, ?y), say(?x, ?y), say(no, one))\n"
+            "perform withall(?x, Is(?x, nowhere), say(?x, ?x), say(no, one))\n")
+    printed = Run().printed(text)
+    assert printed[-4:] in (["Bill here", "Stu there", "Bill here", "no one"],
+                            ["Bill here", "Stu there", "Stu there", "no one"])
+    assert Run().printed("Is(a, b).\nperform withall(?x, ?y, Is(?x, ?y), say(?x, ?y))")[-1] \
+        == "a b"  # in Mode 1 too

@@ -394,7 +394,19 @@ def test_set_mode_n_resets_the_frames_alike_in_both_parsers() -> None:
     assert _same_as_lalr("define-frame L (nil a)\nset-mode-1\nL(a, b).\nset-mode-2\nL(a, b, c).")
     assert _same_as_lalr("set-mode-3\nActPlan(a, b).\nset-mode-1\nActPlan(a, b, c).")
     assert not _same_as_lalr("set-mode-3\nActPlan(a, b, c).")
-    assert not _same_as_lalr("set-mode-3 t\nwithall(?x, P(?x), say(?x)).")
+    assert _same_as_lalr("set-mode-3 t\nwithall(?x, P(?x), say(?x)).")  # ([else] is optional)
+    assert not _same_as_lalr("set-mode-3 t\nwithall(?x, P(?x), say(?x), say(a), say(b)).")
     arities: dict[str, int] = {"Old": 1}
     parse("set-mode-1\ndefine-frame New (nil a)", None, arities)
     assert arities == {"New": 1}
+
+
+def test_both_parsers_gather_a_withalls_variables_and_take_mode_3s_optional_else() -> None:
+    for text in ("perform withall(?x, ?y, P(?x, ?y), Q(?x, ?y)).",
+                 "set-mode-3\nperform withsome(?x, P(?x), Q(?x)).",
+                 "set-mode-3\nperform withall(?x, ?y, ?z, P(?x, ?y, ?z), Q(?x), R(?y)).",
+                 "set-mode-3\nperform withall(?x, P(?x), Q(?x), R(?x), S(?x))."):
+        assert _same_as_lalr(text) or "error" in str(_lalr(text))
+    commands = parse("perform withall(?x, ?y, P(?x, ?y), Q(?x, ?y)).")
+    assert str(commands[0].term) == "withall({?x, ?y}, P(?x, ?y), Q(?x, ?y))"
+    assert "takes 4 arguments" in str(_lalr("set-mode-3\nperform withall(?x, P(?x), Q, R, S)."))

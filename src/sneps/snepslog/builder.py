@@ -36,7 +36,7 @@ from sneps.terms import (
 )
 
 from .commands import CommandCallbacks
-from .common import and_, andor_term, arity_error, count, or_
+from .common import and_, andor_term, arity_error, binder_args, count, or_
 from .state import (
     LOCAL,
     MAX_COUNT_DIGITS,
@@ -162,7 +162,7 @@ class Builder(CommandCallbacks):
         tok: Token = c[0]
         name = _name_of(tok)
         _functor_variable(st, tok, name)
-        args: list[Term] = c[1:]
+        args: list[Term] = binder_args(name, c[1:])
         if st.arities:
             _check_arity(st, tok, name, len(args))
         return app(name, *args)

@@ -10,7 +10,7 @@ import re
 from collections.abc import Iterable
 from operator import itemgetter
 
-from sneps.terms import AndOr, Not, Term, Thresh, andor, members, neg
+from sneps.terms import AndOr, Not, Term, Thresh, Variable, andor, members, neg, tset
 
 __all__ = ["FOLDED", "KEYWORD_TYPES", "MAX_COUNT_DIGITS", "MODE3", "MODE3_FRAMES", "and_",
            "andor_term", "arity_error", "bind", "brief", "count", "count_value", "keyword_text",
@@ -75,6 +75,26 @@ def set_mode_frames(arities: dict[str, int], mode: str) -> None:
         arities[MODE3] = 0
 
 
+def binder_args(name: str, args: list[Term]) -> list[Term]:
+    """A ``withall``'s or ``withsome``'s arguments with its variables gathered in one set.
+
+    SNePS 2.8's grammar names them one by one (``withall(?x, ?y, P(?x, ?y), A(?x, ?y))``:
+    a symbol sequence, then the condition, the act and an optional default act); the
+    engine takes them as one argument, a set (``{?x, ?y}``). Leading query variables are
+    gathered while a condition and an act remain after them.
+    """
+    if name not in _BINDING_ACTS or len(args) < 4 or not isinstance(args[1], Variable):
+        return args
+    k = 2
+    while k < len(args) - 2 and isinstance(args[k], Variable):
+        k += 1
+    return [tset(args[:k]), *args[k:]]
+
+
+#: The acts that bind variables, whose default act (the last argument) may be left out.
+_BINDING_ACTS = frozenset({"withall", "withsome"})
+
+
 def arity_error(arities: dict[str, int], name: str, given: int) -> str | None:
     """What is wrong with ``name`` applied to ``given`` arguments, with these frames (or None).
 
@@ -87,6 +107,8 @@ def arity_error(arities: dict[str, int], name: str, given: int) -> str | None:
     plural = "" if expected == 1 else "s"
     rels = MODE3_FRAMES.get(name)
     if MODE3 in arities and rels is not None and len(rels) - 1 == expected:
+        if name in _BINDING_ACTS and given == expected - 1:  # no default act: [else]
+            return None
         said = (f"function {name} takes {expected} argument{plural} in Mode 3 (its predefined "
                 f"frame), given {given}")
         if rels[0] != "action" or given < expected:

@@ -28,7 +28,18 @@ from sneps.terms import (
     var,
 )
 
-from .common import and_, andor_term, bind, count, count_value, or_, unbind, unquote
+from .common import (
+    and_,
+    andor_term,
+    arity_error,
+    bind,
+    binder_args,
+    count,
+    count_value,
+    or_,
+    unbind,
+    unquote,
+)
 from .lexer import (
     _AFTER,
     _CONNECTIVES,
@@ -223,7 +234,9 @@ class WffReader(Lexer):
                 self.advance(_TERM)
                 args.append(self.arg())
             self.expect("RPAR", _AFTER)
-            if expected is not None and expected != len(args):
+            args = binder_args(name, args)
+            if (expected is not None and expected != len(args)
+                    and arity_error(self.arities, name, len(args)) is not None):
                 raise Unparsed
             t = app(name, *args)
         self.built.append(t)
