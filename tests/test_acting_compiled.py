@@ -448,3 +448,70 @@ def test_a_question_of_acts_asked_again_while_reacting_is_answered_by_its_compil
             ["Holds(abandon(run), NOW)", "Holds(abandon(walk), NOW)"]]
         seen[compiled] = counts
     assert seen == {False: 2, True: 1}
+
+
+# ---------------------------------------------------------------- steps chosen for a precondition
+
+DESKS = """
+all(z)({Desk(z), In(z)} &=> At(desk)).
+all(z)(Nearest(z) => GoalPlan(At(desk), cascade(move-desk, Go(z)))).
+Precondition(work, At(desk)).
+Desk(a). Desk(b). Nearest(a). Room(c). In(c).
+ActPlan(job, snsequence(say(start), work, say(done))).
+"""
+
+
+def _desks(compiled: bool) -> list[dict[str, Any]]:
+    """The desk moves as the agent sets out for it: the step chosen to get there is stale."""
+    from conftest import tell_all
+
+    r = tell_all(DESKS)
+    records: list[dict[str, Any]] = []
+    body = _Rooms()
+    ex = Executive(r, body, emit=records.append, trace=True, compiled=compiled)
+    body.executive = ex
+
+    def move(t: Term, e: Executive) -> None:
+        if e.kb.believes(parse_term("Nearest(a)")):
+            e.reasoner.untell(parse_term("Nearest(a)"))
+            e.reasoner.tell(parse_term("Nearest(b)"))
+
+    ex.attach("move-desk", move)
+    ex.attach("work", lambda t, e: None)
+    ex.perform(parse_term("job"))
+    return _plain(records) + [{"beliefs": sorted(map(str, r.kb.beliefs()))}]
+
+
+def test_a_step_for_a_precondition_made_stale_mid_way_is_skipped_the_same_compiled_or_not(
+) -> None:
+    off = _desks(False)
+    assert any(str(r.get("text", "")).startswith("skipping cascade(Go(a))") for r in off)
+    assert _desks(True) == off
+
+
+def test_a_step_for_a_precondition_checked_again_asks_nothing_until_its_knowledge_changes(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting.provenance import How, Reason
+
+    from conftest import calls_of, tell_all
+
+    seen = {}
+    for compiled in (False, True):
+        r = tell_all(DESKS)
+        ex = Executive(r, compiled=compiled)
+        step, act = parse_term("cascade(move-desk, Go(a))"), parse_term("work")
+        ex.prov.set_purpose(step, Reason(How.PRECONDITION, act))
+        ex.prov.chosen_steps[step] = None
+        stale = [ex._stale_step(step)]  # (it derives At's and GoalPlan's answers first)
+        abouts = calls_of(monkeypatch, ex, "_about")
+        stale += [ex._stale_step(step) for _ in range(3)]
+        r.tell(parse_term("Awake(me)"))  # nothing the check rests on
+        stale.append(ex._stale_step(step))
+        counts = len(abouts)
+        r.untell(parse_term("Nearest(a)"))  # what the plan of At(desk) rests on
+        r.tell(parse_term("Nearest(b)"))
+        stale.append(ex._stale_step(step))
+        assert stale == [False] * 5 + [True]
+        seen[compiled] = counts
+    assert seen == {False: 8, True: 2}  # (Precondition(work, ?x), GoalPlan(At(desk), ?x))

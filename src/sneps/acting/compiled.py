@@ -149,6 +149,33 @@ class CompiledFrames:
                 keys.append(key)
         self._watched += len(closure)
 
+    def put_resting(self, key: Hashable, preds: Iterable[Pred], answer: object,
+                    since: int) -> None:
+        """Keep ``answer`` to the question ``key``, which rests on the beliefs of ``preds``.
+
+        A question made of several (each predicate's closure counts), computed since
+        :attr:`changes` was ``since``; not kept when a closure cannot be known.
+        """
+        if since != self.changes:
+            return
+        closure: set[Pred] = set()
+        for pred in preds:
+            found = self._closure(pred)
+            if found is None:
+                return
+            closure |= found
+        if len(self.answers) >= MAX_COMPILED or self._watched >= 8 * MAX_COMPILED:
+            self._forget()
+        self.answers[key] = answer
+        watch = self._watch
+        for q in closure:
+            keys = watch.get(q)
+            if keys is None:
+                watch[q] = [key]
+            else:
+                keys.append(key)
+        self._watched += len(closure)
+
     def changed(self, p: Term) -> None:
         """The belief ``p`` came or went: forget what rested on it (everything, for a rule)."""
         self.changes += 1

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 
+from ..keys import literal_key
 from ..terms import App, Term, app, members, var
 from .abandon import Abandon
 from .base import MAX_PRECONDITION_TRIES, MAX_RETRIES, Phase
@@ -19,6 +20,8 @@ from .provenance import How, Reason
 __all__ = ["Preconditions"]
 
 _ALL_PRECONDITIONS = app("Precondition", var("?a"), var("?c"))
+_PRECONDITIONS = (False, "Precondition", 2)  # the literal keys of the questions of _steps_stale
+_GOALPLANS = (False, "GoalPlan", 2)
 
 
 class Preconditions(Abandon):
@@ -105,16 +108,45 @@ class Preconditions(Abandon):
                 steps = self.prov.aliases.get(root, root)
                 if steps not in self.prov.chosen_steps:
                     return False  # (a rest of an snsequence of steps, say: not the steps)
-                conditions = [m for c in self._about("Precondition", parent) for m in members(c)]
-                unmet = [c for c in conditions if not self._holds(c)]
-                if not unmet:
-                    return False  # achieved by now: the cascade skips what is left itself
-                fit = {p for c in unmet for p in self._about("GoalPlan", c)}
-                return steps not in fit and all(steps != app("achieve", c) for c in unmet)
+                return self._steps_stale(steps, parent)
             if reason.kind is not How.CASCADE:
                 return False
             cur = parent
         return False
+
+    def _steps_stale(self, steps: Term, act: Term) -> bool:
+        """Do the ``steps`` chosen for the unmet preconditions of ``act`` no longer fit them?
+
+        The answer False is kept (compiled, :mod:`.compiled`) until a belief it rests on
+        changes: one of the predicates of ``Precondition``, ``GoalPlan`` or of the
+        conditions, or any rule. While it is kept, the questions it was made of are not
+        asked again, unless an ``ifdo`` could wonder about one of them (it would hear of
+        them only between reactions).
+        """
+        frames = self._frames
+        key = ("stale", steps, act)
+        since = -1  # the compiled answers' count of changes when this began (-1: not kept)
+        if frames is not None:
+            heard = frames.answers.get(key)
+            if heard is not None and (
+                self._draining or not any(map(self._ifdo_keyed, heard))
+            ):
+                return False
+            since = frames.changes
+        conditions = [m for c in self._about("Precondition", act) for m in members(c)]
+        unmet = [c for c in conditions if not self._holds(c)]
+        stale = bool(unmet)  # (all achieved by now: the cascade skips what is left itself)
+        if unmet:
+            fit = {p for c in unmet for p in self._about("GoalPlan", c)}
+            stale = steps not in fit and all(steps != app("achieve", c) for c in unmet)
+        if not stale and frames is not None:
+            asked = [_PRECONDITIONS, _GOALPLANS, *(literal_key(c) for c in conditions)]
+            if None not in asked:
+                frames.put_resting(
+                    key, [(k[1], str(k[2])) for k in asked if k is not None],
+                    tuple(k for k in asked if k is not None), since,
+                )
+        return stale
 
     def _try_preconditions(self, act: Term) -> bool:
         """One more attempt at achieving the preconditions of ``act``.
