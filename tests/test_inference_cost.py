@@ -98,3 +98,28 @@ def test_a_backward_chain_runs_no_cyclic_collection_while_it_is_answered() -> No
     finally:
         gc.callbacks.remove(heard)
     assert len(runs) <= 1, runs  # (at most the one put off until the answer)
+
+
+def test_forward_chaining_through_a_rule_of_several_antecedents_leaves_no_cyclic_garbage(
+) -> None:
+    from sneps.snepslog import parse_term
+
+    from conftest import tell_all
+
+    r = tell_all("all(z, r)({Role(z, r), In(z)} &=> At(r)).\nRole(a, field). Role(b, dump).\n")
+    told = [parse_term(f"In({room})") for room in ("a", "b")]
+    gc.collect()
+    gc.disable()
+    gc.set_debug(gc.DEBUG_SAVEALL)
+    try:
+        for p in told * 20:
+            r.tell(p, forward=True)  # (At(r) derived: the rule's variables bound by a walk)
+            assert r.kb.believes(parse_term("At(field)" if p == told[0] else "At(dump)"))
+            r.untell(p)
+        gc.collect()
+        left = [getattr(o, "__qualname__", "") for o in gc.garbage]
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()
+        gc.enable()
+    assert not [q for q in left if "_bindings" in q]  # (freed as each is done with)

@@ -61,6 +61,11 @@ def _constants(s: Subst) -> bool:
     return True
 
 
+def _spent(i: int, s: Subst, skips: int) -> Iterator[Subst]:
+    """What a binding walk of :meth:`Chaining._bindings` is left as, once done with."""
+    return iter(())
+
+
 class Chaining:
     """The agenda of a :class:`~sneps.inference.Reasoner`: firing rules and concluding."""
 
@@ -407,7 +412,10 @@ class Chaining:
             if skips < rule.skips:
                 yield from rec(i + 1, s, skips + 1)
 
-        yield from rec(0, dict(s0), 0)
+        try:
+            yield from rec(0, dict(s0), 0)
+        finally:
+            rec = _spent  # (rec referred to itself: freed now, not left to the collector)
 
     # ------------------------------------------------------------------ evaluation
 
