@@ -163,8 +163,11 @@ def decide(
     acts_t = tuple(dict.fromkeys(acts))
     pairs = set(higher)
     al = aliases or {}
+    n = len(acts_t)
     edges = _domination(acts_t, pairs, al)
-    cycles = _cycles(len(acts_t), edges)
+    into = _into(n, edges)
+    masks = _order(edges, list(into))
+    cycles = [] if masks is not None else _cycles(n, edges)
     chosen: list[Term] = []
     ties: list[tuple[Term, Term]] = []
     if cycles:
@@ -183,13 +186,29 @@ def decide(
                 if j != first_ and frozenset((acts_t[first_], acts_t[j])) in rivals:
                     edges.setdefault(first_, set()).add(j)
                     ties.append((acts_t[first_], acts_t[j]))
-    top, rest, promoted, performs, blockers = _split(acts_t, pairs, edges)
-    _block(acts_t, edges, performs, blockers)
+        into = _into(n, edges)
+    top, rest, promoted, performs, blockers = _split(acts_t, pairs, into)
+    if cycles:
+        # (set aside, the cycles leave a graph without one: each group's edges are a star;
+        # with cycles, a cascade above every other act may be top without being a source)
+        masks = _order(edges, list(into), performs)
+    assert masks is not None
+    _block(acts_t, performs, blockers, masks)
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
-    waits = {a: top_u if (b := blockers.get(a)) is None else tuple(dict.fromkeys(b))
-             if len(b) > 1 else (b[0],) for a in rest_u}
+    # (the tuple of each list of blockers, made once for the acts that share it)
+    one: dict[int, tuple[Term, ...]] = {}
+    waits: dict[Term, tuple[Term, ...]] = {}
+    for a in rest_u:
+        b = blockers.get(a)
+        if b is None:
+            waits[a] = top_u
+            continue
+        w = one.get(id(b))
+        if w is None:
+            w = one[id(b)] = tuple(dict.fromkeys(b)) if len(b) > 1 else (b[0],)
+        waits[a] = w
     return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen), tuple(ties))
 
 
@@ -243,9 +262,28 @@ def _domination(
     acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
 ) -> dict[int, set[int]]:
     """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
-    owners = _owners(acts_t, aliases)
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
+    if not aliases and "cascade" not in {a.functor for a in acts_t if type(a) is App}:
+        # Each act is its own chain and stands for no other: it is the one owner of itself.
+        index = {a: i for i, a in enumerate(acts_t)}
+        for x, y in pairs:
+            i = index.get(x)
+            if i is None:
+                continue
+            if y is ANYTHING:
+                wild.append(i)
+                continue
+            j = index.get(y)
+            if j is None or j == i:
+                continue
+            found = edges.get(i)
+            if found is None:
+                edges[i] = {j}
+            else:
+                found.add(j)
+        return _above_anything(len(acts_t), edges, wild)
+    owners = _owners(acts_t, aliases)
     for x, y in pairs:
         ox = owners.get(x)
         if not ox:
@@ -264,27 +302,32 @@ def _domination(
                         edges[i] = {j}
                     else:
                         found_j.add(j)
-    # ``p-higher(a, anything)``: a is above every other act, except those said explicitly
-    # to be above it.
+    return _above_anything(len(acts_t), edges, wild)
+
+
+def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> dict[int, set[int]]:
+    """``p-higher(a, anything)`` for each act ``a`` of ``wild``.
+
+    It is above every other act, except those said explicitly to be above it.
+    """
     for i in dict.fromkeys(wild):
         above = {j for j, js in edges.items() if i in js}
-        for j in range(len(acts_t)):
+        for j in range(n):
             if j != i and j not in above:
                 edges.setdefault(i, set()).add(j)
     return edges
 
 
 def _split(
-    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], edges: dict[int, set[int]]
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], dominated: list[int]
 ) -> tuple[
     list[Term], list[Term], dict[Term, Term | None], dict[int, Term], dict[Term, list[Term]]
 ]:
     """The top acts and the rest (Definitions 4.2 and 4.3).
 
     Also the promoted cascades and their tails, the act performed for each top act of A,
-    and the first act each tail waits for.
+    and the first act each tail waits for. ``dominated`` counts the edges into each act.
     """
-    dominated = {j for js in edges.values() for j in js}
     top: list[Term] = []
     rest: list[Term] = []
     promoted: dict[Term, Term | None] = {}
@@ -292,7 +335,7 @@ def _split(
     blockers: dict[Term, list[Term]] = {}
     n = len(acts_t)
     for i, a in enumerate(acts_t):
-        if i in dominated and not is_cascade(a):
+        if dominated[i] and not is_cascade(a):
             rest.append(a)
         elif not is_cascade(a):  # clause 2
             top.append(a)
@@ -300,7 +343,7 @@ def _split(
         elif n > 1 and sum(1 for d in acts_t if d is not a and (a, d) in pairs) == n - 1:
             top.append(a)  # clause 1: the whole cascade is top
             performs[i] = a
-        elif i not in dominated:  # clause 3: its first element is top
+        elif not dominated[i]:  # clause 3: its first element is top
             head = first(a)
             top.append(head)
             performs[i] = head
@@ -314,50 +357,78 @@ def _split(
 
 
 def _block(
-    acts_t: tuple[Term, ...], edges: dict[int, set[int]], performs: dict[int, Term],
-    blockers: dict[Term, list[Term]],
+    acts_t: tuple[Term, ...], performs: dict[int, Term], blockers: dict[Term, list[Term]],
+    masks: list[int],
 ) -> None:
     """Each dominated act waits for the top acts it is reachable from.
 
-    The domination graph is acyclic once cycles are set aside, so every dominated act has
-    at least one.
+    ``masks`` holds, for each act, one bit for each act of ``performs`` it is reachable
+    from or is (an act's bit is its index: see :func:`_order`). Each act's top acts are
+    taken in the order of ``performs``, the acts' order, as a search from each top act in
+    turn would find them; acts reached from the same ones share their tuple.
     """
-    for i, head in performs.items():
-        seen = {i}
-        stack = [i]
-        while stack:
-            v = stack.pop()
-            for w in edges.get(v, ()):
-                if w not in seen:
-                    seen.add(w)
-                    stack.append(w)
-                    blockers.setdefault(acts_t[w], []).append(head)
+    known: dict[int, list[Term]] = {}
+    for w, m in enumerate(masks):
+        if not m:
+            continue
+        if w in performs:
+            m &= ~(1 << w)  # (not reached from itself: the graph has no cycle)
+            if not m:
+                continue
+        heads = known.get(m)
+        if heads is None:
+            heads = known[m] = []
+            rest = m
+            while rest:
+                low = rest & -rest
+                heads.append(performs[low.bit_length() - 1])
+                rest ^= low
+        found = blockers.get(acts_t[w])
+        if found is None:
+            blockers[acts_t[w]] = heads
+        else:
+            blockers[acts_t[w]] = found + heads
 
 
-def _acyclic(n: int, edges: dict[int, set[int]]) -> bool:
-    """Is the graph of ``n`` acts without a cycle?
-
-    (Kahn: every act with an edge out can be taken off in turn.)
-    """
+def _into(n: int, edges: dict[int, set[int]]) -> list[int]:
+    """The number of edges into each of the ``n`` acts."""
     into = [0] * n
     for js in edges.values():
         for j in js:
             into[j] += 1
+    return into
+
+
+def _order(
+    edges: dict[int, set[int]], into: list[int], seeds: Iterable[int] | None = None
+) -> list[int] | None:
+    """Which of ``seeds`` reaches each act, or None when the acts with edges make a cycle.
+
+    One bit per act of ``seeds`` (its index), each act's bit set for itself and for every act
+    it reaches; ``seeds`` are by default the acts nothing is above. (Kahn: every act with an
+    edge out can be taken off in turn, once all those above it are; ``into``, the edges into
+    each act, is used up.)
+    """
+    masks = [0] * len(into)
     free = [i for i in edges if not into[i]]
-    left = len(edges)  # (an act with no edge out is on no cycle)
+    for i in free if seeds is None else seeds:
+        masks[i] = 1 << i
+    left = len(edges)
     while free:
+        v = free.pop()
         left -= 1
-        for j in edges[free.pop()]:
-            into[j] -= 1
-            if not into[j] and j in edges:
+        m = masks[v]
+        for j in edges[v]:
+            if m:
+                masks[j] |= m
+            c = into[j] = into[j] - 1
+            if not c and j in edges:
                 free.append(j)
-    return not left
+    return None if left else masks
 
 
 def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
     """Strongly connected components of more than one act (Tarjan, iterative)."""
-    if _acyclic(n, edges):
-        return []
     index_of: dict[int, int] = {}
     low: dict[int, int] = {}
     on_stack: set[int] = set()
