@@ -8,7 +8,29 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from sneps.acting.priority import ANYTHING, Decision, _heads, first, is_cascade, tail
-from sneps.terms import App, Term
+from sneps.terms import App, Term, TermSet, members
+
+
+def expand(acts: Iterable[Term]) -> list[Term]:
+    """The heads of a set of acts (Definition 4.4).
+
+    The acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or ``p-do-all`` of a
+    single act replaced by the act. Order is kept, duplicates dropped.
+    """
+    out: dict[Term, None] = {}
+    stack = list(acts)[::-1]
+    while stack:
+        a = stack.pop()
+        if isinstance(a, App) and a.functor in ("p-do-all", "do-all") and len(a.args) == 1:
+            inner = members(a.args[0])
+            if a.functor == "p-do-all" or len(inner) == 1:
+                stack.extend(sorted(inner, key=str, reverse=True))
+                continue
+        if isinstance(a, TermSet):
+            stack.extend(sorted(a.items, key=str, reverse=True))
+            continue
+        out.setdefault(a, None)
+    return list(out)
 
 
 def decide(

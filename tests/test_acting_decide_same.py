@@ -15,8 +15,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import priority_reference as ref
-from sneps.acting.priority import ANYTHING, Decision, _heads, decide
-from sneps.terms import Term, app, sym
+from sneps.acting.priority import ANYTHING, Decision, _heads, decide, expand
+from sneps.terms import Term, app, sym, tset
 
 NAMES = [sym(f"A{i}") for i in range(6)]
 
@@ -63,3 +63,22 @@ def test_a_chain_of_priorities_over_a_thousand_acts_is_decided_as_before() -> No
     acts = [sym(f"C{i}") for i in range(1_000)]
     higher = list(itertools.pairwise(acts))[::-1]
     assert _seen(decide(acts, higher)) == _seen(ref.decide(acts, higher))
+
+
+def _nested(depth: int) -> st.SearchStrategy[Term]:
+    if depth == 0:
+        return _act(1)
+    inner = st.lists(_nested(depth - 1), min_size=1, max_size=3)
+    return st.one_of(
+        _act(1),
+        inner.map(lambda xs: tset(xs)),
+        inner.map(lambda xs: app("p-do-all", tset(xs))),
+        inner.map(lambda xs: app("do-all", tset(xs))),
+        inner.map(lambda xs: app("p-do-all", *xs)),
+    )
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_nested(2), max_size=6))
+def test_a_set_of_acts_expands_as_before(acts: list[Term]) -> None:
+    assert expand(acts) == ref.expand(acts)

@@ -256,12 +256,13 @@ class Deciding(Preconditions):
                     questions.append(app("Holds", app("p-higher", var("?a"), h), now))
             for q in questions:
                 for answer in self._ask(q):
-                    if isinstance(answer, App):
+                    if type(answer) is App:
                         ph = answer.args[0]
-                        # (an act over every act is not over itself)
-                        if isinstance(ph, App) and len(ph.args) == 2 and (
-                                q is query or ph.args[0] is not ph.args[1]):
-                            pairs[(ph.args[0], ph.args[1])] = None
+                        if type(ph) is App:
+                            pair = ph.args
+                            # (an act over every act is not over itself)
+                            if len(pair) == 2 and (q is query or pair[0] is not pair[1]):
+                                pairs[pair] = None
         return list(pairs)
 
     def _ready_first(

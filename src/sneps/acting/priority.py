@@ -90,14 +90,22 @@ def _heads(a: Term) -> list[Term]:
     return chain
 
 
+_SETS = frozenset(("p-do-all", "do-all"))
+
+
 def expand(acts: Iterable[Term]) -> list[Term]:
     """The heads of a set of acts (Definition 4.4).
 
     The acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or ``p-do-all`` of a
     single act replaced by the act. Order is kept, duplicates dropped.
     """
+    given = list(acts)
+    kinds = set(map(type, given))
+    if TermSet not in kinds and (App not in kinds or _SETS.isdisjoint(
+            [a.functor for a in given if type(a) is App])):
+        return list(dict.fromkeys(given))  # (nothing to splice in)
     out: dict[Term, None] = {}
-    stack = list(acts)[::-1]
+    stack = given[::-1]
     while stack:
         a = stack.pop()
         if isinstance(a, App) and a.functor in ("p-do-all", "do-all") and len(a.args) == 1:
@@ -164,8 +172,7 @@ def decide(
     pairs = set(higher)
     al = aliases or {}
     n = len(acts_t)
-    edges = _domination(acts_t, pairs, al)
-    into = _into(n, edges)
+    edges, into = _domination(acts_t, pairs, al)
     masks = _order(edges, list(into))
     cycles = [] if masks is not None else _cycles(n, edges)
     chosen: list[Term] = []
@@ -260,29 +267,16 @@ def _owners(
 
 def _domination(
     acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
-) -> dict[int, set[int]]:
-    """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
+) -> tuple[dict[int, set[int]], list[int]]:
+    """Domination edges between acts of A (Definition 4.1), from the priority pairs only.
+
+    Also the number of edges into each act.
+    """
+    if not aliases and (App not in set(map(type, acts_t))
+                        or "cascade" not in {a.functor for a in acts_t if type(a) is App}):
+        return _own_domination(acts_t, pairs)
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
-    if not aliases and "cascade" not in {a.functor for a in acts_t if type(a) is App}:
-        # Each act is its own chain and stands for no other: it is the one owner of itself.
-        index = {a: i for i, a in enumerate(acts_t)}
-        for x, y in pairs:
-            i = index.get(x)
-            if i is None:
-                continue
-            if y is ANYTHING:
-                wild.append(i)
-                continue
-            j = index.get(y)
-            if j is None or j == i:
-                continue
-            found = edges.get(i)
-            if found is None:
-                edges[i] = {j}
-            else:
-                found.add(j)
-        return _above_anything(len(acts_t), edges, wild)
     owners = _owners(acts_t, aliases)
     for x, y in pairs:
         ox = owners.get(x)
@@ -302,10 +296,44 @@ def _domination(
                         edges[i] = {j}
                     else:
                         found_j.add(j)
-    return _above_anything(len(acts_t), edges, wild)
+    _above_anything(len(acts_t), edges, wild)
+    return edges, _into(len(acts_t), edges)
 
 
-def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> dict[int, set[int]]:
+def _own_domination(
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]]
+) -> tuple[dict[int, set[int]], list[int]]:
+    """:func:`_domination` where each act is its own chain and stands for no other.
+
+    Each act is then the one owner of itself, and each pair makes one edge, its own.
+    """
+    edges: dict[int, set[int]] = {}
+    wild: list[int] = []
+    index = {a: i for i, a in enumerate(acts_t)}
+    into = [0] * len(acts_t)
+    for x, y in pairs:
+        i = index.get(x)
+        if i is None:
+            continue
+        if y is ANYTHING:
+            wild.append(i)
+            continue
+        j = index.get(y)
+        if j is None or j == i:
+            continue
+        into[j] += 1
+        found = edges.get(i)
+        if found is None:
+            edges[i] = {j}
+        else:
+            found.add(j)
+    if not wild:
+        return edges, into
+    _above_anything(len(acts_t), edges, wild)
+    return edges, _into(len(acts_t), edges)
+
+
+def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> None:
     """``p-higher(a, anything)`` for each act ``a`` of ``wild``.
 
     It is above every other act, except those said explicitly to be above it.
@@ -315,7 +343,6 @@ def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> dict
         for j in range(n):
             if j != i and j not in above:
                 edges.setdefault(i, set()).add(j)
-    return edges
 
 
 def _split(
@@ -335,11 +362,12 @@ def _split(
     blockers: dict[Term, list[Term]] = {}
     n = len(acts_t)
     for i, a in enumerate(acts_t):
-        if dominated[i] and not is_cascade(a):
-            rest.append(a)
-        elif not is_cascade(a):  # clause 2
-            top.append(a)
-            performs[i] = a
+        if type(a) is not App or a.functor != "cascade":  # (what is_cascade says)
+            if dominated[i]:
+                rest.append(a)
+            else:  # clause 2
+                top.append(a)
+                performs[i] = a
         elif n > 1 and sum(1 for d in acts_t if d is not a and (a, d) in pairs) == n - 1:
             top.append(a)  # clause 1: the whole cascade is top
             performs[i] = a
