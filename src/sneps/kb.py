@@ -25,10 +25,10 @@ from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
 from .keys import (
-    _CHANGE_KEYS,
     ChangeKey,
     Key,
     change_keys,
+    count_change,
     dependency_key,
     distribution,
     literal_key,
@@ -499,10 +499,7 @@ class KnowledgeBase(Contexts):
         else:
             key = literal_key(p)
         version = self.version = self.version + 1  # (what _touch does)
-        changed = self.changed
-        ckeys = _CHANGE_KEYS.get(p)
-        for k in ckeys if ckeys is not None else change_keys(p):
-            changed[k] = version
+        count_change(self.changed, p, version)
         if key is None:
             return
         bucket = self._by_key.get(key)

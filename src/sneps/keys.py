@@ -15,7 +15,10 @@ from typing import TypeVar
 
 from .terms import App, Constant, Not, Term, TermSet, app
 
-__all__ = ["ChangeKey", "Key", "change_keys", "dependency_key", "distribution", "literal_key"]
+__all__ = [
+    "ChangeKey", "Key", "change_keys", "count_change", "dependency_key", "distribution",
+    "literal_key",
+]
 
 Key = tuple[bool, str, int]
 ChangeKey = tuple[str, ...]
@@ -89,6 +92,40 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
 
 
 _ARITIES = tuple(str(n) for n in range(16))  # (an arity's text, without a call to str)
+
+
+def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
+    """Count a change of the literal ``t`` at ``version`` under each of its :func:`change_keys`.
+
+    Those kept for it, when a question or a change asked for them before; else, for a
+    literal whose first argument is a constant or a functional term (the commonest), its two
+    keys made at once, without a tuple of them kept for it.
+    """
+    found = _CHANGE_KEYS.get(t)
+    if found is None and type(t) is App:
+        args = t.args
+        n = len(args)
+        if n and n < 16:
+            first = args[0]
+            k = type(first)
+            if k is Constant:
+                f, arity = t.functor, _ARITIES[n]
+                pred = (f, arity)
+                changed[pred] = version
+                changed[k2 := (f, arity, first.name)] = version  # type: ignore[attr-defined]
+                if len(_CHANGE_KEYS) < _MEMO_LIMIT:
+                    _CHANGE_KEYS[t] = (pred, k2)
+                return
+            if k is App:
+                f, arity = t.functor, _ARITIES[n]
+                pred = (f, arity)
+                changed[pred] = version
+                changed[k2 := (f, arity, first.functor)] = version  # type: ignore[attr-defined]
+                if len(_CHANGE_KEYS) < _MEMO_LIMIT:
+                    _CHANGE_KEYS[t] = (pred, k2)
+                return
+    for key in found if found is not None else change_keys(t):
+        changed[key] = version
 
 
 def _change_keys(t: Term) -> tuple[ChangeKey, ...]:
