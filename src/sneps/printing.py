@@ -72,9 +72,18 @@ def _app_text(t: App, depth: int) -> str | None:
         a, b = args
         x, y = a._text, b._text
         if x is None and type(a) is App:
-            x = _app_text(a, depth - 1) if depth else None
+            inner = a.args
+            if len(inner) == 2:  # (its text made here when its arguments have theirs)
+                c, d = inner
+                u, v = c._text, d._text
+                if (u is not None and v is not None and type(c) is not Entail
+                        and type(d) is not Entail):
+                    x = f"{_NAMES.get(a.functor) or _name(a.functor)}({u}, {v})"
+                    _set_text(a, x)
             if x is None:
-                return None
+                x = _app_text(a, depth - 1) if depth else None
+                if x is None:
+                    return None
         if y is None and type(b) is App:
             y = _app_text(b, depth - 1) if depth else None
             if y is None:

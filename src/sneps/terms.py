@@ -213,6 +213,14 @@ class App(Term):
     functor: str
     args: tuple[Term, ...]
 
+    def __str__(self) -> str:
+        text = self._text
+        if text is None:  # (what Term's does first, without its tests of the kind)
+            text = _app_text(self, 16)
+            if text is None:
+                return Term.__str__(self)
+        return text
+
     def _render(self) -> str:
         return f"{_name(self.functor)}({', '.join(_arg(a) for a in self.args)})"
 
