@@ -48,6 +48,15 @@ def situations(draw: st.DrawFn) -> dict[str, object]:
             "contend": contend, "kept": kept}
 
 
+@st.composite
+def plain_situations(draw: st.DrawFn) -> dict[str, object]:
+    """Acts that are each their own chain (constants, no aliases), the commonest decision."""
+    acts = draw(st.lists(st.sampled_from([*NAMES, ANYTHING]), max_size=7))
+    node = st.sampled_from([*NAMES, ANYTHING, sym("B0")])
+    higher = draw(st.lists(st.tuples(node, node), max_size=12))
+    return {"acts": acts, "higher": higher}
+
+
 def _seen(d: Decision) -> tuple[object, ...]:
     return (d.acts, d.top, d.rest, list(d.promoted.items()), d.cycles,
             list(d.blockers.items()), d.chosen, d.ties)
@@ -56,6 +65,14 @@ def _seen(d: Decision) -> tuple[object, ...]:
 @settings(max_examples=600, deadline=None)
 @given(situations())
 def test_a_decision_is_the_one_the_former_code_made(s: dict[str, object]) -> None:
+    assert _seen(decide(**s)) == _seen(ref.decide(**s))  # type: ignore[arg-type]
+
+
+@settings(max_examples=600, deadline=None)
+@given(plain_situations())
+def test_a_decision_among_acts_that_are_their_own_chains_is_the_one_made_before(
+    s: dict[str, object],
+) -> None:
     assert _seen(decide(**s)) == _seen(ref.decide(**s))  # type: ignore[arg-type]
 
 

@@ -255,14 +255,13 @@ class Deciding(Preconditions):
                     questions.append(app("Holds", app("p-higher", h, var("?b")), now))
                     questions.append(app("Holds", app("p-higher", var("?a"), h), now))
             for q in questions:
-                for answer in self._ask(q):
-                    if type(answer) is App:
-                        ph = answer.args[0]
-                        if type(ph) is App:
-                            pair = ph.args
-                            # (an act over every act is not over itself)
-                            if len(pair) == 2 and (q is query or pair[0] is not pair[1]):
-                                pairs[pair] = None
+                # (each answer is an instance of the question, or of its negation: the
+                # arguments of its p-higher term are the pair)
+                found = [a.args[0].args for a in self._ask(q) if type(a) is App]  # type: ignore[attr-defined]
+                if q is query:
+                    pairs.update(dict.fromkeys(found))
+                else:  # (an act over every act is not over itself)
+                    pairs.update(dict.fromkeys(pair for pair in found if pair[0] is not pair[1]))
         return list(pairs)
 
     def _ready_first(

@@ -33,6 +33,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from itertools import compress
+from operator import not_
 
 from ..matching import match
 from ..terms import (
@@ -172,8 +174,13 @@ def decide(
     pairs = set(higher)
     al = aliases or {}
     n = len(acts_t)
-    edges, into = _domination(acts_t, pairs, al)
+    # (each act its own chain, standing for no other: the commonest)
+    own = not al and (App not in set(map(type, acts_t))
+                      or "cascade" not in {a.functor for a in acts_t if type(a) is App})
+    edges, into = _own_domination(acts_t, pairs) if own else _domination(acts_t, pairs, al)
     masks = _order(edges, list(into))
+    if own and masks is not None:
+        return _own_decision(acts_t, into, masks)
     cycles = [] if masks is not None else _cycles(n, edges)
     chosen: list[Term] = []
     ties: list[tuple[Term, Term]] = []
@@ -272,9 +279,6 @@ def _domination(
 
     Also the number of edges into each act.
     """
-    if not aliases and (App not in set(map(type, acts_t))
-                        or "cascade" not in {a.functor for a in acts_t if type(a) is App}):
-        return _own_domination(acts_t, pairs)
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
     owners = _owners(acts_t, aliases)
@@ -308,18 +312,21 @@ def _own_domination(
     Each act is then the one owner of itself, and each pair makes one edge, its own.
     """
     edges: dict[int, set[int]] = {}
-    wild: list[int] = []
-    index = {a: i for i, a in enumerate(acts_t)}
-    into = [0] * len(acts_t)
-    for x, y in pairs:
-        i = index.get(x)
-        if i is None:
-            continue
-        if y is ANYTHING:
-            wild.append(i)
-            continue
-        j = index.get(y)
-        if j is None or j == i:
+    n = len(acts_t)
+    into = [0] * n
+    if not pairs:
+        return edges, into
+    index = dict(zip(acts_t, range(n), strict=True))
+    xs, ys = zip(*pairs, strict=True)
+    if ANYTHING in ys:
+        wild = [i for x, y in pairs if y is ANYTHING and (i := index.get(x)) is not None]
+        pairs = {(x, y) for x, y in pairs if y is not ANYTHING}
+        edges, into = _own_domination(acts_t, pairs)
+        _above_anything(n, edges, wild)
+        return edges, _into(n, edges)
+    get = index.get
+    for i, j in zip(map(get, xs), map(get, ys), strict=True):
+        if i is None or j is None or i == j:
             continue
         into[j] += 1
         found = edges.get(i)
@@ -327,10 +334,29 @@ def _own_domination(
             edges[i] = {j}
         else:
             found.add(j)
-    if not wild:
-        return edges, into
-    _above_anything(len(acts_t), edges, wild)
-    return edges, _into(len(acts_t), edges)
+    return edges, into
+
+
+def _own_decision(acts_t: tuple[Term, ...], into: list[int], masks: list[int]) -> Decision:
+    """:func:`decide` where each act is its own chain and stands for no other, with no cycle.
+
+    The top acts are those nothing is above (clause 2), the rest the others, and each of
+    them waits for the top acts it is reachable from (``masks``, from :func:`_order`).
+    """
+    top = tuple(compress(acts_t, map(not_, into)))
+    rest = tuple(compress(acts_t, into))
+    reached = list(compress(masks, into))
+    known: dict[int, tuple[Term, ...]] = {}
+    for m in set(reached):
+        heads: list[Term] = []
+        left = m
+        while left:
+            low = left & -left
+            heads.append(acts_t[low.bit_length() - 1])
+            left ^= low
+        known[m] = tuple(heads) if heads else top
+    return Decision(acts_t, top, rest, {}, (), dict(zip(rest, map(known.__getitem__, reached),
+                                                        strict=True)))
 
 
 def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> None:
@@ -447,10 +473,9 @@ def _order(
         left -= 1
         m = masks[v]
         for j in edges[v]:
-            if m:
-                masks[j] |= m
-            c = into[j] = into[j] - 1
-            if not c and j in edges:
+            masks[j] |= m
+            into[j] -= 1
+            if not into[j] and j in edges:
                 free.append(j)
     return None if left else masks
 
