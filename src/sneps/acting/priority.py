@@ -33,8 +33,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from itertools import compress
-from operator import not_
+from itertools import compress, repeat
+from operator import is_, not_
 
 from ..matching import match
 from ..terms import (
@@ -316,9 +316,9 @@ def _own_domination(
     into = [0] * n
     if not pairs:
         return edges, into
-    index = dict(zip(acts_t, range(n), strict=True))
+    index = {a: i for i, a in enumerate(acts_t)}
     xs, ys = zip(*pairs, strict=True)
-    if ANYTHING in ys:
+    if any(map(is_, ys, repeat(ANYTHING))):  # (by identity: ``in`` would compare as terms)
         wild = [i for x, y in pairs if y is ANYTHING and (i := index.get(x)) is not None]
         pairs = {(x, y) for x, y in pairs if y is not ANYTHING}
         edges, into = _own_domination(acts_t, pairs)
@@ -355,8 +355,8 @@ def _own_decision(acts_t: tuple[Term, ...], into: list[int], masks: list[int]) -
             heads.append(acts_t[low.bit_length() - 1])
             left ^= low
         known[m] = tuple(heads) if heads else top
-    return Decision(acts_t, top, rest, {}, (), dict(zip(rest, map(known.__getitem__, reached),
-                                                        strict=True)))
+    return Decision(acts_t, top, rest, {}, (),
+                    {a: known[m] for a, m in zip(rest, reached, strict=True)})
 
 
 def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> None:
