@@ -490,8 +490,7 @@ class KnowledgeBase(Contexts):
 
     def _touch(self, p: Term) -> None:
         self.version += 1
-        for k in change_keys(p):
-            self.changed[k] = self.version
+        count_change(self.changed, p, self.version)
 
     def _index(self, p: Term) -> None:
         if type(p) is App:  # (what literal_key gives, at once)
@@ -521,7 +520,8 @@ class KnowledgeBase(Contexts):
                         by_arg[place] = {p: None}
                     else:
                         found[p] = None
-            if TermSet in map(type, args):
+            n = len(args)  # (a set among two arguments found without a map to search)
+            if TermSet in ((type(args[0]), type(args[-1])) if 0 < n < 3 else map(type, args)):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None
