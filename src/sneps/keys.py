@@ -99,7 +99,7 @@ def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
 
     Those kept for it, when a question or a change asked for them before; else, for a
     literal whose first argument is a constant or a functional term (the commonest), its two
-    keys made at once, without a tuple of them kept for it.
+    keys made at once (and kept, as :func:`change_keys` keeps them), without its calls.
     """
     found = _CHANGE_KEYS.get(t)
     if found is None and type(t) is App:
