@@ -342,13 +342,32 @@ class NExists(Term):
 # --------------------------------------------------------------------------- constructors
 
 _TABLE = Term._table  # every term built but functional ones (_APPS), by its key
-# The slots' setters, for the constructors built most often (a third of ``_intern``'s cost).
 _new = object.__new__
+# The setters of a built term's kept text and groundness (see printing and backward).
 _set_text, _set_ground = Term.__dict__["_text"].__set__, Term.__dict__["_ground"].__set__
-_set_functor, _set_args = App.__dict__["functor"].__set__, App.__dict__["args"].__set__
-_set_arg = Not.__dict__["arg"].__set__
-_set_name, _set_kind = Constant.__dict__["name"].__set__, Constant.__dict__["kind"].__set__
-_set_var_name = Variable.__dict__["name"].__set__
+
+
+# A new term's slots are filled by plain assignment on a twin of its class that lets them
+# be set (``Term.__setattr__`` refuses), then it becomes a term of its class: a slot setter
+# called as a function costs as much as the rest of a constructor, an assignment a tenth.
+class _AppFill(App):
+    __slots__ = ()
+    __setattr__ = object.__setattr__  # type: ignore[assignment]
+
+
+class _NotFill(Not):
+    __slots__ = ()
+    __setattr__ = object.__setattr__  # type: ignore[assignment]
+
+
+class _ConstantFill(Constant):
+    __slots__ = ()
+    __setattr__ = object.__setattr__  # type: ignore[assignment]
+
+
+class _VariableFill(Variable):
+    __slots__ = ()
+    __setattr__ = object.__setattr__  # type: ignore[assignment]
 
 
 def sym(name: str) -> Constant:
@@ -361,11 +380,12 @@ def sym(name: str) -> Constant:
 
 def _constant(key: tuple[str, str, str], name: str, kind: str) -> Constant:
     """A new constant, its text rendered at once (what a constant is printed by: its name)."""
-    obj = _new(Constant)
-    _set_name(obj, name)
-    _set_kind(obj, kind)
-    _set_text(obj, obj._render())
-    _set_ground(obj, True)
+    obj = _new(_ConstantFill)
+    obj.name = name
+    obj.kind = kind
+    obj._text = obj._render()
+    obj._ground = True
+    obj.__class__ = Constant  # type: ignore[assignment]
     _TABLE[key] = obj
     return obj
 
@@ -398,10 +418,11 @@ def var(name: str) -> Variable:
     found: Variable | None = _TABLE.get(("v", name))  # type: ignore[assignment]
     if found is not None:
         return found
-    obj = _new(Variable)
-    _set_var_name(obj, name)
-    _set_text(obj, name)  # (a variable is printed by its name)
-    _set_ground(obj, False)
+    obj = _new(_VariableFill)
+    obj.name = name
+    obj._text = name  # (a variable is printed by its name)
+    obj._ground = False
+    obj.__class__ = Variable  # type: ignore[assignment]
     _TABLE[("v", name)] = obj
     return obj
 
@@ -423,11 +444,12 @@ def app(functor: str, *args: Term) -> Term:
         found = by_args.get(args)
         if found is not None:  # (the common case)
             return found
-    obj = _new(App)  # (through the slots' own setters: a third of a generic constructor's cost)
-    _set_functor(obj, functor)
-    _set_args(obj, args)
-    _set_text(obj, None)
-    _set_ground(obj, None)
+    obj = _new(_AppFill)  # (filled, then an App: see _AppFill)
+    obj.functor = functor
+    obj.args = args
+    obj._text = None
+    obj._ground = None
+    obj.__class__ = App  # type: ignore[assignment]
     by_args[args] = obj
     return obj
 
@@ -441,11 +463,12 @@ def app0(functor: str) -> Term:
     found = by_args.get(())
     if found is not None:
         return found
-    obj = _new(App)
-    _set_functor(obj, functor)
-    _set_args(obj, ())
-    _set_text(obj, None)
-    _set_ground(obj, None)
+    obj = _new(_AppFill)
+    obj.functor = functor
+    obj.args = ()
+    obj._text = None
+    obj._ground = None
+    obj.__class__ = App  # type: ignore[assignment]
     by_args[()] = obj
     return obj
 
@@ -486,10 +509,11 @@ def neg(p: Term) -> Term:
     found: Not | None = _TABLE.get(("n", p))  # type: ignore[assignment]
     if found is not None:
         return found
-    obj = _new(Not)
-    _set_arg(obj, p)
-    _set_text(obj, None)
-    _set_ground(obj, None)
+    obj = _new(_NotFill)
+    obj.arg = p
+    obj._text = None
+    obj._ground = None
+    obj.__class__ = Not  # type: ignore[assignment]
     _TABLE[("n", p)] = obj
     return obj
 
