@@ -25,6 +25,7 @@ from typing import NamedTuple
 
 from .contexts import DEFAULT_CONTEXT, Contexts
 from .keys import (
+    _CHANGE_KEYS,
     ChangeKey,
     Key,
     change_keys,
@@ -498,7 +499,12 @@ class KnowledgeBase(Contexts):
         else:
             key = literal_key(p)
         version = self.version = self.version + 1  # (what _touch does)
-        count_change(self.changed, p, version)
+        changed, ckeys = self.changed, _CHANGE_KEYS.get(p)
+        if ckeys is None:
+            count_change(changed, p, version)
+        else:  # (kept: a literal asked about or changed before, counted without a call)
+            for k in ckeys:
+                changed[k] = version
         if key is None:
             return
         bucket = self._by_key.get(key)
