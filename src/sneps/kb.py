@@ -29,7 +29,7 @@ from .keys import (
     ChangeKey,
     Key,
     change_keys,
-    count_change,
+    count_new_change,
     dependency_key,
     distribution,
     literal_key,
@@ -263,10 +263,7 @@ class KnowledgeBase(Contexts):
         return places
 
     def _told_places(self, p: Term) -> None:
-        """Index the key of the told literal ``p`` by every place, from now on.
-
-        (Questions about told facts ask by their arguments, ``F(a, ?x)``.)
-        """
+        """Index the key of the told literal ``p`` by every place, from now on (``F(a, ?x)``)."""
         atom = p.arg if type(p) is Not else p
         if type(atom) is not App:
             return
@@ -491,7 +488,8 @@ class KnowledgeBase(Contexts):
 
     def _touch(self, p: Term) -> None:
         self.version += 1
-        count_change(self.changed, p, self.version)
+        for k in change_keys(p):
+            self.changed[k] = self.version
 
     def _index(self, p: Term) -> None:
         if type(p) is App:  # (what literal_key gives, at once)
@@ -501,7 +499,7 @@ class KnowledgeBase(Contexts):
         version = self.version = self.version + 1  # (what _touch does)
         changed, ckeys = self.changed, _CHANGE_KEYS.get(p)
         if ckeys is None:
-            count_change(changed, p, version)
+            count_new_change(changed, p, version)
         else:  # (kept: a literal asked about or changed before, counted without a call)
             for k in ckeys:
                 changed[k] = version

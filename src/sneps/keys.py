@@ -16,8 +16,8 @@ from typing import TypeVar
 from .terms import App, Constant, Not, Term, TermSet, app
 
 __all__ = [
-    "ChangeKey", "Key", "change_keys", "count_change", "dependency_key", "distribution",
-    "literal_key",
+    "ChangeKey", "Key", "change_keys", "count_change", "count_new_change", "dependency_key",
+    "distribution", "literal_key",
 ]
 
 Key = tuple[bool, str, int]
@@ -104,7 +104,16 @@ def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
     derived beliefs do, leaves no tuples of keys for the cyclic collector to walk).
     """
     found = _CHANGE_KEYS.get(t)
-    if found is None and type(t) is App:
+    if found is None:
+        count_new_change(changed, t, version)
+    else:
+        for key in found:
+            changed[key] = version
+
+
+def count_new_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
+    """:func:`count_change` for a literal none of whose keys are kept."""
+    if type(t) is App:
         args = t.args
         n = len(args)
         first = args[0] if 0 < n < 16 else None
@@ -121,7 +130,7 @@ def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
             elif len(_CHANGE_KEYS) < _MEMO_LIMIT:
                 _CHANGE_KEYS[t] = (pred, second)
             return
-    for key in found if found is not None else change_keys(t):
+    for key in change_keys(t):
         changed[key] = version
 
 
