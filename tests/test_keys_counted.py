@@ -1,8 +1,8 @@
 """A literal's change is counted under exactly the keys change_keys gives it, every time.
 
-``count_change`` makes the two keys of the commonest literals at once, and keeps them only
-from a literal's second change on: the first, second and third counts of a literal must each
-set the keys of :func:`~sneps.keys.change_keys`, in its order, to the version.
+``count_change`` makes the two keys of the commonest literals at once, and keeps them for the
+next count: the first, second and third counts of a literal must each set the keys of
+:func:`~sneps.keys.change_keys`, in its order, to the version.
 """
 
 from __future__ import annotations

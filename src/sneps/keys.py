@@ -28,7 +28,6 @@ V = TypeVar("V")
 _MEMO_LIMIT = 1_000_000  # terms whose keys are remembered (terms are interned and immutable)
 _LITERAL_KEYS: dict[Term, Key | None] = {}
 _CHANGE_KEYS: dict[Term, tuple[ChangeKey, ...]] = {}
-_CHANGED_ONCE: set[Term] = set()  # (literals counted once by count_change, keys not kept)
 
 
 def _remember(table: dict[Term, V], compute: Callable[[Term], V], t: Term) -> V:
@@ -98,10 +97,9 @@ _ARITIES = tuple(str(n) for n in range(16))  # (an arity's text, without a call 
 def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
     """Count a change of the literal ``t`` at ``version`` under each of its :func:`change_keys`.
 
-    Those kept for it, when a question or a change asked for them before. Else, for a
+    Those kept for it, when a question or a change asked for them before; else, for a
     literal whose first argument is a constant or a functional term (the commonest), its two
-    keys made at once: kept from its second change on (a literal that changes once, as most
-    derived beliefs do, leaves no tuples of keys for the cyclic collector to walk).
+    keys made at once (and kept, as :func:`change_keys` keeps them), without its calls.
     """
     found = _CHANGE_KEYS.get(t)
     if found is None:
@@ -124,10 +122,7 @@ def count_new_change(changed: dict[ChangeKey, int], t: Term, version: int) -> No
             changed[pred] = version
             second = (f, arity, first.name if k is Constant else first.functor)  # type: ignore[union-attr]
             changed[second] = version
-            if t not in _CHANGED_ONCE:
-                if len(_CHANGED_ONCE) < _MEMO_LIMIT:
-                    _CHANGED_ONCE.add(t)
-            elif len(_CHANGE_KEYS) < _MEMO_LIMIT:
+            if len(_CHANGE_KEYS) < _MEMO_LIMIT:
                 _CHANGE_KEYS[t] = (pred, second)
             return
     for key in change_keys(t):
