@@ -29,6 +29,7 @@ from .keys import (
     ChangeKey,
     Key,
     change_keys,
+    count_new_change,
     dependency_key,
     distribution,
     literal_key,
@@ -262,10 +263,7 @@ class KnowledgeBase(Contexts):
         return places
 
     def _told_places(self, p: Term) -> None:
-        """Index the key of the told literal ``p`` by every place, from now on.
-
-        (Questions about told facts ask by their arguments, ``F(a, ?x)``.)
-        """
+        """Index the key of the told literal ``p`` by every place, from now on (``F(a, ?x)``)."""
         atom = p.arg if type(p) is Not else p
         if type(atom) is not App:
             return
@@ -499,10 +497,12 @@ class KnowledgeBase(Contexts):
         else:
             key = literal_key(p)
         version = self.version = self.version + 1  # (what _touch does)
-        changed = self.changed
-        ckeys = _CHANGE_KEYS.get(p)
-        for k in ckeys if ckeys is not None else change_keys(p):
-            changed[k] = version
+        changed, ckeys = self.changed, _CHANGE_KEYS.get(p)
+        if ckeys is None:
+            count_new_change(changed, p, version)
+        else:  # (kept: a literal asked about or changed before, counted without a call)
+            for k in ckeys:
+                changed[k] = version
         if key is None:
             return
         bucket = self._by_key.get(key)
@@ -524,7 +524,8 @@ class KnowledgeBase(Contexts):
                         by_arg[place] = {p: None}
                     else:
                         found[p] = None
-            if TermSet in map(type, args):
+            n = len(args)  # (a set among two arguments found without a map to search)
+            if TermSet in ((type(args[0]), type(args[-1])) if 0 < n < 3 else map(type, args)):
                 self.with_sets[key] = self.with_sets.get(key, 0) + 1
                 if p is atom:
                     self._set_atoms.setdefault(key, {})[p] = None

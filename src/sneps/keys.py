@@ -15,7 +15,10 @@ from typing import TypeVar
 
 from .terms import App, Constant, Not, Term, TermSet, app
 
-__all__ = ["ChangeKey", "Key", "change_keys", "dependency_key", "distribution", "literal_key"]
+__all__ = [
+    "ChangeKey", "Key", "change_keys", "count_change", "count_new_change", "dependency_key",
+    "distribution", "literal_key",
+]
 
 Key = tuple[bool, str, int]
 ChangeKey = tuple[str, ...]
@@ -89,6 +92,41 @@ def change_keys(t: Term) -> tuple[ChangeKey, ...]:
 
 
 _ARITIES = tuple(str(n) for n in range(16))  # (an arity's text, without a call to str)
+
+
+def count_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
+    """Count a change of the literal ``t`` at ``version`` under each of its :func:`change_keys`.
+
+    Those kept for it, when a question or a change asked for them before; else, for a
+    literal whose first argument is a constant or a functional term (the commonest), its two
+    keys made at once (and kept, as :func:`change_keys` keeps them), without its calls.
+    """
+    found = _CHANGE_KEYS.get(t)
+    if found is None:
+        count_new_change(changed, t, version)
+    else:
+        for key in found:
+            changed[key] = version
+
+
+def count_new_change(changed: dict[ChangeKey, int], t: Term, version: int) -> None:
+    """:func:`count_change` for a literal none of whose keys are kept."""
+    if type(t) is App:
+        args = t.args
+        n = len(args)
+        first = args[0] if 0 < n < 16 else None
+        k = type(first)
+        if k is Constant or k is App:
+            f, arity = t.functor, _ARITIES[n]
+            pred = (f, arity)
+            changed[pred] = version
+            second = (f, arity, first.name if k is Constant else first.functor)  # type: ignore[union-attr]
+            changed[second] = version
+            if len(_CHANGE_KEYS) < _MEMO_LIMIT:
+                _CHANGE_KEYS[t] = (pred, second)
+            return
+    for key in change_keys(t):
+        changed[key] = version
 
 
 def _change_keys(t: Term) -> tuple[ChangeKey, ...]:

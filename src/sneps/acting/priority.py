@@ -26,27 +26,23 @@ that ``contend`` for a modality are not left to race for it: one is chosen, the 
 
 Before anything is told, :func:`rankings` reads the priorities a belief can conclude (a
 rule's antecedents are their conditions) and :func:`closing_cycle` finds a cycle of them
-whose conditions can hold together: a priority that would make one is refused.
+whose conditions can hold together: a priority that would make one is refused (both in
+:mod:`sneps.acting.rankings`, importable from here).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from itertools import compress, repeat
+from operator import is_, not_
 
-from ..matching import match
 from ..terms import (
-    All,
     App,
-    Constant,
-    Entail,
     Term,
     TermSet,
-    Variable,
     app,
-    complement,
     members,
-    substitute,
     sym,
 )
 
@@ -90,14 +86,22 @@ def _heads(a: Term) -> list[Term]:
     return chain
 
 
+_SETS = frozenset(("p-do-all", "do-all"))
+
+
 def expand(acts: Iterable[Term]) -> list[Term]:
     """The heads of a set of acts (Definition 4.4).
 
     The acts with nested ``p-do-all`` sets spliced in, and a ``do-all`` or ``p-do-all`` of a
     single act replaced by the act. Order is kept, duplicates dropped.
     """
+    given = list(acts)
+    kinds = set(map(type, given))
+    if TermSet not in kinds and (App not in kinds or _SETS.isdisjoint(
+            [a.functor for a in given if type(a) is App])):
+        return list(dict.fromkeys(given))  # (nothing to splice in)
     out: dict[Term, None] = {}
-    stack = list(acts)[::-1]
+    stack = given[::-1]
     while stack:
         a = stack.pop()
         if isinstance(a, App) and a.functor in ("p-do-all", "do-all") and len(a.args) == 1:
@@ -163,8 +167,15 @@ def decide(
     acts_t = tuple(dict.fromkeys(acts))
     pairs = set(higher)
     al = aliases or {}
-    edges = _domination(acts_t, pairs, al)
-    cycles = _cycles(len(acts_t), edges)
+    n = len(acts_t)
+    # (each act its own chain, standing for no other: the commonest)
+    own = not al and (App not in set(map(type, acts_t))
+                      or "cascade" not in {a.functor for a in acts_t if type(a) is App})
+    edges, into = _own_domination(acts_t, pairs) if own else _domination(acts_t, pairs, al)
+    masks = _order(edges, list(into))
+    if own and masks is not None:
+        return _own_decision(acts_t, into, masks)
+    cycles = [] if masks is not None else _cycles(n, edges)
     chosen: list[Term] = []
     ties: list[tuple[Term, Term]] = []
     if cycles:
@@ -183,13 +194,29 @@ def decide(
                 if j != first_ and frozenset((acts_t[first_], acts_t[j])) in rivals:
                     edges.setdefault(first_, set()).add(j)
                     ties.append((acts_t[first_], acts_t[j]))
-    top, rest, promoted, performs, blockers = _split(acts_t, pairs, edges)
-    _block(acts_t, edges, performs, blockers)
+        into = _into(n, edges)
+    top, rest, promoted, performs, blockers = _split(acts_t, pairs, into)
+    if cycles:
+        # (set aside, the cycles leave a graph without one: each group's edges are a star;
+        # with cycles, a cascade above every other act may be top without being a source)
+        masks = _order(edges, list(into), performs)
+    assert masks is not None
+    _block(acts_t, performs, blockers, masks)
     top_u = tuple(dict.fromkeys(top))
     rest_u = tuple(dict.fromkeys(rest))
     groups = tuple(tuple(sorted((acts_t[i] for i in g), key=str)) for g in cycles)
-    waits = {a: top_u if (b := blockers.get(a)) is None else tuple(dict.fromkeys(b))
-             if len(b) > 1 else (b[0],) for a in rest_u}
+    # (the tuple of each list of blockers, made once for the acts that share it)
+    one: dict[int, tuple[Term, ...]] = {}
+    waits: dict[Term, tuple[Term, ...]] = {}
+    for a in rest_u:
+        b = blockers.get(a)
+        if b is None:
+            waits[a] = top_u
+            continue
+        w = one.get(id(b))
+        if w is None:
+            w = one[id(b)] = tuple(dict.fromkeys(b)) if len(b) > 1 else (b[0],)
+        waits[a] = w
     return Decision(acts_t, top_u, rest_u, promoted, groups, waits, tuple(chosen), tuple(ties))
 
 
@@ -241,11 +268,14 @@ def _owners(
 
 def _domination(
     acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], aliases: dict[Term, tuple[Term, ...]]
-) -> dict[int, set[int]]:
-    """Domination edges between acts of A (Definition 4.1), from the priority pairs only."""
-    owners = _owners(acts_t, aliases)
+) -> tuple[dict[int, set[int]], list[int]]:
+    """Domination edges between acts of A (Definition 4.1), from the priority pairs only.
+
+    Also the number of edges into each act.
+    """
     edges: dict[int, set[int]] = {}
     wild: list[int] = []
+    owners = _owners(acts_t, aliases)
     for x, y in pairs:
         ox = owners.get(x)
         if not ox:
@@ -264,27 +294,87 @@ def _domination(
                         edges[i] = {j}
                     else:
                         found_j.add(j)
-    # ``p-higher(a, anything)``: a is above every other act, except those said explicitly
-    # to be above it.
+    _above_anything(len(acts_t), edges, wild)
+    return edges, _into(len(acts_t), edges)
+
+
+def _own_domination(
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]]
+) -> tuple[dict[int, set[int]], list[int]]:
+    """:func:`_domination` where each act is its own chain and stands for no other.
+
+    Each act is then the one owner of itself, and each pair makes one edge, its own.
+    """
+    edges: dict[int, set[int]] = {}
+    n = len(acts_t)
+    into = [0] * n
+    if not pairs:
+        return edges, into
+    index = {a: i for i, a in enumerate(acts_t)}
+    xs, ys = zip(*pairs, strict=True)
+    if any(map(is_, ys, repeat(ANYTHING))):  # (by identity: ``in`` would compare as terms)
+        wild = [i for x, y in pairs if y is ANYTHING and (i := index.get(x)) is not None]
+        pairs = {(x, y) for x, y in pairs if y is not ANYTHING}
+        edges, into = _own_domination(acts_t, pairs)
+        _above_anything(n, edges, wild)
+        return edges, _into(n, edges)
+    get = index.get
+    for i, j in zip(map(get, xs), map(get, ys), strict=True):
+        if i is None or j is None or i == j:
+            continue
+        into[j] += 1
+        found = edges.get(i)
+        if found is None:
+            edges[i] = {j}
+        else:
+            found.add(j)
+    return edges, into
+
+
+def _own_decision(acts_t: tuple[Term, ...], into: list[int], masks: list[int]) -> Decision:
+    """:func:`decide` where each act is its own chain and stands for no other, with no cycle.
+
+    The top acts are those nothing is above (clause 2), the rest the others, and each of
+    them waits for the top acts it is reachable from (``masks``, from :func:`_order`).
+    """
+    top = tuple(compress(acts_t, map(not_, into)))
+    rest = tuple(compress(acts_t, into))
+    reached = list(compress(masks, into))
+    known: dict[int, tuple[Term, ...]] = {}
+    for m in set(reached):
+        heads: list[Term] = []
+        left = m
+        while left:
+            low = left & -left
+            heads.append(acts_t[low.bit_length() - 1])
+            left ^= low
+        known[m] = tuple(heads) if heads else top
+    return Decision(acts_t, top, rest, {}, (),
+                    {a: known[m] for a, m in zip(rest, reached, strict=True)})
+
+
+def _above_anything(n: int, edges: dict[int, set[int]], wild: list[int]) -> None:
+    """``p-higher(a, anything)`` for each act ``a`` of ``wild``.
+
+    It is above every other act, except those said explicitly to be above it.
+    """
     for i in dict.fromkeys(wild):
         above = {j for j, js in edges.items() if i in js}
-        for j in range(len(acts_t)):
+        for j in range(n):
             if j != i and j not in above:
                 edges.setdefault(i, set()).add(j)
-    return edges
 
 
 def _split(
-    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], edges: dict[int, set[int]]
+    acts_t: tuple[Term, ...], pairs: set[tuple[Term, Term]], dominated: list[int]
 ) -> tuple[
     list[Term], list[Term], dict[Term, Term | None], dict[int, Term], dict[Term, list[Term]]
 ]:
     """The top acts and the rest (Definitions 4.2 and 4.3).
 
     Also the promoted cascades and their tails, the act performed for each top act of A,
-    and the first act each tail waits for.
+    and the first act each tail waits for. ``dominated`` counts the edges into each act.
     """
-    dominated = {j for js in edges.values() for j in js}
     top: list[Term] = []
     rest: list[Term] = []
     promoted: dict[Term, Term | None] = {}
@@ -292,15 +382,16 @@ def _split(
     blockers: dict[Term, list[Term]] = {}
     n = len(acts_t)
     for i, a in enumerate(acts_t):
-        if i in dominated and not is_cascade(a):
-            rest.append(a)
-        elif not is_cascade(a):  # clause 2
-            top.append(a)
-            performs[i] = a
+        if type(a) is not App or a.functor != "cascade":  # (what is_cascade says)
+            if dominated[i]:
+                rest.append(a)
+            else:  # clause 2
+                top.append(a)
+                performs[i] = a
         elif n > 1 and sum(1 for d in acts_t if d is not a and (a, d) in pairs) == n - 1:
             top.append(a)  # clause 1: the whole cascade is top
             performs[i] = a
-        elif i not in dominated:  # clause 3: its first element is top
+        elif not dominated[i]:  # clause 3: its first element is top
             head = first(a)
             top.append(head)
             performs[i] = head
@@ -314,50 +405,77 @@ def _split(
 
 
 def _block(
-    acts_t: tuple[Term, ...], edges: dict[int, set[int]], performs: dict[int, Term],
-    blockers: dict[Term, list[Term]],
+    acts_t: tuple[Term, ...], performs: dict[int, Term], blockers: dict[Term, list[Term]],
+    masks: list[int],
 ) -> None:
     """Each dominated act waits for the top acts it is reachable from.
 
-    The domination graph is acyclic once cycles are set aside, so every dominated act has
-    at least one.
+    ``masks`` holds, for each act, one bit for each act of ``performs`` it is reachable
+    from or is (an act's bit is its index: see :func:`_order`). Each act's top acts are
+    taken in the order of ``performs``, the acts' order, as a search from each top act in
+    turn would find them; acts reached from the same ones share their tuple.
     """
-    for i, head in performs.items():
-        seen = {i}
-        stack = [i]
-        while stack:
-            v = stack.pop()
-            for w in edges.get(v, ()):
-                if w not in seen:
-                    seen.add(w)
-                    stack.append(w)
-                    blockers.setdefault(acts_t[w], []).append(head)
+    known: dict[int, list[Term]] = {}
+    for w, m in enumerate(masks):
+        if not m:
+            continue
+        if w in performs:
+            m &= ~(1 << w)  # (not reached from itself: the graph has no cycle)
+            if not m:
+                continue
+        heads = known.get(m)
+        if heads is None:
+            heads = known[m] = []
+            rest = m
+            while rest:
+                low = rest & -rest
+                heads.append(performs[low.bit_length() - 1])
+                rest ^= low
+        found = blockers.get(acts_t[w])
+        if found is None:
+            blockers[acts_t[w]] = heads
+        else:
+            blockers[acts_t[w]] = found + heads
 
 
-def _acyclic(n: int, edges: dict[int, set[int]]) -> bool:
-    """Is the graph of ``n`` acts without a cycle?
-
-    (Kahn: every act with an edge out can be taken off in turn.)
-    """
+def _into(n: int, edges: dict[int, set[int]]) -> list[int]:
+    """The number of edges into each of the ``n`` acts."""
     into = [0] * n
     for js in edges.values():
         for j in js:
             into[j] += 1
+    return into
+
+
+def _order(
+    edges: dict[int, set[int]], into: list[int], seeds: Iterable[int] | None = None
+) -> list[int] | None:
+    """Which of ``seeds`` reaches each act, or None when the acts with edges make a cycle.
+
+    One bit per act of ``seeds`` (its index), each act's bit set for itself and for every act
+    it reaches; ``seeds`` are by default the acts nothing is above. (Kahn: every act with an
+    edge out can be taken off in turn, once all those above it are; ``into``, the edges into
+    each act, is used up.)
+    """
+    masks = [0] * len(into)
     free = [i for i in edges if not into[i]]
-    left = len(edges)  # (an act with no edge out is on no cycle)
+    for i in free if seeds is None else seeds:
+        masks[i] = 1 << i
+    left = len(edges)
     while free:
+        v = free.pop()
         left -= 1
-        for j in edges[free.pop()]:
+        m = masks[v]
+        for j in edges[v]:
+            masks[j] |= m
             into[j] -= 1
             if not into[j] and j in edges:
                 free.append(j)
-    return not left
+    return None if left else masks
 
 
 def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
     """Strongly connected components of more than one act (Tarjan, iterative)."""
-    if _acyclic(n, edges):
-        return []
     index_of: dict[int, int] = {}
     low: dict[int, int] = {}
     on_stack: set[int] = set()
@@ -405,125 +523,6 @@ def _cycles(n: int, edges: dict[int, set[int]]) -> list[list[int]]:
     return out
 
 
-# --------------------------------------------------------------------------- told priorities
-
-
-@dataclass(frozen=True)
-class Ranking:
-    """A priority a belief concludes.
-
-    ``higher`` over ``lower`` whenever every one of ``conditions`` holds (none: always).
-    ``source`` is the belief that says so. The acts and conditions may hold variables of the
-    rule (``all(a)(Urgent(a) => ...)``).
-    """
-
-    higher: Term
-    lower: Term
-    conditions: tuple[Term, ...] = ()
-    source: Term | None = None
-
-
-def rankings(belief: Term, holds: str = "Holds", higher: str = "p-higher",
-             now: tuple[str, ...] = ("NOW", "*NOW")) -> list[Ranking]:
-    """The priorities ``belief`` concludes.
-
-    ``Holds(p-higher(a, b), NOW)`` itself, and the consequents of that form of a rule
-    (``=>``, ``&=>``, ``v=>``, ``i=>``, nested, under ``all``), with its antecedents as the
-    conditions (for an or-entailment, each antecedent alone). ``p-higher(a, anything)`` is
-    left out: it never ranks an act over one said to be above it, so it closes no cycle.
-    """
-    out: list[Ranking] = []
-
-    def walk(t: Term, conds: tuple[Term, ...]) -> None:
-        if isinstance(t, All):
-            walk(t.body, conds)
-        elif isinstance(t, Entail):
-            ants = sorted(t.ants, key=str)
-            options = [(a,) for a in ants] if t.kind == "or" else [tuple(ants)]
-            for cq in sorted(t.cqs, key=str):
-                for extra in options:
-                    walk(cq, conds + extra)
-        elif (isinstance(t, App) and t.functor == holds and len(t.args) == 2
-              and isinstance(t.args[1], Constant) and t.args[1].name in now):
-            p = t.args[0]
-            if (isinstance(p, App) and p.functor == higher and len(p.args) == 2
-                    and p.args[1] is not ANYTHING):
-                out.append(Ranking(p.args[0], p.args[1], conds, belief))
-
-    walk(belief, ())
-    return out
-
-
-def closing_cycle(new: Iterable[Ranking], known: Iterable[Ranking]) -> list[Ranking] | None:
-    """A cycle of priorities through one of ``new`` whose conditions can all hold at once.
-
-    The others of ``new`` and ``known`` may make it; none is the negation of another.
-    Returned as the rankings in order, the new one first (its higher act is the lower act of
-    the last); None when there is none. The acts of a ranking with variables stand for every
-    act they match, the conditions so bound.
-
-    Such a cycle is a situation where each act of it is above the next: no decision could
-    say which goes first.
-    """
-    new_l = list(new)
-    pool = [*new_l, *known]
-    for start in new_l:
-        if _variables(start.higher) or _variables(start.lower):
-            continue
-        found = _path(start.lower, start.higher, pool, list(start.conditions))
-        if found is not None:
-            return [start, *found]
-    return None
-
-
-def _path(frm: Term, goal: Term, pool: list[Ranking], conds: list[Term]) -> list[Ranking] | None:
-    """Rankings from ``frm`` to ``goal`` whose conditions, with ``conds``, can hold together.
-
-    Depth first, each act at most once on a path.
-    """
-    seen: set[Term] = set()
-
-    def go(x: Term, held: list[Term]) -> list[Ranking] | None:
-        if x in seen:
-            return None
-        seen.add(x)
-        found = steps(x, held)
-        seen.discard(x)
-        return found
-
-    def steps(x: Term, held: list[Term]) -> list[Ranking] | None:
-        for r in pool:
-            s = match(r.higher, x, {})
-            if s is None:
-                continue
-            lower = substitute(r.lower, s)
-            ends: list[tuple[Term, dict[Variable, Term]]] = []
-            if _variables(lower):
-                s2 = match(lower, goal, dict(s))
-                if s2 is not None:
-                    ends.append((goal, s2))
-            else:
-                ends.append((lower, s))
-            for y, sy in ends:
-                now_held = held + [substitute(c, sy) for c in r.conditions]
-                if not _consistent(now_held):
-                    continue
-                step = Ranking(substitute(r.higher, sy), y,
-                               tuple(substitute(c, sy) for c in r.conditions), r.source)
-                if y == goal:
-                    return [step]
-                rest = go(y, now_held)
-                if rest is not None:
-                    return [step, *rest]
-        return None
-
-    return go(frm, conds)
-
-
-def _consistent(conds: list[Term]) -> bool:
-    have = set(conds)
-    return not any(complement(c) in have for c in conds)
-
-
-def _variables(t: Term) -> bool:
-    return not t.is_ground
+# The priorities a belief concludes, read before it is told (a module of their own), are
+# importable from here as they always were.
+from .rankings import Ranking, closing_cycle, rankings  # noqa: E402
