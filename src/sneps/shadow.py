@@ -77,25 +77,51 @@ class Shadow:
         current rules: :meth:`Reasoner.prepare`), when a situation seen before is the one
         now, or when the real reasoner is inferring.
         """
-        real = self.real
-        kb = real.kb
-        if not ENABLED or real._query is not None or real._agenda is not None:
-            return False
-        if kb.watched is not None:
+        if not self.ready():
             return False
         keys = self.keys_of(goal)
-        if keys is None or real.remembered(goal) is not None:
+        if keys is None:
+            return False
+        before = self.real.kb.contents(keys, MAX_LITERALS)
+        if before is None or self.kept(goal, keys, before):
+            return False
+        return self.infer(goal, keys, before)
+
+    def ready(self) -> bool:
+        """May a question be foreseen now (the shadow on, the real reasoner not inferring)?"""
+        real = self.real
+        return (ENABLED and real._query is None and real._agenda is None
+                and real.kb.watched is None)
+
+    def kept(self, goal: Term, keys: tuple[ChangeKey, ...],
+             before: tuple[tuple[Term, ...], ...]) -> bool:
+        """Is a situation of ``goal`` whose literals under ``keys`` are ``before`` kept?
+
+        (For the rules now: a replay would stand for the inference asking it.)
+        """
+        version = self.real._rules_version
+        for sit in self.real._situations.get(goal, ()):
+            if sit.before == before and sit.keys == keys and sit.rules_version == version:
+                return True
+        return False
+
+    def infer(self, goal: Term, keys: tuple[ChangeKey, ...],
+              before: tuple[tuple[Term, ...], ...]) -> bool:
+        """Infer ``goal`` in the shadow; True when its situation was kept by the real reasoner.
+
+        ``keys``: those of its prepared activation (:meth:`keys_of`); ``before``: what the
+        real knowledge base believes under them now, in no situation kept
+        (:meth:`kept`). Nothing when the question would not be inferred (its answer
+        remembered, a ground belief no rule could contradict) or was inferred
+        :data:`MAX_RUNS` times for these rules.
+        """
+        real = self.real
+        kb = real.kb
+        if real.remembered(goal) is not None:
             return False
         if goal.is_ground and kb.believes(goal):
             return False  # (answered at once, or looked for both ways: not worth it)
-        before = kb.contents(keys, MAX_LITERALS)
-        if before is None:
-            return False
         version = real._rules_version
-        kept = real._situations.get(goal, ())
-        for sit in kept:
-            if sit.rules_version == version and sit.keys == keys and sit.before == before:
-                return False
         seen = kb.version
         runs = self._runs.get(goal, (version, 0))
         if runs[0] != version:

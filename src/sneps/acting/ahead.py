@@ -30,9 +30,11 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Iterator
 
+from .. import shadow as _shadow
 from ..inference import Reasoner
 from ..kb import ChangeKey, change_keys
-from ..shadow import Shadow, shadow_enabled
+from ..replay import MAX_LITERALS
+from ..shadow import Shadow
 from ..terms import App, Constant, Not, Term, TermSet, app, members, var
 
 __all__ = ["FRAMES", "MAX_AHEAD", "Foresight", "acts_within", "prepare"]
@@ -73,18 +75,23 @@ class Foresight:
     A question is foreseen again only when a literal under one of its change keys was
     believed or withdrawn since it last was (or the rules changed): its situation can have
     changed only then. (What it hears of the knowledge base to know that changes nothing.)
+    Then what is believed under its keys is read (:meth:`KnowledgeBase.contents`), and when
+    it is a situation the reasoner keeps already (the robot back in the field, as on every
+    trip but the first), nothing more is done: the shadow infers only the situations new.
     """
 
     def __init__(self, reasoner: Reasoner) -> None:
         self.shadow = Shadow(reasoner)
         self.reasoner = reasoner
-        self.questions: dict[Term, None] = {}  # (in the order prepared: the decision's first)
+        # the questions, in the order prepared (the decision's first), with that order
+        self.questions: dict[Term, int] = {}
         self._fresh: dict[Term, None] = {}  # questions noted, not foreseen yet
         # the literals believed or withdrawn since last foreseen (none kept past MAX_HEARD:
         # every question is foreseen then)
         self._heard: deque[Term] = deque(maxlen=MAX_HEARD)
         self._by_key: dict[ChangeKey, list[Term]] = {}  # key -> the questions it is one of
         self._heads: set[str] = set()  # the predicates of those keys
+        self._keys: dict[Term, tuple[ChangeKey, ...] | None] = {}  # question -> its keys
         self._rules_version = -1  # (of the rules _by_key was made for)
         reasoner.kb.on_believe(self._heard.append)
         reasoner.kb.on_disbelieve(self._heard.append)
@@ -92,24 +99,26 @@ class Foresight:
     def prepared(self, q: Term) -> None:
         """``q`` was prepared: foresee it from now on."""
         if q not in self.questions and len(self.questions) < MAX_AHEAD * 8:
-            self.questions[q] = None
+            self.questions[q] = len(self.questions)
             self._fresh[q] = None
 
     def foresee(self) -> int:
         """Foresee each question prepared whose situation may have changed; how many made."""
-        if not shadow_enabled():
+        if not _shadow.ENABLED:
+            return 0
+        heard = self._heard
+        if not heard and not self._fresh and self.reasoner._rules_version == self._rules_version:
             return 0
         if self.reasoner._rules_version != self._rules_version:
             self._rules_version = self.reasoner._rules_version
             self._by_key.clear()
             self._heads.clear()
+            self._keys.clear()
             self._fresh = dict.fromkeys(self.questions)
-        heard = self._heard
-        if not heard and not self._fresh:
-            return 0
-        by_key, keys_of = self._by_key, self.shadow.keys_of
+        by_key, known, keys_of = self._by_key, self._keys, self.shadow.keys_of
         for q in self._fresh:
-            for k in keys_of(q) or ():
+            keys = known[q] = keys_of(q)
+            for k in keys or ():
                 by_key.setdefault(k, []).append(q)
                 self._heads.add(k[0])
         due = self._fresh
@@ -128,11 +137,37 @@ class Foresight:
                     due[q] = None
         heard.clear()
         self._fresh = {}
+        if not due:
+            return 0
+        return self._foresee(due)
+
+    def _foresee(self, due: dict[Term, None]) -> int:
+        """Foresee the questions ``due`` (in the order prepared); how many situations made.
+
+        What is believed under a question's keys is read, and compared with the situations
+        kept for it, here, without a call: only a situation new is inferred in the shadow.
+        """
+        shadow = self.shadow
+        if not shadow.ready():
+            return 0
+        real = self.reasoner
+        contents, situations = real.kb.contents, real._situations
+        version = real._rules_version
+        known, keys_of = self._keys, shadow.keys_of
+        order = self.questions
         made = 0
-        foresee = self.shadow.foresee
-        for q in self.questions:  # (in the order prepared)
-            if q in due:
-                made += foresee(q)
+        for q in sorted(due, key=order.__getitem__) if len(due) > 1 else due:
+            keys = known.get(q)
+            if keys is None and (keys := keys_of(q)) is None:
+                continue
+            before = contents(keys, MAX_LITERALS)
+            if before is None:
+                continue
+            for sit in situations.get(q, ()):
+                if sit.before == before and sit.keys == keys and sit.rules_version == version:
+                    break  # (kept: a replay stands for its inference)
+            else:
+                made += shadow.infer(q, keys, before)
         return made
 
 
