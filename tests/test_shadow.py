@@ -354,3 +354,91 @@ def test_a_delivery_interrupted_at_any_moment_records_the_same_with_the_shadow_o
     commands = ("Deliver the parcel.", "Deliver the letter.", "Deliver the box.")
     assert _delivery(True, monkeypatch, spec, commands) == _delivery(
         False, monkeypatch, spec, commands)
+
+
+# ---------------------------------------------------------------- a Foresight between events
+
+def _foreseen_run(rules: list[str], ops: list[tuple[str, str]], on: bool,
+                  monkeypatch: pytest.MonkeyPatch) -> tuple[list[str], Any]:
+    """``ops`` run with every question prepared and a Foresight foreseeing after each op.
+
+    Every reading of a question's keys a Foresight knows without reading is read and
+    checked (``CHECK_READINGS``).
+    """
+    from sneps.acting import ahead as ahead_mod
+
+    monkeypatch.setattr(shadow, "ENABLED", on)
+    monkeypatch.setattr(ahead_mod, "CHECK_READINGS", True)
+    seen: list[str] = []
+    r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
+    kb = r.kb
+    kb.on_believe(lambda p: seen.append(
+        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
+    kb.on_disbelieve(lambda p: seen.append(f"-{p}"))
+    r.on_wonder(lambda g: seen.append(f"? {g}"))
+    for text in rules:
+        r.tell(t(text))
+    foresight = ahead_mod.Foresight(r)
+    for text in QUESTIONS:
+        ahead_mod.prepare(r, [t(text)], [], set(), foresight)
+    foresight.foresee()
+    for kind, text in ops:
+        p = t(text)
+        if kind in ("tell", "rule"):
+            r.tell(p)
+        elif kind == "untell":
+            r.untell(p)
+        else:
+            seen.append(f"= {text}: {r.ask(p)}")
+        if kind == "rule":
+            for q in QUESTIONS:
+                ahead_mod.prepare(r, [t(q)], [], set(), foresight)
+        foresight.foresee()
+    for p in sorted(kb.beliefs(), key=str):
+        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
+                    f"{sorted(map(str, kb.support(p)))}")
+    return seen, foresight
+
+
+_step = st.one_of(
+    st.tuples(st.just("tell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("untell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("ask"), st.sampled_from(QUESTIONS)),
+    st.tuples(st.just("rule"), st.sampled_from(RULES)),
+)
+
+
+@settings(max_examples=100, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rules=st.lists(st.sampled_from(RULES), min_size=1, max_size=6, unique=True),
+       ops=st.lists(_step, min_size=1, max_size=40))
+def test_random_knowledge_foreseen_between_events_is_seen_as_without_and_read_right(
+    rules: list[str], ops: list[tuple[str, str]], monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    off, _ = _foreseen_run(rules, ops, False, monkeypatch)
+    on, _ = _foreseen_run(rules, ops, True, monkeypatch)
+    assert on == off
+
+
+def test_a_situation_come_back_to_by_the_same_changes_is_known_without_reading_it(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    r = _field([])
+    foresight = ahead_mod.Foresight(r)
+    q = t("Holds(p-higher(?a, ?b), NOW)")
+    ahead_mod.prepare(r, [q], [], set(), foresight)
+    foresight.foresee()
+    reads: list[int] = []
+    for _ in range(6):  # (field -> dock -> field ...)
+        for gone, come in (("In(Z1)", "In(Z2)"), ("In(Z2)", "In(Z1)")):
+            r.untell(t(gone))
+            r.tell(t(come))
+            foresight.foresee()
+            reads.append(foresight.read)
+    assert foresight.shadow.foreseen == 2  # (the field, then the dock: each once)
+    assert reads[-1] == reads[3]  # (after two trips, each change is known, not read)
+    drains = counting_drains(r)
+    r.ask(q)
+    assert drains[0] == 0

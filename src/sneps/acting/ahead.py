@@ -48,6 +48,12 @@ MAX_AHEAD = 256
 MAX_HEARD = 4096
 """Changes of beliefs a :class:`Foresight` keeps between events (beyond: all is foreseen)."""
 
+MAX_READINGS = 4096
+"""Readings of questions' keys a :class:`Foresight` remembers what came of (beyond: anew)."""
+
+CHECK_READINGS = False
+"""Read a question's keys even when what they hold is known, and check it is (the tests)."""
+
 _X = var("?x")
 _CONTROL_ARGS = frozenset({"cascade", "snsequence", "do-all", "do-one", "p-do-all"})
 
@@ -93,6 +99,15 @@ class Foresight:
         self._heads: set[str] = set()  # the predicates of those keys
         self._keys: dict[Term, tuple[ChangeKey, ...] | None] = {}  # question -> its keys
         self._rules_version = -1  # (of the rules _by_key was made for)
+        # what a question's keys held when last read (question -> contents), and what a
+        # reading followed by the literals heard (in order) gave: (question, id of the
+        # reading, literals) -> (that reading, the next)
+        self._before: dict[Term, tuple[tuple[Term, ...], ...]] = {}
+        self._next: dict[tuple[Term, int, tuple[Term, ...]],
+                         tuple[tuple[tuple[Term, ...], ...], tuple[tuple[Term, ...], ...]]] = {}
+        self._same: dict[tuple[tuple[Term, ...], ...], tuple[tuple[Term, ...], ...]] = {}
+        self.read = 0
+        """Readings of a question's keys in the knowledge base so far (for the benchmarks)."""
         reasoner.kb.on_believe(self._heard.append)
         reasoner.kb.on_disbelieve(self._heard.append)
 
@@ -114,6 +129,9 @@ class Foresight:
             self._by_key.clear()
             self._heads.clear()
             self._keys.clear()
+            self._before.clear()
+            self._next.clear()
+            self._same.clear()
             self._fresh = dict.fromkeys(self.questions)
         by_key, known, keys_of = self._by_key, self._keys, self.shadow.keys_of
         for q in self._fresh:
@@ -122,47 +140,77 @@ class Foresight:
                 by_key.setdefault(k, []).append(q)
                 self._heads.add(k[0])
         due = self._fresh
+        for q in due:
+            self._before.pop(q, None)
+        heard_now: tuple[Term, ...] | None = None
         if len(heard) == MAX_HEARD:
             due = dict.fromkeys(self.questions)
+            self._before.clear()
         else:
             heads = self._heads
             changed: set[ChangeKey] = set()
+            those: list[Term] = []
             for p in heard:
                 t = p.arg if type(p) is Not else p  # (the head of the literal, inline)
                 if (t.functor if type(t) is App else t.name if type(t) is Constant
                         else None) in heads:
                     changed.update(change_keys(p))
+                    those.append(p)
             for k in changed:
                 for q in by_key.get(k, ()):
                     due[q] = None
+            heard_now = tuple(those)
         heard.clear()
         self._fresh = {}
         if not due:
             return 0
-        return self._foresee(due)
+        return self._foresee(due, heard_now)
 
-    def _foresee(self, due: dict[Term, None]) -> int:
+    def _foresee(self, due: dict[Term, None], heard: tuple[Term, ...] | None) -> int:
         """Foresee the questions ``due`` (in the order prepared); how many situations made.
 
-        What is believed under a question's keys is read, and compared with the situations
-        kept for it, here, without a call: only a situation new is inferred in the shadow.
+        ``heard``: the literals under the questions' keys believed or withdrawn since they
+        were last foreseen, in order (None: not known). What is believed under a question's
+        keys is read (or known: the same reading followed by the same literals heard gives
+        the same, each literal heard going in if it was out, or out), and compared with the
+        situations kept for it, here: only a situation new is inferred in the shadow.
         """
         shadow = self.shadow
+        last = self._before
         if not shadow.ready():
+            for q in due:
+                last.pop(q, None)
             return 0
         real = self.reasoner
         contents, situations = real.kb.contents, real._situations
         version = real._rules_version
-        known, keys_of = self._keys, shadow.keys_of
+        known, keys_of, after, same = self._keys, shadow.keys_of, self._next, self._same
         order = self.questions
         made = 0
         for q in sorted(due, key=order.__getitem__) if len(due) > 1 else due:
             keys = known.get(q)
             if keys is None and (keys := keys_of(q)) is None:
                 continue
-            before = contents(keys, MAX_LITERALS)
-            if before is None:
-                continue
+            was = last.get(q)
+            step = after.get((q, id(was), heard)) if was is not None and heard else None
+            if step is not None and step[0] is was and not CHECK_READINGS:
+                before = step[1]
+            else:
+                now = contents(keys, MAX_LITERALS)
+                self.read += 1
+                if now is None:
+                    last.pop(q, None)
+                    continue
+                if len(same) >= MAX_READINGS:
+                    same.clear()
+                before = same.setdefault(now, now)  # (one reading of each content)
+                if step is not None and step[0] is was:
+                    assert before == step[1], (q, heard, step[1], before)
+                elif was is not None and heard:
+                    if len(after) >= MAX_READINGS:
+                        after.clear()
+                    after[(q, id(was), heard)] = (was, before)
+            last[q] = before
             for sit in situations.get(q, ()):
                 if sit.before == before and sit.keys == keys and sit.rules_version == version:
                     break  # (kept: a replay stands for its inference)
