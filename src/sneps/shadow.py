@@ -153,7 +153,11 @@ class Shadow:
         return True
 
     def keys_of(self, goal: Term) -> tuple[ChangeKey, ...] | None:
-        """The change keys of ``goal``'s prepared activation (sorted), or None."""
+        """The change keys of ``goal``'s prepared activation (sorted), or None.
+
+        None too when the activation fires no rule: inference would derive nothing (what
+        is believed is the answer), and there is nothing to foresee.
+        """
         real = self.real
         version = real._rules_version
         known = self._keys.get(goal)
@@ -166,7 +170,9 @@ class Shadow:
             found = real._activations.get(canonical(goal))
             if found is None or found.rules_version != version:
                 return None  # (not prepared yet: not remembered)
-            keys = tuple(sorted(found.relevant))
+            if found.activations or found.pending or found.sideways:
+                keys = tuple(sorted(found.relevant))
+            # (else no rule is fired for it: asking reads what is believed, no more)
         if len(self._keys) >= MAX_QUESTIONS:
             self._keys.clear()
         self._keys[goal] = (version, keys)
