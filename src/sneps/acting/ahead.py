@@ -51,6 +51,11 @@ MAX_HEARD = 4096
 MAX_READINGS = 4096
 """Readings of questions' keys a :class:`Foresight` remembers what came of (beyond: anew)."""
 
+WARM = True
+"""When a reading was known, read once what is believed under the keys changed (what the
+knowledge base remembers until they change): asked in the latency window, the question
+finds it read."""
+
 CHECK_READINGS = False
 """Read a question's keys even when what they hold is known, and check it is (the tests)."""
 
@@ -106,6 +111,10 @@ class Foresight:
         self._next: dict[tuple[Term, int, tuple[Term, ...]],
                          tuple[tuple[tuple[Term, ...], ...], tuple[tuple[Term, ...], ...]]] = {}
         self._same: dict[tuple[tuple[Term, ...], ...], tuple[tuple[Term, ...], ...]] = {}
+        self._ground: set[Term] = set()  # the questions without a variable
+        # what the literals heard (in order) changed: the keys, and their questions
+        self._changes: dict[tuple[Term, ...], tuple[tuple[ChangeKey, ...], tuple[Term, ...]]] = {}
+        self._known = False  # (a reading known, not read, since last foreseen)
         self.read = 0
         """Readings of a question's keys in the knowledge base so far (for the benchmarks)."""
         reasoner.kb.on_believe(self._heard.append)
@@ -132,39 +141,70 @@ class Foresight:
             self._before.clear()
             self._next.clear()
             self._same.clear()
+            self._changes.clear()
             self._fresh = dict.fromkeys(self.questions)
-        by_key, known, keys_of = self._by_key, self._keys, self.shadow.keys_of
-        for q in self._fresh:
-            keys = known[q] = keys_of(q)
-            for k in keys or ():
-                by_key.setdefault(k, []).append(q)
-                self._heads.add(k[0])
         due = self._fresh
-        for q in due:
-            self._before.pop(q, None)
+        if due:
+            self._note(due)
         heard_now: tuple[Term, ...] | None = None
+        watched: tuple[ChangeKey, ...] = ()
         if len(heard) == MAX_HEARD:
             due = dict.fromkeys(self.questions)
             self._before.clear()
         else:
             heads = self._heads
-            changed: set[ChangeKey] = set()
             those: list[Term] = []
             for p in heard:
                 t = p.arg if type(p) is Not else p  # (the head of the literal, inline)
                 if (t.functor if type(t) is App else t.name if type(t) is Constant
                         else None) in heads:
-                    changed.update(change_keys(p))
                     those.append(p)
-            for k in changed:
-                for q in by_key.get(k, ()):
-                    due[q] = None
             heard_now = tuple(those)
+            change = self._changes.get(heard_now)
+            if change is None:
+                change = self._change(heard_now)
+            watched = change[0]
+            for q in change[1]:
+                due[q] = None
         heard.clear()
         self._fresh = {}
         if not due:
             return 0
-        return self._foresee(due, heard_now)
+        made = self._foresee(due, heard_now)
+        if self._known and WARM:
+            # (what is believed under the keys changed, read once now rather than when
+            # asked: the interrupt replays at once)
+            self._known = False
+            self.reasoner.kb.contents(watched, MAX_LITERALS)
+        return made
+
+    def _note(self, fresh: dict[Term, None]) -> None:
+        """Note the keys of the questions ``fresh`` (whose readings are not known)."""
+        by_key, known, keys_of, last = self._by_key, self._keys, self.shadow.keys_of, self._before
+        self._changes.clear()  # (the questions of the keys change)
+        for q in fresh:
+            if q.is_ground:
+                self._ground.add(q)
+            keys = known[q] = keys_of(q)
+            for k in keys or ():
+                by_key.setdefault(k, []).append(q)
+                self._heads.add(k[0])
+            last.pop(q, None)
+
+    def _change(self, heard: tuple[Term, ...]) -> tuple[tuple[ChangeKey, ...], tuple[Term, ...]]:
+        """The questions' keys under which ``heard`` changed, and the questions of those."""
+        changed: dict[ChangeKey, None] = {}
+        for p in heard:
+            changed.update(dict.fromkeys(change_keys(p)))
+        by_key = self._by_key
+        watched = tuple(k for k in changed if k in by_key)
+        questions: dict[Term, None] = {}
+        for k in watched:
+            questions.update(dict.fromkeys(by_key[k]))
+        if len(self._changes) >= MAX_READINGS:
+            self._changes.clear()
+        found = self._changes[heard] = (watched, tuple(questions))
+        return found
 
     def _foresee(self, due: dict[Term, None], heard: tuple[Term, ...] | None) -> int:
         """Foresee the questions ``due`` (in the order prepared); how many situations made.
@@ -183,6 +223,7 @@ class Foresight:
             return 0
         real = self.reasoner
         contents, situations = real.kb.contents, real._situations
+        ground, hyps, derived = self._ground, real.kb.hypotheses, real.kb.derived
         version = real._rules_version
         known, keys_of, after, same = self._keys, shadow.keys_of, self._next, self._same
         order = self.questions
@@ -195,6 +236,7 @@ class Foresight:
             step = after.get((q, id(was), heard)) if was is not None and heard else None
             if step is not None and step[0] is was and not CHECK_READINGS:
                 before = step[1]
+                self._known = True
             else:
                 now = contents(keys, MAX_LITERALS)
                 self.read += 1
@@ -215,6 +257,8 @@ class Foresight:
                 if sit.before == before and sit.keys == keys and sit.rules_version == version:
                     break  # (kept: a replay stands for its inference)
             else:
+                if q in ground and (q in hyps or q in derived):
+                    continue  # (believed: answered at once, not foreseen; Shadow.infer)
                 made += shadow.infer(q, keys, before)
         return made
 
