@@ -442,3 +442,17 @@ def test_a_situation_come_back_to_by_the_same_changes_is_known_without_reading_i
     drains = counting_drains(r)
     r.ask(q)
     assert drains[0] == 0
+
+
+def test_a_question_whose_activation_fires_no_rule_is_not_foreseen() -> None:
+    r = Reasoner()
+    for text in ("all(z)(Zone(z) => Goal(Goto(z), In(z)))", "Zone(Z1)"):
+        r.tell(t(text))
+    q = t("Goal(say(hello), ?x)")  # (a rule concludes Goal, none a Goal of say)
+    r.prepare(q)
+    ahead = Shadow(r)
+    assert ahead.keys_of(q) is None
+    assert not ahead.foresee(q)
+    goto = t("Goal(Goto(?z), ?x)")
+    r.prepare(goto)
+    assert ahead.keys_of(goto) is not None and ahead.foresee(goto)
