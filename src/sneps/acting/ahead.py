@@ -113,7 +113,8 @@ class Foresight:
         self._same: dict[tuple[tuple[Term, ...], ...], tuple[tuple[Term, ...], ...]] = {}
         self._ground: set[Term] = set()  # the questions without a variable
         # what the literals heard (in order) changed: the keys, and their questions
-        self._changes: dict[tuple[Term, ...], tuple[tuple[ChangeKey, ...], tuple[Term, ...]]] = {}
+        self._changes: dict[tuple[Term, ...],
+                            tuple[tuple[Term, ...], tuple[ChangeKey, ...], tuple[Term, ...]]] = {}
         self._known = False  # (a reading known, not read, since last foreseen)
         self.read = 0
         """Readings of a question's keys in the knowledge base so far (for the benchmarks)."""
@@ -152,19 +153,12 @@ class Foresight:
             due = dict.fromkeys(self.questions)
             self._before.clear()
         else:
-            heads = self._heads
-            those: list[Term] = []
-            for p in heard:
-                t = p.arg if type(p) is Not else p  # (the head of the literal, inline)
-                if (t.functor if type(t) is App else t.name if type(t) is Constant
-                        else None) in heads:
-                    those.append(p)
-            heard_now = tuple(those)
-            change = self._changes.get(heard_now)
+            all_heard = tuple(heard)
+            change = self._changes.get(all_heard)
             if change is None:
-                change = self._change(heard_now)
-            watched = change[0]
-            for q in change[1]:
+                change = self._change(all_heard)
+            heard_now, watched = change[0], change[1]
+            for q in change[2]:
                 due[q] = None
         heard.clear()
         self._fresh = {}
@@ -191,11 +185,22 @@ class Foresight:
                 self._heads.add(k[0])
             last.pop(q, None)
 
-    def _change(self, heard: tuple[Term, ...]) -> tuple[tuple[ChangeKey, ...], tuple[Term, ...]]:
-        """The questions' keys under which ``heard`` changed, and the questions of those."""
+    def _change(self, heard: tuple[Term, ...]) -> tuple[
+            tuple[Term, ...], tuple[ChangeKey, ...], tuple[Term, ...]]:
+        """What the literals ``heard`` (in order) change for the questions.
+
+        Those of them under a question's keys (in order), the keys they change, and the
+        questions of those keys (remembered: the same literals come back, trip after trip).
+        """
+        heads = self._heads
+        those: list[Term] = []
         changed: dict[ChangeKey, None] = {}
         for p in heard:
-            changed.update(dict.fromkeys(change_keys(p)))
+            t = p.arg if type(p) is Not else p
+            if (t.functor if type(t) is App else t.name if type(t) is Constant
+                    else None) in heads:
+                those.append(p)
+                changed.update(dict.fromkeys(change_keys(p)))
         by_key = self._by_key
         watched = tuple(k for k in changed if k in by_key)
         questions: dict[Term, None] = {}
@@ -203,7 +208,7 @@ class Foresight:
             questions.update(dict.fromkeys(by_key[k]))
         if len(self._changes) >= MAX_READINGS:
             self._changes.clear()
-        found = self._changes[heard] = (watched, tuple(questions))
+        found = self._changes[heard] = (tuple(those), watched, tuple(questions))
         return found
 
     def _foresee(self, due: dict[Term, None], heard: tuple[Term, ...] | None) -> int:
