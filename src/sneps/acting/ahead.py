@@ -115,6 +115,16 @@ class Foresight:
         # what the literals heard (in order) changed: the keys, and their questions
         self._changes: dict[tuple[Term, ...],
                             tuple[tuple[Term, ...], tuple[ChangeKey, ...], tuple[Term, ...]]] = {}
+        # the readings of all the questions, as states: a state and the literals heard lead
+        # to the next, when each question due then was in a situation kept
+        self._state: int | None = None
+        self._stale = False  # (_before is the state's readings only once settled)
+        self._states: dict[tuple[int, ...], int] = {}
+        self._readings: list[dict[Term, tuple[tuple[Term, ...], ...]]] = []
+        self._leads: dict[tuple[int, tuple[Term, ...]], int] = {}
+        # the state and all the literals heard -> the state they led to, the keys changed
+        self._fast: dict[tuple[int, tuple[Term, ...]], tuple[int, tuple[ChangeKey, ...]]] = {}
+        self._clean = False
         self._known = False  # (a reading known, not read, since last foreseen)
         self.read = 0
         """Readings of a question's keys in the knowledge base so far (for the benchmarks)."""
@@ -132,10 +142,24 @@ class Foresight:
         if not _shadow.ENABLED:
             return 0
         heard = self._heard
+        state = self._state
+        if state is not None and heard and not self._fresh and not CHECK_READINGS:
+            key = (state, tuple(heard))
+            fast = self._fast.get(key)
+            if fast is not None and self.reasoner._rules_version == self._rules_version:
+                heard.clear()  # (these literals, in this state, led to that state before)
+                if fast[0] != state:
+                    self._state = fast[0]
+                    self._stale = self._known = True
+                    self._warm(fast[1])
+                return 0
+        else:
+            key = None
         if not heard and not self._fresh and self.reasoner._rules_version == self._rules_version:
             return 0
         if self.reasoner._rules_version != self._rules_version:
             self._rules_version = self.reasoner._rules_version
+            self._forget_states()
             self._by_key.clear()
             self._heads.clear()
             self._keys.clear()
@@ -151,6 +175,7 @@ class Foresight:
         watched: tuple[ChangeKey, ...] = ()
         if len(heard) == MAX_HEARD:
             due = dict.fromkeys(self.questions)
+            self._forget_states()
             self._before.clear()
         else:
             all_heard = tuple(heard)
@@ -161,19 +186,26 @@ class Foresight:
             for q in change[2]:
                 due[q] = None
         heard.clear()
-        self._fresh = {}
-        if not due:
-            return 0
-        made = self._foresee(due, heard_now)
-        if self._known and WARM:
-            # (what is believed under the keys changed, read once now rather than when
-            # asked: the interrupt replays at once)
-            self._known = False
-            self.reasoner.kb.contents(watched, MAX_LITERALS)
+        fresh, self._fresh = self._fresh, {}
+        made = self._foresee_from(due, heard_now) if due else 0
+        if self._known:
+            self._warm(watched)
+        if key is not None and not fresh and self._state is not None:
+            if len(self._fast) >= MAX_READINGS:
+                self._fast.clear()
+            self._fast[key] = (self._state, watched)
         return made
+
+    def _warm(self, watched: tuple[ChangeKey, ...]) -> None:
+        """What is believed under the keys ``watched`` read now (:data:`WARM`)."""
+        # (rather than when asked, in the latency window: the interrupt replays at once)
+        self._known = False
+        if WARM:
+            self.reasoner.kb.contents(watched, MAX_LITERALS)
 
     def _note(self, fresh: dict[Term, None]) -> None:
         """Note the keys of the questions ``fresh`` (whose readings are not known)."""
+        self._forget_states()
         by_key, known, keys_of, last = self._by_key, self._keys, self.shadow.keys_of, self._before
         self._changes.clear()  # (the questions of the keys change)
         for q in fresh:
@@ -211,6 +243,56 @@ class Foresight:
         found = self._changes[heard] = (tuple(those), watched, tuple(questions))
         return found
 
+    def _forget_states(self) -> None:
+        """Forget the states (the questions or their keys change): readings stay."""
+        self._settle()
+        self._state = None
+        self._states.clear()
+        self._readings.clear()
+        self._leads.clear()
+        self._fast.clear()
+
+    def _settle(self) -> None:
+        """Make ``_before`` the readings of the state now, if it is not."""
+        if self._stale and self._state is not None:
+            self._before.clear()
+            self._before.update(self._readings[self._state])
+        self._stale = False
+
+    def _foresee_from(self, due: dict[Term, None], heard: tuple[Term, ...] | None) -> int:
+        """Foresee ``due`` (:meth:`_foresee`), unless the state now and ``heard`` lead to one.
+
+        When they led to a state before in which each question due was in a situation
+        kept, the same readings follow (:meth:`_foresee`), and nothing is to be done.
+        """
+        state = self._state
+        then = self._leads.get((state, heard)) if state is not None and heard else None
+        if then is not None and not CHECK_READINGS:
+            self._state = then
+            self._stale = self._known = True
+            return 0
+        self._settle()
+        made = self._foresee(due, heard)
+        assert then is None or self._clean, (heard, then)  # (CHECK_READINGS: as it led)
+        if not self._clean:
+            self._state = None
+            return made
+        last = self._before
+        sig = tuple(map(id, map(last.get, self.questions)))
+        now = self._states.get(sig)
+        if now is None:
+            if len(self._readings) >= MAX_READINGS:
+                self._forget_states()
+                state = None
+            now = self._states[sig] = len(self._readings)
+            self._readings.append(dict(last))
+        if then is not None:
+            assert now == then and made == 0, (heard, then, now)  # (CHECK_READINGS)
+        if state is not None and heard:
+            self._leads[(state, heard)] = now
+        self._state = now
+        return made
+
     def _foresee(self, due: dict[Term, None], heard: tuple[Term, ...] | None) -> int:
         """Foresee the questions ``due`` (in the order prepared); how many situations made.
 
@@ -222,10 +304,12 @@ class Foresight:
         """
         shadow = self.shadow
         last = self._before
+        self._clean = False
         if not shadow.ready():
             for q in due:
                 last.pop(q, None)
             return 0
+        clean = True  # (each question due in a situation kept, or answered at once)
         real = self.reasoner
         contents, situations = real.kb.contents, real._situations
         ground, hyps, derived = self._ground, real.kb.hypotheses, real.kb.derived
@@ -247,6 +331,7 @@ class Foresight:
                 self.read += 1
                 if now is None:
                     last.pop(q, None)
+                    clean = False
                     continue
                 if len(same) >= MAX_READINGS:
                     same.clear()
@@ -264,7 +349,9 @@ class Foresight:
             else:
                 if q in ground and (q in hyps or q in derived):
                     continue  # (believed: answered at once, not foreseen; Shadow.infer)
+                clean = False
                 made += shadow.infer(q, keys, before)
+        self._clean = clean
         return made
 
 
