@@ -456,3 +456,33 @@ def test_a_question_whose_activation_fires_no_rule_is_not_foreseen() -> None:
     goto = t("Goal(Goto(?z), ?x)")
     r.prepare(goto)
     assert ahead.keys_of(goto) is not None and ahead.foresee(goto)
+
+
+def test_a_mission_whose_readings_are_all_read_and_checked_does_what_it_does_without(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    log_off, beliefs_off, _ = _mission(False, monkeypatch)
+    monkeypatch.setattr(ahead_mod, "CHECK_READINGS", True)  # (each known reading checked)
+    log_on, beliefs_on, foreseen = _mission(True, monkeypatch)
+    assert foreseen > 5
+    assert (beliefs_on, log_on) == (beliefs_off, log_off)
+
+
+def test_the_trips_of_a_mission_are_known_without_reading_the_questions_keys(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    made: list[ahead_mod.Foresight] = []
+    init = ahead_mod.Foresight.__init__
+
+    def noted(self: ahead_mod.Foresight, r: Reasoner) -> None:
+        init(self, r)
+        made.append(self)
+
+    monkeypatch.setattr(ahead_mod.Foresight, "__init__", noted)
+    _mission(True, monkeypatch)
+    foresight = made[-1]
+    assert foresight._leads and foresight.read < 100  # (read on every trip: hundreds)
