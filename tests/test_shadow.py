@@ -354,3 +354,135 @@ def test_a_delivery_interrupted_at_any_moment_records_the_same_with_the_shadow_o
     commands = ("Deliver the parcel.", "Deliver the letter.", "Deliver the box.")
     assert _delivery(True, monkeypatch, spec, commands) == _delivery(
         False, monkeypatch, spec, commands)
+
+
+# ---------------------------------------------------------------- a Foresight between events
+
+def _foreseen_run(rules: list[str], ops: list[tuple[str, str]], on: bool,
+                  monkeypatch: pytest.MonkeyPatch) -> tuple[list[str], Any]:
+    """``ops`` run with every question prepared and a Foresight foreseeing after each op.
+
+    Every reading of a question's keys a Foresight knows without reading is read and
+    checked (``CHECK_READINGS``).
+    """
+    from sneps.acting import ahead as ahead_mod
+
+    monkeypatch.setattr(shadow, "ENABLED", on)
+    monkeypatch.setattr(ahead_mod, "CHECK_READINGS", True)
+    seen: list[str] = []
+    r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
+    kb = r.kb
+    kb.on_believe(lambda p: seen.append(
+        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
+    kb.on_disbelieve(lambda p: seen.append(f"-{p}"))
+    r.on_wonder(lambda g: seen.append(f"? {g}"))
+    for text in rules:
+        r.tell(t(text))
+    foresight = ahead_mod.Foresight(r)
+    for text in QUESTIONS:
+        ahead_mod.prepare(r, [t(text)], [], set(), foresight)
+    foresight.foresee()
+    for kind, text in ops:
+        p = t(text)
+        if kind in ("tell", "rule"):
+            r.tell(p)
+        elif kind == "untell":
+            r.untell(p)
+        else:
+            seen.append(f"= {text}: {r.ask(p)}")
+        if kind == "rule":
+            for q in QUESTIONS:
+                ahead_mod.prepare(r, [t(q)], [], set(), foresight)
+        foresight.foresee()
+    for p in sorted(kb.beliefs(), key=str):
+        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
+                    f"{sorted(map(str, kb.support(p)))}")
+    return seen, foresight
+
+
+_step = st.one_of(
+    st.tuples(st.just("tell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("untell"), st.sampled_from(LITERALS)),
+    st.tuples(st.just("ask"), st.sampled_from(QUESTIONS)),
+    st.tuples(st.just("rule"), st.sampled_from(RULES)),
+)
+
+
+@settings(max_examples=100, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(rules=st.lists(st.sampled_from(RULES), min_size=1, max_size=6, unique=True),
+       ops=st.lists(_step, min_size=1, max_size=40))
+def test_random_knowledge_foreseen_between_events_is_seen_as_without_and_read_right(
+    rules: list[str], ops: list[tuple[str, str]], monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    off, _ = _foreseen_run(rules, ops, False, monkeypatch)
+    on, _ = _foreseen_run(rules, ops, True, monkeypatch)
+    assert on == off
+
+
+def test_a_situation_come_back_to_by_the_same_changes_is_known_without_reading_it(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    r = _field([])
+    foresight = ahead_mod.Foresight(r)
+    q = t("Holds(p-higher(?a, ?b), NOW)")
+    ahead_mod.prepare(r, [q], [], set(), foresight)
+    foresight.foresee()
+    reads: list[int] = []
+    for _ in range(6):  # (field -> dock -> field ...)
+        for gone, come in (("In(Z1)", "In(Z2)"), ("In(Z2)", "In(Z1)")):
+            r.untell(t(gone))
+            r.tell(t(come))
+            foresight.foresee()
+            reads.append(foresight.read)
+    assert foresight.shadow.foreseen == 2  # (the field, then the dock: each once)
+    assert reads[-1] == reads[3]  # (after two trips, each change is known, not read)
+    drains = counting_drains(r)
+    r.ask(q)
+    assert drains[0] == 0
+
+
+def test_a_question_whose_activation_fires_no_rule_is_not_foreseen() -> None:
+    r = Reasoner()
+    for text in ("all(z)(Zone(z) => Goal(Goto(z), In(z)))", "Zone(Z1)"):
+        r.tell(t(text))
+    q = t("Goal(say(hello), ?x)")  # (a rule concludes Goal, none a Goal of say)
+    r.prepare(q)
+    ahead = Shadow(r)
+    assert ahead.keys_of(q) is None
+    assert not ahead.foresee(q)
+    goto = t("Goal(Goto(?z), ?x)")
+    r.prepare(goto)
+    assert ahead.keys_of(goto) is not None and ahead.foresee(goto)
+
+
+def test_a_mission_whose_readings_are_all_read_and_checked_does_what_it_does_without(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    log_off, beliefs_off, _ = _mission(False, monkeypatch)
+    monkeypatch.setattr(ahead_mod, "CHECK_READINGS", True)  # (each known reading checked)
+    log_on, beliefs_on, foreseen = _mission(True, monkeypatch)
+    assert foreseen > 5
+    assert (beliefs_on, log_on) == (beliefs_off, log_off)
+
+
+def test_the_trips_of_a_mission_are_known_without_reading_the_questions_keys(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from sneps.acting import ahead as ahead_mod
+
+    made: list[ahead_mod.Foresight] = []
+    init = ahead_mod.Foresight.__init__
+
+    def noted(self: ahead_mod.Foresight, r: Reasoner) -> None:
+        init(self, r)
+        made.append(self)
+
+    monkeypatch.setattr(ahead_mod.Foresight, "__init__", noted)
+    _mission(True, monkeypatch)
+    foresight = made[-1]
+    assert foresight._leads and foresight.read < 100  # (read on every trip: hundreds)
