@@ -21,7 +21,7 @@ from ..terms import App, Term, app, var
 from .base import NOW, STAR_NOW
 from .continuations import Item, Join, K, Once, Running, join_all
 from .preconditions import Preconditions
-from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade
+from .priority import ANYTHING, Decision, decide, expand, first, heads_of
 
 __all__ = ["Decided", "Deciding"]
 
@@ -230,9 +230,12 @@ class Deciding(Preconditions):
         4.1), and its first act as what that is done for: ``cascade(Goto(Z4), Drop)`` as
         dropping, however the cascade was made.
         """
+        stands_for = self.prov.stands_for
+        if type(act) is not App or act.functor != "cascade":
+            return stands_for(act)  # (its own chain: what it stands for, without repeats)
         out: dict[Term, None] = {}
         for h in heads_of(act):
-            out.update(dict.fromkeys(self.prov.stands_for(h)))
+            out.update(dict.fromkeys(stands_for(h)))
         return tuple(out)
 
     def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
@@ -287,8 +290,8 @@ class Deciding(Preconditions):
             # to achieve a precondition has not been begun: its steps know nothing yet).
             head = a
             serves = self.prov.serves_precondition(head)
-            while is_cascade(head):
-                head = first(head)
+            while type(head) is App and head.functor == "cascade":  # (is_cascade, first)
+                head = head.args[0]
                 serves = serves or self.prov.serves_precondition(head)
             m = self._primitive_modality(head)
             if m is None:

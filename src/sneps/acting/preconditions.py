@@ -170,14 +170,16 @@ class Preconditions(Abandon):
 
         Of its first act, for a cascade.
         """
-        while is_cascade(act):
-            act = first(act)
+        while type(act) is App and act.functor == "cascade":  # (is_cascade, first: inline)
+            act = act.args[0]
         if pre is None:
             conditions = [m for c in self._about("Precondition", act) for m in members(c)]
         else:
             conditions = pre.get(act, [])
+        if not conditions:
+            return []
         return [
-            c for c in sorted(set(conditions), key=str)
+            c for c in (conditions if len(conditions) == 1 else sorted(set(conditions), key=str))
             if not self._holds(c) and not self._about("GoalPlan", c)
         ]
 

@@ -76,14 +76,14 @@ def tail(a: Term) -> Term | None:
 
 def heads_of(a: Term) -> list[Term]:
     """``a``, then its first element if it is a cascade, that one's first element, ..."""
-    return _heads(a)
-
-
-def _heads(a: Term) -> list[Term]:
     chain = [a]
-    while is_cascade(chain[-1]):
-        chain.append(first(chain[-1]))
+    while type(a) is App and a.functor == "cascade":  # (is_cascade, first: inline)
+        a = a.args[0]
+        chain.append(a)
     return chain
+
+
+_heads = heads_of
 
 
 _SETS = frozenset(("p-do-all", "do-all"))
