@@ -50,7 +50,8 @@ class Abandon(Policies):
     def _drop_standing_policies(self) -> None:
         """Giving up a command's task gives up its policies too: they would start it again."""
         for p in self.standing_policies():
-            self._trace(f"unadopting {p}: its task is given up")
+            if self.trace:
+                self._trace(f"unadopting {p}: its task is given up")
             self._adopter.pop(p, None)
             if self.kb.is_hypothesis(p):
                 self.reasoner.untell(p)

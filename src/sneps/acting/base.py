@@ -464,5 +464,6 @@ class Base:
         self.emit({"type": "warning", "message": message, **({"_cause": cause} if cause else {})})
 
     def _trace(self, text: str) -> None:
+        """A trace record, when tracing (callers test :attr:`trace` first: no text made)."""
         if self.trace:
             self.emit({"type": "trace", "text": text})

@@ -77,7 +77,8 @@ class Control(Performing):
             self.stack.append(Item(rest, [k]))
 
         if goal is not None and self._holds(goal):
-            self._trace(f"skipping {a1}: its goal {goal} holds")
+            if self.trace:
+                self._trace(f"skipping {a1}: its goal {goal} holds")
             go_on(True)
             return
         for step in (act, a1):
@@ -90,7 +91,8 @@ class Control(Performing):
             ):
                 # Steps to achieve a precondition that holds by now (another act brought
                 # the robot there): nothing to achieve.
-                self._trace(f"skipping {a1}: the preconditions of {reason.parent} hold")
+                if self.trace:
+                    self._trace(f"skipping {a1}: the preconditions of {reason.parent} hold")
                 if step is act:
                     self._release(act)
                     k(True)

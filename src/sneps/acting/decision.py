@@ -209,7 +209,8 @@ class Deciding(Preconditions):
             self._tie_kept = frozenset(
                 h for a in tied_d.chosen for h in self._standing_for(a, aliases)
             )
-            self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
+            if self.trace:
+                self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
         return tied_d
 
     def _standing_for(self, act: Term, aliases: dict[Term, tuple[Term, ...]]) -> frozenset[Term]:
@@ -313,7 +314,7 @@ class Deciding(Preconditions):
                        or (a in theirs and (b in mine or b is ANYTHING)) for a, b in higher):
                     continue  # the knowledge ranks them: it decides
                 out.append((r, y))
-        if out:
+        if out and self.trace:
             self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
         return out
 

@@ -221,7 +221,8 @@ class Executive(Control):
             # The knowledge says this failure is worth another try: the act is performed
             # again, after whatever its failure triggered (it is in Σ).
             self._retries[act] = tries + 1
-            self._trace(f"{act} failed; trying it again ({tries + 1})")
+            if self.trace:
+                self._trace(f"{act} failed; trying it again ({tries + 1})")
             self.stack.append(Item(act, running.ks))
             return
         if tries >= MAX_RETRIES and self._holds(app("Holds", app("retry", act), NOW)):

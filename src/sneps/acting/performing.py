@@ -196,6 +196,6 @@ class Performing(Deciding):
             self.queue.append((app("believe", app("complete", act)), None))
             return True
         ok = self._holds(goal)
-        if not ok:
+        if not ok and self.trace:
             self._trace(f"{act} ended without its goal {goal}")
         return ok

@@ -262,7 +262,8 @@ class Policies(Base):
                 return
             fired.add(instance)
         act = substitute(policy.act, s)
-        self._trace(f"{policy.kind} fires on {p}: {act}")
+        if self.trace:
+            self._trace(f"{policy.kind} fires on {p}: {act}")
         if policy.kind == "whendo" and not policy.vars:
             self._disbelieved(policy.term)
             self.reasoner.untell(policy.term)

@@ -52,7 +52,8 @@ class Preconditions(Abandon):
                 act = restart
             new = self._expand_preconditions(act, pre)
             if new is not act:
-                self._trace(f"preconditions of {act} first: {new}")
+                if self.trace:
+                    self._trace(f"preconditions of {act} first: {new}")
                 item = Item(new, item.ks)
                 # It keeps standing for what it was expanded from (also in later decisions).
                 self.prov.expanded(new, act)
@@ -200,10 +201,11 @@ class Preconditions(Abandon):
         head = act
         while is_cascade(head):
             head = first(head)
-        self._trace(
-            f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
-            f"resuming {candidate} instead"
-        )
+        if self.trace:
+            self._trace(
+                f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
+                f"resuming {candidate} instead"
+            )
         self._log_act(
             head, Phase.ABORT, self._primitive_modality(head), "resumed at " + str(candidate)
         )
@@ -298,7 +300,8 @@ class Preconditions(Abandon):
             k(False)
             return False
         steps = self._precondition_steps(act, unmet)
-        self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
+        if self.trace:
+            self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:
             self.prov.set_purpose(step, Reason(How.PRECONDITION, act))
             self.prov.chosen_steps[step] = None
