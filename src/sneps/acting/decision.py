@@ -21,7 +21,7 @@ from ..terms import App, Term, app, var
 from .base import NOW, STAR_NOW
 from .continuations import Item, Join, K, Once, Running, join_all
 from .preconditions import Preconditions
-from .priority import ANYTHING, Decision, decide, expand, first, heads_of, is_cascade
+from .priority import ANYTHING, Decision, decide, expand, first, heads_of
 
 __all__ = ["Decided", "Deciding"]
 
@@ -209,7 +209,8 @@ class Deciding(Preconditions):
             self._tie_kept = frozenset(
                 h for a in tied_d.chosen for h in self._standing_for(a, aliases)
             )
-            self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
+            if self.trace:
+                self._trace("tie kept by " + ", ".join(str(a) for a in tied_d.chosen))
         return tied_d
 
     def _standing_for(self, act: Term, aliases: dict[Term, tuple[Term, ...]]) -> frozenset[Term]:
@@ -230,9 +231,12 @@ class Deciding(Preconditions):
         4.1), and its first act as what that is done for: ``cascade(Goto(Z4), Drop)`` as
         dropping, however the cascade was made.
         """
+        stands_for = self.prov.stands_for
+        if type(act) is not App or act.functor != "cascade":
+            return stands_for(act)  # (its own chain: what it stands for, without repeats)
         out: dict[Term, None] = {}
         for h in heads_of(act):
-            out.update(dict.fromkeys(self.prov.stands_for(h)))
+            out.update(dict.fromkeys(stands_for(h)))
         return tuple(out)
 
     def _priorities(self, acts: Iterable[Term] = ()) -> list[tuple[Term, Term]]:
@@ -287,8 +291,8 @@ class Deciding(Preconditions):
             # to achieve a precondition has not been begun: its steps know nothing yet).
             head = a
             serves = self.prov.serves_precondition(head)
-            while is_cascade(head):
-                head = first(head)
+            while type(head) is App and head.functor == "cascade":  # (is_cascade, first)
+                head = head.args[0]
                 serves = serves or self.prov.serves_precondition(head)
             m = self._primitive_modality(head)
             if m is None:
@@ -310,7 +314,7 @@ class Deciding(Preconditions):
                        or (a in theirs and (b in mine or b is ANYTHING)) for a, b in higher):
                     continue  # the knowledge ranks them: it decides
                 out.append((r, y))
-        if out:
+        if out and self.trace:
             self._trace("ready first: " + ", ".join(f"{a} > {b}" for a, b in out))
         return out
 

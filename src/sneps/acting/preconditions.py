@@ -52,7 +52,8 @@ class Preconditions(Abandon):
                 act = restart
             new = self._expand_preconditions(act, pre)
             if new is not act:
-                self._trace(f"preconditions of {act} first: {new}")
+                if self.trace:
+                    self._trace(f"preconditions of {act} first: {new}")
                 item = Item(new, item.ks)
                 # It keeps standing for what it was expanded from (also in later decisions).
                 self.prov.expanded(new, act)
@@ -170,14 +171,16 @@ class Preconditions(Abandon):
 
         Of its first act, for a cascade.
         """
-        while is_cascade(act):
-            act = first(act)
+        while type(act) is App and act.functor == "cascade":  # (is_cascade, first: inline)
+            act = act.args[0]
         if pre is None:
             conditions = [m for c in self._about("Precondition", act) for m in members(c)]
         else:
             conditions = pre.get(act, [])
+        if not conditions:
+            return []
         return [
-            c for c in sorted(set(conditions), key=str)
+            c for c in (conditions if len(conditions) == 1 else sorted(set(conditions), key=str))
             if not self._holds(c) and not self._about("GoalPlan", c)
         ]
 
@@ -198,10 +201,11 @@ class Preconditions(Abandon):
         head = act
         while is_cascade(head):
             head = first(head)
-        self._trace(
-            f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
-            f"resuming {candidate} instead"
-        )
+        if self.trace:
+            self._trace(
+                f"{head} cannot go on ({', '.join(map(str, impossible))} cannot be achieved): "
+                f"resuming {candidate} instead"
+            )
         self._log_act(
             head, Phase.ABORT, self._primitive_modality(head), "resumed at " + str(candidate)
         )
@@ -296,7 +300,8 @@ class Preconditions(Abandon):
             k(False)
             return False
         steps = self._precondition_steps(act, unmet)
-        self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
+        if self.trace:
+            self._trace(f"preconditions of {act} first: {', '.join(map(str, unmet))}")
         for step in steps:
             self.prov.set_purpose(step, Reason(How.PRECONDITION, act))
             self.prov.chosen_steps[step] = None
