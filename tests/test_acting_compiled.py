@@ -515,28 +515,3 @@ def test_a_step_for_a_precondition_checked_again_asks_nothing_until_its_knowledg
         assert stale == [False] * 5 + [True]
         seen[compiled] = counts
     assert seen == {False: 8, True: 2}  # (Precondition(work, ?x), GoalPlan(At(desk), ?x))
-
-
-def test_while_reacting_the_executive_hears_nothing_wondered_unless_an_ifdo_is_adopted() -> None:
-    from conftest import tell_all
-
-    seen = {}
-    adopt = "believe(ifdo(In(b), say(wondered)))"
-    for compiled, ifdo in ((False, ""), (True, ""), (True, "before"), (True, "while")):
-        r = tell_all("all(z)(Room(z) => In(z)).\nRoom(a).\n")
-        ex = Executive(r, compiled=compiled)
-        if ifdo == "before":
-            r.tell(parse_term("ifdo(In(b), say(wondered))"))
-        heard: list[int] = []
-
-        def look(act: Term, e: Executive, heard: list[int] = heard) -> None:
-            heard.append(len(e.reasoner._wonder_listeners))
-            e.reasoner.ask(parse_term("In(?x)"))  # (a question whose inference wonders)
-
-        ex.attach("look", look)
-        # (adopted while reacting: the executive hears what is wondered from then on)
-        ex.perform(parse_term(f"snsequence({adopt}, look)" if ifdo == "while" else "look"))
-        seen[(compiled, ifdo)] = (heard, len(r._wonder_listeners))
-    # Taken off, the listener is back in its place once the reaction is over.
-    assert seen == {(False, ""): ([1], 1), (True, ""): ([0], 1), (True, "before"): ([1], 1),
-                    (True, "while"): ([1], 1)}

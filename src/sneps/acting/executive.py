@@ -133,10 +133,7 @@ class Executive(Control):
             self.kb.on_disbelieve(self._frames.changed)
         self.kb.on_believe(self._believed)
         self.kb.on_disbelieve(self._disbelieved)
-        self._wonder_listener = self._wondered
-        self._unheard = -1  # the listener's place while it is off (_stop_hearing_wonders)
-        self._ifdo_adopted = False
-        reasoner.on_wonder(self._wonder_listener)  # ifdo when the agent wonders (issue 15)
+        reasoner.on_wonder(self._wondered)  # ifdo when the agent wonders (issue 15)
         for p in list(self.kb.beliefs()):
             self._believed(p)
 
@@ -278,7 +275,6 @@ class Executive(Control):
         self._steps = 0
         self._drains += 1
         self._planning.clear()
-        self._unheard = self._stop_hearing_wonders() if self.compiled else -1
         try:
             while True:
                 if self._deferred:
@@ -308,7 +304,6 @@ class Executive(Control):
                 self._foresight.foresee()
         finally:
             self._draining = False
-            self._hear_wonders()
 
     def _prepare(self, frames: CompiledFrames) -> None:
         """Prepare the questions of the next decisions ahead of need (:mod:`.ahead`).

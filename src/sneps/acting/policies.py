@@ -8,7 +8,6 @@ inference) fires it once the inference is over, and its act is scheduled on Σ. 
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..inference import match
@@ -89,9 +88,6 @@ class Policies(Base):
         if policy is not None:
             self._policies[p] = policy
             self._policy_changes += 1
-            if policy.kind == "ifdo" and not self._ifdo_adopted:
-                self._ifdo_adopted = True  # (the executive hears what is wondered from now on)
-                self._hear_wonders()
             key = _key(policy.condition)
             if key is not None:
                 self._by_condition.setdefault(key, []).append(policy)
@@ -122,39 +118,6 @@ class Policies(Base):
 
     # --- issue 15 (SNIP helper): ifdo when the agent wonders --------------------------
     _draining: bool
-    _ifdo_adopted: bool
-    _unheard: int
-    _wonder_listener: Callable[[Term], None]
-
-    def _hear_wonders(self) -> None:
-        """The listener taken off by :meth:`_stop_hearing_wonders` is put back in its place."""
-        unheard, self._unheard = self._unheard, -1
-        if unheard >= 0:
-            self.reasoner._wonder_listeners.insert(unheard, self._wonder_listener)
-
-    def _stop_hearing_wonders(self) -> int:
-        """While the executive reacts, the reasoner need not tell it what it wonders about.
-
-        It wonders about nothing then (:meth:`_wondered` returns at once), and the questions
-        it asks go through their replays, each with a dozen goals wondered about: its
-        listener is taken off for the reaction (the place it had is returned, -1 when it is
-        kept). Only outside any inference: the next question asked from outside inference
-        forgets what was wondered about before (an inference going on would not), so that
-        nothing a listener hears afterwards changes. Never once an ``ifdo`` was adopted (its
-        adoption during the reaction puts the listener back at once: :meth:`_hear_wonders`):
-        without one, what the listener hears changes nothing. (Left: an ``ifdo`` adopted
-        after such a reaction, before any question from outside inference, would hear a
-        question nested in forward inference as if the reaction had asked nothing.)
-        """
-        r = self.reasoner
-        listeners = r._wonder_listeners
-        if self._ifdo_adopted or r._query is not None or r._agenda is not None:
-            return -1
-        for i, f in enumerate(listeners):
-            if f is self._wonder_listener:
-                del listeners[i]
-                return i
-        return -1
 
     def _wondered(self, goal: Term) -> None:
         """Backward inference took up ``goal``.
