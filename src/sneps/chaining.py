@@ -291,13 +291,16 @@ class Chaining:
         # arguments are the binding, unless one is a set, which a variable does not match)
         plain = (pargs is not None and not s0 and len(set(pargs)) == len(pargs)
                  and all(type(a) is Variable for a in pargs))
+        # (a candidate has the pattern's key, so as many arguments: zip needs no strict=;
+        # a set among one or two of them is found by two type tests, as in kb._index)
+        few = plain and 0 < len(pargs) < 3  # type: ignore[arg-type]
         s: Subst | None
         for cand in cands:
             if plain:
                 cargs = (cand.arg if type(cand) is Not else cand).args  # type: ignore[attr-defined]
-                if TermSet in map(type, cargs):
+                if TermSet in ((type(cargs[0]), type(cargs[-1])) if few else map(type, cargs)):
                     continue
-                s = dict(zip(pargs, cargs, strict=True))  # type: ignore[arg-type]
+                s = dict(zip(pargs, cargs))  # type: ignore[arg-type]  # noqa: B905
             else:
                 s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
             if s is None:
