@@ -10,6 +10,7 @@ garbage collector reports.
 from __future__ import annotations
 
 import gc
+from collections.abc import Callable
 
 from sneps.inference import Reasoner
 from sneps.terms import Term, Variable, app, entail, forall, sym, var
@@ -123,3 +124,39 @@ def test_forward_chaining_through_a_rule_of_several_antecedents_leaves_no_cyclic
         gc.garbage.clear()
         gc.enable()
     assert not [q for q in left if "_bindings" in q]  # (freed as each is done with)
+
+
+def _cyclic_garbage(job: Callable[[], object]) -> list[str]:
+    """The qualified names of the functions ``job`` leaves to the cyclic collector."""
+    gc.collect()
+    gc.disable()
+    gc.set_debug(gc.DEBUG_SAVEALL)
+    try:
+        job()
+        gc.collect()
+        return [getattr(o, "__qualname__", "") for o in gc.garbage if callable(o)]
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()
+        gc.enable()
+
+
+def test_listing_the_variables_of_a_term_leaves_no_cyclic_garbage() -> None:
+    from sneps.snepslog import parse_term
+    from sneps.walks import variables
+
+    t = parse_term("all(x, y)({P(x, y), Q(y)} &=> R(x, f(y)))")
+    assert _cyclic_garbage(lambda: [list(variables(t)) for _ in range(20)]) == []
+
+
+def test_finding_the_rankings_of_a_belief_and_a_cycle_leaves_no_cyclic_garbage() -> None:
+    from sneps.acting.priority import closing_cycle, rankings
+    from sneps.snepslog import parse_term
+
+    def job() -> None:
+        for _ in range(20):
+            known = rankings(parse_term("Low => Holds(p-higher(Search, Recharge), NOW)"))
+            told = rankings(parse_term("Holds(p-higher(Recharge, Search), NOW)"))
+            assert closing_cycle(told, known) is not None
+
+    assert _cyclic_garbage(job) == []

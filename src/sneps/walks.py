@@ -77,20 +77,24 @@ def subterms(terms: Iterable[Term]) -> Iterator[Term]:
 
 def variables(t: Term) -> Iterator[Variable]:
     """The free variables of ``t``, each once, in order of first occurrence."""
-    seen: set[Term] = set()
+    return _walk(t, frozenset(), set())
 
-    def walk(u: Term, bound: frozenset[Term]) -> Iterator[Variable]:
-        if isinstance(u, Variable):
-            if u not in bound and u not in seen:
-                seen.add(u)
-                yield u
-            return
-        children, binds = _scoped_parts(u)
-        inner = bound | binds if binds else bound
-        for c in children:
-            yield from walk(c, inner)
 
-    return walk(t, frozenset())
+def _walk(u: Term, bound: frozenset[Term], seen: set[Term]) -> Iterator[Variable]:
+    """:func:`variables` of ``u`` not in ``bound`` nor ``seen``, added to ``seen``.
+
+    (A function of the module, not a closure referring to itself: a walk leaves no cycle
+    for the collector.)
+    """
+    if isinstance(u, Variable):
+        if u not in bound and u not in seen:
+            seen.add(u)
+            yield u
+        return
+    children, binds = _scoped_parts(u)
+    inner = bound | binds if binds else bound
+    for c in children:
+        yield from _walk(c, inner, seen)
 
 
 def _scoped_parts(u: Term) -> tuple[Iterable[Term], frozenset[Term]]:

@@ -44,25 +44,33 @@ def rankings(belief: Term, holds: str = "Holds", higher: str = "p-higher",
     left out: it never ranks an act over one said to be above it, so it closes no cycle.
     """
     out: list[Ranking] = []
+    _rankings_in(belief, (), (belief, holds, higher, now, out))
+    return out
 
-    def walk(t: Term, conds: tuple[Term, ...]) -> None:
-        if isinstance(t, All):
-            walk(t.body, conds)
-        elif isinstance(t, Entail):
-            ants = sorted(t.ants, key=str)
-            options = [(a,) for a in ants] if t.kind == "or" else [tuple(ants)]
-            for cq in sorted(t.cqs, key=str):
-                for extra in options:
-                    walk(cq, conds + extra)
-        elif (isinstance(t, App) and t.functor == holds and len(t.args) == 2
-              and isinstance(t.args[1], Constant) and t.args[1].name in now):
+
+def _rankings_in(t: Term, conds: tuple[Term, ...],
+                 how: tuple[Term, str, str, tuple[str, ...], list[Ranking]]) -> None:
+    """:func:`rankings` of the part ``t`` of a belief, under the conditions ``conds``.
+
+    ``how``: the belief, the arguments of :func:`rankings` and the list of rankings found.
+    (A function of the module, not a closure referring to itself: no cycle for the collector.)
+    """
+    if isinstance(t, All):
+        _rankings_in(t.body, conds, how)
+    elif isinstance(t, Entail):
+        ants = sorted(t.ants, key=str)
+        options = [(a,) for a in ants] if t.kind == "or" else [tuple(ants)]
+        for cq in sorted(t.cqs, key=str):
+            for extra in options:
+                _rankings_in(cq, conds + extra, how)
+    else:
+        belief, holds, higher, now, out = how
+        if (isinstance(t, App) and t.functor == holds and len(t.args) == 2
+                and isinstance(t.args[1], Constant) and t.args[1].name in now):
             p = t.args[0]
             if (isinstance(p, App) and p.functor == higher and len(p.args) == 2
                     and p.args[1] is not ANYTHING):
                 out.append(Ranking(p.args[0], p.args[1], conds, belief))
-
-    walk(belief, ())
-    return out
 
 
 def closing_cycle(new: Iterable[Ranking], known: Iterable[Ranking]) -> list[Ranking] | None:
@@ -128,7 +136,14 @@ def _path(frm: Term, goal: Term, pool: list[Ranking], conds: list[Term]) -> list
                     return [step, *rest]
         return None
 
-    return go(frm, conds)
+    found = go(frm, conds)
+    go = _no_path  # (go and steps referred to each other: freed now, not by the collector)
+    return found
+
+
+def _no_path(x: Term, held: list[Term]) -> list[Ranking] | None:
+    """What a search of :func:`_path` is left as, once done with."""
+    return None
 
 
 def _consistent(conds: list[Term]) -> bool:
