@@ -199,7 +199,7 @@ class Chaining:
                 self._one_triggered(rule, pat, p, q)
                 continue
             # An activation waiting for p: p is its antecedent's instance, and what matching
-            # p binds is its binding, allowed (what _one_triggered and _from_one do, at once).
+            # p binds is its binding, allowed (what _one_triggered does, at once).
             kb = self.kb
             if rule.term in self.rules and (
                 p in kb.hypotheses or p in kb.derived or kb.believes(p)
@@ -313,7 +313,7 @@ class Chaining:
                 continue  # (what distinct says when s binds the rule's variables only)
             if q is not None and not q.allowed(rule, s):
                 continue
-            # (what _from_one does, at once; a conclusion of constants in every variable's
+            # (what _one_triggered does, at once; a conclusion of constants in every variable's
             # place is as deep as the rule's: no depth to compute)
             if not (cand in hyps or cand in derived or kb.believes(cand)):
                 continue
@@ -347,20 +347,13 @@ class Chaining:
         """
         pargs = literal_args(pat)
         s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
-        if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
+        if (s is not None and (len(s) < 2 or distinct(s, rule.vars)) and rule.term in self.rules
                 and (q is None or q.allowed(rule, s))):
-            self._from_one(rule, s, p)
-
-    def _from_one(self, rule: Rule, s: Subst, ant: Term) -> None:
-        """Conclude from ``ant``, when believed, the instances under ``s`` of ``rule``.
-
-        ``rule`` has one antecedent (:attr:`~sneps.rules.Rule.one`) whose instance under
-        ``s`` is ``ant``: what :meth:`_evaluate` does for it.
-        """
-        kb = self.kb
-        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
-            for make in rule.cq_make:
-                self._conclude(make(s), rule, (ant,))
+            # Conclude from p, when believed, the instances under s (what _evaluate does)
+            kb = self.kb
+            if p in kb.hypotheses or p in kb.derived or kb.believes(p):
+                for make in rule.cq_make:
+                    self._conclude(make(s), rule, (p,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
