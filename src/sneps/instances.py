@@ -176,7 +176,8 @@ def _plain(kb: KnowledgeBase, p: App, key: Key) -> list[Term] | None:
         if len(set(args)) == len(args):  # (P(?x, ?y): every belief of the key)
             out = list(kb._by_key.get(key, ()))
             return out if len(out) < 2 else sorted(out, key=str)
-    if TermSet in map(type, args):
+    n = len(args)  # (a set among two arguments found without a map to search)
+    if TermSet in ((type(args[0]), type(args[-1])) if 0 < n < 3 else map(type, args)):
         return None
     cands = kb.candidates(p)
     # (a test is compiled for two candidates or more: one is matched as it is)
