@@ -61,6 +61,9 @@ def _constants(s: Subst) -> bool:
     return True
 
 
+_CONSTANTS = (Constant, Constant)  # (the types of one or two arguments, constants)
+
+
 def _spent(i: int, s: Subst, skips: int) -> Iterator[Subst]:
     """What a binding walk of :meth:`Chaining._bindings` is left as, once done with."""
     return iter(())
@@ -294,14 +297,19 @@ class Chaining:
         # (a candidate has the pattern's key, so as many arguments: zip needs no strict=;
         # a set among one or two of them is found by two type tests, as in kb._index)
         few = plain and 0 < len(pargs) < 3  # type: ignore[arg-type]
+        # (two variables of the rule, the pattern's: distinct when the arguments are not one
+        # term, interned; kinds, the types of the arguments, say when all are constants)
+        pair = few and nwant == 2 and len(pargs) == 2  # type: ignore[arg-type]
         s: Subst | None
         for cand in cands:
             if plain:
                 cargs = (cand.arg if type(cand) is Not else cand).args  # type: ignore[attr-defined]
-                if TermSet in ((type(cargs[0]), type(cargs[-1])) if few else map(type, cargs)):
+                kinds = (type(cargs[0]), type(cargs[-1])) if few else tuple(map(type, cargs))
+                if TermSet in kinds or (pair and cargs[0] is cargs[1]):
                     continue
                 s = dict(zip(pargs, cargs))  # type: ignore[arg-type]  # noqa: B905
             else:
+                kinds = ()
                 s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
             if s is None:
                 continue
@@ -309,7 +317,7 @@ class Chaining:
                 if not distinct(s, want):
                     continue
                 s = {v: s[v] for v in want}
-            elif nwant > 1 and len(set(s.values())) != nwant:
+            elif nwant > 1 and not pair and len(set(s.values())) != nwant:
                 continue  # (what distinct says when s binds the rule's variables only)
             if q is not None and not q.allowed(rule, s):
                 continue
@@ -317,7 +325,7 @@ class Chaining:
             # place is as deep as the rule's: no depth to compute)
             if not (cand in hyps or cand in derived or kb.believes(cand)):
                 continue
-            if shallow and _constants(s):
+            if shallow and (kinds == _CONSTANTS or _constants(s)):
                 why = _justification(Justification, (term, (cand,), "der"))
                 for make in makes:
                     add(make(s), why)
