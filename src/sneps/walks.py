@@ -222,6 +222,16 @@ def _instantiator(t: Term) -> Instantiate:
                 return found if found is not None else app(functor, x)
 
             return one
+        if len(args) == 2:
+            first, second = args
+
+            def pair(s: dict[Variable, Term]) -> Term:
+                # (two look-ups: cheaper than a tuple of a map over the arguments)
+                new = (s.get(first, first), s.get(second, second))  # type: ignore[call-overload]
+                found = table.get(new)
+                return found if found is not None else app(functor, *new)
+
+            return pair
 
         def flat(s: dict[Variable, Term]) -> Term:
             # (a ground argument, or a variable s does not bind, is its own value)
