@@ -61,6 +61,14 @@ def _constants(s: Subst) -> bool:
     return True
 
 
+def _setless(s: Subst) -> bool:
+    """Does ``s`` bind no variable to a set?"""
+    for t in s.values():  # noqa: SIM110 (a loop: cheaper than a map of type, or all())
+        if type(t) is TermSet:
+            return False
+    return True
+
+
 _CONSTANTS = (Constant, Constant)  # (the types of one or two arguments, constants)
 
 
@@ -137,7 +145,7 @@ class Chaining:
                         if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
                             for make in rule.cq_make:
                                 self._conclude(make(binding), rule, (ant,))
-                        elif TermSet not in map(type, binding.values()):
+                        elif _setless(binding):
                             # (a set bound to a variable: its antecedent's instance is not
                             # matched by a belief, the general path decides)
                             waiting = q.waiting.get(ant)
