@@ -49,7 +49,7 @@ def match(pattern: Term, t: Term, s: Subst) -> Subst | None:
             or len(t.args) != len(pattern.args)
         ):
             return None
-        for p, a in zip(pattern.args, t.args, strict=True):
+        for p, a in zip(pattern.args, t.args):  # noqa: B905 (lengths checked above)
             out = match(p, a, s)
             if out is None:
                 return None
@@ -77,7 +77,7 @@ def _match_unordered(pats: list[Term], items: list[Term], s: Subst) -> Subst | N
         return None
     for perm in itertools.permutations(items):
         out: Subst | None = s
-        for p, a in zip(pats, perm, strict=True):
+        for p, a in zip(pats, perm):  # noqa: B905 (lengths checked above)
             out = match(p, a, out) if out is not None else None
         if out is not None:
             return out
@@ -136,7 +136,7 @@ def match_args(pargs: tuple[Term, ...], t: Term, s: Subst) -> Subst | None:
     """
     out = dict(s)
     atom = t.arg if type(t) is Not else t
-    for pa, ca in zip(pargs, atom.args, strict=True):  # type: ignore[attr-defined]
+    for pa, ca in zip(pargs, atom.args):  # type: ignore[attr-defined]  # noqa: B905 (one arity)
         if pa is ca:
             continue
         k = type(pa)
@@ -167,7 +167,7 @@ def _match_inner(pargs: tuple[Term, ...], args: tuple[Term, ...], s: Subst) -> S
     """:func:`match` of the arguments of a functional term, extending ``s`` in place."""
     if len(pargs) != len(args):
         return None
-    for pa, ca in zip(pargs, args, strict=True):
+    for pa, ca in zip(pargs, args):  # noqa: B905 (lengths checked above)
         if pa is ca:
             continue
         if type(pa) is Variable:
@@ -213,7 +213,7 @@ def match_subsets(pattern: Term, t: Term, s: Subst) -> Iterator[Subst]:
         return
     if t.functor != pattern.functor or len(t.args) != len(pattern.args):
         return
-    for p, a in zip(pattern.args, t.args, strict=True):
+    for p, a in zip(pattern.args, t.args):  # noqa: B905 (lengths checked above)
         if isinstance(a, TermSet) and isinstance(p, Variable) and p not in s:
             return
     yield from _args_subsets(pattern.args, t.args, 0, s)
@@ -312,7 +312,7 @@ def unify(a: Term, b: Term, s: Subst) -> Subst | None:
     if isinstance(a, App) and isinstance(b, App):
         if a.functor != b.functor or len(a.args) != len(b.args):
             return None
-        for x, y in zip(a.args, b.args, strict=True):
+        for x, y in zip(a.args, b.args):  # noqa: B905 (lengths checked above)
             out = unify(x, y, s)
             if out is None:
                 return None
@@ -377,7 +377,7 @@ def unify_linear(pattern: Term, goal: Term, want: tuple[Variable, ...]) -> Subst
                 len(p.args) != len(g.args)  # type: ignore[attr-defined]
             ):
                 return None
-            stack.extend(zip(p.args, g.args, strict=True))  # type: ignore[attr-defined]
+            stack.extend(zip(p.args, g.args))  # type: ignore[attr-defined]  # noqa: B905
     return {v: found[v] for v in want if v in found}
 
 
