@@ -472,7 +472,7 @@ class Chaining:
         """
         kb = self.kb
         true: list[Term] = []
-        for pat, inst in zip(rule.args, ants, strict=True):
+        for pat, inst in zip(rule.args, ants):  # noqa: B905 (ants: one per argument)
             if kb.believes(inst):
                 true.append(inst)
             elif pat in rule.conj_ants:

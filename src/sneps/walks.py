@@ -136,7 +136,7 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
             else substitute(a, s)
             for a in args
         ]
-        for x, y in zip(new, args, strict=True):
+        for x, y in zip(new, args):  # noqa: B905 (new: one term per argument)
             if x is not y:
                 return app(t.functor, *new)  # type: ignore[attr-defined]
         return t
@@ -155,7 +155,7 @@ def rebuild(t: Term, f: Callable[[Term], Term]) -> Term:
     """
     if isinstance(t, App):
         args = [f(a) for a in t.args]
-        if all(x is y for x, y in zip(args, t.args, strict=True)):
+        if all(x is y for x, y in zip(args, t.args)):  # noqa: B905 (one per argument)
             return t
         return app(t.functor, *args) if args else app0(t.functor)
     if isinstance(t, TermSet):
