@@ -61,6 +61,17 @@ def _constants(s: Subst) -> bool:
     return True
 
 
+def _setless(s: Subst) -> bool:
+    """Does ``s`` bind no variable to a set?"""
+    for t in s.values():  # noqa: SIM110 (a loop: cheaper than a map of type, or all())
+        if type(t) is TermSet:
+            return False
+    return True
+
+
+_CONSTANTS = (Constant, Constant)  # (the types of one or two arguments, constants)
+
+
 def _spent(i: int, s: Subst, skips: int) -> Iterator[Subst]:
     """What a binding walk of :meth:`Chaining._bindings` is left as, once done with."""
     return iter(())
@@ -134,7 +145,7 @@ class Chaining:
                         if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
                             for make in rule.cq_make:
                                 self._conclude(make(binding), rule, (ant,))
-                        elif TermSet not in map(type, binding.values()):
+                        elif _setless(binding):
                             # (a set bound to a variable: its antecedent's instance is not
                             # matched by a belief, the general path decides)
                             waiting = q.waiting.get(ant)
@@ -199,7 +210,7 @@ class Chaining:
                 self._one_triggered(rule, pat, p, q)
                 continue
             # An activation waiting for p: p is its antecedent's instance, and what matching
-            # p binds is its binding, allowed (what _one_triggered and _from_one do, at once).
+            # p binds is its binding, allowed (what _one_triggered does, at once).
             kb = self.kb
             if rule.term in self.rules and (
                 p in kb.hypotheses or p in kb.derived or kb.believes(p)
@@ -291,14 +302,22 @@ class Chaining:
         # arguments are the binding, unless one is a set, which a variable does not match)
         plain = (pargs is not None and not s0 and len(set(pargs)) == len(pargs)
                  and all(type(a) is Variable for a in pargs))
+        # (a candidate has the pattern's key, so as many arguments: zip needs no strict=;
+        # a set among one or two of them is found by two type tests, as in kb._index)
+        few = plain and 0 < len(pargs) < 3  # type: ignore[arg-type]
+        # (two variables of the rule, the pattern's: distinct when the arguments are not one
+        # term, interned; kinds, the types of the arguments, say when all are constants)
+        pair = few and nwant == 2 and len(pargs) == 2  # type: ignore[arg-type]
         s: Subst | None
         for cand in cands:
             if plain:
                 cargs = (cand.arg if type(cand) is Not else cand).args  # type: ignore[attr-defined]
-                if TermSet in map(type, cargs):
+                kinds = (type(cargs[0]), type(cargs[-1])) if few else tuple(map(type, cargs))
+                if TermSet in kinds or (pair and cargs[0] is cargs[1]):
                     continue
-                s = dict(zip(pargs, cargs, strict=True))  # type: ignore[arg-type]
+                s = dict(zip(pargs, cargs))  # type: ignore[arg-type]  # noqa: B905
             else:
+                kinds = ()
                 s = match_literal(pat, cand, s0) if pargs is None else match_args(pargs, cand, s0)
             if s is None:
                 continue
@@ -306,15 +325,15 @@ class Chaining:
                 if not distinct(s, want):
                     continue
                 s = {v: s[v] for v in want}
-            elif nwant > 1 and len(set(s.values())) != nwant:
+            elif nwant > 1 and not pair and len(set(s.values())) != nwant:
                 continue  # (what distinct says when s binds the rule's variables only)
             if q is not None and not q.allowed(rule, s):
                 continue
-            # (what _from_one does, at once; a conclusion of constants in every variable's
+            # (what _one_triggered does, at once; a conclusion of constants in every variable's
             # place is as deep as the rule's: no depth to compute)
             if not (cand in hyps or cand in derived or kb.believes(cand)):
                 continue
-            if shallow and _constants(s):
+            if shallow and (kinds == _CONSTANTS or _constants(s)):
                 why = _justification(Justification, (term, (cand,), "der"))
                 for make in makes:
                     add(make(s), why)
@@ -344,20 +363,13 @@ class Chaining:
         """
         pargs = literal_args(pat)
         s = match_literal(pat, p, {}) if pargs is None else match_args(pargs, p, {})
-        if (s is not None and distinct(s, rule.vars) and rule.term in self.rules
+        if (s is not None and (len(s) < 2 or distinct(s, rule.vars)) and rule.term in self.rules
                 and (q is None or q.allowed(rule, s))):
-            self._from_one(rule, s, p)
-
-    def _from_one(self, rule: Rule, s: Subst, ant: Term) -> None:
-        """Conclude from ``ant``, when believed, the instances under ``s`` of ``rule``.
-
-        ``rule`` has one antecedent (:attr:`~sneps.rules.Rule.one`) whose instance under
-        ``s`` is ``ant``: what :meth:`_evaluate` does for it.
-        """
-        kb = self.kb
-        if ant in kb.hypotheses or ant in kb.derived or kb.believes(ant):
-            for make in rule.cq_make:
-                self._conclude(make(s), rule, (ant,))
+            # Conclude from p, when believed, the instances under s (what _evaluate does)
+            kb = self.kb
+            if p in kb.hypotheses or p in kb.derived or kb.believes(p):
+                for make in rule.cq_make:
+                    self._conclude(make(s), rule, (p,))
 
     def _bindings(self, rule: Rule, s0: Subst) -> Iterator[Subst]:
         """Complete ``s0`` to bindings of all the rule's variables.
@@ -460,7 +472,7 @@ class Chaining:
         """
         kb = self.kb
         true: list[Term] = []
-        for pat, inst in zip(rule.args, ants, strict=True):
+        for pat, inst in zip(rule.args, ants):  # noqa: B905 (ants: one per argument)
             if kb.believes(inst):
                 true.append(inst)
             elif pat in rule.conj_ants:

@@ -77,20 +77,24 @@ def subterms(terms: Iterable[Term]) -> Iterator[Term]:
 
 def variables(t: Term) -> Iterator[Variable]:
     """The free variables of ``t``, each once, in order of first occurrence."""
-    seen: set[Term] = set()
+    return _walk(t, frozenset(), set())
 
-    def walk(u: Term, bound: frozenset[Term]) -> Iterator[Variable]:
-        if isinstance(u, Variable):
-            if u not in bound and u not in seen:
-                seen.add(u)
-                yield u
-            return
-        children, binds = _scoped_parts(u)
-        inner = bound | binds if binds else bound
-        for c in children:
-            yield from walk(c, inner)
 
-    return walk(t, frozenset())
+def _walk(u: Term, bound: frozenset[Term], seen: set[Term]) -> Iterator[Variable]:
+    """:func:`variables` of ``u`` not in ``bound`` nor ``seen``, added to ``seen``.
+
+    (A function of the module, not a closure referring to itself: a walk leaves no cycle
+    for the collector.)
+    """
+    if isinstance(u, Variable):
+        if u not in bound and u not in seen:
+            seen.add(u)
+            yield u
+        return
+    children, binds = _scoped_parts(u)
+    inner = bound | binds if binds else bound
+    for c in children:
+        yield from _walk(c, inner, seen)
 
 
 def _scoped_parts(u: Term) -> tuple[Iterable[Term], frozenset[Term]]:
@@ -132,7 +136,7 @@ def substitute(t: Term, s: dict[Variable, Term]) -> Term:
             else substitute(a, s)
             for a in args
         ]
-        for x, y in zip(new, args, strict=True):
+        for x, y in zip(new, args):  # noqa: B905 (new: one term per argument)
             if x is not y:
                 return app(t.functor, *new)  # type: ignore[attr-defined]
         return t
@@ -151,7 +155,7 @@ def rebuild(t: Term, f: Callable[[Term], Term]) -> Term:
     """
     if isinstance(t, App):
         args = [f(a) for a in t.args]
-        if all(x is y for x, y in zip(args, t.args, strict=True)):
+        if all(x is y for x, y in zip(args, t.args)):  # noqa: B905 (one per argument)
             return t
         return app(t.functor, *args) if args else app0(t.functor)
     if isinstance(t, TermSet):
@@ -218,6 +222,16 @@ def _instantiator(t: Term) -> Instantiate:
                 return found if found is not None else app(functor, x)
 
             return one
+        if len(args) == 2:
+            first, second = args
+
+            def pair(s: dict[Variable, Term]) -> Term:
+                # (two look-ups: cheaper than a tuple of a map over the arguments)
+                new = (s.get(first, first), s.get(second, second))  # type: ignore[call-overload]
+                found = table.get(new)
+                return found if found is not None else app(functor, *new)
+
+            return pair
 
         def flat(s: dict[Variable, Term]) -> Term:
             # (a ground argument, or a variable s does not bind, is its own value)
