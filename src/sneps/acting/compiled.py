@@ -38,7 +38,7 @@ tests run the same agents both ways and compare their records). With it off, the
 from __future__ import annotations
 
 import os
-from collections.abc import Hashable, Iterable, Iterator
+from collections.abc import Collection, Hashable, Iterable, Iterator
 from typing import Any
 
 from ..inference import Reasoner
@@ -135,19 +135,8 @@ class CompiledFrames:
         pred = about if isinstance(about, tuple) else _predicate(
             about.arg if isinstance(about, Not) else about)
         closure = None if pred is None else self._closure(pred)
-        if closure is None:
-            return
-        if len(self.answers) >= MAX_COMPILED or self._watched >= 8 * MAX_COMPILED:
-            self._forget()
-        self.answers[key] = answer
-        watch = self._watch
-        for q in closure:
-            keys = watch.get(q)
-            if keys is None:
-                watch[q] = [key]
-            else:
-                keys.append(key)
-        self._watched += len(closure)
+        if closure is not None:
+            self._keep(key, answer, closure)
 
     def put_resting(self, key: Hashable, preds: Iterable[Pred], answer: object,
                     since: int) -> None:
@@ -164,6 +153,10 @@ class CompiledFrames:
             if found is None:
                 return
             closure |= found
+        self._keep(key, answer, closure)
+
+    def _keep(self, key: Hashable, answer: object, closure: Collection[Pred]) -> None:
+        """Keep ``answer`` to ``key`` until a belief of a predicate of ``closure`` moves."""
         if len(self.answers) >= MAX_COMPILED or self._watched >= 8 * MAX_COMPILED:
             self._forget()
         self.answers[key] = answer
