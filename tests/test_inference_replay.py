@@ -11,6 +11,7 @@ from typing import Any
 
 import pytest
 
+from reasoner_helpers import counting_drains
 from sneps.connectives import TALLY_MIN
 from sneps.inference import Reasoner
 from sneps.snepslog import parse_term
@@ -19,19 +20,6 @@ from sneps.terms import Term
 
 def t(text: str) -> Term:
     return parse_term(text)
-
-
-def counting_drains(r: Reasoner) -> list[int]:
-    """Count the agendas ``r`` drains (each backward inference drains one)."""
-    n = [0]
-    drain = r._drain
-
-    def counted(q: Any) -> None:
-        n[0] += 1
-        drain(q)
-
-    r._drain = counted  # type: ignore[method-assign]
-    return n
 
 
 def field_reasoner() -> tuple[Reasoner, list[str]]:

@@ -19,6 +19,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from reasoner_helpers import counting_drains
 from sneps import shadow
 from sneps.inference import Reasoner
 from sneps.shadow import Shadow
@@ -30,19 +31,6 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def t(text: str) -> Term:
     return parse_term(text)
-
-
-def counting_drains(r: Reasoner) -> list[int]:
-    """Count the agendas ``r`` drains (each backward inference drains one)."""
-    n = [0]
-    drain = r._drain
-
-    def counted(q: Any) -> None:
-        n[0] += 1
-        drain(q)
-
-    r._drain = counted  # type: ignore[method-assign]
-    return n
 
 
 FIELD = ("all(z, r)({Role(z, r), In(z)} &=> At(r))",
