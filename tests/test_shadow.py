@@ -183,12 +183,10 @@ _op = st.one_of(
 )
 
 
-def _run(rules: list[str], ops: list[tuple[str, str]], on: bool,
-         drains: list[int] | None = None) -> tuple[list[str], int]:
-    """What is seen of running ``ops``: answers, beliefs heard, wonders, warnings, supports.
+def _watched(rules: list[str]) -> tuple[Reasoner, list[str]]:
+    """A reasoner told ``rules``, and what is seen of it.
 
-    And how many situations were foreseen; ``drains`` (if given) gets the inferences made
-    by the questions asked.
+    Beliefs heard with their justifications and supports, withdrawals, wonders, warnings.
     """
     seen: list[str] = []
     r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
@@ -199,6 +197,25 @@ def _run(rules: list[str], ops: list[tuple[str, str]], on: bool,
     r.on_wonder(lambda g: seen.append(f"? {g}"))
     for text in rules:
         r.tell(t(text))
+    return r, seen
+
+
+def _ended(r: Reasoner, seen: list[str]) -> None:
+    """What ``r`` believes at the end, each with its justifications and supports."""
+    kb = r.kb
+    for p in sorted(kb.beliefs(), key=str):
+        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
+                    f"{sorted(map(str, kb.support(p)))}")
+
+
+def _run(rules: list[str], ops: list[tuple[str, str]], on: bool,
+         drains: list[int] | None = None) -> tuple[list[str], int]:
+    """What is seen of running ``ops``: answers, beliefs heard, wonders, warnings, supports.
+
+    And how many situations were foreseen; ``drains`` (if given) gets the inferences made
+    by the questions asked.
+    """
+    r, seen = _watched(rules)
     ahead = Shadow(r)
     foreseen = 0
     inferred = counting_drains(r)
@@ -221,9 +238,7 @@ def _run(rules: list[str], ops: list[tuple[str, str]], on: bool,
                 foreseen += ahead.foresee(p)
             if kind == "foresee and ask":
                 seen.append(f"= {text}: {r.ask(p)}")
-    for p in sorted(kb.beliefs(), key=str):
-        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
-                    f"{sorted(map(str, kb.support(p)))}")
+    _ended(r, seen)
     return seen, foreseen
 
 
@@ -357,15 +372,7 @@ def _foreseen_run(rules: list[str], ops: list[tuple[str, str]], on: bool,
 
     monkeypatch.setattr(shadow, "ENABLED", on)
     monkeypatch.setattr(ahead_mod, "CHECK_READINGS", True)
-    seen: list[str] = []
-    r = Reasoner(on_warning=lambda m: seen.append(f"! {m}"))
-    kb = r.kb
-    kb.on_believe(lambda p: seen.append(
-        f"+{p} {kb.justifications(p)} {sorted(map(str, kb.support(p)))}"))
-    kb.on_disbelieve(lambda p: seen.append(f"-{p}"))
-    r.on_wonder(lambda g: seen.append(f"? {g}"))
-    for text in rules:
-        r.tell(t(text))
+    r, seen = _watched(rules)
     foresight = ahead_mod.Foresight(r)
     for text in QUESTIONS:
         ahead_mod.prepare(r, [t(text)], [], set(), foresight)
@@ -382,9 +389,7 @@ def _foreseen_run(rules: list[str], ops: list[tuple[str, str]], on: bool,
             for q in QUESTIONS:
                 ahead_mod.prepare(r, [t(q)], [], set(), foresight)
         foresight.foresee()
-    for p in sorted(kb.beliefs(), key=str):
-        seen.append(f"{p} {sorted(map(str, kb.justifications(p)))} "
-                    f"{sorted(map(str, kb.support(p)))}")
+    _ended(r, seen)
     return seen, foresight
 
 
